@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(optiline VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(OPTILINE_DEV "Developer build: kernels and templates may be read from disk" OFF)
+option(OPTILINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OPTILINE_TESTS "Build the test suite" ON)
+
+# Warnings as errors on our own targets only; third-party headers are SYSTEM.
+add_library(optiline_warnings INTERFACE)
+target_compile_options(optiline_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
+  -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough -Werror
+  # GCC 12 reports false -Wrestrict on std::string concatenation at -O2+ (GCC bug 105329).
+  -Wno-restrict)
+
+if(OPTILINE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
+find_path(GEOGRAPHICLIB_INCLUDE_DIR NAMES GeographicLib/Geodesic.hpp REQUIRED)
+add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
+set_target_properties(GeographicLib::GeographicLib PROPERTIES
+  IMPORTED_LOCATION "${GEOGRAPHICLIB_LIBRARY}" INTERFACE_INCLUDE_DIRECTORIES "${GEOGRAPHICLIB_INCLUDE_DIR}")
+find_package(OpenCL REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-png cairo-svg cairo-ft)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_path(MUSTACHE_INCLUDE_DIR NAMES kainjow/mustache.hpp REQUIRED)
+add_library(kainjow::mustache INTERFACE IMPORTED)
+set_target_properties(kainjow::mustache PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${MUSTACHE_INCLUDE_DIR}")
+find_package(GTest)
+
+include(kernels/embed.cmake)
+
+add_subdirectory(src)
+add_subdirectory(kernels)
+add_subdirectory(render)
+add_subdirectory(templates)
+add_subdirectory(examples)
+add_subdirectory(src/cli)
+
+if(OPTILINE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Benchmarks: programs that print figures (tests/bench/*_bench.cpp), never timed tests.
+add_subdirectory(tests/bench)

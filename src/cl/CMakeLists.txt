@@ -1,0 +1,1 @@
+optiline_module(cl DEPS optiline_core optiline_model)

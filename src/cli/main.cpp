@@ -1,0 +1,78 @@
+// optiline: minimum-time ski lines and XC flight scoring, with plates and reports.
+// The only place that catches exceptions and picks exit codes (core/errors.hpp).
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+
+namespace optiline::cli {
+namespace {
+std::vector<CommandSpec>& registry() {
+  static std::vector<CommandSpec> r;
+  return r;
+}
+}  // namespace
+
+int register_command(CommandSpec spec) {
+  registry().push_back(std::move(spec));
+  return 0;
+}
+
+void write_output(const std::string& path, const std::string& text) {
+  if (path.empty() || path == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    if (std::fflush(stdout) != 0) throw core::OutputError("cannot write to standard output");
+    return;
+  }
+  core::write_file_atomic(path, text);
+}
+
+}  // namespace optiline::cli
+
+int main(int argc, char** argv) {
+  using optiline::core::ExitCode;
+  namespace cli = optiline::cli;
+  CLI::App app{"optiline " OPTILINE_VERSION
+               ": minimum-time ski lines and XC flight scoring, with plates and reports"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "optiline " OPTILINE_VERSION);
+  auto specs = cli::registry();
+  std::stable_sort(specs.begin(), specs.end(),
+                   [](const auto& a, const auto& b) { return a.order < b.order; });
+  std::vector<std::pair<CLI::App*, cli::CommandRun>> runs;
+  for (auto& spec : specs) {
+    CLI::App* sub = app.add_subcommand(spec.name, spec.description);
+    runs.emplace_back(sub, spec.configure(*sub));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? 0 : static_cast<int>(ExitCode::kInputError);
+  }
+  try {
+    for (auto& [sub, run] : runs) {
+      if (sub->parsed()) return run();
+    }
+    return static_cast<int>(ExitCode::kInputError);
+  } catch (const optiline::core::InputError& e) {
+    std::fprintf(stderr, "optiline: error: %s\n", e.what());
+    return static_cast<int>(ExitCode::kInputError);
+  } catch (const optiline::core::DeviceError& e) {
+    std::fprintf(stderr, "optiline: device error: %s\n", e.what());
+    return static_cast<int>(ExitCode::kDeviceError);
+  } catch (const optiline::core::OutputError& e) {
+    std::fprintf(stderr, "optiline: output error: %s\n", e.what());
+    return static_cast<int>(ExitCode::kOutputError);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "optiline: error: out of memory\n");
+    return static_cast<int>(ExitCode::kInternal);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "optiline: internal error: %s\n", e.what());
+    return static_cast<int>(ExitCode::kInternal);
+  }
+}

@@ -1,0 +1,1 @@
+optiline_module(geo DEPS optiline_core optiline_model)

@@ -1,0 +1,1 @@
+optiline_module(model DEPS optiline_core)

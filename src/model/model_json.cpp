@@ -1,0 +1,2 @@
+#include "model/ski_result.hpp"
+#include "model/xc_score.hpp"

@@ -1,0 +1,130 @@
+#pragma once
+/** The ski engine's result (SKI.md section 5): what the engine writes and the renderer reads. */
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/backend_info.hpp"
+#include "model/json.hpp"
+
+namespace optiline::model {
+
+/** One node of a line on the slope plane: position (m), elapsed time (s), speed (m/s). */
+struct SkiNode {
+  double x = 0;      ///< across the slope, m (positive to the skier's right facing downhill)
+  double y = 0;      ///< down the fall line, m
+  double t_s = 0;    ///< elapsed time at the node, s
+  double v_mps = 0;  ///< speed at the node (after the turn penalty when leaving it), m/s
+  int row = 0;       ///< mesh row index
+  int column = 0;    ///< node index within the row
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiNode, x, y, t_s, v_mps, row, column)
+
+/** Elapsed time and speed when the line crosses a gate row. */
+struct SkiSplit {
+  int gate = 0;      ///< 0-based gate index
+  double t_s = 0;    ///< elapsed time, s
+  double v_mps = 0;  ///< speed, m/s
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiSplit, gate, t_s, v_mps)
+
+/** A complete line from start to finish. `time_s` is absent when no feasible line exists. */
+struct SkiLine {
+  std::optional<double> time_s;  ///< total time, s
+  std::vector<SkiNode> line;
+  std::vector<SkiSplit> splits;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiLine, time_s, line, splits)
+
+/** A gate as the course defines it, with the gate line the mesh spans. */
+struct SkiGate {
+  double x = 0, y = 0;      ///< turning pole, m
+  std::string pass;         ///< left | right | through
+  double line_x_min = 0;    ///< gate line extent across the slope, m
+  double line_x_max = 0;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGate, x, y, pass, line_x_min, line_x_max)
+
+/** The course and skier parameters, echoed so a result is self-describing. */
+struct SkiCourseEcho {
+  std::string name;
+  std::string source;              ///< file the course came from (or "embedded:NAME")
+  double slope_deg = 0;
+  double corridor_x_min = 0, corridor_x_max = 0;  ///< m
+  double start_x = 0, start_y = 0;                ///< m
+  std::vector<SkiGate> gates;
+  double finish_x_min = 0, finish_x_max = 0, finish_y = 0;  ///< m
+  double mu = 0;          ///< Coulomb friction coefficient
+  double k = 0;           ///< drag over mass, 1/m
+  double g = 9.81;        ///< gravity, m/s^2
+  double carry = 1;       ///< speed factor kept across a node (paper eq. 27)
+  double penalty_upper = 0.98, penalty_lower = 0.5, penalty_power = 4;  ///< paper eq. 29
+  double clearance = 0;   ///< m between pole and the first gate-line node
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiCourseEcho, name, source, slope_deg,
+                                                corridor_x_min, corridor_x_max, start_x, start_y,
+                                                gates, finish_x_min, finish_x_max, finish_y, mu, k,
+                                                g, carry, penalty_upper, penalty_lower,
+                                                penalty_power, clearance)
+
+/** One mesh row: `nodes` points evenly spaced over [x_min, x_max] at `y` (ends included). */
+struct SkiMeshRow {
+  std::string kind;  ///< start | gate | between | finish
+  int gate = -1;     ///< gate index for gate rows
+  double y = 0;      ///< m
+  double x_min = 0, x_max = 0;  ///< m
+  int nodes = 0;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiMeshRow, kind, gate, y, x_min, x_max, nodes)
+
+/** The mesh that was solved. */
+struct SkiMesh {
+  int rows = 0;
+  int columns = 0;
+  int rows_between = 0;
+  std::vector<SkiMeshRow> row_list;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiMesh, rows, columns, rows_between, row_list)
+
+/** Solver parameters as run. */
+struct SkiParameters {
+  std::string model = "closed";  ///< segment model: closed | numeric
+  bool exact = false;            ///< Pareto-label exact mode
+  bool no_elimination = false;   ///< the main answer was solved with f = 1 (no turn penalty)
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiParameters, model, exact, no_elimination)
+
+/** One solve in a mesh-refinement sequence (the paper's Table 1). */
+struct SkiConvergencePoint {
+  int columns = 0;
+  std::optional<double> time_s;                 ///< feasible line, s
+  std::optional<double> no_elimination_time_s;  ///< brachistochrone line, s
+  double compute_ms = 0;
+  std::int64_t simulations = 0;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiConvergencePoint, columns, time_s,
+                                                no_elimination_time_s, compute_ms, simulations)
+
+/** The whole ski result, format "optiline-ski-result/1". */
+struct SkiResult {
+  std::string format = "optiline-ski-result/1";
+  std::string version;  ///< optiline version that wrote it
+  SkiCourseEcho course;
+  SkiParameters parameters;
+  SkiMesh mesh;
+  BackendInfo backend;
+  std::optional<double> time_s;  ///< best feasible time, s (absent: no feasible line)
+  std::vector<SkiNode> line;
+  std::vector<SkiSplit> splits;
+  SkiLine no_elimination;        ///< always computed alongside
+  std::int64_t simulations = 0;  ///< segment simulations run (both solves)
+  double compute_ms = 0;         ///< wall time of the solves, ms
+  std::vector<SkiConvergencePoint> convergence;  ///< optional refinement sequence
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiResult, format, version, course, parameters,
+                                                mesh, backend, time_s, line, splits,
+                                                no_elimination, simulations, compute_ms,
+                                                convergence)
+
+}  // namespace optiline::model

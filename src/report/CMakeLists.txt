@@ -1,0 +1,1 @@
+optiline_module(report DEPS optiline_core optiline_model)

@@ -1,0 +1,1 @@
+optiline_module(ski DEPS optiline_core optiline_model)

@@ -1,0 +1,1 @@
+optiline_module(xc DEPS optiline_core optiline_model)

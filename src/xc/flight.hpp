@@ -1,0 +1,50 @@
+#pragma once
+/** A parsed IGC file: usable fixes, header facts, detected flights and diagnostics
+ *  (XC.md section 3). Written by the IGC parser, read by the scorer. */
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "model/xc_score.hpp"
+
+namespace optiline::xc {
+
+/** One usable B-record fix. */
+struct Fix {
+  double lat_deg = 0;         ///< WGS84 latitude, degrees (south negative)
+  double lon_deg = 0;         ///< WGS84 longitude, degrees (west negative)
+  double gnss_alt_m = 0;      ///< GNSS altitude, m (may be negative)
+  double pressure_alt_m = 0;  ///< pressure altitude, m (may be negative)
+  std::int64_t t_s = 0;       ///< seconds since 00:00 UTC of the file date; strictly increasing
+                              ///< (a midnight rollover adds 86400)
+  std::int64_t igc_line = 0;  ///< 1-based line number of the B record
+  bool spike = false;         ///< implied speed from the previous fix was impossible
+};
+
+/** One flight detected in the file: fixes [first, last] (inclusive indices into `fixes`). */
+struct FlightSegment {
+  std::size_t first = 0;
+  std::size_t last = 0;
+};
+
+/** Everything the parser learned from one IGC file. */
+struct IgcFile {
+  std::string path;
+  std::string pilot, glider, competition_id;
+  std::string date;      ///< ISO yyyy-mm-dd (empty if the file has none)
+  std::string g_record;  ///< "absent" or "present, not verified" (never "valid")
+  std::vector<Fix> fixes;  ///< usable fixes in time order (V, 0/0, duplicate, backward dropped)
+  std::vector<FlightSegment> flights;  ///< detected flights, in time order (at least one)
+  std::size_t default_flight = 0;      ///< index into `flights` scored when the user names none
+  std::vector<model::XcDiagnostic> diagnostics;  ///< every dropped or repaired line
+};
+
+/** Parses IGC text. Throws core::InputError ("path:line: ...") when no usable flight remains. */
+IgcFile parse_igc(std::string_view text, const std::string& path);
+
+/** Reads and parses an IGC file (size-limited); throws core::InputError. */
+IgcFile read_igc(const std::filesystem::path& path);
+
+}  // namespace optiline::xc

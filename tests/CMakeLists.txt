@@ -1,0 +1,35 @@
+# Tests: GoogleTest executables registered with ctest, labelled unit | regression | golden |
+# opencl | browser | slow (STYLE.md). ../shared is found at OPTILINE_SHARED_DIR; tests that need
+# it skip when it is absent.
+include(GoogleTest)
+get_filename_component(_shared "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+set(OPTILINE_SHARED_DIR "${_shared}" CACHE PATH "shared/ folder with peers (optional)")
+
+# optiline_test(<name> [NEEDS_CLI] [TIMEOUT s] LABELS <labels...> SOURCES <files...> DEPS <libs...>)
+function(optiline_test name)
+  cmake_parse_arguments(T "NEEDS_CLI" "TIMEOUT" "LABELS;SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE optiline_warnings GTest::gtest GTest::gtest_main ${T_DEPS})
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/tests")
+  target_compile_definitions(${name} PRIVATE
+    OPTILINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    OPTILINE_SHARED_DIR="${OPTILINE_SHARED_DIR}"
+    OPTILINE_BINARY="$<TARGET_FILE:optiline>"
+    OPTILINE_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/${name}-out")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+                       DISCOVERY_TIMEOUT 60)
+  if(T_NEEDS_CLI)  # tests that run build/optiline
+    add_dependencies(${name} optiline)
+  endif()
+endfunction()
+
+# tests/bench holds benchmark programs, added from the top level.
+file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(d IN LISTS test_dirs)
+  if(IS_DIRECTORY "${d}" AND EXISTS "${d}/CMakeLists.txt" AND NOT d MATCHES "/bench$")
+    add_subdirectory("${d}")
+  endif()
+endforeach()
