@@ -1,0 +1,79 @@
+#include "geo/earth.hpp"
+
+#include <GeographicLib/Geodesic.hpp>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/errors.hpp"
+
+namespace optiline::geo {
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+}  // namespace
+
+double sphere_distance_km(LatLon a, LatLon b) noexcept {
+  // Haversine: well conditioned for small distances (unlike the spherical law of cosines);
+  // the min() guards asin against rounding just above 1 for antipodal points.
+  const double s_lat = std::sin((b.lat_deg - a.lat_deg) * kRadPerDeg / 2);
+  const double s_lon = std::sin((b.lon_deg - a.lon_deg) * kRadPerDeg / 2);
+  const double h = s_lat * s_lat + std::cos(a.lat_deg * kRadPerDeg) *
+                                       std::cos(b.lat_deg * kRadPerDeg) * s_lon * s_lon;
+  return 2 * kFaiEarthRadiusKm * std::asin(std::min(1.0, std::sqrt(h)));
+}
+
+double wgs84_distance_km(LatLon a, LatLon b) {
+  double s12_m = 0;
+  GeographicLib::Geodesic::WGS84().Inverse(a.lat_deg, a.lon_deg, b.lat_deg, b.lon_deg, s12_m);
+  return s12_m / 1000.0;
+}
+
+double distance_km(EarthModel model, LatLon a, LatLon b) {
+  return model == EarthModel::kWgs84 ? wgs84_distance_km(a, b) : sphere_distance_km(a, b);
+}
+
+double sphere_bearing_deg(LatLon a, LatLon b) noexcept {
+  const double phi1 = a.lat_deg * kRadPerDeg, phi2 = b.lat_deg * kRadPerDeg;
+  const double dlon = (b.lon_deg - a.lon_deg) * kRadPerDeg;
+  const double y = std::sin(dlon) * std::cos(phi2);
+  const double x =
+      std::cos(phi1) * std::sin(phi2) - std::sin(phi1) * std::cos(phi2) * std::cos(dlon);
+  double deg = std::atan2(y, x) / kRadPerDeg;
+  if (deg < 0) deg += 360.0;
+  return deg >= 360.0 ? 0.0 : deg;
+}
+
+LatLon sphere_destination(LatLon a, double bearing_deg, double distance_km) noexcept {
+  const double delta = distance_km / kFaiEarthRadiusKm;
+  const double theta = bearing_deg * kRadPerDeg;
+  const double phi1 = a.lat_deg * kRadPerDeg, lambda1 = a.lon_deg * kRadPerDeg;
+  const double sin_phi2 =
+      std::sin(phi1) * std::cos(delta) + std::cos(phi1) * std::sin(delta) * std::cos(theta);
+  const double phi2 = std::asin(std::clamp(sin_phi2, -1.0, 1.0));
+  const double lambda2 = lambda1 + std::atan2(std::sin(theta) * std::sin(delta) * std::cos(phi1),
+                                              std::cos(delta) - std::sin(phi1) * sin_phi2);
+  double lon = std::remainder(lambda2 / kRadPerDeg, 360.0);  // normalise to [-180, 180]
+  return {phi2 / kRadPerDeg, lon};
+}
+
+EarthModel parse_earth_model(std::string_view name) {
+  std::string s(name);
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (s == "sphere" || s == "fai-sphere" || s == "fai_sphere" || s == "fai") {
+    return EarthModel::kFaiSphere;
+  }
+  if (s == "wgs84" || s == "wgs-84" || s == "ellipsoid") return EarthModel::kWgs84;
+  throw core::InputError("", "unknown earth model \"" + std::string(name) +
+                                 "\" (expected \"sphere\", \"fai-sphere\" or \"wgs84\")");
+}
+
+std::string_view earth_model_name(EarthModel model) noexcept {
+  return model == EarthModel::kWgs84 ? "wgs84" : "sphere";
+}
+
+}  // namespace optiline::geo
