@@ -1,0 +1,87 @@
+#pragma once
+/** A ski course (SKI.md section 2, format "optiline-course/1"): gates, corridor, finish, skier
+ *  and turn-penalty parameters, parsed and fully validated. */
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace optiline::ski {
+
+/** How the line passes a gate's turning pole. */
+enum class GatePass {
+  kLeft,     ///< the line passes with x < pole.x
+  kRight,    ///< the line passes with x > pole.x
+  kThrough,  ///< the gate is one point the line must pass through
+};
+
+/** "left" | "right" | "through". */
+std::string_view gate_pass_name(GatePass pass);
+
+/** Which segment simulation computes a segment's time and exit speed. */
+enum class SegmentModelKind {
+  kClosed,   ///< cancellation-free closed form (default; exact)
+  kNumeric,  ///< adaptive RK45 integration of the same ODE
+};
+
+/** "closed" | "numeric". */
+std::string_view segment_model_name(SegmentModelKind kind);
+
+/** Parses "closed" | "numeric"; nullopt otherwise. */
+std::optional<SegmentModelKind> parse_segment_model(std::string_view name);
+
+/** One gate: the turning pole, the passing side and the gate line the mesh spans. */
+struct Gate {
+  double x_m = 0;                     ///< pole, across the slope, m
+  double y_m = 0;                     ///< pole, down the fall line, m
+  GatePass pass = GatePass::kRight;
+  std::optional<double> width_m;      ///< gate line length from the pole (absent: corridor edge)
+  double line_x_min_m = 0;            ///< gate line extent (derived), m
+  double line_x_max_m = 0;            ///< m (equal to line_x_min_m for "through")
+};
+
+/** The skier: friction, drag and how much speed survives a node (paper eq. 22, 27). */
+struct Skier {
+  double mu = 0;         ///< Coulomb friction coefficient
+  double k_per_m = 0;    ///< drag over mass, 1/m
+  double g_mps2 = 9.81;  ///< gravity, m/s^2
+  double carry = 1;      ///< speed factor c kept across a node (paper eq. 27), in (0, 1]
+};
+
+/** The turn penalty f(cos delta) of paper eq. 29. */
+struct TurnPenalty {
+  double upper = 0.98;  ///< cos(delta) >= upper: no loss
+  double lower = 0.5;   ///< cos(delta) <= lower: the skier stops (f = 0)
+  double power = 4;     ///< in between: f = cos(delta)^power
+};
+
+/** A parsed, validated course. Coordinates on the slope plane, metres. */
+struct Course {
+  std::string name;
+  std::string description;  ///< free text (e.g. where the geometry comes from)
+  std::string source;       ///< file path or "embedded:NAME" it was read from
+  double slope_deg = 15;    ///< slope angle alpha, degrees, in (0, 90)
+  double corridor_x_min_m = -15, corridor_x_max_m = 15;
+  double start_x_m = 0, start_y_m = 0;
+  std::vector<Gate> gates;
+  double finish_x_min_m = 0, finish_x_max_m = 0, finish_y_m = 0;
+  Skier skier;
+  TurnPenalty penalty;
+  int columns = 64;       ///< nodes per gate / between / finish row (>= 2)
+  int rows_between = 3;   ///< rows inserted between consecutive key rows (>= 0)
+  double clearance_m = 0; ///< gap between a pole and the first node of its gate line, m
+  SegmentModelKind model = SegmentModelKind::kClosed;
+};
+
+/** Parses and validates course JSON. `source_name` names the input in every error, which is an
+ *  InputError at "source#/json/pointer" saying what was wrong. */
+Course parse_course(std::string_view json_text, const std::string& source_name);
+
+/** Reads a course from a file, or from the embedded examples when `path_or_embedded` is
+ *  "embedded:NAME" (NAME with or without ".json"). Throws core::InputError. */
+Course load_course(const std::string& path_or_embedded);
+
+/** Names of the embedded example courses (file names, e.g. "gs-unsymmetric.json"). */
+std::vector<std::string> embedded_course_names();
+
+}  // namespace optiline::ski

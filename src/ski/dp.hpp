@@ -1,0 +1,73 @@
+#pragma once
+/** Dynamic programming over the mesh (SKI.md section 4; paper Algorithms 1-4).
+ *
+ *  State: an edge (r, i, j) from node i of row r to node j of row r+1 holds the best arrival
+ *  time T at node j, the exit speed V and the predecessor edge (r-1, k, i).
+ *
+ *  RELAXATION ORDER AND TIE-BREAKS (every backend must reproduce these exactly):
+ *  - Geometry of an edge from (x0, y0) to (x1, y1): dx = x1 - x0, dy = y1 - y0,
+ *    l = sqrt(dx*dx + dy*dy), cos_beta = dy / l, a = g * (sin(alpha) * cos_beta - mu * cos(alpha)).
+ *  - Row 0 edges (0, 0, j): from rest, T = t, V = v1 (infeasible: T = +inf).
+ *  - Row r >= 1, edge (r, i, j): predecessors k = 0, 1, ..., n(r-1)-1 in ascending order; a
+ *    predecessor with T = +inf is skipped. cos_delta = (dxp*dx + dyp*dy) / (lp * l) of the
+ *    predecessor edge (p) and this edge; f = 1 if no_elimination or cos_delta >= upper,
+ *    cos_delta^power if lower < cos_delta < upper, else 0; v0 = carry * V_k * f. The candidate
+ *    T_k + t(v0) replaces the incumbent only if it is STRICTLY smaller, so ties go to the lowest
+ *    k. An infeasible simulation is no candidate. No candidate: T = +inf.
+ *  - Answer: the last row's edge with the least T, scanning i ascending then j ascending, strict
+ *    less-than (ties: lowest (i, j)); traced back through the predecessors.
+ *  - Eq. 30 dominance is used only where it is exact: every predecessor whose turn factor is 0
+ *    enters with v0 = 0 and so has the same segment time; only the first with the least T among
+ *    them can win, so that one segment is simulated once (the same choice as evaluating all).
+ *  Values are kept for two rows only (Theta(C^2)); back-pointers for all rows (Theta(R C^2)).
+ *
+ *  Exact mode keeps, per edge, the Pareto set of labels (T, V) (no label with T' <= T and
+ *  V' >= V, one of them strict). Because a larger entry speed never makes a segment slower or
+ *  its exit slower (the ODE's solutions do not cross), and the turn factor depends on the edges
+ *  only, a dominated label can never lead to a faster line: exact mode is optimal on the mesh. */
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "ski/course.hpp"
+#include "ski/mesh.hpp"
+
+namespace optiline::ski {
+
+/** What the DP optimises and how. */
+struct DpOptions {
+  double slope_deg = 15;  ///< alpha, degrees
+  Skier skier;
+  TurnPenalty penalty;
+  bool no_elimination = false;  ///< f = 1 always (chain of brachistochrones lower bound)
+  bool exact = false;           ///< Pareto labels (T, V) per edge instead of min-T per edge
+  SegmentModelKind model = SegmentModelKind::kClosed;
+  double numeric_rel_tol = 1e-13;  ///< tolerance of the numeric model
+  /** Called after each row with (rows done, rows total); may be empty. */
+  std::function<void(int, int)> progress;
+};
+
+/** The optimal line found (or none). Per-row vectors have one entry per mesh row. */
+struct DpSolution {
+  bool feasible = false;
+  double time_s = 0;              ///< total time, s (meaningless when !feasible)
+  std::vector<int> nodes;         ///< node index in each row
+  std::vector<double> t_s;        ///< arrival time at each row's node, s (0 at the start)
+  std::vector<double> v_in_mps;   ///< speed arriving at the node, m/s (0 at the start)
+  std::vector<double> v_out_mps;  ///< speed leaving it after the turn penalty (= v_in at finish)
+  std::int64_t simulations = 0;   ///< segment simulations run
+  std::int64_t labels = 0;        ///< exact mode: labels created (0 otherwise)
+  std::int64_t max_labels_per_edge = 0;  ///< exact mode: largest Pareto set seen
+};
+
+/** Runs the serial DP (exact mode when options.exact). */
+DpSolution solve_dp_serial(const Mesh& mesh, const DpOptions& options);
+
+/** Times a given line (node index per row) with the same rules as the DP: the re-simulation
+ *  oracle. Infeasible lines give feasible = false. */
+DpSolution simulate_line(const Mesh& mesh, const DpOptions& options, const std::vector<int>& nodes);
+
+/** Turn factor f(cos delta) of paper eq. 29 (1 when no_elimination). */
+double turn_factor(const TurnPenalty& penalty, bool no_elimination, double cos_delta) noexcept;
+
+}  // namespace optiline::ski

@@ -1,0 +1,21 @@
+#pragma once
+/** The OpenCL backend of the DP: same relaxation order and tie-breaks as solve_dp_serial
+ *  (dp.hpp), so it chooses the same line (time within 1e-9 s). */
+#include <string>
+
+#include "model/backend_info.hpp"
+#include "ski/dp.hpp"
+
+namespace optiline::ski {
+
+/** Device selection and kernel options of the OpenCL backend. */
+struct OpenClOptions {
+  std::string device_filter;  ///< case-insensitive substring of the device name (empty: best)
+};
+
+/** Runs the DP on an OpenCL device; fills `info` (platform, device, options). Throws
+ *  core::DeviceError when no usable device exists or an OpenCL call fails. */
+DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
+                           const OpenClOptions& cl_options, model::BackendInfo& info);
+
+}  // namespace optiline::ski

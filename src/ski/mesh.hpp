@@ -1,0 +1,43 @@
+#pragma once
+/** The node mesh of SKI.md section 3: key rows (start, gates, finish) with `rows_between`
+ *  rows between consecutive key rows; consecutive rows are fully connected. */
+#include <string_view>
+#include <vector>
+
+#include "ski/course.hpp"
+
+namespace optiline::ski {
+
+/** What a mesh row is. */
+enum class RowKind { kStart, kGate, kBetween, kFinish };
+
+/** "start" | "gate" | "between" | "finish". */
+std::string_view row_kind_name(RowKind kind);
+
+/** One row: all nodes share y; x ascending, evenly spaced over [x_min, x_max], ends included. */
+struct MeshRow {
+  RowKind kind = RowKind::kBetween;
+  int gate = -1;           ///< gate index for gate rows, else -1
+  double y_m = 0;          ///< m
+  double x_min_m = 0;      ///< m
+  double x_max_m = 0;      ///< m
+  std::vector<double> x_m; ///< node x, m, ascending (one node when x_min == x_max)
+};
+
+/** The whole mesh, rows in downhill order (row 0 is the start, the last row the finish). */
+struct Mesh {
+  std::vector<MeshRow> rows;
+  int columns = 0;       ///< nodes per non-point row
+  int rows_between = 0;  ///< rows between consecutive key rows
+  /** Number of nodes in row r. */
+  int size(int r) const { return static_cast<int>(rows[static_cast<std::size_t>(r)].x_m.size()); }
+  /** Number of rows (the paper's R). */
+  int row_count() const { return static_cast<int>(rows.size()); }
+};
+
+/** Builds the mesh for `course` with `columns` (>= 2) and `rows_between` (>= 0); throws
+ *  core::InputError for values out of range. Node i of a row of n nodes over [x0, x1] is at
+ *  x0 + (x1 - x0) * i / (n - 1), and the last node is exactly x1. */
+Mesh build_mesh(const Course& course, int columns, int rows_between);
+
+}  // namespace optiline::ski
