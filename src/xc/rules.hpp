@@ -1,0 +1,77 @@
+#pragma once
+/** Scoring rule sets as data (XC.md section 2): flight types with multiplier, closing rule,
+ *  leg-fraction limits, minimum distance, cylinders, rounding and the earth model. Rule files
+ *  are JSON ("optiline-xc-rules/1"); the built-in ones are embedded in the executable and a
+ *  league may add its own file without recompiling. */
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geo/earth.hpp"
+
+namespace optiline::xc {
+
+/** The geometry of a flight type, which decides the search family and the score formula. */
+enum class FlightKind {
+  kOpenDistance,   ///< start, up to 3 turnpoints, finish (free flight / distance 3 points)
+  kTriangle,       ///< 3 turnpoints, closed by a start/finish pair (flat or FAI)
+  kOutAndReturn1,  ///< FAI: start, 1 turnpoint, finish near start; 2nd TP = mid(start, finish)
+  kOutAndReturn2,  ///< UK XC League / FAI: 2 turnpoints there and back, closed
+};
+
+/** The closing rule of a closed type: limit = round(max(fixed_km, relative * distance)),
+ *  penalty = round(gap) when gap > free_km, else 0. */
+struct ClosingRule {
+  double fixed_km = 0;  ///< gap always accepted, km
+  double relative = 0;  ///< gap accepted as a fraction of the scoring distance
+  double free_km = 0;   ///< gap that is not deducted, km
+};
+
+/** One flight type of a rule set. */
+struct FlightType {
+  std::string code;  ///< e.g. free_flight, flat_triangle, fai_triangle (unique in the set)
+  std::string name;  ///< display name, e.g. "FAI Triangle"
+  FlightKind kind = FlightKind::kOpenDistance;
+  double multiplier = 1;
+  double min_leg_fraction = 0;  ///< shortest leg >= this share of the distance (FAI: 0.28)
+  double max_leg_fraction = 0;  ///< longest leg <= this share (0: no limit; UK flat: 0.45)
+  double min_distance_km = 0;   ///< scoring distance below this scores nothing, km
+  double cylinder_radius_km = 0;  ///< turnpoint cylinder radius (legs reduced by it), km
+  ClosingRule closing;            ///< closed kinds only
+};
+
+/** A whole rule set. */
+struct RuleSet {
+  std::string name;         ///< canonical lower-case name, e.g. "xcontest"
+  std::string title;        ///< e.g. "XContest (world, paragliding)"
+  std::string version;      ///< the rule edition encoded, e.g. "2024"
+  std::string source;       ///< where the rules come from (document, URL)
+  std::string source_date;  ///< date of that source (ISO)
+  std::string notes;        ///< what the encoding chose where sources disagree
+  geo::EarthModel earth = geo::EarthModel::kFaiSphere;
+  int leg_decimals = 2;    ///< each leg (and a deducted gap) rounded to this many decimals, km
+  int final_decimals = 2;  ///< distance and score rounded to this many decimals
+  std::vector<FlightType> types;
+  std::string origin;  ///< "builtin:<name>" or the file it was read from
+};
+
+/** Parses a rule file's text; `path` names it in errors. Throws core::InputError naming the
+ *  field by JSON pointer ("path#/types/2/multiplier: ..."). */
+RuleSet parse_rules(std::string_view json_text, const std::string& path);
+
+/** Loads a built-in rule set by name (case-insensitive: xcontest, ffvl, fai, fai-cylinders,
+ *  fai-oar, fai-oar2, xcleague) or a rule file by path (anything ending in .json or holding a
+ *  '/'). Throws core::InputError. */
+RuleSet load_rules(const std::string& name_or_path);
+
+/** Names of the built-in rule sets, in a fixed order. */
+std::vector<std::string> builtin_rule_names();
+
+/** Rounds half up (away from zero) to `decimals` decimals, as JavaScript's toFixed does on the
+ *  double's exact value; monotone, which the solver's bounds rely on. */
+double round_to(double value, int decimals) noexcept;
+
+/** The canonical name of a kind as written in rule files (open_distance, triangle, ...). */
+std::string_view flight_kind_name(FlightKind kind) noexcept;
+
+}  // namespace optiline::xc

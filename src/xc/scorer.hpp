@@ -1,0 +1,31 @@
+#pragma once
+/** The XC scorer facade: scores one flight of a parsed IGC file under one rule set and fills
+ *  the whole model::XcScore (rules, best and per-type solutions, status and bounds, stats,
+ *  diagnostics, the track for plates and, on request, the search trace). The CLI `optiline xc`,
+ *  `optiline report` and the demo call only this. */
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "model/xc_score.hpp"
+#include "xc/flight.hpp"
+#include "xc/rules.hpp"
+
+namespace optiline::xc {
+
+/** What to score and how long to search. */
+struct ScoreOptions {
+  std::optional<std::size_t> flight;  ///< 0-based index into IgcFile::flights; none: default
+  double max_time_s = 0;              ///< stop the search after this long (0: no limit), s
+  std::int64_t max_nodes = 0;         ///< stop after this many expanded nodes (0: no limit)
+  bool trace_search = false;          ///< fill XcScore::search (tree levels, nodes, bounds)
+  std::size_t trace_tree_levels = 9;  ///< levels of the rectangle tree in the trace (root=1 box)
+  std::size_t trace_max_nodes = 2000; ///< sampled B&B nodes kept in the trace
+};
+
+/** Scores the chosen flight of `igc` under `rules`. Throws core::InputError when the flight
+ *  index is out of range; a search that hits a limit is not an error (status "limit"). */
+model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules,
+                            const ScoreOptions& options = {});
+
+}  // namespace optiline::xc
