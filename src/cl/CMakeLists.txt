@@ -1,1 +1,1 @@
-optiline_module(cl DEPS optiline_core optiline_model)
+optiline_module(cl DEPS optiline_core optiline_model optiline_kernels SYSTEM_DEPS OpenCL::OpenCL)

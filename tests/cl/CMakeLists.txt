@@ -1,0 +1,24 @@
+# OpenCL backend tests. Device-free unit tests go through optiline_test (one ctest entry per
+# test). The device tests run as ONE ctest entry per executable, so one process reuses one
+# context and its built programs: PoCL compiles each kernel with LLVM at first use.
+optiline_test(cl_unit_test LABELS unit SOURCES device_select_test.cpp host_test.cpp
+  DEPS optiline_cl)
+
+# PoCL and the ICD loader keep allocations to process exit that LeakSanitizer reports as leaks.
+set(cl_lsan "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+
+function(optiline_cl_device_test name)
+  cmake_parse_arguments(T "" "" "LABELS;SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE optiline_warnings GTest::gtest GTest::gtest_main ${T_DEPS})
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}"
+                             "${PROJECT_SOURCE_DIR}/tests")
+  target_compile_definitions(${name} PRIVATE OPTILINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             OPTILINE_SHARED_DIR="${OPTILINE_SHARED_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600
+                       ENVIRONMENT "${cl_lsan}" SKIP_REGULAR_EXPRESSION "no OpenCL platform")
+endfunction()
+
+optiline_cl_device_test(cl_device_test LABELS opencl SOURCES segment_kernel_test.cpp
+  DEPS optiline_cl)
