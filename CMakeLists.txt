@@ -12,15 +12,23 @@ endif()
 option(OPTILINE_DEV "Developer build: kernels and templates may be read from disk" OFF)
 option(OPTILINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OPTILINE_TESTS "Build the test suite" ON)
+option(OPTILINE_FUZZ "Build the libFuzzer programs (clang only; implies sanitizers)" OFF)
+option(OPTILINE_WERROR "Treat warnings as errors on our targets" ON)
 
 # Warnings as errors on our own targets only; third-party headers are SYSTEM.
 add_library(optiline_warnings INTERFACE)
 target_compile_options(optiline_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Wunused
-  -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough -Werror
+  -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough
+  $<$<BOOL:${OPTILINE_WERROR}>:-Werror>
   # GCC 12 reports false -Wrestrict on std::string concatenation at -O2+ (GCC bug 105329).
   -Wno-restrict)
 
+if(OPTILINE_FUZZ)
+  # Every library gets coverage instrumentation; only the fuzz programs link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(OPTILINE_SANITIZE ON)
+endif()
 if(OPTILINE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

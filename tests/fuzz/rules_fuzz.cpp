@@ -1,0 +1,10 @@
+// libFuzzer program for the rules reader (see harness.hpp); built by the OPTILINE_FUZZ build.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz/harness.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  optiline::fuzz::rules_one(data, size);
+  return 0;
+}
