@@ -3,7 +3,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -17,6 +19,13 @@ namespace {
 
 std::string errno_text() { return std::strerror(errno); }
 
+// Fault injection for the kill-mid-write test: OPTILINE_TEST_WRITE_DELAY_MS makes each 4 KiB
+// chunk wait that long, so a test can kill the process while the temporary is half written.
+unsigned write_delay_ms() {
+  const char* v = std::getenv("OPTILINE_TEST_WRITE_DELAY_MS");
+  return v ? static_cast<unsigned>(std::strtoul(v, nullptr, 10)) : 0u;
+}
+
 }  // namespace
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view data) {
@@ -26,8 +35,11 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view data)
   int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw OutputError("cannot create " + tmp.string() + ": " + errno_text());
   std::size_t done = 0;
+  const unsigned delay_ms = write_delay_ms();
+  const std::size_t chunk = delay_ms ? 4096 : data.size();
   while (done < data.size()) {
-    ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (delay_ms) ::usleep(delay_ms * 1000);
+    ssize_t n = ::write(fd, data.data() + done, std::min(chunk, data.size() - done));
     if (n < 0) {
       if (errno == EINTR) continue;
       std::string why = errno_text();
