@@ -20,13 +20,19 @@ struct Fix {
   std::int64_t t_s = 0;       ///< seconds since 00:00 UTC of the file date; strictly increasing
                               ///< (a midnight rollover adds 86400)
   std::int64_t igc_line = 0;  ///< 1-based line number of the B record
-  bool spike = false;         ///< implied speed from the previous fix was impossible
+  bool spike = false;         ///< implied speed from the previous fix was impossible (such fixes
+                              ///< are kept out of `fixes` and listed in IgcFile::spikes)
+  int fxa_m = -1;             ///< FXA extension: fix accuracy, m (-1: not recorded)
+  int siu = -1;               ///< SIU extension: satellites in use (-1: not recorded)
+  int enl = -1;               ///< ENL extension: engine noise level 0-999 (-1: not recorded)
 };
 
 /** One flight detected in the file: fixes [first, last] (inclusive indices into `fixes`). */
 struct FlightSegment {
-  std::size_t first = 0;
-  std::size_t last = 0;
+  std::size_t first = 0;  ///< take-off fix (index into IgcFile::fixes)
+  std::size_t last = 0;   ///< landing fix (index into IgcFile::fixes), >= first
+  bool ground_travel = false;  ///< moving but not flying (car ride); only kept when nothing
+                               ///< else was detected
 };
 
 /** Everything the parser learned from one IGC file. */
@@ -39,6 +45,12 @@ struct IgcFile {
   std::vector<FlightSegment> flights;  ///< detected flights, in time order (at least one)
   std::size_t default_flight = 0;      ///< index into `flights` scored when the user names none
   std::vector<model::XcDiagnostic> diagnostics;  ///< every dropped or repaired line
+  std::vector<Fix> spikes;      ///< fixes dropped as speed spikes (spike = true), for display
+  std::string logger;           ///< A record: manufacturer code and logger id, e.g. "XCT 5bad19"
+  int flight_of_day = 0;        ///< flight number from HFDTEDATE:ddmmyy,nn (0: none given)
+  bool has_pressure_alt = false;  ///< pressure altitudes recorded (not all 00000)
+  bool has_gnss_alt = false;      ///< GNSS altitudes recorded (not all 00000)
+  std::int64_t b_records = 0;   ///< B records in the file, usable or not
 };
 
 /** Parses IGC text. Throws core::InputError ("path:line: ...") when no usable flight remains. */

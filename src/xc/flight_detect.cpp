@@ -1,0 +1,337 @@
+#include "xc/flight_detect.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include "geo/earth.hpp"
+
+namespace optiline::xc {
+namespace {
+
+constexpr double kHalfWindowS = 10;         // centred speed window: 20 s
+constexpr double kMovingSpeedMps = 4.0;     // ground speed above: moving
+constexpr double kMovingVerticalMps = 1.2;  // |net vertical speed| above: moving
+constexpr double kStillSpeedMps = 2.5;      // ground speed below: still (with the next two)
+constexpr double kStillNetVerticalMps = 0.35;
+constexpr double kStillAbsVerticalMps = 0.6;
+constexpr double kTakeoffSustainS = 60;  // moving this long: a flight has started
+constexpr double kLandingSustainS = 30;  // still this long: the flight has ended
+constexpr std::int64_t kGapS = 120;      // no fix for longer: a gap in the track
+constexpr std::int64_t kMaxBridgedGapS = 3600;
+constexpr double kBridgeSpeedMps = 40;  // a gap bridged in flight must be flyable
+constexpr double kCirclingDeg = 720;    // turned this far one way within kCirclingWindowS
+constexpr std::int64_t kCirclingWindowS = 120;
+constexpr double kCarMedianSpeedMps = 10;
+constexpr double kCarLevelFraction = 0.5;
+constexpr double kCarLevelVerticalMps = -0.3;  // net vertical speed above this: level or climbing
+constexpr std::size_t kExtentSamples = 2000;
+
+struct Window {
+  double h_mps = 0;      // ground speed (path length / time)
+  double v_mps = 0;      // net vertical speed
+  double abs_v_mps = 0;  // mean absolute vertical speed
+};
+
+std::string hms(std::int64_t t_s) {
+  const std::int64_t s = ((t_s % 86400) + 86400) % 86400;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%02d:%02d:%02d", static_cast<int>(s / 3600),
+                static_cast<int>(s / 60 % 60), static_cast<int>(s % 60));
+  return buf;
+}
+
+std::string fmt(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+double step_m(const Fix& a, const Fix& b) {
+  return geo::sphere_distance_km({a.lat_deg, a.lon_deg}, {b.lat_deg, b.lon_deg}) * 1000.0;
+}
+
+class Detector {
+ public:
+  Detector(const std::vector<Fix>& fixes, bool use_pressure) : f_(fixes), n_(fixes.size()) {
+    alt_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      alt_[i] = use_pressure ? f_[i].pressure_alt_m : f_[i].gnss_alt_m;
+    }
+    cum_d_.assign(n_, 0);
+    cum_dz_.assign(n_, 0);
+    for (std::size_t i = 1; i < n_; ++i) {
+      cum_d_[i] = cum_d_[i - 1] + step_m(f_[i - 1], f_[i]);
+      cum_dz_[i] = cum_dz_[i - 1] + std::abs(alt_[i] - alt_[i - 1]);
+    }
+  }
+
+  FlightDetection run() {
+    FlightDetection out;
+    // Pieces of track without a gap; flights are found per piece, then bridged across gaps.
+    std::vector<Found> found;
+    std::vector<std::pair<std::size_t, std::size_t>> pieces;
+    std::size_t p0 = 0;
+    for (std::size_t i = 1; i <= n_; ++i) {
+      if (i == n_ || f_[i].t_s - f_[i - 1].t_s > kGapS) {
+        pieces.emplace_back(p0, i - 1);
+        piece(pieces.size() - 1, p0, i - 1, found);
+        p0 = i;
+      }
+    }
+    // A flight cut by a gap goes on across it when the first fix after the gap is within flying
+    // reach: into the next piece's flight if that one was already under way, else to that first
+    // fix (the logger came back after the landing).
+    std::vector<Found> merged;
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      Found s = found[k];
+      while (s.open_end && s.end_moving && s.piece + 1 < pieces.size()) {
+        const Fix& a = f_[s.seg.last];
+        const std::size_t next0 = pieces[s.piece + 1].first;
+        const Fix& b = f_[next0];
+        const std::int64_t gap = b.t_s - a.t_s;
+        if (gap > kMaxBridgedGapS || step_m(a, b) > kBridgeSpeedMps * static_cast<double>(gap))
+          break;
+        const bool joins =
+            k + 1 < found.size() && found[k + 1].piece == s.piece + 1 && found[k + 1].open_start;
+        out.diagnostics.push_back({b.igc_line, "info",
+                                   "no fixes for " + std::to_string(gap) + " s (" + hms(a.t_s) +
+                                       " to " + hms(b.t_s) + ") while flying, " +
+                                       fmt(step_m(a, b) / 1000.0, 1) + " km apart: " +
+                                       (joins ? "taken as signal loss, one flight"
+                                              : "the flight ends at the first fix after the gap")});
+        if (joins) {
+          ++k;
+          s.seg.last = found[k].seg.last;
+          s.open_end = found[k].open_end;
+          s.end_moving = found[k].end_moving;
+          s.piece = found[k].piece;
+        } else {
+          s.seg.last = next0;
+          s.open_end = false;
+        }
+      }
+      merged.push_back(s);
+    }
+    std::vector<FlightSegment> cars;
+    for (const Found& s : merged) {
+      if (s.seg.last - s.seg.first + 1 < 5) continue;
+      if (is_car_ride(s.seg, out.diagnostics)) {
+        FlightSegment c = s.seg;
+        c.ground_travel = true;
+        cars.push_back(c);
+        continue;
+      }
+      out.flights.push_back(s.seg);
+    }
+    if (out.flights.empty() && !cars.empty()) {
+      out.flights = cars;
+      out.diagnostics.push_back({f_[cars.front().first].igc_line, "info",
+                                 "only car-ride-like movement found: kept as flights"});
+    }
+    if (out.flights.empty()) {
+      out.flights.push_back({0, n_ - 1, false});
+      out.diagnostics.push_back(
+          {f_.front().igc_line, "info",
+           "no take-off detected (never 60 s of sustained flying speed): the whole track is one "
+           "flight"});
+    }
+    for (std::size_t k = 0; k < out.flights.size(); ++k) {
+      const FlightSegment& s = out.flights[k];
+      const Fix& a = f_[s.first];
+      const Fix& b = f_[s.last];
+      out.diagnostics.push_back({a.igc_line, "info",
+                                 "flight " + std::to_string(k + 1) + ": take-off " + hms(a.t_s) +
+                                     " (line " + std::to_string(a.igc_line) + "), landing " +
+                                     hms(b.t_s) + " (line " + std::to_string(b.igc_line) + "), " +
+                                     fmt(static_cast<double>(b.t_s - a.t_s) / 60.0, 0) +
+                                     " min, fixes " + std::to_string(s.first) + "-" +
+                                     std::to_string(s.last)});
+    }
+    out.default_flight = choose_default_flight(f_, out.flights);
+    if (out.flights.size() > 1) {
+      out.diagnostics.push_back(
+          {f_[out.flights[out.default_flight].first].igc_line, "info",
+           std::to_string(out.flights.size()) + " flights detected; flight " +
+               std::to_string(out.default_flight + 1) +
+               " (the largest extent) is scored unless another is asked for"});
+    }
+    return out;
+  }
+
+ private:
+  struct Found {
+    FlightSegment seg;
+    std::size_t piece = 0;    // index of the gap-free piece it was found in
+    bool open_start = false;  // the flight was already under way at the piece start
+    bool open_end = false;    // the piece ended before a landing
+    bool end_moving = false;  // ... and its last fix was still moving (airborne, not landing)
+  };
+
+  Window window(std::size_t i, std::size_t p0, std::size_t p1) const {
+    const double t = static_cast<double>(f_[i].t_s);
+    std::size_t a = i, b = i;
+    while (a > p0 && static_cast<double>(f_[a - 1].t_s) >= t - kHalfWindowS) --a;
+    while (b < p1 && static_cast<double>(f_[b + 1].t_s) <= t + kHalfWindowS) ++b;
+    if (a == i && a > p0) --a;  // sparse logging: use at least the neighbouring steps
+    if (b == i && b < p1) ++b;
+    Window w;
+    const double span = static_cast<double>(f_[b].t_s - f_[a].t_s);
+    if (span <= 0) return w;
+    w.h_mps = (cum_d_[b] - cum_d_[a]) / span;
+    w.v_mps = (alt_[b] - alt_[a]) / span;
+    w.abs_v_mps = (cum_dz_[b] - cum_dz_[a]) / span;
+    return w;
+  }
+
+  void piece(std::size_t index, std::size_t p0, std::size_t p1, std::vector<Found>& found) {
+    const std::size_t m = p1 - p0 + 1;
+    std::vector<char> moving(m), still(m);
+    for (std::size_t i = p0; i <= p1; ++i) {
+      const Window w = window(i, p0, p1);
+      moving[i - p0] = w.h_mps > kMovingSpeedMps || std::abs(w.v_mps) > kMovingVerticalMps;
+      still[i - p0] = w.h_mps < kStillSpeedMps && std::abs(w.v_mps) < kStillNetVerticalMps &&
+                      w.abs_v_mps < kStillAbsVerticalMps;
+      if (m == 1) still[0] = 1;
+    }
+    auto sustained = [&](const std::vector<char>& flag, std::size_t from, double need_s,
+                         std::size_t& run_start) {
+      std::size_t start = from;
+      bool in = false;
+      for (std::size_t i = from; i <= p1; ++i) {
+        if (!flag[i - p0]) {
+          in = false;
+          continue;
+        }
+        if (!in) start = i, in = true;
+        if (static_cast<double>(f_[i].t_s - f_[start].t_s) >= need_s) {
+          run_start = start;
+          return true;
+        }
+      }
+      return false;
+    };
+    std::size_t i = p0;
+    while (i <= p1) {
+      std::size_t run = 0;
+      if (!sustained(moving, i, kTakeoffSustainS, run)) break;
+      std::size_t takeoff = run;
+      while (takeoff > i && !still[takeoff - p0]) --takeoff;
+      Found s;
+      s.piece = index;
+      s.open_start = takeoff == p0 && !still[0] && f_[run].t_s - f_[p0].t_s <= 30;
+      std::size_t land = 0;
+      if (sustained(still, run, kLandingSustainS, land)) {
+        s.seg = {takeoff, land, false};
+        found.push_back(s);
+        i = land + 1;
+      } else {
+        s.seg = {takeoff, p1, false};
+        s.open_end = true;
+        s.end_moving = moving[p1 - p0] != 0;
+        found.push_back(s);
+        break;
+      }
+    }
+  }
+
+  bool is_car_ride(const FlightSegment& s, std::vector<model::XcDiagnostic>& diags) const {
+    // Circling: the largest one-way turn within any kCirclingWindowS.
+    std::vector<double> cum_turn(s.last - s.first + 1, 0);
+    std::vector<std::int64_t> t(cum_turn.size());
+    double prev_heading = -1;
+    for (std::size_t i = s.first; i <= s.last; ++i) {
+      const std::size_t k = i - s.first;
+      t[k] = f_[i].t_s;
+      cum_turn[k] = k > 0 ? cum_turn[k - 1] : 0;
+      if (i == s.first || step_m(f_[i - 1], f_[i]) < 3.0) continue;  // heading is noise
+      const double h = geo::sphere_bearing_deg({f_[i - 1].lat_deg, f_[i - 1].lon_deg},
+                                               {f_[i].lat_deg, f_[i].lon_deg});
+      if (prev_heading >= 0) cum_turn[k] += std::remainder(h - prev_heading, 360.0);
+      prev_heading = h;
+    }
+    double max_turn = 0;
+    for (std::size_t a = 0, b = 0; b < cum_turn.size(); ++b) {
+      while (t[b] - t[a] > kCirclingWindowS) ++a;
+      max_turn = std::max(max_turn, std::abs(cum_turn[b] - cum_turn[a]));
+    }
+    if (max_turn >= kCirclingDeg) return false;
+    std::vector<double> speeds;
+    std::size_t level = 0;
+    for (std::size_t i = s.first + 1; i <= s.last; ++i) {
+      const auto dt = static_cast<double>(f_[i].t_s - f_[i - 1].t_s);
+      speeds.push_back((cum_d_[i] - cum_d_[i - 1]) / dt);
+      const Window w = window(i, s.first, s.last);
+      if (w.v_mps >= kCarLevelVerticalMps) ++level;
+    }
+    if (speeds.empty()) return false;
+    std::nth_element(speeds.begin(), speeds.begin() + static_cast<long>(speeds.size() / 2),
+                     speeds.end());
+    const double median = speeds[speeds.size() / 2];
+    const double level_fraction = static_cast<double>(level) / static_cast<double>(speeds.size());
+    if (median < kCarMedianSpeedMps || level_fraction < kCarLevelFraction) return false;
+    diags.push_back({f_[s.first].igc_line, "info",
+                     "fixes " + std::to_string(s.first) + "-" + std::to_string(s.last) + " (" +
+                         hms(f_[s.first].t_s) + " to " + hms(f_[s.last].t_s) + "): moving at " +
+                         fmt(median, 0) + " m/s median, level or climbing " +
+                         fmt(100 * level_fraction, 0) +
+                         "% of the time, never circling: taken as a car ride, not a flight"});
+    return true;
+  }
+
+  const std::vector<Fix>& f_;
+  std::size_t n_;
+  std::vector<double> alt_, cum_d_, cum_dz_;
+};
+
+}  // namespace
+
+double segment_extent_km(const std::vector<Fix>& fixes, std::size_t first, std::size_t last) {
+  if (fixes.empty() || last <= first) return 0;
+  last = std::min(last, fixes.size() - 1);
+  const std::size_t n = last - first + 1;
+  const std::size_t m = std::min(n, kExtentSamples);
+  // Unit vectors: the largest chord is the smallest dot product, far cheaper than haversines.
+  std::vector<std::array<double, 3>> v(m);
+  constexpr double kRad = std::numbers::pi / 180.0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const Fix& f = fixes[first + (m == 1 ? 0 : k * (n - 1) / (m - 1))];
+    const double la = f.lat_deg * kRad, lo = f.lon_deg * kRad;
+    v[k] = {std::cos(la) * std::cos(lo), std::cos(la) * std::sin(lo), std::sin(la)};
+  }
+  double min_dot = 1;
+  for (std::size_t a = 0; a < m; ++a) {
+    for (std::size_t b = a + 1; b < m; ++b) {
+      min_dot = std::min(min_dot, v[a][0] * v[b][0] + v[a][1] * v[b][1] + v[a][2] * v[b][2]);
+    }
+  }
+  return geo::kFaiEarthRadiusKm * std::acos(std::clamp(min_dot, -1.0, 1.0));
+}
+
+std::size_t choose_default_flight(const std::vector<Fix>& fixes,
+                                  const std::vector<FlightSegment>& flights) {
+  if (flights.size() <= 1) return 0;
+  std::size_t best = 0;
+  double best_km = -1;
+  std::int64_t best_s = -1;
+  for (std::size_t k = 0; k < flights.size(); ++k) {
+    const double km = segment_extent_km(fixes, flights[k].first, flights[k].last);
+    const std::int64_t s = fixes[flights[k].last].t_s - fixes[flights[k].first].t_s;
+    // 10 m resolution so sampling noise does not decide between equal flights.
+    const double km_r = std::round(km * 100) / 100;
+    if (km_r > best_km || (km_r == best_km && s > best_s)) {
+      best = k, best_km = km_r, best_s = s;
+    }
+  }
+  return best;
+}
+
+FlightDetection detect_flights(const std::vector<Fix>& fixes, bool use_pressure_alt) {
+  if (fixes.empty()) return {};
+  return Detector(fixes, use_pressure_alt).run();
+}
+
+}  // namespace optiline::xc

@@ -1,0 +1,50 @@
+#pragma once
+/** Take-off and landing detection: splits a track into flights (hike-and-fly, top landings,
+ *  car rides) from sustained ground speed and vertical speed, and picks the default flight.
+ *
+ *  Method (our own; thresholds chosen against the peer igc-xc-score's test flights): speeds are
+ *  averaged over a centred 20 s window. A fix is "moving" when the window ground speed is over
+ *  4 m/s or the window climb/sink rate is over 1.2 m/s in magnitude (no walker climbs 4300 m/h);
+ *  it is "still" when the ground speed is under 2.5 m/s with under 0.35 m/s net and 0.6 m/s
+ *  absolute vertical speed (standing, packing or hiking). A flight starts with 60 s of sustained
+ *  moving fixes (take-off: the last still fix before them) and ends at the first 30 s of sustained
+ *  still fixes (landing: the first of them). A gap in the fixes over 120 s while moving (signal
+ *  loss in flight) does not end the flight when the first fix after it lies within an hour and
+ *  40 m/s of the last: the flight goes on into the next flight if that one was already under way,
+ *  else it ends at that first fix (the pilot landed during the gap, as igc-xc-score counts it;
+ *  the peer's discontinuity.igc). Any other gap ends a flight. A segment
+ *  with no circling (under 720 degrees of turn in one direction within 120 s) whose median ground
+ *  speed is at least 10 m/s and which is level or climbing for at least half its time is taken as
+ *  a car ride, not a flight. */
+#include <cstddef>
+#include <vector>
+
+#include "model/xc_score.hpp"
+#include "xc/flight.hpp"
+
+namespace optiline::xc {
+
+/** What detect_flights found. */
+struct FlightDetection {
+  std::vector<FlightSegment> flights;            ///< flights in time order (at least one)
+  std::size_t default_flight = 0;                ///< index into `flights`
+  std::vector<model::XcDiagnostic> diagnostics;  ///< one info line per flight, car ride or choice
+};
+
+/** Detects flights in `fixes` (time ordered, at least one). `use_pressure_alt` picks the
+ *  altitude used for vertical speed (GNSS when false). Never throws for a valid track: with no
+ *  take-off found the whole track is one flight, as igc-xc-score does. */
+FlightDetection detect_flights(const std::vector<Fix>& fixes, bool use_pressure_alt);
+
+/** The flight scored by default: the one with the largest extent (the greatest distance between
+ *  two of its fixes, the free-distance score's lower bound), ties to the longer then the earlier.
+ *  igc-xc-score solves every detected flight together and keeps the best score; the largest
+ *  extent picks that flight in the peer's multi-flight test files. */
+std::size_t choose_default_flight(const std::vector<Fix>& fixes,
+                                  const std::vector<FlightSegment>& flights);
+
+/** Greatest FAI-sphere distance between two fixes of [first, last], km (exact up to 2000 fixes,
+ *  else on an even subsample of 2000, so within one sample spacing of the true extent). */
+double segment_extent_km(const std::vector<Fix>& fixes, std::size_t first, std::size_t last);
+
+}  // namespace optiline::xc

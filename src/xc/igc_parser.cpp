@@ -1,0 +1,677 @@
+/** Lenient IGC parser. Record layout from the FAI IGC technical specification (Appendix A to the
+ *  Sporting Code, Section 7, "Technical Specification for IGC-approved GNSS flight recorders"):
+ *  B records carry HHMMSS, DDMMmmm[NS], DDDMMmmm[EW], fix validity A/V, 5-char pressure and GNSS
+ *  altitudes, then the extensions the I record declares by 1-based byte ranges. Everything the
+ *  parser drops or repairs becomes a diagnostic with its line number (XC.md section 3). */
+#include "xc/igc_parser.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "geo/earth.hpp"
+#include "xc/flight_detect.hpp"
+
+namespace optiline::xc {
+namespace {
+
+constexpr std::int64_t kDayS = 86400;
+
+/** Collects diagnostics, listing the first kMaxDiagnosticsPerKind of each kind and counting the
+ *  rest, so a file with 50 000 duplicate fixes does not produce a 5 MB report. */
+class DiagnosticSink {
+ public:
+  void add(const std::string& kind, std::int64_t line, const char* severity, std::string message) {
+    Kind& k = kinds_[kind];
+    ++k.count;
+    if (k.count <= kMaxDiagnosticsPerKind) {
+      out_.push_back({line, severity, std::move(message)});
+    } else {
+      if (k.first_hidden == 0) {
+        k.first_hidden = line;
+        k.severity = severity;
+      }
+      k.last_hidden = line;
+    }
+  }
+
+  std::vector<model::XcDiagnostic> finish(std::vector<model::XcDiagnostic> extra) {
+    for (const auto& [name, k] : kinds_) {
+      if (k.count <= kMaxDiagnosticsPerKind) continue;
+      out_.push_back({k.first_hidden, k.severity,
+                      std::to_string(k.count - kMaxDiagnosticsPerKind) + " more \"" + name +
+                          "\" lines like the above, not listed (lines " +
+                          std::to_string(k.first_hidden) + "-" + std::to_string(k.last_hidden) +
+                          ")"});
+    }
+    out_.insert(out_.end(), extra.begin(), extra.end());
+    std::stable_sort(out_.begin(), out_.end(),
+                     [](const auto& a, const auto& b) { return a.line < b.line; });
+    return std::move(out_);
+  }
+
+ private:
+  struct Kind {
+    std::size_t count = 0;
+    std::int64_t first_hidden = 0, last_hidden = 0;
+    std::string severity;
+  };
+  std::map<std::string, Kind> kinds_;  // ordered: deterministic summary order
+  std::vector<model::XcDiagnostic> out_;
+};
+
+struct Extension {
+  std::size_t start = 0, finish = 0;  // 1-based inclusive byte range in the B record
+  std::string code;
+};
+
+std::string hms(std::int64_t t_s) {
+  const std::int64_t s = ((t_s % kDayS) + kDayS) % kDayS;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%02d:%02d:%02d", static_cast<int>(s / 3600),
+                static_cast<int>(s / 60 % 60), static_cast<int>(s % 60));
+  return buf;
+}
+
+std::string fmt(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+bool all_digits(std::string_view s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+int to_int(std::string_view s) {
+  int v = 0;
+  for (char c : s) v = v * 10 + (c - '0');
+  return v;
+}
+
+/** A 5-character IGC altitude: digits, or '-' then digits (e.g. "-0123"). */
+std::optional<int> parse_altitude(std::string_view s) {
+  if (s.size() != 5) return std::nullopt;
+  if (s[0] == '-') {
+    if (!all_digits(s.substr(1))) return std::nullopt;
+    return -to_int(s.substr(1));
+  }
+  if (!all_digits(s)) return std::nullopt;
+  return to_int(s);
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\0'))
+    s.remove_suffix(1);
+  return s;
+}
+
+/** Header text made safe for JSON/XML: UTF-8 (Windows-1252 decoded when not), control characters
+ *  replaced by spaces. Sets `repaired` when it had to decode. */
+std::string clean_text(std::string_view raw, bool& repaired) {
+  std::string s =
+      is_valid_utf8(raw) ? std::string(raw) : (repaired = true, windows1252_to_utf8(raw));
+  for (char& c : s) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  }
+  return std::string(trim(s));
+}
+
+std::string printable(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  if (u >= 0x21 && u < 0x7f) return std::string("'") + c + "'";
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "0x%02X", u);
+  return buf;
+}
+
+/** A B record that passed the format checks, before time and spike filtering. */
+struct Candidate {
+  Fix fix;
+  std::int64_t raw_s = 0;  // time of day as written, s
+};
+
+double distance_m(const Fix& a, const Fix& b) {
+  return geo::sphere_distance_km({a.lat_deg, a.lon_deg}, {b.lat_deg, b.lon_deg}) * 1000.0;
+}
+
+bool reachable(const Fix& a, const Fix& b) {
+  const double dt = static_cast<double>(std::llabs(b.t_s - a.t_s));
+  return distance_m(a, b) <= kSpikeSlackM + kSpikeSpeedMps * dt;
+}
+
+class Parser {
+ public:
+  Parser(std::string_view text, const std::string& path) : text_(text), path_(path) {}
+
+  IgcFile run() {
+    if (text_.size() > kMaxIgcBytes) {
+      throw core::InputError(path_, "file is " + std::to_string(text_.size()) +
+                                        " bytes, more than the IGC limit of " +
+                                        std::to_string(kMaxIgcBytes) + " bytes");
+    }
+    if (text_.size() >= 3 && text_.substr(0, 3) == "\xEF\xBB\xBF") text_.remove_prefix(3);
+    sniff();
+    igc_.path = path_;
+    split_lines();
+    if (igc_.b_records == 0) {
+      if (!saw_igc_record_) {
+        throw core::InputError(core::where(path_, 1),
+                               "not an IGC file: no A, H or B records (an IGC file starts with an "
+                               "A record and holds B-record fixes)");
+      }
+      throw core::InputError(core::where(path_, line_no_),
+                             "no B records: the file holds no fixes to score");
+    }
+    remove_spikes();
+    if (igc_.fixes.size() < kMinUsableFixes) {
+      throw core::InputError(
+          core::where(path_, last_b_line_),
+          "only " + std::to_string(igc_.fixes.size()) + " usable fixes out of " +
+              std::to_string(igc_.b_records) + " B records (at least " +
+              std::to_string(kMinUsableFixes) +
+              " are needed); see the dropped-line reasons: " + first_drop_reason());
+    }
+    finish_header();
+    igc_.has_pressure_alt = std::any_of(igc_.fixes.begin(), igc_.fixes.end(),
+                                        [](const Fix& f) { return f.pressure_alt_m != 0; });
+    igc_.has_gnss_alt = std::any_of(igc_.fixes.begin(), igc_.fixes.end(),
+                                    [](const Fix& f) { return f.gnss_alt_m != 0; });
+    FlightDetection det = detect_flights(igc_.fixes, igc_.has_pressure_alt);
+    igc_.flights = std::move(det.flights);
+    igc_.default_flight = det.default_flight;
+    igc_.g_record = g_present_ ? "present, not verified" : "absent";
+    igc_.diagnostics = sink_.finish(std::move(det.diagnostics));
+    return std::move(igc_);
+  }
+
+ private:
+  void sniff() {
+    const std::string_view head = text_.substr(0, 65536);
+    if (const auto nul = head.find('\0'); nul != std::string_view::npos) {
+      const auto line = 1 + std::count(head.begin(), head.begin() + static_cast<long>(nul), '\n');
+      throw core::InputError(
+          core::where(path_, static_cast<std::size_t>(line)),
+          "not an IGC file: binary data (a NUL byte at offset " + std::to_string(nul) + ")");
+    }
+    const auto first = head.find_first_not_of(" \t\r\n");
+    if (first == std::string_view::npos) {
+      throw core::InputError(core::where(path_, 1), "not an IGC file: the file is empty");
+    }
+    const auto line = 1 + std::count(head.begin(), head.begin() + static_cast<long>(first), '\n');
+    const char c = head[first];
+    const auto at = core::where(path_, static_cast<std::size_t>(line));
+    if (c == '{' || c == '[') throw core::InputError(at, "not an IGC file: it looks like JSON");
+    if (c == '<') {
+      throw core::InputError(at, "not an IGC file: it looks like XML (GPX and KML are not read)");
+    }
+  }
+
+  void split_lines() {
+    std::size_t pos = 0;
+    const std::size_t n = text_.size();
+    while (pos < n) {
+      std::size_t end = pos;
+      while (end < n && text_[end] != '\n' && text_[end] != '\r') ++end;
+      ++line_no_;
+      line(text_.substr(pos, end - pos));
+      // CRLF is one break; a lone CR (old Mac) or LF is one break too.
+      if (end < n && text_[end] == '\r' && end + 1 < n && text_[end + 1] == '\n') ++end;
+      pos = end + 1;
+    }
+  }
+
+  void line(std::string_view raw) {
+    if (raw.size() > kMaxIgcLineBytes) {
+      sink_.add(
+          "over-long line", line_no_, "warning",
+          "line of " + std::to_string(raw.size()) + " bytes (IGC lines are at most 76): skipped");
+      return;
+    }
+    const std::string_view s = trim(raw);
+    if (s.empty()) return;
+    switch (s[0]) {
+      case 'A':
+        saw_igc_record_ = true;
+        if (igc_.logger.empty()) {
+          bool repaired = false;
+          igc_.logger = clean_text(s.substr(1), repaired);
+        }
+        break;
+      case 'H':
+        saw_igc_record_ = true;
+        header(s);
+        break;
+      case 'I':
+        extensions(s);
+        break;
+      case 'B':
+        saw_igc_record_ = true;
+        ++igc_.b_records;
+        last_b_line_ = line_no_;
+        b_record(s);
+        break;
+      case 'G':
+        g_present_ = true;
+        break;
+      case 'C':  // task declaration
+      case 'D':  // differential GNSS
+      case 'E':  // events
+      case 'F':  // satellite constellation
+      case 'J':  // K-record extensions
+      case 'K':  // low-rate data
+      case 'L':  // comments
+        break;
+      default:
+        sink_.add("unknown record", line_no_, "info",
+                  "unknown record type " + printable(s[0]) + ": line skipped");
+    }
+  }
+
+  void header(std::string_view s) {
+    if (s.size() < 5) return;
+    // H + source (F recorder, O observer, P pilot, or an odd one) + 3-letter subject.
+    const std::string_view subject = s.substr(2, 3);
+    std::string_view value = s.substr(5);
+    auto after_colon = [&](std::string_view v) {
+      const auto colon = v.find(':');
+      return colon == std::string_view::npos ? v : v.substr(colon + 1);
+    };
+    auto text = [&](std::string_view v) {
+      bool repaired = false;
+      std::string out = clean_text(v, repaired);
+      if (repaired) {
+        sink_.add("header encoding", line_no_, "info",
+                  "H" + std::string(subject) + " text is not UTF-8: decoded as Windows-1252 (\"" +
+                      out + "\")");
+      }
+      return out;
+    };
+    if (subject == "DTE") {
+      date_line(value);
+    } else if (subject == "PLT") {
+      if (igc_.pilot.empty()) igc_.pilot = text(after_colon(value));
+    } else if (subject == "GTY") {
+      if (glider_type_.empty()) glider_type_ = text(after_colon(value));
+    } else if (subject == "GID") {
+      if (glider_id_.empty()) glider_id_ = text(after_colon(value));
+    } else if (subject == "CID") {
+      if (igc_.competition_id.empty()) igc_.competition_id = text(after_colon(value));
+    }
+  }
+
+  void date_line(std::string_view value) {
+    if (!igc_.date.empty()) return;
+    // Both HFDTEddmmyy (before 2015) and HFDTEDATE:ddmmyy,nn (current spec).
+    std::string_view v = trim(value);
+    if (v.substr(0, 4) == "DATE") v.remove_prefix(4);
+    while (!v.empty() && (v.front() == ':' || v.front() == ' ')) v.remove_prefix(1);
+    if (v.size() < 6 || !all_digits(v.substr(0, 6))) {
+      sink_.add("bad date", line_no_, "warning",
+                "date header \"" + std::string(value) + "\" is not ddmmyy: ignored");
+      return;
+    }
+    const int dd = to_int(v.substr(0, 2)), mm = to_int(v.substr(2, 2)), yy = to_int(v.substr(4, 2));
+    static constexpr std::array<int, 12> kDays{31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    if (mm < 1 || mm > 12 || dd < 1 || dd > kDays[static_cast<std::size_t>(mm - 1)]) {
+      sink_.add("bad date", line_no_, "warning",
+                "date header \"" + std::string(value) + "\" is not a calendar date: ignored");
+      return;
+    }
+    // IGC dates have two-digit years; the format dates from 1995, so 80-99 are 19xx.
+    const int year = yy >= 80 ? 1900 + yy : 2000 + yy;
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%04d-%02d-%02d", year, mm, dd);
+    igc_.date = buf;
+    v.remove_prefix(6);
+    if (!v.empty() && v.front() == ',') {
+      const std::string_view nn = trim(v.substr(1));
+      if (all_digits(nn) && nn.size() <= 3) igc_.flight_of_day = to_int(nn);
+    }
+  }
+
+  void extensions(std::string_view s) {
+    // I NN then NN times SS FF CCC (1-based start and finish byte, 3-letter code).
+    exts_.clear();
+    if (s.size() < 3 || !all_digits(s.substr(1, 2))) {
+      sink_.add("bad I record", line_no_, "warning",
+                "malformed I record: B-record extensions ignored");
+      return;
+    }
+    const int count = to_int(s.substr(1, 2));
+    if (s.size() < 3 + static_cast<std::size_t>(count) * 7) {
+      sink_.add("bad I record", line_no_, "warning",
+                "I record declares " + std::to_string(count) +
+                    " extensions but is too short: B-record extensions ignored");
+      return;
+    }
+    for (int k = 0; k < count; ++k) {
+      const std::string_view e = s.substr(3 + static_cast<std::size_t>(k) * 7, 7);
+      if (!all_digits(e.substr(0, 4))) {
+        sink_.add("bad I record", line_no_, "warning",
+                  "I record entry \"" + std::string(e) + "\" is malformed: ignored");
+        continue;
+      }
+      Extension x{static_cast<std::size_t>(to_int(e.substr(0, 2))),
+                  static_cast<std::size_t>(to_int(e.substr(2, 2))), std::string(e.substr(4, 3))};
+      if (x.start < 36 || x.finish < x.start) {
+        sink_.add("bad I record", line_no_, "warning",
+                  "I record extension " + x.code + " at bytes " + std::to_string(x.start) + "-" +
+                      std::to_string(x.finish) + " overlaps the fixed B-record fields: ignored");
+        continue;
+      }
+      exts_.push_back(std::move(x));
+    }
+  }
+
+  void malformed(const std::string& why) {
+    sink_.add("malformed B record", line_no_, "warning",
+              "malformed B record (" + why + "): skipped");
+  }
+
+  void b_record(std::string_view s) {
+    if (s.size() < 35) {
+      malformed(std::to_string(s.size()) + " characters, at least 35 needed");
+      return;
+    }
+    const std::string_view t = s.substr(1, 6), lat = s.substr(7, 7), lon = s.substr(15, 8);
+    if (!all_digits(t)) return malformed("time is not HHMMSS");
+    const int hh = to_int(t.substr(0, 2)), mi = to_int(t.substr(2, 2)), ss = to_int(t.substr(4, 2));
+    if (hh > 23 || mi > 59 || ss > 59) return malformed("time " + std::string(t) + " out of range");
+    if (!all_digits(lat) || (s[14] != 'N' && s[14] != 'S')) {
+      return malformed("latitude is not DDMMmmm[NS]");
+    }
+    if (!all_digits(lon) || (s[23] != 'E' && s[23] != 'W')) {
+      return malformed("longitude is not DDDMMmmm[EW]");
+    }
+    const char validity = s[24];
+    if (validity != 'A' && validity != 'V') return malformed("fix validity is not A or V");
+    const auto p_alt = parse_altitude(s.substr(25, 5));
+    const auto g_alt = parse_altitude(s.substr(30, 5));
+    if (!p_alt) return malformed("pressure altitude is not 5 digits");
+    if (!g_alt) return malformed("GNSS altitude is not 5 digits");
+
+    double lat_min = to_int(lat.substr(2, 5)) / 1000.0;
+    double lon_min = to_int(lon.substr(3, 5)) / 1000.0;
+    Fix f;
+    f.igc_line = line_no_;
+    f.pressure_alt_m = *p_alt;
+    f.gnss_alt_m = *g_alt;
+    for (const Extension& x : exts_) {
+      if (x.finish > s.size()) continue;  // shorter B record: this extension was not written
+      const std::string_view v = s.substr(x.start - 1, x.finish - x.start + 1);
+      if (!all_digits(v)) continue;
+      if (x.code == "LAD") {
+        lat_min += to_int(v) / std::pow(10.0, 3.0 + static_cast<double>(v.size()));
+      } else if (x.code == "LOD") {
+        lon_min += to_int(v) / std::pow(10.0, 3.0 + static_cast<double>(v.size()));
+      } else if (x.code == "FXA") {
+        f.fxa_m = to_int(v);
+      } else if (x.code == "SIU") {
+        f.siu = to_int(v);
+      } else if (x.code == "ENL") {
+        f.enl = to_int(v);
+      }
+    }
+    const int lat_deg = to_int(lat.substr(0, 2)), lon_deg = to_int(lon.substr(0, 3));
+    if (lat_min >= 60.0 || lon_min >= 60.0) return malformed("minutes of arc of 60 or more");
+    f.lat_deg = (lat_deg + lat_min / 60.0) * (s[14] == 'S' ? -1 : 1);
+    f.lon_deg = (lon_deg + lon_min / 60.0) * (s[23] == 'W' ? -1 : 1);
+    if (std::abs(f.lat_deg) > 90.0 || std::abs(f.lon_deg) > 180.0) {
+      return malformed("position outside -90..90, -180..180");
+    }
+    if (validity == 'V') {
+      sink_.add("V fix", line_no_, "info", "fix marked V (no 3-D GNSS fix): dropped");
+      return;
+    }
+    if (f.lat_deg == 0.0 && f.lon_deg == 0.0) {
+      sink_.add("0/0 fix", line_no_, "info", "position 0/0 (no GNSS position yet): dropped");
+      return;
+    }
+    sequence(f, hh * 3600 + mi * 60 + ss);
+  }
+
+  /** Places a fix in time: keeps the first of equal times, accepts a midnight rollover only when
+   *  it is plausible, and drops any other backward step. */
+  void sequence(Fix f, std::int64_t raw_s) {
+    for (;;) {
+      f.t_s = day_ * kDayS + raw_s;
+      if (cands_.empty() || f.t_s > cands_.back().fix.t_s) break;
+      const Candidate& last = cands_.back();
+      if (f.t_s == last.fix.t_s) {
+        sink_.add("duplicate time", line_no_, "info",
+                  "duplicate time " + hms(raw_s) + ": fix dropped (the first one, line " +
+                      std::to_string(last.fix.igc_line) + ", is kept)");
+        return;
+      }
+      // Backward. A midnight rollover: the previous fix late in the evening, this one early in the
+      // morning, the gap under an hour and the position continuous.
+      const std::int64_t gap_s = raw_s + kDayS - last.raw_s;
+      if (last.raw_s >= 22 * 3600 && raw_s < 2 * 3600 && gap_s <= 3600) {
+        Fix next = f;
+        next.t_s = (day_ + 1) * kDayS + raw_s;
+        if (reachable(last.fix, next)) {
+          ++day_;
+          sink_.add("midnight rollover", line_no_, "info",
+                    "midnight rollover (" + hms(last.raw_s) + " then " + hms(raw_s) +
+                        "): this and later fixes are on the next UTC day");
+          continue;
+        }
+      }
+      // A single fix whose time leapt ahead makes every later fix look backward: drop it instead.
+      if (cands_.size() >= 2) {
+        const Candidate& before = cands_[cands_.size() - 2];
+        if (last.fix.t_s - before.fix.t_s > 300 && f.t_s > before.fix.t_s) {
+          sink_.add("time jumps ahead", last.fix.igc_line, "warning",
+                    "time " + hms(last.raw_s) + " leaps " +
+                        std::to_string(last.fix.t_s - before.fix.t_s) +
+                        " s ahead and the next fix goes back: this fix dropped");
+          day_ = before.fix.t_s / kDayS;
+          cands_.pop_back();
+          continue;
+        }
+      }
+      sink_.add("time goes backward", line_no_, "warning",
+                "time " + hms(raw_s) + " is before the previous fix's " + hms(last.raw_s) +
+                    " (line " + std::to_string(last.fix.igc_line) + "): fix dropped");
+      return;
+    }
+    if (cands_.size() >= kMaxIgcFixes) {
+      throw core::InputError(core::where(path_, line_no_),
+                             "more than " + std::to_string(kMaxIgcFixes) +
+                                 " usable fixes: refused (thin the track first)");
+    }
+    cands_.push_back({f, raw_s});
+  }
+
+  void spike(const Fix& f, const Fix& from, const char* what) {
+    const double d_m = distance_m(from, f);
+    const auto dt = std::max<std::int64_t>(1, std::llabs(f.t_s - from.t_s));
+    sink_.add("speed spike", f.igc_line, "warning",
+              std::string("speed spike: ") + fmt(d_m / 1000.0, 2) + " km from the fix on line " +
+                  std::to_string(from.igc_line) + " in " + std::to_string(dt) + " s (" +
+                  fmt(d_m / static_cast<double>(dt), 0) + " m/s) " + what +
+                  ": fix dropped from scoring");
+    Fix s = f;
+    s.spike = true;
+    igc_.spikes.push_back(s);
+  }
+
+  /** Drops speed spikes: fixes unreachable from the last good fix when the track comes back within
+   *  kMaxSpikeRun fixes. A jump the track does not come back from is a discontinuity and is kept,
+   *  unless only a few fixes precede it (a stale position at power-on). */
+  void remove_spikes() {
+    std::vector<Fix>& out = igc_.fixes;
+    out.reserve(cands_.size());
+    const std::size_t n = cands_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Fix& f = cands_[i].fix;
+      if (out.empty() || reachable(out.back(), f)) {
+        out.push_back(f);
+        continue;
+      }
+      const Fix& good = out.back();
+      std::size_t back = 0;  // first fix after the excursion
+      for (std::size_t k = i + 1; k < n && k <= i + kMaxSpikeRun; ++k) {
+        if (reachable(good, cands_[k].fix) && !reachable(cands_[k - 1].fix, cands_[k].fix)) {
+          back = k;
+          break;
+        }
+      }
+      if (back != 0 || i + 1 == n) {
+        const std::size_t end = back != 0 ? back : n;
+        for (std::size_t k = i; k < end; ++k) spike(cands_[k].fix, good, "and back");
+        i = end - 1;
+        continue;
+      }
+      if (out.size() < kMinUsableFixes && i + 1 < n && reachable(f, cands_[i + 1].fix)) {
+        for (const Fix& stale : out) spike(stale, f, "before the track starts");
+        out.clear();
+        out.push_back(f);
+        continue;
+      }
+      const double d_m = distance_m(good, f);
+      if (d_m > 1000.0) {
+        const auto dt = std::max<std::int64_t>(1, f.t_s - good.t_s);
+        sink_.add("track discontinuity", f.igc_line, "warning",
+                  "position jumps " + fmt(d_m / 1000.0, 2) + " km in " + std::to_string(dt) +
+                      " s from line " + std::to_string(good.igc_line) +
+                      " and stays: kept as a track discontinuity");
+      }
+      out.push_back(f);
+    }
+    std::sort(igc_.spikes.begin(), igc_.spikes.end(),
+              [](const Fix& a, const Fix& b) { return a.igc_line < b.igc_line; });
+  }
+
+  void finish_header() {
+    igc_.glider = glider_type_;
+    if (!glider_id_.empty()) {
+      igc_.glider += igc_.glider.empty() ? glider_id_ : " (" + glider_id_ + ")";
+    }
+  }
+
+  std::string first_drop_reason() const {
+    return igc_.b_records == 0 ? "none" : "V fixes, 0/0 positions, malformed or backward records";
+  }
+
+  std::string_view text_;
+  const std::string& path_;
+  IgcFile igc_;
+  DiagnosticSink sink_;
+  std::vector<Extension> exts_;
+  std::vector<Candidate> cands_;
+  std::string glider_type_, glider_id_;
+  std::int64_t line_no_ = 0, last_b_line_ = 0, day_ = 0;
+  bool g_present_ = false, saw_igc_record_ = false;
+};
+
+}  // namespace
+
+bool is_valid_utf8(std::string_view text) noexcept {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = p[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    std::uint32_t cp = 0;
+    if (c >= 0xC2 && c <= 0xDF) {
+      len = 2, cp = c & 0x1F;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3, cp = c & 0x0F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4, cp = c & 0x07;
+    } else {
+      return false;
+    }
+    if (i + len > n) return false;
+    for (std::size_t k = 1; k < len; ++k) {
+      if ((p[i + k] & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (p[i + k] & 0x3F);
+    }
+    if ((len == 3 && cp < 0x800) || (len == 4 && (cp < 0x10000 || cp > 0x10FFFF)) ||
+        (cp >= 0xD800 && cp <= 0xDFFF)) {
+      return false;
+    }
+    i += len;
+  }
+  return true;
+}
+
+std::string windows1252_to_utf8(std::string_view text) {
+  // 0x80-0x9F per the Unicode mapping of cp1252 (unicode.org/Public/MAPPINGS, CP1252.TXT);
+  // 0x81, 0x8D, 0x8F, 0x90, 0x9D are undefined.
+  static constexpr std::array<std::uint16_t, 32> kHigh{
+      0x20AC, 0xFFFD, 0x201A, 0x0192, 0x201E, 0x2026, 0x2020, 0x2021, 0x02C6, 0x2030, 0x0160,
+      0x2039, 0x0152, 0xFFFD, 0x017D, 0xFFFD, 0xFFFD, 0x2018, 0x2019, 0x201C, 0x201D, 0x2022,
+      0x2013, 0x2014, 0x02DC, 0x2122, 0x0161, 0x203A, 0x0153, 0xFFFD, 0x017E, 0x0178};
+  std::string out;
+  out.reserve(text.size() * 2);
+  for (char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    std::uint32_t cp = c;
+    if (c >= 0x80 && c <= 0x9F) cp = kHigh[c - 0x80];
+    if (cp < 0x80) {
+      out += static_cast<char>(cp);
+    } else if (cp < 0x800) {
+      out += static_cast<char>(0xC0 | (cp >> 6));
+      out += static_cast<char>(0x80 | (cp & 0x3F));
+    } else {
+      out += static_cast<char>(0xE0 | (cp >> 12));
+      out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+      out += static_cast<char>(0x80 | (cp & 0x3F));
+    }
+  }
+  return out;
+}
+
+std::string fix_time_utc(const std::string& date, std::int64_t t_s) {
+  const std::int64_t day = t_s >= 0 ? t_s / kDayS : -((-t_s + kDayS - 1) / kDayS);
+  const std::string time = hms(t_s) + "Z";
+  int y = 0, m = 0, d = 0;
+  if (date.size() != 10 || std::sscanf(date.c_str(), "%d-%d-%d", &y, &m, &d) != 3) return time;
+  // Civil date arithmetic (H. Hinnant, "chrono-Compatible Low-Level Date Algorithms").
+  auto days_from_civil = [](std::int64_t yy, unsigned mm, unsigned dd) {
+    yy -= mm <= 2;
+    const std::int64_t era = (yy >= 0 ? yy : yy - 399) / 400;
+    const auto yoe = static_cast<unsigned>(yy - era * 400);
+    const unsigned doy = (153 * (mm > 2 ? mm - 3 : mm + 9) + 2) / 5 + dd - 1;
+    const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+    return era * 146097 + static_cast<std::int64_t>(doe) - 719468;
+  };
+  std::int64_t z = days_from_civil(y, static_cast<unsigned>(m), static_cast<unsigned>(d)) + day;
+  z += 719468;
+  const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
+  const auto doe = static_cast<unsigned>(z - era * 146097);
+  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+  const unsigned mp = (5 * doy + 2) / 153;
+  const unsigned dd = doy - (153 * mp + 2) / 5 + 1;
+  const unsigned mm = mp < 10 ? mp + 3 : mp - 9;
+  const std::int64_t yy = static_cast<std::int64_t>(yoe) + era * 400 + (mm <= 2);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%04lld-%02u-%02uT", static_cast<long long>(yy), mm, dd);
+  return buf + time;
+}
+
+IgcFile parse_igc(std::string_view text, const std::string& path) {
+  return Parser(text, path).run();
+}
+
+IgcFile read_igc(const std::filesystem::path& path) {
+  const std::string text = core::read_file(path, kMaxIgcBytes);
+  return parse_igc(text, path.string());
+}
+
+}  // namespace optiline::xc

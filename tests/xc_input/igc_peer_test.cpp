@@ -1,0 +1,109 @@
+/** Parses the peer igc-xc-score's public test flights (../shared/peers/igc-xc-score, skipped when
+ *  absent): every file parses, fix counts agree with an independent count of valid B records,
+ *  and the flight the peer trims (expected.json launch_landing, indices into its filtered fixes:
+ *  A-valid, consecutive duplicate times removed) matches our detected flights. */
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "xc/flight.hpp"
+#include "xc/igc_parser.hpp"
+
+namespace fs = std::filesystem;
+using optiline::xc::IgcFile;
+
+namespace {
+
+const fs::path kPeer = fs::path(OPTILINE_SHARED_DIR) / "peers" / "igc-xc-score";
+
+struct PeerFix {
+  std::int64_t line = 0;
+  int t_s = 0;
+};
+
+/** The peer's filtered fixes, rebuilt independently of our parser: valid (A) B records with a
+ *  time different from the previous one. */
+std::vector<PeerFix> peer_filtered(const std::string& text) {
+  std::vector<PeerFix> out;
+  std::istringstream in(text);
+  std::string line;
+  std::int64_t n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.size() < 35 || line[0] != 'B' || line[24] != 'A') continue;
+    const int t = std::stoi(line.substr(1, 2)) * 3600 + std::stoi(line.substr(3, 2)) * 60 +
+                  std::stoi(line.substr(5, 2));
+    if (!out.empty() && out.back().t_s == t) continue;
+    out.push_back({n, t});
+  }
+  return out;
+}
+
+/** Time overlap of two [a, b] intervals over their union. */
+double iou(double a0, double a1, double b0, double b1) {
+  const double inter = std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+  const double uni = std::max(a1, b1) - std::min(a0, b0);
+  return uni <= 0 ? 1.0 : inter / uni;
+}
+
+}  // namespace
+
+TEST(IgcPeerFlights, ParseAndMatchPeerTrim) {
+  if (!fs::exists(kPeer / "expected.json")) GTEST_SKIP() << "no peer data at " << kPeer;
+  std::ifstream in(kPeer / "expected.json");
+  const auto expected = nlohmann::json::parse(in);
+  std::map<std::string, nlohmann::json> by_file;  // first entry per file
+  for (const auto& e : expected) by_file.emplace(e.at("file").get<std::string>(), e);
+  ASSERT_GE(by_file.size(), 30u);
+  for (const auto& [name, e] : by_file) {
+    SCOPED_TRACE(name);
+    const fs::path file = kPeer / "flights" / name;
+    const std::string text = optiline::core::read_file(file, optiline::xc::kMaxIgcBytes);
+    const IgcFile igc = optiline::xc::parse_igc(text, file.string());
+    const auto peer = peer_filtered(text);
+    ASSERT_EQ(static_cast<std::int64_t>(peer.size()), e.at("filtered").get<std::int64_t>());
+    // Ours drops what the peer drops plus backward times, 0/0 positions and spikes: never more
+    // fixes than the peer, and within 1% of its count on these files.
+    EXPECT_LE(igc.fixes.size(), peer.size());
+    EXPECT_GE(static_cast<double>(igc.fixes.size()), 0.99 * static_cast<double>(peer.size()));
+    EXPECT_EQ(igc.b_records, e.at("fixes").get<std::int64_t>());
+    ASSERT_FALSE(igc.flights.empty());
+    ASSERT_LT(igc.default_flight, igc.flights.size());
+    for (std::size_t k = 1; k < igc.fixes.size(); ++k)
+      ASSERT_LT(igc.fixes[k - 1].t_s, igc.fixes[k].t_s);
+
+    if (!e.at("trim").get<bool>()) continue;
+    const auto& ll = e.at("launch_landing");
+    // The peer scores every trimmed flight and keeps the best: find the one holding its answer.
+    std::size_t peer_pick = 0;
+    const auto& tps = e.at("turnpoints");
+    if (ll.size() > 1 && !tps.empty()) {
+      const double lat = tps[0][0].get<double>(), lon = tps[0][1].get<double>();
+      auto hit = std::find_if(igc.fixes.begin(), igc.fixes.end(), [&](const auto& f) {
+        return std::abs(f.lat_deg - lat) < 1e-7 && std::abs(f.lon_deg - lon) < 1e-7;
+      });
+      ASSERT_NE(hit, igc.fixes.end());
+      for (std::size_t k = 0; k < ll.size(); ++k) {
+        const auto a = peer[ll[k][0].get<std::size_t>()].t_s,
+                   b = peer[ll[k][1].get<std::size_t>()].t_s;
+        if (hit->t_s >= a && hit->t_s <= b) peer_pick = k;
+      }
+    }
+    const auto& seg = igc.flights[igc.default_flight];
+    const double our0 = static_cast<double>(igc.fixes[seg.first].t_s);
+    const double our1 = static_cast<double>(igc.fixes[seg.last].t_s);
+    const double p0 = peer[ll[peer_pick][0].get<std::size_t>()].t_s;
+    const double p1 = peer[ll[peer_pick][1].get<std::size_t>()].t_s;
+    std::printf("%-34s peer %zu flight(s) [%6.0f, %6.0f]  ours %zu [%6.0f, %6.0f]  overlap %.3f\n",
+                name.c_str(), ll.size(), p0, p1, igc.flights.size(), our0, our1,
+                iou(our0, our1, p0, p1));
+    EXPECT_GE(iou(our0, our1, p0, p1), 0.95);
+    EXPECT_EQ(igc.flights.size(), ll.size());
+  }
+}
