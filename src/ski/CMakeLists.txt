@@ -1,1 +1,1 @@
-optiline_module(ski DEPS optiline_core optiline_model)
+optiline_module(ski DEPS optiline_core optiline_model optiline_cl optiline_examples)

@@ -1,6 +1,7 @@
 #pragma once
 /** The OpenCL backend of the DP: same relaxation order and tie-breaks as solve_dp_serial
  *  (dp.hpp), so it chooses the same line (time within 1e-9 s). */
+#include <cstdint>
 #include <string>
 
 #include "model/backend_info.hpp"
@@ -11,6 +12,9 @@ namespace optiline::ski {
 /** Device selection and kernel options of the OpenCL backend. */
 struct OpenClOptions {
   std::string device_filter;  ///< case-insensitive substring of the device name (empty: best)
+  /** Caps the device memory the solver plans with, bytes (0: the device's own limits); tests
+   *  use it to force the staged back-pointer path and the too-big refusal. */
+  std::uint64_t max_device_bytes = 0;
 };
 
 /** Runs the DP on an OpenCL device; fills `info` (platform, device, options). Throws

@@ -22,3 +22,6 @@ endfunction()
 
 optiline_cl_device_test(cl_device_test LABELS opencl SOURCES segment_kernel_test.cpp
   DEPS optiline_cl)
+
+optiline_cl_device_test(cl_dp_test LABELS opencl SOURCES dp_parity_test.cpp
+  DEPS optiline_ski optiline_cl)

@@ -1,0 +1,236 @@
+// OpenCL DP parity with the serial DP (dp.hpp): the same line (same nodes), the same number of
+// simulations and time_s within 1e-9 relative, on the embedded examples and on seeded random
+// courses; plus the staged back-pointer path, the too-big refusal and what BackendInfo records.
+// Seed: OPTILINE_TEST_SEED overrides the fixed default.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+
+#include "cl_test_support.hpp"
+#include "core/errors.hpp"
+#include "ski/course.hpp"
+#include "ski/dp.hpp"
+#include "ski/dp_opencl.hpp"
+#include "ski/mesh.hpp"
+#include "ski/optimizer.hpp"
+
+namespace optiline::ski {
+namespace {
+
+std::uint64_t test_seed() {
+  const char* s = std::getenv("OPTILINE_TEST_SEED");
+  return s != nullptr && *s != '\0' ? std::strtoull(s, nullptr, 10) : 20140901ULL;
+}
+
+DpOptions options_for(const Course& c, bool no_elimination) {
+  DpOptions o;
+  o.slope_deg = c.slope_deg;
+  o.skier = c.skier;
+  o.penalty = c.penalty;
+  o.no_elimination = no_elimination;
+  return o;
+}
+
+void expect_parity(const Mesh& mesh, const DpOptions& o, const std::string& what,
+                   const OpenClOptions& clo = {}) {
+  SCOPED_TRACE(what);
+  const DpSolution serial = solve_dp_serial(mesh, o);
+  model::BackendInfo info;
+  const DpSolution device = solve_dp_opencl(mesh, o, clo, info);
+  EXPECT_EQ(info.used, "opencl");
+  ASSERT_EQ(device.feasible, serial.feasible);
+  EXPECT_EQ(device.simulations, serial.simulations);
+  if (!serial.feasible) return;
+  EXPECT_EQ(device.nodes, serial.nodes);
+  EXPECT_NEAR(device.time_s, serial.time_s, 1e-9 * serial.time_s);
+  // The per-node values come from the host re-simulation of the chosen line.
+  ASSERT_EQ(device.t_s.size(), serial.t_s.size());
+  for (std::size_t r = 0; r < serial.t_s.size(); ++r) {
+    EXPECT_NEAR(device.t_s[r], serial.t_s[r], 1e-9 * serial.time_s) << "row " << r;
+    EXPECT_NEAR(device.v_in_mps[r], serial.v_in_mps[r], 1e-9 * (1 + serial.v_in_mps[r]));
+  }
+}
+
+nlohmann::json random_course(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  nlohmann::json c;
+  c["format"] = "optiline-course/1";
+  c["name"] = "random";
+  c["slope_deg"] = 8 + 25 * u(rng);
+  c["corridor"] = {{"x_min", -15}, {"x_max", 15}};
+  c["start"] = {{"x", -5 + 10 * u(rng)}, {"y", 0}};
+  const int n_gates = static_cast<int>(u(rng) * 4);
+  double y = 0;
+  nlohmann::json gates = nlohmann::json::array();
+  for (int g = 0; g < n_gates; ++g) {
+    y += 8 + 12 * u(rng);
+    nlohmann::json gate = {{"x", -8 + 16 * u(rng)}, {"y", y}};
+    const double p = u(rng);
+    gate["pass"] = p < 0.1 ? "through" : (p < 0.55 ? "left" : "right");
+    if (gate["pass"] != "through" && u(rng) < 0.5) {
+      const double x = gate["x"].get<double>();
+      const double room = gate["pass"] == "left" ? x + 15 : 15 - x;  // to the corridor edge
+      gate["width"] = std::min(3 + 6 * u(rng), room - 0.5);
+    }
+    gates.push_back(gate);
+  }
+  c["gates"] = gates;
+  const double fx = -4 + 8 * u(rng);
+  const double fw = u(rng) < 0.2 ? 0 : 2 + 6 * u(rng);
+  c["finish"] = {{"x_min", fx - fw / 2}, {"x_max", fx + fw / 2}, {"y", y + 8 + 12 * u(rng)}};
+  const bool friction = u(rng) < 0.6;
+  c["skier"] = {{"mu", friction ? 0.15 * u(rng) : 0.0},
+                {"k", friction && u(rng) < 0.7 ? 0.06 * u(rng) : 0.0},
+                {"carry", 0.85 + 0.15 * u(rng)}};
+  const double pw = u(rng);
+  c["penalty"] = {{"upper", 0.94 + 0.05 * u(rng)},
+                  {"lower", 0.2 + 0.4 * u(rng)},
+                  {"power", pw < 0.5 ? 4.0 : (pw < 0.75 ? 2.0 : 1.5 + 3 * u(rng))}};
+  c["mesh"] = {{"columns", 2 + static_cast<int>(u(rng) * 19)},
+               {"rows_between", static_cast<int>(u(rng) * 4)}};
+  return c;
+}
+
+TEST(DpParity, SeededRandomCourses) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  std::mt19937_64 rng(test_seed());
+  for (int n = 0; n < 60; ++n) {
+    const auto json = random_course(rng);
+    const Course c = parse_course(json.dump(), "random-" + std::to_string(n));
+    const Mesh mesh = build_mesh(c, c.columns, c.rows_between);
+    for (bool ne : {false, true})
+      expect_parity(mesh, options_for(c, ne),
+                    "random course " + std::to_string(n) + (ne ? " no-elim" : "") + ": " +
+                        json.dump());
+  }
+}
+
+TEST(DpParity, EmbeddedExamples) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  const auto names = embedded_course_names();
+  if (names.empty()) GTEST_SKIP() << "no embedded example courses in this build";
+  for (const auto& name : names) {
+    const Course c = load_course("embedded:" + name);
+    // Capped at 32 columns to keep the serial side quick (and under the sanitizers).
+    const int columns = std::min(c.columns, 32);
+    const Mesh mesh = build_mesh(c, columns, c.rows_between);
+    for (bool ne : {false, true})
+      expect_parity(mesh, options_for(c, ne), name + (ne ? " no-elim" : ""));
+  }
+}
+
+Course fixed_course(double mu, double k) {
+  nlohmann::json c = {{"format", "optiline-course/1"},
+                      {"name", "fixed"},
+                      {"slope_deg", 15},
+                      {"corridor", {{"x_min", -15}, {"x_max", 15}}},
+                      {"start", {{"x", 0}, {"y", 0}}},
+                      {"gates",
+                       {{{"x", 4}, {"y", 15}, {"pass", "right"}, {"width", 8}},
+                        {{"x", -3}, {"y", 30}, {"pass", "left"}},
+                        {{"x", 5}, {"y", 45}, {"pass", "right"}}}},
+                      {"finish", {{"x_min", -5}, {"x_max", 5}, {"y", 60}}},
+                      {"skier", {{"mu", mu}, {"k", k}}},
+                      {"mesh", {{"columns", 24}, {"rows_between", 2}}}};
+  return parse_course(c.dump(), "fixed");
+}
+
+TEST(DpParity, StagedBackPointersGiveTheSameLine) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  const Course c = fixed_course(0.12, 0.05);
+  const Mesh mesh = build_mesh(c, c.columns, c.rows_between);
+  // Room for the values and one or three rows of back-pointers only: the ring streams back.
+  const std::uint64_t cells = 24 * 24;
+  for (std::uint64_t rows_room : {1, 3}) {
+    OpenClOptions clo;
+    clo.max_device_bytes = 4 * cells * 8 + 4096 + rows_room * cells * 4;
+    expect_parity(mesh, options_for(c, false), "ring of " + std::to_string(rows_room), clo);
+  }
+}
+
+TEST(DpOpenCl, RefusesAMeshTooBigForTheDevice) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  const Course c = fixed_course(0, 0);
+  const Mesh mesh = build_mesh(c, c.columns, c.rows_between);
+  OpenClOptions clo;
+  clo.max_device_bytes = 1000;
+  model::BackendInfo info;
+  try {
+    solve_dp_opencl(mesh, options_for(c, false), clo, info);
+    FAIL() << "no refusal";
+  } catch (const core::DeviceError& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh too big for the OpenCL device"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("CL_DEVICE_MAX_MEM_ALLOC_SIZE"), std::string::npos);
+  }
+}
+
+TEST(DpOpenCl, RecordsBackendInfo) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  const Course c = fixed_course(0.12, 0.05);
+  const Mesh mesh = build_mesh(c, 8, 1);
+  model::BackendInfo info;
+  solve_dp_opencl(mesh, options_for(c, false), {}, info);
+  EXPECT_EQ(info.used, "opencl");
+  EXPECT_EQ(info.platform, rt->device().platform_name);
+  EXPECT_EQ(info.device, rt->device().name);
+  EXPECT_EQ(info.device_type, cl::device_kind_name(rt->device().kind));
+  EXPECT_EQ(info.driver_version, rt->device().driver_version);
+  EXPECT_EQ(info.precision, "double");
+  EXPECT_NE(info.build_options.find("-cl-std=CL1.2"), std::string::npos) << info.build_options;
+  EXPECT_EQ(info.build_options.find("fast-relaxed"), std::string::npos);
+}
+
+TEST(DpOpenCl, UnknownDeviceFilterIsADeviceError) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  const Course c = fixed_course(0, 0);
+  const Mesh mesh = build_mesh(c, 4, 0);
+  OpenClOptions clo;
+  clo.device_filter = "no-such-device-xyz";
+  model::BackendInfo info;
+  EXPECT_THROW(solve_dp_opencl(mesh, options_for(c, false), clo, info), core::DeviceError);
+}
+
+TEST(DpOpenCl, NumericModelIsRefusedAndExactRunsSerially) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  const Course c = fixed_course(0.12, 0.05);
+  const Mesh mesh = build_mesh(c, 4, 0);
+  auto o = options_for(c, false);
+  o.model = SegmentModelKind::kNumeric;
+  model::BackendInfo info;
+  EXPECT_THROW(solve_dp_opencl(mesh, o, {}, info), core::DeviceError);
+  o.model = SegmentModelKind::kClosed;
+  o.exact = true;
+  const DpSolution exact = solve_dp_opencl(mesh, o, {}, info);
+  EXPECT_EQ(info.used, "serial");
+  EXPECT_NE(info.fallback_reason.find("exact mode"), std::string::npos);
+  const DpSolution serial = solve_dp_serial(mesh, o);
+  EXPECT_EQ(exact.nodes, serial.nodes);
+  EXPECT_EQ(exact.time_s, serial.time_s);
+}
+
+TEST(DpOpenCl, FacadeRunsOpenClWhenAsked) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  const Course c = fixed_course(0.12, 0.05);
+  SolveOptions so;
+  so.backend = "opencl";
+  so.columns = 12;
+  so.progress = false;
+  const auto res = solve_course(c, so);
+  EXPECT_EQ(res.backend.used, "opencl");
+  EXPECT_TRUE(res.backend.fallback_reason.empty());
+  so.backend = "serial";
+  const auto ser = solve_course(c, so);
+  ASSERT_TRUE(res.time_s && ser.time_s);
+  EXPECT_NEAR(*res.time_s, *ser.time_s, 1e-9 * *ser.time_s);
+  ASSERT_EQ(res.line.size(), ser.line.size());
+  for (std::size_t r = 0; r < ser.line.size(); ++r) EXPECT_EQ(res.line[r].column, ser.line[r].column);
+}
+
+}  // namespace
+}  // namespace optiline::ski
