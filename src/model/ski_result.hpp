@@ -18,8 +18,9 @@ struct SkiNode {
   double v_mps = 0;  ///< speed at the node (after the turn penalty when leaving it), m/s
   int row = 0;       ///< mesh row index
   int column = 0;    ///< node index within the row
+  double v_in_mps = 0;  ///< speed arriving at the node, before the turn penalty, m/s
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiNode, x, y, t_s, v_mps, row, column)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiNode, x, y, t_s, v_mps, row, column, v_in_mps)
 
 /** Elapsed time and speed when the line crosses a gate row. */
 struct SkiSplit {
@@ -121,10 +122,12 @@ struct SkiResult {
   std::int64_t simulations = 0;  ///< segment simulations run (both solves)
   double compute_ms = 0;         ///< wall time of the solves, ms
   std::vector<SkiConvergencePoint> convergence;  ///< optional refinement sequence
+  std::optional<double> heuristic_time_s;  ///< exact mode: the min-T-per-edge DP's time, s
+  std::int64_t labels = 0;                 ///< exact mode: Pareto labels kept (main solve)
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiResult, format, version, course, parameters,
                                                 mesh, backend, time_s, line, splits,
                                                 no_elimination, simulations, compute_ms,
-                                                convergence)
+                                                convergence, heuristic_time_s, labels)
 
 }  // namespace optiline::model

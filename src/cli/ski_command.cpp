@@ -1,0 +1,69 @@
+// `optiline ski COURSE.json`: the minimum-time line through a course of gates (SKI.md).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "core/errors.hpp"
+#include "ski/course.hpp"
+#include "ski/optimizer.hpp"
+
+namespace optiline::cli {
+namespace {
+
+struct SkiArgs {
+  std::string course;
+  int columns = 0;
+  int rows_between = -1;
+  bool no_elimination = false;
+  bool exact = false;
+  std::string model;
+  std::string backend = "auto";
+  std::string cl_device;
+  std::string output;
+  std::vector<int> convergence;
+};
+
+CommandRun configure(CLI::App& app) {
+  auto args = std::make_shared<SkiArgs>();
+  app.add_option("COURSE", args->course, "course file (optiline-course/1), or embedded:NAME")->required();
+  app.add_option("--columns", args->columns, "nodes per gate/between/finish row (default: the course's)");
+  app.add_option("--rows-between", args->rows_between, "rows between consecutive key rows (default: the course's)");
+  app.add_flag("--no-elimination", args->no_elimination, "solve the main line without the turn penalty");
+  app.add_flag("--exact", args->exact, "exact mode: Pareto labels (T, V) per edge");
+  app.add_option("--model", args->model, "segment model: closed | numeric (default: the course's)");
+  app.add_option("--backend", args->backend, "serial | opencl | auto")->default_str("auto");
+  app.add_option("--cl-device", args->cl_device, "OpenCL device name substring");
+  app.add_option("--convergence", args->convergence, "also solve these column counts, e.g. 8,16,32,64")
+      ->delimiter(',');
+  app.add_option("-o,--output", args->output, "result JSON (default: standard output)");
+  return [args]() {
+    const ski::Course course = ski::load_course(args->course);
+    ski::SolveOptions o;
+    if (args->columns != 0) o.columns = args->columns;
+    if (args->rows_between != -1) o.rows_between = args->rows_between;
+    o.no_elimination = args->no_elimination;
+    o.exact = args->exact;
+    if (!args->model.empty()) {
+      o.model = ski::parse_segment_model(args->model);
+      if (!o.model) throw core::InputError("--model", "expected closed or numeric, got \"" + args->model + "\"");
+    }
+    o.backend = args->backend;
+    o.opencl.device_filter = args->cl_device;
+    o.convergence = args->convergence;
+    const model::SkiResult res = ski::solve_course(course, o);
+    if (!res.time_s) {
+      std::fprintf(stderr,
+                   "optiline: no feasible line through \"%s\" on a %d-column mesh: the skier stops "
+                   "before the finish on every line (time_s is null)\n",
+                   course.name.c_str(), res.mesh.columns);
+    }
+    write_output(args->output, nlohmann::json(res).dump(1) + "\n");
+    return 0;
+  };
+}
+
+const int reg = register_command({"ski", "minimum-time line of a ski racer through a course of gates", configure, 10});
+
+}  // namespace
+}  // namespace optiline::cli

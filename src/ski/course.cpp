@@ -1,0 +1,318 @@
+// Course file parsing and validation, SKI.md section 2 (format "optiline-course/1"). Every field
+// is checked; every error is an InputError at "file#/json/pointer" (or "file:line" for JSON
+// syntax) saying what was expected, so a user can fix a file without reading the source.
+#include "ski/course.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <initializer_list>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "core/embedded.hpp"
+#include "core/errors.hpp"
+#include "model/json.hpp"
+
+OPTILINE_DECLARE_EMBEDDED(examples)
+
+namespace optiline::ski {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::size_t kMaxCourseBytes = 16u << 20;
+constexpr const char* kFormat = "optiline-course/1";
+constexpr int kMaxColumns = 4096;
+constexpr int kMaxRowsBetween = 1000;
+
+/** Reads typed fields of one JSON object, reporting errors by JSON pointer. */
+class ObjectReader {
+ public:
+  ObjectReader(const std::string& source, const json& j, std::string pointer)
+      : source_(source), j_(j), pointer_(std::move(pointer)) {
+    if (!j_.is_object()) fail(pointer_, "expected an object, got " + type_name(j_));
+  }
+
+  /** Rejects fields other than `allowed`. */
+  void only(std::initializer_list<const char*> allowed) const {
+    for (const auto& [key, value] : j_.items()) {
+      const bool ok = std::any_of(allowed.begin(), allowed.end(),
+                                  [&](const char* a) { return key == a; });
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        fail(at(key), "unknown field \"" + key + "\" (allowed: " + list + ")");
+      }
+    }
+  }
+
+  bool has(const char* key) const { return j_.contains(key); }
+  std::string at(const std::string& key) const { return pointer_ + "/" + escape(key); }
+  const json& raw(const char* key) const { return j_.at(key); }
+
+  const json& required(const char* key) const {
+    if (!j_.contains(key)) fail(pointer_.empty() ? "/" : pointer_, std::string("missing field \"") + key + "\"");
+    return j_.at(key);
+  }
+
+  double number(const char* key) const { return as_number(required(key), at(key)); }
+  double number(const char* key, double fallback) const {
+    return has(key) ? as_number(j_.at(key), at(key)) : fallback;
+  }
+  std::optional<double> optional_number(const char* key) const {
+    if (!has(key)) return std::nullopt;
+    return as_number(j_.at(key), at(key));
+  }
+  int integer(const char* key, int fallback) const {
+    if (!has(key)) return fallback;
+    const json& v = j_.at(key);
+    const double d = as_number(v, at(key));
+    if (std::floor(d) != d || std::fabs(d) > 1e9) fail(at(key), "expected an integer, got " + v.dump());
+    return static_cast<int>(d);
+  }
+  std::string string(const char* key, const std::string& fallback) const {
+    if (!has(key)) return fallback;
+    const json& v = j_.at(key);
+    if (!v.is_string()) fail(at(key), "expected a string, got " + type_name(v));
+    return v.get<std::string>();
+  }
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+    throw core::InputError(core::where_json(source_, pointer.empty() ? "/" : pointer), what);
+  }
+
+  static std::string type_name(const json& v) {
+    if (v.is_null()) return "null";
+    if (v.is_boolean()) return "a boolean";
+    if (v.is_number()) return "a number";
+    if (v.is_string()) return "a string";
+    if (v.is_array()) return "an array";
+    return "an object";
+  }
+
+ private:
+  double as_number(const json& v, const std::string& pointer) const {
+    if (!v.is_number()) fail(pointer, "expected a number, got " + type_name(v));
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(pointer, "expected a finite number, got " + v.dump());
+    return d;
+  }
+  static std::string escape(const std::string& key) {
+    std::string out;
+    for (char c : key) {
+      if (c == '~') out += "~0";
+      else if (c == '/') out += "~1";
+      else out += c;
+    }
+    return out;
+  }
+
+  const std::string& source_;
+  const json& j_;
+  std::string pointer_;
+};
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o.precision(10);
+  o << v;
+  return o.str();
+}
+
+void parse_skier(const ObjectReader& r, Skier& s) {
+  r.only({"mu", "k", "g", "carry"});
+  s.mu = r.number("mu", s.mu);
+  if (s.mu < 0) r.fail(r.at("mu"), "friction must be >= 0, got " + fmt(s.mu));
+  s.k_per_m = r.number("k", s.k_per_m);
+  if (s.k_per_m < 0) r.fail(r.at("k"), "drag k must be >= 0 (1/m), got " + fmt(s.k_per_m));
+  s.g_mps2 = r.number("g", s.g_mps2);
+  if (!(s.g_mps2 > 0)) r.fail(r.at("g"), "gravity must be > 0 (m/s^2), got " + fmt(s.g_mps2));
+  s.carry = r.number("carry", s.carry);
+  if (!(s.carry > 0 && s.carry <= 1)) r.fail(r.at("carry"), "carry must be in (0, 1], got " + fmt(s.carry));
+}
+
+void parse_penalty(const ObjectReader& r, TurnPenalty& p) {
+  r.only({"upper", "lower", "power"});
+  p.upper = r.number("upper", p.upper);
+  if (!(p.upper >= -1 && p.upper <= 1)) r.fail(r.at("upper"), "upper must be a cosine in [-1, 1], got " + fmt(p.upper));
+  p.lower = r.number("lower", p.lower);
+  if (!(p.lower >= -1 && p.lower <= 1)) r.fail(r.at("lower"), "lower must be a cosine in [-1, 1], got " + fmt(p.lower));
+  if (p.lower > p.upper) r.fail(r.at("lower"), "lower (" + fmt(p.lower) + ") must not exceed upper (" + fmt(p.upper) + ")");
+  p.power = r.number("power", p.power);
+  if (!(p.power >= 0 && p.power <= 1000)) r.fail(r.at("power"), "power must be in [0, 1000], got " + fmt(p.power));
+}
+
+}  // namespace
+
+std::string_view gate_pass_name(GatePass pass) {
+  switch (pass) {
+    case GatePass::kLeft: return "left";
+    case GatePass::kRight: return "right";
+    case GatePass::kThrough: return "through";
+  }
+  return "right";
+}
+
+std::string_view segment_model_name(SegmentModelKind kind) {
+  return kind == SegmentModelKind::kNumeric ? "numeric" : "closed";
+}
+
+std::optional<SegmentModelKind> parse_segment_model(std::string_view name) {
+  if (name == "closed") return SegmentModelKind::kClosed;
+  if (name == "numeric") return SegmentModelKind::kNumeric;
+  return std::nullopt;
+}
+
+Course parse_course(std::string_view json_text, const std::string& source_name) {
+  json doc;
+  try {
+    doc = json::parse(json_text.begin(), json_text.end());
+  } catch (const json::parse_error& e) {
+    std::size_t line = 1;
+    const std::size_t end = std::min<std::size_t>(e.byte, json_text.size());
+    for (std::size_t i = 0; i + 1 < end; ++i) line += json_text[i] == '\n';
+    std::string what = e.what();
+    // nlohmann's text starts with "[json.exception.parse_error.101] parse error at line ..."
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    throw core::InputError(core::where(source_name, line), "invalid JSON: " + what);
+  }
+  ObjectReader top(source_name, doc, "");
+  top.only({"format", "name", "description", "slope_deg", "corridor", "start", "gates", "finish",
+            "skier", "penalty", "mesh", "clearance", "model"});
+  Course c;
+  c.source = source_name;
+  const json& format = top.required("format");
+  if (!format.is_string() || format.get<std::string>() != kFormat) {
+    top.fail("/format", std::string("expected \"") + kFormat + "\", got " + format.dump());
+  }
+  c.name = top.string("name", std::filesystem::path(source_name).stem().string());
+  c.description = top.string("description", "");
+  c.slope_deg = top.number("slope_deg");
+  if (!(c.slope_deg > 0 && c.slope_deg < 90)) top.fail("/slope_deg", "slope must be in (0, 90) degrees, got " + fmt(c.slope_deg));
+
+  {
+    ObjectReader r(source_name, top.required("corridor"), "/corridor");
+    r.only({"x_min", "x_max"});
+    c.corridor_x_min_m = r.number("x_min");
+    c.corridor_x_max_m = r.number("x_max");
+    if (!(c.corridor_x_min_m < c.corridor_x_max_m)) {
+      r.fail("/corridor/x_max", "x_max (" + fmt(c.corridor_x_max_m) + ") must exceed x_min (" + fmt(c.corridor_x_min_m) + ")");
+    }
+  }
+  auto inside = [&](double x) { return x >= c.corridor_x_min_m && x <= c.corridor_x_max_m; };
+  const std::string corridor_text = "[" + fmt(c.corridor_x_min_m) + ", " + fmt(c.corridor_x_max_m) + "]";
+  {
+    ObjectReader r(source_name, top.required("start"), "/start");
+    r.only({"x", "y"});
+    c.start_x_m = r.number("x");
+    c.start_y_m = r.number("y");
+    if (!inside(c.start_x_m)) r.fail("/start/x", "start x " + fmt(c.start_x_m) + " is outside the corridor " + corridor_text);
+  }
+  {
+    ObjectReader r(source_name, top.required("finish"), "/finish");
+    r.only({"x_min", "x_max", "y"});
+    c.finish_x_min_m = r.number("x_min");
+    c.finish_x_max_m = r.number("x_max");
+    c.finish_y_m = r.number("y");
+    if (c.finish_x_min_m > c.finish_x_max_m) r.fail("/finish/x_max", "x_max (" + fmt(c.finish_x_max_m) + ") must not be less than x_min (" + fmt(c.finish_x_min_m) + ")");
+    if (!inside(c.finish_x_min_m)) r.fail("/finish/x_min", "finish x_min " + fmt(c.finish_x_min_m) + " is outside the corridor " + corridor_text);
+    if (!inside(c.finish_x_max_m)) r.fail("/finish/x_max", "finish x_max " + fmt(c.finish_x_max_m) + " is outside the corridor " + corridor_text);
+    if (!(c.finish_y_m > c.start_y_m)) r.fail("/finish/y", "finish y (" + fmt(c.finish_y_m) + ") must be below the start, y > " + fmt(c.start_y_m));
+  }
+  c.clearance_m = top.number("clearance", 0.0);
+  if (c.clearance_m < 0) top.fail("/clearance", "clearance must be >= 0 m, got " + fmt(c.clearance_m));
+  if (top.has("model")) {
+    const json& m = top.raw("model");
+    const auto kind = m.is_string() ? parse_segment_model(m.get<std::string>()) : std::nullopt;
+    if (!kind) top.fail("/model", "expected \"closed\" or \"numeric\", got " + m.dump());
+    c.model = *kind;
+  }
+  if (top.has("skier")) parse_skier(ObjectReader(source_name, top.raw("skier"), "/skier"), c.skier);
+  if (top.has("penalty")) parse_penalty(ObjectReader(source_name, top.raw("penalty"), "/penalty"), c.penalty);
+  if (top.has("mesh")) {
+    ObjectReader r(source_name, top.raw("mesh"), "/mesh");
+    r.only({"columns", "rows_between"});
+    c.columns = r.integer("columns", c.columns);
+    if (c.columns < 2 || c.columns > kMaxColumns) r.fail("/mesh/columns", "columns must be in [2, " + std::to_string(kMaxColumns) + "], got " + std::to_string(c.columns));
+    c.rows_between = r.integer("rows_between", c.rows_between);
+    if (c.rows_between < 0 || c.rows_between > kMaxRowsBetween) r.fail("/mesh/rows_between", "rows_between must be in [0, " + std::to_string(kMaxRowsBetween) + "], got " + std::to_string(c.rows_between));
+  }
+  if (top.has("gates")) {
+    const json& gates = top.raw("gates");
+    if (!gates.is_array()) top.fail("/gates", "expected an array, got " + ObjectReader::type_name(gates));
+    double prev_y = c.start_y_m;
+    for (std::size_t gi = 0; gi < gates.size(); ++gi) {
+      const std::string ptr = "/gates/" + std::to_string(gi);
+      ObjectReader r(source_name, gates[gi], ptr);
+      r.only({"x", "y", "pass", "width"});
+      Gate g;
+      g.x_m = r.number("x");
+      g.y_m = r.number("y");
+      const json& pass = r.required("pass");
+      const std::string pass_text = pass.is_string() ? pass.get<std::string>() : "";
+      if (pass_text == "left") g.pass = GatePass::kLeft;
+      else if (pass_text == "right") g.pass = GatePass::kRight;
+      else if (pass_text == "through") g.pass = GatePass::kThrough;
+      else r.fail(ptr + "/pass", "expected \"left\", \"right\" or \"through\", got " + pass.dump());
+      g.width_m = r.optional_number("width");
+      if (!inside(g.x_m)) r.fail(ptr + "/x", "gate x " + fmt(g.x_m) + " is outside the corridor " + corridor_text);
+      if (!(g.y_m > prev_y)) {
+        r.fail(ptr + "/y", "gate y " + fmt(g.y_m) + " must be greater than " + fmt(prev_y) + (gi == 0 ? " (the start)" : " (the previous gate)"));
+      }
+      if (!(g.y_m < c.finish_y_m)) r.fail(ptr + "/y", "gate y " + fmt(g.y_m) + " must be above the finish (y < " + fmt(c.finish_y_m) + ")");
+      prev_y = g.y_m;
+      if (g.width_m) {
+        if (g.pass == GatePass::kThrough) r.fail(ptr + "/width", "a \"through\" gate is a point and takes no width");
+        if (*g.width_m < 0) r.fail(ptr + "/width", "width must not be negative, got " + fmt(*g.width_m));
+        if (!(*g.width_m > c.clearance_m)) r.fail(ptr + "/width", "width (" + fmt(*g.width_m) + ") must exceed the clearance (" + fmt(c.clearance_m) + ")");
+      }
+      if (g.pass == GatePass::kThrough) {
+        g.line_x_min_m = g.line_x_max_m = g.x_m;
+      } else if (g.pass == GatePass::kRight) {
+        g.line_x_min_m = g.x_m + c.clearance_m;
+        g.line_x_max_m = g.width_m ? g.x_m + *g.width_m : c.corridor_x_max_m;
+      } else {
+        g.line_x_max_m = g.x_m - c.clearance_m;
+        g.line_x_min_m = g.width_m ? g.x_m - *g.width_m : c.corridor_x_min_m;
+      }
+      if (!inside(g.line_x_min_m) || !inside(g.line_x_max_m)) {
+        r.fail(g.width_m ? ptr + "/width" : ptr + "/x", "gate line [" + fmt(g.line_x_min_m) + ", " + fmt(g.line_x_max_m) + "] leaves the corridor " + corridor_text);
+      }
+      if (g.pass != GatePass::kThrough && !(g.line_x_min_m < g.line_x_max_m)) {
+        r.fail(ptr + "/x", "gate line is empty: the pole plus clearance reaches the corridor edge");
+      }
+      c.gates.push_back(g);
+    }
+  }
+  return c;
+}
+
+std::vector<std::string> embedded_course_names() {
+  std::vector<std::string> names;
+  for (const auto& f : embedded::examples()) {
+    const std::string n(f.name);
+    if (n.size() > 5 && n.substr(n.size() - 5) == ".json") names.push_back(n);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Course load_course(const std::string& path_or_embedded) {
+  constexpr std::string_view kPrefix = "embedded:";
+  if (path_or_embedded.rfind(kPrefix, 0) == 0) {
+    std::string name = path_or_embedded.substr(kPrefix.size());
+    if (name.size() < 5 || name.substr(name.size() - 5) != ".json") name += ".json";
+    const auto file = core::find_embedded(embedded::examples(), name);
+    if (!file) {
+      std::string list;
+      for (const auto& n : embedded_course_names()) list += (list.empty() ? "" : ", ") + n;
+      throw core::InputError(path_or_embedded, "no embedded course \"" + name + "\" (embedded: " + list + ")");
+    }
+    return parse_course(file->data, "embedded:" + name);
+  }
+  return parse_course(core::read_file(path_or_embedded, kMaxCourseBytes), path_or_embedded);
+}
+
+}  // namespace optiline::ski

@@ -1,0 +1,459 @@
+// Serial dynamic programming over the mesh: R. Debski, AMCS 24(3), 2014, Algorithms 1-4, with the
+// relaxation order, tie-breaks, dominance and exact mode fixed in SKI.md section 4 and dp.hpp.
+//
+// Layout: the values of an edge row are stored end-node major (edge i -> j of row e at
+// j * n(e) + i), so the predecessors (k -> i) of every edge leaving node i are contiguous in k and
+// the predecessor loop streams through T, carry * V and the predecessor's unit vector. Per-edge
+// constants (length, direction, acceleration, exp(-2kl), ...) are computed once per edge and
+// hoisted out of the predecessor loop. Only two rows of values are alive; back-pointers are kept
+// for every row (uint16: the mesh has at most 4096 columns).
+#include "ski/dp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <tuple>
+
+#include "ski/closed_form.hpp"
+#include "ski/segment_model.hpp"
+
+namespace optiline::ski {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::uint16_t kNoPred = 0xFFFF;
+
+/** Physical constants shared by every segment. */
+struct Physics {
+  double g_sin_alpha = 0, g_mu_cos_alpha = 0, k_per_m = 0, carry = 1;
+  double acceleration(double cos_beta) const { return g_sin_alpha * cos_beta - g_mu_cos_alpha; }
+};
+
+Physics make_physics(const DpOptions& o) {
+  const double alpha = o.slope_deg * (M_PI / 180.0);
+  Physics p;
+  p.g_sin_alpha = o.skier.g_mps2 * std::sin(alpha);
+  p.g_mu_cos_alpha = o.skier.g_mps2 * o.skier.mu * std::cos(alpha);
+  p.k_per_m = o.skier.k_per_m;
+  p.carry = o.skier.carry;
+  return p;
+}
+
+/** Unit direction and length of every edge of edge row e, end-node major (j * n(e) + i). */
+struct EdgeRow {
+  int n_from = 0, n_to = 0;
+  std::vector<double> ux, uy, l;
+};
+
+EdgeRow make_edge_row(const Mesh& mesh, int e) {
+  const MeshRow& a = mesh.rows[static_cast<std::size_t>(e)];
+  const MeshRow& b = mesh.rows[static_cast<std::size_t>(e + 1)];
+  EdgeRow er;
+  er.n_from = static_cast<int>(a.x_m.size());
+  er.n_to = static_cast<int>(b.x_m.size());
+  const std::size_t n = static_cast<std::size_t>(er.n_from) * static_cast<std::size_t>(er.n_to);
+  er.ux.resize(n);
+  er.uy.resize(n);
+  er.l.resize(n);
+  const double dy = b.y_m - a.y_m;
+  for (int j = 0; j < er.n_to; ++j) {
+    for (int i = 0; i < er.n_from; ++i) {
+      const std::size_t idx = static_cast<std::size_t>(j) * er.n_from + i;
+      const double dx = b.x_m[static_cast<std::size_t>(j)] - a.x_m[static_cast<std::size_t>(i)];
+      const double l = std::sqrt(dx * dx + dy * dy);
+      er.ux[idx] = dx / l;
+      er.uy[idx] = dy / l;
+      er.l[idx] = l;
+    }
+  }
+  return er;
+}
+
+/** Turn factor with the power as a template constant where it is a small integer, so the
+ *  predecessor loop needs no pow() call. kP = 0: no elimination (f = 1); kP = -1: any power. */
+template <int kP>
+inline double factor(double c, const TurnPenalty& p) noexcept {
+  if constexpr (kP == 0) {
+    return 1.0;
+  } else {
+    if (c >= p.upper) return 1.0;
+    if (!(c > p.lower)) return 0.0;
+    if constexpr (kP < 0) {
+      return std::pow(c, p.power);
+    } else {
+      double r = c;
+      for (int b = 1; b < kP; ++b) r *= c;
+      return r;
+    }
+  }
+}
+
+/** Per-edge work shared by the kernels. */
+struct Best {
+  double t = kInf, v = 0;
+  std::uint16_t k = kNoPred;
+  std::int64_t sims = 0;
+};
+
+/** Closed-form predecessor loop for one edge (the hot loop: Theta(R C^3) calls in total). */
+template <int kP>
+inline Best relax_closed(int np, const double* __restrict tp, const double* __restrict cv,
+                         const double* __restrict upx, const double* __restrict upy, double ux,
+                         double uy, const ClosedSegment& cs, const TurnPenalty& pen) noexcept {
+  Best b;
+  for (int k = 0; k < np; ++k) {
+    const double t_pred = tp[k];
+    if (!(t_pred < kInf)) continue;
+    const double f = factor<kP>(upx[k] * ux + upy[k] * uy, pen);
+    const SegmentResult r = closed_evaluate(cs, cv[k] * f);
+    ++b.sims;
+    if (!r.feasible) continue;
+    const double cand = t_pred + r.t_s;
+    if (cand < b.t) {
+      b.t = cand;
+      b.v = r.v1_mps;
+      b.k = static_cast<std::uint16_t>(k);
+    }
+  }
+  return b;
+}
+
+/** Black-box predecessor loop (numeric model). Every predecessor with turn factor 0 enters at
+ *  rest, so its segment is simulated once per edge (eq. 30 where it is exact). */
+template <int kP>
+Best relax_model(int np, const double* tp, const double* cv, const double* upx, const double* upy,
+                 double ux, double uy, double l, double a, double k_per_m, const SegmentModel& m,
+                 const TurnPenalty& pen) {
+  Best b;
+  SegmentResult rest;
+  bool have_rest = false;
+  for (int k = 0; k < np; ++k) {
+    const double t_pred = tp[k];
+    if (!(t_pred < kInf)) continue;
+    const double f = factor<kP>(upx[k] * ux + upy[k] * uy, pen);
+    const double v0 = cv[k] * f;
+    SegmentResult r;
+    if (v0 == 0) {
+      if (!have_rest) {
+        rest = m.simulate(l, a, k_per_m, 0.0);
+        have_rest = true;
+        ++b.sims;
+      }
+      r = rest;
+    } else {
+      r = m.simulate(l, a, k_per_m, v0);
+      ++b.sims;
+    }
+    if (!r.feasible) continue;
+    const double cand = t_pred + r.t_s;
+    if (cand < b.t) {
+      b.t = cand;
+      b.v = r.v1_mps;
+      b.k = static_cast<std::uint16_t>(k);
+    }
+  }
+  return b;
+}
+
+/** The min-T-per-edge DP (the paper's), templated on the turn-factor power. */
+template <int kP>
+DpSolution solve_heuristic(const Mesh& mesh, const DpOptions& opt) {
+  const Physics ph = make_physics(opt);
+  const int rows = mesh.row_count();
+  const int edge_rows = rows - 1;
+  std::unique_ptr<SegmentModel> model;
+  if (opt.model == SegmentModelKind::kNumeric) model = make_segment_model(SegmentModelKind::kNumeric);
+  const bool closed = !model;
+  const double numeric_tol = opt.numeric_rel_tol;
+
+  std::vector<std::vector<std::uint16_t>> back(static_cast<std::size_t>(edge_rows));
+  std::vector<double> t_prev, v_prev, t_cur, v_cur;
+  EdgeRow prev_geom, geom;
+  std::vector<double> cv;
+  DpSolution sol;
+  auto simulate_one = [&](double l, double a, double v0) {
+    return closed ? closed_evaluate(ClosedSegment::make(l, a, ph.k_per_m), v0)
+                  : simulate_numeric(l, a, ph.k_per_m, v0, numeric_tol);
+  };
+
+  for (int e = 0; e < edge_rows; ++e) {
+    geom = make_edge_row(mesh, e);
+    const int nf = geom.n_from, nt = geom.n_to;
+    const std::size_t n = static_cast<std::size_t>(nf) * static_cast<std::size_t>(nt);
+    t_cur.assign(n, kInf);
+    v_cur.assign(n, 0.0);
+    auto& bp = back[static_cast<std::size_t>(e)];
+    bp.assign(n, kNoPred);
+    if (e == 0) {
+      for (std::size_t idx = 0; idx < n; ++idx) {
+        const SegmentResult r = simulate_one(geom.l[idx], ph.acceleration(geom.uy[idx]), 0.0);
+        ++sol.simulations;
+        if (r.feasible) {
+          t_cur[idx] = r.t_s;
+          v_cur[idx] = r.v1_mps;
+        }
+      }
+    } else {
+      const int np = prev_geom.n_from;
+      cv.resize(static_cast<std::size_t>(np));
+      for (int i = 0; i < nf; ++i) {
+        const std::size_t pbase = static_cast<std::size_t>(i) * np;
+        const double* tp = t_prev.data() + pbase;
+        const double* upx = prev_geom.ux.data() + pbase;
+        const double* upy = prev_geom.uy.data() + pbase;
+        for (int k = 0; k < np; ++k) cv[static_cast<std::size_t>(k)] = ph.carry * v_prev[pbase + k];
+        for (int j = 0; j < nt; ++j) {
+          const std::size_t idx = static_cast<std::size_t>(j) * nf + i;
+          const double ux = geom.ux[idx], uy = geom.uy[idx], l = geom.l[idx];
+          const double a = ph.acceleration(uy);
+          Best b;
+          if (closed) {
+            const ClosedSegment cs = ClosedSegment::make(l, a, ph.k_per_m);
+            b = relax_closed<kP>(np, tp, cv.data(), upx, upy, ux, uy, cs, opt.penalty);
+          } else {
+            b = relax_model<kP>(np, tp, cv.data(), upx, upy, ux, uy, l, a, ph.k_per_m, *model,
+                                opt.penalty);
+          }
+          sol.simulations += b.sims;
+          t_cur[idx] = b.t;
+          v_cur[idx] = b.v;
+          bp[idx] = b.k;
+        }
+      }
+    }
+    std::swap(t_prev, t_cur);
+    std::swap(v_prev, v_cur);
+    std::swap(prev_geom, geom);
+    if (opt.progress) opt.progress(e + 1, edge_rows);
+  }
+
+  // Answer: least T in the last edge row, i ascending then j ascending, strict less-than.
+  const int nf = prev_geom.n_from, nt = prev_geom.n_to;
+  double best = kInf;
+  int bi = -1, bj = -1;
+  for (int i = 0; i < nf; ++i) {
+    for (int j = 0; j < nt; ++j) {
+      const double t = t_prev[static_cast<std::size_t>(j) * nf + i];
+      if (t < best) {
+        best = t;
+        bi = i;
+        bj = j;
+      }
+    }
+  }
+  if (bi < 0) return sol;
+  std::vector<int> nodes(static_cast<std::size_t>(rows));
+  nodes[static_cast<std::size_t>(rows - 1)] = bj;
+  nodes[static_cast<std::size_t>(rows - 2)] = bi;
+  for (int e = edge_rows - 1; e >= 1; --e) {
+    const int from = nodes[static_cast<std::size_t>(e)], to = nodes[static_cast<std::size_t>(e + 1)];
+    const int n_from = mesh.size(e);
+    nodes[static_cast<std::size_t>(e - 1)] =
+        back[static_cast<std::size_t>(e)][static_cast<std::size_t>(to) * n_from + from];
+  }
+  const std::int64_t sims = sol.simulations;
+  sol = simulate_line(mesh, opt, nodes);
+  sol.simulations = sims;
+  return sol;
+}
+
+/** One Pareto label: arrival time and exit speed of a path ending with an edge. */
+struct Label {
+  double t = 0, v = 0;
+  std::uint16_t pred_k = kNoPred;  ///< predecessor edge's start node
+  std::uint32_t pred_label = 0;    ///< index in the predecessor edge's label list
+};
+
+/** Keeps the labels no other label dominates (T' <= T and V' >= V); deterministic order:
+ *  T ascending, then V descending, then generation order. */
+void pareto_filter(std::vector<Label>& labels) {
+  std::stable_sort(labels.begin(), labels.end(), [](const Label& x, const Label& y) {
+    if (x.t != y.t) return x.t < y.t;
+    return x.v > y.v;
+  });
+  std::size_t out = 0;
+  double best_v = -1;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i].v > best_v) {
+      best_v = labels[i].v;
+      labels[out++] = labels[i];
+    }
+  }
+  labels.resize(out);
+}
+
+DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
+  const Physics ph = make_physics(opt);
+  const int rows = mesh.row_count();
+  const int edge_rows = rows - 1;
+  const bool closed = opt.model == SegmentModelKind::kClosed;
+  DpSolution sol;
+  // labels[e][edge index j * n_from + i]
+  std::vector<std::vector<std::vector<Label>>> labels(static_cast<std::size_t>(edge_rows));
+  EdgeRow prev_geom, geom;
+  std::vector<Label> buffer;
+  for (int e = 0; e < edge_rows; ++e) {
+    geom = make_edge_row(mesh, e);
+    const int nf = geom.n_from, nt = geom.n_to;
+    auto& cur = labels[static_cast<std::size_t>(e)];
+    cur.assign(static_cast<std::size_t>(nf) * nt, {});
+    for (int i = 0; i < nf; ++i) {
+      for (int j = 0; j < nt; ++j) {
+        const std::size_t idx = static_cast<std::size_t>(j) * nf + i;
+        const double ux = geom.ux[idx], uy = geom.uy[idx], l = geom.l[idx];
+        const double a = ph.acceleration(uy);
+        const ClosedSegment cs = ClosedSegment::make(l, a, ph.k_per_m);
+        auto sim = [&](double v0) {
+          ++sol.simulations;
+          return closed ? closed_evaluate(cs, v0)
+                        : simulate_numeric(l, a, ph.k_per_m, v0, opt.numeric_rel_tol);
+        };
+        buffer.clear();
+        if (e == 0) {
+          const SegmentResult r = sim(0.0);
+          if (r.feasible) buffer.push_back({r.t_s, r.v1_mps, kNoPred, 0});
+        } else {
+          const int np = prev_geom.n_from;
+          const auto& prev = labels[static_cast<std::size_t>(e - 1)];
+          for (int k = 0; k < np; ++k) {
+            const std::size_t pidx = static_cast<std::size_t>(i) * np + k;
+            const auto& pl = prev[pidx];
+            if (pl.empty()) continue;
+            const double c = prev_geom.ux[pidx] * ux + prev_geom.uy[pidx] * uy;
+            const double f = turn_factor(opt.penalty, opt.no_elimination, c);
+            if (f == 0) {
+              // All of this edge's labels enter at rest: only the fastest can matter.
+              const SegmentResult r = sim(0.0);
+              if (r.feasible) buffer.push_back({pl[0].t + r.t_s, r.v1_mps, static_cast<std::uint16_t>(k), 0});
+              continue;
+            }
+            for (std::size_t q = 0; q < pl.size(); ++q) {
+              const SegmentResult r = sim(ph.carry * pl[q].v * f);
+              if (r.feasible) {
+                buffer.push_back({pl[q].t + r.t_s, r.v1_mps, static_cast<std::uint16_t>(k),
+                                  static_cast<std::uint32_t>(q)});
+              }
+            }
+          }
+        }
+        pareto_filter(buffer);
+        sol.labels += static_cast<std::int64_t>(buffer.size());
+        sol.max_labels_per_edge = std::max<std::int64_t>(sol.max_labels_per_edge, static_cast<std::int64_t>(buffer.size()));
+        cur[idx] = buffer;
+      }
+    }
+    std::swap(prev_geom, geom);
+    if (opt.progress) opt.progress(e + 1, edge_rows);
+  }
+  const int nf = prev_geom.n_from, nt = prev_geom.n_to;
+  const auto& last = labels[static_cast<std::size_t>(edge_rows - 1)];
+  double best = kInf;
+  int bi = -1, bj = -1;
+  for (int i = 0; i < nf; ++i) {
+    for (int j = 0; j < nt; ++j) {
+      const auto& l = last[static_cast<std::size_t>(j) * nf + i];
+      if (!l.empty() && l[0].t < best) {
+        best = l[0].t;
+        bi = i;
+        bj = j;
+      }
+    }
+  }
+  if (bi < 0) return sol;
+  std::vector<int> nodes(static_cast<std::size_t>(rows));
+  nodes[static_cast<std::size_t>(rows - 1)] = bj;
+  nodes[static_cast<std::size_t>(rows - 2)] = bi;
+  std::uint32_t q = 0;
+  for (int e = edge_rows - 1; e >= 1; --e) {
+    const int from = nodes[static_cast<std::size_t>(e)], to = nodes[static_cast<std::size_t>(e + 1)];
+    const Label& lab = labels[static_cast<std::size_t>(e)][static_cast<std::size_t>(to) * mesh.size(e) + from][q];
+    nodes[static_cast<std::size_t>(e - 1)] = lab.pred_k;
+    q = lab.pred_label;
+  }
+  const auto stats = std::make_tuple(sol.simulations, sol.labels, sol.max_labels_per_edge);
+  sol = simulate_line(mesh, opt, nodes);
+  std::tie(sol.simulations, sol.labels, sol.max_labels_per_edge) = stats;
+  return sol;
+}
+
+}  // namespace
+
+double turn_factor(const TurnPenalty& penalty, bool no_elimination, double cos_delta) noexcept {
+  if (no_elimination) return 1.0;
+  // Small integer powers by repeated multiplication, exactly as the DP's specialised loops.
+  switch (static_cast<int>(penalty.power)) {
+    case 1: if (penalty.power == 1) return factor<1>(cos_delta, penalty); break;
+    case 2: if (penalty.power == 2) return factor<2>(cos_delta, penalty); break;
+    case 3: if (penalty.power == 3) return factor<3>(cos_delta, penalty); break;
+    case 4: if (penalty.power == 4) return factor<4>(cos_delta, penalty); break;
+    case 5: if (penalty.power == 5) return factor<5>(cos_delta, penalty); break;
+    case 6: if (penalty.power == 6) return factor<6>(cos_delta, penalty); break;
+    case 7: if (penalty.power == 7) return factor<7>(cos_delta, penalty); break;
+    case 8: if (penalty.power == 8) return factor<8>(cos_delta, penalty); break;
+    default: break;
+  }
+  return factor<-1>(cos_delta, penalty);
+}
+
+DpSolution simulate_line(const Mesh& mesh, const DpOptions& opt, const std::vector<int>& nodes) {
+  const Physics ph = make_physics(opt);
+  const int rows = mesh.row_count();
+  DpSolution sol;
+  sol.nodes = nodes;
+  sol.t_s.assign(static_cast<std::size_t>(rows), 0.0);
+  sol.v_in_mps.assign(static_cast<std::size_t>(rows), 0.0);
+  sol.v_out_mps.assign(static_cast<std::size_t>(rows), 0.0);
+  if (static_cast<int>(nodes.size()) != rows) return sol;
+  double t = 0, pux = 0, puy = 0;
+  for (int e = 0; e + 1 < rows; ++e) {
+    const MeshRow& a = mesh.rows[static_cast<std::size_t>(e)];
+    const MeshRow& b = mesh.rows[static_cast<std::size_t>(e + 1)];
+    const int i = nodes[static_cast<std::size_t>(e)], j = nodes[static_cast<std::size_t>(e + 1)];
+    if (i < 0 || i >= static_cast<int>(a.x_m.size()) || j < 0 || j >= static_cast<int>(b.x_m.size())) return sol;
+    const double dx = b.x_m[static_cast<std::size_t>(j)] - a.x_m[static_cast<std::size_t>(i)];
+    const double dy = b.y_m - a.y_m;
+    const double l = std::sqrt(dx * dx + dy * dy);
+    const double ux = dx / l, uy = dy / l;
+    double v0 = 0;
+    if (e > 0) {
+      // Same operations, in the same order, as the DP's predecessor loop.
+      const double f = turn_factor(opt.penalty, opt.no_elimination, pux * ux + puy * uy);
+      v0 = ph.carry * sol.v_in_mps[static_cast<std::size_t>(e)] * f;
+    }
+    sol.v_out_mps[static_cast<std::size_t>(e)] = v0;
+    const double acc = ph.acceleration(uy);
+    const SegmentResult r = opt.model == SegmentModelKind::kClosed
+                                ? closed_evaluate(ClosedSegment::make(l, acc, ph.k_per_m), v0)
+                                : simulate_numeric(l, acc, ph.k_per_m, v0, opt.numeric_rel_tol);
+    ++sol.simulations;
+    if (!r.feasible) return sol;
+    t += r.t_s;
+    sol.t_s[static_cast<std::size_t>(e + 1)] = t;
+    sol.v_in_mps[static_cast<std::size_t>(e + 1)] = r.v1_mps;
+    pux = ux;
+    puy = uy;
+  }
+  sol.v_out_mps[static_cast<std::size_t>(rows - 1)] = sol.v_in_mps[static_cast<std::size_t>(rows - 1)];
+  sol.feasible = true;
+  sol.time_s = t;
+  return sol;
+}
+
+DpSolution solve_dp_serial(const Mesh& mesh, const DpOptions& options) {
+  if (options.exact) return solve_exact(mesh, options);
+  if (options.no_elimination) return solve_heuristic<0>(mesh, options);
+  const double p = options.penalty.power;
+  if (p == 1) return solve_heuristic<1>(mesh, options);
+  if (p == 2) return solve_heuristic<2>(mesh, options);
+  if (p == 3) return solve_heuristic<3>(mesh, options);
+  if (p == 4) return solve_heuristic<4>(mesh, options);
+  if (p == 5) return solve_heuristic<5>(mesh, options);
+  if (p == 6) return solve_heuristic<6>(mesh, options);
+  if (p == 7) return solve_heuristic<7>(mesh, options);
+  if (p == 8) return solve_heuristic<8>(mesh, options);
+  return solve_heuristic<-1>(mesh, options);
+}
+
+}  // namespace optiline::ski
