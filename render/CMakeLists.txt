@@ -1,1 +1,11 @@
-# 2-D plates (Cairo) and 3-D plates (OSMesa). Reads only src/model structs.
+# 2-D plates (Cairo) and 3-D plates (OSMesa). Reads only src/model structs: render/ never
+# includes xc/, ski/, cl/ or geo/ headers (tests/render/layering_test.cpp checks it).
+optiline_embed(optiline_render_fonts NAME fonts FILES "${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf")
+
+file(GLOB render_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/cairo/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp")
+add_library(optiline_render STATIC ${render_srcs})
+target_include_directories(optiline_render PUBLIC "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}")
+target_link_libraries(optiline_render
+  PUBLIC optiline_core optiline_model PkgConfig::CAIRO
+  PRIVATE optiline_warnings optiline_render_fonts PkgConfig::FREETYPE PkgConfig::OSMESA)

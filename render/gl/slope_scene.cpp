@@ -1,0 +1,279 @@
+#include "render/gl/slope_scene.hpp"
+
+#include <GL/gl.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/cairo/cairo_handles.hpp"
+#include "render/cairo/draw.hpp"
+#include "render/gl/scene.hpp"
+#include "render/ski_plates.hpp"
+
+namespace optiline::render {
+namespace {
+
+using gl::Vec3;
+constexpr int kSupersample = 2;
+constexpr double kHeaderPx = 72;
+
+/** Slope-plane coordinates (x across, y down the fall line, m) to world (z up). */
+struct SlopeFrame {
+  double sin_a = 0, cos_a = 1;
+  Vec3 at(double x, double y, double lift = 0) const {
+    // The slope normal is (0, sin a, cos a); lifting along it keeps overlays off the snow.
+    return {x, y * cos_a + lift * sin_a, -y * sin_a + lift * cos_a};
+  }
+};
+
+Rgb pass_color(const std::string& pass) {
+  if (pass == "left") return palette::kLeftPole;
+  if (pass == "right") return palette::kRightPole;
+  return palette::kInk;
+}
+
+void ribbon(const SlopeFrame& f, const std::vector<model::SkiNode>& line, double half_w,
+            double lift, double v_min, double v_max, bool dashed, const Rgb* solid) {
+  if (line.size() < 2) return;
+  const double span = v_max > v_min ? v_max - v_min : 1;
+  double along = 0;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const auto& a = line[i];
+    const auto& b = line[i + 1];
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double len = std::hypot(dx, dy);
+    if (len <= 0) continue;
+    const double nx = -dy / len * half_w, ny = dx / len * half_w;
+    // Dashes of 2 m with 1.5 m gaps, cut within segments.
+    const int pieces = dashed ? std::max(1, static_cast<int>(std::ceil(len / 0.5))) : 1;
+    for (int p = 0; p < pieces; ++p) {
+      const double t0 = static_cast<double>(p) / pieces, t1 = static_cast<double>(p + 1) / pieces;
+      if (dashed && std::fmod(along + len * (t0 + t1) / 2, 3.5) > 2.0) continue;
+      const double x0 = a.x + dx * t0, y0 = a.y + dy * t0, x1 = a.x + dx * t1, y1 = a.y + dy * t1;
+      const double v0 = a.v_mps + (b.v_mps - a.v_mps) * t0, v1 = a.v_mps + (b.v_mps - a.v_mps) * t1;
+      const Rgb c0 = solid ? *solid : colormap((v0 - v_min) / span);
+      const Rgb c1 = solid ? *solid : colormap((v1 - v_min) / span);
+      glBegin(GL_QUADS);
+      gl::gl_color(c0);
+      Vec3 p0 = f.at(x0 - nx, y0 - ny, lift), p1 = f.at(x0 + nx, y0 + ny, lift);
+      glVertex3d(p0.x, p0.y, p0.z);
+      glVertex3d(p1.x, p1.y, p1.z);
+      gl::gl_color(c1);
+      Vec3 p2 = f.at(x1 + nx, y1 + ny, lift), p3 = f.at(x1 - nx, y1 - ny, lift);
+      glVertex3d(p2.x, p2.y, p2.z);
+      glVertex3d(p3.x, p3.y, p3.z);
+      glEnd();
+    }
+    along += len;
+  }
+}
+
+void quad(Vec3 a, Vec3 b, Vec3 c, Vec3 d, Rgb color) {
+  const Vec3 n = gl::cross(b - a, d - a);
+  gl::gl_color(color, gl::shade_for(n));
+  glBegin(GL_QUADS);
+  for (const Vec3& p : {a, b, c, d}) glVertex3d(p.x, p.y, p.z);
+  glEnd();
+}
+
+/** The rendered view and the camera that made it (for label placement). */
+struct SlopeView {
+  gl::RgbaImage image;
+  gl::Camera camera;
+  double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
+};
+
+SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, double v_max) {
+  const auto& c = r.course;
+  SlopeFrame f;
+  const double alpha = std::clamp(c.slope_deg, 0.0, 89.0) * M_PI / 180;
+  f.sin_a = std::sin(alpha);
+  f.cos_a = std::cos(alpha);
+  SlopeView view;
+  const double width_m = std::max(1.0, c.corridor_x_max - c.corridor_x_min);
+  const double len_m = std::max(1.0, std::abs(c.finish_y - c.start_y));
+  const double margin = std::max(2.0, 0.12 * width_m);
+  view.x_lo = c.corridor_x_min - margin;
+  view.x_hi = c.corridor_x_max + margin;
+  view.y_lo = std::min(c.start_y, c.finish_y) - 0.03 * len_m - 2;
+  view.y_hi = std::max(c.start_y, c.finish_y) + 0.03 * len_m + 2;
+  const double thickness = 0.02 * len_m + 2;
+  const double base_z = f.at(0, view.y_hi).z - thickness;
+  std::vector<Vec3> fit;
+  for (double x : {view.x_lo, view.x_hi}) {
+    for (double y : {view.y_lo, view.y_hi}) {
+      fit.push_back(f.at(x, y));
+      fit.push_back({x, f.at(x, y).y, base_z});
+    }
+  }
+  const Vec3 target = f.at(0.5 * (view.x_lo + view.x_hi), 0.5 * (view.y_lo + view.y_hi));
+  // From the skier's right, a little downhill and above: the fall line runs left to right across
+  // the wide canvas and the wedge's side shows the true inclination.
+  view.camera = gl::fit_camera(target, {1.0, 0.30, 0.80}, {0, 0, 1}, 28, w, h, fit, 0.03);
+  auto ctx = gl::create_offscreen_context(w * kSupersample, h * kSupersample);
+  gl::Camera cam = view.camera;
+  glViewport(0, 0, w * kSupersample, h * kSupersample);
+  glClearColor(1, 1, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glShadeModel(GL_SMOOTH);
+  glDisable(GL_LIGHTING);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  cam.load();
+  // The wedge: slope surface, the uphill end and both sides down to a level base.
+  const Rgb snow{0.95, 0.965, 0.99}, side{0.80, 0.84, 0.90};
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(2, 2);
+  auto down = [&](double x, double y) { return Vec3{x, f.at(x, y).y, base_z}; };
+  quad(f.at(view.x_lo, view.y_lo), f.at(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_hi),
+       f.at(view.x_lo, view.y_hi), {0.86, 0.89, 0.94});
+  quad(f.at(c.corridor_x_min, view.y_lo), f.at(c.corridor_x_max, view.y_lo),
+       f.at(c.corridor_x_max, view.y_hi), f.at(c.corridor_x_min, view.y_hi), snow);
+  quad(down(view.x_lo, view.y_lo), down(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_lo),
+       f.at(view.x_lo, view.y_lo), side);
+  quad(f.at(view.x_hi, view.y_lo), down(view.x_hi, view.y_lo), down(view.x_hi, view.y_hi),
+       f.at(view.x_hi, view.y_hi), side);
+  quad(f.at(view.x_lo, view.y_hi), down(view.x_lo, view.y_hi), down(view.x_lo, view.y_lo),
+       f.at(view.x_lo, view.y_lo), side);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  // Grid on the snow every 10 m down and 5 m across: depth cues and a scale.
+  glLineWidth(1.0f * kSupersample);
+  glBegin(GL_LINES);
+  gl::gl_color({0.62, 0.68, 0.78}, 1, 0.55);
+  for (double y = std::ceil(view.y_lo / 10) * 10; y <= view.y_hi; y += 10) {
+    const Vec3 a = f.at(view.x_lo, y, 0.01), b = f.at(view.x_hi, y, 0.01);
+    glVertex3d(a.x, a.y, a.z);
+    glVertex3d(b.x, b.y, b.z);
+  }
+  for (double x = std::ceil(view.x_lo / 5) * 5; x <= view.x_hi; x += 5) {
+    const Vec3 a = f.at(x, view.y_lo, 0.01), b = f.at(x, view.y_hi, 0.01);
+    glVertex3d(a.x, a.y, a.z);
+    glVertex3d(b.x, b.y, b.z);
+  }
+  glEnd();
+  glLineWidth(2.0f * kSupersample);
+  glBegin(GL_LINES);
+  gl::gl_color({0.30, 0.42, 0.62});
+  for (double x : {c.corridor_x_min, c.corridor_x_max}) {
+    const Vec3 a = f.at(x, view.y_lo, 0.02), b = f.at(x, view.y_hi, 0.02);
+    glVertex3d(a.x, a.y, a.z);
+    glVertex3d(b.x, b.y, b.z);
+  }
+  glEnd();
+  // Gate lines as translucent bands on the snow.
+  for (const auto& g : c.gates) {
+    const Rgb pc = pass_color(g.pass);
+    glBegin(GL_QUADS);
+    gl::gl_color(pc, 1, 0.25);
+    for (const Vec3& p : {f.at(g.line_x_min, g.y - 0.35, 0.03), f.at(g.line_x_max, g.y - 0.35, 0.03),
+                          f.at(g.line_x_max, g.y + 0.35, 0.03), f.at(g.line_x_min, g.y + 0.35, 0.03)}) {
+      glVertex3d(p.x, p.y, p.z);
+    }
+    glEnd();
+  }
+  // Finish: a chequered band.
+  {
+    const double fx0 = c.finish_x_min, fx1 = c.finish_x_max;
+    const int n = std::max(2, static_cast<int>((fx1 - fx0) / 0.6));
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < 2; ++j) {
+        const double xa = fx0 + (fx1 - fx0) * i / n, xb = fx0 + (fx1 - fx0) * (i + 1) / n;
+        const double ya = c.finish_y + (j - 1) * 0.6, yb = ya + 0.6;
+        glBegin(GL_QUADS);
+        gl::gl_color((i + j) % 2 ? Rgb{1, 1, 1} : palette::kInk);
+        for (const Vec3& p : {f.at(xa, ya, 0.03), f.at(xb, ya, 0.03), f.at(xb, yb, 0.03), f.at(xa, yb, 0.03)}) {
+          glVertex3d(p.x, p.y, p.z);
+        }
+        glEnd();
+      }
+    }
+  }
+  // Lines: casing first, then the speed colours on top.
+  const Rgb casing = palette::kInk;
+  const double scale = std::max(1.0, len_m / 150);  // keep lines visible on long courses
+  ribbon(f, r.no_elimination.line, 0.22 * scale, 0.05, v_min, v_max, true, nullptr);
+  ribbon(f, r.line, 0.50 * scale, 0.07, v_min, v_max, false, &casing);
+  ribbon(f, r.line, 0.36 * scale, 0.09, v_min, v_max, false, nullptr);
+  // Poles with a small panel on the side away from the line.
+  for (const auto& g : c.gates) {
+    const Rgb pc = pass_color(g.pass);
+    const Vec3 base = f.at(g.x, g.y);
+    gl::draw_pole(base, 1.9, 0.11, pc);
+    const double dir = g.pass == "left" ? 1 : -1;  // the panel hangs outside the passing side
+    quad({base.x, base.y, base.z + 1.9}, {base.x + dir * 0.75, base.y, base.z + 1.9},
+         {base.x + dir * 0.75, base.y, base.z + 1.15}, {base.x, base.y, base.z + 1.15}, pc);
+  }
+  const Vec3 start = f.at(c.start_x, c.start_y);
+  gl::draw_pole(start, 1.2, 0.25, palette::kGood);
+  view.image = gl::downsample(ctx->read_pixels(), kSupersample);
+  return view;
+}
+
+void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, int w, int h) {
+  std::string sub = "slope " + fmt(r.course.slope_deg, 1) + "° drawn at true inclination, seen "
+                    "from the skier's right; corridor " +
+                    fmt(r.course.corridor_x_max - r.course.corridor_x_min, 0) +
+                    " m wide; snow grid 10 m × 5 m";
+  draw_plate_header(cr, w, h, "3-D view of the slope: " + r.course.name, sub);
+  SurfacePtr img(gl::to_cairo_surface(view.image));
+  cairo_set_source_surface(cr, img.get(), 0, kHeaderPx);
+  cairo_paint(cr);
+  // Labels where GL drew the pole tops.
+  for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
+    const auto& g = r.course.gates[gi];
+    SlopeFrame f;
+    const double alpha = std::clamp(r.course.slope_deg, 0.0, 89.0) * M_PI / 180;
+    f.sin_a = std::sin(alpha);
+    f.cos_a = std::cos(alpha);
+    const Vec3 top = f.at(g.x, g.y) + Vec3{0, 0, 2.3};
+    double px = 0, py = 0;
+    if (view.camera.project(top, px, py)) {
+      draw_label(cr, px, py + kHeaderPx - 4, "G" + std::to_string(gi + 1),
+                 {11, true, pass_color(g.pass)}, HAlign::kCenter, VAlign::kBottom);
+    }
+  }
+  double v_min = 0, v_max = 0;
+  for (const auto* line : {&r.line, &r.no_elimination.line}) {
+    for (const auto& n : *line) v_max = std::max(v_max, n.v_mps);
+  }
+  nice_range(v_min, v_max, 5);
+  draw_colorbar(cr, {w - 250.0, 120, 18, 200}, v_min, v_max, "speed (m/s)");
+  std::vector<LegendItem> items = {
+      {"optimal line", palette::kInk, LegendMark::kLine, 4},
+      {"no elimination", palette::kMuted, LegendMark::kDashed, 2.4},
+      {"pole, pass left", palette::kLeftPole, LegendMark::kDot, 5},
+      {"pole, pass right", palette::kRightPole, LegendMark::kDot, 5},
+      {"start", palette::kGood, LegendMark::kDot, 5},
+  };
+  draw_legend(cr, w - 260.0, 350, items);
+}
+
+}  // namespace
+
+Plate slope_3d_plate(std::shared_ptr<const model::SkiResult> result, const std::string& id) {
+  auto cache = std::make_shared<std::unique_ptr<SlopeView>>();
+  Plate p;
+  p.id = id;
+  p.title = "3-D view of the slope";
+  p.description = "The inclined slope at true angle with gates and both lines, coloured by speed "
+                  "(OSMesa off-screen rendering).";
+  p.width_px = kSkiSlope3dW;
+  p.height_px = kSkiSlope3dH;
+  p.draw = [result, cache](cairo_t* cr) {
+    if (!*cache) {
+      double v_min = 0, v_max = 0;
+      for (const auto* line : {&result->line, &result->no_elimination.line}) {
+        for (const auto& n : *line) v_max = std::max(v_max, n.v_mps);
+      }
+      nice_range(v_min, v_max, 5);
+      *cache = std::make_unique<SlopeView>(render_view(
+          *result, kSkiSlope3dW, kSkiSlope3dH - static_cast<int>(kHeaderPx), v_min, v_max));
+    }
+    draw_slope(cr, *result, **cache, kSkiSlope3dW, kSkiSlope3dH);
+  };
+  return p;
+}
+
+}  // namespace optiline::render

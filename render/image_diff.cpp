@@ -1,0 +1,163 @@
+#include "render/image_diff.hpp"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "render/cairo/cairo_handles.hpp"
+
+namespace optiline::render {
+namespace {
+
+struct ReadState {
+  const std::string* bytes;
+  std::size_t pos;
+};
+
+cairo_status_t read_chunk(void* closure, unsigned char* data, unsigned int length) {
+  auto* st = static_cast<ReadState*>(closure);
+  if (st->pos + length > st->bytes->size()) return CAIRO_STATUS_READ_ERROR;
+  std::memcpy(data, st->bytes->data() + st->pos, length);
+  st->pos += length;
+  return CAIRO_STATUS_SUCCESS;
+}
+
+cairo_status_t append_chunk(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+}  // namespace
+
+Image decode_png(const std::string& png_bytes, const std::string& name) {
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (png_bytes.size() < 8 || std::memcmp(png_bytes.data(), kSignature, 8) != 0) {
+    throw core::InputError(name, "not a PNG file (bad signature)");
+  }
+  ReadState st{&png_bytes, 0};
+  SurfacePtr s(cairo_image_surface_create_from_png_stream(read_chunk, &st));
+  if (!s || cairo_surface_status(s.get()) != CAIRO_STATUS_SUCCESS) {
+    throw core::InputError(name, std::string("cannot decode PNG: ") +
+                                     cairo_status_to_string(s ? cairo_surface_status(s.get())
+                                                              : CAIRO_STATUS_NO_MEMORY));
+  }
+  // Normalise every PNG flavour (RGB24, A8, ...) to ARGB32, then un-premultiply.
+  const int w = cairo_image_surface_get_width(s.get()), h = cairo_image_surface_get_height(s.get());
+  auto argb = own_surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h), "decode " + name);
+  {
+    auto cr = own_context(cairo_create(argb.get()), "decode " + name);
+    cairo_set_operator(cr.get(), CAIRO_OPERATOR_SOURCE);
+    cairo_set_source_surface(cr.get(), s.get(), 0, 0);
+    cairo_paint(cr.get());
+    check_context(cr.get(), "decode " + name);
+  }
+  cairo_surface_flush(argb.get());
+  Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+  const unsigned char* data = cairo_image_surface_get_data(argb.get());
+  const int stride = cairo_image_surface_get_stride(argb.get());
+  for (int y = 0; y < h; ++y) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < w; ++x) {
+      const std::uint32_t p = row[x];
+      const unsigned a = p >> 24, r = (p >> 16) & 255, g = (p >> 8) & 255, b = p & 255;
+      std::uint8_t* o = &img.rgba[(static_cast<std::size_t>(y) * w + x) * 4];
+      if (a == 0) {
+        o[0] = o[1] = o[2] = o[3] = 0;
+      } else {
+        o[0] = static_cast<std::uint8_t>(std::min(255u, (r * 255 + a / 2) / a));
+        o[1] = static_cast<std::uint8_t>(std::min(255u, (g * 255 + a / 2) / a));
+        o[2] = static_cast<std::uint8_t>(std::min(255u, (b * 255 + a / 2) / a));
+        o[3] = static_cast<std::uint8_t>(a);
+      }
+    }
+  }
+  return img;
+}
+
+Image read_png(const std::string& path) {
+  return decode_png(core::read_file(path, 256u << 20), path);
+}
+
+std::string encode_png(const Image& image) {
+  auto s = own_surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height),
+                       "encode PNG");
+  cairo_surface_flush(s.get());
+  unsigned char* data = cairo_image_surface_get_data(s.get());
+  const int stride = cairo_image_surface_get_stride(s.get());
+  for (int y = 0; y < image.height; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = &image.rgba[(static_cast<std::size_t>(y) * image.width + x) * 4];
+      const unsigned a = p[3];
+      row[x] = (a << 24) | (((p[0] * a + 127) / 255) << 16) | (((p[1] * a + 127) / 255) << 8) |
+               ((p[2] * a + 127) / 255);
+    }
+  }
+  cairo_surface_mark_dirty(s.get());
+  std::string out;
+  check_cairo(cairo_surface_write_to_png_stream(s.get(), append_chunk, &out), "encode PNG");
+  return out;
+}
+
+DiffResult compare_images(const Image& actual, const Image& expected, const DiffTolerance& tol) {
+  DiffResult r;
+  r.same_size = actual.width == expected.width && actual.height == expected.height &&
+                actual.rgba.size() == expected.rgba.size();
+  r.diff.width = actual.width;
+  r.diff.height = actual.height;
+  r.diff.rgba.assign(actual.rgba.size(), 255);
+  if (!r.same_size) {
+    r.pixels = static_cast<std::int64_t>(actual.width) * actual.height;
+    r.differing = r.pixels;
+    r.fraction = 1;
+    r.max_channel_delta = 255;
+    r.pass = false;
+    return r;
+  }
+  r.pixels = static_cast<std::int64_t>(actual.width) * actual.height;
+  for (std::int64_t i = 0; i < r.pixels; ++i) {
+    const std::uint8_t* a = &actual.rgba[static_cast<std::size_t>(i) * 4];
+    const std::uint8_t* e = &expected.rgba[static_cast<std::size_t>(i) * 4];
+    int delta = 0;
+    for (int c = 0; c < 4; ++c) delta = std::max(delta, std::abs(int(a[c]) - int(e[c])));
+    r.max_channel_delta = std::max(r.max_channel_delta, delta);
+    std::uint8_t* d = &r.diff.rgba[static_cast<std::size_t>(i) * 4];
+    if (delta > tol.channel_tol) {
+      ++r.differing;
+      d[0] = 230, d[1] = 20, d[2] = 30, d[3] = 255;
+    } else {
+      // Faded actual image, so the red marks can be located.
+      const int lum = (299 * a[0] + 587 * a[1] + 114 * a[2]) / 1000;
+      const auto faded = static_cast<std::uint8_t>(255 - (255 - lum) / 4);
+      d[0] = d[1] = d[2] = faded;
+      d[3] = 255;
+    }
+  }
+  r.fraction = r.pixels ? static_cast<double>(r.differing) / static_cast<double>(r.pixels) : 0;
+  r.pass = r.fraction <= tol.max_fraction;
+  return r;
+}
+
+std::string describe(const DiffResult& r, const DiffTolerance& tol) {
+  char buf[256];
+  if (!r.same_size) {
+    std::snprintf(buf, sizeof buf, "images differ in size (actual %dx%d)", r.diff.width, r.diff.height);
+    return buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "size %dx%d, differing %lld of %lld pixels (%.4f%%, allowed %.4f%%) beyond channel "
+                "tolerance %d, max channel delta %d",
+                r.diff.width, r.diff.height, static_cast<long long>(r.differing),
+                static_cast<long long>(r.pixels), 100 * r.fraction, 100 * tol.max_fraction,
+                tol.channel_tol, r.max_channel_delta);
+  return buf;
+}
+
+}  // namespace optiline::render

@@ -1,0 +1,49 @@
+#pragma once
+/** Pixel comparison of two images, shared by `optiline diff` and the golden-image tests:
+ *  decoded RGBA compared channel by channel with a tolerance, and a maximum fraction of pixels
+ *  allowed to differ beyond it (Mapnik / VTK style). */
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace optiline::render {
+
+/** A decoded image: straight (un-premultiplied) RGBA8, rows top first. */
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes
+};
+
+/** Decodes PNG bytes. Throws core::InputError(`name`, reason) when they are not a PNG. */
+Image decode_png(const std::string& png_bytes, const std::string& name);
+
+/** Reads and decodes a PNG file. Throws core::InputError. */
+Image read_png(const std::string& path);
+
+/** Encodes an image as PNG bytes. Throws core::OutputError. */
+std::string encode_png(const Image& image);
+
+/** How close two images must be. */
+struct DiffTolerance {
+  int channel_tol = 0;         ///< largest per-channel difference that still counts as equal
+  double max_fraction = 0.0;   ///< largest fraction of differing pixels that still passes
+};
+
+/** What the comparison measured. */
+struct DiffResult {
+  bool same_size = false;
+  std::int64_t pixels = 0;           ///< pixels compared
+  std::int64_t differing = 0;        ///< pixels with some channel beyond channel_tol
+  int max_channel_delta = 0;         ///< largest per-channel difference seen (0-255)
+  double fraction = 0;               ///< differing / pixels
+  bool pass = false;                 ///< same size and fraction <= max_fraction
+  Image diff;                        ///< visualisation: faded actual, differing pixels in red
+};
+
+/** Compares `actual` against `expected`. */
+DiffResult compare_images(const Image& actual, const Image& expected, const DiffTolerance& tol);
+
+/** One line of figures: "size WxH, differing N of M pixels (F%), max channel delta D". */
+std::string describe(const DiffResult& r, const DiffTolerance& tol);
+
+}  // namespace optiline::render

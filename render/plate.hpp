@@ -1,0 +1,31 @@
+#pragma once
+/** A plate: one fixed-size figure with a draw function. PNG and SVG are both produced from the
+ *  same draw function, so the two can never disagree. */
+#include <cairo.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace optiline::render {
+
+/** One plate of a result. */
+struct Plate {
+  std::string id;           ///< file stem, e.g. "ski-course"
+  std::string title;        ///< caption in the report
+  std::string description;  ///< one sentence for the report: what the reader sees
+  int width_px = 0;         ///< fixed canvas width, px
+  int height_px = 0;        ///< fixed canvas height, px
+  std::function<void(cairo_t*)> draw;  ///< draws onto a context of the canvas size
+};
+
+/** Renders a plate into PNG bytes (RGB24 on white). Throws core::OutputError. */
+std::string render_png(const Plate& plate);
+
+/** Renders a plate into SVG 1.1 text (px units). Throws core::OutputError. */
+std::string render_svg(const Plate& plate);
+
+/** Renders a plate onto a new ARGB32 image surface (used by the PNG writer and tests). */
+cairo_surface_t* render_image(const Plate& plate);
+
+}  // namespace optiline::render

@@ -1,0 +1,619 @@
+#include "render/ski_plates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "render/cairo/draw.hpp"
+#include "render/gl/slope_scene.hpp"
+
+namespace optiline::render {
+namespace {
+
+using model::SkiNode;
+using model::SkiResult;
+
+std::string seconds(const std::optional<double>& t) {
+  return t ? fmt(*t, 2) + " s" : std::string("no feasible line");
+}
+
+/** Speed range over both lines, for one colour scale shared by every ski plate. */
+void speed_range(const SkiResult& r, double& v_min, double& v_max) {
+  v_min = 0;
+  v_max = 0;
+  for (const auto* line : {&r.line, &r.no_elimination.line}) {
+    for (const auto& n : *line) v_max = std::max(v_max, n.v_mps);
+  }
+  nice_range(v_min, v_max, 5);
+}
+
+std::string course_subtitle(const SkiResult& r) {
+  const auto& c = r.course;
+  std::string s = "slope " + fmt(c.slope_deg, 1) + "°, μ " + fmt(c.mu, 3) + ", k " +
+                  fmt(c.k, 4) + " 1/m · mesh " + std::to_string(r.mesh.columns) + " columns × " +
+                  std::to_string(r.mesh.rows) + " rows (" + std::to_string(r.mesh.rows_between) +
+                  " between key rows) · optimal " + seconds(r.time_s) + ", no elimination " +
+                  seconds(r.no_elimination.time_s);
+  return s;
+}
+
+Rgb pole_color(const std::string& pass) {
+  if (pass == "left") return palette::kLeftPole;
+  if (pass == "right") return palette::kRightPole;
+  return palette::kInk;
+}
+
+/** One strip of the course plate: a stretch of the fall line drawn at true scale. */
+struct Strip {
+  Axes axes;          // data x = course y (down the fall line), data y = course x (across)
+  double y_from = 0;  // course y range of the strip, m
+  double y_to = 0;
+};
+
+void stroke_speed_line(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& line, double v_min,
+                       double v_max, double width, bool dashed) {
+  if (line.size() < 2) return;
+  // A casing under the coloured line separates it from the mesh and the other line.
+  cairo_save(cr);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const double px = a.px(line[i].y), py = a.py(line[i].x);
+    if (i == 0) cairo_move_to(cr, px, py);
+    else cairo_line_to(cr, px, py);
+  }
+  if (dashed) {
+    set_color(cr, {1, 1, 1}, 0.95);
+    cairo_set_line_width(cr, width + 2.5);
+  } else {
+    set_color(cr, palette::kInk, 0.9);
+    cairo_set_line_width(cr, width + 2.2);
+  }
+  cairo_stroke(cr);
+  if (dashed) {
+    const double dash[] = {7, 5};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  }
+  cairo_set_line_width(cr, width);
+  const double span = v_max > v_min ? v_max - v_min : 1;
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const double v = 0.5 * (line[i].v_mps + line[i + 1].v_mps);
+    set_color(cr, colormap((v - v_min) / span));
+    cairo_move_to(cr, a.px(line[i].y), a.py(line[i].x));
+    cairo_line_to(cr, a.px(line[i + 1].y), a.py(line[i + 1].x));
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+}
+
+/** Splits the course into 1-4 strips stacked vertically, choosing the count that gives the
+ *  largest true-scale drawing, so a long course keeps 128 mesh columns legible. */
+std::vector<Strip> layout_strips(const SkiResult& r, const Frame& area) {
+  const auto& c = r.course;
+  double y_lo = std::min(c.start_y, c.finish_y), y_hi = std::max(c.start_y, c.finish_y);
+  for (const auto& row : r.mesh.row_list) {
+    y_lo = std::min(y_lo, row.y);
+    y_hi = std::max(y_hi, row.y);
+  }
+  double x_lo = c.corridor_x_min, x_hi = c.corridor_x_max;
+  if (!(x_hi > x_lo)) {
+    x_lo -= 5;
+    x_hi += 5;
+  }
+  const double y_pad = std::max(1.0, 0.015 * (y_hi - y_lo));
+  const double x_pad = std::max(0.8, 0.04 * (x_hi - x_lo));
+  y_lo -= y_pad;
+  y_hi += y_pad;
+  x_lo -= x_pad;
+  x_hi += x_pad;
+  const double gap = 58;  // room for the tick labels between strips
+  int best_n = 1;
+  double best_scale = 0;
+  for (int n = 1; n <= 4; ++n) {
+    const double len = (y_hi - y_lo) / n;
+    const double scale = std::min(area.w / len, (area.h - gap * (n - 1)) / (n * (x_hi - x_lo)));
+    if (scale > best_scale * 1.08) {  // only split when it clearly helps
+      best_scale = scale;
+      best_n = n;
+    }
+  }
+  std::vector<Strip> strips;
+  const double len = (y_hi - y_lo) / best_n;
+  const double strip_h = (x_hi - x_lo) * best_scale;
+  const double total_h = best_n * strip_h + (best_n - 1) * gap;
+  double top = area.y + std::max(0.0, (area.h - total_h) / 2);
+  for (int i = 0; i < best_n; ++i) {
+    Strip s;
+    s.y_from = y_lo + i * len;
+    s.y_to = s.y_from + len;
+    s.axes.frame = {area.x, top, len * best_scale, strip_h};
+    s.axes.x_min = s.y_from;
+    s.axes.x_max = s.y_to;
+    s.axes.y_min = x_lo;
+    s.axes.y_max = x_hi;
+    s.axes.y_down = true;
+    strips.push_back(s);
+    top += strip_h + gap;
+  }
+  return strips;
+}
+
+void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, double v_min,
+                double v_max) {
+  const auto& c = r.course;
+  const Axes& a = s.axes;
+  AxesStyle style;
+  style.x_label = last ? "y: distance down the fall line (m)" : "";
+  style.y_label = "x (m)";
+  style.x_ticks = std::max(4, static_cast<int>(a.frame.w / 90));
+  style.y_ticks = std::max(2, static_cast<int>(a.frame.h / 45));
+  draw_axes(cr, a, style);
+  clip_to(cr, a.frame);
+  // Corridor: the skiable width.
+  const double cy0 = a.py(c.corridor_x_min), cy1 = a.py(c.corridor_x_max);
+  cairo_rectangle(cr, a.frame.x, cy0, a.frame.w, cy1 - cy0);
+  set_color(cr, {0.91, 0.95, 1.0});
+  cairo_fill(cr);
+  set_color(cr, {0.45, 0.55, 0.70});
+  cairo_set_line_width(cr, 1.5);
+  cairo_move_to(cr, a.frame.x, cy0);
+  cairo_line_to(cr, a.frame.x + a.frame.w, cy0);
+  cairo_move_to(cr, a.frame.x, cy1);
+  cairo_line_to(cr, a.frame.x + a.frame.w, cy1);
+  cairo_stroke(cr);
+  // Every mesh node, small and light so that 128 columns read as a texture, not a blot.
+  set_color(cr, {0.38, 0.42, 0.50}, 0.55);
+  const double spacing_px =
+      r.mesh.columns > 1 ? std::abs(cy1 - cy0) / (r.mesh.columns - 1) : 10.0;
+  const double dot_r = std::clamp(spacing_px * 0.28, 0.55, 1.6);
+  for (const auto& row : r.mesh.row_list) {
+    if (row.y < s.y_from - 1 || row.y > s.y_to + 1) continue;
+    const double px = a.px(row.y);
+    for (int j = 0; j < row.nodes; ++j) {
+      const double x = row.nodes == 1 ? row.x_min
+                                      : row.x_min + (row.x_max - row.x_min) * j / (row.nodes - 1);
+      cairo_rectangle(cr, px - dot_r, a.py(x) - dot_r, 2 * dot_r, 2 * dot_r);
+    }
+  }
+  cairo_fill(cr);
+  // Gate lines: where the mesh lets the line cross each gate.
+  for (const auto& g : c.gates) {
+    const Rgb pc = pole_color(g.pass);
+    set_color(cr, pc, 0.28);
+    cairo_set_line_width(cr, 7);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_move_to(cr, a.px(g.y), a.py(g.line_x_min));
+    cairo_line_to(cr, a.px(g.y), a.py(g.line_x_max));
+    cairo_stroke(cr);
+  }
+  // Finish line, chequered.
+  {
+    const double fx = a.px(c.finish_y);
+    const double f0 = a.py(c.finish_x_min), f1 = a.py(c.finish_x_max);
+    const int n = std::max(2, static_cast<int>(std::abs(f1 - f0) / 6));
+    for (int i = 0; i < n; ++i) {
+      const double yy0 = f0 + (f1 - f0) * i / n, yy1 = f0 + (f1 - f0) * (i + 1) / n;
+      cairo_rectangle(cr, fx - 3, std::min(yy0, yy1), 3, std::abs(yy1 - yy0));
+      set_color(cr, i % 2 ? palette::kInk : Rgb{1, 1, 1});
+      cairo_fill(cr);
+      cairo_rectangle(cr, fx, std::min(yy0, yy1), 3, std::abs(yy1 - yy0));
+      set_color(cr, i % 2 ? Rgb{1, 1, 1} : palette::kInk);
+      cairo_fill(cr);
+    }
+    if (n > 0 && std::abs(f1 - f0) < 1) {
+      cairo_arc(cr, fx, f0, 5, 0, 2 * M_PI);
+      set_color(cr, palette::kInk);
+      cairo_fill(cr);
+    }
+  }
+  stroke_speed_line(cr, a, r.no_elimination.line, v_min, v_max, 2.4, true);
+  stroke_speed_line(cr, a, r.line, v_min, v_max, 3.6, false);
+  // Poles on top, with gate number and split time on the side away from the line.
+  for (std::size_t gi = 0; gi < c.gates.size(); ++gi) {
+    const auto& g = c.gates[gi];
+    const double px = a.px(g.y), py = a.py(g.x);
+    cairo_arc(cr, px, py, 5.5, 0, 2 * M_PI);
+    set_color(cr, pole_color(g.pass));
+    cairo_fill_preserve(cr);
+    set_color(cr, {1, 1, 1});
+    cairo_set_line_width(cr, 1.5);
+    cairo_stroke(cr);
+    // "right" pass: the line is at larger x, drawn lower on the canvas, so label above.
+    const double dir = g.pass == "left" ? 1 : -1;
+    std::string label = "G" + std::to_string(gi + 1);
+    for (const auto& sp : r.splits) {
+      if (sp.gate == static_cast<int>(gi)) label += "  " + fmt(sp.t_s, 2) + " s";
+    }
+    draw_label(cr, px, py + dir * 16, label, {11.5, true, pole_color(g.pass)}, HAlign::kCenter,
+               VAlign::kMiddle);
+  }
+  // Start.
+  {
+    const double px = a.px(c.start_y), py = a.py(c.start_x);
+    cairo_move_to(cr, px + 8, py);
+    cairo_line_to(cr, px - 5, py - 7);
+    cairo_line_to(cr, px - 5, py + 7);
+    cairo_close_path(cr);
+    set_color(cr, palette::kGood);
+    cairo_fill_preserve(cr);
+    set_color(cr, {1, 1, 1});
+    cairo_set_line_width(cr, 1.2);
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+}
+
+void draw_speed_legend_block(cairo_t* cr, const SkiResult& r, double x, double y, double v_min,
+                             double v_max) {
+  draw_colorbar(cr, {x + 8, y + 26, 18, 220}, v_min, v_max, "speed (m/s)");
+  std::vector<LegendItem> items = {
+      {"optimal line " + seconds(r.time_s), palette::kInk, LegendMark::kLine, 4},
+      {"no elimination " + seconds(r.no_elimination.time_s), palette::kMuted, LegendMark::kDashed,
+       2.4},
+      {"mesh node", {0.38, 0.42, 0.50}, LegendMark::kDot, 1.6},
+      {"pole, pass left", palette::kLeftPole, LegendMark::kDot, 5},
+      {"pole, pass right", palette::kRightPole, LegendMark::kDot, 5},
+      {"gate line", palette::kMuted, LegendMark::kBox, 2},
+      {"start", palette::kGood, LegendMark::kDot, 5},
+  };
+  draw_legend(cr, x, y + 270, items);
+}
+
+}  // namespace
+
+void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
+  draw_plate_header(cr, width_px, height_px, "Course and mesh: " + r.course.name,
+                    course_subtitle(r));
+  double v_min = 0, v_max = 0;
+  speed_range(r, v_min, v_max);
+  const Frame area{86, 96, width_px - 86.0 - 300, height_px - 96.0 - 80};
+  const auto strips = layout_strips(r, area);
+  for (std::size_t i = 0; i < strips.size(); ++i) {
+    draw_strip(cr, r, strips[i], i + 1 == strips.size(), v_min, v_max);
+  }
+  if (!r.time_s) {
+    draw_label(cr, area.x + 20, area.y + 20, "No feasible line exists on this mesh",
+               {15, true, palette::kBest}, HAlign::kLeft, VAlign::kTop);
+  }
+  const double side_x = width_px - 268.0;
+  draw_speed_legend_block(cr, r, side_x, 96, v_min, v_max);
+  // Scale bar and the fall-line arrow: the plate is a true-scale top view.
+  const Strip& last = strips.back();
+  const double px_per_m = last.axes.frame.w / (last.axes.x_max - last.axes.x_min);
+  draw_scale_bar(cr, side_x + 8, height_px - 120.0, px_per_m, 220, "m");
+  const double ay = height_px - 78.0;
+  set_color(cr, palette::kInk);
+  cairo_set_line_width(cr, 2);
+  cairo_move_to(cr, side_x + 8, ay);
+  cairo_line_to(cr, side_x + 120, ay);
+  cairo_stroke(cr);
+  cairo_move_to(cr, side_x + 128, ay);
+  cairo_line_to(cr, side_x + 116, ay - 6);
+  cairo_line_to(cr, side_x + 116, ay + 6);
+  cairo_close_path(cr);
+  cairo_fill(cr);
+  draw_text(cr, side_x + 136, ay, "downhill (fall line)", {12, false, palette::kInk},
+            HAlign::kLeft, VAlign::kMiddle);
+  draw_text(cr, side_x + 8, ay + 22, "top view, true scale; +x is the skier's right",
+            {11, false, palette::kMuted}, HAlign::kLeft, VAlign::kMiddle);
+}
+
+namespace {
+
+void plot_series(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& line, Rgb color,
+                 double width, bool dashed, bool time) {
+  if (line.empty()) return;
+  cairo_save(cr);
+  if (dashed) {
+    const double dash[] = {7, 4};
+    cairo_set_dash(cr, dash, 2, 0);
+  }
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const double px = a.px(line[i].y), py = a.py(time ? line[i].t_s : line[i].v_mps);
+    if (i == 0) cairo_move_to(cr, px, py);
+    else cairo_line_to(cr, px, py);
+  }
+  set_color(cr, color);
+  cairo_set_line_width(cr, width);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+void gate_markers(cairo_t* cr, const Axes& a, const SkiResult& r, bool labels) {
+  cairo_save(cr);
+  const double dash[] = {3, 4};
+  cairo_set_dash(cr, dash, 2, 0);
+  cairo_set_line_width(cr, 1);
+  for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
+    const auto& g = r.course.gates[gi];
+    set_color(cr, pole_color(g.pass), 0.55);
+    const double x = std::round(a.px(g.y)) + 0.5;
+    cairo_move_to(cr, x, a.frame.y);
+    cairo_line_to(cr, x, a.frame.y + a.frame.h);
+    cairo_stroke(cr);
+    if (labels) {
+      draw_text(cr, x, a.frame.y - 6, "G" + std::to_string(gi + 1),
+                {10.5, true, pole_color(g.pass)}, HAlign::kCenter, VAlign::kBaseline);
+    }
+  }
+  cairo_restore(cr);
+}
+
+/** The node of `line` closest to the gate row (gate rows are mesh rows, so it lies on it). */
+const SkiNode* node_at_y(const std::vector<SkiNode>& line, double y) {
+  const SkiNode* best = nullptr;
+  for (const auto& n : line) {
+    if (!best || std::abs(n.y - y) < std::abs(best->y - y)) best = &n;
+  }
+  return best;
+}
+
+}  // namespace
+
+void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
+  draw_plate_header(cr, width_px, height_px, "Speed and elapsed time: " + r.course.name,
+                    "along the fall line, optimal line (with turn penalty) vs the no-elimination "
+                    "line; dashed verticals are gates, dots the gate splits");
+  double y_lo = std::min(r.course.start_y, r.course.finish_y);
+  double y_hi = std::max(r.course.start_y, r.course.finish_y);
+  double v_lo = 0, v_hi = 1, t_hi = 1;
+  for (const auto* line : {&r.line, &r.no_elimination.line}) {
+    for (const auto& n : *line) {
+      v_hi = std::max(v_hi, n.v_mps);
+      t_hi = std::max(t_hi, n.t_s);
+    }
+  }
+  nice_range(v_lo, v_hi, 5);
+  double t_lo = 0;
+  nice_range(t_lo, t_hi, 5);
+  const double left = 90, right = width_px - 300.0;
+  Axes speed;
+  speed.frame = {left, 100, right - left, 330};
+  speed.x_min = y_lo, speed.x_max = y_hi, speed.y_min = v_lo, speed.y_max = v_hi;
+  Axes time = speed;
+  time.frame = {left, 500, right - left, height_px - 500.0 - 70};
+  time.y_min = t_lo, time.y_max = t_hi;
+  AxesStyle ss;
+  ss.x_label = "";
+  ss.y_label = "speed (m/s)";
+  draw_axes(cr, speed, ss);
+  AxesStyle ts;
+  ts.x_label = "y: distance down the fall line (m)";
+  ts.y_label = "elapsed time (s)";
+  draw_axes(cr, time, ts);
+  for (const Axes* a : {&speed, &time}) {
+    clip_to(cr, a->frame);
+    gate_markers(cr, *a, r, false);
+    const bool is_time = a == &time;
+    plot_series(cr, *a, r.no_elimination.line, palette::kReference, 2, true, is_time);
+    plot_series(cr, *a, r.line, palette::kBest, 2.6, false, is_time);
+    cairo_restore(cr);
+    gate_markers(cr, *a, r, true);
+  }
+  // Split markers on both panels.
+  for (const auto& sp : r.splits) {
+    if (sp.gate < 0 || sp.gate >= static_cast<int>(r.course.gates.size())) continue;
+    const double gy = r.course.gates[static_cast<std::size_t>(sp.gate)].y;
+    for (const Axes* a : {&speed, &time}) {
+      const double val = a == &time ? sp.t_s : sp.v_mps;
+      cairo_arc(cr, a->px(gy), a->py(val), 3.6, 0, 2 * M_PI);
+      set_color(cr, palette::kBest);
+      cairo_fill_preserve(cr);
+      set_color(cr, {1, 1, 1});
+      cairo_set_line_width(cr, 1.2);
+      cairo_stroke(cr);
+    }
+  }
+  std::vector<LegendItem> items = {
+      {"optimal line " + seconds(r.time_s), palette::kBest, LegendMark::kLine, 2.6},
+      {"no elimination " + seconds(r.no_elimination.time_s), palette::kReference,
+       LegendMark::kDashed, 2},
+      {"gate split", palette::kBest, LegendMark::kDot, 3.6},
+  };
+  draw_legend(cr, speed.frame.x + speed.frame.w - 10, speed.frame.y + 10, items, true);
+  // Split table: what a coach reads first.
+  const double tx = width_px - 270.0;
+  double ty = 100;
+  draw_text(cr, tx, ty, "Gate splits", {14, true, palette::kInk});
+  ty += 22;
+  const TextStyle hs{11.5, true, palette::kMuted};
+  const TextStyle cs{11.5, false, palette::kInk};
+  draw_text(cr, tx, ty, "gate", hs);
+  draw_text(cr, tx + 100, ty, "t (s)", hs, HAlign::kRight);
+  draw_text(cr, tx + 170, ty, "v (km/h)", hs, HAlign::kRight);
+  draw_text(cr, tx + 250, ty, "Δ no-el. (s)", hs, HAlign::kRight);
+  ty += 6;
+  set_color(cr, palette::kGrid);
+  cairo_set_line_width(cr, 1);
+  cairo_move_to(cr, tx, ty + 0.5);
+  cairo_line_to(cr, tx + 252, ty + 0.5);
+  cairo_stroke(cr);
+  const double row_h = std::min(19.0, (height_px - ty - 60) / std::max<std::size_t>(1, r.splits.size() + 1));
+  for (const auto& sp : r.splits) {
+    ty += row_h;
+    std::string gate = "G" + std::to_string(sp.gate + 1);
+    std::string delta = "";
+    if (sp.gate >= 0 && sp.gate < static_cast<int>(r.course.gates.size())) {
+      const auto& g = r.course.gates[static_cast<std::size_t>(sp.gate)];
+      gate += " (" + g.pass + ")";
+      if (const SkiNode* n = node_at_y(r.no_elimination.line, g.y)) {
+        delta = (sp.t_s - n->t_s >= 0 ? "+" : "") + fmt(sp.t_s - n->t_s, 2);
+      }
+    }
+    draw_text(cr, tx, ty, gate, cs);
+    draw_text(cr, tx + 100, ty, fmt(sp.t_s, 2), cs, HAlign::kRight);
+    draw_text(cr, tx + 170, ty, fmt(sp.v_mps * 3.6, 1), cs, HAlign::kRight);
+    draw_text(cr, tx + 250, ty, delta, cs, HAlign::kRight);
+  }
+  ty += row_h;
+  draw_text(cr, tx, ty, "finish", {11.5, true, palette::kInk});
+  draw_text(cr, tx + 100, ty, r.time_s ? fmt(*r.time_s, 2) : "n/a", {11.5, true, palette::kInk},
+            HAlign::kRight);
+  if (!r.line.empty()) {
+    draw_text(cr, tx + 170, ty, fmt(r.line.back().v_mps * 3.6, 1), {11.5, true, palette::kInk},
+              HAlign::kRight);
+  }
+  if (r.time_s && r.no_elimination.time_s) {
+    draw_text(cr, tx + 250, ty, "+" + fmt(*r.time_s - *r.no_elimination.time_s, 2),
+              {11.5, true, palette::kInk}, HAlign::kRight);
+  }
+}
+
+void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
+  draw_plate_header(cr, width_px, height_px, "Mesh convergence: " + r.course.name,
+                    "final time against mesh columns m (the paper's Table 1); rows between key "
+                    "rows fixed at " + std::to_string(r.mesh.rows_between));
+  auto pts = r.convergence;
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.columns < b.columns; });
+  double t_lo = 1e300, t_hi = -1e300;
+  for (const auto& p : pts) {
+    for (const auto& t : {p.time_s, p.no_elimination_time_s}) {
+      if (t) {
+        t_lo = std::min(t_lo, *t);
+        t_hi = std::max(t_hi, *t);
+      }
+    }
+  }
+  if (t_lo > t_hi) t_lo = 0, t_hi = 1;
+  const double span = std::max(t_hi - t_lo, 0.01 * std::abs(t_hi));
+  t_lo -= 0.08 * span;
+  t_hi += 0.12 * span;
+  nice_range(t_lo, t_hi, 6);
+  Axes a;
+  a.frame = {100, 100, 720, height_px - 100.0 - 80};
+  const double c_lo = pts.empty() ? 1 : std::log2(std::max(1, pts.front().columns));
+  const double c_hi = pts.empty() ? 2 : std::log2(std::max(1, pts.back().columns));
+  a.x_min = c_lo - 0.35;
+  a.x_max = std::max(c_hi, c_lo + 1) + 0.35;
+  a.y_min = t_lo;
+  a.y_max = t_hi;
+  AxesStyle st;
+  st.x_label = "mesh columns m (log scale)";
+  st.y_label = "final time (s)";
+  for (const auto& p : pts) st.x_tick_values.push_back(std::log2(std::max(1, p.columns)));
+  st.x_format = [](double v) { return fmt(std::exp2(v), 0); };
+  draw_axes(cr, a, st);
+  clip_to(cr, a.frame);
+  for (int series = 0; series < 2; ++series) {
+    const Rgb color = series == 0 ? palette::kBest : palette::kReference;
+    bool open = false;
+    cairo_save(cr);
+    if (series == 1) {
+      const double dash[] = {7, 4};
+      cairo_set_dash(cr, dash, 2, 0);
+    }
+    for (const auto& p : pts) {
+      const auto& t = series == 0 ? p.time_s : p.no_elimination_time_s;
+      if (!t) {
+        open = false;
+        continue;
+      }
+      const double x = a.px(std::log2(std::max(1, p.columns))), y = a.py(*t);
+      if (!open) cairo_move_to(cr, x, y);
+      else cairo_line_to(cr, x, y);
+      open = true;
+    }
+    set_color(cr, color);
+    cairo_set_line_width(cr, series == 0 ? 2.6 : 2);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    for (const auto& p : pts) {
+      const auto& t = series == 0 ? p.time_s : p.no_elimination_time_s;
+      if (!t) continue;
+      const double x = a.px(std::log2(std::max(1, p.columns))), y = a.py(*t);
+      cairo_arc(cr, x, y, 4.5, 0, 2 * M_PI);
+      set_color(cr, color);
+      cairo_fill_preserve(cr);
+      set_color(cr, {1, 1, 1});
+      cairo_set_line_width(cr, 1.5);
+      cairo_stroke(cr);
+      draw_label(cr, x + 8, y + (series == 0 ? -14 : 14), fmt(*t, 2) + " s",
+                 {11.5, series == 0, color}, HAlign::kLeft, VAlign::kMiddle);
+    }
+  }
+  cairo_restore(cr);
+  if (pts.empty()) {
+    draw_label(cr, a.frame.x + 20, a.frame.y + 20, "No convergence sequence in this result",
+               {15, true, palette::kMuted}, HAlign::kLeft, VAlign::kTop);
+  }
+  draw_legend(cr, a.frame.x + a.frame.w - 10, a.frame.y + 10,
+              {{"optimal line (turn penalty)", palette::kBest, LegendMark::kLine, 2.6},
+               {"no elimination (lower bound)", palette::kReference, LegendMark::kDashed, 2}},
+              true);
+  // The table beside it, with the relative change towards the finest mesh.
+  const double tx = 880;
+  double ty = 110;
+  draw_text(cr, tx, ty, "Table: final time by mesh size", {14, true, palette::kInk});
+  ty += 26;
+  const TextStyle hs{12, true, palette::kMuted};
+  const double cols[] = {tx + 40, tx + 130, tx + 230, tx + 320, tx + 420, tx + 500};
+  draw_text(cr, cols[0], ty, "m", hs, HAlign::kRight);
+  draw_text(cr, cols[1], ty, "time (s)", hs, HAlign::kRight);
+  draw_text(cr, cols[2], ty, "no elim. (s)", hs, HAlign::kRight);
+  draw_text(cr, cols[3], ty, "vs finest", hs, HAlign::kRight);
+  draw_text(cr, cols[4], ty, "compute (ms)", hs, HAlign::kRight);
+  draw_text(cr, cols[5], ty, "sims (M)", hs, HAlign::kRight);
+  ty += 7;
+  set_color(cr, palette::kGrid);
+  cairo_set_line_width(cr, 1);
+  cairo_move_to(cr, tx, ty + 0.5);
+  cairo_line_to(cr, cols[5] + 2, ty + 0.5);
+  cairo_stroke(cr);
+  std::optional<double> finest;
+  for (auto it = pts.rbegin(); it != pts.rend(); ++it) {
+    if (it->time_s) {
+      finest = it->time_s;
+      break;
+    }
+  }
+  const TextStyle cs{12, false, palette::kInk};
+  for (const auto& p : pts) {
+    ty += 22;
+    draw_text(cr, cols[0], ty, std::to_string(p.columns), cs, HAlign::kRight);
+    draw_text(cr, cols[1], ty, p.time_s ? fmt(*p.time_s, 3) : "none", cs, HAlign::kRight);
+    draw_text(cr, cols[2], ty, p.no_elimination_time_s ? fmt(*p.no_elimination_time_s, 3) : "none",
+              cs, HAlign::kRight);
+    std::string rel = "";
+    if (p.time_s && finest && *finest > 0) {
+      const double pct = 100 * (*p.time_s - *finest) / *finest;
+      rel = (pct >= 0 ? "+" : "") + fmt(pct, 2) + "%";
+    }
+    draw_text(cr, cols[3], ty, rel, cs, HAlign::kRight);
+    draw_text(cr, cols[4], ty, fmt(p.compute_ms, 1), cs, HAlign::kRight);
+    draw_text(cr, cols[5], ty, fmt(static_cast<double>(p.simulations) / 1e6, 2), cs,
+              HAlign::kRight);
+  }
+  ty += 34;
+  draw_text(cr, tx, ty, "compute (ms) as recorded in the result; times fall towards",
+            {11.5, false, palette::kMuted});
+  draw_text(cr, tx, ty + 17, "the continuous optimum as the mesh refines.",
+            {11.5, false, palette::kMuted});
+}
+
+std::vector<Plate> ski_plates(const SkiResult& r, const std::string& prefix) {
+  auto shared = std::make_shared<const SkiResult>(r);
+  std::vector<Plate> plates;
+  plates.push_back({prefix + "course", "Course and mesh",
+                    "Top view at true scale: corridor, poles and gate lines, every mesh node, the "
+                    "optimal line and the no-elimination line coloured by speed.",
+                    kSkiCourseW, kSkiCourseH,
+                    [shared](cairo_t* cr) { draw_ski_course(cr, *shared, kSkiCourseW, kSkiCourseH); }});
+  plates.push_back({prefix + "speed", "Speed and elapsed time",
+                    "Speed and elapsed time along the fall line for both lines, with gate splits.",
+                    kSkiSpeedW, kSkiSpeedH,
+                    [shared](cairo_t* cr) { draw_ski_speed(cr, *shared, kSkiSpeedW, kSkiSpeedH); }});
+  if (!r.convergence.empty()) {
+    plates.push_back({prefix + "convergence", "Mesh convergence",
+                      "Final time against the number of mesh columns.", kSkiConvergenceW,
+                      kSkiConvergenceH, [shared](cairo_t* cr) {
+                        draw_ski_convergence(cr, *shared, kSkiConvergenceW, kSkiConvergenceH);
+                      }});
+  }
+  plates.push_back(slope_3d_plate(shared, prefix + "slope-3d"));
+  return plates;
+}
+
+}  // namespace optiline::render

@@ -1,0 +1,791 @@
+#include "render/xc_plates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "render/cairo/draw.hpp"
+#include "render/gl/track_scene.hpp"
+#include "render/local_projection.hpp"
+
+namespace optiline::render {
+namespace {
+
+using model::XcPoint;
+using model::XcScore;
+using model::XcSolution;
+
+constexpr double kFaiMinLegPercent = 28.0;
+
+/** Equal-aspect placement of projected kilometres in a frame. */
+struct MapView {
+  LocalProjection proj{0, 0};
+  Frame frame;
+  double cx_km = 0, cy_km = 0;  // km at the frame centre
+  double px_per_km = 1;
+  void to_px(double lat, double lon, double& x, double& y) const {
+    double xk = 0, yk = 0;
+    proj.forward(lat, lon, xk, yk);
+    x = frame.x + frame.w / 2 + (xk - cx_km) * px_per_km;
+    y = frame.y + frame.h / 2 - (yk - cy_km) * px_per_km;
+  }
+};
+
+/** Fits the given points (degrees) into `f` with a margin, at most `max_px_per_km` (0: any). */
+MapView fit_view(const LocalProjection& proj, const Frame& f, const std::vector<double>& lat,
+                 const std::vector<double>& lon, double margin, double max_px_per_km = 0) {
+  MapView v;
+  v.proj = proj;
+  v.frame = f;
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (std::size_t i = 0; i < std::min(lat.size(), lon.size()); ++i) {
+    double x = 0, y = 0;
+    proj.forward(lat[i], lon[i], x, y);
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  if (x0 > x1) x0 = y0 = -1, x1 = y1 = 1;
+  const double w = std::max(x1 - x0, 0.5), h = std::max(y1 - y0, 0.5);
+  v.cx_km = 0.5 * (x0 + x1);
+  v.cy_km = 0.5 * (y0 + y1);
+  v.px_per_km = std::min(f.w * (1 - 2 * margin) / w, f.h * (1 - 2 * margin) / h);
+  if (max_px_per_km > 0) v.px_per_km = std::min(v.px_per_km, max_px_per_km);
+  return v;
+}
+
+double alt_lo(const XcScore& s) {
+  double lo = 1e300;
+  for (double a : s.track.alt_m) lo = std::min(lo, a);
+  return lo > 1e299 ? 0 : lo;
+}
+double alt_hi(const XcScore& s) {
+  double hi = -1e300;
+  for (double a : s.track.alt_m) hi = std::max(hi, a);
+  return hi < -1e299 ? 1 : hi;
+}
+
+/** Track coloured by altitude: consecutive segments of one colour bucket share a path, which
+ *  keeps the SVG small for long flights. */
+void draw_track(cairo_t* cr, const MapView& v, const XcScore& s, double width, bool by_altitude,
+                double alpha) {
+  const auto& t = s.track;
+  const std::size_t n = std::min(t.lat.size(), t.lon.size());
+  if (n < 2) return;
+  double a0 = alt_lo(s), a1 = alt_hi(s);
+  nice_range(a0, a1, 5);
+  cairo_save(cr);
+  cairo_set_line_width(cr, width);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  constexpr int kBuckets = 24;
+  int current = -1;
+  double x = 0, y = 0;
+  v.to_px(t.lat[0], t.lon[0], x, y);
+  double last_x = x, last_y = y;
+  for (std::size_t i = 1; i < n; ++i) {
+    v.to_px(t.lat[i], t.lon[i], x, y);
+    int bucket = 0;
+    if (by_altitude && i < t.alt_m.size()) {
+      const double a = 0.5 * (t.alt_m[i - 1] + t.alt_m[i]);
+      bucket = std::clamp(static_cast<int>((a - a0) / (a1 - a0) * kBuckets), 0, kBuckets - 1);
+    }
+    if (bucket != current) {
+      if (current >= 0) {
+        set_color(cr, by_altitude ? colormap((current + 0.5) / kBuckets) : palette::kTrack, alpha);
+        cairo_stroke(cr);
+      }
+      current = bucket;
+      cairo_move_to(cr, last_x, last_y);
+    }
+    cairo_line_to(cr, x, y);
+    last_x = x, last_y = y;
+  }
+  set_color(cr, by_altitude ? colormap((current + 0.5) / kBuckets) : palette::kTrack, alpha);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+/** Graticule lines at a nice degree step with labels on the frame edges. */
+void draw_graticule(cairo_t* cr, const MapView& v, const XcScore& s) {
+  const auto& t = s.track;
+  if (t.lat.empty()) return;
+  // Degree range of the frame: widen the track's range until it covers the frame.
+  const double km_w = v.frame.w / v.px_per_km, km_h = v.frame.h / v.px_per_km;
+  const double lat_c = v.proj.lat0_deg() + v.cy_km / 111.195;
+  const double coslat = std::max(0.05, std::cos(lat_c * M_PI / 180));
+  const double lon_c = v.proj.lon0_deg() + v.cx_km / (111.195 * coslat);
+  const double dlat = km_h / 111.195 * 0.6, dlon = km_w / (111.195 * coslat) * 0.6;
+  const auto lat_ticks = nice_ticks(lat_c - dlat, lat_c + dlat, 5);
+  const auto lon_ticks = nice_ticks(lon_c - dlon, lon_c + dlon, 6);
+  const int ld = std::max(tick_decimals(lat_ticks), 1), od = std::max(tick_decimals(lon_ticks), 1);
+  clip_to(cr, v.frame);
+  set_color(cr, {0.80, 0.83, 0.87});
+  cairo_set_line_width(cr, 0.8);
+  for (double la : lat_ticks) {
+    for (int k = 0; k <= 40; ++k) {
+      double x = 0, y = 0;
+      v.to_px(la, lon_c - dlon + 2 * dlon * k / 40, x, y);
+      if (k == 0) cairo_move_to(cr, x, y);
+      else cairo_line_to(cr, x, y);
+    }
+  }
+  for (double lo : lon_ticks) {
+    for (int k = 0; k <= 40; ++k) {
+      double x = 0, y = 0;
+      v.to_px(lat_c - dlat + 2 * dlat * k / 40, lo, x, y);
+      if (k == 0) cairo_move_to(cr, x, y);
+      else cairo_line_to(cr, x, y);
+    }
+  }
+  cairo_stroke(cr);
+  cairo_restore(cr);
+  const TextStyle st{11, false, palette::kMuted};
+  for (double la : lat_ticks) {
+    double x = 0, y = 0;
+    v.to_px(la, lon_c, x, y);
+    (void)x;
+    if (y > v.frame.y + 10 && y < v.frame.y + v.frame.h - 10) {
+      draw_label(cr, v.frame.x + 4, y, fmt(std::abs(la), ld) + (la >= 0 ? "° N" : "° S"), st,
+                 HAlign::kLeft, VAlign::kMiddle);
+    }
+  }
+  for (double lo : lon_ticks) {
+    double x = 0, y = 0;
+    v.to_px(lat_c - 0.4 * dlat, lo, x, y);
+    if (x > v.frame.x + 30 && x < v.frame.x + v.frame.w - 30) {
+      draw_label(cr, x, v.frame.y + v.frame.h - 10, fmt(std::abs(lo), od) + (lo >= 0 ? "° E" : "° W"),
+                 st, HAlign::kCenter, VAlign::kMiddle);
+    }
+  }
+}
+
+void draw_north_arrow(cairo_t* cr, double x, double y) {
+  cairo_move_to(cr, x, y - 24);
+  cairo_line_to(cr, x + 9, y + 8);
+  cairo_line_to(cr, x, y + 2);
+  cairo_close_path(cr);
+  set_color(cr, palette::kInk);
+  cairo_fill(cr);
+  cairo_move_to(cr, x, y - 24);
+  cairo_line_to(cr, x - 9, y + 8);
+  cairo_line_to(cr, x, y + 2);
+  cairo_close_path(cr);
+  set_color(cr, {1, 1, 1});
+  cairo_fill_preserve(cr);
+  set_color(cr, palette::kInk);
+  cairo_set_line_width(cr, 1.2);
+  cairo_stroke(cr);
+  draw_text(cr, x, y - 30, "N", {14, true, palette::kInk}, HAlign::kCenter, VAlign::kBaseline);
+}
+
+void marker(cairo_t* cr, double x, double y, double r, Rgb fill) {
+  cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+  set_color(cr, fill);
+  cairo_fill_preserve(cr);
+  set_color(cr, {1, 1, 1});
+  cairo_set_line_width(cr, 1.8);
+  cairo_stroke(cr);
+}
+
+void square_marker(cairo_t* cr, double x, double y, double r, Rgb fill) {
+  cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
+  set_color(cr, fill);
+  cairo_fill_preserve(cr);
+  set_color(cr, {1, 1, 1});
+  cairo_set_line_width(cr, 1.8);
+  cairo_stroke(cr);
+}
+
+bool is_triangle(const XcSolution& sol) { return sol.type.find("triangle") != std::string::npos; }
+bool is_fai(const XcSolution& sol) { return sol.type.find("fai") != std::string::npos; }
+
+/** The polygon of a solution's scored legs: turnpoints, closed for triangles. */
+std::vector<const XcPoint*> leg_points(const XcSolution& sol) {
+  std::vector<const XcPoint*> pts;
+  const bool closed = is_triangle(sol) || !sol.closing.empty();
+  if (!closed && !sol.endpoints.empty()) pts.push_back(&sol.endpoints.front());
+  for (const auto& p : sol.turnpoints) pts.push_back(&p);
+  if (!closed && sol.endpoints.size() > 1) pts.push_back(&sol.endpoints.back());
+  if (closed && is_triangle(sol) && !sol.turnpoints.empty()) pts.push_back(&sol.turnpoints.front());
+  return pts;
+}
+
+/** Draws a solution's legs with distance labels, closing segment, turnpoints and ends. */
+void draw_solution(cairo_t* cr, const MapView& v, const XcSolution& sol, Rgb color, bool labels,
+                   bool leg_share_colours) {
+  if (!sol.found) return;
+  const auto pts = leg_points(sol);
+  cairo_save(cr);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  // Legs with a white casing so they read over the track.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+      v.to_px(pts[i]->lat, pts[i]->lon, x0, y0);
+      v.to_px(pts[i + 1]->lat, pts[i + 1]->lon, x1, y1);
+      cairo_move_to(cr, x0, y0);
+      cairo_line_to(cr, x1, y1);
+      if (pass == 0) {
+        set_color(cr, {1, 1, 1}, 0.9);
+        cairo_set_line_width(cr, 6);
+      } else {
+        Rgb c = color;
+        if (leg_share_colours && i < sol.legs.size()) {
+          c = sol.legs[i].percent + 1e-9 >= kFaiMinLegPercent ? palette::kGood : palette::kAccent;
+        }
+        set_color(cr, c);
+        cairo_set_line_width(cr, 3);
+      }
+      cairo_stroke(cr);
+    }
+  }
+  if (labels) {
+    for (std::size_t i = 0; i + 1 < pts.size() && i < sol.legs.size(); ++i) {
+      double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+      v.to_px(pts[i]->lat, pts[i]->lon, x0, y0);
+      v.to_px(pts[i + 1]->lat, pts[i + 1]->lon, x1, y1);
+      std::string text = fmt(sol.legs[i].km, 2) + " km";
+      if (is_triangle(sol)) text += " · " + fmt(sol.legs[i].percent, 1) + "%";
+      Rgb c = color;
+      if (leg_share_colours) {
+        c = sol.legs[i].percent + 1e-9 >= kFaiMinLegPercent ? palette::kGood : palette::kAccent;
+      }
+      draw_label(cr, 0.5 * (x0 + x1), 0.5 * (y0 + y1), text, {12, true, c}, HAlign::kCenter,
+                 VAlign::kMiddle);
+    }
+  }
+  if (sol.closing.size() >= 2) {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    v.to_px(sol.closing[0].lat, sol.closing[0].lon, x0, y0);
+    v.to_px(sol.closing[1].lat, sol.closing[1].lon, x1, y1);
+    const double dash[] = {5, 4};
+    cairo_set_dash(cr, dash, 2, 0);
+    set_color(cr, palette::kAccent);
+    cairo_set_line_width(cr, 2.5);
+    cairo_move_to(cr, x0, y0);
+    cairo_line_to(cr, x1, y1);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    square_marker(cr, x0, y0, 5, palette::kAccent);
+    square_marker(cr, x1, y1, 5, palette::kAccent);
+    if (labels) {
+      draw_label(cr, 0.5 * (x0 + x1) + 10, 0.5 * (y0 + y1) + 14,
+                 "closing " + fmt(sol.closing_km, 2) + " km", {11.5, false, palette::kAccent},
+                 HAlign::kLeft, VAlign::kMiddle);
+    }
+  }
+  for (std::size_t i = 0; i < sol.turnpoints.size(); ++i) {
+    double x = 0, y = 0;
+    v.to_px(sol.turnpoints[i].lat, sol.turnpoints[i].lon, x, y);
+    marker(cr, x, y, 6, color);
+    if (labels) {
+      draw_label(cr, x + 10, y - 12, "TP" + std::to_string(i + 1) + " " + 
+                 sol.turnpoints[i].time_utc.substr(std::min<std::size_t>(11, sol.turnpoints[i].time_utc.size()), 5),
+                 {12, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
+    }
+  }
+  for (std::size_t i = 0; i < sol.endpoints.size(); ++i) {
+    double x = 0, y = 0;
+    v.to_px(sol.endpoints[i].lat, sol.endpoints[i].lon, x, y);
+    marker(cr, x, y, 6, i == 0 ? palette::kGood : palette::kInk);
+    if (labels) {
+      draw_label(cr, x + 10, y + 12, i == 0 ? "start" : "finish", {12, true, palette::kInk},
+                 HAlign::kLeft, VAlign::kMiddle);
+    }
+  }
+  cairo_restore(cr);
+}
+
+std::string solution_line(const XcSolution& sol) {
+  if (!sol.found) return (sol.name.empty() ? sol.type : sol.name) + ": none";
+  return (sol.name.empty() ? sol.type : sol.name) + ": " + fmt(sol.distance_km, 2) + " km × " +
+         fmt(sol.multiplier, 2) + " = " + fmt(sol.score, 2) + " pts";
+}
+
+std::string pilot_line(const XcScore& s) {
+  std::string p = s.pilot.empty() ? "unknown pilot" : s.pilot;
+  if (!s.date.empty()) p += ", " + s.date;
+  if (!s.glider.empty()) p += ", " + s.glider;
+  return p;
+}
+
+void frame_border(cairo_t* cr, const Frame& f) {
+  set_color(cr, palette::kMuted);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, std::round(f.x) + 0.5, std::round(f.y) + 0.5, std::round(f.w), std::round(f.h));
+  cairo_stroke(cr);
+}
+
+void panel_fill(cairo_t* cr, const Frame& f) {
+  cairo_rectangle(cr, f.x, f.y, f.w, f.h);
+  set_color(cr, palette::kPanel);
+  cairo_fill(cr);
+}
+
+}  // namespace
+
+const XcSolution* best_triangle(const XcScore& s, bool fai) {
+  const XcSolution* best = nullptr;
+  for (const auto& sol : s.solutions) {
+    if (!sol.found || !is_triangle(sol) || is_fai(sol) != fai) continue;
+    if (!best || sol.score > best->score) best = &sol;
+  }
+  return best;
+}
+
+void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
+  draw_plate_header(cr, width_px, height_px, "Track and best solution: " + pilot_line(s),
+                    solution_line(s.best) + " · rules " + s.rules.name + " " + s.rules.version +
+                        " (" + s.rules.earth_model + ") · status " + s.status);
+  const Frame f{24, 80, width_px - 24.0 - 330, height_px - 80.0 - 24};
+  const auto proj = LocalProjection::centred_on(s.track.lat, s.track.lon);
+  const MapView v = fit_view(proj, f, s.track.lat, s.track.lon, 0.05);
+  panel_fill(cr, f);
+  draw_graticule(cr, v, s);
+  clip_to(cr, f);
+  draw_track(cr, v, s, 1.8, true, 0.95);
+  draw_solution(cr, v, s.best, palette::kBest, true, false);
+  // Take-off and landing.
+  if (!s.track.lat.empty()) {
+    double x = 0, y = 0;
+    v.to_px(s.stats.takeoff.lat, s.stats.takeoff.lon, x, y);
+    cairo_move_to(cr, x, y - 9);
+    cairo_line_to(cr, x + 8, y + 6);
+    cairo_line_to(cr, x - 8, y + 6);
+    cairo_close_path(cr);
+    set_color(cr, palette::kGood);
+    cairo_fill_preserve(cr);
+    set_color(cr, {1, 1, 1});
+    cairo_set_line_width(cr, 1.5);
+    cairo_stroke(cr);
+    v.to_px(s.stats.landing.lat, s.stats.landing.lon, x, y);
+    cairo_move_to(cr, x, y + 9);
+    cairo_line_to(cr, x + 8, y - 6);
+    cairo_line_to(cr, x - 8, y - 6);
+    cairo_close_path(cr);
+    set_color(cr, palette::kInk);
+    cairo_fill_preserve(cr);
+    set_color(cr, {1, 1, 1});
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+  frame_border(cr, f);
+  draw_north_arrow(cr, f.x + f.w - 36, f.y + 52);
+  cairo_rectangle(cr, f.x + 10, f.y + f.h - 64, 250, 52);
+  set_color(cr, {1, 1, 1}, 0.85);
+  cairo_fill(cr);
+  draw_scale_bar(cr, f.x + 24, f.y + f.h - 40, v.px_per_km, 200, "km");
+  draw_text(cr, f.x + 18, f.y + f.h - 20, proj.name(), {10.5, false, palette::kMuted});
+  // Side panel: altitude scale, legend, solution facts.
+  const double sx = width_px - 300.0;
+  double a0 = alt_lo(s), a1 = alt_hi(s);
+  nice_range(a0, a1, 5);
+  draw_colorbar(cr, {sx + 8, 110, 18, 200}, a0, a1, "track altitude (m)");
+  std::vector<LegendItem> items = {
+      {"track (by altitude)", palette::kTrack, LegendMark::kGradient, 3},
+      {"scored legs", palette::kBest, LegendMark::kLine, 3},
+      {"turnpoint", palette::kBest, LegendMark::kDot, 6},
+      {"closing segment", palette::kAccent, LegendMark::kDashed, 2.5},
+      {"start of scored distance", palette::kGood, LegendMark::kDot, 6},
+      {"take-off ▲ / landing ▼", palette::kInk, LegendMark::kDot, 0.1},
+  };
+  double y = 350 + draw_legend(cr, sx, 340, items) + 26;
+  draw_text(cr, sx, y, "All flight types", {14, true, palette::kInk});
+  y += 22;
+  for (const auto& sol : s.solutions) {
+    const bool best = sol.found && sol.type == s.best.type;
+    draw_text(cr, sx, y, solution_line(sol), {11.5, best, best ? palette::kBest : palette::kInk});
+    y += 19;
+  }
+  y += 12;
+  draw_text(cr, sx, y, "track " + fmt(s.stats.track_length_km, 1) + " km, " +
+                           std::to_string(s.stats.fixes) + " fixes",
+            {11.5, false, palette::kMuted});
+  draw_text(cr, sx, y + 18, "max altitude " + fmt(s.stats.max_alt_m, 0) + " m",
+            {11.5, false, palette::kMuted});
+}
+
+void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
+  const auto& trace = s.search;
+  std::size_t expanded = 0, pruned = 0, solutions = 0;
+  if (trace) {
+    for (const auto& n : trace->nodes) {
+      if (n.outcome == "expanded") ++expanded;
+      else if (n.outcome == "pruned") ++pruned;
+      else ++solutions;
+    }
+  }
+  draw_plate_header(cr, width_px, height_px, "Bounding-rectangle tree and branch and bound: " +
+                                                 pilot_line(s),
+                    "left: boxes of the rectangle tree over the track; right: B&B nodes (sampled: " +
+                        std::to_string(expanded) + " expanded, " + std::to_string(pruned) +
+                        " pruned, " + std::to_string(solutions) + " solutions, of " +
+                        std::to_string(s.nodes) + " expanded in all)");
+  const double gap = 30;
+  const double pw = (width_px - 48.0 - gap) / 2;
+  const Frame left{24, 84, pw, 560}, right{24 + pw + gap, 84, pw, 560};
+  const auto proj = LocalProjection::centred_on(s.track.lat, s.track.lon);
+  const MapView lv = fit_view(proj, left, s.track.lat, s.track.lon, 0.04);
+  MapView rv = lv;
+  rv.frame = right;
+  auto box_path = [](cairo_t* c, const MapView& v, const model::XcBox& b) {
+    // A lat/lon box is a curved quadrilateral in this projection; four corners are exact
+    // enough at plate scale.
+    double x = 0, y = 0;
+    v.to_px(b.lat_min, b.lon_min, x, y);
+    cairo_move_to(c, x, y);
+    v.to_px(b.lat_min, b.lon_max, x, y);
+    cairo_line_to(c, x, y);
+    v.to_px(b.lat_max, b.lon_max, x, y);
+    cairo_line_to(c, x, y);
+    v.to_px(b.lat_max, b.lon_min, x, y);
+    cairo_line_to(c, x, y);
+    cairo_close_path(c);
+  };
+  // Left: up to four tree levels, spread over the depth that was recorded.
+  panel_fill(cr, left);
+  clip_to(cr, left);
+  draw_track(cr, lv, s, 1.2, false, 0.8);
+  std::vector<LegendItem> left_items;
+  if (trace && !trace->tree_levels.empty()) {
+    const std::size_t depth = trace->tree_levels.size();
+    std::vector<std::size_t> levels;
+    for (std::size_t k : {std::size_t{1}, depth / 3, (2 * depth) / 3, depth - 1}) {
+      k = std::min(k, depth - 1);
+      if (levels.empty() || k > levels.back()) levels.push_back(k);
+    }
+    const Rgb level_colors[] = {{0.10, 0.30, 0.70}, {0.05, 0.55, 0.55}, {0.55, 0.35, 0.05},
+                                {0.75, 0.10, 0.45}};
+    for (std::size_t li = 0; li < levels.size(); ++li) {
+      const auto& boxes = trace->tree_levels[levels[li]];
+      const Rgb c = level_colors[li % 4];
+      for (const auto& b : boxes) box_path(cr, lv, b);
+      set_color(cr, c, 0.06);
+      cairo_fill_preserve(cr);
+      set_color(cr, c, 0.85);
+      cairo_set_line_width(cr, li == 0 ? 2.4 : 1.6 - 0.25 * static_cast<double>(li));
+      cairo_stroke(cr);
+      left_items.push_back({"level " + std::to_string(levels[li]) + ": " +
+                                std::to_string(boxes.size()) + " boxes",
+                            c, LegendMark::kHollowBox, 1.5});
+    }
+  }
+  cairo_restore(cr);
+  frame_border(cr, left);
+  draw_text(cr, left.x + 10, left.y + 22, "Rectangle tree (each box bounds a run of fixes)",
+            {13, true, palette::kInk});
+  if (!left_items.empty()) {
+    draw_legend(cr, left.x + left.w - 10, left.y + 36, left_items, true);
+  }
+  // Right: the boxes of B&B nodes, pruned under expanded, solutions on top.
+  panel_fill(cr, right);
+  clip_to(cr, right);
+  draw_track(cr, rv, s, 1.2, false, 0.8);
+  if (trace) {
+    for (const char* outcome : {"pruned", "expanded", "solution"}) {
+      const bool is_pruned = std::string(outcome) == "pruned";
+      const bool is_solution = std::string(outcome) == "solution";
+      const Rgb c = is_pruned ? palette::kAccent : is_solution ? palette::kBest : palette::kReference;
+      for (const auto& n : trace->nodes) {
+        if (n.outcome != outcome) continue;
+        for (const auto& b : n.boxes) box_path(cr, rv, b);
+      }
+      set_color(cr, c, is_pruned ? 0.025 : 0.04);
+      cairo_fill_preserve(cr);
+      set_color(cr, c, is_solution ? 0.9 : is_pruned ? 0.35 : 0.45);
+      cairo_set_line_width(cr, is_solution ? 1.8 : 0.8);
+      cairo_stroke(cr);
+    }
+  }
+  draw_solution(cr, rv, s.best, palette::kBest, false, false);
+  cairo_restore(cr);
+  frame_border(cr, right);
+  draw_text(cr, right.x + 10, right.y + 22, "Branch and bound: boxes of the search nodes",
+            {13, true, palette::kInk});
+  draw_legend(cr, right.x + right.w - 10, right.y + 36,
+              {{"expanded (bound beat the best so far)", palette::kReference, LegendMark::kBox, 1},
+               {"pruned (bound ≤ best so far)", palette::kAccent, LegendMark::kBox, 1},
+               {"solution node", palette::kBest, LegendMark::kHollowBox, 1},
+               {"best solution", palette::kBest, LegendMark::kLine, 3}},
+              true);
+  draw_scale_bar(cr, left.x + 14, left.y + left.h - 14, lv.px_per_km, 160, "km");
+  // Bottom: the bound closing in on the incumbent.
+  Axes a;
+  a.frame = {100, 700, width_px - 140.0, height_px - 700.0 - 60};
+  double n_max = 1, v_lo = 0, v_hi = 1;
+  if (trace && !trace->bound_history.empty()) {
+    v_lo = 1e300, v_hi = -1e300;
+    for (const auto& b : trace->bound_history) {
+      n_max = std::max(n_max, static_cast<double>(b.node));
+      v_lo = std::min({v_lo, b.incumbent, b.upper_bound});
+      v_hi = std::max({v_hi, b.incumbent, b.upper_bound});
+    }
+  }
+  double n_lo = 0;
+  nice_range(n_lo, n_max, 8);
+  nice_range(v_lo, v_hi, 4);
+  a.x_min = 0, a.x_max = n_max, a.y_min = v_lo, a.y_max = v_hi;
+  AxesStyle st;
+  st.x_label = "branch-and-bound nodes expanded";
+  st.y_label = "points";
+  st.y_ticks = 4;
+  draw_axes(cr, a, st);
+  if (trace && !trace->bound_history.empty()) {
+    clip_to(cr, a.frame);
+    for (int series = 0; series < 2; ++series) {
+      bool first = true;
+      for (const auto& b : trace->bound_history) {
+        const double x = a.px(static_cast<double>(b.node));
+        const double y = a.py(series == 0 ? b.upper_bound : b.incumbent);
+        if (first) cairo_move_to(cr, x, y);
+        else cairo_line_to(cr, x, y);
+        first = false;
+      }
+      set_color(cr, series == 0 ? palette::kReference : palette::kBest);
+      cairo_set_line_width(cr, 2.2);
+      cairo_stroke(cr);
+    }
+    cairo_restore(cr);
+    draw_legend(cr, a.frame.x + a.frame.w - 10, a.frame.y + 8,
+                {{"upper bound", palette::kReference, LegendMark::kLine, 2.2},
+                 {"best score found (incumbent)", palette::kBest, LegendMark::kLine, 2.2}},
+                true);
+  } else {
+    draw_label(cr, a.frame.x + 20, a.frame.y + 20, "No bound history in this trace",
+               {13, true, palette::kMuted}, HAlign::kLeft, VAlign::kTop);
+  }
+}
+
+void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
+  draw_plate_header(cr, width_px, height_px, "Scored triangles: " + pilot_line(s),
+                    "best flat and FAI triangles at the same scale; an FAI triangle needs its "
+                    "shortest leg to be at least 28% of the perimeter");
+  const XcSolution* tris[2] = {best_triangle(s, false), best_triangle(s, true)};
+  const char* names[2] = {"Flat triangle", "FAI triangle"};
+  const double gap = 30;
+  const double pw = (width_px - 48.0 - gap) / 2;
+  const auto proj = LocalProjection::centred_on(s.track.lat, s.track.lon);
+  // One scale for both panels, so the two triangles compare by eye.
+  double scale = 0;
+  std::vector<MapView> views(2);
+  for (int i = 0; i < 2; ++i) {
+    const Frame f{24 + i * (pw + gap), 84, pw, 500};
+    std::vector<double> la, lo;
+    if (tris[i]) {
+      for (const auto& p : tris[i]->turnpoints) la.push_back(p.lat), lo.push_back(p.lon);
+      for (const auto& p : tris[i]->closing) la.push_back(p.lat), lo.push_back(p.lon);
+    }
+    if (la.empty()) la = s.track.lat, lo = s.track.lon;
+    views[i] = fit_view(proj, f, la, lo, 0.12);
+    scale = scale == 0 ? views[i].px_per_km : std::min(scale, views[i].px_per_km);
+  }
+  for (int i = 0; i < 2; ++i) {
+    MapView& v = views[i];
+    v.px_per_km = scale;
+    const Frame& f = v.frame;
+    panel_fill(cr, f);
+    clip_to(cr, f);
+    draw_track(cr, v, s, 1.1, false, 0.45);
+    if (tris[i]) draw_solution(cr, v, *tris[i], palette::kBest, true, true);
+    cairo_restore(cr);
+    frame_border(cr, f);
+    draw_scale_bar(cr, f.x + 14, f.y + f.h - 14, scale, 160, "km");
+    const XcSolution* t = tris[i];
+    draw_text(cr, f.x + 10, f.y + 22, t ? (t->name.empty() ? names[i] : t->name) : names[i],
+              {15, true, palette::kInk});
+    if (!t) {
+      draw_label(cr, f.x + f.w / 2, f.y + f.h / 2,
+                 std::string("no valid ") + (i == 0 ? "flat" : "FAI") + " triangle in this flight",
+                 {15, true, palette::kMuted}, HAlign::kCenter, VAlign::kMiddle);
+      continue;
+    }
+    draw_text(cr, f.x + 10, f.y + 42,
+              fmt(t->distance_km, 2) + " km × " + fmt(t->multiplier, 2) + " = " +
+                  fmt(t->score, 2) + " points; closing gap " + fmt(t->closing_km, 2) + " km (limit " +
+                  fmt(t->closing_limit_km, 2) + " km)",
+              {12, false, palette::kInk});
+    // Leg shares as bars against the 28% line.
+    const double bx = f.x + 120, bw = f.w - 170, by = f.y + f.h + 28;
+    double min_pct = 100;
+    for (const auto& l : t->legs) min_pct = std::min(min_pct, l.percent);
+    const double pct_max = 50;
+    for (std::size_t k = 0; k < t->legs.size() && k < 3; ++k) {
+      const double y = by + 30 * static_cast<double>(k);
+      const auto& leg = t->legs[k];
+      const bool ok = leg.percent + 1e-9 >= kFaiMinLegPercent;
+      draw_text(cr, f.x + 10, y + 10, "leg " + std::to_string(k + 1) + ": " + fmt(leg.km, 2) + " km",
+                {12, false, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
+      cairo_rectangle(cr, bx, y + 2, bw, 16);
+      set_color(cr, palette::kPanel);
+      cairo_fill(cr);
+      cairo_rectangle(cr, bx, y + 2, bw * std::clamp(leg.percent / pct_max, 0.0, 1.0), 16);
+      set_color(cr, ok ? palette::kGood : palette::kAccent, 0.85);
+      cairo_fill(cr);
+      draw_text(cr, bx + bw * std::clamp(leg.percent / pct_max, 0.0, 1.0) + 6, y + 10,
+                fmt(leg.percent, 1) + "%", {12, true, palette::kInk}, HAlign::kLeft,
+                VAlign::kMiddle);
+    }
+    const double x28 = bx + bw * kFaiMinLegPercent / pct_max;
+    cairo_save(cr);
+    const double dash[] = {4, 3};
+    cairo_set_dash(cr, dash, 2, 0);
+    set_color(cr, palette::kInk);
+    cairo_set_line_width(cr, 1.5);
+    cairo_move_to(cr, x28, by - 6);
+    cairo_line_to(cr, x28, by + 92);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    draw_text(cr, x28, by - 10, "28%", {11.5, true, palette::kInk}, HAlign::kCenter,
+              VAlign::kBaseline);
+    const bool fai_ok = min_pct + 1e-9 >= kFaiMinLegPercent;
+    draw_text(cr, f.x + 10, by + 112,
+              "shortest leg " + fmt(min_pct, 1) + "% " + (fai_ok ? "≥ 28%: meets" : "< 28%: fails") +
+                  " the FAI condition",
+              {13, true, fai_ok ? palette::kGood : palette::kAccent}, HAlign::kLeft,
+              VAlign::kMiddle);
+  }
+}
+
+void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
+  draw_plate_header(cr, width_px, height_px, "Barogram: " + pilot_line(s),
+                    "altitude against UTC time; verticals mark the turnpoints and closing points "
+                    "of the best solution (" + solution_line(s.best) + ")");
+  const auto& t = s.track;
+  const std::size_t n = std::min(t.alt_m.size(), t.t_s.size());
+  Axes a;
+  a.frame = {100, 100, width_px - 140.0, height_px - 100.0 - 76};
+  double t0 = n ? static_cast<double>(t.t_s.front()) : 0, t1 = n ? static_cast<double>(t.t_s.back()) : 3600;
+  if (!(t1 > t0)) t1 = t0 + 60;
+  double y0 = 0, y1 = alt_hi(s);
+  y0 = std::max(0.0, alt_lo(s) - 0.05 * (y1 - alt_lo(s)));
+  y1 += 0.12 * (y1 - y0);
+  nice_range(y0, y1, 5);
+  a.x_min = t0, a.x_max = t1, a.y_min = y0, a.y_max = y1;
+  AxesStyle st;
+  st.x_label = "time (UTC)";
+  st.y_label = "altitude (m)";
+  st.x_ticks = 10;
+  st.x_format = [](double sec) {
+    const long long v = std::llround(sec);
+    const long long h = (v / 3600) % 24, m = (v / 60) % 60;
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%02lld:%02lld", h, m);
+    return std::string(buf);
+  };
+  // Ticks on whole 10/15/30/60 minutes, not on decimal seconds.
+  const double span_min = (t1 - t0) / 60;
+  double step_min = 5;
+  for (double cand : {5.0, 10.0, 15.0, 30.0, 60.0, 120.0, 180.0, 360.0}) {
+    step_min = cand;
+    if (span_min / cand <= 10) break;
+  }
+  for (double x = std::ceil(t0 / (step_min * 60)) * step_min * 60; x <= t1; x += step_min * 60) {
+    st.x_tick_values.push_back(x);
+  }
+  draw_axes(cr, a, st);
+  clip_to(cr, a.frame);
+  if (n >= 2) {
+    cairo_move_to(cr, a.px(static_cast<double>(t.t_s[0])), a.py(y0));
+    for (std::size_t i = 0; i < n; ++i) cairo_line_to(cr, a.px(static_cast<double>(t.t_s[i])), a.py(t.alt_m[i]));
+    cairo_line_to(cr, a.px(static_cast<double>(t.t_s[n - 1])), a.py(y0));
+    cairo_close_path(cr);
+    set_color(cr, {0.55, 0.68, 0.85}, 0.35);
+    cairo_fill(cr);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x = a.px(static_cast<double>(t.t_s[i])), y = a.py(t.alt_m[i]);
+      if (i == 0) cairo_move_to(cr, x, y);
+      else cairo_line_to(cr, x, y);
+    }
+    set_color(cr, {0.12, 0.30, 0.60});
+    cairo_set_line_width(cr, 1.6);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+  // Verticals at the solution's points, by fix index into the scored track.
+  struct Mark {
+    const XcPoint* p;
+    std::string label;
+    Rgb color;
+  };
+  std::vector<Mark> marks;
+  const auto& b = s.best;
+  if (b.found) {
+    if (!b.endpoints.empty()) marks.push_back({&b.endpoints.front(), "start", palette::kGood});
+    if (!b.closing.empty()) marks.push_back({&b.closing.front(), "close", palette::kAccent});
+    for (std::size_t i = 0; i < b.turnpoints.size(); ++i) {
+      marks.push_back({&b.turnpoints[i], "TP" + std::to_string(i + 1), palette::kBest});
+    }
+    if (b.closing.size() > 1) marks.push_back({&b.closing.back(), "close", palette::kAccent});
+    if (b.endpoints.size() > 1) marks.push_back({&b.endpoints.back(), "finish", palette::kInk});
+  }
+  for (std::size_t k = 0; k < marks.size(); ++k) {
+    const auto& m = marks[k];
+    if (m.p->fix < 0 || static_cast<std::size_t>(m.p->fix) >= n) continue;
+    const double x = a.px(static_cast<double>(t.t_s[static_cast<std::size_t>(m.p->fix)]));
+    cairo_save(cr);
+    const double dash[] = {4, 3};
+    cairo_set_dash(cr, dash, 2, 0);
+    set_color(cr, m.color, 0.9);
+    cairo_set_line_width(cr, 1.5);
+    cairo_move_to(cr, std::round(x) + 0.5, a.frame.y);
+    cairo_line_to(cr, std::round(x) + 0.5, a.frame.y + a.frame.h);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    marker(cr, x, a.py(m.p->alt_m), 4.5, m.color);
+    const double ly = a.frame.y + 14 + 18 * static_cast<double>(k % 2);
+    draw_label(cr, x, ly, m.label + " " + m.p->time_utc.substr(std::min<std::size_t>(11, m.p->time_utc.size()), 5),
+               {11.5, true, m.color}, HAlign::kCenter, VAlign::kMiddle);
+  }
+  // Maximum altitude.
+  if (n > 0) {
+    const auto it = std::max_element(t.alt_m.begin(), t.alt_m.begin() + static_cast<std::ptrdiff_t>(n));
+    const auto i = static_cast<std::size_t>(it - t.alt_m.begin());
+    const double x = a.px(static_cast<double>(t.t_s[i])), y = a.py(*it);
+    cairo_move_to(cr, x, y - 4);
+    cairo_line_to(cr, x - 5, y - 12);
+    cairo_line_to(cr, x + 5, y - 12);
+    cairo_close_path(cr);
+    set_color(cr, palette::kInk);
+    cairo_fill(cr);
+    draw_label(cr, x + 8, y - 16, "max " + fmt(*it, 0) + " m", {11.5, false, palette::kInk},
+               HAlign::kLeft, VAlign::kMiddle);
+  }
+  draw_legend(cr, a.frame.x + a.frame.w - 10, a.frame.y + a.frame.h - 100,
+              {{"altitude (GNSS, or pressure when absent)", {0.12, 0.30, 0.60}, LegendMark::kLine, 1.6},
+               {"turnpoint", palette::kBest, LegendMark::kDashed, 1.5},
+               {"closing point", palette::kAccent, LegendMark::kDashed, 1.5},
+               {"start / finish", palette::kGood, LegendMark::kDashed, 1.5}},
+              true);
+}
+
+std::vector<Plate> xc_plates(const XcScore& s, const std::string& prefix) {
+  auto shared = std::make_shared<const XcScore>(s);
+  std::vector<Plate> plates;
+  plates.push_back({prefix + "map", "Track and best solution",
+                    "The track coloured by altitude on a local azimuthal equidistant projection, "
+                    "with the best solution's legs, turnpoints and closing segment.",
+                    kXcMapW, kXcMapH,
+                    [shared](cairo_t* cr) { draw_xc_map(cr, *shared, kXcMapW, kXcMapH); }});
+  if (s.search) {
+    plates.push_back({prefix + "tree", "Bounding-rectangle tree and branch and bound",
+                      "Boxes of several levels of the rectangle tree, and the boxes of the search "
+                      "nodes the branch and bound expanded or pruned.",
+                      kXcTreeW, kXcTreeH,
+                      [shared](cairo_t* cr) { draw_xc_tree(cr, *shared, kXcTreeW, kXcTreeH); }});
+  }
+  plates.push_back({prefix + "triangles", "Scored triangles",
+                    "The best flat and FAI triangles with leg lengths and shares of the perimeter "
+                    "against the 28% FAI condition.",
+                    kXcTrianglesW, kXcTrianglesH, [shared](cairo_t* cr) {
+                      draw_xc_triangles(cr, *shared, kXcTrianglesW, kXcTrianglesH);
+                    }});
+  plates.push_back({prefix + "barogram", "Barogram",
+                    "Altitude against time with the times of the turnpoints and closing points.",
+                    kXcBarogramW, kXcBarogramH, [shared](cairo_t* cr) {
+                      draw_xc_barogram(cr, *shared, kXcBarogramW, kXcBarogramH);
+                    }});
+  plates.push_back(track_3d_plate(shared, prefix + "track-3d"));
+  return plates;
+}
+
+}  // namespace optiline::render

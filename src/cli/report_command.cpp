@@ -1,0 +1,110 @@
+// `optiline report INPUT... -o DIR`: one HTML report (and PNG/SVG plates) from saved results,
+// course files (solved here with default options) and IGC files (scored here with default rules).
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "core/atomic_file.hpp"
+#include "core/embedded.hpp"
+#include "core/errors.hpp"
+#include "core/log.hpp"
+#include "report/html_report.hpp"
+#include "report/report_input.hpp"
+#include "ski/course.hpp"
+#include "ski/optimizer.hpp"
+#include "xc/flight.hpp"
+#include "xc/rules.hpp"
+#include "xc/scorer.hpp"
+
+OPTILINE_DECLARE_EMBEDDED(examples)
+
+namespace optiline::cli {
+
+/** Turns one input (a result, course or IGC file, or embedded:NAME) into a report entry,
+ *  running the ski or XC engine where the input is not yet a result. Shared with `demo`. */
+report::ReportEntry load_report_input(const std::string& input, const std::string& rules) {
+  constexpr std::size_t kMaxBytes = 512u << 20;
+  std::string text;
+  if (input.rfind("embedded:", 0) == 0) {
+    const std::string name = input.substr(9);
+    auto f = core::find_embedded(embedded::examples(), name);
+    if (!f) f = core::find_embedded(embedded::examples(), name + ".json");
+    if (!f) throw core::InputError(input, "no embedded example of that name");
+    text = std::string(f->data);
+  } else {
+    text = core::read_file(input, kMaxBytes);
+  }
+  switch (report::classify_input(text, input)) {
+    case report::InputKind::kSkiResult:
+    case report::InputKind::kXcScore:
+      return report::parse_result(text, input);
+    case report::InputKind::kCourse: {
+      const ski::Course course = ski::parse_course(text, input);
+      ski::SolveOptions o;
+      o.progress = false;
+      return {input, ski::solve_course(course, o)};
+    }
+    case report::InputKind::kIgc: {
+      const xc::IgcFile igc = xc::parse_igc(text, input);
+      xc::ScoreOptions o;
+      o.trace_search = true;  // the report's tree plate needs it
+      return {input, xc::score_flight(igc, xc::load_rules(rules), o)};
+    }
+  }
+  throw core::InputError(input, "unrecognised input");
+}
+
+namespace {
+
+struct ReportArgs {
+  std::vector<std::string> inputs;
+  std::string output = "out/report";
+  std::string date;
+  std::string template_dir;
+  std::string rules = "xcontest";
+  std::string title = "optiline report";
+};
+
+CommandRun configure(CLI::App& app) {
+  auto args = std::make_shared<ReportArgs>();
+  app.add_option("INPUT", args->inputs,
+                 "result JSON (optiline-ski-result/1, optiline-xc-score/1), course JSON "
+                 "(optiline-course/1, solved with default options) or IGC file (scored), or "
+                 "embedded:NAME")
+      ->required();
+  app.add_option("-o,--output", args->output, "output folder (report.html and plates/)")
+      ->default_str("out/report");
+  app.add_option("--date", args->date,
+                 "date shown in the report (default: SOURCE_DATE_EPOCH, else none; never the clock)");
+  app.add_option("--rules", args->rules, "rule set for IGC inputs")->default_str("xcontest");
+  app.add_option("--title", args->title, "report title")->default_str("optiline report");
+  app.add_option("--template-dir", args->template_dir,
+                 "read templates from this folder instead of the embedded ones (development; "
+                 "also OPTILINE_TEMPLATE_DIR)");
+  return [args]() {
+    report::ReportOptions o;
+    o.title = args->title;
+    o.date = report::report_date(args->date);
+    o.template_dir = args->template_dir;
+    std::vector<report::ReportEntry> entries;
+    {
+      core::Progress progress("reading inputs", args->inputs.size());
+      for (std::size_t i = 0; i < args->inputs.size(); ++i) {
+        entries.push_back(load_report_input(args->inputs[i], args->rules));
+        if (args->inputs.size() > 1) progress.update(i + 1);
+      }
+    }
+    const auto stats = report::write_report(entries, args->output, o);
+    std::printf("wrote %s (%d plates as PNG and SVG in %s/plates; plates rendered in %.0f ms)\n",
+                stats.html.string().c_str(), stats.plates, args->output.c_str(), stats.render_ms);
+    return 0;
+  };
+}
+
+const int reg = register_command(
+    {"report", "HTML report with plates from results, courses or IGC files", configure, 60});
+
+}  // namespace
+}  // namespace optiline::cli

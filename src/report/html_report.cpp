@@ -1,0 +1,476 @@
+#include "report/html_report.hpp"
+
+#include <kainjow/mustache.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <map>
+
+#include "core/atomic_file.hpp"
+#include "core/embedded.hpp"
+#include "core/errors.hpp"
+#include "core/log.hpp"
+#include "render/plate.hpp"
+#include "render/ski_plates.hpp"
+#include "render/xc_plates.hpp"
+
+OPTILINE_DECLARE_EMBEDDED(templates)
+
+namespace optiline::report {
+namespace {
+
+using Data = kainjow::mustache::data;
+
+std::string num(double v, int decimals) {
+  if (!std::isfinite(v)) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string s(buf);
+  if (s.size() > 1 && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+std::string opt_s(const std::optional<double>& t, int decimals = 2) {
+  return t ? num(*t, decimals) + " s" : std::string("no feasible line");
+}
+
+std::string signed_num(double v, int decimals) { return (v >= 0 ? "+" : "") + num(v, decimals); }
+
+/** A table row of key/value pairs, for the "facts" tables. */
+Data fact(const std::string& key, const std::string& value) {
+  Data d;
+  d.set("key", key);
+  d.set("value", value.empty() ? std::string("—") : value);
+  return d;
+}
+
+Data list() { return Data(Data::type::list); }
+
+Data flag(bool b) { return Data(b ? Data::type::bool_true : Data::type::bool_false); }
+
+std::string duration_hms(double s) {
+  if (!(s >= 0)) return "n/a";
+  const auto total = static_cast<long long>(std::llround(s));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", total / 3600, (total / 60) % 60, total % 60);
+  return buf;
+}
+
+std::string time_of(const std::string& iso) {
+  // "2022-07-16T12:34:56Z" -> "12:34:56"; anything else is shown as given.
+  const auto t = iso.find('T');
+  if (t != std::string::npos && iso.size() >= t + 9) return iso.substr(t + 1, 8);
+  return iso;
+}
+
+std::string latlon(double lat, double lon) {
+  return num(std::abs(lat), 5) + (lat >= 0 ? "° N " : "° S ") + num(std::abs(lon), 5) +
+         (lon >= 0 ? "° E" : "° W");
+}
+
+/** The plates of one entry, rendered to files and to the figure list of the template. */
+struct PlateJob {
+  render::Plate plate;
+  std::size_t entry = 0;
+};
+
+Data backend_facts(const model::BackendInfo& b) {
+  Data rows = list();
+  rows.push_back(fact("requested", b.requested));
+  rows.push_back(fact("used", b.used));
+  rows.push_back(fact("platform", b.platform));
+  rows.push_back(fact("device", b.device));
+  rows.push_back(fact("device type", b.device_type));
+  rows.push_back(fact("driver version", b.driver_version));
+  rows.push_back(fact("kernel build options", b.build_options));
+  rows.push_back(fact("precision", b.precision));
+  rows.push_back(fact("fallback reason", b.fallback_reason.empty() ? "none" : b.fallback_reason));
+  return rows;
+}
+
+Data ski_data(const model::SkiResult& r, const std::string& source) {
+  Data d;
+  const auto& c = r.course;
+  d.set("name", c.name.empty() ? std::string("(unnamed course)") : c.name);
+  d.set("source", source);
+  d.set("time", opt_s(r.time_s));
+  d.set("no_elimination_time", opt_s(r.no_elimination.time_s));
+  d.set("feasible", flag(r.time_s.has_value()));
+  if (r.time_s && r.no_elimination.time_s) {
+    const double gap = *r.time_s - *r.no_elimination.time_s;
+    d.set("gap", signed_num(gap, 2) + " s (" +
+                     signed_num(100 * gap / std::max(1e-9, *r.no_elimination.time_s), 1) + "%)");
+  } else {
+    d.set("gap", "n/a");
+  }
+  d.set("mesh_summary", std::to_string(r.mesh.columns) + " columns × " +
+                            std::to_string(r.mesh.rows) + " rows");
+  d.set("backend_used", r.backend.used);
+  // Splits with the gain or loss against the previous gate and the no-elimination line.
+  Data splits = list();
+  double prev_t = 0;
+  for (const auto& sp : r.splits) {
+    Data row;
+    row.set("gate", "G" + std::to_string(sp.gate + 1));
+    std::string pass, pole;
+    std::optional<double> ne_t;
+    if (sp.gate >= 0 && sp.gate < static_cast<int>(c.gates.size())) {
+      const auto& g = c.gates[static_cast<std::size_t>(sp.gate)];
+      pass = g.pass;
+      pole = "(" + num(g.x, 1) + ", " + num(g.y, 1) + ")";
+      const model::SkiNode* best = nullptr;
+      for (const auto& n : r.no_elimination.line) {
+        if (!best || std::abs(n.y - g.y) < std::abs(best->y - g.y)) best = &n;
+      }
+      if (best) ne_t = best->t_s;
+    }
+    row.set("pass", pass);
+    row.set("pole", pole);
+    row.set("t", num(sp.t_s, 2));
+    row.set("sector", num(sp.t_s - prev_t, 2));
+    row.set("v_kmh", num(sp.v_mps * 3.6, 1));
+    row.set("v_mps", num(sp.v_mps, 2));
+    row.set("ne_t", ne_t ? num(*ne_t, 2) : "—");
+    row.set("delta", ne_t ? signed_num(sp.t_s - *ne_t, 2) : "—");
+    prev_t = sp.t_s;
+    splits.push_back(row);
+  }
+  d.set("splits", splits);
+  d.set("has_splits", flag(!r.splits.empty()));
+  if (r.time_s) {
+    d.set("finish_t", num(*r.time_s, 2));
+    d.set("finish_sector", num(*r.time_s - prev_t, 2));
+    d.set("finish_v", r.line.empty() ? "—" : num(r.line.back().v_mps * 3.6, 1));
+    d.set("finish_delta",
+          r.no_elimination.time_s ? signed_num(*r.time_s - *r.no_elimination.time_s, 2) : "—");
+  }
+  Data course = list();
+  course.push_back(fact("course file", c.source.empty() ? source : c.source));
+  course.push_back(fact("slope", num(c.slope_deg, 2) + "°"));
+  course.push_back(fact("corridor x", "[" + num(c.corridor_x_min, 1) + ", " +
+                                          num(c.corridor_x_max, 1) + "] m"));
+  course.push_back(fact("start", "(" + num(c.start_x, 1) + ", " + num(c.start_y, 1) + ") m"));
+  course.push_back(fact("gates", std::to_string(c.gates.size())));
+  course.push_back(fact("finish", "y " + num(c.finish_y, 1) + " m, x [" + num(c.finish_x_min, 1) +
+                                      ", " + num(c.finish_x_max, 1) + "] m"));
+  course.push_back(fact("friction μ", num(c.mu, 4)));
+  course.push_back(fact("drag k", num(c.k, 5) + " 1/m"));
+  course.push_back(fact("gravity g", num(c.g, 3) + " m/s²"));
+  course.push_back(fact("speed carry c", num(c.carry, 3)));
+  course.push_back(fact("turn penalty", "upper " + num(c.penalty_upper, 3) + ", lower " +
+                                            num(c.penalty_lower, 3) + ", power " +
+                                            num(c.penalty_power, 2)));
+  course.push_back(fact("pole clearance", num(c.clearance, 2) + " m"));
+  d.set("course", course);
+  Data solver = list();
+  solver.push_back(fact("segment model", r.parameters.model));
+  solver.push_back(fact("exact (Pareto) mode", r.parameters.exact ? "yes" : "no"));
+  solver.push_back(fact("main answer without turn penalty", r.parameters.no_elimination ? "yes" : "no"));
+  solver.push_back(fact("mesh", std::to_string(r.mesh.columns) + " columns, " +
+                                    std::to_string(r.mesh.rows) + " rows, " +
+                                    std::to_string(r.mesh.rows_between) + " between key rows"));
+  long long nodes = 0;
+  for (const auto& row : r.mesh.row_list) nodes += row.nodes;
+  solver.push_back(fact("mesh nodes", std::to_string(nodes)));
+  solver.push_back(fact("segment simulations", std::to_string(r.simulations)));
+  solver.push_back(fact("compute time (recorded)", num(r.compute_ms, 1) + " ms"));
+  solver.push_back(fact("optiline version", r.version));
+  d.set("solver", solver);
+  d.set("backend", backend_facts(r.backend));
+  Data conv = list();
+  for (const auto& p : r.convergence) {
+    Data row;
+    row.set("columns", std::to_string(p.columns));
+    row.set("time", p.time_s ? num(*p.time_s, 3) : "none");
+    row.set("ne_time", p.no_elimination_time_s ? num(*p.no_elimination_time_s, 3) : "none");
+    row.set("compute_ms", num(p.compute_ms, 1));
+    row.set("simulations", std::to_string(p.simulations));
+    conv.push_back(row);
+  }
+  d.set("convergence", conv);
+  d.set("has_convergence", flag(!r.convergence.empty()));
+  return d;
+}
+
+Data point_row(const std::string& label, const model::XcPoint& p) {
+  Data row;
+  row.set("label", label);
+  row.set("position", latlon(p.lat, p.lon));
+  row.set("alt", num(p.alt_m, 0));
+  row.set("time", time_of(p.time_utc));
+  row.set("fix", std::to_string(p.fix));
+  row.set("line", std::to_string(p.igc_line));
+  return row;
+}
+
+Data xc_data(const model::XcScore& s, const std::string& source) {
+  Data d;
+  d.set("pilot", s.pilot.empty() ? std::string("(no pilot in the file)") : s.pilot);
+  d.set("glider", s.glider);
+  d.set("date", s.date);
+  d.set("source", s.file.empty() ? source : s.file);
+  const auto& b = s.best;
+  d.set("best_name", b.name.empty() ? b.type : b.name);
+  d.set("best_found", flag(b.found));
+  d.set("best_score", num(b.score, 2));
+  d.set("best_distance", num(b.distance_km, 2));
+  d.set("best_multiplier", num(b.multiplier, 2));
+  d.set("status", s.status);
+  d.set("optimal", flag(s.status == "optimal"));
+  d.set("upper_bound", num(s.upper_bound, 2));
+  Data sols = list();
+  for (const auto& sol : s.solutions) {
+    Data row;
+    row.set("name", sol.name.empty() ? sol.type : sol.name);
+    row.set("found", sol.found ? "yes" : "no");
+    row.set("distance", sol.found ? num(sol.distance_km, 2) : "—");
+    row.set("multiplier", num(sol.multiplier, 2));
+    row.set("score", sol.found ? num(sol.score, 2) : "—");
+    row.set("closing", sol.closing_limit_km > 0 || sol.closing_km > 0
+                           ? num(sol.closing_km, 2) + " / " + num(sol.closing_limit_km, 2)
+                           : "—");
+    row.set("status", sol.status);
+    row.set("upper_bound", num(sol.upper_bound, 2));
+    row.set("is_best", flag(sol.found && sol.type == b.type));
+    sols.push_back(row);
+  }
+  d.set("solutions", sols);
+  Data legs = list();
+  for (std::size_t i = 0; i < b.legs.size(); ++i) {
+    Data row;
+    row.set("leg", std::to_string(i + 1));
+    row.set("km", num(b.legs[i].km, 2));
+    row.set("percent", num(b.legs[i].percent, 1));
+    legs.push_back(row);
+  }
+  d.set("legs", legs);
+  d.set("has_legs", flag(!b.legs.empty()));
+  Data points = list();
+  if (!b.endpoints.empty()) points.push_back(point_row("start", b.endpoints.front()));
+  if (!b.closing.empty()) points.push_back(point_row("closing start", b.closing.front()));
+  for (std::size_t i = 0; i < b.turnpoints.size(); ++i) {
+    points.push_back(point_row("TP" + std::to_string(i + 1), b.turnpoints[i]));
+  }
+  if (b.closing.size() > 1) points.push_back(point_row("closing end", b.closing.back()));
+  if (b.endpoints.size() > 1) points.push_back(point_row("finish", b.endpoints.back()));
+  d.set("points", points);
+  if (b.closing_limit_km > 0 || b.closing_km > 0) {
+    d.set("closing", num(b.closing_km, 2) + " km of " + num(b.closing_limit_km, 2) +
+                         " km allowed");
+  }
+  Data rules = list();
+  rules.push_back(fact("rule set", s.rules.name));
+  rules.push_back(fact("version", s.rules.version));
+  rules.push_back(fact("earth model", s.rules.earth_model));
+  rules.push_back(fact("source", s.rules.source));
+  rules.push_back(fact("source date", s.rules.source_date));
+  d.set("rules", rules);
+  d.set("rules_name", s.rules.name + (s.rules.version.empty() ? "" : " " + s.rules.version));
+  const auto& st = s.stats;
+  Data flight = list();
+  flight.push_back(fact("IGC file", s.file.empty() ? source : s.file));
+  flight.push_back(fact("glider", s.glider));
+  flight.push_back(fact("take-off", time_of(st.takeoff.time_utc) + " UTC, " +
+                                       latlon(st.takeoff.lat, st.takeoff.lon) + ", " +
+                                       num(st.takeoff.alt_m, 0) + " m"));
+  flight.push_back(fact("landing", time_of(st.landing.time_utc) + " UTC, " +
+                                      latlon(st.landing.lat, st.landing.lon) + ", " +
+                                      num(st.landing.alt_m, 0) + " m"));
+  flight.push_back(fact("duration", duration_hms(st.duration_s)));
+  flight.push_back(fact("altitude", num(st.min_alt_m, 0) + " to " + num(st.max_alt_m, 0) + " m"));
+  flight.push_back(fact("track length", num(st.track_length_km, 2) + " km"));
+  flight.push_back(fact("usable fixes", std::to_string(st.fixes)));
+  flight.push_back(fact("flight scored", std::to_string(st.flight) + " of " +
+                                            std::to_string(st.flights) + " detected"));
+  flight.push_back(fact("G record", s.g_record));
+  d.set("flight", flight);
+  Data solver = list();
+  solver.push_back(fact("status", s.status));
+  solver.push_back(fact("proven upper bound", num(s.upper_bound, 2) + " points"));
+  solver.push_back(fact("nodes expanded", std::to_string(s.nodes)));
+  solver.push_back(fact("solver time (recorded)", num(s.solver_ms, 1) + " ms"));
+  solver.push_back(fact("search trace", s.search ? "recorded" : "not recorded"));
+  solver.push_back(fact("optiline version", s.version));
+  d.set("solver", solver);
+  Data diags = list();
+  for (const auto& dg : s.diagnostics) {
+    Data row;
+    row.set("line", dg.line > 0 ? std::to_string(dg.line) : std::string("—"));
+    row.set("severity", dg.severity);
+    row.set("warning", flag(dg.severity == "warning"));
+    row.set("message", dg.message);
+    diags.push_back(row);
+  }
+  d.set("diagnostics", diags);
+  d.set("has_diagnostics", flag(!s.diagnostics.empty()));
+  d.set("diagnostic_count", std::to_string(s.diagnostics.size()));
+  return d;
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::string base64(const std::string& bytes) {
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                       (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += kAlphabet[(v >> 6) & 63];
+    out += kAlphabet[v & 63];
+  }
+  if (i + 1 == bytes.size()) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += "==";
+  } else if (i + 2 == bytes.size()) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
+                       (static_cast<unsigned char>(bytes[i + 1]) << 8);
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += kAlphabet[(v >> 6) & 63];
+    out += '=';
+  }
+  return out;
+}
+
+std::string report_date(const std::string& flag_value) {
+  if (!flag_value.empty()) return flag_value;
+  const char* env = std::getenv("SOURCE_DATE_EPOCH");
+  if (!env || !*env) return "";
+  const std::string s(env);
+  if (s.find_first_not_of("0123456789") != std::string::npos || s.size() > 15) {
+    throw core::InputError("SOURCE_DATE_EPOCH", "expected a non-negative integer (seconds since "
+                                                "1970-01-01 UTC), got \"" + s + "\"");
+  }
+  const std::time_t t = static_cast<std::time_t>(std::stoll(s));
+  std::tm tm{};
+  if (!gmtime_r(&t, &tm)) throw core::InputError("SOURCE_DATE_EPOCH", "out of range: " + s);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", &tm);
+  return buf;
+}
+
+std::string load_template(const std::string& name, const std::string& dir) {
+  std::string from = dir;
+  if (from.empty()) {
+    const char* env = std::getenv("OPTILINE_TEMPLATE_DIR");
+    if (env && *env) from = env;
+  }
+  if (!from.empty()) return core::read_file(std::filesystem::path(from) / name, 16u << 20);
+  const auto file = core::find_embedded(embedded::templates(), name);
+  if (!file) throw core::InputError(name, "template is not embedded in this build");
+  return std::string(file->data);
+}
+
+ReportStats write_report(const std::vector<ReportEntry>& entries, const std::filesystem::path& dir,
+                         const ReportOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ReportStats stats;
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "plates", ec);
+  if (ec) throw core::OutputError("cannot create " + (dir / "plates").string() + ": " + ec.message());
+
+  // Collect every plate first, so progress knows the total.
+  std::vector<PlateJob> jobs;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const std::string prefix = std::to_string(i + 1) + "-";
+    std::vector<render::Plate> plates;
+    if (const auto* ski = std::get_if<model::SkiResult>(&entries[i].result)) {
+      plates = render::ski_plates(*ski, prefix + "ski-");
+    } else {
+      plates = render::xc_plates(std::get<model::XcScore>(entries[i].result), prefix + "xc-");
+    }
+    for (auto& p : plates) jobs.push_back({std::move(p), i});
+  }
+
+  std::vector<Data> figures(entries.size(), list());
+  {
+    core::Progress progress("rendering plates", jobs.size());
+    const auto r0 = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      const auto& plate = jobs[k].plate;
+      const std::string png = render::render_png(plate);
+      const std::string svg = render::render_svg(plate);
+      core::write_file_atomic(dir / "plates" / (plate.id + ".png"), png);
+      core::write_file_atomic(dir / "plates" / (plate.id + ".svg"), svg);
+      Data fig;
+      fig.set("id", plate.id);
+      fig.set("title", plate.title);
+      fig.set("description", plate.description);
+      fig.set("width", std::to_string(plate.width_px));
+      fig.set("height", std::to_string(plate.height_px));
+      fig.set("src", "data:image/png;base64," + base64(png));
+      fig.set("png", "plates/" + plate.id + ".png");
+      fig.set("svg", "plates/" + plate.id + ".svg");
+      figures[jobs[k].entry].push_back(fig);
+      if (options.progress) progress.update(k + 1);
+    }
+    stats.render_ms = ms_since(r0);
+  }
+  stats.plates = static_cast<int>(jobs.size());
+
+  Data root;
+  root.set("title", options.title);
+  root.set("date", options.date);
+  root.set("has_date", flag(!options.date.empty()));
+  root.set("version", OPTILINE_VERSION);
+  root.set("css", load_template("report.css", options.template_dir));
+  root.set("input_count", std::to_string(entries.size()));
+  Data summary = list();
+  Data sections = list();
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    Data sec;
+    sec.set("anchor", "r" + std::to_string(i + 1));
+    sec.set("index", std::to_string(i + 1));
+    sec.set("figures", figures[i]);
+    Data card;
+    card.set("anchor", "r" + std::to_string(i + 1));
+    if (const auto* ski = std::get_if<model::SkiResult>(&entries[i].result)) {
+      Data sd = ski_data(*ski, entries[i].source);
+      sec.set("ski", sd);
+      card.set("ski", sd);
+    } else {
+      Data xd = xc_data(std::get<model::XcScore>(entries[i].result), entries[i].source);
+      sec.set("xc", xd);
+      card.set("xc", xd);
+    }
+    summary.push_back(card);
+    sections.push_back(sec);
+  }
+  root.set("summary", summary);
+  root.set("sections", sections);
+
+  kainjow::mustache::mustache tmpl(load_template("report.mustache", options.template_dir));
+  if (!tmpl.is_valid()) {
+    throw core::InputError("report.mustache", "template error: " + tmpl.error_message());
+  }
+  // Partials come from the same template source as the page.
+  const std::string ski_partial = load_template("ski_section.mustache", options.template_dir);
+  const std::string xc_partial = load_template("xc_section.mustache", options.template_dir);
+  root.set("ski_section", kainjow::mustache::partial([ski_partial] { return ski_partial; }));
+  root.set("xc_section", kainjow::mustache::partial([xc_partial] { return xc_partial; }));
+  const std::string html = tmpl.render(root);
+  if (!tmpl.is_valid()) {
+    throw core::InputError("report.mustache", "template error: " + tmpl.error_message());
+  }
+  stats.html = dir / "report.html";
+  core::write_file_atomic(stats.html, html);
+  stats.total_ms = ms_since(t0);
+  return stats;
+}
+
+}  // namespace optiline::report

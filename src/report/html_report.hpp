@@ -1,0 +1,44 @@
+#pragma once
+/** The HTML report: one self-contained file (CSS inline, plates as PNG data URIs) built from
+ *  the embedded mustache templates, plus every plate as PNG and SVG under plates/. */
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "report/report_input.hpp"
+
+namespace optiline::report {
+
+/** How the report is written. */
+struct ReportOptions {
+  std::string title = "optiline report";
+  std::string date;          ///< shown as "generated"; empty: no date (never the clock)
+  std::string template_dir;  ///< read templates from here instead of the embedded ones
+  bool progress = true;      ///< progress on stderr when it is a terminal
+};
+
+/** What writing the report did (timings are measured, and never written into the report). */
+struct ReportStats {
+  int plates = 0;           ///< plates rendered
+  double render_ms = 0;     ///< wall time spent rendering plates (PNG + SVG), ms
+  double total_ms = 0;      ///< wall time of write_report, ms
+  std::filesystem::path html;  ///< the report file
+};
+
+/** Renders every plate of `entries` and writes DIR/report.html and every plate as PNG and SVG in DIR/plates.
+ *  Throws core::OutputError (rendering, writing) or core::InputError (bad template dir). */
+ReportStats write_report(const std::vector<ReportEntry>& entries, const std::filesystem::path& dir,
+                         const ReportOptions& options);
+
+/** The report date: `flag` when given, else SOURCE_DATE_EPOCH as "YYYY-MM-DD HH:MM UTC", else
+ *  empty. Throws core::InputError for a SOURCE_DATE_EPOCH that is not a non-negative integer. */
+std::string report_date(const std::string& flag);
+
+/** Standard base64 (RFC 4648) of bytes, for data URIs. */
+std::string base64(const std::string& bytes);
+
+/** The template text called `name` (e.g. "report.mustache"): from `dir` if not empty, else from
+ *  $OPTILINE_TEMPLATE_DIR if set, else embedded. Throws core::InputError if missing. */
+std::string load_template(const std::string& name, const std::string& dir);
+
+}  // namespace optiline::report
