@@ -177,6 +177,18 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
     const auto pos = what.find("] ");
     if (pos != std::string::npos) what = what.substr(pos + 2);
     throw core::InputError(core::where(source_name, line), "invalid JSON: " + what);
+  } catch (const json::exception& e) {
+    // Number overflow (e.g. 1e999) carries no position; find the token the message quotes.
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    std::size_t line = 1;
+    const auto q0 = what.find('\''), q1 = what.rfind('\'');
+    const auto at = q0 != std::string::npos && q1 > q0 ? json_text.find(what.substr(q0 + 1, q1 - q0 - 1))
+                                                       : std::string_view::npos;
+    if (at == std::string_view::npos) throw core::InputError(source_name, "invalid JSON: " + what);
+    for (std::size_t i = 0; i < at; ++i) line += json_text[i] == '\n';
+    throw core::InputError(core::where(source_name, line), "invalid JSON: " + what);
   }
   ObjectReader top(source_name, doc, "");
   top.only({"format", "name", "description", "slope_deg", "corridor", "start", "gates", "finish",

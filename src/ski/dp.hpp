@@ -6,19 +6,27 @@
  *
  *  RELAXATION ORDER AND TIE-BREAKS (every backend must reproduce these exactly):
  *  - Geometry of an edge from (x0, y0) to (x1, y1): dx = x1 - x0, dy = y1 - y0,
- *    l = sqrt(dx*dx + dy*dy), cos_beta = dy / l, a = g * (sin(alpha) * cos_beta - mu * cos(alpha)).
+ *    l = sqrt(dx*dx + dy*dy), unit vector (ux, uy) = (dx / l, dy / l), cos_beta = uy,
+ *    a = g_sin_alpha * uy - g_mu_cos_alpha with g_sin_alpha = g * sin(alpha) and
+ *    g_mu_cos_alpha = g * mu * cos(alpha) computed once. Segment times: ClosedSegment::make then
+ *    evaluate (closed_form.hpp), exactly that sequence of operations.
  *  - Row 0 edges (0, 0, j): from rest, T = t, V = v1 (infeasible: T = +inf).
  *  - Row r >= 1, edge (r, i, j): predecessors k = 0, 1, ..., n(r-1)-1 in ascending order; a
- *    predecessor with T = +inf is skipped. cos_delta = (dxp*dx + dyp*dy) / (lp * l) of the
- *    predecessor edge (p) and this edge; f = 1 if no_elimination or cos_delta >= upper,
- *    cos_delta^power if lower < cos_delta < upper, else 0; v0 = carry * V_k * f. The candidate
+ *    predecessor with T = +inf is skipped. cos_delta = uxp * ux + uyp * uy (unit vectors of the
+ *    predecessor edge p and this edge); f = 1 if no_elimination or cos_delta >= upper,
+ *    cos_delta^power if lower < cos_delta < upper (integer powers 1..8 by repeated
+ *    multiplication r = c; r *= c ..., others by pow), else 0; v0 = (carry * V_k) * f. The candidate
  *    T_k + t(v0) replaces the incumbent only if it is STRICTLY smaller, so ties go to the lowest
  *    k. An infeasible simulation is no candidate. No candidate: T = +inf.
  *  - Answer: the last row's edge with the least T, scanning i ascending then j ascending, strict
  *    less-than (ties: lowest (i, j)); traced back through the predecessors.
  *  - Eq. 30 dominance is used only where it is exact: every predecessor whose turn factor is 0
  *    enters with v0 = 0 and so has the same segment time; only the first with the least T among
- *    them can win, so that one segment is simulated once (the same choice as evaluating all).
+ *    them can win. The black-box (numeric) loop therefore simulates that rest segment once per
+ *    edge; the closed-form loop evaluates it per predecessor (bit-identical, cheaper than a
+ *    branch), and exact mode keeps only the fastest label of such a predecessor edge.
+ *  - simulations counts the segment evaluations run: every (predecessor with finite T, edge) pair
+ *    in the closed-form loop, one rest segment per edge for the turn-factor-0 group otherwise.
  *  Values are kept for two rows only (Theta(C^2)); back-pointers for all rows (Theta(R C^2)).
  *
  *  Exact mode keeps, per edge, the Pareto set of labels (T, V) (no label with T' <= T and

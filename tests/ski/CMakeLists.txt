@@ -1,0 +1,10 @@
+optiline_test(ski_unit_test LABELS unit
+  SOURCES segment_test.cpp course_test.cpp mesh_test.cpp dp_test.cpp brute_force_test.cpp
+          optimizer_test.cpp ski_test_support.cpp
+  DEPS optiline_ski optiline_examples)
+optiline_test(ski_slow_test LABELS slow
+  SOURCES slow_test.cpp ski_test_support.cpp
+  DEPS optiline_ski optiline_examples)
+optiline_test(ski_cli_test NEEDS_CLI LABELS regression
+  SOURCES cli_test.cpp ski_test_support.cpp
+  DEPS optiline_ski optiline_examples)

@@ -1,0 +1,129 @@
+// DP and exact mode against brute-force enumeration of every line on tiny meshes
+// (SKI.md section 6), and how often / by how much the min-T-per-edge heuristic loses.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <sstream>
+
+#include "ski/dp.hpp"
+#include "ski/mesh.hpp"
+#include "ski_test_support.hpp"
+
+namespace optiline::ski {
+namespace {
+
+using test::brute_force;
+using test::options_for;
+
+/** Fixed seed, overridable with OPTILINE_SEED (STYLE.md). */
+unsigned seed() {
+  const char* s = std::getenv("OPTILINE_SEED");
+  return s ? static_cast<unsigned>(std::strtoul(s, nullptr, 10)) : 20140901u;
+}
+
+/** A random tiny course: 1-2 gates (left, right or through), C <= 4, R <= 7. */
+struct Tiny {
+  Course course;
+  int columns = 3, rows_between = 0;
+};
+
+Tiny random_tiny(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  Tiny t;
+  Course& c = t.course;
+  c.name = "tiny";
+  c.slope_deg = 15;
+  c.corridor_x_min_m = -6;
+  c.corridor_x_max_m = 6;
+  c.start_x_m = 0;
+  const int gates = 1 + (u(rng) < 0.5);
+  double y = 0;
+  for (int g = 0; g < gates; ++g) {
+    Gate gate;
+    y += std::round(5 + 5 * u(rng));
+    gate.y_m = y;
+    gate.x_m = std::round(-5 + 10 * u(rng));
+    const double side = u(rng);
+    gate.pass = side < 0.5 ? GatePass::kThrough : (side < 0.75 ? GatePass::kRight : GatePass::kLeft);
+    gate.line_x_min_m = gate.pass == GatePass::kLeft ? -6 : gate.x_m;
+    gate.line_x_max_m = gate.pass == GatePass::kRight ? 6 : gate.x_m;
+    c.gates.push_back(gate);
+  }
+  c.finish_y_m = y + std::round(5 + 5 * u(rng));
+  c.finish_x_min_m = -6;
+  c.finish_x_max_m = 6;
+  c.skier.mu = std::round(u(rng) * 15) / 100;
+  c.skier.k_per_m = std::round(u(rng) * 6) / 100;
+  c.skier.carry = u(rng) < 0.75 ? 1.0 : 0.95;
+  t.columns = 3 + (u(rng) < 0.5);
+  t.rows_between = gates == 1 ? 1 + (u(rng) < 0.5) : (u(rng) < 0.5);
+  return t;
+}
+
+TEST(BruteForce, RandomTinyMeshesBothModes) {
+  std::mt19937 rng(seed());
+  int cases = 0, suboptimal = 0, feasible = 0;
+  double worst = 0;
+  for (int n = 0; n < 450; ++n) {
+    const Tiny t = random_tiny(rng);
+    const Mesh m = build_mesh(t.course, t.columns, t.rows_between);
+    ASSERT_LE(m.row_count(), 7);
+    for (bool ne : {false, true}) {
+      const DpOptions h = options_for(t.course, ne, false), x = options_for(t.course, ne, true);
+      const DpSolution bf = brute_force(m, h);
+      const DpSolution hs = solve_dp_serial(m, h), xs = solve_dp_serial(m, x);
+      ++cases;
+      ASSERT_EQ(bf.feasible, xs.feasible) << "case " << n;
+      if (!bf.feasible) {
+        EXPECT_FALSE(hs.feasible);
+        continue;
+      }
+      ++feasible;
+      // Exact mode is the optimum of the mesh; the heuristic never beats it.
+      EXPECT_NEAR(xs.time_s, bf.time_s, 1e-12 * bf.time_s) << "case " << n;
+      ASSERT_TRUE(hs.feasible) << "case " << n;
+      EXPECT_GE(hs.time_s, bf.time_s * (1 - 1e-12)) << "case " << n;
+      EXPECT_LE(xs.time_s, hs.time_s * (1 + 1e-12)) << "case " << n;
+      const bool path_independent = ne && t.course.skier.mu == 0 && t.course.skier.k_per_m == 0 &&
+                                    t.course.skier.carry == 1;
+      if (path_independent) {
+        // Speed depends only on height: min-T per edge is exact.
+        EXPECT_NEAR(hs.time_s, bf.time_s, 1e-12 * bf.time_s) << "case " << n;
+      }
+      const double loss = hs.time_s / bf.time_s - 1;
+      if (loss > 1e-12) {
+        ++suboptimal;
+        worst = std::max(worst, loss);
+      }
+    }
+  }
+  std::printf("heuristic sub-optimal in %d of %d feasible cases (%d solved), worst by %.3f%%\n",
+              suboptimal, feasible, cases, 100 * worst);
+  RecordProperty("heuristic_suboptimal", suboptimal);
+  RecordProperty("feasible_cases", feasible);
+  EXPECT_GT(feasible, 400);
+  EXPECT_GT(suboptimal, 0);  // the heuristic is a heuristic (SKI.md section 4)
+}
+
+TEST(BruteForce, DefaultModeProvablySubOptimalExactModeOptimal) {
+  // Found by a random search like the one above and fixed here; brute force is the proof.
+  const Course c = test::course_from(R"("slope_deg": 15, "corridor": {"x_min": -6, "x_max": 6},
+      "start": {"x": 0, "y": 0},
+      "gates": [{"x": -5, "y": 4, "pass": "left"}, {"x": 2, "y": 11, "pass": "through"}],
+      "finish": {"x_min": -6, "x_max": 6, "y": 20},
+      "skier": {"mu": 0.04, "k": 0})");
+  const Mesh m = build_mesh(c, 3, 1);
+  const DpOptions h = options_for(c, false, false), x = options_for(c, false, true);
+  const DpSolution bf = brute_force(m, h), hs = solve_dp_serial(m, h), xs = solve_dp_serial(m, x);
+  ASSERT_TRUE(bf.feasible && hs.feasible && xs.feasible);
+  EXPECT_NEAR(xs.time_s, bf.time_s, 1e-12 * bf.time_s);
+  EXPECT_EQ(xs.nodes, bf.nodes);
+  EXPECT_GT(hs.time_s, bf.time_s * 1.005);  // loses 0.6%
+  EXPECT_NE(hs.nodes, bf.nodes);
+  EXPECT_GT(xs.labels, 0);
+}
+
+}  // namespace
+}  // namespace optiline::ski

@@ -1,0 +1,196 @@
+// DP against the analytic oracles of SKI.md section 6 (coarse meshes; the fine ones are in
+// slow_test.cpp), re-simulation, symmetry and model interchangeability.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ski/dp.hpp"
+#include "ski/segment_model.hpp"
+#include "ski/mesh.hpp"
+#include "ski_test_support.hpp"
+
+namespace optiline::ski {
+namespace {
+
+using test::options_for;
+
+constexpr double kCycloidT = 6.0943;
+constexpr double kChainT = 6.786456271;
+
+TEST(Dp, CycloidOracleValue) {
+  EXPECT_NEAR(test::cycloid_time(30, 20, 15), kCycloidT, 5e-5);
+  // Chain of cycloids: each leg a cycloid arc with its cusp on y = 0, so its time is the
+  // difference of the times from (x0, 0) to each end.
+  const Course c = load_course("embedded:chain-of-cycloids");
+  EXPECT_EQ(c.gates.size(), 3u);
+}
+
+TEST(Dp, CycloidApproachedFromAboveAsTheMeshRefines) {
+  const Course c = load_course("embedded:cycloid");
+  const double exact = test::cycloid_time(30, 20, 15);
+  double prev = 1e9;
+  for (int cols : {16, 32, 64}) {
+    const Mesh m = build_mesh(c, cols, 8);
+    const DpSolution s = solve_dp_serial(m, options_for(c, true));
+    ASSERT_TRUE(s.feasible);
+    EXPECT_GT(s.time_s, exact) << cols;
+    EXPECT_LT(s.time_s, prev + 1e-12) << cols;
+    prev = s.time_s;
+  }
+  EXPECT_LT(prev, exact * 1.01);
+}
+
+TEST(Dp, ChainOfCycloidsApproachedFromAbove) {
+  const Course c = load_course("embedded:chain-of-cycloids");
+  const Mesh m = build_mesh(c, 48, 6);
+  const DpSolution s = solve_dp_serial(m, options_for(c, true));
+  ASSERT_TRUE(s.feasible);
+  EXPECT_GT(s.time_s, kChainT);
+  EXPECT_LT(s.time_s, kChainT * 1.01);
+}
+
+TEST(Dp, FrictionBrachistochroneApproachedFromAbove) {
+  const Course c = load_course("embedded:friction-brachistochrone");
+  const double expected[] = {5.0565788, 5.6192173, 6.8561801};
+  const double mus[] = {0.0, 0.05, 0.12};
+  for (int q = 0; q < 3; ++q) {
+    DpOptions o = options_for(c, true);
+    o.skier.mu = mus[q];
+    const DpSolution s = solve_dp_serial(build_mesh(c, 48, 8), o);
+    ASSERT_TRUE(s.feasible);
+    EXPECT_GT(s.time_s, expected[q]) << mus[q];
+    EXPECT_LT(s.time_s, expected[q] * 1.005) << mus[q];
+  }
+}
+
+TEST(Dp, StraightFallMatchesClosedForm) {
+  const Course c = test::course_from(R"("slope_deg": 15, "corridor": {"x_min": -5, "x_max": 5},
+      "start": {"x": 0, "y": 0}, "finish": {"x_min": 0, "x_max": 0, "y": 40},
+      "skier": {"mu": 0, "k": 0})");
+  const Mesh m = build_mesh(c, 9, 3);  // x = 0 is a column of every between row
+  const DpSolution s = solve_dp_serial(m, options_for(c, false));
+  ASSERT_TRUE(s.feasible);
+  EXPECT_NEAR(s.time_s, std::sqrt(2 * 40 / (9.81 * std::sin(15 * M_PI / 180))), 1e-12);
+  for (int r = 0; r < m.row_count(); ++r) EXPECT_EQ(m.rows[r].x_m[s.nodes[r]], 0.0);
+  // With friction and drag: the closed-form value of one 40 m segment.
+  DpOptions o = options_for(c, false);
+  o.skier.mu = 0.1;
+  o.skier.k_per_m = 0.01;
+  const DpSolution f = solve_dp_serial(m, o);
+  const SegmentResult one = simulate_closed(40, segment_acceleration(9.81, 15, 0.1, 1.0), 0.01, 0);
+  ASSERT_TRUE(f.feasible);
+  EXPECT_NEAR(f.time_s, one.t_s, 1e-11 * one.t_s);
+  EXPECT_NEAR(f.v_in_mps.back(), one.v1_mps, 1e-11 * one.v1_mps);
+}
+
+TEST(Dp, EnergyConservedWithoutFrictionOrDrag) {
+  const Course c = load_course("embedded:gs-unsymmetric");
+  const Mesh m = build_mesh(c, 12, 2);
+  const DpSolution s = solve_dp_serial(m, options_for(c, true));
+  ASSERT_TRUE(s.feasible);
+  const double gs = 9.81 * std::sin(15 * M_PI / 180);
+  for (int r = 0; r < m.row_count(); ++r) {
+    EXPECT_NEAR(s.v_in_mps[r], std::sqrt(2 * gs * m.rows[r].y_m), 1e-9) << r;
+  }
+}
+
+TEST(Dp, ResimulatingTheLineReproducesItsTime) {
+  for (const char* name : {"embedded:gs-unsymmetric-friction", "embedded:gs-symmetric-realistic"}) {
+    const Course c = load_course(name);
+    const Mesh m = build_mesh(c, 12, 2);
+    for (bool ne : {false, true}) {
+      const DpSolution s = solve_dp_serial(m, options_for(c, ne));
+      ASSERT_TRUE(s.feasible) << name;
+      const DpSolution again = simulate_line(m, options_for(c, ne), s.nodes);
+      ASSERT_TRUE(again.feasible);
+      EXPECT_NEAR(again.time_s, s.time_s, 1e-12 * s.time_s) << name;
+      // Times increase along the line and the splits are the row times.
+      for (std::size_t r = 1; r < s.t_s.size(); ++r) EXPECT_GT(s.t_s[r], s.t_s[r - 1]);
+      EXPECT_EQ(s.t_s.back(), s.time_s);
+    }
+  }
+}
+
+TEST(Dp, EliminationNeverBeatsNoElimination) {
+  for (const char* name : {"embedded:gs-unsymmetric", "embedded:gs-symmetric-friction"}) {
+    const Course c = load_course(name);
+    const Mesh m = build_mesh(c, 10, 2);
+    const DpSolution with = solve_dp_serial(m, options_for(c, false));
+    const DpSolution without = solve_dp_serial(m, options_for(c, true));
+    ASSERT_TRUE(with.feasible && without.feasible);
+    EXPECT_GE(with.time_s, without.time_s);
+  }
+}
+
+Course mirrored(const Course& c) {
+  Course m = c;
+  m.corridor_x_min_m = -c.corridor_x_max_m;
+  m.corridor_x_max_m = -c.corridor_x_min_m;
+  m.start_x_m = -c.start_x_m;
+  m.finish_x_min_m = -c.finish_x_max_m;
+  m.finish_x_max_m = -c.finish_x_min_m;
+  for (Gate& g : m.gates) {
+    g.x_m = -g.x_m;
+    const double lo = g.line_x_min_m;
+    g.line_x_min_m = -g.line_x_max_m;
+    g.line_x_max_m = -lo;
+    if (g.pass == GatePass::kLeft) g.pass = GatePass::kRight;
+    else if (g.pass == GatePass::kRight) g.pass = GatePass::kLeft;
+  }
+  return m;
+}
+
+TEST(Dp, MirroredCourseGivesTheMirroredLine) {
+  const Course c = load_course("embedded:gs-unsymmetric-realistic");
+  const Course mc = mirrored(c);
+  const Mesh m = build_mesh(c, 11, 2), mm = build_mesh(mc, 11, 2);
+  for (bool ne : {false, true}) {
+    const DpSolution a = solve_dp_serial(m, options_for(c, ne));
+    const DpSolution b = solve_dp_serial(mm, options_for(mc, ne));
+    ASSERT_TRUE(a.feasible && b.feasible);
+    EXPECT_NEAR(a.time_s, b.time_s, 1e-9 * a.time_s);
+    for (int r = 0; r < m.row_count(); ++r) {
+      EXPECT_EQ(b.nodes[r], m.size(r) - 1 - a.nodes[r]) << "row " << r;
+      EXPECT_NEAR(mm.rows[r].x_m[b.nodes[r]], -m.rows[r].x_m[a.nodes[r]], 1e-12);
+    }
+  }
+}
+
+TEST(Dp, NumericModelChoosesTheSameLine) {
+  const Course c = load_course("embedded:gs-unsymmetric-friction");
+  const Mesh m = build_mesh(c, 6, 1);
+  DpOptions closed = options_for(c, false), numeric = options_for(c, false);
+  numeric.model = SegmentModelKind::kNumeric;
+  const DpSolution a = solve_dp_serial(m, closed), b = solve_dp_serial(m, numeric);
+  ASSERT_TRUE(a.feasible && b.feasible);
+  EXPECT_NEAR(a.time_s, b.time_s, 1e-9 * a.time_s);
+  EXPECT_EQ(a.nodes, b.nodes);
+  EXPECT_LT(b.simulations, a.simulations);  // the rest-segment group is simulated once per edge
+}
+
+TEST(Dp, NoFeasibleLineIsReportedNotThrown) {
+  // So much friction that the skier cannot start on any segment.
+  const Course c = test::course_from(R"("slope_deg": 5, "corridor": {"x_min": -5, "x_max": 5},
+      "start": {"x": 0, "y": 0}, "finish": {"x_min": -1, "x_max": 1, "y": 20},
+      "skier": {"mu": 0.5})");
+  const DpSolution s = solve_dp_serial(build_mesh(c, 4, 1), options_for(c, false));
+  EXPECT_FALSE(s.feasible);
+  EXPECT_GT(s.simulations, 0);
+  const DpSolution e = solve_dp_serial(build_mesh(c, 4, 1), options_for(c, false, true));
+  EXPECT_FALSE(e.feasible);
+}
+
+TEST(Dp, TurnFactorOfEq29) {
+  const TurnPenalty p{0.98, 0.5, 4};
+  EXPECT_EQ(turn_factor(p, false, 0.99), 1.0);
+  EXPECT_EQ(turn_factor(p, false, 0.98), 1.0);
+  EXPECT_DOUBLE_EQ(turn_factor(p, false, 0.8), 0.8 * 0.8 * 0.8 * 0.8);
+  EXPECT_EQ(turn_factor(p, false, 0.5), 0.0);
+  EXPECT_EQ(turn_factor(p, false, -1), 0.0);
+  EXPECT_EQ(turn_factor(p, true, -1), 1.0);
+  const TurnPenalty q{0.98, 0.5, 2.5};
+  EXPECT_DOUBLE_EQ(turn_factor(q, false, 0.8), std::pow(0.8, 2.5));
+}
+
+}  // namespace
+}  // namespace optiline::ski

@@ -1,0 +1,134 @@
+// The facade: result contents, backend choice and fallback, convergence, every example.
+#include <gtest/gtest.h>
+
+#include "core/errors.hpp"
+#include "ski/optimizer.hpp"
+
+namespace optiline::ski {
+namespace {
+
+SolveOptions small(int columns = 10, int rows_between = 1) {
+  SolveOptions o;
+  o.columns = columns;
+  o.rows_between = rows_between;
+  o.backend = "serial";
+  o.progress = false;
+  return o;
+}
+
+TEST(Optimizer, FillsTheResult) {
+  const Course c = load_course("embedded:gs-unsymmetric-realistic");
+  const model::SkiResult r = solve_course(c, small());
+  EXPECT_EQ(r.format, "optiline-ski-result/1");
+  EXPECT_EQ(r.version, OPTILINE_VERSION);
+  EXPECT_EQ(r.course.name, c.name);
+  EXPECT_EQ(r.course.gates.size(), 7u);
+  EXPECT_EQ(r.course.mu, 0.05);
+  EXPECT_EQ(r.parameters.model, "closed");
+  EXPECT_EQ(r.mesh.columns, 10);
+  EXPECT_EQ(r.mesh.rows, static_cast<int>(r.mesh.row_list.size()));
+  EXPECT_EQ(r.mesh.rows, 9 + 8);
+  EXPECT_EQ(r.backend.used, "serial");
+  ASSERT_TRUE(r.time_s.has_value());
+  ASSERT_EQ(r.line.size(), static_cast<std::size_t>(r.mesh.rows));
+  EXPECT_EQ(r.line.front().y, 0);
+  EXPECT_EQ(r.line.back().y, 130);
+  EXPECT_DOUBLE_EQ(r.line.back().t_s, *r.time_s);
+  ASSERT_EQ(r.splits.size(), 7u);
+  for (std::size_t g = 0; g < r.splits.size(); ++g) {
+    EXPECT_EQ(r.splits[g].gate, static_cast<int>(g));
+    EXPECT_GT(r.splits[g].v_mps, 0);
+  }
+  ASSERT_TRUE(r.no_elimination.time_s.has_value());
+  EXPECT_LE(*r.no_elimination.time_s, *r.time_s);
+  EXPECT_EQ(r.no_elimination.line.size(), r.line.size());
+  EXPECT_GT(r.simulations, 0);
+  EXPECT_GE(r.compute_ms, 0);
+  // Passes every gate on its side.
+  for (const auto& n : r.line) {
+    const auto& row = r.mesh.row_list[static_cast<std::size_t>(n.row)];
+    if (row.kind != "gate") continue;
+    const auto& g = r.course.gates[static_cast<std::size_t>(row.gate)];
+    if (g.pass == "right") {
+      EXPECT_GE(n.x, g.x);
+    }
+    if (g.pass == "left") {
+      EXPECT_LE(n.x, g.x);
+    }
+  }
+  // The JSON has the fields the renderer reads, and reads back.
+  const nlohmann::json j = r;
+  EXPECT_TRUE(j.contains("time_s") && j["line"].is_array() && j.contains("no_elimination"));
+  const auto back = j.get<model::SkiResult>();
+  EXPECT_EQ(back.line.size(), r.line.size());
+}
+
+TEST(Optimizer, ExactModeRecordsTheHeuristicTime) {
+  const Course c = load_course("embedded:gs-symmetric-friction");
+  SolveOptions o = small(5, 1);
+  o.exact = true;
+  const model::SkiResult r = solve_course(c, o);
+  ASSERT_TRUE(r.time_s && r.heuristic_time_s);
+  EXPECT_LE(*r.time_s, *r.heuristic_time_s * (1 + 1e-12));
+  EXPECT_TRUE(r.parameters.exact);
+  EXPECT_GT(r.labels, 0);
+}
+
+TEST(Optimizer, NoEliminationMainLineIsTheLowerBound) {
+  const Course c = load_course("embedded:gs-symmetric");
+  SolveOptions o = small();
+  o.no_elimination = true;
+  const model::SkiResult r = solve_course(c, o);
+  ASSERT_TRUE(r.time_s && r.no_elimination.time_s);
+  EXPECT_EQ(*r.time_s, *r.no_elimination.time_s);
+  EXPECT_TRUE(r.parameters.no_elimination);
+}
+
+TEST(Optimizer, ConvergenceSequence) {
+  const Course c = load_course("embedded:cycloid");
+  SolveOptions o = small(8, 4);
+  o.convergence = {8, 16, 32};
+  const model::SkiResult r = solve_course(c, o);
+  ASSERT_EQ(r.convergence.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(r.convergence[i].columns, o.convergence[i]);
+    ASSERT_TRUE(r.convergence[i].no_elimination_time_s);
+    EXPECT_GT(r.convergence[i].simulations, 0);
+  }
+  EXPECT_LT(*r.convergence[2].no_elimination_time_s, *r.convergence[0].no_elimination_time_s);
+}
+
+TEST(Optimizer, BackendChoice) {
+  const Course c = load_course("embedded:cycloid");
+  SolveOptions o = small(6, 2);
+  o.backend = "cuda";
+  EXPECT_THROW((void)solve_course(c, o), core::InputError);
+  o.backend = "auto";
+  const model::SkiResult r = solve_course(c, o);  // OpenCL if it works, else serial
+  EXPECT_EQ(r.backend.requested, "auto");
+  EXPECT_TRUE(r.backend.used == "serial" || r.backend.used == "opencl");
+  if (r.backend.used == "serial") {
+    EXPECT_FALSE(r.backend.fallback_reason.empty());
+  }
+  o.exact = true;
+  const model::SkiResult e = solve_course(c, o);
+  EXPECT_EQ(e.backend.used, "serial");
+  EXPECT_FALSE(e.backend.fallback_reason.empty());
+  o.backend = "opencl";
+  EXPECT_THROW((void)solve_course(c, o), core::InputError);  // exact mode is serial only
+  o.exact = false;
+  o.columns = 1;
+  EXPECT_THROW((void)solve_course(c, o), core::InputError);
+}
+
+TEST(Optimizer, EveryExampleSolves) {
+  for (const auto& name : embedded_course_names()) {
+    const Course c = load_course("embedded:" + name);
+    const model::SkiResult r = solve_course(c, small(8, 1));
+    EXPECT_TRUE(r.time_s.has_value()) << name;
+    EXPECT_TRUE(r.no_elimination.time_s.has_value()) << name;
+  }
+}
+
+}  // namespace
+}  // namespace optiline::ski

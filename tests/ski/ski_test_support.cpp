@@ -1,0 +1,55 @@
+#include "ski_test_support.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace optiline::ski::test {
+
+DpOptions options_for(const Course& c, bool no_elimination, bool exact) {
+  DpOptions o;
+  o.slope_deg = c.slope_deg;
+  o.skier = c.skier;
+  o.penalty = c.penalty;
+  o.model = c.model;
+  o.no_elimination = no_elimination;
+  o.exact = exact;
+  return o;
+}
+
+Course course_from(const std::string& body) {
+  return parse_course("{\"format\": \"optiline-course/1\", " + body + "}", "test.json");
+}
+
+double cycloid_time(double x, double y, double slope_deg, double g) {
+  // (th - sin th) / (1 - cos th) = x / y, increasing in th on (0, 2 pi): bisection.
+  double lo = 1e-9, hi = 2 * M_PI - 1e-9;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if ((mid - std::sin(mid)) / (1 - std::cos(mid)) < x / y) lo = mid; else hi = mid;
+  }
+  const double th = 0.5 * (lo + hi);
+  const double r = y / (1 - std::cos(th));
+  return th * std::sqrt(r / (g * std::sin(slope_deg * M_PI / 180)));
+}
+
+DpSolution brute_force(const Mesh& mesh, const DpOptions& options) {
+  const int rows = mesh.row_count();
+  std::vector<int> nodes(static_cast<std::size_t>(rows), 0);
+  DpSolution best;
+  best.time_s = std::numeric_limits<double>::infinity();
+  while (true) {
+    DpSolution s = simulate_line(mesh, options, nodes);
+    if (s.feasible && s.time_s < best.time_s) best = s;
+    int r = rows - 1;
+    while (r >= 0) {
+      auto& n = nodes[static_cast<std::size_t>(r)];
+      if (++n < mesh.size(r)) break;
+      n = 0;
+      --r;
+    }
+    if (r < 0) break;
+  }
+  return best;
+}
+
+}  // namespace optiline::ski::test
