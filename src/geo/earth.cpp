@@ -17,13 +17,18 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 }  // namespace
 
 double sphere_distance_km(LatLon a, LatLon b) noexcept {
-  // Haversine: well conditioned for small distances (unlike the spherical law of cosines);
-  // the min() guards asin against rounding just above 1 for antipodal points.
-  const double s_lat = std::sin((b.lat_deg - a.lat_deg) * kRadPerDeg / 2);
-  const double s_lon = std::sin((b.lon_deg - a.lon_deg) * kRadPerDeg / 2);
-  const double h = s_lat * s_lat + std::cos(a.lat_deg * kRadPerDeg) *
-                                       std::cos(b.lat_deg * kRadPerDeg) * s_lon * s_lon;
-  return 2 * kFaiEarthRadiusKm * std::asin(std::min(1.0, std::sqrt(h)));
+  // Haversine, h = hav(central angle). Evaluated as 2 atan2(sqrt h, sqrt(1 - h)) with 1 - h from
+  // the identity cos(p1) cos(p2) = cos^2(dp/2) - sin^2(sp/2), a sum of squares: this keeps full
+  // precision near antipodes too, where asin(sqrt h) would lose half the digits.
+  const double s_dlat = std::sin((b.lat_deg - a.lat_deg) * kRadPerDeg / 2);
+  const double c_dlat = std::cos((b.lat_deg - a.lat_deg) * kRadPerDeg / 2);
+  const double s_slat = std::sin((b.lat_deg + a.lat_deg) * kRadPerDeg / 2);
+  const double s_dlon = std::sin((b.lon_deg - a.lon_deg) * kRadPerDeg / 2);
+  const double c_dlon = std::cos((b.lon_deg - a.lon_deg) * kRadPerDeg / 2);
+  const double h = s_dlat * s_dlat + std::cos(a.lat_deg * kRadPerDeg) *
+                                         std::cos(b.lat_deg * kRadPerDeg) * s_dlon * s_dlon;
+  const double one_minus_h = c_dlat * c_dlat * c_dlon * c_dlon + s_slat * s_slat * s_dlon * s_dlon;
+  return 2 * kFaiEarthRadiusKm * std::atan2(std::sqrt(h), std::sqrt(one_minus_h));
 }
 
 double wgs84_distance_km(LatLon a, LatLon b) {

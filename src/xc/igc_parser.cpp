@@ -230,6 +230,7 @@ class Parser {
 
   void line(std::string_view raw) {
     if (raw.size() > kMaxIgcLineBytes) {
+      if (raw.front() == 'B') ++igc_.b_records;  // a B record still, if a corrupt one
       sink_.add(
           "over-long line", line_no_, "warning",
           "line of " + std::to_string(raw.size()) + " bytes (IGC lines are at most 76): skipped");

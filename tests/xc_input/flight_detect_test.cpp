@@ -1,0 +1,96 @@
+/** Take-off and landing detection on the fixtures of tests/xc_input (make_fixtures.py). */
+#include "xc/flight_detect.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "xc/flight.hpp"
+
+namespace fs = std::filesystem;
+using optiline::xc::IgcFile;
+
+namespace {
+
+const fs::path kDir = fs::path(OPTILINE_SOURCE_DIR) / "tests" / "xc_input";
+
+IgcFile load(const std::string& name) { return optiline::xc::read_igc(kDir / name); }
+
+bool has_diag(const IgcFile& f, const std::string& needle) {
+  for (const auto& d : f.diagnostics) {
+    if (d.message.find(needle) != std::string::npos) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(FlightDetect, OneGlideIsOneFlight) {
+  const IgcFile f = load("g-record.igc");  // 40 s still, 300 s glide, 60 s still
+  ASSERT_EQ(f.flights.size(), 1u);
+  EXPECT_EQ(f.default_flight, 0u);
+  // Take-off: the last still fix before the glide (the window sees the motion 10 s early).
+  EXPECT_NEAR(static_cast<double>(f.flights[0].first), 39, 12);
+  EXPECT_NEAR(static_cast<double>(f.flights[0].last), 340, 12);
+  EXPECT_FALSE(f.flights[0].ground_travel);
+}
+
+TEST(FlightDetect, TwoFlightsAndTheFartherIsTheDefault) {
+  const IgcFile f = load("two-flights.igc");
+  ASSERT_EQ(f.flights.size(), 2u);
+  EXPECT_EQ(f.default_flight, 1u);
+  EXPECT_LT(f.flights[0].last, f.flights[1].first);
+  EXPECT_TRUE(has_diag(f, "2 flights detected; flight 2"));
+}
+
+TEST(FlightDetect, TopLandingSplitsTheFlight) {
+  const IgcFile f = load("top-landing.igc");
+  ASSERT_EQ(f.flights.size(), 2u);
+  const auto gap = f.fixes[f.flights[1].first].t_s - f.fixes[f.flights[0].last].t_s;
+  EXPECT_GT(gap, 240);  // 300 s standing, less the window and the take-off run
+  EXPECT_EQ(f.default_flight, 1u);
+}
+
+TEST(FlightDetect, HikeIsNotFlight) {
+  const IgcFile f = load("hike-and-fly.igc");
+  ASSERT_EQ(f.flights.size(), 1u);
+  // 900 s of hiking, 40 s standing, then the glide: take-off near fix 940.
+  EXPECT_NEAR(static_cast<double>(f.flights[0].first), 939, 12);
+}
+
+TEST(FlightDetect, CarRideIsNotAFlight) {
+  const IgcFile f = load("car-ride.igc");
+  ASSERT_EQ(f.flights.size(), 1u);
+  EXPECT_LT(f.flights[0].last, 600u);
+  EXPECT_TRUE(has_diag(f, "taken as a car ride, not a flight"));
+}
+
+TEST(FlightDetect, SignalLossInFlightIsOneFlight) {
+  const IgcFile f = load("signal-loss.igc");
+  ASSERT_EQ(f.flights.size(), 1u);
+  EXPECT_TRUE(has_diag(f, "taken as signal loss, one flight") ||
+              has_diag(f, "the flight ends at the first fix after the gap"));
+  EXPECT_GT(f.fixes[f.flights[0].last].t_s - f.fixes[f.flights[0].first].t_s, 900);
+}
+
+TEST(FlightDetect, NoTakeoffMeansTheWholeTrack) {
+  std::vector<optiline::xc::Fix> still(100);
+  for (std::size_t i = 0; i < still.size(); ++i) {
+    still[i].lat_deg = 46, still[i].lon_deg = 8, still[i].t_s = static_cast<std::int64_t>(i);
+  }
+  const auto d = optiline::xc::detect_flights(still, false);
+  ASSERT_EQ(d.flights.size(), 1u);
+  EXPECT_EQ(d.flights[0].first, 0u);
+  EXPECT_EQ(d.flights[0].last, 99u);
+  ASSERT_FALSE(d.diagnostics.empty());
+  EXPECT_NE(d.diagnostics[0].message.find("no take-off detected"), std::string::npos);
+}
+
+TEST(FlightDetect, ExtentIsTheLargestDistance) {
+  std::vector<optiline::xc::Fix> f(3);
+  f[0].lat_deg = 0, f[0].lon_deg = 0;
+  f[1].lat_deg = 0, f[1].lon_deg = 1;
+  f[2].lat_deg = 0, f[2].lon_deg = 0.5;
+  // One degree of longitude on the equator of the FAI sphere: 2 pi R / 360.
+  EXPECT_NEAR(optiline::xc::segment_extent_km(f, 0, 2), 111.19492664, 1e-6);
+}
