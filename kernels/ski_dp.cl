@@ -1,222 +1,288 @@
 // Ski-line dynamic programming on OpenCL C 1.2: the paper's Algorithm 4 (R. Debski, "High-
 // performance simulation-based algorithms for an alpine ski racer's trajectory optimization in
 // heterogeneous computer systems", AMCS 24(3), 2014). The host launches ski_dp_row once per
-// mesh row; the work items are the row's C^2 edges (i, j) and each loops over the C predecessor
-// edges (k, i), so the launch boundary is the row-to-row barrier.
+// mesh row; the work items cover the row's C^2 edges (i, j) and each loops over the C
+// predecessor edges (k, i), so the launch boundary is the row-to-row barrier.
+//
+// Each work item evaluates VW consecutive edges (i, j0 .. j0+VW-1) with explicit vector types
+// (CLBlast's VWM idea): on a CPU driver (PoCL) that is one AVX/AVX-512 lane per edge, whatever
+// the driver's own work-item vectoriser manages; on a GPU VW = 1 is the natural choice.
 //
 // The relaxation order and tie-breaks are those of src/ski/dp.hpp, which every backend shares:
 // predecessors k ascending, strict less-than (ties: lowest k), infinite T skipped, every other
-// predecessor simulated (as the serial closed-form loop does, so the counts agree too).
-//
-// The segment simulation is SKI.md section 1's cancellation-free closed form.
+// predecessor simulated (as the serial closed-form loop does, so the counts agree too). The
+// arithmetic is the serial engine's, operation by operation (src/ski/dp.cpp, closed_form.hpp),
+// and FP contraction is off, so the line is the same and times agree to the last bits wherever
+// the math library agrees.
 //
 // The host prepends #defines that override the defaults below (CLBlast style).
 
-#ifndef SKI_DRAG
-#define SKI_DRAG 1  // 0: the course has k = 0, so the drag branches are compiled out
+#ifndef VW
+#define VW 8  // edges per work item: 1, 2, 4, 8 or 16
 #endif
-#ifndef SKI_MAX_WGS
-#define SKI_MAX_WGS 256  // largest work-group size the host uses (local memory of the counters)
+#ifndef SKI_DRAG
+#define SKI_DRAG 1  // 0: every segment has k = 0, so the drag branches are compiled out
 #endif
 
-// The double kernel must round like the serial C++ code: no contraction of a*b+c into fma.
 #pragma OPENCL FP_CONTRACT OFF
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
 
-typedef double real;
+#define CAT_(a, b) a##b
+#define CAT(a, b) CAT_(a, b)
+
+#if VW == 1
+typedef double realv;
+typedef long maskv;
+typedef int intv;
+#define MASK(c) (-(long)(c))  // scalar comparisons give 1/0; make them -1/0 like vectors
+#define ANY(c) (c)
+#define LOADV(p) (*(p))
+#define STOREV(v, p) (*(p) = (v))
+#define LANES ((long)0)
+#define TO_INT(m) ((int)(m))
+#define TO_REAL(m) ((double)(m))
+#else
+typedef CAT(double, VW) realv;
+typedef CAT(long, VW) maskv;
+typedef CAT(int, VW) intv;
+#define MASK(c) (c)
+#define ANY(c) any(c)
+#define LOADV(p) CAT(vload, VW)(0, (p))
+#define STOREV(v, p) CAT(vstore, VW)((v), 0, (p))
+#define TO_INT(m) CAT(convert_int, VW)(m)
+#define TO_REAL(m) CAT(convert_double, VW)(m)
+#if VW == 2
+#define LANES ((long2)(0, 1))
+#elif VW == 4
+#define LANES ((long4)(0, 1, 2, 3))
+#elif VW == 8
+#define LANES ((long8)(0, 1, 2, 3, 4, 5, 6, 7))
+#elif VW == 16
+#define LANES ((long16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
+#else
+#error "VW must be 1, 2, 4, 8 or 16"
+#endif
+#endif
 
 // Per-edge constants of the closed form, hoisted out of the predecessor loop (the serial
 // engine's ClosedSegment): E = exp(-2kl), L2 = -expm1(-2kl)/k (2l at k = 0).
 typedef struct {
-  real l, a, k;
-  real e;     // exp(-2 k l)
-  real l2;    // -expm1(-2 k l) / k, 2 l at k = 0
-  real a_l2;  // a * l2
-  real vt;    // sqrt(|a| / k): terminal speed (a > 0) or its analogue (a < 0); 0 if k or a is 0
-  real ekl;   // exp(k l)
+  realv l, a, k;
+  realv e;     // exp(-2 k l)
+  realv l2;    // -expm1(-2 k l) / k, 2 l at k = 0
+  realv a_l2;  // a * l2
+  realv vt;    // sqrt(|a| / k): terminal speed (a > 0) or its analogue (a < 0); 0 at k = 0
+  realv ekl;   // exp(k l)
 } Segment;
 
-inline Segment segment_make(real l, real a, real k) {
+inline Segment segment_make(realv l, realv a, realv k) {
   Segment s;
   s.l = l;
   s.a = a;
   s.k = k;
-  if (k > 0.0) {
-    s.e = exp(-2.0 * k * l);
-    s.l2 = -expm1(-2.0 * k * l) / k;
-    s.vt = sqrt(fabs(a) / k);
-    s.ekl = exp(k * l);
-  } else {
-    s.e = 1.0;
-    s.l2 = 2.0 * l;
-    s.vt = 0.0;
-    s.ekl = 1.0;
+  s.e = (realv)1.0;
+  s.l2 = 2.0 * l;
+  s.vt = (realv)0.0;
+  s.ekl = (realv)1.0;
+#if SKI_DRAG
+  const maskv drag = MASK(k > 0.0);
+  if (ANY(drag)) {
+    s.e = select(s.e, exp(-2.0 * k * l), drag);
+    s.l2 = select(s.l2, -expm1(-2.0 * k * l) / k, drag);
+    s.vt = select(s.vt, sqrt(fabs(a) / k), drag);
+    s.ekl = select(s.ekl, exp(k * l), drag);
   }
+#endif
   s.a_l2 = a * s.l2;
   return s;
 }
 
 // atanh(z)/z for 0 <= z < 1/2 and atan(z)/z for z >= 0, without the 0/0 at z = 0.
-inline real atanh_over(real z) {
-  if (z < 1e-5) {
-    const real z2 = z * z;
-    return 1.0 + z2 * (1.0 / 3.0 + z2 * 0.2);
-  }
-  return atanh(z) / z;
+inline realv atanh_over(realv z) {
+  const realv z2 = z * z;
+  return select(atanh(z) / z, 1.0 + z2 * (1.0 / 3.0 + z2 * 0.2), MASK(z < 1e-5));
 }
 
-inline real atan_over(real z) {
-  if (z < 1e-5) {
-    const real z2 = z * z;
-    return 1.0 - z2 * (1.0 / 3.0 - z2 * 0.2);
-  }
-  return atan(z) / z;
+inline realv atan_over(realv z) {
+  const realv z2 = z * z;
+  return select(atan(z) / z, 1.0 - z2 * (1.0 / 3.0 - z2 * 0.2), MASK(z < 1e-5));
 }
 
-// Time over the segment from entry speed v0 (m/s); INFINITY when the skier stops before its
-// end. Writes the exit speed to *v1_out (0 when infeasible). The operations are those of the
-// serial engine's closed_evaluate (src/ski/closed_form.hpp) in the same order, so both backends
-// round alike wherever the math library does.
-inline real segment_time(const Segment* s, real v0, real* v1_out) {
-  const real w1 = v0 * v0 * s->e + s->a_l2;
-  if (!(w1 > 0.0) || (v0 <= 0.0 && s->a <= 0.0)) {
-    *v1_out = 0.0;
-    return INFINITY;
-  }
-  const real v1 = sqrt(w1);
-  *v1_out = v1;
-  const real sum = v0 + v1;
+// Time over each lane's segment from entry speed v0 (m/s); INFINITY where the skier stops
+// before the end. Writes the exit speeds to *v1_out (0 where infeasible). Lane by lane the
+// operations are those of the serial engine's closed_evaluate (src/ski/closed_form.hpp); the
+// branches become selects, and a branch is evaluated only when some lane takes it.
+inline realv segment_time(const Segment* s, realv v0, realv* v1_out) {
+  const realv w1 = v0 * v0 * s->e + s->a_l2;
+  const maskv ok = MASK(w1 > 0.0) & ~(MASK(v0 <= 0.0) & MASK(s->a <= 0.0));
+  const realv v1 = sqrt(w1);
+  const realv sum = v0 + v1;
+  realv t = s->l2 / sum;  // k = 0: (v1 - v0) / a, and l / v0 at a = 0
 #if SKI_DRAG
-  if (s->k > 0.0) {
-    if (s->a == 0.0) return s->l2 * v0 / (sum * v1);
-    if (s->a > 0.0) {
-      const real vt = s->vt;
-      const real rho = s->e * (vt + v0) / (vt + v1);
-      const real r = (vt + v0) / (vt + rho * v0);
-      const real base = s->l2 * r / sum;
-      const real z = s->k * vt * base;
-      if (z < 0.5) return base * atanh_over(z);
-      // Near z = 1 atanh is ill-conditioned: use the hyperbolic angle instead, with
-      // atanh(x) = log1p(2x / (1 - x)) / 2 so that x near 1 is never formed.
-      if (v0 < vt) {
-        const real p0 = 0.5 * log1p(2.0 * v0 / (vt - v0));
-        return (acosh(cosh(p0) * s->ekl) - p0) / (s->k * vt);
+  const maskv drag = MASK(s->k > 0.0) & ok;
+  if (ANY(drag)) {
+    const realv k = s->k, vt = s->vt;
+    const maskv a_zero = drag & MASK(s->a == 0.0);
+    const maskv a_pos = drag & MASK(s->a > 0.0);
+    const maskv a_neg = drag & MASK(s->a < 0.0);
+    t = select(t, s->l2 * v0 / (sum * v1), a_zero);
+    if (ANY(a_pos)) {
+      const realv rho = s->e * (vt + v0) / (vt + v1);
+      const realv r = (vt + v0) / (vt + rho * v0);
+      const realv base = s->l2 * r / sum;
+      const realv z = k * vt * base;
+      const maskv small = MASK(z < 0.5);
+      const maskv big = a_pos & ~small;
+      realv tp = (realv)0.0;
+      if (ANY(a_pos & small)) tp = base * atanh_over(z);
+      if (ANY(big)) {
+        // Near z = 1 atanh is ill-conditioned: use the hyperbolic angle instead, with
+        // atanh(x) = log1p(2x / (1 - x)) / 2 so that x near 1 is never formed.
+        const maskv below = MASK(v0 < vt), above = MASK(v0 > vt);
+        realv tb = s->l / vt;  // at terminal speed
+        if (ANY(big & below)) {
+          const realv p0 = 0.5 * log1p(2.0 * v0 / (vt - v0));
+          tb = select(tb, (acosh(cosh(p0) * s->ekl) - p0) / (k * vt), below);
+        }
+        if (ANY(big & above)) {
+          const realv q0 = 0.5 * log1p(2.0 * vt / (v0 - vt));
+          tb = select(tb, (asinh(sinh(q0) * s->ekl) - q0) / (k * vt), above);
+        }
+        tp = select(tp, tb, big);
       }
-      if (v0 > vt) {
-        const real q0 = 0.5 * log1p(2.0 * vt / (v0 - vt));
-        return (asinh(sinh(q0) * s->ekl) - q0) / (s->k * vt);
-      }
-      return s->l / vt;
+      t = select(t, tp, a_pos);
     }
-    const real w = s->vt;  // sqrt(-a / k)
-    const real w2 = w * w;
-    const real r = (w2 + v0 * v0) / (w2 + v0 * v1);
-    const real base = s->l2 * r / sum;
-    const real z = s->k * w * base;
-    return base * atan_over(z);
+    if (ANY(a_neg)) {
+      const realv w = vt;  // sqrt(-a / k)
+      const realv w2 = w * w;
+      const realv r = (w2 + v0 * v0) / (w2 + v0 * v1);
+      const realv base = s->l2 * r / sum;
+      const realv z = k * w * base;
+      t = select(t, base * atan_over(z), a_neg);
+    }
   }
 #endif
-  return s->l2 / sum;
+  *v1_out = select((realv)0.0, v1, ok);
+  return select((realv)INFINITY, t, ok);
 }
 
 // Batch evaluation of the segment function, for tests against SKI.md's vectors and a
-// high-accuracy quadrature: in[4n] = (l, a, k, v0) per case, out[2n] = (t, v1).
-__kernel void ski_segment_eval(const int n, __global const real* in, __global real* out) {
-  const int q = get_global_id(0);
-  if (q >= n) return;
-  const Segment s = segment_make(in[4 * q], in[4 * q + 1], in[4 * q + 2]);
-  real v1;
-  const real t = segment_time(&s, in[4 * q + 3], &v1);
-  out[2 * q] = t;
-  out[2 * q + 1] = v1;
+// high-accuracy quadrature. Structure of arrays, n a multiple of VW: (l, a, k, v0) -> (t, v1).
+__kernel void ski_segment_eval(__global const double* l, __global const double* a,
+                               __global const double* k, __global const double* v0,
+                               __global double* t_out, __global double* v1_out) {
+  const int q = get_global_id(0) * VW;
+  const Segment s = segment_make(LOADV(l + q), LOADV(a + q), LOADV(k + q));
+  realv v1;
+  const realv t = segment_time(&s, LOADV(v0 + q), &v1);
+  STOREV(t, t_out + q);
+  STOREV(v1, v1_out + q);
 }
 
 // Turn factor f(cos delta) of paper eq. 29. Integer powers 1..8 (power_int > 0) by repeated
 // multiplication and other powers by pow(), exactly as the serial engine's factor<kP>.
-inline real turn_factor(real c, real upper, real lower, int power_int, real power) {
-  if (c >= upper) return 1.0;
-  if (!(c > lower)) return 0.0;
-  if (power_int <= 0) return pow(c, power);
-  real r = c;
-  for (int b = 1; b < power_int; ++b) r *= c;
-  return r;
+inline realv turn_factor(realv c, double upper, double lower, int power_int, double power) {
+  realv r;
+  if (power_int > 0) {
+    r = c;
+    for (int b = 1; b < power_int; ++b) r *= c;
+  } else {
+    r = pow(c, (realv)power);
+  }
+  r = select(r, (realv)0.0, ~MASK(c > lower));
+  return select(r, (realv)1.0, MASK(c >= upper));
 }
 
 // One DP row (paper Algorithm 4): edge (i, j) from node i of row r to node j of row r+1 takes
 // the best of the predecessor edges (k, i) from row r-1 (first_row: from rest at the start).
-// Global size (>= n_next, n_cur), local size (L, 1): one work group per node i.
-// Layout: t_prev/v_prev[k * n_cur + i], t_out/v_out[i * n_next + j],
-// back[back_off + i * n_next + j]; sims[sims_off + i] counts the simulations of node i's edges.
-// Geometry as the serial engine computes it: unit vectors (dx/l, dy/l), cos(beta) = dy/l,
-// cos(delta) = dot of the unit vectors, a = g sin(alpha) cos(beta) - g mu cos(alpha).
-__kernel void ski_dp_row(__global const real* restrict x, const int off_prev, const int off_cur,
+// Global size (stride_next / VW, n_cur). Rows of x are padded to a multiple of VW by the host.
+// Predecessor values (written by the previous launch): t_prev, cv_prev (= carry * V),
+// ux_prev, uy_prev (unit direction) at [k * stride_cur + i]. Outputs at [i * stride_next + j];
+// back-pointers at back[back_off + i * stride_next + j]; sims[sims_off + i] counts node i's
+// simulations. Geometry as the serial engine computes it: unit vectors (dx/l, dy/l),
+// cos(beta) = dy/l, cos(delta) = dot of the unit vectors, a = g sin(alpha) cos(beta) - g mu
+// cos(alpha).
+__kernel void ski_dp_row(__global const double* restrict x, const int off_prev, const int off_cur,
                          const int off_next, const int n_prev, const int n_cur, const int n_next,
-                         const real y_prev, const real y_cur, const real y_next,
-                         __global const real* restrict t_prev, __global const real* restrict v_prev,
-                         __global real* restrict t_out, __global real* restrict v_out,
-                         __global int* restrict back, const int back_off,
-                         __global uint* restrict sims, const int sims_off, const int first_row,
-                         const int no_elimination, const real g_sin_alpha,
-                         const real g_mu_cos_alpha, const real k_drag, const real carry,
-                         const real upper, const real lower, const int power_int,
-                         const real power) {
-  __local uint counts[SKI_MAX_WGS];
-  const int j = get_global_id(0);
+                         const int stride_cur, const int stride_next, const double y_prev,
+                         const double y_cur, const double y_next,
+                         __global const double* restrict t_prev,
+                         __global const double* restrict cv_prev,
+                         __global const double* restrict ux_prev,
+                         __global const double* restrict uy_prev, __global double* restrict t_out,
+                         __global double* restrict cv_out, __global double* restrict ux_out,
+                         __global double* restrict uy_out, __global int* restrict back,
+                         const int back_off, __global uint* restrict sims, const int sims_off,
+                         const int first_row, const int no_elimination, const double g_sin_alpha,
+                         const double g_mu_cos_alpha, const double k_drag, const double carry,
+                         const double upper, const double lower, const int power_int,
+                         const double power) {
+  const int j0 = get_global_id(0) * VW;
   const int i = get_global_id(1);
-  const int lid = get_local_id(0);
-  uint n_sims = 0;
-  if (j < n_next) {
-    const real xi = x[off_cur + i];
-    const real dx = x[off_next + j] - xi;
-    const real dy = y_next - y_cur;
-    const real l = sqrt(dx * dx + dy * dy);
-    const real ux = dx / l, uy = dy / l;
-    const Segment s = segment_make(l, g_sin_alpha * uy - g_mu_cos_alpha, k_drag);
-    real best_t = INFINITY;
-    real best_v = 0.0;
-    int best_k = -1;
-    if (first_row) {
-      real v1;
-      const real t = segment_time(&s, 0.0, &v1);
-      n_sims = 1;
-      if (t < INFINITY) {
-        best_t = t;
-        best_v = v1;
-        best_k = 0;
-      }
-    } else {
-      const real dyp = y_cur - y_prev;
-      for (int k = 0; k < n_prev; ++k) {
-        const real tk = t_prev[k * n_cur + i];
-        if (!(tk < INFINITY)) continue;
-        real f = 1.0;
-        if (!no_elimination) {
-          const real dxp = xi - x[off_prev + k];
-          const real lp = sqrt(dxp * dxp + dyp * dyp);
-          f = turn_factor((dxp / lp) * ux + (dyp / lp) * uy, upper, lower, power_int, power);
-        }
-        const real v0 = (carry * v_prev[k * n_cur + i]) * f;
-        real v1;
-        const real t = segment_time(&s, v0, &v1);
-        ++n_sims;
-        const real cand = tk + t;
-        if (cand < best_t) {  // strict: ties keep the lowest k
-          best_t = cand;
-          best_v = v1;
-          best_k = k;
-        }
-      }
+  const double xi = x[off_cur + i];
+  const realv dx = LOADV(x + off_next + j0) - xi;
+  const double dy = y_next - y_cur;
+  const realv l = sqrt(dx * dx + dy * dy);
+  const realv ux = dx / l, uy = dy / l;
+  const Segment s = segment_make(l, g_sin_alpha * uy - g_mu_cos_alpha, (realv)k_drag);
+  realv best_t = (realv)INFINITY;
+  realv best_v = (realv)0.0;
+  maskv best_k = (maskv)(-1);
+  uint evaluated = 0;
+  if (first_row) {
+    realv v1;
+    const realv t = segment_time(&s, (realv)0.0, &v1);
+    evaluated = 1;
+    const maskv ok = MASK(t < INFINITY);
+    best_t = t;
+    best_v = v1;
+    best_k = select(best_k, (maskv)0, ok);
+  } else {
+    const double dyp = y_cur - y_prev;
+    for (int k = 0; k < n_prev; ++k) {
+      const int p = k * stride_cur + i;
+      const double tk = t_prev[p];
+      if (!(tk < INFINITY)) continue;
+      realv f = (realv)1.0;
+      if (!no_elimination) f = turn_factor(ux_prev[p] * ux + uy_prev[p] * uy, upper, lower,
+                                           power_int, power);
+      const realv v0 = cv_prev[p] * f;
+      realv v1;
+      const realv t = segment_time(&s, v0, &v1);
+      ++evaluated;
+      const realv cand = tk + t;
+      const maskv better = MASK(cand < best_t);  // strict: ties keep the lowest k
+      best_t = select(best_t, cand, better);
+      best_v = select(best_v, v1, better);
+      best_k = select(best_k, (maskv)k, better);
     }
-    t_out[i * n_next + j] = best_t;
-    v_out[i * n_next + j] = best_v;
-    back[back_off + i * n_next + j] = best_k;
   }
-  counts[lid] = n_sims;
-  barrier(CLK_LOCAL_MEM_FENCE);
-  if (lid == 0) {
-    uint total = 0;
-    const int n_local = (int)get_local_size(0);
-    for (int q = 0; q < n_local; ++q) total += counts[q];
-    atomic_add(&sims[sims_off + i], total);
+  // Lanes past the row's end (padding) hold no edge.
+  const maskv valid = MASK((maskv)j0 + LANES < (maskv)n_next);
+  best_t = select((realv)INFINITY, best_t, valid);
+  const int o = i * stride_next + j0;
+  STOREV(best_t, t_out + o);
+  STOREV(carry * best_v, cv_out + o);
+  STOREV(ux, ux_out + o);
+  STOREV(uy, uy_out + o);
+  STOREV(TO_INT(select((maskv)(-1), best_k, valid)), back + back_off + o);
+  if (j0 == 0) sims[sims_off + i] = evaluated * (uint)n_next;
+}
+
+// Throughput probe for the benchmark (tests/bench/ski_opencl_bench.cpp): the segment function
+// alone, per_item entry speeds on VW segments per work item, summed so nothing is optimised
+// away. Measures the machine's cost of one simulation as the DP's kernel vectorises it.
+__kernel void ski_segment_throughput(const int per_item, const double l, const double a,
+                                     const double k, __global double* out) {
+  const int q = get_global_id(0) * VW;
+  const realv lanes = TO_REAL(LANES);
+  const Segment s = segment_make(l + 1e-3 * ((realv)(q & 63) + lanes), (realv)a, (realv)k);
+  realv acc = (realv)0.0;
+  for (int m = 0; m < per_item; ++m) {
+    const realv v0 = 0.05 * (realv)(m & 255) + 1e-3 * lanes;
+    realv v1;
+    const realv t = segment_time(&s, v0, &v1);
+    acc += t + v1;
   }
+  STOREV(acc, out + q);
 }

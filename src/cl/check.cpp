@@ -80,7 +80,8 @@ std::string status_name(cl_int status) {
 
 void throw_status(cl_int status, const char* call, const char* file, int line) {
   std::string_view path(file);
-  if (const auto slash = path.rfind('/'); slash != std::string_view::npos) path.remove_prefix(slash + 1);
+  if (const auto slash = path.rfind('/'); slash != std::string_view::npos)
+    path.remove_prefix(slash + 1);
   throw core::DeviceError(std::string(call) + " failed: " + status_name(status) + " (" +
                           std::string(path) + ":" + std::to_string(line) + ")");
 }

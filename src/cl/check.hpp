@@ -26,11 +26,10 @@ std::string status_name(cl_int status);
 
 /** Checks the error out-parameter of an OpenCL create call: `OPTILINE_CL_CHECK_ERR(err, call)`
  *  evaluates `call` (which must write `err`) and throws with the call text on failure. */
-#define OPTILINE_CL_CHECK_ERR(err, call)                                \
-  [&]() {                                                               \
-    cl_int err = CL_SUCCESS;                                            \
-    auto optiline_cl_result_ = (call);                                  \
-    if (err != CL_SUCCESS)                                              \
-      ::optiline::cl::throw_status(err, #call, __FILE__, __LINE__);     \
-    return optiline_cl_result_;                                         \
+#define OPTILINE_CL_CHECK_ERR(err, call)                                                 \
+  [&]() {                                                                                \
+    cl_int err = CL_SUCCESS;                                                             \
+    auto optiline_cl_result_ = (call);                                                   \
+    if (err != CL_SUCCESS) ::optiline::cl::throw_status(err, #call, __FILE__, __LINE__); \
+    return optiline_cl_result_;                                                          \
   }()

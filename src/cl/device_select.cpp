@@ -102,8 +102,8 @@ DeviceChoice select_device(std::span<const DeviceDescription> devices,
   if (matching == 0) {
     std::string names;
     for (const auto& d : devices) names += (names.empty() ? "" : ", ") + d.name;
-    return {std::nullopt, "no OpenCL device matches --cl-device '" + req.filter +
-                              "' (devices: " + names + ")"};
+    return {std::nullopt,
+            "no OpenCL device matches --cl-device '" + req.filter + "' (devices: " + names + ")"};
   }
   return {std::nullopt, "no usable OpenCL device (" + rejected + ")"};
 }
@@ -149,6 +149,7 @@ std::vector<DeviceDescription> enumerate_devices() {
       d.max_alloc_bytes = device_value<cl_ulong>(id, CL_DEVICE_MAX_MEM_ALLOC_SIZE);
       d.max_work_group_size = device_value<std::size_t>(id, CL_DEVICE_MAX_WORK_GROUP_SIZE);
       d.compute_units = device_value<cl_uint>(id, CL_DEVICE_MAX_COMPUTE_UNITS);
+      d.double_vector_width = device_value<cl_uint>(id, CL_DEVICE_PREFERRED_VECTOR_WIDTH_DOUBLE);
       d.platform_id = p;
       d.device_id = id;
       out.push_back(std::move(d));

@@ -27,13 +27,14 @@ struct DeviceDescription {
   std::string driver_version;    ///< CL_DRIVER_VERSION
   std::string device_version;    ///< CL_DEVICE_VERSION ("OpenCL 1.2 ...")
   DeviceKind kind = DeviceKind::kOther;
-  bool available = true;           ///< CL_DEVICE_AVAILABLE
-  bool compiler_available = true;  ///< CL_DEVICE_COMPILER_AVAILABLE
-  bool double_support = false;     ///< cl_khr_fp64 / CL_DEVICE_DOUBLE_FP_CONFIG != 0
+  bool available = true;                  ///< CL_DEVICE_AVAILABLE
+  bool compiler_available = true;         ///< CL_DEVICE_COMPILER_AVAILABLE
+  bool double_support = false;            ///< cl_khr_fp64 / CL_DEVICE_DOUBLE_FP_CONFIG != 0
   std::uint64_t global_mem_bytes = 0;     ///< CL_DEVICE_GLOBAL_MEM_SIZE
   std::uint64_t max_alloc_bytes = 0;      ///< CL_DEVICE_MAX_MEM_ALLOC_SIZE
   std::uint64_t max_work_group_size = 0;  ///< CL_DEVICE_MAX_WORK_GROUP_SIZE
   std::uint32_t compute_units = 0;        ///< CL_DEVICE_MAX_COMPUTE_UNITS
+  std::uint32_t double_vector_width = 1;  ///< CL_DEVICE_PREFERRED_VECTOR_WIDTH_DOUBLE
   cl_platform_id platform_id = nullptr;   ///< null in descriptions built by tests
   cl_device_id device_id = nullptr;       ///< null in descriptions built by tests
 };
@@ -47,7 +48,7 @@ struct DeviceRequirements {
 /** The outcome of select_device: the index chosen, or why none was. */
 struct DeviceChoice {
   std::optional<std::size_t> index;  ///< into the description list
-  std::string reason;  ///< why no device was chosen (empty when one was)
+  std::string reason;                ///< why no device was chosen (empty when one was)
 };
 
 /** The text --cl-device is matched against: "platform / device / vendor / kind". */

@@ -60,16 +60,28 @@ using Buffer = Handle<cl_mem, clReleaseMemObject>;
 using Event = Handle<cl_event, clReleaseEvent>;
 
 template <>
-inline const char* Context::typeid_name() noexcept { return "clReleaseContext"; }
+inline const char* Context::typeid_name() noexcept {
+  return "clReleaseContext";
+}
 template <>
-inline const char* Queue::typeid_name() noexcept { return "clReleaseCommandQueue"; }
+inline const char* Queue::typeid_name() noexcept {
+  return "clReleaseCommandQueue";
+}
 template <>
-inline const char* Program::typeid_name() noexcept { return "clReleaseProgram"; }
+inline const char* Program::typeid_name() noexcept {
+  return "clReleaseProgram";
+}
 template <>
-inline const char* Kernel::typeid_name() noexcept { return "clReleaseKernel"; }
+inline const char* Kernel::typeid_name() noexcept {
+  return "clReleaseKernel";
+}
 template <>
-inline const char* Buffer::typeid_name() noexcept { return "clReleaseMemObject"; }
+inline const char* Buffer::typeid_name() noexcept {
+  return "clReleaseMemObject";
+}
 template <>
-inline const char* Event::typeid_name() noexcept { return "clReleaseEvent"; }
+inline const char* Event::typeid_name() noexcept {
+  return "clReleaseEvent";
+}
 
 }  // namespace optiline::cl

@@ -37,8 +37,7 @@ Runtime::Runtime(DeviceDescription device) : device_(std::move(device)) {
       CL_CONTEXT_PLATFORM, reinterpret_cast<cl_context_properties>(device_.platform_id), 0};
   context_.reset(
       OPTILINE_CL_CHECK_ERR(err, clCreateContext(props, 1, &id, nullptr, nullptr, &err)));
-  queue_.reset(
-      OPTILINE_CL_CHECK_ERR(err, clCreateCommandQueue(context_.get(), id, 0, &err)));
+  queue_.reset(OPTILINE_CL_CHECK_ERR(err, clCreateCommandQueue(context_.get(), id, 0, &err)));
 }
 
 cl_program Runtime::program(const std::string& source, const std::string& options) {

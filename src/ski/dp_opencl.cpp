@@ -28,9 +28,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr const char* kBuildOptions = "-cl-std=CL1.2";
-constexpr std::size_t kMaxGroup = 256;  // SKI_MAX_WGS: the kernel's local counter array
 
 std::string mib(std::uint64_t bytes) {
+  if (bytes < (std::uint64_t{10} << 10)) return std::to_string(bytes) + " B";
+  if (bytes < (std::uint64_t{10} << 20)) return std::to_string((bytes + 1023) >> 10) + " KiB";
   return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB";
 }
 
@@ -60,48 +61,73 @@ class QueueDrain {
   cl_command_queue q_;
 };
 
-/** The size plan of one solve: how many rows of back-pointers the device ring holds. */
-struct Plan {
-  std::size_t cells = 0;       // max n_r * n_{r+1}: one row of edges
+/** Row layout of one solve: rows of x and of every value buffer padded to a multiple of VW. */
+struct Layout {
+  int vw = 1;
+  std::vector<int> n, stride, x_offset;  // per mesh row
+  std::size_t cells = 0;                 // max over edge rows of n(e) * stride(e + 1)
+  std::size_t x_size = 0;                // padded nodes in all
+  std::size_t max_nodes = 0;             // max n(r)
   std::size_t chunk_rows = 0;  // back-pointer rows held on the device before streaming back
 };
 
-Plan plan_memory(const Mesh& mesh, const cl::DeviceDescription& dev, std::uint64_t cap_bytes) {
+Layout make_layout(const Mesh& mesh, int vw) {
+  Layout lay;
+  lay.vw = vw;
   const int rows = mesh.row_count();
-  Plan p;
-  std::size_t max_nodes = 0;
-  for (int r = 0; r < rows; ++r) max_nodes = std::max<std::size_t>(max_nodes, mesh.size(r));
-  for (int r = 0; r + 1 < rows; ++r)
-    p.cells = std::max<std::size_t>(p.cells, static_cast<std::size_t>(mesh.size(r)) *
-                                                 static_cast<std::size_t>(mesh.size(r + 1)));
+  for (int r = 0; r < rows; ++r) {
+    const int n = mesh.size(r);
+    lay.n.push_back(n);
+    lay.stride.push_back((n + vw - 1) / vw * vw);
+    lay.x_offset.push_back(static_cast<int>(lay.x_size));
+    lay.x_size += static_cast<std::size_t>(lay.stride.back());
+    lay.max_nodes = std::max<std::size_t>(lay.max_nodes, static_cast<std::size_t>(n));
+  }
+  for (int e = 0; e + 1 < rows; ++e)
+    lay.cells = std::max<std::size_t>(lay.cells, static_cast<std::size_t>(lay.n[e]) *
+                                                     static_cast<std::size_t>(lay.stride[e + 1]));
+  return lay;
+}
+
+/** Checks the device limits and sizes the back-pointer ring; refuses a mesh whose single row
+ *  does not fit. `cap_bytes` (tests) lowers the limits. */
+void plan_memory(Layout& lay, int rows, const cl::DeviceDescription& dev, std::uint64_t cap_bytes) {
   std::uint64_t max_alloc = dev.max_alloc_bytes;
   std::uint64_t global = dev.global_mem_bytes;
   if (cap_bytes > 0) {
     max_alloc = std::min(max_alloc, cap_bytes);
     global = std::min(global, cap_bytes);
   }
-  const std::uint64_t value_bytes = p.cells * sizeof(double);
-  std::uint64_t nodes = 0;
-  for (int r = 0; r < rows; ++r) nodes += static_cast<std::uint64_t>(mesh.size(r));
-  const std::uint64_t fixed = 4 * value_bytes + nodes * sizeof(double) +
-                              static_cast<std::uint64_t>(rows) * max_nodes * sizeof(cl_uint);
-  const std::uint64_t row_back = p.cells * sizeof(cl_int);
+  const std::uint64_t value_bytes = lay.cells * sizeof(double);
+  // Two rows (ping-pong) of four values: T, carry * V, and the unit direction.
+  const std::uint64_t fixed = 8 * value_bytes + lay.x_size * sizeof(double) +
+                              static_cast<std::uint64_t>(rows) * lay.max_nodes * sizeof(cl_uint);
+  const std::uint64_t row_back = lay.cells * sizeof(cl_int);
   if (value_bytes > max_alloc || fixed + row_back > global)
-    throw core::DeviceError(
-        "mesh too big for the OpenCL device: one row of " + std::to_string(p.cells) +
-        " edges needs " + mib(value_bytes) + " per value buffer and " + mib(fixed + row_back) +
-        " in all; the device allows " + mib(max_alloc) + " per buffer (CL_DEVICE_MAX_MEM_ALLOC_SIZE) and " +
-        mib(global) + " in all (CL_DEVICE_GLOBAL_MEM_SIZE)");
-  if (p.cells > static_cast<std::size_t>(std::numeric_limits<cl_int>::max()))
-    throw core::DeviceError("mesh too big for the OpenCL kernel: " + std::to_string(p.cells) +
+    throw core::DeviceError("mesh too big for the OpenCL device: one row of " +
+                            std::to_string(lay.cells) + " edges needs " + mib(value_bytes) +
+                            " per value buffer and " + mib(fixed + row_back) +
+                            " in all; the device allows " + mib(max_alloc) +
+                            " per buffer (CL_DEVICE_MAX_MEM_ALLOC_SIZE) and " + mib(global) +
+                            " in all (CL_DEVICE_GLOBAL_MEM_SIZE)");
+  if (lay.cells > static_cast<std::size_t>(std::numeric_limits<cl_int>::max()))
+    throw core::DeviceError("mesh too big for the OpenCL kernel: " + std::to_string(lay.cells) +
                             " edges in one row exceed its 32-bit indices");
   const std::uint64_t edge_rows = static_cast<std::uint64_t>(rows - 1);
   std::uint64_t chunk = std::min<std::uint64_t>(edge_rows, max_alloc / row_back);
   chunk = std::min<std::uint64_t>(chunk, (global - fixed) / row_back);
   chunk = std::min<std::uint64_t>(
-      chunk, static_cast<std::uint64_t>(std::numeric_limits<cl_int>::max()) / p.cells);
-  p.chunk_rows = static_cast<std::size_t>(std::max<std::uint64_t>(chunk, 1));
-  return p;
+      chunk, static_cast<std::uint64_t>(std::numeric_limits<cl_int>::max()) / lay.cells);
+  lay.chunk_rows = static_cast<std::size_t>(std::max<std::uint64_t>(chunk, 1));
+}
+
+int pick_vector_width(const cl::DeviceDescription& dev, int requested) {
+  int vw = requested;
+  if (vw == 0)
+    vw = dev.kind == cl::DeviceKind::kCpu ? static_cast<int>(dev.double_vector_width) : 1;
+  for (int ok : {16, 8, 4, 2, 1})
+    if (vw >= ok) return ok;
+  return 1;
 }
 
 }  // namespace
@@ -115,7 +141,7 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   if (options.exact) {
     // Exact mode keeps a Pareto set of labels of unbounded size per edge, merged and pruned per
     // predecessor: a fixed-shape kernel would need a label cap (and so could lose the optimum).
-    // It runs serially, and says so.
+    // It runs serially, and says so once.
     static const bool warned = [] {
       core::warn(
           "exact mode (Pareto labels) runs on the serial backend: its per-edge label sets have "
@@ -130,12 +156,18 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   }
   const int rows = mesh.row_count();
   if (rows < 2) throw core::InputError("", "the mesh needs at least two rows");
+  if (cl_options.vector_width != 0 && cl_options.vector_width != 1 &&
+      cl_options.vector_width != 2 && cl_options.vector_width != 4 &&
+      cl_options.vector_width != 8 && cl_options.vector_width != 16)
+    throw core::InputError("--cl-vector-width", "must be 0 (auto), 1, 2, 4, 8 or 16, got " +
+                                                    std::to_string(cl_options.vector_width));
 
   cl::Runtime& rt = cl::Runtime::shared(cl::DeviceRequirements{true, cl_options.device_filter});
   const cl::DeviceDescription& dev = rt.device();
+  const int vw = pick_vector_width(dev, cl_options.vector_width);
   const bool drag = options.skier.k_per_m > 0;
-  const std::vector<cl::Define> defines = {{"SKI_DRAG", drag ? "1" : "0"},
-                                           {"SKI_MAX_WGS", std::to_string(kMaxGroup)}};
+  const std::vector<cl::Define> defines = {{"VW", std::to_string(vw)},
+                                           {"SKI_DRAG", drag ? "1" : "0"}};
   const auto source = cl::load_kernel("ski_dp.cl");
   cl_program program = rt.program(cl::assemble_source(defines, source), kBuildOptions);
   info.used = "opencl";
@@ -143,47 +175,37 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   info.device = dev.name;
   info.device_type = cl::device_kind_name(dev.kind);
   info.driver_version = dev.driver_version;
-  info.build_options = std::string(kBuildOptions) + " -DSKI_DRAG=" + (drag ? "1" : "0") +
-                       " -DSKI_MAX_WGS=" + std::to_string(kMaxGroup) + " (" + source.name +
-                       " " + source.hash.substr(0, 19) + ")";
+  info.build_options = std::string(kBuildOptions) + " -DVW=" + std::to_string(vw) +
+                       " -DSKI_DRAG=" + (drag ? "1" : "0") + " (" + source.name + " " +
+                       source.hash.substr(0, 19) + ")";
   info.precision = "double";
 
-  const Plan plan = plan_memory(mesh, dev, cl_options.max_device_bytes);
+  Layout lay = make_layout(mesh, vw);
+  plan_memory(lay, rows, dev, cl_options.max_device_bytes);
   cl::Kernel kernel(OPTILINE_CL_CHECK_ERR(err, clCreateKernel(program, "ski_dp_row", &err)));
-  std::size_t max_group = kMaxGroup;
-  {
-    std::size_t kernel_group = 0;
-    OPTILINE_CL_CHECK(clGetKernelWorkGroupInfo(kernel.get(), dev.device_id,
-                                               CL_KERNEL_WORK_GROUP_SIZE, sizeof kernel_group,
-                                               &kernel_group, nullptr));
-    max_group = std::min<std::size_t>(max_group, std::max<std::size_t>(kernel_group, 1));
-  }
 
-  // Node x of every row, concatenated; row r starts at offsets[r].
-  std::vector<double> xs;
-  std::vector<int> offsets;
-  std::size_t max_nodes = 0;
+  // Node x of every row, each row padded to its stride by repeating its last node.
+  std::vector<double> xs(lay.x_size, 0.0);
   for (int r = 0; r < rows; ++r) {
-    offsets.push_back(static_cast<int>(xs.size()));
     const auto& row = mesh.rows[static_cast<std::size_t>(r)].x_m;
-    xs.insert(xs.end(), row.begin(), row.end());
-    max_nodes = std::max(max_nodes, row.size());
+    for (int q = 0; q < lay.stride[r]; ++q)
+      xs[static_cast<std::size_t>(lay.x_offset[r] + q)] =
+          row[static_cast<std::size_t>(std::min(q, lay.n[r] - 1))];
   }
   const std::size_t edge_rows = static_cast<std::size_t>(rows - 1);
-  const std::size_t cells = plan.cells;
+  const std::size_t cells = lay.cells;
   cl::Buffer x_buf = make_buffer(rt, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                                  xs.size() * sizeof(double), xs.data());
-  cl::Buffer t_buf[2] = {make_buffer(rt, CL_MEM_READ_WRITE, cells * sizeof(double)),
-                         make_buffer(rt, CL_MEM_READ_WRITE, cells * sizeof(double))};
-  cl::Buffer v_buf[2] = {make_buffer(rt, CL_MEM_READ_WRITE, cells * sizeof(double)),
-                         make_buffer(rt, CL_MEM_READ_WRITE, cells * sizeof(double))};
-  cl::Buffer back_buf =
-      make_buffer(rt, CL_MEM_WRITE_ONLY, plan.chunk_rows * cells * sizeof(cl_int));
-  std::vector<cl_uint> sims_host(edge_rows * max_nodes, 0);
+  // values[side][q]: q = T, carry * V, ux, uy; side alternates per row (ping-pong).
+  cl::Buffer values[2][4];
+  for (auto& side : values)
+    for (auto& b : side) b = make_buffer(rt, CL_MEM_READ_WRITE, cells * sizeof(double));
+  cl::Buffer back_buf = make_buffer(rt, CL_MEM_WRITE_ONLY, lay.chunk_rows * cells * sizeof(cl_int));
+  std::vector<cl_uint> sims_host(edge_rows * lay.max_nodes, 0);
   cl::Buffer sims_buf = make_buffer(rt, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR,
                                     sims_host.size() * sizeof(cl_uint), sims_host.data());
 
-  std::vector<cl_int> back(edge_rows * cells, -1);  // host copy, row e at e * cells
+  std::vector<cl_int> back(edge_rows * cells, -1);  // host copy, edge row e at e * cells
   // The serial engine's Physics, computed the same way so both backends see the same bits.
   const double alpha = options.slope_deg * (M_PI / 180.0);
   const double g_sin_alpha = options.skier.g_mps2 * std::sin(alpha);
@@ -194,67 +216,62 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   cl_kernel kh = kernel.get();
   cl_mem x_mem = x_buf.get(), back_mem = back_buf.get(), sims_mem = sims_buf.get();
   set_arg(kh, 0, x_mem);
-  set_arg(kh, 14, back_mem);
-  set_arg(kh, 16, sims_mem);
-  set_arg(kh, 19, no_elim);
-  set_arg(kh, 20, g_sin_alpha);
-  set_arg(kh, 21, g_mu_cos_alpha);
-  set_arg(kh, 22, options.skier.k_per_m);
-  set_arg(kh, 23, options.skier.carry);
-  set_arg(kh, 24, options.penalty.upper);
-  set_arg(kh, 25, options.penalty.lower);
-  set_arg(kh, 26, power_int);
-  set_arg(kh, 27, p);
+  set_arg(kh, 20, back_mem);
+  set_arg(kh, 22, sims_mem);
+  set_arg(kh, 25, no_elim);
+  set_arg(kh, 26, g_sin_alpha);
+  set_arg(kh, 27, g_mu_cos_alpha);
+  set_arg(kh, 28, options.skier.k_per_m);
+  set_arg(kh, 29, options.skier.carry);
+  set_arg(kh, 30, options.penalty.upper);
+  set_arg(kh, 31, options.penalty.lower);
+  set_arg(kh, 32, power_int);
+  set_arg(kh, 33, p);
 
   cl_command_queue q = rt.queue();
   QueueDrain drain(q);
   std::size_t chunk_first = 0;  // first edge row held in the device ring
   for (std::size_t e = 0; e < edge_rows; ++e) {
     const int r = static_cast<int>(e);
-    const cl_int n_prev = e == 0 ? 0 : mesh.size(r - 1), n_cur = mesh.size(r),
-                 n_next = mesh.size(r + 1);
-    const cl_int off_prev = e == 0 ? 0 : offsets[e - 1], off_cur = offsets[e],
-                 off_next = offsets[e + 1];
+    const cl_int n_prev = e == 0 ? 0 : lay.n[e - 1], n_cur = lay.n[e], n_next = lay.n[e + 1];
+    const cl_int off_prev = e == 0 ? 0 : lay.x_offset[e - 1], off_cur = lay.x_offset[e],
+                 off_next = lay.x_offset[e + 1];
+    const cl_int stride_cur = lay.stride[e], stride_next = lay.stride[e + 1];
     const double y_prev = e == 0 ? 0.0 : mesh.rows[e - 1].y_m, y_cur = mesh.rows[e].y_m,
                  y_next = mesh.rows[e + 1].y_m;
     const std::size_t slot = e - chunk_first;
     const cl_int back_off = static_cast<cl_int>(slot * cells);
-    const cl_int sims_off = static_cast<cl_int>(e * max_nodes);
+    const cl_int sims_off = static_cast<cl_int>(e * lay.max_nodes);
     const cl_int first_row = e == 0 ? 1 : 0;
-    cl_mem t_prev = t_buf[(e + 1) % 2].get(), v_prev = v_buf[(e + 1) % 2].get();
-    cl_mem t_out = t_buf[e % 2].get(), v_out = v_buf[e % 2].get();
     set_arg(kh, 1, off_prev);
     set_arg(kh, 2, off_cur);
     set_arg(kh, 3, off_next);
     set_arg(kh, 4, n_prev);
     set_arg(kh, 5, n_cur);
     set_arg(kh, 6, n_next);
-    set_arg(kh, 7, y_prev);
-    set_arg(kh, 8, y_cur);
-    set_arg(kh, 9, y_next);
-    set_arg(kh, 10, t_prev);
-    set_arg(kh, 11, v_prev);
-    set_arg(kh, 12, t_out);
-    set_arg(kh, 13, v_out);
-    set_arg(kh, 15, back_off);
-    set_arg(kh, 17, sims_off);
-    set_arg(kh, 18, first_row);
-    // One work group per node i over its n_next edges, padded to a multiple of 8 (PoCL's
-    // vector width for double on AVX-512; a warp fraction on GPUs).
-    const std::size_t padded = (static_cast<std::size_t>(n_next) + 7) / 8 * 8;
-    const std::size_t local0 = std::min(padded, max_group);
-    const std::size_t global[2] = {(static_cast<std::size_t>(n_next) + local0 - 1) / local0 *
-                                       local0,
+    set_arg(kh, 7, stride_cur);
+    set_arg(kh, 8, stride_next);
+    set_arg(kh, 9, y_prev);
+    set_arg(kh, 10, y_cur);
+    set_arg(kh, 11, y_next);
+    for (cl_uint b = 0; b < 4; ++b) {
+      cl_mem in = values[(e + 1) % 2][b].get(), out = values[e % 2][b].get();
+      set_arg(kh, 12 + b, in);
+      set_arg(kh, 16 + b, out);
+    }
+    set_arg(kh, 21, back_off);
+    set_arg(kh, 23, sims_off);
+    set_arg(kh, 24, first_row);
+    // Work item = VW edges (i, j0..j0+VW-1); the driver picks the work-group shape.
+    const std::size_t global[2] = {static_cast<std::size_t>(stride_next / vw),
                                    static_cast<std::size_t>(n_cur)};
-    const std::size_t local[2] = {local0, 1};
     OPTILINE_CL_CHECK(
-        clEnqueueNDRangeKernel(q, kh, 2, nullptr, global, local, 0, nullptr, nullptr));
-    const bool ring_full = slot + 1 == plan.chunk_rows;
+        clEnqueueNDRangeKernel(q, kh, 2, nullptr, global, nullptr, 0, nullptr, nullptr));
+    const bool ring_full = slot + 1 == lay.chunk_rows;
     if (ring_full || e + 1 == edge_rows) {
-      OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, back_mem, CL_FALSE, 0,
-                                            (slot + 1) * cells * sizeof(cl_int),
-                                            back.data() + chunk_first * cells, 0, nullptr,
-                                            nullptr));
+      OPTILINE_CL_CHECK(
+          clEnqueueReadBuffer(q, back_mem, CL_FALSE, 0, (slot + 1) * cells * sizeof(cl_int),
+                              back.data() + chunk_first * cells, 0, nullptr, nullptr));
       chunk_first = e + 1;
     }
     if (options.progress) {
@@ -263,10 +280,11 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
     }
   }
   const std::size_t last = edge_rows - 1;
-  const std::size_t n_last = static_cast<std::size_t>(mesh.size(rows - 2)) *
-                             static_cast<std::size_t>(mesh.size(rows - 1));
+  const int n_from = lay.n[last], n_end = lay.n[last + 1], end_stride = lay.stride[last + 1];
+  const std::size_t n_last =
+      static_cast<std::size_t>(n_from) * static_cast<std::size_t>(end_stride);
   std::vector<double> t_last(n_last);
-  OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, t_buf[last % 2].get(), CL_FALSE, 0,
+  OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, values[last % 2][0].get(), CL_FALSE, 0,
                                         n_last * sizeof(double), t_last.data(), 0, nullptr,
                                         nullptr));
   OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, sims_mem, CL_FALSE, 0,
@@ -275,40 +293,37 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   OPTILINE_CL_CHECK(clFinish(q));
 
   std::int64_t simulations = 0;
-  for (cl_uint s : sims_host) simulations += s;
+  for (cl_uint sims : sims_host) simulations += sims;
   // Answer: least T over the last row's edges, i then j ascending, strict less (dp.hpp).
   double best_t = kInf;
-  std::size_t best = 0;
-  for (std::size_t c = 0; c < n_last; ++c) {
-    if (t_last[c] < best_t) {
-      best_t = t_last[c];
-      best = c;
+  int bi = -1, bj = -1;
+  for (int i = 0; i < n_from; ++i) {
+    for (int j = 0; j < n_end; ++j) {
+      const double t = t_last[static_cast<std::size_t>(i) * end_stride + j];
+      if (t < best_t) {
+        best_t = t;
+        bi = i;
+        bj = j;
+      }
     }
   }
   DpSolution none;
   none.simulations = simulations;
-  if (!(best_t < kInf)) return none;
+  if (bi < 0) return none;
 
   std::vector<int> nodes(static_cast<std::size_t>(rows), 0);
-  {
-    const int n_end = mesh.size(rows - 1);
-    int i = static_cast<int>(best / static_cast<std::size_t>(n_end));
-    int j = static_cast<int>(best % static_cast<std::size_t>(n_end));
-    for (int e = static_cast<int>(last); e >= 0; --e) {
-      nodes[static_cast<std::size_t>(e + 1)] = j;
-      nodes[static_cast<std::size_t>(e)] = i;
-      if (e == 0) break;
-      const int k = back[static_cast<std::size_t>(e) * cells +
-                         static_cast<std::size_t>(i) * static_cast<std::size_t>(mesh.size(e + 1)) +
-                         static_cast<std::size_t>(j)];
-      if (k < 0) throw core::DeviceError("OpenCL DP: broken back-pointer chain at row " +
-                                         std::to_string(e));
-      j = i;
-      i = k;
-    }
+  nodes[last + 1] = bj;
+  nodes[last] = bi;
+  for (std::size_t e = last; e >= 1; --e) {
+    const int from = nodes[e], to = nodes[e + 1];
+    const int k = back[e * cells + static_cast<std::size_t>(from) * lay.stride[e + 1] +
+                       static_cast<std::size_t>(to)];
+    if (k < 0 || k >= lay.n[e - 1])
+      throw core::DeviceError("OpenCL DP: broken back-pointer chain at row " + std::to_string(e));
+    nodes[e - 1] = k;
   }
   // Per-node times and speeds from the re-simulation oracle (the same closed form on the host);
-  // the total is the device's own sum, which parity tests compare with the serial one.
+  // the total is the device's own sum, which the parity tests compare with the serial one.
   DpSolution sol = simulate_line(mesh, options, nodes);
   if (!sol.feasible)
     throw core::DeviceError("OpenCL DP: the chosen line does not re-simulate as feasible");

@@ -15,6 +15,9 @@ struct OpenClOptions {
   /** Caps the device memory the solver plans with, bytes (0: the device's own limits); tests
    *  use it to force the staged back-pointer path and the too-big refusal. */
   std::uint64_t max_device_bytes = 0;
+  /** Edges per work item (the kernel's VW: 1, 2, 4, 8 or 16); 0 picks it from the device (its
+   *  preferred double vector width on CPUs, 1 on GPUs and accelerators). */
+  int vector_width = 0;
 };
 
 /** Runs the DP on an OpenCL device; fills `info` (platform, device, options). Throws

@@ -20,8 +20,8 @@ inline Runtime* runtime_or_null() {
 }
 
 /** Skips the current test (with a message) when there is no OpenCL platform. */
-#define OPTILINE_REQUIRE_OPENCL(rt)                                                   \
-  ::optiline::cl::Runtime* rt = ::optiline::cl::test::runtime_or_null();              \
+#define OPTILINE_REQUIRE_OPENCL(rt)                                      \
+  ::optiline::cl::Runtime* rt = ::optiline::cl::test::runtime_or_null(); \
   if (rt == nullptr) GTEST_SKIP() << "no OpenCL platform on this machine (no ICD)"
 
 /** A device buffer initialised from `data`. */

@@ -26,10 +26,9 @@ TEST(DeviceSelect, EmptyListHasReason) {
 }
 
 TEST(DeviceSelect, RanksGpuOverAcceleratorOverCpu) {
-  const std::vector<DeviceDescription> d = {dev("cpu0", DeviceKind::kCpu),
-                                            dev("acc0", DeviceKind::kAccelerator),
-                                            dev("gpu0", DeviceKind::kGpu),
-                                            dev("gpu1", DeviceKind::kGpu)};
+  const std::vector<DeviceDescription> d = {
+      dev("cpu0", DeviceKind::kCpu), dev("acc0", DeviceKind::kAccelerator),
+      dev("gpu0", DeviceKind::kGpu), dev("gpu1", DeviceKind::kGpu)};
   EXPECT_EQ(select_device(d, {}).index, 2u);  // first GPU in enumeration order
   const std::vector<DeviceDescription> no_gpu = {dev("cpu0", DeviceKind::kCpu),
                                                  dev("acc0", DeviceKind::kAccelerator)};

@@ -103,10 +103,14 @@ TEST(DpParity, SeededRandomCourses) {
     const auto json = random_course(rng);
     const Course c = parse_course(json.dump(), "random-" + std::to_string(n));
     const Mesh mesh = build_mesh(c, c.columns, c.rows_between);
+    // Every fourth course also with the scalar kernel (VW = 1, the shape used on GPUs).
+    OpenClOptions clo;
+    clo.vector_width = n % 4 == 0 ? 1 : 0;
     for (bool ne : {false, true})
       expect_parity(mesh, options_for(c, ne),
-                    "random course " + std::to_string(n) + (ne ? " no-elim" : "") + ": " +
-                        json.dump());
+                    "random course " + std::to_string(n) + (ne ? " no-elim" : "") + " VW " +
+                        std::to_string(clo.vector_width) + ": " + json.dump(),
+                    clo);
   }
 }
 
@@ -144,11 +148,12 @@ TEST(DpParity, StagedBackPointersGiveTheSameLine) {
   OPTILINE_REQUIRE_OPENCL(rt);
   const Course c = fixed_course(0.12, 0.05);
   const Mesh mesh = build_mesh(c, c.columns, c.rows_between);
-  // Room for the values and one or three rows of back-pointers only: the ring streams back.
+  // Room for the values (8 buffers of one edge row), x and the counters, and a few rows of
+  // back-pointers only (the mesh has 12 edge rows): the ring streams back in stages.
   const std::uint64_t cells = 24 * 24;
   for (std::uint64_t rows_room : {1, 3}) {
     OpenClOptions clo;
-    clo.max_device_bytes = 4 * cells * 8 + 4096 + rows_room * cells * 4;
+    clo.max_device_bytes = 8 * cells * 8 + 8192 + rows_room * cells * 4;
     expect_parity(mesh, options_for(c, false), "ring of " + std::to_string(rows_room), clo);
   }
 }
@@ -229,7 +234,8 @@ TEST(DpOpenCl, FacadeRunsOpenClWhenAsked) {
   ASSERT_TRUE(res.time_s && ser.time_s);
   EXPECT_NEAR(*res.time_s, *ser.time_s, 1e-9 * *ser.time_s);
   ASSERT_EQ(res.line.size(), ser.line.size());
-  for (std::size_t r = 0; r < ser.line.size(); ++r) EXPECT_EQ(res.line[r].column, ser.line[r].column);
+  for (std::size_t r = 0; r < ser.line.size(); ++r)
+    EXPECT_EQ(res.line[r].column, ser.line[r].column);
 }
 
 }  // namespace

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "cl/kernel_source.hpp"
-#include "core/errors.hpp"
 #include "cl_test_support.hpp"
+#include "core/errors.hpp"
 
 namespace optiline::cl {
 namespace {
@@ -22,26 +22,36 @@ struct Out {
   double t, v1;
 };
 
-std::vector<Out> eval_on_device(Runtime& rt, const std::vector<Case>& cases) {
+// Evaluates the cases on the device, VW lanes per work item (the DP kernel's vector width).
+std::vector<Out> eval_on_device(Runtime& rt, std::vector<Case> cases, int vw = 8) {
+  const std::size_t n = cases.size();
+  while (cases.size() % static_cast<std::size_t>(vw) != 0) cases.push_back({1, 1, 0, 1});
   const auto src = load_kernel("ski_dp.cl");
-  const std::vector<Define> defs = {{"SKI_DRAG", "1"}};
+  const std::vector<Define> defs = {{"VW", std::to_string(vw)}, {"SKI_DRAG", "1"}};
   cl_program program = rt.program(assemble_source(defs, src), "-cl-std=CL1.2");
   Kernel kernel(OPTILINE_CL_CHECK_ERR(err, clCreateKernel(program, "ski_segment_eval", &err)));
-  std::vector<double> in;
-  for (const auto& c : cases) in.insert(in.end(), {c.l, c.a, c.k, c.v0});
-  Buffer in_buf = test::upload(rt, in);
-  Buffer out_buf = test::upload(rt, std::vector<double>(2 * cases.size(), -1.0));
-  const cl_int n = static_cast<cl_int>(cases.size());
-  cl_mem in_mem = in_buf.get(), out_mem = out_buf.get();
-  OPTILINE_CL_CHECK(clSetKernelArg(kernel.get(), 0, sizeof n, &n));
-  OPTILINE_CL_CHECK(clSetKernelArg(kernel.get(), 1, sizeof in_mem, &in_mem));
-  OPTILINE_CL_CHECK(clSetKernelArg(kernel.get(), 2, sizeof out_mem, &out_mem));
-  const std::size_t global = cases.size();
-  OPTILINE_CL_CHECK(clEnqueueNDRangeKernel(rt.queue(), kernel.get(), 1, nullptr, &global,
-                                           nullptr, 0, nullptr, nullptr));
-  const auto raw = test::download<double>(rt, out_buf, 2 * cases.size());
+  std::vector<double> cols[4];
+  for (const auto& c : cases) {
+    cols[0].push_back(c.l);
+    cols[1].push_back(c.a);
+    cols[2].push_back(c.k);
+    cols[3].push_back(c.v0);
+  }
+  std::vector<Buffer> bufs;
+  for (auto& col : cols) bufs.push_back(test::upload(rt, col));
+  bufs.push_back(test::upload(rt, std::vector<double>(cases.size(), -1.0)));
+  bufs.push_back(test::upload(rt, std::vector<double>(cases.size(), -1.0)));
+  for (cl_uint a = 0; a < 6; ++a) {
+    cl_mem m = bufs[a].get();
+    OPTILINE_CL_CHECK(clSetKernelArg(kernel.get(), a, sizeof m, &m));
+  }
+  const std::size_t global = cases.size() / static_cast<std::size_t>(vw);
+  OPTILINE_CL_CHECK(clEnqueueNDRangeKernel(rt.queue(), kernel.get(), 1, nullptr, &global, nullptr,
+                                           0, nullptr, nullptr));
+  const auto t = test::download<double>(rt, bufs[4], cases.size());
+  const auto v1 = test::download<double>(rt, bufs[5], cases.size());
   std::vector<Out> out;
-  for (std::size_t q = 0; q < cases.size(); ++q) out.push_back({raw[2 * q], raw[2 * q + 1]});
+  for (std::size_t q = 0; q < n; ++q) out.push_back({t[q], v1[q]});
   return out;
 }
 
@@ -55,27 +65,26 @@ double accel(double beta_deg, double mu) {
 
 TEST(SegmentKernel, SkiMdTestVectors) {
   OPTILINE_REQUIRE_OPENCL(rt);
-  const std::vector<Case> cases = {
-      {10, accel(0, 0), 0, 0},         {10, accel(30, 0), 0, 5},
-      {10, accel(0, 0.12), 0.05, 0},   {10, accel(0, 0.12), 0.05, 10},
-      {10, accel(75, 0.12), 0.05, 10}, {10, accel(75, 0.12), 0.05, 4},
-      {5, accel(90, 0), 0.05, 6}};
-  const std::vector<Out> expected = {{2.806612007123, 7.126029515033},
-                                     {1.503167068136, 8.305240930271},
-                                     {4.098240631464, 4.209956880805},
-                                     {1.179798710810, 7.383202628628},
-                                     {1.350915860579, 5.542590895901},
-                                     {INFINITY, 0},
-                                     {0.946751388959, 4.672804698428}};
-  const auto got = eval_on_device(*rt, cases);
-  for (std::size_t q = 0; q < cases.size(); ++q) {
-    SCOPED_TRACE("vector " + std::to_string(q));
-    if (std::isinf(expected[q].t)) {
-      EXPECT_TRUE(std::isinf(got[q].t));
-      continue;
+  const std::vector<Case> cases = {{10, accel(0, 0), 0, 0},         {10, accel(30, 0), 0, 5},
+                                   {10, accel(0, 0.12), 0.05, 0},   {10, accel(0, 0.12), 0.05, 10},
+                                   {10, accel(75, 0.12), 0.05, 10}, {10, accel(75, 0.12), 0.05, 4},
+                                   {5, accel(90, 0), 0.05, 6}};
+  const std::vector<Out> expected = {
+      {2.806612007123, 7.126029515033}, {1.503167068136, 8.305240930271},
+      {4.098240631464, 4.209956880805}, {1.179798710810, 7.383202628628},
+      {1.350915860579, 5.542590895901}, {INFINITY, 0},
+      {0.946751388959, 4.672804698428}};
+  for (int vw : {1, 8}) {
+    const auto got = eval_on_device(*rt, cases, vw);
+    for (std::size_t q = 0; q < cases.size(); ++q) {
+      SCOPED_TRACE("vector " + std::to_string(q) + ", VW " + std::to_string(vw));
+      if (std::isinf(expected[q].t)) {
+        EXPECT_TRUE(std::isinf(got[q].t));
+        continue;
+      }
+      EXPECT_NEAR(got[q].t, expected[q].t, 2e-12);
+      EXPECT_NEAR(got[q].v1, expected[q].v1, 2e-12);
     }
-    EXPECT_NEAR(got[q].t, expected[q].t, 2e-12);
-    EXPECT_NEAR(got[q].v1, expected[q].v1, 2e-12);
   }
 }
 
@@ -173,8 +182,9 @@ TEST(SegmentKernel, StopsAreInfeasible) {
   OPTILINE_REQUIRE_OPENCL(rt);
   // Uphill from rest, flat from rest, and braking to a stop before the end (with and without
   // drag): all +inf with v1 = 0.
-  const std::vector<Case> cases = {{10, -1, 0, 0}, {10, 0, 0, 0}, {10, 0, 0.05, 0},
-                                   {10, -2, 0, 5}, {10, -2, 0.05, 5}, {9.82, accel(75, 0.12), 0.05, 4}};
+  const std::vector<Case> cases = {{10, -1, 0, 0},    {10, 0, 0, 0},
+                                   {10, 0, 0.05, 0},  {10, -2, 0, 5},
+                                   {10, -2, 0.05, 5}, {9.82, accel(75, 0.12), 0.05, 4}};
   const auto got = eval_on_device(*rt, cases);
   for (std::size_t q = 0; q < cases.size(); ++q) {
     EXPECT_TRUE(std::isinf(got[q].t)) << q;
