@@ -22,7 +22,7 @@ target_compile_options(optiline_warnings INTERFACE
   -Woverloaded-virtual -Wformat=2 -Wimplicit-fallthrough
   $<$<BOOL:${OPTILINE_WERROR}>:-Werror>
   # GCC 12 reports false -Wrestrict on std::string concatenation at -O2+ (GCC bug 105329).
-  -Wno-restrict)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 if(OPTILINE_FUZZ)
   # Every library gets coverage instrumentation; only the fuzz programs link libFuzzer's main.

@@ -36,7 +36,9 @@ class ObjectReader {
 
   /** Rejects fields other than `allowed`. */
   void only(std::initializer_list<const char*> allowed) const {
-    for (const auto& [key, value] : j_.items()) {
+    for (const auto& item : j_.items()) {
+      // Not a structured binding: clang 14 (the fuzz build) cannot capture those in lambdas.
+      const std::string& key = item.key();
       const bool ok = std::any_of(allowed.begin(), allowed.end(),
                                   [&](const char* a) { return key == a; });
       if (!ok) {
