@@ -40,7 +40,7 @@ struct XcSolution {
   std::vector<XcPoint> turnpoints;
   std::vector<XcPoint> closing;    ///< the two closing points (triangles, out-and-return)
   std::vector<XcPoint> endpoints;  ///< start and finish (open distance types)
-  std::string status;              ///< optimal | limit | none
+  std::string status;              ///< optimal | limit | none | dominated (cannot beat best)
   double upper_bound = 0;          ///< proven upper bound on this type's score
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSolution, type, name, found, score, distance_km,

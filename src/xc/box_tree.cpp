@@ -1,0 +1,115 @@
+// Track geometry and the bounding-box tree of the XC solver (Palkovsky 2010, section 3: bounding
+// rectangles of index ranges). Bounds are in 3-D chords rather than lat/lon rectangles: a chord
+// between two boxes is bounded exactly per axis, so a minimum-distance bound is a true lower
+// bound even when the boxes overlap or are closest along an edge (the flaw of vertex-only
+// bounds).
+#include "xc/box_tree.hpp"
+
+#include <GeographicLib/Constants.hpp>
+#include <algorithm>
+#include <cmath>
+
+namespace optiline::xc {
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+// WGS84 (GeographicLib constants), km.
+const double kWgs84A = GeographicLib::Constants::WGS84_a() / 1000.0;
+const double kWgs84F = GeographicLib::Constants::WGS84_f();
+const double kWgs84E2 = kWgs84F * (2 - kWgs84F);
+
+}  // namespace
+
+double chord_km(const Vec3& a, const Vec3& b) noexcept {
+  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+double max_chord_km(const Box3& a, const Box3& b) noexcept {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::max(a.hi[k] - b.lo[k], b.hi[k] - a.lo[k]);
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
+
+double min_chord_km(const Box3& a, const Box3& b) noexcept {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::max({0.0, b.lo[k] - a.hi[k], a.lo[k] - b.hi[k]});
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
+
+TrackGeometry::TrackGeometry(std::vector<geo::LatLon> track, geo::EarthModel model)
+    : latlon_(std::move(track)), model_(model) {
+  xyz_.reserve(latlon_.size());
+  for (const auto& p : latlon_) {
+    const double phi = p.lat_deg * kDegToRad, lam = p.lon_deg * kDegToRad;
+    const double cp = std::cos(phi), sp = std::sin(phi);
+    if (model_ == geo::EarthModel::kFaiSphere) {
+      const double r = geo::kFaiEarthRadiusKm;
+      xyz_.push_back({r * cp * std::cos(lam), r * cp * std::sin(lam), r * sp});
+    } else {
+      const double n = kWgs84A / std::sqrt(1 - kWgs84E2 * sp * sp);
+      xyz_.push_back({n * cp * std::cos(lam), n * cp * std::sin(lam), n * (1 - kWgs84E2) * sp});
+    }
+  }
+  // On the ellipsoid the normal section through two points is a plane curve whose curvature
+  // never exceeds 1/M_min (M_min = a(1-e^2), the meridian radius at the equator); by Schur's
+  // comparison its length, and so the geodesic's, is at most the arc of that radius over the
+  // same chord. The margin below covers Meusnier's tilt (< 1e-6 for flight-sized arcs).
+  radius_km_ = model_ == geo::EarthModel::kFaiSphere ? geo::kFaiEarthRadiusKm
+                                                     : kWgs84A * (1 - kWgs84E2);
+  inv_r2_ = 1 / (radius_km_ * radius_km_);
+  sphere_ = model_ == geo::EarthModel::kFaiSphere;
+  upper_rel_ = sphere_ ? 1e-11 : 2e-6;
+}
+
+double TrackGeometry::distance_km(std::int64_t i, std::int64_t j) const {
+  return geo::distance_km(model_, latlon_[i], latlon_[j]);
+}
+
+double TrackGeometry::distance_km(geo::LatLon a, geo::LatLon b) const {
+  return geo::distance_km(model_, a, b);
+}
+
+BoxTree::BoxTree(const TrackGeometry& g) {
+  const std::int64_t n = g.size();
+  while (leaves_ < n) leaves_ *= 2;
+  first_.assign(2 * leaves_, 0);
+  last_.assign(2 * leaves_, -1);
+  box_.assign(2 * leaves_, Box3{});
+  diag2_.assign(2 * leaves_, 0);
+  for (std::int64_t i = 0; i < leaves_; ++i) {
+    const std::int64_t k = leaves_ + i;
+    first_[k] = i;
+    last_[k] = i < n ? i : i - 1;
+    if (i < n) {
+      const Vec3& p = g.point(i);
+      box_[k] = Box3{{p.x, p.y, p.z}, {p.x, p.y, p.z}};
+    }
+  }
+  for (std::int64_t k = leaves_ - 1; k >= 1; --k) {
+    const std::int64_t l = 2 * k, r = 2 * k + 1;
+    first_[k] = first_[l];
+    last_[k] = count(r) > 0 ? last_[r] : last_[l];
+    if (count(r) == 0) {
+      box_[k] = box_[l];
+    } else if (count(l) == 0) {
+      box_[k] = box_[r];
+    } else {
+      for (int a = 0; a < 3; ++a) {
+        box_[k].lo[a] = std::min(box_[l].lo[a], box_[r].lo[a]);
+        box_[k].hi[a] = std::max(box_[l].hi[a], box_[r].hi[a]);
+      }
+    }
+    double d2 = 0;
+    for (int a = 0; a < 3; ++a) d2 += (box_[k].hi[a] - box_[k].lo[a]) * (box_[k].hi[a] - box_[k].lo[a]);
+    diag2_[k] = d2;
+  }
+}
+
+}  // namespace optiline::xc

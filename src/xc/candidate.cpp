@@ -1,0 +1,113 @@
+// Exact candidate scoring (see candidate.hpp for the formulas and their source).
+#include "xc/candidate.hpp"
+
+#include <algorithm>
+
+namespace optiline::xc {
+namespace {
+
+double leg_round(const RuleSet& r, double km) noexcept { return round_to(km, r.leg_decimals); }
+double final_round(const RuleSet& r, double km) noexcept { return round_to(km, r.final_decimals); }
+
+/** Applies the closing rule to a scored distance; false when the gap is too large. */
+bool close(const RuleSet& rules, const FlightType& type, double gap_km, CandidateScore& c) {
+  c.closing_km = gap_km;
+  c.closing_limit_km = closing_limit_km(rules, type, c.distance_km);
+  if (gap_km > c.closing_limit_km) return false;
+  c.penalty_km = gap_km > type.closing.free_km ? leg_round(rules, gap_km) : 0.0;
+  c.score = final_round(rules, (c.distance_km - c.penalty_km) * type.multiplier);
+  return c.score > 0;
+}
+
+}  // namespace
+
+double closing_limit_km(const RuleSet& rules, const FlightType& type, double distance_km) noexcept {
+  return leg_round(rules, std::max(type.closing.fixed_km, type.closing.relative * distance_km));
+}
+
+geo::LatLon out_and_return_mid(geo::LatLon s, geo::LatLon e) noexcept {
+  return {(s.lat_deg + e.lat_deg) / 2, (s.lon_deg + e.lon_deg) / 2};
+}
+
+CandidateScore score_open(const RuleSet& rules, const FlightType& type, TrackQueries& q,
+                          std::int64_t t1, std::int64_t t2, std::int64_t t3) {
+  CandidateScore c;
+  const auto [a, s] = q.furthest_before(t1);
+  const auto [e, f] = q.furthest_after(t3);
+  const double r = type.cylinder_radius_km;
+  // Start and finish are points; each turnpoint is a cylinder measured from its edge.
+  const double raw[4] = {a, q.distance_km(t1, t2), q.distance_km(t2, t3), e};
+  const double cut[4] = {r, 2 * r, 2 * r, r};
+  double sum = 0;
+  for (int i = 0; i < 4; ++i) {
+    const double leg = std::max(0.0, leg_round(rules, raw[i]) - cut[i]);
+    c.legs_km.push_back(leg);
+    sum += leg;
+  }
+  c.distance_km = final_round(rules, sum);
+  c.tp = {t1, t2, t3};
+  c.start = s;
+  c.finish = f;
+  if (c.distance_km <= 0 || c.distance_km < type.min_distance_km) return c;
+  c.score = final_round(rules, c.distance_km * type.multiplier);
+  c.valid = c.score > 0;
+  return c;
+}
+
+CandidateScore score_triangle(const RuleSet& rules, const FlightType& type, TrackQueries& q,
+                              std::int64_t t1, std::int64_t t2, std::int64_t t3) {
+  CandidateScore c;
+  const double r2 = 2 * type.cylinder_radius_km;
+  const double raw[3] = {q.distance_km(t1, t2), q.distance_km(t2, t3), q.distance_km(t3, t1)};
+  double sum = 0;
+  for (double d : raw) {
+    const double leg = std::max(0.0, leg_round(rules, d) - r2);
+    c.legs_km.push_back(leg);
+    sum += leg;
+  }
+  c.distance_km = final_round(rules, sum);
+  c.tp = {t1, t2, t3};
+  if (c.distance_km <= 0 || c.distance_km < type.min_distance_km) return c;
+  for (double leg : c.legs_km) {
+    if (type.min_leg_fraction > 0 && leg < type.min_leg_fraction * c.distance_km) return c;
+    if (type.max_leg_fraction > 0 && leg > type.max_leg_fraction * c.distance_km) return c;
+  }
+  const ClosingPair cp = q.closing(t1, t3);
+  c.start = cp.start;
+  c.finish = cp.finish;
+  c.valid = close(rules, type, cp.gap_km, c);
+  return c;
+}
+
+CandidateScore score_out_and_return2(const RuleSet& rules, const FlightType& type,
+                                     TrackQueries& q, std::int64_t t1, std::int64_t t2) {
+  CandidateScore c;
+  const double leg = leg_round(rules, q.distance_km(t1, t2));
+  c.legs_km = {leg, leg};
+  c.distance_km = final_round(rules, 2 * leg);
+  c.tp = {t1, t2};
+  if (c.distance_km <= 0 || c.distance_km < type.min_distance_km) return c;
+  const ClosingPair cp = q.closing(t1, t2);
+  c.start = cp.start;
+  c.finish = cp.finish;
+  c.valid = close(rules, type, cp.gap_km, c);
+  return c;
+}
+
+CandidateScore score_out_and_return1(const RuleSet& rules, const FlightType& type,
+                                     TrackQueries& q, std::int64_t s, std::int64_t t,
+                                     std::int64_t e) {
+  CandidateScore c;
+  c.mid = out_and_return_mid(q.latlon(s), q.latlon(e));
+  const double leg = leg_round(rules, q.distance_km(q.latlon(t), c.mid));
+  c.legs_km = {leg, leg};
+  c.distance_km = final_round(rules, 2 * leg);
+  c.tp = {t};
+  c.start = s;
+  c.finish = e;
+  if (c.distance_km <= 0 || c.distance_km < type.min_distance_km) return c;
+  c.valid = close(rules, type, q.distance_km(s, e), c);
+  return c;
+}
+
+}  // namespace optiline::xc

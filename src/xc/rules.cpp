@@ -1,0 +1,271 @@
+// Rule sets as data: parsing and validation of "optiline-xc-rules/1" files and the built-in
+// sets embedded from src/xc/rules/*.json (XC.md section 2). Every error names the file and the
+// field by JSON pointer, so a league can debug its own file.
+#include "xc/rules.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/atomic_file.hpp"
+#include "core/embedded.hpp"
+#include "core/errors.hpp"
+
+OPTILINE_DECLARE_EMBEDDED(rules)
+
+namespace optiline::xc {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::size_t kMaxRuleFileBytes = 1 << 20;
+constexpr std::size_t kMaxTypes = 16;  // the solver keeps a 16-bit mask of live types
+
+const char* const kBuiltinNames[] = {"xcontest", "ffvl",     "fai",     "fai-cylinders",
+                                     "fai-oar",  "fai-oar2", "xcleague"};
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+/** Reads fields of one JSON object, rejecting unknown ones (a typo must not pass silently). */
+class ObjectReader {
+ public:
+  ObjectReader(const json& j, std::string path, std::string pointer)
+      : j_(j), path_(std::move(path)), pointer_(std::move(pointer)) {
+    if (!j_.is_object()) fail("", "expected an object");
+  }
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw core::InputError(core::where_json(path_, pointer_ + (field.empty() ? "" : "/" + field)),
+                           what);
+  }
+  const json* find(const std::string& key) {
+    seen_.insert(key);
+    auto it = j_.find(key);
+    return it == j_.end() ? nullptr : &*it;
+  }
+  std::string text(const std::string& key, bool required, const std::string& dflt = "") {
+    const json* v = find(key);
+    if (!v) {
+      if (required) fail(key, "missing (expected a string)");
+      return dflt;
+    }
+    if (!v->is_string()) fail(key, "expected a string");
+    return v->get<std::string>();
+  }
+  double number(const std::string& key, double dflt, double lo, double hi, bool required = false) {
+    const json* v = find(key);
+    if (!v) {
+      if (required) fail(key, "missing (expected a number)");
+      return dflt;
+    }
+    if (!v->is_number()) fail(key, "expected a number");
+    const double x = v->get<double>();
+    if (!std::isfinite(x) || x < lo || x > hi) {
+      fail(key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(x));
+    }
+    return x;
+  }
+  int integer(const std::string& key, int dflt, int lo, int hi) {
+    const json* v = find(key);
+    if (!v) return dflt;
+    if (!v->is_number_integer()) fail(key, "expected an integer");
+    const auto x = v->get<long long>();
+    if (x < lo || x > hi) {
+      fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+    return static_cast<int>(x);
+  }
+  void finish() const {
+    for (auto it = j_.begin(); it != j_.end(); ++it) {
+      if (!seen_.count(it.key())) fail(it.key(), "unknown field");
+    }
+  }
+  const std::string& pointer() const { return pointer_; }
+
+ private:
+  static std::string fmt(double x) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return buf;
+  }
+  const json& j_;
+  std::string path_, pointer_;
+  std::set<std::string> seen_;
+};
+
+FlightKind parse_kind(ObjectReader& r) {
+  const std::string k = r.text("kind", true);
+  if (k == "open_distance") return FlightKind::kOpenDistance;
+  if (k == "triangle") return FlightKind::kTriangle;
+  if (k == "out_and_return_1") return FlightKind::kOutAndReturn1;
+  if (k == "out_and_return_2") return FlightKind::kOutAndReturn2;
+  r.fail("kind", "unknown kind \"" + k +
+                     "\" (expected open_distance, triangle, out_and_return_1, out_and_return_2)");
+}
+
+FlightType parse_type(const json& j, const std::string& path, const std::string& pointer) {
+  ObjectReader r(j, path, pointer);
+  FlightType t;
+  t.code = r.text("code", true);
+  if (t.code.empty()) r.fail("code", "must not be empty");
+  t.name = r.text("name", true);
+  t.kind = parse_kind(r);
+  t.multiplier = r.number("multiplier", 1.0, 0.0, 100.0, true);
+  if (t.multiplier <= 0) r.fail("multiplier", "must be positive");
+  t.min_leg_fraction = r.number("min_leg_fraction", 0.0, 0.0, 1.0 / 3.0);
+  t.max_leg_fraction = r.number("max_leg_fraction", 0.0, 0.0, 1.0);
+  if (t.max_leg_fraction > 0 && t.max_leg_fraction < 1.0 / 3.0) {
+    r.fail("max_leg_fraction", "no triangle has every leg below a third of its perimeter");
+  }
+  if ((t.min_leg_fraction > 0 || t.max_leg_fraction > 0) && t.kind != FlightKind::kTriangle) {
+    r.fail(t.min_leg_fraction > 0 ? "min_leg_fraction" : "max_leg_fraction",
+           "leg fractions apply to triangles only");
+  }
+  t.min_distance_km = r.number("min_distance_km", 0.0, 0.0, 1e5);
+  t.cylinder_radius_km = r.number("cylinder_radius_km", 0.0, 0.0, 10.0);
+  if (t.cylinder_radius_km > 0 && t.kind != FlightKind::kOpenDistance &&
+      t.kind != FlightKind::kTriangle) {
+    r.fail("cylinder_radius_km", "cylinders apply to open distance and triangles only");
+  }
+  const json* c = r.find("closing");
+  const bool closed = t.kind != FlightKind::kOpenDistance;
+  if (closed && !c) r.fail("closing", "missing (a closed flight type needs a closing rule)");
+  if (!closed && c) r.fail("closing", "an open distance has no closing rule");
+  if (c) {
+    ObjectReader cr(*c, path, pointer + "/closing");
+    t.closing.fixed_km = cr.number("fixed_km", 0.0, 0.0, 1e4);
+    t.closing.relative = cr.number("relative", 0.0, 0.0, 1.0);
+    t.closing.free_km = cr.number("free_km", 0.0, 0.0, 1e4);
+    cr.finish();
+    if (t.kind == FlightKind::kOutAndReturn1) {
+      // The solver bounds the turn at mid(start, finish) from a start/finish pair at most the
+      // fixed limit apart (solver.cpp), which needs a short, fixed limit.
+      if (t.closing.relative > 0) {
+        cr.fail("relative", "an out_and_return_1 closes within a fixed distance only");
+      }
+      if (t.closing.fixed_km <= 0 || t.closing.fixed_km > 10) {
+        cr.fail("fixed_km", "an out_and_return_1 needs a fixed closing limit in (0, 10] km");
+      }
+    }
+  }
+  r.finish();
+  return t;
+}
+
+}  // namespace
+
+double round_to(double value, int decimals) noexcept {
+  if (value < 0) return -round_to(-value, decimals);
+  static constexpr long double kPow[] = {1.0L, 10.0L, 100.0L, 1000.0L, 10000.0L, 100000.0L,
+                                         1000000.0L};
+  const int d = std::clamp(decimals, 0, 6);
+  const double pd = static_cast<double>(kPow[d]);
+  const double vd = value * pd;
+  const double fr = vd - std::floor(vd);
+  if (std::fabs(fr - 0.5) > 1e-6) {
+    // Far from a .5 boundary the double product rounds the same way as the exact value.
+    const double r = std::floor(vd + 0.5);
+    return r / pd;
+  }
+  // Near a boundary: long double keeps 11 more bits, so x * 10^d lands on the right side of
+  // .5 whenever the double's exact value does (ties round away from zero, like toFixed).
+  const long double p = kPow[d];
+  const long double v = static_cast<long double>(value) * p;
+  const long double r = std::floor(v + 0.5L);
+  return static_cast<double>(r / p);
+}
+
+std::string_view flight_kind_name(FlightKind kind) noexcept {
+  switch (kind) {
+    case FlightKind::kOpenDistance: return "open_distance";
+    case FlightKind::kTriangle: return "triangle";
+    case FlightKind::kOutAndReturn1: return "out_and_return_1";
+    case FlightKind::kOutAndReturn2: return "out_and_return_2";
+  }
+  return "open_distance";
+}
+
+RuleSet parse_rules(std::string_view json_text, const std::string& path) {
+  json j;
+  try {
+    j = json::parse(json_text);
+  } catch (const json::parse_error& e) {
+    throw core::InputError(path + ":" + std::to_string(e.byte), std::string("not JSON: ") + e.what());
+  }
+  ObjectReader r(j, path, "");
+  const std::string format = r.text("format", true);
+  if (format != "optiline-xc-rules/1") {
+    r.fail("format", "expected \"optiline-xc-rules/1\", got \"" + format + "\"");
+  }
+  RuleSet rs;
+  rs.name = lower(r.text("name", true));
+  if (rs.name.empty()) r.fail("name", "must not be empty");
+  rs.title = r.text("title", false, rs.name);
+  rs.version = r.text("version", true);
+  rs.source = r.text("source", true);
+  if (rs.source.empty()) r.fail("source", "cite the rule source");
+  rs.source_date = r.text("source_date", true);
+  rs.notes = r.text("notes", false);
+  const std::string earth = r.text("earth_model", true);
+  try {
+    rs.earth = geo::parse_earth_model(earth);
+  } catch (const core::InputError& e) {
+    r.fail("earth_model", e.what());
+  }
+  if (const json* rounding = r.find("rounding")) {
+    ObjectReader rr(*rounding, path, "/rounding");
+    rs.leg_decimals = rr.integer("leg_decimals", 2, 0, 6);
+    rs.final_decimals = rr.integer("final_decimals", 2, 0, 6);
+    rr.finish();
+  }
+  const json* types = r.find("types");
+  if (!types) r.fail("types", "missing (expected an array of flight types)");
+  if (!types->is_array() || types->empty()) r.fail("types", "expected a non-empty array");
+  if (types->size() > kMaxTypes) {
+    r.fail("types", "at most " + std::to_string(kMaxTypes) + " flight types per rule set");
+  }
+  std::set<std::string> codes;
+  for (std::size_t i = 0; i < types->size(); ++i) {
+    const std::string ptr = "/types/" + std::to_string(i);
+    rs.types.push_back(parse_type((*types)[i], path, ptr));
+    if (!codes.insert(rs.types.back().code).second) {
+      throw core::InputError(core::where_json(path, ptr + "/code"),
+                             "duplicate code \"" + rs.types.back().code + "\"");
+    }
+  }
+  r.finish();
+  rs.origin = path;
+  return rs;
+}
+
+std::vector<std::string> builtin_rule_names() {
+  return {std::begin(kBuiltinNames), std::end(kBuiltinNames)};
+}
+
+RuleSet load_rules(const std::string& name_or_path) {
+  const bool is_path = name_or_path.find('/') != std::string::npos ||
+                       (name_or_path.size() > 5 &&
+                        lower(name_or_path.substr(name_or_path.size() - 5)) == ".json");
+  if (is_path) {
+    const std::string text = core::read_file(name_or_path, kMaxRuleFileBytes);
+    return parse_rules(text, name_or_path);
+  }
+  const std::string name = lower(name_or_path);
+  const auto file = core::find_embedded(embedded::rules(), name + ".json");
+  if (!file) {
+    std::string known;
+    for (const char* n : kBuiltinNames) known += std::string(known.empty() ? "" : ", ") + n;
+    throw core::InputError("--rules", "unknown rule set \"" + name_or_path + "\" (built in: " +
+                                          known + "; or give a .json rule file)");
+  }
+  RuleSet rs = parse_rules(file->data, "builtin:" + name);
+  rs.origin = "builtin:" + name;
+  return rs;
+}
+
+}  // namespace optiline::xc

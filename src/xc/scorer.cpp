@@ -1,0 +1,223 @@
+// The XC scorer facade (scorer.hpp): picks the flight, runs the exact solver (solver.hpp) under
+// the rule set, and fills model::XcScore for the CLI, the report and the plates.
+#include "xc/scorer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "xc/igc_parser.hpp"
+#include "xc/solver.hpp"
+
+namespace optiline::xc {
+namespace {
+
+const char* status_name(SolveStatus s) noexcept {
+  switch (s) {
+    case SolveStatus::kOptimal: return "optimal";
+    case SolveStatus::kLimit: return "limit";
+    case SolveStatus::kNoSolution: return "none";
+    case SolveStatus::kDominated: return "dominated";
+  }
+  return "none";
+}
+
+double round6(double v) noexcept { return std::round(v * 1e6) / 1e6; }
+
+struct PointMaker {
+  const IgcFile& igc;
+  std::size_t first;  // global index of the scored flight's first fix
+  bool use_gnss;
+
+  model::XcPoint operator()(std::int64_t local) const {
+    const Fix& f = igc.fixes[first + static_cast<std::size_t>(local)];
+    model::XcPoint p;
+    p.lat = f.lat_deg;
+    p.lon = f.lon_deg;
+    p.alt_m = use_gnss ? f.gnss_alt_m : f.pressure_alt_m;
+    p.time_utc = fix_time_utc(igc.date, f.t_s);
+    p.fix = local;
+    p.igc_line = f.igc_line;
+    return p;
+  }
+};
+
+model::XcSolution to_solution(const FlightType& ty, const TypeSolution& ts, const PointMaker& pm) {
+  model::XcSolution s;
+  s.type = ty.code;
+  s.name = ty.name;
+  s.multiplier = ty.multiplier;
+  s.found = ts.found;
+  s.status = status_name(ts.status);
+  s.upper_bound = ts.upper_bound;
+  if (!ts.found) return s;
+  const CandidateScore& c = ts.best;
+  s.score = c.score;
+  s.distance_km = c.distance_km;
+  // Legs as a share of the sum of scored legs (the perimeter of a triangle).
+  double sum = 0;
+  for (double l : c.legs_km) sum += l;
+  for (double l : c.legs_km) {
+    s.legs.push_back({l, sum > 0 ? std::round(l / sum * 1e4) / 100 : 0.0});
+  }
+  for (std::int64_t t : c.tp) s.turnpoints.push_back(pm(t));
+  if (ty.kind == FlightKind::kOpenDistance) {
+    s.endpoints = {pm(c.start), pm(c.finish)};
+  } else {
+    s.closing_km = round6(c.closing_km);
+    s.closing_limit_km = c.closing_limit_km;
+    s.closing = {pm(c.start), pm(c.finish)};
+  }
+  if (ty.kind == FlightKind::kOutAndReturn1) {
+    // The second turnpoint is the midpoint of start and finish, not a fix.
+    model::XcPoint mid;
+    mid.lat = c.mid.lat_deg;
+    mid.lon = c.mid.lon_deg;
+    mid.fix = -1;
+    s.turnpoints.push_back(mid);
+  }
+  return s;
+}
+
+/** The rectangle tree over the scored track, root level first (for the search plate). */
+std::vector<std::vector<model::XcBox>> tree_levels(const std::vector<geo::LatLon>& track,
+                                                   std::size_t levels) {
+  std::vector<std::vector<model::XcBox>> out;
+  const std::int64_t n = static_cast<std::int64_t>(track.size());
+  std::int64_t leaves = 1;
+  while (leaves < n) leaves *= 2;
+  for (std::size_t lv = 0; lv < levels; ++lv) {
+    const std::int64_t parts = std::int64_t{1} << lv;
+    if (parts > leaves) break;
+    const std::int64_t width = leaves / parts;
+    std::vector<model::XcBox> level;
+    for (std::int64_t k = 0; k < parts; ++k) {
+      const std::int64_t a = k * width, b = std::min(n - 1, (k + 1) * width - 1);
+      if (a > b) break;
+      model::XcBox box{90, -90, 180, -180, a, b};
+      for (std::int64_t i = a; i <= b; ++i) {
+        box.lat_min = std::min(box.lat_min, track[i].lat_deg);
+        box.lat_max = std::max(box.lat_max, track[i].lat_deg);
+        box.lon_min = std::min(box.lon_min, track[i].lon_deg);
+        box.lon_max = std::max(box.lon_max, track[i].lon_deg);
+      }
+      level.push_back(box);
+    }
+    out.push_back(std::move(level));
+  }
+  return out;
+}
+
+}  // namespace
+
+model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const ScoreOptions& options) {
+  if (igc.flights.empty() || igc.fixes.empty()) {
+    throw core::InputError(igc.path, "no flight to score");
+  }
+  const std::size_t fi = options.flight.value_or(igc.default_flight);
+  if (fi >= igc.flights.size()) {
+    throw core::InputError("--flight", "flight " + std::to_string(fi + 1) + " does not exist (" +
+                                           igc.path + " has " +
+                                           std::to_string(igc.flights.size()) + " flights)");
+  }
+  const FlightSegment seg = igc.flights[fi];
+  std::vector<geo::LatLon> track;
+  track.reserve(seg.last - seg.first + 1);
+  bool has_gnss = false;
+  for (std::size_t i = seg.first; i <= seg.last; ++i) {
+    track.push_back({igc.fixes[i].lat_deg, igc.fixes[i].lon_deg});
+    has_gnss = has_gnss || igc.fixes[i].gnss_alt_m != 0;
+  }
+  const PointMaker pm{igc, seg.first, has_gnss};
+
+  model::XcScore out;
+  out.version = OPTILINE_VERSION;
+  out.file = igc.path;
+  out.pilot = igc.pilot;
+  out.glider = igc.glider;
+  out.date = igc.date;
+  out.g_record = igc.g_record;
+  out.rules = {rules.name, rules.version, std::string(geo::earth_model_name(rules.earth)),
+               rules.source, rules.source_date};
+  out.diagnostics = igc.diagnostics;
+
+  Solver solver(track, rules);
+  SolverOptions so;
+  so.max_time_s = options.max_time_s;
+  so.max_nodes = options.max_nodes;
+  so.trace = options.trace_search;
+  so.prove_all_types = options.prove_all_types;
+  so.trace_max_nodes = options.trace_max_nodes;
+  const SolverResult res = solver.solve(so);
+
+  std::size_t best = rules.types.size();
+  for (std::size_t t = 0; t < rules.types.size(); ++t) {
+    out.solutions.push_back(to_solution(rules.types[t], res.types[t], pm));
+    if (res.types[t].found &&
+        (best == rules.types.size() || res.types[t].best.score > res.types[best].best.score)) {
+      best = t;
+    }
+  }
+  if (best < rules.types.size()) {
+    out.best = out.solutions[best];
+  } else {
+    out.best.type = "none";
+    out.best.name = "no valid flight";
+    out.best.status = status_name(res.status);
+    out.best.upper_bound = res.upper_bound;
+  }
+  out.status = res.status == SolveStatus::kLimit ? "limit" : "optimal";
+  out.upper_bound = res.upper_bound;
+  out.solver_ms = res.solve_ms;
+  out.nodes = res.nodes;
+  if (res.status == SolveStatus::kLimit) {
+    out.diagnostics.push_back({0, "warning",
+                               "search stopped at a limit after " + std::to_string(res.nodes) +
+                                   " nodes: the best score may be below the upper bound " +
+                                   std::to_string(res.upper_bound)});
+  }
+  if (igc.flights.size() > 1) {
+    out.diagnostics.push_back({0, "info", "scored flight " + std::to_string(fi + 1) + " of " +
+                                              std::to_string(igc.flights.size())});
+  }
+
+  // Flight statistics of the scored segment.
+  model::XcFlightStats& st = out.stats;
+  st.takeoff = pm(0);
+  st.landing = pm(static_cast<std::int64_t>(track.size()) - 1);
+  st.duration_s = static_cast<double>(igc.fixes[seg.last].t_s - igc.fixes[seg.first].t_s);
+  st.max_alt_m = -1e9;
+  st.min_alt_m = 1e9;
+  double length = 0;
+  for (std::size_t i = seg.first; i <= seg.last; ++i) {
+    const double alt = has_gnss ? igc.fixes[i].gnss_alt_m : igc.fixes[i].pressure_alt_m;
+    st.max_alt_m = std::max(st.max_alt_m, alt);
+    st.min_alt_m = std::min(st.min_alt_m, alt);
+    if (i > seg.first) {
+      length += geo::distance_km(rules.earth, track[i - 1 - seg.first], track[i - seg.first]);
+    }
+  }
+  st.track_length_km = std::round(length * 1000) / 1000;
+  st.fixes = static_cast<std::int64_t>(track.size());
+  st.flight = static_cast<int>(fi + 1);
+  st.flights = static_cast<int>(igc.flights.size());
+
+  out.track.lat.reserve(track.size());
+  for (std::size_t i = seg.first; i <= seg.last; ++i) {
+    const Fix& f = igc.fixes[i];
+    out.track.lat.push_back(f.lat_deg);
+    out.track.lon.push_back(f.lon_deg);
+    out.track.alt_m.push_back(has_gnss ? f.gnss_alt_m : f.pressure_alt_m);
+    out.track.t_s.push_back(f.t_s);
+  }
+  if (options.trace_search) {
+    model::XcSearchTrace trace;
+    trace.tree_levels = tree_levels(track, options.trace_tree_levels);
+    trace.nodes = res.trace_nodes;
+    trace.bound_history = res.bound_history;
+    out.search = std::move(trace);
+  }
+  return out;
+}
+
+}  // namespace optiline::xc
