@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "model/ski_result.hpp"
 #include "ski/course.hpp"
@@ -16,14 +17,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliRun {
   int rc = -1;
   std::string out;
 };
 
-Run run(const std::string& args) {
+CliRun run(const std::string& args) {
   const std::string cmd = std::string(OPTILINE_BINARY) + " " + args + " 2>/dev/null";
-  Run r;
+  CliRun r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return r;
   char buf[4096];
@@ -45,7 +46,7 @@ void write(const fs::path& p, const std::string& text) { std::ofstream(p) << tex
 TEST(SkiCli, WritesTheResultFile) {
   const fs::path out = out_dir() / "unsym.json";
   fs::remove(out);
-  const Run r = run("ski embedded:gs-unsymmetric-realistic --columns 12 --rows-between 1 --backend serial -o " + out.string());
+  const CliRun r = run("ski embedded:gs-unsymmetric-realistic --columns 12 --rows-between 1 --backend serial -o " + out.string());
   ASSERT_EQ(r.rc, 0);
   EXPECT_TRUE(r.out.empty());
   std::ifstream in(out);
@@ -57,13 +58,13 @@ TEST(SkiCli, WritesTheResultFile) {
 }
 
 TEST(SkiCli, StdoutWithoutOutputOptionAndOptions) {
-  const Run r = run("ski embedded:cycloid --columns 8 --rows-between 2 --backend serial --no-elimination --model numeric --convergence 4,8");
+  const CliRun r = run("ski embedded:cycloid --columns 8 --rows-between 2 --backend serial --no-elimination --model numeric --convergence 4,8");
   ASSERT_EQ(r.rc, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["parameters"]["model"], "numeric");
   EXPECT_EQ(j["parameters"]["no_elimination"], true);
   EXPECT_EQ(j["convergence"].size(), 2u);
-  const Run e = run("ski embedded:cycloid --columns 5 --rows-between 1 --backend serial --exact");
+  const CliRun e = run("ski embedded:cycloid --columns 5 --rows-between 1 --backend serial --exact");
   ASSERT_EQ(e.rc, 0);
   EXPECT_EQ(nlohmann::json::parse(e.out)["parameters"]["exact"], true);
 }
@@ -75,13 +76,13 @@ TEST(SkiCli, BadInputExitsTwoAndWritesNothing) {
     "start": {"x": 0, "y": 0}, "finish": {"x_min": 0, "x_max": 0, "y": 10}, "gates": [{"x": 1, "y": 5, "pass": "right", "width": -1}]})");
   const fs::path out = dir / "must-not-exist.json";
   fs::remove(out);
-  for (const std::string& args :
-       {"ski " + bad.string(), "ski /nonexistent.json", "ski embedded:nope",
+  const std::vector<std::string> cases = {"ski " + bad.string(), "ski /nonexistent.json", "ski embedded:nope",
         "ski embedded:cycloid --columns 1", "ski embedded:cycloid --model euler",
         "ski embedded:cycloid --backend cuda", "ski embedded:cycloid --rows-between -2",
         "ski embedded:cycloid --convergence 8,1", "ski embedded:cycloid --exact --backend opencl",
-        "ski embedded:cycloid --columns abc"}) {
-    const Run r = run(args + " -o " + out.string());
+        "ski embedded:cycloid --columns abc"};
+  for (const std::string& args : cases) {
+    const CliRun r = run(args + " -o " + out.string());
     EXPECT_EQ(r.rc, 2) << args;
     EXPECT_FALSE(fs::exists(out)) << args;
   }
@@ -92,7 +93,7 @@ TEST(SkiCli, NoFeasibleLineIsNotAnError) {
   const fs::path stuck = dir / "stuck.json";
   write(stuck, R"({"format": "optiline-course/1", "slope_deg": 5, "corridor": {"x_min": -5, "x_max": 5},
     "start": {"x": 0, "y": 0}, "finish": {"x_min": -1, "x_max": 1, "y": 20}, "skier": {"mu": 0.5}})");
-  const Run r = run("ski " + stuck.string() + " --columns 4 --backend serial");
+  const CliRun r = run("ski " + stuck.string() + " --columns 4 --backend serial");
   ASSERT_EQ(r.rc, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["time_s"].is_null());
@@ -101,7 +102,7 @@ TEST(SkiCli, NoFeasibleLineIsNotAnError) {
 TEST(SkiCli, EveryExampleRuns) {
   for (const auto& name : embedded_course_names()) {
     const std::string path = std::string(OPTILINE_SOURCE_DIR) + "/examples/" + name;
-    const Run r = run("ski " + path + " --columns 10 --backend serial");
+    const CliRun r = run("ski " + path + " --columns 10 --backend serial");
     ASSERT_EQ(r.rc, 0) << name;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_TRUE(j["time_s"].is_number()) << name;
