@@ -114,7 +114,7 @@ std::vector<Strip> layout_strips(const SkiResult& r, const Frame& area) {
   for (int n = 1; n <= 4; ++n) {
     const double len = (y_hi - y_lo) / n;
     const double scale = std::min(area.w / len, (area.h - gap * (n - 1)) / (n * (x_hi - x_lo)));
-    if (scale > best_scale * 1.08) {  // only split when it clearly helps
+    if (scale > best_scale * 1.25) {  // only split when it clearly helps
       best_scale = scale;
       best_n = n;
     }
@@ -210,9 +210,25 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
   }
   stroke_speed_line(cr, a, r.no_elimination.line, v_min, v_max, 2.4, true);
   stroke_speed_line(cr, a, r.line, v_min, v_max, 3.6, false);
+  // Start.
+  {
+    const double px = a.px(c.start_y), py = a.py(c.start_x);
+    cairo_move_to(cr, px + 8, py);
+    cairo_line_to(cr, px - 5, py - 7);
+    cairo_line_to(cr, px - 5, py + 7);
+    cairo_close_path(cr);
+    set_color(cr, palette::kGood);
+    cairo_fill_preserve(cr);
+    set_color(cr, {1, 1, 1});
+    cairo_set_line_width(cr, 1.2);
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
   // Poles on top, with gate number and split time on the side away from the line.
+  // Drawn unclipped, so a label near a strip edge stays whole.
   for (std::size_t gi = 0; gi < c.gates.size(); ++gi) {
     const auto& g = c.gates[gi];
+    if (g.y < s.y_from || g.y >= s.y_to) continue;
     const double px = a.px(g.y), py = a.py(g.x);
     cairo_arc(cr, px, py, 5.5, 0, 2 * M_PI);
     set_color(cr, pole_color(g.pass));
@@ -229,36 +245,6 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
     draw_label(cr, px, py + dir * 16, label, {11.5, true, pole_color(g.pass)}, HAlign::kCenter,
                VAlign::kMiddle);
   }
-  // Start.
-  {
-    const double px = a.px(c.start_y), py = a.py(c.start_x);
-    cairo_move_to(cr, px + 8, py);
-    cairo_line_to(cr, px - 5, py - 7);
-    cairo_line_to(cr, px - 5, py + 7);
-    cairo_close_path(cr);
-    set_color(cr, palette::kGood);
-    cairo_fill_preserve(cr);
-    set_color(cr, {1, 1, 1});
-    cairo_set_line_width(cr, 1.2);
-    cairo_stroke(cr);
-  }
-  cairo_restore(cr);
-}
-
-void draw_speed_legend_block(cairo_t* cr, const SkiResult& r, double x, double y, double v_min,
-                             double v_max) {
-  draw_colorbar(cr, {x + 8, y + 26, 18, 220}, v_min, v_max, "speed (m/s)");
-  std::vector<LegendItem> items = {
-      {"optimal line " + seconds(r.time_s), palette::kInk, LegendMark::kLine, 4},
-      {"no elimination " + seconds(r.no_elimination.time_s), palette::kMuted, LegendMark::kDashed,
-       2.4},
-      {"mesh node", {0.38, 0.42, 0.50}, LegendMark::kDot, 1.6},
-      {"pole, pass left", palette::kLeftPole, LegendMark::kDot, 5},
-      {"pole, pass right", palette::kRightPole, LegendMark::kDot, 5},
-      {"gate line", palette::kMuted, LegendMark::kBox, 2},
-      {"start", palette::kGood, LegendMark::kDot, 5},
-  };
-  draw_legend(cr, x, y + 270, items);
 }
 
 }  // namespace
@@ -268,7 +254,9 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
                     course_subtitle(r));
   double v_min = 0, v_max = 0;
   speed_range(r, v_min, v_max);
-  const Frame area{86, 96, width_px - 86.0 - 300, height_px - 96.0 - 80};
+  // The course takes the full width; the key runs along the bottom.
+  constexpr double kKeyH = 150;
+  const Frame area{86, 92, width_px - 86.0 - 36, height_px - 92.0 - 60 - kKeyH};
   const auto strips = layout_strips(r, area);
   for (std::size_t i = 0; i < strips.size(); ++i) {
     draw_strip(cr, r, strips[i], i + 1 == strips.size(), v_min, v_max);
@@ -277,26 +265,45 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
     draw_label(cr, area.x + 20, area.y + 20, "No feasible line exists on this mesh",
                {15, true, palette::kBest}, HAlign::kLeft, VAlign::kTop);
   }
-  const double side_x = width_px - 268.0;
-  draw_speed_legend_block(cr, r, side_x, 96, v_min, v_max);
+  const double key_y = std::min(height_px - kKeyH + 6,
+                                strips.back().axes.frame.y + strips.back().axes.frame.h + 66);
+  draw_colorbar_h(cr, {area.x, key_y + 22, 300, 14}, v_min, v_max, "speed along both lines (m/s)");
+  const std::vector<LegendItem> lines = {
+      {"optimal line " + seconds(r.time_s), palette::kInk, LegendMark::kLine, 4},
+      {"no elimination " + seconds(r.no_elimination.time_s), palette::kMuted, LegendMark::kDashed,
+       2.4},
+      {"mesh node (" + std::to_string(r.mesh.columns) + " per row)", {0.38, 0.42, 0.50},
+       LegendMark::kDot, 1.6},
+      {"start", palette::kGood, LegendMark::kDot, 5},
+  };
+  const std::vector<LegendItem> gates = {
+      {"pole, pass on its left", palette::kLeftPole, LegendMark::kDot, 5},
+      {"pole, pass on its right", palette::kRightPole, LegendMark::kDot, 5},
+      {"gate line (mesh row)", palette::kMuted, LegendMark::kBox, 2},
+      {"finish line", palette::kInk, LegendMark::kDashed, 3},
+  };
+  const double lx = area.x + 360;
+  draw_legend(cr, lx, key_y, lines);
+  draw_legend(cr, lx + legend_size(cr, lines).w + 16, key_y, gates);
   // Scale bar and the fall-line arrow: the plate is a true-scale top view.
   const Strip& last = strips.back();
   const double px_per_m = last.axes.frame.w / (last.axes.x_max - last.axes.x_min);
-  draw_scale_bar(cr, side_x + 8, height_px - 120.0, px_per_m, 220, "m");
-  const double ay = height_px - 78.0;
+  const double side_x = width_px - 330.0;
+  draw_scale_bar(cr, side_x, key_y + 34, px_per_m, 200, "m");
+  const double ay = key_y + 70;
   set_color(cr, palette::kInk);
   cairo_set_line_width(cr, 2);
-  cairo_move_to(cr, side_x + 8, ay);
-  cairo_line_to(cr, side_x + 120, ay);
+  cairo_move_to(cr, side_x, ay);
+  cairo_line_to(cr, side_x + 112, ay);
   cairo_stroke(cr);
-  cairo_move_to(cr, side_x + 128, ay);
-  cairo_line_to(cr, side_x + 116, ay - 6);
-  cairo_line_to(cr, side_x + 116, ay + 6);
+  cairo_move_to(cr, side_x + 120, ay);
+  cairo_line_to(cr, side_x + 108, ay - 6);
+  cairo_line_to(cr, side_x + 108, ay + 6);
   cairo_close_path(cr);
   cairo_fill(cr);
-  draw_text(cr, side_x + 136, ay, "downhill (fall line)", {12, false, palette::kInk},
+  draw_text(cr, side_x + 128, ay, "downhill (fall line)", {12, false, palette::kInk},
             HAlign::kLeft, VAlign::kMiddle);
-  draw_text(cr, side_x + 8, ay + 22, "top view, true scale; +x is the skier's right",
+  draw_text(cr, side_x, ay + 24, "top view at true scale; +x is the skier's right",
             {11, false, palette::kMuted}, HAlign::kLeft, VAlign::kMiddle);
 }
 
@@ -413,7 +420,9 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
        LegendMark::kDashed, 2},
       {"gate split", palette::kBest, LegendMark::kDot, 3.6},
   };
-  draw_legend(cr, speed.frame.x + speed.frame.w - 10, speed.frame.y + 10, items, true);
+  // Speed grows down the course, so the lower right of the panel is free.
+  draw_legend(cr, speed.frame.x + speed.frame.w - 10,
+              speed.frame.y + speed.frame.h - legend_size(cr, items).h - 10, items, true);
   // Split table: what a coach reads first.
   const double tx = width_px - 270.0;
   double ty = 100;
@@ -544,12 +553,12 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
                {"no elimination (lower bound)", palette::kReference, LegendMark::kDashed, 2}},
               true);
   // The table beside it, with the relative change towards the finest mesh.
-  const double tx = 880;
+  const double tx = 860;
   double ty = 110;
   draw_text(cr, tx, ty, "Table: final time by mesh size", {14, true, palette::kInk});
   ty += 26;
   const TextStyle hs{12, true, palette::kMuted};
-  const double cols[] = {tx + 40, tx + 130, tx + 230, tx + 320, tx + 420, tx + 500};
+  const double cols[] = {tx + 36, tx + 120, tx + 222, tx + 306, tx + 410, tx + 490};
   draw_text(cr, cols[0], ty, "m", hs, HAlign::kRight);
   draw_text(cr, cols[1], ty, "time (s)", hs, HAlign::kRight);
   draw_text(cr, cols[2], ty, "no elim. (s)", hs, HAlign::kRight);

@@ -11,7 +11,7 @@
 namespace optiline::render {
 
 /** Course plate canvas, px. */
-inline constexpr int kSkiCourseW = 1400, kSkiCourseH = 820;
+inline constexpr int kSkiCourseW = 1400, kSkiCourseH = 720;
 /** Speed-and-time plate canvas, px. */
 inline constexpr int kSkiSpeedW = 1400, kSkiSpeedH = 860;
 /** Convergence plate canvas, px. */

@@ -150,9 +150,9 @@ void draw_graticule(cairo_t* cr, const MapView& v, const XcScore& s) {
   }
   for (double lo : lon_ticks) {
     double x = 0, y = 0;
-    v.to_px(lat_c - 0.4 * dlat, lo, x, y);
-    if (x > v.frame.x + 30 && x < v.frame.x + v.frame.w - 30) {
-      draw_label(cr, x, v.frame.y + v.frame.h - 10, fmt(std::abs(lo), od) + (lo >= 0 ? "° E" : "° W"),
+    v.to_px(lat_c, lo, x, y);
+    if (x > v.frame.x + 30 && x < v.frame.x + v.frame.w - 80) {
+      draw_label(cr, x, v.frame.y + 12, fmt(std::abs(lo), od) + (lo >= 0 ? "° E" : "° W"),
                  st, HAlign::kCenter, VAlign::kMiddle);
     }
   }
@@ -376,7 +376,7 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_scale_bar(cr, f.x + 24, f.y + f.h - 40, v.px_per_km, 200, "km");
   draw_text(cr, f.x + 18, f.y + f.h - 20, proj.name(), {10.5, false, palette::kMuted});
   // Side panel: altitude scale, legend, solution facts.
-  const double sx = width_px - 300.0;
+  const double sx = width_px - 290.0;
   double a0 = alt_lo(s), a1 = alt_hi(s);
   nice_range(a0, a1, 5);
   draw_colorbar(cr, {sx + 8, 110, 18, 200}, a0, a1, "track altitude (m)");
@@ -422,7 +422,7 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
                         std::to_string(s.nodes) + " expanded in all)");
   const double gap = 30;
   const double pw = (width_px - 48.0 - gap) / 2;
-  const Frame left{24, 84, pw, 560}, right{24 + pw + gap, 84, pw, 560};
+  const Frame left{24, 84, pw, 540}, right{24 + pw + gap, 84, pw, 540};
   const auto proj = LocalProjection::centred_on(s.track.lat, s.track.lon);
   const MapView lv = fit_view(proj, left, s.track.lat, s.track.lon, 0.04);
   MapView rv = lv;
@@ -471,11 +471,9 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   }
   cairo_restore(cr);
   frame_border(cr, left);
-  draw_text(cr, left.x + 10, left.y + 22, "Rectangle tree (each box bounds a run of fixes)",
-            {13, true, palette::kInk});
-  if (!left_items.empty()) {
-    draw_legend(cr, left.x + left.w - 10, left.y + 36, left_items, true);
-  }
+  draw_label(cr, left.x + 12, left.y + 18, "Rectangle tree (each box bounds a run of fixes)",
+             {13, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
+  draw_legend_row(cr, left.x + 4, left.y + left.h + 20, left_items);
   // Right: the boxes of B&B nodes, pruned under expanded, solutions on top.
   panel_fill(cr, right);
   clip_to(cr, right);
@@ -489,28 +487,30 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
         if (n.outcome != outcome) continue;
         for (const auto& b : n.boxes) box_path(cr, rv, b);
       }
-      set_color(cr, c, is_pruned ? 0.025 : 0.04);
+      set_color(cr, c, 0.03);
       cairo_fill_preserve(cr);
-      set_color(cr, c, is_solution ? 0.9 : is_pruned ? 0.35 : 0.45);
-      cairo_set_line_width(cr, is_solution ? 1.8 : 0.8);
+      set_color(cr, c, is_solution ? 0.95 : 0.85);
+      cairo_set_line_width(cr, is_solution ? 1.8 : 1.0);
       cairo_stroke(cr);
     }
   }
   draw_solution(cr, rv, s.best, palette::kBest, false, false);
   cairo_restore(cr);
   frame_border(cr, right);
-  draw_text(cr, right.x + 10, right.y + 22, "Branch and bound: boxes of the search nodes",
-            {13, true, palette::kInk});
-  draw_legend(cr, right.x + right.w - 10, right.y + 36,
-              {{"expanded (bound beat the best so far)", palette::kReference, LegendMark::kBox, 1},
-               {"pruned (bound ≤ best so far)", palette::kAccent, LegendMark::kBox, 1},
-               {"solution node", palette::kBest, LegendMark::kHollowBox, 1},
-               {"best solution", palette::kBest, LegendMark::kLine, 3}},
-              true);
-  draw_scale_bar(cr, left.x + 14, left.y + left.h - 14, lv.px_per_km, 160, "km");
+  draw_label(cr, right.x + 12, right.y + 18, "Branch and bound: boxes of the search nodes",
+             {13, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
+  draw_legend_row(cr, right.x + 4, right.y + right.h + 20,
+                  {{"expanded", palette::kReference, LegendMark::kHollowBox, 1},
+                   {"pruned (bound ≤ best so far)", palette::kAccent, LegendMark::kHollowBox, 1},
+                   {"solution node", palette::kBest, LegendMark::kHollowBox, 1},
+                   {"best solution", palette::kBest, LegendMark::kLine, 3}});
+  cairo_rectangle(cr, left.x + 6, left.y + left.h - 40, 200, 34);
+  set_color(cr, {1, 1, 1}, 0.85);
+  cairo_fill(cr);
+  draw_scale_bar(cr, left.x + 16, left.y + left.h - 14, lv.px_per_km, 160, "km");
   // Bottom: the bound closing in on the incumbent.
   Axes a;
-  a.frame = {100, 700, width_px - 140.0, height_px - 700.0 - 60};
+  a.frame = {100, 690, width_px - 140.0, height_px - 690.0 - 60};
   double n_max = 1, v_lo = 0, v_hi = 1;
   if (trace && !trace->bound_history.empty()) {
     v_lo = 1e300, v_hi = -1e300;
@@ -652,7 +652,7 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
   const auto& t = s.track;
   const std::size_t n = std::min(t.alt_m.size(), t.t_s.size());
   Axes a;
-  a.frame = {100, 100, width_px - 140.0, height_px - 100.0 - 76};
+  a.frame = {100, 100, width_px - 400.0, height_px - 100.0 - 76};
   double t0 = n ? static_cast<double>(t.t_s.front()) : 0, t1 = n ? static_cast<double>(t.t_s.back()) : 3600;
   if (!(t1 > t0)) t1 = t0 + 60;
   double y0 = 0, y1 = alt_hi(s);
@@ -750,12 +750,26 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
     draw_label(cr, x + 8, y - 16, "max " + fmt(*it, 0) + " m", {11.5, false, palette::kInk},
                HAlign::kLeft, VAlign::kMiddle);
   }
-  draw_legend(cr, a.frame.x + a.frame.w - 10, a.frame.y + a.frame.h - 100,
+  draw_legend(cr, a.frame.x + a.frame.w + 24, a.frame.y,
               {{"altitude (GNSS, or pressure when absent)", {0.12, 0.30, 0.60}, LegendMark::kLine, 1.6},
                {"turnpoint", palette::kBest, LegendMark::kDashed, 1.5},
                {"closing point", palette::kAccent, LegendMark::kDashed, 1.5},
-               {"start / finish", palette::kGood, LegendMark::kDashed, 1.5}},
-              true);
+               {"start / finish", palette::kGood, LegendMark::kDashed, 1.5}});
+  const auto& st2 = s.stats;
+  double ty = a.frame.y + 130;
+  const TextStyle fs{12, false, palette::kInk};
+  draw_text(cr, a.frame.x + a.frame.w + 24, ty, "Flight", {14, true, palette::kInk});
+  ty += 22;
+  for (const std::string& line :
+       {"take-off " + st2.takeoff.time_utc.substr(std::min<std::size_t>(11, st2.takeoff.time_utc.size()), 8) +
+            " UTC at " + fmt(st2.takeoff.alt_m, 0) + " m",
+        "landing " + st2.landing.time_utc.substr(std::min<std::size_t>(11, st2.landing.time_utc.size()), 8) +
+            " UTC at " + fmt(st2.landing.alt_m, 0) + " m",
+        "altitude " + fmt(st2.min_alt_m, 0) + " to " + fmt(st2.max_alt_m, 0) + " m",
+        "duration " + fmt(st2.duration_s / 3600, 2) + " h"}) {
+    draw_text(cr, a.frame.x + a.frame.w + 24, ty, line, fs);
+    ty += 19;
+  }
 }
 
 std::vector<Plate> xc_plates(const XcScore& s, const std::string& prefix) {

@@ -233,29 +233,11 @@ void draw_axes(cairo_t* cr, const Axes& a, const AxesStyle& style) {
   }
 }
 
-Frame legend_size(cairo_t* cr, const std::vector<LegendItem>& items) {
-  const TextStyle st{12.5, false, palette::kInk};
-  double w = 0;
-  for (const auto& it : items) w = std::max(w, text_width(cr, it.label, st));
-  return {0, 0, w + 58, 12.0 + 21.0 * static_cast<double>(items.size())};
-}
-
-double draw_legend(cairo_t* cr, double x, double y, const std::vector<LegendItem>& items,
-                   bool right_align) {
-  if (items.empty()) return 0;
-  const TextStyle st{12.5, false, palette::kInk};
-  const Frame size = legend_size(cr, items);
-  if (right_align) x -= size.w;
-  cairo_rectangle(cr, x + 0.5, y + 0.5, size.w, size.h);
-  set_color(cr, {1, 1, 1}, 0.92);
-  cairo_fill_preserve(cr);
-  set_color(cr, palette::kGrid);
-  cairo_set_line_width(cr, 1);
-  cairo_stroke(cr);
-  double row = y + 16;
-  for (const auto& it : items) {
-    const double mx = x + 10, mw = 30;
-    cairo_save(cr);
+namespace {
+/** Draws the mark of one legend entry, 30 px wide, starting at mx on the row's middle. */
+void draw_mark(cairo_t* cr, const LegendItem& it, double mx, double row) {
+  const double mw = 30;
+  cairo_save(cr);
     switch (it.mark) {
       case LegendMark::kLine:
       case LegendMark::kDashed: {
@@ -303,11 +285,48 @@ double draw_legend(cairo_t* cr, double x, double y, const std::vector<LegendItem
         break;
       }
     }
-    cairo_restore(cr);
+  cairo_restore(cr);
+}
+}  // namespace
+
+Frame legend_size(cairo_t* cr, const std::vector<LegendItem>& items) {
+  const TextStyle st{12.5, false, palette::kInk};
+  double w = 0;
+  for (const auto& it : items) w = std::max(w, text_width(cr, it.label, st));
+  return {0, 0, w + 58, 12.0 + 21.0 * static_cast<double>(items.size())};
+}
+
+double draw_legend(cairo_t* cr, double x, double y, const std::vector<LegendItem>& items,
+                   bool right_align) {
+  if (items.empty()) return 0;
+  const TextStyle st{12.5, false, palette::kInk};
+  const Frame size = legend_size(cr, items);
+  if (right_align) x -= size.w;
+  cairo_rectangle(cr, x + 0.5, y + 0.5, size.w, size.h);
+  set_color(cr, {1, 1, 1}, 0.92);
+  cairo_fill_preserve(cr);
+  set_color(cr, palette::kGrid);
+  cairo_set_line_width(cr, 1);
+  cairo_stroke(cr);
+  double row = y + 16;
+  for (const auto& it : items) {
+    const double mx = x + 10, mw = 30;
+    draw_mark(cr, it, mx, row);
     draw_text(cr, mx + mw + 8, row, it.label, st, HAlign::kLeft, VAlign::kMiddle);
     row += 21;
   }
   return size.h;
+}
+
+double draw_legend_row(cairo_t* cr, double x, double y, const std::vector<LegendItem>& items) {
+  const TextStyle st{12.5, false, palette::kInk};
+  double cx = x;
+  for (const auto& it : items) {
+    draw_mark(cr, it, cx, y);
+    draw_text(cr, cx + 38, y, it.label, st, HAlign::kLeft, VAlign::kMiddle);
+    cx += 38 + text_width(cr, it.label, st) + 22;
+  }
+  return cx - x;
 }
 
 void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
@@ -335,6 +354,34 @@ void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
               VAlign::kMiddle);
   }
   draw_text(cr, f.x + f.w / 2, f.y - 10, label, {12.5, true, palette::kInk}, HAlign::kCenter,
+            VAlign::kBaseline);
+}
+
+void draw_colorbar_h(cairo_t* cr, const Frame& f, double v_min, double v_max,
+                     const std::string& label) {
+  auto pat = own_pattern(cairo_pattern_create_linear(f.x, 0, f.x + f.w, 0), "colour bar");
+  for (int i = 0; i <= 32; ++i) {
+    const Rgb c = colormap(i / 32.0);
+    cairo_pattern_add_color_stop_rgb(pat.get(), i / 32.0, c.r, c.g, c.b);
+  }
+  cairo_rectangle(cr, f.x, f.y, f.w, f.h);
+  cairo_set_source(cr, pat.get());
+  cairo_fill_preserve(cr);
+  set_color(cr, palette::kMuted);
+  cairo_set_line_width(cr, 1);
+  cairo_stroke(cr);
+  if (!(v_max > v_min)) v_max = v_min + 1;
+  const auto ticks = nice_ticks(v_min, v_max, 6);
+  const int d = tick_decimals(ticks);
+  for (double t : ticks) {
+    const double x = f.x + (t - v_min) / (v_max - v_min) * f.w;
+    cairo_move_to(cr, std::round(x) + 0.5, f.y + f.h);
+    cairo_line_to(cr, std::round(x) + 0.5, f.y + f.h + 4);
+    cairo_stroke(cr);
+    draw_text(cr, x, f.y + f.h + 8, fmt(t, d), {11.5, false, palette::kInk}, HAlign::kCenter,
+              VAlign::kTop);
+  }
+  draw_text(cr, f.x, f.y - 8, label, {12.5, true, palette::kInk}, HAlign::kLeft,
             VAlign::kBaseline);
 }
 

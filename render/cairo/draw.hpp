@@ -127,12 +127,19 @@ struct LegendItem {
 double draw_legend(cairo_t* cr, double x, double y, const std::vector<LegendItem>& items,
                    bool right_align = false);
 
+/** Draws legend entries in one row starting at (x, y) (y: the row's middle); returns its width. */
+double draw_legend_row(cairo_t* cr, double x, double y, const std::vector<LegendItem>& items);
+
 /** Size of the legend draw_legend would draw. */
 Frame legend_size(cairo_t* cr, const std::vector<LegendItem>& items);
 
 /** Vertical colour bar for [v_min, v_max] with ticks and a label (units). */
 void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
                    const std::string& label);
+
+/** Horizontal colour bar for [v_min, v_max], ticks below and the label (units) above. */
+void draw_colorbar_h(cairo_t* cr, const Frame& f, double v_min, double v_max,
+                     const std::string& label);
 
 /** Horizontal scale bar of a nice length that is at most `max_px` long, at (x, y) left-bottom. */
 void draw_scale_bar(cairo_t* cr, double x, double y, double px_per_unit, double max_px,

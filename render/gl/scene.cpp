@@ -117,8 +117,8 @@ void gl_color(Rgb c, double shade, double alpha) {
 }
 
 double shade_for(Vec3 n) {
-  // Mostly from above, a little from the viewer's left: tops bright, sides readable.
-  const Vec3 light = normalize({-0.35, -0.25, 0.90});
+  // Mostly from above and from the viewer's side: tops bright, the sides in view readable.
+  const Vec3 light = normalize({0.50, -0.30, 0.80});
   return 0.62 + 0.38 * std::max(0.0, dot(normalize(n), light));
 }
 

@@ -123,12 +123,16 @@ SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, dou
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   cam.load();
   // The wedge: slope surface, the uphill end and both sides down to a level base.
-  const Rgb snow{0.95, 0.965, 0.99}, side{0.80, 0.84, 0.90};
+  const Rgb snow{0.97, 0.98, 1.0}, side{0.93, 0.95, 0.99};
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(2, 2);
   auto down = [&](double x, double y) { return Vec3{x, f.at(x, y).y, base_z}; };
-  quad(f.at(view.x_lo, view.y_lo), f.at(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_hi),
-       f.at(view.x_lo, view.y_hi), {0.86, 0.89, 0.94});
+  // Off-piste margins and the corridor as separate quads: overlapping coplanar quads z-fight.
+  const Rgb off_piste{0.84, 0.87, 0.92};
+  quad(f.at(view.x_lo, view.y_lo), f.at(c.corridor_x_min, view.y_lo),
+       f.at(c.corridor_x_min, view.y_hi), f.at(view.x_lo, view.y_hi), off_piste);
+  quad(f.at(c.corridor_x_max, view.y_lo), f.at(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_hi),
+       f.at(c.corridor_x_max, view.y_hi), off_piste);
   quad(f.at(c.corridor_x_min, view.y_lo), f.at(c.corridor_x_max, view.y_lo),
        f.at(c.corridor_x_max, view.y_hi), f.at(c.corridor_x_min, view.y_hi), snow);
   quad(down(view.x_lo, view.y_lo), down(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_lo),
@@ -200,13 +204,15 @@ SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, dou
   for (const auto& g : c.gates) {
     const Rgb pc = pass_color(g.pass);
     const Vec3 base = f.at(g.x, g.y);
-    gl::draw_pole(base, 1.9, 0.11, pc);
+    const double ph = 2.2 * scale;
+    gl::draw_pole(base, ph, 0.14 * scale, pc);
     const double dir = g.pass == "left" ? 1 : -1;  // the panel hangs outside the passing side
-    quad({base.x, base.y, base.z + 1.9}, {base.x + dir * 0.75, base.y, base.z + 1.9},
-         {base.x + dir * 0.75, base.y, base.z + 1.15}, {base.x, base.y, base.z + 1.15}, pc);
+    quad({base.x, base.y, base.z + ph}, {base.x + dir * 0.9 * scale, base.y, base.z + ph},
+         {base.x + dir * 0.9 * scale, base.y, base.z + ph * 0.6},
+         {base.x, base.y, base.z + ph * 0.6}, pc);
   }
   const Vec3 start = f.at(c.start_x, c.start_y);
-  gl::draw_pole(start, 1.2, 0.25, palette::kGood);
+  gl::draw_pole(start, 1.4 * scale, 0.3 * scale, palette::kGood);
   view.image = gl::downsample(ctx->read_pixels(), kSupersample);
   return view;
 }
@@ -227,7 +233,7 @@ void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, i
     const double alpha = std::clamp(r.course.slope_deg, 0.0, 89.0) * M_PI / 180;
     f.sin_a = std::sin(alpha);
     f.cos_a = std::cos(alpha);
-    const Vec3 top = f.at(g.x, g.y) + Vec3{0, 0, 2.3};
+    const Vec3 top = f.at(g.x, g.y) + Vec3{0, 0, 2.5 * std::max(1.0, std::abs(r.course.finish_y - r.course.start_y) / 150)};
     double px = 0, py = 0;
     if (view.camera.project(top, px, py)) {
       draw_label(cr, px, py + kHeaderPx - 4, "G" + std::to_string(gi + 1),

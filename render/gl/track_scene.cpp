@@ -54,7 +54,7 @@ TrackWorld make_world(const model::XcScore& s) {
   nice_range(w.alt_lo, w.alt_hi, 5);
   // Make the height about a fifth of the width, with a round exaggeration factor.
   const double rise_km = std::max(0.05, (a1 - w.ground_m) / 1000);
-  const double want = 0.2 * extent / rise_km;
+  const double want = 0.25 * extent / rise_km;
   w.exaggeration = 1;
   for (double e : {1.0, 2.0, 3.0, 5.0, 10.0, 20.0, 50.0}) {
     if (e <= want) w.exaggeration = e;
@@ -90,7 +90,7 @@ TrackView render_view(const model::XcScore& s, int w, int h) {
   }
   const Vec3 target{0.5 * (W.x_lo + W.x_hi), 0.5 * (W.y_lo + W.y_hi),
                     0.25 * (W.alt_hi - W.ground_m) / 1000 * W.exaggeration};
-  view.camera = gl::fit_camera(target, {-0.55, -1.0, 0.80}, {0, 0, 1}, 30, w, h, fit, 0.04);
+  view.camera = gl::fit_camera(target, {-0.55, -1.0, 0.62}, {0, 0, 1}, 30, w, h, fit, 0.04);
   auto ctx = gl::create_offscreen_context(w * kSupersample, h * kSupersample);
   glViewport(0, 0, w * kSupersample, h * kSupersample);
   glClearColor(1, 1, 1, 1);

@@ -2,7 +2,12 @@
 
 #include <kainjow/mustache.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -397,29 +402,54 @@ ReportStats write_report(const std::vector<ReportEntry>& entries, const std::fil
     for (auto& p : plates) jobs.push_back({std::move(p), i});
   }
 
-  std::vector<Data> figures(entries.size(), list());
+  // Plates are independent, so two workers render them (the machine this targets has two
+  // cores); files and figures are then written in plate order, so the output never depends on
+  // which worker finished first.
+  std::vector<std::string> pngs(jobs.size()), svgs(jobs.size());
   {
     core::Progress progress("rendering plates", jobs.size());
     const auto r0 = std::chrono::steady_clock::now();
-    for (std::size_t k = 0; k < jobs.size(); ++k) {
-      const auto& plate = jobs[k].plate;
-      const std::string png = render::render_png(plate);
-      const std::string svg = render::render_svg(plate);
-      core::write_file_atomic(dir / "plates" / (plate.id + ".png"), png);
-      core::write_file_atomic(dir / "plates" / (plate.id + ".svg"), svg);
-      Data fig;
-      fig.set("id", plate.id);
-      fig.set("title", plate.title);
-      fig.set("description", plate.description);
-      fig.set("width", std::to_string(plate.width_px));
-      fig.set("height", std::to_string(plate.height_px));
-      fig.set("src", "data:image/png;base64," + base64(png));
-      fig.set("png", "plates/" + plate.id + ".png");
-      fig.set("svg", "plates/" + plate.id + ".svg");
-      figures[jobs[k].entry].push_back(fig);
-      if (options.progress) progress.update(k + 1);
-    }
+    std::atomic<std::size_t> next{0}, done{0};
+    std::mutex error_mutex;
+    std::exception_ptr error;
+    auto worker = [&](bool main_thread) {
+      for (std::size_t k = next++; k < jobs.size(); k = next++) {
+        try {
+          pngs[k] = render::render_png(jobs[k].plate);
+          svgs[k] = render::render_svg(jobs[k].plate);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+        }
+        ++done;
+        // Progress is drawn by the calling thread only (it is not thread-safe).
+        if (main_thread && options.progress) progress.update(done);
+      }
+    };
+    const unsigned n_workers = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+    std::vector<std::thread> pool;
+    for (unsigned i = 1; i < n_workers; ++i) pool.emplace_back(worker, false);
+    worker(true);
+    for (auto& t : pool) t.join();
+    if (error) std::rethrow_exception(error);
+    if (options.progress) progress.update(done);
     stats.render_ms = ms_since(r0);
+  }
+  std::vector<Data> figures(entries.size(), list());
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const auto& plate = jobs[k].plate;
+    core::write_file_atomic(dir / "plates" / (plate.id + ".png"), pngs[k]);
+    core::write_file_atomic(dir / "plates" / (plate.id + ".svg"), svgs[k]);
+    Data fig;
+    fig.set("id", plate.id);
+    fig.set("title", plate.title);
+    fig.set("description", plate.description);
+    fig.set("width", std::to_string(plate.width_px));
+    fig.set("height", std::to_string(plate.height_px));
+    fig.set("src", "data:image/png;base64," + base64(pngs[k]));
+    fig.set("png", "plates/" + plate.id + ".png");
+    fig.set("svg", "plates/" + plate.id + ".svg");
+    figures[jobs[k].entry].push_back(fig);
   }
   stats.plates = static_cast<int>(jobs.size());
 
