@@ -159,3 +159,26 @@ TEST(FlightSimulator, SizesStayExampleSized) {
     }
   }
 }
+
+TEST(FlightSimulator, CommittedExamplesAreReproducible) {
+  // examples/README-flights.md: `optiline simulate-flight --course C --seed N -o FILE`.
+  const struct {
+    const char* file;
+    CourseKind course;
+    std::uint64_t seed;
+  } kExamples[] = {{"sim-fai-triangle-seed7.igc", CourseKind::kFaiTriangle, 7},
+                   {"sim-flat-triangle-seed3.igc", CourseKind::kFlatTriangle, 3},
+                   {"sim-out-and-return-seed11.igc", CourseKind::kOutAndReturn, 11},
+                   {"sim-free-distance-seed5.igc", CourseKind::kFreeDistance, 5}};
+  for (const auto& e : kExamples) {
+    SCOPED_TRACE(e.file);
+    const fs::path p = fs::path(OPTILINE_SOURCE_DIR) / "examples" / e.file;
+    ASSERT_TRUE(fs::exists(p));
+    const std::string committed = optiline::core::read_file(p, 1 << 20);
+    // A mismatch means the simulator changed: regenerate with the commands in README-flights.md.
+    EXPECT_TRUE(committed == optiline::xc::simulate_flight(config(e.course, e.seed)).igc);
+    const IgcFile f = optiline::xc::read_igc(p);
+    EXPECT_EQ(warnings(f), 0u);
+    EXPECT_EQ(f.flights.size(), 1u);
+  }
+}
