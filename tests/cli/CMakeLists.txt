@@ -1,0 +1,1 @@
+optiline_test(cli_atomic_test NEEDS_CLI LABELS regression SOURCES atomic_kill_test.cpp)
