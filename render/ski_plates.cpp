@@ -15,7 +15,7 @@ using model::SkiNode;
 using model::SkiResult;
 
 std::string seconds(const std::optional<double>& t) {
-  return t ? fmt(*t, 2) + " s" : std::string("no feasible line");
+  return t ? fmt(*t, 2) + " s" : std::string("(none feasible)");
 }
 
 /** Speed range over both lines, for one colour scale shared by every ski plate. */
@@ -23,7 +23,7 @@ void speed_range(const SkiResult& r, double& v_min, double& v_max) {
   v_min = 0;
   v_max = 0;
   for (const auto* line : {&r.line, &r.no_elimination.line}) {
-    for (const auto& n : *line) v_max = std::max(v_max, n.v_mps);
+    for (const auto& n : *line) v_max = std::max({v_max, n.v_mps, arrival_speed(n)});
   }
   nice_range(v_min, v_max, 5);
 }
@@ -79,7 +79,8 @@ void stroke_speed_line(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& l
   cairo_set_line_width(cr, width);
   const double span = v_max > v_min ? v_max - v_min : 1;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-    const double v = 0.5 * (line[i].v_mps + line[i + 1].v_mps);
+    // Leaving node i at its (penalised) speed, arriving at i + 1 before its penalty.
+    const double v = 0.5 * (line[i].v_mps + arrival_speed(line[i + 1]));
     set_color(cr, colormap((v - v_min) / span));
     cairo_move_to(cr, a.px(line[i].y), a.py(line[i].x));
     cairo_line_to(cr, a.px(line[i + 1].y), a.py(line[i + 1].x));
@@ -318,9 +319,17 @@ void plot_series(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& line, R
     cairo_set_dash(cr, dash, 2, 0);
   }
   for (std::size_t i = 0; i < line.size(); ++i) {
-    const double px = a.px(line[i].y), py = a.py(time ? line[i].t_s : line[i].v_mps);
-    if (i == 0) cairo_move_to(cr, px, py);
-    else cairo_line_to(cr, px, py);
+    const double px = a.px(line[i].y);
+    if (time) {
+      if (i == 0) cairo_move_to(cr, px, a.py(line[i].t_s));
+      else cairo_line_to(cr, px, a.py(line[i].t_s));
+      continue;
+    }
+    // Speed arrives at a node and drops there by the turn penalty: a vertical step.
+    const double v_in = arrival_speed(line[i]);
+    if (i == 0) cairo_move_to(cr, px, a.py(v_in));
+    else cairo_line_to(cr, px, a.py(v_in));
+    if (line[i].v_mps != v_in) cairo_line_to(cr, px, a.py(line[i].v_mps));
   }
   set_color(cr, color);
   cairo_set_line_width(cr, width);
@@ -363,13 +372,13 @@ const SkiNode* node_at_y(const std::vector<SkiNode>& line, double y) {
 void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Speed and elapsed time: " + r.course.name,
                     "along the fall line, optimal line (with turn penalty) vs the no-elimination "
-                    "line; dashed verticals are gates, dots the gate splits");
+                    "line; speed steps down where a turn costs speed; dashed verticals are gates");
   double y_lo = std::min(r.course.start_y, r.course.finish_y);
   double y_hi = std::max(r.course.start_y, r.course.finish_y);
   double v_lo = 0, v_hi = 1, t_hi = 1;
   for (const auto* line : {&r.line, &r.no_elimination.line}) {
     for (const auto& n : *line) {
-      v_hi = std::max(v_hi, n.v_mps);
+      v_hi = std::max({v_hi, n.v_mps, arrival_speed(n)});
       t_hi = std::max(t_hi, n.t_s);
     }
   }
@@ -601,6 +610,8 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   draw_text(cr, tx, ty + 17, "the continuous optimum as the mesh refines.",
             {11.5, false, palette::kMuted});
 }
+
+double arrival_speed(const model::SkiNode& n) { return n.v_in_mps > 0 ? n.v_in_mps : n.v_mps; }
 
 std::vector<Plate> ski_plates(const SkiResult& r, const std::string& prefix) {
   auto shared = std::make_shared<const SkiResult>(r);

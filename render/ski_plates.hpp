@@ -28,6 +28,10 @@ void draw_ski_speed(cairo_t* cr, const model::SkiResult& r, int width_px, int he
 /** Final time against mesh columns (r.convergence), like the paper's Table 1. */
 void draw_ski_convergence(cairo_t* cr, const model::SkiResult& r, int width_px, int height_px);
 
+/** Speed arriving at a node (before its turn penalty); results without that field give the
+ *  node's speed. */
+double arrival_speed(const model::SkiNode& n);
+
 /** The plates of one ski result, in report order; `prefix` starts each plate id. The
  *  convergence plate is included only when the result holds a convergence sequence. */
 std::vector<Plate> ski_plates(const model::SkiResult& r, const std::string& prefix);

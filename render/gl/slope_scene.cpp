@@ -50,7 +50,8 @@ void ribbon(const SlopeFrame& f, const std::vector<model::SkiNode>& line, double
       const double t0 = static_cast<double>(p) / pieces, t1 = static_cast<double>(p + 1) / pieces;
       if (dashed && std::fmod(along + len * (t0 + t1) / 2, 3.5) > 2.0) continue;
       const double x0 = a.x + dx * t0, y0 = a.y + dy * t0, x1 = a.x + dx * t1, y1 = a.y + dy * t1;
-      const double v0 = a.v_mps + (b.v_mps - a.v_mps) * t0, v1 = a.v_mps + (b.v_mps - a.v_mps) * t1;
+      const double vb = arrival_speed(b);  // leave a at its speed, arrive at b before its turn
+      const double v0 = a.v_mps + (vb - a.v_mps) * t0, v1 = a.v_mps + (vb - a.v_mps) * t1;
       const Rgb c0 = solid ? *solid : colormap((v0 - v_min) / span);
       const Rgb c1 = solid ? *solid : colormap((v1 - v_min) / span);
       glBegin(GL_QUADS);
@@ -242,7 +243,7 @@ void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, i
   }
   double v_min = 0, v_max = 0;
   for (const auto* line : {&r.line, &r.no_elimination.line}) {
-    for (const auto& n : *line) v_max = std::max(v_max, n.v_mps);
+    for (const auto& n : *line) v_max = std::max({v_max, n.v_mps, arrival_speed(n)});
   }
   nice_range(v_min, v_max, 5);
   draw_colorbar(cr, {w - 250.0, 120, 18, 200}, v_min, v_max, "speed (m/s)");
@@ -271,7 +272,7 @@ Plate slope_3d_plate(std::shared_ptr<const model::SkiResult> result, const std::
     if (!*cache) {
       double v_min = 0, v_max = 0;
       for (const auto* line : {&result->line, &result->no_elimination.line}) {
-        for (const auto& n : *line) v_max = std::max(v_max, n.v_mps);
+        for (const auto& n : *line) v_max = std::max({v_max, n.v_mps, arrival_speed(n)});
       }
       nice_range(v_min, v_max, 5);
       *cache = std::make_unique<SlopeView>(render_view(

@@ -1,0 +1,53 @@
+// The renderer and the report read only result structs: render/ and src/report/ never include
+// engine headers (xc/, ski/, cl/, geo/). STYLE.md: "make that a test".
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> forbidden_includes(const fs::path& dir) {
+  static const std::regex kInclude(R"(^\s*#\s*include\s*[<"]((xc|ski|cl|geo)/[^>"]+)[>"])");
+  std::vector<std::string> found;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const auto ext = e.path().extension().string();
+    if (!e.is_regular_file() || (ext != ".cpp" && ext != ".hpp" && ext != ".h")) continue;
+    std::ifstream in(e.path());
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+      std::smatch m;
+      if (std::regex_search(line, m, kInclude)) {
+        found.push_back(e.path().string() + ":" + std::to_string(n) + ": " + m[1].str());
+      }
+    }
+  }
+  return found;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::ostringstream s;
+  for (const auto& x : v) s << "\n  " << x;
+  return s.str();
+}
+
+TEST(Layering, RenderIncludesNoEngineHeaders) {
+  const auto found = forbidden_includes(fs::path(OPTILINE_SOURCE_DIR) / "render");
+  EXPECT_TRUE(found.empty()) << "render/ must read only model structs:" << join(found);
+}
+
+TEST(Layering, ReportIncludesNoEngineHeaders) {
+  const auto found = forbidden_includes(fs::path(OPTILINE_SOURCE_DIR) / "src" / "report");
+  EXPECT_TRUE(found.empty()) << "src/report/ must read only model structs:" << join(found);
+}
+
+TEST(Layering, TheCheckSeesAnEngineInclude) {
+  // The scan must not be vacuous: src/cli does include engine headers.
+  EXPECT_FALSE(forbidden_includes(fs::path(OPTILINE_SOURCE_DIR) / "src" / "cli").empty());
+}
+
+}  // namespace

@@ -1,0 +1,227 @@
+// Unit tests of the renderer's parts: pixel comparison, ticks, projection, font, plate canvases,
+// determinism of 2-D and 3-D output, and the Cairo error path.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "render/cairo/cairo_handles.hpp"
+#include "render/cairo/draw.hpp"
+#include "render/cairo/font.hpp"
+#include "render/gl/offscreen_context.hpp"
+#include "render/image_diff.hpp"
+#include "render/local_projection.hpp"
+#include "render/plate.hpp"
+#include "render/ski_plates.hpp"
+#include "render/xc_plates.hpp"
+#include "report/report_input.hpp"
+
+namespace fs = std::filesystem;
+using namespace optiline;
+
+namespace {
+
+render::Image solid(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  render::Image img;
+  img.width = w;
+  img.height = h;
+  for (int i = 0; i < w * h; ++i) img.rgba.insert(img.rgba.end(), {r, g, b, 255});
+  return img;
+}
+
+TEST(ImageDiff, IdenticalImagesPassWithZeroTolerance) {
+  const auto a = solid(7, 5, 10, 20, 30);
+  const auto r = render::compare_images(a, a, {0, 0.0});
+  EXPECT_TRUE(r.pass);
+  EXPECT_EQ(r.differing, 0);
+  EXPECT_EQ(r.pixels, 35);
+  EXPECT_EQ(r.max_channel_delta, 0);
+}
+
+TEST(ImageDiff, CountsPixelsBeyondTheChannelToleranceOnly) {
+  const auto a = solid(10, 10, 100, 100, 100);
+  auto b = a;
+  b.rgba[0] = 103;           // pixel 0: delta 3
+  b.rgba[4 * 5 + 2] = 90;    // pixel 5: delta 10
+  auto r = render::compare_images(a, b, {3, 0.0});
+  EXPECT_EQ(r.differing, 1);  // delta 3 is within tolerance 3
+  EXPECT_EQ(r.max_channel_delta, 10);
+  EXPECT_DOUBLE_EQ(r.fraction, 0.01);
+  EXPECT_FALSE(r.pass);
+  EXPECT_TRUE(render::compare_images(a, b, {3, 0.01}).pass);   // fraction at the limit passes
+  EXPECT_FALSE(render::compare_images(a, b, {2, 0.01}).pass);  // now two pixels differ
+  EXPECT_TRUE(render::compare_images(a, b, {10, 0.0}).pass);
+  // The diff image marks the differing pixel in red.
+  EXPECT_EQ(r.diff.rgba[4 * 5 + 0], 230);
+  EXPECT_EQ(r.diff.rgba[4 * 5 + 1], 20);
+}
+
+TEST(ImageDiff, DifferentSizesNeverPass) {
+  const auto r = render::compare_images(solid(4, 4, 0, 0, 0), solid(4, 5, 0, 0, 0), {255, 1.0});
+  EXPECT_FALSE(r.same_size);
+  EXPECT_FALSE(r.pass);
+}
+
+TEST(ImageDiff, PngRoundTripIsLossless) {
+  render::Image img = solid(3, 2, 0, 0, 0);
+  for (std::size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = static_cast<std::uint8_t>(i * 37);
+  for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // opaque
+  const auto back = render::decode_png(render::encode_png(img), "roundtrip");
+  EXPECT_EQ(back.width, 3);
+  EXPECT_EQ(back.height, 2);
+  EXPECT_EQ(back.rgba, img.rgba);
+}
+
+TEST(ImageDiff, RejectsBytesThatAreNotPng) {
+  EXPECT_THROW(render::decode_png("GIF89a....", "x.gif"), core::InputError);
+  EXPECT_THROW(render::decode_png(std::string("\x89PNG\r\n\x1a\n", 8) + "garbage", "bad.png"),
+               core::InputError);
+}
+
+TEST(Ticks, NiceStepsCoverTheRange) {
+  const auto t = render::nice_ticks(0, 130, 8);
+  ASSERT_FALSE(t.empty());
+  EXPECT_DOUBLE_EQ(t.front(), 0);
+  EXPECT_DOUBLE_EQ(t[1] - t[0], 20);
+  EXPECT_DOUBLE_EQ(t.back(), 120);
+  EXPECT_EQ(render::tick_decimals(render::nice_ticks(0, 1, 4)), 2);  // 0.25 steps
+  double lo = 12.3, hi = 16.9;
+  render::nice_range(lo, hi, 5);
+  EXPECT_DOUBLE_EQ(lo, 12);
+  EXPECT_DOUBLE_EQ(hi, 17);
+  EXPECT_TRUE(render::nice_ticks(1, 1, 5).empty());
+  EXPECT_EQ(render::fmt(-0.0001, 2), "0.00");
+  EXPECT_EQ(render::fmt(2.345, 1), "2.3");
+}
+
+TEST(LocalProjection, DistancesFromTheCentreAreGreatCircleDistances) {
+  const render::LocalProjection p(46.0, 7.5);
+  double x = 0, y = 0;
+  p.forward(46.0, 7.5, x, y);
+  EXPECT_NEAR(x, 0, 1e-9);
+  EXPECT_NEAR(y, 0, 1e-9);
+  // One degree of latitude north on the R = 6371 km sphere: 111.19493 km, due north.
+  p.forward(47.0, 7.5, x, y);
+  EXPECT_NEAR(x, 0, 1e-9);
+  EXPECT_NEAR(y, 6371.0 * M_PI / 180, 1e-6);
+  // East along the parallel: the distance from the centre is the haversine distance.
+  p.forward(46.0, 8.5, x, y);
+  const double phi = 46.0 * M_PI / 180, dl = M_PI / 180;
+  const double hav = 2 * 6371.0 * std::asin(std::cos(phi) * std::sin(dl / 2));
+  EXPECT_NEAR(std::hypot(x, y), hav, 1e-6);
+  EXPECT_GT(x, 0);
+  EXPECT_GT(y, 0);  // the parallel curves north of the great circle east
+  EXPECT_NE(p.name().find("46.000° N 7.500° E"), std::string::npos);
+}
+
+TEST(Font, BundledFaceLoadsAndMeasuresText) {
+  auto s = render::own_surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 10, 10), "t");
+  auto cr = render::own_context(cairo_create(s.get()), "t");
+  const double w = render::text_width(cr.get(), "Gate 12", {20, false, render::palette::kInk});
+  const double wb = render::text_width(cr.get(), "Gate 12", {20, true, render::palette::kInk});
+  // DejaVu Sans advances at 20 px: deterministic metrics (no hinting).
+  EXPECT_GT(w, 60);
+  EXPECT_LT(w, 90);
+  EXPECT_GE(wb, w);
+  EXPECT_EQ(cairo_font_face_get_type(render::bundled_font_face(render::FontWeight::kRegular)),
+            CAIRO_FONT_TYPE_FT);
+}
+
+TEST(Plate, ErrorsBecomeOutputErrors) {
+  render::Plate bad{"bad", "Bad", "", 0, 10, [](cairo_t*) {}};
+  EXPECT_THROW(render::render_png(bad), core::OutputError);
+  // A drawing that leaves the context in an error state is reported with Cairo's status text.
+  render::Plate broken{"broken", "Broken", "", 20, 20, [](cairo_t* cr) { cairo_restore(cr); }};
+  try {
+    render::render_png(broken);
+    FAIL() << "expected OutputError";
+  } catch (const core::OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("restore"), std::string::npos) << e.what();
+  }
+}
+
+report::ReportEntry data(const std::string& name) {
+  return report::read_result(
+      (fs::path(OPTILINE_SOURCE_DIR) / "tests/render/data" / (name + ".json")).string());
+}
+
+TEST(Plate, SkiPlatesHaveFixedCanvasesAndRenderDeterministically) {
+  const auto e = data("ski-gs-unsymmetric");
+  const auto& r = std::get<model::SkiResult>(e.result);
+  const auto plates = render::ski_plates(r, "p-");
+  ASSERT_EQ(plates.size(), 4u);  // course, speed, convergence, 3-D
+  EXPECT_EQ(plates[0].id, "p-course");
+  EXPECT_EQ(plates[3].id, "p-slope-3d");
+  for (const auto& p : plates) {
+    const auto a = render::decode_png(render::render_png(p), p.id);
+    EXPECT_EQ(a.width, p.width_px);
+    EXPECT_EQ(a.height, p.height_px);
+  }
+  // Same input, same pixels: a second, independent set of plates (fresh 3-D render).
+  const auto again = render::ski_plates(r, "p-");
+  EXPECT_EQ(render::render_png(plates[0]), render::render_png(again[0]));
+  EXPECT_EQ(render::render_png(plates[3]), render::render_png(again[3]));
+}
+
+TEST(Plate, ConvergencePlateOnlyWithASequence) {
+  auto r = std::get<model::SkiResult>(data("ski-gs-unsymmetric").result);
+  r.convergence.clear();
+  EXPECT_EQ(render::ski_plates(r, "").size(), 3u);
+}
+
+TEST(Plate, TreePlateOnlyWithASearchTrace) {
+  auto s = std::get<model::XcScore>(data("xc-sim-fai").result);
+  ASSERT_TRUE(s.search.has_value());
+  EXPECT_EQ(render::xc_plates(s, "").size(), 5u);
+  s.search.reset();
+  const auto plates = render::xc_plates(s, "");
+  ASSERT_EQ(plates.size(), 4u);
+  for (const auto& p : plates) EXPECT_NE(p.id, "tree");
+}
+
+TEST(Plate, TrianglesAreChosenByTypeAndScore) {
+  const auto s = std::get<model::XcScore>(data("xc-sim-fai").result);
+  const auto* flat = render::best_triangle(s, false);
+  const auto* fai = render::best_triangle(s, true);
+  ASSERT_NE(flat, nullptr);
+  ASSERT_NE(fai, nullptr);
+  EXPECT_EQ(fai->type.find("fai") != std::string::npos, true);
+  EXPECT_EQ(flat->type.find("fai"), std::string::npos);
+  for (const auto& sol : s.solutions) {
+    if (sol.found && sol.type.find("fai_triangle") != std::string::npos) {
+      EXPECT_GE(fai->score, sol.score);
+    }
+  }
+}
+
+TEST(Plate, EmptyResultsStillDrawWithoutNonFiniteValues) {
+  // A result with nothing in it (no line, no track) must draw a plate, not crash or emit NaN.
+  model::SkiResult ski;
+  ski.course.name = "empty";
+  for (const auto& p : render::ski_plates(ski, "")) {
+    EXPECT_NO_THROW(render::render_png(p)) << p.id;
+    EXPECT_EQ(render::render_svg(p).find("nan"), std::string::npos) << p.id;
+  }
+  model::XcScore xc;
+  for (const auto& p : render::xc_plates(xc, "")) {
+    EXPECT_NO_THROW(render::render_png(p)) << p.id;
+    EXPECT_EQ(render::render_svg(p).find("nan"), std::string::npos) << p.id;
+  }
+}
+
+TEST(OffscreenContext, RendersAClearColourAndDownsamples) {
+  auto ctx = render::gl::create_offscreen_context(8, 6);
+  EXPECT_EQ(ctx->width(), 8);
+  EXPECT_EQ(ctx->height(), 6);
+  EXPECT_FALSE(ctx->renderer().empty());
+  const auto img = render::gl::downsample(ctx->read_pixels(), 2);
+  EXPECT_EQ(img.width, 4);
+  EXPECT_EQ(img.height, 3);
+  EXPECT_EQ(img.pixels.size(), 4u * 3u * 4u);
+  EXPECT_THROW(render::gl::create_offscreen_context(0, 10), core::DeviceError);
+}
+
+}  // namespace
