@@ -8,13 +8,29 @@
 
 namespace optiline::ski {
 
-/** atanh(z)/z for 0 <= z < 1/2, without the 0/0 at z = 0. */
-inline double atanh_over(double z) noexcept {
-  if (z < 1e-5) {
-    const double z2 = z * z;
-    return 1 + z2 * (1.0 / 3 + z2 * 0.2);
-  }
-  return std::atanh(z) / z;
+/** atanh(z)/z for 0 <= z < 1/2 without a library call, so the DP's predecessor loop vectorises.
+ *  One argument halving, atanh(z) = 2 atanh(y) with y = z / (1 + sqrt(1 - z^2)) <= 0.268, then
+ *  the series sum y^(2n) / (2n + 1) to n = 14 (next term < 4e-18 relative). No 0/0 at z = 0. */
+[[gnu::always_inline]] inline double atanh_over(double z) noexcept {
+  const double h = 1 + std::sqrt(1 - z * z);
+  const double y = z / h;
+  const double u = y * y;
+  double p = 1.0 / 29;
+  p = p * u + 1.0 / 27;
+  p = p * u + 1.0 / 25;
+  p = p * u + 1.0 / 23;
+  p = p * u + 1.0 / 21;
+  p = p * u + 1.0 / 19;
+  p = p * u + 1.0 / 17;
+  p = p * u + 1.0 / 15;
+  p = p * u + 1.0 / 13;
+  p = p * u + 1.0 / 11;
+  p = p * u + 1.0 / 9;
+  p = p * u + 1.0 / 7;
+  p = p * u + 1.0 / 5;
+  p = p * u + 1.0 / 3;
+  p = p * u + 1.0;
+  return (2 / h) * p;
 }
 
 /** atan(z)/z for z >= 0. */

@@ -97,27 +97,111 @@ struct Best {
   std::int64_t sims = 0;
 };
 
-/** Closed-form predecessor loop for one edge (the hot loop: Theta(R C^3) calls in total). */
+/** Turn factor as selects of values computed unconditionally (if-convertible, so the loops
+ *  below vectorise); the same value as factor<kP> for kP >= 0. */
 template <int kP>
-inline Best relax_closed(int np, const double* __restrict tp, const double* __restrict cv,
-                         const double* __restrict upx, const double* __restrict upy, double ux,
-                         double uy, const ClosedSegment& cs, const TurnPenalty& pen) noexcept {
+[[gnu::always_inline]] inline double factor_select(double c, double upper, double lower, const TurnPenalty& pen) noexcept {
+  if constexpr (kP == 0) {
+    return 1.0;
+  } else if constexpr (kP < 0) {
+    return factor<-1>(c, pen);
+  } else {
+    double r = c;
+    for (int b = 1; b < kP; ++b) r *= c;
+    return c >= upper ? 1.0 : (c > lower ? r : 0.0);
+  }
+}
+
+/** Scratch space of the predecessor loop: candidate time and exit speed per predecessor. */
+struct Scratch {
+  std::vector<double> cand, v1, z;
+  void resize(std::size_t n) {
+    cand.resize(n);
+    v1.resize(n);
+    z.resize(n);
+  }
+};
+
+/** Strict-less argmin over the candidates: ties go to the lowest k. */
+inline Best pick(int np, const Scratch& sc) noexcept {
   Best b;
+  const double* cand = sc.cand.data();
   for (int k = 0; k < np; ++k) {
-    const double t_pred = tp[k];
-    if (!(t_pred < kInf)) continue;
-    const double f = factor<kP>(upx[k] * ux + upy[k] * uy, pen);
-    const SegmentResult r = closed_evaluate(cs, cv[k] * f);
-    ++b.sims;
-    if (!r.feasible) continue;
-    const double cand = t_pred + r.t_s;
-    if (cand < b.t) {
-      b.t = cand;
-      b.v = r.v1_mps;
+    if (cand[k] < b.t) {
+      b.t = cand[k];
       b.k = static_cast<std::uint16_t>(k);
     }
   }
+  if (b.k != kNoPred) b.v = sc.v1[b.k];
   return b;
+}
+
+/** Closed-form predecessor loop for one edge (the hot loop: Theta(R C^3) evaluations). The two
+ *  common cases (k > 0 with a > 0, and k = 0) run as branch-free loops the compiler vectorises,
+ *  performing exactly the operations of closed_evaluate() so the result is bit-identical; lanes
+ *  whose atanh argument z reaches 1/2 are redone by closed_evaluate(). Other cases (a <= 0 with
+ *  drag) go through closed_evaluate() directly. */
+template <int kP>
+inline Best relax_closed(int np, const double* __restrict tp, const double* __restrict cv,
+                         const double* __restrict upx, const double* __restrict upy, double ux,
+                         double uy, const ClosedSegment& cs, const TurnPenalty& pen,
+                         Scratch& sc) noexcept {
+  double* __restrict cand = sc.cand.data();
+  double* __restrict v1s = sc.v1.data();
+  double* __restrict zs = sc.z.data();
+  const double upper = pen.upper, lower = pen.lower;
+  const double e = cs.e, a_l2 = cs.a_l2, l2 = cs.l2;
+  if (cs.k_per_m > 0 && cs.a_mps2 > 0) {
+    const double vt = cs.vt_mps, kvt = cs.k_per_m * cs.vt_mps;
+    for (int k = 0; k < np; ++k) {
+      const double f = factor_select<kP>(upx[k] * ux + upy[k] * uy, upper, lower, pen);
+      const double v0 = cv[k] * f;
+      const double w1 = v0 * v0 * e + a_l2;
+      const bool ok = (w1 > 0) & (tp[k] < kInf);
+      const double v1 = std::sqrt(ok ? w1 : 1.0);
+      const double s = v0 + v1;
+      const double rho = e * (vt + v0) / (vt + v1);
+      const double big_r = (vt + v0) / (vt + rho * v0);
+      const double base = l2 * big_r / s;
+      const double z = kvt * base;
+      const double t = base * atanh_over(z < 0.5 ? z : 0.0);
+      cand[k] = ok ? tp[k] + t : kInf;
+      v1s[k] = v1;
+      zs[k] = ok ? z : 0.0;
+    }
+    for (int k = 0; k < np; ++k) {
+      if (zs[k] >= 0.5) {
+        const double f = factor_select<kP>(upx[k] * ux + upy[k] * uy, upper, lower, pen);
+        const SegmentResult r = closed_evaluate(cs, cv[k] * f);
+        cand[k] = tp[k] + r.t_s;
+      }
+    }
+    return pick(np, sc);
+  }
+  if (cs.k_per_m <= 0) {
+    const bool a_pos = cs.a_mps2 > 0;
+    for (int k = 0; k < np; ++k) {
+      const double f = factor_select<kP>(upx[k] * ux + upy[k] * uy, upper, lower, pen);
+      const double v0 = cv[k] * f;
+      const double w1 = v0 * v0 * e + a_l2;
+      const bool ok = (w1 > 0) & ((v0 > 0) | a_pos) & (tp[k] < kInf);
+      const double v1 = std::sqrt(ok ? w1 : 1.0);
+      const double t = l2 / (v0 + v1);
+      cand[k] = ok ? tp[k] + t : kInf;
+      v1s[k] = v1;
+    }
+    return pick(np, sc);
+  }
+  for (int k = 0; k < np; ++k) {
+    cand[k] = kInf;
+    if (!(tp[k] < kInf)) continue;
+    const double f = factor_select<kP>(upx[k] * ux + upy[k] * uy, upper, lower, pen);
+    const SegmentResult r = closed_evaluate(cs, cv[k] * f);
+    if (!r.feasible) continue;
+    cand[k] = tp[k] + r.t_s;
+    v1s[k] = r.v1_mps;
+  }
+  return pick(np, sc);
 }
 
 /** Black-box predecessor loop (numeric model). Every predecessor with turn factor 0 enters at
@@ -172,6 +256,7 @@ DpSolution solve_heuristic(const Mesh& mesh, const DpOptions& opt) {
   std::vector<double> t_prev, v_prev, t_cur, v_cur;
   EdgeRow prev_geom, geom;
   std::vector<double> cv;
+  Scratch scratch;
   DpSolution sol;
   auto simulate_one = [&](double l, double a, double v0) {
     return closed ? closed_evaluate(ClosedSegment::make(l, a, ph.k_per_m), v0)
@@ -198,12 +283,15 @@ DpSolution solve_heuristic(const Mesh& mesh, const DpOptions& opt) {
     } else {
       const int np = prev_geom.n_from;
       cv.resize(static_cast<std::size_t>(np));
+      scratch.resize(static_cast<std::size_t>(np));
       for (int i = 0; i < nf; ++i) {
         const std::size_t pbase = static_cast<std::size_t>(i) * np;
         const double* tp = t_prev.data() + pbase;
         const double* upx = prev_geom.ux.data() + pbase;
         const double* upy = prev_geom.uy.data() + pbase;
         for (int k = 0; k < np; ++k) cv[static_cast<std::size_t>(k)] = ph.carry * v_prev[pbase + k];
+        std::int64_t finite_preds = 0;
+        for (int k = 0; k < np; ++k) finite_preds += tp[k] < kInf;
         for (int j = 0; j < nt; ++j) {
           const std::size_t idx = static_cast<std::size_t>(j) * nf + i;
           const double ux = geom.ux[idx], uy = geom.uy[idx], l = geom.l[idx];
@@ -211,7 +299,8 @@ DpSolution solve_heuristic(const Mesh& mesh, const DpOptions& opt) {
           Best b;
           if (closed) {
             const ClosedSegment cs = ClosedSegment::make(l, a, ph.k_per_m);
-            b = relax_closed<kP>(np, tp, cv.data(), upx, upy, ux, uy, cs, opt.penalty);
+            b = relax_closed<kP>(np, tp, cv.data(), upx, upy, ux, uy, cs, opt.penalty, scratch);
+            b.sims = finite_preds;
           } else {
             b = relax_model<kP>(np, tp, cv.data(), upx, upy, ux, uy, l, a, ph.k_per_m, *model,
                                 opt.penalty);
