@@ -223,6 +223,7 @@ RuleSet parse_rules(std::string_view json_text, const std::string& path) {
     rs.final_decimals = rr.integer("final_decimals", 2, 0, 6);
     rr.finish();
   }
+  rs.position_resolution_min = r.number("position_resolution_min", 0.0, 0.0, 1.0);
   const json* types = r.find("types");
   if (!types) r.fail("types", "missing (expected an array of flight types)");
   if (!types->is_array() || types->empty()) r.fail("types", "expected a non-empty array");

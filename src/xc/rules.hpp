@@ -51,6 +51,9 @@ struct RuleSet {
   geo::EarthModel earth = geo::EarthModel::kFaiSphere;
   int leg_decimals = 2;    ///< each leg (and a deducted gap) rounded to this many decimals, km
   int final_decimals = 2;  ///< distance and score rounded to this many decimals
+  /** Positions are scored at this resolution, arc minutes, truncating finer digits (0.001:
+   *  the B record's own precision, ignoring the LAD/LOD extensions); 0 keeps every digit. */
+  double position_resolution_min = 0;
   std::vector<FlightType> types;
   std::string origin;  ///< "builtin:<name>" or the file it was read from
 };

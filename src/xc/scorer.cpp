@@ -24,16 +24,26 @@ const char* status_name(SolveStatus s) noexcept {
 
 double round6(double v) noexcept { return std::round(v * 1e6) / 1e6; }
 
+/** A coordinate at the rule set's position resolution (arc minutes), truncated toward zero as
+ *  a reader that ignores the extra digits would see it; 0 keeps it. */
+double scored_degrees(double deg, double resolution_min) noexcept {
+  if (resolution_min <= 0) return deg;
+  const double units = std::fabs(deg) * 60 / resolution_min;
+  const double kept = std::floor(units + 1e-6) * resolution_min / 60;  // 1e-6: decimal noise
+  return deg < 0 ? -kept : kept;
+}
+
 struct PointMaker {
   const IgcFile& igc;
   std::size_t first;  // global index of the scored flight's first fix
   bool use_gnss;
+  const std::vector<geo::LatLon>& scored;  // positions as scored
 
   model::XcPoint operator()(std::int64_t local) const {
     const Fix& f = igc.fixes[first + static_cast<std::size_t>(local)];
     model::XcPoint p;
-    p.lat = f.lat_deg;
-    p.lon = f.lon_deg;
+    p.lat = scored[static_cast<std::size_t>(local)].lat_deg;
+    p.lon = scored[static_cast<std::size_t>(local)].lon_deg;
     p.alt_m = use_gnss ? f.gnss_alt_m : f.pressure_alt_m;
     p.time_utc = fix_time_utc(igc.date, f.t_s);
     p.fix = local;
@@ -110,6 +120,17 @@ std::vector<std::vector<model::XcBox>> tree_levels(const std::vector<geo::LatLon
 
 }  // namespace
 
+std::vector<geo::LatLon> scored_track(const IgcFile& igc, const FlightSegment& seg,
+                                      const RuleSet& rules) {
+  std::vector<geo::LatLon> track;
+  track.reserve(seg.last - seg.first + 1);
+  for (std::size_t i = seg.first; i <= seg.last; ++i) {
+    track.push_back({scored_degrees(igc.fixes[i].lat_deg, rules.position_resolution_min),
+                     scored_degrees(igc.fixes[i].lon_deg, rules.position_resolution_min)});
+  }
+  return track;
+}
+
 model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const ScoreOptions& options) {
   if (igc.flights.empty() || igc.fixes.empty()) {
     throw core::InputError(igc.path, "no flight to score");
@@ -121,14 +142,12 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
                                            std::to_string(igc.flights.size()) + " flights)");
   }
   const FlightSegment seg = igc.flights[fi];
-  std::vector<geo::LatLon> track;
-  track.reserve(seg.last - seg.first + 1);
+  const std::vector<geo::LatLon> track = scored_track(igc, seg, rules);
   bool has_gnss = false;
   for (std::size_t i = seg.first; i <= seg.last; ++i) {
-    track.push_back({igc.fixes[i].lat_deg, igc.fixes[i].lon_deg});
     has_gnss = has_gnss || igc.fixes[i].gnss_alt_m != 0;
   }
-  const PointMaker pm{igc, seg.first, has_gnss};
+  const PointMaker pm{igc, seg.first, has_gnss, track};
 
   model::XcScore out;
   out.version = OPTILINE_VERSION;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "model/xc_score.hpp"
 #include "xc/flight.hpp"
@@ -24,6 +25,11 @@ struct ScoreOptions {
   std::size_t trace_tree_levels = 9;  ///< levels of the rectangle tree in the trace (root=1 box)
   std::size_t trace_max_nodes = 2000; ///< sampled B&B nodes kept in the trace
 };
+
+/** The positions the solver scores for flight `segment` of `igc` under `rules` (at the rule
+ *  set's position resolution). */
+std::vector<geo::LatLon> scored_track(const IgcFile& igc, const FlightSegment& segment,
+                                      const RuleSet& rules);
 
 /** Scores the chosen flight of `igc` under `rules`. Throws core::InputError when the flight
  *  index is out of range; a search that hits a limit is not an error (status "limit"). */

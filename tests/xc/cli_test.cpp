@@ -1,0 +1,142 @@
+// `optiline xc` end to end on a generated IGC flight: the score JSON's fields, the compact line
+// for the peer harness, the search trace, limits and the exit code of bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/** A 4-second-interval IGC flight: a ~25 km triangle from 45N 6E, closing near the start. */
+std::string triangle_igc() {
+  std::ostringstream o;
+  o << "AXXX001\r\nHFDTEDATE:160722,01\r\nHFPLTPILOTINCHARGE:Test Pilot\r\n";
+  const double vx[] = {0, 9, 4, 0.2}, vy[] = {0, 2, 8, 0.1};  // km east / north
+  const int n = 900;
+  for (int i = 0; i < n; ++i) {
+    const double u = 3.0 * i / (n - 1);
+    const int k = std::min(2, static_cast<int>(u));
+    const double f = u - k;
+    const double x = vx[k] + (vx[k + 1] - vx[k]) * f + 0.05 * std::sin(i * 0.7);
+    const double y = vy[k] + (vy[k + 1] - vy[k]) * f + 0.05 * std::cos(i * 0.7);
+    const double lat = 45.0 + y / 111.2, lon = 6.0 + x / (111.2 * std::cos(45.0 * M_PI / 180));
+    const int t = 11 * 3600 + 4 * i;
+    const int lat_mmm = static_cast<int>(std::lround((lat - 45) * 60 * 1000));
+    const int lon_mmm = static_cast<int>(std::lround((lon - 6) * 60 * 1000));
+    char b[80];
+    std::snprintf(b, sizeof b, "B%02d%02d%02d45%05dN006%05dEA%05d%05d\r\n", t / 3600, t / 60 % 60,
+                  t % 60, lat_mmm, lon_mmm, 1500 + i % 300, 1520 + i % 300);
+    o << b;
+  }
+  return o.str();
+}
+
+struct Run {
+  int rc;
+  std::string out;
+};
+
+Run run(const std::string& args) {
+  const fs::path dir = OPTILINE_TEST_OUT;
+  const std::string cmd = std::string(OPTILINE_BINARY) + " " + args + " > " +
+                          (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string();
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(dir / "stdout.txt");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WEXITSTATUS(status), ss.str()};
+}
+
+class XcCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = OPTILINE_TEST_OUT;
+    fs::create_directories(dir_);
+    igc_ = (dir_ / "triangle.igc").string();
+    std::ofstream(igc_, std::ios::binary) << triangle_igc();
+  }
+  fs::path dir_;
+  std::string igc_;
+};
+
+TEST_F(XcCli, WritesTheScoreJson) {
+  const std::string out = (dir_ / "score.json").string();
+  ASSERT_EQ(run(igc_ + " --rules XContest -o " + out).rc, 0);
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["format"], "optiline-xc-score/1");
+  EXPECT_EQ(j["rules"]["name"], "xcontest");
+  EXPECT_EQ(j["rules"]["earth_model"], "sphere");
+  EXPECT_FALSE(j["rules"]["source"].get<std::string>().empty());
+  EXPECT_EQ(j["status"], "optimal");
+  EXPECT_EQ(j["solutions"].size(), 5u);
+  const auto& best = j["best"];
+  EXPECT_TRUE(best["found"].get<bool>());
+  EXPECT_GT(best["score"].get<double>(), 20);
+  EXPECT_GE(j["upper_bound"].get<double>(), best["score"].get<double>());
+  EXPECT_EQ(best["turnpoints"].size(), 3u);
+  EXPECT_EQ(best["closing"].size(), 2u);
+  double pct = 0;
+  for (const auto& l : best["legs"]) pct += l["percent"].get<double>();
+  EXPECT_NEAR(pct, 100, 0.05);
+  const auto& tp = best["turnpoints"][0];
+  EXPECT_GT(tp["igc_line"].get<int>(), 3);
+  EXPECT_EQ(tp["time_utc"].get<std::string>().substr(0, 11), "2022-07-16T");
+  EXPECT_EQ(j["track"]["lat"].size(), j["stats"]["fixes"].get<std::size_t>());
+  EXPECT_TRUE(j["search"].is_null());  // only with --trace-search
+}
+
+TEST_F(XcCli, CompactLineForThePeerHarness) {
+  const Run r = run(igc_ + " --rules fai --compact");
+  ASSERT_EQ(r.rc, 0);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["optimal"].get<bool>());
+  EXPECT_TRUE(j["best"].contains("type"));
+  EXPECT_TRUE(j["best"].contains("distance_km"));
+  EXPECT_TRUE(j.contains("ms"));
+  // FAI rounds the score to 0.1
+  const double s = j["best"]["score"].get<double>();
+  EXPECT_NEAR(s * 10, std::round(s * 10), 1e-9);
+}
+
+TEST_F(XcCli, TraceSearchAndLimits) {
+  const std::string trace = (dir_ / "trace.json").string();
+  const Run r = run(igc_ + " --rules ffvl --trace-search " + trace + " --max-nodes 2 --all-types");
+  ASSERT_EQ(r.rc, 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j["search"].is_object());
+  EXPECT_GE(j["search"]["tree_levels"].size(), 5u);
+  EXPECT_EQ(j["search"]["tree_levels"][0].size(), 1u);
+  EXPECT_LE(j["search"]["nodes"].size(), 2000u);
+  EXPECT_LE(j["nodes"].get<int>(), 2);
+  if (j["status"] == "limit") {
+    EXPECT_GE(j["upper_bound"].get<double>(), j["best"]["score"].get<double>());
+  }
+  std::ifstream in(trace);
+  const nlohmann::json t = nlohmann::json::parse(in);
+  EXPECT_EQ(t["tree_levels"].size(), j["search"]["tree_levels"].size());
+}
+
+TEST_F(XcCli, BadInputIsExitCode2) {
+  EXPECT_EQ(run(igc_ + " --rules nosuch").rc, 2);
+  const std::string bad = (dir_ / "bad-rules.json").string();
+  std::ofstream(bad) << R"({"format": "optiline-xc-rules/1", "name": "x"})";
+  EXPECT_EQ(run(igc_ + " --rules " + bad).rc, 2);
+  std::ifstream err(dir_ / "stderr.txt");
+  std::stringstream ss;
+  ss << err.rdbuf();
+  EXPECT_NE(ss.str().find("bad-rules.json#/"), std::string::npos) << ss.str();
+  EXPECT_EQ(run((dir_ / "missing.igc").string()).rc, 2);
+  EXPECT_EQ(run(igc_ + " --flight 7").rc, 2);
+}
+
+}  // namespace

@@ -1,0 +1,213 @@
+// The exact solver against an exhaustive oracle: for every built-in rule set and every flight
+// type, on small synthetic and thinned real tracks, the solver's score equals the oracle's (same
+// candidate functions, same rounding), its solution re-scores to the same value, and the status
+// is optimal. Also the tree queries against brute force and the limit status.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+#include <random>
+
+#include "oracle.hpp"
+#include "xc/flight.hpp"
+#include "xc/free_flight_dp.hpp"
+#include "xc/solver.hpp"
+
+namespace optiline::xc {
+namespace {
+
+using test::BruteQueries;
+
+/** Types whose oracle found a valid solution, per rule set (coverage of the comparisons). */
+std::map<std::string, std::set<std::string>>& covered() {
+  static std::map<std::string, std::set<std::string>> c;
+  return c;
+}
+
+void expect_matches_oracle(const std::string& what, const std::vector<geo::LatLon>& track,
+                           const RuleSet& rules) {
+  SCOPED_TRACE(what + " / " + rules.name);
+  BruteQueries brute(track, rules.earth);
+  const std::vector<CandidateScore> want = test::oracle_best(rules, brute);
+  Solver solver(track, rules);
+  SolverOptions o;
+  o.prove_all_types = true;
+  const SolverResult got = solver.solve(o);
+  ASSERT_EQ(got.types.size(), rules.types.size());
+  EXPECT_NE(got.status, SolveStatus::kLimit);
+  double best_want = 0;
+  for (std::size_t t = 0; t < rules.types.size(); ++t) {
+    SCOPED_TRACE(rules.types[t].code);
+    const TypeSolution& ts = got.types[t];
+    EXPECT_EQ(ts.found, want[t].valid);
+    if (!want[t].valid) {
+      EXPECT_EQ(ts.status, SolveStatus::kNoSolution);
+      continue;
+    }
+    best_want = std::max(best_want, want[t].score);
+    covered()[rules.name].insert(rules.types[t].code);
+    EXPECT_EQ(ts.status, SolveStatus::kOptimal);
+    EXPECT_EQ(ts.best.score, want[t].score);
+    EXPECT_GE(ts.upper_bound, ts.best.score);
+    // the reported solution is valid: re-scored by brute force it gives the same score
+    const CandidateScore again = test::rescore(rules, rules.types[t], brute, ts.best);
+    EXPECT_TRUE(again.valid);
+    EXPECT_EQ(again.score, ts.best.score);
+  }
+  // Proving only the overall best gives the same best score.
+  Solver quick(track, rules);
+  const SolverResult q = quick.solve(SolverOptions{});
+  double best_got = 0;
+  for (const TypeSolution& ts : q.types) {
+    if (ts.found) best_got = std::max(best_got, ts.best.score);
+    EXPECT_TRUE(ts.status == SolveStatus::kOptimal || ts.status == SolveStatus::kDominated ||
+                ts.status == SolveStatus::kNoSolution);
+  }
+  EXPECT_EQ(best_got, best_want);
+}
+
+TEST(XcSolver, MatchesOracleOnSyntheticTracks) {
+  covered().clear();
+  for (const auto& [name, track] : test::synthetic_tracks(36)) {
+    for (const std::string& r : builtin_rule_names()) expect_matches_oracle(name, track, load_rules(r));
+  }
+  // Every flight type met a real solution somewhere (the comparisons are not all "none"),
+  // except the UK tiers above the synthetic tracks' size.
+  for (const std::string& r : builtin_rule_names()) {
+    const RuleSet rs = load_rules(r);
+    for (const FlightType& t : rs.types) {
+      if (t.min_distance_km > 30) continue;
+      EXPECT_TRUE(covered()[r].count(t.code)) << r << " " << t.code << " never found";
+    }
+  }
+}
+
+TEST(XcSolver, MatchesOracleOnLongerSyntheticTracks) {
+  // Sphere sets only on the longer tracks: the exhaustive search is O(n^3) per type.
+  for (const auto& [name, track] : test::synthetic_tracks(90)) {
+    for (const char* r : {"xcontest", "ffvl"}) expect_matches_oracle(name, track, load_rules(r));
+  }
+}
+
+std::vector<geo::LatLon> thinned_peer_flight(const std::string& file, std::size_t keep) {
+  const std::filesystem::path p =
+      std::filesystem::path(OPTILINE_SHARED_DIR) / "peers/igc-xc-score/flights" / file;
+  if (!std::filesystem::exists(p)) return {};
+  const IgcFile igc = read_igc(p);
+  const FlightSegment seg = igc.flights[igc.default_flight];
+  std::vector<geo::LatLon> out;
+  for (std::int64_t i : thin_indices(static_cast<std::int64_t>(seg.last - seg.first + 1),
+                                     static_cast<std::int64_t>(keep))) {
+    const Fix& f = igc.fixes[seg.first + static_cast<std::size_t>(i)];
+    out.push_back({f.lat_deg, f.lon_deg});
+  }
+  return out;
+}
+
+TEST(XcSolver, MatchesOracleOnThinnedPeerFlights) {
+  bool any = false;
+  for (const char* f : {"tri.igc", "marcourt.igc", "flat-xcontest-8.01.igc", "d3p.igc"}) {
+    const auto track = thinned_peer_flight(f, 40);
+    if (track.empty()) continue;
+    any = true;
+    for (const std::string& r : builtin_rule_names()) expect_matches_oracle(f, track, load_rules(r));
+  }
+  if (!any) GTEST_SKIP() << "peer flights not found under " << OPTILINE_SHARED_DIR;
+}
+
+TEST(XcSolver, TreeQueriesMatchBruteForce) {
+  for (geo::EarthModel m : {geo::EarthModel::kFaiSphere, geo::EarthModel::kWgs84}) {
+    auto tracks = test::synthetic_tracks(700);
+    for (const auto& [name, track] : tracks) {
+      SCOPED_TRACE(name);
+      BruteQueries brute(track, m);
+      RuleSet rs = load_rules("xcontest");
+      rs.earth = m;
+      Solver solver(track, rs);
+      TrackQueries& q = solver.queries();
+      std::mt19937 rng(7);
+      const std::int64_t n = static_cast<std::int64_t>(track.size());
+      std::uniform_int_distribution<std::int64_t> pick(0, n - 1);
+      for (int k = 0; k < 300; ++k) {
+        std::int64_t b = pick(rng), a = pick(rng);
+        if (b > a) std::swap(b, a);
+        EXPECT_EQ(q.closing(b, a).gap_km, brute.closing(b, a).gap_km) << b << " " << a;
+        const std::int64_t t = pick(rng);
+        EXPECT_EQ(q.furthest_before(t).first, brute.furthest_before(t).first) << t;
+        EXPECT_EQ(q.furthest_after(t).first, brute.furthest_after(t).first) << t;
+      }
+    }
+  }
+}
+
+TEST(XcSolver, ChordBoundsEncloseExactDistances) {
+  // upper_from_chord / lower_from_chord bracket haversine and Karney on random pairs from
+  // metres to 2000 km, at latitudes from the equator to 80 degrees.
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> lat(-80, 80), lon(-180, 180), dist(0, 1);
+  for (geo::EarthModel m : {geo::EarthModel::kFaiSphere, geo::EarthModel::kWgs84}) {
+    for (int k = 0; k < 2000; ++k) {
+      const geo::LatLon a{lat(rng), lon(rng)};
+      const double scale = std::pow(10.0, -3 + 6 * dist(rng)) / 111.0;  // 1 m .. 1000 km
+      const geo::LatLon b{std::clamp(a.lat_deg + scale * (dist(rng) - 0.5), -89.0, 89.0),
+                          a.lon_deg + scale * (dist(rng) - 0.5)};
+      const TrackGeometry g({a, b}, m);
+      const double c = chord_km(g.point(0), g.point(1));
+      const double d = g.distance_km(0, 1);
+      EXPECT_LE(d, g.upper_from_chord(c)) << a.lat_deg << "," << a.lon_deg;
+      EXPECT_GE(d, g.lower_from_chord(c)) << a.lat_deg << "," << a.lon_deg;
+      EXPECT_LE(g.upper_from_chord(c) - d, 2e-5 * d + 1e-6);  // and they are tight
+    }
+  }
+}
+
+TEST(XcSolver, NodeLimitStopsWithAnUpperBound) {
+  const auto tracks = test::synthetic_tracks(400);
+  const RuleSet rules = load_rules("xcontest");
+  Solver solver(tracks[2].second, rules);  // the random walk needs a real search
+  SolverOptions o;
+  o.max_nodes = 3;
+  o.prove_all_types = true;
+  const SolverResult r = solver.solve(o);
+  EXPECT_EQ(r.status, SolveStatus::kLimit);
+  EXPECT_LE(r.nodes, 3);
+  Solver full(tracks[2].second, rules);
+  SolverOptions all;
+  all.prove_all_types = true;
+  const SolverResult f = full.solve(all);
+  ASSERT_EQ(f.status, SolveStatus::kOptimal);
+  for (std::size_t t = 0; t < rules.types.size(); ++t) {
+    // the stopped search's bound is a true bound and its solution no better than the optimum
+    EXPECT_GE(r.types[t].upper_bound + 1e-9, f.types[t].best.score);
+    if (r.types[t].found) {
+      EXPECT_LE(r.types[t].best.score, f.types[t].best.score);
+    }
+  }
+  EXPECT_GE(r.upper_bound, f.upper_bound - 1e-9);
+}
+
+TEST(XcSolver, TraceIsBoundedAndDeterministic) {
+  const auto tracks = test::synthetic_tracks(500);
+  const RuleSet rules = load_rules("ffvl");
+  SolverOptions o;
+  o.trace = true;
+  o.trace_max_nodes = 100;
+  o.prove_all_types = true;
+  Solver a(tracks[2].second, rules), b(tracks[2].second, rules);
+  const SolverResult ra = a.solve(o), rb = b.solve(o);
+  EXPECT_LE(ra.trace_nodes.size(), 100u);
+  EXPECT_FALSE(ra.trace_nodes.empty());
+  ASSERT_EQ(ra.trace_nodes.size(), rb.trace_nodes.size());
+  for (std::size_t i = 0; i < ra.trace_nodes.size(); ++i) {
+    EXPECT_EQ(ra.trace_nodes[i].bound, rb.trace_nodes[i].bound);
+    EXPECT_EQ(ra.trace_nodes[i].outcome, rb.trace_nodes[i].outcome);
+  }
+  EXPECT_EQ(ra.nodes, rb.nodes);
+  for (std::size_t t = 0; t < rules.types.size(); ++t) {
+    EXPECT_EQ(ra.types[t].best.score, rb.types[t].best.score);
+  }
+}
+
+}  // namespace
+}  // namespace optiline::xc
