@@ -95,15 +95,20 @@ TEST(Dp, EnergyConservedWithoutFrictionOrDrag) {
 }
 
 TEST(Dp, ResimulatingTheLineReproducesItsTime) {
-  for (const char* name : {"embedded:gs-unsymmetric-friction", "embedded:gs-symmetric-realistic"}) {
+  for (const char* name : {"embedded:gs-unsymmetric-friction", "embedded:gs-symmetric-realistic",
+                           "embedded:gs-unsymmetric", "embedded:chain-of-cycloids"}) {
     const Course c = load_course(name);
-    const Mesh m = build_mesh(c, 12, 2);
+    const Mesh m = build_mesh(c, 9, 2);
     for (bool ne : {false, true}) {
       const DpSolution s = solve_dp_serial(m, options_for(c, ne));
       ASSERT_TRUE(s.feasible) << name;
       const DpSolution again = simulate_line(m, options_for(c, ne), s.nodes);
       ASSERT_TRUE(again.feasible);
-      EXPECT_NEAR(again.time_s, s.time_s, 1e-12 * s.time_s) << name;
+      // Bit-identical: the vectorised loops perform closed_evaluate's operations exactly.
+      EXPECT_EQ(again.time_s, s.time_s) << name;
+      const DpSolution x = solve_dp_serial(m, options_for(c, ne, true));
+      ASSERT_TRUE(x.feasible);
+      EXPECT_EQ(simulate_line(m, options_for(c, ne), x.nodes).time_s, x.time_s) << name;
       // Times increase along the line and the splits are the row times.
       for (std::size_t r = 1; r < s.t_s.size(); ++r) EXPECT_GT(s.t_s[r], s.t_s[r - 1]);
       EXPECT_EQ(s.t_s.back(), s.time_s);
