@@ -124,6 +124,24 @@ std::string clean_text(std::string_view raw, bool& repaired) {
   return std::string(trim(s));
 }
 
+/** Raw file text for a message: printable ASCII kept, other bytes as \xNN (messages must be
+ *  valid UTF-8 whatever the file holds), at most 40 characters. */
+std::string quoted(std::string_view raw) {
+  std::string out;
+  for (char c : raw.substr(0, 40)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f) {
+      out += c;
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", u);
+      out += buf;
+    }
+  }
+  if (raw.size() > 40) out += "...";
+  return out;
+}
+
 std::string printable(char c) {
   const auto u = static_cast<unsigned char>(c);
   if (u >= 0x21 && u < 0x7f) return std::string("'") + c + "'";
@@ -316,14 +334,14 @@ class Parser {
     while (!v.empty() && (v.front() == ':' || v.front() == ' ')) v.remove_prefix(1);
     if (v.size() < 6 || !all_digits(v.substr(0, 6))) {
       sink_.add("bad date", line_no_, "warning",
-                "date header \"" + std::string(value) + "\" is not ddmmyy: ignored");
+                "date header \"" + quoted(value) + "\" is not ddmmyy: ignored");
       return;
     }
     const int dd = to_int(v.substr(0, 2)), mm = to_int(v.substr(2, 2)), yy = to_int(v.substr(4, 2));
     static constexpr std::array<int, 12> kDays{31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
     if (mm < 1 || mm > 12 || dd < 1 || dd > kDays[static_cast<std::size_t>(mm - 1)]) {
       sink_.add("bad date", line_no_, "warning",
-                "date header \"" + std::string(value) + "\" is not a calendar date: ignored");
+                "date header \"" + quoted(value) + "\" is not a calendar date: ignored");
       return;
     }
     // IGC dates have two-digit years; the format dates from 1995, so 80-99 are 19xx.
@@ -357,7 +375,7 @@ class Parser {
       const std::string_view e = s.substr(3 + static_cast<std::size_t>(k) * 7, 7);
       if (!all_digits(e.substr(0, 4))) {
         sink_.add("bad I record", line_no_, "warning",
-                  "I record entry \"" + std::string(e) + "\" is malformed: ignored");
+                  "I record entry \"" + quoted(e) + "\" is malformed: ignored");
         continue;
       }
       Extension x{static_cast<std::size_t>(to_int(e.substr(0, 2))),
