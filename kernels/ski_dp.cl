@@ -73,6 +73,7 @@ typedef struct {
   realv a_l2;  // a * l2
   realv vt;    // sqrt(|a| / k): terminal speed (a > 0) or its analogue (a < 0); 0 at k = 0
   realv ekl;   // exp(k l)
+  realv t_rest, v1_rest;  // segment_time(v0 = 0), filled by segment_prepare_rest
 } Segment;
 
 inline Segment segment_make(realv l, realv a, realv k) {
@@ -94,6 +95,8 @@ inline Segment segment_make(realv l, realv a, realv k) {
   }
 #endif
   s.a_l2 = a * s.l2;
+  s.t_rest = (realv)INFINITY;
+  s.v1_rest = (realv)0.0;
   return s;
 }
 
@@ -112,7 +115,7 @@ inline realv atan_over(realv z) {
 // before the end. Writes the exit speeds to *v1_out (0 where infeasible). Lane by lane the
 // operations are those of the serial engine's closed_evaluate (src/ski/closed_form.hpp); the
 // branches become selects, and a branch is evaluated only when some lane takes it.
-inline realv segment_time(const Segment* s, realv v0, realv* v1_out) {
+inline realv segment_time_impl(const Segment* s, realv v0, realv* v1_out, const int rest_known) {
   const realv w1 = v0 * v0 * s->e + s->a_l2;
   const maskv ok = MASK(w1 > 0.0) & ~(MASK(v0 <= 0.0) & MASK(s->a <= 0.0));
   const realv v1 = sqrt(w1);
@@ -132,7 +135,9 @@ inline realv segment_time(const Segment* s, realv v0, realv* v1_out) {
       const realv base = s->l2 * r / sum;
       const realv z = k * vt * base;
       const maskv small = MASK(z < 0.5);
-      const maskv big = a_pos & ~small;
+      // A start from rest (v0 = 0: a sharp turn, turn factor 0) is the common case of z >= 1/2;
+      // its value is the same for every predecessor and was computed once per edge.
+      const maskv big = a_pos & ~small & (rest_known ? ~MASK(v0 == 0.0) : (maskv)(-1));
       realv tp = (realv)0.0;
       if (ANY(a_pos & small)) tp = base * atanh_over(z);
       if (ANY(big)) {
@@ -164,6 +169,29 @@ inline realv segment_time(const Segment* s, realv v0, realv* v1_out) {
 #endif
   *v1_out = select((realv)0.0, v1, ok);
   return select((realv)INFINITY, t, ok);
+}
+
+// The full evaluation, every lane on its own.
+inline realv segment_time(const Segment* s, realv v0, realv* v1_out) {
+  return segment_time_impl(s, v0, v1_out, 0);
+}
+
+// Fills t_rest / v1_rest: the full evaluation at v0 = 0, once per edge.
+inline void segment_prepare_rest(Segment* s) {
+  realv v1;
+  s->t_rest = segment_time(s, (realv)0.0, &v1);
+  s->v1_rest = v1;
+}
+
+// segment_time for the DP's predecessor loop: the v0 = 0 lanes are taken from the per-edge
+// values, bit for bit what evaluating them gives (segment_time is a function of the segment
+// and v0 alone), so the costly z >= 1/2 branch runs only for lanes that really need it.
+inline realv segment_time_dp(const Segment* s, realv v0, realv* v1_out) {
+  realv v1;
+  const realv t = segment_time_impl(s, v0, &v1, 1);
+  const maskv rest = MASK(v0 == 0.0);
+  *v1_out = select(v1, s->v1_rest, rest);
+  return select(t, s->t_rest, rest);
 }
 
 // Batch evaluation of the segment function, for tests against SKI.md's vectors and a
@@ -202,21 +230,17 @@ inline realv turn_factor(realv c, double upper, double lower, int power_int, dou
 // simulations. Geometry as the serial engine computes it: unit vectors (dx/l, dy/l),
 // cos(beta) = dy/l, cos(delta) = dot of the unit vectors, a = g sin(alpha) cos(beta) - g mu
 // cos(alpha).
-__kernel void ski_dp_row(__global const double* restrict x, const int off_prev, const int off_cur,
-                         const int off_next, const int n_prev, const int n_cur, const int n_next,
-                         const int stride_cur, const int stride_next, const double y_prev,
-                         const double y_cur, const double y_next,
-                         __global const double* restrict t_prev,
-                         __global const double* restrict cv_prev,
-                         __global const double* restrict ux_prev,
-                         __global const double* restrict uy_prev, __global double* restrict t_out,
-                         __global double* restrict cv_out, __global double* restrict ux_out,
-                         __global double* restrict uy_out, __global int* restrict back,
-                         const int back_off, __global uint* restrict sims, const int sims_off,
-                         const int first_row, const int no_elimination, const double g_sin_alpha,
-                         const double g_mu_cos_alpha, const double k_drag, const double carry,
-                         const double upper, const double lower, const int power_int,
-                         const double power) {
+__kernel void ski_dp_row(
+    __global const double* restrict x, const int off_cur, const int off_next, const int n_prev,
+    const int n_cur, const int n_next, const int stride_cur, const int stride_next,
+    const double y_cur, const double y_next, __global const double* restrict t_prev,
+    __global const double* restrict cv_prev, __global const double* restrict ux_prev,
+    __global const double* restrict uy_prev, __global double* restrict t_out,
+    __global double* restrict cv_out, __global double* restrict ux_out,
+    __global double* restrict uy_out, __global int* restrict back, const int back_off,
+    __global uint* restrict sims, const int sims_off, const int first_row, const int no_elimination,
+    const double g_sin_alpha, const double g_mu_cos_alpha, const double k_drag, const double carry,
+    const double upper, const double lower, const int power_int, const double power) {
   const int j0 = get_global_id(0) * VW;
   const int i = get_global_id(1);
   const double xi = x[off_cur + i];
@@ -224,7 +248,7 @@ __kernel void ski_dp_row(__global const double* restrict x, const int off_prev, 
   const double dy = y_next - y_cur;
   const realv l = sqrt(dx * dx + dy * dy);
   const realv ux = dx / l, uy = dy / l;
-  const Segment s = segment_make(l, g_sin_alpha * uy - g_mu_cos_alpha, (realv)k_drag);
+  Segment s = segment_make(l, g_sin_alpha * uy - g_mu_cos_alpha, (realv)k_drag);
   realv best_t = (realv)INFINITY;
   realv best_v = (realv)0.0;
   maskv best_k = (maskv)(-1);
@@ -238,17 +262,17 @@ __kernel void ski_dp_row(__global const double* restrict x, const int off_prev, 
     best_v = v1;
     best_k = select(best_k, (maskv)0, ok);
   } else {
-    const double dyp = y_cur - y_prev;
+    segment_prepare_rest(&s);
     for (int k = 0; k < n_prev; ++k) {
       const int p = k * stride_cur + i;
       const double tk = t_prev[p];
       if (!(tk < INFINITY)) continue;
       realv f = (realv)1.0;
-      if (!no_elimination) f = turn_factor(ux_prev[p] * ux + uy_prev[p] * uy, upper, lower,
-                                           power_int, power);
+      if (!no_elimination)
+        f = turn_factor(ux_prev[p] * ux + uy_prev[p] * uy, upper, lower, power_int, power);
       const realv v0 = cv_prev[p] * f;
       realv v1;
-      const realv t = segment_time(&s, v0, &v1);
+      const realv t = segment_time_dp(&s, v0, &v1);
       ++evaluated;
       const realv cand = tk + t;
       const maskv better = MASK(cand < best_t);  // strict: ties keep the lowest k
@@ -276,12 +300,13 @@ __kernel void ski_segment_throughput(const int per_item, const double l, const d
                                      const double k, __global double* out) {
   const int q = get_global_id(0) * VW;
   const realv lanes = TO_REAL(LANES);
-  const Segment s = segment_make(l + 1e-3 * ((realv)(q & 63) + lanes), (realv)a, (realv)k);
+  Segment s = segment_make(l + 1e-3 * ((realv)(q & 63) + lanes), (realv)a, (realv)k);
+  segment_prepare_rest(&s);
   realv acc = (realv)0.0;
   for (int m = 0; m < per_item; ++m) {
     const realv v0 = 0.05 * (realv)(m & 255) + 1e-3 * lanes;
     realv v1;
-    const realv t = segment_time(&s, v0, &v1);
+    const realv t = segment_time_dp(&s, v0, &v1);
     acc += t + v1;
   }
   STOREV(acc, out + q);

@@ -215,18 +215,47 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   const cl_int no_elim = options.no_elimination ? 1 : 0;
   cl_kernel kh = kernel.get();
   cl_mem x_mem = x_buf.get(), back_mem = back_buf.get(), sims_mem = sims_buf.get();
-  set_arg(kh, 0, x_mem);
-  set_arg(kh, 20, back_mem);
-  set_arg(kh, 22, sims_mem);
-  set_arg(kh, 25, no_elim);
-  set_arg(kh, 26, g_sin_alpha);
-  set_arg(kh, 27, g_mu_cos_alpha);
-  set_arg(kh, 28, options.skier.k_per_m);
-  set_arg(kh, 29, options.skier.carry);
-  set_arg(kh, 30, options.penalty.upper);
-  set_arg(kh, 31, options.penalty.lower);
-  set_arg(kh, 32, power_int);
-  set_arg(kh, 33, p);
+  // Argument indices of ski_dp_row, in kernel order.
+  enum : cl_uint {
+    kX,
+    kOffCur,
+    kOffNext,
+    kNPrev,
+    kNCur,
+    kNNext,
+    kStrideCur,
+    kStrideNext,
+    kYCur,
+    kYNext,
+    kValuesIn,
+    kValuesOut = kValuesIn + 4,
+    kBack = kValuesOut + 4,
+    kBackOff,
+    kSims,
+    kSimsOff,
+    kFirstRow,
+    kNoElimination,
+    kGSinAlpha,
+    kGMuCosAlpha,
+    kKDrag,
+    kCarry,
+    kUpper,
+    kLower,
+    kPowerInt,
+    kPower
+  };
+  set_arg(kh, kX, x_mem);
+  set_arg(kh, kBack, back_mem);
+  set_arg(kh, kSims, sims_mem);
+  set_arg(kh, kNoElimination, no_elim);
+  set_arg(kh, kGSinAlpha, g_sin_alpha);
+  set_arg(kh, kGMuCosAlpha, g_mu_cos_alpha);
+  set_arg(kh, kKDrag, options.skier.k_per_m);
+  set_arg(kh, kCarry, options.skier.carry);
+  set_arg(kh, kUpper, options.penalty.upper);
+  set_arg(kh, kLower, options.penalty.lower);
+  set_arg(kh, kPowerInt, power_int);
+  set_arg(kh, kPower, p);
 
   cl_command_queue q = rt.queue();
   QueueDrain drain(q);
@@ -234,34 +263,30 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   for (std::size_t e = 0; e < edge_rows; ++e) {
     const int r = static_cast<int>(e);
     const cl_int n_prev = e == 0 ? 0 : lay.n[e - 1], n_cur = lay.n[e], n_next = lay.n[e + 1];
-    const cl_int off_prev = e == 0 ? 0 : lay.x_offset[e - 1], off_cur = lay.x_offset[e],
-                 off_next = lay.x_offset[e + 1];
+    const cl_int off_cur = lay.x_offset[e], off_next = lay.x_offset[e + 1];
     const cl_int stride_cur = lay.stride[e], stride_next = lay.stride[e + 1];
-    const double y_prev = e == 0 ? 0.0 : mesh.rows[e - 1].y_m, y_cur = mesh.rows[e].y_m,
-                 y_next = mesh.rows[e + 1].y_m;
+    const double y_cur = mesh.rows[e].y_m, y_next = mesh.rows[e + 1].y_m;
     const std::size_t slot = e - chunk_first;
     const cl_int back_off = static_cast<cl_int>(slot * cells);
     const cl_int sims_off = static_cast<cl_int>(e * lay.max_nodes);
     const cl_int first_row = e == 0 ? 1 : 0;
-    set_arg(kh, 1, off_prev);
-    set_arg(kh, 2, off_cur);
-    set_arg(kh, 3, off_next);
-    set_arg(kh, 4, n_prev);
-    set_arg(kh, 5, n_cur);
-    set_arg(kh, 6, n_next);
-    set_arg(kh, 7, stride_cur);
-    set_arg(kh, 8, stride_next);
-    set_arg(kh, 9, y_prev);
-    set_arg(kh, 10, y_cur);
-    set_arg(kh, 11, y_next);
+    set_arg(kh, kOffCur, off_cur);
+    set_arg(kh, kOffNext, off_next);
+    set_arg(kh, kNPrev, n_prev);
+    set_arg(kh, kNCur, n_cur);
+    set_arg(kh, kNNext, n_next);
+    set_arg(kh, kStrideCur, stride_cur);
+    set_arg(kh, kStrideNext, stride_next);
+    set_arg(kh, kYCur, y_cur);
+    set_arg(kh, kYNext, y_next);
     for (cl_uint b = 0; b < 4; ++b) {
       cl_mem in = values[(e + 1) % 2][b].get(), out = values[e % 2][b].get();
-      set_arg(kh, 12 + b, in);
-      set_arg(kh, 16 + b, out);
+      set_arg(kh, kValuesIn + b, in);
+      set_arg(kh, kValuesOut + b, out);
     }
-    set_arg(kh, 21, back_off);
-    set_arg(kh, 23, sims_off);
-    set_arg(kh, 24, first_row);
+    set_arg(kh, kBackOff, back_off);
+    set_arg(kh, kSimsOff, sims_off);
+    set_arg(kh, kFirstRow, first_row);
     // Work item = VW edges (i, j0..j0+VW-1); the driver picks the work-group shape.
     const std::size_t global[2] = {static_cast<std::size_t>(stride_next / vw),
                                    static_cast<std::size_t>(n_cur)};

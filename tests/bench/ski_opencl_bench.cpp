@@ -5,7 +5,8 @@
 // cost in isolation (ns per evaluation, host scalar and device vectorised) against the DP's
 // achieved rate, to say how far the DP is from the machine's limit.
 //
-// Usage: bench_ski_opencl [--columns 8,16,...] [--serial-max C] [--repeat N] [course ...]
+// Usage: bench_ski_opencl [--columns 8,16,...] [--serial-max C] [--repeat N] [--vw VW]
+//                         [course ...]
 // Courses default to embedded:gs-unsymmetric.json and embedded:gs-unsymmetric-friction.json.
 // A program that prints figures, never a test (STYLE.md).
 #include <algorithm>
@@ -50,27 +51,15 @@ struct Timed {
   double best_s = 0;
 };
 
-template <typename F>
-Timed best_of(int repeat, F&& run) {
-  Timed t;
-  t.best_s = 1e300;
-  for (int r = 0; r < repeat; ++r) {
-    const auto t0 = Clock::now();
-    t.sol = run();
-    t.best_s = std::min(t.best_s, seconds_since(t0));
-  }
-  return t;
-}
-
 void bench_course(const std::string& spec, const std::vector<int>& columns, int serial_max,
-                  int repeat) {
+                  int repeat, const ski::OpenClOptions& clo) {
   const ski::Course course = ski::load_course(spec);
   std::printf("\n### %s (%s): mu = %g, k = %g 1/m, rows_between = %d\n\n", course.name.c_str(),
               spec.c_str(), course.skier.mu, course.skier.k_per_m, course.rows_between);
   std::printf(
       "| columns | rows | simulations | line time (s) | serial (s) | serial Msim/s |"
-      " OpenCL (s) | OpenCL Msim/s | speed-up | same line |\n");
-  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|\n");
+      " OpenCL (s) | OpenCL Msim/s | speed-up | same line | OpenCL 1st call (s) |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|\n");
   for (int c : columns) {
     const ski::Mesh mesh = ski::build_mesh(course, c, course.rows_between);
     ski::DpOptions o;
@@ -79,13 +68,27 @@ void bench_course(const std::string& spec, const std::vector<int>& columns, int 
     o.penalty = course.penalty;
     model::BackendInfo info;
     // Warm-up builds (or fetches) the program; the timed runs exclude compilation.
-    ski::solve_dp_opencl(mesh, o, {}, info);
-    const Timed cl = best_of(repeat, [&] { return ski::solve_dp_opencl(mesh, o, {}, info); });
+    const auto w0 = Clock::now();
+    ski::solve_dp_opencl(mesh, o, clo, info);
+    const double first_s = seconds_since(w0);
+    // Serial and OpenCL runs alternate, best of `repeat` each, so that both see the same
+    // machine load (this 2-core machine is shared).
+    const bool run_serial = c <= serial_max;
+    const int reps = c >= 128 ? std::max(1, repeat - 1) : repeat;
+    Timed cl, se;
+    cl.best_s = se.best_s = 1e300;
+    for (int r = 0; r < reps; ++r) {
+      auto t0 = Clock::now();
+      cl.sol = ski::solve_dp_opencl(mesh, o, clo, info);
+      cl.best_s = std::min(cl.best_s, seconds_since(t0));
+      if (!run_serial) continue;
+      t0 = Clock::now();
+      se.sol = ski::solve_dp_serial(mesh, o);
+      se.best_s = std::min(se.best_s, seconds_since(t0));
+    }
     const double sims = static_cast<double>(cl.sol.simulations);
     char serial_s[32] = "-", serial_rate[32] = "-", speedup[32] = "-", same[8] = "-";
-    if (c <= serial_max) {
-      const Timed se =
-          best_of(c >= 128 ? 1 : repeat, [&] { return ski::solve_dp_serial(mesh, o); });
+    if (run_serial) {
       std::snprintf(serial_s, sizeof serial_s, "%.4f", se.best_s);
       std::snprintf(serial_rate, sizeof serial_rate, "%.1f",
                     static_cast<double>(se.sol.simulations) / se.best_s / 1e6);
@@ -96,9 +99,9 @@ void bench_course(const std::string& spec, const std::vector<int>& columns, int 
     }
     char line_time[32] = "none";
     if (cl.sol.feasible) std::snprintf(line_time, sizeof line_time, "%.4f", cl.sol.time_s);
-    std::printf("| %d | %d | %.0f | %s | %s | %s | %.4f | %.1f | %s | %s |\n", c, mesh.row_count(),
-                sims, line_time, serial_s, serial_rate, cl.best_s, sims / cl.best_s / 1e6, speedup,
-                same);
+    std::printf("| %d | %d | %.0f | %s | %s | %s | %.4f | %.1f | %s | %s | %.3f |\n", c,
+                mesh.row_count(), sims, line_time, serial_s, serial_rate, cl.best_s,
+                sims / cl.best_s / 1e6, speedup, same, first_s);
     std::fflush(stdout);
   }
 }
@@ -159,6 +162,7 @@ double device_ns_per_eval(cl::Runtime& rt, double a, double k) {
 int main(int argc, char** argv) {
   std::vector<int> columns = {8, 16, 32, 64, 96, 128, 256};
   int serial_max = 256, repeat = 3;
+  ski::OpenClOptions clo;
   std::vector<std::string> courses;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -166,6 +170,8 @@ int main(int argc, char** argv) {
       columns = parse_list(argv[++i]);
     } else if (a == "--serial-max" && i + 1 < argc) {
       serial_max = std::atoi(argv[++i]);
+    } else if (a == "--vw" && i + 1 < argc) {
+      clo.vector_width = std::atoi(argv[++i]);
     } else if (a == "--repeat" && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--help" || a == "-h") {
@@ -185,7 +191,7 @@ int main(int argc, char** argv) {
                 rt.device().platform_name.c_str(), rt.device().name.c_str(),
                 cl::device_kind_name(rt.device().kind), rt.device().compute_units,
                 rt.device().driver_version.c_str());
-    for (const auto& c : courses) bench_course(c, columns, serial_max, repeat);
+    for (const auto& c : courses) bench_course(c, columns, serial_max, repeat, clo);
 
     std::printf(
         "\n### Segment simulation in isolation (10 m segment, entry speeds 0-12.75 m/s)\n\n");

@@ -4,9 +4,9 @@
 optiline_test(cl_unit_test LABELS unit SOURCES device_select_test.cpp host_test.cpp
   DEPS optiline_cl)
 
-# PoCL and the ICD loader keep allocations to process exit that LeakSanitizer reports as leaks.
-set(cl_lsan "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
-
+# Under the asan preset (ASan + LSan) these run clean on PoCL 3.1 with no suppressions: the
+# process-wide runtime stays reachable until exit (cl::Runtime::shared), so nothing in the driver
+# is reported as leaked.
 function(optiline_cl_device_test name)
   cmake_parse_arguments(T "" "" "LABELS;SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -17,7 +17,7 @@ function(optiline_cl_device_test name)
                              OPTILINE_SHARED_DIR="${OPTILINE_SHARED_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600
-                       ENVIRONMENT "${cl_lsan}" SKIP_REGULAR_EXPRESSION "no OpenCL platform")
+                       SKIP_REGULAR_EXPRESSION "no OpenCL platform")
 endfunction()
 
 optiline_cl_device_test(cl_device_test LABELS opencl SOURCES segment_kernel_test.cpp
