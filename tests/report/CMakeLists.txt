@@ -1,0 +1,9 @@
+# Report tests: HTML writer (escaping, determinism, dates, templates), the report/demo/diff
+# commands, and a real headless-Chromium check of the written report.
+optiline_test(report_test LABELS unit SOURCES report_test.cpp DEPS optiline_report optiline_render)
+optiline_test(report_cli_test NEEDS_CLI LABELS regression SOURCES report_cli_test.cpp
+              DEPS optiline_report optiline_render)
+optiline_test(report_demo_test NEEDS_CLI LABELS slow SOURCES report_demo_test.cpp
+              DEPS optiline_report optiline_render)
+optiline_test(report_browser_test LABELS browser SOURCES browser_test.cpp
+              DEPS optiline_report optiline_render)

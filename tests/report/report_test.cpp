@@ -1,0 +1,201 @@
+// The HTML writer: escaping of every input string, determinism, dates from SOURCE_DATE_EPOCH or
+// a flag (never the clock), input classification, template override, base64.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "report/html_report.hpp"
+#include "report/report_input.hpp"
+
+namespace fs = std::filesystem;
+using namespace optiline;
+
+namespace {
+
+const fs::path kData = fs::path(OPTILINE_SOURCE_DIR) / "tests/render/data";
+const fs::path kOut = fs::path(OPTILINE_TEST_OUT);
+
+report::ReportEntry entry(const std::string& name) {
+  return report::read_result((kData / (name + ".json")).string());
+}
+
+std::string read(const fs::path& p) { return core::read_file(p, 256u << 20); }
+
+std::size_t count(const std::string& s, const std::string& needle) {
+  std::size_t n = 0;
+  for (auto pos = s.find(needle); pos != std::string::npos; pos = s.find(needle, pos + 1)) ++n;
+  return n;
+}
+
+TEST(Base64, Rfc4648TestVectors) {
+  EXPECT_EQ(report::base64(""), "");
+  EXPECT_EQ(report::base64("f"), "Zg==");
+  EXPECT_EQ(report::base64("fo"), "Zm8=");
+  EXPECT_EQ(report::base64("foo"), "Zm9v");
+  EXPECT_EQ(report::base64("foob"), "Zm9vYg==");
+  EXPECT_EQ(report::base64("fooba"), "Zm9vYmE=");
+  EXPECT_EQ(report::base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(report::base64(std::string("\xff\x00\x10", 3)), "/wAQ");
+}
+
+TEST(ReportDate, FromFlagOrSourceDateEpochNeverTheClock) {
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  EXPECT_EQ(report::report_date(""), "");
+  EXPECT_EQ(report::report_date("race day 3"), "race day 3");
+  ::setenv("SOURCE_DATE_EPOCH", "0", 1);
+  EXPECT_EQ(report::report_date(""), "1970-01-01 00:00 UTC");
+  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
+  EXPECT_EQ(report::report_date(""), "2023-11-14 22:13 UTC");
+  EXPECT_EQ(report::report_date("flag wins"), "flag wins");
+  ::setenv("SOURCE_DATE_EPOCH", "yesterday", 1);
+  EXPECT_THROW(report::report_date(""), core::InputError);
+  ::unsetenv("SOURCE_DATE_EPOCH");
+}
+
+TEST(ReportInput, ClassifiesByFormatField) {
+  EXPECT_EQ(report::classify_input(read(kData / "ski-gs-unsymmetric.json"), "a"),
+            report::InputKind::kSkiResult);
+  EXPECT_EQ(report::classify_input(read(kData / "xc-sim-fai.json"), "b"),
+            report::InputKind::kXcScore);
+  EXPECT_EQ(report::classify_input(R"({"format": "optiline-course/1"})", "c"),
+            report::InputKind::kCourse);
+  EXPECT_EQ(report::classify_input("AXXX001\r\nHFDTE160722\r\n", "d.igc"), report::InputKind::kIgc);
+  EXPECT_THROW(report::classify_input(R"({"format": "something/9"})", "e"), core::InputError);
+  EXPECT_THROW(report::classify_input(R"({"name": 1})", "f"), core::InputError);
+}
+
+TEST(ReportInput, BadJsonNamesFileAndLine) {
+  try {
+    report::parse_result("{\n\"format\": \"optiline-ski-result/1\",\n oops\n}", "bad.json");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.where(), "bad.json:3") << e.what();
+  }
+  try {
+    report::parse_result(R"({"format": "optiline-ski-result/1", "time_s": "fast"})", "t.json");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.json"), std::string::npos);
+  }
+  EXPECT_THROW(report::parse_result(R"({"format": "optiline-course/1"})", "c.json"),
+               core::InputError);
+}
+
+TEST(HtmlReport, WritesOneSelfContainedFileAndEveryPlate) {
+  const fs::path dir = kOut / "full";
+  fs::remove_all(dir);
+  report::ReportOptions o;
+  o.date = "2026-12-12";
+  o.progress = false;
+  const auto stats = report::write_report(
+      {entry("ski-gs-unsymmetric"), entry("xc-sim-fai"), entry("ski-infeasible")}, dir, o);
+  EXPECT_EQ(stats.plates, 4 + 5 + 3);
+  const std::string html = read(dir / "report.html");
+  EXPECT_EQ(count(html, "<img src=\"data:image/png;base64,"), 12u);
+  EXPECT_EQ(count(html, "<style>"), 1u);
+  EXPECT_EQ(html.find("<link"), std::string::npos) << "no external stylesheet";
+  EXPECT_EQ(html.find("http://"), std::string::npos) << "nothing fetched from the network";
+  for (const char* id : {"1-ski-course", "1-ski-speed", "1-ski-convergence", "1-ski-slope-3d",
+                         "2-xc-map", "2-xc-tree", "2-xc-triangles", "2-xc-barogram",
+                         "2-xc-track-3d", "3-ski-course", "3-ski-speed", "3-ski-slope-3d"}) {
+    EXPECT_TRUE(fs::exists(dir / "plates" / (std::string(id) + ".png"))) << id;
+    EXPECT_TRUE(fs::exists(dir / "plates" / (std::string(id) + ".svg"))) << id;
+    EXPECT_NE(html.find("id=\"" + std::string(id) + "\""), std::string::npos) << id;
+  }
+  // Summary first: the best score and fastest time come before the first table.
+  const auto summary = html.find("class=\"summary\"");
+  ASSERT_NE(summary, std::string::npos);
+  EXPECT_LT(summary, html.find("<table"));
+  EXPECT_LT(html.find("16.52 s"), html.find("<table"));
+  EXPECT_LT(html.find("56.22"), html.find("<table"));  // the XC best score
+  EXPECT_NE(html.find("no feasible line"), std::string::npos);
+  EXPECT_NE(html.find("generated 2026-12-12"), std::string::npos);
+  // Recorded timings only: compute_ms and solver_ms exactly as in the inputs.
+  const auto ski_entry = entry("ski-gs-unsymmetric");
+  const auto& ski = std::get<model::SkiResult>(ski_entry.result);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1f ms", ski.compute_ms);
+  EXPECT_NE(html.find(buf), std::string::npos) << buf;
+  // Tables: splits, legs, turnpoints, rule set and its source, backend, diagnostics.
+  for (const char* heading : {"Gate splits", "Legs of the best solution", "Turnpoints and times",
+                              "Rule set", "Backend", "Diagnostics", "Mesh convergence"}) {
+    EXPECT_NE(html.find(heading), std::string::npos) << heading;
+  }
+  const auto xc_entry = entry("xc-sim-fai");
+  EXPECT_NE(html.find(std::get<model::XcScore>(xc_entry.result).rules.source), std::string::npos);
+}
+
+TEST(HtmlReport, SameInputSameBytes) {
+  report::ReportOptions o;
+  o.progress = false;
+  const std::vector<report::ReportEntry> in = {entry("xc-sim-fai"), entry("ski-gs-unsymmetric")};
+  report::write_report(in, kOut / "det-a", o);
+  report::write_report(in, kOut / "det-b", o);
+  EXPECT_EQ(read(kOut / "det-a/report.html"), read(kOut / "det-b/report.html"));
+  EXPECT_EQ(read(kOut / "det-a/plates/1-xc-track-3d.png"), read(kOut / "det-b/plates/1-xc-track-3d.png"));
+  EXPECT_EQ(read(kOut / "det-a/plates/2-ski-course.png"), read(kOut / "det-b/plates/2-ski-course.png"));
+}
+
+TEST(HtmlReport, EveryInputStringIsEscaped) {
+  auto xc = entry("xc-sim-fai");
+  auto& s = std::get<model::XcScore>(xc.result);
+  s.pilot = "<script>alert('pilot')</script>";
+  s.glider = "Wing \"X\" & <b>bold</b>";
+  s.rules.source = "<a href=javascript:alert(1)>rules</a>";
+  s.diagnostics.push_back({7, "warning", "<img src=x onerror=alert(2)>"});
+  s.best.name = "<i>Best</i>";
+  auto ski = entry("ski-gs-unsymmetric");
+  auto& r = std::get<model::SkiResult>(ski.result);
+  r.course.name = "</title><script>alert(3)</script>";
+  r.backend.device = "<svg onload=alert(4)>";
+  report::ReportOptions o;
+  o.progress = false;
+  o.title = "Title <u>x</u>";
+  o.date = "<script>alert(5)</script>";
+  report::write_report({xc, ski}, kOut / "escape", o);
+  const std::string html = read(kOut / "escape/report.html");
+  // The only script element is the report's own image check.
+  EXPECT_EQ(count(html, "<script"), 1u);
+  for (const char* raw : {"<script>alert", "<img src=x", "<svg onload", "<a href=javascript",
+                          "<b>bold</b>", "<i>Best</i>", "<u>x</u>", "</title><script>"}) {
+    EXPECT_EQ(html.find(raw), std::string::npos) << raw;
+  }
+  EXPECT_NE(html.find("&lt;script&gt;alert(&apos;pilot&apos;)&lt;/script&gt;"), std::string::npos);
+  EXPECT_NE(html.find("Wing &quot;X&quot; &amp; &lt;b&gt;bold&lt;/b&gt;"), std::string::npos);
+  EXPECT_NE(html.find("&lt;img src=x onerror=alert(2)&gt;"), std::string::npos);
+}
+
+TEST(HtmlReport, TemplatesCanComeFromADirectory) {
+  const fs::path tdir = kOut / "templates";
+  fs::create_directories(tdir);
+  core::write_file_atomic(tdir / "report.mustache",
+                          "<html><style>{{{css}}}</style>{{#sections}}[{{index}}]{{#ski}}{{> ski_section}}{{/ski}}"
+                          "{{#figures}}<img src=\"{{src}}\">{{/figures}}{{/sections}}</html>");
+  core::write_file_atomic(tdir / "report.css", "body{color:red}");
+  core::write_file_atomic(tdir / "ski_section.mustache", "SKI {{name}}");
+  core::write_file_atomic(tdir / "xc_section.mustache", "XC {{pilot}}");
+  report::ReportOptions o;
+  o.progress = false;
+  o.template_dir = tdir.string();
+  report::write_report({entry("ski-infeasible")}, kOut / "custom", o);
+  const std::string html = read(kOut / "custom/report.html");
+  EXPECT_EQ(html.rfind("<html><style>body{color:red}</style>[1]SKI Unsymmetric giant slalom", 0), 0u)
+      << html.substr(0, 200);
+  EXPECT_EQ(count(html, "<img src=\"data:image/png;base64,"), 3u);
+  o.template_dir = (kOut / "no-such-dir").string();
+  EXPECT_THROW(report::write_report({entry("ski-infeasible")}, kOut / "custom2", o),
+               core::InputError);
+}
+
+TEST(HtmlReport, UnwritableFolderIsAnOutputError) {
+  core::write_file_atomic(kOut / "a-file", "x");
+  report::ReportOptions o;
+  o.progress = false;
+  EXPECT_THROW(report::write_report({entry("ski-infeasible")}, kOut / "a-file" / "sub", o),
+               core::OutputError);
+}
+
+}  // namespace
