@@ -223,7 +223,7 @@ inline realv turn_factor(realv c, double upper, double lower, int power_int, dou
 
 // One DP row (paper Algorithm 4): edge (i, j) from node i of row r to node j of row r+1 takes
 // the best of the predecessor edges (k, i) from row r-1 (first_row: from rest at the start).
-// Global size (stride_next / VW, n_cur). Rows of x are padded to a multiple of VW by the host.
+// Global size (stride_next / VW, >= n_cur). Rows of x are padded to a multiple of VW.
 // Predecessor values (written by the previous launch): t_prev, cv_prev (= carry * V),
 // ux_prev, uy_prev (unit direction) at [k * stride_cur + i]. Outputs at [i * stride_next + j];
 // back-pointers at back[back_off + i * stride_next + j]; sims[sims_off + i] counts node i's
@@ -243,6 +243,7 @@ __kernel void ski_dp_row(
     const double upper, const double lower, const int power_int, const double power) {
   const int j0 = get_global_id(0) * VW;
   const int i = get_global_id(1);
+  if (i >= n_cur) return;  // padding of the i range (no barrier below, so this is allowed)
   const double xi = x[off_cur + i];
   const realv dx = LOADV(x + off_next + j0) - xi;
   const double dy = y_next - y_cur;

@@ -28,6 +28,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr const char* kBuildOptions = "-cl-std=CL1.2";
+constexpr std::size_t kCpuGroup = 8;  // work-group size along i on CPU devices
 
 std::string mib(std::uint64_t bytes) {
   if (bytes < (std::uint64_t{10} << 10)) return std::to_string(bytes) + " B";
@@ -165,6 +166,7 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   cl::Runtime& rt = cl::Runtime::shared(cl::DeviceRequirements{true, cl_options.device_filter});
   const cl::DeviceDescription& dev = rt.device();
   const int vw = pick_vector_width(dev, cl_options.vector_width);
+  const bool cpu = dev.kind == cl::DeviceKind::kCpu;
   const bool drag = options.skier.k_per_m > 0;
   const std::vector<cl::Define> defines = {{"VW", std::to_string(vw)},
                                            {"SKI_DRAG", drag ? "1" : "0"}};
@@ -287,11 +289,16 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
     set_arg(kh, kBackOff, back_off);
     set_arg(kh, kSimsOff, sims_off);
     set_arg(kh, kFirstRow, first_row);
-    // Work item = VW edges (i, j0..j0+VW-1); the driver picks the work-group shape.
+    // Work item = VW edges (i, j0..j0+VW-1). On a CPU the work group is fixed at (1, kCpuGroup)
+    // with the i range padded: PoCL compiles one work-group function per local size, so a
+    // driver-chosen shape would cost an LLVM compile (about a second) for every new mesh size.
+    // Elsewhere the driver picks the shape.
+    const std::size_t n_i = static_cast<std::size_t>(n_cur);
     const std::size_t global[2] = {static_cast<std::size_t>(stride_next / vw),
-                                   static_cast<std::size_t>(n_cur)};
-    OPTILINE_CL_CHECK(
-        clEnqueueNDRangeKernel(q, kh, 2, nullptr, global, nullptr, 0, nullptr, nullptr));
+                                   cpu ? (n_i + kCpuGroup - 1) / kCpuGroup * kCpuGroup : n_i};
+    const std::size_t local[2] = {1, kCpuGroup};
+    OPTILINE_CL_CHECK(clEnqueueNDRangeKernel(q, kh, 2, nullptr, global, cpu ? local : nullptr, 0,
+                                             nullptr, nullptr));
     const bool ring_full = slot + 1 == lay.chunk_rows;
     if (ring_full || e + 1 == edge_rows) {
       OPTILINE_CL_CHECK(
