@@ -26,15 +26,20 @@ struct SkiArgs {
 
 CommandRun configure(CLI::App& app) {
   auto args = std::make_shared<SkiArgs>();
-  app.add_option("COURSE", args->course, "course file (optiline-course/1), or embedded:NAME")->required();
-  app.add_option("--columns", args->columns, "nodes per gate/between/finish row (default: the course's)");
-  app.add_option("--rows-between", args->rows_between, "rows between consecutive key rows (default: the course's)");
-  app.add_flag("--no-elimination", args->no_elimination, "solve the main line without the turn penalty");
+  app.add_option("COURSE", args->course, "course file (optiline-course/1), or embedded:NAME")
+      ->required();
+  app.add_option("--columns", args->columns,
+                 "nodes per gate/between/finish row (default: the course's)");
+  app.add_option("--rows-between", args->rows_between,
+                 "rows between consecutive key rows (default: the course's)");
+  app.add_flag("--no-elimination", args->no_elimination,
+               "solve the main line without the turn penalty");
   app.add_flag("--exact", args->exact, "exact mode: Pareto labels (T, V) per edge");
   app.add_option("--model", args->model, "segment model: closed | numeric (default: the course's)");
   app.add_option("--backend", args->backend, "serial | opencl | auto")->default_str("auto");
   app.add_option("--cl-device", args->cl_device, "OpenCL device name substring");
-  app.add_option("--convergence", args->convergence, "also solve these column counts, e.g. 8,16,32,64")
+  app.add_option("--convergence", args->convergence,
+                 "also solve these column counts, e.g. 8,16,32,64")
       ->delimiter(',');
   app.add_option("-o,--output", args->output, "result JSON (default: standard output)");
   return [args]() {
@@ -46,7 +51,9 @@ CommandRun configure(CLI::App& app) {
     o.exact = args->exact;
     if (!args->model.empty()) {
       o.model = ski::parse_segment_model(args->model);
-      if (!o.model) throw core::InputError("--model", "expected closed or numeric, got \"" + args->model + "\"");
+      if (!o.model)
+        throw core::InputError("--model",
+                               "expected closed or numeric, got \"" + args->model + "\"");
     }
     o.backend = args->backend;
     o.opencl.device_filter = args->cl_device;
@@ -63,7 +70,8 @@ CommandRun configure(CLI::App& app) {
   };
 }
 
-const int reg = register_command({"ski", "minimum-time line of a ski racer through a course of gates", configure, 10});
+const int reg = register_command(
+    {"ski", "minimum-time line of a ski racer through a course of gates", configure, 10});
 
 }  // namespace
 }  // namespace optiline::cli

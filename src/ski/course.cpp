@@ -39,8 +39,8 @@ class ObjectReader {
     for (const auto& item : j_.items()) {
       // Not a structured binding: clang 14 (the fuzz build) cannot capture those in lambdas.
       const std::string& key = item.key();
-      const bool ok = std::any_of(allowed.begin(), allowed.end(),
-                                  [&](const char* a) { return key == a; });
+      const bool ok =
+          std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
       if (!ok) {
         std::string list;
         for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
@@ -54,7 +54,8 @@ class ObjectReader {
   const json& raw(const char* key) const { return j_.at(key); }
 
   const json& required(const char* key) const {
-    if (!j_.contains(key)) fail(pointer_.empty() ? "/" : pointer_, std::string("missing field \"") + key + "\"");
+    if (!j_.contains(key))
+      fail(pointer_.empty() ? "/" : pointer_, std::string("missing field \"") + key + "\"");
     return j_.at(key);
   }
 
@@ -70,7 +71,8 @@ class ObjectReader {
     if (!has(key)) return fallback;
     const json& v = j_.at(key);
     const double d = as_number(v, at(key));
-    if (std::floor(d) != d || std::fabs(d) > 1e9) fail(at(key), "expected an integer, got " + v.dump());
+    if (std::floor(d) != d || std::fabs(d) > 1e9)
+      fail(at(key), "expected an integer, got " + v.dump());
     return static_cast<int>(d);
   }
   std::string string(const char* key, const std::string& fallback) const {
@@ -103,9 +105,12 @@ class ObjectReader {
   static std::string escape(const std::string& key) {
     std::string out;
     for (char c : key) {
-      if (c == '~') out += "~0";
-      else if (c == '/') out += "~1";
-      else out += c;
+      if (c == '~')
+        out += "~0";
+      else if (c == '/')
+        out += "~1";
+      else
+        out += c;
     }
     return out;
   }
@@ -131,27 +136,36 @@ void parse_skier(const ObjectReader& r, Skier& s) {
   s.g_mps2 = r.number("g", s.g_mps2);
   if (!(s.g_mps2 > 0)) r.fail(r.at("g"), "gravity must be > 0 (m/s^2), got " + fmt(s.g_mps2));
   s.carry = r.number("carry", s.carry);
-  if (!(s.carry > 0 && s.carry <= 1)) r.fail(r.at("carry"), "carry must be in (0, 1], got " + fmt(s.carry));
+  if (!(s.carry > 0 && s.carry <= 1))
+    r.fail(r.at("carry"), "carry must be in (0, 1], got " + fmt(s.carry));
 }
 
 void parse_penalty(const ObjectReader& r, TurnPenalty& p) {
   r.only({"upper", "lower", "power"});
   p.upper = r.number("upper", p.upper);
-  if (!(p.upper >= -1 && p.upper <= 1)) r.fail(r.at("upper"), "upper must be a cosine in [-1, 1], got " + fmt(p.upper));
+  if (!(p.upper >= -1 && p.upper <= 1))
+    r.fail(r.at("upper"), "upper must be a cosine in [-1, 1], got " + fmt(p.upper));
   p.lower = r.number("lower", p.lower);
-  if (!(p.lower >= -1 && p.lower <= 1)) r.fail(r.at("lower"), "lower must be a cosine in [-1, 1], got " + fmt(p.lower));
-  if (p.lower > p.upper) r.fail(r.at("lower"), "lower (" + fmt(p.lower) + ") must not exceed upper (" + fmt(p.upper) + ")");
+  if (!(p.lower >= -1 && p.lower <= 1))
+    r.fail(r.at("lower"), "lower must be a cosine in [-1, 1], got " + fmt(p.lower));
+  if (p.lower > p.upper)
+    r.fail(r.at("lower"),
+           "lower (" + fmt(p.lower) + ") must not exceed upper (" + fmt(p.upper) + ")");
   p.power = r.number("power", p.power);
-  if (!(p.power >= 0 && p.power <= 1000)) r.fail(r.at("power"), "power must be in [0, 1000], got " + fmt(p.power));
+  if (!(p.power >= 0 && p.power <= 1000))
+    r.fail(r.at("power"), "power must be in [0, 1000], got " + fmt(p.power));
 }
 
 }  // namespace
 
 std::string_view gate_pass_name(GatePass pass) {
   switch (pass) {
-    case GatePass::kLeft: return "left";
-    case GatePass::kRight: return "right";
-    case GatePass::kThrough: return "through";
+    case GatePass::kLeft:
+      return "left";
+    case GatePass::kRight:
+      return "right";
+    case GatePass::kThrough:
+      return "through";
   }
   return "right";
 }
@@ -186,8 +200,9 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
     if (pos != std::string::npos) what = what.substr(pos + 2);
     std::size_t line = 1;
     const auto q0 = what.find('\''), q1 = what.rfind('\'');
-    const auto at = q0 != std::string::npos && q1 > q0 ? json_text.find(what.substr(q0 + 1, q1 - q0 - 1))
-                                                       : std::string_view::npos;
+    const auto at = q0 != std::string::npos && q1 > q0
+                        ? json_text.find(what.substr(q0 + 1, q1 - q0 - 1))
+                        : std::string_view::npos;
     if (at == std::string_view::npos) throw core::InputError(source_name, "invalid JSON: " + what);
     for (std::size_t i = 0; i < at; ++i) line += json_text[i] == '\n';
     throw core::InputError(core::where(source_name, line), "invalid JSON: " + what);
@@ -204,7 +219,8 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
   c.name = top.string("name", std::filesystem::path(source_name).stem().string());
   c.description = top.string("description", "");
   c.slope_deg = top.number("slope_deg");
-  if (!(c.slope_deg > 0 && c.slope_deg < 90)) top.fail("/slope_deg", "slope must be in (0, 90) degrees, got " + fmt(c.slope_deg));
+  if (!(c.slope_deg > 0 && c.slope_deg < 90))
+    top.fail("/slope_deg", "slope must be in (0, 90) degrees, got " + fmt(c.slope_deg));
 
   {
     ObjectReader r(source_name, top.required("corridor"), "/corridor");
@@ -212,17 +228,21 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
     c.corridor_x_min_m = r.number("x_min");
     c.corridor_x_max_m = r.number("x_max");
     if (!(c.corridor_x_min_m < c.corridor_x_max_m)) {
-      r.fail("/corridor/x_max", "x_max (" + fmt(c.corridor_x_max_m) + ") must exceed x_min (" + fmt(c.corridor_x_min_m) + ")");
+      r.fail("/corridor/x_max", "x_max (" + fmt(c.corridor_x_max_m) + ") must exceed x_min (" +
+                                    fmt(c.corridor_x_min_m) + ")");
     }
   }
   auto inside = [&](double x) { return x >= c.corridor_x_min_m && x <= c.corridor_x_max_m; };
-  const std::string corridor_text = "[" + fmt(c.corridor_x_min_m) + ", " + fmt(c.corridor_x_max_m) + "]";
+  const std::string corridor_text =
+      "[" + fmt(c.corridor_x_min_m) + ", " + fmt(c.corridor_x_max_m) + "]";
   {
     ObjectReader r(source_name, top.required("start"), "/start");
     r.only({"x", "y"});
     c.start_x_m = r.number("x");
     c.start_y_m = r.number("y");
-    if (!inside(c.start_x_m)) r.fail("/start/x", "start x " + fmt(c.start_x_m) + " is outside the corridor " + corridor_text);
+    if (!inside(c.start_x_m))
+      r.fail("/start/x",
+             "start x " + fmt(c.start_x_m) + " is outside the corridor " + corridor_text);
   }
   {
     ObjectReader r(source_name, top.required("finish"), "/finish");
@@ -230,13 +250,22 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
     c.finish_x_min_m = r.number("x_min");
     c.finish_x_max_m = r.number("x_max");
     c.finish_y_m = r.number("y");
-    if (c.finish_x_min_m > c.finish_x_max_m) r.fail("/finish/x_max", "x_max (" + fmt(c.finish_x_max_m) + ") must not be less than x_min (" + fmt(c.finish_x_min_m) + ")");
-    if (!inside(c.finish_x_min_m)) r.fail("/finish/x_min", "finish x_min " + fmt(c.finish_x_min_m) + " is outside the corridor " + corridor_text);
-    if (!inside(c.finish_x_max_m)) r.fail("/finish/x_max", "finish x_max " + fmt(c.finish_x_max_m) + " is outside the corridor " + corridor_text);
-    if (!(c.finish_y_m > c.start_y_m)) r.fail("/finish/y", "finish y (" + fmt(c.finish_y_m) + ") must be below the start, y > " + fmt(c.start_y_m));
+    if (c.finish_x_min_m > c.finish_x_max_m)
+      r.fail("/finish/x_max", "x_max (" + fmt(c.finish_x_max_m) +
+                                  ") must not be less than x_min (" + fmt(c.finish_x_min_m) + ")");
+    if (!inside(c.finish_x_min_m))
+      r.fail("/finish/x_min",
+             "finish x_min " + fmt(c.finish_x_min_m) + " is outside the corridor " + corridor_text);
+    if (!inside(c.finish_x_max_m))
+      r.fail("/finish/x_max",
+             "finish x_max " + fmt(c.finish_x_max_m) + " is outside the corridor " + corridor_text);
+    if (!(c.finish_y_m > c.start_y_m))
+      r.fail("/finish/y", "finish y (" + fmt(c.finish_y_m) + ") must be below the start, y > " +
+                              fmt(c.start_y_m));
   }
   c.clearance_m = top.number("clearance", 0.0);
-  if (c.clearance_m < 0) top.fail("/clearance", "clearance must be >= 0 m, got " + fmt(c.clearance_m));
+  if (c.clearance_m < 0)
+    top.fail("/clearance", "clearance must be >= 0 m, got " + fmt(c.clearance_m));
   if (top.has("model")) {
     const json& m = top.raw("model");
     const auto kind = m.is_string() ? parse_segment_model(m.get<std::string>()) : std::nullopt;
@@ -244,18 +273,25 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
     c.model = *kind;
   }
   if (top.has("skier")) parse_skier(ObjectReader(source_name, top.raw("skier"), "/skier"), c.skier);
-  if (top.has("penalty")) parse_penalty(ObjectReader(source_name, top.raw("penalty"), "/penalty"), c.penalty);
+  if (top.has("penalty"))
+    parse_penalty(ObjectReader(source_name, top.raw("penalty"), "/penalty"), c.penalty);
   if (top.has("mesh")) {
     ObjectReader r(source_name, top.raw("mesh"), "/mesh");
     r.only({"columns", "rows_between"});
     c.columns = r.integer("columns", c.columns);
-    if (c.columns < 2 || c.columns > kMaxColumns) r.fail("/mesh/columns", "columns must be in [2, " + std::to_string(kMaxColumns) + "], got " + std::to_string(c.columns));
+    if (c.columns < 2 || c.columns > kMaxColumns)
+      r.fail("/mesh/columns", "columns must be in [2, " + std::to_string(kMaxColumns) + "], got " +
+                                  std::to_string(c.columns));
     c.rows_between = r.integer("rows_between", c.rows_between);
-    if (c.rows_between < 0 || c.rows_between > kMaxRowsBetween) r.fail("/mesh/rows_between", "rows_between must be in [0, " + std::to_string(kMaxRowsBetween) + "], got " + std::to_string(c.rows_between));
+    if (c.rows_between < 0 || c.rows_between > kMaxRowsBetween)
+      r.fail("/mesh/rows_between", "rows_between must be in [0, " +
+                                       std::to_string(kMaxRowsBetween) + "], got " +
+                                       std::to_string(c.rows_between));
   }
   if (top.has("gates")) {
     const json& gates = top.raw("gates");
-    if (!gates.is_array()) top.fail("/gates", "expected an array, got " + ObjectReader::type_name(gates));
+    if (!gates.is_array())
+      top.fail("/gates", "expected an array, got " + ObjectReader::type_name(gates));
     double prev_y = c.start_y_m;
     for (std::size_t gi = 0; gi < gates.size(); ++gi) {
       const std::string ptr = "/gates/" + std::to_string(gi);
@@ -266,21 +302,33 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
       g.y_m = r.number("y");
       const json& pass = r.required("pass");
       const std::string pass_text = pass.is_string() ? pass.get<std::string>() : "";
-      if (pass_text == "left") g.pass = GatePass::kLeft;
-      else if (pass_text == "right") g.pass = GatePass::kRight;
-      else if (pass_text == "through") g.pass = GatePass::kThrough;
-      else r.fail(ptr + "/pass", "expected \"left\", \"right\" or \"through\", got " + pass.dump());
+      if (pass_text == "left")
+        g.pass = GatePass::kLeft;
+      else if (pass_text == "right")
+        g.pass = GatePass::kRight;
+      else if (pass_text == "through")
+        g.pass = GatePass::kThrough;
+      else
+        r.fail(ptr + "/pass", "expected \"left\", \"right\" or \"through\", got " + pass.dump());
       g.width_m = r.optional_number("width");
-      if (!inside(g.x_m)) r.fail(ptr + "/x", "gate x " + fmt(g.x_m) + " is outside the corridor " + corridor_text);
+      if (!inside(g.x_m))
+        r.fail(ptr + "/x", "gate x " + fmt(g.x_m) + " is outside the corridor " + corridor_text);
       if (!(g.y_m > prev_y)) {
-        r.fail(ptr + "/y", "gate y " + fmt(g.y_m) + " must be greater than " + fmt(prev_y) + (gi == 0 ? " (the start)" : " (the previous gate)"));
+        r.fail(ptr + "/y", "gate y " + fmt(g.y_m) + " must be greater than " + fmt(prev_y) +
+                               (gi == 0 ? " (the start)" : " (the previous gate)"));
       }
-      if (!(g.y_m < c.finish_y_m)) r.fail(ptr + "/y", "gate y " + fmt(g.y_m) + " must be above the finish (y < " + fmt(c.finish_y_m) + ")");
+      if (!(g.y_m < c.finish_y_m))
+        r.fail(ptr + "/y", "gate y " + fmt(g.y_m) + " must be above the finish (y < " +
+                               fmt(c.finish_y_m) + ")");
       prev_y = g.y_m;
       if (g.width_m) {
-        if (g.pass == GatePass::kThrough) r.fail(ptr + "/width", "a \"through\" gate is a point and takes no width");
-        if (*g.width_m < 0) r.fail(ptr + "/width", "width must not be negative, got " + fmt(*g.width_m));
-        if (!(*g.width_m > c.clearance_m)) r.fail(ptr + "/width", "width (" + fmt(*g.width_m) + ") must exceed the clearance (" + fmt(c.clearance_m) + ")");
+        if (g.pass == GatePass::kThrough)
+          r.fail(ptr + "/width", "a \"through\" gate is a point and takes no width");
+        if (*g.width_m < 0)
+          r.fail(ptr + "/width", "width must not be negative, got " + fmt(*g.width_m));
+        if (!(*g.width_m > c.clearance_m))
+          r.fail(ptr + "/width", "width (" + fmt(*g.width_m) + ") must exceed the clearance (" +
+                                     fmt(c.clearance_m) + ")");
       }
       if (g.pass == GatePass::kThrough) {
         g.line_x_min_m = g.line_x_max_m = g.x_m;
@@ -292,7 +340,9 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
         g.line_x_min_m = g.width_m ? g.x_m - *g.width_m : c.corridor_x_min_m;
       }
       if (!inside(g.line_x_min_m) || !inside(g.line_x_max_m)) {
-        r.fail(g.width_m ? ptr + "/width" : ptr + "/x", "gate line [" + fmt(g.line_x_min_m) + ", " + fmt(g.line_x_max_m) + "] leaves the corridor " + corridor_text);
+        r.fail(g.width_m ? ptr + "/width" : ptr + "/x",
+               "gate line [" + fmt(g.line_x_min_m) + ", " + fmt(g.line_x_max_m) +
+                   "] leaves the corridor " + corridor_text);
       }
       if (g.pass != GatePass::kThrough && !(g.line_x_min_m < g.line_x_max_m)) {
         r.fail(ptr + "/x", "gate line is empty: the pole plus clearance reaches the corridor edge");
@@ -322,7 +372,8 @@ Course load_course(const std::string& path_or_embedded) {
     if (!file) {
       std::string list;
       for (const auto& n : embedded_course_names()) list += (list.empty() ? "" : ", ") + n;
-      throw core::InputError(path_or_embedded, "no embedded course \"" + name + "\" (embedded: " + list + ")");
+      throw core::InputError(path_or_embedded,
+                             "no embedded course \"" + name + "\" (embedded: " + list + ")");
     }
     return parse_course(file->data, "embedded:" + name);
   }

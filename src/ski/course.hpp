@@ -32,12 +32,12 @@ std::optional<SegmentModelKind> parse_segment_model(std::string_view name);
 
 /** One gate: the turning pole, the passing side and the gate line the mesh spans. */
 struct Gate {
-  double x_m = 0;                     ///< pole, across the slope, m
-  double y_m = 0;                     ///< pole, down the fall line, m
+  double x_m = 0;  ///< pole, across the slope, m
+  double y_m = 0;  ///< pole, down the fall line, m
   GatePass pass = GatePass::kRight;
-  std::optional<double> width_m;      ///< gate line length from the pole (absent: corridor edge)
-  double line_x_min_m = 0;            ///< gate line extent (derived), m
-  double line_x_max_m = 0;            ///< m (equal to line_x_min_m for "through")
+  std::optional<double> width_m;  ///< gate line length from the pole (absent: corridor edge)
+  double line_x_min_m = 0;        ///< gate line extent (derived), m
+  double line_x_max_m = 0;        ///< m (equal to line_x_min_m for "through")
 };
 
 /** The skier: friction, drag and how much speed survives a node (paper eq. 22, 27). */
@@ -67,9 +67,9 @@ struct Course {
   double finish_x_min_m = 0, finish_x_max_m = 0, finish_y_m = 0;
   Skier skier;
   TurnPenalty penalty;
-  int columns = 64;       ///< nodes per gate / between / finish row (>= 2)
-  int rows_between = 3;   ///< rows inserted between consecutive key rows (>= 0)
-  double clearance_m = 0; ///< gap between a pole and the first node of its gate line, m
+  int columns = 64;        ///< nodes per gate / between / finish row (>= 2)
+  int rows_between = 3;    ///< rows inserted between consecutive key rows (>= 0)
+  double clearance_m = 0;  ///< gap between a pole and the first node of its gate line, m
   SegmentModelKind model = SegmentModelKind::kClosed;
 };
 

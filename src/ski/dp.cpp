@@ -100,7 +100,8 @@ struct Best {
 /** Turn factor as selects of values computed unconditionally (if-convertible, so the loops
  *  below vectorise); the same value as factor<kP> for kP >= 0. */
 template <int kP>
-[[gnu::always_inline]] inline double factor_select(double c, double upper, double lower, const TurnPenalty& pen) noexcept {
+[[gnu::always_inline]] inline double factor_select(double c, double upper, double lower,
+                                                   const TurnPenalty& pen) noexcept {
   if constexpr (kP == 0) {
     return 1.0;
   } else if constexpr (kP < 0) {
@@ -248,7 +249,8 @@ DpSolution solve_heuristic(const Mesh& mesh, const DpOptions& opt) {
   const int rows = mesh.row_count();
   const int edge_rows = rows - 1;
   std::unique_ptr<SegmentModel> model;
-  if (opt.model == SegmentModelKind::kNumeric) model = make_segment_model(SegmentModelKind::kNumeric);
+  if (opt.model == SegmentModelKind::kNumeric)
+    model = make_segment_model(SegmentModelKind::kNumeric);
   const bool closed = !model;
   const double numeric_tol = opt.numeric_rel_tol;
 
@@ -337,7 +339,8 @@ DpSolution solve_heuristic(const Mesh& mesh, const DpOptions& opt) {
   nodes[static_cast<std::size_t>(rows - 1)] = bj;
   nodes[static_cast<std::size_t>(rows - 2)] = bi;
   for (int e = edge_rows - 1; e >= 1; --e) {
-    const int from = nodes[static_cast<std::size_t>(e)], to = nodes[static_cast<std::size_t>(e + 1)];
+    const int from = nodes[static_cast<std::size_t>(e)],
+              to = nodes[static_cast<std::size_t>(e + 1)];
     const int n_from = mesh.size(e);
     nodes[static_cast<std::size_t>(e - 1)] =
         back[static_cast<std::size_t>(e)][static_cast<std::size_t>(to) * n_from + from];
@@ -417,7 +420,8 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
             if (f == 0) {
               // All of this edge's labels enter at rest: only the fastest can matter.
               const SegmentResult r = sim(0.0);
-              if (r.feasible) buffer.push_back({pl[0].t + r.t_s, r.v1_mps, static_cast<std::uint16_t>(k), 0});
+              if (r.feasible)
+                buffer.push_back({pl[0].t + r.t_s, r.v1_mps, static_cast<std::uint16_t>(k), 0});
               continue;
             }
             for (std::size_t q = 0; q < pl.size(); ++q) {
@@ -431,7 +435,8 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
         }
         pareto_filter(buffer);
         sol.labels += static_cast<std::int64_t>(buffer.size());
-        sol.max_labels_per_edge = std::max<std::int64_t>(sol.max_labels_per_edge, static_cast<std::int64_t>(buffer.size()));
+        sol.max_labels_per_edge = std::max<std::int64_t>(sol.max_labels_per_edge,
+                                                         static_cast<std::int64_t>(buffer.size()));
         cur[idx] = buffer;
       }
     }
@@ -458,8 +463,10 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
   nodes[static_cast<std::size_t>(rows - 2)] = bi;
   std::uint32_t q = 0;
   for (int e = edge_rows - 1; e >= 1; --e) {
-    const int from = nodes[static_cast<std::size_t>(e)], to = nodes[static_cast<std::size_t>(e + 1)];
-    const Label& lab = labels[static_cast<std::size_t>(e)][static_cast<std::size_t>(to) * mesh.size(e) + from][q];
+    const int from = nodes[static_cast<std::size_t>(e)],
+              to = nodes[static_cast<std::size_t>(e + 1)];
+    const Label& lab =
+        labels[static_cast<std::size_t>(e)][static_cast<std::size_t>(to) * mesh.size(e) + from][q];
     nodes[static_cast<std::size_t>(e - 1)] = lab.pred_k;
     q = lab.pred_label;
   }
@@ -476,15 +483,32 @@ double turn_factor(const TurnPenalty& penalty, bool no_elimination, double cos_d
   if (no_elimination) return 1.0;
   // Small integer powers by repeated multiplication, exactly as the DP's specialised loops.
   switch (static_cast<int>(penalty.power)) {
-    case 1: if (penalty.power == 1) return factor<1>(cos_delta, penalty); break;
-    case 2: if (penalty.power == 2) return factor<2>(cos_delta, penalty); break;
-    case 3: if (penalty.power == 3) return factor<3>(cos_delta, penalty); break;
-    case 4: if (penalty.power == 4) return factor<4>(cos_delta, penalty); break;
-    case 5: if (penalty.power == 5) return factor<5>(cos_delta, penalty); break;
-    case 6: if (penalty.power == 6) return factor<6>(cos_delta, penalty); break;
-    case 7: if (penalty.power == 7) return factor<7>(cos_delta, penalty); break;
-    case 8: if (penalty.power == 8) return factor<8>(cos_delta, penalty); break;
-    default: break;
+    case 1:
+      if (penalty.power == 1) return factor<1>(cos_delta, penalty);
+      break;
+    case 2:
+      if (penalty.power == 2) return factor<2>(cos_delta, penalty);
+      break;
+    case 3:
+      if (penalty.power == 3) return factor<3>(cos_delta, penalty);
+      break;
+    case 4:
+      if (penalty.power == 4) return factor<4>(cos_delta, penalty);
+      break;
+    case 5:
+      if (penalty.power == 5) return factor<5>(cos_delta, penalty);
+      break;
+    case 6:
+      if (penalty.power == 6) return factor<6>(cos_delta, penalty);
+      break;
+    case 7:
+      if (penalty.power == 7) return factor<7>(cos_delta, penalty);
+      break;
+    case 8:
+      if (penalty.power == 8) return factor<8>(cos_delta, penalty);
+      break;
+    default:
+      break;
   }
   return factor<-1>(cos_delta, penalty);
 }
@@ -503,7 +527,9 @@ DpSolution simulate_line(const Mesh& mesh, const DpOptions& opt, const std::vect
     const MeshRow& a = mesh.rows[static_cast<std::size_t>(e)];
     const MeshRow& b = mesh.rows[static_cast<std::size_t>(e + 1)];
     const int i = nodes[static_cast<std::size_t>(e)], j = nodes[static_cast<std::size_t>(e + 1)];
-    if (i < 0 || i >= static_cast<int>(a.x_m.size()) || j < 0 || j >= static_cast<int>(b.x_m.size())) return sol;
+    if (i < 0 || i >= static_cast<int>(a.x_m.size()) || j < 0 ||
+        j >= static_cast<int>(b.x_m.size()))
+      return sol;
     const double dx = b.x_m[static_cast<std::size_t>(j)] - a.x_m[static_cast<std::size_t>(i)];
     const double dy = b.y_m - a.y_m;
     const double l = std::sqrt(dx * dx + dy * dy);
@@ -527,7 +553,8 @@ DpSolution simulate_line(const Mesh& mesh, const DpOptions& opt, const std::vect
     pux = ux;
     puy = uy;
   }
-  sol.v_out_mps[static_cast<std::size_t>(rows - 1)] = sol.v_in_mps[static_cast<std::size_t>(rows - 1)];
+  sol.v_out_mps[static_cast<std::size_t>(rows - 1)] =
+      sol.v_in_mps[static_cast<std::size_t>(rows - 1)];
   sol.feasible = true;
   sol.time_s = t;
   return sol;

@@ -15,9 +15,9 @@
  *    predecessor with T = +inf is skipped. cos_delta = uxp * ux + uyp * uy (unit vectors of the
  *    predecessor edge p and this edge); f = 1 if no_elimination or cos_delta >= upper,
  *    cos_delta^power if lower < cos_delta < upper (integer powers 1..8 by repeated
- *    multiplication r = c; r *= c ..., others by pow), else 0; v0 = (carry * V_k) * f. The candidate
- *    T_k + t(v0) replaces the incumbent only if it is STRICTLY smaller, so ties go to the lowest
- *    k. An infeasible simulation is no candidate. No candidate: T = +inf.
+ *    multiplication r = c; r *= c ..., others by pow), else 0; v0 = (carry * V_k) * f. The
+ * candidate T_k + t(v0) replaces the incumbent only if it is STRICTLY smaller, so ties go to the
+ * lowest k. An infeasible simulation is no candidate. No candidate: T = +inf.
  *  - Answer: the last row's edge with the least T, scanning i ascending then j ascending, strict
  *    less-than (ties: lowest (i, j)); traced back through the predecessors.
  *  - Eq. 30 dominance is used only where it is exact: every predecessor whose turn factor is 0

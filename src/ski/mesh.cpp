@@ -31,17 +31,23 @@ MeshRow make_row(RowKind kind, int gate, double y, double x0, double x1, int n) 
 
 std::string_view row_kind_name(RowKind kind) {
   switch (kind) {
-    case RowKind::kStart: return "start";
-    case RowKind::kGate: return "gate";
-    case RowKind::kBetween: return "between";
-    case RowKind::kFinish: return "finish";
+    case RowKind::kStart:
+      return "start";
+    case RowKind::kGate:
+      return "gate";
+    case RowKind::kBetween:
+      return "between";
+    case RowKind::kFinish:
+      return "finish";
   }
   return "between";
 }
 
 Mesh build_mesh(const Course& course, int columns, int rows_between) {
-  if (columns < 2) throw core::InputError("columns", "must be at least 2, got " + std::to_string(columns));
-  if (rows_between < 0) throw core::InputError("rows_between", "must be >= 0, got " + std::to_string(rows_between));
+  if (columns < 2)
+    throw core::InputError("columns", "must be at least 2, got " + std::to_string(columns));
+  if (rows_between < 0)
+    throw core::InputError("rows_between", "must be >= 0, got " + std::to_string(rows_between));
   Mesh mesh;
   mesh.columns = columns;
   mesh.rows_between = rows_between;
@@ -54,13 +60,17 @@ Mesh build_mesh(const Course& course, int columns, int rows_between) {
   keys.push_back({RowKind::kStart, -1, course.start_y_m, course.start_x_m, course.start_x_m});
   for (std::size_t g = 0; g < course.gates.size(); ++g) {
     const Gate& gate = course.gates[g];
-    keys.push_back({RowKind::kGate, static_cast<int>(g), gate.y_m, gate.line_x_min_m, gate.line_x_max_m});
+    keys.push_back(
+        {RowKind::kGate, static_cast<int>(g), gate.y_m, gate.line_x_min_m, gate.line_x_max_m});
   }
-  keys.push_back({RowKind::kFinish, -1, course.finish_y_m, course.finish_x_min_m, course.finish_x_max_m});
-  const double rows = static_cast<double>(keys.size()) + static_cast<double>(keys.size() - 1) * rows_between;
+  keys.push_back(
+      {RowKind::kFinish, -1, course.finish_y_m, course.finish_x_min_m, course.finish_x_max_m});
+  const double rows =
+      static_cast<double>(keys.size()) + static_cast<double>(keys.size() - 1) * rows_between;
   if (rows * columns * columns * 4.0 > kMaxBackPointerBytes) {
-    throw core::InputError("columns", "mesh of " + std::to_string(static_cast<long long>(rows)) + " rows x " +
-                                          std::to_string(columns) + " columns is too large to solve");
+    throw core::InputError("columns", "mesh of " + std::to_string(static_cast<long long>(rows)) +
+                                          " rows x " + std::to_string(columns) +
+                                          " columns is too large to solve");
   }
   for (std::size_t kidx = 0; kidx < keys.size(); ++kidx) {
     const Key& key = keys[kidx];

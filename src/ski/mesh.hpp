@@ -17,11 +17,11 @@ std::string_view row_kind_name(RowKind kind);
 /** One row: all nodes share y; x ascending, evenly spaced over [x_min, x_max], ends included. */
 struct MeshRow {
   RowKind kind = RowKind::kBetween;
-  int gate = -1;           ///< gate index for gate rows, else -1
-  double y_m = 0;          ///< m
-  double x_min_m = 0;      ///< m
-  double x_max_m = 0;      ///< m
-  std::vector<double> x_m; ///< node x, m, ascending (one node when x_min == x_max)
+  int gate = -1;            ///< gate index for gate rows, else -1
+  double y_m = 0;           ///< m
+  double x_min_m = 0;       ///< m
+  double x_max_m = 0;       ///< m
+  std::vector<double> x_m;  ///< node x, m, ascending (one node when x_min == x_max)
 };
 
 /** The whole mesh, rows in downhill order (row 0 is the start, the last row the finish). */

@@ -22,7 +22,8 @@ model::SkiCourseEcho echo(const Course& c) {
   e.start_x = c.start_x_m;
   e.start_y = c.start_y_m;
   for (const Gate& g : c.gates) {
-    e.gates.push_back({g.x_m, g.y_m, std::string(gate_pass_name(g.pass)), g.line_x_min_m, g.line_x_max_m});
+    e.gates.push_back(
+        {g.x_m, g.y_m, std::string(gate_pass_name(g.pass)), g.line_x_min_m, g.line_x_max_m});
   }
   e.finish_x_min = c.finish_x_min_m;
   e.finish_x_max = c.finish_x_max_m;
@@ -118,7 +119,8 @@ class Runner {
 
 model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   if (o.backend != "serial" && o.backend != "opencl" && o.backend != "auto") {
-    throw core::InputError("--backend", "expected serial, opencl or auto, got \"" + o.backend + "\"");
+    throw core::InputError("--backend",
+                           "expected serial, opencl or auto, got \"" + o.backend + "\"");
   }
   const int columns = o.columns.value_or(course.columns);
   const int rows_between = o.rows_between.value_or(course.rows_between);
@@ -126,10 +128,13 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     throw core::InputError("--columns", "must be in [2, 4096], got " + std::to_string(columns));
   }
   if (rows_between < 0 || rows_between > 1000) {
-    throw core::InputError("--rows-between", "must be in [0, 1000], got " + std::to_string(rows_between));
+    throw core::InputError("--rows-between",
+                           "must be in [0, 1000], got " + std::to_string(rows_between));
   }
   for (int c : o.convergence) {
-    if (c < 2 || c > 4096) throw core::InputError("--convergence", "column counts must be in [2, 4096], got " + std::to_string(c));
+    if (c < 2 || c > 4096)
+      throw core::InputError("--convergence",
+                             "column counts must be in [2, 4096], got " + std::to_string(c));
   }
   const SegmentModelKind model_kind = o.model.value_or(course.model);
 
@@ -152,11 +157,17 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
 
   // Progress over every row of every solve, shown only on a terminal.
   std::int64_t total_rows = 0;
-  auto solves_for = [&](const Mesh& m) { return static_cast<std::int64_t>(m.row_count() - 1) * (o.no_elimination ? 1 : 2); };
+  auto solves_for = [&](const Mesh& m) {
+    return static_cast<std::int64_t>(m.row_count() - 1) * (o.no_elimination ? 1 : 2);
+  };
   total_rows += solves_for(mesh) * (o.exact ? 2 : 1);
-  for (int c : o.convergence) total_rows += static_cast<std::int64_t>(build_mesh(course, c, rows_between).row_count() - 1) * 2;
+  for (int c : o.convergence)
+    total_rows +=
+        static_cast<std::int64_t>(build_mesh(course, c, rows_between).row_count() - 1) * 2;
   std::unique_ptr<core::Progress> progress;
-  if (o.progress) progress = std::make_unique<core::Progress>("ski: solving", static_cast<std::uint64_t>(total_rows));
+  if (o.progress)
+    progress =
+        std::make_unique<core::Progress>("ski: solving", static_cast<std::uint64_t>(total_rows));
   std::int64_t rows_done = 0;
   auto with_progress = [&](DpOptions d) {
     if (progress) {

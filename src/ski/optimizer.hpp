@@ -13,15 +13,15 @@ namespace optiline::ski {
 
 /** How to solve a course; unset optionals take the course file's values. */
 struct SolveOptions {
-  std::optional<int> columns;       ///< nodes per row (>= 2)
-  std::optional<int> rows_between;  ///< rows between key rows (>= 0)
-  bool no_elimination = false;      ///< main answer without the turn penalty
-  bool exact = false;               ///< Pareto-label exact mode
+  std::optional<int> columns;             ///< nodes per row (>= 2)
+  std::optional<int> rows_between;        ///< rows between key rows (>= 0)
+  bool no_elimination = false;            ///< main answer without the turn penalty
+  bool exact = false;                     ///< Pareto-label exact mode
   std::optional<SegmentModelKind> model;  ///< segment model (default: the course's)
-  std::string backend = "auto";     ///< serial | opencl | auto
+  std::string backend = "auto";           ///< serial | opencl | auto
   OpenClOptions opencl;
-  std::vector<int> convergence;     ///< column counts to solve for the convergence table
-  bool progress = true;             ///< progress on stderr when it is a terminal
+  std::vector<int> convergence;  ///< column counts to solve for the convergence table
+  bool progress = true;          ///< progress on stderr when it is a terminal
 };
 
 /** Solves `course`: the main line and the no-elimination line (always), plus the convergence

@@ -63,7 +63,9 @@ ClosedSegment ClosedSegment::make(double l_m, double a_mps2, double k_per_m) noe
   return c;
 }
 
-SegmentResult ClosedSegment::evaluate(double v0) const noexcept { return closed_evaluate(*this, v0); }
+SegmentResult ClosedSegment::evaluate(double v0) const noexcept {
+  return closed_evaluate(*this, v0);
+}
 
 SegmentResult simulate_closed(double l_m, double a_mps2, double k_per_m, double v0_mps) noexcept {
   return ClosedSegment::make(l_m, a_mps2, k_per_m).evaluate(v0_mps);

@@ -43,11 +43,11 @@ SegmentResult simulate_numeric(double l_m, double a_mps2, double k_per_m, double
  *  ClosedSegment per edge, evaluated for many entry speeds. */
 struct ClosedSegment {
   double l_m = 0, a_mps2 = 0, k_per_m = 0;
-  double e = 1;         ///< exp(-2 k l)
-  double l2 = 0;        ///< -expm1(-2 k l) / k  (2 l at k = 0)
-  double a_l2 = 0;      ///< a * l2
-  double vt_mps = 0;    ///< terminal speed sqrt(|a| / k) (0 when k = 0 or a = 0)
-  double ekl = 1;       ///< exp(k l)
+  double e = 1;       ///< exp(-2 k l)
+  double l2 = 0;      ///< -expm1(-2 k l) / k  (2 l at k = 0)
+  double a_l2 = 0;    ///< a * l2
+  double vt_mps = 0;  ///< terminal speed sqrt(|a| / k) (0 when k = 0 or a = 0)
+  double ekl = 1;     ///< exp(k l)
   /** Prepares the constants of one segment. */
   static ClosedSegment make(double l_m, double a_mps2, double k_per_m) noexcept;
   /** Same result as simulate_closed(l, a, k, v0). */

@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) courses.push_back(argv[i]);
   if (courses.empty()) courses = {"embedded:gs-unsymmetric", "embedded:gs-unsymmetric-realistic"};
 
-  std::printf("Isolated segment evaluation (closed form: ClosedSegment::evaluate, constants hoisted)\n\n");
+  std::printf(
+      "Isolated segment evaluation (closed form: ClosedSegment::evaluate, constants hoisted)\n\n");
   std::printf("| case                         | closed ns | numeric ns |\n|---|---:|---:|\n");
   isolated("k = 0 (mu = k = 0)", 2.3, 0.0);
   isolated("k = 0.003, a > 0 (realistic)", 2.0, 0.003);
@@ -80,9 +81,11 @@ int main(int argc, char** argv) {
 
   for (const std::string& name : courses) {
     const Course c = load_course(name);
-    std::printf("\n%s (mu = %g, k = %g, rows_between = %d), serial DP with the turn penalty, one core\n\n",
-                c.name.c_str(), c.skier.mu, c.skier.k_per_m, c.rows_between);
-    std::printf("| columns | rows | simulations | wall s | CPU s | M sim/s (CPU) | ns/sim | time s |\n");
+    std::printf(
+        "\n%s (mu = %g, k = %g, rows_between = %d), serial DP with the turn penalty, one core\n\n",
+        c.name.c_str(), c.skier.mu, c.skier.k_per_m, c.rows_between);
+    std::printf(
+        "| columns | rows | simulations | wall s | CPU s | M sim/s (CPU) | ns/sim | time s |\n");
     std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (int cols = 8; cols <= max_columns; cols *= 2) {
       const Mesh m = build_mesh(c, cols, c.rows_between);

@@ -46,7 +46,8 @@ Tiny random_tiny(std::mt19937& rng) {
     gate.y_m = y;
     gate.x_m = std::round(-5 + 10 * u(rng));
     const double side = u(rng);
-    gate.pass = side < 0.5 ? GatePass::kThrough : (side < 0.75 ? GatePass::kRight : GatePass::kLeft);
+    gate.pass =
+        side < 0.5 ? GatePass::kThrough : (side < 0.75 ? GatePass::kRight : GatePass::kLeft);
     gate.line_x_min_m = gate.pass == GatePass::kLeft ? -6 : gate.x_m;
     gate.line_x_max_m = gate.pass == GatePass::kRight ? 6 : gate.x_m;
     c.gates.push_back(gate);
@@ -86,8 +87,8 @@ TEST(BruteForce, RandomTinyMeshesBothModes) {
       ASSERT_TRUE(hs.feasible) << "case " << n;
       EXPECT_GE(hs.time_s, bf.time_s * (1 - 1e-12)) << "case " << n;
       EXPECT_LE(xs.time_s, hs.time_s * (1 + 1e-12)) << "case " << n;
-      const bool path_independent = ne && t.course.skier.mu == 0 && t.course.skier.k_per_m == 0 &&
-                                    t.course.skier.carry == 1;
+      const bool path_independent =
+          ne && t.course.skier.mu == 0 && t.course.skier.k_per_m == 0 && t.course.skier.carry == 1;
       if (path_independent) {
         // Speed depends only on height: min-T per edge is exact.
         EXPECT_NEAR(hs.time_s, bf.time_s, 1e-12 * bf.time_s) << "case " << n;

@@ -46,7 +46,9 @@ void write(const fs::path& p, const std::string& text) { std::ofstream(p) << tex
 TEST(SkiCli, WritesTheResultFile) {
   const fs::path out = out_dir() / "unsym.json";
   fs::remove(out);
-  const CliRun r = run("ski embedded:gs-unsymmetric-realistic --columns 12 --rows-between 1 --backend serial -o " + out.string());
+  const CliRun r = run(
+      "ski embedded:gs-unsymmetric-realistic --columns 12 --rows-between 1 --backend serial -o " +
+      out.string());
   ASSERT_EQ(r.rc, 0);
   EXPECT_TRUE(r.out.empty());
   std::ifstream in(out);
@@ -58,13 +60,16 @@ TEST(SkiCli, WritesTheResultFile) {
 }
 
 TEST(SkiCli, StdoutWithoutOutputOptionAndOptions) {
-  const CliRun r = run("ski embedded:cycloid --columns 8 --rows-between 2 --backend serial --no-elimination --model numeric --convergence 4,8");
+  const CliRun r =
+      run("ski embedded:cycloid --columns 8 --rows-between 2 --backend serial --no-elimination "
+          "--model numeric --convergence 4,8");
   ASSERT_EQ(r.rc, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["parameters"]["model"], "numeric");
   EXPECT_EQ(j["parameters"]["no_elimination"], true);
   EXPECT_EQ(j["convergence"].size(), 2u);
-  const CliRun e = run("ski embedded:cycloid --columns 5 --rows-between 1 --backend serial --exact");
+  const CliRun e =
+      run("ski embedded:cycloid --columns 5 --rows-between 1 --backend serial --exact");
   ASSERT_EQ(e.rc, 0);
   EXPECT_EQ(nlohmann::json::parse(e.out)["parameters"]["exact"], true);
 }
@@ -72,15 +77,21 @@ TEST(SkiCli, StdoutWithoutOutputOptionAndOptions) {
 TEST(SkiCli, BadInputExitsTwoAndWritesNothing) {
   const fs::path dir = out_dir();
   const fs::path bad = dir / "bad.json";
-  write(bad, R"({"format": "optiline-course/1", "slope_deg": 15, "corridor": {"x_min": -5, "x_max": 5},
+  write(bad,
+        R"({"format": "optiline-course/1", "slope_deg": 15, "corridor": {"x_min": -5, "x_max": 5},
     "start": {"x": 0, "y": 0}, "finish": {"x_min": 0, "x_max": 0, "y": 10}, "gates": [{"x": 1, "y": 5, "pass": "right", "width": -1}]})");
   const fs::path out = dir / "must-not-exist.json";
   fs::remove(out);
-  const std::vector<std::string> cases = {"ski " + bad.string(), "ski /nonexistent.json", "ski embedded:nope",
-        "ski embedded:cycloid --columns 1", "ski embedded:cycloid --model euler",
-        "ski embedded:cycloid --backend cuda", "ski embedded:cycloid --rows-between -2",
-        "ski embedded:cycloid --convergence 8,1", "ski embedded:cycloid --exact --backend opencl",
-        "ski embedded:cycloid --columns abc"};
+  const std::vector<std::string> cases = {"ski " + bad.string(),
+                                          "ski /nonexistent.json",
+                                          "ski embedded:nope",
+                                          "ski embedded:cycloid --columns 1",
+                                          "ski embedded:cycloid --model euler",
+                                          "ski embedded:cycloid --backend cuda",
+                                          "ski embedded:cycloid --rows-between -2",
+                                          "ski embedded:cycloid --convergence 8,1",
+                                          "ski embedded:cycloid --exact --backend opencl",
+                                          "ski embedded:cycloid --columns abc"};
   for (const std::string& args : cases) {
     const CliRun r = run(args + " -o " + out.string());
     EXPECT_EQ(r.rc, 2) << args;
@@ -91,7 +102,8 @@ TEST(SkiCli, BadInputExitsTwoAndWritesNothing) {
 TEST(SkiCli, NoFeasibleLineIsNotAnError) {
   const fs::path dir = out_dir();
   const fs::path stuck = dir / "stuck.json";
-  write(stuck, R"({"format": "optiline-course/1", "slope_deg": 5, "corridor": {"x_min": -5, "x_max": 5},
+  write(stuck,
+        R"({"format": "optiline-course/1", "slope_deg": 5, "corridor": {"x_min": -5, "x_max": 5},
     "start": {"x": 0, "y": 0}, "finish": {"x_min": -1, "x_max": 1, "y": 20}, "skier": {"mu": 0.5}})");
   const CliRun r = run("ski " + stuck.string() + " --columns 4 --backend serial");
   ASSERT_EQ(r.rc, 0);

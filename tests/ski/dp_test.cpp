@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "ski/dp.hpp"
-#include "ski/segment_model.hpp"
 #include "ski/mesh.hpp"
+#include "ski/segment_model.hpp"
 #include "ski_test_support.hpp"
 
 namespace optiline::ski {
@@ -139,8 +139,10 @@ Course mirrored(const Course& c) {
     const double lo = g.line_x_min_m;
     g.line_x_min_m = -g.line_x_max_m;
     g.line_x_max_m = -lo;
-    if (g.pass == GatePass::kLeft) g.pass = GatePass::kRight;
-    else if (g.pass == GatePass::kRight) g.pass = GatePass::kLeft;
+    if (g.pass == GatePass::kLeft)
+      g.pass = GatePass::kRight;
+    else if (g.pass == GatePass::kRight)
+      g.pass = GatePass::kLeft;
   }
   return m;
 }

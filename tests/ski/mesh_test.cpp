@@ -18,9 +18,9 @@ TEST(Mesh, NodeCoordinatesOfASmallCourse) {
   ASSERT_EQ(m.row_count(), 9);  // start, b, gate, b, gate, b, gate, b, finish
   EXPECT_EQ(m.columns, 4);
   EXPECT_EQ(m.rows_between, 1);
-  const RowKind kinds[] = {RowKind::kStart, RowKind::kBetween, RowKind::kGate, RowKind::kBetween,
-                           RowKind::kGate, RowKind::kBetween, RowKind::kGate, RowKind::kBetween,
-                           RowKind::kFinish};
+  const RowKind kinds[] = {RowKind::kStart,   RowKind::kBetween, RowKind::kGate,
+                           RowKind::kBetween, RowKind::kGate,    RowKind::kBetween,
+                           RowKind::kGate,    RowKind::kBetween, RowKind::kFinish};
   const double ys[] = {0, 5, 10, 13, 16, 19, 22, 26, 30};
   for (int r = 0; r < 9; ++r) {
     EXPECT_EQ(m.rows[r].kind, kinds[r]) << r;
@@ -29,9 +29,11 @@ TEST(Mesh, NodeCoordinatesOfASmallCourse) {
   EXPECT_EQ(m.rows[0].x_m, (std::vector<double>{1}));
   EXPECT_EQ(m.rows[1].x_m, (std::vector<double>{-6, -2, 2, 6}));
   EXPECT_EQ(m.rows[2].gate, 0);
-  EXPECT_EQ(m.rows[2].x_m, (std::vector<double>{2.5, 2.5 + 2.5 * 1 / 3, 2.5 + 2.5 * 2 / 3, 5}));  // pole+clearance .. pole+width
+  EXPECT_EQ(m.rows[2].x_m, (std::vector<double>{2.5, 2.5 + 2.5 * 1 / 3, 2.5 + 2.5 * 2 / 3,
+                                                5}));  // pole+clearance .. pole+width
   EXPECT_EQ(m.rows[4].gate, 1);
-  EXPECT_EQ(m.rows[4].x_m, (std::vector<double>{-6, -4.5, -3, -1.5}));  // corridor edge .. pole-clearance
+  EXPECT_EQ(m.rows[4].x_m,
+            (std::vector<double>{-6, -4.5, -3, -1.5}));  // corridor edge .. pole-clearance
   EXPECT_EQ(m.rows[6].x_m, (std::vector<double>{0.5}));  // through: one node
   EXPECT_EQ(m.rows[8].x_m, (std::vector<double>{-2, -2 + 4.0 * 1 / 3, -2 + 4.0 * 2 / 3, 2}));
   EXPECT_EQ(m.rows[2].x_min_m, 2.5);

@@ -92,11 +92,13 @@ void sweep(const std::vector<double>& as, const std::vector<double>& ks,
           const double l2 = k > 0 ? -std::expm1(-2 * k * l) / k : 2 * l;
           const double w1 = v0 * v0 * std::exp(-2 * k * l) + a * l2;
           if (std::fabs(w1) < 1e-6 * (v0 * v0 + std::fabs(a) * l2)) continue;
-          ASSERT_EQ(c.feasible, o.feasible) << "a " << a << " k " << k << " l " << l << " v0 " << v0;
+          ASSERT_EQ(c.feasible, o.feasible)
+              << "a " << a << " k " << k << " l " << l << " v0 " << v0;
           if (!c.feasible) continue;
           const double t = static_cast<double>(o.t_s), v1 = static_cast<double>(o.v1_mps);
           EXPECT_NEAR(c.t_s, t, 1e-12 * t) << "a " << a << " k " << k << " l " << l << " v0 " << v0;
-          EXPECT_NEAR(c.v1_mps, v1, 1e-12 * v1) << "a " << a << " k " << k << " l " << l << " v0 " << v0;
+          EXPECT_NEAR(c.v1_mps, v1, 1e-12 * v1)
+              << "a " << a << " k " << k << " l " << l << " v0 " << v0;
           ++*compared;
         }
       }
@@ -106,8 +108,8 @@ void sweep(const std::vector<double>& as, const std::vector<double>& ks,
 
 TEST(SegmentModel, ClosedFormWithin1e12OfHighPrecisionIntegration) {
   int compared = 0;
-  sweep({-2.0, -1e-7, 0.0, 1e-9, 0.7, 2.5}, {0.0, 1e-12, 1e-5, 0.003, 0.05, 0.6},
-        {0.05, 3.0, 40.0}, {0.0, 0.3, 4.0, 25.0}, &compared);
+  sweep({-2.0, -1e-7, 0.0, 1e-9, 0.7, 2.5}, {0.0, 1e-12, 1e-5, 0.003, 0.05, 0.6}, {0.05, 3.0, 40.0},
+        {0.0, 0.3, 4.0, 25.0}, &compared);
   EXPECT_GT(compared, 250);
 }
 
@@ -133,7 +135,8 @@ TEST(SegmentModel, ModelObjectsAreInterchangeable) {
   const auto numeric = make_segment_model(SegmentModelKind::kNumeric);
   EXPECT_EQ(closed->kind(), SegmentModelKind::kClosed);
   EXPECT_EQ(numeric->kind(), SegmentModelKind::kNumeric);
-  const SegmentResult a = closed->simulate(10, 1.2, 0.01, 3), b = numeric->simulate(10, 1.2, 0.01, 3);
+  const SegmentResult a = closed->simulate(10, 1.2, 0.01, 3),
+                      b = numeric->simulate(10, 1.2, 0.01, 3);
   EXPECT_NEAR(a.t_s, b.t_s, 1e-10 * a.t_s);
 }
 

@@ -25,7 +25,10 @@ double cycloid_time(double x, double y, double slope_deg, double g) {
   double lo = 1e-9, hi = 2 * M_PI - 1e-9;
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if ((mid - std::sin(mid)) / (1 - std::cos(mid)) < x / y) lo = mid; else hi = mid;
+    if ((mid - std::sin(mid)) / (1 - std::cos(mid)) < x / y)
+      lo = mid;
+    else
+      hi = mid;
   }
   const double th = 0.5 * (lo + hi);
   const double r = y / (1 - std::cos(th));
