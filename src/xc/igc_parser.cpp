@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <type_traits>
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
@@ -27,11 +28,20 @@ constexpr std::int64_t kDayS = 86400;
  *  rest, so a file with 50 000 duplicate fixes does not produce a 5 MB report. */
 class DiagnosticSink {
  public:
-  void add(const std::string& kind, std::int64_t line, const char* severity, std::string message) {
-    Kind& k = kinds_[kind];
+  /** `message` is a string or a callable returning one; a callable is only called for listed
+   *  lines, which keeps files with tens of thousands of dropped fixes fast. */
+  template <class Message>
+  void add(std::string_view kind, std::int64_t line, const char* severity, Message&& message) {
+    auto it = kinds_.find(kind);
+    if (it == kinds_.end()) it = kinds_.emplace(std::string(kind), Kind{}).first;
+    Kind& k = it->second;
     ++k.count;
     if (k.count <= kMaxDiagnosticsPerKind) {
-      out_.push_back({line, severity, std::move(message)});
+      if constexpr (std::is_invocable_v<Message>) {
+        out_.push_back({line, severity, message()});
+      } else {
+        out_.push_back({line, severity, std::string(std::forward<Message>(message))});
+      }
     } else {
       if (k.first_hidden == 0) {
         k.first_hidden = line;
@@ -62,7 +72,7 @@ class DiagnosticSink {
     std::int64_t first_hidden = 0, last_hidden = 0;
     std::string severity;
   };
-  std::map<std::string, Kind> kinds_;  // ordered: deterministic summary order
+  std::map<std::string, Kind, std::less<>> kinds_;  // ordered: deterministic summary order
   std::vector<model::XcDiagnostic> out_;
 };
 
@@ -178,6 +188,8 @@ class Parser {
     if (text_.size() >= 3 && text_.substr(0, 3) == "\xEF\xBB\xBF") text_.remove_prefix(3);
     sniff();
     igc_.path = path_;
+    // A B record is 35 bytes or more: this bound avoids regrowing the fix arrays.
+    cands_.reserve(std::min(kMaxIgcFixes, text_.size() / 35 + 1));
     split_lines();
     if (igc_.b_records == 0) {
       if (!saw_igc_record_) {
@@ -465,9 +477,10 @@ class Parser {
       if (cands_.empty() || f.t_s > cands_.back().fix.t_s) break;
       const Candidate& last = cands_.back();
       if (f.t_s == last.fix.t_s) {
-        sink_.add("duplicate time", line_no_, "info",
-                  "duplicate time " + hms(raw_s) + ": fix dropped (the first one, line " +
-                      std::to_string(last.fix.igc_line) + ", is kept)");
+        sink_.add("duplicate time", line_no_, "info", [&] {
+          return "duplicate time " + hms(raw_s) + ": fix dropped (the first one, line " +
+                 std::to_string(last.fix.igc_line) + ", is kept)";
+        });
         return;
       }
       // Backward. A midnight rollover: the previous fix late in the evening, this one early in the
@@ -497,9 +510,10 @@ class Parser {
           continue;
         }
       }
-      sink_.add("time goes backward", line_no_, "warning",
-                "time " + hms(raw_s) + " is before the previous fix's " + hms(last.raw_s) +
-                    " (line " + std::to_string(last.fix.igc_line) + "): fix dropped");
+      sink_.add("time goes backward", line_no_, "warning", [&] {
+        return "time " + hms(raw_s) + " is before the previous fix's " + hms(last.raw_s) +
+               " (line " + std::to_string(last.fix.igc_line) + "): fix dropped";
+      });
       return;
     }
     if (cands_.size() >= kMaxIgcFixes) {
