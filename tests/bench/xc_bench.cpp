@@ -18,6 +18,16 @@
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
 
+namespace {
+/** User + system CPU time of this process, ms (the machine may be shared: wall time lies). */
+double cpu_ms() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return (ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1e3 +
+         (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e3;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace optiline;
   std::vector<std::string> rules = xc::builtin_rule_names();
@@ -46,9 +56,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_xc [--rules a,b] [--repeat N] [--max-time S] FLIGHT.igc...\n");
     return 2;
   }
-  std::vector<double> all_ms;
-  std::printf("%-36s %-14s %7s %-28s %9s %-8s %9s %9s\n", "file", "rules", "fixes", "best",
-              "score", "status", "nodes", "ms");
+  std::vector<double> all_ms, all_cpu_ms;
+  std::printf("%-36s %-14s %7s %-28s %9s %-8s %9s %9s %9s\n", "file", "rules", "fixes", "best",
+              "score", "status", "nodes", "ms", "cpu_ms");
   for (const std::string& f : files) {
     xc::IgcFile igc;
     try {
@@ -62,28 +72,34 @@ int main(int argc, char** argv) {
       const xc::RuleSet rs = xc::load_rules(r);
       xc::ScoreOptions o;
       o.max_time_s = max_time_s;
-      double best_ms = 1e300;
+      double best_ms = 1e300, best_cpu_ms = 1e300;
       model::XcScore s;
       for (int k = 0; k < repeat; ++k) {
+        const double c0 = cpu_ms();
         const auto t0 = std::chrono::steady_clock::now();
         s = xc::score_flight(igc, rs, o);
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         best_ms = std::min(best_ms, ms);
+        best_cpu_ms = std::min(best_cpu_ms, cpu_ms() - c0);
       }
       all_ms.push_back(best_ms);
-      std::printf("%-36s %-14s %7lld %-28s %9.2f %-8s %9lld %9.1f\n", base.c_str(), r.c_str(),
+      all_cpu_ms.push_back(best_cpu_ms);
+      std::printf("%-36s %-14s %7lld %-28s %9.2f %-8s %9lld %9.1f %9.1f\n", base.c_str(), r.c_str(),
                   static_cast<long long>(s.stats.fixes), s.best.type.c_str(), s.best.score,
-                  s.status.c_str(), static_cast<long long>(s.nodes), best_ms);
+                  s.status.c_str(), static_cast<long long>(s.nodes), best_ms, best_cpu_ms);
       std::fflush(stdout);
     }
   }
   std::sort(all_ms.begin(), all_ms.end());
+  std::sort(all_cpu_ms.begin(), all_cpu_ms.end());
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   if (!all_ms.empty()) {
-    std::printf("runs %zu  median %.1f ms  max %.1f ms  peak RSS %.1f MB\n", all_ms.size(),
-                all_ms[all_ms.size() / 2], all_ms.back(), ru.ru_maxrss / 1024.0);
+    std::printf("runs %zu  wall median %.1f ms max %.1f ms  cpu median %.1f ms max %.1f ms  "
+                "peak RSS %.1f MB\n",
+                all_ms.size(), all_ms[all_ms.size() / 2], all_ms.back(),
+                all_cpu_ms[all_cpu_ms.size() / 2], all_cpu_ms.back(), ru.ru_maxrss / 1024.0);
   }
   return 0;
 }

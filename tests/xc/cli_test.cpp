@@ -2,6 +2,7 @@
 // for the peer harness, the search trace, limits and the exit code of bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -39,14 +40,14 @@ std::string triangle_igc() {
   return o.str();
 }
 
-struct Run {
+struct CliRun {
   int rc;
   std::string out;
 };
 
-Run run(const std::string& args) {
+CliRun run(const std::string& args) {
   const fs::path dir = OPTILINE_TEST_OUT;
-  const std::string cmd = std::string(OPTILINE_BINARY) + " " + args + " > " +
+  const std::string cmd = std::string(OPTILINE_BINARY) + " xc " + args + " > " +
                           (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string();
   const int status = std::system(cmd.c_str());
   std::ifstream in(dir / "stdout.txt");
@@ -95,7 +96,7 @@ TEST_F(XcCli, WritesTheScoreJson) {
 }
 
 TEST_F(XcCli, CompactLineForThePeerHarness) {
-  const Run r = run(igc_ + " --rules fai --compact");
+  const CliRun r = run(igc_ + " --rules fai --compact");
   ASSERT_EQ(r.rc, 0);
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -110,7 +111,7 @@ TEST_F(XcCli, CompactLineForThePeerHarness) {
 
 TEST_F(XcCli, TraceSearchAndLimits) {
   const std::string trace = (dir_ / "trace.json").string();
-  const Run r = run(igc_ + " --rules ffvl --trace-search " + trace + " --max-nodes 2 --all-types");
+  const CliRun r = run(igc_ + " --rules ffvl --trace-search " + trace + " --max-nodes 2 --all-types");
   ASSERT_EQ(r.rc, 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j["search"].is_object());
