@@ -295,17 +295,17 @@ __kernel void ski_dp_row(
 }
 
 // Throughput probe for the benchmark (tests/bench/ski_opencl_bench.cpp): the segment function
-// alone, per_item entry speeds on VW segments per work item, summed so nothing is optimised
-// away. Measures the machine's cost of one simulation as the DP's kernel vectorises it.
+// alone, per_item entry speeds (steps of dv m/s) on VW segments per work item, summed so nothing
+// is optimised away. Measures the machine's cost of one simulation as the DP's kernel vectorises it.
 __kernel void ski_segment_throughput(const int per_item, const double l, const double a,
-                                     const double k, __global double* out) {
+                                     const double k, const double dv, __global double* out) {
   const int q = get_global_id(0) * VW;
   const realv lanes = TO_REAL(LANES);
   Segment s = segment_make(l + 1e-3 * ((realv)(q & 63) + lanes), (realv)a, (realv)k);
   segment_prepare_rest(&s);
   realv acc = (realv)0.0;
   for (int m = 0; m < per_item; ++m) {
-    const realv v0 = 0.05 * (realv)(m & 255) + 1e-3 * lanes;
+    const realv v0 = dv * (realv)(m & 255) + 1e-3 * lanes;
     realv v1;
     const realv t = segment_time_dp(&s, v0, &v1);
     acc += t + v1;

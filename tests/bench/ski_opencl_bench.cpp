@@ -107,14 +107,14 @@ void bench_course(const std::string& spec, const std::vector<int>& columns, int 
 }
 
 /** Host: the serial engine's inlined closed form on one core, ns per evaluation. */
-double host_ns_per_eval(double a, double k) {
+double host_ns_per_eval(double l, double a, double k, double dv) {
   const int segments = 64, per = 1 << 16;
   double acc = 0;
   const auto t0 = Clock::now();
   for (int s = 0; s < segments; ++s) {
-    const ski::ClosedSegment cs = ski::ClosedSegment::make(10 + 1e-3 * s, a, k);
+    const ski::ClosedSegment cs = ski::ClosedSegment::make(l + 1e-3 * s, a, k);
     for (int m = 0; m < per; ++m) {
-      const ski::SegmentResult r = ski::closed_evaluate(cs, 0.05 * (m & 255));
+      const ski::SegmentResult r = ski::closed_evaluate(cs, dv * (m & 255) + 1e-3 * (m & 7));
       acc += r.t_s + r.v1_mps;
     }
   }
@@ -124,7 +124,7 @@ double host_ns_per_eval(double a, double k) {
 }
 
 /** Device: the kernel's segment function over many work items, ns per evaluation. */
-double device_ns_per_eval(cl::Runtime& rt, double a, double k) {
+double device_ns_per_eval(cl::Runtime& rt, double l, double a, double k, double dv) {
   const int vw = rt.device().kind == cl::DeviceKind::kCpu
                      ? static_cast<int>(rt.device().double_vector_width)
                      : 1;
@@ -138,13 +138,13 @@ double device_ns_per_eval(cl::Runtime& rt, double a, double k) {
   const cl_int per = 1 << 10;
   cl::Buffer out(OPTILINE_CL_CHECK_ERR(
       err, clCreateBuffer(rt.context(), CL_MEM_WRITE_ONLY, items * sizeof(double), nullptr, &err)));
-  const double l = 10;
   cl_mem out_mem = out.get();
   OPTILINE_CL_CHECK(clSetKernelArg(kernel.get(), 0, sizeof per, &per));
   OPTILINE_CL_CHECK(clSetKernelArg(kernel.get(), 1, sizeof l, &l));
   OPTILINE_CL_CHECK(clSetKernelArg(kernel.get(), 2, sizeof a, &a));
   OPTILINE_CL_CHECK(clSetKernelArg(kernel.get(), 3, sizeof k, &k));
-  OPTILINE_CL_CHECK(clSetKernelArg(kernel.get(), 4, sizeof out_mem, &out_mem));
+  OPTILINE_CL_CHECK(clSetKernelArg(kernel.get(), 4, sizeof dv, &dv));
+  OPTILINE_CL_CHECK(clSetKernelArg(kernel.get(), 5, sizeof out_mem, &out_mem));
   double best = 1e300;
   for (int r = 0; r < 4; ++r) {
     const auto t0 = Clock::now();
@@ -193,17 +193,20 @@ int main(int argc, char** argv) {
                 rt.device().driver_version.c_str());
     for (const auto& c : courses) bench_course(c, columns, serial_max, repeat, clo);
 
+    // Segments like the DP's (rows about 2.7 m apart, beta about 25 deg), entry speeds over the
+    // range the DP sees: 0-12.75 m/s frictionless, 0-5.1 m/s (around terminal speed) with drag.
+    std::printf("\n### Segment simulation in isolation (3 m segment, cos(beta) = 0.9)\n\n");
     std::printf(
-        "\n### Segment simulation in isolation (10 m segment, entry speeds 0-12.75 m/s)\n\n");
-    std::printf(
-        "| model | host, 1 core (ns/eval) | device, all cores (ns/eval) |\n|---|---:|---:|\n");
+        "| model | entry speeds (m/s) | host, 1 core (ns/eval) | device, all cores "
+        "(ns/eval) |\n|---|---|---:|---:|\n");
     const double alpha = 15 * M_PI / 180;
     const double a_free = 9.81 * std::sin(alpha) * 0.9;
     const double a_fric = 9.81 * (std::sin(alpha) * 0.9 - 0.12 * std::cos(alpha));
-    std::printf("| mu = k = 0 | %.2f | %.2f |\n", host_ns_per_eval(a_free, 0),
-                device_ns_per_eval(rt, a_free, 0));
-    std::printf("| mu = 0.12, k = 0.05 | %.2f | %.2f |\n", host_ns_per_eval(a_fric, 0.05),
-                device_ns_per_eval(rt, a_fric, 0.05));
+    std::printf("| mu = k = 0 | 0-12.75 | %.2f | %.2f |\n", host_ns_per_eval(3, a_free, 0, 0.05),
+                device_ns_per_eval(rt, 3, a_free, 0, 0.05));
+    std::printf("| mu = 0.12, k = 0.05 | 0-5.1 | %.2f | %.2f |\n",
+                host_ns_per_eval(3, a_fric, 0.05, 0.02),
+                device_ns_per_eval(rt, 3, a_fric, 0.05, 0.02));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_ski_opencl: %s\n", e.what());
     return 3;
