@@ -68,9 +68,32 @@ TEST(FlightDetect, CarRideIsNotAFlight) {
 TEST(FlightDetect, SignalLossInFlightIsOneFlight) {
   const IgcFile f = load("signal-loss.igc");
   ASSERT_EQ(f.flights.size(), 1u);
-  EXPECT_TRUE(has_diag(f, "taken as signal loss, one flight") ||
-              has_diag(f, "the flight ends at the first fix after the gap"));
+  EXPECT_TRUE(has_diag(f,
+                       "no fixes for 301 s (10:06:39 to 10:11:40) while flying, 3.0 km apart: "
+                       "taken as signal loss, one flight"));
   EXPECT_GT(f.fixes[f.flights[0].last].t_s - f.fixes[f.flights[0].first].t_s, 900);
+}
+
+TEST(FlightDetect, LandingDuringAGapEndsAtTheFirstFixAfterIt) {
+  // Gliding, then the logger is silent for 20 minutes and comes back standing 8 km on: the pilot
+  // landed in the gap (igc-xc-score counts that last position too, e.g. its discontinuity.igc).
+  std::vector<optiline::xc::Fix> f;
+  auto add = [&](std::int64_t t, double lon, double alt) {
+    optiline::xc::Fix x;
+    x.lat_deg = 46, x.lon_deg = lon, x.t_s = t, x.pressure_alt_m = alt,
+    x.igc_line = static_cast<std::int64_t>(f.size()) + 1;
+    f.push_back(x);
+  };
+  for (int k = 0; k < 60; ++k) add(k, 8.0, 1500);
+  for (int k = 0; k < 300; ++k) add(60 + k, 8.0 + k * 1.3e-4, 1500 - k);
+  for (int k = 0; k < 60; ++k) add(1560 + k, 8.15, 600);
+  const auto d = optiline::xc::detect_flights(f, true);
+  ASSERT_EQ(d.flights.size(), 1u);
+  EXPECT_EQ(d.flights[0].last, 360u);
+  bool said = false;
+  for (const auto& x : d.diagnostics)
+    said |= x.message.find("the flight ends at the first fix after the gap") != std::string::npos;
+  EXPECT_TRUE(said);
 }
 
 TEST(FlightDetect, NoTakeoffMeansTheWholeTrack) {

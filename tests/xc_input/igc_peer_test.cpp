@@ -54,6 +54,22 @@ double iou(double a0, double a1, double b0, double b1) {
 
 }  // namespace
 
+TEST(IgcPeerFlights, EveryFileParsesWithoutWarnings) {
+  if (!fs::exists(kPeer / "flights")) GTEST_SKIP() << "no peer data at " << kPeer;
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(kPeer / "flights")) {
+    if (e.path().extension() != ".igc") continue;
+    SCOPED_TRACE(e.path().filename().string());
+    ++files;
+    const IgcFile igc = optiline::xc::read_igc(e.path());
+    EXPECT_GE(igc.fixes.size(), 200u);
+    EXPECT_FALSE(igc.date.empty());
+    for (const auto& d : igc.diagnostics)
+      EXPECT_NE(d.severity, "warning") << d.line << ": " << d.message;
+  }
+  EXPECT_GE(files, 33u);
+}
+
 TEST(IgcPeerFlights, ParseAndMatchPeerTrim) {
   if (!fs::exists(kPeer / "expected.json")) GTEST_SKIP() << "no peer data at " << kPeer;
   std::ifstream in(kPeer / "expected.json");
@@ -68,10 +84,10 @@ TEST(IgcPeerFlights, ParseAndMatchPeerTrim) {
     const IgcFile igc = optiline::xc::parse_igc(text, file.string());
     const auto peer = peer_filtered(text);
     ASSERT_EQ(static_cast<std::int64_t>(peer.size()), e.at("filtered").get<std::int64_t>());
-    // Ours drops what the peer drops plus backward times, 0/0 positions and spikes: never more
-    // fixes than the peer, and within 1% of its count on these files.
-    EXPECT_LE(igc.fixes.size(), peer.size());
-    EXPECT_GE(static_cast<double>(igc.fixes.size()), 0.99 * static_cast<double>(peer.size()));
+    // Ours drops what the peer drops plus backward times, 0/0 positions and spikes, none of which
+    // these files have: the same fixes.
+    EXPECT_EQ(igc.fixes.size(), peer.size());
+    EXPECT_TRUE(igc.spikes.empty());
     EXPECT_EQ(igc.b_records, e.at("fixes").get<std::int64_t>());
     ASSERT_FALSE(igc.flights.empty());
     ASSERT_LT(igc.default_flight, igc.flights.size());
