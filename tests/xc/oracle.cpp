@@ -61,6 +61,20 @@ std::vector<CandidateScore> oracle_best(const RuleSet& rules, BruteQueries& q) {
         for (std::int64_t a = 0; a < n; ++a) {
           for (std::int64_t b = a; b < n; ++b) {
             for (std::int64_t c = b; c < n; ++c) {
+              // Skip only what provably cannot beat the best so far: the unrounded sum of the
+              // raw legs (no penalty, no cylinders) times the multiplier, plus more than any
+              // rounding can add (half a unit per leg and for the final rounding, at most 0.1).
+              const double raw = ty.kind == FlightKind::kOpenDistance
+                                     ? q.furthest_before(a).first + q.distance_km(a, b) +
+                                           q.distance_km(b, c) + q.furthest_after(c).first
+                                     : q.distance_km(a, b) + q.distance_km(b, c) + q.distance_km(c, a);
+              if (best[t].valid && (raw + 0.03) * ty.multiplier + 0.1 < best[t].score) continue;
+              if (ty.kind == FlightKind::kTriangle && ty.min_leg_fraction > 0) {
+                // a leg rounds up by at most 0.005 and the distance down by at most 0.07
+                const double shortest =
+                    std::min({q.distance_km(a, b), q.distance_km(b, c), q.distance_km(c, a)});
+                if (shortest + 0.005 < ty.min_leg_fraction * (raw - 0.07)) continue;
+              }
               offer(t, ty.kind == FlightKind::kOpenDistance ? score_open(rules, ty, q, a, b, c)
                                                              : score_triangle(rules, ty, q, a, b, c));
             }

@@ -116,6 +116,19 @@ TEST(XcSolver, MatchesOracleOnThinnedPeerFlights) {
   if (!any) GTEST_SKIP() << "peer flights not found under " << OPTILINE_SHARED_DIR;
 }
 
+TEST(XcSolver, MatchesOracleOnThePeersCounterexamples) {
+  // igc-xc-score reports "optimal" below the true best on marcourt.igc (FFVL free distance: its
+  // bound rounds the total while the score rounds each leg) and on tri.igc thinned to every 5th
+  // fix (FFVL FAI triangle: its 28% test compares a rounded with an unrounded sum).
+  const auto marcourt = thinned_peer_flight("marcourt.igc", 1000);  // the whole flight
+  const auto tri = thinned_peer_flight("tri.igc", 4514 / 5);
+  if (marcourt.empty() || tri.empty()) GTEST_SKIP() << "peer flights not found";
+  for (const std::string& r : builtin_rule_names()) expect_matches_oracle("marcourt", marcourt, load_rules(r));
+  RuleSet fai_only = load_rules("ffvl");
+  fai_only.types = {fai_only.types[2]};  // the FAI triangle alone: O(n^3) on ~860 fixes
+  expect_matches_oracle("tri/5", tri, fai_only);
+}
+
 TEST(XcSolver, TreeQueriesMatchBruteForce) {
   for (geo::EarthModel m : {geo::EarthModel::kFaiSphere, geo::EarthModel::kWgs84}) {
     auto tracks = test::synthetic_tracks(700);
