@@ -1,5 +1,7 @@
 optiline_module(ski DEPS optiline_core optiline_model optiline_cl optiline_examples)
 # sqrt() without the errno side path and comparisons that may be speculated, so the DP's
 # predecessor loops if-convert and vectorise. Neither flag changes a computed value (no
-# reassociation, no contraction): only errno and floating-point exception flags are given up.
-target_compile_options(optiline_ski PRIVATE -fno-math-errno -fno-trapping-math)
+# reassociation): only errno and floating-point exception flags are given up. No contraction into
+# FMA either (g++ contracts in C++ whenever FMA is available), so the vectorised loops, their AVX2
+# clones and closed_evaluate() stay bit-identical.
+target_compile_options(optiline_ski PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)

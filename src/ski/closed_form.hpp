@@ -12,8 +12,8 @@ namespace optiline::ski {
  *  One argument halving, atanh(z) = 2 atanh(y) with y = z / (1 + sqrt(1 - z^2)) <= 0.268, then
  *  the series sum y^(2n) / (2n + 1) to n = 14 (next term < 4e-18 relative). No 0/0 at z = 0. */
 [[gnu::always_inline]] inline double atanh_over(double z) noexcept {
-  const double h = 1 + std::sqrt(1 - z * z);
-  const double y = z / h;
+  const double inv_h = 1 / (1 + std::sqrt(1 - z * z));
+  const double y = z * inv_h;
   const double u = y * y;
   double p = 1.0 / 29;
   p = p * u + 1.0 / 27;
@@ -30,7 +30,16 @@ namespace optiline::ski {
   p = p * u + 1.0 / 5;
   p = p * u + 1.0 / 3;
   p = p * u + 1.0;
-  return (2 / h) * p;
+  return (2 * inv_h) * p;
+}
+
+/** L2 R / s of the a > 0, k > 0 case with a single division: with rho = E (vt + v0) / (vt + v1),
+ *  R = (vt + v0) / (vt + rho v0) = (vt + v0) (vt + v1) / (vt (vt + v1) + E (vt + v0) v0); every
+ *  term is positive, so nothing cancels. */
+[[gnu::always_inline]] inline double drag_base(double e, double l2, double vt, double v0,
+                                               double v1, double s) noexcept {
+  const double sum0 = vt + v0, sum1 = vt + v1;
+  return l2 * sum0 * sum1 / (s * (vt * sum1 + e * sum0 * v0));
 }
 
 /** atan(z)/z for z >= 0. */
@@ -63,9 +72,7 @@ inline SegmentResult closed_evaluate(const ClosedSegment& c, double v0) noexcept
     r.t_s = l2 * v0 / (s * v1);
   } else if (a_mps2 > 0) {
     const double vt = vt_mps;
-    const double rho = e * (vt + v0) / (vt + v1);
-    const double big_r = (vt + v0) / (vt + rho * v0);
-    const double base = l2 * big_r / s;
+    const double base = drag_base(e, l2, vt, v0, v1, s);
     const double z = k_per_m * vt * base;
     if (z < 0.5) {
       r.t_s = base * atanh_over(z);

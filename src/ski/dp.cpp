@@ -143,10 +143,12 @@ inline Best pick(int np, const Scratch& sc) noexcept {
  *  whose atanh argument z reaches 1/2 are redone by closed_evaluate(). Other cases (a <= 0 with
  *  drag) go through closed_evaluate() directly. */
 template <int kP>
-inline Best relax_closed(int np, const double* __restrict tp, const double* __restrict cv,
-                         const double* __restrict upx, const double* __restrict upy, double ux,
-                         double uy, const ClosedSegment& cs, const TurnPenalty& pen,
-                         Scratch& sc) noexcept {
+[[gnu::always_inline]] inline Best relax_closed(int np, const double* __restrict tp,
+                                                const double* __restrict cv,
+                                                const double* __restrict upx,
+                                                const double* __restrict upy, double ux, double uy,
+                                                const ClosedSegment& cs, const TurnPenalty& pen,
+                                                Scratch& sc) noexcept {
   double* __restrict cand = sc.cand.data();
   double* __restrict v1s = sc.v1.data();
   double* __restrict zs = sc.z.data();
@@ -161,9 +163,7 @@ inline Best relax_closed(int np, const double* __restrict tp, const double* __re
       const bool ok = (w1 > 0) & (tp[k] < kInf);
       const double v1 = std::sqrt(ok ? w1 : 1.0);
       const double s = v0 + v1;
-      const double rho = e * (vt + v0) / (vt + v1);
-      const double big_r = (vt + v0) / (vt + rho * v0);
-      const double base = l2 * big_r / s;
+      const double base = drag_base(e, l2, vt, v0, v1, s);
       const double z = kvt * base;
       const double t = base * atanh_over(z < 0.5 ? z : 0.0);
       cand[k] = ok ? tp[k] + t : kInf;
@@ -244,7 +244,8 @@ Best relax_model(int np, const double* tp, const double* cv, const double* upx, 
 
 /** The min-T-per-edge DP (the paper's), templated on the turn-factor power. */
 template <int kP>
-DpSolution solve_heuristic(const Mesh& mesh, const DpOptions& opt) {
+__attribute__((target_clones("avx2", "default"))) DpSolution solve_heuristic(const Mesh& mesh,
+                                                                             const DpOptions& opt) {
   const Physics ph = make_physics(opt);
   const int rows = mesh.row_count();
   const int edge_rows = rows - 1;
