@@ -28,7 +28,7 @@ constexpr std::int64_t kCirclingWindowS = 120;
 constexpr double kCarMedianSpeedMps = 10;
 constexpr double kCarLevelFraction = 0.5;
 constexpr double kCarLevelVerticalMps = -0.3;  // net vertical speed above this: level or climbing
-constexpr std::size_t kExtentSamples = 2000;
+constexpr std::size_t kExtentSamples = 1000;
 
 struct Window {
   double h_mps = 0;      // ground speed (path length / time)

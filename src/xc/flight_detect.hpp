@@ -43,8 +43,8 @@ FlightDetection detect_flights(const std::vector<Fix>& fixes, bool use_pressure_
 std::size_t choose_default_flight(const std::vector<Fix>& fixes,
                                   const std::vector<FlightSegment>& flights);
 
-/** Greatest FAI-sphere distance between two fixes of [first, last], km (exact up to 2000 fixes,
- *  else on an even subsample of 2000, so within one sample spacing of the true extent). */
+/** Greatest FAI-sphere distance between two fixes of [first, last], km (exact up to 1000 fixes,
+ *  else on an even subsample of 1000, so within one sample spacing of the true extent). */
 double segment_extent_km(const std::vector<Fix>& fixes, std::size_t first, std::size_t last);
 
 }  // namespace optiline::xc

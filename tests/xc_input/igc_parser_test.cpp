@@ -111,6 +111,37 @@ TEST(IgcParser, BothDateForms) {
   EXPECT_EQ(diags(g, "not a calendar date").size(), 1u);
 }
 
+TEST(IgcParser, OddDateHeaderSources) {
+  std::string t = kFive;
+  t.replace(t.find("HFDTE160722"), 11, "HPDTE: 160722");  // pilot-entered, with a colon
+  EXPECT_EQ(parse_igc(t, "p").date, "2022-07-16");
+}
+
+TEST(IgcParser, EnlAndMissingExtensions) {
+  std::string t = "AXXX\nHFDTE160722\nI033638ENL3940SIU4142TDS\n";
+  t += "B1000004600000N00800000EA0150001550123071\n";  // ENL 123, SIU 07, TDS 1
+  t += "B1000014600010N00800000EA015010155145608\n";
+  t += "B1000024600020N00800000EA01502015520\n";  // extensions cut short: ENL absent
+  t += "B1000034600030N00800000EA01503015530\n";
+  t += "B1000044600040N00800000EA01504015540\n";
+  const IgcFile f = parse_igc(t, "enl.igc");
+  ASSERT_EQ(f.fixes.size(), 5u);
+  EXPECT_EQ(f.fixes[0].enl, 123);
+  EXPECT_EQ(f.fixes[0].siu, 7);
+  EXPECT_EQ(f.fixes[1].enl, 456);
+  EXPECT_EQ(f.fixes[2].enl, -1);
+  EXPECT_EQ(f.fixes[2].fxa_m, -1);
+  EXPECT_EQ(warnings(f), 0u);
+}
+
+TEST(IgcParser, MalformedIRecordIsIgnored) {
+  std::string t = kFive;
+  t.insert(t.find("B1"), "I02363\n");
+  const IgcFile f = parse_igc(t, "i.igc");
+  EXPECT_EQ(f.fixes.size(), 5u);
+  EXPECT_EQ(diags(f, "I record declares 2 extensions but is too short").size(), 1u);
+}
+
 TEST(IgcParser, HeaderFields) {
   std::string t = kFive;
   t.insert(t.find("B1"),
