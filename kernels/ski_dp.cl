@@ -23,42 +23,57 @@
 #ifndef SKI_DRAG
 #define SKI_DRAG 1  // 0: every segment has k = 0, so the drag branches are compiled out
 #endif
+#ifndef SKI_FLOAT
+#define SKI_FLOAT 0  // 1: single precision (the named "float" option), no cl_khr_fp64 needed
+#endif
 
 #pragma OPENCL FP_CONTRACT OFF
+#if !SKI_FLOAT
 #pragma OPENCL EXTENSION cl_khr_fp64 : enable
+#endif
 
 #define CAT_(a, b) a##b
 #define CAT(a, b) CAT_(a, b)
 
+#if SKI_FLOAT
+typedef float real;  // the float kernel: twice the lanes; the host re-times the line in double
+#define REAL_V float
+#define MASK_T int
+#else
+typedef double real;
+#define REAL_V double
+#define MASK_T long
+#endif
+#define R(x) ((real)(x))  // literals in the kernel's precision
+
 #if VW == 1
-typedef double realv;
-typedef long maskv;
-typedef int intv;
-#define MASK(c) (-(long)(c))  // scalar comparisons give 1/0; make them -1/0 like vectors
+typedef real realv;
+typedef MASK_T maskv;
+#define MASK(c) (-(MASK_T)(c))  // scalar comparisons give 1/0; make them -1/0 like vectors
 #define ANY(c) (c)
 #define LOADV(p) (*(p))
 #define STOREV(v, p) (*(p) = (v))
-#define LANES ((long)0)
+#define LANES ((MASK_T)0)
 #define TO_INT(m) ((int)(m))
-#define TO_REAL(m) ((double)(m))
+#define TO_REAL(m) ((real)(m))
 #else
-typedef CAT(double, VW) realv;
-typedef CAT(long, VW) maskv;
-typedef CAT(int, VW) intv;
+typedef CAT(REAL_V, VW) realv;
+typedef CAT(MASK_T, VW) maskv;
 #define MASK(c) (c)
 #define ANY(c) any(c)
 #define LOADV(p) CAT(vload, VW)(0, (p))
 #define STOREV(v, p) CAT(vstore, VW)((v), 0, (p))
 #define TO_INT(m) CAT(convert_int, VW)(m)
-#define TO_REAL(m) CAT(convert_double, VW)(m)
+#define TO_REAL(m) CAT(CAT(convert_, REAL_V), VW)(m)
+#define LANES_(t) CAT(t, VW)
 #if VW == 2
-#define LANES ((long2)(0, 1))
+#define LANES ((LANES_(MASK_T))(0, 1))
 #elif VW == 4
-#define LANES ((long4)(0, 1, 2, 3))
+#define LANES ((LANES_(MASK_T))(0, 1, 2, 3))
 #elif VW == 8
-#define LANES ((long8)(0, 1, 2, 3, 4, 5, 6, 7))
+#define LANES ((LANES_(MASK_T))(0, 1, 2, 3, 4, 5, 6, 7))
 #elif VW == 16
-#define LANES ((long16)(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
+#define LANES ((LANES_(MASK_T))(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15))
 #else
 #error "VW must be 1, 2, 4, 8 or 16"
 #endif
@@ -81,34 +96,34 @@ inline Segment segment_make(realv l, realv a, realv k) {
   s.l = l;
   s.a = a;
   s.k = k;
-  s.e = (realv)1.0;
-  s.l2 = 2.0 * l;
-  s.vt = (realv)0.0;
-  s.ekl = (realv)1.0;
+  s.e = (realv)(1.0);
+  s.l2 = R(2.0) * l;
+  s.vt = (realv)(0.0);
+  s.ekl = (realv)(1.0);
 #if SKI_DRAG
-  const maskv drag = MASK(k > 0.0);
+  const maskv drag = MASK(k > R(0.0));
   if (ANY(drag)) {
-    s.e = select(s.e, exp(-2.0 * k * l), drag);
-    s.l2 = select(s.l2, -expm1(-2.0 * k * l) / k, drag);
+    s.e = select(s.e, exp(-R(2.0) * k * l), drag);
+    s.l2 = select(s.l2, -expm1(-R(2.0) * k * l) / k, drag);
     s.vt = select(s.vt, sqrt(fabs(a) / k), drag);
     s.ekl = select(s.ekl, exp(k * l), drag);
   }
 #endif
   s.a_l2 = a * s.l2;
   s.t_rest = (realv)INFINITY;
-  s.v1_rest = (realv)0.0;
+  s.v1_rest = (realv)(0.0);
   return s;
 }
 
 // atanh(z)/z for 0 <= z < 1/2 and atan(z)/z for z >= 0, without the 0/0 at z = 0.
 inline realv atanh_over(realv z) {
   const realv z2 = z * z;
-  return select(atanh(z) / z, 1.0 + z2 * (1.0 / 3.0 + z2 * 0.2), MASK(z < 1e-5));
+  return select(atanh(z) / z, R(1.0) + z2 * (R(1.0) / R(3.0) + z2 * R(0.2)), MASK(z < R(1e-5)));
 }
 
 inline realv atan_over(realv z) {
   const realv z2 = z * z;
-  return select(atan(z) / z, 1.0 - z2 * (1.0 / 3.0 - z2 * 0.2), MASK(z < 1e-5));
+  return select(atan(z) / z, R(1.0) - z2 * (R(1.0) / R(3.0) - z2 * R(0.2)), MASK(z < R(1e-5)));
 }
 
 // Time over each lane's segment from entry speed v0 (m/s); INFINITY where the skier stops
@@ -117,28 +132,28 @@ inline realv atan_over(realv z) {
 // branches become selects, and a branch is evaluated only when some lane takes it.
 inline realv segment_time_impl(const Segment* s, realv v0, realv* v1_out, const int rest_known) {
   const realv w1 = v0 * v0 * s->e + s->a_l2;
-  const maskv ok = MASK(w1 > 0.0) & ~(MASK(v0 <= 0.0) & MASK(s->a <= 0.0));
+  const maskv ok = MASK(w1 > R(0.0)) & ~(MASK(v0 <= R(0.0)) & MASK(s->a <= R(0.0)));
   const realv v1 = sqrt(w1);
   const realv sum = v0 + v1;
   realv t = s->l2 / sum;  // k = 0: (v1 - v0) / a, and l / v0 at a = 0
 #if SKI_DRAG
-  const maskv drag = MASK(s->k > 0.0) & ok;
+  const maskv drag = MASK(s->k > R(0.0)) & ok;
   if (ANY(drag)) {
     const realv k = s->k, vt = s->vt;
-    const maskv a_zero = drag & MASK(s->a == 0.0);
-    const maskv a_pos = drag & MASK(s->a > 0.0);
-    const maskv a_neg = drag & MASK(s->a < 0.0);
+    const maskv a_zero = drag & MASK(s->a == R(0.0));
+    const maskv a_pos = drag & MASK(s->a > R(0.0));
+    const maskv a_neg = drag & MASK(s->a < R(0.0));
     t = select(t, s->l2 * v0 / (sum * v1), a_zero);
     if (ANY(a_pos)) {
       const realv rho = s->e * (vt + v0) / (vt + v1);
       const realv r = (vt + v0) / (vt + rho * v0);
       const realv base = s->l2 * r / sum;
       const realv z = k * vt * base;
-      const maskv small = MASK(z < 0.5);
+      const maskv small = MASK(z < R(0.5));
       // A start from rest (v0 = 0: a sharp turn, turn factor 0) is the common case of z >= 1/2;
       // its value is the same for every predecessor and was computed once per edge.
-      const maskv big = a_pos & ~small & (rest_known ? ~MASK(v0 == 0.0) : (maskv)(-1));
-      realv tp = (realv)0.0;
+      const maskv big = a_pos & ~small & (rest_known ? ~MASK(v0 == R(0.0)) : (maskv)(-1));
+      realv tp = (realv)(0.0);
       if (ANY(a_pos & small)) tp = base * atanh_over(z);
       if (ANY(big)) {
         // Near z = 1 atanh is ill-conditioned: use the hyperbolic angle instead, with
@@ -146,11 +161,11 @@ inline realv segment_time_impl(const Segment* s, realv v0, realv* v1_out, const 
         const maskv below = MASK(v0 < vt), above = MASK(v0 > vt);
         realv tb = s->l / vt;  // at terminal speed
         if (ANY(big & below)) {
-          const realv p0 = 0.5 * log1p(2.0 * v0 / (vt - v0));
+          const realv p0 = R(0.5) * log1p(R(2.0) * v0 / (vt - v0));
           tb = select(tb, (acosh(cosh(p0) * s->ekl) - p0) / (k * vt), below);
         }
         if (ANY(big & above)) {
-          const realv q0 = 0.5 * log1p(2.0 * vt / (v0 - vt));
+          const realv q0 = R(0.5) * log1p(R(2.0) * vt / (v0 - vt));
           tb = select(tb, (asinh(sinh(q0) * s->ekl) - q0) / (k * vt), above);
         }
         tp = select(tp, tb, big);
@@ -167,7 +182,7 @@ inline realv segment_time_impl(const Segment* s, realv v0, realv* v1_out, const 
     }
   }
 #endif
-  *v1_out = select((realv)0.0, v1, ok);
+  *v1_out = select((realv)(0.0), v1, ok);
   return select((realv)INFINITY, t, ok);
 }
 
@@ -179,7 +194,7 @@ inline realv segment_time(const Segment* s, realv v0, realv* v1_out) {
 // Fills t_rest / v1_rest: the full evaluation at v0 = 0, once per edge.
 inline void segment_prepare_rest(Segment* s) {
   realv v1;
-  s->t_rest = segment_time(s, (realv)0.0, &v1);
+  s->t_rest = segment_time(s, (realv)(0.0), &v1);
   s->v1_rest = v1;
 }
 
@@ -189,16 +204,16 @@ inline void segment_prepare_rest(Segment* s) {
 inline realv segment_time_dp(const Segment* s, realv v0, realv* v1_out) {
   realv v1;
   const realv t = segment_time_impl(s, v0, &v1, 1);
-  const maskv rest = MASK(v0 == 0.0);
+  const maskv rest = MASK(v0 == R(0.0));
   *v1_out = select(v1, s->v1_rest, rest);
   return select(t, s->t_rest, rest);
 }
 
 // Batch evaluation of the segment function, for tests against SKI.md's vectors and a
 // high-accuracy quadrature. Structure of arrays, n a multiple of VW: (l, a, k, v0) -> (t, v1).
-__kernel void ski_segment_eval(__global const double* l, __global const double* a,
-                               __global const double* k, __global const double* v0,
-                               __global double* t_out, __global double* v1_out) {
+__kernel void ski_segment_eval(__global const real* l, __global const real* a,
+                               __global const real* k, __global const real* v0,
+                               __global real* t_out, __global real* v1_out) {
   const int q = get_global_id(0) * VW;
   const Segment s = segment_make(LOADV(l + q), LOADV(a + q), LOADV(k + q));
   realv v1;
@@ -209,7 +224,7 @@ __kernel void ski_segment_eval(__global const double* l, __global const double* 
 
 // Turn factor f(cos delta) of paper eq. 29. Integer powers 1..8 (power_int > 0) by repeated
 // multiplication and other powers by pow(), exactly as the serial engine's factor<kP>.
-inline realv turn_factor(realv c, double upper, double lower, int power_int, double power) {
+inline realv turn_factor(realv c, real upper, real lower, int power_int, real power) {
   realv r;
   if (power_int > 0) {
     r = c;
@@ -217,8 +232,8 @@ inline realv turn_factor(realv c, double upper, double lower, int power_int, dou
   } else {
     r = pow(c, (realv)power);
   }
-  r = select(r, (realv)0.0, ~MASK(c > lower));
-  return select(r, (realv)1.0, MASK(c >= upper));
+  r = select(r, (realv)(0.0), ~MASK(c > lower));
+  return select(r, (realv)(1.0), MASK(c >= upper));
 }
 
 // One DP row (paper Algorithm 4): edge (i, j) from node i of row r to node j of row r+1 takes
@@ -231,32 +246,32 @@ inline realv turn_factor(realv c, double upper, double lower, int power_int, dou
 // cos(beta) = dy/l, cos(delta) = dot of the unit vectors, a = g sin(alpha) cos(beta) - g mu
 // cos(alpha).
 __kernel void ski_dp_row(
-    __global const double* restrict x, const int off_cur, const int off_next, const int n_prev,
+    __global const real* restrict x, const int off_cur, const int off_next, const int n_prev,
     const int n_cur, const int n_next, const int stride_cur, const int stride_next,
-    const double y_cur, const double y_next, __global const double* restrict t_prev,
-    __global const double* restrict cv_prev, __global const double* restrict ux_prev,
-    __global const double* restrict uy_prev, __global double* restrict t_out,
-    __global double* restrict cv_out, __global double* restrict ux_out,
-    __global double* restrict uy_out, __global int* restrict back, const int back_off,
+    const real y_cur, const real y_next, __global const real* restrict t_prev,
+    __global const real* restrict cv_prev, __global const real* restrict ux_prev,
+    __global const real* restrict uy_prev, __global real* restrict t_out,
+    __global real* restrict cv_out, __global real* restrict ux_out,
+    __global real* restrict uy_out, __global int* restrict back, const int back_off,
     __global uint* restrict sims, const int sims_off, const int first_row, const int no_elimination,
-    const double g_sin_alpha, const double g_mu_cos_alpha, const double k_drag, const double carry,
-    const double upper, const double lower, const int power_int, const double power) {
+    const real g_sin_alpha, const real g_mu_cos_alpha, const real k_drag, const real carry,
+    const real upper, const real lower, const int power_int, const real power) {
   const int j0 = get_global_id(0) * VW;
   const int i = get_global_id(1);
   if (i >= n_cur) return;  // padding of the i range (no barrier below, so this is allowed)
-  const double xi = x[off_cur + i];
+  const real xi = x[off_cur + i];
   const realv dx = LOADV(x + off_next + j0) - xi;
-  const double dy = y_next - y_cur;
+  const real dy = y_next - y_cur;
   const realv l = sqrt(dx * dx + dy * dy);
   const realv ux = dx / l, uy = dy / l;
   Segment s = segment_make(l, g_sin_alpha * uy - g_mu_cos_alpha, (realv)k_drag);
   realv best_t = (realv)INFINITY;
-  realv best_v = (realv)0.0;
+  realv best_v = (realv)(0.0);
   maskv best_k = (maskv)(-1);
   uint evaluated = 0;
   if (first_row) {
     realv v1;
-    const realv t = segment_time(&s, (realv)0.0, &v1);
+    const realv t = segment_time(&s, (realv)(0.0), &v1);
     evaluated = 1;
     const maskv ok = MASK(t < INFINITY);
     best_t = t;
@@ -266,9 +281,9 @@ __kernel void ski_dp_row(
     segment_prepare_rest(&s);
     for (int k = 0; k < n_prev; ++k) {
       const int p = k * stride_cur + i;
-      const double tk = t_prev[p];
+      const real tk = t_prev[p];
       if (!(tk < INFINITY)) continue;
-      realv f = (realv)1.0;
+      realv f = (realv)(1.0);
       if (!no_elimination)
         f = turn_factor(ux_prev[p] * ux + uy_prev[p] * uy, upper, lower, power_int, power);
       const realv v0 = cv_prev[p] * f;
@@ -297,15 +312,15 @@ __kernel void ski_dp_row(
 // Throughput probe for the benchmark (tests/bench/ski_opencl_bench.cpp): the segment function
 // alone, per_item entry speeds (steps of dv m/s) on VW segments per work item, summed so nothing
 // is optimised away. Measures the machine's cost of one simulation as the DP's kernel vectorises it.
-__kernel void ski_segment_throughput(const int per_item, const double l, const double a,
-                                     const double k, const double dv, __global double* out) {
+__kernel void ski_segment_throughput(const int per_item, const real l, const real a,
+                                     const real k, const real dv, __global real* out) {
   const int q = get_global_id(0) * VW;
   const realv lanes = TO_REAL(LANES);
-  Segment s = segment_make(l + 1e-3 * ((realv)(q & 63) + lanes), (realv)a, (realv)k);
+  Segment s = segment_make(l + R(1e-3) * ((realv)(q & 63) + lanes), (realv)a, (realv)k);
   segment_prepare_rest(&s);
-  realv acc = (realv)0.0;
+  realv acc = (realv)(0.0);
   for (int m = 0; m < per_item; ++m) {
-    const realv v0 = dv * (realv)(m & 255) + 1e-3 * lanes;
+    const realv v0 = dv * (realv)(m & 255) + R(1e-3) * lanes;
     realv v1;
     const realv t = segment_time_dp(&s, v0, &v1);
     acc += t + v1;

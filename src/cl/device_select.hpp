@@ -35,6 +35,7 @@ struct DeviceDescription {
   std::uint64_t max_work_group_size = 0;  ///< CL_DEVICE_MAX_WORK_GROUP_SIZE
   std::uint32_t compute_units = 0;        ///< CL_DEVICE_MAX_COMPUTE_UNITS
   std::uint32_t double_vector_width = 1;  ///< CL_DEVICE_PREFERRED_VECTOR_WIDTH_DOUBLE
+  std::uint32_t float_vector_width = 1;   ///< CL_DEVICE_PREFERRED_VECTOR_WIDTH_FLOAT
   cl_platform_id platform_id = nullptr;   ///< null in descriptions built by tests
   cl_device_id device_id = nullptr;       ///< null in descriptions built by tests
 };

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "cl/check.hpp"
@@ -92,16 +93,17 @@ Layout make_layout(const Mesh& mesh, int vw) {
 
 /** Checks the device limits and sizes the back-pointer ring; refuses a mesh whose single row
  *  does not fit. `cap_bytes` (tests) lowers the limits. */
-void plan_memory(Layout& lay, int rows, const cl::DeviceDescription& dev, std::uint64_t cap_bytes) {
+void plan_memory(Layout& lay, int rows, const cl::DeviceDescription& dev, std::uint64_t cap_bytes,
+                 std::size_t real_bytes) {
   std::uint64_t max_alloc = dev.max_alloc_bytes;
   std::uint64_t global = dev.global_mem_bytes;
   if (cap_bytes > 0) {
     max_alloc = std::min(max_alloc, cap_bytes);
     global = std::min(global, cap_bytes);
   }
-  const std::uint64_t value_bytes = lay.cells * sizeof(double);
+  const std::uint64_t value_bytes = lay.cells * real_bytes;
   // Two rows (ping-pong) of four values: T, carry * V, and the unit direction.
-  const std::uint64_t fixed = 8 * value_bytes + lay.x_size * sizeof(double) +
+  const std::uint64_t fixed = 8 * value_bytes + lay.x_size * real_bytes +
                               static_cast<std::uint64_t>(rows) * lay.max_nodes * sizeof(cl_uint);
   const std::uint64_t row_back = lay.cells * sizeof(cl_int);
   if (value_bytes > max_alloc || fixed + row_back > global)
@@ -122,54 +124,32 @@ void plan_memory(Layout& lay, int rows, const cl::DeviceDescription& dev, std::u
   lay.chunk_rows = static_cast<std::size_t>(std::max<std::uint64_t>(chunk, 1));
 }
 
-int pick_vector_width(const cl::DeviceDescription& dev, int requested) {
+int pick_vector_width(const cl::DeviceDescription& dev, int requested, bool single) {
   int vw = requested;
   if (vw == 0)
-    vw = dev.kind == cl::DeviceKind::kCpu ? static_cast<int>(dev.double_vector_width) : 1;
+    vw = dev.kind == cl::DeviceKind::kCpu
+             ? static_cast<int>(single ? dev.float_vector_width : dev.double_vector_width)
+             : 1;
   for (int ok : {16, 8, 4, 2, 1})
     if (vw >= ok) return ok;
   return 1;
 }
 
-}  // namespace
-
-DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
-                           const OpenClOptions& cl_options, model::BackendInfo& info) {
-  if (options.model != SegmentModelKind::kClosed)
-    throw core::DeviceError(
-        "the OpenCL kernel implements the closed-form segment model only; the numeric model "
-        "runs on the serial backend");
-  if (options.exact) {
-    // Exact mode keeps a Pareto set of labels of unbounded size per edge, merged and pruned per
-    // predecessor: a fixed-shape kernel would need a label cap (and so could lose the optimum).
-    // It runs serially, and says so once.
-    static const bool warned = [] {
-      core::warn(
-          "exact mode (Pareto labels) runs on the serial backend: its per-edge label sets have "
-          "no fixed size for an OpenCL kernel");
-      return true;
-    }();
-    (void)warned;
-    info.used = "serial";
-    info.fallback_reason =
-        "exact mode (Pareto labels per edge) runs serially: the label sets have no fixed size";
-    return solve_dp_serial(mesh, options);
-  }
+/** The DP on the device in precision Real (double: exact parity; float: the named fast option,
+ *  whose line is re-timed in double). */
+template <typename Real>
+DpSolution run_dp(const Mesh& mesh, const DpOptions& options, const OpenClOptions& cl_options,
+                  model::BackendInfo& info) {
+  constexpr bool kFloat = std::is_same_v<Real, float>;
   const int rows = mesh.row_count();
-  if (rows < 2) throw core::InputError("", "the mesh needs at least two rows");
-  if (cl_options.vector_width != 0 && cl_options.vector_width != 1 &&
-      cl_options.vector_width != 2 && cl_options.vector_width != 4 &&
-      cl_options.vector_width != 8 && cl_options.vector_width != 16)
-    throw core::InputError("--cl-vector-width", "must be 0 (auto), 1, 2, 4, 8 or 16, got " +
-                                                    std::to_string(cl_options.vector_width));
-
-  cl::Runtime& rt = cl::Runtime::shared(cl::DeviceRequirements{true, cl_options.device_filter});
+  cl::Runtime& rt = cl::Runtime::shared(cl::DeviceRequirements{!kFloat, cl_options.device_filter});
   const cl::DeviceDescription& dev = rt.device();
-  const int vw = pick_vector_width(dev, cl_options.vector_width);
+  const int vw = pick_vector_width(dev, cl_options.vector_width, kFloat);
   const bool cpu = dev.kind == cl::DeviceKind::kCpu;
   const bool drag = options.skier.k_per_m > 0;
   const std::vector<cl::Define> defines = {{"VW", std::to_string(vw)},
-                                           {"SKI_DRAG", drag ? "1" : "0"}};
+                                           {"SKI_DRAG", drag ? "1" : "0"},
+                                           {"SKI_FLOAT", kFloat ? "1" : "0"}};
   const auto source = cl::load_kernel("ski_dp.cl");
   cl_program program = rt.program(cl::assemble_source(defines, source), kBuildOptions);
   info.used = "opencl";
@@ -178,30 +158,31 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   info.device_type = cl::device_kind_name(dev.kind);
   info.driver_version = dev.driver_version;
   info.build_options = std::string(kBuildOptions) + " -DVW=" + std::to_string(vw) +
-                       " -DSKI_DRAG=" + (drag ? "1" : "0") + " (" + source.name + " " +
+                       " -DSKI_DRAG=" + (drag ? "1" : "0") +
+                       " -DSKI_FLOAT=" + (kFloat ? "1" : "0") + " (" + source.name + " " +
                        source.hash.substr(0, 19) + ")";
-  info.precision = "double";
+  info.precision = kFloat ? "float" : "double";
 
   Layout lay = make_layout(mesh, vw);
-  plan_memory(lay, rows, dev, cl_options.max_device_bytes);
+  plan_memory(lay, rows, dev, cl_options.max_device_bytes, sizeof(Real));
   cl::Kernel kernel(OPTILINE_CL_CHECK_ERR(err, clCreateKernel(program, "ski_dp_row", &err)));
 
   // Node x of every row, each row padded to its stride by repeating its last node.
-  std::vector<double> xs(lay.x_size, 0.0);
+  std::vector<Real> xs(lay.x_size, Real{0});
   for (int r = 0; r < rows; ++r) {
     const auto& row = mesh.rows[static_cast<std::size_t>(r)].x_m;
     for (int q = 0; q < lay.stride[r]; ++q)
       xs[static_cast<std::size_t>(lay.x_offset[r] + q)] =
-          row[static_cast<std::size_t>(std::min(q, lay.n[r] - 1))];
+          static_cast<Real>(row[static_cast<std::size_t>(std::min(q, lay.n[r] - 1))]);
   }
   const std::size_t edge_rows = static_cast<std::size_t>(rows - 1);
   const std::size_t cells = lay.cells;
-  cl::Buffer x_buf = make_buffer(rt, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                                 xs.size() * sizeof(double), xs.data());
+  cl::Buffer x_buf =
+      make_buffer(rt, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, xs.size() * sizeof(Real), xs.data());
   // values[side][q]: q = T, carry * V, ux, uy; side alternates per row (ping-pong).
   cl::Buffer values[2][4];
   for (auto& side : values)
-    for (auto& b : side) b = make_buffer(rt, CL_MEM_READ_WRITE, cells * sizeof(double));
+    for (auto& b : side) b = make_buffer(rt, CL_MEM_READ_WRITE, cells * sizeof(Real));
   cl::Buffer back_buf = make_buffer(rt, CL_MEM_WRITE_ONLY, lay.chunk_rows * cells * sizeof(cl_int));
   std::vector<cl_uint> sims_host(edge_rows * lay.max_nodes, 0);
   cl::Buffer sims_buf = make_buffer(rt, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR,
@@ -210,8 +191,9 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   std::vector<cl_int> back(edge_rows * cells, -1);  // host copy, edge row e at e * cells
   // The serial engine's Physics, computed the same way so both backends see the same bits.
   const double alpha = options.slope_deg * (M_PI / 180.0);
-  const double g_sin_alpha = options.skier.g_mps2 * std::sin(alpha);
-  const double g_mu_cos_alpha = options.skier.g_mps2 * options.skier.mu * std::cos(alpha);
+  const Real g_sin_alpha = static_cast<Real>(options.skier.g_mps2 * std::sin(alpha));
+  const Real g_mu_cos_alpha =
+      static_cast<Real>(options.skier.g_mps2 * options.skier.mu * std::cos(alpha));
   const double p = options.penalty.power;
   const cl_int power_int = (p >= 1 && p <= 8 && p == std::floor(p)) ? static_cast<cl_int>(p) : -1;
   const cl_int no_elim = options.no_elimination ? 1 : 0;
@@ -252,12 +234,12 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   set_arg(kh, kNoElimination, no_elim);
   set_arg(kh, kGSinAlpha, g_sin_alpha);
   set_arg(kh, kGMuCosAlpha, g_mu_cos_alpha);
-  set_arg(kh, kKDrag, options.skier.k_per_m);
-  set_arg(kh, kCarry, options.skier.carry);
-  set_arg(kh, kUpper, options.penalty.upper);
-  set_arg(kh, kLower, options.penalty.lower);
+  set_arg(kh, kKDrag, static_cast<Real>(options.skier.k_per_m));
+  set_arg(kh, kCarry, static_cast<Real>(options.skier.carry));
+  set_arg(kh, kUpper, static_cast<Real>(options.penalty.upper));
+  set_arg(kh, kLower, static_cast<Real>(options.penalty.lower));
   set_arg(kh, kPowerInt, power_int);
-  set_arg(kh, kPower, p);
+  set_arg(kh, kPower, static_cast<Real>(p));
 
   cl_command_queue q = rt.queue();
   QueueDrain drain(q);
@@ -267,7 +249,8 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
     const cl_int n_prev = e == 0 ? 0 : lay.n[e - 1], n_cur = lay.n[e], n_next = lay.n[e + 1];
     const cl_int off_cur = lay.x_offset[e], off_next = lay.x_offset[e + 1];
     const cl_int stride_cur = lay.stride[e], stride_next = lay.stride[e + 1];
-    const double y_cur = mesh.rows[e].y_m, y_next = mesh.rows[e + 1].y_m;
+    const Real y_cur = static_cast<Real>(mesh.rows[e].y_m),
+               y_next = static_cast<Real>(mesh.rows[e + 1].y_m);
     const std::size_t slot = e - chunk_first;
     const cl_int back_off = static_cast<cl_int>(slot * cells);
     const cl_int sims_off = static_cast<cl_int>(e * lay.max_nodes);
@@ -315,10 +298,9 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   const int n_from = lay.n[last], n_end = lay.n[last + 1], end_stride = lay.stride[last + 1];
   const std::size_t n_last =
       static_cast<std::size_t>(n_from) * static_cast<std::size_t>(end_stride);
-  std::vector<double> t_last(n_last);
+  std::vector<Real> t_last(n_last);
   OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, values[last % 2][0].get(), CL_FALSE, 0,
-                                        n_last * sizeof(double), t_last.data(), 0, nullptr,
-                                        nullptr));
+                                        n_last * sizeof(Real), t_last.data(), 0, nullptr, nullptr));
   OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, sims_mem, CL_FALSE, 0,
                                         sims_host.size() * sizeof(cl_uint), sims_host.data(), 0,
                                         nullptr, nullptr));
@@ -327,11 +309,11 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   std::int64_t simulations = 0;
   for (cl_uint sims : sims_host) simulations += sims;
   // Answer: least T over the last row's edges, i then j ascending, strict less (dp.hpp).
-  double best_t = kInf;
+  Real best_t = std::numeric_limits<Real>::infinity();
   int bi = -1, bj = -1;
   for (int i = 0; i < n_from; ++i) {
     for (int j = 0; j < n_end; ++j) {
-      const double t = t_last[static_cast<std::size_t>(i) * end_stride + j];
+      const Real t = t_last[static_cast<std::size_t>(i) * end_stride + j];
       if (t < best_t) {
         best_t = t;
         bi = i;
@@ -354,14 +336,55 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
       throw core::DeviceError("OpenCL DP: broken back-pointer chain at row " + std::to_string(e));
     nodes[e - 1] = k;
   }
-  // Per-node times and speeds from the re-simulation oracle (the same closed form on the host);
-  // the total is the device's own sum, which the parity tests compare with the serial one.
+  // Per-node times and speeds from the re-simulation oracle (the same closed form on the host,
+  // in double). In double precision the total is the device's own sum, which the parity tests
+  // compare with the serial one; the float kernel's line is re-timed exactly by this pass.
   DpSolution sol = simulate_line(mesh, options, nodes);
-  if (!sol.feasible)
+  if (!sol.feasible) {
+    if (kFloat) return none;  // float rounding let an edge on the margin of a stop through
     throw core::DeviceError("OpenCL DP: the chosen line does not re-simulate as feasible");
-  sol.time_s = best_t;
+  }
+  if (!kFloat) sol.time_s = static_cast<double>(best_t);
   sol.simulations = simulations;
   return sol;
+}
+
+}  // namespace
+
+DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
+                           const OpenClOptions& cl_options, model::BackendInfo& info) {
+  if (options.model != SegmentModelKind::kClosed)
+    throw core::DeviceError(
+        "the OpenCL kernel implements the closed-form segment model only; the numeric model "
+        "runs on the serial backend");
+  if (options.exact) {
+    // Exact mode keeps a Pareto set of labels of unbounded size per edge, merged and pruned per
+    // predecessor: a fixed-shape kernel would need a label cap (and so could lose the optimum).
+    // It runs serially, and says so once.
+    static const bool warned = [] {
+      core::warn(
+          "exact mode (Pareto labels) runs on the serial backend: its per-edge label sets have "
+          "no fixed size for an OpenCL kernel");
+      return true;
+    }();
+    (void)warned;
+    info.used = "serial";
+    info.fallback_reason =
+        "exact mode (Pareto labels per edge) runs serially: the label sets have no fixed size";
+    return solve_dp_serial(mesh, options);
+  }
+  if (mesh.row_count() < 2) throw core::InputError("", "the mesh needs at least two rows");
+  if (cl_options.vector_width != 0 && cl_options.vector_width != 1 &&
+      cl_options.vector_width != 2 && cl_options.vector_width != 4 &&
+      cl_options.vector_width != 8 && cl_options.vector_width != 16)
+    throw core::InputError("--cl-vector-width", "must be 0 (auto), 1, 2, 4, 8 or 16, got " +
+                                                    std::to_string(cl_options.vector_width));
+
+  if (cl_options.precision == "float") return run_dp<float>(mesh, options, cl_options, info);
+  if (cl_options.precision != "double" && !cl_options.precision.empty())
+    throw core::InputError("--cl-precision",
+                           "expected double or float, got \"" + cl_options.precision + "\"");
+  return run_dp<double>(mesh, options, cl_options, info);
 }
 
 }  // namespace optiline::ski

@@ -58,8 +58,9 @@ void bench_course(const std::string& spec, const std::vector<int>& columns, int 
               spec.c_str(), course.skier.mu, course.skier.k_per_m, course.rows_between);
   std::printf(
       "| columns | rows | simulations | line time (s) | serial (s) | serial Msim/s |"
-      " OpenCL (s) | OpenCL Msim/s | speed-up | same line | OpenCL 1st call (s) |\n");
-  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|\n");
+      " OpenCL (s) | OpenCL Msim/s | speed-up | same line | OpenCL 1st call (s) |"
+      " float (s) | float Msim/s | float line vs double |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|---:|---:|---:|\n");
   for (int c : columns) {
     const ski::Mesh mesh = ski::build_mesh(course, c, course.rows_between);
     ski::DpOptions o;
@@ -75,12 +76,18 @@ void bench_course(const std::string& spec, const std::vector<int>& columns, int 
     // machine load (this 2-core machine is shared).
     const bool run_serial = c <= serial_max;
     const int reps = c >= 128 ? std::max(1, repeat - 1) : repeat;
-    Timed cl, se;
-    cl.best_s = se.best_s = 1e300;
+    ski::OpenClOptions clf = clo;
+    clf.precision = "float";
+    ski::solve_dp_opencl(mesh, o, clf, info);  // warm-up of the float program
+    Timed cl, se, fl;
+    cl.best_s = se.best_s = fl.best_s = 1e300;
     for (int r = 0; r < reps; ++r) {
       auto t0 = Clock::now();
       cl.sol = ski::solve_dp_opencl(mesh, o, clo, info);
       cl.best_s = std::min(cl.best_s, seconds_since(t0));
+      t0 = Clock::now();
+      fl.sol = ski::solve_dp_opencl(mesh, o, clf, info);
+      fl.best_s = std::min(fl.best_s, seconds_since(t0));
       if (!run_serial) continue;
       t0 = Clock::now();
       se.sol = ski::solve_dp_serial(mesh, o);
@@ -97,11 +104,17 @@ void bench_course(const std::string& spec, const std::vector<int>& columns, int 
                       std::fabs(se.sol.time_s - cl.sol.time_s) <= 1e-9 * se.sol.time_s;
       std::snprintf(same, sizeof same, "%s", eq ? "yes" : "NO");
     }
+    char float_err[32] = "-";
+    if (fl.sol.feasible && cl.sol.feasible)
+      std::snprintf(float_err, sizeof float_err, "%.1e",
+                    (fl.sol.time_s - cl.sol.time_s) / cl.sol.time_s);
     char line_time[32] = "none";
     if (cl.sol.feasible) std::snprintf(line_time, sizeof line_time, "%.4f", cl.sol.time_s);
-    std::printf("| %d | %d | %.0f | %s | %s | %s | %.4f | %.1f | %s | %s | %.3f |\n", c,
-                mesh.row_count(), sims, line_time, serial_s, serial_rate, cl.best_s,
-                sims / cl.best_s / 1e6, speedup, same, first_s);
+    std::printf(
+        "| %d | %d | %.0f | %s | %s | %s | %.4f | %.1f | %s | %s | %.3f | %.4f | %.1f | %s |\n", c,
+        mesh.row_count(), sims, line_time, serial_s, serial_rate, cl.best_s, sims / cl.best_s / 1e6,
+        speedup, same, first_s, fl.best_s,
+        static_cast<double>(fl.sol.simulations) / fl.best_s / 1e6, float_err);
     std::fflush(stdout);
   }
 }

@@ -219,6 +219,42 @@ TEST(DpOpenCl, NumericModelIsRefusedAndExactRunsSerially) {
   EXPECT_EQ(exact.time_s, serial.time_s);
 }
 
+// The float kernel is a separate named option: its line is re-timed in double and may differ
+// from the double line only by near-ties, so its time stays within 1e-4 relative (README states
+// the measured error).
+TEST(DpOpenCl, FloatKernelLineIsReTimedInDoubleAndClose) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  std::vector<Course> courses = {fixed_course(0, 0), fixed_course(0.12, 0.05)};
+  for (const auto& name : embedded_course_names())
+    courses.push_back(load_course("embedded:" + name));
+  for (const auto& c : courses) {
+    for (int vw : {0, 1}) {
+      SCOPED_TRACE(c.name + " VW " + std::to_string(vw));
+      const Mesh mesh = build_mesh(c, std::min(c.columns, 32), c.rows_between);
+      const auto o = options_for(c, false);
+      OpenClOptions clo;
+      clo.precision = "float";
+      clo.vector_width = vw;
+      model::BackendInfo info;
+      const DpSolution f = solve_dp_opencl(mesh, o, clo, info);
+      EXPECT_EQ(info.precision, "float");
+      EXPECT_NE(info.build_options.find("-DSKI_FLOAT=1"), std::string::npos);
+      const DpSolution d = solve_dp_serial(mesh, o);
+      ASSERT_EQ(f.feasible, d.feasible);
+      if (!d.feasible) continue;
+      const DpSolution again = simulate_line(mesh, o, f.nodes);  // the double pass it reports
+      EXPECT_EQ(f.time_s, again.time_s);
+      EXPECT_NEAR(f.time_s, d.time_s, 1e-4 * d.time_s);
+    }
+  }
+  OpenClOptions bad;
+  bad.precision = "half";
+  model::BackendInfo info;
+  const Course c = fixed_course(0, 0);
+  EXPECT_THROW(solve_dp_opencl(build_mesh(c, 4, 0), options_for(c, false), bad, info),
+               core::InputError);
+}
+
 TEST(DpOpenCl, FacadeRunsOpenClWhenAsked) {
   OPTILINE_REQUIRE_OPENCL(rt);
   const Course c = fixed_course(0.12, 0.05);
