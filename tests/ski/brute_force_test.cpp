@@ -65,8 +65,9 @@ Tiny random_tiny(std::mt19937& rng) {
 
 TEST(BruteForce, RandomTinyMeshesBothModes) {
   std::mt19937 rng(seed());
-  int cases = 0, suboptimal = 0, feasible = 0;
-  double worst = 0;
+  // Per mode (0: turn penalty, 1: no elimination): feasible cases, heuristic losses, worst loss.
+  int cases = 0, suboptimal[2] = {0, 0}, feasible[2] = {0, 0};
+  double worst[2] = {0, 0};
   for (int n = 0; n < 450; ++n) {
     const Tiny t = random_tiny(rng);
     const Mesh m = build_mesh(t.course, t.columns, t.rows_between);
@@ -81,7 +82,7 @@ TEST(BruteForce, RandomTinyMeshesBothModes) {
         EXPECT_FALSE(hs.feasible);
         continue;
       }
-      ++feasible;
+      ++feasible[ne];
       // Exact mode is the optimum of the mesh; the heuristic never beats it.
       EXPECT_NEAR(xs.time_s, bf.time_s, 1e-12 * bf.time_s) << "case " << n;
       ASSERT_TRUE(hs.feasible) << "case " << n;
@@ -95,17 +96,19 @@ TEST(BruteForce, RandomTinyMeshesBothModes) {
       }
       const double loss = hs.time_s / bf.time_s - 1;
       if (loss > 1e-12) {
-        ++suboptimal;
-        worst = std::max(worst, loss);
+        ++suboptimal[ne];
+        worst[ne] = std::max(worst[ne], loss);
       }
     }
   }
-  std::printf("heuristic sub-optimal in %d of %d feasible cases (%d solved), worst by %.3f%%\n",
-              suboptimal, feasible, cases, 100 * worst);
-  RecordProperty("heuristic_suboptimal", suboptimal);
-  RecordProperty("feasible_cases", feasible);
-  EXPECT_GT(feasible, 400);
-  EXPECT_GT(suboptimal, 0);  // the heuristic is a heuristic (SKI.md section 4)
+  std::printf("%d solves; heuristic sub-optimal with the turn penalty in %d of %d feasible "
+              "(worst %.3f%%), without elimination in %d of %d (worst %.3f%%)\n",
+              cases, suboptimal[0], feasible[0], 100 * worst[0], suboptimal[1], feasible[1],
+              100 * worst[1]);
+  RecordProperty("heuristic_suboptimal", suboptimal[0] + suboptimal[1]);
+  RecordProperty("feasible_cases", feasible[0] + feasible[1]);
+  EXPECT_GT(feasible[0] + feasible[1], 400);
+  EXPECT_GT(suboptimal[0] + suboptimal[1], 0);  // the heuristic is a heuristic (SKI.md section 4)
 }
 
 TEST(BruteForce, DefaultModeProvablySubOptimalExactModeOptimal) {
