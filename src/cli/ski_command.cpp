@@ -20,6 +20,7 @@ struct SkiArgs {
   std::string model;
   std::string backend = "auto";
   std::string cl_device;
+  std::string cl_precision = "double";
   std::string output;
   std::vector<int> convergence;
 };
@@ -38,6 +39,10 @@ CommandRun configure(CLI::App& app) {
   app.add_option("--model", args->model, "segment model: closed | numeric (default: the course's)");
   app.add_option("--backend", args->backend, "serial | opencl | auto")->default_str("auto");
   app.add_option("--cl-device", args->cl_device, "OpenCL device name substring");
+  app.add_option("--cl-precision", args->cl_precision,
+                 "OpenCL kernel arithmetic: double (same line as serial) | float (faster; the "
+                 "line is re-timed in double)")
+      ->default_str("double");
   app.add_option("--convergence", args->convergence,
                  "also solve these column counts, e.g. 8,16,32,64")
       ->delimiter(',');
@@ -57,6 +62,7 @@ CommandRun configure(CLI::App& app) {
     }
     o.backend = args->backend;
     o.opencl.device_filter = args->cl_device;
+    o.opencl.precision = args->cl_precision;
     o.convergence = args->convergence;
     const model::SkiResult res = ski::solve_course(course, o);
     if (!res.time_s) {
