@@ -63,7 +63,8 @@ Image decode_png(const std::string& png_bytes, const std::string& name) {
   const unsigned char* data = cairo_image_surface_get_data(argb.get());
   const int stride = cairo_image_surface_get_stride(argb.get());
   for (int y = 0; y < h; ++y) {
-    const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    const auto* row =
+        reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
     for (int x = 0; x < w; ++x) {
       const std::uint32_t p = row[x];
       const unsigned a = p >> 24, r = (p >> 16) & 255, g = (p >> 8) & 255, b = p & 255;
@@ -148,7 +149,8 @@ DiffResult compare_images(const Image& actual, const Image& expected, const Diff
 std::string describe(const DiffResult& r, const DiffTolerance& tol) {
   char buf[256];
   if (!r.same_size) {
-    std::snprintf(buf, sizeof buf, "images differ in size (actual %dx%d)", r.diff.width, r.diff.height);
+    std::snprintf(buf, sizeof buf, "images differ in size (actual %dx%d)", r.diff.width,
+                  r.diff.height);
     return buf;
   }
   std::snprintf(buf, sizeof buf,

@@ -25,19 +25,19 @@ std::string encode_png(const Image& image);
 
 /** How close two images must be. */
 struct DiffTolerance {
-  int channel_tol = 0;         ///< largest per-channel difference that still counts as equal
-  double max_fraction = 0.0;   ///< largest fraction of differing pixels that still passes
+  int channel_tol = 0;        ///< largest per-channel difference that still counts as equal
+  double max_fraction = 0.0;  ///< largest fraction of differing pixels that still passes
 };
 
 /** What the comparison measured. */
 struct DiffResult {
   bool same_size = false;
-  std::int64_t pixels = 0;           ///< pixels compared
-  std::int64_t differing = 0;        ///< pixels with some channel beyond channel_tol
-  int max_channel_delta = 0;         ///< largest per-channel difference seen (0-255)
-  double fraction = 0;               ///< differing / pixels
-  bool pass = false;                 ///< same size and fraction <= max_fraction
-  Image diff;                        ///< visualisation: faded actual, differing pixels in red
+  std::int64_t pixels = 0;     ///< pixels compared
+  std::int64_t differing = 0;  ///< pixels with some channel beyond channel_tol
+  int max_channel_delta = 0;   ///< largest per-channel difference seen (0-255)
+  double fraction = 0;         ///< differing / pixels
+  bool pass = false;           ///< same size and fraction <= max_fraction
+  Image diff;                  ///< visualisation: faded actual, differing pixels in red
 };
 
 /** Compares `actual` against `expected`. */

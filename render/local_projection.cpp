@@ -12,7 +12,9 @@ constexpr double kDeg = M_PI / 180.0;
 }  // namespace
 
 LocalProjection::LocalProjection(double lat0_deg, double lon0_deg)
-    : lat0_(lat0_deg), lon0_(lon0_deg), sin0_(std::sin(lat0_deg * kDeg)),
+    : lat0_(lat0_deg),
+      lon0_(lon0_deg),
+      sin0_(std::sin(lat0_deg * kDeg)),
       cos0_(std::cos(lat0_deg * kDeg)) {}
 
 LocalProjection LocalProjection::centred_on(const std::vector<double>& lat_deg,
@@ -35,8 +37,9 @@ void LocalProjection::forward(double lat_deg, double lon_deg, double& x_km, doub
 }
 
 std::string LocalProjection::name() const {
-  return "azimuthal equidistant, centre " + fmt(std::abs(lat0_), 3) + (lat0_ >= 0 ? "° N " : "° S ") +
-         fmt(std::abs(lon0_), 3) + (lon0_ >= 0 ? "° E" : "° W") + ", sphere R 6371 km";
+  return "azimuthal equidistant, centre " + fmt(std::abs(lat0_), 3) +
+         (lat0_ >= 0 ? "° N " : "° S ") + fmt(std::abs(lon0_), 3) + (lon0_ >= 0 ? "° E" : "° W") +
+         ", sphere R 6371 km";
 }
 
 }  // namespace optiline::render

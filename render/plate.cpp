@@ -23,9 +23,9 @@ void check_plate(const Plate& plate) {
 
 cairo_surface_t* render_image(const Plate& plate) {
   check_plate(plate);
-  auto surface = own_surface(
-      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, plate.width_px, plate.height_px),
-      "cairo_image_surface_create for plate " + plate.id);
+  auto surface =
+      own_surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, plate.width_px, plate.height_px),
+                  "cairo_image_surface_create for plate " + plate.id);
   {
     auto cr = own_context(cairo_create(surface.get()), "cairo_create for plate " + plate.id);
     plate.draw(cr.get());
@@ -48,14 +48,14 @@ std::string render_svg(const Plate& plate) {
   check_plate(plate);
   std::string out;
   {
-    auto surface = own_surface(
-        cairo_svg_surface_create_for_stream(append_to_string, &out, plate.width_px,
-                                            plate.height_px),
-        "cairo_svg_surface_create for plate " + plate.id);
+    auto surface = own_surface(cairo_svg_surface_create_for_stream(append_to_string, &out,
+                                                                   plate.width_px, plate.height_px),
+                               "cairo_svg_surface_create for plate " + plate.id);
     cairo_svg_surface_restrict_to_version(surface.get(), CAIRO_SVG_VERSION_1_1);
     cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
     {
-      auto cr = own_context(cairo_create(surface.get()), "cairo_create (SVG) for plate " + plate.id);
+      auto cr =
+          own_context(cairo_create(surface.get()), "cairo_create (SVG) for plate " + plate.id);
       plate.draw(cr.get());
       check_context(cr.get(), "drawing plate " + plate.id + " (SVG)");
     }

@@ -11,11 +11,11 @@ namespace optiline::render {
 
 /** One plate of a result. */
 struct Plate {
-  std::string id;           ///< file stem, e.g. "ski-course"
-  std::string title;        ///< caption in the report
-  std::string description;  ///< one sentence for the report: what the reader sees
-  int width_px = 0;         ///< fixed canvas width, px
-  int height_px = 0;        ///< fixed canvas height, px
+  std::string id;                      ///< file stem, e.g. "ski-course"
+  std::string title;                   ///< caption in the report
+  std::string description;             ///< one sentence for the report: what the reader sees
+  int width_px = 0;                    ///< fixed canvas width, px
+  int height_px = 0;                   ///< fixed canvas height, px
   std::function<void(cairo_t*)> draw;  ///< draws onto a context of the canvas size
 };
 

@@ -30,8 +30,8 @@ void speed_range(const SkiResult& r, double& v_min, double& v_max) {
 
 std::string course_subtitle(const SkiResult& r) {
   const auto& c = r.course;
-  std::string s = "slope " + fmt(c.slope_deg, 1) + "°, μ " + fmt(c.mu, 3) + ", k " +
-                  fmt(c.k, 4) + " 1/m · mesh " + std::to_string(r.mesh.columns) + " columns × " +
+  std::string s = "slope " + fmt(c.slope_deg, 1) + "°, μ " + fmt(c.mu, 3) + ", k " + fmt(c.k, 4) +
+                  " 1/m · mesh " + std::to_string(r.mesh.columns) + " columns × " +
                   std::to_string(r.mesh.rows) + " rows (" + std::to_string(r.mesh.rows_between) +
                   " between key rows) · optimal " + seconds(r.time_s) + ", no elimination " +
                   seconds(r.no_elimination.time_s);
@@ -60,8 +60,10 @@ void stroke_speed_line(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& l
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (std::size_t i = 0; i < line.size(); ++i) {
     const double px = a.px(line[i].y), py = a.py(line[i].x);
-    if (i == 0) cairo_move_to(cr, px, py);
-    else cairo_line_to(cr, px, py);
+    if (i == 0)
+      cairo_move_to(cr, px, py);
+    else
+      cairo_line_to(cr, px, py);
   }
   if (dashed) {
     set_color(cr, {1, 1, 1}, 0.95);
@@ -166,15 +168,14 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
   cairo_stroke(cr);
   // Every mesh node, small and light so that 128 columns read as a texture, not a blot.
   set_color(cr, {0.38, 0.42, 0.50}, 0.55);
-  const double spacing_px =
-      r.mesh.columns > 1 ? std::abs(cy1 - cy0) / (r.mesh.columns - 1) : 10.0;
+  const double spacing_px = r.mesh.columns > 1 ? std::abs(cy1 - cy0) / (r.mesh.columns - 1) : 10.0;
   const double dot_r = std::clamp(spacing_px * 0.28, 0.55, 1.6);
   for (const auto& row : r.mesh.row_list) {
     if (row.y < s.y_from - 1 || row.y > s.y_to + 1) continue;
     const double px = a.px(row.y);
     for (int j = 0; j < row.nodes; ++j) {
-      const double x = row.nodes == 1 ? row.x_min
-                                      : row.x_min + (row.x_max - row.x_min) * j / (row.nodes - 1);
+      const double x =
+          row.nodes == 1 ? row.x_min : row.x_min + (row.x_max - row.x_min) * j / (row.nodes - 1);
       cairo_rectangle(cr, px - dot_r, a.py(x) - dot_r, 2 * dot_r, 2 * dot_r);
     }
   }
@@ -266,15 +267,17 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
     draw_label(cr, area.x + 20, area.y + 20, "No feasible line exists on this mesh",
                {15, true, palette::kBest}, HAlign::kLeft, VAlign::kTop);
   }
-  const double key_y = std::min(height_px - kKeyH + 6,
-                                strips.back().axes.frame.y + strips.back().axes.frame.h + 66);
+  const double key_y =
+      std::min(height_px - kKeyH + 6, strips.back().axes.frame.y + strips.back().axes.frame.h + 66);
   draw_colorbar_h(cr, {area.x, key_y + 22, 300, 14}, v_min, v_max, "speed along both lines (m/s)");
   const std::vector<LegendItem> lines = {
       {"optimal line " + seconds(r.time_s), palette::kInk, LegendMark::kLine, 4},
       {"no elimination " + seconds(r.no_elimination.time_s), palette::kMuted, LegendMark::kDashed,
        2.4},
-      {"mesh node (" + std::to_string(r.mesh.columns) + " per row)", {0.38, 0.42, 0.50},
-       LegendMark::kDot, 1.6},
+      {"mesh node (" + std::to_string(r.mesh.columns) + " per row)",
+       {0.38, 0.42, 0.50},
+       LegendMark::kDot,
+       1.6},
       {"start", palette::kGood, LegendMark::kDot, 5},
   };
   const std::vector<LegendItem> gates = {
@@ -302,8 +305,8 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   cairo_line_to(cr, side_x + 108, ay + 6);
   cairo_close_path(cr);
   cairo_fill(cr);
-  draw_text(cr, side_x + 128, ay, "downhill (fall line)", {12, false, palette::kInk},
-            HAlign::kLeft, VAlign::kMiddle);
+  draw_text(cr, side_x + 128, ay, "downhill (fall line)", {12, false, palette::kInk}, HAlign::kLeft,
+            VAlign::kMiddle);
   draw_text(cr, side_x, ay + 24, "top view at true scale; +x is the skier's right",
             {11, false, palette::kMuted}, HAlign::kLeft, VAlign::kMiddle);
 }
@@ -321,14 +324,18 @@ void plot_series(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& line, R
   for (std::size_t i = 0; i < line.size(); ++i) {
     const double px = a.px(line[i].y);
     if (time) {
-      if (i == 0) cairo_move_to(cr, px, a.py(line[i].t_s));
-      else cairo_line_to(cr, px, a.py(line[i].t_s));
+      if (i == 0)
+        cairo_move_to(cr, px, a.py(line[i].t_s));
+      else
+        cairo_line_to(cr, px, a.py(line[i].t_s));
       continue;
     }
     // Speed arrives at a node and drops there by the turn penalty: a vertical step.
     const double v_in = arrival_speed(line[i]);
-    if (i == 0) cairo_move_to(cr, px, a.py(v_in));
-    else cairo_line_to(cr, px, a.py(v_in));
+    if (i == 0)
+      cairo_move_to(cr, px, a.py(v_in));
+    else
+      cairo_line_to(cr, px, a.py(v_in));
     if (line[i].v_mps != v_in) cairo_line_to(cr, px, a.py(line[i].v_mps));
   }
   set_color(cr, color);
@@ -449,7 +456,8 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
   cairo_move_to(cr, tx, ty + 0.5);
   cairo_line_to(cr, tx + 252, ty + 0.5);
   cairo_stroke(cr);
-  const double row_h = std::min(19.0, (height_px - ty - 60) / std::max<std::size_t>(1, r.splits.size() + 1));
+  const double row_h =
+      std::min(19.0, (height_px - ty - 60) / std::max<std::size_t>(1, r.splits.size() + 1));
   for (const auto& sp : r.splits) {
     ty += row_h;
     std::string gate = "G" + std::to_string(sp.gate + 1);
@@ -483,9 +491,11 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
 void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Mesh convergence: " + r.course.name,
                     "final time against mesh columns m (the paper's Table 1); rows between key "
-                    "rows fixed at " + std::to_string(r.mesh.rows_between));
+                    "rows fixed at " +
+                        std::to_string(r.mesh.rows_between));
   auto pts = r.convergence;
-  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.columns < b.columns; });
+  std::sort(pts.begin(), pts.end(),
+            [](const auto& a, const auto& b) { return a.columns < b.columns; });
   double t_lo = 1e300, t_hi = -1e300;
   for (const auto& p : pts) {
     for (const auto& t : {p.time_s, p.no_elimination_time_s}) {
@@ -530,8 +540,10 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
         continue;
       }
       const double x = a.px(std::log2(std::max(1, p.columns))), y = a.py(*t);
-      if (!open) cairo_move_to(cr, x, y);
-      else cairo_line_to(cr, x, y);
+      if (!open)
+        cairo_move_to(cr, x, y);
+      else
+        cairo_line_to(cr, x, y);
       open = true;
     }
     set_color(cr, color);
@@ -619,12 +631,13 @@ std::vector<Plate> ski_plates(const SkiResult& r, const std::string& prefix) {
   plates.push_back({prefix + "course", "Course and mesh",
                     "Top view at true scale: corridor, poles and gate lines, every mesh node, the "
                     "optimal line and the no-elimination line coloured by speed.",
-                    kSkiCourseW, kSkiCourseH,
-                    [shared](cairo_t* cr) { draw_ski_course(cr, *shared, kSkiCourseW, kSkiCourseH); }});
-  plates.push_back({prefix + "speed", "Speed and elapsed time",
-                    "Speed and elapsed time along the fall line for both lines, with gate splits.",
-                    kSkiSpeedW, kSkiSpeedH,
-                    [shared](cairo_t* cr) { draw_ski_speed(cr, *shared, kSkiSpeedW, kSkiSpeedH); }});
+                    kSkiCourseW, kSkiCourseH, [shared](cairo_t* cr) {
+                      draw_ski_course(cr, *shared, kSkiCourseW, kSkiCourseH);
+                    }});
+  plates.push_back(
+      {prefix + "speed", "Speed and elapsed time",
+       "Speed and elapsed time along the fall line for both lines, with gate splits.", kSkiSpeedW,
+       kSkiSpeedH, [shared](cairo_t* cr) { draw_ski_speed(cr, *shared, kSkiSpeedW, kSkiSpeedH); }});
   if (!r.convergence.empty()) {
     plates.push_back({prefix + "convergence", "Mesh convergence",
                       "Final time against the number of mesh columns.", kSkiConvergenceW,

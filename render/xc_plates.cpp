@@ -124,16 +124,20 @@ void draw_graticule(cairo_t* cr, const MapView& v, const XcScore& s) {
     for (int k = 0; k <= 40; ++k) {
       double x = 0, y = 0;
       v.to_px(la, lon_c - dlon + 2 * dlon * k / 40, x, y);
-      if (k == 0) cairo_move_to(cr, x, y);
-      else cairo_line_to(cr, x, y);
+      if (k == 0)
+        cairo_move_to(cr, x, y);
+      else
+        cairo_line_to(cr, x, y);
     }
   }
   for (double lo : lon_ticks) {
     for (int k = 0; k <= 40; ++k) {
       double x = 0, y = 0;
       v.to_px(lat_c - dlat + 2 * dlat * k / 40, lo, x, y);
-      if (k == 0) cairo_move_to(cr, x, y);
-      else cairo_line_to(cr, x, y);
+      if (k == 0)
+        cairo_move_to(cr, x, y);
+      else
+        cairo_line_to(cr, x, y);
     }
   }
   cairo_stroke(cr);
@@ -152,8 +156,8 @@ void draw_graticule(cairo_t* cr, const MapView& v, const XcScore& s) {
     double x = 0, y = 0;
     v.to_px(lat_c, lo, x, y);
     if (x > v.frame.x + 30 && x < v.frame.x + v.frame.w - 80) {
-      draw_label(cr, x, v.frame.y + 12, fmt(std::abs(lo), od) + (lo >= 0 ? "° E" : "° W"),
-                 st, HAlign::kCenter, VAlign::kMiddle);
+      draw_label(cr, x, v.frame.y + 12, fmt(std::abs(lo), od) + (lo >= 0 ? "° E" : "° W"), st,
+                 HAlign::kCenter, VAlign::kMiddle);
     }
   }
 }
@@ -278,8 +282,10 @@ void draw_solution(cairo_t* cr, const MapView& v, const XcSolution& sol, Rgb col
     v.to_px(sol.turnpoints[i].lat, sol.turnpoints[i].lon, x, y);
     marker(cr, x, y, 6, color);
     if (labels) {
-      draw_label(cr, x + 10, y - 12, "TP" + std::to_string(i + 1) + " " + 
-                 sol.turnpoints[i].time_utc.substr(std::min<std::size_t>(11, sol.turnpoints[i].time_utc.size()), 5),
+      draw_label(cr, x + 10, y - 12,
+                 "TP" + std::to_string(i + 1) + " " +
+                     sol.turnpoints[i].time_utc.substr(
+                         std::min<std::size_t>(11, sol.turnpoints[i].time_utc.size()), 5),
                  {12, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
     }
   }
@@ -311,7 +317,8 @@ std::string pilot_line(const XcScore& s) {
 void frame_border(cairo_t* cr, const Frame& f) {
   set_color(cr, palette::kMuted);
   cairo_set_line_width(cr, 1);
-  cairo_rectangle(cr, std::round(f.x) + 0.5, std::round(f.y) + 0.5, std::round(f.w), std::round(f.h));
+  cairo_rectangle(cr, std::round(f.x) + 0.5, std::round(f.y) + 0.5, std::round(f.w),
+                  std::round(f.h));
   cairo_stroke(cr);
 }
 
@@ -397,8 +404,9 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
     y += 19;
   }
   y += 12;
-  draw_text(cr, sx, y, "track " + fmt(s.stats.track_length_km, 1) + " km, " +
-                           std::to_string(s.stats.fixes) + " fixes",
+  draw_text(cr, sx, y,
+            "track " + fmt(s.stats.track_length_km, 1) + " km, " + std::to_string(s.stats.fixes) +
+                " fixes",
             {11.5, false, palette::kMuted});
   draw_text(cr, sx, y + 18, "max altitude " + fmt(s.stats.max_alt_m, 0) + " m",
             {11.5, false, palette::kMuted});
@@ -409,17 +417,20 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   std::size_t expanded = 0, pruned = 0, solutions = 0;
   if (trace) {
     for (const auto& n : trace->nodes) {
-      if (n.outcome == "expanded") ++expanded;
-      else if (n.outcome == "pruned") ++pruned;
-      else ++solutions;
+      if (n.outcome == "expanded")
+        ++expanded;
+      else if (n.outcome == "pruned")
+        ++pruned;
+      else
+        ++solutions;
     }
   }
-  draw_plate_header(cr, width_px, height_px, "Bounding-rectangle tree and branch and bound: " +
-                                                 pilot_line(s),
-                    "left: boxes of the rectangle tree over the track; right: B&B nodes (sampled: " +
-                        std::to_string(expanded) + " expanded, " + std::to_string(pruned) +
-                        " pruned, " + std::to_string(solutions) + " solutions, of " +
-                        std::to_string(s.nodes) + " expanded in all)");
+  draw_plate_header(
+      cr, width_px, height_px, "Bounding-rectangle tree and branch and bound: " + pilot_line(s),
+      "left: boxes of the rectangle tree over the track; right: B&B nodes (sampled: " +
+          std::to_string(expanded) + " expanded, " + std::to_string(pruned) + " pruned, " +
+          std::to_string(solutions) + " solutions, of " + std::to_string(s.nodes) +
+          " expanded in all)");
   const double gap = 30;
   const double pw = (width_px - 48.0 - gap) / 2;
   const Frame left{24, 84, pw, 540}, right{24 + pw + gap, 84, pw, 540};
@@ -453,8 +464,8 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
       k = std::min(k, depth - 1);
       if (levels.empty() || k > levels.back()) levels.push_back(k);
     }
-    const Rgb level_colors[] = {{0.10, 0.30, 0.70}, {0.05, 0.55, 0.55}, {0.55, 0.35, 0.05},
-                                {0.75, 0.10, 0.45}};
+    const Rgb level_colors[] = {
+        {0.10, 0.30, 0.70}, {0.05, 0.55, 0.55}, {0.55, 0.35, 0.05}, {0.75, 0.10, 0.45}};
     for (std::size_t li = 0; li < levels.size(); ++li) {
       const auto& boxes = trace->tree_levels[levels[li]];
       const Rgb c = level_colors[li % 4];
@@ -464,9 +475,9 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
       set_color(cr, c, 0.85);
       cairo_set_line_width(cr, li == 0 ? 2.4 : 1.6 - 0.25 * static_cast<double>(li));
       cairo_stroke(cr);
-      left_items.push_back({"level " + std::to_string(levels[li]) + ": " +
-                                std::to_string(boxes.size()) + " boxes",
-                            c, LegendMark::kHollowBox, 1.5});
+      left_items.push_back(
+          {"level " + std::to_string(levels[li]) + ": " + std::to_string(boxes.size()) + " boxes",
+           c, LegendMark::kHollowBox, 1.5});
     }
   }
   cairo_restore(cr);
@@ -482,7 +493,9 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
     for (const char* outcome : {"pruned", "expanded", "solution"}) {
       const bool is_pruned = std::string(outcome) == "pruned";
       const bool is_solution = std::string(outcome) == "solution";
-      const Rgb c = is_pruned ? palette::kAccent : is_solution ? palette::kBest : palette::kReference;
+      const Rgb c = is_pruned     ? palette::kAccent
+                    : is_solution ? palette::kBest
+                                  : palette::kReference;
       for (const auto& n : trace->nodes) {
         if (n.outcome != outcome) continue;
         for (const auto& b : n.boxes) box_path(cr, rv, b);
@@ -536,8 +549,10 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
       for (const auto& b : trace->bound_history) {
         const double x = a.px(static_cast<double>(b.node));
         const double y = a.py(series == 0 ? b.upper_bound : b.incumbent);
-        if (first) cairo_move_to(cr, x, y);
-        else cairo_line_to(cr, x, y);
+        if (first)
+          cairo_move_to(cr, x, y);
+        else
+          cairo_line_to(cr, x, y);
         first = false;
       }
       set_color(cr, series == 0 ? palette::kReference : palette::kBest);
@@ -599,8 +614,8 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
       continue;
     }
     draw_text(cr, f.x + 10, f.y + 42,
-              fmt(t->distance_km, 2) + " km × " + fmt(t->multiplier, 2) + " = " +
-                  fmt(t->score, 2) + " points; closing gap " + fmt(t->closing_km, 2) + " km (limit " +
+              fmt(t->distance_km, 2) + " km × " + fmt(t->multiplier, 2) + " = " + fmt(t->score, 2) +
+                  " points; closing gap " + fmt(t->closing_km, 2) + " km (limit " +
                   fmt(t->closing_limit_km, 2) + " km)",
               {12, false, palette::kInk});
     // Leg shares as bars against the 28% line.
@@ -612,7 +627,8 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
       const double y = by + 30 * static_cast<double>(k);
       const auto& leg = t->legs[k];
       const bool ok = leg.percent + 1e-9 >= kFaiMinLegPercent;
-      draw_text(cr, f.x + 10, y + 10, "leg " + std::to_string(k + 1) + ": " + fmt(leg.km, 2) + " km",
+      draw_text(cr, f.x + 10, y + 10,
+                "leg " + std::to_string(k + 1) + ": " + fmt(leg.km, 2) + " km",
                 {12, false, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
       cairo_rectangle(cr, bx, y + 2, bw, 16);
       set_color(cr, palette::kPanel);
@@ -638,8 +654,8 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
               VAlign::kBaseline);
     const bool fai_ok = min_pct + 1e-9 >= kFaiMinLegPercent;
     draw_text(cr, f.x + 10, by + 112,
-              "shortest leg " + fmt(min_pct, 1) + "% " + (fai_ok ? "≥ 28%: meets" : "< 28%: fails") +
-                  " the FAI condition",
+              "shortest leg " + fmt(min_pct, 1) + "% " +
+                  (fai_ok ? "≥ 28%: meets" : "< 28%: fails") + " the FAI condition",
               {13, true, fai_ok ? palette::kGood : palette::kAccent}, HAlign::kLeft,
               VAlign::kMiddle);
   }
@@ -648,12 +664,14 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
 void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Barogram: " + pilot_line(s),
                     "altitude against UTC time; verticals mark the turnpoints and closing points "
-                    "of the best solution (" + solution_line(s.best) + ")");
+                    "of the best solution (" +
+                        solution_line(s.best) + ")");
   const auto& t = s.track;
   const std::size_t n = std::min(t.alt_m.size(), t.t_s.size());
   Axes a;
   a.frame = {100, 100, width_px - 400.0, height_px - 100.0 - 76};
-  double t0 = n ? static_cast<double>(t.t_s.front()) : 0, t1 = n ? static_cast<double>(t.t_s.back()) : 3600;
+  double t0 = n ? static_cast<double>(t.t_s.front()) : 0,
+         t1 = n ? static_cast<double>(t.t_s.back()) : 3600;
   if (!(t1 > t0)) t1 = t0 + 60;
   double y0 = 0, y1 = alt_hi(s);
   y0 = std::max(0.0, alt_lo(s) - 0.05 * (y1 - alt_lo(s)));
@@ -685,15 +703,18 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
   clip_to(cr, a.frame);
   if (n >= 2) {
     cairo_move_to(cr, a.px(static_cast<double>(t.t_s[0])), a.py(y0));
-    for (std::size_t i = 0; i < n; ++i) cairo_line_to(cr, a.px(static_cast<double>(t.t_s[i])), a.py(t.alt_m[i]));
+    for (std::size_t i = 0; i < n; ++i)
+      cairo_line_to(cr, a.px(static_cast<double>(t.t_s[i])), a.py(t.alt_m[i]));
     cairo_line_to(cr, a.px(static_cast<double>(t.t_s[n - 1])), a.py(y0));
     cairo_close_path(cr);
     set_color(cr, {0.55, 0.68, 0.85}, 0.35);
     cairo_fill(cr);
     for (std::size_t i = 0; i < n; ++i) {
       const double x = a.px(static_cast<double>(t.t_s[i])), y = a.py(t.alt_m[i]);
-      if (i == 0) cairo_move_to(cr, x, y);
-      else cairo_line_to(cr, x, y);
+      if (i == 0)
+        cairo_move_to(cr, x, y);
+      else
+        cairo_line_to(cr, x, y);
     }
     set_color(cr, {0.12, 0.30, 0.60});
     cairo_set_line_width(cr, 1.6);
@@ -733,12 +754,15 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
     cairo_restore(cr);
     marker(cr, x, a.py(m.p->alt_m), 4.5, m.color);
     const double ly = a.frame.y + 14 + 18 * static_cast<double>(k % 2);
-    draw_label(cr, x, ly, m.label + " " + m.p->time_utc.substr(std::min<std::size_t>(11, m.p->time_utc.size()), 5),
-               {11.5, true, m.color}, HAlign::kCenter, VAlign::kMiddle);
+    draw_label(
+        cr, x, ly,
+        m.label + " " + m.p->time_utc.substr(std::min<std::size_t>(11, m.p->time_utc.size()), 5),
+        {11.5, true, m.color}, HAlign::kCenter, VAlign::kMiddle);
   }
   // Maximum altitude.
   if (n > 0) {
-    const auto it = std::max_element(t.alt_m.begin(), t.alt_m.begin() + static_cast<std::ptrdiff_t>(n));
+    const auto it =
+        std::max_element(t.alt_m.begin(), t.alt_m.begin() + static_cast<std::ptrdiff_t>(n));
     const auto i = static_cast<std::size_t>(it - t.alt_m.begin());
     const double x = a.px(static_cast<double>(t.t_s[i])), y = a.py(*it);
     cairo_move_to(cr, x, y - 4);
@@ -750,20 +774,23 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
     draw_label(cr, x + 8, y - 16, "max " + fmt(*it, 0) + " m", {11.5, false, palette::kInk},
                HAlign::kLeft, VAlign::kMiddle);
   }
-  draw_legend(cr, a.frame.x + a.frame.w + 24, a.frame.y,
-              {{"altitude (GNSS, or pressure when absent)", {0.12, 0.30, 0.60}, LegendMark::kLine, 1.6},
-               {"turnpoint", palette::kBest, LegendMark::kDashed, 1.5},
-               {"closing point", palette::kAccent, LegendMark::kDashed, 1.5},
-               {"start / finish", palette::kGood, LegendMark::kDashed, 1.5}});
+  draw_legend(
+      cr, a.frame.x + a.frame.w + 24, a.frame.y,
+      {{"altitude (GNSS, or pressure when absent)", {0.12, 0.30, 0.60}, LegendMark::kLine, 1.6},
+       {"turnpoint", palette::kBest, LegendMark::kDashed, 1.5},
+       {"closing point", palette::kAccent, LegendMark::kDashed, 1.5},
+       {"start / finish", palette::kGood, LegendMark::kDashed, 1.5}});
   const auto& st2 = s.stats;
   double ty = a.frame.y + 130;
   const TextStyle fs{12, false, palette::kInk};
   draw_text(cr, a.frame.x + a.frame.w + 24, ty, "Flight", {14, true, palette::kInk});
   ty += 22;
   for (const std::string& line :
-       {"take-off " + st2.takeoff.time_utc.substr(std::min<std::size_t>(11, st2.takeoff.time_utc.size()), 8) +
+       {"take-off " +
+            st2.takeoff.time_utc.substr(std::min<std::size_t>(11, st2.takeoff.time_utc.size()), 8) +
             " UTC at " + fmt(st2.takeoff.alt_m, 0) + " m",
-        "landing " + st2.landing.time_utc.substr(std::min<std::size_t>(11, st2.landing.time_utc.size()), 8) +
+        "landing " +
+            st2.landing.time_utc.substr(std::min<std::size_t>(11, st2.landing.time_utc.size()), 8) +
             " UTC at " + fmt(st2.landing.alt_m, 0) + " m",
         "altitude " + fmt(st2.min_alt_m, 0) + " to " + fmt(st2.max_alt_m, 0) + " m",
         "duration " + fmt(st2.duration_s / 3600, 2) + " h"}) {

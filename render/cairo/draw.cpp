@@ -116,10 +116,14 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double norm = raw / mag;
   double step = 10 * mag;
-  if (norm <= 1.0) step = mag;
-  else if (norm <= 2.0) step = 2 * mag;
-  else if (norm <= 2.5) step = 2.5 * mag;
-  else if (norm <= 5.0) step = 5 * mag;
+  if (norm <= 1.0)
+    step = mag;
+  else if (norm <= 2.0)
+    step = 2 * mag;
+  else if (norm <= 2.5)
+    step = 2.5 * mag;
+  else if (norm <= 5.0)
+    step = 5 * mag;
   const double first = std::ceil(lo / step - 1e-9) * step;
   for (int i = 0; i < 1000; ++i) {
     const double t = first + i * step;
@@ -139,10 +143,14 @@ void nice_range(double& lo, double& hi, int target) {
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double norm = raw / mag;
   double step = 10 * mag;
-  if (norm <= 1.0) step = mag;
-  else if (norm <= 2.0) step = 2 * mag;
-  else if (norm <= 2.5) step = 2.5 * mag;
-  else if (norm <= 5.0) step = 5 * mag;
+  if (norm <= 1.0)
+    step = mag;
+  else if (norm <= 2.0)
+    step = 2 * mag;
+  else if (norm <= 2.5)
+    step = 2.5 * mag;
+  else if (norm <= 5.0)
+    step = 5 * mag;
   lo = std::floor(lo / step + 1e-9) * step;
   hi = std::ceil(hi / step - 1e-9) * step;
 }
@@ -178,8 +186,8 @@ void draw_axes(cairo_t* cr, const Axes& a, const AxesStyle& style) {
     set_color(cr, palette::kPanel);
     cairo_fill(cr);
   }
-  const auto xt =
-      style.x_tick_values.empty() ? nice_ticks(a.x_min, a.x_max, style.x_ticks) : style.x_tick_values;
+  const auto xt = style.x_tick_values.empty() ? nice_ticks(a.x_min, a.x_max, style.x_ticks)
+                                              : style.x_tick_values;
   const auto yt = nice_ticks(std::min(a.y_min, a.y_max), std::max(a.y_min, a.y_max), style.y_ticks);
   const int xd = tick_decimals(xt), yd = tick_decimals(yt);
   cairo_set_line_width(cr, 1);
@@ -198,7 +206,8 @@ void draw_axes(cairo_t* cr, const Axes& a, const AxesStyle& style) {
     cairo_stroke(cr);
   }
   set_color(cr, palette::kMuted);
-  cairo_rectangle(cr, std::round(f.x) + 0.5, std::round(f.y) + 0.5, std::round(f.w), std::round(f.h));
+  cairo_rectangle(cr, std::round(f.x) + 0.5, std::round(f.y) + 0.5, std::round(f.w),
+                  std::round(f.h));
   cairo_stroke(cr);
   const TextStyle tick_style{12, false, palette::kInk};
   for (double t : xt) {
@@ -225,8 +234,8 @@ void draw_axes(cairo_t* cr, const Axes& a, const AxesStyle& style) {
   if (!style.y_label.empty()) {
     double max_w = 0;
     for (double t : yt) {
-      max_w = std::max(max_w, text_width(cr, style.y_format ? style.y_format(t) : fmt(t, yd),
-                                         tick_style));
+      max_w = std::max(max_w,
+                       text_width(cr, style.y_format ? style.y_format(t) : fmt(t, yd), tick_style));
     }
     draw_text(cr, f.x - max_w - 22, f.y + f.h / 2, style.y_label, label_style, HAlign::kCenter,
               VAlign::kBaseline, -M_PI / 2);
@@ -238,53 +247,53 @@ namespace {
 void draw_mark(cairo_t* cr, const LegendItem& it, double mx, double row) {
   const double mw = 30;
   cairo_save(cr);
-    switch (it.mark) {
-      case LegendMark::kLine:
-      case LegendMark::kDashed: {
-        if (it.mark == LegendMark::kDashed) {
-          const double dash[] = {6, 4};
-          cairo_set_dash(cr, dash, 2, 0);
-        }
-        set_color(cr, it.color);
-        cairo_set_line_width(cr, it.width);
-        cairo_move_to(cr, mx, row);
-        cairo_line_to(cr, mx + mw, row);
-        cairo_stroke(cr);
-        break;
+  switch (it.mark) {
+    case LegendMark::kLine:
+    case LegendMark::kDashed: {
+      if (it.mark == LegendMark::kDashed) {
+        const double dash[] = {6, 4};
+        cairo_set_dash(cr, dash, 2, 0);
       }
-      case LegendMark::kDot:
-        set_color(cr, it.color);
-        cairo_arc(cr, mx + mw / 2, row, it.width, 0, 2 * M_PI);
-        cairo_fill(cr);
-        break;
-      case LegendMark::kBox:
-        set_color(cr, it.color, 0.35);
-        cairo_rectangle(cr, mx + 4, row - 6, mw - 8, 12);
-        cairo_fill_preserve(cr);
-        set_color(cr, it.color);
-        cairo_set_line_width(cr, 1.2);
-        cairo_stroke(cr);
-        break;
-      case LegendMark::kHollowBox:
-        set_color(cr, it.color);
-        cairo_set_line_width(cr, 1.5);
-        cairo_rectangle(cr, mx + 4, row - 6, mw - 8, 12);
-        cairo_stroke(cr);
-        break;
-      case LegendMark::kGradient: {
-        auto pat = own_pattern(cairo_pattern_create_linear(mx, 0, mx + mw, 0), "legend gradient");
-        for (int i = 0; i <= 8; ++i) {
-          const Rgb c = colormap(i / 8.0);
-          cairo_pattern_add_color_stop_rgb(pat.get(), i / 8.0, c.r, c.g, c.b);
-        }
-        cairo_set_source(cr, pat.get());
-        cairo_set_line_width(cr, it.width);
-        cairo_move_to(cr, mx, row);
-        cairo_line_to(cr, mx + mw, row);
-        cairo_stroke(cr);
-        break;
-      }
+      set_color(cr, it.color);
+      cairo_set_line_width(cr, it.width);
+      cairo_move_to(cr, mx, row);
+      cairo_line_to(cr, mx + mw, row);
+      cairo_stroke(cr);
+      break;
     }
+    case LegendMark::kDot:
+      set_color(cr, it.color);
+      cairo_arc(cr, mx + mw / 2, row, it.width, 0, 2 * M_PI);
+      cairo_fill(cr);
+      break;
+    case LegendMark::kBox:
+      set_color(cr, it.color, 0.35);
+      cairo_rectangle(cr, mx + 4, row - 6, mw - 8, 12);
+      cairo_fill_preserve(cr);
+      set_color(cr, it.color);
+      cairo_set_line_width(cr, 1.2);
+      cairo_stroke(cr);
+      break;
+    case LegendMark::kHollowBox:
+      set_color(cr, it.color);
+      cairo_set_line_width(cr, 1.5);
+      cairo_rectangle(cr, mx + 4, row - 6, mw - 8, 12);
+      cairo_stroke(cr);
+      break;
+    case LegendMark::kGradient: {
+      auto pat = own_pattern(cairo_pattern_create_linear(mx, 0, mx + mw, 0), "legend gradient");
+      for (int i = 0; i <= 8; ++i) {
+        const Rgb c = colormap(i / 8.0);
+        cairo_pattern_add_color_stop_rgb(pat.get(), i / 8.0, c.r, c.g, c.b);
+      }
+      cairo_set_source(cr, pat.get());
+      cairo_set_line_width(cr, it.width);
+      cairo_move_to(cr, mx, row);
+      cairo_line_to(cr, mx + mw, row);
+      cairo_stroke(cr);
+      break;
+    }
+  }
   cairo_restore(cr);
 }
 }  // namespace
@@ -381,8 +390,7 @@ void draw_colorbar_h(cairo_t* cr, const Frame& f, double v_min, double v_max,
     draw_text(cr, x, f.y + f.h + 8, fmt(t, d), {11.5, false, palette::kInk}, HAlign::kCenter,
               VAlign::kTop);
   }
-  draw_text(cr, f.x, f.y - 8, label, {12.5, true, palette::kInk}, HAlign::kLeft,
-            VAlign::kBaseline);
+  draw_text(cr, f.x, f.y - 8, label, {12.5, true, palette::kInk}, HAlign::kLeft, VAlign::kBaseline);
 }
 
 void draw_scale_bar(cairo_t* cr, double x, double y, double px_per_unit, double max_px,
@@ -416,8 +424,10 @@ void draw_scale_bar(cairo_t* cr, double x, double y, double px_per_unit, double 
 void path_polyline(cairo_t* cr, const std::vector<double>& xs, const std::vector<double>& ys) {
   const std::size_t n = std::min(xs.size(), ys.size());
   for (std::size_t i = 0; i < n; ++i) {
-    if (i == 0) cairo_move_to(cr, xs[i], ys[i]);
-    else cairo_line_to(cr, xs[i], ys[i]);
+    if (i == 0)
+      cairo_move_to(cr, xs[i], ys[i]);
+    else
+      cairo_line_to(cr, xs[i], ys[i]);
   }
 }
 

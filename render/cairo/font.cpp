@@ -29,8 +29,9 @@ cairo_font_face_t* make_face(FT_Library library, std::string_view data, bool bol
   FT_Face face = nullptr;
   FT_Error err = FT_New_Memory_Face(library, reinterpret_cast<const FT_Byte*>(data.data()),
                                     static_cast<FT_Long>(data.size()), 0, &face);
-  if (err != 0) throw core::OutputError(std::string("FT_New_Memory_Face(") + kFontFile +
-                                        ") failed with FreeType error " + std::to_string(err));
+  if (err != 0)
+    throw core::OutputError(std::string("FT_New_Memory_Face(") + kFontFile +
+                            ") failed with FreeType error " + std::to_string(err));
   cairo_font_face_t* cf = cairo_ft_font_face_create_for_ft_face(face, 0);
   check_cairo(cairo_font_face_status(cf), "cairo_ft_font_face_create_for_ft_face");
   if (bold) cairo_ft_font_face_set_synthesize(cf, CAIRO_FT_SYNTHESIZE_BOLD);
@@ -42,7 +43,8 @@ const FontState& state() {
   static std::once_flag once;
   std::call_once(once, [] {
     auto file = core::find_embedded(embedded::fonts(), kFontFile);
-    if (!file) throw core::OutputError(std::string("bundled font ") + kFontFile + " is not embedded");
+    if (!file)
+      throw core::OutputError(std::string("bundled font ") + kFontFile + " is not embedded");
     if (FT_Init_FreeType(&s.library) != 0) throw core::OutputError("FT_Init_FreeType failed");
     s.faces[0] = make_face(s.library, file->data, false);
     s.faces[1] = make_face(s.library, file->data, true);

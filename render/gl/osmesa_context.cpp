@@ -15,8 +15,8 @@ class OsMesaContext final : public OffscreenContext {
  public:
   OsMesaContext(int w, int h) : width_(w), height_(h) {
     if (w <= 0 || h <= 0 || w > 8192 || h > 8192) {
-      throw core::DeviceError("OSMesa context size " + std::to_string(w) + "x" +
-                              std::to_string(h) + " out of range");
+      throw core::DeviceError("OSMesa context size " + std::to_string(w) + "x" + std::to_string(h) +
+                              " out of range");
     }
     buffer_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0);
     ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
@@ -97,3 +97,10 @@ RgbaImage downsample(const RgbaImage& image, int factor) {
 }
 
 }  // namespace optiline::render::gl
+
+// Mesa 22.3's OSMesa keeps a few framebuffer objects after OSMesaDestroyContext (they are
+// freed only when the library unloads). LeakSanitizer would fail every sanitizer run that
+// renders a 3-D plate, so leaks allocated inside libOSMesa, and only those, are suppressed.
+// The runtime calls this hook when it exists; in other builds it is never called.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }

@@ -102,8 +102,10 @@ Camera fit_camera(Vec3 target, Vec3 from_dir, Vec3 up, double fov_y_deg, int wid
         break;
       }
     }
-    if (ok) hi = d;
-    else lo = d;
+    if (ok)
+      hi = d;
+    else
+      lo = d;
   }
   const Vec3 eye = target + dir * hi;
   cam.projection = perspective(fov_y_deg, static_cast<double>(width) / height, hi * 0.02, hi * 6);
@@ -144,9 +146,9 @@ void draw_pole(Vec3 base, double height, double radius, Rgb color) {
 }
 
 cairo_surface_t* to_cairo_surface(const RgbaImage& image) {
-  auto surface = own_surface(
-      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height),
-      "cairo_image_surface_create for a 3-D view");
+  auto surface =
+      own_surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height),
+                  "cairo_image_surface_create for a 3-D view");
   cairo_surface_flush(surface.get());
   unsigned char* dst = cairo_image_surface_get_data(surface.get());
   const int stride = cairo_image_surface_get_stride(surface.get());

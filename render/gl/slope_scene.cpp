@@ -172,8 +172,9 @@ SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, dou
     const Rgb pc = pass_color(g.pass);
     glBegin(GL_QUADS);
     gl::gl_color(pc, 1, 0.25);
-    for (const Vec3& p : {f.at(g.line_x_min, g.y - 0.35, 0.03), f.at(g.line_x_max, g.y - 0.35, 0.03),
-                          f.at(g.line_x_max, g.y + 0.35, 0.03), f.at(g.line_x_min, g.y + 0.35, 0.03)}) {
+    for (const Vec3& p :
+         {f.at(g.line_x_min, g.y - 0.35, 0.03), f.at(g.line_x_max, g.y - 0.35, 0.03),
+          f.at(g.line_x_max, g.y + 0.35, 0.03), f.at(g.line_x_min, g.y + 0.35, 0.03)}) {
       glVertex3d(p.x, p.y, p.z);
     }
     glEnd();
@@ -188,7 +189,8 @@ SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, dou
         const double ya = c.finish_y + (j - 1) * 0.6, yb = ya + 0.6;
         glBegin(GL_QUADS);
         gl::gl_color((i + j) % 2 ? Rgb{1, 1, 1} : palette::kInk);
-        for (const Vec3& p : {f.at(xa, ya, 0.03), f.at(xb, ya, 0.03), f.at(xb, yb, 0.03), f.at(xa, yb, 0.03)}) {
+        for (const Vec3& p :
+             {f.at(xa, ya, 0.03), f.at(xb, ya, 0.03), f.at(xb, yb, 0.03), f.at(xa, yb, 0.03)}) {
           glVertex3d(p.x, p.y, p.z);
         }
         glEnd();
@@ -219,7 +221,8 @@ SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, dou
 }
 
 void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, int w, int h) {
-  std::string sub = "slope " + fmt(r.course.slope_deg, 1) + "° drawn at true inclination, seen "
+  std::string sub = "slope " + fmt(r.course.slope_deg, 1) +
+                    "° drawn at true inclination, seen "
                     "from the skier's right; corridor " +
                     fmt(r.course.corridor_x_max - r.course.corridor_x_min, 0) +
                     " m wide; snow grid 10 m × 5 m";
@@ -234,7 +237,9 @@ void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, i
     const double alpha = std::clamp(r.course.slope_deg, 0.0, 89.0) * M_PI / 180;
     f.sin_a = std::sin(alpha);
     f.cos_a = std::cos(alpha);
-    const Vec3 top = f.at(g.x, g.y) + Vec3{0, 0, 2.5 * std::max(1.0, std::abs(r.course.finish_y - r.course.start_y) / 150)};
+    const Vec3 top =
+        f.at(g.x, g.y) +
+        Vec3{0, 0, 2.5 * std::max(1.0, std::abs(r.course.finish_y - r.course.start_y) / 150)};
     double px = 0, py = 0;
     if (view.camera.project(top, px, py)) {
       draw_label(cr, px, py + kHeaderPx - 4, "G" + std::to_string(gi + 1),
@@ -264,8 +269,9 @@ Plate slope_3d_plate(std::shared_ptr<const model::SkiResult> result, const std::
   Plate p;
   p.id = id;
   p.title = "3-D view of the slope";
-  p.description = "The inclined slope at true angle with gates and both lines, coloured by speed "
-                  "(OSMesa off-screen rendering).";
+  p.description =
+      "The inclined slope at true angle with gates and both lines, coloured by speed "
+      "(OSMesa off-screen rendering).";
   p.width_px = kSkiSlope3dW;
   p.height_px = kSkiSlope3dH;
   p.draw = [result, cache](cairo_t* cr) {

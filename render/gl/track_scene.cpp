@@ -83,8 +83,8 @@ TrackView render_view(const model::XcScore& s, int w, int h) {
   const TrackWorld& W = view.world;
   const auto& t = s.track;
   const std::size_t n = std::min({t.lat.size(), t.lon.size(), t.alt_m.size()});
-  std::vector<Vec3> fit = {{W.x_lo, W.y_lo, 0}, {W.x_hi, W.y_lo, 0}, {W.x_hi, W.y_hi, 0},
-                           {W.x_lo, W.y_hi, 0}};
+  std::vector<Vec3> fit = {
+      {W.x_lo, W.y_lo, 0}, {W.x_hi, W.y_lo, 0}, {W.x_hi, W.y_hi, 0}, {W.x_lo, W.y_hi, 0}};
   for (std::size_t i = 0; i < n; i += std::max<std::size_t>(1, n / 400)) {
     fit.push_back(W.at(t.lat[i], t.lon[i], t.alt_m[i]));
   }
@@ -209,7 +209,8 @@ void draw_track_plate(cairo_t* cr, const model::XcScore& s, const TrackView& vie
       const auto& p = b.turnpoints[i];
       double x = 0, y = 0;
       if (view.camera.project(W.at(p.lat, p.lon, p.alt_m), x, y)) {
-        draw_label(cr, x, y + kHeaderPx - 12, "TP" + std::to_string(i + 1) + " " + fmt(p.alt_m, 0) + " m",
+        draw_label(cr, x, y + kHeaderPx - 12,
+                   "TP" + std::to_string(i + 1) + " " + fmt(p.alt_m, 0) + " m",
                    {11.5, true, palette::kBest}, HAlign::kCenter, VAlign::kBottom);
       }
     }
@@ -218,7 +219,7 @@ void draw_track_plate(cairo_t* cr, const model::XcScore& s, const TrackView& vie
   {
     const double step = grid_step_km(std::max(W.x_hi - W.x_lo, W.y_hi - W.y_lo));
     double ax = 0, ay = 0, bx = 0, by = 0;
-    const Vec3 base{W.x_hi - step, W.y_lo + 0.3 * step, 0};
+    const Vec3 base{W.x_lo + 0.5 * step, W.y_lo + 0.3 * step, 0};  // the near (south-west) corner
     if (view.camera.project(base, ax, ay) && view.camera.project(base + Vec3{0, step, 0}, bx, by)) {
       ay += kHeaderPx, by += kHeaderPx;
       set_color(cr, palette::kInk);
@@ -254,8 +255,9 @@ Plate track_3d_plate(std::shared_ptr<const model::XcScore> score, const std::str
   Plate p;
   p.id = id;
   p.title = "3-D view of the flight";
-  p.description = "The track in space with a curtain to the ground, the scored legs on the "
-                  "ground and turnpoint poles (OSMesa off-screen rendering).";
+  p.description =
+      "The track in space with a curtain to the ground, the scored legs on the "
+      "ground and turnpoint poles (OSMesa off-screen rendering).";
   p.width_px = kXcTrack3dW;
   p.height_px = kXcTrack3dH;
   p.draw = [score, cache](cairo_t* cr) {

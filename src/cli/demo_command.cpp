@@ -62,9 +62,12 @@ CommandRun configure(CLI::App& app) {
   app.add_option("-o,--output", args->output, "output folder")->default_str("out/demo");
   app.add_option("--date", args->date, "date shown in the report (default: SOURCE_DATE_EPOCH)");
   app.add_option("--course", args->course, "embedded course to solve")->default_str(kDemoCourse);
-  app.add_option("--flight", args->flight, "embedded IGC flight to score (default: first sim-*.igc)");
-  app.add_option("--backend", args->backend, "ski backend: serial | opencl | auto")->default_str("auto");
-  app.add_option("--template-dir", args->template_dir, "read templates from this folder (development)");
+  app.add_option("--flight", args->flight,
+                 "embedded IGC flight to score (default: first sim-*.igc)");
+  app.add_option("--backend", args->backend, "ski backend: serial | opencl | auto")
+      ->default_str("auto");
+  app.add_option("--template-dir", args->template_dir,
+                 "read templates from this folder (development)");
   return [args]() {
     std::vector<report::ReportEntry> entries;
     const auto t0 = std::chrono::steady_clock::now();
@@ -93,9 +96,10 @@ CommandRun configure(CLI::App& app) {
     const auto stats = report::write_report(entries, args->output, ro);
     std::printf("wrote %s: %d plates (PNG + SVG) in %s/plates\n", stats.html.string().c_str(),
                 stats.plates, args->output.c_str());
-    std::printf("ski solve %.0f ms, xc score %.0f ms, plates rendered in %.0f ms, report written in "
-                "%.0f ms\n",
-                ski_ms, xc_ms, stats.render_ms, stats.total_ms);
+    std::printf(
+        "ski solve %.0f ms, xc score %.0f ms, plates rendered in %.0f ms (%.0f ms CPU), "
+        "report written in %.0f ms\n",
+        ski_ms, xc_ms, stats.render_ms, stats.render_cpu_ms, stats.total_ms);
     return 0;
   };
 }

@@ -30,8 +30,7 @@ CommandRun configure(CLI::App& app) {
                  "largest fraction (0-1) of pixels allowed to differ")
       ->default_str("0")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("-o,--output", args->output,
-                 "write a diff image (faded A, differing pixels red)");
+  app.add_option("-o,--output", args->output, "write a diff image (faded A, differing pixels red)");
   return [args]() {
     const render::Image a = render::read_png(args->actual);
     const render::Image b = render::read_png(args->expected);

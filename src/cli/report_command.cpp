@@ -76,8 +76,9 @@ CommandRun configure(CLI::App& app) {
       ->required();
   app.add_option("-o,--output", args->output, "output folder (report.html and plates/)")
       ->default_str("out/report");
-  app.add_option("--date", args->date,
-                 "date shown in the report (default: SOURCE_DATE_EPOCH, else none; never the clock)");
+  app.add_option(
+      "--date", args->date,
+      "date shown in the report (default: SOURCE_DATE_EPOCH, else none; never the clock)");
   app.add_option("--rules", args->rules, "rule set for IGC inputs")->default_str("xcontest");
   app.add_option("--title", args->title, "report title")->default_str("optiline report");
   app.add_option("--template-dir", args->template_dir,

@@ -5,14 +5,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <exception>
 #include <map>
+#include <mutex>
+#include <thread>
 
 #include "core/atomic_file.hpp"
 #include "core/embedded.hpp"
@@ -111,8 +111,8 @@ Data ski_data(const model::SkiResult& r, const std::string& source) {
   } else {
     d.set("gap", "n/a");
   }
-  d.set("mesh_summary", std::to_string(r.mesh.columns) + " columns × " +
-                            std::to_string(r.mesh.rows) + " rows");
+  d.set("mesh_summary",
+        std::to_string(r.mesh.columns) + " columns × " + std::to_string(r.mesh.rows) + " rows");
   d.set("backend_used", r.backend.used);
   // Splits with the gain or loss against the previous gate and the no-elimination line.
   Data splits = list();
@@ -155,8 +155,8 @@ Data ski_data(const model::SkiResult& r, const std::string& source) {
   Data course = list();
   course.push_back(fact("course file", c.source.empty() ? source : c.source));
   course.push_back(fact("slope", num(c.slope_deg, 2) + "°"));
-  course.push_back(fact("corridor x", "[" + num(c.corridor_x_min, 1) + ", " +
-                                          num(c.corridor_x_max, 1) + "] m"));
+  course.push_back(
+      fact("corridor x", "[" + num(c.corridor_x_min, 1) + ", " + num(c.corridor_x_max, 1) + "] m"));
   course.push_back(fact("start", "(" + num(c.start_x, 1) + ", " + num(c.start_y, 1) + ") m"));
   course.push_back(fact("gates", std::to_string(c.gates.size())));
   course.push_back(fact("finish", "y " + num(c.finish_y, 1) + " m, x [" + num(c.finish_x_min, 1) +
@@ -173,7 +173,8 @@ Data ski_data(const model::SkiResult& r, const std::string& source) {
   Data solver = list();
   solver.push_back(fact("segment model", r.parameters.model));
   solver.push_back(fact("exact (Pareto) mode", r.parameters.exact ? "yes" : "no"));
-  solver.push_back(fact("main answer without turn penalty", r.parameters.no_elimination ? "yes" : "no"));
+  solver.push_back(
+      fact("main answer without turn penalty", r.parameters.no_elimination ? "yes" : "no"));
   solver.push_back(fact("mesh", std::to_string(r.mesh.columns) + " columns, " +
                                     std::to_string(r.mesh.rows) + " rows, " +
                                     std::to_string(r.mesh.rows_between) + " between key rows"));
@@ -263,8 +264,7 @@ Data xc_data(const model::XcScore& s, const std::string& source) {
   if (b.endpoints.size() > 1) points.push_back(point_row("finish", b.endpoints.back()));
   d.set("points", points);
   if (b.closing_limit_km > 0 || b.closing_km > 0) {
-    d.set("closing", num(b.closing_km, 2) + " km of " + num(b.closing_limit_km, 2) +
-                         " km allowed");
+    d.set("closing", num(b.closing_km, 2) + " km of " + num(b.closing_limit_km, 2) + " km allowed");
   }
   Data rules = list();
   rules.push_back(fact("rule set", s.rules.name));
@@ -279,17 +279,17 @@ Data xc_data(const model::XcScore& s, const std::string& source) {
   flight.push_back(fact("IGC file", s.file.empty() ? source : s.file));
   flight.push_back(fact("glider", s.glider));
   flight.push_back(fact("take-off", time_of(st.takeoff.time_utc) + " UTC, " +
-                                       latlon(st.takeoff.lat, st.takeoff.lon) + ", " +
-                                       num(st.takeoff.alt_m, 0) + " m"));
+                                        latlon(st.takeoff.lat, st.takeoff.lon) + ", " +
+                                        num(st.takeoff.alt_m, 0) + " m"));
   flight.push_back(fact("landing", time_of(st.landing.time_utc) + " UTC, " +
-                                      latlon(st.landing.lat, st.landing.lon) + ", " +
-                                      num(st.landing.alt_m, 0) + " m"));
+                                       latlon(st.landing.lat, st.landing.lon) + ", " +
+                                       num(st.landing.alt_m, 0) + " m"));
   flight.push_back(fact("duration", duration_hms(st.duration_s)));
   flight.push_back(fact("altitude", num(st.min_alt_m, 0) + " to " + num(st.max_alt_m, 0) + " m"));
   flight.push_back(fact("track length", num(st.track_length_km, 2) + " km"));
   flight.push_back(fact("usable fixes", std::to_string(st.fixes)));
   flight.push_back(fact("flight scored", std::to_string(st.flight) + " of " +
-                                            std::to_string(st.flights) + " detected"));
+                                             std::to_string(st.flights) + " detected"));
   flight.push_back(fact("G record", s.g_record));
   d.set("flight", flight);
   Data solver = list();
@@ -313,6 +313,12 @@ Data xc_data(const model::XcScore& s, const std::string& source) {
   d.set("has_diagnostics", flag(!s.diagnostics.empty()));
   d.set("diagnostic_count", std::to_string(s.diagnostics.size()));
   return d;
+}
+
+double process_cpu_ms() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
@@ -358,8 +364,10 @@ std::string report_date(const std::string& flag_value) {
   if (!env || !*env) return "";
   const std::string s(env);
   if (s.find_first_not_of("0123456789") != std::string::npos || s.size() > 15) {
-    throw core::InputError("SOURCE_DATE_EPOCH", "expected a non-negative integer (seconds since "
-                                                "1970-01-01 UTC), got \"" + s + "\"");
+    throw core::InputError("SOURCE_DATE_EPOCH",
+                           "expected a non-negative integer (seconds since "
+                           "1970-01-01 UTC), got \"" +
+                               s + "\"");
   }
   const std::time_t t = static_cast<std::time_t>(std::stoll(s));
   std::tm tm{};
@@ -387,7 +395,8 @@ ReportStats write_report(const std::vector<ReportEntry>& entries, const std::fil
   ReportStats stats;
   std::error_code ec;
   std::filesystem::create_directories(dir / "plates", ec);
-  if (ec) throw core::OutputError("cannot create " + (dir / "plates").string() + ": " + ec.message());
+  if (ec)
+    throw core::OutputError("cannot create " + (dir / "plates").string() + ": " + ec.message());
 
   // Collect every plate first, so progress knows the total.
   std::vector<PlateJob> jobs;
@@ -409,6 +418,7 @@ ReportStats write_report(const std::vector<ReportEntry>& entries, const std::fil
   {
     core::Progress progress("rendering plates", jobs.size());
     const auto r0 = std::chrono::steady_clock::now();
+    const double cpu0 = process_cpu_ms();
     std::atomic<std::size_t> next{0}, done{0};
     std::mutex error_mutex;
     std::exception_ptr error;
@@ -434,6 +444,7 @@ ReportStats write_report(const std::vector<ReportEntry>& entries, const std::fil
     if (error) std::rethrow_exception(error);
     if (options.progress) progress.update(done);
     stats.render_ms = ms_since(r0);
+    stats.render_cpu_ms = process_cpu_ms() - cpu0;
   }
   std::vector<Data> figures(entries.size(), list());
   for (std::size_t k = 0; k < jobs.size(); ++k) {

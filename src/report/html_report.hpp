@@ -19,14 +19,16 @@ struct ReportOptions {
 
 /** What writing the report did (timings are measured, and never written into the report). */
 struct ReportStats {
-  int plates = 0;           ///< plates rendered
-  double render_ms = 0;     ///< wall time spent rendering plates (PNG + SVG), ms
-  double total_ms = 0;      ///< wall time of write_report, ms
+  int plates = 0;              ///< plates rendered
+  double render_ms = 0;        ///< wall time spent rendering plates (PNG + SVG), ms
+  double render_cpu_ms = 0;    ///< CPU time of the process (all threads) while rendering, ms
+  double total_ms = 0;         ///< wall time of write_report, ms
   std::filesystem::path html;  ///< the report file
 };
 
-/** Renders every plate of `entries` and writes DIR/report.html and every plate as PNG and SVG in DIR/plates.
- *  Throws core::OutputError (rendering, writing) or core::InputError (bad template dir). */
+/** Renders every plate of `entries` and writes DIR/report.html and every plate as PNG and SVG in
+ * DIR/plates. Throws core::OutputError (rendering, writing) or core::InputError (bad template dir).
+ */
 ReportStats write_report(const std::vector<ReportEntry>& entries, const std::filesystem::path& dir,
                          const ReportOptions& options);
 

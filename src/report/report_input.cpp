@@ -15,16 +15,17 @@ nlohmann::json parse_json(const std::string& text, const std::string& source) {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     const std::size_t byte = std::min<std::size_t>(e.byte, text.size());
-    const auto line = 1 + static_cast<std::size_t>(
-                              std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(
-                                                                          byte ? byte - 1 : 0),
-                                         '\n'));
+    const auto line =
+        1 +
+        static_cast<std::size_t>(std::count(
+            text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte ? byte - 1 : 0), '\n'));
     throw core::InputError(core::where(source, line), std::string("invalid JSON: ") + e.what());
   }
 }
 
 std::string format_of(const nlohmann::json& j, const std::string& source) {
-  if (!j.is_object()) throw core::InputError(core::where_json(source, ""), "expected a JSON object");
+  if (!j.is_object())
+    throw core::InputError(core::where_json(source, ""), "expected a JSON object");
   const auto it = j.find("format");
   if (it == j.end() || !it->is_string()) {
     throw core::InputError(core::where_json(source, "/format"),
@@ -62,11 +63,13 @@ ReportEntry parse_result(const std::string& text, const std::string& source) {
       e.result = j.get<model::XcScore>();
     } else {
       throw core::InputError(core::where_json(source, "/format"),
-                             "\"" + f + "\" is not a result (expected optiline-ski-result/1 or "
-                             "optiline-xc-score/1)");
+                             "\"" + f +
+                                 "\" is not a result (expected optiline-ski-result/1 or "
+                                 "optiline-xc-score/1)");
     }
   } catch (const nlohmann::json::exception& ex) {
-    throw core::InputError(core::where_json(source, ""), std::string("not a valid result: ") + ex.what());
+    throw core::InputError(core::where_json(source, ""),
+                           std::string("not a valid result: ") + ex.what());
   }
   return e;
 }

@@ -60,7 +60,9 @@ std::vector<render::Plate> plates_of(const std::string& name) {
   return render::xc_plates(std::get<model::XcScore>(entry.result), "");
 }
 
-bool is_3d(const render::Plate& p) { return p.id.size() > 3 && p.id.substr(p.id.size() - 3) == "-3d"; }
+bool is_3d(const render::Plate& p) {
+  return p.id.size() > 3 && p.id.substr(p.id.size() - 3) == "-3d";
+}
 
 std::string golden_name(const std::string& name, const render::Plate& p) {
   return name + "-" + p.id + "-" + std::to_string(p.width_px) + "x" + std::to_string(p.height_px) +
@@ -90,7 +92,8 @@ class GalleryWriter : public ::testing::Environment {
     std::fprintf(stderr, "golden failures: see %s\n", (kOut / "gallery.html").c_str());
   }
 };
-[[maybe_unused]] const auto* const kGallery = ::testing::AddGlobalTestEnvironment(new GalleryWriter);
+[[maybe_unused]] const auto* const kGallery =
+    ::testing::AddGlobalTestEnvironment(new GalleryWriter);
 
 class Golden : public ::testing::TestWithParam<std::string> {};
 
@@ -145,8 +148,8 @@ std::string markup_only(const std::string& svg) {
   std::size_t pos = 0;
   for (auto at = svg.find("base64,"); at != std::string::npos; at = svg.find("base64,", pos)) {
     out.append(svg, pos, at + 7 - pos);
-    pos = svg.find_first_not_of(
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/=", at + 7);
+    pos = svg.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/=",
+                                at + 7);
     if (pos == std::string::npos) return out;
   }
   out.append(svg, pos, std::string::npos);
@@ -168,7 +171,8 @@ TEST_P(SvgStructure, EveryPlateIsWellFormedSvgOfItsSize) {
     const std::string markup = markup_only(svg);
     ASSERT_EQ(svg.rfind("<?xml", 0), 0u);
     EXPECT_NE(markup.find("width=\"" + std::to_string(plate.width_px) + "px\""), std::string::npos);
-    EXPECT_NE(markup.find("height=\"" + std::to_string(plate.height_px) + "px\""), std::string::npos);
+    EXPECT_NE(markup.find("height=\"" + std::to_string(plate.height_px) + "px\""),
+              std::string::npos);
     EXPECT_NE(markup.find("viewBox=\"0 0 " + std::to_string(plate.width_px) + " " +
                           std::to_string(plate.height_px) + "\""),
               std::string::npos);

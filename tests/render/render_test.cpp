@@ -43,8 +43,8 @@ TEST(ImageDiff, IdenticalImagesPassWithZeroTolerance) {
 TEST(ImageDiff, CountsPixelsBeyondTheChannelToleranceOnly) {
   const auto a = solid(10, 10, 100, 100, 100);
   auto b = a;
-  b.rgba[0] = 103;           // pixel 0: delta 3
-  b.rgba[4 * 5 + 2] = 90;    // pixel 5: delta 10
+  b.rgba[0] = 103;         // pixel 0: delta 3
+  b.rgba[4 * 5 + 2] = 90;  // pixel 5: delta 10
   auto r = render::compare_images(a, b, {3, 0.0});
   EXPECT_EQ(r.differing, 1);  // delta 3 is within tolerance 3
   EXPECT_EQ(r.max_channel_delta, 10);

@@ -24,7 +24,8 @@ const fs::path kOut = fs::path(OPTILINE_TEST_OUT);
 const fs::path kData = fs::path(OPTILINE_SOURCE_DIR) / "tests/render/data";
 
 std::string chromium() {
-  for (const char* c : {"/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"}) {
+  for (const char* c :
+       {"/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"}) {
     if (fs::exists(c)) return c;
   }
   return "";
@@ -62,7 +63,8 @@ PageCheck load(const fs::path& html, const std::string& tag) {
     c.console.push_back((*it)[1].str());
   }
   std::smatch m;
-  if (std::regex_search(c.dom, m, std::regex(R"re(data-images-ok="(\d+)")re"))) c.images_ok = std::stoi(m[1]);
+  if (std::regex_search(c.dom, m, std::regex(R"re(data-images-ok="(\d+)")re")))
+    c.images_ok = std::stoi(m[1]);
   if (std::regex_search(c.dom, m, std::regex(R"re(data-images-broken="(\d+)")re"))) {
     c.images_broken = std::stoi(m[1]);
   }
@@ -105,10 +107,10 @@ TEST_F(Browser, ScreenshotIsNotBlank) {
   fs::remove(shot);
   const fs::path profile = kOut / "profile-shot";
   fs::remove_all(profile);
-  const auto r = test::run("timeout 120 " + q(chromium()) + flags(profile.string()) +
-                           " --window-size=1400,2200 --hide-scrollbars --screenshot=" +
-                           q(shot.string()) + " " +
-                           q("file://" + fs::absolute(kOut / "browser/report.html").string()));
+  const auto r =
+      test::run("timeout 120 " + q(chromium()) + flags(profile.string()) +
+                " --window-size=1400,2200 --hide-scrollbars --screenshot=" + q(shot.string()) +
+                " " + q("file://" + fs::absolute(kOut / "browser/report.html").string()));
   ASSERT_TRUE(fs::exists(shot)) << r.out;
   const auto img = render::read_png(shot.string());
   EXPECT_EQ(img.width, 1400);

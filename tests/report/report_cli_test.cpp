@@ -60,7 +60,8 @@ TEST(DiffCommand, ExitCodesAndFigures) {
   // Change a 10 x 10 block: 100 pixels of 840000.
   auto img = optiline::render::read_png(golden);
   for (int y = 100; y < 110; ++y) {
-    for (int x = 200; x < 210; ++x) img.rgba[(static_cast<std::size_t>(y) * img.width + x) * 4] ^= 0x80;
+    for (int x = 200; x < 210; ++x)
+      img.rgba[(static_cast<std::size_t>(y) * img.width + x) * 4] ^= 0x80;
   }
   const fs::path changed = kOut / "changed.png";
   optiline::core::write_file_atomic(changed, optiline::render::encode_png(img));
@@ -73,7 +74,8 @@ TEST(DiffCommand, ExitCodesAndFigures) {
   EXPECT_EQ(r.rc, 0) << r.out;
   r = run(q(kBin) + " diff " + q(changed.string()) + " " + q(golden) + " --channel-tol 128");
   EXPECT_EQ(r.rc, 0) << r.out;
-  r = run(q(kBin) + " diff " + q(changed.string()) + " " + q((kData / "ski-infeasible.json").string()));
+  r = run(q(kBin) + " diff " + q(changed.string()) + " " +
+          q((kData / "ski-infeasible.json").string()));
   EXPECT_EQ(r.rc, 2) << r.out;
   r = run(q(kBin) + " diff " + q(golden) + " --channel-tol 300 " + q(golden));
   EXPECT_EQ(r.rc, 2) << r.out;

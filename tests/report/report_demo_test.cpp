@@ -21,9 +21,9 @@ TEST(DemoCommand, WritesTheReportOfBothEnginesWithTheSamePixelsEachTime) {
                      q((out / "demo-b").string()));
   ASSERT_EQ(b.rc, 0) << b.out;
   EXPECT_NE(a.out.find("plates rendered in"), std::string::npos) << a.out;
-  for (const char* plate : {"1-ski-course", "1-ski-speed", "1-ski-convergence", "1-ski-slope-3d",
-                            "2-xc-map", "2-xc-tree", "2-xc-triangles", "2-xc-barogram",
-                            "2-xc-track-3d"}) {
+  for (const char* plate :
+       {"1-ski-course", "1-ski-speed", "1-ski-convergence", "1-ski-slope-3d", "2-xc-map",
+        "2-xc-tree", "2-xc-triangles", "2-xc-barogram", "2-xc-track-3d"}) {
     EXPECT_TRUE(fs::exists(out / "demo-a/plates" / (std::string(plate) + ".png"))) << plate;
   }
   // Same pixels on every run. (The HTML and the convergence plate show the solve times the demo

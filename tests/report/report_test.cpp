@@ -135,8 +135,10 @@ TEST(HtmlReport, SameInputSameBytes) {
   report::write_report(in, kOut / "det-a", o);
   report::write_report(in, kOut / "det-b", o);
   EXPECT_EQ(read(kOut / "det-a/report.html"), read(kOut / "det-b/report.html"));
-  EXPECT_EQ(read(kOut / "det-a/plates/1-xc-track-3d.png"), read(kOut / "det-b/plates/1-xc-track-3d.png"));
-  EXPECT_EQ(read(kOut / "det-a/plates/2-ski-course.png"), read(kOut / "det-b/plates/2-ski-course.png"));
+  EXPECT_EQ(read(kOut / "det-a/plates/1-xc-track-3d.png"),
+            read(kOut / "det-b/plates/1-xc-track-3d.png"));
+  EXPECT_EQ(read(kOut / "det-a/plates/2-ski-course.png"),
+            read(kOut / "det-b/plates/2-ski-course.png"));
 }
 
 TEST(HtmlReport, EveryInputStringIsEscaped) {
@@ -171,9 +173,10 @@ TEST(HtmlReport, EveryInputStringIsEscaped) {
 TEST(HtmlReport, TemplatesCanComeFromADirectory) {
   const fs::path tdir = kOut / "templates";
   fs::create_directories(tdir);
-  core::write_file_atomic(tdir / "report.mustache",
-                          "<html><style>{{{css}}}</style>{{#sections}}[{{index}}]{{#ski}}{{> ski_section}}{{/ski}}"
-                          "{{#figures}}<img src=\"{{src}}\">{{/figures}}{{/sections}}</html>");
+  core::write_file_atomic(
+      tdir / "report.mustache",
+      "<html><style>{{{css}}}</style>{{#sections}}[{{index}}]{{#ski}}{{> ski_section}}{{/ski}}"
+      "{{#figures}}<img src=\"{{src}}\">{{/figures}}{{/sections}}</html>");
   core::write_file_atomic(tdir / "report.css", "body{color:red}");
   core::write_file_atomic(tdir / "ski_section.mustache", "SKI {{name}}");
   core::write_file_atomic(tdir / "xc_section.mustache", "XC {{pilot}}");
@@ -182,7 +185,8 @@ TEST(HtmlReport, TemplatesCanComeFromADirectory) {
   o.template_dir = tdir.string();
   report::write_report({entry("ski-infeasible")}, kOut / "custom", o);
   const std::string html = read(kOut / "custom/report.html");
-  EXPECT_EQ(html.rfind("<html><style>body{color:red}</style>[1]SKI Unsymmetric giant slalom", 0), 0u)
+  EXPECT_EQ(html.rfind("<html><style>body{color:red}</style>[1]SKI Unsymmetric giant slalom", 0),
+            0u)
       << html.substr(0, 200);
   EXPECT_EQ(count(html, "<img src=\"data:image/png;base64,"), 3u);
   o.template_dir = (kOut / "no-such-dir").string();
