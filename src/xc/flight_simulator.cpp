@@ -144,9 +144,9 @@ class Simulator {
       while (norm(target - pos_) > kTurnpointReachM && t_ - t0 < kMaxFlightS) {
         const bool low = alt_ < c_.landing_alt_m + 500;
         // Pilots pass weak lift when high and take what comes when low.
-        const double p = alt_ > top_ - 500              ? 0
-                         : alt_ > c_.launch_alt_m + 300 ? 1.0 / 600
-                                                        : 1.0 / 200;
+        const double p = alt_ > top_ - 400              ? 0
+                         : alt_ > c_.launch_alt_m + 400 ? 1.0 / 300
+                                                        : 1.0 / 120;
         if (low || rng_.uniform() < p) {
           thermal();
           continue;
@@ -170,37 +170,42 @@ class Simulator {
   /** Ground velocity flying at trim airspeed with the track pointing at `target` (wind
    *  triangle: the crosswind is cancelled, the headwind or tailwind adds). */
   void glide_towards(Vec target) {
-    const Vec d = (1.0 / norm(target - pos_)) * (target - pos_);
+    // The pilot re-aims every second but wanders a few degrees off the line (sd 8 degrees) and
+    // varies the speed to fly (sd 0.8 m/s around trim).
+    const Vec d = rotate((1.0 / norm(target - pos_)) * (target - pos_), wander_.next(rng_));
+    const double airspeed = kAirspeedMps + speed_.next(rng_);
     const Vec n{-d.y, d.x};
     const double cross = wind_.x * n.x + wind_.y * n.y;
     const double along = wind_.x * d.x + wind_.y * d.y;
-    const double air_along = std::sqrt(std::max(1.0, kAirspeedMps * kAirspeedMps - cross * cross));
+    const double air_along = std::sqrt(std::max(1.0, airspeed * airspeed - cross * cross));
     const double gs = std::max(1.0, air_along + along);
     const double remaining = norm(target - pos_);
-    const double sink = kGlideSinkMps + 0.35 * air_.next(rng_);
+    // Faster than trim sinks more (the polar's slope near trim, about 0.15 m/s per m/s).
+    const double sink = kGlideSinkMps + 0.15 * (airspeed - kAirspeedMps) + 0.35 * air_.next(rng_);
     step(std::min(gs, remaining) * d, -sink);
   }
 
   /** Climbs in a thermal drifting with the wind, circling one way, to near its top. */
   void thermal() {
-    const double strength = rng_.uniform(1.2, 3.2);  // net climb rate, m/s
+    const double strength = rng_.uniform(1.0, 3.2);  // net climb rate, m/s
     // Weak thermals are left early, as a pilot does when better lift is likely ahead.
-    const double exit_alt =
-        strength < 1.6 ? std::min(top_, alt_ + 300) : top_ - rng_.uniform(0, 150);
+    const double exit_alt = strength < 1.6 ? std::min(top_, alt_ + rng_.uniform(150, 400))
+                                           : top_ - rng_.uniform(0, 150);
     const double dir = rng_.uniform() < 0.5 ? 1 : -1;
-    const double omega = dir * 2 * kPi / kCirclePeriodS;
-    Vec centre = pos_ + Vec{kCircleRadiusM * 0.7, kCircleRadiusM * 0.7};
+    const double radius = rng_.uniform(28, 45);
+    const double omega = dir * 2 * kPi / (kCirclePeriodS * radius / kCircleRadiusM);
+    Vec centre = pos_ + Vec{radius * 0.7, radius * 0.7};
     double theta = std::atan2(pos_.y - centre.y, pos_.x - centre.x);
+    ArNoise lean_x(0.4, 0.99), lean_y(0.4, 0.99);  // the core wanders as the pilot re-centres
     const std::int64_t max_s = 1800;
     for (std::int64_t k = 0; k < max_s && alt_ < exit_alt; ++k) {
-      centre = centre + wind_;
+      centre = centre + wind_ + Vec{lean_x.next(rng_), lean_y.next(rng_)};
       theta += omega;
-      const Vec next =
-          centre + Vec{kCircleRadiusM * std::cos(theta), kCircleRadiusM * std::sin(theta)};
+      const Vec next = centre + Vec{radius * std::cos(theta), radius * std::sin(theta)};
       const double climb = strength + 0.5 * air_.next(rng_);
       step(next - pos_, climb);
     }
-    top_ = c_.launch_alt_m + rng_.uniform(900, 1300);
+    top_ = c_.launch_alt_m + rng_.uniform(700, 1300);
   }
 
   /** Spiral down over the landing field, a short final glide, the landing and standing. */
@@ -230,6 +235,8 @@ class Simulator {
   double alt_ = 0, top_ = 0;
   std::int64_t t_ = 0;
   ArNoise air_{1.0, 0.9};
+  ArNoise wander_{8.0 * kPi / 180, 0.97};  // glide heading offset, rad
+  ArNoise speed_{0.8, 0.98};               // speed-to-fly offset, m/s
   std::vector<Sample> samples_;
 };
 

@@ -35,7 +35,7 @@ TEST(SimulateCli, DocumentedCommandRemakesTheExample) {
   const fs::path out = kOut / "fai7.igc";
   ASSERT_EQ(run("simulate-flight --course fai --seed 7 -o \"" + out.string() + "\""), 0);
   EXPECT_TRUE(slurp(out) == slurp(kExamples / "sim-fai-triangle-seed7.igc"));
-  EXPECT_NE(slurp(kOut / "stderr.txt").find("7006 fixes"), std::string::npos);
+  EXPECT_NE(slurp(kOut / "stderr.txt").find("7665 fixes"), std::string::npos);
 }
 
 TEST(SimulateCli, BadOptionsExitTwo) {
