@@ -3,8 +3,9 @@
  *  project): launch from a hill, thermals that drift with the wind and are climbed by circling,
  *  wind-corrected glides between the turnpoints of a planned course, a spiral descent and
  *  landing; correlated GNSS noise; 1 s fixes; optional defects. Seeded and deterministic: the same
- *  config gives the same IGC bytes on every platform (own uniform and normal variates on
- *  std::mt19937_64, whose output sequence the C++ standard fixes). */
+ *  config gives the same IGC bytes (own uniform and normal variates on std::mt19937_64, whose
+ *  output sequence the C++ standard fixes; only a last-bit difference in another C library's
+ *  sin/cos/log could move a rounded digit). */
 #include <cstdint>
 #include <string>
 #include <string_view>
