@@ -29,10 +29,11 @@ CommandRun configure(CLI::App& app) {
   auto args = std::make_shared<SkiArgs>();
   app.add_option("COURSE", args->course, "course file (optiline-course/1), or embedded:NAME")
       ->required();
-  app.add_option("--columns", args->columns,
-                 "nodes per gate/between/finish row (default: the course's)");
-  app.add_option("--rows-between", args->rows_between,
-                 "rows between consecutive key rows (default: the course's)");
+  CLI::Option* columns = app.add_option(
+      "--columns", args->columns, "nodes per gate/between/finish row (default: the course's)");
+  CLI::Option* rows_between =
+      app.add_option("--rows-between", args->rows_between,
+                     "rows between consecutive key rows (default: the course's)");
   app.add_flag("--no-elimination", args->no_elimination,
                "solve the main line without the turn penalty");
   app.add_flag("--exact", args->exact, "exact mode: Pareto labels (T, V) per edge");
@@ -47,11 +48,11 @@ CommandRun configure(CLI::App& app) {
                  "also solve these column counts, e.g. 8,16,32,64")
       ->delimiter(',');
   app.add_option("-o,--output", args->output, "result JSON (default: standard output)");
-  return [args]() {
+  return [args, columns, rows_between]() {
     const ski::Course course = ski::load_course(args->course);
     ski::SolveOptions o;
-    if (args->columns != 0) o.columns = args->columns;
-    if (args->rows_between != -1) o.rows_between = args->rows_between;
+    if (*columns) o.columns = args->columns;
+    if (*rows_between) o.rows_between = args->rows_between;
     o.no_elimination = args->no_elimination;
     o.exact = args->exact;
     if (!args->model.empty()) {

@@ -86,6 +86,7 @@ TEST(SkiCli, BadInputExitsTwoAndWritesNothing) {
                                           "ski /nonexistent.json",
                                           "ski embedded:nope",
                                           "ski embedded:cycloid --columns 1",
+                                          "ski embedded:cycloid --columns 0",
                                           "ski embedded:cycloid --model euler",
                                           "ski embedded:cycloid --backend cuda",
                                           "ski embedded:cycloid --rows-between -2",
