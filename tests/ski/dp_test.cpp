@@ -187,6 +187,22 @@ TEST(Dp, NoFeasibleLineIsReportedNotThrown) {
   EXPECT_FALSE(e.feasible);
 }
 
+TEST(Dp, ExactTiesGoToTheLowestIndex) {
+  // Mirror-image lines through x = -1 and x = +1 take bit-identical times (dx = -1 and +1).
+  const Course c = test::course_from(R"("slope_deg": 15, "corridor": {"x_min": -1, "x_max": 1},
+      "start": {"x": 0, "y": 0}, "finish": {"x_min": -1, "x_max": 1, "y": 10})");
+  const DpSolution last = solve_dp_serial(build_mesh(c, 2, 0), options_for(c, false));
+  ASSERT_TRUE(last.feasible);
+  EXPECT_EQ(last.nodes[1], 0);  // least T in the last row: lowest (i, j)
+  const Course p = test::course_from(R"("slope_deg": 15, "corridor": {"x_min": -1, "x_max": 1},
+      "start": {"x": 0, "y": 0}, "finish": {"x_min": 0, "x_max": 0, "y": 10})");
+  for (bool exact : {false, true}) {
+    const DpSolution s = solve_dp_serial(build_mesh(p, 2, 1), options_for(p, false, exact));
+    ASSERT_TRUE(s.feasible);
+    EXPECT_EQ(s.nodes[1], 0) << exact;  // predecessor tie: lowest k
+  }
+}
+
 TEST(Dp, TurnFactorOfEq29) {
   const TurnPenalty p{0.98, 0.5, 4};
   EXPECT_EQ(turn_factor(p, false, 0.99), 1.0);

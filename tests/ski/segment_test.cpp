@@ -111,6 +111,10 @@ TEST(SegmentModel, ClosedFormWithin1e12OfHighPrecisionIntegration) {
   sweep({-2.0, -1e-7, 0.0, 1e-9, 0.7, 2.5}, {0.0, 1e-12, 1e-5, 0.003, 0.05, 0.6}, {0.05, 3.0, 40.0},
         {0.0, 0.3, 4.0, 25.0}, &compared);
   EXPECT_GT(compared, 250);
+  // Long segments (a 400 m schuss, a 150 m traverse).
+  int long_compared = 0;
+  sweep({-0.3, 0.05, 2.5}, {0.0, 0.003, 0.05}, {150.0, 400.0}, {0.0, 3.0, 30.0}, &long_compared);
+  EXPECT_GT(long_compared, 20);
 }
 
 TEST(SegmentModel, NumericModelAgreesWithClosedForm) {
