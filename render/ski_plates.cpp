@@ -93,7 +93,7 @@ void stroke_speed_line(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& l
 
 /** Splits the course into 1-4 strips stacked vertically, choosing the count that gives the
  *  largest true-scale drawing, so a long course keeps 128 mesh columns legible. */
-std::vector<Strip> layout_strips(const SkiResult& r, const Frame& area) {
+std::vector<Strip> layout_strips(const SkiResult& r, const Frame& area, double below_px) {
   const auto& c = r.course;
   double y_lo = std::min(c.start_y, c.finish_y), y_hi = std::max(c.start_y, c.finish_y);
   for (const auto& row : r.mesh.row_list) {
@@ -116,7 +116,8 @@ std::vector<Strip> layout_strips(const SkiResult& r, const Frame& area) {
   double best_scale = 0;
   for (int n = 1; n <= 4; ++n) {
     const double len = (y_hi - y_lo) / n;
-    const double scale = std::min(area.w / len, (area.h - gap * (n - 1)) / (n * (x_hi - x_lo)));
+    const double scale =
+        std::min(area.w / len, (area.h - below_px - gap * (n - 1)) / (n * (x_hi - x_lo)));
     if (scale > best_scale * 1.25) {  // only split when it clearly helps
       best_scale = scale;
       best_n = n;
@@ -126,7 +127,8 @@ std::vector<Strip> layout_strips(const SkiResult& r, const Frame& area) {
   const double len = (y_hi - y_lo) / best_n;
   const double strip_h = (x_hi - x_lo) * best_scale;
   const double total_h = best_n * strip_h + (best_n - 1) * gap;
-  double top = area.y + std::max(0.0, (area.h - total_h) / 2);
+  // The strips and the key below them sit in the middle of the area, as one block.
+  double top = area.y + std::max(0.0, (area.h - total_h - below_px) / 2);
   for (int i = 0; i < best_n; ++i) {
     Strip s;
     s.y_from = y_lo + i * len;
@@ -258,8 +260,8 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   speed_range(r, v_min, v_max);
   // The course takes the full width; the key runs along the bottom.
   constexpr double kKeyH = 150;
-  const Frame area{86, 92, width_px - 86.0 - 36, height_px - 92.0 - 60 - kKeyH};
-  const auto strips = layout_strips(r, area);
+  const Frame area{86, 92, width_px - 86.0 - 36, height_px - 92.0 - 20};
+  const auto strips = layout_strips(r, area, kKeyH + 40);
   for (std::size_t i = 0; i < strips.size(); ++i) {
     draw_strip(cr, r, strips[i], i + 1 == strips.size(), v_min, v_max);
   }
