@@ -14,8 +14,10 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <string>
 #include <tuple>
 
+#include "core/errors.hpp"
 #include "ski/closed_form.hpp"
 #include "ski/segment_model.hpp"
 
@@ -24,6 +26,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::uint16_t kNoPred = 0xFFFF;
+/** Exact mode keeps every label for the trace-back; beyond this (2.4 GB) it refuses the mesh. */
+constexpr std::int64_t kMaxLabels = 100'000'000;
 
 /** Physical constants shared by every segment. */
 struct Physics {
@@ -436,6 +440,12 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
         }
         pareto_filter(buffer);
         sol.labels += static_cast<std::int64_t>(buffer.size());
+        if (sol.labels > kMaxLabels) {
+          throw core::InputError(
+              "--exact", "exact mode needs more than " + std::to_string(kMaxLabels) +
+                             " Pareto labels (24 bytes each) on this " +
+                             std::to_string(mesh.columns) + "-column mesh; use fewer columns");
+        }
         sol.max_labels_per_edge = std::max<std::int64_t>(sol.max_labels_per_edge,
                                                          static_cast<std::int64_t>(buffer.size()));
         cur[idx] = buffer;

@@ -203,6 +203,22 @@ TEST(Dp, ExactTiesGoToTheLowestIndex) {
   }
 }
 
+TEST(Dp, ReportsProgressOncePerRow) {
+  const Course c = load_course("embedded:cycloid");
+  const Mesh m = build_mesh(c, 4, 3);
+  for (bool exact : {false, true}) {
+    DpOptions o = options_for(c, true, exact);
+    std::vector<int> done;
+    o.progress = [&](int d, int total) {
+      EXPECT_EQ(total, m.row_count() - 1);
+      done.push_back(d);
+    };
+    (void)solve_dp_serial(m, o);
+    ASSERT_EQ(done.size(), static_cast<std::size_t>(m.row_count() - 1));
+    for (std::size_t i = 0; i < done.size(); ++i) EXPECT_EQ(done[i], static_cast<int>(i) + 1);
+  }
+}
+
 TEST(Dp, TurnFactorOfEq29) {
   const TurnPenalty p{0.98, 0.5, 4};
   EXPECT_EQ(turn_factor(p, false, 0.99), 1.0);
