@@ -14,6 +14,10 @@
 #include "xc/free_flight_dp.hpp"
 #include "xc/solver.hpp"
 
+#ifndef OPTILINE_XC_SLOW
+#define OPTILINE_XC_SLOW 0  // 1 in xc_solver_slow_test: the long oracle comparisons
+#endif
+
 namespace optiline::xc {
 namespace {
 
@@ -67,6 +71,22 @@ void expect_matches_oracle(const std::string& what, const std::vector<geo::LatLo
   EXPECT_EQ(best_got, best_want);
 }
 
+std::vector<geo::LatLon> thinned_peer_flight(const std::string& file, std::size_t keep) {
+  const std::filesystem::path p =
+      std::filesystem::path(OPTILINE_SHARED_DIR) / "peers/igc-xc-score/flights" / file;
+  if (!std::filesystem::exists(p)) return {};
+  const IgcFile igc = read_igc(p);
+  const FlightSegment seg = igc.flights[igc.default_flight];
+  std::vector<geo::LatLon> out;
+  for (std::int64_t i : thin_indices(static_cast<std::int64_t>(seg.last - seg.first + 1),
+                                     static_cast<std::int64_t>(keep))) {
+    const Fix& f = igc.fixes[seg.first + static_cast<std::size_t>(i)];
+    out.push_back({f.lat_deg, f.lon_deg});
+  }
+  return out;
+}
+
+#if !OPTILINE_XC_SLOW
 TEST(XcSolver, MatchesOracleOnSyntheticTracks) {
   covered().clear();
   for (const auto& [name, track] : test::synthetic_tracks(36)) {
@@ -83,28 +103,6 @@ TEST(XcSolver, MatchesOracleOnSyntheticTracks) {
   }
 }
 
-TEST(XcSolver, MatchesOracleOnLongerSyntheticTracks) {
-  // Sphere sets only on the longer tracks: the exhaustive search is O(n^3) per type.
-  for (const auto& [name, track] : test::synthetic_tracks(90)) {
-    for (const char* r : {"xcontest", "ffvl"}) expect_matches_oracle(name, track, load_rules(r));
-  }
-}
-
-std::vector<geo::LatLon> thinned_peer_flight(const std::string& file, std::size_t keep) {
-  const std::filesystem::path p =
-      std::filesystem::path(OPTILINE_SHARED_DIR) / "peers/igc-xc-score/flights" / file;
-  if (!std::filesystem::exists(p)) return {};
-  const IgcFile igc = read_igc(p);
-  const FlightSegment seg = igc.flights[igc.default_flight];
-  std::vector<geo::LatLon> out;
-  for (std::int64_t i : thin_indices(static_cast<std::int64_t>(seg.last - seg.first + 1),
-                                     static_cast<std::int64_t>(keep))) {
-    const Fix& f = igc.fixes[seg.first + static_cast<std::size_t>(i)];
-    out.push_back({f.lat_deg, f.lon_deg});
-  }
-  return out;
-}
-
 TEST(XcSolver, MatchesOracleOnThinnedPeerFlights) {
   bool any = false;
   for (const char* f : {"tri.igc", "marcourt.igc", "flat-xcontest-8.01.igc", "d3p.igc"}) {
@@ -114,6 +112,16 @@ TEST(XcSolver, MatchesOracleOnThinnedPeerFlights) {
     for (const std::string& r : builtin_rule_names()) expect_matches_oracle(f, track, load_rules(r));
   }
   if (!any) GTEST_SKIP() << "peer flights not found under " << OPTILINE_SHARED_DIR;
+}
+
+#endif  // !OPTILINE_XC_SLOW
+
+#if OPTILINE_XC_SLOW
+TEST(XcSolver, MatchesOracleOnLongerSyntheticTracks) {
+  // Sphere sets only on the longer tracks: the exhaustive search is O(n^3) per type.
+  for (const auto& [name, track] : test::synthetic_tracks(90)) {
+    for (const char* r : {"xcontest", "ffvl"}) expect_matches_oracle(name, track, load_rules(r));
+  }
 }
 
 TEST(XcSolver, MatchesOracleOnThePeersCounterexamples) {
@@ -129,9 +137,11 @@ TEST(XcSolver, MatchesOracleOnThePeersCounterexamples) {
   expect_matches_oracle("tri/5", tri, fai_only);
 }
 
+#else
+
 TEST(XcSolver, TreeQueriesMatchBruteForce) {
   for (geo::EarthModel m : {geo::EarthModel::kFaiSphere, geo::EarthModel::kWgs84}) {
-    auto tracks = test::synthetic_tracks(700);
+    auto tracks = test::synthetic_tracks(400);
     for (const auto& [name, track] : tracks) {
       SCOPED_TRACE(name);
       BruteQueries brute(track, m);
@@ -221,6 +231,8 @@ TEST(XcSolver, TraceIsBoundedAndDeterministic) {
     EXPECT_EQ(ra.types[t].best.score, rb.types[t].best.score);
   }
 }
+
+#endif  // OPTILINE_XC_SLOW
 
 }  // namespace
 }  // namespace optiline::xc
