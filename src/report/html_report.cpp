@@ -422,8 +422,17 @@ ReportStats write_report(const std::vector<ReportEntry>& entries, const std::fil
     std::atomic<std::size_t> next{0}, done{0};
     std::mutex error_mutex;
     std::exception_ptr error;
+    // The 3-D plates cost the most, so they start first, one per worker, and the 2-D plates
+    // fill in around them.
+    std::vector<std::size_t> order(jobs.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_partition(order.begin(), order.end(), [&](std::size_t k) {
+      const auto& id = jobs[k].plate.id;
+      return id.size() > 3 && id.compare(id.size() - 3, 3, "-3d") == 0;
+    });
     auto worker = [&](bool main_thread) {
-      for (std::size_t k = next++; k < jobs.size(); k = next++) {
+      for (std::size_t i = next++; i < order.size(); i = next++) {
+        const std::size_t k = order[i];
         try {
           pngs[k] = render::render_png(jobs[k].plate);
           svgs[k] = render::render_svg(jobs[k].plate);
