@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -227,6 +228,7 @@ TEST(DpOpenCl, FloatKernelLineIsReTimedInDoubleAndClose) {
   std::vector<Course> courses = {fixed_course(0, 0), fixed_course(0.12, 0.05)};
   for (const auto& name : embedded_course_names())
     courses.push_back(load_course("embedded:" + name));
+  double worst = 0;
   for (const auto& c : courses) {
     for (int vw : {0, 1}) {
       SCOPED_TRACE(c.name + " VW " + std::to_string(vw));
@@ -245,8 +247,11 @@ TEST(DpOpenCl, FloatKernelLineIsReTimedInDoubleAndClose) {
       const DpSolution again = simulate_line(mesh, o, f.nodes);  // the double pass it reports
       EXPECT_EQ(f.time_s, again.time_s);
       EXPECT_NEAR(f.time_s, d.time_s, 1e-4 * d.time_s);
+      worst = std::max(worst, std::fabs(f.time_s - d.time_s) / d.time_s);
     }
   }
+  std::printf("float kernel: largest |t_float - t_double| / t_double = %.2e over %zu courses\n",
+              worst, courses.size());
   OpenClOptions bad;
   bad.precision = "half";
   model::BackendInfo info;
