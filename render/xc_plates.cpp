@@ -776,7 +776,7 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
   }
   draw_legend(
       cr, a.frame.x + a.frame.w + 24, a.frame.y,
-      {{"altitude (GNSS, or pressure when absent)", {0.12, 0.30, 0.60}, LegendMark::kLine, 1.6},
+      {{"altitude (GNSS)", {0.12, 0.30, 0.60}, LegendMark::kLine, 1.6},
        {"turnpoint", palette::kBest, LegendMark::kDashed, 1.5},
        {"closing point", palette::kAccent, LegendMark::kDashed, 1.5},
        {"start / finish", palette::kGood, LegendMark::kDashed, 1.5}});
