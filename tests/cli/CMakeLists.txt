@@ -1,1 +1,2 @@
 optiline_test(cli_atomic_test NEEDS_CLI LABELS regression SOURCES atomic_kill_test.cpp)
+optiline_test(cli_hostile_test NEEDS_CLI LABELS regression SOURCES hostile_test.cpp)
