@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -56,18 +58,32 @@ double iou(double a0, double a1, double b0, double b1) {
 
 TEST(IgcPeerFlights, EveryFileParsesWithoutWarnings) {
   if (!fs::exists(kPeer / "flights")) GTEST_SKIP() << "no peer data at " << kPeer;
-  std::size_t files = 0;
+  std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(kPeer / "flights")) {
-    if (e.path().extension() != ".igc") continue;
-    SCOPED_TRACE(e.path().filename().string());
-    ++files;
-    const IgcFile igc = optiline::xc::read_igc(e.path());
+    if (e.path().extension() == ".igc") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 33u);
+  std::size_t bytes = 0, fixes = 0;
+  double parse_ms = 0;
+  for (const auto& p : files) {
+    SCOPED_TRACE(p.filename().string());
+    const std::string text = optiline::core::read_file(p, optiline::xc::kMaxIgcBytes);
+    const auto t0 = std::chrono::steady_clock::now();
+    const IgcFile igc = optiline::xc::parse_igc(text, p.string());
+    parse_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    bytes += text.size();
+    fixes += igc.fixes.size();
     EXPECT_GE(igc.fixes.size(), 200u);
     EXPECT_FALSE(igc.date.empty());
     for (const auto& d : igc.diagnostics)
       EXPECT_NE(d.severity, "warning") << d.line << ": " << d.message;
   }
-  EXPECT_GE(files, 33u);
+  // A figure, not an assertion (STYLE.md: no timed tests).
+  std::printf("parsed %zu files, %.1f MB, %zu fixes in %.0f ms (%.0f MB/s), detection included\n",
+              files.size(), static_cast<double>(bytes) / 1e6, fixes, parse_ms,
+              static_cast<double>(bytes) / 1e3 / std::max(parse_ms, 1e-3));
 }
 
 TEST(IgcPeerFlights, ParseAndMatchPeerTrim) {
