@@ -299,6 +299,7 @@ __attribute__((target_clones("avx2", "default"))) DpSolution solve_heuristic(con
         for (int k = 0; k < np; ++k) cv[static_cast<std::size_t>(k)] = ph.carry * v_prev[pbase + k];
         std::int64_t finite_preds = 0;
         for (int k = 0; k < np; ++k) finite_preds += tp[k] < kInf;
+        if (finite_preds == 0) continue;  // node i is unreachable: its edges stay at +inf
         for (int j = 0; j < nt; ++j) {
           const std::size_t idx = static_cast<std::size_t>(j) * nf + i;
           const double ux = geom.ux[idx], uy = geom.uy[idx], l = geom.l[idx];

@@ -156,14 +156,14 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   res.mesh = mesh_echo(mesh);
 
   // Progress over every row of every solve, shown only on a terminal.
-  std::int64_t total_rows = 0;
-  auto solves_for = [&](const Mesh& m) {
-    return static_cast<std::int64_t>(m.row_count() - 1) * (o.no_elimination ? 1 : 2);
-  };
-  total_rows += solves_for(mesh) * (o.exact ? 2 : 1);
-  for (int c : o.convergence)
+  // Main solve, the heuristic alongside exact mode, the no-elimination solve unless the main one
+  // is it, and two solves per convergence point.
+  const std::int64_t main_solves = 1 + (o.exact ? 1 : 0) + (o.no_elimination ? 0 : 1);
+  std::int64_t total_rows = static_cast<std::int64_t>(mesh.row_count() - 1) * main_solves;
+  for (int c : o.convergence) {
     total_rows +=
         static_cast<std::int64_t>(build_mesh(course, c, rows_between).row_count() - 1) * 2;
+  }
   std::unique_ptr<core::Progress> progress;
   if (o.progress)
     progress =
