@@ -3,7 +3,8 @@
 // over its C predecessor edges; the launches on one in-order queue are the row-to-row barrier.
 // Relaxation order and tie-breaks are those of dp.hpp, so the line equals solve_dp_serial's.
 //
-// Memory: Theta(C^2) on the device for the values (two rows of T, V), back-pointers in a ring of
+// Memory: Theta(C^2) on the device for the values (two rows of T, carry * V and the edge's unit
+// vector), back-pointers in a ring of
 // `chunk` rows that is streamed back to the host as it fills (Theta(R C^2) on the host only), so
 // a mesh whose back-pointers exceed the device's limits is solved in stages; a mesh whose single
 // row does not fit is refused with the sizes in the message.
@@ -241,6 +242,12 @@ DpSolution run_dp(const Mesh& mesh, const DpOptions& options, const OpenClOption
   set_arg(kh, kPowerInt, power_int);
   set_arg(kh, kPower, static_cast<Real>(p));
 
+  // Host memory the non-blocking reads write into lives longer than `drain`.
+  const std::size_t last = edge_rows - 1;
+  const int n_from = lay.n[last], n_end = lay.n[last + 1], end_stride = lay.stride[last + 1];
+  const std::size_t n_last =
+      static_cast<std::size_t>(n_from) * static_cast<std::size_t>(end_stride);
+  std::vector<Real> t_last(n_last);
   cl_command_queue q = rt.queue();
   QueueDrain drain(q);
   std::size_t chunk_first = 0;  // first edge row held in the device ring
@@ -294,11 +301,6 @@ DpSolution run_dp(const Mesh& mesh, const DpOptions& options, const OpenClOption
       options.progress(r + 1, static_cast<int>(edge_rows));
     }
   }
-  const std::size_t last = edge_rows - 1;
-  const int n_from = lay.n[last], n_end = lay.n[last + 1], end_stride = lay.stride[last + 1];
-  const std::size_t n_last =
-      static_cast<std::size_t>(n_from) * static_cast<std::size_t>(end_stride);
-  std::vector<Real> t_last(n_last);
   OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, values[last % 2][0].get(), CL_FALSE, 0,
                                         n_last * sizeof(Real), t_last.data(), 0, nullptr, nullptr));
   OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, sims_mem, CL_FALSE, 0,

@@ -9,6 +9,8 @@
 //                         [course ...]
 // Courses default to embedded:gs-unsymmetric.json and embedded:gs-unsymmetric-friction.json.
 // A program that prints figures, never a test (STYLE.md).
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -38,6 +40,14 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+/** CPU seconds (user + system) of the whole process, PoCL's worker threads included. */
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 std::vector<int> parse_list(const std::string& s) {
   std::vector<int> out;
   std::stringstream ss(s);
@@ -49,7 +59,20 @@ std::vector<int> parse_list(const std::string& s) {
 struct Timed {
   ski::DpSolution sol;
   double best_s = 0;
+  double cpu_s = 1e300;  // CPU seconds of the run with the best wall time
 };
+
+template <typename F>
+void timed_run(Timed& t, F&& run) {
+  const double c0 = cpu_seconds();
+  const auto t0 = Clock::now();
+  t.sol = run();
+  const double wall = seconds_since(t0);
+  if (wall < t.best_s) {
+    t.best_s = wall;
+    t.cpu_s = cpu_seconds() - c0;
+  }
+}
 
 void bench_course(const std::string& spec, const std::vector<int>& columns, int serial_max,
                   int repeat, const ski::OpenClOptions& clo) {
@@ -58,7 +81,7 @@ void bench_course(const std::string& spec, const std::vector<int>& columns, int 
               spec.c_str(), course.skier.mu, course.skier.k_per_m, course.rows_between);
   std::printf(
       "| columns | rows | simulations | line time (s) | serial (s) | serial Msim/s |"
-      " OpenCL (s) | OpenCL Msim/s | speed-up | same line | OpenCL 1st call (s) |"
+      " OpenCL (s) | OpenCL Msim/s | speed-up (CPU-time) | same line | OpenCL 1st call (s) |"
       " float (s) | float Msim/s | float line vs double |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|---:|---:|---:|---:|\n");
   for (int c : columns) {
@@ -82,24 +105,20 @@ void bench_course(const std::string& spec, const std::vector<int>& columns, int 
     Timed cl, se, fl;
     cl.best_s = se.best_s = fl.best_s = 1e300;
     for (int r = 0; r < reps; ++r) {
-      auto t0 = Clock::now();
-      cl.sol = ski::solve_dp_opencl(mesh, o, clo, info);
-      cl.best_s = std::min(cl.best_s, seconds_since(t0));
-      t0 = Clock::now();
-      fl.sol = ski::solve_dp_opencl(mesh, o, clf, info);
-      fl.best_s = std::min(fl.best_s, seconds_since(t0));
-      if (!run_serial) continue;
-      t0 = Clock::now();
-      se.sol = ski::solve_dp_serial(mesh, o);
-      se.best_s = std::min(se.best_s, seconds_since(t0));
+      timed_run(cl, [&] { return ski::solve_dp_opencl(mesh, o, clo, info); });
+      timed_run(fl, [&] { return ski::solve_dp_opencl(mesh, o, clf, info); });
+      if (run_serial) timed_run(se, [&] { return ski::solve_dp_serial(mesh, o); });
     }
     const double sims = static_cast<double>(cl.sol.simulations);
-    char serial_s[32] = "-", serial_rate[32] = "-", speedup[32] = "-", same[8] = "-";
+    char serial_s[32] = "-", serial_rate[32] = "-", speedup[48] = "-", same[8] = "-";
     if (run_serial) {
       std::snprintf(serial_s, sizeof serial_s, "%.4f", se.best_s);
       std::snprintf(serial_rate, sizeof serial_rate, "%.1f",
                     static_cast<double>(se.sol.simulations) / se.best_s / 1e6);
-      std::snprintf(speedup, sizeof speedup, "%.2fx", se.best_s / cl.best_s);
+      // Wall-time ratio, and in brackets the ratio of serial CPU time to half the OpenCL CPU
+      // time: what two idle cores give, whatever else loads this shared machine.
+      std::snprintf(speedup, sizeof speedup, "%.2fx (%.2fx)", se.best_s / cl.best_s,
+                    se.cpu_s / (cl.cpu_s / 2));
       const bool eq = se.sol.nodes == cl.sol.nodes &&
                       std::fabs(se.sol.time_s - cl.sol.time_s) <= 1e-9 * se.sol.time_s;
       std::snprintf(same, sizeof same, "%s", eq ? "yes" : "NO");
