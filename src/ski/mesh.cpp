@@ -10,6 +10,8 @@ namespace {
 
 /** Back-pointer memory is R * C^2 * 4 bytes; refuse meshes that cannot be held. */
 constexpr double kMaxBackPointerBytes = 8e9;
+/** Back-pointers are uint16 (dp.cpp); the course format allows up to this many columns. */
+constexpr int kMaxColumns = 4096;
 
 MeshRow make_row(RowKind kind, int gate, double y, double x0, double x1, int n) {
   MeshRow row;
@@ -44,8 +46,10 @@ std::string_view row_kind_name(RowKind kind) {
 }
 
 Mesh build_mesh(const Course& course, int columns, int rows_between) {
-  if (columns < 2)
-    throw core::InputError("columns", "must be at least 2, got " + std::to_string(columns));
+  if (columns < 2 || columns > kMaxColumns) {
+    throw core::InputError("columns", "must be in [2, " + std::to_string(kMaxColumns) + "], got " +
+                                          std::to_string(columns));
+  }
   if (rows_between < 0)
     throw core::InputError("rows_between", "must be >= 0, got " + std::to_string(rows_between));
   Mesh mesh;

@@ -54,6 +54,7 @@ TEST(Mesh, RejectsFewerThanTwoColumns) {
   const Course c = test::course_from(R"("slope_deg": 15, "corridor": {"x_min": 0, "x_max": 1},
       "start": {"x": 0, "y": 0}, "finish": {"x_min": 1, "x_max": 1, "y": 9})");
   EXPECT_THROW((void)build_mesh(c, 1, 0), core::InputError);
+  EXPECT_THROW((void)build_mesh(c, 4097, 0), core::InputError);
   EXPECT_THROW((void)build_mesh(c, 3, -1), core::InputError);
   EXPECT_NO_THROW((void)build_mesh(c, 2, 0));
 }
