@@ -82,6 +82,13 @@ class Browser : public ::testing::Test {
   static void SetUpTestSuite() {
     if (chromium().empty()) return;
     fs::create_directories(kOut);
+    // Each test runs in its own process: render the report once per build of this binary.
+    const fs::path html = kOut / "browser/report.html";
+    std::error_code ec;
+    if (fs::exists(html) &&
+        fs::last_write_time(html, ec) > fs::last_write_time("/proc/self/exe", ec)) {
+      return;
+    }
     report::ReportOptions o;
     o.progress = false;
     o.date = "2026-12-12";
