@@ -251,7 +251,7 @@ std::string to_geojson(const XcScore& score) {
     }
     if (s.closing.size() >= 2) {
       json props = solution_props(s);
-      props["kind"] = "closing";
+      props["kind"] = "closing_segment";
       props["name"] = "Closing segment";
       props["km"] = s.closing_km;
       props["limit_km"] = s.closing_limit_km;

@@ -10,7 +10,8 @@
 namespace optiline::xc {
 
 /** A GeoJSON FeatureCollection, [lon, lat, alt] order: the track LineString, turnpoints, closing
- *  points and start/finish as Points, legs and the closing segment as LineStrings. */
+ *  points and start/finish as Points, legs and the closing segment as LineStrings; properties.kind
+ *  is track, turnpoint, closing, start, finish, leg or closing_segment. */
 std::string to_geojson(const model::XcScore& score);
 
 /** A KML 2.2 document: styled track with absolute altitudes, legs, closing segment, turnpoints. */

@@ -88,7 +88,7 @@ TEST(GeoJson, FeatureCollectionInLonLatOrder) {
       EXPECT_EQ(x["geometry"]["coordinates"].size(), 2u);
     }
     if (kind == "closing" && x["geometry"]["type"] == "Point") ++closing_pts;
-    if (kind == "closing" && x["geometry"]["type"] == "LineString") {
+    if (kind == "closing_segment") {
       ++closing_seg;
       EXPECT_DOUBLE_EQ(x["properties"]["km"].get<double>(), 0.5);
     }
