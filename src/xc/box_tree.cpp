@@ -61,8 +61,8 @@ TrackGeometry::TrackGeometry(std::vector<geo::LatLon> track, geo::EarthModel mod
   // never exceeds 1/M_min (M_min = a(1-e^2), the meridian radius at the equator); by Schur's
   // comparison its length, and so the geodesic's, is at most the arc of that radius over the
   // same chord. The margin below covers Meusnier's tilt (< 1e-6 for flight-sized arcs).
-  radius_km_ = model_ == geo::EarthModel::kFaiSphere ? geo::kFaiEarthRadiusKm
-                                                     : kWgs84A * (1 - kWgs84E2);
+  radius_km_ =
+      model_ == geo::EarthModel::kFaiSphere ? geo::kFaiEarthRadiusKm : kWgs84A * (1 - kWgs84E2);
   inv_r2_ = 1 / (radius_km_ * radius_km_);
   sphere_ = model_ == geo::EarthModel::kFaiSphere;
   upper_rel_ = sphere_ ? 1e-11 : 2e-6;
@@ -107,7 +107,8 @@ BoxTree::BoxTree(const TrackGeometry& g) {
       }
     }
     double d2 = 0;
-    for (int a = 0; a < 3; ++a) d2 += (box_[k].hi[a] - box_[k].lo[a]) * (box_[k].hi[a] - box_[k].lo[a]);
+    for (int a = 0; a < 3; ++a)
+      d2 += (box_[k].hi[a] - box_[k].lo[a]) * (box_[k].hi[a] - box_[k].lo[a]);
     diag2_[k] = d2;
   }
 }

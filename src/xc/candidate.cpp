@@ -79,8 +79,8 @@ CandidateScore score_triangle(const RuleSet& rules, const FlightType& type, Trac
   return c;
 }
 
-CandidateScore score_out_and_return2(const RuleSet& rules, const FlightType& type,
-                                     TrackQueries& q, std::int64_t t1, std::int64_t t2) {
+CandidateScore score_out_and_return2(const RuleSet& rules, const FlightType& type, TrackQueries& q,
+                                     std::int64_t t1, std::int64_t t2) {
   CandidateScore c;
   const double leg = leg_round(rules, q.distance_km(t1, t2));
   c.legs_km = {leg, leg};
@@ -94,9 +94,8 @@ CandidateScore score_out_and_return2(const RuleSet& rules, const FlightType& typ
   return c;
 }
 
-CandidateScore score_out_and_return1(const RuleSet& rules, const FlightType& type,
-                                     TrackQueries& q, std::int64_t s, std::int64_t t,
-                                     std::int64_t e) {
+CandidateScore score_out_and_return1(const RuleSet& rules, const FlightType& type, TrackQueries& q,
+                                     std::int64_t s, std::int64_t t, std::int64_t e) {
   CandidateScore c;
   c.mid = out_and_return_mid(q.latlon(s), q.latlon(e));
   const double leg = leg_round(rules, q.distance_km(q.latlon(t), c.mid));

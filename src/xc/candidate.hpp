@@ -48,15 +48,15 @@ class TrackQueries {
 /** The exact evaluation of a candidate under one type. */
 struct CandidateScore {
   bool valid = false;
-  double score = 0;          ///< points
-  double distance_km = 0;    ///< scoring distance D, km
-  double closing_km = 0;     ///< gap, km (closed kinds)
+  double score = 0;        ///< points
+  double distance_km = 0;  ///< scoring distance D, km
+  double closing_km = 0;   ///< gap, km (closed kinds)
   double closing_limit_km = 0;
-  double penalty_km = 0;     ///< deducted gap, km
-  std::vector<double> legs_km;        ///< as scored (rounded, cylinders deducted), km
-  std::vector<std::int64_t> tp;       ///< turnpoint fixes (OAR1: the one turnpoint)
+  double penalty_km = 0;                 ///< deducted gap, km
+  std::vector<double> legs_km;           ///< as scored (rounded, cylinders deducted), km
+  std::vector<std::int64_t> tp;          ///< turnpoint fixes (OAR1: the one turnpoint)
   std::int64_t start = -1, finish = -1;  ///< closing pair, or start/finish of open distance
-  geo::LatLon mid;                    ///< OAR1: the second turnpoint (mid of start, finish)
+  geo::LatLon mid;                       ///< OAR1: the second turnpoint (mid of start, finish)
 };
 
 /** Scores fixes t1 <= t2 <= t3 as an open distance (start/finish chosen furthest). */
@@ -66,12 +66,11 @@ CandidateScore score_open(const RuleSet& rules, const FlightType& type, TrackQue
 CandidateScore score_triangle(const RuleSet& rules, const FlightType& type, TrackQueries& q,
                               std::int64_t t1, std::int64_t t2, std::int64_t t3);
 /** Scores turnpoints t1 <= t2 as an out-and-return around 2 turnpoints. */
-CandidateScore score_out_and_return2(const RuleSet& rules, const FlightType& type,
-                                     TrackQueries& q, std::int64_t t1, std::int64_t t2);
+CandidateScore score_out_and_return2(const RuleSet& rules, const FlightType& type, TrackQueries& q,
+                                     std::int64_t t1, std::int64_t t2);
 /** Scores start s <= turnpoint t <= finish e as an FAI out-and-return around 1 turnpoint. */
-CandidateScore score_out_and_return1(const RuleSet& rules, const FlightType& type,
-                                     TrackQueries& q, std::int64_t s, std::int64_t t,
-                                     std::int64_t e);
+CandidateScore score_out_and_return1(const RuleSet& rules, const FlightType& type, TrackQueries& q,
+                                     std::int64_t s, std::int64_t t, std::int64_t e);
 
 /** The lat/lon midpoint the FAI out-and-return turns at (average of latitudes, longitudes). */
 geo::LatLon out_and_return_mid(geo::LatLon s, geo::LatLon e) noexcept;

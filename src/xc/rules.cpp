@@ -161,8 +161,8 @@ FlightType parse_type(const json& j, const std::string& path, const std::string&
 
 double round_to(double value, int decimals) noexcept {
   if (value < 0) return -round_to(-value, decimals);
-  static constexpr long double kPow[] = {1.0L, 10.0L, 100.0L, 1000.0L, 10000.0L, 100000.0L,
-                                         1000000.0L};
+  static constexpr long double kPow[] = {1.0L,     10.0L,     100.0L,    1000.0L,
+                                         10000.0L, 100000.0L, 1000000.0L};
   const int d = std::clamp(decimals, 0, 6);
   const double pd = static_cast<double>(kPow[d]);
   const double vd = value * pd;
@@ -182,10 +182,14 @@ double round_to(double value, int decimals) noexcept {
 
 std::string_view flight_kind_name(FlightKind kind) noexcept {
   switch (kind) {
-    case FlightKind::kOpenDistance: return "open_distance";
-    case FlightKind::kTriangle: return "triangle";
-    case FlightKind::kOutAndReturn1: return "out_and_return_1";
-    case FlightKind::kOutAndReturn2: return "out_and_return_2";
+    case FlightKind::kOpenDistance:
+      return "open_distance";
+    case FlightKind::kTriangle:
+      return "triangle";
+    case FlightKind::kOutAndReturn1:
+      return "out_and_return_1";
+    case FlightKind::kOutAndReturn2:
+      return "out_and_return_2";
   }
   return "open_distance";
 }
@@ -195,7 +199,8 @@ RuleSet parse_rules(std::string_view json_text, const std::string& path) {
   try {
     j = json::parse(json_text);
   } catch (const json::parse_error& e) {
-    throw core::InputError(path + ":" + std::to_string(e.byte), std::string("not JSON: ") + e.what());
+    throw core::InputError(path + ":" + std::to_string(e.byte),
+                           std::string("not JSON: ") + e.what());
   }
   ObjectReader r(j, path, "");
   const std::string format = r.text("format", true);
@@ -249,9 +254,9 @@ std::vector<std::string> builtin_rule_names() {
 }
 
 RuleSet load_rules(const std::string& name_or_path) {
-  const bool is_path = name_or_path.find('/') != std::string::npos ||
-                       (name_or_path.size() > 5 &&
-                        lower(name_or_path.substr(name_or_path.size() - 5)) == ".json");
+  const bool is_path =
+      name_or_path.find('/') != std::string::npos ||
+      (name_or_path.size() > 5 && lower(name_or_path.substr(name_or_path.size() - 5)) == ".json");
   if (is_path) {
     const std::string text = core::read_file(name_or_path, kMaxRuleFileBytes);
     return parse_rules(text, name_or_path);

@@ -33,9 +33,9 @@ struct FlightType {
   std::string name;  ///< display name, e.g. "FAI Triangle"
   FlightKind kind = FlightKind::kOpenDistance;
   double multiplier = 1;
-  double min_leg_fraction = 0;  ///< shortest leg >= this share of the distance (FAI: 0.28)
-  double max_leg_fraction = 0;  ///< longest leg <= this share (0: no limit; UK flat: 0.45)
-  double min_distance_km = 0;   ///< scoring distance below this scores nothing, km
+  double min_leg_fraction = 0;    ///< shortest leg >= this share of the distance (FAI: 0.28)
+  double max_leg_fraction = 0;    ///< longest leg <= this share (0: no limit; UK flat: 0.45)
+  double min_distance_km = 0;     ///< scoring distance below this scores nothing, km
   double cylinder_radius_km = 0;  ///< turnpoint cylinder radius (legs reduced by it), km
   ClosingRule closing;            ///< closed kinds only
 };

@@ -14,10 +14,14 @@ namespace {
 
 const char* status_name(SolveStatus s) noexcept {
   switch (s) {
-    case SolveStatus::kOptimal: return "optimal";
-    case SolveStatus::kLimit: return "limit";
-    case SolveStatus::kNoSolution: return "none";
-    case SolveStatus::kDominated: return "dominated";
+    case SolveStatus::kOptimal:
+      return "optimal";
+    case SolveStatus::kLimit:
+      return "limit";
+    case SolveStatus::kNoSolution:
+      return "none";
+    case SolveStatus::kDominated:
+      return "dominated";
   }
   return "none";
 }
@@ -138,8 +142,8 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   const std::size_t fi = options.flight.value_or(igc.default_flight);
   if (fi >= igc.flights.size()) {
     throw core::InputError("--flight", "flight " + std::to_string(fi + 1) + " does not exist (" +
-                                           igc.path + " has " +
-                                           std::to_string(igc.flights.size()) + " flights)");
+                                           igc.path + " has " + std::to_string(igc.flights.size()) +
+                                           " flights)");
   }
   const FlightSegment seg = igc.flights[fi];
   const std::vector<geo::LatLon> track = scored_track(igc, seg, rules);
@@ -196,8 +200,9 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
                                    std::to_string(res.upper_bound)});
   }
   if (igc.flights.size() > 1) {
-    out.diagnostics.push_back({0, "info", "scored flight " + std::to_string(fi + 1) + " of " +
-                                              std::to_string(igc.flights.size())});
+    out.diagnostics.push_back(
+        {0, "info",
+         "scored flight " + std::to_string(fi + 1) + " of " + std::to_string(igc.flights.size())});
   }
 
   // Flight statistics of the scored segment.

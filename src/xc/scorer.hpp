@@ -16,14 +16,14 @@ namespace optiline::xc {
 
 /** What to score and how long to search. */
 struct ScoreOptions {
-  std::optional<std::size_t> flight;  ///< 0-based index into IgcFile::flights; none: default
-  double max_time_s = 0;              ///< stop the search after this long (0: no limit), s
-  std::int64_t max_nodes = 0;         ///< stop after this many expanded nodes (0: no limit)
-  bool prove_all_types = false;       ///< prove each type's optimum (default: the best only;
-                                      ///< the others are "dominated": they cannot beat it)
-  bool trace_search = false;          ///< fill XcScore::search (tree levels, nodes, bounds)
-  std::size_t trace_tree_levels = 9;  ///< levels of the rectangle tree in the trace (root=1 box)
-  std::size_t trace_max_nodes = 2000; ///< sampled B&B nodes kept in the trace
+  std::optional<std::size_t> flight;   ///< 0-based index into IgcFile::flights; none: default
+  double max_time_s = 0;               ///< stop the search after this long (0: no limit), s
+  std::int64_t max_nodes = 0;          ///< stop after this many expanded nodes (0: no limit)
+  bool prove_all_types = false;        ///< prove each type's optimum (default: the best only;
+                                       ///< the others are "dominated": they cannot beat it)
+  bool trace_search = false;           ///< fill XcScore::search (tree levels, nodes, bounds)
+  std::size_t trace_tree_levels = 9;   ///< levels of the rectangle tree in the trace (root=1 box)
+  std::size_t trace_max_nodes = 2000;  ///< sampled B&B nodes kept in the trace
 };
 
 /** The positions the solver scores for flight `segment` of `igc` under `rules` (at the rule

@@ -211,7 +211,8 @@ class TreeQueries final : public TrackQueries {
     ClosingPair best;
     best.start = b;
     best.finish = a;
-    best.gap_km = kExact ? g_.distance_km(b, a) : g_.lower_from_chord(chord_km(g_.point(b), g_.point(a)));
+    best.gap_km =
+        kExact ? g_.distance_km(b, a) : g_.lower_from_chord(chord_km(g_.point(b), g_.point(a)));
     using Pair = NodePair;
     std::vector<Pair>& stack = pair_stack_;
     stack.clear();
@@ -248,7 +249,8 @@ class TreeQueries final : public TrackQueries {
         c2 = {u, 2 * v + 1};
       }
       const auto pair_lb = [&](const Pair& p) {
-        if (tree_.count(p.u) == 0 || tree_.count(p.v) == 0) return std::numeric_limits<double>::infinity();
+        if (tree_.count(p.u) == 0 || tree_.count(p.v) == 0)
+          return std::numeric_limits<double>::infinity();
         return min_chord_km(tree_.box(p.u), tree_.box(p.v));
       };
       if (pair_lb(c1) <= pair_lb(c2)) {
@@ -290,9 +292,12 @@ struct KeyLess {
 
 Family family_of(FlightKind k) noexcept {
   switch (k) {
-    case FlightKind::kOutAndReturn2: return kFamilyOar2;
-    case FlightKind::kOutAndReturn1: return kFamilyOar1;
-    default: return kFamilyTriple;
+    case FlightKind::kOutAndReturn2:
+      return kFamilyOar2;
+    case FlightKind::kOutAndReturn1:
+      return kFamilyOar1;
+    default:
+      return kFamilyTriple;
   }
 }
 
@@ -326,8 +331,13 @@ class Sampler {
 class Search {
  public:
   Search(TreeQueries& q, const RuleSet& rules, const SolverOptions& opt)
-      : q_(q), g_(q.geometry()), tree_(q.tree()), rules_(rules), opt_(opt),
-        nodes_trace_(opt.trace_max_nodes), samples_(opt.trace_max_samples) {
+      : q_(q),
+        g_(q.geometry()),
+        tree_(q.tree()),
+        rules_(rules),
+        opt_(opt),
+        nodes_trace_(opt.trace_max_nodes),
+        samples_(opt.trace_max_samples) {
     const std::size_t nt = rules_.types.size();
     half_unit_ = 0.5 * std::pow(10.0, -rules_.leg_decimals) * (1 + 1e-9) + 1e-12;
     inc_.assign(nt, 0.0);
@@ -514,7 +524,8 @@ class Search {
     const auto lo = [&](const Box3& a, const Box3& b) {
       return g_.lower_from_chord(min_chord_km(a, b));
     };
-    double u01 = -1, u12 = -1, u20 = -1, l01 = -1, l12 = -1, l20 = -1, gap = -1, path_mid = -1, path_all = -1;
+    double u01 = -1, u12 = -1, u20 = -1, l01 = -1, l12 = -1, l20 = -1, gap = -1, path_mid = -1,
+           path_all = -1;
     const std::int64_t last0 = tree_.last(n.r[0]);
     for (std::size_t t = 0; t < rules_.types.size(); ++t) {
       if (!((in >> t) & 1u)) continue;
@@ -541,9 +552,10 @@ class Search {
             double path = path_all + 4 * half_unit_;
             if (r > 0) {
               if (l01 < 0) l01 = lo(b0, b1), l12 = lo(b1, b2), l20 = lo(b2, b0);
-              const double first_lo = g_.lower_from_chord(min_chord_km(tree_.box(tree_.leaves()), b0));
-              const double last_lo = g_.lower_from_chord(
-                  min_chord_km(b2, tree_.box(tree_.leaves() + g_.size() - 1)));
+              const double first_lo =
+                  g_.lower_from_chord(min_chord_km(tree_.box(tree_.leaves()), b0));
+              const double last_lo =
+                  g_.lower_from_chord(min_chord_km(b2, tree_.box(tree_.leaves() + g_.size() - 1)));
               const double lows[4] = {first_lo, l01, l12, last_lo};
               const double cuts[4] = {r, 2 * r, 2 * r, r};
               for (int i = 0; i < 4; ++i) path -= lows[i] >= cuts[i] ? cuts[i] : 0.0;
@@ -631,8 +643,8 @@ class Search {
       const double y = (c & 2) ? m.hi[1] : m.lo[1];
       const double z = (c & 4) ? m.hi[2] : m.lo[2];
       const Box3 v{{x, y, z}, {x, y, z}};
-      best = std::max(best, g_.upper_from_chord(max_chord_km(a, v)) +
-                                g_.upper_from_chord(max_chord_km(v, b)));
+      best = std::max(
+          best, g_.upper_from_chord(max_chord_km(a, v)) + g_.upper_from_chord(max_chord_km(v, b)));
     }
     return best;
   }
@@ -693,8 +705,12 @@ class Search {
       if (!((mask >> t) & 1u) || family_of(rules_.types[t].kind) != family) continue;
       const FlightType& ty = rules_.types[t];
       switch (ty.kind) {
-        case FlightKind::kOpenDistance: offer(t, score_open(rules_, ty, q_, i0, i1, i2)); break;
-        case FlightKind::kTriangle: offer(t, score_triangle(rules_, ty, q_, i0, i1, i2)); break;
+        case FlightKind::kOpenDistance:
+          offer(t, score_open(rules_, ty, q_, i0, i1, i2));
+          break;
+        case FlightKind::kTriangle:
+          offer(t, score_triangle(rules_, ty, q_, i0, i1, i2));
+          break;
         case FlightKind::kOutAndReturn2:
           offer(t, score_out_and_return2(rules_, ty, q_, i0, i1));
           break;
@@ -844,7 +860,7 @@ class Search {
   const RuleSet& rules_;
   const SolverOptions& opt_;
   std::vector<double> inc_;
-  double overall_ = 0;  // best score over all types
+  double overall_ = 0;    // best score over all types
   double half_unit_ = 0;  // half the leg rounding unit: round_to(x) <= x + half_unit_
   std::vector<CandidateScore> best_;
   std::vector<bool> found_;

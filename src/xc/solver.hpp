@@ -24,10 +24,10 @@ enum class SolveStatus { kOptimal, kLimit, kNoSolution, kDominated };
 
 /** Search limits and tracing. */
 struct SolverOptions {
-  double max_time_s = 0;            ///< 0: no limit, s
-  std::int64_t max_nodes = 0;       ///< expanded nodes; 0: no limit
-  bool prove_all_types = false;     ///< prove every type's optimum, not only the overall best
-  bool trace = false;               ///< record sampled nodes and the bound history
+  double max_time_s = 0;         ///< 0: no limit, s
+  std::int64_t max_nodes = 0;    ///< expanded nodes; 0: no limit
+  bool prove_all_types = false;  ///< prove every type's optimum, not only the overall best
+  bool trace = false;            ///< record sampled nodes and the bound history
   std::size_t trace_max_nodes = 2000;
   std::size_t trace_max_samples = 1000;
 };
@@ -42,14 +42,14 @@ struct TypeSolution {
 
 /** Everything one search found. */
 struct SolverResult {
-  std::vector<TypeSolution> types;  ///< parallel to RuleSet::types
+  std::vector<TypeSolution> types;                ///< parallel to RuleSet::types
   SolveStatus status = SolveStatus::kNoSolution;  ///< kLimit if any type is unproven
-  double upper_bound = 0;           ///< over all types, points
-  std::int64_t nodes = 0;           ///< expanded branch-and-bound nodes
-  std::int64_t leaves = 0;          ///< fully specified candidates scored
+  double upper_bound = 0;                         ///< over all types, points
+  std::int64_t nodes = 0;                         ///< expanded branch-and-bound nodes
+  std::int64_t leaves = 0;                        ///< fully specified candidates scored
   double solve_ms = 0;
-  std::vector<model::XcSearchNode> trace_nodes;    ///< sampled (option trace)
-  std::vector<model::XcBoundSample> bound_history; ///< sampled (option trace)
+  std::vector<model::XcSearchNode> trace_nodes;     ///< sampled (option trace)
+  std::vector<model::XcBoundSample> bound_history;  ///< sampled (option trace)
 };
 
 /** Track queries answered from the box tree (furthest points, closest closing pairs), memoised;

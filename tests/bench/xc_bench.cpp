@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
     }
   }
   if (files.empty()) {
-    std::fprintf(stderr, "usage: bench_xc [--rules a,b] [--repeat N] [--max-time S] FLIGHT.igc...\n");
+    std::fprintf(stderr,
+                 "usage: bench_xc [--rules a,b] [--repeat N] [--max-time S] FLIGHT.igc...\n");
     return 2;
   }
   std::vector<double> all_ms, all_cpu_ms;
@@ -79,7 +80,8 @@ int main(int argc, char** argv) {
         const auto t0 = std::chrono::steady_clock::now();
         s = xc::score_flight(igc, rs, o);
         const double ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
         best_ms = std::min(best_ms, ms);
         best_cpu_ms = std::min(best_cpu_ms, cpu_ms() - c0);
       }
@@ -96,10 +98,11 @@ int main(int argc, char** argv) {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   if (!all_ms.empty()) {
-    std::printf("runs %zu  wall median %.1f ms max %.1f ms  cpu median %.1f ms max %.1f ms  "
-                "peak RSS %.1f MB\n",
-                all_ms.size(), all_ms[all_ms.size() / 2], all_ms.back(),
-                all_cpu_ms[all_cpu_ms.size() / 2], all_cpu_ms.back(), ru.ru_maxrss / 1024.0);
+    std::printf(
+        "runs %zu  wall median %.1f ms max %.1f ms  cpu median %.1f ms max %.1f ms  "
+        "peak RSS %.1f MB\n",
+        all_ms.size(), all_ms[all_ms.size() / 2], all_ms.back(), all_cpu_ms[all_cpu_ms.size() / 2],
+        all_cpu_ms.back(), ru.ru_maxrss / 1024.0);
   }
   return 0;
 }

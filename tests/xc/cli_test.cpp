@@ -111,7 +111,8 @@ TEST_F(XcCli, CompactLineForThePeerHarness) {
 
 TEST_F(XcCli, TraceSearchAndLimits) {
   const std::string trace = (dir_ / "trace.json").string();
-  const CliRun r = run(igc_ + " --rules ffvl --trace-search " + trace + " --max-nodes 2 --all-types");
+  const CliRun r =
+      run(igc_ + " --rules ffvl --trace-search " + trace + " --max-nodes 2 --all-types");
   ASSERT_EQ(r.rc, 0);
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j["search"].is_object());

@@ -64,10 +64,11 @@ std::vector<CandidateScore> oracle_best(const RuleSet& rules, BruteQueries& q) {
               // Skip only what provably cannot beat the best so far: the unrounded sum of the
               // raw legs (no penalty, no cylinders) times the multiplier, plus more than any
               // rounding can add (half a unit per leg and for the final rounding, at most 0.1).
-              const double raw = ty.kind == FlightKind::kOpenDistance
-                                     ? q.furthest_before(a).first + q.distance_km(a, b) +
-                                           q.distance_km(b, c) + q.furthest_after(c).first
-                                     : q.distance_km(a, b) + q.distance_km(b, c) + q.distance_km(c, a);
+              const double raw =
+                  ty.kind == FlightKind::kOpenDistance
+                      ? q.furthest_before(a).first + q.distance_km(a, b) + q.distance_km(b, c) +
+                            q.furthest_after(c).first
+                      : q.distance_km(a, b) + q.distance_km(b, c) + q.distance_km(c, a);
               if (best[t].valid && (raw + 0.03) * ty.multiplier + 0.1 < best[t].score) continue;
               if (ty.kind == FlightKind::kTriangle && ty.min_leg_fraction > 0) {
                 // a leg rounds up by at most 0.005 and the distance down by at most 0.07
@@ -75,8 +76,9 @@ std::vector<CandidateScore> oracle_best(const RuleSet& rules, BruteQueries& q) {
                     std::min({q.distance_km(a, b), q.distance_km(b, c), q.distance_km(c, a)});
                 if (shortest + 0.005 < ty.min_leg_fraction * (raw - 0.07)) continue;
               }
-              offer(t, ty.kind == FlightKind::kOpenDistance ? score_open(rules, ty, q, a, b, c)
-                                                             : score_triangle(rules, ty, q, a, b, c));
+              offer(t, ty.kind == FlightKind::kOpenDistance
+                           ? score_open(rules, ty, q, a, b, c)
+                           : score_triangle(rules, ty, q, a, b, c));
             }
           }
         }
@@ -91,7 +93,8 @@ std::vector<CandidateScore> oracle_best(const RuleSet& rules, BruteQueries& q) {
         for (std::int64_t s = 0; s < n; ++s) {
           for (std::int64_t e = s; e < n; ++e) {
             if (q.distance_km(s, e) > limit) continue;  // cannot close: skip the inner loop
-            for (std::int64_t m = s; m <= e; ++m) offer(t, score_out_and_return1(rules, ty, q, s, m, e));
+            for (std::int64_t m = s; m <= e; ++m)
+              offer(t, score_out_and_return1(rules, ty, q, s, m, e));
           }
         }
         break;
@@ -104,9 +107,12 @@ std::vector<CandidateScore> oracle_best(const RuleSet& rules, BruteQueries& q) {
 CandidateScore rescore(const RuleSet& rules, const FlightType& type, TrackQueries& q,
                        const CandidateScore& c) {
   switch (type.kind) {
-    case FlightKind::kOpenDistance: return score_open(rules, type, q, c.tp[0], c.tp[1], c.tp[2]);
-    case FlightKind::kTriangle: return score_triangle(rules, type, q, c.tp[0], c.tp[1], c.tp[2]);
-    case FlightKind::kOutAndReturn2: return score_out_and_return2(rules, type, q, c.tp[0], c.tp[1]);
+    case FlightKind::kOpenDistance:
+      return score_open(rules, type, q, c.tp[0], c.tp[1], c.tp[2]);
+    case FlightKind::kTriangle:
+      return score_triangle(rules, type, q, c.tp[0], c.tp[1], c.tp[2]);
+    case FlightKind::kOutAndReturn2:
+      return score_out_and_return2(rules, type, q, c.tp[0], c.tp[1]);
     case FlightKind::kOutAndReturn1:
       return score_out_and_return1(rules, type, q, c.start, c.tp[0], c.finish);
   }

@@ -25,7 +25,8 @@ namespace {
 
 constexpr std::int64_t kSplitFixes = 20000;
 
-const std::filesystem::path kPeer = std::filesystem::path(OPTILINE_SHARED_DIR) / "peers/igc-xc-score";
+const std::filesystem::path kPeer =
+    std::filesystem::path(OPTILINE_SHARED_DIR) / "peers/igc-xc-score";
 
 std::string our_rules(const std::string& peer) {
   if (peer == "FFVL") return "ffvl";
@@ -46,7 +47,8 @@ std::int64_t find_fix(const IgcFile& igc, const FlightSegment& seg, const nlohma
   std::int64_t best = -1;
   double best_d = 2e-5;  // LAD/LOD digits move a fix by up to 1.5e-5 degrees
   for (std::size_t i = seg.first; i <= seg.last; ++i) {
-    const double d = std::max(std::fabs(igc.fixes[i].lat_deg - lat), std::fabs(igc.fixes[i].lon_deg - lon));
+    const double d =
+        std::max(std::fabs(igc.fixes[i].lat_deg - lat), std::fabs(igc.fixes[i].lon_deg - lon));
     if (d < best_d) best_d = d, best = static_cast<std::int64_t>(i - seg.first);
   }
   return best;
@@ -82,16 +84,15 @@ TEST(XcPeer, ExpectedFlights) {
     EXPECT_EQ(s.status, "optimal");
     EXPECT_GE(s.upper_bound, s.best.score);
     std::cout << "[peer] " << file << " " << peer_rules << ": ours " << s.best.name << " "
-              << s.best.score << " (" << s.solver_ms << " ms), peer " << e["type"].get<std::string>()
-              << " " << e["score"] << "\n";
+              << s.best.score << " (" << s.solver_ms << " ms), peer "
+              << e["type"].get<std::string>() << " " << e["score"] << "\n";
 
     std::smatch m;
     if (peer_rules == "XContest" && std::regex_search(file, m, official)) {
       const double published = std::stod(m[1]);
       EXPECT_GE(s.best.score, published - 0.01 - 1e-9) << "published " << published;
-      std::cout << "[peer]   XContest published " << published << ", ours " << s.best.score
-                << " (" << (s.best.score - published >= 0 ? "+" : "") << s.best.score - published
-                << ")\n";
+      std::cout << "[peer]   XContest published " << published << ", ours " << s.best.score << " ("
+                << (s.best.score - published >= 0 ? "+" : "") << s.best.score - published << ")\n";
     }
 
     // The peer's solution under our rules, from its fixes (its cylinder points are moved off
@@ -127,9 +128,15 @@ TEST(XcPeer, ExpectedFlights) {
       std::sort(tp.begin(), tp.end());
       CandidateScore c;
       switch (ty->kind) {
-        case FlightKind::kOpenDistance: c = score_open(rules, *ty, q, tp[0], tp[1], tp[2]); break;
-        case FlightKind::kTriangle: c = score_triangle(rules, *ty, q, tp[0], tp[1], tp[2]); break;
-        case FlightKind::kOutAndReturn2: c = score_out_and_return2(rules, *ty, q, tp[0], tp[1]); break;
+        case FlightKind::kOpenDistance:
+          c = score_open(rules, *ty, q, tp[0], tp[1], tp[2]);
+          break;
+        case FlightKind::kTriangle:
+          c = score_triangle(rules, *ty, q, tp[0], tp[1], tp[2]);
+          break;
+        case FlightKind::kOutAndReturn2:
+          c = score_out_and_return2(rules, *ty, q, tp[0], tp[1]);
+          break;
         case FlightKind::kOutAndReturn1:
           c = score_out_and_return1(rules, *ty, q, cl[0], tp[0], cl[1]);
           break;
@@ -140,7 +147,6 @@ TEST(XcPeer, ExpectedFlights) {
         EXPECT_GE(s.best.score, c.score);
       }
     }
-
   }
 }
 

@@ -82,8 +82,7 @@ TEST(XcRules, BadFilesNameTheField) {
             "league.json#/types/1/closing/fixd_km");
   EXPECT_EQ(where_of(with("\"earth_model\": \"sphere\"", "\"earth_model\": \"flat\"")),
             "league.json#/earth_model");
-  EXPECT_EQ(where_of(with("\"code\": \"tri\"", "\"code\": \"free\"")),
-            "league.json#/types/1/code");
+  EXPECT_EQ(where_of(with("\"code\": \"tri\"", "\"code\": \"free\"")), "league.json#/types/1/code");
   EXPECT_EQ(where_of(with(",\n             \"closing\": {\"fixed_km\": 1}", "")),
             "league.json#/types/1/closing");
   EXPECT_EQ(where_of(with("\"multiplier\": 1}", "\"multiplier\": 1, \"closing\": {}}")),
@@ -93,10 +92,10 @@ TEST(XcRules, BadFilesNameTheField) {
   EXPECT_EQ(where_of(with("\"source\": \"club rules\", ", "")), "league.json#/source");
   EXPECT_EQ(where_of(with("optiline-xc-rules/1", "optiline-xc-rules/9")), "league.json#/format");
   EXPECT_EQ(where_of(with("\"types\": [", "\"typos\": 1, \"types\": [")), "league.json#/typos");
-  const std::string oar1_relative =
-      with("\"kind\": \"triangle\", \"multiplier\": 1.5,\n             \"closing\": {\"fixed_km\": 1}",
-           "\"kind\": \"out_and_return_1\", \"multiplier\": 1.5, \"closing\": {\"fixed_km\": 1, "
-           "\"relative\": 0.1}");
+  const std::string oar1_relative = with(
+      "\"kind\": \"triangle\", \"multiplier\": 1.5,\n             \"closing\": {\"fixed_km\": 1}",
+      "\"kind\": \"out_and_return_1\", \"multiplier\": 1.5, \"closing\": {\"fixed_km\": 1, "
+      "\"relative\": 0.1}");
   EXPECT_EQ(where_of(oar1_relative), "league.json#/types/1/closing/relative");
   EXPECT_EQ(where_of("{\"format\": ").rfind("league.json:", 0), 0u);  // byte offset
 }
@@ -115,9 +114,9 @@ TEST(XcRules, LoadsAFileByPathAndRefusesUnknownNames) {
 }
 
 TEST(XcRules, RoundsHalfUpLikeToFixed) {
-  EXPECT_EQ(round_to(0.125, 2), 0.13);    // exact tie: away from zero (toFixed)
-  EXPECT_EQ(round_to(1.005, 2), 1.0);     // 1.005 is 1.00499999999999989... in binary
-  EXPECT_EQ(round_to(2.675, 2), 2.67);    // likewise below the tie
+  EXPECT_EQ(round_to(0.125, 2), 0.13);  // exact tie: away from zero (toFixed)
+  EXPECT_EQ(round_to(1.005, 2), 1.0);   // 1.005 is 1.00499999999999989... in binary
+  EXPECT_EQ(round_to(2.675, 2), 2.67);  // likewise below the tie
   EXPECT_EQ(round_to(1.2345, 1), 1.2);
   EXPECT_EQ(round_to(1.25, 1), 1.3);
   EXPECT_EQ(round_to(465.335, 2), 465.33);  // 465.33499999999997953... in binary

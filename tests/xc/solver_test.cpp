@@ -6,8 +6,8 @@
 
 #include <filesystem>
 #include <map>
-#include <set>
 #include <random>
+#include <set>
 
 #include "oracle.hpp"
 #include "xc/flight.hpp"
@@ -90,7 +90,8 @@ std::vector<geo::LatLon> thinned_peer_flight(const std::string& file, std::size_
 TEST(XcSolver, MatchesOracleOnSyntheticTracks) {
   covered().clear();
   for (const auto& [name, track] : test::synthetic_tracks(36)) {
-    for (const std::string& r : builtin_rule_names()) expect_matches_oracle(name, track, load_rules(r));
+    for (const std::string& r : builtin_rule_names())
+      expect_matches_oracle(name, track, load_rules(r));
   }
   // Every flight type met a real solution somewhere (the comparisons are not all "none"),
   // except the UK tiers above the synthetic tracks' size.
@@ -109,7 +110,8 @@ TEST(XcSolver, MatchesOracleOnThinnedPeerFlights) {
     const auto track = thinned_peer_flight(f, 40);
     if (track.empty()) continue;
     any = true;
-    for (const std::string& r : builtin_rule_names()) expect_matches_oracle(f, track, load_rules(r));
+    for (const std::string& r : builtin_rule_names())
+      expect_matches_oracle(f, track, load_rules(r));
   }
   if (!any) GTEST_SKIP() << "peer flights not found under " << OPTILINE_SHARED_DIR;
 }
@@ -131,7 +133,8 @@ TEST(XcSolver, MatchesOracleOnThePeersCounterexamples) {
   const auto marcourt = thinned_peer_flight("marcourt.igc", 1000);  // the whole flight
   const auto tri = thinned_peer_flight("tri.igc", 4514 / 5);
   if (marcourt.empty() || tri.empty()) GTEST_SKIP() << "peer flights not found";
-  for (const std::string& r : builtin_rule_names()) expect_matches_oracle("marcourt", marcourt, load_rules(r));
+  for (const std::string& r : builtin_rule_names())
+    expect_matches_oracle("marcourt", marcourt, load_rules(r));
   RuleSet fai_only = load_rules("ffvl");
   fai_only.types = {fai_only.types[2]};  // the FAI triangle alone: O(n^3) on ~860 fixes
   expect_matches_oracle("tri/5", tri, fai_only);
