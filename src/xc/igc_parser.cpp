@@ -438,7 +438,7 @@ class Parser {
     for (const Extension& x : exts_) {
       if (x.finish > s.size()) continue;  // shorter B record: this extension was not written
       const std::string_view v = s.substr(x.start - 1, x.finish - x.start + 1);
-      if (!all_digits(v)) continue;
+      if (!all_digits(v) || v.size() > 9) continue;  // 9 digits fit an int
       if (x.code == "LAD") {
         lat_min += to_int(v) / std::pow(10.0, 3.0 + static_cast<double>(v.size()));
       } else if (x.code == "LOD") {

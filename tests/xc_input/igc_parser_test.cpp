@@ -134,6 +134,17 @@ TEST(IgcParser, EnlAndMissingExtensions) {
   EXPECT_EQ(warnings(f), 0u);
 }
 
+TEST(IgcParser, OverwideExtensionIsIgnoredNotOverflowed) {
+  std::string t = "AXXX\nHFDTE160722\nI013699LAD\n";
+  const std::string digits(64, '9');  // would overflow an int (undefined behaviour)
+  for (int s = 0; s < 5; ++s) {
+    t += "B10000" + std::to_string(s) + "4600000N00800000EA0150001550" + digits + "\n";
+  }
+  const IgcFile f = parse_igc(t, "wide.igc");
+  ASSERT_EQ(f.fixes.size(), 5u);
+  EXPECT_DOUBLE_EQ(f.fixes[0].lat_deg, 46.0);
+}
+
 TEST(IgcParser, MalformedIRecordIsIgnored) {
   std::string t = kFive;
   t.insert(t.find("B1"), "I02363\n");
