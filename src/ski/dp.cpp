@@ -246,9 +246,17 @@ Best relax_model(int np, const double* tp, const double* cv, const double* upx, 
   return b;
 }
 
+// GCC clones the DP for AVX2 with run-time dispatch; clang 14 (the sanitizer and fuzz build)
+// cannot clone templates, and that build is for checking, not speed.
+#if defined(__clang__)
+#define OPTILINE_DP_CLONES
+#else
+#define OPTILINE_DP_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+
 /** The min-T-per-edge DP (the paper's), templated on the turn-factor power. */
 template <int kP>
-__attribute__((target_clones("avx2", "default"))) DpSolution solve_heuristic(const Mesh& mesh,
+OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh,
                                                                              const DpOptions& opt) {
   const Physics ph = make_physics(opt);
   const int rows = mesh.row_count();
