@@ -136,7 +136,7 @@ std::string clean_text(std::string_view raw, bool& repaired) {
 
 /** Raw file text for a message: printable ASCII kept, other bytes as \xNN (messages must be
  *  valid UTF-8 whatever the file holds), at most 40 characters. */
-std::string quoted(std::string_view raw) {
+std::string escaped_bytes(std::string_view raw) {
   std::string out;
   for (char c : raw.substr(0, 40)) {
     const auto u = static_cast<unsigned char>(c);
@@ -320,7 +320,7 @@ class Parser {
       std::string out = clean_text(v, repaired);
       if (repaired) {
         sink_.add("header encoding", line_no_, "info",
-                  "H" + std::string(subject) + " text is not UTF-8: decoded as Windows-1252 (\"" +
+                  "H" + escaped_bytes(subject) + " text is not UTF-8: decoded as Windows-1252 (\"" +
                       out + "\")");
       }
       return out;
@@ -346,14 +346,14 @@ class Parser {
     while (!v.empty() && (v.front() == ':' || v.front() == ' ')) v.remove_prefix(1);
     if (v.size() < 6 || !all_digits(v.substr(0, 6))) {
       sink_.add("bad date", line_no_, "warning",
-                "date header \"" + quoted(value) + "\" is not ddmmyy: ignored");
+                "date header \"" + escaped_bytes(value) + "\" is not ddmmyy: ignored");
       return;
     }
     const int dd = to_int(v.substr(0, 2)), mm = to_int(v.substr(2, 2)), yy = to_int(v.substr(4, 2));
     static constexpr std::array<int, 12> kDays{31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
     if (mm < 1 || mm > 12 || dd < 1 || dd > kDays[static_cast<std::size_t>(mm - 1)]) {
       sink_.add("bad date", line_no_, "warning",
-                "date header \"" + quoted(value) + "\" is not a calendar date: ignored");
+                "date header \"" + escaped_bytes(value) + "\" is not a calendar date: ignored");
       return;
     }
     // IGC dates have two-digit years; the format dates from 1995, so 80-99 are 19xx.
@@ -387,15 +387,16 @@ class Parser {
       const std::string_view e = s.substr(3 + static_cast<std::size_t>(k) * 7, 7);
       if (!all_digits(e.substr(0, 4))) {
         sink_.add("bad I record", line_no_, "warning",
-                  "I record entry \"" + quoted(e) + "\" is malformed: ignored");
+                  "I record entry \"" + escaped_bytes(e) + "\" is malformed: ignored");
         continue;
       }
       Extension x{static_cast<std::size_t>(to_int(e.substr(0, 2))),
                   static_cast<std::size_t>(to_int(e.substr(2, 2))), std::string(e.substr(4, 3))};
       if (x.start < 36 || x.finish < x.start) {
         sink_.add("bad I record", line_no_, "warning",
-                  "I record extension " + x.code + " at bytes " + std::to_string(x.start) + "-" +
-                      std::to_string(x.finish) + " overlaps the fixed B-record fields: ignored");
+                  "I record extension " + escaped_bytes(x.code) + " at bytes " +
+                      std::to_string(x.start) + "-" + std::to_string(x.finish) +
+                      " overlaps the fixed B-record fields: ignored");
         continue;
       }
       exts_.push_back(std::move(x));

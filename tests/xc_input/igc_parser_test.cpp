@@ -145,6 +145,17 @@ TEST(IgcParser, OverwideExtensionIsIgnoredNotOverflowed) {
   EXPECT_DOUBLE_EQ(f.fixes[0].lat_deg, 46.0);
 }
 
+TEST(IgcParser, DiagnosticsAreUtf8WhateverTheFileHolds) {
+  // Raw bytes from the file reach messages only escaped (found by fuzzing: an I-record code).
+  std::string t = kFive;
+  t.insert(t.find("B1"), "I013618F\xFD}\nH\xFE\xFD\xFCX\xE9\n");
+  const IgcFile f = parse_igc(t, "bytes.igc");
+  ASSERT_FALSE(f.diagnostics.empty());
+  for (const auto& d : f.diagnostics)
+    EXPECT_TRUE(optiline::xc::is_valid_utf8(d.message)) << d.message;
+  EXPECT_EQ(diags(f, "extension F\\xFD} at bytes 36-18").size(), 1u);
+}
+
 TEST(IgcParser, MalformedIRecordIsIgnored) {
   std::string t = kFive;
   t.insert(t.find("B1"), "I02363\n");
