@@ -343,7 +343,8 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Track and best solution: " + pilot_line(s),
                     solution_line(s.best) + " · rules " + s.rules.name + " " + s.rules.version +
                         " (" + s.rules.earth_model + ") · status " + s.status);
-  const Frame f{24, 80, width_px - 24.0 - 330, height_px - 80.0 - 24};
+  // The side panel is wide enough for the longest solution line ("Closed FAI Triangle: ...").
+  const Frame f{24, 80, width_px - 24.0 - 370, height_px - 80.0 - 24};
   const auto proj = LocalProjection::centred_on(s.track.lat, s.track.lon);
   const MapView v = fit_view(proj, f, s.track.lat, s.track.lon, 0.05);
   panel_fill(cr, f);
@@ -383,7 +384,7 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_scale_bar(cr, f.x + 24, f.y + f.h - 40, v.px_per_km, 200, "km");
   draw_text(cr, f.x + 18, f.y + f.h - 20, proj.name(), {10.5, false, palette::kMuted});
   // Side panel: altitude scale, legend, solution facts.
-  const double sx = width_px - 290.0;
+  const double sx = width_px - 330.0;
   double a0 = alt_lo(s), a1 = alt_hi(s);
   nice_range(a0, a1, 5);
   draw_colorbar(cr, {sx + 8, 110, 18, 200}, a0, a1, "track altitude (m)");

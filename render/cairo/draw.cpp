@@ -362,7 +362,8 @@ void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
     draw_text(cr, f.x + f.w + 7, y, fmt(t, d), {11.5, false, palette::kInk}, HAlign::kLeft,
               VAlign::kMiddle);
   }
-  draw_text(cr, f.x + f.w / 2, f.y - 10, label, {12.5, true, palette::kInk}, HAlign::kCenter,
+  // Left-aligned with the bar, so a long label never reaches into a panel on its left.
+  draw_text(cr, f.x, f.y - 10, label, {12.5, true, palette::kInk}, HAlign::kLeft,
             VAlign::kBaseline);
 }
 
