@@ -581,18 +581,19 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   draw_text(cr, tx, ty, "Table: final time by mesh size", {14, true, palette::kInk});
   ty += 26;
   const TextStyle hs{12, true, palette::kMuted};
-  const double cols[] = {tx + 36, tx + 120, tx + 222, tx + 306, tx + 410, tx + 490};
+  // No measured durations on a plate: the same course must give the same pixels; the report's
+  // tables carry the recorded compute times.
+  const double cols[] = {tx + 36, tx + 130, tx + 250, tx + 350, tx + 470};
   draw_text(cr, cols[0], ty, "m", hs, HAlign::kRight);
   draw_text(cr, cols[1], ty, "time (s)", hs, HAlign::kRight);
   draw_text(cr, cols[2], ty, "no elim. (s)", hs, HAlign::kRight);
   draw_text(cr, cols[3], ty, "vs finest", hs, HAlign::kRight);
-  draw_text(cr, cols[4], ty, "compute (ms)", hs, HAlign::kRight);
-  draw_text(cr, cols[5], ty, "sims (M)", hs, HAlign::kRight);
+  draw_text(cr, cols[4], ty, "sims (M)", hs, HAlign::kRight);
   ty += 7;
   set_color(cr, palette::kGrid);
   cairo_set_line_width(cr, 1);
   cairo_move_to(cr, tx, ty + 0.5);
-  cairo_line_to(cr, cols[5] + 2, ty + 0.5);
+  cairo_line_to(cr, cols[4] + 2, ty + 0.5);
   cairo_stroke(cr);
   std::optional<double> finest;
   for (auto it = pts.rbegin(); it != pts.rend(); ++it) {
@@ -614,14 +615,13 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
       rel = (pct >= 0 ? "+" : "") + fmt(pct, 2) + "%";
     }
     draw_text(cr, cols[3], ty, rel, cs, HAlign::kRight);
-    draw_text(cr, cols[4], ty, fmt(p.compute_ms, 1), cs, HAlign::kRight);
-    draw_text(cr, cols[5], ty, fmt(static_cast<double>(p.simulations) / 1e6, 2), cs,
+    draw_text(cr, cols[4], ty, fmt(static_cast<double>(p.simulations) / 1e6, 2), cs,
               HAlign::kRight);
   }
   ty += 34;
-  draw_text(cr, tx, ty, "compute (ms) as recorded in the result; times fall towards",
+  draw_text(cr, tx, ty, "Times fall towards the continuous optimum as the mesh",
             {11.5, false, palette::kMuted});
-  draw_text(cr, tx, ty + 17, "the continuous optimum as the mesh refines.",
+  draw_text(cr, tx, ty + 17, "refines; compute times are in the report's tables.",
             {11.5, false, palette::kMuted});
 }
 

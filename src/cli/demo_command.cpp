@@ -27,6 +27,7 @@ constexpr const char* kDemoCourse = "gs-unsymmetric-realistic.json";
 struct DemoArgs {
   std::string output = "out/demo";
   std::string date;
+  bool no_timings = false;
   std::string template_dir;
   std::string course = kDemoCourse;
   std::string flight;  // empty: the first embedded sim-*.igc
@@ -60,6 +61,9 @@ std::string pick_flight(const std::string& wanted) {
 CommandRun configure(CLI::App& app) {
   auto args = std::make_shared<DemoArgs>();
   app.add_option("-o,--output", args->output, "output folder")->default_str("out/demo");
+  app.add_flag("--no-timings", args->no_timings,
+               "leave recorded compute times out of the report, so solves made on the fly give "
+               "byte-identical HTML");
   app.add_option("--date", args->date, "date shown in the report (default: SOURCE_DATE_EPOCH)");
   app.add_option("--course", args->course, "embedded course to solve")->default_str(kDemoCourse);
   app.add_option("--flight", args->flight,
@@ -92,6 +96,7 @@ CommandRun configure(CLI::App& app) {
     report::ReportOptions ro;
     ro.title = "optiline demo";
     ro.date = report::report_date(args->date);
+    ro.timings = !args->no_timings;
     ro.template_dir = args->template_dir;
     const auto stats = report::write_report(entries, args->output, ro);
     std::printf("wrote %s: %d plates (PNG + SVG) in %s/plates\n", stats.html.string().c_str(),

@@ -62,6 +62,7 @@ struct ReportArgs {
   std::vector<std::string> inputs;
   std::string output = "out/report";
   std::string date;
+  bool no_timings = false;
   std::string template_dir;
   std::string rules = "xcontest";
   std::string title = "optiline report";
@@ -76,6 +77,9 @@ CommandRun configure(CLI::App& app) {
       ->required();
   app.add_option("-o,--output", args->output, "output folder (report.html and plates/)")
       ->default_str("out/report");
+  app.add_flag("--no-timings", args->no_timings,
+               "leave recorded compute times out of the report, so solves made on the fly give "
+               "byte-identical HTML");
   app.add_option(
       "--date", args->date,
       "date shown in the report (default: SOURCE_DATE_EPOCH, else none; never the clock)");
@@ -88,6 +92,7 @@ CommandRun configure(CLI::App& app) {
     report::ReportOptions o;
     o.title = args->title;
     o.date = report::report_date(args->date);
+    o.timings = !args->no_timings;
     o.template_dir = args->template_dir;
     std::vector<report::ReportEntry> entries;
     {

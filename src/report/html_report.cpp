@@ -96,7 +96,12 @@ Data backend_facts(const model::BackendInfo& b) {
   return rows;
 }
 
-Data ski_data(const model::SkiResult& r, const std::string& source) {
+/** A recorded duration, or a note that the report was asked to leave measurements out. */
+std::string recorded_ms(double ms, bool timings) {
+  return timings ? num(ms, 1) + " ms" : "not shown (--no-timings)";
+}
+
+Data ski_data(const model::SkiResult& r, const std::string& source, bool timings) {
   Data d;
   const auto& c = r.course;
   d.set("name", c.name.empty() ? std::string("(unnamed course)") : c.name);
@@ -182,7 +187,7 @@ Data ski_data(const model::SkiResult& r, const std::string& source) {
   for (const auto& row : r.mesh.row_list) nodes += row.nodes;
   solver.push_back(fact("mesh nodes", std::to_string(nodes)));
   solver.push_back(fact("segment simulations", std::to_string(r.simulations)));
-  solver.push_back(fact("compute time (recorded)", num(r.compute_ms, 1) + " ms"));
+  solver.push_back(fact("compute time (recorded)", recorded_ms(r.compute_ms, timings)));
   solver.push_back(fact("optiline version", r.version));
   d.set("solver", solver);
   d.set("backend", backend_facts(r.backend));
@@ -192,7 +197,7 @@ Data ski_data(const model::SkiResult& r, const std::string& source) {
     row.set("columns", std::to_string(p.columns));
     row.set("time", p.time_s ? num(*p.time_s, 3) : "none");
     row.set("ne_time", p.no_elimination_time_s ? num(*p.no_elimination_time_s, 3) : "none");
-    row.set("compute_ms", num(p.compute_ms, 1));
+    row.set("compute_ms", timings ? num(p.compute_ms, 1) : "—");
     row.set("simulations", std::to_string(p.simulations));
     conv.push_back(row);
   }
@@ -212,7 +217,7 @@ Data point_row(const std::string& label, const model::XcPoint& p) {
   return row;
 }
 
-Data xc_data(const model::XcScore& s, const std::string& source) {
+Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   Data d;
   d.set("pilot", s.pilot.empty() ? std::string("(no pilot in the file)") : s.pilot);
   d.set("glider", s.glider);
@@ -296,7 +301,7 @@ Data xc_data(const model::XcScore& s, const std::string& source) {
   solver.push_back(fact("status", s.status));
   solver.push_back(fact("proven upper bound", num(s.upper_bound, 2) + " points"));
   solver.push_back(fact("nodes expanded", std::to_string(s.nodes)));
-  solver.push_back(fact("solver time (recorded)", num(s.solver_ms, 1) + " ms"));
+  solver.push_back(fact("solver time (recorded)", recorded_ms(s.solver_ms, timings)));
   solver.push_back(fact("search trace", s.search ? "recorded" : "not recorded"));
   solver.push_back(fact("optiline version", s.version));
   d.set("solver", solver);
@@ -490,11 +495,11 @@ ReportStats write_report(const std::vector<ReportEntry>& entries, const std::fil
     Data card;
     card.set("anchor", "r" + std::to_string(i + 1));
     if (const auto* ski = std::get_if<model::SkiResult>(&entries[i].result)) {
-      Data sd = ski_data(*ski, entries[i].source);
+      Data sd = ski_data(*ski, entries[i].source, options.timings);
       sec.set("ski", sd);
       card.set("ski", sd);
     } else {
-      Data xd = xc_data(std::get<model::XcScore>(entries[i].result), entries[i].source);
+      Data xd = xc_data(std::get<model::XcScore>(entries[i].result), entries[i].source, options.timings);
       sec.set("xc", xd);
       card.set("xc", xd);
     }
