@@ -1,9 +1,11 @@
 # XC scorer tests: rule files, the solver against an exhaustive oracle, the peer's flights, the CLI.
+# (One label for the slow ones: optiline_test passes LABELS through gtest_discover_tests, which
+# splits a list of labels into separate properties.)
 optiline_test(xc_rules_test LABELS unit SOURCES rules_test.cpp DEPS optiline_xc)
 optiline_test(xc_solver_test LABELS unit SOURCES solver_test.cpp oracle.cpp DEPS optiline_xc)
-optiline_test(xc_solver_slow_test LABELS unit slow SOURCES solver_test.cpp oracle.cpp DEPS optiline_xc)
+optiline_test(xc_solver_slow_test LABELS slow SOURCES solver_test.cpp oracle.cpp DEPS optiline_xc)
 target_compile_definitions(xc_solver_slow_test PRIVATE OPTILINE_XC_SLOW=1)
 optiline_test(xc_peer_test LABELS regression SOURCES peer_test.cpp DEPS optiline_xc)
-optiline_test(xc_peer_slow_test LABELS regression slow SOURCES peer_test.cpp DEPS optiline_xc)
+optiline_test(xc_peer_slow_test LABELS slow SOURCES peer_test.cpp DEPS optiline_xc)
 target_compile_definitions(xc_peer_slow_test PRIVATE OPTILINE_PEER_SLOW=1)
 optiline_test(xc_cli_test NEEDS_CLI LABELS unit SOURCES cli_test.cpp DEPS optiline_xc)

@@ -71,7 +71,12 @@ std::vector<nlohmann::json> entries() {
   return out;
 }
 
+// Distinct suite names: ctest names the tests of both executables by their gtest names.
+#if OPTILINE_PEER_SLOW
+TEST(XcPeerSlow, ExpectedFlights) {
+#else
 TEST(XcPeer, ExpectedFlights) {
+#endif
   const auto list = entries();
   if (list.empty()) GTEST_SKIP() << "no peer data under " << kPeer;
   const std::regex official(R"(-xcontest-([0-9]+\.[0-9]+)\.igc$)");
