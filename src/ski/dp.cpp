@@ -502,34 +502,11 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
 double turn_factor(const TurnPenalty& penalty, bool no_elimination, double cos_delta) noexcept {
   if (no_elimination) return 1.0;
   // Small integer powers by repeated multiplication, exactly as the DP's specialised loops.
-  switch (static_cast<int>(penalty.power)) {
-    case 1:
-      if (penalty.power == 1) return factor<1>(cos_delta, penalty);
-      break;
-    case 2:
-      if (penalty.power == 2) return factor<2>(cos_delta, penalty);
-      break;
-    case 3:
-      if (penalty.power == 3) return factor<3>(cos_delta, penalty);
-      break;
-    case 4:
-      if (penalty.power == 4) return factor<4>(cos_delta, penalty);
-      break;
-    case 5:
-      if (penalty.power == 5) return factor<5>(cos_delta, penalty);
-      break;
-    case 6:
-      if (penalty.power == 6) return factor<6>(cos_delta, penalty);
-      break;
-    case 7:
-      if (penalty.power == 7) return factor<7>(cos_delta, penalty);
-      break;
-    case 8:
-      if (penalty.power == 8) return factor<8>(cos_delta, penalty);
-      break;
-    default:
-      break;
-  }
+  using Factor = double (*)(double, const TurnPenalty&) noexcept;
+  static constexpr Factor kByPower[] = {nullptr,   factor<1>, factor<2>, factor<3>, factor<4>,
+                                        factor<5>, factor<6>, factor<7>, factor<8>};
+  const double p = penalty.power;
+  if (p >= 1 && p <= 8 && p == std::floor(p)) return kByPower[static_cast<int>(p)](cos_delta, penalty);
   return factor<-1>(cos_delta, penalty);
 }
 

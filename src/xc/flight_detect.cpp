@@ -8,6 +8,7 @@
 #include <string>
 
 #include "geo/earth.hpp"
+#include "xc/igc_parser.hpp"
 
 namespace optiline::xc {
 namespace {
@@ -36,19 +37,6 @@ struct Window {
   double abs_v_mps = 0;  // mean absolute vertical speed
 };
 
-std::string hms(std::int64_t t_s) {
-  const std::int64_t s = ((t_s % 86400) + 86400) % 86400;
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%02d:%02d:%02d", static_cast<int>(s / 3600),
-                static_cast<int>(s / 60 % 60), static_cast<int>(s % 60));
-  return buf;
-}
-
-std::string fmt(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 double step_m(const Fix& a, const Fix& b) {
   return geo::sphere_distance_km({a.lat_deg, a.lon_deg}, {b.lat_deg, b.lon_deg}) * 1000.0;
@@ -100,7 +88,7 @@ class Detector {
         out.diagnostics.push_back({b.igc_line, "info",
                                    "no fixes for " + std::to_string(gap) + " s (" + hms(a.t_s) +
                                        " to " + hms(b.t_s) + ") while flying, " +
-                                       fmt(step_m(a, b) / 1000.0, 1) + " km apart: " +
+                                       format_fixed(step_m(a, b) / 1000.0, 1) + " km apart: " +
                                        (joins ? "taken as signal loss, one flight"
                                               : "the flight ends at the first fix after the gap")});
         if (joins) {
@@ -147,7 +135,7 @@ class Detector {
                                  "flight " + std::to_string(k + 1) + ": take-off " + hms(a.t_s) +
                                      " (line " + std::to_string(a.igc_line) + "), landing " +
                                      hms(b.t_s) + " (line " + std::to_string(b.igc_line) + "), " +
-                                     fmt(static_cast<double>(b.t_s - a.t_s) / 60.0, 0) +
+                                     format_fixed(static_cast<double>(b.t_s - a.t_s) / 60.0, 0) +
                                      " min, fixes " + std::to_string(s.first) + "-" +
                                      std::to_string(s.last)});
     }
@@ -276,8 +264,8 @@ class Detector {
     diags.push_back({f_[s.first].igc_line, "info",
                      "fixes " + std::to_string(s.first) + "-" + std::to_string(s.last) + " (" +
                          hms(f_[s.first].t_s) + " to " + hms(f_[s.last].t_s) + "): moving at " +
-                         fmt(median, 0) + " m/s median, level or climbing " +
-                         fmt(100 * level_fraction, 0) +
+                         format_fixed(median, 0) + " m/s median, level or climbing " +
+                         format_fixed(100 * level_fraction, 0) +
                          "% of the time, never circling: taken as a car ride, not a flight"});
     return true;
   }

@@ -81,19 +81,6 @@ struct Extension {
   std::string code;
 };
 
-std::string hms(std::int64_t t_s) {
-  const std::int64_t s = ((t_s % kDayS) + kDayS) % kDayS;
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%02d:%02d:%02d", static_cast<int>(s / 3600),
-                static_cast<int>(s / 60 % 60), static_cast<int>(s % 60));
-  return buf;
-}
-
-std::string fmt(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 bool all_digits(std::string_view s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -529,9 +516,9 @@ class Parser {
     const double d_m = distance_m(from, f);
     const auto dt = std::max<std::int64_t>(1, std::llabs(f.t_s - from.t_s));
     sink_.add("speed spike", f.igc_line, "warning",
-              std::string("speed spike: ") + fmt(d_m / 1000.0, 2) + " km from the fix on line " +
+              std::string("speed spike: ") + format_fixed(d_m / 1000.0, 2) + " km from the fix on line " +
                   std::to_string(from.igc_line) + " in " + std::to_string(dt) + " s (" +
-                  fmt(d_m / static_cast<double>(dt), 0) + " m/s) " + what +
+                  format_fixed(d_m / static_cast<double>(dt), 0) + " m/s) " + what +
                   ": fix dropped from scoring");
     Fix s = f;
     s.spike = true;
@@ -575,7 +562,7 @@ class Parser {
       if (d_m > 1000.0) {
         const auto dt = std::max<std::int64_t>(1, f.t_s - good.t_s);
         sink_.add("track discontinuity", f.igc_line, "warning",
-                  "position jumps " + fmt(d_m / 1000.0, 2) + " km in " + std::to_string(dt) +
+                  "position jumps " + format_fixed(d_m / 1000.0, 2) + " km in " + std::to_string(dt) +
                       " s from line " + std::to_string(good.igc_line) +
                       " and stays: kept as a track discontinuity");
       }
@@ -706,6 +693,20 @@ IgcFile parse_igc(std::string_view text, const std::string& path) {
 IgcFile read_igc(const std::filesystem::path& path) {
   const std::string text = core::read_file(path, kMaxIgcBytes);
   return parse_igc(text, path.string());
+}
+
+std::string hms(std::int64_t t_s) {
+  const std::int64_t s = ((t_s % kDayS) + kDayS) % kDayS;
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%02d:%02d:%02d", static_cast<int>(s / 3600),
+                static_cast<int>(s / 60 % 60), static_cast<int>(s % 60));
+  return buf;
+}
+
+std::string format_fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
 }
 
 }  // namespace optiline::xc

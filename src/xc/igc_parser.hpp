@@ -34,6 +34,12 @@ bool is_valid_utf8(std::string_view text) noexcept;
 /** Decodes Windows-1252 bytes to UTF-8 (the five undefined bytes become U+FFFD). */
 std::string windows1252_to_utf8(std::string_view text);
 
+/** "hh:mm:ss" of a time in seconds since 00:00 UTC (days wrap), for diagnostics. */
+std::string hms(std::int64_t t_s);
+
+/** `v` with `decimals` decimals ("%.*f"), for diagnostics. */
+std::string format_fixed(double v, int decimals);
+
 /** ISO 8601 UTC time of a fix, e.g. "2022-07-16T12:34:56Z"; `date` is the file's yyyy-mm-dd (the
  *  day advances past 86400 s); without a date only the time is given, e.g. "12:34:56Z". */
 std::string fix_time_utc(const std::string& date, std::int64_t t_s);
