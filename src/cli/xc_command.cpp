@@ -25,6 +25,7 @@ struct XcArgs {
   std::string output, geojson, kml, gpx, trace_search;
   double max_time_s = 0;
   long long max_nodes = 0;
+  std::size_t max_memory_mb = 1024;
   bool compact = false;
   bool list_rules = false;
   bool all_types = false;
@@ -64,6 +65,9 @@ CommandRun configure(CLI::App& app) {
   app.add_option("--gpx", a->gpx, "also write the track as GPX");
   app.add_option("--max-time", a->max_time_s, "stop the search after S seconds (status limit)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--max-memory", a->max_memory_mb,
+                 "stop when the search queue would pass this many MiB (status limit; 0: none)")
+      ->default_str("1024");
   app.add_option("--max-nodes", a->max_nodes, "stop after N expanded nodes (status limit)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--trace-search", a->trace_search,
@@ -94,6 +98,7 @@ CommandRun configure(CLI::App& app) {
     if (a->flight > 0) o.flight = static_cast<std::size_t>(a->flight - 1);
     o.max_time_s = a->max_time_s;
     o.max_nodes = a->max_nodes;
+    o.max_memory_mb = a->max_memory_mb;
     o.trace_search = !a->trace_search.empty();
     o.prove_all_types = a->all_types;
     const model::XcScore score = xc::score_flight(igc, rules, o);

@@ -168,6 +168,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   SolverOptions so;
   so.max_time_s = options.max_time_s;
   so.max_nodes = options.max_nodes;
+  so.max_queue_bytes = options.max_memory_mb << 20;
   so.trace = options.trace_search;
   so.prove_all_types = options.prove_all_types;
   so.trace_max_nodes = options.trace_max_nodes;

@@ -19,6 +19,8 @@ struct ScoreOptions {
   std::optional<std::size_t> flight;   ///< 0-based index into IgcFile::flights; none: default
   double max_time_s = 0;               ///< stop the search after this long (0: no limit), s
   std::int64_t max_nodes = 0;          ///< stop after this many expanded nodes (0: no limit)
+  std::size_t max_memory_mb = 1024;    ///< stop when the open-node queue would pass this, MiB
+                                       ///< (a hostile track cannot exhaust memory); 0: no limit
   bool prove_all_types = false;        ///< prove each type's optimum (default: the best only;
                                        ///< the others are "dominated": they cannot beat it)
   bool trace_search = false;           ///< fill XcScore::search (tree levels, nodes, bounds)

@@ -467,6 +467,9 @@ class Search {
 
   bool limit_reached(std::chrono::steady_clock::time_point t0) const noexcept {
     if (opt_.max_nodes > 0 && nodes_ >= opt_.max_nodes) return true;
+    // Twice the size: the vector may double its capacity on the next push.
+    if (opt_.max_queue_bytes > 0 && 2 * heap_.size() * sizeof(BBNode) >= opt_.max_queue_bytes)
+      return true;
     if (opt_.max_time_s > 0 && (nodes_ & 255) == 0) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (s >= opt_.max_time_s) return true;

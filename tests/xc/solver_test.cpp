@@ -213,6 +213,28 @@ TEST(XcSolver, NodeLimitStopsWithAnUpperBound) {
   EXPECT_GE(r.upper_bound, f.upper_bound - 1e-9);
 }
 
+TEST(XcSolver, QueueMemoryLimitStopsWithAnUpperBound) {
+  const auto tracks = test::synthetic_tracks(400);
+  const RuleSet rules = load_rules("xcontest");
+  SolverOptions o;
+  o.prove_all_types = true;
+  o.max_queue_bytes = 256;  // a handful of open nodes
+  Solver solver(tracks[2].second, rules);
+  const SolverResult r = solver.solve(o);
+  EXPECT_EQ(r.status, SolveStatus::kLimit);
+  SolverOptions all;
+  all.prove_all_types = true;
+  Solver full(tracks[2].second, rules);
+  const SolverResult f = full.solve(all);
+  ASSERT_EQ(f.status, SolveStatus::kOptimal);
+  EXPECT_GE(r.upper_bound, f.upper_bound - 1e-9);
+  for (std::size_t t = 0; t < rules.types.size(); ++t) {
+    if (r.types[t].found) {
+      EXPECT_LE(r.types[t].best.score, f.types[t].best.score);
+    }
+  }
+}
+
 TEST(XcSolver, TraceIsBoundedAndDeterministic) {
   const auto tracks = test::synthetic_tracks(500);
   const RuleSet rules = load_rules("ffvl");
