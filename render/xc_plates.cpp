@@ -617,8 +617,10 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
     draw_text(cr, f.x + 10, f.y + 42,
               fmt(t->distance_km, 2) + " km × " + fmt(t->multiplier, 2) + " = " + fmt(t->score, 2) +
                   " points; closing gap " + fmt(t->closing_km, 2) + " km (limit " +
-                  fmt(t->closing_limit_km, 2) + " km)",
-              {12, false, palette::kInk});
+                  fmt(t->closing_limit_km, 2) + " km)" +
+                  // "dominated": the search proved only that this type cannot beat the best.
+                  (t->status == "optimal" ? std::string() : " · " + t->status + ", not proven"),
+              {12, false, t->status == "optimal" ? palette::kInk : palette::kAccent});
     // Leg shares as bars against the 28% line.
     const double bx = f.x + 120, bw = f.w - 170, by = f.y + f.h + 28;
     double min_pct = 100;

@@ -90,6 +90,7 @@ CommandRun configure(CLI::App& app) {
       const xc::IgcFile igc = xc::parse_igc(file->data, "embedded:" + name);
       xc::ScoreOptions o;
       o.trace_search = true;
+      o.prove_all_types = true;  // the report lists every type: prove each one
       entries.push_back({"embedded:" + name, xc::score_flight(igc, xc::load_rules("xcontest"), o)});
     }
     const double xc_ms = ms_since(t1);
