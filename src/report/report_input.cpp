@@ -20,6 +20,9 @@ nlohmann::json parse_json(const std::string& text, const std::string& source) {
         static_cast<std::size_t>(std::count(
             text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte ? byte - 1 : 0), '\n'));
     throw core::InputError(core::where(source, line), std::string("invalid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. a number too large for a double (1e999), which carries no position.
+    throw core::InputError(source, std::string("invalid JSON: ") + e.what());
   }
 }
 

@@ -201,6 +201,9 @@ RuleSet parse_rules(std::string_view json_text, const std::string& path) {
   } catch (const json::parse_error& e) {
     throw core::InputError(path + ":" + std::to_string(e.byte),
                            std::string("not JSON: ") + e.what());
+  } catch (const json::exception& e) {
+    // e.g. a number too large for a double (4e1101): found by fuzz_rules.
+    throw core::InputError(path, std::string("not usable JSON: ") + e.what());
   }
   ObjectReader r(j, path, "");
   const std::string format = r.text("format", true);

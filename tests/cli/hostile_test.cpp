@@ -127,3 +127,21 @@ TEST(HostileInput, InvalidUtf8InCourseJsonIsAnInputError) {
   EXPECT_EQ(run({"ski", (dir / "bad.json").string(), "-o", out.string()}, dir / "o.txt"), 2);
   EXPECT_FALSE(fs::exists(out));
 }
+
+TEST(HostileInput, NumberOverflowInAnyJsonInputIsAnInputError) {
+  // 4e1101 does not fit a double: nlohmann throws out_of_range, not parse_error (found by
+  // fuzz_rules; tests/fuzz/regressions/rules/number-overflow.json).
+  auto dir = out_dir("hostile-overflow");
+  spit(dir / "rules.json", "4e1101");
+  spit(dir / "result.json", "{\"format\": \"optiline-ski-result/1\", \"time_s\": 1e999}");
+  const fs::path igc = kSrc / "examples/sim-free-distance-seed5.igc";
+  const fs::path out = dir / "never.json";
+  EXPECT_EQ(run({"xc", igc.string(), "--rules", (dir / "rules.json").string(), "-o", out.string()},
+                dir / "o1.txt"),
+            2);
+  EXPECT_EQ(run({"report", (dir / "result.json").string(), "-o", (dir / "rep").string()},
+                dir / "o2.txt"),
+            2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(dir / "rep" / "report.html"));
+}
