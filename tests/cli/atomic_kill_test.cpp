@@ -17,22 +17,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_support.hpp"
+
 extern char** environ;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path out_dir(const std::string& name) {
-  fs::path d = fs::path(OPTILINE_TEST_OUT) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using optiline::test::out_dir;
+using optiline::test::slurp;
 
 pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& extra_env) {
   std::vector<char*> argv;

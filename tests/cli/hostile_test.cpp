@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -19,17 +21,8 @@ namespace {
 const fs::path kSrc = OPTILINE_SOURCE_DIR;
 const std::string kScript = "<script>alert('x')</script>";
 
-fs::path out_dir(const std::string& name) {
-  fs::path d = fs::path(OPTILINE_TEST_OUT) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using optiline::test::out_dir;
+using optiline::test::slurp;
 
 void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
