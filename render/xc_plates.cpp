@@ -777,12 +777,11 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
     draw_label(cr, x + 8, y - 16, "max " + fmt(*it, 0) + " m", {11.5, false, palette::kInk},
                HAlign::kLeft, VAlign::kMiddle);
   }
-  draw_legend(
-      cr, a.frame.x + a.frame.w + 24, a.frame.y,
-      {{"altitude (GNSS)", {0.12, 0.30, 0.60}, LegendMark::kLine, 1.6},
-       {"turnpoint", palette::kBest, LegendMark::kDashed, 1.5},
-       {"closing point", palette::kAccent, LegendMark::kDashed, 1.5},
-       {"start / finish", palette::kGood, LegendMark::kDashed, 1.5}});
+  draw_legend(cr, a.frame.x + a.frame.w + 24, a.frame.y,
+              {{"altitude (GNSS)", {0.12, 0.30, 0.60}, LegendMark::kLine, 1.6},
+               {"turnpoint", palette::kBest, LegendMark::kDashed, 1.5},
+               {"closing point", palette::kAccent, LegendMark::kDashed, 1.5},
+               {"start / finish", palette::kGood, LegendMark::kDashed, 1.5}});
   const auto& st2 = s.stats;
   double ty = a.frame.y + 130;
   const TextStyle fs{12, false, palette::kInk};

@@ -49,7 +49,7 @@ report::ReportEntry load_report_input(const std::string& input, const std::strin
     case report::InputKind::kIgc: {
       const xc::IgcFile igc = xc::parse_igc(text, input);
       xc::ScoreOptions o;
-      o.trace_search = true;  // the report's tree plate needs it
+      o.trace_search = true;     // the report's tree plate needs it
       o.prove_all_types = true;  // the report lists every type: prove each one
       return {input, xc::score_flight(igc, xc::load_rules(rules), o)};
     }

@@ -63,7 +63,8 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view data)
 
 std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path.string(), "is a directory, expected a file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path.string(), "is a directory, expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "cannot open file: " + errno_text());
   std::string out;
@@ -71,7 +72,8 @@ std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) 
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
     out.append(buf, static_cast<std::size_t>(in.gcount()));
     if (out.size() > max_bytes) {
-      throw InputError(path.string(), "file is larger than the limit of " + std::to_string(max_bytes) + " bytes");
+      throw InputError(path.string(),
+                       "file is larger than the limit of " + std::to_string(max_bytes) + " bytes");
     }
   }
   if (in.bad()) throw InputError(path.string(), "read error: " + errno_text());

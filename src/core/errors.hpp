@@ -16,11 +16,13 @@ enum class ExitCode : int {
   kInternal = 5,     ///< a bug: an unexpected exception
 };
 
-/** Bad user input. `where` is "file:line" or "file#/json/pointer"; `what` says what was expected. */
+/** Bad user input. `where` is "file:line" or "file#/json/pointer"; `what` says what was expected.
+ */
 class InputError : public std::runtime_error {
  public:
   InputError(std::string where, const std::string& message)
-      : std::runtime_error(where.empty() ? message : where + ": " + message), where_(std::move(where)) {}
+      : std::runtime_error(where.empty() ? message : where + ": " + message),
+        where_(std::move(where)) {}
   /** The location part ("file:line", "file#/pointer"), possibly empty. */
   const std::string& where() const noexcept { return where_; }
 

@@ -14,7 +14,8 @@ std::int64_t now_ms() {
 }  // namespace
 
 void warn(std::string_view message) {
-  std::fprintf(stderr, "optiline: warning: %.*s\n", static_cast<int>(message.size()), message.data());
+  std::fprintf(stderr, "optiline: warning: %.*s\n", static_cast<int>(message.size()),
+               message.data());
 }
 
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
@@ -32,7 +33,8 @@ void Progress::update(std::uint64_t done) {
   if (t - last_ms_ < 100 && done < total_) return;
   last_ms_ = t;
   drawn_ = true;
-  const double pct = total_ ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0;
+  const double pct =
+      total_ ? 100.0 * static_cast<double>(done) / static_cast<double>(total_) : 100.0;
   std::fprintf(stderr, "\r%s %5.1f%%", label_.c_str(), pct);
   std::fflush(stderr);
 }

@@ -15,8 +15,9 @@ struct BackendInfo {
   std::string device_type;         ///< gpu | accelerator | cpu
   std::string driver_version;      ///< OpenCL driver version string
   std::string build_options;       ///< kernel build options passed to clBuildProgram
-  std::string precision = "double";///< arithmetic of the DP: double | float (float re-times in double)
-  std::string fallback_reason;     ///< why `auto` fell back to serial (empty when it did not)
+  std::string precision =
+      "double";                 ///< arithmetic of the DP: double | float (float re-times in double)
+  std::string fallback_reason;  ///< why `auto` fell back to serial (empty when it did not)
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(BackendInfo, requested, used, platform, device,
                                                 device_type, driver_version, build_options,

@@ -12,12 +12,12 @@ namespace optiline::model {
 
 /** One node of a line on the slope plane: position (m), elapsed time (s), speed (m/s). */
 struct SkiNode {
-  double x = 0;      ///< across the slope, m (positive to the skier's right facing downhill)
-  double y = 0;      ///< down the fall line, m
-  double t_s = 0;    ///< elapsed time at the node, s
-  double v_mps = 0;  ///< speed at the node (after the turn penalty when leaving it), m/s
-  int row = 0;       ///< mesh row index
-  int column = 0;    ///< node index within the row
+  double x = 0;         ///< across the slope, m (positive to the skier's right facing downhill)
+  double y = 0;         ///< down the fall line, m
+  double t_s = 0;       ///< elapsed time at the node, s
+  double v_mps = 0;     ///< speed at the node (after the turn penalty when leaving it), m/s
+  int row = 0;          ///< mesh row index
+  int column = 0;       ///< node index within the row
   double v_in_mps = 0;  ///< speed arriving at the node, before the turn penalty, m/s
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiNode, x, y, t_s, v_mps, row, column, v_in_mps)
@@ -40,9 +40,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiLine, time_s, line, splits)
 
 /** A gate as the course defines it, with the gate line the mesh spans. */
 struct SkiGate {
-  double x = 0, y = 0;      ///< turning pole, m
-  std::string pass;         ///< left | right | through
-  double line_x_min = 0;    ///< gate line extent across the slope, m
+  double x = 0, y = 0;    ///< turning pole, m
+  std::string pass;       ///< left | right | through
+  double line_x_min = 0;  ///< gate line extent across the slope, m
   double line_x_max = 0;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGate, x, y, pass, line_x_min, line_x_max)
@@ -50,18 +50,18 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGate, x, y, pass, line_x_min,
 /** The course and skier parameters, echoed so a result is self-describing. */
 struct SkiCourseEcho {
   std::string name;
-  std::string source;              ///< file the course came from (or "embedded:NAME")
+  std::string source;  ///< file the course came from (or "embedded:NAME")
   double slope_deg = 0;
   double corridor_x_min = 0, corridor_x_max = 0;  ///< m
   double start_x = 0, start_y = 0;                ///< m
   std::vector<SkiGate> gates;
   double finish_x_min = 0, finish_x_max = 0, finish_y = 0;  ///< m
-  double mu = 0;          ///< Coulomb friction coefficient
-  double k = 0;           ///< drag over mass, 1/m
-  double g = 9.81;        ///< gravity, m/s^2
-  double carry = 1;       ///< speed factor kept across a node (paper eq. 27)
+  double mu = 0;                                            ///< Coulomb friction coefficient
+  double k = 0;                                             ///< drag over mass, 1/m
+  double g = 9.81;                                          ///< gravity, m/s^2
+  double carry = 1;  ///< speed factor kept across a node (paper eq. 27)
   double penalty_upper = 0.98, penalty_lower = 0.5, penalty_power = 4;  ///< paper eq. 29
-  double clearance = 0;   ///< m between pole and the first gate-line node
+  double clearance = 0;  ///< m between pole and the first gate-line node
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiCourseEcho, name, source, slope_deg,
                                                 corridor_x_min, corridor_x_max, start_x, start_y,
@@ -71,9 +71,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiCourseEcho, name, source, slo
 
 /** One mesh row: `nodes` points evenly spaced over [x_min, x_max] at `y` (ends included). */
 struct SkiMeshRow {
-  std::string kind;  ///< start | gate | between | finish
-  int gate = -1;     ///< gate index for gate rows
-  double y = 0;      ///< m
+  std::string kind;             ///< start | gate | between | finish
+  int gate = -1;                ///< gate index for gate rows
+  double y = 0;                 ///< m
   double x_min = 0, x_max = 0;  ///< m
   int nodes = 0;
 };
@@ -118,16 +118,16 @@ struct SkiResult {
   std::optional<double> time_s;  ///< best feasible time, s (absent: no feasible line)
   std::vector<SkiNode> line;
   std::vector<SkiSplit> splits;
-  SkiLine no_elimination;        ///< always computed alongside
-  std::int64_t simulations = 0;  ///< segment simulations run (both solves)
-  double compute_ms = 0;         ///< wall time of the solves, ms
+  SkiLine no_elimination;                        ///< always computed alongside
+  std::int64_t simulations = 0;                  ///< segment simulations run (both solves)
+  double compute_ms = 0;                         ///< wall time of the solves, ms
   std::vector<SkiConvergencePoint> convergence;  ///< optional refinement sequence
-  std::optional<double> heuristic_time_s;  ///< exact mode: the min-T-per-edge DP's time, s
-  std::int64_t labels = 0;                 ///< exact mode: Pareto labels kept (main solve)
+  std::optional<double> heuristic_time_s;        ///< exact mode: the min-T-per-edge DP's time, s
+  std::int64_t labels = 0;                       ///< exact mode: Pareto labels kept (main solve)
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiResult, format, version, course, parameters,
-                                                mesh, backend, time_s, line, splits,
-                                                no_elimination, simulations, compute_ms,
-                                                convergence, heuristic_time_s, labels)
+                                                mesh, backend, time_s, line, splits, no_elimination,
+                                                simulations, compute_ms, convergence,
+                                                heuristic_time_s, labels)
 
 }  // namespace optiline::model

@@ -11,10 +11,10 @@ namespace optiline::model {
 
 /** A fix used by a solution (turnpoint, closing point, start or finish). */
 struct XcPoint {
-  double lat = 0, lon = 0;  ///< degrees (WGS84)
-  double alt_m = 0;         ///< GNSS altitude (pressure altitude if GNSS absent), m
-  std::string time_utc;     ///< ISO 8601, e.g. 2022-07-16T12:34:56Z
-  std::int64_t fix = 0;     ///< index into the usable fixes of the scored flight
+  double lat = 0, lon = 0;    ///< degrees (WGS84)
+  double alt_m = 0;           ///< GNSS altitude (pressure altitude if GNSS absent), m
+  std::string time_utc;       ///< ISO 8601, e.g. 2022-07-16T12:34:56Z
+  std::int64_t fix = 0;       ///< index into the usable fixes of the scored flight
   std::int64_t igc_line = 0;  ///< 1-based line number in the IGC file
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcPoint, lat, lon, alt_m, time_utc, fix, igc_line)
@@ -28,13 +28,13 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcLeg, km, percent)
 
 /** The best solution of one flight type under one rule set. */
 struct XcSolution {
-  std::string type;   ///< code from the rule file, e.g. free_flight, flat_triangle, fai_triangle
-  std::string name;   ///< display name from the rule file, e.g. "FAI Triangle"
-  bool found = false; ///< false when no valid solution of this type exists
-  double score = 0;        ///< points
+  std::string type;    ///< code from the rule file, e.g. free_flight, flat_triangle, fai_triangle
+  std::string name;    ///< display name from the rule file, e.g. "FAI Triangle"
+  bool found = false;  ///< false when no valid solution of this type exists
+  double score = 0;    ///< points
   double distance_km = 0;  ///< scoring distance (after the gap deduction), km
   double multiplier = 1;
-  double closing_km = 0;   ///< closing gap, km (0 for open types)
+  double closing_km = 0;        ///< closing gap, km (0 for open types)
   double closing_limit_km = 0;  ///< largest gap the rule allows for this solution, km
   std::vector<XcLeg> legs;
   std::vector<XcPoint> turnpoints;
@@ -61,9 +61,9 @@ struct XcFlightStats {
   double max_alt_m = 0;
   double min_alt_m = 0;
   double track_length_km = 0;
-  std::int64_t fixes = 0;   ///< usable fixes in the scored flight
-  int flight = 1;           ///< 1-based index of the scored flight among those detected
-  int flights = 1;          ///< flights detected in the file
+  std::int64_t fixes = 0;  ///< usable fixes in the scored flight
+  int flight = 1;          ///< 1-based index of the scored flight among those detected
+  int flights = 1;         ///< flights detected in the file
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcFlightStats, takeoff, landing, duration_s,
                                                 max_alt_m, min_alt_m, track_length_km, fixes,
@@ -95,10 +95,10 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcBox, lat_min, lat_max, lon_min
 
 /** One branch-and-bound node: the boxes of its turnpoint ranges, its bound and its fate. */
 struct XcSearchNode {
-  std::string type;            ///< flight type it was bounding
-  std::vector<XcBox> boxes;    ///< one per turnpoint range
-  double bound = 0;            ///< upper bound on the score inside this node
-  std::string outcome;         ///< expanded | pruned | solution
+  std::string type;          ///< flight type it was bounding
+  std::vector<XcBox> boxes;  ///< one per turnpoint range
+  double bound = 0;          ///< upper bound on the score inside this node
+  std::string outcome;       ///< expanded | pruned | solution
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSearchNode, type, boxes, bound, outcome)
 
@@ -120,17 +120,17 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSearchTrace, tree_levels, node
 /** The whole score, format "optiline-xc-score/1". */
 struct XcScore {
   std::string format = "optiline-xc-score/1";
-  std::string version;   ///< optiline version that wrote it
-  std::string file;      ///< IGC file scored
+  std::string version;              ///< optiline version that wrote it
+  std::string file;                 ///< IGC file scored
   std::string pilot, glider, date;  ///< from the IGC header (date ISO yyyy-mm-dd)
-  std::string g_record;  ///< absent | present, not verified
+  std::string g_record;             ///< absent | present, not verified
   XcRulesInfo rules;
   XcSolution best;
   std::vector<XcSolution> solutions;  ///< one per flight type of the rule set
   std::string status;                 ///< optimal | limit
   double upper_bound = 0;             ///< global upper bound over all types, points
   double solver_ms = 0;
-  std::int64_t nodes = 0;             ///< branch-and-bound nodes expanded
+  std::int64_t nodes = 0;  ///< branch-and-bound nodes expanded
   XcFlightStats stats;
   std::vector<XcDiagnostic> diagnostics;
   XcTrack track;

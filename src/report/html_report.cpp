@@ -499,7 +499,8 @@ ReportStats write_report(const std::vector<ReportEntry>& entries, const std::fil
       sec.set("ski", sd);
       card.set("ski", sd);
     } else {
-      Data xd = xc_data(std::get<model::XcScore>(entries[i].result), entries[i].source, options.timings);
+      Data xd =
+          xc_data(std::get<model::XcScore>(entries[i].result), entries[i].source, options.timings);
       sec.set("xc", xd);
       card.set("xc", xd);
     }

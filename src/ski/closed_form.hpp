@@ -36,8 +36,8 @@ namespace optiline::ski {
 /** L2 R / s of the a > 0, k > 0 case with a single division: with rho = E (vt + v0) / (vt + v1),
  *  R = (vt + v0) / (vt + rho v0) = (vt + v0) (vt + v1) / (vt (vt + v1) + E (vt + v0) v0); every
  *  term is positive, so nothing cancels. */
-[[gnu::always_inline]] inline double drag_base(double e, double l2, double vt, double v0,
-                                               double v1, double s) noexcept {
+[[gnu::always_inline]] inline double drag_base(double e, double l2, double vt, double v0, double v1,
+                                               double s) noexcept {
   const double sum0 = vt + v0, sum1 = vt + v1;
   return l2 * sum0 * sum1 / (s * (vt * sum1 + e * sum0 * v0));
 }

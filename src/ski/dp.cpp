@@ -256,8 +256,7 @@ Best relax_model(int np, const double* tp, const double* cv, const double* upx, 
 
 /** The min-T-per-edge DP (the paper's), templated on the turn-factor power. */
 template <int kP>
-OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh,
-                                                                             const DpOptions& opt) {
+OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions& opt) {
   const Physics ph = make_physics(opt);
   const int rows = mesh.row_count();
   const int edge_rows = rows - 1;
@@ -506,7 +505,8 @@ double turn_factor(const TurnPenalty& penalty, bool no_elimination, double cos_d
   static constexpr Factor kByPower[] = {nullptr,   factor<1>, factor<2>, factor<3>, factor<4>,
                                         factor<5>, factor<6>, factor<7>, factor<8>};
   const double p = penalty.power;
-  if (p >= 1 && p <= 8 && p == std::floor(p)) return kByPower[static_cast<int>(p)](cos_delta, penalty);
+  if (p >= 1 && p <= 8 && p == std::floor(p))
+    return kByPower[static_cast<int>(p)](cos_delta, penalty);
   return factor<-1>(cos_delta, penalty);
 }
 

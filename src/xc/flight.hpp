@@ -29,8 +29,8 @@ struct Fix {
 
 /** One flight detected in the file: fixes [first, last] (inclusive indices into `fixes`). */
 struct FlightSegment {
-  std::size_t first = 0;  ///< take-off fix (index into IgcFile::fixes)
-  std::size_t last = 0;   ///< landing fix (index into IgcFile::fixes), >= first
+  std::size_t first = 0;       ///< take-off fix (index into IgcFile::fixes)
+  std::size_t last = 0;        ///< landing fix (index into IgcFile::fixes), >= first
   bool ground_travel = false;  ///< moving but not flying (car ride); only kept when nothing
                                ///< else was detected
 };
@@ -39,18 +39,18 @@ struct FlightSegment {
 struct IgcFile {
   std::string path;
   std::string pilot, glider, competition_id;
-  std::string date;      ///< ISO yyyy-mm-dd (empty if the file has none)
-  std::string g_record;  ///< "absent" or "present, not verified" (never "valid")
+  std::string date;        ///< ISO yyyy-mm-dd (empty if the file has none)
+  std::string g_record;    ///< "absent" or "present, not verified" (never "valid")
   std::vector<Fix> fixes;  ///< usable fixes in time order (V, 0/0, duplicate, backward dropped)
   std::vector<FlightSegment> flights;  ///< detected flights, in time order (at least one)
   std::size_t default_flight = 0;      ///< index into `flights` scored when the user names none
   std::vector<model::XcDiagnostic> diagnostics;  ///< every dropped or repaired line
-  std::vector<Fix> spikes;      ///< fixes dropped as speed spikes (spike = true), for display
-  std::string logger;           ///< A record: manufacturer code and logger id, e.g. "XCT 5bad19"
-  int flight_of_day = 0;        ///< flight number from HFDTEDATE:ddmmyy,nn (0: none given)
+  std::vector<Fix> spikes;        ///< fixes dropped as speed spikes (spike = true), for display
+  std::string logger;             ///< A record: manufacturer code and logger id, e.g. "XCT 5bad19"
+  int flight_of_day = 0;          ///< flight number from HFDTEDATE:ddmmyy,nn (0: none given)
   bool has_pressure_alt = false;  ///< pressure altitudes recorded (not all 00000)
   bool has_gnss_alt = false;      ///< GNSS altitudes recorded (not all 00000)
-  std::int64_t b_records = 0;   ///< B records in the file, usable or not
+  std::int64_t b_records = 0;     ///< B records in the file, usable or not
 };
 
 /** Parses IGC text. Throws core::InputError ("path:line: ...") when no usable flight remains. */

@@ -37,7 +37,6 @@ struct Window {
   double abs_v_mps = 0;  // mean absolute vertical speed
 };
 
-
 double step_m(const Fix& a, const Fix& b) {
   return geo::sphere_distance_km({a.lat_deg, a.lon_deg}, {b.lat_deg, b.lon_deg}) * 1000.0;
 }

@@ -81,7 +81,6 @@ struct Extension {
   std::string code;
 };
 
-
 bool all_digits(std::string_view s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
@@ -516,10 +515,10 @@ class Parser {
     const double d_m = distance_m(from, f);
     const auto dt = std::max<std::int64_t>(1, std::llabs(f.t_s - from.t_s));
     sink_.add("speed spike", f.igc_line, "warning",
-              std::string("speed spike: ") + format_fixed(d_m / 1000.0, 2) + " km from the fix on line " +
-                  std::to_string(from.igc_line) + " in " + std::to_string(dt) + " s (" +
-                  format_fixed(d_m / static_cast<double>(dt), 0) + " m/s) " + what +
-                  ": fix dropped from scoring");
+              std::string("speed spike: ") + format_fixed(d_m / 1000.0, 2) +
+                  " km from the fix on line " + std::to_string(from.igc_line) + " in " +
+                  std::to_string(dt) + " s (" + format_fixed(d_m / static_cast<double>(dt), 0) +
+                  " m/s) " + what + ": fix dropped from scoring");
     Fix s = f;
     s.spike = true;
     igc_.spikes.push_back(s);
@@ -562,8 +561,8 @@ class Parser {
       if (d_m > 1000.0) {
         const auto dt = std::max<std::int64_t>(1, f.t_s - good.t_s);
         sink_.add("track discontinuity", f.igc_line, "warning",
-                  "position jumps " + format_fixed(d_m / 1000.0, 2) + " km in " + std::to_string(dt) +
-                      " s from line " + std::to_string(good.igc_line) +
+                  "position jumps " + format_fixed(d_m / 1000.0, 2) + " km in " +
+                      std::to_string(dt) + " s from line " + std::to_string(good.igc_line) +
                       " and stays: kept as a track discontinuity");
       }
       out.push_back(f);

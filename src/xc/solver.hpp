@@ -24,8 +24,8 @@ enum class SolveStatus { kOptimal, kLimit, kNoSolution, kDominated };
 
 /** Search limits and tracing. */
 struct SolverOptions {
-  double max_time_s = 0;         ///< 0: no limit, s
-  std::int64_t max_nodes = 0;    ///< expanded nodes; 0: no limit
+  double max_time_s = 0;                               ///< 0: no limit, s
+  std::int64_t max_nodes = 0;                          ///< expanded nodes; 0: no limit
   std::size_t max_queue_bytes = std::size_t{1} << 30;  ///< open-node queue memory; 0: no limit
   bool prove_all_types = false;  ///< prove every type's optimum, not only the overall best
   bool trace = false;            ///< record sampled nodes and the bound history

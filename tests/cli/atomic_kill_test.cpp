@@ -1,9 +1,9 @@
 // Every output file is written atomically: killing optiline while it writes leaves the old
 // file (or none), never a partial one. OPTILINE_TEST_WRITE_DELAY_MS (core/atomic_file.cpp)
 // slows the write down so the kill lands mid-write.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>

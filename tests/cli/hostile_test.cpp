@@ -54,8 +54,8 @@ std::string hostile_igc() {
   };
   replace_line("HFPLTPILOTINCHARGE:",
                "HFPLTPILOTINCHARGE:" + kScript + " \"Bob\" & 'Al' \x01\x1b[31m \xff\xfe\xc3");
-  replace_line("HFGTYGLIDERTYPE:", "HFGTYGLIDERTYPE:<img src=x onerror=alert(1)>" +
-                                       std::string(70000, 'W'));
+  replace_line("HFGTYGLIDERTYPE:",
+               "HFGTYGLIDERTYPE:<img src=x onerror=alert(1)>" + std::string(70000, 'W'));
   igc.insert(igc.find("\nB") + 1, "LXXX" + std::string(200000, '<') + "\r\n");
   return igc;
 }
@@ -78,9 +78,8 @@ TEST(HostileInput, IgcHeaderIsEscapedInReportAndValidInJson) {
   EXPECT_EQ(pilot.find('\x1b'), std::string::npos) << "control characters are dropped";
 
   const fs::path report = dir / "report dir";
-  ASSERT_EQ(run({"report", score.string(), igc.string(), "-o", report.string()},
-                dir / "stdout2.txt"),
-            0);
+  ASSERT_EQ(
+      run({"report", score.string(), igc.string(), "-o", report.string()}, dir / "stdout2.txt"), 0);
   const std::string html = slurp(report / "report.html");
   ASSERT_FALSE(html.empty());
   EXPECT_EQ(html.find(kScript), std::string::npos) << "raw <script> from an IGC header";
@@ -97,9 +96,9 @@ TEST(HostileInput, CourseNameIsEscapedInReport) {
   const fs::path path = dir / "course.json";
   spit(path, course.dump());
   const fs::path result = dir / "result.json";
-  ASSERT_EQ(run({"ski", path.string(), "--backend", "serial", "-o", result.string()},
-                dir / "stdout.txt"),
-            0);
+  ASSERT_EQ(
+      run({"ski", path.string(), "--backend", "serial", "-o", result.string()}, dir / "stdout.txt"),
+      0);
   auto j = nlohmann::json::parse(slurp(result));
   EXPECT_EQ(j.at("course").at("name"), course["name"]);
   ASSERT_EQ(run({"report", result.string(), "-o", (dir / "report").string()}, dir / "o.txt"), 0);
@@ -132,9 +131,9 @@ TEST(HostileInput, NumberOverflowInAnyJsonInputIsAnInputError) {
   EXPECT_EQ(run({"xc", igc.string(), "--rules", (dir / "rules.json").string(), "-o", out.string()},
                 dir / "o1.txt"),
             2);
-  EXPECT_EQ(run({"report", (dir / "result.json").string(), "-o", (dir / "rep").string()},
-                dir / "o2.txt"),
-            2);
+  EXPECT_EQ(
+      run({"report", (dir / "result.json").string(), "-o", (dir / "rep").string()}, dir / "o2.txt"),
+      2);
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(dir / "rep" / "report.html"));
 }

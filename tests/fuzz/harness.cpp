@@ -53,7 +53,8 @@ void course_one(const std::uint8_t* data, std::size_t size) {
   try {
     auto course = ski::parse_course(as_text(data, size), "fuzz.json");
     // Keep the mesh small: the fuzzer explores the reader, not the allocator.
-    auto mesh = ski::build_mesh(course, std::min(course.columns, 8), std::min(course.rows_between, 2));
+    auto mesh =
+        ski::build_mesh(course, std::min(course.columns, 8), std::min(course.rows_between, 2));
     (void)mesh;
   } catch (const core::InputError&) {
   }

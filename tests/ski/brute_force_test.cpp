@@ -101,10 +101,11 @@ TEST(BruteForce, RandomTinyMeshesBothModes) {
       }
     }
   }
-  std::printf("%d solves; heuristic sub-optimal with the turn penalty in %d of %d feasible "
-              "(worst %.3f%%), without elimination in %d of %d (worst %.3f%%)\n",
-              cases, suboptimal[0], feasible[0], 100 * worst[0], suboptimal[1], feasible[1],
-              100 * worst[1]);
+  std::printf(
+      "%d solves; heuristic sub-optimal with the turn penalty in %d of %d feasible "
+      "(worst %.3f%%), without elimination in %d of %d (worst %.3f%%)\n",
+      cases, suboptimal[0], feasible[0], 100 * worst[0], suboptimal[1], feasible[1],
+      100 * worst[1]);
   RecordProperty("heuristic_suboptimal", suboptimal[0] + suboptimal[1]);
   RecordProperty("feasible_cases", feasible[0] + feasible[1]);
   EXPECT_GT(feasible[0] + feasible[1], 400);
