@@ -19,8 +19,10 @@ function(optiline_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
+  # One process per test case, but never two of one executable at once: the tests of a file
+  # share its output folder (OPTILINE_TEST_OUT) and may use the same file names in it.
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
-                       DISCOVERY_TIMEOUT 60)
+                       RESOURCE_LOCK ${name} DISCOVERY_TIMEOUT 60)
   if(T_NEEDS_CLI)  # tests that run build/optiline
     add_dependencies(${name} optiline)
   endif()

@@ -45,8 +45,14 @@ struct CliRun {
   std::string out;
 };
 
+// Each test has its own folder: ctest runs the tests of this file in parallel processes.
+fs::path test_dir() {
+  return fs::path(OPTILINE_TEST_OUT) /
+         ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
+
 CliRun run(const std::string& args) {
-  const fs::path dir = OPTILINE_TEST_OUT;
+  const fs::path dir = test_dir();
   const std::string cmd = std::string(OPTILINE_BINARY) + " xc " + args + " > " +
                           (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string();
   const int status = std::system(cmd.c_str());
@@ -59,7 +65,7 @@ CliRun run(const std::string& args) {
 class XcCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = OPTILINE_TEST_OUT;
+    dir_ = test_dir();
     fs::create_directories(dir_);
     igc_ = (dir_ / "triangle.igc").string();
     std::ofstream(igc_, std::ios::binary) << triangle_igc();
