@@ -338,9 +338,12 @@ double draw_legend_row(cairo_t* cr, double x, double y, const std::vector<Legend
   return cx - x;
 }
 
-void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
-                   const std::string& label) {
-  auto pat = own_pattern(cairo_pattern_create_linear(0, f.y + f.h, 0, f.y), "colour bar");
+namespace {
+/** The colour map filled into `f`, low values at the bottom (vertical) or left, framed. */
+void fill_colormap(cairo_t* cr, const Frame& f, bool vertical) {
+  auto pat = own_pattern(vertical ? cairo_pattern_create_linear(0, f.y + f.h, 0, f.y)
+                                  : cairo_pattern_create_linear(f.x, 0, f.x + f.w, 0),
+                         "colour bar");
   for (int i = 0; i <= 32; ++i) {
     const Rgb c = colormap(i / 32.0);
     cairo_pattern_add_color_stop_rgb(pat.get(), i / 32.0, c.r, c.g, c.b);
@@ -351,6 +354,12 @@ void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
   set_color(cr, palette::kMuted);
   cairo_set_line_width(cr, 1);
   cairo_stroke(cr);
+}
+}  // namespace
+
+void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
+                   const std::string& label) {
+  fill_colormap(cr, f, true);
   if (!(v_max > v_min)) v_max = v_min + 1;
   const auto ticks = nice_ticks(v_min, v_max, 5);
   const int d = tick_decimals(ticks);
@@ -369,17 +378,7 @@ void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
 
 void draw_colorbar_h(cairo_t* cr, const Frame& f, double v_min, double v_max,
                      const std::string& label) {
-  auto pat = own_pattern(cairo_pattern_create_linear(f.x, 0, f.x + f.w, 0), "colour bar");
-  for (int i = 0; i <= 32; ++i) {
-    const Rgb c = colormap(i / 32.0);
-    cairo_pattern_add_color_stop_rgb(pat.get(), i / 32.0, c.r, c.g, c.b);
-  }
-  cairo_rectangle(cr, f.x, f.y, f.w, f.h);
-  cairo_set_source(cr, pat.get());
-  cairo_fill_preserve(cr);
-  set_color(cr, palette::kMuted);
-  cairo_set_line_width(cr, 1);
-  cairo_stroke(cr);
+  fill_colormap(cr, f, false);
   if (!(v_max > v_min)) v_max = v_min + 1;
   const auto ticks = nice_ticks(v_min, v_max, 6);
   const int d = tick_decimals(ticks);
