@@ -109,9 +109,9 @@ void draw_plate_header(cairo_t* cr, int width_px, int height_px, const std::stri
   draw_text(cr, 24, 58, subtitle, {13.5, false, palette::kMuted});
 }
 
-std::vector<double> nice_ticks(double lo, double hi, int target) {
-  std::vector<double> ticks;
-  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi) || target < 1) return ticks;
+namespace {
+/** The 1, 2, 2.5 or 5 x 10^n step that cuts [lo, hi] into about `target` parts. */
+double nice_step(double lo, double hi, int target) {
   const double raw = (hi - lo) / target;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double norm = raw / mag;
@@ -124,6 +124,14 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
     step = 2.5 * mag;
   else if (norm <= 5.0)
     step = 5 * mag;
+  return step;
+}
+}  // namespace
+
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  std::vector<double> ticks;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi) || target < 1) return ticks;
+  const double step = nice_step(lo, hi, target);
   const double first = std::ceil(lo / step - 1e-9) * step;
   for (int i = 0; i < 1000; ++i) {
     const double t = first + i * step;
@@ -139,18 +147,7 @@ void nice_range(double& lo, double& hi, int target) {
     lo -= pad;
     hi += pad;
   }
-  const double raw = (hi - lo) / target;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double norm = raw / mag;
-  double step = 10 * mag;
-  if (norm <= 1.0)
-    step = mag;
-  else if (norm <= 2.0)
-    step = 2 * mag;
-  else if (norm <= 2.5)
-    step = 2.5 * mag;
-  else if (norm <= 5.0)
-    step = 5 * mag;
+  const double step = nice_step(lo, hi, target);
   lo = std::floor(lo / step + 1e-9) * step;
   hi = std::ceil(hi / step - 1e-9) * step;
 }
