@@ -2,6 +2,8 @@
 
 #include <cairo-svg.h>
 
+#include <map>
+
 #include "core/errors.hpp"
 #include "render/cairo/cairo_handles.hpp"
 
@@ -20,6 +22,45 @@ void check_plate(const Plate& plate) {
 }
 
 }  // namespace
+
+std::string renumber_svg_ids(const std::string& svg) {
+  // Cairo names <g id="surfaceN"> and <image id="imageN"> after process-wide surface counters,
+  // so the same plate gets other numbers when other plates render first (or on another
+  // thread). Renumbering each kind in order of first appearance makes the text a function of
+  // the drawing alone. Only id="..." values and "#..." references are touched.
+  static constexpr const char* kKinds[] = {"surface", "image"};
+  std::map<std::string, std::map<std::string, int>> numbers;
+  std::string out;
+  out.reserve(svg.size());
+  std::size_t i = 0;
+  while (i < svg.size()) {
+    const bool in_id = svg.compare(i, 4, "id=\"") == 0;
+    const bool in_ref = svg[i] == '#';
+    if (!in_id && !in_ref) {
+      out += svg[i++];
+      continue;
+    }
+    const std::size_t lead = in_id ? 4 : 1;
+    out.append(svg, i, lead);
+    i += lead;
+    for (const char* kind : kKinds) {
+      const std::size_t n = std::char_traits<char>::length(kind);
+      if (svg.compare(i, n, kind) != 0) continue;
+      std::size_t j = i + n;
+      while (j < svg.size() && svg[j] >= '0' && svg[j] <= '9') ++j;
+      if (j == i + n) break;
+      auto& map = numbers[kind];
+      const auto [it, fresh] =
+          map.emplace(svg.substr(i + n, j - i - n), static_cast<int>(map.size()) + 1);
+      (void)fresh;
+      out += kind;
+      out += std::to_string(it->second);
+      i = j;
+      break;
+    }
+  }
+  return out;
+}
 
 cairo_surface_t* render_image(const Plate& plate) {
   check_plate(plate);
@@ -62,7 +103,7 @@ std::string render_svg(const Plate& plate) {
     cairo_surface_finish(surface.get());
     check_cairo(cairo_surface_status(surface.get()), "finishing SVG of plate " + plate.id);
   }
-  return out;
+  return renumber_svg_ids(out);
 }
 
 }  // namespace optiline::render

@@ -22,8 +22,13 @@ struct Plate {
 /** Renders a plate into PNG bytes (RGB24 on white). Throws core::OutputError. */
 std::string render_png(const Plate& plate);
 
-/** Renders a plate into SVG 1.1 text (px units). Throws core::OutputError. */
+/** Renders a plate into SVG 1.1 text (px units), ids renumbered per file (renumber_svg_ids),
+ *  so the bytes never depend on what was rendered before. Throws core::OutputError. */
 std::string render_svg(const Plate& plate);
+
+/** Cairo's SVG text with its process-wide surface and image ids ("surface345") renumbered
+ *  from 1 in order of first appearance, so equal drawings give equal bytes. */
+std::string renumber_svg_ids(const std::string& svg);
 
 /** Renders a plate onto a new ARGB32 image surface (used by the PNG writer and tests). */
 cairo_surface_t* render_image(const Plate& plate);

@@ -450,7 +450,9 @@ ReportStats write_report(const std::vector<ReportEntry>& entries, const std::fil
         if (main_thread && options.progress) progress.update(done);
       }
     };
-    const unsigned n_workers = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+    const unsigned n_workers = options.threads > 0
+                                   ? options.threads
+                                   : std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
     std::vector<std::thread> pool;
     for (unsigned i = 1; i < n_workers; ++i) pool.emplace_back(worker, false);
     worker(true);

@@ -15,6 +15,8 @@ struct ReportOptions {
   std::string date;          ///< shown as "generated"; empty: no date (never the clock)
   std::string template_dir;  ///< read templates from here instead of the embedded ones
   bool progress = true;      ///< progress on stderr when it is a terminal
+  unsigned threads = 0;      ///< plate render workers (0: the cores, at most 2); output bytes
+                             ///< never depend on it
   bool timings = true;       ///< show recorded compute times (off: byte-identical reports of
                              ///< solves made on the fly, whose times vary run to run)
 };

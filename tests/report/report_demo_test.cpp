@@ -12,29 +12,34 @@ using optiline::test::run;
 
 namespace {
 
-TEST(DemoCommand, WritesTheReportOfBothEnginesWithTheSamePixelsEachTime) {
+TEST(DemoCommand, WritesTheReportOfBothEnginesWithTheSameBytesEachTime) {
   const fs::path out(OPTILINE_TEST_OUT);
-  const auto a = run("SOURCE_DATE_EPOCH=0 " + q(OPTILINE_BINARY) + " demo --backend serial -o " +
-                     q((out / "demo-a").string()));
+  // Two processes; --no-timings leaves the measured solve times out, so every file (the HTML,
+  // every PNG and every SVG) must come out byte for byte the same.
+  const auto a = run("SOURCE_DATE_EPOCH=0 " + q(OPTILINE_BINARY) +
+                     " demo --no-timings --backend serial -o " + q((out / "demo-a").string()));
   ASSERT_EQ(a.rc, 0) << a.out;
-  const auto b = run("SOURCE_DATE_EPOCH=0 " + q(OPTILINE_BINARY) + " demo --backend serial -o " +
-                     q((out / "demo-b").string()));
+  const auto b = run("SOURCE_DATE_EPOCH=0 " + q(OPTILINE_BINARY) +
+                     " demo --no-timings --backend serial -o " + q((out / "demo-b").string()));
   ASSERT_EQ(b.rc, 0) << b.out;
   EXPECT_NE(a.out.find("plates rendered in"), std::string::npos) << a.out;
   for (const char* plate :
        {"1-ski-course", "1-ski-speed", "1-ski-convergence", "1-ski-slope-3d", "2-xc-map",
         "2-xc-tree", "2-xc-triangles", "2-xc-barogram", "2-xc-track-3d"}) {
     EXPECT_TRUE(fs::exists(out / "demo-a/plates" / (std::string(plate) + ".png"))) << plate;
+    EXPECT_TRUE(fs::exists(out / "demo-a/plates" / (std::string(plate) + ".svg"))) << plate;
   }
-  // Same pixels on every run. (The HTML and the convergence plate show the solve times the demo
-  // just measured, as recorded in its results, so those two may differ between runs.)
-  for (const char* plate : {"1-ski-course", "1-ski-speed", "1-ski-slope-3d", "2-xc-map",
-                            "2-xc-triangles", "2-xc-barogram", "2-xc-track-3d"}) {
-    const std::string png = std::string(plate) + ".png";
-    EXPECT_EQ(optiline::core::read_file(out / "demo-a/plates" / png, 64u << 20),
-              optiline::core::read_file(out / "demo-b/plates" / png, 64u << 20))
-        << plate;
+  std::size_t compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(out / "demo-a")) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), out / "demo-a");
+    ASSERT_TRUE(fs::exists(out / "demo-b" / rel)) << rel;
+    EXPECT_TRUE(optiline::core::read_file(e.path(), 64u << 20) ==
+                optiline::core::read_file(out / "demo-b" / rel, 64u << 20))
+        << rel << " differs between two runs";
+    ++compared;
   }
+  EXPECT_GE(compared, 19u);
 }
 
 }  // namespace

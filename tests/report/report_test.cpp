@@ -4,9 +4,11 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "render/plate.hpp"
 #include "report/html_report.hpp"
 #include "report/report_input.hpp"
 
@@ -128,17 +130,49 @@ TEST(HtmlReport, WritesOneSelfContainedFileAndEveryPlate) {
   EXPECT_NE(html.find(std::get<model::XcScore>(xc_entry.result).rules.source), std::string::npos);
 }
 
-TEST(HtmlReport, SameInputSameBytes) {
-  report::ReportOptions o;
-  o.progress = false;
+/** Every file under `dir` (relative path -> bytes). */
+std::map<std::string, std::string> files_under(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read(e.path());
+  }
+  return files;
+}
+
+TEST(HtmlReport, SameInputSameBytesInEveryFileWhateverTheThreadCount) {
+  // Cairo numbers SVG surfaces process-wide, so a second report in the same process, or plates
+  // finishing in another order on more threads, used to shift every id="surfaceN".
   const std::vector<report::ReportEntry> in = {entry("xc-sim-fai"), entry("ski-gs-unsymmetric")};
-  report::write_report(in, kOut / "det-a", o);
-  report::write_report(in, kOut / "det-b", o);
-  EXPECT_EQ(read(kOut / "det-a/report.html"), read(kOut / "det-b/report.html"));
-  EXPECT_EQ(read(kOut / "det-a/plates/1-xc-track-3d.png"),
-            read(kOut / "det-b/plates/1-xc-track-3d.png"));
-  EXPECT_EQ(read(kOut / "det-a/plates/2-ski-course.png"),
-            read(kOut / "det-b/plates/2-ski-course.png"));
+  std::map<std::string, std::string> first;
+  for (unsigned threads : {1u, 3u, 1u}) {
+    report::ReportOptions o;
+    o.progress = false;
+    o.threads = threads;
+    const fs::path dir = kOut / ("det-" + std::to_string(threads));
+    fs::remove_all(dir);
+    report::write_report(in, dir, o);
+    const auto files = files_under(dir);
+    if (first.empty()) {
+      first = files;
+      EXPECT_EQ(files.size(), 1u + 2 * 9) << "report.html and 9 plates as PNG and SVG";
+      continue;
+    }
+    ASSERT_EQ(files.size(), first.size());
+    for (const auto& [name, bytes] : files) {
+      EXPECT_TRUE(bytes == first[name]) << name << " differs with " << threads << " threads";
+    }
+  }
+}
+
+TEST(PlateSvg, RenumbersCairoSurfaceIdsInOrderOfFirstUse) {
+  const std::string in =
+      "<g id=\"surface345\"><use xlink:href=\"#image12\"/><image id=\"image12\"/>"
+      "<g id=\"surface17\" clip-path=\"url(#clip3)\"/><use xlink:href=\"#surface345\"/>"
+      "<symbol id=\"glyph0-7\"/>surface99</g>";
+  EXPECT_EQ(render::renumber_svg_ids(in),
+            "<g id=\"surface1\"><use xlink:href=\"#image1\"/><image id=\"image1\"/>"
+            "<g id=\"surface2\" clip-path=\"url(#clip3)\"/><use xlink:href=\"#surface1\"/>"
+            "<symbol id=\"glyph0-7\"/>surface99</g>");
 }
 
 TEST(HtmlReport, EveryInputStringIsEscaped) {
