@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/ski_solve.hpp"
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
 #include "report/html_report.hpp"
@@ -80,7 +81,7 @@ CommandRun configure(CLI::App& app) {
       ski::SolveOptions o;
       o.backend = args->backend;
       o.convergence = {8, 16, 32, 64};
-      entries.push_back({"embedded:" + args->course, ski::solve_course(course, o)});
+      entries.push_back({"embedded:" + args->course, solve_ski(course, o)});
     }
     const double ski_ms = ms_since(t0);
     const auto t1 = std::chrono::steady_clock::now();

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/ski_solve.hpp"
 #include "core/errors.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
@@ -65,7 +66,7 @@ CommandRun configure(CLI::App& app) {
     o.opencl.device_filter = args->cl_device;
     o.opencl.precision = args->cl_precision;
     o.convergence = args->convergence;
-    const model::SkiResult res = ski::solve_course(course, o);
+    const model::SkiResult res = solve_ski(course, o);
     if (!res.time_s) {
       std::fprintf(stderr,
                    "optiline: no feasible line through \"%s\" on a %d-column mesh: the skier stops "

@@ -13,6 +13,7 @@
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
 #include "model/json.hpp"
+#include "ski/limits.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(examples)
 
@@ -23,8 +24,6 @@ using nlohmann::json;
 
 constexpr std::size_t kMaxCourseBytes = 16u << 20;
 constexpr const char* kFormat = "optiline-course/1";
-constexpr int kMaxColumns = 4096;
-constexpr int kMaxRowsBetween = 1000;
 
 /** Reads typed fields of one JSON object, reporting errors by JSON pointer. */
 class ObjectReader {
@@ -279,8 +278,9 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
     ObjectReader r(source_name, top.raw("mesh"), "/mesh");
     r.only({"columns", "rows_between"});
     c.columns = r.integer("columns", c.columns);
-    if (c.columns < 2 || c.columns > kMaxColumns)
-      r.fail("/mesh/columns", "columns must be in [2, " + std::to_string(kMaxColumns) + "], got " +
+    if (c.columns < kMinColumns || c.columns > kMaxColumns)
+      r.fail("/mesh/columns", "columns must be in [" + std::to_string(kMinColumns) + ", " +
+                                  std::to_string(kMaxColumns) + "], got " +
                                   std::to_string(c.columns));
     c.rows_between = r.integer("rows_between", c.rows_between);
     if (c.rows_between < 0 || c.rows_between > kMaxRowsBetween)

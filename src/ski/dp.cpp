@@ -20,6 +20,9 @@
 #include "core/errors.hpp"
 #include "ski/closed_form.hpp"
 #include "ski/segment_model.hpp"
+#include "ski/skier_physics.hpp"
+#include "ski/solve_option.hpp"
+#include "ski/trace_back.hpp"
 
 namespace optiline::ski {
 namespace {
@@ -29,21 +32,7 @@ constexpr std::uint16_t kNoPred = 0xFFFF;
 /** Exact mode keeps every label for the trace-back; beyond this (2.4 GB) it refuses the mesh. */
 constexpr std::int64_t kMaxLabels = 100'000'000;
 
-/** Physical constants shared by every segment. */
-struct Physics {
-  double g_sin_alpha = 0, g_mu_cos_alpha = 0, k_per_m = 0, carry = 1;
-  double acceleration(double cos_beta) const { return g_sin_alpha * cos_beta - g_mu_cos_alpha; }
-};
-
-Physics make_physics(const DpOptions& o) {
-  const double alpha = o.slope_deg * (M_PI / 180.0);
-  Physics p;
-  p.g_sin_alpha = o.skier.g_mps2 * std::sin(alpha);
-  p.g_mu_cos_alpha = o.skier.g_mps2 * o.skier.mu * std::cos(alpha);
-  p.k_per_m = o.skier.k_per_m;
-  p.carry = o.skier.carry;
-  return p;
-}
+SkierPhysics make_physics(const DpOptions& o) { return SkierPhysics::make(o.slope_deg, o.skier); }
 
 /** Unit direction and length of every edge of edge row e, end-node major (j * n(e) + i). */
 struct EdgeRow {
@@ -257,7 +246,7 @@ Best relax_model(int np, const double* tp, const double* cv, const double* upx, 
 /** The min-T-per-edge DP (the paper's), templated on the turn-factor power. */
 template <int kP>
 OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions& opt) {
-  const Physics ph = make_physics(opt);
+  const SkierPhysics ph = make_physics(opt);
   const int rows = mesh.row_count();
   const int edge_rows = rows - 1;
   std::unique_ptr<SegmentModel> model;
@@ -333,36 +322,19 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
     if (opt.progress) opt.progress(e + 1, edge_rows);
   }
 
-  // Answer: least T in the last edge row, i ascending then j ascending, strict less-than.
-  const int nf = prev_geom.n_from, nt = prev_geom.n_to;
-  double best = kInf;
-  int bi = -1, bj = -1;
-  for (int i = 0; i < nf; ++i) {
-    for (int j = 0; j < nt; ++j) {
-      const double t = t_prev[static_cast<std::size_t>(j) * nf + i];
-      if (t < best) {
-        best = t;
-        bi = i;
-        bj = j;
-      }
-    }
-  }
-  if (bi < 0) return sol;
-  std::vector<int> nodes(static_cast<std::size_t>(rows));
-  nodes[static_cast<std::size_t>(rows - 1)] = bj;
-  nodes[static_cast<std::size_t>(rows - 2)] = bi;
-  for (int e = edge_rows - 1; e >= 1; --e) {
-    const int from = nodes[static_cast<std::size_t>(e)],
-              to = nodes[static_cast<std::size_t>(e + 1)];
-    const int n_from = mesh.size(e);
-    nodes[static_cast<std::size_t>(e - 1)] =
-        back[static_cast<std::size_t>(e)][static_cast<std::size_t>(to) * n_from + from];
-  }
+  const BestLastEdge last = best_last_edge(prev_geom.n_from, prev_geom.n_to, [&](int i, int j) {
+    return t_prev[static_cast<std::size_t>(j) * prev_geom.n_from + i];
+  });
+  if (last.i < 0) return sol;
+  const std::vector<int> nodes = trace_back(rows, last, [&](int e, int from, int to) {
+    return static_cast<int>(
+        back[static_cast<std::size_t>(e)][static_cast<std::size_t>(to) * mesh.size(e) + from]);
+  });
   const std::int64_t sims = sol.simulations;
   sol = simulate_line(mesh, opt, nodes);
   sol.simulations = sims;
   // The DP's own value (the tests check that re-simulating the line reproduces it).
-  if (sol.feasible) sol.time_s = best;
+  if (sol.feasible) sol.time_s = last.t_s;
   return sol;
 }
 
@@ -392,7 +364,7 @@ void pareto_filter(std::vector<Label>& labels) {
 }
 
 DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
-  const Physics ph = make_physics(opt);
+  const SkierPhysics ph = make_physics(opt);
   const int rows = mesh.row_count();
   const int edge_rows = rows - 1;
   const bool closed = opt.model == SegmentModelKind::kClosed;
@@ -449,10 +421,10 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
         pareto_filter(buffer);
         sol.labels += static_cast<std::int64_t>(buffer.size());
         if (sol.labels > kMaxLabels) {
-          throw core::InputError(
-              "--exact", "exact mode needs more than " + std::to_string(kMaxLabels) +
-                             " Pareto labels (24 bytes each) on this " +
-                             std::to_string(mesh.columns) + "-column mesh; use fewer columns");
+          throw OptionError(SolveOption::kExact, "needs more than " + std::to_string(kMaxLabels) +
+                                                     " Pareto labels (24 bytes each) on this " +
+                                                     std::to_string(mesh.columns) +
+                                                     "-column mesh; use fewer columns");
         }
         sol.max_labels_per_edge = std::max<std::int64_t>(sol.max_labels_per_edge,
                                                          static_cast<std::int64_t>(buffer.size()));
@@ -462,37 +434,23 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
     std::swap(prev_geom, geom);
     if (opt.progress) opt.progress(e + 1, edge_rows);
   }
-  const int nf = prev_geom.n_from, nt = prev_geom.n_to;
-  const auto& last = labels[static_cast<std::size_t>(edge_rows - 1)];
-  double best = kInf;
-  int bi = -1, bj = -1;
-  for (int i = 0; i < nf; ++i) {
-    for (int j = 0; j < nt; ++j) {
-      const auto& l = last[static_cast<std::size_t>(j) * nf + i];
-      if (!l.empty() && l[0].t < best) {
-        best = l[0].t;
-        bi = i;
-        bj = j;
-      }
-    }
-  }
-  if (bi < 0) return sol;
-  std::vector<int> nodes(static_cast<std::size_t>(rows));
-  nodes[static_cast<std::size_t>(rows - 1)] = bj;
-  nodes[static_cast<std::size_t>(rows - 2)] = bi;
-  std::uint32_t q = 0;
-  for (int e = edge_rows - 1; e >= 1; --e) {
-    const int from = nodes[static_cast<std::size_t>(e)],
-              to = nodes[static_cast<std::size_t>(e + 1)];
+  const auto& last_row = labels[static_cast<std::size_t>(edge_rows - 1)];
+  const BestLastEdge last = best_last_edge(prev_geom.n_from, prev_geom.n_to, [&](int i, int j) {
+    const auto& l = last_row[static_cast<std::size_t>(j) * prev_geom.n_from + i];
+    return l.empty() ? kInf : l[0].t;
+  });
+  if (last.i < 0) return sol;
+  std::uint32_t q = 0;  // label index along the traced line (0: the fastest at the finish)
+  const std::vector<int> nodes = trace_back(rows, last, [&](int e, int from, int to) {
     const Label& lab =
         labels[static_cast<std::size_t>(e)][static_cast<std::size_t>(to) * mesh.size(e) + from][q];
-    nodes[static_cast<std::size_t>(e - 1)] = lab.pred_k;
     q = lab.pred_label;
-  }
+    return static_cast<int>(lab.pred_k);
+  });
   const auto stats = std::make_tuple(sol.simulations, sol.labels, sol.max_labels_per_edge);
   sol = simulate_line(mesh, opt, nodes);
   std::tie(sol.simulations, sol.labels, sol.max_labels_per_edge) = stats;
-  if (sol.feasible) sol.time_s = best;
+  if (sol.feasible) sol.time_s = last.t_s;
   return sol;
 }
 
@@ -504,14 +462,12 @@ double turn_factor(const TurnPenalty& penalty, bool no_elimination, double cos_d
   using Factor = double (*)(double, const TurnPenalty&) noexcept;
   static constexpr Factor kByPower[] = {nullptr,   factor<1>, factor<2>, factor<3>, factor<4>,
                                         factor<5>, factor<6>, factor<7>, factor<8>};
-  const double p = penalty.power;
-  if (p >= 1 && p <= 8 && p == std::floor(p))
-    return kByPower[static_cast<int>(p)](cos_delta, penalty);
+  if (const int p = integer_power(penalty); p > 0) return kByPower[p](cos_delta, penalty);
   return factor<-1>(cos_delta, penalty);
 }
 
 DpSolution simulate_line(const Mesh& mesh, const DpOptions& opt, const std::vector<int>& nodes) {
-  const Physics ph = make_physics(opt);
+  const SkierPhysics ph = make_physics(opt);
   const int rows = mesh.row_count();
   DpSolution sol;
   sol.nodes = nodes;
@@ -560,15 +516,26 @@ DpSolution simulate_line(const Mesh& mesh, const DpOptions& opt, const std::vect
 DpSolution solve_dp_serial(const Mesh& mesh, const DpOptions& options) {
   if (options.exact) return solve_exact(mesh, options);
   if (options.no_elimination) return solve_heuristic<0>(mesh, options);
-  const double p = options.penalty.power;
-  if (p == 1) return solve_heuristic<1>(mesh, options);
-  if (p == 2) return solve_heuristic<2>(mesh, options);
-  if (p == 3) return solve_heuristic<3>(mesh, options);
-  if (p == 4) return solve_heuristic<4>(mesh, options);
-  if (p == 5) return solve_heuristic<5>(mesh, options);
-  if (p == 6) return solve_heuristic<6>(mesh, options);
-  if (p == 7) return solve_heuristic<7>(mesh, options);
-  if (p == 8) return solve_heuristic<8>(mesh, options);
+  switch (integer_power(options.penalty)) {
+    case 1:
+      return solve_heuristic<1>(mesh, options);
+    case 2:
+      return solve_heuristic<2>(mesh, options);
+    case 3:
+      return solve_heuristic<3>(mesh, options);
+    case 4:
+      return solve_heuristic<4>(mesh, options);
+    case 5:
+      return solve_heuristic<5>(mesh, options);
+    case 6:
+      return solve_heuristic<6>(mesh, options);
+    case 7:
+      return solve_heuristic<7>(mesh, options);
+    case 8:
+      return solve_heuristic<8>(mesh, options);
+    default:
+      break;
+  }
   return solve_heuristic<-1>(mesh, options);
 }
 

@@ -24,6 +24,9 @@
 #include "cl/runtime.hpp"
 #include "core/errors.hpp"
 #include "core/log.hpp"
+#include "ski/skier_physics.hpp"
+#include "ski/solve_option.hpp"
+#include "ski/trace_back.hpp"
 
 namespace optiline::ski {
 namespace {
@@ -136,6 +139,220 @@ int pick_vector_width(const cl::DeviceDescription& dev, int requested, bool sing
   return 1;
 }
 
+/** A built program on the chosen device, and what the result records about it. */
+struct DeviceSetup {
+  cl::Runtime* rt = nullptr;
+  int vw = 1;
+  bool cpu = false;
+  cl_program program = nullptr;
+};
+
+/** Picks the device, builds (or reuses) the program for precision Real and fills `info`. */
+template <typename Real>
+DeviceSetup set_up_device(const DpOptions& options, const OpenClOptions& cl_options,
+                          model::BackendInfo& info) {
+  constexpr bool kFloat = std::is_same_v<Real, float>;
+  DeviceSetup d;
+  d.rt = &cl::Runtime::shared(cl::DeviceRequirements{!kFloat, cl_options.device_filter});
+  const cl::DeviceDescription& dev = d.rt->device();
+  d.vw = pick_vector_width(dev, cl_options.vector_width, kFloat);
+  d.cpu = dev.kind == cl::DeviceKind::kCpu;
+  const bool drag = options.skier.k_per_m > 0;
+  const std::vector<cl::Define> defines = {{"VW", std::to_string(d.vw)},
+                                           {"SKI_DRAG", drag ? "1" : "0"},
+                                           {"SKI_FLOAT", kFloat ? "1" : "0"}};
+  const auto source = cl::load_kernel("ski_dp.cl");
+  d.program = d.rt->program(cl::assemble_source(defines, source), kBuildOptions);
+  info.used = "opencl";
+  info.platform = dev.platform_name;
+  info.device = dev.name;
+  info.device_type = cl::device_kind_name(dev.kind);
+  info.driver_version = dev.driver_version;
+  info.build_options = std::string(kBuildOptions) + " -DVW=" + std::to_string(d.vw) +
+                       " -DSKI_DRAG=" + (drag ? "1" : "0") +
+                       " -DSKI_FLOAT=" + (kFloat ? "1" : "0") + " (" + source.name + " " +
+                       source.hash.substr(0, 19) + ")";
+  info.precision = kFloat ? "float" : "double";
+  return d;
+}
+
+/** The arguments of ski_dp_row (kernels/ski_dp.cl), in kernel order. The physics comes from
+ *  SkierPhysics, the serial engine's own constants, converted to the kernel's precision. */
+template <typename Real>
+struct KernelArgs {
+  // Set once per solve.
+  cl_mem x = nullptr;
+  cl_mem back = nullptr;
+  cl_mem sims = nullptr;
+  cl_int no_elimination = 0;
+  Real g_sin_alpha = 0, g_mu_cos_alpha = 0, k_drag = 0, carry = 1;
+  Real upper = 0, lower = 0;
+  cl_int power_int = -1;
+  Real power = 0;
+  // Set per row.
+  cl_int off_cur = 0, off_next = 0, n_prev = 0, n_cur = 0, n_next = 0;
+  cl_int stride_cur = 0, stride_next = 0;
+  Real y_cur = 0, y_next = 0;
+  cl_mem values_in[4] = {}, values_out[4] = {};  // T, carry * V, ux, uy
+  cl_int back_off = 0, sims_off = 0, first_row = 0;
+
+  static KernelArgs make(const DpOptions& options) {
+    const SkierPhysics ph = SkierPhysics::make(options.slope_deg, options.skier);
+    KernelArgs a;
+    a.no_elimination = options.no_elimination ? 1 : 0;
+    a.g_sin_alpha = static_cast<Real>(ph.g_sin_alpha);
+    a.g_mu_cos_alpha = static_cast<Real>(ph.g_mu_cos_alpha);
+    a.k_drag = static_cast<Real>(ph.k_per_m);
+    a.carry = static_cast<Real>(ph.carry);
+    a.upper = static_cast<Real>(options.penalty.upper);
+    a.lower = static_cast<Real>(options.penalty.lower);
+    a.power_int = integer_power(options.penalty);
+    a.power = static_cast<Real>(options.penalty.power);
+    return a;
+  }
+
+  /** Sets every argument on `kernel` (cheap: clSetKernelArg copies a few bytes each). */
+  void bind(cl_kernel kernel) const {
+    cl_uint i = 0;
+    set_arg(kernel, i++, x);
+    for (cl_int v : {off_cur, off_next, n_prev, n_cur, n_next, stride_cur, stride_next})
+      set_arg(kernel, i++, v);
+    set_arg(kernel, i++, y_cur);
+    set_arg(kernel, i++, y_next);
+    for (cl_mem m : values_in) set_arg(kernel, i++, m);
+    for (cl_mem m : values_out) set_arg(kernel, i++, m);
+    set_arg(kernel, i++, back);
+    set_arg(kernel, i++, back_off);
+    set_arg(kernel, i++, sims);
+    set_arg(kernel, i++, sims_off);
+    set_arg(kernel, i++, first_row);
+    set_arg(kernel, i++, no_elimination);
+    for (Real v : {g_sin_alpha, g_mu_cos_alpha, k_drag, carry, upper, lower})
+      set_arg(kernel, i++, v);
+    set_arg(kernel, i++, power_int);
+    set_arg(kernel, i++, power);
+  }
+};
+
+/** Device buffers of one solve. */
+struct DpBuffers {
+  cl::Buffer x;
+  cl::Buffer values[2][4];  // [side][T, carry * V, ux, uy]; the side alternates per row
+  cl::Buffer back;          // ring of chunk_rows back-pointer rows
+  cl::Buffer sims;          // simulations per (edge row, node)
+};
+
+template <typename Real>
+DpBuffers make_buffers(const cl::Runtime& rt, const Mesh& mesh, const Layout& lay) {
+  // Node x of every row, each row padded to its stride by repeating its last node.
+  std::vector<Real> xs(lay.x_size, Real{0});
+  for (int r = 0; r < mesh.row_count(); ++r) {
+    const auto& row = mesh.rows[static_cast<std::size_t>(r)].x_m;
+    for (int q = 0; q < lay.stride[r]; ++q)
+      xs[static_cast<std::size_t>(lay.x_offset[r] + q)] =
+          static_cast<Real>(row[static_cast<std::size_t>(std::min(q, lay.n[r] - 1))]);
+  }
+  DpBuffers b;
+  b.x =
+      make_buffer(rt, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, xs.size() * sizeof(Real), xs.data());
+  for (auto& side : b.values)
+    for (auto& v : side) v = make_buffer(rt, CL_MEM_READ_WRITE, lay.cells * sizeof(Real));
+  b.back = make_buffer(rt, CL_MEM_WRITE_ONLY, lay.chunk_rows * lay.cells * sizeof(cl_int));
+  std::vector<cl_uint> zeros(static_cast<std::size_t>(mesh.row_count() - 1) * lay.max_nodes, 0);
+  b.sims = make_buffer(rt, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, zeros.size() * sizeof(cl_uint),
+                       zeros.data());
+  return b;
+}
+
+/** Sets the per-row arguments of edge row e and enqueues its launch. Work item = VW edges
+ *  (i, j0..j0+VW-1). On a CPU the work group is fixed at (1, kCpuGroup) with the i range
+ *  padded: PoCL compiles one work-group function per local size, so a driver-chosen shape would
+ *  cost an LLVM compile (about a second) for every new mesh size. Elsewhere the driver picks. */
+template <typename Real>
+void launch_row(cl_command_queue q, cl_kernel kernel, KernelArgs<Real>& args, const Mesh& mesh,
+                const Layout& lay, const DpBuffers& buf, std::size_t e, std::size_t slot,
+                bool cpu) {
+  args.n_prev = e == 0 ? 0 : lay.n[e - 1];
+  args.n_cur = lay.n[e];
+  args.n_next = lay.n[e + 1];
+  args.off_cur = lay.x_offset[e];
+  args.off_next = lay.x_offset[e + 1];
+  args.stride_cur = lay.stride[e];
+  args.stride_next = lay.stride[e + 1];
+  args.y_cur = static_cast<Real>(mesh.rows[e].y_m);
+  args.y_next = static_cast<Real>(mesh.rows[e + 1].y_m);
+  for (std::size_t v = 0; v < 4; ++v) {
+    args.values_in[v] = buf.values[(e + 1) % 2][v].get();
+    args.values_out[v] = buf.values[e % 2][v].get();
+  }
+  args.back_off = static_cast<cl_int>(slot * lay.cells);
+  args.sims_off = static_cast<cl_int>(e * lay.max_nodes);
+  args.first_row = e == 0 ? 1 : 0;
+  args.bind(kernel);
+  const std::size_t n_i = static_cast<std::size_t>(args.n_cur);
+  const std::size_t global[2] = {static_cast<std::size_t>(args.stride_next / lay.vw),
+                                 cpu ? (n_i + kCpuGroup - 1) / kCpuGroup * kCpuGroup : n_i};
+  const std::size_t local[2] = {1, kCpuGroup};
+  OPTILINE_CL_CHECK(clEnqueueNDRangeKernel(q, kernel, 2, nullptr, global, cpu ? local : nullptr, 0,
+                                           nullptr, nullptr));
+}
+
+/** What the host reads back after the last launch. */
+template <typename Real>
+struct ReadBack {
+  std::vector<cl_int> back;  // every edge row's back-pointers, edge row e at e * cells
+  std::vector<Real> t_last;  // T of the last edge row, [i * stride + j]
+  std::int64_t simulations = 0;
+};
+
+/** Runs every row on the device, streaming the back-pointer ring to the host as it fills. */
+template <typename Real>
+ReadBack<Real> run_rows(const DeviceSetup& d, const Mesh& mesh, const DpOptions& options,
+                        Layout& lay) {
+  const std::size_t edge_rows = static_cast<std::size_t>(mesh.row_count() - 1);
+  const std::size_t cells = lay.cells;
+  cl::Kernel kernel(OPTILINE_CL_CHECK_ERR(err, clCreateKernel(d.program, "ski_dp_row", &err)));
+  const DpBuffers buf = make_buffers<Real>(*d.rt, mesh, lay);
+  KernelArgs<Real> args = KernelArgs<Real>::make(options);
+  args.x = buf.x.get();
+  args.back = buf.back.get();
+  args.sims = buf.sims.get();
+
+  // Host memory the non-blocking reads write into lives longer than `drain`.
+  const std::size_t last = edge_rows - 1;
+  ReadBack<Real> out;
+  out.back.assign(edge_rows * cells, -1);
+  out.t_last.resize(static_cast<std::size_t>(lay.n[last]) *
+                    static_cast<std::size_t>(lay.stride[last + 1]));
+  std::vector<cl_uint> sims(edge_rows * lay.max_nodes, 0);
+  cl_command_queue q = d.rt->queue();
+  QueueDrain drain(q);
+  std::size_t chunk_first = 0;  // first edge row held in the device ring
+  for (std::size_t e = 0; e < edge_rows; ++e) {
+    const std::size_t slot = e - chunk_first;
+    launch_row(q, kernel.get(), args, mesh, lay, buf, e, slot, d.cpu);
+    if (slot + 1 == lay.chunk_rows || e + 1 == edge_rows) {
+      OPTILINE_CL_CHECK(
+          clEnqueueReadBuffer(q, buf.back.get(), CL_FALSE, 0, (slot + 1) * cells * sizeof(cl_int),
+                              out.back.data() + chunk_first * cells, 0, nullptr, nullptr));
+      chunk_first = e + 1;
+    }
+    if (options.progress) {
+      OPTILINE_CL_CHECK(clFinish(q));
+      options.progress(static_cast<int>(e) + 1, static_cast<int>(edge_rows));
+    }
+  }
+  OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, buf.values[last % 2][0].get(), CL_FALSE, 0,
+                                        out.t_last.size() * sizeof(Real), out.t_last.data(), 0,
+                                        nullptr, nullptr));
+  OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, buf.sims.get(), CL_FALSE, 0,
+                                        sims.size() * sizeof(cl_uint), sims.data(), 0, nullptr,
+                                        nullptr));
+  OPTILINE_CL_CHECK(clFinish(q));
+  for (cl_uint s : sims) out.simulations += s;
+  return out;
+}
+
 /** The DP on the device in precision Real (double: exact parity; float: the named fast option,
  *  whose line is re-timed in double). */
 template <typename Real>
@@ -143,201 +360,27 @@ DpSolution run_dp(const Mesh& mesh, const DpOptions& options, const OpenClOption
                   model::BackendInfo& info) {
   constexpr bool kFloat = std::is_same_v<Real, float>;
   const int rows = mesh.row_count();
-  cl::Runtime& rt = cl::Runtime::shared(cl::DeviceRequirements{!kFloat, cl_options.device_filter});
-  const cl::DeviceDescription& dev = rt.device();
-  const int vw = pick_vector_width(dev, cl_options.vector_width, kFloat);
-  const bool cpu = dev.kind == cl::DeviceKind::kCpu;
-  const bool drag = options.skier.k_per_m > 0;
-  const std::vector<cl::Define> defines = {{"VW", std::to_string(vw)},
-                                           {"SKI_DRAG", drag ? "1" : "0"},
-                                           {"SKI_FLOAT", kFloat ? "1" : "0"}};
-  const auto source = cl::load_kernel("ski_dp.cl");
-  cl_program program = rt.program(cl::assemble_source(defines, source), kBuildOptions);
-  info.used = "opencl";
-  info.platform = dev.platform_name;
-  info.device = dev.name;
-  info.device_type = cl::device_kind_name(dev.kind);
-  info.driver_version = dev.driver_version;
-  info.build_options = std::string(kBuildOptions) + " -DVW=" + std::to_string(vw) +
-                       " -DSKI_DRAG=" + (drag ? "1" : "0") +
-                       " -DSKI_FLOAT=" + (kFloat ? "1" : "0") + " (" + source.name + " " +
-                       source.hash.substr(0, 19) + ")";
-  info.precision = kFloat ? "float" : "double";
+  const DeviceSetup d = set_up_device<Real>(options, cl_options, info);
+  Layout lay = make_layout(mesh, d.vw);
+  plan_memory(lay, rows, d.rt->device(), cl_options.max_device_bytes, sizeof(Real));
+  const ReadBack<Real> rb = run_rows<Real>(d, mesh, options, lay);
 
-  Layout lay = make_layout(mesh, vw);
-  plan_memory(lay, rows, dev, cl_options.max_device_bytes, sizeof(Real));
-  cl::Kernel kernel(OPTILINE_CL_CHECK_ERR(err, clCreateKernel(program, "ski_dp_row", &err)));
-
-  // Node x of every row, each row padded to its stride by repeating its last node.
-  std::vector<Real> xs(lay.x_size, Real{0});
-  for (int r = 0; r < rows; ++r) {
-    const auto& row = mesh.rows[static_cast<std::size_t>(r)].x_m;
-    for (int q = 0; q < lay.stride[r]; ++q)
-      xs[static_cast<std::size_t>(lay.x_offset[r] + q)] =
-          static_cast<Real>(row[static_cast<std::size_t>(std::min(q, lay.n[r] - 1))]);
-  }
-  const std::size_t edge_rows = static_cast<std::size_t>(rows - 1);
-  const std::size_t cells = lay.cells;
-  cl::Buffer x_buf =
-      make_buffer(rt, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, xs.size() * sizeof(Real), xs.data());
-  // values[side][q]: q = T, carry * V, ux, uy; side alternates per row (ping-pong).
-  cl::Buffer values[2][4];
-  for (auto& side : values)
-    for (auto& b : side) b = make_buffer(rt, CL_MEM_READ_WRITE, cells * sizeof(Real));
-  cl::Buffer back_buf = make_buffer(rt, CL_MEM_WRITE_ONLY, lay.chunk_rows * cells * sizeof(cl_int));
-  std::vector<cl_uint> sims_host(edge_rows * lay.max_nodes, 0);
-  cl::Buffer sims_buf = make_buffer(rt, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR,
-                                    sims_host.size() * sizeof(cl_uint), sims_host.data());
-
-  std::vector<cl_int> back(edge_rows * cells, -1);  // host copy, edge row e at e * cells
-  // The serial engine's Physics, computed the same way so both backends see the same bits.
-  const double alpha = options.slope_deg * (M_PI / 180.0);
-  const Real g_sin_alpha = static_cast<Real>(options.skier.g_mps2 * std::sin(alpha));
-  const Real g_mu_cos_alpha =
-      static_cast<Real>(options.skier.g_mps2 * options.skier.mu * std::cos(alpha));
-  const double p = options.penalty.power;
-  const cl_int power_int = (p >= 1 && p <= 8 && p == std::floor(p)) ? static_cast<cl_int>(p) : -1;
-  const cl_int no_elim = options.no_elimination ? 1 : 0;
-  cl_kernel kh = kernel.get();
-  cl_mem x_mem = x_buf.get(), back_mem = back_buf.get(), sims_mem = sims_buf.get();
-  // Argument indices of ski_dp_row, in kernel order.
-  enum : cl_uint {
-    kX,
-    kOffCur,
-    kOffNext,
-    kNPrev,
-    kNCur,
-    kNNext,
-    kStrideCur,
-    kStrideNext,
-    kYCur,
-    kYNext,
-    kValuesIn,
-    kValuesOut = kValuesIn + 4,
-    kBack = kValuesOut + 4,
-    kBackOff,
-    kSims,
-    kSimsOff,
-    kFirstRow,
-    kNoElimination,
-    kGSinAlpha,
-    kGMuCosAlpha,
-    kKDrag,
-    kCarry,
-    kUpper,
-    kLower,
-    kPowerInt,
-    kPower
-  };
-  set_arg(kh, kX, x_mem);
-  set_arg(kh, kBack, back_mem);
-  set_arg(kh, kSims, sims_mem);
-  set_arg(kh, kNoElimination, no_elim);
-  set_arg(kh, kGSinAlpha, g_sin_alpha);
-  set_arg(kh, kGMuCosAlpha, g_mu_cos_alpha);
-  set_arg(kh, kKDrag, static_cast<Real>(options.skier.k_per_m));
-  set_arg(kh, kCarry, static_cast<Real>(options.skier.carry));
-  set_arg(kh, kUpper, static_cast<Real>(options.penalty.upper));
-  set_arg(kh, kLower, static_cast<Real>(options.penalty.lower));
-  set_arg(kh, kPowerInt, power_int);
-  set_arg(kh, kPower, static_cast<Real>(p));
-
-  // Host memory the non-blocking reads write into lives longer than `drain`.
-  const std::size_t last = edge_rows - 1;
-  const int n_from = lay.n[last], n_end = lay.n[last + 1], end_stride = lay.stride[last + 1];
-  const std::size_t n_last =
-      static_cast<std::size_t>(n_from) * static_cast<std::size_t>(end_stride);
-  std::vector<Real> t_last(n_last);
-  cl_command_queue q = rt.queue();
-  QueueDrain drain(q);
-  std::size_t chunk_first = 0;  // first edge row held in the device ring
-  for (std::size_t e = 0; e < edge_rows; ++e) {
-    const int r = static_cast<int>(e);
-    const cl_int n_prev = e == 0 ? 0 : lay.n[e - 1], n_cur = lay.n[e], n_next = lay.n[e + 1];
-    const cl_int off_cur = lay.x_offset[e], off_next = lay.x_offset[e + 1];
-    const cl_int stride_cur = lay.stride[e], stride_next = lay.stride[e + 1];
-    const Real y_cur = static_cast<Real>(mesh.rows[e].y_m),
-               y_next = static_cast<Real>(mesh.rows[e + 1].y_m);
-    const std::size_t slot = e - chunk_first;
-    const cl_int back_off = static_cast<cl_int>(slot * cells);
-    const cl_int sims_off = static_cast<cl_int>(e * lay.max_nodes);
-    const cl_int first_row = e == 0 ? 1 : 0;
-    set_arg(kh, kOffCur, off_cur);
-    set_arg(kh, kOffNext, off_next);
-    set_arg(kh, kNPrev, n_prev);
-    set_arg(kh, kNCur, n_cur);
-    set_arg(kh, kNNext, n_next);
-    set_arg(kh, kStrideCur, stride_cur);
-    set_arg(kh, kStrideNext, stride_next);
-    set_arg(kh, kYCur, y_cur);
-    set_arg(kh, kYNext, y_next);
-    for (cl_uint b = 0; b < 4; ++b) {
-      cl_mem in = values[(e + 1) % 2][b].get(), out = values[e % 2][b].get();
-      set_arg(kh, kValuesIn + b, in);
-      set_arg(kh, kValuesOut + b, out);
-    }
-    set_arg(kh, kBackOff, back_off);
-    set_arg(kh, kSimsOff, sims_off);
-    set_arg(kh, kFirstRow, first_row);
-    // Work item = VW edges (i, j0..j0+VW-1). On a CPU the work group is fixed at (1, kCpuGroup)
-    // with the i range padded: PoCL compiles one work-group function per local size, so a
-    // driver-chosen shape would cost an LLVM compile (about a second) for every new mesh size.
-    // Elsewhere the driver picks the shape.
-    const std::size_t n_i = static_cast<std::size_t>(n_cur);
-    const std::size_t global[2] = {static_cast<std::size_t>(stride_next / vw),
-                                   cpu ? (n_i + kCpuGroup - 1) / kCpuGroup * kCpuGroup : n_i};
-    const std::size_t local[2] = {1, kCpuGroup};
-    OPTILINE_CL_CHECK(clEnqueueNDRangeKernel(q, kh, 2, nullptr, global, cpu ? local : nullptr, 0,
-                                             nullptr, nullptr));
-    const bool ring_full = slot + 1 == lay.chunk_rows;
-    if (ring_full || e + 1 == edge_rows) {
-      OPTILINE_CL_CHECK(
-          clEnqueueReadBuffer(q, back_mem, CL_FALSE, 0, (slot + 1) * cells * sizeof(cl_int),
-                              back.data() + chunk_first * cells, 0, nullptr, nullptr));
-      chunk_first = e + 1;
-    }
-    if (options.progress) {
-      OPTILINE_CL_CHECK(clFinish(q));
-      options.progress(r + 1, static_cast<int>(edge_rows));
-    }
-  }
-  OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, values[last % 2][0].get(), CL_FALSE, 0,
-                                        n_last * sizeof(Real), t_last.data(), 0, nullptr, nullptr));
-  OPTILINE_CL_CHECK(clEnqueueReadBuffer(q, sims_mem, CL_FALSE, 0,
-                                        sims_host.size() * sizeof(cl_uint), sims_host.data(), 0,
-                                        nullptr, nullptr));
-  OPTILINE_CL_CHECK(clFinish(q));
-
-  std::int64_t simulations = 0;
-  for (cl_uint sims : sims_host) simulations += sims;
-  // Answer: least T over the last row's edges, i then j ascending, strict less (dp.hpp).
-  Real best_t = std::numeric_limits<Real>::infinity();
-  int bi = -1, bj = -1;
-  for (int i = 0; i < n_from; ++i) {
-    for (int j = 0; j < n_end; ++j) {
-      const Real t = t_last[static_cast<std::size_t>(i) * end_stride + j];
-      if (t < best_t) {
-        best_t = t;
-        bi = i;
-        bj = j;
-      }
-    }
-  }
+  const std::size_t last_row = static_cast<std::size_t>(rows - 2);
+  const int end_stride = lay.stride[last_row + 1];
+  const BestLastEdge last = best_last_edge(lay.n[last_row], lay.n[last_row + 1], [&](int i, int j) {
+    return rb.t_last[static_cast<std::size_t>(i) * end_stride + j];
+  });
   DpSolution none;
-  none.simulations = simulations;
-  if (bi < 0) return none;
-
-  std::vector<int> nodes(static_cast<std::size_t>(rows), 0);
-  nodes[last + 1] = bj;
-  nodes[last] = bi;
-  for (std::size_t e = last; e >= 1; --e) {
-    const int from = nodes[e], to = nodes[e + 1];
-    const int k = back[e * cells + static_cast<std::size_t>(from) * lay.stride[e + 1] +
-                       static_cast<std::size_t>(to)];
-    if (k < 0 || k >= lay.n[e - 1])
+  none.simulations = rb.simulations;
+  if (last.i < 0) return none;
+  const std::vector<int> nodes = trace_back(rows, last, [&](int e, int from, int to) {
+    const auto eu = static_cast<std::size_t>(e);
+    const int k = rb.back[eu * lay.cells + static_cast<std::size_t>(from) * lay.stride[eu + 1] +
+                          static_cast<std::size_t>(to)];
+    if (k < 0 || k >= lay.n[eu - 1])
       throw core::DeviceError("OpenCL DP: broken back-pointer chain at row " + std::to_string(e));
-    nodes[e - 1] = k;
-  }
+    return k;
+  });
   // Per-node times and speeds from the re-simulation oracle (the same closed form on the host,
   // in double). In double precision the total is the device's own sum, which the parity tests
   // compare with the serial one; the float kernel's line is re-timed exactly by this pass.
@@ -346,8 +389,8 @@ DpSolution run_dp(const Mesh& mesh, const DpOptions& options, const OpenClOption
     if (kFloat) return none;  // float rounding let an edge on the margin of a stop through
     throw core::DeviceError("OpenCL DP: the chosen line does not re-simulate as feasible");
   }
-  if (!kFloat) sol.time_s = static_cast<double>(best_t);
-  sol.simulations = simulations;
+  if (!kFloat) sol.time_s = last.t_s;
+  sol.simulations = rb.simulations;
   return sol;
 }
 
@@ -379,13 +422,13 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
   if (cl_options.vector_width != 0 && cl_options.vector_width != 1 &&
       cl_options.vector_width != 2 && cl_options.vector_width != 4 &&
       cl_options.vector_width != 8 && cl_options.vector_width != 16)
-    throw core::InputError("--cl-vector-width", "must be 0 (auto), 1, 2, 4, 8 or 16, got " +
-                                                    std::to_string(cl_options.vector_width));
+    throw OptionError(SolveOption::kClVectorWidth, "must be 0 (auto), 1, 2, 4, 8 or 16, got " +
+                                                       std::to_string(cl_options.vector_width));
 
   if (cl_options.precision == "float") return run_dp<float>(mesh, options, cl_options, info);
   if (cl_options.precision != "double" && !cl_options.precision.empty())
-    throw core::InputError("--cl-precision",
-                           "expected double or float, got \"" + cl_options.precision + "\"");
+    throw OptionError(SolveOption::kClPrecision,
+                      "expected double or float, got \"" + cl_options.precision + "\"");
   return run_dp<double>(mesh, options, cl_options, info);
 }
 

@@ -4,14 +4,11 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "ski/limits.hpp"
+#include "ski/solve_option.hpp"
 
 namespace optiline::ski {
 namespace {
-
-/** Back-pointer memory is R * C^2 * 4 bytes; refuse meshes that cannot be held. */
-constexpr double kMaxBackPointerBytes = 8e9;
-/** Back-pointers are uint16 (dp.cpp); the course format allows up to this many columns. */
-constexpr int kMaxColumns = 4096;
 
 MeshRow make_row(RowKind kind, int gate, double y, double x0, double x1, int n) {
   MeshRow row;
@@ -45,13 +42,20 @@ std::string_view row_kind_name(RowKind kind) {
   return "between";
 }
 
-Mesh build_mesh(const Course& course, int columns, int rows_between) {
-  if (columns < 2 || columns > kMaxColumns) {
-    throw core::InputError("columns", "must be in [2, " + std::to_string(kMaxColumns) + "], got " +
-                                          std::to_string(columns));
+void check_mesh_options(int columns, int rows_between) {
+  if (columns < kMinColumns || columns > kMaxColumns) {
+    throw OptionError(SolveOption::kColumns, "must be in [" + std::to_string(kMinColumns) + ", " +
+                                                 std::to_string(kMaxColumns) + "], got " +
+                                                 std::to_string(columns));
   }
-  if (rows_between < 0)
-    throw core::InputError("rows_between", "must be >= 0, got " + std::to_string(rows_between));
+  if (rows_between < 0 || rows_between > kMaxRowsBetween)
+    throw OptionError(SolveOption::kRowsBetween, "must be in [0, " +
+                                                     std::to_string(kMaxRowsBetween) + "], got " +
+                                                     std::to_string(rows_between));
+}
+
+Mesh build_mesh(const Course& course, int columns, int rows_between) {
+  check_mesh_options(columns, rows_between);
   Mesh mesh;
   mesh.columns = columns;
   mesh.rows_between = rows_between;
@@ -72,9 +76,9 @@ Mesh build_mesh(const Course& course, int columns, int rows_between) {
   const double rows =
       static_cast<double>(keys.size()) + static_cast<double>(keys.size() - 1) * rows_between;
   if (rows * columns * columns * 4.0 > kMaxBackPointerBytes) {
-    throw core::InputError("columns", "mesh of " + std::to_string(static_cast<long long>(rows)) +
-                                          " rows x " + std::to_string(columns) +
-                                          " columns is too large to solve");
+    throw OptionError(SolveOption::kColumns,
+                      "mesh of " + std::to_string(static_cast<long long>(rows)) + " rows x " +
+                          std::to_string(columns) + " columns is too large to solve");
   }
   for (std::size_t kidx = 0; kidx < keys.size(); ++kidx) {
     const Key& key = keys[kidx];

@@ -35,6 +35,10 @@ struct Mesh {
   int row_count() const { return static_cast<int>(rows.size()); }
 };
 
+/** Throws OptionError unless columns is in [kMinColumns, kMaxColumns] and rows_between in
+ *  [0, kMaxRowsBetween] (limits.hpp). */
+void check_mesh_options(int columns, int rows_between);
+
 /** Builds the mesh for `course` with `columns` (>= 2) and `rows_between` (>= 0); throws
  *  core::InputError for values out of range. Node i of a row of n nodes over [x0, x1] is at
  *  x0 + (x1 - x0) * i / (n - 1), and the last node is exactly x1. */

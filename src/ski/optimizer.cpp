@@ -7,7 +7,9 @@
 #include "core/errors.hpp"
 #include "core/log.hpp"
 #include "ski/dp.hpp"
+#include "ski/limits.hpp"
 #include "ski/mesh.hpp"
+#include "ski/solve_option.hpp"
 
 namespace optiline::ski {
 namespace {
@@ -86,7 +88,7 @@ class Runner {
     if (try_opencl_ && (d.exact || d.model != SegmentModelKind::kClosed)) {
       const std::string why = d.exact ? "exact mode runs on the serial backend only"
                                       : "the numeric segment model runs on the serial backend only";
-      if (o_.backend == "opencl") throw core::InputError("--backend", "opencl: " + why);
+      if (o_.backend == "opencl") throw OptionError(SolveOption::kBackend, "opencl: " + why);
       fall_back(why);
     }
     if (try_opencl_) {
@@ -119,22 +121,17 @@ class Runner {
 
 model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   if (o.backend != "serial" && o.backend != "opencl" && o.backend != "auto") {
-    throw core::InputError("--backend",
-                           "expected serial, opencl or auto, got \"" + o.backend + "\"");
+    throw OptionError(SolveOption::kBackend,
+                      "expected serial, opencl or auto, got \"" + o.backend + "\"");
   }
   const int columns = o.columns.value_or(course.columns);
   const int rows_between = o.rows_between.value_or(course.rows_between);
-  if (columns < 2 || columns > 4096) {
-    throw core::InputError("--columns", "must be in [2, 4096], got " + std::to_string(columns));
-  }
-  if (rows_between < 0 || rows_between > 1000) {
-    throw core::InputError("--rows-between",
-                           "must be in [0, 1000], got " + std::to_string(rows_between));
-  }
+  check_mesh_options(columns, rows_between);
   for (int c : o.convergence) {
-    if (c < 2 || c > 4096)
-      throw core::InputError("--convergence",
-                             "column counts must be in [2, 4096], got " + std::to_string(c));
+    if (c < kMinColumns || c > kMaxColumns)
+      throw OptionError(SolveOption::kConvergence,
+                        "column counts must be in [" + std::to_string(kMinColumns) + ", " +
+                            std::to_string(kMaxColumns) + "], got " + std::to_string(c));
   }
   const SegmentModelKind model_kind = o.model.value_or(course.model);
 

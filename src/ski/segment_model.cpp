@@ -10,6 +10,7 @@
 
 #include "ski/closed_form.hpp"
 #include "ski/segment_integrator.hpp"
+#include "ski/skier_physics.hpp"
 
 namespace optiline::ski {
 namespace {
@@ -39,8 +40,10 @@ class NumericModel final : public SegmentModel {
 }  // namespace
 
 double segment_acceleration(double g_mps2, double slope_deg, double mu, double cos_beta) {
-  const double alpha = slope_deg * (M_PI / 180.0);
-  return g_mps2 * (std::sin(alpha) * cos_beta - mu * std::cos(alpha));
+  Skier skier;
+  skier.g_mps2 = g_mps2;
+  skier.mu = mu;
+  return SkierPhysics::make(slope_deg, skier).acceleration(cos_beta);
 }
 
 ClosedSegment ClosedSegment::make(double l_m, double a_mps2, double k_per_m) noexcept {

@@ -22,8 +22,10 @@ struct CliRun {
   std::string out;
 };
 
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(OPTILINE_BINARY) + " " + args + " 2>/dev/null";
+/** Runs optiline with `args`; out is its stdout, or its stderr when `stderr_only`. */
+CliRun run(const std::string& args, bool stderr_only = false) {
+  const std::string cmd = std::string(OPTILINE_BINARY) + " " + args +
+                          (stderr_only ? " 2>&1 >/dev/null" : " 2>/dev/null");
   CliRun r;
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -97,6 +99,21 @@ TEST(SkiCli, BadInputExitsTwoAndWritesNothing) {
     const CliRun r = run(args + " -o " + out.string());
     EXPECT_EQ(r.rc, 2) << args;
     EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
+// The engine names what an option means; the CLI reports the flag that set it.
+TEST(SkiCli, OptionErrorsNameTheFlag) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--columns 1", "--columns: must be in [2, 4096], got 1"},
+      {"--rows-between 1001", "--rows-between: must be in [0, 1000], got 1001"},
+      {"--convergence 8,5000", "--convergence: column counts must be in [2, 4096], got 5000"},
+      {"--backend cuda", "--backend: expected serial, opencl or auto"},
+      {"--exact --backend opencl", "--backend: opencl: exact mode runs on the serial backend"}};
+  for (const auto& [args, expected] : cases) {
+    const CliRun r = run("ski embedded:cycloid " + args, true);
+    EXPECT_EQ(r.rc, 2) << args;
+    EXPECT_NE(r.out.find(expected), std::string::npos) << args << ": " << r.out;
   }
 }
 

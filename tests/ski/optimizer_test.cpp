@@ -3,6 +3,7 @@
 
 #include "core/errors.hpp"
 #include "ski/optimizer.hpp"
+#include "ski/solve_option.hpp"
 
 namespace optiline::ski {
 namespace {
@@ -119,6 +120,36 @@ TEST(Optimizer, BackendChoice) {
   o.exact = false;
   o.columns = 1;
   EXPECT_THROW((void)solve_course(c, o), core::InputError);
+}
+
+// Engine errors say what the option means, never a command-line flag (src/cli maps them).
+TEST(Optimizer, OptionErrorsNameTheMeaningNotAFlag) {
+  const Course c = load_course("embedded:cycloid");
+  auto error_of = [&](const SolveOptions& o) -> std::pair<SolveOption, std::string> {
+    try {
+      (void)solve_course(c, o);
+    } catch (const OptionError& e) {
+      return {e.option(), e.what()};
+    }
+    return {SolveOption::kModel, "no error"};
+  };
+  SolveOptions o = small(6, 1);
+  o.columns = 5000;
+  auto [opt, what] = error_of(o);
+  EXPECT_EQ(opt, SolveOption::kColumns);
+  EXPECT_EQ(what, "mesh columns (nodes per row): must be in [2, 4096], got 5000");
+  o = small(6, 1);
+  o.rows_between = -1;
+  std::tie(opt, what) = error_of(o);
+  EXPECT_EQ(opt, SolveOption::kRowsBetween);
+  EXPECT_EQ(what.find("--"), std::string::npos) << what;
+  o = small(6, 1);
+  o.backend = "opencl";
+  o.opencl.precision = "half";
+  o.exact = false;
+  std::tie(opt, what) = error_of(o);
+  EXPECT_EQ(opt, SolveOption::kClPrecision);  // checked before any device is opened
+  EXPECT_EQ(what, "OpenCL kernel precision: expected double or float, got \"half\"");
 }
 
 TEST(Optimizer, EveryExampleSolves) {

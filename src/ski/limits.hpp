@@ -1,0 +1,17 @@
+#pragma once
+/** Limits of the ski engine's inputs, defined once: the course reader, the mesh builder and the
+ *  optimiser facade validate against these. */
+
+namespace optiline::ski {
+
+/** Nodes per row: at least 2; at most 4096 because back-pointers are uint16 (dp.cpp). */
+constexpr int kMinColumns = 2;
+constexpr int kMaxColumns = 4096;
+/** Rows between consecutive key rows. */
+constexpr int kMaxRowsBetween = 1000;
+/** Back-pointer memory is R * C^2 * 4 bytes; meshes that need more are refused. */
+constexpr double kMaxBackPointerBytes = 8e9;
+/** Band-refinement passes after the coarse solve. */
+constexpr int kMaxRefinePasses = 50;
+
+}  // namespace optiline::ski
