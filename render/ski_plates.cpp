@@ -1,11 +1,13 @@
 #include "render/ski_plates.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <string>
 
 #include "render/cairo/draw.hpp"
+#include "render/cairo/label_placer.hpp"
 #include "render/gl/slope_scene.hpp"
 
 namespace optiline::render {
@@ -14,17 +16,26 @@ namespace {
 using model::SkiNode;
 using model::SkiResult;
 
+/** What the no-elimination line is, in words (the paper's term means nothing to a coach). */
+constexpr const char* kIdealShort = "ideal line ignoring turn losses";
+constexpr const char* kIdealNote = "ideal line ignoring turn losses: a lower bound, not skiable";
+
 std::string seconds(const std::optional<double>& t) {
   return t ? fmt(*t, 2) + " s" : std::string("(none feasible)");
 }
 
-/** Speed range over both lines, for one colour scale shared by every ski plate. */
+/** Speeds on ski plates are in km/h, as in the report's tables (coaches read km/h). */
+constexpr double kKmhPerMps = 3.6;
+
+/** Speed range over both lines in km/h, for one colour scale shared by every ski plate. */
 void speed_range(const SkiResult& r, double& v_min, double& v_max) {
   v_min = 0;
   v_max = 0;
   for (const auto* line : {&r.line, &r.no_elimination.line}) {
     for (const auto& n : *line) v_max = std::max({v_max, n.v_mps, arrival_speed(n)});
   }
+  v_max *= kKmhPerMps;
+  if (!(v_max > 0)) v_max = 10;  // no line at all: a plain 0-10 km/h scale, never -1..1
   nice_range(v_min, v_max, 5);
 }
 
@@ -33,7 +44,7 @@ std::string course_subtitle(const SkiResult& r) {
   std::string s = "slope " + fmt(c.slope_deg, 1) + "°, μ " + fmt(c.mu, 3) + ", k " + fmt(c.k, 4) +
                   " 1/m · mesh " + std::to_string(r.mesh.columns) + " columns × " +
                   std::to_string(r.mesh.rows) + " rows (" + std::to_string(r.mesh.rows_between) +
-                  " between key rows) · optimal " + seconds(r.time_s) + ", no elimination " +
+                  " between key rows) · optimal " + seconds(r.time_s) + ", " + kIdealShort + " " +
                   seconds(r.no_elimination.time_s);
   return s;
 }
@@ -55,7 +66,7 @@ void stroke_speed_line(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& l
                        double v_max, double width, bool dashed) {
   if (line.size() < 2) return;
   // A casing under the coloured line separates it from the mesh and the other line.
-  cairo_save(cr);
+  SavedState saved(cr);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (std::size_t i = 0; i < line.size(); ++i) {
@@ -82,13 +93,12 @@ void stroke_speed_line(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& l
   const double span = v_max > v_min ? v_max - v_min : 1;
   for (std::size_t i = 0; i + 1 < line.size(); ++i) {
     // Leaving node i at its (penalised) speed, arriving at i + 1 before its penalty.
-    const double v = 0.5 * (line[i].v_mps + arrival_speed(line[i + 1]));
+    const double v = 0.5 * (line[i].v_mps + arrival_speed(line[i + 1])) * kKmhPerMps;
     set_color(cr, colormap((v - v_min) / span));
     cairo_move_to(cr, a.px(line[i].y), a.py(line[i].x));
     cairo_line_to(cr, a.px(line[i + 1].y), a.py(line[i + 1].x));
     cairo_stroke(cr);
   }
-  cairo_restore(cr);
 }
 
 /** Splits the course into 1-4 strips stacked vertically, choosing the count that gives the
@@ -155,100 +165,108 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
   style.x_ticks = std::max(4, static_cast<int>(a.frame.w / 90));
   style.y_ticks = std::max(2, static_cast<int>(a.frame.h / 45));
   draw_axes(cr, a, style);
-  clip_to(cr, a.frame);
-  // Corridor: the skiable width.
-  const double cy0 = a.py(c.corridor_x_min), cy1 = a.py(c.corridor_x_max);
-  cairo_rectangle(cr, a.frame.x, cy0, a.frame.w, cy1 - cy0);
-  set_color(cr, {0.91, 0.95, 1.0});
-  cairo_fill(cr);
-  set_color(cr, {0.45, 0.55, 0.70});
-  cairo_set_line_width(cr, 1.5);
-  cairo_move_to(cr, a.frame.x, cy0);
-  cairo_line_to(cr, a.frame.x + a.frame.w, cy0);
-  cairo_move_to(cr, a.frame.x, cy1);
-  cairo_line_to(cr, a.frame.x + a.frame.w, cy1);
-  cairo_stroke(cr);
-  // Every mesh node, small and light so that 128 columns read as a texture, not a blot.
-  set_color(cr, {0.38, 0.42, 0.50}, 0.55);
-  const double spacing_px = r.mesh.columns > 1 ? std::abs(cy1 - cy0) / (r.mesh.columns - 1) : 10.0;
-  const double dot_r = std::clamp(spacing_px * 0.28, 0.55, 1.6);
-  for (const auto& row : r.mesh.row_list) {
-    if (row.y < s.y_from - 1 || row.y > s.y_to + 1) continue;
-    const double px = a.px(row.y);
-    for (int j = 0; j < row.nodes; ++j) {
-      const double x =
-          row.nodes == 1 ? row.x_min : row.x_min + (row.x_max - row.x_min) * j / (row.nodes - 1);
-      cairo_rectangle(cr, px - dot_r, a.py(x) - dot_r, 2 * dot_r, 2 * dot_r);
-    }
-  }
-  cairo_fill(cr);
-  // Gate lines: where the mesh lets the line cross each gate.
-  for (const auto& g : c.gates) {
-    const Rgb pc = pole_color(g.pass);
-    set_color(cr, pc, 0.28);
-    cairo_set_line_width(cr, 7);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    cairo_move_to(cr, a.px(g.y), a.py(g.line_x_min));
-    cairo_line_to(cr, a.px(g.y), a.py(g.line_x_max));
-    cairo_stroke(cr);
-  }
-  // Finish line, chequered.
   {
-    const double fx = a.px(c.finish_y);
-    const double f0 = a.py(c.finish_x_min), f1 = a.py(c.finish_x_max);
-    const int n = std::max(2, static_cast<int>(std::abs(f1 - f0) / 6));
-    for (int i = 0; i < n; ++i) {
-      const double yy0 = f0 + (f1 - f0) * i / n, yy1 = f0 + (f1 - f0) * (i + 1) / n;
-      cairo_rectangle(cr, fx - 3, std::min(yy0, yy1), 3, std::abs(yy1 - yy0));
-      set_color(cr, i % 2 ? palette::kInk : Rgb{1, 1, 1});
-      cairo_fill(cr);
-      cairo_rectangle(cr, fx, std::min(yy0, yy1), 3, std::abs(yy1 - yy0));
-      set_color(cr, i % 2 ? Rgb{1, 1, 1} : palette::kInk);
-      cairo_fill(cr);
-    }
-    if (n > 0 && std::abs(f1 - f0) < 1) {
-      cairo_arc(cr, fx, f0, 5, 0, 2 * M_PI);
-      set_color(cr, palette::kInk);
-      cairo_fill(cr);
-    }
-  }
-  stroke_speed_line(cr, a, r.no_elimination.line, v_min, v_max, 2.4, true);
-  stroke_speed_line(cr, a, r.line, v_min, v_max, 3.6, false);
-  // Start.
-  {
-    const double px = a.px(c.start_y), py = a.py(c.start_x);
-    cairo_move_to(cr, px + 8, py);
-    cairo_line_to(cr, px - 5, py - 7);
-    cairo_line_to(cr, px - 5, py + 7);
-    cairo_close_path(cr);
-    set_color(cr, palette::kGood);
-    cairo_fill_preserve(cr);
-    set_color(cr, {1, 1, 1});
-    cairo_set_line_width(cr, 1.2);
+    ClipTo clip(cr, a.frame);
+    // Corridor: the skiable width.
+    const double cy0 = a.py(c.corridor_x_min), cy1 = a.py(c.corridor_x_max);
+    cairo_rectangle(cr, a.frame.x, cy0, a.frame.w, cy1 - cy0);
+    set_color(cr, {0.91, 0.95, 1.0});
+    cairo_fill(cr);
+    set_color(cr, {0.45, 0.55, 0.70});
+    cairo_set_line_width(cr, 1.5);
+    cairo_move_to(cr, a.frame.x, cy0);
+    cairo_line_to(cr, a.frame.x + a.frame.w, cy0);
+    cairo_move_to(cr, a.frame.x, cy1);
+    cairo_line_to(cr, a.frame.x + a.frame.w, cy1);
     cairo_stroke(cr);
+    // Every mesh node, small and light so that 128 columns read as a texture, not a blot.
+    set_color(cr, {0.38, 0.42, 0.50}, 0.55);
+    const double spacing_px =
+        r.mesh.columns > 1 ? std::abs(cy1 - cy0) / (r.mesh.columns - 1) : 10.0;
+    const double dot_r = std::clamp(spacing_px * 0.28, 0.55, 1.6);
+    for (const auto& row : r.mesh.row_list) {
+      if (row.y < s.y_from - 1 || row.y > s.y_to + 1) continue;
+      const double px = a.px(row.y);
+      for (int j = 0; j < row.nodes; ++j) {
+        const double x =
+            row.nodes == 1 ? row.x_min : row.x_min + (row.x_max - row.x_min) * j / (row.nodes - 1);
+        cairo_rectangle(cr, px - dot_r, a.py(x) - dot_r, 2 * dot_r, 2 * dot_r);
+      }
+    }
+    cairo_fill(cr);
+    // Gate lines: where the mesh lets the line cross each gate.
+    for (const auto& g : c.gates) {
+      const Rgb pc = pole_color(g.pass);
+      set_color(cr, pc, 0.28);
+      cairo_set_line_width(cr, 7);
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+      cairo_move_to(cr, a.px(g.y), a.py(g.line_x_min));
+      cairo_line_to(cr, a.px(g.y), a.py(g.line_x_max));
+      cairo_stroke(cr);
+    }
+    // Finish line, chequered.
+    {
+      const double fx = a.px(c.finish_y);
+      const double f0 = a.py(c.finish_x_min), f1 = a.py(c.finish_x_max);
+      const int n = std::max(2, static_cast<int>(std::abs(f1 - f0) / 6));
+      for (int i = 0; i < n; ++i) {
+        const double yy0 = f0 + (f1 - f0) * i / n, yy1 = f0 + (f1 - f0) * (i + 1) / n;
+        cairo_rectangle(cr, fx - 3, std::min(yy0, yy1), 3, std::abs(yy1 - yy0));
+        set_color(cr, i % 2 ? palette::kInk : Rgb{1, 1, 1});
+        cairo_fill(cr);
+        cairo_rectangle(cr, fx, std::min(yy0, yy1), 3, std::abs(yy1 - yy0));
+        set_color(cr, i % 2 ? Rgb{1, 1, 1} : palette::kInk);
+        cairo_fill(cr);
+      }
+      if (n > 0 && std::abs(f1 - f0) < 1) {
+        cairo_arc(cr, fx, f0, 5, 0, 2 * M_PI);
+        set_color(cr, palette::kInk);
+        cairo_fill(cr);
+      }
+    }
+    stroke_speed_line(cr, a, r.no_elimination.line, v_min, v_max, 2.4, true);
+    stroke_speed_line(cr, a, r.line, v_min, v_max, 3.6, false);
+    // Start.
+    {
+      const double px = a.px(c.start_y), py = a.py(c.start_x);
+      cairo_move_to(cr, px + 8, py);
+      cairo_line_to(cr, px - 5, py - 7);
+      cairo_line_to(cr, px - 5, py + 7);
+      cairo_close_path(cr);
+      set_color(cr, palette::kGood);
+      cairo_fill_preserve(cr);
+      set_color(cr, {1, 1, 1});
+      cairo_set_line_width(cr, 1.2);
+      cairo_stroke(cr);
+    }
   }
-  cairo_restore(cr);
-  // Poles on top, with gate number and split time on the side away from the line.
-  // Drawn unclipped, so a label near a strip edge stays whole.
+  // Poles on top, with gate number and split time on the side away from the line, placed
+  // inside the strip by the label placer (off the other labels, poles and both lines).
+  LabelPlacer labels(cr, a.frame);
+  for (const auto* line : {&r.line, &r.no_elimination.line}) {
+    std::vector<double> xs, ys;
+    for (const auto& n : *line) xs.push_back(a.px(n.y)), ys.push_back(a.py(n.x));
+    labels.avoid_line(xs, ys, 2);
+  }
   for (std::size_t gi = 0; gi < c.gates.size(); ++gi) {
     const auto& g = c.gates[gi];
     if (g.y < s.y_from || g.y >= s.y_to) continue;
     const double px = a.px(g.y), py = a.py(g.x);
-    cairo_arc(cr, px, py, 5.5, 0, 2 * M_PI);
-    set_color(cr, pole_color(g.pass));
-    cairo_fill_preserve(cr);
-    set_color(cr, {1, 1, 1});
-    cairo_set_line_width(cr, 1.5);
-    cairo_stroke(cr);
+    draw_marker(cr, px, py, {pole_color(g.pass), LegendMark::kDot, 5.5});
+    labels.reserve_marker(px, py, 6);
+  }
+  for (std::size_t gi = 0; gi < c.gates.size(); ++gi) {
+    const auto& g = c.gates[gi];
+    if (g.y < s.y_from || g.y >= s.y_to) continue;
     // "right" pass: the line is at larger x, drawn lower on the canvas, so label above.
-    const double dir = g.pass == "left" ? 1 : -1;
     std::string label = "G" + std::to_string(gi + 1);
     for (const auto& sp : r.splits) {
       if (sp.gate == static_cast<int>(gi)) label += "  " + fmt(sp.t_s, 2) + " s";
     }
-    draw_label(cr, px, py + dir * 16, label, {11.5, true, pole_color(g.pass)}, HAlign::kCenter,
-               VAlign::kMiddle);
+    labels.add(label, {11.5, true, pole_color(g.pass)}, a.px(g.y), a.py(g.x), 9,
+               g.pass == "left" ? LabelPlacer::kSouth : LabelPlacer::kNorth);
   }
+  labels.draw();
 }
 
 }  // namespace
@@ -271,11 +289,11 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   }
   const double key_y =
       std::min(height_px - kKeyH + 6, strips.back().axes.frame.y + strips.back().axes.frame.h + 66);
-  draw_colorbar_h(cr, {area.x, key_y + 22, 300, 14}, v_min, v_max, "speed along both lines (m/s)");
+  draw_colorbar_h(cr, {area.x, key_y + 22, 300, 14}, v_min, v_max, "speed along both lines (km/h)");
   const std::vector<LegendItem> lines = {
-      {"optimal line " + seconds(r.time_s), palette::kInk, LegendMark::kLine, 4},
-      {"no elimination " + seconds(r.no_elimination.time_s), palette::kMuted, LegendMark::kDashed,
-       2.4},
+      {"optimal line " + seconds(r.time_s), palette::kInk, LegendMark::kGradientCased, 4},
+      {std::string(kIdealShort) + " " + seconds(r.no_elimination.time_s), palette::kMuted,
+       LegendMark::kGradientDashed, 2.4},
       {"mesh node (" + std::to_string(r.mesh.columns) + " per row)",
        {0.38, 0.42, 0.50},
        LegendMark::kDot,
@@ -285,8 +303,8 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   const std::vector<LegendItem> gates = {
       {"pole, pass on its left", palette::kLeftPole, LegendMark::kDot, 5},
       {"pole, pass on its right", palette::kRightPole, LegendMark::kDot, 5},
-      {"gate line (mesh row)", palette::kMuted, LegendMark::kBox, 2},
-      {"finish line", palette::kInk, LegendMark::kDashed, 3},
+      {"gate line (mesh row), pole's colour", palette::kLeftPole, LegendMark::kBox, 2},
+      {"finish line", palette::kInk, LegendMark::kChequer, 3},
   };
   const double lx = area.x + 360;
   draw_legend(cr, lx, key_y, lines);
@@ -318,7 +336,7 @@ namespace {
 void plot_series(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& line, Rgb color,
                  double width, bool dashed, bool time) {
   if (line.empty()) return;
-  cairo_save(cr);
+  SavedState saved(cr);
   if (dashed) {
     const double dash[] = {7, 4};
     cairo_set_dash(cr, dash, 2, 0);
@@ -333,38 +351,42 @@ void plot_series(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& line, R
       continue;
     }
     // Speed arrives at a node and drops there by the turn penalty: a vertical step.
-    const double v_in = arrival_speed(line[i]);
+    const double v_in = arrival_speed(line[i]) * kKmhPerMps;
+    const double v_out = line[i].v_mps * kKmhPerMps;
     if (i == 0)
       cairo_move_to(cr, px, a.py(v_in));
     else
       cairo_line_to(cr, px, a.py(v_in));
-    if (line[i].v_mps != v_in) cairo_line_to(cr, px, a.py(line[i].v_mps));
+    if (v_out != v_in) cairo_line_to(cr, px, a.py(v_out));
   }
   set_color(cr, color);
   cairo_set_line_width(cr, width);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_stroke(cr);
-  cairo_restore(cr);
 }
 
+/** Dashed verticals at the gates; with `labels`, gate numbers in the band above the frame
+ *  (a number that has no room there is left out rather than drawn over its neighbour). */
 void gate_markers(cairo_t* cr, const Axes& a, const SkiResult& r, bool labels) {
-  cairo_save(cr);
-  const double dash[] = {3, 4};
-  cairo_set_dash(cr, dash, 2, 0);
-  cairo_set_line_width(cr, 1);
+  if (labels) {
+    LabelPlacer placer(cr, {a.frame.x - 16, a.frame.y - 21, a.frame.w + 32, 20});
+    for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
+      const auto& g = r.course.gates[gi];
+      placer.add("G" + std::to_string(gi + 1), {10.5, true, pole_color(g.pass)},
+                 std::round(a.px(g.y)) + 0.5, a.frame.y - 1, 1, LabelPlacer::kNorth, true);
+    }
+    placer.draw();
+    return;
+  }
+  SavedState saved(cr);
   for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
     const auto& g = r.course.gates[gi];
-    set_color(cr, pole_color(g.pass), 0.55);
+    use_line_style(cr, {pole_color(g.pass), LegendMark::kDashed, 1}, 0.55);
     const double x = std::round(a.px(g.y)) + 0.5;
     cairo_move_to(cr, x, a.frame.y);
     cairo_line_to(cr, x, a.frame.y + a.frame.h);
     cairo_stroke(cr);
-    if (labels) {
-      draw_text(cr, x, a.frame.y - 6, "G" + std::to_string(gi + 1),
-                {10.5, true, pole_color(g.pass)}, HAlign::kCenter, VAlign::kBaseline);
-    }
   }
-  cairo_restore(cr);
 }
 
 /** The node of `line` closest to the gate row (gate rows are mesh rows, so it lies on it). */
@@ -380,8 +402,8 @@ const SkiNode* node_at_y(const std::vector<SkiNode>& line, double y) {
 
 void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Speed and elapsed time: " + r.course.name,
-                    "along the fall line, optimal line (with turn penalty) vs the no-elimination "
-                    "line; speed steps down where a turn costs speed; dashed verticals are gates");
+                    std::string("along the fall line: optimal line (with turn losses) vs the ") +
+                        kIdealNote + "; speed steps down where a turn costs speed");
   double y_lo = std::min(r.course.start_y, r.course.finish_y);
   double y_hi = std::max(r.course.start_y, r.course.finish_y);
   double v_lo = 0, v_hi = 1, t_hi = 1;
@@ -391,6 +413,7 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
       t_hi = std::max(t_hi, n.t_s);
     }
   }
+  v_hi *= kKmhPerMps;
   nice_range(v_lo, v_hi, 5);
   double t_lo = 0;
   nice_range(t_lo, t_hi, 5);
@@ -403,19 +426,20 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
   time.y_min = t_lo, time.y_max = t_hi;
   AxesStyle ss;
   ss.x_label = "";
-  ss.y_label = "speed (m/s)";
+  ss.y_label = "speed (km/h)";
   draw_axes(cr, speed, ss);
   AxesStyle ts;
   ts.x_label = "y: distance down the fall line (m)";
   ts.y_label = "elapsed time (s)";
   draw_axes(cr, time, ts);
   for (const Axes* a : {&speed, &time}) {
-    clip_to(cr, a->frame);
-    gate_markers(cr, *a, r, false);
-    const bool is_time = a == &time;
-    plot_series(cr, *a, r.no_elimination.line, palette::kReference, 2, true, is_time);
-    plot_series(cr, *a, r.line, palette::kBest, 2.6, false, is_time);
-    cairo_restore(cr);
+    {
+      ClipTo clip(cr, a->frame);
+      gate_markers(cr, *a, r, false);
+      const bool is_time = a == &time;
+      plot_series(cr, *a, r.no_elimination.line, palette::kReference, 2, true, is_time);
+      plot_series(cr, *a, r.line, palette::kBest, 2.6, false, is_time);
+    }
     gate_markers(cr, *a, r, true);
   }
   // Split markers on both panels.
@@ -423,7 +447,7 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
     if (sp.gate < 0 || sp.gate >= static_cast<int>(r.course.gates.size())) continue;
     const double gy = r.course.gates[static_cast<std::size_t>(sp.gate)].y;
     for (const Axes* a : {&speed, &time}) {
-      const double val = a == &time ? sp.t_s : sp.v_mps;
+      const double val = a == &time ? sp.t_s : sp.v_mps * kKmhPerMps;
       cairo_arc(cr, a->px(gy), a->py(val), 3.6, 0, 2 * M_PI);
       set_color(cr, palette::kBest);
       cairo_fill_preserve(cr);
@@ -434,59 +458,74 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
   }
   std::vector<LegendItem> items = {
       {"optimal line " + seconds(r.time_s), palette::kBest, LegendMark::kLine, 2.6},
-      {"no elimination " + seconds(r.no_elimination.time_s), palette::kReference,
+      {std::string(kIdealShort) + " " + seconds(r.no_elimination.time_s), palette::kReference,
        LegendMark::kDashed, 2},
       {"gate split", palette::kBest, LegendMark::kDot, 3.6},
   };
-  // Speed grows down the course, so the lower right of the panel is free.
-  draw_legend(cr, speed.frame.x + speed.frame.w - 10,
-              speed.frame.y + speed.frame.h - legend_size(cr, items).h - 10, items, true);
-  // Split table: what a coach reads first.
-  const double tx = width_px - 270.0;
+  // A row between the two panels, below the speed panel's tick labels: never over a curve.
+  draw_legend_row(cr, speed.frame.x, speed.frame.y + speed.frame.h + 42, items);
+  // Split table: what a coach reads first. Columns as wide as their widest cell, so no two
+  // cells touch ("G29 right" beside "101.50").
+  const TextStyle hs{11.5, true, palette::kMuted};
+  const TextStyle cs{11.5, false, palette::kInk};
+  const TextStyle bs{11.5, true, palette::kInk};
+  std::vector<std::array<std::string, 4>> rows;
+  std::vector<Rgb> gate_colors;
+  for (const auto& sp : r.splits) {
+    std::array<std::string, 4> row{"G" + std::to_string(sp.gate + 1), fmt(sp.t_s, 2),
+                                   fmt(sp.v_mps * kKmhPerMps, 1), ""};
+    Rgb c = palette::kInk;
+    if (sp.gate >= 0 && sp.gate < static_cast<int>(r.course.gates.size())) {
+      const auto& g = r.course.gates[static_cast<std::size_t>(sp.gate)];
+      row[0] += " " + g.pass;
+      c = pole_color(g.pass);
+      if (const SkiNode* n = node_at_y(r.no_elimination.line, g.y)) {
+        row[3] = (sp.t_s - n->t_s >= 0 ? "+" : "") + fmt(sp.t_s - n->t_s, 2);
+      }
+    }
+    rows.push_back(row);
+    gate_colors.push_back(c);
+  }
+  std::array<std::string, 4> finish{"finish", r.time_s ? fmt(*r.time_s, 2) : "n/a",
+                                    r.line.empty() ? "" : fmt(r.line.back().v_mps * kKmhPerMps, 1),
+                                    r.time_s && r.no_elimination.time_s
+                                        ? "+" + fmt(*r.time_s - *r.no_elimination.time_s, 2)
+                                        : ""};
+  const std::array<std::string, 4> head{"gate", "t (s)", "v (km/h)", "Δ ideal (s)"};
+  std::array<double, 4> col_w{};
+  for (int c = 0; c < 4; ++c) {
+    col_w[c] = std::max(text_width(cr, head[c], hs), text_width(cr, finish[c], bs));
+    for (const auto& row : rows) col_w[c] = std::max(col_w[c], text_width(cr, row[c], cs));
+  }
+  constexpr double kColGap = 14;
+  const double table_w = col_w[0] + col_w[1] + col_w[2] + col_w[3] + 3 * kColGap;
+  const double tx = std::max(right + 24, width_px - 20.0 - table_w);
+  // Right edges of the number columns.
+  const double c1 = tx + col_w[0] + kColGap + col_w[1];
+  const double c2 = c1 + kColGap + col_w[2];
+  const double c3 = c2 + kColGap + col_w[3];
   double ty = 100;
   draw_text(cr, tx, ty, "Gate splits", {14, true, palette::kInk});
   ty += 22;
-  const TextStyle hs{11.5, true, palette::kMuted};
-  const TextStyle cs{11.5, false, palette::kInk};
-  draw_text(cr, tx, ty, "gate", hs);
-  draw_text(cr, tx + 100, ty, "t (s)", hs, HAlign::kRight);
-  draw_text(cr, tx + 170, ty, "v (km/h)", hs, HAlign::kRight);
-  draw_text(cr, tx + 250, ty, "Δ no-el. (s)", hs, HAlign::kRight);
+  draw_text(cr, tx, ty, head[0], hs);
+  draw_text(cr, c1, ty, head[1], hs, HAlign::kRight);
+  draw_text(cr, c2, ty, head[2], hs, HAlign::kRight);
+  draw_text(cr, c3, ty, head[3], hs, HAlign::kRight);
   ty += 6;
   set_color(cr, palette::kGrid);
   cairo_set_line_width(cr, 1);
   cairo_move_to(cr, tx, ty + 0.5);
-  cairo_line_to(cr, tx + 252, ty + 0.5);
+  cairo_line_to(cr, c3 + 2, ty + 0.5);
   cairo_stroke(cr);
-  const double row_h =
-      std::min(19.0, (height_px - ty - 60) / std::max<std::size_t>(1, r.splits.size() + 1));
-  for (const auto& sp : r.splits) {
+  const double row_h = std::min(19.0, (height_px - ty - 40) / static_cast<double>(rows.size() + 1));
+  for (std::size_t i = 0; i <= rows.size(); ++i) {
     ty += row_h;
-    std::string gate = "G" + std::to_string(sp.gate + 1);
-    std::string delta = "";
-    if (sp.gate >= 0 && sp.gate < static_cast<int>(r.course.gates.size())) {
-      const auto& g = r.course.gates[static_cast<std::size_t>(sp.gate)];
-      gate += " (" + g.pass + ")";
-      if (const SkiNode* n = node_at_y(r.no_elimination.line, g.y)) {
-        delta = (sp.t_s - n->t_s >= 0 ? "+" : "") + fmt(sp.t_s - n->t_s, 2);
-      }
-    }
-    draw_text(cr, tx, ty, gate, cs);
-    draw_text(cr, tx + 100, ty, fmt(sp.t_s, 2), cs, HAlign::kRight);
-    draw_text(cr, tx + 170, ty, fmt(sp.v_mps * 3.6, 1), cs, HAlign::kRight);
-    draw_text(cr, tx + 250, ty, delta, cs, HAlign::kRight);
-  }
-  ty += row_h;
-  draw_text(cr, tx, ty, "finish", {11.5, true, palette::kInk});
-  draw_text(cr, tx + 100, ty, r.time_s ? fmt(*r.time_s, 2) : "n/a", {11.5, true, palette::kInk},
-            HAlign::kRight);
-  if (!r.line.empty()) {
-    draw_text(cr, tx + 170, ty, fmt(r.line.back().v_mps * 3.6, 1), {11.5, true, palette::kInk},
-              HAlign::kRight);
-  }
-  if (r.time_s && r.no_elimination.time_s) {
-    draw_text(cr, tx + 250, ty, "+" + fmt(*r.time_s - *r.no_elimination.time_s, 2),
-              {11.5, true, palette::kInk}, HAlign::kRight);
+    const auto& row = i < rows.size() ? rows[i] : finish;
+    const TextStyle& st = i < rows.size() ? cs : bs;
+    draw_text(cr, tx, ty, row[0], i < rows.size() ? TextStyle{11.5, true, gate_colors[i]} : bs);
+    draw_text(cr, c1, ty, row[1], st, HAlign::kRight);
+    draw_text(cr, c2, ty, row[2], st, HAlign::kRight);
+    draw_text(cr, c3, ty, row[3], st, HAlign::kRight);
   }
 }
 
@@ -526,55 +565,64 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   for (const auto& p : pts) st.x_tick_values.push_back(std::log2(std::max(1, p.columns)));
   st.x_format = [](double v) { return fmt(std::exp2(v), 0); };
   draw_axes(cr, a, st);
-  clip_to(cr, a.frame);
+  const MarkStyle series_style[2] = {{palette::kBest, LegendMark::kLine, 2.6},
+                                     {palette::kReference, LegendMark::kDashed, 2}};
+  const std::vector<LegendItem> legend = {{"optimal line (with turn losses)", series_style[0]},
+                                          {kIdealNote, series_style[1]}};
+  // The legend in the upper right, where times are lowest (fine meshes): reserved first.
+  const Frame lsize = legend_size(cr, legend);
+  LabelPlacer labels(cr, a.frame);
+  labels.reserve({a.frame.x + a.frame.w - 10 - lsize.w, a.frame.y + 10, a.frame.x + a.frame.w - 10,
+                  a.frame.y + 10 + lsize.h});
   for (int series = 0; series < 2; ++series) {
-    const Rgb color = series == 0 ? palette::kBest : palette::kReference;
-    bool open = false;
-    cairo_save(cr);
-    if (series == 1) {
-      const double dash[] = {7, 4};
-      cairo_set_dash(cr, dash, 2, 0);
-    }
-    for (const auto& p : pts) {
-      const auto& t = series == 0 ? p.time_s : p.no_elimination_time_s;
-      if (!t) {
-        open = false;
-        continue;
-      }
-      const double x = a.px(std::log2(std::max(1, p.columns))), y = a.py(*t);
-      if (!open)
-        cairo_move_to(cr, x, y);
-      else
-        cairo_line_to(cr, x, y);
-      open = true;
-    }
-    set_color(cr, color);
-    cairo_set_line_width(cr, series == 0 ? 2.6 : 2);
-    cairo_stroke(cr);
-    cairo_restore(cr);
+    std::vector<double> xs, ys;
     for (const auto& p : pts) {
       const auto& t = series == 0 ? p.time_s : p.no_elimination_time_s;
       if (!t) continue;
-      const double x = a.px(std::log2(std::max(1, p.columns))), y = a.py(*t);
-      cairo_arc(cr, x, y, 4.5, 0, 2 * M_PI);
-      set_color(cr, color);
-      cairo_fill_preserve(cr);
-      set_color(cr, {1, 1, 1});
-      cairo_set_line_width(cr, 1.5);
+      xs.push_back(a.px(std::log2(std::max(1, p.columns))));
+      ys.push_back(a.py(*t));
+    }
+    {
+      ClipTo clip(cr, a.frame);
+      SavedState saved(cr);
+      bool open = false;
+      for (const auto& p : pts) {
+        const auto& t = series == 0 ? p.time_s : p.no_elimination_time_s;
+        if (!t) {
+          open = false;
+          continue;
+        }
+        const double x = a.px(std::log2(std::max(1, p.columns))), y = a.py(*t);
+        if (!open)
+          cairo_move_to(cr, x, y);
+        else
+          cairo_line_to(cr, x, y);
+        open = true;
+      }
+      use_line_style(cr, series_style[series]);
       cairo_stroke(cr);
-      draw_label(cr, x + 8, y + (series == 0 ? -14 : 14), fmt(*t, 2) + " s",
-                 {11.5, series == 0, color}, HAlign::kLeft, VAlign::kMiddle);
+    }
+    labels.avoid_line(xs, ys, 2);
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      draw_marker(cr, xs[i], ys[i], {series_style[series].color, LegendMark::kDot, 4.5});
+      labels.reserve_marker(xs[i], ys[i], 5);
     }
   }
-  cairo_restore(cr);
+  for (int series = 0; series < 2; ++series) {
+    for (const auto& p : pts) {
+      const auto& t = series == 0 ? p.time_s : p.no_elimination_time_s;
+      if (!t) continue;
+      labels.add(fmt(*t, 2) + " s", {11.5, series == 0, series_style[series].color},
+                 a.px(std::log2(std::max(1, p.columns))), a.py(*t), 8,
+                 series == 0 ? LabelPlacer::kNorthEast : LabelPlacer::kSouthEast);
+    }
+  }
+  labels.draw();
   if (pts.empty()) {
     draw_label(cr, a.frame.x + 20, a.frame.y + 20, "No convergence sequence in this result",
                {15, true, palette::kMuted}, HAlign::kLeft, VAlign::kTop);
   }
-  draw_legend(cr, a.frame.x + a.frame.w - 10, a.frame.y + 10,
-              {{"optimal line (turn penalty)", palette::kBest, LegendMark::kLine, 2.6},
-               {"no elimination (lower bound)", palette::kReference, LegendMark::kDashed, 2}},
-              true);
+  draw_legend(cr, a.frame.x + a.frame.w - 10, a.frame.y + 10, legend, true);
   // The table beside it, with the relative change towards the finest mesh.
   const double tx = 860;
   double ty = 110;
@@ -586,7 +634,7 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   const double cols[] = {tx + 36, tx + 130, tx + 250, tx + 350, tx + 470};
   draw_text(cr, cols[0], ty, "m", hs, HAlign::kRight);
   draw_text(cr, cols[1], ty, "time (s)", hs, HAlign::kRight);
-  draw_text(cr, cols[2], ty, "no elim. (s)", hs, HAlign::kRight);
+  draw_text(cr, cols[2], ty, "ideal (s)", hs, HAlign::kRight);
   draw_text(cr, cols[3], ty, "vs finest", hs, HAlign::kRight);
   draw_text(cr, cols[4], ty, "sims (M)", hs, HAlign::kRight);
   ty += 7;
@@ -630,12 +678,13 @@ double arrival_speed(const model::SkiNode& n) { return n.v_in_mps > 0 ? n.v_in_m
 std::vector<Plate> ski_plates(const SkiResult& r, const std::string& prefix) {
   auto shared = std::make_shared<const SkiResult>(r);
   std::vector<Plate> plates;
-  plates.push_back({prefix + "course", "Course and mesh",
-                    "Top view at true scale: corridor, poles and gate lines, every mesh node, the "
-                    "optimal line and the no-elimination line coloured by speed.",
-                    kSkiCourseW, kSkiCourseH, [shared](cairo_t* cr) {
-                      draw_ski_course(cr, *shared, kSkiCourseW, kSkiCourseH);
-                    }});
+  plates.push_back(
+      {prefix + "course", "Course and mesh",
+       "Top view at true scale: corridor, poles and gate lines, every mesh node, the "
+       "optimal line and the ideal line ignoring turn losses (a lower bound, not skiable), both "
+       "coloured by speed.",
+       kSkiCourseW, kSkiCourseH,
+       [shared](cairo_t* cr) { draw_ski_course(cr, *shared, kSkiCourseW, kSkiCourseH); }});
   plates.push_back(
       {prefix + "speed", "Speed and elapsed time",
        "Speed and elapsed time along the fall line for both lines, with gate splits.", kSkiSpeedW,

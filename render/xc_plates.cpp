@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "render/cairo/draw.hpp"
+#include "render/cairo/label_placer.hpp"
 #include "render/gl/track_scene.hpp"
 #include "render/local_projection.hpp"
 
@@ -72,7 +73,7 @@ void draw_track(cairo_t* cr, const MapView& v, const XcScore& s, double width, b
   if (n < 2) return;
   double a0 = alt_lo(s), a1 = alt_hi(s);
   nice_range(a0, a1, 5);
-  cairo_save(cr);
+  SavedState saved(cr);
   cairo_set_line_width(cr, width);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
@@ -101,11 +102,17 @@ void draw_track(cairo_t* cr, const MapView& v, const XcScore& s, double width, b
   }
   set_color(cr, by_altitude ? colormap((current + 0.5) / kBuckets) : palette::kTrack, alpha);
   cairo_stroke(cr);
-  cairo_restore(cr);
 }
 
-/** Graticule lines at a nice degree step with labels on the frame edges. */
-void draw_graticule(cairo_t* cr, const MapView& v, const XcScore& s) {
+/** "12.5° E" for a longitude in any turn (a track across the antimeridian has ticks past 180). */
+std::string lon_text(double lon, int decimals) {
+  const double l = std::remainder(lon, 360.0);
+  if (std::abs(std::abs(l) - 180) < 1e-9) return fmt(180, decimals) + "°";
+  return fmt(std::abs(l), decimals) + (l >= 0 ? "° E" : "° W");
+}
+
+/** Graticule lines at a nice degree step with labels on the frame edges (reserved in `labels`). */
+void draw_graticule(cairo_t* cr, const MapView& v, const XcScore& s, LabelPlacer& labels) {
   const auto& t = s.track;
   if (t.lat.empty()) return;
   // Degree range of the frame: widen the track's range until it covers the frame.
@@ -117,47 +124,49 @@ void draw_graticule(cairo_t* cr, const MapView& v, const XcScore& s) {
   const auto lat_ticks = nice_ticks(lat_c - dlat, lat_c + dlat, 5);
   const auto lon_ticks = nice_ticks(lon_c - dlon, lon_c + dlon, 6);
   const int ld = std::max(tick_decimals(lat_ticks), 1), od = std::max(tick_decimals(lon_ticks), 1);
-  clip_to(cr, v.frame);
-  set_color(cr, {0.80, 0.83, 0.87});
-  cairo_set_line_width(cr, 0.8);
-  for (double la : lat_ticks) {
-    for (int k = 0; k <= 40; ++k) {
-      double x = 0, y = 0;
-      v.to_px(la, lon_c - dlon + 2 * dlon * k / 40, x, y);
-      if (k == 0)
-        cairo_move_to(cr, x, y);
-      else
-        cairo_line_to(cr, x, y);
+  {
+    ClipTo clip(cr, v.frame);
+    set_color(cr, {0.80, 0.83, 0.87});
+    cairo_set_line_width(cr, 0.8);
+    for (double la : lat_ticks) {
+      for (int k = 0; k <= 40; ++k) {
+        double x = 0, y = 0;
+        v.to_px(la, lon_c - dlon + 2 * dlon * k / 40, x, y);
+        if (k == 0)
+          cairo_move_to(cr, x, y);
+        else
+          cairo_line_to(cr, x, y);
+      }
     }
-  }
-  for (double lo : lon_ticks) {
-    for (int k = 0; k <= 40; ++k) {
-      double x = 0, y = 0;
-      v.to_px(lat_c - dlat + 2 * dlat * k / 40, lo, x, y);
-      if (k == 0)
-        cairo_move_to(cr, x, y);
-      else
-        cairo_line_to(cr, x, y);
+    for (double lo : lon_ticks) {
+      for (int k = 0; k <= 40; ++k) {
+        double x = 0, y = 0;
+        v.to_px(lat_c - dlat + 2 * dlat * k / 40, lo, x, y);
+        if (k == 0)
+          cairo_move_to(cr, x, y);
+        else
+          cairo_line_to(cr, x, y);
+      }
     }
+    cairo_stroke(cr);
   }
-  cairo_stroke(cr);
-  cairo_restore(cr);
   const TextStyle st{11, false, palette::kMuted};
   for (double la : lat_ticks) {
     double x = 0, y = 0;
     v.to_px(la, lon_c, x, y);
     (void)x;
     if (y > v.frame.y + 10 && y < v.frame.y + v.frame.h - 10) {
-      draw_label(cr, v.frame.x + 4, y, fmt(std::abs(la), ld) + (la >= 0 ? "° N" : "° S"), st,
-                 HAlign::kLeft, VAlign::kMiddle);
+      labels.reserve(
+          box_of(draw_label(cr, v.frame.x + 4, y, fmt(std::abs(la), ld) + (la >= 0 ? "° N" : "° S"),
+                            st, HAlign::kLeft, VAlign::kMiddle)));
     }
   }
   for (double lo : lon_ticks) {
     double x = 0, y = 0;
     v.to_px(lat_c, lo, x, y);
     if (x > v.frame.x + 30 && x < v.frame.x + v.frame.w - 80) {
-      draw_label(cr, x, v.frame.y + 12, fmt(std::abs(lo), od) + (lo >= 0 ? "° E" : "° W"), st,
-                 HAlign::kCenter, VAlign::kMiddle);
+      labels.reserve(box_of(draw_label(cr, x, v.frame.y + 12, lon_text(lo, od), st, HAlign::kCenter,
+                                       VAlign::kMiddle)));
     }
   }
 }
@@ -181,24 +190,6 @@ void draw_north_arrow(cairo_t* cr, double x, double y) {
   draw_text(cr, x, y - 30, "N", {14, true, palette::kInk}, HAlign::kCenter, VAlign::kBaseline);
 }
 
-void marker(cairo_t* cr, double x, double y, double r, Rgb fill) {
-  cairo_arc(cr, x, y, r, 0, 2 * M_PI);
-  set_color(cr, fill);
-  cairo_fill_preserve(cr);
-  set_color(cr, {1, 1, 1});
-  cairo_set_line_width(cr, 1.8);
-  cairo_stroke(cr);
-}
-
-void square_marker(cairo_t* cr, double x, double y, double r, Rgb fill) {
-  cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
-  set_color(cr, fill);
-  cairo_fill_preserve(cr);
-  set_color(cr, {1, 1, 1});
-  cairo_set_line_width(cr, 1.8);
-  cairo_stroke(cr);
-}
-
 bool is_triangle(const XcSolution& sol) { return sol.type.find("triangle") != std::string::npos; }
 bool is_fai(const XcSolution& sol) { return sol.type.find("fai") != std::string::npos; }
 
@@ -213,92 +204,142 @@ std::vector<const XcPoint*> leg_points(const XcSolution& sol) {
   return pts;
 }
 
-/** Draws a solution's legs with distance labels, closing segment, turnpoints and ends. */
-void draw_solution(cairo_t* cr, const MapView& v, const XcSolution& sol, Rgb color, bool labels,
-                   bool leg_share_colours) {
+/** The marks of the XC plates: each is drawn and listed in its legend from the same object. */
+namespace mark {
+const MarkStyle kLegs{palette::kBest, LegendMark::kLine, 3};
+const MarkStyle kLegMeetsShare{palette::kGood, LegendMark::kLine, 3};
+const MarkStyle kLegShortOfShare{palette::kAccent, LegendMark::kLine, 3};
+const MarkStyle kTurnpoint{palette::kBest, LegendMark::kDot, 6};
+const MarkStyle kClosing{palette::kAccent, LegendMark::kDashed, 2.5};
+const MarkStyle kClosingPoint{palette::kAccent, LegendMark::kSquare, 5};
+const MarkStyle kStart{palette::kGood, LegendMark::kDot, 6};
+const MarkStyle kFinish{palette::kInk, LegendMark::kDot, 6};
+const MarkStyle kTakeoff{palette::kGood, LegendMark::kTriangleUp, 7};
+const MarkStyle kLanding{palette::kInk, LegendMark::kTriangleDown, 7};
+const MarkStyle kTrackGrey{palette::kTrack, LegendMark::kLine, 1.2};
+}  // namespace mark
+
+/** "HH:MM" of an ISO time, or "" when it has none. */
+std::string hh_mm(const std::string& iso) {
+  return iso.size() >= 16 ? iso.substr(11, 5) : std::string();
+}
+
+/** Text colour for a mark colour: the accent and the green are darkened to read as text. */
+Rgb text_color(Rgb c) {
+  if (c.r == palette::kAccent.r && c.g == palette::kAccent.g) return palette::kAccentText;
+  if (c.r == palette::kGood.r && c.g == palette::kGood.g) return palette::kGoodText;
+  return c;
+}
+
+/** Draws a solution's legs, closing segment, turnpoints and ends; when `labels` is given, the
+ *  markers are reserved there and the leg, turnpoint, end and closing labels are queued. */
+void draw_solution(cairo_t* cr, const MapView& v, const XcSolution& sol, const MarkStyle& legs,
+                   LabelPlacer* labels, bool leg_share_colours) {
   if (!sol.found) return;
   const auto pts = leg_points(sol);
-  cairo_save(cr);
+  SavedState saved(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  std::vector<double> lx(pts.size()), ly(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) v.to_px(pts[i]->lat, pts[i]->lon, lx[i], ly[i]);
+  auto leg_style = [&](std::size_t i) {
+    if (!leg_share_colours || i >= sol.legs.size()) return legs;
+    return sol.legs[i].percent + 1e-9 >= kFaiMinLegPercent ? mark::kLegMeetsShare
+                                                           : mark::kLegShortOfShare;
+  };
   // Legs with a white casing so they read over the track.
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-      double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-      v.to_px(pts[i]->lat, pts[i]->lon, x0, y0);
-      v.to_px(pts[i + 1]->lat, pts[i + 1]->lon, x1, y1);
-      cairo_move_to(cr, x0, y0);
-      cairo_line_to(cr, x1, y1);
+      cairo_move_to(cr, lx[i], ly[i]);
+      cairo_line_to(cr, lx[i + 1], ly[i + 1]);
       if (pass == 0) {
         set_color(cr, {1, 1, 1}, 0.9);
-        cairo_set_line_width(cr, 6);
+        cairo_set_line_width(cr, leg_style(i).width + 3);
       } else {
-        Rgb c = color;
-        if (leg_share_colours && i < sol.legs.size()) {
-          c = sol.legs[i].percent + 1e-9 >= kFaiMinLegPercent ? palette::kGood : palette::kAccent;
-        }
-        set_color(cr, c);
-        cairo_set_line_width(cr, 3);
+        use_line_style(cr, leg_style(i));
       }
       cairo_stroke(cr);
     }
   }
-  if (labels) {
-    for (std::size_t i = 0; i + 1 < pts.size() && i < sol.legs.size(); ++i) {
-      double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-      v.to_px(pts[i]->lat, pts[i]->lon, x0, y0);
-      v.to_px(pts[i + 1]->lat, pts[i + 1]->lon, x1, y1);
-      std::string text = fmt(sol.legs[i].km, 2) + " km";
-      if (is_triangle(sol)) text += " · " + fmt(sol.legs[i].percent, 1) + "%";
-      Rgb c = color;
-      if (leg_share_colours) {
-        c = sol.legs[i].percent + 1e-9 >= kFaiMinLegPercent ? palette::kGood : palette::kAccent;
-      }
-      draw_label(cr, 0.5 * (x0 + x1), 0.5 * (y0 + y1), text, {12, true, c}, HAlign::kCenter,
-                 VAlign::kMiddle);
-    }
-  }
+  double cx0 = 0, cy0 = 0, cx1 = 0, cy1 = 0;
   if (sol.closing.size() >= 2) {
-    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-    v.to_px(sol.closing[0].lat, sol.closing[0].lon, x0, y0);
-    v.to_px(sol.closing[1].lat, sol.closing[1].lon, x1, y1);
-    const double dash[] = {5, 4};
-    cairo_set_dash(cr, dash, 2, 0);
-    set_color(cr, palette::kAccent);
-    cairo_set_line_width(cr, 2.5);
-    cairo_move_to(cr, x0, y0);
-    cairo_line_to(cr, x1, y1);
+    v.to_px(sol.closing[0].lat, sol.closing[0].lon, cx0, cy0);
+    v.to_px(sol.closing[1].lat, sol.closing[1].lon, cx1, cy1);
+    use_line_style(cr, mark::kClosing);
+    cairo_move_to(cr, cx0, cy0);
+    cairo_line_to(cr, cx1, cy1);
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
-    square_marker(cr, x0, y0, 5, palette::kAccent);
-    square_marker(cr, x1, y1, 5, palette::kAccent);
-    if (labels) {
-      draw_label(cr, 0.5 * (x0 + x1) + 10, 0.5 * (y0 + y1) + 14,
-                 "closing " + fmt(sol.closing_km, 2) + " km", {11.5, false, palette::kAccent},
-                 HAlign::kLeft, VAlign::kMiddle);
-    }
+    draw_marker(cr, cx0, cy0, mark::kClosingPoint);
+    draw_marker(cr, cx1, cy1, mark::kClosingPoint);
   }
+  std::vector<double> tx(sol.turnpoints.size()), ty(sol.turnpoints.size());
   for (std::size_t i = 0; i < sol.turnpoints.size(); ++i) {
-    double x = 0, y = 0;
-    v.to_px(sol.turnpoints[i].lat, sol.turnpoints[i].lon, x, y);
-    marker(cr, x, y, 6, color);
-    if (labels) {
-      draw_label(cr, x + 10, y - 12,
-                 "TP" + std::to_string(i + 1) + " " +
-                     sol.turnpoints[i].time_utc.substr(
-                         std::min<std::size_t>(11, sol.turnpoints[i].time_utc.size()), 5),
-                 {12, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
-    }
+    v.to_px(sol.turnpoints[i].lat, sol.turnpoints[i].lon, tx[i], ty[i]);
+    draw_marker(cr, tx[i], ty[i], {legs.color, LegendMark::kDot, mark::kTurnpoint.width});
   }
+  std::vector<double> ex(sol.endpoints.size()), ey(sol.endpoints.size());
   for (std::size_t i = 0; i < sol.endpoints.size(); ++i) {
-    double x = 0, y = 0;
-    v.to_px(sol.endpoints[i].lat, sol.endpoints[i].lon, x, y);
-    marker(cr, x, y, 6, i == 0 ? palette::kGood : palette::kInk);
-    if (labels) {
-      draw_label(cr, x + 10, y + 12, i == 0 ? "start" : "finish", {12, true, palette::kInk},
-                 HAlign::kLeft, VAlign::kMiddle);
-    }
+    v.to_px(sol.endpoints[i].lat, sol.endpoints[i].lon, ex[i], ey[i]);
+    draw_marker(cr, ex[i], ey[i], i == 0 ? mark::kStart : mark::kFinish);
   }
-  cairo_restore(cr);
+  if (!labels) return;
+  for (std::size_t i = 0; i < tx.size(); ++i) labels->reserve_marker(tx[i], ty[i], 7);
+  for (std::size_t i = 0; i < ex.size(); ++i) labels->reserve_marker(ex[i], ey[i], 7);
+  if (sol.closing.size() >= 2) {
+    labels->reserve_marker(cx0, cy0, 6);
+    labels->reserve_marker(cx1, cy1, 6);
+  }
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    labels->avoid_segment(lx[i], ly[i], lx[i + 1], ly[i + 1], 3);
+  }
+  // Turnpoints first (the most important), then the ends, the legs and the closing gap.
+  for (std::size_t i = 0; i < tx.size(); ++i) {
+    const std::string t = hh_mm(sol.turnpoints[i].time_utc);
+    labels->add("TP" + std::to_string(i + 1) + (t.empty() ? "" : " " + t),
+                {12, true, palette::kInk}, tx[i], ty[i], 9, LabelPlacer::kNorthEast);
+  }
+  for (std::size_t i = 0; i < ex.size(); ++i) {
+    labels->add(i == 0 ? "start" : "finish", {12, true, palette::kInk}, ex[i], ey[i], 9,
+                LabelPlacer::kSouthEast);
+  }
+  for (std::size_t i = 0; i + 1 < pts.size() && i < sol.legs.size(); ++i) {
+    std::string text = fmt(sol.legs[i].km, 2) + " km";
+    if (is_triangle(sol)) text += " · " + fmt(sol.legs[i].percent, 1) + "%";
+    labels->add(text, {12, true, text_color(leg_style(i).color)}, 0.5 * (lx[i] + lx[i + 1]),
+                0.5 * (ly[i] + ly[i + 1]), 4, LabelPlacer::kNorth);
+  }
+  if (sol.closing.size() >= 2) {
+    labels->add("closing " + fmt(sol.closing_km, 2) + " km", {11.5, true, palette::kAccentText},
+                0.5 * (cx0 + cx1), 0.5 * (cy0 + cy1), 8, LabelPlacer::kSouthEast);
+  }
+}
+
+/** Legend entries for what draw_solution drew of `sol` (only what is on the plate). */
+std::vector<LegendItem> solution_legend(const XcSolution& sol, bool leg_share_colours) {
+  std::vector<LegendItem> items;
+  if (!sol.found) return items;
+  if (leg_share_colours) {
+    items.emplace_back("leg ≥ 28% of the perimeter", mark::kLegMeetsShare);
+    items.emplace_back("leg < 28% of the perimeter", mark::kLegShortOfShare);
+  } else {
+    items.emplace_back("scored legs", mark::kLegs);
+  }
+  if (!sol.turnpoints.empty()) items.emplace_back("turnpoint", mark::kTurnpoint);
+  if (sol.closing.size() >= 2) {
+    items.emplace_back("closing segment", mark::kClosing);
+    items.emplace_back("closing points", mark::kClosingPoint);
+  }
+  if (!sol.endpoints.empty()) items.emplace_back("start of scored distance", mark::kStart);
+  if (sol.endpoints.size() > 1) items.emplace_back("finish of scored distance", mark::kFinish);
+  return items;
+}
+
+/** The track as canvas points, for the label placer to keep off. */
+void avoid_track(LabelPlacer& labels, const MapView& v, const XcScore& s) {
+  const std::size_t n = std::min(s.track.lat.size(), s.track.lon.size());
+  std::vector<double> xs(n), ys(n);
+  for (std::size_t i = 0; i < n; ++i) v.to_px(s.track.lat[i], s.track.lon[i], xs[i], ys[i]);
+  labels.avoid_line(xs, ys, 1.5);
 }
 
 std::string solution_line(const XcSolution& sol) {
@@ -348,34 +389,29 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   const auto proj = LocalProjection::centred_on(s.track.lat, s.track.lon);
   const MapView v = fit_view(proj, f, s.track.lat, s.track.lon, 0.05);
   panel_fill(cr, f);
-  draw_graticule(cr, v, s);
-  clip_to(cr, f);
-  draw_track(cr, v, s, 1.8, true, 0.95);
-  draw_solution(cr, v, s.best, palette::kBest, true, false);
-  // Take-off and landing.
-  if (!s.track.lat.empty()) {
-    double x = 0, y = 0;
-    v.to_px(s.stats.takeoff.lat, s.stats.takeoff.lon, x, y);
-    cairo_move_to(cr, x, y - 9);
-    cairo_line_to(cr, x + 8, y + 6);
-    cairo_line_to(cr, x - 8, y + 6);
-    cairo_close_path(cr);
-    set_color(cr, palette::kGood);
-    cairo_fill_preserve(cr);
-    set_color(cr, {1, 1, 1});
-    cairo_set_line_width(cr, 1.5);
-    cairo_stroke(cr);
-    v.to_px(s.stats.landing.lat, s.stats.landing.lon, x, y);
-    cairo_move_to(cr, x, y + 9);
-    cairo_line_to(cr, x + 8, y - 6);
-    cairo_line_to(cr, x - 8, y - 6);
-    cairo_close_path(cr);
-    set_color(cr, palette::kInk);
-    cairo_fill_preserve(cr);
-    set_color(cr, {1, 1, 1});
-    cairo_stroke(cr);
+  LabelPlacer labels(cr, f);
+  // The fixed furniture first, so labels keep off it: north arrow, scale bar, projection name.
+  labels.reserve({f.x + f.w - 52, f.y + 12, f.x + f.w - 20, f.y + 64});
+  labels.reserve({f.x + 10, f.y + f.h - 64, f.x + 260, f.y + f.h - 12});
+  draw_graticule(cr, v, s, labels);
+  const bool has_track = !s.track.lat.empty();
+  double to_x = 0, to_y = 0, la_x = 0, la_y = 0;
+  {
+    ClipTo clip(cr, f);
+    draw_track(cr, v, s, 1.8, true, 0.95);
+    draw_solution(cr, v, s.best, mark::kLegs, &labels, false);
+    if (has_track) {
+      v.to_px(s.stats.takeoff.lat, s.stats.takeoff.lon, to_x, to_y);
+      v.to_px(s.stats.landing.lat, s.stats.landing.lon, la_x, la_y);
+      draw_marker(cr, to_x, to_y, mark::kTakeoff);
+      draw_marker(cr, la_x, la_y, mark::kLanding);
+    }
   }
-  cairo_restore(cr);
+  if (has_track) {
+    labels.reserve_marker(to_x, to_y, 9);
+    labels.reserve_marker(la_x, la_y, 9);
+    avoid_track(labels, v, s);
+  }
   frame_border(cr, f);
   draw_north_arrow(cr, f.x + f.w - 36, f.y + 52);
   cairo_rectangle(cr, f.x + 10, f.y + f.h - 64, 250, 52);
@@ -383,25 +419,26 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   cairo_fill(cr);
   draw_scale_bar(cr, f.x + 24, f.y + f.h - 40, v.px_per_km, 200, "km");
   draw_text(cr, f.x + 18, f.y + f.h - 20, proj.name(), {10.5, false, palette::kMuted});
+  labels.draw();
   // Side panel: altitude scale, legend, solution facts.
   const double sx = width_px - 330.0;
   double a0 = alt_lo(s), a1 = alt_hi(s);
   nice_range(a0, a1, 5);
   draw_colorbar(cr, {sx + 8, 110, 18, 200}, a0, a1, "track altitude (m)");
   std::vector<LegendItem> items = {
-      {"track (by altitude)", palette::kTrack, LegendMark::kGradient, 3},
-      {"scored legs", palette::kBest, LegendMark::kLine, 3},
-      {"turnpoint", palette::kBest, LegendMark::kDot, 6},
-      {"closing segment", palette::kAccent, LegendMark::kDashed, 2.5},
-      {"start of scored distance", palette::kGood, LegendMark::kDot, 6},
-      {"take-off ▲ / landing ▼", palette::kInk, LegendMark::kDot, 0.1},
-  };
+      {"track (colour: altitude)", palette::kTrack, LegendMark::kGradient, 3}};
+  for (auto& it : solution_legend(s.best, false)) items.push_back(std::move(it));
+  if (has_track) {
+    items.emplace_back("take-off", mark::kTakeoff);
+    items.emplace_back("landing", mark::kLanding);
+  }
   double y = 350 + draw_legend(cr, sx, 340, items) + 26;
   draw_text(cr, sx, y, "All flight types", {14, true, palette::kInk});
   y += 22;
   for (const auto& sol : s.solutions) {
     const bool best = sol.found && sol.type == s.best.type;
-    draw_text(cr, sx, y, solution_line(sol), {11.5, best, best ? palette::kBest : palette::kInk});
+    const TextStyle st{11.5, best, best ? palette::kBest : palette::kInk};
+    draw_text(cr, sx, y, fit_text(cr, solution_line(sol), st, width_px - sx - 12), st);
     y += 19;
   }
   y += 12;
@@ -413,11 +450,161 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
             {11.5, false, palette::kMuted});
 }
 
-void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
+namespace {
+
+/** A lat/lon box as the quadrilateral of its four corners (exact enough at plate scale). */
+void box_path(cairo_t* c, const MapView& v, const model::XcBox& b) {
+  double x = 0, y = 0;
+  v.to_px(b.lat_min, b.lon_min, x, y);
+  cairo_move_to(c, x, y);
+  v.to_px(b.lat_min, b.lon_max, x, y);
+  cairo_line_to(c, x, y);
+  v.to_px(b.lat_max, b.lon_max, x, y);
+  cairo_line_to(c, x, y);
+  v.to_px(b.lat_max, b.lon_min, x, y);
+  cairo_line_to(c, x, y);
+  cairo_close_path(c);
+}
+
+/** Tree panel: up to four levels of the rectangle tree, spread over the recorded depth. */
+void draw_tree_levels_panel(cairo_t* cr, const XcScore& s, const MapView& v) {
+  const Frame& f = v.frame;
   const auto& trace = s.search;
+  panel_fill(cr, f);
+  std::vector<LegendItem> items;
+  {
+    ClipTo clip(cr, f);
+    draw_track(cr, v, s, 1.2, false, 0.8);
+    if (trace && !trace->tree_levels.empty()) {
+      const std::size_t depth = trace->tree_levels.size();
+      std::vector<std::size_t> levels;
+      for (std::size_t k : {std::size_t{1}, depth / 3, (2 * depth) / 3, depth - 1}) {
+        k = std::min(k, depth - 1);
+        if (levels.empty() || k > levels.back()) levels.push_back(k);
+      }
+      const Rgb level_colors[] = {
+          {0.10, 0.30, 0.70}, {0.05, 0.50, 0.50}, {0.55, 0.35, 0.05}, {0.75, 0.10, 0.45}};
+      for (std::size_t li = 0; li < levels.size(); ++li) {
+        const auto& boxes = trace->tree_levels[levels[li]];
+        const MarkStyle m{level_colors[li % 4], LegendMark::kHollowBox,
+                          li == 0 ? 2.4 : 1.6 - 0.25 * static_cast<double>(li)};
+        for (const auto& b : boxes) box_path(cr, v, b);
+        set_color(cr, m.color, 0.06);
+        cairo_fill_preserve(cr);
+        set_color(cr, m.color, 0.85);
+        cairo_set_line_width(cr, m.width);
+        cairo_stroke(cr);
+        items.emplace_back(
+            "level " + std::to_string(levels[li]) + ": " + std::to_string(boxes.size()) + " boxes",
+            m);
+      }
+    }
+  }
+  frame_border(cr, f);
+  draw_label(cr, f.x + 12, f.y + 18, "Rectangle tree (each box bounds a run of fixes)",
+             {13, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
+  draw_legend_row(cr, f.x + 4, f.y + f.h + 20, items);
+  cairo_rectangle(cr, f.x + 6, f.y + f.h - 40, 200, 34);
+  set_color(cr, {1, 1, 1}, 0.85);
+  cairo_fill(cr);
+  draw_scale_bar(cr, f.x + 16, f.y + f.h - 14, v.px_per_km, 160, "km");
+}
+
+/** Search panel: the boxes of the sampled B&B nodes, pruned under expanded, solutions on top. */
+void draw_search_boxes_panel(cairo_t* cr, const XcScore& s, const MapView& v) {
+  const Frame& f = v.frame;
+  const MarkStyle expanded{palette::kReference, LegendMark::kHollowBox, 1.0};
+  const MarkStyle pruned{palette::kAccent, LegendMark::kHollowBox, 1.0};
+  const MarkStyle solution{palette::kBest, LegendMark::kHollowBox, 1.8};
+  panel_fill(cr, f);
+  {
+    ClipTo clip(cr, f);
+    draw_track(cr, v, s, 1.2, false, 0.8);
+    if (s.search) {
+      for (const char* outcome : {"pruned", "expanded", "solution"}) {
+        const std::string o(outcome);
+        const MarkStyle& m = o == "pruned" ? pruned : o == "solution" ? solution : expanded;
+        for (const auto& n : s.search->nodes) {
+          if (n.outcome != o) continue;
+          for (const auto& b : n.boxes) box_path(cr, v, b);
+        }
+        set_color(cr, m.color, 0.03);
+        cairo_fill_preserve(cr);
+        set_color(cr, m.color, o == "solution" ? 0.95 : 0.85);
+        cairo_set_line_width(cr, m.width);
+        cairo_stroke(cr);
+      }
+    }
+    draw_solution(cr, v, s.best, mark::kLegs, nullptr, false);
+  }
+  frame_border(cr, f);
+  draw_label(cr, f.x + 12, f.y + 18, "Branch and bound: boxes of the search nodes",
+             {13, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
+  draw_legend_row(cr, f.x + 4, f.y + f.h + 20,
+                  {{"expanded", expanded},
+                   {"pruned (bound ≤ best so far)", pruned},
+                   {"solution node", solution},
+                   {"best solution", mark::kLegs}});
+}
+
+/** Bound panel: the upper bound closing in on the incumbent, against nodes expanded. */
+void draw_bound_history_panel(cairo_t* cr, const XcScore& s, const Frame& frame) {
+  const auto& trace = s.search;
+  const MarkStyle bound{palette::kReference, LegendMark::kLine, 2.2};
+  const MarkStyle incumbent{palette::kBest, LegendMark::kLine, 2.2};
+  Axes a;
+  a.frame = frame;
+  double n_max = 1, v_lo = 0, v_hi = 1;
+  const bool has_history = trace && !trace->bound_history.empty();
+  if (has_history) {
+    v_lo = 1e300, v_hi = -1e300;
+    for (const auto& b : trace->bound_history) {
+      n_max = std::max(n_max, static_cast<double>(b.node));
+      v_lo = std::min({v_lo, b.incumbent, b.upper_bound});
+      v_hi = std::max({v_hi, b.incumbent, b.upper_bound});
+    }
+  }
+  double n_lo = 0;
+  nice_range(n_lo, n_max, 8);
+  nice_range(v_lo, v_hi, 4);
+  a.x_min = 0, a.x_max = n_max, a.y_min = v_lo, a.y_max = v_hi;
+  AxesStyle st;
+  st.x_label = "branch-and-bound nodes expanded";
+  st.y_label = "points";
+  st.y_ticks = 4;
+  draw_axes(cr, a, st);
+  if (!has_history) {
+    draw_label(cr, a.frame.x + 20, a.frame.y + 20, "No bound history in this trace",
+               {13, true, palette::kMuted}, HAlign::kLeft, VAlign::kTop);
+    return;
+  }
+  {
+    ClipTo clip(cr, a.frame);
+    for (const MarkStyle* m : {&bound, &incumbent}) {
+      bool first = true;
+      for (const auto& b : trace->bound_history) {
+        const double x = a.px(static_cast<double>(b.node));
+        const double y = a.py(m == &bound ? b.upper_bound : b.incumbent);
+        if (first)
+          cairo_move_to(cr, x, y);
+        else
+          cairo_line_to(cr, x, y);
+        first = false;
+      }
+      use_line_style(cr, *m);
+      cairo_stroke(cr);
+    }
+  }
+  draw_legend(cr, a.frame.x + a.frame.w - 10, a.frame.y + 8,
+              {{"upper bound", bound}, {"best score found (incumbent)", incumbent}}, true);
+}
+
+}  // namespace
+
+void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   std::size_t expanded = 0, pruned = 0, solutions = 0;
-  if (trace) {
-    for (const auto& n : trace->nodes) {
+  if (s.search) {
+    for (const auto& n : s.search->nodes) {
       if (n.outcome == "expanded")
         ++expanded;
       else if (n.outcome == "pruned")
@@ -439,136 +626,9 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   const MapView lv = fit_view(proj, left, s.track.lat, s.track.lon, 0.04);
   MapView rv = lv;
   rv.frame = right;
-  auto box_path = [](cairo_t* c, const MapView& v, const model::XcBox& b) {
-    // A lat/lon box is a curved quadrilateral in this projection; four corners are exact
-    // enough at plate scale.
-    double x = 0, y = 0;
-    v.to_px(b.lat_min, b.lon_min, x, y);
-    cairo_move_to(c, x, y);
-    v.to_px(b.lat_min, b.lon_max, x, y);
-    cairo_line_to(c, x, y);
-    v.to_px(b.lat_max, b.lon_max, x, y);
-    cairo_line_to(c, x, y);
-    v.to_px(b.lat_max, b.lon_min, x, y);
-    cairo_line_to(c, x, y);
-    cairo_close_path(c);
-  };
-  // Left: up to four tree levels, spread over the depth that was recorded.
-  panel_fill(cr, left);
-  clip_to(cr, left);
-  draw_track(cr, lv, s, 1.2, false, 0.8);
-  std::vector<LegendItem> left_items;
-  if (trace && !trace->tree_levels.empty()) {
-    const std::size_t depth = trace->tree_levels.size();
-    std::vector<std::size_t> levels;
-    for (std::size_t k : {std::size_t{1}, depth / 3, (2 * depth) / 3, depth - 1}) {
-      k = std::min(k, depth - 1);
-      if (levels.empty() || k > levels.back()) levels.push_back(k);
-    }
-    const Rgb level_colors[] = {
-        {0.10, 0.30, 0.70}, {0.05, 0.55, 0.55}, {0.55, 0.35, 0.05}, {0.75, 0.10, 0.45}};
-    for (std::size_t li = 0; li < levels.size(); ++li) {
-      const auto& boxes = trace->tree_levels[levels[li]];
-      const Rgb c = level_colors[li % 4];
-      for (const auto& b : boxes) box_path(cr, lv, b);
-      set_color(cr, c, 0.06);
-      cairo_fill_preserve(cr);
-      set_color(cr, c, 0.85);
-      cairo_set_line_width(cr, li == 0 ? 2.4 : 1.6 - 0.25 * static_cast<double>(li));
-      cairo_stroke(cr);
-      left_items.push_back(
-          {"level " + std::to_string(levels[li]) + ": " + std::to_string(boxes.size()) + " boxes",
-           c, LegendMark::kHollowBox, 1.5});
-    }
-  }
-  cairo_restore(cr);
-  frame_border(cr, left);
-  draw_label(cr, left.x + 12, left.y + 18, "Rectangle tree (each box bounds a run of fixes)",
-             {13, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
-  draw_legend_row(cr, left.x + 4, left.y + left.h + 20, left_items);
-  // Right: the boxes of B&B nodes, pruned under expanded, solutions on top.
-  panel_fill(cr, right);
-  clip_to(cr, right);
-  draw_track(cr, rv, s, 1.2, false, 0.8);
-  if (trace) {
-    for (const char* outcome : {"pruned", "expanded", "solution"}) {
-      const bool is_pruned = std::string(outcome) == "pruned";
-      const bool is_solution = std::string(outcome) == "solution";
-      const Rgb c = is_pruned     ? palette::kAccent
-                    : is_solution ? palette::kBest
-                                  : palette::kReference;
-      for (const auto& n : trace->nodes) {
-        if (n.outcome != outcome) continue;
-        for (const auto& b : n.boxes) box_path(cr, rv, b);
-      }
-      set_color(cr, c, 0.03);
-      cairo_fill_preserve(cr);
-      set_color(cr, c, is_solution ? 0.95 : 0.85);
-      cairo_set_line_width(cr, is_solution ? 1.8 : 1.0);
-      cairo_stroke(cr);
-    }
-  }
-  draw_solution(cr, rv, s.best, palette::kBest, false, false);
-  cairo_restore(cr);
-  frame_border(cr, right);
-  draw_label(cr, right.x + 12, right.y + 18, "Branch and bound: boxes of the search nodes",
-             {13, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
-  draw_legend_row(cr, right.x + 4, right.y + right.h + 20,
-                  {{"expanded", palette::kReference, LegendMark::kHollowBox, 1},
-                   {"pruned (bound ≤ best so far)", palette::kAccent, LegendMark::kHollowBox, 1},
-                   {"solution node", palette::kBest, LegendMark::kHollowBox, 1},
-                   {"best solution", palette::kBest, LegendMark::kLine, 3}});
-  cairo_rectangle(cr, left.x + 6, left.y + left.h - 40, 200, 34);
-  set_color(cr, {1, 1, 1}, 0.85);
-  cairo_fill(cr);
-  draw_scale_bar(cr, left.x + 16, left.y + left.h - 14, lv.px_per_km, 160, "km");
-  // Bottom: the bound closing in on the incumbent.
-  Axes a;
-  a.frame = {100, 690, width_px - 140.0, height_px - 690.0 - 60};
-  double n_max = 1, v_lo = 0, v_hi = 1;
-  if (trace && !trace->bound_history.empty()) {
-    v_lo = 1e300, v_hi = -1e300;
-    for (const auto& b : trace->bound_history) {
-      n_max = std::max(n_max, static_cast<double>(b.node));
-      v_lo = std::min({v_lo, b.incumbent, b.upper_bound});
-      v_hi = std::max({v_hi, b.incumbent, b.upper_bound});
-    }
-  }
-  double n_lo = 0;
-  nice_range(n_lo, n_max, 8);
-  nice_range(v_lo, v_hi, 4);
-  a.x_min = 0, a.x_max = n_max, a.y_min = v_lo, a.y_max = v_hi;
-  AxesStyle st;
-  st.x_label = "branch-and-bound nodes expanded";
-  st.y_label = "points";
-  st.y_ticks = 4;
-  draw_axes(cr, a, st);
-  if (trace && !trace->bound_history.empty()) {
-    clip_to(cr, a.frame);
-    for (int series = 0; series < 2; ++series) {
-      bool first = true;
-      for (const auto& b : trace->bound_history) {
-        const double x = a.px(static_cast<double>(b.node));
-        const double y = a.py(series == 0 ? b.upper_bound : b.incumbent);
-        if (first)
-          cairo_move_to(cr, x, y);
-        else
-          cairo_line_to(cr, x, y);
-        first = false;
-      }
-      set_color(cr, series == 0 ? palette::kReference : palette::kBest);
-      cairo_set_line_width(cr, 2.2);
-      cairo_stroke(cr);
-    }
-    cairo_restore(cr);
-    draw_legend(cr, a.frame.x + a.frame.w - 10, a.frame.y + 8,
-                {{"upper bound", palette::kReference, LegendMark::kLine, 2.2},
-                 {"best score found (incumbent)", palette::kBest, LegendMark::kLine, 2.2}},
-                true);
-  } else {
-    draw_label(cr, a.frame.x + 20, a.frame.y + 20, "No bound history in this trace",
-               {13, true, palette::kMuted}, HAlign::kLeft, VAlign::kTop);
-  }
+  draw_tree_levels_panel(cr, s, lv);
+  draw_search_boxes_panel(cr, s, rv);
+  draw_bound_history_panel(cr, s, {100, 690, width_px - 140.0, height_px - 690.0 - 60});
 }
 
 void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
@@ -599,12 +659,18 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
     v.px_per_km = scale;
     const Frame& f = v.frame;
     panel_fill(cr, f);
-    clip_to(cr, f);
-    draw_track(cr, v, s, 1.1, false, 0.45);
-    if (tris[i]) draw_solution(cr, v, *tris[i], palette::kBest, true, true);
-    cairo_restore(cr);
+    LabelPlacer labels(cr, f);
+    // The panel's own text (name, figures) and the scale bar keep the labels off.
+    labels.reserve({f.x, f.y, f.x + f.w, f.y + 50});
+    labels.reserve({f.x + 4, f.y + f.h - 34, f.x + 190, f.y + f.h});
+    {
+      ClipTo clip(cr, f);
+      draw_track(cr, v, s, 1.1, false, 0.45);
+      if (tris[i]) draw_solution(cr, v, *tris[i], mark::kLegs, &labels, true);
+    }
     frame_border(cr, f);
     draw_scale_bar(cr, f.x + 14, f.y + f.h - 14, scale, 160, "km");
+    labels.draw();
     const XcSolution* t = tris[i];
     draw_text(cr, f.x + 10, f.y + 22, t ? (t->name.empty() ? names[i] : t->name) : names[i],
               {15, true, palette::kInk});
@@ -614,13 +680,18 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
                  {15, true, palette::kMuted}, HAlign::kCenter, VAlign::kMiddle);
       continue;
     }
-    draw_text(cr, f.x + 10, f.y + 42,
-              fmt(t->distance_km, 2) + " km × " + fmt(t->multiplier, 2) + " = " + fmt(t->score, 2) +
-                  " points; closing gap " + fmt(t->closing_km, 2) + " km (limit " +
-                  fmt(t->closing_limit_km, 2) + " km)" +
-                  // "dominated": the search proved only that this type cannot beat the best.
-                  (t->status == "optimal" ? std::string() : " · " + t->status + ", not proven"),
-              {12, false, t->status == "optimal" ? palette::kInk : palette::kAccent});
+    const TextStyle facts{12, false, t->status == "optimal" ? palette::kInk : palette::kAccentText};
+    draw_text(
+        cr, f.x + 10, f.y + 42,
+        fit_text(cr,
+                 fmt(t->distance_km, 2) + " km × " + fmt(t->multiplier, 2) + " = " +
+                     fmt(t->score, 2) + " points; closing gap " + fmt(t->closing_km, 2) +
+                     " km (limit " + fmt(t->closing_limit_km, 2) + " km)" +
+                     // "dominated": the search proved only that this type cannot beat the
+                     // best.
+                     (t->status == "optimal" ? std::string() : " · " + t->status + ", not proven"),
+                 facts, f.w - 20),
+        facts);
     // Leg shares as bars against the 28% line.
     const double bx = f.x + 120, bw = f.w - 170, by = f.y + f.h + 28;
     double min_pct = 100;
@@ -644,22 +715,20 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
                 VAlign::kMiddle);
     }
     const double x28 = bx + bw * kFaiMinLegPercent / pct_max;
-    cairo_save(cr);
-    const double dash[] = {4, 3};
-    cairo_set_dash(cr, dash, 2, 0);
-    set_color(cr, palette::kInk);
-    cairo_set_line_width(cr, 1.5);
-    cairo_move_to(cr, x28, by - 6);
-    cairo_line_to(cr, x28, by + 92);
-    cairo_stroke(cr);
-    cairo_restore(cr);
+    {
+      SavedState saved(cr);
+      use_line_style(cr, {palette::kInk, LegendMark::kDashed, 1.5});
+      cairo_move_to(cr, x28, by - 6);
+      cairo_line_to(cr, x28, by + 92);
+      cairo_stroke(cr);
+    }
     draw_text(cr, x28, by - 10, "28%", {11.5, true, palette::kInk}, HAlign::kCenter,
               VAlign::kBaseline);
     const bool fai_ok = min_pct + 1e-9 >= kFaiMinLegPercent;
     draw_text(cr, f.x + 10, by + 112,
               "shortest leg " + fmt(min_pct, 1) + "% " +
                   (fai_ok ? "≥ 28%: meets" : "< 28%: fails") + " the FAI condition",
-              {13, true, fai_ok ? palette::kGood : palette::kAccent}, HAlign::kLeft,
+              {13, true, fai_ok ? palette::kGoodText : palette::kAccentText}, HAlign::kLeft,
               VAlign::kMiddle);
   }
 }
@@ -703,100 +772,107 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
     st.x_tick_values.push_back(x);
   }
   draw_axes(cr, a, st);
-  clip_to(cr, a.frame);
+  const MarkStyle altitude{{0.12, 0.30, 0.60}, LegendMark::kLine, 1.6};
+  std::vector<double> cx(n), cy(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    cx[i] = a.px(static_cast<double>(t.t_s[i]));
+    cy[i] = a.py(t.alt_m[i]);
+  }
   if (n >= 2) {
-    cairo_move_to(cr, a.px(static_cast<double>(t.t_s[0])), a.py(y0));
-    for (std::size_t i = 0; i < n; ++i)
-      cairo_line_to(cr, a.px(static_cast<double>(t.t_s[i])), a.py(t.alt_m[i]));
-    cairo_line_to(cr, a.px(static_cast<double>(t.t_s[n - 1])), a.py(y0));
+    ClipTo clip(cr, a.frame);
+    cairo_move_to(cr, cx[0], a.py(y0));
+    for (std::size_t i = 0; i < n; ++i) cairo_line_to(cr, cx[i], cy[i]);
+    cairo_line_to(cr, cx[n - 1], a.py(y0));
     cairo_close_path(cr);
     set_color(cr, {0.55, 0.68, 0.85}, 0.35);
     cairo_fill(cr);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double x = a.px(static_cast<double>(t.t_s[i])), y = a.py(t.alt_m[i]);
-      if (i == 0)
-        cairo_move_to(cr, x, y);
-      else
-        cairo_line_to(cr, x, y);
-    }
-    set_color(cr, {0.12, 0.30, 0.60});
-    cairo_set_line_width(cr, 1.6);
+    path_polyline(cr, cx, cy);
+    use_line_style(cr, altitude);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_stroke(cr);
   }
-  cairo_restore(cr);
   // Verticals at the solution's points, by fix index into the scored track.
+  const MarkStyle start_time{palette::kGood, LegendMark::kDashed, 1.5};
+  const MarkStyle closing_time{palette::kAccent, LegendMark::kDashed, 1.5};
+  const MarkStyle turnpoint_time{palette::kBest, LegendMark::kDashed, 1.5};
+  const MarkStyle finish_time{palette::kInk, LegendMark::kDashed, 1.5};
   struct Mark {
     const XcPoint* p;
     std::string label;
-    Rgb color;
+    const MarkStyle* style;
   };
   std::vector<Mark> marks;
   const auto& b = s.best;
+  std::vector<LegendItem> items = {{"altitude (GNSS)", altitude}};
   if (b.found) {
-    if (!b.endpoints.empty()) marks.push_back({&b.endpoints.front(), "start", palette::kGood});
-    if (!b.closing.empty()) marks.push_back({&b.closing.front(), "close", palette::kAccent});
+    if (!b.endpoints.empty()) marks.push_back({&b.endpoints.front(), "start", &start_time});
+    if (!b.closing.empty()) marks.push_back({&b.closing.front(), "close", &closing_time});
     for (std::size_t i = 0; i < b.turnpoints.size(); ++i) {
-      marks.push_back({&b.turnpoints[i], "TP" + std::to_string(i + 1), palette::kBest});
+      marks.push_back({&b.turnpoints[i], "TP" + std::to_string(i + 1), &turnpoint_time});
     }
-    if (b.closing.size() > 1) marks.push_back({&b.closing.back(), "close", palette::kAccent});
-    if (b.endpoints.size() > 1) marks.push_back({&b.endpoints.back(), "finish", palette::kInk});
+    if (b.closing.size() > 1) marks.push_back({&b.closing.back(), "close", &closing_time});
+    if (b.endpoints.size() > 1) marks.push_back({&b.endpoints.back(), "finish", &finish_time});
+    if (!b.endpoints.empty()) items.emplace_back("start of scored distance", start_time);
+    if (!b.turnpoints.empty()) items.emplace_back("turnpoint", turnpoint_time);
+    if (!b.closing.empty()) items.emplace_back("closing point", closing_time);
+    if (b.endpoints.size() > 1) items.emplace_back("finish of scored distance", finish_time);
   }
-  for (std::size_t k = 0; k < marks.size(); ++k) {
-    const auto& m = marks[k];
+  LabelPlacer labels(cr, a.frame);
+  labels.avoid_line(cx, cy, 1.5);
+  for (const auto& m : marks) {
     if (m.p->fix < 0 || static_cast<std::size_t>(m.p->fix) >= n) continue;
-    const double x = a.px(static_cast<double>(t.t_s[static_cast<std::size_t>(m.p->fix)]));
-    cairo_save(cr);
-    const double dash[] = {4, 3};
-    cairo_set_dash(cr, dash, 2, 0);
-    set_color(cr, m.color, 0.9);
-    cairo_set_line_width(cr, 1.5);
-    cairo_move_to(cr, std::round(x) + 0.5, a.frame.y);
-    cairo_line_to(cr, std::round(x) + 0.5, a.frame.y + a.frame.h);
-    cairo_stroke(cr);
-    cairo_restore(cr);
-    marker(cr, x, a.py(m.p->alt_m), 4.5, m.color);
-    const double ly = a.frame.y + 14 + 18 * static_cast<double>(k % 2);
-    draw_label(
-        cr, x, ly,
-        m.label + " " + m.p->time_utc.substr(std::min<std::size_t>(11, m.p->time_utc.size()), 5),
-        {11.5, true, m.color}, HAlign::kCenter, VAlign::kMiddle);
+    const double x = std::round(cx[static_cast<std::size_t>(m.p->fix)]) + 0.5;
+    {
+      SavedState saved(cr);
+      use_line_style(cr, *m.style, 0.9);
+      cairo_move_to(cr, x, a.frame.y);
+      cairo_line_to(cr, x, a.frame.y + a.frame.h);
+      cairo_stroke(cr);
+    }
+    const double my = a.py(m.p->alt_m);
+    draw_marker(cr, x, my, {m.style->color, LegendMark::kDot, 4.5});
+    labels.reserve_marker(x, my, 5);
+    labels.avoid_segment(x, a.frame.y, x, a.frame.y + a.frame.h, 1);
+  }
+  for (const auto& m : marks) {
+    if (m.p->fix < 0 || static_cast<std::size_t>(m.p->fix) >= n) continue;
+    const double x = std::round(cx[static_cast<std::size_t>(m.p->fix)]) + 0.5;
+    const std::string tm = hh_mm(m.p->time_utc);
+    labels.add(m.label + (tm.empty() ? "" : " " + tm), {11.5, true, text_color(m.style->color)}, x,
+               a.frame.y + 2, 2, LabelPlacer::kSouth);
   }
   // Maximum altitude.
   if (n > 0) {
     const auto it =
         std::max_element(t.alt_m.begin(), t.alt_m.begin() + static_cast<std::ptrdiff_t>(n));
     const auto i = static_cast<std::size_t>(it - t.alt_m.begin());
-    const double x = a.px(static_cast<double>(t.t_s[i])), y = a.py(*it);
+    const double x = cx[i], y = cy[i];
     cairo_move_to(cr, x, y - 4);
     cairo_line_to(cr, x - 5, y - 12);
     cairo_line_to(cr, x + 5, y - 12);
     cairo_close_path(cr);
     set_color(cr, palette::kInk);
     cairo_fill(cr);
-    draw_label(cr, x + 8, y - 16, "max " + fmt(*it, 0) + " m", {11.5, false, palette::kInk},
-               HAlign::kLeft, VAlign::kMiddle);
+    labels.reserve({x - 6, y - 13, x + 6, y - 3});
+    labels.add("max " + fmt(*it, 0) + " m", {11.5, false, palette::kInk}, x, y - 8, 8,
+               LabelPlacer::kNorthEast);
   }
-  draw_legend(cr, a.frame.x + a.frame.w + 24, a.frame.y,
-              {{"altitude (GNSS)", {0.12, 0.30, 0.60}, LegendMark::kLine, 1.6},
-               {"turnpoint", palette::kBest, LegendMark::kDashed, 1.5},
-               {"closing point", palette::kAccent, LegendMark::kDashed, 1.5},
-               {"start / finish", palette::kGood, LegendMark::kDashed, 1.5}});
+  labels.draw();
+  const double sx = a.frame.x + a.frame.w + 24;
+  const double legend_h = draw_legend(cr, sx, a.frame.y, items);
   const auto& st2 = s.stats;
-  double ty = a.frame.y + 130;
+  double ty = a.frame.y + legend_h + 30;
   const TextStyle fs{12, false, palette::kInk};
-  draw_text(cr, a.frame.x + a.frame.w + 24, ty, "Flight", {14, true, palette::kInk});
+  draw_text(cr, sx, ty, "Flight", {14, true, palette::kInk});
   ty += 22;
   for (const std::string& line :
-       {"take-off " +
-            st2.takeoff.time_utc.substr(std::min<std::size_t>(11, st2.takeoff.time_utc.size()), 8) +
-            " UTC at " + fmt(st2.takeoff.alt_m, 0) + " m",
-        "landing " +
-            st2.landing.time_utc.substr(std::min<std::size_t>(11, st2.landing.time_utc.size()), 8) +
-            " UTC at " + fmt(st2.landing.alt_m, 0) + " m",
+       {"take-off " + time_of_day(st2.takeoff.time_utc) + " UTC at " + fmt(st2.takeoff.alt_m, 0) +
+            " m",
+        "landing " + time_of_day(st2.landing.time_utc) + " UTC at " + fmt(st2.landing.alt_m, 0) +
+            " m",
         "altitude " + fmt(st2.min_alt_m, 0) + " to " + fmt(st2.max_alt_m, 0) + " m",
-        "duration " + fmt(st2.duration_s / 3600, 2) + " h"}) {
-    draw_text(cr, a.frame.x + a.frame.w + 24, ty, line, fs);
+        "duration " + duration_hms(st2.duration_s) + " (h:mm:ss)"}) {
+    draw_text(cr, sx, ty, fit_text(cr, line, fs, width_px - sx - 12), fs);
     ty += 19;
   }
 }

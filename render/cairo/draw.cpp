@@ -6,6 +6,7 @@
 
 #include "render/cairo/cairo_handles.hpp"
 #include "render/cairo/font.hpp"
+#include "render/cairo/label_placer.hpp"
 
 namespace optiline::render {
 
@@ -77,13 +78,27 @@ void draw_text(cairo_t* cr, double x, double y, const std::string& text, const T
   if (angle_rad != 0) cairo_rotate(cr, angle_rad);
   cairo_move_to(cr, dx, dy);
   set_color(cr, style.color);
+  {
+    // The ink box in canvas px, for layout tests (TextRecorder).
+    double xs[4] = {dx + ext.x_bearing, dx + ext.x_bearing + ext.width, dx + ext.x_bearing,
+                    dx + ext.x_bearing + ext.width};
+    double ys[4] = {dy + ext.y_bearing, dy + ext.y_bearing, dy + ext.y_bearing + ext.height,
+                    dy + ext.y_bearing + ext.height};
+    Box b{1e300, 1e300, -1e300, -1e300};
+    for (int i = 0; i < 4; ++i) {
+      cairo_user_to_device(cr, &xs[i], &ys[i]);
+      b = {std::min(b.x0, xs[i]), std::min(b.y0, ys[i]), std::max(b.x1, xs[i]),
+           std::max(b.y1, ys[i])};
+    }
+    TextRecorder::record(text, b, style.color);
+  }
   cairo_show_text(cr, text.c_str());
   cairo_new_path(cr);
   cairo_restore(cr);
 }
 
-void draw_label(cairo_t* cr, double x, double y, const std::string& text, const TextStyle& style,
-                HAlign h, VAlign v) {
+Frame draw_label(cairo_t* cr, double x, double y, const std::string& text, const TextStyle& style,
+                 HAlign h, VAlign v) {
   const double w = text_width(cr, text, style);
   const double hh = style.size_px * 1.05;
   double x0 = x;
@@ -97,6 +112,61 @@ void draw_label(cairo_t* cr, double x, double y, const std::string& text, const 
   set_color(cr, {1, 1, 1}, 0.85);
   cairo_fill(cr);
   draw_text(cr, x0, ymid, text, style, HAlign::kLeft, VAlign::kMiddle);
+  return {x0 - 3, ymid - hh / 2 - 1, w + 6, hh + 2};
+}
+
+std::string fit_text(cairo_t* cr, const std::string& text, const TextStyle& style, double max_w) {
+  if (text_width(cr, text, style) <= max_w) return text;
+  // Cut at UTF-8 character boundaries until the text and the ellipsis fit.
+  std::string cut = text;
+  while (!cut.empty()) {
+    do {
+      cut.pop_back();
+    } while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0x80);
+    if (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0) == 0xC0) cut.pop_back();
+    if (text_width(cr, cut + "…", style) <= max_w) return cut + "…";
+  }
+  return "…";
+}
+
+void draw_marker(cairo_t* cr, double x, double y, const MarkStyle& m) {
+  const double r = m.width;
+  switch (m.mark) {
+    case LegendMark::kSquare:
+      cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
+      break;
+    case LegendMark::kTriangleUp:
+      cairo_move_to(cr, x, y - 1.3 * r);
+      cairo_line_to(cr, x + 1.15 * r, y + 0.8 * r);
+      cairo_line_to(cr, x - 1.15 * r, y + 0.8 * r);
+      cairo_close_path(cr);
+      break;
+    case LegendMark::kTriangleDown:
+      cairo_move_to(cr, x, y + 1.3 * r);
+      cairo_line_to(cr, x + 1.15 * r, y - 0.8 * r);
+      cairo_line_to(cr, x - 1.15 * r, y - 0.8 * r);
+      cairo_close_path(cr);
+      break;
+    default:
+      cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+      break;
+  }
+  set_color(cr, m.color);
+  cairo_fill_preserve(cr);
+  set_color(cr, {1, 1, 1});
+  cairo_set_line_width(cr, std::min(1.8, 0.3 * r + 0.3));
+  cairo_stroke(cr);
+}
+
+void use_line_style(cairo_t* cr, const MarkStyle& m, double alpha) {
+  set_color(cr, m.color, alpha);
+  cairo_set_line_width(cr, m.width);
+  if (m.mark == LegendMark::kDashed) {
+    const double dash[] = {2.4 * m.width + 1, 1.6 * m.width + 1};
+    cairo_set_dash(cr, dash, 2, 0);
+  } else {
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
 }
 
 void draw_plate_header(cairo_t* cr, int width_px, int height_px, const std::string& title,
@@ -105,8 +175,13 @@ void draw_plate_header(cairo_t* cr, int width_px, int height_px, const std::stri
   cairo_rectangle(cr, 0, 0, width_px, height_px);
   set_color(cr, {1, 1, 1});
   cairo_fill(cr);
-  draw_text(cr, 24, 34, title, {21, true, palette::kInk});
-  draw_text(cr, 24, 58, subtitle, {13.5, false, palette::kMuted});
+  // A long pilot or course name is cut with an ellipsis rather than run off the canvas; the
+  // subtitle shrinks a little first.
+  const TextStyle ts{21, true, palette::kInk};
+  draw_text(cr, 24, 34, fit_text(cr, title, ts, width_px - 48.0), ts);
+  TextStyle ss{13.5, false, palette::kMuted};
+  while (ss.size_px > 11.5 && text_width(cr, subtitle, ss) > width_px - 48.0) ss.size_px -= 0.5;
+  draw_text(cr, 24, 58, fit_text(cr, subtitle, ss, width_px - 48.0), ss);
 }
 
 namespace {
@@ -160,6 +235,20 @@ std::string fmt(double v, int decimals) {
   return s;
 }
 
+std::string duration_hms(double s) {
+  if (!(s >= 0)) return "n/a";
+  const auto total = static_cast<long long>(std::llround(s));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", total / 3600, (total / 60) % 60, total % 60);
+  return buf;
+}
+
+std::string time_of_day(const std::string& iso) {
+  const auto t = iso.find('T');
+  if (t != std::string::npos && iso.size() >= t + 9) return iso.substr(t + 1, 8);
+  return iso;
+}
+
 int tick_decimals(const std::vector<double>& ticks) {
   if (ticks.size() < 2) return 1;
   const double step = std::abs(ticks[1] - ticks[0]);
@@ -170,8 +259,11 @@ int tick_decimals(const std::vector<double>& ticks) {
   return 4;
 }
 
-void clip_to(cairo_t* cr, const Frame& f) {
-  cairo_save(cr);
+SavedState::SavedState(cairo_t* cr) : cr_(cr) { cairo_save(cr_); }
+
+SavedState::~SavedState() { cairo_restore(cr_); }
+
+ClipTo::ClipTo(cairo_t* cr, const Frame& f) : saved_(cr) {
   cairo_rectangle(cr, f.x, f.y, f.w, f.h);
   cairo_clip(cr);
 }
@@ -247,21 +339,17 @@ void draw_mark(cairo_t* cr, const LegendItem& it, double mx, double row) {
   switch (it.mark) {
     case LegendMark::kLine:
     case LegendMark::kDashed: {
-      if (it.mark == LegendMark::kDashed) {
-        const double dash[] = {6, 4};
-        cairo_set_dash(cr, dash, 2, 0);
-      }
-      set_color(cr, it.color);
-      cairo_set_line_width(cr, it.width);
+      use_line_style(cr, {it.color, it.mark, it.width});
       cairo_move_to(cr, mx, row);
       cairo_line_to(cr, mx + mw, row);
       cairo_stroke(cr);
       break;
     }
     case LegendMark::kDot:
-      set_color(cr, it.color);
-      cairo_arc(cr, mx + mw / 2, row, it.width, 0, 2 * M_PI);
-      cairo_fill(cr);
+    case LegendMark::kSquare:
+    case LegendMark::kTriangleUp:
+    case LegendMark::kTriangleDown:
+      draw_marker(cr, mx + mw / 2, row, {it.color, it.mark, it.width});
       break;
     case LegendMark::kBox:
       set_color(cr, it.color, 0.35);
@@ -277,7 +365,34 @@ void draw_mark(cairo_t* cr, const LegendItem& it, double mx, double row) {
       cairo_rectangle(cr, mx + 4, row - 6, mw - 8, 12);
       cairo_stroke(cr);
       break;
-    case LegendMark::kGradient: {
+    case LegendMark::kChequer:
+      for (int i = 0; i < 6; ++i) {
+        cairo_rectangle(cr, mx + i * mw / 6, row - 3, mw / 6, 3);
+        set_color(cr, i % 2 ? palette::kInk : Rgb{1, 1, 1});
+        cairo_fill(cr);
+        cairo_rectangle(cr, mx + i * mw / 6, row, mw / 6, 3);
+        set_color(cr, i % 2 ? Rgb{1, 1, 1} : palette::kInk);
+        cairo_fill(cr);
+      }
+      set_color(cr, palette::kInk);
+      cairo_set_line_width(cr, 0.8);
+      cairo_rectangle(cr, mx, row - 3, mw, 6);
+      cairo_stroke(cr);
+      break;
+    case LegendMark::kGradient:
+    case LegendMark::kGradientCased:
+    case LegendMark::kGradientDashed: {
+      if (it.mark == LegendMark::kGradientDashed) {
+        const double dash[] = {7, 5};
+        cairo_set_dash(cr, dash, 2, 0);
+      } else if (it.mark == LegendMark::kGradientCased) {
+        // The optimal line is drawn with a dark casing; so is its legend swatch.
+        set_color(cr, palette::kInk, 0.9);
+        cairo_set_line_width(cr, it.width + 2.2);
+        cairo_move_to(cr, mx, row);
+        cairo_line_to(cr, mx + mw, row);
+        cairo_stroke(cr);
+      }
       auto pat = own_pattern(cairo_pattern_create_linear(mx, 0, mx + mw, 0), "legend gradient");
       for (int i = 0; i <= 8; ++i) {
         const Rgb c = colormap(i / 8.0);

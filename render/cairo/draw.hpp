@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace optiline::render {
@@ -16,17 +17,19 @@ struct Rgb {
 
 /** The plate palette: one meaning per colour across all plates. */
 namespace palette {
-inline constexpr Rgb kInk{0.12, 0.14, 0.17};        ///< text and axes
-inline constexpr Rgb kMuted{0.42, 0.45, 0.50};      ///< secondary text
-inline constexpr Rgb kGrid{0.89, 0.90, 0.92};       ///< grid lines
-inline constexpr Rgb kPanel{0.975, 0.98, 0.985};    ///< plot background
-inline constexpr Rgb kBest{0.80, 0.12, 0.16};       ///< the optimal / best answer
-inline constexpr Rgb kReference{0.12, 0.38, 0.75};  ///< the comparison (no-elimination) line
-inline constexpr Rgb kTrack{0.35, 0.38, 0.42};      ///< a flight track
-inline constexpr Rgb kAccent{0.95, 0.55, 0.10};     ///< highlights (closing gap, pruned)
-inline constexpr Rgb kGood{0.13, 0.55, 0.30};       ///< condition met
-inline constexpr Rgb kLeftPole{0.85, 0.10, 0.12};   ///< gate passed on the left (red)
-inline constexpr Rgb kRightPole{0.10, 0.30, 0.80};  ///< gate passed on the right (blue)
+inline constexpr Rgb kInk{0.12, 0.14, 0.17};         ///< text and axes
+inline constexpr Rgb kMuted{0.42, 0.45, 0.50};       ///< secondary text
+inline constexpr Rgb kGrid{0.89, 0.90, 0.92};        ///< grid lines
+inline constexpr Rgb kPanel{0.975, 0.98, 0.985};     ///< plot background
+inline constexpr Rgb kBest{0.80, 0.12, 0.16};        ///< the optimal / best answer
+inline constexpr Rgb kReference{0.12, 0.38, 0.75};   ///< the comparison (no-elimination) line
+inline constexpr Rgb kTrack{0.35, 0.38, 0.42};       ///< a flight track
+inline constexpr Rgb kAccent{0.95, 0.55, 0.10};      ///< highlights (closing gap, pruned) as marks
+inline constexpr Rgb kAccentText{0.70, 0.33, 0.02};  ///< the accent as text (5.0:1 on white)
+inline constexpr Rgb kGood{0.13, 0.55, 0.30};        ///< condition met, as marks
+inline constexpr Rgb kGoodText{0.08, 0.45, 0.22};    ///< condition met, as text (5.9:1 on white)
+inline constexpr Rgb kLeftPole{0.85, 0.10, 0.12};    ///< gate passed on the left (red)
+inline constexpr Rgb kRightPole{0.10, 0.30, 0.80};   ///< gate passed on the right (blue)
 }  // namespace palette
 
 /** Sets the source colour with an alpha. */
@@ -35,6 +38,11 @@ void set_color(cairo_t* cr, Rgb c, double alpha = 1.0);
 /** Colour of a value t in [0, 1] on the speed/altitude colour map (dark blue to dark red,
  *  perceptually ordered, legible on white). */
 Rgb colormap(double t);
+
+/** A rectangle in canvas pixels. */
+struct Frame {
+  double x = 0, y = 0, w = 0, h = 0;
+};
 
 /** Horizontal text alignment around the anchor. */
 enum class HAlign { kLeft, kCenter, kRight };
@@ -55,18 +63,17 @@ void draw_text(cairo_t* cr, double x, double y, const std::string& text, const T
 /** Advance width of the text in px. */
 double text_width(cairo_t* cr, const std::string& text, const TextStyle& style);
 
-/** Draws text on a white, slightly transparent box so it stays legible over data. */
-void draw_label(cairo_t* cr, double x, double y, const std::string& text, const TextStyle& style,
-                HAlign h = HAlign::kLeft, VAlign v = VAlign::kMiddle);
+/** Draws text on a white, slightly transparent box so it stays legible over data; returns the
+ *  box (x, y, w, h) it covered. Labels that describe a point go through LabelPlacer instead. */
+Frame draw_label(cairo_t* cr, double x, double y, const std::string& text, const TextStyle& style,
+                 HAlign h = HAlign::kLeft, VAlign v = VAlign::kMiddle);
+
+/** `text` shortened with an ellipsis to at most `max_w` px in `style`. */
+std::string fit_text(cairo_t* cr, const std::string& text, const TextStyle& style, double max_w);
 
 /** Fills the whole canvas white and draws the plate title and subtitle at the top. */
 void draw_plate_header(cairo_t* cr, int width_px, int height_px, const std::string& title,
                        const std::string& subtitle);
-
-/** A rectangle in canvas pixels. */
-struct Frame {
-  double x = 0, y = 0, w = 0, h = 0;
-};
 
 /** A data-to-pixel mapping for a plot frame (y up unless `y_down`). */
 struct Axes {
@@ -91,6 +98,12 @@ void nice_range(double& lo, double& hi, int target);
 /** Formats a number with `decimals` digits after the point ("-0" becomes "0"). */
 std::string fmt(double v, int decimals);
 
+/** The one duration format of plates and report: "h:mm:ss" ("n/a" when negative or NaN). */
+std::string duration_hms(double seconds);
+
+/** "HH:MM:SS" of an ISO 8601 time ("2022-07-16T12:34:56Z"); other text is returned as given. */
+std::string time_of_day(const std::string& iso);
+
 /** Decimals that show the step of `ticks` exactly (0 to 4). */
 int tick_decimals(const std::vector<double>& ticks);
 
@@ -108,11 +121,50 @@ struct AxesStyle {
 /** Draws panel, grid, frame, ticks, tick labels and axis labels. */
 void draw_axes(cairo_t* cr, const Axes& axes, const AxesStyle& style);
 
-/** Clips drawing to the axes frame (pair with cairo_restore). */
-void clip_to(cairo_t* cr, const Frame& f);
+/** Saves the Cairo state for one scope and restores it on exit (Mapnik's cairo_save_restore). */
+class SavedState {
+ public:
+  explicit SavedState(cairo_t* cr);
+  ~SavedState();
+  SavedState(const SavedState&) = delete;
+  SavedState& operator=(const SavedState&) = delete;
 
-/** How a legend entry is drawn. */
-enum class LegendMark { kLine, kDashed, kDot, kBox, kHollowBox, kGradient };
+ private:
+  cairo_t* cr_;
+};
+
+/** Clips drawing to a frame for one scope; the previous clip comes back on exit. */
+class ClipTo {
+ public:
+  ClipTo(cairo_t* cr, const Frame& f);
+
+ private:
+  SavedState saved_;
+};
+
+/** How a mark (and its legend entry) is drawn. */
+enum class LegendMark {
+  kLine,
+  kDashed,
+  kDot,
+  kBox,
+  kHollowBox,
+  kGradient,
+  kGradientCased,   ///< line in the colour map with a dark casing (the optimal ski line)
+  kGradientDashed,  ///< dashed line in the colour map (a second line coloured by value)
+  kChequer,         ///< black-and-white chequered bar (a finish line)
+  kSquare,          ///< filled square marker
+  kTriangleUp,      ///< filled triangle pointing up (take-off)
+  kTriangleDown,    ///< filled triangle pointing down (landing)
+};
+
+/** One kind of mark on a plate: the plate draws it and its legend entry from this one object,
+ *  so the two cannot disagree. */
+struct MarkStyle {
+  Rgb color;
+  LegendMark mark = LegendMark::kLine;
+  double width = 2.5;  ///< line width, or marker radius, px
+};
 
 /** One legend entry. */
 struct LegendItem {
@@ -120,7 +172,20 @@ struct LegendItem {
   Rgb color;
   LegendMark mark = LegendMark::kLine;
   double width = 2.5;  ///< line width or dot radius, px
+  LegendItem() = default;
+  LegendItem(std::string l, Rgb c, LegendMark m, double w)
+      : label(std::move(l)), color(c), mark(m), width(w) {}
+  /** The entry of a mark style. */
+  LegendItem(std::string l, const MarkStyle& s)
+      : label(std::move(l)), color(s.color), mark(s.mark), width(s.width) {}
 };
+
+/** Draws a point marker (kDot, kSquare, kTriangleUp, kTriangleDown) centred at (x, y), filled
+ *  in the style's colour with a white rim. */
+void draw_marker(cairo_t* cr, double x, double y, const MarkStyle& style);
+
+/** Sets colour, width and dash of a line mark (kLine, kDashed) before a stroke. */
+void use_line_style(cairo_t* cr, const MarkStyle& style, double alpha = 1.0);
 
 /** Draws a legend box with its top-left corner at (x, y); returns its height in px. When
  *  `right_align` is set, x is the box's right edge. */

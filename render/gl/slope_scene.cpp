@@ -7,6 +7,7 @@
 
 #include "render/cairo/cairo_handles.hpp"
 #include "render/cairo/draw.hpp"
+#include "render/cairo/label_placer.hpp"
 #include "render/gl/scene.hpp"
 #include "render/ski_plates.hpp"
 
@@ -16,6 +17,8 @@ namespace {
 using gl::Vec3;
 constexpr int kSupersample = 2;
 constexpr double kHeaderPx = 72;
+/** Width of the side panel (colour bar, legend) to the right of the 3-D view, px. */
+constexpr int kSidePanelPx = 290;
 
 /** Slope-plane coordinates (x across, y down the fall line, m) to world (z up). */
 struct SlopeFrame {
@@ -230,7 +233,8 @@ void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, i
   SurfacePtr img(gl::to_cairo_surface(view.image));
   cairo_set_source_surface(cr, img.get(), 0, kHeaderPx);
   cairo_paint(cr);
-  // Labels where GL drew the pole tops.
+  // Labels where GL drew the pole tops (a gate number with no free room is left out).
+  LabelPlacer labels(cr, {0, kHeaderPx, w - static_cast<double>(kSidePanelPx), h - kHeaderPx});
   for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
     const auto& g = r.course.gates[gi];
     SlopeFrame f;
@@ -242,24 +246,28 @@ void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, i
         Vec3{0, 0, 2.5 * std::max(1.0, std::abs(r.course.finish_y - r.course.start_y) / 150)};
     double px = 0, py = 0;
     if (view.camera.project(top, px, py)) {
-      draw_label(cr, px, py + kHeaderPx - 4, "G" + std::to_string(gi + 1),
-                 {11, true, pass_color(g.pass)}, HAlign::kCenter, VAlign::kBottom);
+      labels.add("G" + std::to_string(gi + 1), {11, true, pass_color(g.pass)}, px, py + kHeaderPx,
+                 4, LabelPlacer::kNorth, true);
     }
   }
+  labels.draw();
   double v_min = 0, v_max = 0;
   for (const auto* line : {&r.line, &r.no_elimination.line}) {
     for (const auto& n : *line) v_max = std::max({v_max, n.v_mps, arrival_speed(n)});
   }
   nice_range(v_min, v_max, 5);
-  draw_colorbar(cr, {w - 250.0, 120, 18, 200}, v_min, v_max, "speed (m/s)");
+  const double sx = w - kSidePanelPx + 24.0;
+  draw_colorbar(cr, {sx + 8, 120, 18, 200}, v_min * 3.6, v_max * 3.6, "speed (km/h)");
   std::vector<LegendItem> items = {
-      {"optimal line", palette::kInk, LegendMark::kLine, 4},
-      {"no elimination", palette::kMuted, LegendMark::kDashed, 2.4},
+      {"optimal line", palette::kInk, LegendMark::kGradientCased, 4},
+      {"ideal line ignoring turn losses", palette::kMuted, LegendMark::kGradientDashed, 2.4},
       {"pole, pass left", palette::kLeftPole, LegendMark::kDot, 5},
       {"pole, pass right", palette::kRightPole, LegendMark::kDot, 5},
       {"start", palette::kGood, LegendMark::kDot, 5},
   };
-  draw_legend(cr, w - 260.0, 350, items);
+  draw_legend(cr, sx, 350, items);
+  draw_text(cr, sx, 350 + legend_size(cr, items).h + 22, "ideal line: a lower bound, not skiable",
+            {11.5, false, palette::kMuted});
 }
 
 }  // namespace
@@ -281,8 +289,9 @@ Plate slope_3d_plate(std::shared_ptr<const model::SkiResult> result, const std::
         for (const auto& n : *line) v_max = std::max({v_max, n.v_mps, arrival_speed(n)});
       }
       nice_range(v_min, v_max, 5);
-      *cache = std::make_unique<SlopeView>(render_view(
-          *result, kSkiSlope3dW, kSkiSlope3dH - static_cast<int>(kHeaderPx), v_min, v_max));
+      *cache = std::make_unique<SlopeView>(render_view(*result, kSkiSlope3dW - kSidePanelPx,
+                                                       kSkiSlope3dH - static_cast<int>(kHeaderPx),
+                                                       v_min, v_max));
     }
     draw_slope(cr, *result, **cache, kSkiSlope3dW, kSkiSlope3dH);
   };

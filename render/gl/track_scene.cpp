@@ -7,6 +7,7 @@
 
 #include "render/cairo/cairo_handles.hpp"
 #include "render/cairo/draw.hpp"
+#include "render/cairo/label_placer.hpp"
 #include "render/gl/scene.hpp"
 #include "render/local_projection.hpp"
 #include "render/xc_plates.hpp"
@@ -17,6 +18,9 @@ namespace {
 using gl::Vec3;
 constexpr int kSupersample = 2;
 constexpr double kHeaderPx = 72;
+/** Width of the side panel (colour bar, legend) to the right of the 3-D view, px: the legend
+ *  never covers the scene. */
+constexpr int kSidePanelPx = 290;
 
 /** Flight geometry in world units: km east, km north, exaggerated km up. */
 struct TrackWorld {
@@ -204,17 +208,29 @@ void draw_track_plate(cairo_t* cr, const model::XcScore& s, const TrackView& vie
   cairo_set_source_surface(cr, img.get(), 0, kHeaderPx);
   cairo_paint(cr);
   const auto& b = s.best;
+  LabelPlacer labels(cr, {0, kHeaderPx, w - static_cast<double>(kSidePanelPx), h - kHeaderPx});
+  {
+    // The projected track, so the turnpoint labels keep off it.
+    std::vector<double> xs, ys;
+    for (std::size_t i = 0; i < std::min(s.track.lat.size(), s.track.alt_m.size()); ++i) {
+      double x = 0, y = 0;
+      if (view.camera.project(W.at(s.track.lat[i], s.track.lon[i], s.track.alt_m[i]), x, y)) {
+        xs.push_back(x), ys.push_back(y + kHeaderPx);
+      }
+    }
+    labels.avoid_line(xs, ys, 1.5);
+  }
   if (b.found) {
     for (std::size_t i = 0; i < b.turnpoints.size(); ++i) {
       const auto& p = b.turnpoints[i];
       double x = 0, y = 0;
       if (view.camera.project(W.at(p.lat, p.lon, p.alt_m), x, y)) {
-        draw_label(cr, x, y + kHeaderPx - 12,
-                   "TP" + std::to_string(i + 1) + " " + fmt(p.alt_m, 0) + " m",
-                   {11.5, true, palette::kBest}, HAlign::kCenter, VAlign::kBottom);
+        labels.add("TP" + std::to_string(i + 1) + " " + fmt(p.alt_m, 0) + " m",
+                   {11.5, true, palette::kBest}, x, y + kHeaderPx, 8, LabelPlacer::kNorth);
       }
     }
   }
+  labels.draw();
   // North arrow on the ground: from a point near the near corner, 1 grid step north.
   {
     const double step = grid_step_km(std::max(W.x_hi - W.x_lo, W.y_hi - W.y_lo));
@@ -238,8 +254,9 @@ void draw_track_plate(cairo_t* cr, const model::XcScore& s, const TrackView& vie
                 VAlign::kMiddle);
     }
   }
-  draw_colorbar(cr, {w - 250.0, 120, 18, 200}, W.alt_lo, W.alt_hi, "altitude (m)");
-  draw_legend(cr, w - 260.0, 350,
+  const double sx = w - kSidePanelPx + 24.0;
+  draw_colorbar(cr, {sx + 8, 120, 18, 200}, W.alt_lo, W.alt_hi, "altitude (m)");
+  draw_legend(cr, sx, 350,
               {{"track (by altitude)", palette::kTrack, LegendMark::kGradient, 3},
                {"curtain to the ground", {0.55, 0.68, 0.85}, LegendMark::kBox, 1},
                {"ground track", {0.55, 0.58, 0.55}, LegendMark::kLine, 1.2},
@@ -262,8 +279,8 @@ Plate track_3d_plate(std::shared_ptr<const model::XcScore> score, const std::str
   p.height_px = kXcTrack3dH;
   p.draw = [score, cache](cairo_t* cr) {
     if (!*cache) {
-      *cache = std::make_unique<TrackView>(
-          render_view(*score, kXcTrack3dW, kXcTrack3dH - static_cast<int>(kHeaderPx)));
+      *cache = std::make_unique<TrackView>(render_view(*score, kXcTrack3dW - kSidePanelPx,
+                                                       kXcTrack3dH - static_cast<int>(kHeaderPx)));
     }
     draw_track_plate(cr, *score, **cache, kXcTrack3dW, kXcTrack3dH);
   };

@@ -18,6 +18,7 @@
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
 #include "core/log.hpp"
+#include "render/cairo/draw.hpp"
 #include "render/plate.hpp"
 #include "render/ski_plates.hpp"
 #include "render/xc_plates.hpp"
@@ -56,20 +57,8 @@ Data list() { return Data(Data::type::list); }
 
 Data flag(bool b) { return Data(b ? Data::type::bool_true : Data::type::bool_false); }
 
-std::string duration_hms(double s) {
-  if (!(s >= 0)) return "n/a";
-  const auto total = static_cast<long long>(std::llround(s));
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%lld:%02lld:%02lld", total / 3600, (total / 60) % 60, total % 60);
-  return buf;
-}
-
-std::string time_of(const std::string& iso) {
-  // "2022-07-16T12:34:56Z" -> "12:34:56"; anything else is shown as given.
-  const auto t = iso.find('T');
-  if (t != std::string::npos && iso.size() >= t + 9) return iso.substr(t + 1, 8);
-  return iso;
-}
+using render::duration_hms;
+using render::time_of_day;
 
 std::string latlon(double lat, double lon) {
   return num(std::abs(lat), 5) + (lat >= 0 ? "° N " : "° S ") + num(std::abs(lon), 5) +
@@ -211,7 +200,7 @@ Data point_row(const std::string& label, const model::XcPoint& p) {
   row.set("label", label);
   row.set("position", latlon(p.lat, p.lon));
   row.set("alt", num(p.alt_m, 0));
-  row.set("time", time_of(p.time_utc));
+  row.set("time", time_of_day(p.time_utc));
   row.set("fix", std::to_string(p.fix));
   row.set("line", std::to_string(p.igc_line));
   return row;
@@ -283,10 +272,10 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   Data flight = list();
   flight.push_back(fact("IGC file", s.file.empty() ? source : s.file));
   flight.push_back(fact("glider", s.glider));
-  flight.push_back(fact("take-off", time_of(st.takeoff.time_utc) + " UTC, " +
+  flight.push_back(fact("take-off", time_of_day(st.takeoff.time_utc) + " UTC, " +
                                         latlon(st.takeoff.lat, st.takeoff.lon) + ", " +
                                         num(st.takeoff.alt_m, 0) + " m"));
-  flight.push_back(fact("landing", time_of(st.landing.time_utc) + " UTC, " +
+  flight.push_back(fact("landing", time_of_day(st.landing.time_utc) + " UTC, " +
                                        latlon(st.landing.lat, st.landing.lon) + ", " +
                                        num(st.landing.alt_m, 0) + " m"));
   flight.push_back(fact("duration", duration_hms(st.duration_s)));
