@@ -21,8 +21,14 @@ LocalProjection LocalProjection::centred_on(const std::vector<double>& lat_deg,
                                             const std::vector<double>& lon_deg) {
   if (lat_deg.empty() || lon_deg.empty()) return {0, 0};
   const auto [la0, la1] = std::minmax_element(lat_deg.begin(), lat_deg.end());
-  const auto [lo0, lo1] = std::minmax_element(lon_deg.begin(), lon_deg.end());
-  return {0.5 * (*la0 + *la1), 0.5 * (*lo0 + *lo1)};
+  // Longitudes as offsets from the first one, in (-180, 180]: a track across the antimeridian
+  // (179.9° E to 179.9° W) spans 0.2°, not 359.8°.
+  double d0 = 0, d1 = 0;
+  for (double lon : lon_deg) {
+    const double d = std::remainder(lon - lon_deg.front(), 360.0);
+    d0 = std::min(d0, d), d1 = std::max(d1, d);
+  }
+  return {0.5 * (*la0 + *la1), std::remainder(lon_deg.front() + 0.5 * (d0 + d1), 360.0)};
 }
 
 void LocalProjection::forward(double lat_deg, double lon_deg, double& x_km, double& y_km) const {

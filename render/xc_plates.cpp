@@ -155,7 +155,8 @@ void draw_graticule(cairo_t* cr, const MapView& v, const XcScore& s, LabelPlacer
     double x = 0, y = 0;
     v.to_px(la, lon_c, x, y);
     (void)x;
-    if (y > v.frame.y + 10 && y < v.frame.y + v.frame.h - 10) {
+    // Above the scale-bar box in the lower left.
+    if (y > v.frame.y + 10 && y < v.frame.y + v.frame.h - 72) {
       labels.reserve(
           box_of(draw_label(cr, v.frame.x + 4, y, fmt(std::abs(la), ld) + (la >= 0 ? "° N" : "° S"),
                             st, HAlign::kLeft, VAlign::kMiddle)));

@@ -13,3 +13,5 @@ add_custom_target(bless-goldens
   DEPENDS render_golden_test
   COMMENT "Re-blessing golden images in tests/render/goldens (review the diff before committing)"
   USES_TERMINAL)
+optiline_test(render_label_layout_test LABELS unit SOURCES label_layout_test.cpp
+              DEPS optiline_render optiline_report)
