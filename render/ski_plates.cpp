@@ -290,7 +290,7 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   const double key_y =
       std::min(height_px - kKeyH + 6, strips.back().axes.frame.y + strips.back().axes.frame.h + 66);
   draw_colorbar_h(cr, {area.x, key_y + 22, 300, 14}, v_min, v_max, "speed along both lines (km/h)");
-  const std::vector<LegendItem> lines = {
+  std::vector<LegendItem> lines = {
       {"optimal line " + seconds(r.time_s), palette::kInk, LegendMark::kGradientCased, 4},
       {std::string(kIdealShort) + " " + seconds(r.no_elimination.time_s), palette::kMuted,
        LegendMark::kGradientDashed, 2.4},
@@ -300,6 +300,8 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
        1.6},
       {"start", palette::kGood, LegendMark::kDot, 5},
   };
+  // The legend lists only what is drawn: no optimal line when none is feasible.
+  if (!r.time_s) lines.erase(lines.begin());
   const std::vector<LegendItem> gates = {
       {"pole, pass on its left", palette::kLeftPole, LegendMark::kDot, 5},
       {"pole, pass on its right", palette::kRightPole, LegendMark::kDot, 5},
