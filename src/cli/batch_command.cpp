@@ -1,0 +1,529 @@
+// `optiline batch xc|ski INPUT... -o DIR` and `optiline batch merge DIR... -o OUT`: many flights
+// or courses in one process, each in a forked worker (src/batch), one summary for all of them.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "batch/batch_input.hpp"
+#include "batch/content_hash.hpp"
+#include "batch/shard.hpp"
+#include "batch/summary.hpp"
+#include "batch/worker_pool.hpp"
+#include "cli/command.hpp"
+#include "core/atomic_file.hpp"
+#include "core/embedded.hpp"
+#include "core/errors.hpp"
+#include "core/log.hpp"
+#include "report/html_report.hpp"
+#include "ski/course.hpp"
+#include "ski/optimizer.hpp"
+#include "xc/flight.hpp"
+#include "xc/rules.hpp"
+#include "xc/scorer.hpp"
+
+OPTILINE_DECLARE_EMBEDDED(examples)
+
+namespace optiline::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Row = nlohmann::ordered_json;
+using batch::BatchItem;
+
+constexpr std::size_t kMaxInputBytes = 512u << 20;
+
+/** Options every batch kind shares. */
+struct BatchArgs {
+  std::vector<std::string> inputs;
+  std::string output;
+  int jobs = 0;
+  std::string shard;
+  bool reports = false;
+  bool no_timings = false;
+  bool force = false;
+};
+
+void add_common_options(CLI::App& app, BatchArgs& a, const std::string& what) {
+  app.add_option("INPUT", a.inputs, what)->required();
+  app.add_option("-o,--output", a.output, "output folder")->required();
+  app.add_option("-j,--jobs", a.jobs, "worker processes (default: the number of cores)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--shard", a.shard,
+                 "work on shard I of N only (I/N, 1-based): a balanced subset that every machine "
+                 "given the same INPUTs picks alike; `optiline batch merge` joins the shards");
+  app.add_flag("--reports", a.reports, "also write an HTML report per item (reports/ID/)");
+  app.add_flag("--no-timings", a.no_timings,
+               "leave measured times out (ms column empty), so summaries are byte-identical");
+  app.add_flag("--force", a.force, "recompute items whose outputs are up to date");
+}
+
+int default_jobs() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(n);
+}
+
+double elapsed_ms(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/** What a kind of batch does with one item. */
+struct BatchKind {
+  std::string name;                  ///< "xc" | "ski"
+  std::string extension;             ///< input files, e.g. ".igc"
+  std::vector<std::string> columns;  ///< summary.csv columns
+  /** The row of an item that fails before or while working (every column present). */
+  std::function<Row(const BatchItem&, const std::string& error)> error_row;
+  /** The up-to-date key of an item given its bytes' SHA-256 ("" : the item cannot be keyed). */
+  std::function<std::string(const BatchItem&, const std::string& sha256)> key;
+  /** Works on an item whose bytes are `text` (in a worker); returns its row. */
+  std::function<Row(const BatchItem&, const std::string& text)> work;
+  /** Runs once in the parent over the whole batch before any worker starts (may be empty). */
+  std::function<void(const std::vector<BatchItem>&)> prepare;
+};
+
+Row base_row(const BatchItem& item) {
+  Row r;
+  r["index"] = item.index;
+  r["id"] = item.id;
+  r["file"] = item.file;
+  return r;
+}
+
+/** The bytes of an input (a file or embedded:NAME). */
+std::string read_input(const std::string& file) {
+  if (file.rfind("embedded:", 0) == 0) {
+    auto f = core::find_embedded(embedded::examples(), file.substr(9));
+    if (!f) f = core::find_embedded(embedded::examples(), file.substr(9) + ".json");
+    if (!f) throw core::InputError(file, "no embedded example of that name");
+    return std::string(f->data);
+  }
+  return core::read_file(file, kMaxInputBytes);
+}
+
+/** Removes an item's outputs (a failed item must not leave a stale result behind). */
+void remove_outputs(const fs::path& dir, const std::string& kind, const std::string& id) {
+  std::error_code ec;
+  fs::remove(dir / batch::results_folder(kind) / (id + ".json"), ec);
+  fs::remove(dir / batch::results_folder(kind) / (id + ".row.json"), ec);
+  fs::remove_all(dir / "reports" / id, ec);
+}
+
+/** Runs a batch of `kind` over `a`'s inputs; returns the exit code. */
+int run_batch(const BatchArgs& a, const BatchKind& kind) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<BatchItem> all = batch::expand_inputs(a.inputs, kind.extension);
+  if (all.empty()) {
+    throw core::InputError("INPUT", "no " + kind.extension + " files found in the inputs");
+  }
+  const batch::Shard shard =
+      a.shard.empty() ? batch::Shard{} : batch::parse_shard(a.shard, "--shard");
+  const std::vector<BatchItem> items = batch::select_shard(all, shard);
+  if (kind.prepare) kind.prepare(items);
+  const fs::path dir(a.output);
+  const fs::path results = dir / batch::results_folder(kind.name);
+  std::error_code ec;
+  fs::create_directories(results, ec);
+  if (ec) throw core::OutputError(results.string() + ": cannot create the folder: " + ec.message());
+
+  std::vector<Row> rows(items.size());
+  std::vector<std::size_t> tasks;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    if (!items[k].error.empty()) {
+      rows[k] = kind.error_row(items[k], items[k].error);
+      remove_outputs(dir, kind.name, items[k].id);
+    } else {
+      tasks.push_back(k);
+    }
+  }
+
+  // In the worker: resume if the stored row's key matches, else work and store row + key.
+  auto work = [&](std::size_t t) -> std::string {
+    const BatchItem& item = items[tasks[t]];
+    const auto w0 = std::chrono::steady_clock::now();
+    nlohmann::ordered_json out;
+    try {
+      const std::string text = read_input(item.file);
+      const std::string sha = batch::sha256_hex(text);
+      const std::string key = kind.key(item, sha);
+      const fs::path row_file = results / (item.id + ".row.json");
+      if (!a.force && fs::exists(row_file) && fs::exists(results / (item.id + ".json")) &&
+          (!a.reports || fs::exists(dir / "reports" / item.id / "report.html"))) {
+        try {
+          auto stored = nlohmann::ordered_json::parse(core::read_file(row_file, 1u << 20));
+          if (stored.at("key") == key && stored.at("row").at("status") != "error") {
+            out["row"] = stored.at("row");
+            out["resumed"] = true;
+            return out.dump();
+          }
+        } catch (const std::exception&) {
+          // an unreadable row file is not up to date: recompute
+        }
+      }
+      Row row = kind.work(item, text);
+      row["ms"] = a.no_timings ? Row() : Row(std::round(elapsed_ms(w0) * 10) / 10);
+      row["input_sha256"] = sha;
+      row["report"] = a.reports;
+      nlohmann::ordered_json stored;
+      stored["key"] = key;
+      stored["row"] = row;
+      core::write_file_atomic(row_file, stored.dump(1) + "\n");
+      out["row"] = row;
+    } catch (const core::InputError& e) {
+      out["row"] = kind.error_row(item, e.what());
+    } catch (const core::DeviceError& e) {
+      out["row"] = kind.error_row(item, std::string("device error: ") + e.what());
+    } catch (const core::OutputError& e) {
+      out["row"] = kind.error_row(item, std::string("output error: ") + e.what());
+    }
+    out["resumed"] = false;
+    return out.dump();
+  };
+
+  std::size_t done_count = 0, resumed = 0;
+  long peak_rss_kib = 0;
+  core::Progress progress(kind.name == "xc" ? "scoring flights" : "solving courses", tasks.size());
+  batch::run_workers(
+      tasks.size(), a.jobs > 0 ? a.jobs : default_jobs(), work,
+      [&](std::size_t t, const batch::TaskOutcome& o) {
+        const BatchItem& item = items[tasks[t]];
+        Row& row = rows[tasks[t]];
+        peak_rss_kib = std::max(peak_rss_kib, o.max_rss_kib);
+        if (o.ok) {
+          try {
+            auto out = nlohmann::ordered_json::parse(o.output);
+            row = out.at("row");
+            if (out.at("resumed").get<bool>()) ++resumed;
+            if (a.no_timings) row["ms"] = nullptr;
+          } catch (const std::exception& e) {
+            row = kind.error_row(item, std::string("internal error: bad worker output: ") +
+                                           e.what());
+          }
+        } else {
+          row = kind.error_row(item, o.output);
+        }
+        if (row.value("status", "") == "error") remove_outputs(dir, kind.name, item.id);
+        progress.update(++done_count);
+      });
+
+  batch::Summary s;
+  s.kind = kind.name;
+  s.columns = kind.columns;
+  s.rows = std::move(rows);
+  s.inputs = all.size();
+  if (shard.count > 1) s.shard = a.shard;
+  batch::write_summary(dir, s);
+  const std::size_t failed = batch::failed_rows(s);
+  const double wall_s = elapsed_ms(t0) / 1000;
+  std::printf(
+      "%s: %zu %s (%zu up to date, %zu failed) in %.2f s, %.1f per second, %d workers, peak "
+      "worker memory %.1f MiB; wrote %s\n",
+      a.output.c_str(), s.rows.size(), kind.name == "xc" ? "flights" : "courses", resumed, failed,
+      wall_s, wall_s > 0 ? static_cast<double>(s.rows.size()) / wall_s : 0.0,
+      a.jobs > 0 ? a.jobs : default_jobs(), static_cast<double>(peak_rss_kib) / 1024,
+      (dir / "summary.csv").string().c_str());
+  return failed == 0 ? 0 : static_cast<int>(core::ExitCode::kNegative);
+}
+
+// ---- xc ----
+
+struct XcBatchArgs {
+  BatchArgs common;
+  std::string rules = "xcontest";
+  double max_time_s = 0;
+  long long max_nodes = 0;
+  std::size_t max_memory_mb = 1024;
+  bool all_types = false;
+};
+
+/** A rule set loaded once in the parent (workers inherit it), with its identity for keys. */
+struct LoadedRules {
+  xc::RuleSet rules;
+  std::string key;    ///< changes when the rules' content or the optiline version changes
+  std::string error;  ///< why the name could not be loaded
+};
+
+BatchKind xc_kind(const XcBatchArgs& a, const std::shared_ptr<std::map<std::string, LoadedRules>>&
+                                             loaded) {
+  BatchKind k;
+  k.name = "xc";
+  k.extension = ".igc";
+  k.columns = {"file", "pilot", "rules", "best_type", "score",
+               "status", "diagnostics", "ms", "error"};
+  auto rules_name = [a](const BatchItem& item) {
+    return item.rules.empty() ? a.rules : item.rules;
+  };
+  k.error_row = [rules_name](const BatchItem& item, const std::string& error) {
+    Row r = base_row(item);
+    r["pilot"] = item.pilot.empty() ? Row() : Row(item.pilot);
+    r["rules"] = rules_name(item);
+    r["best_type"] = nullptr;
+    r["score"] = nullptr;
+    r["status"] = "error";
+    r["diagnostics"] = nullptr;
+    r["ms"] = nullptr;
+    r["error"] = error;
+    r["input_sha256"] = nullptr;
+    r["report"] = false;
+    return r;
+  };
+  k.key = [a, loaded, rules_name](const BatchItem& item, const std::string& sha) {
+    const LoadedRules& lr = loaded->at(rules_name(item));
+    return sha + "|" + lr.key + "|" OPTILINE_VERSION "|" + std::to_string(a.max_time_s) + "|" +
+           std::to_string(a.max_nodes) + "|" + std::to_string(a.max_memory_mb) + "|" +
+           (a.all_types ? "all" : "best") + "|" + (a.common.reports ? "reports" : "") + "|" +
+           item.pilot;
+  };
+  k.work = [a, loaded, rules_name](const BatchItem& item, const std::string& text) {
+    const LoadedRules& lr = loaded->at(rules_name(item));
+    if (!lr.error.empty()) throw core::InputError("", lr.error);
+    const xc::IgcFile igc = xc::parse_igc(text, item.file);
+    xc::ScoreOptions o;
+    o.max_time_s = a.max_time_s;
+    o.max_nodes = a.max_nodes;
+    o.max_memory_mb = a.max_memory_mb;
+    o.prove_all_types = a.all_types || a.common.reports;
+    o.trace_search = a.common.reports;  // the report's tree plate needs it
+    const model::XcScore score = xc::score_flight(igc, lr.rules, o);
+    const fs::path dir(a.common.output);
+    core::write_file_atomic(dir / "flights" / (item.id + ".json"),
+                            nlohmann::json(score).dump(1) + "\n");
+    if (a.common.reports) {
+      report::ReportOptions ro;
+      ro.title = "optiline: " + item.file;
+      ro.date = report::report_date("");
+      ro.progress = false;
+      ro.timings = !a.common.no_timings;
+      report::write_report({{item.file, score}}, dir / "reports" / item.id, ro);
+    }
+    Row r = base_row(item);
+    r["pilot"] = item.pilot.empty() ? score.pilot : item.pilot;
+    r["rules"] = score.rules.name;
+    r["best_type"] = score.best.found ? Row(score.best.type) : Row();
+    r["score"] = score.best.found ? score.best.score : 0.0;
+    r["status"] = score.status;
+    r["diagnostics"] = score.diagnostics.size();
+    r["ms"] = nullptr;
+    r["error"] = nullptr;
+    return r;
+  };
+  return k;
+}
+
+CommandRun configure_xc(CLI::App& app) {
+  auto a = std::make_shared<XcBatchArgs>();
+  add_common_options(app, a->common,
+                     "IGC file, folder (every *.igc below it) or manifest CSV "
+                     "(file,pilot,rules,claim)");
+  app.add_option("--rules", a->rules, "rule set for inputs whose manifest row names none")
+      ->default_str("xcontest");
+  app.add_option("--max-time", a->max_time_s, "stop each search after S seconds (status limit)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--max-memory", a->max_memory_mb,
+                 "stop a search when its queue would pass this many MiB (status limit; 0: none)")
+      ->default_str("1024");
+  app.add_option("--max-nodes", a->max_nodes, "stop each search after N expanded nodes")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--all-types", a->all_types, "prove every flight type's optimum");
+  return [a]() {
+    // Each rule set is loaded once, here; the workers inherit it. A bad --rules is a bad
+    // argument; a bad rules field of a manifest row fails that row only.
+    auto loaded = std::make_shared<std::map<std::string, LoadedRules>>();
+    BatchKind kind = xc_kind(*a, loaded);
+    kind.prepare = [a, loaded](const std::vector<BatchItem>& items) {
+      std::set<std::string> names{a->rules};
+      for (const auto& item : items) {
+        if (!item.rules.empty()) names.insert(item.rules);
+      }
+      for (const std::string& name : names) {
+        LoadedRules lr;
+        try {
+          lr.rules = xc::load_rules(name);
+          lr.key = lr.rules.origin + "|" + lr.rules.version;
+          if (lr.rules.origin.rfind("builtin:", 0) != 0) {
+            lr.key += "|" + batch::sha256_hex(core::read_file(name, kMaxInputBytes));
+          }
+        } catch (const core::InputError& e) {
+          if (name == a->rules) throw;
+          lr.error = e.what();
+        }
+        loaded->emplace(name, std::move(lr));
+      }
+    };
+    return run_batch(a->common, kind);
+  };
+}
+
+// ---- ski ----
+
+struct SkiBatchArgs {
+  BatchArgs common;
+  std::string backend = "auto";
+  int columns = 0;
+};
+
+double max_speed_mps(const model::SkiResult& r) {
+  double v = 0;
+  for (const auto& n : r.line) v = std::max({v, n.v_mps, n.v_in_mps});
+  return v;
+}
+
+BatchKind ski_kind(const SkiBatchArgs& a) {
+  BatchKind k;
+  k.name = "ski";
+  k.extension = ".json";
+  k.columns = {"file", "course", "time_s", "max_speed_mps", "columns", "backend",
+               "status", "ms", "error"};
+  k.error_row = [](const BatchItem& item, const std::string& error) {
+    Row r = base_row(item);
+    r["course"] = nullptr;
+    r["time_s"] = nullptr;
+    r["max_speed_mps"] = nullptr;
+    r["columns"] = nullptr;
+    r["backend"] = nullptr;
+    r["status"] = "error";
+    r["ms"] = nullptr;
+    r["error"] = error;
+    r["input_sha256"] = nullptr;
+    r["report"] = false;
+    return r;
+  };
+  k.key = [a](const BatchItem&, const std::string& sha) {
+    return sha + "|" OPTILINE_VERSION "|" + a.backend + "|" + std::to_string(a.columns) + "|" +
+           (a.common.reports ? "reports" : "");
+  };
+  k.work = [a](const BatchItem& item, const std::string& text) {
+    const ski::Course course = ski::parse_course(text, item.file);
+    ski::SolveOptions o;
+    o.backend = a.backend;
+    if (a.columns > 0) o.columns = a.columns;
+    o.progress = false;
+    const model::SkiResult res = ski::solve_course(course, o);
+    const fs::path dir(a.common.output);
+    core::write_file_atomic(dir / "courses" / (item.id + ".json"),
+                            nlohmann::json(res).dump(1) + "\n");
+    if (a.common.reports) {
+      report::ReportOptions ro;
+      ro.title = "optiline: " + course.name;
+      ro.date = report::report_date("");
+      ro.progress = false;
+      ro.timings = !a.common.no_timings;
+      report::write_report({{item.file, res}}, dir / "reports" / item.id, ro);
+    }
+    Row r = base_row(item);
+    r["course"] = course.name;
+    r["time_s"] = res.time_s ? Row(*res.time_s) : Row();
+    r["max_speed_mps"] = res.time_s ? Row(max_speed_mps(res)) : Row();
+    r["columns"] = res.mesh.columns;
+    r["backend"] = res.backend.used;
+    r["status"] = res.time_s ? "solved" : "infeasible";
+    r["ms"] = nullptr;
+    r["error"] = nullptr;
+    return r;
+  };
+  return k;
+}
+
+CommandRun configure_ski(CLI::App& app) {
+  auto a = std::make_shared<SkiBatchArgs>();
+  add_common_options(app, a->common,
+                     "course JSON, folder (every *.json below it), manifest CSV (file column) or "
+                     "embedded:NAME");
+  app.add_option("--backend", a->backend, "serial | opencl | auto")->default_str("auto");
+  app.add_option("--columns", a->columns, "nodes per row (default: each course's)")
+      ->check(CLI::PositiveNumber);
+  return [a]() { return run_batch(a->common, ski_kind(*a)); };
+}
+
+// ---- merge ----
+
+struct MergeArgs {
+  std::vector<std::string> dirs;
+  std::string output;
+};
+
+CommandRun configure_merge(CLI::App& app) {
+  auto a = std::make_shared<MergeArgs>();
+  app.add_option("DIR", a->dirs, "batch output folders (shards) to merge")->required();
+  app.add_option("-o,--output", a->output, "folder for the merged summary and index")
+      ->required();
+  return [a]() {
+    batch::Summary merged;
+    std::vector<std::pair<Row, std::string>> rows;  // row, its folder relative to the output
+    const fs::path out_abs = fs::absolute(a->output).lexically_normal();
+    for (std::size_t d = 0; d < a->dirs.size(); ++d) {
+      const batch::Summary s = batch::read_summary(a->dirs[d]);
+      const std::string name = (fs::path(a->dirs[d]) / "summary.json").string();
+      if (d == 0) {
+        merged.kind = s.kind;
+        merged.columns = s.columns;
+        merged.inputs = s.inputs;
+      } else if (s.kind != merged.kind || s.columns != merged.columns ||
+                 s.inputs != merged.inputs) {
+        throw core::InputError(name, "a different batch (kind, columns or input count) from " +
+                                         a->dirs[0] + "/summary.json");
+      }
+      std::string rel = fs::absolute(a->dirs[d]).lexically_normal().lexically_relative(out_abs)
+                            .generic_string();
+      if (rel == ".") rel.clear();
+      for (const auto& r : s.rows) rows.emplace_back(r, rel);
+    }
+    std::stable_sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) {
+      return x.first.at("index").template get<std::size_t>() <
+             y.first.at("index").template get<std::size_t>();
+    });
+    std::vector<std::string> row_dirs;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      if (k > 0 && rows[k].first.at("index") == rows[k - 1].first.at("index")) {
+        throw core::InputError("DIR", "input " + rows[k].first.at("file").get<std::string>() +
+                                          " appears in two of the merged folders");
+      }
+      merged.rows.push_back(rows[k].first);
+      row_dirs.push_back(rows[k].second);
+    }
+    std::error_code ec;
+    fs::create_directories(a->output, ec);
+    if (ec) throw core::OutputError(a->output + ": cannot create the folder: " + ec.message());
+    batch::write_summary(a->output, merged, row_dirs);
+    const std::size_t failed = batch::failed_rows(merged);
+    const std::size_t missing = merged.inputs - std::min(merged.inputs, merged.rows.size());
+    if (missing > 0) {
+      core::warn(std::to_string(missing) + " of " + std::to_string(merged.inputs) +
+                 " inputs have no row (a shard missing or unfinished?)");
+    }
+    std::printf("%s: merged %zu folders, %zu rows of %zu inputs, %zu failed\n",
+                a->output.c_str(), a->dirs.size(), merged.rows.size(), merged.inputs, failed);
+    return failed == 0 && missing == 0 ? 0 : static_cast<int>(core::ExitCode::kNegative);
+  };
+}
+
+CommandRun configure(CLI::App& app) {
+  app.require_subcommand(1);
+  std::vector<std::pair<CLI::App*, CommandRun>> subs;
+  CLI::App* xc = app.add_subcommand("xc", "score many IGC flights (files, folders, manifests)");
+  subs.emplace_back(xc, configure_xc(*xc));
+  CLI::App* ski = app.add_subcommand("ski", "solve many ski courses");
+  subs.emplace_back(ski, configure_ski(*ski));
+  CLI::App* merge = app.add_subcommand("merge", "merge shard outputs into one summary and index");
+  subs.emplace_back(merge, configure_merge(*merge));
+  return [subs]() {
+    for (const auto& [sub, run] : subs) {
+      if (sub->parsed()) return run();
+    }
+    return static_cast<int>(core::ExitCode::kInputError);
+  };
+}
+
+const int reg = register_command(
+    {"batch", "many flights or courses in one process (pool of workers, shards, merge)", configure,
+     70});
+
+}  // namespace
+}  // namespace optiline::cli
