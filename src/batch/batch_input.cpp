@@ -74,8 +74,8 @@ void add_manifest(const fs::path& manifest, std::vector<BatchItem>& items) {
   for (std::size_t i = 0; i < rows[0].size(); ++i) {
     const std::string c = lower(rows[0][i]);
     if (std::find(kColumns.begin(), kColumns.end(), c) == kColumns.end()) {
-      throw core::InputError(name + ":1", "unknown column \"" + rows[0][i] +
-                                              "\"; expected file, pilot, rules, claim");
+      throw core::InputError(
+          name + ":1", "unknown column \"" + rows[0][i] + "\"; expected file, pilot, rules, claim");
     }
     if (!col.emplace(c, i).second) {
       throw core::InputError(name + ":1", "column \"" + c + "\" appears twice");
@@ -179,8 +179,8 @@ std::vector<BatchItem> expand_inputs(const std::vector<std::string>& inputs,
     } else if (fs::is_regular_file(st) && has_extension(p, extension)) {
       items.push_back(named(input, input));
     } else if (fs::exists(st)) {
-      throw core::InputError(input, "expected a " + std::string(extension) +
-                                        " file, a folder or a manifest .csv");
+      throw core::InputError(
+          input, "expected a " + std::string(extension) + " file, a folder or a manifest .csv");
     } else {
       throw core::InputError(input, "no such file or folder");
     }

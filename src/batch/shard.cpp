@@ -20,8 +20,7 @@ Shard parse_shard(const std::string& text, const std::string& where) {
   };
   const std::string_view t(text);
   if (slash == std::string::npos || !number(t.substr(0, slash), s.index) ||
-      !number(t.substr(slash + 1), s.count) || s.count < 1 || s.index < 1 ||
-      s.index > s.count) {
+      !number(t.substr(slash + 1), s.count) || s.count < 1 || s.index < 1 || s.index > s.count) {
     throw core::InputError(where, "expected I/N with 1 <= I <= N (e.g. 3/8), got \"" + text + "\"");
   }
   return s;

@@ -44,14 +44,13 @@ std::string index_html(const Summary& s, const std::vector<std::string>& row_dir
     const std::string dir = k < row_dirs.size() ? row_dirs[k] : "";
     const std::string id = r.value("id", "");
     const bool report = r.value("report", false);
-    const std::string link =
-        r.value("status", "") == "error"
-            ? ""
-            : join(dir, report ? "reports/" + id + "/report.html"
-                               : results_folder(s.kind) + "/" + id + ".json");
+    const std::string link = r.value("status", "") == "error"
+                                 ? ""
+                                 : join(dir, report ? "reports/" + id + "/report.html"
+                                                    : results_folder(s.kind) + "/" + id + ".json");
     Data row;
     row.set("failed", Data(r.value("status", "") == "error" ? Data::type::bool_true
-                                                             : Data::type::bool_false));
+                                                            : Data::type::bool_false));
     Data cells(Data::type::list);
     for (std::size_t c = 0; c < s.columns.size(); ++c) {
       const auto it = r.find(s.columns[c]);
@@ -74,7 +73,9 @@ std::string index_html(const Summary& s, const std::vector<std::string>& row_dir
 
 }  // namespace
 
-std::string results_folder(const std::string& kind) { return kind == "ski" ? "courses" : "flights"; }
+std::string results_folder(const std::string& kind) {
+  return kind == "ski" ? "courses" : "flights";
+}
 
 std::size_t failed_rows(const Summary& s) {
   return static_cast<std::size_t>(std::count_if(s.rows.begin(), s.rows.end(), [](const auto& r) {
@@ -82,7 +83,8 @@ std::size_t failed_rows(const Summary& s) {
   }));
 }
 
-void write_summary(const fs::path& dir, const Summary& s, const std::vector<std::string>& row_dirs) {
+void write_summary(const fs::path& dir, const Summary& s,
+                   const std::vector<std::string>& row_dirs) {
   std::string csv = csv_record(s.columns);
   for (const auto& r : s.rows) {
     std::vector<std::string> fields;

@@ -15,12 +15,12 @@ namespace optiline::batch {
 
 /** The summary of a batch, a shard of one, or a merge of shards. */
 struct Summary {
-  std::string kind;                   ///< "xc" | "ski"
-  std::vector<std::string> columns;   ///< CSV columns (row keys), in order
+  std::string kind;                          ///< "xc" | "ski"
+  std::vector<std::string> columns;          ///< CSV columns (row keys), in order
   std::vector<nlohmann::ordered_json> rows;  ///< sorted by "index"; each has index, id,
                                              ///< status, error, report (bool) and the columns
-  std::size_t inputs = 0;             ///< items in the whole batch (every shard)
-  std::string shard;                  ///< "I/N" for a shard's summary, empty otherwise
+  std::size_t inputs = 0;                    ///< items in the whole batch (every shard)
+  std::string shard;                         ///< "I/N" for a shard's summary, empty otherwise
 };
 
 /** The folder (beside the summary) holding the per-item result JSON of `kind`. */

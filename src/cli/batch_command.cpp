@@ -190,28 +190,28 @@ int run_batch(const BatchArgs& a, const BatchKind& kind) {
   std::size_t done_count = 0, resumed = 0;
   long peak_rss_kib = 0;
   core::Progress progress(kind.name == "xc" ? "scoring flights" : "solving courses", tasks.size());
-  batch::run_workers(
-      tasks.size(), a.jobs > 0 ? a.jobs : default_jobs(), work,
-      [&](std::size_t t, const batch::TaskOutcome& o) {
-        const BatchItem& item = items[tasks[t]];
-        Row& row = rows[tasks[t]];
-        peak_rss_kib = std::max(peak_rss_kib, o.max_rss_kib);
-        if (o.ok) {
-          try {
-            auto out = nlohmann::ordered_json::parse(o.output);
-            row = out.at("row");
-            if (out.at("resumed").get<bool>()) ++resumed;
-            if (a.no_timings) row["ms"] = nullptr;
-          } catch (const std::exception& e) {
-            row = kind.error_row(item, std::string("internal error: bad worker output: ") +
-                                           e.what());
-          }
-        } else {
-          row = kind.error_row(item, o.output);
-        }
-        if (row.value("status", "") == "error") remove_outputs(dir, kind.name, item.id);
-        progress.update(++done_count);
-      });
+  batch::run_workers(tasks.size(), a.jobs > 0 ? a.jobs : default_jobs(), work,
+                     [&](std::size_t t, const batch::TaskOutcome& o) {
+                       const BatchItem& item = items[tasks[t]];
+                       Row& row = rows[tasks[t]];
+                       peak_rss_kib = std::max(peak_rss_kib, o.max_rss_kib);
+                       if (o.ok) {
+                         try {
+                           auto out = nlohmann::ordered_json::parse(o.output);
+                           row = out.at("row");
+                           if (out.at("resumed").get<bool>()) ++resumed;
+                           if (a.no_timings) row["ms"] = nullptr;
+                         } catch (const std::exception& e) {
+                           row = kind.error_row(
+                               item, std::string("internal error: bad worker output: ") + e.what());
+                         }
+                       } else {
+                         row = kind.error_row(item, o.output);
+                       }
+                       if (row.value("status", "") == "error")
+                         remove_outputs(dir, kind.name, item.id);
+                       progress.update(++done_count);
+                     });
 
   batch::Summary s;
   s.kind = kind.name;
@@ -250,13 +250,13 @@ struct LoadedRules {
   std::string error;  ///< why the name could not be loaded
 };
 
-BatchKind xc_kind(const XcBatchArgs& a, const std::shared_ptr<std::map<std::string, LoadedRules>>&
-                                             loaded) {
+BatchKind xc_kind(const XcBatchArgs& a,
+                  const std::shared_ptr<std::map<std::string, LoadedRules>>& loaded) {
   BatchKind k;
   k.name = "xc";
   k.extension = ".igc";
-  k.columns = {"file", "pilot", "rules", "best_type", "score",
-               "status", "diagnostics", "ms", "error"};
+  k.columns = {"file",   "pilot",       "rules", "best_type", "score",
+               "status", "diagnostics", "ms",    "error"};
   auto rules_name = [a](const BatchItem& item) {
     return item.rules.empty() ? a.rules : item.rules;
   };
@@ -379,8 +379,8 @@ BatchKind ski_kind(const SkiBatchArgs& a) {
   BatchKind k;
   k.name = "ski";
   k.extension = ".json";
-  k.columns = {"file", "course", "time_s", "max_speed_mps", "columns", "backend",
-               "status", "ms", "error"};
+  k.columns = {"file",    "course", "time_s", "max_speed_mps", "columns",
+               "backend", "status", "ms",     "error"};
   k.error_row = [](const BatchItem& item, const std::string& error) {
     Row r = base_row(item);
     r["course"] = nullptr;
@@ -452,8 +452,7 @@ struct MergeArgs {
 CommandRun configure_merge(CLI::App& app) {
   auto a = std::make_shared<MergeArgs>();
   app.add_option("DIR", a->dirs, "batch output folders (shards) to merge")->required();
-  app.add_option("-o,--output", a->output, "folder for the merged summary and index")
-      ->required();
+  app.add_option("-o,--output", a->output, "folder for the merged summary and index")->required();
   return [a]() {
     batch::Summary merged;
     std::vector<std::pair<Row, std::string>> rows;  // row, its folder relative to the output
@@ -470,8 +469,8 @@ CommandRun configure_merge(CLI::App& app) {
         throw core::InputError(name, "a different batch (kind, columns or input count) from " +
                                          a->dirs[0] + "/summary.json");
       }
-      std::string rel = fs::absolute(a->dirs[d]).lexically_normal().lexically_relative(out_abs)
-                            .generic_string();
+      std::string rel =
+          fs::absolute(a->dirs[d]).lexically_normal().lexically_relative(out_abs).generic_string();
       if (rel == ".") rel.clear();
       for (const auto& r : s.rows) rows.emplace_back(r, rel);
     }
@@ -498,8 +497,8 @@ CommandRun configure_merge(CLI::App& app) {
       core::warn(std::to_string(missing) + " of " + std::to_string(merged.inputs) +
                  " inputs have no row (a shard missing or unfinished?)");
     }
-    std::printf("%s: merged %zu folders, %zu rows of %zu inputs, %zu failed\n",
-                a->output.c_str(), a->dirs.size(), merged.rows.size(), merged.inputs, failed);
+    std::printf("%s: merged %zu folders, %zu rows of %zu inputs, %zu failed\n", a->output.c_str(),
+                a->dirs.size(), merged.rows.size(), merged.inputs, failed);
     return failed == 0 && missing == 0 ? 0 : static_cast<int>(core::ExitCode::kNegative);
   };
 }

@@ -1,8 +1,13 @@
 #pragma once
 /** Helpers shared by the tests that run build/optiline as a user would. */
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace optiline::test {
 
@@ -18,6 +23,24 @@ inline std::filesystem::path out_dir(const std::string& name) {
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
+}
+
+/** Runs build/optiline with `args` (execv: no shell), stdout and stderr to `out`; returns the
+ *  exit code (128 + signal when killed). */
+inline int run_optiline(const std::vector<std::string>& args, const std::filesystem::path& out) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (!std::freopen(out.c_str(), "w", stdout)) ::_exit(126);
+    ::dup2(::fileno(stdout), 2);
+    std::vector<char*> argv{const_cast<char*>(OPTILINE_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(OPTILINE_BINARY, argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 }  // namespace optiline::test

@@ -1,0 +1,272 @@
+// `optiline batch` end to end: summaries byte-identical whatever --jobs, every row equal to the
+// single-file command's answer (an independent run), bad files as rows, resuming, manifests,
+// bad arguments, and shards merged back into exactly the one-process summary.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli/cli_support.hpp"
+
+namespace fs = std::filesystem;
+using optiline::test::out_dir;
+using optiline::test::run_optiline;
+using optiline::test::slurp;
+
+namespace {
+
+const fs::path kExamples = fs::path(OPTILINE_SOURCE_DIR) / "examples";
+
+void spit(const fs::path& p, const std::string& s) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << s;
+}
+
+/** A small season: the four example flights in two pilot folders, and one file that is not IGC. */
+fs::path make_season(const fs::path& dir) {
+  const fs::path season = dir / "season";
+  fs::create_directories(season / "anna");
+  fs::create_directories(season / "ben");
+  fs::copy_file(kExamples / "sim-free-distance-seed5.igc", season / "anna/free.igc");
+  fs::copy_file(kExamples / "sim-fai-triangle-seed7.igc", season / "anna/fai.IGC");
+  fs::copy_file(kExamples / "sim-flat-triangle-seed3.igc", season / "ben/flat.igc");
+  fs::copy_file(kExamples / "sim-out-and-return-seed11.igc", season / "ben/oar.igc");
+  spit(season / "ben/broken.igc", "this is not a flight\n");
+  spit(season / "ben/readme.txt", "not an input\n");
+  return season;
+}
+
+nlohmann::json summary(const fs::path& out) {
+  return nlohmann::json::parse(slurp(out / "summary.json"));
+}
+
+/** The best solution `optiline xc FILE --rules RULES` finds on its own. */
+nlohmann::json single_best(const fs::path& dir, const std::string& file, const std::string& rules) {
+  const fs::path score = dir / "single.json";
+  EXPECT_EQ(run_optiline({"xc", file, "--rules", rules, "-o", score.string()}, dir / "single.txt"),
+            0);
+  return nlohmann::json::parse(slurp(score)).at("best");
+}
+
+}  // namespace
+
+TEST(BatchXc, SummaryIsTheSameForOneAndTwoWorkersAndEachRowIsTheSingleFileScore) {
+  const fs::path dir = out_dir("jobs");
+  const fs::path season = make_season(dir);
+  const fs::path one = dir / "one", two = dir / "two";
+  EXPECT_EQ(run_optiline(
+                {"batch", "xc", season.string(), "-o", one.string(), "--jobs", "1", "--no-timings"},
+                dir / "one.txt"),
+            1)
+      << slurp(dir / "one.txt");
+  EXPECT_EQ(run_optiline(
+                {"batch", "xc", season.string(), "-o", two.string(), "--jobs", "2", "--no-timings"},
+                dir / "two.txt"),
+            1);
+  for (const char* f : {"summary.csv", "summary.json", "index.html"}) {
+    EXPECT_FALSE(slurp(one / f).empty()) << f;
+    EXPECT_EQ(slurp(one / f), slurp(two / f)) << f << " differs between --jobs 1 and 2";
+  }
+  const auto s = summary(one);
+  ASSERT_EQ(s.at("rows").size(), 5u) << "four flights and the broken file; readme.txt ignored";
+  EXPECT_EQ(s.at("failed"), 1);
+  const std::string html = slurp(one / "index.html");
+  int scored = 0;
+  for (const auto& row : s.at("rows")) {
+    const std::string file = row.at("file");
+    if (file.find("broken") != std::string::npos) {
+      EXPECT_EQ(row.at("status"), "error");
+      EXPECT_NE(row.at("error").get<std::string>().find(file + ":1"), std::string::npos)
+          << row.at("error");
+      EXPECT_FALSE(fs::exists(one / "flights" / (row.at("id").get<std::string>() + ".json")));
+      continue;
+    }
+    ++scored;
+    const auto best = single_best(dir, file, "xcontest");
+    EXPECT_EQ(row.at("best_type"), best.at("type")) << file;
+    EXPECT_EQ(row.at("score"), best.at("score")) << file;
+    EXPECT_EQ(row.at("status"), "optimal");
+    EXPECT_EQ(row.at("pilot"), "Simulated Pilot");
+    EXPECT_TRUE(row.at("ms").is_null()) << "--no-timings";
+    const fs::path result = one / "flights" / (row.at("id").get<std::string>() + ".json");
+    EXPECT_EQ(nlohmann::json::parse(slurp(result)).at("best"), best) << file;
+    EXPECT_NE(html.find("href=\"flights/" + row.at("id").get<std::string>() + ".json\""),
+              std::string::npos);
+  }
+  EXPECT_EQ(scored, 4);
+  const std::string csv = slurp(one / "summary.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "file,pilot,rules,best_type,score,status,diagnostics,ms,error");
+}
+
+TEST(BatchXc, UpToDateOutputsAreReusedAndChangedInputsRecomputed) {
+  const fs::path dir = out_dir("resume");
+  const fs::path season = make_season(dir);
+  fs::remove(season / "ben/broken.igc");
+  const fs::path out = dir / "out";
+  const std::vector<std::string> args = {"batch", "xc", season.string(), "-o", out.string()};
+  ASSERT_EQ(run_optiline(args, dir / "1.txt"), 0) << slurp(dir / "1.txt");
+  EXPECT_NE(slurp(dir / "1.txt").find("4 flights (0 up to date, 0 failed)"), std::string::npos);
+  const std::string first = slurp(out / "summary.json");
+  ASSERT_EQ(run_optiline(args, dir / "2.txt"), 0);
+  EXPECT_NE(slurp(dir / "2.txt").find("4 flights (4 up to date, 0 failed)"), std::string::npos)
+      << slurp(dir / "2.txt");
+  EXPECT_EQ(slurp(out / "summary.json"), first) << "a resumed row keeps its recorded ms too";
+  // One changed byte of one flight (its pilot's name): only that flight is scored again.
+  std::string igc = slurp(season / "ben/flat.igc");
+  const auto at = igc.find("Simulated Pilot");
+  ASSERT_NE(at, std::string::npos);
+  igc.replace(at, 9, "Simulatee");
+  spit(season / "ben/flat.igc", igc);
+  ASSERT_EQ(run_optiline(args, dir / "3.txt"), 0);
+  EXPECT_NE(slurp(dir / "3.txt").find("4 flights (3 up to date, 0 failed)"), std::string::npos)
+      << slurp(dir / "3.txt");
+  EXPECT_NE(slurp(out / "summary.csv").find("Simulatee Pilot"), std::string::npos);
+  // Other rules are other outputs; --force recomputes everything.
+  auto with = [&](std::vector<std::string> extra) {
+    auto a = args;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  ASSERT_EQ(run_optiline(with({"--rules", "ffvl"}), dir / "4.txt"), 0);
+  EXPECT_NE(slurp(dir / "4.txt").find("(0 up to date"), std::string::npos) << slurp(dir / "4.txt");
+  ASSERT_EQ(run_optiline(with({"--rules", "ffvl", "--force"}), dir / "5.txt"), 0);
+  EXPECT_NE(slurp(dir / "5.txt").find("(0 up to date"), std::string::npos);
+}
+
+TEST(BatchXc, ManifestRowsCarryPilotAndRulesAndBadRowsAreErrors) {
+  const fs::path dir = out_dir("manifest");
+  const fs::path season = make_season(dir);
+  spit(dir / "lists/league.csv",
+       "file,pilot,rules,claim\n"
+       "../season/anna/free.igc,\"Doe, Jane\",ffvl,\n"
+       "../season/ben/oar.igc,,,\n"
+       "../season/ben/missing.igc,Nobody,,\n"
+       "../season/anna/fai.IGC,,nosuch,\n");
+  const fs::path out = dir / "out";
+  EXPECT_EQ(run_optiline({"batch", "xc", (dir / "lists/league.csv").string(), "-o", out.string()},
+                         dir / "o.txt"),
+            1)
+      << slurp(dir / "o.txt");
+  const auto rows = summary(out).at("rows");
+  ASSERT_EQ(rows.size(), 4u);
+  const std::string free_igc = (dir / "lists/../season/anna/free.igc").string();
+  EXPECT_EQ(rows[0].at("file"), free_igc);
+  EXPECT_EQ(rows[0].at("pilot"), "Doe, Jane");
+  EXPECT_EQ(rows[0].at("rules"), "ffvl");
+  EXPECT_EQ(rows[0].at("score"), single_best(dir, free_igc, "ffvl").at("score"));
+  EXPECT_EQ(rows[1].at("rules"), "xcontest") << "an empty rules field takes --rules";
+  EXPECT_EQ(rows[1].at("pilot"), "Simulated Pilot") << "an empty pilot field takes the file's";
+  EXPECT_EQ(rows[2].at("status"), "error");
+  EXPECT_NE(rows[2].at("error").get<std::string>().find("missing.igc"), std::string::npos);
+  EXPECT_EQ(rows[2].at("pilot"), "Nobody");
+  EXPECT_EQ(rows[3].at("status"), "error");
+  EXPECT_NE(rows[3].at("error").get<std::string>().find("nosuch"), std::string::npos);
+  const std::string csv = slurp(out / "summary.csv");
+  EXPECT_NE(csv.find(",\"Doe, Jane\",ffvl,"), std::string::npos) << csv;
+}
+
+TEST(BatchXc, BadArgumentsExitTwoBeforeAnyOutput) {
+  const fs::path dir = out_dir("badargs");
+  const fs::path season = make_season(dir);
+  spit(dir / "empty/readme.txt", "x");
+  spit(dir / "bad-header.csv", "path,pilot\nx.igc,a\n");
+  const std::vector<std::vector<std::string>> cases = {
+      {(dir / "nosuch").string()},         {season.string(), "--shard", "4/3"},
+      {season.string(), "--shard", "0/3"}, {season.string(), "--rules", "nosuch"},
+      {season.string(), "--jobs", "0"},    {(dir / "empty").string()},
+      {(dir / "bad-header.csv").string()},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const fs::path out = dir / ("out" + std::to_string(i));
+    std::vector<std::string> args = {"batch", "xc", "-o", out.string()};
+    args.insert(args.end(), cases[i].begin(), cases[i].end());
+    EXPECT_EQ(run_optiline(args, dir / "o.txt"), 2) << i << ": " << slurp(dir / "o.txt");
+    EXPECT_FALSE(fs::exists(out / "summary.csv")) << i;
+  }
+}
+
+TEST(BatchShards, ThreeShardsMergedAreTheOneProcessSummary) {
+  const fs::path dir = out_dir("shards");
+  const fs::path season = make_season(dir);
+  const fs::path whole = dir / "whole";
+  EXPECT_EQ(run_optiline({"batch", "xc", season.string(), "-o", whole.string(), "--no-timings"},
+                         dir / "w.txt"),
+            1);
+  std::vector<std::string> merge = {"batch", "merge"};
+  std::size_t rows = 0;
+  for (int i = 1; i <= 3; ++i) {
+    const fs::path part = dir / ("shard-" + std::to_string(i));
+    run_optiline({"batch", "xc", season.string(), "-o", part.string(), "--no-timings", "--shard",
+                  std::to_string(i) + "/3"},
+                 dir / "s.txt");
+    const auto s = summary(part);
+    EXPECT_EQ(s.at("shard"), std::to_string(i) + "/3");
+    EXPECT_GE(s.at("rows").size(), 1u);
+    EXPECT_LE(s.at("rows").size(), 2u) << "5 inputs in 3 shards: 2, 2, 1";
+    rows += s.at("rows").size();
+    merge.push_back(part.string());
+  }
+  EXPECT_EQ(rows, 5u);
+  const fs::path merged = dir / "merged";
+  merge.insert(merge.end(), {"-o", merged.string()});
+  EXPECT_EQ(run_optiline(merge, dir / "m.txt"), 1) << "one input failed" << slurp(dir / "m.txt");
+  EXPECT_EQ(slurp(merged / "summary.csv"), slurp(whole / "summary.csv"));
+  EXPECT_EQ(slurp(merged / "summary.json"), slurp(whole / "summary.json"));
+  // The merged index links each flight in its shard's folder, and the link resolves.
+  const std::string html = slurp(merged / "index.html");
+  int links = 0;
+  for (std::size_t at = html.find("href=\""); at != std::string::npos;
+       at = html.find("href=\"", at + 1)) {
+    const std::string link = html.substr(at + 6, html.find('"', at + 6) - at - 6);
+    EXPECT_EQ(link.rfind("../shard-", 0), 0u) << link;
+    EXPECT_TRUE(fs::exists(merged / link)) << link;
+    ++links;
+  }
+  EXPECT_EQ(links, 4);
+  // Two of three shards: rows missing, exit 1 with a warning.
+  EXPECT_EQ(run_optiline({"batch", "merge", merge[2], merge[3], "-o", (dir / "partial").string()},
+                         dir / "p.txt"),
+            1);
+  EXPECT_NE(slurp(dir / "p.txt").find("have no row"), std::string::npos) << slurp(dir / "p.txt");
+  // A folder given twice is a bad argument.
+  EXPECT_EQ(run_optiline({"batch", "merge", merge[2], merge[2], "-o", (dir / "twice").string()},
+                         dir / "t.txt"),
+            2);
+}
+
+TEST(BatchSki, EachCourseRowIsTheSingleCourseSolve) {
+  const fs::path dir = out_dir("ski");
+  auto course = nlohmann::json::parse(slurp(kExamples / "gs-symmetric.json"));
+  course["mesh"]["columns"] = 8;
+  spit(dir / "courses/gs8.json", course.dump());
+  course["gates"][0]["x"] = 1e6;  // outside the corridor: a bad course
+  spit(dir / "courses/bad.json", course.dump());
+  const fs::path out = dir / "out";
+  EXPECT_EQ(run_optiline({"batch", "ski", (dir / "courses").string(), "embedded:cycloid", "-o",
+                          out.string(), "--backend", "serial", "--no-timings"},
+                         dir / "o.txt"),
+            1)
+      << slurp(dir / "o.txt");
+  const auto rows = summary(out).at("rows");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].at("status"), "error");
+  EXPECT_NE(rows[0].at("error").get<std::string>().find("bad.json"), std::string::npos);
+  for (int k : {1, 2}) {
+    const std::string file = rows[k].at("file");
+    ASSERT_EQ(run_optiline({"ski", file, "--backend", "serial", "-o", (dir / "one.json").string()},
+                           dir / "s.txt"),
+              0);
+    const auto single = nlohmann::json::parse(slurp(dir / "one.json"));
+    EXPECT_EQ(rows[k].at("time_s"), single.at("time_s")) << file;
+    EXPECT_EQ(rows[k].at("status"), "solved");
+    double v = 0;
+    for (const auto& n : single.at("line")) {
+      v = std::max({v, n.at("v_mps").get<double>(), n.at("v_in_mps").get<double>()});
+    }
+    EXPECT_EQ(rows[k].at("max_speed_mps").get<double>(), v) << file;
+  }
+}
