@@ -19,7 +19,6 @@
 #include "batch/worker_pool.hpp"
 #include "cli/command.hpp"
 #include "core/atomic_file.hpp"
-#include "core/embedded.hpp"
 #include "core/errors.hpp"
 #include "core/log.hpp"
 #include "report/html_report.hpp"
@@ -29,8 +28,6 @@
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
 
-OPTILINE_DECLARE_EMBEDDED(examples)
-
 namespace optiline::cli {
 namespace {
 
@@ -38,7 +35,7 @@ namespace fs = std::filesystem;
 using Row = nlohmann::ordered_json;
 using batch::BatchItem;
 
-constexpr std::size_t kMaxInputBytes = 512u << 20;
+constexpr std::size_t kMaxRulesBytes = 16u << 20;
 
 /** Options every batch kind shares. */
 struct BatchArgs {
@@ -97,17 +94,6 @@ Row base_row(const BatchItem& item) {
   return r;
 }
 
-/** The bytes of an input (a file or embedded:NAME). */
-std::string read_input(const std::string& file) {
-  if (file.rfind("embedded:", 0) == 0) {
-    auto f = core::find_embedded(embedded::examples(), file.substr(9));
-    if (!f) f = core::find_embedded(embedded::examples(), file.substr(9) + ".json");
-    if (!f) throw core::InputError(file, "no embedded example of that name");
-    return std::string(f->data);
-  }
-  return core::read_file(file, kMaxInputBytes);
-}
-
 /** Removes an item's outputs (a failed item must not leave a stale result behind). */
 void remove_outputs(const fs::path& dir, const std::string& kind, const std::string& id) {
   std::error_code ec;
@@ -150,7 +136,7 @@ int run_batch(const BatchArgs& a, const BatchKind& kind) {
     const auto w0 = std::chrono::steady_clock::now();
     nlohmann::ordered_json out;
     try {
-      const std::string text = read_input(item.file);
+      const std::string text = read_input_text(item.file);
       const std::string sha = batch::sha256_hex(text);
       const std::string key = kind.key(item, sha);
       const fs::path row_file = results / (item.id + ".row.json");
@@ -348,7 +334,7 @@ CommandRun configure_xc(CLI::App& app) {
           lr.rules = xc::load_rules(name);
           lr.key = lr.rules.origin + "|" + lr.rules.version;
           if (lr.rules.origin.rfind("builtin:", 0) != 0) {
-            lr.key += "|" + batch::sha256_hex(core::read_file(name, kMaxInputBytes));
+            lr.key += "|" + batch::sha256_hex(core::read_file(name, kMaxRulesBytes));
           }
         } catch (const core::InputError& e) {
           if (name == a->rules) throw;

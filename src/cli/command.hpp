@@ -26,4 +26,8 @@ int register_command(CommandSpec spec);
 /** Writes `text` to `path` atomically, or to stdout when `path` is empty or "-". */
 void write_output(const std::string& path, const std::string& text);
 
+/** The bytes of an input file, or of the embedded example `embedded:NAME` (NAME or NAME.json).
+ *  Throws core::InputError. */
+std::string read_input_text(const std::string& input);
+
 }  // namespace optiline::cli

@@ -22,20 +22,20 @@ OPTILINE_DECLARE_EMBEDDED(examples)
 
 namespace optiline::cli {
 
+std::string read_input_text(const std::string& input) {
+  constexpr std::size_t kMaxBytes = 512u << 20;
+  if (input.rfind("embedded:", 0) != 0) return core::read_file(input, kMaxBytes);
+  const std::string name = input.substr(9);
+  auto f = core::find_embedded(embedded::examples(), name);
+  if (!f) f = core::find_embedded(embedded::examples(), name + ".json");
+  if (!f) throw core::InputError(input, "no embedded example of that name");
+  return std::string(f->data);
+}
+
 /** Turns one input (a result, course or IGC file, or embedded:NAME) into a report entry,
  *  running the ski or XC engine where the input is not yet a result. Shared with `demo`. */
 report::ReportEntry load_report_input(const std::string& input, const std::string& rules) {
-  constexpr std::size_t kMaxBytes = 512u << 20;
-  std::string text;
-  if (input.rfind("embedded:", 0) == 0) {
-    const std::string name = input.substr(9);
-    auto f = core::find_embedded(embedded::examples(), name);
-    if (!f) f = core::find_embedded(embedded::examples(), name + ".json");
-    if (!f) throw core::InputError(input, "no embedded example of that name");
-    text = std::string(f->data);
-  } else {
-    text = core::read_file(input, kMaxBytes);
-  }
+  const std::string text = read_input_text(input);
   switch (report::classify_input(text, input)) {
     case report::InputKind::kSkiResult:
     case report::InputKind::kXcScore:

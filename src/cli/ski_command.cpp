@@ -5,6 +5,7 @@
 
 #include "cli/command.hpp"
 #include "cli/ski_solve.hpp"
+#include "cli/ski_sweep.hpp"
 #include "core/errors.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
@@ -24,6 +25,7 @@ struct SkiArgs {
   std::string cl_precision = "double";
   std::string output;
   std::vector<int> convergence;
+  SkiSweepRequest sweep;
 };
 
 CommandRun configure(CLI::App& app) {
@@ -49,6 +51,15 @@ CommandRun configure(CLI::App& app) {
                  "also solve these column counts, e.g. 8,16,32,64")
       ->delimiter(',');
   app.add_option("-o,--output", args->output, "result JSON (default: standard output)");
+  app.add_option("--sweep", args->sweep.specs,
+                 "solve the course with a field varied, POINTER=FROM:TO:STEP (JSON pointer into "
+                 "the course, e.g. gates/3/x=-2:2:0.5; repeat for a grid): prints a table, -o "
+                 "writes the sweep JSON");
+  app.add_option("--sweep-plate", args->sweep.plate,
+                 "with --sweep: plate of time and max speed against the swept value (.png|.svg)");
+  app.add_option("--sweep-jobs", args->sweep.jobs,
+                 "with --sweep: variants solved at once (default: the cores)")
+      ->check(CLI::PositiveNumber);
   return [args, columns, rows_between]() {
     const ski::Course course = ski::load_course(args->course);
     ski::SolveOptions o;
@@ -66,6 +77,11 @@ CommandRun configure(CLI::App& app) {
     o.opencl.device_filter = args->cl_device;
     o.opencl.precision = args->cl_precision;
     o.convergence = args->convergence;
+    if (!args->sweep.specs.empty()) {
+      args->sweep.course = args->course;
+      args->sweep.output = args->output;
+      return run_ski_sweep(args->sweep, o);
+    }
     const model::SkiResult res = solve_ski(course, o);
     if (!res.time_s) {
       std::fprintf(stderr,

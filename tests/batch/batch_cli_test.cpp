@@ -3,6 +3,7 @@
 // bad arguments, and shards merged back into exactly the one-process summary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -268,5 +269,64 @@ TEST(BatchSki, EachCourseRowIsTheSingleCourseSolve) {
       v = std::max({v, n.at("v_mps").get<double>(), n.at("v_in_mps").get<double>()});
     }
     EXPECT_EQ(rows[k].at("max_speed_mps").get<double>(), v) << file;
+  }
+}
+
+TEST(SkiSweep, EveryVariantIsTheSolveOfThatEditedCourse) {
+  const fs::path dir = out_dir("sweep");
+  auto course = nlohmann::json::parse(slurp(kExamples / "gs-symmetric.json"));
+  course["mesh"]["columns"] = 8;
+  const fs::path file = dir / "gs8.json";
+  spit(file, course.dump());
+  // gates/3 passes left with an 8 m line: below x = -7 the line leaves the corridor (-15).
+  const fs::path sweep = dir / "sweep.json", png = dir / "sweep.png", svg = dir / "sweep.svg";
+  ASSERT_EQ(run_optiline({"ski", file.string(), "--backend", "serial", "--sweep",
+                          "gates/3/x=-7.5:-3.5:2", "--sweep", "/skier/mu=0.02:0.04:0.02", "-o",
+                          sweep.string(), "--sweep-plate", png.string()},
+                         dir / "table.txt"),
+            0)
+      << slurp(dir / "table.txt");
+  const auto j = nlohmann::json::parse(slurp(sweep));
+  EXPECT_EQ(j.at("format"), "optiline-ski-sweep/1");
+  ASSERT_EQ(j.at("axes").size(), 2u);
+  EXPECT_EQ(j.at("axes")[0].at("values"), nlohmann::json({-7.5, -5.5, -3.5}));
+  EXPECT_EQ(j.at("axes")[1].at("pointer"), "/skier/mu");
+  const auto& variants = j.at("variants");
+  ASSERT_EQ(variants.size(), 6u) << "3 x 2, the last axis fastest";
+  EXPECT_EQ(variants[1].at("values"), nlohmann::json({-7.5, 0.04}));
+  for (int k : {0, 1}) {
+    EXPECT_NE(variants[k].at("error").get<std::string>().find("gates/3"), std::string::npos)
+        << variants[k];
+    EXPECT_TRUE(variants[k].at("time_s").is_null());
+  }
+  for (int k = 2; k < 6; ++k) {
+    auto edited = course;
+    edited["gates"][3]["x"] = variants[k].at("values")[0];
+    edited["skier"]["mu"] = variants[k].at("values")[1];
+    spit(dir / "edited.json", edited.dump());
+    ASSERT_EQ(run_optiline({"ski", (dir / "edited.json").string(), "--backend", "serial", "-o",
+                            (dir / "one.json").string()},
+                           dir / "one.txt"),
+              0);
+    const auto single = nlohmann::json::parse(slurp(dir / "one.json"));
+    EXPECT_EQ(variants[k].at("time_s"), single.at("time_s")) << variants[k].at("values");
+  }
+  // More friction, slower: the sweep sees the course change, not the same course six times.
+  EXPECT_GT(variants[3].at("time_s").get<double>(), variants[2].at("time_s").get<double>());
+  const std::string table = slurp(dir / "table.txt");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 7) << table;
+  EXPECT_EQ(slurp(png).substr(1, 3), "PNG");
+  ASSERT_EQ(run_optiline({"ski", file.string(), "--backend", "serial", "--sweep",
+                          "gates/3/x=-5:-3:1", "--sweep-plate", svg.string()},
+                         dir / "t2.txt"),
+            0);
+  EXPECT_NE(slurp(svg).find("<svg"), std::string::npos);
+  // A pointer that names no number, a bad range: exit 2.
+  for (const char* bad : {"gates/9/x=0:1:1", "name=0:1:1", "gates/3/x=0:1:0", "gates/3/x=1:0:1",
+                          "gates/3/x"}) {
+    EXPECT_EQ(run_optiline({"ski", file.string(), "--backend", "serial", "--sweep", bad},
+                           dir / "bad.txt"),
+              2)
+        << bad << ": " << slurp(dir / "bad.txt");
   }
 }
