@@ -18,6 +18,7 @@
 #include "batch/summary.hpp"
 #include "batch/worker_pool.hpp"
 #include "cli/command.hpp"
+#include "cli/ski_solve.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/log.hpp"
@@ -391,7 +392,7 @@ BatchKind ski_kind(const SkiBatchArgs& a) {
     o.backend = a.backend;
     if (a.columns > 0) o.columns = a.columns;
     o.progress = false;
-    const model::SkiResult res = ski::solve_course(course, o);
+    const model::SkiResult res = solve_ski(course, o);
     const fs::path dir(a.common.output);
     core::write_file_atomic(dir / "courses" / (item.id + ".json"),
                             nlohmann::json(res).dump(1) + "\n");

@@ -322,8 +322,8 @@ TEST(SkiSweep, EveryVariantIsTheSolveOfThatEditedCourse) {
             0);
   EXPECT_NE(slurp(svg).find("<svg"), std::string::npos);
   // A pointer that names no number, a bad range: exit 2.
-  for (const char* bad : {"gates/9/x=0:1:1", "name=0:1:1", "gates/3/x=0:1:0", "gates/3/x=1:0:1",
-                          "gates/3/x"}) {
+  for (const char* bad :
+       {"gates/9/x=0:1:1", "name=0:1:1", "gates/3/x=0:1:0", "gates/3/x=1:0:1", "gates/3/x"}) {
     EXPECT_EQ(run_optiline({"ski", file.string(), "--backend", "serial", "--sweep", bad},
                            dir / "bad.txt"),
               2)
