@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "model/xc_arithmetic.hpp"
 #include "render/cairo/draw.hpp"
 #include "render/cairo/label_placer.hpp"
 #include "render/gl/track_scene.hpp"
@@ -345,8 +346,7 @@ void avoid_track(LabelPlacer& labels, const MapView& v, const XcScore& s) {
 
 std::string solution_line(const XcSolution& sol) {
   if (!sol.found) return (sol.name.empty() ? sol.type : sol.name) + ": none";
-  return (sol.name.empty() ? sol.type : sol.name) + ": " + fmt(sol.distance_km, 2) + " km × " +
-         fmt(sol.multiplier, 2) + " = " + fmt(sol.score, 2) + " pts";
+  return (sol.name.empty() ? sol.type : sol.name) + ": " + model::score_formula(sol) + " pts";
 }
 
 std::string pilot_line(const XcScore& s) {
@@ -685,8 +685,7 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
     draw_text(
         cr, f.x + 10, f.y + 42,
         fit_text(cr,
-                 fmt(t->distance_km, 2) + " km × " + fmt(t->multiplier, 2) + " = " +
-                     fmt(t->score, 2) + " points; closing gap " + fmt(t->closing_km, 2) +
+                 model::score_formula(*t) + " points; closing gap " + fmt(t->closing_km, 2) +
                      " km (limit " + fmt(t->closing_limit_km, 2) + " km)" +
                      // "dominated": the search proved only that this type cannot beat the
                      // best.

@@ -1,12 +1,16 @@
 // `optiline xc FLIGHT.igc`: the exact XC score of a flight under a rule set (XC.md).
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/command.hpp"
 #include "core/errors.hpp"
+#include "model/xc_arithmetic.hpp"
+#include "xc/claim.hpp"
 #include "xc/flight.hpp"
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
@@ -22,14 +26,79 @@ struct XcArgs {
   std::string flight_file;
   std::string rules = "xcontest";
   int flight = 0;  // 1-based; 0: the default flight
-  std::string output, geojson, kml, gpx, trace_search;
+  std::string output, geojson, kml, gpx, trace_search, claim;
   double max_time_s = 0;
   long long max_nodes = 0;
   std::size_t max_memory_mb = 1024;
   bool compact = false;
   bool list_rules = false;
-  bool all_types = false;
+  bool best_only = false;
+  bool all_types = false;  // accepted for older scripts: every type is proven by default
+  bool summary = false;
+  bool explain = false;
 };
+
+std::string hms_of(const std::string& iso) {
+  const auto t = iso.find('T');
+  return t != std::string::npos && iso.size() >= t + 9 ? iso.substr(t + 1, 8) : iso;
+}
+
+std::string format_points(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+/** The short readable summary for a terminal (or --summary). */
+std::string summary_text(const model::XcScore& s, const std::string& json_to) {
+  std::string t;
+  t += "flight   " + s.file + (s.pilot.empty() ? "" : ", " + s.pilot) +
+       (s.date.empty() ? "" : ", " + s.date) + "\n";
+  t += "         flight " + std::to_string(s.stats.flight) + " of " +
+       std::to_string(s.stats.flights) + " detected, take-off " + hms_of(s.stats.takeoff.time_utc) +
+       " UTC, landing " + hms_of(s.stats.landing.time_utc) + " UTC, " +
+       std::to_string(s.stats.fixes) + " fixes\n";
+  t += "rules    " + s.rules.name + (s.rules.version.empty() ? "" : " " + s.rules.version) + " (" +
+       s.rules.earth_model + ")\n";
+  t += "best     " + (s.best.name.empty() ? s.best.type : s.best.name) + "\n";
+  t += "score    " + model::score_formula(s.best) + " points\n";
+  t += "status   " + s.status +
+       (s.status == "optimal" ? " (proven)"
+                              : " (best possible at most " + std::to_string(s.upper_bound) + ")") +
+       "\n";
+  int warnings = 0;
+  for (const auto& d : s.diagnostics) warnings += d.severity == "warning";
+  t += "messages " + std::to_string(s.diagnostics.size()) + " diagnostic(s), " +
+       std::to_string(warnings) + " warning(s)\n";
+  if (s.claim) {
+    const model::XcClaim& c = *s.claim;
+    t += "claim    " + std::string(c.valid ? "VALID" : "NOT VALID") + ": " + c.type + ", claimed " +
+         format_points(c.claimed_score) + ", computed " + format_points(c.computed_score) + "\n";
+    for (const auto& k : c.checks) {
+      t += std::string("         ") + (k.ok ? "ok   " : "FAIL ") + k.check + ": " + k.detail + "\n";
+    }
+    t += "         " + c.optimum_detail + "\n";
+  }
+  t += "JSON     " + json_to + "\n";
+  return t;
+}
+
+/** The verification box of every found solution, best first, as text (--explain). */
+std::string explain_text(const model::XcScore& s) {
+  std::string t;
+  auto box = [&](const model::XcSolution& sol, const std::string& title) {
+    t += title + ": " + model::score_formula(sol) + " (" + sol.status + ")\n";
+    for (const model::XcVerifyStep& st : model::verification_steps(s.rules, sol)) {
+      t += "  " + st.step + ": " + st.detail + "\n";
+    }
+  };
+  if (s.best.found) box(s.best, "best: " + s.best.name);
+  for (const auto& sol : s.solutions) {
+    if (sol.found && sol.type != s.best.type) box(sol, sol.name);
+  }
+  if (s.claim) box(s.claim->solution, "claim: " + s.claim->type);
+  return t;
+}
 
 /** One JSON line for the peer harness (run-all.sh): {best:{type,score,distance_km}, ms,
  *  optimal}. */
@@ -59,7 +128,8 @@ CommandRun configure(CLI::App& app) {
       ->default_str("xcontest");
   app.add_option("--flight", a->flight, "flight to score when the file holds several (1-based)")
       ->check(CLI::PositiveNumber);
-  app.add_option("-o,--output", a->output, "score JSON (default: standard output)");
+  app.add_option("-o,--output", a->output,
+                 "score JSON (default: standard output when it is not a terminal)");
   app.add_option("--geojson", a->geojson, "also write the track and solution as GeoJSON");
   app.add_option("--kml", a->kml, "also write KML");
   app.add_option("--gpx", a->gpx, "also write the track as GPX");
@@ -73,11 +143,21 @@ CommandRun configure(CLI::App& app) {
   app.add_option("--trace-search", a->trace_search,
                  "write the search record (rectangle tree, sampled nodes, bound history) to FILE "
                  "and include it in the score's `search` field");
+  app.add_option("--claim", a->claim,
+                 "verify a claim (JSON: type, turnpoints, closing or endpoints, score; see "
+                 "README): exit 0 when valid and its score is right, 1 when not");
   app.add_flag("--compact", a->compact,
                "print one JSON line {best:{type,score,distance_km},ms,optimal} (peer harness)");
-  app.add_flag("--all-types", a->all_types,
-               "prove every flight type's optimum (default: prove the best score; types that "
-               "cannot beat it are reported as dominated)");
+  app.add_flag("--best-only", a->best_only,
+               "prove only the best score (faster); types that cannot beat it are reported as "
+               "dominated, not proven");
+  app.add_flag("--all-types", a->all_types, "prove every flight type's optimum (the default)");
+  app.add_flag("--summary", a->summary,
+               "print a short readable summary to standard output (the default on a terminal); "
+               "the JSON goes only to -o");
+  app.add_flag("--explain", a->explain,
+               "print the verification box of every solution (legs, rounding, gap, deduction, "
+               "multiplier) to standard output; the JSON goes only to -o");
   app.add_flag("--list-rules", a->list_rules, "list the built-in rule sets and exit");
   return [a]() {
     if (a->list_rules) {
@@ -94,14 +174,20 @@ CommandRun configure(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     const xc::RuleSet rules = xc::load_rules(a->rules);
     const xc::IgcFile igc = xc::read_igc(a->flight_file);
+    std::optional<xc::Claim> claim;
+    if (!a->claim.empty()) claim = xc::read_claim(a->claim);
     xc::ScoreOptions o;
     if (a->flight > 0) o.flight = static_cast<std::size_t>(a->flight - 1);
     o.max_time_s = a->max_time_s;
     o.max_nodes = a->max_nodes;
     o.max_memory_mb = a->max_memory_mb;
     o.trace_search = !a->trace_search.empty();
-    o.prove_all_types = a->all_types;
-    const model::XcScore score = xc::score_flight(igc, rules, o);
+    // The saved JSON proves what it shows (a report from it equals one from the IGC); the peer
+    // harness line reports only the best, so it proves only the best.
+    o.prove_all_types = !a->best_only && !a->compact;
+    model::XcScore score = xc::score_flight(igc, rules, o);
+    if (claim) score.claim = xc::check_claim(igc, rules, *claim, score);
+    const int verdict = score.claim && !score.claim->valid ? 1 : 0;
     const double total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!a->trace_search.empty()) {
@@ -118,10 +204,25 @@ CommandRun configure(CLI::App& app) {
 #endif
     if (a->compact) {
       write_output(a->output, compact_line(score, total_ms));
-    } else {
+      return verdict;
+    }
+    // A claim's verdict is for a person too: print it unless JSON is asked for on stdout.
+    const bool human =
+        a->summary || a->explain || (a->output.empty() && (::isatty(STDOUT_FILENO) == 1));
+    if (!human || !a->output.empty()) {
       write_output(a->output, nlohmann::json(score).dump(1) + "\n");
     }
-    return 0;
+    if (human) {
+      std::string text;
+      if (a->summary || !a->explain) {
+        text +=
+            summary_text(score, a->output.empty() ? "not written (give -o FILE, or pipe the output)"
+                                                  : a->output);
+      }
+      if (a->explain) text += (text.empty() ? "" : "\n") + explain_text(score);
+      write_output("", text);
+    }
+    return verdict;
   };
 }
 

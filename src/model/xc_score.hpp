@@ -21,10 +21,12 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcPoint, lat, lon, alt_m, time_u
 
 /** One leg of a solution. */
 struct XcLeg {
-  double km = 0;       ///< leg length as scored (rounded per the rule set), km
-  double percent = 0;  ///< share of the perimeter (triangles) or of the distance, %
+  double km = 0;           ///< leg length as scored (rounded per the rule set), km
+  double percent = 0;      ///< share of the perimeter (triangles) or of the distance, %
+  double measured_km = 0;  ///< distance between its points under the earth model, before
+                           ///< rounding and cylinder reductions, km (0 in older files)
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcLeg, km, percent)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcLeg, km, percent, measured_km)
 
 /** The best solution of one flight type under one rule set. */
 struct XcSolution {
@@ -32,10 +34,16 @@ struct XcSolution {
   std::string name;    ///< display name from the rule file, e.g. "FAI Triangle"
   bool found = false;  ///< false when no valid solution of this type exists
   double score = 0;    ///< points
-  double distance_km = 0;  ///< scoring distance (after the gap deduction), km
+  double distance_km = 0;  ///< sum of the scored legs (the perimeter of a closed type), km;
+                           ///< kept for older readers: the same value as perimeter_km
   double multiplier = 1;
-  double closing_km = 0;        ///< closing gap, km (0 for open types)
-  double closing_limit_km = 0;  ///< largest gap the rule allows for this solution, km
+  double closing_km = 0;          ///< closing gap, km (0 for open types), to 1e-6 km
+  double closing_limit_km = 0;    ///< largest gap the rule allows for this solution, km
+  double perimeter_km = 0;        ///< sum of the scored legs, km (open types: the distance)
+  double gap_km = 0;              ///< closing gap at the rule set's leg rounding, km
+  double deducted_km = 0;         ///< part of the gap deducted (0 when the gap is free), km
+  double scored_distance_km = 0;  ///< perimeter_km - deducted_km: what the multiplier applies
+                                  ///< to, km
   std::vector<XcLeg> legs;
   std::vector<XcPoint> turnpoints;
   std::vector<XcPoint> closing;    ///< the two closing points (triangles, out-and-return)
@@ -44,15 +52,38 @@ struct XcSolution {
   double upper_bound = 0;          ///< proven upper bound on this type's score
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSolution, type, name, found, score, distance_km,
-                                                multiplier, closing_km, closing_limit_km, legs,
-                                                turnpoints, closing, endpoints, status, upper_bound)
+                                                multiplier, closing_km, closing_limit_km,
+                                                perimeter_km, gap_km, deducted_km,
+                                                scored_distance_km, legs, turnpoints, closing,
+                                                endpoints, status, upper_bound)
+
+/** One flight type's rule as applied (for the verification box): copied from the rule file. */
+struct XcTypeRule {
+  std::string type;  ///< flight type code, as XcSolution::type
+  std::string kind;  ///< open_distance | triangle | out_and_return_1 | _2
+  double multiplier = 1;
+  double min_leg_fraction = 0;    ///< shortest leg >= this share of the distance (0: none)
+  double max_leg_fraction = 0;    ///< longest leg <= this share (0: none)
+  double min_distance_km = 0;     ///< below this the type scores nothing, km
+  double cylinder_radius_km = 0;  ///< turnpoint cylinder radius deducted from legs, km
+  double closing_fixed_km = 0;    ///< gap always accepted, km
+  double closing_relative = 0;    ///< gap accepted as a fraction of the distance
+  double closing_free_km = 0;     ///< gap not deducted, km
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcTypeRule, type, kind, multiplier,
+                                                min_leg_fraction, max_leg_fraction, min_distance_km,
+                                                cylinder_radius_km, closing_fixed_km,
+                                                closing_relative, closing_free_km)
 
 /** The rule set that scored the flight. */
 struct XcRulesInfo {
   std::string name, version, earth_model, source, source_date;
+  int leg_decimals = 2;           ///< each leg and a deducted gap rounded to this many decimals
+  int final_decimals = 2;         ///< distance and score rounded to this many decimals
+  std::vector<XcTypeRule> types;  ///< empty in files written before these fields existed
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcRulesInfo, name, version, earth_model, source,
-                                                source_date)
+                                                source_date, leg_decimals, final_decimals, types)
 
 /** Flight statistics of the scored flight segment. */
 struct XcFlightStats {
@@ -117,6 +148,51 @@ struct XcSearchTrace {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSearchTrace, tree_levels, nodes, bound_history)
 
+/** One check of a claim (XC.md section 6) and its outcome. */
+struct XcClaimCheck {
+  std::string check;  ///< on_track | time_order | closing | legs | min_distance | score | ...
+  bool ok = false;
+  std::string detail;  ///< the figures behind the outcome, in words
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcClaimCheck, check, ok, detail)
+
+/** One point of a claim and the fix it was matched to. */
+struct XcClaimPoint {
+  std::string role;         ///< start | finish | closing start | closing end | TP1 ...
+  double lat = 0, lon = 0;  ///< as claimed, degrees
+  std::string time_utc;     ///< as claimed (empty: matched by position)
+  bool matched = false;     ///< a fix was found (at that time, or within the tolerance)
+  std::string matched_by;   ///< time | position | midpoint (FAI out-and-return 2nd TP)
+  XcPoint fix;              ///< the fix it stands for (when matched)
+  double offset_m = 0;      ///< claimed position to the fix, m
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcClaimPoint, role, lat, lon, time_utc, matched,
+                                                matched_by, fix, offset_m)
+
+/** A verified claim: what the pilot submitted, each check, the claim's own score, and the
+ *  optimum it is compared with. */
+struct XcClaim {
+  std::string file;          ///< claim file
+  std::string type;          ///< claimed flight type code
+  double claimed_score = 0;  ///< points, as claimed
+  double tolerance_m = 0;    ///< largest claimed-position to fix distance accepted, m
+  bool valid = false;        ///< every check passed, the claimed score included
+  std::vector<XcClaimCheck> checks;
+  std::vector<XcClaimPoint> points;
+  XcSolution solution;           ///< the claim as scored under the rules (found: rules hold)
+  double computed_score = 0;     ///< the claim's own score under the rules (0: not valid)
+  std::string optimum_type;      ///< the flight's best type (XcScore::best)
+  double optimum_score = 0;      ///< points
+  double better_by = 0;          ///< optimum_score - computed_score (0: the claim is optimal)
+  double same_type_score = 0;    ///< the claimed type's best score found
+  std::string same_type_status;  ///< its status (optimal, dominated, ...)
+  std::string optimum_detail;    ///< where a better solution lies, in words
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcClaim, file, type, claimed_score, tolerance_m,
+                                                valid, checks, points, solution, computed_score,
+                                                optimum_type, optimum_score, better_by,
+                                                same_type_score, same_type_status, optimum_detail)
+
 /** The whole score, format "optiline-xc-score/1". */
 struct XcScore {
   std::string format = "optiline-xc-score/1";
@@ -135,10 +211,11 @@ struct XcScore {
   std::vector<XcDiagnostic> diagnostics;
   XcTrack track;
   std::optional<XcSearchTrace> search;  ///< present with --trace-search
+  std::optional<XcClaim> claim;         ///< present with --claim
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcScore, format, version, file, pilot, glider, date,
                                                 g_record, rules, best, solutions, status,
                                                 upper_bound, solver_ms, nodes, stats, diagnostics,
-                                                track, search)
+                                                track, search, claim)
 
 }  // namespace optiline::model

@@ -18,6 +18,7 @@
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
 #include "core/log.hpp"
+#include "model/xc_arithmetic.hpp"
 #include "render/cairo/draw.hpp"
 #include "render/plate.hpp"
 #include "render/ski_plates.hpp"
@@ -206,6 +207,40 @@ Data point_row(const std::string& label, const model::XcPoint& p) {
   return row;
 }
 
+/** What each solution status means, for the report's status key (every status explained). */
+const char* status_meaning(const std::string& status) {
+  if (status == "optimal")
+    return "proven the best solution of its type (to the rule set's rounding)";
+  if (status == "dominated") {
+    return "not proven for its type: the search proved only that this type cannot beat the best "
+           "score, so the solution shown is the best one found (score with --all-types to prove "
+           "each type)";
+  }
+  if (status == "limit") {
+    return "the search stopped at a time, node or memory limit: the best possible score is at most "
+           "the upper bound";
+  }
+  if (status == "none") return "no valid solution of this type exists in the flight";
+  return "unknown status";
+}
+
+Data verification_box(const model::XcRulesInfo& rules, const model::XcSolution& sol,
+                      const std::string& title) {
+  Data box;
+  box.set("title", title);
+  box.set("formula", model::score_formula(sol));
+  Data steps = list();
+  for (const model::XcVerifyStep& st : model::verification_steps(rules, sol)) {
+    Data row;
+    row.set("step", st.step);
+    row.set("detail", st.detail);
+    steps.push_back(row);
+  }
+  box.set("steps", steps);
+  box.set("status", sol.status);
+  return box;
+}
+
 Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   Data d;
   d.set("pilot", s.pilot.empty() ? std::string("(no pilot in the file)") : s.pilot);
@@ -218,6 +253,7 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   d.set("best_score", num(b.score, 2));
   d.set("best_distance", num(b.distance_km, 2));
   d.set("best_multiplier", num(b.multiplier, 2));
+  d.set("best_formula", model::score_formula(b));
   d.set("status", s.status);
   d.set("optimal", flag(s.status == "optimal"));
   d.set("upper_bound", num(s.upper_bound, 2));
@@ -233,11 +269,32 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
                            ? num(sol.closing_km, 2) + " / " + num(sol.closing_limit_km, 2)
                            : "—");
     row.set("status", sol.status);
+    row.set("unproven", flag(sol.status != "optimal"));
+    row.set("formula", model::score_formula(sol));
     row.set("upper_bound", num(sol.upper_bound, 2));
     row.set("is_best", flag(sol.found && sol.type == b.type));
     sols.push_back(row);
   }
   d.set("solutions", sols);
+  // Every status that appears, explained (in the order of first appearance).
+  Data key = list();
+  std::vector<std::string> seen;
+  for (const auto& sol : s.solutions) {
+    if (std::find(seen.begin(), seen.end(), sol.status) != seen.end()) continue;
+    seen.push_back(sol.status);
+    key.push_back(fact(sol.status, status_meaning(sol.status)));
+  }
+  d.set("status_key", key);
+  Data boxes = list();
+  for (const auto& sol : s.solutions) {
+    if (!sol.found) continue;
+    Data box = verification_box(
+        s.rules, sol,
+        (sol.name.empty() ? sol.type : sol.name) + (sol.type == b.type ? " (best)" : ""));
+    box.set("open", flag(sol.type == b.type));
+    boxes.push_back(box);
+  }
+  d.set("verification", boxes);
   Data legs = list();
   for (std::size_t i = 0; i < b.legs.size(); ++i) {
     Data row;

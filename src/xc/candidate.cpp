@@ -21,6 +21,15 @@ bool close(const RuleSet& rules, const FlightType& type, double gap_km, Candidat
 
 }  // namespace
 
+bool legs_within_fractions(const FlightType& type, const std::vector<double>& legs_km,
+                           double distance_km) noexcept {
+  for (double leg : legs_km) {
+    if (type.min_leg_fraction > 0 && leg < type.min_leg_fraction * distance_km) return false;
+    if (type.max_leg_fraction > 0 && leg > type.max_leg_fraction * distance_km) return false;
+  }
+  return true;
+}
+
 double closing_limit_km(const RuleSet& rules, const FlightType& type, double distance_km) noexcept {
   return leg_round(rules, std::max(type.closing.fixed_km, type.closing.relative * distance_km));
 }
@@ -68,10 +77,7 @@ CandidateScore score_triangle(const RuleSet& rules, const FlightType& type, Trac
   c.distance_km = final_round(rules, sum);
   c.tp = {t1, t2, t3};
   if (c.distance_km <= 0 || c.distance_km < type.min_distance_km) return c;
-  for (double leg : c.legs_km) {
-    if (type.min_leg_fraction > 0 && leg < type.min_leg_fraction * c.distance_km) return c;
-    if (type.max_leg_fraction > 0 && leg > type.max_leg_fraction * c.distance_km) return c;
-  }
+  if (!legs_within_fractions(type, c.legs_km, c.distance_km)) return c;
   const ClosingPair cp = q.closing(t1, t3);
   c.start = cp.start;
   c.finish = cp.finish;

@@ -75,6 +75,11 @@ CandidateScore score_out_and_return1(const RuleSet& rules, const FlightType& typ
 /** The lat/lon midpoint the FAI out-and-return turns at (average of latitudes, longitudes). */
 geo::LatLon out_and_return_mid(geo::LatLon s, geo::LatLon e) noexcept;
 
+/** True when every leg lies within the type's leg fractions of `distance_km` (the FAI 28% rule,
+ *  the UK flat 15-45% rule); the one place this comparison is written. */
+bool legs_within_fractions(const FlightType& type, const std::vector<double>& legs_km,
+                           double distance_km) noexcept;
+
 /** The largest closing gap a closed type accepts at distance `distance_km`, km. */
 double closing_limit_km(const RuleSet& rules, const FlightType& type, double distance_km) noexcept;
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/json.hpp"
+#include "model/xc_arithmetic.hpp"
 #include "xc/igc_parser.hpp"
 
 namespace optiline::xc {
@@ -84,8 +85,7 @@ std::string flight_title(const XcScore& s) {
 
 std::string solution_summary(const XcSolution& s) {
   if (!s.found) return "no solution";
-  std::string t = s.name + ": " + fkm(s.distance_km) + " km x " + fixed(s.multiplier, 2) + " = " +
-                  fkm(s.score) + " points";
+  std::string t = s.name + ": " + model::score_formula(s) + " points";
   if (!s.closing.empty()) t += ", closing " + fkm(s.closing_km) + " km";
   return t;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "core/errors.hpp"
 #include "xc/igc_parser.hpp"
@@ -56,40 +57,16 @@ struct PointMaker {
   }
 };
 
-model::XcSolution to_solution(const FlightType& ty, const TypeSolution& ts, const PointMaker& pm) {
+model::XcSolution to_solution(const RuleSet& rules, const FlightType& ty, const TypeSolution& ts,
+                              const PointMaker& pm) {
   model::XcSolution s;
+  if (ts.found) s = make_solution(rules, ty, ts.best, pm);
   s.type = ty.code;
   s.name = ty.name;
   s.multiplier = ty.multiplier;
   s.found = ts.found;
   s.status = status_name(ts.status);
   s.upper_bound = ts.upper_bound;
-  if (!ts.found) return s;
-  const CandidateScore& c = ts.best;
-  s.score = c.score;
-  s.distance_km = c.distance_km;
-  // Legs as a share of the sum of scored legs (the perimeter of a triangle).
-  double sum = 0;
-  for (double l : c.legs_km) sum += l;
-  for (double l : c.legs_km) {
-    s.legs.push_back({l, sum > 0 ? std::round(l / sum * 1e4) / 100 : 0.0});
-  }
-  for (std::int64_t t : c.tp) s.turnpoints.push_back(pm(t));
-  if (ty.kind == FlightKind::kOpenDistance) {
-    s.endpoints = {pm(c.start), pm(c.finish)};
-  } else {
-    s.closing_km = round6(c.closing_km);
-    s.closing_limit_km = c.closing_limit_km;
-    s.closing = {pm(c.start), pm(c.finish)};
-  }
-  if (ty.kind == FlightKind::kOutAndReturn1) {
-    // The second turnpoint is the midpoint of start and finish, not a fix.
-    model::XcPoint mid;
-    mid.lat = c.mid.lat_deg;
-    mid.lon = c.mid.lon_deg;
-    mid.fix = -1;
-    s.turnpoints.push_back(mid);
-  }
   return s;
 }
 
@@ -123,6 +100,78 @@ std::vector<std::vector<model::XcBox>> tree_levels(const std::vector<geo::LatLon
 }
 
 }  // namespace
+
+model::XcSolution make_solution(const RuleSet& rules, const FlightType& ty, const CandidateScore& c,
+                                const std::function<model::XcPoint(std::int64_t)>& point) {
+  model::XcSolution s;
+  s.type = ty.code;
+  s.name = ty.name;
+  s.multiplier = ty.multiplier;
+  s.found = c.valid;
+  s.score = c.score;
+  s.distance_km = c.distance_km;
+  s.perimeter_km = c.distance_km;
+  for (std::int64_t t : c.tp) s.turnpoints.push_back(point(t));
+  // The measured (unrounded) legs, between the points each leg joins.
+  auto d = [&](const model::XcPoint& a, const model::XcPoint& b) {
+    return round6(geo::distance_km(rules.earth, {a.lat, a.lon}, {b.lat, b.lon}));
+  };
+  std::vector<double> measured;
+  const auto& tp = s.turnpoints;
+  if (ty.kind == FlightKind::kOpenDistance) {
+    s.endpoints = {point(c.start), point(c.finish)};
+    measured = {d(s.endpoints[0], tp[0]), d(tp[0], tp[1]), d(tp[1], tp[2]),
+                d(tp[2], s.endpoints[1])};
+  } else {
+    s.closing_km = round6(c.closing_km);
+    s.closing_limit_km = c.closing_limit_km;
+    s.closing = {point(c.start), point(c.finish)};
+    s.gap_km = round_to(c.closing_km, rules.leg_decimals);
+    s.deducted_km = c.penalty_km;
+    if (ty.kind == FlightKind::kTriangle) {
+      measured = {d(tp[0], tp[1]), d(tp[1], tp[2]), d(tp[2], tp[0])};
+    } else if (ty.kind == FlightKind::kOutAndReturn2) {
+      measured = {d(tp[0], tp[1]), d(tp[0], tp[1])};
+    }
+  }
+  if (ty.kind == FlightKind::kOutAndReturn1) {
+    // The second turnpoint is the midpoint of start and finish, not a fix.
+    model::XcPoint mid;
+    mid.lat = c.mid.lat_deg;
+    mid.lon = c.mid.lon_deg;
+    mid.fix = -1;
+    s.turnpoints.push_back(mid);
+    measured = {d(s.turnpoints[0], mid), d(s.turnpoints[0], mid)};
+  }
+  s.scored_distance_km = round_to(c.distance_km - c.penalty_km, rules.final_decimals);
+  // Legs as a share of the sum of scored legs (the perimeter of a triangle).
+  double sum = 0;
+  for (double l : c.legs_km) sum += l;
+  for (std::size_t i = 0; i < c.legs_km.size(); ++i) {
+    const double l = c.legs_km[i];
+    s.legs.push_back({l, sum > 0 ? std::round(l / sum * 1e4) / 100 : 0.0,
+                      i < measured.size() ? measured[i] : 0.0});
+  }
+  return s;
+}
+
+model::XcRulesInfo rules_info(const RuleSet& rules) {
+  model::XcRulesInfo r;
+  r.name = rules.name;
+  r.version = rules.version;
+  r.earth_model = std::string(geo::earth_model_name(rules.earth));
+  r.source = rules.source;
+  r.source_date = rules.source_date;
+  r.leg_decimals = rules.leg_decimals;
+  r.final_decimals = rules.final_decimals;
+  for (const FlightType& t : rules.types) {
+    r.types.push_back({t.code, std::string(flight_kind_name(t.kind)), t.multiplier,
+                       t.min_leg_fraction, t.max_leg_fraction, t.min_distance_km,
+                       t.cylinder_radius_km, t.closing.fixed_km, t.closing.relative,
+                       t.closing.free_km});
+  }
+  return r;
+}
 
 std::vector<geo::LatLon> scored_track(const IgcFile& igc, const FlightSegment& seg,
                                       const RuleSet& rules) {
@@ -160,8 +209,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   out.glider = igc.glider;
   out.date = igc.date;
   out.g_record = igc.g_record;
-  out.rules = {rules.name, rules.version, std::string(geo::earth_model_name(rules.earth)),
-               rules.source, rules.source_date};
+  out.rules = rules_info(rules);
   out.diagnostics = igc.diagnostics;
 
   Solver solver(track, rules);
@@ -176,7 +224,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
 
   std::size_t best = rules.types.size();
   for (std::size_t t = 0; t < rules.types.size(); ++t) {
-    out.solutions.push_back(to_solution(rules.types[t], res.types[t], pm));
+    out.solutions.push_back(to_solution(rules, rules.types[t], res.types[t], pm));
     if (res.types[t].found &&
         (best == rules.types.size() || res.types[t].best.score > res.types[best].best.score)) {
       best = t;

@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <functional>
 #include "model/xc_score.hpp"
+
+#include "xc/candidate.hpp"
 #include "xc/flight.hpp"
 #include "xc/rules.hpp"
 
@@ -32,6 +35,15 @@ struct ScoreOptions {
  *  set's position resolution). */
 std::vector<geo::LatLon> scored_track(const IgcFile& igc, const FlightSegment& segment,
                                       const RuleSet& rules);
+
+/** The model form of a scored candidate of type `ty`: legs (scored, measured and their shares),
+ *  points (`point` maps a candidate fix index to its model point), perimeter, gap, deduction and
+ *  scored distance. Status and bound are left for the caller. */
+model::XcSolution make_solution(const RuleSet& rules, const FlightType& ty, const CandidateScore& c,
+                                const std::function<model::XcPoint(std::int64_t)>& point);
+
+/** What the score JSON records of a rule set: names, rounding and every type's rule. */
+model::XcRulesInfo rules_info(const RuleSet& rules);
 
 /** Scores the chosen flight of `igc` under `rules`. Throws core::InputError when the flight
  *  index is out of range; a search that hits a limit is not an error (status "limit"). */

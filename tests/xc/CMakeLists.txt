@@ -9,3 +9,4 @@ optiline_test(xc_peer_test LABELS regression SOURCES peer_test.cpp DEPS optiline
 optiline_test(xc_peer_slow_test LABELS slow SOURCES peer_test.cpp DEPS optiline_xc)
 target_compile_definitions(xc_peer_slow_test PRIVATE OPTILINE_PEER_SLOW=1)
 optiline_test(xc_cli_test NEEDS_CLI LABELS unit SOURCES cli_test.cpp DEPS optiline_xc)
+optiline_test(xc_claim_test LABELS unit SOURCES claim_test.cpp DEPS optiline_xc)

@@ -147,4 +147,61 @@ TEST_F(XcCli, BadInputIsExitCode2) {
   EXPECT_EQ(run(igc_ + " --flight 7").rc, 2);
 }
 
+TEST_F(XcCli, ClaimExitCodesAndSection) {
+  const std::string out = (dir_ / "score.json").string();
+  ASSERT_EQ(run(igc_ + " -o " + out).rc, 0);
+  nlohmann::json score;
+  std::ifstream(out) >> score;
+  // A claim made from the best solution of the score JSON (the solution's shape plus a score).
+  nlohmann::json claim = score["best"];
+  const std::string claim_file = (dir_ / "claim.json").string();
+  std::ofstream(claim_file) << claim.dump();
+  const std::string verified = (dir_ / "verified.json").string();
+  ASSERT_EQ(run(igc_ + " --claim " + claim_file + " -o " + verified).rc, 0);
+  nlohmann::json v;
+  std::ifstream(verified) >> v;
+  ASSERT_TRUE(v["claim"].is_object());
+  EXPECT_TRUE(v["claim"]["valid"].get<bool>());
+  EXPECT_DOUBLE_EQ(v["claim"]["computed_score"].get<double>(),
+                   score["best"]["score"].get<double>());
+  EXPECT_GE(v["claim"]["checks"].size(), 4u);
+  // A wrong claimed score: exit 1, the JSON still written and saying why.
+  claim["score"] = claim["score"].get<double>() + 0.02;
+  std::ofstream(claim_file) << claim.dump();
+  ASSERT_EQ(run(igc_ + " --claim " + claim_file + " -o " + verified).rc, 1);
+  std::ifstream(verified) >> v;
+  EXPECT_FALSE(v["claim"]["valid"].get<bool>());
+  // A bad claim file: exit 2, no output file.
+  std::ofstream(claim_file) << R"({"type": "fai_triangle", "score": "many"})";
+  const std::string none = (dir_ / "none.json").string();
+  EXPECT_EQ(run(igc_ + " --claim " + claim_file + " -o " + none).rc, 2);
+  EXPECT_FALSE(fs::exists(none));
+}
+
+TEST_F(XcCli, SummaryAndExplainShowTheDeduction) {
+  const CliRun r = run(igc_ + " --summary --explain");
+  ASSERT_EQ(r.rc, 0);
+  EXPECT_EQ(r.out.find('{'), std::string::npos);  // no JSON on stdout
+  const std::string out = (dir_ / "score.json").string();
+  ASSERT_EQ(run(igc_ + " -o " + out).rc, 0);
+  nlohmann::json j;
+  std::ifstream(out) >> j;
+  const auto& b = j["best"];
+  // Additive fields: perimeter - deducted = scored distance; the score is its product.
+  EXPECT_NEAR(b["perimeter_km"].get<double>(), b["distance_km"].get<double>(), 1e-9);
+  EXPECT_NEAR(b["perimeter_km"].get<double>() - b["deducted_km"].get<double>(),
+              b["scored_distance_km"].get<double>(), 1e-9);
+  EXPECT_GT(b["deducted_km"].get<double>(), 0);
+  EXPECT_NEAR(
+      std::round(b["scored_distance_km"].get<double>() * b["multiplier"].get<double>() * 100) / 100,
+      b["score"].get<double>(), 1e-9);
+  char formula[128];
+  std::snprintf(formula, sizeof formula, "(%.2f km - %.2f km) x %.2f = %.2f",
+                b["perimeter_km"].get<double>(), b["deducted_km"].get<double>(),
+                b["multiplier"].get<double>(), b["score"].get<double>());
+  EXPECT_NE(r.out.find(std::string("score    ") + formula), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("deduction: gap rounded to 0.01 km and deducted"), std::string::npos);
+  EXPECT_NE(r.out.find("closing gap: "), std::string::npos);
+}
+
 }  // namespace

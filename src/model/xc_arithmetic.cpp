@@ -1,0 +1,163 @@
+// The score arithmetic in words (xc_arithmetic.hpp). Every figure is read from the model, so a
+// report from a saved score file shows what the scorer computed, never a re-derivation.
+#include "model/xc_arithmetic.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace optiline::model {
+namespace {
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string s(buf);
+  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+std::string km(double v) { return fixed(v, 2) + " km"; }
+
+/** "0.01" for 2 decimals. */
+std::string step_of(int decimals) { return fixed(std::pow(10.0, -decimals), decimals); }
+
+std::string percent(double fraction) { return fixed(100 * fraction, 3) + "%"; }
+
+bool closed(const XcSolution& s) { return !s.closing.empty(); }
+
+/** Names of the two ends of each leg, in the order of XcSolution::legs. */
+std::vector<std::string> leg_names(const XcSolution& s, const XcTypeRule* rule) {
+  std::vector<std::string> pts;
+  const std::size_t n = s.legs.size();
+  const std::string kind = rule ? rule->kind : "";
+  if (!closed(s)) {
+    pts.push_back("start");
+    for (std::size_t i = 0; i < s.turnpoints.size(); ++i)
+      pts.push_back("TP" + std::to_string(i + 1));
+    pts.push_back("finish");
+  } else {
+    for (std::size_t i = 0; i < s.turnpoints.size(); ++i)
+      pts.push_back("TP" + std::to_string(i + 1));
+    if (kind == "out_and_return_1" && pts.size() == 2)
+      pts[1] = "TP2 (midpoint of the closing points)";
+    if (!pts.empty()) pts.push_back(pts.front());
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    out.push_back(i + 1 < pts.size() ? pts[i] + " to " + pts[i + 1] : "");
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string score_formula(const XcSolution& s) {
+  if (!s.found) return "no valid solution";
+  const double perimeter = s.perimeter_km > 0 ? s.perimeter_km : s.distance_km;
+  const std::string m = " x " + fixed(s.multiplier, 2) + " = " + fixed(s.score, 2);
+  if (s.deducted_km > 0) return "(" + km(perimeter) + " - " + km(s.deducted_km) + ")" + m;
+  return km(perimeter) + m;
+}
+
+const XcTypeRule* type_rule(const XcRulesInfo& rules, const XcSolution& s) {
+  for (const XcTypeRule& r : rules.types) {
+    if (r.type == s.type) return &r;
+  }
+  return nullptr;
+}
+
+std::vector<XcVerifyStep> verification_steps(const XcRulesInfo& rules, const XcSolution& s) {
+  std::vector<XcVerifyStep> out;
+  if (!s.found) {
+    out.push_back({"result", "no valid solution of this type"});
+    return out;
+  }
+  const XcTypeRule* rule = type_rule(rules, s);
+  const int ld = rules.leg_decimals, fd = rules.final_decimals;
+  const std::string earth =
+      rules.earth_model == "sphere"  ? "the FAI sphere (R = 6371.0 km, haversine)"
+      : rules.earth_model == "wgs84" ? "the WGS84 ellipsoid (geodesic, Karney)"
+                                     : rules.earth_model;
+  out.push_back({"earth model", "distances on " + earth});
+  const std::vector<std::string> names = leg_names(s, rule);
+  const double cyl = rule ? rule->cylinder_radius_km : 0;
+  std::string sum_text;
+  double sum = 0;
+  for (std::size_t i = 0; i < s.legs.size(); ++i) {
+    const XcLeg& l = s.legs[i];
+    std::string d;
+    if (l.measured_km > 0) {
+      d = fixed(l.measured_km, 6) + " km measured, rounded to " + step_of(ld) + " km";
+      if (cyl > 0) d += ", less the turnpoint cylinder(s) of " + km(cyl);
+      d += ": ";
+    }
+    d += km(l.km);
+    out.push_back(
+        {"leg " + std::to_string(i + 1) + (names[i].empty() ? "" : " (" + names[i] + ")"), d});
+    sum_text += (i ? " + " : "") + fixed(l.km, ld);
+    sum += l.km;
+  }
+  const double perimeter = s.perimeter_km > 0 ? s.perimeter_km : s.distance_km;
+  out.push_back({closed(s) ? "perimeter" : "distance", sum_text + " = " + fixed(sum, fd + 2) +
+                                                           " km, rounded to " + step_of(fd) +
+                                                           " km: " + km(perimeter)});
+  if (rule && (rule->min_leg_fraction > 0 || rule->max_leg_fraction > 0) && perimeter > 0) {
+    std::string d = "of " + km(perimeter) + ":";
+    bool ok = true;
+    for (std::size_t i = 0; i < s.legs.size(); ++i) {
+      const double leg = s.legs[i].km;
+      d += (i ? ", " : " ") + percent(leg / perimeter);
+      // The scorer's comparisons (candidate.cpp), not a comparison of rounded shares.
+      if (rule->min_leg_fraction > 0 && leg < rule->min_leg_fraction * perimeter) ok = false;
+      if (rule->max_leg_fraction > 0 && leg > rule->max_leg_fraction * perimeter) ok = false;
+    }
+    d += "; each must be";
+    if (rule->min_leg_fraction > 0) d += " at least " + percent(rule->min_leg_fraction);
+    if (rule->min_leg_fraction > 0 && rule->max_leg_fraction > 0) d += " and";
+    if (rule->max_leg_fraction > 0) d += " at most " + percent(rule->max_leg_fraction);
+    d += ok ? ": met" : ": NOT met";
+    out.push_back({"leg shares", d});
+  }
+  if (rule && rule->min_distance_km > 0) {
+    out.push_back({"minimum distance",
+                   km(perimeter) +
+                       (perimeter >= rule->min_distance_km ? " is at least " : " is below ") +
+                       km(rule->min_distance_km)});
+  }
+  if (closed(s)) {
+    std::string how;
+    if (rule) {
+      std::string parts;
+      if (rule->closing_fixed_km > 0 || rule->closing_relative <= 0)
+        parts = km(rule->closing_fixed_km);
+      if (rule->closing_relative > 0) {
+        const std::string rel = fixed(100 * rule->closing_relative, 0) + "% of " + km(perimeter);
+        parts = parts.empty() ? rel : "max(" + parts + ", " + rel + ")";
+      }
+      how = parts + ", rounded to " + step_of(ld) + " km = ";
+    }
+    out.push_back(
+        {"closing gap", fixed(s.closing_km, 6) + " km between the closing points; limit " + how +
+                            km(s.closing_limit_km) +
+                            (s.closing_km <= s.closing_limit_km ? ": closed" : ": NOT closed")});
+    std::string ded;
+    if (s.deducted_km > 0) {
+      ded = "gap rounded to " + step_of(ld) + " km and deducted: " + km(perimeter) + " - " +
+            km(s.deducted_km) + " = " + km(s.scored_distance_km);
+    } else {
+      ded = "nothing deducted";
+      if (rule && rule->closing_free_km > 0) {
+        ded += " (a gap up to " + km(rule->closing_free_km) + " is free)";
+      }
+      ded += ": " + km(s.scored_distance_km > 0 ? s.scored_distance_km : perimeter);
+    }
+    out.push_back({"deduction", ded});
+  }
+  const double scored = s.scored_distance_km > 0 ? s.scored_distance_km : perimeter;
+  out.push_back({"multiplier", km(scored) + " x " + fixed(s.multiplier, 2) + " = " +
+                                   fixed(scored * s.multiplier, fd + 3) + " points"});
+  out.push_back({"final rounding", "to " + step_of(fd) + ": " + fixed(s.score, fd) + " points"});
+  return out;
+}
+
+}  // namespace optiline::model
