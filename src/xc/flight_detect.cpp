@@ -13,6 +13,7 @@
 namespace optiline::xc {
 namespace {
 
+// Durations below are for a fix every second or few; Scale stretches them for sparse tracks.
 constexpr double kHalfWindowS = 10;         // centred speed window: 20 s
 constexpr double kMovingSpeedMps = 4.0;     // ground speed above: moving
 constexpr double kMovingVerticalMps = 1.2;  // |net vertical speed| above: moving
@@ -30,6 +31,42 @@ constexpr double kCarMedianSpeedMps = 10;
 constexpr double kCarLevelFraction = 0.5;
 constexpr double kCarLevelVerticalMps = -0.3;  // net vertical speed above this: level or climbing
 constexpr std::size_t kExtentSamples = 1000;
+// How many fix intervals each duration spans at least (XC.md section 7: take-off and landing
+// tests scale with the fix interval, so a track thinned to every 10th or 20th fix gives the same
+// flights). A landing needs 6 intervals of stillness: with a fix every 20 s, two slow fixes of a
+// glider soaring into wind are not a landing.
+constexpr double kHalfWindowFixes = 1.5;
+constexpr double kTakeoffSustainFixes = 3;
+constexpr double kLandingSustainFixes = 6;
+constexpr double kGapFixes = 5;
+constexpr double kCirclingWindowFixes = 6;
+constexpr double kOpenStartS = 30;
+constexpr double kCirclingVisibleIntervalS = 6;  // sparser fixes alias a 20-30 s circle
+constexpr double kThermalClimbMps = 1.5;
+
+/** The durations of the tests for a track with a typical fix interval `interval_s`. */
+struct Scale {
+  double half_window_s, takeoff_s, landing_s, open_start_s;
+  std::int64_t gap_s, circling_window_s;
+  explicit Scale(double interval_s)
+      : half_window_s(std::max(kHalfWindowS, kHalfWindowFixes * interval_s)),
+        takeoff_s(std::max(kTakeoffSustainS, kTakeoffSustainFixes * interval_s)),
+        landing_s(std::max(kLandingSustainS, kLandingSustainFixes * interval_s)),
+        open_start_s(std::max(kOpenStartS, kHalfWindowFixes * interval_s)),
+        gap_s(std::max<std::int64_t>(kGapS, std::llround(kGapFixes * interval_s))),
+        circling_window_s(std::max<std::int64_t>(
+            kCirclingWindowS, std::llround(kCirclingWindowFixes * interval_s))) {}
+};
+
+/** The typical fix interval: the median time step, s (at least 1). */
+double median_interval_s(const std::vector<Fix>& f) {
+  std::vector<std::int64_t> dt;
+  dt.reserve(f.size());
+  for (std::size_t i = 1; i < f.size(); ++i) dt.push_back(f[i].t_s - f[i - 1].t_s);
+  if (dt.empty()) return 1;
+  std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
+  return static_cast<double>(std::max<std::int64_t>(1, dt[dt.size() / 2]));
+}
 
 struct Window {
   double h_mps = 0;      // ground speed (path length / time)
@@ -43,7 +80,8 @@ double step_m(const Fix& a, const Fix& b) {
 
 class Detector {
  public:
-  Detector(const std::vector<Fix>& fixes, bool use_pressure) : f_(fixes), n_(fixes.size()) {
+  Detector(const std::vector<Fix>& fixes, bool use_pressure)
+      : f_(fixes), n_(fixes.size()), interval_s_(median_interval_s(fixes)), k_(interval_s_) {
     alt_.resize(n_);
     for (std::size_t i = 0; i < n_; ++i) {
       alt_[i] = use_pressure ? f_[i].pressure_alt_m : f_[i].gnss_alt_m;
@@ -63,7 +101,7 @@ class Detector {
     std::vector<std::pair<std::size_t, std::size_t>> pieces;
     std::size_t p0 = 0;
     for (std::size_t i = 1; i <= n_; ++i) {
-      if (i == n_ || f_[i].t_s - f_[i - 1].t_s > kGapS) {
+      if (i == n_ || f_[i].t_s - f_[i - 1].t_s > k_.gap_s) {
         pieces.emplace_back(p0, i - 1);
         piece(pieces.size() - 1, p0, i - 1, found);
         p0 = i;
@@ -123,8 +161,8 @@ class Detector {
       out.flights.push_back({0, n_ - 1, false});
       out.diagnostics.push_back(
           {f_.front().igc_line, "info",
-           "no take-off detected (never 60 s of sustained flying speed): the whole track is one "
-           "flight"});
+           "no take-off detected (never " + format_fixed(k_.takeoff_s, 0) +
+               " s of sustained flying speed): the whole track is one flight"});
     }
     for (std::size_t k = 0; k < out.flights.size(); ++k) {
       const FlightSegment& s = out.flights[k];
@@ -161,8 +199,8 @@ class Detector {
   Window window(std::size_t i, std::size_t p0, std::size_t p1) const {
     const double t = static_cast<double>(f_[i].t_s);
     std::size_t a = i, b = i;
-    while (a > p0 && static_cast<double>(f_[a - 1].t_s) >= t - kHalfWindowS) --a;
-    while (b < p1 && static_cast<double>(f_[b + 1].t_s) <= t + kHalfWindowS) ++b;
+    while (a > p0 && static_cast<double>(f_[a - 1].t_s) >= t - k_.half_window_s) --a;
+    while (b < p1 && static_cast<double>(f_[b + 1].t_s) <= t + k_.half_window_s) ++b;
     if (a == i && a > p0) --a;  // sparse logging: use at least the neighbouring steps
     if (b == i && b < p1) ++b;
     Window w;
@@ -204,18 +242,29 @@ class Detector {
     std::size_t i = p0;
     while (i <= p1) {
       std::size_t run = 0;
-      if (!sustained(moving, i, kTakeoffSustainS, run)) break;
+      if (!sustained(moving, i, k_.takeoff_s, run)) break;
       std::size_t takeoff = run;
       while (takeoff > i && !still[takeoff - p0]) --takeoff;
       Found s;
       s.piece = index;
-      s.open_start = takeoff == p0 && !still[0] && f_[run].t_s - f_[p0].t_s <= 30;
+      s.open_start = takeoff == p0 && !still[0] &&
+                     static_cast<double>(f_[run].t_s - f_[p0].t_s) <= k_.open_start_s;
       std::size_t land = 0;
-      if (sustained(still, run, kLandingSustainS, land)) {
+      if (sustained(still, run, k_.landing_s, land)) {
         s.seg = {takeoff, land, false};
         found.push_back(s);
         i = land + 1;
       } else {
+        // The piece ends on the ground before a full landing test's time passed (the logger
+        // was switched off soon after landing): land at the start of that final still run.
+        std::size_t tail = p1;
+        while (tail > run && still[tail - p0] && still[tail - 1 - p0]) --tail;
+        if (still[p1 - p0] && tail > run &&
+            static_cast<double>(f_[p1].t_s - f_[tail].t_s) >= kLandingSustainS) {
+          s.seg = {takeoff, tail, false};
+          found.push_back(s);
+          break;
+        }
         s.seg = {takeoff, p1, false};
         s.open_end = true;
         s.end_moving = moving[p1 - p0] != 0;
@@ -242,10 +291,21 @@ class Detector {
     }
     double max_turn = 0;
     for (std::size_t a = 0, b = 0; b < cum_turn.size(); ++b) {
-      while (t[b] - t[a] > kCirclingWindowS) ++a;
+      while (t[b] - t[a] > k_.circling_window_s) ++a;
       max_turn = std::max(max_turn, std::abs(cum_turn[b] - cum_turn[a]));
     }
     if (max_turn >= kCirclingDeg) return false;
+    // With a fix every few seconds or less a thermal circle is not visible in the headings;
+    // there a sustained climb no car makes (1.5 m/s net over 3 intervals, at least 60 s) marks a
+    // glider in a thermal.
+    if (interval_s_ > kCirclingVisibleIntervalS) {
+      const double span_s = std::max(60.0, 3 * interval_s_);
+      for (std::size_t a = s.first, b = s.first; b <= s.last; ++b) {
+        while (static_cast<double>(f_[b].t_s - f_[a].t_s) > span_s) ++a;
+        const auto dt = static_cast<double>(f_[b].t_s - f_[a].t_s);
+        if (dt >= span_s * 0.5 && (alt_[b] - alt_[a]) / dt >= kThermalClimbMps) return false;
+      }
+    }
     std::vector<double> speeds;
     std::size_t level = 0;
     for (std::size_t i = s.first + 1; i <= s.last; ++i) {
@@ -271,6 +331,8 @@ class Detector {
 
   const std::vector<Fix>& f_;
   std::size_t n_;
+  double interval_s_;  // typical fix interval, s
+  Scale k_;
   std::vector<double> alt_, cum_d_, cum_dz_;
 };
 

@@ -1,0 +1,114 @@
+// Flight detection on sparse tracks (XC.md section 7): a track thinned to every 10th or 20th fix
+// (as ../shared/peers/igc-xc-score/decimate.js thins it) gives the same flights as the original,
+// each take-off and landing within a few thinned intervals, and keeps its score within what the
+// thinning removes. Before the thresholds scaled with the fix interval, AshleyS-2022-07-16 at
+// every 20th fix split into 4 flights, lunch-break lost its second flight as a car ride and
+// discontinuity and d3p at every 10th fix gained a false landing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/atomic_file.hpp"
+#include "xc/igc_parser.hpp"
+#include "xc/rules.hpp"
+#include "xc/scorer.hpp"
+
+namespace optiline::xc {
+namespace {
+
+namespace fs = std::filesystem;
+
+/** decimate.js IN OUT K: keeps every non-B line and every K-th valid B record with a new
+ *  timestamp (the peer's script, line for line). */
+std::string decimate(const std::string& text, int k) {
+  static const std::regex b(R"(^B(\d{6})\d{7}[NS]\d{8}[EW]([AV]))");
+  std::istringstream in(text);
+  std::string line, out, prev;
+  long idx = 0;
+  while (std::getline(in, line)) {
+    std::string t = line;
+    while (!t.empty() && (t.back() == '\r' || t.back() == ' ')) t.pop_back();
+    const auto first = t.find_first_not_of(" \t");
+    if (first == std::string::npos || t[first] != 'B') {
+      out += line + "\n";
+      continue;
+    }
+    std::smatch m;
+    const std::string tt = t.substr(first);
+    if (!std::regex_search(tt, m, b) || m[2] != "A" || m[1] == prev) continue;
+    prev = m[1];
+    if (idx++ % k == 0) out += line + "\n";
+  }
+  return out;
+}
+
+double median_interval_s(const IgcFile& f) {
+  std::vector<std::int64_t> dt;
+  for (std::size_t i = 1; i < f.fixes.size(); ++i)
+    dt.push_back(f.fixes[i].t_s - f.fixes[i - 1].t_s);
+  std::nth_element(dt.begin(), dt.begin() + static_cast<long>(dt.size() / 2), dt.end());
+  return static_cast<double>(dt[dt.size() / 2]);
+}
+
+void expect_same_flights(const std::string& text, const std::string& name) {
+  const IgcFile full = parse_igc(text, name);
+  const double interval = median_interval_s(full);
+  for (int k : {10, 20}) {
+    const IgcFile thin = parse_igc(decimate(text, k), name + " every " + std::to_string(k));
+    ASSERT_EQ(thin.flights.size(), full.flights.size()) << name << " every " << k << "th fix";
+    EXPECT_EQ(thin.default_flight, full.default_flight) << name << " k=" << k;
+    // Within 5 thinned intervals (the thinned track cannot place them closer than one).
+    const double slack = 5 * k * interval;
+    for (std::size_t i = 0; i < full.flights.size(); ++i) {
+      const auto& a = full.flights[i];
+      const auto& b = thin.flights[i];
+      EXPECT_NEAR(thin.fixes[b.first].t_s, full.fixes[a.first].t_s, slack)
+          << name << " k=" << k << " flight " << i + 1 << " take-off";
+      EXPECT_NEAR(thin.fixes[b.last].t_s, full.fixes[a.last].t_s, slack)
+          << name << " k=" << k << " flight " << i + 1 << " landing";
+    }
+  }
+}
+
+std::string read(const fs::path& p) { return core::read_file(p, 64u << 20); }
+
+TEST(Decimation, OurFixturesKeepTheirFlights) {
+  const fs::path dir = fs::path(OPTILINE_SOURCE_DIR);
+  for (const char* f :
+       {"tests/xc_input/two-flights.igc", "tests/xc_input/top-landing.igc",
+        "tests/xc_input/hike-and-fly.igc", "tests/xc_input/signal-loss.igc",
+        "examples/sim-fai-triangle-seed7.igc", "examples/sim-free-distance-seed5.igc"}) {
+    expect_same_flights(read(dir / f), f);
+  }
+}
+
+TEST(Decimation, ThinnedExampleKeepsItsScore) {
+  const std::string text =
+      read(fs::path(OPTILINE_SOURCE_DIR) / "examples/sim-fai-triangle-seed7.igc");
+  const RuleSet rules = load_rules("xcontest");
+  const model::XcScore full = score_flight(parse_igc(text, "full"), rules);
+  for (int k : {10, 20}) {
+    const model::XcScore thin = score_flight(parse_igc(decimate(text, k), "thin"), rules);
+    // A subset of the fixes: never more, and only the detail thinning removes (a few %) less.
+    EXPECT_LE(thin.best.score, full.best.score + 1e-9) << k;
+    EXPECT_GE(thin.best.score, 0.95 * full.best.score) << k;
+    EXPECT_EQ(thin.best.type, full.best.type) << k;
+  }
+}
+
+TEST(Decimation, PeerFlightsKeepTheirFlights) {
+  const fs::path dir = fs::path(OPTILINE_SHARED_DIR) / "peers" / "igc-xc-score" / "flights";
+  if (!fs::exists(dir)) GTEST_SKIP() << "peer flights absent: " << dir;
+  for (const char* f : {"AshleyS-2022-07-16.igc", "d3p.igc", "discontinuity.igc", "lunch-break.igc",
+                        "hiking-up-2.igc", "trifai-xcontest-189.65.igc", "marcourt.igc"}) {
+    expect_same_flights(read(dir / f), f);
+  }
+}
+
+}  // namespace
+}  // namespace optiline::xc
