@@ -205,21 +205,21 @@ std::string to_geojson(const XcScore& score) {
           {deg(score.track.lon[i]), deg(score.track.lat[i]), alt(score.track.alt_m[i])});
       times.push_back(track_time(score, i));
     }
-    features.push_back(
-        {{"type", "Feature"},
-         {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
-         {"properties",
-          {{"kind", "track"},
-           {"name", flight_title(score)},
-           {"pilot", score.pilot},
-           {"glider", score.glider},
-           {"date", score.date},
-           {"file", score.file},
-           {"fixes", n},
-           {"rules", score.rules.name},
-           {"earth_model", score.rules.earth_model},
-           {"status", score.status},
-           {"coordTimes", times}}}});  // per-vertex times, as togeojson and Mapbox read them
+    features.push_back({{"type", "Feature"},
+                        {"geometry", {{"type", "LineString"}, {"coordinates", coords}}},
+                        {"properties",
+                         {{"kind", "track"},
+                          {"name", flight_title(score)},
+                          {"pilot", score.pilot},
+                          {"glider", score.glider},
+                          {"date", score.date},
+                          {"file", score.file},
+                          {"fixes", n},
+                          {"rules", score.rules.name},
+                          {"earth_model", score.rules.earth_model},
+                          {"status", score.status}}}});
+    // Per-vertex times, as togeojson and Mapbox read them: date-times only (no HFDTE: none).
+    if (!score.date.empty()) features.back()["properties"]["coordTimes"] = times;
   }
   const XcSolution& s = score.best;
   if (s.found) {
@@ -301,7 +301,7 @@ std::string to_kml(const XcScore& score) {
   x.leaf("name", "Track");
   x.leaf("description",
          (score.glider.empty() ? "" : score.glider + ", ") + std::to_string(n) + " fixes");
-  if (n > 0) {
+  if (n > 0 && !score.date.empty()) {  // KML times are date-times
     x.open("TimeSpan");
     x.raw_leaf("begin", xml_escape(track_time(score, 0)));
     x.raw_leaf("end", xml_escape(track_time(score, n - 1)));

@@ -196,6 +196,11 @@ class Parser {
               " are needed); see the dropped-line reasons: " + first_drop_reason());
     }
     finish_header();
+    if (igc_.date.empty()) {
+      sink_.add("missing date", 0, "warning",
+                "no HFDTE date record: times are UTC times of day only, so GeoJSON coordTimes, "
+                "KML times and GPX times are left out and the score shows times without a date");
+    }
     igc_.has_pressure_alt = std::any_of(igc_.fixes.begin(), igc_.fixes.end(),
                                         [](const Fix& f) { return f.pressure_alt_m != 0; });
     igc_.has_gnss_alt = std::any_of(igc_.fixes.begin(), igc_.fixes.end(),

@@ -204,4 +204,39 @@ TEST_F(XcCli, SummaryAndExplainShowTheDeduction) {
   EXPECT_NE(r.out.find("closing gap: "), std::string::npos);
 }
 
+TEST_F(XcCli, FormulaWithTheDeductionInKmlGpxAndReport) {
+  const std::string out = (dir_ / "score.json").string(), kml = (dir_ / "f.kml").string(),
+                    gpx = (dir_ / "f.gpx").string();
+  ASSERT_EQ(run(igc_ + " -o " + out + " --kml " + kml + " --gpx " + gpx).rc, 0);
+  nlohmann::json j;
+  std::ifstream(out) >> j;
+  const auto& b = j["best"];
+  ASSERT_GT(b["deducted_km"].get<double>(), 0);  // a gap-deducted flight
+  char formula[128];
+  std::snprintf(formula, sizeof formula, "(%.2f km - %.2f km) x %.2f = %.2f",
+                b["perimeter_km"].get<double>(), b["deducted_km"].get<double>(),
+                b["multiplier"].get<double>(), b["score"].get<double>());
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  EXPECT_NE(slurp(kml).find(formula), std::string::npos) << formula;
+  EXPECT_NE(slurp(gpx).find(formula), std::string::npos) << formula;
+  // The report made from the saved JSON: summary, lead and verification box.
+  const fs::path rep = dir_ / "report";
+  const std::string cmd = std::string(OPTILINE_BINARY) + " report " + out + " -o " + rep.string() +
+                          " --no-timings > " + (dir_ / "report.txt").string() + " 2>&1";
+  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
+  const std::string html = slurp(rep / "report.html");
+  std::size_t count = 0;
+  for (auto at = html.find(formula); at != std::string::npos; at = html.find(formula, at + 1)) {
+    ++count;
+  }
+  EXPECT_GE(count, 3u) << "summary card, lead and verification box";
+  EXPECT_NE(html.find("gap rounded to 0.01 km and deducted"), std::string::npos);
+  EXPECT_EQ(html.find(" km × "), std::string::npos);  // no formula without its deduction
+}
+
 }  // namespace
