@@ -26,6 +26,10 @@ struct SkiArgs {
   std::string output;
   std::vector<int> convergence;
   SkiSweepRequest sweep;
+  bool no_refine = false;
+  bool no_polish = false;
+  int refine_passes = ski::RefineOptions{}.max_passes;
+  double refine_tol = ski::RefineOptions{}.tolerance;
 };
 
 CommandRun configure(CLI::App& app) {
@@ -50,6 +54,14 @@ CommandRun configure(CLI::App& app) {
   app.add_option("--convergence", args->convergence,
                  "also solve these column counts, e.g. 8,16,32,64")
       ->delimiter(',');
+  app.add_flag("--no-refine", args->no_refine,
+               "no band refinement and no polish: the paper's single mesh");
+  app.add_flag("--no-polish", args->no_polish, "no continuous polish after the discrete search");
+  app.add_option("--refine-passes", args->refine_passes, "band-refinement pass limit")
+      ->default_str(std::to_string(ski::RefineOptions{}.max_passes));
+  app.add_option("--refine-tol", args->refine_tol,
+                 "stop refining when a pass lowers the time by at most this relative change")
+      ->default_str("1e-04");
   app.add_option("-o,--output", args->output, "result JSON (default: standard output)");
   app.add_option("--sweep", args->sweep.specs,
                  "solve the course with a field varied, POINTER=FROM:TO:STEP (JSON pointer into "
@@ -77,6 +89,10 @@ CommandRun configure(CLI::App& app) {
     o.opencl.device_filter = args->cl_device;
     o.opencl.precision = args->cl_precision;
     o.convergence = args->convergence;
+    o.refine.enabled = !args->no_refine;
+    o.refine.polish = !args->no_refine && !args->no_polish;
+    o.refine.max_passes = args->refine_passes;
+    o.refine.tolerance = args->refine_tol;
     if (!args->sweep.specs.empty()) {
       args->sweep.course = args->course;
       args->sweep.output = args->output;

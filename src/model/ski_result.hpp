@@ -107,6 +107,39 @@ struct SkiConvergencePoint {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiConvergencePoint, columns, time_s,
                                                 no_elimination_time_s, compute_ms, simulations)
 
+/** One step of the solve: the coarse mesh, a band-refinement pass or the continuous polish. */
+struct SkiPass {
+  std::string kind;                             ///< coarse | band | polish
+  int nodes_per_row = 0;                        ///< most nodes in a row (0 for the polish)
+  double band_half_width_m = 0;                 ///< band pass: a corridor row's band, +- m
+  std::optional<double> time_s;                 ///< main line after this step, s
+  std::optional<double> no_elimination_time_s;  ///< no-elimination line after this step, s
+  std::int64_t simulations = 0;                 ///< segment simulations of this step (both lines)
+  double compute_ms = 0;                        ///< wall time of this step, ms
+  /** The DP's own line on this pass's mesh was slower than the previous line (the min-T-per-edge
+   *  rule is a heuristic), so the previous line, which is also on this mesh, was kept. */
+  bool kept_previous = false;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiPass, kind, nodes_per_row, band_half_width_m,
+                                                time_s, no_elimination_time_s, simulations,
+                                                compute_ms, kept_previous)
+
+/** How converged the answer is: successive band refinement and the polish (SKI.md section 9). */
+struct SkiRefinement {
+  bool enabled = false;    ///< band refinement ran after the coarse mesh
+  bool polish = false;     ///< the continuous polish ran after the discrete search
+  int max_passes = 0;      ///< band-pass limit
+  double tolerance = 0;    ///< relative time change of a band pass at which refinement stops
+  bool converged = false;  ///< the last band pass changed the time by <= tolerance (relative)
+  /** Estimated further fall of the discrete search's time had the band passes gone on (the
+   *  geometric tail of the last two passes' changes), s; absent when fewer than two band passes
+   *  ran. The polish may lower the time further; time_s is always a re-simulated line. */
+  std::optional<double> error_estimate_s;
+  std::vector<SkiPass> passes;  ///< coarse, band passes, polish, in order
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRefinement, enabled, polish, max_passes,
+                                                tolerance, converged, error_estimate_s, passes)
+
 /** The whole ski result, format "optiline-ski-result/1". */
 struct SkiResult {
   std::string format = "optiline-ski-result/1";
@@ -124,10 +157,11 @@ struct SkiResult {
   std::vector<SkiConvergencePoint> convergence;  ///< optional refinement sequence
   std::optional<double> heuristic_time_s;        ///< exact mode: the min-T-per-edge DP's time, s
   std::int64_t labels = 0;                       ///< exact mode: Pareto labels kept (main solve)
+  SkiRefinement refinement;                      ///< passes and convergence of the answer
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiResult, format, version, course, parameters,
                                                 mesh, backend, time_s, line, splits, no_elimination,
                                                 simulations, compute_ms, convergence,
-                                                heuristic_time_s, labels)
+                                                heuristic_time_s, labels, refinement)
 
 }  // namespace optiline::model

@@ -467,49 +467,97 @@ double turn_factor(const TurnPenalty& penalty, bool no_elimination, double cos_d
 }
 
 DpSolution simulate_line(const Mesh& mesh, const DpOptions& opt, const std::vector<int>& nodes) {
-  const SkierPhysics ph = make_physics(opt);
   const int rows = mesh.row_count();
+  std::vector<double> x(static_cast<std::size_t>(rows)), y(static_cast<std::size_t>(rows));
+  bool valid = static_cast<int>(nodes.size()) == rows;
+  for (int r = 0; valid && r < rows; ++r) {
+    const MeshRow& row = mesh.rows[static_cast<std::size_t>(r)];
+    const int i = nodes[static_cast<std::size_t>(r)];
+    valid = i >= 0 && i < static_cast<int>(row.x_m.size());
+    if (valid) {
+      x[static_cast<std::size_t>(r)] = row.x_m[static_cast<std::size_t>(i)];
+      y[static_cast<std::size_t>(r)] = row.y_m;
+    }
+  }
   DpSolution sol;
+  if (valid) sol = simulate_path(x, y, opt);
+  if (!valid) {
+    sol.t_s.assign(static_cast<std::size_t>(rows), 0.0);
+    sol.v_in_mps.assign(static_cast<std::size_t>(rows), 0.0);
+    sol.v_out_mps.assign(static_cast<std::size_t>(rows), 0.0);
+  }
   sol.nodes = nodes;
+  return sol;
+}
+
+namespace {
+
+/** One segment of a path, from row e to e + 1, entering in state `s` (updated to the state at
+ *  row e + 1): the DP's operations, in the same order as its predecessor loop. `v0_out` is the
+ *  speed leaving row e after the turn factor. */
+inline SegmentResult path_step(const SkierPhysics& ph, const DpOptions& opt,
+                               const TurnFactorFn* factor, int e, double x0, double y0, double x1,
+                               double y1, PathState& s, double& v0_out) {
+  const double dx = x1 - x0;
+  const double dy = y1 - y0;
+  const double l = std::sqrt(dx * dx + dy * dy);
+  const double ux = dx / l, uy = dy / l;
+  double v0 = 0;
+  if (e > 0) {
+    const double c = s.ux * ux + s.uy * uy;
+    const double f = factor ? (*factor)(e, c) : turn_factor(opt.penalty, opt.no_elimination, c);
+    v0 = ph.carry * s.v_in_mps * f;
+  }
+  v0_out = v0;
+  const double acc = ph.acceleration(uy);
+  const SegmentResult r = opt.model == SegmentModelKind::kClosed
+                              ? closed_evaluate(ClosedSegment::make(l, acc, ph.k_per_m), v0)
+                              : simulate_numeric(l, acc, ph.k_per_m, v0, opt.numeric_rel_tol);
+  if (r.feasible) s = {s.t_s + r.t_s, r.v1_mps, ux, uy};
+  return r;
+}
+
+}  // namespace
+
+double simulate_path_from(const double* x_m, const double* y_m, int rows, int from, PathState state,
+                          const DpOptions& opt, const TurnFactorFn* factor, PathState* states,
+                          std::int64_t& simulations) {
+  const SkierPhysics ph = make_physics(opt);
+  double v0 = 0;
+  for (int e = from; e + 1 < rows; ++e) {
+    const auto eu = static_cast<std::size_t>(e);
+    const SegmentResult r =
+        path_step(ph, opt, factor, e, x_m[eu], y_m[eu], x_m[eu + 1], y_m[eu + 1], state, v0);
+    ++simulations;
+    if (!r.feasible) return kInf;
+    if (states) states[eu + 1] = state;
+  }
+  return state.t_s;
+}
+
+DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<double>& y_m,
+                         const DpOptions& opt, const TurnFactorFn* factor) {
+  const SkierPhysics ph = make_physics(opt);
+  const int rows = static_cast<int>(x_m.size());
+  DpSolution sol;
   sol.t_s.assign(static_cast<std::size_t>(rows), 0.0);
   sol.v_in_mps.assign(static_cast<std::size_t>(rows), 0.0);
   sol.v_out_mps.assign(static_cast<std::size_t>(rows), 0.0);
-  if (static_cast<int>(nodes.size()) != rows) return sol;
-  double t = 0, pux = 0, puy = 0;
+  if (rows < 2 || y_m.size() != x_m.size()) return sol;
+  PathState s;
   for (int e = 0; e + 1 < rows; ++e) {
-    const MeshRow& a = mesh.rows[static_cast<std::size_t>(e)];
-    const MeshRow& b = mesh.rows[static_cast<std::size_t>(e + 1)];
-    const int i = nodes[static_cast<std::size_t>(e)], j = nodes[static_cast<std::size_t>(e + 1)];
-    if (i < 0 || i >= static_cast<int>(a.x_m.size()) || j < 0 ||
-        j >= static_cast<int>(b.x_m.size()))
-      return sol;
-    const double dx = b.x_m[static_cast<std::size_t>(j)] - a.x_m[static_cast<std::size_t>(i)];
-    const double dy = b.y_m - a.y_m;
-    const double l = std::sqrt(dx * dx + dy * dy);
-    const double ux = dx / l, uy = dy / l;
-    double v0 = 0;
-    if (e > 0) {
-      // Same operations, in the same order, as the DP's predecessor loop.
-      const double f = turn_factor(opt.penalty, opt.no_elimination, pux * ux + puy * uy);
-      v0 = ph.carry * sol.v_in_mps[static_cast<std::size_t>(e)] * f;
-    }
-    sol.v_out_mps[static_cast<std::size_t>(e)] = v0;
-    const double acc = ph.acceleration(uy);
-    const SegmentResult r = opt.model == SegmentModelKind::kClosed
-                                ? closed_evaluate(ClosedSegment::make(l, acc, ph.k_per_m), v0)
-                                : simulate_numeric(l, acc, ph.k_per_m, v0, opt.numeric_rel_tol);
+    const auto eu = static_cast<std::size_t>(e);
+    const SegmentResult r = path_step(ph, opt, factor, e, x_m[eu], y_m[eu], x_m[eu + 1],
+                                      y_m[eu + 1], s, sol.v_out_mps[eu]);
     ++sol.simulations;
     if (!r.feasible) return sol;
-    t += r.t_s;
-    sol.t_s[static_cast<std::size_t>(e + 1)] = t;
-    sol.v_in_mps[static_cast<std::size_t>(e + 1)] = r.v1_mps;
-    pux = ux;
-    puy = uy;
+    sol.t_s[eu + 1] = s.t_s;
+    sol.v_in_mps[eu + 1] = s.v_in_mps;
   }
   sol.v_out_mps[static_cast<std::size_t>(rows - 1)] =
       sol.v_in_mps[static_cast<std::size_t>(rows - 1)];
   sol.feasible = true;
-  sol.time_s = t;
+  sol.time_s = s.t_s;
   return sol;
 }
 

@@ -75,6 +75,29 @@ DpSolution solve_dp_serial(const Mesh& mesh, const DpOptions& options);
  *  oracle. Infeasible lines give feasible = false. */
 DpSolution simulate_line(const Mesh& mesh, const DpOptions& options, const std::vector<int>& nodes);
 
+/** Per-node turn factor override for simulate_path: (row, cos delta) -> f. */
+using TurnFactorFn = std::function<double(int, double)>;
+
+/** Times the polyline through (x_m[r], y_m[r]), one point per row, with the same operations as
+ *  the DP (simulate_line is this on a mesh's nodes). `factor`, when given, replaces eq. 29 at
+ *  every node (the polish's smooth surrogate); the reported time is otherwise the true model's. */
+DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<double>& y_m,
+                         const DpOptions& options, const TurnFactorFn* factor = nullptr);
+
+/** A path simulation's state on arriving at a row: elapsed time, arrival speed and the unit
+ *  direction of the segment that arrived (unused at row 0). */
+struct PathState {
+  double t_s = 0, v_in_mps = 0, ux = 0, uy = 0;
+};
+
+/** Continues the simulation of the polyline through (x_m[r], y_m[r]) from row `from`, arriving
+ *  in `state`, to the last row, with simulate_path's operations; `states` (rows entries, may be
+ *  null) receives the state at each later row. Returns the total time (+inf when the skier
+ *  stops); `simulations` counts the segments run. The polish's lean objective. */
+double simulate_path_from(const double* x_m, const double* y_m, int rows, int from, PathState state,
+                          const DpOptions& options, const TurnFactorFn* factor, PathState* states,
+                          std::int64_t& simulations);
+
 /** Turn factor f(cos delta) of paper eq. 29 (1 when no_elimination). */
 double turn_factor(const TurnPenalty& penalty, bool no_elimination, double cos_delta) noexcept;
 

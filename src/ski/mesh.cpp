@@ -1,6 +1,7 @@
 // Mesh construction, SKI.md section 3.
 #include "ski/mesh.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "core/errors.hpp"
@@ -94,6 +95,55 @@ Mesh build_mesh(const Course& course, int columns, int rows_between) {
                                  key.kind == RowKind::kStart ? 1 : columns));
   }
   return mesh;
+}
+
+std::vector<double> row_spacings(const Mesh& mesh) {
+  std::vector<double> s;
+  for (const MeshRow& r : mesh.rows)
+    s.push_back(r.x_m.size() > 1 ? (r.x_max_m - r.x_min_m) / static_cast<double>(r.x_m.size() - 1)
+                                 : 0.0);
+  return s;
+}
+
+namespace {
+
+void sort_unique(std::vector<double>& x) {
+  std::sort(x.begin(), x.end());
+  x.erase(std::unique(x.begin(), x.end()), x.end());
+}
+
+}  // namespace
+
+Mesh build_band_mesh(const Mesh& base, const std::vector<double>& through_x,
+                     const std::vector<double>& half_width_m, int nodes) {
+  Mesh m = base;
+  for (std::size_t r = 0; r < m.rows.size(); ++r) {
+    MeshRow& row = m.rows[r];
+    if (row.x_m.size() <= 1) continue;
+    const double x = through_x[r], h = half_width_m[r];
+    const double lo = std::max(row.x_min_m, x - h), hi = std::min(row.x_max_m, x + h);
+    std::vector<double> xs = make_row(row.kind, row.gate, row.y_m, lo, hi, nodes).x_m;
+    xs.push_back(x);
+    sort_unique(xs);
+    row.x_m = std::move(xs);
+  }
+  return m;
+}
+
+Mesh merge_meshes(const Mesh& a, const Mesh& b) {
+  Mesh m = b;
+  for (std::size_t r = 0; r < m.rows.size(); ++r) {
+    std::vector<double>& xs = m.rows[r].x_m;
+    xs.insert(xs.end(), a.rows[r].x_m.begin(), a.rows[r].x_m.end());
+    sort_unique(xs);
+  }
+  return m;
+}
+
+int find_node(const Mesh& mesh, int r, double x_m) {
+  const auto& xs = mesh.rows[static_cast<std::size_t>(r)].x_m;
+  const auto it = std::lower_bound(xs.begin(), xs.end(), x_m);
+  return it != xs.end() && *it == x_m ? static_cast<int>(it - xs.begin()) : -1;
 }
 
 }  // namespace optiline::ski

@@ -44,4 +44,22 @@ void check_mesh_options(int columns, int rows_between);
  *  x0 + (x1 - x0) * i / (n - 1), and the last node is exactly x1. */
 Mesh build_mesh(const Course& course, int columns, int rows_between);
 
+/** Node spacing of each row of `mesh` (row width / (nodes - 1); 0 for one-node rows), m. */
+std::vector<double> row_spacings(const Mesh& mesh);
+
+/** The band mesh of successive refinement (paper section 4.3): every row of `base` with more
+ *  than one node re-meshed with `nodes` nodes evenly over [x - h, x + h] clipped to the row's
+ *  interval, where x = through_x[r] and h = half_width_m[r], plus x itself, so that the line
+ *  through `through_x` is a line of the new mesh (nested: its time can only fall). Rows keep
+ *  kind, y and interval [x_min, x_max]. */
+Mesh build_band_mesh(const Mesh& base, const std::vector<double>& through_x,
+                     const std::vector<double>& half_width_m, int nodes);
+
+/** Row by row union of the nodes of `a` and `b` (same rows), ascending and without repeats: a
+ *  mesh that contains both, so a table over such meshes is nested. */
+Mesh merge_meshes(const Mesh& a, const Mesh& b);
+
+/** Index of node x in row r of `mesh`, or -1 when no node is exactly there. */
+int find_node(const Mesh& mesh, int r, double x_m);
+
 }  // namespace optiline::ski

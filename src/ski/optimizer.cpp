@@ -1,7 +1,10 @@
 // The optimiser facade: course -> mesh -> DP -> model::SkiResult (SKI.md section 5).
 #include "ski/optimizer.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "core/errors.hpp"
@@ -9,6 +12,7 @@
 #include "ski/dp.hpp"
 #include "ski/limits.hpp"
 #include "ski/mesh.hpp"
+#include "ski/polish.hpp"
 #include "ski/solve_option.hpp"
 
 namespace optiline::ski {
@@ -53,8 +57,8 @@ model::SkiMesh mesh_echo(const Mesh& mesh) {
   return m;
 }
 
-/** Converts a DP solution to the result's line and splits. */
-model::SkiLine to_line(const Mesh& mesh, const DpSolution& s) {
+/** Converts a timed line (x per row of `mesh`) to the result's line and splits. */
+model::SkiLine to_line(const Mesh& mesh, const std::vector<double>& x_m, const DpSolution& s) {
   model::SkiLine out;
   if (!s.feasible) return out;
   out.time_s = s.time_s;
@@ -62,17 +66,65 @@ model::SkiLine to_line(const Mesh& mesh, const DpSolution& s) {
     const auto ru = static_cast<std::size_t>(r);
     const MeshRow& row = mesh.rows[ru];
     model::SkiNode n;
-    n.x = row.x_m[static_cast<std::size_t>(s.nodes[ru])];
+    n.x = x_m[ru];
     n.y = row.y_m;
     n.t_s = s.t_s[ru];
     n.v_mps = s.v_out_mps[ru];
     n.v_in_mps = s.v_in_mps[ru];
     n.row = r;
-    n.column = s.nodes[ru];
+    n.column = ru < s.nodes.size() ? s.nodes[ru] : -1;
     out.line.push_back(n);
     if (row.kind == RowKind::kGate) out.splits.push_back({row.gate, s.t_s[ru], s.v_in_mps[ru]});
   }
   return out;
+}
+
+/** Node x per row of a DP solution on `mesh`. */
+std::vector<double> line_x(const Mesh& mesh, const DpSolution& s) {
+  std::vector<double> x;
+  for (int r = 0; r < mesh.row_count(); ++r)
+    x.push_back(mesh.rows[static_cast<std::size_t>(r)]
+                    .x_m[static_cast<std::size_t>(s.nodes[static_cast<std::size_t>(r)])]);
+  return x;
+}
+
+/** The best line of one kind (main or no-elimination) found so far, on the mesh it lies on. */
+struct Incumbent {
+  Mesh mesh;
+  DpSolution line;
+  std::vector<double> x_m;  // node x per row (set when line.feasible)
+};
+
+/** Takes the DP's line on `mesh` unless the incumbent's line, which the nested mesh contains, is
+ *  faster (the min-T-per-edge rule is a heuristic). Returns true when the incumbent was kept. */
+bool advance(Incumbent& inc, Mesh mesh, const DpSolution& dp, const DpOptions& d) {
+  if (inc.line.feasible) {
+    std::vector<int> nodes;
+    for (int r = 0; r < mesh.row_count(); ++r)
+      nodes.push_back(find_node(mesh, r, inc.x_m[static_cast<std::size_t>(r)]));
+    DpSolution kept = simulate_line(mesh, d, nodes);
+    if (kept.feasible && (!dp.feasible || kept.time_s < dp.time_s)) {
+      inc.mesh = std::move(mesh);
+      inc.line = std::move(kept);
+      return true;
+    }
+  }
+  if (dp.feasible) {
+    inc.mesh = std::move(mesh);
+    inc.line = dp;
+    inc.x_m = line_x(inc.mesh, dp);
+  }
+  return false;
+}
+
+std::optional<double> time_of(const Incumbent& inc) {
+  if (!inc.line.feasible) return std::nullopt;
+  return inc.line.time_s;
+}
+
+double ms_between(std::chrono::steady_clock::time_point a,
+                  std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
 /** Runs DPs on the chosen backend; `auto` tries OpenCL once and stays serial after a failure. */
@@ -117,6 +169,12 @@ class Runner {
   bool try_opencl_ = false;
 };
 
+std::string fixed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace
 
 model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
@@ -133,6 +191,14 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
                         "column counts must be in [" + std::to_string(kMinColumns) + ", " +
                             std::to_string(kMaxColumns) + "], got " + std::to_string(c));
   }
+  const RefineOptions& ro = o.refine;
+  if (ro.max_passes < 0 || ro.max_passes > kMaxRefinePasses)
+    throw OptionError(SolveOption::kRefinePasses, "must be in [0, " +
+                                                      std::to_string(kMaxRefinePasses) + "], got " +
+                                                      std::to_string(ro.max_passes));
+  if (!(ro.tolerance > 0 && ro.tolerance < 1))
+    throw OptionError(SolveOption::kRefineTolerance,
+                      "must be a relative change in (0, 1), got " + fixed(ro.tolerance));
   const SegmentModelKind model_kind = o.model.value_or(course.model);
 
   model::SkiResult res;
@@ -147,89 +213,183 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   base.skier = course.skier;
   base.penalty = course.penalty;
   base.model = model_kind;
-  base.exact = o.exact;
+  base.exact = false;
+  DpOptions main_opt = base;
+  main_opt.no_elimination = o.no_elimination;
+  DpOptions ne_opt = base;
+  ne_opt.no_elimination = true;
 
   const Mesh mesh = build_mesh(course, columns, rows_between);
   res.mesh = mesh_echo(mesh);
+  model::SkiRefinement& rf = res.refinement;
+  rf.enabled = ro.enabled && ro.max_passes > 0;
+  rf.polish = ro.polish;
+  rf.max_passes = rf.enabled ? ro.max_passes : 0;
+  rf.tolerance = ro.tolerance;
 
-  // Progress over every row of every solve, shown only on a terminal.
-  // Main solve, the heuristic alongside exact mode, the no-elimination solve unless the main one
-  // is it, and two solves per convergence point.
-  const std::int64_t main_solves = 1 + (o.exact ? 1 : 0) + (o.no_elimination ? 0 : 1);
-  std::int64_t total_rows = static_cast<std::int64_t>(mesh.row_count() - 1) * main_solves;
-  for (int c : o.convergence) {
-    total_rows +=
-        static_cast<std::int64_t>(build_mesh(course, c, rows_between).row_count() - 1) * 2;
-  }
+  // Progress by solve, shown only on a terminal: the coarse solves, up to two per band pass,
+  // the polish and two per convergence point.
+  const std::int64_t per_pass = o.no_elimination ? 1 : 2;
+  const std::int64_t total = per_pass + (o.exact ? 1 : 0) + per_pass * rf.max_passes +
+                             (ro.polish ? 1 : 0) +
+                             2 * static_cast<std::int64_t>(o.convergence.size());
   std::unique_ptr<core::Progress> progress;
   if (o.progress)
-    progress =
-        std::make_unique<core::Progress>("ski: solving", static_cast<std::uint64_t>(total_rows));
-  std::int64_t rows_done = 0;
-  auto with_progress = [&](DpOptions d) {
-    if (progress) {
-      const std::int64_t start = rows_done;
-      d.progress = [&, start](int done, int) {
-        progress->update(static_cast<std::uint64_t>(start + done));
-      };
-    }
-    return d;
+    progress = std::make_unique<core::Progress>("ski: solving", static_cast<std::uint64_t>(total));
+  std::uint64_t done = 0;
+  auto tick = [&] {
+    if (progress) progress->update(++done);
   };
-  auto account = [&](const Mesh& m) { rows_done += m.row_count() - 1; };
 
   Runner runner(o, res.backend);
   const auto t0 = std::chrono::steady_clock::now();
 
-  DpOptions main_opt = with_progress(base);
-  main_opt.no_elimination = o.no_elimination;
-  const DpSolution main = runner.run(mesh, main_opt);
-  account(mesh);
-  res.simulations += main.simulations;
-  res.labels = main.labels;
-  const model::SkiLine main_line = to_line(mesh, main);
-  res.time_s = main_line.time_s;
-  res.line = main_line.line;
-  res.splits = main_line.splits;
-  if (o.exact) {
-    DpOptions h = with_progress(base);
-    h.exact = false;
-    h.no_elimination = o.no_elimination;
-    const DpSolution hs = runner.run(mesh, h);
-    account(mesh);
-    res.simulations += hs.simulations;
-    if (hs.feasible) res.heuristic_time_s = hs.time_s;
+  // Coarse pass: the course's mesh (exact mode runs here, where its cost allows).
+  Incumbent main_line, ne_line;
+  {
+    model::SkiPass pass;
+    pass.kind = "coarse";
+    pass.nodes_per_row = columns;
+    DpOptions m = main_opt;
+    m.exact = o.exact;
+    const DpSolution s = runner.run(mesh, m);
+    tick();
+    pass.simulations += s.simulations;
+    res.labels = s.labels;
+    advance(main_line, mesh, s, main_opt);
+    if (o.exact) {
+      const DpSolution hs = runner.run(mesh, main_opt);
+      tick();
+      pass.simulations += hs.simulations;
+      if (hs.feasible) res.heuristic_time_s = hs.time_s;
+    }
+    if (o.no_elimination) {
+      ne_line = main_line;
+    } else {
+      const DpSolution ns = runner.run(mesh, ne_opt);
+      tick();
+      pass.simulations += ns.simulations;
+      advance(ne_line, mesh, ns, ne_opt);
+    }
+    pass.time_s = time_of(main_line);
+    pass.no_elimination_time_s = time_of(ne_line);
+    pass.compute_ms = ms_between(t0, std::chrono::steady_clock::now());
+    rf.passes.push_back(pass);
   }
-  if (o.no_elimination) {
-    res.no_elimination = main_line;
-  } else {
-    DpOptions ne = with_progress(base);
-    ne.no_elimination = true;
-    const DpSolution ns = runner.run(mesh, ne);
-    account(mesh);
-    res.simulations += ns.simulations;
-    res.no_elimination = to_line(mesh, ns);
-  }
-  const auto t1 = std::chrono::steady_clock::now();
-  res.compute_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
 
-  for (int c : o.convergence) {
-    const Mesh m = build_mesh(course, c, rows_between);
+  // Band passes: each row re-meshed around the incumbent line, the band halving every pass.
+  const std::vector<double> spacing = row_spacings(mesh);
+  double corridor_spacing = 0;
+  for (std::size_t r = 0; r < mesh.rows.size(); ++r)
+    if (mesh.rows[r].kind == RowKind::kBetween) corridor_spacing = spacing[r];
+  std::vector<double> changes;  // relative change of each band pass
+  double band_scale = 1;        // band half-width in coarse spacings / initial_band_spacings
+  for (int p = 1; rf.enabled && p <= ro.max_passes && main_line.line.feasible; ++p) {
+    const auto p0 = std::chrono::steady_clock::now();
+    const double scale = ro.initial_band_spacings * band_scale;
+    std::vector<double> half(spacing.size());
+    for (std::size_t r = 0; r < spacing.size(); ++r) half[r] = spacing[r] * scale;
+    model::SkiPass pass;
+    pass.kind = "band";
+    pass.band_half_width_m = corridor_spacing * scale;
+    const double before = main_line.line.time_s;
+    Mesh band = build_band_mesh(main_line.mesh, main_line.x_m, half, ro.band_nodes);
+    for (const MeshRow& row : band.rows)
+      pass.nodes_per_row = std::max(pass.nodes_per_row, static_cast<int>(row.x_m.size()));
+    const DpSolution s = runner.run(band, main_opt);
+    tick();
+    pass.simulations += s.simulations;
+    pass.kept_previous = advance(main_line, std::move(band), s, main_opt);
+    if (o.no_elimination) {
+      ne_line = main_line;
+    } else if (ne_line.line.feasible) {
+      Mesh nb = build_band_mesh(ne_line.mesh, ne_line.x_m, half, ro.band_nodes);
+      const DpSolution ns = runner.run(nb, ne_opt);
+      tick();
+      pass.simulations += ns.simulations;
+      advance(ne_line, std::move(nb), ns, ne_opt);
+    }
+    pass.time_s = time_of(main_line);
+    pass.no_elimination_time_s = time_of(ne_line);
+    pass.compute_ms = ms_between(p0, std::chrono::steady_clock::now());
+    rf.passes.push_back(pass);
+    band_scale *= 0.5;
+    const double change = (before - main_line.line.time_s) / main_line.line.time_s;
+    changes.push_back(change);
+    if (change <= ro.tolerance) {
+      rf.converged = true;
+      break;
+    }
+  }
+  if (changes.size() >= 2 && main_line.line.feasible) {
+    // Geometric tail of the last two changes (ratio capped at 0.9): what further passes would
+    // still remove.
+    const double c1 = changes[changes.size() - 2], c2 = changes.back();
+    const double ratio = c1 > 0 ? std::clamp(c2 / c1, 0.0, 0.9) : 0.9;
+    rf.error_estimate_s = c2 * main_line.line.time_s * ratio / (1 - ratio);
+  }
+
+  // Continuous polish of both lines, re-timed with the true model.
+  if (ro.polish && main_line.line.feasible) {
+    const auto p0 = std::chrono::steady_clock::now();
+    model::SkiPass pass;
+    pass.kind = "polish";
+    PolishResult pm = polish_line(main_line.mesh, main_line.x_m, main_opt, main_line.line);
+    pass.simulations += pm.simulations;
+    if (pm.improved) {
+      main_line.x_m = pm.x_m;
+      main_line.line = pm.line;
+    }
+    if (o.no_elimination) {
+      ne_line = main_line;
+    } else if (ne_line.line.feasible) {
+      PolishResult pn = polish_line(ne_line.mesh, ne_line.x_m, ne_opt, ne_line.line);
+      pass.simulations += pn.simulations;
+      if (pn.improved) {
+        ne_line.x_m = pn.x_m;
+        ne_line.line = pn.line;
+      }
+    }
+    tick();
+    pass.time_s = time_of(main_line);
+    pass.no_elimination_time_s = time_of(ne_line);
+    pass.compute_ms = ms_between(p0, std::chrono::steady_clock::now());
+    rf.passes.push_back(pass);
+  }
+  for (const model::SkiPass& pass : rf.passes) res.simulations += pass.simulations;
+
+  if (main_line.line.feasible) {
+    const model::SkiLine l = to_line(main_line.mesh, main_line.x_m, main_line.line);
+    res.time_s = l.time_s;
+    res.line = l.line;
+    res.splits = l.splits;
+  }
+  if (ne_line.line.feasible) res.no_elimination = to_line(ne_line.mesh, ne_line.x_m, ne_line.line);
+  res.compute_ms = ms_between(t0, std::chrono::steady_clock::now());
+
+  // The convergence table: single meshes (no refinement, no polish), each containing the
+  // previous one's nodes so the table is nested and its times can only fall.
+  Incumbent conv_main, conv_ne;
+  std::optional<Mesh> nested;
+  std::vector<int> counts = o.convergence;
+  std::sort(counts.begin(), counts.end());
+  for (int c : counts) {
+    Mesh m = build_mesh(course, c, rows_between);
+    if (nested) m = merge_meshes(*nested, m);
+    nested = m;
     model::SkiConvergencePoint pt;
     pt.columns = c;
     const auto c0 = std::chrono::steady_clock::now();
-    DpOptions d = with_progress(base);
-    d.no_elimination = o.no_elimination;
-    const DpSolution s = runner.run(m, d);
-    account(m);
-    DpOptions dn = with_progress(base);
-    dn.no_elimination = true;
-    const DpSolution sn = runner.run(m, dn);
-    account(m);
-    const auto c1 = std::chrono::steady_clock::now();
-    if (s.feasible) pt.time_s = s.time_s;
-    if (sn.feasible) pt.no_elimination_time_s = sn.time_s;
+    const DpSolution s = runner.run(m, main_opt);
+    tick();
+    const DpSolution sn = runner.run(m, ne_opt);
+    tick();
+    advance(conv_main, m, s, main_opt);
+    advance(conv_ne, m, sn, ne_opt);
+    pt.time_s = time_of(conv_main);
+    pt.no_elimination_time_s = time_of(conv_ne);
     pt.simulations = s.simulations + sn.simulations;
-    pt.compute_ms = std::chrono::duration<double, std::milli>(c1 - c0).count();
+    pt.compute_ms = ms_between(c0, std::chrono::steady_clock::now());
     res.convergence.push_back(pt);
   }
   return res;

@@ -11,6 +11,19 @@
 
 namespace optiline::ski {
 
+/** Successive band refinement and the continuous polish after the coarse mesh (paper section
+ *  4.3; SKI.md section 9). On by default; `enabled = false` and `polish = false` give the
+ *  paper's single mesh. */
+struct RefineOptions {
+  bool enabled = true;      ///< band passes after the coarse mesh
+  int max_passes = 12;      ///< band-pass limit, [0, kMaxRefinePasses]
+  double tolerance = 1e-4;  ///< stop when a pass lowers the time by <= this (relative), (0, 1)
+  int band_nodes = 17;      ///< nodes per row in a band pass (the incumbent's node is added)
+  /** First band's half-width in the coarse mesh's node spacings; it halves every pass. */
+  double initial_band_spacings = 4;
+  bool polish = true;  ///< continuous polish (NLopt SLSQP) after the discrete search
+};
+
 /** How to solve a course; unset optionals take the course file's values. */
 struct SolveOptions {
   std::optional<int> columns;             ///< nodes per row (>= 2)
@@ -20,14 +33,16 @@ struct SolveOptions {
   std::optional<SegmentModelKind> model;  ///< segment model (default: the course's)
   std::string backend = "auto";           ///< serial | opencl | auto
   OpenClOptions opencl;
+  RefineOptions refine;          ///< successive refinement and polish
   std::vector<int> convergence;  ///< column counts to solve for the convergence table
   bool progress = true;          ///< progress on stderr when it is a terminal
 };
 
-/** Solves `course`: the main line and the no-elimination line (always), plus the convergence
- *  sequence. backend "opencl" propagates core::DeviceError; "auto" falls back to serial with one
- *  core::warn line and records the reason. Throws core::InputError for bad options. No feasible
- *  line is not an error: time_s is left empty. */
+/** Solves `course`: the main line and the no-elimination line (always), each on the coarse mesh,
+ *  refined in bands and polished, plus the convergence sequence (single nested meshes). backend
+ * "opencl" propagates core::DeviceError; "auto" falls back to serial with one core::warn line and
+ * records the reason. Throws core::InputError for bad options. No feasible line is not an error:
+ * time_s is left empty. */
 model::SkiResult solve_course(const Course& course, const SolveOptions& options);
 
 }  // namespace optiline::ski

@@ -1,0 +1,240 @@
+// Continuous polish of a ski line with NLopt's SLSQP (D. Kraft, "A software package for
+// sequential quadratic programming", DFVLR-FB 88-28, 1988, as shipped in NLopt). See polish.hpp.
+//
+// Variables: the x of every node whose row is an interval (start and point rows stay fixed),
+// bounded by the row's interval. Objective: the line's time by simulate_path, with the turn
+// factor of each node frozen to the smooth formula of the regime it has in the starting line
+// (free: 1; penalised: cos^power; stopped: 0) and the regime kept by inequality constraints on
+// cos(delta) with a margin, so the surrogate equals eq. 29 wherever the constraints hold.
+// Gradients by central differences (the objective is a sum of closed-form segment times, smooth
+// inside the constraints). Whatever SLSQP returns is re-timed with the true model.
+#include "ski/polish.hpp"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace optiline::ski {
+namespace {
+
+/** Turn regime of a node in the starting line. */
+enum class Regime { kFree, kPenalised, kStopped };
+
+/** One inequality g(x) <= 0 on the cos(delta) of node `row`: sign * (cos - bound) <= 0. */
+struct CosConstraint {
+  int row = 0;
+  double bound = 0;
+  double sign = 1;  // +1: cos <= bound; -1: cos >= bound
+};
+
+struct Problem {
+  const Mesh* mesh = nullptr;
+  const DpOptions* options = nullptr;
+  std::vector<int> var_row;  // row of each variable
+  std::vector<double> x;     // full line, rows; variables written into it
+  std::vector<double> y;
+  std::vector<Regime> regime;  // per row (interior rows only meaningful)
+  std::vector<CosConstraint> constraints;
+  double infeasible_time = 0;  // objective value of a line on which the skier stops
+  std::int64_t simulations = 0;
+  TurnFactorFn factor;
+
+  void set(const double* v) {
+    for (std::size_t i = 0; i < var_row.size(); ++i) x[static_cast<std::size_t>(var_row[i])] = v[i];
+  }
+  std::vector<PathState> states;  // states of the line last timed from row 0
+  /** Time of the line in x from row 0, recording the state at every row. */
+  double time() {
+    states.assign(x.size(), PathState{});
+    const double t = simulate_path_from(x.data(), y.data(), static_cast<int>(x.size()), 0, {},
+                                        *options, &factor, states.data(), simulations);
+    return std::isfinite(t) ? t : infeasible_time;
+  }
+  /** Time of the line in x re-simulated from row `from`, whose rows above are those of the last
+   *  recorded timing. */
+  double time_from(int from) {
+    const double t = simulate_path_from(x.data(), y.data(), static_cast<int>(x.size()), from,
+                                        states[static_cast<std::size_t>(from)], *options, &factor,
+                                        nullptr, simulations);
+    return std::isfinite(t) ? t : infeasible_time;
+  }
+  double cos_at(int r) const {
+    const auto ru = static_cast<std::size_t>(r);
+    const double dx0 = x[ru] - x[ru - 1], dy0 = y[ru] - y[ru - 1];
+    const double dx1 = x[ru + 1] - x[ru], dy1 = y[ru + 1] - y[ru];
+    const double l0 = std::sqrt(dx0 * dx0 + dy0 * dy0), l1 = std::sqrt(dx1 * dx1 + dy1 * dy1);
+    return (dx0 / l0) * (dx1 / l1) + (dy0 / l0) * (dy1 / l1);
+  }
+};
+
+constexpr double kStep = 1e-6;  // central-difference step, m
+
+double objective(unsigned n, const double* v, double* grad, void* data) {
+  auto& p = *static_cast<Problem*>(data);
+  p.set(v);
+  const double f = p.time();
+  if (grad) {
+    for (unsigned i = 0; i < n; ++i) {
+      // Moving node r changes the turn at r - 1 and everything below it.
+      const int from = p.var_row[i] - 1;
+      double& xi = p.x[static_cast<std::size_t>(p.var_row[i])];
+      const double keep = xi;
+      xi = keep + kStep;
+      const double fp = p.time_from(from);
+      xi = keep - kStep;
+      const double fm = p.time_from(from);
+      xi = keep;
+      grad[i] = (fp - fm) / (2 * kStep);
+    }
+  }
+  return f;
+}
+
+void constraints(unsigned m, double* result, unsigned n, const double* v, double* grad,
+                 void* data) {
+  auto& p = *static_cast<Problem*>(data);
+  p.set(v);
+  if (grad) std::fill(grad, grad + static_cast<std::size_t>(m) * n, 0.0);
+  for (unsigned c = 0; c < m; ++c) {
+    const CosConstraint& k = p.constraints[c];
+    result[c] = k.sign * (p.cos_at(k.row) - k.bound);
+    if (!grad) continue;
+    for (unsigned i = 0; i < n; ++i) {
+      const int r = p.var_row[i];
+      if (r < k.row - 1 || r > k.row + 1) continue;
+      double& xi = p.x[static_cast<std::size_t>(r)];
+      const double keep = xi;
+      xi = keep + kStep;
+      const double cp = p.cos_at(k.row);
+      xi = keep - kStep;
+      const double cm = p.cos_at(k.row);
+      xi = keep;
+      grad[static_cast<std::size_t>(c) * n + i] = k.sign * (cp - cm) / (2 * kStep);
+    }
+  }
+}
+
+struct OptDeleter {
+  void operator()(nlopt_opt o) const { nlopt_destroy(o); }
+};
+
+/** One SLSQP run from the line in p.x with regime margin `margin`; returns the line it ends on. */
+std::vector<double> run_slsqp(Problem& p, double margin) {
+  const TurnPenalty& pen = p.options->penalty;
+  p.constraints.clear();
+  if (!p.options->no_elimination) {
+    for (int r = 1; r + 1 < static_cast<int>(p.x.size()); ++r) {
+      switch (p.regime[static_cast<std::size_t>(r)]) {
+        case Regime::kFree:
+          p.constraints.push_back({r, pen.upper + margin, -1});
+          break;
+        case Regime::kPenalised:
+          p.constraints.push_back({r, pen.lower + margin, -1});
+          p.constraints.push_back({r, pen.upper - margin, 1});
+          break;
+        case Regime::kStopped:
+          p.constraints.push_back({r, pen.lower - margin, 1});
+          break;
+      }
+    }
+  }
+  const auto n = static_cast<unsigned>(p.var_row.size());
+  std::unique_ptr<nlopt_opt_s, OptDeleter> opt(nlopt_create(NLOPT_LD_SLSQP, n));
+  std::vector<double> lb(n), ub(n), v(n);
+  for (unsigned i = 0; i < n; ++i) {
+    const MeshRow& row = p.mesh->rows[static_cast<std::size_t>(p.var_row[i])];
+    lb[i] = row.x_min_m;
+    ub[i] = row.x_max_m;
+    v[i] = std::clamp(p.x[static_cast<std::size_t>(p.var_row[i])], lb[i], ub[i]);
+  }
+  nlopt_set_lower_bounds(opt.get(), lb.data());
+  nlopt_set_upper_bounds(opt.get(), ub.data());
+  nlopt_set_min_objective(opt.get(), objective, &p);
+  if (!p.constraints.empty()) {
+    const std::vector<double> tol(p.constraints.size(), 1e-12);
+    nlopt_add_inequality_mconstraint(opt.get(), static_cast<unsigned>(p.constraints.size()),
+                                     constraints, &p, tol.data());
+  }
+  nlopt_set_ftol_rel(opt.get(), 1e-13);
+  nlopt_set_xtol_abs1(opt.get(), 1e-9);
+  nlopt_set_maxeval(opt.get(), 300);
+  double f = 0;
+  // Any outcome (converged, a limit, a roundoff stop or a failure) leaves v at the best point
+  // SLSQP reached or the start; the caller re-times it with the true model and keeps it only
+  // when it is faster, so the status does not change what is reported.
+  (void)nlopt_optimize(opt.get(), v.data(), &f);
+  p.set(v.data());
+  return p.x;
+}
+
+}  // namespace
+
+PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
+                         const DpOptions& options, const DpSolution& start) {
+  PolishResult out;
+  out.x_m = x0_m;
+  out.line = start;
+  if (!start.feasible) return out;
+  Problem p;
+  p.mesh = &mesh;
+  p.options = &options;
+  p.x = x0_m;
+  for (const MeshRow& row : mesh.rows) p.y.push_back(row.y_m);
+  for (int r = 0; r < mesh.row_count(); ++r) {
+    const MeshRow& row = mesh.rows[static_cast<std::size_t>(r)];
+    if (row.x_max_m > row.x_min_m) p.var_row.push_back(r);
+  }
+  if (p.var_row.empty()) return out;
+  p.regime.assign(x0_m.size(), Regime::kFree);
+  for (int r = 1; r + 1 < static_cast<int>(x0_m.size()); ++r) {
+    const double c = p.cos_at(r);
+    p.regime[static_cast<std::size_t>(r)] = c >= options.penalty.upper  ? Regime::kFree
+                                            : c > options.penalty.lower ? Regime::kPenalised
+                                                                        : Regime::kStopped;
+  }
+  const double power = options.penalty.power;
+  p.factor = [&p, power, no_elim = options.no_elimination](int r, double c) {
+    if (no_elim) return 1.0;
+    switch (p.regime[static_cast<std::size_t>(r)]) {
+      case Regime::kFree:
+        return 1.0;
+      case Regime::kPenalised:
+        return std::pow(std::max(c, 0.0), power);
+      case Regime::kStopped:
+        return 0.0;
+    }
+    return 1.0;
+  };
+  p.infeasible_time = 10 * start.time_s + 100;
+  // Two starts of the same line: every node constrained free (penalised turns of the discrete
+  // line usually vanish once the nodes may move), then each node kept in its own regime. Each
+  // runs a coarse margin (the constraints well inside the free region), then a tiny one from
+  // there, where the line may lie on the jump and eq. 29 still gives f = 1.
+  const std::vector<Regime> own = p.regime;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (attempt == 0) {
+      p.regime.assign(own.size(), Regime::kFree);
+      if (p.regime == own) continue;  // the same problem as the second attempt
+    } else {
+      if (out.improved) break;  // the free line won; the own-regime start is the fallback
+      p.regime = own;
+    }
+    p.x = x0_m;
+    for (double margin : {1e-4, 1e-9}) {
+      const std::vector<double> x = run_slsqp(p, margin);
+      DpSolution s = simulate_path(x, p.y, options);
+      p.simulations += s.simulations;
+      if (s.feasible && s.time_s < out.line.time_s) {
+        out.x_m = x;
+        out.line = std::move(s);
+        out.improved = true;
+      }
+    }
+  }
+  out.simulations = p.simulations;
+  return out;
+}
+
+}  // namespace optiline::ski

@@ -1,0 +1,221 @@
+// Successive band refinement and the continuous polish (SKI.md section 9): no step raises the
+// time, the reported time is the true model's re-simulation of the reported line, nested
+// convergence tables are monotone, the oracles are reached closer and at lower cost than by a
+// single fine mesh, switching refinement off is the paper's single mesh, bad options are errors.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "ski/dp.hpp"
+#include "ski/mesh.hpp"
+#include "ski/optimizer.hpp"
+#include "ski/solve_option.hpp"
+#include "ski_test_support.hpp"
+
+namespace optiline::ski {
+namespace {
+
+SolveOptions opts(int columns, int rows_between) {
+  SolveOptions o;
+  o.columns = columns;
+  o.rows_between = rows_between;
+  o.backend = "serial";
+  o.progress = false;
+  return o;
+}
+
+/** The true model's time of the result's line, re-simulated from its node coordinates. */
+DpSolution resimulate(const model::SkiResult& r, const Course& c, bool no_elimination,
+                      const std::vector<model::SkiNode>& line) {
+  std::vector<double> x, y;
+  for (const auto& n : line) {
+    x.push_back(n.x);
+    y.push_back(n.y);
+  }
+  DpOptions d = test::options_for(c, no_elimination);
+  d.model =
+      r.parameters.model == "numeric" ? SegmentModelKind::kNumeric : SegmentModelKind::kClosed;
+  return simulate_path(x, y, d);
+}
+
+void expect_passes_never_raise_time(const model::SkiResult& r, const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_GE(r.refinement.passes.size(), 2u);
+  EXPECT_EQ(r.refinement.passes.front().kind, "coarse");
+  for (std::size_t p = 1; p < r.refinement.passes.size(); ++p) {
+    const auto& a = r.refinement.passes[p - 1];
+    const auto& b = r.refinement.passes[p];
+    ASSERT_TRUE(a.time_s && b.time_s) << p;
+    EXPECT_LE(*b.time_s, *a.time_s) << b.kind << " pass " << p;
+    ASSERT_TRUE(a.no_elimination_time_s && b.no_elimination_time_s) << p;
+    EXPECT_LE(*b.no_elimination_time_s, *a.no_elimination_time_s) << b.kind << " pass " << p;
+  }
+  ASSERT_TRUE(r.time_s);
+  EXPECT_EQ(*r.time_s, *r.refinement.passes.back().time_s);
+  // The feasible line never beats the no-elimination line of the same search.
+  EXPECT_GE(*r.time_s, *r.no_elimination.time_s * (1 - 1e-12));
+}
+
+TEST(Refine, NoPassAndNoPolishRaisesTheTimeOnAnyExample) {
+  for (const auto& name : embedded_course_names()) {
+    const Course c = load_course("embedded:" + name);
+    const model::SkiResult r = solve_course(c, opts(12, 3));
+    expect_passes_never_raise_time(r, name);
+    EXPECT_EQ(r.refinement.passes.back().kind, "polish") << name;
+    // The reported time is the true model's re-simulation of the reported line (polish
+    // included), for both lines.
+    const DpSolution main = resimulate(r, c, false, r.line);
+    ASSERT_TRUE(main.feasible) << name;
+    EXPECT_NEAR(main.time_s, *r.time_s, 1e-12 * main.time_s) << name;
+    const DpSolution ne = resimulate(r, c, true, r.no_elimination.line);
+    ASSERT_TRUE(ne.feasible) << name;
+    EXPECT_NEAR(ne.time_s, *r.no_elimination.time_s, 1e-12 * ne.time_s) << name;
+  }
+}
+
+TEST(Refine, WorksForTheNumericModelWithFrictionAndDrag) {
+  // Two gates with the paper's friction and drag (the numeric model costs about a microsecond a
+  // segment, so the course is short).
+  const Course c = test::course_from(
+      R"("slope_deg": 15, "corridor": {"x_min": -10, "x_max": 10}, "start": {"x": 0, "y": 0},
+      "gates": [{"x": 2.5, "y": 12, "pass": "right", "width": 6},
+                {"x": -2.5, "y": 24, "pass": "left", "width": 6}],
+      "finish": {"x_min": -4, "x_max": 4, "y": 36}, "skier": {"mu": 0.12, "k": 0.05})");
+  SolveOptions o = opts(6, 2);
+  o.model = SegmentModelKind::kNumeric;
+  o.refine.max_passes = 2;
+  o.refine.band_nodes = 7;
+  const model::SkiResult r = solve_course(c, o);
+  expect_passes_never_raise_time(r, "numeric");
+  EXPECT_LT(*r.time_s, *r.refinement.passes.front().time_s);  // refinement helped
+  const DpSolution re = resimulate(r, c, false, r.line);
+  EXPECT_NEAR(re.time_s, *r.time_s, 1e-12 * re.time_s);
+}
+
+TEST(Refine, SwitchedOffItIsThePapersSingleMesh) {
+  const Course c = load_course("embedded:gs-unsymmetric");
+  SolveOptions o = opts(16, 2);
+  o.refine.enabled = false;
+  o.refine.polish = false;
+  const model::SkiResult r = solve_course(c, o);
+  const DpSolution dp = solve_dp_serial(build_mesh(c, 16, 2), test::options_for(c, false));
+  ASSERT_TRUE(r.time_s && dp.feasible);
+  EXPECT_EQ(*r.time_s, dp.time_s);
+  ASSERT_EQ(r.refinement.passes.size(), 1u);
+  EXPECT_FALSE(r.refinement.enabled);
+  EXPECT_FALSE(r.refinement.converged);  // nothing was refined, so nothing is claimed
+  EXPECT_FALSE(r.refinement.error_estimate_s);
+  for (std::size_t i = 0; i < r.line.size(); ++i) EXPECT_EQ(r.line[i].column, dp.nodes[i]) << i;
+}
+
+TEST(Refine, ConvergenceFlagFollowsTheTolerance) {
+  const Course c = load_course("embedded:gs-symmetric");
+  SolveOptions o = opts(16, 3);
+  o.refine.max_passes = 1;
+  o.refine.tolerance = 1e-12;
+  const model::SkiResult one = solve_course(c, o);
+  EXPECT_FALSE(one.refinement.converged);  // one pass cannot meet 1e-12
+  o.refine.max_passes = 30;
+  o.refine.tolerance = 1e-3;
+  const model::SkiResult r = solve_course(c, o);
+  ASSERT_TRUE(r.refinement.converged);
+  // The last band pass changed the time by no more than the tolerance; the one before by more.
+  std::vector<double> band;
+  for (const auto& p : r.refinement.passes)
+    if (p.kind != "polish") band.push_back(*p.time_s);
+  ASSERT_GE(band.size(), 3u);
+  const double last = (band[band.size() - 2] - band.back()) / band.back();
+  const double before = (band[band.size() - 3] - band[band.size() - 2]) / band[band.size() - 2];
+  EXPECT_LE(last, 1e-3);
+  EXPECT_GT(before, 1e-3);
+}
+
+// Column counts that are not nested (7, 11, 15 ... intervals) made the first version's table
+// non-monotone; each mesh now contains the previous one's nodes.
+TEST(Refine, NestedConvergenceTablesAreMonotone) {
+  for (const char* name : {"gs-symmetric", "gs-unsymmetric-friction", "cycloid"}) {
+    const Course c = load_course(std::string("embedded:") + name);
+    SolveOptions o = opts(8, 3);
+    o.refine.enabled = false;
+    o.refine.polish = false;
+    o.convergence = {8, 12, 16, 20, 24, 28, 32};
+    const model::SkiResult r = solve_course(c, o);
+    ASSERT_EQ(r.convergence.size(), o.convergence.size());
+    for (std::size_t i = 1; i < r.convergence.size(); ++i) {
+      ASSERT_TRUE(r.convergence[i].time_s && r.convergence[i - 1].time_s) << name;
+      EXPECT_LE(*r.convergence[i].time_s, *r.convergence[i - 1].time_s) << name << " " << i;
+      EXPECT_LE(*r.convergence[i].no_elimination_time_s,
+                *r.convergence[i - 1].no_elimination_time_s)
+          << name << " " << i;
+    }
+  }
+}
+
+/** The no-elimination time of a refined solve from a coarse mesh and of one single fine mesh. */
+struct OracleRun {
+  double refined_s = 0, single_s = 0;
+  std::int64_t refined_sims = 0, single_sims = 0;
+};
+
+OracleRun oracle_run(const std::string& name, int coarse, int fine, int rows_between) {
+  const Course c = load_course("embedded:" + name);
+  SolveOptions o = opts(coarse, rows_between);
+  o.no_elimination = true;
+  const model::SkiResult r = solve_course(c, o);
+  const DpSolution s =
+      solve_dp_serial(build_mesh(c, fine, rows_between), test::options_for(c, true));
+  return {*r.time_s, s.time_s, r.simulations, s.simulations};
+}
+
+// SKI.md section 6's oracles on the rows of the slow single-mesh tests (slow_test.cpp: 0.2% at
+// 256 columns, 0.3% at 128, 0.1% at 192): from 16 coarse columns the refined, polished line is
+// within half those tolerances, closer than a single 128-column mesh on the same rows, with fewer
+// simulations than that mesh, and never beats the oracle.
+TEST(Refine, OraclesCloserAndCheaperThanASingleFineMesh) {
+  struct Case {
+    const char* name;
+    double oracle_s;
+    int rows_between;
+    double tol;  // relative distance above the oracle
+  };
+  for (const Case& k : {Case{"cycloid", test::cycloid_time(30, 20, 15), 16, 1e-3},
+                        Case{"chain-of-cycloids", 6.786456271, 12, 1.5e-3},
+                        Case{"friction-brachistochrone", 6.8561801, 16, 5e-4}}) {
+    SCOPED_TRACE(k.name);
+    const OracleRun run = oracle_run(k.name, 16, 128, k.rows_between);
+    EXPECT_GE(run.refined_s, k.oracle_s * (1 - 1e-9));
+    EXPECT_LE(run.refined_s, k.oracle_s * (1 + k.tol));
+    EXPECT_LT(run.refined_s, run.single_s);
+    EXPECT_LT(run.refined_sims, run.single_sims);
+    std::printf("%s: refined %.7f s (%lld sims), single 128 columns %.7f s (%lld sims)\n", k.name,
+                run.refined_s, static_cast<long long>(run.refined_sims), run.single_s,
+                static_cast<long long>(run.single_sims));
+  }
+}
+
+TEST(Refine, BadOptionsAreInputErrors) {
+  const Course c = load_course("embedded:cycloid");
+  auto option_of = [&](const SolveOptions& o) {
+    try {
+      (void)solve_course(c, o);
+    } catch (const OptionError& e) {
+      return e.option();
+    }
+    return SolveOption::kModel;
+  };
+  for (double tol : {0.0, -1e-3, 1.0, std::nan("")}) {
+    SolveOptions o = opts(8, 1);
+    o.refine.tolerance = tol;
+    EXPECT_EQ(option_of(o), SolveOption::kRefineTolerance) << tol;
+  }
+  for (int passes : {-1, 51}) {
+    SolveOptions o = opts(8, 1);
+    o.refine.max_passes = passes;
+    EXPECT_EQ(option_of(o), SolveOption::kRefinePasses) << passes;
+  }
+}
+
+}  // namespace
+}  // namespace optiline::ski
