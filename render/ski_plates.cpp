@@ -265,6 +265,14 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
     }
     labels.add(label, {11.5, true, pole_color(g.pass)}, a.px(g.y), a.py(g.x), 9,
                g.pass == "left" ? LabelPlacer::kSouth : LabelPlacer::kNorth);
+    // The carved-turn check: the line's tightest radius near this gate, red where it is
+    // tighter than the ski can carve.
+    for (const auto& gt : r.carving.gates) {
+      if (gt.gate != static_cast<int>(gi) || !gt.radius_m) continue;
+      labels.add("R " + fmt(*gt.radius_m, 0) + " m" + (gt.carvable ? "" : " skids"),
+                 {10.5, !gt.carvable, gt.carvable ? palette::kMuted : palette::kBest}, a.px(g.y),
+                 a.py(g.x), 24, g.pass == "left" ? LabelPlacer::kSouth : LabelPlacer::kNorth);
+    }
   }
   labels.draw();
 }
@@ -302,12 +310,17 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   };
   // The legend lists only what is drawn: no optimal line when none is feasible.
   if (!r.time_s) lines.erase(lines.begin());
-  const std::vector<LegendItem> gates = {
+  std::vector<LegendItem> gates = {
       {"pole, pass on its left", palette::kLeftPole, LegendMark::kDot, 5},
       {"pole, pass on its right", palette::kRightPole, LegendMark::kDot, 5},
       {"gate line (mesh row), pole's colour", palette::kLeftPole, LegendMark::kBox, 2},
       {"finish line", palette::kInk, LegendMark::kChequer, 3},
   };
+  if (r.carving.carving_radius_m > 0) {
+    gates.push_back(
+        {"R: tightest radius at a gate; < " + fmt(r.carving.carving_radius_m, 0) + " m skids",
+         palette::kMuted, LegendMark::kBox, 0.5});
+  }
   const double lx = area.x + 360;
   draw_legend(cr, lx, key_y, lines);
   draw_legend(cr, lx + legend_size(cr, lines).w + 16, key_y, gates);
@@ -531,10 +544,66 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
   }
 }
 
+/** The answer's passes (coarse mesh, band passes, polish) and what they establish: converged
+ *  only when the last band pass met the tolerance, never otherwise. */
+void draw_refinement_table(cairo_t* cr, const SkiResult& r, double tx, double ty) {
+  const model::SkiRefinement& rf = r.refinement;
+  draw_text(cr, tx, ty, "The answer's passes", {14, true, palette::kInk});
+  ty += 22;
+  const TextStyle hs{12, true, palette::kMuted};
+  const TextStyle cs{11.5, false, palette::kInk};
+  const double cols[] = {tx + 20, tx + 110, tx + 220, tx + 330, tx + 450};
+  draw_text(cr, cols[0], ty, "#", hs, HAlign::kRight);
+  draw_text(cr, cols[1], ty, "step", hs, HAlign::kRight);
+  draw_text(cr, cols[2], ty, "band (± m)", hs, HAlign::kRight);
+  draw_text(cr, cols[3], ty, "time (s)", hs, HAlign::kRight);
+  draw_text(cr, cols[4], ty, "ideal (s)", hs, HAlign::kRight);
+  // Long runs of band passes show their first and last few, so the table fits the plate.
+  const std::size_t n = rf.passes.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (n > 11 && i >= 4 && i + 5 < n) {
+      if (i == 4) {
+        ty += 17;
+        draw_text(cr, cols[1], ty, "… " + std::to_string(n - 9) + " more", cs, HAlign::kRight);
+      }
+      continue;
+    }
+    const model::SkiPass& p = rf.passes[i];
+    ty += 17;
+    draw_text(cr, cols[0], ty, std::to_string(i), cs, HAlign::kRight);
+    draw_text(cr, cols[1], ty, p.kind, cs, HAlign::kRight);
+    draw_text(cr, cols[2], ty, p.kind == "band" ? fmt(p.band_half_width_m, 3) : "", cs,
+              HAlign::kRight);
+    draw_text(cr, cols[3], ty, p.time_s ? fmt(*p.time_s, 4) : "none", cs, HAlign::kRight);
+    draw_text(cr, cols[4], ty, p.no_elimination_time_s ? fmt(*p.no_elimination_time_s, 4) : "none",
+              cs, HAlign::kRight);
+  }
+  ty += 28;
+  const TextStyle ns{11.5, true, palette::kInk};
+  const TextStyle ms{11.5, false, palette::kMuted};
+  if (!rf.enabled) {
+    draw_text(cr, tx, ty, "Single mesh: no refinement ran, so convergence is not assessed.", ns);
+    return;
+  }
+  const std::string tol = fmt(100 * rf.tolerance, 3) + "%";
+  draw_text(cr, tx, ty,
+            rf.converged ? "Converged: the last band pass changed the time by at most " + tol
+                         : "Not converged: the pass limit came before a change below " + tol,
+            ns);
+  if (rf.error_estimate_s) {
+    draw_text(cr, tx, ty + 17,
+              "Estimated further fall from more band passes: " + fmt(*rf.error_estimate_s, 4) +
+                  " s (before the polish).",
+              ms);
+  }
+  draw_text(cr, tx, ty + 34,
+            "The polish re-times its line with the true model and keeps it only if faster.", ms);
+}
+
 void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Mesh convergence: " + r.course.name,
-                    "final time against mesh columns m (the paper's Table 1); rows between key "
-                    "rows fixed at " +
+                    "single nested meshes against mesh columns m (the paper's Table 1) and the "
+                    "answer's refinement passes; rows between key rows fixed at " +
                         std::to_string(r.mesh.rows_between));
   auto pts = r.convergence;
   std::sort(pts.begin(), pts.end(),
@@ -546,6 +615,15 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
         t_lo = std::min(t_lo, *t);
         t_hi = std::max(t_hi, *t);
       }
+    }
+  }
+  // The answer (refined and polished) and its no-elimination bound, as reference levels.
+  const std::optional<double> answer = r.time_s, bound = r.no_elimination.time_s;
+  const bool refined = r.refinement.passes.size() > 1;
+  for (const auto& t : {answer, bound}) {
+    if (t && refined) {
+      t_lo = std::min(t_lo, *t);
+      t_hi = std::max(t_hi, *t);
     }
   }
   if (t_lo > t_hi) t_lo = 0, t_hi = 1;
@@ -569,13 +647,37 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   draw_axes(cr, a, st);
   const MarkStyle series_style[2] = {{palette::kBest, LegendMark::kLine, 2.6},
                                      {palette::kReference, LegendMark::kDashed, 2}};
-  const std::vector<LegendItem> legend = {{"optimal line (with turn losses)", series_style[0]},
+  const std::vector<LegendItem> legend = {{"single mesh, with turn losses", series_style[0]},
                                           {kIdealNote, series_style[1]}};
   // The legend in the upper right, where times are lowest (fine meshes): reserved first.
   const Frame lsize = legend_size(cr, legend);
   LabelPlacer labels(cr, a.frame);
   labels.reserve({a.frame.x + a.frame.w - 10 - lsize.w, a.frame.y + 10, a.frame.x + a.frame.w - 10,
                   a.frame.y + 10 + lsize.h});
+  if (refined) {
+    // The answer (refined and polished) and its ideal line, as reference levels.
+    for (int level = 0; level < 2; ++level) {
+      const auto& t = level == 0 ? answer : bound;
+      if (!t) continue;
+      {
+        ClipTo clip(cr, a.frame);
+        SavedState saved(cr);
+        const double dash[] = {2, 3};
+        cairo_set_dash(cr, dash, 2, 0);
+        set_color(cr, level == 0 ? palette::kBest : palette::kReference);
+        cairo_set_line_width(cr, 1.4);
+        cairo_move_to(cr, a.frame.x, a.py(*t));
+        cairo_line_to(cr, a.frame.x + a.frame.w, a.py(*t));
+        cairo_stroke(cr);
+      }
+      labels.avoid_segment(a.frame.x, a.py(*t), a.frame.x + a.frame.w, a.py(*t), 1.5);
+      labels.add((level == 0 ? "answer, refined and polished: " : "ideal line, refined: ") +
+                     fmt(*t, 3) + " s",
+                 {11.5, level == 0, level == 0 ? palette::kBest : palette::kReference},
+                 a.frame.x + 0.7 * a.frame.w, a.py(*t), 10,
+                 level == 0 ? LabelPlacer::kNorth : LabelPlacer::kSouth);
+    }
+  }
   for (int series = 0; series < 2; ++series) {
     std::vector<double> xs, ys;
     for (const auto& p : pts) {
@@ -628,7 +730,7 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   // The table beside it, with the relative change towards the finest mesh.
   const double tx = 860;
   double ty = 110;
-  draw_text(cr, tx, ty, "Table: final time by mesh size", {14, true, palette::kInk});
+  draw_text(cr, tx, ty, "Table: single nested meshes", {14, true, palette::kInk});
   ty += 26;
   const TextStyle hs{12, true, palette::kMuted};
   // No measured durations on a plate: the same course must give the same pixels; the report's
@@ -637,7 +739,7 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   draw_text(cr, cols[0], ty, "m", hs, HAlign::kRight);
   draw_text(cr, cols[1], ty, "time (s)", hs, HAlign::kRight);
   draw_text(cr, cols[2], ty, "ideal (s)", hs, HAlign::kRight);
-  draw_text(cr, cols[3], ty, "vs finest", hs, HAlign::kRight);
+  draw_text(cr, cols[3], ty, refined ? "vs answer" : "vs finest", hs, HAlign::kRight);
   draw_text(cr, cols[4], ty, "sims (M)", hs, HAlign::kRight);
   ty += 7;
   set_color(cr, palette::kGrid);
@@ -645,13 +747,10 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   cairo_move_to(cr, tx, ty + 0.5);
   cairo_line_to(cr, cols[4] + 2, ty + 0.5);
   cairo_stroke(cr);
-  std::optional<double> finest;
-  for (auto it = pts.rbegin(); it != pts.rend(); ++it) {
-    if (it->time_s) {
-      finest = it->time_s;
-      break;
-    }
-  }
+  // The reference is the answer when refinement ran, else the finest mesh's time (0: none).
+  double finest = refined && answer ? *answer : 0.0;
+  for (auto it = pts.rbegin(); finest == 0 && it != pts.rend(); ++it)
+    finest = it->time_s.value_or(0);
   const TextStyle cs{12, false, palette::kInk};
   for (const auto& p : pts) {
     ty += 22;
@@ -660,19 +759,16 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
     draw_text(cr, cols[2], ty, p.no_elimination_time_s ? fmt(*p.no_elimination_time_s, 3) : "none",
               cs, HAlign::kRight);
     std::string rel = "";
-    if (p.time_s && finest && *finest > 0) {
-      const double pct = 100 * (*p.time_s - *finest) / *finest;
+    if (p.time_s && finest > 0) {
+      const double pct = 100 * (*p.time_s - finest) / finest;
       rel = (pct >= 0 ? "+" : "") + fmt(pct, 2) + "%";
     }
     draw_text(cr, cols[3], ty, rel, cs, HAlign::kRight);
     draw_text(cr, cols[4], ty, fmt(static_cast<double>(p.simulations) / 1e6, 2), cs,
               HAlign::kRight);
   }
-  ty += 34;
-  draw_text(cr, tx, ty, "Times fall towards the continuous optimum as the mesh",
-            {11.5, false, palette::kMuted});
-  draw_text(cr, tx, ty + 17, "refines; compute times are in the report's tables.",
-            {11.5, false, palette::kMuted});
+  ty += 36;
+  draw_refinement_table(cr, r, tx, ty);
 }
 
 double arrival_speed(const model::SkiNode& n) { return n.v_in_mps > 0 ? n.v_in_mps : n.v_mps; }

@@ -140,6 +140,26 @@ struct SkiRefinement {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRefinement, enabled, polish, max_passes,
                                                 tolerance, converged, error_estimate_s, passes)
 
+/** The carved-turn check at one gate (SKI.md section 8): the line's tightest discrete (Menger)
+ *  radius around the gate against the ski's carving radius. */
+struct SkiGateTurn {
+  int gate = 0;                    ///< 0-based gate index
+  std::optional<double> radius_m;  ///< tightest node radius near the gate, m (absent: straight)
+  double y_m = 0;                  ///< down the fall line where that radius occurs, m
+  bool carvable = true;            ///< radius_m >= the carving radius (or straight)
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGateTurn, gate, radius_m, y_m, carvable)
+
+/** The carved-turn check of the final line. */
+struct SkiCarving {
+  double sidecut_radius_m = 0;  ///< ski sidecut radius, m
+  double edge_angle_deg = 0;    ///< largest edge angle assumed, degrees
+  double carving_radius_m = 0;  ///< sidecut * cos(edge angle), m: tighter turns skid
+  std::vector<SkiGateTurn> gates;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiCarving, sidecut_radius_m, edge_angle_deg,
+                                                carving_radius_m, gates)
+
 /** The whole ski result, format "optiline-ski-result/1". */
 struct SkiResult {
   std::string format = "optiline-ski-result/1";
@@ -158,10 +178,11 @@ struct SkiResult {
   std::optional<double> heuristic_time_s;        ///< exact mode: the min-T-per-edge DP's time, s
   std::int64_t labels = 0;                       ///< exact mode: Pareto labels kept (main solve)
   SkiRefinement refinement;                      ///< passes and convergence of the answer
+  SkiCarving carving;                            ///< carved-turn check of the final line
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiResult, format, version, course, parameters,
                                                 mesh, backend, time_s, line, splits, no_elimination,
                                                 simulations, compute_ms, convergence,
-                                                heuristic_time_s, labels, refinement)
+                                                heuristic_time_s, labels, refinement, carving)
 
 }  // namespace optiline::model

@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "core/log.hpp"
+#include "ski/carving.hpp"
 #include "ski/dp.hpp"
 #include "ski/limits.hpp"
 #include "ski/mesh.hpp"
@@ -363,6 +364,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     res.time_s = l.time_s;
     res.line = l.line;
     res.splits = l.splits;
+    res.carving = check_carving(main_line.mesh, res.line);
   }
   if (ne_line.line.feasible) res.no_elimination = to_line(ne_line.mesh, ne_line.x_m, ne_line.line);
   res.compute_ms = ms_between(t0, std::chrono::steady_clock::now());

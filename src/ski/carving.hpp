@@ -1,0 +1,29 @@
+#pragma once
+/** The carved-turn check of a line (SKI.md section 8; paper eqs. 11-14 model a purely carved
+ *  turn): at each node the discrete curvature of the polyline, the Menger curvature
+ *  kappa = 4 area(ABC) / (|AB| |BC| |CA|), against the ski's carving radius
+ *  R_carve = R_sidecut cos(edge angle) (D. Howe, "The New Skiing Mechanics", 2001). FIS fixes the
+ *  minimum sidecut radius of giant-slalom skis at 30 m (FIS Specifications for Alpine
+ *  Competition Equipment, edition 2023/24, section on GS skis); tighter turns are skidded. */
+#include <vector>
+
+#include "model/ski_result.hpp"
+#include "ski/mesh.hpp"
+
+namespace optiline::ski {
+
+/** Sidecut radius of a giant-slalom ski at the FIS minimum, m. */
+constexpr double kFisGsSidecutRadiusM = 30;
+/** Largest edge angle assumed for the check, degrees (R_carve = 30 m * cos 60 deg = 15 m). */
+constexpr double kCheckEdgeAngleDeg = 60;
+
+/** Menger curvature of the polyline's corner at B (1/m; 0 when A, B, C are collinear). */
+double menger_curvature(double ax, double ay, double bx, double by, double cx, double cy) noexcept;
+
+/** The check of `line` (one node per row of `mesh`): per gate, the tightest radius over the
+ *  nodes whose row is nearer that gate's row than any other key row. */
+model::SkiCarving check_carving(const Mesh& mesh, const std::vector<model::SkiNode>& line,
+                                double sidecut_radius_m = kFisGsSidecutRadiusM,
+                                double edge_angle_deg = kCheckEdgeAngleDeg);
+
+}  // namespace optiline::ski

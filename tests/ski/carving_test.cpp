@@ -1,0 +1,70 @@
+// The carved-turn check (carving.hpp): Menger curvature against circles, and the per-gate check
+// on lines whose radii are known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ski/carving.hpp"
+#include "ski/optimizer.hpp"
+#include "ski_test_support.hpp"
+
+namespace optiline::ski {
+namespace {
+
+TEST(Carving, MengerCurvatureOfPointsOnACircleIsOneOverItsRadius) {
+  for (double radius : {0.5, 7.0, 15.0, 300.0}) {
+    for (double step : {0.01, 0.3, 1.2}) {  // angle between the points, rad
+      const double k = menger_curvature(
+          radius * std::cos(0), radius * std::sin(0), radius * std::cos(step),
+          radius * std::sin(step), radius * std::cos(2.5 * step), radius * std::sin(2.5 * step));
+      EXPECT_NEAR(k, 1 / radius, 1e-9 / radius) << radius << " " << step;
+    }
+  }
+  EXPECT_EQ(menger_curvature(0, 0, 1, 1, 2, 2), 0.0);  // collinear
+}
+
+TEST(Carving, GateTurnsOnALineOfKnownRadius) {
+  // Gate at y = 10 passed on a circle of radius 12 m through every row (rows every 2 m).
+  const Course c = test::course_from(
+      R"("slope_deg": 15, "corridor": {"x_min": -20, "x_max": 20}, "start": {"x": 0, "y": 0},
+      "gates": [{"x": 0, "y": 10, "pass": "through"}], "finish": {"x_min": -20, "x_max": 20, "y": 20})");
+  const Mesh mesh = build_mesh(c, 8, 4);
+  for (double radius : {12.0, 40.0}) {
+    std::vector<model::SkiNode> line;
+    for (const MeshRow& row : mesh.rows) {
+      model::SkiNode n;
+      n.y = row.y_m;
+      n.x = radius - std::sqrt(radius * radius - (row.y_m - 10) * (row.y_m - 10));
+      line.push_back(n);
+    }
+    line.front().x = 0;  // the start is fixed; its corner is not the gate's
+    const model::SkiCarving k = check_carving(mesh, line);
+    EXPECT_NEAR(k.carving_radius_m, 15, 1e-12);
+    ASSERT_EQ(k.gates.size(), 1u);
+    ASSERT_TRUE(k.gates[0].radius_m);
+    EXPECT_NEAR(*k.gates[0].radius_m, radius, 1e-9 * radius);
+    EXPECT_EQ(k.gates[0].carvable, radius >= 15);
+  }
+  // A straight line has no radius and carves.
+  std::vector<model::SkiNode> straight;
+  for (const MeshRow& row : mesh.rows) straight.push_back({1.0, row.y_m, 0, 0, 0, 0, 0});
+  const model::SkiCarving s = check_carving(mesh, straight);
+  ASSERT_EQ(s.gates.size(), 1u);
+  EXPECT_FALSE(s.gates[0].radius_m);
+  EXPECT_TRUE(s.gates[0].carvable);
+}
+
+TEST(Carving, TheResultCarriesTheCheckPerGate) {
+  const Course c = load_course("embedded:gs-symmetric");
+  SolveOptions o;
+  o.columns = 12;
+  o.rows_between = 3;
+  o.backend = "serial";
+  o.progress = false;
+  const model::SkiResult r = solve_course(c, o);
+  ASSERT_EQ(r.carving.gates.size(), c.gates.size());
+  for (std::size_t g = 0; g < c.gates.size(); ++g) EXPECT_EQ(r.carving.gates[g].gate, int(g));
+}
+
+}  // namespace
+}  // namespace optiline::ski
