@@ -111,7 +111,7 @@ TEST(HtmlReport, WritesOneSelfContainedFileAndEveryPlate) {
   const auto summary = html.find("class=\"summary\"");
   ASSERT_NE(summary, std::string::npos);
   EXPECT_LT(summary, html.find("<table"));
-  EXPECT_LT(html.find("16.52 s"), html.find("<table"));
+  EXPECT_LT(html.find("10.55 s"), html.find("<table"));  // the ski fixture's time
   EXPECT_LT(html.find("56.22"), html.find("<table"));  // the XC best score
   EXPECT_NE(html.find("no feasible line"), std::string::npos);
   EXPECT_NE(html.find("generated 2026-12-12"), std::string::npos);
