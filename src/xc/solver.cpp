@@ -354,7 +354,7 @@ class Search {
   SolverResult run() {
     const auto t0 = std::chrono::steady_clock::now();
     if (has_open_) q_.prepare_furthest_bounds();
-    seed();
+    if (opt_.seed_incumbents) seed();
     for (std::uint8_t f = 0; f < 3; ++f) {
       if (!family_mask_[f]) continue;
       BBNode root;

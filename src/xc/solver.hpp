@@ -28,6 +28,7 @@ struct SolverOptions {
   std::int64_t max_nodes = 0;                          ///< expanded nodes; 0: no limit
   std::size_t max_queue_bytes = std::size_t{1} << 30;  ///< open-node queue memory; 0: no limit
   bool prove_all_types = false;  ///< prove every type's optimum, not only the overall best
+  bool seed_incumbents = true;   ///< false (tests): no DP/thinned seeds, the search finds all
   bool trace = false;            ///< record sampled nodes and the bound history
   std::size_t trace_max_nodes = 2000;
   std::size_t trace_max_samples = 1000;

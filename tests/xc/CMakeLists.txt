@@ -1,12 +1,23 @@
 # XC scorer tests: rule files, the solver against an exhaustive oracle, the peer's flights, the CLI.
 # (One label for the slow ones: optiline_test passes LABELS through gtest_discover_tests, which
 # splits a list of labels into separate properties.)
+# The independent re-scorer (rule text, own distances and rounding; no src/xc scoring code).
+add_library(xc_indep STATIC independent_scorer.cpp)
+target_link_libraries(xc_indep PRIVATE optiline_warnings PUBLIC optiline_model GeographicLib::GeographicLib)
+target_include_directories(xc_indep PUBLIC "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}/tests")
+target_compile_definitions(xc_indep PRIVATE OPTILINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 optiline_test(xc_rules_test LABELS unit SOURCES rules_test.cpp DEPS optiline_xc)
-optiline_test(xc_solver_test LABELS unit SOURCES solver_test.cpp oracle.cpp DEPS optiline_xc)
-optiline_test(xc_solver_slow_test LABELS slow SOURCES solver_test.cpp oracle.cpp DEPS optiline_xc)
+optiline_test(xc_solver_test LABELS unit SOURCES solver_test.cpp oracle.cpp
+              DEPS optiline_xc xc_indep)
+optiline_test(xc_solver_slow_test LABELS slow SOURCES solver_test.cpp oracle.cpp
+              DEPS optiline_xc xc_indep)
 target_compile_definitions(xc_solver_slow_test PRIVATE OPTILINE_XC_SLOW=1)
-optiline_test(xc_peer_test LABELS regression SOURCES peer_test.cpp DEPS optiline_xc)
-optiline_test(xc_peer_slow_test LABELS slow SOURCES peer_test.cpp DEPS optiline_xc)
+optiline_test(xc_peer_test LABELS regression SOURCES peer_test.cpp DEPS optiline_xc xc_indep)
+optiline_test(xc_peer_slow_test LABELS slow SOURCES peer_test.cpp
+              DEPS optiline_xc xc_indep)
 target_compile_definitions(xc_peer_slow_test PRIVATE OPTILINE_PEER_SLOW=1)
-optiline_test(xc_cli_test NEEDS_CLI LABELS unit SOURCES cli_test.cpp DEPS optiline_xc)
+optiline_test(xc_cli_test NEEDS_CLI LABELS unit SOURCES cli_test.cpp
+              DEPS optiline_xc xc_indep)
 optiline_test(xc_claim_test LABELS unit SOURCES claim_test.cpp DEPS optiline_xc)
+optiline_test(xc_independent_test LABELS unit SOURCES independent_test.cpp oracle.cpp
+              DEPS optiline_xc xc_indep)

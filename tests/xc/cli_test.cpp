@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "independent_scorer.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -99,6 +101,28 @@ TEST_F(XcCli, WritesTheScoreJson) {
   EXPECT_EQ(tp["time_utc"].get<std::string>().substr(0, 11), "2022-07-16T");
   EXPECT_EQ(j["track"]["lat"].size(), j["stats"]["fixes"].get<std::size_t>());
   EXPECT_TRUE(j["search"].is_null());  // only with --trace-search
+
+  // Two-sided against the independent re-scorer: every solution re-scores to exactly its score,
+  // and the best is the exhaustive optimum over the track's fixes (900 fixes: the search, not
+  // the 110-point seeding, has to find it).
+  using namespace optiline::xc;
+  const indep::Rules ir = indep::read_rules("xcontest");
+  std::vector<std::string> codes;
+  for (const auto& sol : j["solutions"]) {
+    codes.push_back(sol["type"]);
+    const auto ms = sol.get<optiline::model::XcSolution>();
+    if (!ms.found) continue;
+    const indep::Result r = indep::rescore(ir, ms);
+    EXPECT_TRUE(r.valid) << ms.type << ": " << r.why;
+    EXPECT_NEAR(r.score, ms.score, 1e-9) << ms.type;
+  }
+  std::vector<indep::Pos> track;
+  for (std::size_t i = 0; i < j["track"]["lat"].size(); ++i) {
+    track.push_back({indep::truncate_deg(ir, j["track"]["lat"][i].get<double>()),
+                     indep::truncate_deg(ir, j["track"]["lon"][i].get<double>())});
+  }
+  const std::vector<double> want = indep::exhaustive_best(ir, codes, track);
+  EXPECT_NEAR(best["score"].get<double>(), *std::max_element(want.begin(), want.end()), 1e-9);
 }
 
 TEST_F(XcCli, CompactLineForThePeerHarness) {

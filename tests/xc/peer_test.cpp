@@ -1,7 +1,8 @@
 // The peer's test flights (../shared/peers/igc-xc-score, skipped when absent): every flight of
 // its expected.json scored under the listed rules, proven optimal; the peer's own solution,
-// re-scored under our rules from its fixes, never beats ours; on `*-xcontest-NNN.NN.igc` the
-// XContest score is never below the published NNN.NN - 0.01. Built twice: the heavy flights
+// re-scored independently from its fixes, never beats ours; on `*-xcontest-NNN.NN.igc` the
+// XContest score is the published NNN.NN or up to 0.02 above it; every solution re-scores
+// independently (independent_scorer.hpp) to its own score. Built twice: the heavy flights
 // (over kSplitFixes fixes) in xc_peer_slow_test (label slow, not run under the sanitizers).
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "independent_scorer.hpp"
 #include "xc/flight.hpp"
 #include "xc/scorer.hpp"
 #include "xc/solver.hpp"
@@ -88,6 +90,14 @@ TEST(XcPeer, ExpectedFlights) {
     const model::XcScore s = score_flight(igc, rules);
     EXPECT_EQ(s.status, "optimal");
     EXPECT_GE(s.upper_bound, s.best.score);
+    // every solution we report re-scores independently to exactly its score
+    const indep::Rules ir = indep::read_rules(rules.name);
+    for (const model::XcSolution& sol : s.solutions) {
+      if (!sol.found) continue;
+      const indep::Result r = indep::rescore(ir, sol);
+      EXPECT_TRUE(r.valid) << sol.type << ": " << r.why;
+      EXPECT_NEAR(r.score, sol.score, 1e-9) << sol.type;
+    }
     std::cout << "[peer] " << file << " " << peer_rules << ": ours " << s.best.name << " "
               << s.best.score << " (" << s.solver_ms << " ms), peer "
               << e["type"].get<std::string>() << " " << e["score"] << "\n";
@@ -95,7 +105,9 @@ TEST(XcPeer, ExpectedFlights) {
     std::smatch m;
     if (peer_rules == "XContest" && std::regex_search(file, m, official)) {
       const double published = std::stod(m[1]);
-      EXPECT_GE(s.best.score, published - 0.01 - 1e-9) << "published " << published;
+      // the README's window: equal to the published score or up to 0.02 above it, never below
+      EXPECT_GE(s.best.score, published - 1e-9) << "published " << published;
+      EXPECT_LE(s.best.score, published + 0.02 + 1e-9) << "published " << published;
       std::cout << "[peer]   XContest published " << published << ", ours " << s.best.score << " ("
                 << (s.best.score - published >= 0 ? "+" : "") << s.best.score - published << ")\n";
     }
@@ -128,28 +140,33 @@ TEST(XcPeer, ExpectedFlights) {
         std::cout << "[peer]   its points lie outside our scored flight: not re-scored\n";
         continue;
       }
-      Solver solver(scored_track(igc, seg, rules), rules);
-      TrackQueries& q = solver.queries();
+      // Re-scored by the independent scorer (rule text, own distances) from our fixes at the
+      // peer's points; its closing pair and start/finish as the peer chose them.
+      const auto at = [&](std::int64_t local) {
+        const Fix& f = igc.fixes[seg.first + static_cast<std::size_t>(local)];
+        return indep::Pos{indep::truncate_deg(ir, f.lat_deg), indep::truncate_deg(ir, f.lon_deg)};
+      };
+      indep::Points pts;
       std::sort(tp.begin(), tp.end());
-      CandidateScore c;
-      switch (ty->kind) {
-        case FlightKind::kOpenDistance:
-          c = score_open(rules, *ty, q, tp[0], tp[1], tp[2]);
-          break;
-        case FlightKind::kTriangle:
-          c = score_triangle(rules, *ty, q, tp[0], tp[1], tp[2]);
-          break;
-        case FlightKind::kOutAndReturn2:
-          c = score_out_and_return2(rules, *ty, q, tp[0], tp[1]);
-          break;
-        case FlightKind::kOutAndReturn1:
-          c = score_out_and_return1(rules, *ty, q, cl[0], tp[0], cl[1]);
-          break;
+      std::vector<std::int64_t> ends = cl;
+      if (ty->kind == FlightKind::kOpenDistance) {
+        for (const auto& p : e["endpoints"]) ends.push_back(find_fix(igc, seg, p));
       }
-      std::cout << "[peer]   its solution (fixes " << tp[0] << " ...) under our rules: "
-                << (c.valid ? std::to_string(c.score) : std::string("not valid")) << "\n";
+      if (ends.size() != 2 || ends[0] < 0 || ends[1] < 0) {
+        std::cout << "[peer]   its start/finish lie outside our scored flight: not re-scored\n";
+        continue;
+      }
+      for (std::int64_t i : tp) pts.tp.push_back(at(i));
+      pts.start = at(ends[0]);
+      pts.finish = at(ends[1]);
+      pts.ix = {ends[0]};
+      pts.ix.insert(pts.ix.end(), tp.begin(), tp.end());
+      pts.ix.push_back(ends[1]);
+      const indep::Result c = indep::rescore(ir, ir.type(ty->code), pts);
+      std::cout << "[peer]   its solution (fixes " << tp[0] << " ...) re-scored independently: "
+                << (c.valid ? std::to_string(c.score) : "not valid: " + c.why) << "\n";
       if (c.valid) {
-        EXPECT_GE(s.best.score, c.score);
+        EXPECT_GE(s.best.score + 1e-9, c.score);
       }
     }
   }

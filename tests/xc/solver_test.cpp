@@ -13,6 +13,7 @@
 #include "xc/flight.hpp"
 #include "xc/free_flight_dp.hpp"
 #include "xc/solver.hpp"
+#include "xc_indep_support.hpp"
 
 #ifndef OPTILINE_XC_SLOW
 #define OPTILINE_XC_SLOW 0  // 1 in xc_solver_slow_test: the long oracle comparisons
@@ -40,6 +41,10 @@ void expect_matches_oracle(const std::string& what, const std::vector<geo::LatLo
   const SolverResult got = solver.solve(o);
   ASSERT_EQ(got.types.size(), rules.types.size());
   EXPECT_NE(got.status, SolveStatus::kLimit);
+  // the independent re-scorer (rule text, own distances): same optimum, same solution scores
+  test::expect_independent(
+      rules, track, got,
+      track.size() <= 400 ? test::indep_optimum(rules, track) : std::vector<double>{});
   double best_want = 0;
   for (std::size_t t = 0; t < rules.types.size(); ++t) {
     SCOPED_TRACE(rules.types[t].code);
@@ -69,6 +74,7 @@ void expect_matches_oracle(const std::string& what, const std::vector<geo::LatLo
                 ts.status == SolveStatus::kNoSolution);
   }
   EXPECT_EQ(best_got, best_want);
+  test::expect_independent(rules, track, q);
 }
 
 std::vector<geo::LatLon> thinned_peer_flight(const std::string& file, std::size_t keep) {
@@ -198,6 +204,7 @@ TEST(XcSolver, NodeLimitStopsWithAnUpperBound) {
   const SolverResult r = solver.solve(o);
   EXPECT_EQ(r.status, SolveStatus::kLimit);
   EXPECT_LE(r.nodes, 3);
+  test::expect_independent(rules, tracks[2].second, r);
   Solver full(tracks[2].second, rules);
   SolverOptions all;
   all.prove_all_types = true;
@@ -222,6 +229,7 @@ TEST(XcSolver, QueueMemoryLimitStopsWithAnUpperBound) {
   Solver solver(tracks[2].second, rules);
   const SolverResult r = solver.solve(o);
   EXPECT_EQ(r.status, SolveStatus::kLimit);
+  test::expect_independent(rules, tracks[2].second, r);
   SolverOptions all;
   all.prove_all_types = true;
   Solver full(tracks[2].second, rules);
