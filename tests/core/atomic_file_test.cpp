@@ -1,9 +1,14 @@
 #include "core/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <csignal>
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "core/errors.hpp"
 
@@ -34,10 +39,61 @@ TEST(AtomicFile, WritesAndReplacesWholeFiles) {
   }
 }
 
+namespace {
+/** Names in `dir` that look like a writer's temporary (".NAME.tmp.PID"). */
+std::vector<std::string> temporaries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) {
+      out.push_back(e.path().filename().string());
+    }
+  }
+  return out;
+}
+}  // namespace
+
 TEST(AtomicFile, FailureLeavesOldFileAndNoTemporary) {
-  auto p = scratch("missing-dir") / "x.txt";
-  EXPECT_THROW(optiline::core::write_file_atomic(p, "data"), OutputError);
-  EXPECT_FALSE(fs::exists(p));
+  {  // no folder: nothing is created
+    auto p = scratch("missing-dir") / "x.txt";
+    EXPECT_THROW(optiline::core::write_file_atomic(p, "data"), OutputError);
+    EXPECT_FALSE(fs::exists(p));
+    EXPECT_FALSE(fs::exists(p.parent_path()));
+  }
+  {  // the write itself fails half way (file size limit, as a full disk would): the old file
+     // keeps its bytes and the half-written temporary is gone (works as root, unlike chmod)
+    const fs::path dir = scratch("fsize");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path p = dir / "out.json";
+    optiline::core::write_file_atomic(p, "old contents");
+    rlimit old_limit{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+    rlimit small = old_limit;
+    small.rlim_cur = 4096;
+    auto* old_handler = std::signal(SIGXFSZ, SIG_IGN);
+    ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+    bool threw = false;
+    try {
+      optiline::core::write_file_atomic(p, std::string(100000, 'n'));
+    } catch (const OutputError& e) {
+      threw = true;
+      EXPECT_NE(std::string(e.what()).find("out.json"), std::string::npos) << e.what();
+    }
+    setrlimit(RLIMIT_FSIZE, &old_limit);
+    std::signal(SIGXFSZ, old_handler);
+    EXPECT_TRUE(threw);
+    EXPECT_EQ(slurp(p), "old contents");
+    EXPECT_TRUE(temporaries(dir).empty()) << temporaries(dir).front();
+  }
+  {  // the rename fails (a non-empty folder of that name is in the way): it survives, no temporary
+    const fs::path dir = scratch("rename");
+    fs::remove_all(dir);
+    fs::create_directories(dir / "out.json");
+    std::ofstream(dir / "out.json" / "keep.txt") << "kept";
+    EXPECT_THROW(optiline::core::write_file_atomic(dir / "out.json", "new"), OutputError);
+    EXPECT_EQ(slurp(dir / "out.json" / "keep.txt"), "kept");
+    EXPECT_TRUE(temporaries(dir).empty());
+  }
 }
 
 TEST(ReadFile, RefusesDirectoriesMissingFilesAndOversize) {

@@ -2,7 +2,11 @@
 // slow_test.cpp), re-simulation, symmetry and model interchangeability.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
 
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
@@ -17,12 +21,96 @@ using test::options_for;
 constexpr double kCycloidT = 6.0943;
 constexpr double kChainT = 6.786456271;
 
+/** Time along the brachistochrone between two points of one cycloid whose cusp lies on y = 0
+ *  (the skier starts from rest on y = 0, so the speed at depth y is sqrt(2 g' y) on every leg):
+ *  the cycloid x = x0 + r (th - sin th), y = r (1 - cos th) through both with th_a < th_b, time
+ *  (th_b - th_a) sqrt(r / g'). Found by scanning r for a sign change and bisecting. */
+double cycloid_leg_time(double xa, double ya, double xb, double yb, double slope_deg) {
+  const double gp = 9.81 * std::sin(slope_deg * M_PI / 180), dx = std::fabs(xb - xa);
+  double best = std::numeric_limits<double>::infinity();
+  for (int branch = 0; branch < 4; ++branch) {  // each end before or after the cycloid's bottom
+    const auto theta = [&](double y, double r, bool after) {
+      const double t = std::acos(std::clamp(1 - y / r, -1.0, 1.0));
+      return after ? 2 * M_PI - t : t;
+    };
+    const auto f = [&](double r) {
+      const double ta = theta(ya, r, branch & 1), tb = theta(yb, r, branch & 2);
+      return r * ((tb - std::sin(tb)) - (ta - std::sin(ta))) - dx;
+    };
+    double lo = std::max(ya, yb) / 2 * (1 + 1e-12);
+    for (double hi = lo * 1.01; hi < 1e4; lo = hi, hi *= 1.01) {
+      if ((f(lo) < 0) == (f(hi) < 0)) continue;
+      double a = lo, b = hi;
+      for (int i = 0; i < 200; ++i) {
+        const double m = 0.5 * (a + b);
+        ((f(a) < 0) == (f(m) < 0) ? a : b) = m;
+      }
+      const double r = 0.5 * (a + b);
+      const double ta = theta(ya, r, branch & 1), tb = theta(yb, r, branch & 2);
+      if (tb > ta) best = std::min(best, (tb - ta) * std::sqrt(r / gp));
+    }
+  }
+  return best;
+}
+
 TEST(Dp, CycloidOracleValue) {
   EXPECT_NEAR(test::cycloid_time(30, 20, 15), kCycloidT, 5e-5);
-  // Chain of cycloids: each leg a cycloid arc with its cusp on y = 0, so its time is the
-  // difference of the times from (x0, 0) to each end.
+  // Chain of cycloids: each leg a cycloid arc with its cusp on y = 0; the sum over the legs of
+  // the embedded course (start, its three gates, the finish point) is SKI.md's total.
   const Course c = load_course("embedded:chain-of-cycloids");
-  EXPECT_EQ(c.gates.size(), 3u);
+  ASSERT_EQ(c.gates.size(), 3u);
+  std::vector<std::pair<double, double>> pts = {{c.start_x_m, c.start_y_m}};
+  for (const Gate& g : c.gates) pts.emplace_back(g.x_m, g.y_m);
+  pts.emplace_back(c.finish_x_min_m, c.finish_y_m);
+  ASSERT_EQ(c.finish_x_min_m, c.finish_x_max_m);
+  double total = 0;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    total += cycloid_leg_time(pts[i].first, pts[i].second, pts[i + 1].first, pts[i + 1].second,
+                              c.slope_deg);
+  }
+  EXPECT_NEAR(total, kChainT, 1e-6);
+  // the first leg starts at a cusp: the single-cycloid formula gives the same time
+  EXPECT_NEAR(cycloid_leg_time(0, 0, 30, 20, 15), test::cycloid_time(30, 20, 15), 1e-9);
+}
+
+/** A row at depth y with nodes at xs (ascending). */
+MeshRow row(RowKind kind, double y, std::vector<double> xs) {
+  MeshRow r;
+  r.kind = kind;
+  r.y_m = y;
+  r.x_min_m = xs.front();
+  r.x_max_m = xs.back();
+  r.x_m = std::move(xs);
+  return r;
+}
+
+TEST(Dp, PredecessorTiesGoToTheLowestIndex) {
+  // Mirror images away from the start row: start (0, 0); row 1 x = -5, +5; row 2 x = 0; finish
+  // (0, 30). Both lines take the same time to the bit, and the tie is decided in the relaxation
+  // of row 3's edge, whose predecessors are row 1's two nodes (not in the final scan, whose row
+  // has one edge): ties go to the lowest predecessor index (README: strict less-than).
+  Mesh m;
+  m.rows = {row(RowKind::kStart, 0, {0}), row(RowKind::kBetween, 10, {-5, 5}),
+            row(RowKind::kBetween, 20, {0}), row(RowKind::kFinish, 30, {0})};
+  m.columns = 2;
+  m.rows_between = 2;
+  for (const bool no_elimination : {false, true}) {
+    for (const double mu : {0.0, 0.08}) {
+      SCOPED_TRACE(std::to_string(no_elimination) + " mu " + std::to_string(mu));
+      DpOptions o;
+      o.slope_deg = 15;
+      o.skier.mu = mu;
+      o.no_elimination = no_elimination;
+      const DpSolution left = simulate_line(m, o, {0, 0, 0, 0});
+      const DpSolution right = simulate_line(m, o, {0, 1, 0, 0});
+      ASSERT_TRUE(left.feasible);
+      ASSERT_EQ(left.time_s, right.time_s);  // a true tie
+      const DpSolution s = solve_dp_serial(m, o);
+      ASSERT_TRUE(s.feasible);
+      EXPECT_EQ(s.nodes, (std::vector<int>{0, 0, 0, 0}));
+      EXPECT_EQ(s.time_s, left.time_s);
+    }
+  }
 }
 
 TEST(Dp, CycloidApproachedFromAboveAsTheMeshRefines) {

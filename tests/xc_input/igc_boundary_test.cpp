@@ -1,0 +1,147 @@
+/** The IGC parser's threshold rules, each on both sides of its boundary (README "IGC input"):
+ *  the midnight rollover (the gap at most an hour, the evening and morning windows, the position
+ *  within reach) and the speed-spike rule (more than 200 m + 100 m/s x dt from the last good
+ *  fix). Inline tracks, so a changed constant fails here whatever the fixtures hold. */
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "xc/flight.hpp"
+#include "xc/igc_parser.hpp"
+
+namespace {
+
+using optiline::xc::IgcFile;
+using optiline::xc::parse_igc;
+
+/** A B record at time of day `t` (s), `north_m` metres north of 46N 8E (0.001-minute grid). */
+std::string b_record(long t, double north_m = 0) {
+  const long mmm = std::lround(north_m / 1852.0 * 1000.0);  // 1' of latitude = 1852 m
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "B%02ld%02ld%02ld%02ld%05ldN00800000EA0150001550\n", t / 3600 % 24,
+                t / 60 % 60, t % 60, 46 + mmm / 60000, mmm % 60000);
+  return buf;
+}
+
+const std::string kHead = "AXXX001\nHFDTE160722\n";
+
+/** Five fixes a second apart ending at `t_end`, then five starting at `t_next`. */
+std::string rollover(long t_end, long t_next, double jump_m = 0) {
+  std::string s = kHead;
+  for (long k = 4; k >= 0; --k) s += b_record(t_end - k);
+  for (long k = 0; k < 5; ++k) s += b_record(t_next + k, jump_m);
+  return s;
+}
+
+bool rolled(const IgcFile& f) {
+  for (const auto& d : f.diagnostics) {
+    if (d.message.find("midnight rollover") != std::string::npos) return true;
+  }
+  return false;
+}
+
+constexpr long kH = 3600;
+
+TEST(IgcBoundary, RolloverGapAtMostAnHour) {
+  // 23:30:00 -> 00:30:00 is exactly an hour: accepted, the later fixes are on the next day.
+  const IgcFile in = parse_igc(rollover(23 * kH + 30 * 60, 30 * 60), "in.igc");
+  EXPECT_TRUE(rolled(in));
+  ASSERT_EQ(in.fixes.size(), 10u);
+  EXPECT_EQ(in.fixes.back().t_s, 86400 + 30 * 60 + 4);
+  // one second more is not a rollover: the morning fixes are dropped as going backward
+  const IgcFile out = parse_igc(rollover(23 * kH + 30 * 60, 30 * 60 + 1), "out.igc");
+  EXPECT_FALSE(rolled(out));
+  EXPECT_EQ(out.fixes.size(), 5u);
+  EXPECT_LT(out.fixes.back().t_s, 86400);
+}
+
+TEST(IgcBoundary, RolloverOnlyFromTheEveningIntoTheEarlyMorning) {
+  // Inside both windows, seconds either side of midnight: a rollover.
+  EXPECT_TRUE(rolled(parse_igc(rollover(86400 - 1, 0), "a.igc")));
+  // The evening window starts at 22:00 and the morning one ends before 02:00: a 4-hour
+  // backward step from 21:59:59 or to 02:00:00 is never a rollover, whatever the gap rule says.
+  EXPECT_FALSE(rolled(parse_igc(rollover(21 * kH + 59 * 60 + 59, 1 * kH + 59 * 60), "b.igc")));
+  EXPECT_FALSE(rolled(parse_igc(rollover(22 * kH + 30 * 60, 2 * kH), "c.igc")));
+  // A small backward step in the afternoon is a dropped fix, not a new day.
+  const IgcFile back = parse_igc(rollover(15 * kH, 14 * kH + 59 * 60), "d.igc");
+  EXPECT_FALSE(rolled(back));
+  EXPECT_EQ(back.fixes.size(), 5u);
+}
+
+TEST(IgcBoundary, RolloverNeedsTheTrackWithinReach) {
+  // 10 s across midnight: reachable within 200 m + 100 m/s x 10 s = 1200 m. 1150 m away: the
+  // first morning fix is on the next day.
+  const IgcFile near = parse_igc(rollover(86400 - 5, 5, 1150), "near.igc");
+  EXPECT_TRUE(rolled(near));
+  EXPECT_EQ(near.fixes.size(), 10u);
+  // 1300 m: not within reach after 10 s or 11 s (dropped as going backward); the fix 12 s
+  // after the last evening fix is (1400 m) and starts the next day
+  const IgcFile far = parse_igc(rollover(86400 - 5, 5, 1300), "far.igc");
+  EXPECT_EQ(far.fixes.size(), 8u);
+  ASSERT_TRUE(rolled(far));
+  for (const auto& d : far.diagnostics) {
+    if (d.message.find("midnight rollover") != std::string::npos) {
+      EXPECT_EQ(d.line, 3 + 5 + 2);
+    }
+  }
+}
+
+/** Twenty still fixes at 10:00:00.., the 11th moved `north_m` away and back. */
+IgcFile one_outlier(double north_m) {
+  std::string s = kHead;
+  for (long k = 0; k < 20; ++k) s += b_record(10 * kH + k, k == 10 ? north_m : 0);
+  return parse_igc(s, "spike.igc");
+}
+
+TEST(IgcBoundary, SpikeIsMoreThan200mPlus100mpsTimesDt) {
+  // dt = 1 s: the limit is 300 m (positions on the 0.001' grid, about 1.85 m).
+  const IgcFile kept = one_outlier(292);
+  EXPECT_EQ(kept.fixes.size(), 20u);
+  EXPECT_TRUE(kept.spikes.empty());
+  const IgcFile dropped = one_outlier(308);
+  EXPECT_EQ(dropped.fixes.size(), 19u);
+  ASSERT_EQ(dropped.spikes.size(), 1u);
+  EXPECT_EQ(dropped.spikes[0].igc_line, 3 + 10);
+}
+
+TEST(IgcBoundary, SpikeLimitGrowsWithTheTimeStep) {
+  // Fixes 5 s apart: the limit is 200 + 500 = 700 m.
+  const auto track = [](double north_m) {
+    std::string s = kHead;
+    for (long k = 0; k < 20; ++k) s += b_record(10 * kH + 5 * k, k == 10 ? north_m : 0);
+    return parse_igc(s, "spike5.igc");
+  };
+  EXPECT_TRUE(track(690).spikes.empty());
+  EXPECT_EQ(track(710).spikes.size(), 1u);
+}
+
+/** Fixes at 10:00:00..04, one `leap_s` after the last, then 10:00:05..09. */
+IgcFile leap(long leap_s) {
+  std::string s = kHead;
+  for (long k = 0; k < 5; ++k) s += b_record(10 * kH + k);
+  s += b_record(10 * kH + 4 + leap_s);
+  for (long k = 5; k < 10; ++k) s += b_record(10 * kH + k);
+  return parse_igc(s, "leap.igc");
+}
+
+std::size_t count(const IgcFile& f, const std::string& needle) {
+  std::size_t n = 0;
+  for (const auto& d : f.diagnostics) n += d.message.find(needle) != std::string::npos;
+  return n;
+}
+
+TEST(IgcBoundary, OneFixLeapingOver300sAheadIsTheOutlier) {
+  // over 300 s: that one fix is dropped and the ten others are kept
+  const IgcFile over = leap(301);
+  EXPECT_EQ(count(over, "s ahead and the next fix goes back"), 1u);
+  EXPECT_EQ(over.fixes.size(), 10u);
+  // 300 s is an ordinary step: it is kept and the later fixes are dropped as going backward
+  const IgcFile at = leap(300);
+  EXPECT_EQ(count(at, "s ahead and the next fix goes back"), 0u);
+  EXPECT_EQ(at.fixes.size(), 6u);
+  EXPECT_EQ(count(at, "is before the previous fix"), 5u);
+}
+
+}  // namespace
