@@ -2,6 +2,7 @@
 #include "ski/mesh.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/errors.hpp"
@@ -79,7 +80,11 @@ Mesh build_mesh(const Course& course, int columns, int rows_between) {
   if (rows * columns * columns * 4.0 > kMaxBackPointerBytes) {
     throw OptionError(SolveOption::kColumns,
                       "mesh of " + std::to_string(static_cast<long long>(rows)) + " rows x " +
-                          std::to_string(columns) + " columns is too large to solve");
+                          std::to_string(columns) +
+                          " columns is too large to solve: its back-pointers need " +
+                          std::to_string(std::llround(rows * columns * columns * 4.0 / 1e9)) +
+                          " GB, over the limit of " +
+                          std::to_string(std::llround(kMaxBackPointerBytes / 1e9)) + " GB");
   }
   for (std::size_t kidx = 0; kidx < keys.size(); ++kidx) {
     const Key& key = keys[kidx];

@@ -1,2 +1,3 @@
 optiline_test(cli_atomic_test NEEDS_CLI LABELS regression SOURCES atomic_kill_test.cpp)
 optiline_test(cli_hostile_test NEEDS_CLI LABELS regression SOURCES hostile_test.cpp)
+optiline_test(cli_exit_codes_test NEEDS_CLI LABELS unit SOURCES exit_codes_test.cpp)
