@@ -3,6 +3,8 @@
  *  process, and buffer round trips. Tests skip only when no OpenCL platform exists at all. */
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "cl/check.hpp"
@@ -19,9 +21,20 @@ inline Runtime* runtime_or_null() {
   return &Runtime::shared(DeviceRequirements{true, ""});
 }
 
-/** Skips the current test (with a message) when there is no OpenCL platform. */
-#define OPTILINE_REQUIRE_OPENCL(rt)                                      \
-  ::optiline::cl::Runtime* rt = ::optiline::cl::test::runtime_or_null(); \
+/** True where a missing OpenCL platform must fail the tests instead of skipping them: CI sets
+ *  OPTILINE_REQUIRE_OPENCL=1 (.ci/setup test installs PoCL, so a skip there would hide a
+ *  broken installation). */
+inline bool opencl_required() {
+  const char* v = std::getenv("OPTILINE_REQUIRE_OPENCL");
+  return v != nullptr && std::string(v) == "1";
+}
+
+/** Skips the current test (with a message) when there is no OpenCL platform, or fails it when
+ *  OPTILINE_REQUIRE_OPENCL=1. */
+#define OPTILINE_REQUIRE_OPENCL(rt)                                                   \
+  ::optiline::cl::Runtime* rt = ::optiline::cl::test::runtime_or_null();              \
+  if (rt == nullptr && ::optiline::cl::test::opencl_required())                       \
+    FAIL() << "no OpenCL platform, and OPTILINE_REQUIRE_OPENCL=1 says there must be"; \
   if (rt == nullptr) GTEST_SKIP() << "no OpenCL platform on this machine (no ICD)"
 
 /** A device buffer initialised from `data`. */

@@ -118,7 +118,7 @@ TEST(DpParity, SeededRandomCourses) {
 TEST(DpParity, EmbeddedExamples) {
   OPTILINE_REQUIRE_OPENCL(rt);
   const auto names = embedded_course_names();
-  if (names.empty()) GTEST_SKIP() << "no embedded example courses in this build";
+  ASSERT_FALSE(names.empty()) << "no embedded example courses in this build";
   for (const auto& name : names) {
     const Course c = load_course("embedded:" + name);
     // Capped at 32 columns to keep the serial side quick (and under the sanitizers).

@@ -6,6 +6,8 @@
 // is not installed.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <filesystem>
 #include <regex>
 
@@ -97,6 +99,11 @@ class Browser : public ::testing::Test {
                          kOut / "browser", o);
   }
   void SetUp() override {
+    // CI installs Chromium and sets OPTILINE_REQUIRE_BROWSER=1: there a missing browser fails.
+    const char* required = std::getenv("OPTILINE_REQUIRE_BROWSER");
+    if (chromium().empty() && required != nullptr && std::string(required) == "1") {
+      FAIL() << "Chromium is not installed, and OPTILINE_REQUIRE_BROWSER=1 says it must be";
+    }
     if (chromium().empty()) GTEST_SKIP() << "Chromium is not installed; browser test skipped";
   }
 };
