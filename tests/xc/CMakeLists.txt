@@ -21,3 +21,5 @@ optiline_test(xc_cli_test NEEDS_CLI LABELS unit SOURCES cli_test.cpp
 optiline_test(xc_claim_test LABELS unit SOURCES claim_test.cpp DEPS optiline_xc)
 optiline_test(xc_independent_test LABELS unit SOURCES independent_test.cpp oracle.cpp
               DEPS optiline_xc xc_indep)
+optiline_test(xc_rule_boundary_test LABELS unit SOURCES rule_boundary_test.cpp DEPS optiline_xc
+              xc_indep)

@@ -150,12 +150,43 @@ TEST_F(XcCli, TraceSearchAndLimits) {
   EXPECT_EQ(j["search"]["tree_levels"][0].size(), 1u);
   EXPECT_LE(j["search"]["nodes"].size(), 2000u);
   EXPECT_LE(j["nodes"].get<int>(), 2);
-  if (j["status"] == "limit") {
-    EXPECT_GE(j["upper_bound"].get<double>(), j["best"]["score"].get<double>());
-  }
+  // two nodes cannot prove every type of a 900-fix flight: the status says so, with a bound
+  EXPECT_EQ(j["status"], "limit");
+  EXPECT_GT(j["upper_bound"].get<double>(), j["best"]["score"].get<double>());
+  EXPECT_GT(j["best"]["score"].get<double>(), 0);
   std::ifstream in(trace);
   const nlohmann::json t = nlohmann::json::parse(in);
   EXPECT_EQ(t["tree_levels"].size(), j["search"]["tree_levels"].size());
+}
+
+TEST_F(XcCli, MaxTimeAndMaxMemoryStopWithALimitFromTheCommandLine) {
+  // The embedded free-distance example under FFVL with every type proven: about 500 000 nodes,
+  // whose queue outgrows 1 MiB.
+  const std::string igc =
+      std::string(OPTILINE_SOURCE_DIR) + "/examples/sim-free-distance-seed5.igc";
+  const optiline::xc::indep::Rules ir = optiline::xc::indep::read_rules("ffvl");
+  // unlimited, every type proven: the reference
+  const CliRun full = run(igc + " --rules ffvl --all-types");
+  ASSERT_EQ(full.rc, 0);
+  const nlohmann::json f = nlohmann::json::parse(full.out);
+  ASSERT_EQ(f["status"], "optimal");
+  for (const char* limit : {"--max-time 0.000001", "--max-memory 1"}) {
+    SCOPED_TRACE(limit);
+    const CliRun r = run(igc + " --rules ffvl --all-types " + limit);
+    ASSERT_EQ(r.rc, 0);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "limit");
+    EXPECT_LT(j["nodes"].get<double>(), f["nodes"].get<double>());
+    // the bound is a true bound and the best so far no better than the optimum, and valid
+    EXPECT_GE(j["upper_bound"].get<double>() + 1e-9, f["best"]["score"].get<double>());
+    EXPECT_LE(j["best"]["score"].get<double>(), f["best"]["score"].get<double>() + 1e-9);
+    const auto best = j["best"].get<optiline::model::XcSolution>();
+    if (best.found) {
+      const optiline::xc::indep::Result again = optiline::xc::indep::rescore(ir, best);
+      EXPECT_TRUE(again.valid) << again.why;
+      EXPECT_NEAR(again.score, best.score, 1e-9);
+    }
+  }
 }
 
 TEST_F(XcCli, BadInputIsExitCode2) {

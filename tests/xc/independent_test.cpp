@@ -5,6 +5,9 @@
 // re-scores independently to exactly its score. Plus the rounding and the rule arithmetic.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "independent_scorer.hpp"
 #include "oracle.hpp"
 #include "xc/solver.hpp"
@@ -41,11 +44,15 @@ class XcIndependentRules : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(XcIndependentRules, SearchFindsTheExhaustiveOptimumSeededOrNot) {
   const RuleSet rules = load_rules(GetParam());
+  std::set<std::string> covered;  // types with a valid optimum on some track
   for (const auto& [name, track] : test::synthetic_tracks(kFixes)) {
     // The straight line (degenerate triangles, a plateau of near ties) takes millions of
     // nodes at this size; it is compared at 36 fixes in xc_solver_test.
     if (std::string(name) == "straight") continue;
     const std::vector<double> want = test::indep_optimum(rules, track);
+    for (std::size_t t = 0; t < want.size(); ++t) {
+      if (want[t] > 0) covered.insert(rules.types[t].code);
+    }
     for (const bool seeded : {false, true}) {
       SCOPED_TRACE(std::string(name) + " / " + GetParam() + (seeded ? " seeded" : " unseeded"));
       Solver solver(track, rules);
@@ -55,6 +62,12 @@ TEST_P(XcIndependentRules, SearchFindsTheExhaustiveOptimumSeededOrNot) {
       const SolverResult got = solver.solve(o);
       EXPECT_EQ(got.status, SolveStatus::kOptimal);
       test::expect_independent(rules, track, got, want);
+    }
+  }
+  // every type met a real optimum (UK tiers of 35 km and more are met in rule_boundary_test)
+  for (const FlightType& t : rules.types) {
+    if (t.min_distance_km < 30) {
+      EXPECT_TRUE(covered.count(t.code)) << t.code << " never found";
     }
   }
 }

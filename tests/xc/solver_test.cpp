@@ -60,6 +60,7 @@ void expect_matches_oracle(const std::string& what, const std::vector<geo::LatLo
     EXPECT_EQ(ts.best.score, want[t].score);
     EXPECT_GE(ts.upper_bound, ts.best.score);
     // the reported solution is valid: re-scored by brute force it gives the same score
+    ASSERT_TRUE(ts.found) << "the oracle found a solution the solver did not";
     const CandidateScore again = test::rescore(rules, rules.types[t], brute, ts.best);
     EXPECT_TRUE(again.valid);
     EXPECT_EQ(again.score, ts.best.score);
