@@ -48,13 +48,14 @@ void expect_parity(const Mesh& mesh, const DpOptions& o, const std::string& what
   EXPECT_EQ(device.simulations, serial.simulations);
   if (!serial.feasible) return;
   EXPECT_EQ(device.nodes, serial.nodes);
-  EXPECT_NEAR(device.time_s, serial.time_s, 1e-9 * serial.time_s);
-  // The per-node values come from the host re-simulation of the chosen line.
-  ASSERT_EQ(device.t_s.size(), serial.t_s.size());
-  for (std::size_t r = 0; r < serial.t_s.size(); ++r) {
-    EXPECT_NEAR(device.t_s[r], serial.t_s[r], 1e-9 * serial.time_s) << "row " << r;
-    EXPECT_NEAR(device.v_in_mps[r], serial.v_in_mps[r], 1e-9 * (1 + serial.v_in_mps[r]));
-  }
+  // time_s is the device's own DP value (the per-node t_s and v_in are the host's re-simulation
+  // of the chosen line, so comparing those would compare the host with itself): it equals the
+  // serial DP's and the host's timing of the device's line to the last bits (only the math
+  // library's exp/atanh may differ).
+  EXPECT_NEAR(device.time_s, serial.time_s, 1e-12 * serial.time_s);
+  const DpSolution host = simulate_line(mesh, o, device.nodes);
+  ASSERT_TRUE(host.feasible);
+  EXPECT_NEAR(device.time_s, host.time_s, 1e-12 * host.time_s);
 }
 
 nlohmann::json random_course(std::mt19937_64& rng) {
@@ -246,7 +247,9 @@ TEST(DpOpenCl, FloatKernelLineIsReTimedInDoubleAndClose) {
       if (!d.feasible) continue;
       const DpSolution again = simulate_line(mesh, o, f.nodes);  // the double pass it reports
       EXPECT_EQ(f.time_s, again.time_s);
-      EXPECT_NEAR(f.time_s, d.time_s, 1e-4 * d.time_s);
+      // On these courses float picks the double DP's line (README: measured, 2.3e-16 apart)
+      EXPECT_EQ(f.nodes, d.nodes);
+      EXPECT_NEAR(f.time_s, d.time_s, 1e-12 * d.time_s);
       worst = std::max(worst, std::fabs(f.time_s - d.time_s) / d.time_s);
     }
   }

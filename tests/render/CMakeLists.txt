@@ -1,7 +1,7 @@
 # Renderer tests: units, layering, golden images of every plate kind (from committed result
 # JSON in data/, never a solver), SVG structure. Tolerances: tolerances.json.
 optiline_test(render_test LABELS unit SOURCES render_test.cpp
-              DEPS optiline_render optiline_report)
+              DEPS optiline_render optiline_report PkgConfig::OSMESA)
 optiline_test(render_layering_test LABELS unit SOURCES layering_test.cpp DEPS optiline_core)
 optiline_test(render_golden_test LABELS golden SOURCES golden_test.cpp
               DEPS optiline_render optiline_report)

@@ -317,6 +317,19 @@ TEST(Dp, TurnFactorOfEq29) {
   EXPECT_EQ(turn_factor(p, true, -1), 1.0);
   const TurnPenalty q{0.98, 0.5, 2.5};
   EXPECT_DOUBLE_EQ(turn_factor(q, false, 0.8), std::pow(0.8, 2.5));
+  // Both sides of each threshold, for every specialised integer power and a fractional one:
+  // free at upper, the power law one ulp below it; stopped at lower, moving one ulp above it.
+  for (const double power : {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 2.5}) {
+    SCOPED_TRACE(power);
+    const TurnPenalty t{0.98, 0.5, power};
+    const double below_upper = std::nextafter(0.98, 0.0), above_lower = std::nextafter(0.5, 1.0);
+    EXPECT_EQ(turn_factor(t, false, 0.98), 1.0);
+    EXPECT_NEAR(turn_factor(t, false, below_upper), std::pow(0.98, power), 1e-12);
+    EXPECT_LT(turn_factor(t, false, below_upper), 1.0);
+    EXPECT_EQ(turn_factor(t, false, 0.5), 0.0);
+    EXPECT_NEAR(turn_factor(t, false, above_lower), std::pow(0.5, power), 1e-12);
+    EXPECT_GT(turn_factor(t, false, above_lower), 0.0);
+  }
 }
 
 }  // namespace
