@@ -105,13 +105,22 @@ TEST(ExitCodes, OutputErrorIsFourAndWritesNothing) {
 }
 
 #ifndef OPTILINE_ASAN
-/** The address-space limit of these tests: the executable starts in under 210 MB. */
-const char* kUlimit = "ulimit -v 280000;";
+/** `ulimit -v` for these tests: 32 MB more than the smallest address space the executable
+ *  starts in (found by bisection on `--list-rules`; it moves with the libraries it maps, e.g.
+ *  OSMesa is loaded lazily), so what needs more than that fails. */
+std::string ulimit_prefix(const fs::path& dir) {
+  long lo = 1 << 14, hi = 1 << 22;  // KiB: 16 MB fails, 4 GB works
+  while (hi - lo > 1024) {
+    const long mid = (lo + hi) / 2;
+    (run(dir, "xc --list-rules", "ulimit -v " + std::to_string(mid) + ";").rc == 0 ? hi : lo) = mid;
+  }
+  return "ulimit -v " + std::to_string(hi + 32 * 1024) + ";";
+}
 
 TEST(ExitCodes, InternalErrorIsFiveWhenMemoryRunsOut) {
   // A 62 MB IGC file (under the 64 MiB limit, so not an input error) of records the parser
-  // skips: reading it needs more than the 280 MB address space allows: out of memory, exit 5.
-  // Without the limit the same file is an ordinary input (exit 0).
+  // skips: reading it needs more than 32 MB beyond start-up: out of memory, exit 5. Without
+  // the limit the same file is an ordinary input (exit 0).
   const fs::path d = out_dir("internal");
   {
     std::ofstream f(d / "big.igc", std::ios::binary);
@@ -123,7 +132,7 @@ TEST(ExitCodes, InternalErrorIsFiveWhenMemoryRunsOut) {
   }
   const std::string args =
       "xc '" + (d / "big.igc").string() + "' -o '" + (d / "s.json").string() + "'";
-  const CliRun r = run(d, args, kUlimit);
+  const CliRun r = run(d, args, ulimit_prefix(d));
   EXPECT_EQ(r.rc, 5) << r.err;
   EXPECT_NE(r.err.find("out of memory"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "s.json"));
@@ -134,13 +143,14 @@ TEST(ExitCodes, InternalErrorIsFiveWhenMemoryRunsOut) {
 
 TEST(ExitCodes, BackPointerLimitIsRefusedBeforeAllocating) {
   // 4096 columns x 200 rows would need 13 GB of back-pointers (limit 8 GB): refused with exit 2
-  // and the limit named, even under the 280 MB address-space limit (nothing was allocated).
+  // and the limit named, even with 32 MB of address space beyond start-up (nothing was
+  // allocated).
   const fs::path d = out_dir("limit");
   const CliRun r = run(d,
                        std::string("ski ") + kCourse +
                            " --backend serial --columns 4096 --rows-between 200 -o '" +
                            (d / "r.json").string() + "'",
-                       kUlimit);
+                       ulimit_prefix(d));
   EXPECT_EQ(r.rc, 2) << r.err;
   EXPECT_NE(r.err.find("back-pointers need 14 GB, over the limit of 8 GB"), std::string::npos)
       << r.err;
