@@ -228,17 +228,7 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
   auto fix_of = [&](std::int64_t local) {
     return igc.fixes[seg.first + static_cast<std::size_t>(local)];
   };
-  auto model_point = [&](std::int64_t local) {
-    const Fix& f = fix_of(local);
-    model::XcPoint p;
-    p.lat = track[static_cast<std::size_t>(local)].lat_deg;
-    p.lon = track[static_cast<std::size_t>(local)].lon_deg;
-    p.alt_m = has_gnss ? f.gnss_alt_m : f.pressure_alt_m;
-    p.time_utc = fix_time_utc(igc.date, f.t_s);
-    p.fix = local;
-    p.igc_line = f.igc_line;
-    return p;
-  };
+  const PointMaker model_point{igc, seg.first, has_gnss, track};
   auto offset_m = [&](const ClaimPoint& c, std::int64_t local) {
     return 1000 * geo::distance_km(rules.earth, {c.lat_deg, c.lon_deg},
                                    track[static_cast<std::size_t>(local)]);

@@ -38,25 +38,6 @@ double scored_degrees(double deg, double resolution_min) noexcept {
   return deg < 0 ? -kept : kept;
 }
 
-struct PointMaker {
-  const IgcFile& igc;
-  std::size_t first;  // global index of the scored flight's first fix
-  bool use_gnss;
-  const std::vector<geo::LatLon>& scored;  // positions as scored
-
-  model::XcPoint operator()(std::int64_t local) const {
-    const Fix& f = igc.fixes[first + static_cast<std::size_t>(local)];
-    model::XcPoint p;
-    p.lat = scored[static_cast<std::size_t>(local)].lat_deg;
-    p.lon = scored[static_cast<std::size_t>(local)].lon_deg;
-    p.alt_m = use_gnss ? f.gnss_alt_m : f.pressure_alt_m;
-    p.time_utc = fix_time_utc(igc.date, f.t_s);
-    p.fix = local;
-    p.igc_line = f.igc_line;
-    return p;
-  }
-};
-
 model::XcSolution to_solution(const RuleSet& rules, const FlightType& ty, const TypeSolution& ts,
                               const PointMaker& pm) {
   model::XcSolution s;
@@ -100,6 +81,18 @@ std::vector<std::vector<model::XcBox>> tree_levels(const std::vector<geo::LatLon
 }
 
 }  // namespace
+
+model::XcPoint PointMaker::operator()(std::int64_t local) const {
+  const Fix& f = igc.fixes[first + static_cast<std::size_t>(local)];
+  model::XcPoint p;
+  p.lat = scored[static_cast<std::size_t>(local)].lat_deg;
+  p.lon = scored[static_cast<std::size_t>(local)].lon_deg;
+  p.alt_m = use_gnss ? f.gnss_alt_m : f.pressure_alt_m;
+  p.time_utc = fix_time_utc(igc.date, f.t_s);
+  p.fix = local;
+  p.igc_line = f.igc_line;
+  return p;
+}
 
 model::XcSolution make_solution(const RuleSet& rules, const FlightType& ty, const CandidateScore& c,
                                 const std::function<model::XcPoint(std::int64_t)>& point) {

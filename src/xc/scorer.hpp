@@ -36,6 +36,15 @@ struct ScoreOptions {
 std::vector<geo::LatLon> scored_track(const IgcFile& igc, const FlightSegment& segment,
                                       const RuleSet& rules);
 
+/** The model point of fix `local` of a scored flight (position as scored, time, line). */
+struct PointMaker {
+  const IgcFile& igc;
+  std::size_t first;                       ///< index into igc.fixes of the flight's first fix
+  bool use_gnss;                           ///< GNSS altitude (else pressure altitude)
+  const std::vector<geo::LatLon>& scored;  ///< the flight's positions as scored
+  model::XcPoint operator()(std::int64_t local) const;
+};
+
 /** The model form of a scored candidate of type `ty`: legs (scored, measured and their shares),
  *  points (`point` maps a candidate fix index to its model point), perimeter, gap, deduction and
  *  scored distance. Status and bound are left for the caller. */
