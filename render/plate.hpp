@@ -17,6 +17,7 @@ struct Plate {
   int width_px = 0;                    ///< fixed canvas width, px
   int height_px = 0;                   ///< fixed canvas height, px
   std::function<void(cairo_t*)> draw;  ///< draws onto a context of the canvas size
+  bool raster = false;  ///< an image at heart (3-D): the report embeds its PNG, not its SVG
 };
 
 /** Renders a plate into PNG bytes (RGB24 on white). Throws core::OutputError. */

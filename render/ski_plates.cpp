@@ -391,15 +391,6 @@ void gate_markers(cairo_t* cr, const Axes& a, const SkiResult& r, bool labels) {
   }
 }
 
-/** The node of `line` closest to the gate row (gate rows are mesh rows, so it lies on it). */
-const SkiNode* node_at_y(const std::vector<SkiNode>& line, double y) {
-  const SkiNode* best = nullptr;
-  for (const auto& n : line) {
-    if (!best || std::abs(n.y - y) < std::abs(best->y - y)) best = &n;
-  }
-  return best;
-}
-
 }  // namespace
 
 void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
@@ -673,6 +664,14 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
             {11.5, false, palette::kMuted});
   draw_text(cr, tx, ty + 17, "refines; compute times are in the report's tables.",
             {11.5, false, palette::kMuted});
+}
+
+const SkiNode* node_at_y(const std::vector<SkiNode>& line, double y) {
+  const SkiNode* best = nullptr;
+  for (const auto& n : line) {
+    if (!best || std::abs(n.y - y) < std::abs(best->y - y)) best = &n;
+  }
+  return best;
 }
 
 double arrival_speed(const model::SkiNode& n) { return n.v_in_mps > 0 ? n.v_in_mps : n.v_mps; }

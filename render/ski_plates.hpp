@@ -32,6 +32,10 @@ void draw_ski_convergence(cairo_t* cr, const model::SkiResult& r, int width_px, 
  *  node's speed. */
 double arrival_speed(const model::SkiNode& n);
 
+/** The node of `line` closest to the fall-line position `y` (a gate row is a mesh row, so the
+ *  node lies on it), or null for an empty line. */
+const model::SkiNode* node_at_y(const std::vector<model::SkiNode>& line, double y);
+
 /** The plates of one ski result, in report order; `prefix` starts each plate id. The
  *  convergence plate is included only when the result holds a convergence sequence. */
 std::vector<Plate> ski_plates(const model::SkiResult& r, const std::string& prefix);

@@ -281,6 +281,7 @@ Plate slope_3d_plate(std::shared_ptr<const model::SkiResult> result, const std::
       "The inclined slope at true angle with gates and both lines, coloured by speed "
       "(OSMesa off-screen rendering).";
   p.width_px = kSkiSlope3dW;
+  p.raster = true;
   p.height_px = kSkiSlope3dH;
   p.draw = [result, cache](cairo_t* cr) {
     if (!*cache) {

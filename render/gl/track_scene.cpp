@@ -276,6 +276,7 @@ Plate track_3d_plate(std::shared_ptr<const model::XcScore> score, const std::str
       "The track in space with a curtain to the ground, the scored legs on the "
       "ground and turnpoint poles (OSMesa off-screen rendering).";
   p.width_px = kXcTrack3dW;
+  p.raster = true;
   p.height_px = kXcTrack3dH;
   p.draw = [score, cache](cairo_t* cr) {
     if (!*cache) {

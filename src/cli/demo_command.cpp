@@ -81,7 +81,8 @@ CommandRun configure(CLI::App& app) {
       ski::SolveOptions o;
       o.backend = args->backend;
       o.convergence = {8, 16, 32, 64};
-      entries.push_back({"embedded:" + args->course, solve_ski(course, o)});
+      entries.push_back(
+          {"embedded:" + args->course, solve_ski(course, o), report::EntryOrigin::kSolvedCourse});
     }
     const double ski_ms = ms_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
@@ -92,11 +93,12 @@ CommandRun configure(CLI::App& app) {
       xc::ScoreOptions o;
       o.trace_search = true;
       o.prove_all_types = true;  // the report lists every type: prove each one
-      entries.push_back({"embedded:" + name, xc::score_flight(igc, xc::load_rules("xcontest"), o)});
+      entries.push_back({"embedded:" + name, xc::score_flight(igc, xc::load_rules("xcontest"), o),
+                         report::EntryOrigin::kScoredIgc});
     }
     const double xc_ms = ms_since(t1);
     report::ReportOptions ro;
-    ro.title = "optiline demo";
+    ro.title = "optiline demo: " + report::default_title(entries);
     ro.date = report::report_date(args->date);
     ro.timings = !args->no_timings;
     ro.template_dir = args->template_dir;

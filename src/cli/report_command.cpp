@@ -44,14 +44,15 @@ report::ReportEntry load_report_input(const std::string& input, const std::strin
       const ski::Course course = ski::parse_course(text, input);
       ski::SolveOptions o;
       o.progress = false;
-      return {input, ski::solve_course(course, o)};
+      return {input, ski::solve_course(course, o), report::EntryOrigin::kSolvedCourse};
     }
     case report::InputKind::kIgc: {
       const xc::IgcFile igc = xc::parse_igc(text, input);
       xc::ScoreOptions o;
       o.trace_search = true;     // the report's tree plate needs it
       o.prove_all_types = true;  // the report lists every type: prove each one
-      return {input, xc::score_flight(igc, xc::load_rules(rules), o)};
+      return {input, xc::score_flight(igc, xc::load_rules(rules), o),
+              report::EntryOrigin::kScoredIgc};
     }
   }
   throw core::InputError(input, "unrecognised input");
@@ -64,9 +65,10 @@ struct ReportArgs {
   std::string output = "out/report";
   std::string date;
   bool no_timings = false;
+  bool pdf = false;
   std::string template_dir;
   std::string rules = "xcontest";
-  std::string title = "optiline report";
+  std::string title;
 };
 
 CommandRun configure(CLI::App& app) {
@@ -84,8 +86,13 @@ CommandRun configure(CLI::App& app) {
   app.add_option(
       "--date", args->date,
       "date shown in the report (default: SOURCE_DATE_EPOCH, else none; never the clock)");
+  app.add_flag("--pdf", args->pdf,
+               "also write DIR/report.pdf (Cairo PDF: summary, key tables, every plate as "
+               "vectors), for printing or mailing");
   app.add_option("--rules", args->rules, "rule set for IGC inputs")->default_str("xcontest");
-  app.add_option("--title", args->title, "report title")->default_str("optiline report");
+  app.add_option("--title", args->title,
+                 "report title (default: what it is about: pilot, date and score, or course and "
+                 "time)");
   app.add_option("--template-dir", args->template_dir,
                  "read templates from this folder instead of the embedded ones (development; "
                  "also OPTILINE_TEMPLATE_DIR)");
@@ -94,6 +101,7 @@ CommandRun configure(CLI::App& app) {
     o.title = args->title;
     o.date = report::report_date(args->date);
     o.timings = !args->no_timings;
+    o.pdf = args->pdf;
     o.template_dir = args->template_dir;
     std::vector<report::ReportEntry> entries;
     {
@@ -106,6 +114,7 @@ CommandRun configure(CLI::App& app) {
     const auto stats = report::write_report(entries, args->output, o);
     std::printf("wrote %s (%d plates as PNG and SVG in %s/plates; plates rendered in %.0f ms)\n",
                 stats.html.string().c_str(), stats.plates, args->output.c_str(), stats.render_ms);
+    if (!stats.pdf.empty()) std::printf("wrote %s\n", stats.pdf.string().c_str());
     return 0;
   };
 }

@@ -23,6 +23,7 @@
 #include "render/plate.hpp"
 #include "render/ski_plates.hpp"
 #include "render/xc_plates.hpp"
+#include "report/pdf_report.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(templates)
 
@@ -99,6 +100,11 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
   d.set("time", opt_s(r.time_s));
   d.set("no_elimination_time", opt_s(r.no_elimination.time_s));
   d.set("feasible", flag(r.time_s.has_value()));
+  // The result records no partial line, so the report says what "infeasible" means here.
+  d.set("stop_note", "on every line of this " + std::to_string(r.mesh.columns) +
+                         "-column mesh through the " + std::to_string(c.gates.size()) +
+                         " gates, the skier's speed falls to zero before the finish line at y " +
+                         num(c.finish_y, 1) + " m.");
   if (r.time_s && r.no_elimination.time_s) {
     const double gap = *r.time_s - *r.no_elimination.time_s;
     d.set("gap", signed_num(gap, 2) + " s (" +
@@ -121,18 +127,13 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
       const auto& g = c.gates[static_cast<std::size_t>(sp.gate)];
       pass = g.pass;
       pole = "(" + num(g.x, 1) + ", " + num(g.y, 1) + ")";
-      const model::SkiNode* best = nullptr;
-      for (const auto& n : r.no_elimination.line) {
-        if (!best || std::abs(n.y - g.y) < std::abs(best->y - g.y)) best = &n;
-      }
-      if (best) ne_t = best->t_s;
+      if (const auto* best = render::node_at_y(r.no_elimination.line, g.y)) ne_t = best->t_s;
     }
     row.set("pass", pass);
     row.set("pole", pole);
     row.set("t", num(sp.t_s, 2));
     row.set("sector", num(sp.t_s - prev_t, 2));
     row.set("v_kmh", num(sp.v_mps * 3.6, 1));
-    row.set("v_mps", num(sp.v_mps, 2));
     row.set("ne_t", ne_t ? num(*ne_t, 2) : "—");
     row.set("delta", ne_t ? signed_num(sp.t_s - *ne_t, 2) : "—");
     prev_t = sp.t_s;
@@ -351,17 +352,42 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   solver.push_back(fact("search trace", s.search ? "recorded" : "not recorded"));
   solver.push_back(fact("optiline version", s.version));
   d.set("solver", solver);
-  Data diags = list();
+  // Repeated messages (the same severity and text) once, with their true count and lines.
+  struct Group {
+    const model::XcDiagnostic* first;
+    std::size_t count = 0;
+    std::vector<std::string> lines;
+  };
+  std::vector<Group> groups;
   for (const auto& dg : s.diagnostics) {
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+      return g.first->severity == dg.severity && g.first->message == dg.message;
+    });
+    if (it == groups.end()) it = groups.insert(groups.end(), Group{&dg, 0, {}});
+    ++it->count;
+    if (dg.line > 0) it->lines.push_back(std::to_string(dg.line));
+  }
+  Data diags = list();
+  for (const auto& g : groups) {
     Data row;
-    row.set("line", dg.line > 0 ? std::to_string(dg.line) : std::string("—"));
-    row.set("severity", dg.severity);
-    row.set("warning", flag(dg.severity == "warning"));
-    row.set("message", dg.message);
+    std::string lines;
+    constexpr std::size_t kShownLines = 12;
+    for (std::size_t i = 0; i < g.lines.size() && i < kShownLines; ++i) {
+      lines += (i ? ", " : "") + g.lines[i];
+    }
+    if (g.lines.size() > kShownLines) {
+      lines += " … (" + std::to_string(g.lines.size() - kShownLines) + " more)";
+    }
+    row.set("count", std::to_string(g.count));
+    row.set("lines", lines.empty() ? std::string("—") : lines);
+    row.set("severity", g.first->severity);
+    row.set("warning", flag(g.first->severity == "warning"));
+    row.set("message", g.first->message);
     diags.push_back(row);
   }
   d.set("diagnostics", diags);
   d.set("has_diagnostics", flag(!s.diagnostics.empty()));
+  d.set("diagnostic_kinds", std::to_string(groups.size()));
   d.set("diagnostic_count", std::to_string(s.diagnostics.size()));
   return d;
 }
@@ -440,16 +466,10 @@ std::string load_template(const std::string& name, const std::string& dir) {
   return std::string(file->data);
 }
 
-ReportStats write_report(const std::vector<ReportEntry>& entries, const std::filesystem::path& dir,
-                         const ReportOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  ReportStats stats;
-  std::error_code ec;
-  std::filesystem::create_directories(dir / "plates", ec);
-  if (ec)
-    throw core::OutputError("cannot create " + (dir / "plates").string() + ": " + ec.message());
+namespace {
 
-  // Collect every plate first, so progress knows the total.
+/** Step 1: every plate of every entry, in report order. */
+std::vector<PlateJob> collect_plates(const std::vector<ReportEntry>& entries) {
   std::vector<PlateJob> jobs;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const std::string prefix = std::to_string(i + 1) + "-";
@@ -461,78 +481,142 @@ ReportStats write_report(const std::vector<ReportEntry>& entries, const std::fil
     }
     for (auto& p : plates) jobs.push_back({std::move(p), i});
   }
+  return jobs;
+}
 
-  // Plates are independent, so two workers render them (the machine this targets has two
-  // cores); files and figures are then written in plate order, so the output never depends on
-  // which worker finished first.
-  std::vector<std::string> pngs(jobs.size()), svgs(jobs.size());
-  {
-    core::Progress progress("rendering plates", jobs.size());
-    const auto r0 = std::chrono::steady_clock::now();
-    const double cpu0 = process_cpu_ms();
-    std::atomic<std::size_t> next{0}, done{0};
-    std::mutex error_mutex;
-    std::exception_ptr error;
-    // The 3-D plates cost the most, so they start first, one per worker, and the 2-D plates
-    // fill in around them.
-    std::vector<std::size_t> order(jobs.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::stable_partition(order.begin(), order.end(), [&](std::size_t k) {
-      const auto& id = jobs[k].plate.id;
-      return id.size() > 3 && id.compare(id.size() - 3, 3, "-3d") == 0;
-    });
-    auto worker = [&](bool main_thread) {
-      for (std::size_t i = next++; i < order.size(); i = next++) {
-        const std::size_t k = order[i];
-        try {
-          pngs[k] = render::render_png(jobs[k].plate);
-          svgs[k] = render::render_svg(jobs[k].plate);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(error_mutex);
-          if (!error) error = std::current_exception();
-        }
-        ++done;
-        // Progress is drawn by the calling thread only (it is not thread-safe).
-        if (main_thread && options.progress) progress.update(done);
+/** Rendered bytes of every plate, by job index. */
+struct RenderedPlates {
+  std::vector<std::string> png, svg;
+};
+
+/** Step 2: renders every plate to PNG and SVG. Plates are independent, so workers render them
+ *  (two by default: the machine this targets has two cores); the bytes never depend on which
+ *  worker finished first (SVG ids are renumbered per file). */
+RenderedPlates render_plates(const std::vector<PlateJob>& jobs, const ReportOptions& options,
+                             ReportStats& stats) {
+  RenderedPlates out;
+  out.png.resize(jobs.size());
+  out.svg.resize(jobs.size());
+  core::Progress progress("rendering plates", jobs.size());
+  const auto r0 = std::chrono::steady_clock::now();
+  const double cpu0 = process_cpu_ms();
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  // The raster (3-D) plates cost the most, so they start first, one per worker, and the 2-D
+  // plates fill in around them.
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_partition(order.begin(), order.end(),
+                        [&](std::size_t k) { return jobs[k].plate.raster; });
+  auto worker = [&](bool main_thread) {
+    for (std::size_t i = next++; i < order.size(); i = next++) {
+      const std::size_t k = order[i];
+      try {
+        out.png[k] = render::render_png(jobs[k].plate);
+        out.svg[k] = render::render_svg(jobs[k].plate);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
       }
-    };
-    const unsigned n_workers = options.threads > 0
-                                   ? options.threads
-                                   : std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
-    std::vector<std::thread> pool;
-    for (unsigned i = 1; i < n_workers; ++i) pool.emplace_back(worker, false);
-    worker(true);
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
-    if (options.progress) progress.update(done);
-    stats.render_ms = ms_since(r0);
-    stats.render_cpu_ms = process_cpu_ms() - cpu0;
+      ++done;
+      // Progress is drawn by the calling thread only (it is not thread-safe).
+      if (main_thread && options.progress) progress.update(done);
+    }
+  };
+  const unsigned n_workers = options.threads > 0
+                                 ? options.threads
+                                 : std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+  std::vector<std::thread> pool;
+  for (unsigned i = 1; i < n_workers; ++i) pool.emplace_back(worker, false);
+  worker(true);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  if (options.progress) progress.update(done);
+  stats.render_ms = ms_since(r0);
+  stats.render_cpu_ms = process_cpu_ms() - cpu0;
+  return out;
+}
+
+/** The header line saying where the results came from. */
+std::string provenance(const std::vector<ReportEntry>& entries) {
+  std::size_t saved = 0, solved = 0, scored = 0;
+  for (const auto& e : entries) {
+    saved += e.origin == EntryOrigin::kSavedResult;
+    solved += e.origin == EntryOrigin::kSolvedCourse;
+    scored += e.origin == EntryOrigin::kScoredIgc;
   }
+  if (saved == entries.size()) return "every figure below is drawn from the saved result JSON only";
+  std::vector<std::string> parts;
+  if (scored) parts.push_back(std::to_string(scored) + " IGC file(s) scored");
+  if (solved) parts.push_back(std::to_string(solved) + " course(s) solved");
+  std::string s;
+  for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? " and " : "") + parts[i];
+  s += " for this report";
+  if (saved) s += ", " + std::to_string(saved) + " saved result(s) read";
+  return s + "; every figure is drawn from those results";
+}
+
+/** The headings of an entry's section, for the contents list (ids match the partials). */
+Data section_toc(const ReportEntry& e) {
+  Data toc = list();
+  auto add = [&](const char* id, const char* title) {
+    Data d;
+    d.set("id", id);
+    d.set("title", title);
+    toc.push_back(d);
+  };
+  if (const auto* ski = std::get_if<model::SkiResult>(&e.result)) {
+    if (!ski->splits.empty()) add("splits", "Gate splits");
+    add("course", "Course and skier");
+    add("solver", "Solver");
+    add("backend", "Backend");
+    if (!ski->convergence.empty()) add("convergence", "Mesh convergence");
+  } else {
+    const auto& x = std::get<model::XcScore>(e.result);
+    add("types", "Flight types");
+    add("verification", "Verification");
+    if (!x.best.legs.empty()) add("legs", "Legs");
+    add("points", "Turnpoints and times");
+    add("rules", "Rule set");
+    add("flight", "Flight");
+    add("solver", "Solver");
+    add("diagnostics", "Diagnostics");
+  }
+  return toc;
+}
+
+/** Step 3: fills the templates with the entries and the rendered plates. */
+std::string fill_templates(const std::vector<ReportEntry>& entries,
+                           const std::vector<PlateJob>& jobs, const RenderedPlates& rendered,
+                           const ReportOptions& options) {
   std::vector<Data> figures(entries.size(), list());
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const auto& plate = jobs[k].plate;
-    core::write_file_atomic(dir / "plates" / (plate.id + ".png"), pngs[k]);
-    core::write_file_atomic(dir / "plates" / (plate.id + ".svg"), svgs[k]);
     Data fig;
     fig.set("id", plate.id);
     fig.set("title", plate.title);
     fig.set("description", plate.description);
     fig.set("width", std::to_string(plate.width_px));
     fig.set("height", std::to_string(plate.height_px));
-    fig.set("src", "data:image/png;base64," + base64(pngs[k]));
+    // Vector plates as SVG (sharp on any screen and when zoomed), raster (3-D) plates as PNG;
+    // both inline, so the report stays one file. Each is its own image document, so the ids
+    // Cairo repeats in every SVG never meet.
+    fig.set("src", plate.raster ? "data:image/png;base64," + base64(rendered.png[k])
+                                : "data:image/svg+xml;base64," + base64(rendered.svg[k]));
     fig.set("png", "plates/" + plate.id + ".png");
     fig.set("svg", "plates/" + plate.id + ".svg");
+    fig.set("full", "plates/" + plate.id + (plate.raster ? ".png" : ".svg"));
     figures[jobs[k].entry].push_back(fig);
   }
-  stats.plates = static_cast<int>(jobs.size());
-
   Data root;
-  root.set("title", options.title);
+  root.set("title", options.title.empty() ? default_title(entries) : options.title);
   root.set("date", options.date);
   root.set("has_date", flag(!options.date.empty()));
   root.set("version", OPTILINE_VERSION);
   root.set("css", load_template("report.css", options.template_dir));
   root.set("input_count", std::to_string(entries.size()));
+  root.set("provenance", provenance(entries));
   Data summary = list();
   Data sections = list();
   for (std::size_t i = 0; i < entries.size(); ++i) {
@@ -540,6 +624,8 @@ ReportStats write_report(const std::vector<ReportEntry>& entries, const std::fil
     sec.set("anchor", "r" + std::to_string(i + 1));
     sec.set("index", std::to_string(i + 1));
     sec.set("figures", figures[i]);
+    sec.set("toc_title", entry_title(entries[i]));
+    sec.set("toc", section_toc(entries[i]));
     Data card;
     card.set("anchor", "r" + std::to_string(i + 1));
     if (const auto* ski = std::get_if<model::SkiResult>(&entries[i].result)) {
@@ -571,8 +657,67 @@ ReportStats write_report(const std::vector<ReportEntry>& entries, const std::fil
   if (!tmpl.is_valid()) {
     throw core::InputError("report.mustache", "template error: " + tmpl.error_message());
   }
+  return html;
+}
+
+}  // namespace
+
+std::string entry_title(const ReportEntry& e) {
+  if (const auto* ski = std::get_if<model::SkiResult>(&e.result)) {
+    const std::string name = ski->course.name.empty() ? e.source : ski->course.name;
+    return "Ski line: " + name + ", " +
+           (ski->time_s ? num(*ski->time_s, 2) + " s" : std::string("no feasible line"));
+  }
+  const auto& x = std::get<model::XcScore>(e.result);
+  std::string t = "XC flight: " + (x.pilot.empty() ? std::string("unknown pilot") : x.pilot);
+  if (!x.date.empty()) t += ", " + x.date;
+  if (x.best.found) {
+    t += ", " + num(x.best.score, 2) + " points (" +
+         (x.best.name.empty() ? x.best.type : x.best.name) + ")";
+  }
+  return t;
+}
+
+std::string default_title(const std::vector<ReportEntry>& entries) {
+  if (entries.empty()) return "optiline report";
+  if (entries.size() <= 2) {
+    std::string t;
+    for (std::size_t i = 0; i < entries.size(); ++i)
+      t += (i ? " · " : "") + entry_title(entries[i]);
+    return t;
+  }
+  return std::to_string(entries.size()) + " results: " + entry_title(entries[0]) + " · " +
+         entry_title(entries[1]) + " · …";
+}
+
+ReportStats write_report(const std::vector<ReportEntry>& entries, const std::filesystem::path& dir,
+                         const ReportOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ReportStats stats;
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "plates", ec);
+  if (ec)
+    throw core::OutputError("cannot create " + (dir / "plates").string() + ": " + ec.message());
+  const std::vector<PlateJob> jobs = collect_plates(entries);
+  const RenderedPlates rendered = render_plates(jobs, options, stats);
+  // Templates are filled before any file is written, so a template error leaves no output.
+  const std::string html = fill_templates(entries, jobs, rendered, options);
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    core::write_file_atomic(dir / "plates" / (jobs[k].plate.id + ".png"), rendered.png[k]);
+    core::write_file_atomic(dir / "plates" / (jobs[k].plate.id + ".svg"), rendered.svg[k]);
+  }
+  stats.plates = static_cast<int>(jobs.size());
   stats.html = dir / "report.html";
   core::write_file_atomic(stats.html, html);
+  if (options.pdf) {
+    std::vector<PdfPlate> pdf_plates;
+    for (const auto& j : jobs) pdf_plates.push_back({&j.plate, j.entry});
+    stats.pdf = dir / "report.pdf";
+    core::write_file_atomic(
+        stats.pdf, render_pdf(entries, pdf_plates,
+                              options.title.empty() ? default_title(entries) : options.title,
+                              provenance(entries), pdf_date()));
+  }
   stats.total_ms = ms_since(t0);
   return stats;
 }

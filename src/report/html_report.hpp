@@ -11,12 +11,13 @@ namespace optiline::report {
 
 /** How the report is written. */
 struct ReportOptions {
-  std::string title = "optiline report";
+  std::string title;         ///< empty: default_title(entries)
   std::string date;          ///< shown as "generated"; empty: no date (never the clock)
   std::string template_dir;  ///< read templates from here instead of the embedded ones
   bool progress = true;      ///< progress on stderr when it is a terminal
   unsigned threads = 0;      ///< plate render workers (0: the cores, at most 2); output bytes
                              ///< never depend on it
+  bool pdf = false;          ///< also write DIR/report.pdf (pdf_report.hpp)
   bool timings = true;       ///< show recorded compute times (off: byte-identical reports of
                              ///< solves made on the fly, whose times vary run to run)
 };
@@ -28,6 +29,7 @@ struct ReportStats {
   double render_cpu_ms = 0;    ///< CPU time of the process (all threads) while rendering, ms
   double total_ms = 0;         ///< wall time of write_report, ms
   std::filesystem::path html;  ///< the report file
+  std::filesystem::path pdf;   ///< the PDF, when asked for
 };
 
 /** Renders every plate of `entries` and writes DIR/report.html and every plate as PNG and SVG in
@@ -35,6 +37,13 @@ struct ReportStats {
  */
 ReportStats write_report(const std::vector<ReportEntry>& entries, const std::filesystem::path& dir,
                          const ReportOptions& options);
+
+/** What the report is about, for its title: "XC flight: PILOT, DATE, 56.22 points" or
+ *  "Ski line: COURSE, 16.52 s", several joined; never just "optiline report". */
+std::string default_title(const std::vector<ReportEntry>& entries);
+
+/** One entry in words ("Ski line: COURSE, 16.52 s"), for titles and contents. */
+std::string entry_title(const ReportEntry& entry);
 
 /** The report date: `flag` when given, else SOURCE_DATE_EPOCH as "YYYY-MM-DD HH:MM UTC", else
  *  empty. Throws core::InputError for a SOURCE_DATE_EPOCH that is not a non-negative integer. */

@@ -18,10 +18,18 @@ enum class InputKind {
   kIgc,        ///< an IGC tracklog (to be scored)
 };
 
+/** Where a report entry's result came from (the report header says so). */
+enum class EntryOrigin {
+  kSavedResult,   ///< read from a result JSON
+  kSolvedCourse,  ///< a course file solved for this report
+  kScoredIgc,     ///< an IGC file scored for this report
+};
+
 /** One result to report, with the file it came from. */
 struct ReportEntry {
   std::string source;  ///< input path (or "embedded:NAME")
   std::variant<model::SkiResult, model::XcScore> result;
+  EntryOrigin origin = EntryOrigin::kSavedResult;
 };
 
 /** Classifies file content: JSON by its `format` field, anything else not starting with '{' as

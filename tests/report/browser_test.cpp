@@ -37,7 +37,15 @@ struct PageCheck {
   std::string dom;
   std::vector<std::string> console;  ///< every console line the page produced
   int images_ok = -1, images_broken = -1;
+  int anchors = -1, anchors_broken = -1;  ///< in-page links, and those with no target
+  int scroll_width = -1, viewport_width = -1;
 };
+
+int dom_number(const std::string& dom, const std::string& attribute) {
+  std::smatch m;
+  if (std::regex_search(dom, m, std::regex(attribute + R"re(="(\d+)")re"))) return std::stoi(m[1]);
+  return -1;
+}
 
 std::string flags(const std::string& profile) {
   return " --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking"
@@ -45,15 +53,15 @@ std::string flags(const std::string& profile) {
          q(profile) + " --enable-logging=stderr --v=0";
 }
 
-PageCheck load(const fs::path& html, const std::string& tag) {
+PageCheck load(const fs::path& html, const std::string& tag, const std::string& extra = "") {
   PageCheck c;
   const fs::path profile = kOut / ("profile-" + tag);
   fs::remove_all(profile);
   const fs::path dom = kOut / (tag + ".dom.html"), log = kOut / (tag + ".log");
   // In a subshell: run() merges stderr into its own capture, which must not swallow these.
-  c.rc = test::run("(timeout 120 " + q(chromium()) + flags(profile.string()) + " --dump-dom " +
-                   q("file://" + fs::absolute(html).string()) + " > " + q(dom.string()) + " 2> " +
-                   q(log.string()) + ")")
+  c.rc = test::run("(timeout 120 " + q(chromium()) + flags(profile.string()) + extra +
+                   " --dump-dom " + q("file://" + fs::absolute(html).string()) + " > " +
+                   q(dom.string()) + " 2> " + q(log.string()) + ")")
              .rc;
   c.dom = core::read_file(dom, 256u << 20);
   EXPECT_EQ(c.dom.find(":CONSOLE"), std::string::npos) << "log lines leaked into the DOM dump";
@@ -62,12 +70,12 @@ PageCheck load(const fs::path& html, const std::string& tag) {
   for (std::sregex_iterator it(text.begin(), text.end(), kConsole), end; it != end; ++it) {
     c.console.push_back((*it)[1].str());
   }
-  std::smatch m;
-  if (std::regex_search(c.dom, m, std::regex(R"re(data-images-ok="(\d+)")re")))
-    c.images_ok = std::stoi(m[1]);
-  if (std::regex_search(c.dom, m, std::regex(R"re(data-images-broken="(\d+)")re"))) {
-    c.images_broken = std::stoi(m[1]);
-  }
+  c.images_ok = dom_number(c.dom, "data-images-ok");
+  c.images_broken = dom_number(c.dom, "data-images-broken");
+  c.anchors = dom_number(c.dom, "data-anchors");
+  c.anchors_broken = dom_number(c.dom, "data-anchors-broken");
+  c.scroll_width = dom_number(c.dom, "data-scroll-width");
+  c.viewport_width = dom_number(c.dom, "data-viewport-width");
   return c;
 }
 
@@ -107,6 +115,78 @@ TEST_F(Browser, ReportLoadsWithoutConsoleMessagesAndEveryImageDecodes) {
   EXPECT_TRUE(c.console.empty()) << "console:" << joined(c.console);
   EXPECT_EQ(c.images_ok, 9) << "the load handler did not run or images failed";
   EXPECT_EQ(c.images_broken, 0);
+}
+
+TEST_F(Browser, EveryInPageLinkLeadsSomewhere) {
+  const auto c = load(kOut / "browser/report.html", "anchors");
+  ASSERT_EQ(c.rc, 0);
+  // Summary cards and the contents list (two results, each with its headings and plates).
+  EXPECT_GE(c.anchors, 2 + 2 + 8);
+  EXPECT_EQ(c.anchors_broken, 0);
+}
+
+/** A page showing `html` in a `width` px wide frame: headless Chromium windows are at least
+ *  500 px wide, a frame is any width and has its own viewport (media queries included). The
+ *  frame's layout facts are copied to the outer page, where --dump-dom sees them. */
+fs::path phone_frame(const fs::path& html, int width) {
+  const fs::path frame = html.parent_path() / ("phone-" + std::to_string(width) + ".html");
+  core::write_file_atomic(
+      frame,
+      "<!DOCTYPE html><html><body style=\"margin:0\"><div id=\"image-check\"></div>"
+      "<iframe id=\"f\" src=\"" +
+          html.filename().string() + "\" style=\"width:" + std::to_string(width) +
+          "px;height:800px;border:0\"></iframe><script>"
+          "document.getElementById('f').addEventListener('load', function () {"
+          "var src = this.contentDocument.getElementById('image-check'),"
+          " dst = document.getElementById('image-check');"
+          "for (var i = 0; i < src.attributes.length; i++) {"
+          " var a = src.attributes[i]; if (a.name.indexOf('data-') == 0)"
+          " dst.setAttribute(a.name, a.value); }});</script></body></html>");
+  return frame;
+}
+
+TEST_F(Browser, ThePageNeverScrollsSidewaysOnAPhone) {
+  for (int width : {360, 390, 768}) {
+    const auto c =
+        load(phone_frame(kOut / "browser/report.html", width), "phone" + std::to_string(width),
+             " --allow-file-access-from-files --hide-scrollbars");
+    ASSERT_EQ(c.rc, 0);
+    EXPECT_EQ(c.viewport_width, width) << "the window is not " << width << " px wide";
+    EXPECT_LE(c.scroll_width, c.viewport_width) << "sideways scroll at " << width << " px";
+  }
+}
+
+TEST_F(Browser, TheOverflowCheckCatchesAWideElement) {
+  std::string html = core::read_file(kOut / "browser/report.html", 256u << 20);
+  const auto at = html.find("</footer>");
+  ASSERT_NE(at, std::string::npos);
+  html.insert(at, "<div style=\"width: 900px\">too wide</div><a href=\"#nowhere\">dead</a>");
+  core::write_file_atomic(kOut / "wide.html", html);
+  const auto c = load(phone_frame(kOut / "wide.html", 360), "wide",
+                      " --allow-file-access-from-files --hide-scrollbars");
+  EXPECT_EQ(c.viewport_width, 360);
+  EXPECT_GT(c.scroll_width, c.viewport_width);
+  EXPECT_EQ(c.anchors_broken, 1);
+}
+
+TEST_F(Browser, PrintsToPdf) {
+  const fs::path pdf = kOut / "printed.pdf";
+  fs::remove(pdf);
+  const fs::path profile = kOut / "profile-pdf";
+  fs::remove_all(profile);
+  const auto r = test::run("timeout 120 " + q(chromium()) + flags(profile.string()) +
+                           " --no-pdf-header-footer --print-to-pdf=" + q(pdf.string()) + " " +
+                           q("file://" + fs::absolute(kOut / "browser/report.html").string()));
+  ASSERT_TRUE(fs::exists(pdf)) << r.out;
+  const std::string bytes = core::read_file(pdf, 256u << 20);
+  EXPECT_EQ(bytes.substr(0, 5), "%PDF-");
+  // Pages: a printed report of two results with nine plates spans several pages.
+  std::size_t pages = 0;
+  for (auto p = bytes.find("/Type /Page"); p != std::string::npos;
+       p = bytes.find("/Type /Page", p + 1)) {
+    if (bytes.compare(p, 12, "/Type /Pages") != 0) ++pages;
+  }
+  EXPECT_GE(pages, 4u) << bytes.size() << " bytes";
 }
 
 TEST_F(Browser, ScreenshotIsNotBlank) {

@@ -96,7 +96,9 @@ TEST(HtmlReport, WritesOneSelfContainedFileAndEveryPlate) {
       {entry("ski-gs-unsymmetric"), entry("xc-sim-fai"), entry("ski-infeasible")}, dir, o);
   EXPECT_EQ(stats.plates, 4 + 5 + 3);
   const std::string html = read(dir / "report.html");
-  EXPECT_EQ(count(html, "<img src=\"data:image/png;base64,"), 12u);
+  // Vector plates inline as SVG (sharp on high-density screens), the 3-D plates as PNG.
+  EXPECT_EQ(count(html, "<img src=\"data:image/svg+xml;base64,"), 9u);
+  EXPECT_EQ(count(html, "<img src=\"data:image/png;base64,"), 3u);
   EXPECT_EQ(count(html, "<style>"), 1u);
   EXPECT_EQ(html.find("<link"), std::string::npos) << "no external stylesheet";
   EXPECT_EQ(html.find("http://"), std::string::npos) << "nothing fetched from the network";
@@ -128,6 +130,21 @@ TEST(HtmlReport, WritesOneSelfContainedFileAndEveryPlate) {
   }
   const auto xc_entry = entry("xc-sim-fai");
   EXPECT_NE(html.find(std::get<model::XcScore>(xc_entry.result).rules.source), std::string::npos);
+  // The title says what the report is about; the header says where the results came from.
+  EXPECT_NE(
+      html.find(
+          "<title>3 results: Ski line: Unsymmetric giant slalom (realistic), 16.52 s · XC flight: "
+          "Demo Pilot, 2022-07-16, 56.22 points (Closed FAI Triangle) · …</title>"),
+      std::string::npos);
+  EXPECT_NE(html.find("drawn from the saved result JSON only"), std::string::npos);
+  // A contents list with an anchor for every section, and the words of the issue.
+  EXPECT_NE(html.find("<nav class=\"toc\""), std::string::npos);
+  EXPECT_NE(html.find("href=\"#r2-diagnostics\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"r2-diagnostics\""), std::string::npos);
+  EXPECT_EQ(html.find("no elimination"), std::string::npos) << "the paper's term, not a coach's";
+  EXPECT_NE(html.find("ideal line ignoring turn losses: a lower bound, not skiable"),
+            std::string::npos);
+  EXPECT_NE(html.find("speed falls to zero before the finish line at y"), std::string::npos);
 }
 
 /** Every file under `dir` (relative path -> bytes). */
@@ -173,6 +190,64 @@ TEST(PlateSvg, RenumbersCairoSurfaceIdsInOrderOfFirstUse) {
             "<g id=\"surface1\"><use xlink:href=\"#image1\"/><image id=\"image1\"/>"
             "<g id=\"surface2\" clip-path=\"url(#clip3)\"/><use xlink:href=\"#surface1\"/>"
             "<symbol id=\"glyph0-7\"/>surface99</g>");
+}
+
+TEST(PdfReport, VectorPagesWithFixedDatesAndTheSameBytesEachTime) {
+  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
+  report::ReportOptions o;
+  o.progress = false;
+  o.pdf = true;
+  const std::vector<report::ReportEntry> in = {entry("ski-gs-unsymmetric"), entry("xc-sim-fai")};
+  const auto stats = report::write_report(in, kOut / "pdf-a", o);
+  report::write_report(in, kOut / "pdf-b", o);
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  ASSERT_EQ(stats.pdf, kOut / "pdf-a/report.pdf");
+  const std::string a = read(kOut / "pdf-a/report.pdf"), b = read(kOut / "pdf-b/report.pdf");
+  EXPECT_EQ(a.rfind("%PDF-", 0), 0u);
+  EXPECT_TRUE(a == b) << "PDF bytes differ between two runs";
+  // The date comes from SOURCE_DATE_EPOCH (2023-11-14 22:13:20 UTC), never the clock.
+  EXPECT_NE(a.find("/CreationDate (20231114221320"), std::string::npos);
+  // A summary page, then one page per plate (4 ski + 5 XC).
+  std::size_t pages = 0;
+  for (auto p = a.find("/Type /Page"); p != std::string::npos; p = a.find("/Type /Page", p + 1)) {
+    if (a.compare(p, 12, "/Type /Pages") != 0) ++pages;
+  }
+  EXPECT_EQ(pages, 1u + 9u);
+  // Vector plates: the 2-D plates add no images; only the two 3-D plates are pictures (each
+  // an image and its soft mask).
+  EXPECT_EQ(count(a, "/Subtype /Image"), 4u);
+  EXPECT_FALSE(fs::exists(kOut / "det-1/report.pdf")) << "no PDF unless asked for";
+}
+
+TEST(HtmlReport, HeaderSaysWhichResultsWereMadeForTheReport) {
+  auto xc = entry("xc-sim-fai");
+  xc.origin = report::EntryOrigin::kScoredIgc;
+  report::ReportOptions o;
+  o.progress = false;
+  report::write_report({xc, entry("ski-infeasible")}, kOut / "origin", o);
+  const std::string html = read(kOut / "origin/report.html");
+  EXPECT_EQ(html.find("saved result JSON only"), std::string::npos);
+  EXPECT_NE(html.find("1 IGC file(s) scored for this report, 1 saved result(s) read"),
+            std::string::npos);
+}
+
+TEST(HtmlReport, RepeatedDiagnosticsAreGroupedWithTheirTrueCount) {
+  auto xc = entry("xc-sim-fai");
+  auto& s = std::get<model::XcScore>(xc.result);
+  s.diagnostics.clear();
+  for (int i = 0; i < 20; ++i) s.diagnostics.push_back({100 + i, "warning", "fix out of order"});
+  s.diagnostics.push_back({7, "info", "unknown record L"});
+  s.diagnostics.push_back({9, "info", "unknown record L"});
+  report::ReportOptions o;
+  o.progress = false;
+  report::write_report({xc}, kOut / "diag", o);
+  const std::string html = read(kOut / "diag/report.html");
+  EXPECT_NE(html.find("22 parser and scorer message(s), 2 kind(s)"), std::string::npos);
+  EXPECT_EQ(count(html, "fix out of order"), 1u);
+  EXPECT_NE(html.find("<td class=\"n\">20</td><td class=\"lines\">100, 101, 102"),
+            std::string::npos);
+  EXPECT_NE(html.find("(8 more)"), std::string::npos) << "12 lines shown, 8 more counted";
+  EXPECT_NE(html.find("<td class=\"n\">2</td><td class=\"lines\">7, 9</td>"), std::string::npos);
 }
 
 TEST(HtmlReport, EveryInputStringIsEscaped) {
@@ -222,7 +297,8 @@ TEST(HtmlReport, TemplatesCanComeFromADirectory) {
   EXPECT_EQ(html.rfind("<html><style>body{color:red}</style>[1]SKI Unsymmetric giant slalom", 0),
             0u)
       << html.substr(0, 200);
-  EXPECT_EQ(count(html, "<img src=\"data:image/png;base64,"), 3u);
+  EXPECT_EQ(count(html, "<img src=\"data:image/svg+xml;base64,"), 2u);
+  EXPECT_EQ(count(html, "<img src=\"data:image/png;base64,"), 1u);
   o.template_dir = (kOut / "no-such-dir").string();
   EXPECT_THROW(report::write_report({entry("ski-infeasible")}, kOut / "custom2", o),
                core::InputError);
