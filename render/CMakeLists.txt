@@ -8,7 +8,8 @@ add_library(optiline_render STATIC ${render_srcs})
 target_include_directories(optiline_render PUBLIC "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}")
 target_link_libraries(optiline_render
   PUBLIC optiline_core optiline_model PkgConfig::CAIRO
-  PRIVATE optiline_warnings optiline_render_fonts PkgConfig::FREETYPE ${CMAKE_DL_LIBS})
+  PRIVATE optiline_warnings optiline_render_fonts PkgConfig::FREETYPE ${CMAKE_DL_LIBS}
+          PkgConfig::RSVG)
 # libOSMesa is not linked: gl/osmesa_loader.cpp opens it on the first 3-D plate (start-up cost).
 # Its headers are used as usual; the soname comes from the development symlink.
 target_include_directories(optiline_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})

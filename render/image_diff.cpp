@@ -1,10 +1,13 @@
 #include "render/image_diff.hpp"
 
 #include <cairo.h>
+#include <librsvg/rsvg.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
@@ -31,27 +34,15 @@ cairo_status_t append_chunk(void* closure, const unsigned char* data, unsigned i
   return CAIRO_STATUS_SUCCESS;
 }
 
-}  // namespace
-
-Image decode_png(const std::string& png_bytes, const std::string& name) {
-  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (png_bytes.size() < 8 || std::memcmp(png_bytes.data(), kSignature, 8) != 0) {
-    throw core::InputError(name, "not a PNG file (bad signature)");
-  }
-  ReadState st{&png_bytes, 0};
-  SurfacePtr s(cairo_image_surface_create_from_png_stream(read_chunk, &st));
-  if (!s || cairo_surface_status(s.get()) != CAIRO_STATUS_SUCCESS) {
-    throw core::InputError(name, std::string("cannot decode PNG: ") +
-                                     cairo_status_to_string(s ? cairo_surface_status(s.get())
-                                                              : CAIRO_STATUS_NO_MEMORY));
-  }
+/** The surface as straight RGBA (every Cairo format normalised to ARGB32, un-premultiplied). */
+Image image_of(cairo_surface_t* s, const std::string& name) {
   // Normalise every PNG flavour (RGB24, A8, ...) to ARGB32, then un-premultiply.
-  const int w = cairo_image_surface_get_width(s.get()), h = cairo_image_surface_get_height(s.get());
+  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
   auto argb = own_surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h), "decode " + name);
   {
     auto cr = own_context(cairo_create(argb.get()), "decode " + name);
     cairo_set_operator(cr.get(), CAIRO_OPERATOR_SOURCE);
-    cairo_set_source_surface(cr.get(), s.get(), 0, 0);
+    cairo_set_source_surface(cr.get(), s, 0, 0);
     cairo_paint(cr.get());
     check_context(cr.get(), "decode " + name);
   }
@@ -82,6 +73,23 @@ Image decode_png(const std::string& png_bytes, const std::string& name) {
   return img;
 }
 
+}  // namespace
+
+Image decode_png(const std::string& png_bytes, const std::string& name) {
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (png_bytes.size() < 8 || std::memcmp(png_bytes.data(), kSignature, 8) != 0) {
+    throw core::InputError(name, "not a PNG file (bad signature)");
+  }
+  ReadState st{&png_bytes, 0};
+  SurfacePtr s(cairo_image_surface_create_from_png_stream(read_chunk, &st));
+  if (!s || cairo_surface_status(s.get()) != CAIRO_STATUS_SUCCESS) {
+    throw core::InputError(name, std::string("cannot decode PNG: ") +
+                                     cairo_status_to_string(s ? cairo_surface_status(s.get())
+                                                              : CAIRO_STATUS_NO_MEMORY));
+  }
+  return image_of(s.get(), name);
+}
+
 Image read_png(const std::string& path) {
   return decode_png(core::read_file(path, 256u << 20), path);
 }
@@ -105,6 +113,78 @@ std::string encode_png(const Image& image) {
   std::string out;
   check_cairo(cairo_surface_write_to_png_stream(s.get(), append_chunk, &out), "encode PNG");
   return out;
+}
+
+Image rasterise_svg(const std::string& svg_bytes, const std::string& name, int width, int height) {
+  GError* err = nullptr;
+  RsvgHandle* handle = rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(svg_bytes.data()),
+                                                 svg_bytes.size(), &err);
+  if (!handle) {
+    const std::string why = err ? err->message : "unknown error";
+    if (err) g_error_free(err);
+    throw core::InputError(name, "cannot read SVG: " + why);
+  }
+  std::unique_ptr<RsvgHandle, void (*)(gpointer)> own(handle, g_object_unref);
+  gdouble w = 0, h = 0;
+  if (width <= 0 || height <= 0) {
+    if (!rsvg_handle_get_intrinsic_size_in_pixels(handle, &w, &h) || !(w >= 1) || !(h >= 1)) {
+      throw core::InputError(name, "SVG has no size in pixels (width/height)");
+    }
+    width = static_cast<int>(std::lround(w));
+    height = static_cast<int>(std::lround(h));
+  }
+  if (width > 20000 || height > 20000) throw core::InputError(name, "SVG larger than 20000 px");
+  auto surface = own_surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height),
+                             "rasterising " + name);
+  {
+    auto cr = own_context(cairo_create(surface.get()), "rasterising " + name);
+    cairo_set_source_rgb(cr.get(), 1, 1, 1);
+    cairo_paint(cr.get());
+    const RsvgRectangle viewport{0, 0, static_cast<double>(width), static_cast<double>(height)};
+    if (!rsvg_handle_render_document(handle, cr.get(), &viewport, &err)) {
+      const std::string why = err ? err->message : "unknown error";
+      if (err) g_error_free(err);
+      throw core::InputError(name, "cannot render SVG: " + why);
+    }
+    check_context(cr.get(), "rasterising " + name);
+  }
+  cairo_surface_flush(surface.get());
+  return image_of(surface.get(), name);
+}
+
+double ssim(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size()) return 0;
+  auto luma = [](const Image& im, int x, int y) {
+    const std::uint8_t* p = &im.rgba[(static_cast<std::size_t>(y) * im.width + x) * 4];
+    // Composited on white, so transparent and white pixels agree.
+    const double al = p[3] / 255.0;
+    const double r = p[0] * al + 255 * (1 - al), g = p[1] * al + 255 * (1 - al),
+                 bl = p[2] * al + 255 * (1 - al);
+    return 0.299 * r + 0.587 * g + 0.114 * bl;
+  };
+  constexpr int kWin = 8, kStep = 4;
+  constexpr double kC1 = (0.01 * 255) * (0.01 * 255), kC2 = (0.03 * 255) * (0.03 * 255);
+  double sum = 0;
+  long long windows = 0;
+  for (int y0 = 0; y0 + kWin <= a.height; y0 += kStep) {
+    for (int x0 = 0; x0 + kWin <= a.width; x0 += kStep) {
+      double ma = 0, mb = 0, va = 0, vb = 0, cov = 0;
+      for (int y = y0; y < y0 + kWin; ++y) {
+        for (int x = x0; x < x0 + kWin; ++x) {
+          const double la = luma(a, x, y), lb = luma(b, x, y);
+          ma += la, mb += lb, va += la * la, vb += lb * lb, cov += la * lb;
+        }
+      }
+      constexpr double n = kWin * kWin;
+      ma /= n, mb /= n;
+      va = va / n - ma * ma, vb = vb / n - mb * mb, cov = cov / n - ma * mb;
+      sum +=
+          ((2 * ma * mb + kC1) * (2 * cov + kC2)) / ((ma * ma + mb * mb + kC1) * (va + vb + kC2));
+      ++windows;
+    }
+  }
+  if (windows == 0) return a.rgba == b.rgba ? 1.0 : 0.0;
+  return sum / static_cast<double>(windows);
 }
 
 DiffResult compare_images(const Image& actual, const Image& expected, const DiffTolerance& tol) {
@@ -143,6 +223,10 @@ DiffResult compare_images(const Image& actual, const Image& expected, const Diff
   }
   r.fraction = r.pixels ? static_cast<double>(r.differing) / static_cast<double>(r.pixels) : 0;
   r.pass = r.fraction <= tol.max_fraction;
+  if (tol.min_ssim > 0) {
+    r.ssim = ssim(actual, expected);
+    r.pass = r.pass && r.ssim >= tol.min_ssim;
+  }
   return r;
 }
 
@@ -159,7 +243,12 @@ std::string describe(const DiffResult& r, const DiffTolerance& tol) {
                 r.diff.width, r.diff.height, static_cast<long long>(r.differing),
                 static_cast<long long>(r.pixels), 100 * r.fraction, 100 * tol.max_fraction,
                 tol.channel_tol, r.max_channel_delta);
-  return buf;
+  std::string out = buf;
+  if (r.ssim >= 0) {
+    std::snprintf(buf, sizeof buf, ", SSIM %.5f (at least %.5f)", r.ssim, tol.min_ssim);
+    out += buf;
+  }
+  return out;
 }
 
 }  // namespace optiline::render

@@ -20,6 +20,15 @@ Image decode_png(const std::string& png_bytes, const std::string& name);
 /** Reads and decodes a PNG file. Throws core::InputError. */
 Image read_png(const std::string& path);
 
+/** Rasterises SVG bytes with librsvg at `width` x `height` px (0: the SVG's own size), on
+ *  white. Throws core::InputError(`name`, reason) when they are not a readable SVG. */
+Image rasterise_svg(const std::string& svg_bytes, const std::string& name, int width = 0,
+                    int height = 0);
+
+/** Mean structural similarity (SSIM, Wang et al. 2004) of the two images' luma over 8x8 windows
+ *  (step 4), 1 for identical images; 0 when the sizes differ. */
+double ssim(const Image& a, const Image& b);
+
 /** Encodes an image as PNG bytes. Throws core::OutputError. */
 std::string encode_png(const Image& image);
 
@@ -27,6 +36,7 @@ std::string encode_png(const Image& image);
 struct DiffTolerance {
   int channel_tol = 0;        ///< largest per-channel difference that still counts as equal
   double max_fraction = 0.0;  ///< largest fraction of differing pixels that still passes
+  double min_ssim = 0.0;      ///< smallest SSIM that still passes (0: not checked)
 };
 
 /** What the comparison measured. */
@@ -36,7 +46,8 @@ struct DiffResult {
   std::int64_t differing = 0;  ///< pixels with some channel beyond channel_tol
   int max_channel_delta = 0;   ///< largest per-channel difference seen (0-255)
   double fraction = 0;         ///< differing / pixels
-  bool pass = false;           ///< same size and fraction <= max_fraction
+  double ssim = -1;            ///< mean SSIM when min_ssim was asked for, else -1
+  bool pass = false;           ///< same size, fraction <= max_fraction, ssim >= min_ssim
   Image diff;                  ///< visualisation: faded actual, differing pixels in red
 };
 

@@ -225,3 +225,43 @@ TEST(OffscreenContext, RendersAClearColourAndDownsamples) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Ssim, IdenticalIsOneAndItFallsWithNoise) {
+  render::Image a = solid(64, 48, 120, 130, 140);
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4) {
+    a.rgba[i] = static_cast<std::uint8_t>((i * 7) % 256);  // some texture
+  }
+  EXPECT_DOUBLE_EQ(render::ssim(a, a), 1.0);
+  render::Image b = a;
+  for (std::size_t i = 0; i < b.rgba.size(); i += 4 * 3) b.rgba[i + 1] ^= 0x40;
+  const double s = render::ssim(a, b);
+  EXPECT_LT(s, 0.99);
+  EXPECT_GT(s, 0.0);
+  EXPECT_EQ(render::ssim(a, solid(64, 47, 0, 0, 0)), 0.0) << "sizes differ";
+  // The tolerance uses it: pixels within budget, SSIM bar not met.
+  EXPECT_TRUE(render::compare_images(b, a, {255, 0.0}).pass);
+  EXPECT_FALSE(render::compare_images(b, a, {255, 0.0, 0.999}).pass);
+  EXPECT_TRUE(render::compare_images(a, a, {0, 0.0, 0.999}).pass);
+}
+
+TEST(RasteriseSvg, APlatesSvgMatchesItsPngThroughLibrsvg) {
+  // Two renderers of the same drawing: Cairo's PNG and librsvg's reading of Cairo's SVG.
+  const auto entry = report::read_result(
+      (fs::path(OPTILINE_SOURCE_DIR) / "tests/render/data/xc-sim-fai.json").string());
+  const auto plates = render::xc_plates(std::get<model::XcScore>(entry.result), "");
+  const auto& barogram = plates[3];
+  ASSERT_EQ(barogram.id, "barogram");
+  const auto png = render::decode_png(render::render_png(barogram), "png");
+  const auto svg = render::rasterise_svg(render::render_svg(barogram), "svg");
+  ASSERT_EQ(svg.width, png.width);
+  ASSERT_EQ(svg.height, png.height);
+  EXPECT_GT(render::ssim(svg, png), 0.97);
+  const auto r = render::compare_images(svg, png, {24, 0.0});
+  EXPECT_LT(r.fraction, 0.02) << render::describe(r, {24, 0.0});
+  EXPECT_THROW(render::rasterise_svg("<svg", "bad.svg"), core::InputError);
+  EXPECT_THROW(render::rasterise_svg("not svg at all", "bad.svg"), core::InputError);
+}
+
+}  // namespace

@@ -81,4 +81,70 @@ TEST(DiffCommand, ExitCodesAndFigures) {
   EXPECT_EQ(r.rc, 2) << r.out;
 }
 
+TEST(DiffCommand, FoldersAndReportsPlateByPlate) {
+  // Two reports of the same results: every plate (PNG and SVG) the same.
+  const fs::path a = kOut / "diff-a", b = kOut / "diff-b";
+  for (const auto& dir : {a, b}) {
+    fs::remove_all(dir);
+    const auto r = run("SOURCE_DATE_EPOCH=0 " + q(kBin) + " report " +
+                       q((kData / "ski-infeasible.json").string()) + " -o " + q(dir.string()));
+    ASSERT_EQ(r.rc, 0) << r.out;
+  }
+  auto r = run(q(kBin) + " diff " + q(a.string()) + " " + q(b.string()));
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("6 plate(s) compared, 0 differ, 0 missing, 0 extra"), std::string::npos)
+      << r.out;
+  // report.html names its folder; a plates/ folder works as well.
+  r = run(q(kBin) + " diff " + q((a / "report.html").string()) + " " + q((b / "plates").string()));
+  EXPECT_EQ(r.rc, 0) << r.out;
+  // Change one SVG (a 50 x 50 px red square drawn on it), drop one PNG, add a stray plate:
+  // exit 1, each listed.
+  const fs::path svg = a / "plates/1-ski-course.svg";
+  std::string text = optiline::core::read_file(svg, 64u << 20);
+  const auto at = text.rfind("</svg>");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "<rect x=\"100\" y=\"100\" width=\"50\" height=\"50\" fill=\"red\"/>");
+  optiline::core::write_file_atomic(svg, text);
+  fs::remove(a / "plates/1-ski-speed.png");
+  fs::copy_file(a / "plates/1-ski-course.png", a / "plates/9-extra.png");
+  r = run(q(kBin) + " diff " + q(a.string()) + " " + q(b.string()) + " -o " +
+          q((kOut / "gallery").string()));
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.out.find("DIFFERENT  1-ski-course.svg"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("same       1-ski-course.png"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("MISSING    1-ski-speed.png"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("EXTRA      9-extra.png"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("5 plate(s) compared, 1 differ, 1 missing, 1 extra"), std::string::npos)
+      << r.out;
+  const std::string gallery = optiline::core::read_file(kOut / "gallery/index.html", 1 << 20);
+  EXPECT_NE(gallery.find("1-ski-course.svg"), std::string::npos);
+  EXPECT_NE(gallery.find("missing: 1-ski-speed.png"), std::string::npos);
+  EXPECT_TRUE(fs::exists(kOut / "gallery/1-diff.png"));
+  // A folder against an image, or a folder that does not exist: bad input.
+  r = run(q(kBin) + " diff " + q(a.string()) + " " + q((b / "plates/1-ski-course.png").string()));
+  EXPECT_EQ(r.rc, 2) << r.out;
+  r = run(q(kBin) + " diff " + q((kOut / "no-such").string()) + " " + q(b.string()));
+  EXPECT_EQ(r.rc, 2) << r.out;
+}
+
+TEST(DiffCommand, SvgFilesAndSsim) {
+  const fs::path dir = kOut / "diff-a/plates";
+  ASSERT_TRUE(fs::exists(dir / "1-ski-slope-3d.svg")) << "run after FoldersAndReportsPlateByPlate";
+  const std::string same = (kOut / "diff-b/plates/1-ski-speed.svg").string();
+  auto r = run(q(kBin) + " diff " + q(same) + " " + q(same) + " --min-ssim 0.999");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("SSIM 1.00000"), std::string::npos) << r.out;
+  // The changed SVG differs in 2500 of 1008000 pixels: within a 1% pixel budget, but an SSIM
+  // bar of 0.9999 notices it.
+  const std::string changed = (dir / "1-ski-course.svg").string();
+  const std::string ref = (kOut / "diff-b/plates/1-ski-course.svg").string();
+  r = run(q(kBin) + " diff " + q(changed) + " " + q(ref) + " --max-fraction 0.01");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  r = run(q(kBin) + " diff " + q(changed) + " " + q(ref) +
+          " --max-fraction 0.01 --min-ssim 0.9999");
+  EXPECT_EQ(r.rc, 1) << r.out;
+  r = run(q(kBin) + " diff " + q((kData / "ski-infeasible.json").string()) + " " + q(ref));
+  EXPECT_EQ(r.rc, 2) << r.out;
+}
+
 }  // namespace
