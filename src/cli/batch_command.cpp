@@ -95,6 +95,22 @@ Row base_row(const BatchItem& item) {
   return r;
 }
 
+/** Writes an item's result JSON into DIR/<results folder>/ID.json and, with --reports, its
+ *  report into DIR/reports/ID/. */
+void write_item_outputs(const BatchArgs& a, const std::string& kind, const BatchItem& item,
+                        const std::string& result_json, const report::ReportEntry& entry,
+                        const std::string& title) {
+  const fs::path dir(a.output);
+  core::write_file_atomic(dir / batch::results_folder(kind) / (item.id + ".json"), result_json);
+  if (!a.reports) return;
+  report::ReportOptions ro;
+  ro.title = "optiline: " + title;
+  ro.date = report::report_date("");
+  ro.progress = false;
+  ro.timings = !a.no_timings;
+  report::write_report({entry}, dir / "reports" / item.id, ro);
+}
+
 /** Removes an item's outputs (a failed item must not leave a stale result behind). */
 void remove_outputs(const fs::path& dir, const std::string& kind, const std::string& id) {
   std::error_code ec;
@@ -279,17 +295,8 @@ BatchKind xc_kind(const XcBatchArgs& a,
     o.prove_all_types = a.all_types || a.common.reports;
     o.trace_search = a.common.reports;  // the report's tree plate needs it
     const model::XcScore score = xc::score_flight(igc, lr.rules, o);
-    const fs::path dir(a.common.output);
-    core::write_file_atomic(dir / "flights" / (item.id + ".json"),
-                            nlohmann::json(score).dump(1) + "\n");
-    if (a.common.reports) {
-      report::ReportOptions ro;
-      ro.title = "optiline: " + item.file;
-      ro.date = report::report_date("");
-      ro.progress = false;
-      ro.timings = !a.common.no_timings;
-      report::write_report({{item.file, score}}, dir / "reports" / item.id, ro);
-    }
+    write_item_outputs(a.common, "xc", item, nlohmann::json(score).dump(1) + "\n",
+                       {item.file, score}, item.file);
     Row r = base_row(item);
     r["pilot"] = item.pilot.empty() ? score.pilot : item.pilot;
     r["rules"] = score.rules.name;
@@ -393,17 +400,8 @@ BatchKind ski_kind(const SkiBatchArgs& a) {
     if (a.columns > 0) o.columns = a.columns;
     o.progress = false;
     const model::SkiResult res = solve_ski(course, o);
-    const fs::path dir(a.common.output);
-    core::write_file_atomic(dir / "courses" / (item.id + ".json"),
-                            nlohmann::json(res).dump(1) + "\n");
-    if (a.common.reports) {
-      report::ReportOptions ro;
-      ro.title = "optiline: " + course.name;
-      ro.date = report::report_date("");
-      ro.progress = false;
-      ro.timings = !a.common.no_timings;
-      report::write_report({{item.file, res}}, dir / "reports" / item.id, ro);
-    }
+    write_item_outputs(a.common, "ski", item, nlohmann::json(res).dump(1) + "\n", {item.file, res},
+                       course.name);
     Row r = base_row(item);
     r["course"] = course.name;
     r["time_s"] = res.time_s ? Row(*res.time_s) : Row();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -329,4 +330,50 @@ TEST(SkiSweep, EveryVariantIsTheSolveOfThatEditedCourse) {
               2)
         << bad << ": " << slurp(dir / "bad.txt");
   }
+}
+
+TEST(BatchXc, ReportsAreWrittenPerFlightAndLinkedFromTheIndex) {
+  const fs::path dir = out_dir("reports");
+  fs::create_directories(dir / "in");
+  fs::copy_file(kExamples / "sim-free-distance-seed5.igc", dir / "in/free.igc");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run_optiline({"batch", "xc", (dir / "in").string(), "-o", out.string(), "--reports"},
+                         dir / "o.txt"),
+            0)
+      << slurp(dir / "o.txt");
+  const auto row = summary(out).at("rows").at(0);
+  EXPECT_EQ(row.at("report"), true);
+  const std::string link = "reports/" + row.at("id").get<std::string>() + "/report.html";
+  EXPECT_TRUE(fs::exists(out / link));
+  EXPECT_NE(slurp(out / link).find("<html"), std::string::npos);
+  EXPECT_NE(slurp(out / "index.html").find("href=\"" + link + "\""), std::string::npos);
+}
+
+namespace {
+
+/** The shared libraries the dynamic loader opened while running `optiline ARGS`. */
+std::string loaded_libraries(const fs::path& dir, const std::string& args) {
+  const fs::path log = dir / "ld.txt";
+  const std::string cmd = "LD_DEBUG=libs '" + std::string(OPTILINE_BINARY) + "' " + args +
+                          " >/dev/null 2>'" + log.string() + "'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return slurp(log);
+}
+
+}  // namespace
+
+TEST(StartUp, OsMesaAndLlvmLoadOnlyWhenAThreeDPlateIsDrawn) {
+  const fs::path dir = out_dir("startup");
+  const std::string version = loaded_libraries(dir, "--version");
+  EXPECT_NE(version.find("libc.so"), std::string::npos) << "LD_DEBUG=libs shows the loader's work";
+  EXPECT_EQ(version.find("libOSMesa"), std::string::npos);
+  EXPECT_EQ(version.find("libLLVM"), std::string::npos);
+  const std::string xc = loaded_libraries(
+      dir, "xc '" + (kExamples / "sim-free-distance-seed5.igc").string() + "' -o /dev/null");
+  EXPECT_EQ(xc.find("libOSMesa"), std::string::npos) << "scoring a flight draws no 3-D plate";
+  // A report has 3-D plates: there the library is opened, and the plate is drawn by it.
+  const std::string report =
+      loaded_libraries(dir, "report embedded:cycloid -o '" + (dir / "rep").string() + "'");
+  EXPECT_NE(report.find("libOSMesa"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "rep/plates/1-ski-slope-3d.png"));
 }

@@ -2,9 +2,6 @@
 // IGC headers and course names come out escaped in the report and valid in JSON; output paths
 // are taken as given (no shell, no expansion).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -26,21 +23,9 @@ using optiline::test::slurp;
 
 void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
-/** Runs optiline with `args` directly (execv: no shell), stdout to `out`; returns exit code. */
+/** Runs optiline with `args` directly (execv: no shell), output to `out`; returns exit code. */
 int run(const std::vector<std::string>& args, const fs::path& out) {
-  pid_t pid = ::fork();
-  if (pid == 0) {
-    std::FILE* f = std::freopen(out.c_str(), "w", stdout);
-    (void)f;
-    std::vector<char*> argv{const_cast<char*>(OPTILINE_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(OPTILINE_BINARY, argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  return optiline::test::run_optiline(args, out);
 }
 
 /** An IGC flight whose pilot, glider and an unknown record carry hostile text. */
