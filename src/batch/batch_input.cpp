@@ -104,7 +104,8 @@ void add_manifest(const fs::path& manifest, std::vector<BatchItem>& items) {
     if (item.file.empty()) item.file = item.source;
     item.pilot = field("pilot");
     item.rules = field("rules");
-    item.claim = field("claim");
+    const std::string claim = field("claim");
+    item.claim = claim.empty() || fs::path(claim).is_absolute() ? claim : (base / claim).string();
     items.push_back(std::move(item));
   }
 }

@@ -15,7 +15,7 @@ struct BatchItem {
                           ///< resolved against the manifest's folder
   std::string pilot;      ///< manifest column (empty: from the file)
   std::string rules;      ///< manifest column (empty: the batch's --rules)
-  std::string claim;      ///< manifest column (empty: no claim)
+  std::string claim;      ///< manifest column: a claim file, resolved like `file` (empty: none)
   std::string source;     ///< where it was named: the argument, or "manifest.csv:4"
   std::string id;         ///< output file stem, unique in the batch and across its shards
   std::string error;      ///< why the item cannot be worked on (it becomes its row's error)

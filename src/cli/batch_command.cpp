@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -25,6 +26,7 @@
 #include "report/html_report.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
+#include "xc/claim.hpp"
 #include "xc/flight.hpp"
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
@@ -258,8 +260,8 @@ BatchKind xc_kind(const XcBatchArgs& a,
   BatchKind k;
   k.name = "xc";
   k.extension = ".igc";
-  k.columns = {"file",   "pilot",       "rules", "best_type", "score",
-               "status", "diagnostics", "ms",    "error"};
+  k.columns = {"file",   "pilot", "rules",       "best_type", "score",
+               "status", "claim", "diagnostics", "ms",        "error"};
   auto rules_name = [a](const BatchItem& item) {
     return item.rules.empty() ? a.rules : item.rules;
   };
@@ -270,6 +272,7 @@ BatchKind xc_kind(const XcBatchArgs& a,
     r["best_type"] = nullptr;
     r["score"] = nullptr;
     r["status"] = "error";
+    r["claim"] = nullptr;
     r["diagnostics"] = nullptr;
     r["ms"] = nullptr;
     r["error"] = error;
@@ -279,10 +282,18 @@ BatchKind xc_kind(const XcBatchArgs& a,
   };
   k.key = [a, loaded, rules_name](const BatchItem& item, const std::string& sha) {
     const LoadedRules& lr = loaded->at(rules_name(item));
-    return sha + "|" + lr.key + "|" OPTILINE_VERSION "|" + std::to_string(a.max_time_s) + "|" +
-           std::to_string(a.max_nodes) + "|" + std::to_string(a.max_memory_mb) + "|" +
-           (a.all_types ? "all" : "best") + "|" + (a.common.reports ? "reports" : "") + "|" +
-           item.pilot;
+    std::string claim_sha;
+    if (!item.claim.empty()) {
+      try {
+        claim_sha = batch::sha256_hex(core::read_file(item.claim, kMaxRulesBytes));
+      } catch (const core::InputError&) {
+        claim_sha = "unreadable";  // scoring reports the error
+      }
+    }
+    return sha + "|" + lr.key + "|" + claim_sha + "|" OPTILINE_VERSION "|" +
+           std::to_string(a.max_time_s) + "|" + std::to_string(a.max_nodes) + "|" +
+           std::to_string(a.max_memory_mb) + "|" + (a.all_types ? "all" : "best") + "|" +
+           (a.common.reports ? "reports" : "") + "|" + item.pilot;
   };
   k.work = [a, loaded, rules_name](const BatchItem& item, const std::string& text) {
     const LoadedRules& lr = loaded->at(rules_name(item));
@@ -294,7 +305,10 @@ BatchKind xc_kind(const XcBatchArgs& a,
     o.max_memory_mb = a.max_memory_mb;
     o.prove_all_types = a.all_types || a.common.reports;
     o.trace_search = a.common.reports;  // the report's tree plate needs it
-    const model::XcScore score = xc::score_flight(igc, lr.rules, o);
+    std::optional<xc::Claim> claim;
+    if (!item.claim.empty()) claim = xc::read_claim(item.claim);
+    model::XcScore score = xc::score_flight(igc, lr.rules, o);
+    if (claim) score.claim = xc::check_claim(igc, lr.rules, *claim, score);
     write_item_outputs(a.common, "xc", item, nlohmann::json(score).dump(1) + "\n",
                        {item.file, score}, item.file);
     Row r = base_row(item);
@@ -303,6 +317,7 @@ BatchKind xc_kind(const XcBatchArgs& a,
     r["best_type"] = score.best.found ? Row(score.best.type) : Row();
     r["score"] = score.best.found ? score.best.score : 0.0;
     r["status"] = score.status;
+    r["claim"] = score.claim ? Row(score.claim->valid ? "valid" : "not valid") : Row();
     r["diagnostics"] = score.diagnostics.size();
     r["ms"] = nullptr;
     r["error"] = nullptr;

@@ -101,7 +101,7 @@ TEST(BatchXc, SummaryIsTheSameForOneAndTwoWorkersAndEachRowIsTheSingleFileScore)
   EXPECT_EQ(scored, 4);
   const std::string csv = slurp(one / "summary.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "file,pilot,rules,best_type,score,status,diagnostics,ms,error");
+            "file,pilot,rules,best_type,score,status,claim,diagnostics,ms,error");
 }
 
 TEST(BatchXc, UpToDateOutputsAreReusedAndChangedInputsRecomputed) {
@@ -142,19 +142,27 @@ TEST(BatchXc, UpToDateOutputsAreReusedAndChangedInputsRecomputed) {
 TEST(BatchXc, ManifestRowsCarryPilotAndRulesAndBadRowsAreErrors) {
   const fs::path dir = out_dir("manifest");
   const fs::path season = make_season(dir);
+  // Claims: the optimum as `optiline xc` writes it, with its score (valid), and with ten
+  // points more (not valid); paths relative to the manifest like the files.
+  auto claimed = single_best(dir, (season / "ben/oar.igc").string(), "xcontest");
+  spit(dir / "lists/claims/good.json", claimed.dump());
+  claimed["score"] = claimed["score"].get<double>() + 10;
+  spit(dir / "lists/claims/greedy.json", claimed.dump());
   spit(dir / "lists/league.csv",
        "file,pilot,rules,claim\n"
        "../season/anna/free.igc,\"Doe, Jane\",ffvl,\n"
-       "../season/ben/oar.igc,,,\n"
+       "../season/ben/oar.igc,,,claims/good.json\n"
        "../season/ben/missing.igc,Nobody,,\n"
-       "../season/anna/fai.IGC,,nosuch,\n");
+       "../season/anna/fai.IGC,,nosuch,\n"
+       "../season/ben/oar.igc,,,claims/greedy.json\n"
+       "../season/ben/flat.igc,,,\n");
   const fs::path out = dir / "out";
   EXPECT_EQ(run_optiline({"batch", "xc", (dir / "lists/league.csv").string(), "-o", out.string()},
                          dir / "o.txt"),
             1)
       << slurp(dir / "o.txt");
   const auto rows = summary(out).at("rows");
-  ASSERT_EQ(rows.size(), 4u);
+  ASSERT_EQ(rows.size(), 6u);
   const std::string free_igc = (dir / "lists/../season/anna/free.igc").string();
   EXPECT_EQ(rows[0].at("file"), free_igc);
   EXPECT_EQ(rows[0].at("pilot"), "Doe, Jane");
@@ -162,6 +170,13 @@ TEST(BatchXc, ManifestRowsCarryPilotAndRulesAndBadRowsAreErrors) {
   EXPECT_EQ(rows[0].at("score"), single_best(dir, free_igc, "ffvl").at("score"));
   EXPECT_EQ(rows[1].at("rules"), "xcontest") << "an empty rules field takes --rules";
   EXPECT_EQ(rows[1].at("pilot"), "Simulated Pilot") << "an empty pilot field takes the file's";
+  EXPECT_EQ(rows[1].at("claim"), "valid");
+  EXPECT_EQ(rows[4].at("claim"), "not valid");
+  EXPECT_EQ(rows[4].at("score"), rows[1].at("score")) << "the same flight, the same optimum";
+  EXPECT_TRUE(rows[5].at("claim").is_null()) << "no claim, no verdict";
+  const auto scored = nlohmann::json::parse(
+      slurp(out / "flights" / (rows[4].at("id").get<std::string>() + ".json")));
+  EXPECT_EQ(scored.at("claim").at("valid"), false) << "the score JSON carries the check";
   EXPECT_EQ(rows[2].at("status"), "error");
   EXPECT_NE(rows[2].at("error").get<std::string>().find("missing.igc"), std::string::npos);
   EXPECT_EQ(rows[2].at("pilot"), "Nobody");
