@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -25,6 +26,7 @@
 #include "report/html_report.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
+#include "xc/claim.hpp"
 #include "xc/flight.hpp"
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
@@ -93,6 +95,22 @@ Row base_row(const BatchItem& item) {
   r["id"] = item.id;
   r["file"] = item.file;
   return r;
+}
+
+/** Writes an item's result JSON into DIR/<results folder>/ID.json and, with --reports, its
+ *  report into DIR/reports/ID/. */
+void write_item_outputs(const BatchArgs& a, const std::string& kind, const BatchItem& item,
+                        const std::string& result_json, const report::ReportEntry& entry,
+                        const std::string& title) {
+  const fs::path dir(a.output);
+  core::write_file_atomic(dir / batch::results_folder(kind) / (item.id + ".json"), result_json);
+  if (!a.reports) return;
+  report::ReportOptions ro;
+  ro.title = "optiline: " + title;
+  ro.date = report::report_date("");
+  ro.progress = false;
+  ro.timings = !a.no_timings;
+  report::write_report({entry}, dir / "reports" / item.id, ro);
 }
 
 /** Removes an item's outputs (a failed item must not leave a stale result behind). */
@@ -242,8 +260,8 @@ BatchKind xc_kind(const XcBatchArgs& a,
   BatchKind k;
   k.name = "xc";
   k.extension = ".igc";
-  k.columns = {"file",   "pilot",       "rules", "best_type", "score",
-               "status", "diagnostics", "ms",    "error"};
+  k.columns = {"file",   "pilot", "rules",       "best_type", "score",
+               "status", "claim", "diagnostics", "ms",        "error"};
   auto rules_name = [a](const BatchItem& item) {
     return item.rules.empty() ? a.rules : item.rules;
   };
@@ -254,6 +272,7 @@ BatchKind xc_kind(const XcBatchArgs& a,
     r["best_type"] = nullptr;
     r["score"] = nullptr;
     r["status"] = "error";
+    r["claim"] = nullptr;
     r["diagnostics"] = nullptr;
     r["ms"] = nullptr;
     r["error"] = error;
@@ -263,10 +282,18 @@ BatchKind xc_kind(const XcBatchArgs& a,
   };
   k.key = [a, loaded, rules_name](const BatchItem& item, const std::string& sha) {
     const LoadedRules& lr = loaded->at(rules_name(item));
-    return sha + "|" + lr.key + "|" OPTILINE_VERSION "|" + std::to_string(a.max_time_s) + "|" +
-           std::to_string(a.max_nodes) + "|" + std::to_string(a.max_memory_mb) + "|" +
-           (a.all_types ? "all" : "best") + "|" + (a.common.reports ? "reports" : "") + "|" +
-           item.pilot;
+    std::string claim_sha;
+    if (!item.claim.empty()) {
+      try {
+        claim_sha = batch::sha256_hex(core::read_file(item.claim, kMaxRulesBytes));
+      } catch (const core::InputError&) {
+        claim_sha = "unreadable";  // scoring reports the error
+      }
+    }
+    return sha + "|" + lr.key + "|" + claim_sha + "|" OPTILINE_VERSION "|" +
+           std::to_string(a.max_time_s) + "|" + std::to_string(a.max_nodes) + "|" +
+           std::to_string(a.max_memory_mb) + "|" + (a.all_types ? "all" : "best") + "|" +
+           (a.common.reports ? "reports" : "") + "|" + item.pilot;
   };
   k.work = [a, loaded, rules_name](const BatchItem& item, const std::string& text) {
     const LoadedRules& lr = loaded->at(rules_name(item));
@@ -278,24 +305,19 @@ BatchKind xc_kind(const XcBatchArgs& a,
     o.max_memory_mb = a.max_memory_mb;
     o.prove_all_types = a.all_types || a.common.reports;
     o.trace_search = a.common.reports;  // the report's tree plate needs it
-    const model::XcScore score = xc::score_flight(igc, lr.rules, o);
-    const fs::path dir(a.common.output);
-    core::write_file_atomic(dir / "flights" / (item.id + ".json"),
-                            nlohmann::json(score).dump(1) + "\n");
-    if (a.common.reports) {
-      report::ReportOptions ro;
-      ro.title = "optiline: " + item.file;
-      ro.date = report::report_date("");
-      ro.progress = false;
-      ro.timings = !a.common.no_timings;
-      report::write_report({{item.file, score}}, dir / "reports" / item.id, ro);
-    }
+    std::optional<xc::Claim> claim;
+    if (!item.claim.empty()) claim = xc::read_claim(item.claim);
+    model::XcScore score = xc::score_flight(igc, lr.rules, o);
+    if (claim) score.claim = xc::check_claim(igc, lr.rules, *claim, score);
+    write_item_outputs(a.common, "xc", item, nlohmann::json(score).dump(1) + "\n",
+                       {item.file, score}, item.file);
     Row r = base_row(item);
     r["pilot"] = item.pilot.empty() ? score.pilot : item.pilot;
     r["rules"] = score.rules.name;
     r["best_type"] = score.best.found ? Row(score.best.type) : Row();
     r["score"] = score.best.found ? score.best.score : 0.0;
     r["status"] = score.status;
+    r["claim"] = score.claim ? Row(score.claim->valid ? "valid" : "not valid") : Row();
     r["diagnostics"] = score.diagnostics.size();
     r["ms"] = nullptr;
     r["error"] = nullptr;
@@ -393,17 +415,8 @@ BatchKind ski_kind(const SkiBatchArgs& a) {
     if (a.columns > 0) o.columns = a.columns;
     o.progress = false;
     const model::SkiResult res = solve_ski(course, o);
-    const fs::path dir(a.common.output);
-    core::write_file_atomic(dir / "courses" / (item.id + ".json"),
-                            nlohmann::json(res).dump(1) + "\n");
-    if (a.common.reports) {
-      report::ReportOptions ro;
-      ro.title = "optiline: " + course.name;
-      ro.date = report::report_date("");
-      ro.progress = false;
-      ro.timings = !a.common.no_timings;
-      report::write_report({{item.file, res}}, dir / "reports" / item.id, ro);
-    }
+    write_item_outputs(a.common, "ski", item, nlohmann::json(res).dump(1) + "\n", {item.file, res},
+                       course.name);
     Row r = base_row(item);
     r["course"] = course.name;
     r["time_s"] = res.time_s ? Row(*res.time_s) : Row();
