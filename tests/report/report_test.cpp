@@ -114,7 +114,7 @@ TEST(HtmlReport, WritesOneSelfContainedFileAndEveryPlate) {
   ASSERT_NE(summary, std::string::npos);
   EXPECT_LT(summary, html.find("<table"));
   EXPECT_LT(html.find("10.55 s"), html.find("<table"));  // the ski fixture's time
-  EXPECT_LT(html.find("56.22"), html.find("<table"));  // the XC best score
+  EXPECT_LT(html.find("56.22"), html.find("<table"));    // the XC best score
   EXPECT_NE(html.find("no feasible line"), std::string::npos);
   EXPECT_NE(html.find("generated 2026-12-12"), std::string::npos);
   // Recorded timings only: compute_ms and solver_ms exactly as in the inputs.
@@ -131,11 +131,9 @@ TEST(HtmlReport, WritesOneSelfContainedFileAndEveryPlate) {
   const auto xc_entry = entry("xc-sim-fai");
   EXPECT_NE(html.find(std::get<model::XcScore>(xc_entry.result).rules.source), std::string::npos);
   // The title says what the report is about; the header says where the results came from.
-  EXPECT_NE(
-      html.find(
-          "<title>3 results: Ski line: Unsymmetric giant slalom (realistic), 16.52 s · XC flight: "
-          "Demo Pilot, 2022-07-16, 56.22 points (Closed FAI Triangle) · …</title>"),
-      std::string::npos);
+  EXPECT_NE(html.find("<title>3 results: Ski line: Unsymmetric giant slalom, 10.55 s · XC flight: "
+                      "Demo Pilot, 2022-07-16, 56.22 points (Closed FAI Triangle) · …</title>"),
+            std::string::npos);
   EXPECT_NE(html.find("drawn from the saved result JSON only"), std::string::npos);
   // A contents list with an anchor for every section, and the words of the issue.
   EXPECT_NE(html.find("<nav class=\"toc\""), std::string::npos);
