@@ -23,7 +23,7 @@ mutations=(
   "igc-spike-110mps#src/xc/igc_parser.hpp#s/kSpikeSpeedMps = 100\.0/kSpikeSpeedMps = 110.0/#^(IgcBoundary|IgcParser)\.#xc_input_test#spike speed 110 m/s instead of 100"
   "xc-no-gap-deduction#src/xc/candidate.cpp#s/gap_km > type\.closing\.free_km \?/false ?/#^(All/XcIndependentRules|XcRuleBoundary)\.#xc_independent_test xc_rule_boundary_test#closing gap never deducted"
   "xc-fai-share-25pct#src/xc/candidate.cpp#s/leg < type\.min_leg_fraction \*/leg < 0.9 * type.min_leg_fraction */#^(All/XcIndependentRules|XcRuleBoundary)\.#xc_independent_test xc_rule_boundary_test#FAI minimum leg share 25.2% instead of 28%"
-  "xc-no-leg-rounding#src/xc/candidate.cpp#s/return round_to\(km, r\.leg_decimals\);/return km;/#^(All/XcIndependentRules|XcRuleBoundary)\.#xc_independent_test xc_rule_boundary_test#legs not rounded to 0.01 km"
+  "xc-no-leg-rounding#src/xc/candidate.cpp#s/return round_to\(km, r\.leg_decimals\);/(void)r; return km;/#^(All/XcIndependentRules|XcRuleBoundary)\.#xc_independent_test xc_rule_boundary_test#legs not rounded to 0.01 km"
   "geo-sphere-radius#src/geo/earth.hpp#s/kFaiEarthRadiusKm = 6371\.0/kFaiEarthRadiusKm = 6378.0/#^(All/XcIndependentRules|XcRuleBoundary)\.#xc_independent_test xc_rule_boundary_test#FAI sphere radius 6378 km"
   "ski-gravity#src/ski/skier_physics.hpp#s/p\.g_sin_alpha = skier\.g_mps2 \* std::sin\(alpha\);/p.g_sin_alpha = skier.g_mps2 * std::sin(alpha) * 1.001;/#^(Dp|Segment|SegmentModel|BruteForce)\.#ski_unit_test#slope acceleration 0.1% high"
   "core-atomic-keeps-temporary#src/core/atomic_file.cpp#s/(::close\(fd\);\s*)::unlink\(tmp\.c_str\(\)\);/\$1/#^AtomicFile\.#core_test#failed write leaves its temporary"
