@@ -7,6 +7,7 @@
 
 #include "model/backend_info.hpp"
 #include "model/json.hpp"
+#include "model/ski_run.hpp"
 
 namespace optiline::model {
 
@@ -47,6 +48,20 @@ struct SkiGate {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGate, x, y, pass, line_x_min, line_x_max)
 
+/** Where the course lies on the earth (SKI.md section 10): the start's position and the fall
+ *  line's bearing; for surveyed courses also the fit's residuals. */
+struct SkiGeoFrame {
+  double lat = 0, lon = 0;  ///< the course origin (start), degrees WGS84
+  double alt_m = 0;         ///< its altitude, m (0 when not surveyed)
+  double bearing_deg = 0;   ///< fall line, clockwise from north, degrees (+x: bearing + 90)
+  bool fitted = false;      ///< frame and slope fitted to surveyed gate positions
+  int points = 0;           ///< surveyed points used by the fit
+  std::optional<double> residual_rms_m;  ///< RMS of the altitude residuals of the plane fit, m
+  std::vector<double> residuals_m;       ///< per surveyed point (start, gates, finish), m
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGeoFrame, lat, lon, alt_m, bearing_deg, fitted,
+                                                points, residual_rms_m, residuals_m)
+
 /** The course and skier parameters, echoed so a result is self-describing. */
 struct SkiCourseEcho {
   std::string name;
@@ -61,13 +76,14 @@ struct SkiCourseEcho {
   double g = 9.81;                                          ///< gravity, m/s^2
   double carry = 1;  ///< speed factor kept across a node (paper eq. 27)
   double penalty_upper = 0.98, penalty_lower = 0.5, penalty_power = 4;  ///< paper eq. 29
-  double clearance = 0;  ///< m between pole and the first gate-line node
+  double clearance = 0;            ///< m between pole and the first gate-line node
+  std::optional<SkiGeoFrame> geo;  ///< where the course lies on the earth (absent: not placed)
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiCourseEcho, name, source, slope_deg,
                                                 corridor_x_min, corridor_x_max, start_x, start_y,
                                                 gates, finish_x_min, finish_x_max, finish_y, mu, k,
                                                 g, carry, penalty_upper, penalty_lower,
-                                                penalty_power, clearance)
+                                                penalty_power, clearance, geo)
 
 /** One mesh row: `nodes` points evenly spaced over [x_min, x_max] at `y` (ends included). */
 struct SkiMeshRow {
@@ -179,10 +195,14 @@ struct SkiResult {
   std::int64_t labels = 0;                       ///< exact mode: Pareto labels kept (main solve)
   SkiRefinement refinement;                      ///< passes and convergence of the answer
   SkiCarving carving;                            ///< carved-turn check of the final line
+  std::vector<SkiRun> runs;                      ///< athletes' runs against the line
+  std::optional<SkiIdealRun> ideal_run;          ///< best sectors of the runs, when several
+  double gate_tolerance_m = 0;                   ///< runs: how far inside a pole still passes, m
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiResult, format, version, course, parameters,
                                                 mesh, backend, time_s, line, splits, no_elimination,
                                                 simulations, compute_ms, convergence,
-                                                heuristic_time_s, labels, refinement, carving)
+                                                heuristic_time_s, labels, refinement, carving, runs,
+                                                ideal_run, gate_tolerance_m)
 
 }  // namespace optiline::model

@@ -1,5 +1,5 @@
 optiline_module(ski DEPS optiline_core optiline_model optiline_cl optiline_examples
-  SYSTEM_DEPS NLopt::nlopt)
+  SYSTEM_DEPS NLopt::nlopt GeographicLib::GeographicLib PkgConfig::PUGIXML)
 # sqrt() without the errno side path and comparisons that may be speculated, so the DP's
 # predecessor loops if-convert and vectorise. Neither flag changes a computed value (no
 # reassociation): only errno and floating-point exception flags are given up. No contraction into

@@ -14,6 +14,7 @@
 #include "core/errors.hpp"
 #include "model/json.hpp"
 #include "ski/limits.hpp"
+#include "ski/course_geo.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(examples)
 
@@ -155,6 +156,92 @@ void parse_penalty(const ObjectReader& r, TurnPenalty& p) {
     r.fail(r.at("power"), "power must be in [0, 1000], got " + fmt(p.power));
 }
 
+GeoFrame parse_geo(const ObjectReader& r) {
+  r.only({"lat", "lon", "alt", "bearing_deg"});
+  GeoFrame g;
+  g.lat_deg = r.number("lat");
+  if (!(std::abs(g.lat_deg) <= 90)) r.fail(r.at("lat"), "latitude must be in [-90, 90] degrees");
+  g.lon_deg = r.number("lon");
+  if (!(std::abs(g.lon_deg) <= 180))
+    r.fail(r.at("lon"), "longitude must be in [-180, 180] degrees");
+  g.alt_m = r.number("alt", 0.0);
+  g.bearing_deg = r.number("bearing_deg");
+  if (!(g.bearing_deg >= 0 && g.bearing_deg < 360))
+    r.fail(r.at("bearing_deg"),
+           "bearing (clockwise from north) must be in [0, 360) degrees, got " + fmt(g.bearing_deg));
+  return g;
+}
+
+SurveyPoint survey_point(const ObjectReader& r) {
+  SurveyPoint p;
+  p.lat_deg = r.number("lat");
+  if (!(std::abs(p.lat_deg) <= 90)) r.fail(r.at("lat"), "latitude must be in [-90, 90] degrees");
+  p.lon_deg = r.number("lon");
+  if (!(std::abs(p.lon_deg) <= 180))
+    r.fail(r.at("lon"), "longitude must be in [-180, 180] degrees");
+  p.alt_m = r.optional_number("alt");
+  return p;
+}
+
+/** A surveyed course (the start given by lat/lon): fits the frame and rewrites the start, every
+ *  gate and the finish in course coordinates, so the rest of the parser validates them as
+ *  usual. */
+std::optional<GeoFrame> place_surveyed(json& doc, const std::string& source) {
+  if (!doc.is_object() || !doc.contains("start") || !doc["start"].is_object() ||
+      !doc["start"].contains("lat"))
+    return std::nullopt;
+  const ObjectReader top(source, doc, "");
+  if (top.has("geo"))
+    top.fail("/geo", "a surveyed course (start with lat/lon) fits its own frame: leave out geo");
+  std::vector<SurveyPoint> pts;
+  {
+    const ObjectReader r(source, doc["start"], "/start");
+    r.only({"lat", "lon", "alt"});
+    pts.push_back(survey_point(r));
+  }
+  json empty_gates = json::array();
+  json& gates = doc.contains("gates") ? doc["gates"] : empty_gates;
+  {
+    if (!gates.is_array())
+      top.fail("/gates", "expected an array, got " + ObjectReader::type_name(gates));
+    for (std::size_t i = 0; i < gates.size(); ++i) {
+      const ObjectReader r(source, gates[i], "/gates/" + std::to_string(i));
+      r.only({"lat", "lon", "alt", "pass", "width"});
+      pts.push_back(survey_point(r));
+    }
+  }
+  const ObjectReader fr(source, top.required("finish"), "/finish");
+  fr.only({"lat", "lon", "alt", "width"});
+  pts.push_back(survey_point(fr));
+  const double finish_width = fr.number("width", 0.0);
+  if (finish_width < 0) fr.fail("/finish/width", "width must not be negative");
+  bool all_alt = true;
+  for (const auto& p : pts) all_alt = all_alt && p.alt_m.has_value();
+  if (all_alt && top.has("slope_deg"))
+    top.fail("/slope_deg",
+             "the slope is fitted from the surveyed altitudes: leave slope_deg out (or the "
+             "altitudes)");
+  std::optional<double> slope;
+  if (top.has("slope_deg")) slope = top.number("slope_deg");
+  std::string error;
+  const SurveyFit fit = fit_survey(pts, slope, error);
+  if (!error.empty()) top.fail(slope ? "/slope_deg" : "/start", error);
+  doc["slope_deg"] = fit.slope_deg;
+  doc["start"] = json{{"x", fit.points.front().x_m}, {"y", fit.points.front().y_m}};
+  for (std::size_t i = 0; i < gates.size(); ++i) {
+    json& g = gates[i];
+    g.erase("lat");
+    g.erase("lon");
+    g.erase("alt");
+    g["x"] = fit.points[i + 1].x_m;
+    g["y"] = fit.points[i + 1].y_m;
+  }
+  const CoursePoint& f = fit.points.back();
+  doc["finish"] =
+      json{{"x_min", f.x_m - finish_width / 2}, {"x_max", f.x_m + finish_width / 2}, {"y", f.y_m}};
+  return fit.frame;
+}
+
 }  // namespace
 
 std::string_view gate_pass_name(GatePass pass) {
@@ -206,11 +293,14 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
     for (std::size_t i = 0; i < at; ++i) line += json_text[i] == '\n';
     throw core::InputError(core::where(source_name, line), "invalid JSON: " + what);
   }
+  const std::optional<GeoFrame> surveyed = place_surveyed(doc, source_name);
   ObjectReader top(source_name, doc, "");
   top.only({"format", "name", "description", "slope_deg", "corridor", "start", "gates", "finish",
-            "skier", "penalty", "mesh", "clearance", "model"});
+            "skier", "penalty", "mesh", "clearance", "model", "geo"});
   Course c;
   c.source = source_name;
+  c.geo = surveyed;
+  if (top.has("geo")) c.geo = parse_geo(ObjectReader(source_name, top.raw("geo"), "/geo"));
   const json& format = top.required("format");
   if (!format.is_string() || format.get<std::string>() != kFormat) {
     top.fail("/format", std::string("expected \"") + kFormat + "\", got " + format.dump());

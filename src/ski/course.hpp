@@ -55,6 +55,18 @@ struct TurnPenalty {
   double power = 4;     ///< in between: f = cos(delta)^power
 };
 
+/** Where the course lies on the earth (SKI.md section 10): origin at the start, the fall line's
+ *  bearing; +x is the skier's right (bearing + 90 deg). Fitted when the gates were surveyed. */
+struct GeoFrame {
+  double lat_deg = 0, lon_deg = 0;  ///< the start, degrees WGS84
+  double alt_m = 0;                 ///< the start's altitude, m (0 when not given)
+  double bearing_deg = 0;           ///< fall line, clockwise from north, degrees
+  bool fitted = false;              ///< fitted to surveyed lat/lon(/alt) of start, gates, finish
+  int points = 0;                   ///< surveyed points used
+  std::optional<double> residual_rms_m;  ///< RMS altitude residual of the slope-plane fit, m
+  std::vector<double> residuals_m;       ///< per surveyed point (start, gates..., finish), m
+};
+
 /** A parsed, validated course. Coordinates on the slope plane, metres. */
 struct Course {
   std::string name;
@@ -71,6 +83,7 @@ struct Course {
   int rows_between = 3;    ///< rows inserted between consecutive key rows (>= 0)
   double clearance_m = 0;  ///< gap between a pole and the first node of its gate line, m
   SegmentModelKind model = SegmentModelKind::kClosed;
+  std::optional<GeoFrame> geo;  ///< placement on the earth ("geo" or surveyed gates)
 };
 
 /** Parses and validates course JSON. `source_name` names the input in every error, which is an

@@ -43,6 +43,11 @@ model::SkiCourseEcho echo(const Course& c) {
   e.penalty_lower = c.penalty.lower;
   e.penalty_power = c.penalty.power;
   e.clearance = c.clearance_m;
+  if (c.geo) {
+    const GeoFrame& g = *c.geo;
+    e.geo = model::SkiGeoFrame{g.lat_deg, g.lon_deg, g.alt_m,          g.bearing_deg,
+                               g.fitted,  g.points,  g.residual_rms_m, g.residuals_m};
+  }
   return e;
 }
 

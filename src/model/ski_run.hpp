@@ -1,0 +1,137 @@
+#pragma once
+/** An athlete's run compared with the optimal line (SKI.md section 10): what the run analysis
+ *  writes under a ski result's `runs[]` and the coaching plates read. */
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/json.hpp"
+
+namespace optiline::model {
+
+/** The run at one gate: when and where it crossed the gate line, against the optimal line. */
+struct SkiRunGate {
+  int gate = 0;                ///< 1-based gate number
+  bool passed = true;          ///< crossed the gate line on the required side
+  double t_s = 0;              ///< crossing time since the start crossing, s
+  double optimal_t_s = 0;      ///< the optimal line's time at this gate, s
+  double delta_s = 0;          ///< t_s - optimal_t_s, s (positive: behind the optimal line)
+  double pole_distance_m = 0;  ///< distance from the pole on the passing side (negative: wrong
+                               ///< side), m
+  double x_m = 0;              ///< crossing position across the slope, m
+  double speed_mps = 0;        ///< speed at the crossing, m/s
+  std::optional<double> apex_offset_m;          ///< turn apex below (+) or above (-) the gate, m
+  std::optional<double> apex_radius_m;          ///< turn radius at the apex, m (absent: straight)
+  std::optional<double> optimal_apex_offset_m;  ///< the optimal line's apex, m below the gate
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunGate, gate, passed, t_s, optimal_t_s, delta_s,
+                                                pole_distance_m, x_m, speed_mps, apex_offset_m,
+                                                apex_radius_m, optimal_apex_offset_m)
+
+/** One sector (start to gate 1, gate to gate, last gate to finish): time lost split into line
+ *  choice (model time of the run's line minus the optimal line's) and execution (measured time
+ *  minus the model time of the same line). */
+struct SkiRunSector {
+  int sector = 0;                     ///< 1-based sector number
+  std::string from, to;               ///< "start", "G1", ..., "finish"
+  double t_s = 0;                     ///< measured sector time, s
+  std::optional<double> model_t_s;    ///< the run's own line skied as the model skis it, s
+  double optimal_t_s = 0;             ///< the optimal line's sector time, s
+  std::optional<double> line_s;       ///< time lost to the line: model_t_s - optimal_t_s, s
+  std::optional<double> execution_s;  ///< time lost to the skiing: t_s - model_t_s, s
+  double path_length_m = 0;           ///< length of the run's path in the sector, m
+  double optimal_path_length_m = 0;   ///< length of the optimal line in the sector, m
+  bool best = false;                  ///< the fastest of the result's runs in this sector
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunSector, sector, from, to, t_s, model_t_s,
+                                                optimal_t_s, line_s, execution_s, path_length_m,
+                                                optimal_path_length_m, best)
+
+/** The run where it crosses one row of the optimal line (the delta-time trace). */
+struct SkiRunRow {
+  double y = 0;                     ///< row, down the fall line, m
+  double x = 0;                     ///< where the run crosses it, m
+  double t_s = 0;                   ///< measured time since the start crossing, s
+  std::optional<double> model_t_s;  ///< the run's line re-timed with the skier model, s
+  double optimal_t_s = 0;           ///< the optimal line's time at this row, s
+  double v_mps = 0;                 ///< measured speed, m/s
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunRow, y, x, t_s, model_t_s, optimal_t_s, v_mps)
+
+/** One point of the run's path from start to finish crossing (smoothed, resampled). */
+struct SkiRunPoint {
+  double t_s = 0;    ///< time since the start crossing, s
+  double x = 0;      ///< m
+  double y = 0;      ///< m
+  double v_mps = 0;  ///< speed, m/s
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunPoint, t_s, x, y, v_mps)
+
+/** Friction and drag fitted to the run's measured speed (least squares), and the optimal line
+ *  for that skier. */
+struct SkiRunFit {
+  double mu = 0;                         ///< fitted Coulomb friction
+  double k = 0;                          ///< fitted drag over mass, 1/m
+  double residual_mps = 0;               ///< RMS speed residual of the fit, m/s
+  int points = 0;                        ///< speed samples fitted
+  std::string method;                    ///< optimiser (NLopt algorithm)
+  std::optional<double> model_time_s;    ///< the run's line re-timed with the fitted skier, s
+  std::optional<double> optimal_time_s;  ///< optimal line for the fitted skier, s
+  std::vector<SkiRunPoint> line;         ///< that optimal line (its nodes)
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunFit, mu, k, residual_mps, points, method,
+                                                model_time_s, optimal_time_s, line)
+
+/** One athlete's run against the optimal line. */
+struct SkiRun {
+  std::string name;                    ///< run name (the file's track name, else its stem)
+  std::string athlete;                 ///< athlete (--athlete, else the file's, else "")
+  std::string source;                  ///< file it was read from
+  std::string format;                  ///< gpx | csv
+  bool simulated = false;              ///< the file says it was made by optiline simulate-run
+  int fixes = 0;                       ///< fixes read
+  double rate_hz = 0;                  ///< median sampling rate, Hz
+  int rank = 0;                        ///< 1 = fastest of the result's runs
+  double time_s = 0;                   ///< start-line to finish-line crossing, s
+  std::optional<double> model_time_s;  ///< the run's own line re-timed with the skier model, s
+  double optimal_time_s = 0;           ///< the optimal line's time, s
+  std::optional<double> line_s;        ///< time lost to the line: model - optimal, s
+  std::optional<double> execution_s;   ///< time lost to the skiing: measured - model, s
+  std::vector<int> missed_gates;       ///< 1-based gates not passed on the required side
+  double path_length_m = 0;            ///< start to finish, m
+  double line_band_m = 0;  ///< the model re-times the fastest line within this band of the run's, m
+  std::vector<SkiRunGate> gates;
+  std::vector<SkiRunSector> sectors;
+  std::vector<SkiRunRow> rows;     ///< the run at each row of the optimal line
+  std::vector<SkiRunPoint> track;  ///< the path, start to finish
+  std::optional<SkiRunFit> fit;    ///< --fit-skier
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRun, name, athlete, source, format, simulated,
+                                                fixes, rate_hz, rank, time_s, model_time_s,
+                                                optimal_time_s, line_s, execution_s, missed_gates,
+                                                path_length_m, line_band_m, gates, sectors, rows,
+                                                track, fit)
+
+/** "Athlete · run name", or whichever of the two is set: how plates and reports name a run. */
+inline std::string run_label(const SkiRun& run) {
+  if (!run.athlete.empty() && !run.name.empty() && run.athlete != run.name)
+    return run.athlete + " · " + run.name;
+  return run.athlete.empty() ? run.name : run.athlete;
+}
+
+/** A sector of the ideal run: the best run's time in it. */
+struct SkiIdealSector {
+  int sector = 0;   ///< 1-based
+  std::string run;  ///< name of the run that was fastest there
+  double t_s = 0;   ///< its sector time, s
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiIdealSector, sector, run, t_s)
+
+/** The "ideal run": every sector at the best time any run skied in it. */
+struct SkiIdealRun {
+  double time_s = 0;  ///< sum of the best sector times, s
+  std::vector<SkiIdealSector> sectors;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiIdealRun, time_s, sectors)
+
+}  // namespace optiline::model
