@@ -5,6 +5,11 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
+
+#include "model/ski_result.hpp"
+#include "ski/course.hpp"
+#include "ski/optimizer.hpp"
 
 namespace optiline::cli {
 
@@ -29,5 +34,22 @@ void write_output(const std::string& path, const std::string& text);
 /** The bytes of an input file, or of the embedded example `embedded:NAME` (NAME or NAME.json).
  *  Throws core::InputError. */
 std::string read_input_text(const std::string& input);
+
+/** Athletes' runs to compare with the optimal line (--run, --athlete, --fit-skier). */
+struct RunArgs {
+  std::vector<std::string> runs;
+  std::vector<std::string> athletes;
+  bool fit_skier = false;
+};
+
+/** Adds --run, --athlete and --fit-skier (athletes' runs against the optimal line) to `app`. */
+void add_run_options(CLI::App& app, std::vector<std::string>& runs,
+                     std::vector<std::string>& athletes, bool& fit_skier);
+
+/** Analyses `runs` (with `athletes` in the same order) against the solved `result`; --athlete
+ *  or --fit-skier without --run is an input error. */
+void attach_runs(const ski::Course& course, model::SkiResult& result,
+                 const ski::SolveOptions& solve, const std::vector<std::string>& runs,
+                 const std::vector<std::string>& athletes, bool fit_skier);
 
 }  // namespace optiline::cli

@@ -34,7 +34,8 @@ std::string read_input_text(const std::string& input) {
 
 /** Turns one input (a result, course or IGC file, or embedded:NAME) into a report entry,
  *  running the ski or XC engine where the input is not yet a result. Shared with `demo`. */
-report::ReportEntry load_report_input(const std::string& input, const std::string& rules) {
+report::ReportEntry load_report_input(const std::string& input, const std::string& rules,
+                                      const RunArgs& runs) {
   const std::string text = read_input_text(input);
   switch (report::classify_input(text, input)) {
     case report::InputKind::kSkiResult:
@@ -44,7 +45,9 @@ report::ReportEntry load_report_input(const std::string& input, const std::strin
       const ski::Course course = ski::parse_course(text, input);
       ski::SolveOptions o;
       o.progress = false;
-      return {input, ski::solve_course(course, o), report::EntryOrigin::kSolvedCourse};
+      model::SkiResult res = ski::solve_course(course, o);
+      if (!runs.runs.empty()) attach_runs(course, res, o, runs.runs, runs.athletes, runs.fit_skier);
+      return {input, std::move(res), report::EntryOrigin::kSolvedCourse};
     }
     case report::InputKind::kIgc: {
       const xc::IgcFile igc = xc::parse_igc(text, input);
@@ -69,6 +72,7 @@ struct ReportArgs {
   std::string template_dir;
   std::string rules = "xcontest";
   std::string title;
+  RunArgs runs;
 };
 
 CommandRun configure(CLI::App& app) {
@@ -96,7 +100,12 @@ CommandRun configure(CLI::App& app) {
   app.add_option("--template-dir", args->template_dir,
                  "read templates from this folder instead of the embedded ones (development; "
                  "also OPTILINE_TEMPLATE_DIR)");
+  add_run_options(app, args->runs.runs, args->runs.athletes, args->runs.fit_skier);
   return [args]() {
+    if (args->runs.runs.empty() && (!args->runs.athletes.empty() || args->runs.fit_skier))
+      throw core::InputError(args->runs.fit_skier ? "--fit-skier" : "--athlete",
+                             "needs at least one --run");
+
     report::ReportOptions o;
     o.title = args->title;
     o.date = report::report_date(args->date);
@@ -107,9 +116,19 @@ CommandRun configure(CLI::App& app) {
     {
       core::Progress progress("reading inputs", args->inputs.size());
       for (std::size_t i = 0; i < args->inputs.size(); ++i) {
-        entries.push_back(load_report_input(args->inputs[i], args->rules));
+        entries.push_back(load_report_input(args->inputs[i], args->rules, args->runs));
         if (args->inputs.size() > 1) progress.update(i + 1);
       }
+    }
+    if (!args->runs.runs.empty()) {
+      // Runs are compared on the courses solved here (optiline-course/1 inputs).
+      bool attached = false;
+      for (const auto& e : entries) {
+        const auto* ski = std::get_if<model::SkiResult>(&e.result);
+        attached = attached || (ski && !ski->runs.empty());
+      }
+      if (!attached)
+        throw core::InputError("--run", "needs a course input (optiline-course/1) to compare with");
     }
     const auto stats = report::write_report(entries, args->output, o);
     std::printf("wrote %s (%d plates as PNG and SVG in %s/plates; plates rendered in %.0f ms)\n",

@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
+#include "ski/run_analysis.hpp"
 
 namespace optiline::cli {
 namespace {
@@ -30,6 +31,9 @@ struct SkiArgs {
   bool no_polish = false;
   int refine_passes = ski::RefineOptions{}.max_passes;
   double refine_tol = ski::RefineOptions{}.tolerance;
+  std::vector<std::string> runs;
+  std::vector<std::string> athletes;
+  bool fit_skier = false;
 };
 
 CommandRun configure(CLI::App& app) {
@@ -62,6 +66,7 @@ CommandRun configure(CLI::App& app) {
   app.add_option("--refine-tol", args->refine_tol,
                  "stop refining when a pass lowers the time by at most this relative change")
       ->default_str("1e-04");
+  add_run_options(app, args->runs, args->athletes, args->fit_skier);
   app.add_option("-o,--output", args->output, "result JSON (default: standard output)");
   app.add_option("--sweep", args->sweep.specs,
                  "solve the course with a field varied, POINTER=FROM:TO:STEP (JSON pointer into "
@@ -98,13 +103,15 @@ CommandRun configure(CLI::App& app) {
       args->sweep.output = args->output;
       return run_ski_sweep(args->sweep, o);
     }
-    const model::SkiResult res = solve_ski(course, o);
+    model::SkiResult res = solve_ski(course, o);
     if (!res.time_s) {
       std::fprintf(stderr,
                    "optiline: no feasible line through \"%s\" on a %d-column mesh: the skier stops "
                    "before the finish on every line (time_s is null)\n",
                    course.name.c_str(), res.mesh.columns);
     }
+    if (!args->runs.empty() || args->fit_skier)
+      attach_runs(course, res, o, args->runs, args->athletes, args->fit_skier);
     write_output(args->output, nlohmann::json(res).dump(1) + "\n");
     return 0;
   };

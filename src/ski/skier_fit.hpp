@@ -1,0 +1,20 @@
+#pragma once
+/** Calibration (SKI.md section 10): the friction mu and drag k that make the skier model
+ *  reproduce a run's measured speed along its own path, by least squares with NLopt (BOBYQA,
+ *  bounded), and the optimal line for that skier. */
+#include "model/ski_result.hpp"
+#include "ski/course.hpp"
+#include "ski/optimizer.hpp"
+
+namespace optiline::ski {
+
+/** Bounds of the fit: mu in [0, kMaxFitMu], k in [0, kMaxFitK] (1/m). */
+inline constexpr double kMaxFitMu = 0.5, kMaxFitK = 0.05;
+
+/** Fits mu and k to `run.track` (the model skis the run's path from rest; the residual is the
+ *  RMS difference of model and measured speed over the path), re-times the run's line with the
+ *  fitted skier and solves the course for that skier with `solve`. */
+model::SkiRunFit fit_run_skier(const Course& course, const model::SkiRun& run,
+                               const SolveOptions& solve);
+
+}  // namespace optiline::ski

@@ -1,0 +1,447 @@
+// Athlete runs against the optimal line (SKI.md section 10): the issue's tests. Runs are made
+// here by sampling a timed line exactly (each segment's position at a time found by bisection
+// on the closed-form segment time), independent of the analysis' own curve and crossings.
+#include <gtest/gtest.h>
+#include <GeographicLib/Geodesic.hpp>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "ski/course_geo.hpp"
+#include "ski/optimizer.hpp"
+#include "ski/run_analysis.hpp"
+#include "ski/run_track.hpp"
+#include "ski/segment_model.hpp"
+#include "ski/skier_fit.hpp"
+#include "ski_test_support.hpp"
+
+namespace optiline::ski {
+namespace {
+
+using test::course_from;
+
+// The realistic unsymmetric GS geometry with a turn penalty that lets a node turn up to 60 deg
+// freely, so the optimal line's speed depends on its geometry only, which a GNSS track can
+// show (eq. 29's per-node losses are invisible to any track).
+const char* kCourse = R"("name": "runs test",
+  "slope_deg": 15, "corridor": {"x_min": -15, "x_max": 15}, "start": {"x": 0, "y": 0},
+  "gates": [{"x": 2, "y": 16, "pass": "right", "width": 8}, {"x": -3, "y": 33, "pass": "left", "width": 8},
+            {"x": 3.5, "y": 49, "pass": "right", "width": 8}, {"x": -1.5, "y": 67, "pass": "left", "width": 8},
+            {"x": 4, "y": 84, "pass": "right", "width": 8}],
+  "finish": {"x_min": -5, "x_max": 5, "y": 100},
+  "skier": {"mu": 0.05, "k": 0.003}, "penalty": {"upper": 0.5, "lower": 0.3, "power": 4},
+  "mesh": {"columns": 33, "rows_between": 3},
+  "geo": {"lat": 47.1, "lon": 11.3, "alt": 1500, "bearing_deg": 200})";
+
+struct Fixture {
+  Course course = course_from(kCourse);
+  model::SkiResult result = [this] {
+    SolveOptions o;
+    o.backend = "serial";
+    o.progress = false;
+    return solve_course(course, o);
+  }();
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+/** Position at time t (since the start) along a timed line, exactly by the segment model. */
+void position_at(const Course& c, const std::vector<model::SkiNode>& line, double t, double& x,
+                 double& y) {
+  if (t <= 0) {
+    x = line.front().x;
+    y = line.front().y;
+    return;
+  }
+  const double g_sin = c.skier.g_mps2 * std::sin(c.slope_deg * M_PI / 180);
+  const double g_mu = c.skier.g_mps2 * c.skier.mu * std::cos(c.slope_deg * M_PI / 180);
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const auto& a = line[i];
+    const auto& b = line[i + 1];
+    const double l = std::hypot(b.x - a.x, b.y - a.y);
+    if (t > b.t_s && i + 2 < line.size()) continue;
+    const double acc = g_sin * (b.y - a.y) / l - g_mu;
+    double tau = t - a.t_s;
+    if (t > b.t_s) {  // past the finish: straight on at the finish speed
+      x = b.x + (b.x - a.x) / l * b.v_mps * (t - b.t_s);
+      y = b.y + (b.y - a.y) / l * b.v_mps * (t - b.t_s);
+      return;
+    }
+    double lo = 0, hi = l;
+    for (int it = 0; it < 80; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      const SegmentResult r = simulate_closed(mid, acc, c.skier.k_per_m, a.v_mps);
+      (r.feasible && r.t_s < tau ? lo : hi) = mid;
+    }
+    const double f = 0.5 * (lo + hi) / l;
+    x = a.x + f * (b.x - a.x);
+    y = a.y + f * (b.y - a.y);
+    return;
+  }
+}
+
+/** A run along `line` at `hz`, 1 s past the finish, with the time inside [t_a, t_b] of the line
+ *  stretched by `slow` (1: as the line), optional Gaussian noise (m). */
+RunTrack sample(const Course& c, const std::vector<model::SkiNode>& line, double hz, double t_a = 0,
+                double t_b = 0, double slow = 1, double noise_m = 0, unsigned seed = 1) {
+  RunTrack run;
+  run.source = "sampled.csv";
+  run.format = "csv";
+  run.name = "sampled";
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n01(0, 1);
+  const double total = line.back().t_s + (slow - 1) * (t_b - t_a) + 1;
+  for (int i = 0; i / hz <= total; ++i) {
+    const double tau = i / hz;
+    double t = tau;
+    if (tau > t_a)
+      t = tau <= t_a + slow * (t_b - t_a) ? t_a + (tau - t_a) / slow
+                                          : tau - (slow - 1) * (t_b - t_a);
+    double x = 0, y = 0;
+    position_at(c, line, t, x, y);
+    run.fixes.push_back({tau, x + noise_m * n01(rng), y + noise_m * n01(rng), i + 2});
+  }
+  return run;
+}
+
+std::string csv_of(const RunTrack& run) {
+  std::ostringstream o;
+  o.precision(10);
+  o << "t_s,x_m,y_m\n";
+  for (const auto& f : run.fixes) o << f.t_s << "," << f.x_m << "," << f.y_m << "\n";
+  return o.str();
+}
+
+/** GPX 1.1 of a run on the fixture course, `segments` track segments, times from 10:00 UTC. */
+std::string gpx_of(const RunTrack& run, int segments = 1, bool times = true) {
+  const Course& c = fixture().course;
+  const CourseProjection proj(*c.geo, c.slope_deg);
+  std::ostringstream o;
+  o.precision(12);
+  o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<gpx version=\"1.1\" creator=\"test\" "
+       "xmlns=\"http://www.topografix.com/GPX/1/1\">\n<metadata><name>Run A</name><author><name>"
+       "Ada</name></author></metadata>\n<trk><name>ignored</name>\n<trkseg>\n";
+  const std::size_t per = (run.fixes.size() + segments - 1) / segments;
+  for (std::size_t i = 0; i < run.fixes.size(); ++i) {
+    if (i > 0 && i % per == 0) o << "</trkseg>\n<trkseg>\n";
+    double lat, lon, alt;
+    proj.to_geo(run.fixes[i].x_m, run.fixes[i].y_m, lat, lon, alt);
+    const double t = run.fixes[i].t_s;
+    char ts[64];
+    std::snprintf(ts, sizeof ts, "2026-01-31T10:%02d:%06.3fZ", static_cast<int>(t / 60),
+                  std::fmod(t, 60.0));
+    o << "<trkpt lat=\"" << lat << "\" lon=\"" << lon << "\"><ele>" << alt << "</ele>";
+    if (times) o << "<time>" << ts << "</time>";
+    o << "<extensions><hr>150</hr></extensions></trkpt>\n";
+  }
+  o << "</trkseg>\n</trk>\n</gpx>\n";
+  return o.str();
+}
+
+double sector_start(const model::SkiResult& r, int sector) {  // 1-based; optimal line time
+  return sector == 1 ? 0.0 : r.splits[static_cast<std::size_t>(sector - 2)].t_s;
+}
+
+TEST(Runs, OptimalLineSampledAt10HzMatchesAtEveryGate) {
+  const auto& f = fixture();
+  ASSERT_TRUE(f.result.time_s);
+  const model::SkiRun run = analyse_run(f.course, f.result, sample(f.course, f.result.line, 10));
+  EXPECT_TRUE(run.missed_gates.empty());
+  ASSERT_EQ(run.gates.size(), f.course.gates.size());
+  for (const auto& g : run.gates) {
+    EXPECT_TRUE(g.passed) << "gate " << g.gate;
+    EXPECT_NEAR(g.delta_s, 0, 0.05) << "gate " << g.gate;
+    EXPECT_NEAR(g.optimal_t_s, f.result.splits[static_cast<std::size_t>(g.gate - 1)].t_s, 1e-12);
+  }
+  EXPECT_NEAR(run.time_s, *f.result.time_s, 0.05);
+  ASSERT_TRUE(run.model_time_s);
+  EXPECT_NEAR(*run.line_s, 0, 0.05);
+  EXPECT_NEAR(*run.execution_s, 0, 0.05);
+  EXPECT_NEAR(run.rate_hz, 10, 1e-6);
+  // The path is the optimal line's: same length per sector within a few cm.
+  for (const auto& s : run.sectors) EXPECT_NEAR(s.path_length_m, s.optimal_path_length_m, 0.1);
+}
+
+TEST(Runs, SlowedInOneSectorLosesFromThatSectorOnAsExecution) {
+  const auto& f = fixture();
+  const int slowed = 3;  // G2 -> G3
+  const double t_a = sector_start(f.result, slowed), t_b = sector_start(f.result, slowed + 1);
+  const double loss = 0.25 * (t_b - t_a);
+  ASSERT_GT(loss, 0.3);
+  const model::SkiRun run =
+      analyse_run(f.course, f.result, sample(f.course, f.result.line, 10, t_a, t_b, 1.25));
+  EXPECT_TRUE(run.missed_gates.empty());
+  for (const auto& g : run.gates) {
+    // Gate g ends sector g: on time before the slow sector, `loss` behind from its end on.
+    EXPECT_NEAR(g.delta_s, g.gate < slowed ? 0.0 : loss, 0.05) << "gate " << g.gate;
+  }
+  for (const auto& s : run.sectors) {
+    ASSERT_TRUE(s.line_s && s.execution_s);
+    EXPECT_NEAR(*s.line_s, 0, 0.05) << "sector " << s.sector;
+    EXPECT_NEAR(*s.execution_s, s.sector == slowed ? loss : 0.0, 0.05) << "sector " << s.sector;
+  }
+  EXPECT_NEAR(*run.execution_s, loss, 0.06);
+  EXPECT_NEAR(run.time_s - run.optimal_time_s, loss, 0.06);
+}
+
+TEST(Runs, PoleOnTheWrongSideIsAMissedGateAndTheComparisonGoesOn) {
+  const auto& f = fixture();
+  // The optimal line bent round gate 3 (right pass, pole x = 3.5) on its left, re-timed.
+  std::vector<double> xs, ys;
+  for (const auto& n : f.result.line) {
+    const double w = std::max(0.0, 1 - std::abs(n.y - 49) / 8);
+    xs.push_back(n.x + w * (1.5 - n.x));
+    ys.push_back(n.y);
+  }
+  std::vector<double> v_in;
+  const std::vector<double> t = time_line(f.course, xs, ys, &v_in);
+  ASSERT_FALSE(t.empty());
+  std::vector<model::SkiNode> line;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const double v_out = i == 0 ? 0 : i + 1 == xs.size() ? v_in[i] : 0;
+    line.push_back({xs[i], ys[i], t[i], v_out, 0, 0, v_in[i]});
+  }
+  // The turn factor is 1 for these turns (under 60 deg), so each node leaves at its arrival speed.
+  for (std::size_t i = 1; i + 1 < line.size(); ++i) line[i].v_mps = v_in[i];
+  const model::SkiRun run = analyse_run(f.course, f.result, sample(f.course, line, 10));
+  ASSERT_EQ(run.missed_gates, std::vector<int>{3});
+  ASSERT_EQ(run.gates.size(), 5u);
+  EXPECT_FALSE(run.gates[2].passed);
+  EXPECT_NEAR(run.gates[2].pole_distance_m, -2.0, 0.2);
+  for (int g : {0, 1, 3, 4}) EXPECT_TRUE(run.gates[static_cast<std::size_t>(g)].passed);
+  // Still timed at every gate after the miss: its own line's times.
+  for (const auto& g : run.gates) {
+    std::size_t k = 0;
+    while (std::abs(line[k].y - f.course.gates[static_cast<std::size_t>(g.gate - 1)].y_m) > 1e-9)
+      ++k;
+    EXPECT_NEAR(g.t_s, line[k].t_s, 0.05) << "gate " << g.gate;
+  }
+  // Skied as the model skis its own line: the time lost is the line's, not the skiing's.
+  EXPECT_NEAR(*run.execution_s, 0, 0.05);
+  EXPECT_NEAR(*run.model_time_s, t.back(), 0.05);
+}
+
+TEST(Runs, GpxSegmentsAndCsvGiveTheSameRun) {
+  const auto& f = fixture();
+  const RunTrack base = sample(f.course, f.result.line, 10);
+  const RunTrack one = parse_gpx_run(gpx_of(base, 1), "one.gpx", f.course);
+  const RunTrack three = parse_gpx_run(gpx_of(base, 3), "three.gpx", f.course);
+  const RunTrack csv = parse_csv_run(csv_of(base), "run.csv");
+  EXPECT_EQ(one.name, "Run A");
+  EXPECT_EQ(one.athlete, "Ada");
+  ASSERT_EQ(one.fixes.size(), base.fixes.size());
+  ASSERT_EQ(three.fixes.size(), base.fixes.size());
+  for (std::size_t i = 0; i < base.fixes.size(); ++i) {
+    EXPECT_NEAR(one.fixes[i].x_m, base.fixes[i].x_m, 1e-3);
+    EXPECT_NEAR(one.fixes[i].y_m, base.fixes[i].y_m, 1e-3);
+    EXPECT_NEAR(one.fixes[i].t_s, base.fixes[i].t_s, 1e-6);
+  }
+  const double t1 = analyse_run(f.course, f.result, one).time_s;
+  EXPECT_DOUBLE_EQ(analyse_run(f.course, f.result, three).time_s, t1);
+  EXPECT_NEAR(analyse_run(f.course, f.result, csv).time_s, t1, 1e-4);
+}
+
+TEST(Runs, NoisyGpxStillMatchesTheLine) {
+  const auto& f = fixture();
+  const RunTrack noisy = sample(f.course, f.result.line, 10, 0, 0, 1, 0.3, 7);
+  const model::SkiRun run =
+      analyse_run(f.course, f.result, parse_gpx_run(gpx_of(noisy), "noisy.gpx", f.course));
+  EXPECT_NEAR(run.time_s, *f.result.time_s, 0.1);
+  for (const auto& g : run.gates) EXPECT_NEAR(g.delta_s, 0, 0.1) << "gate " << g.gate;
+  for (const auto& g : run.gates) {
+    EXPECT_NEAR(g.speed_mps, f.result.splits[static_cast<std::size_t>(g.gate - 1)].v_mps, 0.6)
+        << "gate " << g.gate;
+  }
+}
+
+void expect_error(const std::function<void()>& f, const std::string& part) {
+  try {
+    f();
+    ADD_FAILURE() << "no error; expected one containing \"" << part << "\"";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
+
+TEST(Runs, GpxDefectsAreClearErrors) {
+  const auto& f = fixture();
+  const RunTrack base = sample(f.course, f.result.line, 10);
+  expect_error([&] { parse_gpx_run(gpx_of(base, 1, false), "notime.gpx", f.course); },
+               "notime.gpx:6: no <time>");
+  std::string text = gpx_of(base);
+  // The fix at 1.1 s (line 6 + 11) stamped 0.9 s: before the previous one at 1.0 s.
+  text.replace(text.find("10:00:01.100"), 12, "10:00:00.900");
+  expect_error([&] { parse_gpx_run(text, "back.gpx", f.course); },
+               "back.gpx:17: time goes backward");
+  expect_error(
+      [&] {
+        parse_gpx_run("<?xml version=\"1.0\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\"/>",
+                      "run.gpx", f.course);
+      },
+      "run.gpx:2: this is KML");
+  expect_error([&] { parse_gpx_run("<gpx><trk><trkseg><trkpt lat=", "bad.gpx", f.course); },
+               "bad.gpx:1: not well-formed XML");
+  Course far = f.course;
+  far.geo->lat_deg += 0.1;  // 11 km north
+  expect_error([&] { parse_gpx_run(gpx_of(base), "far.gpx", far); }, "not on this course");
+  Course flat = f.course;
+  flat.geo.reset();
+  expect_error([&] { parse_gpx_run(gpx_of(base), "x.gpx", flat); }, "needs the course placed");
+  // A track that stays above the start (the skier never set off).
+  RunTrack above = base;
+  for (auto& fx : above.fixes) fx.y_m = -20 + 0.01 * fx.t_s;
+  expect_error([&] { analyse_run(f.course, f.result, above); }, "never reaches the course");
+  RunTrack short_run = base;
+  short_run.fixes.resize(base.fixes.size() / 2);
+  expect_error([&] { analyse_run(f.course, f.result, short_run); }, "never crosses the finish");
+  expect_error([&] { parse_csv_run("t,x,y\n0,0,0\n", "h.csv"); }, "h.csv:1: expected the header");
+  expect_error([&] { parse_csv_run("t_s,x_m,y_m\n0,0,0\n1,2\n", "r.csv"); }, "r.csv:3: expected 3");
+  expect_error([&] { parse_csv_run("t_s,x_m,y_m\n1,0,0\n0.5,0,1\n", "b.csv"); },
+               "b.csv:3: time goes backward");
+  std::string huge = "t_s,x_m,y_m\n";
+  huge.reserve(12 * kMaxRunFixes);
+  for (std::size_t i = 0; i <= kMaxRunFixes; ++i) huge += "0,0,0\n";
+  expect_error([&] { parse_csv_run(huge, "huge.csv"); }, "the limit for one run");
+}
+
+TEST(Runs, GeoFrameAgreesWithGeodesics) {
+  // Independent oracle: WGS84 geodesics (GeographicLib::Geodesic) from the origin.
+  GeoFrame g;  // at sea level, where geodesics on the ellipsoid are horizontal distances
+  g.lat_deg = 47.1;
+  g.lon_deg = 11.3;
+  g.alt_m = 0;
+  g.bearing_deg = 200;
+  const CourseProjection p(g, 15);
+  const auto& geod = GeographicLib::Geodesic::WGS84();
+  double lat, lon, alt, s12, azi1, azi2;
+  p.to_geo(0, 100, lat, lon, alt);
+  geod.Inverse(g.lat_deg, g.lon_deg, lat, lon, s12, azi1, azi2);
+  EXPECT_NEAR(s12, 100 * std::cos(15 * M_PI / 180), 0.01);  // horizontal = y cos(slope)
+  EXPECT_NEAR(azi1 < 0 ? azi1 + 360 : azi1, 200, 0.01);
+  EXPECT_NEAR(alt, -100 * std::sin(15 * M_PI / 180), 0.01);
+  p.to_geo(10, 0, lat, lon, alt);
+  geod.Inverse(g.lat_deg, g.lon_deg, lat, lon, s12, azi1, azi2);
+  EXPECT_NEAR(s12, 10, 0.001);
+  EXPECT_NEAR(azi1 < 0 ? azi1 + 360 : azi1, 290, 0.01);  // +x: bearing + 90
+  const CoursePoint back = p.to_course(lat, lon, alt);
+  EXPECT_NEAR(back.x_m, 10, 1e-6);
+  EXPECT_NEAR(back.y_m, 0, 1e-6);
+}
+
+TEST(Runs, SurveyedGatesFitTheFrameAndSlope) {
+  GeoFrame truth;
+  truth.lat_deg = 46.5;
+  truth.lon_deg = 7.9;
+  truth.alt_m = 2000;
+  truth.bearing_deg = 135;
+  const double slope = 18;
+  const CourseProjection p(truth, slope);
+  const double gx[] = {3, -2, 4}, gy[] = {20, 40, 60};
+  auto point = [&](double x, double y, double dz) {
+    double lat, lon, alt;
+    p.to_geo(x, y, lat, lon, alt);
+    std::ostringstream o;
+    o.precision(12);
+    o << "\"lat\": " << lat << ", \"lon\": " << lon << ", \"alt\": " << alt + dz;
+    return o.str();
+  };
+  auto course_text = [&](double dz) {
+    std::string s = "\"corridor\": {\"x_min\": -15, \"x_max\": 15}, \"start\": {" + point(0, 0, 0) +
+                    "}, \"gates\": [";
+    for (int i = 0; i < 3; ++i) {
+      s += std::string(i ? ", " : "") + "{" + point(gx[i], gy[i], i == 1 ? dz : 0) +
+           ", \"pass\": \"" + (i == 1 ? "left" : "right") + "\"}";
+    }
+    return s + "], \"finish\": {" + point(0, 80, 0) + ", \"width\": 10}";
+  };
+  const Course c = course_from(course_text(0));
+  ASSERT_TRUE(c.geo && c.geo->fitted);
+  EXPECT_NEAR(c.slope_deg, slope, 1e-6);
+  EXPECT_NEAR(c.geo->bearing_deg, 135, 1e-4);  // start and finish both on x = 0
+  ASSERT_EQ(c.gates.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(c.gates[static_cast<std::size_t>(i)].x_m, gx[i], 1e-3);
+    EXPECT_NEAR(c.gates[static_cast<std::size_t>(i)].y_m, gy[i], 1e-3);
+  }
+  EXPECT_NEAR(c.finish_y_m, 80, 1e-3);
+  EXPECT_NEAR(c.finish_x_max_m - c.finish_x_min_m, 10, 1e-9);
+  EXPECT_LT(*c.geo->residual_rms_m, 1e-3);
+  // One gate surveyed 0.5 m high: the plane fit shows it in that point's residual.
+  const Course off = course_from(course_text(0.5));
+  ASSERT_EQ(off.geo->residuals_m.size(), 5u);
+  EXPECT_GT(off.geo->residuals_m[2], 0.3);
+  EXPECT_GT(*off.geo->residual_rms_m, 0.1);
+  for (std::size_t i : {0u, 1u, 3u, 4u}) EXPECT_LT(std::abs(off.geo->residuals_m[i]), 0.3);
+  // Without altitudes the slope must be given, and the bearing runs start -> finish.
+  expect_error(
+      [&] {
+        course_from(
+            "\"corridor\": {\"x_min\": -15, \"x_max\": 15}, \"start\": "
+            "{\"lat\": 46.5, \"lon\": 7.9}, \"finish\": {\"lat\": 46.499, "
+            "\"lon\": 7.9}");
+      },
+      "slope_deg is needed");
+}
+
+TEST(Runs, SeveralRunsRankedWithBestSectorsAndTheIdealRun) {
+  const auto& f = fixture();
+  model::SkiResult r = f.result;
+  const double s2a = sector_start(r, 2), s2b = sector_start(r, 3);
+  const double s5a = sector_start(r, 5), s5b = sector_start(r, 6);
+  r.runs.push_back(analyse_run(f.course, r, sample(f.course, r.line, 10, s2a, s2b, 1.3)));
+  r.runs.back().name = "slow in 2";
+  r.runs.push_back(analyse_run(f.course, r, sample(f.course, r.line, 10, s5a, s5b, 1.1)));
+  r.runs.back().name = "slow in 5";
+  compare_runs(r);
+  EXPECT_EQ(r.runs[0].rank, 2);  // loses 0.3 x sector 2
+  EXPECT_EQ(r.runs[1].rank, 1);
+  ASSERT_TRUE(r.ideal_run);
+  // Each run is best where the other was slowed; the ideal run is the optimal time.
+  EXPECT_TRUE(r.runs[1].sectors[1].best);
+  EXPECT_TRUE(r.runs[0].sectors[4].best);
+  EXPECT_EQ(r.ideal_run->sectors[1].run, "slow in 5");
+  EXPECT_EQ(r.ideal_run->sectors[4].run, "slow in 2");
+  EXPECT_NEAR(r.ideal_run->time_s, *r.time_s, 0.06);
+  EXPECT_LT(r.ideal_run->time_s, std::min(r.runs[0].time_s, r.runs[1].time_s) - 0.1);
+  // A run that missed a gate ranks after the clean runs, however fast.
+  r.runs[1].missed_gates = {2};
+  compare_runs(r);
+  EXPECT_EQ(r.runs[0].rank, 1);
+  EXPECT_EQ(r.runs[1].rank, 2);
+}
+
+TEST(Runs, FitSkierRecoversFrictionAndDrag) {
+  const auto& f = fixture();
+  Course athlete = f.course;
+  athlete.skier.mu = 0.08;
+  athlete.skier.k_per_m = 0.006;
+  std::vector<double> xs, ys, v_in;
+  for (const auto& n : f.result.line) {
+    xs.push_back(n.x);
+    ys.push_back(n.y);
+  }
+  const auto t = time_line(athlete, xs, ys, &v_in);
+  ASSERT_FALSE(t.empty());
+  std::vector<model::SkiNode> line;
+  for (std::size_t i = 0; i < xs.size(); ++i)
+    line.push_back({xs[i], ys[i], t[i], v_in[i], 0, 0, v_in[i]});
+  line.front().v_mps = 0;
+  const model::SkiRun run = analyse_run(f.course, f.result, sample(athlete, line, 10));
+  SolveOptions so;
+  so.backend = "serial";
+  const model::SkiRunFit fit = fit_run_skier(f.course, run, so);
+  EXPECT_NEAR(fit.mu, 0.08, 0.005);
+  EXPECT_NEAR(fit.k, 0.006, 0.0008);
+  EXPECT_LT(fit.residual_mps, 0.15);
+  ASSERT_TRUE(fit.optimal_time_s && fit.model_time_s);
+  EXPECT_GT(*fit.optimal_time_s, *f.result.time_s);  // more friction and drag: slower
+  EXPECT_NEAR(*fit.model_time_s, run.time_s, 0.1);   // the fitted skier skis the run's time
+}
+
+}  // namespace
+}  // namespace optiline::ski
