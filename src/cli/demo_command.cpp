@@ -81,8 +81,18 @@ CommandRun configure(CLI::App& app) {
       ski::SolveOptions o;
       o.backend = args->backend;
       o.convergence = {8, 16, 32, 64};
+      model::SkiResult res = solve_ski(course, o);
+      // The course's embedded example runs (simulated athletes: see examples/README-runs.md).
+      const std::string stem = args->course.substr(0, args->course.rfind(".json"));
+      std::vector<std::string> runs;
+      for (const auto& f : embedded::examples()) {
+        const std::string n(f.name);
+        if (n.rfind(stem + "-run-", 0) == 0) runs.push_back("embedded:" + n);
+      }
+      std::sort(runs.begin(), runs.end());
+      if (!runs.empty()) attach_runs(course, res, o, runs, {}, false);
       entries.push_back(
-          {"embedded:" + args->course, solve_ski(course, o), report::EntryOrigin::kSolvedCourse});
+          {"embedded:" + args->course, std::move(res), report::EntryOrigin::kSolvedCourse});
     }
     const double ski_ms = ms_since(t0);
     const auto t1 = std::chrono::steady_clock::now();
