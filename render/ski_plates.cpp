@@ -9,6 +9,7 @@
 #include "render/cairo/draw.hpp"
 #include "render/cairo/label_placer.hpp"
 #include "render/gl/slope_scene.hpp"
+#include "render/run_plates.hpp"
 
 namespace optiline::render {
 namespace {
@@ -793,6 +794,7 @@ std::vector<Plate> ski_plates(const SkiResult& r, const std::string& prefix) {
                         draw_ski_convergence(cr, *shared, kSkiConvergenceW, kSkiConvergenceH);
                       }});
   }
+  for (auto& p : run_plates(shared, prefix)) plates.push_back(std::move(p));
   plates.push_back(slope_3d_plate(shared, prefix + "slope-3d"));
   return plates;
 }

@@ -9,6 +9,7 @@
 #include "render/cairo/draw.hpp"
 #include "render/cairo/label_placer.hpp"
 #include "render/gl/scene.hpp"
+#include "render/run_plates.hpp"
 #include "render/ski_plates.hpp"
 
 namespace optiline::render {
@@ -206,6 +207,13 @@ SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, dou
   ribbon(f, r.no_elimination.line, 0.22 * scale, 0.05, v_min, v_max, true, nullptr);
   ribbon(f, r.line, 0.50 * scale, 0.07, v_min, v_max, false, &casing);
   ribbon(f, r.line, 0.36 * scale, 0.09, v_min, v_max, false, nullptr);
+  // Athletes' runs, each in its colour, just above the lines.
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    std::vector<model::SkiNode> path;
+    for (const auto& p : r.runs[i].track) path.push_back({p.x, p.y, p.t_s, p.v_mps, 0, 0, p.v_mps});
+    const Rgb color = run_color(i);
+    ribbon(f, path, 0.20 * scale, 0.11, v_min, v_max, false, &color);
+  }
   // Poles with a small panel on the side away from the line.
   for (const auto& g : c.gates) {
     const Rgb pc = pass_color(g.pass);
@@ -265,6 +273,8 @@ void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, i
       {"pole, pass right", palette::kRightPole, LegendMark::kDot, 5},
       {"start", palette::kGood, LegendMark::kDot, 5},
   };
+  for (std::size_t i = 0; i < r.runs.size(); ++i)
+    items.push_back({model::run_label(r.runs[i]), run_color(i), LegendMark::kLine, 3});
   draw_legend(cr, sx, 350, items);
   draw_text(cr, sx, 350 + legend_size(cr, items).h + 22, "ideal line: a lower bound, not skiable",
             {11.5, false, palette::kMuted});

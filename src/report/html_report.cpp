@@ -24,6 +24,7 @@
 #include "render/ski_plates.hpp"
 #include "render/xc_plates.hpp"
 #include "report/pdf_report.hpp"
+#include "report/run_data.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(templates)
 
@@ -194,6 +195,7 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
   }
   d.set("convergence", conv);
   d.set("has_convergence", flag(!r.convergence.empty()));
+  add_run_data(d, r);
   return d;
 }
 

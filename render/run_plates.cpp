@@ -1,0 +1,420 @@
+// The coaching plates (SKI.md section 10), in a coach's words: "behind the optimal line", "time
+// lost to the line" (the model's time of the athlete's line minus the optimal line's), "time
+// lost to the skiing" (the measured time minus the model's time of the same line), km/h.
+#include "render/run_plates.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace optiline::render {
+namespace {
+
+using model::SkiResult;
+using model::SkiRun;
+
+Rgb pole_color(const std::string& pass) {
+  if (pass == "left") return palette::kLeftPole;
+  if (pass == "right") return palette::kRightPole;
+  return palette::kInk;
+}
+
+std::string secs(double t) { return fmt(t, 2) + " s"; }
+
+std::string signed_secs(double t) { return (t >= 0 ? "+" : "−") + fmt(std::abs(t), 2) + " s"; }
+
+/** The legend of the runs: one entry per run, in rank order, with its time. */
+std::vector<LegendItem> run_legend(const SkiResult& r, bool with_optimal) {
+  std::vector<LegendItem> items;
+  if (with_optimal && r.time_s) {
+    items.push_back({"optimal line " + secs(*r.time_s), palette::kInk, LegendMark::kLine, 4});
+  }
+  std::vector<std::size_t> order(r.runs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return r.runs[a].rank < r.runs[b].rank; });
+  for (std::size_t i : order) {
+    const SkiRun& run = r.runs[i];
+    std::string label =
+        std::to_string(run.rank) + ". " + model::run_label(run) + "  " + secs(run.time_s);
+    for (int g : run.missed_gates) label += " (missed G" + std::to_string(g) + ")";
+    items.push_back({label, run_color(i), LegendMark::kLine, 2.6});
+  }
+  return items;
+}
+
+/** Dashed gate verticals with their numbers above the frame. */
+void gate_verticals(cairo_t* cr, const Axes& a, const SkiResult& r) {
+  cairo_save(cr);
+  const double dash[] = {3, 4};
+  cairo_set_dash(cr, dash, 2, 0);
+  cairo_set_line_width(cr, 1);
+  for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
+    const auto& g = r.course.gates[gi];
+    const double x = std::round(a.px(g.y)) + 0.5;
+    set_color(cr, pole_color(g.pass), 0.5);
+    cairo_move_to(cr, x, a.frame.y);
+    cairo_line_to(cr, x, a.frame.y + a.frame.h);
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+  for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
+    const auto& g = r.course.gates[gi];
+    draw_text(cr, a.px(g.y), a.frame.y - 6, "G" + std::to_string(gi + 1),
+              {10.5, true, pole_color(g.pass)}, HAlign::kCenter, VAlign::kBaseline);
+  }
+}
+
+void stroke_xy(cairo_t* cr, const std::vector<double>& xs, const std::vector<double>& ys, Rgb c,
+               double width, double alpha = 1) {
+  if (xs.size() < 2) return;
+  path_polyline(cr, xs, ys);
+  set_color(cr, c, alpha);
+  cairo_set_line_width(cr, width);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_stroke(cr);
+}
+
+double y_lo(const SkiResult& r) { return std::min(r.course.start_y, r.course.finish_y); }
+double y_hi(const SkiResult& r) { return std::max(r.course.start_y, r.course.finish_y); }
+
+}  // namespace
+
+Rgb run_color(std::size_t i) {
+  // Okabe-Ito colours (distinct for colour-blind readers), then darker variants; red is the
+  // optimal answer elsewhere and ink is the optimal line here, so neither is used.
+  static constexpr Rgb kColors[] = {{0.00, 0.45, 0.70}, {0.90, 0.62, 0.00}, {0.00, 0.62, 0.45},
+                                    {0.80, 0.47, 0.65}, {0.34, 0.71, 0.91}, {0.84, 0.37, 0.00},
+                                    {0.55, 0.42, 0.20}, {0.45, 0.30, 0.65}, {0.40, 0.55, 0.10},
+                                    {0.95, 0.35, 0.55}};
+  return kColors[i % (sizeof kColors / sizeof kColors[0])];
+}
+
+void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
+  const auto& c = r.course;
+  draw_plate_header(cr, width_px, height_px, "Runs on the course: " + c.name,
+                    "top view at true scale; each athlete's line in its colour, the optimal line "
+                    "in black; a cross marks a gate passed on the wrong side");
+  const double lo = y_lo(r) - 2, hi = y_hi(r) + 2;
+  const double x_lo = c.corridor_x_min - 1, x_hi = c.corridor_x_max + 1;
+  const Frame area{80, 96, width_px - 80.0 - 30, height_px - 96.0 - 190};
+  const double scale = std::min(area.w / (hi - lo), area.h / (x_hi - x_lo));
+  Axes a;
+  a.frame = {area.x, area.y, (hi - lo) * scale, (x_hi - x_lo) * scale};
+  a.x_min = lo;
+  a.x_max = hi;
+  a.y_min = x_lo;
+  a.y_max = x_hi;
+  a.y_down = true;
+  AxesStyle st;
+  st.x_label = "y: distance down the fall line (m)";
+  st.y_label = "x (m)";
+  st.x_ticks = std::max(4, static_cast<int>(a.frame.w / 90));
+  st.y_ticks = std::max(2, static_cast<int>(a.frame.h / 45));
+  draw_axes(cr, a, st);
+  clip_to(cr, a.frame);
+  cairo_rectangle(cr, a.frame.x, a.py(c.corridor_x_min), a.frame.w,
+                  a.py(c.corridor_x_max) - a.py(c.corridor_x_min));
+  set_color(cr, {0.91, 0.95, 1.0});
+  cairo_fill(cr);
+  for (const auto& g : c.gates) {
+    set_color(cr, pole_color(g.pass), 0.25);
+    cairo_set_line_width(cr, 7);
+    cairo_move_to(cr, a.px(g.y), a.py(g.line_x_min));
+    cairo_line_to(cr, a.px(g.y), a.py(g.line_x_max));
+    cairo_stroke(cr);
+  }
+  set_color(cr, palette::kInk);
+  cairo_set_line_width(cr, 3);
+  cairo_move_to(cr, a.px(c.finish_y),
+                a.py(c.finish_x_min) - (c.finish_x_min == c.finish_x_max ? 5 : 0));
+  cairo_line_to(cr, a.px(c.finish_y),
+                a.py(c.finish_x_max) + (c.finish_x_min == c.finish_x_max ? 5 : 0));
+  cairo_stroke(cr);
+  {
+    std::vector<double> xs, ys;
+    for (const auto& n : r.line) {
+      xs.push_back(a.px(n.y));
+      ys.push_back(a.py(n.x));
+    }
+    stroke_xy(cr, xs, ys, {1, 1, 1}, 6);
+    stroke_xy(cr, xs, ys, palette::kInk, 3.6);
+  }
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    std::vector<double> xs, ys;
+    for (const auto& p : r.runs[i].track) {
+      xs.push_back(a.px(p.y));
+      ys.push_back(a.py(p.x));
+    }
+    stroke_xy(cr, xs, ys, run_color(i), 2.2, 0.95);
+  }
+  cairo_restore(cr);
+  for (std::size_t gi = 0; gi < c.gates.size(); ++gi) {
+    const auto& g = c.gates[gi];
+    cairo_arc(cr, a.px(g.y), a.py(g.x), 5.5, 0, 2 * M_PI);
+    set_color(cr, pole_color(g.pass));
+    cairo_fill_preserve(cr);
+    set_color(cr, {1, 1, 1});
+    cairo_set_line_width(cr, 1.5);
+    cairo_stroke(cr);
+    const double dir = g.pass == "left" ? 1 : -1;  // label on the side away from the line
+    draw_label(cr, a.px(g.y), a.py(g.x) + dir * 16, "G" + std::to_string(gi + 1),
+               {11.5, true, pole_color(g.pass)}, HAlign::kCenter, VAlign::kMiddle);
+  }
+  // Missed gates: a cross where the run crossed the gate's row.
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    for (const auto& g : r.runs[i].gates) {
+      if (g.passed || g.gate < 1 || g.gate > static_cast<int>(c.gates.size())) continue;
+      const double px = a.px(c.gates[static_cast<std::size_t>(g.gate - 1)].y), py = a.py(g.x_m);
+      for (const auto& [w, col] : {std::pair{4.5, Rgb{1, 1, 1}}, std::pair{2.4, run_color(i)}}) {
+        set_color(cr, col);
+        cairo_set_line_width(cr, w);
+        cairo_move_to(cr, px - 6, py - 6);
+        cairo_line_to(cr, px + 6, py + 6);
+        cairo_move_to(cr, px - 6, py + 6);
+        cairo_line_to(cr, px + 6, py - 6);
+        cairo_stroke(cr);
+      }
+    }
+  }
+  const double key_y = a.frame.y + a.frame.h + 56;
+  const auto items = run_legend(r, true);
+  // Two columns of the legend when there are many runs.
+  const std::size_t half = items.size() > 6 ? (items.size() + 1) / 2 : items.size();
+  const std::vector<LegendItem> left(items.begin(), items.begin() + static_cast<long>(half));
+  const std::vector<LegendItem> right(items.begin() + static_cast<long>(half), items.end());
+  draw_legend(cr, area.x, key_y, left);
+  if (!right.empty()) draw_legend(cr, area.x + legend_size(cr, left).w + 16, key_y, right);
+  const std::vector<LegendItem> gates = {
+      {"pole, pass on its left", palette::kLeftPole, LegendMark::kDot, 5},
+      {"pole, pass on its right", palette::kRightPole, LegendMark::kDot, 5},
+      {"gate line", palette::kMuted, LegendMark::kBox, 2},
+  };
+  draw_legend(cr, width_px - 30.0, key_y, gates, true);
+}
+
+void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
+  draw_plate_header(cr, width_px, height_px, "Time gained and lost: " + r.course.name,
+                    "each run's time minus the optimal line's at the same distance down the "
+                    "course; rising: losing time, falling: gaining it back");
+  double d_lo = 0, d_hi = 0;
+  for (const auto& run : r.runs) {
+    for (const auto& row : run.rows) {
+      d_lo = std::min(d_lo, row.t_s - row.optimal_t_s);
+      d_hi = std::max(d_hi, row.t_s - row.optimal_t_s);
+    }
+  }
+  if (d_hi - d_lo < 0.2) d_hi = d_lo + 0.2;
+  nice_range(d_lo, d_hi, 6);
+  Axes a;
+  a.frame = {90, 100, width_px - 90.0 - 330, height_px - 100.0 - 70};
+  a.x_min = y_lo(r);
+  a.x_max = y_hi(r);
+  a.y_min = d_lo;
+  a.y_max = d_hi;
+  AxesStyle st;
+  st.x_label = "y: distance down the fall line (m)";
+  st.y_label = "behind the optimal line (s)";
+  draw_axes(cr, a, st);
+  clip_to(cr, a.frame);
+  gate_verticals(cr, a, r);
+  set_color(cr, palette::kInk);
+  cairo_set_line_width(cr, 1.6);
+  cairo_move_to(cr, a.frame.x, std::round(a.py(0)) + 0.5);
+  cairo_line_to(cr, a.frame.x + a.frame.w, std::round(a.py(0)) + 0.5);
+  cairo_stroke(cr);
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    std::vector<double> xs, ys;
+    for (const auto& row : r.runs[i].rows) {
+      xs.push_back(a.px(row.y));
+      ys.push_back(a.py(row.t_s - row.optimal_t_s));
+    }
+    stroke_xy(cr, xs, ys, run_color(i), 2.4);
+  }
+  cairo_restore(cr);
+  gate_verticals(cr, a, r);
+  draw_text(cr, a.frame.x + 8, a.py(0) - 6, "optimal line", {11, true, palette::kInk});
+  // The table at the right: where each run finished against the optimal line.
+  const double tx = width_px - 310.0;
+  double ty = 110;
+  draw_text(cr, tx, ty, "At the finish", {14, true, palette::kInk});
+  ty += 8;
+  auto items = run_legend(r, false);
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    // items are in rank order; find the run of each
+    for (std::size_t i = 0; i < r.runs.size(); ++i) {
+      if (r.runs[i].rank != static_cast<int>(k) + 1) continue;
+      const SkiRun& run = r.runs[i];
+      ty += 22;
+      set_color(cr, run_color(i));
+      cairo_rectangle(cr, tx, ty - 9, 14, 10);
+      cairo_fill(cr);
+      draw_text(cr, tx + 22, ty, std::to_string(run.rank) + ". " + model::run_label(run),
+                {12, false, palette::kInk});
+      draw_text(cr, tx + 300, ty, signed_secs(run.time_s - run.optimal_time_s),
+                {12, true, palette::kInk}, HAlign::kRight);
+    }
+  }
+  if (r.ideal_run) {
+    ty += 30;
+    draw_text(cr, tx, ty, "Ideal run (best sectors)", {12, true, palette::kInk});
+    draw_text(cr, tx + 300, ty, secs(r.ideal_run->time_s), {12, true, palette::kInk},
+              HAlign::kRight);
+  }
+}
+
+void draw_runs_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
+  draw_plate_header(cr, width_px, height_px, "Speed: " + r.course.name,
+                    "each run's speed and the optimal line's (black) against the distance down "
+                    "the course; dashed verticals are gates");
+  double v_hi = 10;
+  for (const auto& n : r.line) v_hi = std::max(v_hi, std::max(n.v_mps, n.v_in_mps) * 3.6);
+  for (const auto& run : r.runs)
+    for (const auto& p : run.track) v_hi = std::max(v_hi, p.v_mps * 3.6);
+  double v_lo = 0;
+  nice_range(v_lo, v_hi, 6);
+  Axes a;
+  a.frame = {90, 100, width_px - 90.0 - 330, height_px - 100.0 - 70};
+  a.x_min = y_lo(r);
+  a.x_max = y_hi(r);
+  a.y_min = v_lo;
+  a.y_max = v_hi;
+  AxesStyle st;
+  st.x_label = "y: distance down the fall line (m)";
+  st.y_label = "speed (km/h)";
+  draw_axes(cr, a, st);
+  clip_to(cr, a.frame);
+  gate_verticals(cr, a, r);
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    std::vector<double> xs, ys;
+    for (const auto& p : r.runs[i].track) {
+      xs.push_back(a.px(p.y));
+      ys.push_back(a.py(p.v_mps * 3.6));
+    }
+    stroke_xy(cr, xs, ys, run_color(i), 2.2);
+  }
+  {
+    std::vector<double> xs, ys;
+    for (const auto& n : r.line) {
+      const double v_in = n.v_in_mps > 0 ? n.v_in_mps : n.v_mps;
+      xs.push_back(a.px(n.y));
+      ys.push_back(a.py(v_in * 3.6));
+      if (n.v_mps != v_in) {  // the turn penalty's loss at the node: a step down
+        xs.push_back(a.px(n.y));
+        ys.push_back(a.py(n.v_mps * 3.6));
+      }
+    }
+    stroke_xy(cr, xs, ys, palette::kInk, 2.8);
+  }
+  cairo_restore(cr);
+  gate_verticals(cr, a, r);
+  draw_legend(cr, width_px - 12.0, 100, run_legend(r, true), true);
+}
+
+void draw_runs_loss(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
+  draw_plate_header(cr, width_px, height_px, "Where the time went: " + r.course.name,
+                    "per sector and run, time lost to the line (solid: the athlete's line skied "
+                    "as the model skis it, against the optimal line) and to the skiing (light)");
+  std::size_t sectors = 0;
+  for (const auto& run : r.runs) sectors = std::max(sectors, run.sectors.size());
+  double lo = 0, hi = 0.1;
+  for (const auto& run : r.runs) {
+    for (const auto& s : run.sectors) {
+      for (const auto& v : {s.line_s, s.execution_s}) {
+        if (!v) continue;
+        lo = std::min(lo, *v);
+        hi = std::max(hi, *v);
+      }
+    }
+  }
+  nice_range(lo, hi, 6);
+  Axes a;
+  a.frame = {90, 100, width_px - 90.0 - 330, height_px - 100.0 - 90};
+  a.x_min = 0;
+  a.x_max = static_cast<double>(std::max<std::size_t>(sectors, 1));
+  a.y_min = lo;
+  a.y_max = hi;
+  AxesStyle st;
+  st.x_label = "sector";
+  st.y_label = "time lost (s)";
+  st.x_ticks = 0;
+  st.x_tick_values = {};
+  for (std::size_t s = 0; s < sectors; ++s)
+    st.x_tick_values.push_back(static_cast<double>(s) + 0.5);
+  const SkiRun* first = r.runs.empty() ? nullptr : &r.runs.front();
+  st.x_format = [first](double v) {
+    const auto s = static_cast<std::size_t>(v);
+    if (!first || s >= first->sectors.size()) return std::string();
+    return first->sectors[s].from + "–" + first->sectors[s].to;
+  };
+  draw_axes(cr, a, st);
+  clip_to(cr, a.frame);
+  const double zero = a.py(0);
+  const double group_w = a.frame.w / std::max<double>(1, static_cast<double>(sectors));
+  const double n = static_cast<double>(std::max<std::size_t>(1, r.runs.size()));
+  const double pair_w = std::min(40.0, 0.8 * group_w / n);
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    const Rgb col = run_color(i);
+    for (std::size_t s = 0; s < r.runs[i].sectors.size(); ++s) {
+      const auto& sec = r.runs[i].sectors[s];
+      const double gx = a.frame.x + group_w * static_cast<double>(s) + 0.1 * group_w +
+                        pair_w * static_cast<double>(i);
+      const double bw = pair_w * 0.45;
+      if (sec.line_s) {
+        const double y = a.py(*sec.line_s);
+        cairo_rectangle(cr, gx, std::min(y, zero), bw, std::abs(y - zero));
+        set_color(cr, col);
+        cairo_fill(cr);
+      }
+      if (sec.execution_s) {
+        const double y = a.py(*sec.execution_s);
+        cairo_rectangle(cr, gx + bw, std::min(y, zero), bw, std::abs(y - zero));
+        set_color(cr, col, 0.35);
+        cairo_fill_preserve(cr);
+        set_color(cr, col);
+        cairo_set_line_width(cr, 1);
+        cairo_stroke(cr);
+      }
+    }
+  }
+  set_color(cr, palette::kInk);
+  cairo_set_line_width(cr, 1.2);
+  cairo_move_to(cr, a.frame.x, std::round(zero) + 0.5);
+  cairo_line_to(cr, a.frame.x + a.frame.w, std::round(zero) + 0.5);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+  std::vector<LegendItem> key = {
+      {"time lost to the line", palette::kMuted, LegendMark::kBox, 2},
+      {"time lost to the skiing", palette::kMuted, LegendMark::kHollowBox, 2},
+  };
+  const double ky = 100 + draw_legend(cr, width_px - 12.0, 100, key, true) + 12;
+  draw_legend(cr, width_px - 12.0, ky, run_legend(r, false), true);
+  draw_text(cr, a.frame.x, height_px - 22.0,
+            "Below zero: faster than the optimal line there (on the line: a shorter or straighter "
+            "path; in the skiing: carrying more speed than the model).",
+            {11.5, false, palette::kMuted});
+}
+
+std::vector<Plate> run_plates(std::shared_ptr<const SkiResult> r, const std::string& prefix) {
+  std::vector<Plate> plates;
+  if (r->runs.empty()) return plates;
+  plates.push_back({prefix + "runs-course", "Runs on the course",
+                    "Each athlete's line and the optimal line, top view at true scale.",
+                    kRunsCourseW, kRunsCourseH,
+                    [r](cairo_t* cr) { draw_runs_course(cr, *r, kRunsCourseW, kRunsCourseH); }});
+  plates.push_back({prefix + "runs-delta", "Time gained and lost",
+                    "Each run's time behind the optimal line along the course (a delta trace).",
+                    kRunsChartW, kRunsChartH,
+                    [r](cairo_t* cr) { draw_runs_delta(cr, *r, kRunsChartW, kRunsChartH); }});
+  plates.push_back({prefix + "runs-speed", "Speed",
+                    "Speed of each run and of the optimal line along the course, km/h.",
+                    kRunsChartW, kRunsChartH,
+                    [r](cairo_t* cr) { draw_runs_speed(cr, *r, kRunsChartW, kRunsChartH); }});
+  plates.push_back({prefix + "runs-loss", "Where the time went",
+                    "Time lost per sector to the line and to the skiing, per run.", kRunsChartW,
+                    kRunsChartH,
+                    [r](cairo_t* cr) { draw_runs_loss(cr, *r, kRunsChartW, kRunsChartH); }});
+  return plates;
+}
+
+}  // namespace optiline::render
