@@ -112,43 +112,44 @@ void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_
   st.x_ticks = std::max(4, static_cast<int>(a.frame.w / 90));
   st.y_ticks = std::max(2, static_cast<int>(a.frame.h / 45));
   draw_axes(cr, a, st);
-  clip_to(cr, a.frame);
-  cairo_rectangle(cr, a.frame.x, a.py(c.corridor_x_min), a.frame.w,
-                  a.py(c.corridor_x_max) - a.py(c.corridor_x_min));
-  set_color(cr, {0.91, 0.95, 1.0});
-  cairo_fill(cr);
-  for (const auto& g : c.gates) {
-    set_color(cr, pole_color(g.pass), 0.25);
-    cairo_set_line_width(cr, 7);
-    cairo_move_to(cr, a.px(g.y), a.py(g.line_x_min));
-    cairo_line_to(cr, a.px(g.y), a.py(g.line_x_max));
-    cairo_stroke(cr);
-  }
-  set_color(cr, palette::kInk);
-  cairo_set_line_width(cr, 3);
-  cairo_move_to(cr, a.px(c.finish_y),
-                a.py(c.finish_x_min) - (c.finish_x_min == c.finish_x_max ? 5 : 0));
-  cairo_line_to(cr, a.px(c.finish_y),
-                a.py(c.finish_x_max) + (c.finish_x_min == c.finish_x_max ? 5 : 0));
-  cairo_stroke(cr);
   {
-    std::vector<double> xs, ys;
-    for (const auto& n : r.line) {
-      xs.push_back(a.px(n.y));
-      ys.push_back(a.py(n.x));
+    ClipTo clip(cr, a.frame);
+    cairo_rectangle(cr, a.frame.x, a.py(c.corridor_x_min), a.frame.w,
+                    a.py(c.corridor_x_max) - a.py(c.corridor_x_min));
+    set_color(cr, {0.91, 0.95, 1.0});
+    cairo_fill(cr);
+    for (const auto& g : c.gates) {
+      set_color(cr, pole_color(g.pass), 0.25);
+      cairo_set_line_width(cr, 7);
+      cairo_move_to(cr, a.px(g.y), a.py(g.line_x_min));
+      cairo_line_to(cr, a.px(g.y), a.py(g.line_x_max));
+      cairo_stroke(cr);
     }
-    stroke_xy(cr, xs, ys, {1, 1, 1}, 6);
-    stroke_xy(cr, xs, ys, palette::kInk, 3.6);
-  }
-  for (std::size_t i = 0; i < r.runs.size(); ++i) {
-    std::vector<double> xs, ys;
-    for (const auto& p : r.runs[i].track) {
-      xs.push_back(a.px(p.y));
-      ys.push_back(a.py(p.x));
+    set_color(cr, palette::kInk);
+    cairo_set_line_width(cr, 3);
+    cairo_move_to(cr, a.px(c.finish_y),
+                  a.py(c.finish_x_min) - (c.finish_x_min == c.finish_x_max ? 5 : 0));
+    cairo_line_to(cr, a.px(c.finish_y),
+                  a.py(c.finish_x_max) + (c.finish_x_min == c.finish_x_max ? 5 : 0));
+    cairo_stroke(cr);
+    {
+      std::vector<double> xs, ys;
+      for (const auto& n : r.line) {
+        xs.push_back(a.px(n.y));
+        ys.push_back(a.py(n.x));
+      }
+      stroke_xy(cr, xs, ys, {1, 1, 1}, 6);
+      stroke_xy(cr, xs, ys, palette::kInk, 3.6);
     }
-    stroke_xy(cr, xs, ys, run_color(i), 2.2, 0.95);
+    for (std::size_t i = 0; i < r.runs.size(); ++i) {
+      std::vector<double> xs, ys;
+      for (const auto& p : r.runs[i].track) {
+        xs.push_back(a.px(p.y));
+        ys.push_back(a.py(p.x));
+      }
+      stroke_xy(cr, xs, ys, run_color(i), 2.2, 0.95);
+    }
   }
-  cairo_restore(cr);
   for (std::size_t gi = 0; gi < c.gates.size(); ++gi) {
     const auto& g = c.gates[gi];
     cairo_arc(cr, a.px(g.y), a.py(g.x), 5.5, 0, 2 * M_PI);
@@ -216,22 +217,23 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   st.x_label = "y: distance down the fall line (m)";
   st.y_label = "behind the optimal line (s)";
   draw_axes(cr, a, st);
-  clip_to(cr, a.frame);
-  gate_verticals(cr, a, r);
-  set_color(cr, palette::kInk);
-  cairo_set_line_width(cr, 1.6);
-  cairo_move_to(cr, a.frame.x, std::round(a.py(0)) + 0.5);
-  cairo_line_to(cr, a.frame.x + a.frame.w, std::round(a.py(0)) + 0.5);
-  cairo_stroke(cr);
-  for (std::size_t i = 0; i < r.runs.size(); ++i) {
-    std::vector<double> xs, ys;
-    for (const auto& row : r.runs[i].rows) {
-      xs.push_back(a.px(row.y));
-      ys.push_back(a.py(row.t_s - row.optimal_t_s));
+  {
+    ClipTo clip(cr, a.frame);
+    gate_verticals(cr, a, r);
+    set_color(cr, palette::kInk);
+    cairo_set_line_width(cr, 1.6);
+    cairo_move_to(cr, a.frame.x, std::round(a.py(0)) + 0.5);
+    cairo_line_to(cr, a.frame.x + a.frame.w, std::round(a.py(0)) + 0.5);
+    cairo_stroke(cr);
+    for (std::size_t i = 0; i < r.runs.size(); ++i) {
+      std::vector<double> xs, ys;
+      for (const auto& row : r.runs[i].rows) {
+        xs.push_back(a.px(row.y));
+        ys.push_back(a.py(row.t_s - row.optimal_t_s));
+      }
+      stroke_xy(cr, xs, ys, run_color(i), 2.4);
     }
-    stroke_xy(cr, xs, ys, run_color(i), 2.4);
   }
-  cairo_restore(cr);
   gate_verticals(cr, a, r);
   draw_text(cr, a.frame.x + 8, a.py(0) - 6, "optimal line", {11, true, palette::kInk});
   // The table at the right: where each run finished against the optimal line.
@@ -283,30 +285,31 @@ void draw_runs_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   st.x_label = "y: distance down the fall line (m)";
   st.y_label = "speed (km/h)";
   draw_axes(cr, a, st);
-  clip_to(cr, a.frame);
-  gate_verticals(cr, a, r);
-  for (std::size_t i = 0; i < r.runs.size(); ++i) {
-    std::vector<double> xs, ys;
-    for (const auto& p : r.runs[i].track) {
-      xs.push_back(a.px(p.y));
-      ys.push_back(a.py(p.v_mps * 3.6));
-    }
-    stroke_xy(cr, xs, ys, run_color(i), 2.2);
-  }
   {
-    std::vector<double> xs, ys;
-    for (const auto& n : r.line) {
-      const double v_in = n.v_in_mps > 0 ? n.v_in_mps : n.v_mps;
-      xs.push_back(a.px(n.y));
-      ys.push_back(a.py(v_in * 3.6));
-      if (n.v_mps != v_in) {  // the turn penalty's loss at the node: a step down
-        xs.push_back(a.px(n.y));
-        ys.push_back(a.py(n.v_mps * 3.6));
+    ClipTo clip(cr, a.frame);
+    gate_verticals(cr, a, r);
+    for (std::size_t i = 0; i < r.runs.size(); ++i) {
+      std::vector<double> xs, ys;
+      for (const auto& p : r.runs[i].track) {
+        xs.push_back(a.px(p.y));
+        ys.push_back(a.py(p.v_mps * 3.6));
       }
+      stroke_xy(cr, xs, ys, run_color(i), 2.2);
     }
-    stroke_xy(cr, xs, ys, palette::kInk, 2.8);
+    {
+      std::vector<double> xs, ys;
+      for (const auto& n : r.line) {
+        const double v_in = n.v_in_mps > 0 ? n.v_in_mps : n.v_mps;
+        xs.push_back(a.px(n.y));
+        ys.push_back(a.py(v_in * 3.6));
+        if (n.v_mps != v_in) {  // the turn penalty's loss at the node: a step down
+          xs.push_back(a.px(n.y));
+          ys.push_back(a.py(n.v_mps * 3.6));
+        }
+      }
+      stroke_xy(cr, xs, ys, palette::kInk, 2.8);
+    }
   }
-  cairo_restore(cr);
   gate_verticals(cr, a, r);
   draw_legend(cr, width_px - 12.0, 100, run_legend(r, true), true);
 }
@@ -348,41 +351,42 @@ void draw_runs_loss(cairo_t* cr, const SkiResult& r, int width_px, int height_px
     return first->sectors[s].from + "–" + first->sectors[s].to;
   };
   draw_axes(cr, a, st);
-  clip_to(cr, a.frame);
-  const double zero = a.py(0);
-  const double group_w = a.frame.w / std::max<double>(1, static_cast<double>(sectors));
-  const double n = static_cast<double>(std::max<std::size_t>(1, r.runs.size()));
-  const double pair_w = std::min(40.0, 0.8 * group_w / n);
-  for (std::size_t i = 0; i < r.runs.size(); ++i) {
-    const Rgb col = run_color(i);
-    for (std::size_t s = 0; s < r.runs[i].sectors.size(); ++s) {
-      const auto& sec = r.runs[i].sectors[s];
-      const double gx = a.frame.x + group_w * static_cast<double>(s) + 0.1 * group_w +
-                        pair_w * static_cast<double>(i);
-      const double bw = pair_w * 0.45;
-      if (sec.line_s) {
-        const double y = a.py(*sec.line_s);
-        cairo_rectangle(cr, gx, std::min(y, zero), bw, std::abs(y - zero));
-        set_color(cr, col);
-        cairo_fill(cr);
-      }
-      if (sec.execution_s) {
-        const double y = a.py(*sec.execution_s);
-        cairo_rectangle(cr, gx + bw, std::min(y, zero), bw, std::abs(y - zero));
-        set_color(cr, col, 0.35);
-        cairo_fill_preserve(cr);
-        set_color(cr, col);
-        cairo_set_line_width(cr, 1);
-        cairo_stroke(cr);
+  {
+    ClipTo clip(cr, a.frame);
+    const double zero = a.py(0);
+    const double group_w = a.frame.w / std::max<double>(1, static_cast<double>(sectors));
+    const double n = static_cast<double>(std::max<std::size_t>(1, r.runs.size()));
+    const double pair_w = std::min(40.0, 0.8 * group_w / n);
+    for (std::size_t i = 0; i < r.runs.size(); ++i) {
+      const Rgb col = run_color(i);
+      for (std::size_t s = 0; s < r.runs[i].sectors.size(); ++s) {
+        const auto& sec = r.runs[i].sectors[s];
+        const double gx = a.frame.x + group_w * static_cast<double>(s) + 0.1 * group_w +
+                          pair_w * static_cast<double>(i);
+        const double bw = pair_w * 0.45;
+        if (sec.line_s) {
+          const double y = a.py(*sec.line_s);
+          cairo_rectangle(cr, gx, std::min(y, zero), bw, std::abs(y - zero));
+          set_color(cr, col);
+          cairo_fill(cr);
+        }
+        if (sec.execution_s) {
+          const double y = a.py(*sec.execution_s);
+          cairo_rectangle(cr, gx + bw, std::min(y, zero), bw, std::abs(y - zero));
+          set_color(cr, col, 0.35);
+          cairo_fill_preserve(cr);
+          set_color(cr, col);
+          cairo_set_line_width(cr, 1);
+          cairo_stroke(cr);
+        }
       }
     }
+    set_color(cr, palette::kInk);
+    cairo_set_line_width(cr, 1.2);
+    cairo_move_to(cr, a.frame.x, std::round(zero) + 0.5);
+    cairo_line_to(cr, a.frame.x + a.frame.w, std::round(zero) + 0.5);
+    cairo_stroke(cr);
   }
-  set_color(cr, palette::kInk);
-  cairo_set_line_width(cr, 1.2);
-  cairo_move_to(cr, a.frame.x, std::round(zero) + 0.5);
-  cairo_line_to(cr, a.frame.x + a.frame.w, std::round(zero) + 0.5);
-  cairo_stroke(cr);
-  cairo_restore(cr);
   std::vector<LegendItem> key = {
       {"time lost to the line", palette::kMuted, LegendMark::kBox, 2},
       {"time lost to the skiing", palette::kMuted, LegendMark::kHollowBox, 2},
