@@ -1,6 +1,8 @@
 // Report tables of athletes' runs (SKI.md section 10), read from model::SkiResult::runs.
 #include "report/run_data.hpp"
 
+#include "render/cairo/draw.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,13 +13,8 @@ namespace {
 
 using Data = kainjow::mustache::data;
 
-std::string num(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s(buf);
-  if (s.size() > 1 && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
-}
+/** The plates' fixed-precision formatter, so tables and plates print numbers alike. */
+std::string num(double v, int decimals) { return render::fmt(v, decimals); }
 
 std::string signed_s(const std::optional<double>& v) {
   if (!v) return "—";
