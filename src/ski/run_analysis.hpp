@@ -44,7 +44,7 @@ struct ModelLine {
 /** Nodes per row of the band searched by best_line_near. */
 inline constexpr int kBandNodes = 9;
 /** Smallest and largest band around a run's line, m. */
-inline constexpr double kMinBandM = 0.3, kMaxBandM = 2.0;
+inline constexpr double kMinBandM = 0.0, kMaxBandM = 2.0;
 /** The band for tracks sampled below 8 Hz, m. */
 inline constexpr double kSparseBandM = 1.0;
 
