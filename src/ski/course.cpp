@@ -13,8 +13,8 @@
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
 #include "model/json.hpp"
-#include "ski/limits.hpp"
 #include "ski/course_geo.hpp"
+#include "ski/limits.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(examples)
 
