@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/cairo/label_placer.hpp"
+
 namespace optiline::render {
 namespace {
 
@@ -18,6 +20,12 @@ Rgb pole_color(const std::string& pass) {
   return palette::kInk;
 }
 
+/** The optimal line on the coaching plates, and its legend entry. */
+constexpr MarkStyle kOptimalStyle{palette::kInk, LegendMark::kLine, 3.6};
+
+/** Run i's line on the plates, and its legend entry. */
+MarkStyle run_style(std::size_t i) { return {run_color(i), LegendMark::kLine, 2.4}; }
+
 std::string secs(double t) { return fmt(t, 2) + " s"; }
 
 std::string signed_secs(double t) { return (t >= 0 ? "+" : "−") + fmt(std::abs(t), 2) + " s"; }
@@ -26,7 +34,7 @@ std::string signed_secs(double t) { return (t >= 0 ? "+" : "−") + fmt(std::abs
 std::vector<LegendItem> run_legend(const SkiResult& r, bool with_optimal) {
   std::vector<LegendItem> items;
   if (with_optimal && r.time_s) {
-    items.push_back({"optimal line " + secs(*r.time_s), palette::kInk, LegendMark::kLine, 4});
+    items.push_back({"optimal line " + secs(*r.time_s), kOptimalStyle});
   }
   std::vector<std::size_t> order(r.runs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -37,26 +45,27 @@ std::vector<LegendItem> run_legend(const SkiResult& r, bool with_optimal) {
     std::string label =
         std::to_string(run.rank) + ". " + model::run_label(run) + "  " + secs(run.time_s);
     for (int g : run.missed_gates) label += " (missed G" + std::to_string(g) + ")";
-    items.push_back({label, run_color(i), LegendMark::kLine, 2.6});
+    items.push_back({label, run_style(i)});
   }
   return items;
 }
 
 /** Dashed gate verticals with their numbers above the frame. */
 void gate_verticals(cairo_t* cr, const Axes& a, const SkiResult& r) {
-  cairo_save(cr);
-  const double dash[] = {3, 4};
-  cairo_set_dash(cr, dash, 2, 0);
-  cairo_set_line_width(cr, 1);
-  for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
-    const auto& g = r.course.gates[gi];
-    const double x = std::round(a.px(g.y)) + 0.5;
-    set_color(cr, pole_color(g.pass), 0.5);
-    cairo_move_to(cr, x, a.frame.y);
-    cairo_line_to(cr, x, a.frame.y + a.frame.h);
-    cairo_stroke(cr);
+  {
+    SavedState saved(cr);
+    const double dash[] = {3, 4};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_line_width(cr, 1);
+    for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
+      const auto& g = r.course.gates[gi];
+      const double x = std::round(a.px(g.y)) + 0.5;
+      set_color(cr, pole_color(g.pass), 0.5);
+      cairo_move_to(cr, x, a.frame.y);
+      cairo_line_to(cr, x, a.frame.y + a.frame.h);
+      cairo_stroke(cr);
+    }
   }
-  cairo_restore(cr);
   for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
     const auto& g = r.course.gates[gi];
     draw_text(cr, a.px(g.y), a.frame.y - 6, "G" + std::to_string(gi + 1),
@@ -64,12 +73,12 @@ void gate_verticals(cairo_t* cr, const Axes& a, const SkiResult& r) {
   }
 }
 
-void stroke_xy(cairo_t* cr, const std::vector<double>& xs, const std::vector<double>& ys, Rgb c,
-               double width, double alpha = 1) {
+void stroke_xy(cairo_t* cr, const std::vector<double>& xs, const std::vector<double>& ys,
+               const MarkStyle& style, double alpha = 1) {
   if (xs.size() < 2) return;
+  SavedState saved(cr);
   path_polyline(cr, xs, ys);
-  set_color(cr, c, alpha);
-  cairo_set_line_width(cr, width);
+  use_line_style(cr, style, alpha);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_stroke(cr);
@@ -112,6 +121,7 @@ void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_
   st.x_ticks = std::max(4, static_cast<int>(a.frame.w / 90));
   st.y_ticks = std::max(2, static_cast<int>(a.frame.h / 45));
   draw_axes(cr, a, st);
+  LabelPlacer labels(cr, a.frame);
   {
     ClipTo clip(cr, a.frame);
     cairo_rectangle(cr, a.frame.x, a.py(c.corridor_x_min), a.frame.w,
@@ -138,8 +148,9 @@ void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_
         xs.push_back(a.px(n.y));
         ys.push_back(a.py(n.x));
       }
-      stroke_xy(cr, xs, ys, {1, 1, 1}, 6);
-      stroke_xy(cr, xs, ys, palette::kInk, 3.6);
+      stroke_xy(cr, xs, ys, {{1, 1, 1}, LegendMark::kLine, kOptimalStyle.width + 2.4});
+      stroke_xy(cr, xs, ys, kOptimalStyle);
+      labels.avoid_line(xs, ys, kOptimalStyle.width / 2 + 1);
     }
     for (std::size_t i = 0; i < r.runs.size(); ++i) {
       std::vector<double> xs, ys;
@@ -147,20 +158,21 @@ void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_
         xs.push_back(a.px(p.y));
         ys.push_back(a.py(p.x));
       }
-      stroke_xy(cr, xs, ys, run_color(i), 2.2, 0.95);
+      stroke_xy(cr, xs, ys, run_style(i), 0.95);
+      labels.avoid_line(xs, ys, run_style(i).width / 2 + 1);
     }
+  }
+  // Poles on top; gate numbers on the side away from the lines, placed by the label placer off
+  // the poles, the optimal line and the runs.
+  for (const auto& g : c.gates) {
+    draw_marker(cr, a.px(g.y), a.py(g.x), {pole_color(g.pass), LegendMark::kDot, 5.5});
+    labels.reserve_marker(a.px(g.y), a.py(g.x), 6);
   }
   for (std::size_t gi = 0; gi < c.gates.size(); ++gi) {
     const auto& g = c.gates[gi];
-    cairo_arc(cr, a.px(g.y), a.py(g.x), 5.5, 0, 2 * M_PI);
-    set_color(cr, pole_color(g.pass));
-    cairo_fill_preserve(cr);
-    set_color(cr, {1, 1, 1});
-    cairo_set_line_width(cr, 1.5);
-    cairo_stroke(cr);
-    const double dir = g.pass == "left" ? 1 : -1;  // label on the side away from the line
-    draw_label(cr, a.px(g.y), a.py(g.x) + dir * 16, "G" + std::to_string(gi + 1),
-               {11.5, true, pole_color(g.pass)}, HAlign::kCenter, VAlign::kMiddle);
+    // "right" pass: the lines are at larger x, drawn lower on the canvas, so label above.
+    labels.add("G" + std::to_string(gi + 1), {11.5, true, pole_color(g.pass)}, a.px(g.y), a.py(g.x),
+               9, g.pass == "left" ? LabelPlacer::kSouth : LabelPlacer::kNorth);
   }
   // Missed gates: a cross where the run crossed the gate's row.
   for (std::size_t i = 0; i < r.runs.size(); ++i) {
@@ -176,8 +188,10 @@ void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_
         cairo_line_to(cr, px + 6, py - 6);
         cairo_stroke(cr);
       }
+      labels.reserve_marker(px, py, 8);
     }
   }
+  labels.draw();
   const double key_y = a.frame.y + a.frame.h + 56;
   const auto items = run_legend(r, true);
   // Two columns of the legend when there are many runs.
@@ -231,7 +245,7 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
         xs.push_back(a.px(row.y));
         ys.push_back(a.py(row.t_s - row.optimal_t_s));
       }
-      stroke_xy(cr, xs, ys, run_color(i), 2.4);
+      stroke_xy(cr, xs, ys, run_style(i));
     }
   }
   gate_verticals(cr, a, r);
@@ -294,7 +308,7 @@ void draw_runs_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_p
         xs.push_back(a.px(p.y));
         ys.push_back(a.py(p.v_mps * 3.6));
       }
-      stroke_xy(cr, xs, ys, run_color(i), 2.2);
+      stroke_xy(cr, xs, ys, run_style(i));
     }
     {
       std::vector<double> xs, ys;
@@ -307,7 +321,7 @@ void draw_runs_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_p
           ys.push_back(a.py(n.v_mps * 3.6));
         }
       }
-      stroke_xy(cr, xs, ys, palette::kInk, 2.8);
+      stroke_xy(cr, xs, ys, kOptimalStyle);
     }
   }
   gate_verticals(cr, a, r);

@@ -122,7 +122,7 @@ inline std::string run_label(const SkiRun& run) {
 /** A sector of the ideal run: the best run's time in it. */
 struct SkiIdealSector {
   int sector = 0;   ///< 1-based
-  std::string run;  ///< name of the run that was fastest there
+  std::string run;  ///< the run that was fastest there, as run_label names it
   double t_s = 0;   ///< its sector time, s
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiIdealSector, sector, run, t_s)

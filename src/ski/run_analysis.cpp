@@ -513,7 +513,7 @@ void compare_runs(model::SkiResult& r) {
       if (r.runs[i].sectors[s].t_s < r.runs[best].sectors[s].t_s) best = i;
     r.runs[best].sectors[s].best = true;
     ideal.sectors.push_back(
-        {static_cast<int>(s) + 1, r.runs[best].name, r.runs[best].sectors[s].t_s});
+        {static_cast<int>(s) + 1, model::run_label(r.runs[best]), r.runs[best].sectors[s].t_s});
     ideal.time_s += r.runs[best].sectors[s].t_s;
   }
   r.ideal_run = ideal;
