@@ -29,8 +29,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::uint16_t kNoPred = 0xFFFF;
-/** Exact mode keeps every label for the trace-back; beyond this (2.4 GB) it refuses the mesh. */
-constexpr std::int64_t kMaxLabels = 100'000'000;
 
 SkierPhysics make_physics(const DpOptions& o) { return SkierPhysics::make(o.slope_deg, o.skier); }
 
@@ -420,11 +418,11 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
         }
         pareto_filter(buffer);
         sol.labels += static_cast<std::int64_t>(buffer.size());
-        if (sol.labels > kMaxLabels) {
-          throw OptionError(SolveOption::kExact, "needs more than " + std::to_string(kMaxLabels) +
-                                                     " Pareto labels (24 bytes each) on this " +
-                                                     std::to_string(mesh.columns) +
-                                                     "-column mesh; use fewer columns");
+        if (sol.labels > opt.max_labels) {
+          throw OptionError(SolveOption::kExact,
+                            "needs more than " + std::to_string(opt.max_labels) +
+                                " Pareto labels (24 bytes each) on this " +
+                                std::to_string(mesh.columns) + "-column mesh; use fewer columns");
         }
         sol.max_labels_per_edge = std::max<std::int64_t>(sol.max_labels_per_edge,
                                                          static_cast<std::int64_t>(buffer.size()));

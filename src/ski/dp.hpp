@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "ski/course.hpp"
+#include "ski/limits.hpp"
 #include "ski/mesh.hpp"
 
 namespace optiline::ski {
@@ -49,6 +50,7 @@ struct DpOptions {
   TurnPenalty penalty;
   bool no_elimination = false;  ///< f = 1 always (chain of brachistochrones lower bound)
   bool exact = false;           ///< Pareto labels (T, V) per edge instead of min-T per edge
+  std::int64_t max_labels = kMaxExactLabels;  ///< exact mode stops past this many labels
   SegmentModelKind model = SegmentModelKind::kClosed;
   double numeric_rel_tol = 1e-13;  ///< tolerance of the numeric model
   /** Called after each row with (rows done, rows total); may be empty. */

@@ -2,6 +2,8 @@
 /** Limits of the ski engine's inputs, defined once: the course reader, the mesh builder and the
  *  optimiser facade validate against these. */
 
+#include <cstdint>
+
 namespace optiline::ski {
 
 /** Nodes per row: at least 2; at most 4096 because back-pointers are uint16 (dp.cpp). */
@@ -11,6 +13,9 @@ constexpr int kMaxColumns = 4096;
 constexpr int kMaxRowsBetween = 1000;
 /** Back-pointer memory is R * C^2 * 4 bytes; meshes that need more are refused. */
 constexpr double kMaxBackPointerBytes = 8e9;
+/** Exact mode keeps every Pareto label (24 bytes) for the trace-back; a solve that makes more
+ *  (2.4 GB) stops with an error. The count is not known before the solve. */
+constexpr std::int64_t kMaxExactLabels = 100'000'000;
 /** Band-refinement passes after the coarse solve. */
 constexpr int kMaxRefinePasses = 50;
 

@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
 #include "ski/segment_model.hpp"
+#include "ski/solve_option.hpp"
 #include "ski_test_support.hpp"
 
 namespace optiline::ski {
@@ -329,6 +331,34 @@ TEST(Dp, TurnFactorOfEq29) {
     EXPECT_EQ(turn_factor(t, false, 0.5), 0.0);
     EXPECT_NEAR(turn_factor(t, false, above_lower), std::pow(0.5, power), 1e-12);
     EXPECT_GT(turn_factor(t, false, above_lower), 0.0);
+  }
+}
+
+// Exact mode's label limit (README: a solve making more labels stops with an error naming the
+// limit) holds at its boundary: a limit equal to the labels the solve makes lets it finish with
+// the same line, one label less stops it with OptionError(kExact) naming the limit.
+TEST(Dp, ExactLabelLimitIsExactAtItsBoundary) {
+  const Course c = load_course("embedded:cycloid");
+  const Mesh m = build_mesh(c, 8, 3);
+  DpOptions o = options_for(c, false, true);
+  EXPECT_EQ(o.max_labels, kMaxExactLabels);
+  const DpSolution full = solve_dp_serial(m, o);
+  ASSERT_TRUE(full.feasible);
+  ASSERT_GT(full.labels, 10);
+  o.max_labels = full.labels;
+  const DpSolution at = solve_dp_serial(m, o);
+  EXPECT_EQ(at.nodes, full.nodes);
+  EXPECT_EQ(at.labels, full.labels);
+  o.max_labels = full.labels - 1;
+  try {
+    (void)solve_dp_serial(m, o);
+    ADD_FAILURE() << "no error one label under the limit";
+  } catch (const OptionError& e) {
+    EXPECT_EQ(e.option(), SolveOption::kExact);
+    EXPECT_NE(std::string(e.what()).find("needs more than " + std::to_string(full.labels - 1) +
+                                         " Pareto labels"),
+              std::string::npos)
+        << e.what();
   }
 }
 
