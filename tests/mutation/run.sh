@@ -27,6 +27,9 @@ mutations=(
   "geo-sphere-radius#src/geo/earth.hpp#s/kFaiEarthRadiusKm = 6371\.0/kFaiEarthRadiusKm = 6378.0/#^(All/XcIndependentRules|XcRuleBoundary)\.#xc_independent_test xc_rule_boundary_test#FAI sphere radius 6378 km"
   "ski-gravity#src/ski/skier_physics.hpp#s/p\.g_sin_alpha = skier\.g_mps2 \* std::sin\(alpha\);/p.g_sin_alpha = skier.g_mps2 * std::sin(alpha) * 1.001;/#^(Dp|Segment|SegmentModel|BruteForce)\.#ski_unit_test#slope acceleration 0.1% high"
   "core-atomic-keeps-temporary#src/core/atomic_file.cpp#s/(::close\(fd\);\s*)::unlink\(tmp\.c_str\(\)\);/\$1/#^AtomicFile\.#core_test#failed write leaves its temporary"
+  "xc-landing-45s#src/xc/flight_detect.cpp#s/kLandingSustainS = 30;/kLandingSustainS = 45;/#^(DetectBoundary|FlightDetect)\.#xc_input_test#landing needs 45 s still instead of 30"
+  "xc-moving-3mps#src/xc/flight_detect.cpp#s/kMovingSpeedMps = 4\.0;/kMovingSpeedMps = 3.0;/#^(DetectBoundary|FlightDetect)\.#xc_input_test#moving from 3 m/s ground speed instead of 4"
+  "ski-exact-label-limit-ge#src/ski/dp.cpp#s/if \(sol\.labels > opt\.max_labels\)/if (sol.labels >= opt.max_labels)/#^Dp\.#ski_unit_test#exact mode stops at the label limit instead of past it"
   "render-best-colour#render/cairo/draw.hpp#s/kBest\{0\.80,/kBest{0.60,/#Golden\.#render_golden_test#colour of the best answer on every plate"
 )
 
