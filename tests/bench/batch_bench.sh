@@ -2,8 +2,10 @@
 # Batch figures (README "Batch work and clusters: figures"), all measured in one run so that
 # ratios hold on a shared machine: flights per second of `optiline batch xc --jobs 1|2`, of one
 # `optiline xc` process per file (serially and with GNU parallel -j2), and of igc-xc-score with
-# GNU parallel on both cores; the peak memory of a batch worker; `optiline --version` start-up
-# (hyperfine, LD_DEBUG=statistics) of this build and of OPTILINE_BEFORE; a 100-variant sweep.
+# GNU parallel on both cores (every optiline run proves only the best score, as batch does
+# without --reports or --all-types and as the peer reports it); the peak memory of a batch
+# worker; `optiline --version` start-up (hyperfine, LD_DEBUG=statistics) of this build and of
+# OPTILINE_BEFORE; a 100-variant sweep.
 #   tests/bench/batch_bench.sh [COPIES]      (default 6: the peer's 33 flights x 6 = 198 files)
 # env: OPTILINE (default build/optiline), OPTILINE_BEFORE (an executable to compare start-up
 # with), RULES (default xcontest), PEER=0 skips the peer (installed by its install.sh).
@@ -38,12 +40,12 @@ for jobs in 1 2; do
 done
 s=$(now)
 for f in "$work"/season/*.igc; do
-  "$bin" xc "$f" --rules "$rules" -o "$work/loop/$(basename "$f").json"
+  "$bin" xc "$f" --rules "$rules" --best-only -o "$work/loop/$(basename "$f").json"
 done
 e=$(now)
 echo "| one optiline xc per file, serial loop | $n | $(secs "$s" "$e") | $(rate "$n" "$s" "$e") |"
 s=$(now)
-ls "$work"/season/*.igc | parallel --will-cite -j2 "$bin" xc {} --rules "$rules" -o "$work/ploop/{/}.json"
+ls "$work"/season/*.igc | parallel --will-cite -j2 "$bin" xc {} --rules "$rules" --best-only -o "$work/ploop/{/}.json"
 e=$(now)
 echo "| one optiline xc per file, GNU parallel -j2 | $n | $(secs "$s" "$e") | $(rate "$n" "$s" "$e") |"
 if [ "${PEER:-1}" != 0 ]; then
