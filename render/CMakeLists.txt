@@ -8,12 +8,19 @@ add_library(optiline_render STATIC ${render_srcs})
 target_include_directories(optiline_render PUBLIC "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}")
 target_link_libraries(optiline_render
   PUBLIC optiline_core optiline_model PkgConfig::CAIRO
-  PRIVATE optiline_warnings optiline_render_fonts PkgConfig::FREETYPE ${CMAKE_DL_LIBS}
-          PkgConfig::RSVG)
-# libOSMesa is not linked: gl/osmesa_loader.cpp opens it on the first 3-D plate (start-up cost).
-# Its headers are used as usual; the soname comes from the development symlink.
-target_include_directories(optiline_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
-find_library(OPTILINE_OSMESA_LIBRARY NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
-file(READ_SYMLINK "${OPTILINE_OSMESA_LIBRARY}" _osmesa_soname)
-get_filename_component(_osmesa_soname "${_osmesa_soname}" NAME)
-target_compile_definitions(optiline_render PRIVATE OPTILINE_OSMESA_SONAME="${_osmesa_soname}")
+  PRIVATE optiline_warnings optiline_render_fonts PkgConfig::FREETYPE ${CMAKE_DL_LIBS})
+# libOSMesa and librsvg are not linked: gl/osmesa_loader.cpp opens libOSMesa on the first 3-D
+# plate, image_diff.cpp opens librsvg on the first SVG it rasterises (start-up cost). Their headers
+# are used as usual; each soname (lib*.so.MAJOR) comes from its development symlink.
+target_include_directories(optiline_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS} ${RSVG_INCLUDE_DIRS})
+function(optiline_soname var lib hints)
+  find_library(_lib_${lib} NAMES ${lib} HINTS ${hints} REQUIRED)
+  file(READ_SYMLINK "${_lib_${lib}}" _so)
+  get_filename_component(_so "${_so}" NAME)
+  string(REGEX REPLACE "^(lib.+\\.so\\.[0-9]+).*$" "\\1" _so "${_so}")  # lib.so.MAJOR
+  set(${var} "${_so}" PARENT_SCOPE)
+endfunction()
+optiline_soname(_osmesa_soname OSMesa "${OSMESA_LIBRARY_DIRS}")
+optiline_soname(_rsvg_soname rsvg-2 "${RSVG_LIBRARY_DIRS}")
+target_compile_definitions(optiline_render PRIVATE OPTILINE_OSMESA_SONAME="${_osmesa_soname}"
+                                                   OPTILINE_RSVG_SONAME="${_rsvg_soname}")

@@ -1,6 +1,7 @@
 #include "render/image_diff.hpp"
 
 #include <cairo.h>
+#include <dlfcn.h>
 #include <librsvg/rsvg.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <mutex>
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
@@ -115,19 +117,66 @@ std::string encode_png(const Image& image) {
   return out;
 }
 
+namespace {
+
+/** librsvg, with GLib, GIO, Pango, libxml2 and ICU (26 shared libraries, twice the start-up's
+ *  relocations), is opened with dlopen the first time an SVG is rasterised, as libOSMesa is
+ *  (gl/osmesa_loader.cpp): only `optiline diff` on SVG plates needs it, so scoring a flight or
+ *  `--version` never loads it. Its headers give the types; the entry points come from dlsym
+ *  (GLib's from librsvg's dependency tree). */
+struct Rsvg {
+  decltype(&rsvg_handle_new_from_data) new_from_data = nullptr;
+  decltype(&rsvg_handle_get_intrinsic_size_in_pixels) intrinsic_size = nullptr;
+  decltype(&rsvg_handle_render_document) render_document = nullptr;
+  decltype(&g_error_free) error_free = nullptr;
+  decltype(&g_object_unref) object_unref = nullptr;
+};
+
+/** The library's entry points, resolved once (thread-safe). Throws core::DeviceError. */
+const Rsvg& rsvg() {
+  static Rsvg lib;
+  static std::string error;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    void* h = nullptr;
+    for (const char* soname : {OPTILINE_RSVG_SONAME, "librsvg-2.so.2", "librsvg-2.so"}) {
+      if ((h = ::dlopen(soname, RTLD_NOW | RTLD_LOCAL))) break;
+      if (error.empty()) error = ::dlerror();
+    }
+    if (!h) return;
+    auto sym = [&](auto& fn, const char* name) {
+      fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(::dlsym(h, name));
+      if (!fn && error.empty()) error = std::string("dlsym(") + name + ") failed";
+    };
+    sym(lib.new_from_data, "rsvg_handle_new_from_data");
+    sym(lib.intrinsic_size, "rsvg_handle_get_intrinsic_size_in_pixels");
+    sym(lib.render_document, "rsvg_handle_render_document");
+    sym(lib.error_free, "g_error_free");
+    sym(lib.object_unref, "g_object_unref");
+    if (!error.empty()) lib = {};
+  });
+  if (!lib.object_unref) {
+    throw core::DeviceError("cannot load librsvg (" OPTILINE_RSVG_SONAME ") to read SVG: " + error);
+  }
+  return lib;
+}
+
+}  // namespace
+
 Image rasterise_svg(const std::string& svg_bytes, const std::string& name, int width, int height) {
+  const Rsvg& lib = rsvg();
   GError* err = nullptr;
-  RsvgHandle* handle = rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(svg_bytes.data()),
-                                                 svg_bytes.size(), &err);
+  RsvgHandle* handle =
+      lib.new_from_data(reinterpret_cast<const guint8*>(svg_bytes.data()), svg_bytes.size(), &err);
   if (!handle) {
     const std::string why = err ? err->message : "unknown error";
-    if (err) g_error_free(err);
+    if (err) lib.error_free(err);
     throw core::InputError(name, "cannot read SVG: " + why);
   }
-  std::unique_ptr<RsvgHandle, void (*)(gpointer)> own(handle, g_object_unref);
+  std::unique_ptr<RsvgHandle, void (*)(gpointer)> own(handle, lib.object_unref);
   gdouble w = 0, h = 0;
   if (width <= 0 || height <= 0) {
-    if (!rsvg_handle_get_intrinsic_size_in_pixels(handle, &w, &h) || !(w >= 1) || !(h >= 1)) {
+    if (!lib.intrinsic_size(handle, &w, &h) || !(w >= 1) || !(h >= 1)) {
       throw core::InputError(name, "SVG has no size in pixels (width/height)");
     }
     width = static_cast<int>(std::lround(w));
@@ -141,9 +190,9 @@ Image rasterise_svg(const std::string& svg_bytes, const std::string& name, int w
     cairo_set_source_rgb(cr.get(), 1, 1, 1);
     cairo_paint(cr.get());
     const RsvgRectangle viewport{0, 0, static_cast<double>(width), static_cast<double>(height)};
-    if (!rsvg_handle_render_document(handle, cr.get(), &viewport, &err)) {
+    if (!lib.render_document(handle, cr.get(), &viewport, &err)) {
       const std::string why = err ? err->message : "unknown error";
-      if (err) g_error_free(err);
+      if (err) lib.error_free(err);
       throw core::InputError(name, "cannot render SVG: " + why);
     }
     check_context(cr.get(), "rasterising " + name);

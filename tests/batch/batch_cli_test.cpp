@@ -377,7 +377,7 @@ std::string loaded_libraries(const fs::path& dir, const std::string& args) {
 
 }  // namespace
 
-TEST(StartUp, OsMesaAndLlvmLoadOnlyWhenAThreeDPlateIsDrawn) {
+TEST(StartUp, OsMesaAndLibrsvgLoadOnlyWhenTheyDraw) {
   const fs::path dir = out_dir("startup");
   const std::string version = loaded_libraries(dir, "--version");
   EXPECT_NE(version.find("libc.so"), std::string::npos) << "LD_DEBUG=libs shows the loader's work";
@@ -391,4 +391,12 @@ TEST(StartUp, OsMesaAndLlvmLoadOnlyWhenAThreeDPlateIsDrawn) {
       loaded_libraries(dir, "report embedded:cycloid -o '" + (dir / "rep").string() + "'");
   EXPECT_NE(report.find("libOSMesa"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "rep/plates/1-ski-slope-3d.png"));
+  // librsvg (GLib, Pango, ICU) likewise: only rasterising an SVG in `optiline diff` opens it.
+  EXPECT_EQ(version.find("librsvg"), std::string::npos);
+  EXPECT_EQ(xc.find("librsvg"), std::string::npos);
+  EXPECT_EQ(report.find("librsvg"), std::string::npos) << "writing SVG plates needs only Cairo";
+  const std::string svg = (dir / "rep/plates/1-ski-course.svg").string();
+  ASSERT_TRUE(fs::exists(svg));
+  const std::string diff = loaded_libraries(dir, "diff '" + svg + "' '" + svg + "'");
+  EXPECT_NE(diff.find("librsvg"), std::string::npos);
 }
