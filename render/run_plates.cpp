@@ -84,6 +84,11 @@ void stroke_xy(cairo_t* cr, const std::vector<double>& xs, const std::vector<dou
   cairo_stroke(cr);
 }
 
+/** Room right of a chart's frame for a legend drawn right-aligned at the canvas edge, px. */
+double right_margin(cairo_t* cr, const std::vector<LegendItem>& legend) {
+  return std::max(330.0, legend_size(cr, legend).w + 12 + 24);
+}
+
 double y_lo(const SkiResult& r) { return std::min(r.course.start_y, r.course.finish_y); }
 double y_hi(const SkiResult& r) { return std::max(r.course.start_y, r.course.finish_y); }
 
@@ -231,6 +236,7 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   st.x_label = "y: distance down the fall line (m)";
   st.y_label = "behind the optimal line (s)";
   draw_axes(cr, a, st);
+  LabelPlacer labels(cr, a.frame);
   {
     ClipTo clip(cr, a.frame);
     gate_verticals(cr, a, r);
@@ -246,10 +252,14 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
         ys.push_back(a.py(row.t_s - row.optimal_t_s));
       }
       stroke_xy(cr, xs, ys, run_style(i));
+      labels.avoid_line(xs, ys, 3);
     }
   }
   gate_verticals(cr, a, r);
-  draw_text(cr, a.frame.x + 8, a.py(0) - 6, "optimal line", {11, true, palette::kInk});
+  // "optimal line" on the zero line, where no run's trace is.
+  labels.add("optimal line", {11, true, palette::kInk}, a.frame.x + a.frame.w - 50, a.py(0), 6,
+             LabelPlacer::kNorth);
+  labels.draw();
   // The table at the right: where each run finished against the optimal line.
   const double tx = width_px - 310.0;
   double ty = 110;
@@ -289,8 +299,9 @@ void draw_runs_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_p
     for (const auto& p : run.track) v_hi = std::max(v_hi, p.v_mps * 3.6);
   double v_lo = 0;
   nice_range(v_lo, v_hi, 6);
+  const auto legend = run_legend(r, true);
   Axes a;
-  a.frame = {90, 100, width_px - 90.0 - 330, height_px - 100.0 - 70};
+  a.frame = {90, 100, width_px - 90.0 - right_margin(cr, legend), height_px - 100.0 - 70};
   a.x_min = y_lo(r);
   a.x_max = y_hi(r);
   a.y_min = v_lo;
@@ -325,7 +336,7 @@ void draw_runs_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_p
     }
   }
   gate_verticals(cr, a, r);
-  draw_legend(cr, width_px - 12.0, 100, run_legend(r, true), true);
+  draw_legend(cr, width_px - 12.0, 100, legend, true);
 }
 
 void draw_runs_loss(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
@@ -345,8 +356,9 @@ void draw_runs_loss(cairo_t* cr, const SkiResult& r, int width_px, int height_px
     }
   }
   nice_range(lo, hi, 6);
+  const auto legend = run_legend(r, false);
   Axes a;
-  a.frame = {90, 100, width_px - 90.0 - 330, height_px - 100.0 - 90};
+  a.frame = {90, 100, width_px - 90.0 - right_margin(cr, legend), height_px - 100.0 - 90};
   a.x_min = 0;
   a.x_max = static_cast<double>(std::max<std::size_t>(sectors, 1));
   a.y_min = lo;
@@ -406,7 +418,7 @@ void draw_runs_loss(cairo_t* cr, const SkiResult& r, int width_px, int height_px
       {"time lost to the skiing", palette::kMuted, LegendMark::kHollowBox, 2},
   };
   const double ky = 100 + draw_legend(cr, width_px - 12.0, 100, key, true) + 12;
-  draw_legend(cr, width_px - 12.0, ky, run_legend(r, false), true);
+  draw_legend(cr, width_px - 12.0, ky, legend, true);
   draw_text(cr, a.frame.x, height_px - 22.0,
             "Below zero: faster than the optimal line there (on the line: a shorter or straighter "
             "path; in the skiing: carrying more speed than the model).",

@@ -110,7 +110,7 @@ CommandRun configure(CLI::App& app) {
                    "before the finish on every line (time_s is null)\n",
                    course.name.c_str(), res.mesh.columns);
     }
-    if (!args->runs.empty() || args->fit_skier)
+    if (!args->runs.empty() || !args->athletes.empty() || args->fit_skier)
       attach_runs(course, res, o, args->runs, args->athletes, args->fit_skier);
     write_output(args->output, nlohmann::json(res).dump(1) + "\n");
     return 0;

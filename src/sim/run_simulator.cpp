@@ -2,7 +2,7 @@
 // moved by a smooth random offset: at each gate a draw |N(0, error)| towards the passing side
 // (athletes lose time mostly by going wide), none at the start, cosine-blended between gates.
 // The athlete skis the fastest line within 0.3 m of that one (ski::best_line_near, the DP's own
-// rules), timed by the skier model, stretched by the
+// rules, refined in narrowing bands), timed by the skier model, stretched by the
 // execution factor and the sector loss, and sampled with uniform acceleration inside each
 // segment; noise is added per fix. std::mt19937 with a fixed seed and our own Box-Muller keep
 // the output identical on every platform (std::normal_distribution is implementation-defined).
@@ -110,7 +110,14 @@ ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& op
   if (cfg.k) athlete.skier.k_per_m = *cfg.k;
   // The athlete skis smoothly: the fastest line within 0.3 m of the intended one (the model
   // charges eq. 29's turn losses per node, which a carving skier does not pay).
-  const ski::ModelLine skied = ski::best_line_near(athlete, xs, ys, 0.3);
+  // Then bands narrowing to 1 cm around it (each holds the previous line): eq. 29 charges a
+  // node that turns a little past its free angle an 8% step loss that a few cm avoid, and an
+  // athlete who skis smoothly does not pay it.
+  ski::ModelLine skied = ski::best_line_near(athlete, xs, ys, 0.3);
+  for (const double band_m : {0.1, 0.03, 0.01}) {
+    if (!skied.feasible) break;
+    skied = ski::best_line_near(athlete, skied.x_m, ys, band_m);
+  }
   xs = skied.x_m;
   const std::vector<double>& t_model = skied.t_s;
   const std::vector<double>& v_in = skied.v_in_mps;

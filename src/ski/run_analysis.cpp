@@ -244,6 +244,15 @@ double median_rate(const RunTrack& run) {
 }  // namespace
 
 namespace {
+/** Where a line may cross the row at y: the gate line on a gate's row, the finish line on the
+ *  last row, else the corridor, m. */
+std::pair<double, double> legal_interval(const Course& course, double y, bool finish) {
+  if (finish) return {course.finish_x_min_m, course.finish_x_max_m};
+  for (const Gate& g : course.gates)
+    if (std::abs(g.y_m - y) < 1e-9) return {g.line_x_min_m, g.line_x_max_m};
+  return {course.corridor_x_min_m, course.corridor_x_max_m};
+}
+
 DpOptions dp_options(const Course& course) {
   DpOptions o;
   o.slope_deg = course.slope_deg;
@@ -273,11 +282,25 @@ ModelLine best_line_near(const Course& course, const std::vector<double>& x_m,
                                      : RowKind::kBetween;
     row.y_m = y_m[i];
     const double b = i == 0 ? 0.0 : band_m;  // the DP starts from one node
-    row.x_min_m = x_m[i] - b;
-    row.x_max_m = x_m[i] + b;
-    const int n = b > 0 ? kBandNodes : 1;
+    // The band keeps to what the course allows there (the gate line on a gate's row, the
+    // finish line, the corridor), as the optimiser's mesh does: a band through a pole would
+    // time a line that cuts the gate. A crossing that passes (up to kGateToleranceM inside,
+    // as the gate check counts it) is timed at the nearest legal point; one farther out (a
+    // missed gate) keeps its own band; band 0 times the line as given.
+    const auto [lo, hi] = legal_interval(course, y_m[i], i + 1 == x_m.size());
+    const bool passes = b > 0 && x_m[i] >= lo - kGateToleranceM && x_m[i] <= hi + kGateToleranceM;
+    const double x = passes ? std::clamp(x_m[i], lo, hi) : x_m[i];
+    row.x_min_m = passes ? std::max(lo, x - b) : x - b;
+    row.x_max_m = passes ? std::min(hi, x + b) : x + b;
+    const int n = b > 0 && row.x_max_m > row.x_min_m ? kBandNodes : 1;
     for (int j = 0; j < n; ++j)
-      row.x_m.push_back(n == 1 ? x_m[i] : row.x_min_m + (row.x_max_m - row.x_min_m) * j / (n - 1));
+      row.x_m.push_back(n == 1 ? x : row.x_min_m + (row.x_max_m - row.x_min_m) * j / (n - 1));
+    // The line itself is always one of the band's nodes.
+    if (n > 1) {
+      row.x_m.push_back(x);
+      std::sort(row.x_m.begin(), row.x_m.end());
+      row.x_m.erase(std::unique(row.x_m.begin(), row.x_m.end()), row.x_m.end());
+    }
     mesh.rows.push_back(row);
   }
   const DpOptions o = dp_options(course);

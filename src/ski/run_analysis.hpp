@@ -49,10 +49,12 @@ inline constexpr double kMinBandM = 0.0, kMaxBandM = 2.0;
 inline constexpr double kSparseBandM = 1.0;
 
 /** The fastest line the model finds within +-band_m of a given line (one point per row, rows
- *  ascending in y; the first point fixed): the DP on a band of kBandNodes nodes per row. A
- *  track cannot show turns finer than its noise, and eq. 29 charges per node, so the run's own
- *  line is timed as the best line the track cannot tell from it. band_m = 0 times the line
- *  itself. */
+ *  ascending in y; the first point fixed): the DP on a band of kBandNodes nodes per row (plus
+ *  the line's own point), kept to the gate line on a gate's row, the finish line and the
+ *  corridor as the optimiser's mesh is (a point up to kGateToleranceM outside is moved onto
+ *  it; one farther out, a missed gate, keeps its band). A track cannot show turns finer than
+ *  its noise, and eq. 29 charges per node, so the run's own line is timed as the best line the
+ *  track cannot tell from it. band_m = 0 times the line itself, as given. */
 ModelLine best_line_near(const Course& course, const std::vector<double>& x_m,
                          const std::vector<double>& y_m, double band_m);
 

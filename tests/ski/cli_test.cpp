@@ -102,6 +102,38 @@ TEST(SkiCli, BadInputExitsTwoAndWritesNothing) {
   }
 }
 
+// A bad run is an input error like a bad course: exit 2, the file (and line) named, no result.
+TEST(SkiCli, BadRunExitsTwoNamingTheFileAndWritesNothing) {
+  const fs::path dir = out_dir();
+  const fs::path kml = dir / "really-kml.gpx";
+  write(kml, "<?xml version=\"1.0\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\"/>\n");
+  const fs::path backward = dir / "backward.csv";
+  write(backward, "t_s,x_m,y_m\n0,0,0\n0.1,0,0.2\n0.05,0,0.4\n");
+  const fs::path huge = dir / "huge.gpx";  // sparse: one byte over the 64 MiB limit
+  fs::remove(huge);
+  write(huge, "");
+  fs::resize_file(huge, (64u << 20) + 1);
+  const fs::path out = dir / "run-must-not-exist.json";
+  fs::remove(out);
+  const std::string ski =
+      "ski embedded:gs-unsymmetric-realistic --columns 12 --rows-between 1 --no-refine --run ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {ski + kml.string(), kml.string() + ":2: this is KML"},
+      {ski + backward.string(), backward.string() + ":4: time goes backward"},
+      {ski + huge.string(), huge.string() + ": file is larger than the limit of 67108864 bytes"},
+      {ski + (dir / "absent.gpx").string(), "absent.gpx: cannot open file"},
+      {"ski embedded:gs-unsymmetric-realistic --athlete Ada",
+       "--athlete: needs at least one --run"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CliRun r = run(args + " -o " + out.string(), true);
+    EXPECT_EQ(r.rc, 2) << args;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+  fs::remove(huge);
+}
+
 // The engine names what an option means; the CLI reports the flag that set it.
 TEST(SkiCli, OptionErrorsNameTheFlag) {
   const std::vector<std::pair<std::string, std::string>> cases = {

@@ -228,6 +228,93 @@ TEST(Runs, PoleOnTheWrongSideIsAMissedGateAndTheComparisonGoesOn) {
   EXPECT_NEAR(*run.model_time_s, t.back(), 0.05);
 }
 
+/** The optimal line widened by `widen` (x scaled about the fall line through the start, so
+ *  every gate is passed farther out on its passing side), timed here from rest by chaining the
+ *  closed-form segments with no turn loss: the fixture's penalty lets a node turn up to 60 deg
+ *  freely, which every node of this line does (asserted). Independent of the DP and of the run
+ *  analysis, which re-time lines with simulate_line. */
+std::vector<model::SkiNode> widened_line(const Course& c, const std::vector<model::SkiNode>& opt,
+                                         double widen) {
+  std::vector<model::SkiNode> line;
+  for (const auto& n : opt) line.push_back({n.x * widen, n.y, 0, 0, 0, 0, 0});
+  const double g_sin = c.skier.g_mps2 * std::sin(c.slope_deg * M_PI / 180);
+  const double g_mu = c.skier.g_mps2 * c.skier.mu * std::cos(c.slope_deg * M_PI / 180);
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    auto& a = line[i];
+    auto& b = line[i + 1];
+    const double dx = b.x - a.x, dy = b.y - a.y, l = std::hypot(dx, dy);
+    if (i > 0) {
+      const double px = a.x - line[i - 1].x, py = a.y - line[i - 1].y;
+      EXPECT_GT((px * dx + py * dy) / (std::hypot(px, py) * l), c.penalty.upper) << "node " << i;
+    }
+    const SegmentResult r = simulate_closed(l, g_sin * dy / l - g_mu, c.skier.k_per_m, a.v_mps);
+    EXPECT_TRUE(r.feasible);
+    b.t_s = a.t_s + r.t_s;
+    b.v_in_mps = b.v_mps = r.v1_mps;
+  }
+  return line;
+}
+
+// The oracle: a run whose true split is known. The athlete skis a wider line than the
+// optimal one (its time lost to the line is that line's own time minus the optimal line's,
+// computed independently) 3% slower than the model skis it (time lost to the skiing: 3% of that
+// line's time), recorded at 10 Hz. The split has one known bias, bounded here: the +-0.25 s
+// smoothing rounds the sharp corners the model's polyline has at the gates (by up to 0.24 m on
+// this line; a skier's real path has no corners), a slightly shorter line for the model, so up
+// to 0.08 s (noise-free) or 0.12 s (0.1 m noise) moves from the line to the skiing, never back.
+TEST(Runs, WiderLineSkiedSlowerSplitsIntoTheKnownLineAndSkiingLosses) {
+  const auto& f = fixture();
+  const auto line = widened_line(f.course, f.result.line, 1.25);
+  const double t_line = line.back().t_s, t_opt = *f.result.time_s;
+  // The engine's re-timing of the same line agrees with the independent one.
+  std::vector<double> xs, ys;
+  for (const auto& n : line) xs.push_back(n.x), ys.push_back(n.y);
+  EXPECT_NEAR(time_line(f.course, xs, ys, nullptr).back(), t_line, 1e-9);
+  const double lost_to_line = t_line - t_opt, lost_to_skiing = 0.03 * t_line;
+  ASSERT_GT(lost_to_line, 0.15);  // both parts large against the tolerances below
+  ASSERT_GT(lost_to_skiing, 0.3);
+  constexpr double kCornerBiasS = 0.13;
+  for (const double noise_m : {0.0, 0.1}) {
+    SCOPED_TRACE("noise " + std::to_string(noise_m) + " m");
+    const model::SkiRun run =
+        analyse_run(f.course, f.result, sample(f.course, line, 10, 0, t_line, 1.03, noise_m, 11));
+    EXPECT_TRUE(run.missed_gates.empty());
+    EXPECT_NEAR(run.time_s, 1.03 * t_line, 0.05);
+    ASSERT_TRUE(run.line_s && run.execution_s);
+    EXPECT_GT(*run.line_s, lost_to_line - kCornerBiasS);
+    EXPECT_LT(*run.line_s, lost_to_line + 0.02);
+    EXPECT_GT(*run.execution_s, lost_to_skiing - 0.02);
+    EXPECT_LT(*run.execution_s, lost_to_skiing + kCornerBiasS);
+    for (const auto& g : run.gates) {
+      std::size_t k = 0;
+      while (std::abs(line[k].y - f.course.gates[static_cast<std::size_t>(g.gate - 1)].y_m) > 1e-9)
+        ++k;
+      EXPECT_NEAR(g.t_s, 1.03 * line[k].t_s, 0.05) << "gate " << g.gate;
+    }
+  }
+  // Skied exactly as the model skis it: the loss is the line's (less the corner bias).
+  const model::SkiRun exact = analyse_run(f.course, f.result, sample(f.course, line, 10));
+  EXPECT_GT(*exact.line_s, lost_to_line - kCornerBiasS);
+  EXPECT_LT(*exact.line_s, lost_to_line + 0.02);
+  EXPECT_GT(*exact.execution_s, -0.02);
+  EXPECT_LT(*exact.execution_s, kCornerBiasS);
+}
+
+// The re-timed line keeps to the gate lines, as the optimiser's mesh does: the band around a
+// noisy run's line must not let the model cut inside a pole and "beat" the optimal line.
+TEST(Runs, ReTimedLineNeverCutsInsideAPole) {
+  const auto& f = fixture();
+  for (const unsigned seed : {3u, 4u, 5u}) {
+    const model::SkiRun run =
+        analyse_run(f.course, f.result, sample(f.course, f.result.line, 10, 0, 0, 1, 0.3, seed));
+    ASSERT_TRUE(run.line_s);
+    EXPECT_TRUE(run.missed_gates.empty()) << "seed " << seed;
+    EXPECT_GT(run.line_band_m, 0.3) << "seed " << seed;  // the band reaches past the poles
+    EXPECT_GT(*run.line_s, -0.02) << "seed " << seed;
+    EXPECT_LT(*run.line_s, 0.1) << "seed " << seed;
+  }
+}
+
 TEST(Runs, GpxSegmentsAndCsvGiveTheSameRun) {
   const auto& f = fixture();
   const RunTrack base = sample(f.course, f.result.line, 10);
