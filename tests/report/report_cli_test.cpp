@@ -40,6 +40,30 @@ TEST(ReportCommand, SolvesACourseOnTheFly) {
   EXPECT_FALSE(fs::exists(dir / "plates/1-ski-convergence.png")) << "default options: no sequence";
 }
 
+TEST(ReportCommand, RunsAgainstACourseSolvedOnTheFly) {
+  const fs::path dir = kOut / "cli-runs";
+  fs::remove_all(dir);
+  const fs::path examples = fs::path(OPTILINE_SOURCE_DIR) / "examples";
+  const auto r = run(q(kBin) + " report embedded:gs-unsymmetric-realistic.json --run " +
+                     q((examples / "gs-unsymmetric-realistic-run-ada.gpx").string()) + " --run " +
+                     q((examples / "gs-unsymmetric-realistic-run-cleo.csv").string()) +
+                     " --athlete Ada --athlete Cleo --no-timings -o " + q(dir.string()));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  for (const char* plate : {"runs-course", "runs-delta", "runs-speed", "runs-loss"})
+    EXPECT_TRUE(fs::exists(dir / "plates" / ("1-ski-" + std::string(plate) + ".png"))) << plate;
+  const std::string html = optiline::core::read_file(dir / "report.html", 64u << 20);
+  for (const char* text : {"Ideal run from the best sectors", "Ada · run 1", "Cleo · run 1",
+                           "<strong>missed</strong>"})
+    EXPECT_NE(html.find(text), std::string::npos) << text;
+  // Runs need a course to be compared with: a saved result alone is an input error.
+  const auto e = run(q(kBin) + " report " + q((kData / "ski-gs-unsymmetric.json").string()) +
+                     " --run " + q((examples / "gs-unsymmetric-realistic-run-cleo.csv").string()) +
+                     " -o " + q((dir / "no").string()));
+  EXPECT_EQ(e.rc, 2) << e.out;
+  EXPECT_NE(e.out.find("--run: needs a course input"), std::string::npos) << e.out;
+  EXPECT_FALSE(fs::exists(dir / "no" / "report.html"));
+}
+
 TEST(ReportCommand, BadInputsExitTwoAndNameTheFile) {
   const fs::path bad = kOut / "bad.json";
   optiline::core::write_file_atomic(bad, "{\"format\": \"optiline-ski-result/1\",\n  nope }");

@@ -315,6 +315,83 @@ TEST(Runs, ReTimedLineNeverCutsInsideAPole) {
   }
 }
 
+// Apex, radius, pole distance, speed and path length against a path known in closed form: the
+// run follows x = A cos(pi (y - 20 - d) / 20) at 10 m/s down the fall line, so each turn's apex
+// lies d below its gate with radius 1 / (A (pi / 20)^2), and every quantity is computed here
+// from the formula, not from the analysis' polyline.
+TEST(Runs, ApexRadiusAndPathOfAKnownCurve) {
+  constexpr double kA = 4, kD = 2, kK = M_PI / 20, kVy = 10;
+  const Course c = course_from(R"("name": "cosine", "slope_deg": 15,
+    "corridor": {"x_min": -15, "x_max": 15}, "start": {"x": 0, "y": 0},
+    "gates": [{"x": 3, "y": 20, "pass": "right", "width": 8}, {"x": -3, "y": 40, "pass": "left", "width": 8},
+              {"x": 3, "y": 60, "pass": "right", "width": 8}, {"x": -3, "y": 80, "pass": "left", "width": 8}],
+    "finish": {"x_min": -8, "x_max": 8, "y": 100}, "skier": {"mu": 0.05, "k": 0.003},
+    "mesh": {"columns": 17, "rows_between": 3})");
+  SolveOptions o;
+  o.backend = "serial";
+  o.progress = false;
+  const model::SkiResult opt = solve_course(c, o);
+  ASSERT_TRUE(opt.time_s);
+  auto x_of = [&](double y) { return kA * std::cos(kK * (y - 20 - kD)); };
+  auto slope_of = [&](double y) { return -kA * kK * std::sin(kK * (y - 20 - kD)); };
+  RunTrack run;
+  run.source = "cosine.csv";
+  run.name = "cosine";
+  for (int i = -20; i <= 240; ++i) {  // 20 Hz from y = -10 m to y = 120 m
+    const double t = i / 20.0, y = kVy * t;
+    run.fixes.push_back({t + 1, x_of(y), y, i + 30});
+  }
+  // Arc length of the curve from y0 to y1 by Simpson's rule, and the y at arc length s from
+  // y0 (bisection).
+  auto arc = [&](double y0, double y1) {
+    constexpr int kN = 2000;
+    double sum = 0;
+    for (int n = 0; n <= kN; ++n) {
+      const double y = y0 + (y1 - y0) * n / kN;
+      sum += (n == 0 || n == kN ? 1 : n % 2 ? 4 : 2) * std::hypot(1.0, slope_of(y));
+    }
+    return sum * (y1 - y0) / (3 * kN);
+  };
+  auto y_at_arc = [&](double y0, double s) {
+    double lo = y0 - std::abs(s) - 1, hi = y0 + std::abs(s) + 1;
+    for (int n = 0; n < 60; ++n) {
+      const double mid = 0.5 * (lo + hi);
+      (arc(y0, mid) < s ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const model::SkiRun r = analyse_run(c, opt, run);
+  EXPECT_NEAR(r.time_s, 100 / kVy, 0.01);
+  ASSERT_EQ(r.gates.size(), 4u);
+  for (const auto& g : r.gates) {
+    SCOPED_TRACE("gate " + std::to_string(g.gate));
+    const double gy = 20.0 * g.gate, pole = g.gate % 2 ? 3.0 : -3.0;
+    EXPECT_TRUE(g.passed);
+    EXPECT_NEAR(g.t_s, gy / kVy, 0.01);
+    EXPECT_NEAR(g.pole_distance_m, std::abs(x_of(gy) - pole), 0.02);
+    // Speed as documented: the path length in the second around the crossing.
+    EXPECT_NEAR(g.speed_mps, arc(gy - kVy / 2, gy + kVy / 2), 0.02);
+    ASSERT_TRUE(g.apex_offset_m && g.apex_radius_m);
+    EXPECT_NEAR(*g.apex_offset_m, kD, 0.15);
+    // Radius as documented: the circle through the curve's points 3 m of arc either side of
+    // the apex (4% above the osculating circle's 1 / (A k^2) = 10.13 m on this curve).
+    const double ya = gy + kD, y0 = y_at_arc(ya, -3), y1 = y_at_arc(ya, 3);
+    const double ax = x_of(y0), bx = x_of(ya), cx = x_of(y1);
+    const double area2 = std::abs((bx - ax) * (y1 - y0) - (ya - y0) * (cx - ax));
+    const double menger = std::hypot(bx - ax, ya - y0) * std::hypot(cx - bx, y1 - ya) *
+                          std::hypot(cx - ax, y1 - y0) / (2 * area2);
+    EXPECT_NEAR(*g.apex_radius_m, menger, 0.05);
+    EXPECT_NEAR(*g.apex_radius_m, 1 / (kA * kK * kK), 0.05 / (kA * kK * kK));
+  }
+  // Path length per sector.
+  ASSERT_EQ(r.sectors.size(), 5u);
+  for (const auto& s : r.sectors) {
+    const double y0 = 20.0 * (s.sector - 1), y1 = 20.0 * s.sector;
+    EXPECT_NEAR(s.path_length_m, arc(y0, y1), 0.02) << "sector " << s.sector;
+  }
+  EXPECT_NEAR(r.path_length_m, arc(0, 100), 0.05);
+}
+
 TEST(Runs, GpxSegmentsAndCsvGiveTheSameRun) {
   const auto& f = fixture();
   const RunTrack base = sample(f.course, f.result.line, 10);
