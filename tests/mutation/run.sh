@@ -41,12 +41,14 @@ selected() {
   return 1
 }
 
-# The scratch copy keeps its build folder between runs (the first run builds everything, later
-# ones only what changed): files are copied with their modification times.
+# The scratch copy keeps its build folder between runs (with ccache, later runs rebuild quickly).
+# Every file is written with the current time (tar --touch): copying the tree's own modification
+# times let objects built from another version of a file, later than that time, count as up to
+# date (a stale scorer.cpp.o once left claim.cpp's references to it undefined).
 echo "mutation: copying the tree to $scratch" >&2
 mkdir -p "$scratch"
 find "$scratch" -mindepth 1 -maxdepth 1 ! -name build -exec rm -rf {} +
-git ls-files -co --exclude-standard -z | tar --null -T - -cf - | tar -xf - -C "$scratch"
+git ls-files -co --exclude-standard -z | tar --null -T - -cf - | tar -xf - -C "$scratch" --touch
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 cmake -S "$scratch" -B "$scratch/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
@@ -84,8 +86,10 @@ for m in "${mutations[@]}"; do
       result="SURVIVED"
       status=1
     else
-      failed=$(grep -cE '\*\*\*Failed|\(Failed\)|\*\*\*Exception|Timeout' "$scratch/$id.test.log")
-      first=$(grep -m1 -oE '[0-9]+ - [^ ]+ \(Failed\)' "$scratch/$id.test.log" | sed 's/^[0-9]* - //; s/ (Failed)//')
+      # ctest's closing list names each failed test once: "  18 - NAME [# GetParam() ...] (Failed)"
+      list=$(grep -E '^\s+[0-9]+ - .+ \([A-Za-z ]+\)$' "$scratch/$id.test.log")
+      failed=$(grep -c . <<<"$list")
+      first=$(head -1 <<<"$list" | sed -E 's/^\s*[0-9]+ - //; s/ .*//')
       result="killed ($failed failing, e.g. $first)"
     fi
   fi
