@@ -236,6 +236,19 @@ inline realv turn_factor(realv c, real upper, real lower, int power_int, real po
   return select(r, (realv)(1.0), MASK(c >= upper));
 }
 
+// Speed leaving node B under the radius turn model (src/ski/turn_model.hpp, RadiusRule, whose
+// operations these are one by one): s the sine of the turn, chord2 = |AC|^2; carved when the
+// Menger radius |AC| / (2|s|) >= R_min (s^2 q <= chord2, q = 4 R_min^2); the speed is capped at
+// sqrt(a R) with a = a_carved (+inf without a lateral limit) or a_skid (0: the skier stops).
+inline realv radius_entry(realv cv, realv s, realv chord2, real q, real a_carved, real a_skid) {
+  const maskv carved = MASK(s * s * q <= chord2);
+  const realv den = R(2.0) * fabs(s);
+  const realv radius = select((realv)INFINITY, sqrt(chord2) / den, MASK(den > R(0.0)));
+  const realv a = select((realv)a_skid, (realv)a_carved, carved);
+  const realv cap = sqrt(a * radius);
+  return select(cap, cv, MASK(cv < cap));
+}
+
 // One DP row (paper Algorithm 4): edge (i, j) from node i of row r to node j of row r+1 takes
 // the best of the predecessor edges (k, i) from row r-1 (first_row: from rest at the start).
 // Global size (stride_next / VW, >= n_cur). Rows of x are padded to a multiple of VW.
@@ -255,12 +268,15 @@ __kernel void ski_dp_row(
     __global real* restrict uy_out, __global int* restrict back, const int back_off,
     __global uint* restrict sims, const int sims_off, const int first_row, const int no_elimination,
     const real g_sin_alpha, const real g_mu_cos_alpha, const real k_drag, const real carry,
-    const real upper, const real lower, const int power_int, const real power) {
+    const real upper, const real lower, const int power_int, const real power,
+    const int turn_radius, const int off_prev, const real y_prev, const real radius_q,
+    const real a_carved, const real a_skid) {
   const int j0 = get_global_id(0) * VW;
   const int i = get_global_id(1);
   if (i >= n_cur) return;  // padding of the i range (no barrier below, so this is allowed)
   const real xi = x[off_cur + i];
-  const realv dx = LOADV(x + off_next + j0) - xi;
+  const realv xc = LOADV(x + off_next + j0);
+  const realv dx = xc - xi;
   const real dy = y_next - y_cur;
   const realv l = sqrt(dx * dx + dy * dy);
   const realv ux = dx / l, uy = dy / l;
@@ -279,14 +295,23 @@ __kernel void ski_dp_row(
     best_k = select(best_k, (maskv)0, ok);
   } else {
     segment_prepare_rest(&s);
+    const real day = y_next - y_prev;
+    const real day2 = day * day;
     for (int k = 0; k < n_prev; ++k) {
       const int p = k * stride_cur + i;
       const real tk = t_prev[p];
       if (!(tk < INFINITY)) continue;
-      realv f = (realv)(1.0);
-      if (!no_elimination)
-        f = turn_factor(ux_prev[p] * ux + uy_prev[p] * uy, upper, lower, power_int, power);
-      const realv v0 = cv_prev[p] * f;
+      realv v0;
+      if (turn_radius && !no_elimination) {
+        const realv dax = xc - x[off_prev + k];
+        v0 = radius_entry((realv)cv_prev[p], ux_prev[p] * uy - uy_prev[p] * ux,
+                          dax * dax + day2, radius_q, a_carved, a_skid);
+      } else {
+        realv f = (realv)(1.0);
+        if (!no_elimination)
+          f = turn_factor(ux_prev[p] * ux + uy_prev[p] * uy, upper, lower, power_int, power);
+        v0 = cv_prev[p] * f;
+      }
       realv v1;
       const realv t = segment_time_dp(&s, v0, &v1);
       ++evaluated;

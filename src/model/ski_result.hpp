@@ -76,14 +76,19 @@ struct SkiCourseEcho {
   double g = 9.81;                                          ///< gravity, m/s^2
   double carry = 1;  ///< speed factor kept across a node (paper eq. 27)
   double penalty_upper = 0.98, penalty_lower = 0.5, penalty_power = 4;  ///< paper eq. 29
-  double clearance = 0;            ///< m between pole and the first gate-line node
-  std::optional<SkiGeoFrame> geo;  ///< where the course lies on the earth (absent: not placed)
+  double clearance = 0;                ///< m between pole and the first gate-line node
+  std::optional<SkiGeoFrame> geo;      ///< where the course lies on the earth (absent: not placed)
+  std::string turn_model = "penalty";  ///< penalty (eq. 29) | radius (minimum carving radius)
+  double min_radius_m = 0;             ///< radius model: smallest carved radius, m
+  double max_lateral_g = 0;            ///< radius model: lateral acceleration limit, g (0: none)
+  double skid_lateral_g = 0;  ///< radius model: what a tighter turn holds, g (0: the skier stops)
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiCourseEcho, name, source, slope_deg,
                                                 corridor_x_min, corridor_x_max, start_x, start_y,
                                                 gates, finish_x_min, finish_x_max, finish_y, mu, k,
                                                 g, carry, penalty_upper, penalty_lower,
-                                                penalty_power, clearance, geo)
+                                                penalty_power, clearance, geo, turn_model,
+                                                min_radius_m, max_lateral_g, skid_lateral_g)
 
 /** One mesh row: `nodes` points evenly spaced over [x_min, x_max] at `y` (ends included). */
 struct SkiMeshRow {
@@ -142,10 +147,14 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiPass, kind, nodes_per_row, ba
 
 /** How converged the answer is: successive band refinement and the polish (SKI.md section 9). */
 struct SkiRefinement {
-  bool enabled = false;    ///< band refinement ran after the coarse mesh
-  bool polish = false;     ///< the continuous polish ran after the discrete search
-  int max_passes = 0;      ///< band-pass limit
-  double tolerance = 0;    ///< relative time change of a band pass at which refinement stops
+  bool enabled = false;  ///< band refinement ran after the coarse mesh
+  bool polish = false;   ///< the continuous polish ran after the discrete search
+  int max_passes = 0;    ///< band-pass limit
+  double tolerance = 0;  ///< relative time change of a band pass at which refinement stops
+  /** Rows between key rows of the discrete search (coarse and band passes): the mesh's, or fewer
+   *  for the radius model, whose line then goes onto the mesh's rows (pass "rows") and is
+   *  polished there. */
+  int search_rows_between = 0;
   bool converged = false;  ///< the last band pass changed the time by <= tolerance (relative)
   /** Estimated further fall of the discrete search's time had the band passes gone on (the
    *  geometric tail of the last two passes' changes), s; absent when fewer than two band passes
@@ -154,7 +163,8 @@ struct SkiRefinement {
   std::vector<SkiPass> passes;  ///< coarse, band passes, polish, in order
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRefinement, enabled, polish, max_passes,
-                                                tolerance, converged, error_estimate_s, passes)
+                                                tolerance, search_rows_between, converged,
+                                                error_estimate_s, passes)
 
 /** The carved-turn check at one gate (SKI.md section 8): the line's tightest discrete (Menger)
  *  radius around the gate against the ski's carving radius. */

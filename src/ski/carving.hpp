@@ -9,13 +9,9 @@
 
 #include "model/ski_result.hpp"
 #include "ski/mesh.hpp"
+#include "ski/turn_model.hpp"
 
 namespace optiline::ski {
-
-/** Sidecut radius of a giant-slalom ski at the FIS minimum, m. */
-constexpr double kFisGsSidecutRadiusM = 30;
-/** Largest edge angle assumed for the check, degrees (R_carve = 30 m * cos 60 deg = 15 m). */
-constexpr double kCheckEdgeAngleDeg = 60;
 
 /** Menger curvature of the polyline's corner at B (1/m; 0 when A, B, C are collinear). */
 double menger_curvature(double ax, double ay, double bx, double by, double cx, double cy) noexcept;
@@ -24,6 +20,6 @@ double menger_curvature(double ax, double ay, double bx, double by, double cx, d
  *  nodes whose row is nearer that gate's row than any other key row. */
 model::SkiCarving check_carving(const Mesh& mesh, const std::vector<model::SkiNode>& line,
                                 double sidecut_radius_m = kFisGsSidecutRadiusM,
-                                double edge_angle_deg = kCheckEdgeAngleDeg);
+                                double edge_angle_deg = kCarveEdgeAngleDeg);
 
 }  // namespace optiline::ski

@@ -242,6 +242,35 @@ std::optional<GeoFrame> place_surveyed(json& doc, const std::string& source) {
   return fit.frame;
 }
 
+/** "turn": {"model": "penalty"} (eq. 29 with the "penalty" object) or {"model": "radius",
+ *  "min_radius_m", "max_lateral_g", "skid_lateral_g"} (turn_model.hpp). */
+void parse_turn(const ObjectReader& r, TurnModel& t) {
+  r.only({"model", "min_radius_m", "max_lateral_g", "skid_lateral_g"});
+  r.required("model");
+  const std::string name = r.string("model", "");
+  const auto kind = parse_turn_model(name);
+  if (!kind) r.fail(r.at("model"), "expected \"penalty\" or \"radius\", got \"" + name + "\"");
+  t.kind = *kind;
+  if (t.kind == TurnModelKind::kPenalty) {
+    r.only({"model"});  // eq. 29 takes its parameters from "penalty"
+    return;
+  }
+  t.min_radius_m = r.number("min_radius_m", t.min_radius_m);
+  if (!(t.min_radius_m > 0 && t.min_radius_m <= 1000))
+    r.fail(r.at("min_radius_m"),
+           "minimum radius must be in (0, 1000] m, got " + fmt(t.min_radius_m));
+  t.max_lateral_g = r.number("max_lateral_g", t.max_lateral_g);
+  if (!(t.max_lateral_g >= 0 && t.max_lateral_g <= 20))
+    r.fail(
+        r.at("max_lateral_g"),
+        "lateral acceleration limit must be in [0, 20] g (0: none), got " + fmt(t.max_lateral_g));
+  t.skid_lateral_g = r.number("skid_lateral_g", t.skid_lateral_g);
+  if (!(t.skid_lateral_g >= 0 && t.skid_lateral_g <= 20))
+    r.fail(r.at("skid_lateral_g"),
+           "skid lateral acceleration must be in [0, 20] g (0: the skier stops), got " +
+               fmt(t.skid_lateral_g));
+}
+
 }  // namespace
 
 std::string_view gate_pass_name(GatePass pass) {
@@ -296,7 +325,7 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
   const std::optional<GeoFrame> surveyed = place_surveyed(doc, source_name);
   ObjectReader top(source_name, doc, "");
   top.only({"format", "name", "description", "slope_deg", "corridor", "start", "gates", "finish",
-            "skier", "penalty", "mesh", "clearance", "model", "geo"});
+            "skier", "penalty", "turn", "mesh", "clearance", "model", "geo"});
   Course c;
   c.source = source_name;
   c.geo = surveyed;
@@ -364,6 +393,7 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
   if (top.has("skier")) parse_skier(ObjectReader(source_name, top.raw("skier"), "/skier"), c.skier);
   if (top.has("penalty"))
     parse_penalty(ObjectReader(source_name, top.raw("penalty"), "/penalty"), c.penalty);
+  if (top.has("turn")) parse_turn(ObjectReader(source_name, top.raw("turn"), "/turn"), c.turn);
   if (top.has("mesh")) {
     ObjectReader r(source_name, top.raw("mesh"), "/mesh");
     r.only({"columns", "rows_between"});

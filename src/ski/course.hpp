@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "ski/turn_model.hpp"
+
 namespace optiline::ski {
 
 /** How the line passes a gate's turning pole. */
@@ -29,6 +31,9 @@ std::string_view segment_model_name(SegmentModelKind kind);
 
 /** Parses "closed" | "numeric"; nullopt otherwise. */
 std::optional<SegmentModelKind> parse_segment_model(std::string_view name);
+
+/** Parses "penalty" | "radius"; nullopt otherwise. */
+std::optional<TurnModelKind> parse_turn_model(std::string_view name);
 
 /** One gate: the turning pole, the passing side and the gate line the mesh spans. */
 struct Gate {
@@ -79,6 +84,7 @@ struct Course {
   double finish_x_min_m = 0, finish_x_max_m = 0, finish_y_m = 0;
   Skier skier;
   TurnPenalty penalty;
+  TurnModel turn;          ///< "turn": penalty (eq. 29 with `penalty`, the default) or radius
   int columns = 64;        ///< nodes per gate / between / finish row (>= 2)
   int rows_between = 3;    ///< rows inserted between consecutive key rows (>= 0)
   double clearance_m = 0;  ///< gap between a pole and the first node of its gate line, m

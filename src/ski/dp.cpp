@@ -104,6 +104,32 @@ template <int kP>
   }
 }
 
+/** The template power that selects the radius rule (turn_model.hpp) instead of eq. 29. */
+constexpr int kRadiusP = -2;
+
+/** What the radius rule needs of an edge (r, i, j) beyond its predecessors' values: the x of
+ *  every predecessor's start node k (row r-1), the x of node j and (y(r+1) - y(r-1))^2. */
+struct RadiusRow {
+  const double* xa = nullptr;
+  double xc = 0, day2 = 0;
+  RadiusRule rule;
+};
+
+/** Speed v0 entering edge (i, j) from predecessor k: eq. 29 as (carry * V) * f, or the radius
+ *  rule; the same value in every loop below. `xak` is read only by the radius rule. */
+template <int kP>
+[[gnu::always_inline]] inline double entry_v0(double cvk, double upxk, double upyk, double xak,
+                                              double ux, double uy, const RadiusRow& rr,
+                                              double upper, double lower,
+                                              const TurnPenalty& pen) noexcept {
+  if constexpr (kP == kRadiusP) {
+    const double dax = rr.xc - xak;
+    return rr.rule.entry_speed(cvk, upxk * uy - upyk * ux, dax * dax + rr.day2);
+  } else {
+    return cvk * factor_select<kP>(upxk * ux + upyk * uy, upper, lower, pen);
+  }
+}
+
 /** Scratch space of the predecessor loop: candidate time and exit speed per predecessor. */
 struct Scratch {
   std::vector<double> cand, v1, z;
@@ -139,7 +165,7 @@ template <int kP>
                                                 const double* __restrict upx,
                                                 const double* __restrict upy, double ux, double uy,
                                                 const ClosedSegment& cs, const TurnPenalty& pen,
-                                                Scratch& sc) noexcept {
+                                                const RadiusRow& rr, Scratch& sc) noexcept {
   double* __restrict cand = sc.cand.data();
   double* __restrict v1s = sc.v1.data();
   double* __restrict zs = sc.z.data();
@@ -148,8 +174,8 @@ template <int kP>
   if (cs.k_per_m > 0 && cs.a_mps2 > 0) {
     const double vt = cs.vt_mps, kvt = cs.k_per_m * cs.vt_mps;
     for (int k = 0; k < np; ++k) {
-      const double f = factor_select<kP>(upx[k] * ux + upy[k] * uy, upper, lower, pen);
-      const double v0 = cv[k] * f;
+      const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], kP == kRadiusP ? rr.xa[k] : 0.0, ux, uy,
+                                     rr, upper, lower, pen);
       const double w1 = v0 * v0 * e + a_l2;
       const bool ok = (w1 > 0) & (tp[k] < kInf);
       const double v1 = std::sqrt(ok ? w1 : 1.0);
@@ -163,8 +189,9 @@ template <int kP>
     }
     for (int k = 0; k < np; ++k) {
       if (zs[k] >= 0.5) {
-        const double f = factor_select<kP>(upx[k] * ux + upy[k] * uy, upper, lower, pen);
-        const SegmentResult r = closed_evaluate(cs, cv[k] * f);
+        const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], kP == kRadiusP ? rr.xa[k] : 0.0, ux,
+                                       uy, rr, upper, lower, pen);
+        const SegmentResult r = closed_evaluate(cs, v0);
         cand[k] = tp[k] + r.t_s;
       }
     }
@@ -173,8 +200,8 @@ template <int kP>
   if (cs.k_per_m <= 0) {
     const bool a_pos = cs.a_mps2 > 0;
     for (int k = 0; k < np; ++k) {
-      const double f = factor_select<kP>(upx[k] * ux + upy[k] * uy, upper, lower, pen);
-      const double v0 = cv[k] * f;
+      const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], kP == kRadiusP ? rr.xa[k] : 0.0, ux, uy,
+                                     rr, upper, lower, pen);
       const double w1 = v0 * v0 * e + a_l2;
       const bool ok = (w1 > 0) & ((v0 > 0) | a_pos) & (tp[k] < kInf);
       const double v1 = std::sqrt(ok ? w1 : 1.0);
@@ -187,8 +214,9 @@ template <int kP>
   for (int k = 0; k < np; ++k) {
     cand[k] = kInf;
     if (!(tp[k] < kInf)) continue;
-    const double f = factor_select<kP>(upx[k] * ux + upy[k] * uy, upper, lower, pen);
-    const SegmentResult r = closed_evaluate(cs, cv[k] * f);
+    const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], kP == kRadiusP ? rr.xa[k] : 0.0, ux, uy,
+                                   rr, upper, lower, pen);
+    const SegmentResult r = closed_evaluate(cs, v0);
     if (!r.feasible) continue;
     cand[k] = tp[k] + r.t_s;
     v1s[k] = r.v1_mps;
@@ -201,15 +229,15 @@ template <int kP>
 template <int kP>
 Best relax_model(int np, const double* tp, const double* cv, const double* upx, const double* upy,
                  double ux, double uy, double l, double a, double k_per_m, const SegmentModel& m,
-                 const TurnPenalty& pen) {
+                 const TurnPenalty& pen, const RadiusRow& rr) {
   Best b;
   SegmentResult rest;
   bool have_rest = false;
   for (int k = 0; k < np; ++k) {
     const double t_pred = tp[k];
     if (!(t_pred < kInf)) continue;
-    const double f = factor<kP>(upx[k] * ux + upy[k] * uy, pen);
-    const double v0 = cv[k] * f;
+    const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], kP == kRadiusP ? rr.xa[k] : 0.0, ux, uy,
+                                   rr, pen.upper, pen.lower, pen);
     SegmentResult r;
     if (v0 == 0) {
       if (!have_rest) {
@@ -258,6 +286,8 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
   EdgeRow prev_geom, geom;
   std::vector<double> cv;
   Scratch scratch;
+  RadiusRow rr;
+  rr.rule = RadiusRule::make(opt.turn, opt.skier.g_mps2);
   DpSolution sol;
   auto simulate_one = [&](double l, double a, double v0) {
     return closed ? closed_evaluate(ClosedSegment::make(l, a, ph.k_per_m), v0)
@@ -283,6 +313,10 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
       }
     } else {
       const int np = prev_geom.n_from;
+      const auto eu = static_cast<std::size_t>(e);
+      const double day = mesh.rows[eu + 1].y_m - mesh.rows[eu - 1].y_m;
+      rr.xa = mesh.rows[eu - 1].x_m.data();
+      rr.day2 = day * day;
       cv.resize(static_cast<std::size_t>(np));
       scratch.resize(static_cast<std::size_t>(np));
       for (int i = 0; i < nf; ++i) {
@@ -298,14 +332,15 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
           const std::size_t idx = static_cast<std::size_t>(j) * nf + i;
           const double ux = geom.ux[idx], uy = geom.uy[idx], l = geom.l[idx];
           const double a = ph.acceleration(uy);
+          rr.xc = mesh.rows[eu + 1].x_m[static_cast<std::size_t>(j)];
           Best b;
           if (closed) {
             const ClosedSegment cs = ClosedSegment::make(l, a, ph.k_per_m);
-            b = relax_closed<kP>(np, tp, cv.data(), upx, upy, ux, uy, cs, opt.penalty, scratch);
+            b = relax_closed<kP>(np, tp, cv.data(), upx, upy, ux, uy, cs, opt.penalty, rr, scratch);
             b.sims = finite_preds;
           } else {
             b = relax_model<kP>(np, tp, cv.data(), upx, upy, ux, uy, l, a, ph.k_per_m, *model,
-                                opt.penalty);
+                                opt.penalty, rr);
           }
           sol.simulations += b.sims;
           t_cur[idx] = b.t;
@@ -367,6 +402,8 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
   const int edge_rows = rows - 1;
   const bool closed = opt.model == SegmentModelKind::kClosed;
   DpSolution sol;
+  const RadiusRule rule = RadiusRule::make(opt.turn, opt.skier.g_mps2);
+  const bool radius = opt.turn.kind == TurnModelKind::kRadius && !opt.no_elimination;
   // labels[e][edge index j * n_from + i]
   std::vector<std::vector<std::vector<Label>>> labels(static_cast<std::size_t>(edge_rows));
   EdgeRow prev_geom, geom;
@@ -398,9 +435,20 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
             const std::size_t pidx = static_cast<std::size_t>(i) * np + k;
             const auto& pl = prev[pidx];
             if (pl.empty()) continue;
-            const double c = prev_geom.ux[pidx] * ux + prev_geom.uy[pidx] * uy;
-            const double f = turn_factor(opt.penalty, opt.no_elimination, c);
-            if (f == 0) {
+            // v0 = min((carry * V) * f, cap): eq. 29 has cap = +inf, the radius rule f = 1.
+            double f = 1, cap = kInf;
+            if (radius) {
+              const MeshRow& ra = mesh.rows[static_cast<std::size_t>(e - 1)];
+              cap = rule.entry_speed(
+                  kInf, prev_geom.ux[pidx], prev_geom.uy[pidx], ux, uy,
+                  ra.x_m[static_cast<std::size_t>(k)], ra.y_m,
+                  mesh.rows[static_cast<std::size_t>(e + 1)].x_m[static_cast<std::size_t>(j)],
+                  mesh.rows[static_cast<std::size_t>(e + 1)].y_m);
+            } else {
+              const double c = prev_geom.ux[pidx] * ux + prev_geom.uy[pidx] * uy;
+              f = turn_factor(opt.penalty, opt.no_elimination, c);
+            }
+            if (f == 0 || cap == 0) {
               // All of this edge's labels enter at rest: only the fastest can matter.
               const SegmentResult r = sim(0.0);
               if (r.feasible)
@@ -408,7 +456,8 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
               continue;
             }
             for (std::size_t q = 0; q < pl.size(); ++q) {
-              const SegmentResult r = sim(ph.carry * pl[q].v * f);
+              const double cv = ph.carry * pl[q].v * f;
+              const SegmentResult r = sim(cv < cap ? cv : cap);
               if (r.feasible) {
                 buffer.push_back({pl[q].t + r.t_s, r.v1_mps, static_cast<std::uint16_t>(k),
                                   static_cast<std::uint32_t>(q)});
@@ -493,7 +542,7 @@ namespace {
 /** One segment of a path, from row e to e + 1, entering in state `s` (updated to the state at
  *  row e + 1): the DP's operations, in the same order as its predecessor loop. `v0_out` is the
  *  speed leaving row e after the turn factor. */
-inline SegmentResult path_step(const SkierPhysics& ph, const DpOptions& opt,
+inline SegmentResult path_step(const SkierPhysics& ph, const RadiusRule& rule, const DpOptions& opt,
                                const TurnFactorFn* factor, int e, double x0, double y0, double x1,
                                double y1, PathState& s, double& v0_out) {
   const double dx = x1 - x0;
@@ -502,16 +551,21 @@ inline SegmentResult path_step(const SkierPhysics& ph, const DpOptions& opt,
   const double ux = dx / l, uy = dy / l;
   double v0 = 0;
   if (e > 0) {
-    const double c = s.ux * ux + s.uy * uy;
-    const double f = factor ? (*factor)(e, c) : turn_factor(opt.penalty, opt.no_elimination, c);
-    v0 = ph.carry * s.v_in_mps * f;
+    if (!factor && !opt.no_elimination && opt.turn.kind == TurnModelKind::kRadius) {
+      v0 = rule.entry_speed(ph.carry * s.v_in_mps, s.ux, s.uy, ux, uy, s.x_from_m, s.y_from_m, x1,
+                            y1);
+    } else {
+      const double c = s.ux * ux + s.uy * uy;
+      const double f = factor ? (*factor)(e, c) : turn_factor(opt.penalty, opt.no_elimination, c);
+      v0 = ph.carry * s.v_in_mps * f;
+    }
   }
   v0_out = v0;
   const double acc = ph.acceleration(uy);
   const SegmentResult r = opt.model == SegmentModelKind::kClosed
                               ? closed_evaluate(ClosedSegment::make(l, acc, ph.k_per_m), v0)
                               : simulate_numeric(l, acc, ph.k_per_m, v0, opt.numeric_rel_tol);
-  if (r.feasible) s = {s.t_s + r.t_s, r.v1_mps, ux, uy};
+  if (r.feasible) s = {s.t_s + r.t_s, r.v1_mps, ux, uy, x0, y0};
   return r;
 }
 
@@ -521,11 +575,12 @@ double simulate_path_from(const double* x_m, const double* y_m, int rows, int fr
                           const DpOptions& opt, const TurnFactorFn* factor, PathState* states,
                           std::int64_t& simulations) {
   const SkierPhysics ph = make_physics(opt);
+  const RadiusRule rule = RadiusRule::make(opt.turn, opt.skier.g_mps2);
   double v0 = 0;
   for (int e = from; e + 1 < rows; ++e) {
     const auto eu = static_cast<std::size_t>(e);
     const SegmentResult r =
-        path_step(ph, opt, factor, e, x_m[eu], y_m[eu], x_m[eu + 1], y_m[eu + 1], state, v0);
+        path_step(ph, rule, opt, factor, e, x_m[eu], y_m[eu], x_m[eu + 1], y_m[eu + 1], state, v0);
     ++simulations;
     if (!r.feasible) return kInf;
     if (states) states[eu + 1] = state;
@@ -536,6 +591,7 @@ double simulate_path_from(const double* x_m, const double* y_m, int rows, int fr
 DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<double>& y_m,
                          const DpOptions& opt, const TurnFactorFn* factor) {
   const SkierPhysics ph = make_physics(opt);
+  const RadiusRule rule = RadiusRule::make(opt.turn, opt.skier.g_mps2);
   const int rows = static_cast<int>(x_m.size());
   DpSolution sol;
   sol.t_s.assign(static_cast<std::size_t>(rows), 0.0);
@@ -545,7 +601,7 @@ DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<doubl
   PathState s;
   for (int e = 0; e + 1 < rows; ++e) {
     const auto eu = static_cast<std::size_t>(e);
-    const SegmentResult r = path_step(ph, opt, factor, e, x_m[eu], y_m[eu], x_m[eu + 1],
+    const SegmentResult r = path_step(ph, rule, opt, factor, e, x_m[eu], y_m[eu], x_m[eu + 1],
                                       y_m[eu + 1], s, sol.v_out_mps[eu]);
     ++sol.simulations;
     if (!r.feasible) return sol;
@@ -562,6 +618,7 @@ DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<doubl
 DpSolution solve_dp_serial(const Mesh& mesh, const DpOptions& options) {
   if (options.exact) return solve_exact(mesh, options);
   if (options.no_elimination) return solve_heuristic<0>(mesh, options);
+  if (options.turn.kind == TurnModelKind::kRadius) return solve_heuristic<kRadiusP>(mesh, options);
   switch (integer_power(options.penalty)) {
     case 1:
       return solve_heuristic<1>(mesh, options);

@@ -18,6 +18,8 @@
  *    multiplication r = c; r *= c ..., others by pow), else 0; v0 = (carry * V_k) * f. The
  * candidate T_k + t(v0) replaces the incumbent only if it is STRICTLY smaller, so ties go to the
  * lowest k. An infeasible simulation is no candidate. No candidate: T = +inf.
+ *  Under the radius turn model v0 = RadiusRule::entry_speed (turn_model.hpp) of the
+ *  predecessor's start node k (row r-1), node i and node j, in place of (carry * V_k) * f.
  *  - Answer: the last row's edge with the least T, scanning i ascending then j ascending, strict
  *    less-than (ties: lowest (i, j)); traced back through the predecessors.
  *  - Eq. 30 dominance is used only where it is exact: every predecessor whose turn factor is 0
@@ -48,6 +50,7 @@ struct DpOptions {
   double slope_deg = 15;  ///< alpha, degrees
   Skier skier;
   TurnPenalty penalty;
+  TurnModel turn;               ///< eq. 29 (with `penalty`) or the radius rule (turn_model.hpp)
   bool no_elimination = false;  ///< f = 1 always (chain of brachistochrones lower bound)
   bool exact = false;           ///< Pareto labels (T, V) per edge instead of min-T per edge
   std::int64_t max_labels = kMaxExactLabels;  ///< exact mode stops past this many labels
@@ -90,6 +93,7 @@ DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<doubl
  *  direction of the segment that arrived (unused at row 0). */
 struct PathState {
   double t_s = 0, v_in_mps = 0, ux = 0, uy = 0;
+  double x_from_m = 0, y_from_m = 0;  ///< where the arriving segment started (the radius rule)
 };
 
 /** Continues the simulation of the polyline through (x_m[r], y_m[r]) from row `from`, arriving

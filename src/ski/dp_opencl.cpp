@@ -189,10 +189,12 @@ struct KernelArgs {
   Real upper = 0, lower = 0;
   cl_int power_int = -1;
   Real power = 0;
+  cl_int turn_radius = 0;  // the radius rule (turn_model.hpp) instead of eq. 29
+  Real radius_q = 0, a_carved = 0, a_skid = 0;
   // Set per row.
-  cl_int off_cur = 0, off_next = 0, n_prev = 0, n_cur = 0, n_next = 0;
+  cl_int off_cur = 0, off_next = 0, n_prev = 0, n_cur = 0, n_next = 0, off_prev = 0;
   cl_int stride_cur = 0, stride_next = 0;
-  Real y_cur = 0, y_next = 0;
+  Real y_cur = 0, y_next = 0, y_prev = 0;
   cl_mem values_in[4] = {}, values_out[4] = {};  // T, carry * V, ux, uy
   cl_int back_off = 0, sims_off = 0, first_row = 0;
 
@@ -208,6 +210,11 @@ struct KernelArgs {
     a.lower = static_cast<Real>(options.penalty.lower);
     a.power_int = integer_power(options.penalty);
     a.power = static_cast<Real>(options.penalty.power);
+    const RadiusRule rule = RadiusRule::make(options.turn, options.skier.g_mps2);
+    a.turn_radius = options.turn.kind == TurnModelKind::kRadius ? 1 : 0;
+    a.radius_q = static_cast<Real>(rule.q);
+    a.a_carved = static_cast<Real>(rule.a_carved);
+    a.a_skid = static_cast<Real>(rule.a_skid);
     return a;
   }
 
@@ -231,6 +238,10 @@ struct KernelArgs {
       set_arg(kernel, i++, v);
     set_arg(kernel, i++, power_int);
     set_arg(kernel, i++, power);
+    set_arg(kernel, i++, turn_radius);
+    set_arg(kernel, i++, off_prev);
+    set_arg(kernel, i++, y_prev);
+    for (Real v : {radius_q, a_carved, a_skid}) set_arg(kernel, i++, v);
   }
 };
 
@@ -281,6 +292,8 @@ void launch_row(cl_command_queue q, cl_kernel kernel, KernelArgs<Real>& args, co
   args.stride_next = lay.stride[e + 1];
   args.y_cur = static_cast<Real>(mesh.rows[e].y_m);
   args.y_next = static_cast<Real>(mesh.rows[e + 1].y_m);
+  args.off_prev = e == 0 ? 0 : lay.x_offset[e - 1];
+  args.y_prev = static_cast<Real>(e == 0 ? 0.0 : mesh.rows[e - 1].y_m);
   for (std::size_t v = 0; v < 4; ++v) {
     args.values_in[v] = buf.values[(e + 1) % 2][v].get();
     args.values_out[v] = buf.values[e % 2][v].get();

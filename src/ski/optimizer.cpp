@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "core/errors.hpp"
@@ -49,6 +50,32 @@ model::SkiCourseEcho echo(const Course& c) {
                                g.fitted,  g.points,  g.residual_rms_m, g.residuals_m};
   }
   return e;
+}
+
+/** The turn model the solve uses: the course's, with the options' overrides checked. */
+TurnModel resolve_turn(const Course& course, const SolveOptions& o) {
+  TurnModel t = course.turn;
+  if (o.turn_model) t.kind = *o.turn_model;
+  const bool radius = t.kind == TurnModelKind::kRadius;
+  if (o.min_radius_m) {
+    if (!radius)
+      throw OptionError(SolveOption::kMinRadius,
+                        "applies to the radius turn model only (this solve uses penalty)");
+    if (!(*o.min_radius_m > 0 && *o.min_radius_m <= 1000))
+      throw OptionError(SolveOption::kMinRadius,
+                        "must be in (0, 1000] m, got " + std::to_string(*o.min_radius_m));
+    t.min_radius_m = *o.min_radius_m;
+  }
+  if (o.max_lateral_g) {
+    if (!radius)
+      throw OptionError(SolveOption::kLateralAcceleration,
+                        "applies to the radius turn model only (this solve uses penalty)");
+    if (!(*o.max_lateral_g > 0 && *o.max_lateral_g <= 20))
+      throw OptionError(SolveOption::kLateralAcceleration,
+                        "must be in (0, 20] g, got " + std::to_string(*o.max_lateral_g));
+    t.max_lateral_g = *o.max_lateral_g;
+  }
+  return t;
 }
 
 model::SkiMesh mesh_echo(const Mesh& mesh) {
@@ -121,6 +148,70 @@ bool advance(Incumbent& inc, Mesh mesh, const DpSolution& dp, const DpOptions& d
     inc.x_m = line_x(inc.mesh, dp);
   }
   return false;
+}
+
+/** Rows between key rows for the radius model's discrete search: the most (up to the mesh's)
+ *  whose spacing dy still makes a one-column step dx a carvable turn, dy >= sqrt(R_min dx)
+ *  (the Menger radius of such a step is about dy^2 / dx): on closer rows every turn of the
+ *  lattice is tighter than R_min and the search could only go straight. */
+int search_rows_between(const Mesh& mesh, double min_radius_m) {
+  const std::vector<double> spacing = row_spacings(mesh);
+  double dx = 0, min_gap = std::numeric_limits<double>::infinity(), prev_key = 0;
+  bool have_key = false;
+  for (std::size_t r = 0; r < mesh.rows.size(); ++r) {
+    const MeshRow& row = mesh.rows[r];
+    if (row.kind == RowKind::kBetween) {
+      dx = std::max(dx, spacing[r]);
+      continue;
+    }
+    if (have_key) min_gap = std::min(min_gap, row.y_m - prev_key);
+    prev_key = row.y_m;
+    have_key = true;
+  }
+  if (!(dx > 0) || !std::isfinite(min_gap)) return mesh.rows_between;
+  const double dy_min = std::sqrt(min_radius_m * dx);
+  const int rb = static_cast<int>(std::floor(min_gap / dy_min)) - 1;
+  return std::clamp(rb, 0, mesh.rows_between);
+}
+
+/** y of every row of `mesh`, m. */
+std::vector<double> row_ys(const Mesh& mesh) {
+  std::vector<double> y;
+  for (const MeshRow& row : mesh.rows) y.push_back(row.y_m);
+  return y;
+}
+
+/** The line through x_m (one x per row of `from`) on the rows of `to` (the same key rows): the
+ *  natural cubic spline x(y) through the line's nodes (curvature continuous, so a line whose
+ *  node radii respect R_min on `from` stays close to that on closer rows, where a polyline's
+ *  corners would not), clamped to each row's interval. A tridiagonal solve (Thomas algorithm)
+ *  of the textbook spline equations; not worth a library dependency. */
+std::vector<double> interpolate_line(const Mesh& from, const std::vector<double>& x_m,
+                                     const Mesh& to) {
+  const std::size_t n = x_m.size();
+  std::vector<double> y = row_ys(from), m(n, 0.0);  // m: second derivatives x''(y_i)
+  if (n >= 3) {
+    std::vector<double> c(n, 0.0), d(n, 0.0);
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const double h0 = y[i] - y[i - 1], h1 = y[i + 1] - y[i];
+      const double rhs = 6 * ((x_m[i + 1] - x_m[i]) / h1 - (x_m[i] - x_m[i - 1]) / h0);
+      const double diag = 2 * (h0 + h1) - h0 * c[i - 1];
+      c[i] = h1 / diag;
+      d[i] = (rhs - h0 * d[i - 1]) / diag;
+    }
+    for (std::size_t i = n - 2; i >= 1; --i) m[i] = d[i] - c[i] * m[i + 1];
+  }
+  std::vector<double> out;
+  std::size_t a = 0;
+  for (const MeshRow& row : to.rows) {
+    while (a + 2 < n && y[a + 1] <= row.y_m) ++a;
+    const double h = y[a + 1] - y[a];
+    const double t = std::clamp((row.y_m - y[a]) / h, 0.0, 1.0), u = 1 - t;
+    const double x = u * x_m[a] + t * x_m[a + 1] +
+                     h * h / 6 * ((u * u * u - u) * m[a] + (t * t * t - t) * m[a + 1]);
+    out.push_back(std::clamp(x, row.x_min_m, row.x_max_m));
+  }
+  return out;
 }
 
 std::optional<double> time_of(const Incumbent& inc) {
@@ -206,10 +297,17 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     throw OptionError(SolveOption::kRefineTolerance,
                       "must be a relative change in (0, 1), got " + fixed(ro.tolerance));
   const SegmentModelKind model_kind = o.model.value_or(course.model);
+  const TurnModel turn = resolve_turn(course, o);
 
   model::SkiResult res;
   res.version = OPTILINE_VERSION;
   res.course = echo(course);
+  res.course.turn_model = std::string(turn_model_name(turn.kind));
+  if (turn.kind == TurnModelKind::kRadius) {
+    res.course.min_radius_m = turn.min_radius_m;
+    res.course.max_lateral_g = turn.max_lateral_g;
+    res.course.skid_lateral_g = turn.skid_lateral_g;
+  }
   res.parameters.model = std::string(segment_model_name(model_kind));
   res.parameters.exact = o.exact;
   res.parameters.no_elimination = o.no_elimination;
@@ -218,6 +316,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   base.slope_deg = course.slope_deg;
   base.skier = course.skier;
   base.penalty = course.penalty;
+  base.turn = turn;
   base.model = model_kind;
   base.exact = false;
   DpOptions main_opt = base;
@@ -229,6 +328,13 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   res.mesh = mesh_echo(mesh);
   model::SkiRefinement& rf = res.refinement;
   rf.enabled = ro.enabled && ro.max_passes > 0;
+  // The discrete search's mesh: the course's, or for the radius model fewer rows when the
+  // course's are too close for one column step to be a carvable turn (search_rows_between).
+  const int search_rb = rf.enabled && turn.kind == TurnModelKind::kRadius && !o.no_elimination
+                            ? search_rows_between(mesh, turn.min_radius_m)
+                            : rows_between;
+  const Mesh search = search_rb == rows_between ? mesh : build_mesh(course, columns, search_rb);
+  rf.search_rows_between = search_rb;
   rf.polish = ro.polish;
   rf.max_passes = rf.enabled ? ro.max_passes : 0;
   rf.tolerance = ro.tolerance;
@@ -258,13 +364,13 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     pass.nodes_per_row = columns;
     DpOptions m = main_opt;
     m.exact = o.exact;
-    const DpSolution s = runner.run(mesh, m);
+    const DpSolution s = runner.run(search, m);
     tick();
     pass.simulations += s.simulations;
     res.labels = s.labels;
-    advance(main_line, mesh, s, main_opt);
+    advance(main_line, search, s, main_opt);
     if (o.exact) {
-      const DpSolution hs = runner.run(mesh, main_opt);
+      const DpSolution hs = runner.run(search, main_opt);
       tick();
       pass.simulations += hs.simulations;
       if (hs.feasible) res.heuristic_time_s = hs.time_s;
@@ -272,10 +378,10 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     if (o.no_elimination) {
       ne_line = main_line;
     } else {
-      const DpSolution ns = runner.run(mesh, ne_opt);
+      const DpSolution ns = runner.run(search, ne_opt);
       tick();
       pass.simulations += ns.simulations;
-      advance(ne_line, mesh, ns, ne_opt);
+      advance(ne_line, search, ns, ne_opt);
     }
     pass.time_s = time_of(main_line);
     pass.no_elimination_time_s = time_of(ne_line);
@@ -284,10 +390,10 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   }
 
   // Band passes: each row re-meshed around the incumbent line, the band halving every pass.
-  const std::vector<double> spacing = row_spacings(mesh);
+  const std::vector<double> spacing = row_spacings(search);
   double corridor_spacing = 0;
-  for (std::size_t r = 0; r < mesh.rows.size(); ++r)
-    if (mesh.rows[r].kind == RowKind::kBetween) corridor_spacing = spacing[r];
+  for (std::size_t r = 0; r < search.rows.size(); ++r)
+    if (search.rows[r].kind == RowKind::kBetween) corridor_spacing = spacing[r];
   std::vector<double> changes;  // relative change of each band pass
   double band_scale = 1;        // band half-width in coarse spacings / initial_band_spacings
   for (int p = 1; rf.enabled && p <= ro.max_passes && main_line.line.feasible; ++p) {
@@ -336,7 +442,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   }
 
   // Continuous polish of both lines, re-timed with the true model.
-  if (ro.polish && main_line.line.feasible) {
+  auto polish_both = [&] {
     const auto p0 = std::chrono::steady_clock::now();
     model::SkiPass pass;
     pass.kind = "polish";
@@ -361,6 +467,41 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     pass.no_elimination_time_s = time_of(ne_line);
     pass.compute_ms = ms_between(p0, std::chrono::steady_clock::now());
     rf.passes.push_back(pass);
+  };
+  if (ro.polish && main_line.line.feasible) polish_both();
+  if (search_rb != rows_between) {
+    // Onto the course's rows: both lines interpolated (x linear in y between the search rows,
+    // which share the key rows), re-timed there, then polished there.
+    model::SkiPass pass;
+    pass.kind = "rows";
+    pass.nodes_per_row = 1;
+    for (Incumbent* inc : {&main_line, &ne_line}) {
+      if (!inc->line.feasible) continue;
+      inc->x_m = interpolate_line(inc->mesh, inc->x_m, mesh);
+      inc->mesh = mesh;
+      const DpSolution t =
+          simulate_path(inc->x_m, row_ys(mesh), inc == &main_line ? main_opt : ne_opt);
+      pass.simulations += t.simulations;
+      inc->line = t;
+    }
+    pass.time_s = time_of(main_line);
+    pass.no_elimination_time_s = time_of(ne_line);
+    rf.passes.push_back(pass);
+    if (ro.polish) polish_both();  // also from an infeasible line: the polish has no stops
+    if (!main_line.line.feasible) {
+      // Nothing feasible on the course's rows from the search's line: the course's own mesh,
+      // as the single-mesh mode solves it.
+      model::SkiPass coarse;
+      coarse.kind = "coarse";
+      coarse.nodes_per_row = columns;
+      const DpSolution s = runner.run(mesh, main_opt);
+      coarse.simulations = s.simulations;
+      main_line = Incumbent{};
+      advance(main_line, mesh, s, main_opt);
+      coarse.time_s = time_of(main_line);
+      coarse.no_elimination_time_s = time_of(ne_line);
+      rf.passes.push_back(coarse);
+    }
   }
   for (const model::SkiPass& pass : rf.passes) res.simulations += pass.simulations;
 

@@ -26,12 +26,15 @@ struct RefineOptions {
 
 /** How to solve a course; unset optionals take the course file's values. */
 struct SolveOptions {
-  std::optional<int> columns;             ///< nodes per row (>= 2)
-  std::optional<int> rows_between;        ///< rows between key rows (>= 0)
-  bool no_elimination = false;            ///< main answer without the turn penalty
-  bool exact = false;                     ///< Pareto-label exact mode
-  std::optional<SegmentModelKind> model;  ///< segment model (default: the course's)
-  std::string backend = "auto";           ///< serial | opencl | auto
+  std::optional<int> columns;               ///< nodes per row (>= 2)
+  std::optional<int> rows_between;          ///< rows between key rows (>= 0)
+  bool no_elimination = false;              ///< main answer without the turn penalty
+  bool exact = false;                       ///< Pareto-label exact mode
+  std::optional<SegmentModelKind> model;    ///< segment model (default: the course's)
+  std::optional<TurnModelKind> turn_model;  ///< turn model (default: the course's)
+  std::optional<double> min_radius_m;       ///< radius model: minimum radius, m (> 0)
+  std::optional<double> max_lateral_g;      ///< radius model: lateral limit, g (> 0)
+  std::string backend = "auto";             ///< serial | opencl | auto
   OpenClOptions opencl;
   RefineOptions refine;          ///< successive refinement and polish
   std::vector<int> convergence;  ///< column counts to solve for the convergence table

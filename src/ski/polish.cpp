@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 namespace optiline::ski {
@@ -22,11 +23,14 @@ namespace {
 /** Turn regime of a node in the starting line. */
 enum class Regime { kFree, kPenalised, kStopped };
 
-/** One inequality g(x) <= 0 on the cos(delta) of node `row`: sign * (cos - bound) <= 0. */
+/** One inequality g(x) <= 0 at node `row`: on its cos(delta), sign * (cos - bound) <= 0 (eq.
+ *  29's regimes), or on its Menger radius R, (bound / R)^2 - 1 <= 0 (the radius model's
+ *  R >= bound; smooth, unlike R itself at a straight node). */
 struct CosConstraint {
   int row = 0;
   double bound = 0;
-  double sign = 1;  // +1: cos <= bound; -1: cos >= bound
+  double sign = 1;      // +1: cos <= bound; -1: cos >= bound
+  bool radius = false;  // the radius form
 };
 
 struct Problem {
@@ -40,6 +44,9 @@ struct Problem {
   double infeasible_time = 0;  // objective value of a line on which the skier stops
   std::int64_t simulations = 0;
   TurnFactorFn factor;
+  const TurnFactorFn* factor_ptr = nullptr;  // &factor (eq. 29) or none (the radius model)
+  bool radius = false;                       // the radius model's constraints
+  double min_radius_m = 0;
 
   void set(const double* v) {
     for (std::size_t i = 0; i < var_row.size(); ++i) x[static_cast<std::size_t>(var_row[i])] = v[i];
@@ -49,15 +56,15 @@ struct Problem {
   double time() {
     states.assign(x.size(), PathState{});
     const double t = simulate_path_from(x.data(), y.data(), static_cast<int>(x.size()), 0, {},
-                                        *options, &factor, states.data(), simulations);
+                                        *options, factor_ptr, states.data(), simulations);
     return std::isfinite(t) ? t : infeasible_time;
   }
   /** Time of the line in x re-simulated from row `from`, whose rows above are those of the last
    *  recorded timing. */
   double time_from(int from) {
     const double t = simulate_path_from(x.data(), y.data(), static_cast<int>(x.size()), from,
-                                        states[static_cast<std::size_t>(from)], *options, &factor,
-                                        nullptr, simulations);
+                                        states[static_cast<std::size_t>(from)], *options,
+                                        factor_ptr, nullptr, simulations);
     return std::isfinite(t) ? t : infeasible_time;
   }
   double cos_at(int r) const {
@@ -67,9 +74,23 @@ struct Problem {
     const double l0 = std::sqrt(dx0 * dx0 + dy0 * dy0), l1 = std::sqrt(dx1 * dx1 + dy1 * dy1);
     return (dx0 / l0) * (dx1 / l1) + (dy0 / l0) * (dy1 / l1);
   }
+  /** (bound / R)^2 - 1 for the Menger radius R at row r: 4 bound^2 sin^2 / |AC|^2 - 1. */
+  double radius_excess(int r, double bound) const {
+    const auto ru = static_cast<std::size_t>(r);
+    const double dx0 = x[ru] - x[ru - 1], dy0 = y[ru] - y[ru - 1];
+    const double dx1 = x[ru + 1] - x[ru], dy1 = y[ru + 1] - y[ru];
+    const double l0 = std::sqrt(dx0 * dx0 + dy0 * dy0), l1 = std::sqrt(dx1 * dx1 + dy1 * dy1);
+    const double sn = (dx0 / l0) * (dy1 / l1) - (dy0 / l0) * (dx1 / l1);
+    const double ax = x[ru + 1] - x[ru - 1], ay = y[ru + 1] - y[ru - 1];
+    return 4 * bound * bound * sn * sn / (ax * ax + ay * ay) - 1;
+  }
+  double constraint(const CosConstraint& k) const {
+    return k.radius ? radius_excess(k.row, k.bound) : k.sign * (cos_at(k.row) - k.bound);
+  }
 };
 
-constexpr double kStep = 1e-6;  // central-difference step, m
+constexpr double kStep = 1e-6;   // central-difference step, m
+constexpr int kRadiusSteps = 6;  // steps of the radius bound from an infeasible start
 
 double objective(unsigned n, const double* v, double* grad, void* data) {
   auto& p = *static_cast<Problem*>(data);
@@ -99,7 +120,7 @@ void constraints(unsigned m, double* result, unsigned n, const double* v, double
   if (grad) std::fill(grad, grad + static_cast<std::size_t>(m) * n, 0.0);
   for (unsigned c = 0; c < m; ++c) {
     const CosConstraint& k = p.constraints[c];
-    result[c] = k.sign * (p.cos_at(k.row) - k.bound);
+    result[c] = p.constraint(k);
     if (!grad) continue;
     for (unsigned i = 0; i < n; ++i) {
       const int r = p.var_row[i];
@@ -107,11 +128,11 @@ void constraints(unsigned m, double* result, unsigned n, const double* v, double
       double& xi = p.x[static_cast<std::size_t>(r)];
       const double keep = xi;
       xi = keep + kStep;
-      const double cp = p.cos_at(k.row);
+      const double cp = p.constraint(k);
       xi = keep - kStep;
-      const double cm = p.cos_at(k.row);
+      const double cm = p.constraint(k);
       xi = keep;
-      grad[static_cast<std::size_t>(c) * n + i] = k.sign * (cp - cm) / (2 * kStep);
+      grad[static_cast<std::size_t>(c) * n + i] = (cp - cm) / (2 * kStep);
     }
   }
 }
@@ -124,7 +145,11 @@ struct OptDeleter {
 std::vector<double> run_slsqp(Problem& p, double margin) {
   const TurnPenalty& pen = p.options->penalty;
   p.constraints.clear();
-  if (!p.options->no_elimination) {
+  if (p.radius) {
+    // Every node carved, a relative margin above the minimum radius.
+    for (int r = 1; r + 1 < static_cast<int>(p.x.size()); ++r)
+      p.constraints.push_back({r, p.min_radius_m * (1 + margin), 1, true});
+  } else if (!p.options->no_elimination) {
     for (int r = 1; r + 1 < static_cast<int>(p.x.size()); ++r) {
       switch (p.regime[static_cast<std::size_t>(r)]) {
         case Regime::kFree:
@@ -159,7 +184,7 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
   }
   nlopt_set_ftol_rel(opt.get(), 1e-13);
   nlopt_set_xtol_abs1(opt.get(), 1e-9);
-  nlopt_set_maxeval(opt.get(), 300);
+  nlopt_set_maxeval(opt.get(), p.radius ? 3000 : 300);
   double f = 0;
   // Any outcome (converged, a limit, a roundoff stop or a failure) leaves v at the best point
   // SLSQP reached or the start; the caller re-times it with the true model and keeps it only
@@ -176,10 +201,25 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
   PolishResult out;
   out.x_m = x0_m;
   out.line = start;
-  if (!start.feasible) return out;
+  // An infeasible start (a radius-model line moved onto closer rows, stopping at a corner on a
+  // slope it cannot restart on) is polished too: the surrogate has no stops.
+  const bool radius_model = options.turn.kind == TurnModelKind::kRadius && !options.no_elimination;
+  if (!start.feasible && !radius_model) return out;
+  double start_time = start.feasible ? start.time_s : std::numeric_limits<double>::infinity();
   Problem p;
   p.mesh = &mesh;
   p.options = &options;
+  p.factor_ptr = &p.factor;
+  // The radius model's surrogate: every node carved (a minimum radius of 0 keeps only the
+  // lateral-acceleration cap, continuous in x), the minimum radius kept by the constraints.
+  DpOptions carved = options;
+  carved.turn.min_radius_m = 0;
+  p.radius = radius_model;
+  if (p.radius) {
+    p.options = &carved;
+    p.factor_ptr = nullptr;
+    p.min_radius_m = options.turn.min_radius_m;
+  }
   p.x = x0_m;
   for (const MeshRow& row : mesh.rows) p.y.push_back(row.y_m);
   for (int r = 0; r < mesh.row_count(); ++r) {
@@ -207,26 +247,50 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
     }
     return 1.0;
   };
-  p.infeasible_time = 10 * start.time_s + 100;
+  if (!std::isfinite(start_time)) {
+    const DpSolution s = simulate_path(x0_m, p.y, carved);
+    if (!s.feasible) return out;
+    p.infeasible_time = 10 * s.time_s + 100;
+  } else {
+    p.infeasible_time = 10 * start_time + 100;
+  }
   // Two starts of the same line: every node constrained free (penalised turns of the discrete
   // line usually vanish once the nodes may move), then each node kept in its own regime. Each
   // runs a coarse margin (the constraints well inside the free region), then a tiny one from
   // there, where the line may lie on the jump and eq. 29 still gives f = 1.
   const std::vector<Regime> own = p.regime;
   for (int attempt = 0; attempt < 2; ++attempt) {
-    if (attempt == 0) {
+    if (p.radius && attempt > 0) break;  // one regime: every node carved
+    if (!p.radius && attempt == 0) {
       p.regime.assign(own.size(), Regime::kFree);
       if (p.regime == own) continue;  // the same problem as the second attempt
-    } else {
+    } else if (!p.radius) {
       if (out.improved) break;  // the free line won; the own-regime start is the fallback
       p.regime = own;
     }
     p.x = x0_m;
+    if (p.radius) {
+      // A start with nodes tighter than R_min (a line moved onto closer rows): the bound rises
+      // from just below the start's tightest radius to R_min in steps, each run starting
+      // feasible, so SLSQP never starts far outside its constraints.
+      // Also from a feasible start: a low first bound lets the line leave its basin.
+      double tightest = 0.2 * options.turn.min_radius_m;
+      for (int r = 1; r + 1 < static_cast<int>(p.x.size()); ++r)
+        tightest = std::min(tightest, 1 / std::sqrt(p.radius_excess(r, 1) + 1));
+      for (int step = 1; step < kRadiusSteps && tightest < options.turn.min_radius_m; ++step) {
+        p.min_radius_m = 0.99 * tightest *
+                         std::pow(options.turn.min_radius_m / (0.99 * tightest),
+                                  static_cast<double>(step) / kRadiusSteps);
+        run_slsqp(p, 0);
+      }
+      p.min_radius_m = options.turn.min_radius_m;
+    }
     for (double margin : {1e-4, 1e-9}) {
       const std::vector<double> x = run_slsqp(p, margin);
       DpSolution s = simulate_path(x, p.y, options);
       p.simulations += s.simulations;
-      if (s.feasible && s.time_s < out.line.time_s) {
+      if (s.feasible && s.time_s < start_time) {
+        start_time = s.time_s;
         out.x_m = x;
         out.line = std::move(s);
         out.improved = true;

@@ -33,6 +33,7 @@ DpOptions options_for(const Course& c, bool no_elimination) {
   o.slope_deg = c.slope_deg;
   o.skier = c.skier;
   o.penalty = c.penalty;
+  o.turn = c.turn;
   o.no_elimination = no_elimination;
   return o;
 }
@@ -128,6 +129,53 @@ TEST(DpParity, EmbeddedExamples) {
     for (bool ne : {false, true})
       expect_parity(mesh, options_for(c, ne), name + (ne ? " no-elim" : ""));
   }
+}
+
+TEST(DpParity, RadiusTurnModelOnSeededRandomCourses) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  std::mt19937_64 rng(test_seed() + 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int n = 0; n < 40; ++n) {
+    auto json = random_course(rng);
+    json["turn"] = {{"model", "radius"}, {"min_radius_m", 3 + 20 * u(rng)}};
+    if (n % 3 >= 1) json["turn"]["max_lateral_g"] = 0.3 + 2 * u(rng);
+    if (n % 3 == 2) json["turn"]["skid_lateral_g"] = 0.1 + 0.5 * u(rng);
+    const Course c = parse_course(json.dump(), "radius-" + std::to_string(n));
+    OpenClOptions clo;
+    clo.vector_width = n % 4 == 0 ? 1 : 0;
+    expect_parity(build_mesh(c, c.columns, c.rows_between), options_for(c, false),
+                  "radius course " + std::to_string(n) + ": " + json.dump(), clo);
+  }
+}
+
+TEST(DpParity, RadiusTurnModelRefinedAndPolishedSolve) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  // Every pass (coarse, band passes on the refined meshes, the rows transfer and the polish)
+  // gives the same time on both backends: the device's band-mesh DPs choose the serial lines.
+  Course c = load_course("embedded:gs-unsymmetric");
+  c.turn.kind = TurnModelKind::kRadius;
+  c.turn.max_lateral_g = 1.5;
+  SolveOptions o;
+  o.columns = 24;
+  o.rows_between = 5;
+  o.progress = false;
+  o.backend = "serial";
+  const model::SkiResult serial = solve_course(c, o);
+  o.backend = "opencl";
+  const model::SkiResult device = solve_course(c, o);
+  EXPECT_EQ(device.backend.used, "opencl");
+  ASSERT_TRUE(serial.time_s && device.time_s);
+  ASSERT_EQ(serial.refinement.passes.size(), device.refinement.passes.size());
+  for (std::size_t i = 0; i < serial.refinement.passes.size(); ++i) {
+    const auto& a = serial.refinement.passes[i];
+    const auto& b = device.refinement.passes[i];
+    SCOPED_TRACE(a.kind + " pass " + std::to_string(i));
+    ASSERT_TRUE(a.time_s && b.time_s);
+    EXPECT_NEAR(*b.time_s, *a.time_s, 1e-12 * *a.time_s);
+    EXPECT_EQ(a.simulations, b.simulations);
+  }
+  EXPECT_NEAR(*device.time_s, *serial.time_s, 1e-12 * *serial.time_s);
+  EXPECT_GE(serial.refinement.passes.size(), 4u);
 }
 
 Course fixed_course(double mu, double k) {

@@ -10,6 +10,7 @@ DpOptions options_for(const Course& c, bool no_elimination, bool exact) {
   o.slope_deg = c.slope_deg;
   o.skier = c.skier;
   o.penalty = c.penalty;
+  o.turn = c.turn;
   o.model = c.model;
   o.no_elimination = no_elimination;
   o.exact = exact;

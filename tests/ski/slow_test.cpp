@@ -1,8 +1,12 @@
 // The oracles of SKI.md section 6 on fine meshes (label slow: excluded from the ASan run).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
+#include "ski/optimizer.hpp"
 #include "ski_test_support.hpp"
 
 namespace optiline::ski {
@@ -39,6 +43,28 @@ TEST(SlowOracles, FrictionBrachistochroneFine) {
   ASSERT_TRUE(s.feasible);
   EXPECT_GT(s.time_s, 6.8561801);
   EXPECT_LT(s.time_s, 6.8561801 * 1.001);
+}
+
+TEST(SlowOracles, RadiusModelIsMeshIndependent) {
+  // The criterion: at the converged default (band refinement and polish), the radius
+  // model's answer moves by less than 0.3% from rows_between 5 to 15, where eq. 29's moves
+  // towards the no-elimination bound.
+  Course c = load_course("embedded:gs-unsymmetric");
+  c.turn.kind = TurnModelKind::kRadius;
+  SolveOptions o;
+  o.backend = "serial";
+  o.progress = false;
+  std::vector<double> t;
+  for (int rb : {5, 10, 15}) {
+    o.rows_between = rb;
+    const model::SkiResult r = solve_course(c, o);
+    ASSERT_TRUE(r.time_s) << rb;
+    ASSERT_TRUE(r.no_elimination.time_s) << rb;
+    EXPECT_GT(*r.time_s, *r.no_elimination.time_s * 1.0005) << rb;  // the radius binds
+    t.push_back(*r.time_s);
+  }
+  EXPECT_LT(std::fabs(t[2] - t[0]) / t[0], 0.003) << t[0] << " " << t[2];
+  EXPECT_LT(std::fabs(t[1] - t[0]) / t[0], 0.003) << t[0] << " " << t[1];
 }
 
 }  // namespace
