@@ -56,25 +56,21 @@ model::SkiCourseEcho echo(const Course& c) {
 TurnModel resolve_turn(const Course& course, const SolveOptions& o) {
   TurnModel t = course.turn;
   if (o.turn_model) t.kind = *o.turn_model;
-  const bool radius = t.kind == TurnModelKind::kRadius;
-  if (o.min_radius_m) {
-    if (!radius)
-      throw OptionError(SolveOption::kMinRadius,
-                        "applies to the radius turn model only (this solve uses penalty)");
-    if (!(*o.min_radius_m > 0 && *o.min_radius_m <= 1000))
-      throw OptionError(SolveOption::kMinRadius,
-                        "must be in (0, 1000] m, got " + std::to_string(*o.min_radius_m));
-    t.min_radius_m = *o.min_radius_m;
-  }
-  if (o.max_lateral_g) {
-    if (!radius)
-      throw OptionError(SolveOption::kLateralAcceleration,
-                        "applies to the radius turn model only (this solve uses penalty)");
-    if (!(*o.max_lateral_g > 0 && *o.max_lateral_g <= 20))
-      throw OptionError(SolveOption::kLateralAcceleration,
-                        "must be in (0, 20] g, got " + std::to_string(*o.max_lateral_g));
-    t.max_lateral_g = *o.max_lateral_g;
-  }
+  // A radius-model parameter from the options: in (0, max] (its unit in the message).
+  auto take = [&t](const std::optional<double>& value, SolveOption option, double max,
+                   const char* unit, double& field) {
+    if (!value) return;
+    if (t.kind != TurnModelKind::kRadius)
+      throw OptionError(option, "applies to the radius turn model only (this solve uses penalty)");
+    if (!(*value > 0 && *value <= max)) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "must be in (0, %g] %s, got %g", max, unit, *value);
+      throw OptionError(option, buf);
+    }
+    field = *value;
+  };
+  take(o.min_radius_m, SolveOption::kMinRadius, 1000, "m", t.min_radius_m);
+  take(o.max_lateral_g, SolveOption::kLateralAcceleration, 20, "g", t.max_lateral_g);
   return t;
 }
 
