@@ -745,8 +745,15 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
   double t0 = n ? static_cast<double>(t.t_s.front()) : 0,
          t1 = n ? static_cast<double>(t.t_s.back()) : 3600;
   if (!(t1 > t0)) t1 = t0 + 60;
-  double y0 = 0, y1 = alt_hi(s);
-  y0 = std::max(0.0, alt_lo(s) - 0.05 * (y1 - alt_lo(s)));
+  const bool pressure = t.pressure_alt_m.size() >= n && !t.pressure_alt_m.empty();
+  double lo = alt_lo(s), y1 = alt_hi(s);
+  if (pressure) {
+    for (std::size_t i = 0; i < n; ++i) {
+      lo = std::min(lo, t.pressure_alt_m[i]);
+      y1 = std::max(y1, t.pressure_alt_m[i]);
+    }
+  }
+  double y0 = std::max(0.0, lo - 0.05 * (y1 - lo));
   y1 += 0.12 * (y1 - y0);
   nice_range(y0, y1, 5);
   a.x_min = t0, a.x_max = t1, a.y_min = y0, a.y_max = y1;
@@ -773,6 +780,8 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
   }
   draw_axes(cr, a, st);
   const MarkStyle altitude{{0.12, 0.30, 0.60}, LegendMark::kLine, 1.6};
+  const MarkStyle pressure_style{{0.80, 0.35, 0.05}, LegendMark::kLine, 1.2};
+  const MarkStyle outlier_style{palette::kAccent, LegendMark::kHollowBox, 5};
   std::vector<double> cx(n), cy(n);
   for (std::size_t i = 0; i < n; ++i) {
     cx[i] = a.px(static_cast<double>(t.t_s[i]));
@@ -790,6 +799,23 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
     use_line_style(cr, altitude);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_stroke(cr);
+    if (pressure) {
+      std::vector<double> py(n);
+      for (std::size_t i = 0; i < n; ++i) py[i] = a.py(t.pressure_alt_m[i]);
+      path_polyline(cr, cx, py);
+      use_line_style(cr, pressure_style);
+      cairo_stroke(cr);
+    }
+    // Altitude outliers (XC.md section 8): left out of the line, marked where they were.
+    auto mark_outliers = [&](const std::vector<std::int64_t>& at, const std::vector<double>& alt) {
+      for (std::int64_t k : at) {
+        if (k < 0 || static_cast<std::size_t>(k) >= n) continue;
+        const auto i = static_cast<std::size_t>(k);
+        draw_marker(cr, cx[i], a.py(alt[i]), outlier_style);
+      }
+    };
+    mark_outliers(t.alt_outliers, t.alt_m);
+    if (pressure) mark_outliers(t.pressure_alt_outliers, t.pressure_alt_m);
   }
   // Verticals at the solution's points, by fix index into the scored track.
   const MarkStyle start_time{palette::kGood, LegendMark::kDashed, 1.5};
@@ -803,7 +829,15 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
   };
   std::vector<Mark> marks;
   const auto& b = s.best;
-  std::vector<LegendItem> items = {{"altitude (GNSS)", altitude}};
+  std::vector<LegendItem> items = {
+      {t.alt_source == "pressure" ? "altitude (pressure)" : "altitude (GNSS)", altitude}};
+  if (pressure) items.emplace_back("altitude (pressure)", pressure_style);
+  if (!t.alt_outliers.empty() || !t.pressure_alt_outliers.empty()) {
+    items.emplace_back("altitude outlier, interpolated (" +
+                           std::to_string(t.alt_outliers.size() + t.pressure_alt_outliers.size()) +
+                           " fixes)",
+                       outlier_style);
+  }
   if (b.found) {
     if (!b.endpoints.empty()) marks.push_back({&b.endpoints.front(), "start", &start_time});
     if (!b.closing.empty()) marks.push_back({&b.closing.front(), "close", &closing_time});

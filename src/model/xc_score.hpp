@@ -110,11 +110,18 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcDiagnostic, line, severity, me
 
 /** The scored flight's track, column-wise (for plates). */
 struct XcTrack {
-  std::vector<double> lat, lon;   ///< degrees
-  std::vector<double> alt_m;      ///< m
-  std::vector<std::int64_t> t_s;  ///< seconds since 00:00 UTC of the flight date (may pass 86400)
+  std::vector<double> lat, lon;     ///< degrees
+  std::vector<double> alt_m;        ///< m, GNSS altitude (pressure altitude where the file has no
+                                    ///< GNSS altitude: see alt_source); outliers interpolated
+  std::vector<std::int64_t> t_s;    ///< seconds since 00:00 UTC of the flight date (may pass 86400)
+  std::string alt_source = "gnss";  ///< gnss | pressure: what alt_m holds
+  std::vector<double> pressure_alt_m;  ///< m, pressure altitude beside GNSS alt_m when the file
+                                       ///< records both (empty otherwise); outliers interpolated
+  std::vector<std::int64_t> alt_outliers;           ///< indices whose alt_m was an outlier
+  std::vector<std::int64_t> pressure_alt_outliers;  ///< indices whose pressure_alt_m was one
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcTrack, lat, lon, alt_m, t_s)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcTrack, lat, lon, alt_m, t_s, alt_source,
+                                                pressure_alt_m, alt_outliers, pressure_alt_outliers)
 
 /** A lat/lon rectangle (one node of the bounding-rectangle tree or one box of a B&B node). */
 struct XcBox {

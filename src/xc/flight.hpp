@@ -15,16 +15,19 @@ namespace optiline::xc {
 struct Fix {
   double lat_deg = 0;         ///< WGS84 latitude, degrees (south negative)
   double lon_deg = 0;         ///< WGS84 longitude, degrees (west negative)
-  double gnss_alt_m = 0;      ///< GNSS altitude, m (may be negative)
-  double pressure_alt_m = 0;  ///< pressure altitude, m (may be negative)
+  double gnss_alt_m = 0;      ///< GNSS altitude, m (may be negative); an outlier is replaced
+                              ///< by interpolation in time between its good neighbours
+  double pressure_alt_m = 0;  ///< pressure altitude, m (may be negative); outliers as above
   std::int64_t t_s = 0;       ///< seconds since 00:00 UTC of the file date; strictly increasing
                               ///< (a midnight rollover adds 86400)
   std::int64_t igc_line = 0;  ///< 1-based line number of the B record
   bool spike = false;         ///< implied speed from the previous fix was impossible (such fixes
                               ///< are kept out of `fixes` and listed in IgcFile::spikes)
-  int fxa_m = -1;             ///< FXA extension: fix accuracy, m (-1: not recorded)
-  int siu = -1;               ///< SIU extension: satellites in use (-1: not recorded)
-  int enl = -1;               ///< ENL extension: engine noise level 0-999 (-1: not recorded)
+  bool gnss_alt_outlier = false;      ///< GNSS altitude as recorded was an outlier (XC.md 8)
+  bool pressure_alt_outlier = false;  ///< pressure altitude as recorded was an outlier
+  int fxa_m = -1;                     ///< FXA extension: fix accuracy, m (-1: not recorded)
+  int siu = -1;                       ///< SIU extension: satellites in use (-1: not recorded)
+  int enl = -1;  ///< ENL extension: engine noise level 0-999 (-1: not recorded)
 };
 
 /** One flight detected in the file: fixes [first, last] (inclusive indices into `fixes`). */

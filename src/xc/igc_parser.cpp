@@ -195,6 +195,8 @@ class Parser {
               std::to_string(kMinUsableFixes) +
               " are needed); see the dropped-line reasons: " + first_drop_reason());
     }
+    mark_altitude_outliers(&Fix::gnss_alt_m, &Fix::gnss_alt_outlier, "GNSS");
+    mark_altitude_outliers(&Fix::pressure_alt_m, &Fix::pressure_alt_outlier, "pressure");
     finish_header();
     if (igc_.date.empty()) {
       sink_.add("missing date", 0, "warning",
@@ -574,6 +576,72 @@ class Parser {
     }
     std::sort(igc_.spikes.begin(), igc_.spikes.end(),
               [](const Fix& a, const Fix& b) { return a.igc_line < b.igc_line; });
+  }
+
+  /** Marks altitude outliers of one channel (XC.md section 8): a run of at most kMaxSpikeRun
+   *  fixes whose altitude is out of a glider's reach (kAltitudeOutlierSlackM +
+   *  kAltitudeOutlierRateMps x dt) from the last good fix, after which the altitude jumps back
+   *  (out of reach of the run's last fix, within reach of the good one): a jump out and a jump
+   *  back, as for speed spikes. Their altitude is replaced by interpolation in time between the
+   * good fixes either side; the position stays. A step the altitude does not come back from is kept
+   *  (a logger re-calibrating its baro, say). */
+  void mark_altitude_outliers(double Fix::*alt, bool Fix::*flag, const char* channel) {
+    std::vector<Fix>& fx = igc_.fixes;
+    const std::size_t n = fx.size();
+    auto within_reach = [&](const Fix& a, const Fix& b) {
+      const auto dt = static_cast<double>(b.t_s - a.t_s);
+      return std::abs(b.*alt - a.*alt) <= kAltitudeOutlierSlackM + kAltitudeOutlierRateMps * dt;
+    };
+    std::size_t good = 0;
+    for (std::size_t i = 1; i < n; ++i) {
+      if (within_reach(fx[good], fx[i])) {
+        good = i;
+        continue;
+      }
+      std::size_t back = 0;  // first fix within reach again
+      for (std::size_t k = i + 1; k < n && k <= i + kMaxSpikeRun; ++k) {
+        if (within_reach(fx[good], fx[k]) && !within_reach(fx[k - 1], fx[k])) {
+          back = k;
+          break;
+        }
+      }
+      if (back == 0) {
+        good = i;
+        continue;
+      }
+      const Fix& g = fx[good];
+      const Fix& b = fx[back];
+      double worst = fx[i].*alt;
+      for (std::size_t k = i; k < back; ++k) {
+        if (std::abs(fx[k].*alt - g.*alt) > std::abs(worst - g.*alt)) worst = fx[k].*alt;
+      }
+      const auto dt = std::max<std::int64_t>(1, fx[i].t_s - g.t_s);
+      const double jump = fx[i].*alt - g.*alt;
+      const std::string lines = back - i == 1 ? "line " + std::to_string(fx[i].igc_line)
+                                              : "lines " + std::to_string(fx[i].igc_line) + "-" +
+                                                    std::to_string(fx[back - 1].igc_line);
+      sink_.add("altitude outlier", fx[i].igc_line, "warning", [&] {
+        return std::string(channel) + " altitude outlier on " + lines + " (" +
+               std::to_string(back - i) + (back - i == 1 ? " fix" : " fixes") + ", up to " +
+               format_fixed(worst, 0) + " m): " + format_fixed(jump, 0) + " m from " +
+               format_fixed(g.*alt, 0) + " m on line " + std::to_string(g.igc_line) + " in " +
+               std::to_string(dt) + " s (" +
+               format_fixed(std::abs(jump) / static_cast<double>(dt), 0) +
+               " m/s; no glider climbs or sinks over " + format_fixed(kAltitudeOutlierSlackM, 0) +
+               " m + " + format_fixed(kAltitudeOutlierRateMps, 0) + " m/s x dt), back to " +
+               format_fixed(b.*alt, 0) + " m on line " + std::to_string(b.igc_line) +
+               ": left out of altitude statistics, barogram and 3-D plate (interpolated), "
+               "position kept";
+      });
+      const auto span = static_cast<double>(b.t_s - g.t_s);
+      for (std::size_t k = i; k < back; ++k) {
+        const double w = static_cast<double>(fx[k].t_s - g.t_s) / span;
+        fx[k].*alt = g.*alt + w * (b.*alt - g.*alt);
+        fx[k].*flag = true;
+      }
+      good = back;
+      i = back;
+    }
   }
 
   void finish_header() {

@@ -269,12 +269,26 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   st.flights = static_cast<int>(igc.flights.size());
 
   out.track.lat.reserve(track.size());
+  out.track.alt_source = has_gnss ? "gnss" : "pressure";
+  bool has_pressure = false;
+  for (std::size_t i = seg.first; i <= seg.last; ++i) {
+    has_pressure = has_pressure || igc.fixes[i].pressure_alt_m != 0;
+  }
+  const bool both = has_gnss && has_pressure;
   for (std::size_t i = seg.first; i <= seg.last; ++i) {
     const Fix& f = igc.fixes[i];
+    const auto local = static_cast<std::int64_t>(i - seg.first);
     out.track.lat.push_back(f.lat_deg);
     out.track.lon.push_back(f.lon_deg);
     out.track.alt_m.push_back(has_gnss ? f.gnss_alt_m : f.pressure_alt_m);
     out.track.t_s.push_back(f.t_s);
+    if (has_gnss ? f.gnss_alt_outlier : f.pressure_alt_outlier) {
+      out.track.alt_outliers.push_back(local);
+    }
+    if (both) {
+      out.track.pressure_alt_m.push_back(f.pressure_alt_m);
+      if (f.pressure_alt_outlier) out.track.pressure_alt_outliers.push_back(local);
+    }
   }
   if (options.trace_search) {
     model::XcSearchTrace trace;

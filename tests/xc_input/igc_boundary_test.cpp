@@ -1,7 +1,9 @@
 /** The IGC parser's threshold rules, each on both sides of its boundary (README "IGC input"):
  *  the midnight rollover (the gap at most an hour, the evening and morning windows, the position
  *  within reach) and the speed-spike rule (more than 200 m + 100 m/s x dt from the last good
- *  fix). Inline tracks, so a changed constant fails here whatever the fixtures hold. */
+ *  fix), and the altitude-outlier rule (more than 100 m + 50 m/s x dt from the last good fix's
+ *  altitude, coming back). Inline tracks, so a changed constant fails here whatever the fixtures
+ * hold. */
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -145,3 +147,67 @@ TEST(IgcBoundary, OneFixLeapingOver300sAheadIsTheOutlier) {
 }
 
 }  // namespace
+
+namespace {
+
+/** 20 fixes `dt_s` apart at 46N 8E with GNSS altitude 1550 m and pressure altitude 1500 m, fix
+ *  10 (line 13) offset by `gnss_jump_m` / `pressure_jump_m`; `lasting` keeps the offset on every
+ *  later fix too. */
+IgcFile altitude_track(long dt_s, int gnss_jump_m, int pressure_jump_m = 0, bool lasting = false) {
+  std::string s = kHead;
+  for (long k = 0; k < 20; ++k) {
+    const bool off = k == 10 || (lasting && k > 10);
+    char buf[64];
+    const long t = 10 * kH + dt_s * k;
+    std::snprintf(buf, sizeof buf, "B%02ld%02ld%02ld4600000N00800000EA%05d%05d\n", t / 3600 % 24,
+                  t / 60 % 60, t % 60, 1500 + (off ? pressure_jump_m : 0),
+                  1550 + (off ? gnss_jump_m : 0));
+    s += buf;
+  }
+  return parse_igc(s, "alt.igc");
+}
+
+std::size_t gnss_outliers(const IgcFile& f) {
+  std::size_t n = 0;
+  for (const auto& x : f.fixes) n += x.gnss_alt_outlier;
+  return n;
+}
+
+}  // namespace
+
+TEST(IgcBoundary, AltitudeOutlierIsMoreThan100mPlus50mpsTimesDt) {
+  // dt = 1 s: the limit is 150 m, up or down.
+  for (int sign : {1, -1}) {
+    const IgcFile kept = altitude_track(1, sign * 150);
+    EXPECT_EQ(gnss_outliers(kept), 0u);
+    EXPECT_EQ(count(kept, "altitude outlier"), 0u);
+    EXPECT_DOUBLE_EQ(kept.fixes[10].gnss_alt_m, 1550 + sign * 150);
+    const IgcFile out = altitude_track(1, sign * 151);
+    EXPECT_EQ(gnss_outliers(out), 1u);
+    EXPECT_TRUE(out.fixes[10].gnss_alt_outlier);
+    EXPECT_DOUBLE_EQ(out.fixes[10].gnss_alt_m, 1550);  // interpolated between its neighbours
+    ASSERT_EQ(count(out, "GNSS altitude outlier on line 13 "), 1u);
+    EXPECT_EQ(out.fixes.size(), 20u);  // the position stays
+  }
+}
+
+TEST(IgcBoundary, AltitudeOutlierLimitScalesWithTheFixInterval) {
+  // dt = 20 s (an old logger): the limit is 100 + 1000 = 1100 m.
+  EXPECT_EQ(gnss_outliers(altitude_track(20, 1100)), 0u);
+  EXPECT_EQ(gnss_outliers(altitude_track(20, 1101)), 1u);
+  // and 2762 m in one interval (the peer's 465.33 outlier) is caught at 20 s too
+  EXPECT_EQ(gnss_outliers(altitude_track(20, 2762)), 1u);
+}
+
+TEST(IgcBoundary, AltitudeOutlierPerChannelAndOnlyWhenItComesBack) {
+  // A pressure-only outlier flags the pressure altitude, not the GNSS one.
+  const IgcFile p = altitude_track(1, 0, 3000);
+  EXPECT_EQ(gnss_outliers(p), 0u);
+  EXPECT_TRUE(p.fixes[10].pressure_alt_outlier);
+  EXPECT_DOUBLE_EQ(p.fixes[10].pressure_alt_m, 1500);
+  EXPECT_EQ(count(p, "pressure altitude outlier on line 13 "), 1u);
+  // A step the altitude stays at is not an outlier (kept as recorded).
+  const IgcFile step = altitude_track(1, 3000, 0, true);
+  EXPECT_EQ(gnss_outliers(step), 0u);
+  EXPECT_DOUBLE_EQ(step.fixes[10].gnss_alt_m, 4550);
+}

@@ -77,8 +77,13 @@ TEST(IgcPeerFlights, EveryFileParsesWithoutWarnings) {
     fixes += igc.fixes.size();
     EXPECT_GE(igc.fixes.size(), 200u);
     EXPECT_FALSE(igc.date.empty());
-    for (const auto& d : igc.diagnostics)
+    // The one warning in the peer's files is the altitude outlier of 465.33 (XC.md section 8),
+    // tested below; every other file is free of outliers (no false positives at 1 s to 20 s).
+    const bool outlier_file = p.filename() == "freeflight-xcontest-465.33.igc";
+    for (const auto& d : igc.diagnostics) {
+      if (outlier_file && d.line == 36575) continue;
       EXPECT_NE(d.severity, "warning") << d.line << ": " << d.message;
+    }
   }
   // A figure, not an assertion (STYLE.md: no timed tests).
   std::printf("parsed %zu files, %.1f MB, %zu fixes in %.0f ms (%.0f MB/s), detection included\n",
@@ -137,5 +142,68 @@ TEST(IgcPeerFlights, ParseAndMatchPeerTrim) {
                 iou(our0, our1, p0, p1));
     EXPECT_GE(iou(our0, our1, p0, p1), 0.95);
     EXPECT_EQ(igc.flights.size(), ll.size());
+  }
+}
+
+namespace {
+
+/** GNSS altitude of the B record on each line, read from the text independently of the parser
+ *  (line number -> m); only A fixes. */
+std::map<std::int64_t, int> gnss_altitudes(const std::string& text) {
+  std::map<std::int64_t, int> out;
+  std::istringstream in(text);
+  std::string line;
+  std::int64_t n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.size() >= 35 && line[0] == 'B' && line[24] == 'A') {
+      out[n] = std::stoi(line.substr(30, 5));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(IgcPeerFlights, AltitudeOutlierOf465IsDiagnosedAndLeftOutOfTheAltitudes) {
+  const fs::path file = kPeer / "flights" / "freeflight-xcontest-465.33.igc";
+  if (!fs::exists(file)) GTEST_SKIP() << "no peer data at " << kPeer;
+  const std::string text = optiline::core::read_file(file, optiline::xc::kMaxIgcBytes);
+  const IgcFile igc = optiline::xc::parse_igc(text, file.string());
+  // The two fixes at 5462 and 5456 m between 2700 and 2804 m (XC.md section 8, issue 12).
+  std::vector<std::int64_t> flagged;
+  for (const auto& f : igc.fixes) {
+    if (f.gnss_alt_outlier) flagged.push_back(f.igc_line);
+    EXPECT_FALSE(f.pressure_alt_outlier);  // the file has no pressure altitude
+  }
+  EXPECT_EQ(flagged, (std::vector<std::int64_t>{36575, 36576}));
+  std::size_t diagnosed = 0;
+  for (const auto& d : igc.diagnostics) {
+    if (d.message.find("altitude outlier") == std::string::npos) continue;
+    ++diagnosed;
+    EXPECT_EQ(d.line, 36575);
+    EXPECT_NE(d.message.find("lines 36575-36576"), std::string::npos) << d.message;
+    EXPECT_NE(d.message.find("5462 m"), std::string::npos) << d.message;
+  }
+  EXPECT_EQ(diagnosed, 1u);
+  // The maximum altitude is the file's highest good fix, found from the text alone.
+  const auto raw = gnss_altitudes(text);
+  int raw_max = 0, good_max = 0;
+  for (const auto& [line, alt] : raw) {
+    raw_max = std::max(raw_max, alt);
+    if (line != 36575 && line != 36576) good_max = std::max(good_max, alt);
+  }
+  ASSERT_EQ(raw_max, 5462);
+  double max_alt = -1e9;
+  for (const auto& f : igc.fixes) max_alt = std::max(max_alt, f.gnss_alt_m);
+  EXPECT_DOUBLE_EQ(max_alt, good_max);
+  EXPECT_LT(good_max, 3000);
+  // Interpolated in time between 2700 m (19:45:22) and 2804 m (19:45:25).
+  for (const auto& f : igc.fixes) {
+    if (f.igc_line == 36575) {
+      EXPECT_NEAR(f.gnss_alt_m, 2700 + 104.0 / 3, 1e-9);
+    } else if (f.igc_line == 36576) {
+      EXPECT_NEAR(f.gnss_alt_m, 2700 + 208.0 / 3, 1e-9);
+    }
   }
 }
