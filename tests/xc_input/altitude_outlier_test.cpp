@@ -43,6 +43,14 @@ std::string flight(bool with_gnss = true, bool spikes = true) {
   return o;
 }
 
+/** Scores `igc` with a node limit: only the statistics and the track are looked at here, and a
+ *  straight climb has no triangle, which the full proof takes a minute to rule out. */
+model::XcScore score(const IgcFile& igc) {
+  ScoreOptions o;
+  o.max_nodes = 2000;
+  return score_flight(igc, load_rules("xcontest"), o);
+}
+
 /** Texts the barogram plate draws (render::TextRecorder). */
 std::vector<std::string> barogram_texts(const model::XcScore& s) {
   for (const render::Plate& plate : render::xc_plates(s, "t-")) {
@@ -64,7 +72,7 @@ bool has(const std::vector<std::string>& texts, const std::string& needle) {
 
 TEST(AltitudeOutlier, LeftOutOfStatisticsTrackAndBarogram) {
   const IgcFile igc = parse_igc(flight(), "outlier.igc");
-  const model::XcScore s = score_flight(igc, load_rules("xcontest"));
+  const model::XcScore s = score(igc);
   const auto& seg = igc.flights[igc.default_flight];
   ASSERT_LE(seg.first, static_cast<std::size_t>(kGnssSpikeAt));
   ASSERT_GE(seg.last, static_cast<std::size_t>(kPressureSpikeAt));
@@ -110,7 +118,7 @@ TEST(AltitudeOutlier, CleanFlightHasNoneAndPressureOnlyFilesSayPressure) {
   EXPECT_FALSE(has(barogram_texts(clean), "outlier"));
   // No GNSS altitude: alt_m is the pressure altitude, with no second series.
   const IgcFile baro_igc = parse_igc(flight(false, false), "baro.igc");
-  const model::XcScore baro = score_flight(baro_igc, load_rules("xcontest"));
+  const model::XcScore baro = score(baro_igc);
   EXPECT_EQ(baro.track.alt_source, "pressure");
   EXPECT_TRUE(baro.track.pressure_alt_m.empty());
   const auto first = static_cast<int>(baro_igc.flights[baro_igc.default_flight].first);
