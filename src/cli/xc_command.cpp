@@ -10,6 +10,7 @@
 #include "cli/command.hpp"
 #include "core/errors.hpp"
 #include "model/xc_arithmetic.hpp"
+#include "model/xc_local_time.hpp"
 #include "xc/claim.hpp"
 #include "xc/flight.hpp"
 #include "xc/rules.hpp"
@@ -55,9 +56,18 @@ std::string summary_text(const model::XcScore& s, const std::string& json_to) {
   t += "flight   " + s.file + (s.pilot.empty() ? "" : ", " + s.pilot) +
        (s.date.empty() ? "" : ", " + s.date) + "\n";
   t += "         flight " + std::to_string(s.stats.flight) + " of " +
-       std::to_string(s.stats.flights) + " detected, take-off " + hms_of(s.stats.takeoff.time_utc) +
-       " UTC, landing " + hms_of(s.stats.landing.time_utc) + " UTC, " +
+       std::to_string(s.stats.flights) + " detected, take-off " +
+       model::utc_and_local(s.stats.takeoff.time_utc, s.utc_offset_min) + ", landing " +
+       model::utc_and_local(s.stats.landing.time_utc, s.utc_offset_min) + ", " +
        std::to_string(s.stats.fixes) + " fixes\n";
+  if (s.flights.size() > 1) {
+    for (const auto& fl : s.flights) {
+      t += "         " + std::string(fl.scored ? "* " : "  ") + "flight " +
+           std::to_string(fl.flight) + ": " + hms_of(fl.takeoff.time_utc) + " to " +
+           hms_of(fl.landing.time_utc) + " UTC, extent " + format_points(fl.extent_km) + " km" +
+           (fl.scored ? " (scored)" : "") + "\n";
+    }
+  }
   t += "rules    " + s.rules.name + (s.rules.version.empty() ? "" : " " + s.rules.version) + " (" +
        s.rules.earth_model + ")\n";
   t += "best     " + (s.best.name.empty() ? s.best.type : s.best.name) + "\n";

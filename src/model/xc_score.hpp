@@ -100,6 +100,20 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcFlightStats, takeoff, landing,
                                                 max_alt_m, min_alt_m, track_length_km, fixes,
                                                 flight, flights)
 
+/** One flight detected in the file (every one is listed; one is scored). */
+struct XcDetectedFlight {
+  int flight = 1;          ///< 1-based index among the detected flights
+  XcPoint takeoff;         ///< take-off fix (fix: index into the file's usable fixes)
+  XcPoint landing;         ///< landing fix (fix: as above)
+  double duration_s = 0;   ///< s
+  std::int64_t fixes = 0;  ///< usable fixes in it
+  double extent_km = 0;    ///< greatest distance between two of its fixes (the default pick), km
+  bool ground_travel = false;  ///< only car-ride-like movement was found (kept as a flight)
+  bool scored = false;         ///< the flight this score is for
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcDetectedFlight, flight, takeoff, landing,
+                                                duration_s, fixes, extent_km, ground_travel, scored)
+
 /** A parser or scorer diagnostic (line 0: not tied to a line). */
 struct XcDiagnostic {
   std::int64_t line = 0;
@@ -215,6 +229,8 @@ struct XcScore {
   double solver_ms = 0;
   std::int64_t nodes = 0;  ///< branch-and-bound nodes expanded
   XcFlightStats stats;
+  std::vector<XcDetectedFlight> flights;  ///< every flight detected in the file, in time order
+  std::optional<int> utc_offset_min;      ///< local time = UTC + this, min (HFTZN; null: none)
   std::vector<XcDiagnostic> diagnostics;
   XcTrack track;
   std::optional<XcSearchTrace> search;  ///< present with --trace-search
@@ -222,7 +238,7 @@ struct XcScore {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcScore, format, version, file, pilot, glider, date,
                                                 g_record, rules, best, solutions, status,
-                                                upper_bound, solver_ms, nodes, stats, diagnostics,
-                                                track, search, claim)
+                                                upper_bound, solver_ms, nodes, stats, flights,
+                                                utc_offset_min, diagnostics, track, search, claim)
 
 }  // namespace optiline::model

@@ -3,6 +3,7 @@
  *  (XC.md section 3). Written by the IGC parser, read by the scorer. */
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,12 +49,13 @@ struct IgcFile {
   std::vector<FlightSegment> flights;  ///< detected flights, in time order (at least one)
   std::size_t default_flight = 0;      ///< index into `flights` scored when the user names none
   std::vector<model::XcDiagnostic> diagnostics;  ///< every dropped or repaired line
-  std::vector<Fix> spikes;        ///< fixes dropped as speed spikes (spike = true), for display
-  std::string logger;             ///< A record: manufacturer code and logger id, e.g. "XCT 5bad19"
-  int flight_of_day = 0;          ///< flight number from HFDTEDATE:ddmmyy,nn (0: none given)
-  bool has_pressure_alt = false;  ///< pressure altitudes recorded (not all 00000)
-  bool has_gnss_alt = false;      ///< GNSS altitudes recorded (not all 00000)
-  std::int64_t b_records = 0;     ///< B records in the file, usable or not
+  std::vector<Fix> spikes;  ///< fixes dropped as speed spikes (spike = true), for display
+  std::string logger;       ///< A record: manufacturer code and logger id, e.g. "XCT 5bad19"
+  std::optional<int> utc_offset_min;  ///< HFTZN: local time = UTC + this, min (none: not given)
+  int flight_of_day = 0;              ///< flight number from HFDTEDATE:ddmmyy,nn (0: none given)
+  bool has_pressure_alt = false;      ///< pressure altitudes recorded (not all 00000)
+  bool has_gnss_alt = false;          ///< GNSS altitudes recorded (not all 00000)
+  std::int64_t b_records = 0;         ///< B records in the file, usable or not
 };
 
 /** Parses IGC text. Throws core::InputError ("path:line: ...") when no usable flight remains. */

@@ -326,6 +326,8 @@ class Parser {
       if (glider_type_.empty()) glider_type_ = text(after_colon(value));
     } else if (subject == "GID") {
       if (glider_id_.empty()) glider_id_ = text(after_colon(value));
+    } else if (subject == "TZN") {
+      time_zone(after_colon(value));
     } else if (subject == "CID") {
       if (igc_.competition_id.empty()) igc_.competition_id = text(after_colon(value));
     }
@@ -359,6 +361,39 @@ class Parser {
       const std::string_view nn = trim(v.substr(1));
       if (all_digits(nn) && nn.size() <= 3) igc_.flight_of_day = to_int(nn);
     }
+  }
+
+  /** HFTZNTIMEZONE:+2, :2.00, :-3.5, :5:30: hours east of UTC (decimal or hh:mm), at most 14. */
+  void time_zone(std::string_view value) {
+    if (igc_.utc_offset_min) return;
+    std::string_view v = trim(value);
+    int sign = 1;
+    if (!v.empty() && (v.front() == '+' || v.front() == '-')) {
+      sign = v.front() == '-' ? -1 : 1;
+      v.remove_prefix(1);
+    }
+    const auto sep = v.find_first_of(".:");
+    const std::string_view hours = v.substr(0, sep);
+    const std::string_view rest = sep == std::string_view::npos ? "" : v.substr(sep + 1);
+    bool ok = all_digits(hours) && hours.size() <= 2 &&
+              (sep == std::string_view::npos || (all_digits(rest) && rest.size() <= 2));
+    int minutes = ok ? to_int(hours) * 60 : 0;
+    if (ok && sep != std::string_view::npos) {
+      if (v[sep] == ':') {  // hh:mm
+        ok = to_int(rest) < 60;
+        minutes += to_int(rest);
+      } else {  // decimal hours, "5.5" or "5.50"
+        minutes += to_int(rest) * 60 / (rest.size() == 1 ? 10 : 100);
+      }
+    }
+    ok = ok && minutes <= 14 * 60;
+    if (!ok) {
+      sink_.add("bad time zone", line_no_, "warning",
+                "time zone header \"" + escaped_bytes(value) +
+                    "\" is not hours from UTC (e.g. +2, 2.00, -3.5, 5:30, at most 14): ignored");
+      return;
+    }
+    igc_.utc_offset_min = sign * minutes;
   }
 
   void extensions(std::string_view s) {

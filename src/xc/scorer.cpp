@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "core/errors.hpp"
+#include "xc/flight_detect.hpp"
 #include "xc/igc_parser.hpp"
 #include "xc/solver.hpp"
 
@@ -267,6 +268,24 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   st.fixes = static_cast<std::int64_t>(track.size());
   st.flight = static_cast<int>(fi + 1);
   st.flights = static_cast<int>(igc.flights.size());
+  out.utc_offset_min = igc.utc_offset_min;
+  auto file_point = [&](std::size_t i) {
+    const Fix& f = igc.fixes[i];
+    return model::XcPoint{f.lat_deg,
+                          f.lon_deg,
+                          has_gnss ? f.gnss_alt_m : f.pressure_alt_m,
+                          fix_time_utc(igc.date, f.t_s),
+                          static_cast<std::int64_t>(i),
+                          f.igc_line};
+  };
+  for (std::size_t k = 0; k < igc.flights.size(); ++k) {
+    const FlightSegment& g = igc.flights[k];
+    out.flights.push_back({static_cast<int>(k + 1), file_point(g.first), file_point(g.last),
+                           static_cast<double>(igc.fixes[g.last].t_s - igc.fixes[g.first].t_s),
+                           static_cast<std::int64_t>(g.last - g.first + 1),
+                           std::round(segment_extent_km(igc.fixes, g.first, g.last) * 1000) / 1000,
+                           g.ground_travel, k == fi});
+  }
 
   out.track.lat.reserve(track.size());
   out.track.alt_source = has_gnss ? "gnss" : "pressure";

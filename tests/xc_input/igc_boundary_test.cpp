@@ -8,8 +8,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
+#include "model/xc_local_time.hpp"
 #include "xc/flight.hpp"
 #include "xc/igc_parser.hpp"
 
@@ -210,4 +212,44 @@ TEST(IgcBoundary, AltitudeOutlierPerChannelAndOnlyWhenItComesBack) {
   const IgcFile step = altitude_track(1, 3000, 0, true);
   EXPECT_EQ(gnss_outliers(step), 0u);
   EXPECT_DOUBLE_EQ(step.fixes[10].gnss_alt_m, 4550);
+}
+
+namespace {
+
+std::optional<int> zone(const std::string& header) {
+  return parse_igc("AXXX001\nHFDTE160722\n" + header + "\n" + b_record(10 * kH) +
+                       b_record(10 * kH + 1) + b_record(10 * kH + 2) + b_record(10 * kH + 3) +
+                       b_record(10 * kH + 4),
+                   "tz.igc")
+      .utc_offset_min;
+}
+
+}  // namespace
+
+TEST(IgcBoundary, TimeZoneHoursFromUtcAtMost14) {
+  // The forms in the peer's files and the spec's: +1.00, 0, 1, 2.00; halves and hh:mm.
+  EXPECT_EQ(zone("HFTZNTIMEZONE:+1.00"), 60);
+  EXPECT_EQ(zone("HFTZNTIMEZONE:0"), 0);
+  EXPECT_EQ(zone("HFTZNTIMEZONE:2.00"), 120);
+  EXPECT_EQ(zone("HFTZNTIMEZONE:-3.5"), -210);
+  EXPECT_EQ(zone("HFTZNTIMEZONE:5:30"), 330);
+  EXPECT_EQ(zone("HFTZNTIMEZONE:+14"), 14 * 60);
+  EXPECT_EQ(zone("HFTZNTIMEZONE:-14.00"), -14 * 60);
+  EXPECT_FALSE(zone("HFTZNTIMEZONE:+14.5"));  // past the limit: ignored with a warning
+  EXPECT_FALSE(zone("HFTZNTIMEZONE:CET"));
+  EXPECT_FALSE(zone("HFTZNTIMEZONE:5:60"));
+  EXPECT_FALSE(zone("HFDTE160722"));  // no HFTZN
+}
+
+TEST(LocalTime, ShiftedWithTheDayWrapped) {
+  using optiline::model::local_time_of_day;
+  using optiline::model::utc_and_local;
+  using optiline::model::utc_offset_text;
+  EXPECT_EQ(utc_offset_text(120), "UTC+2");
+  EXPECT_EQ(utc_offset_text(-210), "UTC-3:30");
+  EXPECT_EQ(utc_offset_text(0), "UTC+0");
+  EXPECT_EQ(local_time_of_day("2022-07-16T23:30:00Z", 120), "01:30:00");
+  EXPECT_EQ(local_time_of_day("00:10:05Z", -30), "23:40:05");
+  EXPECT_EQ(utc_and_local("2022-07-16T12:34:56Z", 330), "12:34:56 UTC (18:04:56 local, UTC+5:30)");
+  EXPECT_EQ(utc_and_local("2022-07-16T12:34:56Z", std::nullopt), "12:34:56 UTC");
 }
