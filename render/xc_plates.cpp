@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "model/xc_arithmetic.hpp"
+#include "model/xc_local_time.hpp"
 #include "render/cairo/draw.hpp"
 #include "render/cairo/label_placer.hpp"
 #include "render/gl/track_scene.hpp"
@@ -219,6 +220,8 @@ const MarkStyle kFinish{palette::kInk, LegendMark::kDot, 6};
 const MarkStyle kTakeoff{palette::kGood, LegendMark::kTriangleUp, 7};
 const MarkStyle kLanding{palette::kInk, LegendMark::kTriangleDown, 7};
 const MarkStyle kTrackGrey{palette::kTrack, LegendMark::kLine, 1.2};
+const MarkStyle kClaim{palette::kReference, LegendMark::kDashed, 2};
+const MarkStyle kClaimPoint{palette::kReference, LegendMark::kHollowBox, 6};
 }  // namespace mark
 
 /** "HH:MM" of an ISO time, or "" when it has none. */
@@ -381,6 +384,39 @@ const XcSolution* best_triangle(const XcScore& s, bool fai) {
   return best;
 }
 
+namespace {
+
+/** "claim 189.65, computed 189.65: valid" for the legend. */
+std::string claim_line(const model::XcClaim& c) {
+  return "claim " + fmt(c.claimed_score, 2) + ", computed " + fmt(c.computed_score, 2) + ": " +
+         (c.valid ? "valid" : "not valid");
+}
+
+/** The claim's points as claimed, joined in flight order (dashed), each labelled by role. */
+void draw_claim(cairo_t* cr, const MapView& v, const model::XcClaim& c, LabelPlacer& labels) {
+  std::vector<double> xs, ys;
+  for (const auto& p : c.points) {
+    double x = 0, y = 0;
+    v.to_px(p.lat, p.lon, x, y);
+    xs.push_back(x);
+    ys.push_back(y);
+  }
+  if (xs.size() >= 2) {
+    SavedState saved(cr);
+    path_polyline(cr, xs, ys);
+    use_line_style(cr, mark::kClaim);
+    cairo_stroke(cr);
+  }
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    draw_marker(cr, xs[i], ys[i], mark::kClaimPoint);
+    labels.reserve_marker(xs[i], ys[i], 6);
+    labels.add("claim " + c.points[i].role, {11, false, text_color(palette::kReference)}, xs[i],
+               ys[i], 8, LabelPlacer::kNorthEast);
+  }
+}
+
+}  // namespace
+
 void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Track and best solution: " + pilot_line(s),
                     solution_line(s.best) + " · rules " + s.rules.name + " " + s.rules.version +
@@ -401,6 +437,7 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
     ClipTo clip(cr, f);
     draw_track(cr, v, s, 1.8, true, 0.95);
     draw_solution(cr, v, s.best, mark::kLegs, &labels, false);
+    if (s.claim) draw_claim(cr, v, *s.claim, labels);
     if (has_track) {
       v.to_px(s.stats.takeoff.lat, s.stats.takeoff.lon, to_x, to_y);
       v.to_px(s.stats.landing.lat, s.stats.landing.lon, la_x, la_y);
@@ -433,6 +470,7 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
     items.emplace_back("take-off", mark::kTakeoff);
     items.emplace_back("landing", mark::kLanding);
   }
+  if (s.claim) items.emplace_back(claim_line(*s.claim), mark::kClaim);
   double y = 350 + draw_legend(cr, sx, 340, items) + 26;
   draw_text(cr, sx, y, "All flight types", {14, true, palette::kInk});
   y += 22;
@@ -758,7 +796,9 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
   nice_range(y0, y1, 5);
   a.x_min = t0, a.x_max = t1, a.y_min = y0, a.y_max = y1;
   AxesStyle st;
-  st.x_label = "time (UTC)";
+  st.x_label = s.utc_offset_min
+                   ? "time (UTC; local time = " + model::utc_offset_text(*s.utc_offset_min) + ")"
+                   : std::string("time (UTC)");
   st.y_label = "altitude (m)";
   st.x_ticks = 10;
   st.x_format = [](double sec) {

@@ -19,6 +19,7 @@
 #include "core/errors.hpp"
 #include "core/log.hpp"
 #include "model/xc_arithmetic.hpp"
+#include "model/xc_local_time.hpp"
 #include "render/cairo/draw.hpp"
 #include "render/plate.hpp"
 #include "render/ski_plates.hpp"
@@ -199,12 +200,14 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
   return d;
 }
 
-Data point_row(const std::string& label, const model::XcPoint& p) {
+Data point_row(const std::string& label, const model::XcPoint& p,
+               const std::optional<int>& utc_offset_min) {
   Data row;
   row.set("label", label);
   row.set("position", latlon(p.lat, p.lon));
   row.set("alt", num(p.alt_m, 0));
   row.set("time", time_of_day(p.time_utc));
+  row.set("local", utc_offset_min ? model::local_time_of_day(p.time_utc, *utc_offset_min) : "");
   row.set("fix", std::to_string(p.fix));
   row.set("line", std::to_string(p.igc_line));
   return row;
@@ -241,6 +244,42 @@ Data verification_box(const model::XcRulesInfo& rules, const model::XcSolution& 
   }
   box.set("steps", steps);
   box.set("status", sol.status);
+  return box;
+}
+
+/** The claim's verification box: claimed vs found, each check, then the claim's arithmetic. */
+Data claim_box(const model::XcRulesInfo& rules, const model::XcClaim& c) {
+  Data box = verification_box(rules, c.solution,
+                              std::string("Claim ") + (c.valid ? "VALID" : "NOT VALID") + " (" +
+                                  c.type + ", " + c.file + ")");
+  Data steps = list();
+  auto step = [&](const std::string& k, const std::string& v) {
+    Data row;
+    row.set("step", k);
+    row.set("detail", v);
+    steps.push_back(row);
+  };
+  step("claimed vs found", "claimed " + num(c.claimed_score, 2) + " points, computed " +
+                               num(c.computed_score, 2) + " under the rules; optimum " +
+                               num(c.optimum_score, 2) + " (" + c.optimum_type + ")" +
+                               (c.better_by > 0 ? ", better by " + num(c.better_by, 2) : ""));
+  for (const auto& k : c.checks) step(k.check, std::string(k.ok ? "ok: " : "FAILS: ") + k.detail);
+  for (const auto& p : c.points) {
+    step(p.role, latlon(p.lat, p.lon) + (p.time_utc.empty() ? "" : " at " + p.time_utc) +
+                     (p.matched ? " → fix " + std::to_string(p.fix.fix) + " (IGC line " +
+                                      std::to_string(p.fix.igc_line) + ", " + p.matched_by + ", " +
+                                      num(p.offset_m, 0) + " m off)"
+                                : " → no fix matched"));
+  }
+  if (!c.optimum_detail.empty()) step("optimum", c.optimum_detail);
+  if (c.solution.found) {
+    for (const model::XcVerifyStep& st : model::verification_steps(rules, c.solution)) {
+      step(st.step, st.detail);
+    }
+  }
+  box.set("steps", steps);
+  box.set("status", c.valid ? "valid" : "not valid");
+  box.set("open", flag(true));
   return box;
 }
 
@@ -297,6 +336,7 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
     box.set("open", flag(sol.type == b.type));
     boxes.push_back(box);
   }
+  if (s.claim) boxes.push_back(claim_box(s.rules, *s.claim));
   d.set("verification", boxes);
   Data legs = list();
   for (std::size_t i = 0; i < b.legs.size(); ++i) {
@@ -309,14 +349,20 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   d.set("legs", legs);
   d.set("has_legs", flag(!b.legs.empty()));
   Data points = list();
-  if (!b.endpoints.empty()) points.push_back(point_row("start", b.endpoints.front()));
-  if (!b.closing.empty()) points.push_back(point_row("closing start", b.closing.front()));
+  if (!b.endpoints.empty())
+    points.push_back(point_row("start", b.endpoints.front(), s.utc_offset_min));
+  if (!b.closing.empty())
+    points.push_back(point_row("closing start", b.closing.front(), s.utc_offset_min));
   for (std::size_t i = 0; i < b.turnpoints.size(); ++i) {
-    points.push_back(point_row("TP" + std::to_string(i + 1), b.turnpoints[i]));
+    points.push_back(point_row("TP" + std::to_string(i + 1), b.turnpoints[i], s.utc_offset_min));
   }
-  if (b.closing.size() > 1) points.push_back(point_row("closing end", b.closing.back()));
-  if (b.endpoints.size() > 1) points.push_back(point_row("finish", b.endpoints.back()));
+  if (b.closing.size() > 1)
+    points.push_back(point_row("closing end", b.closing.back(), s.utc_offset_min));
+  if (b.endpoints.size() > 1)
+    points.push_back(point_row("finish", b.endpoints.back(), s.utc_offset_min));
   d.set("points", points);
+  d.set("has_local", flag(s.utc_offset_min.has_value()));
+  d.set("utc_offset", s.utc_offset_min ? model::utc_offset_text(*s.utc_offset_min) : "");
   if (b.closing_limit_km > 0 || b.closing_km > 0) {
     d.set("closing", num(b.closing_km, 2) + " km of " + num(b.closing_limit_km, 2) + " km allowed");
   }
@@ -332,11 +378,11 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   Data flight = list();
   flight.push_back(fact("IGC file", s.file.empty() ? source : s.file));
   flight.push_back(fact("glider", s.glider));
-  flight.push_back(fact("take-off", time_of_day(st.takeoff.time_utc) + " UTC, " +
-                                        latlon(st.takeoff.lat, st.takeoff.lon) + ", " +
+  flight.push_back(fact("take-off", model::utc_and_local(st.takeoff.time_utc, s.utc_offset_min) +
+                                        ", " + latlon(st.takeoff.lat, st.takeoff.lon) + ", " +
                                         num(st.takeoff.alt_m, 0) + " m"));
-  flight.push_back(fact("landing", time_of_day(st.landing.time_utc) + " UTC, " +
-                                       latlon(st.landing.lat, st.landing.lon) + ", " +
+  flight.push_back(fact("landing", model::utc_and_local(st.landing.time_utc, s.utc_offset_min) +
+                                       ", " + latlon(st.landing.lat, st.landing.lon) + ", " +
                                        num(st.landing.alt_m, 0) + " m"));
   flight.push_back(fact("duration", duration_hms(st.duration_s)));
   flight.push_back(fact("altitude", num(st.min_alt_m, 0) + " to " + num(st.max_alt_m, 0) + " m"));
@@ -344,8 +390,31 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   flight.push_back(fact("usable fixes", std::to_string(st.fixes)));
   flight.push_back(fact("flight scored", std::to_string(st.flight) + " of " +
                                              std::to_string(st.flights) + " detected"));
+  flight.push_back(fact("time zone", s.utc_offset_min ? model::utc_offset_text(*s.utc_offset_min) +
+                                                            " (HFTZN): local times beside UTC"
+                                                      : std::string("not given (times are UTC)")));
   flight.push_back(fact("G record", s.g_record));
   d.set("flight", flight);
+  // Every detected flight, the scored one marked.
+  Data detected = list();
+  for (const auto& fl : s.flights) {
+    Data row;
+    row.set("flight", std::to_string(fl.flight));
+    row.set("takeoff", model::utc_and_local(fl.takeoff.time_utc, s.utc_offset_min));
+    row.set("landing", model::utc_and_local(fl.landing.time_utc, s.utc_offset_min));
+    row.set("lines",
+            std::to_string(fl.takeoff.igc_line) + "-" + std::to_string(fl.landing.igc_line));
+    row.set("duration", duration_hms(fl.duration_s));
+    row.set("fixes", std::to_string(fl.fixes));
+    row.set("extent", num(fl.extent_km, 2));
+    row.set("scored", flag(fl.scored));
+    row.set("note", fl.scored ? std::string("scored") + (fl.ground_travel ? ", car-ride-like" : "")
+                    : fl.ground_travel ? "car-ride-like, not scored"
+                                       : "not scored");
+    detected.push_back(row);
+  }
+  d.set("flights_detected", detected);
+  d.set("has_flights_detected", flag(!s.flights.empty()));
   Data solver = list();
   solver.push_back(fact("status", s.status));
   solver.push_back(fact("proven upper bound", num(s.upper_bound, 2) + " points"));

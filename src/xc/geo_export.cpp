@@ -65,14 +65,16 @@ struct NamedPoint {
   std::string kind, name;
 };
 
+/** The solution's points in flown order (start or closing in, turnpoints, finish or closing
+ *  out): the scored route. */
 std::vector<NamedPoint> named_points(const XcSolution& s) {
   std::vector<NamedPoint> out;
   if (!s.endpoints.empty()) out.push_back({s.endpoints.front(), "start", "Start"});
+  if (!s.closing.empty()) out.push_back({s.closing.front(), "closing", "Closing in"});
   for (std::size_t i = 0; i < s.turnpoints.size(); ++i) {
     out.push_back({s.turnpoints[i], "turnpoint", "TP" + std::to_string(i + 1)});
   }
   if (s.endpoints.size() >= 2) out.push_back({s.endpoints.back(), "finish", "Finish"});
-  if (!s.closing.empty()) out.push_back({s.closing.front(), "closing", "Closing in"});
   if (s.closing.size() >= 2) out.push_back({s.closing.back(), "closing", "Closing out"});
   return out;
 }
@@ -270,7 +272,8 @@ std::string to_geojson(const XcScore& score) {
 std::string to_kml(const XcScore& score) {
   Xml x;
   x.raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-  x.open("kml", "xmlns=\"http://www.opengis.net/kml/2.2\"");
+  x.open("kml",
+         "xmlns=\"http://www.opengis.net/kml/2.2\" xmlns:gx=\"http://www.google.com/kml/ext/2.2\"");
   x.open("Document");
   x.leaf("name", flight_title(score));
   x.leaf("description", solution_summary(score.best) +
@@ -320,6 +323,26 @@ std::string to_kml(const XcScore& score) {
   x.raw_leaf("coordinates", coords);
   x.close();
   x.close();
+  // The time-animated track (KML 2.2 gx:Track: every <when> first, then every <gx:coord>), only
+  // with a date: <when> needs a date-time.
+  if (n > 0 && !score.date.empty()) {
+    x.open("Placemark");
+    x.leaf("name", "Track (time-animated)");
+    x.raw_leaf("styleUrl", "#track");
+    x.open("gx:Track");
+    x.raw_leaf("altitudeMode", "absolute");
+    std::string body;
+    body.reserve(n * 70);
+    for (std::size_t i = 0; i < n; ++i)
+      body += "<when>" + xml_escape(track_time(score, i)) + "</when>";
+    for (std::size_t i = 0; i < n; ++i) {
+      body += "<gx:coord>" + fdeg(score.track.lon[i]) + " " + fdeg(score.track.lat[i]) + " " +
+              falt(score.track.alt_m[i]) + "</gx:coord>";
+    }
+    x.raw(body);
+    x.close();
+    x.close();
+  }
 
   const XcSolution& s = score.best;
   if (s.found) {
@@ -351,6 +374,21 @@ std::string to_kml(const XcScore& score) {
       placemark_line(
           "Closing: " + fkm(s.closing_km) + " km (limit " + fkm(s.closing_limit_km) + " km)",
           "closing", s.closing.front(), s.closing.back());
+    }
+    {  // the scored route, its points in flown order
+      x.open("Placemark");
+      x.leaf("name", "Scored route: " + solution_summary(s));
+      x.raw_leaf("styleUrl", "#leg");
+      x.open("LineString");
+      x.raw_leaf("tessellate", "1");
+      x.raw_leaf("altitudeMode", "clampToGround");
+      std::string route;
+      for (const NamedPoint& np : named_points(s)) {
+        route += (route.empty() ? "" : " ") + fdeg(np.p.lon) + "," + fdeg(np.p.lat) + ",0";
+      }
+      x.raw_leaf("coordinates", route);
+      x.close();
+      x.close();
     }
     for (const NamedPoint& np : named_points(s)) {
       x.open("Placemark");
@@ -407,6 +445,19 @@ std::string to_gpx(const XcScore& score) {
       x.leaf("type", np.kind);
       x.close();
     }
+  }
+  if (score.best.found) {  // the scored route (schema order: wpt, rte, trk)
+    x.open("rte");
+    x.leaf("name", solution_summary(score.best));
+    x.leaf("type", score.best.type);
+    for (const NamedPoint& np : named_points(score.best)) {
+      x.open("rtept", "lat=\"" + fdeg(np.p.lat) + "\" lon=\"" + fdeg(np.p.lon) + "\"");
+      point_body(np.p.alt_m, np.p.time_utc);
+      x.leaf("name", np.name);
+      x.leaf("type", np.kind);
+      x.close();
+    }
+    x.close();
   }
   x.open("trk");
   x.leaf("name", flight_title(score));

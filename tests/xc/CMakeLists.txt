@@ -23,3 +23,5 @@ optiline_test(xc_independent_test LABELS unit SOURCES independent_test.cpp oracl
               DEPS optiline_xc xc_indep)
 optiline_test(xc_rule_boundary_test LABELS unit SOURCES rule_boundary_test.cpp DEPS optiline_xc
               xc_indep)
+optiline_test(xc_report_paths_test NEEDS_CLI LABELS unit SOURCES report_paths_test.cpp
+              DEPS optiline_render optiline_report PkgConfig::PUGIXML)
