@@ -111,8 +111,7 @@ TEST(AltitudeOutlier, LeftOutOfStatisticsTrackAndBarogram) {
 }
 
 TEST(AltitudeOutlier, CleanFlightHasNoneAndPressureOnlyFilesSayPressure) {
-  const model::XcScore clean =
-      score_flight(parse_igc(flight(true, false), "clean.igc"), load_rules("xcontest"));
+  const model::XcScore clean = score(parse_igc(flight(true, false), "clean.igc"));
   EXPECT_TRUE(clean.track.alt_outliers.empty());
   EXPECT_TRUE(clean.track.pressure_alt_outliers.empty());
   EXPECT_FALSE(has(barogram_texts(clean), "outlier"));
