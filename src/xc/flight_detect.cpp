@@ -47,8 +47,8 @@ constexpr double kThermalClimbMps = 1.5;
 /** The durations of the tests for a track with a typical fix interval `interval_s`. */
 struct Scale {
   double half_window_s, takeoff_s, landing_s, open_start_s;
-  std::size_t takeoff_intervals, landing_intervals;  // fix intervals a run must span as well
   std::int64_t gap_s, circling_window_s;
+  std::size_t takeoff_intervals, landing_intervals;  // fix intervals a run must span as well
   explicit Scale(double interval_s)
       : half_window_s(std::max(kHalfWindowS, kHalfWindowFixes * interval_s)),
         takeoff_s(kTakeoffSustainS),
