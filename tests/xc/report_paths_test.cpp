@@ -194,7 +194,9 @@ TEST(ReportPaths, EveryFlightListedAndLocalTimeBesideUtc) {
   int scored = 0;
   for (const auto& f : s["flights"]) {
     scored += f["scored"].get<bool>();
-    if (f["scored"].get<bool>()) EXPECT_EQ(f["flight"], s["stats"]["flight"]);
+    if (f["scored"].get<bool>()) {
+      EXPECT_EQ(f["flight"], s["stats"]["flight"]);
+    }
     EXPECT_GT(f["duration_s"].get<double>(), 0);
     EXPECT_LT(f["takeoff"]["igc_line"].get<long>(), f["landing"]["igc_line"].get<long>());
   }
