@@ -85,7 +85,8 @@ TEST(ReportPaths, ReportFromTheSavedJsonEqualsTheOneFromTheIgc) {
   const fs::path d = test_dir();
   const std::string igc = (kExamples / "sim-fai-triangle-seed7.igc").string();
   ASSERT_EQ(optiline("report " + igc + " -o " + (d / "from-igc").string() + " --no-timings"), 0);
-  ASSERT_EQ(optiline("xc " + igc + " -o " + (d / "score.json").string()), 0);
+  // The report scores with the search trace; so does the saved JSON here.
+  ASSERT_EQ(optiline("xc " + igc + " --trace-search -o " + (d / "score.json").string()), 0);
   ASSERT_EQ(optiline("report " + (d / "score.json").string() + " -o " + (d / "from-json").string() +
                      " --no-timings"),
             0);
@@ -101,14 +102,7 @@ TEST(ReportPaths, ReportFromTheSavedJsonEqualsTheOneFromTheIgc) {
     s.erase(i, j - i);
     return true;
   };
-  for (std::string* s : {&a, &b}) {
-    while (cut(*s, "IGC file(s) scored for this report", "</")) {
-    }
-    while (cut(*s, "saved result(s) read", "</")) {
-    }
-    while (cut(*s, "drawn from the saved result JSON only", "</")) {
-    }
-  }
+  for (std::string* s : {&a, &b}) ASSERT_TRUE(cut(*s, "<p class=\"meta\">", "</p>"));
   if (a != b) {
     std::size_t k = 0;
     while (k < a.size() && k < b.size() && a[k] == b[k]) ++k;
@@ -138,7 +132,9 @@ TEST(ReportPaths, ClaimOnTheMapAndInTheVerificationBox) {
     json claim = {{"type", best["type"]}, {"score", best["score"].get<double>() + off}};
     for (const char* k : {"turnpoints", "closing", "endpoints"}) {
       if (!best.contains(k) || best[k].empty()) continue;
-      for (const auto& p : best[k]) claim[k].push_back({{"lat", p["lat"]}, {"lon", p["lon"]}});
+      for (const auto& p : best[k]) {
+        claim[k].push_back({{"lat", p["lat"]}, {"lon", p["lon"]}, {"time_utc", p["time_utc"]}});
+      }
     }
     std::ofstream(d / "claim.json") << claim.dump();
     const int rc = optiline("xc " + igc + " --claim " + (d / "claim.json").string() + " -o " +
