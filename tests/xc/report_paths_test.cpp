@@ -86,7 +86,9 @@ TEST(ReportPaths, ReportFromTheSavedJsonEqualsTheOneFromTheIgc) {
   const std::string igc = (kExamples / "sim-fai-triangle-seed7.igc").string();
   ASSERT_EQ(optiline("report " + igc + " -o " + (d / "from-igc").string() + " --no-timings"), 0);
   // The report scores with the search trace; so does the saved JSON here.
-  ASSERT_EQ(optiline("xc " + igc + " --trace-search -o " + (d / "score.json").string()), 0);
+  ASSERT_EQ(optiline("xc " + igc + " --trace-search " + (d / "trace.json").string() + " -o " +
+                     (d / "score.json").string()),
+            0);
   ASSERT_EQ(optiline("report " + (d / "score.json").string() + " -o " + (d / "from-json").string() +
                      " --no-timings"),
             0);
@@ -183,7 +185,9 @@ fs::path two_flights(const std::string& tz) {
 TEST(ReportPaths, EveryFlightListedAndLocalTimeBesideUtc) {
   const fs::path d = test_dir();
   const fs::path igc = two_flights("+2.00");
-  ASSERT_EQ(optiline("xc " + igc.string() + " -o " + (d / "score.json").string()), 0);
+  // The flights and times are looked at, not the proof: a node limit keeps it fast.
+  ASSERT_EQ(optiline("xc " + igc.string() + " --max-nodes 2000 -o " + (d / "score.json").string()),
+            0);
   const json s = read_json(d / "score.json");
   ASSERT_EQ(s["flights"].size(), 2u);
   EXPECT_EQ(s["utc_offset_min"], 120);
@@ -216,7 +220,9 @@ TEST(ReportPaths, EveryFlightListedAndLocalTimeBesideUtc) {
   EXPECT_NE(html.find(t0 + " UTC (" + local + " local, UTC+2)"), std::string::npos) << local;
   EXPECT_TRUE(has(plate_texts(d / "score.json", "barogram"), "local time = UTC+2"));
   // No HFTZN: no local time anywhere.
-  ASSERT_EQ(optiline("xc " + two_flights("").string() + " -o " + (d / "utc.json").string()), 0);
+  ASSERT_EQ(optiline("xc " + two_flights("").string() + " --max-nodes 2000 -o " +
+                     (d / "utc.json").string()),
+            0);
   EXPECT_TRUE(read_json(d / "utc.json")["utc_offset_min"].is_null());
   EXPECT_FALSE(has(plate_texts(d / "utc.json", "barogram"), "local time"));
 }
