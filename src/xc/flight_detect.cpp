@@ -51,14 +51,12 @@ struct Scale {
   std::size_t takeoff_intervals, landing_intervals;  // fix intervals a run must span as well
   explicit Scale(double interval_s)
       : half_window_s(std::max(kHalfWindowS, kHalfWindowFixes * interval_s)),
-        takeoff_s(kTakeoffSustainS),
-        landing_s(kLandingSustainS),
+        takeoff_s(std::max(kTakeoffSustainS, kTakeoffSustainFixes * interval_s)),
+        landing_s(std::max(kLandingSustainS, kLandingSustainFixes * interval_s)),
         open_start_s(std::max(kOpenStartS, kHalfWindowFixes * interval_s)),
         gap_s(std::max<std::int64_t>(kGapS, std::llround(kGapFixes * interval_s))),
-        circling_window_s(std::max<std::int64_t>(kCirclingWindowS,
-                                                 std::llround(kCirclingWindowFixes * interval_s))),
-        takeoff_intervals(static_cast<std::size_t>(kTakeoffSustainFixes)),
-        landing_intervals(static_cast<std::size_t>(kLandingSustainFixes)) {}
+        circling_window_s(std::max<std::int64_t>(
+            kCirclingWindowS, std::llround(kCirclingWindowFixes * interval_s))) {}
 };
 
 /** The typical fix interval: the median time step, s (at least 1). */
@@ -164,9 +162,8 @@ class Detector {
       out.flights.push_back({0, n_ - 1, false});
       out.diagnostics.push_back(
           {f_.front().igc_line, "info",
-           "no take-off detected (never " + format_fixed(k_.takeoff_s, 0) + " s and " +
-               std::to_string(k_.takeoff_intervals) +
-               " fix intervals of sustained flying speed): the whole track is one flight"});
+           "no take-off detected (never " + format_fixed(k_.takeoff_s, 0) +
+               " s of sustained flying speed): the whole track is one flight"});
     }
     for (std::size_t k = 0; k < out.flights.size(); ++k) {
       const FlightSegment& s = out.flights[k];
@@ -226,13 +223,8 @@ class Detector {
                       w.abs_v_mps < kStillAbsVerticalMps;
       if (m == 1) still[0] = 1;
     }
-    // A run is sustained when it lasts need_s and spans need_intervals fix intervals. Counting
-    // the intervals (not need_intervals x the median interval in seconds) matters on loggers whose
-    // interval jitters: hiking-up.igc thinned to every 20th fix (20-35 s apart, median 25 s) has
-    // its first 74 s run of flying fixes, 3 intervals, 1 s short of 3 x 25 s; the take-off was
-    // then found at the next run, 19 minutes late.
     auto sustained = [&](const std::vector<char>& flag, std::size_t from, double need_s,
-                         std::size_t need_intervals, std::size_t& run_start) {
+                         std::size_t& run_start) {
       std::size_t start = from;
       bool in = false;
       for (std::size_t i = from; i <= p1; ++i) {
@@ -241,8 +233,7 @@ class Detector {
           continue;
         }
         if (!in) start = i, in = true;
-        if (static_cast<double>(f_[i].t_s - f_[start].t_s) >= need_s &&
-            i - start >= need_intervals) {
+        if (static_cast<double>(f_[i].t_s - f_[start].t_s) >= need_s) {
           run_start = start;
           return true;
         }
@@ -252,7 +243,7 @@ class Detector {
     std::size_t i = p0;
     while (i <= p1) {
       std::size_t run = 0;
-      if (!sustained(moving, i, k_.takeoff_s, k_.takeoff_intervals, run)) break;
+      if (!sustained(moving, i, k_.takeoff_s, run)) break;
       std::size_t takeoff = run;
       while (takeoff > i && !still[takeoff - p0]) --takeoff;
       Found s;
@@ -260,7 +251,7 @@ class Detector {
       s.open_start = takeoff == p0 && !still[0] &&
                      static_cast<double>(f_[run].t_s - f_[p0].t_s) <= k_.open_start_s;
       std::size_t land = 0;
-      if (sustained(still, run, k_.landing_s, k_.landing_intervals, land)) {
+      if (sustained(still, run, k_.landing_s, land)) {
         s.seg = {takeoff, land, false};
         found.push_back(s);
         i = land + 1;

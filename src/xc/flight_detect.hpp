@@ -13,14 +13,12 @@
  *  40 m/s of the last: the flight goes on into the next flight if that one was already under way,
  *  else it ends at that first fix (the pilot landed during the gap, as igc-xc-score counts it;
  *  the peer's discontinuity.igc). Any other gap ends a flight. Every duration scales with the
- *  track's fix interval (XC.md section 7): the half window is at least 1.5 I (I the median
- *  interval), a take-off run spans 3 fix intervals as well as 60 s and a landing run 6 intervals
- *  as well as 30 s (intervals counted, so a logger whose interval jitters is not held to
- *  3 x the median in seconds), a gap is at least 5 I and the circling window 6 I, so a track
- * thinned to every 10th or 20th fix gives the same flights as the original. A segment with no
- * circling (under 720 degrees of turn in one direction within 120 s) whose median ground speed is
- * at least 10 m/s and which is level or climbing for at least half its time is taken as a car ride,
- * not a flight. */
+ *  track's median fix interval I (XC.md section 7): the half window is at least 1.5 I, take-off
+ *  3 I, landing 6 I, a gap 5 I and the circling window 6 I, so a track thinned to every 10th or
+ *  20th fix gives the same flights as the original. A segment
+ *  with no circling (under 720 degrees of turn in one direction within 120 s) whose median ground
+ *  speed is at least 10 m/s and which is level or climbing for at least half its time is taken as
+ *  a car ride, not a flight. */
 #include <cstddef>
 #include <vector>
 
