@@ -139,8 +139,8 @@ TEST(Kml, WellFormedEscapedAndComplete) {
   EXPECT_NE(kml.find("&lt;script&gt;alert(&apos;x&apos;)&lt;/script&gt; &amp; &quot;Co&quot;"),
             std::string::npos);
   EXPECT_NE(kml.find("xmlns=\"http://www.opengis.net/kml/2.2\""), std::string::npos);
-  // Track + 3 legs + closing + 3 TPs + 2 closing points.
-  EXPECT_EQ(r.elements.at("Placemark"), 1 + 3 + 1 + 3 + 2);
+  // Track, time-animated track, scored route + 3 legs + closing + 3 TPs + 2 closing points.
+  EXPECT_EQ(r.elements.at("Placemark"), 1 + 1 + 1 + 3 + 1 + 3 + 2);
   EXPECT_EQ(r.elements.at("Style"), 4);
   EXPECT_NE(kml.find("<altitudeMode>absolute</altitudeMode>"), std::string::npos);
   EXPECT_NE(kml.find("7.0200000,46.0100000,1501.0"), std::string::npos);  // lon,lat,alt
