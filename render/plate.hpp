@@ -9,6 +9,10 @@
 
 namespace optiline::render {
 
+/** How a plate is drawn: Cairo vector drawing, or a 3-D scene rendered off-screen (OpenGL) and
+ *  drawn in as an image (slower, with its own golden tolerance; the report embeds its PNG). */
+enum class PlateKind { k2d, k3d };
+
 /** One plate of a result. */
 struct Plate {
   std::string id;                      ///< file stem, e.g. "ski-course"
@@ -17,7 +21,7 @@ struct Plate {
   int width_px = 0;                    ///< fixed canvas width, px
   int height_px = 0;                   ///< fixed canvas height, px
   std::function<void(cairo_t*)> draw;  ///< draws onto a context of the canvas size
-  bool raster = false;  ///< an image at heart (3-D): the report embeds its PNG, not its SVG
+  PlateKind kind = PlateKind::k2d;     ///< how `draw` draws (a 3-D plate is embedded as PNG)
 };
 
 /** Renders a plate into PNG bytes (RGB24 on white). Throws core::OutputError. */

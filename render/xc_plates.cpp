@@ -4,12 +4,12 @@
 #include <cmath>
 #include <memory>
 
+#include "core/local_projection.hpp"
 #include "model/xc_arithmetic.hpp"
 #include "model/xc_local_time.hpp"
 #include "render/cairo/draw.hpp"
 #include "render/cairo/label_placer.hpp"
 #include "render/gl/track_scene.hpp"
-#include "render/local_projection.hpp"
 
 namespace optiline::render {
 namespace {
@@ -18,7 +18,7 @@ using model::XcPoint;
 using model::XcScore;
 using model::XcSolution;
 
-constexpr double kFaiMinLegPercent = 28.0;
+using core::LocalProjection;
 
 /** Equal-aspect placement of projected kilometres in a frame. */
 struct MapView {
@@ -193,13 +193,31 @@ void draw_north_arrow(cairo_t* cr, double x, double y) {
   draw_text(cr, x, y - 30, "N", {14, true, palette::kInk}, HAlign::kCenter, VAlign::kBaseline);
 }
 
-bool is_triangle(const XcSolution& sol) { return sol.type.find("triangle") != std::string::npos; }
-bool is_fai(const XcSolution& sol) { return sol.type.find("fai") != std::string::npos; }
+bool is_triangle(const XcSolution& sol) { return sol.kind == model::XcFlightKind::kTriangle; }
+
+/** A leg share meets `threshold_percent` (shares are rounded to 0.01 %, so a share written as
+ *  exactly the threshold meets it). */
+bool meets_share(double percent, double threshold_percent) {
+  return percent + 1e-9 >= threshold_percent;
+}
+
+/** A percentage as a rule writes it: "28%", "15%", "27.5%". */
+std::string percent_label(double percent) {
+  return fmt(percent, std::round(percent) == percent ? 0 : 1) + "%";
+}
+
+/** The projection's name and centre, for the map's corner. */
+std::string projection_label(const LocalProjection& p) {
+  const double la = p.lat0_deg(), lo = p.lon0_deg();
+  return "azimuthal equidistant, centre " + fmt(std::abs(la), 3) + (la >= 0 ? "° N " : "° S ") +
+         fmt(std::abs(lo), 3) + (lo >= 0 ? "° E" : "° W") + ", sphere R " +
+         fmt(core::kFaiSphereRadiusKm, 0) + " km";
+}
 
 /** The polygon of a solution's scored legs: turnpoints, closed for triangles. */
 std::vector<const XcPoint*> leg_points(const XcSolution& sol) {
   std::vector<const XcPoint*> pts;
-  const bool closed = is_triangle(sol) || !sol.closing.empty();
+  const bool closed = sol.closed || !sol.closing.empty();
   if (!closed && !sol.endpoints.empty()) pts.push_back(&sol.endpoints.front());
   for (const auto& p : sol.turnpoints) pts.push_back(&p);
   if (!closed && sol.endpoints.size() > 1) pts.push_back(&sol.endpoints.back());
@@ -237,9 +255,11 @@ Rgb text_color(Rgb c) {
 }
 
 /** Draws a solution's legs, closing segment, turnpoints and ends; when `labels` is given, the
- *  markers are reserved there and the leg, turnpoint, end and closing labels are queued. */
+ *  markers are reserved there and the leg, turnpoint, end and closing labels are queued. With
+ *  `share_percent` > 0 each leg is coloured by whether its share of the perimeter meets it. */
 void draw_solution(cairo_t* cr, const MapView& v, const XcSolution& sol, const MarkStyle& legs,
-                   LabelPlacer* labels, bool leg_share_colours) {
+                   LabelPlacer* labels, double share_percent) {
+  const bool leg_share_colours = share_percent > 0;
   if (!sol.found) return;
   const auto pts = leg_points(sol);
   SavedState saved(cr);
@@ -248,7 +268,7 @@ void draw_solution(cairo_t* cr, const MapView& v, const XcSolution& sol, const M
   for (std::size_t i = 0; i < pts.size(); ++i) v.to_px(pts[i]->lat, pts[i]->lon, lx[i], ly[i]);
   auto leg_style = [&](std::size_t i) {
     if (!leg_share_colours || i >= sol.legs.size()) return legs;
-    return sol.legs[i].percent + 1e-9 >= kFaiMinLegPercent ? mark::kLegMeetsShare
+    return meets_share(sol.legs[i].percent, share_percent) ? mark::kLegMeetsShare
                                                            : mark::kLegShortOfShare;
   };
   // Legs with a white casing so they read over the track.
@@ -320,12 +340,14 @@ void draw_solution(cairo_t* cr, const MapView& v, const XcSolution& sol, const M
 }
 
 /** Legend entries for what draw_solution drew of `sol` (only what is on the plate). */
-std::vector<LegendItem> solution_legend(const XcSolution& sol, bool leg_share_colours) {
+std::vector<LegendItem> solution_legend(const XcSolution& sol, double share_percent) {
   std::vector<LegendItem> items;
   if (!sol.found) return items;
-  if (leg_share_colours) {
-    items.emplace_back("leg ≥ 28% of the perimeter", mark::kLegMeetsShare);
-    items.emplace_back("leg < 28% of the perimeter", mark::kLegShortOfShare);
+  if (share_percent > 0) {
+    items.emplace_back("leg ≥ " + percent_label(share_percent) + " of the perimeter",
+                       mark::kLegMeetsShare);
+    items.emplace_back("leg < " + percent_label(share_percent) + " of the perimeter",
+                       mark::kLegShortOfShare);
   } else {
     items.emplace_back("scored legs", mark::kLegs);
   }
@@ -375,10 +397,20 @@ void panel_fill(cairo_t* cr, const Frame& f) {
 
 }  // namespace
 
-const XcSolution* best_triangle(const XcScore& s, bool fai) {
+double strictest_min_leg_percent(const XcScore& s) {
+  double strictest = 0;
+  for (const auto& sol : s.solutions) {
+    if (is_triangle(sol)) strictest = std::max(strictest, sol.min_leg_percent);
+  }
+  return strictest;
+}
+
+const XcSolution* best_triangle(const XcScore& s, bool strict) {
+  const double strictest = strictest_min_leg_percent(s);
   const XcSolution* best = nullptr;
   for (const auto& sol : s.solutions) {
-    if (!sol.found || !is_triangle(sol) || is_fai(sol) != fai) continue;
+    const bool is_strict = strictest > 0 && sol.min_leg_percent >= strictest;
+    if (!sol.found || !is_triangle(sol) || is_strict != strict) continue;
     if (!best || sol.score > best->score) best = &sol;
   }
   return best;
@@ -420,7 +452,7 @@ void draw_claim(cairo_t* cr, const MapView& v, const model::XcClaim& c, LabelPla
 void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Track and best solution: " + pilot_line(s),
                     solution_line(s.best) + " · rules " + s.rules.name + " " + s.rules.version +
-                        " (" + s.rules.earth_model + ") · status " + s.status);
+                        " (" + s.rules.earth_model + ") · status " + model::json_name(s.status));
   // The side panel is wide enough for the longest solution line ("Closed FAI Triangle: ...").
   const Frame f{24, 80, width_px - 24.0 - 370, height_px - 80.0 - 24};
   const auto proj = LocalProjection::centred_on(s.track.lat, s.track.lon);
@@ -436,7 +468,7 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   {
     ClipTo clip(cr, f);
     draw_track(cr, v, s, 1.8, true, 0.95);
-    draw_solution(cr, v, s.best, mark::kLegs, &labels, false);
+    draw_solution(cr, v, s.best, mark::kLegs, &labels, 0);
     if (s.claim) draw_claim(cr, v, *s.claim, labels);
     if (has_track) {
       v.to_px(s.stats.takeoff.lat, s.stats.takeoff.lon, to_x, to_y);
@@ -456,7 +488,7 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   set_color(cr, {1, 1, 1}, 0.85);
   cairo_fill(cr);
   draw_scale_bar(cr, f.x + 24, f.y + f.h - 40, v.px_per_km, 200, "km");
-  draw_text(cr, f.x + 18, f.y + f.h - 20, proj.name(), {10.5, false, palette::kMuted});
+  draw_text(cr, f.x + 18, f.y + f.h - 20, projection_label(proj), {10.5, false, palette::kMuted});
   labels.draw();
   // Side panel: altitude scale, legend, solution facts.
   const double sx = width_px - 330.0;
@@ -465,7 +497,7 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_colorbar(cr, {sx + 8, 110, 18, 200}, a0, a1, "track altitude (m)");
   std::vector<LegendItem> items = {
       {"track (colour: altitude)", palette::kTrack, LegendMark::kGradient, 3}};
-  for (auto& it : solution_legend(s.best, false)) items.push_back(std::move(it));
+  for (auto& it : solution_legend(s.best, 0)) items.push_back(std::move(it));
   if (has_track) {
     items.emplace_back("take-off", mark::kTakeoff);
     items.emplace_back("landing", mark::kLanding);
@@ -560,21 +592,24 @@ void draw_search_boxes_panel(cairo_t* cr, const XcScore& s, const MapView& v) {
     ClipTo clip(cr, f);
     draw_track(cr, v, s, 1.2, false, 0.8);
     if (s.search) {
-      for (const char* outcome : {"pruned", "expanded", "solution"}) {
-        const std::string o(outcome);
-        const MarkStyle& m = o == "pruned" ? pruned : o == "solution" ? solution : expanded;
+      using model::XcNodeOutcome;
+      for (const XcNodeOutcome o :
+           {XcNodeOutcome::kPruned, XcNodeOutcome::kExpanded, XcNodeOutcome::kSolution}) {
+        const MarkStyle& m = o == XcNodeOutcome::kPruned     ? pruned
+                             : o == XcNodeOutcome::kSolution ? solution
+                                                             : expanded;
         for (const auto& n : s.search->nodes) {
           if (n.outcome != o) continue;
           for (const auto& b : n.boxes) box_path(cr, v, b);
         }
         set_color(cr, m.color, 0.03);
         cairo_fill_preserve(cr);
-        set_color(cr, m.color, o == "solution" ? 0.95 : 0.85);
+        set_color(cr, m.color, o == XcNodeOutcome::kSolution ? 0.95 : 0.85);
         cairo_set_line_width(cr, m.width);
         cairo_stroke(cr);
       }
     }
-    draw_solution(cr, v, s.best, mark::kLegs, nullptr, false);
+    draw_solution(cr, v, s.best, mark::kLegs, nullptr, 0);
   }
   frame_border(cr, f);
   draw_label(cr, f.x + 12, f.y + 18, "Branch and bound: boxes of the search nodes",
@@ -644,9 +679,9 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   std::size_t expanded = 0, pruned = 0, solutions = 0;
   if (s.search) {
     for (const auto& n : s.search->nodes) {
-      if (n.outcome == "expanded")
+      if (n.outcome == model::XcNodeOutcome::kExpanded)
         ++expanded;
-      else if (n.outcome == "pruned")
+      else if (n.outcome == model::XcNodeOutcome::kPruned)
         ++pruned;
       else
         ++solutions;
@@ -671,9 +706,16 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
 }
 
 void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
+  // The reference share is the rule set's strictest shortest-leg condition (the FAI triangle's
+  // 28% in every built-in set); both panels are measured against it.
+  const double share = strictest_min_leg_percent(s);
+  const std::string share_text = percent_label(share);
   draw_plate_header(cr, width_px, height_px, "Scored triangles: " + pilot_line(s),
-                    "best flat and FAI triangles at the same scale; an FAI triangle needs its "
-                    "shortest leg to be at least 28% of the perimeter");
+                    share > 0 ? "best flat and FAI triangles at the same scale; an FAI triangle "
+                                "needs its shortest leg to be at least " +
+                                    share_text + " of the perimeter"
+                              : "best triangles at the same scale; no triangle type of these "
+                                "rules sets a shortest-leg share");
   const XcSolution* tris[2] = {best_triangle(s, false), best_triangle(s, true)};
   const char* names[2] = {"Flat triangle", "FAI triangle"};
   const double gap = 30;
@@ -705,7 +747,7 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
     {
       ClipTo clip(cr, f);
       draw_track(cr, v, s, 1.1, false, 0.45);
-      if (tris[i]) draw_solution(cr, v, *tris[i], mark::kLegs, &labels, true);
+      if (tris[i]) draw_solution(cr, v, *tris[i], mark::kLegs, &labels, share);
     }
     frame_border(cr, f);
     draw_scale_bar(cr, f.x + 14, f.y + f.h - 14, scale, 160, "km");
@@ -719,18 +761,19 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
                  {15, true, palette::kMuted}, HAlign::kCenter, VAlign::kMiddle);
       continue;
     }
-    const TextStyle facts{12, false, t->status == "optimal" ? palette::kInk : palette::kAccentText};
-    draw_text(
-        cr, f.x + 10, f.y + 42,
-        fit_text(cr,
-                 model::score_formula(*t) + " points; closing gap " + fmt(t->closing_km, 2) +
-                     " km (limit " + fmt(t->closing_limit_km, 2) + " km)" +
-                     // "dominated": the search proved only that this type cannot beat the
-                     // best.
-                     (t->status == "optimal" ? std::string() : " · " + t->status + ", not proven"),
-                 facts, f.w - 20),
-        facts);
-    // Leg shares as bars against the 28% line.
+    const bool proven = t->status == model::XcStatus::kOptimal;
+    const TextStyle facts{12, false, proven ? palette::kInk : palette::kAccentText};
+    draw_text(cr, f.x + 10, f.y + 42,
+              fit_text(cr,
+                       model::score_formula(*t) + " points; closing gap " + fmt(t->closing_km, 2) +
+                           " km (limit " + fmt(t->closing_limit_km, 2) + " km)" +
+                           // "dominated": the search proved only that this type cannot beat the
+                           // best.
+                           (proven ? std::string()
+                                   : " · " + model::json_name(t->status) + ", not proven"),
+                       facts, f.w - 20),
+              facts);
+    // Leg shares as bars against the rule's share line.
     const double bx = f.x + 120, bw = f.w - 170, by = f.y + f.h + 28;
     double min_pct = 100;
     for (const auto& l : t->legs) min_pct = std::min(min_pct, l.percent);
@@ -738,7 +781,7 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
     for (std::size_t k = 0; k < t->legs.size() && k < 3; ++k) {
       const double y = by + 30 * static_cast<double>(k);
       const auto& leg = t->legs[k];
-      const bool ok = leg.percent + 1e-9 >= kFaiMinLegPercent;
+      const bool ok = meets_share(leg.percent, share);
       draw_text(cr, f.x + 10, y + 10,
                 "leg " + std::to_string(k + 1) + ": " + fmt(leg.km, 2) + " km",
                 {12, false, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
@@ -752,7 +795,8 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
                 fmt(leg.percent, 1) + "%", {12, true, palette::kInk}, HAlign::kLeft,
                 VAlign::kMiddle);
     }
-    const double x28 = bx + bw * kFaiMinLegPercent / pct_max;
+    if (share <= 0) continue;
+    const double x28 = bx + bw * share / pct_max;
     {
       SavedState saved(cr);
       use_line_style(cr, {palette::kInk, LegendMark::kDashed, 1.5});
@@ -760,12 +804,13 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
       cairo_line_to(cr, x28, by + 92);
       cairo_stroke(cr);
     }
-    draw_text(cr, x28, by - 10, "28%", {11.5, true, palette::kInk}, HAlign::kCenter,
+    draw_text(cr, x28, by - 10, share_text, {11.5, true, palette::kInk}, HAlign::kCenter,
               VAlign::kBaseline);
-    const bool fai_ok = min_pct + 1e-9 >= kFaiMinLegPercent;
+    const bool fai_ok = meets_share(min_pct, share);
     draw_text(cr, f.x + 10, by + 112,
               "shortest leg " + fmt(min_pct, 1) + "% " +
-                  (fai_ok ? "≥ 28%: meets" : "< 28%: fails") + " the FAI condition",
+                  (fai_ok ? "≥ " + share_text + ": meets" : "< " + share_text + ": fails") +
+                  " the FAI condition",
               {13, true, fai_ok ? palette::kGoodText : palette::kAccentText}, HAlign::kLeft,
               VAlign::kMiddle);
   }
@@ -968,7 +1013,8 @@ std::vector<Plate> xc_plates(const XcScore& s, const std::string& prefix) {
   }
   plates.push_back({prefix + "triangles", "Scored triangles",
                     "The best flat and FAI triangles with leg lengths and shares of the perimeter "
-                    "against the 28% FAI condition.",
+                    "against the " +
+                        percent_label(strictest_min_leg_percent(s)) + " FAI condition.",
                     kXcTrianglesW, kXcTrianglesH, [shared](cairo_t* cr) {
                       draw_xc_triangles(cr, *shared, kXcTrianglesW, kXcTrianglesH);
                     }});

@@ -28,14 +28,20 @@ void draw_xc_map(cairo_t* cr, const model::XcScore& s, int width_px, int height_
 /** Bounding-rectangle tree levels and the boxes the branch and bound expanded vs pruned. */
 void draw_xc_tree(cairo_t* cr, const model::XcScore& s, int width_px, int height_px);
 
-/** Best flat and FAI triangles side by side with leg shares and the 28% condition. */
+/** Best flat and FAI triangles side by side with leg shares against the rule set's strictest
+ *  shortest-leg share (the FAI condition). */
 void draw_xc_triangles(cairo_t* cr, const model::XcScore& s, int width_px, int height_px);
 
 /** Altitude against time with the turnpoint times. */
 void draw_xc_barogram(cairo_t* cr, const model::XcScore& s, int width_px, int height_px);
 
-/** The best-scoring found solution whose type is a triangle and (not) FAI, or null. */
-const model::XcSolution* best_triangle(const model::XcScore& s, bool fai);
+/** The strictest shortest-leg share any triangle type of the score's rule set demands (the FAI
+ *  condition, 28% in every built-in set), %; 0 when no triangle type sets one. */
+double strictest_min_leg_percent(const model::XcScore& s);
+
+/** The best-scoring found triangle whose rule demands that strictest share (`strict`, the FAI
+ *  triangles) or a looser one (the flat triangles), or null. */
+const model::XcSolution* best_triangle(const model::XcScore& s, bool strict);
 
 /** The plates of one score, in report order; `prefix` starts each plate id. The tree plate is
  *  included only when the score holds a search trace. */

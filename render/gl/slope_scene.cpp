@@ -286,12 +286,12 @@ Plate slope_3d_plate(std::shared_ptr<const model::SkiResult> result, const std::
   auto cache = std::make_shared<std::unique_ptr<SlopeView>>();
   Plate p;
   p.id = id;
+  p.kind = PlateKind::k3d;
   p.title = "3-D view of the slope";
   p.description =
       "The inclined slope at true angle with gates and both lines, coloured by speed "
       "(OSMesa off-screen rendering).";
   p.width_px = kSkiSlope3dW;
-  p.raster = true;
   p.height_px = kSkiSlope3dH;
   p.draw = [result, cache](cairo_t* cr) {
     if (!*cache) {

@@ -5,15 +5,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/local_projection.hpp"
 #include "render/cairo/cairo_handles.hpp"
 #include "render/cairo/draw.hpp"
 #include "render/cairo/label_placer.hpp"
 #include "render/gl/scene.hpp"
-#include "render/local_projection.hpp"
 #include "render/xc_plates.hpp"
 
 namespace optiline::render {
 namespace {
+
+using core::LocalProjection;
 
 using gl::Vec3;
 constexpr int kSupersample = 2;
@@ -143,7 +145,7 @@ TrackView render_view(const model::XcScore& s, int w, int h) {
   const auto& b = s.best;
   if (b.found) {
     std::vector<const model::XcPoint*> pts;
-    const bool tri = b.type.find("triangle") != std::string::npos;
+    const bool tri = b.kind == model::XcFlightKind::kTriangle;
     if (!tri && !b.endpoints.empty()) pts.push_back(&b.endpoints.front());
     for (const auto& p : b.turnpoints) pts.push_back(&p);
     if (!tri && b.endpoints.size() > 1) pts.push_back(&b.endpoints.back());
@@ -271,12 +273,12 @@ Plate track_3d_plate(std::shared_ptr<const model::XcScore> score, const std::str
   auto cache = std::make_shared<std::unique_ptr<TrackView>>();
   Plate p;
   p.id = id;
+  p.kind = PlateKind::k3d;
   p.title = "3-D view of the flight";
   p.description =
       "The track in space with a curtain to the ground, the scored legs on the "
       "ground and turnpoint poles (OSMesa off-screen rendering).";
   p.width_px = kXcTrack3dW;
-  p.raster = true;
   p.height_px = kXcTrack3dH;
   p.draw = [score, cache](cairo_t* cr) {
     if (!*cache) {

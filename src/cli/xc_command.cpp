@@ -72,12 +72,13 @@ std::string summary_text(const model::XcScore& s, const std::string& json_to) {
        s.rules.earth_model + ")\n";
   t += "best     " + (s.best.name.empty() ? s.best.type : s.best.name) + "\n";
   t += "score    " + model::score_formula(s.best) + " points\n";
-  t += "status   " + s.status +
-       (s.status == "optimal" ? " (proven)"
-                              : " (best possible at most " + std::to_string(s.upper_bound) + ")") +
+  t += "status   " + model::json_name(s.status) +
+       (s.status == model::XcStatus::kOptimal
+            ? " (proven)"
+            : " (best possible at most " + std::to_string(s.upper_bound) + ")") +
        "\n";
   int warnings = 0;
-  for (const auto& d : s.diagnostics) warnings += d.severity == "warning";
+  for (const auto& d : s.diagnostics) warnings += d.severity == model::XcSeverity::kWarning;
   t += "messages " + std::to_string(s.diagnostics.size()) + " diagnostic(s), " +
        std::to_string(warnings) + " warning(s)\n";
   if (s.claim) {
@@ -121,7 +122,7 @@ std::string compact_line(const model::XcScore& s, double total_ms) {
                {"multiplier", s.best.multiplier}};
   j["ms"] = std::round(s.solver_ms * 10) / 10;
   j["total_ms"] = std::round(total_ms * 10) / 10;
-  j["optimal"] = s.status == "optimal";
+  j["optimal"] = s.status == model::XcStatus::kOptimal;
   j["upper_bound"] = s.upper_bound;
   j["nodes"] = s.nodes;
   j["fixes"] = s.stats.fixes;

@@ -3,6 +3,7 @@
  *  or missing field reads back as empty. Model structs never hold NaN or infinity. */
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 
 namespace nlohmann {
 template <typename T>
@@ -21,3 +22,12 @@ struct adl_serializer<std::optional<T>> {
   }
 };
 }  // namespace nlohmann
+
+namespace optiline::model {
+/** The name an enum is written under in JSON (its NLOHMANN_JSON_SERIALIZE_ENUM entry), so text
+ *  output uses the same words as the JSON and the mapping lives in one place. */
+template <typename Enum>
+std::string json_name(Enum value) {
+  return nlohmann::json(value).template get<std::string>();
+}
+}  // namespace optiline::model

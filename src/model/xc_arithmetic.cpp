@@ -29,7 +29,6 @@ bool closed(const XcSolution& s) { return !s.closing.empty(); }
 std::vector<std::string> leg_names(const XcSolution& s, const XcTypeRule* rule) {
   std::vector<std::string> pts;
   const std::size_t n = s.legs.size();
-  const std::string kind = rule ? rule->kind : "";
   if (!closed(s)) {
     pts.push_back("start");
     for (std::size_t i = 0; i < s.turnpoints.size(); ++i)
@@ -38,7 +37,7 @@ std::vector<std::string> leg_names(const XcSolution& s, const XcTypeRule* rule) 
   } else {
     for (std::size_t i = 0; i < s.turnpoints.size(); ++i)
       pts.push_back("TP" + std::to_string(i + 1));
-    if (kind == "out_and_return_1" && pts.size() == 2)
+    if (rule && rule->kind == XcFlightKind::kOutAndReturn1 && pts.size() == 2)
       pts[1] = "TP2 (midpoint of the closing points)";
     if (!pts.empty()) pts.push_back(pts.front());
   }

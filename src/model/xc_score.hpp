@@ -9,6 +9,39 @@
 
 namespace optiline::model {
 
+/** How a search ended (XCSoar's solver status): kOptimal proven, kLimit stopped at a limit with
+ *  the bound still above the best, kNoSolution nothing valid exists, kDominated this type was
+ *  proven only unable to beat the overall best. Written as optimal | limit | none | dominated. */
+enum class XcStatus { kOptimal, kLimit, kNoSolution, kDominated };
+NLOHMANN_JSON_SERIALIZE_ENUM(XcStatus, {{XcStatus::kOptimal, "optimal"},
+                                        {XcStatus::kLimit, "limit"},
+                                        {XcStatus::kNoSolution, "none"},
+                                        {XcStatus::kDominated, "dominated"}})
+
+/** The geometry of a flight type, which decides the search family and the score formula;
+ *  written as in rule files (open_distance | triangle | out_and_return_1 | out_and_return_2). */
+enum class XcFlightKind {
+  kOpenDistance,   ///< start, up to 3 turnpoints, finish (free flight / distance 3 points)
+  kTriangle,       ///< 3 turnpoints, closed by a start/finish pair (flat or FAI)
+  kOutAndReturn1,  ///< FAI: start, 1 turnpoint, finish near start; 2nd TP = mid(start, finish)
+  kOutAndReturn2,  ///< UK XC League / FAI: 2 turnpoints there and back, closed
+};
+NLOHMANN_JSON_SERIALIZE_ENUM(XcFlightKind, {{XcFlightKind::kOpenDistance, "open_distance"},
+                                            {XcFlightKind::kTriangle, "triangle"},
+                                            {XcFlightKind::kOutAndReturn1, "out_and_return_1"},
+                                            {XcFlightKind::kOutAndReturn2, "out_and_return_2"}})
+
+/** Severity of a diagnostic: info | warning. */
+enum class XcSeverity { kInfo, kWarning };
+NLOHMANN_JSON_SERIALIZE_ENUM(XcSeverity,
+                             {{XcSeverity::kInfo, "info"}, {XcSeverity::kWarning, "warning"}})
+
+/** What the branch and bound did with a node: expanded | pruned | solution. */
+enum class XcNodeOutcome { kExpanded, kPruned, kSolution };
+NLOHMANN_JSON_SERIALIZE_ENUM(XcNodeOutcome, {{XcNodeOutcome::kExpanded, "expanded"},
+                                             {XcNodeOutcome::kPruned, "pruned"},
+                                             {XcNodeOutcome::kSolution, "solution"}})
+
 /** A fix used by a solution (turnpoint, closing point, start or finish). */
 struct XcPoint {
   double lat = 0, lon = 0;    ///< degrees (WGS84)
@@ -48,19 +81,29 @@ struct XcSolution {
   std::vector<XcPoint> turnpoints;
   std::vector<XcPoint> closing;    ///< the two closing points (triangles, out-and-return)
   std::vector<XcPoint> endpoints;  ///< start and finish (open distance types)
-  std::string status;              ///< optimal | limit | none | dominated (cannot beat best)
-  double upper_bound = 0;          ///< proven upper bound on this type's score
+  XcStatus status = XcStatus::kNoSolution;
+  double upper_bound = 0;  ///< proven upper bound on this type's score
+  // The rule's traits, so a renderer never re-derives them from the type code.
+  XcFlightKind kind = XcFlightKind::kOpenDistance;  ///< geometry of the type
+  bool closed = false;  ///< closed by a start/finish pair (triangles, out-and-return)
+  double min_leg_percent =
+      0;  ///< the rule: shortest leg >= this share of the distance, % (0: none)
+  double max_leg_percent = 0;       ///< the rule: longest leg <= this share, % (0: none)
+  double shortest_leg_percent = 0;  ///< this solution's shortest leg share, % (0: not found)
+  double longest_leg_percent = 0;   ///< this solution's longest leg share, % (0: not found)
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSolution, type, name, found, score, distance_km,
                                                 multiplier, closing_km, closing_limit_km,
                                                 perimeter_km, gap_km, deducted_km,
                                                 scored_distance_km, legs, turnpoints, closing,
-                                                endpoints, status, upper_bound)
+                                                endpoints, status, upper_bound, kind, closed,
+                                                min_leg_percent, max_leg_percent,
+                                                shortest_leg_percent, longest_leg_percent)
 
 /** One flight type's rule as applied (for the verification box): copied from the rule file. */
 struct XcTypeRule {
   std::string type;  ///< flight type code, as XcSolution::type
-  std::string kind;  ///< open_distance | triangle | out_and_return_1 | _2
+  XcFlightKind kind = XcFlightKind::kOpenDistance;
   double multiplier = 1;
   double min_leg_fraction = 0;    ///< shortest leg >= this share of the distance (0: none)
   double max_leg_fraction = 0;    ///< longest leg <= this share (0: none)
@@ -117,7 +160,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcDetectedFlight, flight, takeof
 /** A parser or scorer diagnostic (line 0: not tied to a line). */
 struct XcDiagnostic {
   std::int64_t line = 0;
-  std::string severity;  ///< info | warning
+  XcSeverity severity = XcSeverity::kInfo;
   std::string message;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcDiagnostic, line, severity, message)
@@ -150,7 +193,7 @@ struct XcSearchNode {
   std::string type;          ///< flight type it was bounding
   std::vector<XcBox> boxes;  ///< one per turnpoint range
   double bound = 0;          ///< upper bound on the score inside this node
-  std::string outcome;       ///< expanded | pruned | solution
+  XcNodeOutcome outcome = XcNodeOutcome::kExpanded;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSearchNode, type, boxes, bound, outcome)
 
@@ -223,9 +266,9 @@ struct XcScore {
   std::string g_record;             ///< absent | present, not verified
   XcRulesInfo rules;
   XcSolution best;
-  std::vector<XcSolution> solutions;  ///< one per flight type of the rule set
-  std::string status;                 ///< optimal | limit
-  double upper_bound = 0;             ///< global upper bound over all types, points
+  std::vector<XcSolution> solutions;     ///< one per flight type of the rule set
+  XcStatus status = XcStatus::kOptimal;  ///< optimal | limit
+  double upper_bound = 0;                ///< global upper bound over all types, points
   double solver_ms = 0;
   std::int64_t nodes = 0;  ///< branch-and-bound nodes expanded
   XcFlightStats stats;

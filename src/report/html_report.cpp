@@ -214,19 +214,20 @@ Data point_row(const std::string& label, const model::XcPoint& p,
 }
 
 /** What each solution status means, for the report's status key (every status explained). */
-const char* status_meaning(const std::string& status) {
-  if (status == "optimal")
-    return "proven the best solution of its type (to the rule set's rounding)";
-  if (status == "dominated") {
-    return "not proven for its type: the search proved only that this type cannot beat the best "
-           "score, so the solution shown is the best one found (score with --all-types to prove "
-           "each type)";
+const char* status_meaning(model::XcStatus status) {
+  switch (status) {
+    case model::XcStatus::kOptimal:
+      return "proven the best solution of its type (to the rule set's rounding)";
+    case model::XcStatus::kDominated:
+      return "not proven for its type: the search proved only that this type cannot beat the "
+             "best score, so the solution shown is the best one found (score with --all-types to "
+             "prove each type)";
+    case model::XcStatus::kLimit:
+      return "the search stopped at a time, node or memory limit: the best possible score is at "
+             "most the upper bound";
+    case model::XcStatus::kNoSolution:
+      return "no valid solution of this type exists in the flight";
   }
-  if (status == "limit") {
-    return "the search stopped at a time, node or memory limit: the best possible score is at most "
-           "the upper bound";
-  }
-  if (status == "none") return "no valid solution of this type exists in the flight";
   return "unknown status";
 }
 
@@ -296,8 +297,8 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   d.set("best_distance", num(b.distance_km, 2));
   d.set("best_multiplier", num(b.multiplier, 2));
   d.set("best_formula", model::score_formula(b));
-  d.set("status", s.status);
-  d.set("optimal", flag(s.status == "optimal"));
+  d.set("status", model::json_name(s.status));
+  d.set("optimal", flag(s.status == model::XcStatus::kOptimal));
   d.set("upper_bound", num(s.upper_bound, 2));
   Data sols = list();
   for (const auto& sol : s.solutions) {
@@ -310,8 +311,8 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
     row.set("closing", sol.closing_limit_km > 0 || sol.closing_km > 0
                            ? num(sol.closing_km, 2) + " / " + num(sol.closing_limit_km, 2)
                            : "—");
-    row.set("status", sol.status);
-    row.set("unproven", flag(sol.status != "optimal"));
+    row.set("status", model::json_name(sol.status));
+    row.set("unproven", flag(sol.status != model::XcStatus::kOptimal));
     row.set("formula", model::score_formula(sol));
     row.set("upper_bound", num(sol.upper_bound, 2));
     row.set("is_best", flag(sol.found && sol.type == b.type));
@@ -320,11 +321,11 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   d.set("solutions", sols);
   // Every status that appears, explained (in the order of first appearance).
   Data key = list();
-  std::vector<std::string> seen;
+  std::vector<model::XcStatus> seen;
   for (const auto& sol : s.solutions) {
     if (std::find(seen.begin(), seen.end(), sol.status) != seen.end()) continue;
     seen.push_back(sol.status);
-    key.push_back(fact(sol.status, status_meaning(sol.status)));
+    key.push_back(fact(model::json_name(sol.status), status_meaning(sol.status)));
   }
   d.set("status_key", key);
   Data boxes = list();
@@ -416,7 +417,7 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   d.set("flights_detected", detected);
   d.set("has_flights_detected", flag(!s.flights.empty()));
   Data solver = list();
-  solver.push_back(fact("status", s.status));
+  solver.push_back(fact("status", model::json_name(s.status)));
   solver.push_back(fact("proven upper bound", num(s.upper_bound, 2) + " points"));
   solver.push_back(fact("nodes expanded", std::to_string(s.nodes)));
   solver.push_back(fact("solver time (recorded)", recorded_ms(s.solver_ms, timings)));
@@ -451,8 +452,8 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
     }
     row.set("count", std::to_string(g.count));
     row.set("lines", lines.empty() ? std::string("—") : lines);
-    row.set("severity", g.first->severity);
-    row.set("warning", flag(g.first->severity == "warning"));
+    row.set("severity", model::json_name(g.first->severity));
+    row.set("warning", flag(g.first->severity == model::XcSeverity::kWarning));
     row.set("message", g.first->message);
     diags.push_back(row);
   }
@@ -579,7 +580,7 @@ RenderedPlates render_plates(const std::vector<PlateJob>& jobs, const ReportOpti
   std::vector<std::size_t> order(jobs.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::stable_partition(order.begin(), order.end(),
-                        [&](std::size_t k) { return jobs[k].plate.raster; });
+                        [&](std::size_t k) { return jobs[k].plate.kind == render::PlateKind::k3d; });
   auto worker = [&](bool main_thread) {
     for (std::size_t i = next++; i < order.size(); i = next++) {
       const std::size_t k = order[i];
@@ -673,11 +674,12 @@ std::string fill_templates(const std::vector<ReportEntry>& entries,
     // Vector plates as SVG (sharp on any screen and when zoomed), raster (3-D) plates as PNG;
     // both inline, so the report stays one file. Each is its own image document, so the ids
     // Cairo repeats in every SVG never meet.
-    fig.set("src", plate.raster ? "data:image/png;base64," + base64(rendered.png[k])
+    const bool raster = plate.kind == render::PlateKind::k3d;
+    fig.set("src", raster ? "data:image/png;base64," + base64(rendered.png[k])
                                 : "data:image/svg+xml;base64," + base64(rendered.svg[k]));
     fig.set("png", "plates/" + plate.id + ".png");
     fig.set("svg", "plates/" + plate.id + ".svg");
-    fig.set("full", "plates/" + plate.id + (plate.raster ? ".png" : ".svg"));
+    fig.set("full", "plates/" + plate.id + (raster ? ".png" : ".svg"));
     figures[jobs[k].entry].push_back(fig);
   }
   Data root;

@@ -12,6 +12,7 @@
 #include "core/atomic_file.hpp"
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
+#include "core/json_reader.hpp"
 #include "model/json.hpp"
 #include "ski/course_geo.hpp"
 #include "ski/limits.hpp"
@@ -26,159 +27,60 @@ using nlohmann::json;
 constexpr std::size_t kMaxCourseBytes = 16u << 20;
 constexpr const char* kFormat = "optiline-course/1";
 
-/** Reads typed fields of one JSON object, reporting errors by JSON pointer. */
-class ObjectReader {
- public:
-  ObjectReader(const std::string& source, const json& j, std::string pointer)
-      : source_(source), j_(j), pointer_(std::move(pointer)) {
-    if (!j_.is_object()) fail(pointer_, "expected an object, got " + type_name(j_));
-  }
+using core::JsonObjectReader;
 
-  /** Rejects fields other than `allowed`. */
-  void only(std::initializer_list<const char*> allowed) const {
-    for (const auto& item : j_.items()) {
-      // Not a structured binding: clang 14 (the fuzz build) cannot capture those in lambdas.
-      const std::string& key = item.key();
-      const bool ok =
-          std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
-      if (!ok) {
-        std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        fail(at(key), "unknown field \"" + key + "\" (allowed: " + list + ")");
-      }
-    }
-  }
+/** Numbers in messages, as the JSON reader writes them. */
+std::string fmt(double v) { return core::json_number_text(v); }
 
-  bool has(const char* key) const { return j_.contains(key); }
-  std::string at(const std::string& key) const { return pointer_ + "/" + escape(key); }
-  const json& raw(const char* key) const { return j_.at(key); }
-
-  const json& required(const char* key) const {
-    if (!j_.contains(key))
-      fail(pointer_.empty() ? "/" : pointer_, std::string("missing field \"") + key + "\"");
-    return j_.at(key);
-  }
-
-  double number(const char* key) const { return as_number(required(key), at(key)); }
-  double number(const char* key, double fallback) const {
-    return has(key) ? as_number(j_.at(key), at(key)) : fallback;
-  }
-  std::optional<double> optional_number(const char* key) const {
-    if (!has(key)) return std::nullopt;
-    return as_number(j_.at(key), at(key));
-  }
-  int integer(const char* key, int fallback) const {
-    if (!has(key)) return fallback;
-    const json& v = j_.at(key);
-    const double d = as_number(v, at(key));
-    if (std::floor(d) != d || std::fabs(d) > 1e9)
-      fail(at(key), "expected an integer, got " + v.dump());
-    return static_cast<int>(d);
-  }
-  std::string string(const char* key, const std::string& fallback) const {
-    if (!has(key)) return fallback;
-    const json& v = j_.at(key);
-    if (!v.is_string()) fail(at(key), "expected a string, got " + type_name(v));
-    return v.get<std::string>();
-  }
-
-  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
-    throw core::InputError(core::where_json(source_, pointer.empty() ? "/" : pointer), what);
-  }
-
-  static std::string type_name(const json& v) {
-    if (v.is_null()) return "null";
-    if (v.is_boolean()) return "a boolean";
-    if (v.is_number()) return "a number";
-    if (v.is_string()) return "a string";
-    if (v.is_array()) return "an array";
-    return "an object";
-  }
-
- private:
-  double as_number(const json& v, const std::string& pointer) const {
-    if (!v.is_number()) fail(pointer, "expected a number, got " + type_name(v));
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(pointer, "expected a finite number, got " + v.dump());
-    return d;
-  }
-  static std::string escape(const std::string& key) {
-    std::string out;
-    for (char c : key) {
-      if (c == '~')
-        out += "~0";
-      else if (c == '/')
-        out += "~1";
-      else
-        out += c;
-    }
-    return out;
-  }
-
-  const std::string& source_;
-  const json& j_;
-  std::string pointer_;
-};
-
-std::string fmt(double v) {
-  std::ostringstream o;
-  o.precision(10);
-  o << v;
-  return o.str();
-}
-
-void parse_skier(const ObjectReader& r, Skier& s) {
+void parse_skier(const JsonObjectReader& r, Skier& s) {
   r.only({"mu", "k", "g", "carry"});
   s.mu = r.number("mu", s.mu);
-  if (s.mu < 0) r.fail(r.at("mu"), "friction must be >= 0, got " + fmt(s.mu));
+  if (s.mu < 0) r.fail("mu", "friction must be >= 0, got " + fmt(s.mu));
   s.k_per_m = r.number("k", s.k_per_m);
-  if (s.k_per_m < 0) r.fail(r.at("k"), "drag k must be >= 0 (1/m), got " + fmt(s.k_per_m));
+  if (s.k_per_m < 0) r.fail("k", "drag k must be >= 0 (1/m), got " + fmt(s.k_per_m));
   s.g_mps2 = r.number("g", s.g_mps2);
-  if (!(s.g_mps2 > 0)) r.fail(r.at("g"), "gravity must be > 0 (m/s^2), got " + fmt(s.g_mps2));
+  if (!(s.g_mps2 > 0)) r.fail("g", "gravity must be > 0 (m/s^2), got " + fmt(s.g_mps2));
   s.carry = r.number("carry", s.carry);
   if (!(s.carry > 0 && s.carry <= 1))
-    r.fail(r.at("carry"), "carry must be in (0, 1], got " + fmt(s.carry));
+    r.fail("carry", "carry must be in (0, 1], got " + fmt(s.carry));
 }
 
-void parse_penalty(const ObjectReader& r, TurnPenalty& p) {
+void parse_penalty(const JsonObjectReader& r, TurnPenalty& p) {
   r.only({"upper", "lower", "power"});
   p.upper = r.number("upper", p.upper);
   if (!(p.upper >= -1 && p.upper <= 1))
-    r.fail(r.at("upper"), "upper must be a cosine in [-1, 1], got " + fmt(p.upper));
+    r.fail("upper", "upper must be a cosine in [-1, 1], got " + fmt(p.upper));
   p.lower = r.number("lower", p.lower);
   if (!(p.lower >= -1 && p.lower <= 1))
-    r.fail(r.at("lower"), "lower must be a cosine in [-1, 1], got " + fmt(p.lower));
+    r.fail("lower", "lower must be a cosine in [-1, 1], got " + fmt(p.lower));
   if (p.lower > p.upper)
-    r.fail(r.at("lower"),
-           "lower (" + fmt(p.lower) + ") must not exceed upper (" + fmt(p.upper) + ")");
+    r.fail("lower", "lower (" + fmt(p.lower) + ") must not exceed upper (" + fmt(p.upper) + ")");
   p.power = r.number("power", p.power);
   if (!(p.power >= 0 && p.power <= 1000))
-    r.fail(r.at("power"), "power must be in [0, 1000], got " + fmt(p.power));
+    r.fail("power", "power must be in [0, 1000], got " + fmt(p.power));
 }
 
-GeoFrame parse_geo(const ObjectReader& r) {
+GeoFrame parse_geo(const JsonObjectReader& r) {
   r.only({"lat", "lon", "alt", "bearing_deg"});
   GeoFrame g;
   g.lat_deg = r.number("lat");
-  if (!(std::abs(g.lat_deg) <= 90)) r.fail(r.at("lat"), "latitude must be in [-90, 90] degrees");
+  if (!(std::abs(g.lat_deg) <= 90)) r.fail("lat", "latitude must be in [-90, 90] degrees");
   g.lon_deg = r.number("lon");
-  if (!(std::abs(g.lon_deg) <= 180))
-    r.fail(r.at("lon"), "longitude must be in [-180, 180] degrees");
+  if (!(std::abs(g.lon_deg) <= 180)) r.fail("lon", "longitude must be in [-180, 180] degrees");
   g.alt_m = r.number("alt", 0.0);
   g.bearing_deg = r.number("bearing_deg");
   if (!(g.bearing_deg >= 0 && g.bearing_deg < 360))
-    r.fail(r.at("bearing_deg"),
+    r.fail("bearing_deg",
            "bearing (clockwise from north) must be in [0, 360) degrees, got " + fmt(g.bearing_deg));
   return g;
 }
 
-SurveyPoint survey_point(const ObjectReader& r) {
+SurveyPoint survey_point(const JsonObjectReader& r) {
   SurveyPoint p;
   p.lat_deg = r.number("lat");
-  if (!(std::abs(p.lat_deg) <= 90)) r.fail(r.at("lat"), "latitude must be in [-90, 90] degrees");
+  if (!(std::abs(p.lat_deg) <= 90)) r.fail("lat", "latitude must be in [-90, 90] degrees");
   p.lon_deg = r.number("lon");
-  if (!(std::abs(p.lon_deg) <= 180))
-    r.fail(r.at("lon"), "longitude must be in [-180, 180] degrees");
+  if (!(std::abs(p.lon_deg) <= 180)) r.fail("lon", "longitude must be in [-180, 180] degrees");
   p.alt_m = r.optional_number("alt");
   return p;
 }
@@ -190,12 +92,12 @@ std::optional<GeoFrame> place_surveyed(json& doc, const std::string& source) {
   if (!doc.is_object() || !doc.contains("start") || !doc["start"].is_object() ||
       !doc["start"].contains("lat"))
     return std::nullopt;
-  const ObjectReader top(source, doc, "");
+  const JsonObjectReader top(doc, source, "");
   if (top.has("geo"))
-    top.fail("/geo", "a surveyed course (start with lat/lon) fits its own frame: leave out geo");
+    top.fail("geo", "a surveyed course (start with lat/lon) fits its own frame: leave out geo");
   std::vector<SurveyPoint> pts;
   {
-    const ObjectReader r(source, doc["start"], "/start");
+    const JsonObjectReader r(doc["start"], source, "/start");
     r.only({"lat", "lon", "alt"});
     pts.push_back(survey_point(r));
   }
@@ -203,29 +105,29 @@ std::optional<GeoFrame> place_surveyed(json& doc, const std::string& source) {
   json& gates = doc.contains("gates") ? doc["gates"] : empty_gates;
   {
     if (!gates.is_array())
-      top.fail("/gates", "expected an array, got " + ObjectReader::type_name(gates));
+      top.fail("gates", "expected an array, got " + core::json_type_name(gates));
     for (std::size_t i = 0; i < gates.size(); ++i) {
-      const ObjectReader r(source, gates[i], "/gates/" + std::to_string(i));
+      const JsonObjectReader r(gates[i], source, "/gates/" + std::to_string(i));
       r.only({"lat", "lon", "alt", "pass", "width"});
       pts.push_back(survey_point(r));
     }
   }
-  const ObjectReader fr(source, top.required("finish"), "/finish");
+  const JsonObjectReader fr = top.child("finish");
   fr.only({"lat", "lon", "alt", "width"});
   pts.push_back(survey_point(fr));
   const double finish_width = fr.number("width", 0.0);
-  if (finish_width < 0) fr.fail("/finish/width", "width must not be negative");
+  if (finish_width < 0) fr.fail("width", "width must not be negative");
   bool all_alt = true;
   for (const auto& p : pts) all_alt = all_alt && p.alt_m.has_value();
   if (all_alt && top.has("slope_deg"))
-    top.fail("/slope_deg",
+    top.fail("slope_deg",
              "the slope is fitted from the surveyed altitudes: leave slope_deg out (or the "
              "altitudes)");
   std::optional<double> slope;
   if (top.has("slope_deg")) slope = top.number("slope_deg");
   std::string error;
   const SurveyFit fit = fit_survey(pts, slope, error);
-  if (!error.empty()) top.fail(slope ? "/slope_deg" : "/start", error);
+  if (!error.empty()) top.fail(slope ? "slope_deg" : "start", error);
   doc["slope_deg"] = fit.slope_deg;
   doc["start"] = json{{"x", fit.points.front().x_m}, {"y", fit.points.front().y_m}};
   for (std::size_t i = 0; i < gates.size(); ++i) {
@@ -244,12 +146,12 @@ std::optional<GeoFrame> place_surveyed(json& doc, const std::string& source) {
 
 /** "turn": {"model": "penalty"} (eq. 29 with the "penalty" object) or {"model": "radius",
  *  "min_radius_m", "max_lateral_g", "skid_lateral_g"} (turn_model.hpp). */
-void parse_turn(const ObjectReader& r, TurnModel& t) {
+void parse_turn(const JsonObjectReader& r, TurnModel& t) {
   r.only({"model", "min_radius_m", "max_lateral_g", "skid_lateral_g"});
-  r.required("model");
-  const std::string name = r.string("model", "");
+  r.required("model", "a string");
+  const std::string name = r.text("model", "");
   const auto kind = parse_turn_model(name);
-  if (!kind) r.fail(r.at("model"), "expected \"penalty\" or \"radius\", got \"" + name + "\"");
+  if (!kind) r.fail("model", "expected \"penalty\" or \"radius\", got \"" + name + "\"");
   t.kind = *kind;
   if (t.kind == TurnModelKind::kPenalty) {
     r.only({"model"});  // eq. 29 takes its parameters from "penalty"
@@ -257,16 +159,14 @@ void parse_turn(const ObjectReader& r, TurnModel& t) {
   }
   t.min_radius_m = r.number("min_radius_m", t.min_radius_m);
   if (!(t.min_radius_m > 0 && t.min_radius_m <= 1000))
-    r.fail(r.at("min_radius_m"),
-           "minimum radius must be in (0, 1000] m, got " + fmt(t.min_radius_m));
+    r.fail("min_radius_m", "minimum radius must be in (0, 1000] m, got " + fmt(t.min_radius_m));
   t.max_lateral_g = r.number("max_lateral_g", t.max_lateral_g);
   if (!(t.max_lateral_g >= 0 && t.max_lateral_g <= 20))
-    r.fail(
-        r.at("max_lateral_g"),
-        "lateral acceleration limit must be in [0, 20] g (0: none), got " + fmt(t.max_lateral_g));
+    r.fail("max_lateral_g", "lateral acceleration limit must be in [0, 20] g (0: none), got " +
+                                fmt(t.max_lateral_g));
   t.skid_lateral_g = r.number("skid_lateral_g", t.skid_lateral_g);
   if (!(t.skid_lateral_g >= 0 && t.skid_lateral_g <= 20))
-    r.fail(r.at("skid_lateral_g"),
+    r.fail("skid_lateral_g",
            "skid lateral acceleration must be in [0, 20] g (0: the skier stops), got " +
                fmt(t.skid_lateral_g));
 }
@@ -296,131 +196,96 @@ std::optional<SegmentModelKind> parse_segment_model(std::string_view name) {
 }
 
 Course parse_course(std::string_view json_text, const std::string& source_name) {
-  json doc;
-  try {
-    doc = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
-    std::size_t line = 1;
-    const std::size_t end = std::min<std::size_t>(e.byte, json_text.size());
-    for (std::size_t i = 0; i + 1 < end; ++i) line += json_text[i] == '\n';
-    std::string what = e.what();
-    // nlohmann's text starts with "[json.exception.parse_error.101] parse error at line ..."
-    const auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    throw core::InputError(core::where(source_name, line), "invalid JSON: " + what);
-  } catch (const json::exception& e) {
-    // Number overflow (e.g. 1e999) carries no position; find the token the message quotes.
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    std::size_t line = 1;
-    const auto q0 = what.find('\''), q1 = what.rfind('\'');
-    const auto at = q0 != std::string::npos && q1 > q0
-                        ? json_text.find(what.substr(q0 + 1, q1 - q0 - 1))
-                        : std::string_view::npos;
-    if (at == std::string_view::npos) throw core::InputError(source_name, "invalid JSON: " + what);
-    for (std::size_t i = 0; i < at; ++i) line += json_text[i] == '\n';
-    throw core::InputError(core::where(source_name, line), "invalid JSON: " + what);
-  }
+  json doc = core::parse_json(json_text, source_name);
   const std::optional<GeoFrame> surveyed = place_surveyed(doc, source_name);
-  ObjectReader top(source_name, doc, "");
+  JsonObjectReader top(doc, source_name, "");
   top.only({"format", "name", "description", "slope_deg", "corridor", "start", "gates", "finish",
             "skier", "penalty", "turn", "mesh", "clearance", "model", "geo"});
   Course c;
   c.source = source_name;
   c.geo = surveyed;
-  if (top.has("geo")) c.geo = parse_geo(ObjectReader(source_name, top.raw("geo"), "/geo"));
-  const json& format = top.required("format");
+  if (top.has("geo")) c.geo = parse_geo(top.child("geo"));
+  const json& format = top.required("format", "a string");
   if (!format.is_string() || format.get<std::string>() != kFormat) {
-    top.fail("/format", std::string("expected \"") + kFormat + "\", got " + format.dump());
+    top.fail("format", std::string("expected \"") + kFormat + "\", got " + format.dump());
   }
-  c.name = top.string("name", std::filesystem::path(source_name).stem().string());
-  c.description = top.string("description", "");
+  c.name = top.text("name", std::filesystem::path(source_name).stem().string());
+  c.description = top.text("description", "");
   c.slope_deg = top.number("slope_deg");
   if (!(c.slope_deg > 0 && c.slope_deg < 90))
-    top.fail("/slope_deg", "slope must be in (0, 90) degrees, got " + fmt(c.slope_deg));
+    top.fail("slope_deg", "slope must be in (0, 90) degrees, got " + fmt(c.slope_deg));
 
   {
-    ObjectReader r(source_name, top.required("corridor"), "/corridor");
+    const JsonObjectReader r = top.child("corridor");
     r.only({"x_min", "x_max"});
     c.corridor_x_min_m = r.number("x_min");
     c.corridor_x_max_m = r.number("x_max");
     if (!(c.corridor_x_min_m < c.corridor_x_max_m)) {
-      r.fail("/corridor/x_max", "x_max (" + fmt(c.corridor_x_max_m) + ") must exceed x_min (" +
-                                    fmt(c.corridor_x_min_m) + ")");
+      r.fail("x_max", "x_max (" + fmt(c.corridor_x_max_m) + ") must exceed x_min (" +
+                          fmt(c.corridor_x_min_m) + ")");
     }
   }
   auto inside = [&](double x) { return x >= c.corridor_x_min_m && x <= c.corridor_x_max_m; };
   const std::string corridor_text =
       "[" + fmt(c.corridor_x_min_m) + ", " + fmt(c.corridor_x_max_m) + "]";
   {
-    ObjectReader r(source_name, top.required("start"), "/start");
+    const JsonObjectReader r = top.child("start");
     r.only({"x", "y"});
     c.start_x_m = r.number("x");
     c.start_y_m = r.number("y");
     if (!inside(c.start_x_m))
-      r.fail("/start/x",
-             "start x " + fmt(c.start_x_m) + " is outside the corridor " + corridor_text);
+      r.fail("x", "start x " + fmt(c.start_x_m) + " is outside the corridor " + corridor_text);
   }
   {
-    ObjectReader r(source_name, top.required("finish"), "/finish");
+    const JsonObjectReader r = top.child("finish");
     r.only({"x_min", "x_max", "y"});
     c.finish_x_min_m = r.number("x_min");
     c.finish_x_max_m = r.number("x_max");
     c.finish_y_m = r.number("y");
     if (c.finish_x_min_m > c.finish_x_max_m)
-      r.fail("/finish/x_max", "x_max (" + fmt(c.finish_x_max_m) +
-                                  ") must not be less than x_min (" + fmt(c.finish_x_min_m) + ")");
+      r.fail("x_max", "x_max (" + fmt(c.finish_x_max_m) + ") must not be less than x_min (" +
+                          fmt(c.finish_x_min_m) + ")");
     if (!inside(c.finish_x_min_m))
-      r.fail("/finish/x_min",
+      r.fail("x_min",
              "finish x_min " + fmt(c.finish_x_min_m) + " is outside the corridor " + corridor_text);
     if (!inside(c.finish_x_max_m))
-      r.fail("/finish/x_max",
+      r.fail("x_max",
              "finish x_max " + fmt(c.finish_x_max_m) + " is outside the corridor " + corridor_text);
     if (!(c.finish_y_m > c.start_y_m))
-      r.fail("/finish/y", "finish y (" + fmt(c.finish_y_m) + ") must be below the start, y > " +
-                              fmt(c.start_y_m));
+      r.fail("y", "finish y (" + fmt(c.finish_y_m) + ") must be below the start, y > " +
+                      fmt(c.start_y_m));
   }
   c.clearance_m = top.number("clearance", 0.0);
   if (c.clearance_m < 0)
-    top.fail("/clearance", "clearance must be >= 0 m, got " + fmt(c.clearance_m));
+    top.fail("clearance", "clearance must be >= 0 m, got " + fmt(c.clearance_m));
   if (top.has("model")) {
-    const json& m = top.raw("model");
+    const json& m = *top.find("model");
     const auto kind = m.is_string() ? parse_segment_model(m.get<std::string>()) : std::nullopt;
-    if (!kind) top.fail("/model", "expected \"closed\" or \"numeric\", got " + m.dump());
+    if (!kind) top.fail("model", "expected \"closed\" or \"numeric\", got " + m.dump());
     c.model = *kind;
   }
-  if (top.has("skier")) parse_skier(ObjectReader(source_name, top.raw("skier"), "/skier"), c.skier);
-  if (top.has("penalty"))
-    parse_penalty(ObjectReader(source_name, top.raw("penalty"), "/penalty"), c.penalty);
-  if (top.has("turn")) parse_turn(ObjectReader(source_name, top.raw("turn"), "/turn"), c.turn);
+  if (top.has("skier")) parse_skier(top.child("skier"), c.skier);
+  if (top.has("penalty")) parse_penalty(top.child("penalty"), c.penalty);
+  if (top.has("turn")) parse_turn(top.child("turn"), c.turn);
   if (top.has("mesh")) {
-    ObjectReader r(source_name, top.raw("mesh"), "/mesh");
+    const JsonObjectReader r = top.child("mesh");
     r.only({"columns", "rows_between"});
-    c.columns = r.integer("columns", c.columns);
-    if (c.columns < kMinColumns || c.columns > kMaxColumns)
-      r.fail("/mesh/columns", "columns must be in [" + std::to_string(kMinColumns) + ", " +
-                                  std::to_string(kMaxColumns) + "], got " +
-                                  std::to_string(c.columns));
-    c.rows_between = r.integer("rows_between", c.rows_between);
-    if (c.rows_between < 0 || c.rows_between > kMaxRowsBetween)
-      r.fail("/mesh/rows_between", "rows_between must be in [0, " +
-                                       std::to_string(kMaxRowsBetween) + "], got " +
-                                       std::to_string(c.rows_between));
+    c.columns = r.integer("columns", c.columns, kMinColumns, kMaxColumns);
+    c.rows_between = r.integer("rows_between", c.rows_between, 0, kMaxRowsBetween);
   }
   if (top.has("gates")) {
-    const json& gates = top.raw("gates");
+    const json& gates = *top.find("gates");
     if (!gates.is_array())
-      top.fail("/gates", "expected an array, got " + ObjectReader::type_name(gates));
+      top.fail("gates", "expected an array, got " + core::json_type_name(gates));
     double prev_y = c.start_y_m;
     for (std::size_t gi = 0; gi < gates.size(); ++gi) {
       const std::string ptr = "/gates/" + std::to_string(gi);
-      ObjectReader r(source_name, gates[gi], ptr);
+      const JsonObjectReader r(gates[gi], source_name, ptr);
       r.only({"x", "y", "pass", "width"});
       Gate g;
       g.x_m = r.number("x");
       g.y_m = r.number("y");
-      const json& pass = r.required("pass");
+      const json& pass = r.required("pass", "a string");
       const std::string pass_text = pass.is_string() ? pass.get<std::string>() : "";
       if (pass_text == "left")
         g.pass = GatePass::kLeft;
@@ -429,26 +294,25 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
       else if (pass_text == "through")
         g.pass = GatePass::kThrough;
       else
-        r.fail(ptr + "/pass", "expected \"left\", \"right\" or \"through\", got " + pass.dump());
+        r.fail("pass", "expected \"left\", \"right\" or \"through\", got " + pass.dump());
       g.width_m = r.optional_number("width");
       if (!inside(g.x_m))
-        r.fail(ptr + "/x", "gate x " + fmt(g.x_m) + " is outside the corridor " + corridor_text);
+        r.fail("x", "gate x " + fmt(g.x_m) + " is outside the corridor " + corridor_text);
       if (!(g.y_m > prev_y)) {
-        r.fail(ptr + "/y", "gate y " + fmt(g.y_m) + " must be greater than " + fmt(prev_y) +
-                               (gi == 0 ? " (the start)" : " (the previous gate)"));
+        r.fail("y", "gate y " + fmt(g.y_m) + " must be greater than " + fmt(prev_y) +
+                        (gi == 0 ? " (the start)" : " (the previous gate)"));
       }
       if (!(g.y_m < c.finish_y_m))
-        r.fail(ptr + "/y", "gate y " + fmt(g.y_m) + " must be above the finish (y < " +
-                               fmt(c.finish_y_m) + ")");
+        r.fail("y", "gate y " + fmt(g.y_m) + " must be above the finish (y < " + fmt(c.finish_y_m) +
+                        ")");
       prev_y = g.y_m;
       if (g.width_m) {
         if (g.pass == GatePass::kThrough)
-          r.fail(ptr + "/width", "a \"through\" gate is a point and takes no width");
-        if (*g.width_m < 0)
-          r.fail(ptr + "/width", "width must not be negative, got " + fmt(*g.width_m));
+          r.fail("width", "a \"through\" gate is a point and takes no width");
+        if (*g.width_m < 0) r.fail("width", "width must not be negative, got " + fmt(*g.width_m));
         if (!(*g.width_m > c.clearance_m))
-          r.fail(ptr + "/width", "width (" + fmt(*g.width_m) + ") must exceed the clearance (" +
-                                     fmt(c.clearance_m) + ")");
+          r.fail("width", "width (" + fmt(*g.width_m) + ") must exceed the clearance (" +
+                              fmt(c.clearance_m) + ")");
       }
       if (g.pass == GatePass::kThrough) {
         g.line_x_min_m = g.line_x_max_m = g.x_m;
@@ -460,12 +324,12 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
         g.line_x_min_m = g.width_m ? g.x_m - *g.width_m : c.corridor_x_min_m;
       }
       if (!inside(g.line_x_min_m) || !inside(g.line_x_max_m)) {
-        r.fail(g.width_m ? ptr + "/width" : ptr + "/x",
-               "gate line [" + fmt(g.line_x_min_m) + ", " + fmt(g.line_x_max_m) +
-                   "] leaves the corridor " + corridor_text);
+        r.fail(g.width_m ? "width" : "x", "gate line [" + fmt(g.line_x_min_m) + ", " +
+                                              fmt(g.line_x_max_m) + "] leaves the corridor " +
+                                              corridor_text);
       }
       if (g.pass != GatePass::kThrough && !(g.line_x_min_m < g.line_x_max_m)) {
-        r.fail(ptr + "/x", "gate line is empty: the pole plus clearance reaches the corridor edge");
+        r.fail("x", "gate line is empty: the pole plus clearance reaches the corridor edge");
       }
       c.gates.push_back(g);
     }

@@ -114,7 +114,7 @@ Sequence sequence(const Claim& c, const FlightType& ty) {
     if (v.size() < lo || v.size() > hi) {
       throw core::InputError(
           core::where_json(c.path, std::string("/") + what),
-          "type " + ty.code + " (" + std::string(flight_kind_name(ty.kind)) + ") needs " +
+          "type " + ty.code + " (" + model::json_name(ty.kind) + ") needs " +
               (lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi)) +
               " " + what + " points, the claim has " + std::to_string(v.size()));
     }

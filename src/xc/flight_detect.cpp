@@ -13,6 +13,8 @@
 namespace optiline::xc {
 namespace {
 
+constexpr auto kInfo = model::XcSeverity::kInfo;
+
 // Durations below are for a fix every second or few; Scale stretches them for sparse tracks.
 constexpr double kHalfWindowS = 10;         // centred speed window: 20 s
 constexpr double kMovingSpeedMps = 4.0;     // ground speed above: moving
@@ -123,7 +125,7 @@ class Detector {
           break;
         const bool joins =
             k + 1 < found.size() && found[k + 1].piece == s.piece + 1 && found[k + 1].open_start;
-        out.diagnostics.push_back({b.igc_line, "info",
+        out.diagnostics.push_back({b.igc_line, kInfo,
                                    "no fixes for " + std::to_string(gap) + " s (" + hms(a.t_s) +
                                        " to " + hms(b.t_s) + ") while flying, " +
                                        format_fixed(step_m(a, b) / 1000.0, 1) + " km apart: " +
@@ -155,13 +157,13 @@ class Detector {
     }
     if (out.flights.empty() && !cars.empty()) {
       out.flights = cars;
-      out.diagnostics.push_back({f_[cars.front().first].igc_line, "info",
+      out.diagnostics.push_back({f_[cars.front().first].igc_line, kInfo,
                                  "only car-ride-like movement found: kept as flights"});
     }
     if (out.flights.empty()) {
       out.flights.push_back({0, n_ - 1, false});
       out.diagnostics.push_back(
-          {f_.front().igc_line, "info",
+          {f_.front().igc_line, kInfo,
            "no take-off detected (never " + format_fixed(k_.takeoff_s, 0) +
                " s of sustained flying speed): the whole track is one flight"});
     }
@@ -169,7 +171,7 @@ class Detector {
       const FlightSegment& s = out.flights[k];
       const Fix& a = f_[s.first];
       const Fix& b = f_[s.last];
-      out.diagnostics.push_back({a.igc_line, "info",
+      out.diagnostics.push_back({a.igc_line, kInfo,
                                  "flight " + std::to_string(k + 1) + ": take-off " + hms(a.t_s) +
                                      " (line " + std::to_string(a.igc_line) + "), landing " +
                                      hms(b.t_s) + " (line " + std::to_string(b.igc_line) + "), " +
@@ -180,7 +182,7 @@ class Detector {
     out.default_flight = choose_default_flight(f_, out.flights);
     if (out.flights.size() > 1) {
       out.diagnostics.push_back(
-          {f_[out.flights[out.default_flight].first].igc_line, "info",
+          {f_[out.flights[out.default_flight].first].igc_line, kInfo,
            std::to_string(out.flights.size()) + " flights detected; flight " +
                std::to_string(out.default_flight + 1) +
                " (the largest extent) is scored unless another is asked for"});
@@ -321,7 +323,7 @@ class Detector {
     const double median = speeds[speeds.size() / 2];
     const double level_fraction = static_cast<double>(level) / static_cast<double>(speeds.size());
     if (median < kCarMedianSpeedMps || level_fraction < kCarLevelFraction) return false;
-    diags.push_back({f_[s.first].igc_line, "info",
+    diags.push_back({f_[s.first].igc_line, kInfo,
                      "fixes " + std::to_string(s.first) + "-" + std::to_string(s.last) + " (" +
                          hms(f_[s.first].t_s) + " to " + hms(f_[s.last].t_s) + "): moving at " +
                          format_fixed(median, 0) + " m/s median, level or climbing " +

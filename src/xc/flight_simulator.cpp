@@ -13,7 +13,7 @@
 #include <random>
 
 #include "core/errors.hpp"
-#include "geo/projection.hpp"
+#include "core/local_projection.hpp"
 
 namespace optiline::xc {
 namespace {
@@ -340,11 +340,16 @@ SimFlight simulate_flight(const SimConfig& c) {
   Simulator sim(c, rng, wind);
   const std::vector<Sample> samples = sim.run(targets, t0);
 
-  const geo::LocalProjection proj(c.launch);
+  const core::LocalProjection proj(c.launch.lat_deg, c.launch.lon_deg);
+  const auto to_latlon = [&proj](double x_m, double y_m) {
+    geo::LatLon ll;
+    proj.inverse(x_m / 1000, y_m / 1000, ll.lat_deg, ll.lon_deg);
+    return ll;
+  };
   SimFlight out;
   geo::LatLon prev = c.launch;
   for (const Vec& v : targets) {
-    const geo::LatLon ll = proj.inverse({v.x / 1000, v.y / 1000});
+    const geo::LatLon ll = to_latlon(v.x, v.y);
     out.planned_km += geo::sphere_distance_km(prev, ll);
     prev = ll;
     if (&v != &targets.back() || c.course == CourseKind::kFreeDistance)
@@ -388,7 +393,7 @@ SimFlight simulate_flight(const SimConfig& c) {
     const Sample& s = samples[k];
     Vec p = s.p + Vec{nx.next(rng), ny.next(rng)};
     if (c.defects.spike && k == spike_at) p = p + Vec{0, 30000};
-    const geo::LatLon ll = proj.inverse({p.x / 1000, p.y / 1000});
+    const geo::LatLon ll = to_latlon(p.x, p.y);
     const double gnss_alt = s.alt_m + nz.next(rng);
     const double baro_alt = s.alt_m + baro_offset_m + np.next(rng);
     const int fxa = 4 + static_cast<int>(rng.uniform(0, 8));

@@ -22,6 +22,8 @@
 namespace optiline::xc {
 namespace {
 
+constexpr auto kInfo = model::XcSeverity::kInfo;
+constexpr auto kWarning = model::XcSeverity::kWarning;
 constexpr std::int64_t kDayS = 86400;
 
 /** Collects diagnostics, listing the first kMaxDiagnosticsPerKind of each kind and counting the
@@ -31,7 +33,8 @@ class DiagnosticSink {
   /** `message` is a string or a callable returning one; a callable is only called for listed
    *  lines, which keeps files with tens of thousands of dropped fixes fast. */
   template <class Message>
-  void add(std::string_view kind, std::int64_t line, const char* severity, Message&& message) {
+  void add(std::string_view kind, std::int64_t line, model::XcSeverity severity,
+           Message&& message) {
     auto it = kinds_.find(kind);
     if (it == kinds_.end()) it = kinds_.emplace(std::string(kind), Kind{}).first;
     Kind& k = it->second;
@@ -70,7 +73,7 @@ class DiagnosticSink {
   struct Kind {
     std::size_t count = 0;
     std::int64_t first_hidden = 0, last_hidden = 0;
-    std::string severity;
+    model::XcSeverity severity = kInfo;
   };
   std::map<std::string, Kind, std::less<>> kinds_;  // ordered: deterministic summary order
   std::vector<model::XcDiagnostic> out_;
@@ -255,7 +258,7 @@ class Parser {
     if (raw.size() > kMaxIgcLineBytes) {
       if (raw.front() == 'B') ++igc_.b_records;  // a B record still, if a corrupt one
       sink_.add(
-          "over-long line", line_no_, "warning",
+          "over-long line", line_no_, kWarning,
           "line of " + std::to_string(raw.size()) + " bytes (IGC lines are at most 76): skipped");
       return;
     }
@@ -294,7 +297,7 @@ class Parser {
       case 'L':  // comments
         break;
       default:
-        sink_.add("unknown record", line_no_, "info",
+        sink_.add("unknown record", line_no_, kInfo,
                   "unknown record type " + printable(s[0]) + ": line skipped");
     }
   }
@@ -312,7 +315,7 @@ class Parser {
       bool repaired = false;
       std::string out = clean_text(v, repaired);
       if (repaired) {
-        sink_.add("header encoding", line_no_, "info",
+        sink_.add("header encoding", line_no_, kInfo,
                   "H" + escaped_bytes(subject) + " text is not UTF-8: decoded as Windows-1252 (\"" +
                       out + "\")");
       }
@@ -340,14 +343,14 @@ class Parser {
     if (v.substr(0, 4) == "DATE") v.remove_prefix(4);
     while (!v.empty() && (v.front() == ':' || v.front() == ' ')) v.remove_prefix(1);
     if (v.size() < 6 || !all_digits(v.substr(0, 6))) {
-      sink_.add("bad date", line_no_, "warning",
+      sink_.add("bad date", line_no_, kWarning,
                 "date header \"" + escaped_bytes(value) + "\" is not ddmmyy: ignored");
       return;
     }
     const int dd = to_int(v.substr(0, 2)), mm = to_int(v.substr(2, 2)), yy = to_int(v.substr(4, 2));
     static constexpr std::array<int, 12> kDays{31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
     if (mm < 1 || mm > 12 || dd < 1 || dd > kDays[static_cast<std::size_t>(mm - 1)]) {
-      sink_.add("bad date", line_no_, "warning",
+      sink_.add("bad date", line_no_, kWarning,
                 "date header \"" + escaped_bytes(value) + "\" is not a calendar date: ignored");
       return;
     }
@@ -400,13 +403,13 @@ class Parser {
     // I NN then NN times SS FF CCC (1-based start and finish byte, 3-letter code).
     exts_.clear();
     if (s.size() < 3 || !all_digits(s.substr(1, 2))) {
-      sink_.add("bad I record", line_no_, "warning",
+      sink_.add("bad I record", line_no_, kWarning,
                 "malformed I record: B-record extensions ignored");
       return;
     }
     const int count = to_int(s.substr(1, 2));
     if (s.size() < 3 + static_cast<std::size_t>(count) * 7) {
-      sink_.add("bad I record", line_no_, "warning",
+      sink_.add("bad I record", line_no_, kWarning,
                 "I record declares " + std::to_string(count) +
                     " extensions but is too short: B-record extensions ignored");
       return;
@@ -414,14 +417,14 @@ class Parser {
     for (int k = 0; k < count; ++k) {
       const std::string_view e = s.substr(3 + static_cast<std::size_t>(k) * 7, 7);
       if (!all_digits(e.substr(0, 4))) {
-        sink_.add("bad I record", line_no_, "warning",
+        sink_.add("bad I record", line_no_, kWarning,
                   "I record entry \"" + escaped_bytes(e) + "\" is malformed: ignored");
         continue;
       }
       Extension x{static_cast<std::size_t>(to_int(e.substr(0, 2))),
                   static_cast<std::size_t>(to_int(e.substr(2, 2))), std::string(e.substr(4, 3))};
       if (x.start < 36 || x.finish < x.start) {
-        sink_.add("bad I record", line_no_, "warning",
+        sink_.add("bad I record", line_no_, kWarning,
                   "I record extension " + escaped_bytes(x.code) + " at bytes " +
                       std::to_string(x.start) + "-" + std::to_string(x.finish) +
                       " overlaps the fixed B-record fields: ignored");
@@ -432,7 +435,7 @@ class Parser {
   }
 
   void malformed(const std::string& why) {
-    sink_.add("malformed B record", line_no_, "warning",
+    sink_.add("malformed B record", line_no_, kWarning,
               "malformed B record (" + why + "): skipped");
   }
 
@@ -488,11 +491,11 @@ class Parser {
       return malformed("position outside -90..90, -180..180");
     }
     if (validity == 'V') {
-      sink_.add("V fix", line_no_, "info", "fix marked V (no 3-D GNSS fix): dropped");
+      sink_.add("V fix", line_no_, kInfo, "fix marked V (no 3-D GNSS fix): dropped");
       return;
     }
     if (f.lat_deg == 0.0 && f.lon_deg == 0.0) {
-      sink_.add("0/0 fix", line_no_, "info", "position 0/0 (no GNSS position yet): dropped");
+      sink_.add("0/0 fix", line_no_, kInfo, "position 0/0 (no GNSS position yet): dropped");
       return;
     }
     sequence(f, hh * 3600 + mi * 60 + ss);
@@ -506,7 +509,7 @@ class Parser {
       if (cands_.empty() || f.t_s > cands_.back().fix.t_s) break;
       const Candidate& last = cands_.back();
       if (f.t_s == last.fix.t_s) {
-        sink_.add("duplicate time", line_no_, "info", [&] {
+        sink_.add("duplicate time", line_no_, kInfo, [&] {
           return "duplicate time " + hms(raw_s) + ": fix dropped (the first one, line " +
                  std::to_string(last.fix.igc_line) + ", is kept)";
         });
@@ -520,7 +523,7 @@ class Parser {
         next.t_s = (day_ + 1) * kDayS + raw_s;
         if (reachable(last.fix, next)) {
           ++day_;
-          sink_.add("midnight rollover", line_no_, "info",
+          sink_.add("midnight rollover", line_no_, kInfo,
                     "midnight rollover (" + hms(last.raw_s) + " then " + hms(raw_s) +
                         "): this and later fixes are on the next UTC day");
           continue;
@@ -530,7 +533,7 @@ class Parser {
       if (cands_.size() >= 2) {
         const Candidate& before = cands_[cands_.size() - 2];
         if (last.fix.t_s - before.fix.t_s > 300 && f.t_s > before.fix.t_s) {
-          sink_.add("time jumps ahead", last.fix.igc_line, "warning",
+          sink_.add("time jumps ahead", last.fix.igc_line, kWarning,
                     "time " + hms(last.raw_s) + " leaps " +
                         std::to_string(last.fix.t_s - before.fix.t_s) +
                         " s ahead and the next fix goes back: this fix dropped");
@@ -539,7 +542,7 @@ class Parser {
           continue;
         }
       }
-      sink_.add("time goes backward", line_no_, "warning", [&] {
+      sink_.add("time goes backward", line_no_, kWarning, [&] {
         return "time " + hms(raw_s) + " is before the previous fix's " + hms(last.raw_s) +
                " (line " + std::to_string(last.fix.igc_line) + "): fix dropped";
       });
@@ -556,7 +559,7 @@ class Parser {
   void spike(const Fix& f, const Fix& from, const char* what) {
     const double d_m = distance_m(from, f);
     const auto dt = std::max<std::int64_t>(1, std::llabs(f.t_s - from.t_s));
-    sink_.add("speed spike", f.igc_line, "warning",
+    sink_.add("speed spike", f.igc_line, kWarning,
               std::string("speed spike: ") + format_fixed(d_m / 1000.0, 2) +
                   " km from the fix on line " + std::to_string(from.igc_line) + " in " +
                   std::to_string(dt) + " s (" + format_fixed(d_m / static_cast<double>(dt), 0) +
@@ -602,7 +605,7 @@ class Parser {
       const double d_m = distance_m(good, f);
       if (d_m > 1000.0) {
         const auto dt = std::max<std::int64_t>(1, f.t_s - good.t_s);
-        sink_.add("track discontinuity", f.igc_line, "warning",
+        sink_.add("track discontinuity", f.igc_line, kWarning,
                   "position jumps " + format_fixed(d_m / 1000.0, 2) + " km in " +
                       std::to_string(dt) + " s from line " + std::to_string(good.igc_line) +
                       " and stays: kept as a track discontinuity");

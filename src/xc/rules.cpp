@@ -6,18 +6,19 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <set>
 
 #include "core/atomic_file.hpp"
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
+#include "core/json_reader.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(rules)
 
 namespace optiline::xc {
 namespace {
 
+using core::JsonObjectReader;
 using nlohmann::json;
 
 constexpr std::size_t kMaxRuleFileBytes = 1 << 20;
@@ -32,93 +33,29 @@ std::string lower(std::string s) {
   return s;
 }
 
-/** Reads fields of one JSON object, rejecting unknown ones (a typo must not pass silently). */
-class ObjectReader {
- public:
-  ObjectReader(const json& j, std::string path, std::string pointer)
-      : j_(j), path_(std::move(path)), pointer_(std::move(pointer)) {
-    if (!j_.is_object()) fail("", "expected an object");
+FlightKind parse_kind(const JsonObjectReader& r) {
+  const std::string k = r.text("kind");
+  for (FlightKind kind : {FlightKind::kOpenDistance, FlightKind::kTriangle,
+                          FlightKind::kOutAndReturn1, FlightKind::kOutAndReturn2}) {
+    if (k == model::json_name(kind)) return kind;
   }
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw core::InputError(core::where_json(path_, pointer_ + (field.empty() ? "" : "/" + field)),
-                           what);
-  }
-  const json* find(const std::string& key) {
-    seen_.insert(key);
-    auto it = j_.find(key);
-    return it == j_.end() ? nullptr : &*it;
-  }
-  std::string text(const std::string& key, bool required, const std::string& dflt = "") {
-    const json* v = find(key);
-    if (!v) {
-      if (required) fail(key, "missing (expected a string)");
-      return dflt;
-    }
-    if (!v->is_string()) fail(key, "expected a string");
-    return v->get<std::string>();
-  }
-  double number(const std::string& key, double dflt, double lo, double hi, bool required = false) {
-    const json* v = find(key);
-    if (!v) {
-      if (required) fail(key, "missing (expected a number)");
-      return dflt;
-    }
-    if (!v->is_number()) fail(key, "expected a number");
-    const double x = v->get<double>();
-    if (!std::isfinite(x) || x < lo || x > hi) {
-      fail(key, "expected a number in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(x));
-    }
-    return x;
-  }
-  int integer(const std::string& key, int dflt, int lo, int hi) {
-    const json* v = find(key);
-    if (!v) return dflt;
-    if (!v->is_number_integer()) fail(key, "expected an integer");
-    const auto x = v->get<long long>();
-    if (x < lo || x > hi) {
-      fail(key, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-    return static_cast<int>(x);
-  }
-  void finish() const {
-    for (auto it = j_.begin(); it != j_.end(); ++it) {
-      if (!seen_.count(it.key())) fail(it.key(), "unknown field");
-    }
-  }
-  const std::string& pointer() const { return pointer_; }
-
- private:
-  static std::string fmt(double x) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", x);
-    return buf;
-  }
-  const json& j_;
-  std::string path_, pointer_;
-  std::set<std::string> seen_;
-};
-
-FlightKind parse_kind(ObjectReader& r) {
-  const std::string k = r.text("kind", true);
-  if (k == "open_distance") return FlightKind::kOpenDistance;
-  if (k == "triangle") return FlightKind::kTriangle;
-  if (k == "out_and_return_1") return FlightKind::kOutAndReturn1;
-  if (k == "out_and_return_2") return FlightKind::kOutAndReturn2;
   r.fail("kind", "unknown kind \"" + k +
                      "\" (expected open_distance, triangle, out_and_return_1, out_and_return_2)");
 }
 
 FlightType parse_type(const json& j, const std::string& path, const std::string& pointer) {
-  ObjectReader r(j, path, pointer);
+  JsonObjectReader r(j, path, pointer);
+  r.only({"code", "name", "kind", "multiplier", "min_leg_fraction", "max_leg_fraction",
+          "min_distance_km", "cylinder_radius_km", "closing"});
   FlightType t;
-  t.code = r.text("code", true);
+  t.code = r.text("code");
   if (t.code.empty()) r.fail("code", "must not be empty");
-  t.name = r.text("name", true);
+  t.name = r.text("name");
   t.kind = parse_kind(r);
-  t.multiplier = r.number("multiplier", 1.0, 0.0, 100.0, true);
+  t.multiplier = r.number_in("multiplier", 0.0, 100.0);
   if (t.multiplier <= 0) r.fail("multiplier", "must be positive");
-  t.min_leg_fraction = r.number("min_leg_fraction", 0.0, 0.0, 1.0 / 3.0);
-  t.max_leg_fraction = r.number("max_leg_fraction", 0.0, 0.0, 1.0);
+  t.min_leg_fraction = r.number_in("min_leg_fraction", 0.0, 0.0, 1.0 / 3.0);
+  t.max_leg_fraction = r.number_in("max_leg_fraction", 0.0, 0.0, 1.0);
   if (t.max_leg_fraction > 0 && t.max_leg_fraction < 1.0 / 3.0) {
     r.fail("max_leg_fraction", "no triangle has every leg below a third of its perimeter");
   }
@@ -126,8 +63,8 @@ FlightType parse_type(const json& j, const std::string& path, const std::string&
     r.fail(t.min_leg_fraction > 0 ? "min_leg_fraction" : "max_leg_fraction",
            "leg fractions apply to triangles only");
   }
-  t.min_distance_km = r.number("min_distance_km", 0.0, 0.0, 1e5);
-  t.cylinder_radius_km = r.number("cylinder_radius_km", 0.0, 0.0, 10.0);
+  t.min_distance_km = r.number_in("min_distance_km", 0.0, 0.0, 1e5);
+  t.cylinder_radius_km = r.number_in("cylinder_radius_km", 0.0, 0.0, 10.0);
   if (t.cylinder_radius_km > 0 && t.kind != FlightKind::kOpenDistance &&
       t.kind != FlightKind::kTriangle) {
     r.fail("cylinder_radius_km", "cylinders apply to open distance and triangles only");
@@ -137,11 +74,11 @@ FlightType parse_type(const json& j, const std::string& path, const std::string&
   if (closed && !c) r.fail("closing", "missing (a closed flight type needs a closing rule)");
   if (!closed && c) r.fail("closing", "an open distance has no closing rule");
   if (c) {
-    ObjectReader cr(*c, path, pointer + "/closing");
-    t.closing.fixed_km = cr.number("fixed_km", 0.0, 0.0, 1e4);
-    t.closing.relative = cr.number("relative", 0.0, 0.0, 1.0);
-    t.closing.free_km = cr.number("free_km", 0.0, 0.0, 1e4);
-    cr.finish();
+    JsonObjectReader cr(*c, path, r.pointer_of("closing"));
+    cr.only({"fixed_km", "relative", "free_km"});
+    t.closing.fixed_km = cr.number_in("fixed_km", 0.0, 0.0, 1e4);
+    t.closing.relative = cr.number_in("relative", 0.0, 0.0, 1.0);
+    t.closing.free_km = cr.number_in("free_km", 0.0, 0.0, 1e4);
     if (t.kind == FlightKind::kOutAndReturn1) {
       // The solver bounds the turn at mid(start, finish) from a start/finish pair at most the
       // fixed limit apart (solver.cpp), which needs a short, fixed limit.
@@ -153,7 +90,6 @@ FlightType parse_type(const json& j, const std::string& path, const std::string&
       }
     }
   }
-  r.finish();
   return t;
 }
 
@@ -180,58 +116,37 @@ double round_to(double value, int decimals) noexcept {
   return static_cast<double>(r / p);
 }
 
-std::string_view flight_kind_name(FlightKind kind) noexcept {
-  switch (kind) {
-    case FlightKind::kOpenDistance:
-      return "open_distance";
-    case FlightKind::kTriangle:
-      return "triangle";
-    case FlightKind::kOutAndReturn1:
-      return "out_and_return_1";
-    case FlightKind::kOutAndReturn2:
-      return "out_and_return_2";
-  }
-  return "open_distance";
-}
-
 RuleSet parse_rules(std::string_view json_text, const std::string& path) {
-  json j;
-  try {
-    j = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    throw core::InputError(path + ":" + std::to_string(e.byte),
-                           std::string("not JSON: ") + e.what());
-  } catch (const json::exception& e) {
-    // e.g. a number too large for a double (4e1101): found by fuzz_rules.
-    throw core::InputError(path, std::string("not usable JSON: ") + e.what());
-  }
-  ObjectReader r(j, path, "");
-  const std::string format = r.text("format", true);
+  const json j = core::parse_json(json_text, path);
+  JsonObjectReader r(j, path, "");
+  r.only({"format", "name", "title", "version", "source", "source_date", "notes", "earth_model",
+          "rounding", "position_resolution_min", "types"});
+  const std::string format = r.text("format");
   if (format != "optiline-xc-rules/1") {
     r.fail("format", "expected \"optiline-xc-rules/1\", got \"" + format + "\"");
   }
   RuleSet rs;
-  rs.name = lower(r.text("name", true));
+  rs.name = lower(r.text("name"));
   if (rs.name.empty()) r.fail("name", "must not be empty");
-  rs.title = r.text("title", false, rs.name);
-  rs.version = r.text("version", true);
-  rs.source = r.text("source", true);
+  rs.title = r.text("title", rs.name);
+  rs.version = r.text("version");
+  rs.source = r.text("source");
   if (rs.source.empty()) r.fail("source", "cite the rule source");
-  rs.source_date = r.text("source_date", true);
-  rs.notes = r.text("notes", false);
-  const std::string earth = r.text("earth_model", true);
+  rs.source_date = r.text("source_date");
+  rs.notes = r.text("notes", "");
+  const std::string earth = r.text("earth_model");
   try {
     rs.earth = geo::parse_earth_model(earth);
   } catch (const core::InputError& e) {
     r.fail("earth_model", e.what());
   }
   if (const json* rounding = r.find("rounding")) {
-    ObjectReader rr(*rounding, path, "/rounding");
+    JsonObjectReader rr(*rounding, path, r.pointer_of("rounding"));
+    rr.only({"leg_decimals", "final_decimals"});
     rs.leg_decimals = rr.integer("leg_decimals", 2, 0, 6);
     rs.final_decimals = rr.integer("final_decimals", 2, 0, 6);
-    rr.finish();
   }
-  rs.position_resolution_min = r.number("position_resolution_min", 0.0, 0.0, 1.0);
+  rs.position_resolution_min = r.number_in("position_resolution_min", 0.0, 0.0, 1.0);
   const json* types = r.find("types");
   if (!types) r.fail("types", "missing (expected an array of flight types)");
   if (!types->is_array() || types->empty()) r.fail("types", "expected a non-empty array");
@@ -247,7 +162,6 @@ RuleSet parse_rules(std::string_view json_text, const std::string& path) {
                              "duplicate code \"" + rs.types.back().code + "\"");
     }
   }
-  r.finish();
   rs.origin = path;
   return rs;
 }

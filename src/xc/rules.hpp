@@ -8,16 +8,12 @@
 #include <vector>
 
 #include "geo/earth.hpp"
+#include "model/xc_score.hpp"
 
 namespace optiline::xc {
 
-/** The geometry of a flight type, which decides the search family and the score formula. */
-enum class FlightKind {
-  kOpenDistance,   ///< start, up to 3 turnpoints, finish (free flight / distance 3 points)
-  kTriangle,       ///< 3 turnpoints, closed by a start/finish pair (flat or FAI)
-  kOutAndReturn1,  ///< FAI: start, 1 turnpoint, finish near start; 2nd TP = mid(start, finish)
-  kOutAndReturn2,  ///< UK XC League / FAI: 2 turnpoints there and back, closed
-};
+/** The geometry of a flight type (defined in the model, which carries it to the renderer). */
+using FlightKind = model::XcFlightKind;
 
 /** The closing rule of a closed type: limit = round(max(fixed_km, relative * distance)),
  *  penalty = round(gap) when gap > free_km, else 0. */
@@ -73,8 +69,5 @@ std::vector<std::string> builtin_rule_names();
 /** Rounds half up (away from zero) to `decimals` decimals, as JavaScript's toFixed does on the
  *  double's exact value; monotone, which the solver's bounds rely on. */
 double round_to(double value, int decimals) noexcept;
-
-/** The canonical name of a kind as written in rule files (open_distance, triangle, ...). */
-std::string_view flight_kind_name(FlightKind kind) noexcept;
 
 }  // namespace optiline::xc

@@ -14,21 +14,11 @@
 namespace optiline::xc {
 namespace {
 
-const char* status_name(SolveStatus s) noexcept {
-  switch (s) {
-    case SolveStatus::kOptimal:
-      return "optimal";
-    case SolveStatus::kLimit:
-      return "limit";
-    case SolveStatus::kNoSolution:
-      return "none";
-    case SolveStatus::kDominated:
-      return "dominated";
-  }
-  return "none";
-}
-
 double round6(double v) noexcept { return std::round(v * 1e6) / 1e6; }
+
+/** A fraction as a percentage at 0.01 % (leg shares and the rule's share limits alike, so a
+ *  0.28 limit reads 28, not 28.000000000000004). */
+double percent(double fraction) noexcept { return std::round(fraction * 1e4) / 100; }
 
 /** A coordinate at the rule set's position resolution (arc minutes), truncated toward zero as
  *  a reader that ignores the extra digits would see it; 0 keeps it. */
@@ -47,8 +37,12 @@ model::XcSolution to_solution(const RuleSet& rules, const FlightType& ty, const 
   s.name = ty.name;
   s.multiplier = ty.multiplier;
   s.found = ts.found;
-  s.status = status_name(ts.status);
+  s.status = ts.status;
   s.upper_bound = ts.upper_bound;
+  s.kind = ty.kind;
+  s.closed = ty.kind != FlightKind::kOpenDistance;
+  s.min_leg_percent = percent(ty.min_leg_fraction);
+  s.max_leg_percent = percent(ty.max_leg_fraction);
   return s;
 }
 
@@ -143,8 +137,15 @@ model::XcSolution make_solution(const RuleSet& rules, const FlightType& ty, cons
   for (double l : c.legs_km) sum += l;
   for (std::size_t i = 0; i < c.legs_km.size(); ++i) {
     const double l = c.legs_km[i];
-    s.legs.push_back({l, sum > 0 ? std::round(l / sum * 1e4) / 100 : 0.0,
-                      i < measured.size() ? measured[i] : 0.0});
+    s.legs.push_back(
+        {l, sum > 0 ? percent(l / sum) : 0.0, i < measured.size() ? measured[i] : 0.0});
+  }
+  if (!s.legs.empty()) {
+    const auto [lo, hi] = std::minmax_element(
+        s.legs.begin(), s.legs.end(),
+        [](const model::XcLeg& a, const model::XcLeg& b) { return a.percent < b.percent; });
+    s.shortest_leg_percent = lo->percent;
+    s.longest_leg_percent = hi->percent;
   }
   return s;
 }
@@ -159,10 +160,9 @@ model::XcRulesInfo rules_info(const RuleSet& rules) {
   r.leg_decimals = rules.leg_decimals;
   r.final_decimals = rules.final_decimals;
   for (const FlightType& t : rules.types) {
-    r.types.push_back({t.code, std::string(flight_kind_name(t.kind)), t.multiplier,
-                       t.min_leg_fraction, t.max_leg_fraction, t.min_distance_km,
-                       t.cylinder_radius_km, t.closing.fixed_km, t.closing.relative,
-                       t.closing.free_km});
+    r.types.push_back({t.code, t.kind, t.multiplier, t.min_leg_fraction, t.max_leg_fraction,
+                       t.min_distance_km, t.cylinder_radius_km, t.closing.fixed_km,
+                       t.closing.relative, t.closing.free_km});
   }
   return r;
 }
@@ -229,22 +229,22 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   } else {
     out.best.type = "none";
     out.best.name = "no valid flight";
-    out.best.status = status_name(res.status);
+    out.best.status = res.status;
     out.best.upper_bound = res.upper_bound;
   }
-  out.status = res.status == SolveStatus::kLimit ? "limit" : "optimal";
+  out.status = res.status == SolveStatus::kLimit ? SolveStatus::kLimit : SolveStatus::kOptimal;
   out.upper_bound = res.upper_bound;
   out.solver_ms = res.solve_ms;
   out.nodes = res.nodes;
   if (res.status == SolveStatus::kLimit) {
-    out.diagnostics.push_back({0, "warning",
+    out.diagnostics.push_back({0, model::XcSeverity::kWarning,
                                "search stopped at a limit after " + std::to_string(res.nodes) +
                                    " nodes: the best score may be below the upper bound " +
                                    std::to_string(res.upper_bound)});
   }
   if (igc.flights.size() > 1) {
     out.diagnostics.push_back(
-        {0, "info",
+        {0, model::XcSeverity::kInfo,
          "scored flight " + std::to_string(fi + 1) + " of " + std::to_string(igc.flights.size())});
   }
 

@@ -368,7 +368,7 @@ class Search {
       BBNode node = heap_.back();
       heap_.pop_back();
       if (!beats_incumbent(node)) {
-        record(node, "pruned");
+        record(node, model::XcNodeOutcome::kPruned);
         continue;
       }
       // Dive: follow the better child down to a leaf, queueing the other one.
@@ -385,7 +385,7 @@ class Search {
         BBNode kids[2];
         const int nk = split(node, kids);
         ++nodes_;
-        record(node, "expanded");
+        record(node, model::XcNodeOutcome::kExpanded);
         if (opt_.trace && (nodes_ % 64) == 0) sample_bound();
         int alive = 0;
         BBNode live[2];
@@ -393,7 +393,7 @@ class Search {
           if (bound(kids[i]) > 0 && kids[i].alive) {
             live[alive++] = kids[i];
           } else {
-            record(kids[i], "pruned");
+            record(kids[i], model::XcNodeOutcome::kPruned);
           }
         }
         if (alive == 0) break;
@@ -729,7 +729,7 @@ class Search {
     const double before = best_score();
     evaluate(n.family, n.alive, tree_.first(n.r[0]), tree_.first(n.r[1]),
              n.family == kFamilyOar2 ? 0 : tree_.first(n.r[2]));
-    if (best_score() > before) record(n, "solution");
+    if (best_score() > before) record(n, model::XcNodeOutcome::kSolution);
   }
 
   double best_score() const noexcept {
@@ -828,7 +828,7 @@ class Search {
     }
   }
 
-  void record(const BBNode& n, const char* outcome) {
+  void record(const BBNode& n, model::XcNodeOutcome outcome) {
     if (!opt_.trace || !nodes_trace_.want()) return;
     model::XcSearchNode s;
     std::size_t t = 0;

@@ -18,9 +18,9 @@
 
 namespace optiline::xc {
 
-/** How a search ended: kDominated: the type was only proven unable to beat the overall best
- *  (its solution is the best found; its upper bound is the overall best score). */
-enum class SolveStatus { kOptimal, kLimit, kNoSolution, kDominated };
+/** How a search ended (the model's status): kDominated: the type was only proven unable to beat
+ *  the overall best (its solution is the best found; its upper bound is the overall best score). */
+using SolveStatus = model::XcStatus;
 
 /** Search limits and tracing. */
 struct SolverOptions {

@@ -89,7 +89,8 @@ int main(int argc, char** argv) {
       all_cpu_ms.push_back(best_cpu_ms);
       std::printf("%-36s %-14s %7lld %-28s %9.2f %-8s %9lld %9.1f %9.1f\n", base.c_str(), r.c_str(),
                   static_cast<long long>(s.stats.fixes), s.best.type.c_str(), s.best.score,
-                  s.status.c_str(), static_cast<long long>(s.nodes), best_ms, best_cpu_ms);
+                  model::json_name(s.status).c_str(), static_cast<long long>(s.nodes), best_ms,
+                  best_cpu_ms);
       std::fflush(stdout);
     }
   }

@@ -1,1 +1,2 @@
-optiline_test(core_test LABELS unit SOURCES atomic_file_test.cpp embedded_test.cpp DEPS optiline_core)
+optiline_test(core_test LABELS unit SOURCES atomic_file_test.cpp embedded_test.cpp
+              json_reader_test.cpp local_projection_test.cpp DEPS optiline_core)

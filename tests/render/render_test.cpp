@@ -13,7 +13,6 @@
 #include "render/cairo/font.hpp"
 #include "render/gl/offscreen_context.hpp"
 #include "render/image_diff.hpp"
-#include "render/local_projection.hpp"
 #include "render/plate.hpp"
 #include "render/ski_plates.hpp"
 #include "render/xc_plates.hpp"
@@ -97,26 +96,6 @@ TEST(Ticks, NiceStepsCoverTheRange) {
   EXPECT_EQ(render::fmt(2.345, 1), "2.3");
 }
 
-TEST(LocalProjection, DistancesFromTheCentreAreGreatCircleDistances) {
-  const render::LocalProjection p(46.0, 7.5);
-  double x = 0, y = 0;
-  p.forward(46.0, 7.5, x, y);
-  EXPECT_NEAR(x, 0, 1e-9);
-  EXPECT_NEAR(y, 0, 1e-9);
-  // One degree of latitude north on the R = 6371 km sphere: 111.19493 km, due north.
-  p.forward(47.0, 7.5, x, y);
-  EXPECT_NEAR(x, 0, 1e-9);
-  EXPECT_NEAR(y, 6371.0 * M_PI / 180, 1e-6);
-  // East along the parallel: the distance from the centre is the haversine distance.
-  p.forward(46.0, 8.5, x, y);
-  const double phi = 46.0 * M_PI / 180, dl = M_PI / 180;
-  const double hav = 2 * 6371.0 * std::asin(std::cos(phi) * std::sin(dl / 2));
-  EXPECT_NEAR(std::hypot(x, y), hav, 1e-6);
-  EXPECT_GT(x, 0);
-  EXPECT_GT(y, 0);  // the parallel curves north of the great circle east
-  EXPECT_NE(p.name().find("46.000° N 7.500° E"), std::string::npos);
-}
-
 TEST(Font, BundledFaceLoadsAndMeasuresText) {
   auto s = render::own_surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 10, 10), "t");
   auto cr = render::own_context(cairo_create(s.get()), "t");
@@ -196,6 +175,35 @@ TEST(Plate, TrianglesAreChosenByTypeAndScore) {
       EXPECT_GE(fai->score, sol.score);
     }
   }
+}
+
+TEST(Plate, TrianglesAndTheirShareComeFromTheScoreNotTheTypeCode) {
+  auto s = std::get<model::XcScore>(data("xc-sim-fai").result);
+  EXPECT_DOUBLE_EQ(render::strictest_min_leg_percent(s), 28);
+  const auto* fai = render::best_triangle(s, true);
+  ASSERT_NE(fai, nullptr);
+  // Type codes mean nothing to the renderer: renamed, the same solutions are chosen.
+  for (std::size_t i = 0; i < s.solutions.size(); ++i) {
+    s.solutions[i].type = "type" + std::to_string(i);
+  }
+  ASSERT_NE(render::best_triangle(s, true), nullptr);
+  EXPECT_EQ(render::best_triangle(s, true)->score, fai->score);
+  ASSERT_NE(render::best_triangle(s, false), nullptr);
+  // A league with a 15% shortest-leg rule is drawn against 15%, not a built-in 28%.
+  for (auto& sol : s.solutions) {
+    if (sol.min_leg_percent > 0) sol.min_leg_percent = 15;
+  }
+  EXPECT_DOUBLE_EQ(render::strictest_min_leg_percent(s), 15);
+  bool described = false;
+  for (const auto& p : render::xc_plates(s, "")) {
+    if (p.id == "triangles") described = p.description.find("15% FAI") != std::string::npos;
+  }
+  EXPECT_TRUE(described);
+  // And a solution is a triangle by its kind: without triangle kinds there is none to draw.
+  for (auto& sol : s.solutions) sol.kind = model::XcFlightKind::kOpenDistance;
+  EXPECT_EQ(render::best_triangle(s, true), nullptr);
+  EXPECT_EQ(render::best_triangle(s, false), nullptr);
+  EXPECT_DOUBLE_EQ(render::strictest_min_leg_percent(s), 0);
 }
 
 TEST(Plate, EmptyResultsStillDrawWithoutNonFiniteValues) {

@@ -254,7 +254,7 @@ TEST(HtmlReport, EveryInputStringIsEscaped) {
   s.pilot = "<script>alert('pilot')</script>";
   s.glider = "Wing \"X\" & <b>bold</b>";
   s.rules.source = "<a href=javascript:alert(1)>rules</a>";
-  s.diagnostics.push_back({7, "warning", "<img src=x onerror=alert(2)>"});
+  s.diagnostics.push_back({7, model::XcSeverity::kWarning, "<img src=x onerror=alert(2)>"});
   s.best.name = "<i>Best</i>";
   auto ski = entry("ski-gs-unsymmetric");
   auto& r = std::get<model::SkiResult>(ski.result);

@@ -88,7 +88,7 @@ TEST(XcPeer, ExpectedFlights) {
     const RuleSet rules = load_rules(our_rules(peer_rules));
     const IgcFile igc = read_igc(kPeer / "flights" / file);
     const model::XcScore s = score_flight(igc, rules);
-    EXPECT_EQ(s.status, "optimal");
+    EXPECT_EQ(s.status, model::XcStatus::kOptimal);
     EXPECT_GE(s.upper_bound, s.best.score);
     // every solution we report re-scores independently to exactly its score
     const indep::Rules ir = indep::read_rules(rules.name);

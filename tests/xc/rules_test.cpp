@@ -89,7 +89,8 @@ TEST(XcRules, BadFilesNameTheField) {
             "league.json#/types/0/closing");
   EXPECT_EQ(where_of(with("\"multiplier\": 1.5", "\"multiplier\": 1.5, \"min_leg_fraction\": 0.5")),
             "league.json#/types/1/min_leg_fraction");
-  EXPECT_EQ(where_of(with("\"source\": \"club rules\", ", "")), "league.json#/source");
+  // A missing field is reported at the object that lacks it (one wording: core/json_reader.hpp).
+  EXPECT_EQ(where_of(with("\"source\": \"club rules\", ", "")), "league.json#/");
   EXPECT_EQ(where_of(with("optiline-xc-rules/1", "optiline-xc-rules/9")), "league.json#/format");
   EXPECT_EQ(where_of(with("\"types\": [", "\"typos\": 1, \"types\": [")), "league.json#/typos");
   const std::string oar1_relative = with(

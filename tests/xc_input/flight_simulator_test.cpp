@@ -26,14 +26,14 @@ std::size_t count(const IgcFile& f, const std::string& needle, const std::string
   return static_cast<std::size_t>(
       std::count_if(f.diagnostics.begin(), f.diagnostics.end(), [&](const auto& d) {
         return d.message.find(needle) != std::string::npos &&
-               (severity.empty() || d.severity == severity);
+               (severity.empty() || optiline::model::json_name(d.severity) == severity);
       }));
 }
 
 std::size_t warnings(const IgcFile& f) {
-  return static_cast<std::size_t>(
-      std::count_if(f.diagnostics.begin(), f.diagnostics.end(),
-                    [](const auto& d) { return d.severity == "warning"; }));
+  return static_cast<std::size_t>(std::count_if(
+      f.diagnostics.begin(), f.diagnostics.end(),
+      [](const auto& d) { return d.severity == optiline::model::XcSeverity::kWarning; }));
 }
 
 SimConfig config(CourseKind k, std::uint64_t seed) {

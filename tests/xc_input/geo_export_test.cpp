@@ -32,7 +32,7 @@ XcScore triangle() {
   s.date = "2022-07-16";
   s.rules.name = "XContest";
   s.rules.earth_model = "sphere";
-  s.status = "optimal";
+  s.status = optiline::model::XcStatus::kOptimal;
   for (int i = 0; i < 10; ++i) {
     s.track.lat.push_back(46.0 + 0.01 * i);
     s.track.lon.push_back(7.0 + 0.02 * i);

@@ -34,9 +34,9 @@ std::vector<optiline::model::XcDiagnostic> diags(const IgcFile& f, const std::st
 }
 
 std::size_t warnings(const IgcFile& f) {
-  return static_cast<std::size_t>(
-      std::count_if(f.diagnostics.begin(), f.diagnostics.end(),
-                    [](const auto& d) { return d.severity == "warning"; }));
+  return static_cast<std::size_t>(std::count_if(
+      f.diagnostics.begin(), f.diagnostics.end(),
+      [](const auto& d) { return d.severity == optiline::model::XcSeverity::kWarning; }));
 }
 
 /** The InputError message parse_igc throws for `text` (fails the test when none is thrown). */
@@ -216,7 +216,7 @@ TEST(IgcParser, BackwardJumpDropsTheFixWithAWarning) {
   EXPECT_EQ(f.fixes.size(), 400u);
   const auto d = diags(f, "is before the previous fix");
   ASSERT_EQ(d.size(), 1u);
-  EXPECT_EQ(d[0].severity, "warning");
+  EXPECT_EQ(d[0].severity, optiline::model::XcSeverity::kWarning);
   EXPECT_EQ(d[0].line, 6 + 200);
   for (std::size_t i = 1; i < f.fixes.size(); ++i) EXPECT_GT(f.fixes[i].t_s, f.fixes[i - 1].t_s);
 }

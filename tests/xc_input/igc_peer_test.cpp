@@ -82,7 +82,7 @@ TEST(IgcPeerFlights, EveryFileParsesWithoutWarnings) {
     const bool outlier_file = p.filename() == "freeflight-xcontest-465.33.igc";
     for (const auto& d : igc.diagnostics) {
       if (outlier_file && d.line == 36575) continue;
-      EXPECT_NE(d.severity, "warning") << d.line << ": " << d.message;
+      EXPECT_NE(d.severity, optiline::model::XcSeverity::kWarning) << d.line << ": " << d.message;
     }
   }
   // A figure, not an assertion (STYLE.md: no timed tests).

@@ -1,6 +1,5 @@
-/** Local projection and bounding boxes: exact properties of the azimuthal equidistant projection
- *  and box distance bounds checked against brute force over the box. */
-#include "geo/projection.hpp"
+/** Bounding boxes: box distance bounds checked against brute force over the box. */
+#include "geo/bounding_box.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,39 +7,8 @@
 #include <cmath>
 #include <random>
 
-#include "geo/bounding_box.hpp"
-
 using optiline::geo::BoundingBox;
 using optiline::geo::LatLon;
-using optiline::geo::LocalProjection;
-
-TEST(LocalProjection, DistancesFromTheCentreAreExact) {
-  const LatLon c{45.9, 6.9};
-  const LocalProjection p(c);
-  const auto o = p.forward(c);
-  EXPECT_NEAR(o.x_km, 0, 1e-12);
-  EXPECT_NEAR(o.y_km, 0, 1e-12);
-  for (const LatLon q :
-       {LatLon{46.4, 6.9}, LatLon{45.9, 8.1}, LatLon{44.0, 5.0}, LatLon{-10, 100}}) {
-    const auto xy = p.forward(q);
-    EXPECT_NEAR(std::hypot(xy.x_km, xy.y_km), optiline::geo::sphere_distance_km(c, q), 1e-9);
-    const LatLon back = p.inverse(xy);
-    EXPECT_NEAR(back.lat_deg, q.lat_deg, 1e-9);
-    EXPECT_NEAR(back.lon_deg, q.lon_deg, 1e-9);
-  }
-  // North is +y, east is +x.
-  EXPECT_GT(p.forward({46.0, 6.9}).y_km, 0);
-  EXPECT_GT(p.forward({45.9, 7.0}).x_km, 0);
-  EXPECT_NEAR(p.forward({46.0, 6.9}).x_km, 0, 1e-12);
-}
-
-TEST(LocalProjection, SmallDistortionNearTheCentre) {
-  const LocalProjection p({46, 8});
-  const LatLon a{46.8, 8.9}, b{45.3, 7.2};
-  const auto pa = p.forward(a), pb = p.forward(b);
-  const double plane = std::hypot(pa.x_km - pb.x_km, pa.y_km - pb.y_km);
-  EXPECT_NEAR(plane / optiline::geo::sphere_distance_km(a, b), 1.0, 1e-3);
-}
 
 TEST(BoundingBox, ExtendContainsIntersects) {
   BoundingBox b;
