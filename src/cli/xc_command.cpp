@@ -98,7 +98,7 @@ std::string summary_text(const model::XcScore& s, const std::string& json_to) {
 std::string explain_text(const model::XcScore& s) {
   std::string t;
   auto box = [&](const model::XcSolution& sol, const std::string& title) {
-    t += title + ": " + model::score_formula(sol) + " (" + sol.status + ")\n";
+    t += title + ": " + model::score_formula(sol) + " (" + model::json_name(sol.status) + ")\n";
     for (const model::XcVerifyStep& st : model::verification_steps(s.rules, sol)) {
       t += "  " + st.step + ": " + st.detail + "\n";
     }

@@ -11,12 +11,14 @@ namespace optiline::model {
 
 /** How a search ended (XCSoar's solver status): kOptimal proven, kLimit stopped at a limit with
  *  the bound still above the best, kNoSolution nothing valid exists, kDominated this type was
- *  proven only unable to beat the overall best. Written as optimal | limit | none | dominated. */
-enum class XcStatus { kOptimal, kLimit, kNoSolution, kDominated };
+ *  proven only unable to beat the overall best, kClaim a pilot's claimed solution re-scored (not
+ *  searched). Written as optimal | limit | none | dominated | claim. */
+enum class XcStatus { kOptimal, kLimit, kNoSolution, kDominated, kClaim };
 NLOHMANN_JSON_SERIALIZE_ENUM(XcStatus, {{XcStatus::kOptimal, "optimal"},
                                         {XcStatus::kLimit, "limit"},
                                         {XcStatus::kNoSolution, "none"},
-                                        {XcStatus::kDominated, "dominated"}})
+                                        {XcStatus::kDominated, "dominated"},
+                                        {XcStatus::kClaim, "claim"}})
 
 /** The geometry of a flight type, which decides the search family and the score formula;
  *  written as in rule files (open_distance | triangle | out_and_return_1 | out_and_return_2). */

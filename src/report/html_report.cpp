@@ -227,6 +227,8 @@ const char* status_meaning(model::XcStatus status) {
              "most the upper bound";
     case model::XcStatus::kNoSolution:
       return "no valid solution of this type exists in the flight";
+    case model::XcStatus::kClaim:
+      return "a claimed solution, re-scored under the rules (not searched)";
   }
   return "unknown status";
 }
@@ -244,7 +246,7 @@ Data verification_box(const model::XcRulesInfo& rules, const model::XcSolution& 
     steps.push_back(row);
   }
   box.set("steps", steps);
-  box.set("status", sol.status);
+  box.set("status", model::json_name(sol.status));
   return box;
 }
 

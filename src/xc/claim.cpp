@@ -407,7 +407,7 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
   if (ty->kind == FlightKind::kOpenDistance && claim.turnpoints.size() < 3) {
     sol.turnpoints.resize(claim.turnpoints.size());
   }
-  sol.status = "claim";
+  sol.status = model::XcStatus::kClaim;
   out.computed_score = c.valid ? c.score : 0;
   if (!c.valid) sol.score = 0;
 
@@ -454,12 +454,13 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
   for (const auto& s : score.solutions) {
     if (s.type == claim.type) {
       out.same_type_score = s.found ? s.score : 0;
-      out.same_type_status = s.status;
+      out.same_type_status = model::json_name(s.status);
     }
   }
   if (out.better_by <= kScoreTolerance) {
     out.optimum_detail = "no better solution: the claim equals the optimum (" +
-                         fixed(out.optimum_score, 2) + " points, " + score.status + ")";
+                         fixed(out.optimum_score, 2) + " points, " +
+                         model::json_name(score.status) + ")";
   } else {
     std::string where;
     for (std::size_t i = 0; i < score.best.turnpoints.size(); ++i) {
