@@ -581,8 +581,9 @@ RenderedPlates render_plates(const std::vector<PlateJob>& jobs, const ReportOpti
   // plates fill in around them.
   std::vector<std::size_t> order(jobs.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_partition(order.begin(), order.end(),
-                        [&](std::size_t k) { return jobs[k].plate.kind == render::PlateKind::k3d; });
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t k) {
+    return jobs[k].plate.kind == render::PlateKind::k3d;
+  });
   auto worker = [&](bool main_thread) {
     for (std::size_t i = next++; i < order.size(); i = next++) {
       const std::size_t k = order[i];
@@ -678,7 +679,7 @@ std::string fill_templates(const std::vector<ReportEntry>& entries,
     // Cairo repeats in every SVG never meet.
     const bool raster = plate.kind == render::PlateKind::k3d;
     fig.set("src", raster ? "data:image/png;base64," + base64(rendered.png[k])
-                                : "data:image/svg+xml;base64," + base64(rendered.svg[k]));
+                          : "data:image/svg+xml;base64," + base64(rendered.svg[k]));
     fig.set("png", "plates/" + plate.id + ".png");
     fig.set("svg", "plates/" + plate.id + ".svg");
     fig.set("full", "plates/" + plate.id + (raster ? ".png" : ".svg"));

@@ -136,7 +136,7 @@ void xc_summary(PageWriter& w, const model::XcScore& s) {
                        " km × " + fmt(b.multiplier, 2) + " = " + fmt(b.score, 2) + " points."
                  : std::string("No valid solution of any flight type."),
          body);
-  w.line("Search status " + s.status + ", upper bound " + fmt(s.upper_bound, 2) +
+  w.line("Search status " + model::json_name(s.status) + ", upper bound " + fmt(s.upper_bound, 2) +
              " points; rules " + s.rules.name + " " + s.rules.version + " (" + s.rules.earth_model +
              "); glider " + (s.glider.empty() ? "—" : s.glider) + ".",
          body, 8);
@@ -144,7 +144,7 @@ void xc_summary(PageWriter& w, const model::XcScore& s) {
   for (const auto& sol : s.solutions) {
     rows.push_back({sol.name.empty() ? sol.type : sol.name, sol.found ? "yes" : "no",
                     sol.found ? fmt(sol.distance_km, 2) : "—", fmt(sol.multiplier, 2),
-                    sol.found ? fmt(sol.score, 2) : "—", sol.status});
+                    sol.found ? fmt(sol.score, 2) : "—", model::json_name(sol.status)});
   }
   w.table({"flight type", "found", "distance (km)", "multiplier", "score", "status"}, rows,
           {false, false, true, true, true, false});

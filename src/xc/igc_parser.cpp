@@ -202,7 +202,7 @@ class Parser {
     mark_altitude_outliers(&Fix::pressure_alt_m, &Fix::pressure_alt_outlier, "pressure");
     finish_header();
     if (igc_.date.empty()) {
-      sink_.add("missing date", 0, "warning",
+      sink_.add("missing date", 0, kWarning,
                 "no HFDTE date record: times are UTC times of day only, so GeoJSON coordTimes, "
                 "KML times and GPX times are left out and the score shows times without a date");
     }

@@ -233,9 +233,10 @@ TEST(HtmlReport, RepeatedDiagnosticsAreGroupedWithTheirTrueCount) {
   auto xc = entry("xc-sim-fai");
   auto& s = std::get<model::XcScore>(xc.result);
   s.diagnostics.clear();
-  for (int i = 0; i < 20; ++i) s.diagnostics.push_back({100 + i, "warning", "fix out of order"});
-  s.diagnostics.push_back({7, "info", "unknown record L"});
-  s.diagnostics.push_back({9, "info", "unknown record L"});
+  for (int i = 0; i < 20; ++i)
+    s.diagnostics.push_back({100 + i, model::XcSeverity::kWarning, "fix out of order"});
+  s.diagnostics.push_back({7, model::XcSeverity::kInfo, "unknown record L"});
+  s.diagnostics.push_back({9, model::XcSeverity::kInfo, "unknown record L"});
   report::ReportOptions o;
   o.progress = false;
   report::write_report({xc}, kOut / "diag", o);
