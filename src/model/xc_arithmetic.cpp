@@ -58,13 +58,6 @@ std::string score_formula(const XcSolution& s) {
   return km(perimeter) + m;
 }
 
-const XcTypeRule* type_rule(const XcRulesInfo& rules, const XcSolution& s) {
-  for (const XcTypeRule& r : rules.types) {
-    if (r.type == s.type) return &r;
-  }
-  return nullptr;
-}
-
 std::vector<XcVerifyStep> verification_steps(const XcRulesInfo& rules, const XcSolution& s) {
   std::vector<XcVerifyStep> out;
   if (!s.found) {

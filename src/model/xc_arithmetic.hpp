@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "model/xc_score.hpp"
+#include "model/xc_traits.hpp"
 
 namespace optiline::model {
 
@@ -19,10 +20,6 @@ struct XcVerifyStep {
   std::string step;    ///< what is computed: earth model, leg 1, sum, leg shares, closing, ...
   std::string detail;  ///< the figures, e.g. "40.123456 km measured, rounded to 0.01: 40.12 km"
 };
-
-/** The rule of `solution`'s type as recorded in `rules` (nullptr for a score file written
- *  before rule details were recorded). */
-const XcTypeRule* type_rule(const XcRulesInfo& rules, const XcSolution& solution);
 
 /** The verification box of one solution: legs (earth model named) and their rounding, the sum,
  *  leg shares to three decimals where a threshold applies, the closing gap and how its limit is

@@ -85,7 +85,9 @@ struct XcSolution {
   std::vector<XcPoint> endpoints;  ///< start and finish (open distance types)
   XcStatus status = XcStatus::kNoSolution;
   double upper_bound = 0;  ///< proven upper bound on this type's score
-  // The rule's traits, so a renderer never re-derives them from the type code.
+  // The rule's traits, so a renderer never re-derives them from the type code. Not written:
+  // the file carries each rule once (XcRulesInfo::types); model::fill_traits (xc_traits.hpp)
+  // sets them in the scorer and in every reader.
   XcFlightKind kind = XcFlightKind::kOpenDistance;  ///< geometry of the type
   bool closed = false;  ///< closed by a start/finish pair (triangles, out-and-return)
   double min_leg_percent =
@@ -98,9 +100,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSolution, type, name, found, s
                                                 multiplier, closing_km, closing_limit_km,
                                                 perimeter_km, gap_km, deducted_km,
                                                 scored_distance_km, legs, turnpoints, closing,
-                                                endpoints, status, upper_bound, kind, closed,
-                                                min_leg_percent, max_leg_percent,
-                                                shortest_leg_percent, longest_leg_percent)
+                                                endpoints, status, upper_bound)
 
 /** One flight type's rule as applied (for the verification box): copied from the rule file. */
 struct XcTypeRule {
@@ -245,14 +245,14 @@ struct XcClaim {
   bool valid = false;        ///< every check passed, the claimed score included
   std::vector<XcClaimCheck> checks;
   std::vector<XcClaimPoint> points;
-  XcSolution solution;           ///< the claim as scored under the rules (found: rules hold)
-  double computed_score = 0;     ///< the claim's own score under the rules (0: not valid)
-  std::string optimum_type;      ///< the flight's best type (XcScore::best)
-  double optimum_score = 0;      ///< points
-  double better_by = 0;          ///< optimum_score - computed_score (0: the claim is optimal)
-  double same_type_score = 0;    ///< the claimed type's best score found
-  std::string same_type_status;  ///< its status (optimal, dominated, ...)
-  std::string optimum_detail;    ///< where a better solution lies, in words
+  XcSolution solution;         ///< the claim as scored under the rules (found: rules hold)
+  double computed_score = 0;   ///< the claim's own score under the rules (0: not valid)
+  std::string optimum_type;    ///< the flight's best type (XcScore::best)
+  double optimum_score = 0;    ///< points
+  double better_by = 0;        ///< optimum_score - computed_score (0: the claim is optimal)
+  double same_type_score = 0;  ///< the claimed type's best score found
+  XcStatus same_type_status = XcStatus::kNoSolution;  ///< its status (optimal, dominated, ...)
+  std::string optimum_detail;                         ///< where a better solution lies, in words
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcClaim, file, type, claimed_score, tolerance_m,
                                                 valid, checks, points, solution, computed_score,

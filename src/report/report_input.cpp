@@ -5,6 +5,7 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/json_reader.hpp"
+#include "model/xc_traits.hpp"
 
 namespace optiline::report {
 namespace {
@@ -42,7 +43,9 @@ ReportEntry parse_result(const std::string& text, const std::string& source) {
     if (f == "optiline-ski-result/1") {
       e.result = j.get<model::SkiResult>();
     } else if (f == "optiline-xc-score/1") {
-      e.result = j.get<model::XcScore>();
+      auto score = j.get<model::XcScore>();
+      model::fill_traits(score);
+      e.result = std::move(score);
     } else {
       throw core::InputError(core::where_json(source, "/format"),
                              "\"" + f +

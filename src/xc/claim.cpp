@@ -446,6 +446,7 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
            (rules_hold ? model::score_formula(sol) : std::string("0 (the type's rules fail)"))});
   sol.score = out.computed_score;
   out.solution = sol;
+  model::fill_traits(score.rules, out.solution);
 
   // 6. The optimum.
   out.optimum_type = score.best.type;
@@ -454,7 +455,7 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
   for (const auto& s : score.solutions) {
     if (s.type == claim.type) {
       out.same_type_score = s.found ? s.score : 0;
-      out.same_type_status = model::json_name(s.status);
+      out.same_type_status = s.status;
     }
   }
   if (out.better_by <= kScoreTolerance) {
@@ -474,7 +475,7 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
                          " more than the claim; " + where;
     if (out.same_type_score > out.computed_score + kScoreTolerance) {
       out.optimum_detail += "; best " + ty->name + ": " + fixed(out.same_type_score, 2) + " (" +
-                            out.same_type_status + ")";
+                            model::json_name(out.same_type_status) + ")";
     }
   }
   out.valid = std::all_of(out.checks.begin(), out.checks.end(),

@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "core/errors.hpp"
+#include "model/xc_traits.hpp"
 #include "xc/flight_detect.hpp"
 #include "xc/igc_parser.hpp"
 #include "xc/solver.hpp"
@@ -15,10 +16,6 @@ namespace optiline::xc {
 namespace {
 
 double round6(double v) noexcept { return std::round(v * 1e6) / 1e6; }
-
-/** A fraction as a percentage at 0.01 % (leg shares and the rule's share limits alike, so a
- *  0.28 limit reads 28, not 28.000000000000004). */
-double percent(double fraction) noexcept { return std::round(fraction * 1e4) / 100; }
 
 /** A coordinate at the rule set's position resolution (arc minutes), truncated toward zero as
  *  a reader that ignores the extra digits would see it; 0 keeps it. */
@@ -39,10 +36,6 @@ model::XcSolution to_solution(const RuleSet& rules, const FlightType& ty, const 
   s.found = ts.found;
   s.status = ts.status;
   s.upper_bound = ts.upper_bound;
-  s.kind = ty.kind;
-  s.closed = ty.kind != FlightKind::kOpenDistance;
-  s.min_leg_percent = percent(ty.min_leg_fraction);
-  s.max_leg_percent = percent(ty.max_leg_fraction);
   return s;
 }
 
@@ -138,14 +131,7 @@ model::XcSolution make_solution(const RuleSet& rules, const FlightType& ty, cons
   for (std::size_t i = 0; i < c.legs_km.size(); ++i) {
     const double l = c.legs_km[i];
     s.legs.push_back(
-        {l, sum > 0 ? percent(l / sum) : 0.0, i < measured.size() ? measured[i] : 0.0});
-  }
-  if (!s.legs.empty()) {
-    const auto [lo, hi] = std::minmax_element(
-        s.legs.begin(), s.legs.end(),
-        [](const model::XcLeg& a, const model::XcLeg& b) { return a.percent < b.percent; });
-    s.shortest_leg_percent = lo->percent;
-    s.longest_leg_percent = hi->percent;
+        {l, sum > 0 ? model::percent_of(l / sum) : 0.0, i < measured.size() ? measured[i] : 0.0});
   }
   return s;
 }
@@ -316,6 +302,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
     trace.bound_history = res.bound_history;
     out.search = std::move(trace);
   }
+  model::fill_traits(out);
   return out;
 }
 

@@ -19,6 +19,7 @@ target_compile_definitions(xc_peer_slow_test PRIVATE OPTILINE_PEER_SLOW=1)
 optiline_test(xc_cli_test NEEDS_CLI LABELS unit SOURCES cli_test.cpp
               DEPS optiline_xc xc_indep)
 optiline_test(xc_claim_test LABELS unit SOURCES claim_test.cpp DEPS optiline_xc)
+optiline_test(xc_traits_test LABELS unit SOURCES traits_test.cpp DEPS optiline_xc)
 optiline_test(xc_independent_test LABELS unit SOURCES independent_test.cpp oracle.cpp
               DEPS optiline_xc xc_indep)
 optiline_test(xc_rule_boundary_test LABELS unit SOURCES rule_boundary_test.cpp DEPS optiline_xc
