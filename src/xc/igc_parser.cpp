@@ -391,7 +391,7 @@ class Parser {
     }
     ok = ok && minutes <= 14 * 60;
     if (!ok) {
-      sink_.add("bad time zone", line_no_, "warning",
+      sink_.add("bad time zone", line_no_, kWarning,
                 "time zone header \"" + escaped_bytes(value) +
                     "\" is not hours from UTC (e.g. +2, 2.00, -3.5, 5:30, at most 14): ignored");
       return;
@@ -658,7 +658,7 @@ class Parser {
       const std::string lines = back - i == 1 ? "line " + std::to_string(fx[i].igc_line)
                                               : "lines " + std::to_string(fx[i].igc_line) + "-" +
                                                     std::to_string(fx[back - 1].igc_line);
-      sink_.add("altitude outlier", fx[i].igc_line, "warning", [&] {
+      sink_.add("altitude outlier", fx[i].igc_line, kWarning, [&] {
         return std::string(channel) + " altitude outlier on " + lines + " (" +
                std::to_string(back - i) + (back - i == 1 ? " fix" : " fixes") + ", up to " +
                format_fixed(worst, 0) + " m): " + format_fixed(jump, 0) + " m from " +

@@ -95,7 +95,7 @@ TEST(AltitudeOutlier, LeftOutOfStatisticsTrackAndBarogram) {
   for (const auto& d : s.diagnostics) {
     if (d.message.find("altitude outlier") == std::string::npos) continue;
     ++diagnosed;
-    EXPECT_EQ(d.severity, "warning");
+    EXPECT_EQ(d.severity, optiline::model::XcSeverity::kWarning);
   }
   EXPECT_EQ(diagnosed, 2u);
 
