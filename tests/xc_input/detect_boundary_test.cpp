@@ -127,40 +127,35 @@ TEST(DetectBoundary, LandingNeedsThirtySecondsStill) {
   EXPECT_NEAR(static_cast<double>(paused.t(one.flights[0].last) - paused.t(0)), 728, 12);
 }
 
+namespace {
+
+/** Flights detected in: still, a 300 s glide at 8 m/s, `s` seconds at `ground_mps` and
+ *  `vertical_mps`, another such glide, still. */
+std::size_t flights_around(int s, double ground_mps, double vertical_mps) {
+  Track t;
+  return t.leg(100, 0)
+      .leg(300, 8)
+      .leg(s, ground_mps, vertical_mps)
+      .leg(300, 8)
+      .leg(100, 0)
+      .detect()
+      .flights.size();
+}
+
+}  // namespace
+
 // Still needs a window ground speed under 2.5 m/s: 60 s at 2 m/s between two glides (walking
 // off the landing field) is a landing, 60 s at 3 m/s (a slow patch into wind) is not.
 TEST(DetectBoundary, StillNeedsLittleGroundSpeed) {
-  Track walking;
-  EXPECT_EQ(
-      walking.leg(100, 0).leg(300, 8).leg(60, 2).leg(300, 8).leg(100, 0).detect().flights.size(),
-      2u);
-  Track into_wind;
-  EXPECT_EQ(
-      into_wind.leg(100, 0).leg(300, 8).leg(60, 3).leg(300, 8).leg(100, 0).detect().flights.size(),
-      1u);
+  EXPECT_EQ(flights_around(60, 2, 0), 2u);
+  EXPECT_EQ(flights_around(60, 3, 0), 1u);
 }
 
 // Still also needs the window's net vertical speed under 0.35 m/s: a 60 s stop while sinking
 // at 0.5 m/s (a parachutal descent) is not a landing, the same stop at 0.2 m/s is.
 TEST(DetectBoundary, StillNeedsLittleVerticalSpeed) {
-  Track level;
-  EXPECT_EQ(level.leg(100, 0)
-                .leg(300, 8)
-                .leg(60, 0, -0.2)
-                .leg(300, 8)
-                .leg(100, 0)
-                .detect()
-                .flights.size(),
-            2u);
-  Track sinking;
-  EXPECT_EQ(sinking.leg(100, 0)
-                .leg(300, 8)
-                .leg(60, 0, -0.5)
-                .leg(300, 8)
-                .leg(100, 0)
-                .detect()
-                .flights.size(),
-            1u);
+  EXPECT_EQ(flights_around(60, 0, -0.2), 2u);
+  EXPECT_EQ(flights_around(60, 0, -0.5), 1u);
 }
 
 // Car ride: never circling, median ground speed at least 10 m/s and level or climbing (net
