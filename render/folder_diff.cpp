@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "core/text.hpp"
 
 namespace optiline::render {
 namespace {
@@ -27,29 +28,6 @@ std::map<std::string, fs::path> plate_files(const fs::path& dir) {
   }
   if (ec) throw core::InputError(dir.string(), "cannot list the folder: " + ec.message());
   return files;
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 /** Loads one plate; an SVG is rasterised at (w, h) when given, else at its own size. */
@@ -116,13 +94,14 @@ PlateSetDiff compare_plate_folders(const fs::path& actual, const fs::path& expec
       "<title>optiline diff</title><style>body{font:14px sans-serif;margin:16px}"
       "td{vertical-align:top;padding:4px}img{max-width:32vw;height:auto;border:1px solid #ccc}"
       ".bad{color:#b00}</style></head><body><h1>optiline diff</h1><p>" +
-      escape(plate_folder(actual).string()) + " (actual) against " +
-      escape(plate_folder(expected).string()) +
+      core::xml_escape(plate_folder(actual).string()) + " (actual) against " +
+      core::xml_escape(plate_folder(expected).string()) +
       " (reference): " + std::to_string(out.compared.size()) + " compared, " +
       std::to_string(shown.size()) + " differ, " + std::to_string(out.missing.size()) +
       " missing, " + std::to_string(out.extra.size()) + " extra.</p>";
-  for (const auto& m : out.missing) html += "<p class=\"bad\">missing: " + escape(m) + "</p>";
-  for (const auto& x : out.extra) html += "<p class=\"bad\">extra: " + escape(x) + "</p>";
+  for (const auto& m : out.missing)
+    html += "<p class=\"bad\">missing: " + core::xml_escape(m) + "</p>";
+  for (const auto& x : out.extra) html += "<p class=\"bad\">extra: " + core::xml_escape(x) + "</p>";
   html += "<table><tr><th>plate</th><th>actual</th><th>reference</th><th>difference</th></tr>";
   for (std::size_t i = 0; i < shown.size(); ++i) {
     const auto& s = shown[i];
@@ -132,9 +111,9 @@ PlateSetDiff compare_plate_folders(const fs::path& actual, const fs::path& expec
     if (s.result.same_size) {
       core::write_file_atomic(gallery / (stem + "-diff.png"), encode_png(s.result.diff));
     }
-    html += "<tr><td>" + escape(s.name) + "<br><small>" + escape(describe(s.result, tol)) +
-            "</small></td><td><img src=\"" + stem + "-actual.png\"></td><td><img src=\"" + stem +
-            "-expected.png\"></td><td>" +
+    html += "<tr><td>" + core::xml_escape(s.name) + "<br><small>" +
+            core::xml_escape(describe(s.result, tol)) + "</small></td><td><img src=\"" + stem +
+            "-actual.png\"></td><td><img src=\"" + stem + "-expected.png\"></td><td>" +
             (s.result.same_size ? "<img src=\"" + stem + "-diff.png\">" : "sizes differ") +
             "</td></tr>";
   }

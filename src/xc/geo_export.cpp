@@ -152,50 +152,6 @@ std::string attr(const std::string& name, const std::string& value) {
 
 }  // namespace
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size() + 16);
-  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
-  const std::size_t n = text.size();
-  for (std::size_t i = 0; i < n;) {
-    const unsigned char c = p[i];
-    if (c < 0x80) {
-      switch (c) {
-        case '&':
-          out += "&amp;";
-          break;
-        case '<':
-          out += "&lt;";
-          break;
-        case '>':
-          out += "&gt;";
-          break;
-        case '"':
-          out += "&quot;";
-          break;
-        case '\'':
-          out += "&apos;";
-          break;
-        default:
-          // XML 1.0 allows no control characters but tab, newline and carriage return.
-          if (c >= 0x20 || c == '\t' || c == '\n') out += static_cast<char>(c);
-      }
-      ++i;
-      continue;
-    }
-    // Copy one well-formed UTF-8 sequence, or write U+FFFD for a bad byte.
-    std::size_t len = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 ? 2 : 0;
-    if (len != 0 && i + len <= n && is_valid_utf8(text.substr(i, len))) {
-      out.append(text, i, len);
-      i += len;
-    } else {
-      out += "\xEF\xBF\xBD";
-      ++i;
-    }
-  }
-  return out;
-}
-
 std::string to_geojson(const XcScore& score) {
   using nlohmann::json;
   json features = json::array();

@@ -5,6 +5,7 @@
  *  (coordinates rounded to 1e-7 degrees, about 1 cm; altitudes to 0.1 m). */
 #include <string>
 
+#include "core/text.hpp"
 #include "model/xc_score.hpp"
 
 namespace optiline::xc {
@@ -20,8 +21,6 @@ std::string to_kml(const model::XcScore& score);
 /** A GPX 1.1 file: the track with times and elevations, turnpoints and endpoints as waypoints. */
 std::string to_gpx(const model::XcScore& score);
 
-/** Text made safe for XML character data and attributes: & < > " ' escaped, control characters
- *  other than tab and newline dropped, invalid UTF-8 bytes replaced by U+FFFD. */
-std::string xml_escape(const std::string& text);
+using core::xml_escape;  // core/text.hpp
 
 }  // namespace optiline::xc

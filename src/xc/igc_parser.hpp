@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/text.hpp"
 #include "xc/flight.hpp"
 
 namespace optiline::xc {
@@ -37,8 +38,7 @@ inline constexpr double kAltitudeOutlierSlackM = 100.0;
 /** Diagnostics listed per kind before the rest are summarised in one line. */
 inline constexpr std::size_t kMaxDiagnosticsPerKind = 20;
 
-/** True when `text` is well-formed UTF-8 (no overlongs, surrogates or values past U+10FFFF). */
-bool is_valid_utf8(std::string_view text) noexcept;
+using core::is_valid_utf8;  // core/text.hpp
 
 /** Decodes Windows-1252 bytes to UTF-8 (the five undefined bytes become U+FFFD). */
 std::string windows1252_to_utf8(std::string_view text);
