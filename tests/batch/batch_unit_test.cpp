@@ -1,13 +1,17 @@
 // The batch module's parts: SHA-256 against the FIPS 180-2 test vectors, shard assignment
 // (a partition, balanced, independent of the machine), CSV through libcsv, input expansion and
-// the worker pool's isolation of crashing tasks.
+// the worker pool's isolation of crashing tasks and its reuse of workers.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -180,4 +184,48 @@ TEST(WorkerPool, ACrashingTaskFailsAloneAndEveryOtherTaskReturns) {
   EXPECT_EQ(got[2].output, "internal error: boom");
   EXPECT_FALSE(got[3].ok);
   EXPECT_NE(got[3].output.find("status 9"), std::string::npos) << got[3].output;
+}
+
+// A worker serves tasks in turn (its heap reused, the point of the pool's speed), a task that
+// throws leaves it serving, a task that kills it gets the next one a fresh worker, and every
+// kTasksPerWorker tasks a fresh one takes over.
+TEST(WorkerPool, WorkersServeTasksInTurnAndAreReplacedAfterADeathOrTheirQuota) {
+  const auto pid_of = [](std::size_t count, int jobs, const std::function<void(std::size_t)>& f) {
+    std::vector<std::string> pids(count);
+    run_workers(
+        count, jobs,
+        [&f](std::size_t i) {
+          f(i);
+          return std::to_string(::getpid());
+        },
+        [&](std::size_t i, const TaskOutcome& o) { pids[i] = o.ok ? o.output : "failed"; });
+    return pids;
+  };
+  const std::string parent = std::to_string(::getpid());
+  // One worker: a throwing task does not end it.
+  std::vector<std::string> one = pid_of(6, 1, [](std::size_t i) {
+    if (i == 2) throw std::runtime_error("boom");
+  });
+  EXPECT_EQ(one[2], "failed");
+  for (std::size_t i : {0u, 1u, 3u, 4u, 5u}) {
+    EXPECT_EQ(one[i], one[0]) << i;
+    EXPECT_NE(one[i], parent);
+  }
+  // A worker killed in mid-task: that task fails, a new worker (a new pid) takes the rest.
+  std::vector<std::string> killed = pid_of(8, 1, [](std::size_t i) {
+    if (i == 3) std::raise(SIGKILL);
+  });
+  EXPECT_EQ(killed[3], "failed");
+  for (std::size_t i : {1u, 2u}) EXPECT_EQ(killed[i], killed[0]);
+  for (std::size_t i : {5u, 6u, 7u}) EXPECT_EQ(killed[i], killed[4]);
+  EXPECT_NE(killed[4], killed[0]);
+  // Two workers over more than two quotas: each pid serves at most kTasksPerWorker tasks and
+  // there are just enough of them.
+  const std::size_t n = 2 * kTasksPerWorker + 10;
+  std::map<std::string, std::size_t> served;
+  for (const std::string& p : pid_of(n, 2, [](std::size_t) {})) ++served[p];
+  EXPECT_EQ(served.count("failed"), 0u);
+  EXPECT_GE(served.size(), 3u);
+  EXPECT_LE(served.size(), 4u);
+  for (const auto& [p, k] : served) EXPECT_LE(k, kTasksPerWorker) << p;
 }
