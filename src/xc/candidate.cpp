@@ -11,12 +11,22 @@ double final_round(const RuleSet& r, double km) noexcept { return round_to(km, r
 
 /** Applies the closing rule to a scored distance; false when the gap is too large. */
 bool close(const RuleSet& rules, const FlightType& type, double gap_km, CandidateScore& c) {
+  const Closing closing = close_flight(rules, type, c.distance_km, gap_km);
   c.closing_km = gap_km;
-  c.closing_limit_km = closing_limit_km(rules, type, c.distance_km);
-  if (gap_km > c.closing_limit_km) return false;
-  c.penalty_km = gap_km > type.closing.free_km ? leg_round(rules, gap_km) : 0.0;
-  c.score = final_round(rules, (c.distance_km - c.penalty_km) * type.multiplier);
+  c.closing_limit_km = closing.limit_km;
+  if (!closing.closed) return false;
+  c.penalty_km = closing.penalty_km;
+  c.score = closing.score;
   return c.score > 0;
+}
+
+/** Closes `c` at the closest start s <= b and finish e >= a; false when it does not close. */
+bool close_at_closest(const RuleSet& rules, const FlightType& type, TrackQueries& q, std::int64_t b,
+                      std::int64_t a, CandidateScore& c) {
+  const ClosingPair cp = q.closing(b, a);
+  c.start = cp.start;
+  c.finish = cp.finish;
+  return close(rules, type, cp.gap_km, c);
 }
 
 }  // namespace
@@ -32,6 +42,17 @@ bool legs_within_fractions(const FlightType& type, const std::vector<double>& le
 
 double closing_limit_km(const RuleSet& rules, const FlightType& type, double distance_km) noexcept {
   return leg_round(rules, std::max(type.closing.fixed_km, type.closing.relative * distance_km));
+}
+
+Closing close_flight(const RuleSet& rules, const FlightType& type, double distance_km,
+                     double gap_km) noexcept {
+  Closing c;
+  c.limit_km = closing_limit_km(rules, type, distance_km);
+  if (gap_km > c.limit_km) return c;
+  c.closed = true;
+  c.penalty_km = gap_km > type.closing.free_km ? leg_round(rules, gap_km) : 0.0;
+  c.score = final_round(rules, (distance_km - c.penalty_km) * type.multiplier);
+  return c;
 }
 
 geo::LatLon out_and_return_mid(geo::LatLon s, geo::LatLon e) noexcept {
@@ -78,10 +99,7 @@ CandidateScore score_triangle(const RuleSet& rules, const FlightType& type, Trac
   c.tp = {t1, t2, t3};
   if (c.distance_km <= 0 || c.distance_km < type.min_distance_km) return c;
   if (!legs_within_fractions(type, c.legs_km, c.distance_km)) return c;
-  const ClosingPair cp = q.closing(t1, t3);
-  c.start = cp.start;
-  c.finish = cp.finish;
-  c.valid = close(rules, type, cp.gap_km, c);
+  c.valid = close_at_closest(rules, type, q, t1, t3, c);
   return c;
 }
 
@@ -93,10 +111,7 @@ CandidateScore score_out_and_return2(const RuleSet& rules, const FlightType& typ
   c.distance_km = final_round(rules, 2 * leg);
   c.tp = {t1, t2};
   if (c.distance_km <= 0 || c.distance_km < type.min_distance_km) return c;
-  const ClosingPair cp = q.closing(t1, t2);
-  c.start = cp.start;
-  c.finish = cp.finish;
-  c.valid = close(rules, type, cp.gap_km, c);
+  c.valid = close_at_closest(rules, type, q, t1, t2, c);
   return c;
 }
 

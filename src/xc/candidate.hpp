@@ -83,4 +83,19 @@ bool legs_within_fractions(const FlightType& type, const std::vector<double>& le
 /** The largest closing gap a closed type accepts at distance `distance_km`, km. */
 double closing_limit_km(const RuleSet& rules, const FlightType& type, double distance_km) noexcept;
 
+/** A closed flight under the closing rule. */
+struct Closing {
+  bool closed = false;    ///< the gap is within the limit
+  double limit_km = 0;    ///< closing_limit_km at the distance, km
+  double penalty_km = 0;  ///< deducted gap (leg rounding; 0 when free or not closed), km
+  double score = 0;       ///< round_final((D - penalty) * m), points (0 when not closed; may
+                          ///< be negative when the deduction exceeds D)
+};
+
+/** The closing rule (XC.md section 2), the one place it is written: distance D closes with gap
+ *  G when G <= closing_limit_km(D); a gap above the free distance is deducted at leg rounding.
+ *  Used by the exact scorer, the search's node bounds and its seeds. */
+Closing close_flight(const RuleSet& rules, const FlightType& type, double distance_km,
+                     double gap_km) noexcept;
+
 }  // namespace optiline::xc

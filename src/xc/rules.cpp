@@ -81,7 +81,7 @@ FlightType parse_type(const json& j, const std::string& path, const std::string&
     t.closing.free_km = cr.number_in("free_km", 0.0, 0.0, 1e4);
     if (t.kind == FlightKind::kOutAndReturn1) {
       // The solver bounds the turn at mid(start, finish) from a start/finish pair at most the
-      // fixed limit apart (solver.cpp), which needs a short, fixed limit.
+      // fixed limit apart (node_bounds.cpp), which needs a short, fixed limit.
       if (t.closing.relative > 0) {
         cr.fail("relative", "an out_and_return_1 closes within a fixed distance only");
       }

@@ -1,0 +1,283 @@
+// Node bounds of the XC branch and bound (node_bounds.hpp).
+//
+// Admissibility. Every bound is an upper bound on the score of every candidate inside the node:
+//  - leg lengths are bounded by the largest chord between the two boxes (exact per axis), turned
+//    into a surface distance that is never shorter (TrackGeometry::upper_from_chord);
+//  - each bounded leg goes through the same round_to() as the score: rounding is monotone, so
+//    round(upper) >= round(exact); sums and the final rounding stay monotone;
+//  - minimum distances (closing gap, leg-share tests) use the smallest chord between boxes,
+//    which is a true lower bound even for overlapping boxes;
+//  - the closing gap of a node is the exact closest pair of the relaxed prefix/suffix sets;
+//  - the closing rule itself is candidate.hpp's close_flight, the scorer's own.
+#include "xc/node_bounds.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace optiline::xc {
+namespace {
+
+// Slack of the leg-share tests, which compare products and quotients of bounds that the exact
+// scorer compares as plain doubles: a relative 1e-12 (thousands of ulps) plus 1e-12 km, so
+// floating-point error never prunes a candidate the scorer would accept.
+constexpr double kShareRelSlack = 1e-12;
+constexpr double kShareAbsSlackKm = 1e-12;
+
+// FAI out-and-return (out_and_return_1) bounds, over a closing gap g <= the fixed limit, which
+// rules.cpp caps at 10 km:
+// - kMidChordPadKm: the turn is scored to the lat/lon average of start and finish, while the
+//   bound measures to the box of the 3-D averages; the two differ by about g^2 / 8R (the chord's
+//   sagitta, 2 mm at 10 km) plus the lat/lon average's offset from the great-circle midpoint
+//   (g^2 tan(lat) / 8R: under 1 m for gaps below 3 km at 60 degrees of latitude); 1 m covers both
+//   for the built-in rule sets' limits.
+// - kHalfGapShare: d(turn, mid) <= d(turn, start) + d(start, mid), and d(start, mid) is half the
+//   gap for the geodesic midpoint; 0.505 leaves 1% for the lat/lon average (its excess over half
+//   is of order (g / R)^2, below 1e-9 here).
+// - kGapLimitPadKm: the gap of a valid candidate is at most the limit; 10 m of room keeps the
+//   limit's own rounding (leg decimals) and chord-to-arc error out of the way.
+// - kViaEndsPadKm: absolute room for the sum's floating-point error.
+constexpr double kMidChordPadKm = 1e-3;
+constexpr double kHalfGapShare = 0.505;
+constexpr double kGapLimitPadKm = 0.01;
+constexpr double kViaEndsPadKm = 1e-6;
+
+}  // namespace
+
+/** The chord bounds between a node's boxes: uAB the largest surface distance, lAB the smallest,
+ *  each computed the first time a type's bound asks for it (several types share them). */
+struct NodeBounds::Chords {
+  const TrackGeometry& g;
+  const Box3 &b0, &b1, &b2;
+  double u01 = -1, u12 = -1, u20 = -1, l01 = -1, l12 = -1, l20 = -1;
+  double up(const Box3& a, const Box3& b) const noexcept {
+    return g.upper_from_chord(max_chord_km(a, b));
+  }
+  double lo(const Box3& a, const Box3& b) const noexcept {
+    return g.lower_from_chord(min_chord_km(a, b));
+  }
+  void uppers01_12() noexcept {
+    if (u01 < 0) u01 = up(b0, b1), u12 = up(b1, b2);
+  }
+  void upper20() noexcept {
+    if (u20 < 0) u20 = up(b2, b0);
+  }
+  void lowers() noexcept {
+    if (l01 < 0) l01 = lo(b0, b1), l12 = lo(b1, b2), l20 = lo(b2, b0);
+  }
+  double path_mid = -1, path_all = -1, gap = -1;  // shared-vertex, corner path, closing gap
+};
+
+NodeBounds::NodeBounds(TreeQueries& q, const RuleSet& rules)
+    : q_(q),
+      g_(q.geometry()),
+      tree_(q.tree()),
+      rules_(rules),
+      // round_to rounds to the nearest unit, so it adds at most half a unit; the factor and the
+      // 1e-12 km cover its own floating-point error (scaling by 10^decimals and back).
+      half_unit_(0.5 * std::pow(10.0, -rules.leg_decimals) * (1 + 1e-9) + 1e-12) {}
+
+double NodeBounds::bound(BBNode& n, const std::vector<double>& floors) noexcept {
+  const std::uint16_t in = n.alive;
+  std::uint16_t out = 0;
+  double key = 0;
+  Chords c{g_, tree_.box(n.r[0]), tree_.box(n.r[1]), tree_.box(n.r[2])};
+  for (std::size_t t = 0; t < rules_.types.size(); ++t) {
+    if (!((in >> t) & 1u)) continue;
+    const FlightType& ty = rules_.types[t];
+    double b = 0;
+    switch (ty.kind) {
+      case FlightKind::kOpenDistance:
+        b = open_distance(ty, n, c, floors[t]);
+        break;
+      case FlightKind::kTriangle:
+        b = triangle(ty, c);
+        if (b > 0) {
+          if (c.gap < 0) c.gap = q_.closing_lower(tree_.last(n.r[0]), tree_.first(n.r[2]));
+          b = closed_bound(ty, b, c.gap);
+        }
+        break;
+      case FlightKind::kOutAndReturn2:
+        b = out_and_return2(ty, c);
+        if (b > 0) {
+          if (c.gap < 0) c.gap = q_.closing_lower(tree_.last(n.r[0]), tree_.first(n.r[1]));
+          b = closed_bound(ty, b, c.gap);
+        }
+        break;
+      case FlightKind::kOutAndReturn1:
+        b = out_and_return1(ty, n);
+        break;
+    }
+    if (b > floors[t]) {
+      out |= static_cast<std::uint16_t>(1u << t);
+      key = std::max(key, b);
+    }
+  }
+  n.alive = out;
+  n.key = key;
+  return key;
+}
+
+/** Open distance: start, t1, t2, t3, finish; the start and finish are bounded by the furthest
+ *  fixes before t1's range and after t3's (TreeQueries' per-node bounds). */
+double NodeBounds::open_distance(const FlightType& ty, const BBNode& n, Chords& c,
+                                 double floor) const noexcept {
+  c.uppers01_12();
+  const double r = ty.cylinder_radius_km;
+  double middle = std::max(0.0, R(c.u01) - 2 * r) + std::max(0.0, R(c.u12) - 2 * r);
+  if (r == 0) {
+    // The two middle legs share t2: on a straight stretch the independent maxima overstate
+    // them by twice the box, the shared-vertex bound does not. Each of its two legs gains at
+    // most half a unit from rounding.
+    if (c.path_mid < 0) c.path_mid = shared_vertex_bound(c.b0, c.b1, c.b2);
+    middle = std::min(middle, c.path_mid + 2 * half_unit_);
+  }
+  double sum = std::max(0.0, R(q_.node_before_upper(n.r[0])) - r) + middle +
+               std::max(0.0, R(q_.node_after_upper(n.r[2])) - r);
+  if (F(F(sum) * ty.multiplier) > floor) {
+    // Not pruned by the per-leg bound: try the path bound, which keeps each turnpoint at one
+    // point of its box for both of its legs (four legs, each up to half a unit from rounding).
+    // With cylinders each leg is max(0, round(x) - cut) <= round(x) - cut + (cut if x may fall
+    // below cut).
+    if (c.path_all < 0) c.path_all = corner_path_bound(n);
+    double path = c.path_all + 4 * half_unit_;
+    if (r > 0) {
+      c.lowers();
+      const double first_lo = g_.lower_from_chord(min_chord_km(tree_.box(tree_.leaves()), c.b0));
+      const double last_lo =
+          g_.lower_from_chord(min_chord_km(c.b2, tree_.box(tree_.leaves() + g_.size() - 1)));
+      const double lows[4] = {first_lo, c.l01, c.l12, last_lo};
+      const double cuts[4] = {r, 2 * r, 2 * r, r};
+      for (int i = 0; i < 4; ++i) path -= lows[i] >= cuts[i] ? cuts[i] : 0.0;
+    }
+    sum = std::min(sum, path);
+  }
+  const double d = F(sum);
+  if (d < ty.min_distance_km) return 0;
+  return F(d * ty.multiplier);
+}
+
+/** Triangle: a bound on the distance D (before closing), 0 when no candidate of the node can
+ *  meet the type's minimum distance or leg shares. */
+double NodeBounds::triangle(const FlightType& ty, Chords& c) const noexcept {
+  c.uppers01_12();
+  c.upper20();
+  const double r2 = 2 * ty.cylinder_radius_km;
+  const double a0 = std::max(0.0, R(c.u01) - r2), a1 = std::max(0.0, R(c.u12) - r2),
+               a2 = std::max(0.0, R(c.u20) - r2);
+  double d = F(a0 + a1 + a2);
+  if (ty.min_leg_fraction > 0 || ty.max_leg_fraction > 0) {
+    c.lowers();
+    const double m0 = std::max(0.0, R(c.l01) - r2), m1 = std::max(0.0, R(c.l12) - r2),
+                 m2 = std::max(0.0, R(c.l20) - r2);
+    const double dmin = F(m0 + m1 + m2);
+    if (ty.min_leg_fraction > 0) {
+      // A valid candidate's shortest leg (<= umin) is at least the share of its D (>= dmin) ...
+      const double umin = std::min({a0, a1, a2});
+      if (umin < ty.min_leg_fraction * dmin * (1 - kShareRelSlack)) return 0;
+      // ... so its D is at most umin / share.
+      d = std::min(d, umin / ty.min_leg_fraction * (1 + kShareRelSlack) + kShareAbsSlackKm);
+    }
+    // A valid candidate's longest leg (>= the largest smallest leg) is at most the share of D.
+    if (ty.max_leg_fraction > 0 &&
+        std::max({m0, m1, m2}) >
+            ty.max_leg_fraction * d * (1 + kShareRelSlack) + kShareAbsSlackKm) {
+      return 0;
+    }
+  }
+  if (d <= 0 || d < ty.min_distance_km) return 0;
+  return d;
+}
+
+/** Out-and-return around two turnpoints: a bound on the distance D (before closing). */
+double NodeBounds::out_and_return2(const FlightType& ty, Chords& c) const noexcept {
+  c.uppers01_12();
+  const double d = F(2 * R(c.u01));
+  if (d <= 0 || d < ty.min_distance_km) return 0;
+  return d;
+}
+
+/** FAI out-and-return: r[0] start, r[1] turnpoint, r[2] finish. The closing limit is fixed
+ *  (rules.cpp enforces it), so a valid start/finish pair is at most `limit` apart, and the turn
+ *  at their midpoint is then within limit/2 of the start and inside the averaged box. */
+double NodeBounds::out_and_return1(const FlightType& ty, const BBNode& n) const noexcept {
+  const Box3& b0 = tree_.box(n.r[0]);
+  const Box3& b1 = tree_.box(n.r[1]);
+  const Box3& b2 = tree_.box(n.r[2]);
+  const auto up = [&](const Box3& a, const Box3& b) {
+    return g_.upper_from_chord(max_chord_km(a, b));
+  };
+  const double limit = closing_limit_km(rules_, ty, 0);
+  const double gse = g_.lower_from_chord(min_chord_km(b0, b2));
+  if (gse > limit) return 0;
+  Box3 mid;
+  for (int a = 0; a < 3; ++a) {
+    mid.lo[a] = (b0.lo[a] + b2.lo[a]) / 2;
+    mid.hi[a] = (b0.hi[a] + b2.hi[a]) / 2;
+  }
+  const double via_mid = g_.upper_from_chord(max_chord_km(b1, mid) + kMidChordPadKm);
+  const double via_ends = std::min(up(b1, b0), up(b1, b2)) +
+                          std::min(up(b0, b2), limit + kGapLimitPadKm) * kHalfGapShare +
+                          kViaEndsPadKm;
+  const double d = F(2 * R(std::min(via_mid, via_ends)));
+  if (d <= 0 || d < ty.min_distance_km) return 0;
+  return closed_bound(ty, d, gse);
+}
+
+/** The bound of a closed type at distance bound `d` with closing gap at least `gap`: the
+ *  closing rule at the smallest gap (a larger gap only deducts more). */
+double NodeBounds::closed_bound(const FlightType& ty, double d, double gap) const noexcept {
+  const Closing c = close_flight(rules_, ty, d, gap);
+  return c.closed ? std::max(0.0, c.score) : 0.0;
+}
+
+/** max over t1 in a, t2 in m, t3 in b of d(t1, t2) + d(t2, t3), bounded above: for fixed
+ *  ends, f(maxchord(a, p)) + f(maxchord(p, b)) is convex in p (f = chord-to-arc bound, convex
+ *  and increasing), so its maximum over the box m is at one of m's 8 corners. */
+double NodeBounds::shared_vertex_bound(const Box3& a, const Box3& m, const Box3& b) const noexcept {
+  double best = 0;
+  for (int c = 0; c < 8; ++c) {
+    const double x = (c & 1) ? m.hi[0] : m.lo[0];
+    const double y = (c & 2) ? m.hi[1] : m.lo[1];
+    const double z = (c & 4) ? m.hi[2] : m.lo[2];
+    const Box3 v{{x, y, z}, {x, y, z}};
+    best = std::max(
+        best, g_.upper_from_chord(max_chord_km(a, v)) + g_.upper_from_chord(max_chord_km(v, b)));
+  }
+  return best;
+}
+
+/** Upper bound on start..t1..t2..t3..finish over the node, through the corners of the boxes:
+ *  the start lies in start_box(r0), the finish in end_box(r2), and the length is convex in
+ *  each turnpoint's position (sum of convex chord-to-arc bounds of convex chord lengths), so
+ *  its maximum over a product of boxes is at a combination of corners; a DP over the 8
+ *  corners of each box finds it. */
+double NodeBounds::corner_path_bound(const BBNode& n) const noexcept {
+  const Box3& sb = q_.start_box(n.r[0]);
+  const Box3& eb = q_.end_box(n.r[2]);
+  Vec3 c[3][8];
+  for (int k = 0; k < 3; ++k) {
+    const Box3& b = tree_.box(n.r[k]);
+    for (int i = 0; i < 8; ++i) {
+      c[k][i] = {(i & 1) ? b.hi[0] : b.lo[0], (i & 2) ? b.hi[1] : b.lo[1],
+                 (i & 4) ? b.hi[2] : b.lo[2]};
+    }
+  }
+  const auto to_box = [](const Vec3& v) { return Box3{{v.x, v.y, v.z}, {v.x, v.y, v.z}}; };
+  double first[8], last[8];
+  for (int i = 0; i < 8; ++i) {
+    first[i] = g_.upper_from_chord(max_chord_km(sb, to_box(c[0][i])));
+    last[i] = g_.upper_from_chord(max_chord_km(to_box(c[2][i]), eb));
+  }
+  double best = 0;
+  for (int j = 0; j < 8; ++j) {
+    double left = 0, right = 0;
+    for (int i = 0; i < 8; ++i) {
+      left = std::max(left, first[i] + g_.upper_from_chord(chord_km(c[0][i], c[1][j])));
+      right = std::max(right, g_.upper_from_chord(chord_km(c[1][j], c[2][i])) + last[i]);
+    }
+    best = std::max(best, left + right);
+  }
+  return best;
+}
+
+}  // namespace optiline::xc

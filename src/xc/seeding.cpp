@@ -1,0 +1,96 @@
+// Seeds of the XC search (seeding.hpp).
+#include "xc/seeding.hpp"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+#include "xc/candidate.hpp"
+#include "xc/free_flight_dp.hpp"
+
+namespace optiline::xc {
+namespace {
+// Thinned sizes: the DP is O(m^2) (600 fixes: 360 000 steps), the exhaustive closed search
+// O(m^3 / 6) (110 fixes: about 220 000 triples per type), each small beside the search itself.
+constexpr std::int64_t kDpPoints = 600;
+constexpr std::int64_t kSeedPoints = 110;
+}  // namespace
+
+std::vector<Seed> seed_candidates(const TreeQueries& q, const RuleSet& rules) {
+  std::vector<Seed> seeds;
+  const TrackGeometry& g = q.geometry();
+  const std::int64_t n = g.size();
+  const std::uint16_t all = static_cast<std::uint16_t>((1u << rules.types.size()) - 1);
+  const bool has_open =
+      std::any_of(rules.types.begin(), rules.types.end(),
+                  [](const FlightType& t) { return t.kind == FlightKind::kOpenDistance; });
+  if (has_open) {
+    const DpTuple dp = free_flight_dp(g, q.before_upper(), q.after_upper(), kDpPoints);
+    seeds.push_back({kFamilyTriple, all, dp.t1, dp.t2, dp.t3});
+  }
+  const std::vector<std::int64_t> idx = thin_indices(n, kSeedPoints);
+  const std::size_t m = idx.size();
+  if (m < 2) return seeds;
+  std::vector<double> d(m * m), gap(m * m, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t j = 0; j < m; ++j) {
+      d[i * m + j] = g.upper_from_chord(chord_km(g.point(idx[i]), g.point(idx[j])));
+    }
+  }
+  // gap[i][k] = min over thinned s <= i, e >= k of d(s, e): an upper bound on the true gap
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t k = m; k-- > i;) {
+      double v = d[i * m + k];
+      if (i > 0) v = std::min(v, gap[(i - 1) * m + k]);
+      if (k + 1 < m) v = std::min(v, gap[i * m + k + 1]);
+      gap[i * m + k] = v;
+    }
+  }
+  const std::size_t nt = rules.types.size();
+  std::vector<double> best(nt, 0);
+  std::vector<std::array<std::int64_t, 3>> arg(nt, {-1, -1, -1});
+  // A closed candidate's rank, -1 when it does not close: whether it closes and what is deducted
+  // are the scorer's closing rule; the final rounding is left out, since it would only make
+  // ties among thinned candidates whose estimates differ.
+  const auto closes = [&](const FlightType& ty, double dist, double g_km) {
+    const Closing c = close_flight(rules, ty, dist, g_km);
+    return c.closed ? (dist - c.penalty_km) * ty.multiplier : -1.0;
+  };
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t k = i; k < m; ++k) {
+      const double gk = gap[i * m + k];
+      for (std::size_t t = 0; t < nt; ++t) {
+        const FlightType& ty = rules.types[t];
+        if (ty.kind != FlightKind::kOutAndReturn2) continue;
+        const double dist = 2 * d[i * m + k];
+        const double s = dist >= ty.min_distance_km ? closes(ty, dist, gk) : -1;
+        if (s > best[t]) best[t] = s, arg[t] = {idx[i], idx[k], 0};
+      }
+      for (std::size_t j = i; j <= k; ++j) {
+        const double a = d[i * m + j], b = d[j * m + k], c = d[k * m + i];
+        const double p = a + b + c;
+        if (p <= 0) continue;
+        const double shortest = std::min({a, b, c}), longest = std::max({a, b, c});
+        for (std::size_t t = 0; t < nt; ++t) {
+          const FlightType& ty = rules.types[t];
+          if (ty.kind != FlightKind::kTriangle) continue;
+          const double dist = p - 6 * ty.cylinder_radius_km;
+          if (dist < ty.min_distance_km) continue;
+          if (ty.min_leg_fraction > 0 && shortest < ty.min_leg_fraction * p) continue;
+          if (ty.max_leg_fraction > 0 && longest > ty.max_leg_fraction * p) continue;
+          const double s = closes(ty, dist, gk);
+          if (s > best[t]) best[t] = s, arg[t] = {idx[i], idx[j], idx[k]};
+        }
+      }
+    }
+  }
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (arg[t][0] < 0) continue;
+    const std::uint16_t bit = static_cast<std::uint16_t>(1u << t);
+    seeds.push_back({static_cast<std::uint8_t>(family_of(rules.types[t].kind)), bit, arg[t][0],
+                     arg[t][1], arg[t][2]});
+  }
+  return seeds;
+}
+
+}  // namespace optiline::xc

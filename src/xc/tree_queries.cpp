@@ -1,0 +1,216 @@
+// Track queries from the box tree (tree_queries.hpp): depth-first searches over the tree's boxes
+// pruned by chord bounds (box_tree.hpp), so furthest and closest fixes cost about log n boxes.
+#include "xc/tree_queries.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace optiline::xc {
+namespace {
+constexpr std::int64_t kBruteSize = 8;  // a tree node this small is scanned point by point
+constexpr int kStackDepth = 128;        // depth-first stack: one more entry per tree level at most
+}  // namespace
+
+TreeQueries::TreeQueries(std::vector<geo::LatLon> track, geo::EarthModel model)
+    : g_(std::move(track), model), tree_(g_) {
+  const std::int64_t n = g_.size();
+  fb_.assign(n, {-1.0, -1});
+  fe_.assign(n, {-1.0, -1});
+}
+
+std::pair<double, std::int64_t> TreeQueries::furthest_before(std::int64_t t) {
+  if (fb_[t].second < 0) fb_[t] = furthest<true>(t, 0, t, t);
+  return fb_[t];
+}
+
+std::pair<double, std::int64_t> TreeQueries::furthest_after(std::int64_t t) {
+  if (fe_[t].second < 0) fe_[t] = furthest<true>(t, t, g_.size() - 1, t);
+  return fe_[t];
+}
+
+ClosingPair TreeQueries::closing(std::int64_t b, std::int64_t a) {
+  if (a <= b) return {0.0, a, a};
+  const std::uint64_t key = (static_cast<std::uint64_t>(b) << 32) | static_cast<std::uint64_t>(a);
+  auto it = closing_exact_.find(key);
+  if (it != closing_exact_.end()) return it->second;
+  ClosingPair cp = closest<true>(b, a);
+  closing_exact_.emplace(key, cp);
+  if (g_.model() == geo::EarthModel::kFaiSphere) closing_lb_.emplace(key, cp.gap_km);
+  return cp;
+}
+
+double TreeQueries::closing_lower(std::int64_t b, std::int64_t a) noexcept {
+  if (a <= b) return 0.0;
+  const std::uint64_t key = (static_cast<std::uint64_t>(b) << 32) | static_cast<std::uint64_t>(a);
+  auto it = closing_lb_.find(key);
+  if (it != closing_lb_.end()) return it->second;
+  double v;
+  if (g_.model() == geo::EarthModel::kFaiSphere) {
+    v = closing(b, a).gap_km;  // exact and chord searches coincide on the sphere
+  } else {
+    v = closest<false>(b, a).gap_km;
+    closing_lb_.emplace(key, v);
+  }
+  return v;
+}
+
+void TreeQueries::prepare_furthest_bounds() {
+  const std::int64_t n = g_.size();
+  fb_ub_.assign(n, 0);
+  fe_ub_.assign(n, 0);
+  std::vector<std::int64_t> fb_arg(n), fe_arg(n);
+  std::int64_t warm = 0;
+  for (std::int64_t t = 0; t < n; ++t) {
+    const auto [c, arg] = furthest<false>(t, 0, t, warm);
+    fb_ub_[t] = g_.upper_from_chord(c);
+    fb_arg[t] = warm = arg;
+  }
+  warm = n - 1;
+  for (std::int64_t t = n - 1; t >= 0; --t) {
+    const auto [c, arg] = furthest<false>(t, t, n - 1, warm);
+    fe_ub_[t] = g_.upper_from_chord(c);
+    fe_arg[t] = warm = arg;
+  }
+  const std::int64_t slots = tree_.slots();
+  node_fb_.assign(slots, 0);
+  node_fe_.assign(slots, 0);
+  const std::int64_t L = tree_.leaves();
+  for (std::int64_t i = 0; i < n; ++i) {
+    node_fb_[L + i] = fb_ub_[i];
+    node_fe_[L + i] = fe_ub_[i];
+  }
+  for (std::int64_t k = L - 1; k >= 1; --k) {
+    node_fb_[k] = std::max(node_fb_[2 * k], node_fb_[2 * k + 1]);
+    node_fe_[k] = std::max(node_fe_[2 * k], node_fe_[2 * k + 1]);
+  }
+  // Boxes of the furthest starts / finishes of each node's fixes: the first leg of any t1 in
+  // node k runs from a point of start_box(k), which couples it with the second leg.
+  start_box_.assign(slots, Box3{});
+  end_box_.assign(slots, Box3{});
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3& a = g_.point(fb_arg[i]);
+    const Vec3& b = g_.point(fe_arg[i]);
+    start_box_[L + i] = Box3{{a.x, a.y, a.z}, {a.x, a.y, a.z}};
+    end_box_[L + i] = Box3{{b.x, b.y, b.z}, {b.x, b.y, b.z}};
+  }
+  for (std::int64_t k = L - 1; k >= 1; --k) {
+    for (std::vector<Box3>* v : {&start_box_, &end_box_}) {
+      Box3& o = (*v)[k];
+      const Box3& l = (*v)[2 * k];
+      const Box3& r = (*v)[2 * k + 1];
+      if (tree_.count(2 * k + 1) == 0) {
+        o = l;
+        continue;
+      }
+      for (int a = 0; a < 3; ++a) {
+        o.lo[a] = std::min(l.lo[a], r.lo[a]);
+        o.hi[a] = std::max(l.hi[a], r.hi[a]);
+      }
+    }
+  }
+}
+
+template <bool kExact>
+std::pair<double, std::int64_t> TreeQueries::furthest(std::int64_t t, std::int64_t lo,
+                                                      std::int64_t hi, std::int64_t warm) const {
+  const Vec3& p = g_.point(t);
+  const Box3 pb{{p.x, p.y, p.z}, {p.x, p.y, p.z}};
+  warm = std::clamp(warm, lo, hi);
+  std::pair<double, std::int64_t> best{
+      kExact ? g_.distance_km(t, warm) : chord_km(p, g_.point(warm)), warm};
+  std::int64_t stack[kStackDepth];
+  int top = 0;
+  stack[top++] = 1;
+  while (top > 0) {
+    const std::int64_t k = stack[--top];
+    if (tree_.count(k) == 0 || tree_.last(k) < lo || tree_.first(k) > hi) continue;
+    const double c = max_chord_km(pb, tree_.box(k));
+    if ((kExact ? g_.upper_from_chord(c) : c) <= best.first) continue;
+    if (tree_.count(k) <= kBruteSize) {
+      const std::int64_t a = std::max(lo, tree_.first(k)), b = std::min(hi, tree_.last(k));
+      for (std::int64_t i = a; i <= b; ++i) {
+        const double ci = chord_km(p, g_.point(i));
+        if (!kExact) {
+          if (ci > best.first) best = {ci, i};
+        } else if (g_.upper_from_chord(ci) > best.first) {
+          const double d = g_.distance_km(t, i);
+          if (d > best.first) best = {d, i};
+        }
+      }
+      continue;
+    }
+    const std::int64_t l = 2 * k, r = 2 * k + 1;
+    const double cl = tree_.count(l) ? max_chord_km(pb, tree_.box(l)) : -1;
+    const double cr = tree_.count(r) ? max_chord_km(pb, tree_.box(r)) : -1;
+    // push the weaker child first so the stronger one is explored first
+    if (cl >= cr) {
+      stack[top++] = r;
+      stack[top++] = l;
+    } else {
+      stack[top++] = l;
+      stack[top++] = r;
+    }
+  }
+  return best;
+}
+
+template <bool kExact>
+ClosingPair TreeQueries::closest(std::int64_t b, std::int64_t a) const {
+  const std::int64_t n = g_.size();
+  ClosingPair best;
+  best.start = b;
+  best.finish = a;
+  best.gap_km =
+      kExact ? g_.distance_km(b, a) : g_.lower_from_chord(chord_km(g_.point(b), g_.point(a)));
+  using Pair = NodePair;
+  std::vector<Pair>& stack = pair_stack_;
+  stack.clear();
+  stack.push_back({1, 1});
+  while (!stack.empty()) {
+    const Pair pr = stack.back();
+    stack.pop_back();
+    const std::int64_t u = pr.u, v = pr.v;
+    if (tree_.count(u) == 0 || tree_.count(v) == 0) continue;
+    if (tree_.first(u) > b || tree_.last(v) < a) continue;
+    const double lb = g_.lower_from_chord(min_chord_km(tree_.box(u), tree_.box(v)));
+    if (lb >= best.gap_km) continue;
+    const bool small_u = tree_.count(u) <= kBruteSize, small_v = tree_.count(v) <= kBruteSize;
+    if (small_u && small_v) {
+      const std::int64_t s1 = std::min(b, tree_.last(u));
+      const std::int64_t e0 = std::max(a, tree_.first(v)), e1 = std::min(n - 1, tree_.last(v));
+      for (std::int64_t s = tree_.first(u); s <= s1; ++s) {
+        for (std::int64_t e = e0; e <= e1; ++e) {
+          const double lo = g_.lower_from_chord(chord_km(g_.point(s), g_.point(e)));
+          if (lo >= best.gap_km) continue;
+          const double d = kExact ? g_.distance_km(s, e) : lo;
+          if (d < best.gap_km) best = {d, s, e};
+        }
+      }
+      continue;
+    }
+    // split the larger node; explore the nearer child pair first
+    Pair c1, c2;
+    if (!small_u && (small_v || tree_.count(u) >= tree_.count(v))) {
+      c1 = {2 * u, v};
+      c2 = {2 * u + 1, v};
+    } else {
+      c1 = {u, 2 * v};
+      c2 = {u, 2 * v + 1};
+    }
+    const auto pair_lb = [&](const Pair& p) {
+      if (tree_.count(p.u) == 0 || tree_.count(p.v) == 0)
+        return std::numeric_limits<double>::infinity();
+      return min_chord_km(tree_.box(p.u), tree_.box(p.v));
+    };
+    if (pair_lb(c1) <= pair_lb(c2)) {
+      stack.push_back(c2);
+      stack.push_back(c1);
+    } else {
+      stack.push_back(c1);
+      stack.push_back(c2);
+    }
+  }
+  return best;
+}
+
+}  // namespace optiline::xc
