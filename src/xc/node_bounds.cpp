@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace optiline::xc {
 namespace {
@@ -24,20 +25,40 @@ constexpr double kShareRelSlack = 1e-12;
 constexpr double kShareAbsSlackKm = 1e-12;
 
 // FAI out-and-return (out_and_return_1) bounds, over a closing gap g <= the fixed limit, which
-// rules.cpp caps at 10 km:
-// - kMidChordPadKm: the turn is scored to the lat/lon average of start and finish, while the
-//   bound measures to the box of the 3-D averages; the two differ by about g^2 / 8R (the chord's
-//   sagitta, 2 mm at 10 km) plus the lat/lon average's offset from the great-circle midpoint
-//   (g^2 tan(lat) / 8R: under 1 m for gaps below 3 km at 60 degrees of latitude); 1 m covers both
-//   for the built-in rule sets' limits.
-// - kHalfGapShare: d(turn, mid) <= d(turn, start) + d(start, mid), and d(start, mid) is half the
-//   gap for the geodesic midpoint; 0.505 leaves 1% for the lat/lon average (its excess over half
-//   is of order (g / R)^2, below 1e-9 here).
+// rules.cpp caps at 10 km. The turn is scored to M, the lat/lon average of start s and finish
+// e; the bound measures to the box of the 3-D averages C = (s + e) / 2. Expanding the unit
+// vector at M in the (equal and opposite) latitude and longitude offsets of s and e, the first
+// order cancels and, with b the bearing from s to e and R the earth's radius,
+//   M - C = g^2 / 8R up (the chord's sagitta)
+//         + g^2 tan(lat) / 4R (sin^2(b) / 2 north - sin(b) cos(b) east),
+// of length at most g^2 / 8R sqrt(1 + 4/3 tan^2(lat)) (the horizontal part peaks at
+// sin^2 b = 2/3): at 10 km 1.97 m at the equator, 6.5 m at 70 degrees, 65 m at 88 degrees
+// (the 1 m allowed here before was short beyond 3 km at 60 degrees; tests/xc/node_bounds_test).
+// Against GeographicLib geodesics (gaps of 0.81 and 10.01 km, every 5 degrees of bearing, up to
+// 89.8 degrees) the formula, taken at the track's largest |latitude|, is within 0.6% of the
+// largest offset on either earth model (WGS84's radius of curvature, 6335 km at the equator,
+// is below the sphere's 6371 km).
+// - kMidOffsetSafety: room over that 0.6%.
+// - kMinMidPadKm: never below the 1 m used before, which the built-in sets' 800 m limit needs
+//   nowhere below 89 degrees (their offset is at most 5 cm at 60 degrees), so their searches run
+//   node for node as before.
+// - kHalfGapShare: d(turn, M) <= d(turn, s) + d(s, M); M lies along the gap up to
+//   g^2 tan(lat) / 4R sin^2(b) cos(b) <= 0.0962 g^2 tan(lat) / R from its middle, so
+//   d(s, M) <= g/2 (1 + 0.19 g tan(lat) / R): 0.5043 g at 89 degrees and 10 km (GeographicLib:
+//   0.5045), so 0.505 holds up to kMaxMeasuredLatDeg.
+// - kMaxMeasuredLatDeg: beyond it (within 111 km of a pole), or when the track spans more than
+//   180 degrees of longitude (it may cross the antimeridian, where the lat/lon average lies on
+//   the far side of the earth), neither bound holds: the node is bounded by the longest
+//   distance on either earth model (kLongestDistanceKm: half a meridian is 20004 km on WGS84,
+//   half the equator 20038 km; 20100 is above both and the sphere's 20015 km).
 // - kGapLimitPadKm: the gap of a valid candidate is at most the limit; 10 m of room keeps the
 //   limit's own rounding (leg decimals) and chord-to-arc error out of the way.
 // - kViaEndsPadKm: absolute room for the sum's floating-point error.
-constexpr double kMidChordPadKm = 1e-3;
+constexpr double kMidOffsetSafety = 1.25;
+constexpr double kMinMidPadKm = 1e-3;
 constexpr double kHalfGapShare = 0.505;
+constexpr double kMaxMeasuredLatDeg = 89.0;
+constexpr double kLongestDistanceKm = 20100.0;
 constexpr double kGapLimitPadKm = 0.01;
 constexpr double kViaEndsPadKm = 1e-6;
 
@@ -74,7 +95,20 @@ NodeBounds::NodeBounds(TreeQueries& q, const RuleSet& rules)
       rules_(rules),
       // round_to rounds to the nearest unit, so it adds at most half a unit; the factor and the
       // 1e-12 km cover its own floating-point error (scaling by 10^decimals and back).
-      half_unit_(0.5 * std::pow(10.0, -rules.leg_decimals) * (1 + 1e-9) + 1e-12) {}
+      half_unit_(0.5 * std::pow(10.0, -rules.leg_decimals) * (1 + 1e-9) + 1e-12) {
+  double max_abs_lat = 0, lon_min = 180, lon_max = -180;
+  for (std::int64_t i = 0; i < g_.size(); ++i) {
+    const geo::LatLon p = g_.latlon(i);
+    max_abs_lat = std::max(max_abs_lat, std::abs(p.lat_deg));
+    lon_min = std::min(lon_min, p.lon_deg);
+    lon_max = std::max(lon_max, p.lon_deg);
+  }
+  if (max_abs_lat <= kMaxMeasuredLatDeg && lon_max - lon_min <= 180) {
+    const double tan_lat = std::tan(max_abs_lat * std::numbers::pi / 180);
+    mid_offset_per_gap2_ = kMidOffsetSafety / (8 * geo::kFaiEarthRadiusKm) *
+                           std::sqrt(1 + 4.0 / 3.0 * tan_lat * tan_lat);
+  }
+}
 
 double NodeBounds::bound(BBNode& n, const std::vector<double>& floors) noexcept {
   const std::uint16_t in = n.alive;
@@ -198,7 +232,8 @@ double NodeBounds::out_and_return2(const FlightType& ty, Chords& c) const noexce
 
 /** FAI out-and-return: r[0] start, r[1] turnpoint, r[2] finish. The closing limit is fixed
  *  (rules.cpp enforces it), so a valid start/finish pair is at most `limit` apart, and the turn
- *  at their midpoint is then within limit/2 of the start and inside the averaged box. */
+ *  at their midpoint is then within about limit/2 of the start and within mid_pad of the
+ *  averaged box. */
 double NodeBounds::out_and_return1(const FlightType& ty, const BBNode& n) const noexcept {
   const Box3& b0 = tree_.box(n.r[0]);
   const Box3& b1 = tree_.box(n.r[1]);
@@ -209,15 +244,17 @@ double NodeBounds::out_and_return1(const FlightType& ty, const BBNode& n) const 
   const double limit = closing_limit_km(rules_, ty, 0);
   const double gse = g_.lower_from_chord(min_chord_km(b0, b2));
   if (gse > limit) return 0;
+  if (mid_offset_per_gap2_ < 0) return closed_bound(ty, F(2 * R(kLongestDistanceKm)), gse);
+  const double gap = limit + kGapLimitPadKm;
+  const double mid_pad = std::max(kMinMidPadKm, mid_offset_per_gap2_ * gap * gap);
   Box3 mid;
   for (int a = 0; a < 3; ++a) {
     mid.lo[a] = (b0.lo[a] + b2.lo[a]) / 2;
     mid.hi[a] = (b0.hi[a] + b2.hi[a]) / 2;
   }
-  const double via_mid = g_.upper_from_chord(max_chord_km(b1, mid) + kMidChordPadKm);
-  const double via_ends = std::min(up(b1, b0), up(b1, b2)) +
-                          std::min(up(b0, b2), limit + kGapLimitPadKm) * kHalfGapShare +
-                          kViaEndsPadKm;
+  const double via_mid = g_.upper_from_chord(max_chord_km(b1, mid) + mid_pad);
+  const double via_ends =
+      std::min(up(b1, b0), up(b1, b2)) + std::min(up(b0, b2), gap) * kHalfGapShare + kViaEndsPadKm;
   const double d = F(2 * R(std::min(via_mid, via_ends)));
   if (d <= 0 || d < ty.min_distance_km) return 0;
   return closed_bound(ty, d, gse);

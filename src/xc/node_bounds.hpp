@@ -40,6 +40,10 @@ class NodeBounds {
   const BoxTree& tree_;
   const RuleSet& rules_;
   double half_unit_;  // half the leg rounding unit, padded: round_to(x) <= x + half_unit_
+  // FAI out-and-return: the largest distance from the lat/lon midpoint of a start/finish pair
+  // to their 3-D midpoint, per squared gap (km / km^2), over this track; -1 where it has no
+  // bound (node_bounds.cpp).
+  double mid_offset_per_gap2_ = -1;
 };
 
 }  // namespace optiline::xc

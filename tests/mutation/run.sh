@@ -18,6 +18,7 @@ jobs="${MUTATION_JOBS:-2}"
 mutations=(
   "xc-closing-limit-x2#src/xc/candidate.cpp#s/return (leg_round\(rules, std::max\(type\.closing\.fixed_km)/return 2 * \$1/#^(XcIndependent|All/XcIndependentRules|XcRuleBoundary)\.#xc_independent_test xc_rule_boundary_test#closing limit twice the rule's"
   "xc-fai-bound-lower-legs#src/xc/node_bounds.cpp#s/const double umin = std::min\(\{a0, a1, a2\}\);/const double umin = std::min({m0, m1, m2});/#^(All/XcIndependentRules|XcRuleBoundary)\.#xc_independent_test xc_rule_boundary_test#FAI 28% bound from lower-bound legs (not admissible)"
+  "xc-oar-mid-pad-1m#src/xc/node_bounds.cpp#s/std::max\(kMinMidPadKm, mid_offset_per_gap2_ \* gap \* gap\)/kMinMidPadKm/#^(OarMidpointSearch|Latitudes\/OarMidpointBound)\.#xc_node_bounds_test#FAI out-and-return midpoint allowance fixed at 1 m (short at high latitude)"
   "ski-dp-tie-le#src/ski/dp.cpp#s/if \(cand\[k\] < b\.t\)/if (cand[k] <= b.t)/#^(Dp|BruteForce|Optimizer)\.#ski_unit_test#DP predecessor ties to the highest index"
   "igc-rollover-gap-4h#src/xc/igc_parser.cpp#s/gap_s <= 3600/gap_s <= 4 * 3600/#^(IgcBoundary|IgcParser)\.#xc_input_test#midnight-rollover gap 4 h instead of 1 h"
   "igc-spike-110mps#src/xc/igc_parser.hpp#s/kSpikeSpeedMps = 100\.0/kSpikeSpeedMps = 110.0/#^(IgcBoundary|IgcParser)\.#xc_input_test#spike speed 110 m/s instead of 100"

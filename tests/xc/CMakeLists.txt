@@ -22,6 +22,8 @@ optiline_test(xc_claim_test LABELS unit SOURCES claim_test.cpp DEPS optiline_xc)
 optiline_test(xc_traits_test LABELS unit SOURCES traits_test.cpp DEPS optiline_xc)
 optiline_test(xc_independent_test LABELS unit SOURCES independent_test.cpp oracle.cpp
               DEPS optiline_xc xc_indep)
+optiline_test(xc_node_bounds_test LABELS unit SOURCES node_bounds_test.cpp oracle.cpp
+              DEPS optiline_xc)
 optiline_test(xc_rule_boundary_test LABELS unit SOURCES rule_boundary_test.cpp DEPS optiline_xc
               xc_indep)
 optiline_test(xc_report_paths_test NEEDS_CLI LABELS unit SOURCES report_paths_test.cpp
