@@ -50,7 +50,6 @@ constexpr double kThermalClimbMps = 1.5;
 struct Scale {
   double half_window_s, takeoff_s, landing_s, open_start_s;
   std::int64_t gap_s, circling_window_s;
-  std::size_t takeoff_intervals, landing_intervals;  // fix intervals a run must span as well
   explicit Scale(double interval_s)
       : half_window_s(std::max(kHalfWindowS, kHalfWindowFixes * interval_s)),
         takeoff_s(std::max(kTakeoffSustainS, kTakeoffSustainFixes * interval_s)),
@@ -215,6 +214,15 @@ class Detector {
     return w;
   }
 
+  /** The time fixes [a, b] of piece [p0, p1] stand for: from midway between a and the fix
+   *  before it to midway between b and the fix after it (a piece's ends stand for themselves). */
+  double held_s(std::size_t a, std::size_t b, std::size_t p0, std::size_t p1) const {
+    const auto t = [&](std::size_t i) { return static_cast<double>(f_[i].t_s); };
+    const double from = a > p0 ? 0.5 * (t(a - 1) + t(a)) : t(a);
+    const double to = b < p1 ? 0.5 * (t(b) + t(b + 1)) : t(b);
+    return to - from;
+  }
+
   void piece(std::size_t index, std::size_t p0, std::size_t p1, std::vector<Found>& found) {
     const std::size_t m = p1 - p0 + 1;
     std::vector<char> moving(m), still(m);
@@ -225,7 +233,10 @@ class Detector {
                       w.abs_v_mps < kStillAbsVerticalMps;
       if (m == 1) still[0] = 1;
     }
-    auto sustained = [&](const std::vector<char>& flag, std::size_t from, double need_s,
+    // A run of flagged fixes lasts `need_s` from its first fix to the current one, or, where
+    // `held`, from midway to the fix before its first to midway to the fix after the current
+    // one: each fix stands for the time nearer to it than to its neighbours.
+    auto sustained = [&](const std::vector<char>& flag, std::size_t from, double need_s, bool held,
                          std::size_t& run_start) {
       std::size_t start = from;
       bool in = false;
@@ -235,7 +246,9 @@ class Detector {
           continue;
         }
         if (!in) start = i, in = true;
-        if (static_cast<double>(f_[i].t_s - f_[start].t_s) >= need_s) {
+        const double lasted_s =
+            held ? held_s(start, i, p0, p1) : static_cast<double>(f_[i].t_s - f_[start].t_s);
+        if (lasted_s >= need_s) {
           run_start = start;
           return true;
         }
@@ -245,7 +258,12 @@ class Detector {
     std::size_t i = p0;
     while (i <= p1) {
       std::size_t run = 0;
-      if (!sustained(moving, i, k_.takeoff_s, run)) break;
+      // Take-off counts the time each moving fix holds: on a sparse track a glider's first
+      // glide is only a few fixes long (hiking-up.igc thinned to every 20th fix: 4 moving fixes
+      // over 74 s, 25 s intervals, hold 96 s of the 75 s needed). Landing counts only the time
+      // between still fixes: at 20 s fixes weak thermalling looks still for 142 s (the same
+      // track at 10:26), 8 s short of the 6 intervals a landing needs, and holding would split it.
+      if (!sustained(moving, i, k_.takeoff_s, true, run)) break;
       std::size_t takeoff = run;
       while (takeoff > i && !still[takeoff - p0]) --takeoff;
       Found s;
@@ -253,7 +271,7 @@ class Detector {
       s.open_start = takeoff == p0 && !still[0] &&
                      static_cast<double>(f_[run].t_s - f_[p0].t_s) <= k_.open_start_s;
       std::size_t land = 0;
-      if (sustained(still, run, k_.landing_s, land)) {
+      if (sustained(still, run, k_.landing_s, false, land)) {
         s.seg = {takeoff, land, false};
         found.push_back(s);
         i = land + 1;

@@ -15,7 +15,9 @@
  *  the peer's discontinuity.igc). Any other gap ends a flight. Every duration scales with the
  *  track's median fix interval I (XC.md section 7): the half window is at least 1.5 I, take-off
  *  3 I, landing 6 I, a gap 5 I and the circling window 6 I, so a track thinned to every 10th or
- *  20th fix gives the same flights as the original. A segment
+ *  20th fix gives the same flights as the original. Take-off's run lasts the time its fixes
+ *  stand for (from midway to the fix before it to midway to the fix after it), a landing's run
+ *  only the span of its fixes (sparse thermalling looks still for minutes). A segment
  *  with no circling (under 720 degrees of turn in one direction within 120 s) whose median ground
  *  speed is at least 10 m/s and which is level or climbing for at least half its time is taken as
  *  a car ride, not a flight. */

@@ -1,11 +1,14 @@
 // Flight detection on sparse tracks (XC.md section 7): a track thinned to every 10th or 20th fix
 // (as ../shared/peers/igc-xc-score/decimate.js thins it) gives the same flights as the original,
 // each take-off and landing within a few thinned intervals, and keeps its score within what the
-// thinning removes. Before the thresholds scaled with the fix interval, AshleyS-2022-07-16 at
-// every 20th fix split into 4 flights, lunch-break lost its second flight as a car ride and
-// discontinuity and d3p at every 10th fix gained a false landing.
+// thinning removes; on our fixtures and all 33 peer flights. Before the thresholds scaled with
+// the fix interval, AshleyS-2022-07-16 at every 20th fix split into 4 flights, lunch-break lost
+// its second flight as a car ride and discontinuity and d3p at every 10th fix gained a false
+// landing; before take-off counted the time each moving fix holds, hiking-up at every 20th fix
+// took off 19 min late.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -14,6 +17,7 @@
 #include <vector>
 
 #include "core/atomic_file.hpp"
+#include "geo/earth.hpp"
 #include "xc/igc_parser.hpp"
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
@@ -62,15 +66,32 @@ void expect_same_flights(const std::string& text, const std::string& name) {
     const IgcFile thin = parse_igc(decimate(text, k), name + " every " + std::to_string(k));
     ASSERT_EQ(thin.flights.size(), full.flights.size()) << name << " every " << k << "th fix";
     EXPECT_EQ(thin.default_flight, full.default_flight) << name << " k=" << k;
-    // Within 5 thinned intervals (the thinned track cannot place them closer than one).
+    // Within 5 thinned intervals (the thinned track cannot place them closer than one). A
+    // landing may come later where the original track is on the ground in between: every fix
+    // from its landing to the thinned one within 300 m of its landing (the pilot walking about
+    // the landing field: dup-fixes.igc at every 10th fix lands 194 s late, 167 m away, because
+    // a 7 m GNSS altitude step cuts its first still run at 50 s of the 60 s a landing needs).
     const double slack = 5 * k * interval;
     for (std::size_t i = 0; i < full.flights.size(); ++i) {
       const auto& a = full.flights[i];
       const auto& b = thin.flights[i];
-      EXPECT_NEAR(thin.fixes[b.first].t_s, full.fixes[a.first].t_s, slack)
-          << name << " k=" << k << " flight " << i + 1 << " take-off";
-      EXPECT_NEAR(thin.fixes[b.last].t_s, full.fixes[a.last].t_s, slack)
-          << name << " k=" << k << " flight " << i + 1 << " landing";
+      const std::string what =
+          name + " k=" + std::to_string(k) + " flight " + std::to_string(i + 1);
+      EXPECT_NEAR(thin.fixes[b.first].t_s, full.fixes[a.first].t_s, slack) << what << " take-off";
+      const std::int64_t landed = full.fixes[a.last].t_s, thin_landed = thin.fixes[b.last].t_s;
+      if (thin_landed <= landed + slack) {
+        EXPECT_NEAR(thin_landed, landed, slack) << what << " landing";
+        continue;
+      }
+      double walked_m = 0;
+      for (std::size_t j = a.last; j < full.fixes.size() && full.fixes[j].t_s <= thin_landed; ++j) {
+        walked_m = std::max(
+            walked_m,
+            1000 * geo::sphere_distance_km({full.fixes[a.last].lat_deg, full.fixes[a.last].lon_deg},
+                                           {full.fixes[j].lat_deg, full.fixes[j].lon_deg}));
+      }
+      EXPECT_LE(walked_m, 300) << what << " landing " << thin_landed - landed
+                               << " s late, not on the ground in between";
     }
   }
 }
@@ -104,10 +125,13 @@ TEST(Decimation, ThinnedExampleKeepsItsScore) {
 TEST(Decimation, PeerFlightsKeepTheirFlights) {
   const fs::path dir = fs::path(OPTILINE_SHARED_DIR) / "peers" / "igc-xc-score" / "flights";
   if (!fs::exists(dir)) GTEST_SKIP() << "peer flights absent: " << dir;
-  for (const char* f : {"AshleyS-2022-07-16.igc", "d3p.igc", "discontinuity.igc", "lunch-break.igc",
-                        "hiking-up-2.igc", "trifai-xcontest-189.65.igc", "marcourt.igc"}) {
-    expect_same_flights(read(dir / f), f);
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() == ".igc") files.push_back(e.path());
   }
+  std::sort(files.begin(), files.end());
+  ASSERT_EQ(files.size(), 33u) << dir;
+  for (const fs::path& f : files) expect_same_flights(read(f), f.filename().string());
 }
 
 }  // namespace

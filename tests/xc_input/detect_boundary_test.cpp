@@ -110,6 +110,22 @@ TEST(DetectBoundary, TakeoffNeedsSixtySecondsOfMoving) {
   EXPECT_FALSE(took_off(shorter.leg(100, 0).leg(52, 8).leg(100, 0).detect()));
 }
 
+// On a sparse track (a fix every 25 s: take-off needs 3 intervals, 75 s) each moving fix holds
+// the time nearer to it than to its neighbours. A 7 m/s glide over 4 intervals of 26 s gives 3
+// moving fixes 52 s apart (a fix with one still step in its window averages 3.6 m/s), holding
+// 78 s: a take-off. Over 3 intervals, 2 moving fixes 26 s apart hold 52 s: none. Counting only
+// the time between the moving fixes misses the first; counting a whole interval either side
+// takes off on the second.
+TEST(DetectBoundary, SparseTakeoffCountsTheTimeEachMovingFixHolds) {
+  Track four;
+  const auto d = four.leg(500, 0, 0, 25).leg(104, 7, 0, 26).leg(500, 0, 0, 25).detect();
+  ASSERT_TRUE(took_off(d));
+  ASSERT_EQ(d.flights.size(), 1u);
+  EXPECT_EQ(four.t(d.flights[0].first) - four.t(0), 475);  // the last still fix before
+  Track three;
+  EXPECT_FALSE(took_off(three.leg(500, 0, 0, 25).leg(78, 7, 0, 26).leg(500, 0, 0, 25).detect()));
+}
+
 // Landing needs 30 s of sustained still fixes (ground speed under 2.5 m/s in the window). A
 // stop of D s between two 8 m/s legs gives about D - 8 s of still fixes (a fix is still once
 // under 31% of its window is moving): a 48 s stop splits the track into two flights, a 28 s
