@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
@@ -175,6 +176,62 @@ class ClaimQueries final : public TrackQueries {
   geo::EarthModel earth_;
 };
 
+/** For each claimed point its candidate fixes (index, offset in m; a timed point has at most
+ *  one): the choice, one fix per point with candidates, that keeps the points in time order
+ *  (indices non-decreasing) with the least sum of offsets, ties to the earlier fixes; -1 for a
+ *  point without candidates. Where no choice keeps the order, each point's nearest candidate
+ *  (the time-order check then fails). A first-pass-after-the-previous-point rule takes a
+ *  fly-by within the tolerance for the closing point the pilot landed on. */
+std::vector<std::int64_t> match_in_order(
+    const std::vector<std::vector<std::pair<std::int64_t, double>>>& near) {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  std::vector<std::int64_t> out(near.size(), -1);
+  // cost[k][c]: the least sum over points up to k with point k at its candidate c; from[k][c]:
+  // the candidate of the previous point with candidates (-1: none before).
+  std::vector<std::vector<double>> cost(near.size());
+  std::vector<std::vector<std::int64_t>> from(near.size());
+  std::size_t prev = near.size();  // the last point with candidates so far
+  for (std::size_t k = 0; k < near.size(); ++k) {
+    if (near[k].empty()) continue;
+    cost[k].assign(near[k].size(), kNone);
+    from[k].assign(near[k].size(), -1);
+    std::size_t j = 0;  // candidates of `prev` at or before the current one's index
+    double best = prev == near.size() ? 0 : kNone;
+    std::int64_t best_at = -1;
+    for (std::size_t c = 0; c < near[k].size(); ++c) {
+      if (prev < near.size()) {
+        for (; j < near[prev].size() && near[prev][j].first <= near[k][c].first; ++j) {
+          if (cost[prev][j] < best) best = cost[prev][j], best_at = static_cast<std::int64_t>(j);
+        }
+      }
+      if (best < kNone) {
+        cost[k][c] = best + near[k][c].second;
+        from[k][c] = best_at;
+      }
+    }
+    prev = k;
+  }
+  if (prev == near.size()) return out;
+  const auto least = std::min_element(cost[prev].begin(), cost[prev].end());
+  if (*least == kNone) {
+    for (std::size_t k = 0; k < near.size(); ++k) {
+      const auto it =
+          std::min_element(near[k].begin(), near[k].end(),
+                           [](const auto& a, const auto& b) { return a.second < b.second; });
+      if (it != near[k].end()) out[k] = it->first;
+    }
+    return out;
+  }
+  std::int64_t c = least - cost[prev].begin();
+  for (std::size_t k = prev + 1; k-- > 0;) {
+    if (near[k].empty()) continue;
+    out[k] = near[k][static_cast<std::size_t>(c)].first;
+    c = from[k][static_cast<std::size_t>(c)];
+    if (c < 0) break;
+  }
+  return out;
+}
+
 }  // namespace
 
 Claim parse_claim(std::string_view text, const std::string& path) {
@@ -240,12 +297,51 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
   out.claimed_score = claim.score;
   out.tolerance_m = claim.tolerance_m;
 
-  // 1. Each point on the track.
+  // 1. Each point on the track: a timed point at the fix of that second, the others among the
+  // fixes within the tolerance (match_positions: in time order, nearest).
   std::vector<std::int64_t> matched(seq.pts.size(), -1);
+  std::vector<std::vector<std::pair<std::int64_t, double>>> near(seq.pts.size());
+  std::vector<std::string> problems(seq.pts.size());
+  for (std::size_t k = 0; k < seq.pts.size(); ++k) {
+    const ClaimPoint& c = *seq.pts[k];
+    if (!c.second_of_day) {
+      for (std::int64_t i = 0; i < n; ++i) {
+        const double d = offset_m(c, i);
+        if (d <= claim.tolerance_m) near[k].emplace_back(i, d);
+      }
+      continue;
+    }
+    std::int64_t want = *c.second_of_day;
+    if (!c.date.empty() && !igc.date.empty() && c.date != igc.date) {
+      // A flight past midnight: the next day's times are the date's times + 86400.
+      if (fix_time_utc(igc.date, want + 86400).substr(0, 10) == c.date) {
+        want += 86400;
+      } else {
+        problems[k] = "its date " + c.date + " is not the flight's date " + igc.date;
+        continue;
+      }
+    }
+    std::int64_t at = -1;
+    for (std::int64_t i = 0; i < n && at < 0; ++i) {
+      if (fix_of(i).t_s == want || (c.date.empty() && fix_of(i).t_s == want + 86400)) at = i;
+    }
+    if (at < 0) {
+      problems[k] = "no fix at " + c.time_utc;
+      continue;
+    }
+    matched[k] = at;
+    if (offset_m(c, at) > claim.tolerance_m) {
+      problems[k] = "the fix at " + c.time_utc + " (IGC line " +
+                    std::to_string(model_point(at).igc_line) + ") is " + fixed(offset_m(c, at), 0) +
+                    " m from the claimed position";
+    } else {
+      near[k] = {{at, offset_m(c, at)}};
+    }
+  }
+  const std::vector<std::int64_t> by_position = match_in_order(near);
   std::string track_detail;
   bool on_track = true;
   double worst = 0;
-  std::int64_t from = 0;
   for (std::size_t k = 0; k < seq.pts.size(); ++k) {
     const ClaimPoint& c = *seq.pts[k];
     model::XcClaimPoint cp;
@@ -253,78 +349,35 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
     cp.lat = c.lat_deg;
     cp.lon = c.lon_deg;
     cp.time_utc = c.time_utc;
-    std::string problem;
+    cp.matched_by = c.second_of_day ? "time" : "position";
     if (c.second_of_day) {
-      cp.matched_by = "time";
-      std::int64_t want = *c.second_of_day;
-      if (!c.date.empty() && !igc.date.empty() && c.date != igc.date) {
-        // A flight past midnight: the next day's times are the date's times + 86400.
-        if (fix_time_utc(igc.date, want + 86400).substr(0, 10) == c.date) {
-          want += 86400;
-        } else {
-          want = -1;
-          problem = "its date " + c.date + " is not the flight's date " + igc.date;
-        }
+      if (matched[k] >= 0) {
+        cp.offset_m = offset_m(c, matched[k]);
+        cp.fix = model_point(matched[k]);
+        cp.matched = problems[k].empty();
       }
-      std::int64_t at = -1;
-      if (want >= 0) {
-        for (std::int64_t i = 0; i < n && at < 0; ++i) {
-          if (fix_of(i).t_s == want || (c.date.empty() && fix_of(i).t_s == want + 86400)) at = i;
-        }
-        if (at < 0) problem = "no fix at " + c.time_utc;
-      }
-      if (at >= 0) {
-        cp.offset_m = offset_m(c, at);
-        cp.fix = model_point(at);
-        if (cp.offset_m <= claim.tolerance_m) {
-          cp.matched = true;
-          matched[k] = at;
-        } else {
-          problem = "the fix at " + c.time_utc + " (IGC line " + std::to_string(cp.fix.igc_line) +
-                    ") is " + fixed(cp.offset_m, 0) + " m from the claimed position";
-        }
-      }
+      if (!cp.matched) matched[k] = -1;
+    } else if (by_position[k] >= 0) {
+      matched[k] = by_position[k];
+      cp.matched = true;
+      cp.offset_m = offset_m(c, matched[k]);
+      cp.fix = model_point(matched[k]);
     } else {
-      cp.matched_by = "position";
-      // The first pass within the tolerance after the previous point, its nearest fix; else
-      // the nearest fix within the tolerance anywhere (the order check then fails).
-      auto search = [&](std::int64_t start) {
-        std::int64_t best = -1;
-        for (std::int64_t i = start; i < n; ++i) {
-          const double d = offset_m(c, i);
-          if (d <= claim.tolerance_m) {
-            if (best < 0 || d < offset_m(c, best)) best = i;
-          } else if (best >= 0) {
-            break;
-          }
-        }
-        return best;
-      };
-      std::int64_t at = search(from);
-      if (at < 0) at = search(0);
-      if (at >= 0) {
-        cp.matched = true;
-        matched[k] = at;
-        cp.offset_m = offset_m(c, at);
-        cp.fix = model_point(at);
-      } else {
-        std::int64_t near = 0;
-        for (std::int64_t i = 1; i < n; ++i) {
-          if (offset_m(c, i) < offset_m(c, near)) near = i;
-        }
-        cp.offset_m = offset_m(c, near);
-        cp.fix = model_point(near);
-        problem = "the nearest fix (IGC line " + std::to_string(cp.fix.igc_line) + ", " +
-                  cp.fix.time_utc + ") is " + fixed(cp.offset_m, 0) + " m away";
+      std::int64_t nearest = 0;
+      for (std::int64_t i = 1; i < n; ++i) {
+        if (offset_m(c, i) < offset_m(c, nearest)) nearest = i;
       }
+      cp.offset_m = offset_m(c, nearest);
+      cp.fix = model_point(nearest);
+      problems[k] = "the nearest fix (IGC line " + std::to_string(cp.fix.igc_line) + ", " +
+                    cp.fix.time_utc + ") is " + fixed(cp.offset_m, 0) + " m away";
     }
     cp.offset_m = std::round(cp.offset_m * 10) / 10;
     if (matched[k] >= 0) {
-      from = matched[k];
       worst = std::max(worst, cp.offset_m);
     } else {
       on_track = false;
-      track_detail += (track_detail.empty() ? "" : "; ") + cp.role + ": " + problem;
+      track_detail += (track_detail.empty() ? "" : "; ") + cp.role + ": " + problems[k];
     }
     out.points.push_back(cp);
   }

@@ -13,9 +13,10 @@
  *  ignored, so a solution copied from `optiline xc` output plus "score" is a claim.
  *
  *  Checks, each recorded with its figures: every point lies on the track (with `time_utc`: the
- *  fix at that second, within the tolerance of the claimed position; without: the nearest fix
- *  within the tolerance, taking the first pass after the previous point), the points are in time
- *  order, the rule set's leg, distance and closing rules hold, the claim's own score under the
+ *  fix at that second, within the tolerance of the claimed position; without: a fix within the
+ *  tolerance, chosen with the others so that all points stay in time order with the least sum of
+ *  offsets, so a fly-by near the closing point is not taken for the landing), the points are in
+ * time order, the rule set's leg, distance and closing rules hold, the claim's own score under the
  *  rules equals the claimed score (to 0.005 points), and how far the optimum is above it.
  *
  *  Use from a batch or manifest: read_claim() the file, score_flight() the IGC under the rules,

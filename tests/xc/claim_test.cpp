@@ -222,6 +222,69 @@ TEST_F(ClaimTest, WrongClaimedScoreFailsOnlyTheScoreCheck) {
   }
 }
 
+// Points without times are matched together, in time order, nearest: after TP3 the track flies
+// past the landing point 44 m off before it comes back and lands on it. The closing end claimed
+// at the landing is the landing fix, not the fly-by (the first pass after TP3, which makes the gap
+// 67 m, not 50 m, and the score 0.02 lower); a closing start claimed at the landing point (with
+// 60 m tolerance) is the take-off fix 50 m away, the one pass before TP1, not the landing fix
+// (the nearest fix, after TP3: out of time order).
+TEST(ClaimPositions, MatchesKeepTimeOrderAndTakeTheNearestPass) {
+  const LatLonDeg takeoff = at(1.2, 1.25), tp1 = at(20, 0), tp2 = at(10, 16.5), tp3 = at(0.5, 4),
+                  beyond = at(1.4357, 0), landing = at(1.2, 1.2);
+  const IgcFile igc =
+      parse_igc(flight_igc({takeoff, tp1, tp2, tp3, beyond, landing}), "fly-by.igc");
+  const RuleSet rules = load_rules("xcontest");
+  const model::XcScore score = score_flight(igc, rules);
+  ASSERT_EQ(score.stats.fixes, static_cast<std::int64_t>(igc.fixes.size()));  // one flight
+  const auto& f = igc.fixes;
+  const LatLonDeg first{f.front().lat_deg, f.front().lon_deg},
+      last{f.back().lat_deg, f.back().lon_deg};
+  auto nearest = [&](LatLonDeg p) {
+    LatLonDeg best = first;
+    for (const auto& x : f) {
+      if (haversine_km(p, {x.lat_deg, x.lon_deg}) < haversine_km(p, best))
+        best = {x.lat_deg, x.lon_deg};
+    }
+    return best;
+  };
+  const LatLonDeg a = nearest(tp1), b = nearest(tp2), c = nearest(tp3);
+  const double p =
+      round2(round2(haversine_km(a, b)) + round2(haversine_km(b, c)) + round2(haversine_km(c, a)));
+  const double gap = round2(haversine_km(first, last));
+  ASSERT_NEAR(gap, 0.05, 1e-9);
+  // The fly-by: the fix of the pass after TP3 nearest to the landing, off by 44-46 m.
+  double fly_by_m = 1e9;
+  std::size_t fly_by = 0;
+  for (std::size_t i = 0; i + 30 < f.size(); ++i) {
+    const double d = 1000 * haversine_km(landing, {f[i].lat_deg, f[i].lon_deg});
+    if (i > f.size() / 2 && d < fly_by_m) fly_by_m = d, fly_by = i;
+  }
+  ASSERT_GT(fly_by_m, 40);
+  ASSERT_LT(fly_by_m, 47);
+  ASSERT_GT(round2(haversine_km(first, {f[fly_by].lat_deg, f[fly_by].lon_deg})), gap + 0.015);
+  const double expected = round2((p - gap) * 1.2);
+  auto claim = [&](LatLonDeg start, double tolerance_m) {
+    json j = {{"type", "free_triangle"}, {"score", expected}, {"tolerance_m", tolerance_m}};
+    for (LatLonDeg t : {tp1, tp2, tp3}) j["turnpoints"].push_back({{"lat", t.lat}, {"lon", t.lon}});
+    for (LatLonDeg e : {start, landing}) j["closing"].push_back({{"lat", e.lat}, {"lon", e.lon}});
+    return check_claim(igc, rules, parse_claim(j.dump(), "fly-by.json"), score);
+  };
+  const model::XcClaim landed = claim(takeoff, 50);
+  EXPECT_TRUE(landed.valid) << check(landed, "score").detail;
+  ASSERT_EQ(landed.points.size(), 5u);
+  EXPECT_EQ(landed.points[4].fix.igc_line, f.back().igc_line);
+  EXPECT_LT(landed.points[4].offset_m, 2);
+  EXPECT_NEAR(landed.computed_score, expected, 1e-9);
+  EXPECT_NEAR(landed.solution.deducted_km, gap, 1e-9);
+
+  const model::XcClaim started = claim(landing, 60);
+  EXPECT_TRUE(check(started, "time_order").ok) << check(started, "time_order").detail;
+  EXPECT_TRUE(started.valid) << check(started, "score").detail;
+  EXPECT_EQ(started.points[0].fix.igc_line, f.front().igc_line);
+  EXPECT_NEAR(started.points[0].offset_m, 50, 2);
+  EXPECT_EQ(started.points[4].fix.igc_line, f.back().igc_line);
+}
+
 TEST(ClaimFai, ShortestLegMissingTwentyEightPercentByAHairFails) {
   // Legs of 20 and 20 km and a third leg of 15.53 km: share 27.97%, under 28% by 0.03 points.
   const double c_km = 15.53;
