@@ -275,9 +275,11 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
                                " (expected one of " + known + ")");
   }
   const Sequence seq = sequence(claim, *ty);
+  // The scored flight, as the score found it (its take-off and landing fixes).
   const std::size_t fi = static_cast<std::size_t>(std::max(1, score.stats.flight) - 1);
-  if (fi >= igc.flights.size()) throw core::InputError(igc.path, "no such flight");
-  const FlightSegment seg = igc.flights[fi];
+  if (fi >= score.flights.size()) throw core::InputError(igc.path, "no such flight");
+  const FlightSegment seg{static_cast<std::size_t>(score.flights[fi].takeoff.fix),
+                          static_cast<std::size_t>(score.flights[fi].landing.fix)};
   const std::vector<geo::LatLon> track = scored_track(igc, seg, rules);
   const std::int64_t n = static_cast<std::int64_t>(track.size());
   bool has_gnss = false;

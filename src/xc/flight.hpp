@@ -1,6 +1,6 @@
 #pragma once
-/** A parsed IGC file: usable fixes, header facts, detected flights and diagnostics
- *  (XC.md section 3). Written by the IGC parser, read by the scorer. */
+/** A parsed IGC file: usable fixes, header facts and diagnostics (XC.md section 3). Written by
+ *  the IGC parser, read by the scorer, which detects the flights in it (flight_detect.hpp). */
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -31,7 +31,7 @@ struct Fix {
   int enl = -1;  ///< ENL extension: engine noise level 0-999 (-1: not recorded)
 };
 
-/** One flight detected in the file: fixes [first, last] (inclusive indices into `fixes`). */
+/** One flight detected in a file: fixes [first, last] (inclusive indices into `fixes`). */
 struct FlightSegment {
   std::size_t first = 0;       ///< take-off fix (index into IgcFile::fixes)
   std::size_t last = 0;        ///< landing fix (index into IgcFile::fixes), >= first
@@ -46,8 +46,6 @@ struct IgcFile {
   std::string date;        ///< ISO yyyy-mm-dd (empty if the file has none)
   std::string g_record;    ///< "absent" or "present, not verified" (never "valid")
   std::vector<Fix> fixes;  ///< usable fixes in time order (V, 0/0, duplicate, backward dropped)
-  std::vector<FlightSegment> flights;  ///< detected flights, in time order (at least one)
-  std::size_t default_flight = 0;      ///< index into `flights` scored when the user names none
   std::vector<model::XcDiagnostic> diagnostics;  ///< every dropped or repaired line
   std::vector<Fix> spikes;  ///< fixes dropped as speed spikes (spike = true), for display
   std::string logger;       ///< A record: manufacturer code and logger id, e.g. "XCT 5bad19"

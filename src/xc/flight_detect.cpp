@@ -404,4 +404,8 @@ FlightDetection detect_flights(const std::vector<Fix>& fixes, bool use_pressure_
   return Detector(fixes, use_pressure_alt).run();
 }
 
+FlightDetection detect_flights(const IgcFile& igc) {
+  return detect_flights(igc.fixes, igc.has_pressure_alt);
+}
+
 }  // namespace optiline::xc

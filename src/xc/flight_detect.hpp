@@ -41,6 +41,10 @@ struct FlightDetection {
  *  take-off found the whole track is one flight, as igc-xc-score does. */
 FlightDetection detect_flights(const std::vector<Fix>& fixes, bool use_pressure_alt);
 
+/** The flights of a parsed file (pressure altitude for vertical speeds where it has one): what
+ *  the scorer calls before scoring one of them. */
+FlightDetection detect_flights(const IgcFile& igc);
+
 /** The flight scored by default: the one with the largest extent (the greatest distance between
  *  two of its fixes, the free-distance score's lower bound), ties to the longer then the earlier.
  *  igc-xc-score solves every detected flight together and keeps the best score; the largest

@@ -17,7 +17,6 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "geo/earth.hpp"
-#include "xc/flight_detect.hpp"
 
 namespace optiline::xc {
 namespace {
@@ -54,7 +53,7 @@ class DiagnosticSink {
     }
   }
 
-  std::vector<model::XcDiagnostic> finish(std::vector<model::XcDiagnostic> extra) {
+  std::vector<model::XcDiagnostic> finish() {
     for (const auto& [name, k] : kinds_) {
       if (k.count <= kMaxDiagnosticsPerKind) continue;
       out_.push_back({k.first_hidden, k.severity,
@@ -63,9 +62,7 @@ class DiagnosticSink {
                           std::to_string(k.first_hidden) + "-" + std::to_string(k.last_hidden) +
                           ")"});
     }
-    out_.insert(out_.end(), extra.begin(), extra.end());
-    std::stable_sort(out_.begin(), out_.end(),
-                     [](const auto& a, const auto& b) { return a.line < b.line; });
+    merge_in_line_order(out_, {});
     return std::move(out_);
   }
 
@@ -210,11 +207,8 @@ class Parser {
                                         [](const Fix& f) { return f.pressure_alt_m != 0; });
     igc_.has_gnss_alt = std::any_of(igc_.fixes.begin(), igc_.fixes.end(),
                                     [](const Fix& f) { return f.gnss_alt_m != 0; });
-    FlightDetection det = detect_flights(igc_.fixes, igc_.has_pressure_alt);
-    igc_.flights = std::move(det.flights);
-    igc_.default_flight = det.default_flight;
     igc_.g_record = g_present_ ? "present, not verified" : "absent";
-    igc_.diagnostics = sink_.finish(std::move(det.diagnostics));
+    igc_.diagnostics = sink_.finish();
     return std::move(igc_);
   }
 
@@ -769,6 +763,14 @@ IgcFile parse_igc(std::string_view text, const std::string& path) {
 IgcFile read_igc(const std::filesystem::path& path) {
   const std::string text = core::read_file(path, kMaxIgcBytes);
   return parse_igc(text, path.string());
+}
+
+void merge_in_line_order(std::vector<model::XcDiagnostic>& into,
+                         std::vector<model::XcDiagnostic> more) {
+  into.insert(into.end(), std::make_move_iterator(more.begin()),
+              std::make_move_iterator(more.end()));
+  std::stable_sort(into.begin(), into.end(),
+                   [](const auto& a, const auto& b) { return a.line < b.line; });
 }
 
 std::string hms(std::int64_t t_s) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/text.hpp"
 #include "xc/flight.hpp"
@@ -42,6 +43,11 @@ using core::is_valid_utf8;  // core/text.hpp
 
 /** Decodes Windows-1252 bytes to UTF-8 (the five undefined bytes become U+FFFD). */
 std::string windows1252_to_utf8(std::string_view text);
+
+/** Appends `more` to `into` and orders all by IGC line, earlier entries first at equal lines
+ *  (the parser's diagnostics, then the flight detector's): how a score lists its diagnostics. */
+void merge_in_line_order(std::vector<model::XcDiagnostic>& into,
+                         std::vector<model::XcDiagnostic> more);
 
 /** "hh:mm:ss" of a time in seconds since 00:00 UTC (days wrap), for diagnostics. */
 std::string hms(std::int64_t t_s);

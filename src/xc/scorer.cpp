@@ -1,5 +1,5 @@
-// The XC scorer facade (scorer.hpp): picks the flight, runs the exact solver (solver.hpp) under
-// the rule set, and fills model::XcScore for the CLI, the report and the plates.
+// The XC scorer facade (scorer.hpp): detects the flights, picks one, runs the exact solver
+// (solver.hpp) under the rule set, and fills model::XcScore for the CLI, the report and the plates.
 #include "xc/scorer.hpp"
 
 #include <algorithm>
@@ -165,16 +165,16 @@ std::vector<geo::LatLon> scored_track(const IgcFile& igc, const FlightSegment& s
 }
 
 model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const ScoreOptions& options) {
-  if (igc.flights.empty() || igc.fixes.empty()) {
-    throw core::InputError(igc.path, "no flight to score");
-  }
-  const std::size_t fi = options.flight.value_or(igc.default_flight);
-  if (fi >= igc.flights.size()) {
+  if (igc.fixes.empty()) throw core::InputError(igc.path, "no flight to score");
+  const FlightDetection detected = detect_flights(igc);
+  const std::vector<FlightSegment>& flights = detected.flights;
+  const std::size_t fi = options.flight.value_or(detected.default_flight);
+  if (fi >= flights.size()) {
     throw core::InputError("--flight", "flight " + std::to_string(fi + 1) + " does not exist (" +
-                                           igc.path + " has " + std::to_string(igc.flights.size()) +
+                                           igc.path + " has " + std::to_string(flights.size()) +
                                            " flights)");
   }
-  const FlightSegment seg = igc.flights[fi];
+  const FlightSegment seg = flights[fi];
   const std::vector<geo::LatLon> track = scored_track(igc, seg, rules);
   bool has_gnss = false;
   for (std::size_t i = seg.first; i <= seg.last; ++i) {
@@ -191,6 +191,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   out.g_record = igc.g_record;
   out.rules = rules_info(rules);
   out.diagnostics = igc.diagnostics;
+  merge_in_line_order(out.diagnostics, detected.diagnostics);
 
   Solver solver(track, rules);
   SolverOptions so;
@@ -228,10 +229,10 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
                                    " nodes: the best score may be below the upper bound " +
                                    std::to_string(res.upper_bound)});
   }
-  if (igc.flights.size() > 1) {
+  if (flights.size() > 1) {
     out.diagnostics.push_back(
         {0, model::XcSeverity::kInfo,
-         "scored flight " + std::to_string(fi + 1) + " of " + std::to_string(igc.flights.size())});
+         "scored flight " + std::to_string(fi + 1) + " of " + std::to_string(flights.size())});
   }
 
   // Flight statistics of the scored segment.
@@ -253,7 +254,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   st.track_length_km = std::round(length * 1000) / 1000;
   st.fixes = static_cast<std::int64_t>(track.size());
   st.flight = static_cast<int>(fi + 1);
-  st.flights = static_cast<int>(igc.flights.size());
+  st.flights = static_cast<int>(flights.size());
   out.utc_offset_min = igc.utc_offset_min;
   auto file_point = [&](std::size_t i) {
     const Fix& f = igc.fixes[i];
@@ -264,8 +265,8 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
                           static_cast<std::int64_t>(i),
                           f.igc_line};
   };
-  for (std::size_t k = 0; k < igc.flights.size(); ++k) {
-    const FlightSegment& g = igc.flights[k];
+  for (std::size_t k = 0; k < flights.size(); ++k) {
+    const FlightSegment& g = flights[k];
     out.flights.push_back({static_cast<int>(k + 1), file_point(g.first), file_point(g.last),
                            static_cast<double>(igc.fixes[g.last].t_s - igc.fixes[g.first].t_s),
                            static_cast<std::int64_t>(g.last - g.first + 1),

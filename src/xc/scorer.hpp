@@ -1,5 +1,6 @@
 #pragma once
-/** The XC scorer facade: scores one flight of a parsed IGC file under one rule set and fills
+/** The XC scorer facade: detects the flights of a parsed IGC file (flight_detect.hpp), scores
+ *  one of them under one rule set and fills
  *  the whole model::XcScore (rules, best and per-type solutions, status and bounds, stats,
  *  diagnostics, the track for plates and, on request, the search trace). The CLI `optiline xc`,
  *  `optiline report` and the demo call only this. */
@@ -19,7 +20,8 @@ namespace optiline::xc {
 
 /** What to score and how long to search. */
 struct ScoreOptions {
-  std::optional<std::size_t> flight;   ///< 0-based index into IgcFile::flights; none: default
+  std::optional<std::size_t> flight;   ///< 0-based index into the detected flights
+                                       ///< (detect_flights); none: the default flight
   double max_time_s = 0;               ///< stop the search after this long (0: no limit), s
   std::int64_t max_nodes = 0;          ///< stop after this many expanded nodes (0: no limit)
   std::size_t max_memory_mb = 1024;    ///< stop when the open-node queue would pass this, MiB

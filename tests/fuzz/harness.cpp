@@ -11,6 +11,7 @@
 #include "ski/course.hpp"
 #include "ski/mesh.hpp"
 #include "xc/flight.hpp"
+#include "xc/flight_detect.hpp"
 #include "xc/rules.hpp"
 
 namespace optiline::fuzz {
@@ -31,14 +32,17 @@ void igc_one(const std::uint8_t* data, std::size_t size) {
   try {
     auto file = xc::parse_igc(as_text(data, size), "fuzz.igc");
     require(file.fixes.size() >= 5);
-    require(!file.flights.empty() && file.default_flight < file.flights.size());
+    const xc::FlightDetection detected = xc::detect_flights(file);
+    require(!detected.flights.empty() && detected.default_flight < detected.flights.size());
     for (std::size_t i = 0; i < file.fixes.size(); ++i) {
       const auto& f = file.fixes[i];
       require(std::isfinite(f.lat_deg) && std::abs(f.lat_deg) <= 90);
       require(std::isfinite(f.lon_deg) && std::abs(f.lon_deg) <= 180);
       if (i > 0) require(f.t_s > file.fixes[i - 1].t_s);
     }
-    for (const auto& s : file.flights) require(s.first <= s.last && s.last < file.fixes.size());
+    for (const auto& s : detected.flights) {
+      require(s.first <= s.last && s.last < file.fixes.size());
+    }
     // Whatever the header held, it must serialise as valid JSON (dump throws on bad UTF-8).
     model::XcScore score;
     score.pilot = file.pilot;

@@ -15,6 +15,7 @@
 
 #include "independent_scorer.hpp"
 #include "xc/flight.hpp"
+#include "xc/flight_detect.hpp"
 #include "xc/scorer.hpp"
 #include "xc/solver.hpp"
 
@@ -115,7 +116,8 @@ TEST(XcPeer, ExpectedFlights) {
     // The peer's solution under our rules, from its fixes (its cylinder points are moved off
     // the track, so FAI-Cylinders is compared by score only in the README).
     if (peer_rules != "FAI-Cylinders") {
-      const FlightSegment seg = igc.flights[igc.default_flight];
+      const FlightDetection detected = detect_flights(igc);
+      const FlightSegment seg = detected.flights[detected.default_flight];
       const std::string type_name = e["type"];
       const FlightType* ty = nullptr;
       for (const auto& t : rules.types) {

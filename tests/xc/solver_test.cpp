@@ -11,6 +11,7 @@
 
 #include "oracle.hpp"
 #include "xc/flight.hpp"
+#include "xc/flight_detect.hpp"
 #include "xc/free_flight_dp.hpp"
 #include "xc/solver.hpp"
 #include "xc_indep_support.hpp"
@@ -83,7 +84,8 @@ std::vector<geo::LatLon> thinned_peer_flight(const std::string& file, std::size_
       std::filesystem::path(OPTILINE_SHARED_DIR) / "peers/igc-xc-score/flights" / file;
   if (!std::filesystem::exists(p)) return {};
   const IgcFile igc = read_igc(p);
-  const FlightSegment seg = igc.flights[igc.default_flight];
+  const FlightDetection detected = detect_flights(igc);
+  const FlightSegment seg = detected.flights[detected.default_flight];
   std::vector<geo::LatLon> out;
   for (std::int64_t i : thin_indices(static_cast<std::int64_t>(seg.last - seg.first + 1),
                                      static_cast<std::int64_t>(keep))) {

@@ -13,6 +13,7 @@
 #include "render/cairo/label_placer.hpp"
 #include "render/plate.hpp"
 #include "render/xc_plates.hpp"
+#include "xc/flight_detect.hpp"
 #include "xc/igc_parser.hpp"
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
@@ -73,7 +74,8 @@ bool has(const std::vector<std::string>& texts, const std::string& needle) {
 TEST(AltitudeOutlier, LeftOutOfStatisticsTrackAndBarogram) {
   const IgcFile igc = parse_igc(flight(), "outlier.igc");
   const model::XcScore s = score(igc);
-  const auto& seg = igc.flights[igc.default_flight];
+  const FlightDetection detected = detect_flights(igc);
+  const auto& seg = detected.flights[detected.default_flight];
   ASSERT_LE(seg.first, static_cast<std::size_t>(kGnssSpikeAt));
   ASSERT_GE(seg.last, static_cast<std::size_t>(kPressureSpikeAt));
   const auto g_local = static_cast<std::int64_t>(kGnssSpikeAt - static_cast<int>(seg.first));
@@ -120,7 +122,8 @@ TEST(AltitudeOutlier, CleanFlightHasNoneAndPressureOnlyFilesSayPressure) {
   const model::XcScore baro = score(baro_igc);
   EXPECT_EQ(baro.track.alt_source, "pressure");
   EXPECT_TRUE(baro.track.pressure_alt_m.empty());
-  const auto first = static_cast<int>(baro_igc.flights[baro_igc.default_flight].first);
+  const FlightDetection baro_flights = detect_flights(baro_igc);
+  const auto first = static_cast<int>(baro_flights.flights[baro_flights.default_flight].first);
   EXPECT_DOUBLE_EQ(baro.track.alt_m.front(), pressure_alt(first));
   const auto texts = barogram_texts(baro);
   EXPECT_TRUE(has(texts, "altitude (pressure)"));

@@ -18,6 +18,7 @@
 
 #include "core/atomic_file.hpp"
 #include "geo/earth.hpp"
+#include "xc/flight_detect.hpp"
 #include "xc/igc_parser.hpp"
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
@@ -61,20 +62,23 @@ double median_interval_s(const IgcFile& f) {
 
 void expect_same_flights(const std::string& text, const std::string& name) {
   const IgcFile full = parse_igc(text, name);
+  const FlightDetection full_flights = detect_flights(full);
   const double interval = median_interval_s(full);
   for (int k : {10, 20}) {
     const IgcFile thin = parse_igc(decimate(text, k), name + " every " + std::to_string(k));
-    ASSERT_EQ(thin.flights.size(), full.flights.size()) << name << " every " << k << "th fix";
-    EXPECT_EQ(thin.default_flight, full.default_flight) << name << " k=" << k;
+    const FlightDetection thin_flights = detect_flights(thin);
+    ASSERT_EQ(thin_flights.flights.size(), full_flights.flights.size())
+        << name << " every " << k << "th fix";
+    EXPECT_EQ(thin_flights.default_flight, full_flights.default_flight) << name << " k=" << k;
     // Within 5 thinned intervals (the thinned track cannot place them closer than one). A
     // landing may come later where the original track is on the ground in between: every fix
     // from its landing to the thinned one within 300 m of its landing (the pilot walking about
     // the landing field: dup-fixes.igc at every 10th fix lands 194 s late, 167 m away, because
     // a 7 m GNSS altitude step cuts its first still run at 50 s of the 60 s a landing needs).
     const double slack = 5 * k * interval;
-    for (std::size_t i = 0; i < full.flights.size(); ++i) {
-      const auto& a = full.flights[i];
-      const auto& b = thin.flights[i];
+    for (std::size_t i = 0; i < full_flights.flights.size(); ++i) {
+      const auto& a = full_flights.flights[i];
+      const auto& b = thin_flights.flights[i];
       const std::string what =
           name + " k=" + std::to_string(k) + " flight " + std::to_string(i + 1);
       EXPECT_NEAR(thin.fixes[b.first].t_s, full.fixes[a.first].t_s, slack) << what << " take-off";

@@ -14,10 +14,20 @@ namespace {
 
 const fs::path kDir = fs::path(OPTILINE_SOURCE_DIR) / "tests" / "xc_input";
 
-IgcFile load(const std::string& name) { return optiline::xc::read_igc(kDir / name); }
+/** A fixture's fixes and the flights detected in them. */
+struct Loaded {
+  IgcFile file;
+  optiline::xc::FlightDetection detected;
+};
 
-bool has_diag(const IgcFile& f, const std::string& needle) {
-  for (const auto& d : f.diagnostics) {
+Loaded load(const std::string& name) {
+  IgcFile f = optiline::xc::read_igc(kDir / name);
+  optiline::xc::FlightDetection d = optiline::xc::detect_flights(f);
+  return {std::move(f), std::move(d)};
+}
+
+bool has_diag(const Loaded& f, const std::string& needle) {
+  for (const auto& d : f.detected.diagnostics) {
     if (d.message.find(needle) != std::string::npos) return true;
   }
   return false;
@@ -26,52 +36,55 @@ bool has_diag(const IgcFile& f, const std::string& needle) {
 }  // namespace
 
 TEST(FlightDetect, OneGlideIsOneFlight) {
-  const IgcFile f = load("g-record.igc");  // 40 s still, 300 s glide, 60 s still
-  ASSERT_EQ(f.flights.size(), 1u);
-  EXPECT_EQ(f.default_flight, 0u);
+  const Loaded f = load("g-record.igc");  // 40 s still, 300 s glide, 60 s still
+  ASSERT_EQ(f.detected.flights.size(), 1u);
+  EXPECT_EQ(f.detected.default_flight, 0u);
   // Take-off: the last still fix before the glide (the window sees the motion 10 s early).
-  EXPECT_NEAR(static_cast<double>(f.flights[0].first), 39, 12);
-  EXPECT_NEAR(static_cast<double>(f.flights[0].last), 340, 12);
-  EXPECT_FALSE(f.flights[0].ground_travel);
+  EXPECT_NEAR(static_cast<double>(f.detected.flights[0].first), 39, 12);
+  EXPECT_NEAR(static_cast<double>(f.detected.flights[0].last), 340, 12);
+  EXPECT_FALSE(f.detected.flights[0].ground_travel);
 }
 
 TEST(FlightDetect, TwoFlightsAndTheFartherIsTheDefault) {
-  const IgcFile f = load("two-flights.igc");
-  ASSERT_EQ(f.flights.size(), 2u);
-  EXPECT_EQ(f.default_flight, 1u);
-  EXPECT_LT(f.flights[0].last, f.flights[1].first);
+  const Loaded f = load("two-flights.igc");
+  ASSERT_EQ(f.detected.flights.size(), 2u);
+  EXPECT_EQ(f.detected.default_flight, 1u);
+  EXPECT_LT(f.detected.flights[0].last, f.detected.flights[1].first);
   EXPECT_TRUE(has_diag(f, "2 flights detected; flight 2"));
 }
 
 TEST(FlightDetect, TopLandingSplitsTheFlight) {
-  const IgcFile f = load("top-landing.igc");
-  ASSERT_EQ(f.flights.size(), 2u);
-  const auto gap = f.fixes[f.flights[1].first].t_s - f.fixes[f.flights[0].last].t_s;
+  const Loaded f = load("top-landing.igc");
+  ASSERT_EQ(f.detected.flights.size(), 2u);
+  const auto gap =
+      f.file.fixes[f.detected.flights[1].first].t_s - f.file.fixes[f.detected.flights[0].last].t_s;
   EXPECT_GT(gap, 240);  // 300 s standing, less the window and the take-off run
-  EXPECT_EQ(f.default_flight, 1u);
+  EXPECT_EQ(f.detected.default_flight, 1u);
 }
 
 TEST(FlightDetect, HikeIsNotFlight) {
-  const IgcFile f = load("hike-and-fly.igc");
-  ASSERT_EQ(f.flights.size(), 1u);
+  const Loaded f = load("hike-and-fly.igc");
+  ASSERT_EQ(f.detected.flights.size(), 1u);
   // 900 s of hiking, 40 s standing, then the glide: take-off near fix 940.
-  EXPECT_NEAR(static_cast<double>(f.flights[0].first), 939, 12);
+  EXPECT_NEAR(static_cast<double>(f.detected.flights[0].first), 939, 12);
 }
 
 TEST(FlightDetect, CarRideIsNotAFlight) {
-  const IgcFile f = load("car-ride.igc");
-  ASSERT_EQ(f.flights.size(), 1u);
-  EXPECT_LT(f.flights[0].last, 600u);
+  const Loaded f = load("car-ride.igc");
+  ASSERT_EQ(f.detected.flights.size(), 1u);
+  EXPECT_LT(f.detected.flights[0].last, 600u);
   EXPECT_TRUE(has_diag(f, "taken as a car ride, not a flight"));
 }
 
 TEST(FlightDetect, SignalLossInFlightIsOneFlight) {
-  const IgcFile f = load("signal-loss.igc");
-  ASSERT_EQ(f.flights.size(), 1u);
+  const Loaded f = load("signal-loss.igc");
+  ASSERT_EQ(f.detected.flights.size(), 1u);
   EXPECT_TRUE(has_diag(f,
                        "no fixes for 301 s (10:06:39 to 10:11:40) while flying, 3.0 km apart: "
                        "taken as signal loss, one flight"));
-  EXPECT_GT(f.fixes[f.flights[0].last].t_s - f.fixes[f.flights[0].first].t_s, 900);
+  EXPECT_GT(
+      f.file.fixes[f.detected.flights[0].last].t_s - f.file.fixes[f.detected.flights[0].first].t_s,
+      900);
 }
 
 TEST(FlightDetect, LandingDuringAGapEndsAtTheFirstFixAfterIt) {

@@ -2,6 +2,7 @@
  *  detected as one flight, defects appear exactly as asked, and the committed examples are what
  *  their documented commands make. */
 #include "xc/flight_simulator.hpp"
+#include "xc/flight_detect.hpp"
 
 #include <gtest/gtest.h>
 
@@ -65,7 +66,7 @@ TEST(FlightSimulator, EveryCourseParsesCleanAsOneFlight) {
       const IgcFile f = optiline::xc::parse_igc(sim.igc, "sim.igc");
       EXPECT_EQ(warnings(f), 0u);
       EXPECT_EQ(static_cast<std::int64_t>(f.fixes.size()), sim.fixes);
-      EXPECT_EQ(f.flights.size(), 1u);
+      EXPECT_EQ(optiline::xc::detect_flights(f).flights.size(), 1u);
       EXPECT_EQ(f.pilot, "Simulated Pilot");
       EXPECT_EQ(f.date, "2022-07-16");
       EXPECT_EQ(f.g_record, "absent");
@@ -84,7 +85,7 @@ TEST(FlightSimulator, EveryCourseParsesCleanAsOneFlight) {
         EXPECT_LT(best_km, 0.3);
       }
       // Closed courses come back near launch; the flight lands at the valley altitude.
-      const auto& seg = f.flights[0];
+      const auto seg = optiline::xc::detect_flights(f).flights[0];
       EXPECT_NEAR(f.fixes[seg.last].pressure_alt_m, 700, 60);
       if (k != CourseKind::kFreeDistance) {
         EXPECT_LT(optiline::geo::sphere_distance_km(
@@ -128,7 +129,7 @@ TEST(FlightSimulator, DefectsAppearAsAsked) {
   EXPECT_GT(f.fixes.back().t_s, 86400);
   // The spike is the only warning.
   EXPECT_EQ(warnings(f), 1u);
-  EXPECT_EQ(f.flights.size(), 1u);
+  EXPECT_EQ(optiline::xc::detect_flights(f).flights.size(), 1u);
 }
 
 TEST(FlightSimulator, RefusesBadConfig) {
@@ -179,6 +180,6 @@ TEST(FlightSimulator, CommittedExamplesAreReproducible) {
     EXPECT_TRUE(committed == optiline::xc::simulate_flight(config(e.course, e.seed)).igc);
     const IgcFile f = optiline::xc::read_igc(p);
     EXPECT_EQ(warnings(f), 0u);
-    EXPECT_EQ(f.flights.size(), 1u);
+    EXPECT_EQ(optiline::xc::detect_flights(f).flights.size(), 1u);
   }
 }

@@ -15,6 +15,7 @@
 
 #include "core/atomic_file.hpp"
 #include "xc/flight.hpp"
+#include "xc/flight_detect.hpp"
 #include "xc/igc_parser.hpp"
 
 namespace fs = std::filesystem;
@@ -110,8 +111,9 @@ TEST(IgcPeerFlights, ParseAndMatchPeerTrim) {
     EXPECT_EQ(igc.fixes.size(), peer.size());
     EXPECT_TRUE(igc.spikes.empty());
     EXPECT_EQ(igc.b_records, e.at("fixes").get<std::int64_t>());
-    ASSERT_FALSE(igc.flights.empty());
-    ASSERT_LT(igc.default_flight, igc.flights.size());
+    const optiline::xc::FlightDetection detected = optiline::xc::detect_flights(igc);
+    ASSERT_FALSE(detected.flights.empty());
+    ASSERT_LT(detected.default_flight, detected.flights.size());
     for (std::size_t k = 1; k < igc.fixes.size(); ++k)
       ASSERT_LT(igc.fixes[k - 1].t_s, igc.fixes[k].t_s);
 
@@ -132,16 +134,16 @@ TEST(IgcPeerFlights, ParseAndMatchPeerTrim) {
         if (hit->t_s >= a && hit->t_s <= b) peer_pick = k;
       }
     }
-    const auto& seg = igc.flights[igc.default_flight];
+    const auto& seg = detected.flights[detected.default_flight];
     const double our0 = static_cast<double>(igc.fixes[seg.first].t_s);
     const double our1 = static_cast<double>(igc.fixes[seg.last].t_s);
     const double p0 = peer[ll[peer_pick][0].get<std::size_t>()].t_s;
     const double p1 = peer[ll[peer_pick][1].get<std::size_t>()].t_s;
     std::printf("%-34s peer %zu flight(s) [%6.0f, %6.0f]  ours %zu [%6.0f, %6.0f]  overlap %.3f\n",
-                name.c_str(), ll.size(), p0, p1, igc.flights.size(), our0, our1,
+                name.c_str(), ll.size(), p0, p1, detected.flights.size(), our0, our1,
                 iou(our0, our1, p0, p1));
     EXPECT_GE(iou(our0, our1, p0, p1), 0.95);
-    EXPECT_EQ(igc.flights.size(), ll.size());
+    EXPECT_EQ(detected.flights.size(), ll.size());
   }
 }
 
