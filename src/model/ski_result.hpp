@@ -178,8 +178,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGateTurn, gate, radius_m, y_m
 
 /** The carved-turn check of the final line. */
 struct SkiCarving {
-  double sidecut_radius_m = 0;  ///< ski sidecut radius, m
-  double edge_angle_deg = 0;    ///< largest edge angle assumed, degrees
+  double sidecut_radius_m =
+      0;                      ///< sidecut radius that carves carving_radius_m at edge_angle_deg, m
+  double edge_angle_deg = 0;  ///< largest edge angle assumed, degrees
   double carving_radius_m = 0;  ///< sidecut * cos(edge angle), m: tighter turns skid
   std::vector<SkiGateTurn> gates;
 };

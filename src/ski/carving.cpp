@@ -16,11 +16,11 @@ double menger_curvature(double ax, double ay, double bx, double by, double cx, d
 }
 
 model::SkiCarving check_carving(const Mesh& mesh, const std::vector<model::SkiNode>& line,
-                                double sidecut_radius_m, double edge_angle_deg) {
+                                double carving_radius_m) {
   model::SkiCarving out;
-  out.sidecut_radius_m = sidecut_radius_m;
-  out.edge_angle_deg = edge_angle_deg;
-  out.carving_radius_m = sidecut_radius_m * std::cos(edge_angle_deg * M_PI / 180);
+  out.sidecut_radius_m = carving_radius_m / kCarveEdgeAngleCos;
+  out.edge_angle_deg = kCarveEdgeAngleDeg;
+  out.carving_radius_m = carving_radius_m;
   if (line.size() != mesh.rows.size() || line.size() < 3) return out;
   std::vector<double> key_y;
   for (const MeshRow& row : mesh.rows)

@@ -17,9 +17,10 @@ namespace optiline::ski {
 double menger_curvature(double ax, double ay, double bx, double by, double cx, double cy) noexcept;
 
 /** The check of `line` (one node per row of `mesh`): per gate, the tightest radius over the
- *  nodes whose row is nearer that gate's row than any other key row. */
+ *  nodes whose row is nearer that gate's row than any other key row, against
+ *  `carving_radius_m` (the course's minimum radius; by default the FIS GS ski's 15 m). The
+ *  result's sidecut radius is the one that carves that radius at kCarveEdgeAngleDeg. */
 model::SkiCarving check_carving(const Mesh& mesh, const std::vector<model::SkiNode>& line,
-                                double sidecut_radius_m = kFisGsSidecutRadiusM,
-                                double edge_angle_deg = kCarveEdgeAngleDeg);
+                                double carving_radius_m = kDefaultMinRadiusM);
 
 }  // namespace optiline::ski

@@ -506,7 +506,9 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     res.time_s = l.time_s;
     res.line = l.line;
     res.splits = l.splits;
-    res.carving = check_carving(main_line.mesh, res.line);
+    // Against the radius the solve assumed the skis carve (the course's or --min-radius; the
+    // FIS GS default under eq. 29, which has no radius of its own).
+    res.carving = check_carving(main_line.mesh, res.line, turn.min_radius_m);
   }
   if (ne_line.line.feasible) res.no_elimination = to_line(ne_line.mesh, ne_line.x_m, ne_line.line);
   res.compute_ms = ms_between(t0, std::chrono::steady_clock::now());

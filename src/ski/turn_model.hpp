@@ -33,8 +33,11 @@ namespace optiline::ski {
 constexpr double kFisGsSidecutRadiusM = 30;
 /** Largest edge angle assumed for carving, degrees (R_carve = 30 m * cos 60 deg = 15 m). */
 constexpr double kCarveEdgeAngleDeg = 60;
+/** cos(kCarveEdgeAngleDeg), exactly 1/2 (std::cos of the rounded angle gives 0.5000000000000001).
+ */
+constexpr double kCarveEdgeAngleCos = 0.5;
 /** The default minimum carving radius, m: the FIS GS sidecut radius at the 60 deg edge angle. */
-constexpr double kDefaultMinRadiusM = 15;
+constexpr double kDefaultMinRadiusM = kFisGsSidecutRadiusM * kCarveEdgeAngleCos;
 
 /** Which turn model applies at every node. */
 enum class TurnModelKind {
