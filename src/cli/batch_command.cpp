@@ -376,6 +376,7 @@ struct SkiBatchArgs {
   BatchArgs common;
   std::string backend = "auto";
   int columns = 0;
+  TurnArgs turn;
 };
 
 double max_speed_mps(const model::SkiResult& r) {
@@ -406,13 +407,14 @@ BatchKind ski_kind(const SkiBatchArgs& a) {
   };
   k.key = [a](const BatchItem&, const std::string& sha) {
     return sha + "|" OPTILINE_VERSION "|" + a.backend + "|" + std::to_string(a.columns) + "|" +
-           (a.common.reports ? "reports" : "");
+           (a.common.reports ? "reports" : "") + "|" + turn_options_key(a.turn);
   };
   k.work = [a](const BatchItem& item, const std::string& text) {
     const ski::Course course = ski::parse_course(text, item.file);
     ski::SolveOptions o;
     o.backend = a.backend;
     if (a.columns > 0) o.columns = a.columns;
+    apply_turn_options(a.turn, o);
     o.progress = false;
     const model::SkiResult res = solve_ski(course, o);
     write_item_outputs(a.common, "ski", item, nlohmann::json(res).dump(1) + "\n", {item.file, res},
@@ -439,7 +441,12 @@ CommandRun configure_ski(CLI::App& app) {
   app.add_option("--backend", a->backend, "serial | opencl | auto")->default_str("auto");
   app.add_option("--columns", a->columns, "nodes per row (default: each course's)")
       ->check(CLI::PositiveNumber);
-  return [a]() { return run_batch(a->common, ski_kind(*a)); };
+  add_turn_options(app, a->turn);
+  return [a]() {
+    ski::SolveOptions check;
+    apply_turn_options(a->turn, check);  // a bad model name fails here, before any course
+    return run_batch(a->common, ski_kind(*a));
+  };
 }
 
 // ---- merge ----

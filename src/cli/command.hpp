@@ -46,6 +46,25 @@ struct RunArgs {
 void add_run_options(CLI::App& app, std::vector<std::string>& runs,
                      std::vector<std::string>& athletes, bool& fit_skier);
 
+/** The turn-model flags (--turn-model, --min-radius, --max-lateral-g) as parsed. */
+struct TurnArgs {
+  std::string model;                         ///< "" (the course's), penalty or radius
+  double min_radius_m = 0;                   ///< --min-radius, m (when given)
+  double max_lateral_g = 0;                  ///< --max-lateral-g, g (when given)
+  CLI::Option* min_radius_option = nullptr;  ///< set by add_turn_options
+  CLI::Option* max_lateral_option = nullptr;
+};
+
+/** Adds --turn-model, --min-radius and --max-lateral-g to `app`, bound to `args`. */
+void add_turn_options(CLI::App& app, TurnArgs& args);
+
+/** Sets `options`' turn model and radius parameters from the flags that were given; an unknown
+ *  model name is an input error at --turn-model (the ranges are the engine's to check). */
+void apply_turn_options(const TurnArgs& args, ski::SolveOptions& options);
+
+/** The given turn flags as text, for keys that must change when they do ("" when none). */
+std::string turn_options_key(const TurnArgs& args);
+
 /** Analyses `runs` (with `athletes` in the same order) against the solved `result`; --athlete
  *  or --fit-skier without --run is an input error. */
 void attach_runs(const ski::Course& course, model::SkiResult& result,

@@ -34,9 +34,7 @@ struct SkiArgs {
   std::vector<std::string> runs;
   std::vector<std::string> athletes;
   bool fit_skier = false;
-  std::string turn_model;
-  double min_radius = 0;
-  double max_lateral_g = 0;
+  TurnArgs turn;
 };
 
 CommandRun configure(CLI::App& app) {
@@ -70,16 +68,7 @@ CommandRun configure(CLI::App& app) {
                  "stop refining when a pass lowers the time by at most this relative change")
       ->default_str("1e-04");
   add_run_options(app, args->runs, args->athletes, args->fit_skier);
-  app.add_option("--turn-model", args->turn_model,
-                 "turn model: penalty (paper eq. 29) | radius (minimum carving radius; "
-                 "default: the course's, else penalty)");
-  CLI::Option* min_radius = app.add_option(
-      "--min-radius", args->min_radius,
-      "radius model: smallest carved radius, m (default: the course's, else 15 = FIS GS 30 m "
-      "sidecut x cos 60 deg)");
-  CLI::Option* max_lateral = app.add_option(
-      "--max-lateral-g", args->max_lateral_g,
-      "radius model: lateral acceleration limit, g (a faster turn skids to the speed it holds)");
+  add_turn_options(app, args->turn);
   app.add_option("-o,--output", args->output, "result JSON (default: standard output)");
   app.add_option("--sweep", args->sweep.specs,
                  "solve the course with a field varied, POINTER=FROM:TO:STEP (JSON pointer into "
@@ -90,7 +79,7 @@ CommandRun configure(CLI::App& app) {
   app.add_option("--sweep-jobs", args->sweep.jobs,
                  "with --sweep: variants solved at once (default: the cores)")
       ->check(CLI::PositiveNumber);
-  return [args, columns, rows_between, min_radius, max_lateral]() {
+  return [args, columns, rows_between]() {
     const ski::Course course = ski::load_course(args->course);
     ski::SolveOptions o;
     if (*columns) o.columns = args->columns;
@@ -103,14 +92,7 @@ CommandRun configure(CLI::App& app) {
         throw core::InputError("--model",
                                "expected closed or numeric, got \"" + args->model + "\"");
     }
-    if (!args->turn_model.empty()) {
-      o.turn_model = ski::parse_turn_model(args->turn_model);
-      if (!o.turn_model)
-        throw core::InputError("--turn-model",
-                               "expected penalty or radius, got \"" + args->turn_model + "\"");
-    }
-    if (*min_radius) o.min_radius_m = args->min_radius;
-    if (*max_lateral) o.max_lateral_g = args->max_lateral_g;
+    apply_turn_options(args->turn, o);
     o.backend = args->backend;
     o.opencl.device_filter = args->cl_device;
     o.opencl.precision = args->cl_precision;

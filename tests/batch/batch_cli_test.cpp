@@ -288,6 +288,48 @@ TEST(BatchSki, EachCourseRowIsTheSingleCourseSolve) {
   }
 }
 
+TEST(BatchSki, TurnModelOptionsReachEveryCourseAndTheResumeKey) {
+  const fs::path dir = out_dir("ski-turn");
+  auto course = nlohmann::json::parse(slurp(kExamples / "gs-symmetric.json"));
+  course["mesh"]["columns"] = 8;
+  course["mesh"]["rows_between"] = 3;
+  spit(dir / "courses/gs8.json", course.dump());
+  const fs::path out = dir / "out";
+  const std::vector<std::string> base = {"batch",  "ski",         (dir / "courses").string(),
+                                         "-o",     out.string(),  "--backend",
+                                         "serial", "--no-timings"};
+  ASSERT_EQ(run_optiline(base, dir / "p.txt"), 0) << slurp(dir / "p.txt");
+  const auto penalty_time = summary(out).at("rows").at(0).at("time_s");
+  // The same folder again with the radius model: the stored eq. 29 row must not be resumed.
+  std::vector<std::string> radius = base;
+  for (const char* a : {"--turn-model", "radius", "--min-radius", "12", "--max-lateral-g", "3"})
+    radius.emplace_back(a);
+  ASSERT_EQ(run_optiline(radius, dir / "r.txt"), 0) << slurp(dir / "r.txt");
+  const auto row = summary(out).at("rows").at(0);
+  ASSERT_EQ(run_optiline({"ski", (dir / "courses/gs8.json").string(), "--backend", "serial",
+                          "--turn-model", "radius", "--min-radius", "12", "--max-lateral-g", "3",
+                          "-o", (dir / "one.json").string()},
+                         dir / "s.txt"),
+            0)
+      << slurp(dir / "s.txt");
+  const auto single = nlohmann::json::parse(slurp(dir / "one.json"));
+  EXPECT_EQ(single.at("course").at("turn_model"), "radius");
+  EXPECT_EQ(single.at("course").at("min_radius_m"), 12.0);
+  EXPECT_EQ(single.at("course").at("max_lateral_g"), 3.0);
+  EXPECT_EQ(row.at("time_s"), single.at("time_s"));
+  EXPECT_NE(row.at("time_s"), penalty_time);
+  // Only --min-radius changed: solved again, not resumed.
+  radius[radius.size() - 3] = "14";
+  ASSERT_EQ(run_optiline(radius, dir / "r2.txt"), 0) << slurp(dir / "r2.txt");
+  EXPECT_NE(summary(out).at("rows").at(0).at("time_s"), row.at("time_s"));
+  // A bad model name is a bad argument (exit 2) before any course is solved.
+  std::vector<std::string> bad = base;
+  bad.back() = "--turn-model";
+  bad.emplace_back("carve");
+  EXPECT_EQ(run_optiline(bad, dir / "b.txt"), 2);
+  EXPECT_NE(slurp(dir / "b.txt").find("--turn-model"), std::string::npos) << slurp(dir / "b.txt");
+}
+
 TEST(SkiSweep, EveryVariantIsTheSolveOfThatEditedCourse) {
   const fs::path dir = out_dir("sweep");
   auto course = nlohmann::json::parse(slurp(kExamples / "gs-symmetric.json"));
