@@ -1,5 +1,5 @@
 // `optiline simulate-flight`: writes a seeded, deterministic simulated paraglider flight as IGC
-// (xc/flight_simulator.hpp), for examples and tests.
+// (sim/flight_simulator.hpp), for examples and tests.
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -7,7 +7,7 @@
 
 #include "cli/command.hpp"
 #include "core/errors.hpp"
-#include "xc/flight_simulator.hpp"
+#include "sim/flight_simulator.hpp"
 
 namespace optiline::cli {
 namespace {
@@ -16,12 +16,12 @@ struct SimArgs {
   std::string course = "fai";
   std::string output;
   std::string defects;
-  xc::SimConfig config;
+  sim::SimConfig config;
   bool quiet = false;
 };
 
-xc::SimDefects parse_defects(const std::string& list) {
-  xc::SimDefects d;
+sim::SimDefects parse_defects(const std::string& list) {
+  sim::SimDefects d;
   std::stringstream in(list);
   std::string item;
   while (std::getline(in, item, ',')) {
@@ -65,14 +65,14 @@ CommandRun configure(CLI::App& app) {
   app.add_option("-o,--output", a->output, "IGC file to write (default: standard output)");
   app.add_flag("-q,--quiet", a->quiet, "no summary line on standard error");
   return [a]() {
-    a->config.course = xc::parse_course_kind(a->course);
+    a->config.course = sim::parse_course_kind(a->course);
     a->config.defects = parse_defects(a->defects);
-    const xc::SimFlight f = xc::simulate_flight(a->config);
+    const sim::SimFlight f = sim::simulate_flight(a->config);
     write_output(a->output, f.igc);
     if (!a->quiet) {
       std::fprintf(stderr,
                    "optiline: simulated %s flight, seed %llu: %lld fixes, planned %.1f km%s%s\n",
-                   std::string(xc::course_kind_name(a->config.course)).c_str(),
+                   std::string(sim::course_kind_name(a->config.course)).c_str(),
                    static_cast<unsigned long long>(a->config.seed), static_cast<long long>(f.fixes),
                    f.planned_km, a->output.empty() ? "" : " -> ", a->output.c_str());
     }

@@ -1,5 +1,7 @@
 // The renderer and the report read only result structs: render/ and src/report/ never include
-// engine headers (xc/, ski/, cl/, geo/). STYLE.md: "make that a test".
+// engine headers (xc/, ski/, cl/, geo/). STYLE.md: "make that a test". The data generators of
+// src/sim (simulated flights and runs) serve only the CLI and the tests: no engine, model,
+// report, batch or render code includes them.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,8 +13,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> forbidden_includes(const fs::path& dir) {
-  static const std::regex kInclude(R"(^\s*#\s*include\s*[<"]((xc|ski|cl|geo)/[^>"]+)[>"])");
+const std::regex kEngineInclude(R"(^\s*#\s*include\s*[<"]((xc|ski|cl|geo)/[^>"]+)[>"])");
+const std::regex kSimInclude(R"(^\s*#\s*include\s*[<"](sim/[^>"]+)[>"])");
+
+std::vector<std::string> forbidden_includes(const fs::path& dir,
+                                            const std::regex& include = kEngineInclude) {
   std::vector<std::string> found;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const auto ext = e.path().extension().string();
@@ -21,7 +26,7 @@ std::vector<std::string> forbidden_includes(const fs::path& dir) {
     std::string line;
     for (int n = 1; std::getline(in, line); ++n) {
       std::smatch m;
-      if (std::regex_search(line, m, kInclude)) {
+      if (std::regex_search(line, m, include)) {
         found.push_back(e.path().string() + ":" + std::to_string(n) + ": " + m[1].str());
       }
     }
@@ -43,6 +48,19 @@ TEST(Layering, RenderIncludesNoEngineHeaders) {
 TEST(Layering, ReportIncludesNoEngineHeaders) {
   const auto found = forbidden_includes(fs::path(OPTILINE_SOURCE_DIR) / "src" / "report");
   EXPECT_TRUE(found.empty()) << "src/report/ must read only model structs:" << join(found);
+}
+
+TEST(Layering, OnlyTheCliAndTestsUseTheSimulators) {
+  const fs::path root(OPTILINE_SOURCE_DIR);
+  for (const fs::path& dir : {root / "src" / "core", root / "src" / "model", root / "src" / "geo",
+                              root / "src" / "xc", root / "src" / "ski", root / "src" / "cl",
+                              root / "src" / "report", root / "src" / "batch", root / "render"}) {
+    const auto found = forbidden_includes(dir, kSimInclude);
+    EXPECT_TRUE(found.empty()) << dir
+                               << " must not use the data generators of src/sim:" << join(found);
+  }
+  // Not vacuous: the CLI's simulate-flight and simulate-run do include them.
+  EXPECT_FALSE(forbidden_includes(root / "src" / "cli", kSimInclude).empty());
 }
 
 TEST(Layering, TheCheckSeesAnEngineInclude) {

@@ -1,6 +1,6 @@
 optiline_test(xc_input_test LABELS unit
               SOURCES igc_parser_test.cpp flight_detect_test.cpp geo_export_test.cpp
-                      flight_simulator_test.cpp igc_boundary_test.cpp detect_boundary_test.cpp
+                      igc_boundary_test.cpp detect_boundary_test.cpp
                       DEPS optiline_xc)
 optiline_test(xc_input_peer_test LABELS regression SOURCES igc_peer_test.cpp DEPS optiline_xc)
 optiline_test(xc_decimation_test LABELS regression SOURCES decimation_test.cpp DEPS optiline_xc)

@@ -13,7 +13,7 @@
 
 #include "geo/earth.hpp"
 
-namespace optiline::xc {
+namespace optiline::sim {
 
 /** The planned course shape. */
 enum class CourseKind {
@@ -65,4 +65,4 @@ struct SimFlight {
 /** Simulates one flight; throws core::InputError for a config out of range. */
 SimFlight simulate_flight(const SimConfig& config);
 
-}  // namespace optiline::xc
+}  // namespace optiline::sim

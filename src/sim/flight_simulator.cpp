@@ -4,7 +4,7 @@
  * wind, wind-triangle heading correction on glides, GNSS errors as a first-order autoregressive
  * process (real receivers drift smoothly rather than jump), 1 s fixes written as IGC B records with
  * FXA/SIU. */
-#include "xc/flight_simulator.hpp"
+#include "sim/flight_simulator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@
 #include "core/errors.hpp"
 #include "core/local_projection.hpp"
 
-namespace optiline::xc {
+namespace optiline::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -419,4 +419,4 @@ SimFlight simulate_flight(const SimConfig& c) {
   return out;
 }
 
-}  // namespace optiline::xc
+}  // namespace optiline::sim

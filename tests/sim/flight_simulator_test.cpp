@@ -1,8 +1,7 @@
 /** The flight simulator: deterministic per seed, its flights parse without warnings and are
  *  detected as one flight, defects appear exactly as asked, and the committed examples are what
  *  their documented commands make. */
-#include "xc/flight_simulator.hpp"
-#include "xc/flight_detect.hpp"
+#include "sim/flight_simulator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,11 +14,12 @@
 #include "core/errors.hpp"
 #include "geo/earth.hpp"
 #include "xc/flight.hpp"
+#include "xc/flight_detect.hpp"
 
 namespace fs = std::filesystem;
-using optiline::xc::CourseKind;
+using optiline::sim::CourseKind;
+using optiline::sim::SimConfig;
 using optiline::xc::IgcFile;
-using optiline::xc::SimConfig;
 
 namespace {
 
@@ -48,9 +48,9 @@ SimConfig config(CourseKind k, std::uint64_t seed) {
 
 TEST(FlightSimulator, DeterministicPerSeed) {
   for (CourseKind k : {CourseKind::kFaiTriangle, CourseKind::kFreeDistance}) {
-    const auto a = optiline::xc::simulate_flight(config(k, 42));
-    const auto b = optiline::xc::simulate_flight(config(k, 42));
-    const auto c = optiline::xc::simulate_flight(config(k, 43));
+    const auto a = optiline::sim::simulate_flight(config(k, 42));
+    const auto b = optiline::sim::simulate_flight(config(k, 42));
+    const auto c = optiline::sim::simulate_flight(config(k, 43));
     EXPECT_EQ(a.igc, b.igc);
     EXPECT_NE(a.igc, c.igc);
   }
@@ -60,9 +60,9 @@ TEST(FlightSimulator, EveryCourseParsesCleanAsOneFlight) {
   for (CourseKind k : {CourseKind::kFaiTriangle, CourseKind::kFlatTriangle,
                        CourseKind::kOutAndReturn, CourseKind::kFreeDistance}) {
     for (std::uint64_t seed : {1u, 2u, 3u}) {
-      SCOPED_TRACE(std::string(optiline::xc::course_kind_name(k)) + " seed " +
+      SCOPED_TRACE(std::string(optiline::sim::course_kind_name(k)) + " seed " +
                    std::to_string(seed));
-      const auto sim = optiline::xc::simulate_flight(config(k, seed));
+      const auto sim = optiline::sim::simulate_flight(config(k, seed));
       const IgcFile f = optiline::xc::parse_igc(sim.igc, "sim.igc");
       EXPECT_EQ(warnings(f), 0u);
       EXPECT_EQ(static_cast<std::int64_t>(f.fixes.size()), sim.fixes);
@@ -98,7 +98,7 @@ TEST(FlightSimulator, EveryCourseParsesCleanAsOneFlight) {
 }
 
 TEST(FlightSimulator, FaiTriangleIsFaiAndFlatIsNot) {
-  auto min_leg_fraction = [](const optiline::xc::SimFlight& s) {
+  auto min_leg_fraction = [](const optiline::sim::SimFlight& s) {
     const auto& t = s.turnpoints;
     const double a = optiline::geo::sphere_distance_km(t[0], t[1]);
     const double b = optiline::geo::sphere_distance_km(t[1], t[2]);
@@ -106,8 +106,8 @@ TEST(FlightSimulator, FaiTriangleIsFaiAndFlatIsNot) {
     return std::min({a, b, c}) / (a + b + c);
   };
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    const auto fai = optiline::xc::simulate_flight(config(CourseKind::kFaiTriangle, seed));
-    const auto flat = optiline::xc::simulate_flight(config(CourseKind::kFlatTriangle, seed));
+    const auto fai = optiline::sim::simulate_flight(config(CourseKind::kFaiTriangle, seed));
+    const auto flat = optiline::sim::simulate_flight(config(CourseKind::kFlatTriangle, seed));
     ASSERT_EQ(fai.turnpoints.size(), 3u);
     EXPECT_GE(min_leg_fraction(fai), 0.29);
     EXPECT_LT(min_leg_fraction(flat), 0.24);
@@ -118,7 +118,7 @@ TEST(FlightSimulator, DefectsAppearAsAsked) {
   SimConfig c = config(CourseKind::kOutAndReturn, 9);
   c.defects.duplicate_fixes = c.defects.spike = c.defects.v_fix = c.defects.midnight_rollover =
       true;
-  const auto sim = optiline::xc::simulate_flight(c);
+  const auto sim = optiline::sim::simulate_flight(c);
   const IgcFile f = optiline::xc::parse_igc(sim.igc, "defects.igc");
   const std::size_t dups = static_cast<std::size_t>(sim.fixes) - f.fixes.size() - 1 - 3;
   EXPECT_GT(dups, 10u);
@@ -135,24 +135,24 @@ TEST(FlightSimulator, DefectsAppearAsAsked) {
 TEST(FlightSimulator, RefusesBadConfig) {
   SimConfig c;
   c.size_km = 0.5;
-  EXPECT_THROW(optiline::xc::simulate_flight(c), optiline::core::InputError);
+  EXPECT_THROW(optiline::sim::simulate_flight(c), optiline::core::InputError);
   c = SimConfig{};
   c.wind_mps = 12;
-  EXPECT_THROW(optiline::xc::simulate_flight(c), optiline::core::InputError);
+  EXPECT_THROW(optiline::sim::simulate_flight(c), optiline::core::InputError);
   c = SimConfig{};
   c.date = "16.07.2022";
-  EXPECT_THROW(optiline::xc::simulate_flight(c), optiline::core::InputError);
-  EXPECT_THROW(optiline::xc::parse_course_kind("square"), optiline::core::InputError);
-  EXPECT_EQ(optiline::xc::parse_course_kind("out-and-return"), CourseKind::kOutAndReturn);
+  EXPECT_THROW(optiline::sim::simulate_flight(c), optiline::core::InputError);
+  EXPECT_THROW(optiline::sim::parse_course_kind("square"), optiline::core::InputError);
+  EXPECT_EQ(optiline::sim::parse_course_kind("out-and-return"), CourseKind::kOutAndReturn);
 }
 
 TEST(FlightSimulator, SizesStayExampleSized) {
   for (CourseKind k : {CourseKind::kFaiTriangle, CourseKind::kFlatTriangle,
                        CourseKind::kOutAndReturn, CourseKind::kFreeDistance}) {
     for (std::uint64_t seed : {3u, 5u, 7u, 11u}) {
-      const auto sim = optiline::xc::simulate_flight(config(k, seed));
+      const auto sim = optiline::sim::simulate_flight(config(k, seed));
       std::printf("%s seed %2llu: %6lld fixes %7zu bytes, planned %.1f km\n",
-                  std::string(optiline::xc::course_kind_name(k)).c_str(),
+                  std::string(optiline::sim::course_kind_name(k)).c_str(),
                   static_cast<unsigned long long>(seed), static_cast<long long>(sim.fixes),
                   sim.igc.size(), sim.planned_km);
       EXPECT_LT(sim.igc.size(), 500u * 1024);
@@ -177,7 +177,7 @@ TEST(FlightSimulator, CommittedExamplesAreReproducible) {
     ASSERT_TRUE(fs::exists(p));
     const std::string committed = optiline::core::read_file(p, 1 << 20);
     // A mismatch means the simulator changed: regenerate with the commands in README-flights.md.
-    EXPECT_TRUE(committed == optiline::xc::simulate_flight(config(e.course, e.seed)).igc);
+    EXPECT_TRUE(committed == optiline::sim::simulate_flight(config(e.course, e.seed)).igc);
     const IgcFile f = optiline::xc::read_igc(p);
     EXPECT_EQ(warnings(f), 0u);
     EXPECT_EQ(optiline::xc::detect_flights(f).flights.size(), 1u);
