@@ -29,6 +29,7 @@ struct SkiArgs {
   SkiSweepRequest sweep;
   bool no_refine = false;
   bool no_polish = false;
+  bool no_polish_rows = false;
   int refine_passes = ski::RefineOptions{}.max_passes;
   double refine_tol = ski::RefineOptions{}.tolerance;
   std::vector<std::string> runs;
@@ -62,6 +63,8 @@ CommandRun configure(CLI::App& app) {
   app.add_flag("--no-refine", args->no_refine,
                "no band refinement and no polish: the paper's single mesh");
   app.add_flag("--no-polish", args->no_polish, "no continuous polish after the discrete search");
+  app.add_flag("--no-polish-rows", args->no_polish_rows,
+               "the polish moves node x only, not the y of rows between key rows");
   app.add_option("--refine-passes", args->refine_passes, "band-refinement pass limit")
       ->default_str(std::to_string(ski::RefineOptions{}.max_passes));
   app.add_option("--refine-tol", args->refine_tol,
@@ -99,6 +102,7 @@ CommandRun configure(CLI::App& app) {
     o.convergence = args->convergence;
     o.refine.enabled = !args->no_refine;
     o.refine.polish = !args->no_refine && !args->no_polish;
+    o.refine.polish_rows = !args->no_polish_rows;
     o.refine.max_passes = args->refine_passes;
     o.refine.tolerance = args->refine_tol;
     if (!args->sweep.specs.empty()) {

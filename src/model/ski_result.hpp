@@ -140,17 +140,21 @@ struct SkiPass {
   /** The DP's own line on this pass's mesh was slower than the previous line (the min-T-per-edge
    *  rule is a heuristic), so the previous line, which is also on this mesh, was kept. */
   bool kept_previous = false;
+  /** Polish: the main line kept moved the y of some rows between key rows (off the mesh's
+   *  rows, each within 0.4 of the spacing to its neighbours). */
+  bool moved_rows = false;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiPass, kind, nodes_per_row, band_half_width_m,
                                                 time_s, no_elimination_time_s, simulations,
-                                                compute_ms, kept_previous)
+                                                compute_ms, kept_previous, moved_rows)
 
 /** How converged the answer is: successive band refinement and the polish (SKI.md section 9). */
 struct SkiRefinement {
-  bool enabled = false;  ///< band refinement ran after the coarse mesh
-  bool polish = false;   ///< the continuous polish ran after the discrete search
-  int max_passes = 0;    ///< band-pass limit
-  double tolerance = 0;  ///< relative time change of a band pass at which refinement stops
+  bool enabled = false;      ///< band refinement ran after the coarse mesh
+  bool polish = false;       ///< the continuous polish ran after the discrete search
+  bool polish_rows = false;  ///< the polish may move the y of rows between key rows
+  int max_passes = 0;        ///< band-pass limit
+  double tolerance = 0;      ///< relative time change of a band pass at which refinement stops
   /** Rows between key rows of the discrete search (coarse and band passes): the mesh's, or fewer
    *  for the radius model, whose line then goes onto the mesh's rows (pass "rows") and is
    *  polished there. */
@@ -162,9 +166,9 @@ struct SkiRefinement {
   std::optional<double> error_estimate_s;
   std::vector<SkiPass> passes;  ///< coarse, band passes, polish, in order
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRefinement, enabled, polish, max_passes,
-                                                tolerance, search_rows_between, converged,
-                                                error_estimate_s, passes)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRefinement, enabled, polish, polish_rows,
+                                                max_passes, tolerance, search_rows_between,
+                                                converged, error_estimate_s, passes)
 
 /** The carved-turn check at one gate (SKI.md section 8): the line's tightest discrete (Menger)
  *  radius around the gate against the ski's carving radius. */

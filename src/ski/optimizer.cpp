@@ -332,6 +332,10 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   const Mesh search = search_rb == rows_between ? mesh : build_mesh(course, columns, search_rb);
   rf.search_rows_between = search_rb;
   rf.polish = ro.polish;
+  // Moving rows helps eq. 29 (whose per-node turn depends on the spacing: 0.3-0.6% on the
+  // examples); the radius model's line did not move by it (gs-unsymmetric, rows_between 5) at
+  // ten times the polish's cost, so it keeps x only.
+  rf.polish_rows = ro.polish && ro.polish_rows && turn.kind == TurnModelKind::kPenalty;
   rf.max_passes = rf.enabled ? ro.max_passes : 0;
   rf.tolerance = ro.tolerance;
 
@@ -442,21 +446,25 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     const auto p0 = std::chrono::steady_clock::now();
     model::SkiPass pass;
     pass.kind = "polish";
-    PolishResult pm = polish_line(main_line.mesh, main_line.x_m, main_opt, main_line.line);
+    // A polished line whose rows moved lies on its mesh with those rows' y moved.
+    auto take = [](Incumbent& inc, const PolishResult& pr) {
+      if (!pr.improved) return;
+      inc.x_m = pr.x_m;
+      inc.line = pr.line;
+      for (std::size_t r = 0; r < inc.mesh.rows.size(); ++r) inc.mesh.rows[r].y_m = pr.y_m[r];
+    };
+    PolishResult pm =
+        polish_line(main_line.mesh, main_line.x_m, main_opt, main_line.line, rf.polish_rows);
     pass.simulations += pm.simulations;
-    if (pm.improved) {
-      main_line.x_m = pm.x_m;
-      main_line.line = pm.line;
-    }
+    pass.moved_rows = pm.moved_rows;
+    take(main_line, pm);
     if (o.no_elimination) {
       ne_line = main_line;
     } else if (ne_line.line.feasible) {
-      PolishResult pn = polish_line(ne_line.mesh, ne_line.x_m, ne_opt, ne_line.line);
+      PolishResult pn =
+          polish_line(ne_line.mesh, ne_line.x_m, ne_opt, ne_line.line, rf.polish_rows);
       pass.simulations += pn.simulations;
-      if (pn.improved) {
-        ne_line.x_m = pn.x_m;
-        ne_line.line = pn.line;
-      }
+      take(ne_line, pn);
     }
     tick();
     pass.time_s = time_of(main_line);

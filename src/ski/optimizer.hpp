@@ -22,6 +22,9 @@ struct RefineOptions {
   /** First band's half-width in the coarse mesh's node spacings; it halves every pass. */
   double initial_band_spacings = 4;
   bool polish = true;  ///< continuous polish (NLopt SLSQP) after the discrete search
+  /** The polish also moves the y of rows between key rows (after the x polish; kept only when
+   *  faster). Eq. 29 only: the radius model's answer does not move by it. */
+  bool polish_rows = true;
 };
 
 /** How to solve a course; unset optionals take the course file's values. */

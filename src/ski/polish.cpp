@@ -2,18 +2,25 @@
 // sequential quadratic programming", DFVLR-FB 88-28, 1988, as shipped in NLopt). See polish.hpp.
 //
 // Variables: the x of every node whose row is an interval (start and point rows stay fixed),
-// bounded by the row's interval. Objective: the line's time by simulate_path, with the turn
-// factor of each node frozen to the smooth formula of the regime it has in the starting line
-// (free: 1; penalised: cos^power; stopped: 0) and the regime kept by inequality constraints on
-// cos(delta) with a margin, so the surrogate equals eq. 29 wherever the constraints hold.
-// Gradients by central differences (the objective is a sum of closed-form segment times, smooth
-// inside the constraints). Whatever SLSQP returns is re-timed with the true model.
+// bounded by the row's interval; in the second stage also the y of every between row, bounded
+// to +-0.4 of the spacing to its nominal neighbours (so rows keep their order and never meet).
+// Objective: the line's time by simulate_path, with the turn factor of each node frozen to the
+// smooth formula of the regime it has in the starting line (free: 1; penalised: cos^power; stopped:
+// 0) and the regime kept by inequality constraints on cos(delta) with a margin, so the surrogate
+// equals eq. 29 wherever the constraints hold. Gradients by central differences (the objective is a
+// sum of closed-form segment times, smooth inside the constraints), chained by an adjoint sweep: a
+// node moves only its three segments, and everything below them depends on the speed arriving at
+// the third one's end, so dT/dx = d(local time)/dx + lambda * d(arrival speed)/dx with lambda =
+// dT/dv from one backward pass; O(rows) segment simulations per gradient instead of O(rows^2) for
+// re-simulating the rest of the line per variable. Whatever SLSQP returns is re-timed with the true
+// model.
 #include "ski/polish.hpp"
 
 #include <nlopt.h>
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 
@@ -33,11 +40,63 @@ struct CosConstraint {
   bool radius = false;  // the radius form
 };
 
+/** One variable: the x or the y of the node of `row`, inside [lo, hi]. */
+struct Var {
+  int row = 0;
+  bool y = false;
+  double lo = 0, hi = 0;
+};
+
+constexpr double kStep = 1e-6;   // central-difference step, m
+constexpr int kRadiusSteps = 6;  // steps of the radius bound from an infeasible start
+
+/** Times segments from row `from` (arriving in `state`) to row `to` of the line (x, y);
+ *  `scratch[to]` receives the state there. +inf when the skier stops. */
+double time_between(std::vector<double>& x, std::vector<double>& y, int from, int to,
+                    const PathState& state, const DpOptions& options, const TurnFactorFn* factor,
+                    std::vector<PathState>& scratch, std::int64_t& simulations) {
+  return simulate_path_from(x.data(), y.data(), to + 1, from, state, options, factor,
+                            scratch.data(), simulations);
+}
+
+/** lambda[k] = dT/dv: the derivative of the time still to go from row k with the arrival speed
+ *  there (geometry fixed), by one backward sweep over the recorded `states`; lambda[last] = 0. */
+void speed_adjoint(std::vector<double>& x, std::vector<double>& y, const DpOptions& options,
+                   const TurnFactorFn* factor, const std::vector<PathState>& states,
+                   std::vector<double>& lambda, std::vector<PathState>& scratch,
+                   std::int64_t& simulations) {
+  const int n = static_cast<int>(x.size());
+  lambda.assign(x.size(), 0.0);
+  for (int k = n - 2; k >= 1; --k) {
+    const PathState& s = states[static_cast<std::size_t>(k)];
+    const double dv = 1e-6 * std::max(s.v_in_mps, 1e-3);
+    double t[2], v[2];
+    bool ok[2];
+    for (int side = 0; side < 2; ++side) {
+      PathState st = s;
+      st.v_in_mps = s.v_in_mps + (side ? -dv : dv);
+      t[side] = time_between(x, y, k, k + 1, st, options, factor, scratch, simulations);
+      ok[side] = std::isfinite(t[side]) && st.v_in_mps >= 0;
+      v[side] = scratch[static_cast<std::size_t>(k + 1)].v_in_mps;
+    }
+    const double next = lambda[static_cast<std::size_t>(k + 1)];
+    double d = 0;
+    if (ok[0] && ok[1]) {
+      d = (t[0] - t[1] + next * (v[0] - v[1])) / (2 * dv);
+    } else if (ok[0] || ok[1]) {  // one-sided next to a stop, against the recorded state
+      const int side = ok[0] ? 0 : 1;
+      const PathState& e = states[static_cast<std::size_t>(k + 1)];
+      d = (side ? -1 : 1) * (t[side] - e.t_s + next * (v[side] - e.v_in_mps)) / dv;
+    }
+    lambda[static_cast<std::size_t>(k)] = d;
+  }
+}
+
 struct Problem {
   const Mesh* mesh = nullptr;
   const DpOptions* options = nullptr;
-  std::vector<int> var_row;  // row of each variable
-  std::vector<double> x;     // full line, rows; variables written into it
+  std::vector<Var> vars;  // the variables
+  std::vector<double> x;  // full line, rows; variables written into it
   std::vector<double> y;
   std::vector<Regime> regime;  // per row (interior rows only meaningful)
   std::vector<CosConstraint> constraints;
@@ -49,9 +108,12 @@ struct Problem {
   double min_radius_m = 0;
 
   void set(const double* v) {
-    for (std::size_t i = 0; i < var_row.size(); ++i) x[static_cast<std::size_t>(var_row[i])] = v[i];
+    for (std::size_t i = 0; i < vars.size(); ++i) coord(vars[i]) = v[i];
   }
-  std::vector<PathState> states;  // states of the line last timed from row 0
+  double& coord(const Var& var) { return (var.y ? y : x)[static_cast<std::size_t>(var.row)]; }
+  std::vector<PathState> states;   // states of the line last timed from row 0
+  std::vector<PathState> scratch;  // local re-simulations
+  std::vector<double> lambda;      // dT/dv per row (speed_adjoint)
   /** Time of the line in x from row 0, recording the state at every row. */
   double time() {
     states.assign(x.size(), PathState{});
@@ -89,27 +151,51 @@ struct Problem {
   }
 };
 
-constexpr double kStep = 1e-6;   // central-difference step, m
-constexpr int kRadiusSteps = 6;  // steps of the radius bound from an infeasible start
+/** The objective's gradient at the line last timed (p.states), `feasible` when the skier did not
+ *  stop on it: the adjoint form per variable where its three segments re-simulate, else (and on
+ *  an infeasible line) the rest of the line re-simulated per variable. */
+void gradient(Problem& p, bool feasible, double* grad) {
+  const int rows = static_cast<int>(p.x.size());
+  if (feasible)
+    speed_adjoint(p.x, p.y, *p.options, p.factor_ptr, p.states, p.lambda, p.scratch, p.simulations);
+  for (std::size_t i = 0; i < p.vars.size(); ++i) {
+    // Moving node r changes the segments r-1 -> r -> r+1, the turns at r-1, r, r+1, and below
+    // row r+2 only through the speed arriving there.
+    const int r = p.vars[i].row;
+    const int from = std::max(r - 1, 0), to = std::min(r + 2, rows - 1);
+    double& c = p.coord(p.vars[i]);
+    const double keep = c;
+    if (feasible) {
+      const PathState& s = p.states[static_cast<std::size_t>(from)];
+      const auto tu = static_cast<std::size_t>(to);
+      c = keep + kStep;
+      const double tp =
+          time_between(p.x, p.y, from, to, s, *p.options, p.factor_ptr, p.scratch, p.simulations);
+      const double vp = p.scratch[tu].v_in_mps;
+      c = keep - kStep;
+      const double tm =
+          time_between(p.x, p.y, from, to, s, *p.options, p.factor_ptr, p.scratch, p.simulations);
+      const double vm = p.scratch[tu].v_in_mps;
+      c = keep;
+      if (std::isfinite(tp) && std::isfinite(tm)) {
+        grad[i] = (tp - tm + p.lambda[tu] * (vp - vm)) / (2 * kStep);
+        continue;
+      }
+    }
+    c = keep + kStep;
+    const double fp = p.time_from(from);
+    c = keep - kStep;
+    const double fm = p.time_from(from);
+    c = keep;
+    grad[i] = (fp - fm) / (2 * kStep);
+  }
+}
 
-double objective(unsigned n, const double* v, double* grad, void* data) {
+double objective(unsigned, const double* v, double* grad, void* data) {
   auto& p = *static_cast<Problem*>(data);
   p.set(v);
   const double f = p.time();
-  if (grad) {
-    for (unsigned i = 0; i < n; ++i) {
-      // Moving node r changes the turn at r - 1 and everything below it.
-      const int from = p.var_row[i] - 1;
-      double& xi = p.x[static_cast<std::size_t>(p.var_row[i])];
-      const double keep = xi;
-      xi = keep + kStep;
-      const double fp = p.time_from(from);
-      xi = keep - kStep;
-      const double fm = p.time_from(from);
-      xi = keep;
-      grad[i] = (fp - fm) / (2 * kStep);
-    }
-  }
+  if (grad) gradient(p, f != p.infeasible_time, grad);
   return f;
 }
 
@@ -123,9 +209,9 @@ void constraints(unsigned m, double* result, unsigned n, const double* v, double
     result[c] = p.constraint(k);
     if (!grad) continue;
     for (unsigned i = 0; i < n; ++i) {
-      const int r = p.var_row[i];
+      const int r = p.vars[i].row;
       if (r < k.row - 1 || r > k.row + 1) continue;
-      double& xi = p.x[static_cast<std::size_t>(r)];
+      double& xi = p.coord(p.vars[i]);
       const double keep = xi;
       xi = keep + kStep;
       const double cp = p.constraint(k);
@@ -165,14 +251,13 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
       }
     }
   }
-  const auto n = static_cast<unsigned>(p.var_row.size());
+  const auto n = static_cast<unsigned>(p.vars.size());
   std::unique_ptr<nlopt_opt_s, OptDeleter> opt(nlopt_create(NLOPT_LD_SLSQP, n));
   std::vector<double> lb(n), ub(n), v(n);
   for (unsigned i = 0; i < n; ++i) {
-    const MeshRow& row = p.mesh->rows[static_cast<std::size_t>(p.var_row[i])];
-    lb[i] = row.x_min_m;
-    ub[i] = row.x_max_m;
-    v[i] = std::clamp(p.x[static_cast<std::size_t>(p.var_row[i])], lb[i], ub[i]);
+    lb[i] = p.vars[i].lo;
+    ub[i] = p.vars[i].hi;
+    v[i] = std::clamp(p.coord(p.vars[i]), lb[i], ub[i]);
   }
   nlopt_set_lower_bounds(opt.get(), lb.data());
   nlopt_set_upper_bounds(opt.get(), ub.data());
@@ -194,13 +279,32 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
   return p.x;
 }
 
+/** The x variable of every interval row, and with `move_rows` the y of every between row. */
+std::vector<Var> make_vars(const Mesh& mesh, bool move_rows) {
+  std::vector<Var> vars;
+  for (int r = 0; r < mesh.row_count(); ++r) {
+    const MeshRow& row = mesh.rows[static_cast<std::size_t>(r)];
+    if (row.x_max_m > row.x_min_m) vars.push_back({r, false, row.x_min_m, row.x_max_m});
+  }
+  if (!move_rows) return vars;
+  for (int r = 1; r + 1 < mesh.row_count(); ++r) {
+    const auto ru = static_cast<std::size_t>(r);
+    if (mesh.rows[ru].kind != RowKind::kBetween) continue;
+    const double y = mesh.rows[ru].y_m;
+    vars.push_back(
+        {r, true, y - 0.4 * (y - mesh.rows[ru - 1].y_m), y + 0.4 * (mesh.rows[ru + 1].y_m - y)});
+  }
+  return vars;
+}
+
 }  // namespace
 
 PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
-                         const DpOptions& options, const DpSolution& start) {
+                         const DpOptions& options, const DpSolution& start, bool move_rows) {
   PolishResult out;
   out.x_m = x0_m;
   out.line = start;
+  for (const MeshRow& row : mesh.rows) out.y_m.push_back(row.y_m);
   // An infeasible start (a radius-model line moved onto closer rows, stopping at a corner on a
   // slope it cannot restart on) is polished too: the surrogate has no stops.
   const bool radius_model = options.turn.kind == TurnModelKind::kRadius && !options.no_elimination;
@@ -221,19 +325,9 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
     p.min_radius_m = options.turn.min_radius_m;
   }
   p.x = x0_m;
-  for (const MeshRow& row : mesh.rows) p.y.push_back(row.y_m);
-  for (int r = 0; r < mesh.row_count(); ++r) {
-    const MeshRow& row = mesh.rows[static_cast<std::size_t>(r)];
-    if (row.x_max_m > row.x_min_m) p.var_row.push_back(r);
-  }
-  if (p.var_row.empty()) return out;
-  p.regime.assign(x0_m.size(), Regime::kFree);
-  for (int r = 1; r + 1 < static_cast<int>(x0_m.size()); ++r) {
-    const double c = p.cos_at(r);
-    p.regime[static_cast<std::size_t>(r)] = c >= options.penalty.upper  ? Regime::kFree
-                                            : c > options.penalty.lower ? Regime::kPenalised
-                                                                        : Regime::kStopped;
-  }
+  p.y = out.y_m;
+  p.states.resize(x0_m.size());
+  p.scratch.resize(x0_m.size());
   const double power = options.penalty.power;
   p.factor = [&p, power, no_elim = options.no_elimination](int r, double c) {
     if (no_elim) return 1.0;
@@ -254,51 +348,105 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
   } else {
     p.infeasible_time = 10 * start_time + 100;
   }
-  // Two starts of the same line: every node constrained free (penalised turns of the discrete
-  // line usually vanish once the nodes may move), then each node kept in its own regime. Each
-  // runs a coarse margin (the constraints well inside the free region), then a tiny one from
-  // there, where the line may lie on the jump and eq. 29 still gives f = 1.
-  const std::vector<Regime> own = p.regime;
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    if (p.radius && attempt > 0) break;  // one regime: every node carved
-    if (!p.radius && attempt == 0) {
-      p.regime.assign(own.size(), Regime::kFree);
-      if (p.regime == own) continue;  // the same problem as the second attempt
-    } else if (!p.radius) {
-      if (out.improved) break;  // the free line won; the own-regime start is the fallback
-      p.regime = own;
+
+  // One stage from the best line so far (out.x_m, out.y_m) with the variables `vars`, SLSQP
+  // run at each of `margins` in turn.
+  auto stage = [&](std::vector<Var> vars, std::initializer_list<double> margins) {
+    p.vars = std::move(vars);
+    if (p.vars.empty()) return;
+    const std::vector<double> x0 = out.x_m, y0 = out.y_m;
+    p.x = x0;
+    p.y = y0;
+    p.regime.assign(x0.size(), Regime::kFree);
+    for (int r = 1; r + 1 < static_cast<int>(x0.size()); ++r) {
+      const double c = p.cos_at(r);
+      p.regime[static_cast<std::size_t>(r)] = c >= options.penalty.upper  ? Regime::kFree
+                                              : c > options.penalty.lower ? Regime::kPenalised
+                                                                          : Regime::kStopped;
     }
-    p.x = x0_m;
-    if (p.radius) {
-      // A start with nodes tighter than R_min (a line moved onto closer rows): the bound rises
-      // from just below the start's tightest radius to R_min in steps, each run starting
-      // feasible, so SLSQP never starts far outside its constraints.
-      // Also from a feasible start: a low first bound lets the line leave its basin.
-      double tightest = 0.2 * options.turn.min_radius_m;
-      for (int r = 1; r + 1 < static_cast<int>(p.x.size()); ++r)
-        tightest = std::min(tightest, 1 / std::sqrt(p.radius_excess(r, 1) + 1));
-      for (int step = 1; step < kRadiusSteps && tightest < options.turn.min_radius_m; ++step) {
-        p.min_radius_m = 0.99 * tightest *
-                         std::pow(options.turn.min_radius_m / (0.99 * tightest),
-                                  static_cast<double>(step) / kRadiusSteps);
-        run_slsqp(p, 0);
+    // Two starts of the same line: every node constrained free (penalised turns of the discrete
+    // line usually vanish once the nodes may move), then each node kept in its own regime. Each
+    // runs a coarse margin (the constraints well inside the free region), then a tiny one from
+    // there, where the line may lie on the jump and eq. 29 still gives f = 1.
+    const std::vector<Regime> own = p.regime;
+    bool improved = false;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      if (p.radius && attempt > 0) break;  // one regime: every node carved
+      if (!p.radius && attempt == 0) {
+        p.regime.assign(own.size(), Regime::kFree);
+        if (p.regime == own) continue;  // the same problem as the second attempt
+      } else if (!p.radius) {
+        if (improved) break;  // the free line won; the own-regime start is the fallback
+        p.regime = own;
       }
-      p.min_radius_m = options.turn.min_radius_m;
-    }
-    for (double margin : {1e-4, 1e-9}) {
-      const std::vector<double> x = run_slsqp(p, margin);
-      DpSolution s = simulate_path(x, p.y, options);
-      p.simulations += s.simulations;
-      if (s.feasible && s.time_s < start_time) {
-        start_time = s.time_s;
-        out.x_m = x;
-        out.line = std::move(s);
-        out.improved = true;
+      p.x = x0;
+      p.y = y0;
+      if (p.radius) {
+        // A start with nodes tighter than R_min (a line moved onto closer rows): the bound rises
+        // from just below the start's tightest radius to R_min in steps, each run starting
+        // feasible, so SLSQP never starts far outside its constraints.
+        // Also from a feasible start: a low first bound lets the line leave its basin.
+        double tightest = 0.2 * options.turn.min_radius_m;
+        for (int r = 1; r + 1 < static_cast<int>(p.x.size()); ++r)
+          tightest = std::min(tightest, 1 / std::sqrt(p.radius_excess(r, 1) + 1));
+        for (int step = 1; step < kRadiusSteps && tightest < options.turn.min_radius_m; ++step) {
+          p.min_radius_m = 0.99 * tightest *
+                           std::pow(options.turn.min_radius_m / (0.99 * tightest),
+                                    static_cast<double>(step) / kRadiusSteps);
+          run_slsqp(p, 0);
+        }
+        p.min_radius_m = options.turn.min_radius_m;
+      }
+      for (double margin : margins) {
+        const std::vector<double> x = run_slsqp(p, margin);
+        DpSolution s = simulate_path(x, p.y, options);
+        p.simulations += s.simulations;
+        if (s.feasible && s.time_s < start_time) {
+          start_time = s.time_s;
+          out.x_m = x;
+          out.y_m = p.y;
+          out.line = std::move(s);
+          out.improved = improved = true;
+        }
       }
     }
+  };
+  stage(make_vars(mesh, false), {1e-4, 1e-9});
+  if (move_rows) {
+    // From the x-polished line, which already keeps the tiny margin: one run at it (a coarse
+    // margin first doubled the cost and found the same line on every example).
+    const double before = start_time;
+    stage(make_vars(mesh, true), {1e-9});
+    out.moved_rows = start_time < before;
   }
   out.simulations = p.simulations;
   return out;
+}
+
+double path_time_gradient(const std::vector<double>& x_m, const std::vector<double>& y_m,
+                          const DpOptions& options, const TurnFactorFn* factor,
+                          std::vector<double>& grad_x, std::vector<double>& grad_y) {
+  Problem p;
+  p.options = &options;
+  p.factor_ptr = factor;
+  p.x = x_m;
+  p.y = y_m;
+  p.states.resize(x_m.size());
+  p.scratch.resize(x_m.size());
+  p.infeasible_time = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < static_cast<int>(x_m.size()); ++r) {
+    p.vars.push_back({r, false, 0, 0});
+    p.vars.push_back({r, true, 0, 0});
+  }
+  const double t = p.time();
+  if (!std::isfinite(t)) return t;
+  std::vector<double> g(p.vars.size());
+  gradient(p, true, g.data());
+  grad_x.assign(x_m.size(), 0.0);
+  grad_y.assign(x_m.size(), 0.0);
+  for (std::size_t i = 0; i < p.vars.size(); ++i)
+    (p.vars[i].y ? grad_y : grad_x)[static_cast<std::size_t>(p.vars[i].row)] = g[i];
+  return t;
 }
 
 }  // namespace optiline::ski
