@@ -129,20 +129,25 @@ struct Problem {
                                         factor_ptr, nullptr, simulations);
     return std::isfinite(t) ? t : infeasible_time;
   }
-  double cos_at(int r) const {
-    const auto ru = static_cast<std::size_t>(r);
-    const double dx0 = x[ru] - x[ru - 1], dy0 = y[ru] - y[ru - 1];
-    const double dx1 = x[ru + 1] - x[ru], dy1 = y[ru + 1] - y[ru];
+  /** Unit directions of the segments into and out of the node of row r. */
+  struct Turn {
+    double ux0, uy0, ux1, uy1;
+  };
+  Turn turn_at(std::size_t r) const {
+    const double dx0 = x[r] - x[r - 1], dy0 = y[r] - y[r - 1];
+    const double dx1 = x[r + 1] - x[r], dy1 = y[r + 1] - y[r];
     const double l0 = std::sqrt(dx0 * dx0 + dy0 * dy0), l1 = std::sqrt(dx1 * dx1 + dy1 * dy1);
-    return (dx0 / l0) * (dx1 / l1) + (dy0 / l0) * (dy1 / l1);
+    return {dx0 / l0, dy0 / l0, dx1 / l1, dy1 / l1};
+  }
+  double cos_at(int r) const {
+    const Turn t = turn_at(static_cast<std::size_t>(r));
+    return t.ux0 * t.ux1 + t.uy0 * t.uy1;
   }
   /** (bound / R)^2 - 1 for the Menger radius R at row r: 4 bound^2 sin^2 / |AC|^2 - 1. */
   double radius_excess(int r, double bound) const {
     const auto ru = static_cast<std::size_t>(r);
-    const double dx0 = x[ru] - x[ru - 1], dy0 = y[ru] - y[ru - 1];
-    const double dx1 = x[ru + 1] - x[ru], dy1 = y[ru + 1] - y[ru];
-    const double l0 = std::sqrt(dx0 * dx0 + dy0 * dy0), l1 = std::sqrt(dx1 * dx1 + dy1 * dy1);
-    const double sn = (dx0 / l0) * (dy1 / l1) - (dy0 / l0) * (dx1 / l1);
+    const Turn t = turn_at(ru);
+    const double sn = t.ux0 * t.uy1 - t.uy0 * t.ux1;
     const double ax = x[ru + 1] - x[ru - 1], ay = y[ru + 1] - y[ru - 1];
     return 4 * bound * bound * sn * sn / (ax * ax + ay * ay) - 1;
   }
