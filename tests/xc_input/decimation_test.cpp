@@ -126,6 +126,23 @@ TEST(Decimation, ThinnedExampleKeepsItsScore) {
   }
 }
 
+// hiking-up.igc thinned keeps its score within what thinning removes (each turnpoint can move by
+// half a thinned interval of flight): at every 20th fix 37.97 of 38.43 (1.2% less); when its
+// take-off came 19 min late it scored 36.19 (5.8% less), outside the 3% allowed here.
+TEST(Decimation, ThinnedPeerFlightKeepsItsScore) {
+  const fs::path file =
+      fs::path(OPTILINE_SHARED_DIR) / "peers" / "igc-xc-score" / "flights" / "hiking-up.igc";
+  if (!fs::exists(file)) GTEST_SKIP() << "peer flights absent: " << file;
+  const std::string text = read(file);
+  const RuleSet rules = load_rules("xcontest");
+  const model::XcScore full = score_flight(parse_igc(text, "full"), rules);
+  for (int k : {10, 20}) {
+    const model::XcScore thin = score_flight(parse_igc(decimate(text, k), "thin"), rules);
+    EXPECT_LE(thin.best.score, full.best.score + 1e-9) << k;
+    EXPECT_GE(thin.best.score, 0.97 * full.best.score) << k;
+  }
+}
+
 TEST(Decimation, PeerFlightsKeepTheirFlights) {
   const fs::path dir = fs::path(OPTILINE_SHARED_DIR) / "peers" / "igc-xc-score" / "flights";
   if (!fs::exists(dir)) GTEST_SKIP() << "peer flights absent: " << dir;
