@@ -23,16 +23,6 @@ TEST(Carving, MengerCurvatureOfPointsOnACircleIsOneOverItsRadius) {
   EXPECT_EQ(menger_curvature(0, 0, 1, 1, 2, 2), 0.0);  // collinear
 }
 
-/** A serial solve on `columns` x `rows_between`, no progress line. */
-SolveOptions serial(int columns, int rows_between) {
-  SolveOptions o;
-  o.columns = columns;
-  o.rows_between = rows_between;
-  o.backend = "serial";
-  o.progress = false;
-  return o;
-}
-
 TEST(Carving, GateTurnsOnALineOfKnownRadius) {
   // Gate at y = 10 passed on a circle of radius 12 m through every row (rows every 2 m).
   const Course c = test::course_from(
@@ -75,7 +65,7 @@ TEST(Carving, GateTurnsOnALineOfKnownRadius) {
 
 TEST(Carving, TheResultCarriesTheCheckPerGate) {
   const Course c = load_course("embedded:gs-symmetric");
-  const model::SkiResult r = solve_course(c, serial(12, 3));
+  const model::SkiResult r = solve_course(c, test::serial_options(12, 3));
   ASSERT_EQ(r.carving.gates.size(), c.gates.size());
   for (std::size_t g = 0; g < c.gates.size(); ++g) EXPECT_EQ(r.carving.gates[g].gate, int(g));
   EXPECT_EQ(r.carving.carving_radius_m, 15);  // eq. 29 has no radius: the FIS GS ski's
@@ -86,7 +76,7 @@ TEST(Carving, TheCheckUsesTheSolvesMinimumRadius) {
   // polished line, whose every node carves 12 m, passes it at every gate, though its turns are
   // tighter than the 15 m a fixed check would hold them to.
   const Course c = load_course("embedded:gs-symmetric");
-  SolveOptions o = serial(16, 3);
+  SolveOptions o = test::serial_options(16, 3);
   o.turn_model = TurnModelKind::kRadius;
   o.min_radius_m = 12;
   const model::SkiResult r = solve_course(c, o);

@@ -4,17 +4,13 @@
 #include "core/errors.hpp"
 #include "ski/optimizer.hpp"
 #include "ski/solve_option.hpp"
+#include "ski_test_support.hpp"
 
 namespace optiline::ski {
 namespace {
 
 SolveOptions small(int columns = 10, int rows_between = 1) {
-  SolveOptions o;
-  o.columns = columns;
-  o.rows_between = rows_between;
-  o.backend = "serial";
-  o.progress = false;
-  return o;
+  return test::serial_options(columns, rows_between);
 }
 
 TEST(Optimizer, FillsTheResult) {

@@ -17,15 +17,6 @@
 namespace optiline::ski {
 namespace {
 
-SolveOptions opts(int columns, int rows_between) {
-  SolveOptions o;
-  o.columns = columns;
-  o.rows_between = rows_between;
-  o.backend = "serial";
-  o.progress = false;
-  return o;
-}
-
 /** The true model's time of the result's line, re-simulated from its node coordinates. */
 DpSolution resimulate(const model::SkiResult& r, const Course& c, bool no_elimination,
                       const std::vector<model::SkiNode>& line) {
@@ -61,7 +52,7 @@ void expect_passes_never_raise_time(const model::SkiResult& r, const std::string
 TEST(Refine, NoPassAndNoPolishRaisesTheTimeOnAnyExample) {
   for (const auto& name : embedded_course_names()) {
     const Course c = load_course("embedded:" + name);
-    const model::SkiResult r = solve_course(c, opts(12, 3));
+    const model::SkiResult r = solve_course(c, test::serial_options(12, 3));
     expect_passes_never_raise_time(r, name);
     EXPECT_EQ(r.refinement.passes.back().kind, "polish") << name;
     // The reported time is the true model's re-simulation of the reported line (polish
@@ -83,7 +74,7 @@ TEST(Refine, WorksForTheNumericModelWithFrictionAndDrag) {
       "gates": [{"x": 2.5, "y": 12, "pass": "right", "width": 6},
                 {"x": -2.5, "y": 24, "pass": "left", "width": 6}],
       "finish": {"x_min": -4, "x_max": 4, "y": 36}, "skier": {"mu": 0.12, "k": 0.05})");
-  SolveOptions o = opts(6, 2);
+  SolveOptions o = test::serial_options(6, 2);
   o.model = SegmentModelKind::kNumeric;
   o.refine.max_passes = 2;
   o.refine.band_nodes = 7;
@@ -96,7 +87,7 @@ TEST(Refine, WorksForTheNumericModelWithFrictionAndDrag) {
 
 TEST(Refine, SwitchedOffItIsThePapersSingleMesh) {
   const Course c = load_course("embedded:gs-unsymmetric");
-  SolveOptions o = opts(16, 2);
+  SolveOptions o = test::serial_options(16, 2);
   o.refine.enabled = false;
   o.refine.polish = false;
   const model::SkiResult r = solve_course(c, o);
@@ -112,7 +103,7 @@ TEST(Refine, SwitchedOffItIsThePapersSingleMesh) {
 
 TEST(Refine, ConvergenceFlagFollowsTheTolerance) {
   const Course c = load_course("embedded:gs-symmetric");
-  SolveOptions o = opts(16, 3);
+  SolveOptions o = test::serial_options(16, 3);
   o.refine.max_passes = 1;
   o.refine.tolerance = 1e-12;
   const model::SkiResult one = solve_course(c, o);
@@ -137,7 +128,7 @@ TEST(Refine, ConvergenceFlagFollowsTheTolerance) {
 TEST(Refine, NestedConvergenceTablesAreMonotone) {
   for (const char* name : {"gs-symmetric", "gs-unsymmetric-friction", "cycloid"}) {
     const Course c = load_course(std::string("embedded:") + name);
-    SolveOptions o = opts(8, 3);
+    SolveOptions o = test::serial_options(8, 3);
     o.refine.enabled = false;
     o.refine.polish = false;
     o.convergence = {8, 12, 16, 20, 24, 28, 32};
@@ -161,7 +152,7 @@ struct OracleRun {
 
 OracleRun oracle_run(const std::string& name, int coarse, int fine, int rows_between) {
   const Course c = load_course("embedded:" + name);
-  SolveOptions o = opts(coarse, rows_between);
+  SolveOptions o = test::serial_options(coarse, rows_between);
   o.no_elimination = true;
   const model::SkiResult r = solve_course(c, o);
   const DpSolution s =
@@ -206,12 +197,12 @@ TEST(Refine, BadOptionsAreInputErrors) {
     return SolveOption::kModel;
   };
   for (double tol : {0.0, -1e-3, 1.0, std::nan("")}) {
-    SolveOptions o = opts(8, 1);
+    SolveOptions o = test::serial_options(8, 1);
     o.refine.tolerance = tol;
     EXPECT_EQ(option_of(o), SolveOption::kRefineTolerance) << tol;
   }
   for (int passes : {-1, 51}) {
-    SolveOptions o = opts(8, 1);
+    SolveOptions o = test::serial_options(8, 1);
     o.refine.max_passes = passes;
     EXPECT_EQ(option_of(o), SolveOption::kRefinePasses) << passes;
   }

@@ -5,6 +5,15 @@
 
 namespace optiline::ski::test {
 
+SolveOptions serial_options(int columns, int rows_between) {
+  SolveOptions o;
+  o.columns = columns;
+  o.rows_between = rows_between;
+  o.backend = "serial";
+  o.progress = false;
+  return o;
+}
+
 DpOptions options_for(const Course& c, bool no_elimination, bool exact) {
   DpOptions o;
   o.slope_deg = c.slope_deg;

@@ -7,11 +7,15 @@
 #include "ski/course.hpp"
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
+#include "ski/optimizer.hpp"
 
 namespace optiline::ski::test {
 
 /** DP options taken from a course (skier, penalty, slope, model). */
 DpOptions options_for(const Course& c, bool no_elimination = false, bool exact = false);
+
+/** Solve options for a serial solve on `columns` x `rows_between`, without a progress line. */
+SolveOptions serial_options(int columns, int rows_between);
 
 /** Parses an inline course; `body` is the JSON text after the format field. */
 Course course_from(const std::string& body);
