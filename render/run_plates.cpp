@@ -26,9 +26,11 @@ constexpr MarkStyle kOptimalStyle{palette::kInk, LegendMark::kLine, 3.6};
 /** Run i's line on the plates, and its legend entry. */
 MarkStyle run_style(std::size_t i) { return {run_color(i), LegendMark::kLine, 2.4}; }
 
-std::string secs(double t) { return fmt(t, 2) + " s"; }
+std::string secs(double t) { return format_fixed(t, 2) + " s"; }
 
-std::string signed_secs(double t) { return (t >= 0 ? "+" : "−") + fmt(std::abs(t), 2) + " s"; }
+std::string signed_secs(double t) {
+  return (t >= 0 ? "+" : "−") + format_fixed(std::abs(t), 2) + " s";
+}
 
 /** The legend of the runs: one entry per run, in rank order, with its time. */
 std::vector<LegendItem> run_legend(const SkiResult& r, bool with_optimal) {

@@ -22,7 +22,7 @@ constexpr const char* kIdealShort = "ideal line ignoring turn losses";
 constexpr const char* kIdealNote = "ideal line ignoring turn losses: a lower bound, not skiable";
 
 std::string seconds(const std::optional<double>& t) {
-  return t ? fmt(*t, 2) + " s" : std::string("(none feasible)");
+  return t ? format_fixed(*t, 2) + " s" : std::string("(none feasible)");
 }
 
 /** Speeds on ski plates are in km/h, as in the report's tables (coaches read km/h). */
@@ -42,11 +42,11 @@ void speed_range(const SkiResult& r, double& v_min, double& v_max) {
 
 std::string course_subtitle(const SkiResult& r) {
   const auto& c = r.course;
-  std::string s = "slope " + fmt(c.slope_deg, 1) + "°, μ " + fmt(c.mu, 3) + ", k " + fmt(c.k, 4) +
-                  " 1/m · mesh " + std::to_string(r.mesh.columns) + " columns × " +
-                  std::to_string(r.mesh.rows) + " rows (" + std::to_string(r.mesh.rows_between) +
-                  " between key rows) · optimal " + seconds(r.time_s) + ", " + kIdealShort + " " +
-                  seconds(r.no_elimination.time_s);
+  std::string s = "slope " + format_fixed(c.slope_deg, 1) + "°, μ " + format_fixed(c.mu, 3) +
+                  ", k " + format_fixed(c.k, 4) + " 1/m · mesh " + std::to_string(r.mesh.columns) +
+                  " columns × " + std::to_string(r.mesh.rows) + " rows (" +
+                  std::to_string(r.mesh.rows_between) + " between key rows) · optimal " +
+                  seconds(r.time_s) + ", " + kIdealShort + " " + seconds(r.no_elimination.time_s);
   return s;
 }
 
@@ -262,7 +262,7 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
     // "right" pass: the line is at larger x, drawn lower on the canvas, so label above.
     std::string label = "G" + std::to_string(gi + 1);
     for (const auto& sp : r.splits) {
-      if (sp.gate == static_cast<int>(gi)) label += "  " + fmt(sp.t_s, 2) + " s";
+      if (sp.gate == static_cast<int>(gi)) label += "  " + format_fixed(sp.t_s, 2) + " s";
     }
     labels.add(label, {11.5, true, pole_color(g.pass)}, a.px(g.y), a.py(g.x), 9,
                g.pass == "left" ? LabelPlacer::kSouth : LabelPlacer::kNorth);
@@ -270,7 +270,7 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
     // tighter than the ski can carve.
     for (const auto& gt : r.carving.gates) {
       if (gt.gate != static_cast<int>(gi) || !gt.radius_m) continue;
-      labels.add("R " + fmt(*gt.radius_m, 0) + " m" + (gt.carvable ? "" : " skids"),
+      labels.add("R " + format_fixed(*gt.radius_m, 0) + " m" + (gt.carvable ? "" : " skids"),
                  {10.5, !gt.carvable, gt.carvable ? palette::kMuted : palette::kBest}, a.px(g.y),
                  a.py(g.x), 24, g.pass == "left" ? LabelPlacer::kSouth : LabelPlacer::kNorth);
     }
@@ -318,9 +318,9 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
       {"finish line", palette::kInk, LegendMark::kChequer, 3},
   };
   if (r.carving.carving_radius_m > 0) {
-    gates.push_back(
-        {"R: tightest radius at a gate; < " + fmt(r.carving.carving_radius_m, 0) + " m skids",
-         palette::kMuted, LegendMark::kBox, 0.5});
+    gates.push_back({"R: tightest radius at a gate; < " +
+                         format_fixed(r.carving.carving_radius_m, 0) + " m skids",
+                     palette::kMuted, LegendMark::kBox, 0.5});
   }
   const double lx = area.x + 360;
   draw_legend(cr, lx, key_y, lines);
@@ -479,25 +479,26 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
   std::vector<std::array<std::string, 4>> rows;
   std::vector<Rgb> gate_colors;
   for (const auto& sp : r.splits) {
-    std::array<std::string, 4> row{"G" + std::to_string(sp.gate + 1), fmt(sp.t_s, 2),
-                                   fmt(sp.v_mps * kKmhPerMps, 1), ""};
+    std::array<std::string, 4> row{"G" + std::to_string(sp.gate + 1), format_fixed(sp.t_s, 2),
+                                   format_fixed(sp.v_mps * kKmhPerMps, 1), ""};
     Rgb c = palette::kInk;
     if (sp.gate >= 0 && sp.gate < static_cast<int>(r.course.gates.size())) {
       const auto& g = r.course.gates[static_cast<std::size_t>(sp.gate)];
       row[0] += " " + g.pass;
       c = pole_color(g.pass);
       if (const SkiNode* n = node_at_y(r.no_elimination.line, g.y)) {
-        row[3] = (sp.t_s - n->t_s >= 0 ? "+" : "") + fmt(sp.t_s - n->t_s, 2);
+        row[3] = (sp.t_s - n->t_s >= 0 ? "+" : "") + format_fixed(sp.t_s - n->t_s, 2);
       }
     }
     rows.push_back(row);
     gate_colors.push_back(c);
   }
-  std::array<std::string, 4> finish{"finish", r.time_s ? fmt(*r.time_s, 2) : "n/a",
-                                    r.line.empty() ? "" : fmt(r.line.back().v_mps * kKmhPerMps, 1),
-                                    r.time_s && r.no_elimination.time_s
-                                        ? "+" + fmt(*r.time_s - *r.no_elimination.time_s, 2)
-                                        : ""};
+  std::array<std::string, 4> finish{
+      "finish", r.time_s ? format_fixed(*r.time_s, 2) : "n/a",
+      r.line.empty() ? "" : format_fixed(r.line.back().v_mps * kKmhPerMps, 1),
+      r.time_s && r.no_elimination.time_s
+          ? "+" + format_fixed(*r.time_s - *r.no_elimination.time_s, 2)
+          : ""};
   const std::array<std::string, 4> head{"gate", "t (s)", "v (km/h)", "Δ ideal (s)"};
   std::array<double, 4> col_w{};
   for (int c = 0; c < 4; ++c) {
@@ -564,11 +565,12 @@ void draw_refinement_table(cairo_t* cr, const SkiResult& r, double tx, double ty
     ty += 17;
     draw_text(cr, cols[0], ty, std::to_string(i), cs, HAlign::kRight);
     draw_text(cr, cols[1], ty, p.kind, cs, HAlign::kRight);
-    draw_text(cr, cols[2], ty, p.kind == "band" ? fmt(p.band_half_width_m, 3) : "", cs,
+    draw_text(cr, cols[2], ty, p.kind == "band" ? format_fixed(p.band_half_width_m, 3) : "", cs,
               HAlign::kRight);
-    draw_text(cr, cols[3], ty, p.time_s ? fmt(*p.time_s, 4) : "none", cs, HAlign::kRight);
-    draw_text(cr, cols[4], ty, p.no_elimination_time_s ? fmt(*p.no_elimination_time_s, 4) : "none",
-              cs, HAlign::kRight);
+    draw_text(cr, cols[3], ty, p.time_s ? format_fixed(*p.time_s, 4) : "none", cs, HAlign::kRight);
+    draw_text(cr, cols[4], ty,
+              p.no_elimination_time_s ? format_fixed(*p.no_elimination_time_s, 4) : "none", cs,
+              HAlign::kRight);
   }
   ty += 28;
   const TextStyle ns{11.5, true, palette::kInk};
@@ -577,15 +579,15 @@ void draw_refinement_table(cairo_t* cr, const SkiResult& r, double tx, double ty
     draw_text(cr, tx, ty, "Single mesh: no refinement ran, so convergence is not assessed.", ns);
     return;
   }
-  const std::string tol = fmt(100 * rf.tolerance, 3) + "%";
+  const std::string tol = format_fixed(100 * rf.tolerance, 3) + "%";
   draw_text(cr, tx, ty,
             rf.converged ? "Converged: the last band pass changed the time by at most " + tol
                          : "Not converged: the pass limit came before a change below " + tol,
             ns);
   if (rf.error_estimate_s) {
     draw_text(cr, tx, ty + 17,
-              "Estimated further fall from more band passes: " + fmt(*rf.error_estimate_s, 4) +
-                  " s (before the polish).",
+              "Estimated further fall from more band passes: " +
+                  format_fixed(*rf.error_estimate_s, 4) + " s (before the polish).",
               ms);
   }
   draw_text(cr, tx, ty + 34,
@@ -635,7 +637,7 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   st.x_label = "mesh columns m (log scale)";
   st.y_label = "final time (s)";
   for (const auto& p : pts) st.x_tick_values.push_back(std::log2(std::max(1, p.columns)));
-  st.x_format = [](double v) { return fmt(std::exp2(v), 0); };
+  st.x_format = [](double v) { return format_fixed(std::exp2(v), 0); };
   draw_axes(cr, a, st);
   const MarkStyle series_style[2] = {{palette::kBest, LegendMark::kLine, 2.6},
                                      {palette::kReference, LegendMark::kDashed, 2}};
@@ -664,7 +666,7 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
       }
       labels.avoid_segment(a.frame.x, a.py(*t), a.frame.x + a.frame.w, a.py(*t), 1.5);
       labels.add((level == 0 ? "answer, refined and polished: " : "ideal line, refined: ") +
-                     fmt(*t, 3) + " s",
+                     format_fixed(*t, 3) + " s",
                  {11.5, level == 0, level == 0 ? palette::kBest : palette::kReference},
                  a.frame.x + 0.7 * a.frame.w, a.py(*t), 10,
                  level == 0 ? LabelPlacer::kNorth : LabelPlacer::kSouth);
@@ -708,7 +710,7 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
     for (const auto& p : pts) {
       const auto& t = series == 0 ? p.time_s : p.no_elimination_time_s;
       if (!t) continue;
-      labels.add(fmt(*t, 2) + " s", {11.5, series == 0, series_style[series].color},
+      labels.add(format_fixed(*t, 2) + " s", {11.5, series == 0, series_style[series].color},
                  a.px(std::log2(std::max(1, p.columns))), a.py(*t), 8,
                  series == 0 ? LabelPlacer::kNorthEast : LabelPlacer::kSouthEast);
     }
@@ -747,16 +749,17 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   for (const auto& p : pts) {
     ty += 22;
     draw_text(cr, cols[0], ty, std::to_string(p.columns), cs, HAlign::kRight);
-    draw_text(cr, cols[1], ty, p.time_s ? fmt(*p.time_s, 3) : "none", cs, HAlign::kRight);
-    draw_text(cr, cols[2], ty, p.no_elimination_time_s ? fmt(*p.no_elimination_time_s, 3) : "none",
-              cs, HAlign::kRight);
+    draw_text(cr, cols[1], ty, p.time_s ? format_fixed(*p.time_s, 3) : "none", cs, HAlign::kRight);
+    draw_text(cr, cols[2], ty,
+              p.no_elimination_time_s ? format_fixed(*p.no_elimination_time_s, 3) : "none", cs,
+              HAlign::kRight);
     std::string rel = "";
     if (p.time_s && finest > 0) {
       const double pct = 100 * (*p.time_s - finest) / finest;
-      rel = (pct >= 0 ? "+" : "") + fmt(pct, 2) + "%";
+      rel = (pct >= 0 ? "+" : "") + format_fixed(pct, 2) + "%";
     }
     draw_text(cr, cols[3], ty, rel, cs, HAlign::kRight);
-    draw_text(cr, cols[4], ty, fmt(static_cast<double>(p.simulations) / 1e6, 2), cs,
+    draw_text(cr, cols[4], ty, format_fixed(static_cast<double>(p.simulations) / 1e6, 2), cs,
               HAlign::kRight);
   }
   ty += 36;

@@ -29,7 +29,7 @@ std::vector<std::pair<std::string, std::vector<const SkiSweepVariant*>>> series_
     if (fresh) {
       std::string label;
       for (std::size_t a = 1; a < s.axes.size(); ++a) {
-        label += (a > 1 ? ", " : "") + s.axes[a].pointer + " = " + fmt(v.values[a], 3);
+        label += (a > 1 ? ", " : "") + s.axes[a].pointer + " = " + format_fixed(v.values[a], 3);
       }
       out.push_back({label, {}});
     }
@@ -125,7 +125,8 @@ void draw_panel(cairo_t* cr, const SkiSweep& s, const Frame& f, const std::strin
       const double x = a.px(best->values[0]);
       const bool right_half = x > a.frame.x + a.frame.w / 2;
       draw_label(cr, x + (right_half ? -8 : 8), a.py(*(best->*field)) - 16,
-                 "shortest " + fmt(*(best->*field), decimals) + " s at " + fmt(best->values[0], 3),
+                 "shortest " + format_fixed(*(best->*field), decimals) + " s at " +
+                     format_fixed(best->values[0], 3),
                  {12, true, palette::kBest}, right_half ? HAlign::kRight : HAlign::kLeft,
                  VAlign::kMiddle);
     }

@@ -109,8 +109,8 @@ void draw_track(cairo_t* cr, const MapView& v, const XcScore& s, double width, b
 /** "12.5° E" for a longitude in any turn (a track across the antimeridian has ticks past 180). */
 std::string lon_text(double lon, int decimals) {
   const double l = std::remainder(lon, 360.0);
-  if (std::abs(std::abs(l) - 180) < 1e-9) return fmt(180, decimals) + "°";
-  return fmt(std::abs(l), decimals) + (l >= 0 ? "° E" : "° W");
+  if (std::abs(std::abs(l) - 180) < 1e-9) return format_fixed(180, decimals) + "°";
+  return format_fixed(std::abs(l), decimals) + (l >= 0 ? "° E" : "° W");
 }
 
 /** Graticule lines at a nice degree step with labels on the frame edges (reserved in `labels`). */
@@ -159,9 +159,9 @@ void draw_graticule(cairo_t* cr, const MapView& v, const XcScore& s, LabelPlacer
     (void)x;
     // Above the scale-bar box in the lower left.
     if (y > v.frame.y + 10 && y < v.frame.y + v.frame.h - 72) {
-      labels.reserve(
-          box_of(draw_label(cr, v.frame.x + 4, y, fmt(std::abs(la), ld) + (la >= 0 ? "° N" : "° S"),
-                            st, HAlign::kLeft, VAlign::kMiddle)));
+      labels.reserve(box_of(draw_label(cr, v.frame.x + 4, y,
+                                       format_fixed(std::abs(la), ld) + (la >= 0 ? "° N" : "° S"),
+                                       st, HAlign::kLeft, VAlign::kMiddle)));
     }
   }
   for (double lo : lon_ticks) {
@@ -203,15 +203,15 @@ bool meets_share(double percent, double threshold_percent) {
 
 /** A percentage as a rule writes it: "28%", "15%", "27.5%". */
 std::string percent_label(double percent) {
-  return fmt(percent, std::round(percent) == percent ? 0 : 1) + "%";
+  return format_fixed(percent, std::round(percent) == percent ? 0 : 1) + "%";
 }
 
 /** The projection's name and centre, for the map's corner. */
 std::string projection_label(const LocalProjection& p) {
   const double la = p.lat0_deg(), lo = p.lon0_deg();
-  return "azimuthal equidistant, centre " + fmt(std::abs(la), 3) + (la >= 0 ? "° N " : "° S ") +
-         fmt(std::abs(lo), 3) + (lo >= 0 ? "° E" : "° W") + ", sphere R " +
-         fmt(core::kFaiSphereRadiusKm, 0) + " km";
+  return "azimuthal equidistant, centre " + format_fixed(std::abs(la), 3) +
+         (la >= 0 ? "° N " : "° S ") + format_fixed(std::abs(lo), 3) + (lo >= 0 ? "° E" : "° W") +
+         ", sphere R " + format_fixed(core::kFaiSphereRadiusKm, 0) + " km";
 }
 
 /** The polygon of a solution's scored legs: turnpoints, closed for triangles. */
@@ -328,14 +328,15 @@ void draw_solution(cairo_t* cr, const MapView& v, const XcSolution& sol, const M
                 LabelPlacer::kSouthEast);
   }
   for (std::size_t i = 0; i + 1 < pts.size() && i < sol.legs.size(); ++i) {
-    std::string text = fmt(sol.legs[i].km, 2) + " km";
-    if (is_triangle(sol)) text += " · " + fmt(sol.legs[i].percent, 1) + "%";
+    std::string text = format_fixed(sol.legs[i].km, 2) + " km";
+    if (is_triangle(sol)) text += " · " + format_fixed(sol.legs[i].percent, 1) + "%";
     labels->add(text, {12, true, text_color(leg_style(i).color)}, 0.5 * (lx[i] + lx[i + 1]),
                 0.5 * (ly[i] + ly[i + 1]), 4, LabelPlacer::kNorth);
   }
   if (sol.closing.size() >= 2) {
-    labels->add("closing " + fmt(sol.closing_km, 2) + " km", {11.5, true, palette::kAccentText},
-                0.5 * (cx0 + cx1), 0.5 * (cy0 + cy1), 8, LabelPlacer::kSouthEast);
+    labels->add("closing " + format_fixed(sol.closing_km, 2) + " km",
+                {11.5, true, palette::kAccentText}, 0.5 * (cx0 + cx1), 0.5 * (cy0 + cy1), 8,
+                LabelPlacer::kSouthEast);
   }
 }
 
@@ -420,8 +421,8 @@ namespace {
 
 /** "claim 189.65, computed 189.65: valid" for the legend. */
 std::string claim_line(const model::XcClaim& c) {
-  return "claim " + fmt(c.claimed_score, 2) + ", computed " + fmt(c.computed_score, 2) + ": " +
-         (c.valid ? "valid" : "not valid");
+  return "claim " + format_fixed(c.claimed_score, 2) + ", computed " +
+         format_fixed(c.computed_score, 2) + ": " + (c.valid ? "valid" : "not valid");
 }
 
 /** The claim's points as claimed, joined in flight order (dashed), each labelled by role. */
@@ -514,10 +515,10 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   }
   y += 12;
   draw_text(cr, sx, y,
-            "track " + fmt(s.stats.track_length_km, 1) + " km, " + std::to_string(s.stats.fixes) +
-                " fixes",
+            "track " + format_fixed(s.stats.track_length_km, 1) + " km, " +
+                std::to_string(s.stats.fixes) + " fixes",
             {11.5, false, palette::kMuted});
-  draw_text(cr, sx, y + 18, "max altitude " + fmt(s.stats.max_alt_m, 0) + " m",
+  draw_text(cr, sx, y + 18, "max altitude " + format_fixed(s.stats.max_alt_m, 0) + " m",
             {11.5, false, palette::kMuted});
 }
 
@@ -763,16 +764,17 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
     }
     const bool proven = t->status == model::XcStatus::kOptimal;
     const TextStyle facts{12, false, proven ? palette::kInk : palette::kAccentText};
-    draw_text(cr, f.x + 10, f.y + 42,
-              fit_text(cr,
-                       model::score_formula(*t) + " points; closing gap " + fmt(t->closing_km, 2) +
-                           " km (limit " + fmt(t->closing_limit_km, 2) + " km)" +
-                           // "dominated": the search proved only that this type cannot beat the
-                           // best.
-                           (proven ? std::string()
-                                   : " · " + model::json_name(t->status) + ", not proven"),
-                       facts, f.w - 20),
-              facts);
+    draw_text(
+        cr, f.x + 10, f.y + 42,
+        fit_text(
+            cr,
+            model::score_formula(*t) + " points; closing gap " + format_fixed(t->closing_km, 2) +
+                " km (limit " + format_fixed(t->closing_limit_km, 2) + " km)" +
+                // "dominated": the search proved only that this type cannot beat the
+                // best.
+                (proven ? std::string() : " · " + model::json_name(t->status) + ", not proven"),
+            facts, f.w - 20),
+        facts);
     // Leg shares as bars against the rule's share line.
     const double bx = f.x + 120, bw = f.w - 170, by = f.y + f.h + 28;
     double min_pct = 100;
@@ -783,7 +785,7 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
       const auto& leg = t->legs[k];
       const bool ok = meets_share(leg.percent, share);
       draw_text(cr, f.x + 10, y + 10,
-                "leg " + std::to_string(k + 1) + ": " + fmt(leg.km, 2) + " km",
+                "leg " + std::to_string(k + 1) + ": " + format_fixed(leg.km, 2) + " km",
                 {12, false, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
       cairo_rectangle(cr, bx, y + 2, bw, 16);
       set_color(cr, palette::kPanel);
@@ -792,7 +794,7 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
       set_color(cr, ok ? palette::kGood : palette::kAccent, 0.85);
       cairo_fill(cr);
       draw_text(cr, bx + bw * std::clamp(leg.percent / pct_max, 0.0, 1.0) + 6, y + 10,
-                fmt(leg.percent, 1) + "%", {12, true, palette::kInk}, HAlign::kLeft,
+                format_fixed(leg.percent, 1) + "%", {12, true, palette::kInk}, HAlign::kLeft,
                 VAlign::kMiddle);
     }
     if (share <= 0) continue;
@@ -808,7 +810,7 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
               VAlign::kBaseline);
     const bool fai_ok = meets_share(min_pct, share);
     draw_text(cr, f.x + 10, by + 112,
-              "shortest leg " + fmt(min_pct, 1) + "% " +
+              "shortest leg " + format_fixed(min_pct, 1) + "% " +
                   (fai_ok ? "≥ " + share_text + ": meets" : "< " + share_text + ": fails") +
                   " the FAI condition",
               {13, true, fai_ok ? palette::kGoodText : palette::kAccentText}, HAlign::kLeft,
@@ -973,7 +975,7 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
     set_color(cr, palette::kInk);
     cairo_fill(cr);
     labels.reserve({x - 6, y - 13, x + 6, y - 3});
-    labels.add("max " + fmt(*it, 0) + " m", {11.5, false, palette::kInk}, x, y - 8, 8,
+    labels.add("max " + format_fixed(*it, 0) + " m", {11.5, false, palette::kInk}, x, y - 8, 8,
                LabelPlacer::kNorthEast);
   }
   labels.draw();
@@ -984,13 +986,13 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
   const TextStyle fs{12, false, palette::kInk};
   draw_text(cr, sx, ty, "Flight", {14, true, palette::kInk});
   ty += 22;
-  for (const std::string& line :
-       {"take-off " + time_of_day(st2.takeoff.time_utc) + " UTC at " + fmt(st2.takeoff.alt_m, 0) +
-            " m",
-        "landing " + time_of_day(st2.landing.time_utc) + " UTC at " + fmt(st2.landing.alt_m, 0) +
-            " m",
-        "altitude " + fmt(st2.min_alt_m, 0) + " to " + fmt(st2.max_alt_m, 0) + " m",
-        "duration " + duration_hms(st2.duration_s) + " (h:mm:ss)"}) {
+  for (const std::string& line : {"take-off " + time_of_day(st2.takeoff.time_utc) + " UTC at " +
+                                      format_fixed(st2.takeoff.alt_m, 0) + " m",
+                                  "landing " + time_of_day(st2.landing.time_utc) + " UTC at " +
+                                      format_fixed(st2.landing.alt_m, 0) + " m",
+                                  "altitude " + format_fixed(st2.min_alt_m, 0) + " to " +
+                                      format_fixed(st2.max_alt_m, 0) + " m",
+                                  "duration " + duration_hms(st2.duration_s) + " (h:mm:ss)"}) {
     draw_text(cr, sx, ty, fit_text(cr, line, fs, width_px - sx - 12), fs);
     ty += 19;
   }

@@ -227,14 +227,6 @@ void nice_range(double& lo, double& hi, int target) {
   hi = std::ceil(hi / step - 1e-9) * step;
 }
 
-std::string fmt(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s(buf);
-  if (s.size() > 1 && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
-}
-
 std::string duration_hms(double s) {
   if (!(s >= 0)) return "n/a";
   const auto total = static_cast<long long>(std::llround(s));
@@ -305,8 +297,8 @@ void draw_axes(cairo_t* cr, const Axes& a, const AxesStyle& style) {
     cairo_move_to(cr, std::round(x) + 0.5, f.y + f.h);
     cairo_line_to(cr, std::round(x) + 0.5, f.y + f.h + 5);
     cairo_stroke(cr);
-    draw_text(cr, x, f.y + f.h + 9, style.x_format ? style.x_format(t) : fmt(t, xd), tick_style,
-              HAlign::kCenter, VAlign::kTop);
+    draw_text(cr, x, f.y + f.h + 9, style.x_format ? style.x_format(t) : format_fixed(t, xd),
+              tick_style, HAlign::kCenter, VAlign::kTop);
   }
   for (double t : yt) {
     const double y = a.py(t);
@@ -314,7 +306,7 @@ void draw_axes(cairo_t* cr, const Axes& a, const AxesStyle& style) {
     cairo_move_to(cr, f.x - 5, std::round(y) + 0.5);
     cairo_line_to(cr, f.x, std::round(y) + 0.5);
     cairo_stroke(cr);
-    draw_text(cr, f.x - 9, y, style.y_format ? style.y_format(t) : fmt(t, yd), tick_style,
+    draw_text(cr, f.x - 9, y, style.y_format ? style.y_format(t) : format_fixed(t, yd), tick_style,
               HAlign::kRight, VAlign::kMiddle);
   }
   const TextStyle label_style{13, true, palette::kInk};
@@ -323,8 +315,9 @@ void draw_axes(cairo_t* cr, const Axes& a, const AxesStyle& style) {
   if (!style.y_label.empty()) {
     double max_w = 0;
     for (double t : yt) {
-      max_w = std::max(max_w,
-                       text_width(cr, style.y_format ? style.y_format(t) : fmt(t, yd), tick_style));
+      max_w = std::max(
+          max_w,
+          text_width(cr, style.y_format ? style.y_format(t) : format_fixed(t, yd), tick_style));
     }
     draw_text(cr, f.x - max_w - 22, f.y + f.h / 2, style.y_label, label_style, HAlign::kCenter,
               VAlign::kBaseline, -M_PI / 2);
@@ -480,7 +473,7 @@ void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
     cairo_move_to(cr, f.x + f.w, std::round(y) + 0.5);
     cairo_line_to(cr, f.x + f.w + 4, std::round(y) + 0.5);
     cairo_stroke(cr);
-    draw_text(cr, f.x + f.w + 7, y, fmt(t, d), {11.5, false, palette::kInk}, HAlign::kLeft,
+    draw_text(cr, f.x + f.w + 7, y, format_fixed(t, d), {11.5, false, palette::kInk}, HAlign::kLeft,
               VAlign::kMiddle);
   }
   // Left-aligned with the bar, so a long label never reaches into a panel on its left.
@@ -499,8 +492,8 @@ void draw_colorbar_h(cairo_t* cr, const Frame& f, double v_min, double v_max,
     cairo_move_to(cr, std::round(x) + 0.5, f.y + f.h);
     cairo_line_to(cr, std::round(x) + 0.5, f.y + f.h + 4);
     cairo_stroke(cr);
-    draw_text(cr, x, f.y + f.h + 8, fmt(t, d), {11.5, false, palette::kInk}, HAlign::kCenter,
-              VAlign::kTop);
+    draw_text(cr, x, f.y + f.h + 8, format_fixed(t, d), {11.5, false, palette::kInk},
+              HAlign::kCenter, VAlign::kTop);
   }
   draw_text(cr, f.x, f.y - 8, label, {12.5, true, palette::kInk}, HAlign::kLeft, VAlign::kBaseline);
 }
@@ -530,7 +523,8 @@ void draw_scale_bar(cairo_t* cr, double x, double y, double px_per_unit, double 
   const TextStyle st{11.5, false, palette::kInk};
   const int d = len < 1 ? static_cast<int>(std::ceil(-std::log10(len) - 1e-9)) : 0;
   draw_text(cr, x, y - 10, "0", st, HAlign::kCenter, VAlign::kBaseline);
-  draw_text(cr, x + w, y - 10, fmt(len, d) + " " + unit, st, HAlign::kCenter, VAlign::kBaseline);
+  draw_text(cr, x + w, y - 10, format_fixed(len, d) + " " + unit, st, HAlign::kCenter,
+            VAlign::kBaseline);
 }
 
 void path_polyline(cairo_t* cr, const std::vector<double>& xs, const std::vector<double>& ys) {

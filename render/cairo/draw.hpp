@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/text.hpp"
+
 namespace optiline::render {
 
 /** An sRGB colour, components in [0, 1]. */
@@ -95,8 +97,7 @@ std::vector<double> nice_ticks(double lo, double hi, int target);
 /** Widens [lo, hi] to the enclosing nice tick values (and pads a zero-width range). */
 void nice_range(double& lo, double& hi, int target);
 
-/** Formats a number with `decimals` digits after the point ("-0" becomes "0"). */
-std::string fmt(double v, int decimals);
+using core::format_fixed;  // core/text.hpp: the one fixed-precision formatter
 
 /** The one duration format of plates and report: "h:mm:ss" ("n/a" when negative or NaN). */
 std::string duration_hms(double seconds);

@@ -232,10 +232,10 @@ SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, dou
 }
 
 void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, int w, int h) {
-  std::string sub = "slope " + fmt(r.course.slope_deg, 1) +
+  std::string sub = "slope " + format_fixed(r.course.slope_deg, 1) +
                     "° drawn at true inclination, seen "
                     "from the skier's right; corridor " +
-                    fmt(r.course.corridor_x_max - r.course.corridor_x_min, 0) +
+                    format_fixed(r.course.corridor_x_max - r.course.corridor_x_min, 0) +
                     " m wide; snow grid 10 m × 5 m";
   draw_plate_header(cr, w, h, "3-D view of the slope: " + r.course.name, sub);
   SurfacePtr img(gl::to_cairo_surface(view.image));

@@ -202,10 +202,11 @@ void draw_track_plate(cairo_t* cr, const model::XcScore& s, const TrackView& vie
   std::string who = s.pilot.empty() ? "unknown pilot" : s.pilot;
   if (!s.date.empty()) who += ", " + s.date;
   draw_plate_header(cr, w, h, "3-D view of the flight: " + who,
-                    "seen from the south-west; vertical exaggeration ×" + fmt(W.exaggeration, 0) +
-                        "; curtain down to " + fmt(W.ground_m, 0) +
-                        " m (lowest fix, rounded); ground grid " +
-                        fmt(grid_step_km(std::max(W.x_hi - W.x_lo, W.y_hi - W.y_lo)), 0) + " km");
+                    "seen from the south-west; vertical exaggeration ×" +
+                        format_fixed(W.exaggeration, 0) + "; curtain down to " +
+                        format_fixed(W.ground_m, 0) + " m (lowest fix, rounded); ground grid " +
+                        format_fixed(grid_step_km(std::max(W.x_hi - W.x_lo, W.y_hi - W.y_lo)), 0) +
+                        " km");
   SurfacePtr img(gl::to_cairo_surface(view.image));
   cairo_set_source_surface(cr, img.get(), 0, kHeaderPx);
   cairo_paint(cr);
@@ -227,7 +228,7 @@ void draw_track_plate(cairo_t* cr, const model::XcScore& s, const TrackView& vie
       const auto& p = b.turnpoints[i];
       double x = 0, y = 0;
       if (view.camera.project(W.at(p.lat, p.lon, p.alt_m), x, y)) {
-        labels.add("TP" + std::to_string(i + 1) + " " + fmt(p.alt_m, 0) + " m",
+        labels.add("TP" + std::to_string(i + 1) + " " + format_fixed(p.alt_m, 0) + " m",
                    {11.5, true, palette::kBest}, x, y + kHeaderPx, 8, LabelPlacer::kNorth);
       }
     }

@@ -8,6 +8,7 @@
 
 #include "batch/worker_pool.hpp"
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "ski/course.hpp"
 
 namespace optiline::batch {
@@ -23,12 +24,6 @@ double number(const std::string& s, const std::string& where, const std::string&
                                text + "\"");
   }
   return v;
-}
-
-std::string num(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
 }
 
 }  // namespace
@@ -146,9 +141,9 @@ std::string sweep_table(const model::SkiSweep& sweep) {
   cells.push_back(head);
   for (const auto& v : sweep.variants) {
     std::vector<std::string> row;
-    for (double x : v.values) row.push_back(num(x, 3));
-    row.push_back(v.time_s ? num(*v.time_s, 4) : "-");
-    row.push_back(v.max_speed_mps ? num(*v.max_speed_mps, 3) : "-");
+    for (double x : v.values) row.push_back(core::format_fixed(x, 3));
+    row.push_back(v.time_s ? core::format_fixed(*v.time_s, 4) : "-");
+    row.push_back(v.max_speed_mps ? core::format_fixed(*v.max_speed_mps, 3) : "-");
     row.push_back(!v.error.empty() ? v.error : v.time_s ? "" : "no feasible line");
     cells.push_back(row);
   }

@@ -9,6 +9,7 @@
 
 #include "cli/command.hpp"
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "model/xc_arithmetic.hpp"
 #include "model/xc_local_time.hpp"
 #include "xc/claim.hpp"
@@ -44,12 +45,6 @@ std::string hms_of(const std::string& iso) {
   return t != std::string::npos && iso.size() >= t + 9 ? iso.substr(t + 1, 8) : iso;
 }
 
-std::string format_points(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
-
 /** The short readable summary for a terminal (or --summary). */
 std::string summary_text(const model::XcScore& s, const std::string& json_to) {
   std::string t;
@@ -64,8 +59,8 @@ std::string summary_text(const model::XcScore& s, const std::string& json_to) {
     for (const auto& fl : s.flights) {
       t += "         " + std::string(fl.scored ? "* " : "  ") + "flight " +
            std::to_string(fl.flight) + ": " + hms_of(fl.takeoff.time_utc) + " to " +
-           hms_of(fl.landing.time_utc) + " UTC, extent " + format_points(fl.extent_km) + " km" +
-           (fl.scored ? " (scored)" : "") + "\n";
+           hms_of(fl.landing.time_utc) + " UTC, extent " + core::format_fixed(fl.extent_km, 2) +
+           " km" + (fl.scored ? " (scored)" : "") + "\n";
     }
   }
   t += "rules    " + s.rules.name + (s.rules.version.empty() ? "" : " " + s.rules.version) + " (" +
@@ -84,7 +79,8 @@ std::string summary_text(const model::XcScore& s, const std::string& json_to) {
   if (s.claim) {
     const model::XcClaim& c = *s.claim;
     t += "claim    " + std::string(c.valid ? "VALID" : "NOT VALID") + ": " + c.type + ", claimed " +
-         format_points(c.claimed_score) + ", computed " + format_points(c.computed_score) + "\n";
+         core::format_fixed(c.claimed_score, 2) + ", computed " +
+         core::format_fixed(c.computed_score, 2) + "\n";
     for (const auto& k : c.checks) {
       t += std::string("         ") + (k.ok ? "ok   " : "FAIL ") + k.check + ": " + k.detail + "\n";
     }

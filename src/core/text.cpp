@@ -1,5 +1,7 @@
 #include "core/text.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cstddef>
 #include <cstdint>
 
@@ -81,6 +83,17 @@ std::string xml_escape(const std::string& text) {
     }
   }
   return out;
+}
+
+std::string format_fixed(double v, int decimals) {
+  decimals = std::clamp(decimals, 0, 30);
+  // The longest fixed text of a double: sign, 309 integer digits, point, decimals.
+  std::string s(312 + static_cast<std::size_t>(decimals), '\0');
+  const auto r =
+      std::to_chars(s.data(), s.data() + s.size(), v, std::chars_format::fixed, decimals);
+  s.resize(static_cast<std::size_t>(r.ptr - s.data()));
+  if (s.size() > 1 && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
 }
 
 }  // namespace optiline::core

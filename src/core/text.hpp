@@ -1,6 +1,6 @@
 #pragma once
-/** Text helpers shared by every writer and reader: UTF-8 validation (IGC headers, JSON inputs)
- *  and XML escaping (KML, GPX, the folder-diff page). */
+/** Text helpers shared by every writer and reader: UTF-8 validation (IGC headers, JSON inputs),
+ *  XML escaping (KML, GPX, the folder-diff page) and the fixed-precision number formatter. */
 #include <string>
 #include <string_view>
 
@@ -12,5 +12,11 @@ bool is_valid_utf8(std::string_view text) noexcept;
 /** Text made safe for XML and HTML character data and attributes: & < > " ' escaped, control
  *  characters other than tab and newline dropped, invalid UTF-8 bytes replaced by U+FFFD. */
 std::string xml_escape(const std::string& text);
+
+/** `v` with `decimals` digits after the point (0 to 30), as printf("%.*f") writes it in the C
+ *  locale whatever the process locale (std::to_chars), with no sign on a value that rounds to
+ *  zero ("0.00", not "-0.00"): the one fixed-precision formatter of reports, plates, exports,
+ *  diagnostics and the score arithmetic. */
+std::string format_fixed(double v, int decimals);
 
 }  // namespace optiline::core

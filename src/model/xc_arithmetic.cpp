@@ -1,6 +1,7 @@
 // The score arithmetic in words (xc_arithmetic.hpp). Every figure is read from the model, so a
 // report from a saved score file shows what the scorer computed, never a re-derivation.
 #include "model/xc_arithmetic.hpp"
+#include "core/text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,20 +9,14 @@
 namespace optiline::model {
 namespace {
 
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s(buf);
-  if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
-}
+using core::format_fixed;
 
-std::string km(double v) { return fixed(v, 2) + " km"; }
+std::string km(double v) { return format_fixed(v, 2) + " km"; }
 
 /** "0.01" for 2 decimals. */
-std::string step_of(int decimals) { return fixed(std::pow(10.0, -decimals), decimals); }
+std::string step_of(int decimals) { return format_fixed(std::pow(10.0, -decimals), decimals); }
 
-std::string percent(double fraction) { return fixed(100 * fraction, 3) + "%"; }
+std::string percent(double fraction) { return format_fixed(100 * fraction, 3) + "%"; }
 
 bool closed(const XcSolution& s) { return !s.closing.empty(); }
 
@@ -53,7 +48,7 @@ std::vector<std::string> leg_names(const XcSolution& s, const XcTypeRule* rule) 
 std::string score_formula(const XcSolution& s) {
   if (!s.found) return "no valid solution";
   const double perimeter = s.perimeter_km > 0 ? s.perimeter_km : s.distance_km;
-  const std::string m = " x " + fixed(s.multiplier, 2) + " = " + fixed(s.score, 2);
+  const std::string m = " x " + format_fixed(s.multiplier, 2) + " = " + format_fixed(s.score, 2);
   if (s.deducted_km > 0) return "(" + km(perimeter) + " - " + km(s.deducted_km) + ")" + m;
   return km(perimeter) + m;
 }
@@ -79,20 +74,20 @@ std::vector<XcVerifyStep> verification_steps(const XcRulesInfo& rules, const XcS
     const XcLeg& l = s.legs[i];
     std::string d;
     if (l.measured_km > 0) {
-      d = fixed(l.measured_km, 6) + " km measured, rounded to " + step_of(ld) + " km";
+      d = format_fixed(l.measured_km, 6) + " km measured, rounded to " + step_of(ld) + " km";
       if (cyl > 0) d += ", less the turnpoint cylinder(s) of " + km(cyl);
       d += ": ";
     }
     d += km(l.km);
     out.push_back(
         {"leg " + std::to_string(i + 1) + (names[i].empty() ? "" : " (" + names[i] + ")"), d});
-    sum_text += (i ? " + " : "") + fixed(l.km, ld);
+    sum_text += (i ? " + " : "") + format_fixed(l.km, ld);
     sum += l.km;
   }
   const double perimeter = s.perimeter_km > 0 ? s.perimeter_km : s.distance_km;
-  out.push_back({closed(s) ? "perimeter" : "distance", sum_text + " = " + fixed(sum, fd + 2) +
-                                                           " km, rounded to " + step_of(fd) +
-                                                           " km: " + km(perimeter)});
+  out.push_back({closed(s) ? "perimeter" : "distance",
+                 sum_text + " = " + format_fixed(sum, fd + 2) + " km, rounded to " + step_of(fd) +
+                     " km: " + km(perimeter)});
   if (rule && (rule->min_leg_fraction > 0 || rule->max_leg_fraction > 0) && perimeter > 0) {
     std::string d = "of " + km(perimeter) + ":";
     bool ok = true;
@@ -123,14 +118,15 @@ std::vector<XcVerifyStep> verification_steps(const XcRulesInfo& rules, const XcS
       if (rule->closing_fixed_km > 0 || rule->closing_relative <= 0)
         parts = km(rule->closing_fixed_km);
       if (rule->closing_relative > 0) {
-        const std::string rel = fixed(100 * rule->closing_relative, 0) + "% of " + km(perimeter);
+        const std::string rel =
+            format_fixed(100 * rule->closing_relative, 0) + "% of " + km(perimeter);
         parts = parts.empty() ? rel : "max(" + parts + ", " + rel + ")";
       }
       how = parts + ", rounded to " + step_of(ld) + " km = ";
     }
     out.push_back(
-        {"closing gap", fixed(s.closing_km, 6) + " km between the closing points; limit " + how +
-                            km(s.closing_limit_km) +
+        {"closing gap", format_fixed(s.closing_km, 6) + " km between the closing points; limit " +
+                            how + km(s.closing_limit_km) +
                             (s.closing_km <= s.closing_limit_km ? ": closed" : ": NOT closed")});
     std::string ded;
     if (s.deducted_km > 0) {
@@ -146,9 +142,10 @@ std::vector<XcVerifyStep> verification_steps(const XcRulesInfo& rules, const XcS
     out.push_back({"deduction", ded});
   }
   const double scored = s.scored_distance_km > 0 ? s.scored_distance_km : perimeter;
-  out.push_back({"multiplier", km(scored) + " x " + fixed(s.multiplier, 2) + " = " +
-                                   fixed(scored * s.multiplier, fd + 3) + " points"});
-  out.push_back({"final rounding", "to " + step_of(fd) + ": " + fixed(s.score, fd) + " points"});
+  out.push_back({"multiplier", km(scored) + " x " + format_fixed(s.multiplier, 2) + " = " +
+                                   format_fixed(scored * s.multiplier, fd + 3) + " points"});
+  out.push_back(
+      {"final rounding", "to " + step_of(fd) + ": " + format_fixed(s.score, fd) + " points"});
   return out;
 }
 

@@ -18,6 +18,7 @@
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
 #include "core/log.hpp"
+#include "core/text.hpp"
 #include "model/xc_arithmetic.hpp"
 #include "model/xc_local_time.hpp"
 #include "render/cairo/draw.hpp"
@@ -34,13 +35,9 @@ namespace {
 
 using Data = kainjow::mustache::data;
 
+/** A number in a report cell: fixed precision, "n/a" where there is none. */
 std::string num(double v, int decimals) {
-  if (!std::isfinite(v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s(buf);
-  if (s.size() > 1 && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
+  return std::isfinite(v) ? core::format_fixed(v, decimals) : "n/a";
 }
 
 std::string opt_s(const std::optional<double>& t, int decimals = 2) {

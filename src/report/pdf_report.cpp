@@ -16,9 +16,9 @@
 namespace optiline::report {
 namespace {
 
+using core::format_fixed;
 using render::draw_text;
 using render::fit_text;
-using render::fmt;
 using render::HAlign;
 using render::TextStyle;
 namespace palette = render::palette;
@@ -90,21 +90,23 @@ class PageWriter {
 
 void ski_summary(PageWriter& w, const model::SkiResult& r) {
   const TextStyle body{10.5, false, palette::kInk};
-  const std::string ideal =
-      r.no_elimination.time_s ? fmt(*r.no_elimination.time_s, 2) + " s" : std::string("n/a");
+  const std::string ideal = r.no_elimination.time_s
+                                ? format_fixed(*r.no_elimination.time_s, 2) + " s"
+                                : std::string("n/a");
   if (r.time_s) {
-    w.line("Fastest feasible line " + fmt(*r.time_s, 2) +
+    w.line("Fastest feasible line " + format_fixed(*r.time_s, 2) +
                " s; ideal line ignoring turn losses (a lower bound, not skiable) " + ideal + ".",
            body);
   } else {
     w.line("No feasible line: on every line of this " + std::to_string(r.mesh.columns) +
                "-column mesh the skier's speed falls to zero before the finish line at y " +
-               fmt(r.course.finish_y, 1) + " m. Ideal line ignoring turn losses: " + ideal + ".",
+               format_fixed(r.course.finish_y, 1) +
+               " m. Ideal line ignoring turn losses: " + ideal + ".",
            body);
   }
   w.line("Mesh " + std::to_string(r.mesh.columns) + " columns × " + std::to_string(r.mesh.rows) +
-             " rows; backend " + r.backend.used + "; slope " + fmt(r.course.slope_deg, 1) +
-             "°, μ " + fmt(r.course.mu, 3) + ".",
+             " rows; backend " + r.backend.used + "; slope " + format_fixed(r.course.slope_deg, 1) +
+             "°, μ " + format_fixed(r.course.mu, 3) + ".",
          body, 8);
   if (r.splits.empty()) return;
   std::vector<std::vector<std::string>> rows;
@@ -114,16 +116,18 @@ void ski_summary(PageWriter& w, const model::SkiResult& r) {
       const auto& g = r.course.gates[static_cast<std::size_t>(sp.gate)];
       pass = g.pass;
       if (const auto* n = render::node_at_y(r.no_elimination.line, g.y)) {
-        delta = (sp.t_s >= n->t_s ? "+" : "") + fmt(sp.t_s - n->t_s, 2);
+        delta = (sp.t_s >= n->t_s ? "+" : "") + format_fixed(sp.t_s - n->t_s, 2);
       }
     }
-    rows.push_back(
-        {"G" + std::to_string(sp.gate + 1), pass, fmt(sp.t_s, 2), fmt(sp.v_mps * 3.6, 1), delta});
+    rows.push_back({"G" + std::to_string(sp.gate + 1), pass, format_fixed(sp.t_s, 2),
+                    format_fixed(sp.v_mps * 3.6, 1), delta});
   }
   if (r.time_s) {
-    rows.push_back(
-        {"finish", "", fmt(*r.time_s, 2), r.line.empty() ? "" : fmt(r.line.back().v_mps * 3.6, 1),
-         r.no_elimination.time_s ? "+" + fmt(*r.time_s - *r.no_elimination.time_s, 2) : "—"});
+    rows.push_back({"finish", "", format_fixed(*r.time_s, 2),
+                    r.line.empty() ? "" : format_fixed(r.line.back().v_mps * 3.6, 1),
+                    r.no_elimination.time_s
+                        ? "+" + format_fixed(*r.time_s - *r.no_elimination.time_s, 2)
+                        : "—"});
   }
   w.table({"gate", "pass", "elapsed (s)", "speed (km/h)", "Δ ideal line (s)"}, rows,
           {false, false, true, true, true});
@@ -132,26 +136,29 @@ void ski_summary(PageWriter& w, const model::SkiResult& r) {
 void xc_summary(PageWriter& w, const model::XcScore& s) {
   const TextStyle body{10.5, false, palette::kInk};
   const auto& b = s.best;
-  w.line(b.found ? "Best: " + (b.name.empty() ? b.type : b.name) + ", " + fmt(b.distance_km, 2) +
-                       " km × " + fmt(b.multiplier, 2) + " = " + fmt(b.score, 2) + " points."
+  w.line(b.found ? "Best: " + (b.name.empty() ? b.type : b.name) + ", " +
+                       format_fixed(b.distance_km, 2) + " km × " + format_fixed(b.multiplier, 2) +
+                       " = " + format_fixed(b.score, 2) + " points."
                  : std::string("No valid solution of any flight type."),
          body);
-  w.line("Search status " + model::json_name(s.status) + ", upper bound " + fmt(s.upper_bound, 2) +
-             " points; rules " + s.rules.name + " " + s.rules.version + " (" + s.rules.earth_model +
-             "); glider " + (s.glider.empty() ? "—" : s.glider) + ".",
+  w.line("Search status " + model::json_name(s.status) + ", upper bound " +
+             format_fixed(s.upper_bound, 2) + " points; rules " + s.rules.name + " " +
+             s.rules.version + " (" + s.rules.earth_model + "); glider " +
+             (s.glider.empty() ? "—" : s.glider) + ".",
          body, 8);
   std::vector<std::vector<std::string>> rows;
   for (const auto& sol : s.solutions) {
     rows.push_back({sol.name.empty() ? sol.type : sol.name, sol.found ? "yes" : "no",
-                    sol.found ? fmt(sol.distance_km, 2) : "—", fmt(sol.multiplier, 2),
-                    sol.found ? fmt(sol.score, 2) : "—", model::json_name(sol.status)});
+                    sol.found ? format_fixed(sol.distance_km, 2) : "—",
+                    format_fixed(sol.multiplier, 2), sol.found ? format_fixed(sol.score, 2) : "—",
+                    model::json_name(sol.status)});
   }
   w.table({"flight type", "found", "distance (km)", "multiplier", "score", "status"}, rows,
           {false, false, true, true, true, false});
   rows.clear();
   auto point = [&](const std::string& label, const model::XcPoint& p) {
-    rows.push_back({label, fmt(p.lat, 5) + ", " + fmt(p.lon, 5), fmt(p.alt_m, 0),
-                    render::time_of_day(p.time_utc)});
+    rows.push_back({label, format_fixed(p.lat, 5) + ", " + format_fixed(p.lon, 5),
+                    format_fixed(p.alt_m, 0), render::time_of_day(p.time_utc)});
   };
   for (std::size_t i = 0; i < b.turnpoints.size(); ++i) {
     point("TP" + std::to_string(i + 1), b.turnpoints[i]);

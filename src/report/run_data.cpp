@@ -1,6 +1,7 @@
 // Report tables of athletes' runs (SKI.md section 10), read from model::SkiResult::runs.
 #include "report/run_data.hpp"
 
+#include "core/text.hpp"
 #include "render/cairo/draw.hpp"
 
 #include <algorithm>
@@ -14,11 +15,11 @@ namespace {
 using Data = kainjow::mustache::data;
 
 /** The plates' fixed-precision formatter, so tables and plates print numbers alike. */
-std::string num(double v, int decimals) { return render::fmt(v, decimals); }
+using core::format_fixed;
 
 std::string signed_s(const std::optional<double>& v) {
   if (!v) return "—";
-  const std::string s = num(*v, 2);
+  const std::string s = format_fixed(*v, 2);
   return (s[0] == '-' ? "" : "+") + s;
 }
 
@@ -43,25 +44,26 @@ void add_run_data(Data& d, const model::SkiResult& r) {
     row.set("rank", std::to_string(run->rank));
     row.set("label", model::run_label(*run));
     row.set("source", run->source);
-    row.set("time", num(run->time_s, 2));
+    row.set("time", format_fixed(run->time_s, 2));
     row.set("behind", signed_s(run->time_s - run->optimal_time_s));
-    row.set("model", run->model_time_s ? num(*run->model_time_s, 2) : "—");
+    row.set("model", run->model_time_s ? format_fixed(*run->model_time_s, 2) : "—");
     row.set("line", signed_s(run->line_s));
     row.set("skiing", signed_s(run->execution_s));
     row.set("missed", gates_list(run->missed_gates));
     row.set("has_missed",
             Data(run->missed_gates.empty() ? Data::type::bool_false : Data::type::bool_true));
-    row.set("path", num(run->path_length_m, 1));
-    row.set("fixes", std::to_string(run->fixes) + " at " + num(run->rate_hz, 0) + " Hz" +
+    row.set("path", format_fixed(run->path_length_m, 1));
+    row.set("fixes", std::to_string(run->fixes) + " at " + format_fixed(run->rate_hz, 0) + " Hz" +
                          (run->simulated ? " (simulated)" : ""));
     if (run->fit) {
       const auto& f = *run->fit;
-      row.set("fit", "μ " + num(f.mu, 3) + ", k " + num(f.k, 4) + " 1/m (speed residual " +
-                         num(f.residual_mps, 2) + " m/s over " + std::to_string(f.points) +
-                         " points); optimal line for this skier " +
-                         (f.optimal_time_s ? num(*f.optimal_time_s, 2) + " s" : "none feasible") +
-                         ", its own line " +
-                         (f.model_time_s ? num(*f.model_time_s, 2) + " s" : "not skiable"));
+      row.set("fit",
+              "μ " + format_fixed(f.mu, 3) + ", k " + format_fixed(f.k, 4) +
+                  " 1/m (speed residual " + format_fixed(f.residual_mps, 2) + " m/s over " +
+                  std::to_string(f.points) + " points); optimal line for this skier " +
+                  (f.optimal_time_s ? format_fixed(*f.optimal_time_s, 2) + " s" : "none feasible") +
+                  ", its own line " +
+                  (f.model_time_s ? format_fixed(*f.model_time_s, 2) + " s" : "not skiable"));
       row.set("has_fit", Data(Data::type::bool_true));
     } else {
       row.set("has_fit", Data(Data::type::bool_false));
@@ -70,16 +72,16 @@ void add_run_data(Data& d, const model::SkiResult& r) {
     for (const auto& g : run->gates) {
       Data gr;
       gr.set("gate", "G" + std::to_string(g.gate));
-      gr.set("t", num(g.t_s, 2));
-      gr.set("optimal", num(g.optimal_t_s, 2));
+      gr.set("t", format_fixed(g.t_s, 2));
+      gr.set("optimal", format_fixed(g.optimal_t_s, 2));
       gr.set("delta", signed_s(g.delta_s));
-      gr.set("pole", num(g.pole_distance_m, 2));
+      gr.set("pole", format_fixed(g.pole_distance_m, 2));
       gr.set("missed", Data(g.passed ? Data::type::bool_false : Data::type::bool_true));
-      gr.set("kmh", num(g.speed_mps * 3.6, 1));
-      gr.set("apex", g.apex_offset_m ? (num(std::abs(*g.apex_offset_m), 1) +
+      gr.set("kmh", format_fixed(g.speed_mps * 3.6, 1));
+      gr.set("apex", g.apex_offset_m ? (format_fixed(std::abs(*g.apex_offset_m), 1) +
                                         (*g.apex_offset_m > 0 ? " m below" : " m above"))
                                      : "—");
-      gr.set("radius", g.apex_radius_m ? num(*g.apex_radius_m, 1) : "—");
+      gr.set("radius", g.apex_radius_m ? format_fixed(*g.apex_radius_m, 1) : "—");
       gates.push_back(gr);
     }
     row.set("gates", gates);
@@ -87,11 +89,12 @@ void add_run_data(Data& d, const model::SkiResult& r) {
     for (const auto& s : run->sectors) {
       Data sr;
       sr.set("sector", s.from + "–" + s.to);
-      sr.set("t", num(s.t_s, 2));
-      sr.set("optimal", num(s.optimal_t_s, 2));
+      sr.set("t", format_fixed(s.t_s, 2));
+      sr.set("optimal", format_fixed(s.optimal_t_s, 2));
       sr.set("line", signed_s(s.line_s));
       sr.set("skiing", signed_s(s.execution_s));
-      sr.set("path", num(s.path_length_m, 1) + " / " + num(s.optimal_path_length_m, 1));
+      sr.set("path",
+             format_fixed(s.path_length_m, 1) + " / " + format_fixed(s.optimal_path_length_m, 1));
       sr.set("best", Data(s.best ? Data::type::bool_true : Data::type::bool_false));
       sectors.push_back(sr);
     }
@@ -100,12 +103,13 @@ void add_run_data(Data& d, const model::SkiResult& r) {
   }
   d.set("runs", ranking);
   d.set("run_count", std::to_string(r.runs.size()));
-  d.set("gate_tolerance", num(r.gate_tolerance_m, 1));
+  d.set("gate_tolerance", format_fixed(r.gate_tolerance_m, 1));
   if (r.ideal_run) {
     std::string parts;
     for (const auto& s : r.ideal_run->sectors)
       parts += (parts.empty() ? "" : ", ") + std::to_string(s.sector) + ": " + s.run;
-    d.set("ideal", num(r.ideal_run->time_s, 2) + " s (best sector of each: " + parts + ")");
+    d.set("ideal",
+          format_fixed(r.ideal_run->time_s, 2) + " s (best sector of each: " + parts + ")");
     d.set("has_ideal", Data(Data::type::bool_true));
   } else {
     d.set("has_ideal", Data(Data::type::bool_false));

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "ski/course_geo.hpp"
 #include "ski/run_analysis.hpp"
 
@@ -37,19 +38,15 @@ class Normal {
   std::mt19937 rng_;
 };
 
-std::string fmt(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 std::string describe(const RunSimConfig& c) {
   std::string s = "Simulated run by optiline simulate-run (seed " + std::to_string(c.seed) +
-                  ", line error " + fmt(c.line_error_m, 2) + " m, execution +" +
-                  fmt(100 * c.execution, 1) + "%, GNSS noise " + fmt(c.noise_m, 2) + " m, " +
-                  fmt(c.rate_hz, 0) + " Hz";
+                  ", line error " + core::format_fixed(c.line_error_m, 2) + " m, execution +" +
+                  core::format_fixed(100 * c.execution, 1) + "%, GNSS noise " +
+                  core::format_fixed(c.noise_m, 2) + " m, " + core::format_fixed(c.rate_hz, 0) +
+                  " Hz";
   if (c.slow_sector > 0)
-    s += ", " + fmt(c.slow_s, 2) + " s lost in sector " + std::to_string(c.slow_sector);
+    s += ", " + core::format_fixed(c.slow_s, 2) + " s lost in sector " +
+         std::to_string(c.slow_sector);
   if (c.miss_gate > 0) s += ", gate " + std::to_string(c.miss_gate) + " on the wrong side";
   return s + "): not a real athlete's recording";
 }
@@ -59,13 +56,17 @@ std::string describe(const RunSimConfig& c) {
 ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& opt,
                            const RunSimConfig& cfg) {
   if (!(cfg.rate_hz >= 1 && cfg.rate_hz <= 20))
-    throw core::InputError("rate", "must be in [1, 20] Hz, got " + fmt(cfg.rate_hz, 3));
+    throw core::InputError("rate",
+                           "must be in [1, 20] Hz, got " + core::format_fixed(cfg.rate_hz, 3));
   if (!(cfg.noise_m >= 0 && cfg.noise_m <= 20))
-    throw core::InputError("noise", "must be in [0, 20] m, got " + fmt(cfg.noise_m, 3));
+    throw core::InputError("noise",
+                           "must be in [0, 20] m, got " + core::format_fixed(cfg.noise_m, 3));
   if (!(cfg.line_error_m >= 0 && cfg.line_error_m <= 10))
-    throw core::InputError("line error", "must be in [0, 10] m, got " + fmt(cfg.line_error_m, 3));
+    throw core::InputError("line error",
+                           "must be in [0, 10] m, got " + core::format_fixed(cfg.line_error_m, 3));
   if (!(cfg.execution >= 0 && cfg.execution <= 1))
-    throw core::InputError("execution", "must be in [0, 1], got " + fmt(cfg.execution, 3));
+    throw core::InputError("execution",
+                           "must be in [0, 1], got " + core::format_fixed(cfg.execution, 3));
   const int gates = static_cast<int>(course.gates.size());
   if (cfg.slow_sector < 0 || cfg.slow_sector > gates + 1)
     throw core::InputError("slow sector", "must be in [0, " + std::to_string(gates + 1) + "]");
@@ -216,9 +217,9 @@ std::string run_gpx(const ski::Course& course, const ski::RunTrack& run,
     double lat, lon, alt;
     proj.to_geo(f.x_m, f.y_m, lat, lon, alt);
     auto pt = seg.append_child("trkpt");
-    pt.append_attribute("lat") = fmt(lat, 8).c_str();
-    pt.append_attribute("lon") = fmt(lon, 8).c_str();
-    pt.append_child("ele").text() = fmt(alt, 2).c_str();
+    pt.append_attribute("lat") = core::format_fixed(lat, 8).c_str();
+    pt.append_attribute("lon") = core::format_fixed(lon, 8).c_str();
+    pt.append_child("ele").text() = core::format_fixed(alt, 2).c_str();
     const long long ms = std::llround(f.t_s * 1000) + 36000LL * 1000;  // from 10:00:00
     char ts[40];
     std::snprintf(ts, sizeof ts, "2026-01-31T%02lld:%02lld:%02lld.%03lldZ", ms / 3600000,
@@ -234,7 +235,8 @@ std::string run_csv(const ski::RunTrack& run, const RunSimConfig& config) {
   std::string out = "# " + describe(config) + "\n# athlete: " + run.athlete +
                     "\n# name: " + run.name + "\nt_s,x_m,y_m\n";
   for (const auto& f : run.fixes)
-    out += fmt(f.t_s, 3) + "," + fmt(f.x_m, 3) + "," + fmt(f.y_m, 3) + "\n";
+    out += core::format_fixed(f.t_s, 3) + "," + core::format_fixed(f.x_m, 3) + "," +
+           core::format_fixed(f.y_m, 3) + "\n";
   return out;
 }
 

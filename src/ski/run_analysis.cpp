@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
 #include "ski/skier_fit.hpp"
@@ -226,12 +227,6 @@ bool passes(const model::SkiGate& g, double x) {
   return true;
 }
 
-std::string fmt1(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
-
 double median_rate(const RunTrack& run) {
   std::vector<double> dt;
   for (std::size_t i = 1; i < run.fixes.size(); ++i)
@@ -344,11 +339,12 @@ model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, con
       throw core::InputError(run.source,
                              "the track never reaches the course: all of it lies above the start "
                              "line (lowest point y = " +
-                                 fmt1(y_max) +
+                                 core::format_fixed(y_max, 1) +
                                  " m on the course axis); check the course's geo frame");
     }
     throw core::InputError(run.source, "the track never crosses the finish line (y = " +
-                                           fmt1(c.finish_y) + " m; it gets to y = " + fmt1(y_max) +
+                                           core::format_fixed(c.finish_y, 1) +
+                                           " m; it gets to y = " + core::format_fixed(y_max, 1) +
                                            " m): a run must go from the start to the finish");
   }
   double t_start = NAN;
@@ -358,7 +354,8 @@ model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, con
   }
   if (std::isnan(t_start)) {
     throw core::InputError(run.source, "the track never crosses the start line (y = " +
-                                           fmt1(c.start_y) + " m) before the finish");
+                                           core::format_fixed(c.start_y, 1) +
+                                           " m) before the finish");
   }
   // A standing start (the model's): near rest, GNSS noise makes the crossing itself uncertain
   // by tenths of a second, so the start is put where uniform acceleration from rest reaches

@@ -99,8 +99,6 @@ std::vector<ClaimPoint> points(const json& j, const char* key, const std::string
   return out;
 }
 
-std::string fixed(double v, int d) { return format_fixed(v, d); }
-
 /** The claim's points in flight order, with their roles. */
 struct Sequence {
   std::vector<const ClaimPoint*> pts;
@@ -334,8 +332,8 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
     matched[k] = at;
     if (offset_m(c, at) > claim.tolerance_m) {
       problems[k] = "the fix at " + c.time_utc + " (IGC line " +
-                    std::to_string(model_point(at).igc_line) + ") is " + fixed(offset_m(c, at), 0) +
-                    " m from the claimed position";
+                    std::to_string(model_point(at).igc_line) + ") is " +
+                    format_fixed(offset_m(c, at), 0) + " m from the claimed position";
     } else {
       near[k] = {{at, offset_m(c, at)}};
     }
@@ -372,7 +370,7 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
       cp.offset_m = offset_m(c, nearest);
       cp.fix = model_point(nearest);
       problems[k] = "the nearest fix (IGC line " + std::to_string(cp.fix.igc_line) + ", " +
-                    cp.fix.time_utc + ") is " + fixed(cp.offset_m, 0) + " m away";
+                    cp.fix.time_utc + ") is " + format_fixed(cp.offset_m, 0) + " m away";
     }
     cp.offset_m = std::round(cp.offset_m * 10) / 10;
     if (matched[k] >= 0) {
@@ -385,8 +383,8 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
   }
   if (on_track) {
     track_detail = std::to_string(seq.pts.size()) + " points on the track, each within " +
-                   fixed(claim.tolerance_m, 0) + " m of its fix (largest offset " +
-                   fixed(worst, 1) + " m)";
+                   format_fixed(claim.tolerance_m, 0) + " m of its fix (largest offset " +
+                   format_fixed(worst, 1) + " m)";
   }
   out.checks.push_back({"on_track", on_track, track_detail});
 
@@ -468,36 +466,38 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
 
   // 4. Leg and distance rules.
   if (ty->min_leg_fraction > 0 || ty->max_leg_fraction > 0) {
-    std::string d = "shares of " + fixed(c.distance_km, 2) + " km:";
+    std::string d = "shares of " + format_fixed(c.distance_km, 2) + " km:";
     bool ok = c.distance_km > 0;
     for (std::size_t i = 0; i < c.legs_km.size(); ++i) {
-      d += (i ? ", " : " ") + fixed(c.distance_km > 0 ? 100 * c.legs_km[i] / c.distance_km : 0, 3) +
-           "%";
+      d += (i ? ", " : " ") +
+           format_fixed(c.distance_km > 0 ? 100 * c.legs_km[i] / c.distance_km : 0, 3) + "%";
       ok = ok && legs_within_fractions(*ty, {c.legs_km[i]}, c.distance_km);
     }
     d += " (each";
-    if (ty->min_leg_fraction > 0) d += " at least " + fixed(100 * ty->min_leg_fraction, 3) + "%";
-    if (ty->max_leg_fraction > 0) d += " at most " + fixed(100 * ty->max_leg_fraction, 3) + "%";
+    if (ty->min_leg_fraction > 0)
+      d += " at least " + format_fixed(100 * ty->min_leg_fraction, 3) + "%";
+    if (ty->max_leg_fraction > 0)
+      d += " at most " + format_fixed(100 * ty->max_leg_fraction, 3) + "%";
     out.checks.push_back({"legs", ok, d + ")"});
   }
   if (ty->min_distance_km > 0) {
     const bool ok = c.distance_km >= ty->min_distance_km;
     out.checks.push_back({"min_distance", ok,
-                          fixed(c.distance_km, 2) + " km" + (ok ? " >= " : " < ") +
-                              fixed(ty->min_distance_km, 2) + " km"});
+                          format_fixed(c.distance_km, 2) + " km" + (ok ? " >= " : " < ") +
+                              format_fixed(ty->min_distance_km, 2) + " km"});
   }
   if (closed) {
     const bool ok = c.closing_km <= c.closing_limit_km;
     out.checks.push_back({"closing", ok,
-                          "gap " + fixed(c.closing_km, 3) + " km" + (ok ? " <= " : " > ") +
-                              "limit " + fixed(c.closing_limit_km, 2) + " km"});
+                          "gap " + format_fixed(c.closing_km, 3) + " km" + (ok ? " <= " : " > ") +
+                              "limit " + format_fixed(c.closing_limit_km, 2) + " km"});
   }
   // 5. The claimed score.
   const bool rules_hold = c.valid;
   const bool score_ok = rules_hold && std::abs(claim.score - c.score) <= kScoreTolerance;
   out.checks.push_back(
       {"score", score_ok,
-       "claimed " + fixed(claim.score, 2) + ", computed " +
+       "claimed " + format_fixed(claim.score, 2) + ", computed " +
            (rules_hold ? model::score_formula(sol) : std::string("0 (the type's rules fail)"))});
   sol.score = out.computed_score;
   out.solution = sol;
@@ -515,7 +515,7 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
   }
   if (out.better_by <= kScoreTolerance) {
     out.optimum_detail = "no better solution: the claim equals the optimum (" +
-                         fixed(out.optimum_score, 2) + " points, " +
+                         format_fixed(out.optimum_score, 2) + " points, " +
                          model::json_name(score.status) + ")";
   } else {
     std::string where;
@@ -523,14 +523,14 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
       const auto& p = score.best.turnpoints[i];
       where += (i ? ", " : "") + std::string("TP") + std::to_string(i + 1) + " " +
                p.time_utc.substr(std::min<std::size_t>(11, p.time_utc.size()), 8) + " (" +
-               fixed(p.lat, 5) + ", " + fixed(p.lon, 5) + ")";
+               format_fixed(p.lat, 5) + ", " + format_fixed(p.lon, 5) + ")";
     }
     out.optimum_detail = "a better solution exists: " + score.best.name + " " +
-                         model::score_formula(score.best) + " points, " + fixed(out.better_by, 2) +
-                         " more than the claim; " + where;
+                         model::score_formula(score.best) + " points, " +
+                         format_fixed(out.better_by, 2) + " more than the claim; " + where;
     if (out.same_type_score > out.computed_score + kScoreTolerance) {
-      out.optimum_detail += "; best " + ty->name + ": " + fixed(out.same_type_score, 2) + " (" +
-                            model::json_name(out.same_type_status) + ")";
+      out.optimum_detail += "; best " + ty->name + ": " + format_fixed(out.same_type_score, 2) +
+                            " (" + model::json_name(out.same_type_status) + ")";
     }
   }
   out.valid = std::all_of(out.checks.begin(), out.checks.end(),

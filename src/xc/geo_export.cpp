@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/text.hpp"
 #include "model/json.hpp"
 #include "model/xc_arithmetic.hpp"
 #include "xc/igc_parser.hpp"
@@ -22,15 +23,11 @@ double round_to(double v, double scale) { return std::round(v * scale) / scale; 
 double deg(double v) { return round_to(v, 1e7); }
 double alt(double v) { return round_to(v, 10); }
 
-/** Fixed-point text of v with `decimals` digits (C locale: snprintf is not localised here). */
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-std::string fdeg(double v) { return fixed(deg(v), 7); }
-std::string falt(double v) { return fixed(alt(v), 1); }
-std::string fkm(double v) { return fixed(v, 2); }
+using core::format_fixed;
+
+std::string fdeg(double v) { return format_fixed(deg(v), 7); }
+std::string falt(double v) { return format_fixed(alt(v), 1); }
+std::string fkm(double v) { return format_fixed(v, 2); }
 
 /** One segment of a solution's drawing, with the index of its leg in solution.legs (-1: none). */
 struct Segment {
@@ -322,7 +319,7 @@ std::string to_kml(const XcScore& score) {
       if (seg.leg >= 0) {
         const auto& leg = s.legs[static_cast<std::size_t>(seg.leg)];
         name = "Leg " + std::to_string(seg.leg + 1) + ": " + fkm(leg.km) + " km (" +
-               fixed(leg.percent, 1) + "%)";
+               format_fixed(leg.percent, 1) + "%)";
       }
       placemark_line(name, "leg", seg.a, seg.b);
     }

@@ -781,10 +781,4 @@ std::string hms(std::int64_t t_s) {
   return buf;
 }
 
-std::string format_fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 }  // namespace optiline::xc

@@ -39,6 +39,7 @@ inline constexpr double kAltitudeOutlierSlackM = 100.0;
 /** Diagnostics listed per kind before the rest are summarised in one line. */
 inline constexpr std::size_t kMaxDiagnosticsPerKind = 20;
 
+using core::format_fixed;   // core/text.hpp
 using core::is_valid_utf8;  // core/text.hpp
 
 /** Decodes Windows-1252 bytes to UTF-8 (the five undefined bytes become U+FFFD). */
@@ -51,9 +52,6 @@ void merge_in_line_order(std::vector<model::XcDiagnostic>& into,
 
 /** "hh:mm:ss" of a time in seconds since 00:00 UTC (days wrap), for diagnostics. */
 std::string hms(std::int64_t t_s);
-
-/** `v` with `decimals` decimals ("%.*f"), for diagnostics. */
-std::string format_fixed(double v, int decimals);
 
 /** ISO 8601 UTC time of a fix, e.g. "2022-07-16T12:34:56Z"; `date` is the file's yyyy-mm-dd (the
  *  day advances past 86400 s); without a date only the time is given, e.g. "12:34:56Z". */

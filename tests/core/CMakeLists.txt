@@ -1,2 +1,2 @@
 optiline_test(core_test LABELS unit SOURCES atomic_file_test.cpp embedded_test.cpp
-              json_reader_test.cpp local_projection_test.cpp DEPS optiline_core)
+              json_reader_test.cpp local_projection_test.cpp text_test.cpp DEPS optiline_core)

@@ -92,8 +92,6 @@ TEST(Ticks, NiceStepsCoverTheRange) {
   EXPECT_DOUBLE_EQ(lo, 12);
   EXPECT_DOUBLE_EQ(hi, 17);
   EXPECT_TRUE(render::nice_ticks(1, 1, 5).empty());
-  EXPECT_EQ(render::fmt(-0.0001, 2), "0.00");
-  EXPECT_EQ(render::fmt(2.345, 1), "2.3");
 }
 
 TEST(Font, BundledFaceLoadsAndMeasuresText) {
