@@ -19,6 +19,7 @@
 #include "batch/summary.hpp"
 #include "batch/worker_pool.hpp"
 #include "cli/command.hpp"
+#include "cli/option_flags.hpp"
 #include "cli/ski_solve.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
@@ -354,7 +355,9 @@ CommandRun configure_xc(CLI::App& app) {
       for (const std::string& name : names) {
         LoadedRules lr;
         try {
-          lr.rules = xc::load_rules(name);
+          // --rules is a flag; a manifest row's rules field is not.
+          lr.rules = name == a->rules ? at_flags([&] { return xc::load_rules(name); })
+                                      : xc::load_rules(name);
           lr.key = lr.rules.origin + "|" + lr.rules.version;
           if (lr.rules.origin.rfind("builtin:", 0) != 0) {
             lr.key += "|" + batch::sha256_hex(core::read_file(name, kMaxRulesBytes));

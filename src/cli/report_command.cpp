@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/option_flags.hpp"
 #include "core/atomic_file.hpp"
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
@@ -54,8 +55,8 @@ report::ReportEntry load_report_input(const std::string& input, const std::strin
       xc::ScoreOptions o;
       o.trace_search = true;     // the report's tree plate needs it
       o.prove_all_types = true;  // the report lists every type: prove each one
-      return {input, xc::score_flight(igc, xc::load_rules(rules), o),
-              report::EntryOrigin::kScoredIgc};
+      const xc::RuleSet rs = at_flags([&] { return xc::load_rules(rules); });
+      return {input, xc::score_flight(igc, rs, o), report::EntryOrigin::kScoredIgc};
     }
   }
   throw core::InputError(input, "unrecognised input");

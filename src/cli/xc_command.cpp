@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/option_flags.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
 #include "model/xc_arithmetic.hpp"
@@ -179,7 +180,7 @@ CommandRun configure(CLI::App& app) {
     }
     if (a->flight_file.empty()) throw core::InputError("FLIGHT", "an IGC file is required");
     const auto t0 = std::chrono::steady_clock::now();
-    const xc::RuleSet rules = xc::load_rules(a->rules);
+    const xc::RuleSet rules = at_flags([&] { return xc::load_rules(a->rules); });
     const xc::IgcFile igc = xc::read_igc(a->flight_file);
     std::optional<xc::Claim> claim;
     if (!a->claim.empty()) claim = xc::read_claim(a->claim);
@@ -192,7 +193,7 @@ CommandRun configure(CLI::App& app) {
     // The saved JSON proves what it shows (a report from it equals one from the IGC); the peer
     // harness line reports only the best, so it proves only the best.
     o.prove_all_types = !a->best_only && !a->compact;
-    model::XcScore score = xc::score_flight(igc, rules, o);
+    model::XcScore score = at_flags([&] { return xc::score_flight(igc, rules, o); });
     if (claim) score.claim = xc::check_claim(igc, rules, *claim, score);
     const int verdict = score.claim && !score.claim->valid ? 1 : 0;
     const double total_ms =

@@ -30,6 +30,27 @@ class InputError : public std::runtime_error {
   std::string where_;
 };
 
+/** A bad engine option: an InputError located at what the option means ("flight number",
+ *  "mesh columns"), since an engine does not know the command line; src/cli maps option() to
+ *  its flag. `Option` is the engine's enum of options; option_meaning(Option), found by
+ *  argument-dependent lookup in the engine's namespace, says what each one means. */
+template <typename Option>
+class OptionError : public InputError {
+ public:
+  OptionError(Option option, const std::string& message)
+      : InputError(std::string(option_meaning(option)), message),
+        option_(option),
+        message_(message) {}
+  /** Which option. */
+  Option option() const noexcept { return option_; }
+  /** The reason, without the location. */
+  const std::string& message() const noexcept { return message_; }
+
+ private:
+  Option option_;
+  std::string message_;
+};
+
 /** An accelerator or GL failure: the message holds the API call text and status. */
 class DeviceError : public std::runtime_error {
  public:

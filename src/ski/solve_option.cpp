@@ -3,7 +3,7 @@
 
 namespace optiline::ski {
 
-std::string_view solve_option_meaning(SolveOption option) {
+std::string_view option_meaning(SolveOption option) {
   switch (option) {
     case SolveOption::kBackend:
       return "backend";

@@ -26,23 +26,9 @@ enum class SolveOption {
 };
 
 /** What the option means, in words ("mesh columns (nodes per row)"). */
-std::string_view solve_option_meaning(SolveOption option);
+std::string_view option_meaning(SolveOption option);
 
 /** A bad solve option: an InputError located at the option's meaning. */
-class OptionError : public core::InputError {
- public:
-  OptionError(SolveOption option, const std::string& message)
-      : core::InputError(std::string(solve_option_meaning(option)), message),
-        option_(option),
-        message_(message) {}
-  /** Which option. */
-  SolveOption option() const noexcept { return option_; }
-  /** The reason, without the location. */
-  const std::string& message() const noexcept { return message_; }
-
- private:
-  SolveOption option_;
-  std::string message_;
-};
+using OptionError = core::OptionError<SolveOption>;
 
 }  // namespace optiline::ski

@@ -12,6 +12,7 @@
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
 #include "core/json_reader.hpp"
+#include "xc/score_option.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(rules)
 
@@ -183,8 +184,8 @@ RuleSet load_rules(const std::string& name_or_path) {
   if (!file) {
     std::string known;
     for (const char* n : kBuiltinNames) known += std::string(known.empty() ? "" : ", ") + n;
-    throw core::InputError("--rules", "unknown rule set \"" + name_or_path + "\" (built in: " +
-                                          known + "; or give a .json rule file)");
+    throw OptionError(ScoreOption::kRules, "unknown rule set \"" + name_or_path + "\" (built in: " +
+                                               known + "; or give a .json rule file)");
   }
   RuleSet rs = parse_rules(file->data, "builtin:" + name);
   rs.origin = "builtin:" + name;

@@ -60,7 +60,7 @@ RuleSet parse_rules(std::string_view json_text, const std::string& path);
 
 /** Loads a built-in rule set by name (case-insensitive: xcontest, ffvl, fai, fai-cylinders,
  *  fai-oar, fai-oar2, xcleague) or a rule file by path (anything ending in .json or holding a
- *  '/'). Throws core::InputError. */
+ *  '/'). Throws OptionError(kRules) for an unknown name, core::InputError for a bad file. */
 RuleSet load_rules(const std::string& name_or_path);
 
 /** Names of the built-in rule sets, in a fixed order. */

@@ -10,6 +10,7 @@
 #include "model/xc_traits.hpp"
 #include "xc/flight_detect.hpp"
 #include "xc/igc_parser.hpp"
+#include "xc/score_option.hpp"
 #include "xc/solver.hpp"
 
 namespace optiline::xc {
@@ -170,9 +171,9 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   const std::vector<FlightSegment>& flights = detected.flights;
   const std::size_t fi = options.flight.value_or(detected.default_flight);
   if (fi >= flights.size()) {
-    throw core::InputError("--flight", "flight " + std::to_string(fi + 1) + " does not exist (" +
-                                           igc.path + " has " + std::to_string(flights.size()) +
-                                           " flights)");
+    throw OptionError(ScoreOption::kFlight, "flight " + std::to_string(fi + 1) +
+                                                " does not exist (" + igc.path + " has " +
+                                                std::to_string(flights.size()) + " flights)");
   }
   const FlightSegment seg = flights[fi];
   const std::vector<geo::LatLon> track = scored_track(igc, seg, rules);

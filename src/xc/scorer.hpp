@@ -56,7 +56,7 @@ model::XcSolution make_solution(const RuleSet& rules, const FlightType& ty, cons
 /** What the score JSON records of a rule set: names, rounding and every type's rule. */
 model::XcRulesInfo rules_info(const RuleSet& rules);
 
-/** Scores the chosen flight of `igc` under `rules`. Throws core::InputError when the flight
+/** Scores the chosen flight of `igc` under `rules`. Throws OptionError(kFlight) when the flight
  *  index is out of range; a search that hits a limit is not an error (status "limit"). */
 model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules,
                             const ScoreOptions& options = {});

@@ -7,6 +7,7 @@ target_link_libraries(xc_indep PRIVATE optiline_warnings PUBLIC optiline_model G
 target_include_directories(xc_indep PUBLIC "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}/tests")
 target_compile_definitions(xc_indep PRIVATE OPTILINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 optiline_test(xc_rules_test LABELS unit SOURCES rules_test.cpp DEPS optiline_xc)
+optiline_test(xc_score_option_test LABELS unit SOURCES score_option_test.cpp DEPS optiline_xc)
 optiline_test(xc_solver_test LABELS unit SOURCES solver_test.cpp oracle.cpp
               DEPS optiline_xc xc_indep)
 optiline_test(xc_solver_slow_test LABELS slow SOURCES solver_test.cpp oracle.cpp

@@ -202,6 +202,24 @@ TEST_F(XcCli, BadInputIsExitCode2) {
   EXPECT_EQ(run(igc_ + " --flight 7").rc, 2);
 }
 
+// The engine names what an option means; the command line names the flag that set it.
+TEST_F(XcCli, OptionErrorsNameTheFlag) {
+  const auto stderr_text = [&] {
+    std::ifstream err(dir_ / "stderr.txt");
+    std::stringstream ss;
+    ss << err.rdbuf();
+    return ss.str();
+  };
+  EXPECT_EQ(run(igc_ + " --flight 7").rc, 2);
+  EXPECT_NE(stderr_text().find("--flight: flight 7 does not exist (" + igc_ + " has 1 flights)"),
+            std::string::npos)
+      << stderr_text();
+  EXPECT_EQ(stderr_text().find("flight number"), std::string::npos) << stderr_text();
+  EXPECT_EQ(run(igc_ + " --rules nosuch").rc, 2);
+  EXPECT_NE(stderr_text().find("--rules: unknown rule set \"nosuch\""), std::string::npos)
+      << stderr_text();
+}
+
 TEST_F(XcCli, ClaimExitCodesAndSection) {
   const std::string out = (dir_ / "score.json").string();
   ASSERT_EQ(run(igc_ + " -o " + out).rc, 0);

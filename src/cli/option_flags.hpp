@@ -1,0 +1,30 @@
+#pragma once
+/** The command-line flag of each engine option, and the one mapping of engine option errors
+ *  (which name what an option means: "flight number", "mesh columns") to the flags that set
+ *  them ("--flight", "--columns"). */
+#include "core/errors.hpp"
+#include "ski/solve_option.hpp"
+#include "xc/score_option.hpp"
+
+namespace optiline::cli {
+
+/** The flag that sets a ski solve option. */
+const char* flag(ski::SolveOption option);
+
+/** The flag that sets an XC scoring option. */
+const char* flag(xc::ScoreOption option);
+
+/** Runs `f` (a call into an engine), rethrowing an engine OptionError as a core::InputError at
+ *  the option's flag; every other error passes through. */
+template <typename F>
+auto at_flags(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const ski::OptionError& e) {
+    throw core::InputError(flag(e.option()), e.message());
+  } catch (const xc::OptionError& e) {
+    throw core::InputError(flag(e.option()), e.message());
+  }
+}
+
+}  // namespace optiline::cli
