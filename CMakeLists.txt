@@ -54,7 +54,7 @@ add_library(kainjow::mustache INTERFACE IMPORTED)
 set_target_properties(kainjow::mustache PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${MUSTACHE_INCLUDE_DIR}")
 find_package(GTest)
 
-include(kernels/embed.cmake)
+include(cmake/embed.cmake)
 
 add_subdirectory(src)
 add_subdirectory(kernels)

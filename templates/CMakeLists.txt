@@ -1,4 +1,4 @@
-# Report templates, embedded into the executable (see kernels/embed.cmake).
+# Report templates, embedded into the executable (see cmake/embed.cmake).
 file(GLOB template_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.mustache"
      "${CMAKE_CURRENT_SOURCE_DIR}/*.css")
 if(template_files)

@@ -1,5 +1,5 @@
 #pragma once
-/** OpenCL C sources: the .cl files of kernels/ embedded at build time (kernels/embed.cmake), or
+/** OpenCL C sources: the .cl files of kernels/ embedded at build time (cmake/embed.cmake), or
  *  read from $OPTILINE_KERNEL_DIR when a developer sets it, and the CLBlast-style assembly that
  *  prepends device #defines to kernels carrying #ifndef defaults. */
 #include <span>

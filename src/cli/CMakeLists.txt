@@ -4,10 +4,4 @@ add_executable(optiline ${cli_srcs})
 set_target_properties(optiline PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
 target_link_libraries(optiline PRIVATE optiline_warnings CLI11::CLI11
   optiline_core optiline_model optiline_geo optiline_cl optiline_ski optiline_sim optiline_xc optiline_report optiline_batch
-  ${OPTILINE_CLI_EXTRA_LIBS})
-# Renderer libraries register themselves here when they exist (render/CMakeLists.txt).
-foreach(lib optiline_render optiline_templates optiline_kernels optiline_rules optiline_examples)
-  if(TARGET ${lib})
-    target_link_libraries(optiline PRIVATE ${lib})
-  endif()
-endforeach()
+  optiline_render optiline_templates optiline_kernels optiline_rules optiline_examples)

@@ -15,12 +15,9 @@
 #include "model/xc_local_time.hpp"
 #include "xc/claim.hpp"
 #include "xc/flight.hpp"
+#include "xc/geo_export.hpp"
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
-#if __has_include("xc/geo_export.hpp")
-#include "xc/geo_export.hpp"
-#define OPTILINE_XC_GEO_EXPORT 1
-#endif
 
 namespace optiline::cli {
 namespace {
@@ -201,15 +198,9 @@ CommandRun configure(CLI::App& app) {
     if (!a->trace_search.empty()) {
       write_output(a->trace_search, nlohmann::json(*score.search).dump() + "\n");
     }
-#ifdef OPTILINE_XC_GEO_EXPORT
     if (!a->geojson.empty()) write_output(a->geojson, xc::to_geojson(score));
     if (!a->kml.empty()) write_output(a->kml, xc::to_kml(score));
     if (!a->gpx.empty()) write_output(a->gpx, xc::to_gpx(score));
-#else
-    if (!a->geojson.empty() || !a->kml.empty() || !a->gpx.empty()) {
-      throw core::InputError("--geojson/--kml/--gpx", "this build has no geographic export");
-    }
-#endif
     if (a->compact) {
       write_output(a->output, compact_line(score, total_ms));
       return verdict;

@@ -1,5 +1,5 @@
 #pragma once
-/** Files embedded into the executable at build time (kernels/embed.cmake). */
+/** Files embedded into the executable at build time (cmake/embed.cmake). */
 #include <optional>
 #include <span>
 #include <string_view>

@@ -1,7 +1,7 @@
 // OpenCL DP parity with the serial DP (dp.hpp): the same line (same nodes), the same number of
 // simulations and time_s within 1e-9 relative, on the embedded examples and on seeded random
 // courses; plus the staged back-pointer path, the too-big refusal and what BackendInfo records.
-// Seed: OPTILINE_TEST_SEED overrides the fixed default.
+// Seed: OPTILINE_SEED overrides the fixed default (tests/test_seed.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,14 +19,10 @@
 #include "ski/dp_opencl.hpp"
 #include "ski/mesh.hpp"
 #include "ski/optimizer.hpp"
+#include "test_seed.hpp"
 
 namespace optiline::ski {
 namespace {
-
-std::uint64_t test_seed() {
-  const char* s = std::getenv("OPTILINE_TEST_SEED");
-  return s != nullptr && *s != '\0' ? std::strtoull(s, nullptr, 10) : 20140901ULL;
-}
 
 DpOptions options_for(const Course& c, bool no_elimination) {
   DpOptions o;
@@ -101,7 +97,7 @@ nlohmann::json random_course(std::mt19937_64& rng) {
 
 TEST(DpParity, SeededRandomCourses) {
   OPTILINE_REQUIRE_OPENCL(rt);
-  std::mt19937_64 rng(test_seed());
+  std::mt19937_64 rng(optiline::test::test_seed());
   for (int n = 0; n < 60; ++n) {
     const auto json = random_course(rng);
     const Course c = parse_course(json.dump(), "random-" + std::to_string(n));
@@ -133,7 +129,7 @@ TEST(DpParity, EmbeddedExamples) {
 
 TEST(DpParity, RadiusTurnModelOnSeededRandomCourses) {
   OPTILINE_REQUIRE_OPENCL(rt);
-  std::mt19937_64 rng(test_seed() + 1);
+  std::mt19937_64 rng(optiline::test::test_seed() + 1);
   std::uniform_real_distribution<double> u(0, 1);
   for (int n = 0; n < 40; ++n) {
     auto json = random_course(rng);

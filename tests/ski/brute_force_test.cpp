@@ -10,6 +10,7 @@
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
 #include "ski_test_support.hpp"
+#include "test_seed.hpp"
 
 namespace optiline::ski {
 namespace {
@@ -17,11 +18,8 @@ namespace {
 using test::brute_force;
 using test::options_for;
 
-/** Fixed seed, overridable with OPTILINE_SEED (STYLE.md). */
-unsigned seed() {
-  const char* s = std::getenv("OPTILINE_SEED");
-  return s ? static_cast<unsigned>(std::strtoul(s, nullptr, 10)) : 20140901u;
-}
+/** Fixed seed, overridable with OPTILINE_SEED (tests/test_seed.hpp). */
+unsigned seed() { return static_cast<unsigned>(optiline::test::test_seed()); }
 
 /** A random tiny course: 1-2 gates (left, right or through), C <= 4, R <= 7. */
 struct Tiny {
