@@ -272,7 +272,7 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
     nlopt_add_inequality_mconstraint(opt.get(), static_cast<unsigned>(p.constraints.size()),
                                      constraints, &p, tol.data());
   }
-  nlopt_set_ftol_rel(opt.get(), 1e-13);
+  nlopt_set_ftol_rel(opt.get(), 1e-10);
   nlopt_set_xtol_abs1(opt.get(), 1e-9);
   nlopt_set_maxeval(opt.get(), p.radius ? 3000 : 300);
   double f = 0;
