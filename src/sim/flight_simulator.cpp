@@ -14,6 +14,7 @@
 
 #include "core/errors.hpp"
 #include "core/local_projection.hpp"
+#include "core/text.hpp"
 
 namespace optiline::sim {
 namespace {
@@ -269,12 +270,6 @@ std::string header_text(const std::string& s) {
   return out;
 }
 
-std::string fixed(double v, int decimals) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 }  // namespace
 
 CourseKind parse_course_kind(std::string_view name) {
@@ -308,13 +303,13 @@ SimFlight simulate_flight(const SimConfig& c) {
                                                       : 40;
   }
   if (!(size_km >= 1 && size_km <= 300)) {
-    throw core::InputError("--size-km",
-                           "course size " + fixed(size_km, 1) + " km is outside 1-300 km");
+    throw core::InputError(
+        "--size-km", "course size " + core::format_fixed(size_km, 1) + " km is outside 1-300 km");
   }
   if (!(c.wind_mps >= 0 && c.wind_mps <= 7)) {
-    throw core::InputError(
-        "--wind-mps",
-        "wind " + fixed(c.wind_mps, 1) + " m/s is outside 0-7 m/s (the glider flies at 10 m/s)");
+    throw core::InputError("--wind-mps",
+                           "wind " + core::format_fixed(c.wind_mps, 1) +
+                               " m/s is outside 0-7 m/s (the glider flies at 10 m/s)");
   }
   if (!(std::abs(c.launch.lat_deg) <= 80 && std::abs(c.launch.lon_deg) <= 180)) {
     throw core::InputError("--start-lat/--start-lon",
@@ -377,11 +372,12 @@ SimFlight simulate_flight(const SimConfig& c) {
   line("HFCCLCOMPETITIONCLASS:Paraglider");
   line("I023638FXA3940SIU");
   line("LXOLSIM course=" + std::string(course_kind_name(c.course)) +
-       " seed=" + std::to_string(c.seed) + " size_km=" + fixed(size_km, 1) +
-       " wind=" + fixed(c.wind_mps, 1) + "m/s from " + fixed(wind_from, 0) + "deg");
+       " seed=" + std::to_string(c.seed) + " size_km=" + core::format_fixed(size_km, 1) + " wind=" +
+       core::format_fixed(c.wind_mps, 1) + "m/s from " + core::format_fixed(wind_from, 0) + "deg");
   for (std::size_t k = 0; k < out.turnpoints.size(); ++k) {
-    line("LXOLSIM planned TP" + std::to_string(k + 1) + " " + fixed(out.turnpoints[k].lat_deg, 5) +
-         " " + fixed(out.turnpoints[k].lon_deg, 5));
+    line("LXOLSIM planned TP" + std::to_string(k + 1) + " " +
+         core::format_fixed(out.turnpoints[k].lat_deg, 5) + " " +
+         core::format_fixed(out.turnpoints[k].lon_deg, 5));
   }
 
   ArNoise nx(2.5, 0.97), ny(2.5, 0.97), nz(4.0, 0.98), np(0.5, 0.95);
