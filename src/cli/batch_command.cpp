@@ -243,9 +243,7 @@ int run_batch(const BatchArgs& a, const BatchKind& kind) {
 struct XcBatchArgs {
   BatchArgs common;
   std::string rules = "xcontest";
-  double max_time_s = 0;
-  long long max_nodes = 0;
-  std::size_t max_memory_mb = 1024;
+  xc::ScoreOptions search;  // the search limits (add_search_limit_options)
   bool all_types = false;
 };
 
@@ -292,18 +290,15 @@ BatchKind xc_kind(const XcBatchArgs& a,
       }
     }
     return sha + "|" + lr.key + "|" + claim_sha + "|" OPTILINE_VERSION "|" +
-           std::to_string(a.max_time_s) + "|" + std::to_string(a.max_nodes) + "|" +
-           std::to_string(a.max_memory_mb) + "|" + (a.all_types ? "all" : "best") + "|" +
+           std::to_string(a.search.max_time_s) + "|" + std::to_string(a.search.max_nodes) + "|" +
+           std::to_string(a.search.max_memory_mb) + "|" + (a.all_types ? "all" : "best") + "|" +
            (a.common.reports ? "reports" : "") + "|" + item.pilot;
   };
   k.work = [a, loaded, rules_name](const BatchItem& item, const std::string& text) {
     const LoadedRules& lr = loaded->at(rules_name(item));
     if (!lr.error.empty()) throw core::InputError("", lr.error);
     const xc::IgcFile igc = xc::parse_igc(text, item.file);
-    xc::ScoreOptions o;
-    o.max_time_s = a.max_time_s;
-    o.max_nodes = a.max_nodes;
-    o.max_memory_mb = a.max_memory_mb;
+    xc::ScoreOptions o = a.search;
     o.prove_all_types = a.all_types || a.common.reports;
     o.trace_search = a.common.reports;  // the report's tree plate needs it
     std::optional<xc::Claim> claim;
@@ -334,13 +329,7 @@ CommandRun configure_xc(CLI::App& app) {
                      "(file,pilot,rules,claim)");
   app.add_option("--rules", a->rules, "rule set for inputs whose manifest row names none")
       ->default_str("xcontest");
-  app.add_option("--max-time", a->max_time_s, "stop each search after S seconds (status limit)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--max-memory", a->max_memory_mb,
-                 "stop a search when its queue would pass this many MiB (status limit; 0: none)")
-      ->default_str("1024");
-  app.add_option("--max-nodes", a->max_nodes, "stop each search after N expanded nodes")
-      ->check(CLI::NonNegativeNumber);
+  add_search_limit_options(app, a->search);
   app.add_flag("--all-types", a->all_types, "prove every flight type's optimum");
   return [a]() {
     // Each rule set is loaded once, here; the workers inherit it. A bad --rules is a bad

@@ -10,6 +10,7 @@
 #include "model/ski_result.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
+#include "xc/scorer.hpp"
 
 namespace optiline::cli {
 
@@ -45,6 +46,10 @@ struct RunArgs {
 /** Adds --run, --athlete and --fit-skier (athletes' runs against the optimal line) to `app`. */
 void add_run_options(CLI::App& app, std::vector<std::string>& runs,
                      std::vector<std::string>& athletes, bool& fit_skier);
+
+/** Adds --max-time, --max-memory and --max-nodes (the XC search limits) to `app`, bound to
+ *  `options`' fields of the same meaning. */
+void add_search_limit_options(CLI::App& app, xc::ScoreOptions& options);
 
 /** The turn-model flags (--turn-model, --min-radius, --max-lateral-g) as parsed. */
 struct TurnArgs {

@@ -27,9 +27,7 @@ struct XcArgs {
   std::string rules = "xcontest";
   int flight = 0;  // 1-based; 0: the default flight
   std::string output, geojson, kml, gpx, trace_search, claim;
-  double max_time_s = 0;
-  long long max_nodes = 0;
-  std::size_t max_memory_mb = 1024;
+  xc::ScoreOptions search;  // the search limits (add_search_limit_options)
   bool compact = false;
   bool list_rules = false;
   bool best_only = false;
@@ -138,13 +136,7 @@ CommandRun configure(CLI::App& app) {
   app.add_option("--geojson", a->geojson, "also write the track and solution as GeoJSON");
   app.add_option("--kml", a->kml, "also write KML");
   app.add_option("--gpx", a->gpx, "also write the track as GPX");
-  app.add_option("--max-time", a->max_time_s, "stop the search after S seconds (status limit)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--max-memory", a->max_memory_mb,
-                 "stop when the search queue would pass this many MiB (status limit; 0: none)")
-      ->default_str("1024");
-  app.add_option("--max-nodes", a->max_nodes, "stop after N expanded nodes (status limit)")
-      ->check(CLI::NonNegativeNumber);
+  add_search_limit_options(app, a->search);
   app.add_option("--trace-search", a->trace_search,
                  "write the search record (rectangle tree, sampled nodes, bound history) to FILE "
                  "and include it in the score's `search` field");
@@ -181,11 +173,8 @@ CommandRun configure(CLI::App& app) {
     const xc::IgcFile igc = xc::read_igc(a->flight_file);
     std::optional<xc::Claim> claim;
     if (!a->claim.empty()) claim = xc::read_claim(a->claim);
-    xc::ScoreOptions o;
+    xc::ScoreOptions o = a->search;
     if (a->flight > 0) o.flight = static_cast<std::size_t>(a->flight - 1);
-    o.max_time_s = a->max_time_s;
-    o.max_nodes = a->max_nodes;
-    o.max_memory_mb = a->max_memory_mb;
     o.trace_search = !a->trace_search.empty();
     // The saved JSON proves what it shows (a report from it equals one from the IGC); the peer
     // harness line reports only the best, so it proves only the best.
