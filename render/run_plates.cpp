@@ -94,6 +94,23 @@ double right_margin(cairo_t* cr, const std::vector<LegendItem>& legend) {
 double y_lo(const SkiResult& r) { return std::min(r.course.start_y, r.course.finish_y); }
 double y_hi(const SkiResult& r) { return std::max(r.course.start_y, r.course.finish_y); }
 
+/** Draws the axes of a chart against y down the fall line (start to finish), `right` px kept
+ *  right of the frame, values `lo`..`hi` on the vertical axis; returns them for plotting. */
+Axes fall_line_axes(cairo_t* cr, const SkiResult& r, int width_px, int height_px, double right,
+                    double lo, double hi, const std::string& y_label) {
+  Axes a;
+  a.frame = {90, 100, width_px - 90.0 - right, height_px - 100.0 - 70};
+  a.x_min = y_lo(r);
+  a.x_max = y_hi(r);
+  a.y_min = lo;
+  a.y_max = hi;
+  AxesStyle st;
+  st.x_label = "y: distance down the fall line (m)";
+  st.y_label = y_label;
+  draw_axes(cr, a, st);
+  return a;
+}
+
 }  // namespace
 
 Rgb run_color(std::size_t i) {
@@ -228,16 +245,8 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   }
   if (d_hi - d_lo < 0.2) d_hi = d_lo + 0.2;
   nice_range(d_lo, d_hi, 6);
-  Axes a;
-  a.frame = {90, 100, width_px - 90.0 - 330, height_px - 100.0 - 70};
-  a.x_min = y_lo(r);
-  a.x_max = y_hi(r);
-  a.y_min = d_lo;
-  a.y_max = d_hi;
-  AxesStyle st;
-  st.x_label = "y: distance down the fall line (m)";
-  st.y_label = "behind the optimal line (s)";
-  draw_axes(cr, a, st);
+  const Axes a =
+      fall_line_axes(cr, r, width_px, height_px, 330, d_lo, d_hi, "behind the optimal line (s)");
   LabelPlacer labels(cr, a.frame);
   {
     ClipTo clip(cr, a.frame);
@@ -302,16 +311,8 @@ void draw_runs_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   double v_lo = 0;
   nice_range(v_lo, v_hi, 6);
   const auto legend = run_legend(r, true);
-  Axes a;
-  a.frame = {90, 100, width_px - 90.0 - right_margin(cr, legend), height_px - 100.0 - 70};
-  a.x_min = y_lo(r);
-  a.x_max = y_hi(r);
-  a.y_min = v_lo;
-  a.y_max = v_hi;
-  AxesStyle st;
-  st.x_label = "y: distance down the fall line (m)";
-  st.y_label = "speed (km/h)";
-  draw_axes(cr, a, st);
+  const Axes a = fall_line_axes(cr, r, width_px, height_px, right_margin(cr, legend), v_lo, v_hi,
+                                "speed (km/h)");
   {
     ClipTo clip(cr, a.frame);
     gate_verticals(cr, a, r);
