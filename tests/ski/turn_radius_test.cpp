@@ -208,12 +208,7 @@ TEST(TurnRadius, ExactModeIsTheBruteForceOptimumOnTinyMeshes) {
 TEST(TurnRadius, PolishedAnswerRespectsTheRadiusAndReTimesIndependently) {
   Course c = load_course("embedded:gs-unsymmetric");
   c.turn.kind = TurnModelKind::kRadius;
-  SolveOptions o;
-  o.backend = "serial";
-  o.progress = false;
-  o.columns = 32;
-  o.rows_between = 5;
-  const model::SkiResult r = solve_course(c, o);
+  const model::SkiResult r = solve_course(c, test::serial_options(32, 5));
   ASSERT_TRUE(r.time_s);
   std::vector<double> x, y;
   for (const model::SkiNode& n : r.line) {

@@ -112,18 +112,25 @@ TEST(Decimation, OurFixturesKeepTheirFlights) {
   }
 }
 
-TEST(Decimation, ThinnedExampleKeepsItsScore) {
-  const std::string text =
-      read(fs::path(OPTILINE_SOURCE_DIR) / "examples/sim-fai-triangle-seed7.igc");
+/** `text` thinned to every 10th and 20th fix scores (XContest) a subset of the fixes: never
+ *  more than the whole track, and at least `min_share` of it (only the detail thinning removes);
+ *  with `same_type` the best type stays too. */
+void expect_thinned_scores(const std::string& text, double min_share, bool same_type) {
   const RuleSet rules = load_rules("xcontest");
   const model::XcScore full = score_flight(parse_igc(text, "full"), rules);
   for (int k : {10, 20}) {
     const model::XcScore thin = score_flight(parse_igc(decimate(text, k), "thin"), rules);
-    // A subset of the fixes: never more, and only the detail thinning removes (a few %) less.
     EXPECT_LE(thin.best.score, full.best.score + 1e-9) << k;
-    EXPECT_GE(thin.best.score, 0.95 * full.best.score) << k;
-    EXPECT_EQ(thin.best.type, full.best.type) << k;
+    EXPECT_GE(thin.best.score, min_share * full.best.score) << k;
+    if (same_type) {
+      EXPECT_EQ(thin.best.type, full.best.type) << k;
+    }
   }
+}
+
+TEST(Decimation, ThinnedExampleKeepsItsScore) {
+  expect_thinned_scores(read(fs::path(OPTILINE_SOURCE_DIR) / "examples/sim-fai-triangle-seed7.igc"),
+                        0.95, true);
 }
 
 // hiking-up.igc thinned keeps its score within what thinning removes (each turnpoint can move by
@@ -133,14 +140,7 @@ TEST(Decimation, ThinnedPeerFlightKeepsItsScore) {
   const fs::path file =
       fs::path(OPTILINE_SHARED_DIR) / "peers" / "igc-xc-score" / "flights" / "hiking-up.igc";
   if (!fs::exists(file)) GTEST_SKIP() << "peer flights absent: " << file;
-  const std::string text = read(file);
-  const RuleSet rules = load_rules("xcontest");
-  const model::XcScore full = score_flight(parse_igc(text, "full"), rules);
-  for (int k : {10, 20}) {
-    const model::XcScore thin = score_flight(parse_igc(decimate(text, k), "thin"), rules);
-    EXPECT_LE(thin.best.score, full.best.score + 1e-9) << k;
-    EXPECT_GE(thin.best.score, 0.97 * full.best.score) << k;
-  }
+  expect_thinned_scores(read(file), 0.97, false);
 }
 
 TEST(Decimation, PeerFlightsKeepTheirFlights) {
