@@ -7,18 +7,13 @@
 #include <cmath>
 
 #include "render/cairo/label_placer.hpp"
+#include "render/ski_plates.hpp"
 
 namespace optiline::render {
 namespace {
 
 using model::SkiResult;
 using model::SkiRun;
-
-Rgb pole_color(const std::string& pass) {
-  if (pass == "left") return palette::kLeftPole;
-  if (pass == "right") return palette::kRightPole;
-  return palette::kInk;
-}
 
 /** The optimal line on the coaching plates, and its legend entry. */
 constexpr MarkStyle kOptimalStyle{palette::kInk, LegendMark::kLine, 3.6};
@@ -196,7 +191,7 @@ void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_
     const auto& g = c.gates[gi];
     // "right" pass: the lines are at larger x, drawn lower on the canvas, so label above.
     labels.add("G" + std::to_string(gi + 1), {11.5, true, pole_color(g.pass)}, a.px(g.y), a.py(g.x),
-               9, g.pass == "left" ? LabelPlacer::kSouth : LabelPlacer::kNorth);
+               9, g.pass == model::SkiGatePass::kLeft ? LabelPlacer::kSouth : LabelPlacer::kNorth);
   }
   // Missed gates: a cross where the run crossed the gate's row.
   for (std::size_t i = 0; i < r.runs.size(); ++i) {

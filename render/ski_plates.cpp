@@ -17,6 +17,13 @@ namespace {
 using model::SkiNode;
 using model::SkiResult;
 
+/** Course plate canvas, px. */
+constexpr int kSkiCourseW = 1400, kSkiCourseH = 720;
+/** Speed-and-time plate canvas, px. */
+constexpr int kSkiSpeedW = 1400, kSkiSpeedH = 860;
+/** Convergence plate canvas, px. */
+constexpr int kSkiConvergenceW = 1400, kSkiConvergenceH = 640;
+
 /** What the no-elimination line is, in words (the paper's term means nothing to a coach). */
 constexpr const char* kIdealShort = "ideal line ignoring turn losses";
 constexpr const char* kIdealNote = "ideal line ignoring turn losses: a lower bound, not skiable";
@@ -48,12 +55,6 @@ std::string course_subtitle(const SkiResult& r) {
                   std::to_string(r.mesh.rows_between) + " between key rows) · optimal " +
                   seconds(r.time_s) + ", " + kIdealShort + " " + seconds(r.no_elimination.time_s);
   return s;
-}
-
-Rgb pole_color(const std::string& pass) {
-  if (pass == "left") return palette::kLeftPole;
-  if (pass == "right") return palette::kRightPole;
-  return palette::kInk;
 }
 
 /** One strip of the course plate: a stretch of the fall line drawn at true scale. */
@@ -265,21 +266,20 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
       if (sp.gate == static_cast<int>(gi)) label += "  " + format_fixed(sp.t_s, 2) + " s";
     }
     labels.add(label, {11.5, true, pole_color(g.pass)}, a.px(g.y), a.py(g.x), 9,
-               g.pass == "left" ? LabelPlacer::kSouth : LabelPlacer::kNorth);
+               g.pass == model::SkiGatePass::kLeft ? LabelPlacer::kSouth : LabelPlacer::kNorth);
     // The carved-turn check: the line's tightest radius near this gate, red where it is
     // tighter than the ski can carve.
     for (const auto& gt : r.carving.gates) {
       if (gt.gate != static_cast<int>(gi) || !gt.radius_m) continue;
       labels.add("R " + format_fixed(*gt.radius_m, 0) + " m" + (gt.carvable ? "" : " skids"),
                  {10.5, !gt.carvable, gt.carvable ? palette::kMuted : palette::kBest}, a.px(g.y),
-                 a.py(g.x), 24, g.pass == "left" ? LabelPlacer::kSouth : LabelPlacer::kNorth);
+                 a.py(g.x), 24, g.pass == model::SkiGatePass::kLeft ? LabelPlacer::kSouth : LabelPlacer::kNorth);
     }
   }
   labels.draw();
 }
 
-}  // namespace
-
+/** Course, corridor, gates, every mesh node and both lines coloured by speed. */
 void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Course and mesh: " + r.course.name,
                     course_subtitle(r));
@@ -347,8 +347,6 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
             {11, false, palette::kMuted}, HAlign::kLeft, VAlign::kMiddle);
 }
 
-namespace {
-
 void plot_series(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& line, Rgb color,
                  double width, bool dashed, bool time) {
   if (line.empty()) return;
@@ -405,8 +403,7 @@ void gate_markers(cairo_t* cr, const Axes& a, const SkiResult& r, bool labels) {
   }
 }
 
-}  // namespace
-
+/** Speed and elapsed time against distance down the fall line, both lines, gate splits. */
 void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Speed and elapsed time: " + r.course.name,
                     std::string("along the fall line: optimal line (with turn losses) vs the ") +
@@ -484,7 +481,7 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
     Rgb c = palette::kInk;
     if (sp.gate >= 0 && sp.gate < static_cast<int>(r.course.gates.size())) {
       const auto& g = r.course.gates[static_cast<std::size_t>(sp.gate)];
-      row[0] += " " + g.pass;
+      row[0] += " " + model::json_name(g.pass);
       c = pole_color(g.pass);
       if (const SkiNode* n = node_at_y(r.no_elimination.line, g.y)) {
         row[3] = (sp.t_s - n->t_s >= 0 ? "+" : "") + format_fixed(sp.t_s - n->t_s, 2);
@@ -594,6 +591,7 @@ void draw_refinement_table(cairo_t* cr, const SkiResult& r, double tx, double ty
             "The polish re-times its line with the true model and keeps it only if faster.", ms);
 }
 
+/** Final time against mesh columns (r.convergence), like the paper's Table 1. */
 void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Mesh convergence: " + r.course.name,
                     "single nested meshes against mesh columns m (the paper's Table 1) and the "
@@ -764,6 +762,20 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   }
   ty += 36;
   draw_refinement_table(cr, r, tx, ty);
+}
+
+}  // namespace
+
+Rgb pole_color(model::SkiGatePass pass) {
+  switch (pass) {
+    case model::SkiGatePass::kLeft:
+      return palette::kLeftPole;
+    case model::SkiGatePass::kRight:
+      return palette::kRightPole;
+    case model::SkiGatePass::kThrough:
+      break;
+  }
+  return palette::kInk;
 }
 
 const SkiNode* node_at_y(const std::vector<SkiNode>& line, double y) {

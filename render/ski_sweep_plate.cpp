@@ -16,6 +16,9 @@ namespace {
 using model::SkiSweep;
 using model::SkiSweepVariant;
 
+/** Sweep plate canvas, px. */
+constexpr int kSkiSweepW = 1400, kSkiSweepH = 900;
+
 constexpr std::size_t kMaxLegendSeries = 12;
 
 /** Variants grouped by the values of every axis but the first, in sweep order. */
@@ -133,8 +136,9 @@ void draw_panel(cairo_t* cr, const SkiSweep& s, const Frame& f, const std::strin
   }
 }
 
-}  // namespace
-
+/** Two panels against the first axis's value: best time (top) and maximum speed (bottom), one
+ *  series per combination of the other axes' values; invalid or infeasible variants are gaps,
+ *  marked on the axis. */
 void draw_ski_sweep(cairo_t* cr, const SkiSweep& s, int width_px, int height_px) {
   std::size_t invalid = 0, infeasible = 0;
   for (const auto& v : s.variants) {
@@ -174,6 +178,8 @@ void draw_ski_sweep(cairo_t* cr, const SkiSweep& s, int width_px, int height_px)
     draw_legend(cr, width_px - 20.0, top, items, true);
   }
 }
+
+}  // namespace
 
 Plate ski_sweep_plate(const SkiSweep& sweep) {
   auto shared = std::make_shared<const SkiSweep>(sweep);

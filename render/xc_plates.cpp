@@ -20,6 +20,15 @@ using model::XcSolution;
 
 using core::LocalProjection;
 
+/** Map plate canvas, px. */
+constexpr int kXcMapW = 1400, kXcMapH = 900;
+/** Tree and search plate canvas, px. */
+constexpr int kXcTreeW = 1400, kXcTreeH = 900;
+/** Triangles plate canvas, px. */
+constexpr int kXcTrianglesW = 1400, kXcTrianglesH = 780;
+/** Barogram plate canvas, px. */
+constexpr int kXcBarogramW = 1400, kXcBarogramH = 600;
+
 /** Equal-aspect placement of projected kilometres in a frame. */
 struct MapView {
   LocalProjection proj{0, 0};
@@ -396,29 +405,6 @@ void panel_fill(cairo_t* cr, const Frame& f) {
   cairo_fill(cr);
 }
 
-}  // namespace
-
-double strictest_min_leg_percent(const XcScore& s) {
-  double strictest = 0;
-  for (const auto& sol : s.solutions) {
-    if (is_triangle(sol)) strictest = std::max(strictest, sol.min_leg_percent);
-  }
-  return strictest;
-}
-
-const XcSolution* best_triangle(const XcScore& s, bool strict) {
-  const double strictest = strictest_min_leg_percent(s);
-  const XcSolution* best = nullptr;
-  for (const auto& sol : s.solutions) {
-    const bool is_strict = strictest > 0 && sol.min_leg_percent >= strictest;
-    if (!sol.found || !is_triangle(sol) || is_strict != strict) continue;
-    if (!best || sol.score > best->score) best = &sol;
-  }
-  return best;
-}
-
-namespace {
-
 /** "claim 189.65, computed 189.65: valid" for the legend. */
 std::string claim_line(const model::XcClaim& c) {
   return "claim " + format_fixed(c.claimed_score, 2) + ", computed " +
@@ -448,8 +434,7 @@ void draw_claim(cairo_t* cr, const MapView& v, const model::XcClaim& c, LabelPla
   }
 }
 
-}  // namespace
-
+/** Track on a local map projection with the best solution, scale bar and north arrow. */
 void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Track and best solution: " + pilot_line(s),
                     solution_line(s.best) + " · rules " + s.rules.name + " " + s.rules.version +
@@ -521,8 +506,6 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_text(cr, sx, y + 18, "max altitude " + format_fixed(s.stats.max_alt_m, 0) + " m",
             {11.5, false, palette::kMuted});
 }
-
-namespace {
 
 /** A lat/lon box as the quadrilateral of its four corners (exact enough at plate scale). */
 void box_path(cairo_t* c, const MapView& v, const model::XcBox& b) {
@@ -674,8 +657,7 @@ void draw_bound_history_panel(cairo_t* cr, const XcScore& s, const Frame& frame)
               {{"upper bound", bound}, {"best score found (incumbent)", incumbent}}, true);
 }
 
-}  // namespace
-
+/** Bounding-rectangle tree levels and the boxes the branch and bound expanded vs pruned. */
 void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   std::size_t expanded = 0, pruned = 0, solutions = 0;
   if (s.search) {
@@ -706,6 +688,8 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_bound_history_panel(cr, s, {100, 690, width_px - 140.0, height_px - 690.0 - 60});
 }
 
+/** Best flat and FAI triangles side by side with leg shares against the rule set's strictest
+ *  shortest-leg share (the FAI condition). */
 void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   // The reference share is the rule set's strictest shortest-leg condition (the FAI triangle's
   // 28% in every built-in set); both panels are measured against it.
@@ -818,6 +802,7 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
   }
 }
 
+/** Altitude against time with the turnpoint times. */
 void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Barogram: " + pilot_line(s),
                     "altitude against UTC time; verticals mark the turnpoints and closing points "
@@ -996,6 +981,27 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
     draw_text(cr, sx, ty, fit_text(cr, line, fs, width_px - sx - 12), fs);
     ty += 19;
   }
+}
+
+}  // namespace
+
+double strictest_min_leg_percent(const XcScore& s) {
+  double strictest = 0;
+  for (const auto& sol : s.solutions) {
+    if (is_triangle(sol)) strictest = std::max(strictest, sol.min_leg_percent);
+  }
+  return strictest;
+}
+
+const XcSolution* best_triangle(const XcScore& s, bool strict) {
+  const double strictest = strictest_min_leg_percent(s);
+  const XcSolution* best = nullptr;
+  for (const auto& sol : s.solutions) {
+    const bool is_strict = strictest > 0 && sol.min_leg_percent >= strictest;
+    if (!sol.found || !is_triangle(sol) || is_strict != strict) continue;
+    if (!best || sol.score > best->score) best = &sol;
+  }
+  return best;
 }
 
 std::vector<Plate> xc_plates(const XcScore& s, const std::string& prefix) {

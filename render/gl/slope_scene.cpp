@@ -5,36 +5,35 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/cairo/cairo_handles.hpp"
 #include "render/cairo/draw.hpp"
 #include "render/cairo/label_placer.hpp"
-#include "render/gl/scene.hpp"
+#include "render/gl/plate_3d.hpp"
 #include "render/run_plates.hpp"
 #include "render/ski_plates.hpp"
 
 namespace optiline::render {
 namespace {
 
+using gl::kHeaderPx;
+using gl::kSupersample;
 using gl::Vec3;
-constexpr int kSupersample = 2;
-constexpr double kHeaderPx = 72;
-/** Width of the side panel (colour bar, legend) to the right of the 3-D view, px. */
-constexpr int kSidePanelPx = 290;
+
+/** The plate's canvas, px. */
+constexpr int kPlateW = 1400, kPlateH = 820;
 
 /** Slope-plane coordinates (x across, y down the fall line, m) to world (z up). */
 struct SlopeFrame {
   double sin_a = 0, cos_a = 1;
+  /** The frame of a course's slope (its angle clamped to [0, 89] degrees). */
+  static SlopeFrame of(const model::SkiCourseEcho& c) {
+    const double alpha = std::clamp(c.slope_deg, 0.0, 89.0) * M_PI / 180;
+    return {std::sin(alpha), std::cos(alpha)};
+  }
   Vec3 at(double x, double y, double lift = 0) const {
     // The slope normal is (0, sin a, cos a); lifting along it keeps overlays off the snow.
     return {x, y * cos_a + lift * sin_a, -y * sin_a + lift * cos_a};
   }
 };
-
-Rgb pass_color(const std::string& pass) {
-  if (pass == "left") return palette::kLeftPole;
-  if (pass == "right") return palette::kRightPole;
-  return palette::kInk;
-}
 
 void ribbon(const SlopeFrame& f, const std::vector<model::SkiNode>& line, double half_w,
             double lift, double v_min, double v_max, bool dashed, const Rgb* solid) {
@@ -86,15 +85,18 @@ struct SlopeView {
   gl::RgbaImage image;
   gl::Camera camera;
   double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
+  double v_min = 0, v_max = 0;  // the colour scale, m/s
 };
 
-SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, double v_max) {
+SlopeView render_view(const model::SkiResult& r, int w, int h) {
   const auto& c = r.course;
-  SlopeFrame f;
-  const double alpha = std::clamp(c.slope_deg, 0.0, 89.0) * M_PI / 180;
-  f.sin_a = std::sin(alpha);
-  f.cos_a = std::cos(alpha);
+  const SlopeFrame f = SlopeFrame::of(c);
   SlopeView view;
+  for (const auto* line : {&r.line, &r.no_elimination.line}) {
+    for (const auto& n : *line) view.v_max = std::max({view.v_max, n.v_mps, arrival_speed(n)});
+  }
+  nice_range(view.v_min, view.v_max, 5);
+  const double v_min = view.v_min, v_max = view.v_max;
   const double width_m = std::max(1.0, c.corridor_x_max - c.corridor_x_min);
   const double len_m = std::max(1.0, std::abs(c.finish_y - c.start_y));
   const double margin = std::max(2.0, 0.12 * width_m);
@@ -115,18 +117,7 @@ SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, dou
   // From the skier's right, a little downhill and above: the fall line runs left to right across
   // the wide canvas and the wedge's side shows the true inclination.
   view.camera = gl::fit_camera(target, {1.0, 0.30, 0.80}, {0, 0, 1}, 28, w, h, fit, 0.03);
-  auto ctx = gl::create_offscreen_context(w * kSupersample, h * kSupersample);
-  gl::Camera cam = view.camera;
-  glViewport(0, 0, w * kSupersample, h * kSupersample);
-  glClearColor(1, 1, 1, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glShadeModel(GL_SMOOTH);
-  glDisable(GL_LIGHTING);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  cam.load();
+  const auto ctx = gl::begin_scene(view.camera);
   // The wedge: slope surface, the uphill end and both sides down to a level base.
   const Rgb snow{0.97, 0.98, 1.0}, side{0.93, 0.95, 0.99};
   glEnable(GL_POLYGON_OFFSET_FILL);
@@ -173,7 +164,7 @@ SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, dou
   glEnd();
   // Gate lines as translucent bands on the snow.
   for (const auto& g : c.gates) {
-    const Rgb pc = pass_color(g.pass);
+    const Rgb pc = pole_color(g.pass);
     glBegin(GL_QUADS);
     gl::gl_color(pc, 1, 0.25);
     for (const Vec3& p :
@@ -216,18 +207,18 @@ SlopeView render_view(const model::SkiResult& r, int w, int h, double v_min, dou
   }
   // Poles with a small panel on the side away from the line.
   for (const auto& g : c.gates) {
-    const Rgb pc = pass_color(g.pass);
+    const Rgb pc = pole_color(g.pass);
     const Vec3 base = f.at(g.x, g.y);
     const double ph = 2.2 * scale;
     gl::draw_pole(base, ph, 0.14 * scale, pc);
-    const double dir = g.pass == "left" ? 1 : -1;  // the panel hangs outside the passing side
+    const double dir = g.pass == model::SkiGatePass::kLeft ? 1 : -1;  // the panel hangs outside the passing side
     quad({base.x, base.y, base.z + ph}, {base.x + dir * 0.9 * scale, base.y, base.z + ph},
          {base.x + dir * 0.9 * scale, base.y, base.z + ph * 0.6},
          {base.x, base.y, base.z + ph * 0.6}, pc);
   }
   const Vec3 start = f.at(c.start_x, c.start_y);
   gl::draw_pole(start, 1.4 * scale, 0.3 * scale, palette::kGood);
-  view.image = gl::downsample(ctx->read_pixels(), kSupersample);
+  view.image = gl::finish_scene(*ctx);
   return view;
 }
 
@@ -238,34 +229,23 @@ void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, i
                     format_fixed(r.course.corridor_x_max - r.course.corridor_x_min, 0) +
                     " m wide; snow grid 10 m × 5 m";
   draw_plate_header(cr, w, h, "3-D view of the slope: " + r.course.name, sub);
-  SurfacePtr img(gl::to_cairo_surface(view.image));
-  cairo_set_source_surface(cr, img.get(), 0, kHeaderPx);
-  cairo_paint(cr);
   // Labels where GL drew the pole tops (a gate number with no free room is left out).
-  LabelPlacer labels(cr, {0, kHeaderPx, w - static_cast<double>(kSidePanelPx), h - kHeaderPx});
+  LabelPlacer labels(cr, gl::paint_scene(cr, view.image, w, h));
+  const SlopeFrame f = SlopeFrame::of(r.course);
   for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
     const auto& g = r.course.gates[gi];
-    SlopeFrame f;
-    const double alpha = std::clamp(r.course.slope_deg, 0.0, 89.0) * M_PI / 180;
-    f.sin_a = std::sin(alpha);
-    f.cos_a = std::cos(alpha);
     const Vec3 top =
         f.at(g.x, g.y) +
         Vec3{0, 0, 2.5 * std::max(1.0, std::abs(r.course.finish_y - r.course.start_y) / 150)};
     double px = 0, py = 0;
     if (view.camera.project(top, px, py)) {
-      labels.add("G" + std::to_string(gi + 1), {11, true, pass_color(g.pass)}, px, py + kHeaderPx,
+      labels.add("G" + std::to_string(gi + 1), {11, true, pole_color(g.pass)}, px, py + kHeaderPx,
                  4, LabelPlacer::kNorth, true);
     }
   }
   labels.draw();
-  double v_min = 0, v_max = 0;
-  for (const auto* line : {&r.line, &r.no_elimination.line}) {
-    for (const auto& n : *line) v_max = std::max({v_max, n.v_mps, arrival_speed(n)});
-  }
-  nice_range(v_min, v_max, 5);
-  const double sx = w - kSidePanelPx + 24.0;
-  draw_colorbar(cr, {sx + 8, 120, 18, 200}, v_min * 3.6, v_max * 3.6, "speed (km/h)");
+  const double sx = gl::side_panel_x(w);
+  draw_colorbar(cr, {sx + 8, 120, 18, 200}, view.v_min * 3.6, view.v_max * 3.6, "speed (km/h)");
   std::vector<LegendItem> items = {
       {"optimal line", palette::kInk, LegendMark::kGradientCased, 4},
       {"ideal line ignoring turn losses", palette::kMuted, LegendMark::kGradientDashed, 2.4},
@@ -283,30 +263,14 @@ void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, i
 }  // namespace
 
 Plate slope_3d_plate(std::shared_ptr<const model::SkiResult> result, const std::string& id) {
-  auto cache = std::make_shared<std::unique_ptr<SlopeView>>();
-  Plate p;
-  p.id = id;
-  p.kind = PlateKind::k3d;
-  p.title = "3-D view of the slope";
-  p.description =
+  return gl::cached_scene_plate<SlopeView>(
+      id, "3-D view of the slope",
       "The inclined slope at true angle with gates and both lines, coloured by speed "
-      "(OSMesa off-screen rendering).";
-  p.width_px = kSkiSlope3dW;
-  p.height_px = kSkiSlope3dH;
-  p.draw = [result, cache](cairo_t* cr) {
-    if (!*cache) {
-      double v_min = 0, v_max = 0;
-      for (const auto* line : {&result->line, &result->no_elimination.line}) {
-        for (const auto& n : *line) v_max = std::max({v_max, n.v_mps, arrival_speed(n)});
-      }
-      nice_range(v_min, v_max, 5);
-      *cache = std::make_unique<SlopeView>(render_view(*result, kSkiSlope3dW - kSidePanelPx,
-                                                       kSkiSlope3dH - static_cast<int>(kHeaderPx),
-                                                       v_min, v_max));
-    }
-    draw_slope(cr, *result, **cache, kSkiSlope3dW, kSkiSlope3dH);
-  };
-  return p;
+      "(OSMesa off-screen rendering).",
+      kPlateW, kPlateH, [result](int w, int h) { return render_view(*result, w, h); },
+      [result](cairo_t* cr, const SlopeView& view) {
+        draw_slope(cr, *result, view, kPlateW, kPlateH);
+      });
 }
 
 }  // namespace optiline::render

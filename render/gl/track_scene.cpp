@@ -6,23 +6,21 @@
 #include <cmath>
 
 #include "core/local_projection.hpp"
-#include "render/cairo/cairo_handles.hpp"
 #include "render/cairo/draw.hpp"
 #include "render/cairo/label_placer.hpp"
-#include "render/gl/scene.hpp"
-#include "render/xc_plates.hpp"
+#include "render/gl/plate_3d.hpp"
 
 namespace optiline::render {
 namespace {
 
 using core::LocalProjection;
 
+using gl::kHeaderPx;
+using gl::kSupersample;
 using gl::Vec3;
-constexpr int kSupersample = 2;
-constexpr double kHeaderPx = 72;
-/** Width of the side panel (colour bar, legend) to the right of the 3-D view, px: the legend
- *  never covers the scene. */
-constexpr int kSidePanelPx = 290;
+
+/** The plate's canvas, px. */
+constexpr int kPlateW = 1400, kPlateH = 860;
 
 /** Flight geometry in world units: km east, km north, exaggerated km up. */
 struct TrackWorld {
@@ -97,17 +95,7 @@ TrackView render_view(const model::XcScore& s, int w, int h) {
   const Vec3 target{0.5 * (W.x_lo + W.x_hi), 0.5 * (W.y_lo + W.y_hi),
                     0.25 * (W.alt_hi - W.ground_m) / 1000 * W.exaggeration};
   view.camera = gl::fit_camera(target, {-0.55, -1.0, 0.62}, {0, 0, 1}, 30, w, h, fit, 0.04);
-  auto ctx = gl::create_offscreen_context(w * kSupersample, h * kSupersample);
-  glViewport(0, 0, w * kSupersample, h * kSupersample);
-  glClearColor(1, 1, 1, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glShadeModel(GL_SMOOTH);
-  glDisable(GL_LIGHTING);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  view.camera.load();
+  const auto ctx = gl::begin_scene(view.camera);
   // Ground plane and its kilometre grid.
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(2, 2);
@@ -193,7 +181,7 @@ TrackView render_view(const model::XcScore& s, int w, int h) {
   }
   glEnd();
   glDepthMask(GL_TRUE);
-  view.image = gl::downsample(ctx->read_pixels(), kSupersample);
+  view.image = gl::finish_scene(*ctx);
   return view;
 }
 
@@ -207,11 +195,8 @@ void draw_track_plate(cairo_t* cr, const model::XcScore& s, const TrackView& vie
                         format_fixed(W.ground_m, 0) + " m (lowest fix, rounded); ground grid " +
                         format_fixed(grid_step_km(std::max(W.x_hi - W.x_lo, W.y_hi - W.y_lo)), 0) +
                         " km");
-  SurfacePtr img(gl::to_cairo_surface(view.image));
-  cairo_set_source_surface(cr, img.get(), 0, kHeaderPx);
-  cairo_paint(cr);
+  LabelPlacer labels(cr, gl::paint_scene(cr, view.image, w, h));
   const auto& b = s.best;
-  LabelPlacer labels(cr, {0, kHeaderPx, w - static_cast<double>(kSidePanelPx), h - kHeaderPx});
   {
     // The projected track, so the turnpoint labels keep off it.
     std::vector<double> xs, ys;
@@ -257,7 +242,7 @@ void draw_track_plate(cairo_t* cr, const model::XcScore& s, const TrackView& vie
                 VAlign::kMiddle);
     }
   }
-  const double sx = w - kSidePanelPx + 24.0;
+  const double sx = gl::side_panel_x(w);
   draw_colorbar(cr, {sx + 8, 120, 18, 200}, W.alt_lo, W.alt_hi, "altitude (m)");
   draw_legend(cr, sx, 350,
               {{"track (by altitude)", palette::kTrack, LegendMark::kGradient, 3},
@@ -271,24 +256,14 @@ void draw_track_plate(cairo_t* cr, const model::XcScore& s, const TrackView& vie
 }  // namespace
 
 Plate track_3d_plate(std::shared_ptr<const model::XcScore> score, const std::string& id) {
-  auto cache = std::make_shared<std::unique_ptr<TrackView>>();
-  Plate p;
-  p.id = id;
-  p.kind = PlateKind::k3d;
-  p.title = "3-D view of the flight";
-  p.description =
+  return gl::cached_scene_plate<TrackView>(
+      id, "3-D view of the flight",
       "The track in space with a curtain to the ground, the scored legs on the "
-      "ground and turnpoint poles (OSMesa off-screen rendering).";
-  p.width_px = kXcTrack3dW;
-  p.height_px = kXcTrack3dH;
-  p.draw = [score, cache](cairo_t* cr) {
-    if (!*cache) {
-      *cache = std::make_unique<TrackView>(render_view(*score, kXcTrack3dW - kSidePanelPx,
-                                                       kXcTrack3dH - static_cast<int>(kHeaderPx)));
-    }
-    draw_track_plate(cr, *score, **cache, kXcTrack3dW, kXcTrack3dH);
-  };
-  return p;
+      "ground and turnpoint poles (OSMesa off-screen rendering).",
+      kPlateW, kPlateH, [score](int w, int h) { return render_view(*score, w, h); },
+      [score](cairo_t* cr, const TrackView& view) {
+        draw_track_plate(cr, *score, view, kPlateW, kPlateH);
+      });
 }
 
 }  // namespace optiline::render

@@ -39,10 +39,20 @@ struct SkiLine {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiLine, time_s, line, splits)
 
+/** How the line passes a gate's turning pole. */
+enum class SkiGatePass {
+  kLeft,     ///< the line passes with x < pole.x
+  kRight,    ///< the line passes with x > pole.x
+  kThrough,  ///< the gate is one point the line must pass through
+};
+NLOHMANN_JSON_SERIALIZE_ENUM(SkiGatePass, {{SkiGatePass::kLeft, "left"},
+                                           {SkiGatePass::kRight, "right"},
+                                           {SkiGatePass::kThrough, "through"}})
+
 /** A gate as the course defines it, with the gate line the mesh spans. */
 struct SkiGate {
-  double x = 0, y = 0;    ///< turning pole, m
-  std::string pass;       ///< left | right | through
+  double x = 0, y = 0;                     ///< turning pole, m
+  SkiGatePass pass = SkiGatePass::kRight;  ///< left | right | through
   double line_x_min = 0;  ///< gate line extent across the slope, m
   double line_x_max = 0;
 };

@@ -124,7 +124,7 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
     std::optional<double> ne_t;
     if (sp.gate >= 0 && sp.gate < static_cast<int>(c.gates.size())) {
       const auto& g = c.gates[static_cast<std::size_t>(sp.gate)];
-      pass = g.pass;
+      pass = model::json_name(g.pass);
       pole = "(" + num(g.x, 1) + ", " + num(g.y, 1) + ")";
       if (const auto* best = render::node_at_y(r.no_elimination.line, g.y)) ne_t = best->t_s;
     }

@@ -114,7 +114,7 @@ void ski_summary(PageWriter& w, const model::SkiResult& r) {
     std::string pass, delta = "—";
     if (sp.gate >= 0 && sp.gate < static_cast<int>(r.course.gates.size())) {
       const auto& g = r.course.gates[static_cast<std::size_t>(sp.gate)];
-      pass = g.pass;
+      pass = model::json_name(g.pass);
       if (const auto* n = render::node_at_y(r.no_elimination.line, g.y)) {
         delta = (sp.t_s >= n->t_s ? "+" : "") + format_fixed(sp.t_s - n->t_s, 2);
       }

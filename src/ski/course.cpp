@@ -173,18 +173,6 @@ void parse_turn(const JsonObjectReader& r, TurnModel& t) {
 
 }  // namespace
 
-std::string_view gate_pass_name(GatePass pass) {
-  switch (pass) {
-    case GatePass::kLeft:
-      return "left";
-    case GatePass::kRight:
-      return "right";
-    case GatePass::kThrough:
-      return "through";
-  }
-  return "right";
-}
-
 std::string_view segment_model_name(SegmentModelKind kind) {
   return kind == SegmentModelKind::kNumeric ? "numeric" : "closed";
 }
@@ -286,14 +274,8 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
       g.x_m = r.number("x");
       g.y_m = r.number("y");
       const json& pass = r.required("pass", "a string");
-      const std::string pass_text = pass.is_string() ? pass.get<std::string>() : "";
-      if (pass_text == "left")
-        g.pass = GatePass::kLeft;
-      else if (pass_text == "right")
-        g.pass = GatePass::kRight;
-      else if (pass_text == "through")
-        g.pass = GatePass::kThrough;
-      else
+      g.pass = pass.get<GatePass>();  // the model's names; anything else reads as the first
+      if (!pass.is_string() || model::json_name(g.pass) != pass.get<std::string>())
         r.fail("pass", "expected \"left\", \"right\" or \"through\", got " + pass.dump());
       g.width_m = r.optional_number("width");
       if (!inside(g.x_m))

@@ -6,19 +6,13 @@
 #include <string_view>
 #include <vector>
 
+#include "model/ski_result.hpp"
 #include "ski/turn_model.hpp"
 
 namespace optiline::ski {
 
-/** How the line passes a gate's turning pole. */
-enum class GatePass {
-  kLeft,     ///< the line passes with x < pole.x
-  kRight,    ///< the line passes with x > pole.x
-  kThrough,  ///< the gate is one point the line must pass through
-};
-
-/** "left" | "right" | "through". */
-std::string_view gate_pass_name(GatePass pass);
+/** How the line passes a gate's turning pole (the result's enum, so the course echo copies it). */
+using GatePass = model::SkiGatePass;
 
 /** Which segment simulation computes a segment's time and exit speed. */
 enum class SegmentModelKind {

@@ -31,7 +31,7 @@ model::SkiCourseEcho echo(const Course& c) {
   e.start_y = c.start_y_m;
   for (const Gate& g : c.gates) {
     e.gates.push_back(
-        {g.x_m, g.y_m, std::string(gate_pass_name(g.pass)), g.line_x_min_m, g.line_x_max_m});
+        {g.x_m, g.y_m, g.pass, g.line_x_min_m, g.line_x_max_m});
   }
   e.finish_x_min = c.finish_x_min_m;
   e.finish_x_max = c.finish_x_max_m;

@@ -214,16 +214,16 @@ std::optional<double> radius_at(const Polyline& p, int i) {
 
 /** Signed distance of a crossing at x from gate g's pole on its passing side, m. */
 double pole_distance(const model::SkiGate& g, double x) {
-  if (g.pass == "right") return x - g.x;
-  if (g.pass == "left") return g.x - x;
+  if (g.pass == model::SkiGatePass::kRight) return x - g.x;
+  if (g.pass == model::SkiGatePass::kLeft) return g.x - x;
   return -std::abs(x - g.x);
 }
 
 bool passes(const model::SkiGate& g, double x) {
   const double d = pole_distance(g, x);
   if (d < -kGateToleranceM) return false;
-  if (g.pass == "right") return x <= g.line_x_max + kGateToleranceM;
-  if (g.pass == "left") return x >= g.line_x_min - kGateToleranceM;
+  if (g.pass == model::SkiGatePass::kRight) return x <= g.line_x_max + kGateToleranceM;
+  if (g.pass == model::SkiGatePass::kLeft) return x >= g.line_x_min - kGateToleranceM;
   return true;
 }
 
@@ -473,8 +473,8 @@ model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, con
     rg.pole_distance_m = pole_distance(g, row_x[k]);
     rg.passed = passes(g, row_x[k]);
     rg.speed_mps = curve.speed(row_t[k]);
-    if (g.pass != "through") {
-      const double side = g.pass == "right" ? 1 : -1;
+    if (g.pass != model::SkiGatePass::kThrough) {
+      const double side = g.pass == model::SkiGatePass::kRight ? 1 : -1;
       const double y_lo = 0.5 * ((gi == 0 ? c.start_y : c.gates[gi - 1].y) + g.y);
       const double y_hi = 0.5 * (g.y + (gi + 1 == c.gates.size() ? c.finish_y : c.gates[gi + 1].y));
       const int a = apex_index(fine, y_lo, y_hi, side);

@@ -60,9 +60,7 @@ std::vector<render::Plate> plates_of(const std::string& name) {
   return render::xc_plates(std::get<model::XcScore>(entry.result), "");
 }
 
-bool is_3d(const render::Plate& p) {
-  return p.id.size() > 3 && p.id.substr(p.id.size() - 3) == "-3d";
-}
+bool is_3d(const render::Plate& p) { return p.kind == render::PlateKind::k3d; }
 
 std::string golden_name(const std::string& name, const render::Plate& p) {
   return name + "-" + p.id + "-" + std::to_string(p.width_px) + "x" + std::to_string(p.height_px) +

@@ -42,9 +42,9 @@ model::SkiResult synthetic_course(int gates, const std::string& name) {
     model::SkiGate g;
     g.y = spacing * (i + 1);
     g.x = i % 2 == 0 ? 3 : -3;
-    g.pass = i % 2 == 0 ? "right" : "left";
-    g.line_x_min = g.pass == "right" ? g.x : c.corridor_x_min;
-    g.line_x_max = g.pass == "right" ? c.corridor_x_max : g.x;
+    g.pass = i % 2 == 0 ? model::SkiGatePass::kRight : model::SkiGatePass::kLeft;
+    g.line_x_min = g.pass == model::SkiGatePass::kRight ? g.x : c.corridor_x_min;
+    g.line_x_max = g.pass == model::SkiGatePass::kRight ? c.corridor_x_max : g.x;
     c.gates.push_back(g);
   }
   c.finish_y = spacing * (gates + 1);

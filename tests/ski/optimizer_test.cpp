@@ -46,10 +46,10 @@ TEST(Optimizer, FillsTheResult) {
     const auto& row = r.mesh.row_list[static_cast<std::size_t>(n.row)];
     if (row.kind != "gate") continue;
     const auto& g = r.course.gates[static_cast<std::size_t>(row.gate)];
-    if (g.pass == "right") {
+    if (g.pass == model::SkiGatePass::kRight) {
       EXPECT_GE(n.x, g.x);
     }
-    if (g.pass == "left") {
+    if (g.pass == model::SkiGatePass::kLeft) {
       EXPECT_LE(n.x, g.x);
     }
   }
