@@ -11,6 +11,8 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "batch/batch_input.hpp"
@@ -75,43 +77,67 @@ double elapsed_ms(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/** What working on an item made: its result (written as DIR/<results folder>/ID.json and, with
+ *  --reports, reported), the title of its report and what its row shows in the kind's columns. */
+struct ItemResult {
+  report::ReportEntry entry;
+  std::string title;
+  Row columns;
+};
+
 /** What a kind of batch does with one item. */
 struct BatchKind {
   std::string name;                  ///< "xc" | "ski"
   std::string extension;             ///< input files, e.g. ".igc"
-  std::vector<std::string> columns;  ///< summary.csv columns
-  /** The row of an item that fails before or while working (every column present). */
-  std::function<Row(const BatchItem&, const std::string& error)> error_row;
+  std::vector<std::string> columns;  ///< summary.csv columns, "file" first
+  /** Fills in what an item's row shows before any work (a manifest's pilot; may be empty): a
+   *  failed item's row shows it too. */
+  std::function<void(const BatchItem&, Row&)> known;
   /** The up-to-date key of an item given its bytes' SHA-256 ("" : the item cannot be keyed). */
   std::function<std::string(const BatchItem&, const std::string& sha256)> key;
-  /** Works on an item whose bytes are `text` (in a worker); returns its row. */
-  std::function<Row(const BatchItem&, const std::string& text)> work;
+  /** Works on an item whose bytes are `text` (in a worker). */
+  std::function<ItemResult(const BatchItem&, const std::string& text)> work;
   /** Runs once in the parent over the whole batch before any worker starts (may be empty). */
   std::function<void(const std::vector<BatchItem>&)> prepare;
 };
 
-Row base_row(const BatchItem& item) {
+/** An item's row before any work: its index, id and file, then every other column empty (null)
+ *  but for what the kind knows beforehand. */
+Row item_row(const BatchKind& kind, const BatchItem& item) {
   Row r;
   r["index"] = item.index;
   r["id"] = item.id;
+  for (const std::string& column : kind.columns) r[column] = nullptr;
   r["file"] = item.file;
+  if (kind.known) kind.known(item, r);
+  return r;
+}
+
+/** The row of an item that failed before or while working. */
+Row error_row(const BatchKind& kind, const BatchItem& item, const std::string& error) {
+  Row r = item_row(kind, item);
+  r["status"] = "error";
+  r["error"] = error;
+  r["input_sha256"] = nullptr;
+  r["report"] = false;
   return r;
 }
 
 /** Writes an item's result JSON into DIR/<results folder>/ID.json and, with --reports, its
  *  report into DIR/reports/ID/. */
 void write_item_outputs(const BatchArgs& a, const std::string& kind, const BatchItem& item,
-                        const std::string& result_json, const report::ReportEntry& entry,
-                        const std::string& title) {
+                        const ItemResult& result) {
   const fs::path dir(a.output);
-  core::write_file_atomic(dir / batch::results_folder(kind) / (item.id + ".json"), result_json);
+  const std::string json = std::visit(
+      [](const auto& r) { return nlohmann::json(r).dump(1) + "\n"; }, result.entry.result);
+  core::write_file_atomic(dir / batch::results_folder(kind) / (item.id + ".json"), json);
   if (!a.reports) return;
   report::ReportOptions ro;
-  ro.title = "optiline: " + title;
+  ro.title = "optiline: " + result.title;
   ro.date = report::report_date("");
   ro.progress = false;
   ro.timings = !a.no_timings;
-  report::write_report({entry}, dir / "reports" / item.id, ro);
+  report::write_report({result.entry}, dir / "reports" / item.id, ro);
 }
 
 /** Removes an item's outputs (a failed item must not leave a stale result behind). */
@@ -143,7 +169,7 @@ int run_batch(const BatchArgs& a, const BatchKind& kind) {
   std::vector<std::size_t> tasks;
   for (std::size_t k = 0; k < items.size(); ++k) {
     if (!items[k].error.empty()) {
-      rows[k] = kind.error_row(items[k], items[k].error);
+      rows[k] = error_row(kind, items[k], items[k].error);
       remove_outputs(dir, kind.name, items[k].id);
     } else {
       tasks.push_back(k);
@@ -173,7 +199,10 @@ int run_batch(const BatchArgs& a, const BatchKind& kind) {
           // an unreadable row file is not up to date: recompute
         }
       }
-      Row row = kind.work(item, text);
+      const ItemResult result = kind.work(item, text);
+      write_item_outputs(a, kind.name, item, result);
+      Row row = item_row(kind, item);
+      row.update(result.columns);
       row["ms"] = a.no_timings ? Row() : Row(std::round(elapsed_ms(w0) * 10) / 10);
       row["input_sha256"] = sha;
       row["report"] = a.reports;
@@ -183,11 +212,11 @@ int run_batch(const BatchArgs& a, const BatchKind& kind) {
       core::write_file_atomic(row_file, stored.dump(1) + "\n");
       out["row"] = row;
     } catch (const core::InputError& e) {
-      out["row"] = kind.error_row(item, e.what());
+      out["row"] = error_row(kind, item, e.what());
     } catch (const core::DeviceError& e) {
-      out["row"] = kind.error_row(item, std::string("device error: ") + e.what());
+      out["row"] = error_row(kind, item, std::string("device error: ") + e.what());
     } catch (const core::OutputError& e) {
-      out["row"] = kind.error_row(item, std::string("output error: ") + e.what());
+      out["row"] = error_row(kind, item, std::string("output error: ") + e.what());
     }
     out["resumed"] = false;
     return out.dump();
@@ -208,11 +237,12 @@ int run_batch(const BatchArgs& a, const BatchKind& kind) {
                            if (out.at("resumed").get<bool>()) ++resumed;
                            if (a.no_timings) row["ms"] = nullptr;
                          } catch (const std::exception& e) {
-                           row = kind.error_row(
-                               item, std::string("internal error: bad worker output: ") + e.what());
+                           row = error_row(
+                               kind, item,
+                               std::string("internal error: bad worker output: ") + e.what());
                          }
                        } else {
-                         row = kind.error_row(item, o.output);
+                         row = error_row(kind, item, o.output);
                        }
                        if (row.value("status", "") == "error")
                          remove_outputs(dir, kind.name, item.id);
@@ -238,6 +268,18 @@ int run_batch(const BatchArgs& a, const BatchKind& kind) {
   return failed == 0 ? 0 : static_cast<int>(core::ExitCode::kNegative);
 }
 
+/** A batch kind's command on `app`: its arguments `Args` (with the common ones in `common`), the
+ *  kind's own options (`add_options`) and, when it runs, the kind `make_kind` builds from them. */
+template <class Args>
+CommandRun configure_kind(CLI::App& app, const std::string& inputs,
+                          void (*add_options)(CLI::App&, Args&),
+                          BatchKind (*make_kind)(const Args&)) {
+  auto a = std::make_shared<Args>();
+  add_common_options(app, a->common, inputs);
+  add_options(app, *a);
+  return [a, make_kind]() { return run_batch(a->common, make_kind(*a)); };
+}
+
 // ---- xc ----
 
 struct XcBatchArgs {
@@ -247,6 +289,13 @@ struct XcBatchArgs {
   bool all_types = false;
 };
 
+void add_xc_options(CLI::App& app, XcBatchArgs& a) {
+  app.add_option("--rules", a.rules, "rule set for inputs whose manifest row names none")
+      ->default_str("xcontest");
+  add_search_limit_options(app, a.search);
+  app.add_flag("--all-types", a.all_types, "prove every flight type's optimum");
+}
+
 /** A rule set loaded once in the parent (workers inherit it), with its identity for keys. */
 struct LoadedRules {
   xc::RuleSet rules;
@@ -254,8 +303,10 @@ struct LoadedRules {
   std::string error;  ///< why the name could not be loaded
 };
 
-BatchKind xc_kind(const XcBatchArgs& a,
-                  const std::shared_ptr<std::map<std::string, LoadedRules>>& loaded) {
+BatchKind xc_kind(const XcBatchArgs& a) {
+  // Each rule set is loaded once, by `prepare` in the parent; the workers inherit it. A bad
+  // --rules is a bad argument; a bad rules field of a manifest row fails that row only.
+  auto loaded = std::make_shared<std::map<std::string, LoadedRules>>();
   BatchKind k;
   k.name = "xc";
   k.extension = ".igc";
@@ -264,20 +315,9 @@ BatchKind xc_kind(const XcBatchArgs& a,
   auto rules_name = [a](const BatchItem& item) {
     return item.rules.empty() ? a.rules : item.rules;
   };
-  k.error_row = [rules_name](const BatchItem& item, const std::string& error) {
-    Row r = base_row(item);
-    r["pilot"] = item.pilot.empty() ? Row() : Row(item.pilot);
+  k.known = [rules_name](const BatchItem& item, Row& r) {
+    if (!item.pilot.empty()) r["pilot"] = item.pilot;
     r["rules"] = rules_name(item);
-    r["best_type"] = nullptr;
-    r["score"] = nullptr;
-    r["status"] = "error";
-    r["claim"] = nullptr;
-    r["diagnostics"] = nullptr;
-    r["ms"] = nullptr;
-    r["error"] = error;
-    r["input_sha256"] = nullptr;
-    r["report"] = false;
-    return r;
   };
   k.key = [a, loaded, rules_name](const BatchItem& item, const std::string& sha) {
     const LoadedRules& lr = loaded->at(rules_name(item));
@@ -305,61 +345,38 @@ BatchKind xc_kind(const XcBatchArgs& a,
     if (!item.claim.empty()) claim = xc::read_claim(item.claim);
     model::XcScore score = xc::score_flight(igc, lr.rules, o);
     if (claim) score.claim = xc::check_claim(igc, lr.rules, *claim, score);
-    write_item_outputs(a.common, "xc", item, nlohmann::json(score).dump(1) + "\n",
-                       {item.file, score}, item.file);
-    Row r = base_row(item);
-    r["pilot"] = item.pilot.empty() ? score.pilot : item.pilot;
-    r["rules"] = score.rules.name;
-    r["best_type"] = score.best.found ? Row(score.best.type) : Row();
-    r["score"] = score.best.found ? score.best.score : 0.0;
-    r["status"] = score.status;
-    r["claim"] = score.claim ? Row(score.claim->valid ? "valid" : "not valid") : Row();
-    r["diagnostics"] = score.diagnostics.size();
-    r["ms"] = nullptr;
-    r["error"] = nullptr;
-    return r;
+    Row columns{{"pilot", item.pilot.empty() ? score.pilot : item.pilot},
+                {"rules", score.rules.name},
+                {"best_type", score.best.found ? Row(score.best.type) : Row()},
+                {"score", score.best.found ? score.best.score : 0.0},
+                {"status", score.status},
+                {"claim", score.claim ? Row(score.claim->valid ? "valid" : "not valid") : Row()},
+                {"diagnostics", score.diagnostics.size()}};
+    return ItemResult{{item.file, std::move(score)}, item.file, std::move(columns)};
+  };
+  k.prepare = [a, loaded](const std::vector<BatchItem>& items) {
+    std::set<std::string> names{a.rules};
+    for (const auto& item : items) {
+      if (!item.rules.empty()) names.insert(item.rules);
+    }
+    for (const std::string& name : names) {
+      LoadedRules lr;
+      try {
+        // --rules is a flag; a manifest row's rules field is not.
+        lr.rules =
+            name == a.rules ? at_flags([&] { return xc::load_rules(name); }) : xc::load_rules(name);
+        lr.key = lr.rules.origin + "|" + lr.rules.version;
+        if (lr.rules.origin.rfind("builtin:", 0) != 0) {
+          lr.key += "|" + batch::sha256_hex(core::read_file(name, kMaxRulesBytes));
+        }
+      } catch (const core::InputError& e) {
+        if (name == a.rules) throw;
+        lr.error = e.what();
+      }
+      loaded->emplace(name, std::move(lr));
+    }
   };
   return k;
-}
-
-CommandRun configure_xc(CLI::App& app) {
-  auto a = std::make_shared<XcBatchArgs>();
-  add_common_options(app, a->common,
-                     "IGC file, folder (every *.igc below it) or manifest CSV "
-                     "(file,pilot,rules,claim)");
-  app.add_option("--rules", a->rules, "rule set for inputs whose manifest row names none")
-      ->default_str("xcontest");
-  add_search_limit_options(app, a->search);
-  app.add_flag("--all-types", a->all_types, "prove every flight type's optimum");
-  return [a]() {
-    // Each rule set is loaded once, here; the workers inherit it. A bad --rules is a bad
-    // argument; a bad rules field of a manifest row fails that row only.
-    auto loaded = std::make_shared<std::map<std::string, LoadedRules>>();
-    BatchKind kind = xc_kind(*a, loaded);
-    kind.prepare = [a, loaded](const std::vector<BatchItem>& items) {
-      std::set<std::string> names{a->rules};
-      for (const auto& item : items) {
-        if (!item.rules.empty()) names.insert(item.rules);
-      }
-      for (const std::string& name : names) {
-        LoadedRules lr;
-        try {
-          // --rules is a flag; a manifest row's rules field is not.
-          lr.rules = name == a->rules ? at_flags([&] { return xc::load_rules(name); })
-                                      : xc::load_rules(name);
-          lr.key = lr.rules.origin + "|" + lr.rules.version;
-          if (lr.rules.origin.rfind("builtin:", 0) != 0) {
-            lr.key += "|" + batch::sha256_hex(core::read_file(name, kMaxRulesBytes));
-          }
-        } catch (const core::InputError& e) {
-          if (name == a->rules) throw;
-          lr.error = e.what();
-        }
-        loaded->emplace(name, std::move(lr));
-      }
-    };
-    return run_batch(a->common, kind);
-  };
 }
 
 // ---- ski ----
@@ -371,6 +388,13 @@ struct SkiBatchArgs {
   TurnArgs turn;
 };
 
+void add_ski_options(CLI::App& app, SkiBatchArgs& a) {
+  app.add_option("--backend", a.backend, "serial | opencl | auto")->default_str("auto");
+  app.add_option("--columns", a.columns, "nodes per row (default: each course's)")
+      ->check(CLI::PositiveNumber);
+  add_turn_options(app, a.turn);
+}
+
 double max_speed_mps(const model::SkiResult& r) {
   double v = 0;
   for (const auto& n : r.line) v = std::max({v, n.v_mps, n.v_in_mps});
@@ -378,25 +402,13 @@ double max_speed_mps(const model::SkiResult& r) {
 }
 
 BatchKind ski_kind(const SkiBatchArgs& a) {
+  ski::SolveOptions check;
+  apply_turn_options(a.turn, check);  // a bad model name fails here, before any course
   BatchKind k;
   k.name = "ski";
   k.extension = ".json";
   k.columns = {"file",    "course", "time_s", "max_speed_mps", "columns",
                "backend", "status", "ms",     "error"};
-  k.error_row = [](const BatchItem& item, const std::string& error) {
-    Row r = base_row(item);
-    r["course"] = nullptr;
-    r["time_s"] = nullptr;
-    r["max_speed_mps"] = nullptr;
-    r["columns"] = nullptr;
-    r["backend"] = nullptr;
-    r["status"] = "error";
-    r["ms"] = nullptr;
-    r["error"] = error;
-    r["input_sha256"] = nullptr;
-    r["report"] = false;
-    return r;
-  };
   k.key = [a](const BatchItem&, const std::string& sha) {
     return sha + "|" OPTILINE_VERSION "|" + a.backend + "|" + std::to_string(a.columns) + "|" +
            (a.common.reports ? "reports" : "") + "|" + turn_options_key(a.turn);
@@ -408,37 +420,16 @@ BatchKind ski_kind(const SkiBatchArgs& a) {
     if (a.columns > 0) o.columns = a.columns;
     apply_turn_options(a.turn, o);
     o.progress = false;
-    const model::SkiResult res = solve_ski(course, o);
-    write_item_outputs(a.common, "ski", item, nlohmann::json(res).dump(1) + "\n", {item.file, res},
-                       course.name);
-    Row r = base_row(item);
-    r["course"] = course.name;
-    r["time_s"] = res.time_s ? Row(*res.time_s) : Row();
-    r["max_speed_mps"] = res.time_s ? Row(max_speed_mps(res)) : Row();
-    r["columns"] = res.mesh.columns;
-    r["backend"] = res.backend.used;
-    r["status"] = res.time_s ? "solved" : "infeasible";
-    r["ms"] = nullptr;
-    r["error"] = nullptr;
-    return r;
+    model::SkiResult res = solve_ski(course, o);
+    Row columns{{"course", course.name},
+                {"time_s", res.time_s ? Row(*res.time_s) : Row()},
+                {"max_speed_mps", res.time_s ? Row(max_speed_mps(res)) : Row()},
+                {"columns", res.mesh.columns},
+                {"backend", res.backend.used},
+                {"status", res.time_s ? "solved" : "infeasible"}};
+    return ItemResult{{item.file, std::move(res)}, course.name, std::move(columns)};
   };
   return k;
-}
-
-CommandRun configure_ski(CLI::App& app) {
-  auto a = std::make_shared<SkiBatchArgs>();
-  add_common_options(app, a->common,
-                     "course JSON, folder (every *.json below it), manifest CSV (file column) or "
-                     "embedded:NAME");
-  app.add_option("--backend", a->backend, "serial | opencl | auto")->default_str("auto");
-  app.add_option("--columns", a->columns, "nodes per row (default: each course's)")
-      ->check(CLI::PositiveNumber);
-  add_turn_options(app, a->turn);
-  return [a]() {
-    ski::SolveOptions check;
-    apply_turn_options(a->turn, check);  // a bad model name fails here, before any course
-    return run_batch(a->common, ski_kind(*a));
-  };
 }
 
 // ---- merge ----
@@ -506,9 +497,16 @@ CommandRun configure(CLI::App& app) {
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, CommandRun>> subs;
   CLI::App* xc = app.add_subcommand("xc", "score many IGC flights (files, folders, manifests)");
-  subs.emplace_back(xc, configure_xc(*xc));
+  subs.emplace_back(xc, configure_kind<XcBatchArgs>(*xc,
+                                                    "IGC file, folder (every *.igc below it) or "
+                                                    "manifest CSV (file,pilot,rules,claim)",
+                                                    add_xc_options, xc_kind));
   CLI::App* ski = app.add_subcommand("ski", "solve many ski courses");
-  subs.emplace_back(ski, configure_ski(*ski));
+  subs.emplace_back(ski, configure_kind<SkiBatchArgs>(
+                             *ski,
+                             "course JSON, folder (every *.json below it), manifest CSV (file "
+                             "column) or embedded:NAME",
+                             add_ski_options, ski_kind));
   CLI::App* merge = app.add_subcommand("merge", "merge shard outputs into one summary and index");
   subs.emplace_back(merge, configure_merge(*merge));
   return [subs]() {
