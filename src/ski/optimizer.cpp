@@ -20,36 +20,43 @@
 namespace optiline::ski {
 namespace {
 
-model::SkiCourseEcho echo(const Course& c) {
-  model::SkiCourseEcho e;
-  e.name = c.name;
-  e.source = c.source;
-  e.slope_deg = c.slope_deg;
-  e.corridor_x_min = c.corridor_x_min_m;
-  e.corridor_x_max = c.corridor_x_max_m;
-  e.start_x = c.start_x_m;
-  e.start_y = c.start_y_m;
+/** The course as the result records it, with the turn model the solve uses. */
+model::SkiCourseEcho echo(const Course& c, const TurnModel& turn) {
+  std::vector<model::SkiGate> gates;
   for (const Gate& g : c.gates) {
-    e.gates.push_back(
-        {g.x_m, g.y_m, g.pass, g.line_x_min_m, g.line_x_max_m});
+    gates.push_back({g.x_m, g.y_m, g.pass, g.line_x_min_m, g.line_x_max_m});
   }
-  e.finish_x_min = c.finish_x_min_m;
-  e.finish_x_max = c.finish_x_max_m;
-  e.finish_y = c.finish_y_m;
-  e.mu = c.skier.mu;
-  e.k = c.skier.k_per_m;
-  e.g = c.skier.g_mps2;
-  e.carry = c.skier.carry;
-  e.penalty_upper = c.penalty.upper;
-  e.penalty_lower = c.penalty.lower;
-  e.penalty_power = c.penalty.power;
-  e.clearance = c.clearance_m;
+  std::optional<model::SkiGeoFrame> geo;
   if (c.geo) {
     const GeoFrame& g = *c.geo;
-    e.geo = model::SkiGeoFrame{g.lat_deg, g.lon_deg, g.alt_m,          g.bearing_deg,
-                               g.fitted,  g.points,  g.residual_rms_m, g.residuals_m};
+    geo = model::SkiGeoFrame{g.lat_deg, g.lon_deg, g.alt_m,          g.bearing_deg,
+                             g.fitted,  g.points,  g.residual_rms_m, g.residuals_m};
   }
-  return e;
+  const bool radius = turn.kind == TurnModelKind::kRadius;  // its parameters are recorded
+  return {.name = c.name,
+          .source = c.source,
+          .slope_deg = c.slope_deg,
+          .corridor_x_min = c.corridor_x_min_m,
+          .corridor_x_max = c.corridor_x_max_m,
+          .start_x = c.start_x_m,
+          .start_y = c.start_y_m,
+          .gates = std::move(gates),
+          .finish_x_min = c.finish_x_min_m,
+          .finish_x_max = c.finish_x_max_m,
+          .finish_y = c.finish_y_m,
+          .mu = c.skier.mu,
+          .k = c.skier.k_per_m,
+          .g = c.skier.g_mps2,
+          .carry = c.skier.carry,
+          .penalty_upper = c.penalty.upper,
+          .penalty_lower = c.penalty.lower,
+          .penalty_power = c.penalty.power,
+          .clearance = c.clearance_m,
+          .geo = std::move(geo),
+          .turn_model = std::string(turn_model_name(turn.kind)),
+          .min_radius_m = radius ? turn.min_radius_m : 0,
+          .max_lateral_g = radius ? turn.max_lateral_g : 0,
+          .skid_lateral_g = radius ? turn.skid_lateral_g : 0};
 }
 
 /** The turn model the solve uses: the course's, with the options' overrides checked. */
@@ -297,13 +304,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
 
   model::SkiResult res;
   res.version = OPTILINE_VERSION;
-  res.course = echo(course);
-  res.course.turn_model = std::string(turn_model_name(turn.kind));
-  if (turn.kind == TurnModelKind::kRadius) {
-    res.course.min_radius_m = turn.min_radius_m;
-    res.course.max_lateral_g = turn.max_lateral_g;
-    res.course.skid_lateral_g = turn.skid_lateral_g;
-  }
+  res.course = echo(course, turn);
   res.parameters.model = std::string(segment_model_name(model_kind));
   res.parameters.exact = o.exact;
   res.parameters.no_elimination = o.no_elimination;

@@ -27,13 +27,18 @@ double scored_degrees(double deg, double resolution_min) noexcept {
   return deg < 0 ? -kept : kept;
 }
 
-model::XcSolution to_solution(const RuleSet& rules, const FlightType& ty, const TypeSolution& ts,
-                              const PointMaker& pm) {
+/** A solution of flight type `ty` with nothing in it yet. */
+model::XcSolution solution_of_type(const FlightType& ty) {
   model::XcSolution s;
-  if (ts.found) s = make_solution(rules, ty, ts.best, pm);
   s.type = ty.code;
   s.name = ty.name;
   s.multiplier = ty.multiplier;
+  return s;
+}
+
+model::XcSolution to_solution(const RuleSet& rules, const FlightType& ty, const TypeSolution& ts,
+                              const PointMaker& pm) {
+  model::XcSolution s = ts.found ? make_solution(rules, ty, ts.best, pm) : solution_of_type(ty);
   s.found = ts.found;
   s.status = ts.status;
   s.upper_bound = ts.upper_bound;
@@ -85,10 +90,7 @@ model::XcPoint PointMaker::operator()(std::int64_t local) const {
 
 model::XcSolution make_solution(const RuleSet& rules, const FlightType& ty, const CandidateScore& c,
                                 const std::function<model::XcPoint(std::int64_t)>& point) {
-  model::XcSolution s;
-  s.type = ty.code;
-  s.name = ty.name;
-  s.multiplier = ty.multiplier;
+  model::XcSolution s = solution_of_type(ty);
   s.found = c.valid;
   s.score = c.score;
   s.distance_km = c.distance_km;
