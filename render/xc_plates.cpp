@@ -234,16 +234,22 @@ std::vector<const XcPoint*> leg_points(const XcSolution& sol) {
   return pts;
 }
 
+/** A scored leg: every leg of every plate is one width, its colour says what it shows. */
+MarkStyle leg_mark(Rgb color) { return {color, LegendMark::kLine, 3}; }
+
+/** A fix the score uses (turnpoint, start, finish): one dot size on every plate. */
+MarkStyle fix_mark(Rgb color) { return {color, LegendMark::kDot, 6}; }
+
 /** The marks of the XC plates: each is drawn and listed in its legend from the same object. */
 namespace mark {
-const MarkStyle kLegs{palette::kBest, LegendMark::kLine, 3};
-const MarkStyle kLegMeetsShare{palette::kGood, LegendMark::kLine, 3};
-const MarkStyle kLegShortOfShare{palette::kAccent, LegendMark::kLine, 3};
-const MarkStyle kTurnpoint{palette::kBest, LegendMark::kDot, 6};
+const MarkStyle kLegs = leg_mark(palette::kBest);
+const MarkStyle kLegMeetsShare = leg_mark(palette::kGood);
+const MarkStyle kLegShortOfShare = leg_mark(palette::kAccent);
 const MarkStyle kClosing{palette::kAccent, LegendMark::kDashed, 2.5};
+const MarkStyle kTurnpoint = fix_mark(palette::kBest);
+const MarkStyle kStart = fix_mark(palette::kGood);
+const MarkStyle kFinish = fix_mark(palette::kInk);
 const MarkStyle kClosingPoint{palette::kAccent, LegendMark::kSquare, 5};
-const MarkStyle kStart{palette::kGood, LegendMark::kDot, 6};
-const MarkStyle kFinish{palette::kInk, LegendMark::kDot, 6};
 const MarkStyle kTakeoff{palette::kGood, LegendMark::kTriangleUp, 7};
 const MarkStyle kLanding{palette::kInk, LegendMark::kTriangleDown, 7};
 const MarkStyle kTrackGrey{palette::kTrack, LegendMark::kLine, 1.2};

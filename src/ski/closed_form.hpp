@@ -1,35 +1,33 @@
 #pragma once
 /** The closed-form segment evaluation, inline so the DP's predecessor loop can use it without a
  *  call (internal to src/ski; the public entry points are in segment_model.hpp). */
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "ski/segment_model.hpp"
 
 namespace optiline::ski {
 
+/** 1 / (2n + 1) for n = 0..14: the coefficients of atanh(y) / y = sum y^(2n) / (2n + 1). */
+inline constexpr std::array<double, 15> kAtanhSeries = [] {
+  std::array<double, 15> c{};
+  for (std::size_t n = 0; n < c.size(); ++n) c[n] = 1.0 / static_cast<double>(2 * n + 1);
+  return c;
+}();
+
 /** atanh(z)/z for 0 <= z < 1/2 without a library call, so the DP's predecessor loop vectorises.
  *  One argument halving, atanh(z) = 2 atanh(y) with y = z / (1 + sqrt(1 - z^2)) <= 0.268, then
- *  the series sum y^(2n) / (2n + 1) to n = 14 (next term < 4e-18 relative). No 0/0 at z = 0. */
+ *  the series kAtanhSeries in u = y^2 to n = 14 by Horner's rule (next term < 4e-18 relative).
+ *  No 0/0 at z = 0. */
 [[gnu::always_inline]] inline double atanh_over(double z) noexcept {
   const double inv_h = 1 / (1 + std::sqrt(1 - z * z));
   const double y = z * inv_h;
   const double u = y * y;
-  double p = 1.0 / 29;
-  p = p * u + 1.0 / 27;
-  p = p * u + 1.0 / 25;
-  p = p * u + 1.0 / 23;
-  p = p * u + 1.0 / 21;
-  p = p * u + 1.0 / 19;
-  p = p * u + 1.0 / 17;
-  p = p * u + 1.0 / 15;
-  p = p * u + 1.0 / 13;
-  p = p * u + 1.0 / 11;
-  p = p * u + 1.0 / 9;
-  p = p * u + 1.0 / 7;
-  p = p * u + 1.0 / 5;
-  p = p * u + 1.0 / 3;
-  p = p * u + 1.0;
+  double p = kAtanhSeries.back();
+#pragma GCC unroll 14
+  for (std::size_t n = kAtanhSeries.size() - 1; n-- > 0;) p = p * u + kAtanhSeries[n];
   return (2 * inv_h) * p;
 }
 
