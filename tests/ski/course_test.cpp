@@ -103,101 +103,97 @@ TEST(Course, SyntaxErrorNamesTheLine) {
   }
 }
 
+/** One broken field: `from` in the valid course replaced by `to`, the error's place and reason. */
+struct BadEdit {
+  const char* from;
+  const char* to;
+  const char* where;
+  const char* why;
+};
+
 TEST(Course, EveryValidationRule) {
-  // Structure and types.
+  // Whole documents of the wrong shape.
   expect_error("[1]", "c.json#/", "expected an object");
-  expect_error(edit("\"format\": \"optiline-course/1\"", "\"format\": \"optiline-course/2\""),
-               "c.json#/format", "optiline-course/1");
-  expect_error(edit("\"format\": \"optiline-course/1\",", ""), "c.json#/",
-               "missing field \"format\"");
-  expect_error(edit("\"name\": \"Test\"", "\"nmae\": \"Test\""), "c.json#/nmae", "unknown field");
-  expect_error(edit("\"name\": \"Test\"", "\"name\": 3"), "c.json#/name", "expected a string");
-  expect_error(edit("\"slope_deg\": 15", "\"slope_deg\": \"15\""), "c.json#/slope_deg",
-               "expected a number");
-  expect_error(edit("\"slope_deg\": 15", "\"slope_deg\": 1e999"), "c.json:5", "number overflow");
-  expect_error(edit("\"slope_deg\": 15", "\"slope_deg\": 90"), "c.json#/slope_deg", "(0, 90)");
-  expect_error(edit("\"slope_deg\": 15", "\"slope_deg\": 0"), "c.json#/slope_deg", "(0, 90)");
-  expect_error(edit("\"slope_deg\": 15,", ""), "c.json#/", "missing field \"slope_deg\"");
-  // Corridor, start, finish.
-  expect_error(edit("\"x_min\": -15, \"x_max\": 15", "\"x_min\": 15, \"x_max\": -15"),
-               "c.json#/corridor/x_max", "must exceed x_min");
-  expect_error(
-      edit("\"corridor\": {\"x_min\": -15,", "\"corridor\": {\"width\": 3, \"x_min\": -15,"),
-      "c.json#/corridor/width", "unknown field");
-  expect_error(edit("\"corridor\": {\"x_min\": -15, \"x_max\": 15}", "\"corridor\": [-15, 15]"),
-               "c.json#/corridor", "expected an object");
-  expect_error(edit("\"start\": {\"x\": 0, \"y\": 0}", "\"start\": {\"x\": 20, \"y\": 0}"),
-               "c.json#/start/x", "outside the corridor");
-  expect_error(edit("\"start\": {\"x\": 0, \"y\": 0}", "\"start\": {\"x\": 0}"), "c.json#/start",
-               "missing field \"y\"");
-  expect_error(
-      edit("\"x_min\": -5, \"x_max\": 5, \"y\": 120", "\"x_min\": 5, \"x_max\": -5, \"y\": 120"),
-      "c.json#/finish/x_max", "must not be less");
-  expect_error(
-      edit("\"x_min\": -5, \"x_max\": 5, \"y\": 120", "\"x_min\": -25, \"x_max\": 5, \"y\": 120"),
-      "c.json#/finish/x_min", "outside the corridor");
-  expect_error(
-      edit("\"x_min\": -5, \"x_max\": 5, \"y\": 120", "\"x_min\": -5, \"x_max\": 25, \"y\": 120"),
-      "c.json#/finish/x_max", "outside the corridor");
-  expect_error(
-      edit("\"x_min\": -5, \"x_max\": 5, \"y\": 120", "\"x_min\": -5, \"x_max\": 5, \"y\": -1"),
-      "c.json#/finish/y", "below the start");
-  // Gates.
   expect_error(
       R"({"format": "optiline-course/1", "slope_deg": 15, "corridor": {"x_min": -1, "x_max": 1},
       "start": {"x": 0, "y": 0}, "finish": {"x_min": 0, "x_max": 0, "y": 9}, "gates": {"x": 0}})",
       "c.json#/gates", "expected an array");
-  expect_error(edit("{\"x\": 4, \"y\": 15, \"pass\": \"right\", \"width\": 8}",
-                    "{\"x\": 4, \"y\": 15, \"pass\": \"outside\"}"),
-               "c.json#/gates/0/pass", "\"left\", \"right\" or \"through\"");
-  expect_error(
-      edit("{\"x\": 4, \"y\": 15, \"pass\": \"right\", \"width\": 8}", "{\"x\": 4, \"y\": 15}"),
-      "c.json#/gates/0", "missing field \"pass\"");
-  expect_error(edit("\"width\": 8", "\"width\": -2"), "c.json#/gates/0/width",
-               "must not be negative");
-  expect_error(edit("\"width\": 8", "\"width\": 0.25"), "c.json#/gates/0/width",
-               "must exceed the clearance");
-  expect_error(edit("\"width\": 8", "\"width\": 20"), "c.json#/gates/0/width",
-               "leaves the corridor");
-  expect_error(edit("\"width\": 8", "\"widht\": 8"), "c.json#/gates/0/widht", "unknown field");
-  expect_error(edit("{\"x\": 1, \"y\": 40, \"pass\": \"through\"}",
-                    "{\"x\": 1, \"y\": 40, \"pass\": \"through\", \"width\": 2}"),
-               "c.json#/gates/2/width", "takes no width");
-  expect_error(edit("{\"x\": -3, \"y\": 30,", "{\"x\": -3, \"y\": 15,"), "c.json#/gates/1/y",
-               "greater than 15 (the previous gate)");
-  expect_error(edit("{\"x\": -3, \"y\": 30,", "{\"x\": -3, \"y\": 10,"), "c.json#/gates/1/y",
-               "greater than 15");
-  expect_error(edit("{\"x\": 4, \"y\": 15,", "{\"x\": 4, \"y\": 0,"), "c.json#/gates/0/y",
-               "(the start)");
-  expect_error(edit("{\"x\": 1, \"y\": 40,", "{\"x\": 1, \"y\": 130,"), "c.json#/gates/2/y",
-               "above the finish");
-  expect_error(edit("{\"x\": -3, \"y\": 30,", "{\"x\": -16, \"y\": 30,"), "c.json#/gates/1/x",
-               "outside the corridor");
-  expect_error(edit("{\"x\": 4, \"y\": 15, \"pass\": \"right\", \"width\": 8}",
-                    "{\"x\": 15, \"y\": 15, \"pass\": \"right\"}"),
-               "c.json#/gates/0/x", "leaves the corridor");
-  expect_error(edit("\"clearance\": 0.5", "\"clearance\": -0.5"), "c.json#/clearance", ">= 0");
-  // Skier, penalty, mesh, model.
-  expect_error(edit("\"mu\": 0.1", "\"mu\": -0.1"), "c.json#/skier/mu", ">= 0");
-  expect_error(edit("\"k\": 0.01", "\"k\": -0.01"), "c.json#/skier/k", ">= 0");
-  expect_error(edit("\"g\": 9.8", "\"g\": 0"), "c.json#/skier/g", "> 0");
-  expect_error(edit("\"carry\": 0.9", "\"carry\": 1.5"), "c.json#/skier/carry", "(0, 1]");
-  expect_error(edit("\"carry\": 0.9", "\"carry\": 0.9, \"mass\": 80"), "c.json#/skier/mass",
-               "unknown field");
-  expect_error(edit("\"mu\": 0.1", "\"mu\": null"), "c.json#/skier/mu",
-               "expected a number, got null");
-  expect_error(edit("\"upper\": 0.97", "\"upper\": 1.5"), "c.json#/penalty/upper", "[-1, 1]");
-  expect_error(edit("\"lower\": 0.4", "\"lower\": -2"), "c.json#/penalty/lower", "[-1, 1]");
-  expect_error(edit("\"lower\": 0.4", "\"lower\": 0.99"), "c.json#/penalty/lower",
-               "must not exceed upper");
-  expect_error(edit("\"power\": 3", "\"power\": -1"), "c.json#/penalty/power", "[0, 1000]");
-  expect_error(edit("\"columns\": 16", "\"columns\": 1"), "c.json#/mesh/columns", "[2, 4096]");
-  expect_error(edit("\"columns\": 16", "\"columns\": 16.5"), "c.json#/mesh/columns", "integer");
-  expect_error(edit("\"rows_between\": 2", "\"rows_between\": -1"), "c.json#/mesh/rows_between",
-               "[0, 1000]");
-  expect_error(edit("\"rows_between\": 2", "\"rows\": 2"), "c.json#/mesh/rows", "unknown field");
-  expect_error(edit("\"model\": \"numeric\"", "\"model\": \"euler\""), "c.json#/model",
-               "\"closed\" or \"numeric\"");
+  const BadEdit cases[] = {
+      // Structure and types.
+      {"\"format\": \"optiline-course/1\"", "\"format\": \"optiline-course/2\"", "c.json#/format",
+       "optiline-course/1"},
+      {"\"format\": \"optiline-course/1\",", "", "c.json#/", "missing field \"format\""},
+      {"\"name\": \"Test\"", "\"nmae\": \"Test\"", "c.json#/nmae", "unknown field"},
+      {"\"name\": \"Test\"", "\"name\": 3", "c.json#/name", "expected a string"},
+      {"\"slope_deg\": 15", "\"slope_deg\": \"15\"", "c.json#/slope_deg", "expected a number"},
+      {"\"slope_deg\": 15", "\"slope_deg\": 1e999", "c.json:5", "number overflow"},
+      {"\"slope_deg\": 15", "\"slope_deg\": 90", "c.json#/slope_deg", "(0, 90)"},
+      {"\"slope_deg\": 15", "\"slope_deg\": 0", "c.json#/slope_deg", "(0, 90)"},
+      {"\"slope_deg\": 15,", "", "c.json#/", "missing field \"slope_deg\""},
+      // Corridor, start, finish.
+      {"\"x_min\": -15, \"x_max\": 15", "\"x_min\": 15, \"x_max\": -15", "c.json#/corridor/x_max",
+       "must exceed x_min"},
+      {"\"corridor\": {\"x_min\": -15,", "\"corridor\": {\"width\": 3, \"x_min\": -15,",
+       "c.json#/corridor/width", "unknown field"},
+      {"\"corridor\": {\"x_min\": -15, \"x_max\": 15}", "\"corridor\": [-15, 15]",
+       "c.json#/corridor", "expected an object"},
+      {"\"start\": {\"x\": 0, \"y\": 0}", "\"start\": {\"x\": 20, \"y\": 0}", "c.json#/start/x",
+       "outside the corridor"},
+      {"\"start\": {\"x\": 0, \"y\": 0}", "\"start\": {\"x\": 0}", "c.json#/start",
+       "missing field \"y\""},
+      {"\"x_min\": -5, \"x_max\": 5, \"y\": 120", "\"x_min\": 5, \"x_max\": -5, \"y\": 120",
+       "c.json#/finish/x_max", "must not be less"},
+      {"\"x_min\": -5, \"x_max\": 5, \"y\": 120", "\"x_min\": -25, \"x_max\": 5, \"y\": 120",
+       "c.json#/finish/x_min", "outside the corridor"},
+      {"\"x_min\": -5, \"x_max\": 5, \"y\": 120", "\"x_min\": -5, \"x_max\": 25, \"y\": 120",
+       "c.json#/finish/x_max", "outside the corridor"},
+      {"\"x_min\": -5, \"x_max\": 5, \"y\": 120", "\"x_min\": -5, \"x_max\": 5, \"y\": -1",
+       "c.json#/finish/y", "below the start"},
+      // Gates.
+      {"{\"x\": 4, \"y\": 15, \"pass\": \"right\", \"width\": 8}",
+       "{\"x\": 4, \"y\": 15, \"pass\": \"outside\"}", "c.json#/gates/0/pass",
+       "\"left\", \"right\" or \"through\""},
+      {"{\"x\": 4, \"y\": 15, \"pass\": \"right\", \"width\": 8}", "{\"x\": 4, \"y\": 15}",
+       "c.json#/gates/0", "missing field \"pass\""},
+      {"\"width\": 8", "\"width\": -2", "c.json#/gates/0/width", "must not be negative"},
+      {"\"width\": 8", "\"width\": 0.25", "c.json#/gates/0/width", "must exceed the clearance"},
+      {"\"width\": 8", "\"width\": 20", "c.json#/gates/0/width", "leaves the corridor"},
+      {"\"width\": 8", "\"widht\": 8", "c.json#/gates/0/widht", "unknown field"},
+      {"{\"x\": 1, \"y\": 40, \"pass\": \"through\"}",
+       "{\"x\": 1, \"y\": 40, \"pass\": \"through\", \"width\": 2}", "c.json#/gates/2/width",
+       "takes no width"},
+      {"{\"x\": -3, \"y\": 30,", "{\"x\": -3, \"y\": 15,", "c.json#/gates/1/y",
+       "greater than 15 (the previous gate)"},
+      {"{\"x\": -3, \"y\": 30,", "{\"x\": -3, \"y\": 10,", "c.json#/gates/1/y", "greater than 15"},
+      {"{\"x\": 4, \"y\": 15,", "{\"x\": 4, \"y\": 0,", "c.json#/gates/0/y", "(the start)"},
+      {"{\"x\": 1, \"y\": 40,", "{\"x\": 1, \"y\": 130,", "c.json#/gates/2/y", "above the finish"},
+      {"{\"x\": -3, \"y\": 30,", "{\"x\": -16, \"y\": 30,", "c.json#/gates/1/x",
+       "outside the corridor"},
+      {"{\"x\": 4, \"y\": 15, \"pass\": \"right\", \"width\": 8}",
+       "{\"x\": 15, \"y\": 15, \"pass\": \"right\"}", "c.json#/gates/0/x", "leaves the corridor"},
+      {"\"clearance\": 0.5", "\"clearance\": -0.5", "c.json#/clearance", ">= 0"},
+      // Skier, penalty, mesh, model.
+      {"\"mu\": 0.1", "\"mu\": -0.1", "c.json#/skier/mu", ">= 0"},
+      {"\"k\": 0.01", "\"k\": -0.01", "c.json#/skier/k", ">= 0"},
+      {"\"g\": 9.8", "\"g\": 0", "c.json#/skier/g", "> 0"},
+      {"\"carry\": 0.9", "\"carry\": 1.5", "c.json#/skier/carry", "(0, 1]"},
+      {"\"carry\": 0.9", "\"carry\": 0.9, \"mass\": 80", "c.json#/skier/mass", "unknown field"},
+      {"\"mu\": 0.1", "\"mu\": null", "c.json#/skier/mu", "expected a number, got null"},
+      {"\"upper\": 0.97", "\"upper\": 1.5", "c.json#/penalty/upper", "[-1, 1]"},
+      {"\"lower\": 0.4", "\"lower\": -2", "c.json#/penalty/lower", "[-1, 1]"},
+      {"\"lower\": 0.4", "\"lower\": 0.99", "c.json#/penalty/lower", "must not exceed upper"},
+      {"\"power\": 3", "\"power\": -1", "c.json#/penalty/power", "[0, 1000]"},
+      {"\"columns\": 16", "\"columns\": 1", "c.json#/mesh/columns", "[2, 4096]"},
+      {"\"columns\": 16", "\"columns\": 16.5", "c.json#/mesh/columns", "integer"},
+      {"\"rows_between\": 2", "\"rows_between\": -1", "c.json#/mesh/rows_between", "[0, 1000]"},
+      {"\"rows_between\": 2", "\"rows\": 2", "c.json#/mesh/rows", "unknown field"},
+      {"\"model\": \"numeric\"", "\"model\": \"euler\"", "c.json#/model",
+       "\"closed\" or \"numeric\""},
+  };
+  for (const BadEdit& c : cases) {
+    SCOPED_TRACE(std::string(c.from) + " -> " + c.to);
+    expect_error(edit(c.from, c.to), c.where, c.why);
+  }
 }
 
 TEST(Course, LoadsEveryEmbeddedExample) {
