@@ -70,34 +70,41 @@ std::string with(const std::string& from, const std::string& to) {
   return s.replace(p, from.size(), to);
 }
 
+/** One broken field: `from` in the good rule set replaced by `to`, and the pointer the error names.
+ */
+struct BadEdit {
+  const char* from;
+  const char* to;
+  const char* where;
+};
+
 TEST(XcRules, BadFilesNameTheField) {
   EXPECT_EQ(where_of(kGood), "(no error)");
-  EXPECT_EQ(where_of(with("\"multiplier\": 1.5", "\"multiplier\": \"x\"")),
-            "league.json#/types/1/multiplier");
-  EXPECT_EQ(where_of(with("\"multiplier\": 1.5", "\"multiplier\": -2")),
-            "league.json#/types/1/multiplier");
-  EXPECT_EQ(where_of(with("\"kind\": \"triangle\"", "\"kind\": \"square\"")),
-            "league.json#/types/1/kind");
-  EXPECT_EQ(where_of(with("\"fixed_km\": 1", "\"fixd_km\": 1")),
-            "league.json#/types/1/closing/fixd_km");
-  EXPECT_EQ(where_of(with("\"earth_model\": \"sphere\"", "\"earth_model\": \"flat\"")),
-            "league.json#/earth_model");
-  EXPECT_EQ(where_of(with("\"code\": \"tri\"", "\"code\": \"free\"")), "league.json#/types/1/code");
-  EXPECT_EQ(where_of(with(",\n             \"closing\": {\"fixed_km\": 1}", "")),
-            "league.json#/types/1/closing");
-  EXPECT_EQ(where_of(with("\"multiplier\": 1}", "\"multiplier\": 1, \"closing\": {}}")),
-            "league.json#/types/0/closing");
-  EXPECT_EQ(where_of(with("\"multiplier\": 1.5", "\"multiplier\": 1.5, \"min_leg_fraction\": 0.5")),
-            "league.json#/types/1/min_leg_fraction");
-  // A missing field is reported at the object that lacks it (one wording: core/json_reader.hpp).
-  EXPECT_EQ(where_of(with("\"source\": \"club rules\", ", "")), "league.json#/");
-  EXPECT_EQ(where_of(with("optiline-xc-rules/1", "optiline-xc-rules/9")), "league.json#/format");
-  EXPECT_EQ(where_of(with("\"types\": [", "\"typos\": 1, \"types\": [")), "league.json#/typos");
-  const std::string oar1_relative = with(
-      "\"kind\": \"triangle\", \"multiplier\": 1.5,\n             \"closing\": {\"fixed_km\": 1}",
-      "\"kind\": \"out_and_return_1\", \"multiplier\": 1.5, \"closing\": {\"fixed_km\": 1, "
-      "\"relative\": 0.1}");
-  EXPECT_EQ(where_of(oar1_relative), "league.json#/types/1/closing/relative");
+  const BadEdit cases[] = {
+      {"\"multiplier\": 1.5", "\"multiplier\": \"x\"", "league.json#/types/1/multiplier"},
+      {"\"multiplier\": 1.5", "\"multiplier\": -2", "league.json#/types/1/multiplier"},
+      {"\"kind\": \"triangle\"", "\"kind\": \"square\"", "league.json#/types/1/kind"},
+      {"\"fixed_km\": 1", "\"fixd_km\": 1", "league.json#/types/1/closing/fixd_km"},
+      {"\"earth_model\": \"sphere\"", "\"earth_model\": \"flat\"", "league.json#/earth_model"},
+      {"\"code\": \"tri\"", "\"code\": \"free\"", "league.json#/types/1/code"},
+      {",\n             \"closing\": {\"fixed_km\": 1}", "", "league.json#/types/1/closing"},
+      {"\"multiplier\": 1}", "\"multiplier\": 1, \"closing\": {}}", "league.json#/types/0/closing"},
+      {"\"multiplier\": 1.5", "\"multiplier\": 1.5, \"min_leg_fraction\": 0.5",
+       "league.json#/types/1/min_leg_fraction"},
+      // A missing field is reported at the object that lacks it (core/json_reader.hpp).
+      {"\"source\": \"club rules\", ", "", "league.json#/"},
+      {"optiline-xc-rules/1", "optiline-xc-rules/9", "league.json#/format"},
+      {"\"types\": [", "\"typos\": 1, \"types\": [", "league.json#/typos"},
+      // An out-and-return closes by a fixed distance only.
+      {"\"kind\": \"triangle\", \"multiplier\": 1.5,\n             \"closing\": {\"fixed_km\": 1}",
+       "\"kind\": \"out_and_return_1\", \"multiplier\": 1.5, \"closing\": {\"fixed_km\": 1, "
+       "\"relative\": 0.1}",
+       "league.json#/types/1/closing/relative"},
+  };
+  for (const BadEdit& c : cases) {
+    SCOPED_TRACE(std::string(c.from) + " -> " + c.to);
+    EXPECT_EQ(where_of(with(c.from, c.to)), c.where);
+  }
   EXPECT_EQ(where_of("{\"format\": ").rfind("league.json:", 0), 0u);  // byte offset
 }
 
