@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iomanip>
+#include <string>
+#include <vector>
 
 #include "independent_scorer.hpp"
 #include "xc/solver.hpp"
@@ -77,45 +80,62 @@ bool found(const std::string& rules_name, const std::vector<geo::LatLon>& track,
   return false;
 }
 
+/** One track of a boundary table: the triangle (base, perimeter, closing gap, km) and whether
+ *  type `code` is found on it. */
+struct Side {
+  double base_km, perimeter_km, gap_km;
+  const char* code;
+  bool found;
+};
+
+/** Solves every track of `sides` under `rules` and expects each type found or not as listed. */
+void expect_sides(const char* rules, const std::vector<Side>& sides) {
+  const indep::Rules r = indep::read_rules(rules);
+  for (const Side& s : sides) {
+    SCOPED_TRACE(testing::Message()
+                 << std::setprecision(6) << rules << ": " << s.code << " on a " << s.base_km
+                 << " km base, " << s.perimeter_km << " km perimeter, " << s.gap_km << " km gap");
+    EXPECT_EQ(found(rules, triangle_track(r, s.base_km, s.perimeter_km, s.gap_km), s.code),
+              s.found);
+  }
+}
+
 TEST(XcRuleBoundary, FaiShortestLegAtLeast28Percent) {
   for (const char* rules : {"xcontest", "fai"}) {
-    SCOPED_TRACE(rules);
-    const indep::Rules r = indep::read_rules(rules);
     // legs 28.00 + 35.95 + 35.95: 28.03% of 99.90; 28.00 + 36.05 + 36.05: 27.97% of 100.10
-    EXPECT_TRUE(found(rules, triangle_track(r, 28.0, 99.9, 0.1), "fai_triangle"));
-    EXPECT_FALSE(found(rules, triangle_track(r, 28.0, 100.1, 0.1), "fai_triangle"));
-    EXPECT_TRUE(found(rules, triangle_track(r, 28.0, 100.1, 0.1), "free_triangle"));
+    expect_sides(rules, {{28.0, 99.9, 0.1, "fai_triangle", true},
+                         {28.0, 100.1, 0.1, "fai_triangle", false},
+                         {28.0, 100.1, 0.1, "free_triangle", true}});
   }
 }
 
 TEST(XcRuleBoundary, UkFlatTriangleLegsBetween15And45Percent) {
-  const indep::Rules r = indep::read_rules("xcleague");
-  // shortest leg 15.00 km of 99.80 (15.03%) is a flat triangle, of 100.20 (14.97%) not
-  EXPECT_TRUE(found("xcleague", triangle_track(r, 15.0, 99.8, 0.1), "flat_triangle_35"));
-  EXPECT_FALSE(found("xcleague", triangle_track(r, 15.0, 100.2, 0.1), "flat_triangle_35"));
-  // longest leg 45.00 km of 100.20 (44.91%) is a flat triangle, of 99.80 (45.09%) not
-  EXPECT_TRUE(found("xcleague", triangle_track(r, 45.0, 100.2, 0.1), "flat_triangle_35"));
-  EXPECT_FALSE(found("xcleague", triangle_track(r, 45.0, 99.8, 0.1), "flat_triangle_35"));
+  expect_sides(
+      "xcleague",
+      {// shortest leg 15.00 km of 99.80 (15.03%) is a flat triangle, of 100.20 (14.97%) not
+       {15.0, 99.8, 0.1, "flat_triangle_35", true},
+       {15.0, 100.2, 0.1, "flat_triangle_35", false},
+       // longest leg 45.00 km of 100.20 (44.91%) is a flat triangle, of 99.80 (45.09%) not
+       {45.0, 100.2, 0.1, "flat_triangle_35", true},
+       {45.0, 99.8, 0.1, "flat_triangle_35", false}});
 }
 
 TEST(XcRuleBoundary, XContestClosedWithinFivePercent) {
-  const indep::Rules r = indep::read_rules("xcontest");
   // perimeter 100.00 km: the closed limit is 5.00 km, the open one 20.00 km
-  EXPECT_TRUE(found("xcontest", triangle_track(r, 33.3, 100.0, 4.98), "closed_fai_triangle"));
-  EXPECT_FALSE(found("xcontest", triangle_track(r, 33.3, 100.0, 5.02), "closed_fai_triangle"));
-  EXPECT_TRUE(found("xcontest", triangle_track(r, 33.3, 100.0, 5.02), "fai_triangle"));
-  EXPECT_TRUE(found("xcontest", triangle_track(r, 33.3, 100.0, 19.9), "fai_triangle"));
-  EXPECT_FALSE(found("xcontest", triangle_track(r, 33.3, 100.0, 20.1), "fai_triangle"));
+  expect_sides("xcontest", {{33.3, 100.0, 4.98, "closed_fai_triangle", true},
+                            {33.3, 100.0, 5.02, "closed_fai_triangle", false},
+                            {33.3, 100.0, 5.02, "fai_triangle", true},
+                            {33.3, 100.0, 19.9, "fai_triangle", true},
+                            {33.3, 100.0, 20.1, "fai_triangle", false}});
 }
 
 TEST(XcRuleBoundary, FfvlClosesWithinThreeKmOrFivePercent) {
-  const indep::Rules r = indep::read_rules("ffvl");
-  // 40 km: max(3 km, 2 km) = 3 km, and a gap under 3 km is free
-  EXPECT_TRUE(found("ffvl", triangle_track(r, 13.3, 40.0, 2.98), "fai_triangle"));
-  EXPECT_FALSE(found("ffvl", triangle_track(r, 13.3, 40.0, 3.02), "fai_triangle"));
-  // 100 km: max(3 km, 5 km) = 5 km, the gap deducted
-  EXPECT_TRUE(found("ffvl", triangle_track(r, 33.3, 100.0, 4.98), "fai_triangle"));
-  EXPECT_FALSE(found("ffvl", triangle_track(r, 33.3, 100.0, 5.02), "fai_triangle"));
+  expect_sides("ffvl", {// 40 km: max(3 km, 2 km) = 3 km, and a gap under 3 km is free
+                        {13.3, 40.0, 2.98, "fai_triangle", true},
+                        {13.3, 40.0, 3.02, "fai_triangle", false},
+                        // 100 km: max(3 km, 5 km) = 5 km, the gap deducted
+                        {33.3, 100.0, 4.98, "fai_triangle", true},
+                        {33.3, 100.0, 5.02, "fai_triangle", false}});
 }
 
 }  // namespace
