@@ -10,6 +10,8 @@
 
 #include <filesystem>
 #include <regex>
+#include <stdexcept>
+#include <string>
 
 #include "core/atomic_file.hpp"
 #include "render/image_diff.hpp"
@@ -23,6 +25,8 @@ using optiline::test::q;
 namespace {
 
 const fs::path kOut = fs::path(OPTILINE_TEST_OUT);
+/** The report every test loads or edits (SetUpTestSuite writes it). */
+const fs::path kReport = kOut / "browser/report.html";
 const fs::path kData = fs::path(OPTILINE_SOURCE_DIR) / "tests/render/data";
 
 std::string chromium() {
@@ -87,16 +91,37 @@ std::string joined(const std::vector<std::string>& v) {
   return s;
 }
 
+/** The rendered report's HTML. */
+std::string report_html() { return core::read_file(kReport, 256u << 20); }
+
+/** Where `needle` first stands in `html`; throws (failing the test) when it is absent. */
+std::size_t position(const std::string& html, const std::string& needle) {
+  const auto at = html.find(needle);
+  if (at == std::string::npos) throw std::runtime_error("the report has no " + needle);
+  return at;
+}
+
+/** Writes `html` to `name` in the test folder and returns its path. */
+fs::path written(const std::string& name, const std::string& html) {
+  core::write_file_atomic(kOut / name, html);
+  return kOut / name;
+}
+
+/** A copy of the report with `text` planted before the first `before`, written to `name`. */
+fs::path planted(const std::string& before, const std::string& text, const std::string& name) {
+  std::string html = report_html();
+  return written(name, html.insert(position(html, before), text));
+}
+
 class Browser : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (chromium().empty()) return;
     fs::create_directories(kOut);
     // Each test runs in its own process: render the report once per build of this binary.
-    const fs::path html = kOut / "browser/report.html";
     std::error_code ec;
-    if (fs::exists(html) &&
-        fs::last_write_time(html, ec) > fs::last_write_time("/proc/self/exe", ec)) {
+    if (fs::exists(kReport) &&
+        fs::last_write_time(kReport, ec) > fs::last_write_time("/proc/self/exe", ec)) {
       return;
     }
     report::ReportOptions o;
@@ -104,7 +129,7 @@ class Browser : public ::testing::Test {
     o.date = "2026-12-12";
     report::write_report({report::read_result((kData / "ski-gs-unsymmetric.json").string()),
                           report::read_result((kData / "xc-sim-fai.json").string())},
-                         kOut / "browser", o);
+                         kReport.parent_path(), o);
   }
   void SetUp() override {
     // CI installs Chromium and sets OPTILINE_REQUIRE_BROWSER=1: there a missing browser fails.
@@ -117,7 +142,7 @@ class Browser : public ::testing::Test {
 };
 
 TEST_F(Browser, ReportLoadsWithoutConsoleMessagesAndEveryImageDecodes) {
-  const auto c = load(kOut / "browser/report.html", "good");
+  const auto c = load(kReport, "good");
   ASSERT_EQ(c.rc, 0) << "chromium failed";
   EXPECT_TRUE(c.console.empty()) << "console:" << joined(c.console);
   EXPECT_EQ(c.images_ok, 9) << "the load handler did not run or images failed";
@@ -125,7 +150,7 @@ TEST_F(Browser, ReportLoadsWithoutConsoleMessagesAndEveryImageDecodes) {
 }
 
 TEST_F(Browser, EveryInPageLinkLeadsSomewhere) {
-  const auto c = load(kOut / "browser/report.html", "anchors");
+  const auto c = load(kReport, "anchors");
   ASSERT_EQ(c.rc, 0);
   // Summary cards and the contents list (two results, each with its headings and plates).
   EXPECT_GE(c.anchors, 2 + 2 + 8);
@@ -154,9 +179,8 @@ fs::path phone_frame(const fs::path& html, int width) {
 
 TEST_F(Browser, ThePageNeverScrollsSidewaysOnAPhone) {
   for (int width : {360, 390, 768}) {
-    const auto c =
-        load(phone_frame(kOut / "browser/report.html", width), "phone" + std::to_string(width),
-             " --allow-file-access-from-files --hide-scrollbars");
+    const auto c = load(phone_frame(kReport, width), "phone" + std::to_string(width),
+                        " --allow-file-access-from-files --hide-scrollbars");
     ASSERT_EQ(c.rc, 0);
     EXPECT_EQ(c.viewport_width, width) << "the window is not " << width << " px wide";
     EXPECT_LE(c.scroll_width, c.viewport_width) << "sideways scroll at " << width << " px";
@@ -164,13 +188,11 @@ TEST_F(Browser, ThePageNeverScrollsSidewaysOnAPhone) {
 }
 
 TEST_F(Browser, TheOverflowCheckCatchesAWideElement) {
-  std::string html = core::read_file(kOut / "browser/report.html", 256u << 20);
-  const auto at = html.find("</footer>");
-  ASSERT_NE(at, std::string::npos);
-  html.insert(at, "<div style=\"width: 900px\">too wide</div><a href=\"#nowhere\">dead</a>");
-  core::write_file_atomic(kOut / "wide.html", html);
-  const auto c = load(phone_frame(kOut / "wide.html", 360), "wide",
-                      " --allow-file-access-from-files --hide-scrollbars");
+  const fs::path wide = planted(
+      "</footer>", "<div style=\"width: 900px\">too wide</div><a href=\"#nowhere\">dead</a>",
+      "wide.html");
+  const auto c =
+      load(phone_frame(wide, 360), "wide", " --allow-file-access-from-files --hide-scrollbars");
   EXPECT_EQ(c.viewport_width, 360);
   EXPECT_GT(c.scroll_width, c.viewport_width);
   EXPECT_EQ(c.anchors_broken, 1);
@@ -183,7 +205,7 @@ TEST_F(Browser, PrintsToPdf) {
   fs::remove_all(profile);
   const auto r = test::run("timeout 120 " + q(chromium()) + flags(profile.string()) +
                            " --no-pdf-header-footer --print-to-pdf=" + q(pdf.string()) + " " +
-                           q("file://" + fs::absolute(kOut / "browser/report.html").string()));
+                           q("file://" + fs::absolute(kReport).string()));
   ASSERT_TRUE(fs::exists(pdf)) << r.out;
   const std::string bytes = core::read_file(pdf, 256u << 20);
   EXPECT_EQ(bytes.substr(0, 5), "%PDF-");
@@ -204,7 +226,7 @@ TEST_F(Browser, ScreenshotIsNotBlank) {
   const auto r =
       test::run("timeout 120 " + q(chromium()) + flags(profile.string()) +
                 " --window-size=1400,2200 --hide-scrollbars --screenshot=" + q(shot.string()) +
-                " " + q("file://" + fs::absolute(kOut / "browser/report.html").string()));
+                " " + q("file://" + fs::absolute(kReport).string()));
   ASSERT_TRUE(fs::exists(shot)) << r.out;
   const auto img = render::read_png(shot.string());
   EXPECT_EQ(img.width, 1400);
@@ -225,24 +247,19 @@ TEST_F(Browser, ScreenshotIsNotBlank) {
 }
 
 TEST_F(Browser, TheCheckCatchesABrokenImage) {
-  std::string html = core::read_file(kOut / "browser/report.html", 256u << 20);
-  const auto at = html.find("data:image/png;base64,");
-  ASSERT_NE(at, std::string::npos);
+  std::string html = report_html();
   // Corrupt the first plate's PNG payload (keep it valid base64).
-  html.replace(at + 22 + 40, 16, "AAAAAAAAAAAAAAAA");
-  core::write_file_atomic(kOut / "broken.html", html);
-  const auto c = load(kOut / "broken.html", "broken");
+  html.replace(position(html, "data:image/png;base64,") + 22 + 40, 16, "AAAAAAAAAAAAAAAA");
+  const auto c = load(written("broken.html", html), "broken");
   EXPECT_EQ(c.images_broken, 1) << c.dom.substr(0, 300);
   EXPECT_EQ(c.images_ok, 8);
 }
 
 TEST_F(Browser, TheCheckCatchesAConsoleError) {
-  std::string html = core::read_file(kOut / "browser/report.html", 256u << 20);
-  const auto at = html.find("</body>");
-  ASSERT_NE(at, std::string::npos);
-  html.insert(at, "<script>console.error('planted error'); undefined_function();</script>");
-  core::write_file_atomic(kOut / "console.html", html);
-  const auto c = load(kOut / "console.html", "console");
+  const auto c = load(
+      planted("</body>", "<script>console.error('planted error'); undefined_function();</script>",
+              "console.html"),
+      "console");
   ASSERT_GE(c.console.size(), 2u) << joined(c.console);
   EXPECT_NE(joined(c.console).find("planted error"), std::string::npos);
   EXPECT_NE(joined(c.console).find("undefined_function"), std::string::npos);
