@@ -28,36 +28,13 @@ struct Tiny {
 };
 
 Tiny random_tiny(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0, 1);
   Tiny t;
-  Course& c = t.course;
-  c.name = "tiny";
-  c.slope_deg = 15;
-  c.corridor_x_min_m = -6;
-  c.corridor_x_max_m = 6;
-  c.start_x_m = 0;
-  const int gates = 1 + (u(rng) < 0.5);
-  double y = 0;
-  for (int g = 0; g < gates; ++g) {
-    Gate gate;
-    y += std::round(5 + 5 * u(rng));
-    gate.y_m = y;
-    gate.x_m = std::round(-5 + 10 * u(rng));
-    const double side = u(rng);
-    gate.pass =
-        side < 0.5 ? GatePass::kThrough : (side < 0.75 ? GatePass::kRight : GatePass::kLeft);
-    gate.line_x_min_m = gate.pass == GatePass::kLeft ? -6 : gate.x_m;
-    gate.line_x_max_m = gate.pass == GatePass::kRight ? 6 : gate.x_m;
-    c.gates.push_back(gate);
-  }
-  c.finish_y_m = y + std::round(5 + 5 * u(rng));
-  c.finish_x_min_m = -6;
-  c.finish_x_max_m = 6;
-  c.skier.mu = std::round(u(rng) * 15) / 100;
-  c.skier.k_per_m = std::round(u(rng) * 6) / 100;
-  c.skier.carry = u(rng) < 0.75 ? 1.0 : 0.95;
+  // Steps of 5-10 m; half the gates "through", a quarter each "right" and "left".
+  t.course = test::random_tiny_course(
+      rng, {.step_min_m = 5, .step_span_m = 5, .through = 0.5, .mu_max_pct = 15, .k_max_pct = 6});
+  std::uniform_real_distribution<double> u(0, 1);
   t.columns = 3 + (u(rng) < 0.5);
-  t.rows_between = gates == 1 ? 1 + (u(rng) < 0.5) : (u(rng) < 0.5);
+  t.rows_between = t.course.gates.size() == 1 ? 1 + (u(rng) < 0.5) : (u(rng) < 0.5);
   return t;
 }
 

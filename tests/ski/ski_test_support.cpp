@@ -65,4 +65,36 @@ DpSolution brute_force(const Mesh& mesh, const DpOptions& options) {
   return best;
 }
 
+Course random_tiny_course(std::mt19937& rng, const TinyDraw& draw) {
+  std::uniform_real_distribution<double> u(0, 1);
+  Course c;
+  c.name = "tiny";
+  c.slope_deg = 15;
+  c.corridor_x_min_m = -6;
+  c.corridor_x_max_m = 6;
+  const int gates = 1 + (u(rng) < 0.5);
+  double y = 0;
+  for (int g = 0; g < gates; ++g) {
+    Gate gate;
+    y += std::round(draw.step_min_m + draw.step_span_m * u(rng));
+    gate.y_m = y;
+    gate.x_m = std::round(-5 + 10 * u(rng));
+    const double side = u(rng);
+    gate.pass =
+        side < draw.through
+            ? GatePass::kThrough
+            : (side < draw.through + (1 - draw.through) / 2 ? GatePass::kRight : GatePass::kLeft);
+    gate.line_x_min_m = gate.pass == GatePass::kLeft ? -6 : gate.x_m;
+    gate.line_x_max_m = gate.pass == GatePass::kRight ? 6 : gate.x_m;
+    c.gates.push_back(gate);
+  }
+  c.finish_y_m = y + std::round(draw.step_min_m + draw.step_span_m * u(rng));
+  c.finish_x_min_m = -6;
+  c.finish_x_max_m = 6;
+  c.skier.mu = std::round(u(rng) * draw.mu_max_pct) / 100;
+  c.skier.k_per_m = std::round(u(rng) * draw.k_max_pct) / 100;
+  c.skier.carry = u(rng) < 0.75 ? 1.0 : 0.95;
+  return c;
+}
+
 }  // namespace optiline::ski::test

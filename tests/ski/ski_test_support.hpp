@@ -1,6 +1,7 @@
 #pragma once
 /** Shared helpers of the ski tests: small courses written inline, DP options from a course,
  *  the analytic oracles of SKI.md section 6 and brute-force enumeration. */
+#include <random>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,20 @@ double cycloid_time(double x_m, double y_m, double slope_deg, double g_mps2 = 9.
 
 /** Best line over every line of the mesh (product of the row sizes), by re-simulation. */
 DpSolution brute_force(const Mesh& mesh, const DpOptions& options);
+
+/** How random_tiny_course draws: each gate and then the finish lie round(step_min_m +
+ *  step_span_m u) m below the last, a share `through` of the gates are "through" and the rest
+ *  split evenly between "right" and "left", mu = round(u mu_max_pct) / 100 and k likewise. */
+struct TinyDraw {
+  double step_min_m, step_span_m;
+  double through;
+  double mu_max_pct, k_max_pct;
+};
+
+/** A random tiny course for brute-force checks: 1-2 gates at whole metres in a 12 m corridor
+ *  (x in [-5, 5]), a finish line across it, a random skier (carry 1 or 0.95). Draws from `rng` in
+ *  a fixed order (gate count; per gate its step, x and pass; the finish step; mu, k, carry), so a
+ *  caller that draws more afterwards gets the same courses for the same seed. */
+Course random_tiny_course(std::mt19937& rng, const TinyDraw& draw);
 
 }  // namespace optiline::ski::test

@@ -138,30 +138,10 @@ TEST(TurnRadius, LateralLimitCapsTheSpeedAtSqrtARadius) {
 
 /** A random tiny course under the radius model: C <= 4, R <= 6. */
 Course random_tiny(std::mt19937& rng, int variant) {
+  // Steps of 4-10 m; every gate "right" or "left" (a radius binds at a pole).
+  Course c = test::random_tiny_course(
+      rng, {.step_min_m = 4, .step_span_m = 6, .through = 0, .mu_max_pct = 12, .k_max_pct = 5});
   std::uniform_real_distribution<double> u(0, 1);
-  Course c;
-  c.name = "tiny";
-  c.slope_deg = 15;
-  c.corridor_x_min_m = -6;
-  c.corridor_x_max_m = 6;
-  const int gates = 1 + (u(rng) < 0.5);
-  double y = 0;
-  for (int g = 0; g < gates; ++g) {
-    Gate gate;
-    y += std::round(4 + 6 * u(rng));
-    gate.y_m = y;
-    gate.x_m = std::round(-5 + 10 * u(rng));
-    gate.pass = u(rng) < 0.5 ? GatePass::kRight : GatePass::kLeft;
-    gate.line_x_min_m = gate.pass == GatePass::kLeft ? -6 : gate.x_m;
-    gate.line_x_max_m = gate.pass == GatePass::kRight ? 6 : gate.x_m;
-    c.gates.push_back(gate);
-  }
-  c.finish_y_m = y + std::round(4 + 6 * u(rng));
-  c.finish_x_min_m = -6;
-  c.finish_x_max_m = 6;
-  c.skier.mu = std::round(u(rng) * 12) / 100;
-  c.skier.k_per_m = std::round(u(rng) * 5) / 100;
-  c.skier.carry = u(rng) < 0.75 ? 1.0 : 0.95;
   c.turn.kind = TurnModelKind::kRadius;
   c.turn.min_radius_m = 2 + 12 * u(rng);  // binding on these 4-10 m rows
   c.turn.max_lateral_g = variant >= 1 ? 0.3 + 1.5 * u(rng) : 0;
