@@ -3,33 +3,24 @@
 // evaluation. Prints figures; never a pass/fail test (STYLE.md).
 //
 //   bench_ski [max_columns] [course ...]     (default 256; gs-unsymmetric and -realistic)
-#include <time.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "bench_clock.hpp"
 #include "ski/course.hpp"
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
 #include "ski/segment_model.hpp"
 
 using namespace optiline::ski;
+using optiline::bench::thread_cpu_s;
+using optiline::bench::wall_s;
 
 namespace {
-
-double cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-double wall_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 DpOptions options_for(const Course& c) {
   DpOptions o;
@@ -48,16 +39,16 @@ void isolated(const char* label, double a, double k) {
   const ClosedSegment cs = ClosedSegment::make(4.2, a, k);
   double sink = 0;
   const int reps = 2000;
-  const double c0 = cpu_s();
+  const double c0 = thread_cpu_s();
   for (int r = 0; r < reps; ++r) {
     for (double v : v0) sink += cs.evaluate(v).t_s;
   }
-  const double c1 = cpu_s();
+  const double c1 = thread_cpu_s();
   const int nreps = 4;
   for (int r = 0; r < nreps; ++r) {
     for (double v : v0) sink += simulate_numeric(4.2, a, k, v).t_s;
   }
-  const double c2 = cpu_s();
+  const double c2 = thread_cpu_s();
   std::printf("| %-28s | %8.1f | %10.0f |\n", label, 1e9 * (c1 - c0) / (reps * 4096.0),
               1e9 * (c2 - c1) / (nreps * 4096.0));
   if (sink == 42) std::printf(" ");
@@ -89,9 +80,9 @@ int main(int argc, char** argv) {
     std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     for (int cols = 8; cols <= max_columns; cols *= 2) {
       const Mesh m = build_mesh(c, cols, c.rows_between);
-      const double w0 = wall_s(), c0 = cpu_s();
+      const double w0 = wall_s(), c0 = thread_cpu_s();
       const DpSolution s = solve_dp_serial(m, options_for(c));
-      const double c1 = cpu_s(), w1 = wall_s();
+      const double c1 = thread_cpu_s(), w1 = wall_s();
       const double cpu = c1 - c0;
       std::printf("| %d | %d | %lld | %.3f | %.3f | %.1f | %.1f | %.3f |\n", cols, m.row_count(),
                   static_cast<long long>(s.simulations), w1 - w0, cpu,

@@ -7,32 +7,23 @@
 //   bench_ski_converge [fine_columns] [--turn-model penalty|radius] [--no-fine] [course ...]
 //   (default 256 fine columns, eq. 29, every embedded course; --no-fine skips the fine mesh,
 //   which costs most of the run on the drag courses)
-#include <time.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "bench_clock.hpp"
 #include "core/errors.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
 
 using namespace optiline::ski;
+using optiline::bench::process_cpu_s;
+using optiline::bench::wall_s;
 
 namespace {
-
-double cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-double wall_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 struct Run {
   double time_s = 0, ne_s = 0, wall = 0, cpu = 0;
@@ -45,11 +36,11 @@ struct Run {
 Run run(const Course& c, SolveOptions o) {
   o.progress = false;
   Run r;
-  const double w0 = wall_s(), c0 = cpu_s();
+  const double w0 = wall_s(), c0 = process_cpu_s();
   try {
     const auto res = solve_course(c, o);
     r.wall = wall_s() - w0;
-    r.cpu = cpu_s() - c0;
+    r.cpu = process_cpu_s() - c0;
     r.ok = res.time_s.has_value();
     r.time_s = res.time_s.value_or(0);
     r.ne_s = res.no_elimination.time_s.value_or(0);
