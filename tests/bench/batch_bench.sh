@@ -9,15 +9,13 @@
 #   tests/bench/batch_bench.sh [COPIES]      (default 6: the peer's 33 flights x 6 = 198 files)
 # env: OPTILINE (default build/optiline), OPTILINE_BEFORE (an executable to compare start-up
 # with), RULES (default xcontest), PEER=0 skips the peer (installed by its install.sh).
-set -euo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-bin="${OPTILINE:-$here/build/optiline}"
+# shellcheck source=bench_common.sh source-path=SCRIPTDIR
+source "$(dirname "${BASH_SOURCE[0]}")/bench_common.sh"
 peer_dir="$here/../shared/peers/igc-xc-score"
 copies="${1:-6}"
 rules="${RULES:-xcontest}"
 [ -d "$peer_dir/flights" ] || { echo "needs $peer_dir/flights" >&2; exit 2; }
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+new_work
 mkdir -p "$work/season" "$work/loop" "$work/ploop"
 for c in $(seq "$copies"); do
   for f in "$peer_dir"/flights/*.igc; do cp "$f" "$work/season/$(basename "$f" .igc)-$c.igc"; done
@@ -26,7 +24,7 @@ n=$(ls "$work/season" | wc -l)
 now() { date +%s.%N; }
 rate() { awk -v n="$1" -v s="$2" -v e="$3" 'BEGIN { printf "%.2f", n / (e - s) }'; }
 secs() { awk -v s="$1" -v e="$2" 'BEGIN { printf "%.1f", e - s }'; }
-echo "machine: $(nproc) cores, load at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+machine_line
 echo "files: $n (the peer's $(ls "$peer_dir"/flights/*.igc | wc -l) flights x $copies), rules $rules"
 echo
 echo "| what | files | wall s | flights/s |"
@@ -79,4 +77,4 @@ s=$(now)
 e=$(now)
 variants=$(($(wc -l <"$work/sweep.txt") - 1))
 echo "sweep of $variants variants (gs-symmetric, gates/3/x, serial backend, $(nproc) workers): $(secs "$s" "$e") s"
-echo "load at end: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "load at end: $(load_now)"

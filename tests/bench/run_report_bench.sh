@@ -5,19 +5,17 @@
 # GNU time, with the machine's load at the start (the build machine is shared).
 #   tests/bench/run_report_bench.sh [RUNS]      (default 10)
 # env: OPTILINE (default build/optiline)
-set -euo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-bin="${OPTILINE:-$here/build/optiline}"
+# shellcheck source=bench_common.sh source-path=SCRIPTDIR
+source "$(dirname "${BASH_SOURCE[0]}")/bench_common.sh"
 course="$here/examples/gs-unsymmetric-realistic.json"
 runs="${1:-10}"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+new_work
 args=()
 for s in $(seq "$runs"); do
   "$bin" simulate-run "$course" --seed "$s" --error 0.8 --athlete "Athlete $s" -o "$work/r$s.gpx"
   args+=(--run "$work/r$s.gpx")
 done
-echo "machine: $(nproc) cores, load at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+machine_line
 /usr/bin/time -f "%e %U %S %M" -o "$work/time" \
   "$bin" report "$course" "${args[@]}" -o "$work/report" --no-timings >/dev/null
 read -r wall user sys rss <"$work/time"

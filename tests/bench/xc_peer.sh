@@ -5,9 +5,8 @@
 #     ../shared/peers/igc-xc-score/run-all.sh
 # env: OPTILINE (default: build/optiline beside this script's repository), XC_ARGS (extra flags,
 # e.g. "--all-types" or "--max-time 60").
-set -euo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-bin="${OPTILINE:-$here/build/optiline}"
+# shellcheck source=bench_common.sh source-path=SCRIPTDIR
+source "$(dirname "${BASH_SOURCE[0]}")/bench_common.sh"
 [ $# -eq 2 ] || { echo "usage: xc_peer.sh FLIGHT.igc RULES" >&2; exit 2; }
 case "$2" in  # the peer's rule-set names -> ours (ours are case-insensitive anyway)
   FAI-Cylinders) rules=fai-cylinders ;;
