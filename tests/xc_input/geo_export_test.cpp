@@ -129,15 +129,21 @@ TEST(GeoJson, NoSolutionIsJustTheTrackAndBadUtf8IsReplaced) {
   EXPECT_EQ(j["features"][0]["properties"]["pilot"], "J\xEF\xBF\xBDrgen");
 }
 
-TEST(Kml, WellFormedEscapedAndComplete) {
-  const XcScore s = triangle();
-  const std::string kml = optiline::xc::to_kml(s);
-  const auto r = optiline::test::check_xml(kml);
-  ASSERT_EQ(r.error, "") << kml.substr(0, 2000);
-  EXPECT_EQ(r.root, "kml");
-  EXPECT_EQ(kml.find("<script>"), std::string::npos);
-  EXPECT_NE(kml.find("&lt;script&gt;alert(&apos;x&apos;)&lt;/script&gt; &amp; &quot;Co&quot;"),
+/** Checks an XML export of triangle() into `r`: well-formed (fatal if not), root element
+ *  `root`, and the hostile pilot's name escaped, never raw markup. */
+void check_export(const std::string& xml, const std::string& root, optiline::test::XmlCheck& r) {
+  r = optiline::test::check_xml(xml);
+  ASSERT_EQ(r.error, "") << xml.substr(0, 2000);
+  EXPECT_EQ(r.root, root);
+  EXPECT_EQ(xml.find("<script>"), std::string::npos);
+  EXPECT_NE(xml.find("&lt;script&gt;alert(&apos;x&apos;)&lt;/script&gt; &amp; &quot;Co&quot;"),
             std::string::npos);
+}
+
+TEST(Kml, WellFormedEscapedAndComplete) {
+  const std::string kml = optiline::xc::to_kml(triangle());
+  optiline::test::XmlCheck r;
+  ASSERT_NO_FATAL_FAILURE(check_export(kml, "kml", r));
   EXPECT_NE(kml.find("xmlns=\"http://www.opengis.net/kml/2.2\""), std::string::npos);
   // Track, time-animated track, scored route + 3 legs + closing + 3 TPs + 2 closing points.
   EXPECT_EQ(r.elements.at("Placemark"), 1 + 1 + 1 + 3 + 1 + 3 + 2);
@@ -148,11 +154,9 @@ TEST(Kml, WellFormedEscapedAndComplete) {
 }
 
 TEST(Gpx, WellFormedWithTimesAndWaypoints) {
-  const XcScore s = triangle();
-  const std::string gpx = optiline::xc::to_gpx(s);
-  const auto r = optiline::test::check_xml(gpx);
-  ASSERT_EQ(r.error, "") << gpx.substr(0, 2000);
-  EXPECT_EQ(r.root, "gpx");
+  const std::string gpx = optiline::xc::to_gpx(triangle());
+  optiline::test::XmlCheck r;
+  ASSERT_NO_FATAL_FAILURE(check_export(gpx, "gpx", r));
   EXPECT_NE(gpx.find("version=\"1.1\""), std::string::npos);
   EXPECT_EQ(r.elements.at("trkpt"), 10);
   EXPECT_EQ(r.elements.at("wpt"), 5);
@@ -161,7 +165,6 @@ TEST(Gpx, WellFormedWithTimesAndWaypoints) {
                      "<time>2022-07-16T23:59:58Z</time></trkpt>"),
             std::string::npos);
   EXPECT_NE(gpx.find("<time>2022-07-17T00:00:04Z</time>"), std::string::npos);
-  EXPECT_EQ(gpx.find("<script>"), std::string::npos);
   // wpt children in schema order: ele, time, name, desc, type.
   const auto w = gpx.find("<wpt ");
   ASSERT_NE(w, std::string::npos);
