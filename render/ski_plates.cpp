@@ -273,7 +273,8 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
       if (gt.gate != static_cast<int>(gi) || !gt.radius_m) continue;
       labels.add("R " + format_fixed(*gt.radius_m, 0) + " m" + (gt.carvable ? "" : " skids"),
                  {10.5, !gt.carvable, gt.carvable ? palette::kMuted : palette::kBest}, a.px(g.y),
-                 a.py(g.x), 24, g.pass == model::SkiGatePass::kLeft ? LabelPlacer::kSouth : LabelPlacer::kNorth);
+                 a.py(g.x), 24,
+                 g.pass == model::SkiGatePass::kLeft ? LabelPlacer::kSouth : LabelPlacer::kNorth);
     }
   }
   labels.draw();
@@ -561,8 +562,9 @@ void draw_refinement_table(cairo_t* cr, const SkiResult& r, double tx, double ty
     const model::SkiPass& p = rf.passes[i];
     ty += 17;
     draw_text(cr, cols[0], ty, std::to_string(i), cs, HAlign::kRight);
-    draw_text(cr, cols[1], ty, p.kind, cs, HAlign::kRight);
-    draw_text(cr, cols[2], ty, p.kind == "band" ? format_fixed(p.band_half_width_m, 3) : "", cs,
+    draw_text(cr, cols[1], ty, model::json_name(p.kind), cs, HAlign::kRight);
+    draw_text(cr, cols[2], ty,
+              p.kind == model::SkiPassKind::kBand ? format_fixed(p.band_half_width_m, 3) : "", cs,
               HAlign::kRight);
     draw_text(cr, cols[3], ty, p.time_s ? format_fixed(*p.time_s, 4) : "none", cs, HAlign::kRight);
     draw_text(cr, cols[4], ty,

@@ -907,8 +907,10 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
   };
   std::vector<Mark> marks;
   const auto& b = s.best;
-  std::vector<LegendItem> items = {
-      {t.alt_source == "pressure" ? "altitude (pressure)" : "altitude (GNSS)", altitude}};
+  std::vector<LegendItem> items = {{t.alt_source == model::XcAltitudeSource::kPressure
+                                        ? "altitude (pressure)"
+                                        : "altitude (GNSS)",
+                                    altitude}};
   if (pressure) items.emplace_back("altitude (pressure)", pressure_style);
   if (!t.alt_outliers.empty() || !t.pressure_alt_outliers.empty()) {
     items.emplace_back("altitude outlier, interpolated (" +

@@ -90,7 +90,7 @@ CommandRun configure(CLI::App& app) {
     o.no_elimination = args->no_elimination;
     o.exact = args->exact;
     if (!args->model.empty()) {
-      o.model = ski::parse_segment_model(args->model);
+      o.model = model::from_json_name<ski::SegmentModelKind>(args->model);
       if (!o.model)
         throw core::InputError("--model",
                                "expected closed or numeric, got \"" + args->model + "\"");

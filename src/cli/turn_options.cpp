@@ -21,7 +21,7 @@ void add_turn_options(CLI::App& app, TurnArgs& args) {
 
 void apply_turn_options(const TurnArgs& args, ski::SolveOptions& options) {
   if (!args.model.empty()) {
-    options.turn_model = ski::parse_turn_model(args.model);
+    options.turn_model = model::from_json_name<ski::TurnModelKind>(args.model);
     if (!options.turn_model)
       throw core::InputError("--turn-model",
                              "expected penalty or radius, got \"" + args.model + "\"");

@@ -1,9 +1,13 @@
 #pragma once
-/** nlohmann::json with std::optional support: an empty optional is written as null and a null
- *  or missing field reads back as empty. Model structs never hold NaN or infinity. */
+/** nlohmann::json with std::optional support (an empty optional is written as null and a null or
+ *  missing field reads back as empty) and strict enums (OPTILINE_JSON_ENUM). Model structs never
+ *  hold NaN or infinity. */
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
+#include <utility>
 
 namespace nlohmann {
 template <typename T>
@@ -24,10 +28,60 @@ struct adl_serializer<std::optional<T>> {
 }  // namespace nlohmann
 
 namespace optiline::model {
-/** The name an enum is written under in JSON (its NLOHMANN_JSON_SERIALIZE_ENUM entry), so text
- *  output uses the same words as the JSON and the mapping lives in one place. */
+namespace detail {
+template <typename Enum>
+using EnumNames = std::span<const std::pair<Enum, const char*>>;
+
+template <typename Enum>
+const char* enum_name(EnumNames<Enum> names, Enum value) {
+  for (const auto& [v, name] : names) {
+    if (v == value) return name;
+  }
+  return names.front().second;  // every enumerator is listed; not reached
+}
+
+template <typename Enum, typename BasicJsonType>
+Enum enum_value(EnumNames<Enum> names, const BasicJsonType& j, const char* type) {
+  std::string expected;
+  for (const auto& [v, name] : names) {
+    if (j.is_string() && j.template get_ref<const std::string&>() == name) return v;
+    expected += (expected.empty() ? "" : ", ") + std::string(name);
+  }
+  throw BasicJsonType::type_error::create(
+      302, std::string(type) + " " + j.dump() + " is none of " + expected, &j);
+}
+}  // namespace detail
+
+/** NLOHMANN_JSON_SERIALIZE_ENUM, except that reading a name that is none of the enum's throws
+ *  (nlohmann's macro reads it as the first value): a result file with a mistyped kind is refused,
+ *  not read as another kind. json_enum_names(ENUM_TYPE{}) lists the names, in one place. */
+#define OPTILINE_JSON_ENUM(ENUM_TYPE, ...)                                            \
+  inline ::optiline::model::detail::EnumNames<ENUM_TYPE> json_enum_names(ENUM_TYPE) { \
+    static const std::pair<ENUM_TYPE, const char*> names[] = __VA_ARGS__;             \
+    return names;                                                                     \
+  }                                                                                   \
+  template <typename BasicJsonType>                                                   \
+  void to_json(BasicJsonType& j, const ENUM_TYPE& e) {                                \
+    j = ::optiline::model::detail::enum_name(json_enum_names(e), e);                  \
+  }                                                                                   \
+  template <typename BasicJsonType>                                                   \
+  void from_json(const BasicJsonType& j, ENUM_TYPE& e) {                              \
+    e = ::optiline::model::detail::enum_value(json_enum_names(e), j, #ENUM_TYPE);     \
+  }
+
+/** The name an enum is written under in JSON (its OPTILINE_JSON_ENUM entry), so text output
+ *  uses the same words as the JSON and the mapping lives in one place. */
 template <typename Enum>
 std::string json_name(Enum value) {
-  return nlohmann::json(value).template get<std::string>();
+  return detail::enum_name(json_enum_names(value), value);
+}
+
+/** The enum value written as `name` in JSON, or nothing when `name` is none of its names. */
+template <typename Enum>
+std::optional<Enum> from_json_name(std::string_view name) {
+  for (const auto& [v, n] : json_enum_names(Enum{})) {
+    if (name == n) return v;
+  }
+  return std::nullopt;
 }
 }  // namespace optiline::model

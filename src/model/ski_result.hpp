@@ -7,6 +7,7 @@
 
 #include "model/backend_info.hpp"
 #include "model/json.hpp"
+#include "model/ski_kinds.hpp"
 #include "model/ski_run.hpp"
 
 namespace optiline::model {
@@ -39,21 +40,11 @@ struct SkiLine {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiLine, time_s, line, splits)
 
-/** How the line passes a gate's turning pole. */
-enum class SkiGatePass {
-  kLeft,     ///< the line passes with x < pole.x
-  kRight,    ///< the line passes with x > pole.x
-  kThrough,  ///< the gate is one point the line must pass through
-};
-NLOHMANN_JSON_SERIALIZE_ENUM(SkiGatePass, {{SkiGatePass::kLeft, "left"},
-                                           {SkiGatePass::kRight, "right"},
-                                           {SkiGatePass::kThrough, "through"}})
-
 /** A gate as the course defines it, with the gate line the mesh spans. */
 struct SkiGate {
   double x = 0, y = 0;                     ///< turning pole, m
   SkiGatePass pass = SkiGatePass::kRight;  ///< left | right | through
-  double line_x_min = 0;  ///< gate line extent across the slope, m
+  double line_x_min = 0;                   ///< gate line extent across the slope, m
   double line_x_max = 0;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGate, x, y, pass, line_x_min, line_x_max)
@@ -86,11 +77,11 @@ struct SkiCourseEcho {
   double g = 9.81;                                          ///< gravity, m/s^2
   double carry = 1;  ///< speed factor kept across a node (paper eq. 27)
   double penalty_upper = 0.98, penalty_lower = 0.5, penalty_power = 4;  ///< paper eq. 29
-  double clearance = 0;                ///< m between pole and the first gate-line node
-  std::optional<SkiGeoFrame> geo;      ///< where the course lies on the earth (absent: not placed)
-  std::string turn_model = "penalty";  ///< penalty (eq. 29) | radius (minimum carving radius)
-  double min_radius_m = 0;             ///< radius model: smallest carved radius, m
-  double max_lateral_g = 0;            ///< radius model: lateral acceleration limit, g (0: none)
+  double clearance = 0;            ///< m between pole and the first gate-line node
+  std::optional<SkiGeoFrame> geo;  ///< where the course lies on the earth (absent: not placed)
+  SkiTurnModel turn_model = SkiTurnModel::kPenalty;  ///< penalty (eq. 29) | radius
+  double min_radius_m = 0;                           ///< radius model: smallest carved radius, m
+  double max_lateral_g = 0;   ///< radius model: lateral acceleration limit, g (0: none)
   double skid_lateral_g = 0;  ///< radius model: what a tighter turn holds, g (0: the skier stops)
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiCourseEcho, name, source, slope_deg,
@@ -102,10 +93,10 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiCourseEcho, name, source, slo
 
 /** One mesh row: `nodes` points evenly spaced over [x_min, x_max] at `y` (ends included). */
 struct SkiMeshRow {
-  std::string kind;             ///< start | gate | between | finish
-  int gate = -1;                ///< gate index for gate rows
-  double y = 0;                 ///< m
-  double x_min = 0, x_max = 0;  ///< m
+  SkiRowKind kind = SkiRowKind::kBetween;  ///< start | gate | between | finish
+  int gate = -1;                           ///< gate index for gate rows
+  double y = 0;                            ///< m
+  double x_min = 0, x_max = 0;             ///< m
   int nodes = 0;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiMeshRow, kind, gate, y, x_min, x_max, nodes)
@@ -121,9 +112,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiMesh, rows, columns, rows_bet
 
 /** Solver parameters as run. */
 struct SkiParameters {
-  std::string model = "closed";  ///< segment model: closed | numeric
-  bool exact = false;            ///< Pareto-label exact mode
-  bool no_elimination = false;   ///< the main answer was solved with f = 1 (no turn penalty)
+  SkiSegmentModel model = SkiSegmentModel::kClosed;  ///< segment model: closed | numeric
+  bool exact = false;                                ///< Pareto-label exact mode
+  bool no_elimination = false;  ///< the main answer was solved with f = 1 (no turn penalty)
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiParameters, model, exact, no_elimination)
 
@@ -140,7 +131,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiConvergencePoint, columns, ti
 
 /** One step of the solve: the coarse mesh, a band-refinement pass or the continuous polish. */
 struct SkiPass {
-  std::string kind;                             ///< coarse | band | polish
+  SkiPassKind kind = SkiPassKind::kCoarse;      ///< coarse | band | polish | rows
   int nodes_per_row = 0;                        ///< most nodes in a row (0 for the polish)
   double band_half_width_m = 0;                 ///< band pass: a corridor row's band, +- m
   std::optional<double> time_s;                 ///< main line after this step, s

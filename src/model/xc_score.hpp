@@ -14,11 +14,11 @@ namespace optiline::model {
  *  proven only unable to beat the overall best, kClaim a pilot's claimed solution re-scored (not
  *  searched). Written as optimal | limit | none | dominated | claim. */
 enum class XcStatus { kOptimal, kLimit, kNoSolution, kDominated, kClaim };
-NLOHMANN_JSON_SERIALIZE_ENUM(XcStatus, {{XcStatus::kOptimal, "optimal"},
-                                        {XcStatus::kLimit, "limit"},
-                                        {XcStatus::kNoSolution, "none"},
-                                        {XcStatus::kDominated, "dominated"},
-                                        {XcStatus::kClaim, "claim"}})
+OPTILINE_JSON_ENUM(XcStatus, {{XcStatus::kOptimal, "optimal"},
+                              {XcStatus::kLimit, "limit"},
+                              {XcStatus::kNoSolution, "none"},
+                              {XcStatus::kDominated, "dominated"},
+                              {XcStatus::kClaim, "claim"}})
 
 /** The geometry of a flight type, which decides the search family and the score formula;
  *  written as in rule files (open_distance | triangle | out_and_return_1 | out_and_return_2). */
@@ -28,21 +28,26 @@ enum class XcFlightKind {
   kOutAndReturn1,  ///< FAI: start, 1 turnpoint, finish near start; 2nd TP = mid(start, finish)
   kOutAndReturn2,  ///< UK XC League / FAI: 2 turnpoints there and back, closed
 };
-NLOHMANN_JSON_SERIALIZE_ENUM(XcFlightKind, {{XcFlightKind::kOpenDistance, "open_distance"},
-                                            {XcFlightKind::kTriangle, "triangle"},
-                                            {XcFlightKind::kOutAndReturn1, "out_and_return_1"},
-                                            {XcFlightKind::kOutAndReturn2, "out_and_return_2"}})
+OPTILINE_JSON_ENUM(XcFlightKind, {{XcFlightKind::kOpenDistance, "open_distance"},
+                                  {XcFlightKind::kTriangle, "triangle"},
+                                  {XcFlightKind::kOutAndReturn1, "out_and_return_1"},
+                                  {XcFlightKind::kOutAndReturn2, "out_and_return_2"}})
+
+/** Which altitude a track holds: the GNSS altitude, or the pressure altitude when a logger
+ *  records no GNSS altitude. */
+enum class XcAltitudeSource { kGnss, kPressure };
+OPTILINE_JSON_ENUM(XcAltitudeSource,
+                   {{XcAltitudeSource::kGnss, "gnss"}, {XcAltitudeSource::kPressure, "pressure"}})
 
 /** Severity of a diagnostic: info | warning. */
 enum class XcSeverity { kInfo, kWarning };
-NLOHMANN_JSON_SERIALIZE_ENUM(XcSeverity,
-                             {{XcSeverity::kInfo, "info"}, {XcSeverity::kWarning, "warning"}})
+OPTILINE_JSON_ENUM(XcSeverity, {{XcSeverity::kInfo, "info"}, {XcSeverity::kWarning, "warning"}})
 
 /** What the branch and bound did with a node: expanded | pruned | solution. */
 enum class XcNodeOutcome { kExpanded, kPruned, kSolution };
-NLOHMANN_JSON_SERIALIZE_ENUM(XcNodeOutcome, {{XcNodeOutcome::kExpanded, "expanded"},
-                                             {XcNodeOutcome::kPruned, "pruned"},
-                                             {XcNodeOutcome::kSolution, "solution"}})
+OPTILINE_JSON_ENUM(XcNodeOutcome, {{XcNodeOutcome::kExpanded, "expanded"},
+                                   {XcNodeOutcome::kPruned, "pruned"},
+                                   {XcNodeOutcome::kSolution, "solution"}})
 
 /** A fix used by a solution (turnpoint, closing point, start or finish). */
 struct XcPoint {
@@ -169,11 +174,11 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcDiagnostic, line, severity, me
 
 /** The scored flight's track, column-wise (for plates). */
 struct XcTrack {
-  std::vector<double> lat, lon;     ///< degrees
-  std::vector<double> alt_m;        ///< m, GNSS altitude (pressure altitude where the file has no
-                                    ///< GNSS altitude: see alt_source); outliers interpolated
-  std::vector<std::int64_t> t_s;    ///< seconds since 00:00 UTC of the flight date (may pass 86400)
-  std::string alt_source = "gnss";  ///< gnss | pressure: what alt_m holds
+  std::vector<double> lat, lon;   ///< degrees
+  std::vector<double> alt_m;      ///< m, GNSS altitude (pressure altitude where the file has no
+                                  ///< GNSS altitude: see alt_source); outliers interpolated
+  std::vector<std::int64_t> t_s;  ///< seconds since 00:00 UTC of the flight date (may pass 86400)
+  XcAltitudeSource alt_source = XcAltitudeSource::kGnss;  ///< what alt_m holds
   std::vector<double> pressure_alt_m;  ///< m, pressure altitude beside GNSS alt_m when the file
                                        ///< records both (empty otherwise); outliers interpolated
   std::vector<std::int64_t> alt_outliers;           ///< indices whose alt_m was an outlier

@@ -166,7 +166,7 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
   course.push_back(fact("pole clearance", num(c.clearance, 2) + " m"));
   d.set("course", course);
   Data solver = list();
-  solver.push_back(fact("segment model", r.parameters.model));
+  solver.push_back(fact("segment model", model::json_name(r.parameters.model)));
   solver.push_back(fact("exact (Pareto) mode", r.parameters.exact ? "yes" : "no"));
   solver.push_back(
       fact("main answer without turn penalty", r.parameters.no_elimination ? "yes" : "no"));

@@ -150,7 +150,7 @@ void parse_turn(const JsonObjectReader& r, TurnModel& t) {
   r.only({"model", "min_radius_m", "max_lateral_g", "skid_lateral_g"});
   r.required("model", "a string");
   const std::string name = r.text("model", "");
-  const auto kind = parse_turn_model(name);
+  const auto kind = model::from_json_name<TurnModelKind>(name);
   if (!kind) r.fail("model", "expected \"penalty\" or \"radius\", got \"" + name + "\"");
   t.kind = *kind;
   if (t.kind == TurnModelKind::kPenalty) {
@@ -172,16 +172,6 @@ void parse_turn(const JsonObjectReader& r, TurnModel& t) {
 }
 
 }  // namespace
-
-std::string_view segment_model_name(SegmentModelKind kind) {
-  return kind == SegmentModelKind::kNumeric ? "numeric" : "closed";
-}
-
-std::optional<SegmentModelKind> parse_segment_model(std::string_view name) {
-  if (name == "closed") return SegmentModelKind::kClosed;
-  if (name == "numeric") return SegmentModelKind::kNumeric;
-  return std::nullopt;
-}
 
 Course parse_course(std::string_view json_text, const std::string& source_name) {
   json doc = core::parse_json(json_text, source_name);
@@ -248,7 +238,8 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
     top.fail("clearance", "clearance must be >= 0 m, got " + fmt(c.clearance_m));
   if (top.has("model")) {
     const json& m = *top.find("model");
-    const auto kind = m.is_string() ? parse_segment_model(m.get<std::string>()) : std::nullopt;
+    const auto kind = m.is_string() ? model::from_json_name<SegmentModelKind>(m.get<std::string>())
+                                    : std::nullopt;
     if (!kind) top.fail("model", "expected \"closed\" or \"numeric\", got " + m.dump());
     c.model = *kind;
   }
@@ -274,9 +265,12 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
       g.x_m = r.number("x");
       g.y_m = r.number("y");
       const json& pass = r.required("pass", "a string");
-      g.pass = pass.get<GatePass>();  // the model's names; anything else reads as the first
-      if (!pass.is_string() || model::json_name(g.pass) != pass.get<std::string>())
+      const auto pass_kind = pass.is_string()
+                                 ? model::from_json_name<GatePass>(pass.get<std::string>())
+                                 : std::nullopt;
+      if (!pass_kind)
         r.fail("pass", "expected \"left\", \"right\" or \"through\", got " + pass.dump());
+      g.pass = *pass_kind;
       g.width_m = r.optional_number("width");
       if (!inside(g.x_m))
         r.fail("x", "gate x " + fmt(g.x_m) + " is outside the corridor " + corridor_text);

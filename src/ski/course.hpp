@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "model/ski_result.hpp"
+#include "model/ski_kinds.hpp"
 #include "ski/turn_model.hpp"
 
 namespace optiline::ski {
@@ -14,20 +14,8 @@ namespace optiline::ski {
 /** How the line passes a gate's turning pole (the result's enum, so the course echo copies it). */
 using GatePass = model::SkiGatePass;
 
-/** Which segment simulation computes a segment's time and exit speed. */
-enum class SegmentModelKind {
-  kClosed,   ///< cancellation-free closed form (default; exact)
-  kNumeric,  ///< adaptive RK45 integration of the same ODE
-};
-
-/** "closed" | "numeric". */
-std::string_view segment_model_name(SegmentModelKind kind);
-
-/** Parses "closed" | "numeric"; nullopt otherwise. */
-std::optional<SegmentModelKind> parse_segment_model(std::string_view name);
-
-/** Parses "penalty" | "radius"; nullopt otherwise. */
-std::optional<TurnModelKind> parse_turn_model(std::string_view name);
+/** Which segment simulation computes a segment's time and exit speed (the result's enum). */
+using SegmentModelKind = model::SkiSegmentModel;
 
 /** One gate: the turning pole, the passing side and the gate line the mesh spans. */
 struct Gate {

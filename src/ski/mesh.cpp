@@ -30,20 +30,6 @@ MeshRow make_row(RowKind kind, int gate, double y, double x0, double x1, int n) 
 
 }  // namespace
 
-std::string_view row_kind_name(RowKind kind) {
-  switch (kind) {
-    case RowKind::kStart:
-      return "start";
-    case RowKind::kGate:
-      return "gate";
-    case RowKind::kBetween:
-      return "between";
-    case RowKind::kFinish:
-      return "finish";
-  }
-  return "between";
-}
-
 void check_mesh_options(int columns, int rows_between) {
   if (columns < kMinColumns || columns > kMaxColumns) {
     throw OptionError(SolveOption::kColumns, "must be in [" + std::to_string(kMinColumns) + ", " +

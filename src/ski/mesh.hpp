@@ -1,18 +1,14 @@
 #pragma once
 /** The node mesh of SKI.md section 3: key rows (start, gates, finish) with `rows_between`
  *  rows between consecutive key rows; consecutive rows are fully connected. */
-#include <string_view>
 #include <vector>
 
 #include "ski/course.hpp"
 
 namespace optiline::ski {
 
-/** What a mesh row is. */
-enum class RowKind { kStart, kGate, kBetween, kFinish };
-
-/** "start" | "gate" | "between" | "finish". */
-std::string_view row_kind_name(RowKind kind);
+/** What a mesh row is (the result's enum). */
+using RowKind = model::SkiRowKind;
 
 /** One row: all nodes share y; x ascending, evenly spaced over [x_min, x_max], ends included. */
 struct MeshRow {

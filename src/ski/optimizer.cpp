@@ -53,7 +53,7 @@ model::SkiCourseEcho echo(const Course& c, const TurnModel& turn) {
           .penalty_power = c.penalty.power,
           .clearance = c.clearance_m,
           .geo = std::move(geo),
-          .turn_model = std::string(turn_model_name(turn.kind)),
+          .turn_model = turn.kind,
           .min_radius_m = radius ? turn.min_radius_m : 0,
           .max_lateral_g = radius ? turn.max_lateral_g : 0,
           .skid_lateral_g = radius ? turn.skid_lateral_g : 0};
@@ -87,8 +87,8 @@ model::SkiMesh mesh_echo(const Mesh& mesh) {
   m.columns = mesh.columns;
   m.rows_between = mesh.rows_between;
   for (const MeshRow& r : mesh.rows) {
-    m.row_list.push_back({std::string(row_kind_name(r.kind)), r.gate, r.y_m, r.x_min_m, r.x_max_m,
-                          static_cast<int>(r.x_m.size())});
+    m.row_list.push_back(
+        {r.kind, r.gate, r.y_m, r.x_min_m, r.x_max_m, static_cast<int>(r.x_m.size())});
   }
   return m;
 }
@@ -305,7 +305,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   model::SkiResult res;
   res.version = OPTILINE_VERSION;
   res.course = echo(course, turn);
-  res.parameters.model = std::string(segment_model_name(model_kind));
+  res.parameters.model = model_kind;
   res.parameters.exact = o.exact;
   res.parameters.no_elimination = o.no_elimination;
 
@@ -361,7 +361,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   Incumbent main_line, ne_line;
   {
     model::SkiPass pass;
-    pass.kind = "coarse";
+    pass.kind = model::SkiPassKind::kCoarse;
     pass.nodes_per_row = columns;
     DpOptions m = main_opt;
     m.exact = o.exact;
@@ -403,7 +403,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     std::vector<double> half(spacing.size());
     for (std::size_t r = 0; r < spacing.size(); ++r) half[r] = spacing[r] * scale;
     model::SkiPass pass;
-    pass.kind = "band";
+    pass.kind = model::SkiPassKind::kBand;
     pass.band_half_width_m = corridor_spacing * scale;
     const double before = main_line.line.time_s;
     Mesh band = build_band_mesh(main_line.mesh, main_line.x_m, half, ro.band_nodes);
@@ -446,7 +446,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   auto polish_both = [&] {
     const auto p0 = std::chrono::steady_clock::now();
     model::SkiPass pass;
-    pass.kind = "polish";
+    pass.kind = model::SkiPassKind::kPolish;
     // A polished line whose rows moved lies on its mesh with those rows' y moved.
     auto take = [](Incumbent& inc, const PolishResult& pr) {
       if (!pr.improved) return;
@@ -478,7 +478,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     // Onto the course's rows: both lines interpolated (x linear in y between the search rows,
     // which share the key rows), re-timed there, then polished there.
     model::SkiPass pass;
-    pass.kind = "rows";
+    pass.kind = model::SkiPassKind::kRows;
     pass.nodes_per_row = 1;
     for (Incumbent* inc : {&main_line, &ne_line}) {
       if (!inc->line.feasible) continue;
@@ -497,7 +497,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
       // Nothing feasible on the course's rows from the search's line: the course's own mesh,
       // as the single-mesh mode solves it.
       model::SkiPass coarse;
-      coarse.kind = "coarse";
+      coarse.kind = model::SkiPassKind::kCoarse;
       coarse.nodes_per_row = columns;
       const DpSolution s = runner.run(mesh, main_opt);
       coarse.simulations = s.simulations;

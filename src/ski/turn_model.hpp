@@ -25,7 +25,8 @@
  *  dominance argument (dp.hpp) holds. */
 #include <cmath>
 #include <limits>
-#include <string_view>
+
+#include "model/ski_kinds.hpp"
 
 namespace optiline::ski {
 
@@ -39,14 +40,8 @@ constexpr double kCarveEdgeAngleCos = 0.5;
 /** The default minimum carving radius, m: the FIS GS sidecut radius at the 60 deg edge angle. */
 constexpr double kDefaultMinRadiusM = kFisGsSidecutRadiusM * kCarveEdgeAngleCos;
 
-/** Which turn model applies at every node. */
-enum class TurnModelKind {
-  kPenalty,  ///< paper eq. 29 (default: the paper's reproduction mode)
-  kRadius,   ///< minimum carving radius (Menger radius), optional lateral-acceleration limit
-};
-
-/** "penalty" | "radius". */
-std::string_view turn_model_name(TurnModelKind kind);
+/** Which turn model applies at every node (the result's enum). */
+using TurnModelKind = model::SkiTurnModel;
 
 /** The course's (or the CLI's) turn model; eq. 29's parameters stay in TurnPenalty. */
 struct TurnModel {

@@ -278,7 +278,8 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   }
 
   out.track.lat.reserve(track.size());
-  out.track.alt_source = has_gnss ? "gnss" : "pressure";
+  out.track.alt_source =
+      has_gnss ? model::XcAltitudeSource::kGnss : model::XcAltitudeSource::kPressure;
   bool has_pressure = false;
   for (std::size_t i = seg.first; i <= seg.last; ++i) {
     has_pressure = has_pressure || igc.fixes[i].pressure_alt_m != 0;

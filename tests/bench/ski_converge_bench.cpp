@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--turn-model" && i + 1 < argc) {
-      turn = parse_turn_model(argv[++i]);
+      turn = optiline::model::from_json_name<TurnModelKind>(argv[++i]);
       if (!turn) {
         std::fprintf(stderr, "--turn-model: expected penalty or radius\n");
         return 2;

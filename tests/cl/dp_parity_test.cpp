@@ -165,7 +165,7 @@ TEST(DpParity, RadiusTurnModelRefinedAndPolishedSolve) {
   for (std::size_t i = 0; i < serial.refinement.passes.size(); ++i) {
     const auto& a = serial.refinement.passes[i];
     const auto& b = device.refinement.passes[i];
-    SCOPED_TRACE(a.kind + " pass " + std::to_string(i));
+    SCOPED_TRACE(model::json_name(a.kind) + " pass " + std::to_string(i));
     ASSERT_TRUE(a.time_s && b.time_s);
     EXPECT_NEAR(*b.time_s, *a.time_s, 1e-12 * *a.time_s);
     EXPECT_EQ(a.simulations, b.simulations);

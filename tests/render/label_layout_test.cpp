@@ -55,7 +55,7 @@ model::SkiResult synthetic_course(int gates, const std::string& name) {
   model::SkiNode start;
   r.line.push_back(start);
   r.no_elimination.line.push_back(start);
-  r.mesh.row_list.push_back({"start", -1, 0, 0, 0, 1});
+  r.mesh.row_list.push_back({model::SkiRowKind::kStart, -1, 0, 0, 0, 1});
   for (int i = 0; i <= gates; ++i) {
     const double y = spacing * (i + 1);
     const double x = i < gates ? c.gates[static_cast<std::size_t>(i)].x * 1.3 : 0;
@@ -70,7 +70,8 @@ model::SkiResult synthetic_course(int gates, const std::string& name) {
     ne.t_s = ne_t, ne.v_in_mps = v, ne.v_mps = v, ne.x = 0.6 * x;
     r.no_elimination.line.push_back(ne);
     if (i < gates) r.splits.push_back({i, t, n.v_mps});
-    r.mesh.row_list.push_back({i < gates ? "gate" : "finish", i < gates ? i : -1, y, -12, 12, 16});
+    r.mesh.row_list.push_back({i < gates ? model::SkiRowKind::kGate : model::SkiRowKind::kFinish,
+                               i < gates ? i : -1, y, -12, 12, 16});
     y_prev = y, x_prev = x;
   }
   r.mesh.rows = static_cast<int>(r.mesh.row_list.size());

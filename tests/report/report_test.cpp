@@ -86,6 +86,36 @@ TEST(ReportInput, BadJsonNamesFileAndLine) {
                core::InputError);
 }
 
+TEST(ReportInput, AKindThatIsNoneOfItsNamesIsRefused) {
+  // Every model enum reads strictly: nlohmann's own enum macro would read a mistyped name as the
+  // enum's first value (a "dominated" status as "optimal", a "through" gate as "left").
+  struct Case {
+    std::string file, from, to, expected;
+  };
+  const std::vector<Case> cases = {
+      {"xc-sim-fai.json", R"("status": "optimal")", R"("status": "optimall")",
+       R"(XcStatus "optimall" is none of optimal, limit, none, dominated, claim)"},
+      {"xc-sim-fai.json", R"("kind": "triangle")", R"("kind": "triangel")", "XcFlightKind"},
+      {"ski-gs-unsymmetric.json", R"("pass": "left")", R"("pass": 3)", "SkiGatePass 3"},
+      {"ski-gs-unsymmetric.json", R"("kind": "gate")", R"("kind": "door")", "SkiRowKind"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.to);
+    std::string text = read(kData / c.file);
+    const auto at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_NO_THROW(report::parse_result(text, c.file));  // the edit, not the data, fails
+    text.replace(at, c.from.size(), c.to);
+    try {
+      report::parse_result(text, c.file);
+      ADD_FAILURE() << "read";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.file), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(HtmlReport, WritesOneSelfContainedFileAndEveryPlate) {
   const fs::path dir = kOut / "full";
   fs::remove_all(dir);

@@ -21,7 +21,7 @@ TEST(Optimizer, FillsTheResult) {
   EXPECT_EQ(r.course.name, c.name);
   EXPECT_EQ(r.course.gates.size(), 7u);
   EXPECT_EQ(r.course.mu, 0.05);
-  EXPECT_EQ(r.parameters.model, "closed");
+  EXPECT_EQ(r.parameters.model, model::SkiSegmentModel::kClosed);
   EXPECT_EQ(r.mesh.columns, 10);
   EXPECT_EQ(r.mesh.rows, static_cast<int>(r.mesh.row_list.size()));
   EXPECT_EQ(r.mesh.rows, 9 + 8);
@@ -44,7 +44,7 @@ TEST(Optimizer, FillsTheResult) {
   // Passes every gate on its side.
   for (const auto& n : r.line) {
     const auto& row = r.mesh.row_list[static_cast<std::size_t>(n.row)];
-    if (row.kind != "gate") continue;
+    if (row.kind != model::SkiRowKind::kGate) continue;
     const auto& g = r.course.gates[static_cast<std::size_t>(row.gate)];
     if (g.pass == model::SkiGatePass::kRight) {
       EXPECT_GE(n.x, g.x);

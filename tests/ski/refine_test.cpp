@@ -26,22 +26,21 @@ DpSolution resimulate(const model::SkiResult& r, const Course& c, bool no_elimin
     y.push_back(n.y);
   }
   DpOptions d = test::options_for(c, no_elimination);
-  d.model =
-      r.parameters.model == "numeric" ? SegmentModelKind::kNumeric : SegmentModelKind::kClosed;
+  d.model = r.parameters.model;
   return simulate_path(x, y, d);
 }
 
 void expect_passes_never_raise_time(const model::SkiResult& r, const std::string& what) {
   SCOPED_TRACE(what);
   ASSERT_GE(r.refinement.passes.size(), 2u);
-  EXPECT_EQ(r.refinement.passes.front().kind, "coarse");
+  EXPECT_EQ(r.refinement.passes.front().kind, model::SkiPassKind::kCoarse);
   for (std::size_t p = 1; p < r.refinement.passes.size(); ++p) {
     const auto& a = r.refinement.passes[p - 1];
     const auto& b = r.refinement.passes[p];
     ASSERT_TRUE(a.time_s && b.time_s) << p;
-    EXPECT_LE(*b.time_s, *a.time_s) << b.kind << " pass " << p;
+    EXPECT_LE(*b.time_s, *a.time_s) << model::json_name(b.kind) << " pass " << p;
     ASSERT_TRUE(a.no_elimination_time_s && b.no_elimination_time_s) << p;
-    EXPECT_LE(*b.no_elimination_time_s, *a.no_elimination_time_s) << b.kind << " pass " << p;
+    EXPECT_LE(*b.no_elimination_time_s, *a.no_elimination_time_s) << model::json_name(b.kind) << " pass " << p;
   }
   ASSERT_TRUE(r.time_s);
   EXPECT_EQ(*r.time_s, *r.refinement.passes.back().time_s);
@@ -54,7 +53,7 @@ TEST(Refine, NoPassAndNoPolishRaisesTheTimeOnAnyExample) {
     const Course c = load_course("embedded:" + name);
     const model::SkiResult r = solve_course(c, test::serial_options(12, 3));
     expect_passes_never_raise_time(r, name);
-    EXPECT_EQ(r.refinement.passes.back().kind, "polish") << name;
+    EXPECT_EQ(r.refinement.passes.back().kind, model::SkiPassKind::kPolish) << name;
     // The reported time is the true model's re-simulation of the reported line (polish
     // included), for both lines.
     const DpSolution main = resimulate(r, c, false, r.line);
@@ -115,7 +114,7 @@ TEST(Refine, ConvergenceFlagFollowsTheTolerance) {
   // The last band pass changed the time by no more than the tolerance; the one before by more.
   std::vector<double> band;
   for (const auto& p : r.refinement.passes)
-    if (p.kind != "polish") band.push_back(*p.time_s);
+    if (p.kind != model::SkiPassKind::kPolish) band.push_back(*p.time_s);
   ASSERT_GE(band.size(), 3u);
   const double last = (band[band.size() - 2] - band.back()) / band.back();
   const double before = (band[band.size() - 3] - band[band.size() - 2]) / band[band.size() - 2];

@@ -208,12 +208,12 @@ TEST(TurnRadius, PolishedAnswerRespectsTheRadiusAndReTimesIndependently) {
   ASSERT_LT(r.refinement.search_rows_between, 5);
   bool on_mesh = false;
   for (const model::SkiPass& p : r.refinement.passes) {
-    on_mesh = on_mesh || p.kind == "rows";
+    on_mesh = on_mesh || p.kind == model::SkiPassKind::kRows;
     if (on_mesh) {
-      EXPECT_LE(*r.time_s, *p.time_s * (1 + 1e-12)) << p.kind;
+      EXPECT_LE(*r.time_s, *p.time_s * (1 + 1e-12)) << model::json_name(p.kind);
     }
   }
-  EXPECT_EQ(r.course.turn_model, "radius");
+  EXPECT_EQ(r.course.turn_model, model::SkiTurnModel::kRadius);
   EXPECT_EQ(r.course.min_radius_m, 15);
 }
 

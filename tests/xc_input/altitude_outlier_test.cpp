@@ -83,7 +83,7 @@ TEST(AltitudeOutlier, LeftOutOfStatisticsTrackAndBarogram) {
   // Highest good fix: the last one, 1500 + 399 m (the 4700 m outlier is not it).
   EXPECT_DOUBLE_EQ(s.stats.max_alt_m, gnss_alt(static_cast<int>(seg.last)));
   EXPECT_DOUBLE_EQ(s.stats.min_alt_m, gnss_alt(static_cast<int>(seg.first)));
-  EXPECT_EQ(s.track.alt_source, "gnss");
+  EXPECT_EQ(s.track.alt_source, model::XcAltitudeSource::kGnss);
   EXPECT_EQ(s.track.alt_outliers, std::vector<std::int64_t>{g_local});
   EXPECT_EQ(s.track.pressure_alt_outliers, std::vector<std::int64_t>{p_local});
   ASSERT_EQ(s.track.pressure_alt_m.size(), s.track.alt_m.size());
@@ -120,7 +120,7 @@ TEST(AltitudeOutlier, CleanFlightHasNoneAndPressureOnlyFilesSayPressure) {
   // No GNSS altitude: alt_m is the pressure altitude, with no second series.
   const IgcFile baro_igc = parse_igc(flight(false, false), "baro.igc");
   const model::XcScore baro = score(baro_igc);
-  EXPECT_EQ(baro.track.alt_source, "pressure");
+  EXPECT_EQ(baro.track.alt_source, model::XcAltitudeSource::kPressure);
   EXPECT_TRUE(baro.track.pressure_alt_m.empty());
   const FlightDetection baro_flights = detect_flights(baro_igc);
   const auto first = static_cast<int>(baro_flights.flights[baro_flights.default_flight].first);
