@@ -211,7 +211,8 @@ SlopeView render_view(const model::SkiResult& r, int w, int h) {
     const Vec3 base = f.at(g.x, g.y);
     const double ph = 2.2 * scale;
     gl::draw_pole(base, ph, 0.14 * scale, pc);
-    const double dir = g.pass == model::SkiGatePass::kLeft ? 1 : -1;  // the panel hangs outside the passing side
+    const double dir =
+        g.pass == model::SkiGatePass::kLeft ? 1 : -1;  // the panel hangs outside the passing side
     quad({base.x, base.y, base.z + ph}, {base.x + dir * 0.9 * scale, base.y, base.z + ph},
          {base.x + dir * 0.9 * scale, base.y, base.z + ph * 0.6},
          {base.x, base.y, base.z + ph * 0.6}, pc);

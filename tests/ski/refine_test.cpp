@@ -40,7 +40,8 @@ void expect_passes_never_raise_time(const model::SkiResult& r, const std::string
     ASSERT_TRUE(a.time_s && b.time_s) << p;
     EXPECT_LE(*b.time_s, *a.time_s) << model::json_name(b.kind) << " pass " << p;
     ASSERT_TRUE(a.no_elimination_time_s && b.no_elimination_time_s) << p;
-    EXPECT_LE(*b.no_elimination_time_s, *a.no_elimination_time_s) << model::json_name(b.kind) << " pass " << p;
+    EXPECT_LE(*b.no_elimination_time_s, *a.no_elimination_time_s)
+        << model::json_name(b.kind) << " pass " << p;
   }
   ASSERT_TRUE(r.time_s);
   EXPECT_EQ(*r.time_s, *r.refinement.passes.back().time_s);
