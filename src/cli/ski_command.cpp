@@ -92,8 +92,9 @@ CommandRun configure(CLI::App& app) {
     if (!args->model.empty()) {
       o.model = model::from_json_name<ski::SegmentModelKind>(args->model);
       if (!o.model)
-        throw core::InputError("--model",
-                               "expected closed or numeric, got \"" + args->model + "\"");
+        throw core::InputError("--model", "expected " +
+                                              model::json_names_text<ski::SegmentModelKind>(false) +
+                                              ", got \"" + args->model + "\"");
     }
     apply_turn_options(args->turn, o);
     o.backend = args->backend;

@@ -2,6 +2,7 @@
 /** nlohmann::json with std::optional support (an empty optional is written as null and a null or
  *  missing field reads back as empty) and strict enums (OPTILINE_JSON_ENUM). Model structs never
  *  hold NaN or infinity. */
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
@@ -42,11 +43,14 @@ const char* enum_name(EnumNames<Enum> names, Enum value) {
 
 template <typename Enum, typename BasicJsonType>
 Enum enum_value(EnumNames<Enum> names, const BasicJsonType& j, const char* type) {
-  std::string expected;
-  for (const auto& [v, name] : names) {
-    if (j.is_string() && j.template get_ref<const std::string&>() == name) return v;
-    expected += (expected.empty() ? "" : ", ") + std::string(name);
+  if (j.is_string()) {
+    for (const auto& [v, name] : names) {
+      if (j.template get_ref<const std::string&>() == name) return v;
+    }
   }
+  std::string expected;  // the names, for the error only
+  for (const auto& [v, name] : names)
+    expected += (expected.empty() ? "" : ", ") + std::string(name);
   throw BasicJsonType::type_error::create(
       302, std::string(type) + " " + j.dump() + " is none of " + expected, &j);
 }
@@ -74,6 +78,19 @@ Enum enum_value(EnumNames<Enum> names, const BasicJsonType& j, const char* type)
 template <typename Enum>
 std::string json_name(Enum value) {
   return detail::enum_name(json_enum_names(value), value);
+}
+
+/** An enum's JSON names for an error message: "penalty or radius", or with `quoted`
+ *  "\"left\", \"right\" or \"through\"". */
+template <typename Enum>
+std::string json_names_text(bool quoted) {
+  const auto names = json_enum_names(Enum{});
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) text += i + 1 == names.size() ? " or " : ", ";
+    text += quoted ? "\"" + std::string(names[i].second) + "\"" : std::string(names[i].second);
+  }
+  return text;
 }
 
 /** The enum value written as `name` in JSON, or nothing when `name` is none of its names. */

@@ -151,7 +151,9 @@ void parse_turn(const JsonObjectReader& r, TurnModel& t) {
   r.required("model", "a string");
   const std::string name = r.text("model", "");
   const auto kind = model::from_json_name<TurnModelKind>(name);
-  if (!kind) r.fail("model", "expected \"penalty\" or \"radius\", got \"" + name + "\"");
+  if (!kind)
+    r.fail("model",
+           "expected " + model::json_names_text<TurnModelKind>(true) + ", got \"" + name + "\"");
   t.kind = *kind;
   if (t.kind == TurnModelKind::kPenalty) {
     r.only({"model"});  // eq. 29 takes its parameters from "penalty"
@@ -240,7 +242,9 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
     const json& m = *top.find("model");
     const auto kind = m.is_string() ? model::from_json_name<SegmentModelKind>(m.get<std::string>())
                                     : std::nullopt;
-    if (!kind) top.fail("model", "expected \"closed\" or \"numeric\", got " + m.dump());
+    if (!kind)
+      top.fail("model",
+               "expected " + model::json_names_text<SegmentModelKind>(true) + ", got " + m.dump());
     c.model = *kind;
   }
   if (top.has("skier")) parse_skier(top.child("skier"), c.skier);
@@ -269,7 +273,8 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
                                  ? model::from_json_name<GatePass>(pass.get<std::string>())
                                  : std::nullopt;
       if (!pass_kind)
-        r.fail("pass", "expected \"left\", \"right\" or \"through\", got " + pass.dump());
+        r.fail("pass",
+               "expected " + model::json_names_text<GatePass>(true) + ", got " + pass.dump());
       g.pass = *pass_kind;
       g.width_m = r.optional_number("width");
       if (!inside(g.x_m))
