@@ -219,14 +219,6 @@ double pole_distance(const model::SkiGate& g, double x) {
   return -std::abs(x - g.x);
 }
 
-bool passes(const model::SkiGate& g, double x) {
-  const double d = pole_distance(g, x);
-  if (d < -kGateToleranceM) return false;
-  if (g.pass == model::SkiGatePass::kRight) return x <= g.line_x_max + kGateToleranceM;
-  if (g.pass == model::SkiGatePass::kLeft) return x >= g.line_x_min - kGateToleranceM;
-  return true;
-}
-
 double median_rate(const RunTrack& run) {
   std::vector<double> dt;
   for (std::size_t i = 1; i < run.fixes.size(); ++i)
@@ -237,6 +229,13 @@ double median_rate(const RunTrack& run) {
 }
 
 }  // namespace
+
+bool gate_passed(const model::SkiGate& g, double x_m) {
+  if (pole_distance(g, x_m) < -kGateToleranceM) return false;
+  if (g.pass == model::SkiGatePass::kRight) return x_m <= g.line_x_max + kGateToleranceM;
+  if (g.pass == model::SkiGatePass::kLeft) return x_m >= g.line_x_min - kGateToleranceM;
+  return true;
+}
 
 namespace {
 /** Where a line may cross the row at y: the gate line on a gate's row, the finish line on the
@@ -471,7 +470,7 @@ model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, con
     rg.delta_s = rg.t_s - rg.optimal_t_s;
     rg.x_m = row_x[k];
     rg.pole_distance_m = pole_distance(g, row_x[k]);
-    rg.passed = passes(g, row_x[k]);
+    rg.passed = gate_passed(g, row_x[k]);
     rg.speed_mps = curve.speed(row_t[k]);
     if (g.pass != model::SkiGatePass::kThrough) {
       const double side = g.pass == model::SkiGatePass::kRight ? 1 : -1;

@@ -29,6 +29,12 @@ inline constexpr double kSmoothHalfS = 0.25;
 /** How far inside the pole a crossing still passes the gate, m. */
 inline constexpr double kGateToleranceM = 0.5;
 
+/** Whether a crossing of gate g's row at x passes it: its distance from the pole on the passing
+ *  side is not below -kGateToleranceM (a crossing exactly kGateToleranceM inside passes), and it
+ *  is within the gate line's extent plus kGateToleranceM. Through gates: within
+ *  kGateToleranceM of x. */
+bool gate_passed(const model::SkiGate& g, double x_m);
+
 /** Compares one run with the optimal line of `optimal` (a solved result of `course`). Throws
  *  core::InputError naming the run file when the track never reaches the course, never
  *  crosses the start or finish line, or runs outside the corridor. */

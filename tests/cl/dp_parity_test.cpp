@@ -9,8 +9,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cl_test_support.hpp"
 #include "core/errors.hpp"
@@ -19,6 +22,7 @@
 #include "ski/dp_opencl.hpp"
 #include "ski/mesh.hpp"
 #include "ski/optimizer.hpp"
+#include "ski/turn_model.hpp"
 #include "test_seed.hpp"
 
 namespace optiline::ski {
@@ -324,6 +328,110 @@ TEST(DpOpenCl, FacadeRunsOpenClWhenAsked) {
   ASSERT_EQ(res.line.size(), ser.line.size());
   for (std::size_t r = 0; r < ser.line.size(); ++r)
     EXPECT_EQ(res.line[r].column, ser.line[r].column);
+}
+
+/** The turn at row r of a line (node index per row), computed operation by operation as both
+ *  backends compute it (dp.cpp make_edge_row and the radius row; kernels/ski_dp.cl): cos(delta)
+ *  for eq. 29, the cross s and the chord |AC|^2 for the radius rule. */
+struct LineTurn {
+  double cos_delta = 0, s = 0, chord2 = 0;
+};
+LineTurn turn_at(const Mesh& mesh, const std::vector<int>& nodes, int r) {
+  auto x = [&](int row) {
+    return mesh.rows[static_cast<std::size_t>(row)]
+        .x_m[static_cast<std::size_t>(nodes[static_cast<std::size_t>(row)])];
+  };
+  auto y = [&](int row) { return mesh.rows[static_cast<std::size_t>(row)].y_m; };
+  auto unit = [&](int a) {  // edge from row a to row a + 1
+    const double dx = x(a + 1) - x(a), dy = y(a + 1) - y(a);
+    const double l = std::sqrt(dx * dx + dy * dy);
+    return std::pair{dx / l, dy / l};
+  };
+  const auto [upx, upy] = unit(r - 1);
+  const auto [ux, uy] = unit(r);
+  const double dax = x(r + 1) - x(r - 1), day = y(r + 1) - y(r - 1);
+  return {upx * ux + upy * uy, upx * uy - upy * ux, dax * dax + day * day};
+}
+
+/** The interior turns of a solution's line. */
+std::vector<LineTurn> line_turns(const Mesh& mesh, const DpSolution& s) {
+  std::vector<LineTurn> out;
+  for (int r = 1; r + 1 < mesh.row_count(); ++r) out.push_back(turn_at(mesh, s.nodes, r));
+  return out;
+}
+
+// Parity where the comparison itself decides: a course whose optimal line turns exactly at
+// eq. 29's `upper` (cos(delta) == upper to the last bit: f = 1 there, not upper^power) and
+// exactly at the radius rule's carving limit (s^2 q == |AC|^2: carved, not stopped), solved on
+// both backends to 1e-12. Each threshold is set from a turn of the line (found by trying the
+// line's turns until the line solved with it still takes a turn on it), and the test asserts the
+// serial line really takes such a turn, so a backend deciding the boundary the other way must
+// change the time or the line.
+TEST(DpParity, TurnsExactlyOnTheThresholds) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  const Course c = fixed_course(0.05, 0.02);
+  const Mesh mesh = build_mesh(c, 12, 2);
+
+  // Eq. 29: upper set to the cosine of one of the line's turns.
+  {
+    DpOptions o = options_for(c, false);
+    o.penalty.lower = 0.2;
+    const DpSolution first = solve_dp_serial(mesh, o);
+    ASSERT_TRUE(first.feasible);
+    bool on_line = false;
+    for (const LineTurn& t : line_turns(mesh, first)) {
+      if (!(t.cos_delta < 1 && t.cos_delta > o.penalty.lower)) continue;
+      DpOptions at = o;
+      at.penalty.upper = t.cos_delta;
+      const DpSolution s = solve_dp_serial(mesh, at);
+      ASSERT_TRUE(s.feasible);
+      for (const LineTurn& u : line_turns(mesh, s)) on_line |= u.cos_delta == at.penalty.upper;
+      if (!on_line) continue;
+      expect_parity(mesh, at, "eq. 29 upper = " + std::to_string(at.penalty.upper));
+      OpenClOptions scalar;
+      scalar.vector_width = 1;
+      expect_parity(mesh, at, "eq. 29 upper, VW 1", scalar);
+      break;
+    }
+    EXPECT_TRUE(on_line) << "no turn of the line sits on upper";
+  }
+
+  // Radius rule: R_min such that 4 R_min^2 = q with s^2 q == |AC|^2 exactly for one turn.
+  {
+    DpOptions o = options_for(c, false);
+    o.turn.kind = TurnModelKind::kRadius;
+    o.turn.min_radius_m = 2;
+    const DpSolution first = solve_dp_serial(mesh, o);
+    ASSERT_TRUE(first.feasible);
+    bool on_line = false;
+    for (const LineTurn& t : line_turns(mesh, first)) {
+      if (!(t.s != 0)) continue;
+      // The radius whose q puts this turn exactly on the limit, if one exists in doubles.
+      std::optional<double> radius;
+      const double q0 = t.chord2 / (t.s * t.s);
+      double r = std::sqrt(q0 / 4);
+      for (int k = 0; k < 8; ++k) r = std::nextafter(r, 0.0);
+      for (int k = 0; k < 16 && !radius; ++k, r = std::nextafter(r, 1e9)) {
+        const double q =
+            RadiusRule::make({.kind = TurnModelKind::kRadius, .min_radius_m = r}, o.skier.g_mps2).q;
+        if (t.s * t.s * q == t.chord2) radius = r;
+      }
+      if (!radius || *radius > 1000) continue;
+      DpOptions at = o;
+      at.turn.min_radius_m = *radius;
+      const double q = RadiusRule::make(at.turn, o.skier.g_mps2).q;
+      const DpSolution s = solve_dp_serial(mesh, at);
+      if (!s.feasible) continue;
+      for (const LineTurn& u : line_turns(mesh, s)) on_line |= u.s * u.s * q == u.chord2;
+      if (!on_line) continue;
+      expect_parity(mesh, at, "radius limit R_min = " + std::to_string(*radius));
+      OpenClOptions scalar;
+      scalar.vector_width = 1;
+      expect_parity(mesh, at, "radius limit, VW 1", scalar);
+      break;
+    }
+    EXPECT_TRUE(on_line) << "no turn of the line sits on the carving limit";
+  }
 }
 
 }  // namespace

@@ -31,6 +31,12 @@ mutations=(
   "xc-landing-45s#src/xc/flight_detect.cpp#s/kLandingSustainS = 30;/kLandingSustainS = 45;/#^(DetectBoundary|FlightDetect)\.#xc_input_test#landing needs 45 s still instead of 30"
   "xc-moving-3mps#src/xc/flight_detect.cpp#s/kMovingSpeedMps = 4\.0;/kMovingSpeedMps = 3.0;/#^(DetectBoundary|FlightDetect)\.#xc_input_test#moving from 3 m/s ground speed instead of 4"
   "ski-exact-label-limit-ge#src/ski/dp.cpp#s/if \(sol\.labels > opt\.max_labels\)/if (sol.labels >= opt.max_labels)/#^Dp\.#ski_unit_test#exact mode stops at the label limit instead of past it"
+  "xc-claim-tolerance-100m#src/xc/claim.hpp#s/kDefaultClaimToleranceM = 50;/kDefaultClaimToleranceM = 100;/#^ClaimTest\.#xc_claim_test#claim on-track tolerance 100 m by default instead of 50"
+  "xc-claim-match-2x#src/xc/claim.cpp#s/if \(d <= claim\.tolerance_m\) near/if (d <= 2 * claim.tolerance_m) near/#^ClaimTest\.#xc_claim_test#a claimed point without a time matched to fixes within twice the tolerance"
+  "xc-claim-offset-2x#src/xc/claim.cpp#s/if \(offset_m\(c, at\) > claim\.tolerance_m\)/if (offset_m(c, at) > 2 * claim.tolerance_m)/#^ClaimTest\.#xc_claim_test#a timed claimed point accepted up to twice the tolerance from its fix"
+  "report-closing-swapped#src/report/html_report.cpp#s/num\(sol\.closing_km, 2\) \+ \" \/ \" \+ num\(sol\.closing_limit_km, 2\)/num(sol.closing_limit_km, 2) + \" \/ \" + num(sol.closing_km, 2)/#^ReportValues\.#report_values_test optiline#closing gap and closing limit swapped in the report's flight types table"
+  "cl-eq29-upper-strict#kernels/ski_dp.cl#s/MASK\(c >= upper\)/MASK(c > upper)/#^DpParity\.#cl_dp_test#eq. 29's free-turn threshold strict in the OpenCL kernel only"
+  "ski-gate-tolerance-le#src/ski/run_analysis.cpp#s/if \(pole_distance\(g, x_m\) < -kGateToleranceM\)/if (pole_distance(g, x_m) <= -kGateToleranceM)/#^Runs\.#ski_unit_test#a crossing exactly at the gate tolerance missed"
   "render-best-colour#render/cairo/draw.hpp#s/kBest\{0\.80,/kBest{0.60,/#Golden\.#render_golden_test#colour of the best answer on every plate"
 )
 

@@ -3,6 +3,8 @@
 optiline_test(report_test LABELS unit SOURCES report_test.cpp DEPS optiline_report optiline_render)
 optiline_test(report_cli_test NEEDS_CLI LABELS regression SOURCES report_cli_test.cpp
               DEPS optiline_report optiline_render)
+optiline_test(report_values_test NEEDS_CLI LABELS regression SOURCES report_values_test.cpp
+              DEPS optiline_core)
 optiline_test(report_demo_test NEEDS_CLI LABELS slow SOURCES report_demo_test.cpp
               DEPS optiline_report optiline_render)
 optiline_test(report_browser_test LABELS browser SOURCES browser_test.cpp

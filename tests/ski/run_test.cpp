@@ -228,6 +228,42 @@ TEST(Runs, PoleOnTheWrongSideIsAMissedGateAndTheComparisonGoesOn) {
   EXPECT_NEAR(*run.model_time_s, t.back(), 0.05);
 }
 
+// The gate decision at its tolerance, on both sides of each of its limits: a crossing exactly
+// 0.5 m inside the pole passes, one a hair (one ulp) farther in is missed; at the far end of
+// the gate line, exactly 0.5 m beyond passes and a hair more is missed. The values are exact in
+// binary, so the comparison itself (not rounding) decides; 0.5 m is written here, not taken from
+// kGateToleranceM.
+TEST(Runs, GateDecisionAtTheToleranceOnBothSides) {
+  constexpr double kTol = 0.5;
+  ASSERT_EQ(kGateToleranceM, kTol);
+  auto below = [](double v) { return std::nextafter(v, -1e9); };
+  auto above = [](double v) { return std::nextafter(v, 1e9); };
+  // Right pass: pole at x = 3.5, gate line to its right up to 10.5.
+  const model::SkiGate right{
+      .x = 3.5, .y = 20, .pass = model::SkiGatePass::kRight, .line_x_min = 3.5, .line_x_max = 10.5};
+  EXPECT_TRUE(gate_passed(right, 3.5 - kTol));
+  EXPECT_FALSE(gate_passed(right, below(3.5 - kTol)));
+  EXPECT_TRUE(gate_passed(right, 10.5 + kTol));
+  EXPECT_FALSE(gate_passed(right, above(10.5 + kTol)));
+  EXPECT_TRUE(gate_passed(right, 7));
+  // Left pass: pole at x = -2, gate line to its left down to -9.
+  const model::SkiGate left{
+      .x = -2, .y = 20, .pass = model::SkiGatePass::kLeft, .line_x_min = -9, .line_x_max = -2};
+  EXPECT_TRUE(gate_passed(left, -2 + kTol));
+  EXPECT_FALSE(gate_passed(left, above(-2 + kTol)));
+  EXPECT_TRUE(gate_passed(left, -9 - kTol));
+  EXPECT_FALSE(gate_passed(left, below(-9 - kTol)));
+  EXPECT_TRUE(gate_passed(left, -5));
+  // Through: within the tolerance of the gate's x either way.
+  // (At x = 0, so that one ulp past the tolerance stays one ulp past it in x - 0.)
+  const model::SkiGate through{
+      .x = 0, .y = 20, .pass = model::SkiGatePass::kThrough, .line_x_min = 0, .line_x_max = 0};
+  for (const double sign : {-1.0, 1.0}) {
+    EXPECT_TRUE(gate_passed(through, sign * kTol));
+    EXPECT_FALSE(gate_passed(through, sign < 0 ? below(-kTol) : above(kTol)));
+  }
+}
+
 /** The optimal line widened by `widen` (x scaled about the fall line through the start, so
  *  every gate is passed farther out on its passing side), timed here from rest by chaining the
  *  closed-form segments with no turn loss: the fixture's penalty lets a node turn up to 60 deg

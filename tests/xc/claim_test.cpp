@@ -4,10 +4,12 @@
 // Figures are checked against an independent haversine re-computation in this file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -199,6 +201,89 @@ TEST_F(ClaimTest, TurnpointMovedFiveKmOffTheTrackFails) {
   const model::XcClaim t = verify(timed);
   EXPECT_FALSE(t.valid);
   EXPECT_NEAR(t.points[2].offset_m, 5000, 60);
+}
+
+/** `from` moved `m` metres north (dm > 0) or south on the FAI sphere, as the independent
+ *  haversine measures it (a meridian arc: its length is R times the latitude step). */
+LatLonDeg moved_north(LatLonDeg from, double m) {
+  return {from.lat + m / 1000 / 6371.0 * 180 / std::numbers::pi, from.lon};
+}
+
+// The on-track tolerance holds on both sides: a claimed point 1 m inside it is on the track and
+// 1 m outside it is not, for a turnpoint and for each closing point, matched by time (offset from
+// the fix of that second) and by position (offset from the nearest fix), at the default
+// tolerance (no "tolerance_m": 50 m, written here independently of kDefaultClaimToleranceM) and
+// at tolerances the claim sets. Offsets are measured here, by haversine to the parsed fixes.
+TEST_F(ClaimTest, ToleranceHoldsOnBothSidesOfTheLimit) {
+  const model::XcSolution& best = score_.best;
+  ASSERT_EQ(best.turnpoints.size(), 3u);
+  ASSERT_EQ(best.closing.size(), 2u);
+  const auto& f = igc_.fixes;
+  auto nearest_fix_m = [&](LatLonDeg p) {
+    double d = 1e18;
+    for (const auto& x : f) d = std::min(d, 1000 * haversine_km(p, {x.lat_deg, x.lon_deg}));
+    return d;
+  };
+  // The point of `from` whose nearest-fix distance is `target_m`, along the meridian direction
+  // (north or south) that leaves the track fastest: bisection on the step.
+  auto off_the_track = [&](LatLonDeg from, double target_m) {
+    const double dir =
+        nearest_fix_m(moved_north(from, 200)) >= nearest_fix_m(moved_north(from, -200)) ? 1.0
+                                                                                        : -1.0;
+    double lo = 0, hi = 2000;
+    for (int it = 0; it < 80; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (nearest_fix_m(moved_north(from, dir * mid)) < target_m ? lo : hi) = mid;
+    }
+    return moved_north(from, dir * 0.5 * (lo + hi));
+  };
+  struct Moved {
+    const char* key;
+    std::size_t index;
+    const char* role;
+  };
+  int cases = 0;
+  for (const std::optional<double> set :
+       {std::optional<double>(), std::optional<double>(20.0), std::optional<double>(120.0)}) {
+    const double tolerance_m = set.value_or(50.0);
+    for (const Moved m : {Moved{"turnpoints", 1, "TP2"}, Moved{"closing", 0, "closing start"},
+                          Moved{"closing", 1, "closing end"}}) {
+      for (const bool timed : {true, false}) {
+        for (const double side : {-1.0, 1.0}) {
+          const double want_m = tolerance_m + side;  // 1 m inside, 1 m outside
+          json claim = claim_from(best, timed);
+          if (set) claim["tolerance_m"] = *set;
+          json& p = claim[m.key][m.index];
+          const LatLonDeg fix{p["lat"].get<double>(), p["lon"].get<double>()};
+          const LatLonDeg to = timed ? moved_north(fix, want_m) : off_the_track(fix, want_m);
+          p["lat"] = to.lat;
+          p["lon"] = to.lon;
+          const std::string what = std::string(m.role) + (timed ? " by time" : " by position") +
+                                   " at " + std::to_string(want_m) + " m, tolerance " +
+                                   std::to_string(tolerance_m) + (set ? " (set)" : " (default)");
+          // The offset as measured here: from the fix of that second, or the nearest fix.
+          const double offset_m = timed ? 1000 * haversine_km(fix, to) : nearest_fix_m(to);
+          ASSERT_NEAR(offset_m, want_m, 0.05) << what;
+          const model::XcClaim c = verify(claim);
+          EXPECT_DOUBLE_EQ(c.tolerance_m, tolerance_m) << what;
+          EXPECT_EQ(check(c, "on_track").ok, side < 0)
+              << what << ": " << check(c, "on_track").detail;
+          const auto point = std::find_if(c.points.begin(), c.points.end(),
+                                          [&](const auto& q) { return q.role == m.role; });
+          ASSERT_NE(point, c.points.end()) << what;
+          EXPECT_EQ(point->matched, side < 0) << what;
+          if (side < 0) {
+            EXPECT_NEAR(point->offset_m, want_m, 0.1) << what;
+          } else {
+            EXPECT_FALSE(c.valid) << what;
+            EXPECT_NE(check(c, "on_track").detail.find(m.role), std::string::npos) << what;
+          }
+          ++cases;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 36);
 }
 
 TEST_F(ClaimTest, PointsOutOfTimeOrderFail) {
