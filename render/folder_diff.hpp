@@ -34,7 +34,9 @@ std::filesystem::path plate_folder(const std::filesystem::path& path);
 
 /** Compares the *.png and *.svg plates of `actual` against `expected` (plate_folder of each).
  *  When `gallery` is not empty, writes gallery/index.html and the images it shows. Throws
- *  core::InputError for unreadable folders or images, core::OutputError for the gallery. */
+ *  core::InputError for unreadable folders or images and when either side holds no plate
+ *  ("no plates found in DIR": nothing compared never passes), core::OutputError for the
+ *  gallery. */
 PlateSetDiff compare_plate_folders(const std::filesystem::path& actual,
                                    const std::filesystem::path& expected, const DiffTolerance& tol,
                                    const std::filesystem::path& gallery = {});

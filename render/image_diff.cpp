@@ -238,6 +238,10 @@ double ssim(const Image& a, const Image& b) {
 
 DiffResult compare_images(const Image& actual, const Image& expected, const DiffTolerance& tol) {
   DiffResult r;
+  r.width = actual.width;
+  r.height = actual.height;
+  r.expected_width = expected.width;
+  r.expected_height = expected.height;
   r.same_size = actual.width == expected.width && actual.height == expected.height &&
                 actual.rgba.size() == expected.rgba.size();
   r.diff.width = actual.width;
@@ -271,7 +275,7 @@ DiffResult compare_images(const Image& actual, const Image& expected, const Diff
     }
   }
   r.fraction = r.pixels ? static_cast<double>(r.differing) / static_cast<double>(r.pixels) : 0;
-  r.pass = r.fraction <= tol.max_fraction;
+  r.pass = !tol.pixels_checked() || r.fraction <= tol.max_fraction;
   if (tol.min_ssim > 0) {
     r.ssim = ssim(actual, expected);
     r.pass = r.pass && r.ssim >= tol.min_ssim;
@@ -282,16 +286,22 @@ DiffResult compare_images(const Image& actual, const Image& expected, const Diff
 std::string describe(const DiffResult& r, const DiffTolerance& tol) {
   char buf[256];
   if (!r.same_size) {
-    std::snprintf(buf, sizeof buf, "images differ in size (actual %dx%d)", r.diff.width,
-                  r.diff.height);
+    std::snprintf(buf, sizeof buf, "images differ in size: actual %dx%d, reference %dx%d", r.width,
+                  r.height, r.expected_width, r.expected_height);
     return buf;
   }
+  char allowed[64];
+  if (tol.pixels_checked()) {
+    std::snprintf(allowed, sizeof allowed, "allowed %.4f%%", 100 * tol.max_fraction);
+  } else {
+    std::snprintf(allowed, sizeof allowed, "not checked");
+  }
   std::snprintf(buf, sizeof buf,
-                "size %dx%d, differing %lld of %lld pixels (%.4f%%, allowed %.4f%%) beyond channel "
-                "tolerance %d, max channel delta %d",
-                r.diff.width, r.diff.height, static_cast<long long>(r.differing),
-                static_cast<long long>(r.pixels), 100 * r.fraction, 100 * tol.max_fraction,
-                tol.channel_tol, r.max_channel_delta);
+                "size %dx%d, differing %lld of %lld pixels (%.4f%%, %s) beyond channel tolerance "
+                "%d, max channel delta %d",
+                r.width, r.height, static_cast<long long>(r.differing),
+                static_cast<long long>(r.pixels), 100 * r.fraction, allowed, tol.channel_tol,
+                r.max_channel_delta);
   std::string out = buf;
   if (r.ssim >= 0) {
     std::snprintf(buf, sizeof buf, ", SSIM %.5f (at least %.5f)", r.ssim, tol.min_ssim);

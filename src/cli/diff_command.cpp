@@ -2,7 +2,10 @@
 // A and B are two PNG files, two SVG files (rasterised with librsvg at B's size), or two
 // folders: report folders (their plates/), plates/ folders or any folders of PNG and SVG plates,
 // matched by file name. Exit 0 when everything is within tolerance, 1 when something differs or a
-// plate is missing or extra, 2 on bad input.
+// plate is missing or extra, 2 on bad input (a path that does not exist, a folder against an
+// image, a folder side with no plates: nothing compared never passes). The pixel count decides
+// unless --min-ssim is given alone; then the SSIM does, and --channel-tol or --max-fraction
+// beside it asks for both.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -67,35 +70,49 @@ CommandRun configure(CLI::App& app) {
   app.add_option("A", args->actual, "image (PNG or SVG) or folder of plates to check")->required();
   app.add_option("B", args->expected, "reference image or folder (report folder, plates/ folder)")
       ->required();
-  app.add_option("--channel-tol", args->channel_tol,
-                 "largest per-channel difference (0-255) that still counts as equal")
-      ->default_str("0")
-      ->check(CLI::Range(0, 255));
-  app.add_option("--max-fraction", args->max_fraction,
-                 "largest fraction (0-1) of pixels allowed to differ")
-      ->default_str("0")
-      ->check(CLI::Range(0.0, 1.0));
+  CLI::Option* channel_tol =
+      app.add_option("--channel-tol", args->channel_tol,
+                     "largest per-channel difference (0-255) that still counts as equal")
+          ->default_str("0")
+          ->check(CLI::Range(0, 255));
+  CLI::Option* max_fraction =
+      app.add_option("--max-fraction", args->max_fraction,
+                     "largest fraction (0-1) of pixels allowed to differ beyond --channel-tol")
+          ->default_str("0")
+          ->check(CLI::Range(0.0, 1.0));
   app.add_option("--min-ssim", args->min_ssim,
-                 "also require a mean structural similarity (SSIM, 0-1) of at least this "
+                 "pass on a mean structural similarity (SSIM, 0-1) of at least this instead of "
+                 "the pixel count; with --channel-tol or --max-fraction too, both must hold "
                  "(0: not checked)")
       ->default_str("0")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("-o,--output", args->output,
                  "files: write a diff image (faded A, differing pixels red); folders: write a "
                  "gallery of the differences (DIR/index.html)");
-  return [args]() {
-    const render::DiffTolerance tol{args->channel_tol, args->max_fraction, args->min_ssim};
+  return [args, channel_tol, max_fraction]() {
+    render::DiffTolerance tol{args->channel_tol, args->max_fraction, args->min_ssim};
+    tol.check_pixels = channel_tol->count() > 0 || max_fraction->count() > 0;
     std::error_code ec;
-    const bool dir_a = fs::is_directory(args->actual, ec),
-               dir_b = fs::is_directory(args->expected, ec);
-    const bool html_a = fs::path(args->actual).extension() == ".html";
-    const bool html_b = fs::path(args->expected).extension() == ".html";
-    if ((dir_a || html_a) != (dir_b || html_b)) {
-      throw core::InputError(args->actual,
-                             "compare a folder (or report.html) with a folder, or an image with "
-                             "an image");
+    // Each side named by its own fault: a missing reference folder is the reference's.
+    for (const std::string* path : {&args->actual, &args->expected}) {
+      if (!fs::exists(*path, ec)) {
+        throw core::InputError(
+            *path, std::string("no such ") + (path == &args->actual ? "image or folder to check"
+                                                                    : "reference image or folder"));
+      }
     }
-    return dir_a || html_a ? diff_folders(*args, tol) : diff_files(*args, tol);
+    auto is_set = [&ec](const std::string& path) {
+      return fs::is_directory(path, ec) || fs::path(path).extension() == ".html";
+    };
+    const bool set_a = is_set(args->actual), set_b = is_set(args->expected);
+    if (set_a != set_b) {
+      throw core::InputError(args->actual,
+                             std::string("is ") + (set_a ? "a folder" : "an image") + " but " +
+                                 args->expected + " is " + (set_b ? "a folder" : "an image") +
+                                 ": compare a folder (or report.html) with a folder, or an "
+                                 "image with an image");
+    }
+    return set_a ? diff_folders(*args, tol) : diff_files(*args, tol);
   };
 }
 
