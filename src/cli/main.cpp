@@ -15,6 +15,18 @@ std::vector<CommandSpec>& registry() {
   static std::vector<CommandSpec> r;
   return r;
 }
+
+/** Every option of `app` and its subcommands takes one value per flag: CLI11 lets a vector
+ *  option (`--run`, `--athlete`, `--sweep`, ...) go on eating the arguments after it, so
+ *  `report COURSE --run a.csv FLIGHT.igc` read the flight as a second run. Repeat the flag
+ *  for more (a delimited option like `--convergence 8,16` still splits its one value). */
+void one_value_per_flag(CLI::App& app) {
+  for (CLI::Option* opt : app.get_options()) {
+    if (!opt->get_positional()) opt->allow_extra_args(false);
+  }
+  for (CLI::App* sub : app.get_subcommands({})) one_value_per_flag(*sub);
+}
+
 }  // namespace
 
 int register_command(CommandSpec spec) {
@@ -48,6 +60,7 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(spec.name, spec.description);
     runs.emplace_back(sub, spec.configure(*sub));
   }
+  cli::one_value_per_flag(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
