@@ -47,22 +47,24 @@ std::vector<LegendItem> run_legend(const SkiResult& r, bool with_optimal) {
   return items;
 }
 
-/** Dashed gate verticals with their numbers above the frame. */
+/** Dashed gate verticals (drawn in the frame's clip, under the traces). */
 void gate_verticals(cairo_t* cr, const Axes& a, const SkiResult& r) {
-  {
-    SavedState saved(cr);
-    const double dash[] = {3, 4};
-    cairo_set_dash(cr, dash, 2, 0);
-    cairo_set_line_width(cr, 1);
-    for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
-      const auto& g = r.course.gates[gi];
-      const double x = std::round(a.px(g.y)) + 0.5;
-      set_color(cr, pole_color(g.pass), 0.5);
-      cairo_move_to(cr, x, a.frame.y);
-      cairo_line_to(cr, x, a.frame.y + a.frame.h);
-      cairo_stroke(cr);
-    }
+  SavedState saved(cr);
+  const double dash[] = {3, 4};
+  cairo_set_dash(cr, dash, 2, 0);
+  cairo_set_line_width(cr, 1);
+  for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
+    const auto& g = r.course.gates[gi];
+    const double x = std::round(a.px(g.y)) + 0.5;
+    set_color(cr, pole_color(g.pass), 0.5);
+    cairo_move_to(cr, x, a.frame.y);
+    cairo_line_to(cr, x, a.frame.y + a.frame.h);
+    cairo_stroke(cr);
   }
+}
+
+/** The gate numbers above the frame (outside its clip, so drawn once). */
+void gate_numbers(cairo_t* cr, const Axes& a, const SkiResult& r) {
   for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
     const auto& g = r.course.gates[gi];
     draw_text(cr, a.px(g.y), a.frame.y - 6, "G" + std::to_string(gi + 1),
@@ -261,7 +263,7 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
       labels.avoid_line(xs, ys, 3);
     }
   }
-  gate_verticals(cr, a, r);
+  gate_numbers(cr, a, r);
   // "optimal line" on the zero line, where no run's trace is.
   labels.add("optimal line", {11, true, palette::kInk}, a.frame.x + a.frame.w - 50, a.py(0), 6,
              LabelPlacer::kNorth);
@@ -333,7 +335,7 @@ void draw_runs_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_p
       stroke_xy(cr, xs, ys, kOptimalStyle);
     }
   }
-  gate_verticals(cr, a, r);
+  gate_numbers(cr, a, r);
   draw_legend(cr, width_px - 12.0, 100, legend, true);
 }
 

@@ -35,17 +35,21 @@ std::string seconds(const std::optional<double>& t) {
 /** Speeds on ski plates are in km/h, as in the report's tables (coaches read km/h). */
 constexpr double kKmhPerMps = 3.6;
 
-/** Speed range over both lines in km/h, for one colour scale shared by every ski plate. */
-void speed_range(const SkiResult& r, double& v_min, double& v_max) {
-  v_min = 0;
-  v_max = 0;
-  for (const auto* line : {&r.line, &r.no_elimination.line}) {
-    for (const auto& n : *line) v_max = std::max({v_max, n.v_mps, arrival_speed(n)});
-  }
-  v_max *= kKmhPerMps;
-  if (!(v_max > 0)) v_max = 10;  // no line at all: a plain 0-10 km/h scale, never -1..1
-  nice_range(v_min, v_max, 5);
-}
+/** The start of the course: a triangle pointing down the fall line, on the plate and in its
+ *  legend. */
+constexpr MarkStyle kStartMark{palette::kGood, LegendMark::kTriangleRight, 6};
+
+/** Where the optimal line skids: a ring on the line, one legend entry for all of them. */
+constexpr MarkStyle kSkidMark{palette::kInk, LegendMark::kRing, 8};
+
+/** Whether the line skids at a gate: the model's verdict, decided here only (the carved-turn
+ *  check of SKI.md section 8 sets `carvable`). */
+bool skids(const model::SkiGateTurn& turn) { return turn.radius_m && !turn.carvable; }
+
+/** The optimal and the ideal line on the speed-and-time plate: the ideal drawn dashed and
+ *  thinner on top, so it shows where the two coincide. */
+constexpr MarkStyle kOptimalSeries{palette::kBest, LegendMark::kLine, 3.2};
+constexpr MarkStyle kIdealSeries{palette::kReference, LegendMark::kDashed, 1.8};
 
 std::string course_subtitle(const SkiResult& r) {
   const auto& c = r.course;
@@ -228,19 +232,7 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
     }
     stroke_speed_line(cr, a, r.no_elimination.line, v_min, v_max, 2.4, true);
     stroke_speed_line(cr, a, r.line, v_min, v_max, 3.6, false);
-    // Start.
-    {
-      const double px = a.px(c.start_y), py = a.py(c.start_x);
-      cairo_move_to(cr, px + 8, py);
-      cairo_line_to(cr, px - 5, py - 7);
-      cairo_line_to(cr, px - 5, py + 7);
-      cairo_close_path(cr);
-      set_color(cr, palette::kGood);
-      cairo_fill_preserve(cr);
-      set_color(cr, {1, 1, 1});
-      cairo_set_line_width(cr, 1.2);
-      cairo_stroke(cr);
-    }
+    draw_marker(cr, a.px(c.start_y), a.py(c.start_x), kStartMark);
   }
   // Poles on top, with gate number and split time on the side away from the line, placed
   // inside the strip by the label placer (off the other labels, poles and both lines).
@@ -257,6 +249,13 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
     draw_marker(cr, px, py, {pole_color(g.pass), LegendMark::kDot, 5.5});
     labels.reserve_marker(px, py, 6);
   }
+  // A ring on the line where it turns tighter than the ski carves, near each gate that skids.
+  for (const auto& turn : r.carving.gates) {
+    const SkiNode* n = node_at_y(r.line, turn.y_m);
+    if (!skids(turn) || !n || n->y < s.y_from || n->y >= s.y_to) continue;
+    draw_marker(cr, a.px(n->y), a.py(n->x), kSkidMark);
+    labels.reserve_marker(a.px(n->y), a.py(n->x), kSkidMark.width + 2);
+  }
   for (std::size_t gi = 0; gi < c.gates.size(); ++gi) {
     const auto& g = c.gates[gi];
     if (g.y < s.y_from || g.y >= s.y_to) continue;
@@ -267,15 +266,6 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
     }
     labels.add(label, {11.5, true, pole_color(g.pass)}, a.px(g.y), a.py(g.x), 9,
                g.pass == model::SkiGatePass::kLeft ? LabelPlacer::kSouth : LabelPlacer::kNorth);
-    // The carved-turn check: the line's tightest radius near this gate, red where it is
-    // tighter than the ski can carve.
-    for (const auto& gt : r.carving.gates) {
-      if (gt.gate != static_cast<int>(gi) || !gt.radius_m) continue;
-      labels.add("R " + format_fixed(*gt.radius_m, 0) + " m" + (gt.carvable ? "" : " skids"),
-                 {10.5, !gt.carvable, gt.carvable ? palette::kMuted : palette::kBest}, a.px(g.y),
-                 a.py(g.x), 24,
-                 g.pass == model::SkiGatePass::kLeft ? LabelPlacer::kSouth : LabelPlacer::kNorth);
-    }
   }
   labels.draw();
 }
@@ -284,8 +274,8 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
 void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Course and mesh: " + r.course.name,
                     course_subtitle(r));
-  double v_min = 0, v_max = 0;
-  speed_range(r, v_min, v_max);
+  const SpeedScale scale = speed_scale(r);
+  const double v_min = scale.lo_kmh, v_max = scale.hi_kmh;
   // The course takes the full width; the key runs along the bottom.
   constexpr double kKeyH = 150;
   const Frame area{86, 92, width_px - 86.0 - 36, height_px - 92.0 - 20};
@@ -308,7 +298,7 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
        {0.38, 0.42, 0.50},
        LegendMark::kDot,
        1.6},
-      {"start", palette::kGood, LegendMark::kDot, 5},
+      {"start", kStartMark},
   };
   // The legend lists only what is drawn: no optimal line when none is feasible.
   if (!r.time_s) lines.erase(lines.begin());
@@ -318,19 +308,23 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
       {"gate line (mesh row), pole's colour", palette::kLeftPole, LegendMark::kBox, 2},
       {"finish line", palette::kInk, LegendMark::kChequer, 3},
   };
-  if (r.carving.carving_radius_m > 0) {
-    gates.push_back({"R: tightest radius at a gate; < " +
-                         format_fixed(r.carving.carving_radius_m, 0) + " m skids",
-                     palette::kMuted, LegendMark::kBox, 0.5});
+  if (std::any_of(r.carving.gates.begin(), r.carving.gates.end(), skids)) {
+    gates.push_back(
+        {"skids (turn tighter than R " + format_fixed(r.carving.carving_radius_m, 0) + " m)",
+         kSkidMark});
   }
   const double lx = area.x + 360;
   draw_legend(cr, lx, key_y, lines);
-  draw_legend(cr, lx + legend_size(cr, lines).w + 16, key_y, gates);
-  // Scale bar and the fall-line arrow: the plate is a true-scale top view.
+  const double gates_x = lx + legend_size(cr, lines).w + 16;
+  draw_legend(cr, gates_x, key_y, gates);
+  // Scale bar and the fall-line arrow right of the legends, never on them: the plate is a
+  // true-scale top view.
   const Strip& last = strips.back();
   const double px_per_m = last.axes.frame.w / (last.axes.x_max - last.axes.x_min);
-  const double side_x = width_px - 330.0;
+  const double side_x = std::max(gates_x + legend_size(cr, gates).w + 28, width_px - 330.0);
   draw_scale_bar(cr, side_x, key_y + 34, px_per_m, 200, "m");
+  FurnitureScope arrow("downhill arrow");
+  arrow.include({side_x, key_y + 64, side_x + 120, key_y + 76});
   const double ay = key_y + 70;
   set_color(cr, palette::kInk);
   cairo_set_line_width(cr, 2);
@@ -348,14 +342,10 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
             {11, false, palette::kMuted}, HAlign::kLeft, VAlign::kMiddle);
 }
 
-void plot_series(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& line, Rgb color,
-                 double width, bool dashed, bool time) {
+void plot_series(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& line,
+                 const MarkStyle& style, bool time) {
   if (line.empty()) return;
   SavedState saved(cr);
-  if (dashed) {
-    const double dash[] = {7, 4};
-    cairo_set_dash(cr, dash, 2, 0);
-  }
   for (std::size_t i = 0; i < line.size(); ++i) {
     const double px = a.px(line[i].y);
     if (time) {
@@ -374,8 +364,7 @@ void plot_series(cairo_t* cr, const Axes& a, const std::vector<SkiNode>& line, R
       cairo_line_to(cr, px, a.py(v_in));
     if (v_out != v_in) cairo_line_to(cr, px, a.py(v_out));
   }
-  set_color(cr, color);
-  cairo_set_line_width(cr, width);
+  use_line_style(cr, style);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_stroke(cr);
 }
@@ -442,8 +431,8 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
       ClipTo clip(cr, a->frame);
       gate_markers(cr, *a, r, false);
       const bool is_time = a == &time;
-      plot_series(cr, *a, r.no_elimination.line, palette::kReference, 2, true, is_time);
-      plot_series(cr, *a, r.line, palette::kBest, 2.6, false, is_time);
+      plot_series(cr, *a, r.line, kOptimalSeries, is_time);
+      plot_series(cr, *a, r.no_elimination.line, kIdealSeries, is_time);
     }
     gate_markers(cr, *a, r, true);
   }
@@ -462,9 +451,8 @@ void draw_ski_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px
     }
   }
   std::vector<LegendItem> items = {
-      {"optimal line " + seconds(r.time_s), palette::kBest, LegendMark::kLine, 2.6},
-      {std::string(kIdealShort) + " " + seconds(r.no_elimination.time_s), palette::kReference,
-       LegendMark::kDashed, 2},
+      {"optimal line " + seconds(r.time_s), kOptimalSeries},
+      {std::string(kIdealShort) + " " + seconds(r.no_elimination.time_s), kIdealSeries},
       {"gate split", palette::kBest, LegendMark::kDot, 3.6},
   };
   // A row between the two panels, below the speed panel's tick labels: never over a curve.
@@ -789,6 +777,17 @@ const SkiNode* node_at_y(const std::vector<SkiNode>& line, double y) {
 }
 
 double arrival_speed(const model::SkiNode& n) { return n.v_in_mps > 0 ? n.v_in_mps : n.v_mps; }
+
+SpeedScale speed_scale(const SkiResult& r) {
+  SpeedScale s{0, 0};
+  for (const auto* line : {&r.line, &r.no_elimination.line}) {
+    for (const auto& n : *line) s.hi_kmh = std::max({s.hi_kmh, n.v_mps, arrival_speed(n)});
+  }
+  s.hi_kmh *= kKmhPerMps;
+  if (!(s.hi_kmh > 0)) s.hi_kmh = 10;  // no line at all: a plain 0-10 km/h scale, never -1..1
+  nice_range(s.lo_kmh, s.hi_kmh, 5);
+  return s;
+}
 
 std::vector<Plate> ski_plates(const SkiResult& r, const std::string& prefix) {
   auto shared = std::make_shared<const SkiResult>(r);

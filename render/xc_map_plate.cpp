@@ -76,6 +76,8 @@ void draw_graticule(cairo_t* cr, const MapView& v, const XcScore& s, LabelPlacer
 }
 
 void draw_north_arrow(cairo_t* cr, double x, double y) {
+  FurnitureScope furniture("north arrow");
+  furniture.include({x - 10, y - 25, x + 10, y + 9});
   cairo_move_to(cr, x, y - 24);
   cairo_line_to(cr, x + 9, y + 8);
   cairo_line_to(cr, x, y + 2);
@@ -199,11 +201,16 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   }
   frame_border(cr, f);
   draw_north_arrow(cr, f.x + f.w - 36, f.y + 52);
-  cairo_rectangle(cr, f.x + 10, f.y + f.h - 64, 250, 52);
-  set_color(cr, {1, 1, 1}, 0.85);
-  cairo_fill(cr);
-  draw_scale_bar(cr, f.x + 24, f.y + f.h - 40, v.px_per_km, 200, "km");
-  draw_text(cr, f.x + 18, f.y + f.h - 20, projection_label(proj), {10.5, false, palette::kMuted});
+  {
+    // The scale bar and the projection's name on one white box: one piece of furniture.
+    FurnitureScope furniture("scale box");
+    furniture.include({f.x + 10, f.y + f.h - 64, f.x + 260, f.y + f.h - 12});
+    cairo_rectangle(cr, f.x + 10, f.y + f.h - 64, 250, 52);
+    set_color(cr, {1, 1, 1}, 0.85);
+    cairo_fill(cr);
+    draw_scale_bar(cr, f.x + 24, f.y + f.h - 40, v.px_per_km, 200, "km");
+    draw_text(cr, f.x + 18, f.y + f.h - 20, projection_label(proj), {10.5, false, palette::kMuted});
+  }
   labels.draw();
   // Side panel: altitude scale, legend, solution facts.
   const double sx = width_px - 330.0;

@@ -21,9 +21,19 @@ void box_path(cairo_t* c, const MapView& v, const model::XcBox& b) {
   cairo_close_path(c);
 }
 
-/** Tree panel: up to four levels of the rectangle tree, spread over the recorded depth. */
-void draw_tree_levels_panel(cairo_t* cr, const XcScore& s, const MapView& v) {
-  const Frame& f = v.frame;
+/** Room kept free of boxes inside a map panel: the title band at the top and the scale bar's
+ *  band at the bottom, px. The boxes bound the track, so fitting the track between the bands
+ *  keeps every box outline clear of the title and the scale box. */
+constexpr double kTitleBandPx = 34, kScaleBandPx = 46;
+
+/** The part of a panel the track (and so every box) is fitted into. */
+Frame plot_area(const Frame& panel) {
+  return {panel.x, panel.y + kTitleBandPx, panel.w, panel.h - kTitleBandPx - kScaleBandPx};
+}
+
+/** Tree panel (`f`): up to four levels of the rectangle tree, spread over the recorded depth,
+ *  drawn in the view `v` of the panel's plot area. */
+void draw_tree_levels_panel(cairo_t* cr, const XcScore& s, const MapView& v, const Frame& f) {
   const auto& trace = s.search;
   panel_fill(cr, f);
   std::vector<LegendItem> items;
@@ -59,15 +69,12 @@ void draw_tree_levels_panel(cairo_t* cr, const XcScore& s, const MapView& v) {
   draw_label(cr, f.x + 12, f.y + 18, "Rectangle tree (each box bounds a run of fixes)",
              {13, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
   draw_legend_row(cr, f.x + 4, f.y + f.h + 20, items);
-  cairo_rectangle(cr, f.x + 6, f.y + f.h - 40, 200, 34);
-  set_color(cr, {1, 1, 1}, 0.85);
-  cairo_fill(cr);
-  draw_scale_bar(cr, f.x + 16, f.y + f.h - 14, v.px_per_km, 160, "km");
+  draw_scale_bar(cr, f.x + 16, f.y + f.h - 12, v.px_per_km, 160, "km");
 }
 
-/** Search panel: the boxes of the sampled B&B nodes, pruned under expanded, solutions on top. */
-void draw_search_boxes_panel(cairo_t* cr, const XcScore& s, const MapView& v) {
-  const Frame& f = v.frame;
+/** Search panel (`f`): the boxes of the sampled B&B nodes, pruned under expanded, solutions on
+ *  top, drawn in the view `v` of the panel's plot area. */
+void draw_search_boxes_panel(cairo_t* cr, const XcScore& s, const MapView& v, const Frame& f) {
   const MarkStyle expanded{palette::kReference, LegendMark::kHollowBox, 1.0};
   const MarkStyle pruned{palette::kAccent, LegendMark::kHollowBox, 1.0};
   const MarkStyle solution{palette::kBest, LegendMark::kHollowBox, 1.8};
@@ -182,11 +189,11 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   const double pw = (width_px - 48.0 - gap) / 2;
   const Frame left{24, 84, pw, 540}, right{24 + pw + gap, 84, pw, 540};
   const auto proj = LocalProjection::centred_on(s.track.lat, s.track.lon);
-  const MapView lv = fit_view(proj, left, s.track.lat, s.track.lon, 0.04);
+  const MapView lv = fit_view(proj, plot_area(left), s.track.lat, s.track.lon, 0.04);
   MapView rv = lv;
-  rv.frame = right;
-  draw_tree_levels_panel(cr, s, lv);
-  draw_search_boxes_panel(cr, s, rv);
+  rv.frame = plot_area(right);
+  draw_tree_levels_panel(cr, s, lv, left);
+  draw_search_boxes_panel(cr, s, rv, right);
   draw_bound_history_panel(cr, s, {100, 690, width_px - 140.0, height_px - 690.0 - 60});
 }
 

@@ -131,6 +131,17 @@ std::string fit_text(cairo_t* cr, const std::string& text, const TextStyle& styl
 
 void draw_marker(cairo_t* cr, double x, double y, const MarkStyle& m) {
   const double r = m.width;
+  if (m.mark == LegendMark::kRing) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+    set_color(cr, {1, 1, 1});
+    cairo_set_line_width(cr, 4.4);
+    cairo_stroke_preserve(cr);
+    set_color(cr, m.color);
+    cairo_set_line_width(cr, 2);
+    cairo_stroke(cr);
+    return;
+  }
   switch (m.mark) {
     case LegendMark::kSquare:
       cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
@@ -145,6 +156,12 @@ void draw_marker(cairo_t* cr, double x, double y, const MarkStyle& m) {
       cairo_move_to(cr, x, y + 1.3 * r);
       cairo_line_to(cr, x + 1.15 * r, y - 0.8 * r);
       cairo_line_to(cr, x - 1.15 * r, y - 0.8 * r);
+      cairo_close_path(cr);
+      break;
+    case LegendMark::kTriangleRight:
+      cairo_move_to(cr, x + 1.3 * r, y);
+      cairo_line_to(cr, x - 0.8 * r, y - 1.15 * r);
+      cairo_line_to(cr, x - 0.8 * r, y + 1.15 * r);
       cairo_close_path(cr);
       break;
     default:
@@ -342,6 +359,8 @@ void draw_mark(cairo_t* cr, const LegendItem& it, double mx, double row) {
     case LegendMark::kSquare:
     case LegendMark::kTriangleUp:
     case LegendMark::kTriangleDown:
+    case LegendMark::kTriangleRight:
+    case LegendMark::kRing:
       draw_marker(cr, mx + mw / 2, row, {it.color, it.mark, it.width});
       break;
     case LegendMark::kBox:
@@ -416,6 +435,8 @@ double draw_legend(cairo_t* cr, double x, double y, const std::vector<LegendItem
   const TextStyle st{12.5, false, palette::kInk};
   const Frame size = legend_size(cr, items);
   if (right_align) x -= size.w;
+  FurnitureScope furniture("legend");
+  furniture.include({x, y, x + size.w + 1, y + size.h + 1});
   cairo_rectangle(cr, x + 0.5, y + 0.5, size.w, size.h);
   set_color(cr, {1, 1, 1}, 0.92);
   cairo_fill_preserve(cr);
@@ -434,8 +455,10 @@ double draw_legend(cairo_t* cr, double x, double y, const std::vector<LegendItem
 
 double draw_legend_row(cairo_t* cr, double x, double y, const std::vector<LegendItem>& items) {
   const TextStyle st{12.5, false, palette::kInk};
+  FurnitureScope furniture("legend row");
   double cx = x;
   for (const auto& it : items) {
+    furniture.include({cx, y - 7, cx + 30, y + 7});
     draw_mark(cr, it, cx, y);
     draw_text(cr, cx + 38, y, it.label, st, HAlign::kLeft, VAlign::kMiddle);
     cx += 38 + text_width(cr, it.label, st) + 22;
@@ -464,6 +487,8 @@ void fill_colormap(cairo_t* cr, const Frame& f, bool vertical) {
 
 void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
                    const std::string& label) {
+  FurnitureScope furniture("colour bar");
+  furniture.include({f.x - 0.5, f.y - 0.5, f.x + f.w + 4.5, f.y + f.h + 0.5});
   fill_colormap(cr, f, true);
   if (!(v_max > v_min)) v_max = v_min + 1;
   const auto ticks = nice_ticks(v_min, v_max, 5);
@@ -483,6 +508,8 @@ void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
 
 void draw_colorbar_h(cairo_t* cr, const Frame& f, double v_min, double v_max,
                      const std::string& label) {
+  FurnitureScope furniture("colour bar");
+  furniture.include({f.x - 0.5, f.y - 0.5, f.x + f.w + 0.5, f.y + f.h + 4.5});
   fill_colormap(cr, f, false);
   if (!(v_max > v_min)) v_max = v_min + 1;
   const auto ticks = nice_ticks(v_min, v_max, 6);
@@ -511,6 +538,8 @@ void draw_scale_bar(cairo_t* cr, double x, double y, double px_per_unit, double 
     }
   }
   const double w = len * px_per_unit;
+  FurnitureScope furniture("scale bar");
+  furniture.include({x - 0.5, y - 6.5, x + w + 0.5, y + 0.5});
   // Alternating black/white halves, the cartographic convention.
   cairo_set_line_width(cr, 1);
   for (int i = 0; i < 4; ++i) {

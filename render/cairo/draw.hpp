@@ -157,6 +157,8 @@ enum class LegendMark {
   kSquare,          ///< filled square marker
   kTriangleUp,      ///< filled triangle pointing up (take-off)
   kTriangleDown,    ///< filled triangle pointing down (landing)
+  kTriangleRight,   ///< filled triangle pointing right, down the fall line (a ski start)
+  kRing,            ///< hollow ring with a white halo (a place on a line: where it skids)
 };
 
 /** One kind of mark on a plate: the plate draws it and its legend entry from this one object,
@@ -181,8 +183,8 @@ struct LegendItem {
       : label(std::move(l)), color(s.color), mark(s.mark), width(s.width) {}
 };
 
-/** Draws a point marker (kDot, kSquare, kTriangleUp, kTriangleDown) centred at (x, y), filled
- *  in the style's colour with a white rim. */
+/** Draws a point marker (kDot, kSquare, kTriangleUp, kTriangleDown, kTriangleRight) centred at
+ *  (x, y), filled in the style's colour with a white rim; kRing: a ring of that radius. */
 void draw_marker(cairo_t* cr, double x, double y, const MarkStyle& style);
 
 /** Sets colour, width and dash of a line mark (kLine, kDashed) before a stroke. */

@@ -191,7 +191,34 @@ TextRecorder::TextRecorder() : previous_(active_recorder) { active_recorder = th
 TextRecorder::~TextRecorder() { active_recorder = previous_; }
 
 void TextRecorder::record(const std::string& text, const Box& box, Rgb color) {
-  if (active_recorder) active_recorder->texts_.push_back({text, box, color});
+  TextRecorder* rec = active_recorder;
+  if (!rec) return;
+  rec->texts_.push_back({text, box, color, rec->open_furniture_});
+  if (rec->open_furniture_ >= 0) {
+    Box& f = rec->furniture_[static_cast<std::size_t>(rec->open_furniture_)].box;
+    f = {std::min(f.x0, box.x0), std::min(f.y0, box.y0), std::max(f.x1, box.x1),
+         std::max(f.y1, box.y1)};
+  }
+}
+
+FurnitureScope::FurnitureScope(const std::string& what) {
+  TextRecorder* rec = active_recorder;
+  if (!rec || rec->open_furniture_ >= 0) return;
+  outermost_ = true;
+  rec->open_furniture_ = static_cast<int>(rec->furniture_.size());
+  rec->furniture_.push_back({what, {1e300, 1e300, -1e300, -1e300}});
+}
+
+FurnitureScope::~FurnitureScope() {
+  if (outermost_ && active_recorder) active_recorder->open_furniture_ = -1;
+}
+
+void FurnitureScope::include(const Box& box) {
+  TextRecorder* rec = active_recorder;
+  if (!rec || rec->open_furniture_ < 0) return;
+  Box& f = rec->furniture_[static_cast<std::size_t>(rec->open_furniture_)].box;
+  f = {std::min(f.x0, box.x0), std::min(f.y0, box.y0), std::max(f.x1, box.x1),
+       std::max(f.y1, box.y1)};
 }
 
 double contrast_ratio(Rgb a, Rgb b) {

@@ -103,10 +103,18 @@ struct TextRecord {
   std::string text;
   Box box;  ///< ink box of the text (rotated text: its axis-aligned bounds), canvas px
   Rgb color;
+  int furniture = -1;  ///< index of the furniture whose drawing drew it, -1: none
 };
 
-/** While one of these lives, every draw_text on this thread is recorded (tests of layout:
- *  no two text boxes overlap, none leaves the canvas). */
+/** One piece of plate furniture (legend, colour bar, scale bar, arrow), for layout tests. */
+struct FurnitureRecord {
+  std::string what;  ///< "legend", "scale bar", ...
+  Box box;           ///< its drawing and its own texts, canvas px
+};
+
+/** While one of these lives, every draw_text on this thread is recorded, and every piece of
+ *  furniture (FurnitureScope) with it (tests of layout: no two text boxes overlap, none leaves
+ *  the canvas, no furniture covers another or a text not its own). */
 class TextRecorder {
  public:
   TextRecorder();
@@ -115,12 +123,34 @@ class TextRecorder {
   TextRecorder& operator=(const TextRecorder&) = delete;
   /** The texts drawn so far. */
   const std::vector<TextRecord>& texts() const { return texts_; }
+  /** The furniture drawn so far. */
+  const std::vector<FurnitureRecord>& furniture() const { return furniture_; }
   /** Called by draw_text (no-op when no recorder is active on this thread). */
   static void record(const std::string& text, const Box& box, Rgb color);
 
  private:
+  friend class FurnitureScope;
   std::vector<TextRecord> texts_;
+  std::vector<FurnitureRecord> furniture_;
+  int open_furniture_ = -1;  ///< the outermost FurnitureScope alive, -1: none
   TextRecorder* previous_ = nullptr;
+};
+
+/** Marks the drawing of one piece of furniture while it lives: the texts drawn meanwhile are
+ *  its own, and its box is the union of those texts and the boxes given to include(). A scope
+ *  opened inside another adds to the outer one (a scale bar in its white box is one piece).
+ *  Does nothing when no TextRecorder is active. */
+class FurnitureScope {
+ public:
+  explicit FurnitureScope(const std::string& what);
+  ~FurnitureScope();
+  FurnitureScope(const FurnitureScope&) = delete;
+  FurnitureScope& operator=(const FurnitureScope&) = delete;
+  /** Adds a drawn box (the legend's frame, the bar, the arrow's triangle) to the piece. */
+  void include(const Box& box);
+
+ private:
+  bool outermost_ = false;
 };
 
 /** WCAG 2 contrast ratio of two sRGB colours (1 to 21). */

@@ -92,10 +92,10 @@ SlopeView render_view(const model::SkiResult& r, int w, int h) {
   const auto& c = r.course;
   const SlopeFrame f = SlopeFrame::of(c);
   SlopeView view;
-  for (const auto* line : {&r.line, &r.no_elimination.line}) {
-    for (const auto& n : *line) view.v_max = std::max({view.v_max, n.v_mps, arrival_speed(n)});
-  }
-  nice_range(view.v_min, view.v_max, 5);
+  // The course plate's colour scale (km/h), in the m/s the ribbons are coloured by.
+  const SpeedScale scale_kmh = speed_scale(r);
+  view.v_min = scale_kmh.lo_kmh / 3.6;
+  view.v_max = scale_kmh.hi_kmh / 3.6;
   const double v_min = view.v_min, v_max = view.v_max;
   const double width_m = std::max(1.0, c.corridor_x_max - c.corridor_x_min);
   const double len_m = std::max(1.0, std::abs(c.finish_y - c.start_y));
@@ -246,7 +246,8 @@ void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, i
   }
   labels.draw();
   const double sx = gl::side_panel_x(w);
-  draw_colorbar(cr, {sx + 8, 120, 18, 200}, view.v_min * 3.6, view.v_max * 3.6, "speed (km/h)");
+  const SpeedScale scale_kmh = speed_scale(r);
+  draw_colorbar(cr, {sx + 8, 120, 18, 200}, scale_kmh.lo_kmh, scale_kmh.hi_kmh, "speed (km/h)");
   std::vector<LegendItem> items = {
       {"optimal line", palette::kInk, LegendMark::kGradientCased, 4},
       {"ideal line ignoring turn losses", palette::kMuted, LegendMark::kGradientDashed, 2.4},

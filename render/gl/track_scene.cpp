@@ -226,6 +226,9 @@ void draw_track_plate(cairo_t* cr, const model::XcScore& s, const TrackView& vie
     const Vec3 base{W.x_lo + 0.5 * step, W.y_lo + 0.3 * step, 0};  // the near (south-west) corner
     if (view.camera.project(base, ax, ay) && view.camera.project(base + Vec3{0, step, 0}, bx, by)) {
       ay += kHeaderPx, by += kHeaderPx;
+      FurnitureScope furniture("north arrow");
+      furniture.include(
+          {std::min(ax, bx) - 6, std::min(ay, by) - 6, std::max(ax, bx) + 6, std::max(ay, by) + 6});
       set_color(cr, palette::kInk);
       cairo_set_line_width(cr, 2);
       cairo_move_to(cr, ax, ay);

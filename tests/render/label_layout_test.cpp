@@ -1,11 +1,14 @@
 // Layout of every plate in extreme cases: no two text boxes overlap, none leaves the canvas,
-// every text colour reads at >= 4.5:1 (WCAG AA) on the plot panel, and the label placer itself
-// keeps labels off each other, reserved boxes and the bounds. The cases are synthetic (made
+// every text colour reads at >= 4.5:1 (WCAG AA) on the plot panel; no piece of furniture
+// (legend box or row, colour bar, scale bar, north and downhill arrows) leaves the canvas,
+// touches another or lies under a text not its own; and the label placer itself keeps labels
+// off each other, reserved boxes and the bounds. The cases are synthetic (made
 // here, never by a solver): 30-gate and one-gate courses, and the committed demo flight scaled
 // to 465 km and to 2 km, moved across the antimeridian and next to the pole, and given a very
 // long pilot name. Every draw_text call is recorded (render::TextRecorder).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -157,6 +160,26 @@ std::vector<std::string> layout_problems(const render::Plate& plate) {
       }
     }
   }
+  // Furniture: inside the canvas, clear of other furniture (with a pixel between them: a scale
+  // bar touching a legend box reads as part of it) and of every text not its own.
+  const auto& furniture = rec.furniture();
+  for (std::size_t i = 0; i < furniture.size(); ++i) {
+    const auto& f = furniture[i];
+    if (!canvas.contains(f.box))
+      problems.push_back(plate.id + ": a " + f.what + " leaves the canvas");
+    for (std::size_t j = i + 1; j < furniture.size(); ++j) {
+      const auto& g = furniture[j].box;
+      if (f.box.overlaps({g.x0 - 1, g.y0 - 1, g.x1 + 1, g.y1 + 1})) {
+        problems.push_back(plate.id + ": a " + f.what + " touches a " + furniture[j].what);
+      }
+    }
+    for (const auto& t : texts) {
+      const render::Box shrunk{t.box.x0 + 0.5, t.box.y0 + 0.5, t.box.x1 - 0.5, t.box.y1 - 0.5};
+      if (t.furniture != static_cast<int>(i) && f.box.overlaps(shrunk)) {
+        problems.push_back(plate.id + ": \"" + t.text + "\" lies on a " + f.what);
+      }
+    }
+  }
   if (texts.size() < 10)
     problems.push_back(plate.id + ": only " + std::to_string(texts.size()) + " texts recorded");
   return problems;
@@ -192,6 +215,82 @@ TEST(LabelLayout, CommittedResults) {
       expect_clean_layout(render::xc_plates(std::get<model::XcScore>(e.result), "xc-"));
     }
   }
+}
+
+/** The texts a plate draws, recorded. */
+struct RecordedPlate {
+  std::vector<render::TextRecord> texts;
+  std::vector<render::FurnitureRecord> furniture;
+};
+RecordedPlate record(const render::Plate& plate) {
+  render::TextRecorder rec;
+  render::SurfacePtr surface(render::render_image(plate));
+  return {rec.texts(), rec.furniture()};
+}
+
+/** The largest number among the tick labels of a plate's colour bar. */
+double colour_bar_top(const RecordedPlate& p) {
+  double top = -1;
+  for (const auto& t : p.texts) {
+    if (t.furniture < 0 || p.furniture[static_cast<std::size_t>(t.furniture)].what != "colour bar")
+      continue;
+    char* end = nullptr;
+    const double v = std::strtod(t.text.c_str(), &end);
+    if (end && *end == '\0' && end != t.text.c_str()) top = std::max(top, v);
+  }
+  return top;
+}
+
+TEST(LabelLayout, OneSpeedScaleAcrossTheCourseAndThe3dPlate) {
+  // The 3-D plate's colour bar went to 90 km/h (a nice range in m/s) where the course plate's
+  // went to 100 (in km/h) for the same result: one colour meant two speeds.
+  for (const char* name : {"ski-gs-unsymmetric"}) {
+    const auto e = report::read_result((kData / (std::string(name) + ".json")).string());
+    const auto plates = render::ski_plates(std::get<model::SkiResult>(e.result), "");
+    double course = -1, slope = -1;
+    for (const auto& p : plates) {
+      if (p.id == "course") course = colour_bar_top(record(p));
+      if (p.id == "slope-3d") slope = colour_bar_top(record(p));
+    }
+    EXPECT_GT(course, 0) << name;
+    EXPECT_EQ(course, slope) << name;
+  }
+}
+
+TEST(LabelLayout, SkidsAreMarkersWithOneLegendEntry) {
+  // "R 14 m skids" at every gate cluttered the course plate: now rings on the line and one
+  // legend entry, and no radius label at any gate.
+  const auto e = report::read_result((kData / "ski-gs-unsymmetric.json").string());
+  const auto& r = std::get<model::SkiResult>(e.result);
+  ASSERT_TRUE(std::any_of(r.carving.gates.begin(), r.carving.gates.end(),
+                          [](const auto& g) { return !g.carvable; }));
+  const auto course = record(render::ski_plates(r, "").front());
+  int skids = 0;
+  for (const auto& t : course.texts) {
+    skids += t.text.find("skids") != std::string::npos ? 1 : 0;
+    EXPECT_NE(t.text.rfind("R ", 0), 0u) << "a radius label: " << t.text;
+  }
+  EXPECT_EQ(skids, 1);
+}
+
+TEST(LabelLayout, FurnitureIsRecordedAndOverlapsAreFound) {
+  // The check itself: a legend, a scale bar drawn onto it and a text on the bar are found.
+  render::TextRecorder rec;
+  render::SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 400, 300));
+  render::ContextPtr cr(cairo_create(surface.get()));
+  render::draw_legend(cr.get(), 20, 20,
+                      {{"a line", render::palette::kInk, render::LegendMark::kLine, 2}});
+  render::draw_scale_bar(cr.get(), 40, 40, 1, 100, "m");
+  ASSERT_EQ(rec.furniture().size(), 2u);
+  EXPECT_EQ(rec.furniture()[0].what, "legend");
+  EXPECT_EQ(rec.furniture()[1].what, "scale bar");
+  EXPECT_TRUE(rec.furniture()[0].box.overlaps(rec.furniture()[1].box));
+  // Their own texts belong to them; a text drawn outside any furniture belongs to none.
+  render::draw_text(cr.get(), 50, 36, "stray", {12, false, render::palette::kInk});
+  ASSERT_EQ(rec.texts().size(), 4u);
+  EXPECT_EQ(rec.texts()[0].furniture, 0);
+  EXPECT_EQ(rec.texts()[1].furniture, 1);
+  EXPECT_EQ(rec.texts()[3].furniture, -1);
 }
 
 TEST(LabelLayout, FlightOf465Km) {
