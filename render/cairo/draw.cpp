@@ -467,6 +467,11 @@ double draw_legend_row(cairo_t* cr, double x, double y, const std::vector<Legend
 }
 
 namespace {
+/** A colour bar's furniture name with its range, so layout tests can compare scales. */
+std::string colour_bar_name(double v_min, double v_max) {
+  return "colour bar " + format_fixed(v_min, 3) + " to " + format_fixed(v_max, 3);
+}
+
 /** The colour map filled into `f`, low values at the bottom (vertical) or left, framed. */
 void fill_colormap(cairo_t* cr, const Frame& f, bool vertical) {
   auto pat = own_pattern(vertical ? cairo_pattern_create_linear(0, f.y + f.h, 0, f.y)
@@ -487,7 +492,7 @@ void fill_colormap(cairo_t* cr, const Frame& f, bool vertical) {
 
 void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
                    const std::string& label) {
-  FurnitureScope furniture("colour bar");
+  FurnitureScope furniture(colour_bar_name(v_min, v_max));
   furniture.include({f.x - 0.5, f.y - 0.5, f.x + f.w + 4.5, f.y + f.h + 0.5});
   fill_colormap(cr, f, true);
   if (!(v_max > v_min)) v_max = v_min + 1;
@@ -508,7 +513,7 @@ void draw_colorbar(cairo_t* cr, const Frame& f, double v_min, double v_max,
 
 void draw_colorbar_h(cairo_t* cr, const Frame& f, double v_min, double v_max,
                      const std::string& label) {
-  FurnitureScope furniture("colour bar");
+  FurnitureScope furniture(colour_bar_name(v_min, v_max));
   furniture.include({f.x - 0.5, f.y - 0.5, f.x + f.w + 0.5, f.y + f.h + 4.5});
   fill_colormap(cr, f, false);
   if (!(v_max > v_min)) v_max = v_min + 1;

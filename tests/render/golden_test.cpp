@@ -1,5 +1,6 @@
 // Golden-image tests (Mapnik test/visual, VTK vtkTesting style): every plate of every committed
-// result JSON in tests/render/data is rendered and compared with its reference image
+// result JSON in tests/render/data (ski results, with and without athletes' runs, XC scores and
+// ski sweeps) is rendered and compared with its reference image
 // tests/render/goldens/<case>-<plate>-<w>x<h>.<backend>.png, decoded RGBA against a per-channel
 // tolerance and a maximum fraction of differing pixels from tests/render/tolerances.json.
 // A missing golden FAILS; goldens are written only by `cmake --build <dir> --target
@@ -15,9 +16,11 @@
 #include <vector>
 
 #include "core/atomic_file.hpp"
+#include "model/ski_sweep.hpp"
 #include "render/image_diff.hpp"
 #include "render/plate.hpp"
 #include "render/ski_plates.hpp"
+#include "render/ski_sweep_plate.hpp"
 #include "render/xc_plates.hpp"
 #include "report/report_input.hpp"
 
@@ -53,7 +56,13 @@ std::vector<std::string> cases() {
 }
 
 std::vector<render::Plate> plates_of(const std::string& name) {
-  const auto entry = report::read_result((kSource / "data" / (name + ".json")).string());
+  const fs::path file = kSource / "data" / (name + ".json");
+  // A sweep is not a report input: its one plate is drawn from the sweep JSON itself.
+  const auto j = nlohmann::json::parse(core::read_file(file, 64 << 20));
+  if (j.value("format", "") == model::SkiSweep{}.format) {
+    return {render::ski_sweep_plate(j.get<model::SkiSweep>())};
+  }
+  const auto entry = report::read_result(file.string());
   if (const auto* ski = std::get_if<model::SkiResult>(&entry.result)) {
     return render::ski_plates(*ski, "");
   }

@@ -15,11 +15,14 @@
 #include <string>
 #include <vector>
 
+#include "core/atomic_file.hpp"
+#include "model/ski_sweep.hpp"
 #include "render/cairo/cairo_handles.hpp"
 #include "render/cairo/draw.hpp"
 #include "render/cairo/label_placer.hpp"
 #include "render/plate.hpp"
 #include "render/ski_plates.hpp"
+#include "render/ski_sweep_plate.hpp"
 #include "render/xc_plates.hpp"
 #include "report/report_input.hpp"
 
@@ -207,7 +210,7 @@ TEST(LabelLayout, OneGateCourse) {
 }
 
 TEST(LabelLayout, CommittedResults) {
-  for (const char* name : {"ski-gs-unsymmetric", "ski-infeasible", "xc-sim-fai"}) {
+  for (const char* name : {"ski-gs-unsymmetric", "ski-infeasible", "ski-runs", "xc-sim-fai"}) {
     const auto e = report::read_result((kData / (std::string(name) + ".json")).string());
     if (const auto* ski = std::get_if<model::SkiResult>(&e.result)) {
       expect_clean_layout(render::ski_plates(*ski, std::string(name) + "-"));
@@ -215,6 +218,11 @@ TEST(LabelLayout, CommittedResults) {
       expect_clean_layout(render::xc_plates(std::get<model::XcScore>(e.result), "xc-"));
     }
   }
+}
+
+TEST(LabelLayout, CommittedSweep) {
+  const auto j = nlohmann::json::parse(core::read_file(kData / "sweep-gs-symmetric.json", 1 << 20));
+  expect_clean_layout({render::ski_sweep_plate(j.get<model::SkiSweep>())});
 }
 
 /** The texts a plate draws, recorded. */
@@ -228,31 +236,26 @@ RecordedPlate record(const render::Plate& plate) {
   return {rec.texts(), rec.furniture()};
 }
 
-/** The largest number among the tick labels of a plate's colour bar. */
-double colour_bar_top(const RecordedPlate& p) {
-  double top = -1;
-  for (const auto& t : p.texts) {
-    if (t.furniture < 0 || p.furniture[static_cast<std::size_t>(t.furniture)].what != "colour bar")
-      continue;
-    char* end = nullptr;
-    const double v = std::strtod(t.text.c_str(), &end);
-    if (end && *end == '\0' && end != t.text.c_str()) top = std::max(top, v);
+/** The colour bar of a plate: "colour bar LO to HI" ("" when it has none). */
+std::string colour_bar(const RecordedPlate& p) {
+  for (const auto& f : p.furniture) {
+    if (f.what.rfind("colour bar", 0) == 0) return f.what;
   }
-  return top;
+  return "";
 }
 
 TEST(LabelLayout, OneSpeedScaleAcrossTheCourseAndThe3dPlate) {
   // The 3-D plate's colour bar went to 90 km/h (a nice range in m/s) where the course plate's
   // went to 100 (in km/h) for the same result: one colour meant two speeds.
-  for (const char* name : {"ski-gs-unsymmetric"}) {
+  for (const char* name : {"ski-gs-unsymmetric", "ski-runs"}) {
     const auto e = report::read_result((kData / (std::string(name) + ".json")).string());
     const auto plates = render::ski_plates(std::get<model::SkiResult>(e.result), "");
-    double course = -1, slope = -1;
+    std::string course, slope;
     for (const auto& p : plates) {
-      if (p.id == "course") course = colour_bar_top(record(p));
-      if (p.id == "slope-3d") slope = colour_bar_top(record(p));
+      if (p.id == "course") course = colour_bar(record(p));
+      if (p.id == "slope-3d") slope = colour_bar(record(p));
     }
-    EXPECT_GT(course, 0) << name;
+    EXPECT_NE(course, "") << name;
     EXPECT_EQ(course, slope) << name;
   }
 }
