@@ -21,6 +21,27 @@ void box_path(cairo_t* c, const MapView& v, const model::XcBox& b) {
   cairo_close_path(c);
 }
 
+/** Strokes the current path of boxes, adding what it covers (canvas px) to `drawn`. */
+void stroke_boxes(cairo_t* cr, Box& drawn) {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  cairo_stroke_extents(cr, &x0, &y0, &x1, &y1);
+  cairo_user_to_device(cr, &x0, &y0);
+  cairo_user_to_device(cr, &x1, &y1);
+  if (x1 > x0 && y1 > y0) {
+    drawn = {std::min(drawn.x0, x0), std::min(drawn.y0, y0), std::max(drawn.x1, x1),
+             std::max(drawn.y1, y1)};
+  }
+  cairo_stroke(cr);
+}
+
+/** Records the boxes' drawing as a piece of the plate for layout tests: the panel's title and
+ *  its scale bar must keep off it (the scale bar's white box covered box outlines). */
+void record_boxes(const Box& drawn) {
+  if (drawn.x1 <= drawn.x0) return;
+  FurnitureScope furniture("box drawing");
+  furniture.include(drawn);
+}
+
 /** Room kept free of boxes inside a map panel: the title band at the top and the scale bar's
  *  band at the bottom, px. The boxes bound the track, so fitting the track between the bands
  *  keeps every box outline clear of the title and the scale box. */
@@ -37,6 +58,7 @@ void draw_tree_levels_panel(cairo_t* cr, const XcScore& s, const MapView& v, con
   const auto& trace = s.search;
   panel_fill(cr, f);
   std::vector<LegendItem> items;
+  Box drawn{1e300, 1e300, -1e300, -1e300};
   {
     ClipTo clip(cr, f);
     draw_track(cr, v, s, 1.2, false, 0.8);
@@ -58,13 +80,14 @@ void draw_tree_levels_panel(cairo_t* cr, const XcScore& s, const MapView& v, con
         cairo_fill_preserve(cr);
         set_color(cr, m.color, 0.85);
         cairo_set_line_width(cr, m.width);
-        cairo_stroke(cr);
+        stroke_boxes(cr, drawn);
         items.emplace_back(
             "level " + std::to_string(levels[li]) + ": " + std::to_string(boxes.size()) + " boxes",
             m);
       }
     }
   }
+  record_boxes(drawn);
   frame_border(cr, f);
   draw_label(cr, f.x + 12, f.y + 18, "Rectangle tree (each box bounds a run of fixes)",
              {13, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
@@ -79,6 +102,7 @@ void draw_search_boxes_panel(cairo_t* cr, const XcScore& s, const MapView& v, co
   const MarkStyle pruned{palette::kAccent, LegendMark::kHollowBox, 1.0};
   const MarkStyle solution{palette::kBest, LegendMark::kHollowBox, 1.8};
   panel_fill(cr, f);
+  Box drawn{1e300, 1e300, -1e300, -1e300};
   {
     ClipTo clip(cr, f);
     draw_track(cr, v, s, 1.2, false, 0.8);
@@ -97,11 +121,12 @@ void draw_search_boxes_panel(cairo_t* cr, const XcScore& s, const MapView& v, co
         cairo_fill_preserve(cr);
         set_color(cr, m.color, o == XcNodeOutcome::kSolution ? 0.95 : 0.85);
         cairo_set_line_width(cr, m.width);
-        cairo_stroke(cr);
+        stroke_boxes(cr, drawn);
       }
     }
     draw_solution(cr, v, s.best, mark::kLegs, nullptr, 0);
   }
+  record_boxes(drawn);
   frame_border(cr, f);
   draw_label(cr, f.x + 12, f.y + 18, "Branch and bound: boxes of the search nodes",
              {13, true, palette::kInk}, HAlign::kLeft, VAlign::kMiddle);
