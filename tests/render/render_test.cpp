@@ -144,6 +144,27 @@ TEST(Plate, SkiPlatesHaveFixedCanvasesAndRenderDeterministically) {
   EXPECT_EQ(render::render_png(plates[3]), render::render_png(again[3]));
 }
 
+TEST(Plate, TheIdealLineShowsWhereItCoincidesWithTheOptimalLine) {
+  // On gs-unsymmetric the two speed curves coincide along the whole course: drawn under the
+  // optimal line the ideal line did not show at all. Its colour (solid, not the lighter gate
+  // verticals) must be seen in the speed panel (x 90-1100, y 100-430 on the 1400 x 860 plate).
+  const auto e = data("ski-gs-unsymmetric");
+  const auto plates = render::ski_plates(std::get<model::SkiResult>(e.result), "");
+  ASSERT_EQ(plates[1].id, "speed");
+  const auto img = render::decode_png(render::render_png(plates[1]), "speed");
+  const render::Rgb blue = render::palette::kReference;
+  int seen = 0;
+  for (int y = 100; y < 430; ++y) {
+    for (int x = 92; x < 1100; ++x) {
+      const std::uint8_t* p = &img.rgba[(static_cast<std::size_t>(y) * img.width + x) * 4];
+      if (std::abs(p[0] - blue.r * 255) < 25 && std::abs(p[1] - blue.g * 255) < 25 &&
+          std::abs(p[2] - blue.b * 255) < 25)
+        ++seen;
+    }
+  }
+  EXPECT_GT(seen, 500) << "ideal-line pixels in the speed panel";
+}
+
 TEST(Plate, ConvergencePlateOnlyWithASequence) {
   auto r = std::get<model::SkiResult>(data("ski-gs-unsymmetric").result);
   r.convergence.clear();
