@@ -27,6 +27,7 @@
 #include "render/xc_plates.hpp"
 #include "report/pdf_report.hpp"
 #include "report/run_data.hpp"
+#include "report/xc_tables.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(templates)
 
@@ -60,11 +61,6 @@ Data flag(bool b) { return Data(b ? Data::type::bool_true : Data::type::bool_fal
 
 using render::duration_hms;
 using render::time_of_day;
-
-std::string latlon(double lat, double lon) {
-  return num(std::abs(lat), 5) + (lat >= 0 ? "° N " : "° S ") + num(std::abs(lon), 5) +
-         (lon >= 0 ? "° E" : "° W");
-}
 
 /** The plates of one entry, rendered to files and to the figure list of the template. */
 struct PlateJob {
@@ -197,19 +193,6 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
   return d;
 }
 
-Data point_row(const std::string& label, const model::XcPoint& p,
-               const std::optional<int>& utc_offset_min) {
-  Data row;
-  row.set("label", label);
-  row.set("position", latlon(p.lat, p.lon));
-  row.set("alt", num(p.alt_m, 0));
-  row.set("time", time_of_day(p.time_utc));
-  row.set("local", utc_offset_min ? model::local_time_of_day(p.time_utc, *utc_offset_min) : "");
-  row.set("fix", std::to_string(p.fix));
-  row.set("line", std::to_string(p.igc_line));
-  return row;
-}
-
 /** What each solution status means, for the report's status key (every status explained). */
 const char* status_meaning(model::XcStatus status) {
   switch (status) {
@@ -228,59 +211,6 @@ const char* status_meaning(model::XcStatus status) {
       return "a claimed solution, re-scored under the rules (not searched)";
   }
   return "unknown status";
-}
-
-Data verification_box(const model::XcRulesInfo& rules, const model::XcSolution& sol,
-                      const std::string& title) {
-  Data box;
-  box.set("title", title);
-  box.set("formula", model::score_formula(sol));
-  Data steps = list();
-  for (const model::XcVerifyStep& st : model::verification_steps(rules, sol)) {
-    Data row;
-    row.set("step", st.step);
-    row.set("detail", st.detail);
-    steps.push_back(row);
-  }
-  box.set("steps", steps);
-  box.set("status", model::json_name(sol.status));
-  return box;
-}
-
-/** The claim's verification box: claimed vs found, each check, then the claim's arithmetic. */
-Data claim_box(const model::XcRulesInfo& rules, const model::XcClaim& c) {
-  Data box = verification_box(rules, c.solution,
-                              std::string("Claim ") + (c.valid ? "VALID" : "NOT VALID") + " (" +
-                                  c.type + ", " + c.file + ")");
-  Data steps = list();
-  auto step = [&](const std::string& k, const std::string& v) {
-    Data row;
-    row.set("step", k);
-    row.set("detail", v);
-    steps.push_back(row);
-  };
-  step("claimed vs found", "claimed " + num(c.claimed_score, 2) + " points, computed " +
-                               num(c.computed_score, 2) + " under the rules; optimum " +
-                               num(c.optimum_score, 2) + " (" + c.optimum_type + ")" +
-                               (c.better_by > 0 ? ", better by " + num(c.better_by, 2) : ""));
-  for (const auto& k : c.checks) step(k.check, std::string(k.ok ? "ok: " : "FAILS: ") + k.detail);
-  for (const auto& p : c.points) {
-    step(p.role, latlon(p.lat, p.lon) + (p.time_utc.empty() ? "" : " at " + p.time_utc) +
-                     (p.matched ? " → fix " + std::to_string(p.fix.fix) + " (IGC line " +
-                                      std::to_string(p.fix.igc_line) + ", " + p.matched_by + ", " +
-                                      num(p.offset_m, 0) + " m off)"
-                                : " → no fix matched"));
-  }
-  if (!c.optimum_detail.empty()) step("optimum", c.optimum_detail);
-  if (c.solution.found) {
-    for (const model::XcVerifyStep& st : model::verification_steps(rules, c.solution)) {
-      step(st.step, st.detail);
-    }
-  }
-  box.set("steps", steps);
-  box.set("status", c.valid ? "valid" : "not valid");
-  box.set("open", flag(true));
-  return box;
 }
 
 Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
@@ -328,44 +258,48 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   }
   d.set("status_key", key);
   Data boxes = list();
-  for (const auto& sol : s.solutions) {
-    if (!sol.found) continue;
-    Data box = verification_box(
-        s.rules, sol,
-        (sol.name.empty() ? sol.type : sol.name) + (sol.type == b.type ? " (best)" : ""));
-    box.set("open", flag(sol.type == b.type));
+  for (const VerifyBox& v : xc_verification_boxes(s)) {
+    Data box;
+    box.set("title", v.title);
+    box.set("formula", v.formula);
+    box.set("status", v.status);
+    box.set("open", flag(v.open));
+    Data steps = list();
+    for (const auto& st : v.steps) {
+      Data row;
+      row.set("step", st.step);
+      row.set("detail", st.detail);
+      steps.push_back(row);
+    }
+    box.set("steps", steps);
     boxes.push_back(box);
   }
-  if (s.claim) boxes.push_back(claim_box(s.rules, *s.claim));
   d.set("verification", boxes);
   Data legs = list();
-  for (std::size_t i = 0; i < b.legs.size(); ++i) {
+  for (const auto& cells : xc_legs_table(b).rows) {
     Data row;
-    row.set("leg", std::to_string(i + 1));
-    row.set("km", num(b.legs[i].km, 2));
-    row.set("percent", num(b.legs[i].percent, 1));
+    row.set("leg", cells[0]);
+    row.set("km", cells[1]);
+    row.set("percent", cells[2]);
     legs.push_back(row);
   }
   d.set("legs", legs);
   d.set("has_legs", flag(!b.legs.empty()));
+  // The points with every column; the template leaves out the local one without a time zone.
   Data points = list();
-  if (!b.endpoints.empty())
-    points.push_back(point_row("start", b.endpoints.front(), s.utc_offset_min));
-  if (!b.closing.empty())
-    points.push_back(point_row("closing start", b.closing.front(), s.utc_offset_min));
-  for (std::size_t i = 0; i < b.turnpoints.size(); ++i) {
-    points.push_back(point_row("TP" + std::to_string(i + 1), b.turnpoints[i], s.utc_offset_min));
+  const bool local = s.utc_offset_min.has_value();
+  for (const auto& row_cells : xc_points_table(s).rows) {
+    Data row;
+    std::vector<std::string> cells = row_cells;
+    if (!local) cells.insert(cells.begin() + 4, "");
+    const char* keys[] = {"label", "position", "alt", "time", "local", "fix", "line"};
+    for (std::size_t c = 0; c < 7; ++c) row.set(keys[c], cells[c]);
+    points.push_back(row);
   }
-  if (b.closing.size() > 1)
-    points.push_back(point_row("closing end", b.closing.back(), s.utc_offset_min));
-  if (b.endpoints.size() > 1)
-    points.push_back(point_row("finish", b.endpoints.back(), s.utc_offset_min));
   d.set("points", points);
-  d.set("has_local", flag(s.utc_offset_min.has_value()));
-  d.set("utc_offset", s.utc_offset_min ? model::utc_offset_text(*s.utc_offset_min) : "");
-  if (b.closing_limit_km > 0 || b.closing_km > 0) {
-    d.set("closing", num(b.closing_km, 2) + " km of " + num(b.closing_limit_km, 2) + " km allowed");
-  }
+  d.set("has_local", flag(local));
+  d.set("utc_offset", local ? model::utc_offset_text(*s.utc_offset_min) : "");
+  if (const std::string closing = xc_closing_text(b); !closing.empty()) d.set("closing", closing);
   Data rules = list();
   rules.push_back(fact("rule set", s.rules.name));
   rules.push_back(fact("version", s.rules.version));
@@ -379,10 +313,10 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   flight.push_back(fact("IGC file", s.file.empty() ? source : s.file));
   flight.push_back(fact("glider", s.glider));
   flight.push_back(fact("take-off", model::utc_and_local(st.takeoff.time_utc, s.utc_offset_min) +
-                                        ", " + latlon(st.takeoff.lat, st.takeoff.lon) + ", " +
+                                        ", " + latlon_text(st.takeoff.lat, st.takeoff.lon) + ", " +
                                         num(st.takeoff.alt_m, 0) + " m"));
   flight.push_back(fact("landing", model::utc_and_local(st.landing.time_utc, s.utc_offset_min) +
-                                       ", " + latlon(st.landing.lat, st.landing.lon) + ", " +
+                                       ", " + latlon_text(st.landing.lat, st.landing.lon) + ", " +
                                        num(st.landing.alt_m, 0) + " m"));
   flight.push_back(fact("duration", duration_hms(st.duration_s)));
   flight.push_back(fact("altitude", num(st.min_alt_m, 0) + " to " + num(st.max_alt_m, 0) + " m"));
@@ -632,7 +566,7 @@ std::string provenance(const std::vector<ReportEntry>& entries) {
 /** The headings of an entry's section, for the contents list (ids match the partials). */
 Data section_toc(const ReportEntry& e) {
   Data toc = list();
-  auto add = [&](const char* id, const char* title) {
+  auto add = [&](const std::string& id, const std::string& title) {
     Data d;
     d.set("id", id);
     d.set("title", title);
@@ -640,6 +574,15 @@ Data section_toc(const ReportEntry& e) {
   };
   if (const auto* ski = std::get_if<model::SkiResult>(&e.result)) {
     if (!ski->splits.empty()) add("splits", "Gate splits");
+    if (!ski->runs.empty()) {
+      add("runs", "Athletes' runs");
+      // Each run's own heading, in ranking order as the section lists them (run_data.cpp).
+      const auto ranked = ranked_runs(*ski);
+      for (std::size_t i = 0; i < ranked.size(); ++i) {
+        add("run-" + std::to_string(i + 1),
+            std::to_string(ranked[i]->rank) + ". " + model::run_label(*ranked[i]));
+      }
+    }
     add("course", "Course and skier");
     add("solver", "Solver");
     add("backend", "Backend");
@@ -653,6 +596,7 @@ Data section_toc(const ReportEntry& e) {
     add("rules", "Rule set");
     add("flight", "Flight");
     add("solver", "Solver");
+    if (!x.flights.empty()) add("flights", "Flights detected");
     add("diagnostics", "Diagnostics");
   }
   return toc;

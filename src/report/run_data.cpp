@@ -1,13 +1,14 @@
-// Report tables of athletes' runs (SKI.md section 10), read from model::SkiResult::runs.
+// Report tables of athletes' runs (SKI.md section 10), read from model::SkiResult::runs. Each
+// table is built once as text (TextTable); the template data takes its cells by column name.
 #include "report/run_data.hpp"
-
-#include "core/text.hpp"
-#include "render/cairo/draw.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+
+#include "core/text.hpp"
+#include "render/cairo/draw.hpp"
 
 namespace optiline::report {
 namespace {
@@ -30,72 +31,145 @@ std::string gates_list(const std::vector<int>& gates) {
   return s;
 }
 
+Data flag(bool b) { return Data(b ? Data::type::bool_true : Data::type::bool_false); }
+
+/** Sets `row[keys[c]] = cells[c]` for every column: the template's names for a table's cells. */
+void set_cells(Data& row, const std::vector<const char*>& keys,
+               const std::vector<std::string>& cells) {
+  for (std::size_t c = 0; c < keys.size() && c < cells.size(); ++c) row.set(keys[c], cells[c]);
+}
+
+std::vector<std::string> ranking_cells(const model::SkiRun& run) {
+  return {std::to_string(run.rank),
+          model::run_label(run),
+          format_fixed(run.time_s, 2),
+          signed_s(run.time_s - run.optimal_time_s),
+          run.model_time_s ? format_fixed(*run.model_time_s, 2) : "—",
+          signed_s(run.line_s),
+          signed_s(run.execution_s),
+          gates_list(run.missed_gates),
+          format_fixed(run.path_length_m, 1),
+          std::to_string(run.fixes) + " at " + format_fixed(run.rate_hz, 0) + " Hz" +
+              (run.simulated ? " (simulated)" : "")};
+}
+const std::vector<const char*> kRankingKeys = {"rank", "label",  "time",   "behind", "model",
+                                               "line", "skiing", "missed", "path",   "fixes"};
+
+std::vector<std::string> gate_cells(const model::SkiRunGate& g) {
+  return {"G" + std::to_string(g.gate),
+          format_fixed(g.t_s, 2),
+          format_fixed(g.optimal_t_s, 2),
+          signed_s(g.delta_s),
+          format_fixed(g.pole_distance_m, 2),
+          format_fixed(g.speed_mps * 3.6, 1),
+          g.apex_offset_m ? (format_fixed(std::abs(*g.apex_offset_m), 1) +
+                             (*g.apex_offset_m > 0 ? " m below" : " m above"))
+                          : "—",
+          g.apex_radius_m ? format_fixed(*g.apex_radius_m, 1) : "—"};
+}
+const std::vector<const char*> kGateKeys = {"gate", "t",   "optimal", "delta",
+                                            "pole", "kmh", "apex",    "radius"};
+
+std::vector<std::string> sector_cells(const model::SkiRunSector& s) {
+  return {s.from + "–" + s.to,
+          format_fixed(s.t_s, 2),
+          format_fixed(s.optimal_t_s, 2),
+          signed_s(s.line_s),
+          signed_s(s.execution_s),
+          format_fixed(s.path_length_m, 1) + " / " + format_fixed(s.optimal_path_length_m, 1),
+          s.best ? "best" : ""};
+}
+const std::vector<const char*> kSectorKeys = {"sector", "t",    "optimal",  "line",
+                                              "skiing", "path", "best_text"};
+
 }  // namespace
 
-void add_run_data(Data& d, const model::SkiResult& r) {
-  d.set("has_runs", Data(r.runs.empty() ? Data::type::bool_false : Data::type::bool_true));
-  Data ranking(Data::type::list);
+std::vector<const model::SkiRun*> ranked_runs(const model::SkiResult& r) {
   std::vector<const model::SkiRun*> ranked;
   for (const auto& run : r.runs) ranked.push_back(&run);
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const auto* a, const auto* b) { return a->rank < b->rank; });
-  for (const auto* run : ranked) {
+  return ranked;
+}
+
+TextTable run_ranking_table(const model::SkiResult& r) {
+  TextTable t{
+      {"rank", "athlete · run", "time (s)", "behind optimal (s)", "model time of its line (s)",
+       "lost to the line (s)", "lost to the skiing (s)", "missed gates", "path (m)", "fixes"},
+      {true, false, true, true, true, true, true, false, true, false},
+      {}};
+  for (const auto* run : ranked_runs(r)) t.rows.push_back(ranking_cells(*run));
+  return t;
+}
+
+TextTable run_gate_table(const model::SkiRun& run) {
+  TextTable t{{"gate", "time (s)", "optimal (s)", "behind (s)", "from the pole (m)", "speed (km/h)",
+               "turn apex", "radius at apex (m)"},
+              {false, true, true, true, true, true, false, true},
+              {}};
+  for (const auto& g : run.gates) {
+    auto cells = gate_cells(g);
+    if (!g.passed) cells[0] += " missed";
+    t.rows.push_back(std::move(cells));
+  }
+  return t;
+}
+
+TextTable run_sector_table(const model::SkiRun& run) {
+  TextTable t{{"sector", "time (s)", "optimal (s)", "lost to the line (s)",
+               "lost to the skiing (s)", "path / optimal (m)", "best of the runs"},
+              {false, true, true, true, true, true, false},
+              {}};
+  for (const auto& s : run.sectors) t.rows.push_back(sector_cells(s));
+  return t;
+}
+
+std::string run_fit_text(const model::SkiRun& run) {
+  if (!run.fit) return "";
+  const auto& f = *run.fit;
+  return "μ " + format_fixed(f.mu, 3) + ", k " + format_fixed(f.k, 4) + " 1/m (speed residual " +
+         format_fixed(f.residual_mps, 2) + " m/s over " + std::to_string(f.points) +
+         " points); optimal line for this skier " +
+         (f.optimal_time_s ? format_fixed(*f.optimal_time_s, 2) + " s" : "none feasible") +
+         ", its own line " +
+         (f.model_time_s ? format_fixed(*f.model_time_s, 2) + " s" : "not skiable");
+}
+
+std::string ideal_run_text(const model::SkiResult& r) {
+  if (!r.ideal_run) return "";
+  std::string parts;
+  for (const auto& s : r.ideal_run->sectors)
+    parts += (parts.empty() ? "" : ", ") + std::to_string(s.sector) + ": " + s.run;
+  return format_fixed(r.ideal_run->time_s, 2) + " s (best sector of each: " + parts + ")";
+}
+
+void add_run_data(Data& d, const model::SkiResult& r) {
+  d.set("has_runs", flag(!r.runs.empty()));
+  Data ranking(Data::type::list);
+  const auto ranked = ranked_runs(r);
+  for (std::size_t i = 0; i < ranked.size(); ++i) {
+    const model::SkiRun& run = *ranked[i];
     Data row;
-    row.set("rank", std::to_string(run->rank));
-    row.set("label", model::run_label(*run));
-    row.set("source", run->source);
-    row.set("time", format_fixed(run->time_s, 2));
-    row.set("behind", signed_s(run->time_s - run->optimal_time_s));
-    row.set("model", run->model_time_s ? format_fixed(*run->model_time_s, 2) : "—");
-    row.set("line", signed_s(run->line_s));
-    row.set("skiing", signed_s(run->execution_s));
-    row.set("missed", gates_list(run->missed_gates));
-    row.set("has_missed",
-            Data(run->missed_gates.empty() ? Data::type::bool_false : Data::type::bool_true));
-    row.set("path", format_fixed(run->path_length_m, 1));
-    row.set("fixes", std::to_string(run->fixes) + " at " + format_fixed(run->rate_hz, 0) + " Hz" +
-                         (run->simulated ? " (simulated)" : ""));
-    if (run->fit) {
-      const auto& f = *run->fit;
-      row.set("fit",
-              "μ " + format_fixed(f.mu, 3) + ", k " + format_fixed(f.k, 4) +
-                  " 1/m (speed residual " + format_fixed(f.residual_mps, 2) + " m/s over " +
-                  std::to_string(f.points) + " points); optimal line for this skier " +
-                  (f.optimal_time_s ? format_fixed(*f.optimal_time_s, 2) + " s" : "none feasible") +
-                  ", its own line " +
-                  (f.model_time_s ? format_fixed(*f.model_time_s, 2) + " s" : "not skiable"));
-      row.set("has_fit", Data(Data::type::bool_true));
-    } else {
-      row.set("has_fit", Data(Data::type::bool_false));
-    }
+    // The heading's id: the place in the ranking, which is unique where ranks tie.
+    row.set("run_id", std::to_string(i + 1));
+    set_cells(row, kRankingKeys, ranking_cells(run));
+    row.set("source", run.source);
+    row.set("has_missed", flag(!run.missed_gates.empty()));
+    row.set("fit", run_fit_text(run));
+    row.set("has_fit", flag(run.fit.has_value()));
     Data gates(Data::type::list);
-    for (const auto& g : run->gates) {
+    for (const auto& g : run.gates) {
       Data gr;
-      gr.set("gate", "G" + std::to_string(g.gate));
-      gr.set("t", format_fixed(g.t_s, 2));
-      gr.set("optimal", format_fixed(g.optimal_t_s, 2));
-      gr.set("delta", signed_s(g.delta_s));
-      gr.set("pole", format_fixed(g.pole_distance_m, 2));
-      gr.set("missed", Data(g.passed ? Data::type::bool_false : Data::type::bool_true));
-      gr.set("kmh", format_fixed(g.speed_mps * 3.6, 1));
-      gr.set("apex", g.apex_offset_m ? (format_fixed(std::abs(*g.apex_offset_m), 1) +
-                                        (*g.apex_offset_m > 0 ? " m below" : " m above"))
-                                     : "—");
-      gr.set("radius", g.apex_radius_m ? format_fixed(*g.apex_radius_m, 1) : "—");
+      set_cells(gr, kGateKeys, gate_cells(g));
+      gr.set("missed", flag(!g.passed));
       gates.push_back(gr);
     }
     row.set("gates", gates);
     Data sectors(Data::type::list);
-    for (const auto& s : run->sectors) {
+    for (const auto& s : run.sectors) {
       Data sr;
-      sr.set("sector", s.from + "–" + s.to);
-      sr.set("t", format_fixed(s.t_s, 2));
-      sr.set("optimal", format_fixed(s.optimal_t_s, 2));
-      sr.set("line", signed_s(s.line_s));
-      sr.set("skiing", signed_s(s.execution_s));
-      sr.set("path",
-             format_fixed(s.path_length_m, 1) + " / " + format_fixed(s.optimal_path_length_m, 1));
-      sr.set("best", Data(s.best ? Data::type::bool_true : Data::type::bool_false));
+      set_cells(sr, kSectorKeys, sector_cells(s));
+      sr.set("best", flag(s.best));
       sectors.push_back(sr);
     }
     row.set("sectors", sectors);
@@ -104,16 +178,8 @@ void add_run_data(Data& d, const model::SkiResult& r) {
   d.set("runs", ranking);
   d.set("run_count", std::to_string(r.runs.size()));
   d.set("gate_tolerance", format_fixed(r.gate_tolerance_m, 1));
-  if (r.ideal_run) {
-    std::string parts;
-    for (const auto& s : r.ideal_run->sectors)
-      parts += (parts.empty() ? "" : ", ") + std::to_string(s.sector) + ": " + s.run;
-    d.set("ideal",
-          format_fixed(r.ideal_run->time_s, 2) + " s (best sector of each: " + parts + ")");
-    d.set("has_ideal", Data(Data::type::bool_true));
-  } else {
-    d.set("has_ideal", Data(Data::type::bool_false));
-  }
+  d.set("ideal", ideal_run_text(r));
+  d.set("has_ideal", flag(r.ideal_run.has_value()));
 }
 
 }  // namespace optiline::report

@@ -1,14 +1,36 @@
 #pragma once
 /** The report's view of athletes' runs: the ranking, the gate-by-gate and sector tables in a
- *  coach's words, for templates/ski_section.mustache. */
+ *  coach's words, for templates/ski_section.mustache and the PDF. */
 #include <kainjow/mustache.hpp>
 
+#include <string>
+#include <vector>
+
 #include "model/ski_result.hpp"
+#include "report/text_table.hpp"
 
 namespace optiline::report {
 
 /** Template data of the runs of `r` ("has_runs", "runs", "ideal", ...), to merge into the ski
  *  section's data. */
 void add_run_data(kainjow::mustache::data& section, const model::SkiResult& r);
+
+/** The runs of `r` in ranking order (ties keep the result's order). */
+std::vector<const model::SkiRun*> ranked_runs(const model::SkiResult& r);
+
+/** The ranking: one row per run, in ranking order. */
+TextTable run_ranking_table(const model::SkiResult& r);
+
+/** One run gate by gate ("G5 missed" where it missed). */
+TextTable run_gate_table(const model::SkiRun& run);
+
+/** One run sector by sector. */
+TextTable run_sector_table(const model::SkiRun& run);
+
+/** The fitted skier of `run` in words, or "" when it was not fitted. */
+std::string run_fit_text(const model::SkiRun& run);
+
+/** The ideal run (best sectors summed) in words, or "" when there is none. */
+std::string ideal_run_text(const model::SkiResult& r);
 
 }  // namespace optiline::report

@@ -9,3 +9,6 @@ optiline_test(report_demo_test NEEDS_CLI LABELS slow SOURCES report_demo_test.cp
               DEPS optiline_report optiline_render)
 optiline_test(report_browser_test LABELS browser SOURCES browser_test.cpp
               DEPS optiline_report optiline_render)
+# Every kind of page at phone, tablet and desktop widths (one Chromium launch per page).
+optiline_test(report_pages_test NEEDS_CLI LABELS browser SOURCES pages_test.cpp
+              DEPS optiline_report optiline_render)

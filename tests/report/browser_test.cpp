@@ -1,9 +1,7 @@
 // A real browser loads the report from disk: headless Chromium, a fresh profile, no network.
-// Checks: no console message at all (errors, failed loads and uncaught exceptions all log to the
-// console), every image decoded with a non-zero size (the report's own load handler records
-// the counts in the DOM, read back with --dump-dom), and a screenshot that is not blank. The
-// checker is shown to fail on a broken image and on a console error. Skips only when Chromium
-// is not installed.
+// The report's own load handler counts the plates that decoded and marks a broken one (shown to
+// catch a corrupted plate), and a screenshot is not blank. Every kind of page at every width is
+// pages_test.cpp; printing is print_test.cpp. Skips only when Chromium is not installed.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,6 +13,7 @@
 
 #include "core/atomic_file.hpp"
 #include "render/image_diff.hpp"
+#include "report/chromium.hpp"
 #include "report/cli_support.hpp"
 #include "report/html_report.hpp"
 
@@ -29,13 +28,7 @@ const fs::path kOut = fs::path(OPTILINE_TEST_OUT);
 const fs::path kReport = kOut / "browser/report.html";
 const fs::path kData = fs::path(OPTILINE_SOURCE_DIR) / "tests/render/data";
 
-std::string chromium() {
-  for (const char* c :
-       {"/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"}) {
-    if (fs::exists(c)) return c;
-  }
-  return "";
-}
+using test::chromium;
 
 /** What the browser saw. */
 struct PageCheck {
@@ -53,11 +46,7 @@ int dom_number(const std::string& dom, const std::string& attribute) {
   return -1;
 }
 
-std::string flags(const std::string& profile) {
-  return " --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking"
-         " --disable-component-update --disable-sync --disable-quic --user-data-dir=" +
-         q(profile) + " --enable-logging=stderr --v=0";
-}
+std::string flags(const std::string& profile) { return test::chromium_flags(profile); }
 
 PageCheck load(const fs::path& html, const std::string& tag, const std::string& extra = "") {
   PageCheck c;
@@ -85,12 +74,6 @@ PageCheck load(const fs::path& html, const std::string& tag, const std::string& 
   return c;
 }
 
-std::string joined(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += "\n  " + x;
-  return s;
-}
-
 /** The rendered report's HTML. */
 std::string report_html() { return core::read_file(kReport, 256u << 20); }
 
@@ -105,12 +88,6 @@ std::size_t position(const std::string& html, const std::string& needle) {
 fs::path written(const std::string& name, const std::string& html) {
   core::write_file_atomic(kOut / name, html);
   return kOut / name;
-}
-
-/** A copy of the report with `text` planted before the first `before`, written to `name`. */
-fs::path planted(const std::string& before, const std::string& text, const std::string& name) {
-  std::string html = report_html();
-  return written(name, html.insert(position(html, before), text));
 }
 
 class Browser : public ::testing::Test {
@@ -140,83 +117,6 @@ class Browser : public ::testing::Test {
     if (chromium().empty()) GTEST_SKIP() << "Chromium is not installed; browser test skipped";
   }
 };
-
-TEST_F(Browser, ReportLoadsWithoutConsoleMessagesAndEveryImageDecodes) {
-  const auto c = load(kReport, "good");
-  ASSERT_EQ(c.rc, 0) << "chromium failed";
-  EXPECT_TRUE(c.console.empty()) << "console:" << joined(c.console);
-  EXPECT_EQ(c.images_ok, 9) << "the load handler did not run or images failed";
-  EXPECT_EQ(c.images_broken, 0);
-}
-
-TEST_F(Browser, EveryInPageLinkLeadsSomewhere) {
-  const auto c = load(kReport, "anchors");
-  ASSERT_EQ(c.rc, 0);
-  // Summary cards and the contents list (two results, each with its headings and plates).
-  EXPECT_GE(c.anchors, 2 + 2 + 8);
-  EXPECT_EQ(c.anchors_broken, 0);
-}
-
-/** A page showing `html` in a `width` px wide frame: headless Chromium windows are at least
- *  500 px wide, a frame is any width and has its own viewport (media queries included). The
- *  frame's layout facts are copied to the outer page, where --dump-dom sees them. */
-fs::path phone_frame(const fs::path& html, int width) {
-  const fs::path frame = html.parent_path() / ("phone-" + std::to_string(width) + ".html");
-  core::write_file_atomic(
-      frame,
-      "<!DOCTYPE html><html><body style=\"margin:0\"><div id=\"image-check\"></div>"
-      "<iframe id=\"f\" src=\"" +
-          html.filename().string() + "\" style=\"width:" + std::to_string(width) +
-          "px;height:800px;border:0\"></iframe><script>"
-          "document.getElementById('f').addEventListener('load', function () {"
-          "var src = this.contentDocument.getElementById('image-check'),"
-          " dst = document.getElementById('image-check');"
-          "for (var i = 0; i < src.attributes.length; i++) {"
-          " var a = src.attributes[i]; if (a.name.indexOf('data-') == 0)"
-          " dst.setAttribute(a.name, a.value); }});</script></body></html>");
-  return frame;
-}
-
-TEST_F(Browser, ThePageNeverScrollsSidewaysOnAPhone) {
-  for (int width : {360, 390, 768}) {
-    const auto c = load(phone_frame(kReport, width), "phone" + std::to_string(width),
-                        " --allow-file-access-from-files --hide-scrollbars");
-    ASSERT_EQ(c.rc, 0);
-    EXPECT_EQ(c.viewport_width, width) << "the window is not " << width << " px wide";
-    EXPECT_LE(c.scroll_width, c.viewport_width) << "sideways scroll at " << width << " px";
-  }
-}
-
-TEST_F(Browser, TheOverflowCheckCatchesAWideElement) {
-  const fs::path wide = planted(
-      "</footer>", "<div style=\"width: 900px\">too wide</div><a href=\"#nowhere\">dead</a>",
-      "wide.html");
-  const auto c =
-      load(phone_frame(wide, 360), "wide", " --allow-file-access-from-files --hide-scrollbars");
-  EXPECT_EQ(c.viewport_width, 360);
-  EXPECT_GT(c.scroll_width, c.viewport_width);
-  EXPECT_EQ(c.anchors_broken, 1);
-}
-
-TEST_F(Browser, PrintsToPdf) {
-  const fs::path pdf = kOut / "printed.pdf";
-  fs::remove(pdf);
-  const fs::path profile = kOut / "profile-pdf";
-  fs::remove_all(profile);
-  const auto r = test::run("timeout 120 " + q(chromium()) + flags(profile.string()) +
-                           " --no-pdf-header-footer --print-to-pdf=" + q(pdf.string()) + " " +
-                           q("file://" + fs::absolute(kReport).string()));
-  ASSERT_TRUE(fs::exists(pdf)) << r.out;
-  const std::string bytes = core::read_file(pdf, 256u << 20);
-  EXPECT_EQ(bytes.substr(0, 5), "%PDF-");
-  // Pages: a printed report of two results with nine plates spans several pages.
-  std::size_t pages = 0;
-  for (auto p = bytes.find("/Type /Page"); p != std::string::npos;
-       p = bytes.find("/Type /Page", p + 1)) {
-    if (bytes.compare(p, 12, "/Type /Pages") != 0) ++pages;
-  }
-  EXPECT_GE(pages, 4u) << bytes.size() << " bytes";
-}
 
 TEST_F(Browser, ScreenshotIsNotBlank) {
   const fs::path shot = kOut / "screenshot.png";
@@ -253,16 +153,6 @@ TEST_F(Browser, TheCheckCatchesABrokenImage) {
   const auto c = load(written("broken.html", html), "broken");
   EXPECT_EQ(c.images_broken, 1) << c.dom.substr(0, 300);
   EXPECT_EQ(c.images_ok, 8);
-}
-
-TEST_F(Browser, TheCheckCatchesAConsoleError) {
-  const auto c = load(
-      planted("</body>", "<script>console.error('planted error'); undefined_function();</script>",
-              "console.html"),
-      "console");
-  ASSERT_GE(c.console.size(), 2u) << joined(c.console);
-  EXPECT_NE(joined(c.console).find("planted error"), std::string::npos);
-  EXPECT_NE(joined(c.console).find("undefined_function"), std::string::npos);
 }
 
 }  // namespace

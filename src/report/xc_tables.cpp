@@ -1,0 +1,124 @@
+// Tables of a scored flight for the HTML section and the PDF (xc_tables.hpp).
+#include "report/xc_tables.hpp"
+
+#include <cmath>
+
+#include "core/text.hpp"
+#include "model/json.hpp"
+#include "model/xc_local_time.hpp"
+#include "render/cairo/draw.hpp"
+
+namespace optiline::report {
+namespace {
+
+std::string num(double v, int decimals) {
+  return std::isfinite(v) ? core::format_fixed(v, decimals) : "n/a";
+}
+
+VerifyBox solution_box(const model::XcRulesInfo& rules, const model::XcSolution& sol,
+                       const std::string& title) {
+  return {title, model::score_formula(sol), model::json_name(sol.status), false,
+          model::verification_steps(rules, sol)};
+}
+
+/** The claim's box: claimed vs found, each check, each point's match, then its arithmetic. */
+VerifyBox claim_box(const model::XcRulesInfo& rules, const model::XcClaim& c) {
+  VerifyBox box{std::string("Claim ") + (c.valid ? "VALID" : "NOT VALID") + " (" + c.type + ", " +
+                    c.file + ")",
+                model::score_formula(c.solution),
+                c.valid ? "valid" : "not valid",
+                true,
+                {}};
+  auto step = [&](const std::string& k, const std::string& v) { box.steps.push_back({k, v}); };
+  step("claimed vs found", "claimed " + num(c.claimed_score, 2) + " points, computed " +
+                               num(c.computed_score, 2) + " under the rules; optimum " +
+                               num(c.optimum_score, 2) + " (" + c.optimum_type + ")" +
+                               (c.better_by > 0 ? ", better by " + num(c.better_by, 2) : ""));
+  for (const auto& k : c.checks) step(k.check, std::string(k.ok ? "ok: " : "FAILS: ") + k.detail);
+  for (const auto& p : c.points) {
+    step(p.role, latlon_text(p.lat, p.lon) + (p.time_utc.empty() ? "" : " at " + p.time_utc) +
+                     (p.matched ? " → fix " + std::to_string(p.fix.fix) + " (IGC line " +
+                                      std::to_string(p.fix.igc_line) + ", " + p.matched_by + ", " +
+                                      num(p.offset_m, 0) + " m off)"
+                                : " → no fix matched"));
+  }
+  if (!c.optimum_detail.empty()) step("optimum", c.optimum_detail);
+  if (c.solution.found) {
+    for (const model::XcVerifyStep& st : model::verification_steps(rules, c.solution)) {
+      box.steps.push_back(st);
+    }
+  }
+  return box;
+}
+
+}  // namespace
+
+std::string latlon_text(double lat, double lon) {
+  return num(std::abs(lat), 5) + (lat >= 0 ? "° N " : "° S ") + num(std::abs(lon), 5) +
+         (lon >= 0 ? "° E" : "° W");
+}
+
+std::vector<VerifyBox> xc_verification_boxes(const model::XcScore& s) {
+  std::vector<VerifyBox> boxes;
+  for (const auto& sol : s.solutions) {
+    if (!sol.found) continue;
+    const bool best = sol.type == s.best.type;
+    VerifyBox box = solution_box(
+        s.rules, sol, (sol.name.empty() ? sol.type : sol.name) + (best ? " (best)" : ""));
+    box.open = best;
+    boxes.push_back(std::move(box));
+  }
+  if (s.claim) boxes.push_back(claim_box(s.rules, *s.claim));
+  return boxes;
+}
+
+std::vector<std::string> xc_point_cells(const std::string& label, const model::XcPoint& p,
+                                        const std::optional<int>& utc_offset_min) {
+  return {label,
+          latlon_text(p.lat, p.lon),
+          num(p.alt_m, 0),
+          render::time_of_day(p.time_utc),
+          utc_offset_min ? model::local_time_of_day(p.time_utc, *utc_offset_min) : "",
+          std::to_string(p.fix),
+          std::to_string(p.igc_line)};
+}
+
+TextTable xc_points_table(const model::XcScore& s) {
+  const bool local = s.utc_offset_min.has_value();
+  TextTable t;
+  t.head = {"point", "position", "alt (m)", "UTC"};
+  if (local) t.head.push_back("local (" + model::utc_offset_text(*s.utc_offset_min) + ")");
+  t.head.insert(t.head.end(), {"fix", "IGC line"});
+  t.numeric = {false, false, true, false};
+  if (local) t.numeric.push_back(false);
+  t.numeric.insert(t.numeric.end(), {true, true});
+  const auto& b = s.best;
+  auto add = [&](const std::string& label, const model::XcPoint& p) {
+    auto cells = xc_point_cells(label, p, s.utc_offset_min);
+    if (!local) cells.erase(cells.begin() + 4);
+    t.rows.push_back(std::move(cells));
+  };
+  if (!b.endpoints.empty()) add("start", b.endpoints.front());
+  if (!b.closing.empty()) add("closing start", b.closing.front());
+  for (std::size_t i = 0; i < b.turnpoints.size(); ++i) {
+    add("TP" + std::to_string(i + 1), b.turnpoints[i]);
+  }
+  if (b.closing.size() > 1) add("closing end", b.closing.back());
+  if (b.endpoints.size() > 1) add("finish", b.endpoints.back());
+  return t;
+}
+
+TextTable xc_legs_table(const model::XcSolution& b) {
+  TextTable t{{"leg", "length (km)", "share (%)"}, {false, true, true}, {}};
+  for (std::size_t i = 0; i < b.legs.size(); ++i) {
+    t.rows.push_back({std::to_string(i + 1), num(b.legs[i].km, 2), num(b.legs[i].percent, 1)});
+  }
+  return t;
+}
+
+std::string xc_closing_text(const model::XcSolution& b) {
+  if (!(b.closing_limit_km > 0 || b.closing_km > 0)) return "";
+  return num(b.closing_km, 2) + " km of " + num(b.closing_limit_km, 2) + " km allowed";
+}
+
+}  // namespace optiline::report

@@ -1,0 +1,43 @@
+#pragma once
+/** The report's tables of a scored flight: turnpoints with their IGC lines, legs, and the
+ *  verification boxes (each solution's arithmetic, a claim's checks). Built once as text, for
+ *  the HTML section and the PDF alike. */
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/xc_arithmetic.hpp"
+#include "model/xc_score.hpp"
+#include "report/text_table.hpp"
+
+namespace optiline::report {
+
+/** A position as "46.12345° N 8.12345° E". */
+std::string latlon_text(double lat, double lon);
+
+/** One verification box: what is verified, its formula and status, and each step. */
+struct VerifyBox {
+  std::string title, formula, status;
+  bool open = false;  ///< shown unfolded on screen (the best solution, a claim)
+  std::vector<model::XcVerifyStep> steps;
+};
+
+/** Every found solution's box (the best one open), then the claim's when there is one. */
+std::vector<VerifyBox> xc_verification_boxes(const model::XcScore& s);
+
+/** Cells of one point row: label, position, alt (m), UTC, local time ("" without a time zone),
+ *  fix, IGC line. */
+std::vector<std::string> xc_point_cells(const std::string& label, const model::XcPoint& p,
+                                        const std::optional<int>& utc_offset_min);
+
+/** The best solution's points in flight order (start, closing start, turnpoints, closing end,
+ *  finish) as `xc_point_cells` rows; the local column only where the flight has a time zone. */
+TextTable xc_points_table(const model::XcScore& s);
+
+/** The best solution's legs: number, length (km), share (%). */
+TextTable xc_legs_table(const model::XcSolution& b);
+
+/** "2.31 km of 3.00 km allowed", or "" where the solution has no closing rule. */
+std::string xc_closing_text(const model::XcSolution& b);
+
+}  // namespace optiline::report
