@@ -193,26 +193,6 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
   return d;
 }
 
-/** What each solution status means, for the report's status key (every status explained). */
-const char* status_meaning(model::XcStatus status) {
-  switch (status) {
-    case model::XcStatus::kOptimal:
-      return "proven the best solution of its type (to the rule set's rounding)";
-    case model::XcStatus::kDominated:
-      return "not proven for its type: the search proved only that this type cannot beat the "
-             "best score, so the solution shown is the best one found (score with --all-types to "
-             "prove each type)";
-    case model::XcStatus::kLimit:
-      return "the search stopped at a time, node or memory limit: the best possible score is at "
-             "most the upper bound";
-    case model::XcStatus::kNoSolution:
-      return "no valid solution of this type exists in the flight";
-    case model::XcStatus::kClaim:
-      return "a claimed solution, re-scored under the rules (not searched)";
-  }
-  return "unknown status";
-}
-
 Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   Data d;
   d.set("pilot", s.pilot.empty() ? std::string("(no pilot in the file)") : s.pilot);
@@ -250,12 +230,7 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   d.set("solutions", sols);
   // Every status that appears, explained (in the order of first appearance).
   Data key = list();
-  std::vector<model::XcStatus> seen;
-  for (const auto& sol : s.solutions) {
-    if (std::find(seen.begin(), seen.end(), sol.status) != seen.end()) continue;
-    seen.push_back(sol.status);
-    key.push_back(fact(model::json_name(sol.status), status_meaning(sol.status)));
-  }
+  for (const auto& row : xc_status_key_table(s).rows) key.push_back(fact(row[0], row[1]));
   d.set("status_key", key);
   Data boxes = list();
   for (const VerifyBox& v : xc_verification_boxes(s)) {

@@ -1,9 +1,11 @@
 #pragma once
 /** The printable report: one PDF through Cairo's PDF surface, for coaches and officials who
- *  print or mail a report. A4 landscape; page 1 holds the title, where the results came from and
- *  a summary of each result with its key table (gate splits, flight types); then every plate on
- *  its own page, drawn as vectors by the plate's own draw function (3-D plates as their image).
- *  Deterministic bytes: the PDF dates come from `date_iso` (never the clock). */
+ *  print or mail a report. A4 landscape; first each result's facts and tables as the HTML has
+ *  them (the same cells: gate splits, the runs' ranking, gate and sector tables; a flight's
+ *  types, status key, legs, closing gap, turnpoints and verification boxes), then every plate
+ *  on its own page, drawn as vectors by the plate's own draw function (3-D plates as their
+ *  image). Text wraps, never cut short; each page's footer names its sources and says "page N
+ *  of M". Deterministic bytes: the PDF dates come from `date_iso` (never the clock). */
 #include <string>
 #include <vector>
 

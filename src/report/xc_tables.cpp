@@ -1,6 +1,7 @@
 // Tables of a scored flight for the HTML section and the PDF (xc_tables.hpp).
 #include "report/xc_tables.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/text.hpp"
@@ -56,6 +57,36 @@ VerifyBox claim_box(const model::XcRulesInfo& rules, const model::XcClaim& c) {
 std::string latlon_text(double lat, double lon) {
   return num(std::abs(lat), 5) + (lat >= 0 ? "° N " : "° S ") + num(std::abs(lon), 5) +
          (lon >= 0 ? "° E" : "° W");
+}
+
+const char* xc_status_meaning(model::XcStatus status) {
+  switch (status) {
+    case model::XcStatus::kOptimal:
+      return "proven the best solution of its type (to the rule set's rounding)";
+    case model::XcStatus::kDominated:
+      return "not proven for its type: the search proved only that this type cannot beat the "
+             "best score, so the solution shown is the best one found (score with --all-types to "
+             "prove each type)";
+    case model::XcStatus::kLimit:
+      return "the search stopped at a time, node or memory limit: the best possible score is at "
+             "most the upper bound";
+    case model::XcStatus::kNoSolution:
+      return "no valid solution of this type exists in the flight";
+    case model::XcStatus::kClaim:
+      return "a claimed solution, re-scored under the rules (not searched)";
+  }
+  return "unknown status";
+}
+
+TextTable xc_status_key_table(const model::XcScore& s) {
+  TextTable t{{"status", "meaning"}, {false, false}, {}};
+  std::vector<model::XcStatus> seen;
+  for (const auto& sol : s.solutions) {
+    if (std::find(seen.begin(), seen.end(), sol.status) != seen.end()) continue;
+    seen.push_back(sol.status);
+    t.rows.push_back({model::json_name(sol.status), xc_status_meaning(sol.status)});
+  }
+  return t;
 }
 
 std::vector<VerifyBox> xc_verification_boxes(const model::XcScore& s) {

@@ -15,6 +15,12 @@ namespace optiline::report {
 /** A position as "46.12345° N 8.12345° E". */
 std::string latlon_text(double lat, double lon);
 
+/** What a solution status means, for the report's status key. */
+const char* xc_status_meaning(model::XcStatus status);
+
+/** Every status that appears among the solutions, with its meaning (in order of appearance). */
+TextTable xc_status_key_table(const model::XcScore& s);
+
 /** One verification box: what is verified, its formula and status, and each step. */
 struct VerifyBox {
   std::string title, formula, status;

@@ -12,3 +12,6 @@ optiline_test(report_browser_test LABELS browser SOURCES browser_test.cpp
 # Every kind of page at phone, tablet and desktop widths (one Chromium launch per page).
 optiline_test(report_pages_test NEEDS_CLI LABELS browser SOURCES pages_test.cpp
               DEPS optiline_report optiline_render)
+# report --pdf against the HTML, read back with pdftotext.
+optiline_test(report_pdf_test NEEDS_CLI LABELS regression SOURCES pdf_test.cpp
+              DEPS optiline_report optiline_render)

@@ -17,6 +17,7 @@
 #include "core/atomic_file.hpp"
 #include "report/cli_support.hpp"
 #include "report/page_probe.hpp"
+#include "report/printed_text.hpp"
 
 namespace fs = std::filesystem;
 using namespace optiline;
@@ -294,53 +295,12 @@ std::vector<std::string> headless_pages(const std::vector<PrintedPage>& pages,
   return out;
 }
 
-/** Words of `text`, with how often each occurs. A word ends at white space and after a dash,
- *  where a browser may break a line ("G7–finish", "86-11036"). */
-std::map<std::string, int> words(std::string text) {
-  for (const std::string dash : {"-", "–"}) {
-    for (auto p = text.find(dash); p != std::string::npos;
-         p = text.find(dash, p + dash.size() + 1)) {
-      text.insert(p + dash.size(), " ");
-    }
-  }
-  std::map<std::string, int> n;
-  std::istringstream in(text);
-  for (std::string w; in >> w;) ++n[w];
-  return n;
-}
-
-/** Words of the page's table cells (tags stripped, entities decoded) that print fewer times than
- *  the cells hold them: a cut column, a collapsed box or a clipped cell loses its words. */
+/** Words of the page's table cells that print fewer times than the cells hold them. */
 std::vector<std::string> unprinted_cell_words(const fs::path& html,
                                               const std::vector<PrintedPage>& pages) {
-  const std::string page = core::read_file(html, 256u << 20);
-  static const std::regex kCell(R"(<t[dh][ >][^]*?</t[dh]>)"), kTag("<[^>]*>");
-  std::string cells;
-  for (std::sregex_iterator it(page.begin(), page.end(), kCell), end; it != end; ++it) {
-    cells += " " + std::regex_replace(it->str(), kTag, " ");
-  }
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"&lt;", "<"},
-                                 {"&gt;", ">"},
-                                 {"&quot;", "\""},
-                                 {"&#39;", "'"},
-                                 {"&apos;", "'"},
-                                 {"&amp;", "&"}}) {
-    for (auto p = cells.find(from); p != std::string::npos; p = cells.find(from, p + to.size())) {
-      cells.replace(p, from.size(), to);
-    }
-  }
   std::string printed;
   for (const auto& p : pages) printed += " " + p.text;
-  const auto have = words(printed);
-  std::vector<std::string> out;
-  for (const auto& [w, n] : words(cells)) {
-    const auto it = have.find(w);
-    const int got = it == have.end() ? 0 : it->second;
-    if (got < n)
-      out.push_back(w + " (" + std::to_string(n) + " in the cells, printed " + std::to_string(got) +
-                    ")");
-  }
-  return out;
+  return test::unprinted_cell_words(core::read_file(html, 256u << 20), printed);
 }
 
 std::size_t count(const std::vector<PrintedPage>& pages, const std::string& needle) {

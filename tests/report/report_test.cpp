@@ -235,12 +235,13 @@ TEST(PdfReport, VectorPagesWithFixedDatesAndTheSameBytesEachTime) {
   EXPECT_TRUE(a == b) << "PDF bytes differ between two runs";
   // The date comes from SOURCE_DATE_EPOCH (2023-11-14 22:13:20 UTC), never the clock.
   EXPECT_NE(a.find("/CreationDate (20231114221320"), std::string::npos);
-  // A summary page, then one page per plate (4 ski + 5 XC).
+  // Four pages of the results' tables (the flight's five verification boxes take two), then
+  // one page per plate (4 ski + 5 XC).
   std::size_t pages = 0;
   for (auto p = a.find("/Type /Page"); p != std::string::npos; p = a.find("/Type /Page", p + 1)) {
     if (a.compare(p, 12, "/Type /Pages") != 0) ++pages;
   }
-  EXPECT_EQ(pages, 1u + 9u);
+  EXPECT_EQ(pages, 4u + 9u);
   // Vector plates: the 2-D plates add no images; only the two 3-D plates are pictures (each
   // an image and its soft mask).
   EXPECT_EQ(count(a, "/Subtype /Image"), 4u);
