@@ -34,7 +34,8 @@ std::string index_html(const Summary& s, const std::vector<std::string>& row_dir
   root.set("rows_count", std::to_string(s.rows.size()));
   root.set("failed", std::to_string(failed_rows(s)));
   root.set("inputs", std::to_string(s.inputs));
-  root.set("shard", s.shard);
+  // Mustache shows a section for any string, the empty one too: only a sharded batch has one.
+  if (!s.shard.empty()) root.set("shard", s.shard);
   Data header(Data::type::list);
   for (const auto& c : s.columns) header.push_back(Data("name", c));
   root.set("columns", header);
