@@ -27,6 +27,7 @@
 #include "render/xc_plates.hpp"
 #include "report/pdf_report.hpp"
 #include "report/run_data.hpp"
+#include "report/ski_tables.hpp"
 #include "report/xc_tables.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(templates)
@@ -110,38 +111,25 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
   d.set("mesh_summary",
         std::to_string(r.mesh.columns) + " columns × " + std::to_string(r.mesh.rows) + " rows");
   d.set("backend_used", r.backend.used);
-  // Splits with the gain or loss against the previous gate and the no-elimination line.
+  // Splits with the gain or loss against the previous gate and the no-elimination line; the
+  // finish row (when feasible) is the template's total row.
+  const TextTable split_table = ski_splits_table(r);
   Data splits = list();
-  double prev_t = 0;
-  for (const auto& sp : r.splits) {
+  for (std::size_t k = 0; k < r.splits.size(); ++k) {
     Data row;
-    row.set("gate", "G" + std::to_string(sp.gate + 1));
-    std::string pass, pole;
-    std::optional<double> ne_t;
-    if (sp.gate >= 0 && sp.gate < static_cast<int>(c.gates.size())) {
-      const auto& g = c.gates[static_cast<std::size_t>(sp.gate)];
-      pass = model::json_name(g.pass);
-      pole = "(" + num(g.x, 1) + ", " + num(g.y, 1) + ")";
-      if (const auto* best = render::node_at_y(r.no_elimination.line, g.y)) ne_t = best->t_s;
-    }
-    row.set("pass", pass);
-    row.set("pole", pole);
-    row.set("t", num(sp.t_s, 2));
-    row.set("sector", num(sp.t_s - prev_t, 2));
-    row.set("v_kmh", num(sp.v_mps * 3.6, 1));
-    row.set("ne_t", ne_t ? num(*ne_t, 2) : "—");
-    row.set("delta", ne_t ? signed_num(sp.t_s - *ne_t, 2) : "—");
-    prev_t = sp.t_s;
+    const auto& cells = split_table.rows[k];
+    const char* keys[] = {"gate", "pass", "pole", "t", "sector", "v_kmh", "ne_t", "delta"};
+    for (std::size_t col = 0; col < cells.size(); ++col) row.set(keys[col], cells[col]);
     splits.push_back(row);
   }
   d.set("splits", splits);
   d.set("has_splits", flag(!r.splits.empty()));
   if (r.time_s) {
-    d.set("finish_t", num(*r.time_s, 2));
-    d.set("finish_sector", num(*r.time_s - prev_t, 2));
-    d.set("finish_v", r.line.empty() ? "—" : num(r.line.back().v_mps * 3.6, 1));
-    d.set("finish_delta",
-          r.no_elimination.time_s ? signed_num(*r.time_s - *r.no_elimination.time_s, 2) : "—");
+    const auto& finish = split_table.rows.back();
+    d.set("finish_t", finish[3]);
+    d.set("finish_sector", finish[4]);
+    d.set("finish_v", finish[5]);
+    d.set("finish_delta", finish[7]);
   }
   Data course = list();
   course.push_back(fact("course file", c.source.empty() ? source : c.source));

@@ -14,6 +14,7 @@
 #include "render/ski_plates.hpp"
 #include "report/html_report.hpp"
 #include "report/run_data.hpp"
+#include "report/ski_tables.hpp"
 #include "report/xc_tables.hpp"
 
 namespace optiline::report {
@@ -300,30 +301,12 @@ void ski_summary(PageWriter& w, const model::SkiResult& r) {
              "°, μ " + format_fixed(r.course.mu, 3) + ".",
          kBody, 8);
   if (!r.splits.empty()) {
-    TextTable t{{"gate", "pass", "elapsed (s)", "speed (km/h)", "Δ ideal line (s)"},
-                {false, false, true, true, true},
-                {}};
-    for (const auto& sp : r.splits) {
-      std::string pass, delta = "—";
-      if (sp.gate >= 0 && sp.gate < static_cast<int>(r.course.gates.size())) {
-        const auto& g = r.course.gates[static_cast<std::size_t>(sp.gate)];
-        pass = model::json_name(g.pass);
-        if (const auto* n = render::node_at_y(r.no_elimination.line, g.y)) {
-          delta = (sp.t_s >= n->t_s ? "+" : "") + format_fixed(sp.t_s - n->t_s, 2);
-        }
-      }
-      t.rows.push_back({"G" + std::to_string(sp.gate + 1), pass, format_fixed(sp.t_s, 2),
-                        format_fixed(sp.v_mps * 3.6, 1), delta});
-    }
-    if (r.time_s) {
-      t.rows.push_back({"finish", "", format_fixed(*r.time_s, 2),
-                        r.line.empty() ? "" : format_fixed(r.line.back().v_mps * 3.6, 1),
-                        r.no_elimination.time_s
-                            ? "+" + format_fixed(*r.time_s - *r.no_elimination.time_s, 2)
-                            : "—"});
-    }
     w.heading("Gate splits", kH3);
-    w.table(t);
+    w.table(ski_splits_table(r));
+    w.text(
+        "Ideal line: the line ignoring turn losses, a lower bound, not skiable; Δ is the time "
+        "lost to it by each gate.",
+        kNote, 6);
   }
   if (!r.runs.empty()) ski_runs(w, r);
 }

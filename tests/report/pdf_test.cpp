@@ -107,7 +107,7 @@ class Pdf : public ::testing::Test {
   }
 };
 
-TEST_F(Pdf, ARunsReportCarriesTheRankingGateAndSectorTables) {
+TEST_F(Pdf, ARunsReportCarriesTheSplitsRankingGateAndSectorTables) {
   const fs::path ex = kSource / "examples";
   const std::string args = q((ex / "gs-unsymmetric-realistic.json").string()) + " --run " +
                            q((ex / "gs-unsymmetric-realistic-run-ada.gpx").string()) + " --run " +
@@ -115,8 +115,9 @@ TEST_F(Pdf, ARunsReportCarriesTheRankingGateAndSectorTables) {
                            q((ex / "gs-unsymmetric-realistic-run-cleo.csv").string());
   const Written a = report("pdf-runs", args);
   ASSERT_GE(a.pages.size(), 3u);
-  // The runs section of the HTML: the ranking, then each run's gate and sector tables.
-  const std::string runs = test::html_between(a.html, "id=\"r1-runs\"", "<div class=\"facts\">");
+  // The gate splits and the runs section of the HTML: the ranking, then each run's gate and
+  // sector tables.
+  const std::string runs = test::html_between(a.html, "id=\"r1-splits\"", "<div class=\"facts\">");
   ASSERT_NE(runs.find("radius at apex"), std::string::npos) << "the HTML has no runs section";
   const auto missing = test::unprinted_cell_words(runs, all(a));
   EXPECT_TRUE(missing.empty()) << lines(missing);
