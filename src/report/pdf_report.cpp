@@ -94,6 +94,7 @@ class PageWriter {
   /** What the following pages show comes from `source` (named in their footers). */
   void source(const std::string& source) {
     source_ = source;
+    if (y_ <= kMargin) page_sources_.clear();  // nothing on this page yet: only the new source
     if (std::find(page_sources_.begin(), page_sources_.end(), source) == page_sources_.end())
       page_sources_.push_back(source);
   }

@@ -153,4 +153,21 @@ TEST_F(Pdf, AFlightCarriesLegsClosingTurnpointsAndEveryVerificationBox) {
   EXPECT_EQ(report("pdf-xc-again", args).pdf_bytes, a.pdf_bytes) << "not the same bytes";
 }
 
+TEST_F(Pdf, EachPlatePageNamesOnlyItsOwnResultsSource) {
+  const Written a = report("pdf-two", q((kData / "ski-gs-unsymmetric.json").string()) + " " +
+                                          q((kData / "xc-sim-fai.json").string()));
+  int plates = 0;
+  for (const auto& page : a.pages) {
+    const std::string text = test::one_line(page);
+    if (text.find("Plate ") != 0) continue;
+    ++plates;
+    // Plates 1-4 are the ski result's, 5-9 the flight's.
+    const bool ski = text.compare(0, 8, "Plate 1:") == 0 || text.compare(0, 8, "Plate 2:") == 0 ||
+                     text.compare(0, 8, "Plate 3:") == 0 || text.compare(0, 8, "Plate 4:") == 0;
+    EXPECT_EQ(text.find("ski-gs-unsymmetric.json") != std::string::npos, ski) << text.substr(0, 60);
+    EXPECT_EQ(text.find("xc-sim-fai.json") != std::string::npos, !ski) << text.substr(0, 60);
+  }
+  EXPECT_EQ(plates, 9);
+}
+
 }  // namespace
