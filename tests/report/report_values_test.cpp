@@ -150,10 +150,11 @@ std::string fact(const std::vector<Table>& all, const std::string& key) {
   return "";
 }
 
-/** The PDF's text, page by page as pdftotext lays it out (empty when pdftotext is missing). */
+/** The PDF's text as pdftotext lays it out (poppler-utils, a test package). */
 std::string pdf_text(const fs::path& pdf) {
   const fs::path txt = fs::path(pdf).replace_extension(".txt");
   const auto r = run("pdftotext -layout " + q(pdf.string()) + " " + q(txt.string()));
+  EXPECT_EQ(r.rc, 0) << "pdftotext: " << r.out;
   return r.rc == 0 ? read(txt) : "";
 }
 
@@ -249,11 +250,9 @@ void expect_ski_values(const json& r, const std::vector<Table>& tables, const st
     }
   }
   // The PDF carries the split times and the total.
-  if (!pdf.empty()) {
-    EXPECT_NE(pdf.find(f(time, 2)), std::string::npos);
-    for (const auto& sp : splits)
-      EXPECT_NE(pdf.find(f(sp["t_s"].get<double>(), 2)), std::string::npos);
-  }
+  EXPECT_NE(pdf.find(f(time, 2)), std::string::npos) << "PDF";
+  for (const auto& sp : splits)
+    EXPECT_NE(pdf.find(f(sp["t_s"].get<double>(), 2)), std::string::npos) << "PDF";
 }
 
 TEST(ReportValues, SkiResultEveryCellIsTheResultsValue) {
@@ -336,6 +335,7 @@ TEST(ReportValues, SkiResultWithRunsEveryCellIsTheResultsValue) {
                 g.contains("apex_radius_m") && !g["apex_radius_m"].is_null()
                     ? f(g["apex_radius_m"].get<double>(), 1)
                     : "—");
+      EXPECT_NE(pdf.find(f(g["t_s"].get<double>(), 2)), std::string::npos) << "PDF";
     }
     const Table& st = sectors[k];
     ASSERT_EQ(st.rows.size(), run["sectors"].size());
@@ -460,11 +460,14 @@ TEST(ReportValues, FlightWithADeductedGapAndAClaimEveryCellIsTheScoresValue) {
   EXPECT_NE(s.out.find(std::to_string(r["stats"]["fixes"].get<long long>()) + " fixes"),
             std::string::npos)
       << s.out;
-  // The PDF carries the best's figures.
-  if (!pdf.empty()) {
-    EXPECT_NE(pdf.find(f(b["score"].get<double>(), 2)), std::string::npos);
-    EXPECT_NE(pdf.find(f(b["distance_km"].get<double>(), 2)), std::string::npos);
-  }
+  // The PDF carries the best's figures, its legs and the closing gap of its limit.
+  EXPECT_NE(pdf.find(formula), std::string::npos) << "PDF";
+  for (const auto& leg : b["legs"])
+    EXPECT_NE(pdf.find(f(leg["km"].get<double>(), 2)), std::string::npos) << "PDF";
+  EXPECT_NE(pdf.find(f(b["closing_km"].get<double>(), 2) + " / " +
+                     f(b["closing_limit_km"].get<double>(), 2)),
+            std::string::npos)
+      << "PDF";
 }
 
 }  // namespace
