@@ -96,8 +96,8 @@ FlightType parse_type(const json& j, const std::string& path, const std::string&
 
 }  // namespace
 
-double round_to(double value, int decimals) noexcept {
-  if (value < 0) return -round_to(-value, decimals);
+double round_to_general(double value, int decimals) noexcept {
+  if (value < 0) return -round_to_general(-value, decimals);
   static constexpr long double kPow[] = {1.0L,     10.0L,     100.0L,    1000.0L,
                                          10000.0L, 100000.0L, 1000000.0L};
   const int d = std::clamp(decimals, 0, 6);

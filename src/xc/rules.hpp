@@ -3,6 +3,8 @@
  *  leg-fraction limits, minimum distance, cylinders, rounding and the earth model. Rule files
  *  are JSON ("optiline-xc-rules/1"); the built-in ones are embedded in the executable and a
  *  league may add its own file without recompiling. */
+#include <cmath>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -66,8 +68,25 @@ RuleSet load_rules(const std::string& name_or_path);
 /** Names of the built-in rule sets, in a fixed order. */
 std::vector<std::string> builtin_rule_names();
 
+/** round_to's general case (negative values, decimals outside 0..6, huge values, and products
+ *  within 1e-6 of a .5 boundary); round_to itself handles the rest inline. */
+double round_to_general(double value, int decimals) noexcept;
+
 /** Rounds half up (away from zero) to `decimals` decimals, as JavaScript's toFixed does on the
- *  double's exact value; monotone, which the solver's bounds rely on. */
-double round_to(double value, int decimals) noexcept;
+ *  double's exact value; monotone, which the solver's bounds rely on. The bounds of the search
+ *  call it several times per node, hence inline: far from a .5 boundary the double product
+ *  rounds as the exact value does, and floor of a non-negative double below 2^52 is its
+ *  truncation to an integer (exact), so no libm call is needed; the same operations as
+ *  round_to_general, so the same result. */
+inline double round_to(double value, int decimals) noexcept {
+  static constexpr double kPow10[] = {1.0, 10.0, 100.0, 1000.0, 10000.0, 100000.0, 1000000.0};
+  if (!(value >= 0) || decimals < 0 || decimals > 6) return round_to_general(value, decimals);
+  const double pd = kPow10[decimals];
+  const double vd = value * pd;
+  if (!(vd < 0x1p52)) return round_to_general(value, decimals);
+  const double fr = vd - static_cast<double>(static_cast<std::int64_t>(vd));
+  if (!(std::fabs(fr - 0.5) > 1e-6)) return round_to_general(value, decimals);
+  return static_cast<double>(static_cast<std::int64_t>(vd + 0.5)) / pd;
+}
 
 }  // namespace optiline::xc
