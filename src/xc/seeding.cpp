@@ -56,26 +56,48 @@ std::vector<Seed> seed_candidates(const TreeQueries& q, const RuleSet& rules) {
     const Closing c = close_flight(rules, ty, dist, g_km);
     return c.closed ? (dist - c.penalty_km) * ty.multiplier : -1.0;
   };
+  // A closed rank is at most dist * multiplier (the deduction is never negative and the
+  // multiplier positive), so a candidate whose dist * multiplier does not beat the best rank
+  // so far cannot replace it: the closing rule, the dearest part, is skipped for it and the
+  // seeds are the same.
+  const auto can_beat = [&](std::size_t t, double dist) {
+    return !(rules.types[t].multiplier > 0) || dist * rules.types[t].multiplier > best[t];
+  };
+  // The types each loop looks at, so the innermost loop (m^3 / 6 triples) visits only the
+  // triangle types; the order of the types within a loop is the rule set's, as before.
+  std::vector<std::size_t> oar2, triangles;
+  bool shares = false;  // some triangle type has a leg-share rule
+  for (std::size_t t = 0; t < nt; ++t) {
+    const FlightType& ty = rules.types[t];
+    if (ty.kind == FlightKind::kOutAndReturn2) oar2.push_back(t);
+    if (ty.kind == FlightKind::kTriangle) {
+      triangles.push_back(t);
+      shares = shares || ty.min_leg_fraction > 0 || ty.max_leg_fraction > 0;
+    }
+  }
   for (std::size_t i = 0; i < m; ++i) {
+    const double* from_i = &d[i * m];
     for (std::size_t k = i; k < m; ++k) {
       const double gk = gap[i * m + k];
-      for (std::size_t t = 0; t < nt; ++t) {
+      for (std::size_t t : oar2) {
         const FlightType& ty = rules.types[t];
-        if (ty.kind != FlightKind::kOutAndReturn2) continue;
-        const double dist = 2 * d[i * m + k];
+        const double dist = 2 * from_i[k];
+        if (!can_beat(t, dist)) continue;
         const double s = dist >= ty.min_distance_km ? closes(ty, dist, gk) : -1;
         if (s > best[t]) best[t] = s, arg[t] = {idx[i], idx[k], 0};
       }
+      if (triangles.empty()) continue;
+      const double c = d[k * m + i];
       for (std::size_t j = i; j <= k; ++j) {
-        const double a = d[i * m + j], b = d[j * m + k], c = d[k * m + i];
+        const double a = from_i[j], b = d[j * m + k];
         const double p = a + b + c;
         if (p <= 0) continue;
-        const double shortest = std::min({a, b, c}), longest = std::max({a, b, c});
-        for (std::size_t t = 0; t < nt; ++t) {
+        const double shortest = shares ? std::min({a, b, c}) : 0;
+        const double longest = shares ? std::max({a, b, c}) : 0;
+        for (std::size_t t : triangles) {
           const FlightType& ty = rules.types[t];
-          if (ty.kind != FlightKind::kTriangle) continue;
           const double dist = p - 6 * ty.cylinder_radius_km;
-          if (dist < ty.min_distance_km) continue;
+          if (dist < ty.min_distance_km || !can_beat(t, dist)) continue;
           if (ty.min_leg_fraction > 0 && shortest < ty.min_leg_fraction * p) continue;
           if (ty.max_leg_fraction > 0 && longest > ty.max_leg_fraction * p) continue;
           const double s = closes(ty, dist, gk);
