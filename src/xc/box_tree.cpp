@@ -20,29 +20,6 @@ const double kWgs84E2 = kWgs84F * (2 - kWgs84F);
 
 }  // namespace
 
-double chord_km(const Vec3& a, const Vec3& b) noexcept {
-  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
-
-double max_chord_km(const Box3& a, const Box3& b) noexcept {
-  double s = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double d = std::max(a.hi[k] - b.lo[k], b.hi[k] - a.lo[k]);
-    s += d * d;
-  }
-  return std::sqrt(s);
-}
-
-double min_chord_km(const Box3& a, const Box3& b) noexcept {
-  double s = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double d = std::max({0.0, b.lo[k] - a.hi[k], a.lo[k] - b.hi[k]});
-    s += d * d;
-  }
-  return std::sqrt(s);
-}
-
 TrackGeometry::TrackGeometry(std::vector<geo::LatLon> track, geo::EarthModel model)
     : latlon_(std::move(track)), model_(model) {
   xyz_.reserve(latlon_.size());
@@ -79,37 +56,34 @@ double TrackGeometry::distance_km(geo::LatLon a, geo::LatLon b) const {
 BoxTree::BoxTree(const TrackGeometry& g) {
   const std::int64_t n = g.size();
   while (leaves_ < n) leaves_ *= 2;
-  first_.assign(2 * leaves_, 0);
-  last_.assign(2 * leaves_, -1);
-  box_.assign(2 * leaves_, Box3{});
-  diag2_.assign(2 * leaves_, 0);
+  node_.assign(static_cast<std::size_t>(2 * leaves_), Node{});
   for (std::int64_t i = 0; i < leaves_; ++i) {
-    const std::int64_t k = leaves_ + i;
-    first_[k] = i;
-    last_[k] = i < n ? i : i - 1;
+    Node& leaf = node_[leaves_ + i];
+    leaf.first = static_cast<std::int32_t>(i);
+    leaf.last = static_cast<std::int32_t>(i < n ? i : i - 1);
     if (i < n) {
       const Vec3& p = g.point(i);
-      box_[k] = Box3{{p.x, p.y, p.z}, {p.x, p.y, p.z}};
+      leaf.box = Box3{{p.x, p.y, p.z}, {p.x, p.y, p.z}};
     }
   }
   for (std::int64_t k = leaves_ - 1; k >= 1; --k) {
     const std::int64_t l = 2 * k, r = 2 * k + 1;
-    first_[k] = first_[l];
-    last_[k] = count(r) > 0 ? last_[r] : last_[l];
+    Node& o = node_[k];
+    o.first = node_[l].first;
+    o.last = count(r) > 0 ? node_[r].last : node_[l].last;
     if (count(r) == 0) {
-      box_[k] = box_[l];
+      o.box = node_[l].box;
     } else if (count(l) == 0) {
-      box_[k] = box_[r];
+      o.box = node_[r].box;
     } else {
       for (int a = 0; a < 3; ++a) {
-        box_[k].lo[a] = std::min(box_[l].lo[a], box_[r].lo[a]);
-        box_[k].hi[a] = std::max(box_[l].hi[a], box_[r].hi[a]);
+        o.box.lo[a] = std::min(node_[l].box.lo[a], node_[r].box.lo[a]);
+        o.box.hi[a] = std::max(node_[l].box.hi[a], node_[r].box.hi[a]);
       }
     }
     double d2 = 0;
-    for (int a = 0; a < 3; ++a)
-      d2 += (box_[k].hi[a] - box_[k].lo[a]) * (box_[k].hi[a] - box_[k].lo[a]);
-    diag2_[k] = d2;
+    for (int a = 0; a < 3; ++a) d2 += (o.box.hi[a] - o.box.lo[a]) * (o.box.hi[a] - o.box.lo[a]);
+    o.diag2 = d2;
   }
 }
 

@@ -23,12 +23,31 @@ struct Box3 {
   double hi[3] = {0, 0, 0};
 };
 
+// The chord functions are inline: the node bounds call them dozens of times per node.
+
 /** Largest chord between any point of `a` and any point of `b`, km (exact for 1-point boxes). */
-double max_chord_km(const Box3& a, const Box3& b) noexcept;
+inline double max_chord_km(const Box3& a, const Box3& b) noexcept {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::max(a.hi[k] - b.lo[k], b.hi[k] - a.lo[k]);
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
 /** Smallest chord between the boxes (0 when they overlap), km: a true lower bound. */
-double min_chord_km(const Box3& a, const Box3& b) noexcept;
+inline double min_chord_km(const Box3& a, const Box3& b) noexcept {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::max({0.0, b.lo[k] - a.hi[k], a.lo[k] - b.hi[k]});
+    s += d * d;
+  }
+  return std::sqrt(s);
+}
 /** Chord between two points, km. */
-double chord_km(const Vec3& a, const Vec3& b) noexcept;
+inline double chord_km(const Vec3& a, const Vec3& b) noexcept {
+  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
 
 /** The fixes of one flight under one earth model: exact distances and chord bounds. */
 class TrackGeometry {
@@ -67,6 +86,12 @@ class TrackGeometry {
     }
     return arc * (1 + upper_rel_) + 1e-9;
   }
+  /** upper_from_chord's radius (the sphere's R, or WGS84's smallest M), km. */
+  double bound_radius_km() const noexcept { return radius_km_; }
+  /** upper_from_chord's 1 / radius^2, 1/km^2. */
+  double bound_inv_r2() const noexcept { return inv_r2_; }
+  /** upper_from_chord's relative margin. */
+  double bound_upper_rel() const noexcept { return upper_rel_; }
   /** A lower bound on the surface distance of two points `chord` km apart (or more), km: the
    *  chord itself on the ellipsoid, a truncated arc series on the sphere. */
   double lower_from_chord(double chord) const noexcept {
@@ -100,25 +125,31 @@ class BoxTree {
   /** Number of leaves (a power of two >= the number of fixes). */
   std::int64_t leaves() const noexcept { return leaves_; }
   /** First fix index of node `k`. */
-  std::int64_t first(std::int64_t k) const noexcept { return first_[k]; }
+  std::int64_t first(std::int64_t k) const noexcept { return node_[k].first; }
   /** Last fix index of node `k` (inclusive; < first when the node holds no fix). */
-  std::int64_t last(std::int64_t k) const noexcept { return last_[k]; }
+  std::int64_t last(std::int64_t k) const noexcept { return node_[k].last; }
   /** Number of fixes under node `k`. */
   std::int64_t count(std::int64_t k) const noexcept {
-    return last_[k] >= first_[k] ? last_[k] - first_[k] + 1 : 0;
+    const Node& n = node_[k];
+    return n.last >= n.first ? std::int64_t{n.last} - n.first + 1 : 0;
   }
   /** The box of node `k`. */
-  const Box3& box(std::int64_t k) const noexcept { return box_[k]; }
+  const Box3& box(std::int64_t k) const noexcept { return node_[k].box; }
   /** Squared diagonal of node `k`'s box, km^2 (how much a split can still tighten). */
-  double diagonal2(std::int64_t k) const noexcept { return diag2_[k]; }
+  double diagonal2(std::int64_t k) const noexcept { return node_[k].diag2; }
   /** Total number of node slots (2 * leaves). */
   std::int64_t slots() const noexcept { return 2 * leaves_; }
 
  private:
+  // Everything the searches read of a node in one 64-byte record (one cache line), so a
+  // visit costs one memory access, not four; fix indices fit 32 bits (kMaxIgcFixes is 500 000).
+  struct alignas(64) Node {
+    Box3 box;
+    double diag2 = 0;
+    std::int32_t first = 0, last = -1;
+  };
   std::int64_t leaves_ = 1;
-  std::vector<std::int64_t> first_, last_;
-  std::vector<Box3> box_;
-  std::vector<double> diag2_;
+  std::vector<Node> node_;
 };
 
 }  // namespace optiline::xc

@@ -3,6 +3,7 @@
 #include "xc/tree_queries.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace optiline::xc {
@@ -110,9 +111,88 @@ void TreeQueries::prepare_furthest_bounds() {
   }
 }
 
+namespace {
+
+/** max_chord_km(a, b) squared: the same sum, without the square root. */
+inline double max_chord2(const Box3& a, const Box3& b) noexcept {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::max(a.hi[k] - b.lo[k], b.hi[k] - a.lo[k]);
+    s += d * d;
+  }
+  return s;
+}
+
+/** chord_km(a, b) squared: the same sum, without the square root. */
+inline double chord2(const Vec3& a, const Vec3& b) noexcept {
+  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+/** Whether sqrt(a) > sqrt(b) for sums of squares a, b >= 0, mostly without a square root:
+ *  sqrt is monotone, so a <= b decides "no"; a > b decides "yes" unless a is within 2^-50 of b
+ *  relatively, where both may round to the same root (then the roots are compared). */
+inline bool root_greater(double a, double b) noexcept {
+  if (a <= b) return false;
+  return a - b > a * 0x1p-50 || std::sqrt(a) > std::sqrt(b);
+}
+
+}  // namespace
+
+std::pair<double, std::int64_t> TreeQueries::furthest_chord(std::int64_t t, std::int64_t lo,
+                                                            std::int64_t hi,
+                                                            std::int64_t warm) const {
+  // The search of furthest<true>, on chords, step for step: the same boxes visited in the same
+  // order, the same pruning and the same strict improvements, so the same fix. Only the
+  // arithmetic is cheaper: each box's largest chord is computed once (when its parent orders
+  // its children, kept on the stack for its own test) and compared as a sum of squares, its
+  // root taken only where two sums are too close for the comparison to decide (root_greater).
+  const Vec3& p = g_.point(t);
+  const Box3 pb{{p.x, p.y, p.z}, {p.x, p.y, p.z}};
+  warm = std::clamp(warm, lo, hi);
+  double best2 = chord2(p, g_.point(warm));  // best chord = sqrt(best2)
+  std::int64_t arg = warm;
+  struct Entry {
+    std::int64_t k;
+    double c2;  // the box's largest chord, squared (-1: no fix under it)
+  };
+  Entry stack[kStackDepth];
+  int top = 0;
+  stack[top++] = {1, max_chord2(pb, tree_.box(1))};
+  while (top > 0) {
+    const Entry e = stack[--top];
+    const std::int64_t k = e.k;
+    if (tree_.count(k) == 0 || tree_.last(k) < lo || tree_.first(k) > hi) continue;
+    if (!root_greater(e.c2, best2)) continue;  // chord <= best: nothing better inside
+    if (tree_.count(k) <= kBruteSize) {
+      const std::int64_t a = std::max(lo, tree_.first(k)), b = std::min(hi, tree_.last(k));
+      for (std::int64_t i = a; i <= b; ++i) {
+        const double ci2 = chord2(p, g_.point(i));
+        if (root_greater(ci2, best2)) best2 = ci2, arg = i;
+      }
+      continue;
+    }
+    const std::int64_t l = 2 * k, r = 2 * k + 1;
+    const double cl2 = tree_.count(l) ? max_chord2(pb, tree_.box(l)) : -1;
+    const double cr2 = tree_.count(r) ? max_chord2(pb, tree_.box(r)) : -1;
+    // furthest<true>: the weaker child is pushed first, the left one on ties of the chords
+    // (cl >= cr with cl = sqrt(cl2), -1 for an empty child).
+    const bool left_first = cl2 < 0 || cr2 < 0 ? cl2 >= cr2 : !root_greater(cr2, cl2);
+    if (left_first) {
+      stack[top++] = {r, cr2};
+      stack[top++] = {l, cl2};
+    } else {
+      stack[top++] = {l, cl2};
+      stack[top++] = {r, cr2};
+    }
+  }
+  return {std::sqrt(best2), arg};
+}
+
 template <bool kExact>
 std::pair<double, std::int64_t> TreeQueries::furthest(std::int64_t t, std::int64_t lo,
                                                       std::int64_t hi, std::int64_t warm) const {
+  if constexpr (!kExact) return furthest_chord(t, lo, hi, warm);
   const Vec3& p = g_.point(t);
   const Box3 pb{{p.x, p.y, p.z}, {p.x, p.y, p.z}};
   warm = std::clamp(warm, lo, hi);

@@ -63,6 +63,9 @@ class TreeQueries final : public TrackQueries {
   template <bool kExact>
   std::pair<double, std::int64_t> furthest(std::int64_t t, std::int64_t lo, std::int64_t hi,
                                            std::int64_t warm) const;
+  // furthest<false>, with cheaper arithmetic and the same answer (tree_queries.cpp).
+  std::pair<double, std::int64_t> furthest_chord(std::int64_t t, std::int64_t lo, std::int64_t hi,
+                                                 std::int64_t warm) const;
 
   // Closest pair s in [0, b], e in [a, n-1] (b < a): depth-first over pairs of tree nodes,
   // pruned by the smallest chord between their boxes. kExact: exact distances; otherwise a
