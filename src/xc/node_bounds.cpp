@@ -15,6 +15,10 @@
 #include <cmath>
 #include <numbers>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace optiline::xc {
 namespace {
 
@@ -271,6 +275,9 @@ double NodeBounds::closed_bound(const FlightType& ty, double d, double gap) cons
  *  ends, f(maxchord(a, p)) + f(maxchord(p, b)) is convex in p (f = chord-to-arc bound, convex
  *  and increasing), so its maximum over the box m is at one of m's 8 corners. */
 double NodeBounds::shared_vertex_bound(const Box3& a, const Box3& m, const Box3& b) const noexcept {
+#if defined(__SSE2__)
+  return shared_vertex_sse2(a, m, b);
+#endif
   double best = 0;
   for (int c = 0; c < 8; ++c) {
     const double x = (c & 1) ? m.hi[0] : m.lo[0];
@@ -291,6 +298,9 @@ double NodeBounds::shared_vertex_bound(const Box3& a, const Box3& m, const Box3&
 double NodeBounds::corner_path_bound(const BBNode& n) const noexcept {
   const Box3& sb = q_.start_box(n.r[0]);
   const Box3& eb = q_.end_box(n.r[2]);
+#if defined(__SSE2__)
+  return corner_path_sse2(sb, tree_.box(n.r[0]), tree_.box(n.r[1]), tree_.box(n.r[2]), eb);
+#endif
   Vec3 c[3][8];
   for (int k = 0; k < 3; ++k) {
     const Box3& b = tree_.box(n.r[k]);
@@ -316,5 +326,122 @@ double NodeBounds::corner_path_bound(const BBNode& n) const noexcept {
   }
   return best;
 }
+
+#if defined(__SSE2__)
+// SSE2 forms of the corner bounds, two corners at a time: on a long straight glide they are most
+// of the search (record_de_france: 85% of its instructions). Each lane does the scalar code's
+// operations in its order (max_chord_km's and chord_km's sums of squares and root,
+// upper_from_chord's series; SSE2 arithmetic is the scalar IEEE arithmetic), and maxima are
+// exact whatever their order, so every bound is the same double as the scalar code's, which
+// the other targets compile. A chord past the series' range (a quarter of the radius) goes
+// through the scalar upper_from_chord.
+namespace {
+
+/** The eight corners of a box, coordinate by coordinate (corner i: bit 0 x, bit 1 y, bit 2 z
+ *  at hi, else lo, as corner_path_bound numbers them). */
+struct Corners {
+  alignas(16) double x[8], y[8], z[8];
+  explicit Corners(const Box3& b) noexcept {
+    for (int i = 0; i < 8; ++i) {
+      x[i] = (i & 1) ? b.hi[0] : b.lo[0];
+      y[i] = (i & 2) ? b.hi[1] : b.lo[1];
+      z[i] = (i & 4) ? b.hi[2] : b.lo[2];
+    }
+  }
+};
+
+/** TrackGeometry::upper_from_chord of both lanes. */
+class Upper2 {
+ public:
+  explicit Upper2(const TrackGeometry& g) noexcept
+      : g_(g),
+        limit_(_mm_set1_pd(g.bound_radius_km() / 4)),
+        inv_r2_(_mm_set1_pd(g.bound_inv_r2())),
+        rel_(_mm_set1_pd(1 + g.bound_upper_rel())) {}
+  __m128d operator()(__m128d chord) const noexcept {
+    if (_mm_movemask_pd(_mm_cmplt_pd(chord, limit_)) != 3) {
+      alignas(16) double v[2];
+      _mm_store_pd(v, chord);
+      return _mm_set_pd(g_.upper_from_chord(v[1]), g_.upper_from_chord(v[0]));
+    }
+    const __m128d q = _mm_mul_pd(_mm_mul_pd(chord, chord), inv_r2_);
+    const __m128d series = _mm_add_pd(_mm_add_pd(_mm_set1_pd(1.0), _mm_mul_pd(q, k1())),
+                                      _mm_mul_pd(_mm_mul_pd(q, q), k2()));
+    return _mm_add_pd(_mm_mul_pd(_mm_mul_pd(chord, series), rel_), _mm_set1_pd(1e-9));
+  }
+
+ private:
+  static __m128d k1() noexcept { return _mm_set1_pd(1.0 / 24); }
+  static __m128d k2() noexcept { return _mm_set1_pd(3.0 / 640 * 1.001); }
+  const TrackGeometry& g_;
+  __m128d limit_, inv_r2_, rel_;
+};
+
+/** max_chord_km(box, corner) of corners i and i + 1. */
+inline __m128d box_to_corners(const Box3& b, const Corners& c, int i) noexcept {
+  __m128d s = _mm_setzero_pd();
+  const double* axis[3] = {c.x, c.y, c.z};
+  for (int k = 0; k < 3; ++k) {
+    const __m128d p = _mm_load_pd(axis[k] + i);
+    const __m128d d =
+        _mm_max_pd(_mm_sub_pd(_mm_set1_pd(b.hi[k]), p), _mm_sub_pd(p, _mm_set1_pd(b.lo[k])));
+    s = _mm_add_pd(s, _mm_mul_pd(d, d));
+  }
+  return _mm_sqrt_pd(s);
+}
+
+/** chord_km(corner, point) of corners i and i + 1. */
+inline __m128d corners_to_point(const Corners& c, int i, double x, double y, double z) noexcept {
+  const __m128d dx = _mm_sub_pd(_mm_load_pd(c.x + i), _mm_set1_pd(x));
+  const __m128d dy = _mm_sub_pd(_mm_load_pd(c.y + i), _mm_set1_pd(y));
+  const __m128d dz = _mm_sub_pd(_mm_load_pd(c.z + i), _mm_set1_pd(z));
+  return _mm_sqrt_pd(
+      _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz)));
+}
+
+inline double lane_max(__m128d v) noexcept {
+  alignas(16) double h[2];
+  _mm_store_pd(h, v);
+  return std::max(h[0], h[1]);
+}
+
+}  // namespace
+
+double NodeBounds::shared_vertex_sse2(const Box3& a, const Box3& m, const Box3& b) const noexcept {
+  const Upper2 upper(g_);
+  const Corners v(m);
+  __m128d best = _mm_setzero_pd();
+  for (int i = 0; i < 8; i += 2) {
+    best = _mm_max_pd(best,
+                      _mm_add_pd(upper(box_to_corners(a, v, i)), upper(box_to_corners(b, v, i))));
+  }
+  return lane_max(best);
+}
+
+double NodeBounds::corner_path_sse2(const Box3& sb, const Box3& b0, const Box3& b1, const Box3& b2,
+                                    const Box3& eb) const noexcept {
+  const Upper2 upper(g_);
+  const Corners c0(b0), c1(b1), c2(b2);
+  alignas(16) double first[8], last[8];
+  for (int i = 0; i < 8; i += 2) {
+    _mm_store_pd(first + i, upper(box_to_corners(sb, c0, i)));
+    _mm_store_pd(last + i, upper(box_to_corners(eb, c2, i)));
+  }
+  double best = 0;
+  for (int j = 0; j < 8; ++j) {
+    __m128d left = _mm_setzero_pd(), right = _mm_setzero_pd();
+    for (int i = 0; i < 8; i += 2) {
+      left =
+          _mm_max_pd(left, _mm_add_pd(_mm_load_pd(first + i),
+                                      upper(corners_to_point(c0, i, c1.x[j], c1.y[j], c1.z[j]))));
+      right =
+          _mm_max_pd(right, _mm_add_pd(upper(corners_to_point(c2, i, c1.x[j], c1.y[j], c1.z[j])),
+                                       _mm_load_pd(last + i)));
+    }
+    best = std::max(best, lane_max(left) + lane_max(right));
+  }
+  return best;
+}
+#endif
 
 }  // namespace optiline::xc

@@ -32,6 +32,11 @@ class NodeBounds {
   double closed_bound(const FlightType& ty, double d, double gap) const noexcept;
   double shared_vertex_bound(const Box3& a, const Box3& m, const Box3& b) const noexcept;
   double corner_path_bound(const BBNode& n) const noexcept;
+#if defined(__SSE2__)
+  double shared_vertex_sse2(const Box3& a, const Box3& m, const Box3& b) const noexcept;
+  double corner_path_sse2(const Box3& sb, const Box3& b0, const Box3& b1, const Box3& b2,
+                          const Box3& eb) const noexcept;
+#endif
   double R(double km) const noexcept { return round_to(km, rules_.leg_decimals); }
   double F(double km) const noexcept { return round_to(km, rules_.final_decimals); }
 
