@@ -90,8 +90,10 @@ class Detector {
     }
     cum_d_.assign(n_, 0);
     cum_dz_.assign(n_, 0);
+    step_m_.assign(n_, 0);
     for (std::size_t i = 1; i < n_; ++i) {
-      cum_d_[i] = cum_d_[i - 1] + step_m(f_[i - 1], f_[i]);
+      step_m_[i] = step_m(f_[i - 1], f_[i]);
+      cum_d_[i] = cum_d_[i - 1] + step_m_[i];
       cum_dz_[i] = cum_dz_[i - 1] + std::abs(alt_[i] - alt_[i - 1]);
     }
   }
@@ -304,7 +306,7 @@ class Detector {
       const std::size_t k = i - s.first;
       t[k] = f_[i].t_s;
       cum_turn[k] = k > 0 ? cum_turn[k - 1] : 0;
-      if (i == s.first || step_m(f_[i - 1], f_[i]) < 3.0) continue;  // heading is noise
+      if (i == s.first || step_m_[i] < 3.0) continue;  // heading is noise
       const double h = geo::sphere_bearing_deg({f_[i - 1].lat_deg, f_[i - 1].lon_deg},
                                                {f_[i].lat_deg, f_[i].lon_deg});
       if (prev_heading >= 0) cum_turn[k] += std::remainder(h - prev_heading, 360.0);
@@ -355,6 +357,7 @@ class Detector {
   double interval_s_;  // typical fix interval, s
   Scale k_;
   std::vector<double> alt_, cum_d_, cum_dz_;
+  std::vector<double> step_m_;  // step_m(fix i - 1, fix i), m (measured once, read twice)
 };
 
 }  // namespace

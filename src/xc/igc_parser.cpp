@@ -76,13 +76,23 @@ class DiagnosticSink {
   std::vector<model::XcDiagnostic> out_;
 };
 
+/** The B-record extensions the parser reads (the others are skipped). */
+enum class ExtensionKind { kOther, kLad, kLod, kFxa, kSiu, kEnl };
+
 struct Extension {
   std::size_t start = 0, finish = 0;  // 1-based inclusive byte range in the B record
   std::string code;
+  ExtensionKind kind = ExtensionKind::kOther;  // from code, once per I record, not per fix
+  double scale = 1;  // LAD/LOD: 10^(3 + digits), the divisor of the extra minute digits
 };
 
-bool all_digits(std::string_view s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+// Called several times per B record: a plain loop the compiler inlines.
+inline bool all_digits(std::string_view s) noexcept {
+  if (s.empty()) return false;
+  for (const char c : s) {
+    if (static_cast<unsigned char>(c - '0') > 9) return false;
+  }
+  return true;
 }
 
 int to_int(std::string_view s) {
@@ -158,7 +168,16 @@ double distance_m(const Fix& a, const Fix& b) {
 
 bool reachable(const Fix& a, const Fix& b) {
   const double dt = static_cast<double>(std::llabs(b.t_s - a.t_s));
-  return distance_m(a, b) <= kSpikeSlackM + kSpikeSpeedMps * dt;
+  const double limit_m = kSpikeSlackM + kSpikeSpeedMps * dt;
+  // Most steps are a few metres, far inside the limit: the great circle is no longer than the
+  // path along the meridian and then the parallel, R (|dlat| + |dlon|) (radians), so below the
+  // limit with room for the haversine's rounding (1e-9 relative, a micrometre) the answer is
+  // yes without its seven trigonometric calls; otherwise it is measured as before.
+  constexpr double kMPerDeg = geo::kFaiEarthRadiusKm * 1000.0 * 3.14159265358979323846 / 180.0;
+  const double path_m =
+      kMPerDeg * (std::fabs(b.lat_deg - a.lat_deg) + std::fabs(b.lon_deg - a.lon_deg));
+  if (path_m * (1 + 1e-9) + 1e-6 <= limit_m) return true;
+  return distance_m(a, b) <= limit_m;
 }
 
 class Parser {
@@ -417,6 +436,16 @@ class Parser {
       }
       Extension x{static_cast<std::size_t>(to_int(e.substr(0, 2))),
                   static_cast<std::size_t>(to_int(e.substr(2, 2))), std::string(e.substr(4, 3))};
+      if (x.code == "LAD" || x.code == "LOD") {
+        x.kind = x.code == "LAD" ? ExtensionKind::kLad : ExtensionKind::kLod;
+        x.scale = std::pow(10.0, 3.0 + static_cast<double>(x.finish - x.start + 1));
+      } else if (x.code == "FXA") {
+        x.kind = ExtensionKind::kFxa;
+      } else if (x.code == "SIU") {
+        x.kind = ExtensionKind::kSiu;
+      } else if (x.code == "ENL") {
+        x.kind = ExtensionKind::kEnl;
+      }
       if (x.start < 36 || x.finish < x.start) {
         sink_.add("bad I record", line_no_, kWarning,
                   "I record extension " + escaped_bytes(x.code) + " at bytes " +
@@ -462,19 +491,28 @@ class Parser {
     f.pressure_alt_m = *p_alt;
     f.gnss_alt_m = *g_alt;
     for (const Extension& x : exts_) {
+      if (x.kind == ExtensionKind::kOther) continue;
       if (x.finish > s.size()) continue;  // shorter B record: this extension was not written
       const std::string_view v = s.substr(x.start - 1, x.finish - x.start + 1);
       if (!all_digits(v) || v.size() > 9) continue;  // 9 digits fit an int
-      if (x.code == "LAD") {
-        lat_min += to_int(v) / std::pow(10.0, 3.0 + static_cast<double>(v.size()));
-      } else if (x.code == "LOD") {
-        lon_min += to_int(v) / std::pow(10.0, 3.0 + static_cast<double>(v.size()));
-      } else if (x.code == "FXA") {
-        f.fxa_m = to_int(v);
-      } else if (x.code == "SIU") {
-        f.siu = to_int(v);
-      } else if (x.code == "ENL") {
-        f.enl = to_int(v);
+      switch (x.kind) {
+        case ExtensionKind::kLad:
+          lat_min += to_int(v) / x.scale;
+          break;
+        case ExtensionKind::kLod:
+          lon_min += to_int(v) / x.scale;
+          break;
+        case ExtensionKind::kFxa:
+          f.fxa_m = to_int(v);
+          break;
+        case ExtensionKind::kSiu:
+          f.siu = to_int(v);
+          break;
+        case ExtensionKind::kEnl:
+          f.enl = to_int(v);
+          break;
+        case ExtensionKind::kOther:
+          break;
       }
     }
     const int lat_deg = to_int(lat.substr(0, 2)), lon_deg = to_int(lon.substr(0, 3));
