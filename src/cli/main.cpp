@@ -52,6 +52,10 @@ int main(int argc, char** argv) {
                ": minimum-time ski lines and XC flight scoring, with plates and reports"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "optiline " OPTILINE_VERSION);
+  bool fsync_outputs = false;
+  app.add_flag("--fsync", fsync_outputs,
+               "fsync every output file before renaming it into place (for outputs that must "
+               "survive a power loss; a kill never leaves a partial file either way)");
   auto specs = cli::registry();
   std::stable_sort(specs.begin(), specs.end(),
                    [](const auto& a, const auto& b) { return a.order < b.order; });
@@ -67,6 +71,7 @@ int main(int argc, char** argv) {
     int rc = app.exit(e);
     return rc == 0 ? 0 : static_cast<int>(ExitCode::kInputError);
   }
+  optiline::core::set_durable_writes(fsync_outputs);
   try {
     for (auto& [sub, run] : runs) {
       if (sub->parsed()) return run();

@@ -1,13 +1,14 @@
 #include "core/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -26,7 +27,11 @@ unsigned write_delay_ms() {
   return v ? static_cast<unsigned>(std::strtoul(v, nullptr, 10)) : 0u;
 }
 
+bool durable_writes = false;  // set_durable_writes
+
 }  // namespace
+
+void set_durable_writes(bool on) noexcept { durable_writes = on; }
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view data) {
   const auto dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
@@ -49,7 +54,7 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view data)
     }
     done += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if ((durable_writes && ::fsync(fd) != 0) || ::close(fd) != 0) {
     std::string why = errno_text();
     ::unlink(tmp.c_str());
     throw OutputError("cannot write " + path.string() + ": " + why);
@@ -62,21 +67,48 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view data)
 }
 
 std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(path.string(), "cannot open file: " + errno_text());
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    ::close(fd);
     throw InputError(path.string(), "is a directory, expected a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open file: " + errno_text());
+  }
   std::string out;
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    out.append(buf, static_cast<std::size_t>(in.gcount()));
-    if (out.size() > max_bytes) {
+  // A regular file is read into a string of its size at once (one allocation, no copy); a pipe
+  // or a device in chunks.
+  const bool regular = S_ISREG(st.st_mode);
+  if (regular) {
+    if (static_cast<std::uint64_t>(st.st_size) > max_bytes) {
+      ::close(fd);
+      throw InputError(path.string(),
+                       "file is larger than the limit of " + std::to_string(max_bytes) + " bytes");
+    }
+    out.resize(static_cast<std::size_t>(st.st_size));
+  }
+  std::size_t done = 0;
+  char more[1 << 16];  // past the expected size (a pipe; a file that grew)
+  for (;;) {
+    const bool in_place = done < out.size();
+    const ssize_t n =
+        in_place ? ::read(fd, out.data() + done, out.size() - done) : ::read(fd, more, sizeof more);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const std::string why = errno_text();
+      ::close(fd);
+      throw InputError(path.string(), "read error: " + why);
+    }
+    if (n == 0) break;
+    if (!in_place) out.append(more, static_cast<std::size_t>(n));
+    done += static_cast<std::size_t>(n);
+    if (done > max_bytes) {
+      ::close(fd);
       throw InputError(path.string(),
                        "file is larger than the limit of " + std::to_string(max_bytes) + " bytes");
     }
   }
-  if (in.bad()) throw InputError(path.string(), "read error: " + errno_text());
+  ::close(fd);
+  out.resize(done);
   return out;
 }
 
