@@ -83,6 +83,7 @@ struct ItemResult {
   report::ReportEntry entry;
   std::string title;
   Row columns;
+  std::string json;  ///< the result file's text when it is not all of `entry` (lean XC scores)
 };
 
 /** What a kind of batch does with one item. */
@@ -128,8 +129,11 @@ Row error_row(const BatchKind& kind, const BatchItem& item, const std::string& e
 void write_item_outputs(const BatchArgs& a, const std::string& kind, const BatchItem& item,
                         const ItemResult& result) {
   const fs::path dir(a.output);
-  const std::string json = std::visit(
-      [](const auto& r) { return nlohmann::json(r).dump(1) + "\n"; }, result.entry.result);
+  const std::string json =
+      !result.json.empty()
+          ? result.json
+          : std::visit([](const auto& r) { return nlohmann::json(r).dump(1) + "\n"; },
+                       result.entry.result);
   core::write_file_atomic(dir / batch::results_folder(kind) / (item.id + ".json"), json);
   if (!a.reports) return;
   report::ReportOptions ro;
@@ -287,6 +291,7 @@ struct XcBatchArgs {
   std::string rules = "xcontest";
   xc::ScoreOptions search;  // the search limits (add_search_limit_options)
   bool all_types = false;
+  bool track = false;  // the track in each score JSON (else lean, as `optiline xc` writes it)
 };
 
 void add_xc_options(CLI::App& app, XcBatchArgs& a) {
@@ -294,6 +299,8 @@ void add_xc_options(CLI::App& app, XcBatchArgs& a) {
       ->default_str("xcontest");
   add_search_limit_options(app, a.search);
   app.add_flag("--all-types", a.all_types, "prove every flight type's optimum");
+  app.add_flag("--track", a.track,
+               "put each flight's track in its score JSON (as `optiline xc --track`)");
 }
 
 /** A rule set loaded once in the parent (workers inherit it), with its identity for keys. */
@@ -332,7 +339,8 @@ BatchKind xc_kind(const XcBatchArgs& a) {
     return sha + "|" + lr.key + "|" + claim_sha + "|" OPTILINE_VERSION "|" +
            std::to_string(a.search.max_time_s) + "|" + std::to_string(a.search.max_nodes) + "|" +
            std::to_string(a.search.max_memory_mb) + "|" + (a.all_types ? "all" : "best") + "|" +
-           (a.common.reports ? "reports" : "") + "|" + item.pilot;
+           (a.common.reports ? "reports" : "") + "|" + (a.track ? "track" : "lean") + "|" +
+           item.pilot;
   };
   k.work = [a, loaded, rules_name](const BatchItem& item, const std::string& text) {
     const LoadedRules& lr = loaded->at(rules_name(item));
@@ -352,7 +360,16 @@ BatchKind xc_kind(const XcBatchArgs& a) {
                 {"status", score.status},
                 {"claim", score.claim ? Row(score.claim->valid ? "valid" : "not valid") : Row()},
                 {"diagnostics", score.diagnostics.size()}};
-    return ItemResult{{item.file, std::move(score)}, item.file, std::move(columns)};
+    std::string json;
+    if (!a.track) {
+      // Lean, as `optiline xc` writes it; a report made here still draws the track.
+      model::XcTrack track = std::move(score.track);
+      score.track = {};
+      json = nlohmann::json(score).dump(1) + "\n";
+      score.track = std::move(track);
+    }
+    return ItemResult{
+        {item.file, std::move(score)}, item.file, std::move(columns), std::move(json)};
   };
   k.prepare = [a, loaded](const std::vector<BatchItem>& items) {
     std::set<std::string> names{a.rules};
@@ -427,7 +444,7 @@ BatchKind ski_kind(const SkiBatchArgs& a) {
                 {"columns", res.mesh.columns},
                 {"backend", res.backend.used},
                 {"status", res.time_s ? "solved" : "infeasible"}};
-    return ItemResult{{item.file, std::move(res)}, course.name, std::move(columns)};
+    return ItemResult{{item.file, std::move(res)}, course.name, std::move(columns), {}};
   };
   return k;
 }

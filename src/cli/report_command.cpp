@@ -1,8 +1,10 @@
 // `optiline report INPUT... -o DIR`: one HTML report (and PNG/SVG plates) from saved results,
 // course files (solved here with default options) and IGC files (scored here with default rules).
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "cli/command.hpp"
@@ -33,6 +35,28 @@ std::string read_input_text(const std::string& input) {
   return std::string(f->data);
 }
 
+namespace {
+
+/** Reads the IGC file a lean score names (as written, else beside the score file) and puts its
+ *  scored flight's track back into the score. */
+void add_track_from_igc(model::XcScore& s, const std::string& score_file) {
+  std::filesystem::path igc_path(s.file);
+  if (!std::filesystem::exists(igc_path) && igc_path.is_relative()) {
+    const std::filesystem::path beside =
+        std::filesystem::path(score_file).parent_path() / igc_path.filename();
+    if (std::filesystem::exists(beside)) igc_path = beside;
+  }
+  if (!std::filesystem::exists(igc_path)) {
+    throw core::InputError(score_file,
+                           "the score has no track (written without --track) and "
+                           "the IGC file it names, " +
+                               s.file + ", is not there to reread");
+  }
+  xc::reload_track(s, xc::read_igc(igc_path));
+}
+
+}  // namespace
+
 /** Turns one input (a result, course or IGC file, or embedded:NAME) into a report entry,
  *  running the ski or XC engine where the input is not yet a result. Shared with `demo`. */
 report::ReportEntry load_report_input(const std::string& input, const std::string& rules,
@@ -40,8 +64,16 @@ report::ReportEntry load_report_input(const std::string& input, const std::strin
   const std::string text = read_input_text(input);
   switch (report::classify_input(text, input)) {
     case report::InputKind::kSkiResult:
-    case report::InputKind::kXcScore:
       return report::parse_result(text, input);
+    case report::InputKind::kXcScore: {
+      report::ReportEntry e = report::parse_result(text, input);
+      if (auto* s = std::get_if<model::XcScore>(&e.result)) {
+        // A lean score (written without --track): its plates draw the track of the IGC file it
+        // was scored from, reread here.
+        if (s->track.lat.empty() && s->stats.fixes > 0) add_track_from_igc(*s, input);
+      }
+      return e;
+    }
     case report::InputKind::kCourse: {
       const ski::Course course = ski::parse_course(text, input);
       ski::SolveOptions o;

@@ -9,6 +9,7 @@
 
 #include "cli/command.hpp"
 #include "cli/option_flags.hpp"
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
 #include "model/xc_arithmetic.hpp"
@@ -16,6 +17,7 @@
 #include "xc/claim.hpp"
 #include "xc/flight.hpp"
 #include "xc/geo_export.hpp"
+#include "xc/igc_parser.hpp"
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
 
@@ -29,6 +31,8 @@ struct XcArgs {
   std::string output, geojson, kml, gpx, trace_search, claim;
   xc::ScoreOptions search;  // the search limits (add_search_limit_options)
   bool compact = false;
+  bool track = false;  // the track in the score JSON (else a report rereads the IGC file)
+  bool timings = false;
   bool list_rules = false;
   bool best_only = false;
   bool all_types = false;  // accepted for older scripts: every type is proven by default
@@ -143,6 +147,12 @@ CommandRun configure(CLI::App& app) {
   app.add_option("--claim", a->claim,
                  "verify a claim (JSON: type, turnpoints, closing or endpoints, score; see "
                  "README): exit 0 when valid and its score is right, 1 when not");
+  app.add_flag("--track", a->track,
+               "put the scored flight's track (positions, times, altitudes) in the score JSON; "
+               "without it the JSON is lean and `optiline report` rereads the IGC file it names");
+  app.add_flag("--timings", a->timings,
+               "print where the time went (read, parse, detection, tree, bounds, seeds, search, "
+               "results, output) to standard error");
   app.add_flag("--compact", a->compact,
                "print one JSON line {best:{type,score,distance_km},ms,optimal} (peer harness)");
   app.add_flag("--best-only", a->best_only,
@@ -169,8 +179,19 @@ CommandRun configure(CLI::App& app) {
     }
     if (a->flight_file.empty()) throw core::InputError("FLIGHT", "an IGC file is required");
     const auto t0 = std::chrono::steady_clock::now();
+    auto clock = t0;
+    const auto lap = [&clock]() {
+      const auto now = std::chrono::steady_clock::now();
+      const double ms = std::chrono::duration<double, std::milli>(now - clock).count();
+      clock = now;
+      return ms;
+    };
     const xc::RuleSet rules = at_flags([&] { return xc::load_rules(a->rules); });
-    const xc::IgcFile igc = xc::read_igc(a->flight_file);
+    const double rules_ms = lap();
+    const std::string igc_text = core::read_file(a->flight_file, xc::kMaxIgcBytes);
+    const double read_ms = lap();
+    const xc::IgcFile igc = xc::parse_igc(igc_text, a->flight_file);
+    const double parse_ms = lap();
     std::optional<xc::Claim> claim;
     if (!a->claim.empty()) claim = xc::read_claim(a->claim);
     xc::ScoreOptions o = a->search;
@@ -179,7 +200,11 @@ CommandRun configure(CLI::App& app) {
     // The saved JSON proves what it shows (a report from it equals one from the IGC); the peer
     // harness line reports only the best, so it proves only the best.
     o.prove_all_types = !a->best_only && !a->compact;
+    xc::ScoreTimings st;
+    o.timings = &st;
+    lap();
     model::XcScore score = at_flags([&] { return xc::score_flight(igc, rules, o); });
+    lap();  // the parts of score_flight are in st
     if (claim) score.claim = xc::check_claim(igc, rules, *claim, score);
     const int verdict = score.claim && !score.claim->valid ? 1 : 0;
     const double total_ms =
@@ -198,7 +223,18 @@ CommandRun configure(CLI::App& app) {
     const bool human =
         a->summary || a->explain || (a->output.empty() && (::isatty(STDOUT_FILENO) == 1));
     if (!human || !a->output.empty()) {
+      if (!a->track) score.track = {};
       write_output(a->output, nlohmann::json(score).dump(1) + "\n");
+    }
+    if (a->timings) {
+      const double output_ms = lap();
+      std::fprintf(stderr,
+                   "timings (ms): rules %.2f, read %.2f, parse %.2f, detection %.2f, tree %.2f, "
+                   "furthest bounds %.2f, seeds %.2f, search %.2f, results %.2f, output %.2f; "
+                   "total %.2f\n",
+                   rules_ms, read_ms, parse_ms, st.detect_ms, st.tree_ms, st.bounds_ms, st.seed_ms,
+                   st.search_ms, st.results_ms, output_ms,
+                   std::chrono::duration<double, std::milli>(clock - t0).count());
     }
     if (human) {
       std::string text;

@@ -3,6 +3,7 @@
 #include "xc/scorer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 
@@ -167,9 +168,74 @@ std::vector<geo::LatLon> scored_track(const IgcFile& igc, const FlightSegment& s
   return track;
 }
 
+model::XcTrack flight_track(const IgcFile& igc, const FlightSegment& seg) {
+  bool has_gnss = false, has_pressure = false;
+  for (std::size_t i = seg.first; i <= seg.last; ++i) {
+    has_gnss = has_gnss || igc.fixes[i].gnss_alt_m != 0;
+    has_pressure = has_pressure || igc.fixes[i].pressure_alt_m != 0;
+  }
+  model::XcTrack t;
+  const std::size_t n = seg.last - seg.first + 1;
+  t.lat.reserve(n);
+  t.lon.reserve(n);
+  t.alt_m.reserve(n);
+  t.t_s.reserve(n);
+  t.alt_source = has_gnss ? model::XcAltitudeSource::kGnss : model::XcAltitudeSource::kPressure;
+  const bool both = has_gnss && has_pressure;
+  if (both) t.pressure_alt_m.reserve(n);
+  for (std::size_t i = seg.first; i <= seg.last; ++i) {
+    const Fix& f = igc.fixes[i];
+    const auto local = static_cast<std::int64_t>(i - seg.first);
+    t.lat.push_back(f.lat_deg);
+    t.lon.push_back(f.lon_deg);
+    t.alt_m.push_back(has_gnss ? f.gnss_alt_m : f.pressure_alt_m);
+    t.t_s.push_back(f.t_s);
+    if (has_gnss ? f.gnss_alt_outlier : f.pressure_alt_outlier) t.alt_outliers.push_back(local);
+    if (both) {
+      t.pressure_alt_m.push_back(f.pressure_alt_m);
+      if (f.pressure_alt_outlier) t.pressure_alt_outliers.push_back(local);
+    }
+  }
+  return t;
+}
+
+void reload_track(model::XcScore& score, const IgcFile& igc) {
+  const auto differs = [&](const std::string& why) {
+    return core::InputError(igc.path, "is not the file " + score.file + " was scored from (" + why +
+                                          "): its track cannot be added to the score");
+  };
+  const int k = score.stats.flight - 1;
+  if (k < 0 || static_cast<std::size_t>(k) >= score.flights.size()) {
+    throw core::InputError(score.file, "the score names no scored flight to take the track of");
+  }
+  const model::XcDetectedFlight& fl = score.flights[static_cast<std::size_t>(k)];
+  if (fl.takeoff.fix < 0 || fl.landing.fix < fl.takeoff.fix ||
+      static_cast<std::size_t>(fl.landing.fix) >= igc.fixes.size()) {
+    throw differs("it has " + std::to_string(igc.fixes.size()) + " usable fixes");
+  }
+  const FlightSegment seg{static_cast<std::size_t>(fl.takeoff.fix),
+                          static_cast<std::size_t>(fl.landing.fix), fl.ground_travel};
+  if (igc.fixes[seg.first].igc_line != fl.takeoff.igc_line ||
+      igc.fixes[seg.last].igc_line != fl.landing.igc_line ||
+      static_cast<std::int64_t>(seg.last - seg.first + 1) != score.stats.fixes ||
+      fix_time_utc(igc.date, igc.fixes[seg.first].t_s) != fl.takeoff.time_utc) {
+    throw differs("the scored flight's take-off, landing or fixes differ");
+  }
+  score.track = flight_track(igc, seg);
+}
+
 model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const ScoreOptions& options) {
   if (igc.fixes.empty()) throw core::InputError(igc.path, "no flight to score");
+  ScoreTimings timings;
+  auto clock = std::chrono::steady_clock::now();
+  const auto lap = [&clock]() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - clock).count();
+    clock = now;
+    return ms;
+  };
   const FlightDetection detected = detect_flights(igc);
+  timings.detect_ms = lap();
   const std::vector<FlightSegment>& flights = detected.flights;
   const std::size_t fi = options.flight.value_or(detected.default_flight);
   if (fi >= flights.size()) {
@@ -197,6 +263,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   merge_in_line_order(out.diagnostics, detected.diagnostics);
 
   Solver solver(track, rules);
+  const double tree_ms = lap();
   SolverOptions so;
   so.max_time_s = options.max_time_s;
   so.max_nodes = options.max_nodes;
@@ -205,6 +272,11 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   so.prove_all_types = options.prove_all_types;
   so.trace_max_nodes = options.trace_max_nodes;
   const SolverResult res = solver.solve(so);
+  const double solve_ms = lap();
+  timings.tree_ms = tree_ms;
+  timings.bounds_ms = res.bounds_ms;
+  timings.seed_ms = res.seed_ms;
+  timings.search_ms = solve_ms - res.bounds_ms - res.seed_ms;
 
   std::size_t best = rules.types.size();
   for (std::size_t t = 0; t < rules.types.size(); ++t) {
@@ -277,29 +349,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
                            g.ground_travel, k == fi});
   }
 
-  out.track.lat.reserve(track.size());
-  out.track.alt_source =
-      has_gnss ? model::XcAltitudeSource::kGnss : model::XcAltitudeSource::kPressure;
-  bool has_pressure = false;
-  for (std::size_t i = seg.first; i <= seg.last; ++i) {
-    has_pressure = has_pressure || igc.fixes[i].pressure_alt_m != 0;
-  }
-  const bool both = has_gnss && has_pressure;
-  for (std::size_t i = seg.first; i <= seg.last; ++i) {
-    const Fix& f = igc.fixes[i];
-    const auto local = static_cast<std::int64_t>(i - seg.first);
-    out.track.lat.push_back(f.lat_deg);
-    out.track.lon.push_back(f.lon_deg);
-    out.track.alt_m.push_back(has_gnss ? f.gnss_alt_m : f.pressure_alt_m);
-    out.track.t_s.push_back(f.t_s);
-    if (has_gnss ? f.gnss_alt_outlier : f.pressure_alt_outlier) {
-      out.track.alt_outliers.push_back(local);
-    }
-    if (both) {
-      out.track.pressure_alt_m.push_back(f.pressure_alt_m);
-      if (f.pressure_alt_outlier) out.track.pressure_alt_outliers.push_back(local);
-    }
-  }
+  out.track = flight_track(igc, seg);
   if (options.trace_search) {
     model::XcSearchTrace trace;
     trace.tree_levels = tree_levels(track, options.trace_tree_levels);
@@ -308,6 +358,8 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
     out.search = std::move(trace);
   }
   model::fill_traits(out);
+  timings.results_ms = lap();
+  if (options.timings) *options.timings = timings;
   return out;
 }
 

@@ -18,6 +18,16 @@
 
 namespace optiline::xc {
 
+/** Where score_flight's time went, ms (`optiline xc --timings`). */
+struct ScoreTimings {
+  double detect_ms = 0;   ///< flight detection
+  double tree_ms = 0;     ///< the scored positions, their 3-D points and the box tree
+  double bounds_ms = 0;   ///< per-fix furthest-distance bounds (open distance)
+  double seed_ms = 0;     ///< first incumbents
+  double search_ms = 0;   ///< branch and bound
+  double results_ms = 0;  ///< solutions, statistics and track of the score
+};
+
 /** What to score and how long to search. */
 struct ScoreOptions {
   std::optional<std::size_t> flight;   ///< 0-based index into the detected flights
@@ -31,6 +41,7 @@ struct ScoreOptions {
   bool trace_search = false;           ///< fill XcScore::search (tree levels, nodes, bounds)
   std::size_t trace_tree_levels = 9;   ///< levels of the rectangle tree in the trace (root=1 box)
   std::size_t trace_max_nodes = 2000;  ///< sampled B&B nodes kept in the trace
+  ScoreTimings* timings = nullptr;     ///< where to record the time of each part (may be null)
 };
 
 /** The positions the solver scores for flight `segment` of `igc` under `rules` (at the rule
@@ -55,6 +66,14 @@ model::XcSolution make_solution(const RuleSet& rules, const FlightType& ty, cons
 
 /** What the score JSON records of a rule set: names, rounding and every type's rule. */
 model::XcRulesInfo rules_info(const RuleSet& rules);
+
+/** The track of flight `segment` of `igc` as a score carries it (XcScore::track). */
+model::XcTrack flight_track(const IgcFile& igc, const FlightSegment& segment);
+
+/** Puts back the track of a score written without it (`optiline xc` leaves it out unless
+ *  --track) from `igc`, the file it was scored from: its scored flight's fix range, lines and
+ *  take-off time must be the score's. Throws core::InputError when they are not. */
+void reload_track(model::XcScore& score, const IgcFile& igc);
 
 /** Scores the chosen flight of `igc` under `rules`. Throws OptionError(kFlight) when the flight
  *  index is out of range; a search that hits a limit is not an error (status "limit"). */

@@ -47,11 +47,18 @@ class Search {
 
   SolverResult run() {
     const auto t0 = std::chrono::steady_clock::now();
+    const auto ms_since = [](std::chrono::steady_clock::time_point a) {
+      return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a)
+          .count();
+    };
     if (has_open_) q_.prepare_furthest_bounds();
+    const double bounds_ms = ms_since(t0);
+    const auto t1 = std::chrono::steady_clock::now();
     if (opt_.seed_incumbents) {
       for (const Seed& s : seed_candidates(q_, rules_))
         evaluate(s.family, s.mask, s.i0, s.i1, s.i2);
     }
+    const double seed_ms = ms_since(t1);
     for (std::uint8_t f = 0; f < 3; ++f) {
       if (!family_mask_[f]) continue;
       BBNode root;
@@ -62,8 +69,9 @@ class Search {
     search(t0);
     if (trace_.enabled()) sample_bound();
     SolverResult res = result();
-    res.solve_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    res.solve_ms = ms_since(t0);
+    res.bounds_ms = bounds_ms;
+    res.seed_ms = seed_ms;
     res.trace_nodes = trace_.take_nodes();
     res.bound_history = trace_.take_samples();
     return res;

@@ -49,7 +49,9 @@ struct SolverResult {
   double upper_bound = 0;                         ///< over all types, points
   std::int64_t nodes = 0;                         ///< expanded branch-and-bound nodes
   std::int64_t leaves = 0;                        ///< fully specified candidates scored
-  double solve_ms = 0;
+  double solve_ms = 0;                            ///< the whole solve, ms
+  double bounds_ms = 0;  ///< of which the per-fix furthest-distance bounds, ms
+  double seed_ms = 0;    ///< of which the first incumbents (seeding), ms
   std::vector<model::XcSearchNode> trace_nodes;     ///< sampled (option trace)
   std::vector<model::XcBoundSample> bound_history;  ///< sampled (option trace)
 };

@@ -78,9 +78,18 @@ class XcCli : public ::testing::Test {
 
 TEST_F(XcCli, WritesTheScoreJson) {
   const std::string out = (dir_ / "score.json").string();
-  ASSERT_EQ(run(igc_ + " --rules XContest -o " + out).rc, 0);
+  ASSERT_EQ(run(igc_ + " --rules XContest --track -o " + out).rc, 0);
   std::ifstream in(out);
   const nlohmann::json j = nlohmann::json::parse(in);
+  // Without --track the score is lean: the same but for the track and the solver's time.
+  const std::string lean_out = (dir_ / "lean.json").string();
+  ASSERT_EQ(run(igc_ + " --rules XContest -o " + lean_out).rc, 0);
+  std::ifstream lean_in(lean_out);
+  nlohmann::json lean = nlohmann::json::parse(lean_in);
+  EXPECT_TRUE(lean["track"]["lat"].empty());
+  nlohmann::json full = j;
+  for (nlohmann::json* x : {&lean, &full}) x->erase("solver_ms"), x->erase("track");
+  EXPECT_EQ(lean, full);
   EXPECT_EQ(j["format"], "optiline-xc-score/1");
   EXPECT_EQ(j["rules"]["name"], "xcontest");
   EXPECT_EQ(j["rules"]["earth_model"], "sphere");

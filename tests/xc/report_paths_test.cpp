@@ -126,7 +126,7 @@ TEST(ReportPaths, ReportFromTheSavedJsonEqualsTheOneFromTheIgc) {
 TEST(ReportPaths, ClaimOnTheMapAndInTheVerificationBox) {
   const fs::path d = test_dir();
   const std::string igc = (kExamples / "sim-fai-triangle-seed7.igc").string();
-  ASSERT_EQ(optiline("xc " + igc + " -o " + (d / "score.json").string()), 0);
+  ASSERT_EQ(optiline("xc " + igc + " --track -o " + (d / "score.json").string()), 0);
   const json best = read_json(d / "score.json")["best"];
   ASSERT_TRUE(best["found"].get<bool>());
   // The pilot's claim: optiline's own best solution (it must verify), then a wrong score.
@@ -139,8 +139,8 @@ TEST(ReportPaths, ClaimOnTheMapAndInTheVerificationBox) {
       }
     }
     std::ofstream(d / "claim.json") << claim.dump();
-    const int rc = optiline("xc " + igc + " --claim " + (d / "claim.json").string() + " -o " +
-                            (d / "claimed.json").string());
+    const int rc = optiline("xc " + igc + " --track --claim " + (d / "claim.json").string() +
+                            " -o " + (d / "claimed.json").string());
     EXPECT_EQ(rc, off == 0 ? 0 : 1);
     ASSERT_EQ(optiline("report " + (d / "claimed.json").string() + " -o " +
                        (d / "report").string() + " --no-timings"),
@@ -186,7 +186,8 @@ TEST(ReportPaths, EveryFlightListedAndLocalTimeBesideUtc) {
   const fs::path d = test_dir();
   const fs::path igc = two_flights("+2.00");
   // The flights and times are looked at, not the proof: a node limit keeps it fast.
-  ASSERT_EQ(optiline("xc " + igc.string() + " --max-nodes 2000 -o " + (d / "score.json").string()),
+  ASSERT_EQ(optiline("xc " + igc.string() + " --track --max-nodes 2000 -o " +
+                     (d / "score.json").string()),
             0);
   const json s = read_json(d / "score.json");
   ASSERT_EQ(s["flights"].size(), 2u);
@@ -220,11 +221,27 @@ TEST(ReportPaths, EveryFlightListedAndLocalTimeBesideUtc) {
   EXPECT_NE(html.find(t0 + " UTC (" + local + " local, UTC+2)"), std::string::npos) << local;
   EXPECT_TRUE(has(plate_texts(d / "score.json", "barogram"), "local time = UTC+2"));
   // No HFTZN: no local time anywhere.
-  ASSERT_EQ(optiline("xc " + two_flights("").string() + " --max-nodes 2000 -o " +
+  ASSERT_EQ(optiline("xc " + two_flights("").string() + " --track --max-nodes 2000 -o " +
                      (d / "utc.json").string()),
             0);
   EXPECT_TRUE(read_json(d / "utc.json")["utc_offset_min"].is_null());
   EXPECT_FALSE(has(plate_texts(d / "utc.json", "barogram"), "local time"));
+}
+
+TEST(ReportPaths, ALeanScoreRereadsItsIgcAndSaysSoWhenItIsGone) {
+  // Written without --track, the score names its IGC file; the report draws that file's track
+  // (ReportFromTheSavedJsonEqualsTheOneFromTheIgc) and, with the file gone, says so and stops.
+  const fs::path d = test_dir();
+  const fs::path igc = d / "gone.igc";
+  fs::copy_file(kExamples / "sim-free-distance-seed5.igc", igc,
+                fs::copy_options::overwrite_existing);
+  ASSERT_EQ(optiline("xc " + igc.string() + " --best-only -o " + (d / "lean.json").string()), 0);
+  EXPECT_TRUE(read_json(d / "lean.json")["track"]["lat"].empty());
+  fs::remove(igc);
+  EXPECT_EQ(optiline("report " + (d / "lean.json").string() + " -o " + (d / "r").string()), 2);
+  const std::string err = slurp(d / "stderr.txt");
+  EXPECT_NE(err.find("without --track"), std::string::npos) << err;
+  EXPECT_NE(err.find("gone.igc"), std::string::npos) << err;
 }
 
 /** The scored route's points as the score JSON gives them, in flown order. */
@@ -244,7 +261,7 @@ TEST(ReportPaths, KmlTimeAnimatedTrackAndRouteGpxRte) {
   for (const char* name : {"sim-fai-triangle-seed7.igc", "sim-free-distance-seed5.igc"}) {
     SCOPED_TRACE(name);
     const std::string igc = (kExamples / name).string();
-    ASSERT_EQ(optiline("xc " + igc + " -o " + (d / "s.json").string() + " --kml " +
+    ASSERT_EQ(optiline("xc " + igc + " --track -o " + (d / "s.json").string() + " --kml " +
                        (d / "f.kml").string() + " --gpx " + (d / "f.gpx").string()),
               0);
     const json s = read_json(d / "s.json");
