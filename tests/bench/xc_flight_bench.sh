@@ -16,44 +16,58 @@ before="${OPTILINE_BEFORE:-}"
 new_work
 [ "${PEER:-1}" != 0 ] && bash "$peer_dir/install.sh" >/dev/null
 
-# median wall ms of a command line over $runs runs (hyperfine -N, one warm-up)
+# median wall ms of a command line over $runs runs (hyperfine -N, one warm-up); cpu_ms: the
+# mean user + system CPU time of the same runs (what a loaded machine does not inflate)
 median_ms() {
   hyperfine -N --warmup 1 --runs "$runs" --export-json "$work/h.json" "$1" >/dev/null 2>&1
   python3 -c "import json; print('%.1f' % (json.load(open('$work/h.json'))['results'][0]['median'] * 1e3))"
+}
+cpu_ms() {
+  python3 -c "import json; r = json.load(open('$work/h.json'))['results'][0]; print('%.1f' % ((r['user'] + r['system']) * 1e3))"
 }
 
 machine_line
 echo "runs per flight: $runs (median), optiline: $bin${before:+, before: $before}"
 echo
-echo "| flight | fixes | ours ms | ${before:+before ms | }peer solve ms |"
-echo "|---|---|---|${before:+---|}---|"
+echo "| flight | fixes | ours ms | ours CPU ms | ${before:+before ms | before CPU ms | }peer solve ms |"
+echo "|---|---|---|---|${before:+---|---|}---|"
 : >"$work/rows.tsv"
 for f in "$flights"/*.igc; do
   b=$(basename "$f" .igc)
   ours=$(median_ms "$bin xc $f --best-only -o $work/$b.json")
+  ours_cpu=$(cpu_ms)
   fixes=$(python3 -c "import json; print(json.load(open('$work/$b.json'))['stats']['fixes'])")
   old=""
-  [ -n "$before" ] && old=$(median_ms "$before xc $f --best-only -o $work/$b.before.json")
+  old_cpu=""
+  if [ -n "$before" ]; then
+    old=$(median_ms "$before xc $f --best-only -o $work/$b.before.json")
+    old_cpu=$(cpu_ms)
+  fi
   peer=0
   if [ "${PEER:-1}" != 0 ]; then
     peer=$(node "$peer_dir/score.js" "$f" XContest --maxtime="${PEER_MAXTIME:-60000}" 2>/dev/null |
       tail -1 | python3 -c "import json,sys; print(json.load(sys.stdin)['ms'])")
   fi
-  echo "| $b | $fixes | $ours | ${before:+$old | }$peer |"
-  printf '%s\t%s\t%s\t%s\n' "$b" "$ours" "${old:-0}" "$peer" >>"$work/rows.tsv"
+  echo "| $b | $fixes | $ours | $ours_cpu | ${before:+$old | $old_cpu | }$peer |"
+  printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$b" "$ours" "${old:-0}" "$peer" "$ours_cpu" "${old_cpu:-0}" \
+    >>"$work/rows.tsv"
 done
 echo
 python3 - "$work/rows.tsv" "${before:+1}" <<'EOF'
 import statistics, sys
 rows = [l.rstrip('\n').split('\t') for l in open(sys.argv[1])]
 ours = [float(r[1]) for r in rows]; old = [float(r[2]) for r in rows]; peer = [float(r[3]) for r in rows]
+ours_cpu = [float(r[4]) for r in rows]; old_cpu = [float(r[5]) for r in rows]
 def line(name, v):
     print(f"{name}: total {sum(v):.0f} ms, median {statistics.median(v):.1f} ms, max {max(v):.1f} ms ({rows[v.index(max(v))][0]})")
 line("ours", ours)
-if sys.argv[2:] and sys.argv[2] == '1': line("before", old)
+line("ours CPU", ours_cpu)
+if sys.argv[2:] and sys.argv[2] == '1':
+    line("before", old)
+    line("before CPU", old_cpu)
 if sum(peer) > 0:
     line("peer solve", peer)
-    print(f"peer solve total / ours process total: {sum(peer) / sum(ours):.1f}x")
+    print(f"peer solve total / ours process total: {sum(peer) / sum(ours):.1f}x (CPU: {sum(peer) / sum(ours_cpu):.1f}x)")
 EOF
 # The median and the slowest flight (by our wall time), split.
 read -r med slow < <(python3 -c "
