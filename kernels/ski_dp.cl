@@ -249,6 +249,76 @@ inline realv radius_entry(realv cv, realv s, realv chord2, real q, real a_carved
   return select(cap, cv, MASK(cv < cap));
 }
 
+// atan(t), t >= 0, as CarveRule::carve_atan (src/ski/turn_model.hpp): two half-angle reductions,
+// then the odd Taylor series to t^23, the same operations in the same order.
+inline realv carve_atan(realv t) {
+  const realv t1 = t / (R(1.0) + sqrt(R(1.0) + t * t));
+  const realv t2 = t1 / (R(1.0) + sqrt(R(1.0) + t1 * t1));
+  const realv z = t2 * t2;
+  realv p = (realv)R(-1.0 / 23);
+  p = p * z + R(1.0 / 21);
+  p = p * z - R(1.0 / 19);
+  p = p * z + R(1.0 / 17);
+  p = p * z - R(1.0 / 15);
+  p = p * z + R(1.0 / 13);
+  p = p * z - R(1.0 / 11);
+  p = p * z + R(1.0 / 9);
+  p = p * z - R(1.0 / 7);
+  p = p * z + R(1.0 / 5);
+  p = p * z - R(1.0 / 3);
+  p = p * z + R(1.0);
+  return R(4.0) * t2 * p;
+}
+
+// exp(-x), x >= 0, as CarveRule::carve_exp_neg: Taylor series of exp(-x / 64) to degree 12,
+// squared six times.
+inline realv carve_exp_neg(realv x) {
+  const realv y = -x * R(1.0 / 64);
+  realv p = (realv)R(1.0 / 479001600);
+  p = p * y + R(1.0 / 39916800);
+  p = p * y + R(1.0 / 3628800);
+  p = p * y + R(1.0 / 362880);
+  p = p * y + R(1.0 / 40320);
+  p = p * y + R(1.0 / 5040);
+  p = p * y + R(1.0 / 720);
+  p = p * y + R(1.0 / 120);
+  p = p * y + R(1.0 / 24);
+  p = p * y + R(1.0 / 6);
+  p = p * y + R(0.5);
+  p = p * y + R(1.0);
+  p = p * y + R(1.0);
+  p *= p;
+  p *= p;
+  p *= p;
+  p *= p;
+  p *= p;
+  p *= p;
+  return p;
+}
+
+// Speed leaving node B under the carve turn model (src/ski/turn_model.hpp, CarveRule::turn, whose
+// operations these are one by one): s, c the cross and dot of the unit directions, chord2 = |AC|^2;
+// the deflection's carved share loses mu h per radian (the turn's load on friction), the rest
+// skid_mu per radian.
+inline realv carve_entry(realv cv, realv s, realv c, realv chord2, real k_ski, real a_lat,
+                         real mu, real g_cos, real skid_mu) {
+  const realv as = fabs(s);
+  const realv delta = R(2.0) * carve_atan(as / (R(1.0) + c));
+  const realv kappa = R(2.0) * as / sqrt(chord2);
+  const realv w = cv * cv;
+  const realv kl_lat = a_lat / w;
+  const realv kc = select((realv)k_ski, kl_lat, MASK(kl_lat < k_ski));
+  const realv excess = select((realv)R(0.0), kappa - kc, MASK(kappa > kc));
+  const realv share = select((realv)R(0.0), excess / kappa, MASK(kappa > R(0.0)));
+  const realv carved = R(1.0) - share;
+  const realv kl = kappa - excess;
+  const realv wk = w * kl;
+  const realv h = wk / (sqrt(g_cos * g_cos + wk * wk) + g_cos);
+  const realv skid = skid_mu * share * delta;
+  const realv loss = mu * carved * h * delta + skid;
+  return cv * carve_exp_neg(loss);
+}
+
 // One DP row (paper Algorithm 4): edge (i, j) from node i of row r to node j of row r+1 takes
 // the best of the predecessor edges (k, i) from row r-1 (first_row: from rest at the start).
 // Global size (stride_next / VW, >= n_cur). Rows of x are padded to a multiple of VW.
@@ -269,8 +339,9 @@ __kernel void ski_dp_row(
     __global uint* restrict sims, const int sims_off, const int first_row, const int no_elimination,
     const real g_sin_alpha, const real g_mu_cos_alpha, const real k_drag, const real carry,
     const real upper, const real lower, const int power_int, const real power,
-    const int turn_radius, const int off_prev, const real y_prev, const real radius_q,
-    const real a_carved, const real a_skid) {
+    const int turn_model, const int off_prev, const real y_prev, const real radius_q,
+    const real a_carved, const real a_skid, const real carve_k_ski, const real carve_a_lat,
+    const real carve_mu, const real carve_g_cos, const real carve_skid_mu) {
   const int j0 = get_global_id(0) * VW;
   const int i = get_global_id(1);
   if (i >= n_cur) return;  // padding of the i range (no barrier below, so this is allowed)
@@ -302,10 +373,15 @@ __kernel void ski_dp_row(
       const real tk = t_prev[p];
       if (!(tk < INFINITY)) continue;
       realv v0;
-      if (turn_radius && !no_elimination) {
+      if (turn_model == 1 && !no_elimination) {
         const realv dax = xc - x[off_prev + k];
         v0 = radius_entry((realv)cv_prev[p], ux_prev[p] * uy - uy_prev[p] * ux,
                           dax * dax + day2, radius_q, a_carved, a_skid);
+      } else if (turn_model == 2 && !no_elimination) {
+        const realv dax = xc - x[off_prev + k];
+        v0 = carve_entry((realv)cv_prev[p], ux_prev[p] * uy - uy_prev[p] * ux,
+                         ux_prev[p] * ux + uy_prev[p] * uy, dax * dax + day2, carve_k_ski,
+                         carve_a_lat, carve_mu, carve_g_cos, carve_skid_mu);
       } else {
         realv f = (realv)(1.0);
         if (!no_elimination)

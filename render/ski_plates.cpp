@@ -266,6 +266,14 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
     }
     labels.add(label, {11.5, true, pole_color(g.pass)}, a.px(g.y), a.py(g.x), 9,
                g.pass == model::SkiGatePass::kLeft ? LabelPlacer::kSouth : LabelPlacer::kNorth);
+    // What the model's skid near this gate cost (its ring marks where the line skids); no
+    // label where the model carves.
+    for (const auto& gt : r.carving.gates) {
+      if (gt.gate != static_cast<int>(gi) || !skids(gt) || !gt.skid_loss_mps) continue;
+      labels.add("skids -" + format_fixed(*gt.skid_loss_mps, 1) + " m/s",
+                 {10.5, true, palette::kBest}, a.px(g.y), a.py(g.x), 24,
+                 g.pass == model::SkiGatePass::kLeft ? LabelPlacer::kSouth : LabelPlacer::kNorth);
+    }
   }
   labels.draw();
 }
@@ -567,10 +575,23 @@ void draw_refinement_table(cairo_t* cr, const SkiResult& r, double tx, double ty
     return;
   }
   const std::string tol = format_fixed(100 * rf.tolerance, 3) + "%";
-  draw_text(cr, tx, ty,
-            rf.converged ? "Converged: the last band pass changed the time by at most " + tol
-                         : "Not converged: the pass limit came before a change below " + tol,
-            ns);
+  if (rf.converged && rf.check && rf.check->fine_time_s) {
+    const model::SkiConvergenceCheck& ck = *rf.check;
+    draw_text(cr, tx, ty,
+              "Converged: a finer mesh (rows between " + std::to_string(ck.fine_rows_between) +
+                  ", " + std::to_string(ck.fine_columns) + " columns) gives " +
+                  format_fixed(*ck.fine_time_s, 4) + " s, within " +
+                  format_fixed(100 * ck.tolerance, 2) + "%",
+              ns);
+  } else if (rf.converged) {
+    draw_text(cr, tx, ty, "Converged: the last band pass changed the time by at most " + tol, ns);
+  } else {
+    draw_text(cr, tx, ty,
+              "Not converged: " + (rf.not_converged.empty()
+                                       ? "the pass limit came before a change below " + tol
+                                       : rf.not_converged),
+              ns);
+  }
   if (rf.error_estimate_s) {
     draw_text(cr, tx, ty + 17,
               "Estimated further fall from more band passes: " +

@@ -118,6 +118,11 @@ CommandRun configure(CLI::App& app) {
                    "before the finish on every line (time_s is null)\n",
                    course.name.c_str(), res.mesh.columns);
     }
+    if (res.time_s && res.refinement.enabled && !res.refinement.converged) {
+      // The answer is not the course's (only this mesh's): say so where the user looks.
+      std::fprintf(stderr, "optiline: %s: not converged: %s\n", course.name.c_str(),
+                   res.refinement.not_converged.c_str());
+    }
     if (!args->runs.empty() || !args->athletes.empty() || args->fit_skier)
       attach_runs(course, res, o, args->runs, args->athletes, args->fit_skier);
     write_output(args->output, nlohmann::json(res).dump(1) + "\n");

@@ -8,15 +8,16 @@ namespace optiline::cli {
 
 void add_turn_options(CLI::App& app, TurnArgs& args) {
   app.add_option("--turn-model", args.model,
-                 "turn model: penalty (paper eq. 29) | radius (minimum carving radius; "
-                 "default: the course's, else penalty)");
+                 "turn model: carve (carved and skidded turns) | penalty (paper eq. 29) | radius "
+                 "(minimum carving radius); default: the course's, else carve");
   args.min_radius_option = app.add_option(
       "--min-radius", args.min_radius_m,
-      "radius model: smallest carved radius, m (default: the course's, else 15 = FIS GS 30 m "
-      "sidecut x cos 60 deg)");
+      "carve and radius models: smallest carved radius, m (default: the course's, else 15 = FIS "
+      "GS 30 m sidecut x cos 60 deg)");
   args.max_lateral_option = app.add_option(
       "--max-lateral-g", args.max_lateral_g,
-      "radius model: lateral acceleration limit, g (a faster turn skids to the speed it holds)");
+      "carve and radius models: lateral acceleration limit, g (a faster turn skids; carve "
+      "default 2.5)");
 }
 
 void apply_turn_options(const TurnArgs& args, ski::SolveOptions& options) {

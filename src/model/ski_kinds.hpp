@@ -17,11 +17,13 @@ OPTILINE_JSON_ENUM(SkiGatePass, {{SkiGatePass::kLeft, "left"},
 
 /** Which turn model applies at every node (SKI.md section 9, src/ski/turn_model.hpp). */
 enum class SkiTurnModel {
-  kPenalty,  ///< paper eq. 29 (default: the paper's reproduction mode)
+  kPenalty,  ///< paper eq. 29 (the paper's reproduction mode)
   kRadius,   ///< minimum carving radius (Menger radius), optional lateral-acceleration limit
+  kCarve,    ///< physical carved and skidded turns (default; src/ski/turn_model.hpp CarveRule)
 };
-OPTILINE_JSON_ENUM(SkiTurnModel,
-                   {{SkiTurnModel::kPenalty, "penalty"}, {SkiTurnModel::kRadius, "radius"}})
+OPTILINE_JSON_ENUM(SkiTurnModel, {{SkiTurnModel::kPenalty, "penalty"},
+                                  {SkiTurnModel::kRadius, "radius"},
+                                  {SkiTurnModel::kCarve, "carve"}})
 
 /** Which segment simulation computes a segment's time and exit speed. */
 enum class SkiSegmentModel {

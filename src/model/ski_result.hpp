@@ -79,17 +79,16 @@ struct SkiCourseEcho {
   double penalty_upper = 0.98, penalty_lower = 0.5, penalty_power = 4;  ///< paper eq. 29
   double clearance = 0;            ///< m between pole and the first gate-line node
   std::optional<SkiGeoFrame> geo;  ///< where the course lies on the earth (absent: not placed)
-  SkiTurnModel turn_model = SkiTurnModel::kPenalty;  ///< penalty (eq. 29) | radius
+  SkiTurnModel turn_model = SkiTurnModel::kPenalty;  ///< penalty (eq. 29) | radius | carve
   double min_radius_m = 0;                           ///< radius model: smallest carved radius, m
   double max_lateral_g = 0;   ///< radius model: lateral acceleration limit, g (0: none)
   double skid_lateral_g = 0;  ///< radius model: what a tighter turn holds, g (0: the skier stops)
+  double skid_mu = 0;         ///< carve model: braking over lateral force of a skid
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiCourseEcho, name, source, slope_deg,
-                                                corridor_x_min, corridor_x_max, start_x, start_y,
-                                                gates, finish_x_min, finish_x_max, finish_y, mu, k,
-                                                g, carry, penalty_upper, penalty_lower,
-                                                penalty_power, clearance, geo, turn_model,
-                                                min_radius_m, max_lateral_g, skid_lateral_g)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(
+    SkiCourseEcho, name, source, slope_deg, corridor_x_min, corridor_x_max, start_x, start_y, gates,
+    finish_x_min, finish_x_max, finish_y, mu, k, g, carry, penalty_upper, penalty_lower,
+    penalty_power, clearance, geo, turn_model, min_radius_m, max_lateral_g, skid_lateral_g, skid_mu)
 
 /** One mesh row: `nodes` points evenly spaced over [x_min, x_max] at `y` (ends included). */
 struct SkiMeshRow {
@@ -149,6 +148,26 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiPass, kind, nodes_per_row, ba
                                                 time_s, no_elimination_time_s, simulations,
                                                 compute_ms, kept_previous, moved_rows)
 
+/** The finer-mesh check behind `converged` (src/ski/README.md, "Honest convergence"): the answer
+ *  re-solved on rows and columns of about half the spacing (the answer's line carried onto the
+ *  finer rows, band passes and the polish there) and the two times compared. */
+struct SkiConvergenceCheck {
+  int rows_between = 0;               ///< the answer's mesh: rows between key rows
+  int columns = 0;                    ///< the answer's mesh: nodes per row
+  int fine_rows_between = 0;          ///< the check's mesh
+  int fine_columns = 0;               ///< the check's mesh
+  std::optional<double> time_s;       ///< the answer, s
+  std::optional<double> fine_time_s;  ///< the check's answer, s
+  /** |time_s - fine_time_s|, s: the estimated discretisation error of the answer. */
+  std::optional<double> error_estimate_s;
+  double tolerance = 0;   ///< relative agreement asked for
+  double compute_ms = 0;  ///< wall time of the check, ms
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiConvergenceCheck, rows_between, columns,
+                                                fine_rows_between, fine_columns, time_s,
+                                                fine_time_s, error_estimate_s, tolerance,
+                                                compute_ms)
+
 /** How converged the answer is: successive band refinement and the polish (SKI.md section 9). */
 struct SkiRefinement {
   bool enabled = false;      ///< band refinement ran after the coarse mesh
@@ -160,7 +179,16 @@ struct SkiRefinement {
    *  for the radius model, whose line then goes onto the mesh's rows (pass "rows") and is
    *  polished there. */
   int search_rows_between = 0;
-  bool converged = false;  ///< the last band pass changed the time by <= tolerance (relative)
+  /** Rows between key rows of the answer's mesh: the course's, or for the carve model finer
+   *  rows nested in them (at most 2 m apart) onto which the search's line is carried (pass
+   *  "rows") and polished. */
+  int answer_rows_between = 0;
+  /** The answer is converged: the band passes met `tolerance`, the finer-mesh `check` agreed
+   *  within its tolerance, the line does not stop and is not more than 1% above its own search
+   *  pass. Otherwise `not_converged` says why. */
+  bool converged = false;
+  std::string not_converged;                 ///< why the answer is not converged (empty when it is)
+  std::optional<SkiConvergenceCheck> check;  ///< the finer-mesh check (absent: not run)
   /** Estimated further fall of the discrete search's time had the band passes gone on (the
    *  geometric tail of the last two passes' changes), s; absent when fewer than two band passes
    *  ran. The polish may lower the time further; time_s is always a re-simulated line. */
@@ -169,7 +197,8 @@ struct SkiRefinement {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRefinement, enabled, polish, polish_rows,
                                                 max_passes, tolerance, search_rows_between,
-                                                converged, error_estimate_s, passes)
+                                                answer_rows_between, converged, not_converged,
+                                                check, error_estimate_s, passes)
 
 /** The carved-turn check at one gate (SKI.md section 8): the line's tightest discrete (Menger)
  *  radius around the gate against the ski's carving radius. */
@@ -178,8 +207,15 @@ struct SkiGateTurn {
   std::optional<double> radius_m;  ///< tightest node radius near the gate, m (absent: straight)
   double y_m = 0;                  ///< down the fall line where that radius occurs, m
   bool carvable = true;            ///< radius_m >= the carving radius (or straight)
+  /** Carve model: speed the skid costs around the gate, m/s (absent: the model carved it;
+   *  then carvable). */
+  std::optional<double> skid_loss_mps;
+  /** Carve model: the radius the ski carves at the speed of the tightest node, m (the larger
+   *  of the ski's and v^2 / a_lat). */
+  std::optional<double> carve_limit_m;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGateTurn, gate, radius_m, y_m, carvable)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGateTurn, gate, radius_m, y_m, carvable,
+                                                skid_loss_mps, carve_limit_m)
 
 /** The carved-turn check of the final line. */
 struct SkiCarving {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace optiline::ski {
 
@@ -13,6 +14,66 @@ double menger_curvature(double ax, double ay, double bx, double by, double cx, d
   const double ca = std::hypot(cx - ax, cy - ay);
   const double d = ab * bc * ca;
   return d > 0 ? 2 * std::fabs(cross) / d : 0.0;
+}
+
+namespace {
+
+/** Speed a gate's skids must cost to read as a skid, m/s (1 cm/s). */
+constexpr double kNegligibleSkidMps = 0.01;
+
+/** The rows of `mesh` nearer gate row `row` than any other key row: [lo, hi] in y. */
+std::pair<double, double> gate_reach(const Mesh& mesh, const MeshRow& row) {
+  std::vector<double> key_y;
+  for (const MeshRow& r : mesh.rows)
+    if (r.kind != RowKind::kBetween) key_y.push_back(r.y_m);
+  double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t k = 0; k < key_y.size(); ++k) {
+    if (key_y[k] != row.y_m) continue;
+    if (k > 0) lo = 0.5 * (key_y[k - 1] + row.y_m);
+    if (k + 1 < key_y.size()) hi = 0.5 * (key_y[k + 1] + row.y_m);
+  }
+  return {lo, hi};
+}
+
+}  // namespace
+
+model::SkiCarving check_carving(const Mesh& mesh, const std::vector<model::SkiNode>& line,
+                                const CarveRule& rule, double carving_radius_m, double carry) {
+  model::SkiCarving out = check_carving(mesh, line, carving_radius_m);
+  for (model::SkiGateTurn& g : out.gates) {
+    const MeshRow* row = nullptr;
+    for (const MeshRow& r : mesh.rows)
+      if (r.kind == RowKind::kGate && r.gate == g.gate) row = &r;
+    if (!row) continue;
+    const auto [lo, hi] = gate_reach(mesh, *row);
+    double loss = 0, kappa_max = -1;
+    bool skids = false;
+    for (std::size_t r = 1; r + 1 < line.size(); ++r) {
+      if (line[r].y < lo || line[r].y > hi) continue;
+      const double dx0 = line[r].x - line[r - 1].x, dy0 = line[r].y - line[r - 1].y;
+      const double dx1 = line[r + 1].x - line[r].x, dy1 = line[r + 1].y - line[r].y;
+      const double l0 = std::sqrt(dx0 * dx0 + dy0 * dy0), l1 = std::sqrt(dx1 * dx1 + dy1 * dy1);
+      const double ux0 = dx0 / l0, uy0 = dy0 / l0, ux1 = dx1 / l1, uy1 = dy1 / l1;
+      const double ax = line[r + 1].x - line[r - 1].x, ay = line[r + 1].y - line[r - 1].y;
+      const double cv = carry * line[r].v_in_mps;
+      const CarveRule::Turn t =
+          rule.turn(cv, ux0 * uy1 - uy0 * ux1, ux0 * ux1 + uy0 * uy1, ax * ax + ay * ay);
+      if (t.carved < 1) {
+        skids = true;
+        loss += cv * (1 - std::exp(-t.skid_log_loss));
+      }
+      if (t.kappa > kappa_max) {
+        kappa_max = t.kappa;
+        g.carve_limit_m = 1 / t.kc;
+      }
+    }
+    // A skid of under kNegligibleSkidMps is a turn the polish left on the carving limit (its
+    // optimum lies on the kink): it reads as carved.
+    skids = skids && loss >= kNegligibleSkidMps;
+    g.carvable = !skids;
+    if (skids) g.skid_loss_mps = loss;
+  }
+  return out;
 }
 
 model::SkiCarving check_carving(const Mesh& mesh, const std::vector<model::SkiNode>& line,

@@ -23,4 +23,12 @@ double menger_curvature(double ax, double ay, double bx, double by, double cx, d
 model::SkiCarving check_carving(const Mesh& mesh, const std::vector<model::SkiNode>& line,
                                 double carving_radius_m = kDefaultMinRadiusM);
 
+/** The check under the carve model: the same tightest radius per gate, but whether a gate skids,
+ *  and what the skid costs, is the model's own decision (CarveRule::turn at every node near the
+ *  gate, entered at carry times the line's arrival speed): `carvable` is false exactly when the
+ *  model skids some node there by more than 1 cm/s in all (less is a turn the polish left on the
+ *  carving limit), `skid_loss_mps` sums the speed its skids remove. */
+model::SkiCarving check_carving(const Mesh& mesh, const std::vector<model::SkiNode>& line,
+                                const CarveRule& rule, double carving_radius_m, double carry);
+
 }  // namespace optiline::ski

@@ -144,20 +144,29 @@ std::optional<GeoFrame> place_surveyed(json& doc, const std::string& source) {
   return fit.frame;
 }
 
-/** "turn": {"model": "penalty"} (eq. 29 with the "penalty" object) or {"model": "radius",
- *  "min_radius_m", "max_lateral_g", "skid_lateral_g"} (turn_model.hpp). */
+/** "turn": {"model": "penalty"} (eq. 29 with the "penalty" object), {"model": "radius",
+ *  "min_radius_m", "max_lateral_g", "skid_lateral_g"} or {"model": "carve", "min_radius_m",
+ *  "max_lateral_g", "skid_mu"} (turn_model.hpp); absent fields take the model's defaults. */
 void parse_turn(const JsonObjectReader& r, TurnModel& t) {
-  r.only({"model", "min_radius_m", "max_lateral_g", "skid_lateral_g"});
+  r.only({"model", "min_radius_m", "max_lateral_g", "skid_lateral_g", "skid_mu"});
   r.required("model", "a string");
   const std::string name = r.text("model", "");
   const auto kind = model::from_json_name<TurnModelKind>(name);
   if (!kind)
     r.fail("model",
            "expected " + model::json_names_text<TurnModelKind>(true) + ", got \"" + name + "\"");
-  t.kind = *kind;
+  t = TurnModel::defaults(*kind);
   if (t.kind == TurnModelKind::kPenalty) {
     r.only({"model"});  // eq. 29 takes its parameters from "penalty"
     return;
+  }
+  if (t.kind == TurnModelKind::kCarve) {
+    r.only({"model", "min_radius_m", "max_lateral_g", "skid_mu"});
+    t.skid_mu = r.number("skid_mu", t.skid_mu);
+    if (!(t.skid_mu >= 0 && t.skid_mu <= 5))
+      r.fail("skid_mu", "skid coefficient must be in [0, 5], got " + fmt(t.skid_mu));
+  } else {
+    r.only({"model", "min_radius_m", "max_lateral_g", "skid_lateral_g"});
   }
   t.min_radius_m = r.number("min_radius_m", t.min_radius_m);
   if (!(t.min_radius_m > 0 && t.min_radius_m <= 1000))

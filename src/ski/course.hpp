@@ -66,7 +66,8 @@ struct Course {
   double finish_x_min_m = 0, finish_x_max_m = 0, finish_y_m = 0;
   Skier skier;
   TurnPenalty penalty;
-  TurnModel turn;          ///< "turn": penalty (eq. 29 with `penalty`, the default) or radius
+  /** "turn": carve (the default), penalty (eq. 29 with `penalty`) or radius. */
+  TurnModel turn = TurnModel::defaults(TurnModelKind::kCarve);
   int columns = 64;        ///< nodes per gate / between / finish row (>= 2)
   int rows_between = 3;    ///< rows inserted between consecutive key rows (>= 0)
   double clearance_m = 0;  ///< gap between a pole and the first node of its gate line, m

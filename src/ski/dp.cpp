@@ -106,6 +106,10 @@ template <int kP>
 
 /** The template power that selects the radius rule (turn_model.hpp) instead of eq. 29. */
 constexpr int kRadiusP = -2;
+/** The template power that selects the carve rule (turn_model.hpp). */
+constexpr int kCarveP = -3;
+/** Whether the turn rule of template power kP needs the predecessor's start node. */
+constexpr bool needs_geometry(int p) { return p == kRadiusP || p == kCarveP; }
 
 /** What the radius rule needs of an edge (r, i, j) beyond its predecessors' values: the x of
  *  every predecessor's start node k (row r-1), the x of node j and (y(r+1) - y(r-1))^2. */
@@ -113,6 +117,7 @@ struct RadiusRow {
   const double* xa = nullptr;
   double xc = 0, day2 = 0;
   RadiusRule rule;
+  CarveRule carve;
 };
 
 /** Speed v0 entering edge (i, j) from predecessor k: eq. 29 as (carry * V) * f, or the radius
@@ -125,6 +130,10 @@ template <int kP>
   if constexpr (kP == kRadiusP) {
     const double dax = rr.xc - xak;
     return rr.rule.entry_speed(cvk, upxk * uy - upyk * ux, dax * dax + rr.day2);
+  } else if constexpr (kP == kCarveP) {
+    const double dax = rr.xc - xak;
+    return rr.carve.entry_speed(cvk, upxk * uy - upyk * ux, upxk * ux + upyk * uy,
+                                dax * dax + rr.day2);  // never the surrogate (smoothing 0)
   } else {
     return cvk * factor_select<kP>(upxk * ux + upyk * uy, upper, lower, pen);
   }
@@ -174,8 +183,8 @@ template <int kP>
   if (cs.k_per_m > 0 && cs.a_mps2 > 0) {
     const double vt = cs.vt_mps, kvt = cs.k_per_m * cs.vt_mps;
     for (int k = 0; k < np; ++k) {
-      const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], kP == kRadiusP ? rr.xa[k] : 0.0, ux, uy,
-                                     rr, upper, lower, pen);
+      const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], needs_geometry(kP) ? rr.xa[k] : 0.0, ux,
+                                     uy, rr, upper, lower, pen);
       const double w1 = v0 * v0 * e + a_l2;
       const bool ok = (w1 > 0) & (tp[k] < kInf);
       const double v1 = std::sqrt(ok ? w1 : 1.0);
@@ -189,8 +198,8 @@ template <int kP>
     }
     for (int k = 0; k < np; ++k) {
       if (zs[k] >= 0.5) {
-        const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], kP == kRadiusP ? rr.xa[k] : 0.0, ux,
-                                       uy, rr, upper, lower, pen);
+        const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], needs_geometry(kP) ? rr.xa[k] : 0.0,
+                                       ux, uy, rr, upper, lower, pen);
         const SegmentResult r = closed_evaluate(cs, v0);
         cand[k] = tp[k] + r.t_s;
       }
@@ -200,8 +209,8 @@ template <int kP>
   if (cs.k_per_m <= 0) {
     const bool a_pos = cs.a_mps2 > 0;
     for (int k = 0; k < np; ++k) {
-      const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], kP == kRadiusP ? rr.xa[k] : 0.0, ux, uy,
-                                     rr, upper, lower, pen);
+      const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], needs_geometry(kP) ? rr.xa[k] : 0.0, ux,
+                                     uy, rr, upper, lower, pen);
       const double w1 = v0 * v0 * e + a_l2;
       const bool ok = (w1 > 0) & ((v0 > 0) | a_pos) & (tp[k] < kInf);
       const double v1 = std::sqrt(ok ? w1 : 1.0);
@@ -214,8 +223,8 @@ template <int kP>
   for (int k = 0; k < np; ++k) {
     cand[k] = kInf;
     if (!(tp[k] < kInf)) continue;
-    const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], kP == kRadiusP ? rr.xa[k] : 0.0, ux, uy,
-                                   rr, upper, lower, pen);
+    const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], needs_geometry(kP) ? rr.xa[k] : 0.0, ux,
+                                   uy, rr, upper, lower, pen);
     const SegmentResult r = closed_evaluate(cs, v0);
     if (!r.feasible) continue;
     cand[k] = tp[k] + r.t_s;
@@ -236,8 +245,8 @@ Best relax_model(int np, const double* tp, const double* cv, const double* upx, 
   for (int k = 0; k < np; ++k) {
     const double t_pred = tp[k];
     if (!(t_pred < kInf)) continue;
-    const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], kP == kRadiusP ? rr.xa[k] : 0.0, ux, uy,
-                                   rr, pen.upper, pen.lower, pen);
+    const double v0 = entry_v0<kP>(cv[k], upx[k], upy[k], needs_geometry(kP) ? rr.xa[k] : 0.0, ux,
+                                   uy, rr, pen.upper, pen.lower, pen);
     SegmentResult r;
     if (v0 == 0) {
       if (!have_rest) {
@@ -288,6 +297,8 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
   Scratch scratch;
   RadiusRow rr;
   rr.rule = RadiusRule::make(opt.turn, opt.skier.g_mps2);
+  rr.carve = CarveRule::make(opt.turn, opt.skier.mu, opt.skier.g_mps2, opt.slope_deg);
+  rr.carve.smoothing = 0;  // the DP solves the model itself
   DpSolution sol;
   auto simulate_one = [&](double l, double a, double v0) {
     return closed ? closed_evaluate(ClosedSegment::make(l, a, ph.k_per_m), v0)
@@ -403,7 +414,9 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
   const bool closed = opt.model == SegmentModelKind::kClosed;
   DpSolution sol;
   const RadiusRule rule = RadiusRule::make(opt.turn, opt.skier.g_mps2);
+  const CarveRule carve = CarveRule::make(opt.turn, opt.skier.mu, opt.skier.g_mps2, opt.slope_deg);
   const bool radius = opt.turn.kind == TurnModelKind::kRadius && !opt.no_elimination;
+  const bool carving = opt.turn.kind == TurnModelKind::kCarve && !opt.no_elimination;
   // labels[e][edge index j * n_from + i]
   std::vector<std::vector<std::vector<Label>>> labels(static_cast<std::size_t>(edge_rows));
   EdgeRow prev_geom, geom;
@@ -437,6 +450,23 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
             if (pl.empty()) continue;
             // v0 = min((carry * V) * f, cap): eq. 29 has cap = +inf, the radius rule f = 1.
             double f = 1, cap = kInf;
+            if (carving) {
+              // Per label: the carve rule's loss depends on the entry speed.
+              const MeshRow& ra = mesh.rows[static_cast<std::size_t>(e - 1)];
+              const MeshRow& rc = mesh.rows[static_cast<std::size_t>(e + 1)];
+              for (std::size_t q = 0; q < pl.size(); ++q) {
+                const double v0 =
+                    carve.entry_speed(ph.carry * pl[q].v, prev_geom.ux[pidx], prev_geom.uy[pidx],
+                                      ux, uy, ra.x_m[static_cast<std::size_t>(k)], ra.y_m,
+                                      rc.x_m[static_cast<std::size_t>(j)], rc.y_m);
+                const SegmentResult r = sim(v0);
+                if (r.feasible) {
+                  buffer.push_back({pl[q].t + r.t_s, r.v1_mps, static_cast<std::uint16_t>(k),
+                                    static_cast<std::uint32_t>(q)});
+                }
+              }
+              continue;
+            }
             if (radius) {
               const MeshRow& ra = mesh.rows[static_cast<std::size_t>(e - 1)];
               cap = rule.entry_speed(
@@ -542,7 +572,8 @@ namespace {
 /** One segment of a path, from row e to e + 1, entering in state `s` (updated to the state at
  *  row e + 1): the DP's operations, in the same order as its predecessor loop. `v0_out` is the
  *  speed leaving row e after the turn factor. */
-inline SegmentResult path_step(const SkierPhysics& ph, const RadiusRule& rule, const DpOptions& opt,
+inline SegmentResult path_step(const SkierPhysics& ph, const RadiusRule& rule,
+                               const CarveRule& carve, const DpOptions& opt,
                                const TurnFactorFn* factor, int e, double x0, double y0, double x1,
                                double y1, PathState& s, double& v0_out) {
   const double dx = x1 - x0;
@@ -551,7 +582,10 @@ inline SegmentResult path_step(const SkierPhysics& ph, const RadiusRule& rule, c
   const double ux = dx / l, uy = dy / l;
   double v0 = 0;
   if (e > 0) {
-    if (!factor && !opt.no_elimination && opt.turn.kind == TurnModelKind::kRadius) {
+    if (!factor && !opt.no_elimination && opt.turn.kind == TurnModelKind::kCarve) {
+      v0 = carve.entry_speed(ph.carry * s.v_in_mps, s.ux, s.uy, ux, uy, s.x_from_m, s.y_from_m, x1,
+                             y1);
+    } else if (!factor && !opt.no_elimination && opt.turn.kind == TurnModelKind::kRadius) {
       v0 = rule.entry_speed(ph.carry * s.v_in_mps, s.ux, s.uy, ux, uy, s.x_from_m, s.y_from_m, x1,
                             y1);
     } else {
@@ -576,11 +610,12 @@ double simulate_path_from(const double* x_m, const double* y_m, int rows, int fr
                           std::int64_t& simulations) {
   const SkierPhysics ph = make_physics(opt);
   const RadiusRule rule = RadiusRule::make(opt.turn, opt.skier.g_mps2);
+  const CarveRule carve = CarveRule::make(opt.turn, opt.skier.mu, opt.skier.g_mps2, opt.slope_deg);
   double v0 = 0;
   for (int e = from; e + 1 < rows; ++e) {
     const auto eu = static_cast<std::size_t>(e);
-    const SegmentResult r =
-        path_step(ph, rule, opt, factor, e, x_m[eu], y_m[eu], x_m[eu + 1], y_m[eu + 1], state, v0);
+    const SegmentResult r = path_step(ph, rule, carve, opt, factor, e, x_m[eu], y_m[eu],
+                                      x_m[eu + 1], y_m[eu + 1], state, v0);
     ++simulations;
     if (!r.feasible) return kInf;
     if (states) states[eu + 1] = state;
@@ -592,6 +627,7 @@ DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<doubl
                          const DpOptions& opt, const TurnFactorFn* factor) {
   const SkierPhysics ph = make_physics(opt);
   const RadiusRule rule = RadiusRule::make(opt.turn, opt.skier.g_mps2);
+  const CarveRule carve = CarveRule::make(opt.turn, opt.skier.mu, opt.skier.g_mps2, opt.slope_deg);
   const int rows = static_cast<int>(x_m.size());
   DpSolution sol;
   sol.t_s.assign(static_cast<std::size_t>(rows), 0.0);
@@ -601,8 +637,8 @@ DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<doubl
   PathState s;
   for (int e = 0; e + 1 < rows; ++e) {
     const auto eu = static_cast<std::size_t>(e);
-    const SegmentResult r = path_step(ph, rule, opt, factor, e, x_m[eu], y_m[eu], x_m[eu + 1],
-                                      y_m[eu + 1], s, sol.v_out_mps[eu]);
+    const SegmentResult r = path_step(ph, rule, carve, opt, factor, e, x_m[eu], y_m[eu],
+                                      x_m[eu + 1], y_m[eu + 1], s, sol.v_out_mps[eu]);
     ++sol.simulations;
     if (!r.feasible) return sol;
     sol.t_s[eu + 1] = s.t_s;
@@ -619,6 +655,7 @@ DpSolution solve_dp_serial(const Mesh& mesh, const DpOptions& options) {
   if (options.exact) return solve_exact(mesh, options);
   if (options.no_elimination) return solve_heuristic<0>(mesh, options);
   if (options.turn.kind == TurnModelKind::kRadius) return solve_heuristic<kRadiusP>(mesh, options);
+  if (options.turn.kind == TurnModelKind::kCarve) return solve_heuristic<kCarveP>(mesh, options);
   switch (integer_power(options.penalty)) {
     case 1:
       return solve_heuristic<1>(mesh, options);

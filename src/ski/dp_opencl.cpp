@@ -189,8 +189,9 @@ struct KernelArgs {
   Real upper = 0, lower = 0;
   cl_int power_int = -1;
   Real power = 0;
-  cl_int turn_radius = 0;  // the radius rule (turn_model.hpp) instead of eq. 29
+  cl_int turn_model = 0;  // 0: eq. 29, 1: the radius rule, 2: the carve rule (turn_model.hpp)
   Real radius_q = 0, a_carved = 0, a_skid = 0;
+  Real carve_k_ski = 0, carve_a_lat = 0, carve_mu = 0, carve_g_cos = 0, carve_skid_mu = 0;
   // Set per row.
   cl_int off_cur = 0, off_next = 0, n_prev = 0, n_cur = 0, n_next = 0, off_prev = 0;
   cl_int stride_cur = 0, stride_next = 0;
@@ -211,7 +212,16 @@ struct KernelArgs {
     a.power_int = integer_power(options.penalty);
     a.power = static_cast<Real>(options.penalty.power);
     const RadiusRule rule = RadiusRule::make(options.turn, options.skier.g_mps2);
-    a.turn_radius = options.turn.kind == TurnModelKind::kRadius ? 1 : 0;
+    a.turn_model = options.turn.kind == TurnModelKind::kRadius  ? 1
+                   : options.turn.kind == TurnModelKind::kCarve ? 2
+                                                                : 0;
+    const CarveRule carve =
+        CarveRule::make(options.turn, options.skier.mu, options.skier.g_mps2, options.slope_deg);
+    a.carve_k_ski = static_cast<Real>(carve.k_ski);
+    a.carve_a_lat = static_cast<Real>(carve.a_lat);
+    a.carve_mu = static_cast<Real>(carve.mu);
+    a.carve_g_cos = static_cast<Real>(carve.g_cos);
+    a.carve_skid_mu = static_cast<Real>(carve.skid_mu);
     a.radius_q = static_cast<Real>(rule.q);
     a.a_carved = static_cast<Real>(rule.a_carved);
     a.a_skid = static_cast<Real>(rule.a_skid);
@@ -238,10 +248,12 @@ struct KernelArgs {
       set_arg(kernel, i++, v);
     set_arg(kernel, i++, power_int);
     set_arg(kernel, i++, power);
-    set_arg(kernel, i++, turn_radius);
+    set_arg(kernel, i++, turn_model);
     set_arg(kernel, i++, off_prev);
     set_arg(kernel, i++, y_prev);
-    for (Real v : {radius_q, a_carved, a_skid}) set_arg(kernel, i++, v);
+    for (Real v : {radius_q, a_carved, a_skid, carve_k_ski, carve_a_lat, carve_mu, carve_g_cos,
+                   carve_skid_mu})
+      set_arg(kernel, i++, v);
   }
 };
 

@@ -32,7 +32,7 @@ model::SkiCourseEcho echo(const Course& c, const TurnModel& turn) {
     geo = model::SkiGeoFrame{g.lat_deg, g.lon_deg, g.alt_m,          g.bearing_deg,
                              g.fitted,  g.points,  g.residual_rms_m, g.residuals_m};
   }
-  const bool radius = turn.kind == TurnModelKind::kRadius;  // its parameters are recorded
+  const bool radius = turn.kind != TurnModelKind::kPenalty;  // its parameters are recorded
   return {.name = c.name,
           .source = c.source,
           .slope_deg = c.slope_deg,
@@ -56,19 +56,27 @@ model::SkiCourseEcho echo(const Course& c, const TurnModel& turn) {
           .turn_model = turn.kind,
           .min_radius_m = radius ? turn.min_radius_m : 0,
           .max_lateral_g = radius ? turn.max_lateral_g : 0,
-          .skid_lateral_g = radius ? turn.skid_lateral_g : 0};
+          .skid_lateral_g = turn.kind == TurnModelKind::kRadius ? turn.skid_lateral_g : 0,
+          .skid_mu = turn.kind == TurnModelKind::kCarve ? turn.skid_mu : 0};
 }
 
 /** The turn model the solve uses: the course's, with the options' overrides checked. */
 TurnModel resolve_turn(const Course& course, const SolveOptions& o) {
   TurnModel t = course.turn;
-  if (o.turn_model) t.kind = *o.turn_model;
+  if (o.turn_model && *o.turn_model != t.kind) {
+    // Another model than the course's: that model's defaults, keeping the ski's radius.
+    const double min_radius_m = t.min_radius_m;
+    t = TurnModel::defaults(*o.turn_model);
+    t.min_radius_m = min_radius_m;
+  }
   // A radius-model parameter from the options: in (0, max] (its unit in the message).
   auto take = [&t](const std::optional<double>& value, SolveOption option, double max,
                    const char* unit, double& field) {
     if (!value) return;
-    if (t.kind != TurnModelKind::kRadius)
-      throw OptionError(option, "applies to the radius turn model only (this solve uses penalty)");
+    if (t.kind == TurnModelKind::kPenalty)
+      throw OptionError(option,
+                        "applies to the carve and radius turn models only (this solve uses "
+                        "penalty)");
     if (!(*value > 0 && *value <= max)) {
       char buf[96];
       std::snprintf(buf, sizeof buf, "must be in (0, %g] %s, got %g", max, unit, *value);
@@ -217,6 +225,44 @@ std::vector<double> interpolate_line(const Mesh& from, const std::vector<double>
   return out;
 }
 
+/** The same polyline as x_m (one x per row of `from`) on the rows of `to`, which contain every
+ *  row of `from` (nested): x linear in y between `from`'s rows, so the line, and under the carve
+ *  model its time, are unchanged (a straight node loses nothing). */
+std::vector<double> carry_line(const Mesh& from, const std::vector<double>& x_m, const Mesh& to) {
+  const std::vector<double> y = row_ys(from);
+  std::vector<double> out;
+  std::size_t a = 0;
+  for (const MeshRow& row : to.rows) {
+    while (a + 2 < y.size() && y[a + 1] <= row.y_m) ++a;
+    const double t = std::clamp((row.y_m - y[a]) / (y[a + 1] - y[a]), 0.0, 1.0);
+    out.push_back(std::clamp((1 - t) * x_m[a] + t * x_m[a + 1], row.x_min_m, row.x_max_m));
+  }
+  return out;
+}
+
+/** Largest row spacing of the carve model's answer, m. A polyline through nodes h apart on an
+ *  arc of radius R is shorter than the arc by about (h / R)^2 / 24 (0.07% at h = 2 m on the ski's
+ *  15 m), and its time with it; the search's rows (the course's) are usually 3-5 m apart. */
+constexpr double kMaxAnswerRowSpacingM = 2;
+
+/** Rows between key rows of the carve model's answer: the course's rows_between, or the first
+ *  nested refinement of them (every course row kept, (rows_between + 1) m - 1 rows) whose largest
+ *  spacing is at most kMaxAnswerRowSpacingM. */
+int answer_rows_between(const Mesh& mesh) {
+  double max_gap = 0, prev = 0;
+  bool have = false;
+  for (const MeshRow& row : mesh.rows) {
+    if (row.kind == RowKind::kBetween) continue;
+    if (have) max_gap = std::max(max_gap, row.y_m - prev);
+    prev = row.y_m;
+    have = true;
+  }
+  const int parts = mesh.rows_between + 1;
+  const int needed = static_cast<int>(std::ceil(max_gap / kMaxAnswerRowSpacingM - 1e-9));
+  const int m = std::max(1, (needed + parts - 1) / parts);
+  return std::min(m * parts - 1, kMaxRowsBetween);
+}
+
 std::optional<double> time_of(const Incumbent& inc) {
   if (!inc.line.feasible) return std::nullopt;
   return inc.line.time_s;
@@ -332,6 +378,14 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
                             : rows_between;
   const Mesh search = search_rb == rows_between ? mesh : build_mesh(course, columns, search_rb);
   rf.search_rows_between = search_rb;
+  // The answer's mesh: the course's, or for the carve model rows at most
+  // kMaxAnswerRowSpacingM apart (nested in the course's), where the line is carried and
+  // polished after the search (continuation from coarse to fine rows).
+  const bool carve = turn.kind == TurnModelKind::kCarve && !o.no_elimination;
+  const int answer_rb = rf.enabled && carve ? answer_rows_between(mesh) : rows_between;
+  const Mesh answer = answer_rb == rows_between ? mesh : build_mesh(course, columns, answer_rb);
+  rf.answer_rows_between = answer_rb;
+  res.mesh = mesh_echo(answer);  // the rows the line's nodes lie on
   rf.polish = ro.polish;
   // Moving rows helps eq. 29 (whose per-node turn depends on the spacing: 0.3-0.6% on the
   // examples); the radius model's line did not move by it (gs-unsymmetric, rows_between 5) at
@@ -396,6 +450,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   for (std::size_t r = 0; r < search.rows.size(); ++r)
     if (search.rows[r].kind == RowKind::kBetween) corridor_spacing = spacing[r];
   std::vector<double> changes;  // relative change of each band pass
+  bool band_converged = false;  // a band pass met the tolerance
   double band_scale = 1;        // band half-width in coarse spacings / initial_band_spacings
   for (int p = 1; rf.enabled && p <= ro.max_passes && main_line.line.feasible; ++p) {
     const auto p0 = std::chrono::steady_clock::now();
@@ -430,7 +485,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     const double change = (before - main_line.line.time_s) / main_line.line.time_s;
     changes.push_back(change);
     if (change <= ro.tolerance) {
-      rf.converged = true;
+      band_converged = true;
       break;
     }
   }
@@ -473,7 +528,48 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     pass.compute_ms = ms_between(p0, std::chrono::steady_clock::now());
     rf.passes.push_back(pass);
   };
-  if (ro.polish && main_line.line.feasible) polish_both();
+  if (ro.polish && main_line.line.feasible && answer_rb == search_rb) polish_both();
+  if (answer_rb != search_rb && carve) {
+    // Onto the answer's rows: each line carried unchanged (nested rows; the carve model's time
+    // is the same) or by the spline through its nodes, whichever is faster, then two band
+    // passes there around it (which keep it), then the polish there. No step can hand the next
+    // a slower line.
+    model::SkiPass pass;
+    pass.kind = model::SkiPassKind::kRows;
+    pass.nodes_per_row = 1;
+    const auto p0 = std::chrono::steady_clock::now();
+    const std::vector<double> answer_spacing = row_spacings(answer);
+    for (Incumbent* inc : {&main_line, &ne_line}) {
+      if (!inc->line.feasible) continue;
+      const DpOptions& d = inc == &main_line ? main_opt : ne_opt;
+      Incumbent next;
+      next.mesh = answer;
+      next.x_m = carry_line(inc->mesh, inc->x_m, answer);
+      next.line = simulate_path(next.x_m, row_ys(answer), d);
+      const std::vector<double> xs = interpolate_line(inc->mesh, inc->x_m, answer);
+      const DpSolution ts = simulate_path(xs, row_ys(answer), d);
+      pass.simulations += next.line.simulations + ts.simulations;
+      if (ts.feasible && (!next.line.feasible || ts.time_s < next.line.time_s)) {
+        next.x_m = xs;
+        next.line = ts;
+      }
+      for (double scale : {2.0, 0.5}) {
+        if (!next.line.feasible) break;
+        std::vector<double> half(answer_spacing.size());
+        for (std::size_t r = 0; r < half.size(); ++r) half[r] = answer_spacing[r] * scale;
+        Mesh band = build_band_mesh(next.mesh, next.x_m, half, ro.band_nodes);
+        const DpSolution s = runner.run(band, d);
+        pass.simulations += s.simulations;
+        advance(next, std::move(band), s, d);
+      }
+      if (next.line.feasible) *inc = std::move(next);
+    }
+    pass.time_s = time_of(main_line);
+    pass.no_elimination_time_s = time_of(ne_line);
+    pass.compute_ms = ms_between(p0, std::chrono::steady_clock::now());
+    rf.passes.push_back(pass);
+    if (ro.polish && main_line.line.feasible) polish_both();
+  }
   if (search_rb != rows_between) {
     // Onto the course's rows: both lines interpolated (x linear in y between the search rows,
     // which share the key rows), re-timed there, then polished there.
@@ -508,6 +604,91 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
       rf.passes.push_back(coarse);
     }
   }
+  // The search pass the answer came from: the last discrete pass's time.
+  std::optional<double> search_time;
+  for (const model::SkiPass& pass : rf.passes)
+    if (pass.kind == model::SkiPassKind::kCoarse || pass.kind == model::SkiPassKind::kBand)
+      search_time = pass.time_s;
+
+  // The finer-mesh check behind `converged`: the answer's line carried onto rows and columns of
+  // half the spacing (nested: every row and column of the answer's mesh is one of the check's),
+  // band passes and the polish there, and the two times compared.
+  if (rf.enabled && ro.check && main_line.line.feasible) {
+    const auto c0 = std::chrono::steady_clock::now();
+    model::SkiConvergenceCheck ck;
+    ck.rows_between = answer_rb;
+    ck.columns = columns;
+    ck.fine_rows_between = 2 * answer_rb + 1;
+    ck.fine_columns = std::min(2 * columns - 1, kMaxColumns);
+    ck.tolerance = ro.check_tolerance;
+    ck.time_s = main_line.line.time_s;
+    const Mesh fine = build_mesh(course, ck.fine_columns, ck.fine_rows_between);
+    Incumbent inc;
+    inc.mesh = fine;
+    inc.x_m = interpolate_line(main_line.mesh, main_line.x_m, fine);
+    inc.line = simulate_path(inc.x_m, row_ys(fine), main_opt);
+    model::SkiPass pass;
+    const std::vector<double> fine_spacing = row_spacings(fine);
+    for (double scale : {2.0, 0.5}) {
+      if (!inc.line.feasible) break;
+      std::vector<double> half(fine_spacing.size());
+      for (std::size_t r = 0; r < half.size(); ++r) half[r] = fine_spacing[r] * scale;
+      Mesh band = build_band_mesh(inc.mesh, inc.x_m, half, ro.band_nodes);
+      const DpSolution s = runner.run(band, main_opt);
+      pass.simulations += s.simulations;
+      advance(inc, std::move(band), s, main_opt);
+    }
+    if (inc.line.feasible && ro.polish) {
+      const PolishResult pr =
+          polish_line(inc.mesh, inc.x_m, main_opt, inc.line, rf.polish_rows, /*warm=*/true);
+      pass.simulations += pr.simulations;
+      if (pr.improved) inc.line = pr.line;
+    }
+    if (inc.line.feasible) {
+      ck.fine_time_s = inc.line.time_s;
+      ck.error_estimate_s = std::fabs(*ck.time_s - *ck.fine_time_s);
+    }
+    ck.compute_ms = ms_between(c0, std::chrono::steady_clock::now());
+    res.simulations += pass.simulations;
+    rf.check = ck;
+  }
+  // What `converged` claims, and otherwise why not.
+  {
+    auto pct = [](double v) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.3g%%", 100 * v);
+      return std::string(buf);
+    };
+    std::string why;
+    bool stops = false;
+    for (std::size_t r = 1; main_line.line.feasible && r + 1 < main_line.line.v_out_mps.size(); ++r)
+      stops = stops || main_line.line.v_out_mps[r] <= 0;
+    if (!rf.enabled) {
+      why = "no refinement ran (a single mesh)";
+    } else if (!main_line.line.feasible) {
+      why = "no feasible line";
+    } else if (stops) {
+      why = "the line stops at a node (the turn model stopped the skier there)";
+    } else if (search_time && main_line.line.time_s > 1.01 * *search_time) {
+      why = "the answer is " + pct(main_line.line.time_s / *search_time - 1) +
+            " above its own search pass";
+    } else if (!band_converged) {
+      why = "the band passes did not meet the tolerance " + fixed(ro.tolerance) + " within " +
+            std::to_string(ro.max_passes) + " passes";
+    } else if (!rf.check) {
+      why = "no finer-mesh check ran";
+    } else if (!rf.check->fine_time_s) {
+      why = "the finer-mesh check found no feasible line";
+    } else {
+      const double rel = *rf.check->error_estimate_s / *rf.check->fine_time_s;
+      if (rel > ro.check_tolerance)
+        why = "a finer mesh (rows_between " + std::to_string(rf.check->fine_rows_between) + ", " +
+              std::to_string(rf.check->fine_columns) + " columns) differs by " + pct(rel) +
+              ", more than the tolerance " + pct(ro.check_tolerance);
+    }
+    rf.converged = why.empty();
+    rf.not_converged = why;
+  }
   for (const model::SkiPass& pass : rf.passes) res.simulations += pass.simulations;
 
   if (main_line.line.feasible) {
@@ -517,7 +698,12 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     res.splits = l.splits;
     // Against the radius the solve assumed the skis carve (the course's or --min-radius; the
     // FIS GS default under eq. 29, which has no radius of its own).
-    res.carving = check_carving(main_line.mesh, res.line, turn.min_radius_m);
+    res.carving = turn.kind == TurnModelKind::kCarve && !o.no_elimination
+                      ? check_carving(main_line.mesh, res.line,
+                                      CarveRule::make(turn, course.skier.mu, course.skier.g_mps2,
+                                                      course.slope_deg),
+                                      turn.min_radius_m, course.skier.carry)
+                      : check_carving(main_line.mesh, res.line, turn.min_radius_m);
   }
   if (ne_line.line.feasible) res.no_elimination = to_line(ne_line.mesh, ne_line.x_m, ne_line.line);
   res.compute_ms = ms_between(t0, std::chrono::steady_clock::now());

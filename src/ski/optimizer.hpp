@@ -25,6 +25,10 @@ struct RefineOptions {
   /** The polish also moves the y of rows between key rows (after the x polish; kept only when
    *  faster). Eq. 29 only: the radius model's answer does not move by it. */
   bool polish_rows = true;
+  /** The finer-mesh check behind `converged` (rows and columns of about half the spacing). */
+  bool check = true;
+  /** Relative agreement of the check's time with the answer's for `converged`, (0, 1). */
+  double check_tolerance = 2e-3;
 };
 
 /** How to solve a course; unset optionals take the course file's values. */
@@ -35,8 +39,8 @@ struct SolveOptions {
   bool exact = false;                       ///< Pareto-label exact mode
   std::optional<SegmentModelKind> model;    ///< segment model (default: the course's)
   std::optional<TurnModelKind> turn_model;  ///< turn model (default: the course's)
-  std::optional<double> min_radius_m;       ///< radius model: minimum radius, m (> 0)
-  std::optional<double> max_lateral_g;      ///< radius model: lateral limit, g (> 0)
+  std::optional<double> min_radius_m;       ///< carve, radius models: minimum radius, m (> 0)
+  std::optional<double> max_lateral_g;      ///< carve, radius models: lateral limit, g (> 0)
   std::string backend = "auto";             ///< serial | opencl | auto
   OpenClOptions opencl;
   RefineOptions refine;          ///< successive refinement and polish

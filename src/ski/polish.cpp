@@ -105,6 +105,7 @@ struct Problem {
   TurnFactorFn factor;
   const TurnFactorFn* factor_ptr = nullptr;  // &factor (eq. 29) or none (the radius model)
   bool radius = false;                       // the radius model's constraints
+  bool carve = false;  // the carve model: the true model is the objective, no constraints
   double min_radius_m = 0;
 
   void set(const double* v) {
@@ -240,7 +241,7 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
     // Every node carved, a relative margin above the minimum radius.
     for (int r = 1; r + 1 < static_cast<int>(p.x.size()); ++r)
       p.constraints.push_back({r, p.min_radius_m * (1 + margin), 1, true});
-  } else if (!p.options->no_elimination) {
+  } else if (!p.options->no_elimination && !p.carve) {
     for (int r = 1; r + 1 < static_cast<int>(p.x.size()); ++r) {
       switch (p.regime[static_cast<std::size_t>(r)]) {
         case Regime::kFree:
@@ -257,7 +258,10 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
     }
   }
   const auto n = static_cast<unsigned>(p.vars.size());
-  std::unique_ptr<nlopt_opt_s, OptDeleter> opt(nlopt_create(NLOPT_LD_SLSQP, n));
+  // The carve model has no constraints: L-BFGS (bounds only, O(n) per iteration) instead of
+  // SLSQP, whose dense least-squares subproblem costs O(n^3) per iteration on many rows.
+  std::unique_ptr<nlopt_opt_s, OptDeleter> opt(
+      nlopt_create(p.carve ? NLOPT_LD_LBFGS : NLOPT_LD_SLSQP, n));
   std::vector<double> lb(n), ub(n), v(n);
   for (unsigned i = 0; i < n; ++i) {
     lb[i] = p.vars[i].lo;
@@ -274,7 +278,7 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
   }
   nlopt_set_ftol_rel(opt.get(), 1e-10);
   nlopt_set_xtol_abs1(opt.get(), 1e-9);
-  nlopt_set_maxeval(opt.get(), p.radius ? 3000 : 300);
+  nlopt_set_maxeval(opt.get(), p.radius ? 3000 : p.carve ? 1000 : 300);
   double f = 0;
   // Any outcome (converged, a limit, a roundoff stop or a failure) leaves v at the best point
   // SLSQP reached or the start; the caller re-times it with the true model and keeps it only
@@ -305,7 +309,8 @@ std::vector<Var> make_vars(const Mesh& mesh, bool move_rows) {
 }  // namespace
 
 PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
-                         const DpOptions& options, const DpSolution& start, bool move_rows) {
+                         const DpOptions& options, const DpSolution& start, bool move_rows,
+                         bool warm) {
   PolishResult out;
   out.x_m = x0_m;
   out.line = start;
@@ -314,6 +319,9 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
   // slope it cannot restart on) is polished too: the surrogate has no stops.
   const bool radius_model = options.turn.kind == TurnModelKind::kRadius && !options.no_elimination;
   if (!start.feasible && !radius_model) return out;
+  // The carve model is continuous in the nodes (its kinks are where a turn starts to skid), so
+  // SLSQP minimises the true model's time itself, within the rows' intervals only.
+  const bool carve_model = options.turn.kind == TurnModelKind::kCarve && !options.no_elimination;
   double start_time = start.feasible ? start.time_s : std::numeric_limits<double>::infinity();
   Problem p;
   p.mesh = &mesh;
@@ -324,6 +332,8 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
   DpOptions carved = options;
   carved.turn.min_radius_m = 0;
   p.radius = radius_model;
+  p.carve = carve_model;
+  if (p.carve) p.factor_ptr = nullptr;
   if (p.radius) {
     p.options = &carved;
     p.factor_ptr = nullptr;
@@ -373,11 +383,37 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
     // line usually vanish once the nodes may move), then each node kept in its own regime. Each
     // runs a coarse margin (the constraints well inside the free region), then a tiny one from
     // there, where the line may lie on the jump and eq. 29 still gives f = 1.
+    if (p.carve) {
+      // The carve model's kinks (where a turn starts to skid, where the lateral limit takes
+      // over) rounded in the surrogate, narrowing (continuation); every line re-timed with the
+      // true model and kept only when faster.
+      DpOptions smooth = options;
+      p.options = &smooth;
+      const std::vector<double> widths =
+          warm ? std::vector<double>{0.03, 0.01} : std::vector<double>{0.3, 0.1, 0.03, 0.01};
+      for (double width : widths) {
+        smooth.turn.skid_smoothing = width;
+        const std::vector<double> x = run_slsqp(p, 0);
+        DpSolution s = simulate_path(x, p.y, options);
+        p.simulations += s.simulations;
+        if (s.feasible && s.time_s < start_time) {
+          start_time = s.time_s;
+          out.x_m = x;
+          out.y_m = p.y;
+          out.line = std::move(s);
+          out.improved = true;
+        }
+      }
+      p.options = &options;
+      return;
+    }
     const std::vector<Regime> own = p.regime;
     bool improved = false;
     for (int attempt = 0; attempt < 2; ++attempt) {
-      if (p.radius && attempt > 0) break;  // one regime: every node carved
-      if (!p.radius && attempt == 0) {
+      if ((p.radius || p.carve) && attempt > 0) break;  // one regime: every node carved
+      if (p.carve) {
+        // no regimes
+      } else if (!p.radius && attempt == 0) {
         p.regime.assign(own.size(), Regime::kFree);
         if (p.regime == own) continue;  // the same problem as the second attempt
       } else if (!p.radius) {
@@ -403,6 +439,7 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
         p.min_radius_m = options.turn.min_radius_m;
       }
       for (double margin : margins) {
+        if (p.carve && margin != *margins.begin()) break;  // no margin: one run
         const std::vector<double> x = run_slsqp(p, margin);
         DpSolution s = simulate_path(x, p.y, options);
         p.simulations += s.simulations;

@@ -153,7 +153,7 @@ TEST(DpParity, RadiusTurnModelRefinedAndPolishedSolve) {
   // Every pass (coarse, band passes on the refined meshes, the rows transfer and the polish)
   // gives the same time on both backends: the device's band-mesh DPs choose the serial lines.
   Course c = load_course("embedded:gs-unsymmetric");
-  c.turn.kind = TurnModelKind::kRadius;
+  c.turn = TurnModel::defaults(TurnModelKind::kRadius);
   c.turn.max_lateral_g = 1.5;
   SolveOptions o;
   o.columns = 24;
@@ -176,6 +176,51 @@ TEST(DpParity, RadiusTurnModelRefinedAndPolishedSolve) {
   }
   EXPECT_NEAR(*device.time_s, *serial.time_s, 1e-12 * *serial.time_s);
   EXPECT_GE(serial.refinement.passes.size(), 4u);
+}
+
+TEST(DpParity, CarveTurnModelOnSeededRandomCoursesAndARefinedSolve) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  // The carve model (the default) on random courses with a lateral limit, and with a tight ski
+  // radius so that most lines skid somewhere; VW 1 on every third.
+  std::mt19937_64 rng(optiline::test::test_seed() + 2);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int n = 0; n < 30; ++n) {
+    auto json = random_course(rng);
+    json["turn"] = {{"model", "carve"},
+                    {"min_radius_m", 4 + 20 * u(rng)},
+                    {"max_lateral_g", n % 2 ? 0.5 + 2.5 * u(rng) : 0.0},
+                    {"skid_mu", 0.1 + 0.5 * u(rng)}};
+    const Course c = parse_course(json.dump(), "carve-" + std::to_string(n));
+    OpenClOptions clo;
+    clo.vector_width = n % 3 == 0 ? 1 : 0;
+    expect_parity(build_mesh(c, c.columns, c.rows_between), options_for(c, false),
+                  "carve course " + std::to_string(n) + ": " + json.dump(), clo);
+  }
+  // Every pass of a refined, carried and polished default solve: the same times.
+  const Course c = load_course("embedded:gs-unsymmetric-realistic");
+  ASSERT_EQ(c.turn.kind, TurnModelKind::kCarve);
+  SolveOptions o;
+  o.columns = 24;
+  o.rows_between = 3;
+  o.progress = false;
+  o.backend = "serial";
+  const model::SkiResult serial = solve_course(c, o);
+  o.backend = "opencl";
+  const model::SkiResult device = solve_course(c, o);
+  EXPECT_EQ(device.backend.used, "opencl");
+  ASSERT_TRUE(serial.time_s && device.time_s);
+  ASSERT_EQ(serial.refinement.passes.size(), device.refinement.passes.size());
+  for (std::size_t i = 0; i < serial.refinement.passes.size(); ++i) {
+    const auto& a = serial.refinement.passes[i];
+    const auto& b = device.refinement.passes[i];
+    SCOPED_TRACE(model::json_name(a.kind) + " pass " + std::to_string(i));
+    ASSERT_TRUE(a.time_s && b.time_s);
+    EXPECT_NEAR(*b.time_s, *a.time_s, 1e-9 * *a.time_s);
+  }
+  EXPECT_NEAR(*device.time_s, *serial.time_s, 1e-9 * *serial.time_s);
+  ASSERT_TRUE(serial.refinement.check && device.refinement.check);
+  EXPECT_NEAR(*device.refinement.check->fine_time_s, *serial.refinement.check->fine_time_s,
+              1e-9 * *serial.refinement.check->fine_time_s);
 }
 
 Course fixed_course(double mu, double k) {

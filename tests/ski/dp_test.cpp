@@ -254,7 +254,7 @@ TEST(Dp, MirroredCourseGivesTheMirroredLine) {
 }
 
 TEST(Dp, NumericModelChoosesTheSameLine) {
-  const Course c = load_course("embedded:gs-unsymmetric-friction");
+  const Course c = test::penalty_course("embedded:gs-unsymmetric-friction");
   const Mesh m = build_mesh(c, 6, 1);
   DpOptions closed = options_for(c, false), numeric = options_for(c, false);
   numeric.model = SegmentModelKind::kNumeric;

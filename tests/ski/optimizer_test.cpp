@@ -14,7 +14,7 @@ SolveOptions small(int columns = 10, int rows_between = 1) {
 }
 
 TEST(Optimizer, FillsTheResult) {
-  const Course c = load_course("embedded:gs-unsymmetric-realistic");
+  const Course c = test::penalty_course("embedded:gs-unsymmetric-realistic");
   const model::SkiResult r = solve_course(c, small());
   EXPECT_EQ(r.format, "optiline-ski-result/1");
   EXPECT_EQ(r.version, OPTILINE_VERSION);
@@ -61,7 +61,7 @@ TEST(Optimizer, FillsTheResult) {
 }
 
 TEST(Optimizer, ExactModeRecordsTheHeuristicTime) {
-  const Course c = load_course("embedded:gs-symmetric-friction");
+  const Course c = test::penalty_course("embedded:gs-symmetric-friction");
   SolveOptions o = small(5, 1);
   o.exact = true;
   const model::SkiResult r = solve_course(c, o);

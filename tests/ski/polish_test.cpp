@@ -51,7 +51,7 @@ TEST(Polish, GradientEqualsBruteForceDifferencesOfTheWholeLine) {
     }
     if (trial >= 4) {
       d.no_elimination = false;
-      d.turn.kind = TurnModelKind::kRadius;
+      d.turn = TurnModel::defaults(TurnModelKind::kRadius);
       d.turn.min_radius_m = 0;  // every node carved (the polish's surrogate)
       d.turn.max_lateral_g = 2.5;
     }
@@ -75,7 +75,7 @@ TEST(Polish, GradientEqualsBruteForceDifferencesOfTheWholeLine) {
 TEST(Polish, MovingTheRowsIsKeptOnlyWhereItHelpsAndStaysInsideTheSlots) {
   for (const char* name : {"gs-unsymmetric", "gs-symmetric-realistic"}) {
     SCOPED_TRACE(name);
-    const Course c = load_course(std::string("embedded:") + name);
+    const Course c = test::penalty_course(std::string("embedded:") + name);
     SolveOptions o;
     o.columns = 24;
     o.rows_between = 3;

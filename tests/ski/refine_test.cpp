@@ -51,7 +51,7 @@ void expect_passes_never_raise_time(const model::SkiResult& r, const std::string
 
 TEST(Refine, NoPassAndNoPolishRaisesTheTimeOnAnyExample) {
   for (const auto& name : embedded_course_names()) {
-    const Course c = load_course("embedded:" + name);
+    const Course c = test::penalty_course("embedded:" + name);
     const model::SkiResult r = solve_course(c, test::serial_options(12, 3));
     expect_passes_never_raise_time(r, name);
     EXPECT_EQ(r.refinement.passes.back().kind, model::SkiPassKind::kPolish) << name;
@@ -101,26 +101,48 @@ TEST(Refine, SwitchedOffItIsThePapersSingleMesh) {
   for (std::size_t i = 0; i < r.line.size(); ++i) EXPECT_EQ(r.line[i].column, dp.nodes[i]) << i;
 }
 
-TEST(Refine, ConvergenceFlagFollowsTheTolerance) {
-  const Course c = load_course("embedded:gs-symmetric");
+TEST(Refine, ConvergenceFlagFollowsTheToleranceAndTheFinerMeshCheck) {
+  const Course c = load_course("embedded:gs-symmetric");  // the carve model
   SolveOptions o = test::serial_options(16, 3);
   o.refine.max_passes = 1;
   o.refine.tolerance = 1e-12;
   const model::SkiResult one = solve_course(c, o);
   EXPECT_FALSE(one.refinement.converged);  // one pass cannot meet 1e-12
+  EXPECT_NE(one.refinement.not_converged.find("band passes"), std::string::npos)
+      << one.refinement.not_converged;
   o.refine.max_passes = 30;
   o.refine.tolerance = 1e-3;
   const model::SkiResult r = solve_course(c, o);
-  ASSERT_TRUE(r.refinement.converged);
+  ASSERT_TRUE(r.refinement.converged) << r.refinement.not_converged;
+  EXPECT_EQ(r.refinement.not_converged, "");
+  // The finer-mesh check is recorded: nested finer rows and columns, and it agreed.
+  ASSERT_TRUE(r.refinement.check);
+  const model::SkiConvergenceCheck& ck = *r.refinement.check;
+  EXPECT_EQ(ck.rows_between, r.refinement.answer_rows_between);
+  EXPECT_EQ(ck.fine_rows_between, 2 * ck.rows_between + 1);
+  EXPECT_EQ(ck.fine_columns, 31);
+  ASSERT_TRUE(ck.fine_time_s && ck.error_estimate_s && ck.time_s);
+  EXPECT_EQ(*ck.time_s, *r.time_s);
+  EXPECT_NEAR(*ck.error_estimate_s, std::fabs(*ck.fine_time_s - *r.time_s), 1e-12);
+  EXPECT_LE(*ck.error_estimate_s, ck.tolerance * *ck.fine_time_s);
   // The last band pass changed the time by no more than the tolerance; the one before by more.
   std::vector<double> band;
   for (const auto& p : r.refinement.passes)
-    if (p.kind != model::SkiPassKind::kPolish) band.push_back(*p.time_s);
+    if (p.kind == model::SkiPassKind::kBand || p.kind == model::SkiPassKind::kCoarse)
+      band.push_back(*p.time_s);
   ASSERT_GE(band.size(), 3u);
   const double last = (band[band.size() - 2] - band.back()) / band.back();
   const double before = (band[band.size() - 3] - band[band.size() - 2]) / band[band.size() - 2];
   EXPECT_LE(last, 1e-3);
   EXPECT_GT(before, 1e-3);
+  // Eq. 29 has no continuous limit: its finer-mesh check disagrees, and the answer says so.
+  const model::SkiResult pen = solve_course(test::penalty_course("embedded:gs-symmetric"), o);
+  EXPECT_FALSE(pen.refinement.converged);
+  EXPECT_NE(pen.refinement.not_converged.find("finer mesh"), std::string::npos)
+      << pen.refinement.not_converged;
+  // A check with an impossible tolerance is never met.
+  o.refine.check_tolerance = 1e-12;
+  EXPECT_FALSE(solve_course(c, o).refinement.converged);
 }
 
 // Column counts that are not nested (7, 11, 15 ... intervals) made the first version's table

@@ -27,7 +27,15 @@ DpOptions options_for(const Course& c, bool no_elimination, bool exact) {
 }
 
 Course course_from(const std::string& body) {
-  return parse_course("{\"format\": \"optiline-course/1\", " + body + "}", "test.json");
+  Course c = parse_course("{\"format\": \"optiline-course/1\", " + body + "}", "test.json");
+  if (body.find("\"turn\"") == std::string::npos) c.turn = TurnModel{};  // eq. 29
+  return c;
+}
+
+Course penalty_course(const std::string& name) {
+  Course c = load_course(name);
+  c.turn = TurnModel{};
+  return c;
 }
 
 double cycloid_time(double x, double y, double slope_deg, double g) {
@@ -68,6 +76,7 @@ DpSolution brute_force(const Mesh& mesh, const DpOptions& options) {
 Course random_tiny_course(std::mt19937& rng, const TinyDraw& draw) {
   std::uniform_real_distribution<double> u(0, 1);
   Course c;
+  c.turn = TurnModel{};  // eq. 29 unless the caller sets another
   c.name = "tiny";
   c.slope_deg = 15;
   c.corridor_x_min_m = -6;

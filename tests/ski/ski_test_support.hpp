@@ -18,8 +18,13 @@ DpOptions options_for(const Course& c, bool no_elimination = false, bool exact =
 /** Solve options for a serial solve on `columns` x `rows_between`, without a progress line. */
 SolveOptions serial_options(int columns, int rows_between);
 
-/** Parses an inline course; `body` is the JSON text after the format field. */
+/** Parses an inline course; `body` is the JSON text after the format field. Without a "turn" in
+ *  `body` the course uses eq. 29 (the turn model the tests written before the carve default
+ *  were designed for), not the file default. */
 Course course_from(const std::string& body);
+
+/** load_course(name) with eq. 29 as its turn model (tests of eq. 29's own behaviour). */
+Course penalty_course(const std::string& name);
 
 /** Cycloid brachistochrone time from rest to (x, y) under g sin(alpha), s. */
 double cycloid_time(double x_m, double y_m, double slope_deg, double g_mps2 = 9.81);

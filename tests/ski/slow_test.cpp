@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "random_course.hpp"
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
 #include "ski/optimizer.hpp"
@@ -50,7 +51,7 @@ TEST(SlowOracles, RadiusModelIsMeshIndependent) {
   // model's answer moves by less than 0.3% from rows_between 5 to 15, where eq. 29's moves
   // towards the no-elimination bound.
   Course c = load_course("embedded:gs-unsymmetric");
-  c.turn.kind = TurnModelKind::kRadius;
+  c.turn = TurnModel::defaults(TurnModelKind::kRadius);
   SolveOptions o;
   o.backend = "serial";
   o.progress = false;
@@ -65,6 +66,32 @@ TEST(SlowOracles, RadiusModelIsMeshIndependent) {
   }
   EXPECT_LT(std::fabs(t[2] - t[0]) / t[0], 0.003) << t[0] << " " << t[2];
   EXPECT_LT(std::fabs(t[1] - t[0]) / t[0], 0.003) << t[0] << " " << t[1];
+}
+
+TEST(MeshStudy, DefaultTimeDoesNotDependOnTheMesh) {
+  // The suite's subset of tests/bench/ski_mesh_study_bench.cpp: an embedded example and two
+  // seeded random courses (tests/ski/random_course.hpp), rows_between 3 and 8 x columns 32 and
+  // 64, every default time within 0.2% of the finest pairing's, above its no-elimination bound
+  // and converged.
+  std::vector<Course> courses = {load_course("embedded:gs-unsymmetric-realistic"),
+                                 test::random_course(2200), test::random_course(2203)};
+  for (const Course& c : courses) {
+    std::vector<double> t;
+    for (int rb : {3, 8}) {
+      for (int cols : {32, 64}) {
+        SCOPED_TRACE(c.name + " rows_between " + std::to_string(rb) + " columns " +
+                     std::to_string(cols));
+        SolveOptions o = test::serial_options(cols, rb);
+        const model::SkiResult r = solve_course(c, o);
+        ASSERT_TRUE(r.time_s);
+        ASSERT_TRUE(r.no_elimination.time_s);
+        EXPECT_GT(*r.time_s, *r.no_elimination.time_s);
+        EXPECT_TRUE(r.refinement.converged) << r.refinement.not_converged;
+        t.push_back(*r.time_s);
+      }
+    }
+    for (double v : t) EXPECT_NEAR(v, t.back(), 2e-3 * t.back()) << c.name;
+  }
 }
 
 }  // namespace

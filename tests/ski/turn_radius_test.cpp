@@ -142,7 +142,7 @@ Course random_tiny(std::mt19937& rng, int variant) {
   Course c = test::random_tiny_course(
       rng, {.step_min_m = 4, .step_span_m = 6, .through = 0, .mu_max_pct = 12, .k_max_pct = 5});
   std::uniform_real_distribution<double> u(0, 1);
-  c.turn.kind = TurnModelKind::kRadius;
+  c.turn = TurnModel::defaults(TurnModelKind::kRadius);
   c.turn.min_radius_m = 2 + 12 * u(rng);  // binding on these 4-10 m rows
   c.turn.max_lateral_g = variant >= 1 ? 0.3 + 1.5 * u(rng) : 0;
   c.turn.skid_lateral_g = variant == 2 ? 0.2 + 0.6 * u(rng) : 0;
@@ -187,7 +187,7 @@ TEST(TurnRadius, ExactModeIsTheBruteForceOptimumOnTinyMeshes) {
 
 TEST(TurnRadius, PolishedAnswerRespectsTheRadiusAndReTimesIndependently) {
   Course c = load_course("embedded:gs-unsymmetric");
-  c.turn.kind = TurnModelKind::kRadius;
+  c.turn = TurnModel::defaults(TurnModelKind::kRadius);
   const model::SkiResult r = solve_course(c, test::serial_options(32, 5));
   ASSERT_TRUE(r.time_s);
   std::vector<double> x, y;
@@ -226,8 +226,10 @@ TEST(TurnRadius, CourseFieldsAndErrors) {
   EXPECT_EQ(dflt.turn.min_radius_m, 15);  // FIS GS 30 m sidecut at a 60 deg edge angle
   EXPECT_NEAR(kDefaultMinRadiusM, kFisGsSidecutRadiusM * std::cos(kCarveEdgeAngleDeg * M_PI / 180),
               1e-12);
-  EXPECT_EQ(test::course_from(base + R"("mesh": {"columns": 8})").turn.kind,
-            TurnModelKind::kPenalty);
+  EXPECT_EQ(
+      parse_course(R"({"format": "optiline-course/1", )" + base + R"("mesh": {"columns": 8}})", "t")
+          .turn.kind,
+      TurnModelKind::kCarve);  // the default since issue 22
   auto error_of = [&](const std::string& turn) -> std::string {
     try {
       test::course_from(base + "\"turn\": " + turn);
@@ -242,7 +244,8 @@ TEST(TurnRadius, CourseFieldsAndErrors) {
             std::string::npos);
   EXPECT_NE(error_of(R"({"model": "radius", "max_lateral_g": -1})").find("#/turn/max_lateral_g"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"model": "bend"})").find("\"penalty\" or \"radius\""), std::string::npos);
+  EXPECT_NE(error_of(R"({"model": "bend"})").find("\"penalty\", \"radius\" or \"carve\""),
+            std::string::npos);
   EXPECT_NE(error_of(R"({"min_radius_m": 12})").find("missing field \"model\""), std::string::npos);
   EXPECT_NE(error_of(R"({"model": "penalty", "min_radius_m": 12})").find("unknown field"),
             std::string::npos);
@@ -250,7 +253,8 @@ TEST(TurnRadius, CourseFieldsAndErrors) {
 }
 
 TEST(TurnRadius, BadSolveOptionsAreOptionErrors) {
-  const Course c = load_course("embedded:gs-unsymmetric");
+  Course c = load_course("embedded:gs-unsymmetric");
+  c.turn = TurnModel::defaults(TurnModelKind::kPenalty);
   auto option_of = [&](const SolveOptions& o) -> int {
     try {
       solve_course(c, o);

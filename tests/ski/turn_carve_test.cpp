@@ -1,0 +1,343 @@
+// The carve turn model (turn_model.hpp CarveRule; src/ski/README.md) against independent oracles:
+// a constant-radius carved arc with load-dependent friction integrated in time by an RK4 of the
+// continuous equations of motion (not the engine's segments or rule), the skid loss of one fixed
+// smooth curve whatever the number of nodes sampling it, brute force over every line of tiny
+// meshes timed by an independent re-timer, and what a node can and cannot do to the speed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "ski/carving.hpp"
+#include "ski/dp.hpp"
+#include "ski/mesh.hpp"
+#include "ski/optimizer.hpp"
+#include "ski/segment_model.hpp"
+#include "ski_test_support.hpp"
+
+namespace optiline::ski {
+namespace {
+
+using test::options_for;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kG = 9.81;
+
+/** DP options of a carve-model skier without a course. */
+DpOptions carve_options(double slope_deg, double mu, double k, double min_radius_m,
+                        double lateral_g, double skid_mu) {
+  DpOptions o;
+  o.slope_deg = slope_deg;
+  o.skier.mu = mu;
+  o.skier.k_per_m = k;
+  o.turn = TurnModel::defaults(TurnModelKind::kCarve);
+  o.turn.min_radius_m = min_radius_m;
+  o.turn.max_lateral_g = lateral_g;
+  o.turn.skid_mu = skid_mu;
+  return o;
+}
+
+/** Time to run the arc of radius r0 (from rest, the start's direction the fall line, turning
+ *  towards +x) up to the turning angle th_end, by fixed-step RK4 in time of
+ *  ds/dt = v, dv/dt = g sin(alpha) cos(s / r0) - mu sqrt((g cos alpha)^2 + (v^2 / r0)^2) - k v^2
+ *  (the carved turn with its load on friction, Komissarov 2018), the end found by one Newton
+ *  step on s(t). */
+double arc_time_rk4(double r0, double th_end, double slope_deg, double mu, double k, double dt) {
+  const double al = slope_deg * M_PI / 180;
+  const double gs = kG * std::sin(al), gc = kG * std::cos(al);
+  auto acc = [&](double s, double v) {
+    return gs * std::cos(s / r0) - mu * std::sqrt(gc * gc + (v * v / r0) * (v * v / r0)) -
+           k * v * v;
+  };
+  const double s_end = r0 * th_end;
+  double t = 0, s = 0, v = 0;
+  while (true) {
+    const double k1s = v, k1v = acc(s, v);
+    const double k2s = v + 0.5 * dt * k1v, k2v = acc(s + 0.5 * dt * k1s, v + 0.5 * dt * k1v);
+    const double k3s = v + 0.5 * dt * k2v, k3v = acc(s + 0.5 * dt * k2s, v + 0.5 * dt * k2v);
+    const double k4s = v + dt * k3v, k4v = acc(s + dt * k3s, v + dt * k3v);
+    const double s1 = s + dt / 6 * (k1s + 2 * k2s + 2 * k3s + k4s);
+    const double v1 = v + dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    if (s1 >= s_end) {
+      // Newton on s(t) = s_end within the step (s'' = dv/dt): second-order accurate in tau.
+      double tau = (s_end - s) / std::max(v, 1e-12);
+      for (int it = 0; it < 3; ++it) {
+        const double a = acc(s, v);
+        const double f = s + v * tau + 0.5 * a * tau * tau - s_end;
+        tau -= f / (v + a * tau);
+      }
+      return t + tau;
+    }
+    t += dt;
+    s = s1;
+    v = v1;
+  }
+}
+
+/** The engine's time of the same arc sampled at n + 1 points (th = i th_end / n). */
+double arc_time_model(double r0, double th_end, int n, const DpOptions& o) {
+  std::vector<double> x, y;
+  for (int i = 0; i <= n; ++i) {
+    const double th = th_end * i / n;
+    x.push_back(r0 * (1 - std::cos(th)));
+    y.push_back(r0 * std::sin(th));
+  }
+  const DpSolution s = simulate_path(x, y, o);
+  return s.feasible ? s.time_s : kInf;
+}
+
+TEST(CarveTurn, ConstantRadiusArcMatchesAnIndependentIntegrationWithLoadFriction) {
+  // A 25 m arc (carvable: above the 15 m ski radius, no lateral limit) through 70 deg on a
+  // 25 deg slope with friction and drag: the turn's load raises friction by ~20% at the end.
+  constexpr double kR0 = 25, kTh = 70 * M_PI / 180, kSlope = 25, kMu = 0.1, kK = 0.003;
+  const double oracle = arc_time_rk4(kR0, kTh, kSlope, kMu, kK, 2e-4);
+  // The oracle itself is converged: halving its step changes nothing at 1e-10.
+  EXPECT_NEAR(oracle, arc_time_rk4(kR0, kTh, kSlope, kMu, kK, 1e-4), 1e-10 * oracle);
+  const DpOptions o = carve_options(kSlope, kMu, kK, 15, 0, 0.35);
+  const double t100 = arc_time_model(kR0, kTh, 100, o);
+  const double t400 = arc_time_model(kR0, kTh, 400, o);
+  EXPECT_NEAR(t400, oracle, 1e-6 * oracle);  // measured 2.3e-7
+  // It converges to the oracle from above as nodes are added (measured 8.5e-6 s at 100 nodes,
+  // 1.07e-6 s at 400: between first order, the node's load taken at its entry speed, and second,
+  // the chords).
+  EXPECT_GT(t100, t400);
+  EXPECT_GT(t400, oracle);
+  EXPECT_LT(t400 - oracle, (t100 - oracle) / 6);
+  // Without the load term (mu g cos alpha only, as on a straight) the time is clearly shorter:
+  // the test sees the load friction.
+  DpOptions no_load = o;
+  no_load.turn.kind = TurnModelKind::kPenalty;  // eq. 29 with a free turn everywhere:
+  no_load.penalty.upper = -1;                   // f = 1, friction mu g cos(alpha) only
+  const double t_no_load = arc_time_model(kR0, kTh, 400, no_load);
+  EXPECT_LT(t_no_load, oracle * (1 - 2e-3));
+  // The carved arc loses nothing to skidding: the carve rule's loss is the load friction.
+  const CarveRule rule = CarveRule::make(o.turn, kMu, kG, kSlope);
+  const double phi = kTh / 400;
+  const CarveRule::Turn t =
+      rule.turn(10, std::sin(phi), std::cos(phi), std::pow(2 * kR0 * std::sin(phi), 2));
+  EXPECT_EQ(t.carved, 1);
+  EXPECT_EQ(t.skid_log_loss, 0);
+  EXPECT_NEAR(t.kappa, 1 / kR0, 1e-12);
+  EXPECT_NEAR(t.delta, phi, 1e-15);
+}
+
+/** Points of the curve that enters along direction th0 from the fall line, curvature
+ *  kappa(s) = kc + (kmax - kc) sin^2(pi s / S) over 0 <= s <= S (every point tighter than the ski
+ *  carves except the ends, where the skid starts and ends smoothly), sampled at n + 1 points
+ *  equally spaced in s, plus a 3 m straight before and after it (tangent to it). Positions by
+ *  the midpoint rule on 200000 steps. */
+void skid_curve(int n, double kc, std::vector<double>& x, std::vector<double>& y) {
+  constexpr double kS = 12, kMax = 0.2, kTh0 = -0.8;
+  auto kappa = [&](double s) { return kc + (kMax - kc) * std::pow(std::sin(M_PI * s / kS), 2); };
+  const int sub = 200000 / n;
+  const double ds = kS / (n * sub);
+  double px = 0, py = 0, th = kTh0, s = 0;
+  x.assign(1, -3 * std::sin(kTh0));
+  y.assign(1, -3 * std::cos(kTh0));
+  x.push_back(0);
+  y.push_back(0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < sub; ++j) {
+      const double thm = th + kappa(s + ds / 2) * ds / 2;
+      px += std::sin(thm) * ds;
+      py += std::cos(thm) * ds;
+      th += kappa(s + ds / 2) * ds;
+      s += ds;
+    }
+    x.push_back(px);
+    y.push_back(py);
+  }
+  x.push_back(px + 3 * std::sin(th));
+  y.push_back(py + 3 * std::cos(th));
+}
+
+/** Sum over the polyline's nodes of the skid's ln(v_in / v_out) at entry speed v. */
+double skid_log_loss(const std::vector<double>& x, const std::vector<double>& y,
+                     const CarveRule& rule, double v) {
+  double sum = 0;
+  for (std::size_t r = 1; r + 1 < x.size(); ++r) {
+    const double dx0 = x[r] - x[r - 1], dy0 = y[r] - y[r - 1];
+    const double dx1 = x[r + 1] - x[r], dy1 = y[r + 1] - y[r];
+    const double l0 = std::hypot(dx0, dy0), l1 = std::hypot(dx1, dy1);
+    const double ax = x[r + 1] - x[r - 1], ay = y[r + 1] - y[r - 1];
+    const CarveRule::Turn t = rule.turn(v, (dx0 * dy1 - dy0 * dx1) / (l0 * l1),
+                                        (dx0 * dx1 + dy0 * dy1) / (l0 * l1), ax * ax + ay * ay);
+    sum += t.skid_log_loss;
+  }
+  return sum;
+}
+
+TEST(CarveTurn, SkidLossOfOneSmoothCurveDoesNotDependOnTheNodesSamplingIt) {
+  TurnModel turn = TurnModel::defaults(TurnModelKind::kCarve);
+  turn.max_lateral_g = 0;  // the ski's 15 m limit only: the loss is geometric
+  const CarveRule rule = CarveRule::make(turn, 0.05, kG, 15);
+  std::vector<double> x, y;
+  double loss[3];
+  const int nodes[3] = {10, 100, 1000};
+  for (int i = 0; i < 3; ++i) {
+    skid_curve(nodes[i], 1 / 15.0, x, y);
+    loss[i] = skid_log_loss(x, y, rule, 12);
+  }
+  // The continuous value: skid_mu * integral of (kappa - kc) ds = skid_mu (kmax - kc) S / 2.
+  const double exact = 0.35 * (0.2 - 1 / 15.0) * 12 / 2;
+  EXPECT_NEAR(loss[2], exact, 1e-4 * exact);
+  EXPECT_NEAR(loss[1], loss[2], 1e-3 * loss[2]);
+  // Ten nodes over a 12 m turn (1.2 m apart) are within 0.35% (measured 0.32%: the second-order
+  // error of sampling a varying curvature; a per-node rule (eq. 29) is off by orders of
+  // magnitude here, see below).
+  EXPECT_NEAR(loss[0], loss[2], 3.5e-3 * loss[2]);
+  // Eq. 29 on the same three samplings: its loss depends on the node count, the defect fixed.
+  TurnPenalty pen;
+  auto eq29_loss = [&](int n) {
+    skid_curve(n, 1 / 15.0, x, y);
+    double sum = 0;
+    for (std::size_t r = 1; r + 1 < x.size(); ++r) {
+      const double dx0 = x[r] - x[r - 1], dy0 = y[r] - y[r - 1];
+      const double dx1 = x[r + 1] - x[r], dy1 = y[r + 1] - y[r];
+      const double c = (dx0 * dx1 + dy0 * dy1) / (std::hypot(dx0, dy0) * std::hypot(dx1, dy1));
+      sum += -std::log(std::max(turn_factor(pen, false, c), 1e-300));
+    }
+    return sum;
+  };
+  EXPECT_GT(std::fabs(eq29_loss(10) - eq29_loss(100)), 0.1 * eq29_loss(100));
+}
+
+TEST(CarveTurn, ANodeNeverStopsTheSkierAndLosesMoreTheTighterAndFasterItIs) {
+  const DpOptions o = carve_options(15, 0.05, 0.003, 15, 2.5, 0.35);
+  const CarveRule rule = CarveRule::make(o.turn, 0.05, kG, 15);
+  auto v_out = [&](double v, double delta, double chord_m) {
+    return rule.entry_speed(v, std::sin(delta), std::cos(delta), chord_m * chord_m);
+  };
+  // A right-angle corner on a 1 m chord: mostly skidded, the speed falls but stays positive.
+  EXPECT_GT(v_out(20, M_PI / 2, 1), 0);
+  EXPECT_LT(v_out(20, M_PI / 2, 1), 20 * std::exp(-0.35 * M_PI / 2 * 0.9));
+  // Straight: nothing lost.
+  EXPECT_EQ(v_out(20, 0, 4), 20);
+  // Tighter (shorter chord, same deflection) loses more; faster loses a larger share once the
+  // lateral limit binds (v^2 / a_lat above the ski's radius).
+  EXPECT_LT(v_out(20, 0.3, 2) / 20, v_out(20, 0.3, 8) / 20);
+  EXPECT_LT(v_out(25, 0.3, 8) / 25, v_out(10, 0.3, 8) / 10);
+  // Monotone in the entry speed at these deflections (exact mode's dominance).
+  for (double v = 0.5; v < 40; v += 0.5) EXPECT_LT(v_out(v, 1.0, 3), v_out(v + 0.5, 1.0, 3));
+}
+
+/** Independent timing of a polyline under the carve model: deflection by atan2, curvature by the
+ *  area formula (menger_curvature), the rule's losses per radian written out again, segments by
+ *  the RK45 segment integrator. */
+double oracle_time(const std::vector<double>& x, const std::vector<double>& y, const Course& c) {
+  const double g = c.skier.g_mps2, alpha = c.slope_deg * M_PI / 180, gc = g * std::cos(alpha);
+  const double a_lat = c.turn.max_lateral_g > 0 ? c.turn.max_lateral_g * g : kInf;
+  double t = 0, v = 0;
+  for (std::size_t e = 0; e + 1 < x.size(); ++e) {
+    double v0 = 0;
+    if (e > 0) {
+      const double kappa = menger_curvature(x[e - 1], y[e - 1], x[e], y[e], x[e + 1], y[e + 1]);
+      const double h0 = std::atan2(x[e] - x[e - 1], y[e] - y[e - 1]);
+      const double h1 = std::atan2(x[e + 1] - x[e], y[e + 1] - y[e]);
+      const double delta = std::fabs(h1 - h0);
+      const double cv = c.skier.carry * v;
+      const double radius_c = std::max(c.turn.min_radius_m, cv * cv / a_lat);
+      const double share = kappa * radius_c <= 1 ? 1.0 : 1 / (kappa * radius_c);
+      const double r_load = kappa * radius_c <= 1 ? 1 / kappa : radius_c;
+      const double lateral = cv * cv / r_load;  // v^2 / R of the carved part
+      const double h = lateral > 0 ? (std::sqrt(gc * gc + lateral * lateral) - gc) / lateral : 0.0;
+      v0 = cv * std::exp(-(c.skier.mu * share * h + c.turn.skid_mu * (1 - share)) * delta);
+    }
+    const double dx = x[e + 1] - x[e], dy = y[e + 1] - y[e];
+    const double l = std::hypot(dx, dy);
+    const double acc = g * std::sin(alpha) * dy / l - g * c.skier.mu * std::cos(alpha);
+    const SegmentResult r = simulate_numeric(l, acc, c.skier.k_per_m, v0, 1e-12);
+    if (!r.feasible) return kInf;
+    t += r.t_s;
+    v = r.v1_mps;
+  }
+  return t;
+}
+
+TEST(CarveTurn, ExactModeIsTheBruteForceOptimumOnTinyMeshes) {
+  std::mt19937 rng(20181203u);
+  std::uniform_real_distribution<double> u(0, 1);
+  int skidding = 0, feasible = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    Course c = test::random_tiny_course(
+        rng, {.step_min_m = 4, .step_span_m = 6, .through = 0, .mu_max_pct = 12, .k_max_pct = 5});
+    c.turn = TurnModel::defaults(TurnModelKind::kCarve);
+    c.turn.min_radius_m = 3 + 12 * u(rng);  // binding on these 4-10 m rows
+    c.turn.max_lateral_g = trial % 2 ? 0.5 + 2 * u(rng) : 0;
+    c.turn.skid_mu = 0.1 + 0.4 * u(rng);
+    const Mesh m = build_mesh(c, 3 + trial % 2, c.gates.size() == 1 ? 1 : 0);
+    double best = kInf;
+    std::vector<int> nodes(static_cast<std::size_t>(m.row_count()), 0);
+    std::vector<double> x(nodes.size()), y(nodes.size());
+    while (true) {
+      for (std::size_t r = 0; r < nodes.size(); ++r) {
+        x[r] = m.rows[r].x_m[static_cast<std::size_t>(nodes[r])];
+        y[r] = m.rows[r].y_m;
+      }
+      best = std::min(best, oracle_time(x, y, c));
+      int r = m.row_count() - 1;
+      for (; r >= 0; --r) {
+        if (++nodes[static_cast<std::size_t>(r)] < m.size(r)) break;
+        nodes[static_cast<std::size_t>(r)] = 0;
+      }
+      if (r < 0) break;
+    }
+    const DpSolution exact = solve_dp_serial(m, options_for(c, false, true));
+    const DpSolution heuristic = solve_dp_serial(m, options_for(c));
+    ASSERT_EQ(exact.feasible, std::isfinite(best));
+    if (!exact.feasible) continue;
+    ++feasible;
+    EXPECT_NEAR(exact.time_s, best, 1e-9 * best);
+    EXPECT_GE(heuristic.time_s, best * (1 - 1e-9));
+    // The DP's own value is its line's re-simulation.
+    EXPECT_NEAR(heuristic.time_s, simulate_line(m, options_for(c), heuristic.nodes).time_s,
+                1e-12 * heuristic.time_s);
+    const DpSolution free_line = solve_dp_serial(m, options_for(c, true));
+    skidding += exact.time_s > free_line.time_s * (1 + 1e-6);
+  }
+  EXPECT_GT(feasible, 40);
+  EXPECT_GT(skidding, 20);  // the turn model changes most of these answers
+}
+
+TEST(CarveTurn, NoTurnMeansNoLoss) {
+  // A line straight down the fall line: the carve model equals the no-elimination time.
+  const Course c = test::course_from(
+      R"("slope_deg": 20, "corridor": {"x_min": -5, "x_max": 5}, "start": {"x": 0, "y": 0},
+         "gates": [{"x": 0, "y": 10, "pass": "through"}, {"x": 0, "y": 20, "pass": "through"}],
+         "finish": {"x_min": 0, "x_max": 0, "y": 30}, "skier": {"mu": 0.05, "k": 0.003},
+         "turn": {"model": "carve"}, "mesh": {"columns": 3, "rows_between": 2})");
+  const Mesh m = build_mesh(c, 3, 2);
+  const DpSolution carve = solve_dp_serial(m, options_for(c));
+  const DpSolution free_line = solve_dp_serial(m, options_for(c, true));
+  ASSERT_TRUE(carve.feasible);
+  EXPECT_EQ(carve.time_s, free_line.time_s);
+}
+
+TEST(CarveTurn, CourseFieldsAndDefaults) {
+  const std::string base =
+      R"("slope_deg": 15, "corridor": {"x_min": -5, "x_max": 5}, "start": {"x": 0, "y": 0},
+         "finish": {"x_min": -1, "x_max": 1, "y": 20})";
+  const Course dflt = parse_course("{\"format\": \"optiline-course/1\", " + base + "}", "t");
+  EXPECT_EQ(dflt.turn.kind, TurnModelKind::kCarve);  // the default
+  EXPECT_EQ(dflt.turn.min_radius_m, 15);
+  EXPECT_EQ(dflt.turn.max_lateral_g, kDefaultCarveLateralG);
+  EXPECT_EQ(dflt.turn.skid_mu, kDefaultSkidMu);
+  const Course given = test::course_from(
+      base +
+      R"(, "turn": {"model": "carve", "min_radius_m": 12, "max_lateral_g": 0, "skid_mu": 0.5})");
+  EXPECT_EQ(given.turn.min_radius_m, 12);
+  EXPECT_EQ(given.turn.max_lateral_g, 0);
+  EXPECT_EQ(given.turn.skid_mu, 0.5);
+  EXPECT_THROW(test::course_from(base + R"(, "turn": {"model": "carve", "skid_mu": -1})"),
+               core::InputError);
+  EXPECT_THROW(test::course_from(base + R"(, "turn": {"model": "carve", "skid_lateral_g": 1})"),
+               core::InputError);
+  EXPECT_EQ(test::course_from(base + R"(, "turn": {"model": "radius"})").turn.max_lateral_g, 0);
+}
+
+}  // namespace
+}  // namespace optiline::ski
