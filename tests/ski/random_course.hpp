@@ -12,7 +12,8 @@
 namespace optiline::ski::test {
 
 /** Course JSON for `seed`: slope 10-30 deg, 5-8 gates 14-24 m apart alternating sides, poles
- *  2-7 m off the fall line, widths 5-9 m (or to the corridor edge), corridor +-15 m, skier
+ *  2-7 m off the fall line on the side the line passes them, widths 4-8 m (or to the corridor
+ *  edge), corridor +-15 m, skier
  *  mu 0-0.1 and k 0.001-0.006 1/m, the default (carve) turn model and mesh. */
 inline std::string random_course_json(unsigned seed) {
   std::mt19937 rng(seed);
@@ -27,10 +28,11 @@ inline std::string random_course_json(unsigned seed) {
   for (int i = 0; i < gates; ++i) {
     y += round2(14 + 10 * u(rng));
     const bool right = (i % 2 == 0) == first_right;
-    // A "right" pass (x > pole) turns round a pole left of the fall line, and vice versa.
+    // A "right" pass (x > pole) round a pole right of the fall line, a "left" one round a pole
+    // left of it: the line has to swing out round every pole (a GS course).
     const double off = round2(2 + 5 * u(rng));
-    const double x = right ? -off : off;
-    const double width = u(rng) < 0.8 ? round2(5 + 4 * u(rng)) : 0;
+    const double x = right ? off : -off;
+    const double width = u(rng) < 0.8 ? round2(4 + 4 * u(rng)) : 0;
     if (width > 0) {
       std::snprintf(buf, sizeof buf, "%s{\"x\": %g, \"y\": %g, \"pass\": \"%s\", \"width\": %g}",
                     i ? ", " : "", x, y, right ? "right" : "left", width);
