@@ -715,7 +715,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   std::vector<int> counts = o.convergence;
   std::sort(counts.begin(), counts.end());
   for (int c : counts) {
-    Mesh m = build_mesh(course, c, rows_between);
+    Mesh m = build_mesh(course, c, answer_rb);  // on the answer's rows (res.mesh)
     if (nested) m = merge_meshes(*nested, m);
     nested = m;
     model::SkiConvergencePoint pt;

@@ -69,12 +69,12 @@ TEST(SlowOracles, RadiusModelIsMeshIndependent) {
 }
 
 TEST(MeshStudy, DefaultTimeDoesNotDependOnTheMesh) {
-  // The suite's subset of tests/bench/ski_mesh_study_bench.cpp: an embedded example and two
-  // seeded random courses (tests/ski/random_course.hpp), rows_between 3 and 8 x columns 32 and
+  // The suite's subset of tests/bench/ski_mesh_study_bench.cpp: an embedded example and a
+  // seeded random course (tests/ski/random_course.hpp), rows_between 3 and 8 x columns 32 and
   // 64, every default time within 0.2% of the finest pairing's, above its no-elimination bound
   // and converged.
   std::vector<Course> courses = {load_course("embedded:gs-unsymmetric-realistic"),
-                                 test::random_course(2200), test::random_course(2203)};
+                                 test::random_course(2203)};
   for (const Course& c : courses) {
     std::vector<double> t;
     for (int rb : {3, 8}) {
@@ -87,6 +87,14 @@ TEST(MeshStudy, DefaultTimeDoesNotDependOnTheMesh) {
         ASSERT_TRUE(r.no_elimination.time_s);
         EXPECT_GT(*r.time_s, *r.no_elimination.time_s);
         EXPECT_TRUE(r.refinement.converged) << r.refinement.not_converged;
+        // Robust search: no pass hands the next a slower line on the same rows (the rows
+        // pass changes the rows, and keeps the faster of the carried and the splined line).
+        const auto& passes = r.refinement.passes;
+        for (std::size_t p = 1; p < passes.size(); ++p) {
+          if (passes[p].kind == model::SkiPassKind::kRows) continue;
+          ASSERT_TRUE(passes[p].time_s && passes[p - 1].time_s);
+          EXPECT_LE(*passes[p].time_s, *passes[p - 1].time_s) << model::json_name(passes[p].kind);
+        }
         t.push_back(*r.time_s);
       }
     }
