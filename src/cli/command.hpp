@@ -53,7 +53,7 @@ void add_search_limit_options(CLI::App& app, xc::ScoreOptions& options);
 
 /** The turn-model flags (--turn-model, --min-radius, --max-lateral-g) as parsed. */
 struct TurnArgs {
-  std::string model;                         ///< "" (the course's), penalty or radius
+  std::string model;                         ///< "" (the course's), carve, penalty or radius
   double min_radius_m = 0;                   ///< --min-radius, m (when given)
   double max_lateral_g = 0;                  ///< --max-lateral-g, g (when given)
   CLI::Option* min_radius_option = nullptr;  ///< set by add_turn_options

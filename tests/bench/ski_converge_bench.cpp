@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     if (a == "--turn-model" && i + 1 < argc) {
       turn = optiline::model::from_json_name<TurnModelKind>(argv[++i]);
       if (!turn) {
-        std::fprintf(stderr, "--turn-model: expected penalty or radius\n");
+        std::fprintf(stderr, "--turn-model: expected penalty, radius or carve\n");
         return 2;
       }
     } else if (a == "--no-fine") {
