@@ -215,12 +215,15 @@ TEST(DpParity, CarveTurnModelOnSeededRandomCoursesAndARefinedSolve) {
     const auto& b = device.refinement.passes[i];
     SCOPED_TRACE(model::json_name(a.kind) + " pass " + std::to_string(i));
     ASSERT_TRUE(a.time_s && b.time_s);
-    EXPECT_NEAR(*b.time_s, *a.time_s, 1e-9 * *a.time_s);
+    // The discrete passes agree to the DP's parity; the polish stops on a relative change of
+    // 1e-10 and from starts that differ in the last bits ends within about 1e-8.
+    const double tol = a.kind == model::SkiPassKind::kPolish ? 1e-7 : 1e-9;
+    EXPECT_NEAR(*b.time_s, *a.time_s, tol * *a.time_s);
   }
-  EXPECT_NEAR(*device.time_s, *serial.time_s, 1e-9 * *serial.time_s);
+  EXPECT_NEAR(*device.time_s, *serial.time_s, 1e-7 * *serial.time_s);
   ASSERT_TRUE(serial.refinement.check && device.refinement.check);
   EXPECT_NEAR(*device.refinement.check->fine_time_s, *serial.refinement.check->fine_time_s,
-              1e-9 * *serial.refinement.check->fine_time_s);
+              1e-7 * *serial.refinement.check->fine_time_s);
 }
 
 Course fixed_course(double mu, double k) {
@@ -369,7 +372,10 @@ TEST(DpOpenCl, FacadeRunsOpenClWhenAsked) {
   so.backend = "serial";
   const auto ser = solve_course(c, so);
   ASSERT_TRUE(res.time_s && ser.time_s);
-  EXPECT_NEAR(*res.time_s, *ser.time_s, 1e-9 * *ser.time_s);
+  // Every discrete pass agrees to 1e-12 (DpParity.*); the carve model's polish (the default)
+  // stops on a relative change of 1e-10 and from lines that differ in the last bits ends within
+  // about 1e-8 (measured 5.7e-9 here).
+  EXPECT_NEAR(*res.time_s, *ser.time_s, 1e-7 * *ser.time_s);
   ASSERT_EQ(res.line.size(), ser.line.size());
   for (std::size_t r = 0; r < ser.line.size(); ++r)
     EXPECT_EQ(res.line[r].column, ser.line[r].column);
