@@ -55,6 +55,9 @@ TEST(SlowOracles, RadiusModelIsMeshIndependent) {
   SolveOptions o;
   o.backend = "serial";
   o.progress = false;
+  // The finer-mesh check (twice the rows, SLSQP's dense subproblem) would take a minute here;
+  // what this test measures is the answers themselves.
+  o.refine.check = false;
   std::vector<double> t;
   for (int rb : {5, 10, 15}) {
     o.rows_between = rb;
