@@ -105,7 +105,8 @@ struct Problem {
   TurnFactorFn factor;
   const TurnFactorFn* factor_ptr = nullptr;  // &factor (eq. 29) or none (the radius model)
   bool radius = false;                       // the radius model's constraints
-  bool carve = false;  // the carve model: the true model is the objective, no constraints
+  bool carve = false;          // the carve model: the true model is the objective, no constraints
+  int max_evaluations = 1000;  // the carve model's L-BFGS runs
   double min_radius_m = 0;
 
   void set(const double* v) {
@@ -278,7 +279,7 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
   }
   nlopt_set_ftol_rel(opt.get(), 1e-10);
   nlopt_set_xtol_abs1(opt.get(), 1e-9);
-  nlopt_set_maxeval(opt.get(), p.radius ? 3000 : p.carve ? 1000 : 300);
+  nlopt_set_maxeval(opt.get(), p.radius ? 3000 : p.carve ? p.max_evaluations : 300);
   double f = 0;
   // Any outcome (converged, a limit, a roundoff stop or a failure) leaves v at the best point
   // SLSQP reached or the start; the caller re-times it with the true model and keeps it only
@@ -333,6 +334,7 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
   carved.turn.min_radius_m = 0;
   p.radius = radius_model;
   p.carve = carve_model;
+  p.max_evaluations = warm ? 300 : 400;  // a polished start needs few steps
   if (p.carve) p.factor_ptr = nullptr;
   if (p.radius) {
     p.options = &carved;
