@@ -426,6 +426,7 @@ TEST(DpParity, TurnsExactlyOnTheThresholds) {
   // Eq. 29: upper set to the cosine of one of the line's turns.
   {
     DpOptions o = options_for(c, false);
+    o.turn = TurnModel::defaults(TurnModelKind::kPenalty);
     o.penalty.lower = 0.2;
     const DpSolution first = solve_dp_serial(mesh, o);
     ASSERT_TRUE(first.feasible);
@@ -482,6 +483,43 @@ TEST(DpParity, TurnsExactlyOnTheThresholds) {
       break;
     }
     EXPECT_TRUE(on_line) << "no turn of the line sits on the carving limit";
+  }
+
+  // Carve model: the ski's carvable curvature 1 / R_ski equal to one turn's Menger curvature
+  // 2 |s| / |AC| (kappa == kc: carved whole, on the edge of a skid), with and without the
+  // athlete's lateral limit.
+  for (const double lateral_g : {0.0, 2.5}) {
+    DpOptions o = options_for(c, false);
+    o.turn = TurnModel::defaults(TurnModelKind::kCarve);
+    o.turn.max_lateral_g = lateral_g;
+    const DpSolution first = solve_dp_serial(mesh, o);
+    ASSERT_TRUE(first.feasible);
+    bool on_line = false;
+    for (const LineTurn& t : line_turns(mesh, first)) {
+      if (!(t.s != 0)) continue;
+      const double kappa = 2.0 * std::fabs(t.s) / std::sqrt(t.chord2);
+      std::optional<double> radius;
+      double r = 1 / kappa;
+      for (int k = 0; k < 8; ++k) r = std::nextafter(r, 0.0);
+      for (int k = 0; k < 16 && !radius; ++k, r = std::nextafter(r, 1e9))
+        if (1 / r == kappa) radius = r;
+      if (!radius || *radius > 1000) continue;
+      DpOptions at = o;
+      at.turn.min_radius_m = *radius;
+      const DpSolution s = solve_dp_serial(mesh, at);
+      ASSERT_TRUE(s.feasible);
+      for (const LineTurn& u : line_turns(mesh, s))
+        on_line |= 2.0 * std::fabs(u.s) / std::sqrt(u.chord2) == 1 / *radius;
+      if (!on_line) continue;
+      expect_parity(mesh, at,
+                    "carve R_ski = " + std::to_string(*radius) + ", lateral " +
+                        std::to_string(lateral_g) + " g");
+      OpenClOptions scalar;
+      scalar.vector_width = 1;
+      expect_parity(mesh, at, "carve R_ski, VW 1", scalar);
+      break;
+    }
+    EXPECT_TRUE(on_line) << "no turn of the line sits on the ski's carving limit";
   }
 }
 
