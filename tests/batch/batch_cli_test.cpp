@@ -325,7 +325,7 @@ TEST(BatchSki, TurnModelOptionsReachEveryCourseAndTheResumeKey) {
   // A bad model name is a bad argument (exit 2) before any course is solved.
   std::vector<std::string> bad = base;
   bad.back() = "--turn-model";
-  bad.emplace_back("carve");
+  bad.emplace_back("carving");  // "carve" is the default model now
   EXPECT_EQ(run_optiline(bad, dir / "b.txt"), 2);
   EXPECT_NE(slurp(dir / "b.txt").find("--turn-model"), std::string::npos) << slurp(dir / "b.txt");
 }
