@@ -315,6 +315,23 @@ class Runner {
   bool try_opencl_ = false;
 };
 
+/** Two band passes around `inc`'s line on its own rows (half-widths twice, then half, the rows'
+ *  spacing `spacing`), each kept by advance() only where faster; returns the simulations run. */
+std::int64_t spacing_band_passes(Incumbent& inc, const std::vector<double>& spacing, int band_nodes,
+                                 Runner& runner, const DpOptions& d) {
+  std::int64_t simulations = 0;
+  for (double scale : {2.0, 0.5}) {
+    if (!inc.line.feasible) break;
+    std::vector<double> half(spacing.size());
+    for (std::size_t r = 0; r < half.size(); ++r) half[r] = spacing[r] * scale;
+    Mesh band = build_band_mesh(inc.mesh, inc.x_m, half, band_nodes);
+    const DpSolution s = runner.run(band, d);
+    simulations += s.simulations;
+    advance(inc, std::move(band), s, d);
+  }
+  return simulations;
+}
+
 std::string fixed(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
@@ -553,15 +570,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
         next.x_m = xs;
         next.line = ts;
       }
-      for (double scale : {2.0, 0.5}) {
-        if (!next.line.feasible) break;
-        std::vector<double> half(answer_spacing.size());
-        for (std::size_t r = 0; r < half.size(); ++r) half[r] = answer_spacing[r] * scale;
-        Mesh band = build_band_mesh(next.mesh, next.x_m, half, ro.band_nodes);
-        const DpSolution s = runner.run(band, d);
-        pass.simulations += s.simulations;
-        advance(next, std::move(band), s, d);
-      }
+      pass.simulations += spacing_band_passes(next, answer_spacing, ro.band_nodes, runner, d);
       if (next.line.feasible) *inc = std::move(next);
     }
     pass.time_s = time_of(main_line);
@@ -629,15 +638,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     inc.line = simulate_path(inc.x_m, row_ys(fine), main_opt);
     model::SkiPass pass;
     const std::vector<double> fine_spacing = row_spacings(fine);
-    for (double scale : {2.0, 0.5}) {
-      if (!inc.line.feasible) break;
-      std::vector<double> half(fine_spacing.size());
-      for (std::size_t r = 0; r < half.size(); ++r) half[r] = fine_spacing[r] * scale;
-      Mesh band = build_band_mesh(inc.mesh, inc.x_m, half, ro.band_nodes);
-      const DpSolution s = runner.run(band, main_opt);
-      pass.simulations += s.simulations;
-      advance(inc, std::move(band), s, main_opt);
-    }
+    pass.simulations += spacing_band_passes(inc, fine_spacing, ro.band_nodes, runner, main_opt);
     if (inc.line.feasible && ro.polish) {
       const PolishResult pr =
           polish_line(inc.mesh, inc.x_m, main_opt, inc.line, rf.polish_rows, /*warm=*/true);
