@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "report/cli_support.hpp"
+
 namespace optiline::test {
 
 /** A fresh, empty folder for one test's files under the test's output folder. */
@@ -43,25 +45,12 @@ inline int run_optiline(const std::vector<std::string>& args, const std::filesys
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-/** Output and exit status of a shell command. */
-struct ShellRun {
-  int rc = -1;
-  std::string out;  ///< stdout and stderr together
-};
+/** Output and exit status of a shell command (report/cli_support.hpp's). */
+using ShellRun = Run;
 
 /** Runs `command` with sh in `dir`, stderr merged into stdout. */
 inline ShellRun run_shell(const std::string& command, const std::filesystem::path& dir) {
-  ShellRun r;
-  std::string quoted = "'";
-  for (char c : dir.string()) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  FILE* p = ::popen(("cd " + quoted + "' && { " + command + "\n} 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return run("cd " + q(dir.string()) + " && { " + command + "\n}");
 }
 
 }  // namespace optiline::test
