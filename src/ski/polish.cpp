@@ -366,6 +366,18 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
     p.infeasible_time = 10 * start_time + 100;
   }
 
+  // A polished line re-timed with the true model, kept when faster than the best so far.
+  auto keep_if_faster = [&](const std::vector<double>& x) {
+    DpSolution s = simulate_path(x, p.y, options);
+    p.simulations += s.simulations;
+    if (!(s.feasible && s.time_s < start_time)) return false;
+    start_time = s.time_s;
+    out.x_m = x;
+    out.y_m = p.y;
+    out.line = std::move(s);
+    out.improved = true;
+    return true;
+  };
   // One stage from the best line so far (out.x_m, out.y_m) with the variables `vars`, SLSQP
   // run at each of `margins` in turn.
   auto stage = [&](std::vector<Var> vars, std::initializer_list<double> margins) {
@@ -395,16 +407,7 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
           warm ? std::vector<double>{0.03, 0.01} : std::vector<double>{0.3, 0.1, 0.03, 0.01};
       for (double width : widths) {
         smooth.turn.skid_smoothing = width;
-        const std::vector<double> x = run_slsqp(p, 0);
-        DpSolution s = simulate_path(x, p.y, options);
-        p.simulations += s.simulations;
-        if (s.feasible && s.time_s < start_time) {
-          start_time = s.time_s;
-          out.x_m = x;
-          out.y_m = p.y;
-          out.line = std::move(s);
-          out.improved = true;
-        }
+        keep_if_faster(run_slsqp(p, 0));
       }
       p.options = &options;
       return;
@@ -412,10 +415,8 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
     const std::vector<Regime> own = p.regime;
     bool improved = false;
     for (int attempt = 0; attempt < 2; ++attempt) {
-      if ((p.radius || p.carve) && attempt > 0) break;  // one regime: every node carved
-      if (p.carve) {
-        // no regimes
-      } else if (!p.radius && attempt == 0) {
+      if (p.radius && attempt > 0) break;  // one regime: every node carved
+      if (!p.radius && attempt == 0) {
         p.regime.assign(own.size(), Regime::kFree);
         if (p.regime == own) continue;  // the same problem as the second attempt
       } else if (!p.radius) {
@@ -440,19 +441,7 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
         }
         p.min_radius_m = options.turn.min_radius_m;
       }
-      for (double margin : margins) {
-        if (p.carve && margin != *margins.begin()) break;  // no margin: one run
-        const std::vector<double> x = run_slsqp(p, margin);
-        DpSolution s = simulate_path(x, p.y, options);
-        p.simulations += s.simulations;
-        if (s.feasible && s.time_s < start_time) {
-          start_time = s.time_s;
-          out.x_m = x;
-          out.y_m = p.y;
-          out.line = std::move(s);
-          out.improved = improved = true;
-        }
-      }
+      for (double margin : margins) improved |= keep_if_faster(run_slsqp(p, margin));
     }
   };
   stage(make_vars(mesh, false), {1e-4, 1e-9});
