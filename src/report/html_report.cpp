@@ -37,16 +37,9 @@ namespace {
 
 using Data = kainjow::mustache::data;
 
-/** A number in a report cell: fixed precision, "n/a" where there is none. */
-std::string num(double v, int decimals) {
-  return std::isfinite(v) ? core::format_fixed(v, decimals) : "n/a";
-}
-
 std::string opt_s(const std::optional<double>& t, int decimals = 2) {
   return t ? num(*t, decimals) + " s" : std::string("no feasible line");
 }
-
-std::string signed_num(double v, int decimals) { return (v >= 0 ? "+" : "") + num(v, decimals); }
 
 /** A table row of key/value pairs, for the "facts" tables. */
 Data fact(const std::string& key, const std::string& value) {

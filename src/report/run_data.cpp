@@ -18,11 +18,7 @@ using Data = kainjow::mustache::data;
 /** The plates' fixed-precision formatter, so tables and plates print numbers alike. */
 using core::format_fixed;
 
-std::string signed_s(const std::optional<double>& v) {
-  if (!v) return "—";
-  const std::string s = format_fixed(*v, 2);
-  return (s[0] == '-' ? "" : "+") + s;
-}
+std::string signed_s(const std::optional<double>& v) { return v ? signed_num(*v, 2) : "—"; }
 
 std::string gates_list(const std::vector<int>& gates) {
   if (gates.empty()) return "none";

@@ -9,15 +9,7 @@
 #include "render/ski_plates.hpp"
 
 namespace optiline::report {
-namespace {
-
-std::string num(double v, int decimals) {
-  return std::isfinite(v) ? core::format_fixed(v, decimals) : "n/a";
-}
-
-std::string signed_num(double v, int decimals) { return (v >= 0 ? "+" : "") + num(v, decimals); }
-
-}  // namespace
+namespace {}  // namespace
 
 TextTable ski_splits_table(const model::SkiResult& r) {
   TextTable t{{"gate", "pass", "pole (x, y) m", "elapsed (s)", "sector (s)", "speed (km/h)",

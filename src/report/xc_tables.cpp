@@ -12,10 +12,6 @@
 namespace optiline::report {
 namespace {
 
-std::string num(double v, int decimals) {
-  return std::isfinite(v) ? core::format_fixed(v, decimals) : "n/a";
-}
-
 VerifyBox solution_box(const model::XcRulesInfo& rules, const model::XcSolution& sol,
                        const std::string& title) {
   return {title, model::score_formula(sol), model::json_name(sol.status), false,

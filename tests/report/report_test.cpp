@@ -2,6 +2,7 @@
 // a flag (never the clock), input classification, template override, base64.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -11,6 +12,7 @@
 #include "render/plate.hpp"
 #include "report/html_report.hpp"
 #include "report/report_input.hpp"
+#include "report/text_table.hpp"
 
 namespace fs = std::filesystem;
 using namespace optiline;
@@ -30,6 +32,20 @@ std::size_t count(const std::string& s, const std::string& needle) {
   std::size_t n = 0;
   for (auto pos = s.find(needle); pos != std::string::npos; pos = s.find(needle, pos + 1)) ++n;
   return n;
+}
+
+// Every signed figure of the report (HTML tables, PDF, plates' tables) has one sign rule: "+"
+// unless it prints negative, so a loss that rounds to zero reads "+0.00" whichever side of zero
+// it lies (it read "0.00" in the splits and "+0.00" in the runs tables).
+TEST(ReportCells, SignedFiguresHaveOneSignRule) {
+  EXPECT_EQ(report::signed_num(-0.001, 2), "+0.00");
+  EXPECT_EQ(report::signed_num(0.004, 2), "+0.00");
+  EXPECT_EQ(report::signed_num(0, 2), "+0.00");
+  EXPECT_EQ(report::signed_num(-0.006, 2), "-0.01");
+  EXPECT_EQ(report::signed_num(1.25, 1), "+1.2");  // round half to even, as printf does
+  EXPECT_EQ(report::signed_num(std::nan(""), 2), "n/a");
+  EXPECT_EQ(report::num(-0.001, 2), "0.00");
+  EXPECT_EQ(report::num(INFINITY, 1), "n/a");
 }
 
 TEST(Base64, Rfc4648TestVectors) {
