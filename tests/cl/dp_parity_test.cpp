@@ -148,6 +148,35 @@ TEST(DpParity, RadiusTurnModelOnSeededRandomCourses) {
   }
 }
 
+/** `c` solved with `o` serially and on OpenCL, every refinement pass's time compared (relative
+ *  `discrete_tol` for the DP passes, `polish_tol` for the polish; the same simulations when
+ *  `same_simulations`). Returns {serial, device}. */
+std::pair<model::SkiResult, model::SkiResult> solved_on_both(const Course& c, SolveOptions o,
+                                                             double discrete_tol, double polish_tol,
+                                                             bool same_simulations) {
+  o.progress = false;
+  o.backend = "serial";
+  model::SkiResult serial = solve_course(c, o);
+  o.backend = "opencl";
+  model::SkiResult device = solve_course(c, o);
+  EXPECT_EQ(device.backend.used, "opencl");
+  EXPECT_EQ(serial.refinement.passes.size(), device.refinement.passes.size());
+  for (std::size_t i = 0;
+       i < std::min(serial.refinement.passes.size(), device.refinement.passes.size()); ++i) {
+    const auto& a = serial.refinement.passes[i];
+    const auto& b = device.refinement.passes[i];
+    SCOPED_TRACE(model::json_name(a.kind) + " pass " + std::to_string(i));
+    EXPECT_TRUE(a.time_s && b.time_s);
+    if (!(a.time_s && b.time_s)) continue;
+    const double tol = a.kind == model::SkiPassKind::kPolish ? polish_tol : discrete_tol;
+    EXPECT_NEAR(*b.time_s, *a.time_s, tol * *a.time_s);
+    if (same_simulations) {
+      EXPECT_EQ(a.simulations, b.simulations);
+    }
+  }
+  return {std::move(serial), std::move(device)};
+}
+
 TEST(DpParity, RadiusTurnModelRefinedAndPolishedSolve) {
   OPTILINE_REQUIRE_OPENCL(rt);
   // Every pass (coarse, band passes on the refined meshes, the rows transfer and the polish)
@@ -158,22 +187,8 @@ TEST(DpParity, RadiusTurnModelRefinedAndPolishedSolve) {
   SolveOptions o;
   o.columns = 24;
   o.rows_between = 5;
-  o.progress = false;
-  o.backend = "serial";
-  const model::SkiResult serial = solve_course(c, o);
-  o.backend = "opencl";
-  const model::SkiResult device = solve_course(c, o);
-  EXPECT_EQ(device.backend.used, "opencl");
+  const auto [serial, device] = solved_on_both(c, o, 1e-12, 1e-12, true);
   ASSERT_TRUE(serial.time_s && device.time_s);
-  ASSERT_EQ(serial.refinement.passes.size(), device.refinement.passes.size());
-  for (std::size_t i = 0; i < serial.refinement.passes.size(); ++i) {
-    const auto& a = serial.refinement.passes[i];
-    const auto& b = device.refinement.passes[i];
-    SCOPED_TRACE(model::json_name(a.kind) + " pass " + std::to_string(i));
-    ASSERT_TRUE(a.time_s && b.time_s);
-    EXPECT_NEAR(*b.time_s, *a.time_s, 1e-12 * *a.time_s);
-    EXPECT_EQ(a.simulations, b.simulations);
-  }
   EXPECT_NEAR(*device.time_s, *serial.time_s, 1e-12 * *serial.time_s);
   EXPECT_GE(serial.refinement.passes.size(), 4u);
 }
@@ -202,24 +217,10 @@ TEST(DpParity, CarveTurnModelOnSeededRandomCoursesAndARefinedSolve) {
   SolveOptions o;
   o.columns = 24;
   o.rows_between = 3;
-  o.progress = false;
-  o.backend = "serial";
-  const model::SkiResult serial = solve_course(c, o);
-  o.backend = "opencl";
-  const model::SkiResult device = solve_course(c, o);
-  EXPECT_EQ(device.backend.used, "opencl");
+  // The discrete passes agree to the DP's parity; the polish stops on a relative change of
+  // 1e-10 and from starts that differ in the last bits ends within about 1e-8.
+  const auto [serial, device] = solved_on_both(c, o, 1e-9, 1e-7, false);
   ASSERT_TRUE(serial.time_s && device.time_s);
-  ASSERT_EQ(serial.refinement.passes.size(), device.refinement.passes.size());
-  for (std::size_t i = 0; i < serial.refinement.passes.size(); ++i) {
-    const auto& a = serial.refinement.passes[i];
-    const auto& b = device.refinement.passes[i];
-    SCOPED_TRACE(model::json_name(a.kind) + " pass " + std::to_string(i));
-    ASSERT_TRUE(a.time_s && b.time_s);
-    // The discrete passes agree to the DP's parity; the polish stops on a relative change of
-    // 1e-10 and from starts that differ in the last bits ends within about 1e-8.
-    const double tol = a.kind == model::SkiPassKind::kPolish ? 1e-7 : 1e-9;
-    EXPECT_NEAR(*b.time_s, *a.time_s, tol * *a.time_s);
-  }
   EXPECT_NEAR(*device.time_s, *serial.time_s, 1e-7 * *serial.time_s);
   ASSERT_TRUE(serial.refinement.check && device.refinement.check);
   EXPECT_NEAR(*device.refinement.check->fine_time_s, *serial.refinement.check->fine_time_s,
