@@ -8,7 +8,16 @@ set(OPTILINE_SHARED_DIR "${_shared}" CACHE PATH "shared/ folder with peers (opti
 # optiline_test(<name> [NEEDS_CLI] [TIMEOUT s] LABELS <labels...> SOURCES <files...> DEPS <libs...>)
 function(optiline_test name)
   cmake_parse_arguments(T "NEEDS_CLI" "TIMEOUT" "LABELS;SOURCES;DEPS" ${ARGN})
+  # The sanitizer pass leaves out the browser tests (Chromium is not instrumented; the pages they
+  # load come from the report code every other report test runs) and the slow studies (an oracle
+  # or mesh study at several times the release cost): the release pass runs them.
+  if(OPTILINE_SANITIZE AND ("browser" IN_LIST T_LABELS OR "slow" IN_LIST T_LABELS))
+    return()
+  endif()
   add_executable(${name} ${T_SOURCES})
+  # Test code itself at -O1: the engines it calls are the libraries' -O3 build, and the test
+  # files, heavy with GoogleTest and JSON templates, compile about a fifth faster.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_link_libraries(${name} PRIVATE optiline_warnings GTest::gtest GTest::gtest_main ${T_DEPS})
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${name} PRIVATE

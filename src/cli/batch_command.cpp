@@ -510,7 +510,7 @@ CommandRun configure_merge(CLI::App& app) {
   };
 }
 
-CommandRun configure(CLI::App& app) {
+CommandRun configure_batch(CLI::App& app) {
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, CommandRun>> subs;
   CLI::App* xc = app.add_subcommand("xc", "score many IGC flights (files, folders, manifests)");
@@ -534,9 +534,9 @@ CommandRun configure(CLI::App& app) {
   };
 }
 
-const int reg = register_command(
-    {"batch", "many flights or courses in one process (pool of workers, shards, merge)", configure,
-     70});
+const int registered_batch = register_command(
+    {"batch", "many flights or courses in one process (pool of workers, shards, merge)",
+     configure_batch, 70});
 
 }  // namespace
 }  // namespace optiline::cli

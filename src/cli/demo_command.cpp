@@ -59,7 +59,7 @@ std::string pick_flight(const std::string& wanted) {
   throw core::InputError("examples", "no IGC flight is embedded in this build");
 }
 
-CommandRun configure(CLI::App& app) {
+CommandRun configure_demo(CLI::App& app) {
   auto args = std::make_shared<DemoArgs>();
   app.add_option("-o,--output", args->output, "output folder")->default_str("out/demo");
   app.add_flag("--no-timings", args->no_timings,
@@ -123,8 +123,8 @@ CommandRun configure(CLI::App& app) {
   };
 }
 
-const int reg = register_command(
-    {"demo", "solve and score the embedded examples and write their report", configure, 5});
+const int registered_demo = register_command(
+    {"demo", "solve and score the embedded examples and write their report", configure_demo, 5});
 
 }  // namespace
 }  // namespace optiline::cli

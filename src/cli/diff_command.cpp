@@ -65,7 +65,7 @@ int diff_folders(const DiffArgs& args, const render::DiffTolerance& tol) {
   return d.pass() ? 0 : static_cast<int>(core::ExitCode::kNegative);
 }
 
-CommandRun configure(CLI::App& app) {
+CommandRun configure_diff(CLI::App& app) {
   auto args = std::make_shared<DiffArgs>();
   app.add_option("A", args->actual, "image (PNG or SVG) or folder of plates to check")->required();
   app.add_option("B", args->expected, "reference image or folder (report folder, plates/ folder)")
@@ -116,9 +116,9 @@ CommandRun configure(CLI::App& app) {
   };
 }
 
-const int reg = register_command(
+const int registered_diff = register_command(
     {"diff", "compare images, or folders and reports of plates (PNG, SVG), with a tolerance",
-     configure, 70});
+     configure_diff, 70});
 
 }  // namespace
 }  // namespace optiline::cli

@@ -108,7 +108,7 @@ struct ReportArgs {
   RunArgs runs;
 };
 
-CommandRun configure(CLI::App& app) {
+CommandRun configure_report(CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();
   app.add_option("INPUT", args->inputs,
                  "result JSON (optiline-ski-result/1, optiline-xc-score/1), course JSON "
@@ -171,8 +171,8 @@ CommandRun configure(CLI::App& app) {
   };
 }
 
-const int reg = register_command(
-    {"report", "HTML report with plates from results, courses or IGC files", configure, 60});
+const int registered_report = register_command(
+    {"report", "HTML report with plates from results, courses or IGC files", configure_report, 60});
 
 }  // namespace
 }  // namespace optiline::cli

@@ -42,7 +42,7 @@ sim::SimDefects parse_defects(const std::string& list) {
   return d;
 }
 
-CommandRun configure(CLI::App& app) {
+CommandRun configure_simulate(CLI::App& app) {
   auto a = std::make_shared<SimArgs>();
   app.add_option("--course", a->course, "course shape: fai, flat, oar (out-and-return) or free")
       ->default_str("fai");
@@ -80,9 +80,9 @@ CommandRun configure(CLI::App& app) {
   };
 }
 
-const int reg = register_command(
+const int registered_simulate = register_command(
     {"simulate-flight", "write a seeded simulated paraglider flight (IGC) for examples and tests",
-     configure, 60});
+     configure_simulate, 60});
 
 }  // namespace
 }  // namespace optiline::cli

@@ -20,7 +20,7 @@ struct SimRunArgs {
   double mu = -1, k = -1;
 };
 
-CommandRun configure(CLI::App& app) {
+CommandRun configure_simulate_run(CLI::App& app) {
   auto a = std::make_shared<SimRunArgs>();
   app.add_option("COURSE", a->course, "course file (optiline-course/1), or embedded:NAME")
       ->required();
@@ -67,9 +67,9 @@ CommandRun configure(CLI::App& app) {
   };
 }
 
-const int reg = register_command(
+const int registered_simulate_run = register_command(
     {"simulate-run", "write a seeded simulated athlete's run (GPX or CSV) near the optimal line",
-     configure, 85});
+     configure_simulate_run, 85});
 
 }  // namespace
 }  // namespace optiline::cli

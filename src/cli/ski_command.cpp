@@ -38,7 +38,7 @@ struct SkiArgs {
   TurnArgs turn;
 };
 
-CommandRun configure(CLI::App& app) {
+CommandRun configure_ski(CLI::App& app) {
   auto args = std::make_shared<SkiArgs>();
   app.add_option("COURSE", args->course, "course file (optiline-course/1), or embedded:NAME")
       ->required();
@@ -130,8 +130,8 @@ CommandRun configure(CLI::App& app) {
   };
 }
 
-const int reg = register_command(
-    {"ski", "minimum-time line of a ski racer through a course of gates", configure, 10});
+const int registered_ski = register_command(
+    {"ski", "minimum-time line of a ski racer through a course of gates", configure_ski, 10});
 
 }  // namespace
 }  // namespace optiline::cli

@@ -126,7 +126,7 @@ std::string compact_line(const model::XcScore& s, double total_ms) {
   return j.dump() + "\n";
 }
 
-CommandRun configure(CLI::App& app) {
+CommandRun configure_xc(CLI::App& app) {
   auto a = std::make_shared<XcArgs>();
   app.add_option("FLIGHT", a->flight_file, "IGC file to score");
   app.add_option("--rules", a->rules,
@@ -250,9 +250,9 @@ CommandRun configure(CLI::App& app) {
   };
 }
 
-const int reg = register_command(
+const int registered_xc = register_command(
     {"xc", "exact XC score of a flight (free flight, triangles, out-and-return) under a rule set",
-     configure, 20});
+     configure_xc, 20});
 
 }  // namespace
 }  // namespace optiline::cli
