@@ -1,8 +1,9 @@
 // The carve turn model (turn_model.hpp CarveRule; src/ski/README.md) against independent oracles:
-// a constant-radius carved arc with load-dependent friction integrated in time by an RK4 of the
-// continuous equations of motion (not the engine's segments or rule), the skid loss of one fixed
-// smooth curve whatever the number of nodes sampling it, brute force over every line of tiny
-// meshes timed by an independent re-timer, and what a node can and cannot do to the speed.
+// a constant-radius carved arc with load-dependent friction integrated in time by an adaptive
+// Dormand-Prince RK45 of the continuous equations of motion (not the engine's segments or rule),
+// the skid loss of one fixed smooth curve whatever the number of nodes sampling it, brute force
+// over every line of tiny meshes timed by an independent re-timer, and what a node can and cannot
+// do to the speed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,39 +42,82 @@ DpOptions carve_options(double slope_deg, double mu, double k, double min_radius
 }
 
 /** Time to run the arc of radius r0 (from rest, the start's direction the fall line, turning
- *  towards +x) up to the turning angle th_end, by fixed-step RK4 in time of
+ *  towards +x) up to the turning angle th_end: adaptive Dormand-Prince RK5(4) in time (J. R.
+ *  Dormand, P. J. Prince, J. Comput. Appl. Math. 6, 1980; the local error of the fifth-order
+ *  solution against the embedded fourth-order one, per unit step below `tol`) of
  *  ds/dt = v, dv/dt = g sin(alpha) cos(s / r0) - mu sqrt((g cos alpha)^2 + (v^2 / r0)^2) - k v^2
- *  (the carved turn with its load on friction, Komissarov 2018), the end found by one Newton
- *  step on s(t). */
-double arc_time_rk4(double r0, double th_end, double slope_deg, double mu, double k, double dt) {
+ *  (the carved turn with its load on friction, Komissarov 2018). The last step is the one whose
+ *  fifth-order solution lands on s = r0 th_end (secant iteration on its length). Written here,
+ *  not the engine's segment integrator: the oracle shares no code with the model. */
+double arc_time_rk45(double r0, double th_end, double slope_deg, double mu, double k, double tol) {
   const double al = slope_deg * M_PI / 180;
   const double gs = kG * std::sin(al), gc = kG * std::cos(al);
-  auto acc = [&](double s, double v) {
-    return gs * std::cos(s / r0) - mu * std::sqrt(gc * gc + (v * v / r0) * (v * v / r0)) -
-           k * v * v;
+  struct State {
+    double s, v;
+  };
+  auto f = [&](const State& y) {
+    return State{y.v, gs * std::cos(y.s / r0) -
+                          mu * std::sqrt(gc * gc + (y.v * y.v / r0) * (y.v * y.v / r0)) -
+                          k * y.v * y.v};
+  };
+  // One Dormand-Prince step of length h from y: the fifth-order solution and the error estimate.
+  auto step = [&](const State& y, double h, double& err) {
+    static constexpr double a[6][6] = {
+        {1.0 / 5},
+        {3.0 / 40, 9.0 / 40},
+        {44.0 / 45, -56.0 / 15, 32.0 / 9},
+        {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
+        {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
+        {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784}};
+    static constexpr double b5[7] = {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784,
+                                     11.0 / 84,  0};
+    static constexpr double b4[7] = {
+        5179.0 / 57600, 0, 7571.0 / 16695, 393.0 / 640, -92097.0 / 339200, 187.0 / 2100, 1.0 / 40};
+    State kk[7];
+    kk[0] = f(y);
+    for (int i = 1; i < 7; ++i) {
+      State yi = y;
+      for (int j = 0; j < i; ++j) {
+        yi.s += h * a[i - 1][j] * kk[j].s;
+        yi.v += h * a[i - 1][j] * kk[j].v;
+      }
+      kk[i] = f(yi);
+    }
+    State y5 = y, y4 = y;
+    for (int i = 0; i < 7; ++i) {
+      y5.s += h * b5[i] * kk[i].s;
+      y5.v += h * b5[i] * kk[i].v;
+      y4.s += h * b4[i] * kk[i].s;
+      y4.v += h * b4[i] * kk[i].v;
+    }
+    err = std::max(std::fabs(y5.s - y4.s), std::fabs(y5.v - y4.v));
+    return y5;
   };
   const double s_end = r0 * th_end;
-  double t = 0, s = 0, v = 0;
+  double t = 0, h = 1e-3, err = 0;
+  State y{0, 0};
   while (true) {
-    const double k1s = v, k1v = acc(s, v);
-    const double k2s = v + 0.5 * dt * k1v, k2v = acc(s + 0.5 * dt * k1s, v + 0.5 * dt * k1v);
-    const double k3s = v + 0.5 * dt * k2v, k3v = acc(s + 0.5 * dt * k2s, v + 0.5 * dt * k2v);
-    const double k4s = v + dt * k3v, k4v = acc(s + dt * k3s, v + dt * k3v);
-    const double s1 = s + dt / 6 * (k1s + 2 * k2s + 2 * k3s + k4s);
-    const double v1 = v + dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-    if (s1 >= s_end) {
-      // Newton on s(t) = s_end within the step (s'' = dv/dt): second-order accurate in tau.
-      double tau = (s_end - s) / std::max(v, 1e-12);
-      for (int it = 0; it < 3; ++it) {
-        const double a = acc(s, v);
-        const double f = s + v * tau + 0.5 * a * tau * tau - s_end;
-        tau -= f / (v + a * tau);
-      }
-      return t + tau;
+    const State next = step(y, h, err);
+    const double scale = tol * (1 + std::max(std::fabs(next.s), std::fabs(next.v)));
+    if (err > scale) {  // reject: shrink (fifth-order error model, safety 0.9)
+      h *= std::max(0.1, 0.9 * std::pow(scale / err, 0.2));
+      continue;
     }
-    t += dt;
-    s = s1;
-    v = v1;
+    if (next.s >= s_end) {
+      // The step that ends on s_end: secant on its length between 0 (s = y.s) and h.
+      double h0 = 0, f0 = y.s - s_end, h1 = h, f1 = next.s - s_end;
+      for (int it = 0; it < 60 && std::fabs(f1) > 1e-14 * s_end && f1 != f0; ++it) {
+        const double h2 = h1 - f1 * (h1 - h0) / (f1 - f0);
+        h0 = h1;
+        f0 = f1;
+        h1 = h2;
+        f1 = step(y, h1, err).s - s_end;
+      }
+      return t + h1;
+    }
+    t += h;
+    y = next;
+    h *= std::min(5.0, 0.9 * std::pow(scale / std::max(err, 1e-300), 0.2));
   }
 }
 
@@ -93,9 +137,9 @@ TEST(CarveTurn, ConstantRadiusArcMatchesAnIndependentIntegrationWithLoadFriction
   // A 25 m arc (carvable: above the 15 m ski radius, no lateral limit) through 70 deg on a
   // 25 deg slope with friction and drag: the turn's load raises friction by ~20% at the end.
   constexpr double kR0 = 25, kTh = 70 * M_PI / 180, kSlope = 25, kMu = 0.1, kK = 0.003;
-  const double oracle = arc_time_rk4(kR0, kTh, kSlope, kMu, kK, 2e-4);
-  // The oracle itself is converged: halving its step changes nothing at 1e-10.
-  EXPECT_NEAR(oracle, arc_time_rk4(kR0, kTh, kSlope, kMu, kK, 1e-4), 1e-10 * oracle);
+  const double oracle = arc_time_rk45(kR0, kTh, kSlope, kMu, kK, 1e-11);
+  // The oracle itself is converged: a tolerance 100 times tighter changes nothing at 1e-10.
+  EXPECT_NEAR(oracle, arc_time_rk45(kR0, kTh, kSlope, kMu, kK, 1e-13), 1e-10 * oracle);
   const DpOptions o = carve_options(kSlope, kMu, kK, 15, 0, 0.35);
   const double t100 = arc_time_model(kR0, kTh, 100, o);
   const double t400 = arc_time_model(kR0, kTh, 400, o);
