@@ -15,6 +15,7 @@
 #include "ski/limits.hpp"
 #include "ski/mesh.hpp"
 #include "ski/polish.hpp"
+#include "ski/refine.hpp"
 #include "ski/solve_option.hpp"
 
 namespace optiline::ski {
@@ -332,21 +333,41 @@ std::int64_t spacing_band_passes(Incumbent& inc, const std::vector<double>& spac
   return simulations;
 }
 
+/** `inc`'s line onto the answer's rows `answer` (nested in its own): carried unchanged (x linear
+ *  in y between its rows) or by the spline through its nodes, whichever is faster there, then two
+ *  band passes around it that keep it unless faster. `inc` is left alone when neither is
+ *  feasible. Returns the simulations run. */
+std::int64_t onto_answer_rows(Incumbent& inc, const Mesh& answer, Runner& runner,
+                              const DpOptions& d, int band_nodes) {
+  if (!inc.line.feasible) return 0;
+  Incumbent next;
+  next.mesh = answer;
+  next.x_m = carry_line(inc.mesh, inc.x_m, answer);
+  next.line = simulate_path(next.x_m, row_ys(answer), d);
+  const std::vector<double> xs = interpolate_line(inc.mesh, inc.x_m, answer);
+  const DpSolution ts = simulate_path(xs, row_ys(answer), d);
+  std::int64_t simulations = next.line.simulations + ts.simulations;
+  if (ts.feasible && (!next.line.feasible || ts.time_s < next.line.time_s)) {
+    next.x_m = xs;
+    next.line = ts;
+  }
+  simulations += spacing_band_passes(next, row_spacings(answer), band_nodes, runner, d);
+  if (next.line.feasible) inc = std::move(next);
+  return simulations;
+}
+
 std::string fixed(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
 
-}  // namespace
-
-model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
+/** The solve's own options (the turn model's are resolve_turn's): a clear OptionError each. */
+void check_options(const SolveOptions& o, int columns, int rows_between) {
   if (o.backend != "serial" && o.backend != "opencl" && o.backend != "auto") {
     throw OptionError(SolveOption::kBackend,
                       "expected serial, opencl or auto, got \"" + o.backend + "\"");
   }
-  const int columns = o.columns.value_or(course.columns);
-  const int rows_between = o.rows_between.value_or(course.rows_between);
   check_mesh_options(columns, rows_between);
   for (int c : o.convergence) {
     if (c < kMinColumns || c > kMaxColumns)
@@ -362,6 +383,147 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   if (!(ro.tolerance > 0 && ro.tolerance < 1))
     throw OptionError(SolveOption::kRefineTolerance,
                       "must be a relative change in (0, 1), got " + fixed(ro.tolerance));
+}
+
+/** The coarse pass on the search's mesh: the main line (exact mode's labels and the heuristic's
+ *  time into `res` when asked) and the no-elimination line, each taken by advance(). */
+template <class Tick>
+model::SkiPass coarse_pass(const Mesh& search, int columns, const SolveOptions& o,
+                           const DpOptions& main_opt, const DpOptions& ne_opt, Runner& runner,
+                           Tick& tick, model::SkiResult& res, Incumbent& main_line,
+                           Incumbent& ne_line) {
+  const auto t0 = std::chrono::steady_clock::now();
+  model::SkiPass pass;
+  pass.kind = model::SkiPassKind::kCoarse;
+  pass.nodes_per_row = columns;
+  DpOptions m = main_opt;
+  m.exact = o.exact;
+  const DpSolution s = runner.run(search, m);
+  tick();
+  pass.simulations += s.simulations;
+  res.labels = s.labels;
+  advance(main_line, search, s, main_opt);
+  if (o.exact) {
+    const DpSolution hs = runner.run(search, main_opt);
+    tick();
+    pass.simulations += hs.simulations;
+    if (hs.feasible) res.heuristic_time_s = hs.time_s;
+  }
+  if (o.no_elimination) {
+    ne_line = main_line;
+  } else {
+    const DpSolution ns = runner.run(search, ne_opt);
+    tick();
+    pass.simulations += ns.simulations;
+    advance(ne_line, search, ns, ne_opt);
+  }
+  pass.time_s = time_of(main_line);
+  pass.no_elimination_time_s = time_of(ne_line);
+  pass.compute_ms = ms_between(t0, std::chrono::steady_clock::now());
+  return pass;
+}
+
+/** The finer-mesh check behind `converged` (src/ski/README.md, "Honest convergence"): the answer's
+ *  line carried onto rows and columns of half the spacing (nested: every row and column of the
+ *  answer's mesh is one of the check's), band passes and the polish there, the two times compared.
+ *  Adds its simulations to `simulations`. */
+model::SkiConvergenceCheck finer_mesh_check(const Course& course, int columns, int answer_rb,
+                                            const Incumbent& answer, Runner& runner,
+                                            const DpOptions& d, const RefineOptions& ro,
+                                            bool polish_rows, std::int64_t& simulations) {
+  const auto c0 = std::chrono::steady_clock::now();
+  model::SkiConvergenceCheck ck;
+  ck.rows_between = answer_rb;
+  ck.columns = columns;
+  ck.fine_rows_between = 2 * answer_rb + 1;
+  ck.fine_columns = std::min(2 * columns - 1, kMaxColumns);
+  ck.tolerance = ro.check_tolerance;
+  ck.time_s = answer.line.time_s;
+  const Mesh fine = build_mesh(course, ck.fine_columns, ck.fine_rows_between);
+  Incumbent inc;
+  inc.mesh = fine;
+  inc.x_m = interpolate_line(answer.mesh, answer.x_m, fine);
+  inc.line = simulate_path(inc.x_m, row_ys(fine), d);
+  simulations += spacing_band_passes(inc, row_spacings(fine), ro.band_nodes, runner, d);
+  if (inc.line.feasible && ro.polish) {
+    const PolishResult pr = polish_line(inc.mesh, inc.x_m, d, inc.line, polish_rows, /*warm=*/true);
+    simulations += pr.simulations;
+    if (pr.improved) inc.line = pr.line;
+  }
+  if (inc.line.feasible) {
+    ck.fine_time_s = inc.line.time_s;
+    ck.error_estimate_s = std::fabs(*ck.time_s - *ck.fine_time_s);
+  }
+  ck.compute_ms = ms_between(c0, std::chrono::steady_clock::now());
+  return ck;
+}
+
+/** The convergence table: single meshes (no refinement, no polish) on the answer's rows, each
+ *  containing the previous one's nodes so the table is nested and its times can only fall. */
+template <class Tick>
+void convergence_table(const Course& course, std::vector<int> counts, int answer_rb, Runner& runner,
+                       const DpOptions& main_opt, const DpOptions& ne_opt, Tick& tick,
+                       std::vector<model::SkiConvergencePoint>& out) {
+  Incumbent conv_main, conv_ne;
+  std::optional<Mesh> nested;
+  std::sort(counts.begin(), counts.end());
+  for (int c : counts) {
+    Mesh m = build_mesh(course, c, answer_rb);  // on the answer's rows (res.mesh)
+    if (nested) m = merge_meshes(*nested, m);
+    nested = m;
+    model::SkiConvergencePoint pt;
+    pt.columns = c;
+    const auto c0 = std::chrono::steady_clock::now();
+    const DpSolution s = runner.run(m, main_opt);
+    tick();
+    const DpSolution sn = runner.run(m, ne_opt);
+    tick();
+    advance(conv_main, m, s, main_opt);
+    advance(conv_ne, m, sn, ne_opt);
+    pt.time_s = time_of(conv_main);
+    pt.no_elimination_time_s = time_of(conv_ne);
+    pt.simulations = s.simulations + sn.simulations;
+    pt.compute_ms = ms_between(c0, std::chrono::steady_clock::now());
+    out.push_back(pt);
+  }
+}
+
+}  // namespace
+
+std::string not_converged_reason(const model::SkiRefinement& rf, const DpSolution& line,
+                                 std::optional<double> search_time_s, bool band_converged,
+                                 const RefineOptions& ro) {
+  auto pct = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g%%", 100 * v);
+    return std::string(buf);
+  };
+  bool stops = false;
+  for (std::size_t r = 1; line.feasible && r + 1 < line.v_out_mps.size(); ++r)
+    stops = stops || line.v_out_mps[r] <= 0;
+  if (!rf.enabled) return "no refinement ran (a single mesh)";
+  if (!line.feasible) return "no feasible line";
+  if (stops) return "the line stops at a node (the turn model stopped the skier there)";
+  if (search_time_s && line.time_s > 1.01 * *search_time_s)
+    return "the answer is " + pct(line.time_s / *search_time_s - 1) + " above its own search pass";
+  if (!band_converged)
+    return "the band passes did not meet the tolerance " + fixed(ro.tolerance) + " within " +
+           std::to_string(ro.max_passes) + " passes";
+  if (!rf.check) return "no finer-mesh check ran";
+  if (!rf.check->fine_time_s) return "the finer-mesh check found no feasible line";
+  const double rel = *rf.check->error_estimate_s / *rf.check->fine_time_s;
+  if (rel > ro.check_tolerance)
+    return "a finer mesh (rows_between " + std::to_string(rf.check->fine_rows_between) + ", " +
+           std::to_string(rf.check->fine_columns) + " columns) differs by " + pct(rel) +
+           ", more than the tolerance " + pct(ro.check_tolerance);
+  return "";
+}
+
+model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
+  const int columns = o.columns.value_or(course.columns);
+  const int rows_between = o.rows_between.value_or(course.rows_between);
+  check_options(o, columns, rows_between);
+  const RefineOptions& ro = o.refine;
   const SegmentModelKind model_kind = o.model.value_or(course.model);
   const TurnModel turn = resolve_turn(course, o);
 
@@ -428,38 +590,10 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   Runner runner(o, res.backend);
   const auto t0 = std::chrono::steady_clock::now();
 
-  // Coarse pass: the course's mesh (exact mode runs here, where its cost allows).
+  // Coarse pass: the search's mesh (exact mode runs here, where its cost allows).
   Incumbent main_line, ne_line;
-  {
-    model::SkiPass pass;
-    pass.kind = model::SkiPassKind::kCoarse;
-    pass.nodes_per_row = columns;
-    DpOptions m = main_opt;
-    m.exact = o.exact;
-    const DpSolution s = runner.run(search, m);
-    tick();
-    pass.simulations += s.simulations;
-    res.labels = s.labels;
-    advance(main_line, search, s, main_opt);
-    if (o.exact) {
-      const DpSolution hs = runner.run(search, main_opt);
-      tick();
-      pass.simulations += hs.simulations;
-      if (hs.feasible) res.heuristic_time_s = hs.time_s;
-    }
-    if (o.no_elimination) {
-      ne_line = main_line;
-    } else {
-      const DpSolution ns = runner.run(search, ne_opt);
-      tick();
-      pass.simulations += ns.simulations;
-      advance(ne_line, search, ns, ne_opt);
-    }
-    pass.time_s = time_of(main_line);
-    pass.no_elimination_time_s = time_of(ne_line);
-    pass.compute_ms = ms_between(t0, std::chrono::steady_clock::now());
-    rf.passes.push_back(pass);
-  }
+  rf.passes.push_back(
+      coarse_pass(search, columns, o, main_opt, ne_opt, runner, tick, res, main_line, ne_line));
 
   // Band passes: each row re-meshed around the incumbent line, the band halving every pass.
   const std::vector<double> spacing = row_spacings(search);
@@ -547,32 +681,17 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   };
   if (ro.polish && main_line.line.feasible && answer_rb == search_rb) polish_both();
   if (answer_rb != search_rb && carve) {
-    // Onto the answer's rows: each line carried unchanged (nested rows; the carve model's time
-    // is the same) or by the spline through its nodes, whichever is faster, then two band
-    // passes there around it (which keep it), then the polish there. No step can hand the next
-    // a slower line.
+    // Onto the answer's rows (continuation from the search's rows), then the polish there. The
+    // first line there is usually slower than the search's: closer rows time a turn with shorter
+    // Menger cells, which average its curvature over less and so see more of its skid
+    // (src/ski/README.md, "Robust search"). On the answer's rows no step is slower than the one
+    // before.
     model::SkiPass pass;
     pass.kind = model::SkiPassKind::kRows;
     pass.nodes_per_row = 1;
     const auto p0 = std::chrono::steady_clock::now();
-    const std::vector<double> answer_spacing = row_spacings(answer);
-    for (Incumbent* inc : {&main_line, &ne_line}) {
-      if (!inc->line.feasible) continue;
-      const DpOptions& d = inc == &main_line ? main_opt : ne_opt;
-      Incumbent next;
-      next.mesh = answer;
-      next.x_m = carry_line(inc->mesh, inc->x_m, answer);
-      next.line = simulate_path(next.x_m, row_ys(answer), d);
-      const std::vector<double> xs = interpolate_line(inc->mesh, inc->x_m, answer);
-      const DpSolution ts = simulate_path(xs, row_ys(answer), d);
-      pass.simulations += next.line.simulations + ts.simulations;
-      if (ts.feasible && (!next.line.feasible || ts.time_s < next.line.time_s)) {
-        next.x_m = xs;
-        next.line = ts;
-      }
-      pass.simulations += spacing_band_passes(next, answer_spacing, ro.band_nodes, runner, d);
-      if (next.line.feasible) *inc = std::move(next);
-    }
+    pass.simulations += onto_answer_rows(main_line, answer, runner, main_opt, ro.band_nodes);
+    pass.simulations += onto_answer_rows(ne_line, answer, runner, ne_opt, ro.band_nodes);
     pass.time_s = time_of(main_line);
     pass.no_elimination_time_s = time_of(ne_line);
     pass.compute_ms = ms_between(p0, std::chrono::steady_clock::now());
@@ -619,77 +738,12 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     if (pass.kind == model::SkiPassKind::kCoarse || pass.kind == model::SkiPassKind::kBand)
       search_time = pass.time_s;
 
-  // The finer-mesh check behind `converged`: the answer's line carried onto rows and columns of
-  // half the spacing (nested: every row and column of the answer's mesh is one of the check's),
-  // band passes and the polish there, and the two times compared.
   if (rf.enabled && ro.check && main_line.line.feasible) {
-    const auto c0 = std::chrono::steady_clock::now();
-    model::SkiConvergenceCheck ck;
-    ck.rows_between = answer_rb;
-    ck.columns = columns;
-    ck.fine_rows_between = 2 * answer_rb + 1;
-    ck.fine_columns = std::min(2 * columns - 1, kMaxColumns);
-    ck.tolerance = ro.check_tolerance;
-    ck.time_s = main_line.line.time_s;
-    const Mesh fine = build_mesh(course, ck.fine_columns, ck.fine_rows_between);
-    Incumbent inc;
-    inc.mesh = fine;
-    inc.x_m = interpolate_line(main_line.mesh, main_line.x_m, fine);
-    inc.line = simulate_path(inc.x_m, row_ys(fine), main_opt);
-    model::SkiPass pass;
-    const std::vector<double> fine_spacing = row_spacings(fine);
-    pass.simulations += spacing_band_passes(inc, fine_spacing, ro.band_nodes, runner, main_opt);
-    if (inc.line.feasible && ro.polish) {
-      const PolishResult pr =
-          polish_line(inc.mesh, inc.x_m, main_opt, inc.line, rf.polish_rows, /*warm=*/true);
-      pass.simulations += pr.simulations;
-      if (pr.improved) inc.line = pr.line;
-    }
-    if (inc.line.feasible) {
-      ck.fine_time_s = inc.line.time_s;
-      ck.error_estimate_s = std::fabs(*ck.time_s - *ck.fine_time_s);
-    }
-    ck.compute_ms = ms_between(c0, std::chrono::steady_clock::now());
-    res.simulations += pass.simulations;
-    rf.check = ck;
+    rf.check = finer_mesh_check(course, columns, answer_rb, main_line, runner, main_opt, ro,
+                                rf.polish_rows, res.simulations);
   }
-  // What `converged` claims, and otherwise why not.
-  {
-    auto pct = [](double v) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.3g%%", 100 * v);
-      return std::string(buf);
-    };
-    std::string why;
-    bool stops = false;
-    for (std::size_t r = 1; main_line.line.feasible && r + 1 < main_line.line.v_out_mps.size(); ++r)
-      stops = stops || main_line.line.v_out_mps[r] <= 0;
-    if (!rf.enabled) {
-      why = "no refinement ran (a single mesh)";
-    } else if (!main_line.line.feasible) {
-      why = "no feasible line";
-    } else if (stops) {
-      why = "the line stops at a node (the turn model stopped the skier there)";
-    } else if (search_time && main_line.line.time_s > 1.01 * *search_time) {
-      why = "the answer is " + pct(main_line.line.time_s / *search_time - 1) +
-            " above its own search pass";
-    } else if (!band_converged) {
-      why = "the band passes did not meet the tolerance " + fixed(ro.tolerance) + " within " +
-            std::to_string(ro.max_passes) + " passes";
-    } else if (!rf.check) {
-      why = "no finer-mesh check ran";
-    } else if (!rf.check->fine_time_s) {
-      why = "the finer-mesh check found no feasible line";
-    } else {
-      const double rel = *rf.check->error_estimate_s / *rf.check->fine_time_s;
-      if (rel > ro.check_tolerance)
-        why = "a finer mesh (rows_between " + std::to_string(rf.check->fine_rows_between) + ", " +
-              std::to_string(rf.check->fine_columns) + " columns) differs by " + pct(rel) +
-              ", more than the tolerance " + pct(ro.check_tolerance);
-    }
-    rf.converged = why.empty();
-    rf.not_converged = why;
-  }
+  rf.not_converged = not_converged_reason(rf, main_line.line, search_time, band_converged, ro);
+  rf.converged = rf.not_converged.empty();
   for (const model::SkiPass& pass : rf.passes) res.simulations += pass.simulations;
 
   if (main_line.line.feasible) {
@@ -709,31 +763,8 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   if (ne_line.line.feasible) res.no_elimination = to_line(ne_line.mesh, ne_line.x_m, ne_line.line);
   res.compute_ms = ms_between(t0, std::chrono::steady_clock::now());
 
-  // The convergence table: single meshes (no refinement, no polish), each containing the
-  // previous one's nodes so the table is nested and its times can only fall.
-  Incumbent conv_main, conv_ne;
-  std::optional<Mesh> nested;
-  std::vector<int> counts = o.convergence;
-  std::sort(counts.begin(), counts.end());
-  for (int c : counts) {
-    Mesh m = build_mesh(course, c, answer_rb);  // on the answer's rows (res.mesh)
-    if (nested) m = merge_meshes(*nested, m);
-    nested = m;
-    model::SkiConvergencePoint pt;
-    pt.columns = c;
-    const auto c0 = std::chrono::steady_clock::now();
-    const DpSolution s = runner.run(m, main_opt);
-    tick();
-    const DpSolution sn = runner.run(m, ne_opt);
-    tick();
-    advance(conv_main, m, s, main_opt);
-    advance(conv_ne, m, sn, ne_opt);
-    pt.time_s = time_of(conv_main);
-    pt.no_elimination_time_s = time_of(conv_ne);
-    pt.simulations = s.simulations + sn.simulations;
-    pt.compute_ms = ms_between(c0, std::chrono::steady_clock::now());
-    res.convergence.push_back(pt);
-  }
+  convergence_table(course, o.convergence, answer_rb, runner, main_opt, ne_opt, tick,
+                    res.convergence);
   return res;
 }
 

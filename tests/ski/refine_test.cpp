@@ -11,6 +11,7 @@
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
 #include "ski/optimizer.hpp"
+#include "ski/refine.hpp"
 #include "ski/solve_option.hpp"
 #include "ski_test_support.hpp"
 
@@ -143,6 +144,53 @@ TEST(Refine, ConvergenceFlagFollowsTheToleranceAndTheFinerMeshCheck) {
   // A check with an impossible tolerance is never met.
   o.refine.check_tolerance = 1e-12;
   EXPECT_FALSE(solve_course(c, o).refinement.converged);
+}
+
+// Each rule behind `converged` on its own (a synthetic refinement record, so that a rule the real
+// examples never trip, a line that stops or an answer 1% above its search, is still exercised).
+TEST(Refine, NotConvergedNamesTheFirstRuleThatFails) {
+  RefineOptions ro;  // tolerance 1e-4, check tolerance 0.2%
+  model::SkiRefinement rf;
+  rf.enabled = true;
+  model::SkiConvergenceCheck ck;
+  ck.fine_rows_between = 23;
+  ck.fine_columns = 127;
+  ck.time_s = 10.0;
+  ck.fine_time_s = 10.019;  // 0.19% apart: agrees
+  ck.error_estimate_s = 0.019;
+  rf.check = ck;
+  DpSolution line;
+  line.feasible = true;
+  line.time_s = 10.0;
+  line.v_out_mps = {0, 5, 6, 7, 8};
+  auto reason = [&](std::optional<double> search, bool band = true) {
+    return not_converged_reason(rf, line, search, band, ro);
+  };
+  auto names = [](const std::string& why, const char* what) {
+    return why.find(what) != std::string::npos;
+  };
+  EXPECT_EQ(reason(10.05), "");
+  // At most 1% above its own search pass; 1.01% is too much.
+  EXPECT_EQ(reason(10.0 / 1.0099), "");
+  EXPECT_TRUE(names(reason(10.0 / 1.0101), "above its own search pass")) << reason(9.9);
+  EXPECT_TRUE(names(reason(10.05, false), "band passes did not meet the tolerance"));
+  // The finer-mesh check: 0.21% apart is a disagreement, no check or no feasible check line too.
+  rf.check->fine_time_s = 10.021;
+  rf.check->error_estimate_s = 0.021;
+  EXPECT_TRUE(names(reason(10.05), "differs by 0.21%")) << reason(10.05);
+  rf.check->fine_time_s.reset();
+  EXPECT_TRUE(names(reason(10.05), "finer-mesh check found no feasible line"));
+  rf.check.reset();
+  EXPECT_TRUE(names(reason(10.05), "no finer-mesh check ran"));
+  rf.check = ck;
+  // A line that stops at an interior node is never converged, whatever else holds.
+  line.v_out_mps[2] = 0;
+  EXPECT_TRUE(names(reason(10.05), "stops at a node"));
+  line.v_out_mps[2] = 6;
+  line.feasible = false;
+  EXPECT_EQ(reason(10.05), "no feasible line");
+  rf.enabled = false;
+  EXPECT_TRUE(names(reason(10.05), "no refinement ran"));
 }
 
 // Column counts that are not nested (7, 11, 15 ... intervals) made the first version's table

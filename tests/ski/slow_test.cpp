@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "random_course.hpp"
@@ -102,6 +103,34 @@ TEST(MeshStudy, DefaultTimeDoesNotDependOnTheMesh) {
       }
     }
     for (double v : t) EXPECT_NEAR(v, t.back(), 2e-3 * t.back()) << c.name;
+  }
+}
+
+// Robust search on courses nobody tuned the engine for (tests/ski/random_course.hpp): on the
+// same rows no pass (band, the band passes of the rows pass, the polish) is slower than the one
+// before, and the answer is below its own search pass, with and without the finer-mesh check.
+TEST(RobustSearch, NoPassIsSlowerOnTheSameRowsAndTheAnswerBeatsItsSearch) {
+  for (unsigned seed = 2200; seed < 2208; ++seed) {
+    const Course c = test::random_course(seed);
+    SCOPED_TRACE(c.name);
+    SolveOptions o = test::serial_options(c.columns, c.rows_between);
+    o.refine.check = false;  // the passes do not depend on it
+    const model::SkiResult r = solve_course(c, o);
+    ASSERT_TRUE(r.time_s);
+    std::optional<double> search;
+    const auto& passes = r.refinement.passes;
+    for (std::size_t p = 0; p < passes.size(); ++p) {
+      ASSERT_TRUE(passes[p].time_s);
+      const model::SkiPassKind kind = passes[p].kind;
+      if (kind == model::SkiPassKind::kCoarse || kind == model::SkiPassKind::kBand)
+        search = passes[p].time_s;
+      if (p == 0 || kind == model::SkiPassKind::kRows) continue;  // other rows than before
+      EXPECT_LE(*passes[p].time_s, *passes[p - 1].time_s) << model::json_name(kind);
+    }
+    ASSERT_TRUE(search);
+    EXPECT_LT(*r.time_s, *search);
+    EXPECT_EQ(passes.back().kind, model::SkiPassKind::kPolish);
+    EXPECT_EQ(*passes.back().time_s, *r.time_s);
   }
 }
 
