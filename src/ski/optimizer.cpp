@@ -425,7 +425,9 @@ model::SkiPass coarse_pass(const Mesh& search, int columns, const SolveOptions& 
 
 /** The finer-mesh check behind `converged` (src/ski/README.md, "Honest convergence"): the answer's
  *  line carried onto rows and columns of half the spacing (nested: every row and column of the
- *  answer's mesh is one of the check's), band passes and the polish there, the two times compared.
+ *  answer's mesh is one of the check's), band passes and the full polish there (every surrogate
+ *  width: from the narrow ones only, the check's own polish stopped short, on random course 2212
+ *  at 12.3935 s where a whole solve on the check's rows gives 12.3637 s), the two times compared.
  *  Adds its simulations to `simulations`. */
 model::SkiConvergenceCheck finer_mesh_check(const Course& course, int columns, int answer_rb,
                                             const Incumbent& answer, Runner& runner,
@@ -446,7 +448,7 @@ model::SkiConvergenceCheck finer_mesh_check(const Course& course, int columns, i
   inc.line = simulate_path(inc.x_m, row_ys(fine), d);
   simulations += spacing_band_passes(inc, row_spacings(fine), ro.band_nodes, runner, d);
   if (inc.line.feasible && ro.polish) {
-    const PolishResult pr = polish_line(inc.mesh, inc.x_m, d, inc.line, polish_rows, /*warm=*/true);
+    const PolishResult pr = polish_line(inc.mesh, inc.x_m, d, inc.line, polish_rows);
     simulations += pr.simulations;
     if (pr.improved) inc.line = pr.line;
   }

@@ -106,7 +106,7 @@ struct Problem {
   const TurnFactorFn* factor_ptr = nullptr;  // &factor (eq. 29) or none (the radius model)
   bool radius = false;                       // the radius model's constraints
   bool carve = false;          // the carve model: the true model is the objective, no constraints
-  int max_evaluations = 1000;  // the carve model's L-BFGS runs
+  int max_evaluations = 400;  // the carve model's L-BFGS runs
   double min_radius_m = 0;
 
   void set(const double* v) {
@@ -310,8 +310,7 @@ std::vector<Var> make_vars(const Mesh& mesh, bool move_rows) {
 }  // namespace
 
 PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
-                         const DpOptions& options, const DpSolution& start, bool move_rows,
-                         bool warm) {
+                         const DpOptions& options, const DpSolution& start, bool move_rows) {
   PolishResult out;
   out.x_m = x0_m;
   out.line = start;
@@ -334,7 +333,6 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
   carved.turn.min_radius_m = 0;
   p.radius = radius_model;
   p.carve = carve_model;
-  p.max_evaluations = warm ? 300 : 400;  // a polished start needs few steps
   if (p.carve) p.factor_ptr = nullptr;
   if (p.radius) {
     p.options = &carved;
@@ -403,9 +401,7 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
       // true model and kept only when faster.
       DpOptions smooth = options;
       p.options = &smooth;
-      const std::vector<double> widths =
-          warm ? std::vector<double>{0.03, 0.01} : std::vector<double>{0.3, 0.1, 0.03, 0.01};
-      for (double width : widths) {
+      for (double width : {0.3, 0.1, 0.03, 0.01}) {
         smooth.turn.skid_smoothing = width;
         keep_if_faster(run_slsqp(p, 0));
       }

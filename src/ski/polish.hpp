@@ -27,13 +27,11 @@ struct PolishResult {
 /** Polishes the line through `x0_m` (one x per row of `mesh`, whose rows give y and the
  *  interval each node may move in). `start` is the true-model time of x0 (its re-simulation).
  *  `move_rows`: after the x polish, polish again with the between rows' y free too, kept only
- *  when faster. `warm`: the start is already a polished line (the carve model then runs only the
- *  narrowest surrogates). The carve model's polish minimises a smooth surrogate of the true model
+ *  when faster. The carve model's polish minimises a smooth surrogate of the true model
  *  (CarveRule::turn<true>, kinks rounded, narrowing 0.3, 0.1, 0.03, 0.01) with NLopt's L-BFGS,
  *  each result re-timed with the true model. */
 PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
-                         const DpOptions& options, const DpSolution& start, bool move_rows = true,
-                         bool warm = false);
+                         const DpOptions& options, const DpSolution& start, bool move_rows = true);
 
 /** The gradient of the line's time (simulate_path_from from row 0, turn factor `factor` or the
  *  options' model) with respect to x (grad_x) and y (grad_y) of every node, by one backward sweep

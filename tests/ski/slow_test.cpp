@@ -106,6 +106,22 @@ TEST(MeshStudy, DefaultTimeDoesNotDependOnTheMesh) {
   }
 }
 
+// The finer-mesh check polishes fully on its finer mesh: started from the answer with only the
+// narrowest surrogates, its polish stopped short and these two courses read "not converged"
+// (0.226% and 0.348%) although a whole solve on the check's rows agrees with the answer.
+TEST(MeshStudy, FinerMeshCheckAgreesOnRandomCourses) {
+  for (unsigned seed : {2211u, 2212u}) {
+    const Course c = test::random_course(seed);
+    SCOPED_TRACE(c.name);
+    const model::SkiResult r = solve_course(c, test::serial_options(c.columns, c.rows_between));
+    ASSERT_TRUE(r.time_s && r.refinement.check && r.refinement.check->fine_time_s);
+    EXPECT_TRUE(r.refinement.converged) << r.refinement.not_converged;
+    const double rel = *r.refinement.check->error_estimate_s / *r.refinement.check->fine_time_s;
+    EXPECT_LE(rel, 2e-3);
+    EXPECT_GT(*r.refinement.check->fine_time_s, *r.time_s);  // finer rows see more of the skid
+  }
+}
+
 // Robust search on courses nobody tuned the engine for (tests/ski/random_course.hpp): on the
 // same rows no pass (band, the band passes of the rows pass, the polish) is slower than the one
 // before, and the answer is below its own search pass, with and without the finer-mesh check.
