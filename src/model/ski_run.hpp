@@ -11,41 +11,51 @@ namespace optiline::model {
 
 /** The run at one gate: when and where it crossed the gate line, against the optimal line. */
 struct SkiRunGate {
-  int gate = 0;                ///< 1-based gate number
-  bool passed = true;          ///< crossed the gate line on the required side
+  int gate = 0;        ///< 1-based gate number
+  bool passed = true;  ///< crossed the gate line on the required side (or uncertain)
+  /** "passed", "missed", or "uncertain": the pole distance is within 2 sigma of the tolerance. */
+  std::string status = "passed";
   double t_s = 0;              ///< crossing time since the start crossing, s
   double optimal_t_s = 0;      ///< the optimal line's time at this gate, s
   double delta_s = 0;          ///< t_s - optimal_t_s, s (positive: behind the optimal line)
   double pole_distance_m = 0;  ///< distance from the pole on the passing side (negative: wrong
                                ///< side), m
-  double x_m = 0;              ///< crossing position across the slope, m
-  double speed_mps = 0;        ///< speed at the crossing, m/s
+  double pole_distance_sigma_m = 0;             ///< its standard error from the track's noise, m
+  double x_m = 0;                               ///< crossing position across the slope, m
+  double speed_mps = 0;                         ///< speed at the crossing, m/s
   std::optional<double> apex_offset_m;          ///< turn apex below (+) or above (-) the gate, m
   std::optional<double> apex_radius_m;          ///< turn radius at the apex, m (absent: straight)
   std::optional<double> optimal_apex_offset_m;  ///< the optimal line's apex, m below the gate
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunGate, gate, passed, t_s, optimal_t_s, delta_s,
-                                                pole_distance_m, x_m, speed_mps, apex_offset_m,
-                                                apex_radius_m, optimal_apex_offset_m)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunGate, gate, passed, status, t_s, optimal_t_s,
+                                                delta_s, pole_distance_m, pole_distance_sigma_m,
+                                                x_m, speed_mps, apex_offset_m, apex_radius_m,
+                                                optimal_apex_offset_m)
 
 /** One sector (start to gate 1, gate to gate, last gate to finish): time lost split into line
- *  choice (model time of the run's line minus the optimal line's) and execution (measured time
- *  minus the model time of the same line). */
+ *  choice (model time of the run's line minus the model time of the optimal line recorded as
+ *  the run was, both through the same smoothing and re-timing) and execution (the rest of the
+ *  time lost, so line + execution = t_s - optimal_t_s). */
 struct SkiRunSector {
-  int sector = 0;                     ///< 1-based sector number
-  std::string from, to;               ///< "start", "G1", ..., "finish"
-  double t_s = 0;                     ///< measured sector time, s
-  std::optional<double> model_t_s;    ///< the run's own line skied as the model skis it, s
-  double optimal_t_s = 0;             ///< the optimal line's sector time, s
-  std::optional<double> line_s;       ///< time lost to the line: model_t_s - optimal_t_s, s
-  std::optional<double> execution_s;  ///< time lost to the skiing: t_s - model_t_s, s
-  double path_length_m = 0;           ///< length of the run's path in the sector, m
-  double optimal_path_length_m = 0;   ///< length of the optimal line in the sector, m
-  bool best = false;                  ///< the fastest of the result's runs in this sector
+  int sector = 0;                   ///< 1-based sector number
+  std::string from, to;             ///< "start", "G1", ..., "finish"
+  double t_s = 0;                   ///< measured sector time, s
+  std::optional<double> model_t_s;  ///< the run's own line skied as the model skis it, s
+  double optimal_t_s = 0;           ///< the optimal line's sector time, s
+  /** The optimal line recorded as the run was (its fix times and y), re-timed the same way, s. */
+  std::optional<double> optimal_model_t_s;
+  std::optional<double> line_s;       ///< time lost to the line: model_t_s - optimal_model_t_s, s
+  std::optional<double> execution_s;  ///< time lost to the skiing: t_s - optimal_t_s - line_s, s
+  /** Standard errors of t_s, line_s and execution_s from the track's noise, s. */
+  std::optional<double> t_sigma_s, line_sigma_s, execution_sigma_s;
+  double path_length_m = 0;          ///< length of the run's path in the sector, m
+  double optimal_path_length_m = 0;  ///< length of the optimal line in the sector, m
+  bool best = false;                 ///< the fastest of the result's runs in this sector
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunSector, sector, from, to, t_s, model_t_s,
-                                                optimal_t_s, line_s, execution_s, path_length_m,
-                                                optimal_path_length_m, best)
+                                                optimal_t_s, optimal_model_t_s, line_s, execution_s,
+                                                t_sigma_s, line_sigma_s, execution_sigma_s,
+                                                path_length_m, optimal_path_length_m, best)
 
 /** The run where it crosses one row of the optimal line (the delta-time trace). */
 struct SkiRunRow {
@@ -84,21 +94,29 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunFit, mu, k, residual_mps, 
 
 /** One athlete's run against the optimal line. */
 struct SkiRun {
-  std::string name;                    ///< run name (the file's track name, else its stem)
-  std::string athlete;                 ///< athlete (--athlete, else the file's, else "")
-  std::string source;                  ///< file it was read from
-  std::string format;                  ///< gpx | csv
-  bool simulated = false;              ///< the file says it was made by optiline simulate-run
-  int fixes = 0;                       ///< fixes read
-  double rate_hz = 0;                  ///< median sampling rate, Hz
-  int rank = 0;                        ///< 1 = fastest of the result's runs
-  double time_s = 0;                   ///< start-line to finish-line crossing, s
+  std::string name;        ///< run name (the file's track name, else its stem)
+  std::string athlete;     ///< athlete (--athlete, else the file's, else "")
+  std::string source;      ///< file it was read from
+  std::string format;      ///< gpx | csv
+  bool simulated = false;  ///< the file says it was made by optiline simulate-run
+  int fixes = 0;           ///< fixes read
+  double rate_hz = 0;      ///< median sampling rate, Hz
+  int rank = 0;            ///< 1 = fastest of the result's runs
+  double time_s = 0;       ///< start-line to finish-line crossing, s
+  /** Standard error of a standing start fitted to the fixes, s (absent: timed at the crossing). */
+  std::optional<double> start_sigma_s;
   std::optional<double> model_time_s;  ///< the run's own line re-timed with the skier model, s
   double optimal_time_s = 0;           ///< the optimal line's time, s
-  std::optional<double> line_s;        ///< time lost to the line: model - optimal, s
-  std::optional<double> execution_s;   ///< time lost to the skiing: measured - model, s
-  std::vector<int> missed_gates;       ///< 1-based gates not passed on the required side
-  double path_length_m = 0;            ///< start to finish, m
+  /** The optimal line recorded as the run was (its fix times and y), re-timed the same way, s. */
+  std::optional<double> optimal_model_time_s;
+  std::optional<double> line_s;  ///< time lost to the line: model_time_s - optimal_model_time_s
+  std::optional<double> execution_s;  ///< time lost to the skiing: time_s - optimal_time_s - line_s
+  /** Standard errors of time_s, line_s and execution_s from the track's noise, s. */
+  std::optional<double> time_sigma_s, line_sigma_s, execution_sigma_s;
+  double noise_m = 0;                ///< the fixes' estimated position error per axis, m
+  std::vector<int> missed_gates;     ///< 1-based gates not passed on the required side
+  std::vector<int> uncertain_gates;  ///< 1-based gates the track's noise leaves undecided
+  double path_length_m = 0;          ///< start to finish, m
   double line_band_m = 0;  ///< the model re-times the fastest line within this band of the run's, m
   std::vector<SkiRunGate> gates;
   std::vector<SkiRunSector> sectors;
@@ -107,10 +125,12 @@ struct SkiRun {
   std::optional<SkiRunFit> fit;    ///< --fit-skier
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRun, name, athlete, source, format, simulated,
-                                                fixes, rate_hz, rank, time_s, model_time_s,
-                                                optimal_time_s, line_s, execution_s, missed_gates,
-                                                path_length_m, line_band_m, gates, sectors, rows,
-                                                track, fit)
+                                                fixes, rate_hz, rank, time_s, start_sigma_s,
+                                                model_time_s, optimal_time_s, optimal_model_time_s,
+                                                line_s, execution_s, time_sigma_s, line_sigma_s,
+                                                execution_sigma_s, noise_m, missed_gates,
+                                                uncertain_gates, path_length_m, line_band_m, gates,
+                                                sectors, rows, track, fit)
 
 /** "Athlete · run name", or whichever of the two is set: how plates and reports name a run. */
 inline std::string run_label(const SkiRun& run) {
@@ -129,9 +149,10 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiIdealSector, sector, run, t_s
 
 /** The "ideal run": every sector at the best time any run skied in it. */
 struct SkiIdealRun {
-  double time_s = 0;  ///< sum of the best sector times, s
+  double time_s = 0;                   ///< sum of the best sector times, s
+  std::optional<double> time_sigma_s;  ///< its standard error from the tracks' noise, s
   std::vector<SkiIdealSector> sectors;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiIdealRun, time_s, sectors)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiIdealRun, time_s, time_sigma_s, sectors)
 
 }  // namespace optiline::model

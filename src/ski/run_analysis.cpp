@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <random>
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
@@ -19,8 +20,22 @@
 namespace optiline::ski {
 namespace {
 
+/** Fixes in the local fit the position error is estimated from (odd). */
+constexpr std::size_t kNoiseFixes = 7;
+/** Replicas of the recording the standard errors are estimated from, and their seed. */
+constexpr int kReplicas = 12;
+constexpr unsigned kReplicaSeed = 20261224;
+
 /** Distance below the start line at which a standing start is timed, m. */
 constexpr double kStartProbeM = 2.0;
+/** Fixes nearer the standing position than this are left out of the start's fit (noise), m. */
+constexpr double kStartMinR = 0.5;
+/** The start's fit ends where the skier is this far from the standing position, m. */
+constexpr double kStartFitMaxM = 4.0;
+/** Standing time the track must hold before the start crossing for the start's fit, s. */
+constexpr double kStandingS = 0.5;
+/** How far before the track's first fix a standing start may be put, s. */
+constexpr double kStartProbeS = 0.5;
 
 /** Determinant of a 3 x 3 matrix. */
 double det3(const double m[3][3]) {
@@ -93,6 +108,14 @@ class TrackCurve {
   std::size_t size() const { return t_.size(); }
   double y_at_fix(std::size_t i) const { return y_[i]; }
   double t_at_fix(std::size_t i) const { return t_[i]; }
+  double x_at_fix(std::size_t i) const { return x_[i]; }
+
+  /** x at time t (clamped to the track). */
+  double x_at(double t) const {
+    double x, y;
+    at(t, x, y);
+    return x;
+  }
 
   /** Position at time t (clamped to the track). */
   void at(double t, double& x, double& y) const {
@@ -237,6 +260,22 @@ bool gate_passed(const model::SkiGate& g, double x_m) {
   return true;
 }
 
+double gate_margin(const model::SkiGate& g, double x_m) {
+  const double pole = pole_distance(g, x_m) + kGateToleranceM;
+  if (g.pass == model::SkiGatePass::kRight)
+    return std::min(pole, g.line_x_max + kGateToleranceM - x_m);
+  if (g.pass == model::SkiGatePass::kLeft)
+    return std::min(pole, x_m - (g.line_x_min - kGateToleranceM));
+  return pole;
+}
+
+std::string gate_status(const model::SkiGate& g, double x_m, double sigma_m) {
+  const double m = gate_margin(g, x_m);
+  if (m - kGateSigmas * sigma_m >= 0) return "passed";
+  if (m + kGateSigmas * sigma_m < 0) return "missed";
+  return "uncertain";
+}
+
 namespace {
 /** Where a line may cross the row at y: the gate line on a gate's row, the finish line on the
  *  last row, else the corridor, m. */
@@ -311,6 +350,444 @@ ModelLine best_line_near(const Course& course, const std::vector<double>& x_m,
   return out;
 }
 
+namespace {
+
+/** The run's start and finish crossings, s. */
+struct Crossings {
+  double t_start = NAN, t_finish = NAN;
+};
+
+/** Finish: the first downhill crossing of the finish line; start: the last one of the start
+ *  line before it (a skier shuffling around the start hut does not start twice). Throws
+ *  core::InputError naming the run when either is missing. */
+Crossings start_and_finish(const TrackCurve& curve, const model::SkiCourseEcho& c,
+                           const std::string& source) {
+  Crossings x;
+  x.t_finish = curve.crossing(c.finish_y, curve.t_first());
+  double y_max = -INFINITY;
+  for (std::size_t i = 0; i < curve.size(); ++i) y_max = std::max(y_max, curve.y_at_fix(i));
+  if (std::isnan(x.t_finish)) {
+    if (y_max < c.start_y) {
+      throw core::InputError(source,
+                             "the track never reaches the course: all of it lies above the start "
+                             "line (lowest point y = " +
+                                 core::format_fixed(y_max, 1) +
+                                 " m on the course axis); check the course's geo frame");
+    }
+    throw core::InputError(source, "the track never crosses the finish line (y = " +
+                                       core::format_fixed(c.finish_y, 1) +
+                                       " m; it gets to y = " + core::format_fixed(y_max, 1) +
+                                       " m): a run must go from the start to the finish");
+  }
+  for (double t = curve.crossing(c.start_y, curve.t_first()); !std::isnan(t) && t < x.t_finish;
+       t = curve.crossing(c.start_y, t + 1e-6)) {
+    x.t_start = t;
+  }
+  if (std::isnan(x.t_start)) {
+    throw core::InputError(source, "the track never crosses the start line (y = " +
+                                       core::format_fixed(c.start_y, 1) + " m) before the finish");
+  }
+  return x;
+}
+
+/** The start of the run's timing, s, with its standard error where it was fitted. */
+struct StartEstimate {
+  double t_s = NAN;
+  std::optional<double> sigma_s;
+};
+
+/** A track that begins as the skier leaves (no standing second recorded): the start is where
+ *  uniform acceleration from rest covers the path to kStartProbeM below the line, d =
+ *  kStartProbeM / cos(heading), at the measured time t1 and chord speed v1 there
+ *  (t0 = t1 - 2 d / v1, at most kStartProbeS before the first fix). */
+StartEstimate moving_start(const TrackCurve& curve, double start_y, const Crossings& x) {
+  StartEstimate crossing{x.t_start, std::nullopt};
+  const double t1 = curve.crossing(start_y + kStartProbeM, x.t_start);
+  if (std::isnan(t1) || t1 >= x.t_finish) return crossing;
+  double xa, ya, xb, yb;
+  curve.at(t1 - 0.5, xa, ya);
+  curve.at(t1 + 0.5, xb, yb);
+  const double v1 = std::hypot(xb - xa, yb - ya);  // over 1 s
+  if (!(v1 > 0) || !(yb > ya)) return crossing;
+  const double t0 = t1 - 2 * (kStartProbeM * v1 / (yb - ya)) / v1;
+  return t0 > curve.t_first() - kStartProbeS ? StartEstimate{t0, std::nullopt} : crossing;
+}
+
+/** A standing start (the model's), from the fixes: near rest, GNSS noise makes the crossing of
+ *  the start line uncertain by tenths of a second, so when the skier stood there (the curve
+ *  moved less than 1 m in the second before the crossing), the start is where uniform
+ *  acceleration from rest, r = a (t - t0)^2 / 2 from the standing position (the mean of that
+ *  second's fixes), fits the fixes between kStartMinR and kStartFitMaxM from it: a least-squares
+ *  line sqrt(r) = c0 + c1 t, t0 = -c0 / c1, with its standard error. The distance is measured
+ *  along the way the skier goes, so a start heading across the fall line is timed as one (the
+ *  earlier rule, the time to kStartProbeM down the fall line at the chord speed there, put
+ *  starts that leave the fall line late). A track that holds less than kStandingS before the
+ *  crossing, or too few fixes for the fit (a 5 Hz watch), is timed by moving_start; one that did
+ *  not stand, at the crossing (no sigma). */
+StartEstimate standing_start(const RunTrack& run, const TrackCurve& curve, const Crossings& x,
+                             double start_y) {
+  StartEstimate crossing{x.t_start, std::nullopt};
+  if (curve.displacement(x.t_start - 1, x.t_start) >= 1.0) return crossing;
+  const auto& f = run.fixes;
+  double px = 0, py = 0;
+  int n0 = 0;
+  std::size_t i = 0;
+  for (; i < f.size() && f[i].t_s <= x.t_start; ++i) {
+    if (f[i].t_s < x.t_start - 1) continue;
+    px += f[i].x_m, py += f[i].y_m, ++n0;
+  }
+  if (n0 < 3 || x.t_start - curve.t_first() < kStandingS) return moving_start(curve, start_y, x);
+  px /= n0, py /= n0;
+  // sqrt(r) against t by least squares, over the fixes from kStartMinR on until kStartFitMaxM.
+  double s1 = 0, st = 0, sr = 0, stt = 0, str = 0;
+  std::vector<std::pair<double, double>> pts;
+  for (; i < f.size() && f[i].t_s < x.t_finish; ++i) {
+    const double r = std::hypot(f[i].x_m - px, f[i].y_m - py);
+    if (r > kStartFitMaxM) break;
+    if (r < kStartMinR) continue;
+    pts.emplace_back(f[i].t_s, std::sqrt(r));
+    s1 += 1, st += f[i].t_s, sr += std::sqrt(r), stt += f[i].t_s * f[i].t_s;
+    str += f[i].t_s * std::sqrt(r);
+  }
+  const double den = s1 * stt - st * st;
+  const StartEstimate moving = moving_start(curve, start_y, x);
+  if (pts.size() < 4 || !(den > 0)) return moving;
+  const double c1 = (s1 * str - st * sr) / den, c0 = (sr - c1 * st) / s1;
+  if (!(c1 > 0)) return moving;
+  const double t0 = -c0 / c1;
+  if (!(t0 > curve.t_first() - kStartProbeS && t0 < x.t_finish)) return moving;
+  // Standard error of t0 from the fit's residuals: t0 = tm - rm / c1 about the means (tm, rm).
+  double ss = 0;
+  for (const auto& [t, q] : pts) ss += std::pow(q - c0 - c1 * t, 2);
+  const double var = ss / (s1 - 2), rm = sr / s1;
+  const double var_c1 = var * s1 / den, var_rm = var / s1;
+  const double sigma = std::sqrt(var_rm / (c1 * c1) + rm * rm * var_c1 / std::pow(c1, 4));
+  return {t0, sigma};
+}
+
+/** Where a curve is at each row of the optimal line: the crossing times (start and finish rows:
+ *  the run's) and the curve's x there. */
+struct RowCrossings {
+  std::vector<double> t, x, y;
+};
+
+RowCrossings at_rows(const TrackCurve& curve, const model::SkiResult& opt, double t_start,
+                     double t_finish) {
+  const std::size_t rows = opt.line.size();
+  RowCrossings r;
+  double t_prev = t_start;
+  for (std::size_t k = 0; k < rows; ++k) {
+    const double y_row = opt.line[k].y;
+    double t = k == 0 ? t_start : k + 1 == rows ? t_finish : curve.crossing(y_row, t_prev);
+    if (std::isnan(t) || t > t_finish) t = curve.crossing(y_row, t_start);
+    if (std::isnan(t)) t = t_prev;  // cannot happen on a continuous curve; keeps order
+    r.x.push_back(curve.x_at(t));
+    r.t.push_back(t);
+    r.y.push_back(y_row);
+    t_prev = t;
+  }
+  return r;
+}
+
+/** The x of the optimal line at y (its straight segments; clamped to its ends), m. */
+double optimal_x_at(const std::vector<model::SkiNode>& line, double y) {
+  if (y <= line.front().y) return line.front().x;
+  if (y >= line.back().y) return line.back().x;
+  const auto it = std::upper_bound(line.begin(), line.end(), y,
+                                   [](double v, const model::SkiNode& n) { return v < n.y; });
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  return a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y);
+}
+
+/** The optimal line recorded as the run recorded itself: at the run's fix times and y, at the
+ *  optimal line's x there (a fix's noise in y moves it along the line, by the line's slope in
+ *  x; a noise-free run on the optimal line is recorded exactly as itself). Timed through the same
+ * smoothing, crossings and band as the run, it is what the pipeline makes of the optimal line for
+ * this recording, so model(run) - model(this) is 0 for a run on the optimal line up to the run's
+ * noise, whatever the pipeline's own biases (smoothing the model's corners, eq. 29's per-node
+ * charge). */
+RunTrack optimal_as_recorded(const RunTrack& run, const model::SkiResult& opt) {
+  RunTrack o = run;
+  for (RunFix& f : o.fixes) f.x_m = optimal_x_at(opt.line, f.y_m);
+  return o;
+}
+
+/** The fixes' position error per axis, m: each fix's residual from a local quadratic fit of its
+ *  kNoiseFixes neighbours by index (so a 5 Hz track, whose +-kSmoothHalfS window holds only 3
+ *  fixes and fits them exactly, still shows its noise), each scaled for its leverage h, the
+ *  share of the fix the fit keeps (E r^2 = sigma^2 (1 - h)): sigma^2 = sum r^2 / sum (1 - h)
+ *  over both axes. */
+double fix_noise_m(const RunTrack& run) {
+  const auto& f = run.fixes;
+  const std::size_t half = kNoiseFixes / 2;
+  double r2 = 0, dof = 0;
+  for (std::size_t i = half; i + half < f.size(); ++i) {
+    double m[3][3] = {}, rx[3] = {}, ry[3] = {};
+    for (std::size_t j = i - half; j <= i + half; ++j) {
+      const double tau = f[j].t_s - f[i].t_s;
+      const double b[3] = {1, tau, tau * tau};
+      for (int r = 0; r < 3; ++r) {
+        for (int q = 0; q < 3; ++q) m[r][q] += b[r] * b[q];
+        rx[r] += b[r] * f[j].x_m;
+        ry[r] += b[r] * f[j].y_m;
+      }
+    }
+    const double e0[3] = {1, 0, 0};
+    const auto x = solve3(m, rx, 0, 1e-18), y = solve3(m, ry, 0, 1e-18);
+    const auto h = solve3(m, e0, 0, 1e-18);
+    if (!x || !y || !h || !(*h < 1)) continue;
+    r2 += std::pow(f[i].x_m - *x, 2) + std::pow(f[i].y_m - *y, 2);
+    dof += 2 * (1 - *h);
+  }
+  return dof > 0 ? std::sqrt(r2 / dof) : 0;
+}
+
+/** GNSS noise left after smoothing: the RMS distance of the fixes from the smoothed curve, per
+ *  axis, m. */
+double residual_noise_m(const RunTrack& run, const TrackCurve& curve) {
+  double noise2 = 0;
+  for (std::size_t i = 0; i < run.fixes.size(); ++i) {
+    noise2 += std::pow(curve.x_at_fix(i) - run.fixes[i].x_m, 2) +
+              std::pow(curve.y_at_fix(i) - run.fixes[i].y_m, 2);
+  }
+  return std::sqrt(noise2 / (2.0 * static_cast<double>(run.fixes.size())));
+}
+
+/** The path between the crossings, sampled every 0.02 s. Throws when most of it lies more than
+ *  20 m outside the corridor. */
+struct FinePath {
+  Polyline line;
+  double t_start = 0, span = 0;
+  /** Path length from the start to time t, m. */
+  double length_at(double t) const {
+    const double n = static_cast<double>(line.s.size());
+    const double f = (t - t_start) / span * (n - 1);
+    const auto i = static_cast<std::size_t>(std::clamp(std::floor(f), 0.0, n - 2.0));
+    return line.s[i] + (f - static_cast<double>(i)) * (line.s[i + 1] - line.s[i]);
+  }
+};
+
+FinePath fine_path(const TrackCurve& curve, const Crossings& x, const model::SkiCourseEcho& c,
+                   const std::string& source) {
+  FinePath p;
+  p.t_start = x.t_start;
+  p.span = x.t_finish - x.t_start;
+  const int n_fine = std::max(2, static_cast<int>(std::ceil(p.span / 0.02)) + 1);
+  int inside = 0;
+  for (int i = 0; i < n_fine; ++i) {
+    double px, py;
+    curve.at(x.t_start + p.span * i / (n_fine - 1), px, py);
+    p.line.push(px, py);
+    inside += px >= c.corridor_x_min - 20 && px <= c.corridor_x_max + 20;
+  }
+  if (inside * 2 < n_fine) {
+    throw core::InputError(source,
+                           "the track runs more than 20 m outside the course corridor for most of "
+                           "the way from start to finish: another course, or a wrong bearing in "
+                           "the course's geo frame?");
+  }
+  return p;
+}
+
+/** Rows of the optimal line nearest the start, each gate and the finish. */
+std::vector<std::size_t> key_rows(const model::SkiResult& opt) {
+  std::vector<std::size_t> key{0};
+  for (const auto& g : opt.course.gates) {
+    std::size_t best = 0;
+    for (std::size_t k = 0; k < opt.line.size(); ++k)
+      if (std::abs(opt.line[k].y - g.y) < std::abs(opt.line[best].y - g.y)) best = k;
+    key.push_back(best);
+  }
+  key.push_back(opt.line.size() - 1);
+  return key;
+}
+
+/** The run at gate gi (0-based) crossed at row k. */
+model::SkiRunGate run_gate(const model::SkiResult& opt, std::size_t gi, std::size_t k,
+                           const RowCrossings& rows, double t_start, const TrackCurve& curve,
+                           const Polyline& fine, const Polyline& optimal) {
+  const auto& c = opt.course;
+  const auto& g = c.gates[gi];
+  model::SkiRunGate rg;
+  rg.gate = static_cast<int>(gi) + 1;
+  rg.t_s = rows.t[k] - t_start;
+  rg.optimal_t_s = opt.line[k].t_s;
+  rg.delta_s = rg.t_s - rg.optimal_t_s;
+  rg.x_m = rows.x[k];
+  rg.pole_distance_m = pole_distance(g, rows.x[k]);
+  rg.speed_mps = curve.speed(rows.t[k]);
+  if (g.pass == model::SkiGatePass::kThrough) return rg;
+  const double side = g.pass == model::SkiGatePass::kRight ? 1 : -1;
+  const double y_lo = 0.5 * ((gi == 0 ? c.start_y : c.gates[gi - 1].y) + g.y);
+  const double y_hi = 0.5 * (g.y + (gi + 1 == c.gates.size() ? c.finish_y : c.gates[gi + 1].y));
+  const int a = apex_index(fine, y_lo, y_hi, side);
+  if (a >= 0) {
+    rg.apex_offset_m = fine.y[static_cast<std::size_t>(a)] - g.y;
+    rg.apex_radius_m = radius_at(fine, a);
+  }
+  const int oa = apex_index(optimal, y_lo, y_hi, side);
+  if (oa >= 0) rg.optimal_apex_offset_m = optimal.y[static_cast<std::size_t>(oa)] - g.y;
+  return rg;
+}
+
+/** The model times at each row of the run's line and of the optimal line as recorded (both
+ *  empty when either line is not skiable). */
+struct SplitTimes {
+  std::vector<double> run, optimal;
+};
+
+/** Time lost to the line between rows a and b: the run's line minus the optimal line as
+ *  recorded, both through the same pipeline; nullopt without model times. */
+std::optional<double> line_loss(const SplitTimes& m, std::size_t a, std::size_t b) {
+  if (m.run.empty()) return std::nullopt;
+  return (m.run[b] - m.run[a]) - (m.optimal[b] - m.optimal[a]);
+}
+
+}  // namespace
+
+namespace {
+
+/** What one recording gives: its start and finish, its crossings of the optimal line's rows,
+ *  and the model times of its line and of the optimal line recorded as it was (same band). */
+struct Timing {
+  Crossings cross;
+  std::optional<double> start_sigma_s;
+  RowCrossings rows;
+  ModelLine model, optimal_model;
+  SplitTimes split;
+};
+
+Timing time_recording(const Course& course, const model::SkiResult& opt, const RunTrack& run,
+                      const TrackCurve& curve, double band_m) {
+  Timing t;
+  t.cross = start_and_finish(curve, opt.course, run.source);
+  const StartEstimate start = standing_start(run, curve, t.cross, opt.course.start_y);
+  t.cross.t_start = start.t_s;
+  t.start_sigma_s = start.sigma_s;
+  t.rows = at_rows(curve, opt, t.cross.t_start, t.cross.t_finish);
+  const TrackCurve optimal_curve(optimal_as_recorded(run, opt));
+  const RowCrossings optimal_rows = at_rows(optimal_curve, opt, t.cross.t_start, t.cross.t_finish);
+  t.model = best_line_near(course, t.rows.x, t.rows.y, band_m);
+  t.optimal_model = best_line_near(course, optimal_rows.x, t.rows.y, band_m);
+  if (t.model.feasible && t.optimal_model.feasible) t.split = {t.model.t_s, t.optimal_model.t_s};
+  return t;
+}
+
+/** The figures of a recording that carry a standard error, in a fixed order: the run's time,
+ *  line and skiing losses; each sector's; each gate's margin (gate_margin). Losses are NaN
+ *  without model times. */
+std::vector<double> figures(const Timing& t, const model::SkiResult& opt,
+                            const std::vector<std::size_t>& key) {
+  std::vector<double> f;
+  auto add_span = [&](std::size_t a, std::size_t b) {
+    const double time = t.rows.t[b] - t.rows.t[a];
+    const std::optional<double> line = line_loss(t.split, a, b);
+    f.push_back(time);
+    f.push_back(line.value_or(NAN));
+    f.push_back(line ? time - (opt.line[b].t_s - opt.line[a].t_s) - *line : NAN);
+  };
+  add_span(0, t.rows.t.size() - 1);
+  for (std::size_t s = 0; s + 1 < key.size(); ++s) add_span(key[s], key[s + 1]);
+  for (std::size_t gi = 0; gi < opt.course.gates.size(); ++gi)
+    f.push_back(gate_margin(opt.course.gates[gi], t.rows.x[key[gi + 1]]));
+  return f;
+}
+
+/** Standard errors of figures() from the track's own noise, by resampling: kReplicas
+ *  recordings of the smoothed curve with fresh Gaussian noise of the fixes' estimated error
+ *  (seeded, so the same run gives the same bytes), each timed as the run was. Replicas that
+ *  lose a crossing are left out; empty with fewer than 2. */
+std::vector<double> sigmas(const Course& course, const model::SkiResult& opt, const RunTrack& run,
+                           const TrackCurve& curve, double noise_m, double band_m,
+                           const std::vector<std::size_t>& key) {
+  std::mt19937 rng(kReplicaSeed);
+  std::normal_distribution<double> n01(0, 1);
+  std::vector<std::vector<double>> all;
+  for (int r = 0; r < kReplicas; ++r) {
+    RunTrack replica = run;
+    for (std::size_t i = 0; i < replica.fixes.size(); ++i) {
+      replica.fixes[i].x_m = curve.x_at_fix(i) + noise_m * n01(rng);
+      replica.fixes[i].y_m = curve.y_at_fix(i) + noise_m * n01(rng);
+    }
+    try {
+      const TrackCurve rc(replica);
+      all.push_back(figures(time_recording(course, opt, replica, rc, band_m), opt, key));
+    } catch (const core::InputError&) {
+    }
+  }
+  std::vector<double> out;
+  if (all.size() < 2) return out;
+  for (std::size_t j = 0; j < all.front().size(); ++j) {
+    double sum = 0, sum2 = 0;
+    for (const auto& f : all) sum += f[j];
+    const double mean = sum / static_cast<double>(all.size());
+    for (const auto& f : all) sum2 += (f[j] - mean) * (f[j] - mean);
+    out.push_back(std::sqrt(sum2 / static_cast<double>(all.size() - 1)));
+  }
+  return out;
+}
+
+/** The sigma at index i, or nullopt (none estimated, or the figure has none). */
+std::optional<double> sigma_at(const std::vector<double>& s, std::size_t i) {
+  if (i >= s.size() || std::isnan(s[i])) return std::nullopt;
+  return s[i];
+}
+
+/** The run's rows (the delta trace) and its totals. */
+void put_totals(model::SkiRun& out, const model::SkiResult& opt, const Timing& t,
+                const TrackCurve& curve) {
+  const double t_start = t.cross.t_start;
+  for (std::size_t k = 0; k < t.rows.t.size(); ++k) {
+    model::SkiRunRow r;
+    r.y = t.rows.y[k];
+    r.x = t.rows.x[k];
+    r.t_s = t.rows.t[k] - t_start;
+    if (t.model.feasible) r.model_t_s = t.model.t_s[k];
+    r.optimal_t_s = opt.line[k].t_s;
+    r.v_mps = curve.speed(t.rows.t[k]);
+    out.rows.push_back(r);
+  }
+  for (int i = 0;; ++i) {
+    const double tt = std::min(t_start + 0.1 * i, t.cross.t_finish);
+    double x, y;
+    curve.at(tt, x, y);
+    out.track.push_back({tt - t_start, x, y, curve.speed(tt)});
+    if (tt >= t.cross.t_finish) break;
+  }
+  if (t.model.feasible) out.model_time_s = t.model.t_s.back();
+  if (t.optimal_model.feasible) out.optimal_model_time_s = t.optimal_model.t_s.back();
+  out.line_s = line_loss(t.split, 0, t.rows.t.size() - 1);
+  if (out.line_s) out.execution_s = out.time_s - out.optimal_time_s - *out.line_s;
+}
+
+/** Sector s (0-based) between key rows a and b. */
+model::SkiRunSector run_sector(const model::SkiResult& opt, const Timing& t, const FinePath& fine,
+                               const Polyline& optimal, std::size_t s, std::size_t a, std::size_t b,
+                               std::size_t sectors) {
+  auto key_name = [&](std::size_t i) {
+    return i == 0         ? std::string("start")
+           : i == sectors ? std::string("finish")
+                          : "G" + std::to_string(i);
+  };
+  model::SkiRunSector sec;
+  sec.sector = static_cast<int>(s) + 1;
+  sec.from = key_name(s);
+  sec.to = key_name(s + 1);
+  sec.t_s = t.rows.t[b] - t.rows.t[a];
+  sec.optimal_t_s = opt.line[b].t_s - opt.line[a].t_s;
+  if (t.model.feasible) sec.model_t_s = t.model.t_s[b] - t.model.t_s[a];
+  if (t.optimal_model.feasible)
+    sec.optimal_model_t_s = t.optimal_model.t_s[b] - t.optimal_model.t_s[a];
+  sec.line_s = line_loss(t.split, a, b);
+  if (sec.line_s) sec.execution_s = sec.t_s - sec.optimal_t_s - *sec.line_s;
+  sec.path_length_m = fine.length_at(t.rows.t[b]) - fine.length_at(t.rows.t[a]);
+  sec.optimal_path_length_m = optimal.s[b] - optimal.s[a];
+  return sec;
+}
+
+}  // namespace
+
 model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, const RunTrack& run) {
   const auto& c = opt.course;
   if (!opt.time_s || opt.line.size() < 2) {
@@ -327,187 +804,41 @@ model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, con
   out.rate_hz = median_rate(run);
   out.optimal_time_s = *opt.time_s;
   const TrackCurve curve(run);
-
-  // Finish: the first downhill crossing of the finish line; start: the last one of the start
-  // line before it (a skier shuffling around the start hut does not start twice).
-  const double t_finish = curve.crossing(c.finish_y, curve.t_first());
-  double y_max = -INFINITY;
-  for (std::size_t i = 0; i < curve.size(); ++i) y_max = std::max(y_max, curve.y_at_fix(i));
-  if (std::isnan(t_finish)) {
-    if (y_max < c.start_y) {
-      throw core::InputError(run.source,
-                             "the track never reaches the course: all of it lies above the start "
-                             "line (lowest point y = " +
-                                 core::format_fixed(y_max, 1) +
-                                 " m on the course axis); check the course's geo frame");
-    }
-    throw core::InputError(run.source, "the track never crosses the finish line (y = " +
-                                           core::format_fixed(c.finish_y, 1) +
-                                           " m; it gets to y = " + core::format_fixed(y_max, 1) +
-                                           " m): a run must go from the start to the finish");
-  }
-  double t_start = NAN;
-  for (double t = curve.crossing(c.start_y, curve.t_first()); !std::isnan(t) && t < t_finish;
-       t = curve.crossing(c.start_y, t + 1e-6)) {
-    t_start = t;
-  }
-  if (std::isnan(t_start)) {
-    throw core::InputError(run.source, "the track never crosses the start line (y = " +
-                                           core::format_fixed(c.start_y, 1) +
-                                           " m) before the finish");
-  }
-  // A standing start (the model's): near rest, GNSS noise makes the crossing itself uncertain
-  // by tenths of a second, so the start is put where uniform acceleration from rest reaches
-  // kStartProbeM at the measured time and speed (t0 = t1 - 2 d / v1), when the skier stood
-  // there (moved less than 1 m in the second before).
-  {
-    const double t1 = curve.crossing(c.start_y + kStartProbeM, t_start);
-    if (!std::isnan(t1) && t1 < t_finish) {
-      const double v1 = curve.displacement(t1 - 0.5, t1 + 0.5);
-      const double t0 = t1 - 2 * kStartProbeM / std::max(v1, 1e-3);
-      if (v1 > 0 && t0 > curve.t_first() && curve.displacement(t0 - 1, t0) < 1.0) t_start = t0;
-    }
-  }
-  // Fine samples of the path between the crossings.
-  Polyline fine;
-  std::vector<double> fine_t;
-  const double span = t_finish - t_start;
-  const int n_fine = std::max(2, static_cast<int>(std::ceil(span / 0.02)) + 1);
-  int inside = 0;
-  for (int i = 0; i < n_fine; ++i) {
-    const double t = t_start + span * i / (n_fine - 1);
-    double x, y;
-    curve.at(t, x, y);
-    fine.push(x, y);
-    fine_t.push_back(t);
-    inside += x >= c.corridor_x_min - 20 && x <= c.corridor_x_max + 20;
-  }
-  if (inside * 2 < n_fine) {
-    throw core::InputError(run.source,
-                           "the track runs more than 20 m outside the course corridor for most of "
-                           "the way from start to finish: another course, or a wrong bearing in "
-                           "the course's geo frame?");
-  }
-  auto length_at = [&](double t) {
-    const double f = (t - t_start) / span * (n_fine - 1);
-    const auto i = static_cast<std::size_t>(std::clamp(std::floor(f), 0.0, n_fine - 2.0));
-    return fine.s[i] + (f - static_cast<double>(i)) * (fine.s[i + 1] - fine.s[i]);
-  };
-  out.time_s = span;
-  out.path_length_m = fine.s.back();
-  for (int i = 0;; ++i) {
-    const double t = std::min(t_start + 0.1 * i, t_finish);
-    double x, y;
-    curve.at(t, x, y);
-    out.track.push_back({t - t_start, x, y, curve.speed(t)});
-    if (t >= t_finish) break;
-  }
-
-  // The run at every row of the optimal line.
-  const std::size_t rows = opt.line.size();
-  std::vector<double> row_t(rows), row_x(rows), row_y(rows);
-  double t_prev = t_start;
-  for (std::size_t k = 0; k < rows; ++k) {
-    row_y[k] = opt.line[k].y;
-    double t = k == 0 ? t_start : k + 1 == rows ? t_finish : curve.crossing(row_y[k], t_prev);
-    if (std::isnan(t) || t > t_finish) t = curve.crossing(row_y[k], t_start);
-    if (std::isnan(t)) t = t_prev;  // cannot happen on a continuous curve; keeps order
-    double x, y;
-    curve.at(t, x, y);
-    row_t[k] = t;
-    row_x[k] = x;
-    t_prev = t;
-  }
-  // GNSS noise left after smoothing: the RMS distance of the fixes from the smoothed curve.
-  double noise2 = 0;
-  for (std::size_t i = 0; i < run.fixes.size(); ++i) {
-    double x, y;
-    curve.at(run.fixes[i].t_s, x, y);
-    noise2 += (x - run.fixes[i].x_m) * (x - run.fixes[i].x_m) +
-              (y - run.fixes[i].y_m) * (y - run.fixes[i].y_m);
-  }
-  const double noise_m = std::sqrt(noise2 / (2.0 * static_cast<double>(run.fixes.size())));
+  out.noise_m = fix_noise_m(run);
   // Below 8 Hz the smoothing window holds too few fixes to tell noise from turns: 1 m.
-  out.line_band_m =
-      out.rate_hz < 8 ? kSparseBandM : std::clamp(2.5 * noise_m, kMinBandM, kMaxBandM);
-  const ModelLine model = best_line_near(course, row_x, row_y, out.line_band_m);
-  const std::vector<double> model_t = model.feasible ? model.t_s : std::vector<double>();
-  for (std::size_t k = 0; k < rows; ++k) {
-    model::SkiRunRow r;
-    r.y = row_y[k];
-    r.x = row_x[k];
-    r.t_s = row_t[k] - t_start;
-    if (!model_t.empty()) r.model_t_s = model_t[k];
-    r.optimal_t_s = opt.line[k].t_s;
-    r.v_mps = curve.speed(row_t[k]);
-    out.rows.push_back(r);
-  }
-  if (!model_t.empty()) {
-    out.model_time_s = model_t.back();
-    out.line_s = *out.model_time_s - out.optimal_time_s;
-    out.execution_s = out.time_s - *out.model_time_s;
-  }
+  out.line_band_m = out.rate_hz < 8
+                        ? kSparseBandM
+                        : std::clamp(2.5 * residual_noise_m(run, curve), kMinBandM, kMaxBandM);
+  const Timing t = time_recording(course, opt, run, curve, out.line_band_m);
+  out.start_sigma_s = t.start_sigma_s;
+  const FinePath fine = fine_path(curve, t.cross, c, run.source);
+  out.time_s = fine.span;
+  out.path_length_m = fine.line.s.back();
+  put_totals(out, opt, t, curve);
 
-  // Key rows: start, each gate, finish.
-  std::vector<std::size_t> key{0};
-  for (const auto& g : c.gates) {
-    std::size_t best = 0;
-    for (std::size_t k = 0; k < rows; ++k)
-      if (std::abs(opt.line[k].y - g.y) < std::abs(opt.line[best].y - g.y)) best = k;
-    key.push_back(best);
-  }
-  key.push_back(rows - 1);
+  const std::vector<std::size_t> key = key_rows(opt);
+  const std::vector<double> sigma =
+      sigmas(course, opt, run, curve, out.noise_m, out.line_band_m, key);
+  out.time_sigma_s = sigma_at(sigma, 0);
+  out.line_sigma_s = sigma_at(sigma, 1);
+  out.execution_sigma_s = sigma_at(sigma, 2);
   Polyline optimal;
   for (const auto& n : opt.line) optimal.push(n.x, n.y);
-
-  for (std::size_t gi = 0; gi < c.gates.size(); ++gi) {
-    const auto& g = c.gates[gi];
-    const std::size_t k = key[gi + 1];
-    model::SkiRunGate rg;
-    rg.gate = static_cast<int>(gi) + 1;
-    rg.t_s = row_t[k] - t_start;
-    rg.optimal_t_s = opt.line[k].t_s;
-    rg.delta_s = rg.t_s - rg.optimal_t_s;
-    rg.x_m = row_x[k];
-    rg.pole_distance_m = pole_distance(g, row_x[k]);
-    rg.passed = gate_passed(g, row_x[k]);
-    rg.speed_mps = curve.speed(row_t[k]);
-    if (g.pass != model::SkiGatePass::kThrough) {
-      const double side = g.pass == model::SkiGatePass::kRight ? 1 : -1;
-      const double y_lo = 0.5 * ((gi == 0 ? c.start_y : c.gates[gi - 1].y) + g.y);
-      const double y_hi = 0.5 * (g.y + (gi + 1 == c.gates.size() ? c.finish_y : c.gates[gi + 1].y));
-      const int a = apex_index(fine, y_lo, y_hi, side);
-      if (a >= 0) {
-        rg.apex_offset_m = fine.y[static_cast<std::size_t>(a)] - g.y;
-        rg.apex_radius_m = radius_at(fine, a);
-      }
-      const int oa = apex_index(optimal, y_lo, y_hi, side);
-      if (oa >= 0) rg.optimal_apex_offset_m = optimal.y[static_cast<std::size_t>(oa)] - g.y;
-    }
-    if (!rg.passed) out.missed_gates.push_back(rg.gate);
-    out.gates.push_back(rg);
-  }
-  auto key_name = [&](std::size_t i) {
-    return i == 0                ? std::string("start")
-           : i + 1 == key.size() ? std::string("finish")
-                                 : "G" + std::to_string(i);
-  };
   for (std::size_t s = 0; s + 1 < key.size(); ++s) {
-    const std::size_t a = key[s], b = key[s + 1];
-    model::SkiRunSector sec;
-    sec.sector = static_cast<int>(s) + 1;
-    sec.from = key_name(s);
-    sec.to = key_name(s + 1);
-    sec.t_s = row_t[b] - row_t[a];
-    sec.optimal_t_s = opt.line[b].t_s - opt.line[a].t_s;
-    if (!model_t.empty()) {
-      sec.model_t_s = model_t[b] - model_t[a];
-      sec.line_s = *sec.model_t_s - sec.optimal_t_s;
-      sec.execution_s = sec.t_s - *sec.model_t_s;
-    }
-    sec.path_length_m = length_at(row_t[b]) - length_at(row_t[a]);
-    sec.optimal_path_length_m = optimal.s[b] - optimal.s[a];
-    out.sectors.push_back(sec);
+    out.sectors.push_back(run_sector(opt, t, fine, optimal, s, key[s], key[s + 1], key.size() - 1));
+    out.sectors.back().t_sigma_s = sigma_at(sigma, 3 * (s + 1));
+    out.sectors.back().line_sigma_s = sigma_at(sigma, 3 * (s + 1) + 1);
+    out.sectors.back().execution_sigma_s = sigma_at(sigma, 3 * (s + 1) + 2);
+  }
+  for (std::size_t gi = 0; gi < c.gates.size(); ++gi) {
+    model::SkiRunGate g =
+        run_gate(opt, gi, key[gi + 1], t.rows, t.cross.t_start, curve, fine.line, optimal);
+    g.pole_distance_sigma_m = sigma_at(sigma, 3 * key.size() + gi).value_or(0);
+    g.status = gate_status(c.gates[gi], g.x_m, g.pole_distance_sigma_m);
+    g.passed = g.status != "missed";
+    if (g.status == "missed") out.missed_gates.push_back(g.gate);
+    if (g.status == "uncertain") out.uncertain_gates.push_back(g.gate);
+    out.gates.push_back(g);
   }
   return out;
 }
@@ -525,6 +856,8 @@ void compare_runs(model::SkiResult& r) {
   r.ideal_run.reset();
   if (r.runs.size() < 2) return;
   model::SkiIdealRun ideal;
+  double var = 0;
+  bool known = true;
   const std::size_t sectors = r.runs.front().sectors.size();
   for (std::size_t s = 0; s < sectors; ++s) {
     std::size_t best = 0;
@@ -534,7 +867,14 @@ void compare_runs(model::SkiResult& r) {
     ideal.sectors.push_back(
         {static_cast<int>(s) + 1, model::run_label(r.runs[best]), r.runs[best].sectors[s].t_s});
     ideal.time_s += r.runs[best].sectors[s].t_s;
+    if (const auto sigma = r.runs[best].sectors[s].t_sigma_s)
+      var += *sigma * *sigma;
+    else
+      known = false;
   }
+  // Picking the least of noisy sector times favours the noise: the sum is only as good as the
+  // sectors' own standard errors, reported with it.
+  if (known) ideal.time_sigma_s = std::sqrt(var);
   r.ideal_run = ideal;
 }
 

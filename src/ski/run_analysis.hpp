@@ -35,6 +35,17 @@ inline constexpr double kGateToleranceM = 0.5;
  *  kGateToleranceM of x. */
 bool gate_passed(const model::SkiGate& g, double x_m);
 
+/** How far a crossing at x is from failing gate g, m: the smaller of its distances to the
+ *  limits gate_passed applies (positive: passed; 0: at a limit). */
+double gate_margin(const model::SkiGate& g, double x_m);
+
+/** Noise-aware gate decision: how many standard errors of the crossing the margin must clear. */
+inline constexpr double kGateSigmas = 2.0;
+
+/** "passed" when gate_margin clears 0 by kGateSigmas sigma_m, "missed" when it falls short of
+ *  it by that much, else "uncertain" (the track cannot tell). sigma_m 0: gate_passed. */
+std::string gate_status(const model::SkiGate& g, double x_m, double sigma_m);
+
 /** Compares one run with the optimal line of `optimal` (a solved result of `course`). Throws
  *  core::InputError naming the run file when the track never reaches the course, never
  *  crosses the start or finish line, or runs outside the corridor. */

@@ -1,6 +1,6 @@
 optiline_test(ski_unit_test LABELS unit
   SOURCES segment_test.cpp course_test.cpp mesh_test.cpp dp_test.cpp brute_force_test.cpp
-          optimizer_test.cpp refine_test.cpp polish_test.cpp carving_test.cpp run_test.cpp turn_radius_test.cpp
+          optimizer_test.cpp refine_test.cpp polish_test.cpp carving_test.cpp run_test.cpp run_split_test.cpp turn_radius_test.cpp
           turn_carve_test.cpp ski_test_support.cpp
   DEPS optiline_ski optiline_examples)
 optiline_test(ski_slow_test LABELS slow
