@@ -262,13 +262,7 @@ const TextStyle kH4{9.5, true, palette::kInk};
 
 void ski_runs(PageWriter& w, const model::SkiResult& r) {
   w.heading("Athletes' runs against the optimal line", kH3);
-  w.text(
-      "Each run is timed from its start-line to its finish-line crossing. Lost to the line: the "
-      "athlete's own line, skied as the model skis it, against the optimal line. Lost to the "
-      "skiing: the measured time against that model time of the same line. A gate counts as "
-      "passed when the run crosses its gate line on the passing side (up to " +
-          format_fixed(r.gate_tolerance_m, 1) + " m inside the pole).",
-      kNote, 6);
+  w.text(runs_note(r), kNote, 6);
   w.table(run_ranking_table(r));
   if (const std::string ideal = ideal_run_text(r); !ideal.empty()) {
     w.text("Ideal run from the best sectors: " + ideal + ".", kBody, 8);

@@ -20,6 +20,17 @@ using core::format_fixed;
 
 std::string signed_s(const std::optional<double>& v) { return v ? signed_num(*v, 2) : "—"; }
 
+/** A figure with its standard error from the track's noise: "+0.12 ± 0.03"; a loss within
+ *  two standard errors of 0 says so ("+0.02 ± 0.03, within noise"). */
+std::string with_sigma(const std::string& value, const std::optional<double>& sigma) {
+  return sigma ? value + " ± " + format_fixed(*sigma, 2) : value;
+}
+std::string loss_cell(const std::optional<double>& v, const std::optional<double>& sigma) {
+  if (!v) return "—";
+  const bool noise = sigma && std::abs(*v) <= 2 * *sigma;
+  return with_sigma(signed_num(*v, 2), sigma) + (noise ? ", within noise" : "");
+}
+
 std::string gates_list(const std::vector<int>& gates) {
   if (gates.empty()) return "none";
   std::string s;
@@ -38,11 +49,11 @@ void set_cells(Data& row, const std::vector<const char*>& keys,
 std::vector<std::string> ranking_cells(const model::SkiRun& run) {
   return {std::to_string(run.rank),
           model::run_label(run),
-          format_fixed(run.time_s, 2),
+          with_sigma(format_fixed(run.time_s, 2), run.time_sigma_s),
           signed_s(run.time_s - run.optimal_time_s),
           run.model_time_s ? format_fixed(*run.model_time_s, 2) : "—",
-          signed_s(run.line_s),
-          signed_s(run.execution_s),
+          loss_cell(run.line_s, run.line_sigma_s),
+          loss_cell(run.execution_s, run.execution_sigma_s),
           gates_list(run.missed_gates),
           format_fixed(run.path_length_m, 1),
           std::to_string(run.fixes) + " at " + format_fixed(run.rate_hz, 0) + " Hz" +
@@ -56,7 +67,9 @@ std::vector<std::string> gate_cells(const model::SkiRunGate& g) {
           format_fixed(g.t_s, 2),
           format_fixed(g.optimal_t_s, 2),
           signed_s(g.delta_s),
-          format_fixed(g.pole_distance_m, 2),
+          with_sigma(
+              format_fixed(g.pole_distance_m, 2),
+              g.pole_distance_sigma_m > 0 ? std::optional(g.pole_distance_sigma_m) : std::nullopt),
           format_fixed(g.speed_mps * 3.6, 1),
           g.apex_offset_m ? (format_fixed(std::abs(*g.apex_offset_m), 1) +
                              (*g.apex_offset_m > 0 ? " m below" : " m above"))
@@ -68,10 +81,10 @@ const std::vector<const char*> kGateKeys = {"gate", "t",   "optimal", "delta",
 
 std::vector<std::string> sector_cells(const model::SkiRunSector& s) {
   return {s.from + "–" + s.to,
-          format_fixed(s.t_s, 2),
+          with_sigma(format_fixed(s.t_s, 2), s.t_sigma_s),
           format_fixed(s.optimal_t_s, 2),
-          signed_s(s.line_s),
-          signed_s(s.execution_s),
+          loss_cell(s.line_s, s.line_sigma_s),
+          loss_cell(s.execution_s, s.execution_sigma_s),
           format_fixed(s.path_length_m, 1) + " / " + format_fixed(s.optimal_path_length_m, 1),
           s.best ? "best" : ""};
 }
@@ -79,6 +92,20 @@ const std::vector<const char*> kSectorKeys = {"sector", "t",    "optimal",  "lin
                                               "skiing", "path", "best_text"};
 
 }  // namespace
+
+const char* const kPoleHeader = "from the pole (m; + clear on the passing side)";
+
+std::string runs_note(const model::SkiResult& r) {
+  return "Each run is timed from its start-line to its finish-line crossing. Lost to the line: "
+         "the athlete's own line against the optimal line, both recorded the way the run was "
+         "and skied as the model skis them. Lost to the skiing: the rest of the time behind the "
+         "optimal line. ± is the standard error from the track's own noise; a loss within two "
+         "of them is within noise. A gate counts as passed when the run crosses its gate line on "
+         "the passing side (up to " +
+         format_fixed(r.gate_tolerance_m, 1) +
+         " m inside the pole, for the lean of the body), by two standard errors of the crossing; "
+         "uncertain when the track cannot tell.";
+}
 
 std::vector<const model::SkiRun*> ranked_runs(const model::SkiResult& r) {
   std::vector<const model::SkiRun*> ranked;
@@ -99,13 +126,13 @@ TextTable run_ranking_table(const model::SkiResult& r) {
 }
 
 TextTable run_gate_table(const model::SkiRun& run) {
-  TextTable t{{"gate", "time (s)", "optimal (s)", "behind (s)", "from the pole (m)", "speed (km/h)",
+  TextTable t{{"gate", "time (s)", "optimal (s)", "behind (s)", kPoleHeader, "speed (km/h)",
                "turn apex", "radius at apex (m)"},
               {false, true, true, true, true, true, false, true},
               {}};
   for (const auto& g : run.gates) {
     auto cells = gate_cells(g);
-    if (!g.passed) cells[0] += " missed";
+    if (g.status != "passed") cells[0] += " " + g.status;
     t.rows.push_back(std::move(cells));
   }
   return t;
@@ -136,7 +163,8 @@ std::string ideal_run_text(const model::SkiResult& r) {
   std::string parts;
   for (const auto& s : r.ideal_run->sectors)
     parts += (parts.empty() ? "" : ", ") + std::to_string(s.sector) + ": " + s.run;
-  return format_fixed(r.ideal_run->time_s, 2) + " s (best sector of each: " + parts + ")";
+  return with_sigma(format_fixed(r.ideal_run->time_s, 2), r.ideal_run->time_sigma_s) +
+         " s (best sector of each: " + parts + ")";
 }
 
 void add_run_data(Data& d, const model::SkiResult& r) {
@@ -158,6 +186,7 @@ void add_run_data(Data& d, const model::SkiResult& r) {
       Data gr;
       set_cells(gr, kGateKeys, gate_cells(g));
       gr.set("missed", flag(!g.passed));
+      gr.set("uncertain", flag(g.status == "uncertain"));
       gates.push_back(gr);
     }
     row.set("gates", gates);
@@ -174,6 +203,8 @@ void add_run_data(Data& d, const model::SkiResult& r) {
   d.set("runs", ranking);
   d.set("run_count", std::to_string(r.runs.size()));
   d.set("gate_tolerance", format_fixed(r.gate_tolerance_m, 1));
+  d.set("runs_note", runs_note(r));
+  d.set("pole_header", kPoleHeader);
   d.set("ideal", ideal_run_text(r));
   d.set("has_ideal", flag(r.ideal_run.has_value()));
 }

@@ -21,7 +21,8 @@ std::vector<const model::SkiRun*> ranked_runs(const model::SkiResult& r);
 /** The ranking: one row per run, in ranking order. */
 TextTable run_ranking_table(const model::SkiResult& r);
 
-/** One run gate by gate ("G5 missed" where it missed). */
+/** One run gate by gate ("G5 missed" where it missed, "G5 uncertain" where the noise cannot tell).
+ */
 TextTable run_gate_table(const model::SkiRun& run);
 
 /** One run sector by sector. */
@@ -29,6 +30,9 @@ TextTable run_sector_table(const model::SkiRun& run);
 
 /** The fitted skier of `run` in words, or "" when it was not fitted. */
 std::string run_fit_text(const model::SkiRun& run);
+
+/** What the runs tables mean (the split, the ± and the gate decision), for the HTML and the PDF. */
+std::string runs_note(const model::SkiResult& r);
 
 /** The ideal run (best sectors summed) in words, or "" when there is none. */
 std::string ideal_run_text(const model::SkiResult& r);

@@ -1,8 +1,11 @@
-// Run analysis (SKI.md section 10): see run_analysis.hpp for how a track is read. The run's own
-// line is taken where the run crosses each row of the optimal line, and timed with the same
-// model and rules as the DP (simulate_line on a one-node-per-row mesh), so the optimal line
-// re-timed this way gives exactly its own times and the line/execution split is
-// "model(run line) - model(optimal line)" and "measured - model(run line)".
+// Run analysis (README.md, "Coaching: an athlete's run against the optimal line"): see
+// run_analysis.hpp for how a track is read. The run's own line is taken where the run crosses
+// each row of the optimal line and re-timed as the fastest line within a band of it, with the
+// same model and rules as the DP. The optimal line goes through exactly the same steps, recorded
+// the way the run was (optimal_as_recorded), so the split is consistent by construction:
+// line = model(run's line) - model(optimal line as recorded), skiing = (measured - optimal) -
+// line, and a run on the optimal line loses 0 to its line whatever the pipeline's own biases.
+// Standard errors come from seeded replicas of the recording (sigmas).
 #include "ski/run_analysis.hpp"
 
 #include <algorithm>

@@ -293,10 +293,19 @@ TEST(ReportValues, SkiResultWithRunsEveryCellIsTheResultsValue) {
   ASSERT_EQ(ranking.size(), 1u);
   const Table& rk = ranking[0];
   ASSERT_EQ(rk.rows.size(), ranked.size());
-  auto opt_signed = [](const json& j, const char* key) {
-    return j.contains(key) && !j[key].is_null() ? sf(j[key].get<double>(), 2) : "—";
+  auto has = [](const json& j, const char* key) { return j.contains(key) && !j[key].is_null(); };
+  // A figure with its standard error: "v ± s"; a loss within two of them "..., within noise".
+  auto pm = [&](const std::string& v, const json& j, const char* sigma) {
+    return has(j, sigma) ? v + " ± " + f(j[sigma].get<double>(), 2) : v;
   };
-  const auto gates = tables_headed(tables, "gate", "from the pole (m)");
+  auto opt_signed = [&](const json& j, const char* key, const char* sigma) -> std::string {
+    if (!has(j, key)) return "—";
+    const double v = j[key].get<double>();
+    const bool noise = has(j, sigma) && std::abs(v) <= 2 * j[sigma].get<double>();
+    return pm(sf(v, 2), j, sigma) + (noise ? ", within noise" : "");
+  };
+  const auto gates =
+      tables_headed(tables, "gate", "from the pole (m; + clear on the passing side)");
   const auto sectors = tables_headed(tables, "sector", "path / optimal (m)");
   ASSERT_EQ(gates.size(), ranked.size());
   ASSERT_EQ(sectors.size(), ranked.size());
@@ -305,12 +314,13 @@ TEST(ReportValues, SkiResultWithRunsEveryCellIsTheResultsValue) {
     SCOPED_TRACE("run " + std::to_string(k));
     const double t = run["time_s"].get<double>();
     EXPECT_EQ(rk.at(k, "rank"), std::to_string(run["rank"].get<int>()));
-    EXPECT_EQ(rk.at(k, "time (s)"), f(t, 2));
+    EXPECT_EQ(rk.at(k, "time (s)"), pm(f(t, 2), run, "time_sigma_s"));
     EXPECT_EQ(rk.at(k, "behind optimal (s)"), sf(t - run["optimal_time_s"].get<double>(), 2));
     EXPECT_EQ(rk.at(k, "model time of its line (s)"),
               run["model_time_s"].is_null() ? "—" : f(run["model_time_s"].get<double>(), 2));
-    EXPECT_EQ(rk.at(k, "lost to the line (s)"), opt_signed(run, "line_s"));
-    EXPECT_EQ(rk.at(k, "lost to the skiing (s)"), opt_signed(run, "execution_s"));
+    EXPECT_EQ(rk.at(k, "lost to the line (s)"), opt_signed(run, "line_s", "line_sigma_s"));
+    EXPECT_EQ(rk.at(k, "lost to the skiing (s)"),
+              opt_signed(run, "execution_s", "execution_sigma_s"));
     EXPECT_EQ(rk.at(k, "path (m)"), f(run["path_length_m"].get<double>(), 1));
     EXPECT_EQ(rk.at(k, "fixes").substr(0, rk.at(k, "fixes").find(" at ")),
               std::to_string(run["fixes"].get<int>()));
@@ -324,12 +334,15 @@ TEST(ReportValues, SkiResultWithRunsEveryCellIsTheResultsValue) {
     for (std::size_t i = 0; i < gt.rows.size(); ++i) {
       const json& g = run["gates"][i];
       SCOPED_TRACE("gate row " + std::to_string(i));
+      const std::string status = g["status"].get<std::string>();
       EXPECT_EQ(gt.at(i, "gate"), "G" + std::to_string(g["gate"].get<int>()) +
-                                      (g["passed"].get<bool>() ? "" : " missed"));
+                                      (status == "passed" ? "" : " " + status));
       EXPECT_EQ(gt.at(i, "time (s)"), f(g["t_s"].get<double>(), 2));
       EXPECT_EQ(gt.at(i, "optimal (s)"), f(g["optimal_t_s"].get<double>(), 2));
       EXPECT_EQ(gt.at(i, "behind (s)"), sf(g["delta_s"].get<double>(), 2));
-      EXPECT_EQ(gt.at(i, "from the pole (m)"), f(g["pole_distance_m"].get<double>(), 2));
+      const double sigma = g["pole_distance_sigma_m"].get<double>();
+      EXPECT_EQ(gt.at(i, "from the pole (m; + clear on the passing side)"),
+                f(g["pole_distance_m"].get<double>(), 2) + (sigma > 0 ? " ± " + f(sigma, 2) : ""));
       EXPECT_EQ(gt.at(i, "speed (km/h)"), f(g["speed_mps"].get<double>() * 3.6, 1));
       EXPECT_EQ(gt.at(i, "radius at apex (m)"),
                 g.contains("apex_radius_m") && !g["apex_radius_m"].is_null()
@@ -342,19 +355,22 @@ TEST(ReportValues, SkiResultWithRunsEveryCellIsTheResultsValue) {
     for (std::size_t i = 0; i < st.rows.size(); ++i) {
       const json& sc = run["sectors"][i];
       SCOPED_TRACE("sector row " + std::to_string(i));
-      EXPECT_EQ(st.at(i, "time (s)"), f(sc["t_s"].get<double>(), 2));
+      EXPECT_EQ(st.at(i, "time (s)"), pm(f(sc["t_s"].get<double>(), 2), sc, "t_sigma_s"));
       EXPECT_EQ(st.at(i, "optimal (s)"), f(sc["optimal_t_s"].get<double>(), 2));
-      EXPECT_EQ(st.at(i, "lost to the line (s)"), opt_signed(sc, "line_s"));
-      EXPECT_EQ(st.at(i, "lost to the skiing (s)"), opt_signed(sc, "execution_s"));
+      EXPECT_EQ(st.at(i, "lost to the line (s)"), opt_signed(sc, "line_s", "line_sigma_s"));
+      EXPECT_EQ(st.at(i, "lost to the skiing (s)"),
+                opt_signed(sc, "execution_s", "execution_sigma_s"));
       EXPECT_EQ(st.at(i, "path / optimal (m)"),
                 f(sc["path_length_m"].get<double>(), 1) + " / " +
                     f(sc["optimal_path_length_m"].get<double>(), 1));
     }
   }
   ASSERT_TRUE(r.contains("ideal_run") && !r["ideal_run"].is_null());
-  EXPECT_NE(html.find("Ideal run from the best sectors: <strong>" +
-                      f(r["ideal_run"]["time_s"].get<double>(), 2) + " s"),
-            std::string::npos);
+  EXPECT_NE(
+      html.find("Ideal run from the best sectors: <strong>" +
+                pm(f(r["ideal_run"]["time_s"].get<double>(), 2), r["ideal_run"], "time_sigma_s") +
+                " s"),
+      std::string::npos);
 }
 
 /** A claim file (the best solution's points by time and its score) from a score JSON. */
