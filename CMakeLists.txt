@@ -43,6 +43,7 @@ add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
 set_target_properties(GeographicLib::GeographicLib PROPERTIES
   IMPORTED_LOCATION "${GEOGRAPHICLIB_LIBRARY}" INTERFACE_INCLUDE_DIRECTORIES "${GEOGRAPHICLIB_INCLUDE_DIR}")
 find_package(OpenCL REQUIRED)
+find_package(GDAL CONFIG REQUIRED)  # elevation rasters (src/terrain)
 find_package(NLopt REQUIRED)  # the ski line's continuous polish (SLSQP)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-png cairo-svg cairo-ft)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)

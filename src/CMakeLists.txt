@@ -1,5 +1,5 @@
 # One library per module (OSRM style). Dependency direction:
-#   cli -> report, render, sim -> xc, ski -> geo, cl, model -> core
+#   cli -> report, render, sim -> xc, ski -> geo, terrain, cl, model -> core
 # Each module globs its own sources so modules can grow without touching this file.
 function(optiline_module name)
   cmake_parse_arguments(M "" "" "DEPS;SYSTEM_DEPS" ${ARGN})
@@ -18,6 +18,7 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(model)
 add_subdirectory(geo)
+add_subdirectory(terrain)
 add_subdirectory(cl)
 add_subdirectory(ski)
 add_subdirectory(sim)
