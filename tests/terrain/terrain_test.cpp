@@ -72,12 +72,13 @@ TEST(TerrainTest, PlaneIsExactBetweenAndOnCellCentres) {
 }
 
 TEST(TerrainTest, ParaboloidHasTheBilinearErrorInClosedForm) {
-  // z = A (x - x0)^2 + B (y - y0)^2; bilinear between centres h apart, a fraction t along,
-  // overestimates A x^2 by exactly A h^2 t (1 - t) (and likewise in y).
+  // z = A (x - x0)^2 + B (y - y0)^2 + C (x - x0) (y - y0); bilinear between centres h apart, a
+  // fraction t along, overestimates A x^2 by exactly A h^2 t (1 - t) (likewise in y) and
+  // reproduces the twist term C x y exactly (an interpolation on triangles would not).
   const GridSpec g = geographic_grid();
-  const double A = 1e6, B = 4e5, x0 = 7.05, y0 = 46.05;
+  const double A = 1e6, B = 4e5, C = 3e5, x0 = 7.05, y0 = 46.05;
   const auto bowl = [&](double x, double y) {
-    return A * (x - x0) * (x - x0) + B * (y - y0) * (y - y0);
+    return A * (x - x0) * (x - x0) + B * (y - y0) * (y - y0) + C * (x - x0) * (y - y0);
   };
   const std::string path = out_path("paraboloid.tif");
   write_raster(path, "GTiff", g, bowl);
