@@ -9,5 +9,5 @@ foreach(src IN LISTS bench_srcs)
   target_include_directories(bench_${name} PRIVATE "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}")
   target_compile_definitions(bench_${name} PRIVATE OPTILINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(bench_${name} PRIVATE optiline_warnings optiline_core optiline_model
-    optiline_geo optiline_cl optiline_ski optiline_xc optiline_examples)
+    optiline_geo optiline_terrain optiline_cl optiline_ski optiline_xc optiline_examples)
 endforeach()
