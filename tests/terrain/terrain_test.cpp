@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "core/errors.hpp"
 #include "terrain/test_rasters.hpp"
@@ -149,7 +150,8 @@ TEST(TerrainTest, LocalFrameQueryMatchesTheGeodesicPoint) {
   const core::LocalProjection frame(46.05, 7.05, core::ProjectionEarth::kWgs84);
   const double x_km = 1.2, y_km = -0.7;  // east, north
   double lat = 0, lon = 0;
-  GeographicLib::Geodesic::WGS84().Direct(46.05, 7.05, std::atan2(x_km, y_km) * 180 / M_PI,
+  GeographicLib::Geodesic::WGS84().Direct(46.05, 7.05,
+                                          std::atan2(x_km, y_km) * 180 / std::numbers::pi,
                                           std::hypot(x_km, y_km) * 1000, lat, lon);
   const HeightAnswer a = terrain.height(frame, x_km, y_km);
   ASSERT_EQ(a.status, HeightStatus::kHeight);
