@@ -43,7 +43,7 @@ constexpr MarkStyle kStartMark{palette::kGood, LegendMark::kTriangleRight, 6};
 constexpr MarkStyle kSkidMark{palette::kInk, LegendMark::kRing, 8};
 
 /** Whether the line skids at a gate: the model's verdict, decided here only (the carved-turn
- *  check of SKI.md section 8 sets `carvable`). */
+ *  check of src/ski/README.md §Carved-turn check sets `carvable`). */
 bool skids(const model::SkiGateTurn& turn) { return turn.radius_m && !turn.carvable; }
 
 /** The optimal and the ideal line on the speed-and-time plate: the ideal drawn dashed and

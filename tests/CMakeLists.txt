@@ -1,6 +1,6 @@
 # Tests: GoogleTest executables registered with ctest, labelled unit | regression | golden |
-# opencl | browser | slow (STYLE.md). ../shared is found at OPTILINE_SHARED_DIR; tests that need
-# it skip when it is absent.
+# opencl | browser | slow (README.md, Layout). ../shared is found at OPTILINE_SHARED_DIR; tests
+# that need it skip when it is absent.
 include(GoogleTest)
 get_filename_component(_shared "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 set(OPTILINE_SHARED_DIR "${_shared}" CACHE PATH "shared/ folder with peers (optional)")

@@ -1,6 +1,6 @@
 #pragma once
 /** The seed of the randomised tests: a fixed default, or OPTILINE_SEED from the environment
- *  (STYLE.md: fixed test seeds with an env override), the one seed variable of every test. */
+ *  (fixed test seeds with an env override), the one seed variable of every test. */
 #include <cstdint>
 #include <cstdlib>
 

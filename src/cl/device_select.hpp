@@ -1,7 +1,7 @@
 #pragma once
-/** OpenCL device discovery and the pure choice among the devices found (STYLE.md: GPU >
- *  accelerator > CPU among usable devices, narrowed by --cl-device SUBSTRING). The choice is a
- *  function of plain descriptions so it is unit-tested without hardware. */
+/** OpenCL device discovery and the pure choice among the devices found (src/ski/README.md
+ *  §Backends: GPU > accelerator > CPU among usable devices, narrowed by --cl-device SUBSTRING). The
+ *  choice is a function of plain descriptions so it is unit-tested without hardware. */
 #include <cstdint>
 #include <optional>
 #include <span>

@@ -1,4 +1,4 @@
-// `optiline ski COURSE.json`: the minimum-time line through a course of gates (SKI.md).
+// `optiline ski COURSE.json`: the minimum-time line through a course of gates (src/ski/README.md).
 #include <cstdio>
 #include <string>
 #include <vector>

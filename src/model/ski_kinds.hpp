@@ -15,7 +15,7 @@ OPTILINE_JSON_ENUM(SkiGatePass, {{SkiGatePass::kLeft, "left"},
                                  {SkiGatePass::kRight, "right"},
                                  {SkiGatePass::kThrough, "through"}})
 
-/** Which turn model applies at every node (SKI.md section 9, src/ski/turn_model.hpp). */
+/** Which turn model applies at every node (src/ski/README.md §Turn models, turn_model.hpp). */
 enum class SkiTurnModel {
   kPenalty,  ///< paper eq. 29 (the paper's reproduction mode)
   kRadius,   ///< minimum carving radius (Menger radius), optional lateral-acceleration limit

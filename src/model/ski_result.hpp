@@ -1,5 +1,6 @@
 #pragma once
-/** The ski engine's result (SKI.md section 5): what the engine writes and the renderer reads. */
+/** The ski engine's result (src/ski/README.md §Result): what the engine writes and the renderer
+ *  reads. */
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -49,8 +50,8 @@ struct SkiGate {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGate, x, y, pass, line_x_min, line_x_max)
 
-/** Where the course lies on the earth (SKI.md section 10): the start's position and the fall
- *  line's bearing; for surveyed courses also the fit's residuals. */
+/** Where the course lies on the earth (src/ski/README.md §Athlete runs): the start's position and
+ *  the fall line's bearing; for surveyed courses also the fit's residuals. */
 struct SkiGeoFrame {
   double lat = 0, lon = 0;  ///< the course origin (start), degrees WGS84
   double alt_m = 0;         ///< its altitude, m (0 when not surveyed)
@@ -168,7 +169,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiConvergenceCheck, rows_betwee
                                                 fine_time_s, error_estimate_s, tolerance,
                                                 compute_ms)
 
-/** How converged the answer is: successive band refinement and the polish (SKI.md section 9). */
+/** How converged the answer is: successive band refinement and the polish (src/ski/README.md
+ *  §Refinement and honest convergence). */
 struct SkiRefinement {
   bool enabled = false;      ///< band refinement ran after the coarse mesh
   bool polish = false;       ///< the continuous polish ran after the discrete search
@@ -200,8 +202,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRefinement, enabled, polish, 
                                                 answer_rows_between, converged, not_converged,
                                                 check, error_estimate_s, passes)
 
-/** The carved-turn check at one gate (SKI.md section 8): the line's tightest discrete (Menger)
- *  radius around the gate against the ski's carving radius. */
+/** The carved-turn check at one gate (src/ski/README.md §Carved-turn check): the line's tightest
+ *  discrete (Menger) radius around the gate against the ski's carving radius. */
 struct SkiGateTurn {
   int gate = 0;                    ///< 0-based gate index
   std::optional<double> radius_m;  ///< tightest node radius near the gate, m (absent: straight)

@@ -1,6 +1,6 @@
 #pragma once
-/** An athlete's run compared with the optimal line (SKI.md section 10): what the run analysis
- *  writes under a ski result's `runs[]` and the coaching plates read. */
+/** An athlete's run compared with the optimal line (src/ski/README.md §Athlete runs): what the run
+ *  analysis writes under a ski result's `runs[]` and the coaching plates read. */
 #include <optional>
 #include <string>
 #include <vector>

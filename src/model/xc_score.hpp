@@ -1,5 +1,6 @@
 #pragma once
-/** The XC scorer's result (XC.md section 4): what the scorer writes and the renderer reads. */
+/** The XC scorer's result (src/xc/README.md §Score result): what the scorer writes and the renderer
+ *  reads. */
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -219,7 +220,7 @@ struct XcSearchTrace {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSearchTrace, tree_levels, nodes, bound_history)
 
-/** One check of a claim (XC.md section 6) and its outcome. */
+/** One check of a claim (src/xc/README.md §Showing and verifying a score) and its outcome. */
 struct XcClaimCheck {
   std::string check;  ///< on_track | time_order | closing | legs | min_distance | score | ...
   bool ok = false;

@@ -1,5 +1,6 @@
-// Report tables of athletes' runs (SKI.md section 10), read from model::SkiResult::runs. Each
-// table is built once as text (TextTable); the template data takes its cells by column name.
+// Report tables of athletes' runs (src/ski/README.md §Athlete runs), read from
+// model::SkiResult::runs. Each table is built once as text (TextTable); the template data takes its
+// cells by column name.
 #include "report/run_data.hpp"
 
 #include <algorithm>

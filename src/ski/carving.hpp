@@ -1,10 +1,10 @@
 #pragma once
-/** The carved-turn check of a line (SKI.md section 8; paper eqs. 11-14 model a purely carved
- *  turn): at each node the discrete curvature of the polyline, the Menger curvature
- *  kappa = 4 area(ABC) / (|AB| |BC| |CA|), against the ski's carving radius
- *  R_carve = R_sidecut cos(edge angle) (D. Howe, "The New Skiing Mechanics", 2001). FIS fixes the
- *  minimum sidecut radius of giant-slalom skis at 30 m (FIS Specifications for Alpine
- *  Competition Equipment, edition 2023/24, section on GS skis); tighter turns are skidded. */
+/** The carved-turn check of a line (src/ski/README.md §Carved-turn check; paper eqs. 11-14 model a
+ *  purely carved turn): at each node the discrete curvature of the polyline, the Menger curvature
+ *  kappa = 4 area(ABC) / (|AB| |BC| |CA|), against the ski's carving radius R_carve = R_sidecut
+ *  cos(edge angle) (D. Howe, "The New Skiing Mechanics", 2001). FIS fixes the minimum sidecut
+ *  radius of giant-slalom skis at 30 m (FIS Specifications for Alpine Competition Equipment,
+ *  edition 2023/24, section on GS skis); tighter turns are skidded. */
 #include <vector>
 
 #include "model/ski_result.hpp"

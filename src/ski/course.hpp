@@ -1,6 +1,6 @@
 #pragma once
-/** A ski course (SKI.md section 2, format "optiline-course/1"): gates, corridor, finish, skier
- *  and turn-penalty parameters, parsed and fully validated. */
+/** A ski course (src/ski/README.md §Course file, format "optiline-course/1"): gates, corridor,
+ *  finish, skier and turn-penalty parameters, parsed and fully validated. */
 #include <optional>
 #include <string>
 #include <string_view>
@@ -42,8 +42,9 @@ struct TurnPenalty {
   double power = 4;     ///< in between: f = cos(delta)^power
 };
 
-/** Where the course lies on the earth (SKI.md section 10): origin at the start, the fall line's
- *  bearing; +x is the skier's right (bearing + 90 deg). Fitted when the gates were surveyed. */
+/** Where the course lies on the earth (src/ski/README.md §Athlete runs): origin at the start, the
+ *  fall line's bearing; +x is the skier's right (bearing + 90 deg). Fitted when the gates were
+ *  surveyed. */
 struct GeoFrame {
   double lat_deg = 0, lon_deg = 0;  ///< the start, degrees WGS84
   double alt_m = 0;                 ///< the start's altitude, m (0 when not given)

@@ -1,8 +1,8 @@
 #pragma once
-/** A course on the earth (SKI.md section 10): course coordinates (x across the slope, y down the
- *  fall line, both on the inclined plane) to and from WGS84 positions, through GeographicLib's
- *  LocalCartesian (east-north-up about the start). A horizontal distance d down the fall line is
- *  y = d / cos(slope): course y is measured on the slope. */
+/** A course on the earth (src/ski/README.md §Athlete runs): course coordinates (x across the slope,
+ *  y down the fall line, both on the inclined plane) to and from WGS84 positions, through
+ *  GeographicLib's LocalCartesian (east-north-up about the start). A horizontal distance d down the
+ *  fall line is y = d / cos(slope): course y is measured on the slope. */
 #include <GeographicLib/LocalCartesian.hpp>
 #include <optional>
 #include <string>

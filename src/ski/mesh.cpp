@@ -1,4 +1,4 @@
-// Mesh construction, SKI.md section 3.
+// Mesh construction, src/ski/README.md §Mesh.
 #include "ski/mesh.hpp"
 
 #include <algorithm>

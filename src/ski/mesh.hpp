@@ -1,5 +1,5 @@
 #pragma once
-/** The node mesh of SKI.md section 3: key rows (start, gates, finish) with `rows_between`
+/** The node mesh (src/ski/README.md §Mesh): key rows (start, gates, finish) with `rows_between`
  *  rows between consecutive key rows; consecutive rows are fully connected. */
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
-/** Calibration (SKI.md section 10): the friction mu and drag k that make the skier model
- *  reproduce a run's measured speed along its own path, by least squares with NLopt (BOBYQA,
+/** Calibration (src/ski/README.md §Athlete runs): the friction mu and drag k that make the skier
+ *  model reproduce a run's measured speed along its own path, by least squares with NLopt (BOBYQA,
  *  bounded), and the optimal line for that skier. */
 #include "model/ski_result.hpp"
 #include "ski/course.hpp"

@@ -1,8 +1,8 @@
 #pragma once
-/** The skier physics every backend shares (SKI.md section 1, paper eqs. 22, 27, 29): the
- *  along-segment acceleration and the constants the DP loops need, computed once here so that the
- *  serial engine, exact mode, the line re-simulation and the OpenCL host (which hands these
- *  values to the kernel) see the same bits. */
+/** The skier physics every backend shares (src/ski/README.md §Segment simulation, paper eqs. 22,
+ *  27, 29): the along-segment acceleration and the constants the DP loops need, computed once here
+ *  so that the serial engine, exact mode, the line re-simulation and the OpenCL host (which hands
+ *  these values to the kernel) see the same bits. */
 #include <cmath>
 
 #include "ski/course.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 /** Exact scoring of one candidate (a choice of fixes) under one flight type: the score formula
  *  the solver proves optimal and the test oracle enumerates, in one place so both round alike.
- *  Formulas (after igc-xc-score's encoding of the rules, XC.md section 2):
+ *  Formulas (after igc-xc-score's encoding of the rules, src/xc/README.md §Rule sets):
  *    leg_i = round_leg(d_i) - cylinder reductions; D = round_final(sum leg_i)
  *    open:     score = round_final(D * m)                       (D >= min distance)
  *    triangle: gap G = min d(s, e) over s <= t1, e >= t3; valid when G <= round_leg(max(fixed,
@@ -92,9 +92,9 @@ struct Closing {
                           ///< be negative when the deduction exceeds D)
 };
 
-/** The closing rule (XC.md section 2), the one place it is written: distance D closes with gap
- *  G when G <= closing_limit_km(D); a gap above the free distance is deducted at leg rounding.
- *  Used by the exact scorer, the search's node bounds and its seeds. */
+/** The closing rule (src/xc/README.md §Rule sets), the one place it is written: distance D closes
+ *  with gap G when G <= closing_limit_km(D); a gap above the free distance is deducted at leg
+ *  rounding. Used by the exact scorer, the search's node bounds and its seeds. */
 Closing close_flight(const RuleSet& rules, const FlightType& type, double distance_km,
                      double gap_km) noexcept;
 

@@ -1,6 +1,7 @@
 #pragma once
-/** Verifying a pilot's claim (XC.md section 6): a flight type, its points by time or position
- *  and the claimed score, checked against the track and the rule set.
+/** Verifying a pilot's claim (src/xc/README.md §Showing and verifying a score): a flight type,
+ *  its points by time or position and the claimed score, checked against the track and the rule
+ *  set.
  *
  *  Claim file (JSON, the shape of a solution in the score JSON, plus the claimed score):
  *    { "type": "fai_triangle",               // a type code of the rule set

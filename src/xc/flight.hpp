@@ -1,6 +1,7 @@
 #pragma once
-/** A parsed IGC file: usable fixes, header facts and diagnostics (XC.md section 3). Written by
- *  the IGC parser, read by the scorer, which detects the flights in it (flight_detect.hpp). */
+/** A parsed IGC file: usable fixes, header facts and diagnostics (src/xc/README.md §IGC input).
+ *  Written by the IGC parser, read by the scorer, which detects the flights in it
+ *  (flight_detect.hpp). */
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -24,7 +25,8 @@ struct Fix {
   std::int64_t igc_line = 0;  ///< 1-based line number of the B record
   bool spike = false;         ///< implied speed from the previous fix was impossible (such fixes
                               ///< are kept out of `fixes` and listed in IgcFile::spikes)
-  bool gnss_alt_outlier = false;      ///< GNSS altitude as recorded was an outlier (XC.md 8)
+  bool gnss_alt_outlier = false;      ///< GNSS altitude as recorded was an outlier (src/xc/
+                                      ///< README.md §Altitude outliers)
   bool pressure_alt_outlier = false;  ///< pressure altitude as recorded was an outlier
   int fxa_m = -1;                     ///< FXA extension: fix accuracy, m (-1: not recorded)
   int siu = -1;                       ///< SIU extension: satellites in use (-1: not recorded)

@@ -1,6 +1,6 @@
-// Rule sets as data: parsing and validation of "optiline-xc-rules/1" files and the built-in
-// sets embedded from src/xc/rules/*.json (XC.md section 2). Every error names the file and the
-// field by JSON pointer, so a league can debug its own file.
+// Rule sets as data: parsing and validation of "optiline-xc-rules/1" files and the built-in sets
+// embedded from src/xc/rules/*.json (src/xc/README.md §Rule sets). Every error names the file and
+// the field by JSON pointer, so a league can debug its own file.
 #include "xc/rules.hpp"
 
 #include <algorithm>

@@ -1,8 +1,8 @@
 #pragma once
-/** Scoring rule sets as data (XC.md section 2): flight types with multiplier, closing rule,
- *  leg-fraction limits, minimum distance, cylinders, rounding and the earth model. Rule files
- *  are JSON ("optiline-xc-rules/1"); the built-in ones are embedded in the executable and a
- *  league may add its own file without recompiling. */
+/** Scoring rule sets as data (src/xc/README.md §Rule sets): flight types with multiplier, closing
+ *  rule, leg-fraction limits, minimum distance, cylinders, rounding and the earth model. Rule files
+ *  are JSON ("optiline-xc-rules/1"); the built-in ones are embedded in the executable and a league
+ *  may add its own file without recompiling. */
 #include <cmath>
 #include <cstdint>
 #include <string>

@@ -1,6 +1,6 @@
 // Ski DP benchmark: segment simulations per second and wall/CPU time of the serial DP on the
 // unsymmetric giant-slalom examples at 8..256 columns (one core), and ns per isolated segment
-// evaluation. Prints figures; never a pass/fail test (STYLE.md).
+// evaluation. Prints figures; never a pass/fail test.
 //
 //   bench_ski [max_columns] [course ...]     (default 256; gs-unsymmetric and -realistic)
 

@@ -2,7 +2,7 @@
 // (coarse mesh, band refinement, polish) against a tight tolerance and against one full fine
 // mesh on the same rows: time, segment simulations, wall and CPU seconds; serial and OpenCL;
 // and what exact mode on the coarse pass adds after refinement and polish. Prints figures;
-// never a pass/fail test (STYLE.md).
+// never a pass/fail test.
 //
 //   bench_ski_converge [fine_columns] [--turn-model penalty|radius] [--no-fine] [course ...]
 //   (default 256 fine columns, eq. 29, every embedded course; --no-fine skips the fine mesh,

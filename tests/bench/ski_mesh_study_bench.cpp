@@ -2,7 +2,7 @@
 // pairing of rows_between and columns, the default time against the finest pairing's, whether it
 // is converged, and whether it stays above its no-elimination bound. Courses: the embedded
 // examples and seeded random courses (tests/ski/random_course.hpp). Prints a table and a
-// summary; never a pass/fail test (STYLE.md). The suite runs a small subset
+// summary; never a pass/fail test. The suite runs a small subset
 // (tests/ski/slow_test.cpp, MeshStudy.*).
 //
 //   bench_ski_mesh_study [--random N] [--seed S] [--no-examples] [--rows 3,5,8,12]

@@ -8,7 +8,7 @@
 // Usage: bench_ski_opencl [--columns 8,16,...] [--serial-max C] [--repeat N] [--vw VW]
 //                         [course ...]
 // Courses default to embedded:gs-unsymmetric.json and embedded:gs-unsymmetric-friction.json.
-// A program that prints figures, never a test (STYLE.md).
+// A program that prints figures, never a test.
 #include <sys/resource.h>
 
 #include <algorithm>

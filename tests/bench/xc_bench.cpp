@@ -1,6 +1,6 @@
 // XC solver benchmark: scores IGC files under rule sets and prints one line of figures per
 // (flight, rule set): fixes, best type and score, status, nodes, solve time. A program that
-// prints figures, never a timed test (STYLE.md). Side-by-side runs with the peer use
+// prints figures, never a timed test. Side-by-side runs with the peer use
 // tests/bench/xc_peer.sh under the peer's run-all.sh.
 //
 // usage: bench_xc [--rules xcontest,fai,...] [--repeat N] [--max-time S] FLIGHT.igc...

@@ -1,7 +1,7 @@
 // The renderer and the report read only result structs: render/ and src/report/ never include
-// engine headers (xc/, ski/, cl/, geo/). STYLE.md: "make that a test". The data generators of
-// src/sim (simulated flights and runs) serve only the CLI and the tests: no engine, model,
-// report, batch or render code includes them.
+// engine headers (xc/, ski/, cl/, geo/). render/README.md: the renderer never includes an engine.
+// The data generators of src/sim (simulated flights and runs) serve only the CLI and the tests: no
+// engine, model, report, batch or render code includes them.
 #include <gtest/gtest.h>
 
 #include <filesystem>

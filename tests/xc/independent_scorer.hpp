@@ -1,11 +1,11 @@
 #pragma once
-/** An independent XC re-scorer for the tests: written from the rule files' text
- *  (the files in src/xc/rules, read here with nlohmann::json, not by src/xc/rules.cpp) and XC.md,
- *  sharing no scoring code with src/xc. Distances: haversine on R = 6371.0 km or Karney's
- *  geodesic on WGS84 (GeographicLib); positions truncated to the rule's resolution; each leg
- *  rounded half up to the rule's leg decimals on the double's exact decimal expansion; every
- *  later step (sum, final rounding, leg shares, closing limit, deduction, multiplier) in exact
- *  integer arithmetic on those rounded units, as the rule text states it. */
+/** An independent XC re-scorer for the tests: written from the rule files' text (the files in
+ *  src/xc/rules, read here with nlohmann::json, not by src/xc/rules.cpp) and src/xc/README.md,
+ *  sharing no scoring code with src/xc. Distances: haversine on R = 6371.0 km or Karney's geodesic
+ *  on WGS84 (GeographicLib); positions truncated to the rule's resolution; each leg rounded half up
+ *  to the rule's leg decimals on the double's exact decimal expansion; every later step (sum, final
+ *  rounding, leg shares, closing limit, deduction, multiplier) in exact integer arithmetic on those
+ *  rounded units, as the rule text states it. */
 #include <cstdint>
 #include <string>
 #include <vector>

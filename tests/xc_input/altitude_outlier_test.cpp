@@ -1,7 +1,8 @@
-// Altitude outliers and pressure altitude through the scorer into the barogram (XC.md section 8,
-// issue 12): an outlier stays out of the maximum altitude, the track's altitudes and the barogram
-// (read through its draw data: the texts it draws), and the pressure altitude is carried beside
-// the GNSS one. A synthetic flight written here, so the expected figures follow from its text.
+// Altitude outliers and pressure altitude through the scorer into the barogram (src/xc/README.md
+// §Altitude outliers, issue 12): an outlier stays out of the maximum altitude, the track's
+// altitudes and the barogram (read through its draw data: the texts it draws), and the pressure
+// altitude is carried beside the GNSS one. A synthetic flight written here, so the expected figures
+// follow from its text.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,11 +1,11 @@
-// Flight detection on sparse tracks (XC.md section 7): a track thinned to every 10th or 20th fix
-// (as ../shared/peers/igc-xc-score/decimate.js thins it) gives the same flights as the original,
-// each take-off and landing within a few thinned intervals, and keeps its score within what the
-// thinning removes; on our fixtures and all 33 peer flights. Before the thresholds scaled with
-// the fix interval, AshleyS-2022-07-16 at every 20th fix split into 4 flights, lunch-break lost
-// its second flight as a car ride and discontinuity and d3p at every 10th fix gained a false
-// landing; before take-off counted the time each moving fix holds, hiking-up at every 20th fix
-// took off 19 min late.
+// Flight detection on sparse tracks (src/xc/README.md §Flight detection): a track thinned to every
+// 10th or 20th fix (as ../shared/peers/igc-xc-score/decimate.js thins it) gives the same flights as
+// the original, each take-off and landing within a few thinned intervals, and keeps its score
+// within what the thinning removes; on our fixtures and all 33 peer flights. Before the thresholds
+// scaled with the fix interval, AshleyS-2022-07-16 at every 20th fix split into 4 flights,
+// lunch-break lost its second flight as a car ride and discontinuity and d3p at every 10th fix
+// gained a false landing; before take-off counted the time each moving fix holds, hiking-up at
+// every 20th fix took off 19 min late.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -78,15 +78,16 @@ TEST(IgcPeerFlights, EveryFileParsesWithoutWarnings) {
     fixes += igc.fixes.size();
     EXPECT_GE(igc.fixes.size(), 200u);
     EXPECT_FALSE(igc.date.empty());
-    // The one warning in the peer's files is the altitude outlier of 465.33 (XC.md section 8),
-    // tested below; every other file is free of outliers (no false positives at 1 s to 20 s).
+    // The one warning in the peer's files is the altitude outlier of 465.33 (src/xc/README.md
+    // §Altitude outliers), tested below; every other file is free of outliers (no false positives
+    // at 1 s to 20 s).
     const bool outlier_file = p.filename() == "freeflight-xcontest-465.33.igc";
     for (const auto& d : igc.diagnostics) {
       if (outlier_file && d.line == 36575) continue;
       EXPECT_NE(d.severity, optiline::model::XcSeverity::kWarning) << d.line << ": " << d.message;
     }
   }
-  // A figure, not an assertion (STYLE.md: no timed tests).
+  // A figure, not an assertion (speed is measured in tests/bench, never asserted).
   std::printf("parsed %zu files, %.1f MB, %zu fixes in %.0f ms (%.0f MB/s), detection included\n",
               files.size(), static_cast<double>(bytes) / 1e6, fixes, parse_ms,
               static_cast<double>(bytes) / 1e3 / std::max(parse_ms, 1e-3));
@@ -172,7 +173,8 @@ TEST(IgcPeerFlights, AltitudeOutlierOf465IsDiagnosedAndLeftOutOfTheAltitudes) {
   if (!fs::exists(file)) GTEST_SKIP() << "no peer data at " << kPeer;
   const std::string text = optiline::core::read_file(file, optiline::xc::kMaxIgcBytes);
   const IgcFile igc = optiline::xc::parse_igc(text, file.string());
-  // The two fixes at 5462 and 5456 m between 2700 and 2804 m (XC.md section 8, issue 12).
+  // The two fixes at 5462 and 5456 m between 2700 and 2804 m (src/xc/README.md §Altitude outliers,
+  // issue 12).
   std::vector<std::int64_t> flagged;
   for (const auto& f : igc.fixes) {
     if (f.gnss_alt_outlier) flagged.push_back(f.igc_line);

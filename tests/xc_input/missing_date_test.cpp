@@ -1,5 +1,5 @@
-// A file without HFDTE (XC.md section 8): a diagnostic says so, and the formats that need a
-// date-time (GeoJSON coordTimes, KML TimeSpan) get none rather than a time-only string.
+// A file without HFDTE (src/xc/README.md §Altitude outliers): a diagnostic says so, and the formats
+// that need a date-time (GeoJSON coordTimes, KML TimeSpan) get none rather than a time-only string.
 #include <gtest/gtest.h>
 
 #include <cmath>
