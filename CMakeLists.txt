@@ -9,7 +9,6 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(OPTILINE_DEV "Developer build: kernels and templates may be read from disk" OFF)
 option(OPTILINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OPTILINE_TESTS "Build the test suite" ON)
 option(OPTILINE_FUZZ "Build the libFuzzer programs (clang only; implies sanitizers)" OFF)

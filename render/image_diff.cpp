@@ -97,21 +97,7 @@ Image read_png(const std::string& path) {
 }
 
 std::string encode_png(const Image& image) {
-  auto s = own_surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image.width, image.height),
-                       "encode PNG");
-  cairo_surface_flush(s.get());
-  unsigned char* data = cairo_image_surface_get_data(s.get());
-  const int stride = cairo_image_surface_get_stride(s.get());
-  for (int y = 0; y < image.height; ++y) {
-    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
-    for (int x = 0; x < image.width; ++x) {
-      const std::uint8_t* p = &image.rgba[(static_cast<std::size_t>(y) * image.width + x) * 4];
-      const unsigned a = p[3];
-      row[x] = (a << 24) | (((p[0] * a + 127) / 255) << 16) | (((p[1] * a + 127) / 255) << 8) |
-               ((p[2] * a + 127) / 255);
-    }
-  }
-  cairo_surface_mark_dirty(s.get());
+  auto s = premultiplied_surface(image, "encode PNG");
   std::string out;
   check_cairo(cairo_surface_write_to_png_stream(s.get(), append_chunk, &out), "encode PNG");
   return out;

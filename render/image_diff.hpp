@@ -6,13 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace optiline::render {
+#include "render/image.hpp"
 
-/** A decoded image: straight (un-premultiplied) RGBA8, rows top first. */
-struct Image {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes
-};
+namespace optiline::render {
 
 /** Decodes PNG bytes. Throws core::InputError(`name`, reason) when they are not a PNG. */
 Image decode_png(const std::string& png_bytes, const std::string& name);

@@ -62,7 +62,7 @@ std::string renumber_svg_ids(const std::string& svg) {
   return out;
 }
 
-cairo_surface_t* render_image(const Plate& plate) {
+SurfacePtr render_image(const Plate& plate) {
   check_plate(plate);
   auto surface =
       own_surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, plate.width_px, plate.height_px),
@@ -74,11 +74,11 @@ cairo_surface_t* render_image(const Plate& plate) {
   }
   cairo_surface_flush(surface.get());
   check_cairo(cairo_surface_status(surface.get()), "plate " + plate.id);
-  return surface.release();
+  return surface;
 }
 
 std::string render_png(const Plate& plate) {
-  SurfacePtr surface(render_image(plate));
+  const SurfacePtr surface = render_image(plate);
   std::string out;
   check_cairo(cairo_surface_write_to_png_stream(surface.get(), append_to_string, &out),
               "writing PNG of plate " + plate.id);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "render/cairo/cairo_handles.hpp"
+
 namespace optiline::render {
 
 /** How a plate is drawn: Cairo vector drawing, or a 3-D scene rendered off-screen (OpenGL) and
@@ -35,7 +37,8 @@ std::string render_svg(const Plate& plate);
  *  from 1 in order of first appearance, so equal drawings give equal bytes. */
 std::string renumber_svg_ids(const std::string& svg);
 
-/** Renders a plate onto a new ARGB32 image surface (used by the PNG writer and tests). */
-cairo_surface_t* render_image(const Plate& plate);
+/** Renders a plate onto a new ARGB32 image surface, owned by the caller (used by the PNG writer
+ *  and tests). Throws core::OutputError. */
+SurfacePtr render_image(const Plate& plate);
 
 }  // namespace optiline::render

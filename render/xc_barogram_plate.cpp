@@ -39,13 +39,7 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
                    : std::string("time (UTC)");
   st.y_label = "altitude (m)";
   st.x_ticks = 10;
-  st.x_format = [](double sec) {
-    const long long v = std::llround(sec);
-    const long long h = (v / 3600) % 24, m = (v / 60) % 60;
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "%02lld:%02lld", h, m);
-    return std::string(buf);
-  };
+  st.x_format = [](double sec) { return core::clock_text(std::llround(sec), false); };
   // Ticks on whole 10/15/30/60 minutes, not on decimal seconds.
   const double span_min = (t1 - t0) / 60;
   double step_min = 5;
@@ -151,7 +145,7 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
   for (const auto& m : marks) {
     if (m.p->fix < 0 || static_cast<std::size_t>(m.p->fix) >= n) continue;
     const double x = std::round(cx[static_cast<std::size_t>(m.p->fix)]) + 0.5;
-    const std::string tm = hh_mm(m.p->time_utc);
+    const std::string tm = time_of_day(m.p->time_utc, false);
     labels.add(m.label + (tm.empty() ? "" : " " + tm), {11.5, true, text_color(m.style->color)}, x,
                a.frame.y + 2, 2, LabelPlacer::kSouth);
   }

@@ -27,11 +27,6 @@ bool meets_share(double percent, double threshold_percent) {
   return percent + 1e-9 >= threshold_percent;
 }
 
-/** "HH:MM" of an ISO time, or "" when it has none. */
-std::string hh_mm(const std::string& iso) {
-  return iso.size() >= 16 ? iso.substr(11, 5) : std::string();
-}
-
 /** Fits the given points (degrees) into `f` with a margin, at most `max_px_per_km` (0: any). */
 MapView fit_view(const LocalProjection& proj, const Frame& f, const std::vector<double>& lat,
                  const std::vector<double>& lon, double margin, double max_px_per_km) {
@@ -177,7 +172,7 @@ void draw_solution(cairo_t* cr, const MapView& v, const XcSolution& sol, const M
   }
   // Turnpoints first (the most important), then the ends, the legs and the closing gap.
   for (std::size_t i = 0; i < tx.size(); ++i) {
-    const std::string t = hh_mm(sol.turnpoints[i].time_utc);
+    const std::string t = time_of_day(sol.turnpoints[i].time_utc, false);
     labels->add("TP" + std::to_string(i + 1) + (t.empty() ? "" : " " + t),
                 {12, true, palette::kInk}, tx[i], ty[i], 9, LabelPlacer::kNorthEast);
   }

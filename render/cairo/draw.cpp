@@ -252,10 +252,9 @@ std::string duration_hms(double s) {
   return buf;
 }
 
-std::string time_of_day(const std::string& iso) {
-  const auto t = iso.find('T');
-  if (t != std::string::npos && iso.size() >= t + 9) return iso.substr(t + 1, 8);
-  return iso;
+std::string time_of_day(const std::string& iso, bool seconds) {
+  const auto s = core::seconds_of_day(iso);
+  return s ? core::clock_text(*s, seconds) : iso;
 }
 
 int tick_decimals(const std::vector<double>& ticks) {

@@ -102,8 +102,9 @@ using core::format_fixed;  // core/text.hpp: the one fixed-precision formatter
 /** The one duration format of plates and report: "h:mm:ss" ("n/a" when negative or NaN). */
 std::string duration_hms(double seconds);
 
-/** "HH:MM:SS" of an ISO 8601 time ("2022-07-16T12:34:56Z"); other text is returned as given. */
-std::string time_of_day(const std::string& iso);
+/** "HH:MM:SS" (or "HH:MM" without `seconds`) of an ISO 8601 time ("2022-07-16T12:34:56Z") or of
+ *  a time alone ("12:34:56Z"), by core::clock_text; other text is returned as given. */
+std::string time_of_day(const std::string& iso, bool seconds = true);
 
 /** Decimals that show the step of `ticks` exactly (0 to 4). */
 int tick_decimals(const std::vector<double>& ticks);

@@ -8,13 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace optiline::render::gl {
+#include "render/image.hpp"
 
-/** An RGBA8 image, rows top first. */
-struct RgbaImage {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> pixels;  ///< width * height * 4 bytes, straight (not premultiplied)
-};
+namespace optiline::render::gl {
 
 /** A current GL context with a colour + 24-bit depth framebuffer of a fixed size. */
 class OffscreenContext {
@@ -25,7 +21,7 @@ class OffscreenContext {
   /** Framebuffer height, px. */
   virtual int height() const = 0;
   /** Waits for GL and returns the framebuffer, top row first. Throws core::DeviceError. */
-  virtual RgbaImage read_pixels() = 0;
+  virtual Image read_pixels() = 0;
   /** GL_RENDERER of the context, for diagnostics. */
   virtual std::string renderer() const = 0;
 };
@@ -35,6 +31,6 @@ class OffscreenContext {
 std::unique_ptr<OffscreenContext> create_offscreen_context(int width, int height);
 
 /** Box-filters an image down by an integer factor (supersampling: OSMesa has no MSAA). */
-RgbaImage downsample(const RgbaImage& image, int factor);
+Image downsample(const Image& image, int factor);
 
 }  // namespace optiline::render::gl

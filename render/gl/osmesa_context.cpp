@@ -36,16 +36,16 @@ class OsMesaContext final : public OffscreenContext {
   int width() const override { return width_; }
   int height() const override { return height_; }
 
-  RgbaImage read_pixels() override {
+  Image read_pixels() override {
     glFinish();
     const GLenum err = glGetError();
     if (err != GL_NO_ERROR) {
       throw core::DeviceError("OpenGL error 0x" + hex(err) + " while rendering (OSMesa)");
     }
-    RgbaImage img;
+    Image img;
     img.width = width_;
     img.height = height_;
-    img.pixels = buffer_;
+    img.rgba = buffer_;
     return img;
   }
 
@@ -71,12 +71,12 @@ std::unique_ptr<OffscreenContext> create_offscreen_context(int width, int height
   return std::make_unique<OsMesaContext>(width, height);
 }
 
-RgbaImage downsample(const RgbaImage& image, int factor) {
+Image downsample(const Image& image, int factor) {
   if (factor <= 1) return image;
-  RgbaImage out;
+  Image out;
   out.width = image.width / factor;
   out.height = image.height / factor;
-  out.pixels.assign(static_cast<std::size_t>(out.width) * out.height * 4, 0);
+  out.rgba.assign(static_cast<std::size_t>(out.width) * out.height * 4, 0);
   const int n = factor * factor;
   for (int y = 0; y < out.height; ++y) {
     for (int x = 0; x < out.width; ++x) {
@@ -85,10 +85,10 @@ RgbaImage downsample(const RgbaImage& image, int factor) {
         for (int dy = 0; dy < factor; ++dy) {
           const std::size_t row = static_cast<std::size_t>(y * factor + dy) * image.width;
           for (int dx = 0; dx < factor; ++dx) {
-            sum += image.pixels[(row + static_cast<std::size_t>(x * factor + dx)) * 4 + c];
+            sum += image.rgba[(row + static_cast<std::size_t>(x * factor + dx)) * 4 + c];
           }
         }
-        out.pixels[(static_cast<std::size_t>(y) * out.width + x) * 4 + c] =
+        out.rgba[(static_cast<std::size_t>(y) * out.width + x) * 4 + c] =
             static_cast<std::uint8_t>((sum + n / 2) / n);
       }
     }

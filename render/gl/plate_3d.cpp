@@ -3,6 +3,7 @@
 #include <GL/gl.h>
 
 #include "render/cairo/cairo_handles.hpp"
+#include "render/image.hpp"
 
 namespace optiline::render::gl {
 
@@ -22,12 +23,12 @@ std::unique_ptr<OffscreenContext> begin_scene(const Camera& camera) {
   return context;
 }
 
-RgbaImage finish_scene(OffscreenContext& context) {
+Image finish_scene(OffscreenContext& context) {
   return downsample(context.read_pixels(), kSupersample);
 }
 
-Frame paint_scene(cairo_t* cr, const RgbaImage& scene, int width_px, int height_px) {
-  SurfacePtr image(to_cairo_surface(scene));
+Frame paint_scene(cairo_t* cr, const Image& scene, int width_px, int height_px) {
+  SurfacePtr image = premultiplied_surface(scene, "a 3-D view");
   cairo_set_source_surface(cr, image.get(), 0, kHeaderPx);
   cairo_paint(cr);
   return {0, kHeaderPx, width_px - static_cast<double>(kSidePanelPx), height_px - kHeaderPx};

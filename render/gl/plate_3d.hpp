@@ -31,11 +31,11 @@ inline constexpr int kSupersample = 2;
 std::unique_ptr<OffscreenContext> begin_scene(const Camera& camera);
 
 /** The finished scene, box-filtered down to the camera's viewport. */
-RgbaImage finish_scene(OffscreenContext& context);
+Image finish_scene(OffscreenContext& context);
 
 /** Paints a scene below the header of a `width_px` x `height_px` canvas; returns the scene's
  *  frame on the canvas (the area for its labels). */
-Frame paint_scene(cairo_t* cr, const RgbaImage& scene, int width_px, int height_px);
+Frame paint_scene(cairo_t* cr, const Image& scene, int width_px, int height_px);
 
 /** Left edge of the side panel's content on a canvas `width_px` wide. */
 inline double side_panel_x(int width_px) { return width_px - kSidePanelPx + 24.0; }

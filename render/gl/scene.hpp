@@ -60,7 +60,4 @@ double shade_for(Vec3 n);
 /** Draws a vertical cylinder (pole) from `base` up `height` with `radius`, shaded. */
 void draw_pole(Vec3 base, double height, double radius, Rgb color);
 
-/** Copies an RGBA image into a new Cairo ARGB32 surface (premultiplied, native order). */
-cairo_surface_t* to_cairo_surface(const RgbaImage& image);
-
 }  // namespace optiline::render::gl

@@ -82,7 +82,7 @@ void quad(Vec3 a, Vec3 b, Vec3 c, Vec3 d, Rgb color) {
 
 /** The rendered view and the camera that made it (for label placement). */
 struct SlopeView {
-  gl::RgbaImage image;
+  Image image;
   gl::Camera camera;
   double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
   double v_min = 0, v_max = 0;  // the colour scale, m/s

@@ -74,7 +74,7 @@ double grid_step_km(double extent) {
 }
 
 struct TrackView {
-  gl::RgbaImage image;
+  Image image;
   gl::Camera camera;
   TrackWorld world;
 };

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 
 namespace optiline::core {
 
@@ -94,6 +95,27 @@ std::string format_fixed(double v, int decimals) {
   s.resize(static_cast<std::size_t>(r.ptr - s.data()));
   if (s.size() > 1 && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
   return s;
+}
+
+std::string clock_text(long long seconds_of_day, bool seconds) {
+  constexpr long long kDay = 86400;
+  const long long t = (seconds_of_day % kDay + kDay) % kDay;
+  char buf[16];
+  if (seconds) {
+    std::snprintf(buf, sizeof buf, "%02lld:%02lld:%02lld", t / 3600, t / 60 % 60, t % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%02lld:%02lld", t / 3600, t / 60 % 60);
+  }
+  return buf;
+}
+
+std::optional<int> seconds_of_day(std::string_view iso) {
+  const auto t = iso.find('T');
+  const std::string hms(t == std::string_view::npos ? iso : iso.substr(t + 1));
+  int h = 0, m = 0, s = 0;
+  if (hms.size() < 8 || std::sscanf(hms.c_str(), "%2d:%2d:%2d", &h, &m, &s) != 3) return {};
+  if (h < 0 || m < 0 || s < 0 || h > 23 || m > 59 || s > 60) return {};
+  return h * 3600 + m * 60 + s;
 }
 
 }  // namespace optiline::core

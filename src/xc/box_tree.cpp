@@ -7,6 +7,7 @@
 
 #include <GeographicLib/Constants.hpp>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace optiline::xc {
@@ -53,24 +54,34 @@ double TrackGeometry::distance_km(geo::LatLon a, geo::LatLon b) const {
   return geo::distance_km(model_, a, b);
 }
 
+std::int64_t partition_leaves(std::int64_t n) noexcept {
+  return static_cast<std::int64_t>(
+      std::bit_ceil(static_cast<std::uint64_t>(std::max<std::int64_t>(n, 1))));
+}
+
+FixRange partition_node(std::int64_t n, std::int64_t leaves, std::int64_t k) noexcept {
+  const int level = std::bit_width(static_cast<std::uint64_t>(k)) - 1;
+  const std::int64_t width = leaves >> level;
+  const std::int64_t first = (k - (std::int64_t{1} << level)) * width;
+  return {first, std::min(n - 1, first + width - 1)};
+}
+
 BoxTree::BoxTree(const TrackGeometry& g) {
   const std::int64_t n = g.size();
-  while (leaves_ < n) leaves_ *= 2;
+  leaves_ = partition_leaves(n);
   node_.assign(static_cast<std::size_t>(2 * leaves_), Node{});
-  for (std::int64_t i = 0; i < leaves_; ++i) {
-    Node& leaf = node_[leaves_ + i];
-    leaf.first = static_cast<std::int32_t>(i);
-    leaf.last = static_cast<std::int32_t>(i < n ? i : i - 1);
-    if (i < n) {
-      const Vec3& p = g.point(i);
-      leaf.box = Box3{{p.x, p.y, p.z}, {p.x, p.y, p.z}};
-    }
+  for (std::int64_t k = 1; k < 2 * leaves_; ++k) {
+    const FixRange fixes = partition_node(n, leaves_, k);
+    node_[k].first = static_cast<std::int32_t>(fixes.first);
+    node_[k].last = static_cast<std::int32_t>(fixes.last);
+  }
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vec3& p = g.point(i);
+    node_[leaves_ + i].box = Box3{{p.x, p.y, p.z}, {p.x, p.y, p.z}};
   }
   for (std::int64_t k = leaves_ - 1; k >= 1; --k) {
     const std::int64_t l = 2 * k, r = 2 * k + 1;
     Node& o = node_[k];
-    o.first = node_[l].first;
-    o.last = count(r) > 0 ? node_[r].last : node_[l].last;
     if (count(r) == 0) {
       o.box = node_[l].box;
     } else if (count(l) == 0) {

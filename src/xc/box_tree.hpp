@@ -115,6 +115,20 @@ class TrackGeometry {
   bool sphere_;
 };
 
+/** The fixes under one node of the power-of-two partition (inclusive; last < first: none). */
+struct FixRange {
+  std::int64_t first = 0, last = -1;
+};
+
+/** Leaves of the partition of n fixes: the smallest power of two >= n (1 for n <= 1). */
+std::int64_t partition_leaves(std::int64_t n) noexcept;
+
+/** The one power-of-two partition of fix indices [0, n) with `leaves` = partition_leaves(n):
+ *  node `k` in heap order (1 = all fixes, children 2k and 2k+1) at level L = floor(log2 k) holds
+ *  the leaves/2^L fixes from (k - 2^L) leaves/2^L on, cut at n. Used by BoxTree and the score's
+ *  tree levels (the search plate). */
+FixRange partition_node(std::int64_t n, std::int64_t leaves, std::int64_t k) noexcept;
+
 /** A complete binary tree over fix indices [0, n) in heap order (node 1 = all fixes, children
  *  2k and 2k+1), each node holding the 3-D box of its fixes. */
 class BoxTree {

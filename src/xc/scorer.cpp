@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "model/xc_traits.hpp"
+#include "xc/box_tree.hpp"
 #include "xc/flight_detect.hpp"
 #include "xc/igc_parser.hpp"
 #include "xc/score_option.hpp"
@@ -51,15 +52,13 @@ std::vector<std::vector<model::XcBox>> tree_levels(const std::vector<geo::LatLon
                                                    std::size_t levels) {
   std::vector<std::vector<model::XcBox>> out;
   const std::int64_t n = static_cast<std::int64_t>(track.size());
-  std::int64_t leaves = 1;
-  while (leaves < n) leaves *= 2;
+  const std::int64_t leaves = partition_leaves(n);
   for (std::size_t lv = 0; lv < levels; ++lv) {
     const std::int64_t parts = std::int64_t{1} << lv;
     if (parts > leaves) break;
-    const std::int64_t width = leaves / parts;
     std::vector<model::XcBox> level;
-    for (std::int64_t k = 0; k < parts; ++k) {
-      const std::int64_t a = k * width, b = std::min(n - 1, (k + 1) * width - 1);
+    for (std::int64_t k = parts; k < 2 * parts; ++k) {
+      const auto [a, b] = partition_node(n, leaves, k);
       if (a > b) break;
       model::XcBox box{90, -90, 180, -180, a, b};
       for (std::int64_t i = a; i <= b; ++i) {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/cli_support.hpp"
+#include "cli_support.hpp"
 
 namespace fs = std::filesystem;
 using optiline::test::out_dir;

@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/cli_support.hpp"
+#include "cli_support.hpp"
 
 extern char** environ;
 namespace fs = std::filesystem;

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/cli_support.hpp"
+#include "cli_support.hpp"
 #include "core/atomic_file.hpp"
 #include "render/image_diff.hpp"
 

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cli/cli_support.hpp"
+#include "cli_support.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define OPTILINE_ASAN 1
@@ -26,22 +26,10 @@
 namespace {
 
 namespace fs = std::filesystem;
+using optiline::test::CliRun;
 using optiline::test::out_dir;
+using optiline::test::run_cli;
 using optiline::test::slurp;
-
-struct CliRun {
-  int rc = -1;
-  std::string out, err;
-};
-
-/** Runs `env... optiline args` in `dir` (stdout, stderr captured in files there). */
-CliRun run(const fs::path& dir, const std::string& args, const std::string& prefix = "") {
-  const fs::path o = dir / "stdout.txt", e = dir / "stderr.txt";
-  const std::string cmd = prefix + " " + std::string(OPTILINE_BINARY) + " " + args + " > '" +
-                          o.string() + "' 2> '" + e.string() + "'";
-  const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
-}
 
 /** The environment switch that hides every OpenCL platform: an ICD vendor folder with none. */
 std::string no_opencl(const fs::path& dir) {
@@ -54,7 +42,7 @@ const char* kCourse = "embedded:cycloid";
 TEST(ExitCodes, InputErrorIsTwoAndNamesTheFile) {
   const fs::path d = out_dir("input");
   const CliRun r =
-      run(d, "xc '" + (d / "missing.igc").string() + "' -o '" + (d / "s.json").string() + "'");
+      run_cli(d, "xc '" + (d / "missing.igc").string() + "' -o '" + (d / "s.json").string() + "'");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("missing.igc"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "s.json"));
@@ -62,7 +50,7 @@ TEST(ExitCodes, InputErrorIsTwoAndNamesTheFile) {
 
 TEST(ExitCodes, DeviceErrorIsThreeWhenOpenClIsDemandedAndNoneIsThere) {
   const fs::path d = out_dir("device");
-  const CliRun r = run(
+  const CliRun r = run_cli(
       d, std::string("ski ") + kCourse + " --backend opencl -o '" + (d / "r.json").string() + "'",
       no_opencl(d));
   EXPECT_EQ(r.rc, 3) << r.err;
@@ -72,9 +60,9 @@ TEST(ExitCodes, DeviceErrorIsThreeWhenOpenClIsDemandedAndNoneIsThere) {
 
 TEST(ExitCodes, AutoFallsBackToSerialWithOneWarningWhenNoPlatformIsVisible) {
   const fs::path d = out_dir("auto");
-  const CliRun r =
-      run(d, std::string("ski ") + kCourse + " --backend auto -o '" + (d / "r.json").string() + "'",
-          no_opencl(d));
+  const CliRun r = run_cli(
+      d, std::string("ski ") + kCourse + " --backend auto -o '" + (d / "r.json").string() + "'",
+      no_opencl(d));
   ASSERT_EQ(r.rc, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(slurp(d / "r.json"));
   EXPECT_EQ(j["backend"]["requested"], "auto");
@@ -87,7 +75,7 @@ TEST(ExitCodes, AutoFallsBackToSerialWithOneWarningWhenNoPlatformIsVisible) {
   }
   EXPECT_EQ(warnings, 1u) << r.err;
   // the same line as the serial backend chose
-  const CliRun s = run(
+  const CliRun s = run_cli(
       d, std::string("ski ") + kCourse + " --backend serial -o '" + (d / "s.json").string() + "'");
   ASSERT_EQ(s.rc, 0);
   const nlohmann::json js = nlohmann::json::parse(slurp(d / "s.json"));
@@ -97,8 +85,8 @@ TEST(ExitCodes, AutoFallsBackToSerialWithOneWarningWhenNoPlatformIsVisible) {
 TEST(ExitCodes, OutputErrorIsFourAndWritesNothing) {
   const fs::path d = out_dir("output");
   std::ofstream(d / "a-file") << "not a folder";
-  const CliRun r =
-      run(d, std::string("ski ") + kCourse + " -o '" + (d / "a-file" / "r.json").string() + "'");
+  const CliRun r = run_cli(
+      d, std::string("ski ") + kCourse + " -o '" + (d / "a-file" / "r.json").string() + "'");
   EXPECT_EQ(r.rc, 4) << r.err;
   EXPECT_NE(r.err.find("r.json"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(d / "a-file"), "not a folder");
@@ -112,7 +100,8 @@ std::string ulimit_prefix(const fs::path& dir) {
   long lo = 1 << 14, hi = 1 << 22;  // KiB: 16 MB fails, 4 GB works
   while (hi - lo > 1024) {
     const long mid = (lo + hi) / 2;
-    (run(dir, "xc --list-rules", "ulimit -v " + std::to_string(mid) + ";").rc == 0 ? hi : lo) = mid;
+    (run_cli(dir, "xc --list-rules", "ulimit -v " + std::to_string(mid) + ";").rc == 0 ? hi : lo) =
+        mid;
   }
   return "ulimit -v " + std::to_string(hi + 32 * 1024) + ";";
 }
@@ -132,11 +121,11 @@ TEST(ExitCodes, InternalErrorIsFiveWhenMemoryRunsOut) {
   }
   const std::string args =
       "xc '" + (d / "big.igc").string() + "' -o '" + (d / "s.json").string() + "'";
-  const CliRun r = run(d, args, ulimit_prefix(d));
+  const CliRun r = run_cli(d, args, ulimit_prefix(d));
   EXPECT_EQ(r.rc, 5) << r.err;
   EXPECT_NE(r.err.find("out of memory"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "s.json"));
-  EXPECT_EQ(run(d, args).rc, 0);
+  EXPECT_EQ(run_cli(d, args).rc, 0);
   EXPECT_TRUE(fs::exists(d / "s.json"));
   fs::remove(d / "big.igc");
 }
@@ -146,11 +135,11 @@ TEST(ExitCodes, BackPointerLimitIsRefusedBeforeAllocating) {
   // and the limit named, even with 32 MB of address space beyond start-up (nothing was
   // allocated).
   const fs::path d = out_dir("limit");
-  const CliRun r = run(d,
-                       std::string("ski ") + kCourse +
-                           " --backend serial --columns 4096 --rows-between 200 -o '" +
-                           (d / "r.json").string() + "'",
-                       ulimit_prefix(d));
+  const CliRun r = run_cli(d,
+                           std::string("ski ") + kCourse +
+                               " --backend serial --columns 4096 --rows-between 200 -o '" +
+                               (d / "r.json").string() + "'",
+                           ulimit_prefix(d));
   EXPECT_EQ(r.rc, 2) << r.err;
   EXPECT_NE(r.err.find("back-pointers need 14 GB, over the limit of 8 GB"), std::string::npos)
       << r.err;

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/cli_support.hpp"
+#include "cli_support.hpp"
 
 namespace fs = std::filesystem;
 

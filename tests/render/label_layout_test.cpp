@@ -134,7 +134,7 @@ model::XcScore moved_flight(double k, double lat1, double lon1, const std::strin
 /** Renders the plate while recording its text; returns the problems found (empty: clean). */
 std::vector<std::string> layout_problems(const render::Plate& plate) {
   render::TextRecorder rec;
-  render::SurfacePtr surface(render::render_image(plate));
+  const render::SurfacePtr surface = render::render_image(plate);
   // OPTILINE_LAYOUT_DUMP=DIR writes every plate rendered here, for looking at them.
   if (const char* dump = std::getenv("OPTILINE_LAYOUT_DUMP")) {
     cairo_surface_write_to_png(surface.get(), (fs::path(dump) / (plate.id + ".png")).c_str());
@@ -232,7 +232,7 @@ struct RecordedPlate {
 };
 RecordedPlate record(const render::Plate& plate) {
   render::TextRecorder rec;
-  render::SurfacePtr surface(render::render_image(plate));
+  const render::SurfacePtr surface = render::render_image(plate);
   return {rec.texts(), rec.furniture()};
 }
 

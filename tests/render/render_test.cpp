@@ -249,31 +249,31 @@ TEST(OffscreenContext, RendersAClearColourAndDownsamples) {
   // (0.2 x 255 = 51, 0.6 x 255 = 153, 1.0 -> 255, alpha 1 -> 255).
   glClearColor(0.2f, 0.6f, 1.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const render::gl::RgbaImage full = ctx->read_pixels();
-  ASSERT_EQ(full.pixels.size(), 8u * 6u * 4u);
-  for (std::size_t i = 0; i < full.pixels.size(); i += 4) {
-    EXPECT_EQ(full.pixels[i + 0], 51) << i;
-    EXPECT_EQ(full.pixels[i + 1], 153) << i;
-    EXPECT_EQ(full.pixels[i + 2], 255) << i;
-    EXPECT_EQ(full.pixels[i + 3], 255) << i;
+  const render::Image full = ctx->read_pixels();
+  ASSERT_EQ(full.rgba.size(), 8u * 6u * 4u);
+  for (std::size_t i = 0; i < full.rgba.size(); i += 4) {
+    EXPECT_EQ(full.rgba[i + 0], 51) << i;
+    EXPECT_EQ(full.rgba[i + 1], 153) << i;
+    EXPECT_EQ(full.rgba[i + 2], 255) << i;
+    EXPECT_EQ(full.rgba[i + 3], 255) << i;
   }
   const auto img = render::gl::downsample(full, 2);
   EXPECT_EQ(img.width, 4);
   EXPECT_EQ(img.height, 3);
-  ASSERT_EQ(img.pixels.size(), 4u * 3u * 4u);
-  EXPECT_EQ(img.pixels[0], 51);
+  ASSERT_EQ(img.rgba.size(), 4u * 3u * 4u);
+  EXPECT_EQ(img.rgba[0], 51);
   // The box filter averages each 2 x 2 block, rounding half up: 0, 0, 255, 255 -> 128; and it
   // picks the block of its own output pixel (top-left, then the one right of it).
-  render::gl::RgbaImage pattern{4, 2, std::vector<std::uint8_t>(4 * 2 * 4, 0)};
-  for (int x : {0, 1}) pattern.pixels[static_cast<std::size_t>(x) * 4] = 255;         // top row
-  for (int x : {2, 3}) pattern.pixels[static_cast<std::size_t>(4 + x) * 4 + 1] = 10;  // bottom
+  render::Image pattern{4, 2, std::vector<std::uint8_t>(4 * 2 * 4, 0)};
+  for (int x : {0, 1}) pattern.rgba[static_cast<std::size_t>(x) * 4] = 255;         // top row
+  for (int x : {2, 3}) pattern.rgba[static_cast<std::size_t>(4 + x) * 4 + 1] = 10;  // bottom
   const auto half = render::gl::downsample(pattern, 2);
   ASSERT_EQ(half.width, 2);
   ASSERT_EQ(half.height, 1);
-  EXPECT_EQ(half.pixels[0], 128);  // (255 + 255 + 0 + 0 + 2) / 4
-  EXPECT_EQ(half.pixels[1], 0);
-  EXPECT_EQ(half.pixels[4], 0);
-  EXPECT_EQ(half.pixels[5], 5);  // (10 + 10 + 2) / 4
+  EXPECT_EQ(half.rgba[0], 128);  // (255 + 255 + 0 + 0 + 2) / 4
+  EXPECT_EQ(half.rgba[1], 0);
+  EXPECT_EQ(half.rgba[4], 0);
+  EXPECT_EQ(half.rgba[5], 5);  // (10 + 10 + 2) / 4
   EXPECT_THROW(render::gl::create_offscreen_context(0, 10), core::DeviceError);
 }
 

@@ -14,7 +14,7 @@
 #include "core/atomic_file.hpp"
 #include "render/image_diff.hpp"
 #include "report/chromium.hpp"
-#include "report/cli_support.hpp"
+#include "cli_support.hpp"
 #include "report/html_report.hpp"
 
 namespace fs = std::filesystem;

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "report/cli_support.hpp"
+#include "cli_support.hpp"
 
 namespace optiline::test {
 

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "core/atomic_file.hpp"
-#include "report/cli_support.hpp"
+#include "cli_support.hpp"
 #include "report/page_probe.hpp"
 #include "report/printed_text.hpp"
 

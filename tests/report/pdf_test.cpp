@@ -12,7 +12,7 @@
 
 #include "core/atomic_file.hpp"
 #include "report/chromium.hpp"
-#include "report/cli_support.hpp"
+#include "cli_support.hpp"
 #include "report/printed_text.hpp"
 
 namespace fs = std::filesystem;

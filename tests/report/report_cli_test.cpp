@@ -5,7 +5,7 @@
 
 #include "core/atomic_file.hpp"
 #include "render/image_diff.hpp"
-#include "report/cli_support.hpp"
+#include "cli_support.hpp"
 
 namespace fs = std::filesystem;
 using optiline::test::q;

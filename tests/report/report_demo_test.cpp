@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "core/atomic_file.hpp"
-#include "report/cli_support.hpp"
+#include "cli_support.hpp"
 
 namespace fs = std::filesystem;
 using optiline::test::q;

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "core/atomic_file.hpp"
-#include "report/cli_support.hpp"
+#include "cli_support.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

@@ -1,6 +1,8 @@
 // The facade: result contents, backend choice and fallback, convergence, every example.
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "core/errors.hpp"
 #include "ski/optimizer.hpp"
 #include "ski/solve_option.hpp"
@@ -15,7 +17,10 @@ SolveOptions small(int columns = 10, int rows_between = 1) {
 
 TEST(Optimizer, FillsTheResult) {
   const Course c = test::penalty_course("embedded:gs-unsymmetric-realistic");
+  const auto t0 = std::chrono::steady_clock::now();
   const model::SkiResult r = solve_course(c, small());
+  const double outer_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.format, "optiline-ski-result/1");
   EXPECT_EQ(r.version, OPTILINE_VERSION);
   EXPECT_EQ(r.course.name, c.name);
@@ -40,7 +45,9 @@ TEST(Optimizer, FillsTheResult) {
   EXPECT_LE(*r.no_elimination.time_s, *r.time_s);
   EXPECT_EQ(r.no_elimination.line.size(), r.line.size());
   EXPECT_GT(r.simulations, 0);
-  EXPECT_GE(r.compute_ms, 0);
+  // The solves' own wall time: measured (above zero) and within the call that ran them.
+  EXPECT_GT(r.compute_ms, 0);
+  EXPECT_LE(r.compute_ms, outer_ms);
   // Passes every gate on its side.
   for (const auto& n : r.line) {
     const auto& row = r.mesh.row_list[static_cast<std::size_t>(n.row)];

@@ -12,11 +12,13 @@
 #include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
 #include "independent_scorer.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using optiline::test::CliRun;
 
 /** A 4-second-interval IGC flight: a ~25 km triangle from 45N 6E, closing near the start. */
 std::string triangle_igc() {
@@ -42,27 +44,14 @@ std::string triangle_igc() {
   return o.str();
 }
 
-struct CliRun {
-  int rc;
-  std::string out;
-};
-
 // Each test has its own folder: ctest runs the tests of this file in parallel processes.
 fs::path test_dir() {
   return fs::path(OPTILINE_TEST_OUT) /
          ::testing::UnitTest::GetInstance()->current_test_info()->name();
 }
 
-CliRun run(const std::string& args) {
-  const fs::path dir = test_dir();
-  const std::string cmd = std::string(OPTILINE_BINARY) + " xc " + args + " > " +
-                          (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string();
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(dir / "stdout.txt");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WEXITSTATUS(status), ss.str()};
-}
+/** optiline xc with `args` (shell words), run with the test's folder for its output files. */
+CliRun run(const std::string& args) { return optiline::test::run_cli(test_dir(), "xc " + args); }
 
 class XcCli : public ::testing::Test {
  protected:

@@ -61,7 +61,7 @@ std::vector<std::string> plate_texts(const fs::path& score_json, const std::stri
   for (const optiline::render::Plate& plate : optiline::render::xc_plates(score, "t-")) {
     if (plate.id != "t-" + id) continue;
     optiline::render::TextRecorder rec;
-    optiline::render::SurfacePtr surface(optiline::render::render_image(plate));
+    const optiline::render::SurfacePtr surface = optiline::render::render_image(plate);
     std::vector<std::string> out;
     for (const auto& t : rec.texts()) out.push_back(t.text);
     return out;

@@ -58,7 +58,7 @@ std::vector<std::string> barogram_texts(const model::XcScore& s) {
   for (const render::Plate& plate : render::xc_plates(s, "t-")) {
     if (plate.id != "t-barogram") continue;
     render::TextRecorder rec;
-    render::SurfacePtr surface(render::render_image(plate));
+    const render::SurfacePtr surface = render::render_image(plate);
     std::vector<std::string> out;
     for (const auto& t : rec.texts()) out.push_back(t.text);
     return out;
