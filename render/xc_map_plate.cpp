@@ -169,7 +169,8 @@ void draw_claim(cairo_t* cr, const MapView& v, const model::XcClaim& c, LabelPla
 void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Track and best solution: " + pilot_line(s),
                     solution_line(s.best) + " · rules " + s.rules.name + " " + s.rules.version +
-                        " (" + s.rules.earth_model + ") · status " + model::json_name(s.status));
+                        " (" + model::json_name(s.rules.earth_model) + ") · status " +
+                        model::json_name(s.status));
   // The side panel is wide enough for the longest solution line ("Closed FAI Triangle: ...").
   const Frame f{24, 80, width_px - 24.0 - 370, height_px - 80.0 - 24};
   const auto proj = LocalProjection::centred_on(s.track.lat, s.track.lon);

@@ -64,7 +64,7 @@ std::string summary_text(const model::XcScore& s, const std::string& json_to) {
     }
   }
   t += "rules    " + s.rules.name + (s.rules.version.empty() ? "" : " " + s.rules.version) + " (" +
-       s.rules.earth_model + ")\n";
+       model::json_name(s.rules.earth_model) + ")\n";
   t += "best     " + (s.best.name.empty() ? s.best.type : s.best.name) + "\n";
   t += "score    " + model::score_formula(s.best) + " points\n";
   t += "status   " + model::json_name(s.status) +

@@ -77,8 +77,6 @@ EarthModel parse_earth_model(std::string_view name) {
                                  "\" (expected \"sphere\", \"fai-sphere\" or \"wgs84\")");
 }
 
-std::string_view earth_model_name(EarthModel model) noexcept {
-  return model == EarthModel::kWgs84 ? "wgs84" : "sphere";
-}
+std::string earth_model_name(EarthModel model) { return model::json_name(model); }
 
 }  // namespace optiline::geo

@@ -2,15 +2,18 @@
 /** Distances on the earth: the FAI sphere (haversine, R = 6371.0 km, FAI Sporting Code S7
  *  section 2) and the WGS84 ellipsoid (Karney's geodesic inverse via GeographicLib, exact to
  *  nanometres and convergent for near-antipodal points, unlike Vincenty). */
+#include <string>
 #include <string_view>
+
+#include "model/earth_model.hpp"
 
 namespace optiline::geo {
 
 /** FAI sphere radius, km (FAI Sporting Code Section 7, Common Section, "FAI Sphere"). */
 inline constexpr double kFaiEarthRadiusKm = 6371.0;
 
-/** Which earth model a rule set measures on. */
-enum class EarthModel { kFaiSphere, kWgs84 };
+/** Which earth model a rule set measures on (the result's enum, model/earth_model.hpp). */
+using EarthModel = model::EarthModel;
 
 /** A WGS84 position in degrees (south and west negative). */
 struct LatLon {
@@ -37,7 +40,7 @@ LatLon sphere_destination(LatLon a, double bearing_deg, double distance_km) noex
  *  core::InputError naming the accepted values otherwise. */
 EarthModel parse_earth_model(std::string_view name);
 
-/** The canonical name of a model: "sphere" or "wgs84". */
-std::string_view earth_model_name(EarthModel model) noexcept;
+/** The canonical name of a model, its JSON name: "sphere" or "wgs84". */
+std::string earth_model_name(EarthModel model);
 
 }  // namespace optiline::geo

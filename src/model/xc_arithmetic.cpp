@@ -61,10 +61,9 @@ std::vector<XcVerifyStep> verification_steps(const XcRulesInfo& rules, const XcS
   }
   const XcTypeRule* rule = type_rule(rules, s);
   const int ld = rules.leg_decimals, fd = rules.final_decimals;
-  const std::string earth =
-      rules.earth_model == "sphere"  ? "the FAI sphere (R = 6371.0 km, haversine)"
-      : rules.earth_model == "wgs84" ? "the WGS84 ellipsoid (geodesic, Karney)"
-                                     : rules.earth_model;
+  const std::string earth = rules.earth_model == EarthModel::kWgs84
+                                ? "the WGS84 ellipsoid (geodesic, Karney)"
+                                : "the FAI sphere (R = 6371.0 km, haversine)";
   out.push_back({"earth model", "distances on " + earth});
   const std::vector<std::string> names = leg_names(s, rule);
   const double cyl = rule ? rule->cylinder_radius_km : 0;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/earth_model.hpp"
 #include "model/json.hpp"
 
 namespace optiline::model {
@@ -128,7 +129,9 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcTypeRule, type, kind, multipli
 
 /** The rule set that scored the flight. */
 struct XcRulesInfo {
-  std::string name, version, earth_model, source, source_date;
+  std::string name, version;
+  EarthModel earth_model = EarthModel::kFaiSphere;  ///< what the distances are measured on
+  std::string source, source_date;
   int leg_decimals = 2;           ///< each leg and a deducted gap rounded to this many decimals
   int final_decimals = 2;         ///< distance and score rounded to this many decimals
   std::vector<XcTypeRule> types;  ///< empty in files written before these fields existed

@@ -259,7 +259,7 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   Data rules = list();
   rules.push_back(fact("rule set", s.rules.name));
   rules.push_back(fact("version", s.rules.version));
-  rules.push_back(fact("earth model", s.rules.earth_model));
+  rules.push_back(fact("earth model", model::json_name(s.rules.earth_model)));
   rules.push_back(fact("source", s.rules.source));
   rules.push_back(fact("source date", s.rules.source_date));
   d.set("rules", rules);

@@ -143,7 +143,7 @@ model::XcRulesInfo rules_info(const RuleSet& rules) {
   model::XcRulesInfo r;
   r.name = rules.name;
   r.version = rules.version;
-  r.earth_model = std::string(geo::earth_model_name(rules.earth));
+  r.earth_model = rules.earth;
   r.source = rules.source;
   r.source_date = rules.source_date;
   r.leg_decimals = rules.leg_decimals;

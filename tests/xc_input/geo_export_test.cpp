@@ -31,7 +31,7 @@ XcScore triangle() {
   s.glider = "Ozone Zeno 2";
   s.date = "2022-07-16";
   s.rules.name = "XContest";
-  s.rules.earth_model = "sphere";
+  s.rules.earth_model = optiline::model::EarthModel::kFaiSphere;
   s.status = optiline::model::XcStatus::kOptimal;
   for (int i = 0; i < 10; ++i) {
     s.track.lat.push_back(46.0 + 0.01 * i);
