@@ -16,7 +16,7 @@
 #include "model/xc_local_time.hpp"
 #include "xc/claim.hpp"
 #include "xc/flight.hpp"
-#include "xc/geo_export.hpp"
+#include "export/geo_export.hpp"
 #include "xc/igc_parser.hpp"
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
@@ -212,9 +212,9 @@ CommandRun configure_xc(CLI::App& app) {
     if (!a->trace_search.empty()) {
       write_output(a->trace_search, nlohmann::json(*score.search).dump() + "\n");
     }
-    if (!a->geojson.empty()) write_output(a->geojson, xc::to_geojson(score));
-    if (!a->kml.empty()) write_output(a->kml, xc::to_kml(score));
-    if (!a->gpx.empty()) write_output(a->gpx, xc::to_gpx(score));
+    if (!a->geojson.empty()) write_output(a->geojson, exports::to_geojson(score));
+    if (!a->kml.empty()) write_output(a->kml, exports::to_kml(score));
+    if (!a->gpx.empty()) write_output(a->gpx, exports::to_gpx(score));
     if (a->compact) {
       write_output(a->output, compact_line(score, total_ms));
       return verdict;

@@ -63,6 +63,17 @@ TEST(Layering, OnlyTheCliAndTestsUseTheSimulators) {
   EXPECT_FALSE(forbidden_includes(root / "src" / "cli", kSimInclude).empty());
 }
 
+TEST(Layering, ExportWritersReadOnlyTheScore) {
+  // src/export writes what model::XcScore holds; it may name the IGC time helper of xc/ but no
+  // other engine, and nothing above it (report, render, batch, cli).
+  const std::regex above(
+      R"(^\s*#\s*include\s*[<"]((ski|cl|geo|report|render|batch|cli|sim)/[^>"]+)[>"])");
+  const auto found = forbidden_includes(fs::path(OPTILINE_SOURCE_DIR) / "src" / "export", above);
+  EXPECT_TRUE(found.empty()) << "src/export/ must read only the score:" << join(found);
+  // Not vacuous: the CLI, which calls the writers, includes such headers.
+  EXPECT_FALSE(forbidden_includes(fs::path(OPTILINE_SOURCE_DIR) / "src" / "cli", above).empty());
+}
+
 TEST(Layering, TheCheckSeesAnEngineInclude) {
   // The scan must not be vacuous: src/cli does include engine headers.
   EXPECT_FALSE(forbidden_includes(fs::path(OPTILINE_SOURCE_DIR) / "src" / "cli").empty());

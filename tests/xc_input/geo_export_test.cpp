@@ -1,6 +1,6 @@
 /** GeoJSON, KML and GPX exports: parsed back (nlohmann::json for GeoJSON, a well-formedness
  *  checker for the XML) and checked for coordinate order, features, escaping and determinism. */
-#include "xc/geo_export.hpp"
+#include "export/geo_export.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -62,7 +62,7 @@ XcScore triangle() {
 
 TEST(GeoJson, FeatureCollectionInLonLatOrder) {
   const XcScore s = triangle();
-  const auto j = nlohmann::json::parse(optiline::xc::to_geojson(s));
+  const auto j = nlohmann::json::parse(optiline::exports::to_geojson(s));
   EXPECT_EQ(j["type"], "FeatureCollection");
   const auto& f = j["features"];
   ASSERT_EQ(f.size(), 1u + 3 + 2 + 3 + 1);  // track, TPs, closing points, legs, closing segment
@@ -109,7 +109,7 @@ TEST(GeoJson, OpenDistanceHasStartAndFinish) {
   s.best.endpoints = {pt(46.0, 7.0, 1500, "2022-07-16T23:59:55Z", 0),
                       pt(46.09, 7.18, 1509, "2022-07-17T00:00:04Z", 9)};
   s.best.legs = {{1, 25}, {2, 25}, {3, 25}, {4, 25}};
-  const auto j = nlohmann::json::parse(optiline::xc::to_geojson(s));
+  const auto j = nlohmann::json::parse(optiline::exports::to_geojson(s));
   int legs = 0, ends = 0;
   for (const auto& x : j["features"]) {
     legs += x["properties"]["kind"] == "leg";
@@ -123,7 +123,7 @@ TEST(GeoJson, NoSolutionIsJustTheTrackAndBadUtf8IsReplaced) {
   XcScore s = triangle();
   s.best.found = false;
   s.pilot = "J\xFCrgen";  // not UTF-8
-  const std::string out = optiline::xc::to_geojson(s);
+  const std::string out = optiline::exports::to_geojson(s);
   const auto j = nlohmann::json::parse(out);
   EXPECT_EQ(j["features"].size(), 1u);
   EXPECT_EQ(j["features"][0]["properties"]["pilot"], "J\xEF\xBF\xBDrgen");
@@ -141,7 +141,7 @@ void check_export(const std::string& xml, const std::string& root, optiline::tes
 }
 
 TEST(Kml, WellFormedEscapedAndComplete) {
-  const std::string kml = optiline::xc::to_kml(triangle());
+  const std::string kml = optiline::exports::to_kml(triangle());
   optiline::test::XmlCheck r;
   ASSERT_NO_FATAL_FAILURE(check_export(kml, "kml", r));
   EXPECT_NE(kml.find("xmlns=\"http://www.opengis.net/kml/2.2\""), std::string::npos);
@@ -154,7 +154,7 @@ TEST(Kml, WellFormedEscapedAndComplete) {
 }
 
 TEST(Gpx, WellFormedWithTimesAndWaypoints) {
-  const std::string gpx = optiline::xc::to_gpx(triangle());
+  const std::string gpx = optiline::exports::to_gpx(triangle());
   optiline::test::XmlCheck r;
   ASSERT_NO_FATAL_FAILURE(check_export(gpx, "gpx", r));
   EXPECT_NE(gpx.find("version=\"1.1\""), std::string::npos);
@@ -174,17 +174,17 @@ TEST(Gpx, WellFormedWithTimesAndWaypoints) {
 
 TEST(Exports, Deterministic) {
   const XcScore s = triangle();
-  EXPECT_EQ(optiline::xc::to_geojson(s), optiline::xc::to_geojson(triangle()));
-  EXPECT_EQ(optiline::xc::to_kml(s), optiline::xc::to_kml(triangle()));
-  EXPECT_EQ(optiline::xc::to_gpx(s), optiline::xc::to_gpx(triangle()));
+  EXPECT_EQ(optiline::exports::to_geojson(s), optiline::exports::to_geojson(triangle()));
+  EXPECT_EQ(optiline::exports::to_kml(s), optiline::exports::to_kml(triangle()));
+  EXPECT_EQ(optiline::exports::to_gpx(s), optiline::exports::to_gpx(triangle()));
 }
 
 TEST(XmlEscape, ControlCharactersAndBadBytes) {
-  EXPECT_EQ(optiline::xc::xml_escape("a\x01"
+  EXPECT_EQ(optiline::exports::xml_escape("a\x01"
                                      "b\tc"),
             "ab\tc");
-  EXPECT_EQ(optiline::xc::xml_escape("\xC3\xBC\xFF"), "\xC3\xBC\xEF\xBF\xBD");
-  EXPECT_EQ(optiline::xc::xml_escape("<&>\"'"), "&lt;&amp;&gt;&quot;&apos;");
+  EXPECT_EQ(optiline::exports::xml_escape("\xC3\xBC\xFF"), "\xC3\xBC\xEF\xBF\xBD");
+  EXPECT_EQ(optiline::exports::xml_escape("<&>\"'"), "&lt;&amp;&gt;&quot;&apos;");
   EXPECT_EQ(optiline::test::check_xml("<a><b>x &amp; y</b></a>").error, "");
   EXPECT_NE(optiline::test::check_xml("<a><b>x & y</b></a>").error, "");
   EXPECT_NE(optiline::test::check_xml("<a><b></a></b>").error, "");

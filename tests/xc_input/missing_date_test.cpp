@@ -7,13 +7,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "xc/geo_export.hpp"
+#include "export/geo_export.hpp"
 #include "xc/igc_parser.hpp"
 #include "xc/rules.hpp"
 #include "xc/scorer.hpp"
 
 namespace optiline::xc {
 namespace {
+
+using exports::to_geojson;
+using exports::to_kml;
 
 std::string igc(bool with_date) {
   std::string o = "AXXX001\r\n";

@@ -8,7 +8,7 @@
 #include "core/text.hpp"
 #include "model/xc_score.hpp"
 
-namespace optiline::xc {
+namespace optiline::exports {
 
 /** A GeoJSON FeatureCollection, [lon, lat, alt] order: the track LineString, turnpoints, closing
  *  points and start/finish as Points, legs and the closing segment as LineStrings; properties.kind
@@ -23,4 +23,4 @@ std::string to_gpx(const model::XcScore& score);
 
 using core::xml_escape;  // core/text.hpp
 
-}  // namespace optiline::xc
+}  // namespace optiline::exports

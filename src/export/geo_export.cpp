@@ -1,4 +1,4 @@
-#include "xc/geo_export.hpp"
+#include "export/geo_export.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include "model/xc_arithmetic.hpp"
 #include "xc/igc_parser.hpp"
 
-namespace optiline::xc {
+namespace optiline::exports {
 namespace {
 
 using model::XcPoint;
@@ -432,4 +432,4 @@ std::string to_gpx(const XcScore& score) {
   return std::move(x).str();
 }
 
-}  // namespace optiline::xc
+}  // namespace optiline::exports
