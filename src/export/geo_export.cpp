@@ -15,6 +15,8 @@
 namespace optiline::exports {
 namespace {
 
+using xc::fix_time_utc;  // xc/igc_parser.hpp: the IGC date + seconds as an ISO time
+
 using model::XcPoint;
 using model::XcScore;
 using model::XcSolution;
