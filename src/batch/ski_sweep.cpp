@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "batch/batch_option.hpp"
 #include "batch/worker_pool.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
@@ -83,8 +84,8 @@ model::SkiSweep run_sweep(const std::string& course_json, const std::string& sou
     sweep.axes.push_back({s.pointer, sweep_values(s)});
     total *= sweep.axes.back().values.size();
     if (total > kMaxSweepVariants) {
-      throw core::InputError("--sweep",
-                             "more than " + std::to_string(kMaxSweepVariants) + " variants in all");
+      throw OptionError(BatchOption::kSweep,
+                        "more than " + std::to_string(kMaxSweepVariants) + " variants in all");
     }
   }
   sweep.variants.resize(total);

@@ -7,7 +7,7 @@
 #include "batch/batch_input.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
-#include "report/html_report.hpp"
+#include "templating/template_files.hpp"
 
 namespace optiline::batch {
 namespace fs = std::filesystem;
@@ -67,7 +67,7 @@ std::string index_html(const Summary& s, const std::vector<std::string>& row_dir
     rows.push_back(row);
   }
   root.set("rows", rows);
-  kainjow::mustache::mustache tmpl(report::load_template("batch_index.mustache", ""));
+  kainjow::mustache::mustache tmpl(templating::load_template("batch_index.mustache", ""));
   if (!tmpl.is_valid()) throw core::OutputError("batch_index.mustache: " + tmpl.error_message());
   return tmpl.render(root);
 }

@@ -45,4 +45,30 @@ const char* flag(xc::ScoreOption option) {
   return "option";
 }
 
+const char* flag(sim::SimOption option) {
+  switch (option) {
+    case sim::SimOption::kCourse:
+      return "--course";
+    case sim::SimOption::kSize:
+      return "--size-km";
+    case sim::SimOption::kWind:
+      return "--wind-mps";
+    case sim::SimOption::kLaunch:
+      return "--start-lat/--start-lon";
+    case sim::SimOption::kLaunchAltitude:
+      return "--launch-alt";
+    case sim::SimOption::kDate:
+      return "--date";
+  }
+  return "option";
+}
+
+const char* flag(batch::BatchOption option) {
+  switch (option) {
+    case batch::BatchOption::kSweep:
+      return "--sweep";
+  }
+  return "option";
+}
+
 }  // namespace optiline::cli

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/command.hpp"
+#include "cli/option_flags.hpp"
 #include "core/errors.hpp"
 #include "sim/flight_simulator.hpp"
 
@@ -65,9 +66,9 @@ CommandRun configure_simulate(CLI::App& app) {
   app.add_option("-o,--output", a->output, "IGC file to write (default: standard output)");
   app.add_flag("-q,--quiet", a->quiet, "no summary line on standard error");
   return [a]() {
-    a->config.course = sim::parse_course_kind(a->course);
+    a->config.course = at_flags([&] { return sim::parse_course_kind(a->course); });
     a->config.defects = parse_defects(a->defects);
-    const sim::SimFlight f = sim::simulate_flight(a->config);
+    const sim::SimFlight f = at_flags([&] { return sim::simulate_flight(a->config); });
     write_output(a->output, f.igc);
     if (!a->quiet) {
       std::fprintf(stderr,

@@ -5,6 +5,7 @@
 
 #include "batch/ski_sweep.hpp"
 #include "cli/command.hpp"
+#include "cli/option_flags.hpp"
 #include "cli/ski_solve.hpp"
 #include "render/plate.hpp"
 #include "render/ski_sweep_plate.hpp"
@@ -18,9 +19,11 @@ int run_ski_sweep(const SkiSweepRequest& request, const ski::SolveOptions& optio
   const int jobs = request.jobs > 0 ? request.jobs : static_cast<int>(cores == 0 ? 1 : cores);
   ski::SolveOptions o = options;
   o.progress = false;
-  const model::SkiSweep sweep = batch::run_sweep(
-      read_input_text(request.course), request.course, specs,
-      [&o](const ski::Course& course) { return solve_ski(course, o); }, jobs);
+  const model::SkiSweep sweep = at_flags([&] {
+    return batch::run_sweep(
+        read_input_text(request.course), request.course, specs,
+        [&o](const ski::Course& course) { return solve_ski(course, o); }, jobs);
+  });
   if (!request.output.empty()) write_output(request.output, nlohmann::json(sweep).dump(1) + "\n");
   if (!request.plate.empty()) {
     const render::Plate plate = render::ski_sweep_plate(sweep);

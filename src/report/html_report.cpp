@@ -30,8 +30,6 @@
 #include "report/ski_tables.hpp"
 #include "report/xc_tables.hpp"
 
-OPTILINE_DECLARE_EMBEDDED(templates)
-
 namespace optiline::report {
 namespace {
 
@@ -413,18 +411,6 @@ std::string report_date(const std::string& flag_value) {
   char buf[64];
   std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", &tm);
   return buf;
-}
-
-std::string load_template(const std::string& name, const std::string& dir) {
-  std::string from = dir;
-  if (from.empty()) {
-    const char* env = std::getenv("OPTILINE_TEMPLATE_DIR");
-    if (env && *env) from = env;
-  }
-  if (!from.empty()) return core::read_file(std::filesystem::path(from) / name, 16u << 20);
-  const auto file = core::find_embedded(embedded::templates(), name);
-  if (!file) throw core::InputError(name, "template is not embedded in this build");
-  return std::string(file->data);
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "report/report_input.hpp"
+#include "templating/template_files.hpp"
 
 namespace optiline::report {
 
@@ -52,8 +53,6 @@ std::string report_date(const std::string& flag);
 /** Standard base64 (RFC 4648) of bytes, for data URIs. */
 std::string base64(const std::string& bytes);
 
-/** The template text called `name` (e.g. "report.mustache"): from `dir` if not empty, else from
- *  $OPTILINE_TEMPLATE_DIR if set, else embedded. Throws core::InputError if missing. */
-std::string load_template(const std::string& name, const std::string& dir);
+using templating::load_template;  // templating/template_files.hpp: the report's templates
 
 }  // namespace optiline::report

@@ -15,6 +15,7 @@
 #include "core/errors.hpp"
 #include "core/local_projection.hpp"
 #include "core/text.hpp"
+#include "sim/sim_option.hpp"
 
 namespace optiline::sim {
 namespace {
@@ -277,8 +278,8 @@ CourseKind parse_course_kind(std::string_view name) {
   if (name == "flat" || name == "flat-triangle") return CourseKind::kFlatTriangle;
   if (name == "oar" || name == "out-and-return") return CourseKind::kOutAndReturn;
   if (name == "free" || name == "free-distance") return CourseKind::kFreeDistance;
-  throw core::InputError(
-      "--course", "unknown course \"" + std::string(name) + "\" (expected fai, flat, oar or free)");
+  throw OptionError(SimOption::kCourse, "unknown course \"" + std::string(name) +
+                                            "\" (expected fai, flat, oar or free)");
 }
 
 std::string_view course_kind_name(CourseKind kind) noexcept {
@@ -303,27 +304,25 @@ SimFlight simulate_flight(const SimConfig& c) {
                                                       : 40;
   }
   if (!(size_km >= 1 && size_km <= 300)) {
-    throw core::InputError(
-        "--size-km", "course size " + core::format_fixed(size_km, 1) + " km is outside 1-300 km");
+    throw OptionError(SimOption::kSize,
+                      "course size " + core::format_fixed(size_km, 1) + " km is outside 1-300 km");
   }
   if (!(c.wind_mps >= 0 && c.wind_mps <= 7)) {
-    throw core::InputError("--wind-mps",
-                           "wind " + core::format_fixed(c.wind_mps, 1) +
-                               " m/s is outside 0-7 m/s (the glider flies at 10 m/s)");
+    throw OptionError(SimOption::kWind, "wind " + core::format_fixed(c.wind_mps, 1) +
+                                            " m/s is outside 0-7 m/s (the glider flies at 10 m/s)");
   }
   if (!(std::abs(c.launch.lat_deg) <= 80 && std::abs(c.launch.lon_deg) <= 180)) {
-    throw core::InputError("--start-lat/--start-lon",
-                           "launch must lie within 80 S-80 N, 180 W-180 E");
+    throw OptionError(SimOption::kLaunch, "launch must lie within 80 S-80 N, 180 W-180 E");
   }
   if (!(c.launch_alt_m > c.landing_alt_m + 200 && c.launch_alt_m < 5000 &&
         c.landing_alt_m > -400)) {
-    throw core::InputError("--launch-alt",
-                           "launch must be at least 200 m above the landing, below 5000 m");
+    throw OptionError(SimOption::kLaunchAltitude,
+                      "launch must be at least 200 m above the landing, below 5000 m");
   }
   int yy = 0, mo = 0, dd = 0;
   if (c.date.size() != 10 || std::sscanf(c.date.c_str(), "%4d-%2d-%2d", &yy, &mo, &dd) != 3 ||
       mo < 1 || mo > 12 || dd < 1 || dd > 31) {
-    throw core::InputError("--date", "date \"" + c.date + "\" is not yyyy-mm-dd");
+    throw OptionError(SimOption::kDate, "date \"" + c.date + "\" is not yyyy-mm-dd");
   }
 
   Rng rng(c.seed);

@@ -169,17 +169,17 @@ void parse_turn(const JsonObjectReader& r, TurnModel& t) {
     r.only({"model", "min_radius_m", "max_lateral_g", "skid_lateral_g"});
   }
   t.min_radius_m = r.number("min_radius_m", t.min_radius_m);
-  if (!(t.min_radius_m > 0 && t.min_radius_m <= 1000))
-    r.fail("min_radius_m", "minimum radius must be in (0, 1000] m, got " + fmt(t.min_radius_m));
+  if (!(t.min_radius_m > 0 && t.min_radius_m <= kMaxMinRadiusM))
+    r.fail("min_radius_m", "minimum radius must be in (0, " + fmt(kMaxMinRadiusM) + "] m, got " +
+                               fmt(t.min_radius_m));
   t.max_lateral_g = r.number("max_lateral_g", t.max_lateral_g);
-  if (!(t.max_lateral_g >= 0 && t.max_lateral_g <= 20))
-    r.fail("max_lateral_g", "lateral acceleration limit must be in [0, 20] g (0: none), got " +
-                                fmt(t.max_lateral_g));
+  if (!(t.max_lateral_g >= 0 && t.max_lateral_g <= kMaxLateralG))
+    r.fail("max_lateral_g", "lateral acceleration limit must be in [0, " + fmt(kMaxLateralG) +
+                                "] g (0: none), got " + fmt(t.max_lateral_g));
   t.skid_lateral_g = r.number("skid_lateral_g", t.skid_lateral_g);
-  if (!(t.skid_lateral_g >= 0 && t.skid_lateral_g <= 20))
-    r.fail("skid_lateral_g",
-           "skid lateral acceleration must be in [0, 20] g (0: the skier stops), got " +
-               fmt(t.skid_lateral_g));
+  if (!(t.skid_lateral_g >= 0 && t.skid_lateral_g <= kMaxLateralG))
+    r.fail("skid_lateral_g", "skid lateral acceleration must be in [0, " + fmt(kMaxLateralG) +
+                                 "] g (0: the skier stops), got " + fmt(t.skid_lateral_g));
 }
 
 }  // namespace

@@ -16,6 +16,11 @@ constexpr double kMaxBackPointerBytes = 8e9;
 /** Exact mode keeps every Pareto label (24 bytes) for the trace-back; a solve that makes more
  *  (2.4 GB) stops with an error. The count is not known before the solve. */
 constexpr std::int64_t kMaxExactLabels = 100'000'000;
+/** The carve and radius turn models' minimum radius lies in (0, kMaxMinRadiusM] m (course
+ *  file and solve options alike). */
+constexpr double kMaxMinRadiusM = 1000;
+/** Lateral acceleration limits (max_lateral_g, skid_lateral_g) are at most kMaxLateralG g. */
+constexpr double kMaxLateralG = 20;
 /** Band-refinement passes after the coarse solve. */
 constexpr int kMaxRefinePasses = 50;
 

@@ -85,8 +85,8 @@ TurnModel resolve_turn(const Course& course, const SolveOptions& o) {
     }
     field = *value;
   };
-  take(o.min_radius_m, SolveOption::kMinRadius, 1000, "m", t.min_radius_m);
-  take(o.max_lateral_g, SolveOption::kLateralAcceleration, 20, "g", t.max_lateral_g);
+  take(o.min_radius_m, SolveOption::kMinRadius, kMaxMinRadiusM, "m", t.min_radius_m);
+  take(o.max_lateral_g, SolveOption::kLateralAcceleration, kMaxLateralG, "g", t.max_lateral_g);
   return t;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "core/atomic_file.hpp"
@@ -13,6 +14,7 @@
 #include "core/errors.hpp"
 #include "core/json_reader.hpp"
 #include "xc/score_option.hpp"
+#include "xc/search_node.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(rules)
 
@@ -23,7 +25,11 @@ using core::JsonObjectReader;
 using nlohmann::json;
 
 constexpr std::size_t kMaxRuleFileBytes = 1 << 20;
-constexpr std::size_t kMaxTypes = 16;  // the solver keeps a 16-bit mask of live types
+constexpr std::size_t kMaxTypes = 16;
+// The solver keeps one bit per flight type in a search node (BBNode::alive): a rule set may not
+// have more types than that mask has bits.
+static_assert(kMaxTypes <= std::numeric_limits<decltype(BBNode::alive)>::digits,
+              "BBNode::alive has a bit per flight type");
 
 const char* const kBuiltinNames[] = {"xcontest", "ffvl",     "fai",     "fai-cylinders",
                                      "fai-oar",  "fai-oar2", "xcleague"};

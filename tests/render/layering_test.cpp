@@ -1,7 +1,8 @@
 // The renderer and the report read only result structs: render/ and src/report/ never include
 // engine headers (xc/, ski/, cl/, geo/). render/README.md: the renderer never includes an engine.
-// The data generators of src/sim (simulated flights and runs) serve only the CLI and the tests: no
-// engine, model, report, batch or render code includes them.
+// src/export (track writers) reads only the score; batch reaches templates through src/templating,
+// never the report. The data generators of src/sim (simulated flights and runs) serve only the CLI
+// and the tests: no engine, model, report, batch or render code includes them.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -72,6 +73,20 @@ TEST(Layering, ExportWritersReadOnlyTheScore) {
   EXPECT_TRUE(found.empty()) << "src/export/ must read only the score:" << join(found);
   // Not vacuous: the CLI, which calls the writers, includes such headers.
   EXPECT_FALSE(forbidden_includes(fs::path(OPTILINE_SOURCE_DIR) / "src" / "cli", above).empty());
+}
+
+TEST(Layering, BatchTakesTemplatesWithoutTheReport) {
+  // Batch's index page reads its template through src/templating, which is core-level: neither
+  // includes the report or the renderer, and templating includes no module but core.
+  const std::regex report(R"(^\s*#\s*include\s*[<"]((report|render)/[^>"]+)[>"])");
+  const fs::path src = fs::path(OPTILINE_SOURCE_DIR) / "src";
+  const auto in_batch = forbidden_includes(src / "batch", report);
+  EXPECT_TRUE(in_batch.empty()) << "src/batch/ must not depend on the report:" << join(in_batch);
+  const std::regex above_core(
+      R"re(^\s*#\s*include\s*[<"]((model|geo|xc|ski|cl|sim|export|report|render|batch|cli)/[^>"]+)[>"])re");
+  const auto in_templating = forbidden_includes(src / "templating", above_core);
+  EXPECT_TRUE(in_templating.empty()) << "src/templating/ uses core only:" << join(in_templating);
+  EXPECT_FALSE(forbidden_includes(src / "cli", report).empty());  // the check sees includes
 }
 
 TEST(Layering, TheCheckSeesAnEngineInclude) {

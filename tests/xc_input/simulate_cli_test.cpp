@@ -41,9 +41,15 @@ TEST(SimulateCli, DocumentedCommandRemakesTheExample) {
 TEST(SimulateCli, BadOptionsExitTwo) {
   fs::create_directories(kOut);
   EXPECT_EQ(run("simulate-flight --course square -o \"" + (kOut / "x.igc").string() + "\""), 2);
-  EXPECT_NE(slurp(kOut / "stderr.txt").find("expected fai, flat, oar or free"), std::string::npos);
+  const std::string course = slurp(kOut / "stderr.txt");
+  EXPECT_NE(course.find("expected fai, flat, oar or free"), std::string::npos) << course;
+  EXPECT_NE(course.find("--course"), std::string::npos) << course;
   EXPECT_EQ(run("simulate-flight --defects glitch -q -o \"" + (kOut / "x.igc").string() + "\""), 2);
   EXPECT_EQ(run("simulate-flight --wind-mps 20 -q -o \"" + (kOut / "x.igc").string() + "\""), 2);
+  // The simulator names the setting ("wind speed"); the CLI puts its flag in the message.
+  const std::string wind = slurp(kOut / "stderr.txt");
+  EXPECT_NE(wind.find("--wind-mps"), std::string::npos) << wind;
+  EXPECT_EQ(wind.find("wind speed"), std::string::npos) << wind;
   EXPECT_FALSE(fs::exists(kOut / "x.igc"));
 }
 
