@@ -32,6 +32,10 @@ inline constexpr Rgb kGood{0.13, 0.55, 0.30};        ///< condition met, as mark
 inline constexpr Rgb kGoodText{0.08, 0.45, 0.22};    ///< condition met, as text (5.9:1 on white)
 inline constexpr Rgb kLeftPole{0.85, 0.10, 0.12};    ///< gate passed on the left (red)
 inline constexpr Rgb kRightPole{0.10, 0.30, 0.80};   ///< gate passed on the right (blue)
+inline constexpr Rgb kCorridor{0.91, 0.95, 1.0};     ///< the skiable corridor of a course (fill)
+inline constexpr Rgb kCorridorEdge{0.45, 0.55, 0.70};  ///< the corridor's edges
+inline constexpr Rgb kMeshNode{0.38, 0.42, 0.50};      ///< a mesh node
+inline constexpr Rgb kPaper{1, 1, 1};                  ///< the canvas white: casings, knock-outs
 }  // namespace palette
 
 /** Sets the source colour with an alpha. */
