@@ -140,14 +140,9 @@ model::XcSolution make_solution(const RuleSet& rules, const FlightType& ty, cons
 }
 
 model::XcRulesInfo rules_info(const RuleSet& rules) {
-  model::XcRulesInfo r;
-  r.name = rules.name;
-  r.version = rules.version;
-  r.earth_model = rules.earth;
-  r.source = rules.source;
-  r.source_date = rules.source_date;
-  r.leg_decimals = rules.leg_decimals;
-  r.final_decimals = rules.final_decimals;
+  // XcRulesInfo's fields in order: name, version, earth model, source and its date, roundings.
+  model::XcRulesInfo r{rules.name,        rules.version,      rules.earth,          rules.source,
+                       rules.source_date, rules.leg_decimals, rules.final_decimals, {}};
   for (const FlightType& t : rules.types) {
     r.types.push_back({t.code, t.kind, t.multiplier, t.min_leg_fraction, t.max_leg_fraction,
                        t.min_distance_km, t.cylinder_radius_km, t.closing.fixed_km,
