@@ -79,6 +79,26 @@ std::string recorded_ms(double ms, bool timings) {
   return timings ? num(ms, 1) + " ms" : "not shown (--no-timings)";
 }
 
+/** The turn model the solve used, with its own parameters: eq. 29's for the penalty model only
+ *  (src/ski/README.md §Turn models). */
+std::string turn_model_text(const model::SkiCourseEcho& c) {
+  switch (c.turn_model) {
+    case model::SkiTurnModel::kPenalty:
+      return "penalty (paper eq. 29): upper " + num(c.penalty_upper, 3) + ", lower " +
+             num(c.penalty_lower, 3) + ", power " + num(c.penalty_power, 2);
+    case model::SkiTurnModel::kRadius:
+      return "radius: minimum radius " + num(c.min_radius_m, 1) + " m, lateral limit " +
+             (c.max_lateral_g > 0 ? num(c.max_lateral_g, 2) + " g" : std::string("none")) +
+             ", a tighter turn " +
+             (c.skid_lateral_g > 0 ? "skids at " + num(c.skid_lateral_g, 2) + " g"
+                                   : std::string("stops the skier"));
+    case model::SkiTurnModel::kCarve:
+      return "carve: ski radius " + num(c.min_radius_m, 1) + " m, lateral limit " +
+             num(c.max_lateral_g, 2) + " g, skid μ " + num(c.skid_mu, 3);
+  }
+  return model::json_name(c.turn_model);
+}
+
 Data ski_data(const model::SkiResult& r, const std::string& source, bool timings) {
   Data d;
   const auto& c = r.course;
@@ -135,9 +155,7 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
   course.push_back(fact("drag k", num(c.k, 5) + " 1/m"));
   course.push_back(fact("gravity g", num(c.g, 3) + " m/s²"));
   course.push_back(fact("speed carry c", num(c.carry, 3)));
-  course.push_back(fact("turn penalty", "upper " + num(c.penalty_upper, 3) + ", lower " +
-                                            num(c.penalty_lower, 3) + ", power " +
-                                            num(c.penalty_power, 2)));
+  course.push_back(fact("turn model", turn_model_text(c)));
   course.push_back(fact("pole clearance", num(c.clearance, 2) + " m"));
   d.set("course", course);
   Data solver = list();

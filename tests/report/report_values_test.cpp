@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "core/atomic_file.hpp"
 #include "cli_support.hpp"
+#include "core/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -225,6 +225,21 @@ void expect_ski_values(const json& r, const std::vector<Table>& tables, const st
   EXPECT_EQ(fact(tables, "drag k"), f(c["k"].get<double>(), 5) + " 1/m");
   EXPECT_EQ(fact(tables, "gravity g"), f(c["g"].get<double>(), 3) + " m/s²");
   EXPECT_EQ(fact(tables, "speed carry c"), f(c["carry"].get<double>(), 3));
+  // The turn model the solve used, with its own parameters: eq. 29's only for the penalty model.
+  const std::string turn = c["turn_model"].get<std::string>();
+  if (turn == "penalty") {
+    EXPECT_EQ(fact(tables, "turn model"), "penalty (paper eq. 29): upper " +
+                                              f(c["penalty_upper"].get<double>(), 3) + ", lower " +
+                                              f(c["penalty_lower"].get<double>(), 3) + ", power " +
+                                              f(c["penalty_power"].get<double>(), 2));
+  } else if (turn == "carve") {
+    EXPECT_EQ(fact(tables, "turn model"),
+              "carve: ski radius " + f(c["min_radius_m"].get<double>(), 1) + " m, lateral limit " +
+                  f(c["max_lateral_g"].get<double>(), 2) + " g, skid μ " +
+                  f(c["skid_mu"].get<double>(), 3));
+  } else {
+    ADD_FAILURE() << "no expectation for turn model " << turn;
+  }
   EXPECT_EQ(fact(tables, "start"), "(" + f(c["start_x"].get<double>(), 1) + ", " +
                                        f(c["start_y"].get<double>(), 1) + ") m");
   EXPECT_EQ(fact(tables, "finish"), "y " + f(c["finish_y"].get<double>(), 1) + " m, x [" +
@@ -265,6 +280,35 @@ TEST(ReportValues, SkiResultEveryCellIsTheResultsValue) {
   const fs::path dir = report_of("ski", q(result));
   const std::string html = read(dir / "report.html");
   expect_ski_values(r, tables_of(html), html, pdf_text(dir / "report.pdf"));
+}
+
+TEST(ReportValues, PenaltySolveShowsEq29AndARadiusSolveDoesNot) {
+  fs::create_directories(kOut);
+  const fs::path result = kOut / "ski-penalty.json";
+  const auto s = run(q(kBin) + " ski embedded:gs-unsymmetric.json --turn-model penalty " +
+                     "--columns 12 --rows-between 1 -o " + q(result));
+  ASSERT_EQ(s.rc, 0) << s.out;
+  const json r = json::parse(read(result));
+  ASSERT_EQ(r["course"]["turn_model"], "penalty");
+  const fs::path dir = report_of("ski-penalty", q(result));
+  const std::string html = read(dir / "report.html");
+  expect_ski_values(r, tables_of(html), html, pdf_text(dir / "report.pdf"));
+
+  const fs::path radius = kOut / "ski-radius.json";
+  const auto sr = run(q(kBin) + " ski embedded:gs-unsymmetric.json --turn-model radius " +
+                      "--min-radius 12 --columns 12 --rows-between 1 -o " + q(radius));
+  ASSERT_EQ(sr.rc, 0) << sr.out;
+  const json rr = json::parse(read(radius));
+  const json& c = rr["course"];
+  ASSERT_EQ(c["turn_model"], "radius");
+  const auto tables = tables_of(read(report_of("ski-radius", q(radius)) / "report.html"));
+  const double lateral = c["max_lateral_g"].get<double>(), skid = c["skid_lateral_g"].get<double>();
+  EXPECT_EQ(fact(tables, "turn model"),
+            "radius: minimum radius " + f(c["min_radius_m"].get<double>(), 1) +
+                " m, lateral limit " + (lateral > 0 ? f(lateral, 2) + " g" : "none") +
+                ", a tighter turn " +
+                (skid > 0 ? "skids at " + f(skid, 2) + " g" : std::string("stops the skier")));
+  EXPECT_EQ(f(c["min_radius_m"].get<double>(), 1), "12.0");
 }
 
 TEST(ReportValues, SkiResultWithRunsEveryCellIsTheResultsValue) {
