@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "model/xc_score.hpp"
 
 using optiline::geo::distance_km;
 using optiline::geo::EarthModel;
@@ -126,4 +127,16 @@ TEST(EarthModelName, ParsesAndRefuses) {
   EXPECT_EQ(optiline::geo::earth_model_name(EarthModel::kWgs84), "wgs84");
   EXPECT_EQ(optiline::geo::earth_model_name(EarthModel::kFaiSphere), "sphere");
   EXPECT_THROW(optiline::geo::parse_earth_model("flat"), optiline::core::InputError);
+}
+
+TEST(EarthModelName, TheScoreRecordsItAsTheEnumAndRefusesAnUnknownName) {
+  // The rule set's earth model is the engine's enum in the score, written under the same names
+  // the rule files use, and read strictly: a score file naming another model is refused.
+  nlohmann::json j = {{"name", "r"}, {"earth_model", "wgs84"}};
+  const auto rules = j.get<optiline::model::XcRulesInfo>();
+  EXPECT_EQ(rules.earth_model, EarthModel::kWgs84);
+  EXPECT_EQ(nlohmann::json(rules)["earth_model"], "wgs84");
+  EXPECT_EQ(nlohmann::json(optiline::model::XcRulesInfo{})["earth_model"], "sphere");
+  j["earth_model"] = "flat";
+  EXPECT_THROW(j.get<optiline::model::XcRulesInfo>(), nlohmann::json::exception);
 }
