@@ -53,7 +53,6 @@ bool is_triangle(const XcSolution& sol);
  *  exactly the threshold meets it). */
 bool meets_share(double percent, double threshold_percent);
 
-
 /** A percentage as a rule writes it: "28%", "15%", "27.5%". */
 std::string percent_label(double percent);
 

@@ -11,10 +11,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "cli_support.hpp"
 #include "core/atomic_file.hpp"
 #include "render/image_diff.hpp"
 #include "report/chromium.hpp"
-#include "cli_support.hpp"
 #include "report/html_report.hpp"
 
 namespace fs = std::filesystem;

@@ -14,8 +14,8 @@
 #include <sstream>
 #include <string>
 
-#include "core/atomic_file.hpp"
 #include "cli_support.hpp"
+#include "core/atomic_file.hpp"
 #include "report/page_probe.hpp"
 #include "report/printed_text.hpp"
 

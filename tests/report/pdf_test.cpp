@@ -10,9 +10,9 @@
 #include <regex>
 #include <string>
 
+#include "cli_support.hpp"
 #include "core/atomic_file.hpp"
 #include "report/chromium.hpp"
-#include "cli_support.hpp"
 #include "report/printed_text.hpp"
 
 namespace fs = std::filesystem;

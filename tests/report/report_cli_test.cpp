@@ -3,9 +3,9 @@
 
 #include <filesystem>
 
+#include "cli_support.hpp"
 #include "core/atomic_file.hpp"
 #include "render/image_diff.hpp"
-#include "cli_support.hpp"
 
 namespace fs = std::filesystem;
 using optiline::test::q;

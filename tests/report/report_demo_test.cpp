@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "core/atomic_file.hpp"
 #include "cli_support.hpp"
+#include "core/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 using optiline::test::q;

@@ -181,7 +181,7 @@ TEST(Exports, Deterministic) {
 
 TEST(XmlEscape, ControlCharactersAndBadBytes) {
   EXPECT_EQ(optiline::exports::xml_escape("a\x01"
-                                     "b\tc"),
+                                          "b\tc"),
             "ab\tc");
   EXPECT_EQ(optiline::exports::xml_escape("\xC3\xBC\xFF"), "\xC3\xBC\xEF\xBF\xBD");
   EXPECT_EQ(optiline::exports::xml_escape("<&>\"'"), "&lt;&amp;&gt;&quot;&apos;");
