@@ -63,7 +63,8 @@ FixRange partition_node(std::int64_t n, std::int64_t leaves, std::int64_t k) noe
   const int level = std::bit_width(static_cast<std::uint64_t>(k)) - 1;
   const std::int64_t width = leaves >> level;
   const std::int64_t first = (k - (std::int64_t{1} << level)) * width;
-  return {first, std::min(n - 1, first + width - 1)};
+  // A node past the last fix holds none: last = first - 1, as its leaves' (count 0).
+  return {first, first < n ? std::min(n - 1, first + width - 1) : first - 1};
 }
 
 BoxTree::BoxTree(const TrackGeometry& g) {

@@ -125,7 +125,8 @@ std::int64_t partition_leaves(std::int64_t n) noexcept;
 
 /** The one power-of-two partition of fix indices [0, n) with `leaves` = partition_leaves(n):
  *  node `k` in heap order (1 = all fixes, children 2k and 2k+1) at level L = floor(log2 k) holds
- *  the leaves/2^L fixes from (k - 2^L) leaves/2^L on, cut at n. Used by BoxTree and the score's
+ *  the leaves/2^L fixes from (k - 2^L) leaves/2^L on, cut at n (a node past the last fix has
+ *  last = first - 1). Used by BoxTree and the score's
  *  tree levels (the search plate). */
 FixRange partition_node(std::int64_t n, std::int64_t leaves, std::int64_t k) noexcept;
 
