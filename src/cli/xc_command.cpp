@@ -15,6 +15,8 @@
 #include "export/geo_export.hpp"
 #include "model/xc_arithmetic.hpp"
 #include "model/xc_local_time.hpp"
+#include "render/cairo/draw.hpp"
+#include "report/xc_tables.hpp"
 #include "xc/claim.hpp"
 #include "xc/flight.hpp"
 #include "xc/igc_parser.hpp"
@@ -27,7 +29,7 @@ namespace {
 struct XcArgs {
   std::string flight_file;
   std::string rules = "xcontest";
-  int flight = 0;  // 1-based; 0: the default flight
+  std::string flight;  // 1-based number, "best", or empty: the default flight
   std::string output, geojson, kml, gpx, trace_search, claim;
   xc::ScoreOptions search;  // the search limits (add_search_limit_options)
   bool compact = false;
@@ -35,57 +37,123 @@ struct XcArgs {
   bool timings = false;
   bool list_rules = false;
   bool best_only = false;
-  bool all_types = false;  // accepted for older scripts: every type is proven by default
+  bool all_types = false;  // accepted for older scripts: every type is proven by default (the
+                           // one default: README, "Every type is proven by default")
   bool summary = false;
   bool explain = false;
 };
 
-std::string hms_of(const std::string& iso) {
-  const auto t = iso.find('T');
-  return t != std::string::npos && iso.size() >= t + 9 ? iso.substr(t + 1, 8) : iso;
+/** Where a point is: the site name where the file gives one (take-off), else coordinates. */
+std::string place(const model::XcPoint& p, const std::string& site) {
+  return (site.empty() ? "" : site + ", ") + report::latlon_text(p.lat, p.lon) + ", " +
+         core::format_fixed(p.alt_m, 0) + " m";
+}
+
+/** One line per detected movement: each flight with why it counts, then what is no flight. */
+std::string flights_text(const model::XcScore& s) {
+  std::string t;
+  auto row = [&](const model::XcDetectedFlight& fl, const std::string& name) {
+    t += "         " + std::string(fl.scored ? "* " : "  ") + name + ": " +
+         render::time_of_day(fl.takeoff.time_utc) + " to " +
+         render::time_of_day(fl.landing.time_utc) + " UTC, " + render::duration_hms(fl.duration_s) +
+         ", extent " + core::format_fixed(fl.extent_km, 2) + " km" +
+         (fl.reason.empty() ? "" : "; " + fl.reason) + (fl.scored ? " (scored)" : "") + "\n";
+  };
+  for (const auto& fl : s.flights) row(fl, "flight " + std::to_string(fl.flight));
+  for (const auto& fl : s.not_flights) row(fl, "not a flight");
+  return t;
+}
+
+/** The legs of the best solution with times and speeds, and the route's average speed. */
+std::string legs_text(const model::XcSolution& b) {
+  std::string t;
+  const std::vector<model::XcLegTiming> legs = model::leg_timings(b);
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const model::XcLegTiming& l = legs[i];
+    t += std::string(i == 0 ? "legs     " : "         ") + std::to_string(i + 1) + ". " + l.from +
+         (l.from_utc.empty() ? "" : " " + render::time_of_day(l.from_utc)) + " to " + l.to +
+         (l.to_utc.empty() ? "" : " " + render::time_of_day(l.to_utc)) + ": " +
+         core::format_fixed(l.km, 2) + " km" +
+         (l.duration_s > 0 ? " in " + render::duration_hms(l.duration_s) + ", " +
+                                 core::format_fixed(l.speed_kmh, 1) + " km/h"
+                           : "") +
+         ", " + model::leg_share_text(b, i) + "\n";
+  }
+  const double route_s = model::route_duration_s(b);
+  if (route_s > 0) {
+    t += "speed    " + core::format_fixed(b.distance_km / (route_s / 3600.0), 1) +
+         " km/h average over the route (" + core::format_fixed(b.distance_km, 2) + " km in " +
+         render::duration_hms(route_s) + ")\n";
+  }
+  return t;
+}
+
+/** The diagnostics line, and the first warnings named (not only counted). */
+std::string messages_text(const model::XcScore& s) {
+  constexpr std::size_t kNamed = 5;
+  std::vector<const model::XcDiagnostic*> warnings;
+  for (const auto& d : s.diagnostics) {
+    if (d.severity == model::XcSeverity::kWarning) warnings.push_back(&d);
+  }
+  std::string t = "messages " + std::to_string(s.diagnostics.size()) + " diagnostic(s), " +
+                  std::to_string(warnings.size()) + " warning(s)" +
+                  (warnings.empty() ? "" : ", the first:") + "\n";
+  for (std::size_t i = 0; i < warnings.size() && i < kNamed; ++i) {
+    t += "         " +
+         (warnings[i]->line > 0 ? "line " + std::to_string(warnings[i]->line) + ": " : "") +
+         warnings[i]->message + "\n";
+  }
+  if (warnings.size() > kNamed) {
+    t += "         ... and " + std::to_string(warnings.size() - kNamed) +
+         " more (the JSON and the report list them all)\n";
+  }
+  return t;
+}
+
+/** The claim's verdict and checks. */
+std::string claim_text(const model::XcClaim& c) {
+  std::string t =
+      "claim    " + std::string(c.valid ? "VALID" : "NOT VALID") + ": " + c.type + ", claimed " +
+      core::format_fixed(c.claimed_score, 2) +
+      (c.scored_from == "claimed positions"
+           ? ", not on the track: " + core::format_fixed(c.position_score, 2) +
+                 " at the claimed positions (no score of this flight)"
+           : ", computed from the matched fixes " + core::format_fixed(c.computed_score, 2)) +
+      "\n";
+  for (const auto& k : c.checks) {
+    t += std::string("         ") + (k.ok ? "ok   " : "FAIL ") + k.check + ": " + k.detail + "\n";
+  }
+  return t + "         " + c.optimum_detail + "\n";
 }
 
 /** The short readable summary for a terminal (or --summary). */
 std::string summary_text(const model::XcScore& s, const std::string& json_to) {
+  const model::XcFlightStats& st = s.stats;
   std::string t;
   t += "flight   " + s.file + (s.pilot.empty() ? "" : ", " + s.pilot) +
-       (s.date.empty() ? "" : ", " + s.date) + "\n";
-  t += "         flight " + std::to_string(s.stats.flight) + " of " +
-       std::to_string(s.stats.flights) + " detected, take-off " +
-       model::utc_and_local(s.stats.takeoff.time_utc, s.utc_offset_min) + ", landing " +
-       model::utc_and_local(s.stats.landing.time_utc, s.utc_offset_min) + ", " +
-       std::to_string(s.stats.fixes) + " fixes\n";
-  if (s.flights.size() > 1) {
-    for (const auto& fl : s.flights) {
-      t += "         " + std::string(fl.scored ? "* " : "  ") + "flight " +
-           std::to_string(fl.flight) + ": " + hms_of(fl.takeoff.time_utc) + " to " +
-           hms_of(fl.landing.time_utc) + " UTC, extent " + core::format_fixed(fl.extent_km, 2) +
-           " km" + (fl.scored ? " (scored)" : "") + "\n";
-    }
-  }
+       (s.glider.empty() ? "" : ", " + s.glider) + (s.date.empty() ? "" : ", " + s.date) + "\n";
+  t += "take-off " + model::utc_and_local(st.takeoff.time_utc, s.utc_offset_min) + ", " +
+       place(st.takeoff, s.site) + "\n";
+  t += "landing  " + model::utc_and_local(st.landing.time_utc, s.utc_offset_min) + ", " +
+       place(st.landing, "") + "\n";
+  t += "duration " + render::duration_hms(st.duration_s) + ", maximum altitude " +
+       core::format_fixed(st.max_alt_m, 0) + " m, maximum climb " +
+       core::format_fixed(st.max_climb_mps, 1) + " m/s, track " +
+       core::format_fixed(st.track_length_km, 2) + " km, " + std::to_string(st.fixes) + " fixes\n";
+  t += "flights  " + std::to_string(st.flight) + " of " + std::to_string(st.flights) + " scored\n" +
+       flights_text(s);
   t += "rules    " + s.rules.name + (s.rules.version.empty() ? "" : " " + s.rules.version) + " (" +
        model::json_name(s.rules.earth_model) + ")\n";
   t += "best     " + (s.best.name.empty() ? s.best.type : s.best.name) + "\n";
   t += "score    " + model::score_formula(s.best) + " points\n";
+  if (s.best.found) t += legs_text(s.best);
   t += "status   " + model::json_name(s.status) +
        (s.status == model::XcStatus::kOptimal
             ? " (proven)"
             : " (best possible at most " + std::to_string(s.upper_bound) + ")") +
        "\n";
-  int warnings = 0;
-  for (const auto& d : s.diagnostics) warnings += d.severity == model::XcSeverity::kWarning;
-  t += "messages " + std::to_string(s.diagnostics.size()) + " diagnostic(s), " +
-       std::to_string(warnings) + " warning(s)\n";
-  if (s.claim) {
-    const model::XcClaim& c = *s.claim;
-    t += "claim    " + std::string(c.valid ? "VALID" : "NOT VALID") + ": " + c.type + ", claimed " +
-         core::format_fixed(c.claimed_score, 2) + ", computed " +
-         core::format_fixed(c.computed_score, 2) + "\n";
-    for (const auto& k : c.checks) {
-      t += std::string("         ") + (k.ok ? "ok   " : "FAIL ") + k.check + ": " + k.detail + "\n";
-    }
-    t += "         " + c.optimum_detail + "\n";
-  }
+  t += messages_text(s);
+  if (s.claim) t += claim_text(*s.claim);
   t += "JSON     " + json_to + "\n";
   return t;
 }
@@ -133,8 +201,14 @@ CommandRun configure_xc(CLI::App& app) {
                  "rule set: xcontest, ffvl, fai, fai-cylinders, fai-oar, fai-oar2, xcleague "
                  "(case-insensitive), or a rule file FILE.json")
       ->default_str("xcontest");
-  app.add_option("--flight", a->flight, "flight to score when the file holds several (1-based)")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--flight", a->flight,
+                 "flight to score when the file holds several: its number (1-based), or `best` "
+                 "(score every flight, keep the best); default: the longest genuine flight")
+      ->check([](const std::string& v) {
+        return v == "best" || CLI::PositiveNumber(v).empty()
+                   ? std::string()
+                   : std::string("expected a flight number (1, 2, ...) or best");
+      });
   app.add_option("-o,--output", a->output,
                  "score JSON (default: standard output when it is not a terminal)");
   app.add_option("--geojson", a->geojson, "also write the track and solution as GeoJSON");
@@ -195,7 +269,11 @@ CommandRun configure_xc(CLI::App& app) {
     std::optional<xc::Claim> claim;
     if (!a->claim.empty()) claim = xc::read_claim(a->claim);
     xc::ScoreOptions o = a->search;
-    if (a->flight > 0) o.flight = static_cast<std::size_t>(a->flight - 1);
+    if (a->flight == "best") {
+      o.best_flight = true;
+    } else if (!a->flight.empty()) {
+      o.flight = static_cast<std::size_t>(std::stoul(a->flight) - 1);
+    }
     o.trace_search = !a->trace_search.empty();
     // The saved JSON proves what it shows (a report from it equals one from the IGC); the peer
     // harness line reports only the best, so it proves only the best.
@@ -235,6 +313,16 @@ CommandRun configure_xc(CLI::App& app) {
                    rules_ms, read_ms, parse_ms, st.detect_ms, st.tree_ms, st.bounds_ms, st.seed_ms,
                    st.search_ms, st.results_ms, output_ms,
                    std::chrono::duration<double, std::milli>(clock - t0).count());
+    }
+    if (score.claim && !human) {
+      // A claim's verdict is for a person: printed beside the JSON file (on standard error when
+      // the JSON goes to standard output).
+      const std::string verdict_text = claim_text(*score.claim);
+      if (a->output.empty()) {
+        std::fputs(verdict_text.c_str(), stderr);
+      } else {
+        write_output("", verdict_text);
+      }
     }
     if (human) {
       std::string text;

@@ -184,7 +184,8 @@ std::string to_geojson(const XcScore& score) {
       json props = solution_props(s);
       props["kind"] = np.kind;
       props["name"] = np.name;
-      props["time"] = np.p.time_utc;
+      // Without a date the time is a UTC time of day, never a date-time (XC.md section 8).
+      props[score.date.empty() ? "time_of_day_utc" : "time"] = np.p.time_utc;
       props["alt_m"] = alt(np.p.alt_m);
       props["fix"] = np.p.fix;
       props["igc_line"] = np.p.igc_line;
@@ -321,7 +322,7 @@ std::string to_kml(const XcScore& score) {
       if (seg.leg >= 0) {
         const auto& leg = s.legs[static_cast<std::size_t>(seg.leg)];
         name = "Leg " + std::to_string(seg.leg + 1) + ": " + fkm(leg.km) + " km (" +
-               format_fixed(leg.percent, 1) + "%)";
+               model::leg_share_text(s, static_cast<std::size_t>(seg.leg)) + ")";
       }
       placemark_line(name, "leg", seg.a, seg.b);
     }

@@ -149,3 +149,82 @@ std::vector<XcVerifyStep> verification_steps(const XcRulesInfo& rules, const XcS
 }
 
 }  // namespace optiline::model
+
+namespace optiline::model {
+namespace {
+
+/** Seconds of day of an ISO 8601 time "yyyy-mm-ddThh:mm:ssZ" or "hh:mm:ssZ" (-1: none). */
+double seconds_of_day(const std::string& iso) {
+  const auto t = iso.find('T');
+  const std::string hms = t == std::string::npos ? iso : iso.substr(t + 1);
+  int h = 0, m = 0, sec = 0;
+  if (std::sscanf(hms.c_str(), "%d:%d:%d", &h, &m, &sec) != 3) return -1;
+  return h * 3600.0 + m * 60.0 + sec;
+}
+
+/** Time from `a` to `b`, s, across midnight when b's time of day is earlier (-1: untimed). */
+double between_s(const XcPoint& a, const XcPoint& b) {
+  const double ta = seconds_of_day(a.time_utc), tb = seconds_of_day(b.time_utc);
+  if (a.fix < 0 || b.fix < 0 || ta < 0 || tb < 0) return -1;
+  return tb >= ta ? tb - ta : tb + 86400 - ta;
+}
+
+std::string rule_percent(double p) { return format_fixed(p, std::round(p) == p ? 0 : 1) + "%"; }
+
+}  // namespace
+
+std::string leg_share_text(const XcSolution& s, std::size_t leg) {
+  double sum = 0;
+  for (const XcLeg& l : s.legs) sum += l.km;
+  if (leg >= s.legs.size() || sum <= 0) return "";
+  const double share = 100 * s.legs[leg].km / sum;
+  std::string t = format_fixed(share, 2) + "%";
+  if (s.min_leg_percent > 0) {
+    t += (share >= s.min_leg_percent ? " >= " : " < ") + rule_percent(s.min_leg_percent);
+  }
+  if (s.max_leg_percent > 0) {
+    t += (share <= s.max_leg_percent ? " <= " : " > ") + rule_percent(s.max_leg_percent);
+  }
+  return t;
+}
+
+std::vector<XcLegTiming> leg_timings(const XcSolution& s) {
+  std::vector<std::pair<std::string, XcPoint>> pts;
+  if (!closed(s) && !s.endpoints.empty()) pts.emplace_back("start", s.endpoints.front());
+  for (std::size_t i = 0; i < s.turnpoints.size(); ++i) {
+    pts.emplace_back("TP" + std::to_string(i + 1), s.turnpoints[i]);
+  }
+  if (!closed(s) && s.endpoints.size() > 1) pts.emplace_back("finish", s.endpoints.back());
+  std::vector<XcLegTiming> out;
+  for (std::size_t i = 0; i < s.legs.size() && i < pts.size(); ++i) {
+    XcLegTiming l;
+    l.from = pts[i].first;
+    l.from_utc = pts[i].second.time_utc;
+    l.km = s.legs[i].km;
+    if (i + 1 < pts.size()) {
+      l.to = pts[i + 1].first;
+      l.to_utc = pts[i + 1].second.time_utc;
+      l.duration_s = between_s(pts[i].second, pts[i + 1].second);
+    } else if (closed(s) && s.closing.size() > 1 && !pts.empty()) {
+      // The closing leg (last turnpoint back to TP1) is flown in two parts around the
+      // start/finish: to the closing end, and from the closing start to TP1.
+      l.to = pts.front().first + " (via the closing points)";
+      const double back = between_s(pts[i].second, s.closing.back());
+      const double out_s = between_s(s.closing.front(), pts.front().second);
+      l.duration_s = back < 0 || out_s < 0 ? -1 : back + out_s;
+    } else {
+      break;
+    }
+    if (l.duration_s > 0) l.speed_kmh = l.km / (l.duration_s / 3600.0);
+    out.push_back(l);
+  }
+  return out;
+}
+
+double route_duration_s(const XcSolution& s) {
+  const std::vector<XcPoint>& ends = closed(s) ? s.closing : s.endpoints;
+  if (!s.found || ends.size() < 2) return -1;
+  return between_s(ends.front(), ends.back());
+}
+
+}  // namespace optiline::model

@@ -145,14 +145,16 @@ struct XcFlightStats {
   double duration_s = 0;
   double max_alt_m = 0;
   double min_alt_m = 0;
+  double max_climb_mps =
+      0;  ///< best climb, averaged over 20 s (or one fix interval if longer), m/s
   double track_length_km = 0;
   std::int64_t fixes = 0;  ///< usable fixes in the scored flight
   int flight = 1;          ///< 1-based index of the scored flight among those detected
   int flights = 1;         ///< flights detected in the file
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcFlightStats, takeoff, landing, duration_s,
-                                                max_alt_m, min_alt_m, track_length_km, fixes,
-                                                flight, flights)
+                                                max_alt_m, min_alt_m, max_climb_mps,
+                                                track_length_km, fixes, flight, flights)
 
 /** One flight detected in the file (every one is listed; one is scored). */
 struct XcDetectedFlight {
@@ -164,9 +166,12 @@ struct XcDetectedFlight {
   double extent_km = 0;    ///< greatest distance between two of its fixes (the default pick), km
   bool ground_travel = false;  ///< only car-ride-like movement was found (kept as a flight)
   bool scored = false;         ///< the flight this score is for
+  bool ride_up = false;        ///< a climb without lift (cable car, car up a road): not a flight
+  std::string reason = {};     ///< why it counts as a flight or not, in words
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcDetectedFlight, flight, takeoff, landing,
-                                                duration_s, fixes, extent_km, ground_travel, scored)
+                                                duration_s, fixes, extent_km, ground_travel, scored,
+                                                ride_up, reason)
 
 /** A parser or scorer diagnostic (line 0: not tied to a line). */
 struct XcDiagnostic {
@@ -255,7 +260,12 @@ struct XcClaim {
   std::vector<XcClaimCheck> checks;
   std::vector<XcClaimPoint> points;
   XcSolution solution;         ///< the claim as scored under the rules (found: rules hold)
-  double computed_score = 0;   ///< the claim's own score under the rules (0: not valid)
+  double computed_score = 0;   ///< the claim's own score from the fixes its points matched
+                               ///< (0: the rules fail, or a point is not on the track)
+  double position_score = 0;   ///< the claim scored at its claimed positions where a point is
+                               ///< not on the track (0: every point matched a fix); not a score
+                               ///< of this flight, so never compared with its optimum
+  std::string scored_from;     ///< matched fixes | claimed positions
   std::string optimum_type;    ///< the flight's best type (XcScore::best)
   double optimum_score = 0;    ///< points
   double better_by = 0;        ///< optimum_score - computed_score (0: the claim is optimal)
@@ -265,8 +275,9 @@ struct XcClaim {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcClaim, file, type, claimed_score, tolerance_m,
                                                 valid, checks, points, solution, computed_score,
-                                                optimum_type, optimum_score, better_by,
-                                                same_type_score, same_type_status, optimum_detail)
+                                                position_score, scored_from, optimum_type,
+                                                optimum_score, better_by, same_type_score,
+                                                same_type_status, optimum_detail)
 
 /** The whole score, format "optiline-xc-score/1". */
 struct XcScore {
@@ -274,6 +285,7 @@ struct XcScore {
   std::string version;              ///< optiline version that wrote it
   std::string file;                 ///< IGC file scored
   std::string pilot, glider, date;  ///< from the IGC header (date ISO yyyy-mm-dd)
+  std::string site;                 ///< take-off site name from HFSITSITE (empty: none given)
   std::string g_record;             ///< absent | present, not verified
   XcRulesInfo rules;
   XcSolution best;
@@ -283,16 +295,19 @@ struct XcScore {
   double solver_ms = 0;
   std::int64_t nodes = 0;  ///< branch-and-bound nodes expanded
   XcFlightStats stats;
-  std::vector<XcDetectedFlight> flights;  ///< every flight detected in the file, in time order
-  std::optional<int> utc_offset_min;      ///< local time = UTC + this, min (HFTZN; null: none)
+  std::vector<XcDetectedFlight> flights;      ///< every flight detected in the file, in time order
+  std::vector<XcDetectedFlight> not_flights;  ///< movement that is no flight (car rides,
+                                              ///< ride-ups), each with its reason; flight: 0
+  std::optional<int> utc_offset_min;          ///< local time = UTC + this, min (HFTZN; null: none)
   std::vector<XcDiagnostic> diagnostics;
   XcTrack track;
   std::optional<XcSearchTrace> search;  ///< present with --trace-search
   std::optional<XcClaim> claim;         ///< present with --claim
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcScore, format, version, file, pilot, glider, date,
-                                                g_record, rules, best, solutions, status,
+                                                site, g_record, rules, best, solutions, status,
                                                 upper_bound, solver_ms, nodes, stats, flights,
-                                                utc_offset_min, diagnostics, track, search, claim)
+                                                not_flights, utc_offset_min, diagnostics, track,
+                                                search, claim)
 
 }  // namespace optiline::model

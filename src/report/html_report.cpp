@@ -194,6 +194,7 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   Data d;
   d.set("pilot", s.pilot.empty() ? std::string("(no pilot in the file)") : s.pilot);
   d.set("glider", s.glider);
+  d.set("has_glider", flag(!s.glider.empty()));
   d.set("date", s.date);
   d.set("source", s.file.empty() ? source : s.file);
   const auto& b = s.best;
@@ -253,10 +254,18 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
     row.set("leg", cells[0]);
     row.set("km", cells[1]);
     row.set("percent", cells[2]);
+    row.set("from", cells[3]);
+    row.set("to", cells[4]);
+    row.set("time", cells[5]);
+    row.set("speed", cells[6]);
     legs.push_back(row);
   }
   d.set("legs", legs);
   d.set("has_legs", flag(!b.legs.empty()));
+  if (const double route_s = model::route_duration_s(b); route_s > 0) {
+    d.set("route_speed", num(b.distance_km / (route_s / 3600.0), 1) + " km/h average (" +
+                             num(b.distance_km, 2) + " km in " + duration_hms(route_s) + ")");
+  }
   // The points with every column; the template leaves out the local one without a time zone.
   Data points = list();
   const bool local = s.utc_offset_min.has_value();
@@ -283,15 +292,18 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   const auto& st = s.stats;
   Data flight = list();
   flight.push_back(fact("IGC file", s.file.empty() ? source : s.file));
-  flight.push_back(fact("glider", s.glider));
+  if (!s.glider.empty()) flight.push_back(fact("glider", s.glider));
+  if (!s.site.empty()) flight.push_back(fact("site", s.site));
   flight.push_back(fact("take-off", model::utc_and_local(st.takeoff.time_utc, s.utc_offset_min) +
-                                        ", " + latlon_text(st.takeoff.lat, st.takeoff.lon) + ", " +
+                                        ", " + (s.site.empty() ? "" : s.site + ", ") +
+                                        latlon_text(st.takeoff.lat, st.takeoff.lon) + ", " +
                                         num(st.takeoff.alt_m, 0) + " m"));
   flight.push_back(fact("landing", model::utc_and_local(st.landing.time_utc, s.utc_offset_min) +
                                        ", " + latlon_text(st.landing.lat, st.landing.lon) + ", " +
                                        num(st.landing.alt_m, 0) + " m"));
   flight.push_back(fact("duration", duration_hms(st.duration_s)));
   flight.push_back(fact("altitude", num(st.min_alt_m, 0) + " to " + num(st.max_alt_m, 0) + " m"));
+  flight.push_back(fact("maximum climb", num(st.max_climb_mps, 1) + " m/s (over 20 s)"));
   flight.push_back(fact("track length", num(st.track_length_km, 2) + " km"));
   flight.push_back(fact("usable fixes", std::to_string(st.fixes)));
   flight.push_back(fact("flight scored", std::to_string(st.flight) + " of " +
@@ -314,13 +326,26 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
     row.set("fixes", std::to_string(fl.fixes));
     row.set("extent", num(fl.extent_km, 2));
     row.set("scored", flag(fl.scored));
-    row.set("note", fl.scored ? std::string("scored") + (fl.ground_travel ? ", car-ride-like" : "")
-                    : fl.ground_travel ? "car-ride-like, not scored"
-                                       : "not scored");
+    row.set("note", (fl.scored ? std::string("scored") : std::string("not scored")) +
+                        (fl.reason.empty() ? "" : "; " + fl.reason));
+    detected.push_back(row);
+  }
+  for (const auto& fl : s.not_flights) {
+    Data row;
+    row.set("flight", "—");
+    row.set("takeoff", model::utc_and_local(fl.takeoff.time_utc, s.utc_offset_min));
+    row.set("landing", model::utc_and_local(fl.landing.time_utc, s.utc_offset_min));
+    row.set("lines",
+            std::to_string(fl.takeoff.igc_line) + "-" + std::to_string(fl.landing.igc_line));
+    row.set("duration", duration_hms(fl.duration_s));
+    row.set("fixes", std::to_string(fl.fixes));
+    row.set("extent", num(fl.extent_km, 2));
+    row.set("scored", flag(false));
+    row.set("note", "not a flight; " + fl.reason);
     detected.push_back(row);
   }
   d.set("flights_detected", detected);
-  d.set("has_flights_detected", flag(!s.flights.empty()));
+  d.set("has_flights_detected", flag(!s.flights.empty() || !s.not_flights.empty()));
   Data solver = list();
   solver.push_back(fact("status", model::json_name(s.status)));
   solver.push_back(fact("proven upper bound", num(s.upper_bound, 2) + " points"));

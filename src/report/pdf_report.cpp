@@ -317,8 +317,8 @@ void xc_summary(PageWriter& w, const model::XcScore& s) {
   }
   w.text("Search status " + model::json_name(s.status) + ", upper bound " +
              format_fixed(s.upper_bound, 2) + " points; rules " + s.rules.name + " " +
-             s.rules.version + " (" + model::json_name(s.rules.earth_model) + "); glider " +
-             (s.glider.empty() ? "—" : s.glider) + ".",
+             s.rules.version + " (" + model::json_name(s.rules.earth_model) + ")" +
+             (s.glider.empty() ? "" : "; glider " + s.glider) + ".",
          kBody, 8);
   TextTable types{{"flight type", "found", "distance (km)", "multiplier", "score",
                    "closing / limit (km)", "status", "upper bound"},

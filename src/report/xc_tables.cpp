@@ -27,10 +27,14 @@ VerifyBox claim_box(const model::XcRulesInfo& rules, const model::XcClaim& c) {
                 true,
                 {}};
   auto step = [&](const std::string& k, const std::string& v) { box.steps.push_back({k, v}); };
-  step("claimed vs found", "claimed " + num(c.claimed_score, 2) + " points, computed " +
-                               num(c.computed_score, 2) + " under the rules; optimum " +
-                               num(c.optimum_score, 2) + " (" + c.optimum_type + ")" +
-                               (c.better_by > 0 ? ", better by " + num(c.better_by, 2) : ""));
+  step("claimed vs found",
+       "claimed " + num(c.claimed_score, 2) + " points, computed " + num(c.computed_score, 2) +
+           " under the rules from the matched fixes" +
+           (c.scored_from == "claimed positions"
+                ? " (not on the track; " + num(c.position_score, 2) + " at the claimed positions)"
+                : "") +
+           "; optimum " + num(c.optimum_score, 2) + " (" + c.optimum_type + ")" +
+           (c.better_by > 0 ? ", better by " + num(c.better_by, 2) : ""));
   for (const auto& k : c.checks) step(k.check, std::string(k.ok ? "ok: " : "FAILS: ") + k.detail);
   for (const auto& p : c.points) {
     step(p.role, latlon_text(p.lat, p.lon) + (p.time_utc.empty() ? "" : " at " + p.time_utc) +
@@ -136,9 +140,20 @@ TextTable xc_points_table(const model::XcScore& s) {
 }
 
 TextTable xc_legs_table(const model::XcSolution& b) {
-  TextTable t{{"leg", "length (km)", "share (%)"}, {false, true, true}, {}};
+  TextTable t{{"leg", "length (km)", "share", "from", "to", "time", "speed (km/h)"},
+              {false, true, true, false, false, true, true},
+              {}};
+  const std::vector<model::XcLegTiming> timed = model::leg_timings(b);
   for (std::size_t i = 0; i < b.legs.size(); ++i) {
-    t.rows.push_back({std::to_string(i + 1), num(b.legs[i].km, 2), num(b.legs[i].percent, 1)});
+    const bool has = i < timed.size();
+    const model::XcLegTiming l = has ? timed[i] : model::XcLegTiming{};
+    auto end = [](const std::string& name, const std::string& iso) {
+      return name + (iso.empty() ? "" : " " + render::time_of_day(iso));
+    };
+    t.rows.push_back({std::to_string(i + 1), num(b.legs[i].km, 2), model::leg_share_text(b, i),
+                      has ? end(l.from, l.from_utc) : "", has ? end(l.to, l.to_utc) : "",
+                      l.duration_s > 0 ? render::duration_hms(l.duration_s) : "—",
+                      l.duration_s > 0 ? num(l.speed_kmh, 1) : "—"});
   }
   return t;
 }

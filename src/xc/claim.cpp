@@ -461,7 +461,13 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
     sol.turnpoints.resize(claim.turnpoints.size());
   }
   sol.status = model::XcStatus::kClaim;
-  out.computed_score = c.valid ? c.score : 0;
+  // Only a claim whose every point is a fix of the track scores this flight; scored at positions
+  // off the track it may exceed the flight's proven optimum, so that score is kept apart.
+  const bool all_matched =
+      std::all_of(matched.begin(), matched.end(), [](std::int64_t m) { return m >= 0; });
+  out.scored_from = all_matched ? "matched fixes" : "claimed positions";
+  out.computed_score = c.valid && all_matched ? c.score : 0;
+  out.position_score = c.valid && !all_matched ? c.score : 0;
   if (!c.valid) sol.score = 0;
 
   // 4. Leg and distance rules.
@@ -497,9 +503,12 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
   const bool score_ok = rules_hold && std::abs(claim.score - c.score) <= kScoreTolerance;
   out.checks.push_back(
       {"score", score_ok,
-       "claimed " + format_fixed(claim.score, 2) + ", computed " +
+       "claimed " + format_fixed(claim.score, 2) +
+           (all_matched ? ", computed from the matched fixes "
+                        : ", at the claimed positions (not all on the track, so not a score of "
+                          "this flight) ") +
            (rules_hold ? model::score_formula(sol) : std::string("0 (the type's rules fail)"))});
-  sol.score = out.computed_score;
+  sol.score = all_matched ? out.computed_score : out.position_score;
   out.solution = sol;
   model::fill_traits(score.rules, out.solution);
 
@@ -513,7 +522,20 @@ model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim
       out.same_type_status = s.status;
     }
   }
-  if (out.better_by <= kScoreTolerance) {
+  const double above = out.computed_score - out.optimum_score;
+  if (!all_matched) {
+    out.better_by = 0;
+    out.optimum_detail =
+        "not compared with the optimum: the claim is not on the track (its "
+        "score at the claimed positions is not a score of this flight); the "
+        "flight's proven optimum is " +
+        (score.best.found ? score.best.name + " " + model::score_formula(score.best) + " points"
+                          : std::string("no valid solution"));
+  } else if (above > kScoreTolerance && score.status == model::XcStatus::kOptimal) {
+    out.optimum_detail = "the claim, on the track, scores " + format_fixed(above, 2) +
+                         " points above the proven optimum " + format_fixed(out.optimum_score, 2) +
+                         ": a bug in the optimiser, please report it with the IGC and claim files";
+  } else if (out.better_by <= kScoreTolerance) {
     out.optimum_detail = "no better solution: the claim equals the optimum (" +
                          format_fixed(out.optimum_score, 2) + " points, " +
                          model::json_name(score.status) + ")";

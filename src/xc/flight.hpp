@@ -39,12 +39,15 @@ struct FlightSegment {
   std::size_t last = 0;        ///< landing fix (index into IgcFile::fixes), >= first
   bool ground_travel = false;  ///< moving but not flying (car ride); only kept when nothing
                                ///< else was detected
+  bool ride_up = false;        ///< a climb without lift (cable car, chairlift, car up a road)
+  std::string reason = {};     ///< why it counts as a flight or not, in words
 };
 
 /** Everything the parser learned from one IGC file. */
 struct IgcFile {
   std::string path;
   std::string pilot, glider, competition_id;
+  std::string site;        ///< HFSITSITE: the take-off site's name (empty if the file has none)
   std::string date;        ///< ISO yyyy-mm-dd (empty if the file has none)
   std::string g_record;    ///< "absent" or "present, not verified" (never "valid")
   std::vector<Fix> fixes;  ///< usable fixes in time order (V, 0/0, duplicate, backward dropped)

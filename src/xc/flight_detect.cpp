@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <tuple>
 
 #include "geo/earth.hpp"
 #include "xc/igc_parser.hpp"
@@ -33,6 +34,11 @@ constexpr double kCarMedianSpeedMps = 10;
 constexpr double kCarLevelFraction = 0.5;
 constexpr double kCarLevelVerticalMps = -0.3;  // net vertical speed above this: level or climbing
 constexpr std::size_t kExtentSamples = 1000;
+// Ride-ups (src/xc/README.md, "Ride-ups"): net climb from take-off to landing at least this ...
+constexpr double kRideUpNetClimbMps = 2.0;
+// ... climbing (window vertical speed over kRideUpClimbingMps) at least this share of the fixes
+constexpr double kRideUpClimbingFraction = 0.8;
+constexpr double kRideUpClimbingMps = 0.5;
 // How many fix intervals each duration spans at least (XC.md section 7: take-off and landing
 // tests scale with the fix interval, so a track thinned to every 10th or 20th fix gives the same
 // flights). A landing needs 6 intervals of stillness: with a fix every 20 s, two slow fixes of a
@@ -145,24 +151,36 @@ class Detector {
       }
       merged.push_back(s);
     }
-    std::vector<FlightSegment> cars;
     for (const Found& s : merged) {
       if (s.seg.last - s.seg.first + 1 < 5) continue;
-      if (is_car_ride(s.seg, out.diagnostics)) {
-        FlightSegment c = s.seg;
-        c.ground_travel = true;
-        cars.push_back(c);
-        continue;
+      FlightSegment seg = s.seg;
+      const double turn_deg = max_turn_deg(seg);
+      if (is_car_ride(seg, turn_deg, out.diagnostics)) {
+        seg.ground_travel = true;
+        seg.reason = "car ride: " + out.diagnostics.back().message;
+        out.not_flights.push_back(seg);
+      } else if (std::string why = ride_up(seg, turn_deg); !why.empty()) {
+        seg.ride_up = true;
+        seg.reason = "ride up: " + why;
+        out.diagnostics.push_back({f_[seg.first].igc_line, kInfo,
+                                   "fixes " + std::to_string(seg.first) + "-" +
+                                       std::to_string(seg.last) + " (" + hms(f_[seg.first].t_s) +
+                                       " to " + hms(f_[seg.last].t_s) + "): " + why +
+                                       ": taken as a ride up, not a flight"});
+        out.not_flights.push_back(seg);
+      } else {
+        seg.reason = flight_reason(seg, turn_deg);
+        out.flights.push_back(seg);
       }
-      out.flights.push_back(s.seg);
     }
-    if (out.flights.empty() && !cars.empty()) {
-      out.flights = cars;
-      out.diagnostics.push_back({f_[cars.front().first].igc_line, kInfo,
-                                 "only car-ride-like movement found: kept as flights"});
+    if (out.flights.empty() && !out.not_flights.empty()) {
+      out.flights = std::move(out.not_flights);
+      out.not_flights.clear();
+      out.diagnostics.push_back({f_[out.flights.front().first].igc_line, kInfo,
+                                 "only car-ride-like or ride-up movement found: kept as flights"});
     }
     if (out.flights.empty()) {
-      out.flights.push_back({0, n_ - 1, false});
+      out.flights.push_back({0, n_ - 1, false, false, "the whole track (no take-off found)"});
       out.diagnostics.push_back(
           {f_.front().igc_line, kInfo,
            "no take-off detected (never " + format_fixed(k_.takeoff_s, 0) +
@@ -182,11 +200,10 @@ class Detector {
     }
     out.default_flight = choose_default_flight(f_, out.flights);
     if (out.flights.size() > 1) {
-      out.diagnostics.push_back(
-          {f_[out.flights[out.default_flight].first].igc_line, kInfo,
-           std::to_string(out.flights.size()) + " flights detected; flight " +
-               std::to_string(out.default_flight + 1) +
-               " (the largest extent) is scored unless another is asked for"});
+      out.diagnostics.push_back({f_[out.flights[out.default_flight].first].igc_line, kInfo,
+                                 std::to_string(out.flights.size()) + " flights detected; flight " +
+                                     std::to_string(out.default_flight + 1) +
+                                     " (the longest) is scored unless another is asked for"});
     }
     return out;
   }
@@ -274,7 +291,7 @@ class Detector {
                      static_cast<double>(f_[run].t_s - f_[p0].t_s) <= k_.open_start_s;
       std::size_t land = 0;
       if (sustained(still, run, k_.landing_s, false, land)) {
-        s.seg = {takeoff, land, false};
+        s.seg = {takeoff, land, false, false, {}};
         found.push_back(s);
         i = land + 1;
       } else {
@@ -284,11 +301,11 @@ class Detector {
         while (tail > run && still[tail - p0] && still[tail - 1 - p0]) --tail;
         if (still[p1 - p0] && tail > run &&
             static_cast<double>(f_[p1].t_s - f_[tail].t_s) >= kLandingSustainS) {
-          s.seg = {takeoff, tail, false};
+          s.seg = {takeoff, tail, false, false, {}};
           found.push_back(s);
           break;
         }
-        s.seg = {takeoff, p1, false};
+        s.seg = {takeoff, p1, false, false, {}};
         s.open_end = true;
         s.end_moving = moving[p1 - p0] != 0;
         found.push_back(s);
@@ -297,8 +314,8 @@ class Detector {
     }
   }
 
-  bool is_car_ride(const FlightSegment& s, std::vector<model::XcDiagnostic>& diags) const {
-    // Circling: the largest one-way turn within any kCirclingWindowS.
+  /** Circling: the largest one-way turn within any circling window, degrees. */
+  double max_turn_deg(const FlightSegment& s) const {
     std::vector<double> cum_turn(s.last - s.first + 1, 0);
     std::vector<std::int64_t> t(cum_turn.size());
     double prev_heading = -1;
@@ -317,6 +334,37 @@ class Detector {
       while (t[b] - t[a] > k_.circling_window_s) ++a;
       max_turn = std::max(max_turn, std::abs(cum_turn[b] - cum_turn[a]));
     }
+    return max_turn;
+  }
+
+  /** Why a segment that is no car ride and no ride-up counts as a flight, in words. */
+  std::string flight_reason(const FlightSegment& s, double turn_deg) const {
+    const double min = static_cast<double>(f_[s.last].t_s - f_[s.first].t_s) / 60.0;
+    return "a flight: " + format_fixed(min, 0) + " min airborne" +
+           (turn_deg >= kCirclingDeg ? ", circling (thermals)"
+                                     : ", not a vehicle's speed or steady climb");
+  }
+
+  /** A ride up (src/xc/README.md, "Ride-ups"): the figures that make it one, or "" when it is
+   *  not one. */
+  std::string ride_up(const FlightSegment& s, double turn_deg) const {
+    const auto dt = static_cast<double>(f_[s.last].t_s - f_[s.first].t_s);
+    if (dt <= 0 || turn_deg >= kCirclingDeg) return "";
+    const double net_mps = (alt_[s.last] - alt_[s.first]) / dt;
+    if (net_mps < kRideUpNetClimbMps) return "";
+    std::size_t climbing = 0;
+    for (std::size_t i = s.first; i <= s.last; ++i) {
+      climbing += window(i, s.first, s.last).v_mps > kRideUpClimbingMps;
+    }
+    const double share = static_cast<double>(climbing) / static_cast<double>(s.last - s.first + 1);
+    if (share < kRideUpClimbingFraction) return "";
+    return "climbing " + format_fixed(alt_[s.last] - alt_[s.first], 0) + " m at " +
+           format_fixed(net_mps, 1) + " m/s net, climbing " + format_fixed(100 * share, 0) +
+           "% of the time, never circling";
+  }
+
+  bool is_car_ride(const FlightSegment& s, double max_turn,
+                   std::vector<model::XcDiagnostic>& diags) const {
     if (max_turn >= kCirclingDeg) return false;
     // With a fix every few seconds or less a thermal circle is not visible in the headings;
     // there a sustained climb no car makes (1.5 m/s net over 3 intervals, at least 60 s) marks a
@@ -390,13 +438,16 @@ std::size_t choose_default_flight(const std::vector<Fix>& fixes,
   std::size_t best = 0;
   double best_km = -1;
   std::int64_t best_s = -1;
+  bool best_genuine = false;
   for (std::size_t k = 0; k < flights.size(); ++k) {
+    const bool genuine = !flights[k].ride_up && !flights[k].ground_travel;
     const double km = segment_extent_km(fixes, flights[k].first, flights[k].last);
     const std::int64_t s = fixes[flights[k].last].t_s - fixes[flights[k].first].t_s;
     // 10 m resolution so sampling noise does not decide between equal flights.
     const double km_r = std::round(km * 100) / 100;
-    if (km_r > best_km || (km_r == best_km && s > best_s)) {
-      best = k, best_km = km_r, best_s = s;
+    const auto key = std::make_tuple(genuine, s, km_r);
+    if (key > std::make_tuple(best_genuine, best_s, best_km)) {
+      best = k, best_km = km_r, best_s = s, best_genuine = genuine;
     }
   }
   return best;

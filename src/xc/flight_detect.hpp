@@ -20,7 +20,10 @@
  *  only the span of its fixes (sparse thermalling looks still for minutes). A segment
  *  with no circling (under 720 degrees of turn in one direction within 120 s) whose median ground
  *  speed is at least 10 m/s and which is level or climbing for at least half its time is taken as
- *  a car ride, not a flight. */
+ *  a car ride, not a flight. A segment that climbs at 2 m/s or more net from take-off to landing,
+ *  climbing at least 80 % of its time and never circling, is a ride up (cable car, chairlift, car
+ *  on a mountain road): a glider gains height only in lift and does so circling in thermals
+ *  (src/xc/README.md, "Ride-ups"). */
 #include <cstddef>
 #include <vector>
 
@@ -32,6 +35,7 @@ namespace optiline::xc {
 /** What detect_flights found. */
 struct FlightDetection {
   std::vector<FlightSegment> flights;            ///< flights in time order (at least one)
+  std::vector<FlightSegment> not_flights;        ///< car rides and ride-ups, each with its reason
   std::size_t default_flight = 0;                ///< index into `flights`
   std::vector<model::XcDiagnostic> diagnostics;  ///< one info line per flight, car ride or choice
 };
@@ -45,10 +49,9 @@ FlightDetection detect_flights(const std::vector<Fix>& fixes, bool use_pressure_
  *  the scorer calls before scoring one of them. */
 FlightDetection detect_flights(const IgcFile& igc);
 
-/** The flight scored by default: the one with the largest extent (the greatest distance between
- *  two of its fixes, the free-distance score's lower bound), ties to the longer then the earlier.
- *  igc-xc-score solves every detected flight together and keeps the best score; the largest
- *  extent picks that flight in the peer's multi-flight test files. */
+/** The flight scored by default: the one a pilot would submit, the longest in time among the
+ *  genuine flights (ride-ups are not chosen while a genuine flight exists), ties to the larger
+ *  extent (the greatest distance between two of its fixes) then the earlier. */
 std::size_t choose_default_flight(const std::vector<Fix>& fixes,
                                   const std::vector<FlightSegment>& flights);
 

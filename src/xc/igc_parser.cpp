@@ -37,6 +37,7 @@ class DiagnosticSink {
     auto it = kinds_.find(kind);
     if (it == kinds_.end()) it = kinds_.emplace(std::string(kind), Kind{}).first;
     Kind& k = it->second;
+    if (k.count == 0) k.first_line = line;
     ++k.count;
     if (k.count <= kMaxDiagnosticsPerKind) {
       if constexpr (std::is_invocable_v<Message>) {
@@ -51,6 +52,17 @@ class DiagnosticSink {
       }
       k.last_hidden = line;
     }
+  }
+
+  /** Every kind recorded so far with its count and first line, e.g. "799 x duplicate time (first
+   *  on line 7)", joined by "; " ("none" when empty): the reasons an error points to. */
+  std::string kinds_text() const {
+    std::string t;
+    for (const auto& [name, k] : kinds_) {
+      t += (t.empty() ? "" : "; ") + std::to_string(k.count) + " x " + name + " (first on line " +
+           std::to_string(k.first_line) + ")";
+    }
+    return t.empty() ? "none" : t;
   }
 
   std::vector<model::XcDiagnostic> finish() {
@@ -69,7 +81,7 @@ class DiagnosticSink {
  private:
   struct Kind {
     std::size_t count = 0;
-    std::int64_t first_hidden = 0, last_hidden = 0;
+    std::int64_t first_line = 0, first_hidden = 0, last_hidden = 0;
     model::XcSeverity severity = kInfo;
   };
   std::map<std::string, Kind, std::less<>> kinds_;  // ordered: deterministic summary order
@@ -160,6 +172,7 @@ std::string printable(char c) {
 struct Candidate {
   Fix fix;
   std::int64_t raw_s = 0;  // time of day as written, s
+  std::int64_t seq = 0;    // how many B records reached sequencing before it (runs of it)
 };
 
 double distance_m(const Fix& a, const Fix& b) {
@@ -205,14 +218,20 @@ class Parser {
       throw core::InputError(core::where(path_, line_no_),
                              "no B records: the file holds no fixes to score");
     }
+    if (igc_.b_records > 1 && same_b_records_ == igc_.b_records) {
+      throw core::InputError(core::where(path_, first_b_line_),
+                             "every B record is identical: " + std::to_string(igc_.b_records) +
+                                 " copies of line " + std::to_string(first_b_line_) +
+                                 " (one fix repeated, no track to score)");
+    }
+    order_segments();
     remove_spikes();
     if (igc_.fixes.size() < kMinUsableFixes) {
-      throw core::InputError(
-          core::where(path_, last_b_line_),
-          "only " + std::to_string(igc_.fixes.size()) + " usable fixes out of " +
-              std::to_string(igc_.b_records) + " B records (at least " +
-              std::to_string(kMinUsableFixes) +
-              " are needed); see the dropped-line reasons: " + first_drop_reason());
+      throw core::InputError(core::where(path_, last_b_line_),
+                             "only " + std::to_string(igc_.fixes.size()) + " usable fixes out of " +
+                                 std::to_string(igc_.b_records) + " B records (at least " +
+                                 std::to_string(kMinUsableFixes) +
+                                 " are needed); the dropped-line reasons: " + sink_.kinds_text());
     }
     mark_altitude_outliers(&Fix::gnss_alt_m, &Fix::gnss_alt_outlier, "GNSS");
     mark_altitude_outliers(&Fix::pressure_alt_m, &Fix::pressure_alt_outlier, "pressure");
@@ -296,6 +315,7 @@ class Parser {
         saw_igc_record_ = true;
         ++igc_.b_records;
         last_b_line_ = line_no_;
+        count_same_b_record(s);
         b_record(s);
         break;
       case 'G':
@@ -313,6 +333,15 @@ class Parser {
         sink_.add("unknown record", line_no_, kInfo,
                   "unknown record type " + printable(s[0]) + ": line skipped");
     }
+  }
+
+  /** Counts B records equal to the first one (a logger stuck on one fix repeats it verbatim). */
+  void count_same_b_record(std::string_view s) {
+    if (first_b_line_ == 0) {
+      first_b_line_ = line_no_;
+      first_b_ = s;
+    }
+    same_b_records_ += s == first_b_;
   }
 
   void header(std::string_view s) {
@@ -344,6 +373,8 @@ class Parser {
       if (glider_id_.empty()) glider_id_ = text(after_colon(value));
     } else if (subject == "TZN") {
       time_zone(after_colon(value));
+    } else if (subject == "SIT") {  // HFSITSITE:name (Flytec, XCTrack)
+      if (igc_.site.empty()) igc_.site = text(after_colon(value));
     } else if (subject == "CID") {
       if (igc_.competition_id.empty()) igc_.competition_id = text(after_colon(value));
     }
@@ -379,10 +410,12 @@ class Parser {
     }
   }
 
-  /** HFTZNTIMEZONE:+2, :2.00, :-3.5, :5:30: hours east of UTC (decimal or hh:mm), at most 14. */
+  /** HFTZNTIMEZONE:+2, :2.00, :-3.5, :5:30, Flytec's HFTZNUTCOFFSET:  8.00h: hours east of UTC
+   *  (decimal or hh:mm, an optional trailing h), at most 14. */
   void time_zone(std::string_view value) {
     if (igc_.utc_offset_min) return;
     std::string_view v = trim(value);
+    if (!v.empty() && (v.back() == 'h' || v.back() == 'H')) v = trim(v.substr(0, v.size() - 1));
     int sign = 1;
     if (!v.empty() && (v.front() == '+' || v.front() == '-')) {
       sign = v.front() == '-' ? -1 : 1;
@@ -536,6 +569,7 @@ class Parser {
   /** Places a fix in time: keeps the first of equal times, accepts a midnight rollover only when
    *  it is plausible, and drops any other backward step. */
   void sequence(Fix f, std::int64_t raw_s) {
+    ++sequenced_;
     for (;;) {
       f.t_s = day_ * kDayS + raw_s;
       if (cands_.empty() || f.t_s > cands_.back().fix.t_s) break;
@@ -574,10 +608,7 @@ class Parser {
           continue;
         }
       }
-      sink_.add("time goes backward", line_no_, kWarning, [&] {
-        return "time " + hms(raw_s) + " is before the previous fix's " + hms(last.raw_s) +
-               " (line " + std::to_string(last.fix.igc_line) + "): fix dropped";
-      });
+      backward_.push_back({{f, raw_s, sequenced_}, last.fix.igc_line, last.raw_s});
       return;
     }
     if (cands_.size() >= kMaxIgcFixes) {
@@ -586,6 +617,99 @@ class Parser {
                                  " usable fixes: refused (thin the track first)");
     }
     cands_.push_back({f, raw_s});
+  }
+
+  /** The fixes that went back in time (kept aside by sequence). A run of at least
+   *  kMinUsableFixes of them, one after the other in the file and in time, is a segment of a
+   *  file written out of order (concatenated logs, swapped halves): all fixes are then ordered
+   *  by time and exact duplicates dropped, provided each segment keeps to its own time span;
+   *  segments that interleave, or two different fixes at one time, refuse the file. Shorter runs
+   *  are glitches: dropped, each with its warning. */
+  void order_segments() {
+    if (backward_.empty()) return;
+    std::vector<Candidate> moved;
+    std::vector<std::pair<std::int64_t, std::int64_t>> moved_lines;
+    std::size_t segments = 1;
+    for (std::size_t a = 0; a < backward_.size();) {
+      std::size_t b = a + 1;
+      while (b < backward_.size() && backward_[b].c.seq == backward_[b - 1].c.seq + 1 &&
+             backward_[b].c.fix.t_s > backward_[b - 1].c.fix.t_s) {
+        ++b;
+      }
+      const Backward& first = backward_[a];
+      const std::int64_t to_line = backward_[b - 1].c.fix.igc_line;
+      const bool segment = b - a >= kMinUsableFixes;
+      sink_.add("time goes backward", first.c.fix.igc_line, kWarning, [&] {
+        return "time " + hms(first.c.raw_s) + " is before the previous fix's " +
+               hms(first.prev_raw_s) + " (line " + std::to_string(first.prev_line) + "): " +
+               (b - a == 1
+                    ? std::string("this fix is")
+                    : "lines " + std::to_string(first.c.fix.igc_line) + "-" +
+                          std::to_string(to_line) + " (" + std::to_string(b - a) + " fixes) are") +
+               " out of time order" +
+               (segment ? ", a segment of the track written out of order"
+                        : ", too few to be a segment of the track (" +
+                              std::to_string(kMinUsableFixes) + " or more): dropped");
+      });
+      if (segment) {
+        for (std::size_t k = a; k < b; ++k) {
+          moved.push_back(backward_[k].c);
+          moved.back().seq = static_cast<std::int64_t>(segments);
+        }
+        ++segments;
+        moved_lines.emplace_back(first.c.fix.igc_line, to_line);
+      }
+      a = b;
+    }
+    if (moved.empty()) return;
+    for (Candidate& c : cands_) c.seq = 0;
+    cands_.insert(cands_.end(), moved.begin(), moved.end());
+    std::stable_sort(cands_.begin(), cands_.end(),
+                     [](const Candidate& x, const Candidate& y) { return x.fix.t_s < y.fix.t_s; });
+    std::vector<Candidate> ordered;
+    ordered.reserve(cands_.size());
+    std::size_t duplicates = 0;
+    std::vector<std::size_t> blocks(segments, 0);  // runs of each segment's fixes in time order
+    for (const Candidate& c : cands_) {
+      if (!ordered.empty() && ordered.back().fix.t_s == c.fix.t_s) {
+        const Fix& o = ordered.back().fix;
+        if (o.lat_deg != c.fix.lat_deg || o.lon_deg != c.fix.lon_deg) {
+          refuse_order(c.fix.igc_line, "holds a different fix at " + hms(c.raw_s) + " than line " +
+                                           std::to_string(o.igc_line));
+        }
+        ++duplicates;
+        continue;
+      }
+      if (ordered.empty() || ordered.back().seq != c.seq) {
+        if (c.seq > 0 && ++blocks[static_cast<std::size_t>(c.seq)] > 1) {
+          refuse_order(c.fix.igc_line,
+                       "is out of time order and other fixes lie inside the time span of its "
+                       "segment (lines " +
+                           std::to_string(moved_lines[static_cast<std::size_t>(c.seq) - 1].first) +
+                           "-" +
+                           std::to_string(moved_lines[static_cast<std::size_t>(c.seq) - 1].second) +
+                           "): the segments interleave, they are not concatenated logs");
+        }
+      }
+      ordered.push_back(c);
+    }
+    cands_ = std::move(ordered);
+    std::string where;
+    for (const auto& [from, to] : moved_lines) {
+      where += (where.empty() ? "" : ", ") + std::to_string(from) + "-" + std::to_string(to);
+    }
+    sink_.add("reordered", moved_lines.front().first, kWarning,
+              "the file holds " + std::to_string(segments) +
+                  " segments written out of time order (fixes on lines " + where +
+                  " come before the fixes above them): all fixes ordered by time, " +
+                  std::to_string(duplicates) +
+                  " duplicate(s) dropped; the score is of the reordered track");
+  }
+
+  [[noreturn]] void refuse_order(std::int64_t line, const std::string& what) const {
+    throw core::InputError(core::where(path_, static_cast<std::size_t>(line)),
+                           "fixes out of time order: this line " + what +
+                               ": refused (sort the fixes by time or split the file)");
   }
 
   void spike(const Fix& f, const Fix& from, const char* what) {
@@ -721,17 +845,21 @@ class Parser {
     }
   }
 
-  std::string first_drop_reason() const {
-    return igc_.b_records == 0 ? "none" : "V fixes, 0/0 positions, malformed or backward records";
-  }
-
   std::string_view text_;
   const std::string& path_;
   IgcFile igc_;
   DiagnosticSink sink_;
   std::vector<Extension> exts_;
   std::vector<Candidate> cands_;
+  struct Backward {
+    Candidate c;
+    std::int64_t prev_line = 0, prev_raw_s = 0;  // the fix it went back from
+  };
+  std::vector<Backward> backward_;  // fixes that went back in time (order_segments)
+  std::int64_t sequenced_ = 0;      // B records that reached sequence()
   std::string glider_type_, glider_id_;
+  std::string_view first_b_;                            // the first B record as written
+  std::int64_t first_b_line_ = 0, same_b_records_ = 0;  // its line, and B records equal to it
   std::int64_t line_no_ = 0, last_b_line_ = 0, day_ = 0;
   bool g_present_ = false, saw_igc_record_ = false;
 };

@@ -218,6 +218,48 @@ void reload_track(model::XcScore& score, const IgcFile& igc) {
   score.track = flight_track(igc, seg);
 }
 
+namespace {
+
+/** The best climb of flight `seg`: the greatest altitude gain over the time from a fix to the
+ *  first fix at least 20 s later, divided by that time, m/s (XContest and XCTrack average climb
+ *  over 10 to 30 s; one fix step when fixes are sparser). */
+double max_climb_mps(const IgcFile& igc, const FlightSegment& seg, bool gnss) {
+  constexpr std::int64_t kClimbWindowS = 20;
+  const auto alt = [&](std::size_t i) {
+    return gnss ? igc.fixes[i].gnss_alt_m : igc.fixes[i].pressure_alt_m;
+  };
+  double best = 0;
+  for (std::size_t a = seg.first, b = seg.first; a <= seg.last; ++a) {
+    b = std::max(b, a);
+    while (b < seg.last && igc.fixes[b].t_s - igc.fixes[a].t_s < kClimbWindowS) ++b;
+    const auto dt = static_cast<double>(igc.fixes[b].t_s - igc.fixes[a].t_s);
+    if (dt > 0 && igc.fixes[b].t_s - igc.fixes[a].t_s >= kClimbWindowS) {
+      best = std::max(best, (alt(b) - alt(a)) / dt);
+    }
+  }
+  return std::round(best * 100) / 100;
+}
+
+/** --flight best: every flight scored, the highest best score kept (ties: the earlier). */
+model::XcScore score_best_flight(const IgcFile& igc, const RuleSet& rules,
+                                 const ScoreOptions& options, std::size_t flights) {
+  ScoreOptions one = options;
+  one.best_flight = false;
+  std::optional<model::XcScore> best;
+  for (std::size_t k = 0; k < flights; ++k) {
+    one.flight = k;
+    model::XcScore s = score_flight(igc, rules, one);
+    if (!best || s.best.score > best->best.score) best = std::move(s);
+  }
+  best->diagnostics.push_back({0, model::XcSeverity::kInfo,
+                               "best flight: every flight scored, flight " +
+                                   std::to_string(best->stats.flight) + " scores the most (" +
+                                   core::format_fixed(best->best.score, 2) + " points)"});
+  return std::move(*best);
+}
+
+}  // namespace
+
 model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const ScoreOptions& options) {
   if (igc.fixes.empty()) throw core::InputError(igc.path, "no flight to score");
   ScoreTimings timings;
@@ -231,6 +273,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   const FlightDetection detected = detect_flights(igc);
   timings.detect_ms = lap();
   const std::vector<FlightSegment>& flights = detected.flights;
+  if (options.best_flight) return score_best_flight(igc, rules, options, flights.size());
   const std::size_t fi = options.flight.value_or(detected.default_flight);
   if (fi >= flights.size()) {
     throw OptionError(ScoreOption::kFlight, "flight " + std::to_string(fi + 1) +
@@ -251,6 +294,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   out.pilot = igc.pilot;
   out.glider = igc.glider;
   out.date = igc.date;
+  out.site = igc.site;
   out.g_record = igc.g_record;
   out.rules = rules_info(rules);
   out.diagnostics = igc.diagnostics;
@@ -321,6 +365,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
     }
   }
   st.track_length_km = std::round(length * 1000) / 1000;
+  st.max_climb_mps = max_climb_mps(igc, seg, has_gnss);
   st.fixes = static_cast<std::int64_t>(track.size());
   st.flight = static_cast<int>(fi + 1);
   st.flights = static_cast<int>(flights.size());
@@ -334,13 +379,24 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
                           static_cast<std::int64_t>(i),
                           f.igc_line};
   };
+  auto detected_flight = [&](const FlightSegment& g, int number, bool scored) {
+    return model::XcDetectedFlight{
+        number,
+        file_point(g.first),
+        file_point(g.last),
+        static_cast<double>(igc.fixes[g.last].t_s - igc.fixes[g.first].t_s),
+        static_cast<std::int64_t>(g.last - g.first + 1),
+        std::round(segment_extent_km(igc.fixes, g.first, g.last) * 1000) / 1000,
+        g.ground_travel,
+        scored,
+        g.ride_up,
+        g.reason};
+  };
   for (std::size_t k = 0; k < flights.size(); ++k) {
-    const FlightSegment& g = flights[k];
-    out.flights.push_back({static_cast<int>(k + 1), file_point(g.first), file_point(g.last),
-                           static_cast<double>(igc.fixes[g.last].t_s - igc.fixes[g.first].t_s),
-                           static_cast<std::int64_t>(g.last - g.first + 1),
-                           std::round(segment_extent_km(igc.fixes, g.first, g.last) * 1000) / 1000,
-                           g.ground_travel, k == fi});
+    out.flights.push_back(detected_flight(flights[k], static_cast<int>(k + 1), k == fi));
+  }
+  for (const FlightSegment& g : detected.not_flights) {
+    out.not_flights.push_back(detected_flight(g, 0, false));
   }
 
   out.track = flight_track(igc, seg);

@@ -32,6 +32,8 @@ struct ScoreTimings {
 struct ScoreOptions {
   std::optional<std::size_t> flight;   ///< 0-based index into the detected flights
                                        ///< (detect_flights); none: the default flight
+  bool best_flight = false;            ///< score every detected flight and keep the best score
+                                       ///< (ignores `flight`)
   double max_time_s = 0;               ///< stop the search after this long (0: no limit), s
   std::int64_t max_nodes = 0;          ///< stop after this many expanded nodes (0: no limit)
   std::size_t max_memory_mb = 1024;    ///< stop when the open-node queue would pass this, MiB

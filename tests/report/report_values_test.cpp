@@ -482,14 +482,57 @@ TEST(ReportValues, FlightWithADeductedGapAndAClaimEveryCellIsTheScoresValue) {
                               f(b["score"].get<double>(), 2);
   EXPECT_NE(html.find(formula), std::string::npos) << formula;
 
-  // Legs and shares.
-  const auto legs = tables_headed(tables, "leg", "share (%)");
+  // Legs: length, share (rounded once from the exact share of the scored legs, beside the
+  // rule's threshold), the times at its ends, its duration and speed, recomputed from the JSON.
+  const auto legs = tables_headed(tables, "leg", "speed (km/h)");
   ASSERT_EQ(legs.size(), 1u);
   ASSERT_EQ(legs[0].rows.size(), b["legs"].size());
-  for (std::size_t k = 0; k < legs[0].rows.size(); ++k) {
-    EXPECT_EQ(legs[0].at(k, "length (km)"), f(b["legs"][k]["km"].get<double>(), 2));
-    EXPECT_EQ(legs[0].at(k, "share (%)"), f(b["legs"][k]["percent"].get<double>(), 1));
+  double sum_km = 0;
+  for (const auto& leg : b["legs"]) sum_km += leg["km"].get<double>();
+  double min_share = 0;
+  for (const auto& rule : r["rules"]["types"]) {
+    if (rule["type"] == b["type"]) min_share = 100 * rule["min_leg_fraction"].get<double>();
   }
+  // Flight order: TP1, TP2, ...; the last leg, back to TP1, is flown to the closing end and from
+  // the closing start (closed types).
+  const std::vector<json> ends(b["turnpoints"].begin(), b["turnpoints"].end());
+  const auto seconds = [](const json& p) {
+    const std::string t = p["time_utc"].get<std::string>();
+    const std::string c = t.substr(t.find('T') + 1);
+    return std::stoi(c.substr(0, 2)) * 3600 + std::stoi(c.substr(3, 2)) * 60 +
+           std::stoi(c.substr(6, 2));
+  };
+  for (std::size_t k = 0; k < legs[0].rows.size(); ++k) {
+    const double km = b["legs"][k]["km"].get<double>();
+    EXPECT_EQ(legs[0].at(k, "length (km)"), f(km, 2));
+    const double share = 100 * km / sum_km;
+    EXPECT_EQ(
+        legs[0].at(k, "share"),
+        f(share, 2) + "%" +
+            (min_share > 0 ? (share >= min_share ? " >= " : " < ") + f(min_share, 0) + "%" : ""));
+    const bool back = k + 1 == ends.size();
+    const int dt = back ? seconds(b["closing"].back()) - seconds(ends[k]) + seconds(ends[0]) -
+                              seconds(b["closing"].front())
+                        : seconds(ends[k + 1]) - seconds(ends[k]);
+    ASSERT_GT(dt, 0);
+    char hms[32];
+    std::snprintf(hms, sizeof hms, "%d:%02d:%02d", dt / 3600, dt / 60 % 60, dt % 60);
+    EXPECT_EQ(legs[0].at(k, "time"), hms);
+    EXPECT_EQ(legs[0].at(k, "speed (km/h)"), f(km / (dt / 3600.0), 1));
+    const std::string to = back ? std::string("T") : ends[k + 1]["time_utc"].get<std::string>();
+    EXPECT_EQ(legs[0].at(k, "to"),
+              back ? std::string("TP1 (via the closing points)")
+                   : "TP" + std::to_string(k + 2) + " " + to.substr(to.find('T') + 1, 8));
+  }
+  const int route_s = seconds(b["closing"].back()) - seconds(b["closing"].front());
+  EXPECT_NE(html.find("Route speed: " + f(b["distance_km"].get<double>() / (route_s / 3600.0), 1) +
+                      " km/h average"),
+            std::string::npos);
+  // Flight facts: the maximum climb, and no glider line when the file names none.
+  EXPECT_EQ(fact(tables, "maximum climb"),
+            f(r["stats"]["max_climb_mps"].get<double>(), 1) + " m/s (over 20 s)");
+  EXPECT_GT(r["stats"]["max_climb_mps"].get<double>(), 0.5);
+  EXPECT_LT(r["stats"]["max_climb_mps"].get<double>(), 10);
   // Turnpoints: altitude, fix and IGC line, in flight order.
   const auto points = tables_headed(tables, "point", "IGC line");
   ASSERT_EQ(points.size(), 1u);
@@ -506,19 +549,33 @@ TEST(ReportValues, FlightWithADeductedGapAndAClaimEveryCellIsTheScoresValue) {
   const json& c = r["claim"];
   const std::string claimed = "claimed " + f(c["claimed_score"].get<double>(), 2) +
                               " points, computed " + f(c["computed_score"].get<double>(), 2) +
-                              " under the rules; optimum " + f(c["optimum_score"].get<double>(), 2);
+                              " under the rules from the matched fixes; optimum " +
+                              f(c["optimum_score"].get<double>(), 2);
   EXPECT_NE(text_of(html).find(claimed), std::string::npos) << claimed;
   EXPECT_TRUE(c["valid"].get<bool>());
 
   // The terminal summary: the best's formula, the status, the claim's figures, the fixes.
   EXPECT_NE(s.out.find("score    " + formula + " points"), std::string::npos) << s.out;
-  EXPECT_NE(s.out.find("claim    VALID: " + c["type"].get<std::string>() + ", claimed " +
-                       f(c["claimed_score"].get<double>(), 2) + ", computed " +
-                       f(c["computed_score"].get<double>(), 2)),
-            std::string::npos)
+  EXPECT_NE(
+      s.out.find("claim    VALID: " + c["type"].get<std::string>() + ", claimed " +
+                 f(c["claimed_score"].get<double>(), 2) + ", computed from the matched fixes " +
+                 f(c["computed_score"].get<double>(), 2)),
+      std::string::npos)
       << s.out;
   EXPECT_NE(s.out.find(std::to_string(r["stats"]["fixes"].get<long long>()) + " fixes"),
             std::string::npos)
+      << s.out;
+  // ... and the duration, maximum altitude and climb, and the first leg with its time and speed.
+  char dur[32];
+  const auto flown = std::llround(r["stats"]["duration_s"].get<double>());
+  std::snprintf(dur, sizeof dur, "%lld:%02lld:%02lld", flown / 3600, flown / 60 % 60, flown % 60);
+  EXPECT_NE(s.out.find("duration " + std::string(dur) + ", maximum altitude " +
+                       f(r["stats"]["max_alt_m"].get<double>(), 0) + " m, maximum climb " +
+                       f(r["stats"]["max_climb_mps"].get<double>(), 1) + " m/s"),
+            std::string::npos)
+      << s.out;
+  EXPECT_NE(s.out.find("legs     1. TP1 "), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find(f(b["legs"][0]["km"].get<double>(), 2) + " km in "), std::string::npos)
       << s.out;
   // The PDF carries the best's figures, its legs and the closing gap of its limit.
   EXPECT_NE(pdf.find(formula), std::string::npos) << "PDF";

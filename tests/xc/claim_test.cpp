@@ -203,6 +203,41 @@ TEST_F(ClaimTest, TurnpointMovedFiveKmOffTheTrackFails) {
   EXPECT_NEAR(t.points[2].offset_m, 5000, 60);
 }
 
+// Claim turnpoints moved 2 km outward, off the track: scored at the claimed positions the
+// triangle is larger than the proven optimum (a public claim printed "computed 418.67" against an
+// optimum of 407.60, then "the claim equals the optimum"). That score is named apart and never
+// compared with the optimum; the computed score, from matched fixes, is 0.
+TEST_F(ClaimTest, OffTrackClaimNeverOutscoresTheOptimum) {
+  json claim = claim_from(score_.best, false);
+  ASSERT_EQ(claim["turnpoints"].size(), 3u);
+  double clat = 0, clon = 0;
+  for (const auto& p : claim["turnpoints"]) {
+    clat += p["lat"].get<double>() / 3;
+    clon += p["lon"].get<double>() / 3;
+  }
+  for (auto& p : claim["turnpoints"]) {
+    const LatLonDeg tp{p["lat"].get<double>(), p["lon"].get<double>()};
+    const double d = haversine_km(tp, {clat, clon});
+    p["lat"] = clat + (tp.lat - clat) * (d + 2) / d;
+    p["lon"] = clon + (tp.lon - clon) * (d + 2) / d;
+  }
+  const model::XcClaim c = verify(claim);
+  EXPECT_FALSE(c.valid);
+  EXPECT_EQ(c.scored_from, "claimed positions");
+  EXPECT_DOUBLE_EQ(c.computed_score, 0);
+  EXPECT_GT(c.position_score, c.optimum_score + 1);  // the case: above the optimum
+  EXPECT_EQ(c.better_by, 0);
+  EXPECT_EQ(c.optimum_detail.find("equals the optimum"), std::string::npos) << c.optimum_detail;
+  EXPECT_NE(c.optimum_detail.find("not compared with the optimum"), std::string::npos);
+  EXPECT_NE(check(c, "score").detail.find("at the claimed positions"), std::string::npos);
+  // The claim on the track: computed from the matched fixes, at most the optimum.
+  const model::XcClaim on = verify(claim_from(score_.best, false));
+  EXPECT_EQ(on.scored_from, "matched fixes");
+  EXPECT_LE(on.computed_score, on.optimum_score + 0.005);
+  EXPECT_DOUBLE_EQ(on.position_score, 0);
+  EXPECT_NE(check(on, "score").detail.find("computed from the matched fixes"), std::string::npos);
+}
+
 /** `from` moved `m` metres north (dm > 0) or south on the FAI sphere, as the independent
  *  haversine measures it (a meridian arc: its length is R times the latitude step). */
 LatLonDeg moved_north(LatLonDeg from, double m) {

@@ -236,10 +236,16 @@ TEST_F(XcCli, ClaimExitCodesAndSection) {
   EXPECT_DOUBLE_EQ(v["claim"]["computed_score"].get<double>(),
                    score["best"]["score"].get<double>());
   EXPECT_GE(v["claim"]["checks"].size(), 4u);
+  // With -o the verdict is still printed (the exit code alone says nothing to a person).
+  const CliRun printed = run(igc_ + " --claim " + claim_file + " -o " + verified);
+  EXPECT_EQ(printed.out.find("claim    VALID: "), 0u) << printed.out;
+  EXPECT_NE(printed.out.find("computed from the matched fixes"), std::string::npos) << printed.out;
   // A wrong claimed score: exit 1, the JSON still written and saying why.
   claim["score"] = claim["score"].get<double>() + 0.02;
   std::ofstream(claim_file) << claim.dump();
-  ASSERT_EQ(run(igc_ + " --claim " + claim_file + " -o " + verified).rc, 1);
+  const CliRun wrong = run(igc_ + " --claim " + claim_file + " -o " + verified);
+  ASSERT_EQ(wrong.rc, 1);
+  EXPECT_EQ(wrong.out.find("claim    NOT VALID: "), 0u) << wrong.out;
   std::ifstream(verified) >> v;
   EXPECT_FALSE(v["claim"]["valid"].get<bool>());
   // A bad claim file: exit 2, no output file.
@@ -311,3 +317,44 @@ TEST_F(XcCli, FormulaWithTheDeductionInKmlGpxAndReport) {
 }
 
 }  // namespace
+
+// The summary names what matters: take-off at the site the file names, landing, duration,
+// maximum altitude and climb, each leg with its times, duration, speed and share, the route's
+// average speed, and the first warnings by line, not only counted.
+TEST_F(XcCli, SummaryNamesPlacesTimesLegsAndWarnings) {
+  std::string text = triangle_igc();
+  text.insert(text.find("\r\n") + 2, "HFSITSITE:Col de la Forclaz\r\nHFTZNUTCOFFSET:  8.00h\r\n");
+  // Fixes 600-899 written before fixes 0-599: a segment out of order, reordered and named.
+  const std::size_t first_b = text.find("\r\nB") + 2;
+  std::size_t cut = first_b;
+  for (int k = 0; k < 600; ++k) cut = text.find("\r\n", cut) + 2;
+  text = text.substr(0, first_b) + text.substr(cut) + text.substr(first_b, cut - first_b);
+  std::ofstream(igc_, std::ios::binary) << text;
+  const CliRun r = run(igc_ + " --summary");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const std::size_t takeoff = r.out.find("take-off ");
+  ASSERT_NE(takeoff, std::string::npos) << r.out;
+  const std::string line = r.out.substr(takeoff, r.out.find('\n', takeoff) - takeoff);
+  EXPECT_NE(line.find(" local, UTC+8), Col de la Forclaz, 45.0"), std::string::npos) << line;
+  // The site is the take-off's: the landing is given by its coordinates only.
+  const std::size_t landing = r.out.find("landing  ");
+  ASSERT_NE(landing, std::string::npos) << r.out;
+  EXPECT_EQ(r.out.substr(landing, r.out.find('\n', landing) - landing).find("Forclaz"),
+            std::string::npos);
+  EXPECT_NE(r.out.find("duration 0:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(", maximum altitude "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" m/s, track "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("legs     1. "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" km/h, "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("km/h average over the route"), std::string::npos) << r.out;
+  // The reordering is a named warning with the moved lines (after five header lines and the 300
+  // B records written first, lines 306-905 hold fixes 0-599).
+  const std::size_t named = r.out.find("warning(s), the first:\n");
+  ASSERT_NE(named, std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("line 306: the file holds 2 segments written out of time order (fixes on "
+                       "lines 306-905",
+                       named),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("Glider"), std::string::npos);
+}

@@ -37,6 +37,18 @@ class Track {
     }
     return *this;
   }
+  /** `s` seconds circling (one full turn every `period_s`) at `ground_mps`, `vertical_mps` up. */
+  Track& circle(int s, double ground_mps, double vertical_mps, double period_s = 30) {
+    for (int k = 0; k < s; ++k) {
+      add();
+      const double h = 2 * std::numbers::pi * k / period_s;
+      x_m_ += ground_mps * std::cos(h);
+      y_m_ += ground_mps * std::sin(h);
+      alt_m_ += vertical_mps;
+      ++t_s_;
+    }
+    return *this;
+  }
   /** No fixes for `s` seconds while covering `metres` east (signal loss). */
   Track& gap(int s, double metres) {
     t_s_ += s;
@@ -52,7 +64,7 @@ class Track {
  private:
   void add() {
     Fix f;
-    f.lat_deg = kLatDeg;
+    f.lat_deg = kLatDeg + y_m_ / kEarthM * 180 / std::numbers::pi;
     f.lon_deg =
         8 + x_m_ / (kEarthM * std::cos(kLatDeg * std::numbers::pi / 180)) * 180 / std::numbers::pi;
     f.gnss_alt_m = f.pressure_alt_m = alt_m_;
@@ -61,7 +73,7 @@ class Track {
     fixes_.push_back(f);
   }
   std::vector<Fix> fixes_;
-  double x_m_ = 0, alt_m_ = 1500;
+  double x_m_ = 0, y_m_ = 0, alt_m_ = 1500;
   std::int64_t t_s_ = 36000;
 };
 
@@ -208,4 +220,90 @@ TEST(DetectBoundary, GapBridgedWithinAnHourAndFortyMetresPerSecond) {
   EXPECT_EQ(flights(3700, 20000), std::make_pair(std::size_t{2}, false));
   EXPECT_EQ(flights(600, 600 * 38.0), std::make_pair(std::size_t{1}, true));
   EXPECT_EQ(flights(600, 600 * 42.0), std::make_pair(std::size_t{2}, false));
+}
+
+// Ride-ups (src/xc/README.md, "Ride-ups"): net climb of 2 m/s or more from take-off to landing,
+// climbing (window over 0.5 m/s) at least 80 % of the fixes, never circling. The still fixes at
+// take-off and landing add about 20 s of no climb to each segment.
+namespace {
+
+/** A 5-minute glide (a flight: a track of nothing but ride-ups keeps them as flights), then a
+ *  straight climb at `vertical_mps` for `climb_s` and `level_s` level, at 5 m/s. */
+FlightDetection straight_climb(double vertical_mps, int climb_s, int level_s = 0) {
+  Track t;
+  t.leg(100, 0).leg(300, 8, -1).leg(100, 0);
+  return t.leg(climb_s, 5, vertical_mps).leg(level_s, 5).leg(100, 0).detect();
+}
+
+bool ride_up(const FlightDetection& d) {
+  return d.not_flights.size() == 1 && d.not_flights[0].ride_up &&
+         d.not_flights[0].reason.find("ride up") == 0;
+}
+
+}  // namespace
+
+// 2.2 m/s for 600 s nets about 2.1 m/s: a ride up; 1.8 m/s (1.7 net) is a flight (a glider
+// climbing straight in strong ridge lift).
+TEST(DetectBoundary, RideUpNetClimbThreshold) {
+  const FlightDetection up = straight_climb(2.2, 600);
+  EXPECT_TRUE(ride_up(up));
+  EXPECT_TRUE(says(up, "taken as a ride up, not a flight"));
+  const FlightDetection ridge = straight_climb(1.8, 600);
+  EXPECT_TRUE(ridge.not_flights.empty());
+  ASSERT_EQ(ridge.flights.size(), 2u);
+  EXPECT_FALSE(ridge.flights[1].ride_up);
+  EXPECT_EQ(ridge.flights[1].reason.find("a flight"), 0u);
+}
+
+// 700 s climbing at 4 m/s then 100 s level (climbing 87 % of the time, 3.4 m/s net) is a ride up;
+// with 250 s level (74 %, still 2.9 m/s net) it is a flight: a glider glides between climbs.
+TEST(DetectBoundary, RideUpClimbingShareThreshold) {
+  EXPECT_TRUE(ride_up(straight_climb(4, 700, 100)));
+  const FlightDetection glides = straight_climb(4, 700, 250);
+  EXPECT_TRUE(glides.not_flights.empty());
+  EXPECT_EQ(glides.flights.size(), 2u);
+}
+
+// The same 3 m/s climb for 600 s: straight it is a ride up, circling (a turn every 30 s) it is a
+// thermal climb and a flight.
+TEST(DetectBoundary, RideUpNeverCircles) {
+  EXPECT_TRUE(ride_up(straight_climb(3, 600)));
+  Track thermal;
+  thermal.leg(100, 0).leg(300, 8, -1).leg(100, 0);
+  const FlightDetection d = thermal.circle(600, 8, 3).leg(100, 0).detect();
+  EXPECT_TRUE(d.not_flights.empty());
+  ASSERT_EQ(d.flights.size(), 2u);
+  EXPECT_NE(d.flights[1].reason.find("circling"), std::string::npos);
+}
+
+// The shape of a real multi-flight file whose ride back up was scored: a 80 s hop, a ride up at
+// 5.6 m/s climbing about 350 m at 9 m/s ground speed (the largest extent of the three), and a
+// 55-minute soaring flight circling in place between short glides. The ride up is no flight and
+// the soaring flight, the longest, is the default.
+TEST(DetectBoundary, MultiFlightFileScoresTheSoaringFlightNotTheRideUp) {
+  Track t;
+  t.leg(120, 0).leg(80, 6, -1.5).leg(120, 0);  // the hop
+  t.leg(62, 9, 5.6).leg(120, 0);               // the ride up
+  for (int k = 0; k < 11; ++k) {               // 11 x 300 s = 55 min soaring
+    t.circle(240, 8, 1.5).leg(30, 8, -1).leg(30, -8, -1);
+  }
+  const FlightDetection d = t.leg(30, 6, -2).leg(120, 0).detect();
+  ASSERT_EQ(d.flights.size(), 2u);
+  ASSERT_EQ(d.not_flights.size(), 1u);
+  EXPECT_TRUE(d.not_flights[0].ride_up);
+  EXPECT_EQ(d.default_flight, 1u);
+  const double soaring_s = static_cast<double>(t.t(d.flights[1].last) - t.t(d.flights[1].first));
+  EXPECT_NEAR(soaring_s, 55 * 60 + 30, 40);
+  const double hop_s = static_cast<double>(t.t(d.flights[0].last) - t.t(d.flights[0].first));
+  EXPECT_NEAR(hop_s, 80, 25);
+}
+
+// A track of nothing but a ride up keeps it, as a flight (as car rides are kept), and says so.
+TEST(DetectBoundary, OnlyARideUpIsKeptAsTheFlight) {
+  Track t;
+  const FlightDetection d = t.leg(100, 0).leg(600, 5, 3).leg(100, 0).detect();
+  ASSERT_EQ(d.flights.size(), 1u);
+  EXPECT_TRUE(d.flights[0].ride_up);
+  EXPECT_TRUE(d.not_flights.empty());
+  EXPECT_TRUE(says(d, "only car-ride-like or ride-up movement found: kept as flights"));
 }

@@ -54,10 +54,12 @@ TEST(IgcBoundary, RolloverGapAtMostAnHour) {
   EXPECT_TRUE(rolled(in));
   ASSERT_EQ(in.fixes.size(), 10u);
   EXPECT_EQ(in.fixes.back().t_s, 86400 + 30 * 60 + 4);
-  // one second more is not a rollover: the morning fixes are dropped as going backward
+  // one second more is not a rollover: the five morning fixes are a segment written out of time
+  // order, put before the evening ones on the same day
   const IgcFile out = parse_igc(rollover(23 * kH + 30 * 60, 30 * 60 + 1), "out.igc");
   EXPECT_FALSE(rolled(out));
-  EXPECT_EQ(out.fixes.size(), 5u);
+  EXPECT_EQ(out.fixes.size(), 10u);
+  EXPECT_EQ(out.fixes.front().t_s, 30 * 60 + 1);
   EXPECT_LT(out.fixes.back().t_s, 86400);
 }
 
@@ -68,10 +70,11 @@ TEST(IgcBoundary, RolloverOnlyFromTheEveningIntoTheEarlyMorning) {
   // backward step from 21:59:59 or to 02:00:00 is never a rollover, whatever the gap rule says.
   EXPECT_FALSE(rolled(parse_igc(rollover(21 * kH + 59 * 60 + 59, 1 * kH + 59 * 60), "b.igc")));
   EXPECT_FALSE(rolled(parse_igc(rollover(22 * kH + 30 * 60, 2 * kH), "c.igc")));
-  // A small backward step in the afternoon is a dropped fix, not a new day.
+  // A small backward step in the afternoon is not a new day: the five fixes are reordered.
   const IgcFile back = parse_igc(rollover(15 * kH, 14 * kH + 59 * 60), "d.igc");
   EXPECT_FALSE(rolled(back));
-  EXPECT_EQ(back.fixes.size(), 5u);
+  EXPECT_EQ(back.fixes.size(), 10u);
+  EXPECT_EQ(back.fixes.front().t_s, 14 * kH + 59 * 60);
 }
 
 TEST(IgcBoundary, RolloverNeedsTheTrackWithinReach) {
@@ -141,11 +144,14 @@ TEST(IgcBoundary, OneFixLeapingOver300sAheadIsTheOutlier) {
   const IgcFile over = leap(301);
   EXPECT_EQ(count(over, "s ahead and the next fix goes back"), 1u);
   EXPECT_EQ(over.fixes.size(), 10u);
-  // 300 s is an ordinary step: it is kept and the later fixes are dropped as going backward
+  // 300 s is an ordinary step: it is kept and the five later fixes, going back, are a segment
+  // written out of time order, put back before it
   const IgcFile at = leap(300);
   EXPECT_EQ(count(at, "s ahead and the next fix goes back"), 0u);
-  EXPECT_EQ(at.fixes.size(), 6u);
-  EXPECT_EQ(count(at, "is before the previous fix"), 5u);
+  EXPECT_EQ(at.fixes.size(), 11u);
+  EXPECT_EQ(count(at, "is before the previous fix"), 1u);
+  EXPECT_EQ(count(at, "segments written out of time order"), 1u);
+  EXPECT_EQ(at.fixes.back().t_s, 10 * kH + 4 + 300);
 }
 
 }  // namespace
@@ -239,6 +245,20 @@ TEST(IgcBoundary, TimeZoneHoursFromUtcAtMost14) {
   EXPECT_FALSE(zone("HFTZNTIMEZONE:CET"));
   EXPECT_FALSE(zone("HFTZNTIMEZONE:5:60"));
   EXPECT_FALSE(zone("HFDTE160722"));  // no HFTZN
+  // Flytec's UTC offset in decimal hours with a unit (4 of 73 public files), and its site name.
+  EXPECT_EQ(zone("HFTZNUTCOFFSET:  8.00h"), 480);
+  EXPECT_EQ(zone("HFTZNUTCOFFSET: -3.50h"), -210);
+  EXPECT_EQ(zone("HFTZNTIMEZONE:+2"), 120);
+  EXPECT_FALSE(zone("HFTZNUTCOFFSET: 8.00hh"));
+}
+
+TEST(IgcBoundary, SiteNameAndMissingGlider) {
+  const std::string fixes = b_record(10 * kH) + b_record(10 * kH + 1) + b_record(10 * kH + 2) +
+                            b_record(10 * kH + 3) + b_record(10 * kH + 4);
+  const IgcFile f = parse_igc(kHead + "HFSITSITE:Annecy Forclaz\n" + fixes, "site.igc");
+  EXPECT_EQ(f.site, "Annecy Forclaz");
+  EXPECT_TRUE(f.glider.empty());  // no HFGTY/HFGID: nothing, not "" printed as a value
+  EXPECT_TRUE(parse_igc(kHead + fixes, "nosite.igc").site.empty());
 }
 
 TEST(LocalTime, ShiftedWithTheDayWrapped) {

@@ -202,13 +202,16 @@ TEST(IgcParser, MidnightRolloverAddsADay) {
   EXPECT_EQ(optiline::xc::fix_time_utc(f.date, f.fixes.back().t_s), "2022-07-17T00:04:39Z");
 }
 
-TEST(IgcParser, FalseRolloverIsDroppedNotANewDay) {
+// 30 morning fixes 300 km away after late-evening ones: no rollover (out of reach), so a segment
+// written out of time order: ordered before the evening ones, on the same day, named once.
+TEST(IgcParser, FalseRolloverIsReorderedNotANewDay) {
   const IgcFile f = load("false-rollover.igc");
-  EXPECT_EQ(f.fixes.size(), 350u);
+  EXPECT_EQ(f.fixes.size(), 380u);
   EXPECT_LT(f.fixes.back().t_s, 86400);
+  EXPECT_EQ(f.fixes.front().t_s, 600);
   EXPECT_TRUE(diags(f, "midnight rollover").empty());
-  EXPECT_EQ(diags(f, "is before the previous fix").size(), 20u);  // listed, the rest summarised
-  EXPECT_EQ(diags(f, "10 more \"time goes backward\" lines").size(), 1u);
+  EXPECT_EQ(diags(f, "is before the previous fix").size(), 1u);  // one line for the run
+  EXPECT_EQ(diags(f, "segments written out of time order").size(), 1u);
 }
 
 TEST(IgcParser, BackwardJumpDropsTheFixWithAWarning) {
@@ -422,4 +425,35 @@ TEST(IgcText, FixTimeUtcCrossesMonthsAndYears) {
   EXPECT_EQ(optiline::xc::fix_time_utc("2022-12-31", 86400 + 5), "2023-01-01T00:00:05Z");
   EXPECT_EQ(optiline::xc::fix_time_utc("2024-02-28", 86400), "2024-02-29T00:00:00Z");
   EXPECT_EQ(optiline::xc::fix_time_utc("", 3661), "01:01:01Z");
+}
+
+// A logger stuck on one fix writes the same B record over and over (a 5 MB public file): the
+// cause is named, not the duplicate times it implies.
+TEST(IgcParser, EveryBRecordIdenticalIsTheNamedCause) {
+  std::string t = "AXXX\nHFDTE160722\n";
+  for (int i = 0; i < 1000; ++i) t += "B1000004600000N00800000EA0150001550\n";
+  const std::string why = refusal(t, "stuck.igc");
+  EXPECT_NE(why.find("stuck.igc:3:"), std::string::npos) << why;
+  EXPECT_NE(why.find("every B record is identical: 1000 copies of line 3"), std::string::npos)
+      << why;
+  // One record differing is not that cause: the usable-fix count and its reasons are given.
+  t += "B1000014600000N00800000EA0150001550\n";
+  const std::string other = refusal(t, "stuck.igc");
+  EXPECT_EQ(other.find("identical"), std::string::npos) << other;
+  EXPECT_NE(other.find("only 2 usable fixes"), std::string::npos) << other;
+}
+
+// The message for too few usable fixes lists the dropped-line reasons it points to, counted,
+// with the first line of each.
+TEST(IgcParser, TooFewFixesNamesTheDroppedLineReasons) {
+  std::string t = "AXXX\nHFDTE160722\n";
+  for (int i = 0; i < 3; ++i) {
+    t += "B10000" + std::to_string(i) + "4600000N00800000EA0150001550\n";
+  }
+  for (int i = 3; i < 10; ++i) {
+    t += "B10000" + std::to_string(i) + "4600000N00800000EV0150001550\n";
+  }
+  const std::string why = refusal(t);
+  EXPECT_NE(why.find("the dropped-line reasons: 7 x V fix (first on line 6)"), std::string::npos)
+      << why;
 }

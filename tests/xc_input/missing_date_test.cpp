@@ -46,6 +46,18 @@ TEST(MissingDate, DiagnosedAndNoTimeOnlyDateTimes) {
     if (dated) {
       EXPECT_EQ(props["coordTimes"][0], "2019-06-03T11:00:00Z");
     }
+    // Turnpoint times: a date-time with a date, else named as a UTC time of day.
+    std::size_t points = 0;
+    for (const auto& feature : g["features"]) {
+      if (feature["geometry"]["type"] != "Point") continue;
+      ++points;
+      const auto& p = feature["properties"];
+      EXPECT_EQ(p.contains("time"), dated);
+      EXPECT_EQ(p.contains("time_of_day_utc"), !dated);
+      const std::string t = dated ? p["time"] : p["time_of_day_utc"];
+      EXPECT_EQ(t.find('T') != std::string::npos, dated) << t;
+    }
+    EXPECT_GT(points, 0u);
     const std::string kml = to_kml(s);
     EXPECT_EQ(kml.find("<begin>") != std::string::npos, dated);
     EXPECT_EQ(kml.find("<begin>11:00:00Z"), std::string::npos);
