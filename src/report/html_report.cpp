@@ -326,8 +326,10 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
     row.set("fixes", std::to_string(fl.fixes));
     row.set("extent", num(fl.extent_km, 2));
     row.set("scored", flag(fl.scored));
-    row.set("note", (fl.scored ? std::string("scored") : std::string("not scored")) +
-                        (fl.reason.empty() ? "" : "; " + fl.reason));
+    row.set("note", fl.scored ? std::string("scored") + (fl.ground_travel ? ", car-ride-like" : "")
+                    : fl.ground_travel ? "car-ride-like, not scored"
+                                       : "not scored");
+    row.set("reason", fl.reason);
     detected.push_back(row);
   }
   for (const auto& fl : s.not_flights) {
@@ -341,7 +343,8 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
     row.set("fixes", std::to_string(fl.fixes));
     row.set("extent", num(fl.extent_km, 2));
     row.set("scored", flag(false));
-    row.set("note", "not a flight; " + fl.reason);
+    row.set("note", "not a flight");
+    row.set("reason", fl.reason);
     detected.push_back(row);
   }
   d.set("flights_detected", detected);

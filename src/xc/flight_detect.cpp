@@ -342,7 +342,7 @@ class Detector {
     const double min = static_cast<double>(f_[s.last].t_s - f_[s.first].t_s) / 60.0;
     return "a flight: " + format_fixed(min, 0) + " min airborne" +
            (turn_deg >= kCirclingDeg ? ", circling (thermals)"
-                                     : ", not a vehicle's speed or steady climb");
+                                     : ", neither vehicle speed nor a steady climb");
   }
 
   /** A ride up (src/xc/README.md, "Ride-ups"): the figures that make it one, or "" when it is

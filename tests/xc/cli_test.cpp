@@ -358,3 +358,74 @@ TEST_F(XcCli, SummaryNamesPlacesTimesLegsAndWarnings) {
       << r.out;
   EXPECT_EQ(r.out.find("Glider"), std::string::npos);
 }
+
+namespace {
+
+/** Two flights, a fix every 2 s: 15 min circling on the spot (the longer, the default), then a
+ *  5 min straight glide of 4.5 km (the better score), each between still minutes. */
+std::string long_circle_then_far_glide() {
+  std::ostringstream o;
+  o << "AXXX001\r\nHFDTEDATE:160722,01\r\n";
+  double x = 0, y = 0, alt = 1500;
+  int t = 10 * 3600;
+  auto fix = [&] {
+    const double lat = 45.0 + y / 111195.0,
+                 lon = 6.0 + x / (111195.0 * std::cos(45.0 * M_PI / 180));
+    const int lat_mmm = static_cast<int>(std::lround((lat - 45) * 60 * 1000));
+    const int lon_mmm = static_cast<int>(std::lround((lon - 6) * 60 * 1000));
+    char b[80];
+    std::snprintf(b, sizeof b, "B%02d%02d%02d45%05dN006%05dEA%05d%05d\r\n", t / 3600, t / 60 % 60,
+                  t % 60, lat_mmm, lon_mmm, static_cast<int>(alt), static_cast<int>(alt));
+    o << b;
+    t += 2;
+  };
+  auto still = [&](int s) {
+    for (int k = 0; k < s; k += 2) fix();
+  };
+  still(120);
+  for (int k = 0; k < 900; k += 2) {  // one turn every 30 s at 8 m/s, climbing 1 m/s
+    fix();
+    x += 16 * std::cos(2 * M_PI * k / 30);
+    y += 16 * std::sin(2 * M_PI * k / 30);
+    alt += 2;
+  }
+  still(120);
+  for (int k = 0; k < 300; k += 2) {  // east at 15 m/s, sinking 1 m/s
+    fix();
+    x += 30;
+    alt -= 2;
+  }
+  still(120);
+  return o.str();
+}
+
+}  // namespace
+
+// --flight best scores every flight and keeps the best. The longer flight (the default) circles
+// on the spot; the shorter one glides 4.5 km: --flight best is flight 2, its score, and it says
+// so; the default is flight 1.
+TEST_F(XcCli, FlightBestKeepsTheBestScoringFlight) {
+  const std::string two = (dir_ / "two.igc").string();
+  std::ofstream(two, std::ios::binary) << long_circle_then_far_glide();
+  auto score_of = [&](const std::string& flight) {
+    const std::string out = (dir_ / ("flight-" + flight + ".json")).string();
+    EXPECT_EQ(run(two + (flight.empty() ? "" : " --flight " + flight) + " -o " + out).rc, 0);
+    nlohmann::json j;
+    std::ifstream(out) >> j;
+    return j;
+  };
+  const nlohmann::json deflt = score_of(""), one = score_of("1"), second = score_of("2"),
+                       best = score_of("best");
+  ASSERT_EQ(deflt["flights"].size(), 2u);
+  EXPECT_EQ(deflt["stats"]["flight"].get<int>(), 1);  // the longest
+  const double s1 = one["best"]["score"].get<double>(), s2 = second["best"]["score"].get<double>();
+  ASSERT_GT(s2, s1 + 1);
+  EXPECT_EQ(best["best"]["score"].get<double>(), s2);
+  EXPECT_EQ(best["stats"]["flight"].get<int>(), 2);
+  EXPECT_EQ(run(two + " --flight worst").rc, 2);
+  std::ifstream err(dir_ / "stderr.txt");
+  std::stringstream ss;
+  ss << err.rdbuf();
+  EXPECT_NE(ss.str().find("expected a flight number (1, 2, ...) or best"), std::string::npos)
+      << ss.str();
+}

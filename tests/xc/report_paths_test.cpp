@@ -213,6 +213,12 @@ TEST(ReportPaths, EveryFlightListedAndLocalTimeBesideUtc) {
   EXPECT_NE(html.find("Flights detected"), std::string::npos);
   EXPECT_EQ(count(html, ">scored<"), 1u);
   EXPECT_EQ(count(html, ">not scored<"), 1u);
+  // ... each with why it counts, as the score JSON says it.
+  for (const auto& f : s["flights"]) {
+    const std::string why = f["reason"].get<std::string>();
+    EXPECT_EQ(why.find("a flight: "), 0u) << why;
+    EXPECT_NE(html.find("<td>" + why + "</td>"), std::string::npos) << why;
+  }
   // 2 h east of UTC: a take-off at hh:mm:ss UTC reads hh+2 local.
   const std::string t0 = s["stats"]["takeoff"]["time_utc"].get<std::string>().substr(11, 8);
   char local[16];
