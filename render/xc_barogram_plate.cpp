@@ -54,6 +54,8 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
   const MarkStyle altitude{{0.12, 0.30, 0.60}, LegendMark::kLine, 1.6};
   const MarkStyle pressure_style{{0.80, 0.35, 0.05}, LegendMark::kLine, 1.2};
   const MarkStyle outlier_style{palette::kAccent, LegendMark::kHollowBox, 5};
+  std::vector<LegendItem> airspace_items;
+  draw_airspace_bands(cr, a, s, airspace_items);
   std::vector<double> cx(n), cy(n);
   for (std::size_t i = 0; i < n; ++i) {
     cx[i] = a.px(static_cast<double>(t.t_s[i]));
@@ -106,6 +108,7 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
                                         : "altitude (GNSS)",
                                     altitude}};
   if (pressure) items.emplace_back("altitude (pressure)", pressure_style);
+  items.insert(items.end(), airspace_items.begin(), airspace_items.end());
   if (!t.alt_outliers.empty() || !t.pressure_alt_outliers.empty()) {
     items.emplace_back("altitude outlier, interpolated (" +
                            std::to_string(t.alt_outliers.size() + t.pressure_alt_outliers.size()) +

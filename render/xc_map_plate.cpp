@@ -185,6 +185,7 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
   double to_x = 0, to_y = 0, la_x = 0, la_y = 0;
   {
     ClipTo clip(cr, f);
+    draw_airspace_map(cr, v, s);
     draw_track(cr, v, s, 1.8, true, 0.95);
     draw_solution(cr, v, s.best, mark::kLegs, &labels, 0);
     if (s.claim) draw_claim(cr, v, *s.claim, labels);
@@ -226,6 +227,7 @@ void draw_xc_map(cairo_t* cr, const XcScore& s, int width_px, int height_px) {
     items.emplace_back("landing", mark::kLanding);
   }
   if (s.claim) items.emplace_back(claim_line(*s.claim), mark::kClaim);
+  add_airspace_map_legend(s, items);
   double y = 350 + draw_legend(cr, sx, 340, items) + 26;
   draw_text(cr, sx, y, "All flight types", {14, true, palette::kInk});
   y += 22;

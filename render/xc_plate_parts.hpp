@@ -110,6 +110,15 @@ void draw_xc_tree(cairo_t* cr, const XcScore& s, int width_px, int height_px);
  *  shortest-leg share (the FAI condition). */
 void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_px);
 
+/** The airspaces near the track (render/xc_airspace_layer.cpp): filled by class, violated
+ *  ones outlined, the deepest incursions marked; nothing without an airspace check. */
+void draw_airspace_map(cairo_t* cr, const MapView& v, const XcScore& s);
+/** The map legend entries of draw_airspace_map. */
+void add_airspace_map_legend(const XcScore& s, std::vector<LegendItem>& items);
+/** Barogram bands from floor to ceiling over the times the track was inside an airspace's
+ *  boundary, with their legend entries. */
+void draw_airspace_bands(cairo_t* cr, const Axes& a, const XcScore& s,
+                         std::vector<LegendItem>& items);
 /** Altitude against time with the turnpoint times. */
 void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px);
 

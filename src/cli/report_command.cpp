@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "cli/airspace_options.hpp"
 #include "cli/command.hpp"
 #include "cli/option_flags.hpp"
 #include "core/atomic_file.hpp"
@@ -106,6 +107,7 @@ struct ReportArgs {
   std::string rules = "xcontest";
   std::string title;
   RunArgs runs;
+  AirspaceArgs airspace;
 };
 
 CommandRun configure_report(CLI::App& app) {
@@ -134,6 +136,7 @@ CommandRun configure_report(CLI::App& app) {
                  "read templates from this folder instead of the embedded ones (development; "
                  "also OPTILINE_TEMPLATE_DIR)");
   add_run_options(app, args->runs.runs, args->runs.athletes, args->runs.fit_skier);
+  add_airspace_options(app, args->airspace);
   return [args]() {
     if (args->runs.runs.empty() && (!args->runs.athletes.empty() || args->runs.fit_skier))
       throw core::InputError(args->runs.fit_skier ? "--fit-skier" : "--athlete",
@@ -145,11 +148,15 @@ CommandRun configure_report(CLI::App& app) {
     o.timings = !args->no_timings;
     o.pdf = args->pdf;
     o.template_dir = args->template_dir;
+    const auto airspace = load_airspace(args->airspace);
     std::vector<report::ReportEntry> entries;
     {
       core::Progress progress("reading inputs", args->inputs.size());
       for (std::size_t i = 0; i < args->inputs.size(); ++i) {
         entries.push_back(load_report_input(args->inputs[i], args->rules, args->runs));
+        if (auto* s = std::get_if<model::XcScore>(&entries.back().result); s && airspace) {
+          xc::check_score_airspace(*s, airspace->set, airspace->options);
+        }
         if (args->inputs.size() > 1) progress.update(i + 1);
       }
     }

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/airspace_options.hpp"
 #include "cli/command.hpp"
 #include "cli/option_flags.hpp"
 #include "core/atomic_file.hpp"
@@ -41,6 +42,7 @@ struct XcArgs {
                            // one default: README, "Every type is proven by default")
   bool summary = false;
   bool explain = false;
+  AirspaceArgs airspace;
 };
 
 /** Where a point is: the site name where the file gives one (take-off), else coordinates. */
@@ -154,6 +156,7 @@ std::string summary_text(const model::XcScore& s, const std::string& json_to) {
        "\n";
   t += messages_text(s);
   if (s.claim) t += claim_text(*s.claim);
+  t += airspace_summary_text(s);
   t += "JSON     " + json_to + "\n";
   return t;
 }
@@ -215,6 +218,7 @@ CommandRun configure_xc(CLI::App& app) {
   app.add_option("--kml", a->kml, "also write KML");
   app.add_option("--gpx", a->gpx, "also write the track as GPX");
   add_search_limit_options(app, a->search);
+  add_airspace_options(app, a->airspace);
   app.add_option("--trace-search", a->trace_search,
                  "write the search record (rectangle tree, sampled nodes, bound history) to FILE "
                  "and include it in the score's `search` field");
@@ -268,6 +272,7 @@ CommandRun configure_xc(CLI::App& app) {
     const double parse_ms = lap();
     std::optional<xc::Claim> claim;
     if (!a->claim.empty()) claim = xc::read_claim(a->claim);
+    const auto airspace = load_airspace(a->airspace);
     xc::ScoreOptions o = a->search;
     if (a->flight == "best") {
       o.best_flight = true;
@@ -284,6 +289,7 @@ CommandRun configure_xc(CLI::App& app) {
     model::XcScore score = at_flags([&] { return xc::score_flight(igc, rules, o); });
     lap();  // the parts of score_flight are in st
     if (claim) score.claim = xc::check_claim(igc, rules, *claim, score);
+    if (airspace) xc::check_score_airspace(score, airspace->set, airspace->options);
     const int verdict = score.claim && !score.claim->valid ? 1 : 0;
     const double total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -8,6 +8,7 @@
 
 #include "model/earth_model.hpp"
 #include "model/json.hpp"
+#include "model/xc_airspace.hpp"
 
 namespace optiline::model {
 
@@ -303,11 +304,13 @@ struct XcScore {
   XcTrack track;
   std::optional<XcSearchTrace> search;  ///< present with --trace-search
   std::optional<XcClaim> claim;         ///< present with --claim
+
+  std::optional<XcAirspaceCheck> airspace;  ///< present with --airspace
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcScore, format, version, file, pilot, glider, date,
                                                 site, g_record, rules, best, solutions, status,
                                                 upper_bound, solver_ms, nodes, stats, flights,
                                                 not_flights, utc_offset_min, diagnostics, track,
-                                                search, claim)
+                                                search, claim, airspace)
 
 }  // namespace optiline::model

@@ -190,6 +190,30 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
   return d;
 }
 
+/** Rows of a text table as mustache data: each row a list of cells. */
+Data table_rows(const TextTable& t) {
+  Data rows = list();
+  for (const auto& r : t.rows) {
+    Data cells = list();
+    for (const auto& c : r) cells.push_back(Data(c));
+    Data row;
+    row.set("cells", cells);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/** The airspace section's data (templates/xc_section.mustache, "Airspace"). */
+void add_airspace_data(Data& d, const model::XcScore& s) {
+  d.set("has_airspace", flag(s.airspace.has_value()));
+  if (!s.airspace) return;
+  d.set("airspace_text", xc_airspace_text(s));
+  d.set("airspace_violations", table_rows(xc_airspace_table(s)));
+  d.set("has_airspace_violations", flag(!s.airspace->violations.empty()));
+  d.set("airspace_skipped", table_rows(xc_airspace_skipped_table(s)));
+  d.set("has_airspace_skipped", flag(!s.airspace->skipped.empty()));
+}
+
 Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   Data d;
   d.set("pilot", s.pilot.empty() ? std::string("(no pilot in the file)") : s.pilot);
@@ -394,6 +418,7 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   d.set("has_diagnostics", flag(!s.diagnostics.empty()));
   d.set("diagnostic_kinds", std::to_string(groups.size()));
   d.set("diagnostic_count", std::to_string(s.diagnostics.size()));
+  add_airspace_data(d, s);
   return d;
 }
 
@@ -585,6 +610,7 @@ Data section_toc(const ReportEntry& e) {
     add("flight", "Flight");
     add("solver", "Solver");
     if (!x.flights.empty()) add("flights", "Flights detected");
+    if (x.airspace) add("airspace", "Airspace");
     add("diagnostics", "Diagnostics");
   }
   return toc;

@@ -306,6 +306,14 @@ void ski_summary(PageWriter& w, const model::SkiResult& r) {
   if (!r.runs.empty()) ski_runs(w, r);
 }
 
+/** The airspace check: a sentence, the violations and the skipped airspaces. */
+void xc_airspace_pdf(PageWriter& w, const model::XcScore& s) {
+  w.heading("Airspace", kH3);
+  w.text(xc_airspace_text(s), kBody);
+  if (!s.airspace->violations.empty()) w.table(xc_airspace_table(s));
+  if (!s.airspace->skipped.empty()) w.table(xc_airspace_skipped_table(s));
+}
+
 void xc_summary(PageWriter& w, const model::XcScore& s) {
   const auto& b = s.best;
   w.text(b.found ? "Best: " + (b.name.empty() ? b.type : b.name) + ", " + model::score_formula(b) +
@@ -345,6 +353,7 @@ void xc_summary(PageWriter& w, const model::XcScore& s) {
   }
   w.heading("Turnpoints and times", kH3);
   w.table(xc_points_table(s));
+  if (s.airspace) xc_airspace_pdf(w, s);
   w.heading("Verification", kH3);
   for (const VerifyBox& box : xc_verification_boxes(s)) {
     w.heading(box.title + ": " + box.formula + " (" + box.status + ")", kH4, 40);

@@ -163,4 +163,39 @@ std::string xc_closing_text(const model::XcSolution& b) {
   return num(b.closing_km, 2) + " km of " + num(b.closing_limit_km, 2) + " km allowed";
 }
 
+std::string xc_airspace_text(const model::XcScore& s) {
+  if (!s.airspace) return "";
+  const model::XcAirspaceCheck& a = *s.airspace;
+  std::string files;
+  for (std::size_t i = 0; i < a.files.size(); ++i) files += (i ? ", " : "") + a.files[i];
+  std::string classes;
+  for (std::size_t i = 0; i < a.classes.size(); ++i) classes += (i ? ", " : "") + a.classes[i];
+  return "Checked against " + std::to_string(a.airspaces_read) + " airspaces of " + files +
+         (classes.empty() ? "" : " (classes or types " + classes + " only)") + ": " +
+         std::to_string(a.violations.size()) + " violated, " + std::to_string(a.skipped.size()) +
+         " skipped.";
+}
+
+TextTable xc_airspace_table(const model::XcScore& s) {
+  TextTable t{{"airspace", "class", "floor - ceiling", "entered (UTC)", "left (UTC)", "entries",
+               "fixes inside", "deepest (m)"},
+              {false, false, false, false, false, true, true, true},
+              {}};
+  if (!s.airspace) return t;
+  for (const auto& v : s.airspace->violations) {
+    t.rows.push_back(
+        {v.name, v.cls, v.floor + " - " + v.ceiling, v.enter_utc, v.exit_utc,
+         std::to_string(v.entries), std::to_string(v.fixes_inside),
+         v.max_vertical_inside_m ? num(*v.max_vertical_inside_m, 0) : std::string("— (GND-UNL)")});
+  }
+  return t;
+}
+
+TextTable xc_airspace_skipped_table(const model::XcScore& s) {
+  TextTable t{{"airspace skipped", "reason"}, {false, false}, {}};
+  if (!s.airspace) return t;
+  for (const auto& k : s.airspace->skipped) t.rows.push_back({k.name, k.reason});
+  return t;
+}
+
 }  // namespace optiline::report

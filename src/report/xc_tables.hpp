@@ -46,4 +46,15 @@ TextTable xc_legs_table(const model::XcSolution& b);
 /** "2.31 km of 3.00 km allowed", or "" where the solution has no closing rule. */
 std::string xc_closing_text(const model::XcSolution& b);
 
+/** The airspace check in one sentence: how many airspaces of which files, how many violated
+ *  and skipped ("" without a check). */
+std::string xc_airspace_text(const model::XcScore& s);
+
+/** The violated airspaces: name, class, floor - ceiling, entered, left, entries, fixes inside,
+ *  deepest incursion (m). */
+TextTable xc_airspace_table(const model::XcScore& s);
+
+/** The airspaces the check could not judge: name, reason. */
+TextTable xc_airspace_skipped_table(const model::XcScore& s);
+
 }  // namespace optiline::report
