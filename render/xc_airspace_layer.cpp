@@ -124,8 +124,7 @@ void draw_airspace_bands(cairo_t* cr, const Axes& a, const XcScore& s,
     violated = violated || sh.violated;
   }
   if (any)
-    items.emplace_back("airspace, floor to ceiling, while the track was inside it", palette::kMuted,
-                       LegendMark::kBox, 6);
+    items.emplace_back("airspace band (floor to ceiling)", palette::kMuted, LegendMark::kBox, 6);
   if (violated) items.emplace_back("violated airspace", kViolatedOutline);
 }
 

@@ -72,20 +72,52 @@ class FixIndex {
   std::vector<Node> nodes_;
 };
 
-/** Even-odd rule in (lon, lat) on a closed ring (first point not repeated). */
-bool inside_ring(const std::vector<geo::LatLon>& ring, double lat, double lon) noexcept {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const geo::LatLon& a = ring[i];
-    const geo::LatLon& b = ring[j];
-    if ((a.lat_deg > lat) != (b.lat_deg > lat)) {
-      const double x =
-          a.lon_deg + (lat - a.lat_deg) * (b.lon_deg - a.lon_deg) / (b.lat_deg - a.lat_deg);
-      if (lon < x) in = !in;
+/** The even-odd rule in (lon, lat) on a closed ring (first point not repeated), with the edges
+ *  binned by latitude: a fix's horizontal ray can only cross the edges whose latitude range
+ *  holds it, so only its bin's edges are tested. */
+class RingIndex {
+ public:
+  explicit RingIndex(const std::vector<geo::LatLon>& ring) : ring_(ring) {
+    for (const geo::LatLon& p : ring) box_.extend(p);
+    const std::size_t bins = std::clamp<std::size_t>(ring.size() / 4, 1, 512);
+    const double span = box_.lat_max_deg - box_.lat_min_deg;
+    scale_ = span > 0 ? static_cast<double>(bins) / span : 0;
+    bins_.resize(bins);
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const double a = ring[i].lat_deg, b = ring[i == 0 ? ring.size() - 1 : i - 1].lat_deg;
+      for (std::size_t k = bin(std::min(a, b)); k <= bin(std::max(a, b)); ++k) {
+        bins_[k].push_back(i);
+      }
     }
   }
-  return in;
-}
+  /** The ring's box. */
+  const geo::BoundingBox& box() const noexcept { return box_; }
+  /** Inside by the even-odd rule. */
+  bool contains(double lat, double lon) const noexcept {
+    if (!box_.contains(geo::LatLon{lat, lon})) return false;
+    bool in = false;
+    for (std::size_t i : bins_[bin(lat)]) {
+      const geo::LatLon& a = ring_[i];
+      const geo::LatLon& b = ring_[i == 0 ? ring_.size() - 1 : i - 1];
+      if ((a.lat_deg > lat) != (b.lat_deg > lat)) {
+        const double x =
+            a.lon_deg + (lat - a.lat_deg) * (b.lon_deg - a.lon_deg) / (b.lat_deg - a.lat_deg);
+        if (lon < x) in = !in;
+      }
+    }
+    return in;
+  }
+
+ private:
+  std::size_t bin(double lat) const noexcept {
+    const double k = std::floor((lat - box_.lat_min_deg) * scale_);
+    return static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(bins_.size() - 1)));
+  }
+  const std::vector<geo::LatLon>& ring_;
+  geo::BoundingBox box_;
+  double scale_ = 0;
+  std::vector<std::vector<std::size_t>> bins_;
+};
 
 /** The altitudes limits are compared with, per fix. */
 struct TrackAltitudes {
@@ -164,20 +196,16 @@ class OneAirspace {
            bool& used_amsl) {
     model::XcAirspaceShape shape = shape_of();
     const std::vector<geo::LatLon> ring = airspace_boundary(a_);
-    geo::BoundingBox box;
-    for (const geo::LatLon& p : ring) box.extend(p);
+    const RingIndex shape_index(ring);
     std::vector<std::size_t> inside;
-    index.query(box, [&](std::size_t i) {
-      if (box.contains(geo::LatLon{t_.lat[i], t_.lon[i]}) &&
-          inside_ring(ring, t_.lat[i], t_.lon[i])) {
-        inside.push_back(i);
-      }
+    index.query(shape_index.box(), [&](std::size_t i) {
+      if (shape_index.contains(t_.lat[i], t_.lon[i])) inside.push_back(i);
     });
     for (const auto& [f, l] : runs_of(inside)) shape.spans.push_back({t_.t_s[f], t_.t_s[l]});
     shape.lat.reserve(ring.size());
-    for (const geo::LatLon& p : ring) {
-      shape.lat.push_back(p.lat_deg);
-      shape.lon.push_back(p.lon_deg);
+    for (const geo::LatLon& p : ring) {  // to 1e-6 degrees (0.1 m): the plates' data
+      shape.lat.push_back(std::round(p.lat_deg * 1e6) / 1e6);
+      shape.lon.push_back(std::round(p.lon_deg * 1e6) / 1e6);
     }
     if (!inside.empty()) {
       if ((needs_terrain(a_.floor) || needs_terrain(a_.ceiling)) && !o_.ground) {

@@ -118,4 +118,28 @@ TEST(AirspaceCli, MalformedFileExitsTwoWithItsLineAndWritesNothing) {
   EXPECT_NE(slurp(d / "log.txt").find("--airspace-classes"), std::string::npos);
 }
 
+TEST(AirspaceCli, ReportAndBatchCarryTheCheck) {
+  const fs::path d = out_dir("report");
+  const std::string air = kData + "fai-seed7-crossing.txt";
+  ASSERT_EQ(
+      run_optiline({"report", kIgc, "--airspace", air, "-o", (d / "r").string()}, d / "log.txt"), 0)
+      << slurp(d / "log.txt");
+  const std::string html = slurp(d / "r" / "report.html");
+  EXPECT_NE(html.find(">Airspace</h3>"), std::string::npos);
+  EXPECT_NE(html.find("<td>SEED7 CTR 1500M-FL100</td>"), std::string::npos);
+  EXPECT_NE(html.find("Checked against 3 airspaces of"), std::string::npos);
+  // Without --airspace the section is not there at all.
+  ASSERT_EQ(run_optiline({"report", kIgc, "-o", (d / "plain").string()}, d / "log2.txt"), 0);
+  EXPECT_EQ(slurp(d / "plain" / "report.html").find(">Airspace</h3>"), std::string::npos);
+  ASSERT_EQ(run_optiline({"batch", "xc", kIgc, "--airspace", air, "-o", (d / "b").string()},
+                         d / "log3.txt"),
+            0)
+      << slurp(d / "log3.txt");
+  std::string score;
+  for (const auto& f : fs::directory_iterator(d / "b" / "flights")) score = slurp(f.path());
+  ASSERT_FALSE(score.empty());
+  const auto j = nlohmann::json::parse(score);
+  EXPECT_EQ(j["airspace"]["violations"].size(), 2u);
+}
+
 }  // namespace
