@@ -61,7 +61,8 @@ TEST(AirspaceCli, ScoreJsonListsTheViolationsAnIndependentCountFinds) {
   const auto j = nlohmann::json::parse(slurp(out));
   const auto& a = j["airspace"];
   ASSERT_EQ(a["files"].size(), 2u);
-  EXPECT_EQ(a["airspaces_read"], 8);
+  EXPECT_EQ(a["airspaces_read"], 9);
+  EXPECT_EQ(a["shapes"].size(), 3u);  // the high one is met horizontally, not entered
   ASSERT_EQ(a["violations"].size(), 2u);
   EXPECT_TRUE(a["skipped"].empty());
   const Count wide = count_inside(j["track"], 1852, -1e9, 1e9);
@@ -94,11 +95,17 @@ TEST(AirspaceCli, SummaryNamesEachViolation) {
                          d / "log.txt"),
             0);
   const std::string log = slurp(d / "log.txt");
-  EXPECT_NE(log.find("airspace 3 read, 1 violated, 0 skipped"), std::string::npos) << log;
+  EXPECT_NE(log.find("airspace 4 read, 1 violated, 0 skipped"), std::string::npos) << log;
   EXPECT_NE(log.find("VIOLATION SEED7 CTR 1500M-FL100 [D (CTR), 1500m AMSL - FL100]"),
             std::string::npos)
       << log;
   EXPECT_EQ(log.find("SEED7 DANGER"), std::string::npos) << log;
+  ASSERT_EQ(run_optiline({"xc", kIgc, "--summary", "--airspace", kData + "fai-seed7-crossing.txt"},
+                         d / "all.txt"),
+            0);
+  const std::string all = slurp(d / "all.txt");
+  EXPECT_NE(all.find("airspace 4 read, 2 violated, 0 skipped"), std::string::npos) << all;
+  EXPECT_EQ(all.find("SEED7 HIGH"), std::string::npos) << all;
 }
 
 TEST(AirspaceCli, MalformedFileExitsTwoWithItsLineAndWritesNothing) {
@@ -127,7 +134,7 @@ TEST(AirspaceCli, ReportAndBatchCarryTheCheck) {
   const std::string html = slurp(d / "r" / "report.html");
   EXPECT_NE(html.find(">Airspace</h3>"), std::string::npos);
   EXPECT_NE(html.find("<td>SEED7 CTR 1500M-FL100</td>"), std::string::npos);
-  EXPECT_NE(html.find("Checked against 3 airspaces of"), std::string::npos);
+  EXPECT_NE(html.find("Checked against 4 airspaces of"), std::string::npos);
   // Without --airspace the section is not there at all.
   ASSERT_EQ(run_optiline({"report", kIgc, "-o", (d / "plain").string()}, d / "log2.txt"), 0);
   EXPECT_EQ(slurp(d / "plain" / "report.html").find(">Airspace</h3>"), std::string::npos);
