@@ -12,8 +12,7 @@ namespace optiline::cli {
 void add_airspace_options(CLI::App& app, AirspaceArgs& args) {
   app.add_option("--airspace", args.files,
                  "check the flight against the airspaces of an OpenAir file (original or "
-                 "extended format); repeatable")
-      ->allow_extra_args(false);
+                 "extended format); repeatable: --airspace A.txt --airspace B.txt");
   app.add_option("--airspace-classes", args.classes,
                  "check only these AC classes or AY types, comma-separated (e.g. "
                  "\"C,D,CTR,R,P\"; case-insensitive)");

@@ -100,9 +100,11 @@ TEST(AirspaceCli, SummaryNamesEachViolation) {
             std::string::npos)
       << log;
   EXPECT_EQ(log.find("SEED7 DANGER"), std::string::npos) << log;
-  ASSERT_EQ(run_optiline({"xc", kIgc, "--summary", "--airspace", kData + "fai-seed7-crossing.txt"},
+  // The flight after --airspace is the flight (one value per flag).
+  ASSERT_EQ(run_optiline({"xc", "--airspace", kData + "fai-seed7-crossing.txt", kIgc, "--summary"},
                          d / "all.txt"),
-            0);
+            0)
+      << slurp(d / "all.txt");
   const std::string all = slurp(d / "all.txt");
   EXPECT_NE(all.find("airspace 4 read, 2 violated, 0 skipped"), std::string::npos) << all;
   EXPECT_EQ(all.find("SEED7 HIGH"), std::string::npos) << all;
