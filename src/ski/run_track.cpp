@@ -1,12 +1,15 @@
-// Run readers (SKI.md section 10). GPX is XML: pugixml parses it (Debian libpugixml-dev), so
-// entities, CDATA, namespaces and encodings are handled by a maintained parser; only the GPX
-// 1.1 elements a run needs are read (trk/trkseg/trkpt with lat, lon, ele, time; names), and
-// everything else, extensions included, is ignored.
+// Run readers (SKI.md section 10). GPX and TCX are XML: pugixml parses them (Debian
+// libpugixml-dev), so entities, CDATA, namespaces and encodings are handled by a maintained
+// parser; only the elements a run needs are read (GPX 1.0/1.1 trk/trkseg/trkpt with lat, lon,
+// ele, time and names; TCX Activity/Lap/Track/Trackpoint with Time, Position, AltitudeMeters),
+// and everything else, extensions and speeds included, is ignored. FIT is binary: GPSBabel
+// (Debian gpsbabel) converts it to GPX, which the GPX reader reads.
 #include "ski/run_track.hpp"
 
 #include <pugixml.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -15,6 +18,8 @@
 #include "core/atomic_file.hpp"
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
+#include "core/log.hpp"
+#include "core/subprocess.hpp"
 #include "ski/course_geo.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(examples)
@@ -143,52 +148,110 @@ void check_count(const RunTrack& run, std::size_t n, int line) {
 
 }  // namespace
 
-RunTrack parse_gpx_run(std::string_view text, const std::string& source, const Course& course) {
-  RunTrack run;
-  run.source = source;
-  run.format = "gpx";
+namespace {
+
+/** Local name of an element (after any namespace prefix), so prefixed files read the same. */
+std::string local(const char* name) {
+  const std::string n = name;
+  const auto colon = n.find(':');
+  return colon == std::string::npos ? n : n.substr(colon + 1);
+}
+
+/** First child with local name `name`. */
+pugi::xml_node child(const pugi::xml_node& n, const char* name) {
+  for (pugi::xml_node c : n.children())
+    if (local(c.name()) == name) return c;
+  return pugi::xml_node();
+}
+
+/** An XML run file parsed, with its text for line numbers. */
+struct XmlRun {
+  std::string_view text;
+  const std::string& source;
   pugi::xml_document doc;
+  int line(const pugi::xml_node& n) const { return line_of(text, n.offset_debug()); }
+  std::string at(const pugi::xml_node& n) const {
+    return core::where(source, static_cast<std::size_t>(line(n)));
+  }
+};
+
+void load_xml(XmlRun& x) {
   const pugi::xml_parse_result ok =
-      doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_auto);
+      x.doc.load_buffer(x.text.data(), x.text.size(), pugi::parse_default, pugi::encoding_auto);
   if (!ok) {
-    throw core::InputError(core::where(source, static_cast<std::size_t>(line_of(text, ok.offset))),
-                           std::string("not well-formed XML: ") + ok.description());
+    throw core::InputError(
+        core::where(x.source, static_cast<std::size_t>(line_of(x.text, ok.offset))),
+        std::string("not well-formed XML: ") + ok.description());
   }
-  const pugi::xml_node root = doc.document_element();
-  const std::string root_name = root.name();
-  auto local = [](const char* name) {
-    const std::string n = name;
-    const auto colon = n.find(':');
-    return colon == std::string::npos ? n : n.substr(colon + 1);
-  };
-  auto line = [&](const pugi::xml_node& n) { return line_of(text, n.offset_debug()); };
-  if (local(root_name.c_str()) == "kml") {
-    throw core::InputError(core::where(source, static_cast<std::size_t>(line(root))),
-                           "this is KML (root element <kml>), not GPX: export the run as GPX 1.1 "
-                           "(<gpx> with <trk><trkseg><trkpt lat lon><time>)");
-  }
-  if (local(root_name.c_str()) != "gpx") {
-    throw core::InputError(core::where(source, static_cast<std::size_t>(line(root))),
-                           "expected a GPX 1.1 file (root element <gpx>), got <" + root_name + ">");
-  }
+}
+
+CourseProjection projection_for(const Course& course, const std::string& source,
+                                const char* format) {
   if (!course.geo) {
-    throw core::InputError(source,
-                           "a GPX run needs the course placed on the earth: add \"geo\": {\"lat\", "
-                           "\"lon\", \"bearing_deg\"} to " +
-                               course.source + " (or give the run as CSV t_s,x_m,y_m)");
+    throw core::InputError(source, std::string("a ") + format +
+                                       " run needs the course placed on the earth: add \"geo\": "
+                                       "{\"lat\", \"lon\", \"bearing_deg\"} to " +
+                                       course.source + " (or give the run as CSV t_s,x_m,y_m)");
   }
-  const CourseProjection proj(*course.geo, course.slope_deg);
-  // Child lookup by local name, so a prefixed GPX namespace reads the same.
-  auto child = [&](const pugi::xml_node& n, const char* name) {
-    for (pugi::xml_node c : n.children())
-      if (local(c.name()) == name) return c;
-    return pugi::xml_node();
-  };
+  return CourseProjection(*course.geo, course.slope_deg);
+}
+
+/** A fix placed on the course; throws at `where` for a fix too far from the course origin. */
+RunFix course_fix(const CourseProjection& proj, const Course& course, double lat, double lon,
+                  double alt, const std::string& where, int line) {
+  const CoursePoint p = proj.to_course(lat, lon, alt);
+  if (!(p.horizontal_m <= kMaxRunDistanceM)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "fix %.1f km from the course origin (%.5f, %.5f): this run is not on this "
+                  "course (limit %.0f km)",
+                  p.horizontal_m / 1000, course.geo->lat_deg, course.geo->lon_deg,
+                  kMaxRunDistanceM / 1000);
+    throw core::InputError(where, buf);
+  }
+  return {0, p.x_m, p.y_m, line};
+}
+
+std::optional<double> parse_lat_lon(const char* s, double limit) {
+  const auto v = parse_double(s);
+  if (!v || std::abs(*v) > limit) return std::nullopt;
+  return v;
+}
+
+/** The run's name, athlete and simulated flag: GPX 1.1 keeps them in <metadata> (author's
+ *  <name>), GPX 1.0 directly under <gpx> (<author> is the name itself). */
+void read_gpx_header(const pugi::xml_node& root, RunTrack& run) {
   if (pugi::xml_node md = child(root, "metadata")) {
     run.name = child(md, "name").text().as_string();
     run.athlete = child(child(md, "author"), "name").text().as_string();
     run.simulated = std::string(child(md, "desc").text().as_string()).rfind("Simulated", 0) == 0;
+    return;
   }
+  run.name = child(root, "name").text().as_string();
+  run.athlete = child(root, "author").text().as_string();
+  run.simulated = std::string(child(root, "desc").text().as_string()).rfind("Simulated", 0) == 0;
+}
+
+RunTrack gpx_run(const XmlRun& x, const Course& course) {
+  const std::string& source = x.source;
+  RunTrack run;
+  run.source = source;
+  run.format = "gpx";
+  const pugi::xml_node root = x.doc.document_element();
+  const std::string root_name = root.name();
+  if (local(root_name.c_str()) == "kml") {
+    throw core::InputError(x.at(root),
+                           "this is KML (root element <kml>), not GPX: export the run as GPX 1.1 "
+                           "(<gpx> with <trk><trkseg><trkpt lat lon><time>)");
+  }
+  if (local(root_name.c_str()) != "gpx") {
+    throw core::InputError(x.at(root),
+                           "expected a GPX 1.0 or 1.1 file (root element <gpx>) or TCX "
+                           "(<TrainingCenterDatabase>), got <" +
+                               root_name + ">");
+  }
+  const CourseProjection proj = projection_for(course, source, "GPX");
+  read_gpx_header(root, run);
   std::vector<double> abs_t;
   std::size_t points = 0;
   bool any_time = false;
@@ -200,11 +263,11 @@ RunTrack parse_gpx_run(std::string_view text, const std::string& source, const C
       for (pugi::xml_node pt : seg.children()) {
         if (local(pt.name()) != "trkpt") continue;
         ++points;
-        check_count(run, points, line(pt));
-        const auto where = core::where(source, static_cast<std::size_t>(line(pt)));
-        const auto lat = parse_double(pt.attribute("lat").as_string());
-        const auto lon = parse_double(pt.attribute("lon").as_string());
-        if (!lat || !lon || std::abs(*lat) > 90 || std::abs(*lon) > 180) {
+        check_count(run, points, x.line(pt));
+        const auto where = x.at(pt);
+        const auto lat = parse_lat_lon(pt.attribute("lat").as_string(), 90);
+        const auto lon = parse_lat_lon(pt.attribute("lon").as_string(), 180);
+        if (!lat || !lon) {
           throw core::InputError(where, "<trkpt> needs lat in [-90, 90] and lon in [-180, 180]");
         }
         const pugi::xml_node time = child(pt, "time");
@@ -223,17 +286,7 @@ RunTrack parse_gpx_run(std::string_view text, const std::string& source, const C
         any_time = true;
         const pugi::xml_node ele = child(pt, "ele");
         const double alt = ele ? ele.text().as_double(course.geo->alt_m) : course.geo->alt_m;
-        const CoursePoint p = proj.to_course(*lat, *lon, alt);
-        if (!(p.horizontal_m <= kMaxRunDistanceM)) {
-          char buf[200];
-          std::snprintf(buf, sizeof buf,
-                        "fix %.1f km from the course origin (%.5f, %.5f): this run is not on this "
-                        "course (limit %.0f km)",
-                        p.horizontal_m / 1000, course.geo->lat_deg, course.geo->lon_deg,
-                        kMaxRunDistanceM / 1000);
-          throw core::InputError(where, buf);
-        }
-        run.fixes.push_back({0, p.x_m, p.y_m, line(pt)});
+        run.fixes.push_back(course_fix(proj, course, *lat, *lon, alt, where, x.line(pt)));
         abs_t.push_back(*t);
       }
     }
@@ -247,6 +300,143 @@ RunTrack parse_gpx_run(std::string_view text, const std::string& source, const C
   if (run.name.empty()) run.name = stem_of(source);
   check_times(run, abs_t);
   return run;
+}
+
+/** The one <Activity> of a TCX file. */
+pugi::xml_node tcx_activity(const XmlRun& x) {
+  const pugi::xml_node root = x.doc.document_element();
+  if (local(root.name()) != "TrainingCenterDatabase") {
+    throw core::InputError(x.at(root), std::string("expected a TCX file (root element "
+                                                   "<TrainingCenterDatabase>), got <") +
+                                           root.name() + ">");
+  }
+  const pugi::xml_node activities = child(root, "Activities");
+  pugi::xml_node first;
+  int count = 0;
+  for (pugi::xml_node a : activities.children()) {
+    if (local(a.name()) != "Activity") continue;
+    if (++count == 1) first = a;
+  }
+  if (count == 0) {
+    throw core::InputError(x.at(activities ? activities : root),
+                           "no <Activities><Activity> in the TCX file (a course or workout file "
+                           "carries no run)");
+  }
+  if (count > 1) {
+    throw core::InputError(x.at(activities), "the TCX file holds " + std::to_string(count) +
+                                                 " activities: export one run per file");
+  }
+  return first;
+}
+
+/** One <Trackpoint>: false when it has no <Position> (Garmin writes those without a fix). */
+bool tcx_point(const XmlRun& x, const pugi::xml_node& pt, const CourseProjection& proj,
+               const Course& course, RunTrack& run, std::vector<double>& abs_t) {
+  const auto where = x.at(pt);
+  const pugi::xml_node time = child(pt, "Time");
+  const auto t = parse_time(time.text().as_string());
+  if (!time || !t) {
+    throw core::InputError(where, std::string("expected <Time> like 2026-01-31T10:00:00.5Z in "
+                                              "the <Trackpoint>, got \"") +
+                                      time.text().as_string() + "\"");
+  }
+  const pugi::xml_node pos = child(pt, "Position");
+  if (!pos) return false;
+  const auto lat = parse_lat_lon(child(pos, "LatitudeDegrees").text().as_string(), 90);
+  const auto lon = parse_lat_lon(child(pos, "LongitudeDegrees").text().as_string(), 180);
+  if (!lat || !lon) {
+    throw core::InputError(where,
+                           "<Position> needs <LatitudeDegrees> in [-90, 90] and "
+                           "<LongitudeDegrees> in [-180, 180]");
+  }
+  const pugi::xml_node ele = child(pt, "AltitudeMeters");
+  const double alt = ele ? ele.text().as_double(course.geo->alt_m) : course.geo->alt_m;
+  run.fixes.push_back(course_fix(proj, course, *lat, *lon, alt, where, x.line(pt)));
+  abs_t.push_back(*t);
+  return true;
+}
+
+RunTrack tcx_run(const XmlRun& x, const Course& course) {
+  RunTrack run;
+  run.source = x.source;
+  run.format = "tcx";
+  const pugi::xml_node activity = tcx_activity(x);
+  const CourseProjection proj = projection_for(course, x.source, "TCX");
+  run.name = child(activity, "Notes").text().as_string();
+  if (run.name.empty()) run.name = child(activity, "Id").text().as_string();
+  if (run.name.empty()) run.name = stem_of(x.source);
+  std::vector<double> abs_t;
+  std::size_t points = 0;
+  for (pugi::xml_node lap : activity.children()) {
+    if (local(lap.name()) != "Lap") continue;
+    for (pugi::xml_node track : lap.children()) {
+      if (local(track.name()) != "Track") continue;
+      for (pugi::xml_node pt : track.children()) {
+        if (local(pt.name()) != "Trackpoint") continue;
+        check_count(run, ++points, x.line(pt));
+        if (!tcx_point(x, pt, proj, course, run, abs_t)) ++run.skipped_points;
+      }
+    }
+  }
+  if (run.fixes.empty()) {
+    throw core::InputError(
+        x.at(activity),
+        "no <Lap><Track><Trackpoint> with a <Position> in the activity" +
+            (points > 0 ? " (" + std::to_string(points) + " trackpoints, none with a position)"
+                        : std::string()));
+  }
+  if (run.skipped_points > 0) {
+    core::warn(x.source + ": " + std::to_string(run.skipped_points) +
+               " trackpoints without <Position> skipped (no satellite fix)");
+  }
+  check_times(run, abs_t);
+  return run;
+}
+
+/** Converts a FIT file to GPX with GPSBabel and reads that. */
+RunTrack fit_run(const std::string& path, const Course& course) {
+  const auto converted = core::run_program(
+      {"gpsbabel", "-i", "garmin_fit", "-f", path, "-o", "gpx", "-F", "-"}, kMaxConvertedBytes);
+  if (!converted) {
+    throw core::InputError(path, "FIT files need GPSBabel: apt-get install gpsbabel");
+  }
+  if (converted->status != 0) {
+    const std::string err = converted->err.substr(0, converted->err.find_last_not_of("\r\n") + 1);
+    throw core::InputError(path, "GPSBabel could not read this FIT file (exit status " +
+                                     std::to_string(converted->status) + "): " + err);
+  }
+  if (converted->truncated) {
+    throw core::InputError(path, "the FIT file converts to more than " +
+                                     std::to_string(kMaxConvertedBytes >> 20) +
+                                     " MiB of GPX: split the recording");
+  }
+  RunTrack run = parse_gpx_run(converted->out, path + " (as GPX from GPSBabel)", course);
+  run.source = path;
+  run.format = "fit";
+  run.name = stem_of(path);  // GPSBabel's GPX names no track
+  return run;
+}
+
+bool is_fit(const std::string& path, std::string_view text) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  // A FIT file's header holds ".FIT" at bytes 8-11 (FIT protocol, file header).
+  return ext == ".fit" || (text.size() >= 12 && text.substr(8, 4) == ".FIT");
+}
+
+}  // namespace
+
+RunTrack parse_gpx_run(std::string_view text, const std::string& source, const Course& course) {
+  XmlRun x{text, source, {}};
+  load_xml(x);
+  return gpx_run(x, course);
+}
+
+RunTrack parse_tcx_run(std::string_view text, const std::string& source, const Course& course) {
+  XmlRun x{text, source, {}};
+  load_xml(x);
+  return tcx_run(x, course);
 }
 
 RunTrack parse_csv_run(std::string_view text, const std::string& source) {
@@ -316,19 +506,24 @@ RunTrack parse_csv_run(std::string_view text, const std::string& source) {
 
 RunTrack load_run(const std::string& path_or_embedded, const Course& course) {
   std::string text;
-  if (path_or_embedded.rfind("embedded:", 0) == 0) {
+  const bool embedded = path_or_embedded.rfind("embedded:", 0) == 0;
+  if (embedded) {
     const auto f = core::find_embedded(embedded::examples(), path_or_embedded.substr(9));
     if (!f) throw core::InputError(path_or_embedded, "no embedded run of that name");
     text = std::string(f->data);
   } else {
     text = core::read_file(path_or_embedded, kMaxRunBytes);
+    if (is_fit(path_or_embedded, text)) return fit_run(path_or_embedded, course);
   }
   std::size_t first = text.find_first_not_of(" \t\r\n");
   // A UTF-8 byte-order mark before the XML declaration.
   if (first != std::string::npos && text.compare(first, 3, "\xEF\xBB\xBF") == 0) first += 3;
-  if (first != std::string::npos && text[first] == '<')
-    return parse_gpx_run(text, path_or_embedded, course);
-  return parse_csv_run(text, path_or_embedded);
+  if (first == std::string::npos || text[first] != '<')
+    return parse_csv_run(text, path_or_embedded);
+  XmlRun x{text, path_or_embedded, {}};
+  load_xml(x);
+  if (local(x.doc.document_element().name()) == "TrainingCenterDatabase") return tcx_run(x, course);
+  return gpx_run(x, course);
 }
 
 }  // namespace optiline::ski

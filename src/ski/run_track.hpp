@@ -1,7 +1,8 @@
 #pragma once
-/** An athlete's run as recorded (SKI.md section 10): GPX 1.1 tracks with times (read with
- *  pugixml; every track and segment in file order, extensions ignored), placed on the course
- *  through its geo frame, or CSV `t_s,x_m,y_m` already in course coordinates. */
+/** An athlete's run as recorded (SKI.md section 10): GPX 1.0/1.1 tracks or Garmin TCX
+ *  activities with times (read with pugixml; every track and segment in file order, extensions
+ *  ignored), or FIT converted to GPX by GPSBabel, placed on the course through its geo frame;
+ *  or CSV `t_s,x_m,y_m` already in course coordinates. */
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,30 +22,44 @@ struct RunFix {
 /** A run as read, before analysis. */
 struct RunTrack {
   std::string source;         ///< file path (or "embedded:NAME")
-  std::string format;         ///< "gpx" | "csv"
+  std::string format;         ///< "gpx" | "tcx" | "fit" | "csv"
   std::string name;           ///< track name from the file, else the file's stem
   std::string athlete;        ///< author from the file's metadata, else empty
   bool simulated = false;     ///< written by optiline simulate-run (its desc says so)
   std::vector<RunFix> fixes;  ///< strictly increasing times (repeated times dropped)
+  int skipped_points = 0;     ///< TCX trackpoints without a position (no satellite fix)
 };
 
 /** Largest run file read, bytes. */
 inline constexpr std::size_t kMaxRunBytes = 64u << 20;
 /** Most fixes in one run (a 20 Hz recording of 14 hours). */
 inline constexpr std::size_t kMaxRunFixes = 1000000;
+/** Largest GPX that GPSBabel's conversion of a FIT file may give, bytes (about 200 bytes a fix
+ *  for kMaxRunFixes). */
+inline constexpr std::size_t kMaxConvertedBytes = 256u << 20;
 
-/** Parses a GPX 1.1 track (every <trk>/<trkseg>/<trkpt> in order) and projects it with the
+/** Parses a GPX 1.0 or 1.1 track (every <trk>/<trkseg>/<trkpt> in order) and projects it with the
  *  course's geo frame. Throws core::InputError at "source:line" for: not XML, KML instead of
  *  GPX, no track points, a point without time or lat/lon, times going backward, more than
  *  kMaxRunFixes points, a fix farther than kMaxRunDistanceM from the course origin, or a course
  *  without a geo frame. */
 RunTrack parse_gpx_run(std::string_view text, const std::string& source, const Course& course);
 
+/** Parses a Garmin TCX activity (TrainingCenterDatabase/Activities/Activity/Lap/Track/
+ *  Trackpoint with Time, Position and AltitudeMeters) and projects it with the course's geo
+ *  frame; the name is the Activity's Notes, else its Id, else the file's stem. Trackpoints
+ *  without a Position are skipped (counted in skipped_points, with a warning). Throws
+ *  core::InputError at "source:line" for: not XML, not TCX, no or several activities, a bad
+ *  Time or Position, no trackpoint with a position, and the GPX reader's fix and time checks. */
+RunTrack parse_tcx_run(std::string_view text, const std::string& source, const Course& course);
+
 /** Parses CSV with the header `t_s,x_m,y_m` (course coordinates; '#' lines are comments).
  *  Throws core::InputError at "source:line" for a bad header or row, or times going backward. */
 RunTrack parse_csv_run(std::string_view text, const std::string& source);
 
-/** Reads a run file (or embedded:NAME), GPX or CSV by content (XML or not). */
+/** Reads a run file (or embedded:NAME) by content: FIT (".FIT" in its header, or the extension
+ *  .fit) through `gpsbabel -i garmin_fit` (InputError "FIT files need GPSBabel" when it is not
+ *  on PATH), XML as TCX (root <TrainingCenterDatabase>) or GPX, anything else as CSV. */
 RunTrack load_run(const std::string& path_or_embedded, const Course& course);
 
 }  // namespace optiline::ski

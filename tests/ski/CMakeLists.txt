@@ -9,3 +9,6 @@ optiline_test(ski_slow_test LABELS slow
 optiline_test(ski_cli_test NEEDS_CLI LABELS regression
   SOURCES cli_test.cpp ski_test_support.cpp
   DEPS optiline_ski optiline_examples)
+optiline_test(ski_run_formats_test LABELS unit
+  SOURCES run_formats_test.cpp ski_test_support.cpp
+  DEPS optiline_ski optiline_examples)
