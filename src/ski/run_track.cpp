@@ -413,7 +413,6 @@ RunTrack fit_run(const std::string& path, const Course& course) {
   RunTrack run = parse_gpx_run(converted->out, path + " (as GPX from GPSBabel)", course);
   run.source = path;
   run.format = "fit";
-  run.name = stem_of(path);  // GPSBabel's GPX names no track
   return run;
 }
 
