@@ -271,6 +271,29 @@ TEST(RunFormats, FitThroughGpsbabelGivesTheGpxFixes) {
   }
 }
 
+TEST(RunFormats, TcxWrittenByGpsbabelGivesTheGpxFixes) {
+  // An independent TCX writer: GPSBabel's Training Center output (an activity, 7 decimals:
+  // 1 cm), from the GPX 1.1 file.
+  if (!have_gpsbabel()) GTEST_SKIP() << "gpsbabel not installed";
+  const fs::path d = out_dir();
+  core::write_file_atomic(d / "in.gpx", gpx11());
+  const auto made =
+      core::run_program({"gpsbabel", "-i", "gpx", "-f", (d / "in.gpx").string(), "-o",
+                         "gtrnctr,course=0,sport=Other", "-F", (d / "babel.tcx").string()},
+                        4096);
+  ASSERT_TRUE(made && made->status == 0) << (made ? made->err : "");
+  const RunTrack run = load_run((d / "babel.tcx").string(), course());
+  EXPECT_EQ(run.format, "tcx");
+  EXPECT_EQ(run.skipped_points, 0);
+  const auto want = fixes();
+  ASSERT_EQ(run.fixes.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(run.fixes[i].t_s, want[i].t_s) << i;
+    EXPECT_NEAR(run.fixes[i].x_m, want[i].x, 0.02) << i;
+    EXPECT_NEAR(run.fixes[i].y_m, want[i].y, 0.02) << i;
+  }
+}
+
 TEST(RunFormats, CorruptFitIsGpsbabelsError) {
   if (!have_gpsbabel()) GTEST_SKIP() << "gpsbabel not installed";
   const fs::path p = out_dir() / "bad.fit";
