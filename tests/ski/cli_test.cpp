@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -161,6 +162,37 @@ TEST(SkiCli, NoFeasibleLineIsNotAnError) {
   ASSERT_EQ(r.rc, 0);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["time_s"].is_null());
+}
+
+// TCX and FIT errors end the same way (README "Runs"); FIT without GPSBabel on PATH says what to
+// install.
+TEST(SkiCli, BadTcxAndFitWithoutGpsbabelExitTwo) {
+  const fs::path dir = out_dir();
+  const fs::path tcx = dir / "bad-time.tcx";
+  write(tcx,
+        "<?xml version=\"1.0\"?>\n<TrainingCenterDatabase>\n<Activities>\n<Activity>\n<Lap>"
+        "<Track>\n<Trackpoint><Time>10:00</Time></Trackpoint>\n</Track></Lap>\n</Activity>\n"
+        "</Activities>\n</TrainingCenterDatabase>\n");
+  const fs::path fit = dir / "run.fit";
+  write(fit, std::string("\x0e\x10\x00\x00\x10\x00\x00\x00.FIT\x00\x00", 14));
+  const fs::path empty = dir / "empty-path";
+  fs::create_directories(empty);
+  const fs::path out = dir / "fit-must-not-exist.json";
+  fs::remove(out);
+  const std::string ski =
+      "ski embedded:gs-unsymmetric-realistic --columns 12 --rows-between 1 --no-refine --run ";
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", empty.c_str(), 1);  // /bin/sh and build/optiline are run by absolute path
+  const CliRun r_fit = run(ski + fit.string() + " -o " + out.string(), true);
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_EQ(r_fit.rc, 2);
+  EXPECT_NE(r_fit.out.find(fit.string() + ": FIT files need GPSBabel: apt-get install gpsbabel"),
+            std::string::npos)
+      << r_fit.out;
+  const CliRun r_tcx = run(ski + tcx.string() + " -o " + out.string(), true);
+  EXPECT_EQ(r_tcx.rc, 2);
+  EXPECT_NE(r_tcx.out.find(tcx.string() + ":6: expected <Time>"), std::string::npos) << r_tcx.out;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(SkiCli, EveryExampleRuns) {
