@@ -1,6 +1,6 @@
-// The coaching plates (SKI.md section 10), in a coach's words: "behind the optimal line", "time
-// lost to the line" (the model's time of the athlete's line minus the optimal line's), "time
-// lost to the skiing" (the measured time minus the model's time of the same line), km/h.
+// The coaching plates (src/ski/README.md §Athlete runs), in a coach's words: "behind the optimal
+// line", "time lost to the line" (the model's time of the athlete's line minus the optimal line's),
+// "time lost to the skiing" (the measured time minus the model's time of the same line), km/h.
 #include "render/run_plates.hpp"
 
 #include <algorithm>

@@ -80,7 +80,8 @@ void draw_xc_barogram(cairo_t* cr, const XcScore& s, int width_px, int height_px
       use_line_style(cr, pressure_style);
       cairo_stroke(cr);
     }
-    // Altitude outliers (XC.md section 8): left out of the line, marked where they were.
+    // Altitude outliers (src/xc/README.md §Altitude outliers): left out of the line, marked where
+    // they were.
     auto mark_outliers = [&](const std::vector<std::int64_t>& at, const std::vector<double>& alt) {
       for (std::int64_t k : at) {
         if (k < 0 || static_cast<std::size_t>(k) >= n) continue;

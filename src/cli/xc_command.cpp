@@ -1,4 +1,4 @@
-// `optiline xc FLIGHT.igc`: the exact XC score of a flight under a rule set (XC.md).
+// `optiline xc FLIGHT.igc`: the exact XC score of a flight under a rule set (src/xc/README.md).
 #include <unistd.h>
 #include <chrono>
 #include <cmath>

@@ -1,6 +1,6 @@
-// Course file parsing and validation, SKI.md section 2 (format "optiline-course/1"). Every field
-// is checked; every error is an InputError at "file#/json/pointer" (or "file:line" for JSON
-// syntax) saying what was expected, so a user can fix a file without reading the source.
+// Course file parsing and validation, src/ski/README.md §Course file (format "optiline-course/1").
+// Every field is checked; every error is an InputError at "file#/json/pointer" (or "file:line" for
+// JSON syntax) saying what was expected, so a user can fix a file without reading the source.
 #include "ski/course.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The optimiser facade: course -> mesh -> DP -> model::SkiResult (SKI.md section 5).
+// The optimiser facade: course -> mesh -> DP -> model::SkiResult (src/ski/README.md §Result).
 #include "ski/optimizer.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Run readers (SKI.md section 10). GPX and TCX are XML: pugixml parses them (Debian
+// Run readers (src/ski/README.md §Athlete runs). GPX and TCX are XML: pugixml parses them (Debian
 // libpugixml-dev), so entities, CDATA, namespaces and encodings are handled by a maintained
 // parser; only the elements a run needs are read (GPX 1.0/1.1 trk/trkseg/trkpt with lat, lon,
 // ele, time and names; TCX Activity/Lap/Track/Trackpoint with Time, Position, AltitudeMeters),

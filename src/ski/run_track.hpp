@@ -1,5 +1,5 @@
 #pragma once
-/** An athlete's run as recorded (SKI.md section 10): GPX 1.0/1.1 tracks or Garmin TCX
+/** An athlete's run as recorded (src/ski/README.md §Athlete runs): GPX 1.0/1.1 tracks or Garmin TCX
  *  activities with times (read with pugixml; every track and segment in file order, extensions
  *  ignored), or FIT converted to GPX by GPSBabel, placed on the course through its geo frame;
  *  or CSV `t_s,x_m,y_m` already in course coordinates. */

@@ -1,6 +1,7 @@
-// Claim verification (claim.hpp; XC.md section 6). The claim's own score comes from the same
-// candidate formulas the solver proves optimal (candidate.hpp), evaluated on the claimed points
-// through a TrackQueries whose start, finish and closing points are the claimed ones.
+// Claim verification (claim.hpp; src/xc/README.md §Showing and verifying a score). The claim's own
+// score comes from the same candidate formulas the solver proves optimal (candidate.hpp), evaluated
+// on the claimed points through a TrackQueries whose start, finish and closing points are the
+// claimed ones.
 #include "xc/claim.hpp"
 
 #include <algorithm>

@@ -1,5 +1,6 @@
 // DP and exact mode against brute-force enumeration of every line on tiny meshes
-// (SKI.md section 6), and how often / by how much the min-T-per-edge heuristic loses.
+// (src/ski/README.md §Test oracles), and how often / by how much the min-T-per-edge heuristic
+// loses.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -84,7 +85,8 @@ TEST(BruteForce, RandomTinyMeshesBothModes) {
   RecordProperty("heuristic_suboptimal", suboptimal[0] + suboptimal[1]);
   RecordProperty("feasible_cases", feasible[0] + feasible[1]);
   EXPECT_GT(feasible[0] + feasible[1], 400);
-  EXPECT_GT(suboptimal[0] + suboptimal[1], 0);  // the heuristic is a heuristic (SKI.md section 4)
+  EXPECT_GT(suboptimal[0] + suboptimal[1],
+            0);  // the heuristic is a heuristic (src/ski/README.md §Dynamic programming)
 }
 
 TEST(BruteForce, DefaultModeProvablySubOptimalExactModeOptimal) {

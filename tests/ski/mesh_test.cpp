@@ -1,4 +1,4 @@
-// Mesh construction, SKI.md section 3: node coordinates on small courses.
+// Mesh construction, src/ski/README.md §Mesh: node coordinates on small courses.
 #include <gtest/gtest.h>
 
 #include "core/errors.hpp"

@@ -1,5 +1,5 @@
-// Successive band refinement and the continuous polish (SKI.md section 9): no step raises the
-// time, the reported time is the true model's re-simulation of the reported line, nested
+// Successive band refinement and the continuous polish (src/ski/README.md §Turn models): no step
+// raises the time, the reported time is the true model's re-simulation of the reported line, nested
 // convergence tables are monotone, the oracles are reached closer and at lower cost than by a
 // single fine mesh, switching refinement off is the paper's single mesh, bad options are errors.
 #include <gtest/gtest.h>
@@ -230,10 +230,10 @@ OracleRun oracle_run(const std::string& name, int coarse, int fine, int rows_bet
   return {*r.time_s, s.time_s, r.simulations, s.simulations};
 }
 
-// SKI.md section 6's oracles on the rows of the slow single-mesh tests (slow_test.cpp: 0.2% at
-// 256 columns, 0.3% at 128, 0.1% at 192): from 16 coarse columns the refined, polished line is
-// within half those tolerances, closer than a single 128-column mesh on the same rows, with fewer
-// simulations than that mesh, and never beats the oracle.
+// src/ski/README.md §Test oracles's oracles on the rows of the slow single-mesh tests
+// (slow_test.cpp: 0.2% at 256 columns, 0.3% at 128, 0.1% at 192): from 16 coarse columns the
+// refined, polished line is within half those tolerances, closer than a single 128-column mesh on
+// the same rows, with fewer simulations than that mesh, and never beats the oracle.
 TEST(Refine, OraclesCloserAndCheaperThanASingleFineMesh) {
   struct Case {
     const char* name;

@@ -1,6 +1,6 @@
-// Athlete runs against the optimal line (SKI.md section 10): the tests. Runs are made
-// here by sampling a timed line exactly (each segment's position at a time found by bisection
-// on the closed-form segment time), independent of the analysis' own curve and crossings.
+// Athlete runs against the optimal line (src/ski/README.md §Athlete runs): the tests. Runs
+// are made here by sampling a timed line exactly (each segment's position at a time found by
+// bisection on the closed-form segment time), independent of the analysis' own curve and crossings.
 #include <gtest/gtest.h>
 #include <GeographicLib/Geodesic.hpp>
 

@@ -1,4 +1,5 @@
-// Segment models against SKI.md section 1's test vectors and a long-double RK45 oracle.
+// Segment models against src/ski/README.md §Segment simulation's test vectors and a long-double
+// RK45 oracle.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,5 @@
-// The oracles of SKI.md section 6 on fine meshes (label slow: excluded from the ASan run).
+// The oracles of src/ski/README.md §Test oracles on fine meshes (label slow: excluded from the ASan
+// run).
 #include <gtest/gtest.h>
 
 #include <cmath>
