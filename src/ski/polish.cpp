@@ -105,7 +105,7 @@ struct Problem {
   TurnFactorFn factor;
   const TurnFactorFn* factor_ptr = nullptr;  // &factor (eq. 29) or none (the radius model)
   bool radius = false;                       // the radius model's constraints
-  bool carve = false;          // the carve model: the true model is the objective, no constraints
+  bool carve = false;         // the carve model: the true model is the objective, no constraints
   int max_evaluations = 400;  // the carve model's L-BFGS runs
   double min_radius_m = 0;
 
