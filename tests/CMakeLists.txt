@@ -5,9 +5,10 @@ include(GoogleTest)
 get_filename_component(_shared "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 set(OPTILINE_SHARED_DIR "${_shared}" CACHE PATH "shared/ folder with peers (optional)")
 
-# optiline_test(<name> [NEEDS_CLI] [TIMEOUT s] LABELS <labels...> SOURCES <files...> DEPS <libs...>)
+# optiline_test(<name> [NEEDS_CLI] [TIMEOUT s] LABELS <labels...> SOURCES <files...> DEPS <libs...>
+#               [DEFINES <definitions...>])
 function(optiline_test name)
-  cmake_parse_arguments(T "NEEDS_CLI" "TIMEOUT" "LABELS;SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(T "NEEDS_CLI" "TIMEOUT" "LABELS;SOURCES;DEPS;DEFINES" ${ARGN})
   # The sanitizer pass leaves out the browser tests (Chromium is not instrumented; the pages they
   # load come from the report code every other report test runs) and the slow studies (an oracle
   # or mesh study at several times the release cost): the release pass runs them.
@@ -20,7 +21,7 @@ function(optiline_test name)
   target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_link_libraries(${name} PRIVATE optiline_warnings GTest::gtest GTest::gtest_main ${T_DEPS})
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/tests")
-  target_compile_definitions(${name} PRIVATE
+  target_compile_definitions(${name} PRIVATE ${T_DEFINES}
     OPTILINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     OPTILINE_SHARED_DIR="${OPTILINE_SHARED_DIR}"
     OPTILINE_BINARY="$<TARGET_FILE:optiline>"

@@ -11,12 +11,10 @@ optiline_test(xc_score_option_test LABELS unit SOURCES score_option_test.cpp DEP
 optiline_test(xc_solver_test LABELS unit SOURCES solver_test.cpp oracle.cpp
               DEPS optiline_xc xc_indep)
 optiline_test(xc_solver_slow_test LABELS slow SOURCES solver_test.cpp oracle.cpp
-              DEPS optiline_xc xc_indep)
-target_compile_definitions(xc_solver_slow_test PRIVATE OPTILINE_XC_SLOW=1)
+              DEPS optiline_xc xc_indep DEFINES OPTILINE_XC_SLOW=1)
 optiline_test(xc_peer_test LABELS regression SOURCES peer_test.cpp DEPS optiline_xc xc_indep)
 optiline_test(xc_peer_slow_test LABELS slow SOURCES peer_test.cpp
-              DEPS optiline_xc xc_indep)
-target_compile_definitions(xc_peer_slow_test PRIVATE OPTILINE_PEER_SLOW=1)
+              DEPS optiline_xc xc_indep DEFINES OPTILINE_PEER_SLOW=1)
 optiline_test(xc_cli_test NEEDS_CLI LABELS unit SOURCES cli_test.cpp
               DEPS optiline_xc xc_indep)
 optiline_test(xc_claim_test LABELS unit SOURCES claim_test.cpp DEPS optiline_xc)
