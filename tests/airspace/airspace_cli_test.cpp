@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cli/cli_support.hpp"
+#include "cli_support.hpp"
 
 namespace {
 
