@@ -209,8 +209,9 @@ inline realv segment_time_dp(const Segment* s, realv v0, realv* v1_out) {
   return select(t, s->t_rest, rest);
 }
 
-// Batch evaluation of the segment function, for tests against the vectors of src/ski/README.md §Segment simulation and a
-// high-accuracy quadrature. Structure of arrays, n a multiple of VW: (l, a, k, v0) -> (t, v1).
+// Batch evaluation of the segment function, for tests against the vectors of the closed form
+// (src/ski/README.md §Test oracles) and a high-accuracy quadrature. Structure of arrays, n a
+// multiple of VW: (l, a, k, v0) -> (t, v1).
 __kernel void ski_segment_eval(__global const real* l, __global const real* a,
                                __global const real* k, __global const real* v0,
                                __global real* t_out, __global real* v1_out) {

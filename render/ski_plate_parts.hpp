@@ -46,7 +46,7 @@ inline constexpr MarkStyle kStartMark{palette::kGood, LegendMark::kTriangleRight
 inline constexpr MarkStyle kSkidMark{palette::kInk, LegendMark::kRing, 8};
 
 /** Whether the line skids at a gate: the model's verdict, decided here only (the carved-turn
- *  check of src/ski/README.md §Carved-turn check sets `carvable`). */
+ *  check, src/ski/README.md §Carved-turn check, sets `carvable`). */
 inline bool skids(const model::SkiGateTurn& turn) { return turn.radius_m && !turn.carvable; }
 
 /** The optimal and the ideal line on the speed-and-time plate: the ideal drawn dashed and

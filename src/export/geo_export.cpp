@@ -184,8 +184,8 @@ std::string to_geojson(const XcScore& score) {
       json props = solution_props(s);
       props["kind"] = np.kind;
       props["name"] = np.name;
-      // Without a date the time is a UTC time of day, never a date-time (src/xc/README.md §Score
-      // result).
+      // Without a date the time is a UTC time of day, never a date-time
+      // (src/xc/README.md §Altitude outliers).
       props[score.date.empty() ? "time_of_day_utc" : "time"] = np.p.time_utc;
       props["alt_m"] = alt(np.p.alt_m);
       props["fix"] = np.p.fix;

@@ -1,8 +1,8 @@
 #pragma once
 /** The arithmetic of an XC score in words (src/xc/README.md §Showing and verifying a score): the
- * one formula text every output writes (report, plates, KML/GPX, stdout) and the verification box,
- * step by step in the order the rule set applies it. Read from the model only, so the renderer, the
- * report and the CLI show the same figures. */
+ *  one formula text every output writes (report, plates, KML/GPX, stdout) and the verification box,
+ *  step by step in the order the rule set applies it. Read from the model only, so the renderer,
+ *  the report and the CLI show the same figures. */
 #include <string>
 #include <vector>
 

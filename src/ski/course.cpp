@@ -1,4 +1,4 @@
-// Course file parsing and validation, src/ski/README.md §Course file (format "optiline-course/1").
+// Course file parsing and validation, format "optiline-course/1" (src/ski/README.md §Course file).
 // Every field is checked; every error is an InputError at "file#/json/pointer" (or "file:line" for
 // JSON syntax) saying what was expected, so a user can fix a file without reading the source.
 #include "ski/course.hpp"

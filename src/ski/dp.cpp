@@ -1,6 +1,6 @@
 // Serial dynamic programming over the mesh: R. Debski, AMCS 24(3), 2014, Algorithms 1-4, with the
-// relaxation order, tie-breaks, dominance and exact mode fixed in src/ski/README.md §Dynamic
-// programming and dp.hpp.
+// relaxation order, tie-breaks, dominance and exact mode fixed in dp.hpp (src/ski/README.md
+// §Dynamic programming).
 //
 // Layout: the values of an edge row are stored end-node major (edge i -> j of row e at
 // j * n(e) + i), so the predecessors (k -> i) of every edge leaving node i are contiguous in k and

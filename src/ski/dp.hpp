@@ -1,6 +1,6 @@
 #pragma once
 /** Dynamic programming over the mesh (src/ski/README.md §Dynamic programming; paper Algorithms
- * 1-4).
+ *  1-4).
  *
  *  State: an edge (r, i, j) from node i of row r to node j of row r+1 holds the best arrival
  *  time T at node j, the exit speed V and the predecessor edge (r-1, k, i).

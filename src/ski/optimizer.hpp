@@ -12,8 +12,8 @@
 namespace optiline::ski {
 
 /** Successive band refinement and the continuous polish after the coarse mesh (paper section
- *  4.3; src/ski/README.md §Refinement and honest convergence). On by default; `enabled = false` and
- * `polish = false` give the paper's single mesh. */
+ *  4.3; src/ski/README.md §Refinement and polish). On by default; `enabled = false` and `polish =
+ *  false` give the paper's single mesh. */
 struct RefineOptions {
   bool enabled = true;      ///< band passes after the coarse mesh
   int max_passes = 12;      ///< band-pass limit, [0, kMaxRefinePasses]

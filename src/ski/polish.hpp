@@ -1,12 +1,12 @@
 #pragma once
 /** Continuous polish of a line after the discrete search (paper section 4.3, "global + local";
- *  src/ski/README.md §Refinement and honest convergence): the x of every node inside its row's
- * interval, and then also the y of the rows between key rows (each inside its own slot, so rows
- * never cross), are optimised with NLopt's SLSQP. Eq. 29 jumps from 1 to upper^power at cos(delta)
- * = upper, so each node keeps the turn regime it has in the starting line (free, penalised or
- * stopped) as a constraint with a margin, inside which the turn factor is smooth; a second run with
- * a tiny margin follows, and the result is always the true model's re-simulation, kept only when it
- * is faster. */
+ *  src/ski/README.md §Refinement and polish): the x of every node inside its row's interval, and
+ *  then also the y of the rows between key rows (each inside its own slot, so rows never cross),
+ *  are optimised with NLopt's SLSQP. Eq. 29 jumps from 1 to upper^power at cos(delta) = upper, so
+ *  each node keeps the turn regime it has in the starting line (free, penalised or stopped) as a
+ *  constraint with a margin, inside which the turn factor is smooth; a second run with a tiny
+ *  margin follows, and the result is always the true model's re-simulation, kept only when it is
+ *  faster. */
 #include <cstdint>
 #include <vector>
 

@@ -1,7 +1,7 @@
 #pragma once
 /** An athlete's run against the optimal line (src/ski/README.md §Athlete runs): start and finish
- * crossings, gate crossings and missed gates, splits and speed, the run's own line re-timed with
- * the course's skier model (so time lost splits into line choice and execution), apex position and
+ *  crossings, gate crossings and missed gates, splits and speed, the run's own line re-timed with
+ *  the course's skier model (so time lost splits into line choice and execution), apex position and
  *  turn radius, path length; several runs ranked, with the best sectors and the ideal run.
  *
  *  How a track is read: fixes are smoothed by a local quadratic least-squares fit

@@ -1,4 +1,4 @@
-// Segment simulation, src/ski/README.md §Segment simulation (paper eq. 22): zeta'' = a - k zeta'^2
+// Segment simulation (src/ski/README.md §Segment simulation; paper eq. 22): zeta'' = a - k zeta'^2
 // along a straight segment. The closed form is written without cancellation: with E = exp(-2kl) and
 // L2 = -expm1(-2kl)/k, v1^2 = v0^2 E + a L2 and the time is (L2 R / s) * phi(z) where phi is
 // atanh(z)/z (a > 0) or atan(z)/z (a < 0); z < 1/2 keeps atanh well conditioned, beyond it the

@@ -1,8 +1,8 @@
 #pragma once
 /** Segment simulation (src/ski/README.md §Segment simulation): a point mass on a straight segment
- * of an inclined plane, zeta'' = a - k zeta'^2 (paper eq. 22). The DP treats it as a black box
- * behind SegmentModel::simulate; the closed form is the default, an adaptive RK45 integrator of the
- *  same ODE is the swappable alternative. */
+ *  of an inclined plane, zeta'' = a - k zeta'^2 (paper eq. 22). The DP treats it as a black box
+ *  behind SegmentModel::simulate; the closed form is the default, an adaptive RK45 integrator of
+ *  the same ODE is the swappable alternative. */
 #include <memory>
 
 #include "ski/course.hpp"

@@ -1,12 +1,12 @@
 #pragma once
 /** The turn models a node's speed goes through (src/ski/README.md §Turn models): the paper's
- * penalty (eq. 29, per node, so its effect depends on the row spacing) and the mesh-free `radius`
- * model, in which a turn costs nothing while the skis can carve it. The paper's carved turn (eqs.
- * 2-14: the snow's reaction is normal to the velocity) loses no speed by itself; what limits it is
- * the radius the skis can carve, R_carve = R_sidecut cos(edge angle) (D. Howe, "The New Skiing
- *  Mechanics", 2001). The FIS fixes the minimum sidecut radius of giant-slalom skis at 30 m
- *  (FIS Specifications for Alpine Competition Equipment, edition 2023/24, GS skis); at a 60 deg
- *  edge angle that is 15 m, the default minimum radius.
+ *  penalty (eq. 29, per node, so its effect depends on the row spacing) and the mesh-free `radius`
+ *  model, in which a turn costs nothing while the skis can carve it. The paper's carved turn (eqs.
+ *  2-14: the snow's reaction is normal to the velocity) loses no speed by itself; what limits it is
+ *  the radius the skis can carve, R_carve = R_sidecut cos(edge angle) (D. Howe, "The New Skiing
+ *  Mechanics", 2001). The FIS fixes the minimum sidecut radius of giant-slalom skis at 30 m (FIS
+ *  Specifications for Alpine Competition Equipment, edition 2023/24, GS skis); at a 60 deg edge
+ *  angle that is 15 m, the default minimum radius.
  *
  *  RADIUS RULE at node B between A (previous row) and C (next row), every backend operation by
  *  operation (kernels/ski_dp.cl repeats it):

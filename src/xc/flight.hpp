@@ -25,8 +25,8 @@ struct Fix {
   std::int64_t igc_line = 0;  ///< 1-based line number of the B record
   bool spike = false;         ///< implied speed from the previous fix was impossible (such fixes
                               ///< are kept out of `fixes` and listed in IgcFile::spikes)
-  bool gnss_alt_outlier = false;      ///< GNSS altitude as recorded was an outlier (src/xc/
-                                      ///< README.md §Altitude outliers)
+  bool gnss_alt_outlier = false;      ///< GNSS altitude as recorded was an outlier
+                                      ///< (src/xc/README.md §Altitude outliers)
   bool pressure_alt_outlier = false;  ///< pressure altitude as recorded was an outlier
   int fxa_m = -1;                     ///< FXA extension: fix accuracy, m (-1: not recorded)
   int siu = -1;                       ///< SIU extension: satellites in use (-1: not recorded)

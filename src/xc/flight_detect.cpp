@@ -39,7 +39,7 @@ constexpr double kRideUpNetClimbMps = 2.0;
 // ... climbing (window vertical speed over kRideUpClimbingMps) at least this share of the fixes
 constexpr double kRideUpClimbingFraction = 0.8;
 constexpr double kRideUpClimbingMps = 0.5;
-// How many fix intervals each duration spans at least (src/xc/README.md §Flight detection: take-off
+// How many fix intervals each duration spans at least (src/xc/README.md §Flight detection; take-off
 // and landing tests scale with the fix interval, so a track thinned to every 10th or 20th fix gives
 // the same flights). A landing needs 6 intervals of stillness: with a fix every 20 s, two slow
 // fixes of a glider soaring into wind are not a landing.

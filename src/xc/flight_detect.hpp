@@ -13,17 +13,17 @@
  *  40 m/s of the last: the flight goes on into the next flight if that one was already under way,
  *  else it ends at that first fix (the pilot landed during the gap, as igc-xc-score counts it;
  *  the peer's discontinuity.igc). Any other gap ends a flight. Every duration scales with the
- *  track's median fix interval I (src/xc/README.md §Flight detection): the half window is at
- * least 1.5 I, take-off 3 I, landing 6 I, a gap 5 I and the circling window 6 I, so a track thinned
- * to every 10th or 20th fix gives the same flights as the original. Take-off's run lasts the time
- * its fixes stand for (from midway to the fix before it to midway to the fix after it), a landing's
- * run only the span of its fixes (sparse thermalling looks still for minutes). A segment with no
- * circling (under 720 degrees of turn in one direction within 120 s) whose median ground speed is
- * at least 10 m/s and which is level or climbing for at least half its time is taken as a car ride,
- * not a flight. A segment that climbs at 2 m/s or more net from take-off to landing, climbing at
- * least 80 % of its time and never circling, is a ride up (cable car, chairlift, car on a mountain
- * road): a glider gains height only in lift and does so circling in thermals (src/xc/README.md,
- * "Ride-ups"). */
+ *  track's median fix interval I (src/xc/README.md §Flight detection): the half window is at least
+ *  1.5 I, take-off 3 I, landing 6 I, a gap 5 I and the circling window 6 I, so a track thinned to
+ *  every 10th or 20th fix gives the same flights as the original. Take-off's run lasts the time its
+ *  fixes stand for (from midway to the fix before it to midway to the fix after it), a landing's
+ *  run only the span of its fixes (sparse thermalling looks still for minutes). A segment with no
+ *  circling (under 720 degrees of turn in one direction within 120 s) whose median ground speed is
+ *  at least 10 m/s and which is level or climbing for at least half its time is taken as a car
+ *  ride, not a flight. A segment that climbs at 2 m/s or more net from take-off to landing,
+ *  climbing at least 80 % of its time and never circling, is a ride up (cable car, chairlift, car
+ *  on a mountain road): a glider gains height only in lift and does so circling in thermals
+ *  (src/xc/README.md, "Ride-ups"). */
 #include <cstddef>
 #include <vector>
 

@@ -2,8 +2,8 @@
  *  Sporting Code, Section 7, "Technical Specification for IGC-approved GNSS flight recorders"):
  *  B records carry HHMMSS, DDMMmmm[NS], DDDMMmmm[EW], fix validity A/V, 5-char pressure and GNSS
  *  altitudes, then the extensions the I record declares by 1-based byte ranges. Everything the
- *  parser drops or repairs becomes a diagnostic with its line number (src/xc/README.md §IGC input).
- */
+ *  parser drops or repairs becomes a diagnostic with its line number
+ *  (src/xc/README.md §IGC input). */
 #include "xc/igc_parser.hpp"
 
 #include <algorithm>
@@ -773,13 +773,13 @@ class Parser {
               [](const Fix& a, const Fix& b) { return a.igc_line < b.igc_line; });
   }
 
-  /** Marks altitude outliers of one channel (src/xc/README.md §Altitude outliers): a run of at most
-   * kMaxSpikeRun fixes whose altitude is out of a glider's reach (kAltitudeOutlierSlackM +
+  /** Marks altitude outliers of one channel (src/xc/README.md §Altitude outliers): a run of at
+   *  most kMaxSpikeRun fixes whose altitude is out of a glider's reach (kAltitudeOutlierSlackM +
    *  kAltitudeOutlierRateMps x dt) from the last good fix, after which the altitude jumps back
    *  (out of reach of the run's last fix, within reach of the good one): a jump out and a jump
    *  back, as for speed spikes. Their altitude is replaced by interpolation in time between the
-   * good fixes either side; the position stays. A step the altitude does not come back from is kept
-   *  (a logger re-calibrating its baro, say). */
+   *  good fixes either side; the position stays. A step the altitude does not come back from is
+   *  kept (a logger re-calibrating its baro, say). */
   void mark_altitude_outliers(double Fix::*alt, bool Fix::*flag, const char* channel) {
     std::vector<Fix>& fx = igc_.fixes;
     const std::size_t n = fx.size();

@@ -1,7 +1,7 @@
 #pragma once
-/** The lenient IGC parser (FAI IGC technical specification, Appendix A; src/xc/README.md §IGC
- * input): its limits and the text helpers it is built from. parse_igc / read_igc are declared in
- *  xc/flight.hpp. */
+/** The lenient IGC parser (FAI IGC technical specification, Appendix A;
+ *  src/xc/README.md §IGC input): its limits and the text helpers it is built from. parse_igc /
+ *  read_igc are declared in xc/flight.hpp. */
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -27,11 +27,12 @@ inline constexpr double kSpikeSpeedMps = 100.0;
 inline constexpr double kSpikeSlackM = 200.0;
 /** Longest run of consecutive fixes treated as one spike (longer excursions are kept). */
 inline constexpr std::size_t kMaxSpikeRun = 10;
-/** Fastest climb or sink a glider sustains between two fixes, m/s (src/xc/README.md §Altitude
- * outliers). The fastest real vertical speeds are a paraglider's spiral dive (about 20-25 m/s,
- * where pilots black out), a sailplane's dive with the airbrakes out (held under Vne by design,
- * 30-40 m/s) and the strongest storm updrafts (30-40 m/s); a skydiver falls at about 55 m/s. More
- * than these, sustained over a fix interval, is not a flight but a bad altitude. */
+/** Fastest climb or sink a glider sustains between two fixes, m/s
+ *  (src/xc/README.md §Altitude outliers). The fastest real vertical speeds are a paraglider's
+ *  spiral dive (about 20-25 m/s, where pilots black out), a sailplane's dive with the airbrakes
+ *  out (held under Vne by design, 30-40 m/s) and the strongest storm updrafts (30-40 m/s); a
+ *  skydiver falls at about 55 m/s. More than these, sustained over a fix interval, is not a
+ *  flight but a bad altitude. */
 inline constexpr double kAltitudeOutlierRateMps = 50.0;
 /** Altitude noise allowed on top of kAltitudeOutlierRateMps x dt, m (phone GNSS altitudes wander
  *  by tens of metres; a 1 s step therefore needs 150 m to count, a 20 s step 1100 m). */

@@ -1,6 +1,6 @@
-// The kernel's segment simulation (kernels/ski_dp.cl, segment_time) against src/ski/README.md
-// §Segment simulation's test vectors and against a long-double Gauss-Legendre quadrature of t = int
-// ds / v(s) over the whole parameter range (required accuracy: 1e-12 relative).
+// The kernel's segment simulation (kernels/ski_dp.cl, segment_time) against the test vectors
+// (src/ski/README.md §Test oracles) and against a long-double Gauss-Legendre quadrature of
+// t = int ds / v(s) over the whole parameter range (required accuracy: 1e-12 relative).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -190,7 +190,7 @@ TEST(SegmentKernel, StopsAreInfeasible) {
     EXPECT_TRUE(std::isinf(got[q].t)) << q;
     EXPECT_EQ(got[q].v1, 0) << q;
   }
-  // src/ski/README.md §Segment simulation: with v0 = 4 on the 75 deg segment the skier stops
+  // With v0 = 4 (src/ski/README.md §Test oracles) on the 75 deg segment the skier stops
   // after 9.809041 m.
   const auto just_short = eval_on_device(*rt, {{9.809, accel(75, 0.12), 0.05, 4}});
   EXPECT_TRUE(std::isfinite(just_short[0].t));

@@ -85,8 +85,8 @@ TEST(BruteForce, RandomTinyMeshesBothModes) {
   RecordProperty("heuristic_suboptimal", suboptimal[0] + suboptimal[1]);
   RecordProperty("feasible_cases", feasible[0] + feasible[1]);
   EXPECT_GT(feasible[0] + feasible[1], 400);
-  EXPECT_GT(suboptimal[0] + suboptimal[1],
-            0);  // the heuristic is a heuristic (src/ski/README.md §Dynamic programming)
+  // The heuristic is a heuristic (src/ski/README.md §Dynamic programming).
+  EXPECT_GT(suboptimal[0] + suboptimal[1], 0);
 }
 
 TEST(BruteForce, DefaultModeProvablySubOptimalExactModeOptimal) {

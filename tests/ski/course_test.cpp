@@ -1,5 +1,5 @@
-// Course parsing and validation: every rule of src/ski/README.md §Course file has a case that must
-// fail with the field's JSON pointer and the reason.
+// Course parsing and validation: every rule of the course file (src/ski/README.md §Course file) has
+// a case that must fail with the field's JSON pointer and the reason.
 #include <gtest/gtest.h>
 
 #include <string>

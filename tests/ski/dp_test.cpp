@@ -1,4 +1,4 @@
-// DP against the analytic oracles of src/ski/README.md §Test oracles (coarse meshes; the fine ones
+// DP against the analytic oracles (src/ski/README.md §Test oracles; coarse meshes, the fine ones
 // are in slow_test.cpp), re-simulation, symmetry and model interchangeability.
 #include <gtest/gtest.h>
 
@@ -58,8 +58,8 @@ double cycloid_leg_time(double xa, double ya, double xb, double yb, double slope
 TEST(Dp, CycloidOracleValue) {
   EXPECT_NEAR(test::cycloid_time(30, 20, 15), kCycloidT, 5e-5);
   // Chain of cycloids: each leg a cycloid arc with its cusp on y = 0; the sum over the legs of
-  // the embedded course (start, its three gates, the finish point) is the total of
-  // src/ski/README.md §Test oracles.
+  // the embedded course (start, its three gates, the finish point) is the total of the chain oracle
+  // (src/ski/README.md §Test oracles).
   const Course c = load_course("embedded:chain-of-cycloids");
   ASSERT_EQ(c.gates.size(), 3u);
   std::vector<std::pair<double, double>> pts = {{c.start_x_m, c.start_y_m}};

@@ -1,7 +1,8 @@
-// Successive band refinement and the continuous polish (src/ski/README.md §Turn models): no step
-// raises the time, the reported time is the true model's re-simulation of the reported line, nested
-// convergence tables are monotone, the oracles are reached closer and at lower cost than by a
-// single fine mesh, switching refinement off is the paper's single mesh, bad options are errors.
+// Successive band refinement and the continuous polish (src/ski/README.md §Refinement and polish):
+// no step raises the time, the reported time is the true model's re-simulation of the reported
+// line, nested convergence tables are monotone, the oracles are reached closer and at lower cost
+// than by a single fine mesh, switching refinement off is the paper's single mesh, bad options are
+// errors.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -230,7 +231,7 @@ OracleRun oracle_run(const std::string& name, int coarse, int fine, int rows_bet
   return {*r.time_s, s.time_s, r.simulations, s.simulations};
 }
 
-// src/ski/README.md §Test oracles's oracles on the rows of the slow single-mesh tests
+// The oracles (src/ski/README.md §Test oracles) on the rows of the slow single-mesh tests
 // (slow_test.cpp: 0.2% at 256 columns, 0.3% at 128, 0.1% at 192): from 16 coarse columns the
 // refined, polished line is within half those tolerances, closer than a single 128-column mesh on
 // the same rows, with fewer simulations than that mesh, and never beats the oracle.

@@ -1,5 +1,5 @@
-// Segment models against src/ski/README.md §Segment simulation's test vectors and a long-double
-// RK45 oracle.
+// Segment models against the test vectors (src/ski/README.md §Test oracles) and a long-double RK45
+// oracle.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 /** Shared helpers of the ski tests: small courses written inline, DP options from a course,
- *  the analytic oracles of src/ski/README.md §Test oracles and brute-force enumeration. */
+ *  the analytic oracles (src/ski/README.md §Test oracles) and brute-force enumeration. */
 #include <random>
 #include <string>
 #include <vector>

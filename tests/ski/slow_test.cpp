@@ -1,4 +1,4 @@
-// The oracles of src/ski/README.md §Test oracles on fine meshes (label slow: excluded from the ASan
+// The oracles (src/ski/README.md §Test oracles) on fine meshes (label slow: excluded from the ASan
 // run).
 #include <gtest/gtest.h>
 
