@@ -149,7 +149,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiPass, kind, nodes_per_row, ba
                                                 time_s, no_elimination_time_s, simulations,
                                                 compute_ms, kept_previous, moved_rows)
 
-/** The finer-mesh check behind `converged` (src/ski/README.md, "Honest convergence"): the answer
+/** The finer-mesh check behind `converged` (src/ski/README.md §Honest convergence): the answer
  *  re-solved on rows and columns of about half the spacing (the answer's line carried onto the
  *  finer rows, band passes and the polish there) and the two times compared. */
 struct SkiConvergenceCheck {

@@ -423,7 +423,7 @@ model::SkiPass coarse_pass(const Mesh& search, int columns, const SolveOptions& 
   return pass;
 }
 
-/** The finer-mesh check behind `converged` (src/ski/README.md, "Honest convergence"): the answer's
+/** The finer-mesh check behind `converged` (src/ski/README.md §Honest convergence): the answer's
  *  line carried onto rows and columns of half the spacing (nested: every row and column of the
  *  answer's mesh is one of the check's), band passes and the full polish there (every surrogate
  *  width: from the narrow ones only, the check's own polish stopped short, on random course 2212
@@ -686,7 +686,7 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
     // Onto the answer's rows (continuation from the search's rows), then the polish there. The
     // first line there is usually slower than the search's: closer rows time a turn with shorter
     // Menger cells, which average its curvature over less and so see more of its skid
-    // (src/ski/README.md, "Robust search"). On the answer's rows no step is slower than the one
+    // (src/ski/README.md §Robust search). On the answer's rows no step is slower than the one
     // before.
     model::SkiPass pass;
     pass.kind = model::SkiPassKind::kRows;

@@ -1,5 +1,5 @@
 #pragma once
-/** What `refinement.converged` claims (src/ski/README.md, "Honest convergence"), apart from the
+/** What `refinement.converged` claims (src/ski/README.md §Honest convergence), apart from the
  *  solve so that its rules are tested one by one. */
 #include <optional>
 #include <string>

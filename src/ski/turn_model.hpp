@@ -110,7 +110,7 @@ struct RadiusRule {
   }
 };
 
-/** The carve model (src/ski/README.md, "Carve model"), one node's turn, every backend operation by
+/** The carve model (src/ski/README.md §Carve model), one node's turn, every backend operation by
  *  operation (kernels/ski_dp.cl, carve_entry, repeats it). At node B between A and C, with s and
  *  c the cross and dot products of the unit directions of AB and BC and chord2 = |AC|^2:
  *    delta = 2 atan(|s| / (1 + c))          (the deflection, rad; |s| / (1 + c) = tan(delta / 2))

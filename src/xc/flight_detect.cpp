@@ -34,7 +34,7 @@ constexpr double kCarMedianSpeedMps = 10;
 constexpr double kCarLevelFraction = 0.5;
 constexpr double kCarLevelVerticalMps = -0.3;  // net vertical speed above this: level or climbing
 constexpr std::size_t kExtentSamples = 1000;
-// Ride-ups (src/xc/README.md, "Ride-ups"): net climb from take-off to landing at least this ...
+// Ride-ups (src/xc/README.md §Ride-ups): net climb from take-off to landing at least this ...
 constexpr double kRideUpNetClimbMps = 2.0;
 // ... climbing (window vertical speed over kRideUpClimbingMps) at least this share of the fixes
 constexpr double kRideUpClimbingFraction = 0.8;
@@ -345,7 +345,7 @@ class Detector {
                                      : ", neither vehicle speed nor a steady climb");
   }
 
-  /** A ride up (src/xc/README.md, "Ride-ups"): the figures that make it one, or "" when it is
+  /** A ride up (src/xc/README.md §Ride-ups): the figures that make it one, or "" when it is
    *  not one. */
   std::string ride_up(const FlightSegment& s, double turn_deg) const {
     const auto dt = static_cast<double>(f_[s.last].t_s - f_[s.first].t_s);

@@ -23,7 +23,7 @@
  *  ride, not a flight. A segment that climbs at 2 m/s or more net from take-off to landing,
  *  climbing at least 80 % of its time and never circling, is a ride up (cable car, chairlift, car
  *  on a mountain road): a glider gains height only in lift and does so circling in thermals
- *  (src/xc/README.md, "Ride-ups"). */
+ *  (src/xc/README.md §Ride-ups). */
 #include <cstddef>
 #include <vector>
 

@@ -222,7 +222,7 @@ TEST(DetectBoundary, GapBridgedWithinAnHourAndFortyMetresPerSecond) {
   EXPECT_EQ(flights(600, 600 * 42.0), std::make_pair(std::size_t{2}, false));
 }
 
-// Ride-ups (src/xc/README.md, "Ride-ups"): net climb of 2 m/s or more from take-off to landing,
+// Ride-ups (src/xc/README.md §Ride-ups): net climb of 2 m/s or more from take-off to landing,
 // climbing (window over 0.5 m/s) at least 80 % of the fixes, never circling. The still fixes at
 // take-off and landing add about 20 s of no climb to each segment.
 namespace {
