@@ -170,7 +170,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiConvergenceCheck, rows_betwee
                                                 compute_ms)
 
 /** How converged the answer is: successive band refinement and the polish (src/ski/README.md
- *  §Refinement and honest convergence). */
+ *  §Refinement and polish). */
 struct SkiRefinement {
   bool enabled = false;      ///< band refinement ran after the coarse mesh
   bool polish = false;       ///< the continuous polish ran after the discrete search

@@ -1,5 +1,6 @@
 // Citations of the design notes resolve. Code and docs cite a note's section as the note's path,
-// "README.md", a section sign and the heading, e.g. `src/ski/README.md` + " §Mesh"; the heading
+// "README.md", a space, a section sign (U+00A7) and the heading, all on one line or the heading
+// at the start of the next line's text; the heading
 // ends at the first `)`, `,`, `;`, backtick or double quote, at a full stop or colon followed by
 // a space or ending the line, or at the end of the line. The other form (the note's path, a comma
 // and the heading in double quotes), for a heading that holds such a character, is checked too.
@@ -23,6 +24,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path kRoot(OPTILINE_SOURCE_DIR);
+/** The section sign in UTF-8 (written as bytes, so this file cites nothing). */
+const std::string kSign = "\xc2\xa7";
 
 /** The folders whose files are scanned, and the top-level README. */
 std::vector<fs::path> scanned_files() {
@@ -86,9 +89,35 @@ std::string cited_heading(const std::string& rest) {
   return h;
 }
 
+/** The text of a comment line: without its indentation and its comment marker. */
+std::string comment_text(const std::string& line) {
+  static const std::regex marker(R"(^\s*(///<|//+|/\*\*|\*|#|<!--)?\s*)");
+  return std::regex_replace(line, marker, "", std::regex_constants::format_first_only);
+}
+
+/** Whether a line ends with a note's file name, its heading then starting the next line. */
+bool ends_with_note(std::string line) {
+  while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
+  return line.size() >= 9 && line.compare(line.size() - 9, 9, "README.md") == 0;
+}
+
+/** A section sign that follows no note's file name (on its line, or ending the line before):
+ *  "" when every sign on line n does. */
+std::string stray_sign(const std::vector<std::string>& lines, std::size_t n) {
+  const std::string& line = lines[n];
+  const std::size_t text_at = line.size() - comment_text(line).size();
+  for (std::size_t at = line.find(kSign); at != std::string::npos; at = line.find(kSign, at + 1)) {
+    const bool after_note = at >= 10 && line.compare(at - 10, 10, "README.md ") == 0;
+    const bool continues = at == text_at && n > 0 && ends_with_note(lines[n - 1]);
+    if (!after_note && !continues) return "a section sign that follows no note's README.md";
+  }
+  return "";
+}
+
 /** "file:line: what" for every citation in the scanned files that does not resolve. */
 std::vector<std::string> unresolved_citations(int* checked) {
-  const std::regex section(R"(([A-Za-z0-9_./-]*)README\.md §([^\s`].*))");
+  const std::regex section(std::string(R"(([A-Za-z0-9_./-]*)README\.md )") + kSign +
+                           R"(([^\s`].*))");
   const std::regex quoted(R"(([A-Za-z0-9_./-]*)README\.md, \"([^\"]+)\")");
   std::vector<std::string> bad;
   for (const fs::path& file : scanned_files()) {
@@ -106,7 +135,12 @@ std::vector<std::string> unresolved_citations(int* checked) {
           bad.push_back(where + "has no heading \"" + heading + "\"");
         }
       };
-      const std::string& line = lines[n];
+      std::string line = lines[n];
+      if (ends_with_note(line) && n + 1 < lines.size()) line += " " + comment_text(lines[n + 1]);
+      if (const std::string stray = stray_sign(lines, n); !stray.empty()) {
+        bad.push_back(fs::relative(file, kRoot).string() + ":" + std::to_string(n + 1) + ": " +
+                      stray);
+      }
       for (std::sregex_iterator it(line.begin(), line.end(), section), e; it != e; ++it) {
         check((*it)[1].str(), cited_heading((*it)[2].str()));
       }
