@@ -3,9 +3,9 @@
 // at the start of the next line's text; the heading ends at the first `)`, `,`, `;`, backtick or
 // double quote, at a full stop or colon followed by a space or ending the line, or at the end of
 // the line. The other form (the note's path, a comma and the heading in double quotes), for a
-// heading that holds such a character, is checked too. Every cited heading must be a `## ` or `###
-// ` heading of that note, which must exist. The specifications the project was built from are not
-// in the repository, so nothing may cite them by file name.
+// heading that holds such a character, is checked too. Every cited heading must be a level-2 or
+// level-3 heading of that note, which must exist. The specifications the project was built from are
+// not in the repository, so nothing may cite them by file name.
 #include <gtest/gtest.h>
 
 #include <algorithm>
