@@ -41,11 +41,16 @@ struct RunArgs {
   std::vector<std::string> runs;
   std::vector<std::string> athletes;
   bool fit_skier = false;
+  std::string timing;  ///< --timing: the timing system's official times (CSV)
 };
 
-/** Adds --run, --athlete and --fit-skier (athletes' runs against the optimal line) to `app`. */
-void add_run_options(CLI::App& app, std::vector<std::string>& runs,
-                     std::vector<std::string>& athletes, bool& fit_skier);
+/** Adds --run, --athlete, --fit-skier and --timing (athletes' runs against the optimal line) to
+ *  `app`. */
+void add_run_options(CLI::App& app, RunArgs& args);
+
+/** Throws core::InputError when --athlete, --fit-skier or --timing come without --run, or there
+ *  are more athletes than runs. */
+void check_run_args(const RunArgs& args);
 
 /** Adds --max-time, --max-memory and --max-nodes (the XC search limits) to `app`, bound to
  *  `options`' fields of the same meaning. */
@@ -70,10 +75,10 @@ void apply_turn_options(const TurnArgs& args, ski::SolveOptions& options);
 /** The given turn flags as text, for keys that must change when they do ("" when none). */
 std::string turn_options_key(const TurnArgs& args);
 
-/** Analyses `runs` (with `athletes` in the same order) against the solved `result`; --athlete
- *  or --fit-skier without --run is an input error. */
+/** Analyses `args.runs` (with `args.athletes` in the same order, timed from `args.timing`'s
+ *  rows where it has them) against the solved `result`; --athlete, --fit-skier or --timing
+ *  without --run is an input error. */
 void attach_runs(const ski::Course& course, model::SkiResult& result,
-                 const ski::SolveOptions& solve, const std::vector<std::string>& runs,
-                 const std::vector<std::string>& athletes, bool fit_skier);
+                 const ski::SolveOptions& solve, const RunArgs& args);
 
 }  // namespace optiline::cli

@@ -80,7 +80,7 @@ report::ReportEntry load_report_input(const std::string& input, const std::strin
       ski::SolveOptions o;
       o.progress = false;
       model::SkiResult res = ski::solve_course(course, o);
-      if (!runs.runs.empty()) attach_runs(course, res, o, runs.runs, runs.athletes, runs.fit_skier);
+      if (!runs.runs.empty()) attach_runs(course, res, o, runs);
       return {input, std::move(res), report::EntryOrigin::kSolvedCourse};
     }
     case report::InputKind::kIgc: {
@@ -135,12 +135,10 @@ CommandRun configure_report(CLI::App& app) {
   app.add_option("--template-dir", args->template_dir,
                  "read templates from this folder instead of the embedded ones (development; "
                  "also OPTILINE_TEMPLATE_DIR)");
-  add_run_options(app, args->runs.runs, args->runs.athletes, args->runs.fit_skier);
+  add_run_options(app, args->runs);
   add_airspace_options(app, args->airspace);
   return [args]() {
-    if (args->runs.runs.empty() && (!args->runs.athletes.empty() || args->runs.fit_skier))
-      throw core::InputError(args->runs.fit_skier ? "--fit-skier" : "--athlete",
-                             "needs at least one --run");
+    check_run_args(args->runs);
 
     report::ReportOptions o;
     o.title = args->title;

@@ -32,9 +32,7 @@ struct SkiArgs {
   bool no_polish_rows = false;
   int refine_passes = ski::RefineOptions{}.max_passes;
   double refine_tol = ski::RefineOptions{}.tolerance;
-  std::vector<std::string> runs;
-  std::vector<std::string> athletes;
-  bool fit_skier = false;
+  RunArgs runs;
   TurnArgs turn;
 };
 
@@ -70,7 +68,7 @@ CommandRun configure_ski(CLI::App& app) {
   app.add_option("--refine-tol", args->refine_tol,
                  "stop refining when a pass lowers the time by at most this relative change")
       ->default_str("1e-04");
-  add_run_options(app, args->runs, args->athletes, args->fit_skier);
+  add_run_options(app, args->runs);
   add_turn_options(app, args->turn);
   app.add_option("-o,--output", args->output, "result JSON (default: standard output)");
   app.add_option("--sweep", args->sweep.specs,
@@ -123,8 +121,9 @@ CommandRun configure_ski(CLI::App& app) {
       std::fprintf(stderr, "optiline: %s: not converged: %s\n", course.name.c_str(),
                    res.refinement.not_converged.c_str());
     }
-    if (!args->runs.empty() || !args->athletes.empty() || args->fit_skier)
-      attach_runs(course, res, o, args->runs, args->athletes, args->fit_skier);
+    const RunArgs& r = args->runs;
+    if (!r.runs.empty() || !r.athletes.empty() || r.fit_skier || !r.timing.empty())
+      attach_runs(course, res, o, r);
     write_output(args->output, nlohmann::json(res).dump(1) + "\n");
     return 0;
   };

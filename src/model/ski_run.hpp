@@ -92,6 +92,15 @@ struct SkiRunFit {
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunFit, mu, k, residual_mps, points, method,
                                                 model_time_s, optimal_time_s, line)
 
+/** One official time of an anchored run (--timing) beside the GNSS track's own estimate of it. */
+struct SkiRunAnchor {
+  std::string at;           ///< "start", "finish" or "G<n>" (a split at gate n)
+  double official_s = 0;    ///< the timing system's time since its start time, s
+  double gnss_s = 0;        ///< the track's own estimate, on the same clock, s
+  double difference_s = 0;  ///< gnss_s - official_s, s (the GNSS clock and estimate's error)
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunAnchor, at, official_s, gnss_s, difference_s)
+
 /** One athlete's run against the optimal line. */
 struct SkiRun {
   std::string name;        ///< run name (the file's track name, else its stem)
@@ -123,6 +132,10 @@ struct SkiRun {
   std::vector<SkiRunRow> rows;     ///< the run at each row of the optimal line
   std::vector<SkiRunPoint> track;  ///< the path, start to finish
   std::optional<SkiRunFit> fit;    ///< --fit-skier
+  /** Where the run's official times were read ("file:line" of its --timing row; empty: the
+   *  run is timed from its own track). */
+  std::string timing;
+  std::vector<SkiRunAnchor> anchors;  ///< the official times and the track's estimates of them
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRun, name, athlete, source, format, simulated,
                                                 fixes, rate_hz, rank, time_s, start_sigma_s,
@@ -130,7 +143,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRun, name, athlete, source, f
                                                 line_s, execution_s, time_sigma_s, line_sigma_s,
                                                 execution_sigma_s, noise_m, missed_gates,
                                                 uncertain_gates, path_length_m, line_band_m, gates,
-                                                sectors, rows, track, fit)
+                                                sectors, rows, track, fit, timing, anchors)
 
 /** "Athlete · run name", or whichever of the two is set: how plates and reports name a run. */
 inline std::string run_label(const SkiRun& run) {

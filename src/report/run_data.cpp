@@ -47,6 +47,16 @@ void set_cells(Data& row, const std::vector<const char*>& keys,
   for (std::size_t c = 0; c < keys.size() && c < cells.size(); ++c) row.set(keys[c], cells[c]);
 }
 
+/** How the run was timed: "track", or "official" with each GNSS estimate's difference from the
+ *  official time ("official; GNSS start +0.40, finish +0.38"). */
+std::string timing_cell(const model::SkiRun& run) {
+  if (run.anchors.empty()) return "track";
+  std::string s = "official; GNSS";
+  for (const auto& a : run.anchors)
+    s += (&a == &run.anchors.front() ? " " : ", ") + a.at + " " + signed_num(a.difference_s, 2);
+  return s;
+}
+
 std::vector<std::string> ranking_cells(const model::SkiRun& run) {
   return {std::to_string(run.rank),
           model::run_label(run),
@@ -58,10 +68,12 @@ std::vector<std::string> ranking_cells(const model::SkiRun& run) {
           gates_list(run.missed_gates),
           format_fixed(run.path_length_m, 1),
           std::to_string(run.fixes) + " at " + format_fixed(run.rate_hz, 0) + " Hz" +
-              (run.simulated ? " (simulated)" : "")};
+              (run.simulated ? " (simulated)" : ""),
+          timing_cell(run)};
 }
-const std::vector<const char*> kRankingKeys = {"rank", "label",  "time",   "behind", "model",
-                                               "line", "skiing", "missed", "path",   "fixes"};
+const std::vector<const char*> kRankingKeys = {"rank",  "label", "time",   "behind",
+                                               "model", "line",  "skiing", "missed",
+                                               "path",  "fixes", "timing"};
 
 std::vector<std::string> gate_cells(const model::SkiRunGate& g) {
   return {"G" + std::to_string(g.gate),
@@ -117,11 +129,11 @@ std::vector<const model::SkiRun*> ranked_runs(const model::SkiResult& r) {
 }
 
 TextTable run_ranking_table(const model::SkiResult& r) {
-  TextTable t{
-      {"rank", "athlete · run", "time (s)", "behind optimal (s)", "model time of its line (s)",
-       "lost to the line (s)", "lost to the skiing (s)", "missed gates", "path (m)", "fixes"},
-      {true, false, true, true, true, true, true, false, true, false},
-      {}};
+  TextTable t{{"rank", "athlete · run", "time (s)", "behind optimal (s)",
+               "model time of its line (s)", "lost to the line (s)", "lost to the skiing (s)",
+               "missed gates", "path (m)", "fixes", "timed by (GNSS − official, s)"},
+              {true, false, true, true, true, true, true, false, true, false, false},
+              {}};
   for (const auto* run : ranked_runs(r)) t.rows.push_back(ranking_cells(*run));
   return t;
 }

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <numeric>
 #include <random>
+#include <tuple>
 
 #include "core/errors.hpp"
 #include "core/text.hpp"
@@ -659,16 +660,48 @@ struct Timing {
   RowCrossings rows;
   ModelLine model, optimal_model;
   SplitTimes split;
+  std::vector<model::SkiRunAnchor> anchors;  ///< with official times: each beside its estimate
 };
 
+/** Aligns the track's timing to the official times: the track's clock is moved by the mean of
+ *  its estimates' differences from the official times (start, finish and each split), and the
+ *  run is timed from the official times on the moved clock (the start, the finish and each
+ *  split gate's row). Records each anchor with the track's estimate. */
+void anchor(Timing& t, const RunAnchors& a, const RunTrack& run, const TrackCurve& curve,
+            const model::SkiResult& opt) {
+  const std::vector<std::size_t> key = key_rows(opt);
+  // (what, official on the track's time axis, the track's estimate)
+  std::vector<std::tuple<std::string, double, double>> pairs{
+      {"start", a.start_s - run.t0_s, t.cross.t_start},
+      {"finish", a.finish_s - run.t0_s, t.cross.t_finish}};
+  for (std::size_t g = 0; g < a.split_s.size() && g + 1 < key.size(); ++g)
+    if (a.split_s[g])
+      pairs.emplace_back("G" + std::to_string(g + 1), *a.split_s[g] - run.t0_s,
+                         t.rows.t[key[g + 1]]);
+  double offset = 0;
+  for (const auto& [at, official, gnss] : pairs) offset += gnss - official;
+  offset /= static_cast<double>(pairs.size());
+  const double official_start = std::get<1>(pairs[0]);
+  t.anchors.clear();
+  for (const auto& [at, official, gnss] : pairs)
+    t.anchors.push_back({at, official - official_start, gnss - official_start, gnss - official});
+  t.cross.t_start = official_start + offset;
+  t.cross.t_finish = std::get<1>(pairs[1]) + offset;
+  t.start_sigma_s.reset();
+  t.rows = at_rows(curve, opt, t.cross.t_start, t.cross.t_finish);
+  for (std::size_t g = 0; g < a.split_s.size() && g + 1 < key.size(); ++g)
+    if (a.split_s[g]) t.rows.t[key[g + 1]] = *a.split_s[g] - run.t0_s + offset;
+}
+
 Timing time_recording(const Course& course, const model::SkiResult& opt, const RunTrack& run,
-                      const TrackCurve& curve, double band_m) {
+                      const TrackCurve& curve, double band_m, const RunAnchors* anchors) {
   Timing t;
   t.cross = start_and_finish(curve, opt.course, run.source);
   const StartEstimate start = standing_start(run, curve, t.cross, opt.course.start_y);
   t.cross.t_start = start.t_s;
   t.start_sigma_s = start.sigma_s;
   t.rows = at_rows(curve, opt, t.cross.t_start, t.cross.t_finish);
+  if (anchors) anchor(t, *anchors, run, curve, opt);
   const TrackCurve optimal_curve(optimal_as_recorded(run, opt));
   const RowCrossings optimal_rows = at_rows(optimal_curve, opt, t.cross.t_start, t.cross.t_finish);
   t.model = best_line_near(course, t.rows.x, t.rows.y, band_m);
@@ -703,7 +736,7 @@ std::vector<double> figures(const Timing& t, const model::SkiResult& opt,
  *  lose a crossing are left out; empty with fewer than 2. */
 std::vector<double> sigmas(const Course& course, const model::SkiResult& opt, const RunTrack& run,
                            const TrackCurve& curve, double noise_m, double band_m,
-                           const std::vector<std::size_t>& key) {
+                           const std::vector<std::size_t>& key, const RunAnchors* anchors) {
   std::mt19937 rng(kReplicaSeed);
   std::normal_distribution<double> n01(0, 1);
   std::vector<std::vector<double>> all;
@@ -715,7 +748,7 @@ std::vector<double> sigmas(const Course& course, const model::SkiResult& opt, co
     }
     try {
       const TrackCurve rc(replica);
-      all.push_back(figures(time_recording(course, opt, replica, rc, band_m), opt, key));
+      all.push_back(figures(time_recording(course, opt, replica, rc, band_m, anchors), opt, key));
     } catch (const core::InputError&) {
     }
   }
@@ -791,7 +824,8 @@ model::SkiRunSector run_sector(const model::SkiResult& opt, const Timing& t, con
 
 }  // namespace
 
-model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, const RunTrack& run) {
+model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, const RunTrack& run,
+                          const RunAnchors* anchors) {
   const auto& c = opt.course;
   if (!opt.time_s || opt.line.size() < 2) {
     throw core::InputError(run.source,
@@ -812,8 +846,10 @@ model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, con
   out.line_band_m = out.rate_hz < 8
                         ? kSparseBandM
                         : std::clamp(2.5 * residual_noise_m(run, curve), kMinBandM, kMaxBandM);
-  const Timing t = time_recording(course, opt, run, curve, out.line_band_m);
+  const Timing t = time_recording(course, opt, run, curve, out.line_band_m, anchors);
   out.start_sigma_s = t.start_sigma_s;
+  out.anchors = t.anchors;
+  if (anchors) out.timing = anchors->where;
   const FinePath fine = fine_path(curve, t.cross, c, run.source);
   out.time_s = fine.span;
   out.path_length_m = fine.line.s.back();
@@ -821,7 +857,7 @@ model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, con
 
   const std::vector<std::size_t> key = key_rows(opt);
   const std::vector<double> sigma =
-      sigmas(course, opt, run, curve, out.noise_m, out.line_band_m, key);
+      sigmas(course, opt, run, curve, out.noise_m, out.line_band_m, key, anchors);
   out.time_sigma_s = sigma_at(sigma, 0);
   out.line_sigma_s = sigma_at(sigma, 1);
   out.execution_sigma_s = sigma_at(sigma, 2);
@@ -884,10 +920,27 @@ void compare_runs(model::SkiResult& r) {
 void add_runs(const Course& course, model::SkiResult& result, const std::vector<RunInput>& inputs,
               const RunOptions& options) {
   result.gate_tolerance_m = kGateToleranceM;
+  std::vector<RunTrack> tracks;
   for (const RunInput& in : inputs) {
-    RunTrack track = load_run(in.path, course);
-    if (!in.athlete.empty()) track.athlete = in.athlete;
-    model::SkiRun run = analyse_run(course, result, track);
+    tracks.push_back(load_run(in.path, course));
+    if (!in.athlete.empty()) tracks.back().athlete = in.athlete;
+  }
+  auto anchors_of = [&](const RunTrack& track) -> const RunAnchors* {
+    for (const TimingRow& row : options.timing)
+      if (row.run == track.name) return &row.anchors;
+    return nullptr;
+  };
+  for (const TimingRow& row : options.timing) {
+    if (std::any_of(tracks.begin(), tracks.end(),
+                    [&](const RunTrack& track) { return track.name == row.run; }))
+      continue;
+    std::string names;
+    for (const RunTrack& track : tracks) names += (names.empty() ? "" : ", ") + track.name;
+    throw core::InputError(row.anchors.where,
+                           "no run named \"" + row.run + "\" (the runs: " + names + ")");
+  }
+  for (const RunTrack& track : tracks) {
+    model::SkiRun run = analyse_run(course, result, track, anchors_of(track));
     if (options.fit_skier) run.fit = fit_run_skier(course, run, options.solve);
     result.runs.push_back(std::move(run));
   }

@@ -20,6 +20,7 @@
 #include "model/ski_result.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
+#include "ski/run_timing.hpp"
 #include "ski/run_track.hpp"
 
 namespace optiline::ski {
@@ -46,11 +47,14 @@ inline constexpr double kGateSigmas = 2.0;
  *  it by that much, else "uncertain" (the track cannot tell). sigma_m 0: gate_passed. */
 std::string gate_status(const model::SkiGate& g, double x_m, double sigma_m);
 
-/** Compares one run with the optimal line of `optimal` (a solved result of `course`). Throws
- *  core::InputError naming the run file when the track never reaches the course, never
- *  crosses the start or finish line, or runs outside the corridor. */
+/** Compares one run with the optimal line of `optimal` (a solved result of `course`). With
+ *  `anchors` (official times), the run is timed from them: the track's clock is moved by the
+ *  mean difference of its own estimates from them, and each estimate is reported beside its
+ *  official time (SkiRun::anchors). Throws core::InputError naming the run file when the track
+ *  never reaches the course, never crosses the start or finish line, or runs outside the
+ *  corridor. */
 model::SkiRun analyse_run(const Course& course, const model::SkiResult& optimal,
-                          const RunTrack& run);
+                          const RunTrack& run, const RunAnchors* anchors = nullptr);
 
 /** A line timed with the skier model: its x per row, times and speeds. */
 struct ModelLine {
@@ -95,9 +99,12 @@ struct RunInput {
 struct RunOptions {
   bool fit_skier = false;  ///< fit mu and k per run and solve the optimal line for that skier
   SolveOptions solve;      ///< how to solve the fitted skier's optimal line
+  std::vector<TimingRow> timing;  ///< official times (--timing), matched to runs by name
 };
 
-/** Reads, analyses and compares `inputs`, storing them in `result.runs`. */
+/** Reads, analyses and compares `inputs`, storing them in `result.runs`; a run whose name (the
+ *  file's track name, else its stem) has a timing row is timed from it. Throws
+ *  core::InputError at a timing row's "file:line" when it names no run. */
 void add_runs(const Course& course, model::SkiResult& result, const std::vector<RunInput>& inputs,
               const RunOptions& options);
 

@@ -129,6 +129,7 @@ void check_times(RunTrack& run, const std::vector<double>& abs_t) {
     prev = abs_t[i];
     RunFix f = run.fixes[i];
     f.t_s = abs_t[i] - abs_t.front();
+    run.t0_s = abs_t.front();
     kept.push_back(f);
   }
   if (kept.size() < 2) {
@@ -147,6 +148,8 @@ void check_count(const RunTrack& run, std::size_t n, int line) {
 }
 
 }  // namespace
+
+std::optional<double> parse_datetime_s(std::string_view s) { return parse_time(s); }
 
 namespace {
 

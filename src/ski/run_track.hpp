@@ -3,6 +3,7 @@
  *  activities with times (read with pugixml; every track and segment in file order, extensions
  *  ignored), or FIT converted to GPX by GPSBabel, placed on the course through its geo frame;
  *  or CSV `t_s,x_m,y_m` already in course coordinates. */
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,6 +29,9 @@ struct RunTrack {
   bool simulated = false;     ///< written by optiline simulate-run (its desc says so)
   std::vector<RunFix> fixes;  ///< strictly increasing times (repeated times dropped)
   int skipped_points = 0;     ///< TCX trackpoints without a position (no satellite fix)
+  /** The first fix's time on the file's clock: seconds since 1970 UTC (GPX), the file's own
+   *  t_s (CSV). A fix's time on that clock is t0_s + t_s. */
+  double t0_s = 0;
 };
 
 /** Largest run file read, bytes. */
@@ -37,6 +41,10 @@ inline constexpr std::size_t kMaxRunFixes = 1000000;
 /** Largest GPX that GPSBabel's conversion of a FIT file may give, bytes (about 200 bytes a fix
  *  for kMaxRunFixes). */
 inline constexpr std::size_t kMaxConvertedBytes = 256u << 20;
+
+/** Seconds since 1970 UTC of an XML Schema dateTime, as GPX <time> is read:
+ *  YYYY-MM-DDThh:mm:ss[.f][Z|+hh:mm]; nullopt when it is not one. */
+std::optional<double> parse_datetime_s(std::string_view s);
 
 /** Parses a GPX 1.0 or 1.1 track (every <trk>/<trkseg>/<trkpt> in order) and projects it with the
  *  course's geo frame. Throws core::InputError at "source:line" for: not XML, KML instead of

@@ -135,6 +135,45 @@ TEST(SkiCli, BadRunExitsTwoNamingTheFileAndWritesNothing) {
   fs::remove(huge);
 }
 
+// --timing: official times anchor a run (its time is finish - start of the table); a row that
+// names no run, a bad time or a missing column exits 2 at the file and line, writing nothing.
+TEST(SkiCli, TimingTableAnchorsRunsAndBadRowsExitTwo) {
+  const fs::path dir = out_dir();
+  const fs::path out = dir / "timing-out.json";
+  const std::string ski =
+      "ski embedded:gs-unsymmetric-realistic --columns 12 --rows-between 1 --no-refine --run "
+      "embedded:gs-unsymmetric-realistic-run-ada.gpx --timing ";
+  const fs::path good = dir / "timing-good.csv";
+  write(good,
+        "run,start_utc,finish_utc\nrun 1,2026-01-31T10:00:01.500Z,2026-01-31T10:00:16.250Z\n");
+  fs::remove(out);
+  const CliRun ok = run(ski + good.string() + " -o " + out.string(), true);
+  ASSERT_EQ(ok.rc, 0) << ok.out;
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["runs"].size(), 1u);
+  EXPECT_NEAR(j["runs"][0]["time_s"].get<double>(), 14.75, 1e-6);
+  EXPECT_EQ(j["runs"][0]["timing"], good.string() + ":2");
+  EXPECT_EQ(j["runs"][0]["anchors"].size(), 2u);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"run,start_utc,finish_utc\nrun 1,2026-01-31T10:00:01Z,2026-01-31T10:00:16Z\n"
+       "run 9,2026-01-31T10:00:01Z,2026-01-31T10:00:16Z\n",
+       ":3: no run named \"run 9\" (the runs: run 1)"},
+      {"run,start_utc,finish_utc\nrun 1,2026-01-31T10:00:01Z,10 o'clock\n",
+       ":2: column \"finish_utc\": expected a UTC time"},
+      {"run,start_utc\nrun 1,2026-01-31T10:00:01Z\n", ":1: expected the header"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const fs::path bad = dir / ("timing-bad-" + std::to_string(i) + ".csv");
+    write(bad, cases[i].first);
+    fs::remove(out);
+    const CliRun r = run(ski + bad.string() + " -o " + out.string(), true);
+    EXPECT_EQ(r.rc, 2) << cases[i].second;
+    EXPECT_NE(r.out.find(bad.string() + cases[i].second), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
 // The engine names what an option means; the CLI reports the flag that set it.
 TEST(SkiCli, OptionErrorsNameTheFlag) {
   const std::vector<std::pair<std::string, std::string>> cases = {

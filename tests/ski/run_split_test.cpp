@@ -12,8 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.hpp"
 #include "ski/optimizer.hpp"
 #include "ski/run_analysis.hpp"
+#include "ski/run_timing.hpp"
 #include "ski/run_track.hpp"
 #include "ski_test_support.hpp"
 
@@ -343,6 +345,77 @@ TEST(RunSplit, GateAtTheLimitIsUncertainAndAWrongSideGateMissed) {
   }
   EXPECT_GE(missed, 6);
   EXPECT_GE(uncertain, 6);
+}
+
+// Timing anchors: a run whose GNSS clock reads 0.4 s ahead of the timing system, with official
+// times for the start, gate 3 and a finish 0.05 s after the line's own (the beam at the boots,
+// the antenna on the body). The run is timed from the official times to the rounding of the
+// clocks' 1e9 s; the track's own estimates sit beside them, each off by the clock's 0.4 s (the
+// finish by 0.4 - 0.05 s), to within the start estimate's 0.03 s.
+TEST(RunTiming, AnchoredRunIsTimedFromTheOfficialTimes) {
+  const Solved& s = solved(kSevenGates);
+  const Motion m = integrate(s.course, s.result.line);
+  RunTrack run = record(m, {});
+  constexpr double kTrueT0 = 1.7e9, kClock = 0.4, kBeam = 0.05, kStand = 2.037;
+  run.t0_s = kTrueT0 + kClock;  // the fixes' times on the GNSS clock
+  RunAnchors a;
+  a.where = "timing.csv:2";
+  a.start_s = kTrueT0 + kStand;
+  a.finish_s = a.start_s + m.finish_s + kBeam;
+  a.split_s.assign(s.course.gates.size(), std::nullopt);
+  const double g3 = s.result.splits[2].t_s;
+  a.split_s[2] = a.start_s + g3;
+  const model::SkiRun r = analyse_run(s.course, s.result, run, &a);
+  EXPECT_NEAR(r.time_s, a.finish_s - a.start_s, 1e-6);
+  EXPECT_NEAR(r.gates[2].t_s, g3, 1e-6);
+  EXPECT_EQ(r.timing, "timing.csv:2");
+  ASSERT_EQ(r.anchors.size(), 3u);
+  EXPECT_EQ(r.anchors[0].at, "start");
+  EXPECT_EQ(r.anchors[1].at, "finish");
+  EXPECT_EQ(r.anchors[2].at, "G3");
+  EXPECT_NEAR(r.anchors[0].official_s, 0, 1e-6);
+  EXPECT_NEAR(r.anchors[1].official_s, m.finish_s + kBeam, 1e-6);
+  EXPECT_NEAR(r.anchors[0].difference_s, kClock, kTargetS);
+  EXPECT_NEAR(r.anchors[1].difference_s, kClock - kBeam, kTargetS);
+  EXPECT_NEAR(r.anchors[2].difference_s, kClock, kTargetS);
+  for (const auto& x : r.anchors) EXPECT_NEAR(x.gnss_s - x.official_s, x.difference_s, 1e-9);
+  // Without the anchors the same run is timed from its track: the line's own time.
+  const model::SkiRun free = analyse_run(s.course, s.result, run);
+  EXPECT_NEAR(free.time_s, m.finish_s, kTargetS);
+  EXPECT_TRUE(free.anchors.empty());
+}
+
+// Timing tables: each bad row or header is refused at its file and line.
+TEST(RunTiming, BadTablesNameTheFileAndLine) {
+  using Rows = std::vector<std::vector<std::string>>;
+  const Rows good = {{"run", "start_utc", "finish_utc", "split_2_utc"},
+                     {"run 1", "2026-01-31T10:00:02.000Z", "2026-01-31T10:00:17.250Z", ""},
+                     {"cleo", "3.5", "18.75", "9.25"}};
+  const auto t = parse_timing(good, "t.csv", 3);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].run, "run 1");
+  EXPECT_EQ(t[0].anchors.where, "t.csv:2");
+  EXPECT_NEAR(t[0].anchors.finish_s - t[0].anchors.start_s, 15.25, 1e-6);
+  EXPECT_FALSE(t[0].anchors.split_s[1]);
+  EXPECT_DOUBLE_EQ(t[1].anchors.start_s, 3.5);
+  EXPECT_DOUBLE_EQ(*t[1].anchors.split_s[1], 9.25);
+  const std::vector<std::pair<Rows, std::string>> bad = {
+      {{{"run", "start_utc"}, {"a", "1"}}, "t.csv:1: expected the header"},
+      {{{"run", "start_utc", "finish_utc", "lap"}}, "t.csv:1: unknown column \"lap\""},
+      {{{"run", "start_utc", "finish_utc", "split_4_utc"}}, "t.csv:1: column \"split_4_utc\""},
+      {{good[0], good[1], {"b", "2026-01-31T10:00:61Z", "4", ""}}, "t.csv:3: column \"start_utc\""},
+      {{good[0], {"b", "1", "2"}}, "t.csv:2: 3 fields, the header has 4"},
+      {{good[0], {"b", "5", "4", ""}}, "t.csv:2: the finish time is not after"},
+      {{good[0], good[1], good[1]}, "t.csv:3: run \"run 1\" given twice"},
+  };
+  for (const auto& [rows, message] : bad) {
+    try {
+      parse_timing(rows, "t.csv", 3);
+      ADD_FAILURE() << "accepted: " << message;
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
