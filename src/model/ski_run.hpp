@@ -80,17 +80,22 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunPoint, t_s, x, y, v_mps)
 /** Friction and drag fitted to the run's measured speed (least squares), and the optimal line
  *  for that skier. */
 struct SkiRunFit {
-  double mu = 0;                         ///< fitted Coulomb friction
-  double k = 0;                          ///< fitted drag over mass, 1/m
-  double residual_mps = 0;               ///< RMS speed residual of the fit, m/s
-  int points = 0;                        ///< speed samples fitted
-  std::string method;                    ///< optimiser (NLopt algorithm)
+  double mu = 0;            ///< fitted Coulomb friction
+  double k = 0;             ///< fitted drag over mass, 1/m
+  double residual_mps = 0;  ///< RMS speed residual of the fit, m/s
+  int points = 0;           ///< speed samples fitted
+  std::string method;       ///< optimiser (NLopt algorithm)
+  /** false: the fit is not credible (`not_credible` says why); mu and k are the course's and
+   *  nothing is re-timed or solved for them. */
+  bool fitted = true;
+  std::string not_credible;
   std::optional<double> model_time_s;    ///< the run's line re-timed with the fitted skier, s
   std::optional<double> optimal_time_s;  ///< optimal line for the fitted skier, s
   std::vector<SkiRunPoint> line;         ///< that optimal line (its nodes)
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunFit, mu, k, residual_mps, points, method,
-                                                model_time_s, optimal_time_s, line)
+                                                fitted, not_credible, model_time_s, optimal_time_s,
+                                                line)
 
 /** One official time of an anchored run (--timing) beside the GNSS track's own estimate of it. */
 struct SkiRunAnchor {

@@ -163,6 +163,10 @@ TextTable run_sector_table(const model::SkiRun& run) {
 std::string run_fit_text(const model::SkiRun& run) {
   if (!run.fit) return "";
   const auto& f = *run.fit;
+  if (!f.fitted) {
+    return "not fitted: " + f.not_credible + "; the course's μ " + format_fixed(f.mu, 3) + ", k " +
+           format_fixed(f.k, 4) + " 1/m kept";
+  }
   return "μ " + format_fixed(f.mu, 3) + ", k " + format_fixed(f.k, 4) + " 1/m (speed residual " +
          format_fixed(f.residual_mps, 2) + " m/s over " + std::to_string(f.points) +
          " points); optimal line for this skier " +

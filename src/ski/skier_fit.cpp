@@ -10,6 +10,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/log.hpp"
+#include "core/text.hpp"
 #include "ski/run_analysis.hpp"
 
 namespace optiline::ski {
@@ -32,6 +34,21 @@ double objective(unsigned n, const double* p, double* grad, void* data) {
   double sum = 0;
   for (std::size_t i = 1; i < fp->v.size(); ++i) sum += (v_in[i] - fp->v[i]) * (v_in[i] - fp->v[i]);
   return sum;
+}
+
+/** Why a fit is not credible, or "" (skier_fit.hpp). */
+std::string why_not_credible(const model::SkiRunFit& fit, std::size_t points) {
+  if (points < 3) return "only " + std::to_string(points) + " points along the path";
+  if (!(fit.residual_mps <= kMaxFitResidualMps)) {
+    return "residual " + core::format_fixed(fit.residual_mps, 2) + " m/s above " +
+           core::format_fixed(kMaxFitResidualMps, 2) + " m/s";
+  }
+  auto at_bound = [](double v, double hi) { return v <= kFitBoundEps || v >= hi - kFitBoundEps; };
+  if (at_bound(fit.mu, kMaxFitMu))
+    return "mu " + core::format_fixed(fit.mu, 4) + " at a bound of [0, 0.5]";
+  if (at_bound(fit.k, kMaxFitK))
+    return "k " + core::format_fixed(fit.k, 5) + " 1/m at a bound of [0, 0.05]";
+  return "";
 }
 
 }  // namespace
@@ -74,6 +91,15 @@ model::SkiRunFit fit_run_skier(const Course& course, const model::SkiRun& run,
   fit.k = p[1];
   const double sum = objective(2, p, nullptr, &fp);
   fit.residual_mps = fp.v.size() > 1 ? std::sqrt(sum / static_cast<double>(fp.v.size() - 1)) : 0;
+  fit.not_credible = why_not_credible(fit, fp.v.size());
+  if (!fit.not_credible.empty()) {
+    fit.fitted = false;
+    fit.mu = course.skier.mu;
+    fit.k = course.skier.k_per_m;
+    core::warn(run.source + ": --fit-skier: the fit is not credible (" + fit.not_credible +
+               "); the course's mu and k are kept");
+    return fit;
+  }
   Course fitted = course;
   fitted.skier.mu = fit.mu;
   fitted.skier.k_per_m = fit.k;

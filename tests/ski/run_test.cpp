@@ -643,6 +643,42 @@ TEST(Runs, FitSkierRecoversFrictionAndDrag) {
   ASSERT_TRUE(fit.optimal_time_s && fit.model_time_s);
   EXPECT_GT(*fit.optimal_time_s, *f.result.time_s);  // more friction and drag: slower
   EXPECT_NEAR(*fit.model_time_s, run.time_s, 0.1);   // the fitted skier skis the run's time
+  EXPECT_TRUE(fit.fitted);  // credible: residual under 1 m/s, neither parameter at a bound
+  EXPECT_EQ(fit.not_credible, "");
+}
+
+// The case: 0.5 m of Gaussian noise on the same run. The fit is not credible (its
+// residual, or a parameter at a bound); the course's mu and k are kept, marked as not fitted,
+// and nothing is solved for them.
+TEST(Runs, FitSkierOnANoisyRunIsNotCredible) {
+  const auto& f = fixture();
+  Course athlete = f.course;
+  athlete.skier.mu = 0.08;
+  athlete.skier.k_per_m = 0.006;
+  std::vector<double> xs, ys, v_in;
+  for (const auto& n : f.result.line) {
+    xs.push_back(n.x);
+    ys.push_back(n.y);
+  }
+  const auto t = time_line(athlete, xs, ys, &v_in);
+  ASSERT_FALSE(t.empty());
+  std::vector<model::SkiNode> line;
+  for (std::size_t i = 0; i < xs.size(); ++i)
+    line.push_back({xs[i], ys[i], t[i], v_in[i], 0, 0, v_in[i]});
+  line.front().v_mps = 0;
+  const model::SkiRun run =
+      analyse_run(f.course, f.result, sample(athlete, line, 10, 0, 0, 1, 0.5, 7));
+  SolveOptions so;
+  so.backend = "serial";
+  const model::SkiRunFit fit = fit_run_skier(f.course, run, so);
+  EXPECT_FALSE(fit.fitted);
+  EXPECT_NE(fit.not_credible, "");
+  const bool residual = fit.residual_mps > kMaxFitResidualMps;
+  EXPECT_TRUE(residual || fit.not_credible.find("bound") != std::string::npos) << fit.not_credible;
+  EXPECT_EQ(fit.mu, f.course.skier.mu);
+  EXPECT_EQ(fit.k, f.course.skier.k_per_m);
+  EXPECT_FALSE(fit.optimal_time_s);
+  EXPECT_TRUE(fit.line.empty());
 }
 
 }  // namespace
