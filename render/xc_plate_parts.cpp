@@ -182,7 +182,9 @@ void draw_solution(cairo_t* cr, const MapView& v, const XcSolution& sol, const M
   }
   for (std::size_t i = 0; i + 1 < pts.size() && i < sol.legs.size(); ++i) {
     std::string text = format_fixed(sol.legs[i].km, 2) + " km";
-    if (is_triangle(sol)) text += " · " + format_fixed(sol.legs[i].percent, 1) + "%";
+    // The share once rounded from the exact figure, beside the rule's threshold (the text every
+    // output uses: model::leg_share_text), never the 0.01 % figure of the JSON rounded again.
+    if (is_triangle(sol)) text += " · " + model::leg_share_text(sol, i);
     labels->add(text, {12, true, text_color(leg_style(i).color)}, 0.5 * (lx[i] + lx[i + 1]),
                 0.5 * (ly[i] + ly[i + 1]), 4, LabelPlacer::kNorth);
   }

@@ -82,8 +82,10 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
         facts);
     // Leg shares as bars against the rule's share line.
     const double bx = f.x + 120, bw = f.w - 170, by = f.y + f.h + 28;
-    double min_pct = 100;
-    for (const auto& l : t->legs) min_pct = std::min(min_pct, l.percent);
+    double min_pct = 100;  // exact, so the line below rounds it once
+    for (std::size_t k = 0; k < t->legs.size(); ++k) {
+      min_pct = std::min(min_pct, model::leg_share_percent(*t, k));
+    }
     const double pct_max = 50;
     for (std::size_t k = 0; k < t->legs.size() && k < 3; ++k) {
       const double y = by + 30 * static_cast<double>(k);
@@ -99,7 +101,7 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
       set_color(cr, ok ? palette::kGood : palette::kAccent, 0.85);
       cairo_fill(cr);
       draw_text(cr, bx + bw * std::clamp(leg.percent / pct_max, 0.0, 1.0) + 6, y + 10,
-                format_fixed(leg.percent, 1) + "%", {12, true, palette::kInk}, HAlign::kLeft,
+                model::leg_share_text(*t, k), {12, true, palette::kInk}, HAlign::kLeft,
                 VAlign::kMiddle);
     }
     if (share <= 0) continue;
@@ -115,7 +117,7 @@ void draw_xc_triangles(cairo_t* cr, const XcScore& s, int width_px, int height_p
               VAlign::kBaseline);
     const bool fai_ok = meets_share(min_pct, share);
     draw_text(cr, f.x + 10, by + 112,
-              "shortest leg " + format_fixed(min_pct, 1) + "% " +
+              "shortest leg " + format_fixed(min_pct, 2) + "% " +
                   (fai_ok ? "≥ " + share_text + ": meets" : "< " + share_text + ": fails") +
                   " the FAI condition",
               {13, true, fai_ok ? palette::kGoodText : palette::kAccentText}, HAlign::kLeft,

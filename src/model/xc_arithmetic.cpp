@@ -173,11 +173,15 @@ std::string rule_percent(double p) { return format_fixed(p, std::round(p) == p ?
 
 }  // namespace
 
-std::string leg_share_text(const XcSolution& s, std::size_t leg) {
+double leg_share_percent(const XcSolution& s, std::size_t leg) {
   double sum = 0;
   for (const XcLeg& l : s.legs) sum += l.km;
-  if (leg >= s.legs.size() || sum <= 0) return "";
-  const double share = 100 * s.legs[leg].km / sum;
+  return leg < s.legs.size() && sum > 0 ? 100 * s.legs[leg].km / sum : 0;
+}
+
+std::string leg_share_text(const XcSolution& s, std::size_t leg) {
+  if (leg >= s.legs.size() || leg_share_percent(s, leg) <= 0) return "";
+  const double share = leg_share_percent(s, leg);
   std::string t = format_fixed(share, 2) + "%";
   if (s.min_leg_percent > 0) {
     t += (share >= s.min_leg_percent ? " >= " : " < ") + rule_percent(s.min_leg_percent);

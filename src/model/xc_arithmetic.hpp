@@ -31,6 +31,9 @@ std::vector<XcVerifyStep> verification_steps(const XcRulesInfo& rules, const XcS
  *  "28.65% >= 28%", "46.10% <= 45%" failing shows "46.10% > 45%"; "31.20%" without a rule. */
 std::string leg_share_text(const XcSolution& solution, std::size_t leg);
 
+/** Leg `leg`'s exact share of the scored legs' distance, % (0 when there is no such leg). */
+double leg_share_percent(const XcSolution& solution, std::size_t leg);
+
 /** One leg of a solution as flown: the times at its ends, its duration and speed. */
 struct XcLegTiming {
   std::string from, to;          ///< point names: start, TP1, ..., finish (closing end)
