@@ -21,8 +21,8 @@ const ClassGroup& class_group(const std::string& cls) {
   static const ClassGroup kGroups[] = {
       {"prohibited / restricted", {0.80, 0.10, 0.20}},
       {"danger", {0.92, 0.50, 0.05}},
-      {"control zone (CTR, class D)", {0.15, 0.35, 0.80}},
-      {"terminal / control area (class A-C, E)", {0.50, 0.25, 0.70}},
+      {"CTR (class D)", {0.15, 0.35, 0.80}},
+      {"TMA / CTA (class A-C, E)", {0.50, 0.25, 0.70}},
       {"other", {0.40, 0.45, 0.50}},
   };
   std::string u;

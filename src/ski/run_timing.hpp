@@ -1,6 +1,6 @@
 #pragma once
 /** Official times of athletes' runs from a timing system (--timing FILE.csv), which anchor the
- *  runs' timing (README.md, "Timing anchors"). The table has the header
+ *  runs' timing (README.md §Timing anchors). The table has the header
  *  `run,start_utc,finish_utc` with optional further columns `split_N_utc` (gate N), one row per
  *  run; a time is an XML Schema dateTime (as GPX writes them: GPX runs) or a number of seconds on
  *  the run file's own clock (CSV runs' t_s). */

@@ -297,8 +297,10 @@ TEST(RunFormats, TcxWrittenByGpsbabelGivesTheGpxFixes) {
 TEST(RunFormats, CorruptFitIsGpsbabelsError) {
   if (!have_gpsbabel()) GTEST_SKIP() << "gpsbabel not installed";
   const fs::path p = out_dir() / "bad.fit";
-  core::write_file_atomic(p,
-                          std::string("\x0e\x10\x00\x00\x10\x00\x00\x00.FITxxxxxxxxxxxxxxxx", 30));
+  // A FIT header's size, version and ".FIT" signature, then 16 bytes of junk (28 bytes: sizeof
+  // counts the literal's terminating NUL, which is not written).
+  static constexpr char kBad[] = "\x0e\x10\x00\x00\x10\x00\x00\x00.FITxxxxxxxxxxxxxxxx";
+  core::write_file_atomic(p, std::string(kBad, sizeof kBad - 1));
   expect_error([&] { load_run(p.string(), course()); },
                p.string() + ": GPSBabel could not read this FIT file (exit status 1): ");
 }
