@@ -337,40 +337,31 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
                                                       : std::string("not given (times are UTC)")));
   flight.push_back(fact("G record", s.g_record));
   d.set("flight", flight);
-  // Every detected flight, the scored one marked.
+  // Every detected flight, the scored one marked, then each movement that is no flight.
   Data detected = list();
+  auto movement_row = [&](const model::XcDetectedFlight& fl, const std::string& number, bool scored,
+                          const std::string& note) {
+    Data row;
+    row.set("flight", number);
+    row.set("takeoff", model::utc_and_local(fl.takeoff.time_utc, s.utc_offset_min));
+    row.set("landing", model::utc_and_local(fl.landing.time_utc, s.utc_offset_min));
+    row.set("lines",
+            std::to_string(fl.takeoff.igc_line) + "-" + std::to_string(fl.landing.igc_line));
+    row.set("duration", duration_hms(fl.duration_s));
+    row.set("fixes", std::to_string(fl.fixes));
+    row.set("extent", num(fl.extent_km, 2));
+    row.set("scored", flag(scored));
+    row.set("note", note);
+    row.set("reason", fl.reason);
+    detected.push_back(row);
+  };
   for (const auto& fl : s.flights) {
-    Data row;
-    row.set("flight", std::to_string(fl.flight));
-    row.set("takeoff", model::utc_and_local(fl.takeoff.time_utc, s.utc_offset_min));
-    row.set("landing", model::utc_and_local(fl.landing.time_utc, s.utc_offset_min));
-    row.set("lines",
-            std::to_string(fl.takeoff.igc_line) + "-" + std::to_string(fl.landing.igc_line));
-    row.set("duration", duration_hms(fl.duration_s));
-    row.set("fixes", std::to_string(fl.fixes));
-    row.set("extent", num(fl.extent_km, 2));
-    row.set("scored", flag(fl.scored));
-    row.set("note", fl.scored ? std::string("scored") + (fl.ground_travel ? ", car-ride-like" : "")
-                    : fl.ground_travel ? "car-ride-like, not scored"
-                                       : "not scored");
-    row.set("reason", fl.reason);
-    detected.push_back(row);
+    movement_row(fl, std::to_string(fl.flight), fl.scored,
+                 fl.scored ? std::string("scored") + (fl.ground_travel ? ", car-ride-like" : "")
+                 : fl.ground_travel ? "car-ride-like, not scored"
+                                    : "not scored");
   }
-  for (const auto& fl : s.not_flights) {
-    Data row;
-    row.set("flight", "—");
-    row.set("takeoff", model::utc_and_local(fl.takeoff.time_utc, s.utc_offset_min));
-    row.set("landing", model::utc_and_local(fl.landing.time_utc, s.utc_offset_min));
-    row.set("lines",
-            std::to_string(fl.takeoff.igc_line) + "-" + std::to_string(fl.landing.igc_line));
-    row.set("duration", duration_hms(fl.duration_s));
-    row.set("fixes", std::to_string(fl.fixes));
-    row.set("extent", num(fl.extent_km, 2));
-    row.set("scored", flag(false));
-    row.set("note", "not a flight");
-    row.set("reason", fl.reason);
-    detected.push_back(row);
-  }
+  for (const auto& fl : s.not_flights) movement_row(fl, "—", false, "not a flight");
   d.set("flights_detected", detected);
   d.set("has_flights_detected", flag(!s.flights.empty() || !s.not_flights.empty()));
   Data solver = list();
