@@ -20,6 +20,8 @@
 namespace optiline::ski {
 namespace {
 
+using test::expect_error;
+
 namespace fs = std::filesystem;
 using test::course_from;
 
@@ -128,25 +130,19 @@ std::string tcx(const std::string& head = "<Id>2026-01-31T10:00:00Z</Id>\n") {
   return o.str();
 }
 
-/** The run's fixes are those written, to `tol_m`, at the times written. */
-void expect_fixes(const RunTrack& run, double tol_m) {
+/** The run's fixes are those written, to `tol_m`, at the times written; the first is the course
+ *  origin exactly unless the file went through a converter that rounds positions. */
+void expect_fixes(const RunTrack& run, double tol_m, bool exact_origin = true) {
   const auto want = fixes();
   ASSERT_EQ(run.fixes.size(), want.size()) << run.source;
-  EXPECT_NEAR(run.fixes[0].x_m, 0.0, 1e-9);
-  EXPECT_NEAR(run.fixes[0].y_m, 0.0, 1e-9);
+  if (exact_origin) {
+    EXPECT_NEAR(run.fixes[0].x_m, 0.0, 1e-9);
+    EXPECT_NEAR(run.fixes[0].y_m, 0.0, 1e-9);
+  }
   for (std::size_t i = 0; i < want.size(); ++i) {
     EXPECT_EQ(run.fixes[i].t_s, want[i].t_s) << run.source << " fix " << i;
     EXPECT_NEAR(run.fixes[i].x_m, want[i].x, tol_m) << run.source << " fix " << i;
     EXPECT_NEAR(run.fixes[i].y_m, want[i].y, tol_m) << run.source << " fix " << i;
-  }
-}
-
-void expect_error(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no error; expected one containing \"" << part << "\"";
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
   }
 }
 
@@ -262,13 +258,7 @@ TEST(RunFormats, FitThroughGpsbabelGivesTheGpxFixes) {
   EXPECT_EQ(run.format, "fit");
   EXPECT_EQ(run.name, "lap");
   EXPECT_EQ(run.source, (d / "lap.bin").string());
-  const auto want = fixes();
-  ASSERT_EQ(run.fixes.size(), want.size());
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    EXPECT_EQ(run.fixes[i].t_s, want[i].t_s) << i;
-    EXPECT_NEAR(run.fixes[i].x_m, want[i].x, 0.02) << i;
-    EXPECT_NEAR(run.fixes[i].y_m, want[i].y, 0.02) << i;
-  }
+  expect_fixes(run, 0.02, false);
 }
 
 TEST(RunFormats, TcxWrittenByGpsbabelGivesTheGpxFixes) {
@@ -285,13 +275,7 @@ TEST(RunFormats, TcxWrittenByGpsbabelGivesTheGpxFixes) {
   const RunTrack run = load_run((d / "babel.tcx").string(), course());
   EXPECT_EQ(run.format, "tcx");
   EXPECT_EQ(run.skipped_points, 0);
-  const auto want = fixes();
-  ASSERT_EQ(run.fixes.size(), want.size());
-  for (std::size_t i = 0; i < want.size(); ++i) {
-    EXPECT_EQ(run.fixes[i].t_s, want[i].t_s) << i;
-    EXPECT_NEAR(run.fixes[i].x_m, want[i].x, 0.02) << i;
-    EXPECT_NEAR(run.fixes[i].y_m, want[i].y, 0.02) << i;
-  }
+  expect_fixes(run, 0.02, false);
 }
 
 TEST(RunFormats, CorruptFitIsGpsbabelsError) {

@@ -20,6 +20,8 @@
 namespace optiline::ski {
 namespace {
 
+using test::expect_error;
+
 using test::course_from;
 
 // The realistic unsymmetric GS geometry with a turn penalty that lets a node turn up to 60 deg
@@ -461,15 +463,6 @@ TEST(Runs, NoisyGpxStillMatchesTheLine) {
   }
 }
 
-void expect_error(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no error; expected one containing \"" << part << "\"";
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
-
 TEST(Runs, GpxDefectsAreClearErrors) {
   const auto& f = fixture();
   const RunTrack base = sample(f.course, f.result.line, 10);
@@ -617,22 +610,35 @@ TEST(Runs, SeveralRunsRankedWithBestSectorsAndTheIdealRun) {
   EXPECT_EQ(r.runs[1].rank, 2);
 }
 
-TEST(Runs, FitSkierRecoversFrictionAndDrag) {
+/** A skier with mu 0.08 and k 0.006 (the fixture course's differ) on the fixture's optimal line:
+ *  the course, that skier and the line as that skier skis it. */
+struct FitCase {
+  Course athlete;
+  std::vector<model::SkiNode> line;
+};
+FitCase fit_case() {
   const auto& f = fixture();
-  Course athlete = f.course;
-  athlete.skier.mu = 0.08;
-  athlete.skier.k_per_m = 0.006;
+  FitCase c{f.course, {}};
+  c.athlete.skier.mu = 0.08;
+  c.athlete.skier.k_per_m = 0.006;
   std::vector<double> xs, ys, v_in;
   for (const auto& n : f.result.line) {
     xs.push_back(n.x);
     ys.push_back(n.y);
   }
-  const auto t = time_line(athlete, xs, ys, &v_in);
-  ASSERT_FALSE(t.empty());
-  std::vector<model::SkiNode> line;
-  for (std::size_t i = 0; i < xs.size(); ++i)
-    line.push_back({xs[i], ys[i], t[i], v_in[i], 0, 0, v_in[i]});
-  line.front().v_mps = 0;
+  const auto t = time_line(c.athlete, xs, ys, &v_in);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    c.line.push_back({xs[i], ys[i], t[i], v_in[i], 0, 0, v_in[i]});
+  if (!c.line.empty()) c.line.front().v_mps = 0;
+  return c;
+}
+
+TEST(Runs, FitSkierRecoversFrictionAndDrag) {
+  const auto& f = fixture();
+  const FitCase c = fit_case();
+  ASSERT_FALSE(c.line.empty());
+  const Course& athlete = c.athlete;
+  const std::vector<model::SkiNode>& line = c.line;
   const model::SkiRun run = analyse_run(f.course, f.result, sample(athlete, line, 10));
   SolveOptions so;
   so.backend = "serial";
@@ -652,20 +658,10 @@ TEST(Runs, FitSkierRecoversFrictionAndDrag) {
 // and nothing is solved for them.
 TEST(Runs, FitSkierOnANoisyRunIsNotCredible) {
   const auto& f = fixture();
-  Course athlete = f.course;
-  athlete.skier.mu = 0.08;
-  athlete.skier.k_per_m = 0.006;
-  std::vector<double> xs, ys, v_in;
-  for (const auto& n : f.result.line) {
-    xs.push_back(n.x);
-    ys.push_back(n.y);
-  }
-  const auto t = time_line(athlete, xs, ys, &v_in);
-  ASSERT_FALSE(t.empty());
-  std::vector<model::SkiNode> line;
-  for (std::size_t i = 0; i < xs.size(); ++i)
-    line.push_back({xs[i], ys[i], t[i], v_in[i], 0, 0, v_in[i]});
-  line.front().v_mps = 0;
+  const FitCase c = fit_case();
+  ASSERT_FALSE(c.line.empty());
+  const Course& athlete = c.athlete;
+  const std::vector<model::SkiNode>& line = c.line;
   const model::SkiRun run =
       analyse_run(f.course, f.result, sample(athlete, line, 10, 0, 0, 1, 0.5, 7));
   SolveOptions so;

@@ -1,10 +1,14 @@
 #pragma once
 /** Shared helpers of the ski tests: small courses written inline, DP options from a course,
  *  the analytic oracles (src/ski/README.md §Test oracles) and brute-force enumeration. */
+#include <gtest/gtest.h>
+
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "core/errors.hpp"
 #include "ski/course.hpp"
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
@@ -46,5 +50,15 @@ struct TinyDraw {
  *  a fixed order (gate count; per gate its step, x and pass; the finish step; mu, k, carry), so a
  *  caller that draws more afterwards gets the same courses for the same seed. */
 Course random_tiny_course(std::mt19937& rng, const TinyDraw& draw);
+
+/** `f` throws a core::InputError whose message contains `part` (a failure otherwise). */
+inline void expect_error(const std::function<void()>& f, const std::string& part) {
+  try {
+    f();
+    ADD_FAILURE() << "no error; expected one containing \"" << part << "\"";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
+}
 
 }  // namespace optiline::ski::test
