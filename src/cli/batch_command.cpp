@@ -24,6 +24,7 @@
 #include "cli/command.hpp"
 #include "cli/option_flags.hpp"
 #include "cli/ski_solve.hpp"
+#include "cli/terrain_options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/log.hpp"
@@ -294,6 +295,7 @@ struct XcBatchArgs {
   bool all_types = false;
   bool track = false;  // the track in each score JSON (else lean, as `optiline xc` writes it)
   AirspaceArgs airspace;
+  std::vector<std::string> terrain;  // --terrain, in order
 };
 
 void add_xc_options(CLI::App& app, XcBatchArgs& a) {
@@ -304,6 +306,7 @@ void add_xc_options(CLI::App& app, XcBatchArgs& a) {
   app.add_flag("--track", a.track,
                "put each flight's track in its score JSON (as `optiline xc --track`)");
   add_airspace_options(app, a.airspace);
+  add_terrain_options(app, a.terrain);
 }
 
 /** A rule set loaded once in the parent (workers inherit it), with its identity for keys. */
@@ -318,6 +321,7 @@ BatchKind xc_kind(const XcBatchArgs& a) {
   // --rules is a bad argument; a bad rules field of a manifest row fails that row only.
   auto loaded = std::make_shared<std::map<std::string, LoadedRules>>();
   auto airspace = std::make_shared<std::shared_ptr<const LoadedAirspace>>();  // set by prepare
+  auto terrain = std::make_shared<std::shared_ptr<const LoadedTerrain>>();    // set by prepare
   BatchKind k;
   k.name = "xc";
   k.extension = ".igc";
@@ -330,7 +334,8 @@ BatchKind xc_kind(const XcBatchArgs& a) {
     if (!item.pilot.empty()) r["pilot"] = item.pilot;
     r["rules"] = rules_name(item);
   };
-  k.key = [a, loaded, airspace, rules_name](const BatchItem& item, const std::string& sha) {
+  k.key = [a, loaded, airspace, terrain, rules_name](const BatchItem& item,
+                                                     const std::string& sha) {
     const LoadedRules& lr = loaded->at(rules_name(item));
     std::string claim_sha;
     if (!item.claim.empty()) {
@@ -344,9 +349,11 @@ BatchKind xc_kind(const XcBatchArgs& a) {
            std::to_string(a.search.max_time_s) + "|" + std::to_string(a.search.max_nodes) + "|" +
            std::to_string(a.search.max_memory_mb) + "|" + (a.all_types ? "all" : "best") + "|" +
            (a.common.reports ? "reports" : "") + "|" + (a.track ? "track" : "lean") + "|" +
-           item.pilot + (*airspace ? "|airspace:" + (*airspace)->key : "");
+           item.pilot + (*airspace ? "|airspace:" + (*airspace)->key : "") +
+           (*terrain ? "|terrain:" + (*terrain)->key : "");
   };
-  k.work = [a, loaded, airspace, rules_name](const BatchItem& item, const std::string& text) {
+  k.work = [a, loaded, airspace, terrain, rules_name](const BatchItem& item,
+                                                      const std::string& text) {
     const LoadedRules& lr = loaded->at(rules_name(item));
     if (!lr.error.empty()) throw core::InputError("", lr.error);
     const xc::IgcFile igc = xc::parse_igc(text, item.file);
@@ -357,7 +364,7 @@ BatchKind xc_kind(const XcBatchArgs& a) {
     if (!item.claim.empty()) claim = xc::read_claim(item.claim);
     model::XcScore score = xc::score_flight(igc, lr.rules, o);
     if (claim) score.claim = xc::check_claim(igc, lr.rules, *claim, score);
-    if (*airspace) xc::check_score_airspace(score, (*airspace)->set, (*airspace)->options);
+    check_ground_and_airspace(score, terrain->get(), airspace->get());
     Row columns{{"pilot", item.pilot.empty() ? score.pilot : item.pilot},
                 {"rules", score.rules.name},
                 {"best_type", score.best.found ? Row(score.best.type) : Row()},
@@ -376,8 +383,9 @@ BatchKind xc_kind(const XcBatchArgs& a) {
     return ItemResult{
         {item.file, std::move(score)}, item.file, std::move(columns), std::move(json)};
   };
-  k.prepare = [a, loaded, airspace](const std::vector<BatchItem>& items) {
+  k.prepare = [a, loaded, airspace, terrain](const std::vector<BatchItem>& items) {
     *airspace = load_airspace(a.airspace);
+    *terrain = load_terrain(a.terrain, true);
     std::set<std::string> names{a.rules};
     for (const auto& item : items) {
       if (!item.rules.empty()) names.insert(item.rules);

@@ -10,6 +10,7 @@
 #include "cli/airspace_options.hpp"
 #include "cli/command.hpp"
 #include "cli/option_flags.hpp"
+#include "cli/terrain_options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
@@ -108,6 +109,7 @@ struct ReportArgs {
   std::string title;
   RunArgs runs;
   AirspaceArgs airspace;
+  std::vector<std::string> terrain;  // --terrain, in order
 };
 
 CommandRun configure_report(CLI::App& app) {
@@ -137,6 +139,7 @@ CommandRun configure_report(CLI::App& app) {
                  "also OPTILINE_TEMPLATE_DIR)");
   add_run_options(app, args->runs);
   add_airspace_options(app, args->airspace);
+  add_terrain_options(app, args->terrain);
   return [args]() {
     check_run_args(args->runs);
 
@@ -147,13 +150,14 @@ CommandRun configure_report(CLI::App& app) {
     o.pdf = args->pdf;
     o.template_dir = args->template_dir;
     const auto airspace = load_airspace(args->airspace);
+    const auto terrain = load_terrain(args->terrain);
     std::vector<report::ReportEntry> entries;
     {
       core::Progress progress("reading inputs", args->inputs.size());
       for (std::size_t i = 0; i < args->inputs.size(); ++i) {
         entries.push_back(load_report_input(args->inputs[i], args->rules, args->runs));
-        if (auto* s = std::get_if<model::XcScore>(&entries.back().result); s && airspace) {
-          xc::check_score_airspace(*s, airspace->set, airspace->options);
+        if (auto* s = std::get_if<model::XcScore>(&entries.back().result)) {
+          check_ground_and_airspace(*s, terrain.get(), airspace.get());
         }
         if (args->inputs.size() > 1) progress.update(i + 1);
       }

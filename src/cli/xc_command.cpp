@@ -10,6 +10,7 @@
 #include "cli/airspace_options.hpp"
 #include "cli/command.hpp"
 #include "cli/option_flags.hpp"
+#include "cli/terrain_options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
@@ -43,6 +44,7 @@ struct XcArgs {
   bool summary = false;
   bool explain = false;
   AirspaceArgs airspace;
+  std::vector<std::string> terrain;  // --terrain, in order
 };
 
 /** Where a point is: the site name where the file gives one (take-off), else coordinates. */
@@ -156,6 +158,7 @@ std::string summary_text(const model::XcScore& s, const std::string& json_to) {
        "\n";
   t += messages_text(s);
   if (s.claim) t += claim_text(*s.claim);
+  t += terrain_summary_text(s);
   t += airspace_summary_text(s);
   t += "JSON     " + json_to + "\n";
   return t;
@@ -219,6 +222,7 @@ CommandRun configure_xc(CLI::App& app) {
   app.add_option("--gpx", a->gpx, "also write the track as GPX");
   add_search_limit_options(app, a->search);
   add_airspace_options(app, a->airspace);
+  add_terrain_options(app, a->terrain);
   app.add_option("--trace-search", a->trace_search,
                  "write the search record (rectangle tree, sampled nodes, bound history) to FILE "
                  "and include it in the score's `search` field");
@@ -273,6 +277,7 @@ CommandRun configure_xc(CLI::App& app) {
     std::optional<xc::Claim> claim;
     if (!a->claim.empty()) claim = xc::read_claim(a->claim);
     const auto airspace = load_airspace(a->airspace);
+    const auto terrain = load_terrain(a->terrain);
     xc::ScoreOptions o = a->search;
     if (a->flight == "best") {
       o.best_flight = true;
@@ -289,7 +294,7 @@ CommandRun configure_xc(CLI::App& app) {
     model::XcScore score = at_flags([&] { return xc::score_flight(igc, rules, o); });
     lap();  // the parts of score_flight are in st
     if (claim) score.claim = xc::check_claim(igc, rules, *claim, score);
-    if (airspace) xc::check_score_airspace(score, airspace->set, airspace->options);
+    check_ground_and_airspace(score, terrain.get(), airspace.get());
     const int verdict = score.claim && !score.claim->valid ? 1 : 0;
     const double total_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

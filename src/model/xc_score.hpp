@@ -9,6 +9,7 @@
 #include "model/earth_model.hpp"
 #include "model/json.hpp"
 #include "model/xc_airspace.hpp"
+#include "model/xc_terrain.hpp"
 
 namespace optiline::model {
 
@@ -193,9 +194,13 @@ struct XcTrack {
                                        ///< records both (empty otherwise); outliers interpolated
   std::vector<std::int64_t> alt_outliers;           ///< indices whose alt_m was an outlier
   std::vector<std::int64_t> pressure_alt_outliers;  ///< indices whose pressure_alt_m was one
+  std::vector<std::optional<double>> ground_m;      ///< m, terrain height under each fix, to
+                                                    ///< 0.1 m (null: unknown there; empty
+                                                    ///< without --terrain)
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcTrack, lat, lon, alt_m, t_s, alt_source,
-                                                pressure_alt_m, alt_outliers, pressure_alt_outliers)
+                                                pressure_alt_m, alt_outliers, pressure_alt_outliers,
+                                                ground_m)
 
 /** A lat/lon rectangle (one node of the bounding-rectangle tree or one box of a B&B node). */
 struct XcBox {
@@ -306,11 +311,13 @@ struct XcScore {
   std::optional<XcClaim> claim;         ///< present with --claim
 
   std::optional<XcAirspaceCheck> airspace;  ///< present with --airspace
+  std::optional<XcTerrainCheck> terrain;    ///< the ground under the track (with --terrain), or
+                                            ///< what was skipped without one
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcScore, format, version, file, pilot, glider, date,
                                                 site, g_record, rules, best, solutions, status,
                                                 upper_bound, solver_ms, nodes, stats, flights,
                                                 not_flights, utc_offset_min, diagnostics, track,
-                                                search, claim, airspace)
+                                                search, claim, airspace, terrain)
 
 }  // namespace optiline::model

@@ -336,6 +336,7 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
                                                             " (HFTZN): local times beside UTC"
                                                       : std::string("not given (times are UTC)")));
   flight.push_back(fact("G record", s.g_record));
+  if (s.terrain) flight.push_back(fact("terrain", xc_terrain_text(s)));
   d.set("flight", flight);
   // Every detected flight, the scored one marked, then each movement that is no flight.
   Data detected = list();

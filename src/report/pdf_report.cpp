@@ -353,6 +353,10 @@ void xc_summary(PageWriter& w, const model::XcScore& s) {
   }
   w.heading("Turnpoints and times", kH3);
   w.table(xc_points_table(s));
+  if (s.terrain) {
+    w.heading("Terrain", kH3);
+    w.text(xc_terrain_text(s), kBody);
+  }
   if (s.airspace) xc_airspace_pdf(w, s);
   w.heading("Verification", kH3);
   for (const VerifyBox& box : xc_verification_boxes(s)) {

@@ -198,4 +198,34 @@ TextTable xc_airspace_skipped_table(const model::XcScore& s) {
   return t;
 }
 
+std::string xc_ground_at_text(const model::XcGroundAt& g) {
+  if (!g.ground_m || !g.above_ground_m) return "ground unknown (outside the terrain or no data)";
+  const double h = *g.above_ground_m;
+  return num(std::abs(h), 0) + " m " + (h < 0 ? "below" : "above") + " the ground (" +
+         num(*g.ground_m, 0) + " m)";
+}
+
+std::string xc_terrain_text(const model::XcScore& s) {
+  if (!s.terrain) return "";
+  const model::XcTerrainCheck& t = *s.terrain;
+  if (t.files.empty()) return t.skipped + ".";
+  std::string files;
+  for (std::size_t i = 0; i < t.files.size(); ++i) files += (i ? ", " : "") + t.files[i];
+  const std::int64_t unknown = t.fixes_outside + t.fixes_no_data;
+  return "Ground from " + files + ": take-off " + xc_ground_at_text(t.takeoff) + ", landing " +
+         xc_ground_at_text(t.landing) +
+         (t.min_above_ground_m
+              ? "; lowest height above ground " + num(*t.min_above_ground_m, 0) + " m"
+              : std::string()) +
+         "; " + std::to_string(t.fixes - unknown) + " of " + std::to_string(t.fixes) +
+         " fixes with a ground height" +
+         (unknown > 0 ? " (" + std::to_string(t.fixes_outside) + " outside every tile, " +
+                            std::to_string(t.fixes_no_data) + " over no data)"
+                      : std::string()) +
+         (t.fixes_below_ground > 0 ? ", " + std::to_string(t.fixes_below_ground) + " more than " +
+                                         num(model::kXcBelowGroundM, 0) + " m below it"
+                                   : std::string()) +
+         ".";
+}
+
 }  // namespace optiline::report

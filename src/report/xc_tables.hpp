@@ -57,4 +57,12 @@ TextTable xc_airspace_table(const model::XcScore& s);
 /** The airspaces the check could not judge: name, reason. */
 TextTable xc_airspace_skipped_table(const model::XcScore& s);
 
+/** The ground check in one sentence: the rasters, take-off and landing against the ground, the
+ *  lowest height above it and the fixes without a ground height; or what was skipped without a
+ *  terrain ("" without a check). */
+std::string xc_terrain_text(const model::XcScore& s);
+
+/** "12 m above the ground (1510 m)" for a take-off or landing, or that the ground is unknown. */
+std::string xc_ground_at_text(const model::XcGroundAt& g);
+
 }  // namespace optiline::report

@@ -208,21 +208,34 @@ class OneAirspace {
       shape.lon.push_back(std::round(p.lon_deg * 1e6) / 1e6);
     }
     if (!inside.empty()) {
-      if ((needs_terrain(a_.floor) || needs_terrain(a_.ceiling)) && !o_.ground) {
+      if (agl() && !o_.ground) {
         shape.skipped = true;
-        out.skipped.push_back(
-            {a_.name, "AGL/ASFC limit (" +
-                          (needs_terrain(a_.floor) ? a_.floor.text : a_.ceiling.text) +
-                          ") needs a terrain, which is not available yet"});
-      } else if (auto v = vertical(inside, used_pressure, used_amsl)) {
-        shape.violated = true;
-        out.violations.push_back(std::move(*v));
+        out.skipped.push_back({a_.name, "AGL/ASFC limit (" + agl_text() +
+                                            ") needs a terrain (--terrain FILE), none was given"});
+      } else {
+        std::size_t unknown = 0;
+        if (auto v = vertical(inside, used_pressure, used_amsl, unknown)) {
+          shape.violated = true;
+          out.violations.push_back(std::move(*v));
+        }
+        if (unknown > 0) out.skipped.push_back({a_.name, unknown_text(unknown, inside.size())});
       }
     }
     out.shapes.push_back(std::move(shape));
   }
 
  private:
+  bool agl() const { return needs_terrain(a_.floor) || needs_terrain(a_.ceiling); }
+  const std::string& agl_text() const {
+    return needs_terrain(a_.floor) ? a_.floor.text : a_.ceiling.text;
+  }
+  std::string unknown_text(std::size_t unknown, std::size_t inside) const {
+    return "AGL/ASFC limit (" + agl_text() + "): " + std::to_string(unknown) + " of the " +
+           std::to_string(inside) +
+           " fixes inside horizontally have no ground height (outside the terrain or over no "
+           "data) and were not judged";
+  }
+
   model::XcAirspaceShape shape_of() const {
     model::XcAirspaceShape s;
     s.name = a_.name;
@@ -235,16 +248,21 @@ class OneAirspace {
   }
 
   /** The violation among the horizontally inside fixes, or none when all are above or below. */
+  /** `unknown` counts the fixes an AGL limit could not be judged at (no ground height). */
   std::optional<model::XcAirspaceViolation> vertical(const std::vector<std::size_t>& horiz,
-                                                     bool& used_pressure, bool& used_amsl) const {
+                                                     bool& used_pressure, bool& used_amsl,
+                                                     std::size_t& unknown) const {
     std::vector<std::size_t> in;
     double deepest = -kInf;
     std::size_t deepest_fix = 0;
     for (std::size_t i : horiz) {
       double ground = 0;
-      if (needs_terrain(a_.floor) || needs_terrain(a_.ceiling)) {
+      if (agl()) {
         const auto g = o_.ground(geo::LatLon{t_.lat[i], t_.lon[i]});
-        if (!g) continue;  // outside the terrain: not judged at this fix
+        if (!g) {
+          ++unknown;  // outside the terrain or no data: not judged at this fix
+          continue;
+        }
         ground = *g;
       }
       const double over_floor = above_limit(a_.floor, alt_, i, ground);

@@ -27,3 +27,9 @@ optiline_test(xc_rule_boundary_test LABELS unit SOURCES rule_boundary_test.cpp D
               xc_indep)
 optiline_test(xc_report_paths_test NEEDS_CLI LABELS unit SOURCES report_paths_test.cpp
               DEPS optiline_render optiline_report PkgConfig::PUGIXML)
+# The ground under a flight: synthetic rasters written with GDAL's API (tests/terrain), closed-form
+# heights above ground, an AGL airspace over rising ground.
+optiline_test(xc_terrain_test LABELS unit SOURCES terrain_test.cpp
+              DEPS optiline_xc GeographicLib::GeographicLib)
+optiline_test(xc_terrain_cli_test NEEDS_CLI LABELS unit SOURCES terrain_cli_test.cpp
+              DEPS optiline_terrain nlohmann_json::nlohmann_json)
