@@ -116,6 +116,8 @@ TEST(XcTerrainCli, BadRastersExitTwoNamingTheFileAndWriteNothing) {
                                  {(d / "missing.tif").string(), ""}}) {
     SCOPED_TRACE(dem);
     const fs::path out = d / "score.json", geo = d / "track.geojson";
+    fs::remove(out);
+    fs::remove(geo);
     EXPECT_EQ(
         run_optiline({"xc", kIgc, "--terrain", dem, "-o", out.string(), "--geojson", geo.string()},
                      d / "log.txt"),
