@@ -70,8 +70,9 @@ int main(int argc, char** argv) {
   const double score_s = wall_s() - t0;
   const std::vector<std::string> tiles = write_tiles(score.track, dir);
   t0 = wall_s();
+  const double c0 = optiline::bench::process_cpu_s();
   const optiline::terrain::Terrain terrain(tiles);
-  const double open_s = wall_s() - t0;
+  const double open_s = wall_s() - t0, open_cpu_s = optiline::bench::process_cpu_s() - c0;
   std::vector<double> check_s;
   for (int r = 0; r < repeats; ++r) {
     optiline::model::XcScore s = score;
@@ -83,8 +84,9 @@ int main(int argc, char** argv) {
   const double fixes = static_cast<double>(score.track.lat.size());
   std::printf("flight %s: %.0f fixes, scored (best only) in %.1f ms\n", argv[1], fixes,
               score_s * 1e3);
-  std::printf("terrain: %zu one-degree tiles at 3\" (1201 x 1201) in %s, opened in %.1f ms\n",
-              tiles.size(), dir.c_str(), open_s * 1e3);
+  std::printf(
+      "terrain: %zu one-degree tiles at 3\" (1201 x 1201) in %s, opened in %.1f ms (%.1f ms CPU)\n",
+      tiles.size(), dir.c_str(), open_s * 1e3, open_cpu_s * 1e3);
   std::printf("ground check over %d repeats: fastest %.2f ms, median %.2f ms (%.0f ns a fix)\n",
               repeats, check_s.front() * 1e3, check_s[check_s.size() / 2] * 1e3,
               check_s[check_s.size() / 2] * 1e9 / fixes);
