@@ -1,4 +1,4 @@
-optiline_module(ski DEPS optiline_core optiline_model optiline_cl optiline_examples
+optiline_module(ski DEPS optiline_core optiline_model optiline_cl optiline_examples optiline_terrain
   SYSTEM_DEPS NLopt::nlopt GeographicLib::GeographicLib PkgConfig::PUGIXML)
 # sqrt() without the errno side path and comparisons that may be speculated, so the DP's
 # predecessor loops if-convert and vectorise. Neither flag changes a computed value (no

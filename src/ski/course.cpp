@@ -16,6 +16,7 @@
 #include "model/json.hpp"
 #include "ski/course_geo.hpp"
 #include "ski/limits.hpp"
+#include "ski/surface.hpp"
 
 OPTILINE_DECLARE_EMBEDDED(examples)
 
@@ -144,6 +145,71 @@ std::optional<GeoFrame> place_surveyed(json& doc, const std::string& source) {
   return fit.frame;
 }
 
+/** A point of a terrain course given as "lat"/"lon" (`r`, at `ptr`), rewritten in place as the
+ *  horizontal course coordinates "x"/"y" of the geo frame. */
+void terrain_point(json& obj, const JsonObjectReader& r, const CourseProjection& proj,
+                   const char* x_key) {
+  const double lat = r.number("lat"), lon = r.number("lon");
+  if (!(std::abs(lat) <= 90)) r.fail("lat", "latitude must be in [-90, 90] degrees");
+  if (!(std::abs(lon) <= 180)) r.fail("lon", "longitude must be in [-180, 180] degrees");
+  const CoursePoint p = proj.to_course(lat, lon, 0);
+  obj.erase("lat");
+  obj.erase("lon");
+  obj[x_key] = p.x_m;
+  obj["y"] = p.y_m;
+}
+
+/** "terrain": {"file", "band"} (src/ski/README.md §Terrain): needs "geo", forbids "slope_deg" (the
+ *  heights come from the raster), and rewrites start, gates and finish given by lat/lon as
+ *  horizontal course coordinates. The file is resolved against the course file's folder. */
+std::optional<TerrainSource> place_on_terrain(json& doc, const std::string& source) {
+  if (!doc.is_object() || !doc.contains("terrain")) return std::nullopt;
+  const JsonObjectReader top(doc, source, "");
+  const JsonObjectReader tr = top.child("terrain");
+  tr.only({"file", "band"});
+  tr.required("file", "a string");
+  TerrainSource ts;
+  ts.file = tr.text("file", "");
+  if (ts.file.empty()) tr.fail("file", "expected the path of an elevation raster");
+  ts.band = tr.integer("band", 1, 1, 1 << 16);
+  const std::filesystem::path file(ts.file);
+  if (file.is_relative() && source.rfind("embedded:", 0) != 0)
+    ts.file = (std::filesystem::path(source).parent_path() / file).string();
+  if (top.has("slope_deg"))
+    top.fail("slope_deg",
+             "a terrain course takes its heights from the terrain: leave slope_deg out");
+  if (!top.has("geo"))
+    top.fail("terrain", "a terrain course needs \"geo\": {\"lat\", \"lon\", \"bearing_deg\"}");
+  const GeoFrame frame = parse_geo(top.child("geo"));
+  const CourseProjection proj(frame, 0.0);
+  if (doc.contains("start") && doc["start"].is_object() && doc["start"].contains("lat")) {
+    const JsonObjectReader r(doc["start"], source, "/start");
+    r.only({"lat", "lon"});
+    terrain_point(doc["start"], r, proj, "x");
+  }
+  if (doc.contains("gates") && doc["gates"].is_array()) {
+    json& gates = doc["gates"];
+    for (std::size_t i = 0; i < gates.size(); ++i) {
+      if (!gates[i].is_object() || !gates[i].contains("lat")) continue;
+      const JsonObjectReader r(gates[i], source, "/gates/" + std::to_string(i));
+      r.only({"lat", "lon", "pass", "width"});
+      terrain_point(gates[i], r, proj, "x");
+    }
+  }
+  if (doc.contains("finish") && doc["finish"].is_object() && doc["finish"].contains("lat")) {
+    json& f = doc["finish"];
+    const JsonObjectReader r(f, source, "/finish");
+    r.only({"lat", "lon", "width"});
+    const double width = r.number("width", 0.0);
+    if (width < 0) r.fail("width", "width must not be negative");
+    terrain_point(f, r, proj, "x_min");
+    f.erase("width");
+    f["x_max"] = f["x_min"].get<double>() + width / 2;
+    f["x_min"] = f["x_min"].get<double>() - width / 2;
+  }
+  return ts;
+}
+
 /** "turn": {"model": "penalty"} (eq. 29 with the "penalty" object), {"model": "radius",
  *  "min_radius_m", "max_lateral_g", "skid_lateral_g"} or {"model": "carve", "min_radius_m",
  *  "max_lateral_g", "skid_mu"} (turn_model.hpp); absent fields take the model's defaults. */
@@ -182,14 +248,26 @@ void parse_turn(const JsonObjectReader& r, TurnModel& t) {
                                  "] g (0: the skier stops), got " + fmt(t.skid_lateral_g));
 }
 
+/** Samples the terrain under a parsed course; its mean grade from the start to the finish becomes
+ *  the course's slope_deg (what the echo and the plates show), which must fall. */
+void attach_terrain(Course& c, const TerrainSource& ts, const JsonObjectReader& top) {
+  c.terrain = ts;
+  c.surface = sample_terrain(c, ts.file, ts.band);
+  c.slope_deg = c.surface->mean_slope_deg(c.start_x_m, c.start_y_m, c.finish_y_m);
+  if (!(c.slope_deg > 0 && c.slope_deg < 90))
+    top.fail("terrain", "the terrain " + ts.file + " does not fall from the start to the finish " +
+                            "(mean grade " + fmt(c.slope_deg) + " deg)");
+}
+
 }  // namespace
 
 Course parse_course(std::string_view json_text, const std::string& source_name) {
   json doc = core::parse_json(json_text, source_name);
+  const std::optional<TerrainSource> terrain = place_on_terrain(doc, source_name);
   const std::optional<GeoFrame> surveyed = place_surveyed(doc, source_name);
   JsonObjectReader top(doc, source_name, "");
   top.only({"format", "name", "description", "slope_deg", "corridor", "start", "gates", "finish",
-            "skier", "penalty", "turn", "mesh", "clearance", "model", "geo"});
+            "skier", "penalty", "turn", "mesh", "clearance", "model", "geo", "terrain"});
   Course c;
   c.source = source_name;
   c.geo = surveyed;
@@ -200,8 +278,8 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
   }
   c.name = top.text("name", std::filesystem::path(source_name).stem().string());
   c.description = top.text("description", "");
-  c.slope_deg = top.number("slope_deg");
-  if (!(c.slope_deg > 0 && c.slope_deg < 90))
+  if (!terrain) c.slope_deg = top.number("slope_deg");
+  if (!terrain && !(c.slope_deg > 0 && c.slope_deg < 90))
     top.fail("slope_deg", "slope must be in (0, 90) degrees, got " + fmt(c.slope_deg));
 
   {
@@ -324,6 +402,7 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
       c.gates.push_back(g);
     }
   }
+  if (terrain) attach_terrain(c, *terrain, top);
   return c;
 }
 

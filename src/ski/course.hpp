@@ -1,6 +1,7 @@
 #pragma once
 /** A ski course (src/ski/README.md §Course file, format "optiline-course/1"): gates, corridor,
  *  finish, skier and turn-penalty parameters, parsed and fully validated. */
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -55,12 +56,22 @@ struct GeoFrame {
   std::vector<double> residuals_m;       ///< per surveyed point (start, gates..., finish), m
 };
 
-/** A parsed, validated course. Coordinates on the slope plane, metres. */
+class Surface;  // ski/surface.hpp
+
+/** The course's "terrain": the elevation raster its heights come from (src/ski/README.md
+ *  §Terrain). */
+struct TerrainSource {
+  std::string file;  ///< the raster, resolved against the course file's folder
+  int band = 1;      ///< the band holding heights, 1-based
+};
+
+/** A parsed, validated course. Coordinates on the slope plane, metres; on a terrain course x and
+ *  y are horizontal metres in the geo frame and heights come from `surface`. */
 struct Course {
   std::string name;
   std::string description;  ///< free text (e.g. where the geometry comes from)
   std::string source;       ///< file path or "embedded:NAME" it was read from
-  double slope_deg = 15;    ///< slope angle alpha, degrees, in (0, 90)
+  double slope_deg = 15;    ///< slope angle alpha, degrees, in (0, 90) (terrain: the mean grade)
   double corridor_x_min_m = -15, corridor_x_max_m = 15;
   double start_x_m = 0, start_y_m = 0;
   std::vector<Gate> gates;
@@ -73,7 +84,9 @@ struct Course {
   int rows_between = 3;    ///< rows inserted between consecutive key rows (>= 0)
   double clearance_m = 0;  ///< gap between a pole and the first node of its gate line, m
   SegmentModelKind model = SegmentModelKind::kClosed;
-  std::optional<GeoFrame> geo;  ///< placement on the earth ("geo" or surveyed gates)
+  std::optional<GeoFrame> geo;             ///< placement on the earth ("geo" or surveyed gates)
+  std::optional<TerrainSource> terrain;    ///< heights from an elevation model
+  std::shared_ptr<const Surface> surface;  ///< the terrain sampled under the course (with terrain)
 };
 
 /** Parses and validates course JSON. `source_name` names the input in every error, which is an

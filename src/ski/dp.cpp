@@ -23,6 +23,7 @@
 #include "ski/segment_model.hpp"
 #include "ski/skier_physics.hpp"
 #include "ski/solve_option.hpp"
+#include "ski/surface.hpp"
 #include "ski/trace_back.hpp"
 
 namespace optiline::ski {
@@ -33,13 +34,76 @@ constexpr std::uint16_t kNoPred = 0xFFFF;
 
 SkierPhysics make_physics(const DpOptions& o) { return SkierPhysics::make(o.slope_deg, o.skier); }
 
-/** Unit direction and length of every edge of edge row e, end-node major (j * n(e) + i). */
+/** Unit direction and length of every edge of edge row e, end-node major (j * n(e) + i). On a
+ *  terrain course also the direction's z, the acceleration and the ground at both rows' nodes. */
 struct EdgeRow {
   int n_from = 0, n_to = 0;
   std::vector<double> ux, uy, l;
+  std::vector<double> uz, acc;         // terrain only
+  std::vector<SurfacePoint> from, to;  // terrain only: the ground at the nodes of rows e, e + 1
 };
 
-EdgeRow make_edge_row(const Mesh& mesh, int e) {
+/** The turn rules of a terrain course (surface.hpp) from the DP's options and its rules. */
+SurfaceTurnRules surface_rules(const DpOptions& o, const RadiusRule& radius,
+                               const CarveRule& carve) {
+  return {o.turn.kind, o.no_elimination, o.penalty, radius, carve, o.skier.g_mps2};
+}
+SurfaceTurnRules surface_rules(const DpOptions& o) {
+  return surface_rules(o, RadiusRule::make(o.turn, o.skier.g_mps2),
+                       CarveRule::make(o.turn, o.skier.mu, o.skier.g_mps2, o.slope_deg));
+}
+
+/** Edge row e of a terrain course: every edge the 3-D chord over the ground (surface_segment). */
+EdgeRow make_surface_edge_row(const Mesh& mesh, int e, const DpOptions& o) {
+  const MeshRow& a = mesh.rows[static_cast<std::size_t>(e)];
+  const MeshRow& b = mesh.rows[static_cast<std::size_t>(e + 1)];
+  EdgeRow er;
+  er.n_from = static_cast<int>(a.x_m.size());
+  er.n_to = static_cast<int>(b.x_m.size());
+  for (double x : a.x_m) er.from.push_back(o.surface->at(x, a.y_m));
+  for (double x : b.x_m) er.to.push_back(o.surface->at(x, b.y_m));
+  const std::size_t n = static_cast<std::size_t>(er.n_from) * static_cast<std::size_t>(er.n_to);
+  for (auto* v : {&er.ux, &er.uy, &er.uz, &er.l, &er.acc}) v->resize(n);
+  for (int j = 0; j < er.n_to; ++j) {
+    for (int i = 0; i < er.n_from; ++i) {
+      const std::size_t idx = static_cast<std::size_t>(j) * er.n_from + i;
+      const auto iu = static_cast<std::size_t>(i), ju = static_cast<std::size_t>(j);
+      const SurfaceSegment g = surface_segment(er.from[iu], er.to[ju], a.x_m[iu], a.y_m, b.x_m[ju],
+                                               b.y_m, o.skier.g_mps2, o.skier.mu);
+      er.ux[idx] = g.ux;
+      er.uy[idx] = g.uy;
+      er.uz[idx] = g.uz;
+      er.l[idx] = g.l_m;
+      er.acc[idx] = g.a_mps2;
+    }
+  }
+  return er;
+}
+
+/** The speed entering edge (i, j) of a terrain course from each predecessor k (row e - 1), the
+ *  course's turn rule on the 3-D turn at node i, into v0[k] (carry * V_k arriving). */
+inline void surface_entries_one(const EdgeRow& prev, const EdgeRow& geom, int i, int j, int k,
+                                const SurfaceTurnRules& rules, double cv, double& v0) {
+  const std::size_t idx = static_cast<std::size_t>(j) * geom.n_from + i;
+  const std::size_t p = static_cast<std::size_t>(i) * prev.n_from + k;
+  const SurfacePoint& b = geom.from[static_cast<std::size_t>(i)];
+  // A -> C = (A -> B) + (B -> C), the two chords.
+  const double dax = prev.ux[p] * prev.l[p] + geom.ux[idx] * geom.l[idx];
+  const double day = prev.uy[p] * prev.l[p] + geom.uy[idx] * geom.l[idx];
+  const double daz = prev.uz[p] * prev.l[p] + geom.uz[idx] * geom.l[idx];
+  const SurfaceTurn t = surface_turn(prev.ux[p], prev.uy[p], prev.uz[p], geom.ux[idx], geom.uy[idx],
+                                     geom.uz[idx], b, dax, day, daz);
+  v0 = rules.entry_speed(cv, t, b.nz);
+}
+
+void surface_entries(const EdgeRow& prev, const EdgeRow& geom, int i, int j,
+                     const SurfaceTurnRules& rules, const double* cv, double* v0) {
+  for (int k = 0; k < prev.n_from; ++k)
+    surface_entries_one(prev, geom, i, j, k, rules, cv[k], v0[k]);
+}
+
+EdgeRow make_edge_row(const Mesh& mesh, int e, const DpOptions& o) {
+  if (o.surface) return make_surface_edge_row(mesh, e, o);
   const MeshRow& a = mesh.rows[static_cast<std::size_t>(e)];
   const MeshRow& b = mesh.rows[static_cast<std::size_t>(e + 1)];
   EdgeRow er;
@@ -301,13 +365,16 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
   rr.carve = CarveRule::make(opt.turn, opt.skier.mu, opt.skier.g_mps2, opt.slope_deg);
   rr.carve.smoothing = 0;  // the DP solves the model itself
   DpSolution sol;
+  const bool surf = opt.surface != nullptr;
+  const SurfaceTurnRules rules = surface_rules(opt, rr.rule, rr.carve);
+  std::vector<double> v0s;
   auto simulate_one = [&](double l, double a, double v0) {
     return closed ? closed_evaluate(ClosedSegment::make(l, a, ph.k_per_m), v0)
                   : simulate_numeric(l, a, ph.k_per_m, v0, numeric_tol);
   };
 
   for (int e = 0; e < edge_rows; ++e) {
-    geom = make_edge_row(mesh, e);
+    geom = make_edge_row(mesh, e, opt);
     const int nf = geom.n_from, nt = geom.n_to;
     const std::size_t n = static_cast<std::size_t>(nf) * static_cast<std::size_t>(nt);
     t_cur.assign(n, kInf);
@@ -316,7 +383,8 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
     bp.assign(n, kNoPred);
     if (e == 0) {
       for (std::size_t idx = 0; idx < n; ++idx) {
-        const SegmentResult r = simulate_one(geom.l[idx], ph.acceleration(geom.uy[idx]), 0.0);
+        const double a0 = surf ? geom.acc[idx] : ph.acceleration(geom.uy[idx]);
+        const SegmentResult r = simulate_one(geom.l[idx], a0, 0.0);
         ++sol.simulations;
         if (r.feasible) {
           t_cur[idx] = r.t_s;
@@ -330,6 +398,7 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
       rr.xa = mesh.rows[eu - 1].x_m.data();
       rr.day2 = day * day;
       cv.resize(static_cast<std::size_t>(np));
+      v0s.resize(static_cast<std::size_t>(np));
       scratch.resize(static_cast<std::size_t>(np));
       for (int i = 0; i < nf; ++i) {
         const std::size_t pbase = static_cast<std::size_t>(i) * np;
@@ -343,10 +412,20 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
         for (int j = 0; j < nt; ++j) {
           const std::size_t idx = static_cast<std::size_t>(j) * nf + i;
           const double ux = geom.ux[idx], uy = geom.uy[idx], l = geom.l[idx];
-          const double a = ph.acceleration(uy);
+          const double a = surf ? geom.acc[idx] : ph.acceleration(uy);
           rr.xc = mesh.rows[eu + 1].x_m[static_cast<std::size_t>(j)];
           Best b;
-          if (closed) {
+          if (surf) {  // terrain: the 3-D turn first, then the segment as under no elimination
+            surface_entries(prev_geom, geom, i, j, rules, cv.data(), v0s.data());
+            if (closed) {
+              b = relax_closed<0>(np, tp, v0s.data(), upx, upy, ux, uy,
+                                  ClosedSegment::make(l, a, ph.k_per_m), opt.penalty, rr, scratch);
+              b.sims = finite_preds;
+            } else {
+              b = relax_model<0>(np, tp, v0s.data(), upx, upy, ux, uy, l, a, ph.k_per_m, *model,
+                                 opt.penalty, rr);
+            }
+          } else if (closed) {
             const ClosedSegment cs = ClosedSegment::make(l, a, ph.k_per_m);
             b = relax_closed<kP>(np, tp, cv.data(), upx, upy, ux, uy, cs, opt.penalty, rr, scratch);
             b.sims = finite_preds;
@@ -418,12 +497,13 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
   const CarveRule carve = CarveRule::make(opt.turn, opt.skier.mu, opt.skier.g_mps2, opt.slope_deg);
   const bool radius = opt.turn.kind == TurnModelKind::kRadius && !opt.no_elimination;
   const bool carving = opt.turn.kind == TurnModelKind::kCarve && !opt.no_elimination;
+  const SurfaceTurnRules rules = surface_rules(opt);
   // labels[e][edge index j * n_from + i]
   std::vector<std::vector<std::vector<Label>>> labels(static_cast<std::size_t>(edge_rows));
   EdgeRow prev_geom, geom;
   std::vector<Label> buffer;
   for (int e = 0; e < edge_rows; ++e) {
-    geom = make_edge_row(mesh, e);
+    geom = make_edge_row(mesh, e, opt);
     const int nf = geom.n_from, nt = geom.n_to;
     auto& cur = labels[static_cast<std::size_t>(e)];
     cur.assign(static_cast<std::size_t>(nf) * nt, {});
@@ -431,7 +511,7 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
       for (int j = 0; j < nt; ++j) {
         const std::size_t idx = static_cast<std::size_t>(j) * nf + i;
         const double ux = geom.ux[idx], uy = geom.uy[idx], l = geom.l[idx];
-        const double a = ph.acceleration(uy);
+        const double a = opt.surface ? geom.acc[idx] : ph.acceleration(uy);
         const ClosedSegment cs = ClosedSegment::make(l, a, ph.k_per_m);
         auto sim = [&](double v0) {
           ++sol.simulations;
@@ -449,6 +529,19 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
             const std::size_t pidx = static_cast<std::size_t>(i) * np + k;
             const auto& pl = prev[pidx];
             if (pl.empty()) continue;
+            if (opt.surface) {  // terrain: per label, the 3-D turn (surface_entries)
+              for (std::size_t q = 0; q < pl.size(); ++q) {
+                const double cvq = ph.carry * pl[q].v;
+                double v0 = 0;
+                surface_entries_one(prev_geom, geom, i, j, k, rules, cvq, v0);
+                const SegmentResult r = sim(v0);
+                if (r.feasible) {
+                  buffer.push_back({pl[q].t + r.t_s, r.v1_mps, static_cast<std::uint16_t>(k),
+                                    static_cast<std::uint32_t>(q)});
+                }
+              }
+              continue;
+            }
             // v0 = min((carry * V) * f, cap): eq. 29 has cap = +inf, the radius rule f = 1.
             double f = 1, cap = kInf;
             if (carving) {
@@ -570,6 +663,30 @@ DpSolution simulate_line(const Mesh& mesh, const DpOptions& opt, const std::vect
 
 namespace {
 
+/** path_step on a terrain course: the 3-D segment over the ground and the 3-D turn at its start
+ *  (the DP's surface_segment and surface_turn on the same points). */
+inline SegmentResult surface_path_step(const SkierPhysics& ph, const SurfaceTurnRules& rules,
+                                       const DpOptions& opt, const TurnFactorFn* factor, int e,
+                                       double x0, double y0, double x1, double y1, PathState& s,
+                                       double& v0_out) {
+  const SurfacePoint p0 = opt.surface->at(x0, y0), p1 = opt.surface->at(x1, y1);
+  const SurfaceSegment g = surface_segment(p0, p1, x0, y0, x1, y1, opt.skier.g_mps2, opt.skier.mu);
+  double v0 = 0;
+  if (e > 0) {
+    const SurfaceTurn t = surface_turn(s.ux, s.uy, s.uz, g.ux, g.uy, g.uz, p0, x1 - s.x_from_m,
+                                       y1 - s.y_from_m, p1.z_m - s.z_from_m);
+    const double cv = ph.carry * s.v_in_mps;
+    v0 = factor ? cv * (*factor)(e, t.c) : rules.entry_speed(cv, t, p0.nz);
+  }
+  v0_out = v0;
+  const SegmentResult r =
+      opt.model == SegmentModelKind::kClosed
+          ? closed_evaluate(ClosedSegment::make(g.l_m, g.a_mps2, ph.k_per_m), v0)
+          : simulate_numeric(g.l_m, g.a_mps2, ph.k_per_m, v0, opt.numeric_rel_tol);
+  if (r.feasible) s = {s.t_s + r.t_s, r.v1_mps, g.ux, g.uy, x0, y0, g.uz, p0.z_m};
+  return r;
+}
+
 /** One segment of a path, from row e to e + 1, entering in state `s` (updated to the state at
  *  row e + 1): the DP's operations, in the same order as its predecessor loop. `v0_out` is the
  *  speed leaving row e after the turn factor. */
@@ -581,6 +698,9 @@ inline SegmentResult path_step(const SkierPhysics& ph, const RadiusRule& rule,
   const double dy = y1 - y0;
   const double l = std::sqrt(dx * dx + dy * dy);
   const double ux = dx / l, uy = dy / l;
+  if (opt.surface)
+    return surface_path_step(ph, surface_rules(opt, rule, carve), opt, factor, e, x0, y0, x1, y1, s,
+                             v0_out);
   double v0 = 0;
   if (e > 0) {
     if (!factor && !opt.no_elimination && opt.turn.kind == TurnModelKind::kCarve) {
@@ -654,6 +774,8 @@ DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<doubl
 
 DpSolution solve_dp_serial(const Mesh& mesh, const DpOptions& options) {
   if (options.exact) return solve_exact(mesh, options);
+  // Terrain: one instantiation, the turn rules run on the 3-D turn (surface_entries).
+  if (options.surface) return solve_heuristic<0>(mesh, options);
   if (options.no_elimination) return solve_heuristic<0>(mesh, options);
   if (options.turn.kind == TurnModelKind::kRadius) return solve_heuristic<kRadiusP>(mesh, options);
   if (options.turn.kind == TurnModelKind::kCarve) return solve_heuristic<kCarveP>(mesh, options);

@@ -38,6 +38,7 @@
  *  only, a dominated label can never lead to a faster line: exact mode is optimal on the mesh. */
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "ski/course.hpp"
@@ -57,6 +58,9 @@ struct DpOptions {
   std::int64_t max_labels = kMaxExactLabels;  ///< exact mode stops past this many labels
   SegmentModelKind model = SegmentModelKind::kClosed;
   double numeric_rel_tol = 1e-13;  ///< tolerance of the numeric model
+  /** The ground of a terrain course (surface.hpp): every segment's grade, friction normal and
+   *  turn come from it (src/ski/README.md §Terrain); null on a plane course. */
+  std::shared_ptr<const Surface> surface;
   /** Called after each row with (rows done, rows total); may be empty. */
   std::function<void(int, int)> progress;
 };
@@ -95,6 +99,7 @@ DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<doubl
 struct PathState {
   double t_s = 0, v_in_mps = 0, ux = 0, uy = 0;
   double x_from_m = 0, y_from_m = 0;  ///< where the arriving segment started (the radius rule)
+  double uz = 0, z_from_m = 0;  ///< terrain: the direction's z and the start's height (else 0)
 };
 
 /** Continues the simulation of the polyline through (x_m[r], y_m[r]) from row `from`, arriving

@@ -293,6 +293,7 @@ std::pair<double, double> legal_interval(const Course& course, double y, bool fi
 DpOptions dp_options(const Course& course) {
   DpOptions o;
   o.slope_deg = course.slope_deg;
+  o.surface = course.surface;
   o.skier = course.skier;
   o.penalty = course.penalty;
   o.model = course.model;

@@ -196,7 +196,8 @@ CourseProjection projection_for(const Course& course, const std::string& source,
                                        "{\"lat\", \"lon\", \"bearing_deg\"} to " +
                                        course.source + " (or give the run as CSV t_s,x_m,y_m)");
   }
-  return CourseProjection(*course.geo, course.slope_deg);
+  return CourseProjection(*course.geo,
+                          course.surface ? 0.0 : course.slope_deg);  // terrain: y horizontal
 }
 
 /** A fix placed on the course; throws at `where` for a fix too far from the course origin. */

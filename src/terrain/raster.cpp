@@ -94,7 +94,7 @@ bool near_integer(double v, long& rounded) {
 
 }  // namespace
 
-Raster::Raster(std::string path) : path_(std::move(path)) {
+Raster::Raster(std::string path, int band) : path_(std::move(path)) {
   const QuietGdalErrors quiet;
   GDALDatasetUniquePtr ds = open_dataset(path_);
   crs_ = read_crs(*ds, path_);
@@ -116,7 +116,11 @@ Raster::Raster(std::string path) : path_(std::move(path)) {
   }
   cols_ = static_cast<std::size_t>(ds->GetRasterXSize());
   rows_ = static_cast<std::size_t>(ds->GetRasterYSize());
-  heights_m_ = read_heights(*ds->GetRasterBand(1), cols_, rows_, path_);
+  if (band < 1 || band > ds->GetRasterCount()) {
+    throw core::InputError(path_, "the raster has " + std::to_string(ds->GetRasterCount()) +
+                                      " band(s), no band " + std::to_string(band));
+  }
+  heights_m_ = read_heights(*ds->GetRasterBand(band), cols_, rows_, path_);
 }
 
 Raster::~Raster() = default;

@@ -24,8 +24,9 @@ struct GridPoint {
 class Raster {
  public:
   /** Opens and reads `path`; throws core::InputError naming the file when GDAL cannot read it,
-   *  it has no coordinate reference system, no band, or a CRS GDAL cannot reach from WGS84. */
-  explicit Raster(std::string path);
+   *  it has no coordinate reference system, no band, or a CRS GDAL cannot reach from WGS84.
+   *  `band` (1-based) is the band read as heights; a raster without it is refused. */
+  explicit Raster(std::string path, int band = 1);
   ~Raster();
   Raster(Raster&&) noexcept;
   Raster& operator=(Raster&&) noexcept;

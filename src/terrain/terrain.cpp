@@ -26,10 +26,10 @@ void split(double v, long& lower, double& weight) {
 
 }  // namespace
 
-Terrain::Terrain(const std::vector<std::string>& paths) {
+Terrain::Terrain(const std::vector<std::string>& paths, int band) {
   if (paths.empty()) throw core::InputError("", "terrain needs at least one raster file");
   tiles_.reserve(paths.size());
-  for (const std::string& path : paths) tiles_.emplace_back(path);
+  for (const std::string& path : paths) tiles_.emplace_back(path, band);
   neighbours_.resize(tiles_.size());
   for (std::size_t i = 0; i < tiles_.size(); ++i) {
     for (std::size_t j = 0; j < tiles_.size(); ++j) {

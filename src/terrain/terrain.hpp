@@ -27,8 +27,9 @@ struct HeightAnswer {
 /** Heights from a list of tiles; the first tile (in the order given) covering a point answers. */
 class Terrain {
  public:
-  /** Reads every file (Raster's errors: core::InputError naming the file); at least one. */
-  explicit Terrain(const std::vector<std::string>& paths);
+  /** Reads every file (Raster's errors: core::InputError naming the file); at least one.
+   *  `band` (1-based) is the band every tile's heights are read from. */
+  explicit Terrain(const std::vector<std::string>& paths, int band = 1);
 
   /** Height at WGS84 (lat, lon), degrees. */
   HeightAnswer height(double lat_deg, double lon_deg) const;

@@ -12,3 +12,6 @@ optiline_test(ski_cli_test NEEDS_CLI LABELS regression
 optiline_test(ski_run_formats_test LABELS unit
   SOURCES run_formats_test.cpp ski_test_support.cpp
   DEPS optiline_ski optiline_examples)
+optiline_test(ski_terrain_test LABELS unit
+  SOURCES terrain_course_test.cpp ski_test_support.cpp
+  DEPS optiline_ski optiline_examples GeographicLib::GeographicLib)

@@ -1,0 +1,88 @@
+#pragma once
+/** The ground a terrain course lies on (src/ski/README.md §Terrain): heights sampled from an
+ *  elevation model on a regular grid in course coordinates (x across, y down the fall line, both
+ *  horizontal metres), bilinear between grid nodes, with the unit normal of the bilinear patch.
+ *  The segment model and the turn rules read a segment's grade, the slope's normal and the 3-D
+ *  geometry of a turn from here (surface_segment, surface_turn); a plane course has no Surface. */
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ski/course.hpp"
+
+namespace optiline::ski {
+
+/** A point of the ground: height relative to the start and the unit upward normal. */
+struct SurfacePoint {
+  double z_m = 0;  ///< height above the start's, m
+  double nx = 0, ny = 0,
+         nz = 1;  ///< unit normal, course axes (x right, y down the fall line, z up)
+};
+
+/** Heights on a grid of `cols` x `rows` nodes (dx_m, dy_m) apart from (x0_m, y0_m), row-major. */
+class Surface {
+ public:
+  Surface(double x0_m, double y0_m, double dx_m, double dy_m, int cols, int rows,
+          std::vector<double> z_m);
+  /** Height and normal at (x, y), bilinear in the grid cell holding the point (clamped to the
+   *  grid: the course's corridor between the start and the finish is inside). */
+  SurfacePoint at(double x_m, double y_m) const noexcept;
+  /** The mean grade from the start straight down to the finish's y, degrees (the course echo's
+   *  slope_deg, for display and the plates). */
+  double mean_slope_deg(double x_m, double y0_m, double y1_m) const noexcept;
+  double x0_m() const noexcept { return x0_; }
+  double y0_m() const noexcept { return y0_; }
+  double dx_m() const noexcept { return dx_; }
+  double dy_m() const noexcept { return dy_; }
+  int cols() const noexcept { return cols_; }
+  int rows() const noexcept { return rows_; }
+  /** Height of grid node (c, r), m. */
+  double node_z_m(int c, int r) const noexcept {
+    return z_[static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) +
+              static_cast<std::size_t>(c)];
+  }
+
+ private:
+  double x0_, y0_, dx_, dy_;
+  int cols_, rows_;
+  std::vector<double> z_;
+};
+
+/** Reads the course's terrain raster (`path`, band `band`) and samples it under the corridor
+ *  from the start to the finish. Throws core::InputError naming the raster, the course and what
+ *  is missing (a gate, the start or a corridor point outside the raster or on no data). */
+std::shared_ptr<const Surface> sample_terrain(const Course& course, const std::string& path,
+                                              int band);
+
+/** A straight segment over the ground from (x0, y0) to (x1, y1): the 3-D chord between the
+ *  heights at both ends (piecewise planar), its length and unit direction, and the acceleration
+ *  along it without drag, g (drop / l) - g mu nz with nz the mean of both ends' normals' z. */
+struct SurfaceSegment {
+  double l_m = 0, ux = 0, uy = 0, uz = 0, a_mps2 = 0;
+};
+SurfaceSegment surface_segment(const SurfacePoint& p0, const SurfacePoint& p1, double x0, double y0,
+                               double x1, double y1, double g_mps2, double mu) noexcept;
+
+/** A node's turn in 3-D, the inputs of the turn rules (turn_model.hpp): at B between A and C,
+ *  with unit directions up (AB) and u (BC), s = n_B . (up x u) (the turn in the tangent plane at
+ *  B: a change of pitch alone is no turn), c = up . u and chord2 = |C - A|^2. */
+struct SurfaceTurn {
+  double s = 0, c = 1, chord2 = 0;
+};
+SurfaceTurn surface_turn(double upx, double upy, double upz, double ux, double uy, double uz,
+                         const SurfacePoint& b, double dax, double day, double daz) noexcept;
+
+/** What a node does to the speed on a terrain course: the course's turn rule fed with the 3-D
+ *  turn, the carve rule's load with the ground's normal at the node (g nz for g cos(alpha)). */
+struct SurfaceTurnRules {
+  TurnModelKind kind = TurnModelKind::kPenalty;
+  bool no_elimination = false;
+  TurnPenalty penalty;
+  RadiusRule radius;
+  CarveRule carve;
+  double g_mps2 = 9.81;
+  /** Speed leaving the node from `cv` = carry V arriving. */
+  double entry_speed(double cv, const SurfaceTurn& t, double nz_b) const noexcept;
+};
+
+}  // namespace optiline::ski

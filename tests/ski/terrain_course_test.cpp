@@ -1,0 +1,248 @@
+// Ski courses on terrain (src/ski/README.md §Terrain): the oracles of issue 27. Every raster is
+// written here with GDAL's API (tests/terrain/test_rasters.hpp): heights are a function of the
+// cell centre's horizontal course coordinates, computed with GeographicLib's LocalCartesian
+// independently of the engine's projection.
+#include <gtest/gtest.h>
+#include <GeographicLib/LocalCartesian.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+
+#include "ski/course.hpp"
+#include "ski/dp.hpp"
+#include "ski/mesh.hpp"
+#include "ski/optimizer.hpp"
+#include "ski/surface.hpp"
+#include "tests/ski/ski_test_support.hpp"
+#include "tests/terrain/test_rasters.hpp"
+
+namespace optiline::ski {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = M_PI / 180;
+constexpr double kLat0 = 46.0, kLon0 = 7.0;  // the courses' start
+constexpr double kBearing = 200;             // the fall line's bearing, deg
+
+/** Height above the start of a point (x across, d down the fall line, horizontal metres). */
+using HeightFn = std::function<double(double x_m, double d_m)>;
+
+/** A folder for one test's files, removed afterwards. */
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name)
+      : path(fs::temp_directory_path() / ("optiline_ski_terrain_" + name)) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+/** Writes a WGS84 raster of ~1 m cells around the start covering x in [-60, 60], d in
+ *  [-20, 260], heights 1500 + h(x, d); `nodata` cells (col, row) are no data. */
+std::string write_hill(const fs::path& dir, const HeightFn& h,
+                       const std::vector<std::pair<int, int>>& nodata = {}) {
+  const GeographicLib::LocalCartesian enu(kLat0, kLon0, 0);
+  const double sb = std::sin(kBearing * kDeg), cb = std::cos(kBearing * kDeg);
+  terrain::testing::GridSpec g;
+  const double dlat = 1 / 111132.0, dlon = 1 / (111320.0 * std::cos(kLat0 * kDeg));
+  g.cell_x = dlon;
+  g.cell_y = dlat;
+  // The box in east/north holding the course box (bearing 200: the fall line runs SSW).
+  g.west = kLon0 - 160 * dlon;
+  g.north = kLat0 + 80 * dlat;
+  g.cols = 320;
+  g.rows = 360;
+  g.epsg = 4326;
+  if (!nodata.empty()) g.nodata = -9999;
+  const std::string path = (dir / "hill.tif").string();
+  terrain::testing::write_raster(
+      path, "GTiff", g,
+      [&](double lon, double lat) {
+        double e = 0, n = 0, u = 0;
+        enu.Forward(lat, lon, 0, e, n, u);
+        return 1500 + h(e * cb - n * sb, e * sb + n * cb);
+      },
+      nodata);
+  return path;
+}
+
+/** Writes a terrain course file beside the raster and loads it. */
+Course terrain_course(const fs::path& dir, const std::string& body) {
+  const fs::path file = dir / "course.json";
+  std::ofstream(file) << "{\"format\": \"optiline-course/1\", \"terrain\": {\"file\": "
+                         "\"hill.tif\"}, \"geo\": {\"lat\": "
+                      << kLat0 << ", \"lon\": " << kLon0 << ", \"bearing_deg\": " << kBearing
+                      << "}, " << body << "}";
+  return load_course(file.string());
+}
+
+/** A number as JSON text, all digits. */
+std::string num(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+
+SolveOptions serial(int columns, int rows_between) {
+  return test::serial_options(columns, rows_between);
+}
+
+TEST(TerrainCourse, PlaneRasterEqualsThePlaneCourse) {
+  // Break seen: the friction normal's z taken as 1 in surface_segment: 7.2870 s vs 7.2533 s.
+  const TempDir dir("plane");
+  const double alpha = 17, ca = std::cos(alpha * kDeg);
+  write_hill(dir.path, [&](double, double d) { return -d * std::tan(alpha * kDeg); });
+  // Plane course: y on the slope; the terrain course gives the same points horizontally.
+  auto body = [&](double scale, const std::string& slope) {
+    auto y = [&](double v) { return num(v * scale); };
+    return slope +
+           "\"corridor\": {\"x_min\": -15, \"x_max\": 15}, \"start\": {\"x\": 0, \"y\": 0}, " +
+           "\"gates\": [{\"x\": 4, \"y\": " + y(18) +
+           ", \"pass\": \"right\"}, {\"x\": -5, \"y\": " + y(37) +
+           ", \"pass\": \"left\"}], \"finish\": {\"x_min\": -15, \"x_max\": 15, \"y\": " + y(55) +
+           "}, \"skier\": {\"mu\": 0.05, \"k\": 0.002}, \"mesh\": {\"columns\": 9, " +
+           "\"rows_between\": 2}";
+  };
+  const Course plane =
+      test::course_from(body(1, "\"slope_deg\": 17, ") + ", \"turn\": {\"model\": \"carve\"}");
+  const Course hill = terrain_course(dir.path, body(ca, ""));
+  ASSERT_TRUE(hill.surface);
+  EXPECT_NEAR(hill.slope_deg, alpha, 1e-6);
+  const model::SkiResult a = solve_course(plane, serial(9, 2));
+  const model::SkiResult b = solve_course(hill, serial(9, 2));
+  ASSERT_TRUE(a.time_s && b.time_s);
+  EXPECT_NEAR(*b.time_s / *a.time_s, 1, 1e-6) << *a.time_s << " vs " << *b.time_s;
+  ASSERT_TRUE(a.no_elimination.time_s && b.no_elimination.time_s);
+  EXPECT_NEAR(*b.no_elimination.time_s / *a.no_elimination.time_s, 1, 1e-6);
+  // Exact mode on one mesh: the same optimum.
+  DpOptions da = test::options_for(plane, false, true), db = test::options_for(hill, false, true);
+  db.surface = hill.surface;
+  const DpSolution ea = solve_dp_serial(build_mesh(plane, 6, 1), da);
+  const DpSolution eb = solve_dp_serial(build_mesh(hill, 6, 1), db);
+  ASSERT_TRUE(ea.feasible && eb.feasible);
+  EXPECT_NEAR(eb.time_s / ea.time_s, 1, 1e-9);
+}
+
+TEST(TerrainCourse, TwoPitchHillStraightDownHasItsClosedForm) {
+  // Break seen: the segment length taken horizontally in surface_segment: 7.678 s vs 8.054 s.
+  const TempDir dir("twopitch");
+  const double t20 = std::tan(20 * kDeg), t10 = std::tan(10 * kDeg);
+  write_hill(dir.path,
+             [&](double, double d) { return d < 50 ? -t20 * d : -t20 * 50 - t10 * (d - 50); });
+  const Course hill = terrain_course(
+      dir.path,
+      "\"corridor\": {\"x_min\": -10, \"x_max\": 10}, \"start\": {\"x\": 0, \"y\": 0}, "
+      "\"finish\": {\"x_min\": -10, \"x_max\": 10, \"y\": 100}, \"skier\": {\"mu\": 0, \"k\": 0}, "
+      "\"mesh\": {\"columns\": 9, \"rows_between\": 3}");
+  const double g = 9.81;
+  const double l1 = 50 / std::cos(20 * kDeg), a1 = g * std::sin(20 * kDeg);
+  const double l2 = 50 / std::cos(10 * kDeg), a2 = g * std::sin(10 * kDeg);
+  const double t1 = std::sqrt(2 * l1 / a1), v1 = a1 * t1;
+  const double t2 = (std::sqrt(v1 * v1 + 2 * a2 * l2) - v1) / a2;
+  const double closed = t1 + t2;  // 7.1187 s
+  // The straight line itself, timed by the engine's path simulation on 1 m rows.
+  std::vector<double> x, y;
+  for (int i = 0; i <= 100; ++i) {
+    x.push_back(0);
+    y.push_back(i);
+  }
+  DpOptions d = test::options_for(hill, true);
+  d.surface = hill.surface;
+  const DpSolution straight = simulate_path(x, y, d);
+  ASSERT_TRUE(straight.feasible);
+  EXPECT_NEAR(straight.time_s / closed, 1, 1e-4) << straight.time_s << " vs " << closed;
+  const model::SkiResult r = solve_course(hill, serial(9, 3));
+  ASSERT_TRUE(r.time_s);
+  EXPECT_GT(*r.time_s, closed * (1 - 1e-4));
+  EXPECT_LT(*r.time_s, closed * 1.003) << *r.time_s << " vs " << closed;
+}
+
+TEST(TerrainCourse, SideHillDriftsLikeARotatedPlane) {
+  // Break seen: the raster sampled at -x (a mirrored side hill) drifts the wrong way (max x 0).
+  const TempDir dir("sidehill");
+  const double alpha = 20, theta = 25;
+  const double ta = std::tan(alpha * kDeg), st = std::sin(theta * kDeg),
+               ct = std::cos(theta * kDeg);
+  write_hill(dir.path, [&](double x, double d) { return -ta * (x * st + d * ct); });
+  const Course hill = terrain_course(
+      dir.path,
+      "\"corridor\": {\"x_min\": -40, \"x_max\": 40}, \"start\": {\"x\": 0, \"y\": 0}, "
+      "\"finish\": {\"x_min\": 0, \"x_max\": 0, \"y\": 60}, \"skier\": {\"mu\": 0, \"k\": 0}");
+  // The same problem on the plane rotated to its fall line: the cycloid to the finish point.
+  const double across = 0 * ct - 60 * st, down = 0 * st + 60 * ct;
+  const double cycloid = test::cycloid_time(std::abs(across), down / std::cos(alpha * kDeg), alpha);
+  SolveOptions o = serial(33, 7);
+  o.no_elimination = true;
+  const model::SkiResult r = solve_course(hill, o);
+  ASSERT_TRUE(r.time_s);
+  EXPECT_GT(*r.time_s, cycloid * (1 - 1e-6));
+  EXPECT_LT(*r.time_s, cycloid * 1.003) << *r.time_s << " vs " << cycloid;
+  // It drifts toward the fall line (+x) first, by the cycloid's bulge.
+  double max_x = 0;
+  for (const auto& p : r.line) max_x = std::max(max_x, p.x);
+  EXPECT_GT(max_x, 3.0);
+}
+
+TEST(TerrainCourse, BadTerrainCoursesNameTheFileAndWhatIsWrong) {
+  // Break seen: without the slope_deg check in place_on_terrain the first case passes.
+  const TempDir dir("errors");
+  write_hill(dir.path, [](double, double d) { return -0.3 * d; }, {{142, 127}});
+  const std::string ok =
+      "\"corridor\": {\"x_min\": -10, \"x_max\": 10}, \"start\": {\"x\": 0, \"y\": 0}, "
+      "\"finish\": {\"x_min\": -10, \"x_max\": 10, \"y\": 100}";
+  test::expect_error([&] { terrain_course(dir.path, "\"slope_deg\": 15, " + ok); },
+                     "leave slope_deg out");
+  test::expect_error(
+      [&] {
+        terrain_course(dir.path,
+                       "\"corridor\": {\"x_min\": -10, \"x_max\": 10}, \"start\": {\"x\": 0, "
+                       "\"y\": 0}, \"finish\": {\"x_min\": -10, \"x_max\": 10, \"y\": 900}");
+      },
+      "the finish");
+  test::expect_error(
+      [&] {
+        terrain_course(dir.path,
+                       "\"corridor\": {\"x_min\": -10, \"x_max\": 10}, \"start\": {\"x\": 0, "
+                       "\"y\": 0}, \"gates\": [{\"x\": 0, \"y\": 50, \"pass\": \"right\"}], "
+                       "\"finish\": {\"x_min\": -10, \"x_max\": 10, \"y\": 100}");
+      },
+      "no-data cell");
+  std::ofstream(dir.path / "nogeo.json")
+      << "{\"format\": \"optiline-course/1\", \"terrain\": {\"file\": \"hill.tif\"}, " << ok << "}";
+  test::expect_error([&] { load_course((dir.path / "nogeo.json").string()); }, "needs \"geo\"");
+  std::ofstream(dir.path / "band.json")
+      << "{\"format\": \"optiline-course/1\", \"terrain\": {\"file\": \"hill.tif\", \"band\": 2}, "
+         "\"geo\": {\"lat\": 46, \"lon\": 7, \"bearing_deg\": 200}, "
+      << ok << "}";
+  test::expect_error([&] { load_course((dir.path / "band.json").string()); }, "no band 2");
+}
+
+TEST(TerrainCourse, GatesByLatLonLandWhereTheFrameSays) {
+  // Break seen: x and y swapped in terrain_point put the gate at x = 30, outside the corridor.
+  const TempDir dir("latlon");
+  write_hill(dir.path, [](double, double d) { return -0.3 * d; });
+  const GeographicLib::LocalCartesian enu(kLat0, kLon0, 0);
+  const double sb = std::sin(kBearing * kDeg), cb = std::cos(kBearing * kDeg);
+  // The point x = 3, d = 30: e = x cb + d sb, n = d cb - x sb.
+  double lat = 0, lon = 0, h = 0;
+  enu.Reverse(3 * cb + 30 * sb, 30 * cb - 3 * sb, 0, lat, lon, h);
+  const Course c = terrain_course(
+      dir.path,
+      "\"corridor\": {\"x_min\": -10, \"x_max\": 10}, \"start\": {\"x\": 0, \"y\": 0}, "
+      "\"gates\": [{\"lat\": " +
+          num(lat) + ", \"lon\": " + num(lon) +
+          ", \"pass\": \"left\"}], \"finish\": {\"x_min\": -10, \"x_max\": 10, \"y\": "
+          "100}");
+  ASSERT_EQ(c.gates.size(), 1u);
+  EXPECT_NEAR(c.gates[0].x_m, 3, 1e-3);
+  EXPECT_NEAR(c.gates[0].y_m, 30, 1e-3);
+}
+
+}  // namespace
+}  // namespace optiline::ski
