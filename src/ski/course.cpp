@@ -68,6 +68,7 @@ GeoFrame parse_geo(const JsonObjectReader& r) {
   if (!(std::abs(g.lat_deg) <= 90)) r.fail("lat", "latitude must be in [-90, 90] degrees");
   g.lon_deg = r.number("lon");
   if (!(std::abs(g.lon_deg) <= 180)) r.fail("lon", "longitude must be in [-180, 180] degrees");
+  g.alt_given = r.has("alt");
   g.alt_m = r.number("alt", 0.0);
   g.bearing_deg = r.number("bearing_deg");
   if (!(g.bearing_deg >= 0 && g.bearing_deg < 360))

@@ -49,6 +49,7 @@ struct TurnPenalty {
 struct GeoFrame {
   double lat_deg = 0, lon_deg = 0;  ///< the start, degrees WGS84
   double alt_m = 0;                 ///< the start's altitude, m (0 when not given)
+  bool alt_given = false;           ///< alt_m was given or fitted (a plane course's datum)
   double bearing_deg = 0;           ///< fall line, clockwise from north, degrees
   bool fitted = false;              ///< fitted to surveyed lat/lon(/alt) of start, gates, finish
   int points = 0;                   ///< surveyed points used

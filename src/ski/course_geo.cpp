@@ -54,6 +54,7 @@ SurveyFit fit_survey(const std::vector<SurveyPoint>& pts, std::optional<double> 
   f.lat_deg = pts.front().lat_deg;
   f.lon_deg = pts.front().lon_deg;
   f.alt_m = all_alt ? *pts.front().alt_m : 0;
+  f.alt_given = all_alt;
   f.fitted = true;
   f.points = static_cast<int>(pts.size());
   const GeographicLib::LocalCartesian enu(f.lat_deg, f.lon_deg, f.alt_m);

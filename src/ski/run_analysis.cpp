@@ -7,6 +7,7 @@
 // line, and a run on the optimal line loses 0 to its line whatever the pipeline's own biases.
 // Standard errors come from seeded replicas of the recording (sigmas).
 #include "ski/run_analysis.hpp"
+#include "ski/surface_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -924,6 +925,7 @@ void add_runs(const Course& course, model::SkiResult& result, const std::vector<
   std::vector<RunTrack> tracks;
   for (const RunInput& in : inputs) {
     tracks.push_back(load_run(in.path, course));
+    check_run_altitudes(course, tracks.back());  // a warning when the altitudes disagree
     if (!in.athlete.empty()) tracks.back().athlete = in.athlete;
   }
   auto anchors_of = [&](const RunTrack& track) -> const RunAnchors* {

@@ -213,7 +213,7 @@ RunFix course_fix(const CourseProjection& proj, const Course& course, double lat
                   kMaxRunDistanceM / 1000);
     throw core::InputError(where, buf);
   }
-  return {0, p.x_m, p.y_m, line};
+  return {0, p.x_m, p.y_m, line, alt};
 }
 
 std::optional<double> parse_lat_lon(const char* s, double limit) {
@@ -291,6 +291,7 @@ RunTrack gpx_run(const XmlRun& x, const Course& course) {
         const pugi::xml_node ele = child(pt, "ele");
         const double alt = ele ? ele.text().as_double(course.geo->alt_m) : course.geo->alt_m;
         run.fixes.push_back(course_fix(proj, course, *lat, *lon, alt, where, x.line(pt)));
+        if (!ele) run.fixes.back().alt_m = std::numeric_limits<double>::quiet_NaN();
         abs_t.push_back(*t);
       }
     }
@@ -356,6 +357,7 @@ bool tcx_point(const XmlRun& x, const pugi::xml_node& pt, const CourseProjection
   const pugi::xml_node ele = child(pt, "AltitudeMeters");
   const double alt = ele ? ele.text().as_double(course.geo->alt_m) : course.geo->alt_m;
   run.fixes.push_back(course_fix(proj, course, *lat, *lon, alt, where, x.line(pt)));
+  if (!ele) run.fixes.back().alt_m = std::numeric_limits<double>::quiet_NaN();
   abs_t.push_back(*t);
   return true;
 }

@@ -3,6 +3,7 @@
  *  activities with times (read with pugixml; every track and segment in file order, extensions
  *  ignored), or FIT converted to GPX by GPSBabel, placed on the course through its geo frame;
  *  or CSV `t_s,x_m,y_m` already in course coordinates. */
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,10 +15,11 @@ namespace optiline::ski {
 
 /** One fix in course coordinates. */
 struct RunFix {
-  double t_s = 0;  ///< since the first fix, s
-  double x_m = 0;  ///< across the slope, m
-  double y_m = 0;  ///< down the fall line, m
-  int line = 0;    ///< line in the file (for errors)
+  double t_s = 0;                                           ///< since the first fix, s
+  double x_m = 0;                                           ///< across the slope, m
+  double y_m = 0;                                           ///< down the fall line, m
+  int line = 0;                                             ///< line in the file (for errors)
+  double alt_m = std::numeric_limits<double>::quiet_NaN();  ///< altitude, m (NaN: not recorded)
 };
 
 /** A run as read, before analysis. */

@@ -32,8 +32,15 @@ inline void cell_of(double t, int n, int& i, double& f) noexcept {
 }  // namespace
 
 Surface::Surface(double x0_m, double y0_m, double dx_m, double dy_m, int cols, int rows,
-                 std::vector<double> z_m)
-    : x0_(x0_m), y0_(y0_m), dx_(dx_m), dy_(dy_m), cols_(cols), rows_(rows), z_(std::move(z_m)) {}
+                 std::vector<double> z_m, double base_m)
+    : x0_(x0_m),
+      y0_(y0_m),
+      dx_(dx_m),
+      dy_(dy_m),
+      base_(base_m),
+      cols_(cols),
+      rows_(rows),
+      z_(std::move(z_m)) {}
 
 SurfacePoint Surface::at(double x_m, double y_m) const noexcept {
   int c = 0, r = 0;
@@ -86,7 +93,7 @@ std::shared_ptr<const Surface> sample_terrain(const Course& course, const std::s
           height(x, y, "the corridor at x = " + fmt(x) + " m, y = " + fmt(y) + " m") - h0;
     }
   }
-  return std::make_shared<const Surface>(x0, y0, dx, dy, cols, rows, std::move(z));
+  return std::make_shared<const Surface>(x0, y0, dx, dy, cols, rows, std::move(z), h0);
 }
 
 SurfaceSegment surface_segment(const SurfacePoint& p0, const SurfacePoint& p1, double x0, double y0,

@@ -23,7 +23,9 @@ struct SurfacePoint {
 class Surface {
  public:
   Surface(double x0_m, double y0_m, double dx_m, double dy_m, int cols, int rows,
-          std::vector<double> z_m);
+          std::vector<double> z_m, double base_m);
+  /** The start's height in the raster's vertical datum, m (heights are relative to it). */
+  double base_m() const noexcept { return base_; }
   /** Height and normal at (x, y), bilinear in the grid cell holding the point (clamped to the
    *  grid: the course's corridor between the start and the finish is inside). */
   SurfacePoint at(double x_m, double y_m) const noexcept;
@@ -43,7 +45,7 @@ class Surface {
   }
 
  private:
-  double x0_, y0_, dx_, dy_;
+  double x0_, y0_, dx_, dy_, base_;
   int cols_, rows_;
   std::vector<double> z_;
 };

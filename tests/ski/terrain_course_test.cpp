@@ -17,6 +17,7 @@
 #include "ski/mesh.hpp"
 #include "ski/optimizer.hpp"
 #include "ski/surface.hpp"
+#include "ski/surface_check.hpp"
 #include "tests/ski/ski_test_support.hpp"
 #include "tests/terrain/test_rasters.hpp"
 
@@ -242,6 +243,57 @@ TEST(TerrainCourse, GatesByLatLonLandWhereTheFrameSays) {
   ASSERT_EQ(c.gates.size(), 1u);
   EXPECT_NEAR(c.gates[0].x_m, 3, 1e-3);
   EXPECT_NEAR(c.gates[0].y_m, 30, 1e-3);
+}
+
+/** A run of fixes down x = 2 every 5 m at `offset` m above `ground` (-2, 0, +2 m in turn). */
+RunTrack run_above(const std::function<double(double)>& ground, double offset) {
+  RunTrack run;
+  run.source = "run.gpx";
+  for (int i = 0; i <= 20; ++i) {
+    RunFix f;
+    f.x_m = 2;
+    f.y_m = 5 * i;
+    f.alt_m = ground(f.y_m) + offset + 2.0 * (i % 3 - 1);  // median: the offset
+    run.fixes.push_back(f);
+  }
+  return run;
+}
+
+TEST(TerrainCourse, RunAltitudesAgainstTheGroundWarnBeyond30m) {
+  // Break seen: the terrain's base height left out of ground_height_m: every offset is 1500 m.
+  const TempDir dir("altitude");
+  const double t20 = std::tan(20 * kDeg), t10 = std::tan(10 * kDeg);
+  auto h = [&](double d) { return d < 50 ? -t20 * d : -t20 * 50 - t10 * (d - 50); };
+  write_hill(dir.path, [&](double, double d) { return h(d); });
+  const Course hill = terrain_course(
+      dir.path,
+      "\"corridor\": {\"x_min\": -10, \"x_max\": 10}, \"start\": {\"x\": 0, \"y\": 0}, "
+      "\"finish\": {\"x_min\": -10, \"x_max\": 10, \"y\": 100}");
+  auto terrain_ground = [&](double y) { return 1500 + h(y); };
+  const auto zero = median_altitude_offset_m(hill, run_above(terrain_ground, 0));
+  ASSERT_TRUE(zero);
+  EXPECT_NEAR(*zero, 0, 0.05);  // bilinear across the break in grade: centimetres
+  EXPECT_EQ(check_run_altitudes(hill, run_above(terrain_ground, 29)), "");
+  EXPECT_NE(check_run_altitudes(hill, run_above(terrain_ground, 31)).find("+31 m"),
+            std::string::npos);
+  EXPECT_NE(check_run_altitudes(hill, run_above(terrain_ground, -31)).find("-31 m"),
+            std::string::npos);
+  // A plane course placed with an altitude: the same check against its plane (issue 26).
+  const Course plane = test::course_from(
+      "\"slope_deg\": 17, \"geo\": {\"lat\": 46, \"lon\": 7, \"alt\": 1000, \"bearing_deg\": 0}, "
+      "\"corridor\": {\"x_min\": -10, \"x_max\": 10}, \"start\": {\"x\": 0, \"y\": 0}, "
+      "\"finish\": {\"x_min\": -10, \"x_max\": 10, \"y\": 100}");
+  auto plane_ground = [&](double y) { return 1000 - y * std::sin(17 * kDeg); };
+  EXPECT_EQ(check_run_altitudes(plane, run_above(plane_ground, 29)), "");
+  EXPECT_NE(check_run_altitudes(plane, run_above(plane_ground, 31)), "");
+  EXPECT_NE(check_run_altitudes(plane, run_above(plane_ground, -600)).find("-600 m"),
+            std::string::npos);
+  // Without an altitude the plane has no datum: nothing to compare.
+  const Course unplaced = test::course_from(
+      "\"slope_deg\": 17, \"geo\": {\"lat\": 46, \"lon\": 7, \"bearing_deg\": 0}, "
+      "\"corridor\": {\"x_min\": -10, \"x_max\": 10}, \"start\": {\"x\": 0, \"y\": 0}, "
+      "\"finish\": {\"x_min\": -10, \"x_max\": 10, \"y\": 100}");
+  EXPECT_FALSE(median_altitude_offset_m(unplaced, run_above(plane_ground, 600)));
 }
 
 }  // namespace
