@@ -80,26 +80,55 @@ EdgeRow make_surface_edge_row(const Mesh& mesh, int e, const DpOptions& o) {
   return er;
 }
 
-/** The speed entering edge (i, j) of a terrain course from each predecessor k (row e - 1), the
- *  course's turn rule on the 3-D turn at node i, into v0[k] (carry * V_k arriving). */
-inline void surface_entries_one(const EdgeRow& prev, const EdgeRow& geom, int i, int j, int k,
-                                const SurfaceTurnRules& rules, double cv, double& v0) {
+/** The 3-D turn at node i of edge (i, j) of a terrain course from predecessor k (row e - 1). */
+[[gnu::always_inline]] inline SurfaceTurn surface_turn_at(const EdgeRow& prev, const EdgeRow& geom,
+                                                          int i, int j, int k) noexcept {
   const std::size_t idx = static_cast<std::size_t>(j) * geom.n_from + i;
   const std::size_t p = static_cast<std::size_t>(i) * prev.n_from + k;
-  const SurfacePoint& b = geom.from[static_cast<std::size_t>(i)];
   // A -> C = (A -> B) + (B -> C), the two chords.
   const double dax = prev.ux[p] * prev.l[p] + geom.ux[idx] * geom.l[idx];
   const double day = prev.uy[p] * prev.l[p] + geom.uy[idx] * geom.l[idx];
   const double daz = prev.uz[p] * prev.l[p] + geom.uz[idx] * geom.l[idx];
-  const SurfaceTurn t = surface_turn(prev.ux[p], prev.uy[p], prev.uz[p], geom.ux[idx], geom.uy[idx],
-                                     geom.uz[idx], b, dax, day, daz);
-  v0 = rules.entry_speed(cv, t, b.nz);
+  return surface_turn(prev.ux[p], prev.uy[p], prev.uz[p], geom.ux[idx], geom.uy[idx], geom.uz[idx],
+                      geom.from[static_cast<std::size_t>(i)], dax, day, daz);
 }
 
-void surface_entries(const EdgeRow& prev, const EdgeRow& geom, int i, int j,
-                     const SurfaceTurnRules& rules, const double* cv, double* v0) {
-  for (int k = 0; k < prev.n_from; ++k)
-    surface_entries_one(prev, geom, i, j, k, rules, cv[k], v0[k]);
+/** Per-predecessor turn inputs of one terrain edge (surface_entries' scratch). */
+struct TurnScratch {
+  std::vector<double> s, c, chord2;
+};
+
+/** The speed entering edge (i, j) of a terrain course from each predecessor k (row e - 1), the
+ *  course's turn rule on the 3-D turn at node i, into v0[k] (carry * V_k arriving): the turn
+ *  inputs first, then the rule in a loop of plain operations (it vectorises like the plane's). */
+[[gnu::always_inline]] inline void surface_entries(const EdgeRow& prev, const EdgeRow& geom, int i,
+                                                   int j, const SurfaceTurnRules& rules,
+                                                   const double* __restrict cv,
+                                                   double* __restrict v0, TurnScratch& ts) {
+  const int np = prev.n_from;
+  ts.s.resize(static_cast<std::size_t>(np));
+  ts.c.resize(static_cast<std::size_t>(np));
+  ts.chord2.resize(static_cast<std::size_t>(np));
+  double* __restrict s = ts.s.data();
+  double* __restrict c = ts.c.data();
+  double* __restrict ch = ts.chord2.data();
+  for (int k = 0; k < np; ++k) {
+    const SurfaceTurn t = surface_turn_at(prev, geom, i, j, k);
+    s[k] = t.s;
+    c[k] = t.c;
+    ch[k] = t.chord2;
+  }
+  if (rules.no_elimination) {
+    for (int k = 0; k < np; ++k) v0[k] = cv[k];
+  } else if (rules.kind == TurnModelKind::kCarve) {
+    CarveRule r = rules.carve;  // the DP's: smoothing 0
+    r.g_cos = rules.g_mps2 * geom.from[static_cast<std::size_t>(i)].nz;
+    for (int k = 0; k < np; ++k) v0[k] = r.entry_speed(cv[k], s[k], c[k], ch[k]);
+  } else if (rules.kind == TurnModelKind::kRadius) {
+    for (int k = 0; k < np; ++k) v0[k] = rules.radius.entry_speed(cv[k], s[k], ch[k]);
+  } else {
+    for (int k = 0; k < np; ++k) v0[k] = cv[k] * turn_factor(rules.penalty, false, c[k]);
+  }
 }
 
 EdgeRow make_edge_row(const Mesh& mesh, int e, const DpOptions& o) {
@@ -368,6 +397,7 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
   const bool surf = opt.surface != nullptr;
   const SurfaceTurnRules rules = surface_rules(opt, rr.rule, rr.carve);
   std::vector<double> v0s;
+  TurnScratch turn_scratch;
   auto simulate_one = [&](double l, double a, double v0) {
     return closed ? closed_evaluate(ClosedSegment::make(l, a, ph.k_per_m), v0)
                   : simulate_numeric(l, a, ph.k_per_m, v0, numeric_tol);
@@ -416,7 +446,7 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
           rr.xc = mesh.rows[eu + 1].x_m[static_cast<std::size_t>(j)];
           Best b;
           if (surf) {  // terrain: the 3-D turn first, then the segment as under no elimination
-            surface_entries(prev_geom, geom, i, j, rules, cv.data(), v0s.data());
+            surface_entries(prev_geom, geom, i, j, rules, cv.data(), v0s.data(), turn_scratch);
             if (closed) {
               b = relax_closed<0>(np, tp, v0s.data(), upx, upy, ux, uy,
                                   ClosedSegment::make(l, a, ph.k_per_m), opt.penalty, rr, scratch);
@@ -532,8 +562,8 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
             if (opt.surface) {  // terrain: per label, the 3-D turn (surface_entries)
               for (std::size_t q = 0; q < pl.size(); ++q) {
                 const double cvq = ph.carry * pl[q].v;
-                double v0 = 0;
-                surface_entries_one(prev_geom, geom, i, j, k, rules, cvq, v0);
+                const double v0 = rules.entry_speed(cvq, surface_turn_at(prev_geom, geom, i, j, k),
+                                                    geom.from[static_cast<std::size_t>(i)].nz);
                 const SegmentResult r = sim(v0);
                 if (r.feasible) {
                   buffer.push_back({pl[q].t + r.t_s, r.v1_mps, static_cast<std::uint16_t>(k),

@@ -108,16 +108,6 @@ SurfaceSegment surface_segment(const SurfacePoint& p0, const SurfacePoint& p1, d
   return s;
 }
 
-SurfaceTurn surface_turn(double upx, double upy, double upz, double ux, double uy, double uz,
-                         const SurfacePoint& b, double dax, double day, double daz) noexcept {
-  const double cx = upy * uz - upz * uy, cy = upz * ux - upx * uz, cz = upx * uy - upy * ux;
-  SurfaceTurn t;
-  t.s = b.nx * cx + b.ny * cy + b.nz * cz;
-  t.c = upx * ux + upy * uy + upz * uz;
-  t.chord2 = dax * dax + day * day + daz * daz;
-  return t;
-}
-
 double SurfaceTurnRules::entry_speed(double cv, const SurfaceTurn& t, double nz_b) const noexcept {
   if (no_elimination) return cv;
   switch (kind) {

@@ -71,8 +71,17 @@ SurfaceSegment surface_segment(const SurfacePoint& p0, const SurfacePoint& p1, d
 struct SurfaceTurn {
   double s = 0, c = 1, chord2 = 0;
 };
-SurfaceTurn surface_turn(double upx, double upy, double upz, double ux, double uy, double uz,
-                         const SurfacePoint& b, double dax, double day, double daz) noexcept;
+[[gnu::always_inline]] inline SurfaceTurn surface_turn(double upx, double upy, double upz,
+                                                       double ux, double uy, double uz,
+                                                       const SurfacePoint& b, double dax,
+                                                       double day, double daz) noexcept {
+  const double cx = upy * uz - upz * uy, cy = upz * ux - upx * uz, cz = upx * uy - upy * ux;
+  SurfaceTurn t;
+  t.s = b.nx * cx + b.ny * cy + b.nz * cz;
+  t.c = upx * ux + upy * uy + upz * uz;
+  t.chord2 = dax * dax + day * day + daz * daz;
+  return t;
+}
 
 /** What a node does to the speed on a terrain course: the course's turn rule fed with the 3-D
  *  turn, the carve rule's load with the ground's normal at the node (g nz for g cos(alpha)). */
