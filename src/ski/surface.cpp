@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "core/errors.hpp"
 #include "core/json_reader.hpp"
@@ -67,6 +68,8 @@ double Surface::mean_slope_deg(double x_m, double y0_m, double y1_m) const noexc
 
 std::shared_ptr<const Surface> sample_terrain(const Course& course, const std::string& path,
                                               int band) {
+  if (!std::filesystem::exists(path))
+    throw core::InputError(course.source + "#/terrain/file", "no such raster file: " + path);
   const terrain::Terrain ground({path}, band);
   const CourseProjection proj(*course.geo, 0.0);  // terrain courses: y is horizontal
   auto height = [&](double x, double y, const std::string& place) {
