@@ -342,7 +342,13 @@ __kernel void ski_dp_row(
     const real upper, const real lower, const int power_int, const real power,
     const int turn_model, const int off_prev, const real y_prev, const real radius_q,
     const real a_carved, const real a_skid, const real carve_k_ski, const real carve_a_lat,
-    const real carve_mu, const real carve_g_cos, const real carve_skid_mu) {
+    const real carve_mu, const real carve_g_cos, const real carve_skid_mu,
+    // A terrain course (src/ski/README.md §Terrain): the ground's height and unit normal at every
+    // node (x's layout), the edges' z directions, g and mu; terrain = 0 reads none of them.
+    const int terrain, __global const real* restrict z, __global const real* restrict gnx,
+    __global const real* restrict gny, __global const real* restrict gnz,
+    __global const real* restrict uz_prev, __global real* restrict uz_out, const real g,
+    const real mu) {
   const int j0 = get_global_id(0) * VW;
   const int i = get_global_id(1);
   if (i >= n_cur) return;  // padding of the i range (no barrier below, so this is allowed)
@@ -350,9 +356,19 @@ __kernel void ski_dp_row(
   const realv xc = LOADV(x + off_next + j0);
   const realv dx = xc - xi;
   const real dy = y_next - y_cur;
-  const realv l = sqrt(dx * dx + dy * dy);
+  realv l, uz = (realv)(0.0), zc = (realv)(0.0), acc;
+  if (terrain) {  // surface_segment: the 3-D chord, g (-uz) - g mu (mean nz)
+    zc = LOADV(z + off_next + j0);
+    const realv dz = zc - z[off_cur + i];
+    l = sqrt(dx * dx + dy * dy + dz * dz);
+    uz = dz / l;
+    acc = g * (-uz) - g * mu * ((real)0.5 * (gnz[off_cur + i] + LOADV(gnz + off_next + j0)));
+  } else {
+    l = sqrt(dx * dx + dy * dy);
+  }
   const realv ux = dx / l, uy = dy / l;
-  Segment s = segment_make(l, g_sin_alpha * uy - g_mu_cos_alpha, (realv)k_drag);
+  if (!terrain) acc = g_sin_alpha * uy - g_mu_cos_alpha;
+  Segment s = segment_make(l, acc, (realv)k_drag);
   realv best_t = (realv)INFINITY;
   realv best_v = (realv)(0.0);
   maskv best_k = (maskv)(-1);
@@ -374,7 +390,22 @@ __kernel void ski_dp_row(
       const real tk = t_prev[p];
       if (!(tk < INFINITY)) continue;
       realv v0;
-      if (turn_model == 1 && !no_elimination) {
+      if (terrain && !no_elimination) {  // surface_turn at node i, the rules on the 3-D turn
+        const real upx = ux_prev[p], upy = uy_prev[p], upz = uz_prev[p];
+        const realv cx = upy * uz - upz * uy, cy = upz * ux - upx * uz, cz = upx * uy - upy * ux;
+        const realv st = gnx[off_cur + i] * cx + gny[off_cur + i] * cy + gnz[off_cur + i] * cz;
+        const realv ct = upx * ux + upy * uy + upz * uz;
+        const realv dax = xc - x[off_prev + k], daz = zc - z[off_prev + k];
+        const realv ch = dax * dax + day2 + daz * daz;
+        if (turn_model == 1) {
+          v0 = radius_entry((realv)cv_prev[p], st, ch, radius_q, a_carved, a_skid);
+        } else if (turn_model == 2) {
+          v0 = carve_entry((realv)cv_prev[p], st, ct, ch, carve_k_ski, carve_a_lat, carve_mu,
+                           g * gnz[off_cur + i], carve_skid_mu);
+        } else {
+          v0 = cv_prev[p] * turn_factor(ct, upper, lower, power_int, power);
+        }
+      } else if (turn_model == 1 && !no_elimination) {
         const realv dax = xc - x[off_prev + k];
         v0 = radius_entry((realv)cv_prev[p], ux_prev[p] * uy - uy_prev[p] * ux,
                           dax * dax + day2, radius_q, a_carved, a_skid);
@@ -407,6 +438,7 @@ __kernel void ski_dp_row(
   STOREV(carry * best_v, cv_out + o);
   STOREV(ux, ux_out + o);
   STOREV(uy, uy_out + o);
+  if (terrain) STOREV(uz, uz_out + o);
   STOREV(TO_INT(select((maskv)(-1), best_k, valid)), back + back_off + o);
   if (j0 == 0) sims[sims_off + i] = evaluated * (uint)n_next;
 }

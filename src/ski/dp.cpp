@@ -82,13 +82,12 @@ EdgeRow make_surface_edge_row(const Mesh& mesh, int e, const DpOptions& o) {
 
 /** The 3-D turn at node i of edge (i, j) of a terrain course from predecessor k (row e - 1). */
 [[gnu::always_inline]] inline SurfaceTurn surface_turn_at(const EdgeRow& prev, const EdgeRow& geom,
-                                                          int i, int j, int k) noexcept {
+                                                          int i, int j, int k, double dax,
+                                                          double day) noexcept {
   const std::size_t idx = static_cast<std::size_t>(j) * geom.n_from + i;
   const std::size_t p = static_cast<std::size_t>(i) * prev.n_from + k;
-  // A -> C = (A -> B) + (B -> C), the two chords.
-  const double dax = prev.ux[p] * prev.l[p] + geom.ux[idx] * geom.l[idx];
-  const double day = prev.uy[p] * prev.l[p] + geom.uy[idx] * geom.l[idx];
-  const double daz = prev.uz[p] * prev.l[p] + geom.uz[idx] * geom.l[idx];
+  const double daz =
+      geom.to[static_cast<std::size_t>(j)].z_m - prev.from[static_cast<std::size_t>(k)].z_m;
   return surface_turn(prev.ux[p], prev.uy[p], prev.uz[p], geom.ux[idx], geom.uy[idx], geom.uz[idx],
                       geom.from[static_cast<std::size_t>(i)], dax, day, daz);
 }
@@ -104,7 +103,8 @@ struct TurnScratch {
 [[gnu::always_inline]] inline void surface_entries(const EdgeRow& prev, const EdgeRow& geom, int i,
                                                    int j, const SurfaceTurnRules& rules,
                                                    const double* __restrict cv,
-                                                   double* __restrict v0, TurnScratch& ts) {
+                                                   double* __restrict v0, TurnScratch& ts,
+                                                   const double* xa, double xc, double day) {
   const int np = prev.n_from;
   ts.s.resize(static_cast<std::size_t>(np));
   ts.c.resize(static_cast<std::size_t>(np));
@@ -113,7 +113,7 @@ struct TurnScratch {
   double* __restrict c = ts.c.data();
   double* __restrict ch = ts.chord2.data();
   for (int k = 0; k < np; ++k) {
-    const SurfaceTurn t = surface_turn_at(prev, geom, i, j, k);
+    const SurfaceTurn t = surface_turn_at(prev, geom, i, j, k, xc - xa[k], day);
     s[k] = t.s;
     c[k] = t.c;
     ch[k] = t.chord2;
@@ -446,7 +446,8 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
           rr.xc = mesh.rows[eu + 1].x_m[static_cast<std::size_t>(j)];
           Best b;
           if (surf) {  // terrain: the 3-D turn first, then the segment as under no elimination
-            surface_entries(prev_geom, geom, i, j, rules, cv.data(), v0s.data(), turn_scratch);
+            surface_entries(prev_geom, geom, i, j, rules, cv.data(), v0s.data(), turn_scratch,
+                            rr.xa, rr.xc, day);
             if (closed) {
               b = relax_closed<0>(np, tp, v0s.data(), upx, upy, ux, uy,
                                   ClosedSegment::make(l, a, ph.k_per_m), opt.penalty, rr, scratch);
@@ -562,8 +563,14 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
             if (opt.surface) {  // terrain: per label, the 3-D turn (surface_entries)
               for (std::size_t q = 0; q < pl.size(); ++q) {
                 const double cvq = ph.carry * pl[q].v;
-                const double v0 = rules.entry_speed(cvq, surface_turn_at(prev_geom, geom, i, j, k),
-                                                    geom.from[static_cast<std::size_t>(i)].nz);
+                const MeshRow& ra = mesh.rows[static_cast<std::size_t>(e - 1)];
+                const MeshRow& rc = mesh.rows[static_cast<std::size_t>(e + 1)];
+                const SurfaceTurn st = surface_turn_at(
+                    prev_geom, geom, i, j, k,
+                    rc.x_m[static_cast<std::size_t>(j)] - ra.x_m[static_cast<std::size_t>(k)],
+                    rc.y_m - ra.y_m);
+                const double v0 =
+                    rules.entry_speed(cvq, st, geom.from[static_cast<std::size_t>(i)].nz);
                 const SegmentResult r = sim(v0);
                 if (r.feasible) {
                   buffer.push_back({pl[q].t + r.t_s, r.v1_mps, static_cast<std::uint16_t>(k),

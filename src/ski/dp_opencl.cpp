@@ -26,6 +26,7 @@
 #include "core/log.hpp"
 #include "ski/skier_physics.hpp"
 #include "ski/solve_option.hpp"
+#include "ski/surface.hpp"
 #include "ski/trace_back.hpp"
 
 namespace optiline::ski {
@@ -198,6 +199,11 @@ struct KernelArgs {
   Real y_cur = 0, y_next = 0, y_prev = 0;
   cl_mem values_in[4] = {}, values_out[4] = {};  // T, carry * V, ux, uy
   cl_int back_off = 0, sims_off = 0, first_row = 0;
+  // A terrain course (src/ski/README.md §Terrain): the ground at the nodes, the edges' uz.
+  cl_int terrain = 0;
+  cl_mem z = nullptr, nx = nullptr, ny = nullptr, nz = nullptr;
+  cl_mem uz_in = nullptr, uz_out = nullptr;
+  Real g = 0, mu = 0;
 
   static KernelArgs make(const DpOptions& options) {
     const SkierPhysics ph = SkierPhysics::make(options.slope_deg, options.skier);
@@ -225,6 +231,9 @@ struct KernelArgs {
     a.radius_q = static_cast<Real>(rule.q);
     a.a_carved = static_cast<Real>(rule.a_carved);
     a.a_skid = static_cast<Real>(rule.a_skid);
+    a.terrain = options.surface ? 1 : 0;
+    a.g = static_cast<Real>(options.skier.g_mps2);
+    a.mu = static_cast<Real>(options.skier.mu);
     return a;
   }
 
@@ -254,6 +263,10 @@ struct KernelArgs {
     for (Real v : {radius_q, a_carved, a_skid, carve_k_ski, carve_a_lat, carve_mu, carve_g_cos,
                    carve_skid_mu})
       set_arg(kernel, i++, v);
+    set_arg(kernel, i++, terrain);
+    for (cl_mem m : {z, nx, ny, nz, uz_in, uz_out}) set_arg(kernel, i++, m);
+    set_arg(kernel, i++, g);
+    set_arg(kernel, i++, mu);
   }
 };
 
@@ -263,7 +276,33 @@ struct DpBuffers {
   cl::Buffer values[2][4];  // [side][T, carry * V, ux, uy]; the side alternates per row
   cl::Buffer back;          // ring of chunk_rows back-pointer rows
   cl::Buffer sims;          // simulations per (edge row, node)
+  cl::Buffer ground[4];     // terrain: z, nx, ny, nz per node (x's layout)
+  cl::Buffer uz[2];         // terrain: the edges' uz, per side
 };
+
+/** The ground at every node of a terrain course, x's layout (padding repeats a row's last). */
+template <typename Real>
+void make_ground_buffers(const cl::Runtime& rt, const Mesh& mesh, const Layout& lay,
+                         const Surface& surface, DpBuffers& b) {
+  std::vector<Real> g[4];
+  for (auto& v : g) v.assign(lay.x_size, Real{0});
+  for (int r = 0; r < mesh.row_count(); ++r) {
+    const MeshRow& row = mesh.rows[static_cast<std::size_t>(r)];
+    for (int q = 0; q < lay.stride[r]; ++q) {
+      const SurfacePoint p =
+          surface.at(row.x_m[static_cast<std::size_t>(std::min(q, lay.n[r] - 1))], row.y_m);
+      const auto at = static_cast<std::size_t>(lay.x_offset[r] + q);
+      g[0][at] = static_cast<Real>(p.z_m);
+      g[1][at] = static_cast<Real>(p.nx);
+      g[2][at] = static_cast<Real>(p.ny);
+      g[3][at] = static_cast<Real>(p.nz);
+    }
+  }
+  for (int c = 0; c < 4; ++c)
+    b.ground[c] = make_buffer(rt, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                              g[c].size() * sizeof(Real), g[c].data());
+  for (auto& u : b.uz) u = make_buffer(rt, CL_MEM_READ_WRITE, lay.cells * sizeof(Real));
+}
 
 template <typename Real>
 DpBuffers make_buffers(const cl::Runtime& rt, const Mesh& mesh, const Layout& lay) {
@@ -313,6 +352,10 @@ void launch_row(cl_command_queue q, cl_kernel kernel, KernelArgs<Real>& args, co
   args.back_off = static_cast<cl_int>(slot * lay.cells);
   args.sims_off = static_cast<cl_int>(e * lay.max_nodes);
   args.first_row = e == 0 ? 1 : 0;
+  if (args.terrain) {
+    args.uz_in = buf.uz[(e + 1) % 2].get();
+    args.uz_out = buf.uz[e % 2].get();
+  }
   args.bind(kernel);
   const std::size_t n_i = static_cast<std::size_t>(args.n_cur);
   const std::size_t global[2] = {static_cast<std::size_t>(args.stride_next / lay.vw),
@@ -337,9 +380,19 @@ ReadBack<Real> run_rows(const DeviceSetup& d, const Mesh& mesh, const DpOptions&
   const std::size_t edge_rows = static_cast<std::size_t>(mesh.row_count() - 1);
   const std::size_t cells = lay.cells;
   cl::Kernel kernel(OPTILINE_CL_CHECK_ERR(err, clCreateKernel(d.program, "ski_dp_row", &err)));
-  const DpBuffers buf = make_buffers<Real>(*d.rt, mesh, lay);
+  DpBuffers buf = make_buffers<Real>(*d.rt, mesh, lay);
   KernelArgs<Real> args = KernelArgs<Real>::make(options);
   args.x = buf.x.get();
+  if (options.surface) {
+    make_ground_buffers<Real>(*d.rt, mesh, lay, *options.surface, buf);
+    args.z = buf.ground[0].get();
+    args.nx = buf.ground[1].get();
+    args.ny = buf.ground[2].get();
+    args.nz = buf.ground[3].get();
+  } else {  // never read: any valid buffer
+    args.z = args.nx = args.ny = args.nz = buf.x.get();
+    args.uz_in = args.uz_out = buf.values[0][2].get();
+  }
   args.back = buf.back.get();
   args.sims = buf.sims.get();
 

@@ -284,12 +284,9 @@ class Runner {
   }
 
   DpSolution run(const Mesh& mesh, const DpOptions& d) {
-    if (try_opencl_ && (d.exact || d.model != SegmentModelKind::kClosed || d.surface)) {
-      const std::string why =
-          d.exact ? "exact mode runs on the serial backend only"
-          : d.surface
-              ? "terrain courses run on the serial backend only (src/ski/README.md §Terrain)"
-              : "the numeric segment model runs on the serial backend only";
+    if (try_opencl_ && (d.exact || d.model != SegmentModelKind::kClosed)) {
+      const std::string why = d.exact ? "exact mode runs on the serial backend only"
+                                      : "the numeric segment model runs on the serial backend only";
       if (o_.backend == "opencl") throw OptionError(SolveOption::kBackend, "opencl: " + why);
       fall_back(why);
     }

@@ -14,10 +14,12 @@
 
 #include "ski/course.hpp"
 #include "ski/dp.hpp"
+#include "ski/dp_opencl.hpp"
 #include "ski/mesh.hpp"
 #include "ski/optimizer.hpp"
 #include "ski/surface.hpp"
 #include "ski/surface_check.hpp"
+#include "tests/cl/cl_test_support.hpp"
 #include "tests/ski/ski_test_support.hpp"
 #include "tests/terrain/test_rasters.hpp"
 
@@ -243,6 +245,48 @@ TEST(TerrainCourse, GatesByLatLonLandWhereTheFrameSays) {
   ASSERT_EQ(c.gates.size(), 1u);
   EXPECT_NEAR(c.gates[0].x_m, 3, 1e-3);
   EXPECT_NEAR(c.gates[0].y_m, 30, 1e-3);
+}
+
+TEST(TerrainCourse, SerialAndOpenClAgreeOnARollingRaster) {
+  // Break seen: the kernel's carve load with carve_g_cos (the plane's) instead of g nz at the
+  // node: the carve model's time 1.8e-3 s off the serial one.
+  OPTILINE_REQUIRE_OPENCL(rt);
+  const TempDir dir("rolling");
+  write_hill(dir.path, [](double x, double d) {
+    return -0.3 * d - 1.5 * std::cos(2 * M_PI * d / 35) + 0.06 * x + 0.8 * std::sin(x / 6 + d / 20);
+  });
+  const Course hill = terrain_course(
+      dir.path,
+      "\"corridor\": {\"x_min\": -15, \"x_max\": 15}, \"start\": {\"x\": 0, \"y\": 0}, "
+      "\"gates\": [{\"x\": 4, \"y\": 25, \"pass\": \"right\"}, {\"x\": -4, \"y\": 50, "
+      "\"pass\": \"left\"}, {\"x\": 3, \"y\": 75, \"pass\": \"right\"}], \"finish\": "
+      "{\"x_min\": -15, \"x_max\": 15, \"y\": 100}, \"skier\": {\"mu\": 0.05, \"k\": 0.002}");
+  const Mesh mesh = build_mesh(hill, 12, 3);
+  for (const TurnModelKind kind :
+       {TurnModelKind::kCarve, TurnModelKind::kRadius, TurnModelKind::kPenalty}) {
+    for (const bool no_elimination : {false, true}) {
+      SCOPED_TRACE(static_cast<int>(kind) * 2 + (no_elimination ? 1 : 0));
+      DpOptions o = test::options_for(hill, no_elimination);
+      o.surface = hill.surface;
+      o.turn = TurnModel::defaults(kind);
+      if (kind == TurnModelKind::kRadius) o.turn.skid_lateral_g = 0.5;
+      const DpSolution serial = solve_dp_serial(mesh, o);
+      model::BackendInfo info;
+      const DpSolution device = solve_dp_opencl(mesh, o, {}, info);
+      EXPECT_EQ(info.used, "opencl");
+      ASSERT_TRUE(serial.feasible && device.feasible);
+      EXPECT_EQ(device.nodes, serial.nodes);
+      EXPECT_NEAR(device.time_s, serial.time_s, 1e-9);
+    }
+  }
+  // The whole solve (refinement, polish) on the OpenCL backend: the same answer.
+  SolveOptions so = serial(12, 3);
+  const model::SkiResult a = solve_course(hill, so);
+  so.backend = "opencl";
+  const model::SkiResult b = solve_course(hill, so);
+  EXPECT_EQ(b.backend.used, "opencl");
+  ASSERT_TRUE(a.time_s && b.time_s);
+  EXPECT_NEAR(*b.time_s, *a.time_s, 1e-9);
 }
 
 /** A run of fixes down x = 2 every 5 m at `offset` m above `ground` (-2, 0, +2 m in turn). */
