@@ -20,6 +20,7 @@
 #include "core/text.hpp"
 #include "ski/course_geo.hpp"
 #include "ski/run_analysis.hpp"
+#include "ski/surface_check.hpp"
 
 namespace optiline::sim {
 namespace {
@@ -197,7 +198,9 @@ std::string run_gpx(const ski::Course& course, const ski::RunTrack& run,
     throw core::InputError(course.source,
                            "GPX needs the course placed on the earth (\"geo\"); write CSV instead");
   }
-  const ski::CourseProjection proj(*course.geo, course.slope_deg);
+  // A terrain course's y is horizontal and its heights are the ground's (src/ski/README.md
+  // §Terrain).
+  const ski::CourseProjection proj(*course.geo, course.surface ? 0.0 : course.slope_deg);
   pugi::xml_document doc;
   auto decl = doc.append_child(pugi::node_declaration);
   decl.append_attribute("version") = "1.0";
@@ -216,6 +219,7 @@ std::string run_gpx(const ski::Course& course, const ski::RunTrack& run,
   for (const auto& f : run.fixes) {
     double lat, lon, alt;
     proj.to_geo(f.x_m, f.y_m, lat, lon, alt);
+    if (course.surface) alt = *ski::ground_height_m(course, f.x_m, f.y_m);
     auto pt = seg.append_child("trkpt");
     pt.append_attribute("lat") = core::format_fixed(lat, 8).c_str();
     pt.append_attribute("lon") = core::format_fixed(lon, 8).c_str();
