@@ -307,149 +307,189 @@ std::vector<Var> make_vars(const Mesh& mesh, bool move_rows) {
   return vars;
 }
 
+/** One polish of one line (polish_line): the problem, the best line so far and the steps, each a
+ *  named member. Holds pointers into itself (the regime factor, the options the objective
+ *  reads), so it is neither copied nor moved. */
+class Polisher {
+ public:
+  Polisher(const Mesh& mesh, const std::vector<double>& x0_m, const DpOptions& options,
+           const DpSolution& start)
+      : options_(options), carved_(options), smooth_(options) {
+    out_.x_m = x0_m;
+    out_.line = start;
+    for (const MeshRow& row : mesh.rows) out_.y_m.push_back(row.y_m);
+    best_s_ = start.feasible ? start.time_s : std::numeric_limits<double>::infinity();
+    // The radius model's surrogate: every node carved (a minimum radius of 0 keeps only the
+    // lateral-acceleration cap, continuous in x), the minimum radius kept by the constraints.
+    carved_.turn.min_radius_m = 0;
+    const bool elim = !options.no_elimination;
+    p_.radius = elim && options.turn.kind == TurnModelKind::kRadius;
+    p_.carve = elim && options.turn.kind == TurnModelKind::kCarve;
+    p_.mesh = &mesh;
+    p_.options = p_.radius ? &carved_ : &options;
+    p_.factor_ptr = p_.radius || p_.carve ? nullptr : &p_.factor;
+    p_.min_radius_m = options.turn.min_radius_m;
+    p_.x = x0_m;
+    p_.y = out_.y_m;
+    p_.states.resize(x0_m.size());
+    p_.scratch.resize(x0_m.size());
+    p_.factor = [this, power = options.penalty.power](int r, double c) {
+      if (options_.no_elimination) return 1.0;
+      switch (p_.regime[static_cast<std::size_t>(r)]) {
+        case Regime::kFree:
+          return 1.0;
+        case Regime::kPenalised:
+          return std::pow(std::max(c, 0.0), power);
+        case Regime::kStopped:
+          return 0.0;
+      }
+      return 1.0;
+    };
+  }
+  Polisher(const Polisher&) = delete;
+  Polisher& operator=(const Polisher&) = delete;
+
+  /** Whether there is a line to polish; sets the objective's value for a line that stops. An
+   *  infeasible start (a radius-model line moved onto closer rows, stopping at a corner on a
+   *  slope it cannot restart on) is polished too under the radius model: its surrogate has no
+   *  stops. */
+  bool ready() {
+    double t = best_s_;
+    if (!std::isfinite(t)) {
+      if (!p_.radius) return false;
+      const DpSolution s = simulate_path(out_.x_m, p_.y, carved_);
+      if (!s.feasible) return false;
+      t = s.time_s;
+    }
+    p_.infeasible_time = 10 * t + 100;
+    return true;
+  }
+
+  /** One stage from the best line so far with the variables `vars`: the carve model's
+   *  continuation, else eq. 29's or the radius model's constrained runs at each of `margins`.
+   *  Returns true when it improved the line. */
+  bool stage(std::vector<Var> vars, std::initializer_list<double> margins) {
+    p_.vars = std::move(vars);
+    if (p_.vars.empty()) return false;
+    const double before = best_s_;
+    restart();
+    if (p_.carve) {
+      carve_continuation();
+    } else {
+      regime_attempts(margins);
+    }
+    return best_s_ < before;
+  }
+
+  PolishResult finish() {
+    out_.simulations = p_.simulations;
+    return std::move(out_);
+  }
+
+  PolishResult& result() { return out_; }
+
+ private:
+  /** The problem's line back to the best so far, each node's eq. 29 regime read from it. */
+  void restart() {
+    p_.x = out_.x_m;
+    p_.y = out_.y_m;
+    p_.regime.assign(p_.x.size(), Regime::kFree);
+    const TurnPenalty& pen = options_.penalty;
+    for (int r = 1; r + 1 < static_cast<int>(p_.x.size()); ++r) {
+      const double c = p_.cos_at(r);
+      p_.regime[static_cast<std::size_t>(r)] = c >= pen.upper  ? Regime::kFree
+                                               : c > pen.lower ? Regime::kPenalised
+                                                               : Regime::kStopped;
+    }
+  }
+
+  /** A polished line re-timed with the true model, kept when faster than the best so far. */
+  bool keep_if_faster(const std::vector<double>& x) {
+    DpSolution s = simulate_path(x, p_.y, options_);
+    p_.simulations += s.simulations;
+    if (!(s.feasible && s.time_s < best_s_)) return false;
+    best_s_ = s.time_s;
+    out_.x_m = x;
+    out_.y_m = p_.y;
+    out_.line = std::move(s);
+    out_.improved = true;
+    return true;
+  }
+
+  /** The carve model's kinks (where a turn starts to skid, where the lateral limit takes over)
+   *  rounded in the surrogate, narrowing (continuation); every line re-timed with the true
+   *  model and kept only when faster. */
+  void carve_continuation() {
+    p_.options = &smooth_;
+    for (double width : {0.3, 0.1, 0.03, 0.01}) {
+      smooth_.turn.skid_smoothing = width;
+      keep_if_faster(run_slsqp(p_, 0));
+    }
+    p_.options = &options_;
+  }
+
+  /** Eq. 29: two starts of the same line, every node constrained free (penalised turns of the
+   *  discrete line usually vanish once the nodes may move), then, unless that won, each node
+   *  kept in its own regime. The radius model: one start, every node carved. Each start runs
+   *  the margins in turn (a coarse one with the constraints well inside the free region, then a
+   *  tiny one from there, where the line may lie on the jump and eq. 29 still gives f = 1). */
+  void regime_attempts(std::initializer_list<double> margins) {
+    const std::vector<double> x0 = p_.x, y0 = p_.y;
+    const std::vector<Regime> own = p_.regime;
+    bool improved = false;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      if (p_.radius && attempt > 0) break;
+      if (!p_.radius && attempt == 0) {
+        p_.regime.assign(own.size(), Regime::kFree);
+        if (p_.regime == own) continue;  // the same problem as the second attempt
+      } else if (!p_.radius) {
+        if (improved) break;  // the free line won; the own-regime start is the fallback
+        p_.regime = own;
+      }
+      p_.x = x0;
+      p_.y = y0;
+      if (p_.radius) raise_radius_bound();
+      for (double margin : margins) improved |= keep_if_faster(run_slsqp(p_, margin));
+    }
+  }
+
+  /** The radius model from a start with nodes tighter than R_min (a line moved onto closer
+   *  rows), and from a feasible one (a low first bound lets the line leave its basin): the bound
+   *  rises from just below the start's tightest radius to R_min in steps, each run starting
+   *  feasible, so SLSQP never starts far outside its constraints. */
+  void raise_radius_bound() {
+    const double r_min = options_.turn.min_radius_m;
+    double tightest = 0.2 * r_min;
+    for (int r = 1; r + 1 < static_cast<int>(p_.x.size()); ++r)
+      tightest = std::min(tightest, 1 / std::sqrt(p_.radius_excess(r, 1) + 1));
+    for (int step = 1; step < kRadiusSteps && tightest < r_min; ++step) {
+      p_.min_radius_m =
+          0.99 * tightest *
+          std::pow(r_min / (0.99 * tightest), static_cast<double>(step) / kRadiusSteps);
+      run_slsqp(p_, 0);
+    }
+    p_.min_radius_m = r_min;
+  }
+
+  const DpOptions& options_;
+  DpOptions carved_;  ///< the radius model's surrogate (every node carved)
+  DpOptions smooth_;  ///< the carve model's surrogate (kinks rounded)
+  Problem p_;
+  PolishResult out_;
+  double best_s_ = 0;  ///< true-model time of the best line so far (out_), s
+};
+
 }  // namespace
 
 PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
                          const DpOptions& options, const DpSolution& start, bool move_rows) {
-  PolishResult out;
-  out.x_m = x0_m;
-  out.line = start;
-  for (const MeshRow& row : mesh.rows) out.y_m.push_back(row.y_m);
-  // An infeasible start (a radius-model line moved onto closer rows, stopping at a corner on a
-  // slope it cannot restart on) is polished too: the surrogate has no stops.
-  const bool radius_model = options.turn.kind == TurnModelKind::kRadius && !options.no_elimination;
-  if (!start.feasible && !radius_model) return out;
-  // The carve model is continuous in the nodes (its kinks are where a turn starts to skid), so
-  // SLSQP minimises the true model's time itself, within the rows' intervals only.
-  const bool carve_model = options.turn.kind == TurnModelKind::kCarve && !options.no_elimination;
-  double start_time = start.feasible ? start.time_s : std::numeric_limits<double>::infinity();
-  Problem p;
-  p.mesh = &mesh;
-  p.options = &options;
-  p.factor_ptr = &p.factor;
-  // The radius model's surrogate: every node carved (a minimum radius of 0 keeps only the
-  // lateral-acceleration cap, continuous in x), the minimum radius kept by the constraints.
-  DpOptions carved = options;
-  carved.turn.min_radius_m = 0;
-  p.radius = radius_model;
-  p.carve = carve_model;
-  if (p.carve) p.factor_ptr = nullptr;
-  if (p.radius) {
-    p.options = &carved;
-    p.factor_ptr = nullptr;
-    p.min_radius_m = options.turn.min_radius_m;
-  }
-  p.x = x0_m;
-  p.y = out.y_m;
-  p.states.resize(x0_m.size());
-  p.scratch.resize(x0_m.size());
-  const double power = options.penalty.power;
-  p.factor = [&p, power, no_elim = options.no_elimination](int r, double c) {
-    if (no_elim) return 1.0;
-    switch (p.regime[static_cast<std::size_t>(r)]) {
-      case Regime::kFree:
-        return 1.0;
-      case Regime::kPenalised:
-        return std::pow(std::max(c, 0.0), power);
-      case Regime::kStopped:
-        return 0.0;
-    }
-    return 1.0;
-  };
-  if (!std::isfinite(start_time)) {
-    const DpSolution s = simulate_path(x0_m, p.y, carved);
-    if (!s.feasible) return out;
-    p.infeasible_time = 10 * s.time_s + 100;
-  } else {
-    p.infeasible_time = 10 * start_time + 100;
-  }
-
-  // A polished line re-timed with the true model, kept when faster than the best so far.
-  auto keep_if_faster = [&](const std::vector<double>& x) {
-    DpSolution s = simulate_path(x, p.y, options);
-    p.simulations += s.simulations;
-    if (!(s.feasible && s.time_s < start_time)) return false;
-    start_time = s.time_s;
-    out.x_m = x;
-    out.y_m = p.y;
-    out.line = std::move(s);
-    out.improved = true;
-    return true;
-  };
-  // One stage from the best line so far (out.x_m, out.y_m) with the variables `vars`, SLSQP
-  // run at each of `margins` in turn.
-  auto stage = [&](std::vector<Var> vars, std::initializer_list<double> margins) {
-    p.vars = std::move(vars);
-    if (p.vars.empty()) return;
-    const std::vector<double> x0 = out.x_m, y0 = out.y_m;
-    p.x = x0;
-    p.y = y0;
-    p.regime.assign(x0.size(), Regime::kFree);
-    for (int r = 1; r + 1 < static_cast<int>(x0.size()); ++r) {
-      const double c = p.cos_at(r);
-      p.regime[static_cast<std::size_t>(r)] = c >= options.penalty.upper  ? Regime::kFree
-                                              : c > options.penalty.lower ? Regime::kPenalised
-                                                                          : Regime::kStopped;
-    }
-    // Two starts of the same line: every node constrained free (penalised turns of the discrete
-    // line usually vanish once the nodes may move), then each node kept in its own regime. Each
-    // runs a coarse margin (the constraints well inside the free region), then a tiny one from
-    // there, where the line may lie on the jump and eq. 29 still gives f = 1.
-    if (p.carve) {
-      // The carve model's kinks (where a turn starts to skid, where the lateral limit takes
-      // over) rounded in the surrogate, narrowing (continuation); every line re-timed with the
-      // true model and kept only when faster.
-      DpOptions smooth = options;
-      p.options = &smooth;
-      for (double width : {0.3, 0.1, 0.03, 0.01}) {
-        smooth.turn.skid_smoothing = width;
-        keep_if_faster(run_slsqp(p, 0));
-      }
-      p.options = &options;
-      return;
-    }
-    const std::vector<Regime> own = p.regime;
-    bool improved = false;
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      if (p.radius && attempt > 0) break;  // one regime: every node carved
-      if (!p.radius && attempt == 0) {
-        p.regime.assign(own.size(), Regime::kFree);
-        if (p.regime == own) continue;  // the same problem as the second attempt
-      } else if (!p.radius) {
-        if (improved) break;  // the free line won; the own-regime start is the fallback
-        p.regime = own;
-      }
-      p.x = x0;
-      p.y = y0;
-      if (p.radius) {
-        // A start with nodes tighter than R_min (a line moved onto closer rows): the bound rises
-        // from just below the start's tightest radius to R_min in steps, each run starting
-        // feasible, so SLSQP never starts far outside its constraints.
-        // Also from a feasible start: a low first bound lets the line leave its basin.
-        double tightest = 0.2 * options.turn.min_radius_m;
-        for (int r = 1; r + 1 < static_cast<int>(p.x.size()); ++r)
-          tightest = std::min(tightest, 1 / std::sqrt(p.radius_excess(r, 1) + 1));
-        for (int step = 1; step < kRadiusSteps && tightest < options.turn.min_radius_m; ++step) {
-          p.min_radius_m = 0.99 * tightest *
-                           std::pow(options.turn.min_radius_m / (0.99 * tightest),
-                                    static_cast<double>(step) / kRadiusSteps);
-          run_slsqp(p, 0);
-        }
-        p.min_radius_m = options.turn.min_radius_m;
-      }
-      for (double margin : margins) improved |= keep_if_faster(run_slsqp(p, margin));
-    }
-  };
-  stage(make_vars(mesh, false), {1e-4, 1e-9});
-  if (move_rows) {
-    // From the x-polished line, which already keeps the tiny margin: one run at it (a coarse
-    // margin first doubled the cost and found the same line on every example).
-    const double before = start_time;
-    stage(make_vars(mesh, true), {1e-9});
-    out.moved_rows = start_time < before;
-  }
-  out.simulations = p.simulations;
-  return out;
+  Polisher polisher(mesh, x0_m, options, start);
+  if (!polisher.ready()) return polisher.finish();
+  polisher.stage(make_vars(mesh, false), {1e-4, 1e-9});
+  // From the x-polished line, which already keeps the tiny margin: one run at it (a coarse
+  // margin first doubled the cost and found the same line on every example).
+  if (move_rows) polisher.result().moved_rows = polisher.stage(make_vars(mesh, true), {1e-9});
+  return polisher.finish();
 }
 
 double path_time_gradient(const std::vector<double>& x_m, const std::vector<double>& y_m,
