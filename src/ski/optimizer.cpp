@@ -264,6 +264,13 @@ int answer_rows_between(const Mesh& mesh) {
   return std::min(m * parts - 1, kMaxRowsBetween);
 }
 
+/** Most columns of the carve model's coarse pass (continuation from coarse to fine columns): the
+ *  band passes then refine around its line, and on the 29 courses of the mesh study (the
+ *  examples and random courses 2200-2219) a 32-column search led to the answer of a 64- and a
+ *  128-column one, at an eighth of the coarse DP's cost (Theta(R C^3); src/ski/README.md
+ *  §Refinement and polish). */
+constexpr int kMaxSearchColumns = 32;
+
 std::optional<double> time_of(const Incumbent& inc) {
   if (!inc.line.feasible) return std::nullopt;
   return inc.line.time_s;
@@ -425,9 +432,11 @@ model::SkiPass coarse_pass(const Mesh& search, int columns, const SolveOptions& 
 
 /** The finer-mesh check behind `converged` (src/ski/README.md §Honest convergence): the answer's
  *  line carried onto rows and columns of half the spacing (nested: every row and column of the
- *  answer's mesh is one of the check's), band passes and the full polish there (every surrogate
- *  width: from the narrow ones only, the check's own polish stopped short, on random course 2212
- *  at 12.3935 s where a whole solve on the check's rows gives 12.3637 s), the two times compared.
+ *  answer's mesh is one of the check's), band passes and the polish there, the two times
+ *  compared. Where the answer's polish (a few evaluations per wide surrogate) leaves the two
+ *  apart, the full continuation runs too: from the narrow widths only, or with 120 evaluations
+ *  per wide one, the check's polish stopped short on random course 2212 (12.3935 s and 12.381 s,
+ *  where a whole solve on the check's rows gives 12.3637 s and the full continuation 12.3638 s).
  *  Adds its simulations to `simulations`. */
 model::SkiConvergenceCheck finer_mesh_check(const Course& course, int columns, int answer_rb,
                                             const Incumbent& answer, Runner& runner,
@@ -448,9 +457,16 @@ model::SkiConvergenceCheck finer_mesh_check(const Course& course, int columns, i
   inc.line = simulate_path(inc.x_m, row_ys(fine), d);
   simulations += spacing_band_passes(inc, row_spacings(fine), ro.band_nodes, runner, d);
   if (inc.line.feasible && ro.polish) {
-    const PolishResult pr = polish_line(inc.mesh, inc.x_m, d, inc.line, polish_rows);
-    simulations += pr.simulations;
-    if (pr.improved) inc.line = pr.line;
+    // The answer's polish first; only when its line does not agree, the full continuation
+    // (every surrogate width to convergence) from the same start, the faster kept.
+    const DpSolution start = inc.line;
+    for (bool full : {false, true}) {
+      const PolishResult pr = polish_line(inc.mesh, inc.x_m, d, start, polish_rows, full);
+      simulations += pr.simulations;
+      if (pr.improved && pr.line.time_s < inc.line.time_s) inc.line = pr.line;
+      const double fine_s = inc.line.time_s;
+      if (std::fabs(*ck.time_s - fine_s) <= ro.check_tolerance * fine_s) break;
+    }
   }
   if (inc.line.feasible) {
     ck.fine_time_s = inc.line.time_s;
@@ -558,12 +574,15 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
   const int search_rb = rf.enabled && turn.kind == TurnModelKind::kRadius && !o.no_elimination
                             ? search_rows_between(mesh, turn.min_radius_m)
                             : rows_between;
-  const Mesh search = search_rb == rows_between ? mesh : build_mesh(course, columns, search_rb);
+  const bool carve = turn.kind == TurnModelKind::kCarve && !o.no_elimination;
+  const int search_columns = rf.enabled && carve ? std::min(columns, kMaxSearchColumns) : columns;
+  const Mesh search = search_rb == rows_between && search_columns == columns
+                          ? mesh
+                          : build_mesh(course, search_columns, search_rb);
   rf.search_rows_between = search_rb;
   // The answer's mesh: the course's, or for the carve model rows at most
   // kMaxAnswerRowSpacingM apart (nested in the course's), where the line is carried and
   // polished after the search (continuation from coarse to fine rows).
-  const bool carve = turn.kind == TurnModelKind::kCarve && !o.no_elimination;
   const int answer_rb = rf.enabled && carve ? answer_rows_between(mesh) : rows_between;
   const Mesh answer = answer_rb == rows_between ? mesh : build_mesh(course, columns, answer_rb);
   rf.answer_rows_between = answer_rb;
@@ -595,8 +614,8 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
 
   // Coarse pass: the search's mesh (exact mode runs here, where its cost allows).
   Incumbent main_line, ne_line;
-  rf.passes.push_back(
-      coarse_pass(search, columns, o, main_opt, ne_opt, runner, tick, res, main_line, ne_line));
+  rf.passes.push_back(coarse_pass(search, search_columns, o, main_opt, ne_opt, runner, tick, res,
+                                  main_line, ne_line));
 
   // Band passes: each row re-meshed around the incumbent line, the band halving every pass.
   const std::vector<double> spacing = row_spacings(search);

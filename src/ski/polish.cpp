@@ -49,6 +49,13 @@ struct Var {
 
 constexpr double kStep = 1e-6;   // central-difference step, m
 constexpr int kRadiusSteps = 6;  // steps of the radius bound from an infeasible start
+/** L-BFGS evaluations of the carve model's wide surrogates in the answer's polish (they only
+ *  lead the line into the basin of the narrowest: 120 instead of 400 moved no embedded example's
+ *  answer by more than 2e-5 s and halved the polish's cost), and of every other L-BFGS run. */
+constexpr int kContinuationEvaluations = 120;
+constexpr int kFinalEvaluations = 400;
+/** The carve model's surrogate widths, relative to 1 / R_ski, wide to narrow. */
+constexpr double kSkidSmoothings[] = {0.3, 0.1, 0.03, 0.01};
 
 /** Times segments from row `from` (arriving in `state`) to row `to` of the line (x, y);
  *  `scratch[to]` receives the state there. +inf when the skier stops. */
@@ -105,8 +112,8 @@ struct Problem {
   TurnFactorFn factor;
   const TurnFactorFn* factor_ptr = nullptr;  // &factor (eq. 29) or none (the radius model)
   bool radius = false;                       // the radius model's constraints
-  bool carve = false;         // the carve model: the true model is the objective, no constraints
-  int max_evaluations = 400;  // the carve model's L-BFGS runs
+  bool carve = false;  // the carve model: the true model is the objective, no constraints
+  int max_evaluations = kFinalEvaluations;  // an L-BFGS run's limit
   double min_radius_m = 0;
 
   void set(const double* v) {
@@ -259,10 +266,12 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
     }
   }
   const auto n = static_cast<unsigned>(p.vars.size());
-  // The carve model has no constraints: L-BFGS (bounds only, O(n) per iteration) instead of
-  // SLSQP, whose dense least-squares subproblem costs O(n^3) per iteration on many rows.
+  // Without constraints (the carve model, and every no-elimination line): L-BFGS (bounds only,
+  // O(n) per iteration) instead of SLSQP, whose dense least-squares subproblem costs O(n^3) per
+  // iteration on many rows.
+  const bool lbfgs = p.carve || p.constraints.empty();
   std::unique_ptr<nlopt_opt_s, OptDeleter> opt(
-      nlopt_create(p.carve ? NLOPT_LD_LBFGS : NLOPT_LD_SLSQP, n));
+      nlopt_create(lbfgs ? NLOPT_LD_LBFGS : NLOPT_LD_SLSQP, n));
   std::vector<double> lb(n), ub(n), v(n);
   for (unsigned i = 0; i < n; ++i) {
     lb[i] = p.vars[i].lo;
@@ -279,7 +288,7 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
   }
   nlopt_set_ftol_rel(opt.get(), 1e-10);
   nlopt_set_xtol_abs1(opt.get(), 1e-9);
-  nlopt_set_maxeval(opt.get(), p.radius ? 3000 : p.carve ? p.max_evaluations : 300);
+  nlopt_set_maxeval(opt.get(), p.radius ? 3000 : lbfgs ? p.max_evaluations : 300);
   double f = 0;
   // Any outcome (converged, a limit, a roundoff stop or a failure) leaves v at the best point
   // SLSQP reached or the start; the caller re-times it with the true model and keeps it only
@@ -313,8 +322,11 @@ std::vector<Var> make_vars(const Mesh& mesh, bool move_rows) {
 class Polisher {
  public:
   Polisher(const Mesh& mesh, const std::vector<double>& x0_m, const DpOptions& options,
-           const DpSolution& start)
-      : options_(options), carved_(options), smooth_(options) {
+           const DpSolution& start, int continuation_evaluations)
+      : options_(options),
+        carved_(options),
+        smooth_(options),
+        continuation_evaluations_(continuation_evaluations) {
     out_.x_m = x0_m;
     out_.line = start;
     for (const MeshRow& row : mesh.rows) out_.y_m.push_back(row.y_m);
@@ -421,10 +433,13 @@ class Polisher {
    *  model and kept only when faster. */
   void carve_continuation() {
     p_.options = &smooth_;
-    for (double width : {0.3, 0.1, 0.03, 0.01}) {
+    for (double width : kSkidSmoothings) {
       smooth_.turn.skid_smoothing = width;
+      p_.max_evaluations =
+          width == kSkidSmoothings[3] ? kFinalEvaluations : continuation_evaluations_;
       keep_if_faster(run_slsqp(p_, 0));
     }
+    p_.max_evaluations = kFinalEvaluations;
     p_.options = &options_;
   }
 
@@ -477,13 +492,16 @@ class Polisher {
   Problem p_;
   PolishResult out_;
   double best_s_ = 0;  ///< true-model time of the best line so far (out_), s
+  int continuation_evaluations_ = kContinuationEvaluations;  ///< per wide surrogate
 };
 
 }  // namespace
 
 PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
-                         const DpOptions& options, const DpSolution& start, bool move_rows) {
-  Polisher polisher(mesh, x0_m, options, start);
+                         const DpOptions& options, const DpSolution& start, bool move_rows,
+                         bool full_continuation) {
+  Polisher polisher(mesh, x0_m, options, start,
+                    full_continuation ? kFinalEvaluations : kContinuationEvaluations);
   if (!polisher.ready()) return polisher.finish();
   polisher.stage(make_vars(mesh, false), {1e-4, 1e-9});
   // From the x-polished line, which already keeps the tiny margin: one run at it (a coarse

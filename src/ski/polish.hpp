@@ -30,9 +30,12 @@ struct PolishResult {
  *  `move_rows`: after the x polish, polish again with the between rows' y free too, kept only
  *  when faster. The carve model's polish minimises a smooth surrogate of the true model
  *  (CarveRule::turn<true>, kinks rounded, narrowing 0.3, 0.1, 0.03, 0.01) with NLopt's L-BFGS,
- *  each result re-timed with the true model. */
+ *  each result re-timed with the true model; the wide surrogates get a few L-BFGS evaluations
+ *  only (they lead the line into the basin of the narrow ones), unless `full_continuation` (the
+ *  finer-mesh check, whose start is a coarser line). */
 PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
-                         const DpOptions& options, const DpSolution& start, bool move_rows = true);
+                         const DpOptions& options, const DpSolution& start, bool move_rows = true,
+                         bool full_continuation = false);
 
 /** The gradient of the line's time (simulate_path_from from row 0, turn factor `factor` or the
  *  options' model) with respect to x (grad_x) and y (grad_y) of every node, by one backward sweep
