@@ -433,9 +433,9 @@ model::SkiPass coarse_pass(const Mesh& search, int columns, const SolveOptions& 
 /** The finer-mesh check behind `converged` (src/ski/README.md §Honest convergence): the answer's
  *  line carried onto rows and columns of half the spacing (nested: every row and column of the
  *  answer's mesh is one of the check's), band passes and the polish there, the two times
- *  compared. Where the answer's polish (a few evaluations per wide surrogate) leaves the two
- *  apart, the full continuation runs too: from the narrow widths only, or with 120 evaluations
- *  per wide one, the check's polish stopped short on random course 2212 (12.3935 s and 12.381 s,
+ *  compared. The check's polish runs the narrow surrogates, and where that leaves the two
+ *  apart the full continuation too: from the narrow widths only, or with 120 evaluations per
+ *  wide one, the check's polish stopped short on random course 2212 (12.3935 s and 12.381 s,
  *  where a whole solve on the check's rows gives 12.3637 s and the full continuation 12.3638 s).
  *  Adds its simulations to `simulations`. */
 model::SkiConvergenceCheck finer_mesh_check(const Course& course, int columns, int answer_rb,
@@ -457,11 +457,11 @@ model::SkiConvergenceCheck finer_mesh_check(const Course& course, int columns, i
   inc.line = simulate_path(inc.x_m, row_ys(fine), d);
   simulations += spacing_band_passes(inc, row_spacings(fine), ro.band_nodes, runner, d);
   if (inc.line.feasible && ro.polish) {
-    // The answer's polish first; only when its line does not agree, the full continuation
-    // (every surrogate width to convergence) from the same start, the faster kept.
+    // The narrow surrogates first (the start is the polished answer); only when that line
+    // does not agree, the full continuation from the same start, the faster kept.
     const DpSolution start = inc.line;
-    for (bool full : {false, true}) {
-      const PolishResult pr = polish_line(inc.mesh, inc.x_m, d, start, polish_rows, full);
+    for (Continuation c : {Continuation::kNarrow, Continuation::kFull}) {
+      const PolishResult pr = polish_line(inc.mesh, inc.x_m, d, start, polish_rows, c);
       simulations += pr.simulations;
       if (pr.improved && pr.line.time_s < inc.line.time_s) inc.line = pr.line;
       const double fine_s = inc.line.time_s;

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <iterator>
 #include <limits>
 #include <memory>
 
@@ -56,6 +57,8 @@ constexpr int kContinuationEvaluations = 120;
 constexpr int kFinalEvaluations = 400;
 /** The carve model's surrogate widths, relative to 1 / R_ski, wide to narrow. */
 constexpr double kSkidSmoothings[] = {0.3, 0.1, 0.03, 0.01};
+/** The widest surrogate of Continuation::kNarrow. */
+constexpr double kNarrowStartSmoothing = 0.03;
 
 /** Times segments from row `from` (arriving in `state`) to row `to` of the line (x, y);
  *  `scratch[to]` receives the state there. +inf when the skier stops. */
@@ -322,11 +325,8 @@ std::vector<Var> make_vars(const Mesh& mesh, bool move_rows) {
 class Polisher {
  public:
   Polisher(const Mesh& mesh, const std::vector<double>& x0_m, const DpOptions& options,
-           const DpSolution& start, int continuation_evaluations)
-      : options_(options),
-        carved_(options),
-        smooth_(options),
-        continuation_evaluations_(continuation_evaluations) {
+           const DpSolution& start, Continuation continuation)
+      : options_(options), carved_(options), smooth_(options), continuation_(continuation) {
     out_.x_m = x0_m;
     out_.line = start;
     for (const MeshRow& row : mesh.rows) out_.y_m.push_back(row.y_m);
@@ -433,10 +433,13 @@ class Polisher {
    *  model and kept only when faster. */
   void carve_continuation() {
     p_.options = &smooth_;
+    const double narrowest = kSkidSmoothings[std::size(kSkidSmoothings) - 1];
     for (double width : kSkidSmoothings) {
+      if (continuation_ == Continuation::kNarrow && width > kNarrowStartSmoothing) continue;
       smooth_.turn.skid_smoothing = width;
-      p_.max_evaluations =
-          width == kSkidSmoothings[3] ? kFinalEvaluations : continuation_evaluations_;
+      p_.max_evaluations = width == narrowest || continuation_ == Continuation::kFull
+                               ? kFinalEvaluations
+                               : kContinuationEvaluations;
       keep_if_faster(run_slsqp(p_, 0));
     }
     p_.max_evaluations = kFinalEvaluations;
@@ -492,16 +495,15 @@ class Polisher {
   Problem p_;
   PolishResult out_;
   double best_s_ = 0;  ///< true-model time of the best line so far (out_), s
-  int continuation_evaluations_ = kContinuationEvaluations;  ///< per wide surrogate
+  Continuation continuation_ = Continuation::kAnswer;
 };
 
 }  // namespace
 
 PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
                          const DpOptions& options, const DpSolution& start, bool move_rows,
-                         bool full_continuation) {
-  Polisher polisher(mesh, x0_m, options, start,
-                    full_continuation ? kFinalEvaluations : kContinuationEvaluations);
+                         Continuation continuation) {
+  Polisher polisher(mesh, x0_m, options, start, continuation);
   if (!polisher.ready()) return polisher.finish();
   polisher.stage(make_vars(mesh, false), {1e-4, 1e-9});
   // From the x-polished line, which already keeps the tiny margin: one run at it (a coarse

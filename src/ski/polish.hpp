@@ -25,17 +25,24 @@ struct PolishResult {
   bool improved = false;         ///< the polished line is faster than the starting line
 };
 
+/** How much of the carve model's continuation (the surrogate widths 0.3, 0.1, 0.03, 0.01 in
+ *  turn) a polish runs. */
+enum class Continuation {
+  kAnswer,  ///< every width, a few L-BFGS evaluations for the wide ones (they only lead the
+            ///< line into the basin of the narrow ones)
+  kNarrow,  ///< 0.03 (a few evaluations) and 0.01 only: a start already near its optimum
+  kFull,    ///< every width to convergence
+};
+
 /** Polishes the line through `x0_m` (one x per row of `mesh`, whose rows give y and the
  *  interval each node may move in). `start` is the true-model time of x0 (its re-simulation).
  *  `move_rows`: after the x polish, polish again with the between rows' y free too, kept only
  *  when faster. The carve model's polish minimises a smooth surrogate of the true model
- *  (CarveRule::turn<true>, kinks rounded, narrowing 0.3, 0.1, 0.03, 0.01) with NLopt's L-BFGS,
- *  each result re-timed with the true model; the wide surrogates get a few L-BFGS evaluations
- *  only (they lead the line into the basin of the narrow ones), unless `full_continuation` (the
- *  finer-mesh check, whose start is a coarser line). */
+ *  (CarveRule::turn<true>, kinks rounded, narrowing as `continuation` says) with NLopt's
+ *  L-BFGS, each result re-timed with the true model. */
 PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
                          const DpOptions& options, const DpSolution& start, bool move_rows = true,
-                         bool full_continuation = false);
+                         Continuation continuation = Continuation::kAnswer);
 
 /** The gradient of the line's time (simulate_path_from from row 0, turn factor `factor` or the
  *  options' model) with respect to x (grad_x) and y (grad_y) of every node, by one backward sweep
