@@ -50,9 +50,8 @@ struct Var {
 
 constexpr double kStep = 1e-6;   // central-difference step, m
 constexpr int kRadiusSteps = 6;  // steps of the radius bound from an infeasible start
-/** L-BFGS evaluations of the carve model's wide surrogates in the answer's polish (they only
- *  lead the line into the basin of the narrowest: 120 instead of 400 moved no embedded example's
- *  answer by more than 2e-5 s and halved the polish's cost), and of every other L-BFGS run. */
+/** L-BFGS evaluations of the narrow start's first width (Continuation::kNarrow) and of every
+ *  other L-BFGS run. */
 constexpr int kContinuationEvaluations = 120;
 constexpr int kFinalEvaluations = 400;
 /** The carve model's surrogate widths, relative to 1 / R_ski, wide to narrow. */
@@ -495,7 +494,7 @@ class Polisher {
   Problem p_;
   PolishResult out_;
   double best_s_ = 0;  ///< true-model time of the best line so far (out_), s
-  Continuation continuation_ = Continuation::kAnswer;
+  Continuation continuation_ = Continuation::kFull;
 };
 
 }  // namespace

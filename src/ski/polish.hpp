@@ -28,10 +28,10 @@ struct PolishResult {
 /** How much of the carve model's continuation (the surrogate widths 0.3, 0.1, 0.03, 0.01 in
  *  turn) a polish runs. */
 enum class Continuation {
-  kAnswer,  ///< every width, a few L-BFGS evaluations for the wide ones (they only lead the
-            ///< line into the basin of the narrow ones)
-  kNarrow,  ///< 0.03 (a few evaluations) and 0.01 only: a start already near its optimum
-  kFull,    ///< every width to convergence
+  kFull,    ///< every width to convergence (the answer's polish)
+  kNarrow,  ///< 0.03 (a few evaluations) and 0.01 only: a start already near its optimum (the
+            ///< finer-mesh check's first try; with 120 evaluations for the wide widths the
+            ///< answer's polish stopped 0.68% short on random course 2200 at rows_between 8)
 };
 
 /** Polishes the line through `x0_m` (one x per row of `mesh`, whose rows give y and the
@@ -42,7 +42,7 @@ enum class Continuation {
  *  L-BFGS, each result re-timed with the true model. */
 PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
                          const DpOptions& options, const DpSolution& start, bool move_rows = true,
-                         Continuation continuation = Continuation::kAnswer);
+                         Continuation continuation = Continuation::kFull);
 
 /** The gradient of the line's time (simulate_path_from from row 0, turn factor `factor` or the
  *  options' model) with respect to x (grad_x) and y (grad_y) of every node, by one backward sweep
