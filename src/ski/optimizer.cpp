@@ -575,7 +575,9 @@ model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
                             ? search_rows_between(mesh, turn.min_radius_m)
                             : rows_between;
   const bool carve = turn.kind == TurnModelKind::kCarve && !o.no_elimination;
-  const int search_columns = rf.enabled && carve ? std::min(columns, kMaxSearchColumns) : columns;
+  // Exact mode keeps the course's columns: its optimality is on the mesh the user gave.
+  const int search_columns =
+      rf.enabled && carve && !o.exact ? std::min(columns, kMaxSearchColumns) : columns;
   const Mesh search = search_rb == rows_between && search_columns == columns
                           ? mesh
                           : build_mesh(course, search_columns, search_rb);
