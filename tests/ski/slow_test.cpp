@@ -107,6 +107,23 @@ TEST(MeshStudy, DefaultTimeDoesNotDependOnTheMesh) {
   }
 }
 
+// The answer's polish runs every surrogate width to convergence: with 120 evaluations for the
+// wide widths, random course 2200 at rows_between 8 stopped 0.68% above its rows_between 12
+// answer (13.9125 s against 13.8187 s) and its finer-mesh check, started from that line, agreed.
+TEST(MeshStudy, AnswerPolishDoesNotStopShortOnRandomCourse2200) {
+  const Course c = test::random_course(2200);
+  double t[2];
+  const int rows[2] = {8, 12};
+  for (int i = 0; i < 2; ++i) {
+    SolveOptions o = test::serial_options(32, rows[i]);
+    o.refine.check = false;  // the answers do not depend on it
+    const model::SkiResult r = solve_course(c, o);
+    ASSERT_TRUE(r.time_s);
+    t[i] = *r.time_s;
+  }
+  EXPECT_NEAR(t[0], t[1], 2e-3 * t[1]);  // measured 13.8216 and 13.8187 s (0.021%)
+}
+
 // The finer-mesh check polishes fully on its finer mesh: started from the answer with only the
 // narrowest surrogates, its polish stopped short and these two courses read "not converged"
 // (0.226% and 0.348%) although a whole solve on the check's rows agrees with the answer.
