@@ -1,4 +1,4 @@
-// The coaching plates (src/ski/README.md §Athlete runs), in a coach's words: "behind the optimal
+// The coaching plates (src/coach/README.md §Athlete runs), in a coach's words: "behind the optimal
 // line", "time lost to the line" (the model's time of the athlete's line minus the optimal line's),
 // "time lost to the skiing" (the measured time minus the model's time of the same line), km/h.
 #include "render/run_plates.hpp"
@@ -7,18 +7,15 @@
 #include <cmath>
 
 #include "render/cairo/label_placer.hpp"
+#include "render/run_plate_parts.hpp"
 #include "render/ski_plates.hpp"
 
 namespace optiline::render {
-namespace {
+namespace run_parts {
 
 using model::SkiResult;
 using model::SkiRun;
 
-/** The optimal line on the coaching plates, and its legend entry. */
-constexpr MarkStyle kOptimalStyle{palette::kInk, LegendMark::kLine, 3.6};
-
-/** Run i's line on the plates, and its legend entry. */
 MarkStyle run_style(std::size_t i) { return {run_color(i), LegendMark::kLine, 2.4}; }
 
 std::string secs(double t) { return format_fixed(t, 2) + " s"; }
@@ -27,17 +24,28 @@ std::string signed_secs(double t) {
   return (t >= 0 ? "+" : "−") + format_fixed(std::abs(t), 2) + " s";
 }
 
-/** The legend of the runs: one entry per run, in rank order, with its time. */
+std::string signed_secs_sigma(double t, const std::optional<double>& sigma) {
+  std::string s = (t >= 0 ? "+" : "−") + format_fixed(std::abs(t), 2);
+  if (sigma) s += " ± " + format_fixed(*sigma, 2);
+  s += " s";
+  if (model::within_noise(t, sigma)) s += ", within noise";
+  return s;
+}
+
+std::vector<std::size_t> rank_order(const SkiResult& r) {
+  std::vector<std::size_t> order(r.runs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return r.runs[a].rank < r.runs[b].rank; });
+  return order;
+}
+
 std::vector<LegendItem> run_legend(const SkiResult& r, bool with_optimal) {
   std::vector<LegendItem> items;
   if (with_optimal && r.time_s) {
     items.push_back({"optimal line " + secs(*r.time_s), kOptimalStyle});
   }
-  std::vector<std::size_t> order(r.runs.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return r.runs[a].rank < r.runs[b].rank; });
-  for (std::size_t i : order) {
+  for (std::size_t i : rank_order(r)) {
     const SkiRun& run = r.runs[i];
     std::string label =
         std::to_string(run.rank) + ". " + model::run_label(run) + "  " + secs(run.time_s);
@@ -47,7 +55,6 @@ std::vector<LegendItem> run_legend(const SkiResult& r, bool with_optimal) {
   return items;
 }
 
-/** Dashed gate verticals (drawn in the frame's clip, under the traces). */
 void gate_verticals(cairo_t* cr, const Axes& a, const SkiResult& r) {
   SavedState saved(cr);
   const double dash[] = {3, 4};
@@ -63,7 +70,6 @@ void gate_verticals(cairo_t* cr, const Axes& a, const SkiResult& r) {
   }
 }
 
-/** The gate numbers above the frame (outside its clip, so drawn once). */
 void gate_numbers(cairo_t* cr, const Axes& a, const SkiResult& r) {
   for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
     const auto& g = r.course.gates[gi];
@@ -73,7 +79,7 @@ void gate_numbers(cairo_t* cr, const Axes& a, const SkiResult& r) {
 }
 
 void stroke_xy(cairo_t* cr, const std::vector<double>& xs, const std::vector<double>& ys,
-               const MarkStyle& style, double alpha = 1) {
+               const MarkStyle& style, double alpha) {
   if (xs.size() < 2) return;
   SavedState saved(cr);
   path_polyline(cr, xs, ys);
@@ -83,7 +89,6 @@ void stroke_xy(cairo_t* cr, const std::vector<double>& xs, const std::vector<dou
   cairo_stroke(cr);
 }
 
-/** Room right of a chart's frame for a legend drawn right-aligned at the canvas edge, px. */
 double right_margin(cairo_t* cr, const std::vector<LegendItem>& legend) {
   return std::max(330.0, legend_size(cr, legend).w + 12 + 24);
 }
@@ -91,8 +96,6 @@ double right_margin(cairo_t* cr, const std::vector<LegendItem>& legend) {
 double y_lo(const SkiResult& r) { return std::min(r.course.start_y, r.course.finish_y); }
 double y_hi(const SkiResult& r) { return std::max(r.course.start_y, r.course.finish_y); }
 
-/** Draws the axes of a chart against y down the fall line (start to finish), `right` px kept
- *  right of the frame, values `lo`..`hi` on the vertical axis; returns them for plotting. */
 Axes fall_line_axes(cairo_t* cr, const SkiResult& r, int width_px, int height_px, double right,
                     double lo, double hi, const std::string& y_label) {
   Axes a;
@@ -107,6 +110,30 @@ Axes fall_line_axes(cairo_t* cr, const SkiResult& r, int width_px, int height_px
   draw_axes(cr, a, st);
   return a;
 }
+
+void error_bar(cairo_t* cr, const Axes& a, double x_px, double value, double sigma, Rgb color) {
+  const double lo = a.py(value - model::kNoiseSigmas * sigma);
+  const double hi = a.py(value + model::kNoiseSigmas * sigma);
+  SavedState saved(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+  set_color(cr, color);
+  cairo_set_line_width(cr, 1.4);
+  cairo_move_to(cr, x_px, lo);
+  cairo_line_to(cr, x_px, hi);
+  for (double y : {lo, hi}) {
+    cairo_move_to(cr, x_px - 4, y);
+    cairo_line_to(cr, x_px + 4, y);
+  }
+  cairo_stroke(cr);
+}
+
+}  // namespace run_parts
+
+namespace {
+
+using model::SkiResult;
+using model::SkiRun;
+using namespace run_parts;
 
 }  // namespace
 
@@ -273,27 +300,28 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   double ty = 110;
   draw_text(cr, tx, ty, "At the finish", {14, true, palette::kInk});
   ty += 8;
-  auto items = run_legend(r, false);
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    // items are in rank order; find the run of each
-    for (std::size_t i = 0; i < r.runs.size(); ++i) {
-      if (r.runs[i].rank != static_cast<int>(k) + 1) continue;
-      const SkiRun& run = r.runs[i];
-      ty += 22;
-      set_color(cr, run_color(i));
-      cairo_rectangle(cr, tx, ty - 9, 14, 10);
-      cairo_fill(cr);
-      draw_text(cr, tx + 22, ty, std::to_string(run.rank) + ". " + model::run_label(run),
-                {12, false, palette::kInk});
-      draw_text(cr, tx + 300, ty, signed_secs(run.time_s - run.optimal_time_s),
-                {12, true, palette::kInk}, HAlign::kRight);
-    }
+  for (std::size_t i : rank_order(r)) {
+    const SkiRun& run = r.runs[i];
+    ty += 22;
+    set_color(cr, run_color(i));
+    cairo_rectangle(cr, tx, ty - 9, 14, 10);
+    cairo_fill(cr);
+    draw_text(cr, tx + 22, ty,
+              fit_text(cr, std::to_string(run.rank) + ". " + model::run_label(run),
+                       {12, false, palette::kInk}, 150),
+              {12, false, palette::kInk});
+    // The loss with its standard error: a run within noise of the optimal line reads so.
+    draw_text(cr, tx + 300, ty,
+              signed_secs_sigma(run.time_s - run.optimal_time_s, run.time_sigma_s),
+              {12, true, palette::kInk}, HAlign::kRight);
   }
   if (r.ideal_run) {
     ty += 30;
     draw_text(cr, tx, ty, "Ideal run (best sectors)", {12, true, palette::kInk});
-    draw_text(cr, tx + 300, ty, secs(r.ideal_run->time_s), {12, true, palette::kInk},
-              HAlign::kRight);
+    std::string ideal = secs(r.ideal_run->time_s);
+    if (r.ideal_run->time_sigma_s)
+      ideal = format_fixed(r.ideal_run->time_s, 2) + " ± " + secs(*r.ideal_run->time_sigma_s);
+    draw_text(cr, tx + 300, ty, ideal, {12, true, palette::kInk}, HAlign::kRight);
   }
 }
 
@@ -339,6 +367,32 @@ void draw_runs_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   draw_legend(cr, width_px - 12.0, 100, legend, true);
 }
 
+namespace {
+
+/** One bar of the loss plate: solid (the line) or light (the skiing), pale with a dashed
+ *  outline where the loss is within noise, with its +-2 sigma whisker. */
+void loss_bar(cairo_t* cr, const Axes& a, double x, double w, const std::optional<double>& v,
+              const std::optional<double>& sigma, Rgb col, bool light) {
+  if (!v) return;
+  const double zero = a.py(0), y = a.py(*v);
+  const bool noise = model::within_noise(*v, sigma);
+  SavedState saved(cr);
+  cairo_rectangle(cr, x, std::min(y, zero), w, std::abs(y - zero));
+  set_color(cr, col, (light ? 0.35 : 1.0) * (noise ? 0.4 : 1.0));
+  cairo_fill_preserve(cr);
+  if (light || noise) {
+    const double dash[] = {3, 2};
+    if (noise) cairo_set_dash(cr, dash, 2, 0);
+    set_color(cr, col);
+    cairo_set_line_width(cr, 1);
+    cairo_stroke(cr);
+  }
+  cairo_new_path(cr);
+  if (sigma) error_bar(cr, a, x + w / 2, *v, *sigma, palette::kInk);
+}
+
+}  // namespace
+
 void draw_runs_loss(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Where the time went: " + r.course.name,
                     "per sector and run, time lost to the line (solid: the athlete's line skied "
@@ -348,6 +402,7 @@ void draw_runs_loss(cairo_t* cr, const SkiResult& r, int width_px, int height_px
   double lo = 0, hi = 0.1;
   for (const auto& run : r.runs) {
     for (const auto& s : run.sectors) {
+      // The bars set the range; a whisker longer than it is clipped at the frame.
       for (const auto& v : {s.line_s, s.execution_s}) {
         if (!v) continue;
         lo = std::min(lo, *v);
@@ -383,28 +438,17 @@ void draw_runs_loss(cairo_t* cr, const SkiResult& r, int width_px, int height_px
     const double group_w = a.frame.w / std::max<double>(1, static_cast<double>(sectors));
     const double n = static_cast<double>(std::max<std::size_t>(1, r.runs.size()));
     const double pair_w = std::min(40.0, 0.8 * group_w / n);
-    for (std::size_t i = 0; i < r.runs.size(); ++i) {
-      const Rgb col = run_color(i);
+    // Bars in each sector in rank order, as the legend lists the runs.
+    const std::vector<std::size_t> order = rank_order(r);
+    for (std::size_t place = 0; place < order.size(); ++place) {
+      const std::size_t i = order[place];
       for (std::size_t s = 0; s < r.runs[i].sectors.size(); ++s) {
         const auto& sec = r.runs[i].sectors[s];
         const double gx = a.frame.x + group_w * static_cast<double>(s) + 0.1 * group_w +
-                          pair_w * static_cast<double>(i);
-        const double bw = pair_w * 0.45;
-        if (sec.line_s) {
-          const double y = a.py(*sec.line_s);
-          cairo_rectangle(cr, gx, std::min(y, zero), bw, std::abs(y - zero));
-          set_color(cr, col);
-          cairo_fill(cr);
-        }
-        if (sec.execution_s) {
-          const double y = a.py(*sec.execution_s);
-          cairo_rectangle(cr, gx + bw, std::min(y, zero), bw, std::abs(y - zero));
-          set_color(cr, col, 0.35);
-          cairo_fill_preserve(cr);
-          set_color(cr, col);
-          cairo_set_line_width(cr, 1);
-          cairo_stroke(cr);
-        }
+                          pair_w * static_cast<double>(place);
+        loss_bar(cr, a, gx, pair_w * 0.45, sec.line_s, sec.line_sigma_s, run_color(i), false);
+        loss_bar(cr, a, gx + pair_w * 0.45, pair_w * 0.45, sec.execution_s, sec.execution_sigma_s,
+                 run_color(i), true);
       }
     }
     set_color(cr, palette::kInk);
@@ -416,6 +460,8 @@ void draw_runs_loss(cairo_t* cr, const SkiResult& r, int width_px, int height_px
   std::vector<LegendItem> key = {
       {"time lost to the line", palette::kMuted, LegendMark::kBox, 2},
       {"time lost to the skiing", palette::kMuted, LegendMark::kHollowBox, 2},
+      {"within noise: pale, dashed", palette::kMuted, LegendMark::kDashed, 2},
+      {"whiskers: ± 2 standard errors", palette::kInk, LegendMark::kLine, 1.4},
   };
   const double ky = 100 + draw_legend(cr, width_px - 12.0, 100, key, true) + 12;
   draw_legend(cr, width_px - 12.0, ky, legend, true);
@@ -444,6 +490,22 @@ std::vector<Plate> run_plates(std::shared_ptr<const SkiResult> r, const std::str
                     "Time lost per sector to the line and to the skiing, per run.", kRunsChartW,
                     kRunsChartH,
                     [r](cairo_t* cr) { draw_runs_loss(cr, *r, kRunsChartW, kRunsChartH); }});
+  if (!r->course.gates.empty()) {
+    const int zoom_h = runs_gate_zoom_height(*r);
+    plates.push_back({prefix + "runs-gates", "The gates up close",
+                      "Each gate at true scale on a half-metre grid: the optimal line, each run "
+                      "and where it crossed.",
+                      kRunsChartW, zoom_h, [r, zoom_h](cairo_t* cr) {
+                        draw_runs_gate_zoom(cr, *r, kRunsChartW, zoom_h);
+                      }});
+  }
+  if (r->comparison) {
+    plates.push_back({prefix + "runs-compare", "Head to head",
+                      "Two chosen runs against each other (--compare): B's time minus A's along "
+                      "the course and per sector.",
+                      kRunsChartW, kRunsChartH,
+                      [r](cairo_t* cr) { draw_runs_compare(cr, *r, kRunsChartW, kRunsChartH); }});
+  }
   return plates;
 }
 

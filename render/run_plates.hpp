@@ -34,6 +34,17 @@ void draw_runs_speed(cairo_t* cr, const model::SkiResult& r, int width_px, int h
 /** Time lost per sector, split into the line and the skiing, per run. */
 void draw_runs_loss(cairo_t* cr, const model::SkiResult& r, int width_px, int height_px);
 
+/** Two runs head to head (model::SkiResult::comparison, --compare): B's time minus A's along
+ *  the course, at each gate with its uncertainty, and per sector (run_compare_plate.cpp). */
+void draw_runs_compare(cairo_t* cr, const model::SkiResult& r, int width_px, int height_px);
+
+/** Every gate up close at true scale on a half-metre grid: the optimal line, each run's path
+ *  and crossing, and its distance from the pole (run_gate_zoom_plate.cpp). */
+void draw_runs_gate_zoom(cairo_t* cr, const model::SkiResult& r, int width_px, int height_px);
+
+/** The gate zoom plate's canvas height for the course's gates, px (its width: kRunsChartW). */
+int runs_gate_zoom_height(const model::SkiResult& r);
+
 /** The coaching plates of a result with runs (none without). */
 std::vector<Plate> run_plates(std::shared_ptr<const model::SkiResult> r, const std::string& prefix);
 

@@ -1,5 +1,5 @@
 # One library per module (OSRM style). Dependency direction:
-#   cli -> report, render, sim, export -> xc, ski -> geo, terrain, cl, model -> core
+#   cli -> report, render, sim, export -> coach -> xc, ski -> geo, terrain, cl, model -> core
 # Each module globs its own sources so modules can grow without touching this file.
 function(optiline_module name)
   cmake_parse_arguments(M "" "" "DEPS;SYSTEM_DEPS" ${ARGN})
@@ -21,6 +21,7 @@ add_subdirectory(geo)
 add_subdirectory(terrain)
 add_subdirectory(cl)
 add_subdirectory(ski)
+add_subdirectory(coach)
 add_subdirectory(sim)
 add_subdirectory(xc)
 add_subdirectory(export)

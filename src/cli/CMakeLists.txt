@@ -8,5 +8,5 @@ add_executable(optiline ${cli_srcs})
 set_target_properties(optiline PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}"
   UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_link_libraries(optiline PRIVATE optiline_warnings CLI11::CLI11
-  optiline_core optiline_model optiline_geo optiline_cl optiline_ski optiline_sim optiline_xc optiline_export optiline_report optiline_batch
+  optiline_core optiline_model optiline_geo optiline_cl optiline_ski optiline_coach optiline_sim optiline_xc optiline_export optiline_report optiline_batch
   optiline_render optiline_templates optiline_kernels optiline_rules optiline_examples)

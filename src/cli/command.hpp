@@ -3,6 +3,7 @@
  *  initialisation; main() builds the CLI11 parser from the registry. Only src/cli catches
  *  exceptions and turns them into exit codes (core/errors.hpp). */
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -41,15 +42,16 @@ struct RunArgs {
   std::vector<std::string> runs;
   std::vector<std::string> athletes;
   bool fit_skier = false;
-  std::string timing;  ///< --timing: the timing system's official times (CSV)
+  std::string timing;   ///< --timing: the timing system's official times (CSV)
+  std::string compare;  ///< --compare A,B: two runs head to head
 };
 
 /** Adds --run, --athlete, --fit-skier and --timing (athletes' runs against the optimal line) to
  *  `app`. */
 void add_run_options(CLI::App& app, RunArgs& args);
 
-/** Throws core::InputError when --athlete, --fit-skier or --timing come without --run, or there
- *  are more athletes than runs. */
+/** Throws core::InputError when --athlete, --fit-skier, --timing or --compare come without
+ *  --run, or there are more athletes than runs. */
 void check_run_args(const RunArgs& args);
 
 /** Adds --max-time, --max-memory and --max-nodes (the XC search limits) to `app`, bound to
@@ -80,5 +82,9 @@ std::string turn_options_key(const TurnArgs& args);
  *  without --run is an input error. */
 void attach_runs(const ski::Course& course, model::SkiResult& result,
                  const ski::SolveOptions& solve, const RunArgs& args);
+
+/** Prints the runs of `result` grouped per athlete (best, mean, spread) and, with --compare, the
+ *  two runs head to head, as text on `out`; nothing without runs. */
+void print_athletes(const model::SkiResult& result, std::FILE* out);
 
 }  // namespace optiline::cli

@@ -90,7 +90,7 @@ CommandRun configure_demo(CLI::App& app) {
         if (n.rfind(stem + "-run-", 0) == 0) runs.push_back("embedded:" + n);
       }
       std::sort(runs.begin(), runs.end());
-      if (!runs.empty()) attach_runs(course, res, o, RunArgs{runs, {}, false, {}});
+      if (!runs.empty()) attach_runs(course, res, o, RunArgs{runs, {}, false, {}, {}});
       entries.push_back(
           {"embedded:" + args->course, std::move(res), report::EntryOrigin::kSolvedCourse});
     }

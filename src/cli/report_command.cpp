@@ -176,6 +176,8 @@ CommandRun configure_report(CLI::App& app) {
     std::printf("wrote %s (%d plates as PNG and SVG in %s/plates; plates rendered in %.0f ms)\n",
                 stats.html.string().c_str(), stats.plates, args->output.c_str(), stats.render_ms);
     if (!stats.pdf.empty()) std::printf("wrote %s\n", stats.pdf.string().c_str());
+    for (const auto& e : entries)
+      if (const auto* ski = std::get_if<model::SkiResult>(&e.result)) print_athletes(*ski, stdout);
     return 0;
   };
 }

@@ -60,7 +60,7 @@ CommandRun configure_simulate_run(CLI::App& app) {
     ski::SolveOptions so;
     so.progress = false;
     const model::SkiResult optimal = ski::solve_course(course, so);
-    const ski::RunTrack run = sim::simulate_run(course, optimal, a->config);
+    const coach::RunTrack run = sim::simulate_run(course, optimal, a->config);
     write_output(a->output, format == "gpx" ? sim::run_gpx(course, run, a->config)
                                             : sim::run_csv(run, a->config));
     return 0;

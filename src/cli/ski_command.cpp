@@ -6,10 +6,10 @@
 #include "cli/command.hpp"
 #include "cli/ski_solve.hpp"
 #include "cli/ski_sweep.hpp"
+#include "coach/run_analysis.hpp"
 #include "core/errors.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
-#include "ski/run_analysis.hpp"
 
 namespace optiline::cli {
 namespace {
@@ -122,9 +122,12 @@ CommandRun configure_ski(CLI::App& app) {
                    res.refinement.not_converged.c_str());
     }
     const RunArgs& r = args->runs;
-    if (!r.runs.empty() || !r.athletes.empty() || r.fit_skier || !r.timing.empty())
+    if (!r.runs.empty() || !r.athletes.empty() || r.fit_skier || !r.timing.empty() ||
+        !r.compare.empty())
       attach_runs(course, res, o, r);
     write_output(args->output, nlohmann::json(res).dump(1) + "\n");
+    // The athletes' summary goes where the JSON does not: stdout when it went to a file.
+    print_athletes(res, args->output.empty() || args->output == "-" ? stderr : stdout);
     return 0;
   };
 }

@@ -50,7 +50,7 @@ struct SkiGate {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGate, x, y, pass, line_x_min, line_x_max)
 
-/** Where the course lies on the earth (src/ski/README.md §Athlete runs): the start's position and
+/** Where the course lies on the earth (src/ski/README.md §On the earth): the start's position and
  *  the fall line's bearing; for surveyed courses also the fit's residuals. */
 struct SkiGeoFrame {
   double lat = 0, lon = 0;  ///< the course origin (start), degrees WGS84
@@ -252,11 +252,13 @@ struct SkiResult {
   std::vector<SkiRun> runs;                      ///< athletes' runs against the line
   std::optional<SkiIdealRun> ideal_run;          ///< best sectors of the runs, when several
   double gate_tolerance_m = 0;                   ///< runs: how far inside a pole still passes, m
+  std::vector<SkiAthlete> athletes;              ///< runs grouped per athlete, fastest first
+  std::optional<SkiRunComparison> comparison;    ///< two chosen runs head to head (--compare)
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiResult, format, version, course, parameters,
                                                 mesh, backend, time_s, line, splits, no_elimination,
                                                 simulations, compute_ms, convergence,
                                                 heuristic_time_s, labels, refinement, carving, runs,
-                                                ideal_run, gate_tolerance_m)
+                                                ideal_run, gate_tolerance_m, athletes, comparison)
 
 }  // namespace optiline::model

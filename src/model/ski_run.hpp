@@ -1,6 +1,7 @@
 #pragma once
-/** An athlete's run compared with the optimal line (src/ski/README.md §Athlete runs): what the run
- *  analysis writes under a ski result's `runs[]` and the coaching plates read. */
+/** An athlete's run compared with the optimal line (src/coach/README.md §Athlete runs): what the
+ * run analysis writes under a ski result's `runs[]` and the coaching plates read. */
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -150,6 +151,15 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRun, name, athlete, source, f
                                                 uncertain_gates, path_length_m, line_band_m, gates,
                                                 sectors, rows, track, fit, timing, anchors)
 
+/** How many standard errors a loss or a difference must exceed to count as more than noise. */
+inline constexpr double kNoiseSigmas = 2;
+
+/** Whether a figure is within noise: within kNoiseSigmas standard errors of 0 (never, without a
+ *  standard error). The tables and the plates both ask this. */
+inline bool within_noise(double v, const std::optional<double>& sigma) {
+  return sigma && std::abs(v) <= kNoiseSigmas * *sigma;
+}
+
 /** "Athlete · run name", or whichever of the two is set: how plates and reports name a run. */
 inline std::string run_label(const SkiRun& run) {
   if (!run.athlete.empty() && !run.name.empty() && run.athlete != run.name)
@@ -172,5 +182,54 @@ struct SkiIdealRun {
   std::vector<SkiIdealSector> sectors;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiIdealRun, time_s, time_sigma_s, sectors)
+
+/** One athlete's runs together (a run without an athlete stands alone, under its label). */
+struct SkiAthlete {
+  std::string athlete;            ///< the athlete (a run without one: its label)
+  std::vector<std::string> runs;  ///< the athlete's runs, as run_label names them, ranked
+  std::string best_run;           ///< the fastest run without a missed gate (else the fastest)
+  double best_s = 0;              ///< its time, s
+  double mean_s = 0;              ///< mean time of the athlete's runs, s
+  double spread_s = 0;            ///< slowest minus fastest of them, s (0 with one run)
+  int missed = 0;                 ///< runs with a missed gate
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiAthlete, athlete, runs, best_run, best_s, mean_s,
+                                                spread_s, missed)
+
+/** One sector of two runs head to head: run b minus run a, each split as its own run is. */
+struct SkiComparedSector {
+  int sector = 0;                             ///< 1-based
+  std::string from, to;                       ///< "start", "G1", ..., "finish"
+  double delta_s = 0;                         ///< b's sector time minus a's, s (positive: b slower)
+  std::optional<double> sigma_s;              ///< its standard error from both tracks' noise, s
+  std::optional<double> line_s, execution_s;  ///< b minus a of the line and skiing losses, s
+  std::optional<double> line_sigma_s, execution_sigma_s;  ///< their standard errors, s
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiComparedSector, sector, from, to, delta_s,
+                                                sigma_s, line_s, execution_s, line_sigma_s,
+                                                execution_sigma_s)
+
+/** One gate of two runs head to head. */
+struct SkiComparedGate {
+  int gate = 0;                       ///< 1-based
+  double delta_s = 0;                 ///< b's time at the gate minus a's, s
+  std::optional<double> sigma_s;      ///< its standard error (the sectors' up to the gate), s
+  double dx_m = 0;                    ///< b's crossing minus a's, across the slope, m
+  double pole_a_m = 0, pole_b_m = 0;  ///< each run's distance from the pole (SkiRunGate), m
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiComparedGate, gate, delta_s, sigma_s, dx_m,
+                                                pole_a_m, pole_b_m)
+
+/** Two chosen runs head to head (--compare A,B): run b against run a. */
+struct SkiRunComparison {
+  int a = 0, b = 0;                    ///< 0-based places of the two runs in runs[]
+  std::string a_label, b_label;        ///< as run_label names them
+  double time_s = 0;                   ///< b's time minus a's, s
+  std::optional<double> time_sigma_s;  ///< its standard error, s
+  std::vector<SkiComparedSector> sectors;
+  std::vector<SkiComparedGate> gates;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunComparison, a, b, a_label, b_label, time_s,
+                                                time_sigma_s, sectors, gates)
 
 }  // namespace optiline::model

@@ -264,6 +264,14 @@ void ski_runs(PageWriter& w, const model::SkiResult& r) {
   w.heading("Athletes' runs against the optimal line", kH3);
   w.text(runs_note(r), kNote, 6);
   w.table(run_ranking_table(r));
+  if (!r.athletes.empty()) {
+    w.heading("Runs per athlete", kH4);
+    w.table(athlete_table(r));
+  }
+  if (r.comparison) {
+    w.heading(comparison_title(r), kH4);
+    w.table(comparison_table(r));
+  }
   if (const std::string ideal = ideal_run_text(r); !ideal.empty()) {
     w.text("Ideal run from the best sectors: " + ideal + ".", kBody, 8);
   }

@@ -1,4 +1,4 @@
-// Report tables of athletes' runs (src/ski/README.md §Athlete runs), read from
+// Report tables of athletes' runs (src/coach/README.md §Athlete runs), read from
 // model::SkiResult::runs. Each table is built once as text (TextTable); the template data takes its
 // cells by column name.
 #include "report/run_data.hpp"
@@ -28,7 +28,7 @@ std::string with_sigma(const std::string& value, const std::optional<double>& si
 }
 std::string loss_cell(const std::optional<double>& v, const std::optional<double>& sigma) {
   if (!v) return "—";
-  const bool noise = sigma && std::abs(*v) <= 2 * *sigma;
+  const bool noise = model::within_noise(*v, sigma);
   return with_sigma(signed_num(*v, 2), sigma) + (noise ? ", within noise" : "");
 }
 
@@ -104,7 +104,71 @@ std::vector<std::string> sector_cells(const model::SkiRunSector& s) {
 const std::vector<const char*> kSectorKeys = {"sector", "t",    "optimal",  "line",
                                               "skiing", "path", "best_text"};
 
+std::vector<std::string> athlete_cells(const model::SkiAthlete& a) {
+  return {a.athlete,
+          std::to_string(a.runs.size()),
+          format_fixed(a.best_s, 2),
+          a.best_run,
+          format_fixed(a.mean_s, 2),
+          format_fixed(a.spread_s, 2),
+          std::to_string(a.missed)};
+}
+const std::vector<const char*> kAthleteKeys = {"athlete", "count",  "best",  "best_run",
+                                               "mean",    "spread", "missed"};
+
+/** sqrt(a^2 + b^2) of two runs' independent standard errors, or nullopt. */
+std::optional<double> both(const std::optional<double>& a, const std::optional<double>& b) {
+  return a && b ? std::optional(std::hypot(*a, *b)) : std::nullopt;
+}
+
+std::vector<std::string> compared_cells(const std::string& what, double delta,
+                                        const std::optional<double>& sigma,
+                                        const std::optional<double>& line,
+                                        const std::optional<double>& line_sigma,
+                                        const std::optional<double>& skiing,
+                                        const std::optional<double>& skiing_sigma) {
+  return {what, loss_cell(delta, sigma), loss_cell(line, line_sigma),
+          loss_cell(skiing, skiing_sigma)};
+}
+const std::vector<const char*> kComparedKeys = {"what", "delta", "line", "skiing"};
+
 }  // namespace
+
+TextTable athlete_table(const model::SkiResult& r) {
+  TextTable t{{"athlete", "runs", "best (s)", "best run", "mean (s)", "spread (s)",
+               "runs with a missed gate"},
+              {false, true, true, false, true, true, true},
+              {}};
+  for (const auto& a : r.athletes) t.rows.push_back(athlete_cells(a));
+  return t;
+}
+
+std::string comparison_title(const model::SkiResult& r) {
+  if (!r.comparison) return "";
+  return "Head to head: B " + r.comparison->b_label + " against A " + r.comparison->a_label;
+}
+
+TextTable comparison_table(const model::SkiResult& r) {
+  TextTable t{{"sector", "B − A (s)", "of it, the line (s)", "of it, the skiing (s)"},
+              {false, true, true, true},
+              {}};
+  if (!r.comparison) return t;
+  const auto& c = *r.comparison;
+  for (const auto& s : c.sectors) {
+    t.rows.push_back(compared_cells(s.from + "–" + s.to, s.delta_s, s.sigma_s, s.line_s,
+                                    s.line_sigma_s, s.execution_s, s.execution_sigma_s));
+  }
+  const auto& a = r.runs[static_cast<std::size_t>(c.a)];
+  const auto& b = r.runs[static_cast<std::size_t>(c.b)];
+  auto minus = [](const std::optional<double>& x, const std::optional<double>& y) {
+    return x && y ? std::optional(*x - *y) : std::nullopt;
+  };
+  t.rows.push_back(compared_cells("whole run", c.time_s, c.time_sigma_s, minus(b.line_s, a.line_s),
+                                  both(a.line_sigma_s, b.line_sigma_s),
+                                  minus(b.execution_s, a.execution_s),
+                                  both(a.execution_sigma_s, b.execution_sigma_s)));
+  return t;
+}
 
 const char* const kPoleHeader = "from the pole (m; + clear on the passing side)";
 
@@ -180,8 +244,20 @@ std::string ideal_run_text(const model::SkiResult& r) {
   std::string parts;
   for (const auto& s : r.ideal_run->sectors)
     parts += (parts.empty() ? "" : ", ") + std::to_string(s.sector) + ": " + s.run;
-  return with_sigma(format_fixed(r.ideal_run->time_s, 2), r.ideal_run->time_sigma_s) +
-         " s (best sector of each: " + parts + ")";
+  std::string text = with_sigma(format_fixed(r.ideal_run->time_s, 2), r.ideal_run->time_sigma_s) +
+                     " s (best sector of each: " + parts + ")";
+  // Best sectors of noisy runs can undercut the optimal line; say whether noise explains it.
+  if (r.time_s && r.ideal_run->time_s < *r.time_s) {
+    const double under = *r.time_s - r.ideal_run->time_s;
+    text += model::within_noise(under, r.ideal_run->time_sigma_s)
+                ? ", under the optimal line's " + format_fixed(*r.time_s, 2) + " s by " +
+                      format_fixed(under, 2) + " s, within its uncertainty"
+                : ", faster than the optimal line's " + format_fixed(*r.time_s, 2) + " s by " +
+                      format_fixed(under, 2) +
+                      " s beyond its uncertainty: faster than the "
+                      "model's skier";
+  }
+  return text;
 }
 
 void add_run_data(Data& d, const model::SkiResult& r) {
@@ -224,6 +300,23 @@ void add_run_data(Data& d, const model::SkiResult& r) {
   d.set("pole_header", kPoleHeader);
   d.set("ideal", ideal_run_text(r));
   d.set("has_ideal", flag(r.ideal_run.has_value()));
+  Data athletes(Data::type::list);
+  for (const auto& cells : athlete_table(r).rows) {
+    Data row;
+    set_cells(row, kAthleteKeys, cells);
+    athletes.push_back(row);
+  }
+  d.set("athletes", athletes);
+  d.set("has_athletes", flag(!r.athletes.empty()));
+  Data compared(Data::type::list);
+  for (const auto& cells : comparison_table(r).rows) {
+    Data row;
+    set_cells(row, kComparedKeys, cells);
+    compared.push_back(row);
+  }
+  d.set("compared", compared);
+  d.set("has_comparison", flag(r.comparison.has_value()));
+  d.set("comparison_title", comparison_title(r));
 }
 
 }  // namespace optiline::report

@@ -28,6 +28,16 @@ TextTable run_gate_table(const model::SkiRun& run);
 /** One run sector by sector. */
 TextTable run_sector_table(const model::SkiRun& run);
 
+/** The runs per athlete: best, mean and spread of each athlete's times. */
+TextTable athlete_table(const model::SkiResult& r);
+
+/** Two runs head to head (--compare): B minus A per sector and for the whole run, each with its
+ *  standard error, and the split into the line and the skiing; empty rows without one. */
+TextTable comparison_table(const model::SkiResult& r);
+
+/** The comparison's heading: "B … against A …", or "" without one. */
+std::string comparison_title(const model::SkiResult& r);
+
 /** The fitted skier of `run` in words, or "" when it was not fitted. */
 std::string run_fit_text(const model::SkiRun& run);
 

@@ -1,7 +1,7 @@
 // Simulated athlete runs (data for examples and tests). The athlete's line is the optimal line
 // moved by a smooth random offset: at each gate a draw |N(0, error)| towards the passing side
 // (athletes lose time mostly by going wide), none at the start, cosine-blended between gates.
-// The athlete skis the fastest line within 0.3 m of that one (ski::best_line_near, the DP's own
+// The athlete skis the fastest line within 0.3 m of that one (coach::best_line_near, the DP's own
 // rules, refined in narrowing bands), timed by the skier model, stretched by the
 // execution factor and the sector loss, and sampled with uniform acceleration inside each
 // segment; noise is added per fix. std::mt19937 with a fixed seed and our own Box-Muller keep
@@ -16,11 +16,11 @@
 #include <random>
 #include <sstream>
 
+#include "coach/run_analysis.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
 #include "ski/course_geo.hpp"
-#include "ski/run_analysis.hpp"
-#include "ski/surface_check.hpp"
+#include "coach/surface_check.hpp"
 
 namespace optiline::sim {
 namespace {
@@ -54,8 +54,8 @@ std::string describe(const RunSimConfig& c) {
 
 }  // namespace
 
-ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& opt,
-                           const RunSimConfig& cfg) {
+coach::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& opt,
+                             const RunSimConfig& cfg) {
   if (!(cfg.rate_hz >= 1 && cfg.rate_hz <= 20))
     throw core::InputError("rate",
                            "must be in [1, 20] Hz, got " + core::format_fixed(cfg.rate_hz, 3));
@@ -115,10 +115,10 @@ ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& op
   // Then bands narrowing to 1 cm around it (each holds the previous line): eq. 29 charges a
   // node that turns a little past its free angle an 8% step loss that a few cm avoid, and an
   // athlete who skis smoothly does not pay it.
-  ski::ModelLine skied = ski::best_line_near(athlete, xs, ys, 0.3);
+  coach::ModelLine skied = coach::best_line_near(athlete, xs, ys, 0.3);
   for (const double band_m : {0.1, 0.03, 0.01}) {
     if (!skied.feasible) break;
-    skied = ski::best_line_near(athlete, skied.x_m, ys, band_m);
+    skied = coach::best_line_near(athlete, skied.x_m, ys, band_m);
   }
   xs = skied.x_m;
   const std::vector<double>& t_model = skied.t_s;
@@ -166,7 +166,7 @@ ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& op
     x = xs[i] + f * (xs[i + 1] - xs[i]);
     y = ys[i] + f * (ys[i + 1] - ys[i]);
   };
-  ski::RunTrack run;
+  coach::RunTrack run;
   run.source = "simulated";
   run.format = "gpx";
   run.name = cfg.name.empty() ? "simulated run, seed " + std::to_string(cfg.seed) : cfg.name;
@@ -192,7 +192,7 @@ ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& op
   return run;
 }
 
-std::string run_gpx(const ski::Course& course, const ski::RunTrack& run,
+std::string run_gpx(const ski::Course& course, const coach::RunTrack& run,
                     const RunSimConfig& config) {
   if (!course.geo) {
     throw core::InputError(course.source,
@@ -219,7 +219,7 @@ std::string run_gpx(const ski::Course& course, const ski::RunTrack& run,
   for (const auto& f : run.fixes) {
     double lat, lon, alt;
     proj.to_geo(f.x_m, f.y_m, lat, lon, alt);
-    if (course.surface) alt = *ski::ground_height_m(course, f.x_m, f.y_m);
+    if (course.surface) alt = *coach::ground_height_m(course, f.x_m, f.y_m);
     auto pt = seg.append_child("trkpt");
     pt.append_attribute("lat") = core::format_fixed(lat, 8).c_str();
     pt.append_attribute("lon") = core::format_fixed(lon, 8).c_str();
@@ -235,7 +235,7 @@ std::string run_gpx(const ski::Course& course, const ski::RunTrack& run,
   return out.str();
 }
 
-std::string run_csv(const ski::RunTrack& run, const RunSimConfig& config) {
+std::string run_csv(const coach::RunTrack& run, const RunSimConfig& config) {
   std::string out = "# " + describe(config) + "\n# athlete: " + run.athlete +
                     "\n# name: " + run.name + "\nt_s,x_m,y_m\n";
   for (const auto& f : run.fixes)

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "coach/run_track.hpp"
 #include "model/ski_result.hpp"
 #include "ski/course.hpp"
-#include "ski/run_track.hpp"
 
 namespace optiline::sim {
 
@@ -32,15 +32,15 @@ struct RunSimConfig {
 /** Simulates a run on `course` near the optimal line of `optimal` (its solved result). Fix
  *  times start at 0 with the recording. Throws core::InputError for a bad config or when the
  *  athlete's line cannot be skied (the model skier stops). */
-ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& optimal,
-                           const RunSimConfig& config);
+coach::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& optimal,
+                             const RunSimConfig& config);
 
 /** The run as GPX 1.1 (needs the course's geo frame), its metadata saying it is simulated and
  *  how. Times count from 2026-01-31T10:00:00Z. */
-std::string run_gpx(const ski::Course& course, const ski::RunTrack& run,
+std::string run_gpx(const ski::Course& course, const coach::RunTrack& run,
                     const RunSimConfig& config);
 
 /** The run as CSV t_s,x_m,y_m in course coordinates, with a comment saying it is simulated. */
-std::string run_csv(const ski::RunTrack& run, const RunSimConfig& config);
+std::string run_csv(const coach::RunTrack& run, const RunSimConfig& config);
 
 }  // namespace optiline::sim

@@ -7,12 +7,14 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <numbers>
 #include <sstream>
 
 #include "core/atomic_file.hpp"
 #include "core/embedded.hpp"
 #include "core/errors.hpp"
 #include "core/json_reader.hpp"
+#include "core/text.hpp"
 #include "model/json.hpp"
 #include "ski/course_geo.hpp"
 #include "ski/limits.hpp"
@@ -32,6 +34,63 @@ using core::JsonObjectReader;
 
 /** Numbers in messages, as the JSON reader writes them. */
 std::string fmt(double v) { return core::json_number_text(v); }
+
+/** A gate as the user counts them (1-based). */
+std::string gate_name(std::size_t gi) { return "gate " + std::to_string(gi + 1); }
+
+/** The panel a gate stands on its row: from the pole across its gate line, m. */
+std::pair<double, double> panel(const Gate& g) {
+  return {std::min(g.x_m, g.line_x_min_m), std::max(g.x_m, g.line_x_max_m)};
+}
+
+/** Gate gi lies below the gate before it; on one row, their panels overlapping is named so. */
+void check_below_previous(const JsonObjectReader& r, const Gate& prev, const Gate& g,
+                          std::size_t gi) {
+  if (g.y_m > prev.y_m) return;
+  const auto [a0, a1] = panel(prev);
+  const auto [b0, b1] = panel(g);
+  if (g.y_m == prev.y_m && b0 <= a1 && a0 <= b1) {
+    r.fail("y", "the panels of " + gate_name(gi - 1) + " (x " + fmt(a0) + " to " + fmt(a1) +
+                    ") and " + gate_name(gi) + " (x " + fmt(b0) + " to " + fmt(b1) +
+                    ") overlap on the row y = " + fmt(g.y_m) +
+                    ": each gate must lie below the one before it");
+  }
+  r.fail("y", gate_name(gi) + " y " + fmt(g.y_m) + " must be greater than " + fmt(prev.y_m) + " (" +
+                  gate_name(gi - 1) + ", the previous gate)");
+}
+
+/** Where a line may be on the last row passed (start, then each gate), moving on no flatter
+ *  than kMaxTraverseDeg from the fall line: a gate or the finish it cannot reach inside the
+ *  corridor is refused, naming it and the row before it. */
+class Reach {
+ public:
+  Reach(const Course& c, std::string corridor)
+      : lo_(c.start_x_m), hi_(c.start_x_m), y_(c.start_y_m), corridor_(std::move(corridor)) {}
+
+  /** Passes the row at y between x0 and x1 (a gate's line or the finish line). */
+  void pass(const JsonObjectReader& r, std::string_view key, double y, double x0, double x1,
+            const std::string& name) {
+    const double dy = y - y_;
+    const double across = std::max(x0 - hi_, lo_ - x1);  // the least move across, m
+    if (dy > 0 && across > 0 && across > dy * std::tan(kMaxTraverseDeg * kDegree)) {
+      r.fail(key, name + " cannot be reached from " + from_ + " inside the corridor " + corridor_ +
+                      ": the line must move " + core::format_fixed(across, 2) + " m across in " +
+                      core::format_fixed(dy, 2) + " m down the slope, " +
+                      core::format_fixed(std::atan2(across, dy) / kDegree, 1) +
+                      " deg from the fall line (at most " + fmt(kMaxTraverseDeg) + ")");
+    }
+    const double reach = std::max(dy, 0.0) * std::tan(kMaxTraverseDeg * kDegree);
+    lo_ = std::max(x0, lo_ - reach);
+    hi_ = std::min(x1, hi_ + reach);
+    y_ = y;
+    from_ = name;
+  }
+
+ private:
+  static constexpr double kDegree = std::numbers::pi / 180;
+  double lo_, hi_, y_;
+  std::string corridor_, from_ = "the start";
+};
 
 void parse_skier(const JsonObjectReader& r, Skier& s) {
   r.only({"mu", "k", "g", "carry"});
@@ -344,11 +403,11 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
     c.columns = r.integer("columns", c.columns, kMinColumns, kMaxColumns);
     c.rows_between = r.integer("rows_between", c.rows_between, 0, kMaxRowsBetween);
   }
+  Reach reach(c, corridor_text);
   if (top.has("gates")) {
     const json& gates = *top.find("gates");
     if (!gates.is_array())
       top.fail("gates", "expected an array, got " + core::json_type_name(gates));
-    double prev_y = c.start_y_m;
     for (std::size_t gi = 0; gi < gates.size(); ++gi) {
       const std::string ptr = "/gates/" + std::to_string(gi);
       const JsonObjectReader r(gates[gi], source_name, ptr);
@@ -367,14 +426,12 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
       g.width_m = r.optional_number("width");
       if (!inside(g.x_m))
         r.fail("x", "gate x " + fmt(g.x_m) + " is outside the corridor " + corridor_text);
-      if (!(g.y_m > prev_y)) {
-        r.fail("y", "gate y " + fmt(g.y_m) + " must be greater than " + fmt(prev_y) +
-                        (gi == 0 ? " (the start)" : " (the previous gate)"));
-      }
+      if (gi == 0 && !(g.y_m > c.start_y_m))
+        r.fail("y", "gate y " + fmt(g.y_m) + " must be greater than " + fmt(c.start_y_m) +
+                        " (the start)");
       if (!(g.y_m < c.finish_y_m))
         r.fail("y", "gate y " + fmt(g.y_m) + " must be above the finish (y < " + fmt(c.finish_y_m) +
                         ")");
-      prev_y = g.y_m;
       if (g.width_m) {
         if (g.pass == GatePass::kThrough)
           r.fail("width", "a \"through\" gate is a point and takes no width");
@@ -400,9 +457,13 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
       if (g.pass != GatePass::kThrough && !(g.line_x_min_m < g.line_x_max_m)) {
         r.fail("x", "gate line is empty: the pole plus clearance reaches the corridor edge");
       }
+      if (gi > 0) check_below_previous(r, c.gates.back(), g, gi);
+      reach.pass(r, "x", g.y_m, g.line_x_min_m, g.line_x_max_m, gate_name(gi) + "'s passing side");
       c.gates.push_back(g);
     }
   }
+  reach.pass(top.child("finish"), "y", c.finish_y_m, c.finish_x_min_m, c.finish_x_max_m,
+             "the finish line");
   if (terrain) attach_terrain(c, *terrain, top);
   return c;
 }

@@ -43,7 +43,7 @@ struct TurnPenalty {
   double power = 4;     ///< in between: f = cos(delta)^power
 };
 
-/** Where the course lies on the earth (src/ski/README.md §Athlete runs): origin at the start, the
+/** Where the course lies on the earth (src/ski/README.md §On the earth): origin at the start, the
  *  fall line's bearing; +x is the skier's right (bearing + 90 deg). Fitted when the gates were
  *  surveyed. */
 struct GeoFrame {

@@ -1,4 +1,4 @@
-// A course on the earth (src/ski/README.md §Athlete runs). East-north-up coordinates come from
+// A course on the earth (src/ski/README.md §On the earth). East-north-up coordinates come from
 // GeographicLib's LocalCartesian about the start; the fall line's bearing b (clockwise from north)
 // turns them into course coordinates: horizontal distance down the fall line d = e sin b + n cos b,
 // across to the skier's right x = e cos b - n sin b (bearing + 90 deg), and y = d / cos(slope)

@@ -1,5 +1,5 @@
 #pragma once
-/** A course on the earth (src/ski/README.md §Athlete runs): course coordinates (x across the slope,
+/** A course on the earth (src/ski/README.md §On the earth): course coordinates (x across the slope,
  *  y down the fall line, both on the inclined plane) to and from WGS84 positions, through
  *  GeographicLib's LocalCartesian (east-north-up about the start). A horizontal distance d down the
  *  fall line is y = d / cos(slope): course y is measured on the slope. */
@@ -55,8 +55,5 @@ struct SurveyFit {
  *  success) so the caller can name the field. */
 SurveyFit fit_survey(const std::vector<SurveyPoint>& points, std::optional<double> slope_deg,
                      std::string& error);
-
-/** Largest horizontal distance of a run fix from the course origin before it is "far away", m. */
-inline constexpr double kMaxRunDistanceM = 5000;
 
 }  // namespace optiline::ski

@@ -21,6 +21,11 @@ constexpr std::int64_t kMaxExactLabels = 100'000'000;
 constexpr double kMaxMinRadiusM = 1000;
 /** Lateral acceleration limits (max_lateral_g, skid_lateral_g) are at most kMaxLateralG g. */
 constexpr double kMaxLateralG = 20;
+/** The steepest traverse a course may ask for, degrees from the fall line (5.7 m across per metre
+ *  down the slope): gates whose passing sides, or a gate and the start or finish, cannot be
+ *  reached from each other inside the corridor at their y spacing without a flatter line are
+ *  refused (course.cpp). Gravity along such a line is under a fifth of the fall line's. */
+constexpr double kMaxTraverseDeg = 80;
 /** Band-refinement passes after the coarse solve. */
 constexpr int kMaxRefinePasses = 50;
 

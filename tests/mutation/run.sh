@@ -37,7 +37,7 @@ mutations=(
   "report-closing-swapped#src/report/html_report.cpp#s/num\(sol\.closing_km, 2\) \+ \" \/ \" \+ num\(sol\.closing_limit_km, 2\)/num(sol.closing_limit_km, 2) + \" \/ \" + num(sol.closing_km, 2)/#^ReportValues\.#report_values_test optiline#closing gap and closing limit swapped in the report's flight types table"
   "cl-eq29-upper-strict#kernels/ski_dp.cl#s/MASK\(c >= upper\)/MASK(c > upper)/#^DpParity\.#cl_dp_test#eq. 29's free-turn threshold strict in the OpenCL kernel only"
   "cl-radius-carve-strict#kernels/ski_dp.cl#s/MASK\(s \* s \* q <= chord2\)/MASK(s * s * q < chord2)/#^DpParity\.#cl_dp_test#the radius rule's carving limit strict in the OpenCL kernel only (a turn exactly at R_min stops the skier)"
-  "ski-gate-tolerance-le#src/ski/run_analysis.cpp#s/if \(pole_distance\(g, x_m\) < -kGateToleranceM\)/if (pole_distance(g, x_m) <= -kGateToleranceM)/#^Runs\.#ski_unit_test#a crossing exactly at the gate tolerance missed"
+  "ski-gate-tolerance-le#src/coach/run_analysis.cpp#s/if \(pole_distance\(g, x_m\) < -kGateToleranceM\)/if (pole_distance(g, x_m) <= -kGateToleranceM)/#^Runs\.#coach_unit_test#a crossing exactly at the gate tolerance missed"
   "render-best-colour#render/cairo/draw.hpp#s/kBest\{0\.80,/kBest{0.60,/#Golden\.#render_golden_test#colour of the best answer on every plate"
 )
 

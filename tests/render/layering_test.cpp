@@ -2,7 +2,8 @@
 // engine headers (xc/, ski/, cl/, geo/). render/README.md: the renderer never includes an engine.
 // src/export (track writers) reads only the score; batch reaches templates through src/templating,
 // never the report. The data generators of src/sim (simulated flights and runs) serve only the CLI
-// and the tests: no engine, model, report, batch or render code includes them.
+// and the tests: no engine, model, report, batch or render code includes them. The coaching
+// analysis (src/coach/README.md) uses the ski engine, which never includes it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::regex kEngineInclude(R"(^\s*#\s*include\s*[<"]((xc|ski|cl|geo)/[^>"]+)[>"])");
+const std::regex kEngineInclude(R"(^\s*#\s*include\s*[<"]((xc|ski|coach|cl|geo)/[^>"]+)[>"])");
 const std::regex kSimInclude(R"(^\s*#\s*include\s*[<"](sim/[^>"]+)[>"])");
 
 std::vector<std::string> forbidden_includes(const fs::path& dir,
@@ -53,9 +54,10 @@ TEST(Layering, ReportIncludesNoEngineHeaders) {
 
 TEST(Layering, OnlyTheCliAndTestsUseTheSimulators) {
   const fs::path root(OPTILINE_SOURCE_DIR);
-  for (const fs::path& dir : {root / "src" / "core", root / "src" / "model", root / "src" / "geo",
-                              root / "src" / "xc", root / "src" / "ski", root / "src" / "cl",
-                              root / "src" / "report", root / "src" / "batch", root / "render"}) {
+  for (const fs::path& dir :
+       {root / "src" / "core", root / "src" / "model", root / "src" / "geo", root / "src" / "xc",
+        root / "src" / "ski", root / "src" / "coach", root / "src" / "cl", root / "src" / "report",
+        root / "src" / "batch", root / "render"}) {
     const auto found = forbidden_includes(dir, kSimInclude);
     EXPECT_TRUE(found.empty()) << dir
                                << " must not use the data generators of src/sim:" << join(found);
@@ -87,6 +89,26 @@ TEST(Layering, BatchTakesTemplatesWithoutTheReport) {
   const auto in_templating = forbidden_includes(src / "templating", above_core);
   EXPECT_TRUE(in_templating.empty()) << "src/templating/ uses core only:" << join(in_templating);
   EXPECT_FALSE(forbidden_includes(src / "cli", report).empty());  // the check sees includes
+}
+
+TEST(Layering, TheSkiEngineDoesNotIncludeTheCoach) {
+  // The coach sits on the ski engine: nothing below it (the engines, model, geo, terrain, cl,
+  // core, templating, export) includes coach/, and the coach includes nothing above it.
+  const std::regex coach(R"(^\s*#\s*include\s*[<"](coach/[^>"]+)[>"])");
+  const fs::path src = fs::path(OPTILINE_SOURCE_DIR) / "src";
+  for (const char* below :
+       {"core", "model", "geo", "terrain", "cl", "ski", "xc", "export", "templating"}) {
+    const auto found = forbidden_includes(src / below, coach);
+    EXPECT_TRUE(found.empty()) << "src/" << below << " must not include the coach:" << join(found);
+  }
+  const std::regex above(
+      R"(^\s*#\s*include\s*[<"]((sim|report|render|batch|cli|export|xc)/[^>"]+)[>"])");
+  const auto in_coach = forbidden_includes(src / "coach", above);
+  EXPECT_TRUE(in_coach.empty()) << "src/coach/ uses the ski engine only:" << join(in_coach);
+  // Not vacuous: the CLI and the run simulator use the coach, and the coach uses the engine.
+  EXPECT_FALSE(forbidden_includes(src / "cli", coach).empty());
+  EXPECT_FALSE(forbidden_includes(src / "sim", coach).empty());
+  EXPECT_FALSE(forbidden_includes(src / "coach", kEngineInclude).empty());
 }
 
 TEST(Layering, TheCheckSeesAnEngineInclude) {

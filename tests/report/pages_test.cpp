@@ -73,7 +73,7 @@ fs::path runs_report() {
     runs += " --run " + file;
   }
   cmd += "SOURCE_DATE_EPOCH=86400 " + q(kBin) + " report " + q(course.string()) + runs +
-         " --no-timings --pdf -o report >/dev/null";
+         " --compare 'Ada · run 1,Ben · run 1' --no-timings --pdf -o report >/dev/null";
   made(dir, "(" + cmd + ")");
   return dir / "report";
 }
@@ -122,8 +122,17 @@ TEST_F(Pages, TheDemoHolds) {
 
 TEST_F(Pages, AReportOfTenRunsByThreeAthletesHolds) {
   const auto c = expect_holds(runs_report() / "report.html", "runs");
-  EXPECT_GE(c.widths.at(360).tables, 2 + 2 * 10)
-      << "the ranking and each run's gate and sector tables";
+  EXPECT_GE(c.widths.at(360).tables, 2 + 2 + 2 * 10)
+      << "the ranking, the runs per athlete, the head to head and each run's gate and sector "
+         "tables";
+  // The runs per athlete: Ada skied runs 1, 4, 7 and 10, Ben and Cleo three each.
+  const std::string html = core::read_file(runs_report() / "report.html", 256u << 20);
+  for (const char* row : {"<tr><td>Ada</td><td class=\"n\">4</td>",
+                          "<tr><td>Ben</td><td class=\"n\">3</td>",
+                          "<tr><td>Cleo</td><td class=\"n\">3</td>"}) {
+    EXPECT_NE(html.find(row), std::string::npos) << row;
+  }
+  EXPECT_NE(html.find("Head to head: B Ben · run 1 against A Ada · run 1"), std::string::npos);
 }
 
 TEST_F(Pages, AFlightAloneHolds) {
@@ -331,6 +340,9 @@ TEST_F(Print, TheRunsReportPrintsEveryColumnAndRepeatsSplitTablesHeaders) {
   EXPECT_TRUE(unprinted.empty()) << lines(unprinted);
   // The ranking's last column, on every run's row.
   EXPECT_EQ(count(pages, " Hz"), 10u);
+  // The runs per athlete and the head to head print too.
+  EXPECT_EQ(count(pages, "Runs per athlete"), 1u);
+  EXPECT_EQ(count(pages, "Head to head: B Ben · run 1 against A Ada · run 1"), 1u);
   // Each run's gate table (a row: "G3   7.12   7.30 ...") and sector table ("G2–G3   1.54 ...").
   const auto gate_rows = headless_pages(pages, std::regex(R"(^\s*G\d+( missed)?\s+\d+\.\d\d\s)"),
                                         std::regex(R"(^\s*gate(\s|$))"));

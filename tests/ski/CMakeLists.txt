@@ -1,6 +1,6 @@
 optiline_test(ski_unit_test LABELS unit
   SOURCES segment_test.cpp course_test.cpp mesh_test.cpp dp_test.cpp brute_force_test.cpp
-          optimizer_test.cpp refine_test.cpp polish_test.cpp carving_test.cpp run_test.cpp run_split_test.cpp turn_radius_test.cpp
+          optimizer_test.cpp refine_test.cpp polish_test.cpp carving_test.cpp turn_radius_test.cpp
           turn_carve_test.cpp ski_test_support.cpp
   DEPS optiline_ski optiline_examples)
 optiline_test(ski_slow_test LABELS slow
@@ -9,9 +9,6 @@ optiline_test(ski_slow_test LABELS slow
 optiline_test(ski_cli_test NEEDS_CLI LABELS regression
   SOURCES cli_test.cpp ski_test_support.cpp
   DEPS optiline_ski optiline_examples)
-optiline_test(ski_run_formats_test LABELS unit
-  SOURCES run_formats_test.cpp ski_test_support.cpp
-  DEPS optiline_ski optiline_examples)
 optiline_test(ski_terrain_test LABELS unit
   SOURCES terrain_course_test.cpp ski_test_support.cpp
-  DEPS optiline_ski optiline_examples GeographicLib::GeographicLib)
+  DEPS optiline_ski optiline_coach optiline_examples GeographicLib::GeographicLib)

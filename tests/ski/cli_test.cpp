@@ -174,6 +174,47 @@ TEST(SkiCli, TimingTableAnchorsRunsAndBadRowsExitTwo) {
   }
 }
 
+// --compare A,B: run B against run A in the result (b minus a, by name, label or place), the
+// runs per athlete on stdout beside the written file; a run it cannot find, one run twice, a
+// value that is not a pair, or --compare without --run exits 2 writing nothing.
+TEST(SkiCli, CompareTwoRunsAndRunsPerAthlete) {
+  const fs::path dir = out_dir();
+  const fs::path out = dir / "compare-out.json";
+  const std::string ski =
+      "ski embedded:gs-unsymmetric-realistic --columns 12 --rows-between 1 --no-refine --run "
+      "embedded:gs-unsymmetric-realistic-run-ada.gpx --run "
+      "embedded:gs-unsymmetric-realistic-run-cleo.csv --athlete Ada --athlete Cleo";
+  fs::remove(out);
+  const CliRun ok = run(ski + " --compare 'Cleo · run 1,1' -o " + out.string());
+  ASSERT_EQ(ok.rc, 0) << ok.out;
+  EXPECT_NE(ok.out.find("runs per athlete"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("Cleo · run 1 against Ada · run 1"), std::string::npos) << ok.out;
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["runs"].size(), 2u);
+  ASSERT_TRUE(j.contains("comparison"));
+  EXPECT_EQ(j["comparison"]["a"], 1);
+  EXPECT_EQ(j["comparison"]["b"], 0);
+  EXPECT_NEAR(j["comparison"]["time_s"].get<double>(),
+              j["runs"][0]["time_s"].get<double>() - j["runs"][1]["time_s"].get<double>(), 1e-9);
+  ASSERT_EQ(j["athletes"].size(), 2u);
+  EXPECT_EQ(j["athletes"][0]["runs"].size(), 1u);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {ski + " --compare 1,5", "--compare: no single run named \"5\""},
+      {ski + " --compare 2,2", "names one run twice"},
+      {ski + " --compare 1", "--compare: expected two runs A,B, got \"1\""},
+      {"ski embedded:gs-unsymmetric-realistic --compare 1,2",
+       "--compare: needs at least one --run"},
+  };
+  for (const auto& [args, message] : cases) {
+    fs::remove(out);
+    const CliRun r = run(args + " -o " + out.string(), true);
+    EXPECT_EQ(r.rc, 2) << args;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
 // The engine names what an option means; the CLI reports the flag that set it.
 TEST(SkiCli, OptionErrorsNameTheFlag) {
   const std::vector<std::pair<std::string, std::string>> cases = {

@@ -163,7 +163,18 @@ TEST(Course, EveryValidationRule) {
        "{\"x\": 1, \"y\": 40, \"pass\": \"through\", \"width\": 2}", "c.json#/gates/2/width",
        "takes no width"},
       {"{\"x\": -3, \"y\": 30,", "{\"x\": -3, \"y\": 15,", "c.json#/gates/1/y",
-       "greater than 15 (the previous gate)"},
+       "greater than 15 (gate 1, the previous gate)"},
+      // On gate 1's row, gate 2's panel (pole to gate line's end) reaches into gate 1's.
+      {"{\"x\": -3, \"y\": 30,", "{\"x\": 6, \"y\": 15,", "c.json#/gates/1/y",
+       "the panels of gate 1 (x 4 to 12) and gate 2 (x -15 to 6) overlap on the row y = 15"},
+      // Gate 1 is passed at x >= 4.5, gate 2 at x <= -3.5: 8 m across in 1 m down is 82.9 deg
+      // from the fall line (refused; in 2 m, 76 deg, ParsesGatesATraverseApart accepts it).
+      {"{\"x\": -3, \"y\": 30,", "{\"x\": -3, \"y\": 16,", "c.json#/gates/1/x",
+       "gate 2's passing side cannot be reached from gate 1's passing side inside the corridor "
+       "[-15, 15]: the line must move 8.00 m across in 1.00 m down the slope, 82.9 deg"},
+      // The through gate 3 at x 14, 0.5 m above the finish line [-5, 5]: 9 m across.
+      {"{\"x\": 1, \"y\": 40,", "{\"x\": 14, \"y\": 119.5,", "c.json#/finish/y",
+       "the finish line cannot be reached from gate 3's passing side"},
       {"{\"x\": -3, \"y\": 30,", "{\"x\": -3, \"y\": 10,", "c.json#/gates/1/y", "greater than 15"},
       {"{\"x\": 4, \"y\": 15,", "{\"x\": 4, \"y\": 0,", "c.json#/gates/0/y", "(the start)"},
       {"{\"x\": 1, \"y\": 40,", "{\"x\": 1, \"y\": 130,", "c.json#/gates/2/y", "above the finish"},
@@ -194,6 +205,17 @@ TEST(Course, EveryValidationRule) {
     SCOPED_TRACE(std::string(c.from) + " -> " + c.to);
     expect_error(edit(c.from, c.to), c.where, c.why);
   }
+}
+
+TEST(Course, ParsesGatesATraverseApart) {
+  // The far side of the limit of EveryValidationRule's traverse cases: 8 m across in 2 m down
+  // (76 deg from the fall line) and the through gate 9 m from the finish line 2 m above it.
+  EXPECT_EQ(
+      parse_course(edit("{\"x\": -3, \"y\": 30,", "{\"x\": -3, \"y\": 17,"), "c.json").gates[1].y_m,
+      17);
+  EXPECT_EQ(
+      parse_course(edit("{\"x\": 1, \"y\": 40,", "{\"x\": 14, \"y\": 118,"), "c.json").gates[2].x_m,
+      14);
 }
 
 TEST(Course, LoadsEveryEmbeddedExample) {

@@ -12,13 +12,13 @@
 #include <sstream>
 #include <string>
 
+#include "coach/surface_check.hpp"
 #include "ski/course.hpp"
 #include "ski/dp.hpp"
 #include "ski/dp_opencl.hpp"
 #include "ski/mesh.hpp"
 #include "ski/optimizer.hpp"
 #include "ski/surface.hpp"
-#include "ski/surface_check.hpp"
 #include "tests/cl/cl_test_support.hpp"
 #include "tests/ski/ski_test_support.hpp"
 #include "tests/terrain/test_rasters.hpp"
@@ -32,6 +32,10 @@ constexpr double kLat0 = 46.0, kLon0 = 7.0;  // the courses' start
 constexpr double kBearing = 200;             // the fall line's bearing, deg
 
 /** Height above the start of a point (x across, d down the fall line, horizontal metres). */
+using coach::check_run_altitudes;
+using coach::median_altitude_offset_m;
+using coach::RunFix;
+using coach::RunTrack;
 using HeightFn = std::function<double(double x_m, double d_m)>;
 
 /** A folder for one test's files, removed afterwards. */

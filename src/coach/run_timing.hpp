@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace optiline::ski {
+namespace optiline::coach {
 
 /** One run's official times on its file's clock (RunTrack::t0_s), s. */
 struct RunAnchors {
@@ -30,4 +30,4 @@ struct TimingRow {
 std::vector<TimingRow> parse_timing(const std::vector<std::vector<std::string>>& rows,
                                     const std::string& source, std::size_t gates);
 
-}  // namespace optiline::ski
+}  // namespace optiline::coach

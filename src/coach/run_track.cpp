@@ -1,10 +1,10 @@
-// Run readers (src/ski/README.md §Athlete runs). GPX and TCX are XML: pugixml parses them (Debian
+// Run readers (src/coach/README.md §Athlete runs). GPX and TCX are XML: pugixml parses them (Debian
 // libpugixml-dev), so entities, CDATA, namespaces and encodings are handled by a maintained
 // parser; only the elements a run needs are read (GPX 1.0/1.1 trk/trkseg/trkpt with lat, lon,
 // ele, time and names; TCX Activity/Lap/Track/Trackpoint with Time, Position, AltitudeMeters),
 // and everything else, extensions and speeds included, is ignored. FIT is binary: GPSBabel
 // (Debian gpsbabel) converts it to GPX, which the GPX reader reads.
-#include "ski/run_track.hpp"
+#include "coach/run_track.hpp"
 
 #include <pugixml.hpp>
 
@@ -24,7 +24,7 @@
 
 OPTILINE_DECLARE_EMBEDDED(examples)
 
-namespace optiline::ski {
+namespace optiline::coach {
 namespace {
 
 /** 1-based line of a byte offset. */
@@ -188,22 +188,22 @@ void load_xml(XmlRun& x) {
   }
 }
 
-CourseProjection projection_for(const Course& course, const std::string& source,
-                                const char* format) {
+ski::CourseProjection projection_for(const ski::Course& course, const std::string& source,
+                                     const char* format) {
   if (!course.geo) {
     throw core::InputError(source, std::string("a ") + format +
                                        " run needs the course placed on the earth: add \"geo\": "
                                        "{\"lat\", \"lon\", \"bearing_deg\"} to " +
                                        course.source + " (or give the run as CSV t_s,x_m,y_m)");
   }
-  return CourseProjection(*course.geo,
-                          course.surface ? 0.0 : course.slope_deg);  // terrain: y horizontal
+  return ski::CourseProjection(*course.geo,
+                               course.surface ? 0.0 : course.slope_deg);  // terrain: y horizontal
 }
 
 /** A fix placed on the course; throws at `where` for a fix too far from the course origin. */
-RunFix course_fix(const CourseProjection& proj, const Course& course, double lat, double lon,
-                  double alt, const std::string& where, int line) {
-  const CoursePoint p = proj.to_course(lat, lon, alt);
+RunFix course_fix(const ski::CourseProjection& proj, const ski::Course& course, double lat,
+                  double lon, double alt, const std::string& where, int line) {
+  const ski::CoursePoint p = proj.to_course(lat, lon, alt);
   if (!(p.horizontal_m <= kMaxRunDistanceM)) {
     char buf[200];
     std::snprintf(buf, sizeof buf,
@@ -236,7 +236,7 @@ void read_gpx_header(const pugi::xml_node& root, RunTrack& run) {
   run.simulated = std::string(child(root, "desc").text().as_string()).rfind("Simulated", 0) == 0;
 }
 
-RunTrack gpx_run(const XmlRun& x, const Course& course) {
+RunTrack gpx_run(const XmlRun& x, const ski::Course& course) {
   const std::string& source = x.source;
   RunTrack run;
   run.source = source;
@@ -254,7 +254,7 @@ RunTrack gpx_run(const XmlRun& x, const Course& course) {
                            "(<TrainingCenterDatabase>), got <" +
                                root_name + ">");
   }
-  const CourseProjection proj = projection_for(course, source, "GPX");
+  const ski::CourseProjection proj = projection_for(course, source, "GPX");
   read_gpx_header(root, run);
   std::vector<double> abs_t;
   std::size_t points = 0;
@@ -335,8 +335,8 @@ pugi::xml_node tcx_activity(const XmlRun& x) {
 }
 
 /** One <Trackpoint>: false when it has no <Position> (Garmin writes those without a fix). */
-bool tcx_point(const XmlRun& x, const pugi::xml_node& pt, const CourseProjection& proj,
-               const Course& course, RunTrack& run, std::vector<double>& abs_t) {
+bool tcx_point(const XmlRun& x, const pugi::xml_node& pt, const ski::CourseProjection& proj,
+               const ski::Course& course, RunTrack& run, std::vector<double>& abs_t) {
   const auto where = x.at(pt);
   const pugi::xml_node time = child(pt, "Time");
   const auto t = parse_time(time.text().as_string());
@@ -362,12 +362,12 @@ bool tcx_point(const XmlRun& x, const pugi::xml_node& pt, const CourseProjection
   return true;
 }
 
-RunTrack tcx_run(const XmlRun& x, const Course& course) {
+RunTrack tcx_run(const XmlRun& x, const ski::Course& course) {
   RunTrack run;
   run.source = x.source;
   run.format = "tcx";
   const pugi::xml_node activity = tcx_activity(x);
-  const CourseProjection proj = projection_for(course, x.source, "TCX");
+  const ski::CourseProjection proj = projection_for(course, x.source, "TCX");
   run.name = child(activity, "Notes").text().as_string();
   if (run.name.empty()) run.name = child(activity, "Id").text().as_string();
   if (run.name.empty()) run.name = stem_of(x.source);
@@ -400,7 +400,7 @@ RunTrack tcx_run(const XmlRun& x, const Course& course) {
 }
 
 /** Converts a FIT file to GPX with GPSBabel and reads that. */
-RunTrack fit_run(const std::string& path, const Course& course) {
+RunTrack fit_run(const std::string& path, const ski::Course& course) {
   const auto converted = core::run_program(
       {"gpsbabel", "-i", "garmin_fit", "-f", path, "-o", "gpx", "-F", "-"}, kMaxConvertedBytes);
   if (!converted) {
@@ -432,13 +432,15 @@ bool is_fit(const std::string& path, std::string_view text) {
 
 }  // namespace
 
-RunTrack parse_gpx_run(std::string_view text, const std::string& source, const Course& course) {
+RunTrack parse_gpx_run(std::string_view text, const std::string& source,
+                       const ski::Course& course) {
   XmlRun x{text, source, {}};
   load_xml(x);
   return gpx_run(x, course);
 }
 
-RunTrack parse_tcx_run(std::string_view text, const std::string& source, const Course& course) {
+RunTrack parse_tcx_run(std::string_view text, const std::string& source,
+                       const ski::Course& course) {
   XmlRun x{text, source, {}};
   load_xml(x);
   return tcx_run(x, course);
@@ -509,7 +511,7 @@ RunTrack parse_csv_run(std::string_view text, const std::string& source) {
   return run;
 }
 
-RunTrack load_run(const std::string& path_or_embedded, const Course& course) {
+RunTrack load_run(const std::string& path_or_embedded, const ski::Course& course) {
   std::string text;
   const bool embedded = path_or_embedded.rfind("embedded:", 0) == 0;
   if (embedded) {
@@ -531,4 +533,4 @@ RunTrack load_run(const std::string& path_or_embedded, const Course& course) {
   return gpx_run(x, course);
 }
 
-}  // namespace optiline::ski
+}  // namespace optiline::coach

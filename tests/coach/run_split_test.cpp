@@ -12,17 +12,17 @@
 #include <string>
 #include <vector>
 
+#include "../ski/ski_test_support.hpp"
+#include "coach/run_analysis.hpp"
+#include "coach/run_timing.hpp"
+#include "coach/run_track.hpp"
 #include "core/errors.hpp"
 #include "ski/optimizer.hpp"
-#include "ski/run_analysis.hpp"
-#include "ski/run_timing.hpp"
-#include "ski/run_track.hpp"
-#include "ski_test_support.hpp"
 
-namespace optiline::ski {
+namespace optiline::coach {
 namespace {
 
-using test::course_from;
+using ski::test::course_from;
 
 // Seven gates on an 18 deg slope, mu 0.05, k 0.003, the physical (carve) turn model. The line
 // leaves the start across the fall line, towards gate 1 at x = 6.
@@ -46,7 +46,7 @@ const char* kEightGates = R"("name": "eight gates", "slope_deg": 15,
   "turn": {"model": "carve"}, "mesh": {"columns": 25, "rows_between": 3})";
 
 struct Solved {
-  Course course;
+  ski::Course course;
   model::SkiResult result;
 };
 
@@ -55,10 +55,10 @@ const Solved& solved(const char* body) {
   for (const auto& [b, s] : cache)
     if (b == body) return s;
   Solved s{course_from(body), {}};
-  SolveOptions o;
+  ski::SolveOptions o;
   o.backend = "serial";
   o.progress = false;
-  s.result = solve_course(s.course, o);
+  s.result = ski::solve_course(s.course, o);
   cache.emplace_back(body, std::move(s));
   return cache.back().second;
 }
@@ -69,7 +69,7 @@ struct Motion {
   double finish_s = 0;  ///< time the finish node is reached, s
 };
 
-Motion integrate(const Course& c, const std::vector<model::SkiNode>& line) {
+Motion integrate(const ski::Course& c, const std::vector<model::SkiNode>& line) {
   constexpr double kDt = 1e-3;
   const double alpha = c.slope_deg * M_PI / 180;
   const double g_sin = c.skier.g_mps2 * std::sin(alpha);
@@ -309,6 +309,29 @@ TEST(RunSplit, UncertaintiesMatchTheScatterOverSeeds) {
   EXPECT_LT(ski_sigma, 2.0 * ski_scatter);
 }
 
+// The ideal run (best sectors) of four copies of the perfect run, each with 0.5 m noise: the
+// least of noisy sector times leans towards the noise, but never beyond the ideal run's own
+// standard error below the optimal line (summed in quadrature, it was 2.4 of them below on the
+// 8-gate course); and it is no slower than the fastest of the runs it is made from.
+TEST(RunSplit, IdealRunOfNoisyPerfectRunsIsNotFasterThanTheOptimumBeyondItsUncertainty) {
+  const Solved& s = solved(kEightGates);
+  const Motion m = integrate(s.course, s.result.line);
+  model::SkiResult r = s.result;
+  for (unsigned seed = 1; seed <= 16; ++seed) {
+    r.runs.push_back(analyse_run(s.course, s.result, record(m, {0, 0, 1, 0.5, seed})));
+    r.runs.back().name = "seed " + std::to_string(seed);
+  }
+  compare_runs(r);
+  ASSERT_TRUE(r.ideal_run && r.ideal_run->time_sigma_s);
+  const double optimal = *s.result.time_s, sigma = *r.ideal_run->time_sigma_s;
+  std::printf("ideal %.3f s +- %.3f, optimal %.3f s\n", r.ideal_run->time_s, sigma, optimal);
+  EXPECT_GT(sigma, 0.01);
+  EXPECT_GE(r.ideal_run->time_s, optimal - model::kNoiseSigmas * sigma);
+  double fastest = INFINITY;
+  for (const auto& run : r.runs) fastest = std::min(fastest, run.time_s);
+  EXPECT_LE(r.ideal_run->time_s, fastest + 1e-9);
+}
+
 // Gates judged against the track's noise: a run clearing every pole by 1 m, recorded with
 // 0.5 m noise, misses none (eight seeds).
 TEST(RunSplit, NoisyRunClearOfEveryPoleMissesNone) {
@@ -419,4 +442,4 @@ TEST(RunTiming, BadTablesNameTheFileAndLine) {
 }
 
 }  // namespace
-}  // namespace optiline::ski
+}  // namespace optiline::coach

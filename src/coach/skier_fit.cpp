@@ -3,22 +3,22 @@
 // from rest; the objective is the sum of squared differences between the model's arrival speed
 // and the measured speed at every point. BOBYQA (Powell's bounded quadratic-model method) needs
 // no gradients, which the closed-form segment model does not provide.
-#include "ski/skier_fit.hpp"
+#include "coach/skier_fit.hpp"
 
 #include <nlopt.h>
 
 #include <cmath>
 #include <vector>
 
+#include "coach/run_analysis.hpp"
 #include "core/log.hpp"
 #include "core/text.hpp"
-#include "ski/run_analysis.hpp"
 
-namespace optiline::ski {
+namespace optiline::coach {
 namespace {
 
 struct FitProblem {
-  Course course;
+  ski::Course course;
   std::vector<double> x, y, v;
 };
 
@@ -53,8 +53,8 @@ std::string why_not_credible(const model::SkiRunFit& fit, std::size_t points) {
 
 }  // namespace
 
-model::SkiRunFit fit_run_skier(const Course& course, const model::SkiRun& run,
-                               const SolveOptions& solve) {
+model::SkiRunFit fit_run_skier(const ski::Course& course, const model::SkiRun& run,
+                               const ski::SolveOptions& solve) {
   FitProblem fp;
   fp.course = course;
   // Speed along the path only: a track's noise makes every point a small turn, which eq. 29
@@ -100,7 +100,7 @@ model::SkiRunFit fit_run_skier(const Course& course, const model::SkiRun& run,
                "); the course's mu and k are kept");
     return fit;
   }
-  Course fitted = course;
+  ski::Course fitted = course;
   fitted.skier.mu = fit.mu;
   fitted.skier.k_per_m = fit.k;
   std::vector<double> rx, ry;
@@ -110,13 +110,13 @@ model::SkiRunFit fit_run_skier(const Course& course, const model::SkiRun& run,
   }
   const auto t = time_line(fitted, rx, ry, nullptr);
   if (!t.empty()) fit.model_time_s = t.back();
-  SolveOptions so = solve;
+  ski::SolveOptions so = solve;
   so.progress = false;
   so.convergence.clear();
-  const model::SkiResult res = solve_course(fitted, so);
+  const model::SkiResult res = ski::solve_course(fitted, so);
   fit.optimal_time_s = res.time_s;
   for (const auto& n : res.line) fit.line.push_back({n.t_s, n.x, n.y, n.v_mps});
   return fit;
 }
 
-}  // namespace optiline::ski
+}  // namespace optiline::coach

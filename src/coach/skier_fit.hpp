@@ -1,12 +1,12 @@
 #pragma once
-/** Calibration (src/ski/README.md §Athlete runs): the friction mu and drag k that make the skier
+/** Calibration (src/coach/README.md §Athlete runs): the friction mu and drag k that make the skier
  *  model reproduce a run's measured speed along its own path, by least squares with NLopt (BOBYQA,
  *  bounded), and the optimal line for that skier. */
 #include "model/ski_result.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
 
-namespace optiline::ski {
+namespace optiline::coach {
 
 /** Bounds of the fit: mu in [0, kMaxFitMu], k in [0, kMaxFitK] (1/m). */
 inline constexpr double kMaxFitMu = 0.5, kMaxFitK = 0.05;
@@ -21,7 +21,7 @@ inline constexpr double kMaxFitResidualMps = 1.0, kFitBoundEps = 1e-6;
  *  (residual above kMaxFitResidualMps, a parameter at its bound, or too few points) keeps the
  *  course's mu and k, is marked `fitted` false with the reason, and is warned about on stderr
  *  naming the run; nothing is re-timed or solved. */
-model::SkiRunFit fit_run_skier(const Course& course, const model::SkiRun& run,
-                               const SolveOptions& solve);
+model::SkiRunFit fit_run_skier(const ski::Course& course, const model::SkiRun& run,
+                               const ski::SolveOptions& solve);
 
-}  // namespace optiline::ski
+}  // namespace optiline::coach

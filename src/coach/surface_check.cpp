@@ -1,5 +1,5 @@
 // A run's altitudes against the course's ground (surface_check.hpp).
-#include "ski/surface_check.hpp"
+#include "coach/surface_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,16 +9,16 @@
 #include "core/log.hpp"
 #include "ski/surface.hpp"
 
-namespace optiline::ski {
+namespace optiline::coach {
 
-std::optional<double> ground_height_m(const Course& course, double x_m, double y_m) {
+std::optional<double> ground_height_m(const ski::Course& course, double x_m, double y_m) {
   if (course.surface) return course.surface->base_m() + course.surface->at(x_m, y_m).z_m;
   if (!course.geo || !course.geo->alt_given) return std::nullopt;
   // Course y lies on the plane: the drop below the start is y sin(alpha) (course_geo.hpp).
   return course.geo->alt_m - y_m * std::sin(course.slope_deg * (M_PI / 180));
 }
 
-std::optional<double> median_altitude_offset_m(const Course& course, const RunTrack& run) {
+std::optional<double> median_altitude_offset_m(const ski::Course& course, const RunTrack& run) {
   std::vector<double> offsets;
   for (const RunFix& f : run.fixes) {
     if (!std::isfinite(f.alt_m)) continue;
@@ -35,7 +35,7 @@ std::optional<double> median_altitude_offset_m(const Course& course, const RunTr
   return 0.5 * (lower + upper);
 }
 
-std::string check_run_altitudes(const Course& course, const RunTrack& run) {
+std::string check_run_altitudes(const ski::Course& course, const RunTrack& run) {
   const std::optional<double> offset = median_altitude_offset_m(course, run);
   if (!offset || std::abs(*offset) <= kMaxAltitudeOffsetM) return "";
   char buf[400];
@@ -48,4 +48,4 @@ std::string check_run_altitudes(const Course& course, const RunTrack& run) {
   return buf;
 }
 
-}  // namespace optiline::ski
+}  // namespace optiline::coach

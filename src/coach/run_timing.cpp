@@ -1,14 +1,14 @@
 // Timing tables (run_timing.hpp). The CSV itself is split by libcsv in the CLI (batch
 // parse_csv); this checks and converts its cells.
-#include "ski/run_timing.hpp"
+#include "coach/run_timing.hpp"
 
 #include <charconv>
 #include <cmath>
 
+#include "coach/run_track.hpp"
 #include "core/errors.hpp"
-#include "ski/run_track.hpp"
 
-namespace optiline::ski {
+namespace optiline::coach {
 namespace {
 
 /** A time cell: a dateTime, else a finite number of seconds. */
@@ -109,4 +109,4 @@ std::vector<TimingRow> parse_timing(const std::vector<std::vector<std::string>>&
   return out;
 }
 
-}  // namespace optiline::ski
+}  // namespace optiline::coach

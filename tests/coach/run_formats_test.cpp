@@ -10,20 +10,20 @@
 #include <functional>
 #include <sstream>
 
+#include "../ski/ski_test_support.hpp"
+#include "coach/run_track.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/subprocess.hpp"
 #include "ski/course_geo.hpp"
-#include "ski/run_track.hpp"
-#include "ski_test_support.hpp"
 
-namespace optiline::ski {
+namespace optiline::coach {
 namespace {
 
-using test::expect_error;
+using ski::test::expect_error;
 
 namespace fs = std::filesystem;
-using test::course_from;
+using ski::test::course_from;
 
 const char* kCourse = R"("name": "formats test",
   "slope_deg": 15, "corridor": {"x_min": -15, "x_max": 15}, "start": {"x": 0, "y": 0},
@@ -32,8 +32,8 @@ const char* kCourse = R"("name": "formats test",
   "skier": {"mu": 0.05, "k": 0.003},
   "geo": {"lat": 47.1, "lon": 11.3, "alt": 1500, "bearing_deg": 200})";
 
-const Course& course() {
-  static const Course c = course_from(kCourse);
+const ski::Course& course() {
+  static const ski::Course c = course_from(kCourse);
   return c;
 }
 
@@ -53,9 +53,9 @@ struct Geo {
 };
 Geo geo_of(const Fix& f) {
   if (f.t_s == 0) return {47.1, 11.3, 1500};  // the course origin itself
-  const Course& c = course();
+  const ski::Course& c = course();
   Geo g{};
-  CourseProjection(*c.geo, c.slope_deg).to_geo(f.x, f.y, g.lat, g.lon, g.alt);
+  ski::CourseProjection(*c.geo, c.slope_deg).to_geo(f.x, f.y, g.lat, g.lon, g.alt);
   return g;
 }
 
@@ -303,4 +303,4 @@ TEST(RunFormats, FitWithoutGpsbabelSaysWhatToInstall) {
 }
 
 }  // namespace
-}  // namespace optiline::ski
+}  // namespace optiline::coach

@@ -6,8 +6,8 @@
 // line = model(run's line) - model(optimal line as recorded), skiing = (measured - optimal) -
 // line, and a run on the optimal line loses 0 to its line whatever the pipeline's own biases.
 // Standard errors come from seeded replicas of the recording (sigmas).
-#include "ski/run_analysis.hpp"
-#include "ski/surface_check.hpp"
+#include "coach/run_analysis.hpp"
+#include "coach/surface_check.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,13 +16,14 @@
 #include <random>
 #include <tuple>
 
+#include "coach/run_compare.hpp"
+#include "coach/skier_fit.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
-#include "ski/skier_fit.hpp"
 
-namespace optiline::ski {
+namespace optiline::coach {
 namespace {
 
 /** Fixes in the local fit the position error is estimated from (odd). */
@@ -284,15 +285,15 @@ std::string gate_status(const model::SkiGate& g, double x_m, double sigma_m) {
 namespace {
 /** Where a line may cross the row at y: the gate line on a gate's row, the finish line on the
  *  last row, else the corridor, m. */
-std::pair<double, double> legal_interval(const Course& course, double y, bool finish) {
+std::pair<double, double> legal_interval(const ski::Course& course, double y, bool finish) {
   if (finish) return {course.finish_x_min_m, course.finish_x_max_m};
-  for (const Gate& g : course.gates)
+  for (const ski::Gate& g : course.gates)
     if (std::abs(g.y_m - y) < 1e-9) return {g.line_x_min_m, g.line_x_max_m};
   return {course.corridor_x_min_m, course.corridor_x_max_m};
 }
 
-DpOptions dp_options(const Course& course) {
-  DpOptions o;
+ski::DpOptions dp_options(const ski::Course& course) {
+  ski::DpOptions o;
   o.slope_deg = course.slope_deg;
   o.surface = course.surface;
   o.skier = course.skier;
@@ -302,7 +303,7 @@ DpOptions dp_options(const Course& course) {
 }
 }  // namespace
 
-std::vector<double> time_line(const Course& course, const std::vector<double>& x_m,
+std::vector<double> time_line(const ski::Course& course, const std::vector<double>& x_m,
                               const std::vector<double>& y_m, std::vector<double>* v_in_mps) {
   const ModelLine m = best_line_near(course, x_m, y_m, 0);
   if (!m.feasible) return {};
@@ -310,15 +311,15 @@ std::vector<double> time_line(const Course& course, const std::vector<double>& x
   return m.t_s;
 }
 
-ModelLine best_line_near(const Course& course, const std::vector<double>& x_m,
+ModelLine best_line_near(const ski::Course& course, const std::vector<double>& x_m,
                          const std::vector<double>& y_m, double band_m) {
-  Mesh mesh;
+  ski::Mesh mesh;
   mesh.columns = band_m > 0 ? kBandNodes : 1;
   for (std::size_t i = 0; i < x_m.size(); ++i) {
-    MeshRow row;
-    row.kind = i == 0                ? RowKind::kStart
-               : i + 1 == x_m.size() ? RowKind::kFinish
-                                     : RowKind::kBetween;
+    ski::MeshRow row;
+    row.kind = i == 0                ? ski::RowKind::kStart
+               : i + 1 == x_m.size() ? ski::RowKind::kFinish
+                                     : ski::RowKind::kBetween;
     row.y_m = y_m[i];
     const double b = i == 0 ? 0.0 : band_m;  // the DP starts from one node
     // The band keeps to what the course allows there (the gate line on a gate's row, the
@@ -342,9 +343,10 @@ ModelLine best_line_near(const Course& course, const std::vector<double>& x_m,
     }
     mesh.rows.push_back(row);
   }
-  const DpOptions o = dp_options(course);
-  const DpSolution s = band_m > 0 ? solve_dp_serial(mesh, o)
-                                  : simulate_line(mesh, o, std::vector<int>(x_m.size(), 0));
+  const ski::DpOptions o = dp_options(course);
+  const ski::DpSolution s = band_m > 0
+                                ? ski::solve_dp_serial(mesh, o)
+                                : ski::simulate_line(mesh, o, std::vector<int>(x_m.size(), 0));
   ModelLine out;
   if (!s.feasible) return out;
   out.feasible = true;
@@ -363,6 +365,24 @@ struct Crossings {
   double t_start = NAN, t_finish = NAN;
 };
 
+/** How much of the course (start to finish) a track must climb to be named as going uphill. */
+constexpr double kUphillShare = 0.5;
+
+/** Throws core::InputError naming the run as going uphill when its smoothed track ends higher
+ *  up the course than it began by kUphillShare of the course or more (a lift ride, a climb, a
+ *  track written backwards, or a geo frame whose bearing points up the slope). */
+void refuse_uphill(const TrackCurve& curve, const model::SkiCourseEcho& c,
+                   const std::string& source) {
+  const double first = curve.y_at_fix(0), last = curve.y_at_fix(curve.size() - 1);
+  if (!(first - last >= kUphillShare * (c.finish_y - c.start_y))) return;
+  throw core::InputError(
+      source, "the track goes uphill: from y = " + core::format_fixed(first, 1) + " m to y = " +
+                  core::format_fixed(last, 1) + " m on the course axis, while the course runs " +
+                  "down from the start (y = " + core::format_fixed(c.start_y, 1) +
+                  " m) to the finish (y = " + core::format_fixed(c.finish_y, 1) +
+                  " m); a lift ride, a track written backwards, or a geo bearing pointing uphill");
+}
+
 /** Finish: the first downhill crossing of the finish line; start: the last one of the start
  *  line before it (a skier shuffling around the start hut does not start twice). Throws
  *  core::InputError naming the run when either is missing. */
@@ -373,6 +393,7 @@ Crossings start_and_finish(const TrackCurve& curve, const model::SkiCourseEcho& 
   double y_max = -INFINITY;
   for (std::size_t i = 0; i < curve.size(); ++i) y_max = std::max(y_max, curve.y_at_fix(i));
   if (std::isnan(x.t_finish)) {
+    refuse_uphill(curve, c, source);
     if (y_max < c.start_y) {
       throw core::InputError(source,
                              "the track never reaches the course: all of it lies above the start "
@@ -695,7 +716,7 @@ void anchor(Timing& t, const RunAnchors& a, const RunTrack& run, const TrackCurv
     if (a.split_s[g]) t.rows.t[key[g + 1]] = *a.split_s[g] - run.t0_s + offset;
 }
 
-Timing time_recording(const Course& course, const model::SkiResult& opt, const RunTrack& run,
+Timing time_recording(const ski::Course& course, const model::SkiResult& opt, const RunTrack& run,
                       const TrackCurve& curve, double band_m, const RunAnchors* anchors) {
   Timing t;
   t.cross = start_and_finish(curve, opt.course, run.source);
@@ -736,9 +757,10 @@ std::vector<double> figures(const Timing& t, const model::SkiResult& opt,
  *  recordings of the smoothed curve with fresh Gaussian noise of the fixes' estimated error
  *  (seeded, so the same run gives the same bytes), each timed as the run was. Replicas that
  *  lose a crossing are left out; empty with fewer than 2. */
-std::vector<double> sigmas(const Course& course, const model::SkiResult& opt, const RunTrack& run,
-                           const TrackCurve& curve, double noise_m, double band_m,
-                           const std::vector<std::size_t>& key, const RunAnchors* anchors) {
+std::vector<double> sigmas(const ski::Course& course, const model::SkiResult& opt,
+                           const RunTrack& run, const TrackCurve& curve, double noise_m,
+                           double band_m, const std::vector<std::size_t>& key,
+                           const RunAnchors* anchors) {
   std::mt19937 rng(kReplicaSeed);
   std::normal_distribution<double> n01(0, 1);
   std::vector<std::vector<double>> all;
@@ -826,13 +848,10 @@ model::SkiRunSector run_sector(const model::SkiResult& opt, const Timing& t, con
 
 }  // namespace
 
-model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, const RunTrack& run,
-                          const RunAnchors* anchors) {
-  const auto& c = opt.course;
-  if (!opt.time_s || opt.line.size() < 2) {
-    throw core::InputError(run.source,
-                           "the course has no feasible optimal line to compare the run with");
-  }
+namespace {
+
+/** What the run is: its names, source, fixes and sampling rate, and the optimal time. */
+model::SkiRun describe_run(const RunTrack& run, const model::SkiResult& opt) {
   model::SkiRun out;
   out.name = run.name;
   out.athlete = run.athlete;
@@ -842,17 +861,68 @@ model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, con
   out.fixes = static_cast<int>(run.fixes.size());
   out.rate_hz = median_rate(run);
   out.optimal_time_s = *opt.time_s;
-  const TrackCurve curve(run);
+  return out;
+}
+
+/** The fixes' position error and the band the run's line is re-timed in. */
+void read_noise(model::SkiRun& out, const RunTrack& run, const TrackCurve& curve) {
   out.noise_m = fix_noise_m(run);
   // Below 8 Hz the smoothing window holds too few fixes to tell noise from turns: 1 m.
   out.line_band_m = out.rate_hz < 8
                         ? kSparseBandM
                         : std::clamp(2.5 * residual_noise_m(run, curve), kMinBandM, kMaxBandM);
+}
+
+/** Index of figure j of sector s (0-based) in figures(): 0 time, 1 line, 2 skiing. */
+std::size_t sector_figure(std::size_t s, std::size_t j) { return 3 * (s + 1) + j; }
+
+/** Every sector with its split and standard errors. */
+void put_sectors(model::SkiRun& out, const model::SkiResult& opt, const Timing& t,
+                 const FinePath& fine, const Polyline& optimal, const std::vector<std::size_t>& key,
+                 const std::vector<double>& sigma) {
+  for (std::size_t s = 0; s + 1 < key.size(); ++s) {
+    model::SkiRunSector sec =
+        run_sector(opt, t, fine, optimal, s, key[s], key[s + 1], key.size() - 1);
+    sec.t_sigma_s = sigma_at(sigma, sector_figure(s, 0));
+    sec.line_sigma_s = sigma_at(sigma, sector_figure(s, 1));
+    sec.execution_sigma_s = sigma_at(sigma, sector_figure(s, 2));
+    out.sectors.push_back(sec);
+  }
+}
+
+/** Every gate: its crossing, pole distance and the noise-aware decision (gate_status). */
+void put_gates(model::SkiRun& out, const model::SkiResult& opt, const Timing& t,
+               const TrackCurve& curve, const FinePath& fine, const Polyline& optimal,
+               const std::vector<std::size_t>& key, const std::vector<double>& sigma) {
+  const auto& gates = opt.course.gates;
+  for (std::size_t gi = 0; gi < gates.size(); ++gi) {
+    model::SkiRunGate g =
+        run_gate(opt, gi, key[gi + 1], t.rows, t.cross.t_start, curve, fine.line, optimal);
+    g.pole_distance_sigma_m = sigma_at(sigma, 3 * key.size() + gi).value_or(0);
+    g.status = gate_status(gates[gi], g.x_m, g.pole_distance_sigma_m);
+    g.passed = g.status != "missed";
+    if (g.status == "missed") out.missed_gates.push_back(g.gate);
+    if (g.status == "uncertain") out.uncertain_gates.push_back(g.gate);
+    out.gates.push_back(g);
+  }
+}
+
+}  // namespace
+
+model::SkiRun analyse_run(const ski::Course& course, const model::SkiResult& opt,
+                          const RunTrack& run, const RunAnchors* anchors) {
+  if (!opt.time_s || opt.line.size() < 2) {
+    throw core::InputError(run.source,
+                           "the course has no feasible optimal line to compare the run with");
+  }
+  model::SkiRun out = describe_run(run, opt);
+  const TrackCurve curve(run);
+  read_noise(out, run, curve);
   const Timing t = time_recording(course, opt, run, curve, out.line_band_m, anchors);
   out.start_sigma_s = t.start_sigma_s;
   out.anchors = t.anchors;
   if (anchors) out.timing = anchors->where;
-  const FinePath fine = fine_path(curve, t.cross, c, run.source);
+  const FinePath fine = fine_path(curve, t.cross, opt.course, run.source);
   out.time_s = fine.span;
   out.path_length_m = fine.line.s.back();
   put_totals(out, opt, t, curve);
@@ -865,22 +935,8 @@ model::SkiRun analyse_run(const Course& course, const model::SkiResult& opt, con
   out.execution_sigma_s = sigma_at(sigma, 2);
   Polyline optimal;
   for (const auto& n : opt.line) optimal.push(n.x, n.y);
-  for (std::size_t s = 0; s + 1 < key.size(); ++s) {
-    out.sectors.push_back(run_sector(opt, t, fine, optimal, s, key[s], key[s + 1], key.size() - 1));
-    out.sectors.back().t_sigma_s = sigma_at(sigma, 3 * (s + 1));
-    out.sectors.back().line_sigma_s = sigma_at(sigma, 3 * (s + 1) + 1);
-    out.sectors.back().execution_sigma_s = sigma_at(sigma, 3 * (s + 1) + 2);
-  }
-  for (std::size_t gi = 0; gi < c.gates.size(); ++gi) {
-    model::SkiRunGate g =
-        run_gate(opt, gi, key[gi + 1], t.rows, t.cross.t_start, curve, fine.line, optimal);
-    g.pole_distance_sigma_m = sigma_at(sigma, 3 * key.size() + gi).value_or(0);
-    g.status = gate_status(c.gates[gi], g.x_m, g.pole_distance_sigma_m);
-    g.passed = g.status != "missed";
-    if (g.status == "missed") out.missed_gates.push_back(g.gate);
-    if (g.status == "uncertain") out.uncertain_gates.push_back(g.gate);
-    out.gates.push_back(g);
-  }
+  put_sectors(out, opt, t, fine, optimal, key, sigma);
+  put_gates(out, opt, t, curve, fine, optimal, key, sigma);
   return out;
 }
 
@@ -894,10 +950,11 @@ void compare_runs(model::SkiResult& r) {
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
   for (std::size_t i = 0; i < order.size(); ++i) r.runs[order[i]].rank = static_cast<int>(i) + 1;
+  r.athletes = group_by_athlete(r);
   r.ideal_run.reset();
   if (r.runs.size() < 2) return;
   model::SkiIdealRun ideal;
-  double var = 0;
+  double sigma_sum = 0;
   bool known = true;
   const std::size_t sectors = r.runs.front().sectors.size();
   for (std::size_t s = 0; s < sectors; ++s) {
@@ -909,18 +966,20 @@ void compare_runs(model::SkiResult& r) {
         {static_cast<int>(s) + 1, model::run_label(r.runs[best]), r.runs[best].sectors[s].t_s});
     ideal.time_s += r.runs[best].sectors[s].t_s;
     if (const auto sigma = r.runs[best].sectors[s].t_sigma_s)
-      var += *sigma * *sigma;
+      sigma_sum += *sigma;
     else
       known = false;
   }
-  // Picking the least of noisy sector times favours the noise: the sum is only as good as the
-  // sectors' own standard errors, reported with it.
-  if (known) ideal.time_sigma_s = std::sqrt(var);
+  // The sum is only as good as its sectors' standard errors, and they add up linearly, not in
+  // quadrature: neighbouring sectors of one run share a crossing (its error moves time from one
+  // to the other, which cancels within a run but not across runs), and the least of several
+  // noisy times leans towards the noise by up to about one standard error per sector.
+  if (known) ideal.time_sigma_s = sigma_sum;
   r.ideal_run = ideal;
 }
 
-void add_runs(const Course& course, model::SkiResult& result, const std::vector<RunInput>& inputs,
-              const RunOptions& options) {
+void add_runs(const ski::Course& course, model::SkiResult& result,
+              const std::vector<RunInput>& inputs, const RunOptions& options) {
   result.gate_tolerance_m = kGateToleranceM;
   std::vector<RunTrack> tracks;
   for (const RunInput& in : inputs) {
@@ -959,4 +1018,4 @@ void add_runs(const Course& course, model::SkiResult& result, const std::vector<
   compare_runs(result);
 }
 
-}  // namespace optiline::ski
+}  // namespace optiline::coach

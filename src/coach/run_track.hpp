@@ -1,6 +1,6 @@
 #pragma once
-/** An athlete's run as recorded (src/ski/README.md §Athlete runs): GPX 1.0/1.1 tracks or Garmin TCX
- *  activities with times (read with pugixml; every track and segment in file order, extensions
+/** An athlete's run as recorded (src/coach/README.md §Athlete runs): GPX 1.0/1.1 tracks or Garmin
+ * TCX activities with times (read with pugixml; every track and segment in file order, extensions
  *  ignored), or FIT converted to GPX by GPSBabel, placed on the course through its geo frame;
  *  or CSV `t_s,x_m,y_m` already in course coordinates. */
 #include <limits>
@@ -11,7 +11,7 @@
 
 #include "ski/course.hpp"
 
-namespace optiline::ski {
+namespace optiline::coach {
 
 /** One fix in course coordinates. */
 struct RunFix {
@@ -40,6 +40,8 @@ struct RunTrack {
 inline constexpr std::size_t kMaxRunBytes = 64u << 20;
 /** Most fixes in one run (a 20 Hz recording of 14 hours). */
 inline constexpr std::size_t kMaxRunFixes = 1000000;
+/** Largest horizontal distance of a run fix from the course origin before it is "far away", m. */
+inline constexpr double kMaxRunDistanceM = 5000;
 /** Largest GPX that GPSBabel's conversion of a FIT file may give, bytes (about 200 bytes a fix
  *  for kMaxRunFixes). */
 inline constexpr std::size_t kMaxConvertedBytes = 256u << 20;
@@ -53,7 +55,7 @@ std::optional<double> parse_datetime_s(std::string_view s);
  *  GPX, no track points, a point without time or lat/lon, times going backward, more than
  *  kMaxRunFixes points, a fix farther than kMaxRunDistanceM from the course origin, or a course
  *  without a geo frame. */
-RunTrack parse_gpx_run(std::string_view text, const std::string& source, const Course& course);
+RunTrack parse_gpx_run(std::string_view text, const std::string& source, const ski::Course& course);
 
 /** Parses a Garmin TCX activity (TrainingCenterDatabase/Activities/Activity/Lap/Track/
  *  Trackpoint with Time, Position and AltitudeMeters) and projects it with the course's geo
@@ -61,7 +63,7 @@ RunTrack parse_gpx_run(std::string_view text, const std::string& source, const C
  *  without a Position are skipped (counted in skipped_points, with a warning). Throws
  *  core::InputError at "source:line" for: not XML, not TCX, no or several activities, a bad
  *  Time or Position, no trackpoint with a position, and the GPX reader's fix and time checks. */
-RunTrack parse_tcx_run(std::string_view text, const std::string& source, const Course& course);
+RunTrack parse_tcx_run(std::string_view text, const std::string& source, const ski::Course& course);
 
 /** Parses CSV with the header `t_s,x_m,y_m` (course coordinates; '#' lines are comments).
  *  Throws core::InputError at "source:line" for a bad header or row, or times going backward. */
@@ -70,6 +72,6 @@ RunTrack parse_csv_run(std::string_view text, const std::string& source);
 /** Reads a run file (or embedded:NAME) by content: FIT (".FIT" in its header, or the extension
  *  .fit) through `gpsbabel -i garmin_fit` (InputError "FIT files need GPSBabel" when it is not
  *  on PATH), XML as TCX (root <TrainingCenterDatabase>) or GPX, anything else as CSV. */
-RunTrack load_run(const std::string& path_or_embedded, const Course& course);
+RunTrack load_run(const std::string& path_or_embedded, const ski::Course& course);
 
-}  // namespace optiline::ski
+}  // namespace optiline::coach

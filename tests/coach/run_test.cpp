@@ -1,5 +1,5 @@
-// Athlete runs against the optimal line (src/ski/README.md §Athlete runs): the issue's tests. Runs
-// are made here by sampling a timed line exactly (each segment's position at a time found by
+// Athlete runs against the optimal line (src/coach/README.md §Athlete runs): the issue's tests.
+// Runs are made here by sampling a timed line exactly (each segment's position at a time found by
 // bisection on the closed-form segment time), independent of the analysis' own curve and crossings.
 #include <gtest/gtest.h>
 #include <GeographicLib/Geodesic.hpp>
@@ -8,21 +8,21 @@
 #include <random>
 #include <sstream>
 
+#include "../ski/ski_test_support.hpp"
+#include "coach/run_analysis.hpp"
+#include "coach/run_track.hpp"
+#include "coach/skier_fit.hpp"
 #include "core/errors.hpp"
 #include "ski/course_geo.hpp"
 #include "ski/optimizer.hpp"
-#include "ski/run_analysis.hpp"
-#include "ski/run_track.hpp"
 #include "ski/segment_model.hpp"
-#include "ski/skier_fit.hpp"
-#include "ski_test_support.hpp"
 
-namespace optiline::ski {
+namespace optiline::coach {
 namespace {
 
-using test::expect_error;
+using ski::test::expect_error;
 
-using test::course_from;
+using ski::test::course_from;
 
 // The realistic unsymmetric GS geometry with a turn penalty that lets a node turn up to 60 deg
 // freely, so the optimal line's speed depends on its geometry only, which a GNSS track can
@@ -38,12 +38,12 @@ const char* kCourse = R"("name": "runs test",
   "geo": {"lat": 47.1, "lon": 11.3, "alt": 1500, "bearing_deg": 200})";
 
 struct Fixture {
-  Course course = course_from(kCourse);
+  ski::Course course = course_from(kCourse);
   model::SkiResult result = [this] {
-    SolveOptions o;
+    ski::SolveOptions o;
     o.backend = "serial";
     o.progress = false;
-    return solve_course(course, o);
+    return ski::solve_course(course, o);
   }();
 };
 
@@ -53,7 +53,7 @@ const Fixture& fixture() {
 }
 
 /** Position at time t (since the start) along a timed line, exactly by the segment model. */
-void position_at(const Course& c, const std::vector<model::SkiNode>& line, double t, double& x,
+void position_at(const ski::Course& c, const std::vector<model::SkiNode>& line, double t, double& x,
                  double& y) {
   if (t <= 0) {
     x = line.front().x;
@@ -77,7 +77,7 @@ void position_at(const Course& c, const std::vector<model::SkiNode>& line, doubl
     double lo = 0, hi = l;
     for (int it = 0; it < 80; ++it) {
       const double mid = 0.5 * (lo + hi);
-      const SegmentResult r = simulate_closed(mid, acc, c.skier.k_per_m, a.v_mps);
+      const ski::SegmentResult r = ski::simulate_closed(mid, acc, c.skier.k_per_m, a.v_mps);
       (r.feasible && r.t_s < tau ? lo : hi) = mid;
     }
     const double f = 0.5 * (lo + hi) / l;
@@ -89,8 +89,9 @@ void position_at(const Course& c, const std::vector<model::SkiNode>& line, doubl
 
 /** A run along `line` at `hz`, 1 s past the finish, with the time inside [t_a, t_b] of the line
  *  stretched by `slow` (1: as the line), optional Gaussian noise (m). */
-RunTrack sample(const Course& c, const std::vector<model::SkiNode>& line, double hz, double t_a = 0,
-                double t_b = 0, double slow = 1, double noise_m = 0, unsigned seed = 1) {
+RunTrack sample(const ski::Course& c, const std::vector<model::SkiNode>& line, double hz,
+                double t_a = 0, double t_b = 0, double slow = 1, double noise_m = 0,
+                unsigned seed = 1) {
   RunTrack run;
   run.source = "sampled.csv";
   run.format = "csv";
@@ -121,8 +122,8 @@ std::string csv_of(const RunTrack& run) {
 
 /** GPX 1.1 of a run on the fixture course, `segments` track segments, times from 10:00 UTC. */
 std::string gpx_of(const RunTrack& run, int segments = 1, bool times = true) {
-  const Course& c = fixture().course;
-  const CourseProjection proj(*c.geo, c.slope_deg);
+  const ski::Course& c = fixture().course;
+  const ski::CourseProjection proj(*c.geo, c.slope_deg);
   std::ostringstream o;
   o.precision(12);
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<gpx version=\"1.1\" creator=\"test\" "
@@ -271,8 +272,8 @@ TEST(Runs, GateDecisionAtTheToleranceOnBothSides) {
  *  closed-form segments with no turn loss: the fixture's penalty lets a node turn up to 60 deg
  *  freely, which every node of this line does (asserted). Independent of the DP and of the run
  *  analysis, which re-time lines with simulate_line. */
-std::vector<model::SkiNode> widened_line(const Course& c, const std::vector<model::SkiNode>& opt,
-                                         double widen) {
+std::vector<model::SkiNode> widened_line(const ski::Course& c,
+                                         const std::vector<model::SkiNode>& opt, double widen) {
   std::vector<model::SkiNode> line;
   for (const auto& n : opt) line.push_back({n.x * widen, n.y, 0, 0, 0, 0, 0});
   const double g_sin = c.skier.g_mps2 * std::sin(c.slope_deg * M_PI / 180);
@@ -285,7 +286,8 @@ std::vector<model::SkiNode> widened_line(const Course& c, const std::vector<mode
       const double px = a.x - line[i - 1].x, py = a.y - line[i - 1].y;
       EXPECT_GT((px * dx + py * dy) / (std::hypot(px, py) * l), c.penalty.upper) << "node " << i;
     }
-    const SegmentResult r = simulate_closed(l, g_sin * dy / l - g_mu, c.skier.k_per_m, a.v_mps);
+    const ski::SegmentResult r =
+        ski::simulate_closed(l, g_sin * dy / l - g_mu, c.skier.k_per_m, a.v_mps);
     EXPECT_TRUE(r.feasible);
     b.t_s = a.t_s + r.t_s;
     b.v_in_mps = b.v_mps = r.v1_mps;
@@ -359,16 +361,16 @@ TEST(Runs, ReTimedLineNeverCutsInsideAPole) {
 // from the formula, not from the analysis' polyline.
 TEST(Runs, ApexRadiusAndPathOfAKnownCurve) {
   constexpr double kA = 4, kD = 2, kK = M_PI / 20, kVy = 10;
-  const Course c = course_from(R"("name": "cosine", "slope_deg": 15,
+  const ski::Course c = course_from(R"("name": "cosine", "slope_deg": 15,
     "corridor": {"x_min": -15, "x_max": 15}, "start": {"x": 0, "y": 0},
     "gates": [{"x": 3, "y": 20, "pass": "right", "width": 8}, {"x": -3, "y": 40, "pass": "left", "width": 8},
               {"x": 3, "y": 60, "pass": "right", "width": 8}, {"x": -3, "y": 80, "pass": "left", "width": 8}],
     "finish": {"x_min": -8, "x_max": 8, "y": 100}, "skier": {"mu": 0.05, "k": 0.003},
     "mesh": {"columns": 17, "rows_between": 3})");
-  SolveOptions o;
+  ski::SolveOptions o;
   o.backend = "serial";
   o.progress = false;
-  const model::SkiResult opt = solve_course(c, o);
+  const model::SkiResult opt = ski::solve_course(c, o);
   ASSERT_TRUE(opt.time_s);
   auto x_of = [&](double y) { return kA * std::cos(kK * (y - 20 - kD)); };
   auto slope_of = [&](double y) { return -kA * kK * std::sin(kK * (y - 20 - kD)); };
@@ -481,10 +483,10 @@ TEST(Runs, GpxDefectsAreClearErrors) {
       "run.gpx:2: this is KML");
   expect_error([&] { parse_gpx_run("<gpx><trk><trkseg><trkpt lat=", "bad.gpx", f.course); },
                "bad.gpx:1: not well-formed XML");
-  Course far = f.course;
+  ski::Course far = f.course;
   far.geo->lat_deg += 0.1;  // 11 km north
   expect_error([&] { parse_gpx_run(gpx_of(base), "far.gpx", far); }, "not on this course");
-  Course flat = f.course;
+  ski::Course flat = f.course;
   flat.geo.reset();
   expect_error([&] { parse_gpx_run(gpx_of(base), "x.gpx", flat); }, "needs the course placed");
   // A track that stays above the start (the skier never set off).
@@ -494,6 +496,18 @@ TEST(Runs, GpxDefectsAreClearErrors) {
   RunTrack short_run = base;
   short_run.fixes.resize(base.fixes.size() / 2);
   expect_error([&] { analyse_run(f.course, f.result, short_run); }, "never crosses the finish");
+  // The same path skied from the finish up to the start (a lift ride, or a track reversed).
+  RunTrack uphill = base;
+  for (std::size_t i = 0; i < base.fixes.size(); ++i) {
+    uphill.fixes[i].x_m = base.fixes[base.fixes.size() - 1 - i].x_m;
+    uphill.fixes[i].y_m = base.fixes[base.fixes.size() - 1 - i].y_m;
+  }
+  expect_error([&] { analyse_run(f.course, f.result, uphill); }, "the track goes uphill: from y");
+  try {  // a track that stops half-way down is not named as uphill
+    (void)analyse_run(f.course, f.result, short_run);
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("uphill"), std::string::npos) << e.what();
+  }
   expect_error([&] { parse_csv_run("t,x,y\n0,0,0\n", "h.csv"); }, "h.csv:1: expected the header");
   expect_error([&] { parse_csv_run("t_s,x_m,y_m\n0,0,0\n1,2\n", "r.csv"); }, "r.csv:3: expected 3");
   expect_error([&] { parse_csv_run("t_s,x_m,y_m\n1,0,0\n0.5,0,1\n", "b.csv"); },
@@ -506,12 +520,12 @@ TEST(Runs, GpxDefectsAreClearErrors) {
 
 TEST(Runs, GeoFrameAgreesWithGeodesics) {
   // Independent oracle: WGS84 geodesics (GeographicLib::Geodesic) from the origin.
-  GeoFrame g;  // at sea level, where geodesics on the ellipsoid are horizontal distances
+  ski::GeoFrame g;  // at sea level, where geodesics on the ellipsoid are horizontal distances
   g.lat_deg = 47.1;
   g.lon_deg = 11.3;
   g.alt_m = 0;
   g.bearing_deg = 200;
-  const CourseProjection p(g, 15);
+  const ski::CourseProjection p(g, 15);
   const auto& geod = GeographicLib::Geodesic::WGS84();
   double lat, lon, alt, s12, azi1, azi2;
   p.to_geo(0, 100, lat, lon, alt);
@@ -523,19 +537,19 @@ TEST(Runs, GeoFrameAgreesWithGeodesics) {
   geod.Inverse(g.lat_deg, g.lon_deg, lat, lon, s12, azi1, azi2);
   EXPECT_NEAR(s12, 10, 0.001);
   EXPECT_NEAR(azi1 < 0 ? azi1 + 360 : azi1, 290, 0.01);  // +x: bearing + 90
-  const CoursePoint back = p.to_course(lat, lon, alt);
+  const ski::CoursePoint back = p.to_course(lat, lon, alt);
   EXPECT_NEAR(back.x_m, 10, 1e-6);
   EXPECT_NEAR(back.y_m, 0, 1e-6);
 }
 
 TEST(Runs, SurveyedGatesFitTheFrameAndSlope) {
-  GeoFrame truth;
+  ski::GeoFrame truth;
   truth.lat_deg = 46.5;
   truth.lon_deg = 7.9;
   truth.alt_m = 2000;
   truth.bearing_deg = 135;
   const double slope = 18;
-  const CourseProjection p(truth, slope);
+  const ski::CourseProjection p(truth, slope);
   const double gx[] = {3, -2, 4}, gy[] = {20, 40, 60};
   auto point = [&](double x, double y, double dz) {
     double lat, lon, alt;
@@ -554,7 +568,7 @@ TEST(Runs, SurveyedGatesFitTheFrameAndSlope) {
     }
     return s + "], \"finish\": {" + point(0, 80, 0) + ", \"width\": 10}";
   };
-  const Course c = course_from(course_text(0));
+  const ski::Course c = course_from(course_text(0));
   ASSERT_TRUE(c.geo && c.geo->fitted);
   EXPECT_NEAR(c.slope_deg, slope, 1e-6);
   EXPECT_NEAR(c.geo->bearing_deg, 135, 1e-4);  // start and finish both on x = 0
@@ -567,7 +581,7 @@ TEST(Runs, SurveyedGatesFitTheFrameAndSlope) {
   EXPECT_NEAR(c.finish_x_max_m - c.finish_x_min_m, 10, 1e-9);
   EXPECT_LT(*c.geo->residual_rms_m, 1e-3);
   // One gate surveyed 0.5 m high: the plane fit shows it in that point's residual.
-  const Course off = course_from(course_text(0.5));
+  const ski::Course off = course_from(course_text(0.5));
   ASSERT_EQ(off.geo->residuals_m.size(), 5u);
   EXPECT_GT(off.geo->residuals_m[2], 0.3);
   EXPECT_GT(*off.geo->residual_rms_m, 0.1);
@@ -613,7 +627,7 @@ TEST(Runs, SeveralRunsRankedWithBestSectorsAndTheIdealRun) {
 /** A skier with mu 0.08 and k 0.006 (the fixture course's differ) on the fixture's optimal line:
  *  the course, that skier and the line as that skier skis it. */
 struct FitCase {
-  Course athlete;
+  ski::Course athlete;
   std::vector<model::SkiNode> line;
 };
 FitCase fit_case() {
@@ -637,10 +651,10 @@ TEST(Runs, FitSkierRecoversFrictionAndDrag) {
   const auto& f = fixture();
   const FitCase c = fit_case();
   ASSERT_FALSE(c.line.empty());
-  const Course& athlete = c.athlete;
+  const ski::Course& athlete = c.athlete;
   const std::vector<model::SkiNode>& line = c.line;
   const model::SkiRun run = analyse_run(f.course, f.result, sample(athlete, line, 10));
-  SolveOptions so;
+  ski::SolveOptions so;
   so.backend = "serial";
   const model::SkiRunFit fit = fit_run_skier(f.course, run, so);
   EXPECT_NEAR(fit.mu, 0.08, 0.005);
@@ -660,11 +674,11 @@ TEST(Runs, FitSkierOnANoisyRunIsNotCredible) {
   const auto& f = fixture();
   const FitCase c = fit_case();
   ASSERT_FALSE(c.line.empty());
-  const Course& athlete = c.athlete;
+  const ski::Course& athlete = c.athlete;
   const std::vector<model::SkiNode>& line = c.line;
   const model::SkiRun run =
       analyse_run(f.course, f.result, sample(athlete, line, 10, 0, 0, 1, 0.5, 7));
-  SolveOptions so;
+  ski::SolveOptions so;
   so.backend = "serial";
   const model::SkiRunFit fit = fit_run_skier(f.course, run, so);
   EXPECT_FALSE(fit.fitted);
@@ -678,4 +692,4 @@ TEST(Runs, FitSkierOnANoisyRunIsNotCredible) {
 }
 
 }  // namespace
-}  // namespace optiline::ski
+}  // namespace optiline::coach

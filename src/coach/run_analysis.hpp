@@ -1,5 +1,5 @@
 #pragma once
-/** An athlete's run against the optimal line (src/ski/README.md §Athlete runs): start and finish
+/** An athlete's run against the optimal line (src/coach/README.md §Athlete runs): start and finish
  *  crossings, gate crossings and missed gates, splits and speed, the run's own line re-timed with
  *  the course's skier model (so time lost splits into line choice and execution), apex position and
  *  turn radius, path length; several runs ranked, with the best sectors and the ideal run.
@@ -17,13 +17,13 @@
 #include <string>
 #include <vector>
 
+#include "coach/run_timing.hpp"
+#include "coach/run_track.hpp"
 #include "model/ski_result.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
-#include "ski/run_timing.hpp"
-#include "ski/run_track.hpp"
 
-namespace optiline::ski {
+namespace optiline::coach {
 
 /** Half-width of the smoothing window, s. */
 inline constexpr double kSmoothHalfS = 0.25;
@@ -53,7 +53,7 @@ std::string gate_status(const model::SkiGate& g, double x_m, double sigma_m);
  *  official time (SkiRun::anchors). Throws core::InputError naming the run file when the track
  *  never reaches the course, never crosses the start or finish line, or runs outside the
  *  corridor. */
-model::SkiRun analyse_run(const Course& course, const model::SkiResult& optimal,
+model::SkiRun analyse_run(const ski::Course& course, const model::SkiResult& optimal,
                           const RunTrack& run, const RunAnchors* anchors = nullptr);
 
 /** A line timed with the skier model: its x per row, times and speeds. */
@@ -76,13 +76,13 @@ inline constexpr double kSparseBandM = 1.0;
  *  it; one farther out, a missed gate, keeps its band). A track cannot show turns finer than
  *  its noise, and eq. 29 charges per node, so the run's own line is timed as the best line the
  *  track cannot tell from it. band_m = 0 times the line itself, as given. */
-ModelLine best_line_near(const Course& course, const std::vector<double>& x_m,
+ModelLine best_line_near(const ski::Course& course, const std::vector<double>& x_m,
                          const std::vector<double>& y_m, double band_m);
 
 /** Times a line given by one point per row (x, y ascending in y) from rest with the course's
  *  skier model and turn penalty, exactly as the DP times its lines (dp.hpp simulate_line).
  *  Returns the time at each point, or an empty vector if the skier stops. */
-std::vector<double> time_line(const Course& course, const std::vector<double>& x_m,
+std::vector<double> time_line(const ski::Course& course, const std::vector<double>& x_m,
                               const std::vector<double>& y_m, std::vector<double>* v_in_mps);
 
 /** Ranks the runs of `result` (rank 1: fastest), marks each sector's fastest run and, with two
@@ -97,15 +97,15 @@ struct RunInput {
 
 /** What to do with the runs. */
 struct RunOptions {
-  bool fit_skier = false;  ///< fit mu and k per run and solve the optimal line for that skier
-  SolveOptions solve;      ///< how to solve the fitted skier's optimal line
+  bool fit_skier = false;   ///< fit mu and k per run and solve the optimal line for that skier
+  ski::SolveOptions solve;  ///< how to solve the fitted skier's optimal line
   std::vector<TimingRow> timing;  ///< official times (--timing), matched to runs by name
 };
 
 /** Reads, analyses and compares `inputs`, storing them in `result.runs`; a run whose name (the
  *  file's track name, else its stem) has a timing row is timed from it. Throws
  *  core::InputError at a timing row's "file:line" when it names no run. */
-void add_runs(const Course& course, model::SkiResult& result, const std::vector<RunInput>& inputs,
-              const RunOptions& options);
+void add_runs(const ski::Course& course, model::SkiResult& result,
+              const std::vector<RunInput>& inputs, const RunOptions& options);
 
-}  // namespace optiline::ski
+}  // namespace optiline::coach
