@@ -29,19 +29,24 @@ int zoom_rows(const SkiResult& r) {
 
 double panel_block_px() { return kPanelPx + 30 + kPanelTextLines * kLinePx + kPanelGapPx; }
 
-/** The window of gate g: x across (canvas right), y down the slope (canvas down), centred 1.5 m
- *  to the passing side of the pole, where the lines pass. */
-Axes gate_window(const model::SkiGate& g, double left_px, double top_px) {
-  const double side = g.pass == model::SkiGatePass::kLeft    ? -1
-                      : g.pass == model::SkiGatePass::kRight ? 1
-                                                             : 0;
-  const double cx = g.x + 1.5 * side;
+/** The window of gate gi: x across (canvas right), y down the slope (canvas down), centred on
+ *  the span of the pole and every run's crossing, the pole kept 0.5 m inside the edge. */
+Axes gate_window(const SkiResult& r, std::size_t gi, double left_px, double top_px) {
+  const model::SkiGate& g = r.course.gates[gi];
+  double lo = g.x, hi = g.x;
+  for (const auto& run : r.runs) {
+    if (gi >= run.gates.size()) continue;
+    lo = std::min(lo, run.gates[gi].x_m);
+    hi = std::max(hi, run.gates[gi].x_m);
+  }
+  const double half = kZoomSideM / 2;
+  const double cx = std::clamp((lo + hi) / 2, g.x - half + 0.5, g.x + half - 0.5);
   Axes a;
   a.frame = {left_px, top_px, kPanelPx, kPanelPx};
-  a.x_min = cx - kZoomSideM / 2;
-  a.x_max = cx + kZoomSideM / 2;
-  a.y_min = g.y - kZoomSideM / 2;
-  a.y_max = g.y + kZoomSideM / 2;
+  a.x_min = cx - half;
+  a.x_max = cx + half;
+  a.y_min = g.y - half;
+  a.y_max = g.y + half;
   a.y_down = true;
   return a;
 }
@@ -163,7 +168,7 @@ void draw_runs_gate_zoom(cairo_t* cr, const SkiResult& r, int width_px, int heig
   for (std::size_t gi = 0; gi < gates.size(); ++gi) {
     const double left = 30 + step * static_cast<double>(gi % kZoomColumns) + (step - kPanelPx) / 2;
     const double top = kZoomTopPx + 26 + panel_block_px() * static_cast<double>(gi / kZoomColumns);
-    const Axes a = gate_window(gates[gi], left, top);
+    const Axes a = gate_window(r, gi, left, top);
     draw_grid(cr, a);
     {
       ClipTo clip(cr, a.frame);

@@ -270,7 +270,7 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   if (d_hi - d_lo < 0.2) d_hi = d_lo + 0.2;
   nice_range(d_lo, d_hi, 6);
   const Axes a =
-      fall_line_axes(cr, r, width_px, height_px, 330, d_lo, d_hi, "behind the optimal line (s)");
+      fall_line_axes(cr, r, width_px, height_px, 370, d_lo, d_hi, "behind the optimal line (s)");
   LabelPlacer labels(cr, a.frame);
   {
     ClipTo clip(cr, a.frame);
@@ -296,7 +296,7 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
              LabelPlacer::kNorth);
   labels.draw();
   // The table at the right: where each run finished against the optimal line.
-  const double tx = width_px - 310.0;
+  const double tx = width_px - 350.0;
   double ty = 110;
   draw_text(cr, tx, ty, "At the finish", {14, true, palette::kInk});
   ty += 8;
@@ -311,7 +311,7 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
                        {12, false, palette::kInk}, 150),
               {12, false, palette::kInk});
     // The loss with its standard error: a run within noise of the optimal line reads so.
-    draw_text(cr, tx + 300, ty,
+    draw_text(cr, tx + 340, ty,
               signed_secs_sigma(run.time_s - run.optimal_time_s, run.time_sigma_s),
               {12, true, palette::kInk}, HAlign::kRight);
   }
@@ -321,7 +321,12 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
     std::string ideal = secs(r.ideal_run->time_s);
     if (r.ideal_run->time_sigma_s)
       ideal = format_fixed(r.ideal_run->time_s, 2) + " ± " + secs(*r.ideal_run->time_sigma_s);
-    draw_text(cr, tx + 300, ty, ideal, {12, true, palette::kInk}, HAlign::kRight);
+    draw_text(cr, tx + 340, ty, ideal, {12, true, palette::kInk}, HAlign::kRight);
+    if (r.time_s) {  // the bound it is read against
+      ty += 20;
+      draw_text(cr, tx, ty, "Optimal line", {12, false, palette::kInk});
+      draw_text(cr, tx + 340, ty, secs(*r.time_s), {12, false, palette::kInk}, HAlign::kRight);
+    }
   }
 }
 

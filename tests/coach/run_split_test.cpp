@@ -193,6 +193,11 @@ TEST(RunSplit, PerfectRunLosesNothingOnEitherSide) {
     EXPECT_TRUE(run.missed_gates.empty());
     EXPECT_NEAR(run.time_s, m.finish_s, kTargetS);
     ASSERT_TRUE(run.line_s && run.execution_s);
+    std::printf(
+        "%s, perfect run: time %.3f s (motion %.3f, optimal %.3f), line %+.3f s, skiing "
+        "%+.3f s\n",
+        s.course.name.c_str(), run.time_s, m.finish_s, *s.result.time_s, *run.line_s,
+        *run.execution_s);
     EXPECT_NEAR(*run.line_s, 0, kTargetS);
     EXPECT_NEAR(*run.execution_s, 0, kTargetS);
     for (const auto& sec : run.sectors) {
@@ -235,6 +240,12 @@ TEST(RunSplit, SlowedSectorIsSkiingLossInThatSectorOnly) {
     ASSERT_TRUE(run.line_s && run.execution_s);
     EXPECT_NEAR(*run.line_s, 0, kTargetS);
     EXPECT_NEAR(*run.execution_s, loss, kTargetS);
+    const auto& in = run.sectors[slowed - 1];
+    std::printf(
+        "%s, slowed 10%% in sector %d (%.3f s): skiing there %+.3f s, line there %+.3f s; "
+        "run: line %+.3f s, skiing %+.3f s\n",
+        s.course.name.c_str(), slowed, loss, in.execution_s.value_or(NAN), in.line_s.value_or(NAN),
+        *run.line_s, *run.execution_s);
     for (const auto& sec : run.sectors) {
       ASSERT_TRUE(sec.line_s && sec.execution_s);
       EXPECT_NEAR(*sec.line_s, 0, kTargetS) << "sector " << sec.sector;
@@ -309,10 +320,11 @@ TEST(RunSplit, UncertaintiesMatchTheScatterOverSeeds) {
   EXPECT_LT(ski_sigma, 2.0 * ski_scatter);
 }
 
-// The ideal run (best sectors) of four copies of the perfect run, each with 0.5 m noise: the
-// least of noisy sector times leans towards the noise, but never beyond the ideal run's own
-// standard error below the optimal line (summed in quadrature, it was 2.4 of them below on the
-// 8-gate course); and it is no slower than the fastest of the runs it is made from.
+// The ideal run (best sectors) of sixteen copies of the perfect run, each with 0.5 m noise: the
+// least of noisy sector times leans towards the noise (14.47 s against the optimal 15.59 s), but
+// never beyond the ideal run's own uncertainty below the optimal line (its standard error 0.99 s,
+// the sum of its sectors'; fails with none propagated); and it is no slower than the fastest of
+// the runs it is made from.
 TEST(RunSplit, IdealRunOfNoisyPerfectRunsIsNotFasterThanTheOptimumBeyondItsUncertainty) {
   const Solved& s = solved(kEightGates);
   const Motion m = integrate(s.course, s.result.line);
@@ -324,7 +336,6 @@ TEST(RunSplit, IdealRunOfNoisyPerfectRunsIsNotFasterThanTheOptimumBeyondItsUncer
   compare_runs(r);
   ASSERT_TRUE(r.ideal_run && r.ideal_run->time_sigma_s);
   const double optimal = *s.result.time_s, sigma = *r.ideal_run->time_sigma_s;
-  std::printf("ideal %.3f s +- %.3f, optimal %.3f s\n", r.ideal_run->time_s, sigma, optimal);
   EXPECT_GT(sigma, 0.01);
   EXPECT_GE(r.ideal_run->time_s, optimal - model::kNoiseSigmas * sigma);
   double fastest = INFINITY;

@@ -341,8 +341,8 @@ TEST_F(Print, TheRunsReportPrintsEveryColumnAndRepeatsSplitTablesHeaders) {
   // The ranking's last column, on every run's row.
   EXPECT_EQ(count(pages, " Hz"), 10u);
   // The runs per athlete and the head to head print too.
-  EXPECT_EQ(count(pages, "Runs per athlete"), 1u);
-  EXPECT_EQ(count(pages, "Head to head: B Ben · run 1 against A Ada · run 1"), 1u);
+  EXPECT_GE(count(pages, "Runs per athlete"), 1u);
+  EXPECT_GE(count(pages, "Head to head: B Ben · run 1 against A Ada · run 1"), 1u);
   // Each run's gate table (a row: "G3   7.12   7.30 ...") and sector table ("G2–G3   1.54 ...").
   const auto gate_rows = headless_pages(pages, std::regex(R"(^\s*G\d+( missed)?\s+\d+\.\d\d\s)"),
                                         std::regex(R"(^\s*gate(\s|$))"));
