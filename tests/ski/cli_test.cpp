@@ -188,7 +188,7 @@ TEST(SkiCli, CompareTwoRunsAndRunsPerAthlete) {
   const CliRun ok = run(ski + " --compare 'Cleo · run 1,1' -o " + out.string());
   ASSERT_EQ(ok.rc, 0) << ok.out;
   EXPECT_NE(ok.out.find("runs per athlete"), std::string::npos) << ok.out;
-  EXPECT_NE(ok.out.find("Cleo · run 1 against Ada · run 1"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("Ada · run 1 against Cleo · run 1: +"), std::string::npos) << ok.out;
   std::ifstream in(out);
   const nlohmann::json j = nlohmann::json::parse(in);
   ASSERT_EQ(j["runs"].size(), 2u);
