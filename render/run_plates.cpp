@@ -256,6 +256,47 @@ void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_
   draw_legend(cr, width_px - 30.0, key_y, gates, true);
 }
 
+namespace {
+
+/** The table right of the delta chart: where each run finished against the optimal line, with
+ *  its standard error, and the ideal run beside the optimal time. */
+void finish_table(cairo_t* cr, const SkiResult& r, int width_px) {
+  const double tx = width_px - 350.0;
+  double ty = 110;
+  draw_text(cr, tx, ty, "At the finish", {14, true, palette::kInk});
+  ty += 8;
+  for (std::size_t i : rank_order(r)) {
+    const SkiRun& run = r.runs[i];
+    ty += 22;
+    set_color(cr, run_color(i));
+    cairo_rectangle(cr, tx, ty - 9, 14, 10);
+    cairo_fill(cr);
+    draw_text(cr, tx + 22, ty,
+              fit_text(cr, std::to_string(run.rank) + ". " + model::run_label(run),
+                       {12, false, palette::kInk}, 150),
+              {12, false, palette::kInk});
+    // The loss with its standard error: a run within noise of the optimal line reads so.
+    draw_text(cr, tx + 340, ty,
+              signed_secs_sigma(run.time_s - run.optimal_time_s, run.time_sigma_s),
+              {12, true, palette::kInk}, HAlign::kRight);
+  }
+  if (r.ideal_run) {
+    ty += 30;
+    draw_text(cr, tx, ty, "Ideal run (best sectors)", {12, true, palette::kInk});
+    std::string ideal = secs(r.ideal_run->time_s);
+    if (r.ideal_run->time_sigma_s)
+      ideal = format_fixed(r.ideal_run->time_s, 2) + " ± " + secs(*r.ideal_run->time_sigma_s);
+    draw_text(cr, tx + 340, ty, ideal, {12, true, palette::kInk}, HAlign::kRight);
+    if (r.time_s) {  // the bound it is read against
+      ty += 20;
+      draw_text(cr, tx, ty, "Optimal line", {12, false, palette::kInk});
+      draw_text(cr, tx + 340, ty, secs(*r.time_s), {12, false, palette::kInk}, HAlign::kRight);
+    }
+  }
+}
+
+}  // namespace
+
 void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
   draw_plate_header(cr, width_px, height_px, "Time gained and lost: " + r.course.name,
                     "each run's time minus the optimal line's at the same distance down the "
@@ -295,39 +336,7 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   labels.add("optimal line", {11, true, palette::kInk}, a.frame.x + a.frame.w - 50, a.py(0), 6,
              LabelPlacer::kNorth);
   labels.draw();
-  // The table at the right: where each run finished against the optimal line.
-  const double tx = width_px - 350.0;
-  double ty = 110;
-  draw_text(cr, tx, ty, "At the finish", {14, true, palette::kInk});
-  ty += 8;
-  for (std::size_t i : rank_order(r)) {
-    const SkiRun& run = r.runs[i];
-    ty += 22;
-    set_color(cr, run_color(i));
-    cairo_rectangle(cr, tx, ty - 9, 14, 10);
-    cairo_fill(cr);
-    draw_text(cr, tx + 22, ty,
-              fit_text(cr, std::to_string(run.rank) + ". " + model::run_label(run),
-                       {12, false, palette::kInk}, 150),
-              {12, false, palette::kInk});
-    // The loss with its standard error: a run within noise of the optimal line reads so.
-    draw_text(cr, tx + 340, ty,
-              signed_secs_sigma(run.time_s - run.optimal_time_s, run.time_sigma_s),
-              {12, true, palette::kInk}, HAlign::kRight);
-  }
-  if (r.ideal_run) {
-    ty += 30;
-    draw_text(cr, tx, ty, "Ideal run (best sectors)", {12, true, palette::kInk});
-    std::string ideal = secs(r.ideal_run->time_s);
-    if (r.ideal_run->time_sigma_s)
-      ideal = format_fixed(r.ideal_run->time_s, 2) + " ± " + secs(*r.ideal_run->time_sigma_s);
-    draw_text(cr, tx + 340, ty, ideal, {12, true, palette::kInk}, HAlign::kRight);
-    if (r.time_s) {  // the bound it is read against
-      ty += 20;
-      draw_text(cr, tx, ty, "Optimal line", {12, false, palette::kInk});
-      draw_text(cr, tx + 340, ty, secs(*r.time_s), {12, false, palette::kInk}, HAlign::kRight);
-    }
-  }
+  finish_table(cr, r, width_px);
 }
 
 void draw_runs_speed(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
