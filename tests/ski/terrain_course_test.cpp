@@ -31,11 +31,11 @@ constexpr double kDeg = M_PI / 180;
 constexpr double kLat0 = 46.0, kLon0 = 7.0;  // the courses' start
 constexpr double kBearing = 200;             // the fall line's bearing, deg
 
-/** Height above the start of a point (x across, d down the fall line, horizontal metres). */
 using coach::check_run_altitudes;
 using coach::median_altitude_offset_m;
 using coach::RunFix;
 using coach::RunTrack;
+/** Height above the start of a point (x across, d down the fall line, horizontal metres). */
 using HeightFn = std::function<double(double x_m, double d_m)>;
 
 /** A folder for one test's files, removed afterwards. */
