@@ -8,6 +8,10 @@
 #include <string>
 #include <tuple>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "geo/earth.hpp"
 #include "xc/igc_parser.hpp"
 
@@ -416,18 +420,34 @@ double segment_extent_km(const std::vector<Fix>& fixes, std::size_t first, std::
   const std::size_t n = last - first + 1;
   const std::size_t m = std::min(n, kExtentSamples);
   // Unit vectors: the largest chord is the smallest dot product, far cheaper than haversines.
-  std::vector<std::array<double, 3>> v(m);
+  // Kept as three columns so that two pairs are taken at once (SSE2): the same products and
+  // sums in the same order, and a minimum does not depend on the order it is taken in.
+  std::vector<double> x(m), y(m), z(m);
   constexpr double kRad = std::numbers::pi / 180.0;
   for (std::size_t k = 0; k < m; ++k) {
     const Fix& f = fixes[first + (m == 1 ? 0 : k * (n - 1) / (m - 1))];
     const double la = f.lat_deg * kRad, lo = f.lon_deg * kRad;
-    v[k] = {std::cos(la) * std::cos(lo), std::cos(la) * std::sin(lo), std::sin(la)};
+    x[k] = std::cos(la) * std::cos(lo);
+    y[k] = std::cos(la) * std::sin(lo);
+    z[k] = std::sin(la);
   }
   double min_dot = 1;
   for (std::size_t a = 0; a < m; ++a) {
-    for (std::size_t b = a + 1; b < m; ++b) {
-      min_dot = std::min(min_dot, v[a][0] * v[b][0] + v[a][1] * v[b][1] + v[a][2] * v[b][2]);
+    std::size_t b = a + 1;
+#if defined(__SSE2__)
+    const __m128d ax = _mm_set1_pd(x[a]), ay = _mm_set1_pd(y[a]), az = _mm_set1_pd(z[a]);
+    __m128d lane_min = _mm_set1_pd(min_dot);
+    for (; b + 1 < m; b += 2) {
+      const __m128d dot = _mm_add_pd(
+          _mm_add_pd(_mm_mul_pd(ax, _mm_loadu_pd(&x[b])), _mm_mul_pd(ay, _mm_loadu_pd(&y[b]))),
+          _mm_mul_pd(az, _mm_loadu_pd(&z[b])));
+      lane_min = _mm_min_pd(lane_min, dot);
     }
+    alignas(16) double lanes[2];
+    _mm_store_pd(lanes, lane_min);
+    min_dot = std::min({min_dot, lanes[0], lanes[1]});
+#endif
+    for (; b < m; ++b) min_dot = std::min(min_dot, x[a] * x[b] + y[a] * y[b] + z[a] * z[b]);
   }
   return geo::kFaiEarthRadiusKm * std::acos(std::clamp(min_dot, -1.0, 1.0));
 }

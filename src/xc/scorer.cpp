@@ -260,34 +260,46 @@ model::XcScore score_best_flight(const IgcFile& igc, const RuleSet& rules,
 
 }  // namespace
 
-model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const ScoreOptions& options) {
-  if (igc.fixes.empty()) throw core::InputError(igc.path, "no flight to score");
-  ScoreTimings timings;
-  auto clock = std::chrono::steady_clock::now();
-  const auto lap = [&clock]() {
-    const auto now = std::chrono::steady_clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - clock).count();
-    clock = now;
-    return ms;
-  };
-  const FlightDetection detected = detect_flights(igc);
-  timings.detect_ms = lap();
-  const std::vector<FlightSegment>& flights = detected.flights;
-  if (options.best_flight) return score_best_flight(igc, rules, options, flights.size());
-  const std::size_t fi = options.flight.value_or(detected.default_flight);
-  if (fi >= flights.size()) {
-    throw OptionError(ScoreOption::kFlight, "flight " + std::to_string(fi + 1) +
-                                                " does not exist (" + igc.path + " has " +
-                                                std::to_string(flights.size()) + " flights)");
-  }
-  const FlightSegment seg = flights[fi];
-  const std::vector<geo::LatLon> track = scored_track(igc, seg, rules);
-  bool has_gnss = false;
-  for (std::size_t i = seg.first; i <= seg.last; ++i) {
-    has_gnss = has_gnss || igc.fixes[i].gnss_alt_m != 0;
-  }
-  const PointMaker pm{igc, seg.first, has_gnss, track};
+namespace {
 
+/** Milliseconds since the last call (the first: since construction). */
+class Lap {
+ public:
+  double operator()() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+    return ms;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+/** The index of the flight to score: ScoreOptions::flight, else the detector's default. */
+std::size_t chosen_flight(const IgcFile& igc, const FlightDetection& detected,
+                          const ScoreOptions& options) {
+  const std::size_t fi = options.flight.value_or(detected.default_flight);
+  if (fi >= detected.flights.size()) {
+    throw OptionError(ScoreOption::kFlight,
+                      "flight " + std::to_string(fi + 1) + " does not exist (" + igc.path +
+                          " has " + std::to_string(detected.flights.size()) + " flights)");
+  }
+  return fi;
+}
+
+/** Whether flight `seg` records GNSS altitude (else its altitudes are the pressure ones). */
+bool records_gnss(const IgcFile& igc, const FlightSegment& seg) {
+  for (std::size_t i = seg.first; i <= seg.last; ++i) {
+    if (igc.fixes[i].gnss_alt_m != 0) return true;
+  }
+  return false;
+}
+
+/** A score with what the file and the rule set say: header, rules, the file's and the
+ *  detector's diagnostics in line order. */
+model::XcScore score_header(const IgcFile& igc, const RuleSet& rules,
+                            const FlightDetection& detected) {
   model::XcScore out;
   out.version = OPTILINE_VERSION;
   out.file = igc.path;
@@ -299,9 +311,11 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   out.rules = rules_info(rules);
   out.diagnostics = igc.diagnostics;
   merge_in_line_order(out.diagnostics, detected.diagnostics);
+  out.utc_offset_min = igc.utc_offset_min;
+  return out;
+}
 
-  Solver solver(track, rules);
-  const double tree_ms = lap();
+SolverOptions solver_options(const ScoreOptions& options) {
   SolverOptions so;
   so.max_time_s = options.max_time_s;
   so.max_nodes = options.max_nodes;
@@ -309,13 +323,12 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   so.trace = options.trace_search;
   so.prove_all_types = options.prove_all_types;
   so.trace_max_nodes = options.trace_max_nodes;
-  const SolverResult res = solver.solve(so);
-  const double solve_ms = lap();
-  timings.tree_ms = tree_ms;
-  timings.bounds_ms = res.bounds_ms;
-  timings.seed_ms = res.seed_ms;
-  timings.search_ms = solve_ms - res.bounds_ms - res.seed_ms;
+  return so;
+}
 
+/** Every type's solution, the best of them (ties: the first type), the status and bound. */
+void fill_solutions(model::XcScore& out, const RuleSet& rules, const SolverResult& res,
+                    const PointMaker& pm) {
   std::size_t best = rules.types.size();
   for (std::size_t t = 0; t < rules.types.size(); ++t) {
     out.solutions.push_back(to_solution(rules, rules.types[t], res.types[t], pm));
@@ -342,14 +355,13 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
                                    " nodes: the best score may be below the upper bound " +
                                    std::to_string(res.upper_bound)});
   }
-  if (flights.size() > 1) {
-    out.diagnostics.push_back(
-        {0, model::XcSeverity::kInfo,
-         "scored flight " + std::to_string(fi + 1) + " of " + std::to_string(flights.size())});
-  }
+}
 
-  // Flight statistics of the scored segment.
-  model::XcFlightStats& st = out.stats;
+/** The statistics of the scored flight `fi` (of `flights`), positions `track` as scored. */
+model::XcFlightStats flight_stats(const IgcFile& igc, const RuleSet& rules,
+                                  const FlightSegment& seg, const std::vector<geo::LatLon>& track,
+                                  const PointMaker& pm, std::size_t fi, std::size_t flights) {
+  model::XcFlightStats st;
   st.takeoff = pm(0);
   st.landing = pm(static_cast<std::int64_t>(track.size()) - 1);
   st.duration_s = static_cast<double>(igc.fixes[seg.last].t_s - igc.fixes[seg.first].t_s);
@@ -357,7 +369,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   st.min_alt_m = 1e9;
   double length = 0;
   for (std::size_t i = seg.first; i <= seg.last; ++i) {
-    const double alt = has_gnss ? igc.fixes[i].gnss_alt_m : igc.fixes[i].pressure_alt_m;
+    const double alt = pm.use_gnss ? igc.fixes[i].gnss_alt_m : igc.fixes[i].pressure_alt_m;
     st.max_alt_m = std::max(st.max_alt_m, alt);
     st.min_alt_m = std::min(st.min_alt_m, alt);
     if (i > seg.first) {
@@ -365,11 +377,17 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
     }
   }
   st.track_length_km = std::round(length * 1000) / 1000;
-  st.max_climb_mps = max_climb_mps(igc, seg, has_gnss);
+  st.max_climb_mps = max_climb_mps(igc, seg, pm.use_gnss);
   st.fixes = static_cast<std::int64_t>(track.size());
   st.flight = static_cast<int>(fi + 1);
-  st.flights = static_cast<int>(flights.size());
-  out.utc_offset_min = igc.utc_offset_min;
+  st.flights = static_cast<int>(flights);
+  return st;
+}
+
+/** Every detected flight (the scored one, number fi + 1, marked) and every movement that is no
+ *  flight, with their take-off and landing fixes as the file has them. */
+void fill_detected(model::XcScore& out, const IgcFile& igc, const FlightDetection& detected,
+                   std::size_t fi, bool has_gnss) {
   auto file_point = [&](std::size_t i) {
     const Fix& f = igc.fixes[i];
     return model::XcPoint{f.lat_deg,
@@ -392,21 +410,56 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
         g.ride_up,
         g.reason};
   };
-  for (std::size_t k = 0; k < flights.size(); ++k) {
-    out.flights.push_back(detected_flight(flights[k], static_cast<int>(k + 1), k == fi));
+  for (std::size_t k = 0; k < detected.flights.size(); ++k) {
+    out.flights.push_back(detected_flight(detected.flights[k], static_cast<int>(k + 1), k == fi));
   }
   for (const FlightSegment& g : detected.not_flights) {
     out.not_flights.push_back(detected_flight(g, 0, false));
   }
+}
 
-  out.track = flight_track(igc, seg);
-  if (options.trace_search) {
-    model::XcSearchTrace trace;
-    trace.tree_levels = tree_levels(track, options.trace_tree_levels);
-    trace.nodes = res.trace_nodes;
-    trace.bound_history = res.bound_history;
-    out.search = std::move(trace);
+/** The search record: the first levels of the rectangle tree, sampled nodes, bound history. */
+model::XcSearchTrace search_trace(const std::vector<geo::LatLon>& track, const SolverResult& res,
+                                  const ScoreOptions& options) {
+  model::XcSearchTrace trace;
+  trace.tree_levels = tree_levels(track, options.trace_tree_levels);
+  trace.nodes = res.trace_nodes;
+  trace.bound_history = res.bound_history;
+  return trace;
+}
+
+}  // namespace
+
+model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const ScoreOptions& options) {
+  if (igc.fixes.empty()) throw core::InputError(igc.path, "no flight to score");
+  ScoreTimings timings;
+  Lap lap;
+  const FlightDetection detected = detect_flights(igc);
+  timings.detect_ms = lap();
+  if (options.best_flight) return score_best_flight(igc, rules, options, detected.flights.size());
+  const std::size_t fi = chosen_flight(igc, detected, options);
+  const FlightSegment seg = detected.flights[fi];
+  const std::vector<geo::LatLon> track = scored_track(igc, seg, rules);
+  const PointMaker pm{igc, seg.first, records_gnss(igc, seg), track};
+  model::XcScore out = score_header(igc, rules, detected);
+
+  Solver solver(track, rules);
+  timings.tree_ms = lap();
+  const SolverResult res = solver.solve(solver_options(options));
+  timings.bounds_ms = res.bounds_ms;
+  timings.seed_ms = res.seed_ms;
+  timings.search_ms = lap() - res.bounds_ms - res.seed_ms;
+
+  fill_solutions(out, rules, res, pm);
+  if (detected.flights.size() > 1) {
+    out.diagnostics.push_back({0, model::XcSeverity::kInfo,
+                               "scored flight " + std::to_string(fi + 1) + " of " +
+                                   std::to_string(detected.flights.size())});
   }
+  out.stats = flight_stats(igc, rules, seg, track, pm, fi, detected.flights.size());
+  fill_detected(out, igc, detected, fi, pm.use_gnss);
+  out.track = flight_track(igc, seg);
+  if (options.trace_search) out.search = search_trace(track, res, options);
   model::fill_traits(out);
   timings.results_ms = lap();
   if (options.timings) *options.timings = timings;

@@ -75,9 +75,26 @@ std::vector<Seed> seed_candidates(const TreeQueries& q, const RuleSet& rules) {
       shares = shares || ty.min_leg_fraction > 0 || ty.max_leg_fraction > 0;
     }
   }
+  // A triangle's perimeter from thinned i, j, k is d[i][j] + d[j][k] + d[k][i] <= (the largest
+  // d[i][j] over j in [i, k]) + into[i][k] + d[k][i], into[i][k] = the largest d[j][k] over j in
+  // [i, k] (floating-point sums are monotone, so the bound holds as computed). When no triangle
+  // type can beat its best rank at that bound, no j can: the j loop is skipped, the seeds are
+  // the same.
+  std::vector<double> into(m * m, 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    double v = 0;
+    for (std::size_t i = k + 1; i-- > 0;) into[i * m + k] = v = std::max(v, d[i * m + k]);
+  }
+  const auto some_triangle_can_beat = [&](double perimeter_bound) {
+    return std::any_of(triangles.begin(), triangles.end(), [&](std::size_t t) {
+      return can_beat(t, perimeter_bound - 6 * rules.types[t].cylinder_radius_km);
+    });
+  };
   for (std::size_t i = 0; i < m; ++i) {
     const double* from_i = &d[i * m];
+    double out_of_i = 0;  // the largest d[i][j] over j in [i, k]
     for (std::size_t k = i; k < m; ++k) {
+      out_of_i = std::max(out_of_i, from_i[k]);
       const double gk = gap[i * m + k];
       for (std::size_t t : oar2) {
         const FlightType& ty = rules.types[t];
@@ -88,6 +105,7 @@ std::vector<Seed> seed_candidates(const TreeQueries& q, const RuleSet& rules) {
       }
       if (triangles.empty()) continue;
       const double c = d[k * m + i];
+      if (!some_triangle_can_beat(out_of_i + into[i * m + k] + c)) continue;
       for (std::size_t j = i; j <= k; ++j) {
         const double a = from_i[j], b = d[j * m + k];
         const double p = a + b + c;

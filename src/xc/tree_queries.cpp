@@ -123,10 +123,30 @@ inline double max_chord2(const Box3& a, const Box3& b) noexcept {
   return s;
 }
 
+/** min_chord_km(a, b) squared: the same sum, without the square root. */
+inline double min_chord2(const Box3& a, const Box3& b) noexcept {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::max({0.0, b.lo[k] - a.hi[k], a.lo[k] - b.hi[k]});
+    s += d * d;
+  }
+  return s;
+}
+
 /** chord_km(a, b) squared: the same sum, without the square root. */
 inline double chord2(const Vec3& a, const Vec3& b) noexcept {
   const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
   return dx * dx + dy * dy + dz * dz;
+}
+
+/** A squared chord above which TrackGeometry::lower_from_chord is surely >= `gap` km, so the
+ *  closest-pair scan may skip a pair without its root. On both earth models lower_from_chord(c)
+ *  >= c (1 - 1e-11) - 1e-9 (the sphere's arc is at least its chord); the relative 1e-9 on top
+ *  is a million times the rounding of these few operations, and pairs between the exact
+ *  threshold and this one take the exact test. */
+inline double far_chord2(double gap) noexcept {
+  const double c = (gap + 1e-9) / (1 - 1e-11) * (1 + 1e-9);
+  return c * c * (1 + 1e-9);
 }
 
 /** Whether sqrt(a) > sqrt(b) for sums of squares a, b >= 0, mostly without a square root:
@@ -252,18 +272,22 @@ ClosingPair TreeQueries::closest(std::int64_t b, std::int64_t a) const {
     const std::int64_t u = pr.u, v = pr.v;
     if (tree_.count(u) == 0 || tree_.count(v) == 0) continue;
     if (tree_.first(u) > b || tree_.last(v) < a) continue;
-    const double lb = g_.lower_from_chord(min_chord_km(tree_.box(u), tree_.box(v)));
-    if (lb >= best.gap_km) continue;
+    const double lb2 = min_chord2(tree_.box(u), tree_.box(v));
+    if (lb2 > far_chord2(best.gap_km)) continue;  // the test below would skip it
+    if (g_.lower_from_chord(std::sqrt(lb2)) >= best.gap_km) continue;
     const bool small_u = tree_.count(u) <= kBruteSize, small_v = tree_.count(v) <= kBruteSize;
     if (small_u && small_v) {
       const std::int64_t s1 = std::min(b, tree_.last(u));
       const std::int64_t e0 = std::max(a, tree_.first(v)), e1 = std::min(n - 1, tree_.last(v));
+      double far2 = far_chord2(best.gap_km);
       for (std::int64_t s = tree_.first(u); s <= s1; ++s) {
         for (std::int64_t e = e0; e <= e1; ++e) {
-          const double lo = g_.lower_from_chord(chord_km(g_.point(s), g_.point(e)));
+          const double c2 = chord2(g_.point(s), g_.point(e));
+          if (c2 > far2) continue;  // lower_from_chord(chord) >= best.gap_km: skipped below too
+          const double lo = g_.lower_from_chord(std::sqrt(c2));
           if (lo >= best.gap_km) continue;
           const double d = kExact ? g_.distance_km(s, e) : lo;
-          if (d < best.gap_km) best = {d, s, e};
+          if (d < best.gap_km) best = {d, s, e}, far2 = far_chord2(best.gap_km);
         }
       }
       continue;

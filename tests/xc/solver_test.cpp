@@ -4,7 +4,9 @@
 // is optimal. Also the tree queries against brute force and the limit status.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -13,7 +15,9 @@
 #include "xc/flight.hpp"
 #include "xc/flight_detect.hpp"
 #include "xc/free_flight_dp.hpp"
+#include "xc/seeding.hpp"
 #include "xc/solver.hpp"
+#include "xc/tree_queries.hpp"
 #include "xc_indep_support.hpp"
 
 #ifndef OPTILINE_XC_SLOW
@@ -174,6 +178,95 @@ TEST(XcSolver, TreeQueriesMatchBruteForce) {
       }
     }
   }
+}
+
+/** The closed types' seeds as the thinned exhaustive search defines them, every candidate
+ *  ranked, nothing skipped: per type, the first (i <= j <= k over the thinned fixes, in that
+ *  order) whose rank (D - deduction) x multiplier is strictly the greatest; {-1, -1, -1} when
+ *  none closes. seed_candidates skips what cannot beat its best so far and must agree. */
+std::vector<std::array<std::int64_t, 3>> unpruned_closed_seeds(const TreeQueries& q,
+                                                               const RuleSet& rules) {
+  const TrackGeometry& g = q.geometry();
+  const std::vector<std::int64_t> idx = thin_indices(g.size(), 110);
+  const std::size_t m = idx.size();
+  const auto d = [&](std::size_t i, std::size_t j) {
+    return g.upper_from_chord(chord_km(g.point(idx[i]), g.point(idx[j])));
+  };
+  // gap(i, k) = min d(s, e) over s <= i, e >= k: each row's suffix minima, then prefix minima
+  std::vector<double> gaps(m * m);
+  for (std::size_t s = 0; s < m; ++s) {
+    double v = std::numeric_limits<double>::infinity();
+    for (std::size_t e = m; e-- > 0;) gaps[s * m + e] = v = std::min(v, d(s, e));
+  }
+  for (std::size_t s = 1; s < m; ++s) {
+    for (std::size_t e = 0; e < m; ++e) {
+      gaps[s * m + e] = std::min(gaps[s * m + e], gaps[(s - 1) * m + e]);
+    }
+  }
+  const auto gap = [&](std::size_t i, std::size_t k) { return gaps[i * m + k]; };
+  std::vector<std::array<std::int64_t, 3>> out;
+  for (const FlightType& ty : rules.types) {
+    if (ty.kind != FlightKind::kTriangle && ty.kind != FlightKind::kOutAndReturn2) continue;
+    double best = 0;
+    std::array<std::int64_t, 3> arg{-1, -1, -1};
+    const auto rank = [&](double dist, double g_km) {
+      const Closing c = close_flight(rules, ty, dist, g_km);
+      return c.closed ? (dist - c.penalty_km) * ty.multiplier : -1.0;
+    };
+    for (std::size_t i = 0; i < m; ++i) {
+      for (std::size_t k = i; k < m; ++k) {
+        const double gk = gap(i, k);
+        if (ty.kind == FlightKind::kOutAndReturn2) {
+          const double dist = 2 * d(i, k);
+          const double s = dist >= ty.min_distance_km ? rank(dist, gk) : -1;
+          if (s > best) best = s, arg = {idx[i], idx[k], 0};
+          continue;
+        }
+        for (std::size_t j = i; j <= k; ++j) {
+          const double a = d(i, j), b = d(j, k), c = d(k, i);
+          const double p = a + b + c;
+          const double dist = p - 6 * ty.cylinder_radius_km;
+          if (p <= 0 || dist < ty.min_distance_km) continue;
+          if (ty.min_leg_fraction > 0 && std::min({a, b, c}) < ty.min_leg_fraction * p) continue;
+          if (ty.max_leg_fraction > 0 && std::max({a, b, c}) > ty.max_leg_fraction * p) continue;
+          const double s = rank(dist, gk);
+          if (s > best) best = s, arg = {idx[i], idx[j], idx[k]};
+        }
+      }
+    }
+    out.push_back(arg);
+  }
+  return out;
+}
+
+TEST(XcSolver, SeedsAreThoseOfTheUnprunedThinnedSearch) {
+  std::vector<std::pair<std::string, std::vector<geo::LatLon>>> tracks;
+  for (const auto& [name, track] : test::synthetic_tracks(400)) tracks.emplace_back(name, track);
+  for (const char* f : {"tri.igc", "flat-xcontest-8.01.igc"}) {
+    auto track = thinned_peer_flight(f, 1000000);  // the whole flight
+    if (!track.empty()) tracks.emplace_back(f, std::move(track));
+  }
+  int found = 0;
+  for (const std::string& r : builtin_rule_names()) {
+    const RuleSet rules = load_rules(r);
+    for (const auto& [name, track] : tracks) {
+      SCOPED_TRACE(name + " / " + r);
+      TreeQueries q(track, rules.earth);
+      q.prepare_furthest_bounds();
+      std::vector<std::array<std::int64_t, 3>> got;
+      for (const Seed& sd : seed_candidates(q, rules)) {
+        if (sd.family != kFamilyTriple || sd.mask != (1u << rules.types.size()) - 1) {
+          got.push_back({sd.i0, sd.i1, sd.i2});
+        }
+      }
+      std::vector<std::array<std::int64_t, 3>> want;
+      for (const auto& a : unpruned_closed_seeds(q, rules)) {
+        if (a[0] >= 0) want.push_back(a), ++found;
+      }
+      EXPECT_EQ(got, want);
+    }
+  }
+  EXPECT_GT(found, 20);  // the comparisons are of real seeds, not of "none"
 }
 
 TEST(XcSolver, ChordBoundsEncloseExactDistances) {
