@@ -166,7 +166,7 @@ double NodeBounds::open_distance(const FlightType& ty, const BBNode& n, Chords& 
     // The two middle legs share t2: on a straight stretch the independent maxima overstate
     // them by twice the box, the shared-vertex bound does not. Each of its two legs gains at
     // most half a unit from rounding.
-    if (c.path_mid < 0) c.path_mid = shared_vertex_bound(c.b0, c.b1, c.b2);
+    if (c.path_mid < 0) c.path_mid = shared_vertex_bound(n);
     middle = std::min(middle, c.path_mid + 2 * half_unit_);
   }
   double sum = std::max(0.0, R(q_.node_before_upper(n.r[0])) - r) + middle +
@@ -274,10 +274,13 @@ double NodeBounds::closed_bound(const FlightType& ty, double d, double gap) cons
 /** max over t1 in a, t2 in m, t3 in b of d(t1, t2) + d(t2, t3), bounded above: for fixed
  *  ends, f(maxchord(a, p)) + f(maxchord(p, b)) is convex in p (f = chord-to-arc bound, convex
  *  and increasing), so its maximum over the box m is at one of m's 8 corners. */
-double NodeBounds::shared_vertex_bound(const Box3& a, const Box3& m, const Box3& b) const noexcept {
+double NodeBounds::shared_vertex_bound(const BBNode& n) const noexcept {
 #if defined(__SSE2__)
-  return shared_vertex_sse2(a, m, b);
+  return shared_vertex_sse2(n);
 #endif
+  const Box3& a = tree_.box(n.r[0]);
+  const Box3& m = tree_.box(n.r[1]);
+  const Box3& b = tree_.box(n.r[2]);
   double best = 0;
   for (int c = 0; c < 8; ++c) {
     const double x = (c & 1) ? m.hi[0] : m.lo[0];
@@ -299,7 +302,7 @@ double NodeBounds::corner_path_bound(const BBNode& n) const noexcept {
   const Box3& sb = q_.start_box(n.r[0]);
   const Box3& eb = q_.end_box(n.r[2]);
 #if defined(__SSE2__)
-  return corner_path_sse2(sb, tree_.box(n.r[0]), tree_.box(n.r[1]), tree_.box(n.r[2]), eb);
+  return corner_path_sse2(n);
 #endif
   Vec3 c[3][8];
   for (int k = 0; k < 3; ++k) {
@@ -407,39 +410,53 @@ inline double lane_max(__m128d v) noexcept {
 
 }  // namespace
 
-double NodeBounds::shared_vertex_sse2(const Box3& a, const Box3& m, const Box3& b) const noexcept {
-  const Upper2 upper(g_);
-  const Corners v(m);
-  __m128d best = _mm_setzero_pd();
-  for (int i = 0; i < 8; i += 2) {
-    best = _mm_max_pd(best,
-                      _mm_add_pd(upper(box_to_corners(a, v, i)), upper(box_to_corners(b, v, i))));
-  }
-  return lane_max(best);
+double NodeBounds::shared_vertex_sse2(const BBNode& n) const noexcept {
+  const HalfPath& left = half_path_sse2(left_paths_, n.r[0], n.r[1], true);
+  const HalfPath& right = half_path_sse2(right_paths_, n.r[1], n.r[2], false);
+  double best = 0;
+  for (int j = 0; j < 8; ++j) best = std::max(best, left.vertex[j] + right.vertex[j]);
+  return best;
 }
 
-double NodeBounds::corner_path_sse2(const Box3& sb, const Box3& b0, const Box3& b1, const Box3& b2,
-                                    const Box3& eb) const noexcept {
+const NodeBounds::HalfPath& NodeBounds::half_path_sse2(HalfPaths& cache, std::int32_t ra,
+                                                       std::int32_t rb, bool left) const noexcept {
+  const std::uint32_t slot =
+      (static_cast<std::uint32_t>(ra) * 2654435761u ^ static_cast<std::uint32_t>(rb) * 40503u) &
+      (kHalfPathSlots - 1);
+  HalfPath& h = cache[slot];
+  if (h.ra == ra && h.rb == rb) return h;
+  // left: the end box is start_box(ra), the corners' box ra, the shared turnpoint's box rb;
+  // right: the shared turnpoint's box ra, the corners' box rb, the end box end_box(rb).
   const Upper2 upper(g_);
-  const Corners c0(b0), c1(b1), c2(b2);
-  alignas(16) double first[8], last[8];
-  for (int i = 0; i < 8; i += 2) {
-    _mm_store_pd(first + i, upper(box_to_corners(sb, c0, i)));
-    _mm_store_pd(last + i, upper(box_to_corners(eb, c2, i)));
-  }
-  double best = 0;
+  const Corners ends(tree_.box(left ? ra : rb)), mid(tree_.box(left ? rb : ra));
+  const Box3& eb = left ? q_.start_box(ra) : q_.end_box(rb);
+  alignas(16) double to_end[8];
+  for (int i = 0; i < 8; i += 2) _mm_store_pd(to_end + i, upper(box_to_corners(eb, ends, i)));
   for (int j = 0; j < 8; ++j) {
-    __m128d left = _mm_setzero_pd(), right = _mm_setzero_pd();
+    __m128d m = _mm_setzero_pd();
     for (int i = 0; i < 8; i += 2) {
-      left =
-          _mm_max_pd(left, _mm_add_pd(_mm_load_pd(first + i),
-                                      upper(corners_to_point(c0, i, c1.x[j], c1.y[j], c1.z[j]))));
-      right =
-          _mm_max_pd(right, _mm_add_pd(upper(corners_to_point(c2, i, c1.x[j], c1.y[j], c1.z[j])),
-                                       _mm_load_pd(last + i)));
+      const __m128d leg = upper(corners_to_point(ends, i, mid.x[j], mid.y[j], mid.z[j]));
+      m = _mm_max_pd(m, left ? _mm_add_pd(_mm_load_pd(to_end + i), leg)
+                             : _mm_add_pd(leg, _mm_load_pd(to_end + i)));
     }
-    best = std::max(best, lane_max(left) + lane_max(right));
+    h.path[j] = lane_max(m);
   }
+  // The shared-vertex bound's legs: from the other box to each corner of the middle one.
+  const Box3& other = tree_.box(left ? ra : rb);
+  for (int j = 0; j < 8; j += 2) _mm_store_pd(h.vertex + j, upper(box_to_corners(other, mid, j)));
+  h.ra = ra;
+  h.rb = rb;
+  return h;
+}
+
+double NodeBounds::corner_path_sse2(const BBNode& n) const noexcept {
+  // Each corner j of the middle box: the best first two legs to it plus the best last two from
+  // it. A child shares one of the two halves with its parent (the split moved one range), so
+  // the halves are kept by their ranges and computed once.
+  const HalfPath& left = half_path_sse2(left_paths_, n.r[0], n.r[1], true);
+  const HalfPath& right = half_path_sse2(right_paths_, n.r[1], n.r[2], false);
+  double best = 0;
+  for (int j = 0; j < 8; ++j) best = std::max(best, left.path[j] + right.path[j]);
   return best;
 }
 #endif

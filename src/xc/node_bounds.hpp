@@ -30,12 +30,28 @@ class NodeBounds {
   double out_and_return1(const FlightType& ty, const BBNode& n) const noexcept;
 
   double closed_bound(const FlightType& ty, double d, double gap) const noexcept;
-  double shared_vertex_bound(const Box3& a, const Box3& m, const Box3& b) const noexcept;
+  double shared_vertex_bound(const BBNode& n) const noexcept;
   double corner_path_bound(const BBNode& n) const noexcept;
 #if defined(__SSE2__)
-  double shared_vertex_sse2(const Box3& a, const Box3& m, const Box3& b) const noexcept;
-  double corner_path_sse2(const Box3& sb, const Box3& b0, const Box3& b1, const Box3& b2,
-                          const Box3& eb) const noexcept;
+  double shared_vertex_sse2(const BBNode& n) const noexcept;
+  double corner_path_sse2(const BBNode& n) const noexcept;
+  // The halves of the corner path and the shared-vertex bound, per corner j of the middle box.
+  // Left (ra = r[0], rb = r[1]): the best start_box(ra) -> corner of ra -> corner j of rb, and
+  // the largest chord bound from box ra to corner j of rb; right (ra = r[1], rb = r[2]): the best
+  // corner j of ra -> corner of rb -> end_box(rb), and from box rb to corner j of ra. A child
+  // shares one half with its parent (the split moved one range), so the halves are kept by
+  // their ranges (direct-mapped) and computed once.
+  struct HalfPath {
+    std::int32_t ra = 0, rb = 0;  // 0: empty (tree nodes are numbered from 1)
+    alignas(16) double path[8];
+    alignas(16) double vertex[8];
+  };
+  static constexpr std::uint32_t kHalfPathSlots = 1024;  // a power of two
+  using HalfPaths = std::vector<HalfPath>;
+  const HalfPath& half_path_sse2(HalfPaths& cache, std::int32_t ra, std::int32_t rb,
+                                 bool left) const noexcept;
+  mutable HalfPaths left_paths_ = HalfPaths(kHalfPathSlots);
+  mutable HalfPaths right_paths_ = HalfPaths(kHalfPathSlots);
 #endif
   double R(double km) const noexcept { return round_to(km, rules_.leg_decimals); }
   double F(double km) const noexcept { return round_to(km, rules_.final_decimals); }

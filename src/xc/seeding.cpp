@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 
 #include "xc/candidate.hpp"
@@ -66,13 +67,11 @@ std::vector<Seed> seed_candidates(const TreeQueries& q, const RuleSet& rules) {
   // The types each loop looks at, so the innermost loop (m^3 / 6 triples) visits only the
   // triangle types; the order of the types within a loop is the rule set's, as before.
   std::vector<std::size_t> oar2, triangles;
-  bool shares = false;  // some triangle type has a leg-share rule
   for (std::size_t t = 0; t < nt; ++t) {
     const FlightType& ty = rules.types[t];
     if (ty.kind == FlightKind::kOutAndReturn2) oar2.push_back(t);
     if (ty.kind == FlightKind::kTriangle) {
       triangles.push_back(t);
-      shares = shares || ty.min_leg_fraction > 0 || ty.max_leg_fraction > 0;
     }
   }
   // A triangle's perimeter from thinned i, j, k is d[i][j] + d[j][k] + d[k][i] <= (the largest
@@ -90,6 +89,46 @@ std::vector<Seed> seed_candidates(const TreeQueries& q, const RuleSet& rules) {
       return can_beat(t, perimeter_bound - 6 * rules.types[t].cylinder_radius_km);
     });
   };
+  // A triangle's rank from legs a = d[i][j], b = d[j][k], c = d[k][i] (-1: not valid).
+  const auto triangle_rank = [&](const FlightType& ty, double a, double b, double c, double gk) {
+    const double p = a + b + c;
+    const double dist = p - 6 * ty.cylinder_radius_km;
+    if (p <= 0 || dist < ty.min_distance_km) return -1.0;
+    if (ty.min_leg_fraction > 0 && std::min({a, b, c}) < ty.min_leg_fraction * p) return -1.0;
+    if (ty.max_leg_fraction > 0 && std::max({a, b, c}) > ty.max_leg_fraction * p) return -1.0;
+    return closes(ty, dist, gk);
+  };
+  // A first pass over every 4th thinned fix: its best rank R is some candidate's of the full
+  // pass, so the full pass's best V >= R. The full pass keeps the first candidate (in its
+  // order) strictly above its running best, i.e. the first to reach V, from any start below V;
+  // starting just below R it is the same candidate, and can_beat skips far more.
+  constexpr std::size_t kFirstPassStep = 4;
+  for (std::size_t i = 0; i < m; i += kFirstPassStep) {
+    for (std::size_t k = i; k < m; k += kFirstPassStep) {
+      for (std::size_t j = i; j <= k; j += kFirstPassStep) {
+        for (std::size_t t : triangles) {
+          const double s = triangle_rank(rules.types[t], d[i * m + j], d[j * m + k], d[k * m + i],
+                                         gap[i * m + k]);
+          if (s > 0 && std::nextafter(s, 0.0) > best[t]) best[t] = std::nextafter(s, 0.0);
+        }
+      }
+    }
+  }
+  // A perimeter at or below which no triangle type can beat its best rank (can_beat is
+  // monotone in the perimeter, and each type's threshold is checked, not assumed): one
+  // comparison rejects most triples; -inf when some type's threshold cannot be put so.
+  const auto perimeter_none_beats = [&]() {
+    double p = std::numeric_limits<double>::infinity();
+    for (std::size_t t : triangles) {
+      const FlightType& ty = rules.types[t];
+      const double r6 = 6 * ty.cylinder_radius_km;
+      const double at = ty.multiplier > 0 ? (best[t] / ty.multiplier + r6) * (1 - 1e-12) : 0;
+      p = std::min(p, ty.multiplier > 0 && !can_beat(t, at - r6)
+                          ? at
+                          : -std::numeric_limits<double>::infinity());
+    }
+    return p;
+  };
   for (std::size_t i = 0; i < m; ++i) {
     const double* from_i = &d[i * m];
     double out_of_i = 0;  // the largest d[i][j] over j in [i, k]
@@ -106,21 +145,16 @@ std::vector<Seed> seed_candidates(const TreeQueries& q, const RuleSet& rules) {
       if (triangles.empty()) continue;
       const double c = d[k * m + i];
       if (!some_triangle_can_beat(out_of_i + into[i * m + k] + c)) continue;
+      double none_beat = perimeter_none_beats();
       for (std::size_t j = i; j <= k; ++j) {
         const double a = from_i[j], b = d[j * m + k];
-        const double p = a + b + c;
-        if (p <= 0) continue;
-        const double shortest = shares ? std::min({a, b, c}) : 0;
-        const double longest = shares ? std::max({a, b, c}) : 0;
+        if (a + b + c <= none_beat) continue;
         for (std::size_t t : triangles) {
-          const FlightType& ty = rules.types[t];
-          const double dist = p - 6 * ty.cylinder_radius_km;
-          if (dist < ty.min_distance_km || !can_beat(t, dist)) continue;
-          if (ty.min_leg_fraction > 0 && shortest < ty.min_leg_fraction * p) continue;
-          if (ty.max_leg_fraction > 0 && longest > ty.max_leg_fraction * p) continue;
-          const double s = closes(ty, dist, gk);
-          if (s > best[t]) best[t] = s, arg[t] = {idx[i], idx[j], idx[k]};
+          if (!can_beat(t, a + b + c - 6 * rules.types[t].cylinder_radius_km)) continue;
+          const double s = triangle_rank(rules.types[t], a, b, c, gk);
+          if (s > best[t]) best[t] = s, arg[t] = {idx[i], idx[j], idx[k]}, none_beat = -1;
         }
+        if (none_beat < 0) none_beat = perimeter_none_beats();
       }
     }
   }

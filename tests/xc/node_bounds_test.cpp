@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "oracle.hpp"
@@ -141,6 +142,51 @@ TEST(OarMidpointSearch, FindsTheOptimumAShortBoundWouldPrune) {
   EXPECT_EQ(got.types[0].best.score, want[0].score);
   EXPECT_EQ(got.types[0].best.start, 0);
   EXPECT_EQ(got.types[0].best.finish, 2);
+}
+
+// NodeBounds keeps the halves of the corner-path and shared-vertex bounds by the ranges they
+// depend on (a child shares one half with its parent). Over thousands of random nodes, children
+// of the last one half the time, the bound and the types kept of every node are those of a
+// NodeBounds that has seen no other node.
+TEST(NodeBoundsHalves, AreTheSameKeptAsComputedFresh) {
+  // XContest's open distance (no cylinders: both bounds), alone: no closing searches
+  RuleSet rules = load_rules("xcontest");
+  std::erase_if(rules.types,
+                [](const FlightType& t) { return t.kind != FlightKind::kOpenDistance; });
+  ASSERT_EQ(rules.types.size(), 1u);
+  std::mt19937 rng(11);
+  int checked = 0;
+  for (const auto& [name, track] : test::synthetic_tracks(400)) {
+    SCOPED_TRACE(name);
+    TreeQueries q(track, rules.earth);
+    q.prepare_furthest_bounds();
+    NodeBounds kept(q, rules);
+    const std::vector<double> floors(rules.types.size(), 0.0);
+    const std::int64_t leaves = q.tree().leaves();
+    std::uniform_int_distribution<std::int64_t> node(1, 2 * leaves - 1);
+    BBNode n;
+    n.family = kFamilyTriple;
+    for (int k = 0; k < 600; ++k) {
+      const int split = static_cast<int>(rng() % 3);
+      if (k > 0 && rng() % 2 == 0 && n.r[split] < leaves) {
+        n.r[split] = static_cast<std::int32_t>(2 * n.r[split] + rng() % 2);  // a child
+      } else {
+        for (std::int32_t& r : n.r) r = static_cast<std::int32_t>(node(rng));
+      }
+      if (q.tree().count(n.r[0]) == 0 || q.tree().count(n.r[1]) == 0 ||
+          q.tree().count(n.r[2]) == 0) {
+        continue;
+      }
+      n.alive = static_cast<std::uint16_t>((1u << rules.types.size()) - 1);
+      BBNode fresh_node = n;
+      const double got = kept.bound(n, floors);
+      NodeBounds fresh(q, rules);
+      ASSERT_EQ(got, fresh.bound(fresh_node, floors)) << n.r[0] << " " << n.r[1] << " " << n.r[2];
+      ASSERT_EQ(n.alive, fresh_node.alive);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
 }
 
 }  // namespace
