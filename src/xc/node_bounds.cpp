@@ -411,20 +411,25 @@ inline double lane_max(__m128d v) noexcept {
 }  // namespace
 
 double NodeBounds::shared_vertex_sse2(const BBNode& n) const noexcept {
-  const HalfPath& left = half_path_sse2(left_paths_, n.r[0], n.r[1], true);
-  const HalfPath& right = half_path_sse2(right_paths_, n.r[1], n.r[2], false);
-  double best = 0;
-  for (int j = 0; j < 8; ++j) best = std::max(best, left.vertex[j] + right.vertex[j]);
-  return best;
+  const Upper2 upper(g_);
+  const Corners v(tree_.box(n.r[1]));
+  const Box3& a = tree_.box(n.r[0]);
+  const Box3& b = tree_.box(n.r[2]);
+  __m128d best = _mm_setzero_pd();
+  for (int i = 0; i < 8; i += 2) {
+    best = _mm_max_pd(best,
+                      _mm_add_pd(upper(box_to_corners(a, v, i)), upper(box_to_corners(b, v, i))));
+  }
+  return lane_max(best);
 }
 
-const NodeBounds::HalfPath& NodeBounds::half_path_sse2(HalfPaths& cache, std::int32_t ra,
-                                                       std::int32_t rb, bool left) const noexcept {
+const double* NodeBounds::half_path_sse2(HalfPaths& cache, std::int32_t ra, std::int32_t rb,
+                                         bool left) const noexcept {
   const std::uint32_t slot =
       (static_cast<std::uint32_t>(ra) * 2654435761u ^ static_cast<std::uint32_t>(rb) * 40503u) &
       (kHalfPathSlots - 1);
   HalfPath& h = cache[slot];
-  if (h.ra == ra && h.rb == rb) return h;
+  if (h.ra == ra && h.rb == rb) return h.path;
   // left: the end box is start_box(ra), the corners' box ra, the shared turnpoint's box rb;
   // right: the shared turnpoint's box ra, the corners' box rb, the end box end_box(rb).
   const Upper2 upper(g_);
@@ -441,22 +446,19 @@ const NodeBounds::HalfPath& NodeBounds::half_path_sse2(HalfPaths& cache, std::in
     }
     h.path[j] = lane_max(m);
   }
-  // The shared-vertex bound's legs: from the other box to each corner of the middle one.
-  const Box3& other = tree_.box(left ? ra : rb);
-  for (int j = 0; j < 8; j += 2) _mm_store_pd(h.vertex + j, upper(box_to_corners(other, mid, j)));
   h.ra = ra;
   h.rb = rb;
-  return h;
+  return h.path;
 }
 
 double NodeBounds::corner_path_sse2(const BBNode& n) const noexcept {
   // Each corner j of the middle box: the best first two legs to it plus the best last two from
   // it. A child shares one of the two halves with its parent (the split moved one range), so
   // the halves are kept by their ranges and computed once.
-  const HalfPath& left = half_path_sse2(left_paths_, n.r[0], n.r[1], true);
-  const HalfPath& right = half_path_sse2(right_paths_, n.r[1], n.r[2], false);
+  const double* left = half_path_sse2(left_paths_, n.r[0], n.r[1], true);
+  const double* right = half_path_sse2(right_paths_, n.r[1], n.r[2], false);
   double best = 0;
-  for (int j = 0; j < 8; ++j) best = std::max(best, left.path[j] + right.path[j]);
+  for (int j = 0; j < 8; ++j) best = std::max(best, left[j] + right[j]);
   return best;
 }
 #endif

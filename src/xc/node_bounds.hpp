@@ -35,21 +35,19 @@ class NodeBounds {
 #if defined(__SSE2__)
   double shared_vertex_sse2(const BBNode& n) const noexcept;
   double corner_path_sse2(const BBNode& n) const noexcept;
-  // The halves of the corner path and the shared-vertex bound, per corner j of the middle box.
-  // Left (ra = r[0], rb = r[1]): the best start_box(ra) -> corner of ra -> corner j of rb, and
-  // the largest chord bound from box ra to corner j of rb; right (ra = r[1], rb = r[2]): the best
-  // corner j of ra -> corner of rb -> end_box(rb), and from box rb to corner j of ra. A child
-  // shares one half with its parent (the split moved one range), so the halves are kept by
-  // their ranges (direct-mapped) and computed once.
+  // The halves of the corner path, per corner j of the middle box. Left (ra = r[0], rb = r[1]):
+  // the best start_box(ra) -> corner of ra -> corner j of rb; right (ra = r[1], rb = r[2]): the
+  // best corner j of ra -> corner of rb -> end_box(rb). A child shares one half with its parent
+  // (the split moved one range), so the halves are kept by their ranges (direct-mapped) and
+  // computed once. (Keeping the shared-vertex bound's halves too cost more than it saved.)
   struct HalfPath {
     std::int32_t ra = 0, rb = 0;  // 0: empty (tree nodes are numbered from 1)
     alignas(16) double path[8];
-    alignas(16) double vertex[8];
   };
   static constexpr std::uint32_t kHalfPathSlots = 1024;  // a power of two
   using HalfPaths = std::vector<HalfPath>;
-  const HalfPath& half_path_sse2(HalfPaths& cache, std::int32_t ra, std::int32_t rb,
-                                 bool left) const noexcept;
+  const double* half_path_sse2(HalfPaths& cache, std::int32_t ra, std::int32_t rb,
+                               bool left) const noexcept;
   mutable HalfPaths left_paths_ = HalfPaths(kHalfPathSlots);
   mutable HalfPaths right_paths_ = HalfPaths(kHalfPathSlots);
 #endif

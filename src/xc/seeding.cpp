@@ -67,11 +67,13 @@ std::vector<Seed> seed_candidates(const TreeQueries& q, const RuleSet& rules) {
   // The types each loop looks at, so the innermost loop (m^3 / 6 triples) visits only the
   // triangle types; the order of the types within a loop is the rule set's, as before.
   std::vector<std::size_t> oar2, triangles;
+  bool shares = false;  // some triangle type has a leg-share rule
   for (std::size_t t = 0; t < nt; ++t) {
     const FlightType& ty = rules.types[t];
     if (ty.kind == FlightKind::kOutAndReturn2) oar2.push_back(t);
     if (ty.kind == FlightKind::kTriangle) {
       triangles.push_back(t);
+      shares = shares || ty.min_leg_fraction > 0 || ty.max_leg_fraction > 0;
     }
   }
   // A triangle's perimeter from thinned i, j, k is d[i][j] + d[j][k] + d[k][i] <= (the largest
@@ -148,10 +150,17 @@ std::vector<Seed> seed_candidates(const TreeQueries& q, const RuleSet& rules) {
       double none_beat = perimeter_none_beats();
       for (std::size_t j = i; j <= k; ++j) {
         const double a = from_i[j], b = d[j * m + k];
-        if (a + b + c <= none_beat) continue;
+        const double p = a + b + c;
+        if (p <= none_beat || p <= 0) continue;
+        const double shortest = shares ? std::min({a, b, c}) : 0;
+        const double longest = shares ? std::max({a, b, c}) : 0;
         for (std::size_t t : triangles) {
-          if (!can_beat(t, a + b + c - 6 * rules.types[t].cylinder_radius_km)) continue;
-          const double s = triangle_rank(rules.types[t], a, b, c, gk);
+          const FlightType& ty = rules.types[t];
+          const double dist = p - 6 * ty.cylinder_radius_km;
+          if (dist < ty.min_distance_km || !can_beat(t, dist)) continue;
+          if (ty.min_leg_fraction > 0 && shortest < ty.min_leg_fraction * p) continue;
+          if (ty.max_leg_fraction > 0 && longest > ty.max_leg_fraction * p) continue;
+          const double s = closes(ty, dist, gk);
           if (s > best[t]) best[t] = s, arg[t] = {idx[i], idx[j], idx[k]}, none_beat = -1;
         }
         if (none_beat < 0) none_beat = perimeter_none_beats();
