@@ -11,7 +11,7 @@ namespace {
 /** The polygon of a solution's scored legs: turnpoints, closed for triangles. */
 std::vector<const XcPoint*> leg_points(const XcSolution& sol) {
   std::vector<const XcPoint*> pts;
-  const bool closed = sol.closed || !sol.closing.empty();
+  const bool closed = sol.closed;
   if (!closed && !sol.endpoints.empty()) pts.push_back(&sol.endpoints.front());
   for (const auto& p : sol.turnpoints) pts.push_back(&p);
   if (!closed && sol.endpoints.size() > 1) pts.push_back(&sol.endpoints.back());

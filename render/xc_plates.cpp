@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "model/xc_traits.hpp"
 #include "render/gl/track_scene.hpp"
 #include "render/xc_plate_parts.hpp"
 
@@ -23,20 +24,10 @@ constexpr int kXcBarogramW = 1400, kXcBarogramH = 600;
 
 }  // namespace
 
-double strictest_min_leg_percent(const XcScore& s) {
-  double strictest = 0;
-  for (const auto& sol : s.solutions) {
-    if (is_triangle(sol)) strictest = std::max(strictest, sol.min_leg_percent);
-  }
-  return strictest;
-}
-
-const XcSolution* best_triangle(const XcScore& s, bool strict) {
-  const double strictest = strictest_min_leg_percent(s);
+const XcSolution* best_triangle(const XcScore& s, bool fai) {
   const XcSolution* best = nullptr;
   for (const auto& sol : s.solutions) {
-    const bool is_strict = strictest > 0 && sol.min_leg_percent >= strictest;
-    if (!sol.found || !is_triangle(sol) || is_strict != strict) continue;
+    if (!sol.found || !is_triangle(sol) || model::is_fai_triangle(s, sol) != fai) continue;
     if (!best || sol.score > best->score) best = &sol;
   }
   return best;
@@ -60,7 +51,7 @@ std::vector<Plate> xc_plates(const XcScore& s, const std::string& prefix) {
   plates.push_back({prefix + "triangles", "Scored triangles",
                     "The best flat and FAI triangles with leg lengths and shares of the perimeter "
                     "against the " +
-                        percent_label(strictest_min_leg_percent(s)) + " FAI condition.",
+                        percent_label(model::fai_min_leg_percent(s)) + " FAI condition.",
                     kXcTrianglesW, kXcTrianglesH, [shared](cairo_t* cr) {
                       draw_xc_triangles(cr, *shared, kXcTrianglesW, kXcTrianglesH);
                     }});

@@ -9,13 +9,9 @@
 
 namespace optiline::render {
 
-/** The strictest shortest-leg share any triangle type of the score's rule set demands (the FAI
- *  condition, 28% in every built-in set), %; 0 when no triangle type sets one. */
-double strictest_min_leg_percent(const model::XcScore& s);
-
-/** The best-scoring found triangle whose rule demands that strictest share (`strict`, the FAI
- *  triangles) or a looser one (the flat triangles), or null. */
-const model::XcSolution* best_triangle(const model::XcScore& s, bool strict);
+/** The best-scoring found FAI triangle (`fai`; model::is_fai_triangle) or flat triangle, or
+ *  null. */
+const model::XcSolution* best_triangle(const model::XcScore& s, bool fai);
 
 /** The plates of one score, in report order; `prefix` starts each plate id. The tree plate is
  *  included only when the score holds a search trace. */

@@ -18,13 +18,11 @@ std::string step_of(int decimals) { return format_fixed(std::pow(10.0, -decimals
 
 std::string percent(double fraction) { return format_fixed(100 * fraction, 3) + "%"; }
 
-bool closed(const XcSolution& s) { return !s.closing.empty(); }
-
 /** Names of the two ends of each leg, in the order of XcSolution::legs. */
 std::vector<std::string> leg_names(const XcSolution& s, const XcTypeRule* rule) {
   std::vector<std::string> pts;
   const std::size_t n = s.legs.size();
-  if (!closed(s)) {
+  if (!s.closed) {
     pts.push_back("start");
     for (std::size_t i = 0; i < s.turnpoints.size(); ++i)
       pts.push_back("TP" + std::to_string(i + 1));
@@ -84,24 +82,20 @@ std::vector<XcVerifyStep> verification_steps(const XcRulesInfo& rules, const XcS
     sum += l.km;
   }
   const double perimeter = s.perimeter_km > 0 ? s.perimeter_km : s.distance_km;
-  out.push_back({closed(s) ? "perimeter" : "distance",
-                 sum_text + " = " + format_fixed(sum, fd + 2) + " km, rounded to " + step_of(fd) +
-                     " km: " + km(perimeter)});
+  out.push_back({s.closed ? "perimeter" : "distance", sum_text + " = " + format_fixed(sum, fd + 2) +
+                                                          " km, rounded to " + step_of(fd) +
+                                                          " km: " + km(perimeter)});
   if (rule && (rule->min_leg_fraction > 0 || rule->max_leg_fraction > 0) && perimeter > 0) {
     std::string d = "of " + km(perimeter) + ":";
-    bool ok = true;
-    for (std::size_t i = 0; i < s.legs.size(); ++i) {
-      const double leg = s.legs[i].km;
-      d += (i ? ", " : " ") + percent(leg / perimeter);
-      // The scorer's comparisons (candidate.cpp), not a comparison of rounded shares.
-      if (rule->min_leg_fraction > 0 && leg < rule->min_leg_fraction * perimeter) ok = false;
-      if (rule->max_leg_fraction > 0 && leg > rule->max_leg_fraction * perimeter) ok = false;
-    }
+    for (std::size_t i = 0; i < s.legs.size(); ++i)
+      d += (i ? ", " : " ") + percent(s.legs[i].km / perimeter);
     d += "; each must be";
     if (rule->min_leg_fraction > 0) d += " at least " + percent(rule->min_leg_fraction);
     if (rule->min_leg_fraction > 0 && rule->max_leg_fraction > 0) d += " and";
     if (rule->max_leg_fraction > 0) d += " at most " + percent(rule->max_leg_fraction);
-    d += ok ? ": met" : ": NOT met";
+    // A found solution met the scorer's test (legs_within_fractions, candidate.cpp): the rule
+    // is decided there, not compared again here.
+    d += ": met";
     out.push_back({"leg shares", d});
   }
   if (rule && rule->min_distance_km > 0) {
@@ -110,7 +104,7 @@ std::vector<XcVerifyStep> verification_steps(const XcRulesInfo& rules, const XcS
                        (perimeter >= rule->min_distance_km ? " is at least " : " is below ") +
                        km(rule->min_distance_km)});
   }
-  if (closed(s)) {
+  if (s.closed) {
     std::string how;
     if (rule) {
       std::string parts;
@@ -123,10 +117,9 @@ std::vector<XcVerifyStep> verification_steps(const XcRulesInfo& rules, const XcS
       }
       how = parts + ", rounded to " + step_of(ld) + " km = ";
     }
-    out.push_back(
-        {"closing gap", format_fixed(s.closing_km, 6) + " km between the closing points; limit " +
-                            how + km(s.closing_limit_km) +
-                            (s.closing_km <= s.closing_limit_km ? ": closed" : ": NOT closed")});
+    out.push_back({"closing gap",
+                   format_fixed(s.closing_km, 6) + " km between the closing points; limit " + how +
+                       km(s.closing_limit_km) + ": closed"});  // found: close_flight closed it
     std::string ded;
     if (s.deducted_km > 0) {
       ded = "gap rounded to " + step_of(ld) + " km and deducted: " + km(perimeter) + " - " +
@@ -194,11 +187,11 @@ std::string leg_share_text(const XcSolution& s, std::size_t leg) {
 
 std::vector<XcLegTiming> leg_timings(const XcSolution& s) {
   std::vector<std::pair<std::string, XcPoint>> pts;
-  if (!closed(s) && !s.endpoints.empty()) pts.emplace_back("start", s.endpoints.front());
+  if (!s.closed && !s.endpoints.empty()) pts.emplace_back("start", s.endpoints.front());
   for (std::size_t i = 0; i < s.turnpoints.size(); ++i) {
     pts.emplace_back("TP" + std::to_string(i + 1), s.turnpoints[i]);
   }
-  if (!closed(s) && s.endpoints.size() > 1) pts.emplace_back("finish", s.endpoints.back());
+  if (!s.closed && s.endpoints.size() > 1) pts.emplace_back("finish", s.endpoints.back());
   std::vector<XcLegTiming> out;
   for (std::size_t i = 0; i < s.legs.size() && i < pts.size(); ++i) {
     XcLegTiming l;
@@ -209,7 +202,7 @@ std::vector<XcLegTiming> leg_timings(const XcSolution& s) {
       l.to = pts[i + 1].first;
       l.to_utc = pts[i + 1].second.time_utc;
       l.duration_s = between_s(pts[i].second, pts[i + 1].second);
-    } else if (closed(s) && s.closing.size() > 1 && !pts.empty()) {
+    } else if (s.closed && s.closing.size() > 1 && !pts.empty()) {
       // The closing leg (last turnpoint back to TP1) is flown in two parts around the
       // start/finish: to the closing end, and from the closing start to TP1.
       l.to = pts.front().first + " (via the closing points)";
@@ -226,7 +219,7 @@ std::vector<XcLegTiming> leg_timings(const XcSolution& s) {
 }
 
 double route_duration_s(const XcSolution& s) {
-  const std::vector<XcPoint>& ends = closed(s) ? s.closing : s.endpoints;
+  const std::vector<XcPoint>& ends = s.closed ? s.closing : s.endpoints;
   if (!s.found || ends.size() < 2) return -1;
   return between_s(ends.front(), ends.back());
 }

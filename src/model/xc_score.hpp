@@ -36,6 +36,10 @@ OPTILINE_JSON_ENUM(XcFlightKind, {{XcFlightKind::kOpenDistance, "open_distance"}
                                   {XcFlightKind::kOutAndReturn1, "out_and_return_1"},
                                   {XcFlightKind::kOutAndReturn2, "out_and_return_2"}})
 
+/** Whether a kind is closed by a start/finish pair (every kind but open distance): the one
+ *  place this is decided, asked by the rule reader, the claim check and fill_traits. */
+constexpr bool is_closed(XcFlightKind kind) noexcept { return kind != XcFlightKind::kOpenDistance; }
+
 /** Which altitude a track holds: the GNSS altitude, or the pressure altitude when a logger
  *  records no GNSS altitude. */
 enum class XcAltitudeSource { kGnss, kPressure };

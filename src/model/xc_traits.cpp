@@ -36,7 +36,7 @@ void fill_traits(const XcRulesInfo& rules, XcSolution& s) {
     s.kind = kind_from_geometry(s);
     s.min_leg_percent = s.max_leg_percent = 0;
   }
-  s.closed = s.kind != XcFlightKind::kOpenDistance;
+  s.closed = is_closed(s.kind);
   s.shortest_leg_percent = s.longest_leg_percent = 0;
   if (!s.legs.empty()) {
     const auto [lo, hi] =
@@ -45,6 +45,19 @@ void fill_traits(const XcRulesInfo& rules, XcSolution& s) {
     s.shortest_leg_percent = lo->percent;
     s.longest_leg_percent = hi->percent;
   }
+}
+
+double fai_min_leg_percent(const XcScore& score) {
+  double strictest = 0;
+  for (const XcSolution& s : score.solutions) {
+    if (s.kind == XcFlightKind::kTriangle) strictest = std::max(strictest, s.min_leg_percent);
+  }
+  return strictest;
+}
+
+bool is_fai_triangle(const XcScore& score, const XcSolution& solution) {
+  const double fai = fai_min_leg_percent(score);
+  return solution.kind == XcFlightKind::kTriangle && fai > 0 && solution.min_leg_percent >= fai;
 }
 
 void fill_traits(XcScore& score) {

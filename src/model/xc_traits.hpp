@@ -20,6 +20,15 @@ double percent_of(double fraction) noexcept;
  *  turnpoint count) and no share limit applies. */
 void fill_traits(const XcRulesInfo& rules, XcSolution& solution);
 
+/** The strictest shortest-leg share any triangle type of the score's rule set demands, % (the
+ *  FAI condition, 28% in every built-in set; 0 when no triangle type sets one): the one place an
+ *  FAI triangle is told from a flat one (UK XC League flat triangles demand 15% too). */
+double fai_min_leg_percent(const XcScore& score);
+
+/** Whether `solution` is an FAI triangle of `score`'s rule set: a triangle whose rule demands
+ *  fai_min_leg_percent (a triangle with a looser share rule, or none, is flat). */
+bool is_fai_triangle(const XcScore& score, const XcSolution& solution);
+
 /** Fills the traits of every solution of `score` (best, solutions, the claim's solution). */
 void fill_traits(XcScore& score);
 

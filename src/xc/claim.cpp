@@ -7,23 +7,24 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "model/xc_arithmetic.hpp"
 #include "xc/candidate.hpp"
+#include "xc/claim_steps.hpp"
 #include "xc/igc_parser.hpp"
 #include "xc/scorer.hpp"
 
 namespace optiline::xc {
 namespace {
 
+using claim_steps::FixIndex;
+
 using nlohmann::json;
 
 constexpr std::size_t kMaxClaimBytes = 1 << 20;
-constexpr double kScoreTolerance = 0.005;  // claimed and computed scores agree to the 0.01 rounding
 
 [[noreturn]] void fail(const std::string& path, const std::string& pointer,
                        const std::string& what) {
@@ -119,7 +120,7 @@ Sequence sequence(const Claim& c, const FlightType& ty) {
               " " + what + " points, the claim has " + std::to_string(v.size()));
     }
   };
-  const bool open = ty.kind == FlightKind::kOpenDistance;
+  const bool open = !model::is_closed(ty.kind);
   if (open) {
     need(c.endpoints, 2, 2, "endpoints");
     need(c.turnpoints, 1, 3, "turnpoints");
@@ -175,60 +176,256 @@ class ClaimQueries final : public TrackQueries {
   geo::EarthModel earth_;
 };
 
-/** For each claimed point its candidate fixes (index, offset in m; a timed point has at most
- *  one): the choice, one fix per point with candidates, that keeps the points in time order
- *  (indices non-decreasing) with the least sum of offsets, ties to the earlier fixes; -1 for a
- *  point without candidates. Where no choice keeps the order, each point's nearest candidate
- *  (the time-order check then fails). A first-pass-after-the-previous-point rule takes a
- *  fly-by within the tolerance for the closing point the pilot landed on. */
-std::vector<std::int64_t> match_in_order(
-    const std::vector<std::vector<std::pair<std::int64_t, double>>>& near) {
-  constexpr double kNone = std::numeric_limits<double>::infinity();
-  std::vector<std::int64_t> out(near.size(), -1);
-  // cost[k][c]: the least sum over points up to k with point k at its candidate c; from[k][c]:
-  // the candidate of the previous point with candidates (-1: none before).
-  std::vector<std::vector<double>> cost(near.size());
-  std::vector<std::vector<std::int64_t>> from(near.size());
-  std::size_t prev = near.size();  // the last point with candidates so far
-  for (std::size_t k = 0; k < near.size(); ++k) {
-    if (near[k].empty()) continue;
-    cost[k].assign(near[k].size(), kNone);
-    from[k].assign(near[k].size(), -1);
-    std::size_t j = 0;  // candidates of `prev` at or before the current one's index
-    double best = prev == near.size() ? 0 : kNone;
-    std::int64_t best_at = -1;
-    for (std::size_t c = 0; c < near[k].size(); ++c) {
-      if (prev < near.size()) {
-        for (; j < near[prev].size() && near[prev][j].first <= near[k][c].first; ++j) {
-          if (cost[prev][j] < best) best = cost[prev][j], best_at = static_cast<std::int64_t>(j);
-        }
-      }
-      if (best < kNone) {
-        cost[k][c] = best + near[k][c].second;
-        from[k][c] = best_at;
-      }
+/** The scored flight of a score: its fixes, its positions as scored and their model points
+ *  (indices are local to the flight, 0 its take-off fix). */
+class ScoredFlight {
+ public:
+  ScoredFlight(const IgcFile& igc, const RuleSet& rules, const model::XcScore& score)
+      : igc_(igc),
+        earth_(rules.earth),
+        seg_(segment_of(igc, score)),
+        track_(scored_track(igc, seg_, rules)),
+        point_{igc, seg_.first, has_gnss(igc, seg_), track_} {}
+  ScoredFlight(const ScoredFlight&) = delete;
+  ScoredFlight& operator=(const ScoredFlight&) = delete;
+
+  std::int64_t size() const { return static_cast<std::int64_t>(track_.size()); }
+  geo::LatLon at(FixIndex i) const { return track_[i.at()]; }
+  const Fix& fix(FixIndex i) const { return igc_.fixes[seg_.first + i.at()]; }
+  model::XcPoint point(FixIndex i) const { return point_(i.value()); }
+  const std::string& date() const { return igc_.date; }
+  /** Claimed position to fix `i`, m. */
+  double offset_m(const ClaimPoint& c, FixIndex i) const {
+    return 1000 * geo::distance_km(earth_, {c.lat_deg, c.lon_deg}, at(i));
+  }
+
+ private:
+  static FlightSegment segment_of(const IgcFile& igc, const model::XcScore& score) {
+    const std::size_t fi = static_cast<std::size_t>(std::max(1, score.stats.flight) - 1);
+    if (fi >= score.flights.size()) throw core::InputError(igc.path, "no such flight");
+    return {static_cast<std::size_t>(score.flights[fi].takeoff.fix),
+            static_cast<std::size_t>(score.flights[fi].landing.fix)};
+  }
+  static bool has_gnss(const IgcFile& igc, const FlightSegment& seg) {
+    for (std::size_t i = seg.first; i <= seg.last; ++i) {
+      if (igc.fixes[i].gnss_alt_m != 0) return true;
     }
-    prev = k;
+    return false;
   }
-  if (prev == near.size()) return out;
-  const auto least = std::min_element(cost[prev].begin(), cost[prev].end());
-  if (*least == kNone) {
-    for (std::size_t k = 0; k < near.size(); ++k) {
-      const auto it =
-          std::min_element(near[k].begin(), near[k].end(),
-                           [](const auto& a, const auto& b) { return a.second < b.second; });
-      if (it != near[k].end()) out[k] = it->first;
+
+  const IgcFile& igc_;
+  geo::EarthModel earth_;
+  FlightSegment seg_;
+  std::vector<geo::LatLon> track_;
+  PointMaker point_;
+};
+
+/** Where each claimed point may lie on the track, before the choice in time order. */
+struct PointSearch {
+  std::vector<FixIndex> timed;                ///< a timed point's fix (-1: none, or untimed)
+  std::vector<claim_steps::Candidates> near;  ///< the fixes within the tolerance
+  std::vector<std::string> problems;          ///< why a point has no fix ("" while it may have one)
+};
+
+/** A timed point's fix: the fix at its second (a date of the next day when the flight crosses
+ *  midnight), and its offset; -1 with `problem` set when there is none. */
+FixIndex timed_fix(const ScoredFlight& f, const ClaimPoint& c, std::string& problem) {
+  std::int64_t want = *c.second_of_day;
+  if (!c.date.empty() && !f.date().empty() && c.date != f.date()) {
+    // A flight past midnight: the next day's times are the date's times + 86400.
+    if (fix_time_utc(f.date(), want + 86400).substr(0, 10) != c.date) {
+      problem = "its date " + c.date + " is not the flight's date " + f.date();
+      return FixIndex(-1);
     }
-    return out;
+    want += 86400;
   }
-  std::int64_t c = least - cost[prev].begin();
-  for (std::size_t k = prev + 1; k-- > 0;) {
-    if (near[k].empty()) continue;
-    out[k] = near[k][static_cast<std::size_t>(c)].first;
-    c = from[k][static_cast<std::size_t>(c)];
-    if (c < 0) break;
+  for (FixIndex i(0); i.value() < f.size(); ++i) {
+    if (f.fix(i).t_s == want || (c.date.empty() && f.fix(i).t_s == want + 86400)) return i;
   }
-  return out;
+  problem = "no fix at " + c.time_utc;
+  return FixIndex(-1);
+}
+
+/** Step 1a: a timed point at the fix of that second (within the tolerance of its position),
+ *  an untimed one among every fix within the tolerance. */
+PointSearch search_points(const ScoredFlight& f, const Sequence& seq, double tolerance_m) {
+  const std::size_t n = seq.pts.size();
+  PointSearch s{std::vector<FixIndex>(n, FixIndex(-1)), decltype(PointSearch::near)(n),
+                std::vector<std::string>(n)};
+  for (std::size_t k = 0; k < n; ++k) {
+    const ClaimPoint& c = *seq.pts[k];
+    if (!c.second_of_day) {
+      for (FixIndex i(0); i.value() < f.size(); ++i) {
+        const double d = f.offset_m(c, i);
+        if (d <= tolerance_m) s.near[k].emplace_back(i, d);
+      }
+      continue;
+    }
+    const FixIndex at = timed_fix(f, c, s.problems[k]);
+    if (at.value() < 0) continue;
+    s.timed[k] = at;
+    if (f.offset_m(c, at) > tolerance_m) {
+      s.problems[k] = "the fix at " + c.time_utc + " (IGC line " +
+                      std::to_string(f.point(at).igc_line) + ") is " +
+                      format_fixed(f.offset_m(c, at), 0) + " m from the claimed position";
+    } else {
+      s.near[k] = {{at, f.offset_m(c, at)}};
+    }
+  }
+  return s;
+}
+
+/** One claimed point as the result shows it, with fix `shown` (-1: none; an untimed point
+ *  then shows its nearest fix and `problem` says how far it is). */
+model::XcClaimPoint claim_point(const ScoredFlight& f, const ClaimPoint& c, const std::string& role,
+                                FixIndex shown, std::string& problem) {
+  model::XcClaimPoint cp;
+  cp.role = role;
+  cp.lat = c.lat_deg;
+  cp.lon = c.lon_deg;
+  cp.time_utc = c.time_utc;
+  cp.matched_by = c.second_of_day ? "time" : "position";
+  const bool nearest = shown.value() < 0 && !c.second_of_day;
+  if (nearest) {
+    shown = FixIndex(0);
+    for (FixIndex i(1); i.value() < f.size(); ++i) {
+      if (f.offset_m(c, i) < f.offset_m(c, shown)) shown = i;
+    }
+  }
+  if (shown.value() >= 0) {
+    cp.offset_m = f.offset_m(c, shown);
+    cp.fix = f.point(shown);
+  }
+  if (nearest) {
+    problem = "the nearest fix (IGC line " + std::to_string(cp.fix.igc_line) + ", " +
+              cp.fix.time_utc + ") is " + format_fixed(cp.offset_m, 0) + " m away";
+  }
+  cp.offset_m = std::round(cp.offset_m * 10) / 10;
+  return cp;
+}
+
+/** Step 1b: each point's fix (timed ones at their second, the others chosen in time order),
+ *  the points as the result shows them and the "on_track" check; returns the matched fixes
+ *  (-1: the point is not on the track). */
+std::vector<FixIndex> place_points(const ScoredFlight& f, const Sequence& seq, double tolerance_m,
+                                   model::XcClaim& out) {
+  PointSearch s = search_points(f, seq, tolerance_m);
+  const std::vector<FixIndex> by_position = claim_steps::match_in_order(s.near);
+  std::vector<FixIndex> matched(seq.pts.size(), FixIndex(-1));
+  bool on_track = true;
+  std::string problems;
+  double worst = 0;
+  for (std::size_t k = 0; k < seq.pts.size(); ++k) {
+    const ClaimPoint& c = *seq.pts[k];
+    if (c.second_of_day) {
+      if (s.problems[k].empty()) matched[k] = s.timed[k];
+    } else {
+      matched[k] = by_position[k];
+    }
+    // A timed point off its claimed position still shows its fix, unmatched.
+    const FixIndex shown = c.second_of_day ? s.timed[k] : matched[k];
+    model::XcClaimPoint cp = claim_point(f, c, seq.roles[k], shown, s.problems[k]);
+    cp.matched = matched[k].value() >= 0;
+    if (cp.matched) {
+      worst = std::max(worst, cp.offset_m);
+    } else {
+      on_track = false;
+      problems += (problems.empty() ? "" : "; ") + cp.role + ": " + s.problems[k];
+    }
+    out.points.push_back(cp);
+  }
+  out.checks.push_back(
+      {"on_track", on_track,
+       on_track ? std::to_string(seq.pts.size()) + " points on the track, each within " +
+                      format_fixed(tolerance_m, 0) + " m of its fix (largest offset " +
+                      format_fixed(worst, 1) + " m)"
+                : problems});
+  return matched;
+}
+
+/** The claim's candidate under its type: scored on the matched fixes (the claimed positions
+ *  where unmatched), by the formulas the solver uses, with start, finish and closing the claimed
+ *  ones. `slot` maps each candidate point to its claimed point (open distance repeats the last
+ *  turnpoint when the claim has fewer than three: a zero-length leg). */
+struct ClaimCandidate {
+  CandidateScore c;
+  std::vector<geo::LatLon> pos;   ///< each claimed point's position as scored
+  std::vector<std::size_t> slot;  ///< candidate point -> claimed point
+};
+
+ClaimCandidate score_candidate(const RuleSet& rules, const FlightType& ty, const ScoredFlight& f,
+                               const Sequence& seq, const std::vector<FixIndex>& matched) {
+  ClaimCandidate cc;
+  for (std::size_t k = 0; k < seq.pts.size(); ++k) {
+    cc.pos.push_back(matched[k].value() >= 0
+                         ? f.at(matched[k])
+                         : geo::LatLon{seq.pts[k]->lat_deg, seq.pts[k]->lon_deg});
+    cc.slot.push_back(k);
+  }
+  std::vector<geo::LatLon> scored = cc.pos;
+  if (ty.kind == FlightKind::kOpenDistance) {
+    const std::size_t last = cc.pos.size() - 1;
+    while (scored.size() < 5) scored.insert(scored.end() - 1, scored[scored.size() - 2]);
+    cc.slot = {0, 1, std::min<std::size_t>(2, last - 1), std::min<std::size_t>(3, last - 1), last};
+  }
+  ClaimQueries q(scored, rules.earth);
+  switch (ty.kind) {
+    case FlightKind::kOpenDistance:
+      cc.c = score_open(rules, ty, q, 1, 2, 3);
+      break;
+    case FlightKind::kTriangle:
+      cc.c = score_triangle(rules, ty, q, 1, 2, 3);
+      break;
+    case FlightKind::kOutAndReturn2:
+      cc.c = score_out_and_return2(rules, ty, q, 1, 2);
+      break;
+    case FlightKind::kOutAndReturn1:
+      cc.c = score_out_and_return1(rules, ty, q, 0, 1, 2);
+      break;
+  }
+  cc.c.start = 0;
+  cc.c.finish = q.size() - 1;
+  if (model::is_closed(ty.kind)) {
+    cc.c.closing_km = q.distance_km(0, q.size() - 1);
+    cc.c.closing_limit_km = closing_limit_km(rules, ty, cc.c.distance_km);
+  }
+  return cc;
+}
+
+/** The claim as a solution of its type (status kClaim), its points the matched fixes or, off the
+ *  track, the claimed positions. */
+model::XcSolution claim_solution(const RuleSet& rules, const FlightType& ty, const Claim& claim,
+                                 const ScoredFlight& f, const Sequence& seq,
+                                 const std::vector<FixIndex>& matched, const ClaimCandidate& cc) {
+  auto point_of = [&](std::int64_t i) {
+    const std::size_t k = cc.slot[static_cast<std::size_t>(i)];
+    if (matched[k].value() >= 0) return f.point(matched[k]);
+    model::XcPoint p;
+    p.lat = cc.pos[k].lat_deg;
+    p.lon = cc.pos[k].lon_deg;
+    p.fix = -1;
+    p.time_utc = seq.pts[k]->time_utc;
+    return p;
+  };
+  model::XcSolution sol = make_solution(rules, ty, cc.c, point_of);
+  if (ty.kind == FlightKind::kOpenDistance && claim.turnpoints.size() < 3) {
+    sol.turnpoints.resize(claim.turnpoints.size());
+  }
+  sol.status = model::XcStatus::kClaim;
+  if (!cc.c.valid) sol.score = 0;
+  return sol;
+}
+
+/** The claimed type in `rules`; an unknown code is an input error listing the known ones. */
+const FlightType& claimed_type(const RuleSet& rules, const Claim& claim) {
+  for (const FlightType& t : rules.types) {
+    if (t.code == claim.type) return t;
+  }
+  std::string known;
+  for (const FlightType& t : rules.types) known += (known.empty() ? "" : ", ") + t.code;
+  throw core::InputError(core::where_json(claim.path, "/type"),
+                         "unknown type \"" + claim.type + "\" for rule set " + rules.name +
+                             " (expected one of " + known + ")");
 }
 
 }  // namespace
@@ -262,300 +459,41 @@ Claim read_claim(const std::filesystem::path& path) {
 
 model::XcClaim check_claim(const IgcFile& igc, const RuleSet& rules, const Claim& claim,
                            const model::XcScore& score) {
-  const FlightType* ty = nullptr;
-  for (const FlightType& t : rules.types) {
-    if (t.code == claim.type) ty = &t;
-  }
-  if (!ty) {
-    std::string known;
-    for (const FlightType& t : rules.types) known += (known.empty() ? "" : ", ") + t.code;
-    throw core::InputError(core::where_json(claim.path, "/type"),
-                           "unknown type \"" + claim.type + "\" for rule set " + rules.name +
-                               " (expected one of " + known + ")");
-  }
-  const Sequence seq = sequence(claim, *ty);
-  // The scored flight, as the score found it (its take-off and landing fixes).
-  const std::size_t fi = static_cast<std::size_t>(std::max(1, score.stats.flight) - 1);
-  if (fi >= score.flights.size()) throw core::InputError(igc.path, "no such flight");
-  const FlightSegment seg{static_cast<std::size_t>(score.flights[fi].takeoff.fix),
-                          static_cast<std::size_t>(score.flights[fi].landing.fix)};
-  const std::vector<geo::LatLon> track = scored_track(igc, seg, rules);
-  const std::int64_t n = static_cast<std::int64_t>(track.size());
-  bool has_gnss = false;
-  for (std::size_t i = seg.first; i <= seg.last; ++i) has_gnss |= igc.fixes[i].gnss_alt_m != 0;
-  auto fix_of = [&](std::int64_t local) {
-    return igc.fixes[seg.first + static_cast<std::size_t>(local)];
-  };
-  const PointMaker model_point{igc, seg.first, has_gnss, track};
-  auto offset_m = [&](const ClaimPoint& c, std::int64_t local) {
-    return 1000 * geo::distance_km(rules.earth, {c.lat_deg, c.lon_deg},
-                                   track[static_cast<std::size_t>(local)]);
-  };
-
+  const FlightType& ty = claimed_type(rules, claim);
+  const Sequence seq = sequence(claim, ty);
+  const ScoredFlight flight(igc, rules, score);
   model::XcClaim out;
   out.file = claim.path;
   out.type = claim.type;
   out.claimed_score = claim.score;
   out.tolerance_m = claim.tolerance_m;
-
-  // 1. Each point on the track: a timed point at the fix of that second, the others among the
-  // fixes within the tolerance (match_positions: in time order, nearest).
-  std::vector<std::int64_t> matched(seq.pts.size(), -1);
-  std::vector<std::vector<std::pair<std::int64_t, double>>> near(seq.pts.size());
-  std::vector<std::string> problems(seq.pts.size());
-  for (std::size_t k = 0; k < seq.pts.size(); ++k) {
-    const ClaimPoint& c = *seq.pts[k];
-    if (!c.second_of_day) {
-      for (std::int64_t i = 0; i < n; ++i) {
-        const double d = offset_m(c, i);
-        if (d <= claim.tolerance_m) near[k].emplace_back(i, d);
-      }
-      continue;
-    }
-    std::int64_t want = *c.second_of_day;
-    if (!c.date.empty() && !igc.date.empty() && c.date != igc.date) {
-      // A flight past midnight: the next day's times are the date's times + 86400.
-      if (fix_time_utc(igc.date, want + 86400).substr(0, 10) == c.date) {
-        want += 86400;
-      } else {
-        problems[k] = "its date " + c.date + " is not the flight's date " + igc.date;
-        continue;
-      }
-    }
-    std::int64_t at = -1;
-    for (std::int64_t i = 0; i < n && at < 0; ++i) {
-      if (fix_of(i).t_s == want || (c.date.empty() && fix_of(i).t_s == want + 86400)) at = i;
-    }
-    if (at < 0) {
-      problems[k] = "no fix at " + c.time_utc;
-      continue;
-    }
-    matched[k] = at;
-    if (offset_m(c, at) > claim.tolerance_m) {
-      problems[k] = "the fix at " + c.time_utc + " (IGC line " +
-                    std::to_string(model_point(at).igc_line) + ") is " +
-                    format_fixed(offset_m(c, at), 0) + " m from the claimed position";
-    } else {
-      near[k] = {{at, offset_m(c, at)}};
-    }
-  }
-  const std::vector<std::int64_t> by_position = match_in_order(near);
-  std::string track_detail;
-  bool on_track = true;
-  double worst = 0;
-  for (std::size_t k = 0; k < seq.pts.size(); ++k) {
-    const ClaimPoint& c = *seq.pts[k];
-    model::XcClaimPoint cp;
-    cp.role = seq.roles[k];
-    cp.lat = c.lat_deg;
-    cp.lon = c.lon_deg;
-    cp.time_utc = c.time_utc;
-    cp.matched_by = c.second_of_day ? "time" : "position";
-    if (c.second_of_day) {
-      if (matched[k] >= 0) {
-        cp.offset_m = offset_m(c, matched[k]);
-        cp.fix = model_point(matched[k]);
-        cp.matched = problems[k].empty();
-      }
-      if (!cp.matched) matched[k] = -1;
-    } else if (by_position[k] >= 0) {
-      matched[k] = by_position[k];
-      cp.matched = true;
-      cp.offset_m = offset_m(c, matched[k]);
-      cp.fix = model_point(matched[k]);
-    } else {
-      std::int64_t nearest = 0;
-      for (std::int64_t i = 1; i < n; ++i) {
-        if (offset_m(c, i) < offset_m(c, nearest)) nearest = i;
-      }
-      cp.offset_m = offset_m(c, nearest);
-      cp.fix = model_point(nearest);
-      problems[k] = "the nearest fix (IGC line " + std::to_string(cp.fix.igc_line) + ", " +
-                    cp.fix.time_utc + ") is " + format_fixed(cp.offset_m, 0) + " m away";
-    }
-    cp.offset_m = std::round(cp.offset_m * 10) / 10;
-    if (matched[k] >= 0) {
-      worst = std::max(worst, cp.offset_m);
-    } else {
-      on_track = false;
-      track_detail += (track_detail.empty() ? "" : "; ") + cp.role + ": " + problems[k];
-    }
-    out.points.push_back(cp);
-  }
-  if (on_track) {
-    track_detail = std::to_string(seq.pts.size()) + " points on the track, each within " +
-                   format_fixed(claim.tolerance_m, 0) + " m of its fix (largest offset " +
-                   format_fixed(worst, 1) + " m)";
-  }
-  out.checks.push_back({"on_track", on_track, track_detail});
-
-  // 2. Time order.
-  bool ordered = true;
-  std::string order_detail;
-  for (std::size_t k = 0; k < seq.pts.size(); ++k) {
-    if (matched[k] < 0) continue;
-    order_detail +=
-        (order_detail.empty() ? "" : " <= ") + seq.roles[k] + " " + hms(fix_of(matched[k]).t_s);
-    for (std::size_t j = 0; j < k; ++j) {
-      if (matched[j] >= 0 && matched[j] > matched[k] && ordered) {
-        ordered = false;
-        order_detail = seq.roles[k] + " (" + hms(fix_of(matched[k]).t_s) + ") comes before " +
-                       seq.roles[j] + " (" + hms(fix_of(matched[j]).t_s) + ")";
-      }
-    }
-    if (!ordered) break;
-  }
-  if (!on_track && ordered) order_detail += " (points off the track not checked)";
-  out.checks.push_back({"time_order", ordered, order_detail});
-
-  // 3. The claim's own score, on the matched fixes (the claimed positions where unmatched).
-  std::vector<geo::LatLon> pos;
-  for (std::size_t k = 0; k < seq.pts.size(); ++k) {
-    pos.push_back(matched[k] >= 0 ? track[static_cast<std::size_t>(matched[k])]
-                                  : geo::LatLon{seq.pts[k]->lat_deg, seq.pts[k]->lon_deg});
-  }
-  const std::int64_t last = static_cast<std::int64_t>(pos.size()) - 1;
-  std::vector<geo::LatLon> scored = pos;
-  std::vector<std::int64_t> idx(pos.size());
-  for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = static_cast<std::int64_t>(k);
-  if (ty->kind == FlightKind::kOpenDistance) {
-    // Fewer than 3 turnpoints: the last one repeated (a zero-length leg).
-    while (scored.size() < 5) scored.insert(scored.end() - 1, scored[scored.size() - 2]);
-    idx = {0, 1, std::min<std::int64_t>(2, last - 1), std::min<std::int64_t>(3, last - 1), last};
-  }
-  ClaimQueries q(scored, rules.earth);
-  const std::int64_t e = q.size() - 1;
-  CandidateScore c;
-  switch (ty->kind) {
-    case FlightKind::kOpenDistance:
-      c = score_open(rules, *ty, q, 1, 2, 3);
-      break;
-    case FlightKind::kTriangle:
-      c = score_triangle(rules, *ty, q, 1, 2, 3);
-      break;
-    case FlightKind::kOutAndReturn2:
-      c = score_out_and_return2(rules, *ty, q, 1, 2);
-      break;
-    case FlightKind::kOutAndReturn1:
-      c = score_out_and_return1(rules, *ty, q, 0, 1, 2);
-      break;
-  }
-  const bool closed = ty->kind != FlightKind::kOpenDistance;
-  c.start = 0;
-  c.finish = e;
-  if (closed) {
-    c.closing_km = q.distance_km(0, e);
-    c.closing_limit_km = closing_limit_km(rules, *ty, c.distance_km);
-  }
-  auto point_of = [&](std::int64_t i) {
-    const std::size_t k = static_cast<std::size_t>(idx[static_cast<std::size_t>(i)]);
-    if (matched[k] >= 0) return model_point(matched[k]);
-    model::XcPoint p;
-    p.lat = pos[k].lat_deg;
-    p.lon = pos[k].lon_deg;
-    p.fix = -1;
-    p.time_utc = seq.pts[k]->time_utc;
-    return p;
-  };
-  model::XcSolution sol = make_solution(rules, *ty, c, point_of);
-  if (ty->kind == FlightKind::kOpenDistance && claim.turnpoints.size() < 3) {
-    sol.turnpoints.resize(claim.turnpoints.size());
-  }
-  sol.status = model::XcStatus::kClaim;
-  // Only a claim whose every point is a fix of the track scores this flight; scored at positions
-  // off the track it may exceed the flight's proven optimum, so that score is kept apart.
+  // 1. Each point on the track; 2. in time order.
+  const std::vector<FixIndex> matched = place_points(flight, seq, claim.tolerance_m, out);
   const bool all_matched =
-      std::all_of(matched.begin(), matched.end(), [](std::int64_t m) { return m >= 0; });
+      std::all_of(matched.begin(), matched.end(), [](FixIndex m) { return m.value() >= 0; });
+  std::vector<std::int64_t> t_s(matched.size(), 0);
+  for (std::size_t k = 0; k < matched.size(); ++k) {
+    if (matched[k].value() >= 0) t_s[k] = flight.fix(matched[k]).t_s;
+  }
+  out.checks.push_back(claim_steps::time_order_check(seq.roles, matched, t_s, all_matched));
+  // 3. The claim's own score. Only a claim whose every point is a fix of the track scores this
+  // flight; scored at positions off the track it may exceed the flight's proven optimum, so that
+  // score is kept apart.
+  const ClaimCandidate cc = score_candidate(rules, ty, flight, seq, matched);
+  model::XcSolution sol = claim_solution(rules, ty, claim, flight, seq, matched, cc);
   out.scored_from = all_matched ? "matched fixes" : "claimed positions";
-  out.computed_score = c.valid && all_matched ? c.score : 0;
-  out.position_score = c.valid && !all_matched ? c.score : 0;
-  if (!c.valid) sol.score = 0;
-
-  // 4. Leg and distance rules.
-  if (ty->min_leg_fraction > 0 || ty->max_leg_fraction > 0) {
-    std::string d = "shares of " + format_fixed(c.distance_km, 2) + " km:";
-    bool ok = c.distance_km > 0;
-    for (std::size_t i = 0; i < c.legs_km.size(); ++i) {
-      d += (i ? ", " : " ") +
-           format_fixed(c.distance_km > 0 ? 100 * c.legs_km[i] / c.distance_km : 0, 3) + "%";
-      ok = ok && legs_within_fractions(*ty, {c.legs_km[i]}, c.distance_km);
-    }
-    d += " (each";
-    if (ty->min_leg_fraction > 0)
-      d += " at least " + format_fixed(100 * ty->min_leg_fraction, 3) + "%";
-    if (ty->max_leg_fraction > 0)
-      d += " at most " + format_fixed(100 * ty->max_leg_fraction, 3) + "%";
-    out.checks.push_back({"legs", ok, d + ")"});
-  }
-  if (ty->min_distance_km > 0) {
-    const bool ok = c.distance_km >= ty->min_distance_km;
-    out.checks.push_back({"min_distance", ok,
-                          format_fixed(c.distance_km, 2) + " km" + (ok ? " >= " : " < ") +
-                              format_fixed(ty->min_distance_km, 2) + " km"});
-  }
-  if (closed) {
-    const bool ok = c.closing_km <= c.closing_limit_km;
-    out.checks.push_back({"closing", ok,
-                          "gap " + format_fixed(c.closing_km, 3) + " km" + (ok ? " <= " : " > ") +
-                              "limit " + format_fixed(c.closing_limit_km, 2) + " km"});
-  }
-  // 5. The claimed score.
-  const bool rules_hold = c.valid;
-  const bool score_ok = rules_hold && std::abs(claim.score - c.score) <= kScoreTolerance;
+  out.computed_score = cc.c.valid && all_matched ? cc.c.score : 0;
+  out.position_score = cc.c.valid && !all_matched ? cc.c.score : 0;
+  // 4. The type's rules; 5. the claimed score.
+  for (model::XcClaimCheck& k : claim_steps::rule_checks(rules, ty, cc.c))
+    out.checks.push_back(std::move(k));
   out.checks.push_back(
-      {"score", score_ok,
-       "claimed " + format_fixed(claim.score, 2) +
-           (all_matched ? ", computed from the matched fixes "
-                        : ", at the claimed positions (not all on the track, so not a score of "
-                          "this flight) ") +
-           (rules_hold ? model::score_formula(sol) : std::string("0 (the type's rules fail)"))});
+      claim_steps::score_check(claim.score, cc.c, all_matched, model::score_formula(sol)));
   sol.score = all_matched ? out.computed_score : out.position_score;
   out.solution = sol;
   model::fill_traits(score.rules, out.solution);
-
   // 6. The optimum.
-  out.optimum_type = score.best.type;
-  out.optimum_score = score.best.found ? score.best.score : 0;
-  out.better_by = std::max(0.0, std::round((out.optimum_score - out.computed_score) * 100) / 100);
-  for (const auto& s : score.solutions) {
-    if (s.type == claim.type) {
-      out.same_type_score = s.found ? s.score : 0;
-      out.same_type_status = s.status;
-    }
-  }
-  const double above = out.computed_score - out.optimum_score;
-  if (!all_matched) {
-    out.better_by = 0;
-    out.optimum_detail =
-        "not compared with the optimum: the claim is not on the track (its "
-        "score at the claimed positions is not a score of this flight); the "
-        "flight's proven optimum is " +
-        (score.best.found ? score.best.name + " " + model::score_formula(score.best) + " points"
-                          : std::string("no valid solution"));
-  } else if (above > kScoreTolerance && score.status == model::XcStatus::kOptimal) {
-    out.optimum_detail = "the claim, on the track, scores " + format_fixed(above, 2) +
-                         " points above the proven optimum " + format_fixed(out.optimum_score, 2) +
-                         ": a bug in the optimiser, please report it with the IGC and claim files";
-  } else if (out.better_by <= kScoreTolerance) {
-    out.optimum_detail = "no better solution: the claim equals the optimum (" +
-                         format_fixed(out.optimum_score, 2) + " points, " +
-                         model::json_name(score.status) + ")";
-  } else {
-    std::string where;
-    for (std::size_t i = 0; i < score.best.turnpoints.size(); ++i) {
-      const auto& p = score.best.turnpoints[i];
-      where += (i ? ", " : "") + std::string("TP") + std::to_string(i + 1) + " " +
-               p.time_utc.substr(std::min<std::size_t>(11, p.time_utc.size()), 8) + " (" +
-               format_fixed(p.lat, 5) + ", " + format_fixed(p.lon, 5) + ")";
-    }
-    out.optimum_detail = "a better solution exists: " + score.best.name + " " +
-                         model::score_formula(score.best) + " points, " +
-                         format_fixed(out.better_by, 2) + " more than the claim; " + where;
-    if (out.same_type_score > out.computed_score + kScoreTolerance) {
-      out.optimum_detail += "; best " + ty->name + ": " + format_fixed(out.same_type_score, 2) +
-                            " (" + model::json_name(out.same_type_status) + ")";
-    }
-  }
+  claim_steps::compare_with_optimum(score, ty.name, all_matched, out);
   out.valid = std::all_of(out.checks.begin(), out.checks.end(),
                           [](const model::XcClaimCheck& k) { return k.ok; });
   return out;

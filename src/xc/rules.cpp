@@ -77,7 +77,7 @@ FlightType parse_type(const json& j, const std::string& path, const std::string&
     r.fail("cylinder_radius_km", "cylinders apply to open distance and triangles only");
   }
   const json* c = r.find("closing");
-  const bool closed = t.kind != FlightKind::kOpenDistance;
+  const bool closed = model::is_closed(t.kind);
   if (closed && !c) r.fail("closing", "missing (a closed flight type needs a closing rule)");
   if (!closed && c) r.fail("closing", "an open distance has no closing rule");
   if (c) {

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "model/xc_traits.hpp"
 #include "render/cairo/cairo_handles.hpp"
 #include "render/cairo/draw.hpp"
 #include "render/cairo/font.hpp"
@@ -198,7 +199,7 @@ TEST(Plate, TrianglesAreChosenByTypeAndScore) {
 
 TEST(Plate, TrianglesAndTheirShareComeFromTheScoreNotTheTypeCode) {
   auto s = std::get<model::XcScore>(data("xc-sim-fai").result);
-  EXPECT_DOUBLE_EQ(render::strictest_min_leg_percent(s), 28);
+  EXPECT_DOUBLE_EQ(model::fai_min_leg_percent(s), 28);
   const auto* fai = render::best_triangle(s, true);
   ASSERT_NE(fai, nullptr);
   // Type codes mean nothing to the renderer: renamed, the same solutions are chosen.
@@ -212,7 +213,7 @@ TEST(Plate, TrianglesAndTheirShareComeFromTheScoreNotTheTypeCode) {
   for (auto& sol : s.solutions) {
     if (sol.min_leg_percent > 0) sol.min_leg_percent = 15;
   }
-  EXPECT_DOUBLE_EQ(render::strictest_min_leg_percent(s), 15);
+  EXPECT_DOUBLE_EQ(model::fai_min_leg_percent(s), 15);
   bool described = false;
   for (const auto& p : render::xc_plates(s, "")) {
     if (p.id == "triangles") described = p.description.find("15% FAI") != std::string::npos;
@@ -222,7 +223,7 @@ TEST(Plate, TrianglesAndTheirShareComeFromTheScoreNotTheTypeCode) {
   for (auto& sol : s.solutions) sol.kind = model::XcFlightKind::kOpenDistance;
   EXPECT_EQ(render::best_triangle(s, true), nullptr);
   EXPECT_EQ(render::best_triangle(s, false), nullptr);
-  EXPECT_DOUBLE_EQ(render::strictest_min_leg_percent(s), 0);
+  EXPECT_DOUBLE_EQ(model::fai_min_leg_percent(s), 0);
 }
 
 TEST(Plate, EmptyResultsStillDrawWithoutNonFiniteValues) {

@@ -17,7 +17,7 @@ optiline_test(xc_peer_slow_test LABELS slow SOURCES peer_test.cpp
               DEPS optiline_xc xc_indep DEFINES OPTILINE_PEER_SLOW=1)
 optiline_test(xc_cli_test NEEDS_CLI LABELS unit SOURCES cli_test.cpp
               DEPS optiline_xc xc_indep)
-optiline_test(xc_claim_test LABELS unit SOURCES claim_test.cpp DEPS optiline_xc)
+optiline_test(xc_claim_test LABELS unit SOURCES claim_test.cpp claim_steps_test.cpp DEPS optiline_xc)
 optiline_test(xc_traits_test LABELS unit SOURCES traits_test.cpp DEPS optiline_xc)
 optiline_test(xc_independent_test LABELS unit SOURCES independent_test.cpp oracle.cpp
               DEPS optiline_xc xc_indep)
