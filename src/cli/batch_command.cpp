@@ -153,6 +153,79 @@ void remove_outputs(const fs::path& dir, const std::string& kind, const std::str
   fs::remove_all(dir / "reports" / id, ec);
 }
 
+/** The stored row of `item` when it is up to date (same key, not an error, its outputs there;
+ *  never with --force); an unreadable row file is not up to date. */
+std::optional<nlohmann::ordered_json> stored_row(const BatchArgs& a, const BatchItem& item,
+                                                 const fs::path& dir, const fs::path& results,
+                                                 const std::string& key) {
+  const fs::path row_file = results / (item.id + ".row.json");
+  if (a.force || !fs::exists(row_file) || !fs::exists(results / (item.id + ".json")) ||
+      (a.reports && !fs::exists(dir / "reports" / item.id / "report.html")))
+    return std::nullopt;
+  try {
+    auto stored = nlohmann::ordered_json::parse(core::read_file(row_file, 1u << 20));
+    if (stored.at("key") == key && stored.at("row").at("status") != "error")
+      return stored.at("row");
+  } catch (const std::exception&) {
+    // an unreadable row file is not up to date: recompute
+  }
+  return std::nullopt;
+}
+
+/** In the worker: `item`'s row (resumed when the stored row's key matches, else worked and
+ *  stored with its key), as the JSON {row, resumed} the parent reads. */
+std::string item_output(const BatchArgs& a, const BatchKind& kind, const BatchItem& item,
+                        const fs::path& dir, const fs::path& results) {
+  const auto w0 = std::chrono::steady_clock::now();
+  nlohmann::ordered_json out;
+  try {
+    const std::string text = read_input_text(item.file);
+    const std::string sha = batch::sha256_hex(text);
+    const std::string key = kind.key(item, sha);
+    if (auto row = stored_row(a, item, dir, results, key)) {
+      out["row"] = std::move(*row);
+      out["resumed"] = true;
+      return out.dump();
+    }
+    const ItemResult result = kind.work(item, text);
+    write_item_outputs(a, kind.name, item, result);
+    Row row = item_row(kind, item);
+    row.update(result.columns);
+    row["ms"] = a.no_timings ? Row() : Row(std::round(elapsed_ms(w0) * 10) / 10);
+    row["input_sha256"] = sha;
+    row["report"] = a.reports;
+    nlohmann::ordered_json stored;
+    stored["key"] = key;
+    stored["row"] = row;
+    core::write_file_atomic(results / (item.id + ".row.json"), stored.dump(1) + "\n");
+    out["row"] = row;
+  } catch (const core::InputError& e) {
+    out["row"] = error_row(kind, item, e.what());
+  } catch (const core::DeviceError& e) {
+    out["row"] = error_row(kind, item, std::string("device error: ") + e.what());
+  } catch (const core::OutputError& e) {
+    out["row"] = error_row(kind, item, std::string("output error: ") + e.what());
+  }
+  out["resumed"] = false;
+  return out.dump();
+}
+
+/** In the parent: the row a worker's outcome gives (an error row when the worker failed or
+ *  wrote something unreadable); `resumed` says whether it was up to date. */
+Row outcome_row(const BatchArgs& a, const BatchKind& kind, const BatchItem& item,
+                const batch::TaskOutcome& o, bool& resumed) {
+  if (!o.ok) return error_row(kind, item, o.output);
+  try {
+    auto out = nlohmann::ordered_json::parse(o.output);
+    Row row = out.at("row");
+    resumed = out.at("resumed").get<bool>();
+    if (a.no_timings) row["ms"] = nullptr;
+    return row;
+  } catch (const std::exception& e) {
+    return error_row(kind, item, std::string("internal error: bad worker output: ") + e.what());
+  }
+}
+
 /** Runs a batch of `kind` over `a`'s inputs; returns the exit code. */
 int run_batch(const BatchArgs& a, const BatchKind& kind) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -181,50 +254,8 @@ int run_batch(const BatchArgs& a, const BatchKind& kind) {
     }
   }
 
-  // In the worker: resume if the stored row's key matches, else work and store row + key.
   auto work = [&](std::size_t t) -> std::string {
-    const BatchItem& item = items[tasks[t]];
-    const auto w0 = std::chrono::steady_clock::now();
-    nlohmann::ordered_json out;
-    try {
-      const std::string text = read_input_text(item.file);
-      const std::string sha = batch::sha256_hex(text);
-      const std::string key = kind.key(item, sha);
-      const fs::path row_file = results / (item.id + ".row.json");
-      if (!a.force && fs::exists(row_file) && fs::exists(results / (item.id + ".json")) &&
-          (!a.reports || fs::exists(dir / "reports" / item.id / "report.html"))) {
-        try {
-          auto stored = nlohmann::ordered_json::parse(core::read_file(row_file, 1u << 20));
-          if (stored.at("key") == key && stored.at("row").at("status") != "error") {
-            out["row"] = stored.at("row");
-            out["resumed"] = true;
-            return out.dump();
-          }
-        } catch (const std::exception&) {
-          // an unreadable row file is not up to date: recompute
-        }
-      }
-      const ItemResult result = kind.work(item, text);
-      write_item_outputs(a, kind.name, item, result);
-      Row row = item_row(kind, item);
-      row.update(result.columns);
-      row["ms"] = a.no_timings ? Row() : Row(std::round(elapsed_ms(w0) * 10) / 10);
-      row["input_sha256"] = sha;
-      row["report"] = a.reports;
-      nlohmann::ordered_json stored;
-      stored["key"] = key;
-      stored["row"] = row;
-      core::write_file_atomic(row_file, stored.dump(1) + "\n");
-      out["row"] = row;
-    } catch (const core::InputError& e) {
-      out["row"] = error_row(kind, item, e.what());
-    } catch (const core::DeviceError& e) {
-      out["row"] = error_row(kind, item, std::string("device error: ") + e.what());
-    } catch (const core::OutputError& e) {
-      out["row"] = error_row(kind, item, std::string("output error: ") + e.what());
-    }
-    out["resumed"] = false;
-    return out.dump();
+    return item_output(a, kind, items[tasks[t]], dir, results);
   };
 
   std::size_t done_count = 0, resumed = 0;
@@ -235,20 +266,9 @@ int run_batch(const BatchArgs& a, const BatchKind& kind) {
                        const BatchItem& item = items[tasks[t]];
                        Row& row = rows[tasks[t]];
                        peak_rss_kib = std::max(peak_rss_kib, o.max_rss_kib);
-                       if (o.ok) {
-                         try {
-                           auto out = nlohmann::ordered_json::parse(o.output);
-                           row = out.at("row");
-                           if (out.at("resumed").get<bool>()) ++resumed;
-                           if (a.no_timings) row["ms"] = nullptr;
-                         } catch (const std::exception& e) {
-                           row = error_row(
-                               kind, item,
-                               std::string("internal error: bad worker output: ") + e.what());
-                         }
-                       } else {
-                         row = error_row(kind, item, o.output);
-                       }
+                       bool was_resumed = false;
+                       row = outcome_row(a, kind, item, o, was_resumed);
+                       if (was_resumed) ++resumed;
                        if (row.value("status", "") == "error")
                          remove_outputs(dir, kind.name, item.id);
                        progress.update(++done_count);
@@ -427,6 +447,7 @@ double max_speed_mps(const model::SkiResult& r) {
 BatchKind ski_kind(const SkiBatchArgs& a) {
   ski::SolveOptions check;
   apply_turn_options(a.turn, check);  // a bad model name fails here, before any course
+  const model::Backend backend = enum_flag<model::Backend>("--backend", a.backend);
   BatchKind k;
   k.name = "ski";
   k.extension = ".json";
@@ -436,10 +457,10 @@ BatchKind ski_kind(const SkiBatchArgs& a) {
     return sha + "|" OPTILINE_VERSION "|" + a.backend + "|" + std::to_string(a.columns) + "|" +
            (a.common.reports ? "reports" : "") + "|" + turn_options_key(a.turn);
   };
-  k.work = [a](const BatchItem& item, const std::string& text) {
+  k.work = [a, backend](const BatchItem& item, const std::string& text) {
     const ski::Course course = ski::parse_course(text, item.file);
     ski::SolveOptions o;
-    o.backend = a.backend;
+    o.backend = backend;
     if (a.columns > 0) o.columns = a.columns;
     apply_turn_options(a.turn, o);
     o.progress = false;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.hpp"
 #include "model/ski_result.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
@@ -55,6 +56,15 @@ void check_run_args(const RunArgs& args);
 /** Adds --max-time, --max-memory and --max-nodes (the XC search limits) to `app`, bound to
  *  `options`' fields of the same meaning. */
 void add_search_limit_options(CLI::App& app, xc::ScoreOptions& options);
+
+/** The enum value whose JSON name is `text` (OPTILINE_JSON_ENUM), so a flag takes the words the
+ *  result writes; any other text is an input error at `flag_name` listing the names. */
+template <typename Enum>
+Enum enum_flag(const char* flag_name, const std::string& text) {
+  if (const auto value = model::from_json_name<Enum>(text)) return *value;
+  throw core::InputError(
+      flag_name, "expected " + model::json_names_text<Enum>(false) + ", got \"" + text + "\"");
+}
 
 /** The turn-model flags (--turn-model, --min-radius, --max-lateral-g) as parsed. */
 struct TurnArgs {

@@ -79,7 +79,7 @@ CommandRun configure_demo(CLI::App& app) {
     {
       const ski::Course course = ski::load_course("embedded:" + args->course);
       ski::SolveOptions o;
-      o.backend = args->backend;
+      o.backend = enum_flag<model::Backend>("--backend", args->backend);
       o.convergence = {8, 16, 32, 64};
       model::SkiResult res = solve_ski(course, o);
       // The course's embedded example runs (simulated athletes: see examples/README-runs.md).

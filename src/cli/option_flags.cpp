@@ -19,8 +19,6 @@ const char* flag(ski::SolveOption option) {
       return "--model";
     case ski::SolveOption::kClVectorWidth:
       return "--cl-vector-width";
-    case ski::SolveOption::kClPrecision:
-      return "--cl-precision";
     case ski::SolveOption::kRefinePasses:
       return "--refine-passes";
     case ski::SolveOption::kRefineTolerance:

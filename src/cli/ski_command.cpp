@@ -87,17 +87,11 @@ CommandRun configure_ski(CLI::App& app) {
     if (*rows_between) o.rows_between = args->rows_between;
     o.no_elimination = args->no_elimination;
     o.exact = args->exact;
-    if (!args->model.empty()) {
-      o.model = model::from_json_name<ski::SegmentModelKind>(args->model);
-      if (!o.model)
-        throw core::InputError("--model", "expected " +
-                                              model::json_names_text<ski::SegmentModelKind>(false) +
-                                              ", got \"" + args->model + "\"");
-    }
+    if (!args->model.empty()) o.model = enum_flag<ski::SegmentModelKind>("--model", args->model);
     apply_turn_options(args->turn, o);
-    o.backend = args->backend;
+    o.backend = enum_flag<model::Backend>("--backend", args->backend);
     o.opencl.device_filter = args->cl_device;
-    o.opencl.precision = args->cl_precision;
+    o.opencl.precision = enum_flag<model::KernelPrecision>("--cl-precision", args->cl_precision);
     o.convergence = args->convergence;
     o.refine.enabled = !args->no_refine;
     o.refine.polish = !args->no_refine && !args->no_polish;

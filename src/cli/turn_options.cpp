@@ -21,13 +21,8 @@ void add_turn_options(CLI::App& app, TurnArgs& args) {
 }
 
 void apply_turn_options(const TurnArgs& args, ski::SolveOptions& options) {
-  if (!args.model.empty()) {
-    options.turn_model = model::from_json_name<ski::TurnModelKind>(args.model);
-    if (!options.turn_model)
-      throw core::InputError("--turn-model", "expected " +
-                                                 model::json_names_text<ski::TurnModelKind>(false) +
-                                                 ", got \"" + args.model + "\"");
-  }
+  if (!args.model.empty())
+    options.turn_model = enum_flag<ski::TurnModelKind>("--turn-model", args.model);
   if (args.min_radius_option && *args.min_radius_option) options.min_radius_m = args.min_radius_m;
   if (args.max_lateral_option && *args.max_lateral_option)
     options.max_lateral_g = args.max_lateral_g;

@@ -197,14 +197,14 @@ std::string compact_line(const model::XcScore& s, double total_ms) {
   return j.dump() + "\n";
 }
 
-CommandRun configure_xc(CLI::App& app) {
-  auto a = std::make_shared<XcArgs>();
-  app.add_option("FLIGHT", a->flight_file, "IGC file to score");
-  app.add_option("--rules", a->rules,
+/** The flags of `optiline xc`, bound to `a`. */
+void add_xc_options(CLI::App& app, XcArgs& a) {
+  app.add_option("FLIGHT", a.flight_file, "IGC file to score");
+  app.add_option("--rules", a.rules,
                  "rule set: xcontest, ffvl, fai, fai-cylinders, fai-oar, fai-oar2, xcleague "
                  "(case-insensitive), or a rule file FILE.json")
       ->default_str("xcontest");
-  app.add_option("--flight", a->flight,
+  app.add_option("--flight", a.flight,
                  "flight to score when the file holds several: its number (1-based), or `best` "
                  "(score every flight, keep the best); default: the longest genuine flight")
       ->check([](const std::string& v) {
@@ -212,136 +212,191 @@ CommandRun configure_xc(CLI::App& app) {
                    ? std::string()
                    : std::string("expected a flight number (1, 2, ...) or best");
       });
-  app.add_option("-o,--output", a->output,
+  app.add_option("-o,--output", a.output,
                  "score JSON (default: standard output when it is not a terminal)");
-  app.add_option("--geojson", a->geojson, "also write the track and solution as GeoJSON");
-  app.add_option("--kml", a->kml, "also write KML");
-  app.add_option("--gpx", a->gpx, "also write the track as GPX");
-  add_search_limit_options(app, a->search);
-  add_airspace_options(app, a->airspace);
-  app.add_option("--trace-search", a->trace_search,
+  app.add_option("--geojson", a.geojson, "also write the track and solution as GeoJSON");
+  app.add_option("--kml", a.kml, "also write KML");
+  app.add_option("--gpx", a.gpx, "also write the track as GPX");
+  add_search_limit_options(app, a.search);
+  add_airspace_options(app, a.airspace);
+  app.add_option("--trace-search", a.trace_search,
                  "write the search record (rectangle tree, sampled nodes, bound history) to FILE "
                  "and include it in the score's `search` field");
-  app.add_option("--claim", a->claim,
+  app.add_option("--claim", a.claim,
                  "verify a claim (JSON: type, turnpoints, closing or endpoints, score; see "
                  "README): exit 0 when valid and its score is right, 1 when not");
-  app.add_flag("--track", a->track,
+  app.add_flag("--track", a.track,
                "put the scored flight's track (positions, times, altitudes) in the score JSON; "
                "without it the JSON is lean and `optiline report` rereads the IGC file it names");
-  app.add_flag("--timings", a->timings,
+  app.add_flag("--timings", a.timings,
                "print where the time went (read, parse, detection, tree, bounds, seeds, search, "
                "results, output) to standard error");
-  app.add_flag("--compact", a->compact,
+  app.add_flag("--compact", a.compact,
                "print one JSON line {best:{type,score,distance_km},ms,optimal} (peer harness)");
-  app.add_flag("--best-only", a->best_only,
+  app.add_flag("--best-only", a.best_only,
                "prove only the best score (faster); types that cannot beat it are reported as "
                "dominated, not proven");
-  app.add_flag("--all-types", a->all_types, "prove every flight type's optimum (the default)");
-  app.add_flag("--summary", a->summary,
+  app.add_flag("--all-types", a.all_types, "prove every flight type's optimum (the default)");
+  app.add_flag("--summary", a.summary,
                "print a short readable summary to standard output (the default on a terminal); "
                "the JSON goes only to -o");
-  app.add_flag("--explain", a->explain,
+  app.add_flag("--explain", a.explain,
                "print the verification box of every solution (legs, rounding, gap, deduction, "
                "multiplier) to standard output; the JSON goes only to -o");
-  app.add_flag("--list-rules", a->list_rules, "list the built-in rule sets and exit");
-  return [a]() {
-    if (a->list_rules) {
-      std::string text;
-      for (const std::string& n : xc::builtin_rule_names()) {
-        const xc::RuleSet rs = xc::load_rules(n);
-        text += n + "\t" + rs.title + " (" + rs.version + ", " +
-                std::string(geo::earth_model_name(rs.earth)) + ")\n";
-      }
-      write_output("", text);
-      return 0;
+  app.add_flag("--list-rules", a.list_rules, "list the built-in rule sets and exit");
+}
+
+/** Milliseconds since the start and between laps (--timings). */
+class Stopwatch {
+ public:
+  /** Since the previous lap (or the start), ms. */
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - clock_).count();
+    clock_ = now;
+    return ms;
+  }
+  /** From the start to now, ms. */
+  double total_ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_)
+        .count();
+  }
+  /** From the start to the last lap, ms. */
+  double lapped_ms() const {
+    return std::chrono::duration<double, std::milli>(clock_ - t0_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now(), clock_ = t0_;
+};
+
+/** The built-in rule sets, one a line (--list-rules). */
+std::string rule_list_text() {
+  std::string text;
+  for (const std::string& n : xc::builtin_rule_names()) {
+    const xc::RuleSet rs = xc::load_rules(n);
+    text += n + "\t" + rs.title + " (" + rs.version + ", " +
+            std::string(geo::earth_model_name(rs.earth)) + ")\n";
+  }
+  return text;
+}
+
+/** A scored flight and what its steps took. */
+struct XcRun {
+  model::XcScore score;
+  double rules_ms = 0, read_ms = 0, parse_ms = 0;  ///< before the scorer
+  xc::ScoreTimings st;                             ///< the scorer's own parts
+};
+
+/** Reads the rules, the flight and the claim, scores the flight and checks the claim and the
+ *  airspace. */
+XcRun score_xc(const XcArgs& a, Stopwatch& watch) {
+  XcRun run;
+  const xc::RuleSet rules = at_flags([&] { return xc::load_rules(a.rules); });
+  run.rules_ms = watch.lap();
+  const std::string igc_text = core::read_file(a.flight_file, xc::kMaxIgcBytes);
+  run.read_ms = watch.lap();
+  const xc::IgcFile igc = xc::parse_igc(igc_text, a.flight_file);
+  run.parse_ms = watch.lap();
+  std::optional<xc::Claim> claim;
+  if (!a.claim.empty()) claim = xc::read_claim(a.claim);
+  const auto airspace = load_airspace(a.airspace);
+  xc::ScoreOptions o = a.search;
+  if (a.flight == "best") {
+    o.best_flight = true;
+  } else if (!a.flight.empty()) {
+    o.flight = static_cast<std::size_t>(std::stoul(a.flight) - 1);
+  }
+  o.trace_search = !a.trace_search.empty();
+  // The saved JSON proves what it shows (a report from it equals one from the IGC); the peer
+  // harness line reports only the best, so it proves only the best.
+  o.prove_all_types = !a.best_only && !a.compact;
+  o.timings = &run.st;
+  watch.lap();
+  run.score = at_flags([&] { return xc::score_flight(igc, rules, o); });
+  watch.lap();  // the parts of score_flight are in st
+  if (claim) run.score.claim = xc::check_claim(igc, rules, *claim, run.score);
+  if (airspace) xc::check_score_airspace(run.score, airspace->set, airspace->options);
+  return run;
+}
+
+/** The side files: search trace, GeoJSON, KML, GPX (each when asked for). */
+void write_xc_files(const XcArgs& a, const model::XcScore& score) {
+  if (!a.trace_search.empty()) {
+    write_output(a.trace_search, nlohmann::json(*score.search).dump() + "\n");
+  }
+  if (!a.geojson.empty()) write_output(a.geojson, exports::to_geojson(score));
+  if (!a.kml.empty()) write_output(a.kml, exports::to_kml(score));
+  if (!a.gpx.empty()) write_output(a.gpx, exports::to_gpx(score));
+}
+
+/** Where the time went, on standard error (--timings). */
+void print_xc_timings(const XcRun& run, Stopwatch& watch) {
+  const double output_ms = watch.lap();
+  const xc::ScoreTimings& st = run.st;
+  std::fprintf(stderr,
+               "timings (ms): rules %.2f, read %.2f, parse %.2f, detection %.2f, tree %.2f, "
+               "furthest bounds %.2f, seeds %.2f, search %.2f, results %.2f, output %.2f; "
+               "total %.2f\n",
+               run.rules_ms, run.read_ms, run.parse_ms, st.detect_ms, st.tree_ms, st.bounds_ms,
+               st.seed_ms, st.search_ms, st.results_ms, output_ms, watch.lapped_ms());
+}
+
+/** The text for a person: the claim's verdict beside a JSON file, or the summary and the
+ *  verification boxes (`human`). */
+void print_xc_text(const XcArgs& a, const model::XcScore& score, bool human) {
+  if (score.claim && !human) {
+    // A claim's verdict is for a person: printed beside the JSON file (on standard error when
+    // the JSON goes to standard output).
+    const std::string verdict_text = claim_text(*score.claim);
+    if (a.output.empty()) {
+      std::fputs(verdict_text.c_str(), stderr);
+    } else {
+      write_output("", verdict_text);
     }
-    if (a->flight_file.empty()) throw core::InputError("FLIGHT", "an IGC file is required");
-    const auto t0 = std::chrono::steady_clock::now();
-    auto clock = t0;
-    const auto lap = [&clock]() {
-      const auto now = std::chrono::steady_clock::now();
-      const double ms = std::chrono::duration<double, std::milli>(now - clock).count();
-      clock = now;
-      return ms;
-    };
-    const xc::RuleSet rules = at_flags([&] { return xc::load_rules(a->rules); });
-    const double rules_ms = lap();
-    const std::string igc_text = core::read_file(a->flight_file, xc::kMaxIgcBytes);
-    const double read_ms = lap();
-    const xc::IgcFile igc = xc::parse_igc(igc_text, a->flight_file);
-    const double parse_ms = lap();
-    std::optional<xc::Claim> claim;
-    if (!a->claim.empty()) claim = xc::read_claim(a->claim);
-    const auto airspace = load_airspace(a->airspace);
-    xc::ScoreOptions o = a->search;
-    if (a->flight == "best") {
-      o.best_flight = true;
-    } else if (!a->flight.empty()) {
-      o.flight = static_cast<std::size_t>(std::stoul(a->flight) - 1);
-    }
-    o.trace_search = !a->trace_search.empty();
-    // The saved JSON proves what it shows (a report from it equals one from the IGC); the peer
-    // harness line reports only the best, so it proves only the best.
-    o.prove_all_types = !a->best_only && !a->compact;
-    xc::ScoreTimings st;
-    o.timings = &st;
-    lap();
-    model::XcScore score = at_flags([&] { return xc::score_flight(igc, rules, o); });
-    lap();  // the parts of score_flight are in st
-    if (claim) score.claim = xc::check_claim(igc, rules, *claim, score);
-    if (airspace) xc::check_score_airspace(score, airspace->set, airspace->options);
-    const int verdict = score.claim && !score.claim->valid ? 1 : 0;
-    const double total_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (!a->trace_search.empty()) {
-      write_output(a->trace_search, nlohmann::json(*score.search).dump() + "\n");
-    }
-    if (!a->geojson.empty()) write_output(a->geojson, exports::to_geojson(score));
-    if (!a->kml.empty()) write_output(a->kml, exports::to_kml(score));
-    if (!a->gpx.empty()) write_output(a->gpx, exports::to_gpx(score));
-    if (a->compact) {
-      write_output(a->output, compact_line(score, total_ms));
-      return verdict;
-    }
-    // A claim's verdict is for a person too: print it unless JSON is asked for on stdout.
-    const bool human =
-        a->summary || a->explain || (a->output.empty() && (::isatty(STDOUT_FILENO) == 1));
-    if (!human || !a->output.empty()) {
-      if (!a->track) score.track = {};
-      write_output(a->output, nlohmann::json(score).dump(1) + "\n");
-    }
-    if (a->timings) {
-      const double output_ms = lap();
-      std::fprintf(stderr,
-                   "timings (ms): rules %.2f, read %.2f, parse %.2f, detection %.2f, tree %.2f, "
-                   "furthest bounds %.2f, seeds %.2f, search %.2f, results %.2f, output %.2f; "
-                   "total %.2f\n",
-                   rules_ms, read_ms, parse_ms, st.detect_ms, st.tree_ms, st.bounds_ms, st.seed_ms,
-                   st.search_ms, st.results_ms, output_ms,
-                   std::chrono::duration<double, std::milli>(clock - t0).count());
-    }
-    if (score.claim && !human) {
-      // A claim's verdict is for a person: printed beside the JSON file (on standard error when
-      // the JSON goes to standard output).
-      const std::string verdict_text = claim_text(*score.claim);
-      if (a->output.empty()) {
-        std::fputs(verdict_text.c_str(), stderr);
-      } else {
-        write_output("", verdict_text);
-      }
-    }
-    if (human) {
-      std::string text;
-      if (a->summary || !a->explain) {
-        text +=
-            summary_text(score, a->output.empty() ? "not written (give -o FILE, or pipe the output)"
-                                                  : a->output);
-      }
-      if (a->explain) text += (text.empty() ? "" : "\n") + explain_text(score);
-      write_output("", text);
-    }
+  }
+  if (!human) return;
+  std::string text;
+  if (a.summary || !a.explain) {
+    text += summary_text(
+        score, a.output.empty() ? "not written (give -o FILE, or pipe the output)" : a.output);
+  }
+  if (a.explain) text += (text.empty() ? "" : "\n") + explain_text(score);
+  write_output("", text);
+}
+
+/** `optiline xc` once its flags are parsed: exit 0, or 1 for a claim that is not valid. */
+int run_xc(const XcArgs& a) {
+  if (a.list_rules) {
+    write_output("", rule_list_text());
+    return 0;
+  }
+  if (a.flight_file.empty()) throw core::InputError("FLIGHT", "an IGC file is required");
+  Stopwatch watch;
+  XcRun run = score_xc(a, watch);
+  model::XcScore& score = run.score;
+  const int verdict = score.claim && !score.claim->valid ? 1 : 0;
+  const double total_ms = watch.total_ms();
+  write_xc_files(a, score);
+  if (a.compact) {
+    write_output(a.output, compact_line(score, total_ms));
     return verdict;
-  };
+  }
+  // A claim's verdict is for a person too: print it unless JSON is asked for on stdout.
+  const bool human = a.summary || a.explain || (a.output.empty() && (::isatty(STDOUT_FILENO) == 1));
+  if (!human || !a.output.empty()) {
+    if (!a.track) score.track = {};
+    write_output(a.output, nlohmann::json(score).dump(1) + "\n");
+  }
+  if (a.timings) print_xc_timings(run, watch);
+  print_xc_text(a, score, human);
+  return verdict;
+}
+
+CommandRun configure_xc(CLI::App& app) {
+  auto a = std::make_shared<XcArgs>();
+  add_xc_options(app, *a);
+  return [a]() { return run_xc(*a); };
 }
 
 const int registered_xc = register_command(

@@ -226,16 +226,10 @@ std::string to_geojson(const XcScore& score) {
   return doc.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
-std::string to_kml(const XcScore& score) {
-  Xml x;
-  x.raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-  x.open("kml",
-         "xmlns=\"http://www.opengis.net/kml/2.2\" xmlns:gx=\"http://www.google.com/kml/ext/2.2\"");
-  x.open("Document");
-  x.leaf("name", flight_title(score));
-  x.leaf("description", solution_summary(score.best) +
-                            (score.rules.name.empty() ? "" : " (" + score.rules.name + ")"));
-  // KML colours are aabbggrr.
+namespace {
+
+/** The KML styles of the track, legs, closing segment and turnpoints (colours aabbggrr). */
+void kml_styles(Xml& x) {
   auto line_style = [&](const std::string& id, const std::string& color, const std::string& width) {
     x.open("Style", attr("id", id));
     x.open("LineStyle");
@@ -255,7 +249,10 @@ std::string to_kml(const XcScore& score) {
   x.close();
   x.close();
   x.close();
+}
 
+/** The track as a line with its time span. */
+void kml_track(Xml& x, const XcScore& score) {
   const std::size_t n = track_size(score);
   x.open("Placemark");
   x.leaf("name", "Track");
@@ -280,88 +277,108 @@ std::string to_kml(const XcScore& score) {
   x.raw_leaf("coordinates", coords);
   x.close();
   x.close();
-  // The time-animated track (KML 2.2 gx:Track: every <when> first, then every <gx:coord>), only
-  // with a date: <when> needs a date-time.
-  if (n > 0 && !score.date.empty()) {
-    x.open("Placemark");
-    x.leaf("name", "Track (time-animated)");
-    x.raw_leaf("styleUrl", "#track");
-    x.open("gx:Track");
-    x.raw_leaf("altitudeMode", "absolute");
-    std::string body;
-    body.reserve(n * 70);
-    for (std::size_t i = 0; i < n; ++i)
-      body += "<when>" + xml_escape(track_time(score, i)) + "</when>";
-    for (std::size_t i = 0; i < n; ++i) {
-      body += "<gx:coord>" + fdeg(score.track.lon[i]) + " " + fdeg(score.track.lat[i]) + " " +
-              falt(score.track.alt_m[i]) + "</gx:coord>";
-    }
-    x.raw(body);
-    x.close();
-    x.close();
-  }
+}
 
-  const XcSolution& s = score.best;
-  if (s.found) {
-    x.open("Folder");
-    x.leaf("name", solution_summary(s));
-    auto placemark_line = [&](const std::string& name, const std::string& style, const XcPoint& a,
-                              const XcPoint& b) {
-      x.open("Placemark");
-      x.leaf("name", name);
-      x.raw_leaf("styleUrl", "#" + style);
-      x.open("LineString");
-      x.raw_leaf("tessellate", "1");
-      x.raw_leaf("altitudeMode", "clampToGround");
-      x.raw_leaf("coordinates",
-                 fdeg(a.lon) + "," + fdeg(a.lat) + ",0 " + fdeg(b.lon) + "," + fdeg(b.lat) + ",0");
-      x.close();
-      x.close();
-    };
-    for (const Segment& seg : leg_segments(s)) {
-      std::string name = "Leg";
-      if (seg.leg >= 0) {
-        const auto& leg = s.legs[static_cast<std::size_t>(seg.leg)];
-        name = "Leg " + std::to_string(seg.leg + 1) + ": " + fkm(leg.km) + " km (" +
-               model::leg_share_text(s, static_cast<std::size_t>(seg.leg)) + ")";
-      }
-      placemark_line(name, "leg", seg.a, seg.b);
+/** The time-animated track (KML 2.2 gx:Track: every <when> first, then every <gx:coord>); only
+ *  with a date and a track, as <when> needs a date-time. */
+void kml_animated_track(Xml& x, const XcScore& score) {
+  const std::size_t n = track_size(score);
+  if (n == 0 || score.date.empty()) return;
+  x.open("Placemark");
+  x.leaf("name", "Track (time-animated)");
+  x.raw_leaf("styleUrl", "#track");
+  x.open("gx:Track");
+  x.raw_leaf("altitudeMode", "absolute");
+  std::string body;
+  body.reserve(n * 70);
+  for (std::size_t i = 0; i < n; ++i)
+    body += "<when>" + xml_escape(track_time(score, i)) + "</when>";
+  for (std::size_t i = 0; i < n; ++i) {
+    body += "<gx:coord>" + fdeg(score.track.lon[i]) + " " + fdeg(score.track.lat[i]) + " " +
+            falt(score.track.alt_m[i]) + "</gx:coord>";
+  }
+  x.raw(body);
+  x.close();
+  x.close();
+}
+
+/** The found solution's folder: legs, closing segment, scored route and its points. */
+void kml_solution(Xml& x, const XcSolution& s) {
+  x.open("Folder");
+  x.leaf("name", solution_summary(s));
+  auto placemark_line = [&](const std::string& name, const std::string& style, const XcPoint& a,
+                            const XcPoint& b) {
+    x.open("Placemark");
+    x.leaf("name", name);
+    x.raw_leaf("styleUrl", "#" + style);
+    x.open("LineString");
+    x.raw_leaf("tessellate", "1");
+    x.raw_leaf("altitudeMode", "clampToGround");
+    x.raw_leaf("coordinates",
+               fdeg(a.lon) + "," + fdeg(a.lat) + ",0 " + fdeg(b.lon) + "," + fdeg(b.lat) + ",0");
+    x.close();
+    x.close();
+  };
+  for (const Segment& seg : leg_segments(s)) {
+    std::string name = "Leg";
+    if (seg.leg >= 0) {
+      const auto& leg = s.legs[static_cast<std::size_t>(seg.leg)];
+      name = "Leg " + std::to_string(seg.leg + 1) + ": " + fkm(leg.km) + " km (" +
+             model::leg_share_text(s, static_cast<std::size_t>(seg.leg)) + ")";
     }
-    if (s.closing.size() >= 2) {
-      placemark_line(
-          "Closing: " + fkm(s.closing_km) + " km (limit " + fkm(s.closing_limit_km) + " km)",
-          "closing", s.closing.front(), s.closing.back());
-    }
-    {  // the scored route, its points in flown order
-      x.open("Placemark");
-      x.leaf("name", "Scored route: " + solution_summary(s));
-      x.raw_leaf("styleUrl", "#leg");
-      x.open("LineString");
-      x.raw_leaf("tessellate", "1");
-      x.raw_leaf("altitudeMode", "clampToGround");
-      std::string route;
-      for (const NamedPoint& np : named_points(s)) {
-        route += (route.empty() ? "" : " ") + fdeg(np.p.lon) + "," + fdeg(np.p.lat) + ",0";
-      }
-      x.raw_leaf("coordinates", route);
-      x.close();
-      x.close();
-    }
+    placemark_line(name, "leg", seg.a, seg.b);
+  }
+  if (s.closing.size() >= 2) {
+    placemark_line(
+        "Closing: " + fkm(s.closing_km) + " km (limit " + fkm(s.closing_limit_km) + " km)",
+        "closing", s.closing.front(), s.closing.back());
+  }
+  {  // the scored route, its points in flown order
+    x.open("Placemark");
+    x.leaf("name", "Scored route: " + solution_summary(s));
+    x.raw_leaf("styleUrl", "#leg");
+    x.open("LineString");
+    x.raw_leaf("tessellate", "1");
+    x.raw_leaf("altitudeMode", "clampToGround");
+    std::string route;
     for (const NamedPoint& np : named_points(s)) {
-      x.open("Placemark");
-      x.leaf("name", np.name);
-      x.leaf("description", np.p.time_utc + ", " + falt(np.p.alt_m) + " m, fix " +
-                                std::to_string(np.p.fix) + ", IGC line " +
-                                std::to_string(np.p.igc_line));
-      x.raw_leaf("styleUrl", "#turnpoint");
-      x.open("Point");
-      x.raw_leaf("altitudeMode", "absolute");
-      x.raw_leaf("coordinates", fdeg(np.p.lon) + "," + fdeg(np.p.lat) + "," + falt(np.p.alt_m));
-      x.close();
-      x.close();
+      route += (route.empty() ? "" : " ") + fdeg(np.p.lon) + "," + fdeg(np.p.lat) + ",0";
     }
+    x.raw_leaf("coordinates", route);
+    x.close();
     x.close();
   }
+  for (const NamedPoint& np : named_points(s)) {
+    x.open("Placemark");
+    x.leaf("name", np.name);
+    x.leaf("description", np.p.time_utc + ", " + falt(np.p.alt_m) + " m, fix " +
+                              std::to_string(np.p.fix) + ", IGC line " +
+                              std::to_string(np.p.igc_line));
+    x.raw_leaf("styleUrl", "#turnpoint");
+    x.open("Point");
+    x.raw_leaf("altitudeMode", "absolute");
+    x.raw_leaf("coordinates", fdeg(np.p.lon) + "," + fdeg(np.p.lat) + "," + falt(np.p.alt_m));
+    x.close();
+    x.close();
+  }
+  x.close();
+}
+
+}  // namespace
+
+std::string to_kml(const XcScore& score) {
+  Xml x;
+  x.raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+  x.open("kml",
+         "xmlns=\"http://www.opengis.net/kml/2.2\" xmlns:gx=\"http://www.google.com/kml/ext/2.2\"");
+  x.open("Document");
+  x.leaf("name", flight_title(score));
+  x.leaf("description", solution_summary(score.best) +
+                            (score.rules.name.empty() ? "" : " (" + score.rules.name + ")"));
+  kml_styles(x);
+  kml_track(x, score);
+  kml_animated_track(x, score);
+  if (score.best.found) kml_solution(x, score.best);
   x.close();
   x.close();
   return std::move(x).str();

@@ -62,14 +62,14 @@ struct PlateJob {
 
 Data backend_facts(const model::BackendInfo& b) {
   Data rows = list();
-  rows.push_back(fact("requested", b.requested));
-  rows.push_back(fact("used", b.used));
+  rows.push_back(fact("requested", model::json_name(b.requested)));
+  rows.push_back(fact("used", model::json_name(b.used)));
   rows.push_back(fact("platform", b.platform));
   rows.push_back(fact("device", b.device));
-  rows.push_back(fact("device type", b.device_type));
+  rows.push_back(fact("device type", model::json_name(b.device_type)));
   rows.push_back(fact("driver version", b.driver_version));
   rows.push_back(fact("kernel build options", b.build_options));
-  rows.push_back(fact("precision", b.precision));
+  rows.push_back(fact("precision", model::json_name(b.precision)));
   rows.push_back(fact("fallback reason", b.fallback_reason.empty() ? "none" : b.fallback_reason));
   return rows;
 }
@@ -121,7 +121,7 @@ Data ski_data(const model::SkiResult& r, const std::string& source, bool timings
   }
   d.set("mesh_summary",
         std::to_string(r.mesh.columns) + " columns × " + std::to_string(r.mesh.rows) + " rows");
-  d.set("backend_used", r.backend.used);
+  d.set("backend_used", model::json_name(r.backend.used));
   // Splits with the gain or loss against the previous gate and the no-elimination line; the
   // finish row (when feasible) is the template's total row.
   const TextTable split_table = ski_splits_table(r);
@@ -214,23 +214,9 @@ void add_airspace_data(Data& d, const model::XcScore& s) {
   d.set("has_airspace_skipped", flag(!s.airspace->skipped.empty()));
 }
 
-Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
-  Data d;
-  d.set("pilot", s.pilot.empty() ? std::string("(no pilot in the file)") : s.pilot);
-  d.set("glider", s.glider);
-  d.set("has_glider", flag(!s.glider.empty()));
-  d.set("date", s.date);
-  d.set("source", s.file.empty() ? source : s.file);
+/** The solutions table, the status key and the verification boxes. */
+void add_xc_solutions(Data& d, const model::XcScore& s) {
   const auto& b = s.best;
-  d.set("best_name", b.name.empty() ? b.type : b.name);
-  d.set("best_found", flag(b.found));
-  d.set("best_score", num(b.score, 2));
-  d.set("best_distance", num(b.distance_km, 2));
-  d.set("best_multiplier", num(b.multiplier, 2));
-  d.set("best_formula", model::score_formula(b));
-  d.set("status", model::json_name(s.status));
-  d.set("optimal", flag(s.status == model::XcStatus::kOptimal));
-  d.set("upper_bound", num(s.upper_bound, 2));
   Data sols = list();
   for (const auto& sol : s.solutions) {
     Data row;
@@ -272,6 +258,11 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
     boxes.push_back(box);
   }
   d.set("verification", boxes);
+}
+
+/** The best solution's legs, route speed, points and closing. */
+void add_xc_route(Data& d, const model::XcScore& s) {
+  const auto& b = s.best;
   Data legs = list();
   for (const auto& cells : xc_legs_table(b).rows) {
     Data row;
@@ -305,6 +296,10 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   d.set("has_local", flag(local));
   d.set("utc_offset", local ? model::utc_offset_text(*s.utc_offset_min) : "");
   if (const std::string closing = xc_closing_text(b); !closing.empty()) d.set("closing", closing);
+}
+
+/** The rule set, the flight's facts and the solver's. */
+void add_xc_facts(Data& d, const model::XcScore& s, const std::string& source, bool timings) {
   Data rules = list();
   rules.push_back(fact("rule set", s.rules.name));
   rules.push_back(fact("version", s.rules.version));
@@ -337,7 +332,18 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
                                                       : std::string("not given (times are UTC)")));
   flight.push_back(fact("G record", s.g_record));
   d.set("flight", flight);
-  // Every detected flight, the scored one marked, then each movement that is no flight.
+  Data solver = list();
+  solver.push_back(fact("status", model::json_name(s.status)));
+  solver.push_back(fact("proven upper bound", num(s.upper_bound, 2) + " points"));
+  solver.push_back(fact("nodes expanded", std::to_string(s.nodes)));
+  solver.push_back(fact("solver time (recorded)", recorded_ms(s.solver_ms, timings)));
+  solver.push_back(fact("search trace", s.search ? "recorded" : "not recorded"));
+  solver.push_back(fact("optiline version", s.version));
+  d.set("solver", solver);
+}
+
+/** Every detected flight, the scored one marked, then each movement that is no flight. */
+void add_xc_movements(Data& d, const model::XcScore& s) {
   Data detected = list();
   auto movement_row = [&](const model::XcDetectedFlight& fl, const std::string& number, bool scored,
                           const std::string& note) {
@@ -364,15 +370,11 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   for (const auto& fl : s.not_flights) movement_row(fl, "—", false, "not a flight");
   d.set("flights_detected", detected);
   d.set("has_flights_detected", flag(!s.flights.empty() || !s.not_flights.empty()));
-  Data solver = list();
-  solver.push_back(fact("status", model::json_name(s.status)));
-  solver.push_back(fact("proven upper bound", num(s.upper_bound, 2) + " points"));
-  solver.push_back(fact("nodes expanded", std::to_string(s.nodes)));
-  solver.push_back(fact("solver time (recorded)", recorded_ms(s.solver_ms, timings)));
-  solver.push_back(fact("search trace", s.search ? "recorded" : "not recorded"));
-  solver.push_back(fact("optiline version", s.version));
-  d.set("solver", solver);
-  // Repeated messages (the same severity and text) once, with their true count and lines.
+}
+
+/** The diagnostics, repeated messages (the same severity and text) once, with their true
+ *  count and lines. */
+void add_xc_diagnostics(Data& d, const model::XcScore& s) {
   struct Group {
     const model::XcDiagnostic* first;
     std::size_t count = 0;
@@ -409,6 +411,30 @@ Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
   d.set("has_diagnostics", flag(!s.diagnostics.empty()));
   d.set("diagnostic_kinds", std::to_string(groups.size()));
   d.set("diagnostic_count", std::to_string(s.diagnostics.size()));
+}
+
+Data xc_data(const model::XcScore& s, const std::string& source, bool timings) {
+  Data d;
+  d.set("pilot", s.pilot.empty() ? std::string("(no pilot in the file)") : s.pilot);
+  d.set("glider", s.glider);
+  d.set("has_glider", flag(!s.glider.empty()));
+  d.set("date", s.date);
+  d.set("source", s.file.empty() ? source : s.file);
+  const auto& b = s.best;
+  d.set("best_name", b.name.empty() ? b.type : b.name);
+  d.set("best_found", flag(b.found));
+  d.set("best_score", num(b.score, 2));
+  d.set("best_distance", num(b.distance_km, 2));
+  d.set("best_multiplier", num(b.multiplier, 2));
+  d.set("best_formula", model::score_formula(b));
+  d.set("status", model::json_name(s.status));
+  d.set("optimal", flag(s.status == model::XcStatus::kOptimal));
+  d.set("upper_bound", num(s.upper_bound, 2));
+  add_xc_solutions(d, s);
+  add_xc_route(d, s);
+  add_xc_facts(d, s, source, timings);
+  add_xc_movements(d, s);
+  add_xc_diagnostics(d, s);
   add_airspace_data(d, s);
   return d;
 }

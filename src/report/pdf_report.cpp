@@ -292,8 +292,8 @@ void ski_summary(PageWriter& w, const model::SkiResult& r) {
            kBody);
   }
   w.text("Mesh " + std::to_string(r.mesh.columns) + " columns × " + std::to_string(r.mesh.rows) +
-             " rows; backend " + r.backend.used + "; slope " + format_fixed(r.course.slope_deg, 1) +
-             "°, μ " + format_fixed(r.course.mu, 3) + ".",
+             " rows; backend " + model::json_name(r.backend.used) + "; slope " +
+             format_fixed(r.course.slope_deg, 1) + "°, μ " + format_fixed(r.course.mu, 3) + ".",
          kBody, 8);
   if (!r.splits.empty()) {
     w.heading("Gate splits", kH3);

@@ -271,6 +271,41 @@ std::string header_text(const std::string& s) {
   return out;
 }
 
+/** The IGC file's A, H, I and L records: the simulator, the date, pilot and glider, the B-record
+ *  extensions, and the course as planned (its kind, seed, size, wind and turnpoints). */
+std::string igc_header(const SimConfig& c, double size_km, double wind_from,
+                       const std::vector<geo::LatLon>& turnpoints) {
+  std::string igc;
+  auto line = [&](const std::string& s) { igc += s + "\r\n"; };
+  line("AXOLSIM optiline flight simulator");
+  line("HFDTEDATE:" + c.date.substr(8, 2) + c.date.substr(5, 2) + c.date.substr(2, 2) + ",01");
+  line("HFFXA010");
+  line("HFPLTPILOTINCHARGE:" + header_text(c.pilot));
+  line("HFCM2CREW2:NIL");
+  line("HFGTYGLIDERTYPE:" + header_text(c.glider));
+  line("HFGIDGLIDERID:SIM-" + std::to_string(c.seed));
+  line("HFDTMGPSDATUM:WGS84");
+  line("HFRFWFIRMWAREVERSION:optiline-sim-1");
+  line("HFRHWHARDWAREVERSION:simulator");
+  line("HFFTYFRTYPE:optiline,simulate-flight");
+  line("HFGPSRECEIVER:simulated,12ch,max10000m");
+  line("HFPRSPRESSALTSENSOR:simulated,ISA,9999m");
+  line("HFALGALTGPS:GEO");
+  line("HFALPALTPRESSURE:ISA");
+  line("HFCIDCOMPETITIONID:SIM");
+  line("HFCCLCOMPETITIONCLASS:Paraglider");
+  line("I023638FXA3940SIU");
+  line("LXOLSIM course=" + std::string(course_kind_name(c.course)) +
+       " seed=" + std::to_string(c.seed) + " size_km=" + core::format_fixed(size_km, 1) + " wind=" +
+       core::format_fixed(c.wind_mps, 1) + "m/s from " + core::format_fixed(wind_from, 0) + "deg");
+  for (std::size_t k = 0; k < turnpoints.size(); ++k) {
+    line("LXOLSIM planned TP" + std::to_string(k + 1) + " " +
+         core::format_fixed(turnpoints[k].lat_deg, 5) + " " +
+         core::format_fixed(turnpoints[k].lon_deg, 5));
+  }
+  return igc;
+}
+
 }  // namespace
 
 CourseKind parse_course_kind(std::string_view name) {
@@ -350,35 +385,8 @@ SimFlight simulate_flight(const SimConfig& c) {
       out.turnpoints.push_back(ll);
   }
 
-  std::string igc;
+  std::string igc = igc_header(c, size_km, wind_from, out.turnpoints);
   auto line = [&](const std::string& s) { igc += s + "\r\n"; };
-  line("AXOLSIM optiline flight simulator");
-  line("HFDTEDATE:" + c.date.substr(8, 2) + c.date.substr(5, 2) + c.date.substr(2, 2) + ",01");
-  line("HFFXA010");
-  line("HFPLTPILOTINCHARGE:" + header_text(c.pilot));
-  line("HFCM2CREW2:NIL");
-  line("HFGTYGLIDERTYPE:" + header_text(c.glider));
-  line("HFGIDGLIDERID:SIM-" + std::to_string(c.seed));
-  line("HFDTMGPSDATUM:WGS84");
-  line("HFRFWFIRMWAREVERSION:optiline-sim-1");
-  line("HFRHWHARDWAREVERSION:simulator");
-  line("HFFTYFRTYPE:optiline,simulate-flight");
-  line("HFGPSRECEIVER:simulated,12ch,max10000m");
-  line("HFPRSPRESSALTSENSOR:simulated,ISA,9999m");
-  line("HFALGALTGPS:GEO");
-  line("HFALPALTPRESSURE:ISA");
-  line("HFCIDCOMPETITIONID:SIM");
-  line("HFCCLCOMPETITIONCLASS:Paraglider");
-  line("I023638FXA3940SIU");
-  line("LXOLSIM course=" + std::string(course_kind_name(c.course)) +
-       " seed=" + std::to_string(c.seed) + " size_km=" + core::format_fixed(size_km, 1) + " wind=" +
-       core::format_fixed(c.wind_mps, 1) + "m/s from " + core::format_fixed(wind_from, 0) + "deg");
-  for (std::size_t k = 0; k < out.turnpoints.size(); ++k) {
-    line("LXOLSIM planned TP" + std::to_string(k + 1) + " " +
-         core::format_fixed(out.turnpoints[k].lat_deg, 5) + " " +
-         core::format_fixed(out.turnpoints[k].lon_deg, 5));
-  }
-
   ArNoise nx(2.5, 0.97), ny(2.5, 0.97), nz(4.0, 0.98), np(0.5, 0.95);
   const double baro_offset_m = rng.uniform(-40, 40);
   const std::size_t n = samples.size();

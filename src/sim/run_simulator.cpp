@@ -51,10 +51,9 @@ std::string describe(const RunSimConfig& c) {
   return s + "): not a real athlete's recording";
 }
 
-}  // namespace
-
-ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& opt,
-                           const RunSimConfig& cfg) {
+/** Refuses a configuration out of its ranges, or a course without an optimal line to follow. */
+void check_run_config(const ski::Course& course, const model::SkiResult& opt,
+                      const RunSimConfig& cfg) {
   if (!(cfg.rate_hz >= 1 && cfg.rate_hz <= 20))
     throw core::InputError("rate",
                            "must be in [1, 20] Hz, got " + core::format_fixed(cfg.rate_hz, 3));
@@ -76,8 +75,14 @@ ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& op
     throw core::InputError("missed gate", "must be in [0, " + std::to_string(gates) + "]");
   if (!opt.time_s || opt.line.size() < 2)
     throw core::InputError(course.source, "the course has no feasible optimal line to follow");
+}
 
-  Normal normal(cfg.seed);
+/** The line the athlete means to ski: the optimal line shifted at each gate towards its passing
+ *  side by a random |normal| x line_error (1.5 m on the wrong side of the missed gate), the
+ *  shift blended smoothly between key rows; draws one number per gate from `normal`. */
+void intended_line(const ski::Course& course, const model::SkiResult& opt, const RunSimConfig& cfg,
+                   Normal& normal, std::vector<double>& xs, std::vector<double>& ys) {
+  const int gates = static_cast<int>(course.gates.size());
   // Offsets at the key rows (start, gates, finish), towards each gate's passing side.
   std::vector<double> key_y{course.start_y_m}, key_off{0};
   for (int g = 0; g < gates; ++g) {
@@ -96,7 +101,6 @@ ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& op
   }
   key_y.push_back(course.finish_y_m);
   key_off.push_back(gates > 0 ? 0.5 * key_off.back() : 0);
-  std::vector<double> xs, ys;
   for (const auto& n : opt.line) {
     std::size_t k = 0;
     while (k + 2 < key_y.size() && n.y > key_y[k + 1]) ++k;
@@ -106,6 +110,17 @@ ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& op
     xs.push_back(std::clamp(x, course.corridor_x_min_m, course.corridor_x_max_m));
     ys.push_back(n.y);
   }
+}
+
+}  // namespace
+
+ski::RunTrack simulate_run(const ski::Course& course, const model::SkiResult& opt,
+                           const RunSimConfig& cfg) {
+  check_run_config(course, opt, cfg);
+  const int gates = static_cast<int>(course.gates.size());
+  Normal normal(cfg.seed);
+  std::vector<double> xs, ys;
+  intended_line(course, opt, cfg, normal, xs, ys);
   ski::Course athlete = course;
   if (cfg.mu) athlete.skier.mu = *cfg.mu;
   if (cfg.k) athlete.skier.k_per_m = *cfg.k;

@@ -182,6 +182,68 @@ void parse_turn(const JsonObjectReader& r, TurnModel& t) {
                                  "] g (0: the skier stops), got " + fmt(t.skid_lateral_g));
 }
 
+/** Whether x lies in `c`'s corridor (edges included). */
+bool in_corridor(const Course& c, double x) {
+  return x >= c.corridor_x_min_m && x <= c.corridor_x_max_m;
+}
+
+/** The corridor as "[x_min, x_max]", for messages. */
+std::string corridor_range_text(const Course& c) {
+  return "[" + fmt(c.corridor_x_min_m) + ", " + fmt(c.corridor_x_max_m) + "]";
+}
+
+/** One gate of the course file (reader `r`), after the previous gate or the start at `prev_y`
+ *  (`first`): its pole, pass side and width, and the gate line the skier crosses, inside
+ *  `c`'s corridor with `c`'s clearance. */
+Gate parse_gate(const JsonObjectReader& r, const Course& c, double prev_y, bool first) {
+  const std::string corridor_text = corridor_range_text(c);
+  Gate g;
+  g.x_m = r.number("x");
+  g.y_m = r.number("y");
+  const json& pass = r.required("pass", "a string");
+  const auto pass_kind =
+      pass.is_string() ? model::from_json_name<GatePass>(pass.get<std::string>()) : std::nullopt;
+  if (!pass_kind)
+    r.fail("pass", "expected " + model::json_names_text<GatePass>(true) + ", got " + pass.dump());
+  g.pass = *pass_kind;
+  g.width_m = r.optional_number("width");
+  if (!in_corridor(c, g.x_m))
+    r.fail("x", "gate x " + fmt(g.x_m) + " is outside the corridor " + corridor_text);
+  if (!(g.y_m > prev_y)) {
+    r.fail("y", "gate y " + fmt(g.y_m) + " must be greater than " + fmt(prev_y) +
+                    (first ? " (the start)" : " (the previous gate)"));
+  }
+  if (!(g.y_m < c.finish_y_m))
+    r.fail("y",
+           "gate y " + fmt(g.y_m) + " must be above the finish (y < " + fmt(c.finish_y_m) + ")");
+  if (g.width_m) {
+    if (g.pass == GatePass::kThrough)
+      r.fail("width", "a \"through\" gate is a point and takes no width");
+    if (*g.width_m < 0) r.fail("width", "width must not be negative, got " + fmt(*g.width_m));
+    if (!(*g.width_m > c.clearance_m))
+      r.fail("width", "width (" + fmt(*g.width_m) + ") must exceed the clearance (" +
+                          fmt(c.clearance_m) + ")");
+  }
+  if (g.pass == GatePass::kThrough) {
+    g.line_x_min_m = g.line_x_max_m = g.x_m;
+  } else if (g.pass == GatePass::kRight) {
+    g.line_x_min_m = g.x_m + c.clearance_m;
+    g.line_x_max_m = g.width_m ? g.x_m + *g.width_m : c.corridor_x_max_m;
+  } else {
+    g.line_x_max_m = g.x_m - c.clearance_m;
+    g.line_x_min_m = g.width_m ? g.x_m - *g.width_m : c.corridor_x_min_m;
+  }
+  if (!in_corridor(c, g.line_x_min_m) || !in_corridor(c, g.line_x_max_m)) {
+    r.fail(g.width_m ? "width" : "x", "gate line [" + fmt(g.line_x_min_m) + ", " +
+                                          fmt(g.line_x_max_m) + "] leaves the corridor " +
+                                          corridor_text);
+  }
+  if (g.pass != GatePass::kThrough && !(g.line_x_min_m < g.line_x_max_m)) {
+    r.fail("x", "gate line is empty: the pole plus clearance reaches the corridor edge");
+  }
+  return g;
+}
+
 }  // namespace
 
 Course parse_course(std::string_view json_text, const std::string& source_name) {
@@ -214,15 +276,13 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
                           fmt(c.corridor_x_min_m) + ")");
     }
   }
-  auto inside = [&](double x) { return x >= c.corridor_x_min_m && x <= c.corridor_x_max_m; };
-  const std::string corridor_text =
-      "[" + fmt(c.corridor_x_min_m) + ", " + fmt(c.corridor_x_max_m) + "]";
+  const std::string corridor_text = corridor_range_text(c);
   {
     const JsonObjectReader r = top.child("start");
     r.only({"x", "y"});
     c.start_x_m = r.number("x");
     c.start_y_m = r.number("y");
-    if (!inside(c.start_x_m))
+    if (!in_corridor(c, c.start_x_m))
       r.fail("x", "start x " + fmt(c.start_x_m) + " is outside the corridor " + corridor_text);
   }
   {
@@ -234,10 +294,10 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
     if (c.finish_x_min_m > c.finish_x_max_m)
       r.fail("x_max", "x_max (" + fmt(c.finish_x_max_m) + ") must not be less than x_min (" +
                           fmt(c.finish_x_min_m) + ")");
-    if (!inside(c.finish_x_min_m))
+    if (!in_corridor(c, c.finish_x_min_m))
       r.fail("x_min",
              "finish x_min " + fmt(c.finish_x_min_m) + " is outside the corridor " + corridor_text);
-    if (!inside(c.finish_x_max_m))
+    if (!in_corridor(c, c.finish_x_max_m))
       r.fail("x_max",
              "finish x_max " + fmt(c.finish_x_max_m) + " is outside the corridor " + corridor_text);
     if (!(c.finish_y_m > c.start_y_m))
@@ -274,53 +334,8 @@ Course parse_course(std::string_view json_text, const std::string& source_name) 
       const std::string ptr = "/gates/" + std::to_string(gi);
       const JsonObjectReader r(gates[gi], source_name, ptr);
       r.only({"x", "y", "pass", "width"});
-      Gate g;
-      g.x_m = r.number("x");
-      g.y_m = r.number("y");
-      const json& pass = r.required("pass", "a string");
-      const auto pass_kind = pass.is_string()
-                                 ? model::from_json_name<GatePass>(pass.get<std::string>())
-                                 : std::nullopt;
-      if (!pass_kind)
-        r.fail("pass",
-               "expected " + model::json_names_text<GatePass>(true) + ", got " + pass.dump());
-      g.pass = *pass_kind;
-      g.width_m = r.optional_number("width");
-      if (!inside(g.x_m))
-        r.fail("x", "gate x " + fmt(g.x_m) + " is outside the corridor " + corridor_text);
-      if (!(g.y_m > prev_y)) {
-        r.fail("y", "gate y " + fmt(g.y_m) + " must be greater than " + fmt(prev_y) +
-                        (gi == 0 ? " (the start)" : " (the previous gate)"));
-      }
-      if (!(g.y_m < c.finish_y_m))
-        r.fail("y", "gate y " + fmt(g.y_m) + " must be above the finish (y < " + fmt(c.finish_y_m) +
-                        ")");
+      const Gate g = parse_gate(r, c, prev_y, gi == 0);
       prev_y = g.y_m;
-      if (g.width_m) {
-        if (g.pass == GatePass::kThrough)
-          r.fail("width", "a \"through\" gate is a point and takes no width");
-        if (*g.width_m < 0) r.fail("width", "width must not be negative, got " + fmt(*g.width_m));
-        if (!(*g.width_m > c.clearance_m))
-          r.fail("width", "width (" + fmt(*g.width_m) + ") must exceed the clearance (" +
-                              fmt(c.clearance_m) + ")");
-      }
-      if (g.pass == GatePass::kThrough) {
-        g.line_x_min_m = g.line_x_max_m = g.x_m;
-      } else if (g.pass == GatePass::kRight) {
-        g.line_x_min_m = g.x_m + c.clearance_m;
-        g.line_x_max_m = g.width_m ? g.x_m + *g.width_m : c.corridor_x_max_m;
-      } else {
-        g.line_x_max_m = g.x_m - c.clearance_m;
-        g.line_x_min_m = g.width_m ? g.x_m - *g.width_m : c.corridor_x_min_m;
-      }
-      if (!inside(g.line_x_min_m) || !inside(g.line_x_max_m)) {
-        r.fail(g.width_m ? "width" : "x", "gate line [" + fmt(g.line_x_min_m) + ", " +
-                                              fmt(g.line_x_max_m) + "] leaves the corridor " +
-                                              corridor_text);
-      }
-      if (g.pass != GatePass::kThrough && !(g.line_x_min_m < g.line_x_max_m)) {
-        r.fail("x", "gate line is empty: the pole plus clearance reaches the corridor edge");
-      }
       c.gates.push_back(g);
     }
   }

@@ -371,9 +371,8 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
     return t_prev[static_cast<std::size_t>(j) * prev_geom.n_from + i];
   });
   if (last.i < 0) return sol;
-  const std::vector<int> nodes = trace_back(rows, last, [&](int e, int from, int to) {
-    return static_cast<int>(
-        back[static_cast<std::size_t>(e)][static_cast<std::size_t>(to) * mesh.size(e) + from]);
+  const std::vector<int> nodes = trace_back(rows, last, [&](RowId e, ColumnId from, ColumnId to) {
+    return ColumnId(back[e.at()][to.at() * mesh.size(e.value()) + from.at()]);
   });
   const std::int64_t sims = sol.simulations;
   sol = simulate_line(mesh, opt, nodes);
@@ -519,11 +518,10 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
   });
   if (last.i < 0) return sol;
   std::uint32_t q = 0;  // label index along the traced line (0: the fastest at the finish)
-  const std::vector<int> nodes = trace_back(rows, last, [&](int e, int from, int to) {
-    const Label& lab =
-        labels[static_cast<std::size_t>(e)][static_cast<std::size_t>(to) * mesh.size(e) + from][q];
+  const std::vector<int> nodes = trace_back(rows, last, [&](RowId e, ColumnId from, ColumnId to) {
+    const Label& lab = labels[e.at()][to.at() * mesh.size(e.value()) + from.at()][q];
     q = lab.pred_label;
-    return static_cast<int>(lab.pred_k);
+    return ColumnId(static_cast<int>(lab.pred_k));
   });
   const auto stats = std::make_tuple(sol.simulations, sol.labels, sol.max_labels_per_edge);
   sol = simulate_line(mesh, opt, nodes);

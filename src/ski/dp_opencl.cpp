@@ -147,6 +147,21 @@ struct DeviceSetup {
   cl_program program = nullptr;
 };
 
+/** The result's name for an OpenCL device type. */
+model::DeviceType device_type(cl::DeviceKind kind) {
+  switch (kind) {
+    case cl::DeviceKind::kGpu:
+      return model::DeviceType::kGpu;
+    case cl::DeviceKind::kAccelerator:
+      return model::DeviceType::kAccelerator;
+    case cl::DeviceKind::kCpu:
+      return model::DeviceType::kCpu;
+    case cl::DeviceKind::kOther:
+      break;
+  }
+  return model::DeviceType::kOther;
+}
+
 /** Picks the device, builds (or reuses) the program for precision Real and fills `info`. */
 template <typename Real>
 DeviceSetup set_up_device(const DpOptions& options, const OpenClOptions& cl_options,
@@ -163,16 +178,16 @@ DeviceSetup set_up_device(const DpOptions& options, const OpenClOptions& cl_opti
                                            {"SKI_FLOAT", kFloat ? "1" : "0"}};
   const auto source = cl::load_kernel("ski_dp.cl");
   d.program = d.rt->program(cl::assemble_source(defines, source), kBuildOptions);
-  info.used = "opencl";
+  info.used = model::Backend::kOpenCl;
   info.platform = dev.platform_name;
   info.device = dev.name;
-  info.device_type = cl::device_kind_name(dev.kind);
+  info.device_type = device_type(dev.kind);
   info.driver_version = dev.driver_version;
   info.build_options = std::string(kBuildOptions) + " -DVW=" + std::to_string(d.vw) +
                        " -DSKI_DRAG=" + (drag ? "1" : "0") +
                        " -DSKI_FLOAT=" + (kFloat ? "1" : "0") + " (" + source.name + " " +
                        source.hash.substr(0, 19) + ")";
-  info.precision = kFloat ? "float" : "double";
+  info.precision = kFloat ? model::KernelPrecision::kFloat : model::KernelPrecision::kDouble;
   return d;
 }
 
@@ -398,13 +413,13 @@ DpSolution run_dp(const Mesh& mesh, const DpOptions& options, const OpenClOption
   DpSolution none;
   none.simulations = rb.simulations;
   if (last.i < 0) return none;
-  const std::vector<int> nodes = trace_back(rows, last, [&](int e, int from, int to) {
-    const auto eu = static_cast<std::size_t>(e);
-    const int k = rb.back[eu * lay.cells + static_cast<std::size_t>(from) * lay.stride[eu + 1] +
-                          static_cast<std::size_t>(to)];
+  const std::vector<int> nodes = trace_back(rows, last, [&](RowId e, ColumnId from, ColumnId to) {
+    const std::size_t eu = e.at();
+    const int k = rb.back[eu * lay.cells + from.at() * lay.stride[eu + 1] + to.at()];
     if (k < 0 || k >= lay.n[eu - 1])
-      throw core::DeviceError("OpenCL DP: broken back-pointer chain at row " + std::to_string(e));
-    return k;
+      throw core::DeviceError("OpenCL DP: broken back-pointer chain at row " +
+                              std::to_string(e.value()));
+    return ColumnId(k);
   });
   // Per-node times and speeds from the re-simulation oracle (the same closed form on the host,
   // in double). In double precision the total is the device's own sum, which the parity tests
@@ -438,7 +453,7 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
       return true;
     }();
     (void)warned;
-    info.used = "serial";
+    info.used = model::Backend::kSerial;
     info.fallback_reason =
         "exact mode (Pareto labels per edge) runs serially: the label sets have no fixed size";
     return solve_dp_serial(mesh, options);
@@ -450,10 +465,8 @@ DpSolution solve_dp_opencl(const Mesh& mesh, const DpOptions& options,
     throw OptionError(SolveOption::kClVectorWidth, "must be 0 (auto), 1, 2, 4, 8 or 16, got " +
                                                        std::to_string(cl_options.vector_width));
 
-  if (cl_options.precision == "float") return run_dp<float>(mesh, options, cl_options, info);
-  if (cl_options.precision != "double" && !cl_options.precision.empty())
-    throw OptionError(SolveOption::kClPrecision,
-                      "expected double or float, got \"" + cl_options.precision + "\"");
+  if (cl_options.precision == model::KernelPrecision::kFloat)
+    return run_dp<float>(mesh, options, cl_options, info);
   return run_dp<double>(mesh, options, cl_options, info);
 }
 

@@ -18,10 +18,10 @@ struct OpenClOptions {
   /** Edges per work item (the kernel's VW: 1, 2, 4, 8 or 16); 0 picks it from the device (its
    *  preferred double vector width on CPUs, 1 on GPUs and accelerators). */
   int vector_width = 0;
-  /** Arithmetic of the DP kernel: "double" (default: the serial line, time within 1e-9) or
-   *  "float" (about twice the lanes; may pick a line that is slower by a few 1e-6 relative,
-   *  whose time is then re-simulated in double; runs on devices without cl_khr_fp64). */
-  std::string precision = "double";
+  /** Arithmetic of the DP kernel: double (default: the serial line, time within 1e-9) or float
+   *  (about twice the lanes; may pick a line that is slower by a few 1e-6 relative, whose time
+   *  is then re-simulated in double; runs on devices without cl_khr_fp64). */
+  model::KernelPrecision precision = model::KernelPrecision::kDouble;
 };
 
 /** Runs the DP on an OpenCL device; fills `info` (platform, device, options). Throws

@@ -131,10 +131,10 @@ Mesh merge_meshes(const Mesh& a, const Mesh& b) {
   return m;
 }
 
-int find_node(const Mesh& mesh, int r, double x_m) {
-  const auto& xs = mesh.rows[static_cast<std::size_t>(r)].x_m;
+ColumnId find_node(const Mesh& mesh, RowId r, double x_m) {
+  const auto& xs = mesh.rows[r.at()].x_m;
   const auto it = std::lower_bound(xs.begin(), xs.end(), x_m);
-  return it != xs.end() && *it == x_m ? static_cast<int>(it - xs.begin()) : -1;
+  return ColumnId(it != xs.end() && *it == x_m ? static_cast<int>(it - xs.begin()) : -1);
 }
 
 }  // namespace optiline::ski

@@ -3,9 +3,15 @@
  *  rows between consecutive key rows; consecutive rows are fully connected. */
 #include <vector>
 
+#include "core/strong_id.hpp"
 #include "ski/course.hpp"
 
 namespace optiline::ski {
+
+/** A mesh row's index (0: the start row), and a node's index within its row: distinct types
+ *  where both meet in one signature (find_node, trace_back's predecessor). */
+using RowId = core::StrongId<struct RowTag>;
+using ColumnId = core::StrongId<struct ColumnTag>;
 
 /** What a mesh row is (the result's enum). */
 using RowKind = model::SkiRowKind;
@@ -55,7 +61,7 @@ Mesh build_band_mesh(const Mesh& base, const std::vector<double>& through_x,
  *  mesh that contains both, so a table over such meshes is nested. */
 Mesh merge_meshes(const Mesh& a, const Mesh& b);
 
-/** Index of node x in row r of `mesh`, or -1 when no node is exactly there. */
-int find_node(const Mesh& mesh, int r, double x_m);
+/** The node at x in row r of `mesh`, or ColumnId(-1) when no node is exactly there. */
+ColumnId find_node(const Mesh& mesh, RowId r, double x_m);
 
 }  // namespace optiline::ski

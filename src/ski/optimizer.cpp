@@ -145,8 +145,8 @@ struct Incumbent {
 bool advance(Incumbent& inc, Mesh mesh, const DpSolution& dp, const DpOptions& d) {
   if (inc.line.feasible) {
     std::vector<int> nodes;
-    for (int r = 0; r < mesh.row_count(); ++r)
-      nodes.push_back(find_node(mesh, r, inc.x_m[static_cast<std::size_t>(r)]));
+    for (RowId r(0); r.value() < mesh.row_count(); ++r)
+      nodes.push_back(find_node(mesh, r, inc.x_m[r.at()]).value());
     DpSolution kept = simulate_line(mesh, d, nodes);
     if (kept.feasible && (!dp.feasible || kept.time_s < dp.time_s)) {
       inc.mesh = std::move(mesh);
@@ -279,24 +279,25 @@ class Runner {
  public:
   Runner(const SolveOptions& o, model::BackendInfo& info) : o_(o), info_(info) {
     info_.requested = o.backend;
-    info_.used = "serial";
-    try_opencl_ = o.backend != "serial";
+    info_.used = model::Backend::kSerial;
+    try_opencl_ = o.backend != model::Backend::kSerial;
   }
 
   DpSolution run(const Mesh& mesh, const DpOptions& d) {
     if (try_opencl_ && (d.exact || d.model != SegmentModelKind::kClosed)) {
       const std::string why = d.exact ? "exact mode runs on the serial backend only"
                                       : "the numeric segment model runs on the serial backend only";
-      if (o_.backend == "opencl") throw OptionError(SolveOption::kBackend, "opencl: " + why);
+      if (o_.backend == model::Backend::kOpenCl)
+        throw OptionError(SolveOption::kBackend, "opencl: " + why);
       fall_back(why);
     }
     if (try_opencl_) {
       try {
         DpSolution s = solve_dp_opencl(mesh, d, o_.opencl, info_);
-        info_.used = "opencl";
+        info_.used = model::Backend::kOpenCl;
         return s;
       } catch (const core::DeviceError& e) {
-        if (o_.backend == "opencl") throw;
+        if (o_.backend == model::Backend::kOpenCl) throw;
         fall_back(e.what());
       }
     }
@@ -306,7 +307,7 @@ class Runner {
  private:
   void fall_back(const std::string& why) {
     try_opencl_ = false;
-    info_.used = "serial";
+    info_.used = model::Backend::kSerial;
     info_.fallback_reason = why;
     core::warn("backend auto: falling back to serial: " + why);
   }
@@ -364,10 +365,6 @@ std::string fixed(double v) {
 
 /** The solve's own options (the turn model's are resolve_turn's): a clear OptionError each. */
 void check_options(const SolveOptions& o, int columns, int rows_between) {
-  if (o.backend != "serial" && o.backend != "opencl" && o.backend != "auto") {
-    throw OptionError(SolveOption::kBackend,
-                      "expected serial, opencl or auto, got \"" + o.backend + "\"");
-  }
   check_mesh_options(columns, rows_between);
   for (int c : o.convergence) {
     if (c < kMinColumns || c > kMaxColumns)

@@ -41,7 +41,7 @@ struct SolveOptions {
   std::optional<TurnModelKind> turn_model;  ///< turn model (default: the course's)
   std::optional<double> min_radius_m;       ///< carve, radius models: minimum radius, m (> 0)
   std::optional<double> max_lateral_g;      ///< carve, radius models: lateral limit, g (> 0)
-  std::string backend = "auto";             ///< serial | opencl | auto
+  model::Backend backend = model::Backend::kAuto;  ///< serial | opencl | auto
   OpenClOptions opencl;
   RefineOptions refine;          ///< successive refinement and polish
   std::vector<int> convergence;  ///< column counts to solve for the convergence table
@@ -50,7 +50,7 @@ struct SolveOptions {
 
 /** Solves `course`: the main line and the no-elimination line (always), each on the coarse mesh,
  *  refined in bands and polished, plus the convergence sequence (single nested meshes). backend
- * "opencl" propagates core::DeviceError; "auto" falls back to serial with one core::warn line and
+ * kOpenCl propagates core::DeviceError; kAuto falls back to serial with one core::warn line and
  * records the reason. Throws core::InputError for bad options. No feasible line is not an error:
  * time_s is left empty. */
 model::SkiResult solve_course(const Course& course, const SolveOptions& options);

@@ -19,8 +19,6 @@ std::string_view option_meaning(SolveOption option) {
       return "segment model";
     case SolveOption::kClVectorWidth:
       return "OpenCL vector width";
-    case SolveOption::kClPrecision:
-      return "OpenCL kernel precision";
     case SolveOption::kRefinePasses:
       return "refinement passes";
     case SolveOption::kRefineTolerance:

@@ -17,7 +17,6 @@ enum class SolveOption {
   kExact,
   kModel,
   kClVectorWidth,
-  kClPrecision,
   kRefinePasses,
   kRefineTolerance,
   kTurnModel,

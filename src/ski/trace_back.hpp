@@ -5,6 +5,8 @@
 #include <limits>
 #include <vector>
 
+#include "ski/mesh.hpp"
+
 namespace optiline::ski {
 
 /** The last edge row's best edge (from node `i` to finish node `j`); i < 0 when none. */
@@ -32,16 +34,18 @@ BestLastEdge best_last_edge(int n_from, int n_to, Time&& time) {
 }
 
 /** Node index per row of the line whose last edge is `last`, following back-pointers:
- *  `pred(e, from, to)` is the start node (in row e - 1) of the best predecessor of the edge from
- *  node `from` of row e to node `to` of row e + 1. Calls pred for e = rows - 2 down to 1. */
+ *  `pred(e, from, to)` (a RowId and two ColumnIds) is the start node (in row e - 1) of the best
+ *  predecessor of the edge from node `from` of row e to node `to` of row e + 1. Calls pred for
+ *  e = rows - 2 down to 1. */
 template <typename Pred>
 std::vector<int> trace_back(int rows, const BestLastEdge& last, Pred&& pred) {
   std::vector<int> nodes(static_cast<std::size_t>(rows), 0);
   nodes[static_cast<std::size_t>(rows - 1)] = last.j;
   nodes[static_cast<std::size_t>(rows - 2)] = last.i;
-  for (int e = rows - 2; e >= 1; --e) {
-    const auto eu = static_cast<std::size_t>(e);
-    nodes[eu - 1] = pred(e, nodes[eu], nodes[eu + 1]);
+  for (RowId e(rows - 2); e.value() >= 1; --e) {
+    const ColumnId from(nodes[e.at()]), to(nodes[e.at() + 1]);
+    const ColumnId before = pred(e, from, to);
+    nodes[e.at() - 1] = before.value();
   }
   return nodes;
 }

@@ -46,7 +46,7 @@ Run run(const Course& c, SolveOptions o) {
     r.ne_s = res.no_elimination.time_s.value_or(0);
     r.sims = res.simulations;
     r.converged = res.refinement.converged;
-    r.used = res.backend.used;
+    r.used = model::json_name(res.backend.used);
   } catch (const std::exception& e) {
     std::printf("  (%s)\n", e.what());
   }
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   for (const std::string& name : names) {
     const Course c = load_course("embedded:" + name);
     SolveOptions d;
-    d.backend = "serial";
+    d.backend = model::Backend::kSerial;
     d.turn_model = turn;
     const Run def = run(c, d);
     SolveOptions xo = d;
@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     f.refine.polish = false;
     const Run full = run_fine ? run(c, f) : Run{};
     SolveOptions cl = d;
-    cl.backend = "opencl";
+    cl.backend = model::Backend::kOpenCl;
     (void)run(c, cl);  // first use builds the program; the figures are from the second run
     const Run dev = run(c, cl);
     SolveOptions ex = d;

@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     for (int rb : rows) {
       for (int col : columns) {
         SolveOptions o;
-        o.backend = "serial";
+        o.backend = model::Backend::kSerial;
         o.progress = false;
         o.rows_between = rb;
         o.columns = col;

@@ -100,7 +100,7 @@ void bench_course(const std::string& spec, const std::vector<int>& columns, int 
     const bool run_serial = c <= serial_max;
     const int reps = c >= 128 ? std::max(1, repeat - 1) : repeat;
     ski::OpenClOptions clf = clo;
-    clf.precision = "float";
+    clf.precision = model::KernelPrecision::kFloat;
     ski::solve_dp_opencl(mesh, o, clf, info);  // warm-up of the float program
     Timed cl, se, fl;
     cl.best_s = se.best_s = fl.best_s = 1e300;

@@ -44,7 +44,7 @@ void expect_parity(const Mesh& mesh, const DpOptions& o, const std::string& what
   const DpSolution serial = solve_dp_serial(mesh, o);
   model::BackendInfo info;
   const DpSolution device = solve_dp_opencl(mesh, o, clo, info);
-  EXPECT_EQ(info.used, "opencl");
+  EXPECT_EQ(info.used, model::Backend::kOpenCl);
   ASSERT_EQ(device.feasible, serial.feasible);
   EXPECT_EQ(device.simulations, serial.simulations);
   if (!serial.feasible) return;
@@ -155,11 +155,11 @@ std::pair<model::SkiResult, model::SkiResult> solved_on_both(const Course& c, So
                                                              double discrete_tol, double polish_tol,
                                                              bool same_simulations) {
   o.progress = false;
-  o.backend = "serial";
+  o.backend = model::Backend::kSerial;
   model::SkiResult serial = solve_course(c, o);
-  o.backend = "opencl";
+  o.backend = model::Backend::kOpenCl;
   model::SkiResult device = solve_course(c, o);
-  EXPECT_EQ(device.backend.used, "opencl");
+  EXPECT_EQ(device.backend.used, model::Backend::kOpenCl);
   EXPECT_EQ(serial.refinement.passes.size(), device.refinement.passes.size());
   for (std::size_t i = 0;
        i < std::min(serial.refinement.passes.size(), device.refinement.passes.size()); ++i) {
@@ -280,12 +280,12 @@ TEST(DpOpenCl, RecordsBackendInfo) {
   const Mesh mesh = build_mesh(c, 8, 1);
   model::BackendInfo info;
   solve_dp_opencl(mesh, options_for(c, false), {}, info);
-  EXPECT_EQ(info.used, "opencl");
+  EXPECT_EQ(info.used, model::Backend::kOpenCl);
   EXPECT_EQ(info.platform, rt->device().platform_name);
   EXPECT_EQ(info.device, rt->device().name);
-  EXPECT_EQ(info.device_type, cl::device_kind_name(rt->device().kind));
+  EXPECT_EQ(model::json_name(info.device_type), cl::device_kind_name(rt->device().kind));
   EXPECT_EQ(info.driver_version, rt->device().driver_version);
-  EXPECT_EQ(info.precision, "double");
+  EXPECT_EQ(info.precision, model::KernelPrecision::kDouble);
   EXPECT_NE(info.build_options.find("-cl-std=CL1.2"), std::string::npos) << info.build_options;
   EXPECT_EQ(info.build_options.find("fast-relaxed"), std::string::npos);
 }
@@ -311,7 +311,7 @@ TEST(DpOpenCl, NumericModelIsRefusedAndExactRunsSerially) {
   o.model = SegmentModelKind::kClosed;
   o.exact = true;
   const DpSolution exact = solve_dp_opencl(mesh, o, {}, info);
-  EXPECT_EQ(info.used, "serial");
+  EXPECT_EQ(info.used, model::Backend::kSerial);
   EXPECT_NE(info.fallback_reason.find("exact mode"), std::string::npos);
   const DpSolution serial = solve_dp_serial(mesh, o);
   EXPECT_EQ(exact.nodes, serial.nodes);
@@ -333,11 +333,11 @@ TEST(DpOpenCl, FloatKernelLineIsReTimedInDoubleAndClose) {
       const Mesh mesh = build_mesh(c, std::min(c.columns, 32), c.rows_between);
       const auto o = options_for(c, false);
       OpenClOptions clo;
-      clo.precision = "float";
+      clo.precision = model::KernelPrecision::kFloat;
       clo.vector_width = vw;
       model::BackendInfo info;
       const DpSolution f = solve_dp_opencl(mesh, o, clo, info);
-      EXPECT_EQ(info.precision, "float");
+      EXPECT_EQ(info.precision, model::KernelPrecision::kFloat);
       EXPECT_NE(info.build_options.find("-DSKI_FLOAT=1"), std::string::npos);
       const DpSolution d = solve_dp_serial(mesh, o);
       ASSERT_EQ(f.feasible, d.feasible);
@@ -352,25 +352,19 @@ TEST(DpOpenCl, FloatKernelLineIsReTimedInDoubleAndClose) {
   }
   std::printf("float kernel: largest |t_float - t_double| / t_double = %.2e over %zu courses\n",
               worst, courses.size());
-  OpenClOptions bad;
-  bad.precision = "half";
-  model::BackendInfo info;
-  const Course c = fixed_course(0, 0);
-  EXPECT_THROW(solve_dp_opencl(build_mesh(c, 4, 0), options_for(c, false), bad, info),
-               core::InputError);
 }
 
 TEST(DpOpenCl, FacadeRunsOpenClWhenAsked) {
   OPTILINE_REQUIRE_OPENCL(rt);
   const Course c = fixed_course(0.12, 0.05);
   SolveOptions so;
-  so.backend = "opencl";
+  so.backend = model::Backend::kOpenCl;
   so.columns = 12;
   so.progress = false;
   const auto res = solve_course(c, so);
-  EXPECT_EQ(res.backend.used, "opencl");
+  EXPECT_EQ(res.backend.used, model::Backend::kOpenCl);
   EXPECT_TRUE(res.backend.fallback_reason.empty());
-  so.backend = "serial";
+  so.backend = model::Backend::kSerial;
   const auto ser = solve_course(c, so);
   ASSERT_TRUE(res.time_s && ser.time_s);
   // Every discrete pass agrees to 1e-12 (DpParity.*); the carve model's polish (the default)

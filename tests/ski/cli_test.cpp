@@ -181,6 +181,7 @@ TEST(SkiCli, OptionErrorsNameTheFlag) {
       {"--rows-between 1001", "--rows-between: must be in [0, 1000], got 1001"},
       {"--convergence 8,5000", "--convergence: column counts must be in [2, 4096], got 5000"},
       {"--backend cuda", "--backend: expected serial, opencl or auto"},
+      {"--cl-precision half", "--cl-precision: expected double or float, got \"half\""},
       {"--exact --backend opencl", "--backend: opencl: exact mode runs on the serial backend"},
       {"--refine-tol 0", "--refine-tol: must be a relative change in (0, 1), got 0"},
       {"--refine-passes -1", "--refine-passes: must be in [0, 50], got -1"}};

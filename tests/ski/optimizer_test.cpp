@@ -30,7 +30,7 @@ TEST(Optimizer, FillsTheResult) {
   EXPECT_EQ(r.mesh.columns, 10);
   EXPECT_EQ(r.mesh.rows, static_cast<int>(r.mesh.row_list.size()));
   EXPECT_EQ(r.mesh.rows, 9 + 8);
-  EXPECT_EQ(r.backend.used, "serial");
+  EXPECT_EQ(r.backend.used, model::Backend::kSerial);
   ASSERT_TRUE(r.time_s.has_value());
   ASSERT_EQ(r.line.size(), static_cast<std::size_t>(r.mesh.rows));
   EXPECT_EQ(r.line.front().y, 0);
@@ -105,20 +105,18 @@ TEST(Optimizer, ConvergenceSequence) {
 TEST(Optimizer, BackendChoice) {
   const Course c = load_course("embedded:cycloid");
   SolveOptions o = small(6, 2);
-  o.backend = "cuda";
-  EXPECT_THROW((void)solve_course(c, o), core::InputError);
-  o.backend = "auto";
+  o.backend = model::Backend::kAuto;
   const model::SkiResult r = solve_course(c, o);  // OpenCL if it works, else serial
-  EXPECT_EQ(r.backend.requested, "auto");
-  EXPECT_TRUE(r.backend.used == "serial" || r.backend.used == "opencl");
-  if (r.backend.used == "serial") {
+  EXPECT_EQ(r.backend.requested, model::Backend::kAuto);
+  EXPECT_NE(r.backend.used, model::Backend::kAuto);
+  if (r.backend.used == model::Backend::kSerial) {
     EXPECT_FALSE(r.backend.fallback_reason.empty());
   }
   o.exact = true;
   const model::SkiResult e = solve_course(c, o);
-  EXPECT_EQ(e.backend.used, "serial");
+  EXPECT_EQ(e.backend.used, model::Backend::kSerial);
   EXPECT_FALSE(e.backend.fallback_reason.empty());
-  o.backend = "opencl";
+  o.backend = model::Backend::kOpenCl;
   EXPECT_THROW((void)solve_course(c, o), core::InputError);  // exact mode is serial only
   o.exact = false;
   o.columns = 1;
@@ -146,13 +144,32 @@ TEST(Optimizer, OptionErrorsNameTheMeaningNotAFlag) {
   std::tie(opt, what) = error_of(o);
   EXPECT_EQ(opt, SolveOption::kRowsBetween);
   EXPECT_EQ(what.find("--"), std::string::npos) << what;
-  o = small(6, 1);
-  o.backend = "opencl";
-  o.opencl.precision = "half";
-  o.exact = false;
-  std::tie(opt, what) = error_of(o);
-  EXPECT_EQ(opt, SolveOption::kClPrecision);  // checked before any device is opened
-  EXPECT_EQ(what, "OpenCL kernel precision: expected double or float, got \"half\"");
+}
+
+// The backend's fields are enums written under the names they always had (the result JSON is
+// unchanged), and a result naming another backend, precision or device type is refused.
+TEST(Optimizer, BackendInfoReadsAndWritesItsNamesStrictly) {
+  model::BackendInfo b;
+  b.requested = model::Backend::kAuto;
+  b.used = model::Backend::kOpenCl;
+  b.device_type = model::DeviceType::kAccelerator;
+  b.precision = model::KernelPrecision::kFloat;
+  const nlohmann::json j = b;
+  EXPECT_EQ(j.at("requested"), "auto");
+  EXPECT_EQ(j.at("used"), "opencl");
+  EXPECT_EQ(j.at("device_type"), "accelerator");
+  EXPECT_EQ(j.at("precision"), "float");
+  EXPECT_EQ(nlohmann::json(model::BackendInfo{}).at("device_type"), "");  // serial: no device
+  EXPECT_EQ(nlohmann::json(model::BackendInfo{}).at("used"), "serial");
+  const auto back = j.get<model::BackendInfo>();
+  EXPECT_EQ(back.used, model::Backend::kOpenCl);
+  EXPECT_EQ(back.device_type, model::DeviceType::kAccelerator);
+  EXPECT_EQ(back.precision, model::KernelPrecision::kFloat);
+  for (const char* field : {"requested", "used", "device_type", "precision"}) {
+    nlohmann::json bad = j;
+    bad[field] = "cuda";
+    EXPECT_THROW((void)bad.get<model::BackendInfo>(), nlohmann::json::exception) << field;
+  }
 }
 
 TEST(Optimizer, EveryExampleSolves) {

@@ -79,7 +79,7 @@ TEST(Polish, MovingTheRowsIsKeptOnlyWhereItHelpsAndStaysInsideTheSlots) {
     SolveOptions o;
     o.columns = 24;
     o.rows_between = 3;
-    o.backend = "serial";
+    o.backend = model::Backend::kSerial;
     o.progress = false;
     o.refine.polish_rows = false;
     const model::SkiResult fixed = solve_course(c, o);

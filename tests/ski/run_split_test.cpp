@@ -56,7 +56,7 @@ const Solved& solved(const char* body) {
     if (b == body) return s;
   Solved s{course_from(body), {}};
   SolveOptions o;
-  o.backend = "serial";
+  o.backend = model::Backend::kSerial;
   o.progress = false;
   s.result = solve_course(s.course, o);
   cache.emplace_back(body, std::move(s));

@@ -41,7 +41,7 @@ struct Fixture {
   Course course = course_from(kCourse);
   model::SkiResult result = [this] {
     SolveOptions o;
-    o.backend = "serial";
+    o.backend = model::Backend::kSerial;
     o.progress = false;
     return solve_course(course, o);
   }();
@@ -366,7 +366,7 @@ TEST(Runs, ApexRadiusAndPathOfAKnownCurve) {
     "finish": {"x_min": -8, "x_max": 8, "y": 100}, "skier": {"mu": 0.05, "k": 0.003},
     "mesh": {"columns": 17, "rows_between": 3})");
   SolveOptions o;
-  o.backend = "serial";
+  o.backend = model::Backend::kSerial;
   o.progress = false;
   const model::SkiResult opt = solve_course(c, o);
   ASSERT_TRUE(opt.time_s);
@@ -641,7 +641,7 @@ TEST(Runs, FitSkierRecoversFrictionAndDrag) {
   const std::vector<model::SkiNode>& line = c.line;
   const model::SkiRun run = analyse_run(f.course, f.result, sample(athlete, line, 10));
   SolveOptions so;
-  so.backend = "serial";
+  so.backend = model::Backend::kSerial;
   const model::SkiRunFit fit = fit_run_skier(f.course, run, so);
   EXPECT_NEAR(fit.mu, 0.08, 0.005);
   EXPECT_NEAR(fit.k, 0.006, 0.0008);
@@ -665,7 +665,7 @@ TEST(Runs, FitSkierOnANoisyRunIsNotCredible) {
   const model::SkiRun run =
       analyse_run(f.course, f.result, sample(athlete, line, 10, 0, 0, 1, 0.5, 7));
   SolveOptions so;
-  so.backend = "serial";
+  so.backend = model::Backend::kSerial;
   const model::SkiRunFit fit = fit_run_skier(f.course, run, so);
   EXPECT_FALSE(fit.fitted);
   EXPECT_NE(fit.not_credible, "");

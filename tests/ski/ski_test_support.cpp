@@ -9,7 +9,7 @@ SolveOptions serial_options(int columns, int rows_between) {
   SolveOptions o;
   o.columns = columns;
   o.rows_between = rows_between;
-  o.backend = "serial";
+  o.backend = model::Backend::kSerial;
   o.progress = false;
   return o;
 }

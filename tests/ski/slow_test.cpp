@@ -55,7 +55,7 @@ TEST(SlowOracles, RadiusModelIsMeshIndependent) {
   Course c = load_course("embedded:gs-unsymmetric");
   c.turn = TurnModel::defaults(TurnModelKind::kRadius);
   SolveOptions o;
-  o.backend = "serial";
+  o.backend = model::Backend::kSerial;
   o.progress = false;
   // The finer-mesh check (twice the rows, SLSQP's dense subproblem) would take a minute here;
   // what this test measures is the answers themselves.

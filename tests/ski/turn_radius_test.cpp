@@ -264,7 +264,7 @@ TEST(TurnRadius, BadSolveOptionsAreOptionErrors) {
     return -1;
   };
   SolveOptions o;
-  o.backend = "serial";
+  o.backend = model::Backend::kSerial;
   o.progress = false;
   o.min_radius_m = 12;  // the course uses eq. 29
   EXPECT_EQ(option_of(o), static_cast<int>(SolveOption::kMinRadius));
