@@ -7,8 +7,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
+#include <set>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -87,6 +92,68 @@ TEST(Layering, BatchTakesTemplatesWithoutTheReport) {
   const auto in_templating = forbidden_includes(src / "templating", above_core);
   EXPECT_TRUE(in_templating.empty()) << "src/templating/ uses core only:" << join(in_templating);
   EXPECT_FALSE(forbidden_includes(src / "cli", report).empty());  // the check sees includes
+}
+
+// Every module's includes against the one table of what it may use (STYLE's direction: cli ->
+// report, render, batch, export, sim -> xc, ski, coach -> geo, cl, terrain -> model -> core).
+// Every directory under src/ must have a row, so a new module cannot go unchecked.
+const std::map<std::string, std::set<std::string>>& allowed_modules() {
+  static const std::map<std::string, std::set<std::string>> table = {
+      {"core", {}},
+      {"model", {"core"}},
+      {"geo", {"core", "model"}},
+      {"cl", {"core", "model"}},
+      {"terrain", {"core", "model", "geo"}},
+      {"templating", {"core"}},
+      {"xc", {"core", "model", "geo", "terrain"}},
+      {"ski", {"core", "model", "geo", "cl", "terrain"}},
+      {"coach", {"core", "model", "geo", "ski", "terrain"}},
+      {"export", {"core", "model", "xc"}},
+      {"sim", {"core", "model", "geo", "ski", "coach"}},
+      {"render", {"core", "model"}},
+      {"report", {"core", "model", "render", "templating"}},
+      {"batch", {"core", "model", "xc", "ski", "coach", "templating"}},
+      {"cli",
+       {"core", "model", "geo", "cl", "terrain", "templating", "xc", "ski", "coach", "export",
+        "sim", "render", "report", "batch"}},
+  };
+  return table;
+}
+
+/** The modules `dir`'s sources include other than `self` (path:line: module). */
+std::vector<std::string> includes_outside(const fs::path& dir, const std::string& self,
+                                          const std::set<std::string>& allowed) {
+  static const std::regex any_module(R"(^\s*#\s*include\s*"([a-z_]+)/[^"]+")");
+  std::vector<std::string> found;
+  for (const std::string& hit : forbidden_includes(dir, any_module)) {
+    const std::string module = hit.substr(hit.rfind(' ') + 1);
+    if (module != self && !allowed.count(module)) found.push_back(hit);
+  }
+  return found;
+}
+
+TEST(Layering, EveryModuleIncludesOnlyWhatItsRowAllows) {
+  const fs::path root(OPTILINE_SOURCE_DIR);
+  std::vector<std::pair<std::string, fs::path>> modules;
+  for (const auto& e : fs::directory_iterator(root / "src")) {
+    if (!e.is_directory()) continue;
+    const std::string name = e.path().filename().string();
+    EXPECT_TRUE(allowed_modules().count(name))
+        << "src/" << name << " has no row in the layering table (tests/render/layering_test.cpp)";
+    modules.emplace_back(name, e.path());
+  }
+  modules.emplace_back("render", root / "render");
+  EXPECT_GE(modules.size(), 14u);  // the scan found the modules
+  for (const auto& [name, dir] : modules) {
+    const auto row = allowed_modules().find(name);
+    if (row == allowed_modules().end()) continue;
+    const auto found = includes_outside(dir, name, row->second);
+    EXPECT_TRUE(found.empty()) << name << "/ includes modules outside its row:" << join(found);
+  }
+  // Not vacuous: the engines' own includes are seen, and with the rows of core the scan refuses
+  // what the CLI includes.
+  EXPECT_FALSE(includes_outside(root / "src" / "cli", "cli", {}).empty());
+  EXPECT_FALSE(includes_outside(root / "src" / "ski", "ski", {"core"}).empty());
 }
 
 TEST(Layering, TheCheckSeesAnEngineInclude) {
