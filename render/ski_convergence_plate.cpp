@@ -118,9 +118,11 @@ std::pair<double, double> time_range(const Points& pts, const std::optional<doub
 
 /** The plot's axes (columns on a log scale, one tick per solve), drawn. */
 Axes draw_convergence_axes(cairo_t* cr, const Points& pts, double t_lo, double t_hi,
-                           int height_px) {
+                           double table_x, int height_px) {
+  // Margins for the tick labels and axis titles; the plot ends a gap left of the tables.
+  constexpr double kLeft = 100, kTop = 100, kBottom = 80, kGap = 40;
   Axes a;
-  a.frame = {100, 100, 720, height_px - 100.0 - 80};
+  a.frame = {kLeft, kTop, table_x - kGap - kLeft, height_px - kTop - kBottom};
   const double c_lo = pts.empty() ? 1 : std::log2(std::max(1, pts.front().columns));
   const double c_hi = pts.empty() ? 2 : std::log2(std::max(1, pts.back().columns));
   a.x_min = c_lo - 0.35;
@@ -278,7 +280,11 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   const std::optional<double> answer = r.time_s, bound = r.no_elimination.time_s;
   const bool refined = r.refinement.passes.size() > 1;
   const auto [t_lo, t_hi] = time_range(pts, answer, bound, refined);
-  const Axes a = draw_convergence_axes(cr, pts, t_lo, t_hi, height_px);
+  // The tables take the right of the canvas (their widest row, the mesh table's, ends 470 px in
+  // with a 70 px margin); the plot follows the canvas in the rest.
+  constexpr double kTablesW = 540;
+  const double tx = width_px - kTablesW;
+  const Axes a = draw_convergence_axes(cr, pts, t_lo, t_hi, tx, height_px);
   const MarkStyle series_style[2] = {{palette::kBest, LegendMark::kLine, 2.6},
                                      {palette::kReference, LegendMark::kDashed, 2}};
   const std::vector<LegendItem> legend = {{"single mesh, with turn losses", series_style[0]},
@@ -298,7 +304,6 @@ void draw_ski_convergence(cairo_t* cr, const SkiResult& r, int width_px, int hei
   }
   draw_legend(cr, a.frame.x + a.frame.w - 10, a.frame.y + 10, legend, true);
   // The table beside it, with the relative change towards the finest mesh.
-  const double tx = 860;
   draw_refinement_table(cr, r, tx, draw_mesh_table(cr, pts, answer, refined, tx) + 36);
 }
 

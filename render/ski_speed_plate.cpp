@@ -86,12 +86,17 @@ SpeedPanels speed_panels(const SkiResult& r, double right, int height_px) {
   nice_range(v_lo, v_hi, 5);
   double t_lo = 0;
   nice_range(t_lo, t_hi, 5);
-  const double left = 90;
+  // Below the header, a gap for the speed panel's tick labels and the legend row, a bottom
+  // margin for the axis title; the speed panel (what a coach reads first) takes 33 parts of the
+  // height left to the time panel's 29.
+  constexpr double kLeft = 90, kTop = 100, kGap = 70, kBottom = 70;
+  const double panels_h = height_px - kTop - kGap - kBottom;
+  const double speed_h = panels_h * 33 / 62;
   Axes speed;
-  speed.frame = {left, 100, right - left, 330};
+  speed.frame = {kLeft, kTop, right - kLeft, speed_h};
   speed.x_min = y_lo, speed.x_max = y_hi, speed.y_min = v_lo, speed.y_max = v_hi;
   Axes time = speed;
-  time.frame = {left, 500, right - left, height_px - 500.0 - 70};
+  time.frame = {kLeft, kTop + speed_h + kGap, right - kLeft, panels_h - speed_h};
   time.y_min = t_lo, time.y_max = t_hi;
   return {speed, time};
 }
