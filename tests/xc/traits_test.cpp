@@ -143,6 +143,7 @@ TEST(XcLegTimes, FromTheTurnpointFixes) {
   // (20 min + 10 min); across midnight the day wraps.
   model::XcSolution t;
   t.found = true;
+  t.closed = true;  // the solution's trait (fill_traits), which leg_timings asks
   t.closing = {pt("23:00:00", 0), pt("00:30:00", 4)};
   t.turnpoints = {pt("23:10:00", 1), pt("23:40:00", 2), pt("00:10:00", 3)};
   t.legs = {{10, 0, 0}, {10, 0, 0}, {10, 0, 0}};
