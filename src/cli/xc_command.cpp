@@ -10,6 +10,7 @@
 #include "cli/airspace_options.hpp"
 #include "cli/command.hpp"
 #include "cli/option_flags.hpp"
+#include "cli/terrain_options.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
@@ -43,6 +44,7 @@ struct XcArgs {
   bool summary = false;
   bool explain = false;
   AirspaceArgs airspace;
+  std::vector<std::string> terrain;  // --terrain, in order
 };
 
 /** Where a point is: the site name where the file gives one (take-off), else coordinates. */
@@ -156,6 +158,7 @@ std::string summary_text(const model::XcScore& s, const std::string& json_to) {
        "\n";
   t += messages_text(s);
   if (s.claim) t += claim_text(*s.claim);
+  t += terrain_summary_text(s);
   t += airspace_summary_text(s);
   t += "JSON     " + json_to + "\n";
   return t;
@@ -219,6 +222,7 @@ void add_xc_options(CLI::App& app, XcArgs& a) {
   app.add_option("--gpx", a.gpx, "also write the track as GPX");
   add_search_limit_options(app, a.search);
   add_airspace_options(app, a.airspace);
+  add_terrain_options(app, a.terrain);
   app.add_option("--trace-search", a.trace_search,
                  "write the search record (rectangle tree, sampled nodes, bound history) to FILE "
                  "and include it in the score's `search` field");
@@ -288,8 +292,8 @@ struct XcRun {
   xc::ScoreTimings st;                             ///< the scorer's own parts
 };
 
-/** Reads the rules, the flight and the claim, scores the flight and checks the claim and the
- *  airspace. */
+/** Reads the rules, the flight and the claim, scores the flight and checks the claim, the
+ *  ground clearance and the airspace. */
 XcRun score_xc(const XcArgs& a, Stopwatch& watch) {
   XcRun run;
   const xc::RuleSet rules = at_flags([&] { return xc::load_rules(a.rules); });
@@ -301,6 +305,7 @@ XcRun score_xc(const XcArgs& a, Stopwatch& watch) {
   std::optional<xc::Claim> claim;
   if (!a.claim.empty()) claim = xc::read_claim(a.claim);
   const auto airspace = load_airspace(a.airspace);
+  const auto terrain = load_terrain(a.terrain);
   xc::ScoreOptions o = a.search;
   if (a.flight == "best") {
     o.best_flight = true;
@@ -316,7 +321,7 @@ XcRun score_xc(const XcArgs& a, Stopwatch& watch) {
   run.score = at_flags([&] { return xc::score_flight(igc, rules, o); });
   watch.lap();  // the parts of score_flight are in st
   if (claim) run.score.claim = xc::check_claim(igc, rules, *claim, run.score);
-  if (airspace) xc::check_score_airspace(run.score, airspace->set, airspace->options);
+  check_ground_and_airspace(run.score, terrain.get(), airspace.get());
   return run;
 }
 

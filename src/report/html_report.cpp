@@ -331,6 +331,7 @@ void add_xc_facts(Data& d, const model::XcScore& s, const std::string& source, b
                                                             " (HFTZN): local times beside UTC"
                                                       : std::string("not given (times are UTC)")));
   flight.push_back(fact("G record", s.g_record));
+  if (s.terrain) flight.push_back(fact("terrain", xc_terrain_text(s)));
   d.set("flight", flight);
   Data solver = list();
   solver.push_back(fact("status", model::json_name(s.status)));
