@@ -1,5 +1,5 @@
-// The rule-carrying steps of claim verification (claim_steps.hpp; src/xc/README.md §Showing and
-// verifying a score).
+// The rule-carrying steps of claim verification (claim_steps.hpp), as described in
+// src/xc/README.md §Showing and verifying a score.
 #include "xc/claim_steps.hpp"
 
 #include <algorithm>
