@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
   for (const std::string& name : names) {
     const Course c = load_course("embedded:" + name);
     SolveOptions o;
-    o.backend = "serial";
+    o.backend = model::Backend::kSerial;
     o.progress = false;
     Split best;
     best.total = std::numeric_limits<double>::infinity();

@@ -62,7 +62,7 @@ ski::Course on_terrain(ski::Course c, const std::string& raster) {
 
 double solve_s(const ski::Course& c, double& time_s) {
   ski::SolveOptions o;
-  o.backend = "serial";
+  o.backend = model::Backend::kSerial;
   o.progress = false;
   const double t0 = bench::thread_cpu_s();
   const model::SkiResult r = ski::solve_course(c, o);

@@ -41,7 +41,7 @@ struct Fixture {
   ski::Course course = course_from(kCourse);
   model::SkiResult result = [this] {
     ski::SolveOptions o;
-    o.backend = "serial";
+    o.backend = model::Backend::kSerial;
     o.progress = false;
     return ski::solve_course(course, o);
   }();
@@ -368,7 +368,7 @@ TEST(Runs, ApexRadiusAndPathOfAKnownCurve) {
     "finish": {"x_min": -8, "x_max": 8, "y": 100}, "skier": {"mu": 0.05, "k": 0.003},
     "mesh": {"columns": 17, "rows_between": 3})");
   ski::SolveOptions o;
-  o.backend = "serial";
+  o.backend = model::Backend::kSerial;
   o.progress = false;
   const model::SkiResult opt = ski::solve_course(c, o);
   ASSERT_TRUE(opt.time_s);
@@ -655,7 +655,7 @@ TEST(Runs, FitSkierRecoversFrictionAndDrag) {
   const std::vector<model::SkiNode>& line = c.line;
   const model::SkiRun run = analyse_run(f.course, f.result, sample(athlete, line, 10));
   ski::SolveOptions so;
-  so.backend = "serial";
+  so.backend = model::Backend::kSerial;
   const model::SkiRunFit fit = fit_run_skier(f.course, run, so);
   EXPECT_NEAR(fit.mu, 0.08, 0.005);
   EXPECT_NEAR(fit.k, 0.006, 0.0008);
@@ -679,7 +679,7 @@ TEST(Runs, FitSkierOnANoisyRunIsNotCredible) {
   const model::SkiRun run =
       analyse_run(f.course, f.result, sample(athlete, line, 10, 0, 0, 1, 0.5, 7));
   ski::SolveOptions so;
-  so.backend = "serial";
+  so.backend = model::Backend::kSerial;
   const model::SkiRunFit fit = fit_run_skier(f.course, run, so);
   EXPECT_FALSE(fit.fitted);
   EXPECT_NE(fit.not_credible, "");

@@ -286,7 +286,7 @@ TEST(TerrainCourse, SerialAndOpenClAgreeOnARollingRaster) {
   // The whole solve (refinement, polish) on the OpenCL backend: the same answer.
   SolveOptions so = serial(12, 3);
   const model::SkiResult a = solve_course(hill, so);
-  so.backend = "opencl";
+  so.backend = model::Backend::kOpenCl;
   const model::SkiResult b = solve_course(hill, so);
   EXPECT_EQ(b.backend.used, "opencl");
   ASSERT_TRUE(a.time_s && b.time_s);
