@@ -39,8 +39,7 @@ struct BackendInfo {
   KernelPrecision precision = KernelPrecision::kDouble;  ///< arithmetic of the DP
   std::string fallback_reason;  ///< why `auto` fell back to serial (empty when it did not)
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(BackendInfo, requested, used, platform, device,
-                                                device_type, driver_version, build_options,
-                                                precision, fallback_reason)
+OPTILINE_JSON_TYPE(BackendInfo, requested, used, platform, device, device_type, driver_version,
+                   build_options, precision, fallback_reason)
 
 }  // namespace optiline::model

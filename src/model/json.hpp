@@ -56,6 +56,27 @@ Enum enum_value(EnumNames<Enum> names, const BasicJsonType& j, const char* type)
 }
 }  // namespace detail
 
+/** A model struct's JSON reading and writing, by field name, a missing field keeping the struct's
+ *  default (nlohmann's NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT), declared where the struct
+ *  is and defined once, in model_json.cpp (which defines OPTILINE_JSON_DEFINE and includes every
+ *  model header). Defined inline in the headers, the functions of every struct were compiled in
+ *  each of the ~200 files that include a model header: about 2.4 s of a compile each. A struct
+ *  declared with this macro in a header model_json.cpp does not include fails to link. */
+#ifdef OPTILINE_JSON_DEFINE
+#define OPTILINE_JSON_TYPE(Type, ...)                                                       \
+  void to_json(nlohmann::json& nlohmann_json_j, const Type& nlohmann_json_t) {              \
+    NLOHMANN_JSON_EXPAND(NLOHMANN_JSON_PASTE(NLOHMANN_JSON_TO, __VA_ARGS__))                \
+  }                                                                                         \
+  void from_json(const nlohmann::json& nlohmann_json_j, Type& nlohmann_json_t) {            \
+    const Type nlohmann_json_default_obj{};                                                 \
+    NLOHMANN_JSON_EXPAND(NLOHMANN_JSON_PASTE(NLOHMANN_JSON_FROM_WITH_DEFAULT, __VA_ARGS__)) \
+  }
+#else
+#define OPTILINE_JSON_TYPE(Type, ...)         \
+  void to_json(nlohmann::json&, const Type&); \
+  void from_json(const nlohmann::json&, Type&);
+#endif
+
 /** NLOHMANN_JSON_SERIALIZE_ENUM, except that reading a name that is none of the enum's throws
  *  (nlohmann's macro reads it as the first value): a result file with a mistyped kind is refused,
  *  not read as another kind. json_enum_names(ENUM_TYPE{}) lists the names, in one place. */

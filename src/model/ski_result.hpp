@@ -23,7 +23,7 @@ struct SkiNode {
   int column = 0;       ///< node index within the row
   double v_in_mps = 0;  ///< speed arriving at the node, before the turn penalty, m/s
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiNode, x, y, t_s, v_mps, row, column, v_in_mps)
+OPTILINE_JSON_TYPE(SkiNode, x, y, t_s, v_mps, row, column, v_in_mps)
 
 /** Elapsed time and speed when the line crosses a gate row. */
 struct SkiSplit {
@@ -31,7 +31,7 @@ struct SkiSplit {
   double t_s = 0;    ///< elapsed time, s
   double v_mps = 0;  ///< speed, m/s
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiSplit, gate, t_s, v_mps)
+OPTILINE_JSON_TYPE(SkiSplit, gate, t_s, v_mps)
 
 /** A complete line from start to finish. `time_s` is absent when no feasible line exists. */
 struct SkiLine {
@@ -39,7 +39,7 @@ struct SkiLine {
   std::vector<SkiNode> line;
   std::vector<SkiSplit> splits;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiLine, time_s, line, splits)
+OPTILINE_JSON_TYPE(SkiLine, time_s, line, splits)
 
 /** A gate as the course defines it, with the gate line the mesh spans. */
 struct SkiGate {
@@ -48,7 +48,7 @@ struct SkiGate {
   double line_x_min = 0;                   ///< gate line extent across the slope, m
   double line_x_max = 0;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGate, x, y, pass, line_x_min, line_x_max)
+OPTILINE_JSON_TYPE(SkiGate, x, y, pass, line_x_min, line_x_max)
 
 /** Where the course lies on the earth (src/ski/README.md §On the earth): the start's position and
  *  the fall line's bearing; for surveyed courses also the fit's residuals. */
@@ -61,8 +61,8 @@ struct SkiGeoFrame {
   std::optional<double> residual_rms_m;  ///< RMS of the altitude residuals of the plane fit, m
   std::vector<double> residuals_m;       ///< per surveyed point (start, gates, finish), m
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGeoFrame, lat, lon, alt_m, bearing_deg, fitted,
-                                                points, residual_rms_m, residuals_m)
+OPTILINE_JSON_TYPE(SkiGeoFrame, lat, lon, alt_m, bearing_deg, fitted, points, residual_rms_m,
+                   residuals_m)
 
 /** The course and skier parameters, echoed so a result is self-describing. */
 struct SkiCourseEcho {
@@ -86,10 +86,10 @@ struct SkiCourseEcho {
   double skid_lateral_g = 0;  ///< radius model: what a tighter turn holds, g (0: the skier stops)
   double skid_mu = 0;         ///< carve model: braking over lateral force of a skid
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(
-    SkiCourseEcho, name, source, slope_deg, corridor_x_min, corridor_x_max, start_x, start_y, gates,
-    finish_x_min, finish_x_max, finish_y, mu, k, g, carry, penalty_upper, penalty_lower,
-    penalty_power, clearance, geo, turn_model, min_radius_m, max_lateral_g, skid_lateral_g, skid_mu)
+OPTILINE_JSON_TYPE(SkiCourseEcho, name, source, slope_deg, corridor_x_min, corridor_x_max, start_x,
+                   start_y, gates, finish_x_min, finish_x_max, finish_y, mu, k, g, carry,
+                   penalty_upper, penalty_lower, penalty_power, clearance, geo, turn_model,
+                   min_radius_m, max_lateral_g, skid_lateral_g, skid_mu)
 
 /** One mesh row: `nodes` points evenly spaced over [x_min, x_max] at `y` (ends included). */
 struct SkiMeshRow {
@@ -99,7 +99,7 @@ struct SkiMeshRow {
   double x_min = 0, x_max = 0;             ///< m
   int nodes = 0;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiMeshRow, kind, gate, y, x_min, x_max, nodes)
+OPTILINE_JSON_TYPE(SkiMeshRow, kind, gate, y, x_min, x_max, nodes)
 
 /** The mesh that was solved. */
 struct SkiMesh {
@@ -108,7 +108,7 @@ struct SkiMesh {
   int rows_between = 0;
   std::vector<SkiMeshRow> row_list;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiMesh, rows, columns, rows_between, row_list)
+OPTILINE_JSON_TYPE(SkiMesh, rows, columns, rows_between, row_list)
 
 /** Solver parameters as run. */
 struct SkiParameters {
@@ -116,7 +116,7 @@ struct SkiParameters {
   bool exact = false;                                ///< Pareto-label exact mode
   bool no_elimination = false;  ///< the main answer was solved with f = 1 (no turn penalty)
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiParameters, model, exact, no_elimination)
+OPTILINE_JSON_TYPE(SkiParameters, model, exact, no_elimination)
 
 /** One solve in a mesh-refinement sequence (the paper's Table 1). */
 struct SkiConvergencePoint {
@@ -126,8 +126,8 @@ struct SkiConvergencePoint {
   double compute_ms = 0;
   std::int64_t simulations = 0;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiConvergencePoint, columns, time_s,
-                                                no_elimination_time_s, compute_ms, simulations)
+OPTILINE_JSON_TYPE(SkiConvergencePoint, columns, time_s, no_elimination_time_s, compute_ms,
+                   simulations)
 
 /** One step of the solve: the coarse mesh, a band-refinement pass or the continuous polish. */
 struct SkiPass {
@@ -145,9 +145,8 @@ struct SkiPass {
    *  rows, each within 0.4 of the spacing to its neighbours). */
   bool moved_rows = false;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiPass, kind, nodes_per_row, band_half_width_m,
-                                                time_s, no_elimination_time_s, simulations,
-                                                compute_ms, kept_previous, moved_rows)
+OPTILINE_JSON_TYPE(SkiPass, kind, nodes_per_row, band_half_width_m, time_s, no_elimination_time_s,
+                   simulations, compute_ms, kept_previous, moved_rows)
 
 /** The finer-mesh check behind `converged` (src/ski/README.md §Honest convergence): the answer
  *  re-solved on rows and columns of about half the spacing (the answer's line carried onto the
@@ -164,10 +163,8 @@ struct SkiConvergenceCheck {
   double tolerance = 0;   ///< relative agreement asked for
   double compute_ms = 0;  ///< wall time of the check, ms
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiConvergenceCheck, rows_between, columns,
-                                                fine_rows_between, fine_columns, time_s,
-                                                fine_time_s, error_estimate_s, tolerance,
-                                                compute_ms)
+OPTILINE_JSON_TYPE(SkiConvergenceCheck, rows_between, columns, fine_rows_between, fine_columns,
+                   time_s, fine_time_s, error_estimate_s, tolerance, compute_ms)
 
 /** How converged the answer is: successive band refinement and the polish (src/ski/README.md
  *  §Refinement and polish). */
@@ -197,10 +194,9 @@ struct SkiRefinement {
   std::optional<double> error_estimate_s;
   std::vector<SkiPass> passes;  ///< coarse, band passes, polish, in order
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRefinement, enabled, polish, polish_rows,
-                                                max_passes, tolerance, search_rows_between,
-                                                answer_rows_between, converged, not_converged,
-                                                check, error_estimate_s, passes)
+OPTILINE_JSON_TYPE(SkiRefinement, enabled, polish, polish_rows, max_passes, tolerance,
+                   search_rows_between, answer_rows_between, converged, not_converged, check,
+                   error_estimate_s, passes)
 
 /** The carved-turn check at one gate (src/ski/README.md §Carved-turn check): the line's tightest
  *  discrete (Menger) radius around the gate against the ski's carving radius. */
@@ -216,8 +212,7 @@ struct SkiGateTurn {
    *  of the ski's and v^2 / a_lat). */
   std::optional<double> carve_limit_m;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiGateTurn, gate, radius_m, y_m, carvable,
-                                                skid_loss_mps, carve_limit_m)
+OPTILINE_JSON_TYPE(SkiGateTurn, gate, radius_m, y_m, carvable, skid_loss_mps, carve_limit_m)
 
 /** The carved-turn check of the final line. */
 struct SkiCarving {
@@ -227,8 +222,7 @@ struct SkiCarving {
   double carving_radius_m = 0;  ///< sidecut * cos(edge angle), m: tighter turns skid
   std::vector<SkiGateTurn> gates;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiCarving, sidecut_radius_m, edge_angle_deg,
-                                                carving_radius_m, gates)
+OPTILINE_JSON_TYPE(SkiCarving, sidecut_radius_m, edge_angle_deg, carving_radius_m, gates)
 
 /** The whole ski result, format "optiline-ski-result/1". */
 struct SkiResult {
@@ -255,10 +249,9 @@ struct SkiResult {
   std::vector<SkiAthlete> athletes;              ///< runs grouped per athlete, fastest first
   std::optional<SkiRunComparison> comparison;    ///< two chosen runs head to head (--compare)
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiResult, format, version, course, parameters,
-                                                mesh, backend, time_s, line, splits, no_elimination,
-                                                simulations, compute_ms, convergence,
-                                                heuristic_time_s, labels, refinement, carving, runs,
-                                                ideal_run, gate_tolerance_m, athletes, comparison)
+OPTILINE_JSON_TYPE(SkiResult, format, version, course, parameters, mesh, backend, time_s, line,
+                   splits, no_elimination, simulations, compute_ms, convergence, heuristic_time_s,
+                   labels, refinement, carving, runs, ideal_run, gate_tolerance_m, athletes,
+                   comparison)
 
 }  // namespace optiline::model

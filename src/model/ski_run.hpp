@@ -28,10 +28,9 @@ struct SkiRunGate {
   std::optional<double> apex_radius_m;          ///< turn radius at the apex, m (absent: straight)
   std::optional<double> optimal_apex_offset_m;  ///< the optimal line's apex, m below the gate
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunGate, gate, passed, status, t_s, optimal_t_s,
-                                                delta_s, pole_distance_m, pole_distance_sigma_m,
-                                                x_m, speed_mps, apex_offset_m, apex_radius_m,
-                                                optimal_apex_offset_m)
+OPTILINE_JSON_TYPE(SkiRunGate, gate, passed, status, t_s, optimal_t_s, delta_s, pole_distance_m,
+                   pole_distance_sigma_m, x_m, speed_mps, apex_offset_m, apex_radius_m,
+                   optimal_apex_offset_m)
 
 /** One sector (start to gate 1, gate to gate, last gate to finish): time lost split into line
  *  choice (model time of the run's line minus the model time of the optimal line recorded as
@@ -53,10 +52,9 @@ struct SkiRunSector {
   double optimal_path_length_m = 0;  ///< length of the optimal line in the sector, m
   bool best = false;                 ///< the fastest of the result's runs in this sector
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunSector, sector, from, to, t_s, model_t_s,
-                                                optimal_t_s, optimal_model_t_s, line_s, execution_s,
-                                                t_sigma_s, line_sigma_s, execution_sigma_s,
-                                                path_length_m, optimal_path_length_m, best)
+OPTILINE_JSON_TYPE(SkiRunSector, sector, from, to, t_s, model_t_s, optimal_t_s, optimal_model_t_s,
+                   line_s, execution_s, t_sigma_s, line_sigma_s, execution_sigma_s, path_length_m,
+                   optimal_path_length_m, best)
 
 /** The run where it crosses one row of the optimal line (the delta-time trace). */
 struct SkiRunRow {
@@ -67,7 +65,7 @@ struct SkiRunRow {
   double optimal_t_s = 0;           ///< the optimal line's time at this row, s
   double v_mps = 0;                 ///< measured speed, m/s
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunRow, y, x, t_s, model_t_s, optimal_t_s, v_mps)
+OPTILINE_JSON_TYPE(SkiRunRow, y, x, t_s, model_t_s, optimal_t_s, v_mps)
 
 /** One point of the run's path from start to finish crossing (smoothed, resampled). */
 struct SkiRunPoint {
@@ -76,7 +74,7 @@ struct SkiRunPoint {
   double y = 0;      ///< m
   double v_mps = 0;  ///< speed, m/s
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunPoint, t_s, x, y, v_mps)
+OPTILINE_JSON_TYPE(SkiRunPoint, t_s, x, y, v_mps)
 
 /** Friction and drag fitted to the run's measured speed (least squares), and the optimal line
  *  for that skier. */
@@ -94,9 +92,8 @@ struct SkiRunFit {
   std::optional<double> optimal_time_s;  ///< optimal line for the fitted skier, s
   std::vector<SkiRunPoint> line;         ///< that optimal line (its nodes)
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunFit, mu, k, residual_mps, points, method,
-                                                fitted, not_credible, model_time_s, optimal_time_s,
-                                                line)
+OPTILINE_JSON_TYPE(SkiRunFit, mu, k, residual_mps, points, method, fitted, not_credible,
+                   model_time_s, optimal_time_s, line)
 
 /** One official time of an anchored run (--timing) beside the GNSS track's own estimate of it. */
 struct SkiRunAnchor {
@@ -105,7 +102,7 @@ struct SkiRunAnchor {
   double gnss_s = 0;        ///< the track's own estimate, on the same clock, s
   double difference_s = 0;  ///< gnss_s - official_s, s (the GNSS clock and estimate's error)
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunAnchor, at, official_s, gnss_s, difference_s)
+OPTILINE_JSON_TYPE(SkiRunAnchor, at, official_s, gnss_s, difference_s)
 
 /** One athlete's run against the optimal line. */
 struct SkiRun {
@@ -143,13 +140,11 @@ struct SkiRun {
   std::string timing;
   std::vector<SkiRunAnchor> anchors;  ///< the official times and the track's estimates of them
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRun, name, athlete, source, format, simulated,
-                                                fixes, rate_hz, rank, time_s, start_sigma_s,
-                                                model_time_s, optimal_time_s, optimal_model_time_s,
-                                                line_s, execution_s, time_sigma_s, line_sigma_s,
-                                                execution_sigma_s, noise_m, missed_gates,
-                                                uncertain_gates, path_length_m, line_band_m, gates,
-                                                sectors, rows, track, fit, timing, anchors)
+OPTILINE_JSON_TYPE(SkiRun, name, athlete, source, format, simulated, fixes, rate_hz, rank, time_s,
+                   start_sigma_s, model_time_s, optimal_time_s, optimal_model_time_s, line_s,
+                   execution_s, time_sigma_s, line_sigma_s, execution_sigma_s, noise_m,
+                   missed_gates, uncertain_gates, path_length_m, line_band_m, gates, sectors, rows,
+                   track, fit, timing, anchors)
 
 /** How many standard errors a loss or a difference must exceed to count as more than noise. */
 inline constexpr double kNoiseSigmas = 2;
@@ -173,7 +168,7 @@ struct SkiIdealSector {
   std::string run;  ///< the run that was fastest there, as run_label names it
   double t_s = 0;   ///< its sector time, s
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiIdealSector, sector, run, t_s)
+OPTILINE_JSON_TYPE(SkiIdealSector, sector, run, t_s)
 
 /** The "ideal run": every sector at the best time any run skied in it. */
 struct SkiIdealRun {
@@ -181,7 +176,7 @@ struct SkiIdealRun {
   std::optional<double> time_sigma_s;  ///< its standard error from the tracks' noise, s
   std::vector<SkiIdealSector> sectors;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiIdealRun, time_s, time_sigma_s, sectors)
+OPTILINE_JSON_TYPE(SkiIdealRun, time_s, time_sigma_s, sectors)
 
 /** One athlete's runs together (a run without an athlete stands alone, under its label). */
 struct SkiAthlete {
@@ -193,8 +188,7 @@ struct SkiAthlete {
   double spread_s = 0;            ///< slowest minus fastest of them, s (0 with one run)
   int missed = 0;                 ///< runs with a missed gate
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiAthlete, athlete, runs, best_run, best_s, mean_s,
-                                                spread_s, missed)
+OPTILINE_JSON_TYPE(SkiAthlete, athlete, runs, best_run, best_s, mean_s, spread_s, missed)
 
 /** One sector of two runs head to head: run b minus run a, each split as its own run is. */
 struct SkiComparedSector {
@@ -205,9 +199,8 @@ struct SkiComparedSector {
   std::optional<double> line_s, execution_s;  ///< b minus a of the line and skiing losses, s
   std::optional<double> line_sigma_s, execution_sigma_s;  ///< their standard errors, s
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiComparedSector, sector, from, to, delta_s,
-                                                sigma_s, line_s, execution_s, line_sigma_s,
-                                                execution_sigma_s)
+OPTILINE_JSON_TYPE(SkiComparedSector, sector, from, to, delta_s, sigma_s, line_s, execution_s,
+                   line_sigma_s, execution_sigma_s)
 
 /** One gate of two runs head to head. */
 struct SkiComparedGate {
@@ -217,8 +210,7 @@ struct SkiComparedGate {
   double dx_m = 0;                    ///< b's crossing minus a's, across the slope, m
   double pole_a_m = 0, pole_b_m = 0;  ///< each run's distance from the pole (SkiRunGate), m
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiComparedGate, gate, delta_s, sigma_s, dx_m,
-                                                pole_a_m, pole_b_m)
+OPTILINE_JSON_TYPE(SkiComparedGate, gate, delta_s, sigma_s, dx_m, pole_a_m, pole_b_m)
 
 /** Two chosen runs head to head (--compare A,B): run b against run a. */
 struct SkiRunComparison {
@@ -229,7 +221,6 @@ struct SkiRunComparison {
   std::vector<SkiComparedSector> sectors;
   std::vector<SkiComparedGate> gates;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiRunComparison, a, b, a_label, b_label, time_s,
-                                                time_sigma_s, sectors, gates)
+OPTILINE_JSON_TYPE(SkiRunComparison, a, b, a_label, b_label, time_s, time_sigma_s, sectors, gates)
 
 }  // namespace optiline::model

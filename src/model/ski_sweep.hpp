@@ -14,7 +14,7 @@ struct SkiSweepAxis {
   std::string pointer;         ///< JSON pointer into the course file, e.g. "/gates/3/x"
   std::vector<double> values;  ///< in sweep order (the field's unit: m, deg, ...)
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiSweepAxis, pointer, values)
+OPTILINE_JSON_TYPE(SkiSweepAxis, pointer, values)
 
 /** One variant: a value per axis and what solving it gave. */
 struct SkiSweepVariant {
@@ -24,8 +24,7 @@ struct SkiSweepVariant {
   std::string error;                    ///< why the variant is not a valid course (or empty)
   double compute_ms = 0;                ///< wall time of the solve, ms
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiSweepVariant, values, time_s, max_speed_mps,
-                                                error, compute_ms)
+OPTILINE_JSON_TYPE(SkiSweepVariant, values, time_s, max_speed_mps, error, compute_ms)
 
 /** The whole sweep, format "optiline-ski-sweep/1"; variants vary the last axis fastest. */
 struct SkiSweep {
@@ -36,7 +35,6 @@ struct SkiSweep {
   std::vector<SkiSweepAxis> axes;
   std::vector<SkiSweepVariant> variants;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(SkiSweep, format, version, course, source, axes,
-                                                variants)
+OPTILINE_JSON_TYPE(SkiSweep, format, version, course, source, axes, variants)
 
 }  // namespace optiline::model

@@ -16,7 +16,7 @@ struct XcAirspaceSkip {
   std::string name;    ///< AN record
   std::string reason;  ///< in words
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcAirspaceSkip, name, reason)
+OPTILINE_JSON_TYPE(XcAirspaceSkip, name, reason)
 
 /** One airspace the flight entered (inside horizontally and between floor and ceiling). */
 struct XcAirspaceViolation {
@@ -74,7 +74,7 @@ inline void from_json(const nlohmann::json& j, XcAirspaceViolation& v) {
 struct XcAirspaceSpan {
   std::int64_t from_t_s = 0, to_t_s = 0;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcAirspaceSpan, from_t_s, to_t_s)
+OPTILINE_JSON_TYPE(XcAirspaceSpan, from_t_s, to_t_s)
 
 /** An airspace near the track as the plates draw it. */
 struct XcAirspaceShape {
@@ -88,8 +88,8 @@ struct XcAirspaceShape {
   bool violated = false;              ///< listed in violations
   bool skipped = false;               ///< listed in skipped
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcAirspaceShape, name, cls, floor, ceiling, floor_m,
-                                                ceiling_m, lat, lon, spans, violated, skipped)
+OPTILINE_JSON_TYPE(XcAirspaceShape, name, cls, floor, ceiling, floor_m, ceiling_m, lat, lon, spans,
+                   violated, skipped)
 // (Shapes are the plates' data, not the check's answer: "cls" there, as in the C++.)
 
 /** The whole check. */
@@ -101,7 +101,6 @@ struct XcAirspaceCheck {
   std::vector<XcAirspaceViolation> violations;  ///< in order of entry time
   std::vector<XcAirspaceShape> shapes;  ///< airspaces whose box meets the track's, for plates
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcAirspaceCheck, files, airspaces_read, classes,
-                                                skipped, violations, shapes)
+OPTILINE_JSON_TYPE(XcAirspaceCheck, files, airspaces_read, classes, skipped, violations, shapes)
 
 }  // namespace optiline::model

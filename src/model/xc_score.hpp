@@ -65,7 +65,7 @@ struct XcPoint {
   std::int64_t fix = 0;       ///< index into the usable fixes of the scored flight
   std::int64_t igc_line = 0;  ///< 1-based line number in the IGC file
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcPoint, lat, lon, alt_m, time_utc, fix, igc_line)
+OPTILINE_JSON_TYPE(XcPoint, lat, lon, alt_m, time_utc, fix, igc_line)
 
 /** One leg of a solution. */
 struct XcLeg {
@@ -74,7 +74,7 @@ struct XcLeg {
   double measured_km = 0;  ///< distance between its points under the earth model, before
                            ///< rounding and cylinder reductions, km (0 in older files)
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcLeg, km, percent, measured_km)
+OPTILINE_JSON_TYPE(XcLeg, km, percent, measured_km)
 
 /** The best solution of one flight type under one rule set. */
 struct XcSolution {
@@ -109,11 +109,9 @@ struct XcSolution {
   double shortest_leg_percent = 0;  ///< this solution's shortest leg share, % (0: not found)
   double longest_leg_percent = 0;   ///< this solution's longest leg share, % (0: not found)
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSolution, type, name, found, score, distance_km,
-                                                multiplier, closing_km, closing_limit_km,
-                                                perimeter_km, gap_km, deducted_km,
-                                                scored_distance_km, legs, turnpoints, closing,
-                                                endpoints, status, upper_bound)
+OPTILINE_JSON_TYPE(XcSolution, type, name, found, score, distance_km, multiplier, closing_km,
+                   closing_limit_km, perimeter_km, gap_km, deducted_km, scored_distance_km, legs,
+                   turnpoints, closing, endpoints, status, upper_bound)
 
 /** One flight type's rule as applied (for the verification box): copied from the rule file. */
 struct XcTypeRule {
@@ -128,10 +126,9 @@ struct XcTypeRule {
   double closing_relative = 0;    ///< gap accepted as a fraction of the distance
   double closing_free_km = 0;     ///< gap not deducted, km
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcTypeRule, type, kind, multiplier,
-                                                min_leg_fraction, max_leg_fraction, min_distance_km,
-                                                cylinder_radius_km, closing_fixed_km,
-                                                closing_relative, closing_free_km)
+OPTILINE_JSON_TYPE(XcTypeRule, type, kind, multiplier, min_leg_fraction, max_leg_fraction,
+                   min_distance_km, cylinder_radius_km, closing_fixed_km, closing_relative,
+                   closing_free_km)
 
 /** The rule set that scored the flight. */
 struct XcRulesInfo {
@@ -142,8 +139,8 @@ struct XcRulesInfo {
   int final_decimals = 2;         ///< distance and score rounded to this many decimals
   std::vector<XcTypeRule> types;  ///< empty in files written before these fields existed
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcRulesInfo, name, version, earth_model, source,
-                                                source_date, leg_decimals, final_decimals, types)
+OPTILINE_JSON_TYPE(XcRulesInfo, name, version, earth_model, source, source_date, leg_decimals,
+                   final_decimals, types)
 
 /** Flight statistics of the scored flight segment. */
 struct XcFlightStats {
@@ -158,9 +155,8 @@ struct XcFlightStats {
   int flight = 1;          ///< 1-based index of the scored flight among those detected
   int flights = 1;         ///< flights detected in the file
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcFlightStats, takeoff, landing, duration_s,
-                                                max_alt_m, min_alt_m, max_climb_mps,
-                                                track_length_km, fixes, flight, flights)
+OPTILINE_JSON_TYPE(XcFlightStats, takeoff, landing, duration_s, max_alt_m, min_alt_m, max_climb_mps,
+                   track_length_km, fixes, flight, flights)
 
 /** One flight detected in the file (every one is listed; one is scored). */
 struct XcDetectedFlight {
@@ -175,9 +171,8 @@ struct XcDetectedFlight {
   bool ride_up = false;        ///< a climb without lift (cable car, car up a road): not a flight
   std::string reason = {};     ///< why it counts as a flight or not, in words
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcDetectedFlight, flight, takeoff, landing,
-                                                duration_s, fixes, extent_km, ground_travel, scored,
-                                                ride_up, reason)
+OPTILINE_JSON_TYPE(XcDetectedFlight, flight, takeoff, landing, duration_s, fixes, extent_km,
+                   ground_travel, scored, ride_up, reason)
 
 /** A parser or scorer diagnostic (line 0: not tied to a line). */
 struct XcDiagnostic {
@@ -185,7 +180,7 @@ struct XcDiagnostic {
   XcSeverity severity = XcSeverity::kInfo;
   std::string message;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcDiagnostic, line, severity, message)
+OPTILINE_JSON_TYPE(XcDiagnostic, line, severity, message)
 
 /** The scored flight's track, column-wise (for plates). */
 struct XcTrack {
@@ -202,17 +197,15 @@ struct XcTrack {
                                                     ///< 0.1 m (null: unknown there; empty
                                                     ///< without --terrain)
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcTrack, lat, lon, alt_m, t_s, alt_source,
-                                                pressure_alt_m, alt_outliers, pressure_alt_outliers,
-                                                ground_m)
+OPTILINE_JSON_TYPE(XcTrack, lat, lon, alt_m, t_s, alt_source, pressure_alt_m, alt_outliers,
+                   pressure_alt_outliers, ground_m)
 
 /** A lat/lon rectangle (one node of the bounding-rectangle tree or one box of a B&B node). */
 struct XcBox {
   double lat_min = 0, lat_max = 0, lon_min = 0, lon_max = 0;  ///< degrees
   std::int64_t first = 0, last = 0;  ///< fix index range it bounds (inclusive)
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcBox, lat_min, lat_max, lon_min, lon_max, first,
-                                                last)
+OPTILINE_JSON_TYPE(XcBox, lat_min, lat_max, lon_min, lon_max, first, last)
 
 /** One branch-and-bound node: the boxes of its turnpoint ranges, its bound and its fate. */
 struct XcSearchNode {
@@ -221,14 +214,14 @@ struct XcSearchNode {
   double bound = 0;          ///< upper bound on the score inside this node
   XcNodeOutcome outcome = XcNodeOutcome::kExpanded;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSearchNode, type, boxes, bound, outcome)
+OPTILINE_JSON_TYPE(XcSearchNode, type, boxes, bound, outcome)
 
 /** Bound vs incumbent over the search (one sample per so many nodes). */
 struct XcBoundSample {
   std::int64_t node = 0;
   double upper_bound = 0, incumbent = 0;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcBoundSample, node, upper_bound, incumbent)
+OPTILINE_JSON_TYPE(XcBoundSample, node, upper_bound, incumbent)
 
 /** The record of the search for the renderer (a bounded sample, not every node). */
 struct XcSearchTrace {
@@ -236,7 +229,7 @@ struct XcSearchTrace {
   std::vector<XcSearchNode> nodes;              ///< expanded and pruned B&B nodes (sampled)
   std::vector<XcBoundSample> bound_history;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcSearchTrace, tree_levels, nodes, bound_history)
+OPTILINE_JSON_TYPE(XcSearchTrace, tree_levels, nodes, bound_history)
 
 /** One check of a claim (src/xc/README.md §Showing and verifying a score) and its outcome. */
 struct XcClaimCheck {
@@ -244,7 +237,7 @@ struct XcClaimCheck {
   bool ok = false;
   std::string detail;  ///< the figures behind the outcome, in words
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcClaimCheck, check, ok, detail)
+OPTILINE_JSON_TYPE(XcClaimCheck, check, ok, detail)
 
 /** One point of a claim and the fix it was matched to. */
 struct XcClaimPoint {
@@ -256,8 +249,7 @@ struct XcClaimPoint {
   XcPoint fix;              ///< the fix it stands for (when matched)
   double offset_m = 0;      ///< claimed position to the fix, m
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcClaimPoint, role, lat, lon, time_utc, matched,
-                                                matched_by, fix, offset_m)
+OPTILINE_JSON_TYPE(XcClaimPoint, role, lat, lon, time_utc, matched, matched_by, fix, offset_m)
 
 /** A verified claim: what the pilot submitted, each check, the claim's own score, and the
  *  optimum it is compared with. */
@@ -283,11 +275,9 @@ struct XcClaim {
   XcStatus same_type_status = XcStatus::kNoSolution;  ///< its status (optimal, dominated, ...)
   std::string optimum_detail;                         ///< where a better solution lies, in words
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcClaim, file, type, claimed_score, tolerance_m,
-                                                valid, checks, points, solution, computed_score,
-                                                position_score, scored_from, optimum_type,
-                                                optimum_score, better_by, same_type_score,
-                                                same_type_status, optimum_detail)
+OPTILINE_JSON_TYPE(XcClaim, file, type, claimed_score, tolerance_m, valid, checks, points, solution,
+                   computed_score, position_score, scored_from, optimum_type, optimum_score,
+                   better_by, same_type_score, same_type_status, optimum_detail)
 
 /** The whole score, format "optiline-xc-score/1". */
 struct XcScore {
@@ -318,10 +308,8 @@ struct XcScore {
   std::optional<XcTerrainCheck> terrain;    ///< the ground under the track (with --terrain), or
                                             ///< what was skipped without one
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcScore, format, version, file, pilot, glider, date,
-                                                site, g_record, rules, best, solutions, status,
-                                                upper_bound, solver_ms, nodes, stats, flights,
-                                                not_flights, utc_offset_min, diagnostics, track,
-                                                search, claim, airspace, terrain)
+OPTILINE_JSON_TYPE(XcScore, format, version, file, pilot, glider, date, site, g_record, rules, best,
+                   solutions, status, upper_bound, solver_ms, nodes, stats, flights, not_flights,
+                   utc_offset_min, diagnostics, track, search, claim, airspace, terrain)
 
 }  // namespace optiline::model

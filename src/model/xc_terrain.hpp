@@ -21,7 +21,7 @@ struct XcGroundAt {
   std::optional<double> ground_m;        ///< ground height under the fix, m (null: unknown)
   std::optional<double> above_ground_m;  ///< the fix's altitude minus the ground, m
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcGroundAt, ground_m, above_ground_m)
+OPTILINE_JSON_TYPE(XcGroundAt, ground_m, above_ground_m)
 
 /** The terrain check of a flight; `files` empty means none was given and `skipped` says what
  *  that leaves out. */
@@ -35,8 +35,7 @@ struct XcTerrainCheck {
   std::optional<double> min_above_ground_m;  ///< lowest height above ground in flight, m
   XcGroundAt takeoff, landing;               ///< the scored flight's take-off and landing fixes
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(XcTerrainCheck, files, skipped, fixes,
-                                                fixes_outside, fixes_no_data, fixes_below_ground,
-                                                min_above_ground_m, takeoff, landing)
+OPTILINE_JSON_TYPE(XcTerrainCheck, files, skipped, fixes, fixes_outside, fixes_no_data,
+                   fixes_below_ground, min_above_ground_m, takeoff, landing)
 
 }  // namespace optiline::model
