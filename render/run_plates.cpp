@@ -147,6 +147,51 @@ Rgb run_color(std::size_t i) {
   return kColors[i % (sizeof kColors / sizeof kColors[0])];
 }
 
+namespace {
+
+/** A cross where each run crossed the row of a gate it missed, kept clear by the label placer. */
+void draw_missed_gates(cairo_t* cr, const SkiResult& r, const Axes& a, LabelPlacer& labels) {
+  const auto& c = r.course;
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    for (const auto& g : r.runs[i].gates) {
+      if (g.passed || g.gate < 1 || g.gate > static_cast<int>(c.gates.size())) continue;
+      const double px = a.px(c.gates[static_cast<std::size_t>(g.gate - 1)].y), py = a.py(g.x_m);
+      for (const auto& [w, col] : {std::pair{4.5, Rgb{1, 1, 1}}, std::pair{2.4, run_color(i)}}) {
+        set_color(cr, col);
+        cairo_set_line_width(cr, w);
+        cairo_move_to(cr, px - 6, py - 6);
+        cairo_line_to(cr, px + 6, py + 6);
+        cairo_move_to(cr, px - 6, py + 6);
+        cairo_line_to(cr, px + 6, py - 6);
+        cairo_stroke(cr);
+      }
+      labels.reserve_marker(px, py, 8);
+    }
+  }
+}
+
+/** The runs' legend under the plot (two columns when there are many runs) and the gates' at the
+ *  right. */
+void draw_runs_course_legend(cairo_t* cr, const SkiResult& r, const Axes& a, double left_x,
+                             int width_px) {
+  const double key_y = a.frame.y + a.frame.h + 56;
+  const auto items = run_legend(r, true);
+  // Two columns of the legend when there are many runs.
+  const std::size_t half = items.size() > 6 ? (items.size() + 1) / 2 : items.size();
+  const std::vector<LegendItem> left(items.begin(), items.begin() + static_cast<long>(half));
+  const std::vector<LegendItem> right(items.begin() + static_cast<long>(half), items.end());
+  draw_legend(cr, left_x, key_y, left);
+  if (!right.empty()) draw_legend(cr, left_x + legend_size(cr, left).w + 16, key_y, right);
+  const std::vector<LegendItem> gates = {
+      {"pole, pass on its left", palette::kLeftPole, LegendMark::kDot, 5},
+      {"pole, pass on its right", palette::kRightPole, LegendMark::kDot, 5},
+      {"gate line", palette::kMuted, LegendMark::kBox, 2},
+  };
+  draw_legend(cr, width_px - 30.0, key_y, gates, true);
+}
+
+}  // namespace
+
 void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_px) {
   const auto& c = r.course;
   draw_plate_header(cr, width_px, height_px, "Runs on the course: " + c.name,
@@ -222,38 +267,9 @@ void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_
     labels.add("G" + std::to_string(gi + 1), {11.5, true, pole_color(g.pass)}, a.px(g.y), a.py(g.x),
                9, g.pass == model::SkiGatePass::kLeft ? LabelPlacer::kSouth : LabelPlacer::kNorth);
   }
-  // Missed gates: a cross where the run crossed the gate's row.
-  for (std::size_t i = 0; i < r.runs.size(); ++i) {
-    for (const auto& g : r.runs[i].gates) {
-      if (g.passed || g.gate < 1 || g.gate > static_cast<int>(c.gates.size())) continue;
-      const double px = a.px(c.gates[static_cast<std::size_t>(g.gate - 1)].y), py = a.py(g.x_m);
-      for (const auto& [w, col] : {std::pair{4.5, Rgb{1, 1, 1}}, std::pair{2.4, run_color(i)}}) {
-        set_color(cr, col);
-        cairo_set_line_width(cr, w);
-        cairo_move_to(cr, px - 6, py - 6);
-        cairo_line_to(cr, px + 6, py + 6);
-        cairo_move_to(cr, px - 6, py + 6);
-        cairo_line_to(cr, px + 6, py - 6);
-        cairo_stroke(cr);
-      }
-      labels.reserve_marker(px, py, 8);
-    }
-  }
+  draw_missed_gates(cr, r, a, labels);
   labels.draw();
-  const double key_y = a.frame.y + a.frame.h + 56;
-  const auto items = run_legend(r, true);
-  // Two columns of the legend when there are many runs.
-  const std::size_t half = items.size() > 6 ? (items.size() + 1) / 2 : items.size();
-  const std::vector<LegendItem> left(items.begin(), items.begin() + static_cast<long>(half));
-  const std::vector<LegendItem> right(items.begin() + static_cast<long>(half), items.end());
-  draw_legend(cr, area.x, key_y, left);
-  if (!right.empty()) draw_legend(cr, area.x + legend_size(cr, left).w + 16, key_y, right);
-  const std::vector<LegendItem> gates = {
-      {"pole, pass on its left", palette::kLeftPole, LegendMark::kDot, 5},
-      {"pole, pass on its right", palette::kRightPole, LegendMark::kDot, 5},
-      {"gate line", palette::kMuted, LegendMark::kBox, 2},
-  };
-  draw_legend(cr, width_px - 30.0, key_y, gates, true);
+  draw_runs_course_legend(cr, r, a, area.x, width_px);
 }
 
 namespace {

@@ -117,8 +117,8 @@ std::pair<double, double> time_range(const Points& pts, const std::optional<doub
 }
 
 /** The plot's axes (columns on a log scale, one tick per solve), drawn. */
-Axes draw_convergence_axes(cairo_t* cr, const Points& pts, double t_lo, double t_hi,
-                           double table_x, int height_px) {
+Axes draw_convergence_axes(cairo_t* cr, const Points& pts, double t_lo, double t_hi, double table_x,
+                           int height_px) {
   // Margins for the tick labels and axis titles; the plot ends a gap left of the tables.
   constexpr double kLeft = 100, kTop = 100, kBottom = 80, kGap = 40;
   Axes a;

@@ -12,10 +12,12 @@ add_library(optiline_test_out STATIC test_out.cpp)
 function(_optiline_test_settings target)
   # Test code itself at -O1: the engines it calls are the libraries' -O3 build, and the test
   # files, heavy with GoogleTest and JSON templates, compile about a fifth faster.
-  # GCC 12 at -O1 reports std::string's operator+ on a literal as out of bounds (GCC bug 105651,
-  # a false positive); -Winvalid-pch makes a precompiled header that cannot be used an error.
+  # GCC 12 at -O1 reports std::string's operator+ on a literal as out of bounds or overflowing
+  # (GCC bug 105651, false positives); -Winvalid-pch makes a precompiled header that cannot be
+  # used an error.
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>
-                         $<$<CXX_COMPILER_ID:GNU>:-Winvalid-pch -Wno-array-bounds>)
+                         $<$<CXX_COMPILER_ID:GNU>:-Winvalid-pch -Wno-array-bounds
+                         -Wno-stringop-overflow>)
   target_link_libraries(${target} PRIVATE optiline_warnings GTest::gtest)
   target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}"
                              "${PROJECT_SOURCE_DIR}/tests")

@@ -88,6 +88,8 @@ struct SlopeView {
   double v_min = 0, v_max = 0;  // the colour scale, m/s
 };
 
+/* Kept as one piece: one OpenGL context's draw sequence; the camera, light and matrices set at its
+ * top hold, as GL state, for every draw call after them, in that order. */
 SlopeView render_view(const model::SkiResult& r, int w, int h) {
   const auto& c = r.course;
   const SlopeFrame f = SlopeFrame::of(c);

@@ -81,6 +81,8 @@ struct TrackView {
 
 void vtx(Vec3 p) { glVertex3d(p.x, p.y, p.z); }
 
+/* Kept as one piece: one OpenGL context's draw sequence; the camera, light and matrices set at its
+ * top hold, as GL state, for every draw call after them, in that order. */
 TrackView render_view(const model::XcScore& s, int w, int h) {
   TrackView view;
   view.world = make_world(s);

@@ -373,6 +373,9 @@ Best relax_model(int np, const double* tp, const double* cv, const double* upx, 
 #endif
 
 /** The min-T-per-edge DP (the paper's), templated on the turn-factor power. */
+/* Kept as one piece: the edge-row loop is the DP's hot path and is compiled inside the AVX2
+ *  target_clones function; a helper it called would be compiled for the default target unless
+ *  inlined, and the rows share eight buffers that a split would pass around. */
 template <int kP>
 OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions& opt) {
   const SkierPhysics ph = make_physics(opt);
@@ -517,6 +520,9 @@ void pareto_filter(std::vector<Label>& labels) {
   labels.resize(out);
 }
 
+/** The exact (Pareto-label) DP, kept as one piece: like solve_heuristic, one loop over edge rows
+ * whose label lists, scratch and back-pointers carry from one row to the next; the rules it applies
+ *  (dominance, the turn, the segment) are the named functions above. */
 DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
   const SkierPhysics ph = make_physics(opt);
   const int rows = mesh.row_count();

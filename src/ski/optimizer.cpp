@@ -5,8 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "core/errors.hpp"
 #include "core/log.hpp"
@@ -503,6 +505,315 @@ void convergence_table(const Course& course, std::vector<int> counts, int answer
   }
 }
 
+/** One solve of a course (solve_course), as its steps: the plan (meshes and options), the
+ *  discrete search (coarse and band passes), the carrying of the line onto the answer's and the
+ *  course's rows with the polish, then the check, the result and the convergence table. The
+ *  state the steps share (the two incumbent lines, the result being filled) lives here. */
+class CourseSolver {
+ public:
+  CourseSolver(const Course& course, const SolveOptions& o)
+      : course_(course), o_(o), ro_(o.refine), rf_(res_.refinement) {
+    plan();
+    runner_.emplace(o_, res_.backend);
+    start_progress();
+  }
+
+  model::SkiResult solve() {
+    const auto t0 = std::chrono::steady_clock::now();
+    // Coarse pass: the search's mesh (exact mode runs here, where its cost allows).
+    rf_.passes.push_back(coarse_pass(search_, search_columns_, o_, main_opt_, ne_opt_, *runner_,
+                                     tick_, res_, main_line_, ne_line_));
+    band_passes();
+    carry_and_polish();
+    check_convergence();
+    write_lines();
+    res_.compute_ms = ms_between(t0, std::chrono::steady_clock::now());
+    convergence_table(course_, o_.convergence, answer_rb_, *runner_, main_opt_, ne_opt_, tick_,
+                      res_.convergence);
+    return std::move(res_);
+  }
+
+ private:
+  /** The options checked, the result's header, the engine's options and the three meshes: the
+   *  course's, the search's and the answer's. */
+  void plan() {
+    columns_ = o_.columns.value_or(course_.columns);
+    rows_between_ = o_.rows_between.value_or(course_.rows_between);
+    check_options(o_, columns_, rows_between_);
+    const SegmentModelKind model_kind = o_.model.value_or(course_.model);
+    turn_ = resolve_turn(course_, o_);
+    res_.version = OPTILINE_VERSION;
+    res_.course = echo(course_, turn_);
+    res_.parameters.model = model_kind;
+    res_.parameters.exact = o_.exact;
+    res_.parameters.no_elimination = o_.no_elimination;
+
+    DpOptions base;
+    base.slope_deg = course_.slope_deg;
+    base.surface = course_.surface;
+    base.skier = course_.skier;
+    base.penalty = course_.penalty;
+    base.turn = turn_;
+    base.model = model_kind;
+    base.exact = false;
+    main_opt_ = base;
+    main_opt_.no_elimination = o_.no_elimination;
+    ne_opt_ = base;
+    ne_opt_.no_elimination = true;
+
+    mesh_ = build_mesh(course_, columns_, rows_between_);
+    rf_.enabled = ro_.enabled && ro_.max_passes > 0;
+    // The discrete search's mesh: the course's, or for the radius model fewer rows when the
+    // course's are too close for one column step to be a carvable turn (search_rows_between).
+    search_rb_ = rf_.enabled && turn_.kind == TurnModelKind::kRadius && !o_.no_elimination
+                     ? search_rows_between(mesh_, turn_.min_radius_m)
+                     : rows_between_;
+    carve_ = turn_.kind == TurnModelKind::kCarve && !o_.no_elimination;
+    // Exact mode keeps the course's columns: its optimality is on the mesh the user gave.
+    search_columns_ =
+        rf_.enabled && carve_ && !o_.exact ? std::min(columns_, kMaxSearchColumns) : columns_;
+    search_ = search_rb_ == rows_between_ && search_columns_ == columns_
+                  ? mesh_
+                  : build_mesh(course_, search_columns_, search_rb_);
+    rf_.search_rows_between = search_rb_;
+    // The answer's mesh: the course's, or for the carve model rows at most
+    // kMaxAnswerRowSpacingM apart (nested in the course's), where the line is carried and
+    // polished after the search (continuation from coarse to fine rows).
+    answer_rb_ = rf_.enabled && carve_ ? answer_rows_between(mesh_) : rows_between_;
+    answer_ = answer_rb_ == rows_between_ ? mesh_ : build_mesh(course_, columns_, answer_rb_);
+    rf_.answer_rows_between = answer_rb_;
+    res_.mesh = mesh_echo(answer_);  // the rows the line's nodes lie on
+    rf_.polish = ro_.polish;
+    // Moving rows helps eq. 29 (whose per-node turn depends on the spacing: 0.3-0.6% on the
+    // examples); the radius model's line did not move by it (gs-unsymmetric, rows_between 5) at
+    // ten times the polish's cost, so it keeps x only.
+    rf_.polish_rows = ro_.polish && ro_.polish_rows && turn_.kind == TurnModelKind::kPenalty;
+    rf_.max_passes = rf_.enabled ? ro_.max_passes : 0;
+    rf_.tolerance = ro_.tolerance;
+  }
+
+  /** Progress by solve, shown only on a terminal: the coarse solves, up to two per band pass,
+   *  the polish and two per convergence point. */
+  void start_progress() {
+    const std::int64_t per_pass = o_.no_elimination ? 1 : 2;
+    const std::int64_t total = per_pass + (o_.exact ? 1 : 0) + per_pass * rf_.max_passes +
+                               (ro_.polish ? 1 : 0) +
+                               2 * static_cast<std::int64_t>(o_.convergence.size());
+    if (o_.progress)
+      progress_ =
+          std::make_unique<core::Progress>("ski: solving", static_cast<std::uint64_t>(total));
+    tick_ = [this] {
+      if (progress_) progress_->update(++done_);
+    };
+  }
+
+  /** Band passes: each row re-meshed around the incumbent line, the band halving every pass,
+   *  until a pass changes the time by no more than the tolerance; then the error estimate from
+   *  the last two changes. */
+  void band_passes() {
+    const std::vector<double> spacing = row_spacings(search_);
+    double corridor_spacing = 0;
+    for (std::size_t r = 0; r < search_.rows.size(); ++r)
+      if (search_.rows[r].kind == RowKind::kBetween) corridor_spacing = spacing[r];
+    std::vector<double> changes;  // relative change of each band pass
+    double band_scale = 1;        // band half-width in coarse spacings / initial_band_spacings
+    for (int p = 1; rf_.enabled && p <= ro_.max_passes && main_line_.line.feasible; ++p) {
+      const double scale = ro_.initial_band_spacings * band_scale;
+      std::vector<double> half(spacing.size());
+      for (std::size_t r = 0; r < spacing.size(); ++r) half[r] = spacing[r] * scale;
+      const double before = main_line_.line.time_s;
+      band_pass(half, corridor_spacing * scale);
+      band_scale *= 0.5;
+      const double change = (before - main_line_.line.time_s) / main_line_.line.time_s;
+      changes.push_back(change);
+      if (change <= ro_.tolerance) {
+        band_converged_ = true;
+        break;
+      }
+    }
+    if (changes.size() >= 2 && main_line_.line.feasible) {
+      // Geometric tail of the last two changes (ratio capped at 0.9): what further passes would
+      // still remove.
+      const double c1 = changes[changes.size() - 2], c2 = changes.back();
+      const double ratio = c1 > 0 ? std::clamp(c2 / c1, 0.0, 0.9) : 0.9;
+      rf_.error_estimate_s = c2 * main_line_.line.time_s * ratio / (1 - ratio);
+    }
+  }
+
+  /** One band pass of both lines, bands of half-width `half` per row. */
+  void band_pass(const std::vector<double>& half, double half_width_m) {
+    const auto p0 = std::chrono::steady_clock::now();
+    model::SkiPass pass;
+    pass.kind = model::SkiPassKind::kBand;
+    pass.band_half_width_m = half_width_m;
+    Mesh band = build_band_mesh(main_line_.mesh, main_line_.x_m, half, ro_.band_nodes);
+    for (const MeshRow& row : band.rows)
+      pass.nodes_per_row = std::max(pass.nodes_per_row, static_cast<int>(row.x_m.size()));
+    const DpSolution s = runner_->run(band, main_opt_);
+    tick_();
+    pass.simulations += s.simulations;
+    pass.kept_previous = advance(main_line_, std::move(band), s, main_opt_);
+    if (o_.no_elimination) {
+      ne_line_ = main_line_;
+    } else if (ne_line_.line.feasible) {
+      Mesh nb = build_band_mesh(ne_line_.mesh, ne_line_.x_m, half, ro_.band_nodes);
+      const DpSolution ns = runner_->run(nb, ne_opt_);
+      tick_();
+      pass.simulations += ns.simulations;
+      advance(ne_line_, std::move(nb), ns, ne_opt_);
+    }
+    finish_pass(pass, p0);
+  }
+
+  /** The pass's times (both lines) and wall time, appended to the refinement's passes. */
+  void finish_pass(model::SkiPass& pass, std::chrono::steady_clock::time_point p0) {
+    pass.time_s = time_of(main_line_);
+    pass.no_elimination_time_s = time_of(ne_line_);
+    pass.compute_ms = ms_between(p0, std::chrono::steady_clock::now());
+    rf_.passes.push_back(pass);
+  }
+
+  /** The polish on the search's rows, or the line carried onto the answer's rows (carve) and
+   *  the course's rows (a radius search on fewer rows), polished where it lands. */
+  void carry_and_polish() {
+    if (ro_.polish && main_line_.line.feasible && answer_rb_ == search_rb_) polish_both();
+    if (answer_rb_ != search_rb_ && carve_) onto_answer();
+    if (search_rb_ != rows_between_) onto_course_rows();
+  }
+
+  /** Continuous polish of both lines, re-timed with the true model. */
+  void polish_both() {
+    const auto p0 = std::chrono::steady_clock::now();
+    model::SkiPass pass;
+    pass.kind = model::SkiPassKind::kPolish;
+    // A polished line whose rows moved lies on its mesh with those rows' y moved.
+    auto take = [](Incumbent& inc, const PolishResult& pr) {
+      if (!pr.improved) return;
+      inc.x_m = pr.x_m;
+      inc.line = pr.line;
+      for (std::size_t r = 0; r < inc.mesh.rows.size(); ++r) inc.mesh.rows[r].y_m = pr.y_m[r];
+    };
+    PolishResult pm =
+        polish_line(main_line_.mesh, main_line_.x_m, main_opt_, main_line_.line, rf_.polish_rows);
+    pass.simulations += pm.simulations;
+    pass.moved_rows = pm.moved_rows;
+    take(main_line_, pm);
+    if (o_.no_elimination) {
+      ne_line_ = main_line_;
+    } else if (ne_line_.line.feasible) {
+      PolishResult pn =
+          polish_line(ne_line_.mesh, ne_line_.x_m, ne_opt_, ne_line_.line, rf_.polish_rows);
+      pass.simulations += pn.simulations;
+      take(ne_line_, pn);
+    }
+    tick_();
+    finish_pass(pass, p0);
+  }
+
+  /** Onto the answer's rows (continuation from the search's rows), then the polish there. The
+   *  first line there is usually slower than the search's: closer rows time a turn with shorter
+   *  Menger cells, which average its curvature over less and so see more of its skid
+   *  (src/ski/README.md §Robust search). On the answer's rows no step is slower than the one
+   *  before. */
+  void onto_answer() {
+    model::SkiPass pass;
+    pass.kind = model::SkiPassKind::kRows;
+    pass.nodes_per_row = 1;
+    const auto p0 = std::chrono::steady_clock::now();
+    pass.simulations += onto_answer_rows(main_line_, answer_, *runner_, main_opt_, ro_.band_nodes);
+    pass.simulations += onto_answer_rows(ne_line_, answer_, *runner_, ne_opt_, ro_.band_nodes);
+    finish_pass(pass, p0);
+    if (ro_.polish && main_line_.line.feasible) polish_both();
+  }
+
+  /** Onto the course's rows: both lines interpolated (x linear in y between the search rows,
+   *  which share the key rows), re-timed there, then polished there; when nothing is feasible
+   *  there, the course's own mesh as the single-mesh mode solves it. */
+  void onto_course_rows() {
+    model::SkiPass pass;
+    pass.kind = model::SkiPassKind::kRows;
+    pass.nodes_per_row = 1;
+    for (Incumbent* inc : {&main_line_, &ne_line_}) {
+      if (!inc->line.feasible) continue;
+      inc->x_m = interpolate_line(inc->mesh, inc->x_m, mesh_);
+      inc->mesh = mesh_;
+      const DpSolution t =
+          simulate_path(inc->x_m, row_ys(mesh_), inc == &main_line_ ? main_opt_ : ne_opt_);
+      pass.simulations += t.simulations;
+      inc->line = t;
+    }
+    pass.time_s = time_of(main_line_);
+    pass.no_elimination_time_s = time_of(ne_line_);
+    rf_.passes.push_back(pass);
+    if (ro_.polish) polish_both();  // also from an infeasible line: the polish has no stops
+    if (main_line_.line.feasible) return;
+    model::SkiPass coarse;
+    coarse.kind = model::SkiPassKind::kCoarse;
+    coarse.nodes_per_row = columns_;
+    const DpSolution s = runner_->run(mesh_, main_opt_);
+    coarse.simulations = s.simulations;
+    main_line_ = Incumbent{};
+    advance(main_line_, mesh_, s, main_opt_);
+    coarse.time_s = time_of(main_line_);
+    coarse.no_elimination_time_s = time_of(ne_line_);
+    rf_.passes.push_back(coarse);
+  }
+
+  /** The finer-mesh check and the verdict (not_converged_reason), against the search pass the
+   *  answer came from: the last discrete pass's time. */
+  void check_convergence() {
+    std::optional<double> search_time;
+    for (const model::SkiPass& pass : rf_.passes)
+      if (pass.kind == model::SkiPassKind::kCoarse || pass.kind == model::SkiPassKind::kBand)
+        search_time = pass.time_s;
+    if (rf_.enabled && ro_.check && main_line_.line.feasible) {
+      rf_.check = finer_mesh_check(course_, columns_, answer_rb_, main_line_, *runner_, main_opt_,
+                                   ro_, rf_.polish_rows, res_.simulations);
+    }
+    rf_.not_converged =
+        not_converged_reason(rf_, main_line_.line, search_time, band_converged_, ro_);
+    rf_.converged = rf_.not_converged.empty();
+    for (const model::SkiPass& pass : rf_.passes) res_.simulations += pass.simulations;
+  }
+
+  /** The answer's line, splits and carving check, and the no-elimination line. */
+  void write_lines() {
+    if (main_line_.line.feasible) {
+      const model::SkiLine l = to_line(main_line_.mesh, main_line_.x_m, main_line_.line);
+      res_.time_s = l.time_s;
+      res_.line = l.line;
+      res_.splits = l.splits;
+      // Against the radius the solve assumed the skis carve (the course's or --min-radius; the
+      // FIS GS default under eq. 29, which has no radius of its own).
+      res_.carving = carve_
+                         ? check_carving(main_line_.mesh, res_.line,
+                                         CarveRule::make(turn_, course_.skier.mu,
+                                                         course_.skier.g_mps2, course_.slope_deg),
+                                         turn_.min_radius_m, course_.skier.carry)
+                         : check_carving(main_line_.mesh, res_.line, turn_.min_radius_m);
+    }
+    if (ne_line_.line.feasible)
+      res_.no_elimination = to_line(ne_line_.mesh, ne_line_.x_m, ne_line_.line);
+  }
+
+  const Course& course_;
+  const SolveOptions& o_;
+  const RefineOptions& ro_;
+  model::SkiResult res_;
+  model::SkiRefinement& rf_;
+  int columns_ = 0, rows_between_ = 0, search_rb_ = 0, search_columns_ = 0, answer_rb_ = 0;
+  bool carve_ = false;
+  bool band_converged_ = false;  // a band pass met the tolerance
+  TurnModel turn_;
+  DpOptions main_opt_, ne_opt_;
+  Mesh mesh_, search_, answer_;
+  std::optional<Runner> runner_;
+  std::unique_ptr<core::Progress> progress_;
+  std::uint64_t done_ = 0;
+  std::function<void()> tick_;
+  Incumbent main_line_, ne_line_;
+};
+
 }  // namespace
 
 std::string not_converged_reason(const model::SkiRefinement& rf, const DpSolution& line,
@@ -535,258 +846,7 @@ std::string not_converged_reason(const model::SkiRefinement& rf, const DpSolutio
 }
 
 model::SkiResult solve_course(const Course& course, const SolveOptions& o) {
-  const int columns = o.columns.value_or(course.columns);
-  const int rows_between = o.rows_between.value_or(course.rows_between);
-  check_options(o, columns, rows_between);
-  const RefineOptions& ro = o.refine;
-  const SegmentModelKind model_kind = o.model.value_or(course.model);
-  const TurnModel turn = resolve_turn(course, o);
-
-  model::SkiResult res;
-  res.version = OPTILINE_VERSION;
-  res.course = echo(course, turn);
-  res.parameters.model = model_kind;
-  res.parameters.exact = o.exact;
-  res.parameters.no_elimination = o.no_elimination;
-
-  DpOptions base;
-  base.slope_deg = course.slope_deg;
-  base.surface = course.surface;
-  base.skier = course.skier;
-  base.penalty = course.penalty;
-  base.turn = turn;
-  base.model = model_kind;
-  base.exact = false;
-  DpOptions main_opt = base;
-  main_opt.no_elimination = o.no_elimination;
-  DpOptions ne_opt = base;
-  ne_opt.no_elimination = true;
-
-  const Mesh mesh = build_mesh(course, columns, rows_between);
-  res.mesh = mesh_echo(mesh);
-  model::SkiRefinement& rf = res.refinement;
-  rf.enabled = ro.enabled && ro.max_passes > 0;
-  // The discrete search's mesh: the course's, or for the radius model fewer rows when the
-  // course's are too close for one column step to be a carvable turn (search_rows_between).
-  const int search_rb = rf.enabled && turn.kind == TurnModelKind::kRadius && !o.no_elimination
-                            ? search_rows_between(mesh, turn.min_radius_m)
-                            : rows_between;
-  const bool carve = turn.kind == TurnModelKind::kCarve && !o.no_elimination;
-  // Exact mode keeps the course's columns: its optimality is on the mesh the user gave.
-  const int search_columns =
-      rf.enabled && carve && !o.exact ? std::min(columns, kMaxSearchColumns) : columns;
-  const Mesh search = search_rb == rows_between && search_columns == columns
-                          ? mesh
-                          : build_mesh(course, search_columns, search_rb);
-  rf.search_rows_between = search_rb;
-  // The answer's mesh: the course's, or for the carve model rows at most
-  // kMaxAnswerRowSpacingM apart (nested in the course's), where the line is carried and
-  // polished after the search (continuation from coarse to fine rows).
-  const int answer_rb = rf.enabled && carve ? answer_rows_between(mesh) : rows_between;
-  const Mesh answer = answer_rb == rows_between ? mesh : build_mesh(course, columns, answer_rb);
-  rf.answer_rows_between = answer_rb;
-  res.mesh = mesh_echo(answer);  // the rows the line's nodes lie on
-  rf.polish = ro.polish;
-  // Moving rows helps eq. 29 (whose per-node turn depends on the spacing: 0.3-0.6% on the
-  // examples); the radius model's line did not move by it (gs-unsymmetric, rows_between 5) at
-  // ten times the polish's cost, so it keeps x only.
-  rf.polish_rows = ro.polish && ro.polish_rows && turn.kind == TurnModelKind::kPenalty;
-  rf.max_passes = rf.enabled ? ro.max_passes : 0;
-  rf.tolerance = ro.tolerance;
-
-  // Progress by solve, shown only on a terminal: the coarse solves, up to two per band pass,
-  // the polish and two per convergence point.
-  const std::int64_t per_pass = o.no_elimination ? 1 : 2;
-  const std::int64_t total = per_pass + (o.exact ? 1 : 0) + per_pass * rf.max_passes +
-                             (ro.polish ? 1 : 0) +
-                             2 * static_cast<std::int64_t>(o.convergence.size());
-  std::unique_ptr<core::Progress> progress;
-  if (o.progress)
-    progress = std::make_unique<core::Progress>("ski: solving", static_cast<std::uint64_t>(total));
-  std::uint64_t done = 0;
-  auto tick = [&] {
-    if (progress) progress->update(++done);
-  };
-
-  Runner runner(o, res.backend);
-  const auto t0 = std::chrono::steady_clock::now();
-
-  // Coarse pass: the search's mesh (exact mode runs here, where its cost allows).
-  Incumbent main_line, ne_line;
-  rf.passes.push_back(coarse_pass(search, search_columns, o, main_opt, ne_opt, runner, tick, res,
-                                  main_line, ne_line));
-
-  // Band passes: each row re-meshed around the incumbent line, the band halving every pass.
-  const std::vector<double> spacing = row_spacings(search);
-  double corridor_spacing = 0;
-  for (std::size_t r = 0; r < search.rows.size(); ++r)
-    if (search.rows[r].kind == RowKind::kBetween) corridor_spacing = spacing[r];
-  std::vector<double> changes;  // relative change of each band pass
-  bool band_converged = false;  // a band pass met the tolerance
-  double band_scale = 1;        // band half-width in coarse spacings / initial_band_spacings
-  for (int p = 1; rf.enabled && p <= ro.max_passes && main_line.line.feasible; ++p) {
-    const auto p0 = std::chrono::steady_clock::now();
-    const double scale = ro.initial_band_spacings * band_scale;
-    std::vector<double> half(spacing.size());
-    for (std::size_t r = 0; r < spacing.size(); ++r) half[r] = spacing[r] * scale;
-    model::SkiPass pass;
-    pass.kind = model::SkiPassKind::kBand;
-    pass.band_half_width_m = corridor_spacing * scale;
-    const double before = main_line.line.time_s;
-    Mesh band = build_band_mesh(main_line.mesh, main_line.x_m, half, ro.band_nodes);
-    for (const MeshRow& row : band.rows)
-      pass.nodes_per_row = std::max(pass.nodes_per_row, static_cast<int>(row.x_m.size()));
-    const DpSolution s = runner.run(band, main_opt);
-    tick();
-    pass.simulations += s.simulations;
-    pass.kept_previous = advance(main_line, std::move(band), s, main_opt);
-    if (o.no_elimination) {
-      ne_line = main_line;
-    } else if (ne_line.line.feasible) {
-      Mesh nb = build_band_mesh(ne_line.mesh, ne_line.x_m, half, ro.band_nodes);
-      const DpSolution ns = runner.run(nb, ne_opt);
-      tick();
-      pass.simulations += ns.simulations;
-      advance(ne_line, std::move(nb), ns, ne_opt);
-    }
-    pass.time_s = time_of(main_line);
-    pass.no_elimination_time_s = time_of(ne_line);
-    pass.compute_ms = ms_between(p0, std::chrono::steady_clock::now());
-    rf.passes.push_back(pass);
-    band_scale *= 0.5;
-    const double change = (before - main_line.line.time_s) / main_line.line.time_s;
-    changes.push_back(change);
-    if (change <= ro.tolerance) {
-      band_converged = true;
-      break;
-    }
-  }
-  if (changes.size() >= 2 && main_line.line.feasible) {
-    // Geometric tail of the last two changes (ratio capped at 0.9): what further passes would
-    // still remove.
-    const double c1 = changes[changes.size() - 2], c2 = changes.back();
-    const double ratio = c1 > 0 ? std::clamp(c2 / c1, 0.0, 0.9) : 0.9;
-    rf.error_estimate_s = c2 * main_line.line.time_s * ratio / (1 - ratio);
-  }
-
-  // Continuous polish of both lines, re-timed with the true model.
-  auto polish_both = [&] {
-    const auto p0 = std::chrono::steady_clock::now();
-    model::SkiPass pass;
-    pass.kind = model::SkiPassKind::kPolish;
-    // A polished line whose rows moved lies on its mesh with those rows' y moved.
-    auto take = [](Incumbent& inc, const PolishResult& pr) {
-      if (!pr.improved) return;
-      inc.x_m = pr.x_m;
-      inc.line = pr.line;
-      for (std::size_t r = 0; r < inc.mesh.rows.size(); ++r) inc.mesh.rows[r].y_m = pr.y_m[r];
-    };
-    PolishResult pm =
-        polish_line(main_line.mesh, main_line.x_m, main_opt, main_line.line, rf.polish_rows);
-    pass.simulations += pm.simulations;
-    pass.moved_rows = pm.moved_rows;
-    take(main_line, pm);
-    if (o.no_elimination) {
-      ne_line = main_line;
-    } else if (ne_line.line.feasible) {
-      PolishResult pn =
-          polish_line(ne_line.mesh, ne_line.x_m, ne_opt, ne_line.line, rf.polish_rows);
-      pass.simulations += pn.simulations;
-      take(ne_line, pn);
-    }
-    tick();
-    pass.time_s = time_of(main_line);
-    pass.no_elimination_time_s = time_of(ne_line);
-    pass.compute_ms = ms_between(p0, std::chrono::steady_clock::now());
-    rf.passes.push_back(pass);
-  };
-  if (ro.polish && main_line.line.feasible && answer_rb == search_rb) polish_both();
-  if (answer_rb != search_rb && carve) {
-    // Onto the answer's rows (continuation from the search's rows), then the polish there. The
-    // first line there is usually slower than the search's: closer rows time a turn with shorter
-    // Menger cells, which average its curvature over less and so see more of its skid
-    // (src/ski/README.md §Robust search). On the answer's rows no step is slower than the one
-    // before.
-    model::SkiPass pass;
-    pass.kind = model::SkiPassKind::kRows;
-    pass.nodes_per_row = 1;
-    const auto p0 = std::chrono::steady_clock::now();
-    pass.simulations += onto_answer_rows(main_line, answer, runner, main_opt, ro.band_nodes);
-    pass.simulations += onto_answer_rows(ne_line, answer, runner, ne_opt, ro.band_nodes);
-    pass.time_s = time_of(main_line);
-    pass.no_elimination_time_s = time_of(ne_line);
-    pass.compute_ms = ms_between(p0, std::chrono::steady_clock::now());
-    rf.passes.push_back(pass);
-    if (ro.polish && main_line.line.feasible) polish_both();
-  }
-  if (search_rb != rows_between) {
-    // Onto the course's rows: both lines interpolated (x linear in y between the search rows,
-    // which share the key rows), re-timed there, then polished there.
-    model::SkiPass pass;
-    pass.kind = model::SkiPassKind::kRows;
-    pass.nodes_per_row = 1;
-    for (Incumbent* inc : {&main_line, &ne_line}) {
-      if (!inc->line.feasible) continue;
-      inc->x_m = interpolate_line(inc->mesh, inc->x_m, mesh);
-      inc->mesh = mesh;
-      const DpSolution t =
-          simulate_path(inc->x_m, row_ys(mesh), inc == &main_line ? main_opt : ne_opt);
-      pass.simulations += t.simulations;
-      inc->line = t;
-    }
-    pass.time_s = time_of(main_line);
-    pass.no_elimination_time_s = time_of(ne_line);
-    rf.passes.push_back(pass);
-    if (ro.polish) polish_both();  // also from an infeasible line: the polish has no stops
-    if (!main_line.line.feasible) {
-      // Nothing feasible on the course's rows from the search's line: the course's own mesh,
-      // as the single-mesh mode solves it.
-      model::SkiPass coarse;
-      coarse.kind = model::SkiPassKind::kCoarse;
-      coarse.nodes_per_row = columns;
-      const DpSolution s = runner.run(mesh, main_opt);
-      coarse.simulations = s.simulations;
-      main_line = Incumbent{};
-      advance(main_line, mesh, s, main_opt);
-      coarse.time_s = time_of(main_line);
-      coarse.no_elimination_time_s = time_of(ne_line);
-      rf.passes.push_back(coarse);
-    }
-  }
-  // The search pass the answer came from: the last discrete pass's time.
-  std::optional<double> search_time;
-  for (const model::SkiPass& pass : rf.passes)
-    if (pass.kind == model::SkiPassKind::kCoarse || pass.kind == model::SkiPassKind::kBand)
-      search_time = pass.time_s;
-
-  if (rf.enabled && ro.check && main_line.line.feasible) {
-    rf.check = finer_mesh_check(course, columns, answer_rb, main_line, runner, main_opt, ro,
-                                rf.polish_rows, res.simulations);
-  }
-  rf.not_converged = not_converged_reason(rf, main_line.line, search_time, band_converged, ro);
-  rf.converged = rf.not_converged.empty();
-  for (const model::SkiPass& pass : rf.passes) res.simulations += pass.simulations;
-
-  if (main_line.line.feasible) {
-    const model::SkiLine l = to_line(main_line.mesh, main_line.x_m, main_line.line);
-    res.time_s = l.time_s;
-    res.line = l.line;
-    res.splits = l.splits;
-    // Against the radius the solve assumed the skis carve (the course's or --min-radius; the
-    // FIS GS default under eq. 29, which has no radius of its own).
-    res.carving = turn.kind == TurnModelKind::kCarve && !o.no_elimination
-                      ? check_carving(main_line.mesh, res.line,
-                                      CarveRule::make(turn, course.skier.mu, course.skier.g_mps2,
-                                                      course.slope_deg),
-                                      turn.min_radius_m, course.skier.carry)
-                      : check_carving(main_line.mesh, res.line, turn.min_radius_m);
-  }
-  if (ne_line.line.feasible) res.no_elimination = to_line(ne_line.mesh, ne_line.x_m, ne_line.line);
-  res.compute_ms = ms_between(t0, std::chrono::steady_clock::now());
-
-  convergence_table(course, o.convergence, answer_rb, runner, main_opt, ne_opt, tick,
-                    res.convergence);
-  return res;
+  return CourseSolver(course, o).solve();
 }
 
 }  // namespace optiline::ski

@@ -78,7 +78,7 @@ CandidateScore score_open(const RuleSet& rules, const FlightType& type, TrackQue
   c.tp = {t1, t2, t3};
   c.start = s;
   c.finish = f;
-  if (c.distance_km <= 0 || c.distance_km < type.min_distance_km) return c;
+  if (!type.scores_distance(c.distance_km)) return c;
   c.score = final_round(rules, c.distance_km * type.multiplier);
   c.valid = c.score > 0;
   return c;
@@ -97,7 +97,7 @@ CandidateScore score_triangle(const RuleSet& rules, const FlightType& type, Trac
   }
   c.distance_km = final_round(rules, sum);
   c.tp = {t1, t2, t3};
-  if (c.distance_km <= 0 || c.distance_km < type.min_distance_km) return c;
+  if (!type.scores_distance(c.distance_km)) return c;
   if (!legs_within_fractions(type, c.legs_km, c.distance_km)) return c;
   c.valid = close_at_closest(rules, type, q, t1, t3, c);
   return c;
@@ -110,7 +110,7 @@ CandidateScore score_out_and_return2(const RuleSet& rules, const FlightType& typ
   c.legs_km = {leg, leg};
   c.distance_km = final_round(rules, 2 * leg);
   c.tp = {t1, t2};
-  if (c.distance_km <= 0 || c.distance_km < type.min_distance_km) return c;
+  if (!type.scores_distance(c.distance_km)) return c;
   c.valid = close_at_closest(rules, type, q, t1, t2, c);
   return c;
 }
@@ -125,7 +125,7 @@ CandidateScore score_out_and_return1(const RuleSet& rules, const FlightType& typ
   c.tp = {t};
   c.start = s;
   c.finish = e;
-  if (c.distance_km <= 0 || c.distance_km < type.min_distance_km) return c;
+  if (!type.scores_distance(c.distance_km)) return c;
   c.valid = close(rules, type, q.distance_km(s, e), c);
   return c;
 }

@@ -126,7 +126,7 @@ std::vector<model::XcClaimCheck> rule_checks(const RuleSet& rules, const FlightT
     out.push_back({"legs", ok, d + ")"});
   }
   if (ty.min_distance_km > 0) {
-    const bool ok = c.distance_km >= ty.min_distance_km;
+    const bool ok = ty.scores_distance(c.distance_km);
     out.push_back({"min_distance", ok,
                    format_fixed(c.distance_km, 2) + " km" + (ok ? " >= " : " < ") +
                        format_fixed(ty.min_distance_km, 2) + " km"});

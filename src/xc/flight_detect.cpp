@@ -110,9 +110,21 @@ class Detector {
 
   FlightDetection run() {
     FlightDetection out;
+    std::vector<std::pair<std::size_t, std::size_t>> pieces;
+    const std::vector<Found> found = find_per_piece(pieces);
+    classify(bridge_gaps(found, pieces, out), out);
+    keep_a_flight(out);
+    describe_flights(out);
+    return out;
+  }
+
+ private:
+  struct Found;
+
+  /** The pieces of track without a gap (`pieces`) and the flights found in each. */
+  std::vector<Found> find_per_piece(std::vector<std::pair<std::size_t, std::size_t>>& pieces) {
     // Pieces of track without a gap; flights are found per piece, then bridged across gaps.
     std::vector<Found> found;
-    std::vector<std::pair<std::size_t, std::size_t>> pieces;
     std::size_t p0 = 0;
     for (std::size_t i = 1; i <= n_; ++i) {
       if (i == n_ || f_[i].t_s - f_[i - 1].t_s > k_.gap_s) {
@@ -121,6 +133,14 @@ class Detector {
         p0 = i;
       }
     }
+    return found;
+  }
+
+  /** Flights cut by a gap, bridged where the gap is within flying reach (the diagnostics say
+   *  which). */
+  std::vector<Found> bridge_gaps(const std::vector<Found>& found,
+                                 const std::vector<std::pair<std::size_t, std::size_t>>& pieces,
+                                 FlightDetection& out) {
     // A flight cut by a gap goes on across it when the first fix after the gap is within flying
     // reach: into the next piece's flight if that one was already under way, else to that first
     // fix (the logger came back after the landing).
@@ -155,6 +175,11 @@ class Detector {
       }
       merged.push_back(s);
     }
+    return merged;
+  }
+
+  /** Each found movement as a flight, a car ride or a ride up. */
+  void classify(const std::vector<Found>& merged, FlightDetection& out) {
     for (const Found& s : merged) {
       if (s.seg.last - s.seg.first + 1 < 5) continue;
       FlightSegment seg = s.seg;
@@ -177,6 +202,10 @@ class Detector {
         out.flights.push_back(seg);
       }
     }
+  }
+
+  /** At least one flight: the car-ride-like or ride-up movements, else the whole track. */
+  void keep_a_flight(FlightDetection& out) {
     if (out.flights.empty() && !out.not_flights.empty()) {
       out.flights = std::move(out.not_flights);
       out.not_flights.clear();
@@ -190,6 +219,10 @@ class Detector {
            "no take-off detected (never " + format_fixed(k_.takeoff_s, 0) +
                " s of sustained flying speed): the whole track is one flight"});
     }
+  }
+
+  /** One diagnostic per flight, and which one is scored by default. */
+  void describe_flights(FlightDetection& out) {
     for (std::size_t k = 0; k < out.flights.size(); ++k) {
       const FlightSegment& s = out.flights[k];
       const Fix& a = f_[s.first];
@@ -209,10 +242,8 @@ class Detector {
                                      std::to_string(out.default_flight + 1) +
                                      " (the longest) is scored unless another is asked for"});
     }
-    return out;
   }
 
- private:
   struct Found {
     FlightSegment seg;
     std::size_t piece = 0;    // index of the gap-free piece it was found in

@@ -36,6 +36,12 @@ struct FlightType {
   double min_distance_km = 0;     ///< scoring distance below this scores nothing, km
   double cylinder_radius_km = 0;  ///< turnpoint cylinder radius (legs reduced by it), km
   ClosingRule closing;            ///< closed kinds only
+
+  /** Whether a scoring distance scores at all under this type (the one home of the rule:
+   *  the scorer's candidates and the claim check both ask it). */
+  bool scores_distance(double distance_km) const {
+    return distance_km > 0 && distance_km >= min_distance_km;
+  }
 };
 
 /** A whole rule set. */

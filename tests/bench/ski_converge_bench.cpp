@@ -20,6 +20,7 @@
 #include "ski/optimizer.hpp"
 
 using namespace optiline::ski;
+namespace model = optiline::model;
 using optiline::bench::process_cpu_s;
 using optiline::bench::wall_s;
 

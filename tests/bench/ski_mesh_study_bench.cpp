@@ -22,6 +22,7 @@
 #include "tests/ski/random_course.hpp"
 
 using namespace optiline::ski;
+namespace model = optiline::model;
 using optiline::bench::wall_s;
 
 namespace {

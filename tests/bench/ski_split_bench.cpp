@@ -19,6 +19,7 @@
 #include "ski/optimizer.hpp"
 
 using namespace optiline::ski;
+namespace model = optiline::model;
 using optiline::bench::thread_cpu_s;
 using optiline::bench::wall_s;
 using optiline::model::SkiPassKind;

@@ -278,7 +278,7 @@ TEST(SkiCli, BadTcxAndFitWithoutGpsbabelExitTwo) {
 
 TEST(SkiCli, EveryExampleRuns) {
   for (const auto& name : embedded_course_names()) {
-    const std::string path = std::string(OPTILINE_SOURCE_DIR) + "/examples/" + name;
+    const std::string path = (fs::path(OPTILINE_SOURCE_DIR) / "examples" / name).string();
     const CliRun r = run("ski " + path + " --columns 10 --backend serial");
     ASSERT_EQ(r.rc, 0) << name;
     const auto j = nlohmann::json::parse(r.out);

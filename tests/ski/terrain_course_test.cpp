@@ -277,7 +277,7 @@ TEST(TerrainCourse, SerialAndOpenClAgreeOnARollingRaster) {
       const DpSolution serial = solve_dp_serial(mesh, o);
       model::BackendInfo info;
       const DpSolution device = solve_dp_opencl(mesh, o, {}, info);
-      EXPECT_EQ(info.used, "opencl");
+      EXPECT_EQ(info.used, model::Backend::kOpenCl);
       ASSERT_TRUE(serial.feasible && device.feasible);
       EXPECT_EQ(device.nodes, serial.nodes);
       EXPECT_NEAR(device.time_s, serial.time_s, 1e-9);
@@ -288,7 +288,7 @@ TEST(TerrainCourse, SerialAndOpenClAgreeOnARollingRaster) {
   const model::SkiResult a = solve_course(hill, so);
   so.backend = model::Backend::kOpenCl;
   const model::SkiResult b = solve_course(hill, so);
-  EXPECT_EQ(b.backend.used, "opencl");
+  EXPECT_EQ(b.backend.used, model::Backend::kOpenCl);
   ASSERT_TRUE(a.time_s && b.time_s);
   EXPECT_NEAR(*b.time_s, *a.time_s, 1e-9);
 }
