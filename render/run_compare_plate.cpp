@@ -43,12 +43,7 @@ void delta_range(const SkiRunComparison& c, const std::vector<std::pair<double, 
 void draw_trace(cairo_t* cr, const Axes& a, const SkiResult& r, const SkiRunComparison& c,
                 const std::vector<std::pair<double, double>>& trace) {
   ClipTo clip(cr, a.frame);
-  gate_verticals(cr, a, r);
-  set_color(cr, palette::kInk);
-  cairo_set_line_width(cr, 1.6);
-  cairo_move_to(cr, a.frame.x, std::round(a.py(0)) + 0.5);
-  cairo_line_to(cr, a.frame.x + a.frame.w, std::round(a.py(0)) + 0.5);
-  cairo_stroke(cr);
+  delta_background(cr, a, r);
   std::vector<double> xs, ys;
   for (const auto& [y, d] : trace) {
     xs.push_back(a.px(y));

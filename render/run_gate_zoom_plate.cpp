@@ -142,9 +142,12 @@ void draw_distances(cairo_t* cr, const Axes& a, const SkiResult& r, std::size_t 
       draw_text(cr, a.frame.x, ty, "…", {11, false, palette::kMuted});
       break;
     }
-    const TextStyle st{11, false, run_color(i)}, figure{11, true, run_color(i)};
-    const double room = a.frame.w - text_width(cr, d, figure) - 8;
-    draw_text(cr, a.frame.x, ty, fit_text(cr, text, st, room), st);
+    // The run's colour as a dot, the text in ink: several run colours are too light to read as
+    // text on the panel (the label layout test asks 4.5:1).
+    const TextStyle st{11, false, palette::kInk}, figure{11, true, palette::kInk};
+    draw_marker(cr, a.frame.x + 4, ty - 4, {run_color(i), LegendMark::kDot, 3.5});
+    const double room = a.frame.w - text_width(cr, d, figure) - 20;
+    draw_text(cr, a.frame.x + 12, ty, fit_text(cr, text, st, room), st);
     draw_text(cr, a.frame.x + a.frame.w, ty, d, figure, HAlign::kRight);
     ty += kLinePx;
   }

@@ -38,6 +38,10 @@ std::vector<LegendItem> run_legend(const model::SkiResult& r, bool with_optimal)
 /** Dashed gate verticals (drawn in the frame's clip, under the traces). */
 void gate_verticals(cairo_t* cr, const Axes& a, const model::SkiResult& r);
 
+/** The gate verticals and the zero line of a delta plot, under its traces (in the frame's
+ *  clip). */
+void delta_background(cairo_t* cr, const Axes& a, const model::SkiResult& r);
+
 /** The gate numbers above the frame (outside its clip, so drawn once). */
 void gate_numbers(cairo_t* cr, const Axes& a, const model::SkiResult& r);
 

@@ -55,6 +55,15 @@ std::vector<LegendItem> run_legend(const SkiResult& r, bool with_optimal) {
   return items;
 }
 
+void delta_background(cairo_t* cr, const Axes& a, const SkiResult& r) {
+  gate_verticals(cr, a, r);
+  set_color(cr, palette::kInk);
+  cairo_set_line_width(cr, 1.6);
+  cairo_move_to(cr, a.frame.x, std::round(a.py(0)) + 0.5);
+  cairo_line_to(cr, a.frame.x + a.frame.w, std::round(a.py(0)) + 0.5);
+  cairo_stroke(cr);
+}
+
 void gate_verticals(cairo_t* cr, const Axes& a, const SkiResult& r) {
   SavedState saved(cr);
   const double dash[] = {3, 4};
@@ -331,12 +340,7 @@ void draw_runs_delta(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   LabelPlacer labels(cr, a.frame);
   {
     ClipTo clip(cr, a.frame);
-    gate_verticals(cr, a, r);
-    set_color(cr, palette::kInk);
-    cairo_set_line_width(cr, 1.6);
-    cairo_move_to(cr, a.frame.x, std::round(a.py(0)) + 0.5);
-    cairo_line_to(cr, a.frame.x + a.frame.w, std::round(a.py(0)) + 0.5);
-    cairo_stroke(cr);
+    delta_background(cr, a, r);
     for (std::size_t i = 0; i < r.runs.size(); ++i) {
       std::vector<double> xs, ys;
       for (const auto& row : r.runs[i].rows) {
