@@ -127,9 +127,9 @@ TEST_F(Pages, AReportOfTenRunsByThreeAthletesHolds) {
          "tables";
   // The runs per athlete: Ada skied runs 1, 4, 7 and 10, Ben and Cleo three each.
   const std::string html = core::read_file(runs_report() / "report.html", 256u << 20);
-  for (const char* row : {"<tr><td>Ada</td><td class=\"n\">4</td>",
-                          "<tr><td>Ben</td><td class=\"n\">3</td>",
-                          "<tr><td>Cleo</td><td class=\"n\">3</td>"}) {
+  for (const char* row :
+       {"<tr><td>Ada</td><td class=\"n\">4</td>", "<tr><td>Ben</td><td class=\"n\">3</td>",
+        "<tr><td>Cleo</td><td class=\"n\">3</td>"}) {
     EXPECT_NE(html.find(row), std::string::npos) << row;
   }
   EXPECT_NE(html.find("Head to head: B Ben · run 1 against A Ada · run 1"), std::string::npos);
