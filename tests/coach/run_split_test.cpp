@@ -338,6 +338,18 @@ TEST(RunSplit, IdealRunOfNoisyPerfectRunsIsNotFasterThanTheOptimumBeyondItsUncer
   const double optimal = *s.result.time_s, sigma = *r.ideal_run->time_sigma_s;
   EXPECT_GT(sigma, 0.01);
   EXPECT_GE(r.ideal_run->time_s, optimal - model::kNoiseSigmas * sigma);
+  // The rule the report states: the chosen sectors' standard errors add linearly (recomputed
+  // here from the runs; in quadrature the sum would be about 0.65 of this).
+  double linear = 0;
+  for (std::size_t k = 0; k < r.ideal_run->sectors.size(); ++k) {
+    const auto best = std::find_if(r.runs.begin(), r.runs.end(), [&](const model::SkiRun& run) {
+      return model::run_label(run) == r.ideal_run->sectors[k].run;
+    });
+    ASSERT_NE(best, r.runs.end());
+    ASSERT_TRUE(best->sectors[k].t_sigma_s);
+    linear += *best->sectors[k].t_sigma_s;
+  }
+  EXPECT_NEAR(sigma, linear, 1e-12);
   double fastest = INFINITY;
   for (const auto& run : r.runs) fastest = std::min(fastest, run.time_s);
   EXPECT_LE(r.ideal_run->time_s, fastest + 1e-9);
