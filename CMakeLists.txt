@@ -68,5 +68,8 @@ if(OPTILINE_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Benchmarks: programs that print figures (tests/bench/*_bench.cpp), never timed tests.
-add_subdirectory(tests/bench)
+# Benchmarks: programs that print figures (tests/bench/*_bench.cpp), never timed tests. The
+# sanitizer pass does not build them: their figures are the release build's, and no test runs them.
+if(NOT OPTILINE_SANITIZE)
+  add_subdirectory(tests/bench)
+endif()
