@@ -65,6 +65,18 @@ inline std::string slurp(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+/** The score JSON of a flight that `optiline batch xc -o batch_out` wrote ("" if none): the
+ *  flight's file, not the batch's row record beside it (NAME-HASH.row.json); the folder's order is
+ *  the file system's, so the file is found by name. */
+inline std::string batch_flight_score(const std::filesystem::path& batch_out) {
+  std::string score;
+  for (const auto& f : std::filesystem::directory_iterator(batch_out / "flights")) {
+    const std::string name = f.path().filename().string();
+    if (name.ends_with(".json") && !name.ends_with(".row.json")) score = slurp(f.path());
+  }
+  return score;
+}
+
 /** Runs build/optiline with `args` (execv: no shell), stdout and stderr to `out`; returns the
  *  exit code. */
 inline int run_optiline(const std::vector<std::string>& args, const std::filesystem::path& out) {

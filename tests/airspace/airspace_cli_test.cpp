@@ -14,6 +14,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using optiline::test::batch_flight_score;
 using optiline::test::out_dir;
 using optiline::test::run_optiline;
 using optiline::test::slurp;
@@ -144,13 +145,7 @@ TEST(AirspaceCli, ReportAndBatchCarryTheCheck) {
                          d / "log3.txt"),
             0)
       << slurp(d / "log3.txt");
-  // The flight's score JSON, not the batch's row record beside it (NAME-HASH.row.json): the
-  // folder's order is the file system's, so the test names the one it reads.
-  std::string score;
-  for (const auto& f : fs::directory_iterator(d / "b" / "flights")) {
-    const std::string name = f.path().filename().string();
-    if (name.ends_with(".json") && !name.ends_with(".row.json")) score = slurp(f.path());
-  }
+  const std::string score = batch_flight_score(d / "b");
   ASSERT_FALSE(score.empty());
   const auto j = nlohmann::json::parse(score);
   EXPECT_EQ(j["airspace"]["violations"].size(), 2u);

@@ -17,6 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using optiline::terrain::testing::GridSpec;
 using optiline::terrain::testing::write_raster;
+using optiline::test::batch_flight_score;
 using optiline::test::out_dir;
 using optiline::test::run_optiline;
 using optiline::test::slurp;
@@ -146,11 +147,7 @@ TEST(XcTerrainCli, ReportAndBatchCarryTheGround) {
                    d / "log3.txt"),
       0)
       << slurp(d / "log3.txt");
-  std::string score;
-  for (const auto& f : fs::directory_iterator(d / "b" / "flights")) {
-    const std::string name = f.path().filename().string();
-    if (name.ends_with(".json") && !name.ends_with(".row.json")) score = slurp(f.path());
-  }
+  const std::string score = batch_flight_score(d / "b");
   ASSERT_FALSE(score.empty());
   const auto j = nlohmann::json::parse(score);
   EXPECT_EQ(j["terrain"]["files"], nlohmann::json::array({dem}));
