@@ -298,6 +298,7 @@ ski::DpOptions dp_options(const ski::Course& course) {
   o.surface = course.surface;
   o.skier = course.skier;
   o.penalty = course.penalty;
+  o.turn = course.turn;
   o.model = course.model;
   return o;
 }
