@@ -47,6 +47,18 @@ void set_cells(Data& row, const std::vector<const char*>& keys,
   for (std::size_t c = 0; c < keys.size() && c < cells.size(); ++c) row.set(keys[c], cells[c]);
 }
 
+/** A table's rows as a template list, each row's cells under `keys`. */
+Data rows_data(const std::vector<std::vector<std::string>>& rows,
+               const std::vector<const char*>& keys) {
+  Data list(Data::type::list);
+  for (const auto& cells : rows) {
+    Data row;
+    set_cells(row, keys, cells);
+    list.push_back(row);
+  }
+  return list;
+}
+
 /** How the run was timed: "track", or "official" with each GNSS estimate's difference from the
  *  official time ("official; GNSS start +0.40, finish +0.38"). */
 std::string timing_cell(const model::SkiRun& run) {
@@ -300,21 +312,9 @@ void add_run_data(Data& d, const model::SkiResult& r) {
   d.set("pole_header", kPoleHeader);
   d.set("ideal", ideal_run_text(r));
   d.set("has_ideal", flag(r.ideal_run.has_value()));
-  Data athletes(Data::type::list);
-  for (const auto& cells : athlete_table(r).rows) {
-    Data row;
-    set_cells(row, kAthleteKeys, cells);
-    athletes.push_back(row);
-  }
-  d.set("athletes", athletes);
+  d.set("athletes", rows_data(athlete_table(r).rows, kAthleteKeys));
   d.set("has_athletes", flag(!r.athletes.empty()));
-  Data compared(Data::type::list);
-  for (const auto& cells : comparison_table(r).rows) {
-    Data row;
-    set_cells(row, kComparedKeys, cells);
-    compared.push_back(row);
-  }
-  d.set("compared", compared);
+  d.set("compared", rows_data(comparison_table(r).rows, kComparedKeys));
   d.set("has_comparison", flag(r.comparison.has_value()));
   d.set("comparison_title", comparison_title(r));
 }
