@@ -13,13 +13,6 @@ target_link_libraries(optiline_render
 # plate, image_diff.cpp opens librsvg on the first SVG it rasterises (start-up cost). Their headers
 # are used as usual; each soname (lib*.so.MAJOR) comes from its development symlink.
 target_include_directories(optiline_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS} ${RSVG_INCLUDE_DIRS})
-function(optiline_soname var lib hints)
-  find_library(_lib_${lib} NAMES ${lib} HINTS ${hints} REQUIRED)
-  file(READ_SYMLINK "${_lib_${lib}}" _so)
-  get_filename_component(_so "${_so}" NAME)
-  string(REGEX REPLACE "^(lib.+\\.so\\.[0-9]+).*$" "\\1" _so "${_so}")  # lib.so.MAJOR
-  set(${var} "${_so}" PARENT_SCOPE)
-endfunction()
 optiline_soname(_osmesa_soname OSMesa "${OSMESA_LIBRARY_DIRS}")
 optiline_soname(_rsvg_soname rsvg-2 "${RSVG_LIBRARY_DIRS}")
 target_compile_definitions(optiline_render PRIVATE OPTILINE_OSMESA_SONAME="${_osmesa_soname}"

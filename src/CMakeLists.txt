@@ -15,6 +15,17 @@ function(optiline_module name)
   endif()
 endfunction()
 
+# A shared library that optiline opens with dlopen rather than links (libOSMesa, librsvg, libgdal:
+# each loads dozens of libraries at start-up): its soname (lib*.so.MAJOR), read from the
+# development symlink, becomes a compile definition.
+function(optiline_soname var lib hints)
+  find_library(_lib_${lib} NAMES ${lib} HINTS ${hints} REQUIRED)
+  file(READ_SYMLINK "${_lib_${lib}}" _so)
+  get_filename_component(_so "${_so}" NAME)
+  string(REGEX REPLACE "^(lib.+\\.so\\.[0-9]+).*$" "\\1" _so "${_so}")  # lib.so.MAJOR
+  set(${var} "${_so}" PARENT_SCOPE)
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(model)
 add_subdirectory(geo)

@@ -1,83 +1,110 @@
 #include "terrain/raster.hpp"
 
-#include <cpl_error.h>
-#include <gdal_priv.h>
-#include <ogr_spatialref.h>
-
 #include <cmath>
 #include <limits>
-#include <mutex>
 
 #include "core/errors.hpp"
+#include "terrain/gdal_library.hpp"
 
 namespace optiline::terrain {
+
+/** The raster's coordinate reference system and the transformation from WGS84 to it (null when
+ *  the CRS is WGS84 itself), owned. */
+struct Raster::Crs {
+  OGRSpatialReferenceH srs = nullptr;
+  OGRCoordinateTransformationH from_wgs84 = nullptr;
+  Crs() = default;
+  Crs(const Crs&) = delete;
+  Crs& operator=(const Crs&) = delete;
+  ~Crs() {
+    if (from_wgs84 != nullptr) gdal().destroy_transformation(from_wgs84);
+    if (srs != nullptr) gdal().destroy_srs(srs);
+  }
+};
+
 namespace {
 
+void ignore_gdal_message(CPLErr, CPLErrorNum, const char*) {}
+
 // GDAL reports through a global handler that prints "ERROR n: ..." to stderr; while a raster is
-// read its messages are kept quiet and put into the InputError instead.
+// read its messages are kept quiet (GDAL still records the last one) and put into the
+// InputError instead.
 class QuietGdalErrors {
  public:
   QuietGdalErrors() {
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    CPLErrorReset();
+    gdal().push_error_handler(ignore_gdal_message);
+    gdal().error_reset();
   }
-  ~QuietGdalErrors() { CPLPopErrorHandler(); }
+  ~QuietGdalErrors() { gdal().pop_error_handler(); }
   QuietGdalErrors(const QuietGdalErrors&) = delete;
   QuietGdalErrors& operator=(const QuietGdalErrors&) = delete;
 };
 
 std::string gdal_reason(const std::string& fallback) {
-  const char* msg = CPLGetLastErrorMsg();
+  const char* msg = gdal().last_error_msg();
   return (msg != nullptr && *msg != '\0') ? std::string(msg) : fallback;
 }
 
-GDALDatasetUniquePtr open_dataset(const std::string& path) {
-  static std::once_flag registered;
-  std::call_once(registered, [] { GDALAllRegister(); });
-  GDALDatasetUniquePtr ds(GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
-  if (!ds) {
-    throw core::InputError(
-        path, "not a raster GDAL can read (" + gdal_reason("GDAL gave no reason") + ")");
+/** An open dataset, closed at scope exit. */
+class Dataset {
+ public:
+  explicit Dataset(const std::string& path)
+      : ds_(gdal().open_ex(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr,
+                           nullptr)) {
+    if (ds_ == nullptr) {
+      throw core::InputError(
+          path, "not a raster GDAL can read (" + gdal_reason("GDAL gave no reason") + ")");
+    }
   }
-  if (ds->GetRasterCount() < 1) throw core::InputError(path, "the raster has no band");
-  if (ds->GetRasterXSize() < 2 || ds->GetRasterYSize() < 2) {
+  ~Dataset() { gdal().close(ds_); }
+  Dataset(const Dataset&) = delete;
+  Dataset& operator=(const Dataset&) = delete;
+  GDALDatasetH get() const noexcept { return ds_; }
+
+ private:
+  GDALDatasetH ds_;
+};
+
+void check_shape(const Dataset& ds, const std::string& path) {
+  if (gdal().raster_count(ds.get()) < 1) throw core::InputError(path, "the raster has no band");
+  if (gdal().raster_x_size(ds.get()) < 2 || gdal().raster_y_size(ds.get()) < 2) {
     throw core::InputError(path, "bilinear heights need at least 2 x 2 cells");
   }
-  return ds;
 }
 
-std::unique_ptr<OGRSpatialReference> read_crs(GDALDataset& ds, const std::string& path) {
-  const OGRSpatialReference* crs = ds.GetSpatialRef();
-  if (crs == nullptr || crs->IsEmpty()) {
-    throw core::InputError(path,
-                           "the raster has no coordinate reference system (set one with "
-                           "gdal_translate -a_srs EPSG:<code>)");
-  }
-  auto copy = std::make_unique<OGRSpatialReference>(*crs);
-  copy->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);  // x = easting or longitude
-  return copy;
-}
-
-OGRSpatialReference wgs84() {
-  OGRSpatialReference srs;
-  srs.SetWellKnownGeogCS("WGS84");
-  srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);  // x = longitude, y = latitude
+/** A spatial reference set to WGS84, or a copy of `from`; x = easting or longitude. */
+OGRSpatialReferenceH traditional_order(OGRSpatialReferenceH srs) {
+  gdal().set_axis_mapping_strategy(srs, OAMS_TRADITIONAL_GIS_ORDER);
   return srs;
 }
 
-// Band 1 as float64, the raster's no-data value and non-finite values turned into NaN.
-std::vector<double> read_heights(GDALRasterBand& band, std::size_t cols, std::size_t rows,
+class Wgs84 {
+ public:
+  Wgs84() : srs_(traditional_order(gdal().new_srs(nullptr))) {
+    gdal().set_well_known_geog_cs(srs_, "WGS84");
+  }
+  ~Wgs84() { gdal().destroy_srs(srs_); }
+  Wgs84(const Wgs84&) = delete;
+  Wgs84& operator=(const Wgs84&) = delete;
+  OGRSpatialReferenceH get() const noexcept { return srs_; }
+
+ private:
+  OGRSpatialReferenceH srs_;
+};
+
+// Band `band` as float64, the raster's no-data value and non-finite values turned into NaN.
+std::vector<double> read_heights(GDALRasterBandH band, std::size_t cols, std::size_t rows,
                                  const std::string& path) {
   std::vector<double> heights(cols * rows);
-  if (band.RasterIO(GF_Read, 0, 0, static_cast<int>(cols), static_cast<int>(rows), heights.data(),
-                    static_cast<int>(cols), static_cast<int>(rows), GDT_Float64, 0, 0,
-                    nullptr) != CE_None) {
-    throw core::InputError(path, "cannot read band 1 (" + gdal_reason("read failed") + ")");
+  if (gdal().raster_io(band, GF_Read, 0, 0, static_cast<int>(cols), static_cast<int>(rows),
+                       heights.data(), static_cast<int>(cols), static_cast<int>(rows), GDT_Float64,
+                       0, 0) != CE_None) {
+    throw core::InputError(path, "cannot read the band (" + gdal_reason("read failed") + ")");
   }
   int has_nodata = 0;
-  const double nodata = band.GetNoDataValue(&has_nodata);
+  const double nodata = gdal().nodata_value(band, &has_nodata);
   // A Float32 band's no-data value is written as a double: compare it at the band's precision.
-  const bool float32 = band.GetRasterDataType() == GDT_Float32;
+  const bool float32 = gdal().data_type(band) == GDT_Float32;
   for (double& h : heights) {
     const bool is_nodata =
         has_nodata != 0 &&
@@ -94,33 +121,41 @@ bool near_integer(double v, long& rounded) {
 
 }  // namespace
 
-Raster::Raster(std::string path, int band) : path_(std::move(path)) {
+Raster::Raster(std::string path, int band) : path_(std::move(path)), crs_(std::make_unique<Crs>()) {
   const QuietGdalErrors quiet;
-  GDALDatasetUniquePtr ds = open_dataset(path_);
-  crs_ = read_crs(*ds, path_);
-  if (ds->GetGeoTransform(from_grid_) != CE_None) {
+  const Dataset ds(path_);
+  check_shape(ds, path_);
+  const OGRSpatialReferenceH srs = gdal().spatial_ref(ds.get());
+  if (srs == nullptr) {
+    throw core::InputError(path_,
+                           "the raster has no coordinate reference system (set one with "
+                           "gdal_translate -a_srs EPSG:<code>)");
+  }
+  crs_->srs = traditional_order(gdal().clone_srs(srs));
+  if (gdal().geo_transform(ds.get(), from_grid_) != CE_None) {
     throw core::InputError(path_, "the raster has no geotransform (cell positions unknown)");
   }
-  if (GDALInvGeoTransform(from_grid_, to_grid_) == 0) {
+  if (gdal().inv_geo_transform(from_grid_, to_grid_) == 0) {
     throw core::InputError(path_, "the raster's geotransform is degenerate (zero cell size)");
   }
-  const OGRSpatialReference geographic = wgs84();
-  if (!crs_->IsSame(&geographic)) {
-    from_wgs84_.reset(OGRCreateCoordinateTransformation(&geographic, crs_.get()));
-    if (!from_wgs84_) {
+  const Wgs84 geographic;
+  if (gdal().is_same(crs_->srs, geographic.get()) == 0) {
+    crs_->from_wgs84 = gdal().new_transformation(geographic.get(), crs_->srs);
+    if (crs_->from_wgs84 == nullptr) {
       throw core::InputError(path_,
                              "GDAL cannot transform WGS84 to the raster's coordinate "
                              "reference system (" +
                                  gdal_reason("no transformation") + ")");
     }
   }
-  cols_ = static_cast<std::size_t>(ds->GetRasterXSize());
-  rows_ = static_cast<std::size_t>(ds->GetRasterYSize());
-  if (band < 1 || band > ds->GetRasterCount()) {
-    throw core::InputError(path_, "the raster has " + std::to_string(ds->GetRasterCount()) +
-                                      " band(s), no band " + std::to_string(band));
+  cols_ = static_cast<std::size_t>(gdal().raster_x_size(ds.get()));
+  rows_ = static_cast<std::size_t>(gdal().raster_y_size(ds.get()));
+  const int bands = gdal().raster_count(ds.get());
+  if (band < 1 || band > bands) {
+    throw core::InputError(path_, "the raster has " + std::to_string(bands) + " band(s), no band " +
+                                      std::to_string(band));
   }
-  heights_m_ = read_heights(*ds->GetRasterBand(band), cols_, rows_, path_);
+  heights_m_ = read_heights(gdal().raster_band(ds.get(), band), cols_, rows_, path_);
 }
 
 Raster::~Raster() = default;
@@ -129,7 +164,9 @@ Raster& Raster::operator=(Raster&&) noexcept = default;
 
 bool Raster::locate(double lat_deg, double lon_deg, GridPoint& at) const {
   double x = lon_deg, y = lat_deg;
-  if (from_wgs84_ && from_wgs84_->Transform(1, &x, &y) == 0) return false;
+  if (crs_->from_wgs84 != nullptr && gdal().transform(crs_->from_wgs84, 1, &x, &y, nullptr) == 0) {
+    return false;
+  }
   // The geotransform maps pixel edges; cell centres sit half a cell in.
   at.col = to_grid_[0] + to_grid_[1] * x + to_grid_[2] * y - 0.5;
   at.row = to_grid_[3] + to_grid_[4] * x + to_grid_[5] * y - 0.5;
@@ -146,7 +183,7 @@ bool Raster::aligned_offset(const Raster& other, long& dcol, long& drow) const {
     const double scale = std::abs(from_grid_[1]) + std::abs(from_grid_[5]);
     if (std::abs(from_grid_[k] - other.from_grid_[k]) > 1e-9 * scale) return false;
   }
-  if (!crs_->IsSame(other.crs_.get())) return false;
+  if (gdal().is_same(crs_->srs, other.crs_->srs) == 0) return false;
   // Our cell (0, 0)'s centre, in the other grid.
   const double x = from_grid_[0] + 0.5 * from_grid_[1] + 0.5 * from_grid_[2];
   const double y = from_grid_[3] + 0.5 * from_grid_[4] + 0.5 * from_grid_[5];

@@ -1,14 +1,11 @@
 #pragma once
 /** One elevation raster (a tile) read whole with GDAL: band 1 as heights in metres, its affine
  *  geotransform, and the transformation from WGS84 lat/lon to its coordinate reference system.
- *  Design note: src/terrain/README.md. */
+ *  GDAL is opened on the first raster (gdal_library.hpp). Design note: src/terrain/README.md. */
 #include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
-
-class OGRCoordinateTransformation;
-class OGRSpatialReference;
 
 namespace optiline::terrain {
 
@@ -57,8 +54,8 @@ class Raster {
   std::vector<double> heights_m_;
   double to_grid_[6] = {};    // inverse geotransform: CRS (x, y) -> pixel (col, row) edges
   double from_grid_[6] = {};  // geotransform
-  std::unique_ptr<OGRSpatialReference> crs_;
-  std::unique_ptr<OGRCoordinateTransformation> from_wgs84_;  // null when the CRS is WGS84
+  struct Crs;                 // GDAL handles: the raster's CRS and WGS84 -> it (raster.cpp)
+  std::unique_ptr<Crs> crs_;
 };
 
 }  // namespace optiline::terrain

@@ -10,4 +10,8 @@ foreach(src IN LISTS bench_srcs)
   target_compile_definitions(bench_${name} PRIVATE OPTILINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(bench_${name} PRIVATE optiline_warnings optiline_core optiline_model
     optiline_geo optiline_terrain optiline_cl optiline_ski optiline_xc optiline_examples)
+  # the terrain benchmarks write their rasters with GDAL's API (optiline itself dlopens it)
+  if(name MATCHES "terrain")
+    target_link_libraries(bench_${name} PRIVATE GDAL::GDAL)
+  endif()
 endforeach()

@@ -11,4 +11,4 @@ optiline_test(ski_cli_test NEEDS_CLI LABELS regression
   DEPS optiline_ski optiline_examples)
 optiline_test(ski_terrain_test LABELS unit
   SOURCES terrain_course_test.cpp ski_test_support.cpp
-  DEPS optiline_ski optiline_coach optiline_examples GeographicLib::GeographicLib)
+  DEPS optiline_ski optiline_coach optiline_examples GeographicLib::GeographicLib GDAL::GDAL)

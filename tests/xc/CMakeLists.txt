@@ -30,6 +30,6 @@ optiline_test(xc_report_paths_test NEEDS_CLI LABELS unit SOURCES report_paths_te
 # The ground under a flight: synthetic rasters written with GDAL's API (tests/terrain), closed-form
 # heights above ground, an AGL airspace over rising ground.
 optiline_test(xc_terrain_test LABELS unit SOURCES terrain_test.cpp
-              DEPS optiline_xc GeographicLib::GeographicLib)
+              DEPS optiline_xc GeographicLib::GeographicLib GDAL::GDAL)
 optiline_test(xc_terrain_cli_test NEEDS_CLI LABELS unit SOURCES terrain_cli_test.cpp
-              DEPS optiline_terrain nlohmann_json::nlohmann_json)
+              DEPS optiline_terrain nlohmann_json::nlohmann_json GDAL::GDAL)
