@@ -419,7 +419,7 @@ std::string loaded_libraries(const fs::path& dir, const std::string& args) {
 
 }  // namespace
 
-TEST(StartUp, OsMesaAndLibrsvgLoadOnlyWhenTheyDraw) {
+TEST(StartUp, OsMesaLibrsvgAndGdalLoadOnlyWhenTheyAreUsed) {
   const fs::path dir = out_dir("startup");
   const std::string version = loaded_libraries(dir, "--version");
   EXPECT_NE(version.find("libc.so"), std::string::npos) << "LD_DEBUG=libs shows the loader's work";
@@ -441,4 +441,9 @@ TEST(StartUp, OsMesaAndLibrsvgLoadOnlyWhenTheyDraw) {
   ASSERT_TRUE(fs::exists(svg));
   const std::string diff = loaded_libraries(dir, "diff '" + svg + "' '" + svg + "'");
   EXPECT_NE(diff.find("librsvg"), std::string::npos);
+  // libgdal (about 110 libraries of its own, 50 ms) only under a terrain (tests/xc's and
+  // tests/terrain's rasters show it opened there).
+  for (const std::string* run : {&version, &xc, &report, &diff}) {
+    EXPECT_EQ(run->find("libgdal"), std::string::npos) << "no terrain asked for";
+  }
 }
