@@ -23,6 +23,9 @@
 #ifndef SKI_DRAG
 #define SKI_DRAG 1  // 0: every segment has k = 0, so the drag branches are compiled out
 #endif
+#ifndef SKI_SUB_CHORDS
+#define SKI_SUB_CHORDS 4  // sub-chords of a terrain segment where the ground bends (kSubChords)
+#endif
 #ifndef SKI_FLOAT
 #define SKI_FLOAT 0  // 1: single precision (the named "float" option), no cl_khr_fp64 needed
 #endif
@@ -348,7 +351,11 @@ __kernel void ski_dp_row(
     const int terrain, __global const real* restrict z, __global const real* restrict gnx,
     __global const real* restrict gny, __global const real* restrict gnz,
     __global const real* restrict uz_prev, __global real* restrict uz_out, const real g,
-    const real mu) {
+    const real mu,
+    // Terrain edges timed on sub-chords (surface_path): part p of edge o at
+    // [p * n_cur * stride_next + o], its length (0 for every part of an edge on its chord alone)
+    // and acceleration, written by the host for this row.
+    __global const real* restrict sub_l, __global const real* restrict sub_a) {
   const int j0 = get_global_id(0) * VW;
   const int i = get_global_id(1);
   if (i >= n_cur) return;  // padding of the i range (no barrier below, so this is allowed)
@@ -369,13 +376,36 @@ __kernel void ski_dp_row(
   const realv ux = dx / l, uy = dy / l;
   if (!terrain) acc = g_sin_alpha * uy - g_mu_cos_alpha;
   Segment s = segment_make(l, acc, (realv)k_drag);
+  // The lanes whose edge is timed on sub-chords, and those sub-chords' constants.
+  maskv split = (maskv)(0);
+  Segment sub[SKI_SUB_CHORDS];
+  if (terrain) {
+    const int o = i * stride_next + j0, row_cells = n_cur * stride_next;
+    split = MASK(LOADV(sub_l + o) > R(0.0));
+    if (ANY(split)) {
+      for (int p = 0; p < SKI_SUB_CHORDS; ++p)
+        sub[p] = segment_make(LOADV(sub_l + p * row_cells + o), LOADV(sub_a + p * row_cells + o),
+                              (realv)k_drag);
+    }
+  }
+  const int any_split = ANY(split) ? 1 : 0;
   realv best_t = (realv)INFINITY;
   realv best_v = (realv)(0.0);
   maskv best_k = (maskv)(-1);
   uint evaluated = 0;
   if (first_row) {
     realv v1;
-    const realv t = segment_time(&s, (realv)(0.0), &v1);
+    realv t = segment_time(&s, (realv)(0.0), &v1);
+    if (any_split) {  // surface_arrival: 0 + t1 + t2 + ..., each part entered at the last's exit
+      realv ts = (realv)(0.0), vs = (realv)(0.0);
+      for (int p = 0; p < SKI_SUB_CHORDS; ++p) {
+        realv vn;
+        ts = ts + segment_time(&sub[p], vs, &vn);
+        vs = vn;
+      }
+      t = select(t, ts, split);
+      v1 = select(v1, vs, split);
+    }
     evaluated = 1;
     const maskv ok = MASK(t < INFINITY);
     best_t = t;
@@ -423,7 +453,17 @@ __kernel void ski_dp_row(
       realv v1;
       const realv t = segment_time_dp(&s, v0, &v1);
       ++evaluated;
-      const realv cand = tk + t;
+      realv cand = tk + t;
+      if (any_split) {  // surface_arrival: T_k + t1 + t2 + ..., each part entered at the last's exit
+        realv ts = (realv)tk, vs = v0;
+        for (int p = 0; p < SKI_SUB_CHORDS; ++p) {
+          realv vn;
+          ts = ts + segment_time(&sub[p], vs, &vn);
+          vs = vn;
+        }
+        cand = select(cand, ts, split);
+        v1 = select(v1, vs, split);
+      }
       const maskv better = MASK(cand < best_t);  // strict: ties keep the lowest k
       best_t = select(best_t, cand, better);
       best_v = select(best_v, v1, better);

@@ -41,7 +41,31 @@ struct EdgeRow {
   std::vector<double> ux, uy, l;
   std::vector<double> uz, acc;         // terrain only
   std::vector<SurfacePoint> from, to;  // terrain only: the ground at the nodes of rows e, e + 1
+  std::vector<SurfacePath> path;       // terrain only: each edge as it is timed (surface_path)
 };
+
+/** Arrival time and exit speed over a terrain segment entered at speed v0 at time t0_s: the
+ *  chord, or each sub-chord in turn, its time added to the running time (the order every
+ *  backend uses: t0 + t1 + t2 + ...); infeasible as soon as one part is. Closed form, or the
+ *  numeric model at the DP's tolerance. */
+SegmentResult surface_arrival(const SurfacePath& path, double t0_s, double v0, double k_per_m,
+                              const DpOptions& o) noexcept {
+  SegmentResult r;
+  r.t_s = t0_s;
+  r.v1_mps = v0;
+  for (int p = 0; p < path.parts; ++p) {
+    const auto pu = static_cast<std::size_t>(p);
+    const double l = path.l_m[pu], a = path.a_mps2[pu];
+    const SegmentResult q = o.model == SegmentModelKind::kClosed
+                                ? closed_evaluate(ClosedSegment::make(l, a, k_per_m), r.v1_mps)
+                                : simulate_numeric(l, a, k_per_m, r.v1_mps, o.numeric_rel_tol);
+    if (!q.feasible) return SegmentResult{kInf, 0, false};
+    r.t_s += q.t_s;
+    r.v1_mps = q.v1_mps;
+  }
+  r.feasible = true;
+  return r;
+}
 
 /** The turn rules of a terrain course (surface.hpp) from the DP's options and its rules. */
 SurfaceTurnRules surface_rules(const DpOptions& o, const RadiusRule& radius,
@@ -64,12 +88,14 @@ EdgeRow make_surface_edge_row(const Mesh& mesh, int e, const DpOptions& o) {
   for (double x : b.x_m) er.to.push_back(o.surface->at(x, b.y_m));
   const std::size_t n = static_cast<std::size_t>(er.n_from) * static_cast<std::size_t>(er.n_to);
   for (auto* v : {&er.ux, &er.uy, &er.uz, &er.l, &er.acc}) v->resize(n);
+  er.path.resize(n);
   for (int j = 0; j < er.n_to; ++j) {
     for (int i = 0; i < er.n_from; ++i) {
       const std::size_t idx = static_cast<std::size_t>(j) * er.n_from + i;
       const auto iu = static_cast<std::size_t>(i), ju = static_cast<std::size_t>(j);
-      const SurfaceSegment g = surface_segment(er.from[iu], er.to[ju], a.x_m[iu], a.y_m, b.x_m[ju],
-                                               b.y_m, o.skier.g_mps2, o.skier.mu);
+      er.path[idx] = surface_path(*o.surface, er.from[iu], er.to[ju], a.x_m[iu], a.y_m, b.x_m[ju],
+                                  b.y_m, o.skier.g_mps2, o.skier.mu);
+      const SurfaceSegment& g = er.path[idx].chord;
       er.ux[idx] = g.ux;
       er.uy[idx] = g.uy;
       er.uz[idx] = g.uz;
@@ -364,6 +390,40 @@ Best relax_model(int np, const double* tp, const double* cv, const double* upx, 
   return b;
 }
 
+/** Predecessor loop of a terrain edge timed on sub-chords (SurfacePath::parts > 1), entry speeds
+ *  v0[k] after the turn: closed form, the vectorised loop once per part, each part's arrival
+ *  times and exit speeds the next part's entries (so a candidate is T_k + t1 + t2 + ..., as in
+ *  surface_arrival); the numeric model predecessor by predecessor. */
+[[gnu::always_inline]] inline Best relax_surface_path(
+    int np, const double* tp, const double* v0, const double* upx, const double* upy, double ux,
+    double uy, const SurfacePath& path, double k_per_m, const DpOptions& o, const RadiusRow& rr,
+    Scratch& sc, std::vector<double>& t_acc, std::vector<double>& v_acc) {
+  Best b;
+  if (o.model != SegmentModelKind::kClosed) {
+    for (int k = 0; k < np; ++k) {
+      if (!(tp[k] < kInf)) continue;
+      const SegmentResult r = surface_arrival(path, tp[k], v0[k], k_per_m, o);
+      ++b.sims;
+      if (r.feasible && r.t_s < b.t) {
+        b.t = r.t_s;
+        b.v = r.v1_mps;
+        b.k = static_cast<std::uint16_t>(k);
+      }
+    }
+    return b;
+  }
+  t_acc.assign(tp, tp + np);
+  v_acc.assign(v0, v0 + np);
+  for (int p = 0; p < path.parts; ++p) {
+    const auto pu = static_cast<std::size_t>(p);
+    const ClosedSegment cs = ClosedSegment::make(path.l_m[pu], path.a_mps2[pu], k_per_m);
+    b = relax_closed<0>(np, t_acc.data(), v_acc.data(), upx, upy, ux, uy, cs, o.penalty, rr, sc);
+    std::copy(sc.cand.begin(), sc.cand.begin() + np, t_acc.begin());
+    std::copy(sc.v1.begin(), sc.v1.begin() + np, v_acc.begin());
+  }
+  return b;
+}
+
 // GCC clones the DP for AVX2 with run-time dispatch; clang 14 (the sanitizer and fuzz build)
 // cannot clone templates, and that build is for checking, not speed.
 #if defined(__clang__)
@@ -399,7 +459,7 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
   DpSolution sol;
   const bool surf = opt.surface != nullptr;
   const SurfaceTurnRules rules = surface_rules(opt, rr.rule, rr.carve);
-  std::vector<double> v0s;
+  std::vector<double> v0s, t_acc, v_acc;
   TurnScratch turn_scratch;
   auto simulate_one = [&](double l, double a, double v0) {
     return closed ? closed_evaluate(ClosedSegment::make(l, a, ph.k_per_m), v0)
@@ -416,8 +476,9 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
     bp.assign(n, kNoPred);
     if (e == 0) {
       for (std::size_t idx = 0; idx < n; ++idx) {
-        const double a0 = surf ? geom.acc[idx] : ph.acceleration(geom.uy[idx]);
-        const SegmentResult r = simulate_one(geom.l[idx], a0, 0.0);
+        const SegmentResult r = surf
+                                    ? surface_arrival(geom.path[idx], 0.0, 0.0, ph.k_per_m, opt)
+                                    : simulate_one(geom.l[idx], ph.acceleration(geom.uy[idx]), 0.0);
         ++sol.simulations;
         if (r.feasible) {
           t_cur[idx] = r.t_s;
@@ -451,7 +512,11 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
           if (surf) {  // terrain: the 3-D turn first, then the segment as under no elimination
             surface_entries(prev_geom, geom, i, j, rules, cv.data(), v0s.data(), turn_scratch,
                             rr.xa, rr.xc, day);
-            if (closed) {
+            if (geom.path[idx].parts > 1) {
+              b = relax_surface_path(np, tp, v0s.data(), upx, upy, ux, uy, geom.path[idx],
+                                     ph.k_per_m, opt, rr, scratch, t_acc, v_acc);
+              if (closed) b.sims = finite_preds;
+            } else if (closed) {
               b = relax_closed<0>(np, tp, v0s.data(), upx, upy, ux, uy,
                                   ClosedSegment::make(l, a, ph.k_per_m), opt.penalty, rr, scratch);
               b.sims = finite_preds;
@@ -555,7 +620,11 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
                         : simulate_numeric(l, a, ph.k_per_m, v0, opt.numeric_rel_tol);
         };
         buffer.clear();
-        if (e == 0) {
+        if (e == 0 && opt.surface) {
+          ++sol.simulations;
+          const SegmentResult r = surface_arrival(geom.path[idx], 0.0, 0.0, ph.k_per_m, opt);
+          if (r.feasible) buffer.push_back({r.t_s, r.v1_mps, kNoPred, 0});
+        } else if (e == 0) {
           const SegmentResult r = sim(0.0);
           if (r.feasible) buffer.push_back({r.t_s, r.v1_mps, kNoPred, 0});
         } else {
@@ -576,9 +645,11 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
                     rc.y_m - ra.y_m);
                 const double v0 =
                     rules.entry_speed(cvq, st, geom.from[static_cast<std::size_t>(i)].nz);
-                const SegmentResult r = sim(v0);
+                ++sol.simulations;
+                const SegmentResult r =
+                    surface_arrival(geom.path[idx], pl[q].t, v0, ph.k_per_m, opt);
                 if (r.feasible) {
-                  buffer.push_back({pl[q].t + r.t_s, r.v1_mps, static_cast<std::uint16_t>(k),
+                  buffer.push_back({r.t_s, r.v1_mps, static_cast<std::uint16_t>(k),
                                     static_cast<std::uint32_t>(q)});
                 }
               }
@@ -711,7 +782,9 @@ inline SegmentResult surface_path_step(const SkierPhysics& ph, const SurfaceTurn
                                        double x0, double y0, double x1, double y1, PathState& s,
                                        double& v0_out) {
   const SurfacePoint p0 = opt.surface->at(x0, y0), p1 = opt.surface->at(x1, y1);
-  const SurfaceSegment g = surface_segment(p0, p1, x0, y0, x1, y1, opt.skier.g_mps2, opt.skier.mu);
+  const SurfacePath path =
+      surface_path(*opt.surface, p0, p1, x0, y0, x1, y1, opt.skier.g_mps2, opt.skier.mu);
+  const SurfaceSegment& g = path.chord;
   double v0 = 0;
   if (e > 0) {
     const SurfaceTurn t = surface_turn(s.ux, s.uy, s.uz, g.ux, g.uy, g.uz, p0, x1 - s.x_from_m,
@@ -720,12 +793,10 @@ inline SegmentResult surface_path_step(const SkierPhysics& ph, const SurfaceTurn
     v0 = factor ? cv * (*factor)(e, t.c) : rules.entry_speed(cv, t, p0.nz);
   }
   v0_out = v0;
-  const SegmentResult r =
-      opt.model == SegmentModelKind::kClosed
-          ? closed_evaluate(ClosedSegment::make(g.l_m, g.a_mps2, ph.k_per_m), v0)
-          : simulate_numeric(g.l_m, g.a_mps2, ph.k_per_m, v0, opt.numeric_rel_tol);
-  if (r.feasible) s = {s.t_s + r.t_s, r.v1_mps, g.ux, g.uy, x0, y0, g.uz, p0.z_m};
-  return r;
+  SegmentResult r = surface_arrival(path, s.t_s, v0, ph.k_per_m, opt);
+  if (!r.feasible) return r;
+  s = {r.t_s, r.v1_mps, g.ux, g.uy, x0, y0, g.uz, p0.z_m};
+  return r;  // t_s: the arrival time (the callers read the state)
 }
 
 /** One segment of a path, from row e to e + 1, entering in state `s` (updated to the state at

@@ -99,7 +99,7 @@ Layout make_layout(const Mesh& mesh, int vw) {
 /** Checks the device limits and sizes the back-pointer ring; refuses a mesh whose single row
  *  does not fit. `cap_bytes` (tests) lowers the limits. */
 void plan_memory(Layout& lay, int rows, const cl::DeviceDescription& dev, std::uint64_t cap_bytes,
-                 std::size_t real_bytes) {
+                 std::size_t real_bytes, bool terrain) {
   std::uint64_t max_alloc = dev.max_alloc_bytes;
   std::uint64_t global = dev.global_mem_bytes;
   if (cap_bytes > 0) {
@@ -108,12 +108,15 @@ void plan_memory(Layout& lay, int rows, const cl::DeviceDescription& dev, std::u
   }
   const std::uint64_t value_bytes = lay.cells * real_bytes;
   // Two rows (ping-pong) of four values: T, carry * V, and the unit direction.
-  const std::uint64_t fixed = 8 * value_bytes + lay.x_size * real_bytes +
+  // A terrain course adds the ground (four values per node), uz per side and the sub-chords.
+  const std::uint64_t largest = terrain ? kSubChords * value_bytes : value_bytes;
+  const std::uint64_t fixed = (terrain ? 10 + 2 * kSubChords : 8) * value_bytes +
+                              (terrain ? 5 : 1) * lay.x_size * real_bytes +
                               static_cast<std::uint64_t>(rows) * lay.max_nodes * sizeof(cl_uint);
   const std::uint64_t row_back = lay.cells * sizeof(cl_int);
-  if (value_bytes > max_alloc || fixed + row_back > global)
+  if (largest > max_alloc || fixed + row_back > global)
     throw core::DeviceError("mesh too big for the OpenCL device: one row of " +
-                            std::to_string(lay.cells) + " edges needs " + mib(value_bytes) +
+                            std::to_string(lay.cells) + " edges needs " + mib(largest) +
                             " per value buffer and " + mib(fixed + row_back) +
                             " in all; the device allows " + mib(max_alloc) +
                             " per buffer (CL_DEVICE_MAX_MEM_ALLOC_SIZE) and " + mib(global) +
@@ -176,7 +179,8 @@ DeviceSetup set_up_device(const DpOptions& options, const OpenClOptions& cl_opti
   const bool drag = options.skier.k_per_m > 0;
   const std::vector<cl::Define> defines = {{"VW", std::to_string(d.vw)},
                                            {"SKI_DRAG", drag ? "1" : "0"},
-                                           {"SKI_FLOAT", kFloat ? "1" : "0"}};
+                                           {"SKI_FLOAT", kFloat ? "1" : "0"},
+                                           {"SKI_SUB_CHORDS", std::to_string(kSubChords)}};
   const auto source = cl::load_kernel("ski_dp.cl");
   d.program = d.rt->program(cl::assemble_source(defines, source), kBuildOptions);
   info.used = model::Backend::kOpenCl;
@@ -186,8 +190,9 @@ DeviceSetup set_up_device(const DpOptions& options, const OpenClOptions& cl_opti
   info.driver_version = dev.driver_version;
   info.build_options = std::string(kBuildOptions) + " -DVW=" + std::to_string(d.vw) +
                        " -DSKI_DRAG=" + (drag ? "1" : "0") +
-                       " -DSKI_FLOAT=" + (kFloat ? "1" : "0") + " (" + source.name + " " +
-                       source.hash.substr(0, 19) + ")";
+                       " -DSKI_FLOAT=" + (kFloat ? "1" : "0") +
+                       (options.surface ? " -DSKI_SUB_CHORDS=" + std::to_string(kSubChords) : "") +
+                       " (" + source.name + " " + source.hash.substr(0, 19) + ")";
   info.precision = kFloat ? model::KernelPrecision::kFloat : model::KernelPrecision::kDouble;
   return d;
 }
@@ -219,6 +224,7 @@ struct KernelArgs {
   cl_mem z = nullptr, nx = nullptr, ny = nullptr, nz = nullptr;
   cl_mem uz_in = nullptr, uz_out = nullptr;
   Real g = 0, mu = 0;
+  cl_mem sub_l = nullptr, sub_a = nullptr;  // the row's sub-chords (write_sub_chords)
 
   static KernelArgs make(const DpOptions& options) {
     const SkierPhysics ph = SkierPhysics::make(options.slope_deg, options.skier);
@@ -282,6 +288,8 @@ struct KernelArgs {
     for (cl_mem m : {z, nx, ny, nz, uz_in, uz_out}) set_arg(kernel, i++, m);
     set_arg(kernel, i++, g);
     set_arg(kernel, i++, mu);
+    set_arg(kernel, i++, sub_l);
+    set_arg(kernel, i++, sub_a);
   }
 };
 
@@ -293,6 +301,7 @@ struct DpBuffers {
   cl::Buffer sims;          // simulations per (edge row, node)
   cl::Buffer ground[4];     // terrain: z, nx, ny, nz per node (x's layout)
   cl::Buffer uz[2];         // terrain: the edges' uz, per side
+  cl::Buffer sub[2];        // terrain: the row's sub-chords, length and acceleration
 };
 
 /** The ground at every node of a terrain course, x's layout (padding repeats a row's last). */
@@ -317,6 +326,56 @@ void make_ground_buffers(const cl::Runtime& rt, const Mesh& mesh, const Layout& 
     b.ground[c] = make_buffer(rt, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
                               g[c].size() * sizeof(Real), g[c].data());
   for (auto& u : b.uz) u = make_buffer(rt, CL_MEM_READ_WRITE, lay.cells * sizeof(Real));
+  for (auto& u : b.sub)
+    u = make_buffer(rt, CL_MEM_READ_ONLY, kSubChords * lay.cells * sizeof(Real));
+}
+
+/** Host copies of one row's sub-chords (write_sub_chords), kept alive across the row's write. */
+template <typename Real>
+struct SubChordRow {
+  std::vector<Real> l, a;
+};
+
+/** Writes edge row e's sub-chords for the kernel: every edge (i, j), padding j repeating the
+ *  row's last node, timed as the serial engine times it (surface_path on the same ground at the
+ *  nodes); part p at [p * n(e) * stride(e + 1) + i * stride(e + 1) + j], length 0 for an edge on
+ *  its chord alone. The write is blocking, so the host computes the next row while the device
+ *  runs this one. */
+template <typename Real>
+void write_sub_chords(cl_command_queue q, const Mesh& mesh, const Layout& lay,
+                      const DpOptions& options, std::size_t e, const DpBuffers& buf,
+                      SubChordRow<Real>& host) {
+  const Surface& ground = *options.surface;
+  const MeshRow& a = mesh.rows[e];
+  const MeshRow& b = mesh.rows[e + 1];
+  const int n_cur = lay.n[e], n_next = lay.n[e + 1], stride = lay.stride[e + 1];
+  const std::size_t row_cells = static_cast<std::size_t>(n_cur) * static_cast<std::size_t>(stride);
+  host.l.assign(kSubChords * row_cells, Real{0});
+  host.a.assign(kSubChords * row_cells, Real{0});
+  std::vector<SurfacePoint> to;
+  for (int j = 0; j < n_next; ++j)
+    to.push_back(ground.at(b.x_m[static_cast<std::size_t>(j)], b.y_m));
+  for (int i = 0; i < n_cur; ++i) {
+    const double xi = a.x_m[static_cast<std::size_t>(i)];
+    const SurfacePoint from = ground.at(xi, a.y_m);
+    for (int j = 0; j < stride; ++j) {
+      const auto jn = static_cast<std::size_t>(std::min(j, n_next - 1));
+      const SurfacePath path = surface_path(ground, from, to[jn], xi, a.y_m, b.x_m[jn], b.y_m,
+                                            options.skier.g_mps2, options.skier.mu);
+      if (path.parts == 1) continue;
+      const std::size_t o = static_cast<std::size_t>(i) * stride + static_cast<std::size_t>(j);
+      for (std::size_t p = 0; p < kSubChords; ++p) {
+        host.l[p * row_cells + o] = static_cast<Real>(path.l_m[p]);
+        host.a[p * row_cells + o] = static_cast<Real>(path.a_mps2[p]);
+      }
+    }
+  }
+  OPTILINE_CL_CHECK(clEnqueueWriteBuffer(q, buf.sub[0].get(), CL_TRUE, 0,
+                                         host.l.size() * sizeof(Real), host.l.data(), 0, nullptr,
+                                         nullptr));
+  OPTILINE_CL_CHECK(clEnqueueWriteBuffer(q, buf.sub[1].get(), CL_TRUE, 0,
+                                         host.a.size() * sizeof(Real), host.a.data(), 0, nullptr,
+                                         nullptr));
 }
 
 template <typename Real>
@@ -404,8 +463,10 @@ ReadBack<Real> run_rows(const DeviceSetup& d, const Mesh& mesh, const DpOptions&
     args.nx = buf.ground[1].get();
     args.ny = buf.ground[2].get();
     args.nz = buf.ground[3].get();
+    args.sub_l = buf.sub[0].get();
+    args.sub_a = buf.sub[1].get();
   } else {  // never read: any valid buffer
-    args.z = args.nx = args.ny = args.nz = buf.x.get();
+    args.z = args.nx = args.ny = args.nz = args.sub_l = args.sub_a = buf.x.get();
     args.uz_in = args.uz_out = buf.values[0][2].get();
   }
   args.back = buf.back.get();
@@ -421,8 +482,10 @@ ReadBack<Real> run_rows(const DeviceSetup& d, const Mesh& mesh, const DpOptions&
   cl_command_queue q = d.rt->queue();
   QueueDrain drain(q);
   std::size_t chunk_first = 0;  // first edge row held in the device ring
+  SubChordRow<Real> sub_row;
   for (std::size_t e = 0; e < edge_rows; ++e) {
     const std::size_t slot = e - chunk_first;
+    if (options.surface) write_sub_chords<Real>(q, mesh, lay, options, e, buf, sub_row);
     launch_row(q, kernel.get(), args, mesh, lay, buf, e, slot, d.cpu);
     if (slot + 1 == lay.chunk_rows || e + 1 == edge_rows) {
       OPTILINE_CL_CHECK(
@@ -455,7 +518,8 @@ DpSolution run_dp(const Mesh& mesh, const DpOptions& options, const OpenClOption
   const int rows = mesh.row_count();
   const DeviceSetup d = set_up_device<Real>(options, cl_options, info);
   Layout lay = make_layout(mesh, d.vw);
-  plan_memory(lay, rows, d.rt->device(), cl_options.max_device_bytes, sizeof(Real));
+  plan_memory(lay, rows, d.rt->device(), cl_options.max_device_bytes, sizeof(Real),
+              options.surface != nullptr);
   const ReadBack<Real> rb = run_rows<Real>(d, mesh, options, lay);
 
   const std::size_t last_row = static_cast<std::size_t>(rows - 2);

@@ -111,6 +111,42 @@ SurfaceSegment surface_segment(const SurfacePoint& p0, const SurfacePoint& p1, d
   return s;
 }
 
+SurfacePath surface_path(const Surface& ground, const SurfacePoint& p0, const SurfacePoint& p1,
+                         double x0, double y0, double x1, double y1, double g_mps2,
+                         double mu) noexcept {
+  SurfacePath path;
+  path.chord = surface_segment(p0, p1, x0, y0, x1, y1, g_mps2, mu);
+  path.l_m[0] = path.chord.l_m;
+  path.a_mps2[0] = path.chord.a_mps2;
+  // The ground at the quarter points of the horizontal path, against the chord's height there.
+  std::array<SurfacePoint, kSubChords + 1> q;
+  std::array<double, kSubChords + 1> qx, qy;
+  q[0] = p0;
+  q[kSubChords] = p1;
+  qx[0] = x0;
+  qy[0] = y0;
+  qx[kSubChords] = x1;
+  qy[kSubChords] = y1;
+  double departure = 0;
+  for (int p = 1; p < kSubChords; ++p) {
+    const double f = static_cast<double>(p) / kSubChords;
+    const auto pu = static_cast<std::size_t>(p);
+    qx[pu] = x0 + (x1 - x0) * f;
+    qy[pu] = y0 + (y1 - y0) * f;
+    q[pu] = ground.at(qx[pu], qy[pu]);
+    departure = std::max(departure, std::fabs(q[pu].z_m - (p0.z_m + (p1.z_m - p0.z_m) * f)));
+  }
+  if (!(departure > kBendToleranceM)) return path;
+  path.parts = kSubChords;
+  for (std::size_t p = 0; p < kSubChords; ++p) {
+    const SurfaceSegment s =
+        surface_segment(q[p], q[p + 1], qx[p], qy[p], qx[p + 1], qy[p + 1], g_mps2, mu);
+    path.l_m[p] = s.l_m;
+    path.a_mps2[p] = s.a_mps2;
+  }
+  return path;
+}
+
 double SurfaceTurnRules::entry_speed(double cv, const SurfaceTurn& t, double nz_b) const noexcept {
   if (no_elimination) return cv;
   switch (kind) {

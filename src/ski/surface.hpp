@@ -4,6 +4,7 @@
  *  horizontal metres), bilinear between grid nodes, with the unit normal of the bilinear patch.
  *  The segment model and the turn rules read a segment's grade, the slope's normal and the 3-D
  *  geometry of a turn from here (surface_segment, surface_turn); a plane course has no Surface. */
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +65,27 @@ struct SurfaceSegment {
 };
 SurfaceSegment surface_segment(const SurfacePoint& p0, const SurfacePoint& p1, double x0, double y0,
                                double x1, double y1, double g_mps2, double mu) noexcept;
+
+/** Sub-chords a segment is timed on where the ground bends under it (a fixed count, so the
+ *  OpenCL kernel runs the same loop). */
+inline constexpr int kSubChords = 4;
+/** How far the ground may depart from a segment's chord, m, at one of its quarter points before
+ *  the segment is timed on sub-chords instead (src/ski/README.md §Terrain, Segments). */
+inline constexpr double kBendToleranceM = 0.01;
+
+/** A segment over the ground as the engine times it: the chord between its ends (its direction
+ *  is the segment's for the turns), and where the ground under the horizontal path departs from
+ *  the chord by more than kBendToleranceM at a quarter point, the kSubChords chords between the
+ *  ground at the quarter points (`parts` = kSubChords, each with its length l_m and acceleration
+ *  a_mps2 as surface_segment gives it); parts = 1 otherwise, timed on the chord alone. */
+struct SurfacePath {
+  SurfaceSegment chord;
+  int parts = 1;
+  std::array<double, kSubChords> l_m{}, a_mps2{};
+};
+SurfacePath surface_path(const Surface& ground, const SurfacePoint& p0, const SurfacePoint& p1,
+                         double x0, double y0, double x1, double y1, double g_mps2,
+                         double mu) noexcept;
 
 /** A node's turn in 3-D, the inputs of the turn rules (turn_model.hpp): at B between A and C,
  *  with unit directions up (AB) and u (BC), s = n_B . (up x u) (the turn in the tangent plane at
