@@ -41,15 +41,27 @@ struct EdgeRow {
   std::vector<double> ux, uy, l;
   std::vector<double> uz, acc;         // terrain only
   std::vector<SurfacePoint> from, to;  // terrain only: the ground at the nodes of rows e, e + 1
-  std::vector<SurfacePath> path;       // terrain only: each edge as it is timed (surface_path)
+  // Terrain only: the edges timed on sub-chords (surface_path), and for each edge its index in
+  // `split` or -1 (timed on its chord: l, acc).
+  std::vector<SurfacePath> split;
+  std::vector<std::int32_t> split_at;
+  /** Edge idx as it is timed (surface_path's result). */
+  SurfacePath path(std::size_t idx) const {
+    if (split_at[idx] >= 0) return split[static_cast<std::size_t>(split_at[idx])];
+    SurfacePath p;
+    p.l_m[0] = l[idx];
+    p.a_mps2[0] = acc[idx];
+    return p;
+  }
 };
 
 /** Arrival time and exit speed over a terrain segment entered at speed v0 at time t0_s: the
  *  chord, or each sub-chord in turn, its time added to the running time (the order every
  *  backend uses: t0 + t1 + t2 + ...); infeasible as soon as one part is. Closed form, or the
  *  numeric model at the DP's tolerance. */
-SegmentResult surface_arrival(const SurfacePath& path, double t0_s, double v0, double k_per_m,
-                              const DpOptions& o) noexcept {
+[[gnu::always_inline]] inline SegmentResult surface_arrival(const SurfacePath& path, double t0_s,
+                                                            double v0, double k_per_m,
+                                                            const DpOptions& o) noexcept {
   SegmentResult r;
   r.t_s = t0_s;
   r.v1_mps = v0;
@@ -88,14 +100,19 @@ EdgeRow make_surface_edge_row(const Mesh& mesh, int e, const DpOptions& o) {
   for (double x : b.x_m) er.to.push_back(o.surface->at(x, b.y_m));
   const std::size_t n = static_cast<std::size_t>(er.n_from) * static_cast<std::size_t>(er.n_to);
   for (auto* v : {&er.ux, &er.uy, &er.uz, &er.l, &er.acc}) v->resize(n);
-  er.path.resize(n);
+  er.split_at.assign(n, -1);
   for (int j = 0; j < er.n_to; ++j) {
     for (int i = 0; i < er.n_from; ++i) {
       const std::size_t idx = static_cast<std::size_t>(j) * er.n_from + i;
       const auto iu = static_cast<std::size_t>(i), ju = static_cast<std::size_t>(j);
-      er.path[idx] = surface_path(*o.surface, er.from[iu], er.to[ju], a.x_m[iu], a.y_m, b.x_m[ju],
-                                  b.y_m, o.skier.g_mps2, o.skier.mu);
-      const SurfaceSegment& g = er.path[idx].chord;
+      const SurfaceSegment g = surface_segment(er.from[iu], er.to[ju], a.x_m[iu], a.y_m, b.x_m[ju],
+                                               b.y_m, o.skier.g_mps2, o.skier.mu);
+      if (surface_bends(*o.surface, er.from[iu].z_m, er.to[ju].z_m, a.x_m[iu], a.y_m, b.x_m[ju],
+                        b.y_m)) {
+        er.split_at[idx] = static_cast<std::int32_t>(er.split.size());
+        er.split.push_back(surface_path(*o.surface, er.from[iu], er.to[ju], a.x_m[iu], a.y_m,
+                                        b.x_m[ju], b.y_m, o.skier.g_mps2, o.skier.mu));
+      }
       er.ux[idx] = g.ux;
       er.uy[idx] = g.uy;
       er.uz[idx] = g.uz;
@@ -477,7 +494,7 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
     if (e == 0) {
       for (std::size_t idx = 0; idx < n; ++idx) {
         const SegmentResult r = surf
-                                    ? surface_arrival(geom.path[idx], 0.0, 0.0, ph.k_per_m, opt)
+                                    ? surface_arrival(geom.path(idx), 0.0, 0.0, ph.k_per_m, opt)
                                     : simulate_one(geom.l[idx], ph.acceleration(geom.uy[idx]), 0.0);
         ++sol.simulations;
         if (r.feasible) {
@@ -512,8 +529,9 @@ OPTILINE_DP_CLONES DpSolution solve_heuristic(const Mesh& mesh, const DpOptions&
           if (surf) {  // terrain: the 3-D turn first, then the segment as under no elimination
             surface_entries(prev_geom, geom, i, j, rules, cv.data(), v0s.data(), turn_scratch,
                             rr.xa, rr.xc, day);
-            if (geom.path[idx].parts > 1) {
-              b = relax_surface_path(np, tp, v0s.data(), upx, upy, ux, uy, geom.path[idx],
+            if (geom.split_at[idx] >= 0) {
+              b = relax_surface_path(np, tp, v0s.data(), upx, upy, ux, uy,
+                                     geom.split[static_cast<std::size_t>(geom.split_at[idx])],
                                      ph.k_per_m, opt, rr, scratch, t_acc, v_acc);
               if (closed) b.sims = finite_preds;
             } else if (closed) {
@@ -622,7 +640,7 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
         buffer.clear();
         if (e == 0 && opt.surface) {
           ++sol.simulations;
-          const SegmentResult r = surface_arrival(geom.path[idx], 0.0, 0.0, ph.k_per_m, opt);
+          const SegmentResult r = surface_arrival(geom.path(idx), 0.0, 0.0, ph.k_per_m, opt);
           if (r.feasible) buffer.push_back({r.t_s, r.v1_mps, kNoPred, 0});
         } else if (e == 0) {
           const SegmentResult r = sim(0.0);
@@ -635,6 +653,7 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
             const auto& pl = prev[pidx];
             if (pl.empty()) continue;
             if (opt.surface) {  // terrain: per label, the 3-D turn (surface_entries)
+              const SurfacePath path = geom.path(idx);
               for (std::size_t q = 0; q < pl.size(); ++q) {
                 const double cvq = ph.carry * pl[q].v;
                 const MeshRow& ra = mesh.rows[static_cast<std::size_t>(e - 1)];
@@ -646,8 +665,7 @@ DpSolution solve_exact(const Mesh& mesh, const DpOptions& opt) {
                 const double v0 =
                     rules.entry_speed(cvq, st, geom.from[static_cast<std::size_t>(i)].nz);
                 ++sol.simulations;
-                const SegmentResult r =
-                    surface_arrival(geom.path[idx], pl[q].t, v0, ph.k_per_m, opt);
+                const SegmentResult r = surface_arrival(path, pl[q].t, v0, ph.k_per_m, opt);
                 if (r.feasible) {
                   buffer.push_back({r.t_s, r.v1_mps, static_cast<std::uint16_t>(k),
                                     static_cast<std::uint32_t>(q)});

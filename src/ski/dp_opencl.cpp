@@ -360,9 +360,9 @@ void write_sub_chords(cl_command_queue q, const Mesh& mesh, const Layout& lay,
     const SurfacePoint from = ground.at(xi, a.y_m);
     for (int j = 0; j < stride; ++j) {
       const auto jn = static_cast<std::size_t>(std::min(j, n_next - 1));
+      if (!surface_bends(ground, from.z_m, to[jn].z_m, xi, a.y_m, b.x_m[jn], b.y_m)) continue;
       const SurfacePath path = surface_path(ground, from, to[jn], xi, a.y_m, b.x_m[jn], b.y_m,
                                             options.skier.g_mps2, options.skier.mu);
-      if (path.parts == 1) continue;
       const std::size_t o = static_cast<std::size_t>(i) * stride + static_cast<std::size_t>(j);
       for (std::size_t p = 0; p < kSubChords; ++p) {
         host.l[p * row_cells + o] = static_cast<Real>(path.l_m[p]);

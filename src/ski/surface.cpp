@@ -39,6 +39,8 @@ Surface::Surface(double x0_m, double y0_m, double dx_m, double dy_m, int cols, i
       dx_(dx_m),
       dy_(dy_m),
       base_(base_m),
+      inv_dx_(1 / dx_m),
+      inv_dy_(1 / dy_m),
       cols_(cols),
       rows_(rows),
       z_(std::move(z_m)) {}
@@ -111,6 +113,17 @@ SurfaceSegment surface_segment(const SurfacePoint& p0, const SurfacePoint& p1, d
   return s;
 }
 
+bool surface_bends(const Surface& ground, double z0_m, double z1_m, double x0, double y0, double x1,
+                   double y1) noexcept {
+  double departure = 0;
+  for (int p = 1; p < kSubChords; ++p) {
+    const double f = static_cast<double>(p) / kSubChords;
+    const double z = ground.height_m(x0 + (x1 - x0) * f, y0 + (y1 - y0) * f);
+    departure = std::max(departure, std::fabs(z - (z0_m + (z1_m - z0_m) * f)));
+  }
+  return departure > kBendToleranceM;
+}
+
 SurfacePath surface_path(const Surface& ground, const SurfacePoint& p0, const SurfacePoint& p1,
                          double x0, double y0, double x1, double y1, double g_mps2,
                          double mu) noexcept {
@@ -118,26 +131,17 @@ SurfacePath surface_path(const Surface& ground, const SurfacePoint& p0, const Su
   path.chord = surface_segment(p0, p1, x0, y0, x1, y1, g_mps2, mu);
   path.l_m[0] = path.chord.l_m;
   path.a_mps2[0] = path.chord.a_mps2;
-  // The ground at the quarter points of the horizontal path, against the chord's height there.
+  if (!surface_bends(ground, p0.z_m, p1.z_m, x0, y0, x1, y1)) return path;
+  // The ground at the quarter points of the horizontal path: the sub-chords' ends.
+  path.parts = kSubChords;
   std::array<SurfacePoint, kSubChords + 1> q;
   std::array<double, kSubChords + 1> qx, qy;
-  q[0] = p0;
-  q[kSubChords] = p1;
-  qx[0] = x0;
-  qy[0] = y0;
-  qx[kSubChords] = x1;
-  qy[kSubChords] = y1;
-  double departure = 0;
-  for (int p = 1; p < kSubChords; ++p) {
+  for (std::size_t p = 0; p <= kSubChords; ++p) {
     const double f = static_cast<double>(p) / kSubChords;
-    const auto pu = static_cast<std::size_t>(p);
-    qx[pu] = x0 + (x1 - x0) * f;
-    qy[pu] = y0 + (y1 - y0) * f;
-    q[pu] = ground.at(qx[pu], qy[pu]);
-    departure = std::max(departure, std::fabs(q[pu].z_m - (p0.z_m + (p1.z_m - p0.z_m) * f)));
+    qx[p] = p == kSubChords ? x1 : x0 + (x1 - x0) * f;
+    qy[p] = p == kSubChords ? y1 : y0 + (y1 - y0) * f;
+    q[p] = p == 0 ? p0 : p == kSubChords ? p1 : ground.at(qx[p], qy[p]);
   }
-  if (!(departure > kBendToleranceM)) return path;
-  path.parts = kSubChords;
   for (std::size_t p = 0; p < kSubChords; ++p) {
     const SurfaceSegment s =
         surface_segment(q[p], q[p + 1], qx[p], qy[p], qx[p + 1], qy[p + 1], g_mps2, mu);

@@ -4,6 +4,7 @@
  *  horizontal metres), bilinear between grid nodes, with the unit normal of the bilinear patch.
  *  The segment model and the turn rules read a segment's grade, the slope's normal and the 3-D
  *  geometry of a turn from here (surface_segment, surface_turn); a plane course has no Surface. */
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <string>
@@ -30,6 +31,19 @@ class Surface {
   /** Height and normal at (x, y), bilinear in the grid cell holding the point (clamped to the
    *  grid: the course's corridor between the start and the finish is inside). */
   SurfacePoint at(double x_m, double y_m) const noexcept;
+  /** The bilinear height at (x, y) as at() gives it, but with the cell found by multiplying by
+   *  the inverse spacing (it may differ from at(x, y).z_m in the last bits): the cheap form
+   *  surface_bends samples. */
+  double height_m(double x_m, double y_m) const noexcept {
+    const double tx = std::clamp((x_m - x0_) * inv_dx_, 0.0, static_cast<double>(cols_ - 1));
+    const double ty = std::clamp((y_m - y0_) * inv_dy_, 0.0, static_cast<double>(rows_ - 1));
+    const int c = std::min(static_cast<int>(tx), cols_ - 2),
+              r = std::min(static_cast<int>(ty), rows_ - 2);
+    const double fx = tx - c, fy = ty - r;
+    const double z00 = node_z_m(c, r), z10 = node_z_m(c + 1, r);
+    const double z01 = node_z_m(c, r + 1), z11 = node_z_m(c + 1, r + 1);
+    return (z00 * (1 - fx) + z10 * fx) * (1 - fy) + (z01 * (1 - fx) + z11 * fx) * fy;
+  }
   /** The mean grade from the start straight down to the finish's y, degrees (the course echo's
    *  slope_deg, for display and the plates). */
   double mean_slope_deg(double x_m, double y0_m, double y1_m) const noexcept;
@@ -46,7 +60,7 @@ class Surface {
   }
 
  private:
-  double x0_, y0_, dx_, dy_, base_;
+  double x0_, y0_, dx_, dy_, base_, inv_dx_, inv_dy_;
   int cols_, rows_;
   std::vector<double> z_;
 };
@@ -83,6 +97,11 @@ struct SurfacePath {
   int parts = 1;
   std::array<double, kSubChords> l_m{}, a_mps2{};
 };
+/** Whether the segment from (x0, y0) to (x1, y1), heights z0 and z1 at its ends, is timed on
+ *  sub-chords: the ground departs from the chord by more than kBendToleranceM at a quarter point
+ *  (surface_path's rule, without building the sub-chords). */
+bool surface_bends(const Surface& ground, double z0_m, double z1_m, double x0, double y0, double x1,
+                   double y1) noexcept;
 SurfacePath surface_path(const Surface& ground, const SurfacePoint& p0, const SurfacePoint& p1,
                          double x0, double y0, double x1, double y1, double g_mps2,
                          double mu) noexcept;
