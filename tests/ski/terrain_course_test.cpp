@@ -18,6 +18,7 @@
 #include "ski/dp_opencl.hpp"
 #include "ski/mesh.hpp"
 #include "ski/optimizer.hpp"
+#include "ski/segment_model.hpp"
 #include "ski/surface.hpp"
 #include "tests/cl/cl_test_support.hpp"
 #include "tests/ski/ski_test_support.hpp"
@@ -168,6 +169,130 @@ TEST(TerrainCourse, TwoPitchHillStraightDownHasItsClosedForm) {
   ASSERT_TRUE(r.time_s);
   EXPECT_GT(*r.time_s, closed * (1 - 1e-4));
   EXPECT_LT(*r.time_s, closed * 1.003) << *r.time_s << " vs " << closed;
+}
+
+/** The time straight down x = 0 through rows `y` (horizontal metres), each segment timed on
+ *  its node-to-node chord alone: the model before sub-chords, computed here from the ground's
+ *  points with surface_segment and simulate_closed (the figure the sub-chords must beat). */
+double chord_only_time(const Course& c, const std::vector<double>& y) {
+  double t = 0, v = 0;
+  for (std::size_t r = 0; r + 1 < y.size(); ++r) {
+    const SurfacePoint p0 = c.surface->at(0, y[r]), p1 = c.surface->at(0, y[r + 1]);
+    const SurfaceSegment g = surface_segment(p0, p1, 0, y[r], 0, y[r + 1], 9.81, c.skier.mu);
+    const SegmentResult s = simulate_closed(g.l_m, g.a_mps2, c.skier.k_per_m, v);
+    if (!s.feasible) return NAN;
+    t += s.t_s;
+    v = s.v1_mps;
+  }
+  return t;
+}
+
+/** The path simulation's time straight down x = 0 through rows `y`. */
+double straight_time(const Course& c, const std::vector<double>& y) {
+  DpOptions d = test::options_for(c, true);
+  d.surface = c.surface;
+  const DpSolution s = simulate_path(std::vector<double>(y.size(), 0.0), y, d);
+  return s.feasible ? s.time_s : NAN;
+}
+
+/** The two-pitch hill of TwoPitchHillStraightDownHasItsClosedForm and its closed form, s. */
+std::string write_two_pitch(const fs::path& dir) {
+  const double t20 = std::tan(20 * kDeg), t10 = std::tan(10 * kDeg);
+  return write_hill(
+      dir, [&](double, double d) { return d < 50 ? -t20 * d : -t20 * 50 - t10 * (d - 50); });
+}
+double two_pitch_closed_form() {
+  const double g = 9.81;
+  const double l1 = 50 / std::cos(20 * kDeg), a1 = g * std::sin(20 * kDeg);
+  const double l2 = 50 / std::cos(10 * kDeg), a2 = g * std::sin(10 * kDeg);
+  const double t1 = std::sqrt(2 * l1 / a1), v1 = a1 * t1;
+  return t1 + (std::sqrt(v1 * v1 + 2 * a2 * l2) - v1) / a2;  // 8.0534 s
+}
+
+TEST(TerrainCourse, BreakOfSlopeBetweenRowsIsFollowedBySubChords) {
+  // Break seen: kBendToleranceM = 1e9 (never split): 1.6e-3 off the closed form, as the chords.
+  const TempDir dir("twopitchrows");
+  write_two_pitch(dir.path);
+  const Course hill = terrain_course(
+      dir.path,
+      "\"corridor\": {\"x_min\": -10, \"x_max\": 10}, \"start\": {\"x\": 0, \"y\": 0}, "
+      "\"finish\": {\"x_min\": -10, \"x_max\": 10, \"y\": 100}, \"skier\": {\"mu\": 0, \"k\": 0}");
+  const double closed = two_pitch_closed_form();
+  // Rows 25 m apart with the break 7.5 m below one of them: the chord over it cuts the corner.
+  const std::vector<double> y = {0, 17.5, 42.5, 67.5, 92.5, 100};
+  const double chords = chord_only_time(hill, y), sub = straight_time(hill, y);
+  EXPECT_GT(std::abs(chords / closed - 1), 1e-3) << chords << " vs " << closed;
+  EXPECT_NEAR(sub / closed, 1, 1e-3) << sub << " vs " << closed << " (chords " << chords << ")";
+  // The DP on those rows (serial, exact mode) finds that straight line and its time.
+  Mesh mesh = build_mesh(hill, 9, 4);
+  ASSERT_EQ(mesh.row_count(), 6);
+  for (int r = 0; r < 6; ++r)
+    mesh.rows[static_cast<std::size_t>(r)].y_m = y[static_cast<std::size_t>(r)];
+  for (const bool exact : {false, true}) {
+    SCOPED_TRACE(exact);
+    DpOptions o = test::options_for(hill, false, exact);
+    o.surface = hill.surface;
+    const DpSolution s = solve_dp_serial(mesh, o);
+    ASSERT_TRUE(s.feasible);
+    EXPECT_NEAR(s.time_s / closed, 1, 1e-3);
+    EXPECT_NEAR(s.time_s, sub, 1e-9);
+  }
+}
+
+/** A 15 deg pitch with a knoll 2 m high (a roll-over, then a compression) centred 50 m down. */
+double knoll(double, double d) {
+  return -std::tan(15 * kDeg) * d + 2 * std::exp(-(d - 50) * (d - 50) / 64);
+}
+constexpr const char* kKnollCourse =
+    "\"corridor\": {\"x_min\": -10, \"x_max\": 10}, \"start\": {\"x\": 0, \"y\": 0}, "
+    "\"finish\": {\"x_min\": -10, \"x_max\": 10, \"y\": 100}, \"skier\": {\"mu\": 0.05, "
+    "\"k\": 0.002}";
+
+TEST(TerrainCourse, KnollOnCoarseRowsMatchesFineRows) {
+  // Break seen: kBendToleranceM = 1e9 (never split): the 20 m rows 6.0e-3 off the 0.5 m rows.
+  const TempDir dir("knoll");
+  write_hill(dir.path, knoll);
+  const Course hill = terrain_course(dir.path, kKnollCourse);
+  std::vector<double> fine, coarse;
+  for (int i = 0; i <= 200; ++i) fine.push_back(0.5 * i);
+  for (int i = 0; i <= 5; ++i) coarse.push_back(20.0 * i);
+  // The reference: 0.5 m rows, whose chords lie within 2 mm of the ground (no sub-chords).
+  const double reference = straight_time(hill, fine);
+  EXPECT_NEAR(chord_only_time(hill, fine) / reference, 1, 1e-12);
+  const double chords = chord_only_time(hill, coarse), sub = straight_time(hill, coarse);
+  EXPECT_GT(std::abs(chords / reference - 1), 2e-3) << chords << " vs " << reference;
+  EXPECT_NEAR(sub / reference, 1, 1e-3)
+      << sub << " vs " << reference << " (chords " << chords << ")";
+  // The DP on the coarse rows: the straight line, timed as the path simulation times it.
+  const Mesh mesh = build_mesh(hill, 9, 4);
+  ASSERT_EQ(mesh.rows[1].y_m, 20);
+  DpOptions o = test::options_for(hill);
+  o.surface = hill.surface;
+  const DpSolution s = solve_dp_serial(mesh, o);
+  ASSERT_TRUE(s.feasible);
+  EXPECT_NEAR(s.time_s / reference, 1, 1e-3);
+  EXPECT_LE(s.time_s, sub + 1e-9);
+}
+
+TEST(TerrainCourse, SubChordsAgreeSerialAndOpenClOnTheKnoll) {
+  // Break seen: the kernel without its sub-chord loop (any_split = 0): 0.06 s off the serial time.
+  OPTILINE_REQUIRE_OPENCL(rt);
+  const TempDir dir("knollcl");
+  write_hill(dir.path, knoll);
+  const Course hill = terrain_course(dir.path, kKnollCourse);
+  const Mesh mesh = build_mesh(hill, 9, 4);
+  for (const bool no_elimination : {false, true}) {
+    SCOPED_TRACE(no_elimination);
+    DpOptions o = test::options_for(hill, no_elimination);
+    o.surface = hill.surface;
+    const DpSolution serial = solve_dp_serial(mesh, o);
+    model::BackendInfo info;
+    const DpSolution device = solve_dp_opencl(mesh, o, {}, info);
+    EXPECT_EQ(info.used, model::Backend::kOpenCl);
+    ASSERT_TRUE(serial.feasible && device.feasible);
+    EXPECT_EQ(device.nodes, serial.nodes);
+    EXPECT_NEAR(device.time_s, serial.time_s, 1e-9);
+  }
 }
 
 TEST(TerrainCourse, SideHillDriftsLikeARotatedPlane) {
