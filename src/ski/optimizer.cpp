@@ -785,12 +785,13 @@ class CourseSolver {
       res_.splits = l.splits;
       // Against the radius the solve assumed the skis carve (the course's or --min-radius; the
       // FIS GS default under eq. 29, which has no radius of its own).
+      const CarvingGround ground{course_.surface.get(), course_.skier.g_mps2};
       res_.carving = carve_
                          ? check_carving(main_line_.mesh, res_.line,
                                          CarveRule::make(turn_, course_.skier.mu,
                                                          course_.skier.g_mps2, course_.slope_deg),
-                                         turn_.min_radius_m, course_.skier.carry)
-                         : check_carving(main_line_.mesh, res_.line, turn_.min_radius_m);
+                                         turn_.min_radius_m, course_.skier.carry, ground)
+                         : check_carving(main_line_.mesh, res_.line, turn_.min_radius_m, ground);
     }
     if (ne_line_.line.feasible)
       res_.no_elimination = to_line(ne_line_.mesh, ne_line_.x_m, ne_line_.line);

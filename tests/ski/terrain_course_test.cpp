@@ -13,6 +13,7 @@
 #include <string>
 
 #include "coach/surface_check.hpp"
+#include "ski/carving.hpp"
 #include "ski/course.hpp"
 #include "ski/dp.hpp"
 #include "ski/dp_opencl.hpp"
@@ -249,7 +250,7 @@ constexpr const char* kKnollCourse =
     "\"k\": 0.002}";
 
 TEST(TerrainCourse, KnollOnCoarseRowsMatchesFineRows) {
-  // Break seen: kBendToleranceM = 1e9 (never split): the 20 m rows 6.0e-3 off the 0.5 m rows.
+  // Break seen: kBendToleranceM = 1e9 (never split): the 20 m rows 5.9e-3 off the 0.5 m rows.
   const TempDir dir("knoll");
   write_hill(dir.path, knoll);
   const Course hill = terrain_course(dir.path, kKnollCourse);
@@ -319,6 +320,140 @@ TEST(TerrainCourse, SideHillDriftsLikeARotatedPlane) {
   double max_x = 0;
   for (const auto& p : r.line) max_x = std::max(max_x, p.x);
   EXPECT_GT(max_x, 3.0);
+}
+
+/** A weaving line through every row of `mesh`: x = 5 sin(2 pi s / 40) of s = y / y_scale (the
+ *  slope distance on a plane course when y_scale is cos alpha), arriving at 15 m/s. */
+std::vector<model::SkiNode> weave(const Mesh& mesh, double y_scale) {
+  std::vector<model::SkiNode> line;
+  for (const MeshRow& row : mesh.rows) {
+    model::SkiNode n;
+    n.y = row.y_m;
+    n.x = 5 * std::sin(2 * M_PI * (row.y_m / y_scale) / 40);
+    n.v_in_mps = 15;
+    line.push_back(n);
+  }
+  return line;
+}
+
+/** The gates' courses of the carving checks: gates at s = 18 and 37 down the slope (y_scale as
+ *  in weave), the finish at 55. */
+std::string carving_course(double y_scale, const std::string& slope) {
+  auto y = [&](double v) { return num(v * y_scale); };
+  return slope +
+         "\"corridor\": {\"x_min\": -15, \"x_max\": 15}, \"start\": {\"x\": 0, \"y\": 0}, " +
+         "\"gates\": [{\"x\": 4, \"y\": " + y(18) +
+         ", \"pass\": \"right\"}, {\"x\": -5, \"y\": " + y(37) +
+         ", \"pass\": \"left\"}], \"finish\": {\"x_min\": -15, \"x_max\": 15, \"y\": " + y(55) +
+         "}, \"skier\": {\"mu\": 0.05, \"k\": 0.002}, \"turn\": {\"model\": \"carve\"}";
+}
+
+TEST(TerrainCourse, CarvingCheckOnAPlaneRasterIsThePlaneCourses) {
+  // Break seen: the horizontal turn on terrain (node_curvature, the carve branch): 8.16 m vs
+  // the plane's 8.88 m, skid 1.16 vs 0.85 m/s, and the whole solve 8.5% off.
+  const TempDir dir("carveplane");
+  const double alpha = 17, ca = std::cos(alpha * kDeg);
+  write_hill(dir.path, [&](double, double d) { return -d * std::tan(alpha * kDeg); });
+  const Course plane = test::course_from(carving_course(1, "\"slope_deg\": 17, "));
+  const Course hill = terrain_course(dir.path, carving_course(ca, ""));
+  const Mesh pm = build_mesh(plane, 9, 4), hm = build_mesh(hill, 9, 4);
+  const std::vector<model::SkiNode> pl = weave(pm, 1), hl = weave(hm, ca);
+  const CarveRule rule = CarveRule::make(plane.turn, plane.skier.mu, plane.skier.g_mps2, alpha);
+  const CarvingGround ground{hill.surface.get(), hill.skier.g_mps2};
+  for (const bool carve : {false, true}) {
+    SCOPED_TRACE(carve);
+    const model::SkiCarving a =
+        carve ? check_carving(pm, pl, rule, 15, 0.95) : check_carving(pm, pl);
+    const model::SkiCarving b =
+        carve ? check_carving(hm, hl, rule, 15, 0.95, ground) : check_carving(hm, hl, 15, ground);
+    ASSERT_EQ(a.gates.size(), 2u);
+    ASSERT_EQ(b.gates.size(), 2u);
+    for (std::size_t g = 0; g < 2; ++g) {
+      ASSERT_TRUE(a.gates[g].radius_m && b.gates[g].radius_m);
+      EXPECT_NEAR(*b.gates[g].radius_m / *a.gates[g].radius_m, 1, 1e-6)
+          << *a.gates[g].radius_m << " vs " << *b.gates[g].radius_m;
+      EXPECT_NEAR(b.gates[g].y_m, a.gates[g].y_m * ca, 1e-6);
+      EXPECT_EQ(b.gates[g].carvable, a.gates[g].carvable);
+      EXPECT_EQ(b.gates[g].skid_loss_mps.has_value(), a.gates[g].skid_loss_mps.has_value());
+      if (a.gates[g].skid_loss_mps && b.gates[g].skid_loss_mps) {
+        EXPECT_NEAR(*b.gates[g].skid_loss_mps, *a.gates[g].skid_loss_mps, 1e-6);
+      }
+      ASSERT_EQ(b.gates[g].carve_limit_m.has_value(), a.gates[g].carve_limit_m.has_value());
+      if (a.gates[g].carve_limit_m) {
+        EXPECT_NEAR(*b.gates[g].carve_limit_m / *a.gates[g].carve_limit_m, 1, 1e-6);
+      }
+    }
+  }
+  // The whole solve: the answer's check on the plane raster is the plane course's.
+  const model::SkiResult ra = solve_course(plane, serial(9, 2));
+  const model::SkiResult rb = solve_course(hill, serial(9, 2));
+  ASSERT_EQ(ra.carving.gates.size(), rb.carving.gates.size());
+  for (std::size_t g = 0; g < ra.carving.gates.size(); ++g) {
+    ASSERT_TRUE(ra.carving.gates[g].radius_m && rb.carving.gates[g].radius_m);
+    EXPECT_NEAR(*rb.carving.gates[g].radius_m / *ra.carving.gates[g].radius_m, 1, 1e-4);
+    EXPECT_EQ(rb.carving.gates[g].carvable, ra.carving.gates[g].carvable);
+  }
+}
+
+TEST(TerrainCourse, CarvingCheckMeasuresTurnsInTheSideHillsTangentPlane) {
+  // Break seen: node_curvature with the horizontal Menger curvature on terrain: ratio 0.926.
+  const TempDir dir("carveside");
+  const double alpha = 20, theta = 25;
+  const double ta = std::tan(alpha * kDeg), st = std::sin(theta * kDeg),
+               ct = std::cos(theta * kDeg);
+  auto h = [&](double x, double d) { return -ta * (x * st + d * ct); };
+  write_hill(dir.path, h);
+  const Course hill = terrain_course(dir.path, carving_course(1, ""));
+  const Mesh mesh = build_mesh(hill, 9, 4);
+  const std::vector<model::SkiNode> line = weave(mesh, 1);
+  const model::SkiCarving k = check_carving(mesh, line, 15, {hill.surface.get(), 9.81});
+  // Independently: the circle through the three 3-D points (heights from h), projected along
+  // the ground's normal into the tangent plane at the middle one.
+  const double nn = std::sqrt(1 + ta * ta);
+  const double n[3] = {ta * st / nn, ta * ct / nn, 1 / nn};
+  auto radius_at = [&](std::size_t r) {
+    double p[3][3];
+    for (int q = 0; q < 3; ++q) {
+      const model::SkiNode& v = line[r - 1 + static_cast<std::size_t>(q)];
+      p[q][0] = v.x;
+      p[q][1] = v.y;
+      p[q][2] = h(v.x, v.y);
+    }
+    for (int q : {0, 2}) {
+      double off = 0;
+      for (int c = 0; c < 3; ++c) off += (p[q][c] - p[1][c]) * n[c];
+      for (int c = 0; c < 3; ++c) p[q][c] -= off * n[c];
+    }
+    double ab[3], bc[3], ca[3];
+    for (int c = 0; c < 3; ++c) {
+      ab[c] = p[1][c] - p[0][c];
+      bc[c] = p[2][c] - p[1][c];
+      ca[c] = p[0][c] - p[2][c];
+    }
+    const double cr[3] = {ab[1] * bc[2] - ab[2] * bc[1], ab[2] * bc[0] - ab[0] * bc[2],
+                          ab[0] * bc[1] - ab[1] * bc[0]};
+    auto norm = [](const double* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); };
+    return norm(ab) * norm(bc) * norm(ca) / (2 * norm(cr));
+  };
+  // Each gate's reach: halfway to the neighbouring key rows (start, gates, finish).
+  std::vector<double> key;
+  for (const MeshRow& row : mesh.rows)
+    if (row.kind != RowKind::kBetween) key.push_back(row.y_m);
+  ASSERT_EQ(k.gates.size(), 2u);
+  for (std::size_t g = 0; g < 2; ++g) {
+    const double lo = 0.5 * (key[g] + key[g + 1]), hi = 0.5 * (key[g + 1] + key[g + 2]);
+    double tightest = INFINITY, flat = INFINITY;
+    for (std::size_t r = 1; r + 1 < line.size(); ++r) {
+      if (line[r].y < lo || line[r].y > hi) continue;
+      tightest = std::min(tightest, radius_at(r));
+      flat = std::min(flat, 1 / menger_curvature(line[r - 1].x, line[r - 1].y, line[r].x, line[r].y,
+                                                 line[r + 1].x, line[r + 1].y));
+    }
+    ASSERT_TRUE(k.gates[g].radius_m);
+    EXPECT_NEAR(*k.gates[g].radius_m / tightest, 1, 1e-6)
+        << *k.gates[g].radius_m << " vs " << tightest << " (horizontal " << flat << ")";
+    EXPECT_GT(std::abs(flat / tightest - 1), 0.01);  // the oracle tells the two apart
+  }
 }
 
 TEST(TerrainCourse, BadTerrainCoursesNameTheFileAndWhatIsWrong) {
