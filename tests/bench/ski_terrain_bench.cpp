@@ -1,7 +1,8 @@
 // Ski courses on terrain (src/ski/README.md §Terrain): a course's default serial solve on the
 // plane and on a terrain course of the same geometry (the same mesh), a plane raster (the same
-// answer) and a rolling one, and what reading and sampling the raster costs. Target (issue 27):
-// the terrain course's solve within 1.5x the plane course's.
+// answer), a rolling one and a bumpy one (most segments timed on sub-chords), and what reading
+// and sampling the raster costs. Target (issue 27): the terrain course's solve within 1.5x the
+// plane course's (the plane and rolling rasters; the bumpy one is printed beside them).
 //
 //   build/bench/bench_ski_terrain [COURSE]   (default embedded:gs-symmetric.json)
 #include <GeographicLib/LocalCartesian.hpp>
@@ -89,14 +90,21 @@ int main(int argc, char** argv) {
         return -ta * d - 40 / (2 * M_PI) * std::tan(3 * kDeg) * std::cos(2 * M_PI * d / 40) +
                std::tan(2 * kDeg) * e;
       });
+  // Bumpy: waves 1 m high and 25 m long down the fall line, whose chords depart from the ground
+  // by up to 1.6 cm even on 2 m rows: most segments are timed on sub-chords (the costly case).
+  const std::string bumpy =
+      write_hill((dir / "bumpy.tif").string(), length, half,
+                 [&](double, double d) { return -ta * d - 0.5 * std::cos(2 * M_PI * d / 25); });
   const double r0 = bench::wall_s();
   const ski::Course on_plane = on_terrain(plane, flat);
   const double read_s = bench::wall_s() - r0;
   const ski::Course on_rolling = on_terrain(plane, rolling);
-  double t_plane = 0, t_flat = 0, t_roll = 0;
+  const ski::Course on_bumpy = on_terrain(plane, bumpy);
+  double t_plane = 0, t_flat = 0, t_roll = 0, t_bump = 0;
   const double c_plane = solve_s(plane, t_plane);
   const double c_flat = solve_s(on_plane, t_flat);
   const double c_roll = solve_s(on_rolling, t_roll);
+  const double c_bump = solve_s(on_bumpy, t_bump);
   std::printf("course %s, default serial solve (CPU s of this thread)\n", name.c_str());
   std::printf("  read + sample the raster: %.3f s wall (%d x %d grid nodes)\n", read_s,
               on_plane.surface->cols(), on_plane.surface->rows());
@@ -105,6 +113,10 @@ int main(int argc, char** argv) {
               c_flat, t_flat, c_flat / c_plane, t_flat / t_plane - 1);
   std::printf("  rolling raster        %7.3f s CPU  line %.6f s  (%.2fx)\n", c_roll, t_roll,
               c_roll / c_plane);
+  std::printf(
+      "  bumpy raster          %7.3f s CPU  line %.6f s  (%.2fx, sub-chords nearly "
+      "everywhere)\n",
+      c_bump, t_bump, c_bump / c_plane);
   std::printf("  target: terrain within 1.5x of the plane: %s\n",
               c_flat <= 1.5 * c_plane && c_roll <= 1.5 * c_plane ? "met" : "NOT met");
   std::filesystem::remove_all(dir);
