@@ -811,7 +811,7 @@ inline SegmentResult surface_path_step(const SkierPhysics& ph, const SurfaceTurn
     v0 = factor ? cv * (*factor)(e, t.c) : rules.entry_speed(cv, t, p0.nz);
   }
   v0_out = v0;
-  SegmentResult r = surface_arrival(path, s.t_s, v0, ph.k_per_m, opt);
+  const SegmentResult r = surface_arrival(path, s.t_s, v0, ph.k_per_m, opt);
   if (!r.feasible) return r;
   s = {r.t_s, r.v1_mps, g.ux, g.uy, x0, y0, g.uz, p0.z_m};
   return r;  // t_s: the arrival time (the callers read the state)
