@@ -113,10 +113,8 @@ int main(int argc, char** argv) {
               c_flat, t_flat, c_flat / c_plane, t_flat / t_plane - 1);
   std::printf("  rolling raster        %7.3f s CPU  line %.6f s  (%.2fx)\n", c_roll, t_roll,
               c_roll / c_plane);
-  std::printf(
-      "  bumpy raster          %7.3f s CPU  line %.6f s  (%.2fx, sub-chords nearly "
-      "everywhere)\n",
-      c_bump, t_bump, c_bump / c_plane);
+  std::printf("  bumpy raster          %7.3f s CPU  line %.6f s  (%.2fx, mostly sub-chords)\n",
+              c_bump, t_bump, c_bump / c_plane);
   std::printf("  target: terrain within 1.5x of the plane: %s\n",
               c_flat <= 1.5 * c_plane && c_roll <= 1.5 * c_plane ? "met" : "NOT met");
   std::filesystem::remove_all(dir);
