@@ -287,12 +287,26 @@ TEST(TerrainCourse, SubChordsAgreeSerialAndOpenClOnTheKnoll) {
     DpOptions o = test::options_for(hill, no_elimination);
     o.surface = hill.surface;
     const DpSolution serial = solve_dp_serial(mesh, o);
+    ASSERT_TRUE(serial.feasible);
+    // The device's own vector width and one edge per work item (a GPU's: scalar selects).
+    for (const int vw : {0, 1}) {
+      SCOPED_TRACE(vw);
+      model::BackendInfo info;
+      OpenClOptions co;
+      co.vector_width = vw;
+      const DpSolution device = solve_dp_opencl(mesh, o, co, info);
+      EXPECT_EQ(info.used, model::Backend::kOpenCl);
+      ASSERT_TRUE(device.feasible);
+      EXPECT_EQ(device.nodes, serial.nodes);
+      EXPECT_NEAR(device.time_s, serial.time_s, 1e-9);
+    }
+    // The float kernel: its line re-timed in double, within its documented few 1e-6.
     model::BackendInfo info;
-    const DpSolution device = solve_dp_opencl(mesh, o, {}, info);
-    EXPECT_EQ(info.used, model::Backend::kOpenCl);
-    ASSERT_TRUE(serial.feasible && device.feasible);
-    EXPECT_EQ(device.nodes, serial.nodes);
-    EXPECT_NEAR(device.time_s, serial.time_s, 1e-9);
+    OpenClOptions co;
+    co.precision = model::KernelPrecision::kFloat;
+    const DpSolution device = solve_dp_opencl(mesh, o, co, info);
+    ASSERT_TRUE(device.feasible);
+    EXPECT_NEAR(device.time_s / serial.time_s, 1, 1e-5);
   }
 }
 
