@@ -102,6 +102,8 @@ struct SurfacePath {
  *  (surface_path's rule, without building the sub-chords). */
 bool surface_bends(const Surface& ground, double z0_m, double z1_m, double x0, double y0, double x1,
                    double y1) noexcept;
+/** The segment from (x0, y0) to (x1, y1) as the engine times it, p0 and p1 the ground at its
+ *  ends (Surface::at), g and mu for the accelerations. */
 SurfacePath surface_path(const Surface& ground, const SurfacePoint& p0, const SurfacePoint& p1,
                          double x0, double y0, double x1, double y1, double g_mps2,
                          double mu) noexcept;
