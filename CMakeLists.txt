@@ -9,6 +9,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# Unity builds (batches of 8 files per translation unit) for every target: each file of a
+# module includes the same heavy headers (nlohmann's JSON, Cairo, GoogleTest), compiled once per
+# batch instead of once per file (figures: README, Quick start). Files of one target therefore share their anonymous namespaces: a name defined in two of
+# them is a compile error (never a silent pick); a target or file that must stay alone says so
+# (src/ski, tests/ski). -DCMAKE_UNITY_BUILD=OFF builds file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+
 option(OPTILINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OPTILINE_TESTS "Build the test suite" ON)
 option(OPTILINE_FUZZ "Build the libFuzzer programs (clang only; implies sanitizers)" OFF)

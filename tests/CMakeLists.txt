@@ -14,10 +14,11 @@ function(_optiline_test_settings target)
   # files, heavy with GoogleTest and JSON templates, compile about a fifth faster.
   # GCC 12 at -O1 reports std::string's operator+ on a literal as out of bounds or overflowing
   # (GCC bug 105651, false positives); -Winvalid-pch makes a precompiled header that cannot be
-  # used an error.
+  # used an error. -Wno-subobject-linkage: in a unity batch a test file is no longer the main
+  # file, so g++ flags each TEST_F class whose fixture lives in that file's anonymous namespace.
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>
                          $<$<CXX_COMPILER_ID:GNU>:-Winvalid-pch -Wno-array-bounds
-                         -Wno-stringop-overflow>)
+                         -Wno-stringop-overflow -Wno-subobject-linkage>)
   target_link_libraries(${target} PRIVATE optiline_warnings GTest::gtest)
   target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/src" "${PROJECT_SOURCE_DIR}"
                              "${PROJECT_SOURCE_DIR}/tests")

@@ -20,7 +20,7 @@ using gl::kSupersample;
 using gl::Vec3;
 
 /** The plate's canvas, px. */
-constexpr int kPlateW = 1400, kPlateH = 860;
+constexpr int kTrackPlateW = 1400, kTrackPlateH = 860;
 
 /** Flight geometry in world units: km east, km north, exaggerated km up. */
 struct TrackWorld {
@@ -265,9 +265,9 @@ Plate track_3d_plate(std::shared_ptr<const model::XcScore> score, const std::str
       id, "3-D view of the flight",
       "The track in space with a curtain to the ground, the scored legs on the "
       "ground and turnpoint poles (OSMesa off-screen rendering).",
-      kPlateW, kPlateH, [score](int w, int h) { return render_view(*score, w, h); },
+      kTrackPlateW, kTrackPlateH, [score](int w, int h) { return render_view(*score, w, h); },
       [score](cairo_t* cr, const TrackView& view) {
-        draw_track_plate(cr, *score, view, kPlateW, kPlateH);
+        draw_track_plate(cr, *score, view, kTrackPlateW, kTrackPlateH);
       });
 }
 

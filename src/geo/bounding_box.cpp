@@ -7,7 +7,6 @@
 namespace optiline::geo {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 /** Calls f(lat) with every latitude on the meridian edge at `lon_deg` where the sphere distance
  *  from `p` can be extreme: the edge ends and the clamped stationary points. Along a meridian,

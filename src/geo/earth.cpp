@@ -12,7 +12,6 @@
 namespace optiline::geo {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 }  // namespace
 

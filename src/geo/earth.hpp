@@ -11,6 +11,8 @@ namespace optiline::geo {
 
 /** FAI sphere radius, km (FAI Sporting Code Section 7, Common Section, "FAI Sphere"). */
 inline constexpr double kFaiEarthRadiusKm = 6371.0;
+/** Radians per degree. */
+inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 /** Which earth model a rule set measures on (the result's enum, model/earth_model.hpp). */
 using EarthModel = model::EarthModel;

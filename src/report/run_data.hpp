@@ -11,6 +11,12 @@
 
 namespace optiline::report {
 
+/** A template flag: mustache's true or false. */
+inline kainjow::mustache::data flag(bool b) {
+  using Data = kainjow::mustache::data;
+  return Data(b ? Data::type::bool_true : Data::type::bool_false);
+}
+
 /** Template data of the runs of `r` ("has_runs", "runs", "ideal", ...), to merge into the ski
  *  section's data. */
 void add_run_data(kainjow::mustache::data& section, const model::SkiResult& r);

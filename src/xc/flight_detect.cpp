@@ -18,7 +18,7 @@
 namespace optiline::xc {
 namespace {
 
-constexpr auto kInfo = model::XcSeverity::kInfo;
+using model::XcSeverity::kInfo;
 
 // Durations below are for a fix every second or few; Scale stretches them for sparse tracks.
 constexpr double kHalfWindowS = 10;         // centred speed window: 20 s

@@ -22,7 +22,7 @@
 namespace optiline::xc {
 namespace {
 
-constexpr auto kInfo = model::XcSeverity::kInfo;
+using model::XcSeverity::kInfo;
 constexpr auto kWarning = model::XcSeverity::kWarning;
 constexpr std::int64_t kDayS = 86400;
 

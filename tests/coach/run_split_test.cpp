@@ -172,10 +172,7 @@ RunTrack record(const Motion& m, const Recording& r) {
   return run;
 }
 
-/** The optimal line's time at the start of sector `sector` (1-based). */
-double sector_start(const model::SkiResult& r, int sector) {
-  return sector == 1 ? 0.0 : r.splits[static_cast<std::size_t>(sector - 2)].t_s;
-}
+using ski::test::sector_start;
 
 constexpr double kTargetS = 0.03;
 

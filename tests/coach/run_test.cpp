@@ -146,9 +146,7 @@ std::string gpx_of(const RunTrack& run, int segments = 1, bool times = true) {
   return o.str();
 }
 
-double sector_start(const model::SkiResult& r, int sector) {  // 1-based; optimal line time
-  return sector == 1 ? 0.0 : r.splits[static_cast<std::size_t>(sector - 2)].t_s;
-}
+using ski::test::sector_start;
 
 TEST(Runs, OptimalLineSampledAt10HzMatchesAtEveryGate) {
   const auto& f = fixture();

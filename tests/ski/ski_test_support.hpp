@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "model/ski_result.hpp"
 #include "ski/course.hpp"
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
@@ -59,6 +60,11 @@ inline void expect_error(const std::function<void()>& f, const std::string& part
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
   }
+}
+
+/** The optimal line's time at the start of sector `sector` (1-based). */
+inline double sector_start(const model::SkiResult& r, int sector) {
+  return sector == 1 ? 0.0 : r.splits[static_cast<std::size_t>(sector - 2)].t_s;
 }
 
 }  // namespace optiline::ski::test

@@ -12,7 +12,7 @@ using optiline::xc::IgcFile;
 
 namespace {
 
-const fs::path kDir = fs::path(OPTILINE_SOURCE_DIR) / "tests" / "xc_input";
+const fs::path kFixtureDir = fs::path(OPTILINE_SOURCE_DIR) / "tests" / "xc_input";
 
 /** A fixture's fixes and the flights detected in them. */
 struct Loaded {
@@ -20,8 +20,8 @@ struct Loaded {
   optiline::xc::FlightDetection detected;
 };
 
-Loaded load(const std::string& name) {
-  IgcFile f = optiline::xc::read_igc(kDir / name);
+Loaded load_detected(const std::string& name) {
+  IgcFile f = optiline::xc::read_igc(kFixtureDir / name);
   optiline::xc::FlightDetection d = optiline::xc::detect_flights(f);
   return {std::move(f), std::move(d)};
 }
@@ -36,7 +36,7 @@ bool has_diag(const Loaded& f, const std::string& needle) {
 }  // namespace
 
 TEST(FlightDetect, OneGlideIsOneFlight) {
-  const Loaded f = load("g-record.igc");  // 40 s still, 300 s glide, 60 s still
+  const Loaded f = load_detected("g-record.igc");  // 40 s still, 300 s glide, 60 s still
   ASSERT_EQ(f.detected.flights.size(), 1u);
   EXPECT_EQ(f.detected.default_flight, 0u);
   // Take-off: the last still fix before the glide (the window sees the motion 10 s early).
@@ -46,7 +46,7 @@ TEST(FlightDetect, OneGlideIsOneFlight) {
 }
 
 TEST(FlightDetect, TwoFlightsAndTheFartherIsTheDefault) {
-  const Loaded f = load("two-flights.igc");
+  const Loaded f = load_detected("two-flights.igc");
   ASSERT_EQ(f.detected.flights.size(), 2u);
   EXPECT_EQ(f.detected.default_flight, 1u);
   EXPECT_LT(f.detected.flights[0].last, f.detected.flights[1].first);
@@ -54,7 +54,7 @@ TEST(FlightDetect, TwoFlightsAndTheFartherIsTheDefault) {
 }
 
 TEST(FlightDetect, TopLandingSplitsTheFlight) {
-  const Loaded f = load("top-landing.igc");
+  const Loaded f = load_detected("top-landing.igc");
   ASSERT_EQ(f.detected.flights.size(), 2u);
   const auto gap =
       f.file.fixes[f.detected.flights[1].first].t_s - f.file.fixes[f.detected.flights[0].last].t_s;
@@ -63,21 +63,21 @@ TEST(FlightDetect, TopLandingSplitsTheFlight) {
 }
 
 TEST(FlightDetect, HikeIsNotFlight) {
-  const Loaded f = load("hike-and-fly.igc");
+  const Loaded f = load_detected("hike-and-fly.igc");
   ASSERT_EQ(f.detected.flights.size(), 1u);
   // 900 s of hiking, 40 s standing, then the glide: take-off near fix 940.
   EXPECT_NEAR(static_cast<double>(f.detected.flights[0].first), 939, 12);
 }
 
 TEST(FlightDetect, CarRideIsNotAFlight) {
-  const Loaded f = load("car-ride.igc");
+  const Loaded f = load_detected("car-ride.igc");
   ASSERT_EQ(f.detected.flights.size(), 1u);
   EXPECT_LT(f.detected.flights[0].last, 600u);
   EXPECT_TRUE(has_diag(f, "taken as a car ride, not a flight"));
 }
 
 TEST(FlightDetect, SignalLossInFlightIsOneFlight) {
-  const Loaded f = load("signal-loss.igc");
+  const Loaded f = load_detected("signal-loss.igc");
   ASSERT_EQ(f.detected.flights.size(), 1u);
   EXPECT_TRUE(has_diag(f,
                        "no fixes for 301 s (10:06:39 to 10:11:40) while flying, 3.0 km apart: "
