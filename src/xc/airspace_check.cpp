@@ -20,9 +20,9 @@ constexpr std::size_t kLeafFixes = 32;
 
 /** A tree of lat/lon boxes over consecutive fix ranges (a track's neighbouring fixes are
  *  neighbours in space, so a few boxes cover it tightly). */
-class FixIndex {
+class FixBoxTree {
  public:
-  FixIndex(const std::vector<double>& lat, const std::vector<double>& lon) : lat_(lat), lon_(lon) {
+  FixBoxTree(const std::vector<double>& lat, const std::vector<double>& lon) : lat_(lat), lon_(lon) {
     if (!lat.empty()) build(0, lat.size());
   }
   /** The track's whole box. */
@@ -192,7 +192,7 @@ class OneAirspace {
               const TrackAltitudes& alt, const AirspaceCheckOptions& o)
       : a_(a), t_(t), date_(date), alt_(alt), o_(o) {}
 
-  void run(const FixIndex& index, model::XcAirspaceCheck& out, bool& used_pressure,
+  void run(const FixBoxTree& index, model::XcAirspaceCheck& out, bool& used_pressure,
            bool& used_amsl) {
     model::XcAirspaceShape shape = shape_of();
     const std::vector<geo::LatLon> ring = airspace_boundary(a_);
@@ -348,7 +348,7 @@ model::XcAirspaceCheck check_airspace(const AirspaceSet& set, const model::XcTra
   out.files = set.files;
   out.airspaces_read = static_cast<std::int64_t>(set.airspaces.size());
   out.classes = options.classes;
-  const FixIndex index(track.lat, track.lon);
+  const FixBoxTree index(track.lat, track.lon);
   const geo::BoundingBox track_box = index.box();
   const TrackAltitudes alt = track_altitudes(track);
   bool used_pressure = false, used_amsl = false;
