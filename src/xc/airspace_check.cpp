@@ -22,7 +22,8 @@ constexpr std::size_t kLeafFixes = 32;
  *  neighbours in space, so a few boxes cover it tightly). */
 class FixBoxTree {
  public:
-  FixBoxTree(const std::vector<double>& lat, const std::vector<double>& lon) : lat_(lat), lon_(lon) {
+  FixBoxTree(const std::vector<double>& lat, const std::vector<double>& lon)
+      : lat_(lat), lon_(lon) {
     if (!lat.empty()) build(0, lat.size());
   }
   /** The track's whole box. */
