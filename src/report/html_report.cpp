@@ -49,7 +49,6 @@ Data fact(const std::string& key, const std::string& value) {
 
 Data list() { return Data(Data::type::list); }
 
-
 using render::duration_hms;
 using render::time_of_day;
 

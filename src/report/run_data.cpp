@@ -39,7 +39,6 @@ std::string gates_list(const std::vector<int>& gates) {
   return s;
 }
 
-
 /** Sets `row[keys[c]] = cells[c]` for every column: the template's names for a table's cells. */
 void set_cells(Data& row, const std::vector<const char*>& keys,
                const std::vector<std::string>& cells) {
