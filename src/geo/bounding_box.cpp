@@ -7,7 +7,6 @@
 namespace optiline::geo {
 namespace {
 
-
 /** Calls f(lat) with every latitude on the meridian edge at `lon_deg` where the sphere distance
  *  from `p` can be extreme: the edge ends and the clamped stationary points. Along a meridian,
  *  cos d = A sin(lat) + B cos(lat) is a sinusoid, so its extremes on an interval lie there. */

@@ -10,10 +10,7 @@
 #include "core/errors.hpp"
 
 namespace optiline::geo {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 double sphere_distance_km(LatLon a, LatLon b) noexcept {
   // Haversine, h = hav(central angle). Evaluated as 2 atan2(sqrt h, sqrt(1 - h)) with 1 - h from
