@@ -71,10 +71,24 @@ Enum enum_value(EnumNames<Enum> names, const BasicJsonType& j, const char* type)
     const Type nlohmann_json_default_obj{};                                                 \
     NLOHMANN_JSON_EXPAND(NLOHMANN_JSON_PASTE(NLOHMANN_JSON_FROM_WITH_DEFAULT, __VA_ARGS__)) \
   }
+/** OPTILINE_JSON_TYPE with one more field, `Omitted` (a std::optional), that is written only when
+ *  it holds a value: a result without it keeps the bytes it had before the field existed (the
+ *  ski result's terrain grid, absent on a plane course). A missing field reads back as empty. */
+#define OPTILINE_JSON_TYPE_OMITTING(Type, Omitted, ...)                                     \
+  void to_json(nlohmann::json& nlohmann_json_j, const Type& nlohmann_json_t) {              \
+    NLOHMANN_JSON_EXPAND(NLOHMANN_JSON_PASTE(NLOHMANN_JSON_TO, __VA_ARGS__))                \
+    if (nlohmann_json_t.Omitted) nlohmann_json_j[#Omitted] = *nlohmann_json_t.Omitted;      \
+  }                                                                                         \
+  void from_json(const nlohmann::json& nlohmann_json_j, Type& nlohmann_json_t) {            \
+    const Type nlohmann_json_default_obj{};                                                 \
+    NLOHMANN_JSON_EXPAND(NLOHMANN_JSON_PASTE(NLOHMANN_JSON_FROM_WITH_DEFAULT, __VA_ARGS__)) \
+    NLOHMANN_JSON_FROM_WITH_DEFAULT(Omitted)                                                \
+  }
 #else
 #define OPTILINE_JSON_TYPE(Type, ...)         \
   void to_json(nlohmann::json&, const Type&); \
   void from_json(const nlohmann::json&, Type&);
+#define OPTILINE_JSON_TYPE_OMITTING(Type, Omitted, ...) OPTILINE_JSON_TYPE(Type, Omitted)
 #endif
 
 /** NLOHMANN_JSON_SERIALIZE_ENUM, except that reading a name that is none of the enum's throws

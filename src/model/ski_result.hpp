@@ -224,6 +224,23 @@ struct SkiCarving {
 };
 OPTILINE_JSON_TYPE(SkiCarving, sidecut_radius_m, edge_angle_deg, carving_radius_m, gates)
 
+/** Most nodes a side of the terrain grid the result carries (SkiTerrainGrid). */
+constexpr int kSkiTerrainGridMaxNodes = 200;
+
+/** The ground of a terrain course as the plates draw it (src/ski/README.md §Terrain,
+ * render/README.md §Terrain): heights on a regular grid over the corridor from the start to the
+ * finish, in the course frame (x across, y down the fall line, horizontal metres), decimated from
+ * the solver's sampling to square cells with at most kSkiTerrainGridMaxNodes nodes a side; enough
+ * for relief, contours and profiles, not for re-solving. Absent on a plane course. */
+struct SkiTerrainGrid {
+  double x0_m = 0, y0_m = 0;  ///< the first node (corridor x_min, start y), m
+  double dx_m = 0, dy_m = 0;  ///< node spacing across and down the fall line, m
+  int cols = 0, rows = 0;     ///< nodes across (x) and down (y)
+  double base_m = 0;          ///< the start's height in the raster's vertical datum, m
+  std::vector<double> z_m;    ///< heights above the start's, m (to the cm), row-major: y rows
+};
+OPTILINE_JSON_TYPE(SkiTerrainGrid, x0_m, y0_m, dx_m, dy_m, cols, rows, base_m, z_m)
+
 /** The whole ski result, format "optiline-ski-result/1". */
 struct SkiResult {
   std::string format = "optiline-ski-result/1";
@@ -248,10 +265,12 @@ struct SkiResult {
   double gate_tolerance_m = 0;                   ///< runs: how far inside a pole still passes, m
   std::vector<SkiAthlete> athletes;              ///< runs grouped per athlete, fastest first
   std::optional<SkiRunComparison> comparison;    ///< two chosen runs head to head (--compare)
+  /** The ground under a terrain course, for the plates; absent (not written) on a plane. */
+  std::optional<SkiTerrainGrid> terrain;
 };
-OPTILINE_JSON_TYPE(SkiResult, format, version, course, parameters, mesh, backend, time_s, line,
-                   splits, no_elimination, simulations, compute_ms, convergence, heuristic_time_s,
-                   labels, refinement, carving, runs, ideal_run, gate_tolerance_m, athletes,
-                   comparison)
+OPTILINE_JSON_TYPE_OMITTING(SkiResult, terrain, format, version, course, parameters, mesh, backend,
+                            time_s, line, splits, no_elimination, simulations, compute_ms,
+                            convergence, heuristic_time_s, labels, refinement, carving, runs,
+                            ideal_run, gate_tolerance_m, athletes, comparison)
 
 }  // namespace optiline::model

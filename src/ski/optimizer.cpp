@@ -19,6 +19,7 @@
 #include "ski/polish.hpp"
 #include "ski/refine.hpp"
 #include "ski/solve_option.hpp"
+#include "ski/surface_grid.hpp"
 
 namespace optiline::ski {
 namespace {
@@ -544,6 +545,7 @@ class CourseSolver {
     turn_ = resolve_turn(course_, o_);
     res_.version = OPTILINE_VERSION;
     res_.course = echo(course_, turn_);
+    if (course_.surface) res_.terrain = plate_grid(*course_.surface);  // for the plates
     res_.parameters.model = model_kind;
     res_.parameters.exact = o_.exact;
     res_.parameters.no_elimination = o_.no_elimination;
