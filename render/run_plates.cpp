@@ -9,6 +9,7 @@
 #include "render/cairo/label_placer.hpp"
 #include "render/run_plate_parts.hpp"
 #include "render/ski_plates.hpp"
+#include "render/terrain_map.hpp"
 
 namespace optiline::render {
 namespace run_parts {
@@ -191,11 +192,16 @@ void draw_runs_course_legend(cairo_t* cr, const SkiResult& r, const Axes& a, dou
   const std::vector<LegendItem> right(items.begin() + static_cast<long>(half), items.end());
   draw_legend(cr, left_x, key_y, left);
   if (!right.empty()) draw_legend(cr, left_x + legend_size(cr, left).w + 16, key_y, right);
-  const std::vector<LegendItem> gates = {
+  std::vector<LegendItem> gates = {
       {"pole, pass on its left", palette::kLeftPole, LegendMark::kDot, 5},
       {"pole, pass on its right", palette::kRightPole, LegendMark::kDot, 5},
       {"gate line", palette::kMuted, LegendMark::kBox, 2},
   };
+  if (r.terrain) {
+    const HeightRange range = height_range(*r.terrain);
+    gates.push_back({contour_legend_text(contour_interval(range.hi_m - range.lo_m)), kContourInk,
+                     LegendMark::kLine, 1.3});
+  }
   draw_legend(cr, width_px - 30.0, key_y, gates, true);
 }
 
@@ -224,12 +230,32 @@ void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_
   st.y_ticks = std::max(2, static_cast<int>(a.frame.h / 45));
   draw_axes(cr, a, st);
   LabelPlacer labels(cr, a.frame);
+  TerrainLayer terrain;
   {
     ClipTo clip(cr, a.frame);
-    cairo_rectangle(cr, a.frame.x, a.py(c.corridor_x_min), a.frame.w,
-                    a.py(c.corridor_x_max) - a.py(c.corridor_x_min));
-    set_color(cr, {0.91, 0.95, 1.0});
-    cairo_fill(cr);
+    if (r.terrain) {  // the relief and contours under the lines, as on the course plate
+      std::vector<CanvasLine> lines(1), marks;
+      for (const auto& n : r.line)
+        lines[0].xs.push_back(a.px(n.y)), lines[0].ys.push_back(a.py(n.x));
+      for (const auto& run : r.runs) {
+        CanvasLine l;
+        for (const auto& p : run.track) l.xs.push_back(a.px(p.y)), l.ys.push_back(a.py(p.x));
+        lines.push_back(std::move(l));
+      }
+      for (const auto& g : c.gates) {
+        const double px = a.px(g.y), py = a.py(g.x);
+        marks.push_back({{px - 24, px + 24}, {py - 16, py + 16}});
+        marks.push_back({{px - 24, px + 24}, {py + 16, py - 16}});
+        marks.push_back({{px, px}, {a.py(g.line_x_min), a.py(g.line_x_max)}});
+      }
+      terrain = draw_terrain_top_view(cr, a, *r.terrain, lines, marks);
+      for (const Box& b : terrain.boxes()) labels.reserve(b);
+    } else {
+      cairo_rectangle(cr, a.frame.x, a.py(c.corridor_x_min), a.frame.w,
+                      a.py(c.corridor_x_max) - a.py(c.corridor_x_min));
+      set_color(cr, {0.91, 0.95, 1.0});
+      cairo_fill(cr);
+    }
     for (const auto& g : c.gates) {
       set_color(cr, pole_color(g.pass), 0.25);
       cairo_set_line_width(cr, 7);
@@ -244,6 +270,7 @@ void draw_runs_course(cairo_t* cr, const SkiResult& r, int width_px, int height_
     cairo_line_to(cr, a.px(c.finish_y),
                   a.py(c.finish_x_max) + (c.finish_x_min == c.finish_x_max ? 5 : 0));
     cairo_stroke(cr);
+    draw_contour_labels(cr, terrain);
     {
       std::vector<double> xs, ys;
       for (const auto& n : r.line) {
@@ -520,6 +547,13 @@ std::vector<Plate> run_plates(std::shared_ptr<const SkiResult> r, const std::str
                     "Speed of each run and of the optimal line along the course, km/h.",
                     kRunsChartW, kRunsChartH,
                     [r](cairo_t* cr) { draw_runs_speed(cr, *r, kRunsChartW, kRunsChartH); }});
+  if (r->terrain) {
+    plates.push_back({prefix + "runs-profile", "Slope profile",
+                      "The ground's height and grade under the optimal line and each run, from "
+                      "the course's terrain.",
+                      kRunsChartW, kRunsChartH,
+                      [r](cairo_t* cr) { draw_runs_profile(cr, *r, kRunsChartW, kRunsChartH); }});
+  }
   plates.push_back({prefix + "runs-loss", "Where the time went",
                     "Time lost per sector to the line and to the skiing, per run.", kRunsChartW,
                     kRunsChartH,

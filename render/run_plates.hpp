@@ -31,6 +31,10 @@ void draw_runs_delta(cairo_t* cr, const model::SkiResult& r, int width_px, int h
 /** Speed of every run and of the optimal line against y, km/h. */
 void draw_runs_speed(cairo_t* cr, const model::SkiResult& r, int width_px, int height_px);
 
+/** The ground's height and grade along the optimal line and each run, against y (terrain
+ *  courses only: model::SkiResult::terrain; run_profile_plate.cpp). */
+void draw_runs_profile(cairo_t* cr, const model::SkiResult& r, int width_px, int height_px);
+
 /** Time lost per sector, split into the line and the skiing, per run. */
 void draw_runs_loss(cairo_t* cr, const model::SkiResult& r, int width_px, int height_px);
 

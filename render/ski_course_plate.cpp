@@ -10,14 +10,16 @@
 
 #include "render/cairo/draw.hpp"
 #include "render/cairo/label_placer.hpp"
+#include "render/terrain_map.hpp"
 
 namespace optiline::render::ski_parts {
 namespace {
 
 std::string course_subtitle(const SkiResult& r) {
   const auto& c = r.course;
-  std::string s = "slope " + format_fixed(c.slope_deg, 1) + "°, μ " + format_fixed(c.mu, 3) +
-                  ", k " + format_fixed(c.k, 4) + " 1/m · mesh " + std::to_string(r.mesh.columns) +
+  const std::string ground = r.terrain ? "terrain, mean grade " : "slope ";
+  std::string s = ground + format_fixed(c.slope_deg, 1) + "°, μ " + format_fixed(c.mu, 3) + ", k " +
+                  format_fixed(c.k, 4) + " 1/m · mesh " + std::to_string(r.mesh.columns) +
                   " columns × " + std::to_string(r.mesh.rows) + " rows (" +
                   std::to_string(r.mesh.rows_between) + " between key rows) · optimal " +
                   seconds(r.time_s) + ", " + kIdealShort + " " + seconds(r.no_elimination.time_s);
@@ -56,6 +58,11 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   };
   // The legend lists only what is drawn: no optimal line when none is feasible.
   if (!r.time_s) lines.erase(lines.begin());
+  if (r.terrain) {
+    const HeightRange range = height_range(*r.terrain);
+    lines.push_back({contour_legend_text(contour_interval(range.hi_m - range.lo_m)), kContourInk,
+                     LegendMark::kLine, 1.3});
+  }
   std::vector<LegendItem> gates = {
       {"pole, pass on its left", palette::kLeftPole, LegendMark::kDot, 5},
       {"pole, pass on its right", palette::kRightPole, LegendMark::kDot, 5},
@@ -92,6 +99,10 @@ void draw_ski_course(cairo_t* cr, const SkiResult& r, int width_px, int height_p
   cairo_fill(cr);
   draw_text(cr, side_x + 128, ay, "downhill (fall line)", {12, false, palette::kInk}, HAlign::kLeft,
             VAlign::kMiddle);
+  if (r.terrain) {
+    draw_text(cr, side_x, ay + 42, "shaded relief, lit from the upper left",
+              {11, false, palette::kMuted}, HAlign::kLeft, VAlign::kMiddle);
+  }
   draw_text(cr, side_x, ay + 24, "top view at true scale; +x is the skier's right",
             {11, false, palette::kMuted}, HAlign::kLeft, VAlign::kMiddle);
 }

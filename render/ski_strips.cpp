@@ -11,6 +11,7 @@
 
 #include "render/cairo/draw.hpp"
 #include "render/cairo/label_placer.hpp"
+#include "render/terrain_map.hpp"
 
 namespace optiline::render::ski_parts {
 
@@ -113,11 +114,13 @@ namespace {
 void draw_corridor_and_mesh(cairo_t* cr, const SkiResult& r, const Strip& s) {
   const auto& c = r.course;
   const Axes& a = s.axes;
-  // Corridor: the skiable width.
+  // Corridor: the skiable width (on a terrain course the relief under it fills it).
   const double cy0 = a.py(c.corridor_x_min), cy1 = a.py(c.corridor_x_max);
-  cairo_rectangle(cr, a.frame.x, cy0, a.frame.w, cy1 - cy0);
-  set_color(cr, palette::kCorridor);
-  cairo_fill(cr);
+  if (!r.terrain) {
+    cairo_rectangle(cr, a.frame.x, cy0, a.frame.w, cy1 - cy0);
+    set_color(cr, palette::kCorridor);
+    cairo_fill(cr);
+  }
   set_color(cr, palette::kCorridorEdge);
   cairo_set_line_width(cr, 1.5);
   cairo_move_to(cr, a.frame.x, cy0);
@@ -178,10 +181,12 @@ void draw_finish_line(cairo_t* cr, const Axes& a, const model::SkiCourseEcho& c)
 /** Poles on top, with gate number and split time on the side away from the line, placed inside
  *  the strip by the label placer (off the other labels, poles and both lines); rings where the
  *  line skids, with what the skid cost. */
-void draw_poles_and_labels(cairo_t* cr, const SkiResult& r, const Strip& s) {
+void draw_poles_and_labels(cairo_t* cr, const SkiResult& r, const Strip& s,
+                           const std::vector<Box>& reserved) {
   const auto& c = r.course;
   const Axes& a = s.axes;
   LabelPlacer labels(cr, a.frame);
+  for (const Box& b : reserved) labels.reserve(b);
   for (const auto* line : {&r.line, &r.no_elimination.line}) {
     std::vector<double> xs, ys;
     for (const auto& n : *line) xs.push_back(a.px(n.y)), ys.push_back(a.py(n.x));
@@ -223,6 +228,35 @@ void draw_poles_and_labels(cairo_t* cr, const SkiResult& r, const Strip& s) {
   labels.draw();
 }
 
+/** Both lines on the strip's canvas (for the contour labels to keep off). */
+std::vector<CanvasLine> lines_on(const Axes& a, const SkiResult& r) {
+  std::vector<CanvasLine> out;
+  for (const auto* line : {&r.line, &r.no_elimination.line}) {
+    CanvasLine l;
+    for (const auto& n : *line) l.xs.push_back(a.px(n.y)), l.ys.push_back(a.py(n.x));
+    out.push_back(std::move(l));
+  }
+  return out;
+}
+
+/** The poles, the start and the finish line with their labels' room (for the contour labels to
+ *  keep off). */
+std::vector<CanvasLine> marks_on(const Axes& a, const SkiResult& r) {
+  const auto& c = r.course;
+  std::vector<CanvasLine> out;
+  for (const auto& g : c.gates) {
+    const double px = a.px(g.y), py = a.py(g.x);
+    out.push_back({{px - 30, px + 30}, {py - 16, py + 16}});  // the pole and its gate label
+    out.push_back({{px - 30, px + 30}, {py + 16, py - 16}});
+  }
+  for (const auto& g : c.gates)
+    out.push_back({{a.px(g.y), a.px(g.y)}, {a.py(g.line_x_min), a.py(g.line_x_max)}});
+  out.push_back({{a.px(c.start_y)}, {a.py(c.start_x)}});
+  out.push_back(
+      {{a.px(c.finish_y), a.px(c.finish_y)}, {a.py(c.finish_x_min), a.py(c.finish_x_max)}});
+  return out;
+}
+
 }  // namespace
 
 void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, double v_min,
@@ -235,16 +269,20 @@ void draw_strip(cairo_t* cr, const SkiResult& r, const Strip& s, bool last, doub
   style.x_ticks = std::max(4, static_cast<int>(a.frame.w / 90));
   style.y_ticks = std::max(2, static_cast<int>(a.frame.h / 45));
   draw_axes(cr, a, style);
+  TerrainLayer terrain;
   {
     ClipTo clip(cr, a.frame);
+    if (r.terrain)
+      terrain = draw_terrain_top_view(cr, a, *r.terrain, lines_on(a, r), marks_on(a, r));
     draw_corridor_and_mesh(cr, r, s);
     draw_gate_lines(cr, a, c);
     draw_finish_line(cr, a, c);
+    draw_contour_labels(cr, terrain);
     stroke_speed_line(cr, a, r.no_elimination.line, v_min, v_max, 2.4, true);
     stroke_speed_line(cr, a, r.line, v_min, v_max, 3.6, false);
     draw_marker(cr, a.px(c.start_y), a.py(c.start_x), kStartMark);
   }
-  draw_poles_and_labels(cr, r, s);
+  draw_poles_and_labels(cr, r, s, terrain.boxes());
 }
 
 }  // namespace optiline::render::ski_parts

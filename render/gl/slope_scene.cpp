@@ -10,6 +10,7 @@
 #include "render/gl/plate_3d.hpp"
 #include "render/run_plates.hpp"
 #include "render/ski_plates.hpp"
+#include "render/terrain_map.hpp"
 
 namespace optiline::render {
 namespace {
@@ -21,19 +22,80 @@ using gl::Vec3;
 /** The plate's canvas, px. */
 constexpr int kPlateW = 1400, kPlateH = 820;
 
-/** Slope-plane coordinates (x across, y down the fall line, m) to world (z up). */
+/** Course coordinates (x across, y down the fall line, m) to world (z up): on the slope plane
+ *  (y along the slope), or on a terrain course over the ground (x, y horizontal, z the grid's
+ *  height). */
 struct SlopeFrame {
   double sin_a = 0, cos_a = 1;
-  /** The frame of a course's slope (its angle clamped to [0, 89] degrees). */
-  static SlopeFrame of(const model::SkiCourseEcho& c) {
-    const double alpha = std::clamp(c.slope_deg, 0.0, 89.0) * M_PI / 180;
-    return {std::sin(alpha), std::cos(alpha)};
+  const model::SkiTerrainGrid* grid = nullptr;  ///< the ground (terrain courses)
+  /** The frame of a course's slope (its angle clamped to [0, 89] degrees), or its terrain. */
+  static SlopeFrame of(const model::SkiResult& r) {
+    const double alpha = std::clamp(r.course.slope_deg, 0.0, 89.0) * M_PI / 180;
+    return {std::sin(alpha), std::cos(alpha), r.terrain ? &*r.terrain : nullptr};
   }
   Vec3 at(double x, double y, double lift = 0) const {
+    // Over the ground the lift is vertical, with a margin for the grid's triangles, which lie a
+    // few cm off the bilinear surface where it bends.
+    if (grid) return {x, y, grid_height(*grid, x, y) + 0.08 + 2 * lift};
     // The slope normal is (0, sin a, cos a); lifting along it keeps overlays off the snow.
     return {x, y * cos_a + lift * sin_a, -y * sin_a + lift * cos_a};
   }
+  /** The ground itself (no lift). */
+  Vec3 ground(double x, double y) const {
+    return grid ? Vec3{x, y, grid_height(*grid, x, y)} : at(x, y);
+  }
 };
+
+/** A terrain course's ground: the grid as shaded-relief triangles (the course plate's colours),
+ *  its sides down to `base_z`, and the contours on it, index contours heavier. */
+void draw_terrain_ground(const model::SkiTerrainGrid& g, double base_z) {
+  const HeightRange range = height_range(g);
+  const double span = range.hi_m > range.lo_m ? range.hi_m - range.lo_m : 1;
+  auto node = [&g](int c, int r) {
+    return Vec3{g.x0_m + c * g.dx_m, g.y0_m + r * g.dy_m, node_height(g, c, r)};
+  };
+  auto vertex = [&](int c, int r) {
+    const Vec3 p = node(c, r);
+    gl::gl_color(relief_color((p.z - range.lo_m) / span, hillshade(g, c, r)));
+    glVertex3d(p.x, p.y, p.z);
+  };
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(2, 2);
+  for (int r = 0; r + 1 < g.rows; ++r) {
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int c = 0; c < g.cols; ++c) {
+      vertex(c, r);
+      vertex(c, r + 1);
+    }
+    glEnd();
+  }
+  // The sides: the ground's edge down to the base, as the plane's wedge has them.
+  const Rgb side{0.93, 0.95, 0.99};
+  auto wall = [&](int c0, int r0, int c1, int r1) {
+    const Vec3 a = node(c0, r0), b = node(c1, r1);
+    glBegin(GL_QUADS);
+    gl::gl_color(side, gl::shade_for(gl::cross(Vec3{0, 0, -1}, b - a)));
+    for (const Vec3& p : {a, b, Vec3{b.x, b.y, base_z}, Vec3{a.x, a.y, base_z}})
+      glVertex3d(p.x, p.y, p.z);
+    glEnd();
+  };
+  for (int c = 0; c + 1 < g.cols; ++c) wall(c, 0, c + 1, 0), wall(c + 1, g.rows - 1, c, g.rows - 1);
+  for (int r = 0; r + 1 < g.rows; ++r) wall(g.cols - 1, r, g.cols - 1, r + 1), wall(0, r + 1, 0, r);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  const double interval = contour_interval(range.hi_m - range.lo_m);
+  const auto lines = trace_contours(g, interval);
+  for (const bool index : {false, true}) {
+    glLineWidth((index ? 1.6f : 0.8f) * kSupersample);
+    gl::gl_color(kContourInk, 1, index ? 0.9 : 0.55);
+    for (const auto& l : lines) {
+      if (l.index != index) continue;
+      glBegin(GL_LINE_STRIP);
+      for (std::size_t i = 0; i < l.xs.size(); ++i)
+        glVertex3d(l.xs[i], l.ys[i], grid_height(g, l.xs[i], l.ys[i]) + 0.04);
+      glEnd();
+    }
+  }
+}
 
 void ribbon(const SlopeFrame& f, const std::vector<model::SkiNode>& line, double half_w,
             double lift, double v_min, double v_max, bool dashed, const Rgb* solid) {
@@ -92,7 +154,7 @@ struct SlopeView {
  * top hold, as GL state, for every draw call after them, in that order. */
 SlopeView render_view(const model::SkiResult& r, int w, int h) {
   const auto& c = r.course;
-  const SlopeFrame f = SlopeFrame::of(c);
+  const SlopeFrame f = SlopeFrame::of(r);
   SlopeView view;
   // The course plate's colour scale (km/h), in the m/s the ribbons are coloured by.
   const SpeedScale scale_kmh = speed_scale(r);
@@ -107,72 +169,88 @@ SlopeView render_view(const model::SkiResult& r, int w, int h) {
   view.y_lo = std::min(c.start_y, c.finish_y) - 0.03 * len_m - 2;
   view.y_hi = std::max(c.start_y, c.finish_y) + 0.03 * len_m + 2;
   const double thickness = 0.02 * len_m + 2;
-  const double base_z = f.at(0, view.y_hi).z - thickness;
+  double base_z = f.at(0, view.y_hi).z - thickness;
+  if (f.grid) {  // the ground's extent: the corridor from the start to the finish
+    const auto& g = *f.grid;
+    view.x_lo = g.x0_m;
+    view.x_hi = g.x0_m + (g.cols - 1) * g.dx_m;
+    view.y_lo = g.y0_m;
+    view.y_hi = g.y0_m + (g.rows - 1) * g.dy_m;
+    base_z = height_range(g).lo_m - thickness;
+  }
   std::vector<Vec3> fit;
   for (double x : {view.x_lo, view.x_hi}) {
     for (double y : {view.y_lo, view.y_hi}) {
-      fit.push_back(f.at(x, y));
-      fit.push_back({x, f.at(x, y).y, base_z});
+      fit.push_back(f.ground(x, y));
+      fit.push_back({x, f.ground(x, y).y, base_z});
     }
   }
-  const Vec3 target = f.at(0.5 * (view.x_lo + view.x_hi), 0.5 * (view.y_lo + view.y_hi));
+  const Vec3 target = f.ground(0.5 * (view.x_lo + view.x_hi), 0.5 * (view.y_lo + view.y_hi));
   // From the skier's right, a little downhill and above: the fall line runs left to right across
   // the wide canvas and the wedge's side shows the true inclination.
   view.camera = gl::fit_camera(target, {1.0, 0.30, 0.80}, {0, 0, 1}, 28, w, h, fit, 0.03);
   const auto ctx = gl::begin_scene(view.camera);
+  if (f.grid) draw_terrain_ground(*f.grid, base_z);
   // The wedge: slope surface, the uphill end and both sides down to a level base.
-  const Rgb snow{0.97, 0.98, 1.0}, side{0.93, 0.95, 0.99};
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(2, 2);
-  auto down = [&](double x, double y) { return Vec3{x, f.at(x, y).y, base_z}; };
-  // Off-piste margins and the corridor as separate quads: overlapping coplanar quads z-fight.
-  const Rgb off_piste{0.84, 0.87, 0.92};
-  quad(f.at(view.x_lo, view.y_lo), f.at(c.corridor_x_min, view.y_lo),
-       f.at(c.corridor_x_min, view.y_hi), f.at(view.x_lo, view.y_hi), off_piste);
-  quad(f.at(c.corridor_x_max, view.y_lo), f.at(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_hi),
-       f.at(c.corridor_x_max, view.y_hi), off_piste);
-  quad(f.at(c.corridor_x_min, view.y_lo), f.at(c.corridor_x_max, view.y_lo),
-       f.at(c.corridor_x_max, view.y_hi), f.at(c.corridor_x_min, view.y_hi), snow);
-  quad(down(view.x_lo, view.y_lo), down(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_lo),
-       f.at(view.x_lo, view.y_lo), side);
-  quad(f.at(view.x_hi, view.y_lo), down(view.x_hi, view.y_lo), down(view.x_hi, view.y_hi),
-       f.at(view.x_hi, view.y_hi), side);
-  quad(f.at(view.x_lo, view.y_hi), down(view.x_lo, view.y_hi), down(view.x_lo, view.y_lo),
-       f.at(view.x_lo, view.y_lo), side);
-  glDisable(GL_POLYGON_OFFSET_FILL);
-  // Grid on the snow every 10 m down and 5 m across: depth cues and a scale.
-  glLineWidth(1.0f * kSupersample);
-  glBegin(GL_LINES);
-  gl::gl_color({0.62, 0.68, 0.78}, 1, 0.55);
-  for (double y = std::ceil(view.y_lo / 10) * 10; y <= view.y_hi; y += 10) {
-    const Vec3 a = f.at(view.x_lo, y, 0.01), b = f.at(view.x_hi, y, 0.01);
-    glVertex3d(a.x, a.y, a.z);
-    glVertex3d(b.x, b.y, b.z);
+  if (!f.grid) {
+    const Rgb snow{0.97, 0.98, 1.0}, side{0.93, 0.95, 0.99};
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2, 2);
+    auto down = [&](double x, double y) { return Vec3{x, f.at(x, y).y, base_z}; };
+    // Off-piste margins and the corridor as separate quads: overlapping coplanar quads z-fight.
+    const Rgb off_piste{0.84, 0.87, 0.92};
+    quad(f.at(view.x_lo, view.y_lo), f.at(c.corridor_x_min, view.y_lo),
+         f.at(c.corridor_x_min, view.y_hi), f.at(view.x_lo, view.y_hi), off_piste);
+    quad(f.at(c.corridor_x_max, view.y_lo), f.at(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_hi),
+         f.at(c.corridor_x_max, view.y_hi), off_piste);
+    quad(f.at(c.corridor_x_min, view.y_lo), f.at(c.corridor_x_max, view.y_lo),
+         f.at(c.corridor_x_max, view.y_hi), f.at(c.corridor_x_min, view.y_hi), snow);
+    quad(down(view.x_lo, view.y_lo), down(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_lo),
+         f.at(view.x_lo, view.y_lo), side);
+    quad(f.at(view.x_hi, view.y_lo), down(view.x_hi, view.y_lo), down(view.x_hi, view.y_hi),
+         f.at(view.x_hi, view.y_hi), side);
+    quad(f.at(view.x_lo, view.y_hi), down(view.x_lo, view.y_hi), down(view.x_lo, view.y_lo),
+         f.at(view.x_lo, view.y_lo), side);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    // Grid on the snow every 10 m down and 5 m across: depth cues and a scale.
+    glLineWidth(1.0f * kSupersample);
+    glBegin(GL_LINES);
+    gl::gl_color({0.62, 0.68, 0.78}, 1, 0.55);
+    for (double y = std::ceil(view.y_lo / 10) * 10; y <= view.y_hi; y += 10) {
+      const Vec3 a = f.at(view.x_lo, y, 0.01), b = f.at(view.x_hi, y, 0.01);
+      glVertex3d(a.x, a.y, a.z);
+      glVertex3d(b.x, b.y, b.z);
+    }
+    for (double x = std::ceil(view.x_lo / 5) * 5; x <= view.x_hi; x += 5) {
+      const Vec3 a = f.at(x, view.y_lo, 0.01), b = f.at(x, view.y_hi, 0.01);
+      glVertex3d(a.x, a.y, a.z);
+      glVertex3d(b.x, b.y, b.z);
+    }
+    glEnd();
+    glLineWidth(2.0f * kSupersample);
+    glBegin(GL_LINES);
+    gl::gl_color({0.30, 0.42, 0.62});
+    for (double x : {c.corridor_x_min, c.corridor_x_max}) {
+      const Vec3 a = f.at(x, view.y_lo, 0.02), b = f.at(x, view.y_hi, 0.02);
+      glVertex3d(a.x, a.y, a.z);
+      glVertex3d(b.x, b.y, b.z);
+    }
+    glEnd();
   }
-  for (double x = std::ceil(view.x_lo / 5) * 5; x <= view.x_hi; x += 5) {
-    const Vec3 a = f.at(x, view.y_lo, 0.01), b = f.at(x, view.y_hi, 0.01);
-    glVertex3d(a.x, a.y, a.z);
-    glVertex3d(b.x, b.y, b.z);
-  }
-  glEnd();
-  glLineWidth(2.0f * kSupersample);
-  glBegin(GL_LINES);
-  gl::gl_color({0.30, 0.42, 0.62});
-  for (double x : {c.corridor_x_min, c.corridor_x_max}) {
-    const Vec3 a = f.at(x, view.y_lo, 0.02), b = f.at(x, view.y_hi, 0.02);
-    glVertex3d(a.x, a.y, a.z);
-    glVertex3d(b.x, b.y, b.z);
-  }
-  glEnd();
-  // Gate lines as translucent bands on the snow.
+  // Gate lines as translucent bands on the snow (over the ground in pieces of at most 1 m).
   for (const auto& g : c.gates) {
     const Rgb pc = pole_color(g.pass);
+    const int pieces =
+        f.grid ? std::max(1, static_cast<int>(std::ceil(g.line_x_max - g.line_x_min))) : 1;
     glBegin(GL_QUADS);
     gl::gl_color(pc, 1, 0.25);
-    for (const Vec3& p :
-         {f.at(g.line_x_min, g.y - 0.35, 0.03), f.at(g.line_x_max, g.y - 0.35, 0.03),
-          f.at(g.line_x_max, g.y + 0.35, 0.03), f.at(g.line_x_min, g.y + 0.35, 0.03)}) {
-      glVertex3d(p.x, p.y, p.z);
+    for (int p = 0; p < pieces; ++p) {
+      const double xa = g.line_x_min + (g.line_x_max - g.line_x_min) * p / pieces;
+      const double xb = g.line_x_min + (g.line_x_max - g.line_x_min) * (p + 1) / pieces;
+      for (const Vec3& v : {f.at(xa, g.y - 0.35, 0.03), f.at(xb, g.y - 0.35, 0.03),
+                            f.at(xb, g.y + 0.35, 0.03), f.at(xa, g.y + 0.35, 0.03)}) {
+        glVertex3d(v.x, v.y, v.z);
+      }
     }
     glEnd();
   }
@@ -210,7 +288,7 @@ SlopeView render_view(const model::SkiResult& r, int w, int h) {
   // Poles with a small panel on the side away from the line.
   for (const auto& g : c.gates) {
     const Rgb pc = pole_color(g.pass);
-    const Vec3 base = f.at(g.x, g.y);
+    const Vec3 base = f.ground(g.x, g.y);
     const double ph = 2.2 * scale;
     gl::draw_pole(base, ph, 0.14 * scale, pc);
     const double dir =
@@ -219,26 +297,36 @@ SlopeView render_view(const model::SkiResult& r, int w, int h) {
          {base.x + dir * 0.9 * scale, base.y, base.z + ph * 0.6},
          {base.x, base.y, base.z + ph * 0.6}, pc);
   }
-  const Vec3 start = f.at(c.start_x, c.start_y);
+  const Vec3 start = f.ground(c.start_x, c.start_y);
   gl::draw_pole(start, 1.4 * scale, 0.3 * scale, palette::kGood);
   view.image = gl::finish_scene(*ctx);
   return view;
 }
 
 void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, int w, int h) {
-  std::string sub = "slope " + format_fixed(r.course.slope_deg, 1) +
-                    "° drawn at true inclination, seen "
-                    "from the skier's right; corridor " +
-                    format_fixed(r.course.corridor_x_max - r.course.corridor_x_min, 0) +
-                    " m wide; snow grid 10 m × 5 m";
+  const std::string corridor =
+      format_fixed(r.course.corridor_x_max - r.course.corridor_x_min, 0) + " m wide";
+  double interval = 0;
+  if (r.terrain) {
+    const HeightRange range = height_range(*r.terrain);
+    interval = contour_interval(range.hi_m - range.lo_m);
+  }
+  std::string sub =
+      r.terrain
+          ? "terrain at true scale (mean grade " + format_fixed(r.course.slope_deg, 1) +
+                "°): shaded relief with contours, seen from the skier's right; corridor " + corridor
+          : "slope " + format_fixed(r.course.slope_deg, 1) +
+                "° drawn at true inclination, seen "
+                "from the skier's right; corridor " +
+                corridor + "; snow grid 10 m × 5 m";
   draw_plate_header(cr, w, h, "3-D view of the slope: " + r.course.name, sub);
   // Labels where GL drew the pole tops (a gate number with no free room is left out).
   LabelPlacer labels(cr, gl::paint_scene(cr, view.image, w, h));
-  const SlopeFrame f = SlopeFrame::of(r.course);
+  const SlopeFrame f = SlopeFrame::of(r);
   for (std::size_t gi = 0; gi < r.course.gates.size(); ++gi) {
     const auto& g = r.course.gates[gi];
     const Vec3 top =
-        f.at(g.x, g.y) +
+        f.ground(g.x, g.y) +
         Vec3{0, 0, 2.5 * std::max(1.0, std::abs(r.course.finish_y - r.course.start_y) / 150)};
     double px = 0, py = 0;
     if (view.camera.project(top, px, py)) {
@@ -259,6 +347,12 @@ void draw_slope(cairo_t* cr, const model::SkiResult& r, const SlopeView& view, i
   };
   for (std::size_t i = 0; i < r.runs.size(); ++i)
     items.push_back({model::run_label(r.runs[i]), run_color(i), LegendMark::kLine, 3});
+  if (r.terrain) {
+    items.push_back({"contour, every " + format_fixed(interval, interval < 1 ? 1 : 0) + " m",
+                     kContourInk, LegendMark::kLine, 1});
+    items.push_back({"index contour, every " + format_fixed(5 * interval, 0) + " m", kContourInk,
+                     LegendMark::kLine, 2});
+  }
   draw_legend(cr, sx, 350, items);
   draw_text(cr, sx, 350 + legend_size(cr, items).h + 22, "ideal line: a lower bound, not skiable",
             {11.5, false, palette::kMuted});
