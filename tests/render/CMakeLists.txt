@@ -15,3 +15,4 @@ add_custom_target(bless-goldens
   USES_TERMINAL)
 optiline_test(render_label_layout_test LABELS unit SOURCES label_layout_test.cpp
               DEPS optiline_render optiline_report)
+optiline_test(render_terrain_map_test LABELS unit SOURCES terrain_map_test.cpp DEPS optiline_render)

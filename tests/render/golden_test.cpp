@@ -192,8 +192,14 @@ TEST_P(SvgStructure, EveryPlateIsWellFormedSvgOfItsSize) {
     // Text is drawn as glyphs (<use> of glyph symbols); drawings are paths.
     EXPECT_GT(count(markup, "<use"), 40u) << "title, labels and legend text";
     EXPECT_GT(count(markup, "<path"), 20u);
-    // 3-D plates embed exactly one rendered image; 2-D plates none.
-    EXPECT_EQ(count(markup, "<image"), is_3d(plate) ? 1u : 0u);
+    // 3-D plates embed exactly one rendered image; 2-D plates none, except a terrain course's
+    // top views, whose shaded relief is an image under the vectors (one per strip).
+    if (GetParam().find("terrain") != std::string::npos &&
+        (plate.id == "course" || plate.id == "runs-course")) {
+      EXPECT_GE(count(markup, "<image"), 1u);
+    } else {
+      EXPECT_EQ(count(markup, "<image"), is_3d(plate) ? 1u : 0u);
+    }
   }
 }
 
