@@ -67,8 +67,9 @@ TEST(TerrainGrid, CommittedHillRegenerates) {
     const std::string committed = core::read_file(kHillDir / (std::string("hill") + ext), 1 << 22);
     EXPECT_EQ(made, committed) << "tests/render/terrain/hill" << ext
                                << " is not what its formula writes (" << (out / "hill").string()
-                               << ext << "); re-run the goldens' recipe if the hill changed on "
-                                         "purpose";
+                               << ext
+                               << "); re-run the goldens' recipe if the hill changed on "
+                                  "purpose";
   }
 }
 
