@@ -49,7 +49,7 @@ void draw_runs_profile(cairo_t* cr, const SkiResult& r, int width_px, int height
                     "the ground under each run and under the optimal line (black), from the "
                     "course's terrain: height above the datum (top) and the grade along the line "
                     "(bottom)");
-  if (!r.terrain) return;
+  if (!r.terrain || !grid_usable(*r.terrain)) return;
   const auto& g = *r.terrain;
   std::vector<Profile> profiles;  // optimal line first, then the runs in the result's order
   {

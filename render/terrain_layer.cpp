@@ -96,8 +96,7 @@ TerrainLayer draw_terrain_top_view(cairo_t* cr, const Axes& a, const model::SkiT
                                    const std::vector<CanvasLine>& avoid,
                                    const std::vector<CanvasLine>& marks) {
   TerrainLayer layer;
-  if (g.cols < 2 || g.rows < 2 || g.z_m.size() != static_cast<std::size_t>(g.cols) * g.rows)
-    return layer;
+  if (!grid_usable(g)) return layer;
   paint_relief(cr, a, g);
   const HeightRange range = height_range(g);
   layer.interval_m = contour_interval(range.hi_m - range.lo_m);

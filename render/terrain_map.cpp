@@ -9,9 +9,14 @@
 
 namespace optiline::render {
 
+bool grid_usable(const model::SkiTerrainGrid& g) {
+  return g.cols >= 2 && g.rows >= 2 && g.dx_m > 0 && g.dy_m > 0 && std::isfinite(g.dx_m) &&
+         std::isfinite(g.dy_m) &&
+         g.z_m.size() == static_cast<std::size_t>(g.cols) * static_cast<std::size_t>(g.rows);
+}
+
 double grid_height(const model::SkiTerrainGrid& g, double x_m, double y_m) {
-  if (g.cols < 2 || g.rows < 2 || g.z_m.size() != static_cast<std::size_t>(g.cols) * g.rows)
-    return 0;
+  if (!grid_usable(g)) return 0;
   const double u = std::clamp((x_m - g.x0_m) / g.dx_m, 0.0, g.cols - 1.0);
   const double v = std::clamp((y_m - g.y0_m) / g.dy_m, 0.0, g.rows - 1.0);
   const int c = std::min(static_cast<int>(u), g.cols - 2);
@@ -118,9 +123,7 @@ std::vector<std::array<std::int64_t, 2>> level_links(const model::SkiTerrainGrid
 
 std::vector<ContourLine> trace_contours(const model::SkiTerrainGrid& g, double interval_m) {
   std::vector<ContourLine> lines;
-  if (g.cols < 2 || g.rows < 2 || !(interval_m > 0) ||
-      g.z_m.size() != static_cast<std::size_t>(g.cols) * g.rows)
-    return lines;
+  if (!grid_usable(g) || !(interval_m > 0)) return lines;
   const EdgeIds ids{g.cols, g.rows};
   const HeightRange range = height_range(g);
   const auto k_lo = static_cast<std::int64_t>(std::ceil((g.base_m + range.lo_m) / interval_m));

@@ -13,6 +13,11 @@
 
 namespace optiline::render {
 
+/** Whether the grid can be drawn: at least 2 x 2 nodes, positive finite spacing and one height
+ *  per node (a result read from a file is checked when it is read; the plates draw no terrain
+ *  from a grid that is not). */
+bool grid_usable(const model::SkiTerrainGrid& g);
+
 /** Height above the start at (x, y) course metres, bilinear between grid nodes and clamped to
  *  the grid, m. */
 double grid_height(const model::SkiTerrainGrid& g, double x_m, double y_m);

@@ -31,7 +31,8 @@ struct SlopeFrame {
   /** The frame of a course's slope (its angle clamped to [0, 89] degrees), or its terrain. */
   static SlopeFrame of(const model::SkiResult& r) {
     const double alpha = std::clamp(r.course.slope_deg, 0.0, 89.0) * M_PI / 180;
-    return {std::sin(alpha), std::cos(alpha), r.terrain ? &*r.terrain : nullptr};
+    return {std::sin(alpha), std::cos(alpha),
+            r.terrain && grid_usable(*r.terrain) ? &*r.terrain : nullptr};
   }
   Vec3 at(double x, double y, double lift = 0) const {
     // Over the ground the lift is vertical, with a margin for the grid's triangles, which lie a

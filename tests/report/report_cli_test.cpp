@@ -76,6 +76,43 @@ TEST(ReportCommand, BadInputsExitTwoAndNameTheFile) {
   EXPECT_FALSE(fs::exists(kOut / "x" / "report.html"));
 }
 
+TEST(ReportCommand, TerrainResultDrawsItsGroundAndABadGridExitsTwo) {
+  // Break seen: parse_result without check_terrain_grid: the short grid was drawn (rc 0, a
+  // report with no relief) instead of refused.
+  const fs::path dir = kOut / "cli-terrain";
+  fs::remove_all(dir);
+  const fs::path good = kData / "ski-terrain-runs.json";
+  auto r = run(q(kBin) + " report " + q(good.string()) + " -o " + q(dir.string()));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  for (const char* plate : {"course", "slope-3d", "runs-course", "runs-profile"})
+    EXPECT_TRUE(fs::exists(dir / "plates" / ("1-ski-" + std::string(plate) + ".png"))) << plate;
+  // The same result with one height too few.
+  auto j = nlohmann::json::parse(optiline::core::read_file(good, 64u << 20));
+  j["terrain"]["z_m"].erase(j["terrain"]["z_m"].size() - 1);
+  const fs::path bad = kOut / "short-grid.json";
+  optiline::core::write_file_atomic(bad, j.dump(1));
+  fs::remove_all(dir / "bad");
+  r = run(q(kBin) + " report " + q(bad.string()) + " -o " + q((dir / "bad").string()));
+  EXPECT_EQ(r.rc, 2) << r.out;
+  const std::size_t nodes =
+      j["terrain"]["cols"].get<std::size_t>() * j["terrain"]["rows"].get<std::size_t>();
+  EXPECT_NE(r.out.find("short-grid.json"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("/terrain/z_m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("expected cols x rows = " + std::to_string(nodes) + " heights, got " +
+                       std::to_string(nodes - 1)),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(dir / "bad" / "report.html"));
+  // A grid of zero spacing.
+  j = nlohmann::json::parse(optiline::core::read_file(good, 64u << 20));
+  j["terrain"]["dx_m"] = 0;
+  optiline::core::write_file_atomic(bad, j.dump(1));
+  r = run(q(kBin) + " report " + q(bad.string()) + " -o " + q((dir / "bad").string()));
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("/terrain/dx_m"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
 TEST(DiffCommand, ExitCodesAndFigures) {
   const std::string golden = (kGoldens / "xc-sim-fai-barogram-1400x600.cairo.png").string();
   auto r = run(q(kBin) + " diff " + q(golden) + " " + q(golden));
