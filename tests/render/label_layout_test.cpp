@@ -209,8 +209,30 @@ TEST(LabelLayout, OneGateCourse) {
   expect_clean_layout(render::ski_plates(synthetic_course(1, "One gate"), "c1-"));
 }
 
+TEST(LabelLayout, ThirtyGateCourseOnTerrain) {
+  // The 30-gate course on a rolling, side-sloping hill (125 m of drop: contours every 10 m,
+  // index labels in both strips among the gate labels). Break seen: the strips' label placer
+  // not reserving the contour labels' boxes: "1500" under "G24  17.99 s".
+  model::SkiResult r = synthetic_course(30, "Thirty gates on a hill");
+  model::SkiTerrainGrid g;
+  g.x0_m = r.course.corridor_x_min, g.y0_m = 0;
+  g.cols = 25, g.rows = 200;
+  g.dx_m = (r.course.corridor_x_max - r.course.corridor_x_min) / (g.cols - 1);
+  g.dy_m = r.course.finish_y / (g.rows - 1);
+  g.base_m = 1600;
+  for (int row = 0; row < g.rows; ++row) {
+    for (int c = 0; c < g.cols; ++c) {
+      const double x = g.x0_m + c * g.dx_m, y = row * g.dy_m;
+      g.z_m.push_back(-0.27 * y + 0.8 * std::sin(2 * M_PI * y / 40) + 0.1 * x);
+    }
+  }
+  r.terrain = g;
+  expect_clean_layout(render::ski_plates(r, "c30t-"));
+}
+
 TEST(LabelLayout, CommittedResults) {
-  for (const char* name : {"ski-gs-unsymmetric", "ski-infeasible", "ski-runs", "xc-sim-fai"}) {
+  for (const char* name :
+       {"ski-gs-unsymmetric", "ski-infeasible", "ski-runs", "ski-terrain-runs", "xc-sim-fai"}) {
     const auto e = report::read_result((kData / (std::string(name) + ".json")).string());
     if (const auto* ski = std::get_if<model::SkiResult>(&e.result)) {
       expect_clean_layout(render::ski_plates(*ski, std::string(name) + "-"));
