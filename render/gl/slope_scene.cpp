@@ -151,6 +151,55 @@ struct SlopeView {
   double v_min = 0, v_max = 0;  // the colour scale, m/s
 };
 
+/** A plane course's ground: the wedge (slope surface, the uphill end and both sides down to a
+ *  level base), the snow grid and the corridor's edges. */
+void draw_plane_ground(const SlopeFrame& f, const SlopeView& view, const model::SkiCourseEcho& c,
+                       double base_z) {
+  const Rgb snow{0.97, 0.98, 1.0}, side{0.93, 0.95, 0.99};
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(2, 2);
+  auto down = [&](double x, double y) { return Vec3{x, f.at(x, y).y, base_z}; };
+  // Off-piste margins and the corridor as separate quads: overlapping coplanar quads z-fight.
+  const Rgb off_piste{0.84, 0.87, 0.92};
+  quad(f.at(view.x_lo, view.y_lo), f.at(c.corridor_x_min, view.y_lo),
+       f.at(c.corridor_x_min, view.y_hi), f.at(view.x_lo, view.y_hi), off_piste);
+  quad(f.at(c.corridor_x_max, view.y_lo), f.at(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_hi),
+       f.at(c.corridor_x_max, view.y_hi), off_piste);
+  quad(f.at(c.corridor_x_min, view.y_lo), f.at(c.corridor_x_max, view.y_lo),
+       f.at(c.corridor_x_max, view.y_hi), f.at(c.corridor_x_min, view.y_hi), snow);
+  quad(down(view.x_lo, view.y_lo), down(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_lo),
+       f.at(view.x_lo, view.y_lo), side);
+  quad(f.at(view.x_hi, view.y_lo), down(view.x_hi, view.y_lo), down(view.x_hi, view.y_hi),
+       f.at(view.x_hi, view.y_hi), side);
+  quad(f.at(view.x_lo, view.y_hi), down(view.x_lo, view.y_hi), down(view.x_lo, view.y_lo),
+       f.at(view.x_lo, view.y_lo), side);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  // Grid on the snow every 10 m down and 5 m across: depth cues and a scale.
+  glLineWidth(1.0f * kSupersample);
+  glBegin(GL_LINES);
+  gl::gl_color({0.62, 0.68, 0.78}, 1, 0.55);
+  for (double y = std::ceil(view.y_lo / 10) * 10; y <= view.y_hi; y += 10) {
+    const Vec3 a = f.at(view.x_lo, y, 0.01), b = f.at(view.x_hi, y, 0.01);
+    glVertex3d(a.x, a.y, a.z);
+    glVertex3d(b.x, b.y, b.z);
+  }
+  for (double x = std::ceil(view.x_lo / 5) * 5; x <= view.x_hi; x += 5) {
+    const Vec3 a = f.at(x, view.y_lo, 0.01), b = f.at(x, view.y_hi, 0.01);
+    glVertex3d(a.x, a.y, a.z);
+    glVertex3d(b.x, b.y, b.z);
+  }
+  glEnd();
+  glLineWidth(2.0f * kSupersample);
+  glBegin(GL_LINES);
+  gl::gl_color({0.30, 0.42, 0.62});
+  for (double x : {c.corridor_x_min, c.corridor_x_max}) {
+    const Vec3 a = f.at(x, view.y_lo, 0.02), b = f.at(x, view.y_hi, 0.02);
+    glVertex3d(a.x, a.y, a.z);
+    glVertex3d(b.x, b.y, b.z);
+  }
+  glEnd();
+}
+
 /* Kept as one piece: one OpenGL context's draw sequence; the camera, light and matrices set at its
  * top hold, as GL state, for every draw call after them, in that order. */
 SlopeView render_view(const model::SkiResult& r, int w, int h) {
@@ -191,53 +240,10 @@ SlopeView render_view(const model::SkiResult& r, int w, int h) {
   // the wide canvas and the wedge's side shows the true inclination.
   view.camera = gl::fit_camera(target, {1.0, 0.30, 0.80}, {0, 0, 1}, 28, w, h, fit, 0.03);
   const auto ctx = gl::begin_scene(view.camera);
-  if (f.grid) draw_terrain_ground(*f.grid, base_z);
-  // The wedge: slope surface, the uphill end and both sides down to a level base.
-  if (!f.grid) {
-    const Rgb snow{0.97, 0.98, 1.0}, side{0.93, 0.95, 0.99};
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(2, 2);
-    auto down = [&](double x, double y) { return Vec3{x, f.at(x, y).y, base_z}; };
-    // Off-piste margins and the corridor as separate quads: overlapping coplanar quads z-fight.
-    const Rgb off_piste{0.84, 0.87, 0.92};
-    quad(f.at(view.x_lo, view.y_lo), f.at(c.corridor_x_min, view.y_lo),
-         f.at(c.corridor_x_min, view.y_hi), f.at(view.x_lo, view.y_hi), off_piste);
-    quad(f.at(c.corridor_x_max, view.y_lo), f.at(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_hi),
-         f.at(c.corridor_x_max, view.y_hi), off_piste);
-    quad(f.at(c.corridor_x_min, view.y_lo), f.at(c.corridor_x_max, view.y_lo),
-         f.at(c.corridor_x_max, view.y_hi), f.at(c.corridor_x_min, view.y_hi), snow);
-    quad(down(view.x_lo, view.y_lo), down(view.x_hi, view.y_lo), f.at(view.x_hi, view.y_lo),
-         f.at(view.x_lo, view.y_lo), side);
-    quad(f.at(view.x_hi, view.y_lo), down(view.x_hi, view.y_lo), down(view.x_hi, view.y_hi),
-         f.at(view.x_hi, view.y_hi), side);
-    quad(f.at(view.x_lo, view.y_hi), down(view.x_lo, view.y_hi), down(view.x_lo, view.y_lo),
-         f.at(view.x_lo, view.y_lo), side);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    // Grid on the snow every 10 m down and 5 m across: depth cues and a scale.
-    glLineWidth(1.0f * kSupersample);
-    glBegin(GL_LINES);
-    gl::gl_color({0.62, 0.68, 0.78}, 1, 0.55);
-    for (double y = std::ceil(view.y_lo / 10) * 10; y <= view.y_hi; y += 10) {
-      const Vec3 a = f.at(view.x_lo, y, 0.01), b = f.at(view.x_hi, y, 0.01);
-      glVertex3d(a.x, a.y, a.z);
-      glVertex3d(b.x, b.y, b.z);
-    }
-    for (double x = std::ceil(view.x_lo / 5) * 5; x <= view.x_hi; x += 5) {
-      const Vec3 a = f.at(x, view.y_lo, 0.01), b = f.at(x, view.y_hi, 0.01);
-      glVertex3d(a.x, a.y, a.z);
-      glVertex3d(b.x, b.y, b.z);
-    }
-    glEnd();
-    glLineWidth(2.0f * kSupersample);
-    glBegin(GL_LINES);
-    gl::gl_color({0.30, 0.42, 0.62});
-    for (double x : {c.corridor_x_min, c.corridor_x_max}) {
-      const Vec3 a = f.at(x, view.y_lo, 0.02), b = f.at(x, view.y_hi, 0.02);
-      glVertex3d(a.x, a.y, a.z);
-      glVertex3d(b.x, b.y, b.z);
-    }
-    glEnd();
-  }
+  if (f.grid)
+    draw_terrain_ground(*f.grid, base_z);
+  else
+    draw_plane_ground(f, view, c, base_z);
   // Gate lines as translucent bands on the snow (over the ground in pieces of at most 1 m).
   for (const auto& g : c.gates) {
     const Rgb pc = pole_color(g.pass);
