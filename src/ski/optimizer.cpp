@@ -460,7 +460,7 @@ model::SkiConvergenceCheck finer_mesh_check(const Course& course, int columns, i
     // The narrow surrogates first (the start is the polished answer); only when that line
     // does not agree, the full continuation from the same start, the faster kept.
     const DpSolution start = inc.line;
-    for (Continuation c : {Continuation::kNarrow, Continuation::kFull}) {
+    for (Continuation c : {Continuation::kLast, Continuation::kNarrow, Continuation::kFull}) {
       const PolishResult pr = polish_line(inc.mesh, inc.x_m, d, start, polish_rows, c);
       simulations += pr.simulations;
       if (pr.improved && pr.line.time_s < inc.line.time_s) inc.line = pr.line;

@@ -50,8 +50,8 @@ struct Var {
 
 constexpr double kStep = 1e-6;   // central-difference step, m
 constexpr int kRadiusSteps = 6;  // steps of the radius bound from an infeasible start
-/** L-BFGS evaluations of the narrow start's first width (Continuation::kNarrow) and of every
- *  other L-BFGS run. */
+/** L-BFGS evaluations of the narrow start's first width (Continuation::kNarrow), of the last
+ *  width alone (Continuation::kLast) and of every other L-BFGS run. */
 constexpr int kContinuationEvaluations = 120;
 constexpr int kFinalEvaluations = 400;
 /** The carve model's surrogate widths, relative to 1 / R_ski, wide to narrow. */
@@ -435,8 +435,10 @@ class Polisher {
     const double narrowest = kSkidSmoothings[std::size(kSkidSmoothings) - 1];
     for (double width : kSkidSmoothings) {
       if (continuation_ == Continuation::kNarrow && width > kNarrowStartSmoothing) continue;
+      if (continuation_ == Continuation::kLast && width > narrowest) continue;
       smooth_.turn.skid_smoothing = width;
-      p_.max_evaluations = width == narrowest || continuation_ == Continuation::kFull
+      p_.max_evaluations = continuation_ == Continuation::kLast ? kContinuationEvaluations
+                           : width == narrowest || continuation_ == Continuation::kFull
                                ? kFinalEvaluations
                                : kContinuationEvaluations;
       keep_if_faster(run_slsqp(p_, 0));

@@ -30,8 +30,10 @@ struct PolishResult {
 enum class Continuation {
   kFull,    ///< every width to convergence (the answer's polish)
   kNarrow,  ///< 0.03 (a few evaluations) and 0.01 only: a start already near its optimum (the
-            ///< finer-mesh check's first try; with 120 evaluations for the wide widths the
+            ///< finer-mesh check's second try; with 120 evaluations for the wide widths the
             ///< answer's polish stopped 0.68% short on random course 2200 at rows_between 8)
+  kLast,    ///< 0.01 only, a few evaluations: the polished answer carried onto a finer mesh
+            ///< (the finer-mesh check's first try)
 };
 
 /** Polishes the line through `x0_m` (one x per row of `mesh`, whose rows give y and the

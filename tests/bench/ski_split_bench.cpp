@@ -99,6 +99,10 @@ int main(int argc, char** argv) {
                 name.substr(0, name.size() - 5).c_str(), res.time_s.value_or(0),
                 res.refinement.converged ? "yes" : "no", best.cpu, best.total, best.coarse,
                 best.band, best.rows, best.polish, best.check, other);
+    if (const auto& ck = res.refinement.check; ck && ck->fine_time_s)
+      std::printf("  check: rows_between %d, %d columns: %.5f s, %+.4f%%\n", ck->fine_rows_between,
+                  ck->fine_columns, *ck->fine_time_s,
+                  100 * (*ck->fine_time_s / res.time_s.value_or(0) - 1));
     if (!res.refinement.converged) std::printf("  (%s)\n", res.refinement.not_converged.c_str());
     std::fflush(stdout);
   }
