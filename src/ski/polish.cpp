@@ -54,6 +54,13 @@ constexpr int kRadiusSteps = 6;  // steps of the radius bound from an infeasible
  *  width alone (Continuation::kLast) and of every other L-BFGS run. */
 constexpr int kContinuationEvaluations = 120;
 constexpr int kFinalEvaluations = 400;
+/** Relative stop on the objective of the narrowest surrogate (and of every other run) and of the
+ *  wider ones, which only lead the line into the narrowest one's basin: to 1e-6 (a microsecond
+ *  in a 10 s run) they cost 40% fewer evaluations and moved no embedded example's answer by
+ *  1e-5 s, and random course 2200 at rows_between 8 still finds its rows_between 12 answer
+ *  (MeshStudy.AnswerPolishDoesNotStopShortOnRandomCourse2200). */
+constexpr double kFinalFtolRel = 1e-10;
+constexpr double kGuideFtolRel = 1e-6;
 /** The carve model's surrogate widths, relative to 1 / R_ski, wide to narrow. */
 constexpr double kSkidSmoothings[] = {0.3, 0.1, 0.03, 0.01};
 /** The widest surrogate of Continuation::kNarrow. */
@@ -116,6 +123,7 @@ struct Problem {
   bool radius = false;                       // the radius model's constraints
   bool carve = false;  // the carve model: the true model is the objective, no constraints
   int max_evaluations = kFinalEvaluations;  // an L-BFGS run's limit
+  double ftol_rel = kFinalFtolRel;           // its relative stop on the objective
   double min_radius_m = 0;
 
   void set(const double* v) {
@@ -288,7 +296,7 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
     nlopt_add_inequality_mconstraint(opt.get(), static_cast<unsigned>(p.constraints.size()),
                                      constraints, &p, tol.data());
   }
-  nlopt_set_ftol_rel(opt.get(), 1e-10);
+  nlopt_set_ftol_rel(opt.get(), p.ftol_rel);
   nlopt_set_xtol_abs1(opt.get(), 1e-9);
   nlopt_set_maxeval(opt.get(), p.radius ? 3000 : lbfgs ? p.max_evaluations : 300);
   double f = 0;
@@ -441,8 +449,10 @@ class Polisher {
                            : width == narrowest || continuation_ == Continuation::kFull
                                ? kFinalEvaluations
                                : kContinuationEvaluations;
+      p_.ftol_rel = width == narrowest ? kFinalFtolRel : kGuideFtolRel;
       keep_if_faster(run_slsqp(p_, 0));
     }
+    p_.ftol_rel = kFinalFtolRel;
     p_.max_evaluations = kFinalEvaluations;
     p_.options = &options_;
   }
