@@ -292,16 +292,6 @@ std::pair<double, double> legal_interval(const ski::Course& course, double y, bo
   return {course.corridor_x_min_m, course.corridor_x_max_m};
 }
 
-ski::DpOptions dp_options(const ski::Course& course) {
-  ski::DpOptions o;
-  o.slope_deg = course.slope_deg;
-  o.surface = course.surface;
-  o.skier = course.skier;
-  o.penalty = course.penalty;
-  o.turn = course.turn;
-  o.model = course.model;
-  return o;
-}
 }  // namespace
 
 std::vector<double> time_line(const ski::Course& course, const std::vector<double>& x_m,
@@ -344,7 +334,7 @@ ModelLine best_line_near(const ski::Course& course, const std::vector<double>& x
     }
     mesh.rows.push_back(row);
   }
-  const ski::DpOptions o = dp_options(course);
+  const ski::DpOptions o = ski::course_dp_options(course);
   const ski::DpSolution s = band_m > 0
                                 ? ski::solve_dp_serial(mesh, o)
                                 : ski::simulate_line(mesh, o, std::vector<int>(x_m.size(), 0));

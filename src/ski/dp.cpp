@@ -902,6 +902,17 @@ DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<doubl
   return sol;
 }
 
+DpOptions course_dp_options(const Course& course) {
+  DpOptions o;
+  o.slope_deg = course.slope_deg;
+  o.surface = course.surface;
+  o.skier = course.skier;
+  o.penalty = course.penalty;
+  o.turn = course.turn;
+  o.model = course.model;
+  return o;
+}
+
 DpSolution solve_dp_serial(const Mesh& mesh, const DpOptions& options) {
   if (options.exact) return solve_exact(mesh, options);
   // Terrain: one instantiation, the turn rules run on the 3-D turn (surface_entries).

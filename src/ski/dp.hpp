@@ -65,6 +65,11 @@ struct DpOptions {
   std::function<void(int, int)> progress;
 };
 
+/** The engine's options for `course` as its file gives them: slope, ground, skier, eq. 29's
+ *  parameters, turn model and segment model; the rest (no elimination, exact mode, ...) at their
+ *  defaults. The solver, the coach's re-timing of runs and the tests start from this. */
+DpOptions course_dp_options(const Course& course);
+
 /** The optimal line found (or none). Per-row vectors have one entry per mesh row. */
 struct DpSolution {
   bool feasible = false;

@@ -550,11 +550,7 @@ class CourseSolver {
     res_.parameters.exact = o_.exact;
     res_.parameters.no_elimination = o_.no_elimination;
 
-    DpOptions base;
-    base.slope_deg = course_.slope_deg;
-    base.surface = course_.surface;
-    base.skier = course_.skier;
-    base.penalty = course_.penalty;
+    DpOptions base = course_dp_options(course_);
     base.turn = turn_;
     base.model = model_kind;
     base.exact = false;

@@ -15,12 +15,7 @@ SolveOptions serial_options(int columns, int rows_between) {
 }
 
 DpOptions options_for(const Course& c, bool no_elimination, bool exact) {
-  DpOptions o;
-  o.slope_deg = c.slope_deg;
-  o.skier = c.skier;
-  o.penalty = c.penalty;
-  o.turn = c.turn;
-  o.model = c.model;
+  DpOptions o = course_dp_options(c);
   o.no_elimination = no_elimination;
   o.exact = exact;
   return o;
