@@ -123,7 +123,7 @@ struct Problem {
   bool radius = false;                       // the radius model's constraints
   bool carve = false;  // the carve model: the true model is the objective, no constraints
   int max_evaluations = kFinalEvaluations;  // an L-BFGS run's limit
-  double ftol_rel = kFinalFtolRel;           // its relative stop on the objective
+  double ftol_rel = kFinalFtolRel;          // its relative stop on the objective
   double min_radius_m = 0;
 
   void set(const double* v) {

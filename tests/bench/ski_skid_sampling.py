@@ -11,7 +11,9 @@ in plain Python, and four ways of turning a node's deflection into skid:
   segment the Menger curvature of every node, linear along each segment, (kappa - kc)+
           integrated exactly (a rule that needs the previous node's curvature)
 
-Prints the relative error of each against skid_mu (kmax - kc) S / 2, in percent. Figures only.
+Prints the relative error of each against skid_mu (kmax - kc) S / 2, in percent; then the
+engine's rule on the smooth curve of the same test (a clothoid of CLOTHOID m into an arc at kc of
+ARC m, the skid, the arc, the clothoid, sampled at one spacing S / n). Figures only.
 """
 import math
 
@@ -79,3 +81,50 @@ print("rule      error % at 10 / 100 / 1000 nodes")
 for rule in ("menger", "half", "min", "segment"):
     print(f"{rule:8s}", " ".join(f"{100 * (loss(*curves[n], rule) / exact - 1):+.5f}"
                                  for n in (10, 100, 1000)))
+
+
+def smooth_curve(n, clothoid, arc, pre=3.0):
+    """The smooth curve, cells of about S / n, positions by the midpoint rule."""
+    length = 2 * clothoid + 2 * arc + S
+    m = round(length / (S / n))
+
+    def kappa(s):
+        if s < clothoid:
+            return KC * s / clothoid
+        s -= clothoid
+        if s < arc:
+            return KC
+        s -= arc
+        if s < S:
+            return KC + (KMAX - KC) * math.sin(math.pi * s / S) ** 2
+        s -= S
+        if s < arc:
+            return KC
+        s -= arc
+        return KC * max(0.0, 1 - s / clothoid)
+
+    sub = max(1, 400000 // m)
+    ds = length / (m * sub)
+    px = py = s = 0.0
+    th = TH0
+    x, y = [-pre * math.sin(TH0), 0.0], [-pre * math.cos(TH0), 0.0]
+    for _ in range(m):
+        for _ in range(sub):
+            k = kappa(s + ds / 2)
+            thm = th + k * ds / 2
+            px += math.sin(thm) * ds
+            py += math.cos(thm) * ds
+            th += k * ds
+            s += ds
+        x.append(px)
+        y.append(py)
+    x.append(px + pre * math.sin(th))
+    y.append(py + pre * math.cos(th))
+    return x, y
+
+
+print("smooth curve (clothoid m, arc m): menger error % at 10 / 100 / 1000 nodes")
+for clothoid, arc in ((6.0, 2.4), (5.5, 1.7), (6.0, 0.0)):
+    print(f"{clothoid:4.1f} {arc:4.1f}", " ".join(
+        f"{100 * (loss(*smooth_curve(n, clothoid, arc), 'menger') / exact - 1):+.5f}"
+        for n in (10, 100, 1000)))

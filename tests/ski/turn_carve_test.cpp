@@ -6,10 +6,12 @@
 // do to the speed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -168,22 +170,22 @@ TEST(CarveTurn, ConstantRadiusArcMatchesAnIndependentIntegrationWithLoadFriction
   EXPECT_NEAR(t.delta, phi, 1e-15);
 }
 
-/** Points of the curve that enters along direction th0 from the fall line, curvature
- *  kappa(s) = kc + (kmax - kc) sin^2(pi s / S) over 0 <= s <= S (every point tighter than the ski
- *  carves except the ends, where the skid starts and ends smoothly), sampled at n + 1 points
- *  equally spaced in s, plus a 3 m straight before and after it (tangent to it). Positions by
- *  the midpoint rule on 200000 steps. */
-void skid_curve(int n, double kc, std::vector<double>& x, std::vector<double>& y) {
-  constexpr double kS = 12, kMax = 0.2, kTh0 = -0.8;
-  auto kappa = [&](double s) { return kc + (kMax - kc) * std::pow(std::sin(M_PI * s / kS), 2); };
-  const int sub = 200000 / n;
-  const double ds = kS / (n * sub);
+/** Points of a curve that leaves a 3 m straight along direction -0.8 rad from the fall line, with
+ *  curvature `kappa(s)` over 0 <= s <= `length`, and a 3 m straight tangent to its end: `cells`
+ *  + 1 points equally spaced in s over the curve. Positions by the midpoint rule on about 4e5
+ *  steps. */
+template <class Kappa>
+void sample_curve(int cells, double length, Kappa kappa, std::vector<double>& x,
+                  std::vector<double>& y) {
+  constexpr double kTh0 = -0.8;
+  const int sub = std::max(1, 400000 / cells);
+  const double ds = length / (cells * sub);
   double px = 0, py = 0, th = kTh0, s = 0;
   x.assign(1, -3 * std::sin(kTh0));
   y.assign(1, -3 * std::cos(kTh0));
   x.push_back(0);
   y.push_back(0);
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < cells; ++i) {
     for (int j = 0; j < sub; ++j) {
       const double thm = th + kappa(s + ds / 2) * ds / 2;
       px += std::sin(thm) * ds;
@@ -196,6 +198,42 @@ void skid_curve(int n, double kc, std::vector<double>& x, std::vector<double>& y
   }
   x.push_back(px + 3 * std::sin(th));
   y.push_back(py + 3 * std::cos(th));
+}
+
+/** The skid of both curves: curvature kc + (kmax - kc) sin^2(pi s / S) over S = 12 m, tighter
+ *  than the ski carves except at its ends. */
+constexpr double kSkidS = 12, kSkidMax = 0.2;
+double skid_bump(double kc, double s) {
+  return kc + (kSkidMax - kc) * std::pow(std::sin(M_PI * s / kSkidS), 2);
+}
+
+/** The skid bump straight after the straights, sampled at n + 1 points over it: the curvature
+ *  jumps from 0 to kc where the skid starts (and back where it ends). */
+void skid_curve(int n, double kc, std::vector<double>& x, std::vector<double>& y) {
+  sample_curve(
+      n, kSkidS, [kc](double s) { return skid_bump(kc, s); }, x, y);
+}
+
+/** A curve whose curvature is continuous and whose skid starts and ends smoothly: a clothoid
+ *  (curvature rising linearly from 0 to kc over `clothoid` m, the path of a constant rate of
+ *  edging), an arc at the ski's limit kc for `arc` m, the skid bump, the arc and the clothoid
+ *  again, sampled at one spacing, S / n. */
+void smooth_skid_curve(int n, double kc, double clothoid, double arc, std::vector<double>& x,
+                       std::vector<double>& y) {
+  const double length = 2 * clothoid + 2 * arc + kSkidS;
+  const int cells = static_cast<int>(std::lround(length / (kSkidS / n)));
+  auto kappa = [=](double s) {
+    if (s < clothoid) return kc * s / clothoid;
+    s -= clothoid;
+    if (s < arc) return kc;
+    s -= arc;
+    if (s < kSkidS) return skid_bump(kc, s);
+    s -= kSkidS;
+    if (s < arc) return kc;
+    s -= arc;
+    return kc * std::max(0.0, 1 - s / clothoid);
+  };
+  sample_curve(cells, length, kappa, x, y);
 }
 
 /** Sum over the polyline's nodes of the skid's ln(v_in / v_out) at entry speed v. */
@@ -215,8 +253,38 @@ double skid_log_loss(const std::vector<double>& x, const std::vector<double>& y,
 }
 
 TEST(CarveTurn, SkidLossOfOneSmoothCurveDoesNotDependOnTheNodesSamplingIt) {
+  // Break seen: the deflection taken as |s| (the sine of the turn) instead of the angle: -0.67%
+  // at 10 nodes (the older curve below: -0.0072% at 100 against its 1e-5).
   TurnModel turn = TurnModel::defaults(TurnModelKind::kCarve);
   turn.max_lateral_g = 0;  // the ski's 15 m limit only: the loss is geometric
+  const CarveRule rule = CarveRule::make(turn, 0.05, kG, 15);
+  const double kc = 1 / 15.0;
+  // The continuous value: skid_mu * integral of (kappa - kc) ds = skid_mu (kmax - kc) S / 2.
+  const double exact = 0.35 * (kSkidMax - kc) * kSkidS / 2;
+  std::vector<double> x, y;
+  const int nodes[3] = {10, 100, 1000};
+  // Clothoid and arc lengths with the curve's joints on nodes (6, 2.4) and between them.
+  for (const auto& [clothoid, arc] : {std::pair{6.0, 2.4}, std::pair{5.5, 1.7}}) {
+    SCOPED_TRACE(clothoid);
+    double loss[3];
+    for (int i = 0; i < 3; ++i) {
+      smooth_skid_curve(nodes[i], kc, clothoid, arc, x, y);
+      loss[i] = skid_log_loss(x, y, rule, 12);
+    }
+    EXPECT_NEAR(loss[2], exact, 1e-4 * exact);
+    // Measured 0.0007% at 10 nodes (1.2 m apart over the 12 m skid), 0.00000% at 100.
+    EXPECT_NEAR(loss[0], loss[2], 1e-3 * loss[2]);
+    EXPECT_NEAR(loss[1], loss[2], 1e-3 * loss[2]);
+  }
+}
+
+// Where the curvature jumps from the straight's 0 to the ski's limit at the very point where
+// the skid starts (a curve that is not smooth there), a node's Menger cell straddles the jump,
+// averages the curvature below the limit and misses the skid of its curved half (Jensen): a
+// second-order error, 0.32% at 10 nodes, 0.0003% at 100 (src/ski/README.md §Carve model).
+TEST(CarveTurn, SkidLossWhereTheCurvatureJumpsIsSecondOrderInTheSpacing) {
+  TurnModel turn = TurnModel::defaults(TurnModelKind::kCarve);
+  turn.max_lateral_g = 0;
   const CarveRule rule = CarveRule::make(turn, 0.05, kG, 15);
   std::vector<double> x, y;
   double loss[3];
@@ -225,14 +293,11 @@ TEST(CarveTurn, SkidLossOfOneSmoothCurveDoesNotDependOnTheNodesSamplingIt) {
     skid_curve(nodes[i], 1 / 15.0, x, y);
     loss[i] = skid_log_loss(x, y, rule, 12);
   }
-  // The continuous value: skid_mu * integral of (kappa - kc) ds = skid_mu (kmax - kc) S / 2.
-  const double exact = 0.35 * (0.2 - 1 / 15.0) * 12 / 2;
+  const double exact = 0.35 * (kSkidMax - 1 / 15.0) * kSkidS / 2;
   EXPECT_NEAR(loss[2], exact, 1e-4 * exact);
-  EXPECT_NEAR(loss[1], loss[2], 1e-3 * loss[2]);
-  // Ten nodes over a 12 m turn (1.2 m apart) are within 0.35% (measured 0.32%: the second-order
-  // error of sampling a varying curvature; a per-node rule (eq. 29) is off by orders of
-  // magnitude here, see below).
+  EXPECT_NEAR(loss[1], loss[2], 1e-5 * loss[2]);
   EXPECT_NEAR(loss[0], loss[2], 3.5e-3 * loss[2]);
+  EXPECT_LT(loss[0], loss[2]);  // the straddling cell misses skid, never adds it
   // Eq. 29 on the same three samplings: its loss depends on the node count, the defect fixed.
   TurnPenalty pen;
   auto eq29_loss = [&](int n) {
