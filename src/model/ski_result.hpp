@@ -144,9 +144,12 @@ struct SkiPass {
   /** Polish: the main line kept moved the y of some rows between key rows (off the mesh's
    *  rows, each within 0.4 of the spacing to its neighbours). */
   bool moved_rows = false;
+  /** Rows pass: the line before it, the same polyline re-sampled onto this pass's rows, timed
+   *  there with the same model, s; the pass's line (time_s) is never slower. */
+  std::optional<double> carried_time_s;
 };
 OPTILINE_JSON_TYPE(SkiPass, kind, nodes_per_row, band_half_width_m, time_s, no_elimination_time_s,
-                   simulations, compute_ms, kept_previous, moved_rows)
+                   simulations, compute_ms, kept_previous, moved_rows, carried_time_s)
 
 /** The finer-mesh check behind `converged` (src/ski/README.md §Honest convergence): the answer
  *  re-solved on rows and columns of about half the spacing (the answer's line carried onto the
@@ -158,13 +161,16 @@ struct SkiConvergenceCheck {
   int fine_columns = 0;               ///< the check's mesh
   std::optional<double> time_s;       ///< the answer, s
   std::optional<double> fine_time_s;  ///< the check's answer, s
+  /** The answer's line re-sampled onto the check's rows (the same polyline) and timed there, s;
+   *  the check's answer is never slower. */
+  std::optional<double> carried_time_s;
   /** |time_s - fine_time_s|, s: the estimated discretisation error of the answer. */
   std::optional<double> error_estimate_s;
   double tolerance = 0;   ///< relative agreement asked for
   double compute_ms = 0;  ///< wall time of the check, ms
 };
 OPTILINE_JSON_TYPE(SkiConvergenceCheck, rows_between, columns, fine_rows_between, fine_columns,
-                   time_s, fine_time_s, error_estimate_s, tolerance, compute_ms)
+                   time_s, fine_time_s, carried_time_s, error_estimate_s, tolerance, compute_ms)
 
 /** How converged the answer is: successive band refinement and the polish (src/ski/README.md
  *  §Refinement and polish). */

@@ -344,26 +344,50 @@ std::int64_t spacing_band_passes(Incumbent& inc, const std::vector<double>& spac
   return simulations;
 }
 
-/** `inc`'s line onto the answer's rows `answer` (nested in its own): carried unchanged (x linear
- *  in y between its rows) or by the spline through its nodes, whichever is faster there, then two
- *  band passes around it that keep it unless faster. `inc` is left alone when neither is
- *  feasible. Returns the simulations run. */
-std::int64_t onto_answer_rows(Incumbent& inc, const Mesh& answer, Runner& runner,
-                              const DpOptions& d, int band_nodes) {
-  if (!inc.line.feasible) return 0;
-  Incumbent next;
-  next.mesh = answer;
-  next.x_m = carry_line(inc.mesh, inc.x_m, answer);
-  next.line = simulate_path(next.x_m, row_ys(answer), d);
-  const std::vector<double> xs = interpolate_line(inc.mesh, inc.x_m, answer);
-  const DpSolution ts = simulate_path(xs, row_ys(answer), d);
-  std::int64_t simulations = next.line.simulations + ts.simulations;
-  if (ts.feasible && (!next.line.feasible || ts.time_s < next.line.time_s)) {
-    next.x_m = xs;
-    next.line = ts;
+/** A line handed from one set of rows to another (transfer_line). */
+struct Transfer {
+  Incumbent line;  ///< the faster candidate on the new rows (line.feasible false: neither)
+  std::optional<double> carried_time_s;  ///< the same polyline re-sampled there, timed there
+  std::int64_t simulations = 0;
+};
+
+/** `inc`'s line onto the rows of `to` (the same key rows; src/ski/README.md §Robust search): the
+ *  same polyline re-sampled there (x linear in y between its rows, so the same continuous line),
+ *  and the natural spline through its nodes, both timed with `d` on `to`; the faster feasible one
+ *  is handed on, so the next step never starts from a line slower than the one before
+ *  re-sampled. */
+Transfer transfer_line(const Incumbent& inc, const Mesh& to, const DpOptions& d) {
+  Transfer out;
+  out.line.mesh = to;
+  if (!inc.line.feasible) return out;
+  const std::vector<double> y = row_ys(to);
+  out.line.x_m = carry_line(inc.mesh, inc.x_m, to);
+  out.line.line = simulate_path(out.line.x_m, y, d);
+  if (out.line.line.feasible) out.carried_time_s = out.line.line.time_s;
+  std::vector<double> xs = interpolate_line(inc.mesh, inc.x_m, to);
+  DpSolution ts = simulate_path(xs, y, d);
+  out.simulations = out.line.line.simulations + ts.simulations;
+  // Neither feasible: the spline, whose turns are the rounder (the radius model's polish starts
+  // from it, as it has no stops).
+  if (!out.line.line.feasible || (ts.feasible && ts.time_s < out.line.line.time_s)) {
+    out.line.x_m = std::move(xs);
+    out.line.line = std::move(ts);
   }
-  simulations += spacing_band_passes(next, row_spacings(answer), band_nodes, runner, d);
-  if (next.line.feasible) inc = std::move(next);
+  return out;
+}
+
+/** `inc`'s line onto the answer's rows `answer` (nested in its own) by transfer_line, then two
+ *  band passes around it that keep it unless faster. `inc` is left alone when neither candidate
+ *  is feasible. Returns the simulations run; `carried_time_s` receives the re-sampled line's
+ *  time. */
+std::int64_t onto_answer_rows(Incumbent& inc, const Mesh& answer, Runner& runner,
+                              const DpOptions& d, int band_nodes,
+                              std::optional<double>& carried_time_s) {
+  Transfer t = transfer_line(inc, answer, d);
+  carried_time_s = t.carried_time_s;
+  std::int64_t simulations = t.simulations;
+  simulations += spacing_band_passes(t.line, row_spacings(answer), band_nodes, runner, d);
+  if (t.line.line.feasible) inc = std::move(t.line);
   return simulations;
 }
 
@@ -451,10 +475,10 @@ model::SkiConvergenceCheck finer_mesh_check(const Course& course, int columns, i
   ck.tolerance = ro.check_tolerance;
   ck.time_s = answer.line.time_s;
   const Mesh fine = build_mesh(course, ck.fine_columns, ck.fine_rows_between);
-  Incumbent inc;
-  inc.mesh = fine;
-  inc.x_m = interpolate_line(answer.mesh, answer.x_m, fine);
-  inc.line = simulate_path(inc.x_m, row_ys(fine), d);
+  Transfer t = transfer_line(answer, fine, d);
+  ck.carried_time_s = t.carried_time_s;
+  simulations += t.simulations;
+  Incumbent& inc = t.line;
   simulations += spacing_band_passes(inc, row_spacings(fine), ro.band_nodes, runner, d);
   if (inc.line.feasible && ro.polish) {
     // The narrow surrogates first (the start is the polished answer); only when that line
@@ -718,8 +742,11 @@ class CourseSolver {
     pass.kind = model::SkiPassKind::kRows;
     pass.nodes_per_row = 1;
     const auto p0 = std::chrono::steady_clock::now();
-    pass.simulations += onto_answer_rows(main_line_, answer_, *runner_, main_opt_, ro_.band_nodes);
-    pass.simulations += onto_answer_rows(ne_line_, answer_, *runner_, ne_opt_, ro_.band_nodes);
+    std::optional<double> ne_carried;
+    pass.simulations += onto_answer_rows(main_line_, answer_, *runner_, main_opt_, ro_.band_nodes,
+                                         pass.carried_time_s);
+    pass.simulations +=
+        onto_answer_rows(ne_line_, answer_, *runner_, ne_opt_, ro_.band_nodes, ne_carried);
     finish_pass(pass, p0);
     if (ro_.polish && main_line_.line.feasible) polish_both();
   }
@@ -733,12 +760,10 @@ class CourseSolver {
     pass.nodes_per_row = 1;
     for (Incumbent* inc : {&main_line_, &ne_line_}) {
       if (!inc->line.feasible) continue;
-      inc->x_m = interpolate_line(inc->mesh, inc->x_m, mesh_);
-      inc->mesh = mesh_;
-      const DpSolution t =
-          simulate_path(inc->x_m, row_ys(mesh_), inc == &main_line_ ? main_opt_ : ne_opt_);
+      Transfer t = transfer_line(*inc, mesh_, inc == &main_line_ ? main_opt_ : ne_opt_);
       pass.simulations += t.simulations;
-      inc->line = t;
+      if (inc == &main_line_) pass.carried_time_s = t.carried_time_s;
+      *inc = std::move(t.line);  // also when neither is feasible: the polish has no stops
     }
     pass.time_s = time_of(main_line_);
     pass.no_elimination_time_s = time_of(ne_line_);
@@ -814,6 +839,13 @@ class CourseSolver {
 };
 
 }  // namespace
+
+LineOnRows line_onto_rows(const Mesh& from, const std::vector<double>& x_m, const DpSolution& line,
+                          const Mesh& to, const DpOptions& d) {
+  Incumbent inc{from, line, x_m};
+  Transfer t = transfer_line(inc, to, d);
+  return {std::move(t.line.x_m), std::move(t.line.line), t.carried_time_s};
+}
 
 std::string not_converged_reason(const model::SkiRefinement& rf, const DpSolution& line,
                                  std::optional<double> search_time_s, bool band_converged,

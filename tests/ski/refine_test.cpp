@@ -5,10 +5,13 @@
 // errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "random_course.hpp"
 #include "ski/dp.hpp"
 #include "ski/mesh.hpp"
 #include "ski/optimizer.hpp"
@@ -277,6 +280,55 @@ TEST(Refine, BadOptionsAreInputErrors) {
     o.refine.max_passes = passes;
     EXPECT_EQ(option_of(o), SolveOption::kRefinePasses) << passes;
   }
+}
+
+}  // namespace
+}  // namespace optiline::ski
+
+namespace optiline::ski {
+namespace {
+
+// Robust search (src/ski/README.md §Robust search): a line handed from one set of rows to another
+// is never slower than the same polyline re-sampled onto the new rows (x linear in y between the
+// old rows, interpolated here by the test's own code) and timed there. Random zig-zag lines on
+// random courses: their natural spline overshoots and is clamped to the rows' intervals, so here
+// the re-sampled polyline is the faster candidate (on the solver's DP lines the spline usually
+// is). Break seen: the spline handed on whatever its time (all 100 zig-zag lines slower than
+// their re-sampled selves, e.g. 28.95 s against 27.20 s).
+TEST(RobustSearch, AHandOverIsNeverSlowerThanTheLineResampled) {
+  int lines = 0;
+  for (unsigned seed = 2200; seed < 2210; ++seed) {
+    const Course c = test::random_course(seed);
+    SCOPED_TRACE(c.name);
+    const Mesh from = build_mesh(c, 32, 3), to = build_mesh(c, 32, 7);
+    const DpOptions d = course_dp_options(c);
+    std::vector<double> y;
+    for (const MeshRow& row : from.rows) y.push_back(row.y_m);
+    std::mt19937 rng(seed);
+    for (int k = 0; k < 10; ++k) {
+      // A random line moving at most 3 m across from row to row, inside every row's interval.
+      std::vector<double> x;
+      double prev = c.start_x_m;
+      for (const MeshRow& row : from.rows) {
+        const double lo = std::max(row.x_min_m, std::min(prev - 3, row.x_max_m));
+        const double hi = std::min(row.x_max_m, std::max(prev + 3, row.x_min_m));
+        prev = std::uniform_real_distribution<double>(lo, hi)(rng);
+        x.push_back(prev);
+      }
+      const DpSolution line = simulate_path(x, y, d);
+      if (!line.feasible) continue;
+      ++lines;
+      const DpSolution resampled = simulate_path(test::resample(x, y, to), test::row_ys_of(to), d);
+      const LineOnRows handed = line_onto_rows(from, x, line, to, d);
+      ASSERT_TRUE(resampled.feasible && handed.line.feasible && handed.carried_time_s);
+      EXPECT_NEAR(*handed.carried_time_s, resampled.time_s, 1e-9 * resampled.time_s);
+      EXPECT_LE(handed.line.time_s, resampled.time_s * (1 + 1e-12));  // the two interpolations'
+                                                                      // rounding
+      // The handed line is what its x gives on the new rows.
+      EXPECT_EQ(simulate_path(handed.x_m, test::row_ys_of(to), d).time_s, handed.line.time_s);
+    }
+  }
+  EXPECT_GE(lines, 50);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "ski_test_support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -19,6 +20,24 @@ DpOptions options_for(const Course& c, bool no_elimination, bool exact) {
   o.no_elimination = no_elimination;
   o.exact = exact;
   return o;
+}
+
+std::vector<double> resample(const std::vector<double>& x, const std::vector<double>& y,
+                             const Mesh& to) {
+  std::vector<double> out;
+  std::size_t a = 0;
+  for (const MeshRow& row : to.rows) {
+    while (a + 2 < x.size() && y[a + 1] <= row.y_m) ++a;
+    const double t = std::clamp((row.y_m - y[a]) / (y[a + 1] - y[a]), 0.0, 1.0);
+    out.push_back(std::clamp(x[a] + t * (x[a + 1] - x[a]), row.x_min_m, row.x_max_m));
+  }
+  return out;
+}
+
+std::vector<double> row_ys_of(const Mesh& mesh) {
+  std::vector<double> y;
+  for (const MeshRow& row : mesh.rows) y.push_back(row.y_m);
+  return y;
 }
 
 Course course_from(const std::string& body) {

@@ -52,6 +52,14 @@ struct TinyDraw {
  *  caller that draws more afterwards gets the same courses for the same seed. */
 Course random_tiny_course(std::mt19937& rng, const TinyDraw& draw);
 
+/** The polyline through (x[i], y[i]) on the rows of `to`: x linear in y between its points,
+ *  clamped to each row's interval (the same continuous line on other rows). */
+std::vector<double> resample(const std::vector<double>& x, const std::vector<double>& y,
+                             const Mesh& to);
+
+/** The y of every row of `mesh`. */
+std::vector<double> row_ys_of(const Mesh& mesh);
+
 /** `f` throws a core::InputError whose message contains `part` (a failure otherwise). */
 inline void expect_error(const std::function<void()>& f, const std::string& part) {
   try {

@@ -2,8 +2,10 @@
 // run).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "random_course.hpp"
@@ -165,6 +167,49 @@ TEST(RobustSearch, NoPassIsSlowerOnTheSameRowsAndTheAnswerBeatsItsSearch) {
     EXPECT_LT(*r.time_s, *search);
     EXPECT_EQ(passes.back().kind, model::SkiPassKind::kPolish);
     EXPECT_EQ(*passes.back().time_s, *r.time_s);
+  }
+}
+
+// Every hand-over between row sets (src/ski/README.md §Robust search) starts the next step from
+// a line no slower than the one before, re-sampled onto the new rows (the same polyline, x linear
+// in y between its rows) and timed there with the same model: the rows pass (after its band
+// passes) against the search's line, and the finer-mesh check against the answer's line. The
+// check's re-sampled time is recomputed here from the answer's own line.
+TEST(RobustSearch, NoHandOverIsSlowerThanThePreviousLineResampled) {
+  std::vector<Course> courses;
+  for (const std::string& name : embedded_course_names())
+    courses.push_back(load_course("embedded:" + name));
+  for (unsigned seed = 2200; seed < 2208; ++seed) courses.push_back(test::random_course(seed));
+  for (const Course& c : courses) {
+    SCOPED_TRACE(c.name);
+    const model::SkiResult r = solve_course(c, test::serial_options(c.columns, c.rows_between));
+    ASSERT_TRUE(r.time_s);
+    int rows_passes = 0;
+    for (const model::SkiPass& pass : r.refinement.passes) {
+      if (pass.kind != model::SkiPassKind::kRows) continue;
+      ++rows_passes;
+      ASSERT_TRUE(pass.time_s && pass.carried_time_s);
+      EXPECT_LE(*pass.time_s, *pass.carried_time_s);
+    }
+    EXPECT_LE(rows_passes, 1);  // none where the course's rows are already 2 m apart
+    if (c.name.find("giant slalom") != std::string::npos || c.name.rfind("random", 0) == 0) {
+      EXPECT_EQ(rows_passes, 1);
+    }
+    ASSERT_TRUE(r.refinement.check && r.refinement.check->fine_time_s &&
+                r.refinement.check->carried_time_s);
+    const model::SkiConvergenceCheck& ck = *r.refinement.check;
+    // The answer's polyline on the check's rows, by the tests' own interpolation.
+    const Mesh fine = build_mesh(c, ck.fine_columns, ck.fine_rows_between);
+    std::vector<double> lx, ly;
+    for (const model::SkiNode& n : r.line) {
+      lx.push_back(n.x);
+      ly.push_back(n.y);
+    }
+    const DpSolution carried =
+        simulate_path(test::resample(lx, ly, fine), test::row_ys_of(fine), course_dp_options(c));
+    ASSERT_TRUE(carried.feasible);
+    EXPECT_NEAR(carried.time_s, *ck.carried_time_s, 1e-9 * carried.time_s);
+    EXPECT_LE(*ck.fine_time_s, carried.time_s * (1 + 1e-12));
   }
 }
 
