@@ -16,4 +16,4 @@ optiline_test(ski_terrain_test LABELS unit
   DEPS optiline_ski optiline_coach optiline_examples GeographicLib::GeographicLib GDAL::GDAL)
 optiline_test(ski_terrain_grid_test LABELS unit
   SOURCES terrain_grid_test.cpp ski_test_support.cpp
-  DEPS optiline_ski optiline_examples GeographicLib::GeographicLib)
+  DEPS optiline_ski optiline_examples GeographicLib::GeographicLib GDAL::GDAL)
