@@ -25,6 +25,7 @@
 #include "cli/option_flags.hpp"
 #include "cli/ski_solve.hpp"
 #include "cli/terrain_options.hpp"
+#include "cli/xc_heap.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/log.hpp"
@@ -230,6 +231,7 @@ Row outcome_row(const BatchArgs& a, const BatchKind& kind, const BatchItem& item
 /** Runs a batch of `kind` over `a`'s inputs; returns the exit code. */
 int run_batch(const BatchArgs& a, const BatchKind& kind) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (kind.name == "xc") use_huge_page_heap();  // inherited by the forked workers
   const std::vector<BatchItem> all = batch::expand_inputs(a.inputs, kind.extension);
   if (all.empty()) {
     throw core::InputError("INPUT", "no " + kind.extension + " files found in the inputs");

@@ -11,6 +11,7 @@
 #include "cli/command.hpp"
 #include "cli/option_flags.hpp"
 #include "cli/terrain_options.hpp"
+#include "cli/xc_heap.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/text.hpp"
@@ -377,6 +378,7 @@ int run_xc(const XcArgs& a) {
     return 0;
   }
   if (a.flight_file.empty()) throw core::InputError("FLIGHT", "an IGC file is required");
+  use_huge_page_heap();
   Stopwatch watch;
   XcRun run = score_xc(a, watch);
   model::XcScore& score = run.score;
