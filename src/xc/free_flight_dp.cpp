@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "xc/rules.hpp"
+
 namespace optiline::xc {
 
 std::vector<std::int64_t> thin_indices(std::int64_t n, std::int64_t max_points) {
@@ -48,6 +50,38 @@ DpTuple free_flight_dp(const TrackGeometry& g, const std::vector<double>& before
       const std::size_t k2 = a3[j];
       best = {idx[a2[k2]], idx[k2], idx[j], v};
     }
+  }
+  return best;
+}
+
+double free_flight_ceiling_km(const TrackGeometry& g, const std::vector<double>& before_km,
+                              const std::vector<double>& after_km, int leg_decimals,
+                              double cylinder_radius_km) {
+  // A candidate t1 <= t2 <= t3 scores leg(d(s, t1)) + leg(d(t1, t2)) + leg(d(t2, t3)) +
+  // leg(d(t3, e)), summed in that order, with leg(x) = max(0, round(x) - cut) non-decreasing in
+  // x and the start and finish the furthest fixes (candidate.cpp). Each leg here is that leg of
+  // a distance at least as long, and floating-point addition is monotone in each operand, so the
+  // sum of the maximising chain is >= every candidate's sum, as a double. f2[j]: the best first
+  // two legs ending at turnpoint j; f3[j]: the best three (t3 = j; t2 = j is a zero third leg).
+  const std::int64_t n = g.size();
+  const double r = cylinder_radius_km;
+  const auto leg = [&](double km, double cut) {
+    return std::max(0.0, round_to(km, leg_decimals) - cut);
+  };
+  std::vector<double> f1(static_cast<std::size_t>(n)), f2(static_cast<std::size_t>(n));
+  for (std::int64_t j = 0; j < n; ++j) f1[j] = leg(before_km[j], r);
+  double best = 0;
+  for (std::int64_t j = 0; j < n; ++j) {
+    const Vec3& pj = g.point(j);
+    double b2 = f1[j] + leg(0, 2 * r), b3 = -1;
+    for (std::int64_t i = 0; i < j; ++i) {
+      const double d = leg(g.upper_from_chord(chord_km(g.point(i), pj)), 2 * r);
+      b2 = std::max(b2, f1[i] + d);
+      b3 = std::max(b3, f2[i] + d);
+    }
+    f2[j] = b2;
+    b3 = std::max(b3, b2 + leg(0, 2 * r));
+    best = std::max(best, b3 + leg(after_km[j], r));
   }
   return best;
 }

@@ -20,6 +20,16 @@ struct DpTuple {
 DpTuple free_flight_dp(const TrackGeometry& geometry, const std::vector<double>& before_km,
                        const std::vector<double>& after_km, std::int64_t max_points);
 
+/** An upper bound on the sum of the rounded legs (before the final rounding) of every open
+ *  distance over the whole track: the same dynamic program over every fix, each leg through the
+ *  score's own per-leg rounding (`leg_decimals`) and cylinder cut (`cylinder_radius_km`: the
+ *  start and finish legs lose it once, the middle legs twice), from upper bounds on the
+ *  distances (`before_km` / `after_km` per fix, upper_from_chord between turnpoints). O(n^2);
+ *  src/xc/README.md §Algorithm, "the rounding ceiling". */
+double free_flight_ceiling_km(const TrackGeometry& geometry, const std::vector<double>& before_km,
+                              const std::vector<double>& after_km, int leg_decimals,
+                              double cylinder_radius_km);
+
 /** The fix indices a thinned search keeps: evenly spaced, first and last included. */
 std::vector<std::int64_t> thin_indices(std::int64_t n, std::int64_t max_points);
 

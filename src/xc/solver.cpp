@@ -13,6 +13,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
+
+#include "xc/free_flight_dp.hpp"
 
 #include "xc/node_bounds.hpp"
 #include "xc/search_node.hpp"
@@ -43,6 +46,9 @@ class Search {
       family_mask_[f] |= static_cast<std::uint16_t>(1u << t);
       if (rules_.types[t].kind == FlightKind::kOpenDistance) has_open_ = true;
     }
+    ceilings_.assign(nt, std::numeric_limits<double>::infinity());
+    const double n = static_cast<double>(q_.size());
+    ceiling_at_nodes_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(n * n / kCeilingCost));
   }
 
   SolverResult run() {
@@ -100,7 +106,7 @@ class Search {
         }
         BBNode kids[2];
         const int nk = split(node, kids);
-        ++nodes_;
+        if (++nodes_ == ceiling_at_nodes_ && has_open_) apply_open_ceilings();
         trace_.record(node, model::XcNodeOutcome::kExpanded);
         if (trace_.enabled() && (nodes_ % 64) == 0) sample_bound();
         int alive = 0;
@@ -165,11 +171,34 @@ class Search {
   }
 
   /** What a node must beat for each type: its incumbent, or (unless every type is to be proven)
-   *  the overall best, since a type below it cannot change the score. */
+   *  the overall best, since a type below it cannot change the score; nothing once the
+   *  incumbent has reached the type's ceiling (apply_open_ceilings). */
   void update_floors() noexcept {
     for (std::size_t t = 0; t < inc_.size(); ++t) {
-      floors_[t] = opt_.prove_all_types ? inc_[t] : std::max(inc_[t], overall_);
+      floors_[t] = inc_[t] >= ceilings_[t]
+                       ? std::numeric_limits<double>::infinity()
+                       : (opt_.prove_all_types ? inc_[t] : std::max(inc_[t], overall_));
     }
+  }
+
+  /** The rounding ceiling of each open-distance type (src/xc/README.md §Algorithm): the whole
+   *  track's dynamic program bounds every candidate's score, so an incumbent that reaches it is
+   *  optimal and the type's nodes need no more expanding. Run once the search has expanded
+   *  n^2 / kCeilingCost nodes (the program costs about that many nodes' work), which only a
+   *  proof that degenerates into enumeration reaches (a straight glide, where the per-leg
+   *  rounding allowance keeps every turnpoint placement open). A node is pruned when its bound
+   *  does not beat the incumbent and the search keeps the first candidate strictly above it, so
+   *  closing a type whose incumbent nothing can beat changes no answer, only the node count. */
+  void apply_open_ceilings() {
+    for (std::size_t t = 0; t < rules_.types.size(); ++t) {
+      const FlightType& ty = rules_.types[t];
+      if (ty.kind != FlightKind::kOpenDistance) continue;
+      const double sum = free_flight_ceiling_km(q_.geometry(), q_.before_upper(), q_.after_upper(),
+                                                rules_.leg_decimals, ty.cylinder_radius_km);
+      const double d = round_to(sum, rules_.final_decimals);
+      ceilings_[t] = ty.scores_distance(d) ? round_to(d * ty.multiplier, rules_.final_decimals) : 0;
+    }
+    update_floors();
   }
 
   bool beats_floor(const BBNode& n) const noexcept {
@@ -278,9 +307,14 @@ class Search {
   const SolverOptions& opt_;
   NodeBounds bounds_;
   SearchTrace trace_;
-  std::vector<double> inc_;     // best score found per type
-  std::vector<double> floors_;  // what a node must beat per type (update_floors)
-  double overall_ = 0;          // best score over all types
+  std::vector<double> inc_;       // best score found per type
+  std::vector<double> floors_;    // what a node must beat per type (update_floors)
+  std::vector<double> ceilings_;  // per type: no candidate scores above it (apply_open_ceilings)
+  // The rounding ceiling costs about n^2 / kCeilingCost nodes' work (a node: ~1 000
+  // instructions of bounds; a pair of the program: ~30).
+  static constexpr double kCeilingCost = 32;
+  std::int64_t ceiling_at_nodes_ = 0;
+  double overall_ = 0;  // best score over all types
   std::vector<CandidateScore> best_;
   std::vector<bool> found_;
   std::uint16_t family_mask_[3] = {0, 0, 0};
