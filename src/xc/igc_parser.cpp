@@ -11,6 +11,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <type_traits>
@@ -35,9 +36,15 @@ class DiagnosticSink {
   template <class Message>
   void add(std::string_view kind, std::int64_t line, model::XcSeverity severity,
            Message&& message) {
-    auto it = kinds_.find(kind);
-    if (it == kinds_.end()) it = kinds_.emplace(std::string(kind), Kind{}).first;
-    Kind& k = it->second;
+    // A file with tens of thousands of dropped fixes adds the same kind over and over, from the
+    // same string literal: the last kind's entry is kept (map iterators stay valid).
+    if (kind.data() != last_kind_.data() || kind.size() != last_kind_.size()) {
+      auto it = kinds_.find(kind);
+      if (it == kinds_.end()) it = kinds_.emplace(std::string(kind), Kind{}).first;
+      last_kind_ = kind;
+      last_ = &it->second;
+    }
+    Kind& k = *last_;
     if (k.count == 0) k.first_line = line;
     ++k.count;
     if (k.count <= kMaxDiagnosticsPerKind) {
@@ -86,6 +93,8 @@ class DiagnosticSink {
     model::XcSeverity severity = kInfo;
   };
   std::map<std::string, Kind, std::less<>> kinds_;  // ordered: deterministic summary order
+  std::string_view last_kind_;  // the kind of the last add (its caller's string) and its entry
+  Kind* last_ = nullptr;
   std::vector<model::XcDiagnostic> out_;
 };
 
@@ -276,9 +285,14 @@ class Parser {
   void split_lines() {
     std::size_t pos = 0;
     const std::size_t n = text_.size();
+    const char* const base = text_.data();
     while (pos < n) {
-      std::size_t end = pos;
-      while (end < n && text_[end] != '\n' && text_[end] != '\r') ++end;
+      // The line's end: the first LF, or a CR before it (memchr scans a word at a time).
+      const void* lf = std::memchr(base + pos, '\n', n - pos);
+      std::size_t end = lf ? static_cast<std::size_t>(static_cast<const char*>(lf) - base) : n;
+      if (const void* cr = std::memchr(base + pos, '\r', end - pos)) {
+        end = static_cast<std::size_t>(static_cast<const char*>(cr) - base);
+      }
       ++line_no_;
       line(text_.substr(pos, end - pos));
       // CRLF is one break; a lone CR (old Mac) or LF is one break too.
