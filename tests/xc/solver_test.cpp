@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -288,6 +289,89 @@ TEST(XcSolver, ChordBoundsEncloseExactDistances) {
       EXPECT_LE(g.upper_from_chord(c) - d, 2e-5 * d + 1e-6);  // and they are tight
     }
   }
+}
+
+/** The largest sum of rounded open-distance legs (in the score's order, before the final
+ *  rounding) over every t1 <= t2 <= t3, by enumeration with brute-force queries. */
+double brute_open_sum(const RuleSet& rules, const FlightType& ty, BruteQueries& q) {
+  const std::int64_t n = q.size();
+  const double r = ty.cylinder_radius_km;
+  const auto leg = [&](double km, double cut) {
+    return std::max(0.0, round_to(km, rules.leg_decimals) - cut);
+  };
+  double best = 0;
+  for (std::int64_t a = 0; a < n; ++a) {
+    const double l0 = leg(q.furthest_before(a).first, r);
+    for (std::int64_t b = a; b < n; ++b) {
+      const double l01 = l0 + leg(q.distance_km(a, b), 2 * r);
+      for (std::int64_t c = b; c < n; ++c) {
+        const double sum =
+            l01 + leg(q.distance_km(b, c), 2 * r) + leg(q.furthest_after(c).first, r);
+        best = std::max(best, sum);
+      }
+    }
+  }
+  return best;
+}
+
+// The rounding ceiling (free_flight_ceiling_km) against enumeration: never below the best sum of
+// rounded legs (sound: the search closes a type on it), and equal to it but for the rare pair
+// whose upper_from_chord margin crosses a rounding boundary (tight: it does close proofs).
+TEST(XcSolver, RoundingCeilingBoundsEveryOpenDistance) {
+  int cases = 0, equal = 0;
+  for (const std::size_t n : {24u, 48u}) {
+    for (const auto& [name, track] : test::synthetic_tracks(n)) {
+      for (const std::string& rn : builtin_rule_names()) {
+        const RuleSet rules = load_rules(rn);
+        BruteQueries brute(track, rules.earth);
+        TreeQueries tq(track, rules.earth);
+        tq.prepare_furthest_bounds();
+        for (const FlightType& ty : rules.types) {
+          if (ty.kind != FlightKind::kOpenDistance) continue;
+          SCOPED_TRACE(std::string(name) + " / " + rn + " / " + ty.code);
+          const double want = brute_open_sum(rules, ty, brute);
+          const double got =
+              free_flight_ceiling_km(tq.geometry(), tq.before_upper(), tq.after_upper(),
+                                     rules.leg_decimals, ty.cylinder_radius_km);
+          EXPECT_GE(got, want);
+          EXPECT_LE(got, want + 4 * std::pow(10.0, -rules.leg_decimals) + 1e-9);
+          ++cases;
+          equal += got == want;
+        }
+      }
+    }
+  }
+  ASSERT_GT(cases, 20);
+  EXPECT_GE(equal, cases * 9 / 10) << equal << " of " << cases << " tight";
+}
+
+// A straight glide, the case the ceiling is for (src/xc/README.md §Algorithm): every placement
+// of the turnpoints has the same unrounded length, so the node bounds alone keep nearly every
+// triple open (C(n, 3) nodes). With the ceiling the proof ends early, with the oracle's score.
+TEST(XcSolver, StraightGlideProofEndsAtTheRoundingCeiling) {
+  std::vector<geo::LatLon> glide;
+  const std::size_t n = 200;
+  for (std::size_t i = 0; i < n; ++i) {
+    // 9.7 m a fix northward, with a few metres of sideways wander
+    glide.push_back({45.0 + 8.73e-5 * static_cast<double>(i),
+                     6.0 + 2e-5 * std::sin(0.37 * static_cast<double>(i))});
+  }
+  const RuleSet rules = load_rules("xcontest");
+  BruteQueries brute(glide, rules.earth);
+  const std::vector<CandidateScore> want = test::oracle_best(rules, brute);
+  Solver solver(glide, rules);
+  SolverOptions o;
+  o.prove_all_types = true;
+  const SolverResult got = solver.solve(o);
+  ASSERT_EQ(got.status, SolveStatus::kOptimal);
+  for (std::size_t t = 0; t < rules.types.size(); ++t) {
+    EXPECT_EQ(got.types[t].found, want[t].valid) << rules.types[t].code;
+    if (want[t].valid) {
+      EXPECT_EQ(got.types[t].best.score, want[t].score) << rules.types[t].code;
+    }
+  }
+  const std::int64_t triples = static_cast<std::int64_t>(n * (n - 1) * (n - 2) / 6);
+  EXPECT_LT(got.nodes, triples / 20) << "the proof enumerated the glide";
 }
 
 TEST(XcSolver, NodeLimitStopsWithAnUpperBound) {
