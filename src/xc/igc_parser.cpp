@@ -123,17 +123,6 @@ int to_int(std::string_view s) {
   return v;
 }
 
-/** A 5-character IGC altitude: digits, or '-' then digits (e.g. "-0123"). */
-std::optional<int> parse_altitude(std::string_view s) {
-  if (s.size() != 5) return std::nullopt;
-  if (s[0] == '-') {
-    if (!all_digits(s.substr(1))) return std::nullopt;
-    return -to_int(s.substr(1));
-  }
-  if (!all_digits(s)) return std::nullopt;
-  return to_int(s);
-}
-
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\0'))
@@ -515,25 +504,49 @@ class Parser {
       malformed(std::to_string(s.size()) + " characters, at least 35 needed");
       return;
     }
-    const std::string_view t = s.substr(1, 6), lat = s.substr(7, 7), lon = s.substr(15, 8);
-    if (!all_digits(t)) return malformed("time is not HHMMSS");
-    const int hh = to_int(t.substr(0, 2)), mi = to_int(t.substr(2, 2)), ss = to_int(t.substr(4, 2));
-    if (hh > 23 || mi > 59 || ss > 59) return malformed("time " + std::string(t) + " out of range");
-    if (!all_digits(lat) || (s[14] != 'N' && s[14] != 'S')) {
+    // The fixed columns by offset (the file's hottest loop: one B record a second of flight);
+    // the checks and their order are those of the field-by-field reading they replace.
+    const char* const c = s.data();
+    const auto digits = [c](std::size_t at, std::size_t len) {
+      for (std::size_t k = at; k < at + len; ++k) {
+        if (static_cast<unsigned char>(c[k] - '0') > 9) return false;
+      }
+      return true;
+    };
+    const auto number = [c](std::size_t at, std::size_t len) {
+      int v = 0;
+      for (std::size_t k = at; k < at + len; ++k) v = v * 10 + (c[k] - '0');
+      return v;
+    };
+    // A 5-character IGC altitude at `at`: digits, or '-' then digits (e.g. "-0123").
+    const auto altitude = [&](std::size_t at) -> std::optional<int> {
+      if (c[at] == '-') {
+        if (!digits(at + 1, 4)) return std::nullopt;
+        return -number(at + 1, 4);
+      }
+      if (!digits(at, 5)) return std::nullopt;
+      return number(at, 5);
+    };
+    if (!digits(1, 6)) return malformed("time is not HHMMSS");
+    const int hh = number(1, 2), mi = number(3, 2), ss = number(5, 2);
+    if (hh > 23 || mi > 59 || ss > 59) {
+      return malformed("time " + std::string(s.substr(1, 6)) + " out of range");
+    }
+    if (!digits(7, 7) || (s[14] != 'N' && s[14] != 'S')) {
       return malformed("latitude is not DDMMmmm[NS]");
     }
-    if (!all_digits(lon) || (s[23] != 'E' && s[23] != 'W')) {
+    if (!digits(15, 8) || (s[23] != 'E' && s[23] != 'W')) {
       return malformed("longitude is not DDDMMmmm[EW]");
     }
     const char validity = s[24];
     if (validity != 'A' && validity != 'V') return malformed("fix validity is not A or V");
-    const auto p_alt = parse_altitude(s.substr(25, 5));
-    const auto g_alt = parse_altitude(s.substr(30, 5));
+    const auto p_alt = altitude(25);
+    const auto g_alt = altitude(30);
     if (!p_alt) return malformed("pressure altitude is not 5 digits");
     if (!g_alt) return malformed("GNSS altitude is not 5 digits");
 
-    double lat_min = to_int(lat.substr(2, 5)) / 1000.0;
-    double lon_min = to_int(lon.substr(3, 5)) / 1000.0;
+    double lat_min = number(9, 5) / 1000.0;
+    double lon_min = number(18, 5) / 1000.0;
     Fix f;
     f.igc_line = line_no_;
     f.pressure_alt_m = *p_alt;
@@ -563,7 +576,7 @@ class Parser {
           break;
       }
     }
-    const int lat_deg = to_int(lat.substr(0, 2)), lon_deg = to_int(lon.substr(0, 3));
+    const int lat_deg = number(7, 2), lon_deg = number(15, 3);
     if (lat_min >= 60.0 || lon_min >= 60.0) return malformed("minutes of arc of 60 or more");
     f.lat_deg = (lat_deg + lat_min / 60.0) * (s[14] == 'S' ? -1 : 1);
     f.lon_deg = (lon_deg + lon_min / 60.0) * (s[23] == 'W' ? -1 : 1);
