@@ -18,8 +18,15 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__SSE2__) && defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define OPTILINE_XC_AVX2 1
+#endif
 
 namespace optiline::xc {
+
+bool NodeBounds::force_sse2_ = false;
+
 namespace {
 
 // Slack of the leg-share tests, which compare products and quotients of bounds that the exact
@@ -100,6 +107,9 @@ NodeBounds::NodeBounds(TreeQueries& q, const RuleSet& rules)
       // round_to rounds to the nearest unit, so it adds at most half a unit; the factor and the
       // 1e-12 km cover its own floating-point error (scaling by 10^decimals and back).
       half_unit_(0.5 * std::pow(10.0, -rules.leg_decimals) * (1 + 1e-9) + 1e-12) {
+#if OPTILINE_XC_AVX2
+  avx2_ = !force_sse2_ && __builtin_cpu_supports("avx2");
+#endif
   double max_abs_lat = 0, lon_min = 180, lon_max = -180;
   for (std::int64_t i = 0; i < g_.size(); ++i) {
     const geo::LatLon p = g_.latlon(i);
@@ -408,6 +418,88 @@ inline double lane_max(__m128d v) noexcept {
   return std::max(h[0], h[1]);
 }
 
+#if OPTILINE_XC_AVX2
+// The same lanes four at a time where the processor has AVX2 (chosen at run time: the build
+// targets plain x86-64). AVX2 without FMA is the same IEEE arithmetic, each lane the same
+// operations in the same order as Upper2, box_to_corners and corners_to_point, so every bound
+// is the same double (tests/xc/node_bounds_test.cpp compares the two).
+#define OPTILINE_AVX2_FN __attribute__((target("avx2")))
+
+/** Upper2 of four lanes. */
+OPTILINE_AVX2_FN inline __m256d upper4(const TrackGeometry& g, __m256d chord) noexcept {
+  if (_mm256_movemask_pd(
+          _mm256_cmp_pd(chord, _mm256_set1_pd(g.bound_radius_km() / 4), _CMP_LT_OS)) != 15) {
+    alignas(32) double v[4];
+    _mm256_store_pd(v, chord);
+    return _mm256_set_pd(g.upper_from_chord(v[3]), g.upper_from_chord(v[2]),
+                         g.upper_from_chord(v[1]), g.upper_from_chord(v[0]));
+  }
+  const __m256d q = _mm256_mul_pd(_mm256_mul_pd(chord, chord), _mm256_set1_pd(g.bound_inv_r2()));
+  const __m256d series =
+      _mm256_add_pd(_mm256_add_pd(_mm256_set1_pd(1.0), _mm256_mul_pd(q, _mm256_set1_pd(1.0 / 24))),
+                    _mm256_mul_pd(_mm256_mul_pd(q, q), _mm256_set1_pd(3.0 / 640 * 1.001)));
+  return _mm256_add_pd(
+      _mm256_mul_pd(_mm256_mul_pd(chord, series), _mm256_set1_pd(1 + g.bound_upper_rel())),
+      _mm256_set1_pd(1e-9));
+}
+
+/** box_to_corners of corners i .. i + 3. */
+OPTILINE_AVX2_FN inline __m256d box_to_corners4(const Box3& b, const Corners& c, int i) noexcept {
+  __m256d s = _mm256_setzero_pd();
+  const double* axis[3] = {c.x, c.y, c.z};
+  for (int k = 0; k < 3; ++k) {
+    const __m256d p = _mm256_loadu_pd(axis[k] + i);
+    const __m256d d = _mm256_max_pd(_mm256_sub_pd(_mm256_set1_pd(b.hi[k]), p),
+                                    _mm256_sub_pd(p, _mm256_set1_pd(b.lo[k])));
+    s = _mm256_add_pd(s, _mm256_mul_pd(d, d));
+  }
+  return _mm256_sqrt_pd(s);
+}
+
+/** corners_to_point of corners i .. i + 3. */
+OPTILINE_AVX2_FN inline __m256d corners_to_point4(const Corners& c, int i, double x, double y,
+                                                  double z) noexcept {
+  const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(c.x + i), _mm256_set1_pd(x));
+  const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(c.y + i), _mm256_set1_pd(y));
+  const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(c.z + i), _mm256_set1_pd(z));
+  return _mm256_sqrt_pd(_mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+                                      _mm256_mul_pd(dz, dz)));
+}
+
+OPTILINE_AVX2_FN inline double lane_max4(__m256d v) noexcept {
+  alignas(32) double h[4];
+  _mm256_store_pd(h, v);
+  return std::max(std::max(h[0], h[1]), std::max(h[2], h[3]));
+}
+
+/** shared_vertex_sse2's maximum, four corners at a time. */
+OPTILINE_AVX2_FN double shared_vertex_avx2(const TrackGeometry& g, const Box3& a, const Corners& v,
+                                           const Box3& b) noexcept {
+  __m256d best = _mm256_setzero_pd();
+  for (int i = 0; i < 8; i += 4) {
+    best = _mm256_max_pd(best, _mm256_add_pd(upper4(g, box_to_corners4(a, v, i)),
+                                             upper4(g, box_to_corners4(b, v, i))));
+  }
+  return lane_max4(best);
+}
+
+/** half_path_sse2's eight paths, four corners at a time. */
+OPTILINE_AVX2_FN void half_path_avx2(const TrackGeometry& g, const Corners& ends,
+                                     const Corners& mid, const Box3& eb, double path[8]) noexcept {
+  alignas(32) double to_end[8];
+  for (int i = 0; i < 8; i += 4)
+    _mm256_store_pd(to_end + i, upper4(g, box_to_corners4(eb, ends, i)));
+  for (int j = 0; j < 8; ++j) {
+    __m256d m = _mm256_setzero_pd();
+    for (int i = 0; i < 8; i += 4) {
+      const __m256d leg = upper4(g, corners_to_point4(ends, i, mid.x[j], mid.y[j], mid.z[j]));
+      m = _mm256_max_pd(m, _mm256_add_pd(_mm256_load_pd(to_end + i), leg));
+    }
+    path[j] = lane_max4(m);
+  }
+}
+#endif
+
 }  // namespace
 
 double NodeBounds::shared_vertex_sse2(const BBNode& n) const noexcept {
@@ -415,6 +507,9 @@ double NodeBounds::shared_vertex_sse2(const BBNode& n) const noexcept {
   const Corners v(tree_.box(n.r[1]));
   const Box3& a = tree_.box(n.r[0]);
   const Box3& b = tree_.box(n.r[2]);
+#if OPTILINE_XC_AVX2
+  if (avx2_) return shared_vertex_avx2(g_, a, v, b);
+#endif
   __m128d best = _mm_setzero_pd();
   for (int i = 0; i < 8; i += 2) {
     best = _mm_max_pd(best,
@@ -435,6 +530,15 @@ const double* NodeBounds::half_path_sse2(HalfPaths& cache, std::int32_t ra, std:
   const Upper2 upper(g_);
   const Corners ends(tree_.box(left ? ra : rb)), mid(tree_.box(left ? rb : ra));
   const Box3& eb = left ? q_.start_box(ra) : q_.end_box(rb);
+#if OPTILINE_XC_AVX2
+  if (avx2_) {
+    // (a + b == b + a in IEEE arithmetic: the left and right sums are the same double.)
+    half_path_avx2(g_, ends, mid, eb, h.path);
+    h.ra = ra;
+    h.rb = rb;
+    return h.path;
+  }
+#endif
   alignas(16) double to_end[8];
   for (int i = 0; i < 8; i += 2) _mm_store_pd(to_end + i, upper(box_to_corners(eb, ends, i)));
   for (int j = 0; j < 8; ++j) {

@@ -20,6 +20,17 @@ class NodeBounds {
    *  best such bound; returns n.key (0: nothing in the node can beat its floor). */
   double bound(BBNode& n, const std::vector<double>& floors) noexcept;
 
+  /** Tests: bounds built after this call use the SSE2 corner bounds even where the processor
+   *  has AVX2 (the two give the same doubles; tests/xc/node_bounds_test.cpp compares them). */
+  static void force_sse2(bool on) noexcept { force_sse2_ = on; }
+
+  /** Upper bound on d(t1, t2) + d(t2, t3) over the node's first three boxes, before rounding,
+   *  km. */
+  double shared_vertex_bound(const BBNode& n) const noexcept;
+  /** Upper bound on the open distance start..t1..t2..t3..finish over the node, before
+   *  rounding, km. */
+  double corner_path_bound(const BBNode& n) const noexcept;
+
  private:
   struct Chords;  // the node's box-to-box chord bounds, each computed on first use
 
@@ -30,8 +41,6 @@ class NodeBounds {
   double out_and_return1(const FlightType& ty, const BBNode& n) const noexcept;
 
   double closed_bound(const FlightType& ty, double d, double gap) const noexcept;
-  double shared_vertex_bound(const BBNode& n) const noexcept;
-  double corner_path_bound(const BBNode& n) const noexcept;
 #if defined(__SSE2__)
   double shared_vertex_sse2(const BBNode& n) const noexcept;
   double corner_path_sse2(const BBNode& n) const noexcept;
@@ -58,7 +67,9 @@ class NodeBounds {
   const TrackGeometry& g_;
   const BoxTree& tree_;
   const RuleSet& rules_;
-  double half_unit_;  // half the leg rounding unit, padded: round_to(x) <= x + half_unit_
+  static bool force_sse2_;
+  bool avx2_ = false;  // the corner bounds four corners at a time (node_bounds.cpp)
+  double half_unit_;   // half the leg rounding unit, padded: round_to(x) <= x + half_unit_
   // FAI out-and-return: the largest distance from the lat/lon midpoint of a start/finish pair
   // to their 3-D midpoint, per squared gap (km / km^2), over this track; -1 where it has no
   // bound (node_bounds.cpp).

@@ -189,5 +189,53 @@ TEST(NodeBoundsHalves, AreTheSameKeptAsComputedFresh) {
   EXPECT_GT(checked, 1000);
 }
 
+// Where the processor has AVX2 the corner bounds run four corners at a time, else two (SSE2):
+// over random nodes of every synthetic track, with and without cylinders, both give the same
+// double for every node (before and after rounding), so the search and its answers do not
+// depend on the processor.
+TEST(NodeBoundsLanes, AreTheSameFourAsTwoAtATime) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2 on this processor";
+#else
+  GTEST_SKIP() << "not x86-64";
+#endif
+  std::mt19937 rng(5);
+  int checked = 0;
+  for (const char* rn : {"xcontest", "fai-cylinders"}) {
+    RuleSet rules = load_rules(rn);
+    std::erase_if(rules.types,
+                  [](const FlightType& t) { return t.kind != FlightKind::kOpenDistance; });
+    ASSERT_EQ(rules.types.size(), 1u);
+    for (const auto& [name, track] : test::synthetic_tracks(300)) {
+      SCOPED_TRACE(std::string(rn) + " / " + name);
+      TreeQueries q(track, rules.earth);
+      q.prepare_furthest_bounds();
+      NodeBounds four(q, rules);
+      NodeBounds::force_sse2(true);
+      NodeBounds two(q, rules);
+      NodeBounds::force_sse2(false);
+      const std::vector<double> floors(rules.types.size(), 0.0);
+      std::uniform_int_distribution<std::int64_t> node(1, 2 * q.tree().leaves() - 1);
+      for (int k = 0; k < 1000; ++k) {
+        BBNode n;
+        n.family = kFamilyTriple;
+        for (std::int32_t& r : n.r) r = static_cast<std::int32_t>(node(rng));
+        if (q.tree().count(n.r[0]) == 0 || q.tree().count(n.r[1]) == 0 ||
+            q.tree().count(n.r[2]) == 0) {
+          continue;
+        }
+        n.alive = 1;
+        BBNode m = n;
+        ASSERT_EQ(four.corner_path_bound(n), two.corner_path_bound(n))
+            << n.r[0] << " " << n.r[1] << " " << n.r[2];
+        ASSERT_EQ(four.shared_vertex_bound(n), two.shared_vertex_bound(n));
+        ASSERT_EQ(four.bound(n, floors), two.bound(m, floors));
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
 }  // namespace
 }  // namespace optiline::xc
