@@ -34,7 +34,7 @@ ClosingPair TreeQueries::closing(std::int64_t b, std::int64_t a) {
   const std::uint64_t key = (static_cast<std::uint64_t>(b) << 32) | static_cast<std::uint64_t>(a);
   auto it = closing_exact_.find(key);
   if (it != closing_exact_.end()) return it->second;
-  ClosingPair cp = closest<true>(b, a);
+  ClosingPair cp = closest<true>(b, a, {g_.distance_km(b, a), b, a});
   closing_exact_.emplace(key, cp);
   if (g_.model() == geo::EarthModel::kFaiSphere) closing_lb_.emplace(key, cp.gap_km);
   return cp;
@@ -45,14 +45,38 @@ double TreeQueries::closing_lower(std::int64_t b, std::int64_t a) noexcept {
   const std::uint64_t key = (static_cast<std::uint64_t>(b) << 32) | static_cast<std::uint64_t>(a);
   auto it = closing_lb_.find(key);
   if (it != closing_lb_.end()) return it->second;
-  double v;
-  if (g_.model() == geo::EarthModel::kFaiSphere) {
-    v = closing(b, a).gap_km;  // exact and chord searches coincide on the sphere
-  } else {
-    v = closest<false>(b, a).gap_km;
-    closing_lb_.emplace(key, v);
-  }
+  // Exact distances on the sphere, where the exact and the chord searches coincide; the chord
+  // bound on WGS84. Only the gap is asked for, so the search may start from any feasible pair
+  // (warm_closest); the pair a candidate is scored with comes from closing(), unchanged.
+  const double v = g_.model() == geo::EarthModel::kFaiSphere
+                       ? warm_closest<true>(b, a, kWarmUnit).gap_km
+                       : warm_closest<false>(b, a, kWarmUnit).gap_km;
+  closing_lb_.emplace(key, v);
   return v;
+}
+
+template <bool kExact>
+ClosingPair TreeQueries::warm_closest(std::int64_t b, std::int64_t a, std::int64_t unit) {
+  // The closest pair of the coarser query, b rounded down and a rounded up to a multiple of
+  // `unit`, has s <= b and e >= a, so it is a pair of this query too, usually a close one: the
+  // search starts from its gap and prunes far more. The minimum gap is the same whatever pair
+  // it starts from (every pruning test only drops pairs that cannot be strictly closer); which
+  // of equally close pairs is returned may differ, which is why closing() does not use it.
+  const std::int64_t n = g_.size();
+  ClosingPair warm{
+      kExact ? g_.distance_km(b, a) : g_.lower_from_chord(chord_km(g_.point(b), g_.point(a))), b,
+      a};
+  const std::int64_t bc = b / unit * unit, ac = (a + unit - 1) / unit * unit;
+  if (unit < n && ac < n && bc < ac && (bc != b || ac != a)) {
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(bc) << 32) | static_cast<std::uint64_t>(ac);
+    auto it = coarse_pairs_.find(key);
+    if (it == coarse_pairs_.end()) {
+      it = coarse_pairs_.emplace(key, warm_closest<kExact>(bc, ac, unit * kWarmUnit)).first;
+    }
+    if (it->second.gap_km < warm.gap_km) warm = it->second;
+  }
+  return closest<kExact>(b, a, warm);
 }
 
 void TreeQueries::prepare_furthest_bounds() {
@@ -255,13 +279,8 @@ std::pair<double, std::int64_t> TreeQueries::furthest(std::int64_t t, std::int64
 }
 
 template <bool kExact>
-ClosingPair TreeQueries::closest(std::int64_t b, std::int64_t a) const {
+ClosingPair TreeQueries::closest(std::int64_t b, std::int64_t a, ClosingPair best) const {
   const std::int64_t n = g_.size();
-  ClosingPair best;
-  best.start = b;
-  best.finish = a;
-  best.gap_km =
-      kExact ? g_.distance_km(b, a) : g_.lower_from_chord(chord_km(g_.point(b), g_.point(a)));
   using Pair = NodePair;
   std::vector<Pair>& stack = pair_stack_;
   stack.clear();

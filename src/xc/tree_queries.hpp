@@ -70,8 +70,15 @@ class TreeQueries final : public TrackQueries {
   // Closest pair s in [0, b], e in [a, n-1] (b < a): depth-first over pairs of tree nodes,
   // pruned by the smallest chord between their boxes. kExact: exact distances; otherwise a
   // chord-derived lower bound.
+  // `start`: a pair with s <= b and e >= a and its gap (exact or chord-derived as kExact), the
+  // best to beat; the search keeps the first pair strictly closer than the best so far.
   template <bool kExact>
-  ClosingPair closest(std::int64_t b, std::int64_t a) const;
+  ClosingPair closest(std::int64_t b, std::int64_t a, ClosingPair start) const;
+  // closest() started from the closest pair of the query coarsened to multiples of `unit`
+  // (memoised in coarse_pairs_, itself started from a coarser one): the same gap, found sooner.
+  template <bool kExact>
+  ClosingPair warm_closest(std::int64_t b, std::int64_t a, std::int64_t unit);
+  static constexpr std::int64_t kWarmUnit = 256;  // coarsening factor per level
 
   TrackGeometry g_;
   BoxTree tree_;
@@ -80,6 +87,7 @@ class TreeQueries final : public TrackQueries {
   std::vector<Box3> start_box_, end_box_;
   std::unordered_map<std::uint64_t, ClosingPair> closing_exact_;
   std::unordered_map<std::uint64_t, double> closing_lb_;
+  std::unordered_map<std::uint64_t, ClosingPair> coarse_pairs_;  // warm_closest's coarse queries
   mutable std::vector<NodePair> pair_stack_;
 };
 

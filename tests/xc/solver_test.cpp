@@ -181,6 +181,39 @@ TEST(XcSolver, TreeQueriesMatchBruteForce) {
   }
 }
 
+// The node bounds' closing gap (closing_lower) starts its closest-pair search from the pair of
+// a coarser query (multiples of 256 fixes); the gap must be the minimum all the same: the exact
+// closing gap on the sphere, the smallest chord-derived lower bound on WGS84, by brute force.
+TEST(XcSolver, WarmStartedClosingGapIsTheMinimum) {
+  for (geo::EarthModel m : {geo::EarthModel::kFaiSphere, geo::EarthModel::kWgs84}) {
+    for (const auto& [name, track] : test::synthetic_tracks(1100)) {
+      SCOPED_TRACE(name);
+      BruteQueries brute(track, m);
+      TreeQueries q(track, m);
+      const TrackGeometry& g = q.geometry();
+      std::mt19937 rng(3);
+      const std::int64_t n = static_cast<std::int64_t>(track.size());
+      std::uniform_int_distribution<std::int64_t> pick(0, n - 1);
+      for (int k = 0; k < 60; ++k) {
+        std::int64_t b = pick(rng), a = pick(rng);
+        if (b > a) std::swap(b, a);
+        if (b == a) continue;
+        double want = std::numeric_limits<double>::infinity();
+        if (m == geo::EarthModel::kFaiSphere) {
+          want = brute.closing(b, a).gap_km;
+        } else {
+          for (std::int64_t s = 0; s <= b; ++s) {
+            for (std::int64_t e = a; e < n; ++e) {
+              want = std::min(want, g.lower_from_chord(chord_km(g.point(s), g.point(e))));
+            }
+          }
+        }
+        EXPECT_EQ(q.closing_lower(b, a), want) << b << " " << a;
+      }
+    }
+  }
+}
+
 /** The closed types' seeds as the thinned exhaustive search defines them, every candidate
  *  ranked, nothing skipped: per type, the first (i <= j <= k over the thinned fixes, in that
  *  order) whose rank (D - deduction) x multiplier is strictly the greatest; {-1, -1, -1} when
