@@ -47,10 +47,14 @@ double TreeQueries::closing_lower(std::int64_t b, std::int64_t a) noexcept {
   if (it != closing_lb_.end()) return it->second;
   // Exact distances on the sphere, where the exact and the chord searches coincide; the chord
   // bound on WGS84. Only the gap is asked for, so the search may start from any feasible pair
-  // (warm_closest); the pair a candidate is scored with comes from closing(), unchanged.
-  const double v = g_.model() == geo::EarthModel::kFaiSphere
-                       ? warm_closest<true>(b, a, kWarmUnit).gap_km
-                       : warm_closest<false>(b, a, kWarmUnit).gap_km;
+  // (warm_closest); the pair a candidate is scored with comes from closing(), unchanged. The
+  // first kWarmAfter queries on the sphere go through closing() itself, whose pairs the leaves
+  // then find memoised: a search that asks few gaps (most --best-only solves) gains more from
+  // that than from warm starts, whose coarse queries cost a search each.
+  const bool sphere = g_.model() == geo::EarthModel::kFaiSphere;
+  if (sphere && closing_lb_.size() < kWarmAfter) return closing(b, a).gap_km;
+  const double v = sphere ? warm_closest<true>(b, a, kWarmUnit).gap_km
+                          : warm_closest<false>(b, a, kWarmUnit).gap_km;
   closing_lb_.emplace(key, v);
   return v;
 }

@@ -79,6 +79,7 @@ class TreeQueries final : public TrackQueries {
   template <bool kExact>
   ClosingPair warm_closest(std::int64_t b, std::int64_t a, std::int64_t unit);
   static constexpr std::int64_t kWarmUnit = 256;  // coarsening factor per level
+  static constexpr std::size_t kWarmAfter = 512;  // closing_lower's plain queries first
 
   TrackGeometry g_;
   BoxTree tree_;

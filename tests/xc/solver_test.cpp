@@ -182,7 +182,8 @@ TEST(XcSolver, TreeQueriesMatchBruteForce) {
 }
 
 // The node bounds' closing gap (closing_lower) starts its closest-pair search from the pair of
-// a coarser query (multiples of 256 fixes); the gap must be the minimum all the same: the exact
+// a coarser query (multiples of 256 fixes; on the sphere after its first 512 queries); the gap
+// must be the minimum all the same: the exact
 // closing gap on the sphere, the smallest chord-derived lower bound on WGS84, by brute force.
 TEST(XcSolver, WarmStartedClosingGapIsTheMinimum) {
   for (geo::EarthModel m : {geo::EarthModel::kFaiSphere, geo::EarthModel::kWgs84}) {
@@ -194,12 +195,15 @@ TEST(XcSolver, WarmStartedClosingGapIsTheMinimum) {
       std::mt19937 rng(3);
       const std::int64_t n = static_cast<std::int64_t>(track.size());
       std::uniform_int_distribution<std::int64_t> pick(0, n - 1);
-      for (int k = 0; k < 60; ++k) {
+      // On the sphere the first kWarmAfter (512) distinct queries take the plain search, so
+      // 2 400 are asked there, every one checked; on WGS84 60, each checked by enumeration.
+      const bool sphere = m == geo::EarthModel::kFaiSphere;
+      for (int k = 0; k < (sphere ? 2400 : 60); ++k) {
         std::int64_t b = pick(rng), a = pick(rng);
         if (b > a) std::swap(b, a);
         if (b == a) continue;
         double want = std::numeric_limits<double>::infinity();
-        if (m == geo::EarthModel::kFaiSphere) {
+        if (sphere) {
           want = brute.closing(b, a).gap_km;
         } else {
           for (std::int64_t s = 0; s <= b; ++s) {
