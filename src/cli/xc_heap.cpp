@@ -51,7 +51,11 @@ void use_huge_page_heap() noexcept {
   std::free(probe);
   const auto hi = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(kHuge - 1);
   mallopt(M_TOP_PAD, 128 << 10);  // later growth (past the reserve) by glibc's default pad
-  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  // Only the stretch just grown: where malloc is not glibc's heap (a sanitizer's allocator),
+  // the probe lies elsewhere and nothing is marked.
+  if (hi > lo && hi - lo <= kReserveBytes + (8u << 20)) {
+    madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  }
 #endif
 }
 
