@@ -104,6 +104,7 @@ bool ends_with_note(std::string line) {
  *  "" when every sign on line n does. */
 std::string stray_sign(const std::vector<std::string>& lines, std::size_t n) {
   const std::string& line = lines[n];
+  if (line.find(kSign) == std::string::npos) return "";  // (the regex below is slow: most lines)
   const std::size_t text_at = line.size() - comment_text(line).size();
   for (std::size_t at = line.find(kSign); at != std::string::npos; at = line.find(kSign, at + 1)) {
     const bool after_note = at >= 10 && line.compare(at - 10, 10, "README.md ") == 0;
@@ -140,6 +141,7 @@ std::vector<std::string> unresolved_citations(int* checked) {
         bad.push_back(fs::relative(file, kRoot).string() + ":" + std::to_string(n + 1) + ": " +
                       stray);
       }
+      if (line.find("README.md") == std::string::npos) continue;  // no citation: skip the regexes
       for (std::sregex_iterator it(line.begin(), line.end(), section), e; it != e; ++it) {
         check((*it)[1].str(), cited_heading((*it)[2].str()));
       }
@@ -184,7 +186,7 @@ TEST(DocCitations, NothingCitesTheSpecificationsOutsideTheRepository) {
     const auto lines = text_lines(file);
     for (std::size_t n = 0; n < lines.size(); ++n) {
       std::smatch m;
-      if (std::regex_search(lines[n], m, spec)) {
+      if (lines[n].find(".md") != std::string::npos && std::regex_search(lines[n], m, spec)) {
         found.push_back(fs::relative(file, kRoot).string() + ":" + std::to_string(n + 1) + ": " +
                         m[0].str());
       }
