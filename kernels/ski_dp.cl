@@ -194,6 +194,19 @@ inline realv segment_time(const Segment* s, realv v0, realv* v1_out) {
   return segment_time_impl(s, v0, v1_out, 0);
 }
 
+// An edge timed on its sub-chords (surface_arrival): t0 + t1 + t2 + ..., each part entered at
+// the last one's exit speed, added in that order as the serial engine adds them.
+inline realv sub_chord_arrival(const Segment* sub, realv t0, realv v0, realv* v1_out) {
+  realv ts = t0, vs = v0;
+  for (int p = 0; p < SKI_SUB_CHORDS; ++p) {
+    realv vn;
+    ts = ts + segment_time(&sub[p], vs, &vn);
+    vs = vn;
+  }
+  *v1_out = vs;
+  return ts;
+}
+
 // Fills t_rest / v1_rest: the full evaluation at v0 = 0, once per edge.
 inline void segment_prepare_rest(Segment* s) {
   realv v1;
@@ -396,13 +409,9 @@ __kernel void ski_dp_row(
   if (first_row) {
     realv v1;
     realv t = segment_time(&s, (realv)(0.0), &v1);
-    if (any_split) {  // surface_arrival: 0 + t1 + t2 + ..., each part entered at the last's exit
-      realv ts = (realv)(0.0), vs = (realv)(0.0);
-      for (int p = 0; p < SKI_SUB_CHORDS; ++p) {
-        realv vn;
-        ts = ts + segment_time(&sub[p], vs, &vn);
-        vs = vn;
-      }
+    if (any_split) {
+      realv vs;
+      const realv ts = sub_chord_arrival(sub, (realv)(0.0), (realv)(0.0), &vs);
       t = select(t, ts, split);
       v1 = select(v1, vs, split);
     }
@@ -454,13 +463,9 @@ __kernel void ski_dp_row(
       const realv t = segment_time_dp(&s, v0, &v1);
       ++evaluated;
       realv cand = tk + t;
-      if (any_split) {  // surface_arrival: T_k + t1 + t2 + ..., each part entered at the last's exit
-        realv ts = (realv)tk, vs = v0;
-        for (int p = 0; p < SKI_SUB_CHORDS; ++p) {
-          realv vn;
-          ts = ts + segment_time(&sub[p], vs, &vn);
-          vs = vn;
-        }
+      if (any_split) {
+        realv vs;
+        const realv ts = sub_chord_arrival(sub, (realv)tk, v0, &vs);
         cand = select(cand, ts, split);
         v1 = select(v1, vs, split);
       }

@@ -16,27 +16,6 @@ namespace {
 /** Contour heights: small, in a darker brown than the lines (5:1 on the relief's paler cells). */
 constexpr TextStyle kContourLabelStyle{10, false, {0.42, 0.27, 0.13}};
 
-/** True when the segment (x0, y0)-(x1, y1) meets the box (Liang-Barsky clipping). */
-bool segment_meets(const Box& b, double x0, double y0, double x1, double y1) {
-  double t0 = 0, t1 = 1;
-  const double dx = x1 - x0, dy = y1 - y0;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {x0 - b.x0, b.x1 - x0, y0 - b.y0, b.y1 - y0};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0) {
-      if (q[i] < 0) return false;
-    } else {
-      const double t = q[i] / p[i];
-      if (p[i] < 0)
-        t0 = std::max(t0, t);
-      else
-        t1 = std::min(t1, t);
-      if (t0 > t1) return false;
-    }
-  }
-  return true;
-}
-
 bool line_meets(const Box& b, const CanvasLine& l) {
   if (l.xs.size() == 1) return segment_meets(b, l.xs[0], l.ys[0], l.xs[0], l.ys[0]);
   for (std::size_t i = 0; i + 1 < l.xs.size(); ++i) {

@@ -17,27 +17,6 @@ constexpr double kDir[8][2] = {{1, 0},  {0.7071, -0.7071}, {0, -1}, {-0.7071, -0
 
 double sign(double v) { return v > 1e-9 ? 1 : (v < -1e-9 ? -1 : 0); }
 
-/** True when the segment meets the box (Liang-Barsky clipping). */
-bool segment_meets(const Box& b, double x0, double y0, double x1, double y1) {
-  double t0 = 0, t1 = 1;
-  const double dx = x1 - x0, dy = y1 - y0;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {x0 - b.x0, b.x1 - x0, y0 - b.y0, b.y1 - y0};
-  for (int i = 0; i < 4; ++i) {
-    if (std::abs(p[i]) < 1e-12) {
-      if (q[i] < 0) return false;
-      continue;
-    }
-    const double t = q[i] / p[i];
-    if (p[i] < 0)
-      t0 = std::max(t0, t);
-    else
-      t1 = std::min(t1, t);
-    if (t0 > t1) return false;
-  }
-  return true;
-}
-
 double overlap_area(const Box& a, const Box& b) {
   const double w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0);
   const double h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
@@ -219,6 +198,26 @@ void FurnitureScope::include(const Box& box) {
   Box& f = rec->furniture_[static_cast<std::size_t>(rec->open_furniture_)].box;
   f = {std::min(f.x0, box.x0), std::min(f.y0, box.y0), std::max(f.x1, box.x1),
        std::max(f.y1, box.y1)};
+}
+
+bool segment_meets(const Box& b, double x0, double y0, double x1, double y1) {
+  double t0 = 0, t1 = 1;
+  const double dx = x1 - x0, dy = y1 - y0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {x0 - b.x0, b.x1 - x0, y0 - b.y0, b.y1 - y0};
+  for (int i = 0; i < 4; ++i) {
+    if (std::abs(p[i]) < 1e-12) {
+      if (q[i] < 0) return false;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
 }
 
 double contrast_ratio(Rgb a, Rgb b) {

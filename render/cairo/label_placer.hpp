@@ -156,4 +156,7 @@ class FurnitureScope {
 /** WCAG 2 contrast ratio of two sRGB colours (1 to 21). */
 double contrast_ratio(Rgb a, Rgb b);
 
+/** True when the segment (x0, y0)-(x1, y1) meets the box (Liang-Barsky clipping). */
+bool segment_meets(const Box& b, double x0, double y0, double x1, double y1);
+
 }  // namespace optiline::render
