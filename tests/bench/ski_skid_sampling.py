@@ -20,15 +20,16 @@ import math
 KC, KMAX, S, TH0, MUS = 1 / 15, 0.2, 12.0, -0.8, 0.35
 
 
-def curve(n, pre=3.0):
-    sub = 200000 // n
-    ds = S / (n * sub)
+def integrate(kappa, length, cells, sub, pre):
+    """The curve of curvature kappa(s) over `length`, a node every length / cells (positions by
+    the midpoint rule, `sub` steps a cell), with straights of `pre` m before and after."""
+    ds = length / (cells * sub)
     px = py = s = 0.0
     th = TH0
     x, y = [-pre * math.sin(TH0), 0.0], [-pre * math.cos(TH0), 0.0]
-    for _ in range(n):
+    for _ in range(cells):
         for _ in range(sub):
-            k = KC + (KMAX - KC) * math.sin(math.pi * (s + ds / 2) / S) ** 2
+            k = kappa(s + ds / 2)
             thm = th + k * ds / 2
             px += math.sin(thm) * ds
             py += math.cos(thm) * ds
@@ -39,6 +40,11 @@ def curve(n, pre=3.0):
     x.append(px + pre * math.sin(th))
     y.append(py + pre * math.cos(th))
     return x, y
+
+
+def curve(n, pre=3.0):
+    return integrate(lambda s: KC + (KMAX - KC) * math.sin(math.pi * s / S) ** 2, S, n,
+                     200000 // n, pre)
 
 
 def node(x, y, r):
@@ -103,24 +109,7 @@ def smooth_curve(n, clothoid, arc, pre=3.0):
         s -= arc
         return KC * max(0.0, 1 - s / clothoid)
 
-    sub = max(1, 400000 // m)
-    ds = length / (m * sub)
-    px = py = s = 0.0
-    th = TH0
-    x, y = [-pre * math.sin(TH0), 0.0], [-pre * math.cos(TH0), 0.0]
-    for _ in range(m):
-        for _ in range(sub):
-            k = kappa(s + ds / 2)
-            thm = th + k * ds / 2
-            px += math.sin(thm) * ds
-            py += math.cos(thm) * ds
-            th += k * ds
-            s += ds
-        x.append(px)
-        y.append(py)
-    x.append(px + pre * math.sin(th))
-    y.append(py + pre * math.cos(th))
-    return x, y
+    return integrate(kappa, length, m, max(1, 400000 // m), pre)
 
 
 print("smooth curve (clothoid m, arc m): menger error % at 10 / 100 / 1000 nodes")
