@@ -131,7 +131,6 @@ TEST(TerrainCourse, PlaneRasterEqualsThePlaneCourse) {
   EXPECT_NEAR(*b.no_elimination.time_s / *a.no_elimination.time_s, 1, 1e-6);
   // Exact mode on one mesh: the same optimum.
   DpOptions da = test::options_for(plane, false, true), db = test::options_for(hill, false, true);
-  db.surface = hill.surface;
   const DpSolution ea = solve_dp_serial(build_mesh(plane, 6, 1), da);
   const DpSolution eb = solve_dp_serial(build_mesh(hill, 6, 1), db);
   ASSERT_TRUE(ea.feasible && eb.feasible);
@@ -162,7 +161,6 @@ TEST(TerrainCourse, TwoPitchHillStraightDownHasItsClosedForm) {
     y.push_back(i);
   }
   DpOptions d = test::options_for(hill, true);
-  d.surface = hill.surface;
   const DpSolution straight = simulate_path(x, y, d);
   ASSERT_TRUE(straight.feasible);
   EXPECT_NEAR(straight.time_s / closed, 1, 1e-4) << straight.time_s << " vs " << closed;
@@ -191,7 +189,6 @@ double chord_only_time(const Course& c, const std::vector<double>& y) {
 /** The path simulation's time straight down x = 0 through rows `y`. */
 double straight_time(const Course& c, const std::vector<double>& y) {
   DpOptions d = test::options_for(c, true);
-  d.surface = c.surface;
   const DpSolution s = simulate_path(std::vector<double>(y.size(), 0.0), y, d);
   return s.feasible ? s.time_s : NAN;
 }
@@ -232,7 +229,6 @@ TEST(TerrainCourse, BreakOfSlopeBetweenRowsIsFollowedBySubChords) {
   for (const bool exact : {false, true}) {
     SCOPED_TRACE(exact);
     DpOptions o = test::options_for(hill, false, exact);
-    o.surface = hill.surface;
     const DpSolution s = solve_dp_serial(mesh, o);
     ASSERT_TRUE(s.feasible);
     EXPECT_NEAR(s.time_s / closed, 1, 1e-3);
@@ -268,7 +264,6 @@ TEST(TerrainCourse, KnollOnCoarseRowsMatchesFineRows) {
   const Mesh mesh = build_mesh(hill, 9, 4);
   ASSERT_EQ(mesh.rows[1].y_m, 20);
   DpOptions o = test::options_for(hill);
-  o.surface = hill.surface;
   const DpSolution s = solve_dp_serial(mesh, o);
   ASSERT_TRUE(s.feasible);
   EXPECT_NEAR(s.time_s / reference, 1, 1e-3);
@@ -285,7 +280,6 @@ TEST(TerrainCourse, SubChordsAgreeSerialAndOpenClOnTheKnoll) {
   for (const bool no_elimination : {false, true}) {
     SCOPED_TRACE(no_elimination);
     DpOptions o = test::options_for(hill, no_elimination);
-    o.surface = hill.surface;
     const DpSolution serial = solve_dp_serial(mesh, o);
     ASSERT_TRUE(serial.feasible);
     // The device's own vector width and one edge per work item (a GPU's: scalar selects).
@@ -545,7 +539,6 @@ TEST(TerrainCourse, SerialAndOpenClAgreeOnARollingRaster) {
     for (const bool no_elimination : {false, true}) {
       SCOPED_TRACE(static_cast<int>(kind) * 2 + (no_elimination ? 1 : 0));
       DpOptions o = test::options_for(hill, no_elimination);
-      o.surface = hill.surface;
       o.turn = TurnModel::defaults(kind);
       if (kind == TurnModelKind::kRadius) o.turn.skid_lateral_g = 0.5;
       const DpSolution serial = solve_dp_serial(mesh, o);
