@@ -72,7 +72,7 @@ void check_shape(const Dataset& ds, const std::string& path) {
   }
 }
 
-/** A spatial reference set to WGS84, or a copy of `from`; x = easting or longitude. */
+/** `srs` with its axes in GIS order (x = easting or longitude, y = northing or latitude). */
 OGRSpatialReferenceH traditional_order(OGRSpatialReferenceH srs) {
   gdal().set_axis_mapping_strategy(srs, OAMS_TRADITIONAL_GIS_ORDER);
   return srs;
