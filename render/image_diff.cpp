@@ -9,10 +9,10 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
-#include <mutex>
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "core/shared_library.hpp"
 #include "render/cairo/cairo_handles.hpp"
 
 namespace optiline::render {
@@ -118,32 +118,27 @@ struct Rsvg {
   decltype(&g_object_unref) object_unref = nullptr;
 };
 
-/** The library's entry points, resolved once (thread-safe). Throws core::DeviceError. */
+Rsvg load_rsvg() {
+  void* h =
+      core::open_shared_library({OPTILINE_RSVG_SONAME, "librsvg-2.so.2", "librsvg-2.so"},
+                                RTLD_LOCAL, "SVG plates need librsvg: apt-get install librsvg2-2");
+  auto sym = [&](auto& fn, const char* name) {
+    fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(
+        core::shared_library_symbol(h, OPTILINE_RSVG_SONAME, name));
+  };
+  Rsvg lib;
+  sym(lib.new_from_data, "rsvg_handle_new_from_data");
+  sym(lib.intrinsic_size, "rsvg_handle_get_intrinsic_size_in_pixels");
+  sym(lib.render_document, "rsvg_handle_render_document");
+  sym(lib.error_free, "g_error_free");
+  sym(lib.object_unref, "g_object_unref");
+  return lib;
+}
+
+/** The library's entry points, resolved once (thread-safe; a failed load throws out of the
+ *  initialiser, so the next call tries again). Throws core::DeviceError. */
 const Rsvg& rsvg() {
-  static Rsvg lib;
-  static std::string error;
-  static std::once_flag once;
-  std::call_once(once, [] {
-    void* h = nullptr;
-    for (const char* soname : {OPTILINE_RSVG_SONAME, "librsvg-2.so.2", "librsvg-2.so"}) {
-      if ((h = ::dlopen(soname, RTLD_NOW | RTLD_LOCAL))) break;
-      if (error.empty()) error = ::dlerror();
-    }
-    if (!h) return;
-    auto sym = [&](auto& fn, const char* name) {
-      fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(::dlsym(h, name));
-      if (!fn && error.empty()) error = std::string("dlsym(") + name + ") failed";
-    };
-    sym(lib.new_from_data, "rsvg_handle_new_from_data");
-    sym(lib.intrinsic_size, "rsvg_handle_get_intrinsic_size_in_pixels");
-    sym(lib.render_document, "rsvg_handle_render_document");
-    sym(lib.error_free, "g_error_free");
-    sym(lib.object_unref, "g_object_unref");
-    if (!error.empty()) lib = {};
-  });
-  if (!lib.object_unref) {
-    throw core::DeviceError("cannot load librsvg (" OPTILINE_RSVG_SONAME ") to read SVG: " + error);
-  }
+  static const Rsvg lib = load_rsvg();
   return lib;
 }
 

@@ -8,36 +8,23 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
-#include <mutex>
-#include <string>
-
-#include "core/errors.hpp"
+#include "core/shared_library.hpp"
 
 namespace optiline::render::gl {
 namespace {
 
-/** The library handle, opened once (thread-safe). Throws core::DeviceError. */
+/** The library handle, opened on the first call (thread-safe). Throws core::DeviceError. */
 void* osmesa_library() {
-  static void* handle = nullptr;
-  static std::string error;
-  static std::once_flag once;
-  std::call_once(once, [] {
-    for (const char* name : {OPTILINE_OSMESA_SONAME, "libOSMesa.so.8", "libOSMesa.so"}) {
-      handle = ::dlopen(name, RTLD_NOW | RTLD_LOCAL);
-      if (handle) return;
-      if (error.empty()) error = ::dlerror();
-    }
-  });
-  if (!handle) throw core::DeviceError("dlopen(" OPTILINE_OSMESA_SONAME ") failed: " + error);
+  static void* const handle = core::open_shared_library(
+      {OPTILINE_OSMESA_SONAME, "libOSMesa.so.8", "libOSMesa.so"}, RTLD_LOCAL, "");
   return handle;
 }
 
 /** The library's `name`, typed as our declaration of it. Throws core::DeviceError. */
 template <typename Fn>
 Fn* resolve(const char* name) {
-  void* sym = ::dlsym(osmesa_library(), name);
-  if (!sym) throw core::DeviceError(std::string("dlsym(libOSMesa, ") + name + ") failed");
-  return reinterpret_cast<Fn*>(sym);
+  return reinterpret_cast<Fn*>(
+      core::shared_library_symbol(osmesa_library(), OPTILINE_OSMESA_SONAME, name));
 }
 
 }  // namespace

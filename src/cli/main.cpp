@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "cli/command.hpp"
@@ -25,6 +26,15 @@ void one_value_per_flag(CLI::App& app) {
     if (!opt->get_positional()) opt->allow_extra_args(false);
   }
   for (CLI::App* sub : app.get_subcommands({})) one_value_per_flag(*sub);
+}
+
+/** The command that `argv` names: its first word that is not a flag (the top level's options are
+ *  flags without values), or "" when there is none (`optiline --help`, `--version`). */
+std::string named_command(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (argv[i][0] != '-') return argv[i];
+  }
+  return "";
 }
 
 }  // namespace
@@ -59,10 +69,16 @@ int main(int argc, char** argv) {
   auto specs = cli::registry();
   std::stable_sort(specs.begin(), specs.end(),
                    [](const auto& a, const auto& b) { return a.order < b.order; });
+  // Only the command named gets its options (all of them, with no command or an unknown one, for
+  // the top-level help and errors): building every command's ~400 options was a third of the
+  // instructions of a start-up, for options never parsed.
+  const std::string command = cli::named_command(argc, argv);
+  const bool named = std::any_of(specs.begin(), specs.end(),
+                                 [&](const auto& spec) { return spec.name == command; });
   std::vector<std::pair<CLI::App*, cli::CommandRun>> runs;
   for (auto& spec : specs) {
     CLI::App* sub = app.add_subcommand(spec.name, spec.description);
-    runs.emplace_back(sub, spec.configure(*sub));
+    if (!named || spec.name == command) runs.emplace_back(sub, spec.configure(*sub));
   }
   cli::one_value_per_flag(app);
   try {

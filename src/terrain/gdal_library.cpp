@@ -2,33 +2,20 @@
 
 #include <dlfcn.h>
 
-#include <string>
-
-#include "core/errors.hpp"
+#include "core/shared_library.hpp"
 
 namespace optiline::terrain {
 namespace {
 
-void* open_library() {
-  std::string error;
-  for (const char* name : {OPTILINE_GDAL_SONAME, "libgdal.so"}) {
-    // RTLD_GLOBAL: GDAL's drivers and PROJ resolve each other's symbols as when linked.
-    if (void* handle = ::dlopen(name, RTLD_NOW | RTLD_GLOBAL)) return handle;
-    if (error.empty()) error = ::dlerror();
-  }
-  throw core::DeviceError("dlopen(" OPTILINE_GDAL_SONAME ") failed: " + error +
-                          " (terrain rasters need GDAL: apt-get install libgdal32)");
-}
-
 template <typename Fn>
 void resolve(void* handle, Fn& fn, const char* name) {
-  void* sym = ::dlsym(handle, name);
-  if (!sym) throw core::DeviceError(std::string("dlsym(libgdal, ") + name + ") failed");
-  fn = reinterpret_cast<Fn>(sym);
+  fn = reinterpret_cast<Fn>(core::shared_library_symbol(handle, OPTILINE_GDAL_SONAME, name));
 }
 
 GdalLibrary load() {
-  void* h = open_library();
+  // RTLD_GLOBAL: GDAL's drivers and PROJ resolve each other's symbols as when linked.
+  void* h = core::open_shared_library({OPTILINE_GDAL_SONAME, "libgdal.so"}, RTLD_GLOBAL,
+                                      "terrain rasters need GDAL: apt-get install libgdal32");
   GdalLibrary g{};
 #define OPTILINE_GDAL_RESOLVE(field, symbol) resolve(h, g.field, #symbol)
   OPTILINE_GDAL_RESOLVE(all_register, GDALAllRegister);

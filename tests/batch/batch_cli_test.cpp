@@ -419,7 +419,7 @@ std::string loaded_libraries(const fs::path& dir, const std::string& args) {
 
 }  // namespace
 
-TEST(StartUp, OsMesaLibrsvgAndGdalLoadOnlyWhenTheyAreUsed) {
+TEST(StartUp, CairoOsMesaLibrsvgAndGdalLoadOnlyWhenTheyAreUsed) {
   const fs::path dir = out_dir("startup");
   const std::string version = loaded_libraries(dir, "--version");
   EXPECT_NE(version.find("libc.so"), std::string::npos) << "LD_DEBUG=libs shows the loader's work";
@@ -441,9 +441,21 @@ TEST(StartUp, OsMesaLibrsvgAndGdalLoadOnlyWhenTheyAreUsed) {
   ASSERT_TRUE(fs::exists(svg));
   const std::string diff = loaded_libraries(dir, "diff '" + svg + "' '" + svg + "'");
   EXPECT_NE(diff.find("librsvg"), std::string::npos);
+  // Cairo (18 libraries with pixman, fontconfig, FreeType and X11's) only for plates and PNGs:
+  // scoring a flight to JSON draws none.
+  const std::string best =
+      loaded_libraries(dir, "xc '" + (kExamples / "sim-free-distance-seed5.igc").string() +
+                                "' --best-only -o '" + (dir / "best.json").string() + "'");
+  ASSERT_TRUE(fs::exists(dir / "best.json"));
+  for (const std::string* run : {&version, &xc, &best}) {
+    EXPECT_EQ(run->find("libcairo"), std::string::npos) << "no plate drawn";
+    EXPECT_EQ(run->find("libfreetype"), std::string::npos);
+  }
+  EXPECT_NE(report.find("libcairo"), std::string::npos);
+  EXPECT_NE(diff.find("libcairo"), std::string::npos) << "librsvg draws on Cairo's surfaces";
   // libgdal (about 110 libraries of its own, 50 ms) only under a terrain (tests/xc's and
   // tests/terrain's rasters show it opened there).
-  for (const std::string* run : {&version, &xc, &report, &diff}) {
+  for (const std::string* run : {&version, &xc, &best, &report, &diff}) {
     EXPECT_EQ(run->find("libgdal"), std::string::npos) << "no terrain asked for";
   }
 }
