@@ -15,8 +15,70 @@
 namespace optiline::render::ski_parts {
 namespace {
 
-/** The answer's passes (coarse mesh, band passes, polish) and what they establish: converged
- *  only when the last band pass met the tolerance, never otherwise. */
+/** Width of the verdict's lines, px: the tables' column (kTablesW in draw_ski_convergence) less
+ *  a margin, so a long reason wraps instead of running off the canvas. */
+constexpr double kVerdictW = 525;
+
+/** `text` word-wrapped to `max_w` px from (x, y), one line every `line_h` px; returns the y of
+ *  its last line (a text that fits is the one draw_text call it was). */
+double draw_wrapped(cairo_t* cr, double x, double y, const std::string& text,
+                    const TextStyle& style, double max_w, double line_h) {
+  std::string line;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t sp = text.find(' ', i);
+    const std::string word = text.substr(i, sp == std::string::npos ? sp : sp - i);
+    i = sp == std::string::npos ? text.size() : sp + 1;
+    const std::string joined = line.empty() ? word : line + " " + word;
+    if (!line.empty() && text_width(cr, joined, style) > max_w) {
+      draw_text(cr, x, y, line, style);
+      y += line_h;
+      line = word;
+    } else {
+      line = joined;
+    }
+  }
+  draw_text(cr, x, y, line, style);
+  return y;
+}
+
+/** The escalations (src/ski/README.md §Honest convergence): each check that disagreed, whose
+ *  finer mesh's answer became the answer, as a table from `ty`; returns the y of its last row. */
+double draw_escalations(cairo_t* cr, const std::vector<model::SkiConvergenceCheck>& steps,
+                        double tx, double ty) {
+  ty += 28;
+  draw_text(cr, tx, ty, "Escalations: the finer mesh's answer became the answer",
+            {12.5, true, palette::kInk});
+  ty += 20;
+  const TextStyle hs{12, true, palette::kMuted};
+  const TextStyle cs{11.5, false, palette::kInk};
+  const double cols[] = {tx + 100, tx + 200, tx + 300, tx + 410, tx + 500};
+  draw_text(cr, cols[0], ty, "rows between", hs, HAlign::kRight);
+  draw_text(cr, cols[1], ty, "columns", hs, HAlign::kRight);
+  draw_text(cr, cols[2], ty, "answer (s)", hs, HAlign::kRight);
+  draw_text(cr, cols[3], ty, "finer (s)", hs, HAlign::kRight);
+  draw_text(cr, cols[4], ty, "apart", hs, HAlign::kRight);
+  for (const model::SkiConvergenceCheck& e : steps) {
+    ty += 17;
+    draw_text(cr, cols[0], ty,
+              std::to_string(e.rows_between) + " → " + std::to_string(e.fine_rows_between), cs,
+              HAlign::kRight);
+    draw_text(cr, cols[1], ty, std::to_string(e.columns) + " → " + std::to_string(e.fine_columns),
+              cs, HAlign::kRight);
+    draw_text(cr, cols[2], ty, e.time_s ? format_fixed(*e.time_s, 4) : "none", cs, HAlign::kRight);
+    draw_text(cr, cols[3], ty, e.fine_time_s ? format_fixed(*e.fine_time_s, 4) : "none", cs,
+              HAlign::kRight);
+    draw_text(cr, cols[4], ty,
+              e.fine_time_s && e.error_estimate_s
+                  ? format_fixed(100 * *e.error_estimate_s / *e.fine_time_s, 3) + "%"
+                  : "",
+              cs, HAlign::kRight);
+  }
+  return ty;
+}
+
+/** The answer's passes (coarse mesh, band passes, polish), any escalations, and what they
+ *  establish: converged only when the finer-mesh check agreed, never otherwise. */
 void draw_refinement_table(cairo_t* cr, const SkiResult& r, double tx, double ty) {
   const model::SkiRefinement& rf = r.refinement;
   draw_text(cr, tx, ty, "The answer's passes", {14, true, palette::kInk});
@@ -51,6 +113,8 @@ void draw_refinement_table(cairo_t* cr, const SkiResult& r, double tx, double ty
               p.no_elimination_time_s ? format_fixed(*p.no_elimination_time_s, 4) : "none", cs,
               HAlign::kRight);
   }
+  if (rf.escalations && !rf.escalations->empty())
+    ty = draw_escalations(cr, *rf.escalations, tx, ty);
   ty += 28;
   const TextStyle ns{11.5, true, palette::kInk};
   const TextStyle ms{11.5, false, palette::kMuted};
@@ -70,11 +134,11 @@ void draw_refinement_table(cairo_t* cr, const SkiResult& r, double tx, double ty
   } else if (rf.converged) {
     draw_text(cr, tx, ty, "Converged: the last band pass changed the time by at most " + tol, ns);
   } else {
-    draw_text(cr, tx, ty,
-              "Not converged: " + (rf.not_converged.empty()
-                                       ? "the pass limit came before a change below " + tol
-                                       : rf.not_converged),
-              ns);
+    ty = draw_wrapped(cr, tx, ty,
+                      "Not converged: " + (rf.not_converged.empty()
+                                               ? "the pass limit came before a change below " + tol
+                                               : rf.not_converged),
+                      ns, kVerdictW, 17);
   }
   if (rf.error_estimate_s) {
     draw_text(cr, tx, ty + 17,

@@ -8,6 +8,7 @@
 #include "cli/ski_sweep.hpp"
 #include "coach/run_analysis.hpp"
 #include "core/errors.hpp"
+#include "core/text.hpp"
 #include "ski/course.hpp"
 #include "ski/optimizer.hpp"
 
@@ -109,6 +110,20 @@ CommandRun configure_ski(CLI::App& app) {
                    "optiline: no feasible line through \"%s\" on a %d-column mesh: the skier stops "
                    "before the finish on every line (time_s is null)\n",
                    course.name.c_str(), res.mesh.columns);
+    }
+    if (res.refinement.escalations) {
+      // Each escalation: the finer mesh disagreed, so its answer became the answer.
+      for (const model::SkiConvergenceCheck& e : *res.refinement.escalations) {
+        const double fine = e.fine_time_s.value_or(0);
+        std::fprintf(stderr,
+                     "optiline: %s: escalated: rows_between %d, %d columns gave %s s, a finer "
+                     "mesh (rows_between %d, %d columns) %s s (%s%% apart): its answer is the "
+                     "answer\n",
+                     course.name.c_str(), e.rows_between, e.columns,
+                     core::format_fixed(e.time_s.value_or(0), 5).c_str(), e.fine_rows_between,
+                     e.fine_columns, core::format_fixed(fine, 5).c_str(),
+                     core::format_fixed(100 * e.error_estimate_s.value_or(0) / fine, 3).c_str());
+      }
     }
     if (res.time_s && res.refinement.enabled && !res.refinement.converged) {
       // The answer is not the course's (only this mesh's): say so where the user looks.

@@ -194,15 +194,20 @@ struct SkiRefinement {
   bool converged = false;
   std::string not_converged;                 ///< why the answer is not converged (empty when it is)
   std::optional<SkiConvergenceCheck> check;  ///< the finer-mesh check (absent: not run)
+  /** The checks that disagreed before `check`, in order: after each, its finer mesh's answer
+   *  became the answer and was checked one step finer (escalation, src/ski/README.md §Honest
+   *  convergence). Absent (and not written, so such a result keeps its bytes) when the first
+   *  check's verdict stands. */
+  std::optional<std::vector<SkiConvergenceCheck>> escalations;
   /** Estimated further fall of the discrete search's time had the band passes gone on (the
    *  geometric tail of the last two passes' changes), s; absent when fewer than two band passes
    *  ran. The polish may lower the time further; time_s is always a re-simulated line. */
   std::optional<double> error_estimate_s;
   std::vector<SkiPass> passes;  ///< coarse, band passes, polish, in order
 };
-OPTILINE_JSON_TYPE(SkiRefinement, enabled, polish, polish_rows, max_passes, tolerance,
-                   search_rows_between, answer_rows_between, converged, not_converged, check,
-                   error_estimate_s, passes)
+OPTILINE_JSON_TYPE_OMITTING(SkiRefinement, escalations, enabled, polish, polish_rows, max_passes,
+                            tolerance, search_rows_between, answer_rows_between, converged,
+                            not_converged, check, error_estimate_s, passes)
 
 /** The carved-turn check at one gate (src/ski/README.md §Carved-turn check): the line's tightest
  *  discrete (Menger) radius around the gate against the ski's carving radius. */

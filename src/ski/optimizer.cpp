@@ -454,6 +454,13 @@ model::SkiPass coarse_pass(const Mesh& search, int columns, const SolveOptions& 
   return pass;
 }
 
+/** A finer-mesh check and the line it found on its mesh (what an escalation makes the answer). */
+struct FineCheck {
+  model::SkiConvergenceCheck check;
+  Incumbent line;  ///< on the check's rows (line.feasible false: none found)
+  Mesh mesh;       ///< the check's mesh (rows_between, columns as recorded in `check`)
+};
+
 /** The finer-mesh check behind `converged` (src/ski/README.md §Honest convergence): the answer's
  *  line carried onto rows and columns of half the spacing (nested: every row and column of the
  *  answer's mesh is one of the check's), band passes and the polish there, the two times
@@ -462,32 +469,39 @@ model::SkiPass coarse_pass(const Mesh& search, int columns, const SolveOptions& 
  *  wide one, the check's polish stopped short on random course 2212 (12.3935 s and 12.381 s,
  *  where a whole solve on the check's rows gives 12.3637 s and the full continuation 12.3638 s).
  *  Adds its simulations to `simulations`. */
-model::SkiConvergenceCheck finer_mesh_check(const Course& course, int columns, int answer_rb,
-                                            const Incumbent& answer, Runner& runner,
-                                            const DpOptions& d, const RefineOptions& ro,
-                                            bool polish_rows, std::int64_t& simulations) {
+FineCheck finer_mesh_check(const Course& course, int columns, int answer_rb,
+                           const Incumbent& answer, Runner& runner, const DpOptions& d,
+                           const RefineOptions& ro, bool polish_rows, std::int64_t& simulations) {
   const auto c0 = std::chrono::steady_clock::now();
-  model::SkiConvergenceCheck ck;
+  FineCheck out;
+  model::SkiConvergenceCheck& ck = out.check;
   ck.rows_between = answer_rb;
   ck.columns = columns;
   ck.fine_rows_between = 2 * answer_rb + 1;
   ck.fine_columns = std::min(2 * columns - 1, kMaxColumns);
   ck.tolerance = ro.check_tolerance;
   ck.time_s = answer.line.time_s;
-  const Mesh fine = build_mesh(course, ck.fine_columns, ck.fine_rows_between);
-  Transfer t = transfer_line(answer, fine, d);
+  out.mesh = build_mesh(course, ck.fine_columns, ck.fine_rows_between);
+  Transfer t = transfer_line(answer, out.mesh, d);
   ck.carried_time_s = t.carried_time_s;
   simulations += t.simulations;
   Incumbent& inc = t.line;
-  simulations += spacing_band_passes(inc, row_spacings(fine), ro.band_nodes, runner, d);
+  simulations += spacing_band_passes(inc, row_spacings(out.mesh), ro.band_nodes, runner, d);
   if (inc.line.feasible && ro.polish) {
     // The narrow surrogates first (the start is the polished answer); only when that line
     // does not agree, the full continuation from the same start, the faster kept.
     const DpSolution start = inc.line;
+    const Mesh start_mesh = inc.mesh;
+    const std::vector<double> start_x = inc.x_m;
     for (Continuation c : {Continuation::kLast, Continuation::kNarrow, Continuation::kFull}) {
-      const PolishResult pr = polish_line(inc.mesh, inc.x_m, d, start, polish_rows, c);
+      const PolishResult pr = polish_line(start_mesh, start_x, d, start, polish_rows, c);
       simulations += pr.simulations;
-      if (pr.improved && pr.line.time_s < inc.line.time_s) inc.line = pr.line;
+      if (pr.improved && pr.line.time_s < inc.line.time_s) {
+        // The line itself too, for an escalation to hand on (moved rows: eq. 29 only).
+        inc.line = pr.line;
+        inc.x_m = pr.x_m;
+        for (std::size_t r = 0; r < inc.mesh.rows.size(); ++r) inc.mesh.rows[r].y_m = pr.y_m[r];
+      }
       const double fine_s = inc.line.time_s;
       if (std::fabs(*ck.time_s - fine_s) <= ro.check_tolerance * fine_s) break;
     }
@@ -497,7 +511,13 @@ model::SkiConvergenceCheck finer_mesh_check(const Course& course, int columns, i
     ck.error_estimate_s = std::fabs(*ck.time_s - *ck.fine_time_s);
   }
   ck.compute_ms = ms_between(c0, std::chrono::steady_clock::now());
-  return ck;
+  out.line = std::move(inc);
+  return out;
+}
+
+/** The check's verdict alone: the two times within the check's tolerance. */
+bool check_agrees(const model::SkiConvergenceCheck& ck) {
+  return ck.fine_time_s && *ck.error_estimate_s <= ck.tolerance * *ck.fine_time_s;
 }
 
 /** The convergence table: single meshes (no refinement, no polish) on the answer's rows, each
@@ -603,6 +623,7 @@ class CourseSolver {
     // polished after the search (continuation from coarse to fine rows).
     answer_rb_ = rf_.enabled && carve_ ? answer_rows_between(mesh_) : rows_between_;
     answer_ = answer_rb_ == rows_between_ ? mesh_ : build_mesh(course_, columns_, answer_rb_);
+    answer_columns_ = columns_;
     rf_.answer_rows_between = answer_rb_;
     res_.mesh = mesh_echo(answer_);  // the rows the line's nodes lie on
     rf_.polish = ro_.polish;
@@ -790,8 +811,29 @@ class CourseSolver {
       if (pass.kind == model::SkiPassKind::kCoarse || pass.kind == model::SkiPassKind::kBand)
         search_time = pass.time_s;
     if (rf_.enabled && ro_.check && main_line_.line.feasible) {
-      rf_.check = finer_mesh_check(course_, columns_, answer_rb_, main_line_, *runner_, main_opt_,
-                                   ro_, rf_.polish_rows, res_.simulations);
+      // Escalation where the model has a continuous limit and an L-BFGS polish: eq. 29 has no
+      // limit (its checks disagree by a third and more), the radius model polishes with dense
+      // SLSQP (a minute on the doubled rows of gs-unsymmetric at rows_between 15).
+      const int escalations = carve_ || o_.no_elimination ? ro_.max_escalations : 0;
+      for (int step = 0;; ++step) {
+        FineCheck fc = finer_mesh_check(course_, answer_columns_, answer_rb_, main_line_, *runner_,
+                                        main_opt_, ro_, rf_.polish_rows, res_.simulations);
+        const bool escalate = step < escalations && !check_agrees(fc.check) &&
+                              fc.line.line.feasible &&
+                              2 * fc.check.fine_rows_between + 1 <= kMaxRowsBetween;
+        rf_.check = fc.check;
+        if (!escalate) break;
+        // The finer mesh's answer is the answer, checked again one step finer.
+        if (!rf_.escalations) rf_.escalations.emplace();
+        rf_.escalations->push_back(std::move(fc.check));
+        main_line_ = std::move(fc.line);
+        if (o_.no_elimination) ne_line_ = main_line_;
+        answer_ = std::move(fc.mesh);
+        answer_rb_ = answer_.rows_between;
+        answer_columns_ = answer_.columns;
+        rf_.answer_rows_between = answer_rb_;
+        res_.mesh = mesh_echo(answer_);
+      }
     }
     rf_.not_converged =
         not_converged_reason(rf_, main_line_.line, search_time, band_converged_, ro_);
@@ -825,7 +867,8 @@ class CourseSolver {
   const RefineOptions& ro_;
   model::SkiResult res_;
   model::SkiRefinement& rf_;
-  int columns_ = 0, rows_between_ = 0, search_rb_ = 0, search_columns_ = 0, answer_rb_ = 0;
+  int columns_ = 0, rows_between_ = 0, search_rb_ = 0, search_columns_ = 0, answer_rb_ = 0,
+      answer_columns_ = 0;
   bool carve_ = false;
   bool band_converged_ = false;  // a band pass met the tolerance
   TurnModel turn_;
@@ -869,10 +912,22 @@ std::string not_converged_reason(const model::SkiRefinement& rf, const DpSolutio
   if (!rf.check) return "no finer-mesh check ran";
   if (!rf.check->fine_time_s) return "the finer-mesh check found no feasible line";
   const double rel = *rf.check->error_estimate_s / *rf.check->fine_time_s;
-  if (rel > ro.check_tolerance)
-    return "a finer mesh (rows_between " + std::to_string(rf.check->fine_rows_between) + ", " +
-           std::to_string(rf.check->fine_columns) + " columns) differs by " + pct(rel) +
+  if (rel > ro.check_tolerance) {
+    // After escalations, the meshes whose answers were handed on, so the reason says how far it
+    // went: "after 2 escalations (rows_between 4 -> 9 -> 19), a finer mesh ...".
+    std::string after;
+    if (rf.escalations && !rf.escalations->empty()) {
+      const std::size_t n = rf.escalations->size();
+      after = "after " + std::to_string(n) + (n == 1 ? " escalation" : " escalations") +
+              " (rows_between " + std::to_string(rf.escalations->front().rows_between);
+      for (const model::SkiConvergenceCheck& e : *rf.escalations)
+        after += " -> " + std::to_string(e.fine_rows_between);
+      after += "), ";
+    }
+    return after + "a finer mesh (rows_between " + std::to_string(rf.check->fine_rows_between) +
+           ", " + std::to_string(rf.check->fine_columns) + " columns) differs by " + pct(rel) +
            ", more than the tolerance " + pct(ro.check_tolerance);
+  }
   return "";
 }
 

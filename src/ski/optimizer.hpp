@@ -29,6 +29,10 @@ struct RefineOptions {
   bool check = true;
   /** Relative agreement of the check's time with the answer's for `converged`, (0, 1). */
   double check_tolerance = 2e-3;
+  /** Escalations at most (carve model and no elimination): while the check disagrees, its finer
+   *  mesh's answer becomes the answer and is checked one step finer, up to this many times
+   *  (src/ski/README.md §Honest convergence); 0 keeps the first check's verdict. */
+  int max_escalations = 2;
 };
 
 /** How to solve a course; unset optionals take the course file's values. */

@@ -1,7 +1,8 @@
 // Where a default solve's time goes (issue 22's speed target: a default converged solve of each
 // embedded example in at most 0.3 s wall, serial, one core): per course the answer, whether it
 // converged, the total wall and the wall of each step the result records (coarse DP, band DPs,
-// the transfer onto the answer's rows, the polish with its re-timing, the finer-mesh check).
+// the transfer onto the answer's rows, the polish with its re-timing, the finer-mesh check and
+// the checks of any escalation).
 // Prints figures; never a pass/fail test.
 //
 //   bench_ski_split [repeats] [course ...]   (default 3 repeats, the best wall of each kept;
@@ -52,6 +53,9 @@ Split split_of(const optiline::model::SkiResult& r, double total) {
     }
   }
   if (r.refinement.check) s.check = r.refinement.check->compute_ms / 1e3;
+  // The checks an escalation went past are checks too (src/ski/README.md §Honest convergence).
+  if (r.refinement.escalations)
+    for (const auto& e : *r.refinement.escalations) s.check += e.compute_ms / 1e3;
   return s;
 }
 
@@ -99,6 +103,14 @@ int main(int argc, char** argv) {
                 name.substr(0, name.size() - 5).c_str(), res.time_s.value_or(0),
                 res.refinement.converged ? "yes" : "no", best.cpu, best.total, best.coarse,
                 best.band, best.rows, best.polish, best.check, other);
+    if (res.refinement.escalations)
+      for (const auto& e : *res.refinement.escalations)
+        std::printf(
+            "  escalated: rows_between %d, %d columns: %.5f s; rows_between %d, %d "
+            "columns: %.5f s, %+.4f%%: its answer is the answer\n",
+            e.rows_between, e.columns, e.time_s.value_or(0), e.fine_rows_between, e.fine_columns,
+            e.fine_time_s.value_or(0),
+            100 * (e.fine_time_s.value_or(0) / e.time_s.value_or(1) - 1));
     if (const auto& ck = res.refinement.check; ck && ck->fine_time_s)
       std::printf("  check: rows_between %d, %d columns: %.5f s, %+.4f%%\n", ck->fine_rows_between,
                   ck->fine_columns, *ck->fine_time_s,

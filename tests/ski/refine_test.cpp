@@ -145,6 +145,7 @@ TEST(Refine, ConvergenceFlagFollowsTheToleranceAndTheFinerMeshCheck) {
   EXPECT_FALSE(pen.refinement.converged);
   EXPECT_NE(pen.refinement.not_converged.find("finer mesh"), std::string::npos)
       << pen.refinement.not_converged;
+  EXPECT_FALSE(pen.refinement.escalations);  // no continuous limit to escalate towards
   // A check with an impossible tolerance is never met.
   o.refine.check_tolerance = 1e-12;
   EXPECT_FALSE(solve_course(c, o).refinement.converged);
@@ -195,6 +196,105 @@ TEST(Refine, NotConvergedNamesTheFirstRuleThatFails) {
   EXPECT_EQ(reason(10.05), "no feasible line");
   rf.enabled = false;
   EXPECT_TRUE(names(reason(10.05), "no refinement ran"));
+}
+
+// After escalations the reason says how far they went and which check still disagrees.
+TEST(Refine, NotConvergedAfterEscalationsNamesTheMeshesHandedOn) {
+  RefineOptions ro;
+  model::SkiRefinement rf;
+  rf.enabled = true;
+  model::SkiConvergenceCheck e1, e2, ck;
+  e1.rows_between = 4;
+  e1.fine_rows_between = 9;
+  e2.rows_between = 9;
+  e2.fine_rows_between = 19;
+  ck.rows_between = 19;
+  ck.fine_rows_between = 39;
+  ck.fine_columns = 505;
+  ck.time_s = 10.0;
+  ck.fine_time_s = 10.03;
+  ck.error_estimate_s = 0.03;
+  rf.check = ck;
+  rf.escalations = std::vector<model::SkiConvergenceCheck>{e1, e2};
+  DpSolution line;
+  line.feasible = true;
+  line.time_s = 10.0;
+  line.v_out_mps = {0, 5, 6, 7, 8};
+  EXPECT_EQ(not_converged_reason(rf, line, 10.05, true, ro),
+            "after 2 escalations (rows_between 4 -> 9 -> 19), a finer mesh (rows_between 39, 505 "
+            "columns) differs by 0.299%, more than the tolerance 0.2%");
+  rf.escalations->pop_back();
+  EXPECT_EQ(not_converged_reason(rf, line, 10.05, true, ro).rfind("after 1 escalation (", 0), 0u);
+  // The last check agreeing is converged, however many escalations came before.
+  rf.check->fine_time_s = 10.01;
+  rf.check->error_estimate_s = 0.01;
+  EXPECT_EQ(not_converged_reason(rf, line, 10.05, true, ro), "");
+}
+
+// The chain of cycloids at its own mesh (64 columns, rows_between 4: its answer's rows 2 m apart)
+// turns through each through-gate with a corner between carved arcs at the ski's 15 m (the line
+// must pass the point), and its check on rows 1 m apart disagrees by 0.25%: that finer mesh's
+// answer is the answer (a whole solve there gives the same time) and agrees with its own check
+// on rows 0.5 m apart (src/ski/README.md §Honest convergence). Break seen: max_escalations 0
+// (the first check's verdict, "differs by 0.253%").
+TEST(Refine, ChainOfCycloidsConvergesAtItsOwnMeshByEscalation) {
+  const Course c = load_course("embedded:chain-of-cycloids");
+  const SolveOptions o = test::serial_options(c.columns, c.rows_between);
+  const model::SkiResult r = solve_course(c, o);
+  const model::SkiRefinement& rf = r.refinement;
+  ASSERT_TRUE(r.time_s);
+  EXPECT_TRUE(rf.converged) << rf.not_converged;
+  ASSERT_TRUE(rf.escalations);
+  ASSERT_EQ(rf.escalations->size(), 1u);
+  const model::SkiConvergenceCheck& e = rf.escalations->front();
+  EXPECT_EQ(e.rows_between, 4);
+  EXPECT_EQ(e.columns, 64);
+  EXPECT_EQ(e.fine_rows_between, 9);
+  EXPECT_EQ(e.fine_columns, 127);
+  ASSERT_TRUE(e.time_s && e.fine_time_s && e.error_estimate_s);
+  EXPECT_GT(*e.error_estimate_s, e.tolerance * *e.fine_time_s);  // it disagreed
+  EXPECT_EQ(*e.fine_time_s, *r.time_s);                          // and its answer is the answer
+  // The answer lies on the finer mesh, and its check is one step finer again.
+  EXPECT_EQ(rf.answer_rows_between, 9);
+  EXPECT_EQ(r.mesh.rows_between, 9);
+  EXPECT_EQ(r.mesh.columns, 127);
+  ASSERT_TRUE(rf.check && rf.check->fine_time_s && rf.check->error_estimate_s);
+  EXPECT_EQ(rf.check->rows_between, 9);
+  EXPECT_EQ(rf.check->fine_rows_between, 19);
+  EXPECT_EQ(*rf.check->time_s, *r.time_s);
+  EXPECT_LE(*rf.check->error_estimate_s, rf.check->tolerance * *rf.check->fine_time_s);
+  // The line is that mesh's: re-simulated from its nodes it has the answer's time, and a whole
+  // solve on that mesh (no escalation) gives the same time (measured 8.16548 s both).
+  EXPECT_NEAR(resimulate(r, c, false, r.line).time_s, *r.time_s, 1e-9);
+  SolveOptions fine = test::serial_options(127, 9);
+  fine.refine.max_escalations = 0;
+  const model::SkiResult direct = solve_course(c, fine);
+  ASSERT_TRUE(direct.time_s);
+  EXPECT_NEAR(*direct.time_s, *r.time_s, 1e-4 * *r.time_s);
+  ASSERT_TRUE(r.no_elimination.time_s);
+  EXPECT_GT(*r.time_s, *r.no_elimination.time_s);
+}
+
+// Escalation is bounded: with a tolerance no check meets it stops after max_escalations, each
+// step recorded, not converged with the reason of the last check.
+TEST(Refine, EscalationIsBoundedAndRecorded) {
+  const Course c = load_course("embedded:chain-of-cycloids");
+  SolveOptions o = test::serial_options(c.columns, c.rows_between);
+  o.refine.check_tolerance = 1e-9;
+  o.refine.max_escalations = 1;
+  const model::SkiResult r = solve_course(c, o);
+  EXPECT_FALSE(r.refinement.converged);
+  ASSERT_TRUE(r.refinement.escalations);
+  ASSERT_EQ(r.refinement.escalations->size(), 1u);
+  EXPECT_EQ(r.refinement.not_converged.rfind("after 1 escalation (rows_between 4 -> 9), a finer "
+                                             "mesh (rows_between 19, 253 columns) differs by",
+                                             0),
+            0u)
+      << r.refinement.not_converged;
+  o.refine.max_escalations = 0;
+  const model::SkiResult none = solve_course(c, o);
+  EXPECT_FALSE(none.refinement.escalations);
+  EXPECT_EQ(none.refinement.check->rows_between, 4);
 }
 
 // Column counts that are not nested (7, 11, 15 ... intervals) made the first version's table
