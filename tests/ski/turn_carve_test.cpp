@@ -314,6 +314,79 @@ TEST(CarveTurn, SkidLossWhereTheCurvatureJumpsIsSecondOrderInTheSpacing) {
   EXPECT_GT(std::fabs(eq29_loss(10) - eq29_loss(100)), 0.1 * eq29_loss(100));
 }
 
+/** Points of a corner of `corner` rad between two arcs of curvature `k_arc` (0: straights),
+ *  `arm` m each, sampled every `h` m along them with a node on the corner, and a 3 m straight
+ *  tangent to each end: the shape of the line where it must pass a point (a through-gate, a
+ *  pole it presses against) and turns more than carving can give on the way. Exact arc
+ *  positions, not the engine's geometry. */
+void corner_curve(double h, double corner, double k_arc, double arm, std::vector<double>& x,
+                  std::vector<double>& y) {
+  const int n = static_cast<int>(std::lround(arm / h));
+  double px = 0, py = 0, th = -(corner / 2 + k_arc * arm);  // symmetric about the fall line
+  auto advance = [&](double ds) {  // along the arc (or straight) from (px, py) at heading th
+    if (k_arc == 0) {
+      px += std::sin(th) * ds;
+      py += std::cos(th) * ds;
+      return;
+    }
+    px += (std::cos(th) - std::cos(th + k_arc * ds)) / k_arc;
+    py += (std::sin(th + k_arc * ds) - std::sin(th)) / k_arc;
+    th += k_arc * ds;
+  };
+  x.assign(1, -3 * std::sin(th));
+  y.assign(1, -3 * std::cos(th));
+  x.push_back(0);
+  y.push_back(0);
+  for (int side = 0; side < 2; ++side) {
+    if (side == 1) th += corner;
+    for (int i = 0; i < n; ++i) {
+      advance(h);
+      x.push_back(px);
+      y.push_back(py);
+    }
+  }
+  x.push_back(px + 3 * std::sin(th));
+  y.push_back(py + 3 * std::cos(th));
+}
+
+// A corner costs skid_mu times its angle in the continuous limit (no length to carve on). Where
+// the optimal line has one (the chain of cycloids' through-gates, random course 2237's poles),
+// carved arcs at the ski's radius lead into and out of it, and the model prices the corner
+// within 0.55% of that at nodes 2 m apart, 0.11% at 0.5 m (the Menger cell over-carves it by
+// about delta^2 / 24 of kc h): close, but the answers on rows 2 m apart still move by 0.25%, which
+// is why the check escalates (src/ski/README.md §Honest convergence). Between straights the
+// corner node carves kc times its cell, a first-order error (19% at 2 m, 9.8% at 1 m) no rule of
+// one node's inputs removes: such a node looks like an interior node of an arc of radius h /
+// delta. Break seen: the deflection taken as |s| (the sine of the turn) instead of the angle:
+// -11.6% at 2 m and -8.8% at 0.5 m between the arcs.
+TEST(CarveTurn, ACornerBetweenCarvedArcsCostsItsAngleWhateverTheSampling) {
+  TurnModel turn = TurnModel::defaults(TurnModelKind::kCarve);
+  turn.max_lateral_g = 0;  // the ski's 15 m limit only: the loss is geometric
+  const CarveRule rule = CarveRule::make(turn, 0.05, kG, 15);
+  const double kc = 1 / 15.0, corner = 40 * M_PI / 180, exact = 0.35 * corner;
+  std::vector<double> x, y;
+  const double spacing[4] = {2, 1, 0.5, 0.25};
+  double between_arcs[4], between_straights[4];
+  for (int i = 0; i < 4; ++i) {
+    corner_curve(spacing[i], corner, kc, 6, x, y);
+    between_arcs[i] = skid_log_loss(x, y, rule, 12) / exact - 1;
+    corner_curve(spacing[i], corner, 0, 6, x, y);
+    between_straights[i] = skid_log_loss(x, y, rule, 12) / exact - 1;
+  }
+  // Measured -0.55, -0.23, -0.11, -0.05%: never above the continuous value, and closing in.
+  EXPECT_LT(between_arcs[0], 0);
+  EXPECT_GT(between_arcs[0], -6e-3);
+  EXPECT_GT(between_arcs[2], -1.5e-3);
+  for (int i = 1; i < 4; ++i) {
+    EXPECT_LT(between_arcs[i - 1], between_arcs[i]) << spacing[i];
+    EXPECT_LE(between_arcs[i], 0) << spacing[i];
+  }
+  // Between straights: -19.5, -9.8, -4.9, -2.4%, halving with the spacing.
+  EXPECT_LT(between_straights[0], -0.15);
+  for (int i = 1; i < 4; ++i)
+    EXPECT_NEAR(between_straights[i - 1] / between_straights[i], 2, 0.1) << spacing[i];
+}
+
 TEST(CarveTurn, ANodeNeverStopsTheSkierAndLosesMoreTheTighterAndFasterItIs) {
   const DpOptions o = carve_options(15, 0.05, 0.003, 15, 2.5, 0.35);
   const CarveRule rule = CarveRule::make(o.turn, 0.05, kG, 15);
