@@ -227,6 +227,30 @@ TEST(DpParity, CarveTurnModelOnSeededRandomCoursesAndARefinedSolve) {
               1e-7 * *serial.refinement.check->fine_time_s);
 }
 
+TEST(DpParity, AnEscalatedAnswerIsTheSameOnBothBackends) {
+  OPTILINE_REQUIRE_OPENCL(rt);
+  // The chain of cycloids at its own mesh escalates once (src/ski/README.md §Honest
+  // convergence): the check's band passes run on the device too, and both backends hand on the
+  // same finer answer and check it the same way.
+  const Course c = load_course("embedded:chain-of-cycloids");
+  const auto [serial, device] = solved_on_both(c, SolveOptions{}, 1e-9, 1e-7, false);
+  ASSERT_TRUE(serial.time_s && device.time_s);
+  EXPECT_NEAR(*device.time_s, *serial.time_s, 1e-7 * *serial.time_s);
+  EXPECT_EQ(device.refinement.converged, serial.refinement.converged);
+  ASSERT_TRUE(serial.refinement.escalations && device.refinement.escalations);
+  ASSERT_EQ(device.refinement.escalations->size(), serial.refinement.escalations->size());
+  for (std::size_t i = 0; i < serial.refinement.escalations->size(); ++i) {
+    const auto& a = (*serial.refinement.escalations)[i];
+    const auto& b = (*device.refinement.escalations)[i];
+    EXPECT_EQ(b.fine_rows_between, a.fine_rows_between);
+    ASSERT_TRUE(a.fine_time_s && b.fine_time_s);
+    EXPECT_NEAR(*b.fine_time_s, *a.fine_time_s, 1e-7 * *a.fine_time_s);
+  }
+  ASSERT_TRUE(serial.refinement.check && device.refinement.check);
+  EXPECT_NEAR(*device.refinement.check->fine_time_s, *serial.refinement.check->fine_time_s,
+              1e-7 * *serial.refinement.check->fine_time_s);
+}
+
 Course fixed_course(double mu, double k) {
   nlohmann::json c = {{"format", "optiline-course/1"},
                       {"name", "fixed"},
