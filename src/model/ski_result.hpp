@@ -195,9 +195,9 @@ struct SkiRefinement {
   std::string not_converged;                 ///< why the answer is not converged (empty when it is)
   std::optional<SkiConvergenceCheck> check;  ///< the finer-mesh check (absent: not run)
   /** The checks that disagreed before `check`, in order: after each, its finer mesh's answer
-   *  became the answer and was checked one step finer (escalation, src/ski/README.md §Honest
-   *  convergence). Absent (and not written, so such a result keeps its bytes) when the first
-   *  check's verdict stands. */
+   *  became the answer and was checked one step finer (the escalation of
+   *  src/ski/README.md §Honest convergence). Absent (and not written, so such a result keeps its
+   *  bytes) when the first check's verdict stands. */
   std::optional<std::vector<SkiConvergenceCheck>> escalations;
   /** Estimated further fall of the discrete search's time had the band passes gone on (the
    *  geometric tail of the last two passes' changes), s; absent when fewer than two band passes

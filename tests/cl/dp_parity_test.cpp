@@ -229,9 +229,9 @@ TEST(DpParity, CarveTurnModelOnSeededRandomCoursesAndARefinedSolve) {
 
 TEST(DpParity, AnEscalatedAnswerIsTheSameOnBothBackends) {
   OPTILINE_REQUIRE_OPENCL(rt);
-  // The chain of cycloids at its own mesh escalates once (src/ski/README.md §Honest
-  // convergence): the check's band passes run on the device too, and both backends hand on the
-  // same finer answer and check it the same way.
+  // The chain of cycloids at its own mesh escalates once (the escalation of
+  // src/ski/README.md §Honest convergence): the check's band passes run on the device too, and
+  // both backends hand on the same finer answer and check it the same way.
   const Course c = load_course("embedded:chain-of-cycloids");
   const auto [serial, device] = solved_on_both(c, SolveOptions{}, 1e-9, 1e-7, false);
   ASSERT_TRUE(serial.time_s && device.time_s);
