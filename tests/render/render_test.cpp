@@ -172,6 +172,55 @@ TEST(Plate, ConvergencePlateOnlyWithASequence) {
   EXPECT_EQ(render::ski_plates(r, "").size(), 3u);
 }
 
+/** The convergence plate of `r`, decoded. */
+render::Image convergence_plate(const model::SkiResult& r) {
+  for (const auto& p : render::ski_plates(r, ""))
+    if (p.id == "convergence") return render::decode_png(render::render_png(p), p.id);
+  ADD_FAILURE() << "no convergence plate";
+  return {};
+}
+
+/** Pixels of `img` darker than mid-grey in columns [x0, x1). */
+int dark_pixels(const render::Image& img, int x0, int x1) {
+  int n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = x0; x < x1; ++x)
+      n += img.rgba[(static_cast<std::size_t>(y) * img.width + x) * 4] < 128;
+  return n;
+}
+
+// Escalations (src/ski/README.md §Honest convergence) are listed in the tables' column, and a
+// long not-converged reason wraps inside it. Breaks seen: the reason drawn on one line (it ran
+// past the canvas's right edge: 39 dark pixels in the last 12 columns), the escalations' table
+// left out.
+TEST(Plate, ConvergencePlateListsEscalationsAndWrapsALongReason) {
+  auto r = std::get<model::SkiResult>(data("ski-gs-unsymmetric").result);
+  const render::Image plain = convergence_plate(r);
+  model::SkiConvergenceCheck step;  // a check 0.25% apart (the chain of cycloids' first)
+  step.rows_between = 4;
+  step.columns = 64;
+  step.fine_rows_between = 9;
+  step.fine_columns = 127;
+  step.time_s = 8.1448;
+  step.fine_time_s = 8.1655;
+  step.error_estimate_s = 0.0207;
+  step.tolerance = 2e-3;
+  r.refinement.escalations = std::vector<model::SkiConvergenceCheck>{step, step};
+  const render::Image listed = convergence_plate(r);
+  ASSERT_EQ(listed.width, plain.width);
+  ASSERT_EQ(listed.height, plain.height);
+  const int tables_x = plain.width - 540;  // the tables' column (ski_convergence_plate.cpp)
+  EXPECT_EQ(dark_pixels(listed, 0, tables_x), dark_pixels(plain, 0, tables_x));  // plot kept
+  EXPECT_GT(dark_pixels(listed, tables_x, plain.width),
+            dark_pixels(plain, tables_x, plain.width) + 500);  // the table of two steps
+  r.refinement.converged = false;
+  r.refinement.not_converged =
+      "after 2 escalations (rows_between 4 -> 9 -> 19), a finer mesh (rows_between 39, 505 "
+      "columns) differs by 0.253%, more than the tolerance 0.2%";
+  const render::Image wrapped = convergence_plate(r);
+  EXPECT_EQ(dark_pixels(wrapped, wrapped.width - 12, wrapped.width), 0);
+}
+
 TEST(Plate, TreePlateOnlyWithASearchTrace) {
   auto s = std::get<model::XcScore>(data("xc-sim-fai").result);
   ASSERT_TRUE(s.search.has_value());
