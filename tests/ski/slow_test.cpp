@@ -142,6 +142,27 @@ TEST(MeshStudy, FinerMeshCheckAgreesOnRandomCourses) {
   }
 }
 
+// Random course 2237 at the default mesh (the one of 40 seeded courses, 2200-2239, that the
+// first check left "not converged": 0.2004% on rows 0.85 m apart) converges by one escalation,
+// its answer the check's, its check on rows 0.42 m apart 0.115% away. Break seen:
+// max_escalations 0 (the first check's verdict).
+TEST(MeshStudy, RandomCourse2237ConvergesAtTheDefaultMeshByEscalation) {
+  const Course c = test::random_course(2237);
+  const model::SkiResult r = solve_course(c, test::serial_options(c.columns, c.rows_between));
+  const model::SkiRefinement& rf = r.refinement;
+  ASSERT_TRUE(r.time_s);
+  EXPECT_TRUE(rf.converged) << rf.not_converged;
+  ASSERT_TRUE(rf.escalations);
+  ASSERT_EQ(rf.escalations->size(), 1u);
+  const model::SkiConvergenceCheck& e = rf.escalations->front();
+  ASSERT_TRUE(e.fine_time_s && e.time_s);
+  EXPECT_EQ(*e.fine_time_s, *r.time_s);
+  EXPECT_GT(*e.fine_time_s, *e.time_s);  // the finer rows price the corners at the poles higher
+  ASSERT_TRUE(rf.check && rf.check->fine_time_s);
+  EXPECT_EQ(rf.check->rows_between, e.fine_rows_between);
+  EXPECT_GT(*r.time_s, *r.no_elimination.time_s);
+}
+
 // Robust search on courses nobody tuned the engine for (tests/ski/random_course.hpp): on the
 // same rows no pass (band, the band passes of the rows pass, the polish) is slower than the one
 // before, and the answer is below its own search pass, with and without the finer-mesh check.
