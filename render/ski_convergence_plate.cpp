@@ -125,12 +125,14 @@ void draw_refinement_table(cairo_t* cr, const SkiResult& r, double tx, double ty
   const std::string tol = format_fixed(100 * rf.tolerance, 3) + "%";
   if (rf.converged && rf.check && rf.check->fine_time_s) {
     const model::SkiConvergenceCheck& ck = *rf.check;
-    draw_text(cr, tx, ty,
-              "Converged: a finer mesh (rows between " + std::to_string(ck.fine_rows_between) +
-                  ", " + std::to_string(ck.fine_columns) + " columns) gives " +
-                  format_fixed(*ck.fine_time_s, 4) + " s, within " +
-                  format_fixed(100 * ck.tolerance, 2) + "%",
-              ns);
+    // Wrapped too: after escalations the meshes' numbers are longer (rows between 47, 253 columns).
+    ty = draw_wrapped(cr, tx, ty,
+                      "Converged: a finer mesh (rows between " +
+                          std::to_string(ck.fine_rows_between) + ", " +
+                          std::to_string(ck.fine_columns) + " columns) gives " +
+                          format_fixed(*ck.fine_time_s, 4) + " s, within " +
+                          format_fixed(100 * ck.tolerance, 2) + "%",
+                      ns, kVerdictW, 17);
   } else if (rf.converged) {
     draw_text(cr, tx, ty, "Converged: the last band pass changed the time by at most " + tol, ns);
   } else {

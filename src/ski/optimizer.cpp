@@ -810,35 +810,64 @@ class CourseSolver {
     for (const model::SkiPass& pass : rf_.passes)
       if (pass.kind == model::SkiPassKind::kCoarse || pass.kind == model::SkiPassKind::kBand)
         search_time = pass.time_s;
-    if (rf_.enabled && ro_.check && main_line_.line.feasible) {
-      // Escalation where the model has a continuous limit and an L-BFGS polish: eq. 29 has no
-      // limit (its checks disagree by a third and more), the radius model polishes with dense
-      // SLSQP (a minute on the doubled rows of gs-unsymmetric at rows_between 15).
-      const int escalations = carve_ || o_.no_elimination ? ro_.max_escalations : 0;
-      for (int step = 0;; ++step) {
-        FineCheck fc = finer_mesh_check(course_, answer_columns_, answer_rb_, main_line_, *runner_,
-                                        main_opt_, ro_, rf_.polish_rows, res_.simulations);
-        const bool escalate = step < escalations && !check_agrees(fc.check) &&
-                              fc.line.line.feasible &&
-                              2 * fc.check.fine_rows_between + 1 <= kMaxRowsBetween;
-        rf_.check = fc.check;
-        if (!escalate) break;
-        // The finer mesh's answer is the answer, checked again one step finer.
-        if (!rf_.escalations) rf_.escalations.emplace();
-        rf_.escalations->push_back(std::move(fc.check));
-        main_line_ = std::move(fc.line);
-        if (o_.no_elimination) ne_line_ = main_line_;
-        answer_ = std::move(fc.mesh);
-        answer_rb_ = answer_.rows_between;
-        answer_columns_ = answer_.columns;
-        rf_.answer_rows_between = answer_rb_;
-        res_.mesh = mesh_echo(answer_);
-      }
-    }
-    rf_.not_converged =
-        not_converged_reason(rf_, main_line_.line, search_time, band_converged_, ro_);
+    std::optional<model::SkiConvergenceCheck> undone;
+    if (rf_.enabled && ro_.check && main_line_.line.feasible) undone = escalating_check();
+    rf_.not_converged = not_converged_reason(rf_, main_line_.line, search_time, band_converged_,
+                                             ro_, undone ? &*undone : nullptr);
     rf_.converged = rf_.not_converged.empty();
     for (const model::SkiPass& pass : rf_.passes) res_.simulations += pass.simulations;
+  }
+
+  /** The finer-mesh check into rf_.check, escalating (src/ski/README.md §Honest convergence):
+   *  while it disagrees, the check's line on its finer mesh becomes the answer and is checked one
+   *  step finer, at most max_escalations times. A step whose check disagrees by more than the
+   *  one that led to it is undone (the finer meshes do not converge: the finer search, not the
+   *  mesh, is what differs) and returned; the answer is then the one before it. */
+  std::optional<model::SkiConvergenceCheck> escalating_check() {
+    // Escalation where the model has a continuous limit and an L-BFGS polish: eq. 29 has no
+    // limit (its checks disagree by a third and more), the radius model polishes with dense
+    // SLSQP (a minute on the doubled rows of gs-unsymmetric at rows_between 15).
+    const int escalations = carve_ || o_.no_elimination ? ro_.max_escalations : 0;
+    auto apart = [](const model::SkiConvergenceCheck& ck) {
+      return ck.fine_time_s ? *ck.error_estimate_s / *ck.fine_time_s
+                            : std::numeric_limits<double>::infinity();
+    };
+    Incumbent before;  // the answer before the last escalation, and its mesh
+    Mesh before_mesh;
+    for (int step = 0;; ++step) {
+      FineCheck fc = finer_mesh_check(course_, answer_columns_, answer_rb_, main_line_, *runner_,
+                                      main_opt_, ro_, rf_.polish_rows, res_.simulations);
+      if (rf_.escalations && !check_agrees(fc.check) &&
+          apart(fc.check) >= apart(rf_.escalations->back())) {
+        rf_.check = rf_.escalations->back();
+        rf_.escalations->pop_back();
+        if (rf_.escalations->empty()) rf_.escalations.reset();
+        set_answer(std::move(before), std::move(before_mesh));
+        return fc.check;
+      }
+      const bool escalate = step < escalations && !check_agrees(fc.check) &&
+                            fc.line.line.feasible &&
+                            2 * fc.check.fine_rows_between + 1 <= kMaxRowsBetween;
+      rf_.check = fc.check;
+      if (!escalate) return std::nullopt;
+      // The finer mesh's answer is the answer, checked again one step finer.
+      if (!rf_.escalations) rf_.escalations.emplace();
+      rf_.escalations->push_back(std::move(fc.check));
+      before = main_line_;
+      before_mesh = answer_;
+      set_answer(std::move(fc.line), std::move(fc.mesh));
+    }
+  }
+
+  /** `line` on `mesh` is the answer (an escalation, or one undone). */
+  void set_answer(Incumbent line, Mesh mesh) {
+    main_line_ = std::move(line);
+    if (o_.no_elimination) ne_line_ = main_line_;
+    answer_ = std::move(mesh);
+    answer_rb_ = answer_.rows_between;
+    answer_columns_ = answer_.columns;
+    rf_.answer_rows_between = answer_rb_;
+    res_.mesh = mesh_echo(answer_);
   }
 
   /** The answer's line, splits and carving check, and the no-elimination line. */
@@ -892,7 +921,8 @@ LineOnRows line_onto_rows(const Mesh& from, const std::vector<double>& x_m, cons
 
 std::string not_converged_reason(const model::SkiRefinement& rf, const DpSolution& line,
                                  std::optional<double> search_time_s, bool band_converged,
-                                 const RefineOptions& ro) {
+                                 const RefineOptions& ro,
+                                 const model::SkiConvergenceCheck* undone) {
   auto pct = [](double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.3g%%", 100 * v);
@@ -924,9 +954,16 @@ std::string not_converged_reason(const model::SkiRefinement& rf, const DpSolutio
         after += " -> " + std::to_string(e.fine_rows_between);
       after += "), ";
     }
-    return after + "a finer mesh (rows_between " + std::to_string(rf.check->fine_rows_between) +
-           ", " + std::to_string(rf.check->fine_columns) + " columns) differs by " + pct(rel) +
-           ", more than the tolerance " + pct(ro.check_tolerance);
+    std::string why = after + "a finer mesh (rows_between " +
+                      std::to_string(rf.check->fine_rows_between) + ", " +
+                      std::to_string(rf.check->fine_columns) + " columns) differs by " + pct(rel) +
+                      ", more than the tolerance " + pct(ro.check_tolerance);
+    if (undone && undone->fine_time_s)
+      why += "; its answer, checked on rows_between " + std::to_string(undone->fine_rows_between) +
+             ", differed by " + pct(*undone->error_estimate_s / *undone->fine_time_s) +
+             ", more again: the finer meshes' searches do not converge here, so it is not the "
+             "answer";
+    return why;
   }
   return "";
 }

@@ -28,9 +28,11 @@ LineOnRows line_onto_rows(const Mesh& from, const std::vector<double>& x_m, cons
 /** Why a refined answer is not converged, "" when it is: refinement ran (`rf.enabled`), the
  *  answer `line` is feasible and stops at no node, it is at most 1% above `search_time_s` (its
  *  own last discrete pass), the band passes met the tolerance (`band_converged`) and `rf.check`,
- *  the finer-mesh check, agreed within ro.check_tolerance. */
+ *  the finer-mesh check, agreed within ro.check_tolerance. `undone`: the check of an escalation
+ *  that was undone because it disagreed by more still (named in the reason). */
 std::string not_converged_reason(const model::SkiRefinement& rf, const DpSolution& line,
                                  std::optional<double> search_time_s, bool band_converged,
-                                 const RefineOptions& ro);
+                                 const RefineOptions& ro,
+                                 const model::SkiConvergenceCheck* undone = nullptr);
 
 }  // namespace optiline::ski

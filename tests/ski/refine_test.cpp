@@ -225,6 +225,15 @@ TEST(Refine, NotConvergedAfterEscalationsNamesTheMeshesHandedOn) {
             "columns) differs by 0.299%, more than the tolerance 0.2%");
   rf.escalations->pop_back();
   EXPECT_EQ(not_converged_reason(rf, line, 10.05, true, ro).rfind("after 1 escalation (", 0), 0u);
+  // An escalation undone (its check disagreed by more still) is named after the check it left.
+  model::SkiConvergenceCheck undone;
+  undone.fine_rows_between = 79;
+  undone.fine_time_s = 10.15;
+  undone.error_estimate_s = 0.15;
+  EXPECT_NE(not_converged_reason(rf, line, 10.05, true, ro, &undone)
+                .find("; its answer, checked on rows_between 79, differed by 1.48%, more again"),
+            std::string::npos)
+      << not_converged_reason(rf, line, 10.05, true, ro, &undone);
   // The last check agreeing is converged, however many escalations came before.
   rf.check->fine_time_s = 10.01;
   rf.check->error_estimate_s = 0.01;

@@ -163,6 +163,26 @@ TEST(MeshStudy, RandomCourse2237ConvergesAtTheDefaultMeshByEscalation) {
   EXPECT_GT(*r.time_s, *r.no_elimination.time_s);
 }
 
+// On rows 0.25 m apart (the chain of cycloids at rows_between 39) the search itself falls short
+// (8.2202 s against about 8.171 s on 1 m and 0.5 m rows) and each finer check shorter still
+// (0.240% apart, then 1.47%): the finer meshes do not converge, so the escalation is undone and
+// the answer is the one of the course's mesh, not converged. Break seen: no undo (the answer
+// 8.3630 s, on rows_between 159).
+TEST(MeshStudy, AnEscalationWhoseCheckDisagreesMoreIsUndone) {
+  const Course c = load_course("embedded:chain-of-cycloids");
+  SolveOptions o = test::serial_options(c.columns, 39);
+  const model::SkiResult r = solve_course(c, o);
+  o.refine.max_escalations = 0;
+  const model::SkiResult first = solve_course(c, o);
+  ASSERT_TRUE(r.time_s && first.time_s);
+  EXPECT_FALSE(r.refinement.converged);
+  EXPECT_FALSE(r.refinement.escalations);
+  EXPECT_EQ(*r.time_s, *first.time_s);
+  EXPECT_EQ(r.refinement.answer_rows_between, 39);
+  ASSERT_TRUE(r.refinement.check);
+  EXPECT_EQ(r.refinement.check->fine_rows_between, 79);
+}
+
 // Robust search on courses nobody tuned the engine for (tests/ski/random_course.hpp): on the
 // same rows no pass (band, the band passes of the rows pass, the polish) is slower than the one
 // before, and the answer is below its own search pass, with and without the finer-mesh check.
