@@ -58,11 +58,6 @@ const Solved& solved(const char* body) {
   ski::SolveOptions o;
   o.backend = model::Backend::kSerial;
   o.progress = false;
-  // The first check's answer, as these fixtures were timed: eight gates escalates (its check
-  // 0.22% apart) onto rows 1 m apart, and the perfect run on that line is then measured 0.038 s
-  // above its motion (15.658 against 15.619 s, over kTargetS; line +0.000 s, skiing +0.038 s).
-  // Open: which step of the run's timing depends on the line's rows (src/coach).
-  o.refine.max_escalations = 0;
   s.result = ski::solve_course(s.course, o);
   cache.emplace_back(body, std::move(s));
   return cache.back().second;
@@ -70,8 +65,9 @@ const Solved& solved(const char* body) {
 
 /** The line's motion at 1 kHz: position at t = i ms since the start, up to the finish. */
 struct Motion {
-  std::vector<double> x, y;
-  double finish_s = 0;  ///< time the finish node is reached, s
+  std::vector<double> x, y;  ///< at t = i ms, and last at finish_s
+  double finish_s = 0;       ///< time the finish node is reached, s
+  double vx = 0, vy = 0;     ///< velocity there, m/s
 };
 
 Motion integrate(const ski::Course& c, const std::vector<model::SkiNode>& line) {
@@ -132,6 +128,10 @@ Motion integrate(const ski::Course& c, const std::vector<model::SkiNode>& line) 
   m.finish_s = t;
   m.x.push_back(line.back().x);
   m.y.push_back(line.back().y);
+  const auto& a = line[line.size() - 2];
+  const auto& b = line.back();
+  const double l = std::hypot(b.x - a.x, b.y - a.y);
+  m.vx = v * (b.x - a.x) / l, m.vy = v * (b.y - a.y) / l;
   return m;
 }
 
@@ -154,7 +154,6 @@ RunTrack record(const Motion& m, const Recording& r) {
   std::normal_distribution<double> n01(0, 1);
   const double stretch = (r.slow - 1) * (r.t_b - r.t_a);
   const std::size_t n = m.x.size();
-  const double vx = (m.x[n - 1] - m.x[n - 2]) / 1e-3, vy = (m.y[n - 1] - m.y[n - 2]) / 1e-3;
   for (int i = 0; i / kHz <= kStand + m.finish_s + stretch + 1; ++i) {
     const double tau = i / kHz - kStand;  // run time since the motion began
     double t = tau;
@@ -164,11 +163,12 @@ RunTrack record(const Motion& m, const Recording& r) {
     if (t <= 0) {
       x = m.x.front(), y = m.y.front();
     } else if (t >= m.finish_s) {
-      x = m.x.back() + vx * (t - m.finish_s), y = m.y.back() + vy * (t - m.finish_s);
+      x = m.x.back() + m.vx * (t - m.finish_s), y = m.y.back() + m.vy * (t - m.finish_s);
     } else {
-      const double f = t / 1e-3;
-      const auto j = std::min(static_cast<std::size_t>(f), n - 2);
-      const double w = f - static_cast<double>(j);
+      // Between the samples at j ms and the next one (at j + 1 ms, or the finish).
+      const auto j = std::min(static_cast<std::size_t>(t / 1e-3), n - 2);
+      const double tj = static_cast<double>(j) * 1e-3;
+      const double w = (t - tj) / (std::min(tj + 1e-3, m.finish_s) - tj);
       x = m.x[j] + w * (m.x[j + 1] - m.x[j]);
       y = m.y[j] + w * (m.y[j + 1] - m.y[j]);
     }
