@@ -10,6 +10,7 @@ namespace optiline::xc {
 namespace {
 constexpr std::int64_t kBruteSize = 8;  // a tree node this small is scanned point by point
 constexpr int kStackDepth = 128;        // depth-first stack: one more entry per tree level at most
+constexpr std::size_t kCandidateBatch = 32;  // closest<true>: candidate pairs measured together
 }  // namespace
 
 TreeQueries::TreeQueries(std::vector<geo::LatLon> track, geo::EarthModel model)
@@ -284,11 +285,35 @@ std::pair<double, std::int64_t> TreeQueries::furthest(std::int64_t t, std::int64
 
 template <bool kExact>
 ClosingPair TreeQueries::closest(std::int64_t b, std::int64_t a, ClosingPair best) const {
+  // kExact: the search runs on chords and measures exactly only the pairs that may be closest.
+  // Every fix pair's exact distance d lies in [lower_from_chord(c), upper_from_chord(c)] of its
+  // chord c, so the smallest exact gap G is at most ub, the smallest upper bound met so far (or
+  // the start's gap), and a pair with d = G has lower_from_chord(c) <= G <= ub: it is kept as a
+  // candidate, and no box holding it is pruned. The candidates are measured in the order the
+  // plain search (an exact distance at every pair it does not prune) meets them, each replacing
+  // the best only when strictly closer, as there: the same pair, with a few exact distances
+  // instead of one per pair (on the sphere most of the search's time went to haversines). They
+  // are measured in batches (kCandidateBatch), so a cluster of coincident fixes, whose pairs all
+  // fall within the bounds' margins, costs no more than before: after a batch, a pair whose
+  // lower bound does not beat the exact best is skipped as in the plain search.
   const std::int64_t n = g_.size();
   using Pair = NodePair;
   std::vector<Pair>& stack = pair_stack_;
+  std::vector<Candidate>& cands = candidates_;
   stack.clear();
+  cands.clear();
   stack.push_back({1, 1});
+  double ub = best.gap_km;  // kExact: an upper bound on the closest exact gap; else best.gap_km
+  const auto measure = [&] {
+    for (const Candidate& k : cands) {
+      if (k.lower_km > ub || k.lower_km >= best.gap_km) continue;
+      const double d = g_.distance_km(k.s, k.e);
+      if (d < best.gap_km) best = {d, k.s, k.e};
+    }
+    cands.clear();
+  };
+  // A pair or box whose chord's lower bound is `lo` cannot hold the pair returned.
+  const auto skip = [&](double lo) { return lo > ub || lo >= best.gap_km; };
   while (!stack.empty()) {
     const Pair pr = stack.back();
     stack.pop_back();
@@ -296,21 +321,29 @@ ClosingPair TreeQueries::closest(std::int64_t b, std::int64_t a, ClosingPair bes
     if (tree_.count(u) == 0 || tree_.count(v) == 0) continue;
     if (tree_.first(u) > b || tree_.last(v) < a) continue;
     const double lb2 = min_chord2(tree_.box(u), tree_.box(v));
-    if (lb2 > far_chord2(best.gap_km)) continue;  // the test below would skip it
-    if (g_.lower_from_chord(std::sqrt(lb2)) >= best.gap_km) continue;
+    if (lb2 > far_chord2(std::min(ub, best.gap_km))) continue;  // skip() would say so
+    if (skip(g_.lower_from_chord(std::sqrt(lb2)))) continue;
     const bool small_u = tree_.count(u) <= kBruteSize, small_v = tree_.count(v) <= kBruteSize;
     if (small_u && small_v) {
       const std::int64_t s1 = std::min(b, tree_.last(u));
       const std::int64_t e0 = std::max(a, tree_.first(v)), e1 = std::min(n - 1, tree_.last(v));
-      double far2 = far_chord2(best.gap_km);
+      double far2 = far_chord2(std::min(ub, best.gap_km));
       for (std::int64_t s = tree_.first(u); s <= s1; ++s) {
         for (std::int64_t e = e0; e <= e1; ++e) {
           const double c2 = chord2(g_.point(s), g_.point(e));
-          if (c2 > far2) continue;  // lower_from_chord(chord) >= best.gap_km: skipped below too
-          const double lo = g_.lower_from_chord(std::sqrt(c2));
-          if (lo >= best.gap_km) continue;
-          const double d = kExact ? g_.distance_km(s, e) : lo;
-          if (d < best.gap_km) best = {d, s, e}, far2 = far_chord2(best.gap_km);
+          if (c2 > far2) continue;  // skip() would say so
+          const double c = std::sqrt(c2);
+          const double lo = g_.lower_from_chord(c);
+          if (skip(lo)) continue;
+          if constexpr (kExact) {
+            cands.push_back({s, e, lo});
+            ub = std::min(ub, g_.upper_from_chord(c));
+            if (cands.size() == kCandidateBatch) measure();
+          } else {
+            best = {lo, s, e};
+            ub = lo;
+          }
+          far2 = far_chord2(std::min(ub, best.gap_km));
         }
       }
       continue;
@@ -337,6 +370,7 @@ ClosingPair TreeQueries::closest(std::int64_t b, std::int64_t a, ClosingPair bes
       stack.push_back(c2);
     }
   }
+  if constexpr (kExact) measure();
   return best;
 }
 

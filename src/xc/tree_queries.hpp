@@ -90,6 +90,12 @@ class TreeQueries final : public TrackQueries {
   std::unordered_map<std::uint64_t, double> closing_lb_;
   std::unordered_map<std::uint64_t, ClosingPair> coarse_pairs_;  // warm_closest's coarse queries
   mutable std::vector<NodePair> pair_stack_;
+  // closest<true>'s pairs that may be the closest, in the order its search meets them.
+  struct Candidate {
+    std::int64_t s, e;
+    double lower_km;  // lower_from_chord of the pair's chord
+  };
+  mutable std::vector<Candidate> candidates_;
 };
 
 }  // namespace optiline::xc
