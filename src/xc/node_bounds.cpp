@@ -139,16 +139,20 @@ double NodeBounds::bound(BBNode& n, const std::vector<double>& floors) noexcept 
         break;
       case FlightKind::kTriangle:
         b = triangle(ty, c);
-        if (b > 0) {
+        if (b > 0 && may_beat_closed(ty, b, floors[t])) {
           if (c.gap < 0) c.gap = q_.closing_lower(tree_.last(n.r[0]), tree_.first(n.r[2]));
           b = closed_bound(ty, b, c.gap);
+        } else {
+          b = 0;
         }
         break;
       case FlightKind::kOutAndReturn2:
         b = out_and_return2(ty, c);
-        if (b > 0) {
+        if (b > 0 && may_beat_closed(ty, b, floors[t])) {
           if (c.gap < 0) c.gap = q_.closing_lower(tree_.last(n.r[0]), tree_.first(n.r[1]));
           b = closed_bound(ty, b, c.gap);
+        } else {
+          b = 0;
         }
         break;
       case FlightKind::kOutAndReturn1:
@@ -272,6 +276,16 @@ double NodeBounds::out_and_return1(const FlightType& ty, const BBNode& n) const 
   const double d = F(2 * R(std::min(via_mid, via_ends)));
   if (d <= 0 || d < ty.min_distance_km) return 0;
   return closed_bound(ty, d, gse);
+}
+
+/** Whether a closed type's bound at distance bound `d` may beat `floor`: its score is
+ *  round_final((D - penalty) x m) <= round_final(D x m) (the penalty is never negative, the
+ *  multiplier positive, rounding and floating-point arithmetic monotone), so when the latter
+ *  does not beat the floor, neither does closed_bound at any gap, and the closing gap, the
+ *  dearest part of the bound (a closest-pair search), is not asked for. The bound's outcome
+ *  (alive bit and key) is the same either way. */
+bool NodeBounds::may_beat_closed(const FlightType& ty, double d, double floor) const noexcept {
+  return !(ty.multiplier > 0) || F(d * ty.multiplier) > floor;
 }
 
 /** The bound of a closed type at distance bound `d` with closing gap at least `gap`: the

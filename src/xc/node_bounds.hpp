@@ -41,6 +41,7 @@ class NodeBounds {
   double out_and_return1(const FlightType& ty, const BBNode& n) const noexcept;
 
   double closed_bound(const FlightType& ty, double d, double gap) const noexcept;
+  bool may_beat_closed(const FlightType& ty, double d, double floor) const noexcept;
 #if defined(__SSE2__)
   double shared_vertex_sse2(const BBNode& n) const noexcept;
   double corner_path_sse2(const BBNode& n) const noexcept;
