@@ -32,10 +32,7 @@ class ClosedSearch {
     for (std::size_t t = 0; t < rules.types.size(); ++t) {
       const FlightType& ty = rules.types[t];
       if (ty.kind == FlightKind::kOutAndReturn2) oar2_.push_back(t);
-      if (ty.kind == FlightKind::kTriangle) {
-        triangles_.push_back(t);
-        shares_ = shares_ || ty.min_leg_fraction > 0 || ty.max_leg_fraction > 0;
-      }
+      if (ty.kind == FlightKind::kTriangle) triangles_.push_back(t);
     }
     if (m_ >= 2) tables(q.geometry());
   }
@@ -44,6 +41,7 @@ class ClosedSearch {
   void append_seeds(std::vector<Seed>& seeds) {
     if (m_ < 2) return;
     first_pass();
+    update_thresholds();
     full_pass();
     for (std::size_t t = 0; t < rules_.types.size(); ++t) {
       if (arg_[t][0] < 0) continue;
@@ -110,30 +108,6 @@ class ClosedSearch {
     return closes(ty, dist, gk);
   }
 
-  /** Whether some triangle type can beat its best rank with perimeter `p` (can_beat is
-   *  monotone in the perimeter: floating-point sums and products are). */
-  bool some_triangle_can_beat(double p) const noexcept {
-    return std::any_of(triangles_.begin(), triangles_.end(), [&](std::size_t t) {
-      return can_beat(t, p - 6 * rules_.types[t].cylinder_radius_km);
-    });
-  }
-
-  /** A perimeter at or below which no triangle type can beat its best rank (each type's
-   *  threshold checked with can_beat itself, not assumed); -inf when some type's threshold
-   *  cannot be put so. One comparison then rejects most triples. */
-  double perimeter_none_beats() const noexcept {
-    double p = std::numeric_limits<double>::infinity();
-    for (std::size_t t : triangles_) {
-      const FlightType& ty = rules_.types[t];
-      const double r6 = 6 * ty.cylinder_radius_km;
-      const double at = ty.multiplier > 0 ? (best_[t] / ty.multiplier + r6) * (1 - 1e-12) : 0;
-      p = std::min(p, ty.multiplier > 0 && !can_beat(t, at - r6)
-                          ? at
-                          : -std::numeric_limits<double>::infinity());
-    }
-    return p;
-  }
-
   /** Over every 4th thinned fix, the best triangle rank R of each type: some candidate of the
    *  full pass has it, so the full pass's best V >= R. The full pass keeps the first candidate
    *  (in its order) strictly above its running best, i.e. the first to reach V, from any start
@@ -160,10 +134,10 @@ class ClosedSearch {
         out_of_i = std::max(out_of_i, d(i, k));
         for (std::size_t t : oar2_) out_and_return(t, i, k);
         if (triangles_.empty()) continue;
-        // A perimeter through any j is at most out_of_i + into[i][k] + d[k][i]: when no type
-        // can beat its best there, no j can.
-        if (!some_triangle_can_beat(out_of_i + into_[i * m_ + k] + d(k, i))) continue;
-        triangles_through(i, k);
+        // A perimeter through any j is at most out_of_i + into[i][k] + d[k][i] (the same sum
+        // in the same order: floating-point addition is monotone in each operand).
+        const std::uint32_t live = live_types(i, k, out_of_i + into_[i * m_ + k] + d(k, i));
+        if (live) triangles_through(i, k, live);
       }
     }
   }
@@ -176,25 +150,75 @@ class ClosedSearch {
     if (s > best_[t]) best_[t] = s, arg_[t] = {idx_[i], idx_[k], 0};
   }
 
-  void triangles_through(std::size_t i, std::size_t k) {
+  /** Bit x: triangle type triangles_[x] may accept some triple (i, j, k), whose perimeter is
+   *  at most `p_max`. Each test rejects only triples the full test (triangles_through) would
+   *  reject, so the seeds are the same: a distance at most p_max - 6r is below the minimum
+   *  or cannot beat the best rank (both monotone in the distance); the closing limit is
+   *  non-decreasing in the distance (closing_limit_km: a maximum, a product by a non-negative
+   *  share, a monotone rounding), so a gap above the limit at the largest distance closes at
+   *  none; and the closing leg d[k][i] is one of the three legs, so with a share rule the
+   *  shortest is at most d[k][i], which must reach the share of a perimeter above the type's
+   *  threshold (perimeter_threshold). */
+  std::uint32_t live_types(std::size_t i, std::size_t k, double p_max) const noexcept {
+    std::uint32_t live = 0;
     const double c = d(k, i), gk = gap_[i * m_ + k];
-    double none_beat = perimeter_none_beats();
-    for (std::size_t j = i; j <= k; ++j) {
-      const double a = d(i, j), b = d(j, k);
-      const double p = a + b + c;
-      if (p <= none_beat || p <= 0) continue;
-      const double shortest = shares_ ? std::min({a, b, c}) : 0;
-      const double longest = shares_ ? std::max({a, b, c}) : 0;
-      for (std::size_t t : triangles_) {
-        const FlightType& ty = rules_.types[t];
-        const double dist = p - 6 * ty.cylinder_radius_km;
+    for (std::size_t x = 0; x < triangles_.size(); ++x) {
+      const std::size_t t = triangles_[x];
+      const FlightType& ty = rules_.types[t];
+      const double dist_max = p_max - 6 * ty.cylinder_radius_km;
+      if (dist_max < ty.min_distance_km || !can_beat(t, dist_max)) continue;
+      if (gk > closing_limit_km(rules_, ty, dist_max)) continue;
+      if (ty.min_leg_fraction > 0 && c < ty.min_leg_fraction * threshold_[x]) continue;
+      live |= 1u << x;
+    }
+    return live;
+  }
+
+  /** A perimeter at or below which triangle type triangles_[x] cannot beat its best rank
+   *  (checked with can_beat itself, not assumed); -inf where it cannot be put so. */
+  double perimeter_threshold(std::size_t x) const noexcept {
+    const std::size_t t = triangles_[x];
+    const FlightType& ty = rules_.types[t];
+    const double r6 = 6 * ty.cylinder_radius_km;
+    const double at = ty.multiplier > 0 ? (best_[t] / ty.multiplier + r6) * (1 - 1e-12) : 0;
+    return ty.multiplier > 0 && !can_beat(t, at - r6) ? at
+                                                      : -std::numeric_limits<double>::infinity();
+  }
+
+  void update_thresholds() noexcept {
+    threshold_.resize(triangles_.size());
+    for (std::size_t x = 0; x < triangles_.size(); ++x) threshold_[x] = perimeter_threshold(x);
+  }
+
+  /** The triples (i, j, k) in j order, type by type for the live types (live_types): each
+   *  type keeps its own best, so the types need not share a loop, and one comparison with the
+   *  type's perimeter threshold rejects most triples. */
+  void triangles_through(std::size_t i, std::size_t k, std::uint32_t live) {
+    const double c = d(k, i), gk = gap_[i * m_ + k];
+    const double* from_i = &d_[i * m_];
+    const double* from_k = &d_[k * m_];  // d is symmetric: d[j][k] = d[k][j]
+    for (std::size_t x = 0; x < triangles_.size(); ++x) {
+      if (!((live >> x) & 1u)) continue;
+      const std::size_t t = triangles_[x];
+      const FlightType& ty = rules_.types[t];
+      const double r6 = 6 * ty.cylinder_radius_km;
+      const double min_share = ty.min_leg_fraction, max_share = ty.max_leg_fraction;
+      double threshold = std::max(0.0, threshold_[x]);  // and p <= 0 is never a triangle
+      for (std::size_t j = i; j <= k; ++j) {
+        const double a = from_i[j], b = from_k[j];
+        const double p = a + b + c;
+        if (!(p > threshold)) continue;
+        const double dist = p - r6;
         if (dist < ty.min_distance_km || !can_beat(t, dist)) continue;
-        if (ty.min_leg_fraction > 0 && shortest < ty.min_leg_fraction * p) continue;
-        if (ty.max_leg_fraction > 0 && longest > ty.max_leg_fraction * p) continue;
+        if (min_share > 0 && std::min({a, b, c}) < min_share * p) continue;
+        if (max_share > 0 && std::max({a, b, c}) > max_share * p) continue;
         const double s = closes(ty, dist, gk);
-        if (s > best_[t]) best_[t] = s, arg_[t] = {idx_[i], idx_[j], idx_[k]}, none_beat = -1;
+        if (s > best_[t]) {
+          best_[t] = s, arg_[t] = {idx_[i], idx_[j], idx_[k]};
+          threshold_[x] = perimeter_threshold(x);
+          threshold = std::max(0.0, threshold_[x]);
+        }
       }
-      if (none_beat < 0) none_beat = perimeter_none_beats();
     }
   }
 
@@ -205,7 +229,7 @@ class ClosedSearch {
   // The types each loop looks at, so the innermost loop visits only the triangle types; the
   // order of the types within a loop is the rule set's.
   std::vector<std::size_t> oar2_, triangles_;
-  bool shares_ = false;  // some triangle type has a leg-share rule
+  std::vector<double> threshold_;  // per triangles_ entry: perimeter_threshold
   std::vector<double> best_;
   std::vector<std::array<std::int64_t, 3>> arg_;
 };
