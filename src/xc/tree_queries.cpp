@@ -302,8 +302,9 @@ ClosingPair TreeQueries::closest(std::int64_t b, std::int64_t a, ClosingPair bes
   std::vector<Candidate>& cands = candidates_;
   stack.clear();
   cands.clear();
-  stack.push_back({1, 1});
+  stack.push_back({1, 1, 0.0});
   double ub = best.gap_km;  // kExact: an upper bound on the closest exact gap; else best.gap_km
+  double far2_all = far_chord2(ub);  // far_chord2(min(ub, best.gap_km)), kept up to date
   const auto measure = [&] {
     for (const Candidate& k : cands) {
       if (k.lower_km > ub || k.lower_km >= best.gap_km) continue;
@@ -311,6 +312,7 @@ ClosingPair TreeQueries::closest(std::int64_t b, std::int64_t a, ClosingPair bes
       if (d < best.gap_km) best = {d, k.s, k.e};
     }
     cands.clear();
+    far2_all = far_chord2(std::min(ub, best.gap_km));
   };
   // A pair or box whose chord's lower bound is `lo` cannot hold the pair returned.
   const auto skip = [&](double lo) { return lo > ub || lo >= best.gap_km; };
@@ -318,16 +320,15 @@ ClosingPair TreeQueries::closest(std::int64_t b, std::int64_t a, ClosingPair bes
     const Pair pr = stack.back();
     stack.pop_back();
     const std::int64_t u = pr.u, v = pr.v;
-    if (tree_.count(u) == 0 || tree_.count(v) == 0) continue;
     if (tree_.first(u) > b || tree_.last(v) < a) continue;
-    const double lb2 = min_chord2(tree_.box(u), tree_.box(v));
-    if (lb2 > far_chord2(std::min(ub, best.gap_km))) continue;  // skip() would say so
+    const double lb2 = pr.lb2;
+    if (lb2 > far2_all) continue;  // skip() would say so
     if (skip(g_.lower_from_chord(std::sqrt(lb2)))) continue;
     const bool small_u = tree_.count(u) <= kBruteSize, small_v = tree_.count(v) <= kBruteSize;
     if (small_u && small_v) {
       const std::int64_t s1 = std::min(b, tree_.last(u));
       const std::int64_t e0 = std::max(a, tree_.first(v)), e1 = std::min(n - 1, tree_.last(v));
-      double far2 = far_chord2(std::min(ub, best.gap_km));
+      double& far2 = far2_all;
       for (std::int64_t s = tree_.first(u); s <= s1; ++s) {
         for (std::int64_t e = e0; e <= e1; ++e) {
           const double c2 = chord2(g_.point(s), g_.point(e));
@@ -348,25 +349,34 @@ ClosingPair TreeQueries::closest(std::int64_t b, std::int64_t a, ClosingPair bes
       }
       continue;
     }
-    // split the larger node; explore the nearer child pair first
+    // split the larger node; explore the nearer child pair first (the left one on ties of
+    // their smallest chords; compared as roots, the order of the plain search); a child pair
+    // with no fix pair s <= b, e >= a is not kept
     Pair c1, c2;
     if (!small_u && (small_v || tree_.count(u) >= tree_.count(v))) {
-      c1 = {2 * u, v};
-      c2 = {2 * u + 1, v};
+      c1 = {2 * u, v, 0.0};
+      c2 = {2 * u + 1, v, 0.0};
     } else {
-      c1 = {u, 2 * v};
-      c2 = {u, 2 * v + 1};
+      c1 = {u, 2 * v, 0.0};
+      c2 = {u, 2 * v + 1, 0.0};
     }
-    const auto pair_lb = [&](const Pair& p) {
-      if (tree_.count(p.u) == 0 || tree_.count(p.v) == 0)
-        return std::numeric_limits<double>::infinity();
-      return min_chord_km(tree_.box(p.u), tree_.box(p.v));
+    const auto holds = [&](const Pair& p) {
+      return tree_.count(p.u) && tree_.count(p.v) && tree_.first(p.u) <= b && tree_.last(p.v) >= a;
     };
-    if (pair_lb(c1) <= pair_lb(c2)) {
-      stack.push_back(c2);
+    const bool has1 = holds(c1), has2 = holds(c2);
+    if (has1) c1.lb2 = min_chord2(tree_.box(c1.u), tree_.box(c1.v));
+    if (has2) c2.lb2 = min_chord2(tree_.box(c2.u), tree_.box(c2.v));
+    if (has1 && has2) {
+      if (!root_greater(c1.lb2, c2.lb2)) {
+        stack.push_back(c2);
+        stack.push_back(c1);
+      } else {
+        stack.push_back(c1);
+        stack.push_back(c2);
+      }
+    } else if (has1) {
       stack.push_back(c1);
-    } else {
-      stack.push_back(c1);
+    } else if (has2) {
       stack.push_back(c2);
     }
   }

@@ -55,6 +55,7 @@ class TreeQueries final : public TrackQueries {
  private:
   struct NodePair {
     std::int64_t u, v;
+    double lb2;  // min_chord_km(box(u), box(v)), squared
   };
 
   // Furthest fix from fix t within [lo, hi]: depth-first over the tree, children in order of
