@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <random>
 #include <set>
 
@@ -179,6 +180,103 @@ TEST(XcSolver, TreeQueriesMatchBruteForce) {
       }
     }
   }
+}
+
+/** The closest closing pair by the plain search: the box-pair traversal of
+ *  TreeQueries::closest (nearer child pair first, node pairs of at most kPlainBrute fixes each
+ *  scanned s by s, e by e) measuring the exact distance of every pair its running best does not
+ *  prune, keeping the first strictly closer one, started from (b, a). */
+ClosingPair plain_closest(const TrackGeometry& g, const BoxTree& tree, std::int64_t b,
+                          std::int64_t a) {
+  constexpr std::int64_t kPlainBrute = 8;  // tree_queries.cpp's kBruteSize
+  const std::int64_t n = g.size();
+  ClosingPair best{g.distance_km(b, a), b, a};
+  std::vector<std::pair<std::int64_t, std::int64_t>> stack{{1, 1}};
+  while (!stack.empty()) {
+    const auto [u, v] = stack.back();
+    stack.pop_back();
+    if (tree.count(u) == 0 || tree.count(v) == 0) continue;
+    if (tree.first(u) > b || tree.last(v) < a) continue;
+    if (g.lower_from_chord(min_chord_km(tree.box(u), tree.box(v))) >= best.gap_km) continue;
+    const bool small_u = tree.count(u) <= kPlainBrute, small_v = tree.count(v) <= kPlainBrute;
+    if (small_u && small_v) {
+      for (std::int64_t s = tree.first(u); s <= std::min(b, tree.last(u)); ++s) {
+        for (std::int64_t e = std::max(a, tree.first(v)); e <= std::min(n - 1, tree.last(v)); ++e) {
+          if (g.lower_from_chord(chord_km(g.point(s), g.point(e))) >= best.gap_km) continue;
+          const double d = g.distance_km(s, e);
+          if (d < best.gap_km) best = {d, s, e};
+        }
+      }
+      continue;
+    }
+    std::pair<std::int64_t, std::int64_t> c1{u, 2 * v}, c2{u, 2 * v + 1};
+    if (!small_u && (small_v || tree.count(u) >= tree.count(v)))
+      c1 = {2 * u, v}, c2 = {2 * u + 1, v};
+    const auto lb = [&](std::pair<std::int64_t, std::int64_t> p) {
+      return tree.count(p.first) == 0 || tree.count(p.second) == 0
+                 ? std::numeric_limits<double>::infinity()
+                 : min_chord_km(tree.box(p.first), tree.box(p.second));
+    };
+    if (lb(c1) <= lb(c2)) {
+      stack.push_back(c2);
+      stack.push_back(c1);
+    } else {
+      stack.push_back(c1);
+      stack.push_back(c2);
+    }
+  }
+  return best;
+}
+
+// closing() searches on chords and measures exactly only the pairs that may be closest, in
+// batches; it must return the plain search's pair, not only its gap: the closing points of a
+// solution are that pair. Tracks that fly the same loop three times over identical fixes make
+// many equally close pairs (which one comes back is decided by the order alone), and a cluster
+// of 60 coincident fixes gives more near-equal candidates than one batch holds.
+TEST(XcSolver, ClosestPairIsThePlainSearchPair) {
+  std::vector<std::pair<std::string, std::vector<geo::LatLon>>> tracks;
+  for (const auto& [name, track] : test::synthetic_tracks(700)) tracks.emplace_back(name, track);
+  std::vector<geo::LatLon> laps, cluster;
+  for (int lap = 0; lap < 3; ++lap) {
+    for (int i = 0; i < 120; ++i) {
+      const double t = 2 * std::numbers::pi * i / 120;
+      laps.push_back(
+          {45.0 + 0.05 * std::sin(t), 6.0 + 0.07 * std::cos(t) + 0.03 * std::sin(3 * t)});
+    }
+  }
+  for (int i = 0; i < 400; ++i) {
+    const double t = i < 60 ? 0.0 : (i - 60) / 340.0;  // 60 fixes on one spot, then a loop
+    cluster.push_back({46.0 + 0.1 * std::sin(2 * std::numbers::pi * t),
+                       7.0 + 0.1 * (1 - std::cos(2 * std::numbers::pi * t))});
+  }
+  tracks.emplace_back("three identical laps", laps);
+  tracks.emplace_back("60 coincident fixes", cluster);
+  int ties = 0;
+  for (geo::EarthModel m : {geo::EarthModel::kFaiSphere, geo::EarthModel::kWgs84}) {
+    for (const auto& [name, track] : tracks) {
+      SCOPED_TRACE(name);
+      TreeQueries q(track, m);
+      const std::int64_t n = static_cast<std::int64_t>(track.size());
+      std::mt19937 rng(11);
+      std::uniform_int_distribution<std::int64_t> pick(0, n - 1);
+      for (int k = 0; k < (m == geo::EarthModel::kFaiSphere ? 400 : 60); ++k) {
+        std::int64_t b = pick(rng), a = pick(rng);
+        if (b > a) std::swap(b, a);
+        if (b == a) continue;
+        const ClosingPair want = plain_closest(q.geometry(), q.tree(), b, a);
+        const ClosingPair got = q.closing(b, a);
+        EXPECT_EQ(got.gap_km, want.gap_km) << b << " " << a;
+        EXPECT_EQ(got.start, want.start) << b << " " << a;
+        EXPECT_EQ(got.finish, want.finish) << b << " " << a;
+        // a tie: another pair as close as the one returned
+        if (name == std::string("three identical laps") && want.start + 120 <= b &&
+            q.geometry().distance_km(want.start + 120, want.finish) == want.gap_km) {
+          ++ties;
+        }
+      }
+    }
+  }
+  EXPECT_GT(ties, 20);  // the order decided between equally close pairs, and was kept
 }
 
 // The node bounds' closing gap (closing_lower) starts its closest-pair search from the pair of
