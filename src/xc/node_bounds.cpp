@@ -124,7 +124,17 @@ NodeBounds::NodeBounds(TreeQueries& q, const RuleSet& rules)
   }
 }
 
-double NodeBounds::bound(BBNode& n, const std::vector<double>& floors) noexcept {
+/** The closing gap of node n, closed by ranges r[0] and r[`last`]: a child's pairs are a subset
+ *  of its parent's (a split only narrows a range), so the parent's closest pair, when it is
+ *  still a pair of the child, answers the child's query (TreeQueries::closing_lower_within). */
+double NodeBounds::gap(const BBNode& n, const BBNode* parent, int last) const noexcept {
+  const std::int64_t b = tree_.last(n.r[0]), a = tree_.first(n.r[last]);
+  if (parent == nullptr) return q_.closing_lower(b, a);
+  return q_.closing_lower_within(b, a, tree_.last(parent->r[0]), tree_.first(parent->r[last]));
+}
+
+double NodeBounds::bound(BBNode& n, const std::vector<double>& floors,
+                         const BBNode* parent) noexcept {
   const std::uint16_t in = n.alive;
   std::uint16_t out = 0;
   double key = 0;
@@ -140,7 +150,7 @@ double NodeBounds::bound(BBNode& n, const std::vector<double>& floors) noexcept 
       case FlightKind::kTriangle:
         b = triangle(ty, c);
         if (b > 0 && may_beat_closed(ty, b, floors[t])) {
-          if (c.gap < 0) c.gap = q_.closing_lower(tree_.last(n.r[0]), tree_.first(n.r[2]));
+          if (c.gap < 0) c.gap = gap(n, parent, 2);
           b = closed_bound(ty, b, c.gap);
         } else {
           b = 0;
@@ -149,7 +159,7 @@ double NodeBounds::bound(BBNode& n, const std::vector<double>& floors) noexcept 
       case FlightKind::kOutAndReturn2:
         b = out_and_return2(ty, c);
         if (b > 0 && may_beat_closed(ty, b, floors[t])) {
-          if (c.gap < 0) c.gap = q_.closing_lower(tree_.last(n.r[0]), tree_.first(n.r[1]));
+          if (c.gap < 0) c.gap = gap(n, parent, 1);
           b = closed_bound(ty, b, c.gap);
         } else {
           b = 0;

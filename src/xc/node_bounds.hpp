@@ -17,8 +17,10 @@ class NodeBounds {
   NodeBounds(TreeQueries& q, const RuleSet& rules);
 
   /** Sets n.alive to the types of n.alive whose bound beats floors[t] (points) and n.key to the
-   *  best such bound; returns n.key (0: nothing in the node can beat its floor). */
-  double bound(BBNode& n, const std::vector<double>& floors) noexcept;
+   *  best such bound; returns n.key (0: nothing in the node can beat its floor). `parent`: the
+   *  node n was split from, if any (its closing gap may answer n's). */
+  double bound(BBNode& n, const std::vector<double>& floors,
+               const BBNode* parent = nullptr) noexcept;
 
   /** Tests: bounds built after this call use the SSE2 corner bounds even where the processor
    *  has AVX2 (the two give the same doubles; tests/xc/node_bounds_test.cpp compares them). */
@@ -41,6 +43,7 @@ class NodeBounds {
   double out_and_return1(const FlightType& ty, const BBNode& n) const noexcept;
 
   double closed_bound(const FlightType& ty, double d, double gap) const noexcept;
+  double gap(const BBNode& n, const BBNode* parent, int last) const noexcept;
   bool may_beat_closed(const FlightType& ty, double d, double floor) const noexcept;
 #if defined(__SSE2__)
   double shared_vertex_sse2(const BBNode& n) const noexcept;

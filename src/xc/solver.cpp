@@ -112,7 +112,7 @@ class Search {
         int alive = 0;
         BBNode live[2];
         for (int i = 0; i < nk; ++i) {
-          if (bounds_.bound(kids[i], floors_) > 0 && kids[i].alive) {
+          if (bounds_.bound(kids[i], floors_, &node) > 0 && kids[i].alive) {
             live[alive++] = kids[i];
           } else {
             trace_.record(kids[i], model::XcNodeOutcome::kPruned);

@@ -37,7 +37,7 @@ ClosingPair TreeQueries::closing(std::int64_t b, std::int64_t a) {
   if (it != closing_exact_.end()) return it->second;
   ClosingPair cp = closest<true>(b, a, {g_.distance_km(b, a), b, a});
   closing_exact_.emplace(key, cp);
-  if (g_.model() == geo::EarthModel::kFaiSphere) closing_lb_.emplace(key, cp.gap_km);
+  if (g_.model() == geo::EarthModel::kFaiSphere) closing_lb_.emplace(key, cp);
   return cp;
 }
 
@@ -45,7 +45,7 @@ double TreeQueries::closing_lower(std::int64_t b, std::int64_t a) noexcept {
   if (a <= b) return 0.0;
   const std::uint64_t key = (static_cast<std::uint64_t>(b) << 32) | static_cast<std::uint64_t>(a);
   auto it = closing_lb_.find(key);
-  if (it != closing_lb_.end()) return it->second;
+  if (it != closing_lb_.end()) return it->second.gap_km;
   // Exact distances on the sphere, where the exact and the chord searches coincide; the chord
   // bound on WGS84. Only the gap is asked for, so the search may start from any feasible pair
   // (warm_closest); the pair a candidate is scored with comes from closing(), unchanged. The
@@ -54,10 +54,28 @@ double TreeQueries::closing_lower(std::int64_t b, std::int64_t a) noexcept {
   // that than from warm starts, whose coarse queries cost a search each.
   const bool sphere = g_.model() == geo::EarthModel::kFaiSphere;
   if (sphere && closing_lb_.size() < kWarmAfter) return closing(b, a).gap_km;
-  const double v = sphere ? warm_closest<true>(b, a, kWarmUnit).gap_km
-                          : warm_closest<false>(b, a, kWarmUnit).gap_km;
+  const ClosingPair v =
+      sphere ? warm_closest<true>(b, a, kWarmUnit) : warm_closest<false>(b, a, kWarmUnit);
   closing_lb_.emplace(key, v);
-  return v;
+  return v.gap_km;
+}
+
+double TreeQueries::closing_lower_within(std::int64_t b, std::int64_t a, std::int64_t outer_b,
+                                         std::int64_t outer_a) noexcept {
+  // The outer query's pairs include this one's (s <= b <= outer_b, e >= a >= outer_a): when its
+  // closest pair is one of this query's, no pair here is closer, so the gap is that pair's.
+  if (a > b && outer_b >= b && outer_a <= a) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(b) << 32) | static_cast<std::uint64_t>(a);
+    if (closing_lb_.find(key) == closing_lb_.end()) {
+      auto it = closing_lb_.find((static_cast<std::uint64_t>(outer_b) << 32) |
+                                 static_cast<std::uint64_t>(outer_a));
+      if (it != closing_lb_.end() && it->second.start <= b && it->second.finish >= a) {
+        closing_lb_.emplace(key, it->second);
+        return it->second.gap_km;
+      }
+    }
+  }
+  return closing_lower(b, a);
 }
 
 template <bool kExact>

@@ -29,6 +29,11 @@ class TreeQueries final : public TrackQueries {
   ClosingPair closing(std::int64_t b, std::int64_t a) override;
   /** A lower bound on closing(b, a).gap_km, cheaper on WGS84 (chords only), km. */
   double closing_lower(std::int64_t b, std::int64_t a) noexcept;
+  /** closing_lower(b, a), answered without a search when the query (outer_b, outer_a), whose
+   *  pairs include this one's (outer_b >= b, outer_a <= a), was asked and its closest pair is
+   *  one of this query's. */
+  double closing_lower_within(std::int64_t b, std::int64_t a, std::int64_t outer_b,
+                              std::int64_t outer_a) noexcept;
 
   /** Per-fix upper bounds on the furthest distance before/after each fix, and their maxima
    *  over every tree node (so the open-distance bound of a range is one lookup). */
@@ -88,7 +93,7 @@ class TreeQueries final : public TrackQueries {
   std::vector<double> fb_ub_, fe_ub_, node_fb_, node_fe_;
   std::vector<Box3> start_box_, end_box_;
   std::unordered_map<std::uint64_t, ClosingPair> closing_exact_;
-  std::unordered_map<std::uint64_t, double> closing_lb_;
+  std::unordered_map<std::uint64_t, ClosingPair> closing_lb_;    // closing_lower's, with a pair
   std::unordered_map<std::uint64_t, ClosingPair> coarse_pairs_;  // warm_closest's coarse queries
   mutable std::vector<NodePair> pair_stack_;
   // closest<true>'s pairs that may be the closest, in the order its search meets them.

@@ -316,6 +316,45 @@ TEST(XcSolver, WarmStartedClosingGapIsTheMinimum) {
   }
 }
 
+// A child node's closing gap may come from its parent's query (closing_lower_within): the
+// parent's closest pair answers the child when it is a pair of the child too. Each query here
+// is a random outer query, asked first, and an inner one inside it (b' <= b, a' >= a, as a
+// split narrows a range); the inner gap must be the minimum by brute force whether or not
+// the outer pair served.
+TEST(XcSolver, ClosingGapWithinAnOuterQueryIsTheMinimum) {
+  for (geo::EarthModel m : {geo::EarthModel::kFaiSphere, geo::EarthModel::kWgs84}) {
+    for (const auto& [name, track] : test::synthetic_tracks(500)) {
+      SCOPED_TRACE(name);
+      BruteQueries brute(track, m);
+      TreeQueries q(track, m);
+      const TrackGeometry& g = q.geometry();
+      std::mt19937 rng(5);
+      const std::int64_t n = static_cast<std::int64_t>(track.size());
+      std::uniform_int_distribution<std::int64_t> pick(0, n - 1);
+      const bool sphere = m == geo::EarthModel::kFaiSphere;
+      for (int k = 0; k < (sphere ? 600 : 40); ++k) {
+        std::int64_t ob = pick(rng), oa = pick(rng);
+        if (ob > oa) std::swap(ob, oa);
+        if (ob == oa) continue;
+        std::uniform_int_distribution<std::int64_t> in_b(0, ob), in_a(oa, n - 1);
+        const std::int64_t b = in_b(rng), a = in_a(rng);
+        q.closing_lower(ob, oa);
+        double want = std::numeric_limits<double>::infinity();
+        if (sphere) {
+          want = brute.closing(b, a).gap_km;
+        } else {
+          for (std::int64_t s = 0; s <= b; ++s) {
+            for (std::int64_t e = a; e < n; ++e) {
+              want = std::min(want, g.lower_from_chord(chord_km(g.point(s), g.point(e))));
+            }
+          }
+        }
+        EXPECT_EQ(q.closing_lower_within(b, a, ob, oa), want) << b << " " << a;
+      }
+    }
+  }
+}
+
 /** The closed types' seeds as the thinned exhaustive search defines them, every candidate
  *  ranked, nothing skipped: per type, the first (i <= j <= k over the thinned fixes, in that
  *  order) whose rank (D - deduction) x multiplier is strictly the greatest; {-1, -1, -1} when
