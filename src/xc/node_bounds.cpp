@@ -97,6 +97,11 @@ struct NodeBounds::Chords {
     if (l01 < 0) l01 = lo(b0, b1), l12 = lo(b1, b2), l20 = lo(b2, b0);
   }
   double path_mid = -1, path_all = -1, gap = -1;  // shared-vertex, corner path, closing gap
+  // The triangle bound's distance sums at cut r2 (twice the cylinder radius), kept for the
+  // next triangle type with the same cut: d = round_final of the three rounded largest legs,
+  // dmin of the three rounded smallest (-1: not yet); a0..a2 and m0..m2 the rounded legs.
+  double tri_cut = -1, tri_d = -1, tri_a[3] = {0, 0, 0};
+  double min_cut = -1, tri_dmin = -1, tri_m[3] = {0, 0, 0};
 };
 
 NodeBounds::NodeBounds(TreeQueries& q, const RuleSet& rules)
@@ -221,17 +226,31 @@ double NodeBounds::open_distance(const FlightType& ty, const BBNode& n, Chords& 
 /** Triangle: a bound on the distance D (before closing), 0 when no candidate of the node can
  *  meet the type's minimum distance or leg shares. */
 double NodeBounds::triangle(const FlightType& ty, Chords& c) const noexcept {
-  c.uppers01_12();
-  c.upper20();
+  // The sums depend on the node and the cut only, so the types of a rule set (which share
+  // one cylinder radius) compute them once per node; the same doubles either way.
   const double r2 = 2 * ty.cylinder_radius_km;
-  const double a0 = std::max(0.0, R(c.u01) - r2), a1 = std::max(0.0, R(c.u12) - r2),
-               a2 = std::max(0.0, R(c.u20) - r2);
-  double d = F(a0 + a1 + a2);
+  if (c.tri_cut != r2) {
+    c.uppers01_12();
+    c.upper20();
+    c.tri_a[0] = std::max(0.0, R(c.u01) - r2);
+    c.tri_a[1] = std::max(0.0, R(c.u12) - r2);
+    c.tri_a[2] = std::max(0.0, R(c.u20) - r2);
+    c.tri_d = F(c.tri_a[0] + c.tri_a[1] + c.tri_a[2]);
+    c.tri_cut = r2;
+  }
+  const double a0 = c.tri_a[0], a1 = c.tri_a[1], a2 = c.tri_a[2];
+  double d = c.tri_d;
   if (ty.min_leg_fraction > 0 || ty.max_leg_fraction > 0) {
-    c.lowers();
-    const double m0 = std::max(0.0, R(c.l01) - r2), m1 = std::max(0.0, R(c.l12) - r2),
-                 m2 = std::max(0.0, R(c.l20) - r2);
-    const double dmin = F(m0 + m1 + m2);
+    if (c.min_cut != r2) {
+      c.lowers();
+      c.tri_m[0] = std::max(0.0, R(c.l01) - r2);
+      c.tri_m[1] = std::max(0.0, R(c.l12) - r2);
+      c.tri_m[2] = std::max(0.0, R(c.l20) - r2);
+      c.tri_dmin = F(c.tri_m[0] + c.tri_m[1] + c.tri_m[2]);
+      c.min_cut = r2;
+    }
+    const double m0 = c.tri_m[0], m1 = c.tri_m[1], m2 = c.tri_m[2];
+    const double dmin = c.tri_dmin;
     if (ty.min_leg_fraction > 0) {
       // A valid candidate's shortest leg (<= umin) is at least the share of its D (>= dmin) ...
       const double umin = std::min({a0, a1, a2});
