@@ -3,9 +3,58 @@
 
 #include <algorithm>
 
+#include "xc/chord_lanes.hpp"
 #include "xc/rules.hpp"
 
 namespace optiline::xc {
+namespace {
+
+/** Points in coordinate arrays, for the lanes. */
+struct PointLanes {
+  std::vector<double> x, y, z;
+};
+
+#if OPTILINE_XC_AVX2
+OPTILINE_AVX2_FN void chords_from_avx2(const TrackGeometry& g, const PointLanes& p,
+                                       std::size_t count, const Vec3& q, double* out) noexcept {
+  std::size_t i = 0;
+  for (; i + 4 <= count; i += 4) {
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(p.x.data() + i), _mm256_set1_pd(q.x));
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(p.y.data() + i), _mm256_set1_pd(q.y));
+    const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(p.z.data() + i), _mm256_set1_pd(q.z));
+    const __m256d c = _mm256_sqrt_pd(_mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz)));
+    _mm256_storeu_pd(out + i, upper4(g, c));
+  }
+  for (; i < count; ++i) out[i] = g.upper_from_chord(chord_km({p.x[i], p.y[i], p.z[i]}, q));
+}
+#endif
+
+/** out[i] = upper_from_chord(chord_km(p_i, q)) for i < count: four or two lanes at a time
+ *  where the processor has them, each lane the scalar arithmetic in its order (chord_km's sum
+ *  of squares, chord_lanes.hpp), so the same doubles as the scalar loop. */
+void chords_from(const TrackGeometry& g, const PointLanes& p, std::size_t count, const Vec3& q,
+                 double* out) noexcept {
+  std::size_t i = 0;
+#if OPTILINE_XC_AVX2
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return chords_from_avx2(g, p, count, q, out);
+#endif
+#if defined(__SSE2__)
+  const Upper2 upper(g);
+  for (; i + 2 <= count; i += 2) {
+    const __m128d dx = _mm_sub_pd(_mm_loadu_pd(p.x.data() + i), _mm_set1_pd(q.x));
+    const __m128d dy = _mm_sub_pd(_mm_loadu_pd(p.y.data() + i), _mm_set1_pd(q.y));
+    const __m128d dz = _mm_sub_pd(_mm_loadu_pd(p.z.data() + i), _mm_set1_pd(q.z));
+    const __m128d c = _mm_sqrt_pd(
+        _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz)));
+    _mm_storeu_pd(out + i, upper(c));
+  }
+#endif
+  for (; i < count; ++i) out[i] = g.upper_from_chord(chord_km({p.x[i], p.y[i], p.z[i]}, q));
+}
+
+}  // namespace
 
 std::vector<std::int64_t> thin_indices(std::int64_t n, std::int64_t max_points) {
   std::vector<std::int64_t> idx;
@@ -23,14 +72,22 @@ DpTuple free_flight_dp(const TrackGeometry& g, const std::vector<double>& before
   const std::vector<std::int64_t> idx = thin_indices(g.size(), max_points);
   const std::size_t m = idx.size();
   // f[k][j]: best start..t_k ending with turnpoint k at idx[j]; arg[k][j]: previous turnpoint.
-  std::vector<double> f1(m), f2(m), f3(m);
+  std::vector<double> f1(m), f2(m), f3(m), row(m);
   std::vector<std::size_t> a2(m), a3(m);
-  for (std::size_t j = 0; j < m; ++j) f1[j] = before_km[idx[j]];
+  PointLanes lanes;
+  for (std::size_t j = 0; j < m; ++j) {
+    f1[j] = before_km[idx[j]];
+    lanes.x.push_back(g.point(idx[j]).x);
+    lanes.y.push_back(g.point(idx[j]).y);
+    lanes.z.push_back(g.point(idx[j]).z);
+  }
   for (std::size_t j = 0; j < m; ++j) {
     double b2 = -1, b3 = -1;
     std::size_t i2 = j, i3 = j;
+    // the distances upper_from_chord(chord_km(p_i, p_j)) of this column, in lanes
+    chords_from(g, lanes, j + 1, g.point(idx[j]), row.data());
     for (std::size_t i = 0; i <= j; ++i) {
-      const double d = g.upper_from_chord(chord_km(g.point(idx[i]), g.point(idx[j])));
+      const double d = row[i];
       if (f1[i] + d > b2) b2 = f1[i] + d, i2 = i;
       // f2[i] is final for i < j; i == j (a zero third leg) is taken from f2[j] below.
       if (i < j && f2[i] + d > b3) b3 = f2[i] + d, i3 = i;

@@ -355,6 +355,66 @@ TEST(XcSolver, ClosingGapWithinAnOuterQueryIsTheMinimum) {
   }
 }
 
+/** The thinned free-flight DP as a plain scalar loop: f2[j] = max over i <= j of
+ *  before[i] + d(i, j), f3[j] = max over i < j of f2[i] + d(i, j) or f2[j], the first maximum
+ *  kept at each step, the end the first maximum of f3[j] + after[j]. */
+DpTuple scalar_free_flight_dp(const TrackGeometry& g, const std::vector<double>& before,
+                              const std::vector<double>& after, std::int64_t max_points) {
+  const std::vector<std::int64_t> idx = thin_indices(g.size(), max_points);
+  const std::size_t m = idx.size();
+  std::vector<double> f2(m), f3(m);
+  std::vector<std::size_t> a2(m), a3(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    double b2 = -1, b3 = -1;
+    std::size_t i2 = j, i3 = j;
+    for (std::size_t i = 0; i <= j; ++i) {
+      const double d = g.upper_from_chord(chord_km(g.point(idx[i]), g.point(idx[j])));
+      if (before[idx[i]] + d > b2) b2 = before[idx[i]] + d, i2 = i;
+      if (i < j && f2[i] + d > b3) b3 = f2[i] + d, i3 = i;
+    }
+    f2[j] = b2;
+    a2[j] = i2;
+    if (f2[j] > b3) b3 = f2[j], i3 = j;
+    f3[j] = b3;
+    a3[j] = i3;
+  }
+  DpTuple best;
+  double top = -1;
+  for (std::size_t j = 0; j < m; ++j) {
+    const double v = f3[j] + after[idx[j]];
+    if (v > top) top = v, best = {idx[a2[a3[j]]], idx[a3[j]], idx[j], v};
+  }
+  return best;
+}
+
+// The DP's distances are computed four (AVX2) or two (SSE2) lanes at a time; each lane must be
+// the scalar arithmetic, so the seed is the scalar program's to the last bit (thinned sizes
+// that are not multiples of the lanes exercise the scalar tail).
+TEST(XcSolver, FreeFlightDpIsTheScalarProgram) {
+  std::vector<std::pair<std::string, std::vector<geo::LatLon>>> tracks;
+  for (const auto& [name, track] : test::synthetic_tracks(700)) tracks.emplace_back(name, track);
+  for (const char* f : {"tri.igc", "freeflight-xcontest-66.46.igc"}) {
+    auto track = thinned_peer_flight(f, 1000000);
+    if (!track.empty()) tracks.emplace_back(f, std::move(track));
+  }
+  for (geo::EarthModel m : {geo::EarthModel::kFaiSphere, geo::EarthModel::kWgs84}) {
+    for (const auto& [name, track] : tracks) {
+      SCOPED_TRACE(name);
+      TreeQueries q(track, m);
+      q.prepare_furthest_bounds();
+      for (std::int64_t points : {600, 97, 30}) {
+        const DpTuple got = free_flight_dp(q.geometry(), q.before_upper(), q.after_upper(), points);
+        const DpTuple want =
+            scalar_free_flight_dp(q.geometry(), q.before_upper(), q.after_upper(), points);
+        EXPECT_EQ(got.t1, want.t1) << points;
+        EXPECT_EQ(got.t2, want.t2) << points;
+        EXPECT_EQ(got.t3, want.t3) << points;
+        EXPECT_EQ(got.approx_km, want.approx_km) << points;
+      }
+    }
+  }
+}
+
 /** The closed types' seeds as the thinned exhaustive search defines them, every candidate
  *  ranked, nothing skipped: per type, the first (i <= j <= k over the thinned fixes, in that
  *  order) whose rank (D - deduction) x multiplier is strictly the greatest; {-1, -1, -1} when
