@@ -15,8 +15,10 @@ namespace {
 // O(m^3 / 6) (110 fixes: about 220 000 triples per type), each small beside the search itself.
 constexpr std::int64_t kDpPoints = 600;
 constexpr std::int64_t kSeedPoints = 110;
-// The first pass of the closed search looks at every 4th thinned fix (m^3 / 384 triples).
-constexpr std::size_t kFirstPassStep = 4;
+// The first pass of the closed search looks at every 8th thinned fix (m^3 / 3072 triples): with
+// the per-type scans of the full pass its best ranks save about as much at every 4th, 12th or
+// 16th fix (callgrind: seeds 25.0 M instructions on flat-xcontest-100.59 at 8, 26.8 M at 4).
+constexpr std::size_t kFirstPassStep = 8;
 
 /** The thinned exhaustive search for the closed types (out-and-return around two turnpoints,
  *  triangles): per type, the first candidate in (i, k, j) order over the thinned fixes whose
@@ -108,7 +110,7 @@ class ClosedSearch {
     return closes(ty, dist, gk);
   }
 
-  /** Over every 4th thinned fix, the best triangle rank R of each type: some candidate of the
+  /** Over every 8th thinned fix, the best triangle rank R of each type: some candidate of the
    *  full pass has it, so the full pass's best V >= R. The full pass keeps the first candidate
    *  (in its order) strictly above its running best, i.e. the first to reach V, from any start
    *  below V; starting just below R it is the same candidate, and can_beat skips far more. */
