@@ -52,7 +52,7 @@ inline double atan_over(double z) noexcept {
 /** ClosedSegment::evaluate, inline. */
 inline SegmentResult closed_evaluate(const ClosedSegment& c, double v0) noexcept {
   const double e = c.e, l2 = c.l2, a_l2 = c.a_l2, k_per_m = c.k_per_m, a_mps2 = c.a_mps2;
-  const double vt_mps = c.vt_mps, ekl = c.ekl, l_m = c.l_m;
+  const double vt_mps = c.vt_mps, l_m = c.l_m;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   SegmentResult r;
   const double w1 = v0 * v0 * e + a_l2;
@@ -74,7 +74,10 @@ inline SegmentResult closed_evaluate(const ClosedSegment& c, double v0) noexcept
     const double z = k_per_m * vt * base;
     if (z < 0.5) {
       r.t_s = base * atanh_over(z);
-    } else if (v0 < vt) {
+      return r;
+    }
+    const double ekl = std::exp(k_per_m * l_m);
+    if (v0 < vt) {
       // atanh(x) = log1p(2x / (1 - x)) / 2 with x = v0 / vt, without forming x near 1.
       const double p0 = 0.5 * std::log1p(2 * v0 / (vt - v0));
       r.t_s = (std::acosh(std::cosh(p0) * ekl) - p0) / (k_per_m * vt);

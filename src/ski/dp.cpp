@@ -817,56 +817,86 @@ inline SegmentResult surface_path_step(const SkierPhysics& ph, const SurfaceTurn
   return r;  // t_s: the arrival time (the callers read the state)
 }
 
+/** The speed leaving row e > 0 of a plane path, entered in `s`, the next segment's direction
+ *  (ux, uy) ending at (x1, y1): the DP's turn operations. */
+inline double plane_entry(const PathRules& pr, const DpOptions& opt, const TurnFactorFn* factor,
+                          int e, const PathState& s, double ux, double uy, double x1,
+                          double y1) noexcept {
+  if (!factor && !opt.no_elimination && opt.turn.kind == TurnModelKind::kCarve)
+    return pr.carve.entry_speed(pr.physics.carry * s.v_in_mps, s.ux, s.uy, ux, uy, s.x_from_m,
+                                s.y_from_m, x1, y1);
+  if (!factor && !opt.no_elimination && opt.turn.kind == TurnModelKind::kRadius)
+    return pr.radius.entry_speed(pr.physics.carry * s.v_in_mps, s.ux, s.uy, ux, uy, s.x_from_m,
+                                 s.y_from_m, x1, y1);
+  const double c = s.ux * ux + s.uy * uy;
+  const double f = factor ? (*factor)(e, c) : turn_factor(opt.penalty, opt.no_elimination, c);
+  return pr.physics.carry * s.v_in_mps * f;
+}
+
 /** One segment of a path, from row e to e + 1, entering in state `s` (updated to the state at
  *  row e + 1): the DP's operations, in the same order as its predecessor loop. `v0_out` is the
  *  speed leaving row e after the turn factor. */
-inline SegmentResult path_step(const SkierPhysics& ph, const RadiusRule& rule,
-                               const CarveRule& carve, const DpOptions& opt,
+inline SegmentResult path_step(const PathRules& pr, const DpOptions& opt,
                                const TurnFactorFn* factor, int e, double x0, double y0, double x1,
                                double y1, PathState& s, double& v0_out) {
+  if (opt.surface)
+    return surface_path_step(pr.physics, surface_rules(opt, pr.radius, pr.carve), opt, factor, e,
+                             x0, y0, x1, y1, s, v0_out);
   const double dx = x1 - x0;
   const double dy = y1 - y0;
   const double l = std::sqrt(dx * dx + dy * dy);
   const double ux = dx / l, uy = dy / l;
-  if (opt.surface)
-    return surface_path_step(ph, surface_rules(opt, rule, carve), opt, factor, e, x0, y0, x1, y1, s,
-                             v0_out);
-  double v0 = 0;
-  if (e > 0) {
-    if (!factor && !opt.no_elimination && opt.turn.kind == TurnModelKind::kCarve) {
-      v0 = carve.entry_speed(ph.carry * s.v_in_mps, s.ux, s.uy, ux, uy, s.x_from_m, s.y_from_m, x1,
-                             y1);
-    } else if (!factor && !opt.no_elimination && opt.turn.kind == TurnModelKind::kRadius) {
-      v0 = rule.entry_speed(ph.carry * s.v_in_mps, s.ux, s.uy, ux, uy, s.x_from_m, s.y_from_m, x1,
-                            y1);
-    } else {
-      const double c = s.ux * ux + s.uy * uy;
-      const double f = factor ? (*factor)(e, c) : turn_factor(opt.penalty, opt.no_elimination, c);
-      v0 = ph.carry * s.v_in_mps * f;
-    }
-  }
+  const double v0 = e > 0 ? plane_entry(pr, opt, factor, e, s, ux, uy, x1, y1) : 0.0;
   v0_out = v0;
-  const double acc = ph.acceleration(uy);
-  const SegmentResult r = opt.model == SegmentModelKind::kClosed
-                              ? closed_evaluate(ClosedSegment::make(l, acc, ph.k_per_m), v0)
-                              : simulate_numeric(l, acc, ph.k_per_m, v0, opt.numeric_rel_tol);
+  const double acc = pr.physics.acceleration(uy);
+  const SegmentResult r =
+      opt.model == SegmentModelKind::kClosed
+          ? closed_evaluate(ClosedSegment::make(l, acc, pr.physics.k_per_m), v0)
+          : simulate_numeric(l, acc, pr.physics.k_per_m, v0, opt.numeric_rel_tol);
   if (r.feasible) s = {s.t_s + r.t_s, r.v1_mps, ux, uy, x0, y0};
   return r;
 }
 
 }  // namespace
 
-double simulate_path_from(const double* x_m, const double* y_m, int rows, int from, PathState state,
-                          const DpOptions& opt, const TurnFactorFn* factor, PathState* states,
+PathRules PathRules::make(const DpOptions& opt) noexcept {
+  return {make_physics(opt), RadiusRule::make(opt.turn, opt.skier.g_mps2),
+          CarveRule::make(opt.turn, opt.skier.mu, opt.skier.g_mps2, opt.slope_deg)};
+}
+
+PathSegment path_segment(const PathRules& pr, double x0, double y0, double x1, double y1) noexcept {
+  PathSegment g;
+  g.x0 = x0;
+  g.y0 = y0;
+  g.x1 = x1;
+  g.y1 = y1;
+  const double dx = x1 - x0;
+  const double dy = y1 - y0;
+  const double l = std::sqrt(dx * dx + dy * dy);
+  g.ux = dx / l;
+  g.uy = dy / l;
+  g.closed = ClosedSegment::make(l, pr.physics.acceleration(g.uy), pr.physics.k_per_m);
+  return g;
+}
+
+bool path_step_plane(const PathRules& pr, const DpOptions& opt, const TurnFactorFn* factor, int e,
+                     const PathSegment& g, PathState& s) noexcept {
+  const double v0 = e > 0 ? plane_entry(pr, opt, factor, e, s, g.ux, g.uy, g.x1, g.y1) : 0.0;
+  const SegmentResult r = closed_evaluate(g.closed, v0);
+  if (!r.feasible) return false;
+  s = {s.t_s + r.t_s, r.v1_mps, g.ux, g.uy, g.x0, g.y0};
+  return true;
+}
+
+double simulate_path_from(const PathRules& pr, const double* x_m, const double* y_m, int rows,
+                          int from, PathState state, const DpOptions& opt,
+                          const TurnFactorFn* factor, PathState* states,
                           std::int64_t& simulations) {
-  const SkierPhysics ph = make_physics(opt);
-  const RadiusRule rule = RadiusRule::make(opt.turn, opt.skier.g_mps2);
-  const CarveRule carve = CarveRule::make(opt.turn, opt.skier.mu, opt.skier.g_mps2, opt.slope_deg);
   double v0 = 0;
   for (int e = from; e + 1 < rows; ++e) {
     const auto eu = static_cast<std::size_t>(e);
-    const SegmentResult r = path_step(ph, rule, carve, opt, factor, e, x_m[eu], y_m[eu],
-                                      x_m[eu + 1], y_m[eu + 1], state, v0);
+    const SegmentResult r =
+        path_step(pr, opt, factor, e, x_m[eu], y_m[eu], x_m[eu + 1], y_m[eu + 1], state, v0);
     ++simulations;
     if (!r.feasible) return kInf;
     if (states) states[eu + 1] = state;
@@ -874,11 +904,16 @@ double simulate_path_from(const double* x_m, const double* y_m, int rows, int fr
   return state.t_s;
 }
 
+double simulate_path_from(const double* x_m, const double* y_m, int rows, int from, PathState state,
+                          const DpOptions& opt, const TurnFactorFn* factor, PathState* states,
+                          std::int64_t& simulations) {
+  return simulate_path_from(PathRules::make(opt), x_m, y_m, rows, from, state, opt, factor, states,
+                            simulations);
+}
+
 DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<double>& y_m,
                          const DpOptions& opt, const TurnFactorFn* factor) {
-  const SkierPhysics ph = make_physics(opt);
-  const RadiusRule rule = RadiusRule::make(opt.turn, opt.skier.g_mps2);
-  const CarveRule carve = CarveRule::make(opt.turn, opt.skier.mu, opt.skier.g_mps2, opt.slope_deg);
+  const PathRules pr = PathRules::make(opt);
   const int rows = static_cast<int>(x_m.size());
   DpSolution sol;
   sol.t_s.assign(static_cast<std::size_t>(rows), 0.0);
@@ -888,8 +923,8 @@ DpSolution simulate_path(const std::vector<double>& x_m, const std::vector<doubl
   PathState s;
   for (int e = 0; e + 1 < rows; ++e) {
     const auto eu = static_cast<std::size_t>(e);
-    const SegmentResult r = path_step(ph, rule, carve, opt, factor, e, x_m[eu], y_m[eu],
-                                      x_m[eu + 1], y_m[eu + 1], s, sol.v_out_mps[eu]);
+    const SegmentResult r = path_step(pr, opt, factor, e, x_m[eu], y_m[eu], x_m[eu + 1],
+                                      y_m[eu + 1], s, sol.v_out_mps[eu]);
     ++sol.simulations;
     if (!r.feasible) return sol;
     sol.t_s[eu + 1] = s.t_s;

@@ -44,6 +44,8 @@
 #include "ski/course.hpp"
 #include "ski/limits.hpp"
 #include "ski/mesh.hpp"
+#include "ski/segment_model.hpp"
+#include "ski/skier_physics.hpp"
 
 namespace optiline::ski {
 
@@ -107,6 +109,17 @@ struct PathState {
   double uz = 0, z_from_m = 0;  ///< terrain: the direction's z and the start's height (else 0)
 };
 
+/** The constants a path simulation needs of its options (the segment ODE's, the radius and
+ *  carve rules'), made once: simulate_path_from called per node by the polish's gradient would
+ *  otherwise rebuild them (a sin and two cos) on every call. */
+struct PathRules {
+  SkierPhysics physics;
+  RadiusRule radius;
+  CarveRule carve;
+  /** The constants of `options`. */
+  static PathRules make(const DpOptions& options) noexcept;
+};
+
 /** Continues the simulation of the polyline through (x_m[r], y_m[r]) from row `from`, arriving
  *  in `state`, to the last row, with simulate_path's operations; `states` (rows entries, may be
  *  null) receives the state at each later row. Returns the total time (+inf when the skier
@@ -114,6 +127,31 @@ struct PathState {
 double simulate_path_from(const double* x_m, const double* y_m, int rows, int from, PathState state,
                           const DpOptions& options, const TurnFactorFn* factor, PathState* states,
                           std::int64_t& simulations);
+/** The same with the constants of `options` already made (`rules`). */
+double simulate_path_from(const PathRules& rules, const double* x_m, const double* y_m, int rows,
+                          int from, PathState state, const DpOptions& options,
+                          const TurnFactorFn* factor, PathState* states, std::int64_t& simulations);
+
+/** One straight segment of a path on a plane course under the closed form, from (x0, y0) to
+ *  (x1, y1): its direction and its closed-form constants, which do not depend on the speed.
+ *  The polish keeps one per segment of its line, so that a node moved by a finite difference
+ *  re-makes only the two segments that touch it. */
+struct PathSegment {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< ends, m
+  double ux = 0, uy = 0;                  ///< unit direction
+  ClosedSegment closed;                   ///< the segment's closed-form constants
+};
+
+/** The segment from (x0, y0) to (x1, y1) with simulate_path's operations. */
+PathSegment path_segment(const PathRules& rules, double x0, double y0, double x1,
+                         double y1) noexcept;
+
+/** One step of simulate_path_from on a plane course under the closed form (the same operations,
+ *  so the same bits): the turn at row `e` (none at row 0) entered in `state`, then `segment`
+ *  from row e to e + 1; `state` becomes the state at row e + 1. False when the skier stops
+ *  (state then unchanged). */
+bool path_step_plane(const PathRules& rules, const DpOptions& options, const TurnFactorFn* factor,
+                     int e, const PathSegment& segment, PathState& state) noexcept;
 
 /** Turn factor f(cos delta) of paper eq. 29 (1 when no_elimination). */
 double turn_factor(const TurnPenalty& penalty, bool no_elimination, double cos_delta) noexcept;

@@ -66,51 +66,13 @@ constexpr double kSkidSmoothings[] = {0.3, 0.1, 0.03, 0.01};
 /** The widest surrogate of Continuation::kNarrow. */
 constexpr double kNarrowStartSmoothing = 0.03;
 
-/** Times segments from row `from` (arriving in `state`) to row `to` of the line (x, y);
- *  `scratch[to]` receives the state there. +inf when the skier stops. */
-double time_between(std::vector<double>& x, std::vector<double>& y, int from, int to,
-                    const PathState& state, const DpOptions& options, const TurnFactorFn* factor,
-                    std::vector<PathState>& scratch, std::int64_t& simulations) {
-  return simulate_path_from(x.data(), y.data(), to + 1, from, state, options, factor,
-                            scratch.data(), simulations);
-}
-
-/** lambda[k] = dT/dv: the derivative of the time still to go from row k with the arrival speed
- *  there (geometry fixed), by one backward sweep over the recorded `states`; lambda[last] = 0. */
-void speed_adjoint(std::vector<double>& x, std::vector<double>& y, const DpOptions& options,
-                   const TurnFactorFn* factor, const std::vector<PathState>& states,
-                   std::vector<double>& lambda, std::vector<PathState>& scratch,
-                   std::int64_t& simulations) {
-  const int n = static_cast<int>(x.size());
-  lambda.assign(x.size(), 0.0);
-  for (int k = n - 2; k >= 1; --k) {
-    const PathState& s = states[static_cast<std::size_t>(k)];
-    const double dv = 1e-6 * std::max(s.v_in_mps, 1e-3);
-    double t[2], v[2];
-    bool ok[2];
-    for (int side = 0; side < 2; ++side) {
-      PathState st = s;
-      st.v_in_mps = s.v_in_mps + (side ? -dv : dv);
-      t[side] = time_between(x, y, k, k + 1, st, options, factor, scratch, simulations);
-      ok[side] = std::isfinite(t[side]) && st.v_in_mps >= 0;
-      v[side] = scratch[static_cast<std::size_t>(k + 1)].v_in_mps;
-    }
-    const double next = lambda[static_cast<std::size_t>(k + 1)];
-    double d = 0;
-    if (ok[0] && ok[1]) {
-      d = (t[0] - t[1] + next * (v[0] - v[1])) / (2 * dv);
-    } else if (ok[0] || ok[1]) {  // one-sided next to a stop, against the recorded state
-      const int side = ok[0] ? 0 : 1;
-      const PathState& e = states[static_cast<std::size_t>(k + 1)];
-      d = (side ? -1 : 1) * (t[side] - e.t_s + next * (v[side] - e.v_in_mps)) / dv;
-    }
-    lambda[static_cast<std::size_t>(k)] = d;
-  }
-}
-
 struct Problem {
   const Mesh* mesh = nullptr;
-  const DpOptions* options = nullptr;
+  const DpOptions* options = nullptr;  // set by use(), which makes `rules` from it
+  PathRules rules;                     // the constants of *options
+  /** A plane course under the closed form: the line's segments are kept (segs) and a moved node
+   *  re-makes only the two that touch it (path_step_plane); else every step is simulate_path's. */
+  bool plane = false;
   std::vector<Var> vars;  // the variables
   std::vector<double> x;  // full line, rows; variables written into it
   std::vector<double> y;
@@ -132,21 +94,65 @@ struct Problem {
   double& coord(const Var& var) { return (var.y ? y : x)[static_cast<std::size_t>(var.row)]; }
   std::vector<PathState> states;   // states of the line last timed from row 0
   std::vector<PathState> scratch;  // local re-simulations
+  std::vector<PathSegment> segs;   // plane: segment e of the line last timed (up to a stop)
   std::vector<double> lambda;      // dT/dv per row (speed_adjoint)
-  /** Time of the line in x from row 0, recording the state at every row. */
+
+  /** The options the objective times with from now on. */
+  void use(const DpOptions* o) {
+    options = o;
+    rules = PathRules::make(*o);
+    plane = !o->surface && o->model == SegmentModelKind::kClosed;
+  }
+  /** Time of the line in x from row 0, recording the state at every row (and on a plane its
+   *  segments). */
   double time() {
     states.assign(x.size(), PathState{});
-    const double t = simulate_path_from(x.data(), y.data(), static_cast<int>(x.size()), 0, {},
-                                        *options, factor_ptr, states.data(), simulations);
-    return std::isfinite(t) ? t : infeasible_time;
+    if (!plane) {
+      const double t = simulate_path_from(rules, x.data(), y.data(), static_cast<int>(x.size()), 0,
+                                          {}, *options, factor_ptr, states.data(), simulations);
+      return std::isfinite(t) ? t : infeasible_time;
+    }
+    segs.resize(x.size() - 1);
+    PathState st;
+    for (std::size_t e = 0; e + 1 < x.size(); ++e) {
+      segs[e] = path_segment(rules, x[e], y[e], x[e + 1], y[e + 1]);
+      ++simulations;
+      if (!path_step_plane(rules, *options, factor_ptr, static_cast<int>(e), segs[e], st))
+        return infeasible_time;
+      states[e + 1] = st;
+    }
+    return st.t_s;
   }
   /** Time of the line in x re-simulated from row `from`, whose rows above are those of the last
    *  recorded timing. */
   double time_from(int from) {
-    const double t = simulate_path_from(x.data(), y.data(), static_cast<int>(x.size()), from,
+    const double t = simulate_path_from(rules, x.data(), y.data(), static_cast<int>(x.size()), from,
                                         states[static_cast<std::size_t>(from)], *options,
                                         factor_ptr, nullptr, simulations);
     return std::isfinite(t) ? t : infeasible_time;
+  }
+  /** The time at row `to` of the line simulated from row `from` entered in `state`, into `end`
+   *  the state there; +inf when the skier stops. The segments of the line last timed are
+   *  reused (on a plane) except those touching row `moved` (-1: none), whose node moved. */
+  double steps(int from, int to, PathState state, int moved, PathState& end) {
+    if (!plane) {
+      const double t = simulate_path_from(rules, x.data(), y.data(), to + 1, from, state, *options,
+                                          factor_ptr, scratch.data(), simulations);
+      end = scratch[static_cast<std::size_t>(to)];
+      return t;
+    }
+    for (int e = from; e < to; ++e) {
+      const auto eu = static_cast<std::size_t>(e);
+      ++simulations;
+      const bool ok =
+          e == moved || e + 1 == moved
+              ? path_step_plane(rules, *options, factor_ptr, e,
+                                path_segment(rules, x[eu], y[eu], x[eu + 1], y[eu + 1]), state)
+              : path_step_plane(rules, *options, factor_ptr, e, segs[eu], state);
+      if (!ok) return std::numeric_limits<double>::infinity();
+    }
+    end = state;
+    return state.t_s;
   }
   /** Unit directions of the segments into and out of the node of row r. */
   struct Turn {
@@ -175,13 +181,45 @@ struct Problem {
   }
 };
 
+/** lambda[k] = dT/dv: the derivative of the time still to go from row k with the arrival speed
+ *  there (geometry fixed), by one backward sweep over the recorded `p.states`; lambda[last] = 0. */
+void speed_adjoint(Problem& p) {
+  const int n = static_cast<int>(p.x.size());
+  const std::vector<PathState>& states = p.states;
+  std::vector<double>& lambda = p.lambda;
+  lambda.assign(p.x.size(), 0.0);
+  for (int k = n - 2; k >= 1; --k) {
+    const PathState& s = states[static_cast<std::size_t>(k)];
+    const double dv = 1e-6 * std::max(s.v_in_mps, 1e-3);
+    double t[2], v[2];
+    bool ok[2];
+    for (int side = 0; side < 2; ++side) {
+      PathState st = s;
+      st.v_in_mps = s.v_in_mps + (side ? -dv : dv);
+      PathState end;
+      t[side] = p.steps(k, k + 1, st, -1, end);
+      ok[side] = std::isfinite(t[side]) && st.v_in_mps >= 0;
+      v[side] = end.v_in_mps;
+    }
+    const double next = lambda[static_cast<std::size_t>(k + 1)];
+    double d = 0;
+    if (ok[0] && ok[1]) {
+      d = (t[0] - t[1] + next * (v[0] - v[1])) / (2 * dv);
+    } else if (ok[0] || ok[1]) {  // one-sided next to a stop, against the recorded state
+      const int side = ok[0] ? 0 : 1;
+      const PathState& e = states[static_cast<std::size_t>(k + 1)];
+      d = (side ? -1 : 1) * (t[side] - e.t_s + next * (v[side] - e.v_in_mps)) / dv;
+    }
+    lambda[static_cast<std::size_t>(k)] = d;
+  }
+}
+
 /** The objective's gradient at the line last timed (p.states), `feasible` when the skier did not
  *  stop on it: the adjoint form per variable where its three segments re-simulate, else (and on
  *  an infeasible line) the rest of the line re-simulated per variable. */
 void gradient(Problem& p, bool feasible, double* grad) {
   const int rows = static_cast<int>(p.x.size());
-  if (feasible)
-    speed_adjoint(p.x, p.y, *p.options, p.factor_ptr, p.states, p.lambda, p.scratch, p.simulations);
+  if (feasible) speed_adjoint(p);
   for (std::size_t i = 0; i < p.vars.size(); ++i) {
     // Moving node r changes the segments r-1 -> r -> r+1, the turns at r-1, r, r+1, and below
     // row r+2 only through the speed arriving there.
@@ -192,14 +230,13 @@ void gradient(Problem& p, bool feasible, double* grad) {
     if (feasible) {
       const PathState& s = p.states[static_cast<std::size_t>(from)];
       const auto tu = static_cast<std::size_t>(to);
+      PathState end;
       c = keep + kStep;
-      const double tp =
-          time_between(p.x, p.y, from, to, s, *p.options, p.factor_ptr, p.scratch, p.simulations);
-      const double vp = p.scratch[tu].v_in_mps;
+      const double tp = p.steps(from, to, s, r, end);
+      const double vp = end.v_in_mps;
       c = keep - kStep;
-      const double tm =
-          time_between(p.x, p.y, from, to, s, *p.options, p.factor_ptr, p.scratch, p.simulations);
-      const double vm = p.scratch[tu].v_in_mps;
+      const double tm = p.steps(from, to, s, r, end);
+      const double vm = end.v_in_mps;
       c = keep;
       if (std::isfinite(tp) && std::isfinite(tm)) {
         grad[i] = (tp - tm + p.lambda[tu] * (vp - vm)) / (2 * kStep);
@@ -345,7 +382,7 @@ class Polisher {
     p_.radius = elim && options.turn.kind == TurnModelKind::kRadius;
     p_.carve = elim && options.turn.kind == TurnModelKind::kCarve;
     p_.mesh = &mesh;
-    p_.options = p_.radius ? &carved_ : &options;
+    p_.use(p_.radius ? &carved_ : &options);
     p_.factor_ptr = p_.radius || p_.carve ? nullptr : &p_.factor;
     p_.min_radius_m = options.turn.min_radius_m;
     p_.x = x0_m;
@@ -439,12 +476,12 @@ class Polisher {
    *  rounded in the surrogate, narrowing (continuation); every line re-timed with the true
    *  model and kept only when faster. */
   void carve_continuation() {
-    p_.options = &smooth_;
     const double narrowest = kSkidSmoothings[std::size(kSkidSmoothings) - 1];
     for (double width : kSkidSmoothings) {
       if (continuation_ == Continuation::kNarrow && width > kNarrowStartSmoothing) continue;
       if (continuation_ == Continuation::kLast && width > narrowest) continue;
       smooth_.turn.skid_smoothing = width;
+      p_.use(&smooth_);  // the surrogate's rule with this width
       p_.max_evaluations = continuation_ == Continuation::kLast ? kContinuationEvaluations
                            : width == narrowest || continuation_ == Continuation::kFull
                                ? kFinalEvaluations
@@ -454,7 +491,7 @@ class Polisher {
     }
     p_.ftol_rel = kFinalFtolRel;
     p_.max_evaluations = kFinalEvaluations;
-    p_.options = &options_;
+    p_.use(&options_);
   }
 
   /** Eq. 29: two starts of the same line, every node constrained free (penalised turns of the
@@ -527,7 +564,7 @@ double path_time_gradient(const std::vector<double>& x_m, const std::vector<doub
                           const DpOptions& options, const TurnFactorFn* factor,
                           std::vector<double>& grad_x, std::vector<double>& grad_y) {
   Problem p;
-  p.options = &options;
+  p.use(&options);
   p.factor_ptr = factor;
   p.x = x_m;
   p.y = y_m;

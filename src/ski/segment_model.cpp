@@ -55,12 +55,10 @@ ClosedSegment ClosedSegment::make(double l_m, double a_mps2, double k_per_m) noe
     c.e = std::exp(-2 * k_per_m * l_m);
     c.l2 = -std::expm1(-2 * k_per_m * l_m) / k_per_m;
     c.vt_mps = std::sqrt(std::fabs(a_mps2) / k_per_m);
-    c.ekl = std::exp(k_per_m * l_m);
   } else {
     c.e = 1;
     c.l2 = 2 * l_m;
     c.vt_mps = 0;
-    c.ekl = 1;
   }
   c.a_l2 = a_mps2 * c.l2;
   return c;

@@ -47,7 +47,8 @@ struct ClosedSegment {
   double l2 = 0;      ///< -expm1(-2 k l) / k  (2 l at k = 0)
   double a_l2 = 0;    ///< a * l2
   double vt_mps = 0;  ///< terminal speed sqrt(|a| / k) (0 when k = 0 or a = 0)
-  double ekl = 1;     ///< exp(k l)
+  // exp(k l) is needed only by the rare position form (z >= 1/2), so closed_evaluate computes
+  // it there: one libm exp fewer per segment for the path simulations of the polish.
   /** Prepares the constants of one segment. */
   static ClosedSegment make(double l_m, double a_mps2, double k_per_m) noexcept;
   /** Same result as simulate_closed(l, a, k, v0). */
