@@ -8,12 +8,13 @@
 // smooth formula of the regime it has in the starting line (free: 1; penalised: cos^power; stopped:
 // 0) and the regime kept by inequality constraints on cos(delta) with a margin, so the surrogate
 // equals eq. 29 wherever the constraints hold. Gradients by central differences (the objective is a
-// sum of closed-form segment times, smooth inside the constraints), chained by an adjoint sweep: a
-// node moves only its three segments, and everything below them depends on the speed arriving at
-// the third one's end, so dT/dx = d(local time)/dx + lambda * d(arrival speed)/dx with lambda =
-// dT/dv from one backward pass; O(rows) segment simulations per gradient instead of O(rows^2) for
-// re-simulating the rest of the line per variable. Whatever SLSQP returns is re-timed with the true
-// model.
+// sum of closed-form segment times, smooth inside the constraints; the L-BFGS runs on smooth
+// objectives use forward differences from the line's recorded states, half the simulations),
+// chained by an adjoint sweep: a node moves only its three segments, and everything below them
+// depends on the speed arriving at the third one's end, so dT/dx = d(local time)/dx + lambda *
+// d(arrival speed)/dx with lambda = dT/dv from one backward pass; O(rows) segment simulations per
+// gradient instead of O(rows^2) for re-simulating the rest of the line per variable. Whatever
+// SLSQP returns is re-timed with the true model.
 #include "ski/polish.hpp"
 
 #include <nlopt.h>
@@ -48,7 +49,11 @@ struct Var {
   double lo = 0, hi = 0;
 };
 
-constexpr double kStep = 1e-6;   // central-difference step, m
+constexpr double kStep = 1e-6;  // central-difference step, m
+/** Forward-difference step of the L-BFGS polishes, m (and relative, of the speed, in the
+ *  adjoint): half the simulations of central differences, the objective's smooth surrogate
+ *  making the O(h) error (about 1e-7 of the gradient) harmless to a relative stop of 1e-10. */
+constexpr double kForwardStep = 1e-7;
 constexpr int kRadiusSteps = 6;  // steps of the radius bound from an infeasible start
 /** L-BFGS evaluations of the narrow start's first width (Continuation::kNarrow), of the last
  *  width alone (Continuation::kLast) and of every other L-BFGS run. */
@@ -73,6 +78,9 @@ struct Problem {
   /** A plane course under the closed form: the line's segments are kept (segs) and a moved node
    *  re-makes only the two that touch it (path_step_plane); else every step is simulate_path's. */
   bool plane = false;
+  /** The gradient by forward differences against the recorded states (the L-BFGS runs), else
+   *  central ones. */
+  bool forward = false;
   std::vector<Var> vars;  // the variables
   std::vector<double> x;  // full line, rows; variables written into it
   std::vector<double> y;
@@ -190,6 +198,19 @@ void speed_adjoint(Problem& p) {
   lambda.assign(p.x.size(), 0.0);
   for (int k = n - 2; k >= 1; --k) {
     const PathState& s = states[static_cast<std::size_t>(k)];
+    const double next_lambda = lambda[static_cast<std::size_t>(k + 1)];
+    if (p.forward) {
+      const double dv = kForwardStep * std::max(s.v_in_mps, 1e-3);
+      PathState st = s;
+      st.v_in_mps = s.v_in_mps + dv;
+      PathState end;
+      const PathState& e = states[static_cast<std::size_t>(k + 1)];
+      if (std::isfinite(p.steps(k, k + 1, st, -1, end))) {
+        lambda[static_cast<std::size_t>(k)] =
+            (end.t_s - e.t_s + next_lambda * (end.v_in_mps - e.v_in_mps)) / dv;
+        continue;
+      }
+    }
     const double dv = 1e-6 * std::max(s.v_in_mps, 1e-3);
     double t[2], v[2];
     bool ok[2];
@@ -201,7 +222,7 @@ void speed_adjoint(Problem& p) {
       ok[side] = std::isfinite(t[side]) && st.v_in_mps >= 0;
       v[side] = end.v_in_mps;
     }
-    const double next = lambda[static_cast<std::size_t>(k + 1)];
+    const double next = next_lambda;
     double d = 0;
     if (ok[0] && ok[1]) {
       d = (t[0] - t[1] + next * (v[0] - v[1])) / (2 * dv);
@@ -227,6 +248,20 @@ void gradient(Problem& p, bool feasible, double* grad) {
     const int from = std::max(r - 1, 0), to = std::min(r + 2, rows - 1);
     double& c = p.coord(p.vars[i]);
     const double keep = c;
+    if (feasible && p.forward) {
+      // Against the recorded state at row `to` (the unmoved line's); central differences
+      // below where the moved line stops.
+      const auto tu = static_cast<std::size_t>(to);
+      const PathState& e = p.states[tu];
+      PathState end;
+      c = keep + kForwardStep;
+      const double tp = p.steps(from, to, p.states[static_cast<std::size_t>(from)], r, end);
+      c = keep;
+      if (std::isfinite(tp)) {
+        grad[i] = (tp - e.t_s + p.lambda[tu] * (end.v_in_mps - e.v_in_mps)) / kForwardStep;
+        continue;
+      }
+    }
     if (feasible) {
       const PathState& s = p.states[static_cast<std::size_t>(from)];
       const auto tu = static_cast<std::size_t>(to);
@@ -317,6 +352,7 @@ std::vector<double> run_slsqp(Problem& p, double margin) {
   // O(n) per iteration) instead of SLSQP, whose dense least-squares subproblem costs O(n^3) per
   // iteration on many rows.
   const bool lbfgs = p.carve || p.constraints.empty();
+  p.forward = lbfgs;
   std::unique_ptr<nlopt_opt_s, OptDeleter> opt(
       nlopt_create(lbfgs ? NLOPT_LD_LBFGS : NLOPT_LD_SLSQP, n));
   std::vector<double> lb(n), ub(n), v(n);
@@ -562,8 +598,9 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
 
 double path_time_gradient(const std::vector<double>& x_m, const std::vector<double>& y_m,
                           const DpOptions& options, const TurnFactorFn* factor,
-                          std::vector<double>& grad_x, std::vector<double>& grad_y) {
+                          std::vector<double>& grad_x, std::vector<double>& grad_y, bool forward) {
   Problem p;
+  p.forward = forward;
   p.use(&options);
   p.factor_ptr = factor;
   p.x = x_m;

@@ -49,11 +49,13 @@ PolishResult polish_line(const Mesh& mesh, const std::vector<double>& x0_m,
 /** The gradient of the line's time (simulate_path_from from row 0, turn factor `factor` or the
  *  options' model) with respect to x (grad_x) and y (grad_y) of every node, by one backward sweep
  *  of dT/dv (the time still to go as a function of the arrival speed) and central differences
- *  of the three segments a node moves: O(rows) segment simulations, not O(rows^2). Entries of
- *  rows 0 and last are computed too. Returns the time, or +inf (gradients then unset) when the
- *  skier stops on the line. */
+ *  of the three segments a node moves: O(rows) segment simulations, not O(rows^2); `forward`:
+ *  forward differences from the line's own states instead, half the simulations (what the
+ *  L-BFGS polishes use). Entries of rows 0 and last are computed too. Returns the time, or +inf
+ *  (gradients then unset) when the skier stops on the line. */
 double path_time_gradient(const std::vector<double>& x_m, const std::vector<double>& y_m,
                           const DpOptions& options, const TurnFactorFn* factor,
-                          std::vector<double>& grad_x, std::vector<double>& grad_y);
+                          std::vector<double>& grad_x, std::vector<double>& grad_y,
+                          bool forward = false);
 
 }  // namespace optiline::ski

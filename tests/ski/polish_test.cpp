@@ -1,5 +1,6 @@
-// The continuous polish (polish.hpp): its gradient against brute-force central differences of
-// the whole line's time, and the second stage that moves the y of rows between key rows.
+// The continuous polish (polish.hpp): its gradients (central and forward differences) against
+// brute-force central differences of the whole line's time, and the second stage that moves the
+// y of rows between key rows.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,6 +71,41 @@ TEST(Polish, GradientEqualsBruteForceDifferencesOfTheWholeLine) {
     }
   }
   EXPECT_EQ(checked, 6 * 24 * 2);
+}
+
+TEST(Polish, ForwardGradientOfTheLbfgsObjectivesEqualsBruteForceDifferences) {
+  // What the L-BFGS polishes differentiate: the carve model's surrogate at its narrowest and a
+  // wide width (so that turns sit on both sides of the rounded kinks) and the no-elimination
+  // line, with friction and drag and without, by forward differences from the line's own
+  // states; against central differences of the whole line, every segment re-simulated.
+  auto jitter = [](int r, int trial) { return 1.5 * std::sin(7.3 * r + 1.7 * trial); };
+  const Course c = load_course("embedded:gs-unsymmetric-realistic");
+  int checked = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<double> x, y;
+    for (int r = 0; r <= 24; ++r) {
+      y.push_back(2.5 * r);
+      x.push_back(r == 0 ? 0 : 3 * std::sin(0.45 * r) + 0.3 * jitter(r + 50, trial));
+    }
+    DpOptions d = test::options_for(c, trial >= 4);
+    if (trial % 2) d.skier.mu = 0, d.skier.k_per_m = 0;
+    ASSERT_EQ(d.turn.kind, TurnModelKind::kCarve);
+    d.turn.skid_smoothing = trial < 2 ? 0.01 : 0.3;
+    std::vector<double> gx, gy;
+    const double t = path_time_gradient(x, y, d, nullptr, gx, gy, true);
+    ASSERT_TRUE(std::isfinite(t)) << trial;
+    EXPECT_NEAR(t, simulate_path(x, y, d).time_s, 1e-12 * t);
+    for (std::size_t r = 1; r + 1 < x.size(); ++r) {
+      for (bool in_y : {false, true}) {
+        const double g = (in_y ? gy : gx)[r];
+        const double b = brute_derivative(x, y, d, nullptr, r, in_y);
+        EXPECT_NEAR(g, b, 2e-5 * (1 + std::fabs(b)))
+            << "trial " << trial << " row " << r << (in_y ? " y" : " x");
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 6 * 23 * 2);
 }
 
 TEST(Polish, MovingTheRowsIsKeptOnlyWhereItHelpsAndStaysInsideTheSlots) {
