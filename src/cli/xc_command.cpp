@@ -14,6 +14,7 @@
 #include "cli/xc_heap.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "core/file_text.hpp"
 #include "core/text.hpp"
 #include "export/geo_export.hpp"
 #include "model/xc_arithmetic.hpp"
@@ -299,9 +300,9 @@ XcRun score_xc(const XcArgs& a, Stopwatch& watch) {
   XcRun run;
   const xc::RuleSet rules = at_flags([&] { return xc::load_rules(a.rules); });
   run.rules_ms = watch.lap();
-  const std::string igc_text = core::read_file(a.flight_file, xc::kMaxIgcBytes);
+  const core::FileText igc_text(a.flight_file, xc::kMaxIgcBytes);
   run.read_ms = watch.lap();
-  const xc::IgcFile igc = xc::parse_igc(igc_text, a.flight_file);
+  const xc::IgcFile igc = xc::parse_igc(igc_text.text(), a.flight_file);
   run.parse_ms = watch.lap();
   std::optional<xc::Claim> claim;
   if (!a.claim.empty()) claim = xc::read_claim(a.claim);

@@ -16,8 +16,8 @@
 #include <optional>
 #include <type_traits>
 
-#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "core/file_text.hpp"
 #include "geo/earth.hpp"
 
 namespace optiline::xc {
@@ -955,8 +955,8 @@ IgcFile parse_igc(std::string_view text, const std::string& path) {
 }
 
 IgcFile read_igc(const std::filesystem::path& path) {
-  const std::string text = core::read_file(path, kMaxIgcBytes);
-  return parse_igc(text, path.string());
+  const core::FileText text(path, kMaxIgcBytes);
+  return parse_igc(text.text(), path.string());
 }
 
 void merge_in_line_order(std::vector<model::XcDiagnostic>& into,
