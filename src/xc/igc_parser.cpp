@@ -123,7 +123,7 @@ int to_int(std::string_view s) {
   return v;
 }
 
-std::string_view trim(std::string_view s) {
+std::string_view trim_field(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\0'))
     s.remove_suffix(1);
@@ -138,7 +138,7 @@ std::string clean_text(std::string_view raw, bool& repaired) {
   for (char& c : s) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
   }
-  return std::string(trim(s));
+  return std::string(trim_field(s));
 }
 
 /** Raw file text for a message: printable ASCII kept, other bytes as \xNN (messages must be
@@ -298,7 +298,7 @@ class Parser {
           "line of " + std::to_string(raw.size()) + " bytes (IGC lines are at most 76): skipped");
       return;
     }
-    const std::string_view s = trim(raw);
+    const std::string_view s = trim_field(raw);
     if (s.empty()) return;
     switch (s[0]) {
       case 'A':
@@ -387,7 +387,7 @@ class Parser {
   void date_line(std::string_view value) {
     if (!igc_.date.empty()) return;
     // Both HFDTEddmmyy (before 2015) and HFDTEDATE:ddmmyy,nn (current spec).
-    std::string_view v = trim(value);
+    std::string_view v = trim_field(value);
     if (v.substr(0, 4) == "DATE") v.remove_prefix(4);
     while (!v.empty() && (v.front() == ':' || v.front() == ' ')) v.remove_prefix(1);
     if (v.size() < 6 || !all_digits(v.substr(0, 6))) {
@@ -409,7 +409,7 @@ class Parser {
     igc_.date = buf;
     v.remove_prefix(6);
     if (!v.empty() && v.front() == ',') {
-      const std::string_view nn = trim(v.substr(1));
+      const std::string_view nn = trim_field(v.substr(1));
       if (all_digits(nn) && nn.size() <= 3) igc_.flight_of_day = to_int(nn);
     }
   }
@@ -418,8 +418,9 @@ class Parser {
    *  (decimal or hh:mm, an optional trailing h), at most 14. */
   void time_zone(std::string_view value) {
     if (igc_.utc_offset_min) return;
-    std::string_view v = trim(value);
-    if (!v.empty() && (v.back() == 'h' || v.back() == 'H')) v = trim(v.substr(0, v.size() - 1));
+    std::string_view v = trim_field(value);
+    if (!v.empty() && (v.back() == 'h' || v.back() == 'H'))
+      v = trim_field(v.substr(0, v.size() - 1));
     int sign = 1;
     if (!v.empty() && (v.front() == '+' || v.front() == '-')) {
       sign = v.front() == '-' ? -1 : 1;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "xc/furthest_hull.hpp"
+
 namespace optiline::xc {
 namespace {
 constexpr std::int64_t kBruteSize = 8;  // a tree node this small is scanned point by point
@@ -102,20 +104,31 @@ ClosingPair TreeQueries::warm_closest(std::int64_t b, std::int64_t a, std::int64
   return closest<kExact>(b, a, warm);
 }
 
-void TreeQueries::prepare_furthest_bounds() {
+void TreeQueries::prepare_furthest_bounds(FurthestMethod method) {
   const std::int64_t n = g_.size();
   fb_ub_.assign(n, 0);
   fe_ub_.assign(n, 0);
   std::vector<std::int64_t> fb_arg(n), fe_arg(n);
+  // The hull gives the tree search's squared chord and the coordinates of the fix it returns
+  // (src/xc/README.md §Algorithm, "Furthest chords from the hull"); where another fix at other
+  // coordinates ties, the tree search says which one, as it would have.
+  std::vector<FurthestChord> hull;
+  const bool by_hull = method == FurthestMethod::kHull;
+  bool hull_ok = by_hull && furthest_chords_by_hull(g_, true, hull);
   std::int64_t warm = 0;
   for (std::int64_t t = 0; t < n; ++t) {
-    const auto [c, arg] = furthest<false>(t, 0, t, warm);
+    const auto [c, arg] = hull_ok && !hull[t].tied
+                              ? std::pair{std::sqrt(hull[t].chord2), hull[t].arg}
+                              : furthest<false>(t, 0, t, warm);
     fb_ub_[t] = g_.upper_from_chord(c);
     fb_arg[t] = warm = arg;
   }
+  hull_ok = by_hull && furthest_chords_by_hull(g_, false, hull);
   warm = n - 1;
   for (std::int64_t t = n - 1; t >= 0; --t) {
-    const auto [c, arg] = furthest<false>(t, t, n - 1, warm);
+    const auto [c, arg] = hull_ok && !hull[t].tied
+                              ? std::pair{std::sqrt(hull[t].chord2), hull[t].arg}
+                              : furthest<false>(t, t, n - 1, warm);
     fe_ub_[t] = g_.upper_from_chord(c);
     fe_arg[t] = warm = arg;
   }

@@ -35,9 +35,15 @@ class TreeQueries final : public TrackQueries {
   double closing_lower_within(std::int64_t b, std::int64_t a, std::int64_t outer_b,
                               std::int64_t outer_a) noexcept;
 
+  /** How prepare_furthest_bounds finds each fix's furthest chords. */
+  enum class FurthestMethod {
+    kHull,  ///< from the hull of candidates where it applies (furthest_hull.hpp), else kTree
+    kTree,  ///< a tree search per fix (the reference the tests compare kHull with)
+  };
   /** Per-fix upper bounds on the furthest distance before/after each fix, and their maxima
-   *  over every tree node (so the open-distance bound of a range is one lookup). */
-  void prepare_furthest_bounds();
+   *  over every tree node (so the open-distance bound of a range is one lookup). Both methods
+   *  give the same doubles and the same boxes. */
+  void prepare_furthest_bounds(FurthestMethod method = FurthestMethod::kHull);
 
   /** Box of the points the furthest-start bound of node k's fixes was measured from. */
   const Box3& start_box(std::int64_t k) const noexcept { return start_box_[k]; }

@@ -33,3 +33,5 @@ optiline_test(xc_terrain_test LABELS unit SOURCES terrain_test.cpp
               DEPS optiline_xc GeographicLib::GeographicLib GDAL::GDAL)
 optiline_test(xc_terrain_cli_test NEEDS_CLI LABELS unit SOURCES terrain_cli_test.cpp
               DEPS optiline_terrain nlohmann_json::nlohmann_json GDAL::GDAL)
+# The per-fix furthest chords from the hull against brute force and the tree search.
+optiline_test(xc_furthest_test LABELS unit SOURCES furthest_test.cpp oracle.cpp DEPS optiline_xc)
