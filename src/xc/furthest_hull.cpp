@@ -20,10 +20,6 @@
 #include <cmath>
 #include <tuple>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 namespace optiline::xc {
 namespace {
 
@@ -60,7 +56,17 @@ Plane plane_of(const TrackGeometry& g) {
   return {u, v};
 }
 
-/** The candidates: every fix added so far, less those proven never to be the furthest. */
+/** chord2 of tree_queries.cpp, (dx dx + dy dy) + dz dz with dx = a.x - b.x: the same
+ *  operations, so the same doubles. */
+inline double chord2(const Vec3& a, const Vec3& b) noexcept {
+  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+/** The candidates: every fix added so far, less those proven never to be the furthest, in
+ *  order of their chord from a reference point, longest first. A query from p scans them in
+ *  that order and stops where the chord from the reference plus the reference's chord from p
+ *  (the triangle inequality, with a margin far above rounding) cannot reach the best so far. */
 class Candidates {
  public:
   Candidates(const TrackGeometry& g, const std::vector<double>& px, const std::vector<double>& py,
@@ -71,73 +77,68 @@ class Candidates {
    *  rebuilds when due. False when the candidates stay over kMaxCandidates. */
   bool add(std::int64_t i) {
     if (certified_inside(hull_, i)) return true;
-    push(i);
-    if (idx_.size() < rebuild_at_) return true;
+    insert(i);
+    if (c_.size() < rebuild_at_) return true;
     rebuild();
-    rebuild_at_ = idx_.size() + idx_.size() / 2 + kRebuildSlack;
-    return idx_.size() <= kMaxCandidates;
+    rebuild_at_ = c_.size() + c_.size() / 2 + kRebuildSlack;
+    return c_.size() <= kMaxCandidates;
   }
 
   /** The furthest candidate from point p (the candidates hold the fix p is). */
   FurthestChord furthest(const Vec3& p) {
-    const std::size_t m = idx_.size();
-    buf_.resize(m);
-    // chord2 of tree_queries.cpp, (dx dx + dy dy) + dz dz with dx = p.x - q.x: the same
-    // operations lane by lane, so the same doubles.
-    double best = 0;
-    std::size_t j = 0;
-#if defined(__SSE2__)
-    const __m128d ax = _mm_set1_pd(p.x), ay = _mm_set1_pd(p.y), az = _mm_set1_pd(p.z);
-    __m128d lane_best = _mm_setzero_pd();
-    for (; j + 1 < m; j += 2) {
-      const __m128d dx = _mm_sub_pd(ax, _mm_loadu_pd(&x_[j]));
-      const __m128d dy = _mm_sub_pd(ay, _mm_loadu_pd(&y_[j]));
-      const __m128d dz = _mm_sub_pd(az, _mm_loadu_pd(&z_[j]));
-      const __m128d c2 =
-          _mm_add_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), _mm_mul_pd(dz, dz));
-      _mm_storeu_pd(&buf_[j], c2);
-      lane_best = _mm_max_pd(lane_best, c2);
+    double slack = std::sqrt(chord2(ref_, p));
+    // The reference follows the flight: once it is a sixteenth of the furthest chord away, the
+    // scan would go deep, so the order is taken again from p.
+    if (slack > last_root_ / 16) {
+      reference(p);
+      slack = 0;
     }
-    alignas(16) double lanes[2];
-    _mm_store_pd(lanes, lane_best);
-    best = std::max(lanes[0], lanes[1]);
-#endif
-    for (; j < m; ++j) {
-      const double dx = p.x - x_[j], dy = p.y - y_[j], dz = p.z - z_[j];
-      buf_[j] = dx * dx + dy * dy + dz * dz;
-      best = std::max(best, buf_[j]);
+    seen_.clear();
+    double best = -1, root = -1;
+    for (const Candidate& c : c_) {
+      if ((c.ref_km + slack) * (1 + 1e-9) + 1e-9 < root) break;  // nor any after it
+      const double c2 = chord2(p, c.p);
+      seen_.push_back(c2);
+      if (c2 > best) best = c2, root = std::sqrt(c2);
     }
+    last_root_ = root;
     // The first candidate at the largest chord, and a tie as the tree search sees one: another
     // point at other coordinates whose chord has the same root (only chords within 2^-48 of
-    // the largest can).
+    // the largest can; every such candidate was scanned, its bound being at least its chord).
     const double near = best - best * 0x1p-48;
-    std::size_t arg = m;
+    std::size_t arg = 0;
+    while (seen_[arg] != best) ++arg;
     bool tied = false;
-    for (std::size_t k = 0; k < m; ++k) {
-      if (buf_[k] < near) continue;
-      if (arg == m && buf_[k] == best) {
-        arg = k;
-      } else if (std::sqrt(buf_[k]) == std::sqrt(best)) {
-        tied = true;  // the coordinates are compared below, once the first is known
-      }
+    for (std::size_t k = 0; k < seen_.size(); ++k) {
+      if (k == arg || seen_[k] < near || std::sqrt(seen_[k]) != root) continue;
+      const Vec3 &a = c_[k].p, &b = c_[arg].p;
+      if (a.x != b.x || a.y != b.y || a.z != b.z) tied = true;
     }
-    if (tied) {
-      tied = false;
-      for (std::size_t k = 0; k < m; ++k) {
-        if (k == arg || buf_[k] < near || std::sqrt(buf_[k]) != std::sqrt(best)) continue;
-        if (x_[k] != x_[arg] || y_[k] != y_[arg] || z_[k] != z_[arg]) tied = true;
-      }
-    }
-    return {best, idx_[arg], tied};
+    return {best, c_[arg].i, tied};
   }
 
  private:
-  void push(std::int64_t i) {
-    const Vec3& p = g_.point(i);
-    idx_.push_back(i);
-    x_.push_back(p.x);
-    y_.push_back(p.y);
-    z_.push_back(p.z);
+  struct Candidate {
+    Vec3 p;         // the fix's 3-D point
+    double ref_km;  // its chord from the reference point
+    std::int64_t i;
+  };
+
+  /** Inserts fix i at its place in the order. */
+  void insert(std::int64_t i) {
+    const Candidate c{g_.point(i), std::sqrt(chord2(ref_, g_.point(i))), i};
+    const auto at = std::upper_bound(
+        c_.begin(), c_.end(), c,
+        [](const Candidate& a, const Candidate& b) { return a.ref_km > b.ref_km; });
+    c_.insert(at, c);
+  }
+
+  /** Takes the order again from reference point r. */
+  void reference(const Vec3& r) {
+    ref_ = r;
+    for (Candidate& c : c_) c.ref_km = std::sqrt(chord2(r, c.p));
+    std::stable_sort(c_.begin(), c_.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.ref_km > b.ref_km; });
   }
 
   double orient(std::int64_t a, std::int64_t b, std::int64_t c) const {
@@ -167,27 +168,24 @@ class Candidates {
   /** Keeps the hull of the candidates and every point not certified inside it; one of each set
    *  of equal 3-D points (their chords are equal, so any one of them answers). */
   void rebuild() {
-    struct Key {
-      double px, py, x, y, z;
-      std::int64_t i;
-      auto tie() const { return std::tie(px, py, x, y, z, i); }
-    };
-    std::vector<Key> keys(idx_.size());
-    for (std::size_t k = 0; k < idx_.size(); ++k) {
-      const std::int64_t i = idx_[k];
-      keys[k] = {px_[i], py_[i], x_[k], y_[k], z_[k], i};
+    std::vector<Key>& keys = keys_;
+    keys.resize(c_.size());
+    for (std::size_t k = 0; k < c_.size(); ++k) {
+      const Candidate& c = c_[k];
+      keys[k] = {px_[c.i], py_[c.i], c.p.x, c.p.y, c.p.z, c.i};
     }
     std::sort(keys.begin(), keys.end(),
               [](const Key& a, const Key& b) { return a.tie() < b.tie(); });
-    std::vector<std::int64_t> uniq;
-    uniq.reserve(keys.size());
+    std::vector<std::int64_t>& uniq = uniq_;
+    uniq.clear();
     for (std::size_t k = 0; k < keys.size(); ++k) {
       const Key &a = keys[k], *b = k > 0 ? &keys[k - 1] : nullptr;
       if (b != nullptr && a.x == b->x && a.y == b->y && a.z == b->z) continue;
       uniq.push_back(a.i);
     }
     // Andrew's monotone chain: lower then upper hull, counter-clockwise, collinear points out.
-    std::vector<std::int64_t> h(2 * uniq.size() + 1);
+    std::vector<std::int64_t>& h = on_hull_;
+    h.resize(2 * uniq.size() + 1);
     std::size_t k = 0;
     for (const std::int64_t i : uniq) {
       while (k >= 2 && orient(h[k - 2], h[k - 1], i) <= 0) --k;
@@ -200,17 +198,20 @@ class Candidates {
     h.resize(uniq.size() <= 2 ? uniq.size() : k - 1);
     if (uniq.size() <= 2) std::copy(uniq.begin(), uniq.end(), h.begin());
     hull_ = h;
-    std::vector<std::int64_t> on_hull = h;
-    std::sort(on_hull.begin(), on_hull.end());
-    idx_.clear();
-    x_.clear();
-    y_.clear();
-    z_.clear();
+    std::sort(h.begin(), h.end());
+    std::vector<std::int64_t>& keep = keep_;
+    keep.clear();
     for (const std::int64_t i : uniq) {
-      if (std::binary_search(on_hull.begin(), on_hull.end(), i) || !certified_inside(h, i)) {
-        push(i);
+      if (std::binary_search(h.begin(), h.end(), i) || !certified_inside(hull_, i)) {
+        keep.push_back(i);
       }
     }
+    std::sort(keep.begin(), keep.end());
+    std::size_t kept = 0;  // in the order of c_: by chord from the reference
+    for (const Candidate& c : c_) {
+      if (std::binary_search(keep.begin(), keep.end(), c.i)) c_[kept++] = c;
+    }
+    c_.resize(kept);
   }
 
   const TrackGeometry& g_;
@@ -218,9 +219,23 @@ class Candidates {
   const std::vector<double>& py_;
   double delta2_, eps_area_;
   std::size_t rebuild_at_ = kRebuildSlack;
-  std::vector<std::int64_t> idx_;
-  std::vector<std::int64_t> hull_;       // the hull at the last rebuild, counter-clockwise
-  std::vector<double> x_, y_, z_, buf_;  // the candidates' 3-D points, and their chords
+  std::vector<Candidate> c_;        // in order of ref_km, longest first
+  std::vector<std::int64_t> hull_;  // the hull at the last rebuild, counter-clockwise
+  std::vector<double> seen_;        // the chords of the scanned candidates, in c_'s order
+  // rebuild's scratch, kept so that its capacity is
+  struct Key {
+    double px, py, x, y, z;
+    std::int64_t i;
+    std::tuple<const double&, const double&, const double&, const double&, const double&,
+               const std::int64_t&>
+    tie() const {
+      return std::tie(px, py, x, y, z, i);
+    }
+  };
+  std::vector<Key> keys_;
+  std::vector<std::int64_t> uniq_, on_hull_, keep_;
+  Vec3 ref_;              // the reference point of the order
+  double last_root_ = 0;  // the last query's furthest chord, km
 };
 
 }  // namespace
