@@ -12,7 +12,17 @@
 namespace optiline::geo {
 namespace {}  // namespace
 
+LatTrig lat_trig(double lat_deg) noexcept {
+  const double phi = lat_deg * kRadPerDeg;
+  return {std::sin(phi), std::cos(phi)};
+}
+
 double sphere_distance_km(LatLon a, LatLon b) noexcept {
+  return sphere_distance_km(a, b, std::cos(a.lat_deg * kRadPerDeg),
+                            std::cos(b.lat_deg * kRadPerDeg));
+}
+
+double sphere_distance_km(LatLon a, LatLon b, double cos_lat_a, double cos_lat_b) noexcept {
   // Haversine, h = hav(central angle). Evaluated as 2 atan2(sqrt h, sqrt(1 - h)) with 1 - h from
   // the identity cos(p1) cos(p2) = cos^2(dp/2) - sin^2(sp/2), a sum of squares: this keeps full
   // precision near antipodes too, where asin(sqrt h) would lose half the digits.
@@ -21,8 +31,7 @@ double sphere_distance_km(LatLon a, LatLon b) noexcept {
   const double s_slat = std::sin((b.lat_deg + a.lat_deg) * kRadPerDeg / 2);
   const double s_dlon = std::sin((b.lon_deg - a.lon_deg) * kRadPerDeg / 2);
   const double c_dlon = std::cos((b.lon_deg - a.lon_deg) * kRadPerDeg / 2);
-  const double h = s_dlat * s_dlat + std::cos(a.lat_deg * kRadPerDeg) *
-                                         std::cos(b.lat_deg * kRadPerDeg) * s_dlon * s_dlon;
+  const double h = s_dlat * s_dlat + cos_lat_a * cos_lat_b * s_dlon * s_dlon;
   const double one_minus_h = c_dlat * c_dlat * c_dlon * c_dlon + s_slat * s_slat * s_dlon * s_dlon;
   return 2 * kFaiEarthRadiusKm * std::atan2(std::sqrt(h), std::sqrt(one_minus_h));
 }
@@ -38,11 +47,13 @@ double distance_km(EarthModel model, LatLon a, LatLon b) {
 }
 
 double sphere_bearing_deg(LatLon a, LatLon b) noexcept {
-  const double phi1 = a.lat_deg * kRadPerDeg, phi2 = b.lat_deg * kRadPerDeg;
+  return sphere_bearing_deg(a, b, lat_trig(a.lat_deg), lat_trig(b.lat_deg));
+}
+
+double sphere_bearing_deg(LatLon a, LatLon b, const LatTrig& ta, const LatTrig& tb) noexcept {
   const double dlon = (b.lon_deg - a.lon_deg) * kRadPerDeg;
-  const double y = std::sin(dlon) * std::cos(phi2);
-  const double x =
-      std::cos(phi1) * std::sin(phi2) - std::sin(phi1) * std::cos(phi2) * std::cos(dlon);
+  const double y = std::sin(dlon) * tb.cos_lat;
+  const double x = ta.cos_lat * tb.sin_lat - ta.sin_lat * tb.cos_lat * std::cos(dlon);
   double deg = std::atan2(y, x) / kRadPerDeg;
   if (deg < 0) deg += 360.0;
   return deg >= 360.0 ? 0.0 : deg;

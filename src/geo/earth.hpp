@@ -26,6 +26,17 @@ struct LatLon {
 /** Great-circle distance on the FAI sphere (haversine), km. */
 double sphere_distance_km(LatLon a, LatLon b) noexcept;
 
+/** The sine and cosine of a latitude, for the overloads below that take them (a track's
+ *  consecutive steps share a fix, so each fix's are computed once, not twice). */
+struct LatTrig {
+  double sin_lat = 0, cos_lat = 1;
+};
+/** sin and cos of `lat_deg` (radians from degrees by kRadPerDeg, as the functions above). */
+LatTrig lat_trig(double lat_deg) noexcept;
+
+/** sphere_distance_km(a, b) with the cosines of a's and b's latitudes given: the same double. */
+double sphere_distance_km(LatLon a, LatLon b, double cos_lat_a, double cos_lat_b) noexcept;
+
 /** Geodesic distance on the WGS84 ellipsoid (Karney 2013), km. */
 double wgs84_distance_km(LatLon a, LatLon b);
 
@@ -34,6 +45,9 @@ double distance_km(EarthModel model, LatLon a, LatLon b);
 
 /** Initial bearing from a to b on the FAI sphere, degrees clockwise from north in [0, 360). */
 double sphere_bearing_deg(LatLon a, LatLon b) noexcept;
+
+/** sphere_bearing_deg(a, b) with the sines and cosines of the latitudes given: the same double. */
+double sphere_bearing_deg(LatLon a, LatLon b, const LatTrig& ta, const LatTrig& tb) noexcept;
 
 /** The point at `distance_km` along bearing `bearing_deg` from `a` on the FAI sphere. */
 LatLon sphere_destination(LatLon a, double bearing_deg, double distance_km) noexcept;

@@ -90,6 +90,13 @@ double step_m(const Fix& a, const Fix& b) {
   return geo::sphere_distance_km({a.lat_deg, a.lon_deg}, {b.lat_deg, b.lon_deg}) * 1000.0;
 }
 
+/** step_m with the latitudes' sines and cosines given (the same double). */
+double step_m(const Fix& a, const Fix& b, const geo::LatTrig& ta, const geo::LatTrig& tb) {
+  return geo::sphere_distance_km({a.lat_deg, a.lon_deg}, {b.lat_deg, b.lon_deg}, ta.cos_lat,
+                                 tb.cos_lat) *
+         1000.0;
+}
+
 class Detector {
  public:
   Detector(const std::vector<Fix>& fixes, bool use_pressure)
@@ -101,8 +108,10 @@ class Detector {
     cum_d_.assign(n_, 0);
     cum_dz_.assign(n_, 0);
     step_m_.assign(n_, 0);
+    trig_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) trig_[i] = geo::lat_trig(f_[i].lat_deg);
     for (std::size_t i = 1; i < n_; ++i) {
-      step_m_[i] = step_m(f_[i - 1], f_[i]);
+      step_m_[i] = step_m(f_[i - 1], f_[i], trig_[i - 1], trig_[i]);
       cum_d_[i] = cum_d_[i - 1] + step_m_[i];
       cum_dz_[i] = cum_dz_[i - 1] + std::abs(alt_[i] - alt_[i - 1]);
     }
@@ -252,11 +261,25 @@ class Detector {
     bool end_moving = false;  // ... and its last fix was still moving (airborne, not landing)
   };
 
-  Window window(std::size_t i, std::size_t p0, std::size_t p1) const {
-    const double t = static_cast<double>(f_[i].t_s);
-    std::size_t a = i, b = i;
-    while (a > p0 && static_cast<double>(f_[a - 1].t_s) >= t - k_.half_window_s) --a;
-    while (b < p1 && static_cast<double>(f_[b + 1].t_s) <= t + k_.half_window_s) ++b;
+  /** The centred window of every fix i of piece [p0, p1], in order: from the first fix at
+   *  most half a window earlier to the last at most half a window later (within the piece), each
+   *  end found by sliding it forward (the fixes are in time order, so neither end moves back;
+   *  a scan from i each time read ~20 fixes a fix at 1 s fixes). */
+  template <class Each>
+  void each_window(std::size_t p0, std::size_t p1, Each&& each) const {
+    std::size_t a = p0, b = p0;
+    for (std::size_t i = p0; i <= p1; ++i) {
+      const double t = static_cast<double>(f_[i].t_s);
+      while (a < i && static_cast<double>(f_[a].t_s) < t - k_.half_window_s) ++a;
+      b = std::max(b, i);
+      while (b < p1 && static_cast<double>(f_[b + 1].t_s) <= t + k_.half_window_s) ++b;
+      each(i, window_of(i, a, b, p0, p1));
+    }
+  }
+
+  /** The window of fix i from its ends a <= i <= b (within the half window). */
+  Window window_of(std::size_t i, std::size_t a, std::size_t b, std::size_t p0,
+                   std::size_t p1) const {
     if (a == i && a > p0) --a;  // sparse logging: use at least the neighbouring steps
     if (b == i && b < p1) ++b;
     Window w;
@@ -280,13 +303,12 @@ class Detector {
   void piece(std::size_t index, std::size_t p0, std::size_t p1, std::vector<Found>& found) {
     const std::size_t m = p1 - p0 + 1;
     std::vector<char> moving(m), still(m);
-    for (std::size_t i = p0; i <= p1; ++i) {
-      const Window w = window(i, p0, p1);
+    each_window(p0, p1, [&](std::size_t i, const Window& w) {
       moving[i - p0] = w.h_mps > kMovingSpeedMps || std::abs(w.v_mps) > kMovingVerticalMps;
       still[i - p0] = w.h_mps < kStillSpeedMps && std::abs(w.v_mps) < kStillNetVerticalMps &&
                       w.abs_v_mps < kStillAbsVerticalMps;
       if (m == 1) still[0] = 1;
-    }
+    });
     // A run of flagged fixes lasts `need_s` from its first fix to the current one, or, where
     // `held`, from midway to the fix before its first to midway to the fix after the current
     // one: each fix stands for the time nearer to it than to its neighbours.
@@ -359,8 +381,9 @@ class Detector {
       t[k] = f_[i].t_s;
       cum_turn[k] = k > 0 ? cum_turn[k - 1] : 0;
       if (i == s.first || step_m_[i] < 3.0) continue;  // heading is noise
-      const double h = geo::sphere_bearing_deg({f_[i - 1].lat_deg, f_[i - 1].lon_deg},
-                                               {f_[i].lat_deg, f_[i].lon_deg});
+      const double h =
+          geo::sphere_bearing_deg({f_[i - 1].lat_deg, f_[i - 1].lon_deg},
+                                  {f_[i].lat_deg, f_[i].lon_deg}, trig_[i - 1], trig_[i]);
       if (prev_heading >= 0) cum_turn[k] += std::remainder(h - prev_heading, 360.0);
       prev_heading = h;
     }
@@ -388,9 +411,8 @@ class Detector {
     const double net_mps = (alt_[s.last] - alt_[s.first]) / dt;
     if (net_mps < kRideUpNetClimbMps) return "";
     std::size_t climbing = 0;
-    for (std::size_t i = s.first; i <= s.last; ++i) {
-      climbing += window(i, s.first, s.last).v_mps > kRideUpClimbingMps;
-    }
+    each_window(s.first, s.last,
+                [&](std::size_t, const Window& w) { climbing += w.v_mps > kRideUpClimbingMps; });
     const double share = static_cast<double>(climbing) / static_cast<double>(s.last - s.first + 1);
     if (share < kRideUpClimbingFraction) return "";
     return "climbing " + format_fixed(alt_[s.last] - alt_[s.first], 0) + " m at " +
@@ -414,12 +436,12 @@ class Detector {
     }
     std::vector<double> speeds;
     std::size_t level = 0;
-    for (std::size_t i = s.first + 1; i <= s.last; ++i) {
+    each_window(s.first, s.last, [&](std::size_t i, const Window& w) {
+      if (i == s.first) return;
       const auto dt = static_cast<double>(f_[i].t_s - f_[i - 1].t_s);
       speeds.push_back((cum_d_[i] - cum_d_[i - 1]) / dt);
-      const Window w = window(i, s.first, s.last);
       if (w.v_mps >= kCarLevelVerticalMps) ++level;
-    }
+    });
     if (speeds.empty()) return false;
     std::nth_element(speeds.begin(), speeds.begin() + static_cast<long>(speeds.size() / 2),
                      speeds.end());
@@ -440,7 +462,8 @@ class Detector {
   double interval_s_;  // typical fix interval, s
   Scale k_;
   std::vector<double> alt_, cum_d_, cum_dz_;
-  std::vector<double> step_m_;  // step_m(fix i - 1, fix i), m (measured once, read twice)
+  std::vector<double> step_m_;      // step_m(fix i - 1, fix i), m (measured once, read twice)
+  std::vector<geo::LatTrig> trig_;  // each fix's latitude's sine and cosine (steps share fixes)
 };
 
 }  // namespace

@@ -368,12 +368,23 @@ model::XcFlightStats flight_stats(const IgcFile& igc, const RuleSet& rules,
   st.max_alt_m = -1e9;
   st.min_alt_m = 1e9;
   double length = 0;
+  // On the sphere each fix's latitude cosine is taken once, not once for each of its two steps
+  // (the same distances: sphere_distance_km's own expression).
+  const bool sphere = rules.earth == geo::EarthModel::kFaiSphere;
+  double before = std::cos(track.front().lat_deg * geo::kRadPerDeg);
   for (std::size_t i = seg.first; i <= seg.last; ++i) {
     const double alt = pm.use_gnss ? igc.fixes[i].gnss_alt_m : igc.fixes[i].pressure_alt_m;
     st.max_alt_m = std::max(st.max_alt_m, alt);
     st.min_alt_m = std::min(st.min_alt_m, alt);
-    if (i > seg.first) {
-      length += geo::distance_km(rules.earth, track[i - 1 - seg.first], track[i - seg.first]);
+    if (i == seg.first) continue;
+    const geo::LatLon& a = track[i - 1 - seg.first];
+    const geo::LatLon& b = track[i - seg.first];
+    if (sphere) {
+      const double here = std::cos(b.lat_deg * geo::kRadPerDeg);
+      length += geo::sphere_distance_km(a, b, before, here);
+      before = here;
+    } else {
+      length += geo::distance_km(rules.earth, a, b);
     }
   }
   st.track_length_km = std::round(length * 1000) / 1000;
