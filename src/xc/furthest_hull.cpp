@@ -63,6 +63,14 @@ inline double chord2(const Vec3& a, const Vec3& b) noexcept {
   return dx * dx + dy * dy + dz * dz;
 }
 
+/** The furthest candidate from a point: its squared chord, its fix, and whether another
+ *  position ties it (furthest_chords_by_hull). */
+struct Furthest {
+  double chord2;
+  std::int64_t arg;
+  bool tied;
+};
+
 /** The candidates: every fix added so far, less those proven never to be the furthest, in
  *  order of their chord from a reference point, longest first. A query from p scans them in
  *  that order and stops where the chord from the reference plus the reference's chord from p
@@ -85,7 +93,7 @@ class Candidates {
   }
 
   /** The furthest candidate from point p (the candidates hold the fix p is). */
-  FurthestChord furthest(const Vec3& p) {
+  Furthest furthest(const Vec3& p) {
     double slack = std::sqrt(chord2(ref_, p));
     // The reference follows the flight: once it is a sixteenth of the furthest chord away, the
     // scan would go deep, so the order is taken again from p.
@@ -240,8 +248,8 @@ class Candidates {
 
 }  // namespace
 
-bool furthest_chords_by_hull(const TrackGeometry& g, bool forward,
-                             std::vector<FurthestChord>& out) {
+bool furthest_chords_by_hull(const TrackGeometry& g, bool forward, std::vector<double>& chord2,
+                             std::vector<std::int64_t>& arg, std::vector<char>& tied) {
   const std::int64_t n = g.size();
   if (n < kMinFixes) return false;
   const Plane pl = plane_of(g);
@@ -257,11 +265,16 @@ bool furthest_chords_by_hull(const TrackGeometry& g, bool forward,
   const double diameter = std::max(1.0, 2 * std::sqrt(r2));
   // The orientation margin: products of coordinates within 500 km carry rounding under 1e-9 D^2.
   Candidates c(g, px, py, 1e-8 * diameter, 1e-9 * diameter * diameter);
-  out.assign(static_cast<std::size_t>(n), FurthestChord{});
+  chord2.resize(static_cast<std::size_t>(n));
+  arg.resize(static_cast<std::size_t>(n));
+  tied.resize(static_cast<std::size_t>(n));
   for (std::int64_t s = 0; s < n; ++s) {
     const std::int64_t t = forward ? s : n - 1 - s;
     if (!c.add(t)) return false;
-    out[t] = c.furthest(g.point(t));
+    const Furthest f = c.furthest(g.point(t));
+    chord2[t] = f.chord2;
+    arg[t] = f.arg;
+    tied[t] = f.tied;
   }
   return true;
 }

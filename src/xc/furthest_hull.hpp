@@ -9,21 +9,16 @@
 
 namespace optiline::xc {
 
-/** The furthest fix from one fix over a prefix or a suffix of the track. */
-struct FurthestChord {
-  double chord2 = 0;      ///< the largest squared chord, km^2 (chord2 of the tree search)
-  std::int64_t arg = -1;  ///< a fix at that squared chord
-  /** Another fix at other coordinates has the same chord (its root): which of the two the tree
-   *  search returns depends on its visit order, so the caller asks the tree. */
-  bool tied = false;
-};
-
-/** For every fix t, the largest squared chord (dx^2 + dy^2 + dz^2 of the 3-D points, km^2) to a
- *  fix in [0, t] (`forward`) or in [t, n-1] (else), from a candidate set that holds the hull of
- *  those fixes projected on the flight's tangent plane. Returns false, with `out` unspecified,
- *  where the hull argument does not hold (fewer than 64 fixes, a track more than 500 km from its
- *  centre) or the candidates stay too many (a track that keeps a thousand fixes near the hull's
- *  vertices): the caller then uses the tree search. */
-bool furthest_chords_by_hull(const TrackGeometry& g, bool forward, std::vector<FurthestChord>& out);
+/** For every fix t, the largest squared chord (dx^2 + dy^2 + dz^2 of the 3-D points, km^2, as
+ *  the tree search computes it) to a fix in [0, t] (`forward`) or in [t, n-1] (else), from a
+ *  candidate set that holds the hull of those fixes projected on the flight's tangent plane:
+ *  `chord2[t]`, a fix at that chord `arg[t]`, and `tied[t]` where another fix at other
+ *  coordinates has a chord of the same root (which of them the tree search returns depends on
+ *  its visit order, so the caller asks the tree there). Returns false, with the vectors
+ *  unspecified, where the hull argument does not hold (fewer than 64 fixes, a track more than
+ *  500 km from its centre) or the candidates stay too many (a track that keeps a thousand fixes
+ *  near the hull's vertices): the caller then uses the tree search. */
+bool furthest_chords_by_hull(const TrackGeometry& g, bool forward, std::vector<double>& chord2,
+                             std::vector<std::int64_t>& arg, std::vector<char>& tied);
 
 }  // namespace optiline::xc

@@ -16,18 +16,17 @@ constexpr std::size_t kCandidateBatch = 32;  // closest<true>: candidate pairs m
 }  // namespace
 
 TreeQueries::TreeQueries(std::vector<geo::LatLon> track, geo::EarthModel model)
-    : g_(std::move(track), model), tree_(g_) {
-  const std::int64_t n = g_.size();
-  fb_.assign(n, {-1.0, -1});
-  fe_.assign(n, {-1.0, -1});
-}
+    : g_(std::move(track), model), tree_(g_) {}
 
 std::pair<double, std::int64_t> TreeQueries::furthest_before(std::int64_t t) {
+  // Memoised per fix, allocated on first use (most --best-only solves ask a few dozen).
+  if (fb_.empty()) fb_.assign(static_cast<std::size_t>(g_.size()), {-1.0, -1});
   if (fb_[t].second < 0) fb_[t] = furthest<true>(t, 0, t, t);
   return fb_[t];
 }
 
 std::pair<double, std::int64_t> TreeQueries::furthest_after(std::int64_t t) {
+  if (fe_.empty()) fe_.assign(static_cast<std::size_t>(g_.size()), {-1.0, -1});
   if (fe_[t].second < 0) fe_[t] = furthest<true>(t, t, g_.size() - 1, t);
   return fe_[t];
 }
@@ -112,23 +111,23 @@ void TreeQueries::prepare_furthest_bounds(FurthestMethod method) {
   // The hull gives the tree search's squared chord and the coordinates of the fix it returns
   // (src/xc/README.md §Algorithm, "Furthest chords from the hull"); where another fix at other
   // coordinates ties, the tree search says which one, as it would have.
-  std::vector<FurthestChord> hull;
+  std::vector<char> tied;
   const bool by_hull = method == FurthestMethod::kHull;
-  bool hull_ok = by_hull && furthest_chords_by_hull(g_, true, hull);
+  // The hull writes its squared chords into fb_ub_ / fe_ub_ and its fixes into the args; each
+  // is read once, just before it is overwritten with the bound.
+  bool hull_ok = by_hull && furthest_chords_by_hull(g_, true, fb_ub_, fb_arg, tied);
   std::int64_t warm = 0;
   for (std::int64_t t = 0; t < n; ++t) {
-    const auto [c, arg] = hull_ok && !hull[t].tied
-                              ? std::pair{std::sqrt(hull[t].chord2), hull[t].arg}
-                              : furthest<false>(t, 0, t, warm);
+    const auto [c, arg] = hull_ok && !tied[t] ? std::pair{std::sqrt(fb_ub_[t]), fb_arg[t]}
+                                              : furthest<false>(t, 0, t, warm);
     fb_ub_[t] = g_.upper_from_chord(c);
     fb_arg[t] = warm = arg;
   }
-  hull_ok = by_hull && furthest_chords_by_hull(g_, false, hull);
+  hull_ok = by_hull && furthest_chords_by_hull(g_, false, fe_ub_, fe_arg, tied);
   warm = n - 1;
   for (std::int64_t t = n - 1; t >= 0; --t) {
-    const auto [c, arg] = hull_ok && !hull[t].tied
-                              ? std::pair{std::sqrt(hull[t].chord2), hull[t].arg}
-                              : furthest<false>(t, t, n - 1, warm);
+    const auto [c, arg] = hull_ok && !tied[t] ? std::pair{std::sqrt(fe_ub_[t]), fe_arg[t]}
+                                              : furthest<false>(t, t, n - 1, warm);
     fe_ub_[t] = g_.upper_from_chord(c);
     fe_arg[t] = warm = arg;
   }

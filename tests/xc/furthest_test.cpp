@@ -77,26 +77,30 @@ TEST(FurthestHull, ChordsAreTheBruteForceMaxima) {
       const TrackGeometry g(track, m);
       const std::int64_t n = g.size();
       for (const bool forward : {true, false}) {
-        std::vector<FurthestChord> got;
-        ASSERT_TRUE(furthest_chords_by_hull(g, forward, got));
+        std::vector<double> chord2s;
+        std::vector<std::int64_t> args;
+        std::vector<char> ties;
+        ASSERT_TRUE(furthest_chords_by_hull(g, forward, chord2s, args, ties));
         for (std::int64_t t = 0; t < n; ++t) {
           const std::int64_t lo = forward ? 0 : t, hi = forward ? t : n - 1;
           double best = 0;
-          for (std::int64_t i = lo; i <= hi; ++i)
-            best = std::max(best, chord2(g.point(t), g.point(i)));
-          bool other = false;  // another position with the same root of its chord
-          const FurthestChord& f = got[static_cast<std::size_t>(t)];
           for (std::int64_t i = lo; i <= hi; ++i) {
-            const Vec3 &a = g.point(i), &b = g.point(f.arg);
+            best = std::max(best, chord2(g.point(t), g.point(i)));
+          }
+          const std::int64_t arg = args[static_cast<std::size_t>(t)];
+          bool other = false;  // another position with the same root of its chord
+          for (std::int64_t i = lo; i <= hi; ++i) {
+            const Vec3 &a = g.point(i), &b = g.point(arg);
             const bool same = a.x == b.x && a.y == b.y && a.z == b.z;
             if (!same && std::sqrt(chord2(g.point(t), a)) == std::sqrt(best)) other = true;
           }
-          ASSERT_EQ(f.chord2, best) << "fix " << t << (forward ? " forward" : " backward");
-          ASSERT_GE(f.arg, lo);
-          ASSERT_LE(f.arg, hi);
-          ASSERT_EQ(chord2(g.point(t), g.point(f.arg)), best) << "fix " << t;
-          ASSERT_EQ(f.tied, other) << "fix " << t;
-          tied += f.tied;
+          ASSERT_EQ(chord2s[static_cast<std::size_t>(t)], best)
+              << "fix " << t << (forward ? " forward" : " backward");
+          ASSERT_GE(arg, lo);
+          ASSERT_LE(arg, hi);
+          ASSERT_EQ(chord2(g.point(t), g.point(arg)), best) << "fix " << t;
+          ASSERT_EQ(ties[static_cast<std::size_t>(t)] != 0, other) << "fix " << t;
+          tied += ties[static_cast<std::size_t>(t)];
           ++compared;
         }
       }
@@ -144,13 +148,15 @@ TEST(FurthestHull, LeavesToTheTreeWhereTheArgumentDoesNotHold) {
     for (int i = 0; i < n; ++i) t.push_back({40 + step_deg * i, 5.0});
     return t;
   };
-  std::vector<FurthestChord> out;
+  std::vector<double> chord2s;
+  std::vector<std::int64_t> args;
+  std::vector<char> ties;
   for (const auto& [why, track] :
        {std::pair{"63 fixes", line(63, 0.01)}, std::pair{"1 100 km long", line(500, 0.02)},
         std::pair{"on one meridian", line(3000, 0.001)}}) {
     SCOPED_TRACE(why);
     const TrackGeometry g(track, geo::EarthModel::kFaiSphere);
-    EXPECT_FALSE(furthest_chords_by_hull(g, true, out));
+    EXPECT_FALSE(furthest_chords_by_hull(g, true, chord2s, args, ties));
     expect_same_bounds(track, geo::EarthModel::kFaiSphere);
   }
 }
