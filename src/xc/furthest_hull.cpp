@@ -101,12 +101,14 @@ class Candidates {
       reference(p);
       slack = 0;
     }
-    seen_.clear();
+    seen_.resize(c_.size());
     double best = -1, root = -1;
-    for (const Candidate& c : c_) {
+    std::size_t m = 0;
+    for (; m < c_.size(); ++m) {
+      const Candidate& c = c_[m];
       if ((c.ref_km + slack) * (1 + 1e-9) + 1e-9 < root) break;  // nor any after it
       const double c2 = chord2(p, c.p);
-      seen_.push_back(c2);
+      seen_[m] = c2;
       if (c2 > best) best = c2, root = std::sqrt(c2);
     }
     last_root_ = root;
@@ -117,7 +119,7 @@ class Candidates {
     std::size_t arg = 0;
     while (seen_[arg] != best) ++arg;
     bool tied = false;
-    for (std::size_t k = 0; k < seen_.size(); ++k) {
+    for (std::size_t k = 0; k < m; ++k) {
       if (k == arg || seen_[k] < near || std::sqrt(seen_[k]) != root) continue;
       const Vec3 &a = c_[k].p, &b = c_[arg].p;
       if (a.x != b.x || a.y != b.y || a.z != b.z) tied = true;
@@ -158,14 +160,21 @@ class Candidates {
   }
 
   /** Whether fix q lies inside the fan triangle of hull h (counter-clockwise) that holds it,
-   *  clear of its sides by the rounding margin and delta from each corner. */
-  bool certified_inside(const std::vector<std::int64_t>& h, std::int64_t q) const {
+   *  clear of its sides by the rounding margin and delta from each corner. The triangle is found
+   *  by bisection on the fan from h[0], unless the last one found (consecutive fixes are mostly
+   *  in one) holds q's direction; any triangle that passes the test is a proof. */
+  bool certified_inside(const std::vector<std::int64_t>& h, std::int64_t q) {
     const std::size_t n = h.size();
     if (n < 3) return false;
-    std::size_t lo = 1, hi = n - 1;  // orient(h0, h[lo], q) >= 0 > orient(h0, h[hi], q)
-    while (hi - lo > 1) {
-      const std::size_t mid = (lo + hi) / 2;
-      (orient(h[0], h[mid], q) >= 0 ? lo : hi) = mid;
+    std::size_t lo = fan_ + 1 < n ? fan_ : 1;
+    if (!(orient(h[0], h[lo], q) >= 0 && orient(h[0], h[lo + 1], q) < 0)) {
+      lo = 1;
+      std::size_t hi = n - 1;  // orient(h0, h[lo], q) >= 0 > orient(h0, h[hi], q)
+      while (hi - lo > 1) {
+        const std::size_t mid = (lo + hi) / 2;
+        (orient(h[0], h[mid], q) >= 0 ? lo : hi) = mid;
+      }
+      fan_ = lo;
     }
     const std::int64_t a = h[0], b = h[lo], c = h[lo + 1];
     return orient(a, b, q) >= eps_area_ && orient(b, c, q) >= eps_area_ &&
@@ -229,6 +238,7 @@ class Candidates {
   std::size_t rebuild_at_ = kRebuildSlack;
   std::vector<Candidate> c_;        // in order of ref_km, longest first
   std::vector<std::int64_t> hull_;  // the hull at the last rebuild, counter-clockwise
+  std::size_t fan_ = 1;             // the fan triangle (hull_[0], hull_[fan_], ...) last found
   std::vector<double> seen_;        // the chords of the scanned candidates, in c_'s order
   // rebuild's scratch, kept so that its capacity is
   struct Key {
