@@ -298,7 +298,10 @@ class Parser {
           "line of " + std::to_string(raw.size()) + " bytes (IGC lines are at most 76): skipped");
       return;
     }
-    const std::string_view s = trim_field(raw);
+    // Most lines have nothing to trim: then trim_field would return them as they are.
+    const bool clean = !raw.empty() && raw.front() != ' ' && raw.front() != '\t' &&
+                       raw.back() != ' ' && raw.back() != '\t' && raw.back() != '\0';
+    const std::string_view s = clean ? raw : trim_field(raw);
     if (s.empty()) return;
     switch (s[0]) {
       case 'A':
@@ -345,7 +348,10 @@ class Parser {
       first_b_line_ = line_no_;
       first_b_ = s;
     }
-    same_b_records_ += s == first_b_;
+    // The seconds digit (byte 6) differs between almost any two records: checked first, it
+    // spares the full comparison.
+    same_b_records_ +=
+        s.size() == first_b_.size() && (s.size() < 7 || s[6] == first_b_[6]) && s == first_b_;
   }
 
   void header(std::string_view s) {
@@ -555,7 +561,7 @@ class Parser {
     for (const Extension& x : exts_) {
       if (x.kind == ExtensionKind::kOther) continue;
       if (x.finish > s.size()) continue;  // shorter B record: this extension was not written
-      const std::string_view v = s.substr(x.start - 1, x.finish - x.start + 1);
+      const std::string_view v(s.data() + x.start - 1, x.finish - x.start + 1);  // within s
       if (!all_digits(v) || v.size() > 9) continue;  // 9 digits fit an int
       switch (x.kind) {
         case ExtensionKind::kLad:
