@@ -18,7 +18,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 
 namespace optiline::xc {
 namespace {
@@ -79,7 +78,7 @@ class Candidates {
  public:
   Candidates(const TrackGeometry& g, const std::vector<double>& px, const std::vector<double>& py,
              double delta2, double eps_area)
-      : g_(g), px_(px), py_(py), delta2_(delta2), eps_area_(eps_area) {}
+      : g_(g), px_(px), py_(py), delta2_(delta2), eps_area_(eps_area), mark_(px.size(), 0) {}
 
   /** Adds fix i unless it is certified inside the last hull (then it is never the furthest);
    *  rebuilds when due. False when the candidates stay over kMaxCandidates. */
@@ -88,7 +87,7 @@ class Candidates {
     insert(i);
     if (c_.size() < rebuild_at_) return true;
     rebuild();
-    rebuild_at_ = c_.size() + c_.size() / 2 + kRebuildSlack;
+    rebuild_at_ = 2 * c_.size() + kRebuildSlack;
     return c_.size() <= kMaxCandidates;
   }
 
@@ -187,21 +186,27 @@ class Candidates {
   void rebuild() {
     std::vector<Key>& keys = keys_;
     keys.resize(c_.size());
-    for (std::size_t k = 0; k < c_.size(); ++k) {
-      const Candidate& c = c_[k];
-      keys[k] = {px_[c.i], py_[c.i], c.p.x, c.p.y, c.p.z, c.i};
-    }
-    std::sort(keys.begin(), keys.end(),
-              [](const Key& a, const Key& b) { return a.tie() < b.tie(); });
+    for (std::size_t k = 0; k < c_.size(); ++k) keys[k] = {px_[c_[k].i], py_[c_[k].i], k};
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+      return a.px < b.px || (a.px == b.px && (a.py < b.py || (a.py == b.py && a.k < b.k)));
+    });
+    // Equal 3-D points project alike, so they lie in one run of equal (px, py).
     std::vector<std::int64_t>& uniq = uniq_;
     uniq.clear();
-    for (std::size_t k = 0; k < keys.size(); ++k) {
-      const Key &a = keys[k], *b = k > 0 ? &keys[k - 1] : nullptr;
-      if (b != nullptr && a.x == b->x && a.y == b->y && a.z == b->z) continue;
-      uniq.push_back(a.i);
+    for (std::size_t k = 0, run = 0; k < keys.size(); ++k) {
+      if (k == 0 || keys[k].px != keys[k - 1].px || keys[k].py != keys[k - 1].py) {
+        run = uniq.size();
+      }
+      const Vec3& p = c_[keys[k].k].p;
+      bool equal = false;
+      for (std::size_t u = run; u < uniq.size() && !equal; ++u) {
+        const Vec3& q = g_.point(uniq[u]);
+        equal = p.x == q.x && p.y == q.y && p.z == q.z;
+      }
+      if (!equal) uniq.push_back(c_[keys[k].k].i);
     }
     // Andrew's monotone chain: lower then upper hull, counter-clockwise, collinear points out.
-    std::vector<std::int64_t>& h = on_hull_;
+    std::vector<std::int64_t>& h = hull_;
     h.resize(2 * uniq.size() + 1);
     std::size_t k = 0;
     for (const std::int64_t i : uniq) {
@@ -214,21 +219,18 @@ class Candidates {
     }
     h.resize(uniq.size() <= 2 ? uniq.size() : k - 1);
     if (uniq.size() <= 2) std::copy(uniq.begin(), uniq.end(), h.begin());
-    hull_ = h;
-    std::sort(h.begin(), h.end());
-    std::vector<std::int64_t>& keep = keep_;
-    keep.clear();
+    // Marks: 1 kept, 0 not (a duplicate, or certified inside); cleared again below.
+    for (const std::int64_t i : uniq) mark_[i] = 1;
     for (const std::int64_t i : uniq) {
-      if (std::binary_search(h.begin(), h.end(), i) || !certified_inside(hull_, i)) {
-        keep.push_back(i);
-      }
+      if (!certified_inside(h, i)) mark_[i] = 2;  // 2: kept, not on the hull
     }
-    std::sort(keep.begin(), keep.end());
-    std::size_t kept = 0;  // in the order of c_: by chord from the reference
+    for (const std::int64_t i : h) mark_[i] = 3;  // on the hull: kept
+    std::size_t kept = 0;                         // in the order of c_: by chord from the reference
     for (const Candidate& c : c_) {
-      if (std::binary_search(keep.begin(), keep.end(), c.i)) c_[kept++] = c;
+      if (mark_[c.i] >= 2) c_[kept++] = c;
     }
     c_.resize(kept);
+    for (const std::int64_t i : uniq) mark_[i] = 0;
   }
 
   const TrackGeometry& g_;
@@ -242,18 +244,14 @@ class Candidates {
   std::vector<double> seen_;        // the chords of the scanned candidates, in c_'s order
   // rebuild's scratch, kept so that its capacity is
   struct Key {
-    double px, py, x, y, z;
-    std::int64_t i;
-    std::tuple<const double&, const double&, const double&, const double&, const double&,
-               const std::int64_t&>
-    tie() const {
-      return std::tie(px, py, x, y, z, i);
-    }
+    double px, py;
+    std::size_t k;  // the candidate's place in c_
   };
   std::vector<Key> keys_;
-  std::vector<std::int64_t> uniq_, on_hull_, keep_;
-  Vec3 ref_;              // the reference point of the order
-  double last_root_ = 0;  // the last query's furthest chord, km
+  std::vector<std::int64_t> uniq_;
+  std::vector<char> mark_;  // per fix, rebuild's marks (all 0 between rebuilds)
+  Vec3 ref_;                // the reference point of the order
+  double last_root_ = 0;    // the last query's furthest chord, km
 };
 
 }  // namespace
