@@ -319,6 +319,9 @@ XcRun score_xc(const XcArgs& a, Stopwatch& watch) {
   // harness line reports only the best, so it proves only the best.
   o.prove_all_types = !a.best_only && !a.compact;
   o.timings = &run.st;
+  // The track is written only with --track; the ground, the airspace and the exports read it.
+  o.keep_track = a.track || terrain != nullptr || airspace != nullptr || !a.geojson.empty() ||
+                 !a.kml.empty() || !a.gpx.empty();
   watch.lap();
   run.score = at_flags([&] { return xc::score_flight(igc, rules, o); });
   watch.lap();  // the parts of score_flight are in st

@@ -469,7 +469,7 @@ model::XcScore score_flight(const IgcFile& igc, const RuleSet& rules, const Scor
   }
   out.stats = flight_stats(igc, rules, seg, track, pm, fi, detected.flights.size());
   fill_detected(out, igc, detected, fi, pm.use_gnss);
-  out.track = flight_track(igc, seg);
+  if (options.keep_track) out.track = flight_track(igc, seg);
   if (options.trace_search) out.search = search_trace(track, res, options);
   model::fill_traits(out);
   timings.results_ms = lap();

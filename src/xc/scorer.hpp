@@ -44,6 +44,8 @@ struct ScoreOptions {
   std::size_t trace_tree_levels = 9;   ///< levels of the rectangle tree in the trace (root=1 box)
   std::size_t trace_max_nodes = 2000;  ///< sampled B&B nodes kept in the trace
   ScoreTimings* timings = nullptr;     ///< where to record the time of each part (may be null)
+  bool keep_track = true;              ///< fill XcScore::track (off where nothing reads it: a
+                                       ///< lean score JSON without terrain, airspace or exports)
 };
 
 /** The positions the solver scores for flight `segment` of `igc` under `rules` (at the rule
