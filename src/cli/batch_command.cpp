@@ -231,7 +231,7 @@ Row outcome_row(const BatchArgs& a, const BatchKind& kind, const BatchItem& item
 /** Runs a batch of `kind` over `a`'s inputs; returns the exit code. */
 int run_batch(const BatchArgs& a, const BatchKind& kind) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (kind.name == "xc") use_huge_page_heap();  // inherited by the forked workers
+  if (kind.name == "xc") use_huge_page_heap(false);  // inherited by the forked workers
   const std::vector<BatchItem> all = batch::expand_inputs(a.inputs, kind.extension);
   if (all.empty()) {
     throw core::InputError("INPUT", "no " + kind.extension + " files found in the inputs");

@@ -382,7 +382,7 @@ int run_xc(const XcArgs& a) {
     return 0;
   }
   if (a.flight_file.empty()) throw core::InputError("FLIGHT", "an IGC file is required");
-  use_huge_page_heap();
+  use_huge_page_heap(true);
   Stopwatch watch;
   XcRun run = score_xc(a, watch);
   model::XcScore& score = run.score;

@@ -19,6 +19,7 @@
 // ordinary pages, as before; nothing else changes.
 #include "cli/xc_heap.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -31,7 +32,7 @@
 
 namespace optiline::cli {
 
-void use_huge_page_heap() noexcept {
+void use_huge_page_heap(bool populate) noexcept {
 #if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
   static bool done = false;
   if (done) return;
@@ -55,6 +56,19 @@ void use_huge_page_heap() noexcept {
   // the probe lies elsewhere and nothing is marked.
   if (hi > lo && hi - lo <= kReserveBytes + (8u << 20)) {
     madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+#ifdef MADV_POPULATE_WRITE
+    // Left to first touch, some of the marked stretch still faulted in 4 KiB pages: on the
+    // median flight (flat-xcontest-100.59) a whole 2 MiB past lo, 512 faults, on most runs
+    // (`perf record -e page-faults -d`; a huge page first read maps the shared zero page, and
+    // the write after it is served in small pages). Faulting the first kPopulateBytes in for
+    // writing makes them huge pages at once: 960 -> 527 faults, task clock 27.8 -> 26.0 ms (mean
+    // of 12 runs each). Every flight uses that much; clearing 2 MiB takes about 0.1 ms.
+    constexpr std::size_t kPopulateBytes = 8u << 20;
+    if (populate) {
+      madvise(reinterpret_cast<void*>(lo), std::min<std::size_t>(kPopulateBytes, hi - lo),
+              MADV_POPULATE_WRITE);
+    }
+#endif
   }
 #endif
 }
