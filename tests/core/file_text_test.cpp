@@ -67,9 +67,11 @@ TEST(FileText, RefusesAsReadFileDoes) {
   const fs::path big = scratch("big.igc");
   optiline::core::write_file_atomic(big, std::string(100, 'x'));
   EXPECT_EQ(FileText(big, 100).text().size(), 100u);
-  for (const auto& [path, limit] :
+  for (const auto& [p, l] :
        {std::pair{big, std::size_t{99}}, std::pair{big.parent_path(), std::size_t{1000}},
         std::pair{scratch("nope.igc"), std::size_t{1000}}}) {
+    const fs::path path = p;  // a lambda may not capture a structured binding (clang 14)
+    const std::size_t limit = l;
     const std::string want = refusal([&] { optiline::core::read_file(path, limit); });
     ASSERT_FALSE(want.empty()) << path;
     EXPECT_EQ(refusal([&] { FileText t(path, limit); }), want);
