@@ -27,21 +27,6 @@ double chord2(const Vec3& a, const Vec3& b) {
   return dx * dx + dy * dy + dz * dz;
 }
 
-/** The scored fixes of a peer flight (empty when the peer's files are not there). */
-std::vector<geo::LatLon> peer_flight(const std::string& file) {
-  const std::filesystem::path p =
-      std::filesystem::path(OPTILINE_SHARED_DIR) / "peers/igc-xc-score/flights" / file;
-  if (!std::filesystem::exists(p)) return {};
-  const IgcFile igc = read_igc(p);
-  const FlightDetection detected = detect_flights(igc);
-  const FlightSegment seg = detected.flights[detected.default_flight];
-  std::vector<geo::LatLon> out;
-  for (std::size_t i = seg.first; i <= seg.last; ++i) {
-    out.push_back({igc.fixes[i].lat_deg, igc.fixes[i].lon_deg});
-  }
-  return out;
-}
-
 /** Tracks for the comparisons: the oracle's synthetic shapes, a 2 000-fix random walk with
  *  repeated positions, and tracks mirrored about a meridian (exact ties). */
 std::vector<std::pair<std::string, std::vector<geo::LatLon>>> tracks() {
@@ -133,7 +118,7 @@ TEST(FurthestHull, BoundsAndBoxesAreTheTreeSearchs) {
   }
   for (const char* f : {"flat-xcontest-100.59.igc", "dup-fixes.igc", "line.igc"}) {
     SCOPED_TRACE(f);
-    const std::vector<geo::LatLon> track = peer_flight(f);
+    const std::vector<geo::LatLon> track = test::peer_flight(f);
     if (track.empty()) continue;
     expect_same_bounds(track, geo::EarthModel::kFaiSphere);
     expect_same_bounds(track, geo::EarthModel::kWgs84);

@@ -2,9 +2,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <random>
 
+#include "xc/flight_detect.hpp"
+#include "xc/free_flight_dp.hpp"
+#include "xc/igc_parser.hpp"
+
 namespace optiline::xc::test {
+
+std::vector<geo::LatLon> peer_flight(const std::string& file, std::size_t keep) {
+  const std::filesystem::path p =
+      std::filesystem::path(OPTILINE_SHARED_DIR) / "peers/igc-xc-score/flights" / file;
+  if (!std::filesystem::exists(p)) return {};
+  const IgcFile igc = read_igc(p);
+  const FlightDetection detected = detect_flights(igc);
+  const FlightSegment seg = detected.flights[detected.default_flight];
+  const auto n = static_cast<std::int64_t>(seg.last - seg.first + 1);
+  std::vector<geo::LatLon> out;
+  for (std::int64_t i : thin_indices(n, static_cast<std::int64_t>(std::min<std::size_t>(
+                                            keep, static_cast<std::size_t>(n))))) {
+    const Fix& f = igc.fixes[seg.first + static_cast<std::size_t>(i)];
+    out.push_back({f.lat_deg, f.lon_deg});
+  }
+  return out;
+}
 
 BruteQueries::BruteQueries(std::vector<geo::LatLon> track, geo::EarthModel model)
     : pts_(std::move(track)), model_(model), n_(static_cast<std::int64_t>(pts_.size())) {

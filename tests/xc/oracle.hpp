@@ -3,12 +3,19 @@
 // track queries (distance matrix, prefix/suffix closing table), scored by the same candidate
 // functions as the solver, so solver score == oracle score is an exact comparison.
 #include <cstdint>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "xc/candidate.hpp"
 #include "xc/rules.hpp"
 
 namespace optiline::xc::test {
+
+/** The default flight's fixes of the peer's flight `file` (under OPTILINE_SHARED_DIR), thinned to
+ *  at most `keep` evenly spaced fixes (thin_indices); empty when the peer's files are not there. */
+std::vector<geo::LatLon> peer_flight(const std::string& file,
+                                     std::size_t keep = std::numeric_limits<std::size_t>::max());
 
 /** Track queries answered by brute force from O(n^2) tables (n up to ~1000). */
 class BruteQueries final : public TrackQueries {

@@ -85,22 +85,6 @@ void expect_matches_oracle(const std::string& what, const std::vector<geo::LatLo
   test::expect_independent(rules, track, q);
 }
 
-std::vector<geo::LatLon> thinned_peer_flight(const std::string& file, std::size_t keep) {
-  const std::filesystem::path p =
-      std::filesystem::path(OPTILINE_SHARED_DIR) / "peers/igc-xc-score/flights" / file;
-  if (!std::filesystem::exists(p)) return {};
-  const IgcFile igc = read_igc(p);
-  const FlightDetection detected = detect_flights(igc);
-  const FlightSegment seg = detected.flights[detected.default_flight];
-  std::vector<geo::LatLon> out;
-  for (std::int64_t i : thin_indices(static_cast<std::int64_t>(seg.last - seg.first + 1),
-                                     static_cast<std::int64_t>(keep))) {
-    const Fix& f = igc.fixes[seg.first + static_cast<std::size_t>(i)];
-    out.push_back({f.lat_deg, f.lon_deg});
-  }
-  return out;
-}
-
 #if !OPTILINE_XC_SLOW
 TEST(XcSolver, MatchesOracleOnSyntheticTracks) {
   covered().clear();
@@ -122,7 +106,7 @@ TEST(XcSolver, MatchesOracleOnSyntheticTracks) {
 TEST(XcSolver, MatchesOracleOnThinnedPeerFlights) {
   bool any = false;
   for (const char* f : {"tri.igc", "marcourt.igc", "flat-xcontest-8.01.igc", "d3p.igc"}) {
-    const auto track = thinned_peer_flight(f, 40);
+    const auto track = test::peer_flight(f, 40);
     if (track.empty()) continue;
     any = true;
     for (const std::string& r : builtin_rule_names())
@@ -145,8 +129,8 @@ TEST(XcSolver, MatchesOracleOnThePeersCounterexamples) {
   // igc-xc-score reports "optimal" below the true best on marcourt.igc (FFVL free distance: its
   // bound rounds the total while the score rounds each leg) and on tri.igc thinned to every 5th
   // fix (FFVL FAI triangle: its 28% test compares a rounded with an unrounded sum).
-  const auto marcourt = thinned_peer_flight("marcourt.igc", 1000);  // the whole flight
-  const auto tri = thinned_peer_flight("tri.igc", 4514 / 5);
+  const auto marcourt = test::peer_flight("marcourt.igc", 1000);  // the whole flight
+  const auto tri = test::peer_flight("tri.igc", 4514 / 5);
   if (marcourt.empty() || tri.empty()) GTEST_SKIP() << "peer flights not found";
   for (const std::string& r : builtin_rule_names())
     expect_matches_oracle("marcourt", marcourt, load_rules(r));
@@ -394,7 +378,7 @@ TEST(XcSolver, FreeFlightDpIsTheScalarProgram) {
   std::vector<std::pair<std::string, std::vector<geo::LatLon>>> tracks;
   for (const auto& [name, track] : test::synthetic_tracks(700)) tracks.emplace_back(name, track);
   for (const char* f : {"tri.igc", "freeflight-xcontest-66.46.igc"}) {
-    auto track = thinned_peer_flight(f, 1000000);
+    auto track = test::peer_flight(f, 1000000);
     if (!track.empty()) tracks.emplace_back(f, std::move(track));
   }
   for (geo::EarthModel m : {geo::EarthModel::kFaiSphere, geo::EarthModel::kWgs84}) {
@@ -478,7 +462,7 @@ TEST(XcSolver, SeedsAreThoseOfTheUnprunedThinnedSearch) {
   std::vector<std::pair<std::string, std::vector<geo::LatLon>>> tracks;
   for (const auto& [name, track] : test::synthetic_tracks(400)) tracks.emplace_back(name, track);
   for (const char* f : {"tri.igc", "flat-xcontest-8.01.igc"}) {
-    auto track = thinned_peer_flight(f, 1000000);  // the whole flight
+    auto track = test::peer_flight(f, 1000000);  // the whole flight
     if (!track.empty()) tracks.emplace_back(f, std::move(track));
   }
   int found = 0;
